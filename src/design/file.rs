@@ -1,0 +1,334 @@
+//! The design file format (TOML): what a maker writes, in grams, centimetres and degrees.
+//!
+//! A design is a list of named arms, each a list of foil elements. Every element property can be
+//! set design-wide in `[defaults]`, per arm, or per element; the most specific setting wins. This
+//! module owns the serde structures, the cascade of defaults, and the validation that turns a file
+//! into an SI [`Design`], reporting the file, line, field, value and allowed range of any problem.
+
+use serde::{Deserialize, Serialize};
+
+use crate::design::{Arm, Design, FoilElement};
+use crate::input::{FieldPath, InputError, Limits, Source};
+use crate::sim::throw::ThrowSpec;
+use crate::units::{cm2_to_m2, cm_to_m, deg_to_rad, g_to_kg};
+
+/// Defines the element property list once and the three places it may be written.
+macro_rules! element_props {
+    ($($(#[doc = $doc:literal])* $field:ident),* $(,)?) => {
+        /// Foil-element properties, each optional: set in `[defaults]`, in an arm, or in an element.
+        #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct ElementProps {
+            $($(#[doc = $doc])* #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub $field: Option<f64>,)*
+        }
+
+        /// One arm: a name, its element properties, and its elements.
+        #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct ArmSpec {
+            /// The arm's name, e.g. `lift` or `dingle`; tuning applies per arm.
+            pub name: String,
+            $($(#[doc = $doc])* #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub $field: Option<f64>,)*
+            /// The arm's foil elements.
+            #[serde(default)]
+            pub elements: Vec<ElementSpec>,
+        }
+
+        /// One foil element: where it is, which way its span points, and any overrides.
+        #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct ElementSpec {
+            /// Centre of the element in the plan (cm).
+            pub x_cm: f64,
+            /// Centre of the element in the plan (cm).
+            pub y_cm: f64,
+            /// Direction of the span, outward along the arm towards the tip, measured
+            /// counter-clockwise from the plan's +x axis (degrees).
+            pub span_dir_deg: f64,
+            $($(#[doc = $doc])* #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub $field: Option<f64>,)*
+        }
+
+        impl ElementProps {
+            /// `self` with every property that `over` sets replaced by `over`'s value.
+            pub fn overlaid(&self, over: &ElementProps) -> ElementProps {
+                ElementProps { $($field: over.$field.or(self.$field),)* }
+            }
+        }
+
+        impl ArmSpec {
+            /// The element properties this arm sets.
+            pub fn props(&self) -> ElementProps {
+                ElementProps { $($field: self.$field,)* }
+            }
+        }
+
+        impl ElementSpec {
+            /// The element properties this element sets.
+            pub fn props(&self) -> ElementProps {
+                ElementProps { $($field: self.$field,)* }
+            }
+
+            /// Sets every property from `p`.
+            pub fn set_props(&mut self, p: &ElementProps) {
+                $(self.$field = p.$field;)*
+            }
+        }
+    };
+}
+
+element_props! {
+    /// Length along the arm (cm).
+    span_cm,
+    /// Width across the arm (cm).
+    chord_cm,
+    /// Area (cm²); span × chord when not given.
+    area_cm2,
+    /// Mass (g). When not given, density × span × chord × thickness × fill.
+    mass_g,
+    /// Material density (g/cm³), for a mass worked out from the size.
+    density_g_cm3,
+    /// Thickness (mm), for a mass worked out from the size.
+    thickness_mm,
+    /// Share of the outline that is solid material (0–1, default 1), for a mass worked out from
+    /// the size.
+    fill,
+    /// Inherent angle of attack α_s when the air meets the leading edge first (degrees).
+    alpha_s_forward_deg,
+    /// Inherent angle of attack α_s when the air meets the trailing edge first (degrees).
+    alpha_s_backward_deg,
+    /// Stall angle α_stall (degrees).
+    stall_deg,
+    /// Drag factor DF_c for air flowing across the arm.
+    drag_chordwise,
+    /// Drag factor DF_s for air flowing along the arm.
+    drag_spanwise,
+    /// K: fraction of lift produced by air flowing along the span (default 0.4).
+    spanwise_lift,
+    /// Dihedral d: the arm bent up out of the plan, tip up (degrees, default 0).
+    dihedral_deg,
+    /// Twist τ: leading edge raised about the span axis (degrees, default 0).
+    twist_deg,
+    /// Aerodynamic centre as a fraction of the chord from the leading edge (default 0.25).
+    aero_centre,
+}
+
+/// A whole design file.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignSpec {
+    /// Short name, e.g. `classic2d`.
+    pub name: String,
+    /// One line about the design.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Element properties for every element unless an arm or element overrides them.
+    #[serde(default)]
+    pub defaults: ElementProps,
+    /// The recommended throw, if the maker gives one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub throw: Option<ThrowSpec>,
+    /// The arms, each with its elements.
+    #[serde(default, rename = "arm")]
+    pub arms: Vec<ArmSpec>,
+}
+
+/// Allowed ranges of element properties (in file units).
+pub mod limits {
+    use crate::input::Limits;
+    /// Element centre coordinates (cm).
+    pub const POSITION_CM: Limits = Limits::closed(-100.0, 100.0);
+    /// Span direction (degrees).
+    pub const SPAN_DIR_DEG: Limits = Limits::closed(-360.0, 360.0);
+    /// Span (cm).
+    pub const SPAN_CM: Limits = Limits::above(0.0, 50.0);
+    /// Chord (cm).
+    pub const CHORD_CM: Limits = Limits::above(0.0, 30.0);
+    /// Area (cm²).
+    pub const AREA_CM2: Limits = Limits::above(0.0, 1500.0);
+    /// Element mass (g).
+    pub const MASS_G: Limits = Limits::above(0.0, 500.0);
+    /// Density (g/cm³).
+    pub const DENSITY_G_CM3: Limits = Limits::above(0.0, 25.0);
+    /// Thickness (mm).
+    pub const THICKNESS_MM: Limits = Limits::above(0.0, 50.0);
+    /// Fill fraction.
+    pub const FILL: Limits = Limits::above(0.0, 1.0);
+    /// Inherent angle of attack (degrees).
+    pub const ALPHA_S_DEG: Limits = Limits::closed(-15.0, 15.0);
+    /// Stall angle (degrees).
+    pub const STALL_DEG: Limits = Limits::above(0.0, 45.0);
+    /// Drag factors.
+    pub const DRAG: Limits = Limits::closed(0.0, 2.0);
+    /// K, the spanwise lift fraction.
+    pub const SPANWISE_LIFT: Limits = Limits::closed(0.0, 1.0);
+    /// Dihedral (degrees).
+    pub const DIHEDRAL_DEG: Limits = Limits::closed(-30.0, 30.0);
+    /// Twist (degrees).
+    pub const TWIST_DEG: Limits = Limits::closed(-30.0, 30.0);
+    /// Aerodynamic centre (fraction of chord from the leading edge).
+    pub const AERO_CENTRE: Limits = Limits::closed(0.0, 1.0);
+}
+
+/// Where each property of one element was set, so an error can point at the right line.
+struct Cascade<'a> {
+    defaults: &'a ElementProps,
+    arm: (FieldPath, ElementProps),
+    element: (FieldPath, ElementProps),
+}
+
+impl Cascade<'_> {
+    /// The effective value of a property and the path where it was written.
+    fn get(&self, field: &str, pick: impl Fn(&ElementProps) -> Option<f64>) -> Option<(f64, FieldPath)> {
+        if let Some(v) = pick(&self.element.1) {
+            return Some((v, self.element.0.key(field)));
+        }
+        if let Some(v) = pick(&self.arm.1) {
+            return Some((v, self.arm.0.key(field)));
+        }
+        pick(self.defaults).map(|v| (v, FieldPath::default().key("defaults").key(field)))
+    }
+}
+
+impl DesignSpec {
+    /// Parses a design file's text. `source.name` is used in error messages.
+    pub fn parse(source: Source<'_>) -> Result<DesignSpec, InputError> {
+        source.parse()
+    }
+
+    /// Validates the design and converts it to SI, reporting the first problem found.
+    pub fn to_design(&self, source: Source<'_>) -> Result<Design, InputError> {
+        let root = FieldPath::default();
+        if self.name.trim().is_empty() {
+            return Err(source.invalid(&root.key("name"), "the design needs a name"));
+        }
+        let throw = match &self.throw {
+            Some(t) => Some(t.to_throw(source, &root.key("throw"))?),
+            None => None,
+        };
+        if self.arms.is_empty() {
+            return Err(source.invalid(
+                &root.key("arm"),
+                "the design has no arms: add at least one [[arm]] with elements",
+            ));
+        }
+        let mut arms = Vec::with_capacity(self.arms.len());
+        let mut elements = Vec::new();
+        for (ai, arm) in self.arms.iter().enumerate() {
+            let arm_path = root.key("arm").index(ai);
+            if arm.name.trim().is_empty() {
+                return Err(source.invalid(&arm_path.key("name"), "every arm needs a name"));
+            }
+            if arms.iter().any(|a: &Arm| a.name == arm.name) {
+                return Err(source.invalid(
+                    &arm_path.key("name"),
+                    format!("two arms are named `{}`: arm names must be unique", arm.name),
+                ));
+            }
+            if arm.elements.is_empty() {
+                return Err(source.invalid(
+                    &arm_path.key("elements"),
+                    format!("arm `{}` has no elements", arm.name),
+                ));
+            }
+            arms.push(Arm { name: arm.name.clone() });
+            for (ei, el) in arm.elements.iter().enumerate() {
+                let el_path = arm_path.key("elements").index(ei);
+                let cascade = Cascade {
+                    defaults: &self.defaults,
+                    arm: (arm_path.clone(), arm.props()),
+                    element: (el_path.clone(), el.props()),
+                };
+                elements.push(resolve_element(source, ai, &el_path, el, &cascade)?);
+            }
+        }
+        Ok(Design {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            arms,
+            elements,
+            throw,
+        })
+    }
+}
+
+fn resolve_element(
+    source: Source<'_>,
+    arm: usize,
+    path: &FieldPath,
+    el: &ElementSpec,
+    c: &Cascade<'_>,
+) -> Result<FoilElement, InputError> {
+    let check = |path: FieldPath, name: &str, unit: &str, lim: Limits, v: f64| {
+        lim.check(name, unit, v).map_err(|e| source.out_of_range(&path, e))
+    };
+    let required = |name: &str, unit: &str, lim: Limits, pick: fn(&ElementProps) -> Option<f64>| {
+        match c.get(name, pick) {
+            Some((v, p)) => check(p, name, unit, lim, v),
+            None => Err(source.invalid(
+                &path.key(name),
+                format!("no value for `{name}`: set it in [defaults], in the arm, or in the element"),
+            )),
+        }
+    };
+    let optional = |name: &str, unit: &str, lim: Limits, default: f64, pick: fn(&ElementProps) -> Option<f64>| {
+        match c.get(name, pick) {
+            Some((v, p)) => check(p, name, unit, lim, v),
+            None => Ok(default),
+        }
+    };
+    use limits::*;
+    let x_cm = check(path.key("x_cm"), "x_cm", "cm", POSITION_CM, el.x_cm)?;
+    let y_cm = check(path.key("y_cm"), "y_cm", "cm", POSITION_CM, el.y_cm)?;
+    let dir_deg = check(path.key("span_dir_deg"), "span_dir_deg", "°", SPAN_DIR_DEG, el.span_dir_deg)?;
+    let span_cm = required("span_cm", "cm", SPAN_CM, |p| p.span_cm)?;
+    let chord_cm = required("chord_cm", "cm", CHORD_CM, |p| p.chord_cm)?;
+    let area_cm2 = optional("area_cm2", "cm²", AREA_CM2, span_cm * chord_cm, |p| p.area_cm2)?;
+    let mass_g = match c.get("mass_g", |p| p.mass_g) {
+        Some((v, p)) => check(p, "mass_g", "g", MASS_G, v)?,
+        None => {
+            let missing = || {
+                source.invalid(
+                    &path.key("mass_g"),
+                    "no mass: give `mass_g`, or `density_g_cm3` and `thickness_mm` (and `fill`)",
+                )
+            };
+            let density = c.get("density_g_cm3", |p| p.density_g_cm3).ok_or_else(missing)?;
+            let thickness = c.get("thickness_mm", |p| p.thickness_mm).ok_or_else(missing)?;
+            let density = check(density.1, "density_g_cm3", "g/cm³", DENSITY_G_CM3, density.0)?;
+            let thickness = check(thickness.1, "thickness_mm", "mm", THICKNESS_MM, thickness.0)?;
+            let fill = optional("fill", "", FILL, 1.0, |p| p.fill)?;
+            density * span_cm * chord_cm * (thickness / 10.0) * fill
+        }
+    };
+    let alpha_fwd = required("alpha_s_forward_deg", "°", ALPHA_S_DEG, |p| p.alpha_s_forward_deg)?;
+    let alpha_bwd = required("alpha_s_backward_deg", "°", ALPHA_S_DEG, |p| p.alpha_s_backward_deg)?;
+    let stall = required("stall_deg", "°", STALL_DEG, |p| p.stall_deg)?;
+    let drag_c = required("drag_chordwise", "", DRAG, |p| p.drag_chordwise)?;
+    let drag_s = required("drag_spanwise", "", DRAG, |p| p.drag_spanwise)?;
+    let k = optional("spanwise_lift", "", SPANWISE_LIFT, 0.4, |p| p.spanwise_lift)?;
+    let dihedral = optional("dihedral_deg", "°", DIHEDRAL_DEG, 0.0, |p| p.dihedral_deg)?;
+    let twist = optional("twist_deg", "°", TWIST_DEG, 0.0, |p| p.twist_deg)?;
+    let ac = optional("aero_centre", "", AERO_CENTRE, 0.25, |p| p.aero_centre)?;
+    let dir = deg_to_rad(dir_deg);
+    Ok(FoilElement {
+        arm,
+        position_m: [cm_to_m(x_cm), cm_to_m(y_cm)],
+        span_dir: [dir.cos(), dir.sin()],
+        span_m: cm_to_m(span_cm),
+        chord_m: cm_to_m(chord_cm),
+        area_m2: cm2_to_m2(area_cm2),
+        mass_kg: g_to_kg(mass_g),
+        alpha_s_forward_rad: deg_to_rad(alpha_fwd),
+        alpha_s_backward_rad: deg_to_rad(alpha_bwd),
+        stall_rad: deg_to_rad(stall),
+        drag_chordwise: drag_c,
+        drag_spanwise: drag_s,
+        spanwise_lift: k,
+        dihedral_rad: deg_to_rad(dihedral),
+        twist_rad: deg_to_rad(twist),
+        aero_centre: ac,
+    })
+}

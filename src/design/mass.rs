@@ -1,0 +1,217 @@
+//! Mass properties (PHYSICS.md section 2) and the body plan frame.
+//!
+//! Elements are thin plates lying in the plan (dihedral is ignored for mass). The in-plane inertia
+//! tensor about the COM is that of point masses plus each plate's own (m·span²/12 about its chord
+//! axis, m·chord²/12 about its span axis). The plan is rotated about the COM by the smallest angle
+//! that makes the tensor diagonal with I1 ≤ I2 (I1 about x_b); where I1 and I2 are equal to within
+//! 1e-9 relative, it is not rotated at all.
+
+use nalgebra::Vector3;
+
+use super::{Arm, Design};
+
+/// Relative difference of I1 and I2 below which the plan is not rotated.
+const ISOTROPIC_REL: f64 = 1e-9;
+
+/// Mass properties of a design, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// Total mass M (kg).
+    pub mass_kg: f64,
+    /// Centre of mass in the design file's plan coordinates (m).
+    pub com_m: [f64; 2],
+    /// Principal moment about x_b (kg·m²), the smaller one.
+    pub i1_kg_m2: f64,
+    /// Principal moment about y_b (kg·m²).
+    pub i2_kg_m2: f64,
+    /// Moment about the normal, I1 + I2 (kg·m²); the only one in Hess's equations.
+    pub i3_kg_m2: f64,
+    /// Total foil area (m²).
+    pub area_m2: f64,
+    /// Radius of gyration sqrt(I3/M) (m).
+    pub radius_of_gyration_m: f64,
+    /// R: distance from the COM to the farthest element edge: the middle of an element's outer
+    /// (tip-side) edge, `|r + span/2 · ŝ0|` (m).
+    pub radius_m: f64,
+    /// Direction of the x_b (I1) axis in the design file's plan, counter-clockwise from the file's
+    /// +x (rad): body coordinates = rotate(−angle) · (plan − COM). Zero for a three-fold symmetric
+    /// plan.
+    pub principal_angle_rad: f64,
+}
+
+/// A foil element in the body plan frame, with its axes worked out (PHYSICS.md section 2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyElement {
+    /// Index of the arm it belongs to.
+    pub arm: usize,
+    /// Centre in the body frame (m); z is 0.
+    pub position: Vector3<f64>,
+    /// ŝ0: the in-plane span direction.
+    pub span_dir_plan: Vector3<f64>,
+    /// ŝ: span axis after dihedral.
+    pub span_axis: Vector3<f64>,
+    /// ĉ: chord axis (trailing → leading edge) after dihedral and twist.
+    pub chord_axis: Vector3<f64>,
+    /// n̂: element normal after dihedral and twist.
+    pub normal: Vector3<f64>,
+    /// Span (m).
+    pub span_m: f64,
+    /// Chord (m).
+    pub chord_m: f64,
+    /// Area (m²).
+    pub area_m2: f64,
+    /// Mass (kg).
+    pub mass_kg: f64,
+    /// α_s forward (rad).
+    pub alpha_s_forward_rad: f64,
+    /// α_s backward (rad).
+    pub alpha_s_backward_rad: f64,
+    /// α_stall (rad).
+    pub stall_rad: f64,
+    /// DF_c.
+    pub drag_chordwise: f64,
+    /// DF_s.
+    pub drag_spanwise: f64,
+    /// K.
+    pub spanwise_lift: f64,
+    /// Dihedral (rad).
+    pub dihedral_rad: f64,
+    /// Twist (rad).
+    pub twist_rad: f64,
+    /// Aerodynamic centre, fraction of chord from the leading edge.
+    pub aero_centre: f64,
+}
+
+impl BodyElement {
+    /// Where the element's lift and drag act: `r + (0.5 − f_ac)·chord·ĉ`.
+    pub fn aero_centre_position(&self) -> Vector3<f64> {
+        self.position + (0.5 - self.aero_centre) * self.chord_m * self.chord_axis
+    }
+}
+
+/// A design placed in its body plan frame: COM at the origin, principal axes along x_b and y_b.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Boomerang {
+    /// The design's name.
+    pub name: String,
+    /// The arms.
+    pub arms: Vec<Arm>,
+    /// Elements in the body frame.
+    pub elements: Vec<BodyElement>,
+    /// Mass properties.
+    pub mass: MassProperties,
+}
+
+/// The in-plane inertia tensor [[Jxx, Jxy], [Jxy, Jyy]] of the elements about `centre`.
+fn plan_inertia(design: &Design, centre: [f64; 2]) -> [f64; 3] {
+    let (mut jxx, mut jyy, mut jxy) = (0.0, 0.0, 0.0);
+    for e in &design.elements {
+        let (x, y) = (e.position_m[0] - centre[0], e.position_m[1] - centre[1]);
+        let [sx, sy] = e.span_dir;
+        let (cx, cy) = (-sy, sx);
+        let about_chord = e.mass_kg * e.span_m * e.span_m / 12.0;
+        let about_span = e.mass_kg * e.chord_m * e.chord_m / 12.0;
+        // Point mass, plus the plate's own tensor: about_span·ŝŝᵀ + about_chord·ĉĉᵀ.
+        jxx += e.mass_kg * y * y + about_span * sx * sx + about_chord * cx * cx;
+        jyy += e.mass_kg * x * x + about_span * sy * sy + about_chord * cy * cy;
+        jxy += -e.mass_kg * x * y + about_span * sx * sy + about_chord * cx * cy;
+    }
+    [jxx, jyy, jxy]
+}
+
+/// Wraps an angle into (−π/2, π/2]: the principal axes are defined up to half turns.
+fn wrap_half_turn(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    let mut a = a % PI;
+    if a > PI / 2.0 {
+        a -= PI;
+    } else if a <= -PI / 2.0 {
+        a += PI;
+    }
+    a
+}
+
+impl Boomerang {
+    /// Works out the mass properties and places the design in its body plan frame.
+    pub fn new(design: &Design) -> Boomerang {
+        let mass_kg: f64 = design.elements.iter().map(|e| e.mass_kg).sum();
+        let mut com = [0.0, 0.0];
+        for e in &design.elements {
+            com[0] += e.mass_kg * e.position_m[0] / mass_kg;
+            com[1] += e.mass_kg * e.position_m[1] / mass_kg;
+        }
+        let [jxx, jyy, jxy] = plan_inertia(design, com);
+        let mean = 0.5 * (jxx + jyy);
+        let half_diff = (0.25 * (jxx - jyy).powi(2) + jxy * jxy).sqrt();
+        let (i1, i2) = (mean - half_diff, mean + half_diff);
+        // The direction of the smaller moment is θ_max + 90°, where 2θ_max = atan2(2Jxy, Jxx − Jyy).
+        let angle = if (i2 - i1) <= ISOTROPIC_REL * i2.abs() {
+            0.0
+        } else {
+            wrap_half_turn(0.5 * (2.0 * jxy).atan2(jxx - jyy) + std::f64::consts::FRAC_PI_2)
+        };
+        let (c, s) = (angle.cos(), angle.sin());
+        // Body coordinates: rotate by −angle about the COM.
+        let to_body = |x: f64, y: f64| (c * x + s * y, -s * x + c * y);
+        let mut radius: f64 = 0.0;
+        let elements = design
+            .elements
+            .iter()
+            .map(|e| {
+                let (px, py) = to_body(e.position_m[0] - com[0], e.position_m[1] - com[1]);
+                let (sx, sy) = to_body(e.span_dir[0], e.span_dir[1]);
+                let s0 = Vector3::new(sx, sy, 0.0);
+                let c0 = Vector3::new(-sy, sx, 0.0);
+                // R reaches the middle of the element's outer (tip-side) edge.
+                let tip_edge = Vector3::new(px, py, 0.0) + 0.5 * e.span_m * s0;
+                radius = radius.max(tip_edge.norm());
+                let z = Vector3::z();
+                let (cd, sd) = (e.dihedral_rad.cos(), e.dihedral_rad.sin());
+                let (ct, st) = (e.twist_rad.cos(), e.twist_rad.sin());
+                let span_axis = cd * s0 + sd * z;
+                let n1 = cd * z - sd * s0;
+                let normal = ct * n1 - st * c0;
+                let chord_axis = ct * c0 + st * n1;
+                BodyElement {
+                    arm: e.arm,
+                    position: Vector3::new(px, py, 0.0),
+                    span_dir_plan: s0,
+                    span_axis,
+                    chord_axis,
+                    normal,
+                    span_m: e.span_m,
+                    chord_m: e.chord_m,
+                    area_m2: e.area_m2,
+                    mass_kg: e.mass_kg,
+                    alpha_s_forward_rad: e.alpha_s_forward_rad,
+                    alpha_s_backward_rad: e.alpha_s_backward_rad,
+                    stall_rad: e.stall_rad,
+                    drag_chordwise: e.drag_chordwise,
+                    drag_spanwise: e.drag_spanwise,
+                    spanwise_lift: e.spanwise_lift,
+                    dihedral_rad: e.dihedral_rad,
+                    twist_rad: e.twist_rad,
+                    aero_centre: e.aero_centre,
+                }
+            })
+            .collect();
+        let area_m2 = design.elements.iter().map(|e| e.area_m2).sum();
+        let i3 = i1 + i2;
+        Boomerang {
+            name: design.name.clone(),
+            arms: design.arms.clone(),
+            elements,
+            mass: MassProperties {
+                mass_kg,
+                com_m: com,
+                i1_kg_m2: i1,
+                i2_kg_m2: i2,
+                i3_kg_m2: i3,
+                area_m2,
+                radius_of_gyration_m: (i3 / mass_kg).sqrt(),
+                radius_m: radius,
+                principal_angle_rad: angle,
+            },
+        }
+    }
+}

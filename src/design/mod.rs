@@ -1,0 +1,105 @@
+//! Boomerang designs: foil elements grouped into arms, their mass properties, and the
+//! principal-axis alignment that places them in the body plan frame.
+//!
+//! The pipeline is [`DesignSpec`] (the TOML file, in maker's units, with defaults) →
+//! [`Design`] (validated, SI, the file's own plan coordinates) → [`Boomerang`] (COM at the
+//! origin, aligned with the principal axes, element axes with dihedral and twist worked out),
+//! which is what the aerodynamics and the flight use. A [`Tuning`] (the field adjustments a thrower
+//! makes per arm) turns one [`Design`] into another.
+
+pub mod builtin;
+pub mod file;
+mod mass;
+mod tuning;
+
+pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
+pub use mass::{BodyElement, Boomerang, MassProperties};
+pub use tuning::{ArmTuning, Tuning};
+
+use crate::input::{InputError, Source};
+use crate::sim::throw::Throw;
+
+/// A named arm (a two-blader's lift arm and dingle arm, a three-blader's three arms).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Arm {
+    /// The arm's name as written in the design file.
+    pub name: String,
+}
+
+/// One foil element of a validated design, SI, in the design file's own plan coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoilElement {
+    /// Index of the arm it belongs to in [`Design::arms`].
+    pub arm: usize,
+    /// Centre of the element in the plan (m).
+    pub position_m: [f64; 2],
+    /// Unit vector in the plan pointing outward along the arm, towards the tip.
+    pub span_dir: [f64; 2],
+    /// Length along the arm (m).
+    pub span_m: f64,
+    /// Width across the arm (m).
+    pub chord_m: f64,
+    /// Area (m²).
+    pub area_m2: f64,
+    /// Mass (kg).
+    pub mass_kg: f64,
+    /// Inherent angle of attack, leading edge first (rad).
+    pub alpha_s_forward_rad: f64,
+    /// Inherent angle of attack, trailing edge first (rad).
+    pub alpha_s_backward_rad: f64,
+    /// Stall angle (rad).
+    pub stall_rad: f64,
+    /// Drag factor for chordwise flow, DF_c.
+    pub drag_chordwise: f64,
+    /// Drag factor for spanwise flow, DF_s.
+    pub drag_spanwise: f64,
+    /// K: fraction of lift produced by spanwise flow.
+    pub spanwise_lift: f64,
+    /// Dihedral d (rad), tip up.
+    pub dihedral_rad: f64,
+    /// Twist τ (rad), leading edge up.
+    pub twist_rad: f64,
+    /// Aerodynamic centre as a fraction of the chord from the leading edge.
+    pub aero_centre: f64,
+}
+
+/// A validated design: arms, foil elements and, if the maker gave one, a recommended throw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// Short name, e.g. `classic2d`.
+    pub name: String,
+    /// One line about the design.
+    pub description: String,
+    /// The arms; elements refer to them by index.
+    pub arms: Vec<Arm>,
+    /// All foil elements, arm by arm.
+    pub elements: Vec<FoilElement>,
+    /// The recommended throw, if any.
+    pub throw: Option<Throw>,
+}
+
+impl Design {
+    /// Parses and validates a design file's text; `name` is the path or built-in name used in
+    /// error messages.
+    pub fn from_toml(name: &str, text: &str) -> Result<Design, InputError> {
+        let source = Source { name, text };
+        DesignSpec::parse(source)?.to_design(source)
+    }
+
+    /// The built-in design of this name (see [`builtin::NAMES`]).
+    pub fn builtin(name: &str) -> Option<Design> {
+        let text = builtin::text(name)?;
+        // The built-in designs are tested to load; a failure here is a build defect.
+        Some(Design::from_toml(name, text).expect("built-in designs are valid"))
+    }
+
+    /// The elements of arm `arm`.
+    pub fn arm_elements(&self, arm: usize) -> impl Iterator<Item = &FoilElement> {
+        self.elements.iter().filter(move |e| e.arm == arm)
+    }
+
+    /// Mass properties and the aligned body, ready to fly.
+    pub fn boomerang(&self) -> Boomerang {
+        Boomerang::new(self)
+    }
+}

@@ -1,0 +1,95 @@
+//! Field tuning: the adjustments a thrower makes to a finished boomerang, per arm.
+//!
+//! Twist and dihedral are bent in (added to every element of the arm), weights are taped on at
+//! the tip (added to the mass of the arm's element farthest from the untuned COM), and tape
+//! flaps add drag (added to both drag factors of every element of the arm). A zero tuning leaves
+//! the design unchanged.
+
+use serde::{Deserialize, Serialize};
+
+use super::{Design, FoilElement};
+use crate::input::Limits;
+use crate::units::{deg_to_rad, g_to_kg};
+
+/// The adjustments to one arm.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct ArmTuning {
+    /// Twist added to every element of the arm (degrees, leading edge up).
+    pub twist_deg: f64,
+    /// Dihedral added to every element of the arm (degrees, tip up).
+    pub dihedral_deg: f64,
+    /// Weight taped on at the arm's tip (g).
+    pub added_mass_g: f64,
+    /// Drag factor added by tape flaps to both DF_c and DF_s of the arm's elements.
+    pub tape_drag: f64,
+}
+
+impl ArmTuning {
+    /// Allowed twist adjustment (degrees).
+    pub const TWIST_DEG: Limits = Limits::closed(-10.0, 10.0);
+    /// Allowed dihedral adjustment (degrees).
+    pub const DIHEDRAL_DEG: Limits = Limits::closed(-10.0, 10.0);
+    /// Allowed added weight (g).
+    pub const ADDED_MASS_G: Limits = Limits::closed(0.0, 30.0);
+    /// Allowed tape-flap drag.
+    pub const TAPE_DRAG: Limits = Limits::closed(0.0, 0.5);
+
+    /// Whether this changes nothing.
+    pub fn is_zero(&self) -> bool {
+        *self == ArmTuning::default()
+    }
+}
+
+/// Adjustments for every arm of a design, indexed like [`Design::arms`].
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tuning {
+    /// One entry per arm.
+    pub arms: Vec<ArmTuning>,
+}
+
+impl Tuning {
+    /// No adjustments for a design with `arms` arms.
+    pub fn none(arms: usize) -> Tuning {
+        Tuning { arms: vec![ArmTuning::default(); arms] }
+    }
+
+    /// Whether this changes nothing.
+    pub fn is_zero(&self) -> bool {
+        self.arms.iter().all(ArmTuning::is_zero)
+    }
+}
+
+impl Design {
+    /// The index of the tip element of `arm`: its element farthest from the design's COM.
+    pub fn tip_element(&self, arm: usize) -> Option<usize> {
+        let com = self.boomerang().mass.com_m;
+        let dist = |e: &FoilElement| (e.position_m[0] - com[0]).hypot(e.position_m[1] - com[1]);
+        self.elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.arm == arm)
+            .max_by(|a, b| dist(a.1).total_cmp(&dist(b.1)))
+            .map(|(i, _)| i)
+    }
+
+    /// This design with `tuning` applied. Arms beyond the tuning's length are left as they are.
+    pub fn tuned(&self, tuning: &Tuning) -> Design {
+        let mut out = self.clone();
+        for (arm, t) in tuning.arms.iter().enumerate().take(self.arms.len()) {
+            if t.is_zero() {
+                continue;
+            }
+            let tip = self.tip_element(arm);
+            for (i, e) in out.elements.iter_mut().enumerate().filter(|(_, e)| e.arm == arm) {
+                e.twist_rad += deg_to_rad(t.twist_deg);
+                e.dihedral_rad += deg_to_rad(t.dihedral_deg);
+                e.drag_chordwise += t.tape_drag;
+                e.drag_spanwise += t.tape_drag;
+                if Some(i) == tip {
+                    e.mass_kg += g_to_kg(t.added_mass_g);
+                }
+            }
+        }
+        out
+    }
+}

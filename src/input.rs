@@ -1,0 +1,289 @@
+//! Input errors and value ranges shared by design and throw files, flags and sliders.
+//!
+//! A broken input is reported with the file, the line and column, the field, the value and the
+//! allowed range. The physics library does no I/O: callers hand it a file's text and the name to
+//! report it under, and it answers with an [`InputError`] that says where the problem is.
+
+use std::fmt;
+
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
+
+/// An allowed interval for a numeric field. Ends may be open (`<`) or closed (`≤`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Lower end.
+    pub min: f64,
+    /// Upper end.
+    pub max: f64,
+    /// Whether `min` itself is excluded.
+    pub min_open: bool,
+    /// Whether `max` itself is excluded.
+    pub max_open: bool,
+}
+
+impl Limits {
+    /// `min ≤ v ≤ max`.
+    pub const fn closed(min: f64, max: f64) -> Self {
+        Limits { min, max, min_open: false, max_open: false }
+    }
+
+    /// `min < v ≤ max`.
+    pub const fn above(min: f64, max: f64) -> Self {
+        Limits { min, max, min_open: true, max_open: false }
+    }
+
+    /// Whether `v` is finite and inside the interval.
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite()
+            && (if self.min_open { v > self.min } else { v >= self.min })
+            && (if self.max_open { v < self.max } else { v <= self.max })
+    }
+
+    /// Checks `v`, naming `field` (and its unit) in the error.
+    pub fn check(&self, field: &str, unit: &str, v: f64) -> Result<f64, RangeError> {
+        if self.contains(v) {
+            Ok(v)
+        } else {
+            Err(RangeError {
+                field: field.to_string(),
+                value: v,
+                allowed: self.describe(unit),
+            })
+        }
+    }
+
+    /// The range in words, e.g. `greater than 0 and at most 30 cm`.
+    pub fn describe(&self, unit: &str) -> String {
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        let lo = if self.min_open { "greater than" } else { "at least" };
+        let hi = if self.max_open { "less than" } else { "at most" };
+        format!("{lo} {} and {hi} {}{unit}", fmt_num(self.min), fmt_num(self.max))
+    }
+}
+
+/// A number as a person would write it: no trailing `.0` noise, no exponent for common sizes.
+pub fn fmt_num(v: f64) -> String {
+    if v == v.trunc() && v.abs() < 1e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v}")
+    }
+}
+
+/// A value outside its allowed range, before the file and line are known.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RangeError {
+    /// The field's name as written in files and flags.
+    pub field: String,
+    /// The offending value.
+    pub value: f64,
+    /// The allowed range in words.
+    pub allowed: String,
+}
+
+/// Where in a file something is: 1-based line and column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Location {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}, column {}", self.line, self.column)
+    }
+}
+
+/// A design or throw that cannot be used, with where and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InputError {
+    /// The file is not valid TOML, has a value of the wrong type, or a field of an unknown name.
+    /// The message is TOML's own: it carries the line, the column and a snippet.
+    #[error("{source_name}: {message}")]
+    Syntax {
+        /// The file (or built-in design) the text came from.
+        source_name: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A field's value is outside its allowed range.
+    #[error(
+        "{source_name}{}: `{field}` = {} is out of range: allowed {allowed}",
+        at(location),
+        fmt_num(*value)
+    )]
+    OutOfRange {
+        /// The file the text came from.
+        source_name: String,
+        /// Where the field is written, when it is written at all.
+        location: Option<Location>,
+        /// The field's dotted path, e.g. `arm[1].elements[3].chord_cm`.
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// The allowed range in words.
+        allowed: String,
+    },
+    /// Something else is wrong with the content (a missing field, no elements, conflicting fields).
+    #[error("{source_name}{}: `{field}`: {message}", at(location))]
+    Invalid {
+        /// The file the text came from.
+        source_name: String,
+        /// Where the problem is written, when it is.
+        location: Option<Location>,
+        /// The field's dotted path.
+        field: String,
+        /// What is wrong and how to mend it.
+        message: String,
+    },
+}
+
+fn at(location: &Option<Location>) -> String {
+    match location {
+        Some(l) => format!(":{}:{}", l.line, l.column),
+        None => String::new(),
+    }
+}
+
+/// One step of a path into a TOML document.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathSeg {
+    /// A table key.
+    Key(String),
+    /// An array index.
+    Index(usize),
+}
+
+/// A path into a TOML document, e.g. `arm[1].elements[3].chord_cm`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FieldPath(pub Vec<PathSeg>);
+
+impl FieldPath {
+    /// The path with a key appended.
+    pub fn key(&self, k: &str) -> FieldPath {
+        let mut p = self.clone();
+        p.0.push(PathSeg::Key(k.to_string()));
+        p
+    }
+
+    /// The path with an index appended.
+    pub fn index(&self, i: usize) -> FieldPath {
+        let mut p = self.clone();
+        p.0.push(PathSeg::Index(i));
+        p
+    }
+}
+
+impl fmt::Display for FieldPath {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, seg) in self.0.iter().enumerate() {
+            match seg {
+                PathSeg::Key(k) if i == 0 => write!(f, "{k}")?,
+                PathSeg::Key(k) => write!(f, ".{k}")?,
+                PathSeg::Index(n) => write!(f, "[{n}]")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The text of one input file and the name to report it under.
+#[derive(Debug, Clone, Copy)]
+pub struct Source<'a> {
+    /// The file's path or the built-in design's name.
+    pub name: &'a str,
+    /// The whole TOML text.
+    pub text: &'a str,
+}
+
+impl<'a> Source<'a> {
+    /// Deserializes the text, mapping TOML's errors (which already carry line, column and snippet)
+    /// to [`InputError::Syntax`].
+    pub fn parse<T: serde::de::DeserializeOwned>(&self) -> Result<T, InputError> {
+        toml::from_str(self.text).map_err(|e| InputError::Syntax {
+            source_name: self.name.to_string(),
+            message: e.to_string().trim_end().to_string(),
+        })
+    }
+
+    /// The line and column where the value at `path` is written, if it is written.
+    pub fn locate(&self, path: &FieldPath) -> Option<Location> {
+        let doc = DeTable::parse(self.text).ok()?;
+        let mut span = doc.span();
+        let mut table: Option<&DeTable> = Some(doc.get_ref());
+        let mut array: Option<&toml::de::DeArray> = None;
+        for seg in &path.0 {
+            let value: &Spanned<DeValue> = match seg {
+                PathSeg::Key(k) => table?.get(k.as_str())?,
+                PathSeg::Index(i) => array?.get(*i)?,
+            };
+            span = value.span();
+            table = None;
+            array = None;
+            match value.get_ref() {
+                DeValue::Table(t) => table = Some(t),
+                DeValue::Array(a) => array = Some(a),
+                _ => {}
+            }
+        }
+        Some(self.location_of(span.start))
+    }
+
+    fn location_of(&self, offset: usize) -> Location {
+        let before = &self.text[..offset.min(self.text.len())];
+        let line = before.matches('\n').count() + 1;
+        let column = before.rsplit('\n').next().map_or(0, |s| s.chars().count()) + 1;
+        Location { line, column }
+    }
+
+    /// An out-of-range error at `path`, located in the text.
+    pub fn out_of_range(&self, path: &FieldPath, err: RangeError) -> InputError {
+        InputError::OutOfRange {
+            source_name: self.name.to_string(),
+            location: self.locate(path),
+            field: path.to_string(),
+            value: err.value,
+            allowed: err.allowed,
+        }
+    }
+
+    /// A content error at `path`, located in the text.
+    pub fn invalid(&self, path: &FieldPath, message: impl Into<String>) -> InputError {
+        InputError::Invalid {
+            source_name: self.name.to_string(),
+            location: self.locate(path),
+            field: path.to_string(),
+            message: message.into(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_describe_and_check() {
+        let l = Limits::above(0.0, 30.0);
+        assert!(!l.contains(0.0));
+        assert!(l.contains(30.0));
+        assert!(!l.contains(f64::NAN));
+        assert_eq!(l.describe("cm"), "greater than 0 and at most 30 cm");
+        let e = l.check("chord_cm", "cm", -4.0).unwrap_err();
+        assert_eq!(e.value, -4.0);
+    }
+
+    #[test]
+    fn locates_nested_fields() {
+        let text = "name = \"x\"\n[[arm]]\nname = \"a\"\nelements = [\n  { x_cm = 1.0 },\n  { x_cm = 2.0, chord_cm = -1 },\n]\n";
+        let src = Source { name: "t.toml", text };
+        let path = FieldPath::default().key("arm").index(0).key("elements").index(1).key("chord_cm");
+        assert_eq!(path.to_string(), "arm[0].elements[1].chord_cm");
+        let loc = src.locate(&path).unwrap();
+        assert_eq!(loc.line, 6);
+        assert_eq!(&text.lines().nth(5).unwrap()[loc.column - 1..], "-1 },");
+    }
+}

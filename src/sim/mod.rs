@@ -1,0 +1,352 @@
+//! The flight: throw → initial state, the integration loop with its presets, the stop
+//! conditions, and the time series and summary a flight reports (PHYSICS.md sections 5–8).
+//!
+//! The default integrator is PHYSICS.md's explicit Euler with loads refreshed every `refresh`
+//! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
+//! stage) is an option, never a silent change of the default results.
+
+pub mod summary;
+pub mod throw;
+
+use nalgebra::Vector3;
+use serde::Serialize;
+
+use crate::aero::{Flow, Loads, PhaseTable};
+use crate::design::Boomerang;
+use crate::dynamics::{Angles, Body, FlightFrame, State, derivative};
+use crate::input::{Limits, RangeError};
+use crate::units::{rad_s_to_hz, rad_to_deg};
+pub use summary::{Catch, FlightSummary};
+pub use throw::{Throw, ThrowParam};
+
+/// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.
+pub const MIN_SPIN_RAD_S: f64 = 2.0 * std::f64::consts::PI;
+/// Speed below which the flight stops (m/s).
+pub const MIN_SPEED_M_S: f64 = 0.1;
+/// Standard gravity (m/s²).
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
+/// Default air density (kg/m³).
+pub const DEFAULT_AIR_DENSITY_KG_M3: f64 = 1.2;
+/// Default flight time limit (s).
+pub const DEFAULT_T_MAX_S: f64 = 15.0;
+
+/// The time-stepping method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// Explicit Euler with loads refreshed every `refresh` steps (PHYSICS.md section 5).
+    Euler,
+    /// Classical fourth-order Runge–Kutta with loads evaluated at every stage (`refresh` unused).
+    Rk4,
+}
+
+/// The named step settings of PHYSICS.md section 5.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    /// Δt = 0.01 s, N = 12, refresh = 10.
+    Coarse,
+    /// Δt = 0.005 s, N = 32, refresh = 3: the more trustworthy.
+    Fine,
+}
+
+impl Preset {
+    /// The preset's name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Coarse => "coarse",
+            Preset::Fine => "fine",
+        }
+    }
+}
+
+/// How to simulate: step settings and the environment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SimConfig {
+    /// Time step Δt (s).
+    pub dt_s: f64,
+    /// N, the spin phases per revolution over which loads are averaged.
+    pub phases: usize,
+    /// Loads are recomputed every `refresh` steps (Euler only).
+    pub refresh: usize,
+    /// Flight time limit t_max (s). Default 15 s.
+    pub t_max_s: f64,
+    /// The integrator. Default Euler.
+    pub integrator: Integrator,
+    /// Gravitational acceleration g (m/s²); 0 allowed. Default 9.81.
+    pub gravity_m_s2: f64,
+    /// Air density ρ (kg/m³). Default 1.2.
+    pub air_density_kg_m3: f64,
+}
+
+impl Default for SimConfig {
+    /// The coarse preset, Euler, standard gravity, ρ = 1.2, t_max = 15 s.
+    fn default() -> Self {
+        SimConfig::preset(Preset::Coarse)
+    }
+}
+
+impl SimConfig {
+    /// Allowed Δt (s).
+    pub const DT_S: Limits = Limits::above(0.0, 0.1);
+    /// Allowed N.
+    pub const PHASES: Limits = Limits::closed(1.0, 720.0);
+    /// Allowed refresh.
+    pub const REFRESH: Limits = Limits::closed(1.0, 1000.0);
+    /// Allowed t_max (s).
+    pub const T_MAX_S: Limits = Limits::above(0.0, 300.0);
+    /// Allowed g (m/s²).
+    pub const GRAVITY_M_S2: Limits = Limits::closed(0.0, 30.0);
+    /// Allowed ρ (kg/m³).
+    pub const AIR_DENSITY_KG_M3: Limits = Limits::closed(0.0, 5.0);
+
+    /// A preset with the default environment.
+    pub fn preset(preset: Preset) -> SimConfig {
+        let (dt_s, phases, refresh) = match preset {
+            Preset::Coarse => (0.01, 12, 10),
+            Preset::Fine => (0.005, 32, 3),
+        };
+        SimConfig {
+            dt_s,
+            phases,
+            refresh,
+            t_max_s: DEFAULT_T_MAX_S,
+            integrator: Integrator::Euler,
+            gravity_m_s2: STANDARD_GRAVITY_M_S2,
+            air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
+        }
+    }
+
+    /// The preset these step settings are, if any.
+    pub fn preset_name(&self) -> Option<Preset> {
+        [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
+            let q = SimConfig::preset(*p);
+            q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
+        })
+    }
+
+    /// Checks every setting against its range; the error names the flag.
+    pub fn validate(&self) -> Result<(), RangeError> {
+        Self::DT_S.check("dt", "s", self.dt_s)?;
+        Self::PHASES.check("phases", "", self.phases as f64)?;
+        Self::REFRESH.check("refresh", "", self.refresh as f64)?;
+        Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
+        Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
+        Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
+        Ok(())
+    }
+}
+
+/// Why a flight stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// The COM reached the ground.
+    Landed,
+    /// t reached t_max.
+    TimeLimit,
+    /// The spin fell to 1 Hz: the gyroscopic model no longer holds.
+    SpinTooLow,
+    /// The speed fell to 0.1 m/s.
+    TooSlow,
+    /// The state went non-finite (NaN or infinity); the last finite state is kept.
+    NonFinite,
+}
+
+impl StopReason {
+    /// The reason in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            StopReason::Landed => "landed",
+            StopReason::TimeLimit => "time limit reached",
+            StopReason::SpinTooLow => "spin fell below 1 Hz",
+            StopReason::TooSlow => "speed fell below 0.1 m/s",
+            StopReason::NonFinite => "the state became non-finite",
+        }
+    }
+}
+
+/// One reported instant of a flight (PHYSICS.md section 7), in the units charts use.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time since release (s).
+    pub t_s: f64,
+    /// COM position X, Y, Z (m).
+    pub position_m: [f64; 3],
+    /// Speed Vc (m/s).
+    pub speed_m_s: f64,
+    /// Spin f (Hz).
+    pub spin_hz: f64,
+    /// Stand-up angle φ (degrees): 90 vertical, 0 flat.
+    pub stand_up_deg: f64,
+    /// Direction ψ (degrees), unwrapped: grows while the boomerang turns left.
+    pub direction_deg: f64,
+    /// Elevation θ (degrees), Hess's sign: climbing gives θ < 0.
+    pub elevation_deg: f64,
+    /// Incidence α (degrees).
+    pub incidence_deg: f64,
+}
+
+impl Sample {
+    /// Horizontal distance from the thrower (m).
+    pub fn distance_m(&self) -> f64 {
+        self.position_m[0].hypot(self.position_m[1])
+    }
+
+    /// Height (m).
+    pub fn height_m(&self) -> f64 {
+        self.position_m[2]
+    }
+
+    fn new(t_s: f64, state: &State, frame: &FlightFrame, previous_direction_deg: Option<f64>) -> Sample {
+        let a = Angles::new(state, frame);
+        let raw = rad_to_deg(a.direction_rad);
+        let direction_deg = match previous_direction_deg {
+            Some(prev) => prev + (raw - prev + 180.0).rem_euclid(360.0) - 180.0,
+            None => raw,
+        };
+        Sample {
+            t_s,
+            position_m: state.position.into(),
+            speed_m_s: state.speed_m_s(),
+            spin_hz: rad_s_to_hz(state.spin_rad_s),
+            stand_up_deg: rad_to_deg(a.stand_up_rad),
+            direction_deg,
+            elevation_deg: rad_to_deg(a.elevation_rad),
+            incidence_deg: rad_to_deg(a.incidence_rad),
+        }
+    }
+
+    /// The sample a fraction `s` of the way from `self` to `next`.
+    fn lerp(&self, next: &Sample, s: f64) -> Sample {
+        let l = |a: f64, b: f64| a + s * (b - a);
+        Sample {
+            t_s: l(self.t_s, next.t_s),
+            position_m: [
+                l(self.position_m[0], next.position_m[0]),
+                l(self.position_m[1], next.position_m[1]),
+                l(self.position_m[2], next.position_m[2]),
+            ],
+            speed_m_s: l(self.speed_m_s, next.speed_m_s),
+            spin_hz: l(self.spin_hz, next.spin_hz),
+            stand_up_deg: l(self.stand_up_deg, next.stand_up_deg),
+            direction_deg: l(self.direction_deg, next.direction_deg),
+            elevation_deg: l(self.elevation_deg, next.elevation_deg),
+            incidence_deg: l(self.incidence_deg, next.incidence_deg),
+        }
+    }
+}
+
+/// A simulated flight: the time series, why it stopped, and its summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Flight {
+    /// One sample at release and one after every step. When the flight lands, the last sample is
+    /// interpolated linearly to Z = 0 between the last two steps.
+    pub samples: Vec<Sample>,
+    /// Why it stopped.
+    pub stop: StopReason,
+    /// What a thrower reads off the flight.
+    pub summary: FlightSummary,
+}
+
+/// Flies `throw` with `boomerang`. Inputs are assumed validated ([`Throw::validate`],
+/// [`SimConfig::validate`]); a flight that goes non-finite stops with [`StopReason::NonFinite`].
+pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Flight {
+    let table = PhaseTable::new(boomerang, config.phases.max(1));
+    let body = Body {
+        mass_kg: boomerang.mass.mass_kg,
+        i3_kg_m2: boomerang.mass.i3_kg_m2,
+        gravity_m_s2: config.gravity_m_s2,
+    };
+    let wind = throw.wind_velocity();
+    let loads_of = |state: &State, frame: &FlightFrame| -> Loads {
+        table.loads(&Flow {
+            velocity: frame.to_flight(&state.velocity),
+            wind: frame.to_flight(&wind),
+            spin_rad_s: state.spin_rad_s,
+            air_density_kg_m3: config.air_density_kg_m3,
+        })
+    };
+
+    let mut state = throw.initial_state();
+    let mut frame = FlightFrame::new(&state, None);
+    let capacity = (config.t_max_s / config.dt_s).ceil().min(1e7) as usize + 2;
+    let mut samples = Vec::with_capacity(capacity);
+    samples.push(Sample::new(0.0, &state, &frame, None));
+    let mut held = Loads::default();
+    let mut step: usize = 0;
+    let refresh = config.refresh.max(1);
+    let stop = loop {
+        let next = match config.integrator {
+            Integrator::Euler => {
+                if step.is_multiple_of(refresh) {
+                    held = loads_of(&state, &frame);
+                }
+                state.advanced(&derivative(&state, &frame, &held, &body), config.dt_s)
+            }
+            Integrator::Rk4 => {
+                let x0 = frame.x;
+                let f = |s: &State| {
+                    let fr = FlightFrame::new(s, Some(x0));
+                    derivative(s, &fr, &loads_of(s, &fr), &body)
+                };
+                rk4_step(&state, config.dt_s, f)
+            }
+        };
+        step += 1;
+        if !next.is_finite() {
+            break StopReason::NonFinite;
+        }
+        let next_frame = FlightFrame::new(&next, Some(frame.x));
+        let prev = *samples.last().expect("the release sample");
+        let sample = Sample::new(step as f64 * config.dt_s, &next, &next_frame, Some(prev.direction_deg));
+        if !sample_is_finite(&sample) {
+            break StopReason::NonFinite;
+        }
+        state = next;
+        frame = next_frame;
+        if state.position.z <= 0.0 {
+            let z0 = prev.position_m[2];
+            let s = if z0 > sample.position_m[2] { z0 / (z0 - sample.position_m[2]) } else { 1.0 };
+            let mut landed = prev.lerp(&sample, s.clamp(0.0, 1.0));
+            landed.position_m[2] = 0.0;
+            samples.push(landed);
+            break StopReason::Landed;
+        }
+        samples.push(sample);
+        if state.spin_rad_s <= MIN_SPIN_RAD_S {
+            break StopReason::SpinTooLow;
+        }
+        if state.speed_m_s() <= MIN_SPEED_M_S {
+            break StopReason::TooSlow;
+        }
+        // Compare step counts, not accumulated times, so t_max = k·Δt stops after exactly k steps.
+        if step as f64 * config.dt_s >= config.t_max_s * (1.0 - 1e-12) {
+            break StopReason::TimeLimit;
+        }
+    };
+    let summary = FlightSummary::new(boomerang, throw, &samples, stop);
+    Flight { samples, stop, summary }
+}
+
+fn sample_is_finite(s: &Sample) -> bool {
+    s.position_m.iter().all(|v| v.is_finite())
+        && [s.speed_m_s, s.spin_hz, s.stand_up_deg, s.direction_deg, s.elevation_deg, s.incidence_deg]
+            .iter()
+            .all(|v| v.is_finite())
+}
+
+fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> crate::dynamics::Derivative) -> State {
+    let k1 = f(s);
+    let k2 = f(&s.advanced(&k1, h / 2.0));
+    let k3 = f(&s.advanced(&k2, h / 2.0));
+    let k4 = f(&s.advanced(&k3, h));
+    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| (a + 2.0 * b + 2.0 * c + d) / 6.0;
+    let d = crate::dynamics::Derivative {
+        position: comb(k1.position, k2.position, k3.position, k4.position),
+        velocity: comb(k1.velocity, k2.velocity, k3.velocity, k4.velocity),
+        spin_axis: comb(k1.spin_axis, k2.spin_axis, k3.spin_axis, k4.spin_axis),
+        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s) / 6.0,
+    };
+    s.advanced(&d, h)
+}
