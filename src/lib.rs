@@ -12,6 +12,9 @@
 pub mod aero;
 pub mod design;
 pub mod dynamics;
+pub mod files;
 pub mod input;
 pub mod sim;
+pub mod theme;
 pub mod units;
+pub mod cli;

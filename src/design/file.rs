@@ -52,6 +52,11 @@ macro_rules! element_props {
         }
 
         impl ElementProps {
+            /// Every property, in declaration order, mutably.
+            fn values_mut(&mut self) -> Vec<&mut Option<f64>> {
+                vec![$(&mut self.$field,)*]
+            }
+
             /// `self` with every property that `over` sets replaced by `over`'s value.
             pub fn overlaid(&self, over: &ElementProps) -> ElementProps {
                 ElementProps { $($field: over.$field.or(self.$field),)* }
@@ -331,4 +336,77 @@ fn resolve_element(
         twist_rad: deg_to_rad(twist),
         aero_centre: ac,
     })
+}
+
+impl ElementProps {
+    /// Moves every property that all of `props` share into the returned defaults, clearing it
+    /// in each of them, so a written file states a shared value once.
+    fn factor_common(props: &mut [ElementProps]) -> ElementProps {
+        let mut defaults = ElementProps::default();
+        let Some(mut first) = props.first().cloned() else { return defaults };
+        for (j, slot) in defaults.values_mut().into_iter().enumerate() {
+            let v = *first.values_mut()[j];
+            if v.is_some() && props.iter_mut().all(|p| *p.values_mut()[j] == v) {
+                *slot = v;
+                props.iter_mut().for_each(|p| *p.values_mut()[j] = None);
+            }
+        }
+        defaults
+    }
+}
+
+impl Design {
+    /// The design as a file: every element written out in file units, values shared by all
+    /// elements moved to `[defaults]`. Reading it back gives this design again (to rounding).
+    pub fn to_spec(&self) -> DesignSpec {
+        use crate::units::{kg_to_g, m2_to_cm2, m_to_cm, rad_to_deg};
+        let mut props: Vec<ElementProps> = self
+            .elements
+            .iter()
+            .map(|e| ElementProps {
+                span_cm: Some(m_to_cm(e.span_m)),
+                chord_cm: Some(m_to_cm(e.chord_m)),
+                area_cm2: Some(m2_to_cm2(e.area_m2)),
+                mass_g: Some(kg_to_g(e.mass_kg)),
+                alpha_s_forward_deg: Some(rad_to_deg(e.alpha_s_forward_rad)),
+                alpha_s_backward_deg: Some(rad_to_deg(e.alpha_s_backward_rad)),
+                stall_deg: Some(rad_to_deg(e.stall_rad)),
+                drag_chordwise: Some(e.drag_chordwise),
+                drag_spanwise: Some(e.drag_spanwise),
+                spanwise_lift: Some(e.spanwise_lift),
+                dihedral_deg: Some(rad_to_deg(e.dihedral_rad)),
+                twist_deg: Some(rad_to_deg(e.twist_rad)),
+                aero_centre: Some(e.aero_centre),
+                ..ElementProps::default()
+            })
+            .collect();
+        let defaults = ElementProps::factor_common(&mut props);
+        let mut arms: Vec<ArmSpec> = self
+            .arms
+            .iter()
+            .map(|a| ArmSpec { name: a.name.clone(), ..ArmSpec::default() })
+            .collect();
+        for (e, p) in self.elements.iter().zip(&props) {
+            let mut spec = ElementSpec {
+                x_cm: m_to_cm(e.position_m[0]),
+                y_cm: m_to_cm(e.position_m[1]),
+                span_dir_deg: rad_to_deg(e.span_dir[1].atan2(e.span_dir[0])),
+                ..ElementSpec::default()
+            };
+            spec.set_props(p);
+            arms[e.arm].elements.push(spec);
+        }
+        DesignSpec {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            defaults,
+            throw: self.throw.as_ref().map(crate::sim::throw::ThrowSpec::from_throw),
+            arms,
+        }
+    }
+
+    /// The design as TOML text (see [`Design::to_spec`]).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(&self.to_spec()).expect("a design always serializes")
+    }
 }

@@ -163,6 +163,22 @@ impl Throw {
         Ok(())
     }
 
+    /// The throw in one line, as throwers say it.
+    pub fn describe(&self) -> String {
+        format!(
+            "spin {:.1} Hz, speed {:.1} m/s, layover {:.0}° (stand-up {:.0}°), aim {:.0}°, {:.0}° to the wind, wind {:.1} m/s, incidence {:.0}°, released at {:.2} m",
+            self.spin_hz,
+            self.speed_m_s,
+            self.layover_deg(),
+            self.stand_up_deg,
+            self.aim_deg,
+            self.wind_angle_deg,
+            self.wind_m_s,
+            self.incidence_deg,
+            self.height_m
+        )
+    }
+
     /// The state at release (PHYSICS.md section 6).
     pub fn initial_state(&self) -> State {
         let heading = -deg_to_rad(self.wind_angle_deg);

@@ -1,0 +1,190 @@
+//! `boomsim design list` and `boomsim design show`.
+
+use std::fmt::Write as _;
+
+use anyhow::Result;
+use clap::Subcommand;
+use serde::Serialize;
+
+use crate::files::load_design;
+use crate::design::{Boomerang, Design, builtin};
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m2_to_cm2, m_to_cm, rad_to_deg};
+
+/// Design subcommands.
+#[derive(Debug, Clone, Subcommand)]
+pub enum DesignCommand {
+    /// List the built-in designs.
+    List,
+    /// Print a design's mass properties and its elements aligned with the principal axes.
+    Show {
+        /// Built-in design name or path to a design TOML file.
+        #[arg(value_name = "NAME_OR_PATH")]
+        design: String,
+        /// Print JSON (aligned element positions and axes included).
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Runs a design subcommand.
+pub fn run(cmd: &DesignCommand) -> Result<()> {
+    match cmd {
+        DesignCommand::List => {
+            for name in builtin::NAMES {
+                let d = Design::builtin(name).expect("built-in designs load");
+                let b = d.boomerang();
+                println!(
+                    "{name:10} {:2} arms, {:2} elements, {:5.1} g  {}",
+                    d.arms.len(),
+                    d.elements.len(),
+                    kg_to_g(b.mass.mass_kg),
+                    d.description
+                );
+            }
+            Ok(())
+        }
+        DesignCommand::Show { design, json } => {
+            let d = load_design(design)?;
+            let b = d.boomerang();
+            if *json {
+                println!("{}", serde_json::to_string_pretty(&DesignJson::new(&d, &b))?);
+            } else {
+                print!("{}", show_text(&d, &b));
+            }
+            Ok(())
+        }
+    }
+}
+
+/// A design's mass properties and aligned elements, in file units.
+#[derive(Debug, Serialize)]
+pub struct DesignJson {
+    name: String,
+    description: String,
+    mass_g: f64,
+    i1_g_cm2: f64,
+    i2_g_cm2: f64,
+    i3_g_cm2: f64,
+    area_cm2: f64,
+    radius_of_gyration_cm: f64,
+    radius_cm: f64,
+    com_in_file_cm: [f64; 2],
+    principal_axis_deg: f64,
+    elements: Vec<ElementJson>,
+}
+
+#[derive(Debug, Serialize)]
+struct ElementJson {
+    arm: String,
+    position_cm: [f64; 3],
+    span_axis: [f64; 3],
+    chord_axis: [f64; 3],
+    normal: [f64; 3],
+    aero_centre_cm: [f64; 3],
+    span_cm: f64,
+    chord_cm: f64,
+    area_cm2: f64,
+    mass_g: f64,
+    alpha_s_forward_deg: f64,
+    alpha_s_backward_deg: f64,
+    stall_deg: f64,
+    drag_chordwise: f64,
+    drag_spanwise: f64,
+    spanwise_lift: f64,
+    dihedral_deg: f64,
+    twist_deg: f64,
+    aero_centre: f64,
+}
+
+fn cm3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
+    [m_to_cm(v.x), m_to_cm(v.y), m_to_cm(v.z)]
+}
+
+impl DesignJson {
+    /// The JSON view of `design` placed as `b`.
+    pub fn new(design: &Design, b: &Boomerang) -> DesignJson {
+        let m = &b.mass;
+        DesignJson {
+            name: design.name.clone(),
+            description: design.description.clone(),
+            mass_g: kg_to_g(m.mass_kg),
+            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
+            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
+            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
+            area_cm2: m2_to_cm2(m.area_m2),
+            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
+            radius_cm: m_to_cm(m.radius_m),
+            com_in_file_cm: [m_to_cm(m.com_m[0]), m_to_cm(m.com_m[1])],
+            principal_axis_deg: rad_to_deg(m.principal_angle_rad),
+            elements: b
+                .elements
+                .iter()
+                .map(|e| ElementJson {
+                    arm: b.arms[e.arm].name.clone(),
+                    position_cm: cm3(&e.position),
+                    span_axis: e.span_axis.into(),
+                    chord_axis: e.chord_axis.into(),
+                    normal: e.normal.into(),
+                    aero_centre_cm: cm3(&e.aero_centre_position()),
+                    span_cm: m_to_cm(e.span_m),
+                    chord_cm: m_to_cm(e.chord_m),
+                    area_cm2: m2_to_cm2(e.area_m2),
+                    mass_g: kg_to_g(e.mass_kg),
+                    alpha_s_forward_deg: rad_to_deg(e.alpha_s_forward_rad),
+                    alpha_s_backward_deg: rad_to_deg(e.alpha_s_backward_rad),
+                    stall_deg: rad_to_deg(e.stall_rad),
+                    drag_chordwise: e.drag_chordwise,
+                    drag_spanwise: e.drag_spanwise,
+                    spanwise_lift: e.spanwise_lift,
+                    dihedral_deg: rad_to_deg(e.dihedral_rad),
+                    twist_deg: rad_to_deg(e.twist_rad),
+                    aero_centre: e.aero_centre,
+                })
+                .collect(),
+        }
+    }
+}
+
+fn show_text(d: &Design, b: &Boomerang) -> String {
+    let m = &b.mass;
+    let mut out = String::new();
+    let _ = writeln!(out, "{}: {}", d.name, d.description);
+    let _ = writeln!(out, "  M      {:8.2} g", kg_to_g(m.mass_kg));
+    let _ = writeln!(out, "  I1     {:8.1} g·cm²  (about x_b)", kg_m2_to_g_cm2(m.i1_kg_m2));
+    let _ = writeln!(out, "  I2     {:8.1} g·cm²  (about y_b)", kg_m2_to_g_cm2(m.i2_kg_m2));
+    let _ = writeln!(out, "  I3     {:8.1} g·cm²  (about the spin axis)", kg_m2_to_g_cm2(m.i3_kg_m2));
+    let _ = writeln!(out, "  A_tot  {:8.1} cm²", m2_to_cm2(m.area_m2));
+    let _ = writeln!(out, "  Rg     {:8.2} cm", m_to_cm(m.radius_of_gyration_m));
+    let _ = writeln!(out, "  R      {:8.2} cm", m_to_cm(m.radius_m));
+    let _ = writeln!(
+        out,
+        "  COM at ({:.2}, {:.2}) cm in the file's plan; x_b axis at {:.2}° from the file's x",
+        m_to_cm(m.com_m[0]),
+        m_to_cm(m.com_m[1]),
+        rad_to_deg(m.principal_angle_rad)
+    );
+    let _ = writeln!(out, "\n  elements in the body frame (COM at the origin, principal axes):");
+    let _ = writeln!(
+        out,
+        "  {:>3} {:8} {:>7} {:>7} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5}",
+        "#", "arm", "x cm", "y cm", "span°", "span", "chord", "mass", "dih°", "twist", "αs f"
+    );
+    for (i, e) in b.elements.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "  {:>3} {:8} {:7.2} {:7.2} {:7.1} {:5.2} {:5.2} {:5.2} {:5.1} {:5.1} {:5.1}",
+            i,
+            b.arms[e.arm].name,
+            m_to_cm(e.position.x),
+            m_to_cm(e.position.y),
+            rad_to_deg(e.span_dir_plan.y.atan2(e.span_dir_plan.x)),
+            m_to_cm(e.span_m),
+            m_to_cm(e.chord_m),
+            kg_to_g(e.mass_kg),
+            rad_to_deg(e.dihedral_rad),
+            rad_to_deg(e.twist_rad),
+            rad_to_deg(e.alpha_s_forward_rad)
+        );
+    }
+    out
+}

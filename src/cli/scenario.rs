@@ -1,0 +1,189 @@
+//! Design, throw and simulation options shared by `simulate`, `render` and the terminal UI, and
+//! their conversion into a validated [`Scenario`].
+
+use anyhow::{Result, bail};
+use clap::{Args, ValueEnum};
+
+use crate::design::{Design, builtin};
+use crate::files::{load_design, load_throw};
+use crate::input::{InputError, Limits};
+use crate::sim::throw::{STAND_UP_DEG, Throw, ThrowParam};
+use crate::sim::{Integrator, Preset, SimConfig};
+
+/// Step presets on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// Δt 0.01 s, 12 spin phases, loads refreshed every 10 steps.
+    Coarse,
+    /// Δt 0.005 s, 32 spin phases, loads refreshed every 3 steps.
+    Fine,
+}
+
+/// Integrators on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Explicit Euler with held loads (PHYSICS.md, the default).
+    Euler,
+    /// Fourth-order Runge–Kutta, loads at every stage.
+    Rk4,
+}
+
+/// Which boomerang, which throw, and how to simulate.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ScenarioArgs {
+    /// Built-in design name (classic2d, tri3, hex6) or path to a design TOML file.
+    #[arg(long, short = 'd', value_name = "NAME_OR_PATH", default_value = builtin::DEFAULT)]
+    pub design: String,
+    /// Throw TOML file; without it, the design's recommended throw.
+    #[arg(long, short = 't', value_name = "PATH")]
+    pub throw: Option<String>,
+    /// Spin at release (Hz).
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    pub spin_hz: Option<f64>,
+    /// Speed at release (m/s).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Layover (degrees from vertical); or give --stand-up.
+    #[arg(long, value_name = "DEG", conflicts_with = "stand_up", allow_negative_numbers = true)]
+    pub layover: Option<f64>,
+    /// Stand-up angle (degrees from horizontal), 90 − layover.
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub stand_up: Option<f64>,
+    /// Aim above the horizon (degrees).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub aim: Option<f64>,
+    /// Wind speed (m/s).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub wind: Option<f64>,
+    /// Launch angle to the wind (degrees to the right of straight into the wind).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub wind_angle: Option<f64>,
+    /// Release height (m).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub height: Option<f64>,
+    /// Incidence at release (degrees).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub incidence: Option<f64>,
+    /// Step preset; --dt, --phases and --refresh override its parts.
+    #[arg(long, value_enum, default_value = "coarse")]
+    pub preset: Option<PresetArg>,
+    /// Time step (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Spin phases per revolution, N.
+    #[arg(long, value_name = "N")]
+    pub phases: Option<i64>,
+    /// Recompute the loads every this many steps (Euler).
+    #[arg(long, value_name = "STEPS")]
+    pub refresh: Option<i64>,
+    /// Integrator.
+    #[arg(long, value_enum, default_value = "euler")]
+    pub integrator: Option<IntegratorArg>,
+    /// Gravity (m/s²); 0 for none.
+    #[arg(long, value_name = "M_S2", allow_negative_numbers = true)]
+    pub gravity: Option<f64>,
+    /// Air density (kg/m³).
+    #[arg(long, value_name = "KG_M3", allow_negative_numbers = true)]
+    pub air_density: Option<f64>,
+    /// Flight time limit (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub t_max: Option<f64>,
+}
+
+/// A validated design, throw and simulation settings, with where each came from.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The design.
+    pub design: Design,
+    /// Its path or built-in name.
+    pub design_source: String,
+    /// The throw, overrides applied.
+    pub throw: Throw,
+    /// The simulation settings.
+    pub config: SimConfig,
+}
+
+fn flag_error(flag: &str, value: f64, limits: Limits, unit: &str) -> InputError {
+    InputError::OutOfRange {
+        source_name: "command line".to_string(),
+        location: None,
+        field: format!("--{flag}"),
+        value,
+        allowed: limits.describe(unit),
+    }
+}
+
+impl ScenarioArgs {
+    /// Loads and validates everything; any problem is refused before simulating.
+    pub fn resolve(&self) -> Result<Scenario> {
+        let design = load_design(&self.design)?;
+        let mut throw = match (&self.throw, &design.throw) {
+            (Some(path), _) => load_throw(path)?,
+            (None, Some(t)) => *t,
+            (None, None) => bail!(
+                "design `{}` has no recommended throw: give one with --throw FILE",
+                design.name
+            ),
+        };
+        let overrides = [
+            (ThrowParam::Spin, "spin-hz", self.spin_hz),
+            (ThrowParam::Speed, "speed", self.speed),
+            (ThrowParam::Layover, "layover", self.layover),
+            (ThrowParam::Aim, "aim", self.aim),
+            (ThrowParam::Wind, "wind", self.wind),
+            (ThrowParam::WindAngle, "wind-angle", self.wind_angle),
+            (ThrowParam::Height, "height", self.height),
+            (ThrowParam::Incidence, "incidence", self.incidence),
+        ];
+        for (param, flag, value) in overrides {
+            if let Some(v) = value {
+                if !param.limits().contains(v) {
+                    return Err(flag_error(flag, v, param.limits(), param.unit()).into());
+                }
+                param.set(&mut throw, v);
+            }
+        }
+        if let Some(s) = self.stand_up {
+            if !STAND_UP_DEG.contains(s) {
+                return Err(flag_error("stand-up", s, STAND_UP_DEG, "°").into());
+            }
+            throw.stand_up_deg = s;
+        }
+        let mut config = SimConfig::preset(match self.preset.unwrap_or(PresetArg::Coarse) {
+            PresetArg::Coarse => Preset::Coarse,
+            PresetArg::Fine => Preset::Fine,
+        });
+        config.integrator = match self.integrator.unwrap_or(IntegratorArg::Euler) {
+            IntegratorArg::Euler => Integrator::Euler,
+            IntegratorArg::Rk4 => Integrator::Rk4,
+        };
+        let count = |flag: &str, v: i64, limits: Limits| -> Result<usize> {
+            if limits.contains(v as f64) {
+                Ok(v as usize)
+            } else {
+                Err(flag_error(flag, v as f64, limits, "").into())
+            }
+        };
+        if let Some(v) = self.phases {
+            config.phases = count("phases", v, SimConfig::PHASES)?;
+        }
+        if let Some(v) = self.refresh {
+            config.refresh = count("refresh", v, SimConfig::REFRESH)?;
+        }
+        let reals = [
+            ("dt", self.dt, SimConfig::DT_S, "s", &mut config.dt_s as &mut f64),
+            ("gravity", self.gravity, SimConfig::GRAVITY_M_S2, "m/s²", &mut config.gravity_m_s2),
+            ("air-density", self.air_density, SimConfig::AIR_DENSITY_KG_M3, "kg/m³", &mut config.air_density_kg_m3),
+            ("t-max", self.t_max, SimConfig::T_MAX_S, "s", &mut config.t_max_s),
+        ];
+        for (flag, value, limits, unit, slot) in reals {
+            if let Some(v) = value {
+                if !limits.contains(v) {
+                    return Err(flag_error(flag, v, limits, unit).into());
+                }
+                *slot = v;
+            }
+        }
+        Ok(Scenario { design_source: self.design.clone(), design, throw, config })
+    }
+}

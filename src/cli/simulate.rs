@@ -1,0 +1,195 @@
+//! `boomsim simulate`: fly a throw and print or write the result as text, JSON or CSV.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use crate::files::write_atomically;
+
+use anyhow::Result;
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::scenario::{Scenario, ScenarioArgs};
+use crate::design::Boomerang;
+use crate::sim::{Flight, SimConfig, Throw, simulate};
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m2_to_cm2, m_to_cm};
+
+/// Output formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum Format {
+    /// A readable summary.
+    #[default]
+    Text,
+    /// The summary and the whole time series.
+    Json,
+    /// One row per time step.
+    Csv,
+}
+
+/// Options of `boomsim simulate`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Output format.
+    #[arg(long, short = 'f', value_enum, default_value = "text")]
+    pub format: Format,
+    /// Write to this file (atomically) instead of printing.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: Option<String>,
+}
+
+/// Runs `simulate`.
+pub fn run(args: &SimulateArgs) -> Result<()> {
+    let scenario = args.scenario.resolve()?;
+    let boomerang = scenario.design.boomerang();
+    let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+    let text = match args.format {
+        Format::Text => text_report(&scenario, &boomerang, &flight),
+        Format::Json => json_report(&scenario, &boomerang, &flight)?,
+        Format::Csv => csv_report(&flight),
+    };
+    match &args.out {
+        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}
+
+fn describe_config(c: &SimConfig) -> String {
+    let preset = c.preset_name().map_or("custom".to_string(), |p| p.name().to_string());
+    format!(
+        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s",
+        c.dt_s, c.phases, c.refresh, c.integrator, c.gravity_m_s2, c.air_density_kg_m3, c.t_max_s
+    )
+}
+
+fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
+    let m = &b.mass;
+    let sum = &f.summary;
+    let mut out = String::new();
+    let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
+    let _ = writeln!(
+        out,
+        "         M {:.1} g, I3 {:.0} g·cm², area {:.0} cm², Rg {:.2} cm, R {:.2} cm",
+        kg_to_g(m.mass_kg),
+        kg_m2_to_g_cm2(m.i3_kg_m2),
+        m2_to_cm2(m.area_m2),
+        m_to_cm(m.radius_of_gyration_m),
+        m_to_cm(m.radius_m)
+    );
+    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
+    let _ = writeln!(out, "model    {}", describe_config(&s.config));
+    let _ = writeln!(out);
+    let _ = writeln!(out, "range            {:6.1} m at {:.1} s", sum.range_m, sum.range_t_s);
+    let _ = writeln!(out, "greatest height  {:6.1} m at {:.1} s", sum.max_height_m, sum.max_height_t_s);
+    let _ = writeln!(out, "flight time      {:6.2} s ({})", sum.flight_time_s, sum.stop.describe());
+    match (sum.landing_point_m, sum.landing_distance_m) {
+        (Some(p), Some(d)) => {
+            let _ = writeln!(out, "landing          {d:6.1} m from the thrower, at X {:.1} m, Y {:.1} m", p[0], p[1]);
+        }
+        _ => {
+            let last = f.samples.last().expect("a flight has samples");
+            let _ = writeln!(
+                out,
+                "landing          did not land; last seen {:.1} m from the thrower, {:.1} m up",
+                last.distance_m(),
+                last.height_m()
+            );
+        }
+    }
+    match sum.catch {
+        Some(c) => {
+            let _ = writeln!(out, "catch            {:6.1} m from the thrower at {:.1} s, {:.1} m up", c.distance_m, c.t_s, c.position_m[2]);
+        }
+        None => {
+            let _ = writeln!(out, "catch            none (never between 0.5 and 2.5 m up after the range point)");
+        }
+    }
+    let _ = writeln!(
+        out,
+        "spin left        {:6.1} Hz ({:.0}% of release)",
+        sum.final_spin_hz,
+        100.0 * sum.spin_left_fraction
+    );
+    let _ = writeln!(out, "speed left       {:6.1} m/s", sum.final_speed_m_s);
+    let _ = writeln!(out, "least stand-up   {:6.1}° at {:.1} s", sum.min_stand_up_deg, sum.min_stand_up_t_s);
+    out
+}
+
+#[derive(Serialize)]
+struct JsonReport<'a> {
+    design: &'a str,
+    design_source: &'a str,
+    mass: MassJson,
+    throw: &'a Throw,
+    config: &'a SimConfig,
+    summary: &'a crate::sim::FlightSummary,
+    samples: &'a [crate::sim::Sample],
+}
+
+#[derive(Serialize)]
+struct MassJson {
+    mass_g: f64,
+    i1_g_cm2: f64,
+    i2_g_cm2: f64,
+    i3_g_cm2: f64,
+    area_cm2: f64,
+    radius_of_gyration_cm: f64,
+    radius_cm: f64,
+}
+
+/// Mass properties in the file units.
+fn mass_json(b: &Boomerang) -> MassJson {
+    let m = &b.mass;
+    MassJson {
+        mass_g: kg_to_g(m.mass_kg),
+        i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
+        i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
+        i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
+        area_cm2: m2_to_cm2(m.area_m2),
+        radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
+        radius_cm: m_to_cm(m.radius_m),
+    }
+}
+
+fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
+    let report = JsonReport {
+        design: &s.design.name,
+        design_source: &s.design_source,
+        mass: mass_json(b),
+        throw: &s.throw,
+        config: &s.config,
+        summary: &f.summary,
+        samples: &f.samples,
+    };
+    let mut text = serde_json::to_string_pretty(&report)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn csv_report(f: &Flight) -> String {
+    let mut out = String::from(
+        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
+    );
+    for s in &f.samples {
+        let _ = writeln!(
+            out,
+            "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            s.t_s,
+            s.position_m[0],
+            s.position_m[1],
+            s.position_m[2],
+            s.speed_m_s,
+            s.spin_hz,
+            s.stand_up_deg,
+            s.direction_deg,
+            s.elevation_deg,
+            s.incidence_deg
+        );
+    }
+    out
+}
