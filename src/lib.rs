@@ -10,11 +10,12 @@
 //! specified in `PHYSICS.md` (see the README).
 
 pub mod aero;
+pub mod cli;
 pub mod design;
 pub mod dynamics;
 pub mod files;
 pub mod input;
+pub mod render;
 pub mod sim;
 pub mod theme;
 pub mod units;
-pub mod cli;

@@ -49,7 +49,10 @@ pub struct ThemeColour {
 }
 
 const fn c(r: u8, g: u8, b: u8, ansi: Ansi16) -> ThemeColour {
-    ThemeColour { rgb: (r, g, b), ansi }
+    ThemeColour {
+        rgb: (r, g, b),
+        ansi,
+    }
 }
 
 /// The flight path (when not coloured by time).
@@ -70,6 +73,22 @@ pub const SPIN: ThemeColour = c(23, 190, 207, Ansi16::LightCyan);
 pub const SPEED: ThemeColour = c(188, 80, 144, Ansi16::Magenta);
 /// Height.
 pub const HEIGHT: ThemeColour = c(31, 119, 180, Ansi16::LightBlue);
+/// The catch band (0.5–2.5 m up) in the side figure.
+pub const CATCH_BAND: ThemeColour = c(225, 240, 225, Ansi16::Green);
+/// The release height line in the side figure.
+pub const RELEASE_HEIGHT: ThemeColour = c(110, 110, 110, Ansi16::Gray);
+/// The centre of mass in the plan figure.
+pub const COM: ThemeColour = c(20, 20, 20, Ansi16::White);
+/// The principal axes in the plan figure.
+pub const PRINCIPAL_AXIS: ThemeColour = c(90, 110, 160, Ansi16::LightBlue);
+/// Text, axes and outlines in figures.
+pub const INK: ThemeColour = c(35, 35, 35, Ansi16::White);
+/// Grid lines in figures.
+pub const GRID: ThemeColour = c(225, 225, 225, Ansi16::DarkGray);
+/// A figure's background.
+pub const PAPER: ThemeColour = c(255, 255, 255, Ansi16::White);
+/// The ground of the field figures.
+pub const GROUND: ThemeColour = c(243, 246, 238, Ansi16::Green);
 /// Accuracy circles (2–10 m).
 pub const ACCURACY_CIRCLE: ThemeColour = c(120, 170, 120, Ansi16::Green);
 /// Aussie-round lines (20–50 m).
@@ -90,8 +109,18 @@ pub const ELEMENT: ThemeColour = c(205, 170, 125, Ansi16::Yellow);
 /// Colour of a path point at `s` ∈ [0, 1] of the flight time: blue at release through green and
 /// yellow to red at the end (a perceptually ordered ramp, readable in grey).
 pub fn time_ramp(s: f64) -> (u8, u8, u8) {
-    const STOPS: [(u8, u8, u8); 5] = [(48, 18, 140), (33, 102, 172), (40, 170, 120), (220, 200, 40), (210, 50, 30)];
-    let s = if s.is_finite() { s.clamp(0.0, 1.0) } else { 0.0 };
+    const STOPS: [(u8, u8, u8); 5] = [
+        (48, 18, 140),
+        (33, 102, 172),
+        (40, 170, 120),
+        (220, 200, 40),
+        (210, 50, 30),
+    ];
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let x = s * (STOPS.len() - 1) as f64;
     let i = (x.floor() as usize).min(STOPS.len() - 2);
     let f = x - i as f64;

@@ -3,6 +3,7 @@
 //! save, are the only code that touches the filesystem.
 
 mod design_cmd;
+mod render_cmd;
 mod scenario;
 mod simulate;
 
@@ -24,6 +25,8 @@ pub struct Cli {
 enum Command {
     /// Simulate a flight and print its summary (text), or write it with its time series (json, csv).
     Simulate(simulate::SimulateArgs),
+    /// Simulate a flight and write its figures as PNG (or SVG) files.
+    Render(render_cmd::RenderArgs),
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
@@ -41,6 +44,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
+        Some(Command::Render(args)) => render_cmd::run(&args),
         None => simulate::run(&default_args::<simulate::SimulateArgs>()),
     };
     match result {

@@ -1,0 +1,252 @@
+//! `boomsim render`: simulate a flight and write its figures (PNG or SVG) into a folder, one file
+//! per figure named `DESIGN-FIGURE.EXT`, printing each path written.
+//!
+//! Every figure is drawn in memory before the first file is written, and each file is written
+//! through a temporary file and a rename, so a failure never leaves a half-written image.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context as _, Result, bail};
+use clap::{Args, ValueEnum};
+
+use super::scenario::ScenarioArgs;
+use crate::files::write_atomically;
+use crate::render::{self, Figure, FigureOptions, FlightReport, MAX_SIDE_PX, MIN_SIZE_PX, View};
+use crate::sim::simulate;
+
+/// Figures on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FigureArg {
+    /// The flight in 3-D over the field.
+    #[value(name = "trajectory3d")]
+    Trajectory3d,
+    /// Stand-up, direction, elevation and incidence against time.
+    Angles,
+    /// Spin and speed against time.
+    #[value(name = "spin-speed")]
+    SpinSpeed,
+    /// The path from above, with the field.
+    Top,
+    /// Height against time.
+    Side,
+    /// The boomerang's plan form.
+    Plan,
+}
+
+impl From<FigureArg> for Figure {
+    fn from(f: FigureArg) -> Figure {
+        match f {
+            FigureArg::Trajectory3d => Figure::Trajectory3d,
+            FigureArg::Angles => Figure::Angles,
+            FigureArg::SpinSpeed => Figure::SpinSpeed,
+            FigureArg::Top => Figure::Top,
+            FigureArg::Side => Figure::Side,
+            FigureArg::Plan => Figure::Plan,
+        }
+    }
+}
+
+/// Image formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum ImageFormat {
+    /// PNG, pixels exactly reproducible.
+    #[default]
+    Png,
+    /// SVG, text left to the viewer's sans-serif font.
+    Svg,
+}
+
+impl ImageFormat {
+    fn extension(self) -> &'static str {
+        match self {
+            ImageFormat::Png => "png",
+            ImageFormat::Svg => "svg",
+        }
+    }
+}
+
+/// Options of `boomsim render`.
+#[derive(Debug, Clone, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Folder to write the figures in (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "output")]
+    pub out: PathBuf,
+    /// A figure to draw; repeat for several. Default: all six.
+    #[arg(long = "figure", value_enum, value_name = "NAME")]
+    pub figures: Vec<FigureArg>,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// 3-D view: tilt above the ground (degrees, 0 to 90).
+    #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_negative_numbers = true)]
+    pub pitch: f64,
+    /// 3-D view: turn about the vertical (degrees; 0 looks along +X from behind the thrower,
+    /// positive moves the viewpoint to the thrower's right).
+    #[arg(long, value_name = "DEG", default_value_t = View::default().yaw_deg, value_parser = parse_yaw, allow_negative_numbers = true)]
+    pub yaw: f64,
+    /// Image format.
+    #[arg(long, value_enum, default_value = "png")]
+    pub format: ImageFormat,
+}
+
+/// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+    };
+    let (w, h) = (num(w)?, num(h)?);
+    FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
+    debug_assert!(w >= MIN_SIZE_PX.0 && h <= MAX_SIDE_PX);
+    Ok((w, h))
+}
+
+fn parse_angle(s: &str, (lo, hi): (f64, f64)) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of degrees"))?;
+    if !(lo..=hi).contains(&v) {
+        return Err(format!("{v}° is outside {lo}° to {hi}°"));
+    }
+    Ok(v)
+}
+
+fn parse_pitch(s: &str) -> Result<f64, String> {
+    parse_angle(s, View::PITCH_DEG)
+}
+
+fn parse_yaw(s: &str) -> Result<f64, String> {
+    parse_angle(s, View::YAW_DEG)
+}
+
+/// A design name made safe for a file name: letters, digits, `-`, `_` and `.` kept.
+fn file_stem(name: &str) -> String {
+    let stem: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let stem = stem.trim_matches('.').to_string();
+    if stem.is_empty() {
+        "design".to_string()
+    } else {
+        stem
+    }
+}
+
+/// Makes sure `dir` is a folder that can be written in, creating it if missing.
+fn prepare_folder(dir: &Path) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        bail!(
+            "cannot write figures into {}: it is a file, not a folder",
+            dir.display()
+        );
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
+    Ok(())
+}
+
+/// Runs `render`.
+pub fn run(args: &RenderArgs) -> Result<()> {
+    let scenario = args.scenario.resolve()?;
+    let boomerang = scenario.design.boomerang();
+    let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+    let report = FlightReport {
+        design_name: &scenario.design.name,
+        boomerang: &boomerang,
+        throw: &scenario.throw,
+        flight: &flight,
+    };
+    let options = FigureOptions {
+        width_px: args.size.0,
+        height_px: args.size.1,
+        view: View {
+            pitch_deg: args.pitch,
+            yaw_deg: args.yaw,
+        },
+        ..FigureOptions::default()
+    };
+    let mut figures: Vec<Figure> = Vec::new();
+    for f in &args.figures {
+        let f = Figure::from(*f);
+        if !figures.contains(&f) {
+            figures.push(f);
+        }
+    }
+    if figures.is_empty() {
+        figures = Figure::ALL.to_vec();
+    }
+    // Draw everything first: a drawing failure writes nothing.
+    let mut files = Vec::with_capacity(figures.len());
+    for figure in figures {
+        let bytes = match args.format {
+            ImageFormat::Png => {
+                render::encode_png(&render::render_rgb(figure, &report, &options)?)?
+            }
+            ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
+        };
+        let name = format!(
+            "{}-{}.{}",
+            file_stem(&scenario.design.name),
+            figure.name(),
+            args.format.extension()
+        );
+        files.push((args.out.join(name), bytes));
+    }
+    prepare_folder(&args.out)?;
+    for (path, bytes) in files {
+        write_atomically(&path, &bytes)?;
+        println!("{}", path.display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_parse_and_are_checked() {
+        assert_eq!(parse_size("640x480"), Ok((640, 480)));
+        assert_eq!(parse_size("640X480"), Ok((640, 480)));
+        assert!(parse_size("640").unwrap_err().contains("WIDTHxHEIGHT"));
+        assert!(
+            parse_size("axb")
+                .unwrap_err()
+                .contains("not a whole number")
+        );
+        assert!(
+            parse_size("100x80").unwrap_err().contains("too small"),
+            "{:?}",
+            parse_size("100x80")
+        );
+        assert!(parse_size("99999x480").unwrap_err().contains("too large"));
+    }
+
+    #[test]
+    fn angles_are_checked() {
+        assert_eq!(parse_pitch("30"), Ok(30.0));
+        assert!(parse_pitch("95").unwrap_err().contains("outside"));
+        assert!(parse_yaw("-30").is_ok());
+    }
+
+    #[test]
+    fn file_stems_are_safe() {
+        assert_eq!(file_stem("classic2d"), "classic2d");
+        assert_eq!(file_stem("my boom/2"), "my_boom_2");
+        assert_eq!(file_stem(".."), "design");
+    }
+}

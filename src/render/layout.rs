@@ -1,0 +1,447 @@
+//! What every figure shares: text sizes and line widths scaled to the image, the header (design
+//! and figure, the throw, the flight summary), a legend row drawn outside the data, the colour key
+//! of time-coloured paths, and a few small drawing helpers.
+
+use plotters::coord::{CoordTranslate, Shift};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::font::FAMILY;
+use super::{DrawResult, Figure, FigureOptions, FlightReport, Rgb};
+use crate::sim::StopReason;
+
+/// Sizes and the data of one figure being drawn.
+pub(super) struct Context<'a> {
+    /// Which figure.
+    pub figure: Figure,
+    /// What it shows.
+    pub report: &'a FlightReport<'a>,
+    /// How it looks.
+    pub options: &'a FigureOptions,
+    /// Header title text height (pixels).
+    pub title_px: f64,
+    /// Body text height (pixels).
+    pub text_px: f64,
+    /// Small text: tick labels, annotations (pixels).
+    pub small_px: f64,
+    /// Width of data lines (pixels).
+    pub line_w: u32,
+    /// Width of the flight path (pixels).
+    pub path_w: u32,
+    /// Outer margin (pixels).
+    pub margin: u32,
+}
+
+impl<'a> Context<'a> {
+    pub fn new(
+        figure: Figure,
+        report: &'a FlightReport<'a>,
+        options: &'a FigureOptions,
+    ) -> Context<'a> {
+        let (w, h) = (options.width_px as f64, options.height_px as f64);
+        // 1 at 1000×750; text never below legibility.
+        let s = (w / 1000.0).min(h / 750.0);
+        Context {
+            figure,
+            report,
+            options,
+            title_px: (22.0 * s).max(14.0),
+            text_px: (16.0 * s).max(11.0),
+            small_px: (14.0 * s).max(10.0),
+            line_w: ((2.4 * s).round() as u32).max(1),
+            path_w: ((2.6 * s).round() as u32).max(2),
+            margin: ((14.0 * s).round() as u32).max(6),
+        }
+    }
+
+    /// A palette colour for plotters.
+    pub fn colour(&self, c: Rgb) -> RGBColor {
+        RGBColor(c.0, c.1, c.2)
+    }
+
+    /// Text in the ink colour.
+    pub fn text(&self, size: f64) -> TextStyle<'static> {
+        self.text_in(size, self.options.palette.ink)
+    }
+
+    /// Text in colour `c`.
+    pub fn text_in(&self, size: f64, c: Rgb) -> TextStyle<'static> {
+        TextStyle {
+            font: (FAMILY, size).into_font(),
+            color: self.colour(c).to_backend_color(),
+            pos: Pos::default(),
+        }
+    }
+
+    /// Bold text in the ink colour.
+    pub fn bold(&self, size: f64) -> TextStyle<'static> {
+        let mut style = self.text(size);
+        style.font = (FAMILY, size, FontStyle::Bold).into_font();
+        style
+    }
+
+    /// A solid line style.
+    pub fn stroke(&self, c: Rgb, width: u32) -> ShapeStyle {
+        self.colour(c).stroke_width(width)
+    }
+
+    /// The throw as the header says it.
+    pub fn throw_parts(&self) -> Vec<String> {
+        let t = self.report.throw;
+        vec![
+            format!("spin {:.1} Hz", t.spin_hz),
+            format!("speed {:.1} m/s", t.speed_m_s),
+            format!("layover {:.0}°", t.layover_deg()),
+            format!("aim {:.0}°", t.aim_deg),
+            if t.wind_m_s > 0.0 {
+                format!("wind {:.1} m/s", t.wind_m_s)
+            } else {
+                "calm".to_string()
+            },
+            format!("launched {:.0}° right of the wind", t.wind_angle_deg),
+        ]
+    }
+
+    /// The flight summary as the header says it.
+    pub fn summary_parts(&self) -> Vec<String> {
+        let s = &self.report.flight.summary;
+        let mut parts = vec![
+            format!("range {:.1} m at {:.1} s", s.range_m, s.range_t_s),
+            format!("greatest height {:.1} m", s.max_height_m),
+            format!("flight time {:.2} s", s.flight_time_s),
+        ];
+        match (s.stop, s.landing_distance_m) {
+            (StopReason::Landed, Some(d)) => {
+                parts.push(format!("landed {d:.1} m from the thrower"))
+            }
+            (stop, _) => parts.push(stop.describe().to_string()),
+        }
+        parts
+    }
+}
+
+/// Joins `parts` with middle dots, dropping trailing parts beyond the first `keep` until the line
+/// fits in `width` pixels.
+fn fit_line<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    parts: &[String],
+    keep: usize,
+    style: &TextStyle<'_>,
+    width: u32,
+) -> String {
+    let mut n = parts.len();
+    loop {
+        let line = parts[..n].join("  ·  ");
+        let fits = area
+            .estimate_text_size(&line, style)
+            .map(|(w, _)| w <= width)
+            .unwrap_or(true);
+        if fits || n <= keep {
+            return line;
+        }
+        n -= 1;
+    }
+}
+
+/// Draws the three header lines and returns the area below them.
+pub(super) fn draw_header<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = root.dim_in_pixel();
+    let m = ctx.margin as i32;
+    let gap = (ctx.text_px * 0.35).round() as i32;
+    let title = ctx.bold(ctx.title_px);
+    let body = ctx.text(ctx.text_px);
+    let avail = w.saturating_sub(2 * ctx.margin);
+    let heading = format!("{}  —  {}", ctx.report.design_name, ctx.figure.heading());
+    let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
+    let summary = fit_line(root, &ctx.summary_parts(), 3, &body, avail);
+    let mut y = m;
+    root.draw_text(&heading, &title, (m, y))?;
+    y += ctx.title_px.round() as i32 + gap;
+    root.draw_text(&throw, &body, (m, y))?;
+    y += ctx.text_px.round() as i32 + gap;
+    root.draw_text(&summary, &body, (m, y))?;
+    y += ctx.text_px.round() as i32 + gap;
+    // A hairline under the header.
+    let grid = ctx.colour(ctx.options.palette.grid);
+    root.draw(&PathElement::new(
+        vec![(m, y), (w as i32 - m, y)],
+        grid.stroke_width(1),
+    ))?;
+    Ok(root.split_vertically(y + gap).1)
+}
+
+/// One entry of a legend row.
+pub(super) struct LegendItem {
+    /// The label.
+    pub label: String,
+    /// Its colour.
+    pub colour: Rgb,
+    /// A filled box (an area) rather than a line.
+    pub filled: bool,
+}
+
+/// Height of a legend row (pixels).
+pub(super) fn legend_height(ctx: &Context<'_>) -> u32 {
+    (ctx.text_px * 1.8).round() as u32
+}
+
+/// Draws a legend row centred in `area` (which is [`legend_height`] tall) and returns nothing
+/// else: the data area is separate, so the legend can never cover data.
+pub(super) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+    items: &[LegendItem],
+) -> DrawResult<DB> {
+    let (w, h) = area.dim_in_pixel();
+    let style = ctx.text(ctx.text_px);
+    let swatch = (ctx.text_px * 1.8).round() as i32;
+    let pad = (ctx.text_px * 0.5).round() as i32;
+    let spacing = (ctx.text_px * 1.6).round() as i32;
+    let widths: Vec<i32> = items
+        .iter()
+        .map(|i| {
+            area.estimate_text_size(&i.label, &style)
+                .map(|(w, _)| w as i32)
+                .unwrap_or(0)
+        })
+        .collect();
+    let total: i32 = widths.iter().map(|tw| swatch + pad + tw).sum::<i32>()
+        + spacing * (items.len() as i32 - 1).max(0);
+    let mut x = ((w as i32 - total) / 2).max(0);
+    let cy = h as i32 / 2;
+    for (item, tw) in items.iter().zip(widths) {
+        let c = ctx.colour(item.colour);
+        if item.filled {
+            let hh = (ctx.text_px * 0.45).round() as i32;
+            area.draw(&Rectangle::new(
+                [(x, cy - hh), (x + swatch, cy + hh)],
+                c.filled(),
+            ))?;
+        } else {
+            area.draw(&PathElement::new(
+                vec![(x, cy), (x + swatch, cy)],
+                c.stroke_width(ctx.line_w + 1),
+            ))?;
+        }
+        area.draw(&Text::new(
+            item.label.clone(),
+            (x + swatch + pad, cy),
+            style.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        x += swatch + pad + tw + spacing;
+    }
+    Ok(())
+}
+
+/// Width of the strip that holds the time colour key (pixels).
+pub(super) fn time_key_width(ctx: &Context<'_>) -> u32 {
+    (ctx.small_px * 5.5).round() as u32
+}
+
+/// Draws the colour key of a time-coloured path: a vertical ramp from release (bottom) to the
+/// end of the flight (top), with times marked, in `area` (a strip at the figure's right).
+pub(super) fn draw_time_key<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> DrawResult<DB> {
+    let (w, h) = area.dim_in_pixel();
+    let flight_time = ctx.report.flight.summary.flight_time_s.max(1e-9);
+    let top = (h as f64 * 0.12).round() as i32;
+    let bottom = (h as f64 * 0.88).round() as i32;
+    let bar_w = (ctx.small_px * 1.1).round() as i32;
+    let x0 = (w as i32 - bar_w) / 2 - (ctx.small_px * 0.9) as i32;
+    area.draw(&Text::new(
+        "time (s)".to_string(),
+        (x0 + bar_w / 2, top - (ctx.small_px * 0.7) as i32),
+        ctx.text(ctx.small_px)
+            .pos(Pos::new(HPos::Center, VPos::Bottom)),
+    ))?;
+    let span = (bottom - top).max(1);
+    for y in top..bottom {
+        let s = (bottom - 1 - y) as f64 / (span - 1).max(1) as f64;
+        let c = ctx.colour((ctx.options.palette.time_ramp)(s));
+        area.draw(&Rectangle::new([(x0, y), (x0 + bar_w, y + 1)], c.filled()))?;
+    }
+    let ink = ctx.colour(ctx.options.palette.ink);
+    area.draw(&Rectangle::new(
+        [(x0, top), (x0 + bar_w, bottom)],
+        ink.stroke_width(1),
+    ))?;
+    let step = nice_step(flight_time / 5.0);
+    let label = ctx
+        .text(ctx.small_px)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    let mut t = 0.0;
+    while t <= flight_time + 1e-9 {
+        let y = bottom - ((t / flight_time) * span as f64).round() as i32;
+        area.draw(&PathElement::new(
+            vec![(x0 + bar_w, y), (x0 + bar_w + 4, y)],
+            ink.stroke_width(1),
+        ))?;
+        area.draw(&Text::new(
+            format_tick(t, step),
+            (x0 + bar_w + 9, y),
+            label.clone(),
+        ))?;
+        t += step;
+    }
+    Ok(())
+}
+
+/// A 1, 2 or 5 times a power of ten at least `raw`.
+pub(super) fn nice_step(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|s| *s >= raw * (1.0 - 1e-9))
+        .unwrap_or(10.0 * p)
+}
+
+/// A tick label with as many decimals as the step needs.
+pub(super) fn format_tick(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10().floor()) as usize
+    };
+    let v = if v.abs() < step * 1e-6 { 0.0 } else { v };
+    format!("{v:.decimals$}")
+}
+
+/// A pixel position on the backend.
+type BackendCoord = (i32, i32);
+
+/// Points of a line in screen pixels, consecutive points at least `min_px` apart (the last one
+/// always kept). plotters draws a wide line as a polygon with mitred joins between integer
+/// points; the sub-pixel segments of a densely sampled curve make those joins spiky.
+pub(super) fn pixel_points<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    points: impl IntoIterator<Item = CT::From>,
+    min_px: i32,
+) -> Vec<BackendCoord> {
+    let mut out: Vec<BackendCoord> = Vec::new();
+    let mut pending = None;
+    for p in points {
+        let q = area.map_coordinate(&p);
+        match out.last() {
+            Some(last) if (q.0 - last.0).pow(2) + (q.1 - last.1).pow(2) < min_px * min_px => {
+                pending = Some(q)
+            }
+            _ => {
+                out.push(q);
+                pending = None;
+            }
+        }
+    }
+    if let Some(q) = pending
+        && out.last() != Some(&q)
+    {
+        out.push(q);
+    }
+    out
+}
+
+/// Draws a line through `points` (in `area`'s coordinates) without spiky joins.
+pub(super) fn smooth_line<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    points: impl IntoIterator<Item = CT::From>,
+    style: ShapeStyle,
+) -> DrawResult<DB> {
+    let px = pixel_points(area, points, (style.stroke_width as i32 + 1).max(2));
+    if px.len() < 2 {
+        return Ok(());
+    }
+    area.use_screen_coord().draw(&PathElement::new(px, style))
+}
+
+/// Draws a path coloured by time: `points` are (coordinate, share of the flight time).
+pub(super) fn time_coloured_line<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    ctx: &Context<'_>,
+    points: impl IntoIterator<Item = (CT::From, f64)>,
+    width: u32,
+) -> DrawResult<DB> {
+    let mut px: Vec<(BackendCoord, f64)> = Vec::new();
+    let min = (width as i32 + 1).max(2);
+    for (p, s) in points {
+        let q = area.map_coordinate(&p);
+        match px.last() {
+            Some((last, _)) if (q.0 - last.0).pow(2) + (q.1 - last.1).pow(2) < min * min => {}
+            _ => px.push((q, s)),
+        }
+    }
+    let screen = area.use_screen_coord();
+    // Runs of a few segments, each in the colour of its middle.
+    const RUN: usize = 4;
+    let mut i = 0;
+    while i + 1 < px.len() {
+        let j = (i + RUN).min(px.len() - 1);
+        let s = 0.5 * (px[i].1 + px[j].1);
+        let c = ctx.colour((ctx.options.palette.time_ramp)(s));
+        screen.draw(&PathElement::new(
+            px[i..=j].iter().map(|(q, _)| *q).collect::<Vec<_>>(),
+            c.stroke_width(width),
+        ))?;
+        i = j;
+    }
+    Ok(())
+}
+
+/// Lower and upper ends of `values` padded by `pad` of the span, or `fallback` when empty.
+pub(super) fn padded_range(
+    values: impl Iterator<Item = f64>,
+    pad: f64,
+    fallback: (f64, f64),
+) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return fallback;
+    }
+    let span = (hi - lo).max(1e-6);
+    (lo - pad * span, hi + pad * span)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_steps() {
+        assert_eq!(nice_step(0.3), 0.5);
+        assert_eq!(nice_step(1.0), 1.0);
+        assert_eq!(nice_step(1.2), 2.0);
+        assert_eq!(nice_step(4.0), 5.0);
+        assert_eq!(nice_step(7.0), 10.0);
+        assert_eq!(nice_step(f64::NAN), 1.0);
+    }
+
+    #[test]
+    fn tick_labels() {
+        assert_eq!(format_tick(2.0, 1.0), "2");
+        assert_eq!(format_tick(0.5, 0.5), "0.5");
+        assert_eq!(format_tick(-1e-12, 0.5), "0.0");
+    }
+
+    #[test]
+    fn ranges_are_padded() {
+        assert_eq!(
+            padded_range([0.0, 10.0].into_iter(), 0.1, (0.0, 1.0)),
+            (-1.0, 11.0)
+        );
+        assert_eq!(
+            padded_range(std::iter::empty(), 0.1, (0.0, 1.0)),
+            (0.0, 1.0)
+        );
+    }
+}

@@ -1,0 +1,481 @@
+//! Figures of a flight, drawn with plotters into in-memory images (PNG pixels or SVG text).
+//!
+//! Six figures ([`Figure`]): the flight in 3-D over the competition field, the reported angles,
+//! spin and speed, the top-down path, height against time, and the boomerang's plan form. Each
+//! carries a header naming the design and the throw and a line with the flight summary.
+//!
+//! Everything that decides what a figure looks like is in [`FigureOptions`]: size, the 3-D view,
+//! the colours ([`Palette`], from [`crate::theme`] by default) and the field marks
+//! ([`FieldMarks`]). Text is drawn with DejaVu Sans compiled into the binary (registered once, see
+//! [`font`]), never a font of the machine, so the same input gives the same pixels everywhere.
+//! This module does no file I/O: the caller writes the bytes.
+
+pub mod font;
+
+mod charts;
+mod field;
+mod layout;
+mod plan;
+mod top;
+mod trajectory3d;
+
+use std::fmt;
+use std::str::FromStr;
+
+use image::RgbImage;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use thiserror::Error;
+
+use crate::design::Boomerang;
+use crate::sim::{Flight, Throw};
+use crate::theme;
+
+/// Smallest image the figures can be drawn in (pixels).
+pub const MIN_SIZE_PX: (u32, u32) = (320, 240);
+/// Largest image (pixels per side): beyond this the buffer alone would be hundreds of megabytes.
+pub const MAX_SIDE_PX: u32 = 8192;
+
+/// The figures `render` can draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Figure {
+    /// The flight in 3-D over the field, coloured by time, with its shadow.
+    Trajectory3d,
+    /// Stand-up, direction, elevation and incidence against time.
+    Angles,
+    /// Spin and speed against time.
+    SpinSpeed,
+    /// The path seen from above, with the field.
+    Top,
+    /// Height against time, with the release height.
+    Side,
+    /// The boomerang's plan form as a maker sees it.
+    Plan,
+}
+
+impl Figure {
+    /// Every figure, in the order they are written.
+    pub const ALL: [Figure; 6] = [
+        Figure::Trajectory3d,
+        Figure::Angles,
+        Figure::SpinSpeed,
+        Figure::Top,
+        Figure::Side,
+        Figure::Plan,
+    ];
+
+    /// The name used on the command line and in file names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Figure::Trajectory3d => "trajectory3d",
+            Figure::Angles => "angles",
+            Figure::SpinSpeed => "spin-speed",
+            Figure::Top => "top",
+            Figure::Side => "side",
+            Figure::Plan => "plan",
+        }
+    }
+
+    /// What the figure shows, for its header.
+    pub fn heading(self) -> &'static str {
+        match self {
+            Figure::Trajectory3d => "flight in 3-D",
+            Figure::Angles => "angles",
+            Figure::SpinSpeed => "spin and speed",
+            Figure::Top => "flight from above",
+            Figure::Side => "height",
+            Figure::Plan => "plan form",
+        }
+    }
+}
+
+impl fmt::Display for Figure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// An unknown figure name.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("unknown figure `{name}`: expected one of {}", Figure::ALL.map(Figure::name).join(", "))]
+pub struct UnknownFigure {
+    /// The name given.
+    pub name: String,
+}
+
+impl FromStr for Figure {
+    type Err = UnknownFigure;
+
+    fn from_str(s: &str) -> Result<Figure, UnknownFigure> {
+        Figure::ALL
+            .into_iter()
+            .find(|f| f.name() == s)
+            .ok_or_else(|| UnknownFigure {
+                name: s.to_string(),
+            })
+    }
+}
+
+/// What went wrong drawing a figure.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum RenderError {
+    /// The image is too small for the header, axes and labels.
+    #[error(
+        "image size {width}x{height} is too small to draw in: at least {}x{} pixels",
+        MIN_SIZE_PX.0,
+        MIN_SIZE_PX.1
+    )]
+    TooSmall {
+        /// Width asked for (pixels).
+        width: u32,
+        /// Height asked for (pixels).
+        height: u32,
+    },
+    /// The image is larger than [`MAX_SIDE_PX`] on a side.
+    #[error("image size {width}x{height} is too large: at most {MAX_SIDE_PX} pixels a side")]
+    TooLarge {
+        /// Width asked for (pixels).
+        width: u32,
+        /// Height asked for (pixels).
+        height: u32,
+    },
+    /// The flight has no samples to draw.
+    #[error("the flight has no samples to draw")]
+    EmptyFlight,
+    /// plotters failed while drawing.
+    #[error("cannot draw the {figure} figure: {message}")]
+    Draw {
+        /// The figure.
+        figure: Figure,
+        /// plotters' message.
+        message: String,
+    },
+    /// The PNG encoder failed.
+    #[error("cannot encode the PNG: {0}")]
+    Encode(String),
+}
+
+/// An RGB colour, 0–255 per channel.
+pub type Rgb = (u8, u8, u8);
+
+/// Colours of every figure element, by default the shared [`theme`].
+#[derive(Debug, Clone, Copy)]
+pub struct Palette {
+    /// Colour of the path at a share `s` ∈ [0, 1] of the flight time (trajectory3d, top).
+    /// Default [`theme::time_ramp`].
+    pub time_ramp: fn(f64) -> Rgb,
+    /// The path's shadow on the ground. Default [`theme::SHADOW`].
+    pub shadow: Rgb,
+    /// Stand-up angle. Default [`theme::STAND_UP`].
+    pub stand_up: Rgb,
+    /// Direction. Default [`theme::DIRECTION`].
+    pub direction: Rgb,
+    /// Elevation. Default [`theme::ELEVATION`].
+    pub elevation: Rgb,
+    /// Incidence. Default [`theme::INCIDENCE`].
+    pub incidence: Rgb,
+    /// Spin. Default [`theme::SPIN`].
+    pub spin: Rgb,
+    /// Speed. Default [`theme::SPEED`].
+    pub speed: Rgb,
+    /// Height. Default [`theme::HEIGHT`].
+    pub height: Rgb,
+    /// The catch band. Default [`theme::CATCH_BAND`].
+    pub catch_band: Rgb,
+    /// The release height. Default [`theme::RELEASE_HEIGHT`].
+    pub release_height: Rgb,
+    /// The ground of the field figures. Default [`theme::GROUND`].
+    pub ground: Rgb,
+    /// Accuracy circles. Default [`theme::ACCURACY_CIRCLE`].
+    pub accuracy_circle: Rgb,
+    /// Aussie-round lines. Default [`theme::AUSSIE_LINE`].
+    pub aussie_line: Rgb,
+    /// The wind arrow. Default [`theme::WIND`].
+    pub wind: Rgb,
+    /// The thrower. Default [`theme::THROWER`].
+    pub thrower: Rgb,
+    /// The range point. Default [`theme::RANGE_POINT`].
+    pub range_point: Rgb,
+    /// The landing point. Default [`theme::LANDING`].
+    pub landing: Rgb,
+    /// Foil elements in the plan. Default [`theme::ELEMENT`].
+    pub element: Rgb,
+    /// Leading edges in the plan. Default [`theme::LEADING_EDGE`].
+    pub leading_edge: Rgb,
+    /// The COM in the plan. Default [`theme::COM`].
+    pub com: Rgb,
+    /// Principal axes in the plan. Default [`theme::PRINCIPAL_AXIS`].
+    pub principal_axis: Rgb,
+    /// Text and axes. Default [`theme::INK`].
+    pub ink: Rgb,
+    /// Grid lines. Default [`theme::GRID`].
+    pub grid: Rgb,
+    /// Background. Default [`theme::PAPER`].
+    pub paper: Rgb,
+}
+
+impl Default for Palette {
+    fn default() -> Palette {
+        Palette {
+            time_ramp: theme::time_ramp,
+            shadow: theme::SHADOW.rgb,
+            stand_up: theme::STAND_UP.rgb,
+            direction: theme::DIRECTION.rgb,
+            elevation: theme::ELEVATION.rgb,
+            incidence: theme::INCIDENCE.rgb,
+            spin: theme::SPIN.rgb,
+            speed: theme::SPEED.rgb,
+            height: theme::HEIGHT.rgb,
+            catch_band: theme::CATCH_BAND.rgb,
+            release_height: theme::RELEASE_HEIGHT.rgb,
+            ground: theme::GROUND.rgb,
+            accuracy_circle: theme::ACCURACY_CIRCLE.rgb,
+            aussie_line: theme::AUSSIE_LINE.rgb,
+            wind: theme::WIND.rgb,
+            thrower: theme::THROWER.rgb,
+            range_point: theme::RANGE_POINT.rgb,
+            landing: theme::LANDING.rgb,
+            element: theme::ELEMENT.rgb,
+            leading_edge: theme::LEADING_EDGE.rgb,
+            com: theme::COM.rgb,
+            principal_axis: theme::PRINCIPAL_AXIS.rgb,
+            ink: theme::INK.rgb,
+            grid: theme::GRID.rgb,
+            paper: theme::PAPER.rgb,
+        }
+    }
+}
+
+/// Accuracy circles of a competition field, radii around the thrower (m).
+pub const ACCURACY_CIRCLES_M: [f64; 5] = [2.0, 4.0, 6.0, 8.0, 10.0];
+/// Aussie-round lines, radii around the thrower (m).
+pub const AUSSIE_LINES_M: [f64; 4] = [20.0, 30.0, 40.0, 50.0];
+/// Height of the thrower figure drawn for scale (m).
+pub const THROWER_HEIGHT_M: f64 = 1.8;
+
+/// What is drawn on the ground of the field figures (trajectory3d, top).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldMarks {
+    /// Accuracy circles (m). Default [`ACCURACY_CIRCLES_M`].
+    pub accuracy_circles_m: Vec<f64>,
+    /// Aussie-round lines (m). Default [`AUSSIE_LINES_M`].
+    pub aussie_lines_m: Vec<f64>,
+    /// Height of the thrower figure (m). Default [`THROWER_HEIGHT_M`].
+    pub thrower_height_m: f64,
+}
+
+impl Default for FieldMarks {
+    fn default() -> FieldMarks {
+        FieldMarks {
+            accuracy_circles_m: ACCURACY_CIRCLES_M.to_vec(),
+            aussie_lines_m: AUSSIE_LINES_M.to_vec(),
+            thrower_height_m: THROWER_HEIGHT_M,
+        }
+    }
+}
+
+/// The view of the 3-D figure, in plotters' terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct View {
+    /// Tilt of the view above the ground (degrees): 0 looks along the ground, 90 straight down.
+    /// Default 35°.
+    pub pitch_deg: f64,
+    /// Turn of the view about the vertical (degrees): 0 looks along +X from behind the thrower
+    /// (the thrower faces into the wind), positive turns the viewpoint to the thrower's right.
+    /// Default −35°: from behind the thrower's left shoulder.
+    pub yaw_deg: f64,
+}
+
+impl View {
+    /// Allowed pitch (degrees).
+    pub const PITCH_DEG: (f64, f64) = (0.0, 90.0);
+    /// Allowed yaw (degrees).
+    pub const YAW_DEG: (f64, f64) = (-360.0, 360.0);
+}
+
+impl Default for View {
+    fn default() -> View {
+        View {
+            pitch_deg: 35.0,
+            yaw_deg: -35.0,
+        }
+    }
+}
+
+/// Everything that decides how a figure looks.
+#[derive(Debug, Clone)]
+pub struct FigureOptions {
+    /// Width (pixels). Default 1200.
+    pub width_px: u32,
+    /// Height (pixels). Default 900.
+    pub height_px: u32,
+    /// The 3-D view. Default [`View::default`].
+    pub view: View,
+    /// Colours. Default the shared theme.
+    pub palette: Palette,
+    /// Field marks. Default the competition field.
+    pub field: FieldMarks,
+}
+
+impl Default for FigureOptions {
+    fn default() -> FigureOptions {
+        FigureOptions {
+            width_px: 1200,
+            height_px: 900,
+            view: View::default(),
+            palette: Palette::default(),
+            field: FieldMarks::default(),
+        }
+    }
+}
+
+impl FigureOptions {
+    /// Checks the size against [`MIN_SIZE_PX`] and [`MAX_SIDE_PX`].
+    pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
+        if width > MAX_SIDE_PX || height > MAX_SIDE_PX {
+            return Err(RenderError::TooLarge { width, height });
+        }
+        if width < MIN_SIZE_PX.0 || height < MIN_SIZE_PX.1 {
+            return Err(RenderError::TooSmall { width, height });
+        }
+        Ok(())
+    }
+}
+
+/// What the figures show: a design's body and one simulated flight of it.
+#[derive(Debug, Clone, Copy)]
+pub struct FlightReport<'a> {
+    /// The design's name, for headers.
+    pub design_name: &'a str,
+    /// The boomerang (mass properties, elements in the body frame).
+    pub boomerang: &'a Boomerang,
+    /// The throw.
+    pub throw: &'a Throw,
+    /// The simulated flight.
+    pub flight: &'a Flight,
+}
+
+/// Draws `figure` into an RGB image of the options' size.
+pub fn render_rgb(
+    figure: Figure,
+    report: &FlightReport<'_>,
+    options: &FigureOptions,
+) -> Result<RgbImage, RenderError> {
+    let (w, h) = prepare(report, options)?;
+    let mut buf = vec![0u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        draw(figure, &root, report, options)?;
+        root.present().map_err(|e| draw_error(figure, e))?;
+    }
+    Ok(RgbImage::from_raw(w, h, buf).expect("the buffer has w·h·3 bytes"))
+}
+
+/// Draws `figure` as an SVG document. Text is left to the viewer's sans-serif font.
+pub fn render_svg(
+    figure: Figure,
+    report: &FlightReport<'_>,
+    options: &FigureOptions,
+) -> Result<String, RenderError> {
+    let (w, h) = prepare(report, options)?;
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
+        draw(figure, &root, report, options)?;
+        root.present().map_err(|e| draw_error(figure, e))?;
+    }
+    Ok(text)
+}
+
+/// Encodes an image as PNG bytes.
+pub fn encode_png(image: &RgbImage) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    image
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
+        .map_err(|e| RenderError::Encode(e.to_string()))?;
+    Ok(bytes)
+}
+
+fn prepare(report: &FlightReport<'_>, options: &FigureOptions) -> Result<(u32, u32), RenderError> {
+    FigureOptions::check_size(options.width_px, options.height_px)?;
+    if report.flight.samples.is_empty() {
+        return Err(RenderError::EmptyFlight);
+    }
+    font::register();
+    Ok((options.width_px, options.height_px))
+}
+
+fn draw_error<E: std::error::Error + Send + Sync>(
+    figure: Figure,
+    e: DrawingAreaErrorKind<E>,
+) -> RenderError {
+    RenderError::Draw {
+        figure,
+        message: e.to_string(),
+    }
+}
+
+/// The drawing result of a figure on backend `DB`.
+type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+fn draw<DB: DrawingBackend>(
+    figure: Figure,
+    root: &DrawingArea<DB, Shift>,
+    report: &FlightReport<'_>,
+    options: &FigureOptions,
+) -> Result<(), RenderError> {
+    let ctx = layout::Context::new(figure, report, options);
+    let result = (|| -> DrawResult<DB> {
+        root.fill(&ctx.colour(options.palette.paper))?;
+        let body = layout::draw_header(root, &ctx)?;
+        match figure {
+            Figure::Trajectory3d => trajectory3d::draw(&body, &ctx),
+            Figure::Angles => charts::draw_angles(&body, &ctx),
+            Figure::SpinSpeed => charts::draw_spin_speed(&body, &ctx),
+            Figure::Top => top::draw(&body, &ctx),
+            Figure::Side => charts::draw_side(&body, &ctx),
+            Figure::Plan => plan::draw(&body, &ctx),
+        }
+    })();
+    result.map_err(|e| draw_error(figure, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figure_names_round_trip() {
+        for f in Figure::ALL {
+            assert_eq!(f.name().parse::<Figure>(), Ok(f));
+        }
+        let err = "trajectory".parse::<Figure>().unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("trajectory3d, angles, spin-speed, top, side, plan"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn sizes_are_checked() {
+        assert!(FigureOptions::check_size(640, 480).is_ok());
+        assert_eq!(
+            FigureOptions::check_size(100, 480),
+            Err(RenderError::TooSmall {
+                width: 100,
+                height: 480
+            })
+        );
+        assert_eq!(
+            FigureOptions::check_size(9000, 480),
+            Err(RenderError::TooLarge {
+                width: 9000,
+                height: 480
+            })
+        );
+    }
+}

@@ -1,0 +1,368 @@
+//! The plan figure: the boomerang as a maker sees it from its upper (lift) side, in its body
+//! frame (COM at the origin, principal axes along x_b and y_b), at one scale on both axes in
+//! centimetres. Every foil element is drawn to scale with its leading edge marked; each arm
+//! carries its dihedral and twist; the caption gives M, I3, A_tot, Rg and R.
+
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::DrawResult;
+use super::charts::{chart_builder, number, plot_size, style_mesh};
+use super::field::Ground;
+use super::layout::{Context, LegendItem, draw_legend, legend_height};
+use crate::design::{BodyElement, Boomerang};
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
+
+type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The element's outline in the plan (cm): four corners, and its leading edge (the side the
+/// chord axis ĉ0 = ẑ × ŝ0 points to).
+fn outline_cm(e: &BodyElement) -> ([(f64, f64); 4], [(f64, f64); 2]) {
+    let s = (e.span_dir_plan.x, e.span_dir_plan.y);
+    let c = (-s.1, s.0);
+    let (hs, hc) = (m_to_cm(e.span_m) / 2.0, m_to_cm(e.chord_m) / 2.0);
+    let (px, py) = (m_to_cm(e.position.x), m_to_cm(e.position.y));
+    let at = |a: f64, b: f64| {
+        (
+            px + a * hs * s.0 + b * hc * c.0,
+            py + a * hs * s.1 + b * hc * c.1,
+        )
+    };
+    (
+        [at(-1.0, -1.0), at(1.0, -1.0), at(1.0, 1.0), at(-1.0, 1.0)],
+        [at(-1.0, 1.0), at(1.0, 1.0)],
+    )
+}
+
+/// "2°", or "0–2°" when the arm's elements differ.
+fn angle_span(values: impl Iterator<Item = f64>) -> String {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if !lo.is_finite() {
+        return "—".to_string();
+    }
+    if (hi - lo).abs() < 0.05 {
+        format!("{:.1}°", lo + 0.0)
+    } else {
+        format!("{lo:.1}–{hi:.1}°")
+    }
+}
+
+/// Per arm: its name, where to write about it (cm), which way it points, and the text.
+fn arm_notes(b: &Boomerang) -> Vec<(String, (f64, f64), (f64, f64), String)> {
+    b.arms
+        .iter()
+        .enumerate()
+        .filter_map(|(i, arm)| {
+            let elements: Vec<_> = b.elements.iter().filter(|e| e.arm == i).collect();
+            let tip = elements
+                .iter()
+                .max_by(|a, c| a.position.norm().total_cmp(&c.position.norm()))?;
+            let s = (tip.span_dir_plan.x, tip.span_dir_plan.y);
+            let reach = m_to_cm(tip.span_m) / 2.0 + 1.2;
+            let at = (
+                m_to_cm(tip.position.x) + reach * s.0,
+                m_to_cm(tip.position.y) + reach * s.1,
+            );
+            let text = format!(
+                "dihedral {}, twist {}",
+                angle_span(elements.iter().map(|e| rad_to_deg(e.dihedral_rad))),
+                angle_span(elements.iter().map(|e| rad_to_deg(e.twist_rad)))
+            );
+            Some((arm.name.clone(), at, s, text))
+        })
+        .collect()
+}
+
+pub(super) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> DrawResult<DB> {
+    let b = ctx.report.boomerang;
+    let pal = &ctx.options.palette;
+    let (legend, rest) = area.split_vertically(legend_height(ctx));
+    draw_legend(
+        &legend,
+        ctx,
+        &[
+            LegendItem {
+                label: "foil element".to_string(),
+                colour: pal.element,
+                filled: true,
+            },
+            LegendItem {
+                label: "leading edge".to_string(),
+                colour: pal.leading_edge,
+                filled: false,
+            },
+            LegendItem {
+                label: "principal axes".to_string(),
+                colour: pal.principal_axis,
+                filled: false,
+            },
+        ],
+    )?;
+    let (_, h) = rest.dim_in_pixel();
+    let caption_h = (ctx.text_px * 2.0).round() as u32;
+    let (chart_area, caption) = rest.split_vertically(h - caption_h);
+
+    let radius_cm = m_to_cm(b.mass.radius_m);
+    let mut extent = radius_cm;
+    for e in &b.elements {
+        for (x, y) in outline_cm(e).0 {
+            extent = extent.max(x.abs()).max(y.abs());
+        }
+    }
+    let half = extent * 1.3 + 2.0;
+    let (pw, ph) = plot_size(&chart_area, ctx, false)?;
+    let view = Ground {
+        x_min: -half,
+        x_max: half,
+        y_min: -half,
+        y_max: half,
+    }
+    .with_aspect(pw as f64 / ph.max(1) as f64);
+    let mut chart = chart_builder(&chart_area, ctx, false)
+        .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)?;
+    style_mesh(&mut chart.configure_mesh(), ctx)
+        .x_label_formatter(&number)
+        .y_label_formatter(&number)
+        .x_desc("x_b (cm)")
+        .y_desc("y_b (cm)")
+        .draw()?;
+    let plot = chart.plotting_area();
+    draw_circles_and_axes(plot, ctx, &view)?;
+    for e in &b.elements {
+        let (corners, leading) = outline_cm(e);
+        plot.draw(&Polygon::new(
+            corners.to_vec(),
+            ctx.colour(pal.element).filled(),
+        ))?;
+        let mut ring = corners.to_vec();
+        ring.push(corners[0]);
+        plot.draw(&PathElement::new(ring, ctx.stroke(pal.ink, 1)))?;
+        plot.draw(&PathElement::new(
+            leading.to_vec(),
+            ctx.stroke(pal.leading_edge, ctx.line_w + 1),
+        ))?;
+    }
+    draw_arm_notes(plot, ctx)?;
+    let r = (ctx.small_px * 0.45).round() as i32;
+    plot.draw(
+        &(EmptyElement::at((0.0, 0.0))
+            + Circle::new((0, 0), r, ctx.stroke(pal.com, ctx.line_w))
+            + Cross::new((0, 0), r, ctx.stroke(pal.com, 1))
+            + Text::new(
+                "COM".to_string(),
+                (r + 3, r + 1),
+                ctx.text(ctx.small_px).pos(Pos::new(HPos::Left, VPos::Top)),
+            )),
+    )?;
+    draw_spin_sign(plot, ctx, &view)?;
+
+    let m = &b.mass;
+    let text = format!(
+        "M {:.1} g   ·   I3 {:.0} g·cm²   ·   A_tot {:.0} cm²   ·   Rg {:.2} cm   ·   R {:.2} cm   ·   {} elements",
+        kg_to_g(m.mass_kg),
+        kg_m2_to_g_cm2(m.i3_kg_m2),
+        m2_to_cm2(m.area_m2),
+        m_to_cm(m.radius_of_gyration_m),
+        m_to_cm(m.radius_m),
+        b.elements.len()
+    );
+    let (cw, ch) = caption.dim_in_pixel();
+    caption.draw(&Text::new(
+        text,
+        (cw as i32 / 2, ch as i32 / 2),
+        ctx.text(ctx.text_px)
+            .pos(Pos::new(HPos::Center, VPos::Center)),
+    ))
+}
+
+fn draw_circles_and_axes<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    view: &Ground,
+) -> DrawResult<DB> {
+    let b = ctx.report.boomerang;
+    let pal = &ctx.options.palette;
+    let small = ctx.text(ctx.small_px);
+    let dash = ((ctx.small_px * 0.5) as u32, (ctx.small_px * 0.4) as u32);
+    let circle = |r: f64| {
+        (0..=180).map(move |i| {
+            let a = std::f64::consts::TAU * i as f64 / 180.0;
+            (r * a.cos(), r * a.sin())
+        })
+    };
+    for (r, name) in [
+        (m_to_cm(b.mass.radius_m), "R"),
+        (m_to_cm(b.mass.radius_of_gyration_m), "Rg"),
+    ] {
+        plot.draw(&DashedPathElement::new(
+            circle(r),
+            dash.0,
+            dash.1,
+            ctx.stroke(pal.shadow, 1),
+        ))?;
+        let a = (-60f64).to_radians();
+        plot.draw(
+            &(EmptyElement::at((r * a.cos(), r * a.sin()))
+                + Text::new(
+                    name.to_string(),
+                    (4, 2),
+                    small.pos(Pos::new(HPos::Left, VPos::Top)),
+                )),
+        )?;
+    }
+    let axis = ctx.stroke(pal.principal_axis, ctx.line_w);
+    let (x_end, y_end) = (view.x_max * 0.96, view.y_max * 0.96);
+    plot.draw(&DashedPathElement::new(
+        [(view.x_min, 0.0), (view.x_max, 0.0)],
+        dash.0 * 2,
+        dash.1,
+        axis,
+    ))?;
+    plot.draw(&DashedPathElement::new(
+        [(0.0, view.y_min), (0.0, view.y_max)],
+        dash.0 * 2,
+        dash.1,
+        axis,
+    ))?;
+    let m = &b.mass;
+    let blue = ctx.text_in(ctx.small_px, pal.principal_axis);
+    plot.draw(
+        &(EmptyElement::at((x_end, 0.0))
+            + Text::new(
+                format!("x_b: I1 {:.0} g·cm²", kg_m2_to_g_cm2(m.i1_kg_m2)),
+                (0, -4),
+                blue.pos(Pos::new(HPos::Right, VPos::Bottom)),
+            )),
+    )?;
+    plot.draw(
+        &(EmptyElement::at((0.0, y_end))
+            + Text::new(
+                format!("y_b: I2 {:.0} g·cm²", kg_m2_to_g_cm2(m.i2_kg_m2)),
+                (6, 0),
+                blue.pos(Pos::new(HPos::Left, VPos::Top)),
+            )),
+    )?;
+    Ok(())
+}
+
+fn draw_arm_notes<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> DrawResult<DB> {
+    let line = (ctx.small_px * 1.2).round() as i32;
+    for (name, at, dir, text) in arm_notes(ctx.report.boomerang) {
+        let hpos = if dir.0 > 0.35 {
+            HPos::Left
+        } else if dir.0 < -0.35 {
+            HPos::Right
+        } else {
+            HPos::Center
+        };
+        // Screen y runs down: an arm pointing up gets its note above the tip.
+        let (y0, y1) = if dir.1 > 0.35 {
+            (-line, 0)
+        } else if dir.1 < -0.35 {
+            (0, line)
+        } else {
+            (-line / 2, line / 2)
+        };
+        let vpos = VPos::Center;
+        let bold = ctx.bold(ctx.small_px);
+        plot.draw(
+            &(EmptyElement::at(at)
+                + Text::new(
+                    format!("{name} arm"),
+                    (0, y0),
+                    bold.pos(Pos::new(hpos, vpos)),
+                )
+                + Text::new(
+                    text,
+                    (0, y1 + 2),
+                    ctx.text(ctx.small_px).pos(Pos::new(hpos, vpos)),
+                )),
+        )?;
+    }
+    Ok(())
+}
+
+/// A small counter-clockwise arrow in the top-left corner: the spin, seen from the upper side.
+fn draw_spin_sign<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    view: &Ground,
+) -> DrawResult<DB> {
+    let (w, _) = view.size();
+    let r = 0.05 * w;
+    let c = (view.x_min + 0.09 * w, view.y_max - 0.09 * w);
+    let arc: Vec<_> = (0..=40)
+        .map(|i| {
+            let a = (30.0 + 270.0 * i as f64 / 40.0f64).to_radians();
+            (c.0 + r * a.cos(), c.1 + r * a.sin())
+        })
+        .collect();
+    let ink = ctx.stroke(ctx.options.palette.ink, ctx.line_w);
+    let end = *arc.last().expect("points");
+    // The arrowhead at 300°, pointing along the counter-clockwise tangent (cos 30°, sin 30°).
+    let (tx, ty) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let (nx, ny) = (-ty, tx);
+    let hl = 0.45 * r;
+    plot.draw(&PathElement::new(arc, ink))?;
+    plot.draw(&Polygon::new(
+        vec![
+            (end.0 + 0.5 * hl * tx, end.1 + 0.5 * hl * ty),
+            (
+                end.0 - hl * tx + 0.6 * hl * nx,
+                end.1 - hl * ty + 0.6 * hl * ny,
+            ),
+            (
+                end.0 - hl * tx - 0.6 * hl * nx,
+                end.1 - hl * ty - 0.6 * hl * ny,
+            ),
+        ],
+        ctx.colour(ctx.options.palette.ink).filled(),
+    ))?;
+    plot.draw(
+        &(EmptyElement::at((c.0 + 1.3 * r, c.1))
+            + Text::new(
+                "spin".to_string(),
+                (0, 0),
+                ctx.text(ctx.small_px)
+                    .pos(Pos::new(HPos::Left, VPos::Center)),
+            )),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::Design;
+
+    #[test]
+    fn element_outlines_are_to_scale() {
+        let b = Design::builtin("classic2d").expect("built in").boomerang();
+        for e in &b.elements {
+            let (c, lead) = outline_cm(e);
+            let d = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
+            assert!((d(c[0], c[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
+            assert!((d(c[1], c[2]) - m_to_cm(e.chord_m)).abs() < 1e-9);
+            assert!((d(lead[0], lead[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn every_arm_gets_a_note() {
+        let b = Design::builtin("tri3").expect("built in").boomerang();
+        let notes = arm_notes(&b);
+        assert_eq!(notes.len(), 3);
+        assert!(
+            notes.iter().all(|n| n.3 == "dihedral 0.0°, twist 0.0°"),
+            "{notes:?}"
+        );
+        assert_eq!(angle_span([0.0, 2.0].into_iter()), "0.0–2.0°");
+    }
+}

@@ -1,0 +1,233 @@
+//! The top figure: the path seen from above (X to the right, into the wind; Y up, the thrower's
+//! left), at one scale on both axes, coloured by time, over the field's circles, with the thrower,
+//! the wind, the range point and the landing point.
+
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::DrawResult;
+use super::charts::{chart_builder, plot_size, style_mesh};
+use super::field::{Ground, circle_runs, ground_step};
+use super::layout::{Context, draw_time_key, smooth_line, time_coloured_line, time_key_width};
+use crate::sim::Sample;
+
+type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The direction (radians from +X) along which to label the circles: the one of eight whose ray
+/// passes farthest from the path between 2 and 10 m out.
+fn label_ray(samples: &[Sample]) -> f64 {
+    (0..8)
+        .map(|i| std::f64::consts::FRAC_PI_4 * i as f64 + std::f64::consts::FRAC_PI_8)
+        .map(|a| {
+            let clearance = (1..=5)
+                .map(|k| {
+                    let r = 2.0 * k as f64;
+                    let (x, y) = (r * a.cos(), r * a.sin());
+                    samples
+                        .iter()
+                        .map(|s| (s.position_m[0] - x).hypot(s.position_m[1] - y))
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(f64::INFINITY, f64::min);
+            (a, clearance)
+        })
+        .fold((0.0, f64::NEG_INFINITY), |best, (a, c)| {
+            if c > best.1 + 1e-9 { (a, c) } else { best }
+        })
+        .0
+}
+
+pub(super) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> DrawResult<DB> {
+    let samples = &ctx.report.flight.samples;
+    let (w, _) = area.dim_in_pixel();
+    let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
+    let (pw, ph) = plot_size(&chart_area, ctx, false)?;
+    let first = Ground::around(samples, 10.5, 0.04, 1.0);
+    let ground = first.with_aspect(pw as f64 / ph.max(1) as f64);
+    let step = ground_step(ground.size().0.max(ground.size().1));
+    let mut chart = chart_builder(&chart_area, ctx, false)
+        .build_cartesian_2d(ground.x_min..ground.x_max, ground.y_min..ground.y_max)?;
+    let pal = &ctx.options.palette;
+    chart.plotting_area().fill(&ctx.colour(pal.ground))?;
+    let x_labels = (ground.size().0 / step).round() as usize + 1;
+    let y_labels = (ground.size().1 / step).round() as usize + 1;
+    let x_fmt = |v: &f64| format!("{v:.0}");
+    let y_fmt = |v: &f64| format!("{v:.0}");
+    style_mesh(&mut chart.configure_mesh(), ctx)
+        .x_labels(x_labels)
+        .y_labels(y_labels)
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .x_desc("X, into the wind (m)")
+        .y_desc("Y, thrower's left (m)")
+        .draw()?;
+    let plot = chart.plotting_area();
+    draw_circles(plot, ctx, &ground, label_ray(samples))?;
+    draw_marks(plot, ctx, &ground)?;
+    draw_time_key(&key_area, ctx)
+}
+
+fn draw_circles<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+    ray: f64,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let field = &ctx.options.field;
+    let small = ctx
+        .text(ctx.small_px * 0.9)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    let circles = field
+        .accuracy_circles_m
+        .iter()
+        .map(|r| (*r, pal.accuracy_circle))
+        .chain(field.aussie_lines_m.iter().map(|r| (*r, pal.aussie_line)));
+    for (radius, colour) in circles {
+        for run in circle_runs(radius, ground) {
+            smooth_line(plot, run, ctx.stroke(colour, ctx.line_w))?;
+        }
+        let (x, y) = (radius * ray.cos(), radius * ray.sin());
+        if ground.contains(x, y) {
+            let text = if radius >= 10.0 {
+                format!("{radius:.0} m")
+            } else {
+                format!("{radius:.0}")
+            };
+            let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
+            let pad = 2;
+            plot.draw(
+                &(EmptyElement::at((x, y))
+                    + Rectangle::new(
+                        [
+                            (-(tw as i32) / 2 - pad, -(th as i32) / 2 - pad),
+                            (tw as i32 / 2 + pad, th as i32 / 2 + pad),
+                        ],
+                        ctx.colour(pal.ground).filled(),
+                    )
+                    + Text::new(text, (0, 0), small.clone())),
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_marks<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+) -> DrawResult<DB> {
+    let samples = &ctx.report.flight.samples;
+    let summary = &ctx.report.flight.summary;
+    let pal = &ctx.options.palette;
+    let small = ctx.text(ctx.small_px);
+    let r = (ctx.small_px * 0.42).round() as i32;
+
+    // Range: a line from the thrower to the farthest point.
+    let [rx, ry, _] = summary.range_point_m;
+    plot.draw(&DashedPathElement::new(
+        vec![(0.0, 0.0), (rx, ry)],
+        (ctx.small_px * 0.5) as u32,
+        (ctx.small_px * 0.4) as u32,
+        ctx.stroke(pal.range_point, 1),
+    ))?;
+
+    // The path, coloured by time.
+    let t_end = summary.flight_time_s.max(1e-9);
+    time_coloured_line(
+        plot,
+        ctx,
+        samples
+            .iter()
+            .map(|s| ((s.position_m[0], s.position_m[1]), s.t_s / t_end)),
+        ctx.path_w,
+    )?;
+
+    // The thrower, facing +X.
+    plot.draw(
+        &(EmptyElement::at((0.0, 0.0))
+            + Circle::new((0, 0), r + 1, ctx.colour(pal.thrower).filled())
+            + PathElement::new(
+                vec![(0, 0), (3 * r, 0)],
+                ctx.stroke(pal.thrower, ctx.line_w),
+            )
+            + Text::new(
+                "thrower".to_string(),
+                (-r - 3, r + 2),
+                small.pos(Pos::new(HPos::Right, VPos::Top)),
+            )),
+    )?;
+    let (rx_px, _) = plot.map_coordinate(&(rx, ry));
+    let (cx_px, _) = plot.map_coordinate(&(0.5 * (ground.x_min + ground.x_max), 0.0));
+    let (dx, hpos) = if rx_px > cx_px {
+        (-(r + 4), HPos::Right)
+    } else {
+        (r + 4, HPos::Left)
+    };
+    plot.draw(
+        &(EmptyElement::at((rx, ry))
+            + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
+            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))
+            + Text::new(
+                format!("range {:.1} m", summary.range_m),
+                (dx, 0),
+                small.pos(Pos::new(hpos, VPos::Center)),
+            )),
+    )?;
+    if let Some([lx, ly]) = summary.landing_point_m {
+        plot.draw(
+            &(EmptyElement::at((lx, ly))
+                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))
+                + Text::new(
+                    "landing".to_string(),
+                    (r + 4, 0),
+                    small.pos(Pos::new(HPos::Left, VPos::Center)),
+                )),
+        )?;
+    }
+
+    // The wind, in the corner clearest of the path; it blows from +X towards −X.
+    let (gw, gh) = ground.size();
+    let (cx, cy) = ground.clearest_corner(samples, 0.14 * gw.min(gh));
+    let wind = ctx.report.throw.wind_m_s;
+    let text = ctx.text_in(ctx.small_px, pal.wind);
+    if wind > 0.0 {
+        let len = 0.16 * gw.min(gh);
+        let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
+        let head = 0.3 * len;
+        let style = ctx.stroke(pal.wind, ctx.line_w + 1);
+        plot.draw(&PathElement::new(vec![(x0, cy), (x1, cy)], style))?;
+        plot.draw(&PathElement::new(
+            vec![
+                (x1 + head, cy + 0.5 * head),
+                (x1, cy),
+                (x1 + head, cy - 0.5 * head),
+            ],
+            style,
+        ))?;
+        plot.draw(
+            &(EmptyElement::at((cx, cy))
+                + Text::new(
+                    format!("wind {wind:.1} m/s"),
+                    (0, (ctx.small_px * 0.8) as i32),
+                    text.pos(Pos::new(HPos::Center, VPos::Top)),
+                )),
+        )?;
+    } else {
+        plot.draw(
+            &(EmptyElement::at((cx, cy))
+                + Text::new(
+                    "calm".to_string(),
+                    (0, 0),
+                    text.pos(Pos::new(HPos::Center, VPos::Center)),
+                )),
+        )?;
+    }
+    Ok(())
+}

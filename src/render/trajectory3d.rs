@@ -1,0 +1,615 @@
+//! The trajectory3d figure: the flight in 3-D over the competition field, the path coloured by
+//! time with a colour key, its shadow and a drop line every second, the field circles, the
+//! thrower for scale, the range and landing points, and the wind.
+//!
+//! plotters' 3-D coordinates have y vertical and a right-handed (x, y, z); field points
+//! (X, Y, Z) are fed as (X, Z, −Y), a proper rotation, so a right-handed throw is drawn as one
+//! and not mirrored. The axes are drawn here (ground grid, height scale on the back walls) rather
+//! than by plotters, so that every axis is labelled and in metres at one scale: the box's pixel
+//! size is set per axis from the metres it spans and fitted to the area for the chosen view.
+
+use plotters::coord::Shift;
+use plotters::coord::cartesian::Cartesian3d;
+use plotters::coord::ranged3d::ProjectionMatrixBuilder;
+use plotters::coord::types::RangedCoordf64;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
+use super::layout::{
+    Context, draw_time_key, format_tick, smooth_line, time_coloured_line, time_key_width,
+};
+use super::{DrawResult, View};
+
+type Area3d<'a, DB> = DrawingArea<DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>;
+
+/// A field point (X, Y, Z) in plotters' 3-D coordinates.
+fn p(x: f64, y: f64, z: f64) -> (f64, f64, f64) {
+    (x, z, -y)
+}
+
+/// The projection of a view: plotters' yaw 0 looks from the thrower's right, −90° from behind.
+fn projection(
+    view: &View,
+) -> impl Fn(ProjectionMatrixBuilder) -> plotters::coord::ranged3d::ProjectionMatrix {
+    let (yaw, pitch) = (
+        (view.yaw_deg - 90.0).to_radians(),
+        view.pitch_deg.to_radians(),
+    );
+    move |mut pb: ProjectionMatrixBuilder| {
+        pb.yaw = yaw;
+        pb.pitch = pitch;
+        pb.scale = 1.0;
+        pb.into_matrix()
+    }
+}
+
+/// Pixel sizes of the box's three sides (plotters' x, y, z) that keep one scale on all axes and
+/// make the projected box fill `avail` pixels for `view`.
+fn fit_box(sides_m: (f64, f64, f64), view: &View, avail: (u32, u32)) -> (i32, i32, i32) {
+    let k0 = 1000.0 / sides_m.0.max(sides_m.1).max(sides_m.2);
+    let m = projection(view)(ProjectionMatrixBuilder::new());
+    let (mut x0, mut x1, mut y0, mut y1) = (i32::MAX, i32::MIN, i32::MAX, i32::MIN);
+    for sx in [-0.5, 0.5] {
+        for sy in [-0.5, 0.5] {
+            for sz in [-0.5, 0.5] {
+                let (px, py) = m
+                    * (
+                        sx * sides_m.0 * k0,
+                        sy * sides_m.1 * k0,
+                        sz * sides_m.2 * k0,
+                    );
+                x0 = x0.min(px);
+                x1 = x1.max(px);
+                y0 = y0.min(py);
+                y1 = y1.max(py);
+            }
+        }
+    }
+    let k = k0
+        * (avail.0 as f64 / (x1 - x0).max(1) as f64).min(avail.1 as f64 / (y1 - y0).max(1) as f64);
+    let px = |m: f64| ((m * k).round() as i32).max(1);
+    (px(sides_m.0), px(sides_m.1), px(sides_m.2))
+}
+
+pub(super) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> DrawResult<DB> {
+    let samples = &ctx.report.flight.samples;
+    let summary = &ctx.report.flight.summary;
+    let pal = &ctx.options.palette;
+    let field = &ctx.options.field;
+    let (w, _) = area.dim_in_pixel();
+    let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
+
+    let first = Ground::around(samples, 10.5, 0.04, 1.0);
+    let step = ground_step(first.size().0.max(first.size().1));
+    let ground = Ground::around(samples, 10.5, 0.04, step);
+    let top_m = samples
+        .iter()
+        .map(|s| s.position_m[2])
+        .fold(field.thrower_height_m, f64::max);
+    let z_step = ground_step(2.0 * top_m);
+    let z_top = ((top_m * 1.08) / z_step).ceil() * z_step;
+
+    let label_px = ctx.small_px;
+    let (mx, my) = (
+        (label_px * 3.2).round() as u32,
+        (label_px * 2.4).round() as u32,
+    );
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin_left(mx)
+        .margin_right(mx)
+        .margin_top(my)
+        .margin_bottom(my)
+        .build_cartesian_3d(
+            ground.x_min..ground.x_max,
+            0.0..z_top,
+            -ground.y_max..-ground.y_min,
+        )?;
+    let (gw, gh) = ground.size();
+    let avail = chart.plotting_area().dim_in_pixel();
+    chart.set_3d_pixel_range(fit_box((gw, z_top, gh), &ctx.options.view, avail));
+    chart.with_projection(projection(&ctx.options.view));
+    let plot = chart.plotting_area();
+    let bounds = chart_area.get_pixel_range();
+    let coord = plot.as_coord_spec();
+    let depth = |x: f64, y: f64, z: f64| {
+        let q = p(x, y, z);
+        coord.projected_depth(&q.0, &q.1, &q.2)
+    };
+    let corners = [
+        (ground.x_min, ground.y_min),
+        (ground.x_min, ground.y_max),
+        (ground.x_max, ground.y_min),
+        (ground.x_max, ground.y_max),
+    ];
+    let near = *corners
+        .iter()
+        .min_by_key(|c| depth(c.0, c.1, 0.0))
+        .expect("four corners");
+    let far = *corners
+        .iter()
+        .max_by_key(|c| depth(c.0, c.1, 0.0))
+        .expect("four corners");
+
+    draw_walls(plot, ctx, &ground, far, z_top, z_step)?;
+    draw_ground(plot, ctx, &ground, step)?;
+    draw_circles(plot, ctx, &ground)?;
+
+    // The shadow, and a drop line from the path to it every second.
+    smooth_line(
+        plot,
+        samples
+            .iter()
+            .map(|s| p(s.position_m[0], s.position_m[1], 0.0)),
+        ctx.stroke(pal.shadow, ctx.line_w),
+    )?;
+    let mut next_t = 1.0;
+    for s in samples {
+        if s.t_s + 1e-9 >= next_t {
+            let [x, y, z] = s.position_m;
+            plot.draw(&PathElement::new(
+                vec![p(x, y, 0.0), p(x, y, z)],
+                ctx.stroke(pal.shadow, 1),
+            ))?;
+            next_t += 1.0;
+        }
+    }
+
+    // The thrower, for scale.
+    let (segments, head) = thrower_figure(field.thrower_height_m);
+    let thrower = ctx.stroke(pal.thrower, ctx.line_w);
+    for [a, b] in segments {
+        plot.draw(&PathElement::new(
+            vec![p(a[0], a[1], a[2]), p(b[0], b[1], b[2])],
+            thrower,
+        ))?;
+    }
+    plot.draw(&Polygon::new(
+        head.iter().map(|q| p(q[0], q[1], q[2])).collect::<Vec<_>>(),
+        ctx.colour(pal.thrower).filled(),
+    ))?;
+
+    // The range point on the ground, and a line to it from the thrower.
+    let [rx, ry, rz] = summary.range_point_m;
+    plot.draw(&DashedPathElement::new(
+        vec![p(0.0, 0.0, 0.0), p(rx, ry, 0.0)],
+        (ctx.small_px * 0.5) as u32,
+        (ctx.small_px * 0.4) as u32,
+        ctx.stroke(pal.range_point, 1),
+    ))?;
+    plot.draw(&PathElement::new(
+        vec![p(rx, ry, 0.0), p(rx, ry, rz)],
+        ctx.stroke(pal.range_point, 1),
+    ))?;
+
+    // The path, coloured by time.
+    let t_end = summary.flight_time_s.max(1e-9);
+    time_coloured_line(
+        plot,
+        ctx,
+        samples.iter().map(|s| {
+            (
+                p(s.position_m[0], s.position_m[1], s.position_m[2]),
+                s.t_s / t_end,
+            )
+        }),
+        ctx.path_w,
+    )?;
+
+    let r = (ctx.small_px * 0.42).round() as i32;
+    let small = ctx.text(ctx.small_px);
+    plot.draw(
+        &(EmptyElement::at(p(rx, ry, rz))
+            + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
+            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))),
+    )?;
+    label(
+        plot,
+        &bounds,
+        p(rx, ry, rz),
+        &format!("range {:.1} m", summary.range_m),
+        (r + 4, 0),
+        Pos::new(HPos::Left, VPos::Center),
+        &small,
+    )?;
+    if let Some([lx, ly]) = summary.landing_point_m {
+        plot.draw(
+            &(EmptyElement::at(p(lx, ly, 0.0))
+                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))
+                + Text::new(
+                    "landing".to_string(),
+                    (0, r + 3),
+                    small.pos(Pos::new(HPos::Center, VPos::Top)),
+                )),
+        )?;
+    }
+    draw_wind(plot, ctx, &bounds, &ground, samples)?;
+    draw_axis_labels(plot, ctx, &bounds, &ground, near, step)?;
+    draw_time_key(&key_area, ctx)
+}
+
+fn draw_walls<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+    far: (f64, f64),
+    z_top: f64,
+    z_step: f64,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let grid = ctx.stroke(pal.grid, 1);
+    let (fx, fy) = far;
+    let (ox, oy) = (
+        if fx == ground.x_min {
+            ground.x_max
+        } else {
+            ground.x_min
+        },
+        if fy == ground.y_min {
+            ground.y_max
+        } else {
+            ground.y_min
+        },
+    );
+    // Two back walls through the far corner, with a line every z_step.
+    let mut z = 0.0;
+    while z <= z_top + 1e-9 {
+        plot.draw(&PathElement::new(
+            vec![p(ox, fy, z), p(fx, fy, z), p(fx, oy, z)],
+            grid,
+        ))?;
+        z += z_step;
+    }
+    let edge = ctx.stroke(pal.ink, 1);
+    plot.draw(&PathElement::new(
+        vec![p(fx, fy, 0.0), p(fx, fy, z_top)],
+        edge,
+    ))?;
+    // Height labels up the far vertical edge, on its outer side.
+    let small = ctx.text(ctx.small_px);
+    let centre = plot.map_coordinate(&p(
+        0.5 * (ground.x_min + ground.x_max),
+        0.5 * (ground.y_min + ground.y_max),
+        0.0,
+    ));
+    let base = plot.map_coordinate(&p(fx, fy, 0.0));
+    let right = base.0 >= centre.0;
+    let (dx, hpos) = if right {
+        (6, HPos::Left)
+    } else {
+        (-6, HPos::Right)
+    };
+    let mut z = z_step;
+    while z <= z_top + 1e-9 {
+        plot.draw(
+            &(EmptyElement::at(p(fx, fy, z))
+                + Text::new(
+                    format_tick(z, z_step),
+                    (dx, 0),
+                    small.pos(Pos::new(hpos, VPos::Center)),
+                )),
+        )?;
+        z += z_step;
+    }
+    plot.draw(
+        &(EmptyElement::at(p(fx, fy, z_top))
+            + Text::new(
+                "height (m)".to_string(),
+                (0, -(ctx.small_px * 0.8) as i32),
+                small.pos(Pos::new(HPos::Center, VPos::Bottom)),
+            )),
+    )?;
+    Ok(())
+}
+
+fn draw_ground<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+    step: f64,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let g = ground;
+    plot.draw(&Polygon::new(
+        vec![
+            p(g.x_min, g.y_min, 0.0),
+            p(g.x_max, g.y_min, 0.0),
+            p(g.x_max, g.y_max, 0.0),
+            p(g.x_min, g.y_max, 0.0),
+        ],
+        ctx.colour(pal.ground).filled(),
+    ))?;
+    let grid = ctx.stroke(pal.grid, 1);
+    let mut x = g.x_min;
+    while x <= g.x_max + 1e-9 {
+        plot.draw(&PathElement::new(
+            vec![p(x, g.y_min, 0.0), p(x, g.y_max, 0.0)],
+            grid,
+        ))?;
+        x += step;
+    }
+    let mut y = g.y_min;
+    while y <= g.y_max + 1e-9 {
+        plot.draw(&PathElement::new(
+            vec![p(g.x_min, y, 0.0), p(g.x_max, y, 0.0)],
+            grid,
+        ))?;
+        y += step;
+    }
+    let edge = ctx.stroke(pal.ink, 1);
+    plot.draw(&PathElement::new(
+        vec![
+            p(g.x_min, g.y_min, 0.0),
+            p(g.x_max, g.y_min, 0.0),
+            p(g.x_max, g.y_max, 0.0),
+            p(g.x_min, g.y_max, 0.0),
+            p(g.x_min, g.y_min, 0.0),
+        ],
+        edge,
+    ))?;
+    Ok(())
+}
+
+fn draw_circles<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let field = &ctx.options.field;
+    let small = ctx.text(ctx.small_px * 0.9);
+    let circles = field
+        .accuracy_circles_m
+        .iter()
+        .map(|r| (*r, pal.accuracy_circle))
+        .chain(field.aussie_lines_m.iter().map(|r| (*r, pal.aussie_line)));
+    for (radius, colour) in circles {
+        for run in circle_runs(radius, ground) {
+            smooth_line(
+                plot,
+                run.into_iter().map(|(x, y)| p(x, y, 0.0)),
+                ctx.stroke(colour, ctx.line_w),
+            )?;
+        }
+        // Label the outer accuracy circle and the Aussie lines: the inner ones are too close.
+        let outer = field
+            .accuracy_circles_m
+            .iter()
+            .cloned()
+            .fold(f64::NEG_INFINITY, f64::max);
+        if radius >= outer
+            && let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians())
+        {
+            plot.draw(
+                &(EmptyElement::at(p(x, y, 0.0))
+                    + Text::new(
+                        format!("{radius:.0} m"),
+                        (0, -2),
+                        small.pos(Pos::new(HPos::Center, VPos::Bottom)),
+                    )),
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_wind<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    ground: &Ground,
+    samples: &[crate::sim::Sample],
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let wind = ctx.report.throw.wind_m_s;
+    let (gw, gh) = ground.size();
+    let len = 0.18 * gw.min(gh);
+    let (cx, cy) = ground.clearest_corner(samples, 0.16 * gw.min(gh));
+    let small = ctx.text_in(ctx.small_px, pal.wind);
+    if wind <= 0.0 {
+        return plot.draw(
+            &(EmptyElement::at(p(cx, cy, 0.0))
+                + Text::new(
+                    "calm".to_string(),
+                    (0, 0),
+                    small.pos(Pos::new(HPos::Center, VPos::Center)),
+                )),
+        );
+    }
+    // The wind blows from +X towards −X.
+    let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
+    let head = 0.3 * len;
+    let style = ctx.stroke(pal.wind, ctx.line_w + 1);
+    plot.draw(&PathElement::new(
+        vec![p(x0, cy, 0.0), p(x1, cy, 0.0)],
+        style,
+    ))?;
+    plot.draw(&PathElement::new(
+        vec![
+            p(x1 + head, cy + 0.5 * head, 0.0),
+            p(x1, cy, 0.0),
+            p(x1 + head, cy - 0.5 * head, 0.0),
+        ],
+        style,
+    ))?;
+    // The label beyond the arrow's tail, where the wind comes from.
+    let (tail, tip) = (
+        plot.map_coordinate(&p(x0, cy, 0.0)),
+        plot.map_coordinate(&p(x1, cy, 0.0)),
+    );
+    let (off, pos) = outward_label((tail.0 - tip.0, tail.1 - tip.1), ctx.small_px * 0.5);
+    label(
+        plot,
+        bounds,
+        p(x0, cy, 0.0),
+        &format!("wind {wind:.1} m/s"),
+        off,
+        pos,
+        &small,
+    )
+}
+
+/// Draws `text` at `at` moved by `off` pixels and anchored at `pos`, shifted back inside
+/// `bounds` (absolute pixel ranges) if it would stick out of them.
+fn label<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    at: (f64, f64, f64),
+    text: &str,
+    off: (i32, i32),
+    pos: Pos,
+    style: &TextStyle<'_>,
+) -> DrawResult<DB> {
+    let a = plot.map_coordinate(&at);
+    let (w, h) = plot.estimate_text_size(text, style)?;
+    let (w, h) = (w as i32, h as i32);
+    let mut x = a.0 + off.0
+        - match pos.h_pos {
+            HPos::Left => 0,
+            HPos::Center => w / 2,
+            HPos::Right => w,
+        };
+    let mut y = a.1 + off.1
+        - match pos.v_pos {
+            VPos::Top => 0,
+            VPos::Center => h / 2,
+            VPos::Bottom => h,
+        };
+    x = x.min(bounds.0.end - w).max(bounds.0.start);
+    y = y.min(bounds.1.end - h).max(bounds.1.start);
+    plot.use_screen_coord().draw(&Text::new(
+        text.to_string(),
+        (x, y),
+        style.pos(Pos::new(HPos::Left, VPos::Top)),
+    ))
+}
+
+/// A pixel offset of `dist` along `dir`, and the text anchor that keeps a label on that side.
+fn outward_label(dir: (i32, i32), dist: f64) -> ((i32, i32), Pos) {
+    let (dx, dy) = (dir.0 as f64, dir.1 as f64);
+    let n = dx.hypot(dy).max(1.0);
+    let (ux, uy) = (dx / n, dy / n);
+    let h = if ux > 0.35 {
+        HPos::Left
+    } else if ux < -0.35 {
+        HPos::Right
+    } else {
+        HPos::Center
+    };
+    let v = if uy > 0.35 {
+        VPos::Top
+    } else if uy < -0.35 {
+        VPos::Bottom
+    } else {
+        VPos::Center
+    };
+    (
+        ((ux * dist).round() as i32, (uy * dist).round() as i32),
+        Pos::new(h, v),
+    )
+}
+
+/// Tick labels along the two ground edges nearest the viewer, and the axis names.
+fn draw_axis_labels<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    ground: &Ground,
+    near: (f64, f64),
+    step: f64,
+) -> DrawResult<DB> {
+    let small = ctx
+        .text(ctx.small_px)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    let g = ground;
+    let (mid_x, mid_y) = (0.5 * (g.x_min + g.x_max), 0.5 * (g.y_min + g.y_max));
+    let (nx, ny) = near;
+    // The screen direction pointing out of the ground across an edge, scaled to `dist` pixels.
+    let outward = |edge: (f64, f64), dist: f64| {
+        let c = plot.map_coordinate(&p(mid_x, mid_y, 0.0));
+        let s = plot.map_coordinate(&p(edge.0, edge.1, 0.0));
+        let (dx, dy) = ((s.0 - c.0) as f64, (s.1 - c.1) as f64);
+        let n = dx.hypot(dy).max(1.0);
+        (
+            (dx / n * dist).round() as i32,
+            (dy / n * dist).round() as i32,
+        )
+    };
+    let gap = ctx.small_px * 1.3;
+    let off = outward((mid_x, ny), gap);
+    let mut x = g.x_min;
+    while x <= g.x_max + 1e-9 {
+        plot.draw(
+            &(EmptyElement::at(p(x, ny, 0.0))
+                + Text::new(format_tick(x, step), off, small.clone())),
+        )?;
+        x += step;
+    }
+    let (title, pos) = outward_label(outward((mid_x, ny), 1000.0), gap * 2.0);
+    let at = p(mid_x + step / 2.0, ny, 0.0);
+    label(plot, bounds, at, "X, into the wind (m)", title, pos, &small)?;
+    let off = outward((nx, mid_y), gap * 1.2);
+    let mut y = g.y_min;
+    while y <= g.y_max + 1e-9 {
+        plot.draw(
+            &(EmptyElement::at(p(nx, y, 0.0))
+                + Text::new(format_tick(y, step), off, small.clone())),
+        )?;
+        y += step;
+    }
+    let (title, pos) = outward_label(outward((nx, mid_y), 1000.0), gap * 2.2);
+    let at = p(nx, mid_y + step / 2.0, 0.0);
+    label(
+        plot,
+        bounds,
+        at,
+        "Y, thrower's left (m)",
+        title,
+        pos,
+        &small,
+    )?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn field_points_are_rotated_not_mirrored() {
+        // X × Y = Z in the field must stay x × y = z in plotters' coordinates.
+        let (ex, ey, ez) = (p(1.0, 0.0, 0.0), p(0.0, 1.0, 0.0), p(0.0, 0.0, 1.0));
+        let cross = (
+            ex.1 * ey.2 - ex.2 * ey.1,
+            ex.2 * ey.0 - ex.0 * ey.2,
+            ex.0 * ey.1 - ex.1 * ey.0,
+        );
+        assert_eq!(cross, ez);
+    }
+
+    #[test]
+    fn from_behind_the_thrower_the_right_is_on_the_right() {
+        let m = projection(&View {
+            pitch_deg: 0.0,
+            yaw_deg: 0.0,
+        })(ProjectionMatrixBuilder::new());
+        let right = m * p(0.0, -100.0, 0.0);
+        let left = m * p(0.0, 100.0, 0.0);
+        assert!(right.0 > left.0, "right {right:?} left {left:?}");
+        let up = m * p(0.0, 0.0, 100.0);
+        assert!(up.1 < 0, "up is up the screen: {up:?}");
+    }
+
+    #[test]
+    fn the_box_keeps_one_scale() {
+        let (x, y, z) = fit_box((30.0, 6.0, 20.0), &View::default(), (800, 600));
+        assert!(
+            (x as f64 / 30.0 - z as f64 / 20.0).abs() < 1.0
+                && (x as f64 / 30.0 - y as f64 / 6.0).abs() < 1.0
+        );
+    }
+}
