@@ -1,0 +1,167 @@
+//! Broken design and throw files are refused before simulating, with the file, line, field,
+//! value and allowed range in the message.
+
+mod common;
+
+use boomsim::design::Design;
+use boomsim::input::InputError;
+use boomsim::sim::Throw;
+
+const GOOD: &str = r#"name = "good"
+[defaults]
+span_cm = 3.0
+chord_cm = 4.0
+mass_g = 4.0
+alpha_s_forward_deg = 2.0
+alpha_s_backward_deg = 1.0
+stall_deg = 12.0
+drag_chordwise = 0.05
+drag_spanwise = 0.05
+
+[[arm]]
+name = "lift"
+elements = [
+  { x_cm = 5.0, y_cm = 0.0, span_dir_deg = 0 },
+  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0 },
+]
+
+[[arm]]
+name = "dingle"
+elements = [
+  { x_cm = 0.0, y_cm = 5.0, span_dir_deg = 90 },
+]
+"#;
+
+fn design_error(text: &str) -> String {
+    Design::from_toml("bad.toml", text).expect_err("must be refused").to_string()
+}
+
+#[test]
+fn the_reference_file_is_good() {
+    let d = Design::from_toml("good.toml", GOOD).unwrap();
+    assert_eq!(d.elements.len(), 3);
+    assert_eq!(d.arms[1].name, "dingle");
+}
+
+#[test]
+fn negative_chord_names_file_line_field_value_and_range() {
+    let text = GOOD.replace("  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0 },", "  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0, chord_cm = -4 },");
+    let msg = design_error(&text);
+    assert_eq!(
+        msg,
+        "bad.toml:16:58: `arm[0].elements[1].chord_cm` = -4 is out of range: allowed greater than 0 and at most 30 cm"
+    );
+}
+
+#[test]
+fn a_bad_default_points_at_the_defaults_table() {
+    let msg = design_error(&GOOD.replace("stall_deg = 12.0", "stall_deg = 0"));
+    assert!(msg.starts_with("bad.toml:8:13: `defaults.stall_deg` = 0 is out of range"), "{msg}");
+    assert!(msg.contains("greater than 0 and at most 45 °"), "{msg}");
+}
+
+#[test]
+fn zero_elements_and_no_arms_are_refused() {
+    let msg = design_error(&GOOD.replace("  { x_cm = 0.0, y_cm = 5.0, span_dir_deg = 90 },\n", ""));
+    assert!(msg.contains("`arm[1].elements`") && msg.contains("arm `dingle` has no elements"), "{msg}");
+    let no_arms = &GOOD[..GOOD.find("[[arm]]").unwrap()];
+    let msg = design_error(no_arms);
+    assert!(msg.contains("the design has no arms"), "{msg}");
+}
+
+#[test]
+fn unknown_fields_are_refused_with_the_expected_names() {
+    let msg = design_error(&GOOD.replace("stall_deg = 12.0", "stall_deg = 12.0\nstal_angle = 3"));
+    assert!(msg.starts_with("bad.toml: TOML parse error at line 9"), "{msg}");
+    assert!(msg.contains("unknown field `stal_angle`") && msg.contains("stall_deg"), "{msg}");
+}
+
+#[test]
+fn missing_properties_say_where_they_may_be_set() {
+    let msg = design_error(&GOOD.replace("drag_spanwise = 0.05\n", ""));
+    assert!(msg.contains("`arm[0].elements[0].drag_spanwise`"), "{msg}");
+    assert!(msg.contains("set it in [defaults], in the arm, or in the element"), "{msg}");
+}
+
+#[test]
+fn malformed_toml_reports_the_line() {
+    let msg = design_error(&GOOD.replace("chord_cm = 4.0", "chord_cm = = 4.0"));
+    assert!(msg.contains("line 4"), "{msg}");
+}
+
+#[test]
+fn a_wrong_type_reports_the_line() {
+    let msg = design_error(&GOOD.replace("mass_g = 4.0", "mass_g = \"heavy\""));
+    assert!(msg.contains("line 5") && msg.contains("mass_g"), "{msg}");
+}
+
+#[test]
+fn mass_from_density_or_refused() {
+    let text = GOOD.replace("mass_g = 4.0", "density_g_cm3 = 0.7\nthickness_mm = 5\nfill = 0.9");
+    let d = Design::from_toml("ply.toml", &text).unwrap();
+    // 0.7 g/cm³ × 3 cm × 4 cm × 0.5 cm × 0.9
+    assert!((d.elements[0].mass_kg * 1e3 - 3.78).abs() < 1e-12);
+    let msg = design_error(&GOOD.replace("mass_g = 4.0", "density_g_cm3 = 0.7"));
+    assert!(msg.contains("no mass"), "{msg}");
+}
+
+const THROW: &str = "spin_hz = 21\nspeed_m_s = 15\nwind_angle_deg = 89\nlayover_deg = 40\naim_deg = 10\n";
+
+fn throw_error(text: &str) -> InputError {
+    Throw::from_toml("throw.toml", text).expect_err("must be refused")
+}
+
+#[test]
+fn throw_file_defaults_and_ranges() {
+    let t = Throw::from_toml("throw.toml", THROW).unwrap();
+    assert_eq!((t.stand_up_deg, t.height_m, t.wind_m_s, t.incidence_deg), (50.0, 1.8, 0.0, 0.0));
+    let msg = throw_error(&THROW.replace("spin_hz = 21", "spin_hz = 0")).to_string();
+    assert_eq!(msg, "throw.toml:1:11: `spin_hz` = 0 is out of range: allowed greater than 1 and at most 100 Hz");
+    let msg = throw_error(&format!("{THROW}stand_up_deg = 50\n")).to_string();
+    assert!(msg.contains("not both"), "{msg}");
+    let msg = throw_error(&THROW.replace("aim_deg = 10\n", "")).to_string();
+    assert!(msg.contains("`aim_deg`: missing"), "{msg}");
+}
+
+#[test]
+fn throw_round_trips_through_its_file_form() {
+    let t = Throw::from_toml("throw.toml", THROW).unwrap();
+    assert_eq!(Throw::from_toml("again.toml", &t.to_toml()).unwrap(), t);
+}
+
+#[test]
+fn design_round_trips_through_its_file_form() {
+    for name in boomsim::design::builtin::NAMES {
+        let d = common::design(name);
+        let again = Design::from_toml("again.toml", &d.to_toml()).unwrap();
+        assert_eq!(again.elements.len(), d.elements.len());
+        for (a, b) in again.elements.iter().zip(&d.elements) {
+            assert!((a.position_m[0] - b.position_m[0]).abs() < 1e-12, "{name}");
+            assert!((a.twist_rad - b.twist_rad).abs() < 1e-12, "{name}");
+            assert!((a.mass_kg - b.mass_kg).abs() < 1e-15, "{name}");
+            assert_eq!(a.arm, b.arm);
+        }
+        assert_eq!(again.throw, d.throw);
+    }
+}
+
+#[test]
+fn tuning_changes_only_the_tuned_arm() {
+    use boomsim::design::{ArmTuning, Tuning};
+    let d = common::design("classic2d");
+    let mut tuning = Tuning::none(d.arms.len());
+    tuning.arms[1] = ArmTuning { twist_deg: 1.0, dihedral_deg: 0.0, added_mass_g: 2.0, tape_drag: 0.02 };
+    let t = d.tuned(&tuning);
+    let tip = d.tip_element(1).unwrap();
+    for (i, (a, b)) in t.elements.iter().zip(&d.elements).enumerate() {
+        if a.arm == 1 {
+            assert!((a.twist_rad - b.twist_rad - 1f64.to_radians()).abs() < 1e-12);
+            assert!((a.drag_chordwise - b.drag_chordwise - 0.02).abs() < 1e-12);
+            let added = if i == tip { 0.002 } else { 0.0 };
+            assert!((a.mass_kg - b.mass_kg - added).abs() < 1e-15);
+        } else {
+            assert_eq!(a, b);
+        }
+    }
+    assert!(d.tuned(&Tuning::none(2)) == d);
+}

@@ -1,0 +1,33 @@
+//! Helpers shared by the integration tests: the shipped designs read from `designs/` on disk
+//! (so the tests check the files a user edits, not only the copies compiled into the binary).
+#![allow(dead_code)]
+
+use boomsim::design::Design;
+use boomsim::sim::{Flight, Preset, SimConfig, simulate};
+
+/// The path of a shipped design file.
+pub fn design_path(name: &str) -> String {
+    format!("{}/designs/{name}.toml", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A shipped design, read from `designs/NAME.toml`.
+pub fn design(name: &str) -> Design {
+    let path = design_path(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {path}: {e}"));
+    Design::from_toml(&path, &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The design's own throw flown with `preset`.
+pub fn fly(design: &Design, preset: Preset) -> Flight {
+    let throw = design.throw.expect("shipped designs carry a throw");
+    simulate(&design.boomerang(), &throw, &SimConfig::preset(preset))
+}
+
+/// Asserts `|actual − expected| ≤ tol`, printing both.
+#[track_caller]
+pub fn assert_close(what: &str, actual: f64, expected: f64, tol: f64) {
+    assert!(
+        (actual - expected).abs() <= tol,
+        "{what}: got {actual}, expected {expected} ± {tol}"
+    );
+}
