@@ -6,10 +6,12 @@ use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::DrawResult;
-use super::layout::{Context, LegendItem, draw_legend, legend_height, padded_range, smooth_line};
+use super::layout::{
+    Context, LegendItem, box_pixels, clear_label, clearest, draw_legend, legend_height,
+    padded_range, pixel_points, smooth_line,
+};
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
 /// axis when `right`).
@@ -95,46 +97,74 @@ fn time_range(ctx: &Context<'_>) -> std::ops::Range<f64> {
     0.0..ctx.report.flight.summary.flight_time_s.max(0.1)
 }
 
+/// Angles against time in two panels over one time axis: the direction above (it turns through
+/// a full circle and more), stand-up, elevation and incidence below at their own, finer scale.
 pub(super) fn draw_angles<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     ctx: &Context<'_>,
 ) -> DrawResult<DB> {
+    type Angle = fn(&crate::sim::Sample) -> f64;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
-    let series: [(&str, super::Rgb, fn(&crate::sim::Sample) -> f64); 4] = [
+    let direction: (&str, super::Rgb, Angle) = ("direction", pal.direction, |s| s.direction_deg);
+    let others: [(&str, super::Rgb, Angle); 3] = [
         ("stand-up", pal.stand_up, |s| s.stand_up_deg),
-        ("direction", pal.direction, |s| s.direction_deg),
         ("elevation", pal.elevation, |s| s.elevation_deg),
         ("incidence", pal.incidence, |s| s.incidence_deg),
     ];
-    let items: Vec<_> = series.iter().map(|(l, c, _)| item(l, *c)).collect();
+    let items: Vec<_> = others
+        .iter()
+        .chain([&direction])
+        .map(|(l, c, _)| item(l, *c))
+        .collect();
     let area = with_legend(area, ctx, &items)?;
-    let (lo, hi) = padded_range(
-        series
-            .iter()
-            .flat_map(|(_, _, f)| samples.iter().map(f))
-            .chain([0.0]),
-        0.05,
-        (-10.0, 90.0),
-    );
-    let mut chart = chart_builder(&area, ctx, false).build_cartesian_2d(time_range(ctx), lo..hi)?;
-    style_mesh(&mut chart.configure_mesh(), ctx)
-        .x_label_formatter(&number)
-        .y_label_formatter(&number)
-        .x_desc("time (s)")
-        .y_desc("angle (°)")
-        .draw()?;
+    let (_, h) = area.dim_in_pixel();
+    let (upper, lower) = area.split_vertically((h as f64 * 0.36).round() as u32);
     let t = time_range(ctx);
-    chart.draw_series(LineSeries::new(
-        [(t.start, 0.0), (t.end, 0.0)],
-        ctx.stroke(pal.ink, 1),
-    ))?;
-    for (_, c, f) in series {
-        smooth_line(
-            chart.plotting_area(),
-            samples.iter().map(|s| (s.t_s, f(s))),
-            ctx.stroke(c, ctx.line_w),
-        )?;
+    let panels: [(
+        &DrawingArea<DB, Shift>,
+        &str,
+        Vec<(&str, super::Rgb, Angle)>,
+    ); 2] = [
+        (&upper, "direction (°)", vec![direction]),
+        (&lower, "angle (°)", others.to_vec()),
+    ];
+    for (i, (panel, name, series)) in panels.into_iter().enumerate() {
+        let (lo, hi) = padded_range(
+            series
+                .iter()
+                .flat_map(|(_, _, f)| samples.iter().map(f))
+                .chain([0.0]),
+            0.06,
+            (-10.0, 90.0),
+        );
+        let mut builder = chart_builder(panel, ctx, false);
+        let last = i == 1;
+        if !last {
+            builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
+        }
+        let mut chart = builder.build_cartesian_2d(t.clone(), lo..hi)?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, ctx)
+            .x_label_formatter(&number)
+            .y_label_formatter(&number)
+            .y_labels(if last { 10 } else { 5 })
+            .y_desc(name);
+        if last {
+            mesh.x_desc("time (s)");
+        }
+        mesh.draw()?;
+        chart.draw_series(LineSeries::new(
+            [(t.start, 0.0), (t.end, 0.0)],
+            ctx.stroke(pal.ink, 1),
+        ))?;
+        for (_, c, f) in series {
+            smooth_line(
+                chart.plotting_area(),
+                samples.iter().map(|s| (s.t_s, f(s))),
+                ctx.stroke(c, ctx.line_w),
+            )?;
+        }
     }
     Ok(())
 }
@@ -241,56 +271,56 @@ pub(super) fn draw_side<DB: DrawingBackend>(
     let plot = chart.plotting_area();
     let small = ctx.text(ctx.small_px);
     let r = (ctx.small_px * 0.42).round() as i32;
-    plot.draw(
-        &(EmptyElement::at((t.end, release))
-            + Text::new(
-                format!("released at {release:.2} m"),
-                (-4, -3),
-                small.pos(Pos::new(HPos::Right, VPos::Bottom)),
-            )),
-    )?;
-    let x_mid = 0.5 * (t.start + t.end);
-    let beside = |x: f64| {
-        if x > x_mid {
-            (-(r + 4), HPos::Right)
-        } else {
-            (r + 4, HPos::Left)
-        }
-    };
-    let (dx, hpos) = beside(summary.max_height_t_s);
-    plot.draw(
-        &(EmptyElement::at((summary.max_height_t_s, summary.max_height_m))
-            + Circle::new((0, 0), r, ctx.colour(pal.height).filled())
-            + Text::new(
-                format!(
-                    "greatest height {:.1} m at {:.1} s",
-                    summary.max_height_m, summary.max_height_t_s
-                ),
-                (dx, -r),
-                small.pos(Pos::new(hpos, VPos::Bottom)),
-            )),
-    )?;
-    let (dx, hpos) = beside(summary.range_t_s);
-    plot.draw(
-        &(EmptyElement::at((summary.range_t_s, summary.range_point_m[2]))
-            + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
+    let bounds = plot.get_pixel_range();
+    let mut avoid = pixel_points(plot, samples.iter().map(|s| (s.t_s, s.height_m())), 1);
+    // The release height's label just above its line, where the curve is farthest away.
+    let text = format!("released at {release:.2} m");
+    let (w, h) = plot.estimate_text_size(&text, &small)?;
+    let size = (w as i32, h as i32);
+    let corners: Vec<_> = [0.97, 0.5, 0.25, 0.75, 0.03]
+        .iter()
+        .map(|f| {
+            let (x, y) = plot.map_coordinate(&(t.start + f * (t.end - t.start), release));
+            (x - (f * w as f64) as i32, y - size.1 - 3)
+        })
+        .collect();
+    let corner = clearest(&corners, size, &avoid, &bounds, size.1);
+    avoid.extend(box_pixels(corner, size));
+    plot.use_screen_coord()
+        .draw(&Text::new(text, corner, small.clone()))?;
+
+    let marker = |at: (f64, f64), c: super::Rgb| {
+        EmptyElement::at(at)
+            + Circle::new((0, 0), r, ctx.colour(c).filled())
             + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))
-            + Text::new(
-                format!("range point, {:.1} m out", summary.range_m),
-                (dx, r),
-                small.pos(Pos::new(hpos, VPos::Top)),
-            )),
+    };
+    let peak = (summary.max_height_t_s, summary.max_height_m);
+    let range = (summary.range_t_s, summary.range_point_m[2]);
+    for (at, c) in [(peak, pal.height), (range, pal.range_point)] {
+        plot.draw(&marker(at, c))?;
+        let (x, y) = plot.map_coordinate(&at);
+        avoid.extend(box_pixels((x - r, y - r), (2 * r, 2 * r)));
+    }
+    let peak_text = format!(
+        "greatest height {:.1} m at {:.1} s",
+        summary.max_height_m, summary.max_height_t_s
+    );
+    clear_label(plot, &peak, &peak_text, &small, r + 4, &mut avoid, &bounds)?;
+    let range_text = format!("range point, {:.1} m out", summary.range_m);
+    clear_label(
+        plot,
+        &range,
+        &range_text,
+        &small,
+        r + 4,
+        &mut avoid,
+        &bounds,
     )?;
     if summary.landing_point_m.is_some() {
-        plot.draw(
-            &(EmptyElement::at((summary.flight_time_s, 0.0))
-                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))
-                + Text::new(
-                    "landing".to_string(),
-                    (-(r + 4), -(ctx.small_px * 1.6) as i32),
-                    small.pos(Pos::new(HPos::Right, VPos::Bottom)),
-                )),
-        )?;
+        let at = (summary.flight_time_s, 0.0);
+        let cross = Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1));
+        plot.draw(&(EmptyElement::at(at) + cross))?;
+        clear_label(plot, &at, "landing", &small, r + 4, &mut avoid, &bounds)?;
     }
     Ok(())
 }

@@ -278,11 +278,11 @@ impl Default for FieldMarks {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct View {
     /// Tilt of the view above the ground (degrees): 0 looks along the ground, 90 straight down.
-    /// Default 35°.
+    /// Default 30°.
     pub pitch_deg: f64,
     /// Turn of the view about the vertical (degrees): 0 looks along +X from behind the thrower
     /// (the thrower faces into the wind), positive turns the viewpoint to the thrower's right.
-    /// Default −35°: from behind the thrower's left shoulder.
+    /// Default 30°: from behind the thrower's right shoulder.
     pub yaw_deg: f64,
 }
 
@@ -296,8 +296,8 @@ impl View {
 impl Default for View {
     fn default() -> View {
         View {
-            pitch_deg: 35.0,
-            yaw_deg: -35.0,
+            pitch_deg: 30.0,
+            yaw_deg: 30.0,
         }
     }
 }

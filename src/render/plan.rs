@@ -276,7 +276,11 @@ fn draw_arm_notes<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> D
         plot.draw(
             &(EmptyElement::at(at)
                 + Text::new(
-                    format!("{name} arm"),
+                    if name.contains("arm") {
+                        name.clone()
+                    } else {
+                        format!("{name} arm")
+                    },
                     (0, y0),
                     bold.pos(Pos::new(hpos, vpos)),
                 )

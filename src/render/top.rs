@@ -11,7 +11,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::DrawResult;
 use super::charts::{chart_builder, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
-use super::layout::{Context, draw_time_key, smooth_line, time_coloured_line, time_key_width};
+use super::layout::{
+    Context, clear_label, draw_time_key, pixel_points, smooth_line, time_coloured_line,
+    time_key_width,
+};
 use crate::sim::Sample;
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -91,7 +94,7 @@ fn draw_circles<DB: DrawingBackend>(
         .chain(field.aussie_lines_m.iter().map(|r| (*r, pal.aussie_line)));
     for (radius, colour) in circles {
         for run in circle_runs(radius, ground) {
-            smooth_line(plot, run, ctx.stroke(colour, ctx.line_w))?;
+            smooth_line(plot, run, ctx.stroke(colour, ctx.line_w.min(2)))?;
         }
         let (x, y) = (radius * ray.cos(), radius * ray.sin());
         if ground.contains(x, y) {
@@ -163,32 +166,39 @@ fn draw_marks<DB: DrawingBackend>(
                 small.pos(Pos::new(HPos::Right, VPos::Top)),
             )),
     )?;
-    let (rx_px, _) = plot.map_coordinate(&(rx, ry));
-    let (cx_px, _) = plot.map_coordinate(&(0.5 * (ground.x_min + ground.x_max), 0.0));
-    let (dx, hpos) = if rx_px > cx_px {
-        (-(r + 4), HPos::Right)
-    } else {
-        (r + 4, HPos::Left)
-    };
+    let mut avoid = pixel_points(
+        plot,
+        samples.iter().map(|s| (s.position_m[0], s.position_m[1])),
+        1,
+    );
+    let bounds = plot.get_pixel_range();
     plot.draw(
         &(EmptyElement::at((rx, ry))
             + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
-            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))
-            + Text::new(
-                format!("range {:.1} m", summary.range_m),
-                (dx, 0),
-                small.pos(Pos::new(hpos, VPos::Center)),
-            )),
+            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))),
+    )?;
+    clear_label(
+        plot,
+        &(rx, ry),
+        &format!("range {:.1} m", summary.range_m),
+        &small,
+        r + 4,
+        &mut avoid,
+        &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
         plot.draw(
             &(EmptyElement::at((lx, ly))
-                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))
-                + Text::new(
-                    "landing".to_string(),
-                    (r + 4, 0),
-                    small.pos(Pos::new(HPos::Left, VPos::Center)),
-                )),
+                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))),
+        )?;
+        clear_label(
+            plot,
+            &(lx, ly),
+            "landing",
+            &small,
+            r + 4,
+            &mut avoid,
+            &bounds,
         )?;
     }
 
@@ -212,10 +222,10 @@ fn draw_marks<DB: DrawingBackend>(
             style,
         ))?;
         plot.draw(
-            &(EmptyElement::at((cx, cy))
+            &(EmptyElement::at((cx, cy - 0.5 * head))
                 + Text::new(
                     format!("wind {wind:.1} m/s"),
-                    (0, (ctx.small_px * 0.8) as i32),
+                    (0, 4),
                     text.pos(Pos::new(HPos::Center, VPos::Top)),
                 )),
         )?;

@@ -18,7 +18,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::layout::{
-    Context, draw_time_key, format_tick, smooth_line, time_coloured_line, time_key_width,
+    Context, clear_label, draw_time_key, format_tick, pixel_points, smooth_line,
+    time_coloured_line, time_key_width,
 };
 use super::{DrawResult, View};
 
@@ -91,14 +92,34 @@ pub(super) fn draw<DB: DrawingBackend>(
         .iter()
         .map(|s| s.position_m[2])
         .fold(field.thrower_height_m, f64::max);
-    let z_step = ground_step(2.0 * top_m);
-    let z_top = ((top_m * 1.08) / z_step).ceil() * z_step;
-
     let label_px = ctx.small_px;
     let (mx, my) = (
         (label_px * 3.2).round() as u32,
         (label_px * 2.4).round() as u32,
     );
+    let (gw, gh) = ground.size();
+    let (aw, ah) = chart_area.dim_in_pixel();
+    let avail = (aw.saturating_sub(2 * mx), ah.saturating_sub(2 * my));
+    // The finest height step whose labels stand at least 1.6 lines apart at the fitted scale.
+    let (z_step, z_top, sides_px) = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]
+        .into_iter()
+        .map(|step| {
+            let z_top = ((top_m * 1.08) / step).ceil() * step;
+            (
+                step,
+                z_top,
+                fit_box((gw, z_top, gh), &ctx.options.view, avail),
+            )
+        })
+        .find(|(step, z_top, px)| step * px.1 as f64 / z_top >= 1.6 * label_px)
+        .unwrap_or_else(|| {
+            let z_top = (top_m * 1.08 / 100.0).ceil() * 100.0;
+            (
+                100.0,
+                z_top,
+                fit_box((gw, z_top, gh), &ctx.options.view, avail),
+            )
+        });
     let mut chart = ChartBuilder::on(&chart_area)
         .margin_left(mx)
         .margin_right(mx)
@@ -109,9 +130,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             0.0..z_top,
             -ground.y_max..-ground.y_min,
         )?;
-    let (gw, gh) = ground.size();
-    let avail = chart.plotting_area().dim_in_pixel();
-    chart.set_3d_pixel_range(fit_box((gw, z_top, gh), &ctx.options.view, avail));
+    chart.set_3d_pixel_range(sides_px);
     chart.with_projection(projection(&ctx.options.view));
     let plot = chart.plotting_area();
     let bounds = chart_area.get_pixel_range();
@@ -207,24 +226,37 @@ pub(super) fn draw<DB: DrawingBackend>(
             + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
             + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))),
     )?;
-    label(
+    // Labels go on the side of their point clearest of the path and its shadow.
+    let position = |s: &crate::sim::Sample| p(s.position_m[0], s.position_m[1], s.position_m[2]);
+    let mut avoid = pixel_points(plot, samples.iter().map(position), 1);
+    avoid.extend(pixel_points(
         plot,
-        &bounds,
-        p(rx, ry, rz),
-        &format!("range {:.1} m", summary.range_m),
-        (r + 4, 0),
-        Pos::new(HPos::Left, VPos::Center),
+        samples
+            .iter()
+            .map(|s| p(s.position_m[0], s.position_m[1], 0.0)),
+        1,
+    ));
+    let range_text = format!("range {:.1} m", summary.range_m);
+    clear_label(
+        plot,
+        &p(rx, ry, rz),
+        &range_text,
         &small,
+        r + 4,
+        &mut avoid,
+        &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
-        plot.draw(
-            &(EmptyElement::at(p(lx, ly, 0.0))
-                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))
-                + Text::new(
-                    "landing".to_string(),
-                    (0, r + 3),
-                    small.pos(Pos::new(HPos::Center, VPos::Top)),
-                )),
+        let cross = Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1));
+        plot.draw(&(EmptyElement::at(p(lx, ly, 0.0)) + cross))?;
+        clear_label(
+            plot,
+            &p(lx, ly, 0.0),
+            "landing",
+            &small,
+            r + 4,
+            &mut avoid,
+            &bounds,
         )?;
     }
     draw_wind(plot, ctx, &bounds, &ground, samples)?;
@@ -372,7 +404,7 @@ fn draw_circles<DB: DrawingBackend>(
             smooth_line(
                 plot,
                 run.into_iter().map(|(x, y)| p(x, y, 0.0)),
-                ctx.stroke(colour, ctx.line_w),
+                ctx.stroke(colour, ctx.line_w.min(2)),
             )?;
         }
         // Label the outer accuracy circle and the Aussie lines: the inner ones are too close.
@@ -441,7 +473,7 @@ fn draw_wind<DB: DrawingBackend>(
         plot.map_coordinate(&p(x0, cy, 0.0)),
         plot.map_coordinate(&p(x1, cy, 0.0)),
     );
-    let (off, pos) = outward_label((tail.0 - tip.0, tail.1 - tip.1), ctx.small_px * 0.5);
+    let (off, pos) = outward_label((tail.0 - tip.0, tail.1 - tip.1), ctx.small_px * 0.9);
     label(
         plot,
         bounds,

@@ -1,0 +1,51 @@
+//! Rendering the six figures of the classic2d sample flight, at the default 1200×900 and at the
+//! golden tests' 640×480: pixels only, and pixels plus PNG encoding (what `boomsim render` does
+//! before writing).
+
+use std::hint::black_box;
+
+use boomsim::design::Design;
+use boomsim::render::{Figure, FigureOptions, FlightReport, encode_png, render_rgb};
+use boomsim::sim::{SimConfig, simulate};
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn figures(c: &mut Criterion) {
+    let design = Design::builtin("classic2d").expect("built-in design");
+    let boomerang = design.boomerang();
+    let throw = design.throw.expect("the sample throw");
+    let flight = simulate(&boomerang, &throw, &SimConfig::default());
+    let report = FlightReport {
+        design_name: &design.name,
+        boomerang: &boomerang,
+        throw: &throw,
+        flight: &flight,
+    };
+    let mut group = c.benchmark_group("render");
+    group.sample_size(10);
+    for (w, h) in [(1200, 900), (640, 480)] {
+        let options = FigureOptions {
+            width_px: w,
+            height_px: h,
+            ..FigureOptions::default()
+        };
+        group.bench_function(format!("six figures {w}x{h}, pixels"), |b| {
+            b.iter(|| {
+                for f in Figure::ALL {
+                    black_box(render_rgb(f, black_box(&report), &options).expect("renders"));
+                }
+            })
+        });
+        group.bench_function(format!("six figures {w}x{h}, pixels + PNG"), |b| {
+            b.iter(|| {
+                for f in Figure::ALL {
+                    let img = render_rgb(f, black_box(&report), &options).expect("renders");
+                    black_box(encode_png(&img).expect("encodes"));
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, figures);
+criterion_main!(benches);

@@ -1,0 +1,213 @@
+//! `boomsim render` end to end: the files it writes and the paths it prints, figure selection,
+//! SVG, and refused input — an unknown figure, a size too small to draw in, an `--out` that
+//! cannot be written — each with a clear message, a non-zero exit and no half-written image.
+
+use std::path::Path;
+
+use assert_cmd::Command;
+
+fn boomsim() -> Command {
+    Command::cargo_bin("boomsim").unwrap()
+}
+
+/// Runs `boomsim render ARGS` in `dir`; returns (success, stdout, stderr).
+fn render_in(dir: &Path, args: &[&str]) -> (bool, String, String) {
+    let out = boomsim()
+        .current_dir(dir)
+        .arg("render")
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// The names of the files in `dir`, sorted.
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = match std::fs::read_dir(dir) {
+        Ok(entries) => entries
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    names.sort();
+    names
+}
+
+#[test]
+fn render_writes_all_six_pngs_into_output_and_prints_their_paths() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, stdout, stderr) =
+        render_in(dir.path(), &["--design", "classic2d", "--size", "480x360"]);
+    assert!(ok, "{stderr}");
+    let expected = [
+        "trajectory3d",
+        "angles",
+        "spin-speed",
+        "top",
+        "side",
+        "plan",
+    ]
+    .map(|f| format!("output/classic2d-{f}.png"));
+    assert_eq!(
+        stdout.lines().collect::<Vec<_>>(),
+        expected,
+        "one path per line, in order"
+    );
+    for path in &expected {
+        let img = image::open(dir.path().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"));
+        assert_eq!((img.width(), img.height()), (480, 360), "{path}");
+    }
+    assert_eq!(
+        files_in(&dir.path().join("output")).len(),
+        6,
+        "no temporary files left"
+    );
+}
+
+#[test]
+fn figure_flags_choose_and_order_the_figures_once_each() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figs");
+    let out = out.to_str().unwrap();
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &[
+            "-d", "tri3", "--out", out, "--figure", "plan", "--figure", "top", "--figure", "plan",
+            "--size", "400x300",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.lines().count(), 2, "{stdout}");
+    assert!(
+        stdout.lines().next().unwrap().ends_with("tri3-plan.png"),
+        "{stdout}"
+    );
+    assert_eq!(files_in(Path::new(out)), ["tri3-plan.png", "tri3-top.png"]);
+}
+
+#[test]
+fn svg_is_written_on_request() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &[
+            "--figure", "side", "--format", "svg", "--size", "400x300", "--yaw", "-20", "--pitch",
+            "45",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.trim(), "output/classic2d-side.svg");
+    let text = std::fs::read_to_string(dir.path().join("output/classic2d-side.svg")).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("height (m)"),
+        "{}",
+        &text[..200.min(text.len())]
+    );
+}
+
+#[test]
+fn throw_overrides_reach_the_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, _, stderr) = render_in(
+        dir.path(),
+        &["--figure", "angles", "--layover", "30", "--size", "400x300"],
+    );
+    assert!(ok, "{stderr}");
+    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "angles", "--layover", "100"]);
+    assert!(!ok && stderr.contains("--layover"), "{stderr}");
+}
+
+#[test]
+fn an_unknown_figure_is_refused_with_the_list() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, stdout, stderr) = render_in(dir.path(), &["--figure", "trajectory"]);
+    assert!(!ok && stdout.is_empty());
+    assert!(
+        stderr.contains("trajectory")
+            && stderr.contains("trajectory3d, angles, spin-speed, top, side, plan"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("output").exists(), "nothing written");
+}
+
+#[test]
+fn a_size_too_small_or_malformed_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (size, needle) in [
+        ("100x80", "too small to draw in: at least 320x240"),
+        ("640", "WIDTHxHEIGHT"),
+        ("640xabc", "not a whole number"),
+        ("20000x480", "too large"),
+    ] {
+        let (ok, _, stderr) = render_in(dir.path(), &["--size", size]);
+        assert!(!ok, "{size} accepted");
+        assert!(
+            stderr.contains("--size") && stderr.contains(needle),
+            "{size}: {stderr}"
+        );
+    }
+    let (ok, _, stderr) = render_in(dir.path(), &["--pitch", "120"]);
+    assert!(!ok && stderr.contains("--pitch"), "{stderr}");
+    assert!(!dir.path().join("output").exists(), "nothing written");
+}
+
+#[test]
+fn a_file_in_the_way_of_out_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("figures");
+    std::fs::write(&file, "not a folder").unwrap();
+    let (ok, stdout, stderr) = render_in(dir.path(), &["--out", "figures", "--size", "400x300"]);
+    assert!(!ok && stdout.is_empty());
+    assert!(
+        stderr.contains("cannot write figures into figures: it is a file, not a folder"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "not a folder");
+    // A folder that would have to be made inside a file.
+    let (ok, _, stderr) = render_in(dir.path(), &["--out", "figures/more", "--size", "400x300"]);
+    assert!(
+        !ok && stderr.contains("cannot create the output folder figures/more"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_folder_in_the_way_of_a_figure_leaves_no_partial_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("output");
+    std::fs::create_dir_all(out.join("classic2d-top.png")).unwrap();
+    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "top", "--size", "400x300"]);
+    assert!(!ok && stderr.contains("classic2d-top.png"), "{stderr}");
+    assert_eq!(
+        files_in(&out),
+        ["classic2d-top.png"],
+        "no temporary file left behind"
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn a_folder_without_write_permission_is_refused() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let locked = dir.path().join("locked");
+    std::fs::create_dir(&locked).unwrap();
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o555)).unwrap();
+    // Root writes anyway: then there is nothing to test here.
+    if std::fs::write(locked.join("probe"), b"").is_ok() {
+        eprintln!("skipped: this user can write into a read-only folder (root)");
+        return;
+    }
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &["--out", "locked", "--figure", "plan", "--size", "400x300"],
+    );
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).unwrap();
+    assert!(!ok && stdout.is_empty());
+    assert!(stderr.contains("cannot write in locked"), "{stderr}");
+    assert!(files_in(&locked).is_empty());
+}
