@@ -87,12 +87,15 @@ impl PhaseElement {
         let (c, s) = (phase_rad.cos(), phase_rad.sin());
         let rot = |v: &Vector3<f64>| Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z);
         let r = rot(&el.position);
+        let spin_velocity = Vector3::z().cross(&r);
+        let normal = rot(&el.normal);
+        let aero_centre = rot(&el.aero_centre_position());
         PhaseElement {
-            spin_velocity: Vector3::z().cross(&r),
-            normal: rot(&el.normal),
+            spin_velocity,
+            normal,
             chord_axis: rot(&el.chord_axis),
             span_axis: rot(&el.span_axis),
-            aero_centre: rot(&el.aero_centre_position()),
+            aero_centre,
             area_m2: el.area_m2,
             alpha_s_forward_rad: el.alpha_s_forward_rad,
             alpha_s_backward_rad: el.alpha_s_backward_rad,
@@ -117,7 +120,11 @@ impl PhaseElement {
         }
         let cos_l = u_c / u_p;
         let sin_l = u_s / u_p;
-        let alpha_s = if u_c >= 0.0 { self.alpha_s_forward_rad } else { self.alpha_s_backward_rad };
+        let alpha_s = if u_c >= 0.0 {
+            self.alpha_s_forward_rad
+        } else {
+            self.alpha_s_backward_rad
+        };
         let alpha = (-u_n).atan2(u_p) + alpha_s * cos_l.abs();
         let (cos2, sin2) = (cos_l * cos_l, sin_l * sin_l);
         let q = air_density_kg_m3 * u2 * self.area_m2;
@@ -128,7 +135,15 @@ impl PhaseElement {
         let speed = u2.sqrt();
         let lift_dir = (u2 * self.normal - u_n * u) / (speed * u_p);
         let force = lift * lift_dir - (drag / speed) * u;
-        Some(ElementLoad { cos_approach: cos_l, sin_approach: sin_l, attack_rad: alpha, lift, drag, lift_dir, force })
+        Some(ElementLoad {
+            cos_approach: cos_l,
+            sin_approach: sin_l,
+            attack_rad: alpha,
+            lift,
+            drag,
+            lift_dir,
+            force,
+        })
     }
 }
 
@@ -163,6 +178,7 @@ impl ElementLoad {
 pub struct PhaseTable {
     phases: usize,
     elements: Vec<PhaseElement>,
+    lanes: Lanes,
 }
 
 impl PhaseTable {
@@ -172,10 +188,18 @@ impl PhaseTable {
         let elements = (0..phases)
             .flat_map(|k| {
                 let beta = 2.0 * PI * k as f64 / phases as f64;
-                boomerang.elements.iter().map(move |e| PhaseElement::new(e, beta))
+                boomerang
+                    .elements
+                    .iter()
+                    .map(move |e| PhaseElement::new(e, beta))
             })
-            .collect();
-        PhaseTable { phases, elements }
+            .collect::<Vec<_>>();
+        let lanes = Lanes::new(&elements);
+        PhaseTable {
+            phases,
+            elements,
+            lanes,
+        }
     }
 
     /// N, the number of spin phases.
@@ -185,6 +209,23 @@ impl PhaseTable {
 
     /// The mean force and torque over the phases (flight-frame components).
     pub fn loads(&self, flow: &Flow) -> Loads {
+        let v = flow.velocity - flow.wind;
+        let (force, torque) = self.lanes.sums(&v, flow.spin_rad_s, flow.air_density_kg_m3);
+        let n = self.phases as f64;
+        Loads {
+            force: force / n,
+            torque: torque / n,
+        }
+    }
+
+    /// The phase elements, phase-major (N × elements).
+    pub fn elements(&self) -> &[PhaseElement] {
+        &self.elements
+    }
+
+    /// The same mean loads summed term by term as PHYSICS.md writes them (element force
+    /// `L l̂ − D û`, torque `r_ac × f`): slower, kept to check [`PhaseTable::loads`] against.
+    pub fn loads_by_element(&self, flow: &Flow) -> Loads {
         let relative = flow.velocity - flow.wind;
         let mut force = Vector3::zeros();
         let mut torque = Vector3::zeros();
@@ -196,8 +237,235 @@ impl PhaseTable {
             }
         }
         let n = self.phases as f64;
-        Loads { force: force / n, torque: torque / n }
+        Loads {
+            force: force / n,
+            torque: torque / n,
+        }
     }
+}
+
+/// Elements per block of the hot loop.
+const LANES: usize = 4;
+
+/// Four elements' data, field by field: the layout the compiler vectorizes (one AVX2 register a field).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Block {
+    n: [[f64; LANES]; 3],
+    c: [[f64; LANES]; 3],
+    s: [[f64; LANES]; 3],
+    q: [[f64; LANES]; 3],
+    ac: [[f64; LANES]; 3],
+    ac_x_n: [[f64; LANES]; 3],
+    ac_x_q: [[f64; LANES]; 3],
+    area: [f64; LANES],
+    alpha_fwd: [f64; LANES],
+    alpha_bwd: [f64; LANES],
+    stall: [f64; LANES],
+    drag_c: [f64; LANES],
+    drag_s: [f64; LANES],
+    k: [f64; LANES],
+}
+
+/// The phase table in blocks of four elements, for a hot loop the compiler can vectorize. The
+/// last block is padded with empty elements (zero axes: no flow, no load).
+///
+/// Each element force is written as `a·n̂ + b·u` (PHYSICS.md section 3 rearranged, the same
+/// arithmetic up to rounding): with û = u/U and l̂ = (U² n̂ − u_n u)/(U u_p) (the element axes are
+/// orthonormal, so |n̂ − (n̂·û)û| = u_p/U), `L l̂ − D û = (L U/u_p) n̂ − (L u_n/(U u_p) + D/U) u`.
+/// With u = v + ω q (v the COM velocity relative to the air, q = ẑ × r) the torque is
+/// `r_ac × f = a (r_ac × n̂) + b (r_ac × v) + bω (r_ac × q)`, and `Σ b (r_ac × v) = (Σ b r_ac) × v`,
+/// so the per-element work has no cross product.
+#[derive(Debug, Clone, PartialEq, Default)]
+struct Lanes {
+    blocks: Vec<Block>,
+}
+
+impl Lanes {
+    fn new(elements: &[PhaseElement]) -> Lanes {
+        let blocks = elements
+            .chunks(LANES)
+            .map(|chunk| {
+                let mut b = Block::default();
+                for (j, e) in chunk.iter().enumerate() {
+                    let set = |dst: &mut [[f64; LANES]; 3], v: Vector3<f64>| {
+                        for (d, x) in dst.iter_mut().zip(v.iter()) {
+                            d[j] = *x;
+                        }
+                    };
+                    set(&mut b.n, e.normal);
+                    set(&mut b.c, e.chord_axis);
+                    set(&mut b.s, e.span_axis);
+                    set(&mut b.q, e.spin_velocity);
+                    set(&mut b.ac, e.aero_centre);
+                    set(&mut b.ac_x_n, e.aero_centre.cross(&e.normal));
+                    set(&mut b.ac_x_q, e.aero_centre.cross(&e.spin_velocity));
+                    b.area[j] = e.area_m2;
+                    b.alpha_fwd[j] = e.alpha_s_forward_rad;
+                    b.alpha_bwd[j] = e.alpha_s_backward_rad;
+                    b.stall[j] = e.stall_rad;
+                    b.drag_c[j] = e.drag_chordwise;
+                    b.drag_s[j] = e.drag_spanwise;
+                    b.k[j] = e.spanwise_lift;
+                }
+                b
+            })
+            .collect();
+        Lanes { blocks }
+    }
+
+    /// Σ f and Σ r_ac × f over all elements and phases. Where the processor has AVX2 the same
+    /// code is compiled for it (wider lanes, the same IEEE operations in the same order, no fused
+    /// multiply-add: the same numbers).
+    fn sums(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has just been seen to support AVX2.
+            return unsafe { self.sums_avx2(v, w, rho) };
+        }
+        self.sums_portable(v, w, rho)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sums_avx2(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
+        self.sums_portable(v, w, rho)
+    }
+
+    #[inline(always)]
+    fn sums_portable(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let mut sum_a_n = [[0.0; LANES]; 3];
+        let mut sum_a_acn = [[0.0; LANES]; 3];
+        let mut sum_b = [0.0; LANES];
+        let mut sum_b_q = [[0.0; LANES]; 3];
+        let mut sum_b_ac = [[0.0; LANES]; 3];
+        let mut sum_b_acq = [[0.0; LANES]; 3];
+        for block in &self.blocks {
+            let (a, b) = block.coefficients(v, w, rho);
+            for j in 0..LANES {
+                sum_b[j] += b[j];
+                for d in 0..3 {
+                    sum_a_n[d][j] += a[j] * block.n[d][j];
+                    sum_a_acn[d][j] += a[j] * block.ac_x_n[d][j];
+                    sum_b_q[d][j] += b[j] * block.q[d][j];
+                    sum_b_ac[d][j] += b[j] * block.ac[d][j];
+                    sum_b_acq[d][j] += b[j] * block.ac_x_q[d][j];
+                }
+            }
+        }
+        // Lanes are added in a fixed order: the same inputs give the same numbers.
+        let total = |x: &[[f64; LANES]; 3]| {
+            Vector3::new(x[0].iter().sum(), x[1].iter().sum(), x[2].iter().sum())
+        };
+        let sum_b: f64 = sum_b.iter().sum();
+        let force = total(&sum_a_n) + sum_b * v + w * total(&sum_b_q);
+        let torque = total(&sum_a_acn) + total(&sum_b_ac).cross(v) + w * total(&sum_b_acq);
+        (force, torque)
+    }
+}
+
+impl Block {
+    /// The coefficients a, b of the block's elements, branch-free so that it vectorizes.
+    #[inline(always)]
+    fn coefficients(&self, v: &Vector3<f64>, w: f64, rho: f64) -> ([f64; LANES], [f64; LANES]) {
+        let mut a_out = [0.0; LANES];
+        let mut b_out = [0.0; LANES];
+        for j in 0..LANES {
+            let ux = v.x + w * self.q[0][j];
+            let uy = v.y + w * self.q[1][j];
+            let uz = v.z + w * self.q[2][j];
+            let dot = |e: &[[f64; LANES]; 3]| ux * e[0][j] + uy * e[1][j] + uz * e[2][j];
+            let u_n = dot(&self.n);
+            let u_c = dot(&self.c);
+            let u_s = dot(&self.s);
+            let u2 = ux * ux + uy * uy + uz * uz;
+            let up2 = u_c * u_c + u_s * u_s;
+            // No flow, no load: substitute harmless values and zero the result.
+            let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
+            let u2 = if flowing { u2 } else { 1.0 };
+            let up2 = if flowing { up2 } else { 1.0 };
+            let u_p = up2.sqrt();
+            let speed = u2.sqrt();
+            // One division for both 1/u_p and 1/U.
+            let inv = 1.0 / (u_p * speed);
+            let (inv_up, inv_speed) = (speed * inv, u_p * inv);
+            let alpha_s = if u_c >= 0.0 {
+                self.alpha_fwd[j]
+            } else {
+                self.alpha_bwd[j]
+            };
+            // α_m = atan2(−u_n, u_p), u_p > 0.
+            let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
+            let inv_up2 = inv_up * inv_up;
+            let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
+            let q = rho * u2 * self.area[j];
+            let lift = PI * q * saw_branchless(alpha, self.stall[j]) * (cos2 + self.k[j] * sin2);
+            let drag = q * (self.drag_c[j] * cos2 + self.drag_s[j] * sin2);
+            let a = lift * speed * inv_up;
+            let b = -(lift * u_n * inv_up + drag) * inv_speed;
+            a_out[j] = if flowing { a } else { 0.0 };
+            b_out[j] = if flowing { b } else { 0.0 };
+        }
+        (a_out, b_out)
+    }
+}
+
+/// [`saw`] without branches: `sign(a)·min(|a|, max(2s − |a|, 0))`, the same values.
+#[inline(always)]
+fn saw_branchless(a: f64, s: f64) -> f64 {
+    let m = a.abs();
+    let t = 2.0 * s - m;
+    let t = if t > 0.0 { t } else { 0.0 };
+    let v = if m < t { m } else { t };
+    if a < 0.0 { -v } else { v }
+}
+
+/// Coefficients of atan(z)/z as a polynomial in z² on |z| ≤ tan(π/8): a near-minimax fit at
+/// Chebyshev nodes made for this crate, error below 1e-16.
+const ATAN_POLY: [f64; 11] = [
+    0.9999999999999999,
+    -0.33333333333325643,
+    0.19999999998350315,
+    -0.14285714146049389,
+    0.11111104904439731,
+    -0.09090745416029132,
+    0.07689582164045268,
+    -0.06637126692214745,
+    0.05672608149469574,
+    -0.04303922769818982,
+    0.02061024855919267,
+];
+
+/// atan2(y, x) for x > 0, without branches (so the hot loop vectorizes) and with a single
+/// division, within 2 ulp of the platform's: with m = min(|y|, x) and M = max(|y|, x), the angle
+/// of m/M ≤ 1 is folded by atan(t) = π/4 + atan((t−1)/(t+1)) when t > tan(π/8), and by
+/// atan(|y|/x) = π/2 − atan(x/|y|) when |y| > x.
+#[inline(always)]
+pub fn atan2_right_half(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+    let ay = y.abs();
+    let inverted = ay > x;
+    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
+    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
+    let z = if shifted {
+        (m - big) / (m + big)
+    } else {
+        m / big
+    };
+    let w = z * z;
+    let c = &ATAN_POLY;
+    let p = c[9] + w * c[10];
+    let p = c[8] + w * p;
+    let p = c[7] + w * p;
+    let p = c[6] + w * p;
+    let p = c[5] + w * p;
+    let p = c[4] + w * p;
+    let p = c[3] + w * p;
+    let p = c[2] + w * p;
+    let p = c[1] + w * p;
+    let p = c[0] + w * p;
+    let r = z * p + if shifted { FRAC_PI_4 } else { 0.0 };
+    let r = if inverted { FRAC_PI_2 - r } else { r };
+    if y < 0.0 { -r } else { r }
 }
 
 #[cfg(test)]
@@ -215,5 +483,84 @@ mod tests {
         assert_eq!(saw(0.4, s), 0.0);
         assert_eq!(saw(0.5, s), 0.0);
         assert_eq!(saw(-0.9, s), 0.0);
+    }
+
+    #[test]
+    fn every_code_path_gives_the_same_bits() {
+        let design = crate::design::Design::builtin("classic2d").unwrap();
+        let table = PhaseTable::new(&design.boomerang(), 32);
+        for k in 0..50 {
+            let t = k as f64 * 0.37;
+            let v = Vector3::new(-12.0 * t.cos(), 3.0 * t.sin(), -2.0 + 0.1 * k as f64);
+            let fast = table.lanes.sums(&v, 100.0 + k as f64, 1.2);
+            let portable = table.lanes.sums_portable(&v, 100.0 + k as f64, 1.2);
+            assert_eq!(fast, portable);
+        }
+    }
+
+    #[test]
+    fn regrouped_sums_equal_the_element_by_element_sums() {
+        // The hot loop regroups PHYSICS.md's sums; the term-by-term form must agree to rounding.
+        let design = crate::design::Design::builtin("classic2d").unwrap();
+        let table = PhaseTable::new(&design.boomerang(), 12);
+        for k in 0..50 {
+            let t = k as f64 * 0.61;
+            let flow = Flow {
+                velocity: Vector3::new(
+                    -(5.0 + k as f64) * t.cos(),
+                    0.0,
+                    -(5.0 + k as f64) * t.sin(),
+                ),
+                wind: Vector3::new(1.5 * t.sin(), -1.0, 0.3),
+                spin_rad_s: 30.0 + 5.0 * k as f64,
+                air_density_kg_m3: 1.2,
+            };
+            let (a, b) = (table.loads(&flow), table.loads_by_element(&flow));
+            let scale = b.force.norm() + 1e-9;
+            assert!(
+                (a.force - b.force).norm() <= 1e-12 * scale,
+                "{:?} vs {:?}",
+                a.force,
+                b.force
+            );
+            let tscale = b.torque.norm() + 1e-12;
+            assert!(
+                (a.torque - b.torque).norm() <= 1e-12 * tscale.max(scale * 0.2),
+                "{:?} vs {:?}",
+                a.torque,
+                b.torque
+            );
+        }
+    }
+
+    #[test]
+    fn branchless_saw_is_the_saw() {
+        for i in -200..=200 {
+            let a = i as f64 * 0.0037;
+            assert_eq!(saw_branchless(a, 0.2), saw(a, 0.2), "a = {a}");
+        }
+    }
+
+    #[test]
+    fn atan2_matches_the_platform_to_two_ulp() {
+        let mut y = 1e-8;
+        while y < 1e8 {
+            for (y, x) in [
+                (y, 1.0),
+                (-y, 1.0),
+                (y * 1.37, 3.1),
+                (-2.0, y * 0.91),
+                (y, y * 1.01),
+            ] {
+                let (ours, std) = (atan2_right_half(y, x), y.atan2(x));
+                assert!(
+                    (ours - std).abs() <= 4.5e-16 * std.abs(),
+                    "atan2({y}, {x}): {ours} vs {std}"
+                );
+            }
+            y *= 1.09;
+        }
+        assert_eq!(atan2_right_half(0.0, 2.0), 0.0);
+        assert_eq!(atan2_right_half(3.0, 3.0), std::f64::consts::FRAC_PI_4);
     }
 }

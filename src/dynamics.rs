@@ -68,7 +68,11 @@ impl FlightFrame {
                 .unwrap_or_else(|| any_perpendicular(&z));
             fallback.normalize()
         };
-        FlightFrame { x, y: z.cross(&x), z }
+        FlightFrame {
+            x,
+            y: z.cross(&x),
+            z,
+        }
     }
 
     /// A field-frame vector's components in this frame.
@@ -83,7 +87,11 @@ impl FlightFrame {
 }
 
 fn any_perpendicular(z: &Vector3<f64>) -> Vector3<f64> {
-    let helper = if z.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let helper = if z.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     helper - helper.dot(z) * z
 }
 
@@ -93,7 +101,9 @@ pub fn incidence_rad(state: &State) -> f64 {
     if vc == 0.0 {
         return 0.0;
     }
-    (-state.velocity.dot(&state.spin_axis) / vc).clamp(-1.0, 1.0).asin()
+    (-state.velocity.dot(&state.spin_axis) / vc)
+        .clamp(-1.0, 1.0)
+        .asin()
 }
 
 /// The angles reported for charts (PHYSICS.md section 7), in radians, direction not yet unwrapped.
@@ -148,7 +158,8 @@ pub struct Derivative {
 /// Hess's equations of motion in vector form (PHYSICS.md section 4): `loads` are the aerodynamic
 /// force and torque in flight-frame components; gravity is added here.
 pub fn derivative(state: &State, frame: &FlightFrame, loads: &Loads, body: &Body) -> Derivative {
-    let force = frame.to_field(&loads.force) + Vector3::new(0.0, 0.0, -body.mass_kg * body.gravity_m_s2);
+    let force =
+        frame.to_field(&loads.force) + Vector3::new(0.0, 0.0, -body.mass_kg * body.gravity_m_s2);
     let t = loads.torque;
     Derivative {
         position: state.velocity,

@@ -29,7 +29,8 @@ pub fn load_design(name_or_path: &str) -> Result<Design> {
 
 /// Reads a throw file.
 pub fn load_throw(path: &str) -> Result<Throw> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read throw file {path}"))?;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read throw file {path}"))?;
     Ok(Throw::from_toml(path, &text)?)
 }
 
@@ -47,7 +48,8 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
         .prefix(".boomsim-")
         .tempfile_in(dir)
         .with_context(|| format!("cannot write in {}", dir.display()))?;
-    tmp.write_all(bytes).with_context(|| format!("cannot write {}", path.display()))?;
+    tmp.write_all(bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
     tmp.persist(path)
         .map_err(|e| e.error)
         .with_context(|| format!("cannot write {}", path.display()))?;
@@ -64,9 +66,10 @@ pub fn write_new_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
         .prefix(".boomsim-")
         .tempfile_in(dir)
         .with_context(|| format!("cannot write in {}", dir.display()))?;
-    tmp.write_all(bytes).with_context(|| format!("cannot write {}", path.display()))?;
-    tmp.persist_noclobber(path).map_err(|e| e.error).with_context(|| {
-        format!("cannot write {} (it may exist already)", path.display())
-    })?;
+    tmp.write_all(bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    tmp.persist_noclobber(path)
+        .map_err(|e| e.error)
+        .with_context(|| format!("cannot write {} (it may exist already)", path.display()))?;
     Ok(())
 }

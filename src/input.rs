@@ -25,19 +25,37 @@ pub struct Limits {
 impl Limits {
     /// `min ≤ v ≤ max`.
     pub const fn closed(min: f64, max: f64) -> Self {
-        Limits { min, max, min_open: false, max_open: false }
+        Limits {
+            min,
+            max,
+            min_open: false,
+            max_open: false,
+        }
     }
 
     /// `min < v ≤ max`.
     pub const fn above(min: f64, max: f64) -> Self {
-        Limits { min, max, min_open: true, max_open: false }
+        Limits {
+            min,
+            max,
+            min_open: true,
+            max_open: false,
+        }
     }
 
     /// Whether `v` is finite and inside the interval.
     pub fn contains(&self, v: f64) -> bool {
         v.is_finite()
-            && (if self.min_open { v > self.min } else { v >= self.min })
-            && (if self.max_open { v < self.max } else { v <= self.max })
+            && (if self.min_open {
+                v > self.min
+            } else {
+                v >= self.min
+            })
+            && (if self.max_open {
+                v < self.max
+            } else {
+                v <= self.max
+            })
     }
 
     /// Checks `v`, naming `field` (and its unit) in the error.
@@ -55,10 +73,26 @@ impl Limits {
 
     /// The range in words, e.g. `greater than 0 and at most 30 cm`.
     pub fn describe(&self, unit: &str) -> String {
-        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        let lo = if self.min_open { "greater than" } else { "at least" };
-        let hi = if self.max_open { "less than" } else { "at most" };
-        format!("{lo} {} and {hi} {}{unit}", fmt_num(self.min), fmt_num(self.max))
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
+        let lo = if self.min_open {
+            "greater than"
+        } else {
+            "at least"
+        };
+        let hi = if self.max_open {
+            "less than"
+        } else {
+            "at most"
+        };
+        format!(
+            "{lo} {} and {hi} {}{unit}",
+            fmt_num(self.min),
+            fmt_num(self.max)
+        )
     }
 }
 
@@ -279,8 +313,16 @@ mod tests {
     #[test]
     fn locates_nested_fields() {
         let text = "name = \"x\"\n[[arm]]\nname = \"a\"\nelements = [\n  { x_cm = 1.0 },\n  { x_cm = 2.0, chord_cm = -1 },\n]\n";
-        let src = Source { name: "t.toml", text };
-        let path = FieldPath::default().key("arm").index(0).key("elements").index(1).key("chord_cm");
+        let src = Source {
+            name: "t.toml",
+            text,
+        };
+        let path = FieldPath::default()
+            .key("arm")
+            .index(0)
+            .key("elements")
+            .index(1)
+            .key("chord_cm");
         assert_eq!(path.to_string(), "arm[0].elements[1].chord_cm");
         let loc = src.locate(&path).unwrap();
         assert_eq!(loc.line, 6);

@@ -10,6 +10,7 @@
 //! specified in `PHYSICS.md` (see the README).
 
 pub mod aero;
+pub mod cli;
 pub mod design;
 pub mod dynamics;
 pub mod files;
@@ -17,4 +18,3 @@ pub mod input;
 pub mod sim;
 pub mod theme;
 pub mod units;
-pub mod cli;

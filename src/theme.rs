@@ -49,7 +49,10 @@ pub struct ThemeColour {
 }
 
 const fn c(r: u8, g: u8, b: u8, ansi: Ansi16) -> ThemeColour {
-    ThemeColour { rgb: (r, g, b), ansi }
+    ThemeColour {
+        rgb: (r, g, b),
+        ansi,
+    }
 }
 
 /// The flight path (when not coloured by time).
@@ -90,8 +93,18 @@ pub const ELEMENT: ThemeColour = c(205, 170, 125, Ansi16::Yellow);
 /// Colour of a path point at `s` ∈ [0, 1] of the flight time: blue at release through green and
 /// yellow to red at the end (a perceptually ordered ramp, readable in grey).
 pub fn time_ramp(s: f64) -> (u8, u8, u8) {
-    const STOPS: [(u8, u8, u8); 5] = [(48, 18, 140), (33, 102, 172), (40, 170, 120), (220, 200, 40), (210, 50, 30)];
-    let s = if s.is_finite() { s.clamp(0.0, 1.0) } else { 0.0 };
+    const STOPS: [(u8, u8, u8); 5] = [
+        (48, 18, 140),
+        (33, 102, 172),
+        (40, 170, 120),
+        (220, 200, 40),
+        (210, 50, 30),
+    ];
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let x = s * (STOPS.len() - 1) as f64;
     let i = (x.floor() as usize).min(STOPS.len() - 2);
     let f = x - i as f64;

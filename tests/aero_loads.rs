@@ -40,7 +40,10 @@ fn element(position: Vector3<f64>) -> BodyElement {
 }
 
 fn assert_vec(what: &str, got: Vector3<f64>, want: Vector3<f64>, tol: f64) {
-    assert!((got - want).norm() <= tol, "{what}: got {got:?}, expected {want:?} ± {tol}");
+    assert!(
+        (got - want).norm() <= tol,
+        "{what}: got {got:?}, expected {want:?} ± {tol}"
+    );
 }
 
 #[test]
@@ -54,11 +57,22 @@ fn leading_edge_first_at_five_degrees() {
     let alpha = a + 2f64.to_radians();
     assert_close("Λ", load.approach_rad(), 0.0, 1e-12);
     assert_close("α", load.attack_rad, alpha, 1e-12);
-    assert_close("L", load.lift, PI * RHO * u_mag * u_mag * AREA * alpha, 1e-12);
+    assert_close(
+        "L",
+        load.lift,
+        PI * RHO * u_mag * u_mag * AREA * alpha,
+        1e-12,
+    );
     assert_close("D", load.drag, RHO * u_mag * u_mag * AREA * 0.05, 1e-12);
     // Lift perpendicular to the motion on the n̂ side: (−sin a, 0, cos a); drag along −û.
-    assert_vec("l̂", load.lift_dir, Vector3::new(-a.sin(), 0.0, a.cos()), 1e-12);
-    let want = load.lift * Vector3::new(-a.sin(), 0.0, a.cos()) + load.drag * Vector3::new(a.cos(), 0.0, a.sin());
+    assert_vec(
+        "l̂",
+        load.lift_dir,
+        Vector3::new(-a.sin(), 0.0, a.cos()),
+        1e-12,
+    );
+    let want = load.lift * Vector3::new(-a.sin(), 0.0, a.cos())
+        + load.drag * Vector3::new(a.cos(), 0.0, a.sin());
     assert_vec("f", load.force, want, 1e-12);
 }
 
@@ -69,7 +83,12 @@ fn trailing_edge_first_uses_the_backward_section_angle() {
     let load = el.load(&Vector3::new(10.0, 0.0, 0.0), RHO).unwrap();
     assert_close("|Λ|", load.approach_rad().abs(), PI, 1e-12);
     assert_close("α", load.attack_rad, 1f64.to_radians(), 1e-12);
-    assert_close("L", load.lift, PI * RHO * 100.0 * AREA * 1f64.to_radians(), 1e-12);
+    assert_close(
+        "L",
+        load.lift,
+        PI * RHO * 100.0 * AREA * 1f64.to_radians(),
+        1e-12,
+    );
     assert_vec("l̂", load.lift_dir, Vector3::z(), 1e-12);
 }
 
@@ -78,10 +97,17 @@ fn spanwise_flow_gives_k_times_the_lift_and_spanwise_drag() {
     // Moving along the span and sinking at 4°: Λ = 90°, no α_s, lift × K, drag DF_s.
     let (u_mag, a) = (10.0, 4f64.to_radians());
     let el = PhaseElement::new(&element(Vector3::zeros()), 0.0);
-    let load = el.load(&(u_mag * Vector3::new(0.0, a.cos(), -a.sin())), RHO).unwrap();
+    let load = el
+        .load(&(u_mag * Vector3::new(0.0, a.cos(), -a.sin())), RHO)
+        .unwrap();
     assert_close("Λ", load.approach_rad(), PI / 2.0, 1e-12);
     assert_close("α", load.attack_rad, a, 1e-12);
-    assert_close("L", load.lift, PI * RHO * u_mag * u_mag * AREA * a * 0.4, 1e-12);
+    assert_close(
+        "L",
+        load.lift,
+        PI * RHO * u_mag * u_mag * AREA * a * 0.4,
+        1e-12,
+    );
     assert_close("D", load.drag, RHO * u_mag * u_mag * AREA * 0.08, 1e-12);
 }
 
@@ -90,11 +116,18 @@ fn stalled_element_has_only_drag() {
     // α = 30°, beyond twice the 12° stall angle: no lift at all.
     let el = PhaseElement::new(&element(Vector3::zeros()), 0.0);
     let a = 30f64.to_radians();
-    let load = el.load(&(5.0 * Vector3::new(-a.cos(), 0.0, -a.sin())), RHO).unwrap();
+    let load = el
+        .load(&(5.0 * Vector3::new(-a.cos(), 0.0, -a.sin())), RHO)
+        .unwrap();
     assert_eq!(load.lift, 0.0);
     assert!(load.drag > 0.0);
     // Past the stall, lift falls on the sawtooth: at α = 18° it is as at 6°.
-    assert_close("saw", saw(18f64.to_radians(), 12f64.to_radians()), 6f64.to_radians(), 1e-15);
+    assert_close(
+        "saw",
+        saw(18f64.to_radians(), 12f64.to_radians()),
+        6f64.to_radians(),
+        1e-15,
+    );
 }
 
 #[test]
@@ -114,13 +147,20 @@ fn dihedral_and_twist_tilt_the_element_axes() {
         alpha_s_forward_deg = 2\nalpha_s_backward_deg = 1\nstall_deg = 12\ndrag_chordwise = 0.05\n\
         drag_spanwise = 0.05\ndihedral_deg = 10\ntwist_deg = 20\n[[arm]]\nname = \"a\"\n\
         elements = [{ x_cm = 0, y_cm = 0, span_dir_deg = 0 }]\n";
-    let b = boomsim::design::Design::from_toml("t", text).unwrap().boomerang();
+    let b = boomsim::design::Design::from_toml("t", text)
+        .unwrap()
+        .boomerang();
     let e = &b.elements[0];
     let (d, t) = (10f64.to_radians(), 20f64.to_radians());
     let n1 = Vector3::new(-d.sin(), 0.0, d.cos());
     assert_vec("ŝ", e.span_axis, Vector3::new(d.cos(), 0.0, d.sin()), 1e-12);
     assert_vec("n̂", e.normal, t.cos() * n1 - t.sin() * Vector3::y(), 1e-12);
-    assert_vec("ĉ", e.chord_axis, t.cos() * Vector3::y() + t.sin() * n1, 1e-12);
+    assert_vec(
+        "ĉ",
+        e.chord_axis,
+        t.cos() * Vector3::y() + t.sin() * n1,
+        1e-12,
+    );
     // Twist raises the leading edge: ĉ gains a +z component.
     assert!(e.chord_axis.z > 0.0);
 }
@@ -178,7 +218,12 @@ fn spinning_disc_lifts_more_on_the_advancing_side() {
     other.chord_axis = Vector3::x();
     b.elements.push(other);
     let table = PhaseTable::new(&b, 1);
-    let flow = Flow { velocity: Vector3::new(-15.0, 0.0, 0.0), wind: Vector3::zeros(), spin_rad_s: 100.0, air_density_kg_m3: RHO };
+    let flow = Flow {
+        velocity: Vector3::new(-15.0, 0.0, 0.0),
+        wind: Vector3::zeros(),
+        spin_rad_s: 100.0,
+        air_density_kg_m3: RHO,
+    };
     let t = table.loads(&flow).torque;
     assert!(t.x > 0.0, "T_x = {}", t.x);
 }
@@ -191,13 +236,24 @@ fn phase_average_is_invariant_under_rotating_the_plan_by_one_phase_step() {
     let step = 2.0 * PI / n as f64;
     let base = one_element_boomerang(r);
     let mut rotated = base.clone();
-    let rot = |v: Vector3<f64>| Vector3::new(step.cos() * v.x - step.sin() * v.y, step.sin() * v.x + step.cos() * v.y, v.z);
+    let rot = |v: Vector3<f64>| {
+        Vector3::new(
+            step.cos() * v.x - step.sin() * v.y,
+            step.sin() * v.x + step.cos() * v.y,
+            v.z,
+        )
+    };
     let e = &mut rotated.elements[0];
     e.position = rot(e.position);
     e.span_axis = rot(e.span_axis);
     e.chord_axis = rot(e.chord_axis);
     e.normal = rot(e.normal);
-    let flow = Flow { velocity: Vector3::new(-12.0, 0.0, -0.5), wind: Vector3::new(1.0, 0.2, 0.0), spin_rad_s: 120.0, air_density_kg_m3: RHO };
+    let flow = Flow {
+        velocity: Vector3::new(-12.0, 0.0, -0.5),
+        wind: Vector3::new(1.0, 0.2, 0.0),
+        spin_rad_s: 120.0,
+        air_density_kg_m3: RHO,
+    };
     let a = PhaseTable::new(&base, n).loads(&flow);
     let b = PhaseTable::new(&rotated, n).loads(&flow);
     assert_vec("F", a.force, b.force, 1e-12);

@@ -33,7 +33,9 @@ elements = [
 "#;
 
 fn design_error(text: &str) -> String {
-    Design::from_toml("bad.toml", text).expect_err("must be refused").to_string()
+    Design::from_toml("bad.toml", text)
+        .expect_err("must be refused")
+        .to_string()
 }
 
 #[test]
@@ -45,7 +47,10 @@ fn the_reference_file_is_good() {
 
 #[test]
 fn negative_chord_names_file_line_field_value_and_range() {
-    let text = GOOD.replace("  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0 },", "  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0, chord_cm = -4 },");
+    let text = GOOD.replace(
+        "  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0 },",
+        "  { x_cm = 8.0, y_cm = 0.0, span_dir_deg = 0, chord_cm = -4 },",
+    );
     let msg = design_error(&text);
     assert_eq!(
         msg,
@@ -56,14 +61,20 @@ fn negative_chord_names_file_line_field_value_and_range() {
 #[test]
 fn a_bad_default_points_at_the_defaults_table() {
     let msg = design_error(&GOOD.replace("stall_deg = 12.0", "stall_deg = 0"));
-    assert!(msg.starts_with("bad.toml:8:13: `defaults.stall_deg` = 0 is out of range"), "{msg}");
+    assert!(
+        msg.starts_with("bad.toml:8:13: `defaults.stall_deg` = 0 is out of range"),
+        "{msg}"
+    );
     assert!(msg.contains("greater than 0 and at most 45 °"), "{msg}");
 }
 
 #[test]
 fn zero_elements_and_no_arms_are_refused() {
     let msg = design_error(&GOOD.replace("  { x_cm = 0.0, y_cm = 5.0, span_dir_deg = 90 },\n", ""));
-    assert!(msg.contains("`arm[1].elements`") && msg.contains("arm `dingle` has no elements"), "{msg}");
+    assert!(
+        msg.contains("`arm[1].elements`") && msg.contains("arm `dingle` has no elements"),
+        "{msg}"
+    );
     let no_arms = &GOOD[..GOOD.find("[[arm]]").unwrap()];
     let msg = design_error(no_arms);
     assert!(msg.contains("the design has no arms"), "{msg}");
@@ -72,15 +83,24 @@ fn zero_elements_and_no_arms_are_refused() {
 #[test]
 fn unknown_fields_are_refused_with_the_expected_names() {
     let msg = design_error(&GOOD.replace("stall_deg = 12.0", "stall_deg = 12.0\nstal_angle = 3"));
-    assert!(msg.starts_with("bad.toml: TOML parse error at line 9"), "{msg}");
-    assert!(msg.contains("unknown field `stal_angle`") && msg.contains("stall_deg"), "{msg}");
+    assert!(
+        msg.starts_with("bad.toml: TOML parse error at line 9"),
+        "{msg}"
+    );
+    assert!(
+        msg.contains("unknown field `stal_angle`") && msg.contains("stall_deg"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn missing_properties_say_where_they_may_be_set() {
     let msg = design_error(&GOOD.replace("drag_spanwise = 0.05\n", ""));
     assert!(msg.contains("`arm[0].elements[0].drag_spanwise`"), "{msg}");
-    assert!(msg.contains("set it in [defaults], in the arm, or in the element"), "{msg}");
+    assert!(
+        msg.contains("set it in [defaults], in the arm, or in the element"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -97,7 +117,10 @@ fn a_wrong_type_reports_the_line() {
 
 #[test]
 fn mass_from_density_or_refused() {
-    let text = GOOD.replace("mass_g = 4.0", "density_g_cm3 = 0.7\nthickness_mm = 5\nfill = 0.9");
+    let text = GOOD.replace(
+        "mass_g = 4.0",
+        "density_g_cm3 = 0.7\nthickness_mm = 5\nfill = 0.9",
+    );
     let d = Design::from_toml("ply.toml", &text).unwrap();
     // 0.7 g/cm³ × 3 cm × 4 cm × 0.5 cm × 0.9
     assert!((d.elements[0].mass_kg * 1e3 - 3.78).abs() < 1e-12);
@@ -105,7 +128,8 @@ fn mass_from_density_or_refused() {
     assert!(msg.contains("no mass"), "{msg}");
 }
 
-const THROW: &str = "spin_hz = 21\nspeed_m_s = 15\nwind_angle_deg = 89\nlayover_deg = 40\naim_deg = 10\n";
+const THROW: &str =
+    "spin_hz = 21\nspeed_m_s = 15\nwind_angle_deg = 89\nlayover_deg = 40\naim_deg = 10\n";
 
 fn throw_error(text: &str) -> InputError {
     Throw::from_toml("throw.toml", text).expect_err("must be refused")
@@ -114,9 +138,15 @@ fn throw_error(text: &str) -> InputError {
 #[test]
 fn throw_file_defaults_and_ranges() {
     let t = Throw::from_toml("throw.toml", THROW).unwrap();
-    assert_eq!((t.stand_up_deg, t.height_m, t.wind_m_s, t.incidence_deg), (50.0, 1.8, 0.0, 0.0));
+    assert_eq!(
+        (t.stand_up_deg, t.height_m, t.wind_m_s, t.incidence_deg),
+        (50.0, 1.8, 0.0, 0.0)
+    );
     let msg = throw_error(&THROW.replace("spin_hz = 21", "spin_hz = 0")).to_string();
-    assert_eq!(msg, "throw.toml:1:11: `spin_hz` = 0 is out of range: allowed greater than 1 and at most 100 Hz");
+    assert_eq!(
+        msg,
+        "throw.toml:1:11: `spin_hz` = 0 is out of range: allowed greater than 1 and at most 100 Hz"
+    );
     let msg = throw_error(&format!("{THROW}stand_up_deg = 50\n")).to_string();
     assert!(msg.contains("not both"), "{msg}");
     let msg = throw_error(&THROW.replace("aim_deg = 10\n", "")).to_string();
@@ -150,7 +180,12 @@ fn tuning_changes_only_the_tuned_arm() {
     use boomsim::design::{ArmTuning, Tuning};
     let d = common::design("classic2d");
     let mut tuning = Tuning::none(d.arms.len());
-    tuning.arms[1] = ArmTuning { twist_deg: 1.0, dihedral_deg: 0.0, added_mass_g: 2.0, tape_drag: 0.02 };
+    tuning.arms[1] = ArmTuning {
+        twist_deg: 1.0,
+        dihedral_deg: 0.0,
+        added_mass_g: 2.0,
+        tape_drag: 0.02,
+    };
     let t = d.tuned(&tuning);
     let tip = d.tip_element(1).unwrap();
     for (i, (a, b)) in t.elements.iter().zip(&d.elements).enumerate() {

@@ -27,7 +27,12 @@ fn sample_throw_initial_state_reads_back_as_the_throw() {
     assert_close("direction", a.direction_rad.to_degrees(), -89.0, 1e-9);
     assert_close("incidence", a.incidence_rad.to_degrees(), 0.0, 1e-9);
     assert_close("speed", s.speed_m_s(), 15.0, 1e-12);
-    assert_close("spin", s.spin_rad_s, 2.0 * std::f64::consts::PI * 21.0, 1e-12);
+    assert_close(
+        "spin",
+        s.spin_rad_s,
+        2.0 * std::f64::consts::PI * 21.0,
+        1e-12,
+    );
     assert_eq!(s.position, Vector3::new(0.0, 0.0, 1.8));
     // A right-handed throw leans its lift side to the thrower's left (+Y) and travels right.
     assert!(s.spin_axis.y > 0.0 && s.velocity.y < 0.0);
@@ -90,10 +95,38 @@ fn torque_directions_follow_hess() {
     let state = sample_throw().initial_state();
     let frame = FlightFrame::new(&state, None);
     // No gravity, so that only the torque moves the frame.
-    let body = Body { mass_kg: 0.048, i3_kg_m2: 5.5e-4, gravity_m_s2: 0.0 };
-    let dx = derivative(&state, &frame, &Loads { force: Vector3::zeros(), torque: Vector3::x() * 1e-3 }, &body);
-    let dy = derivative(&state, &frame, &Loads { force: Vector3::zeros(), torque: Vector3::y() * 1e-3 }, &body);
-    let dz = derivative(&state, &frame, &Loads { force: Vector3::zeros(), torque: Vector3::z() * 1e-3 }, &body);
+    let body = Body {
+        mass_kg: 0.048,
+        i3_kg_m2: 5.5e-4,
+        gravity_m_s2: 0.0,
+    };
+    let dx = derivative(
+        &state,
+        &frame,
+        &Loads {
+            force: Vector3::zeros(),
+            torque: Vector3::x() * 1e-3,
+        },
+        &body,
+    );
+    let dy = derivative(
+        &state,
+        &frame,
+        &Loads {
+            force: Vector3::zeros(),
+            torque: Vector3::y() * 1e-3,
+        },
+        &body,
+    );
+    let dz = derivative(
+        &state,
+        &frame,
+        &Loads {
+            force: Vector3::zeros(),
+            torque: Vector3::z() * 1e-3,
+        },
+        &body,
+    );
     let rate = 1e-3 / (body.i3_kg_m2 * state.spin_rad_s);
     assert_close("ẑ' along x̂", dx.spin_axis.dot(&frame.x), rate, 1e-12);
     assert_close("ẑ' along ŷ", dy.spin_axis.dot(&frame.y), rate, 1e-12);
@@ -111,17 +144,30 @@ fn without_air_the_path_is_euler_s_parabola_and_the_spin_is_constant() {
     // Z_n = h + V0z·nΔt − g Δt² n(n−1)/2 exactly (to rounding).
     let d = design("classic2d");
     let throw = sample_throw();
-    let config = SimConfig { air_density_kg_m3: 0.0, ..SimConfig::preset(Preset::Coarse) };
+    let config = SimConfig {
+        air_density_kg_m3: 0.0,
+        ..SimConfig::preset(Preset::Coarse)
+    };
     let flight = simulate(&d.boomerang(), &throw, &config);
     let v0 = throw.initial_state().velocity;
     let (dt, g) = (config.dt_s, config.gravity_m_s2);
     assert_eq!(flight.stop, StopReason::Landed);
-    for (n, s) in flight.samples.iter().enumerate().take(flight.samples.len() - 1) {
+    for (n, s) in flight
+        .samples
+        .iter()
+        .enumerate()
+        .take(flight.samples.len() - 1)
+    {
         let t = n as f64 * dt;
         let nf = n as f64;
         assert_close("X", s.position_m[0], v0.x * t, 1e-9);
         assert_close("Y", s.position_m[1], v0.y * t, 1e-9);
-        assert_close("Z", s.position_m[2], 1.8 + v0.z * t - g * dt * dt * nf * (nf - 1.0) / 2.0, 1e-9);
+        assert_close(
+            "Z",
+            s.position_m[2],
+            1.8 + v0.z * t - g * dt * dt * nf * (nf - 1.0) / 2.0,
+            1e-9,
+        );
         assert_eq!(s.spin_hz, 21.0, "spin at step {n}");
     }
     // Landing interpolated to Z = 0, between the last two steps.
@@ -133,12 +179,22 @@ fn without_air_the_path_is_euler_s_parabola_and_the_spin_is_constant() {
 
 #[test]
 fn without_air_or_gravity_it_flies_straight_until_the_time_limit() {
-    let config = SimConfig { air_density_kg_m3: 0.0, gravity_m_s2: 0.0, t_max_s: 2.0, ..SimConfig::preset(Preset::Coarse) };
+    let config = SimConfig {
+        air_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        t_max_s: 2.0,
+        ..SimConfig::preset(Preset::Coarse)
+    };
     let flight = simulate(&design("tri3").boomerang(), &sample_throw(), &config);
     assert_eq!(flight.stop, StopReason::TimeLimit);
     assert_eq!(flight.samples.len(), 201);
     assert_close("flight time", flight.summary.flight_time_s, 2.0, 1e-12);
-    assert_close("range", flight.summary.range_m, 15.0 * (10f64).to_radians().cos() * 2.0, 1e-9);
+    assert_close(
+        "range",
+        flight.summary.range_m,
+        15.0 * (10f64).to_radians().cos() * 2.0,
+        1e-9,
+    );
 }
 
 /// A design made of every element of `d` twice, one on top of the other.
@@ -155,7 +211,10 @@ fn a_superposed_doubled_design_flies_the_same_path() {
     let d = design("classic2d");
     let twice = superposed_twice(&d);
     for integrator in [Integrator::Euler, Integrator::Rk4] {
-        let config = SimConfig { integrator, ..SimConfig::preset(Preset::Coarse) };
+        let config = SimConfig {
+            integrator,
+            ..SimConfig::preset(Preset::Coarse)
+        };
         let a = simulate(&d.boomerang(), &sample_throw(), &config);
         let b = simulate(&twice.boomerang(), &sample_throw(), &config);
         assert_eq!(a.samples.len(), b.samples.len(), "{integrator:?}");
@@ -181,7 +240,9 @@ fn hex6_flies_tri3_s_path_when_the_phases_are_a_multiple_of_six() {
     let n = a.samples.len().min(b.samples.len());
     assert!(n > 300);
     for (x, y) in a.samples[..n - 1].iter().zip(&b.samples[..n - 1]) {
-        let d = ((x.position_m[0] - y.position_m[0]).powi(2) + (x.position_m[1] - y.position_m[1]).powi(2)).sqrt();
+        let d = ((x.position_m[0] - y.position_m[0]).powi(2)
+            + (x.position_m[1] - y.position_m[1]).powi(2))
+        .sqrt();
         assert!(d < 0.05, "at t = {} the paths are {d} m apart", x.t_s);
     }
 }
@@ -195,18 +256,46 @@ fn sample_flight_returns_as_physics_md_describes() {
     let s = f.summary;
     assert_eq!(s.stop, StopReason::Landed);
     assert!((15.0..=25.0).contains(&s.range_m), "range {}", s.range_m);
-    assert!((3.0..=9.0).contains(&s.max_height_m), "height {}", s.max_height_m);
-    assert!((5.0..=10.0).contains(&s.flight_time_s), "time {}", s.flight_time_s);
+    assert!(
+        (3.0..=9.0).contains(&s.max_height_m),
+        "height {}",
+        s.max_height_m
+    );
+    assert!(
+        (5.0..=10.0).contains(&s.flight_time_s),
+        "time {}",
+        s.flight_time_s
+    );
     let landing = s.landing_distance_m.unwrap();
     assert!(landing <= 10.0, "lands {landing} m away");
     let turned = f.samples.last().unwrap().direction_deg - f.samples[0].direction_deg;
     assert!(turned > 180.0, "turned left through {turned}°");
-    assert!(s.min_stand_up_deg < 20.0, "least stand-up {}", s.min_stand_up_deg);
-    assert!((0.5..=0.85).contains(&s.spin_left_fraction), "spin left {}", s.spin_left_fraction);
+    assert!(
+        s.min_stand_up_deg < 20.0,
+        "least stand-up {}",
+        s.min_stand_up_deg
+    );
+    assert!(
+        (0.5..=0.85).contains(&s.spin_left_fraction),
+        "spin left {}",
+        s.spin_left_fraction
+    );
     let last = f.samples.last().unwrap();
-    assert!(last.incidence_deg > 45.0, "hovering down: incidence {}", last.incidence_deg);
-    assert!(s.catch.is_some_and(|c| c.distance_m < 8.0), "catch {:?}", s.catch);
-    assert!(s.tip_speed_ratio > 1.0 && s.tip_speed_ratio < 2.0, "ωR/Vc {}", s.tip_speed_ratio);
+    assert!(
+        last.incidence_deg > 45.0,
+        "hovering down: incidence {}",
+        last.incidence_deg
+    );
+    assert!(
+        s.catch.is_some_and(|c| c.distance_m < 8.0),
+        "catch {:?}",
+        s.catch
+    );
+    assert!(
+        s.tip_speed_ratio > 1.0 && s.tip_speed_ratio < 2.0,
+        "ωR/Vc {}",
+        s.tip_speed_ratio
+    );
 }
 
 #[test]
@@ -215,10 +304,21 @@ fn fine_and_coarse_agree_for_the_first_four_seconds() {
     let coarse = fly(&d, Preset::Coarse);
     let fine = fly(&d, Preset::Fine);
     for c in coarse.samples.iter().filter(|s| s.t_s <= 4.0) {
-        let f = fine.samples.iter().min_by(|a, b| (a.t_s - c.t_s).abs().total_cmp(&(b.t_s - c.t_s).abs())).unwrap();
+        let f = fine
+            .samples
+            .iter()
+            .min_by(|a, b| (a.t_s - c.t_s).abs().total_cmp(&(b.t_s - c.t_s).abs()))
+            .unwrap();
         assert!((f.t_s - c.t_s).abs() < 1e-9);
-        let gap = (0..3).map(|k| (f.position_m[k] - c.position_m[k]).powi(2)).sum::<f64>().sqrt();
-        assert!(gap < 0.5, "at t = {} coarse and fine are {gap} m apart", c.t_s);
+        let gap = (0..3)
+            .map(|k| (f.position_m[k] - c.position_m[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            gap < 0.5,
+            "at t = {} coarse and fine are {gap} m apart",
+            c.t_s
+        );
         assert_close("stand-up", f.stand_up_deg, c.stand_up_deg, 2.0);
     }
 }
@@ -227,10 +327,18 @@ fn fine_and_coarse_agree_for_the_first_four_seconds() {
 fn rk4_agrees_with_fine_euler() {
     let d = design("classic2d");
     let fine = fly(&d, Preset::Fine);
-    let config = SimConfig { integrator: Integrator::Rk4, ..SimConfig::preset(Preset::Fine) };
+    let config = SimConfig {
+        integrator: Integrator::Rk4,
+        ..SimConfig::preset(Preset::Fine)
+    };
     let rk4 = simulate(&d.boomerang(), &sample_throw(), &config);
     assert_close("range", rk4.summary.range_m, fine.summary.range_m, 0.5);
-    assert_close("flight time", rk4.summary.flight_time_s, fine.summary.flight_time_s, 0.5);
+    assert_close(
+        "flight time",
+        rk4.summary.flight_time_s,
+        fine.summary.flight_time_s,
+        0.5,
+    );
 }
 
 #[test]
@@ -244,14 +352,32 @@ fn spin_too_low_and_non_finite_flights_stop_with_their_reason() {
     let d = design("classic2d");
     // Absurdly dense air overflows the loads: the flight stops as non-finite, keeping only the
     // finite samples before it.
-    let config = SimConfig { air_density_kg_m3: 1e300, ..SimConfig::preset(Preset::Coarse) };
+    let config = SimConfig {
+        air_density_kg_m3: 1e300,
+        ..SimConfig::preset(Preset::Coarse)
+    };
     let f = simulate(&d.boomerang(), &sample_throw(), &config);
     assert_eq!(f.stop, StopReason::NonFinite);
-    assert!(f.samples.iter().all(|s| s.position_m.iter().all(|v| v.is_finite())));
+    assert!(
+        f.samples
+            .iter()
+            .all(|s| s.position_m.iter().all(|v| v.is_finite()))
+    );
     assert!(!f.samples.is_empty());
     // A throw at 1.05 Hz: drag brakes the spin below the 1 Hz where the gyroscopic model stops.
     let mut slow = sample_throw();
     slow.spin_hz = 1.05;
-    let g = simulate(&d.boomerang(), &slow, &SimConfig { gravity_m_s2: 0.0, ..SimConfig::preset(Preset::Coarse) });
-    assert!(matches!(g.stop, StopReason::SpinTooLow | StopReason::TooSlow), "{:?}", g.stop);
+    let g = simulate(
+        &d.boomerang(),
+        &slow,
+        &SimConfig {
+            gravity_m_s2: 0.0,
+            ..SimConfig::preset(Preset::Coarse)
+        },
+    );
+    assert!(
+        matches!(g.stop, StopReason::SpinTooLow | StopReason::TooSlow),
+        "{:?}",
+        g.stop
+    );
 }

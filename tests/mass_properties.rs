@@ -14,7 +14,9 @@ fn plates(elements: &[(f64, f64, f64)], span_cm: f64, chord_cm: f64, mass_g: f64
          drag_chordwise = 0.05\ndrag_spanwise = 0.05\n[[arm]]\nname = \"a\"\nelements = [\n"
     );
     for (x, y, d) in elements {
-        text.push_str(&format!("  {{ x_cm = {x}, y_cm = {y}, span_dir_deg = {d} }},\n"));
+        text.push_str(&format!(
+            "  {{ x_cm = {x}, y_cm = {y}, span_dir_deg = {d} }},\n"
+        ));
     }
     text.push_str("]\n");
     Design::from_toml("test.toml", &text).unwrap()
@@ -46,8 +48,18 @@ fn plate_spanning_y_is_rotated_by_a_quarter_turn() {
     // rotation that puts it on x_b), and the element's span then lies along x_b.
     let d = plates(&[(0.0, 0.0, 90.0)], 3.0, 2.0, 4.0);
     let b = d.boomerang();
-    assert_close("|angle|", b.mass.principal_angle_rad.abs(), std::f64::consts::FRAC_PI_2, 1e-12);
-    assert_close("span along x_b", b.elements[0].span_dir_plan.x.abs(), 1.0, 1e-12);
+    assert_close(
+        "|angle|",
+        b.mass.principal_angle_rad.abs(),
+        std::f64::consts::FRAC_PI_2,
+        1e-12,
+    );
+    assert_close(
+        "span along x_b",
+        b.elements[0].span_dir_plan.x.abs(),
+        1.0,
+        1e-12,
+    );
     assert!(b.mass.i1_kg_m2 < b.mass.i2_kg_m2);
 }
 
@@ -56,13 +68,28 @@ fn two_point_like_plates_follow_the_parallel_axis_theorem() {
     // Two 5 g plates 20 cm apart along a line at 30°: COM midway, I about the line's normal is
     // 2·m·10² plus the plates' own; the principal x_b lies along the line, rotated by 30°.
     let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
-    let d = plates(&[(10.0 * c, 10.0 * s, 30.0), (-10.0 * c, -10.0 * s, 210.0)], 1.0, 1.0, 5.0);
+    let d = plates(
+        &[(10.0 * c, 10.0 * s, 30.0), (-10.0 * c, -10.0 * s, 210.0)],
+        1.0,
+        1.0,
+        5.0,
+    );
     let m = d.boomerang().mass;
     let own = 5.0 * 1.0 / 12.0;
     assert_close("COM", m.com_m[0].hypot(m.com_m[1]), 0.0, 1e-15);
     assert_close("I1 (g cm2)", m.i1_kg_m2 / G_CM2, 2.0 * own, 1e-9);
-    assert_close("I2 (g cm2)", m.i2_kg_m2 / G_CM2, 2.0 * (5.0 * 100.0 + own), 1e-9);
-    assert_close("angle (deg)", m.principal_angle_rad.to_degrees(), 30.0, 1e-9);
+    assert_close(
+        "I2 (g cm2)",
+        m.i2_kg_m2 / G_CM2,
+        2.0 * (5.0 * 100.0 + own),
+        1e-9,
+    );
+    assert_close(
+        "angle (deg)",
+        m.principal_angle_rad.to_degrees(),
+        30.0,
+        1e-9,
+    );
     let b = d.boomerang();
     assert_close("element on x_b", b.elements[0].position.y, 0.0, 1e-15);
     assert_close("|x|", b.elements[0].position.x.abs(), 0.1, 1e-15);
@@ -92,7 +119,10 @@ fn check_targets(name: &str, targets: [f64; 5]) {
         m.radius_m * 100.0,
     ];
     for ((label, g), t) in ["M", "I3", "A_tot", "Rg", "R"].iter().zip(got).zip(targets) {
-        assert!((g - t).abs() <= 0.02 * t, "{name} {label}: got {g:.3}, target {t} ± 2%");
+        assert!(
+            (g - t).abs() <= 0.02 * t,
+            "{name} {label}: got {g:.3}, target {t} ± 2%"
+        );
     }
 }
 
@@ -114,7 +144,12 @@ fn hex6_is_tri3_doubled() {
     let hex = design("hex6").boomerang().mass;
     assert_close("M", hex.mass_kg, 2.0 * tri.mass_kg, 1e-9);
     assert_close("area", hex.area_m2, 2.0 * tri.area_m2, 1e-12);
-    assert!((hex.i3_kg_m2 - 2.0 * tri.i3_kg_m2).abs() <= 1e-3 * tri.i3_kg_m2, "I3 {} vs 2×{}", hex.i3_kg_m2, tri.i3_kg_m2);
+    assert!(
+        (hex.i3_kg_m2 - 2.0 * tri.i3_kg_m2).abs() <= 1e-3 * tri.i3_kg_m2,
+        "I3 {} vs 2×{}",
+        hex.i3_kg_m2,
+        tri.i3_kg_m2
+    );
 }
 
 #[test]

@@ -6,9 +6,9 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde::Serialize;
 
-use crate::files::load_design;
 use crate::design::{Boomerang, Design, builtin};
-use crate::units::{kg_m2_to_g_cm2, kg_to_g, m2_to_cm2, m_to_cm, rad_to_deg};
+use crate::files::load_design;
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
 /// Design subcommands.
 #[derive(Debug, Clone, Subcommand)]
@@ -47,7 +47,10 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             let d = load_design(design)?;
             let b = d.boomerang();
             if *json {
-                println!("{}", serde_json::to_string_pretty(&DesignJson::new(&d, &b))?);
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&DesignJson::new(&d, &b))?
+                );
             } else {
                 print!("{}", show_text(&d, &b));
             }
@@ -150,9 +153,21 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{}: {}", d.name, d.description);
     let _ = writeln!(out, "  M      {:8.2} g", kg_to_g(m.mass_kg));
-    let _ = writeln!(out, "  I1     {:8.1} g·cm²  (about x_b)", kg_m2_to_g_cm2(m.i1_kg_m2));
-    let _ = writeln!(out, "  I2     {:8.1} g·cm²  (about y_b)", kg_m2_to_g_cm2(m.i2_kg_m2));
-    let _ = writeln!(out, "  I3     {:8.1} g·cm²  (about the spin axis)", kg_m2_to_g_cm2(m.i3_kg_m2));
+    let _ = writeln!(
+        out,
+        "  I1     {:8.1} g·cm²  (about x_b)",
+        kg_m2_to_g_cm2(m.i1_kg_m2)
+    );
+    let _ = writeln!(
+        out,
+        "  I2     {:8.1} g·cm²  (about y_b)",
+        kg_m2_to_g_cm2(m.i2_kg_m2)
+    );
+    let _ = writeln!(
+        out,
+        "  I3     {:8.1} g·cm²  (about the spin axis)",
+        kg_m2_to_g_cm2(m.i3_kg_m2)
+    );
     let _ = writeln!(out, "  A_tot  {:8.1} cm²", m2_to_cm2(m.area_m2));
     let _ = writeln!(out, "  Rg     {:8.2} cm", m_to_cm(m.radius_of_gyration_m));
     let _ = writeln!(out, "  R      {:8.2} cm", m_to_cm(m.radius_m));
@@ -163,7 +178,10 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
         m_to_cm(m.com_m[1]),
         rad_to_deg(m.principal_angle_rad)
     );
-    let _ = writeln!(out, "\n  elements in the body frame (COM at the origin, principal axes):");
+    let _ = writeln!(
+        out,
+        "\n  elements in the body frame (COM at the origin, principal axes):"
+    );
     let _ = writeln!(
         out,
         "  {:>3} {:8} {:>7} {:>7} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5}",

@@ -20,6 +20,8 @@ pub struct Cli {
     command: Option<Command>,
 }
 
+// Parsed once per run: the size of the variants does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Simulate a flight and print its summary (text), or write it with its time series (json, csv).

@@ -44,7 +44,12 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Layover (degrees from vertical); or give --stand-up.
-    #[arg(long, value_name = "DEG", conflicts_with = "stand_up", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        conflicts_with = "stand_up",
+        allow_negative_numbers = true
+    )]
     pub layover: Option<f64>,
     /// Stand-up angle (degrees from horizontal), 90 − layover.
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
@@ -171,10 +176,34 @@ impl ScenarioArgs {
             config.refresh = count("refresh", v, SimConfig::REFRESH)?;
         }
         let reals = [
-            ("dt", self.dt, SimConfig::DT_S, "s", &mut config.dt_s as &mut f64),
-            ("gravity", self.gravity, SimConfig::GRAVITY_M_S2, "m/s²", &mut config.gravity_m_s2),
-            ("air-density", self.air_density, SimConfig::AIR_DENSITY_KG_M3, "kg/m³", &mut config.air_density_kg_m3),
-            ("t-max", self.t_max, SimConfig::T_MAX_S, "s", &mut config.t_max_s),
+            (
+                "dt",
+                self.dt,
+                SimConfig::DT_S,
+                "s",
+                &mut config.dt_s as &mut f64,
+            ),
+            (
+                "gravity",
+                self.gravity,
+                SimConfig::GRAVITY_M_S2,
+                "m/s²",
+                &mut config.gravity_m_s2,
+            ),
+            (
+                "air-density",
+                self.air_density,
+                SimConfig::AIR_DENSITY_KG_M3,
+                "kg/m³",
+                &mut config.air_density_kg_m3,
+            ),
+            (
+                "t-max",
+                self.t_max,
+                SimConfig::T_MAX_S,
+                "s",
+                &mut config.t_max_s,
+            ),
         ];
         for (flag, value, limits, unit, slot) in reals {
             if let Some(v) = value {
@@ -184,6 +213,11 @@ impl ScenarioArgs {
                 *slot = v;
             }
         }
-        Ok(Scenario { design_source: self.design.clone(), design, throw, config })
+        Ok(Scenario {
+            design_source: self.design.clone(),
+            design,
+            throw,
+            config,
+        })
     }
 }

@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::{Flight, SimConfig, Throw, simulate};
-use crate::units::{kg_m2_to_g_cm2, kg_to_g, m2_to_cm2, m_to_cm};
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -59,7 +59,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
 }
 
 fn describe_config(c: &SimConfig) -> String {
-    let preset = c.preset_name().map_or("custom".to_string(), |p| p.name().to_string());
+    let preset = c
+        .preset_name()
+        .map_or("custom".to_string(), |p| p.name().to_string());
     format!(
         "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s",
         c.dt_s, c.phases, c.refresh, c.integrator, c.gravity_m_s2, c.air_density_kg_m3, c.t_max_s
@@ -84,12 +86,29 @@ fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
     let _ = writeln!(out, "model    {}", describe_config(&s.config));
     let _ = writeln!(out);
-    let _ = writeln!(out, "range            {:6.1} m at {:.1} s", sum.range_m, sum.range_t_s);
-    let _ = writeln!(out, "greatest height  {:6.1} m at {:.1} s", sum.max_height_m, sum.max_height_t_s);
-    let _ = writeln!(out, "flight time      {:6.2} s ({})", sum.flight_time_s, sum.stop.describe());
+    let _ = writeln!(
+        out,
+        "range            {:6.1} m at {:.1} s",
+        sum.range_m, sum.range_t_s
+    );
+    let _ = writeln!(
+        out,
+        "greatest height  {:6.1} m at {:.1} s",
+        sum.max_height_m, sum.max_height_t_s
+    );
+    let _ = writeln!(
+        out,
+        "flight time      {:6.2} s ({})",
+        sum.flight_time_s,
+        sum.stop.describe()
+    );
     match (sum.landing_point_m, sum.landing_distance_m) {
         (Some(p), Some(d)) => {
-            let _ = writeln!(out, "landing          {d:6.1} m from the thrower, at X {:.1} m, Y {:.1} m", p[0], p[1]);
+            let _ = writeln!(
+                out,
+                "landing          {d:6.1} m from the thrower, at X {:.1} m, Y {:.1} m",
+                p[0], p[1]
+            );
         }
         _ => {
             let last = f.samples.last().expect("a flight has samples");
@@ -103,10 +122,17 @@ fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     }
     match sum.catch {
         Some(c) => {
-            let _ = writeln!(out, "catch            {:6.1} m from the thrower at {:.1} s, {:.1} m up", c.distance_m, c.t_s, c.position_m[2]);
+            let _ = writeln!(
+                out,
+                "catch            {:6.1} m from the thrower at {:.1} s, {:.1} m up",
+                c.distance_m, c.t_s, c.position_m[2]
+            );
         }
         None => {
-            let _ = writeln!(out, "catch            none (never between 0.5 and 2.5 m up after the range point)");
+            let _ = writeln!(
+                out,
+                "catch            none (never between 0.5 and 2.5 m up after the range point)"
+            );
         }
     }
     let _ = writeln!(
@@ -116,7 +142,11 @@ fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
         100.0 * sum.spin_left_fraction
     );
     let _ = writeln!(out, "speed left       {:6.1} m/s", sum.final_speed_m_s);
-    let _ = writeln!(out, "least stand-up   {:6.1}° at {:.1} s", sum.min_stand_up_deg, sum.min_stand_up_t_s);
+    let _ = writeln!(
+        out,
+        "least stand-up   {:6.1}° at {:.1} s",
+        sum.min_stand_up_deg, sum.min_stand_up_t_s
+    );
     out
 }
 

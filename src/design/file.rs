@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::design::{Arm, Design, FoilElement};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::sim::throw::ThrowSpec;
-use crate::units::{cm2_to_m2, cm_to_m, deg_to_rad, g_to_kg};
+use crate::units::{cm_to_m, cm2_to_m2, deg_to_rad, g_to_kg};
 
 /// Defines the element property list once and the three places it may be written.
 macro_rules! element_props {
@@ -186,7 +186,11 @@ struct Cascade<'a> {
 
 impl Cascade<'_> {
     /// The effective value of a property and the path where it was written.
-    fn get(&self, field: &str, pick: impl Fn(&ElementProps) -> Option<f64>) -> Option<(f64, FieldPath)> {
+    fn get(
+        &self,
+        field: &str,
+        pick: impl Fn(&ElementProps) -> Option<f64>,
+    ) -> Option<(f64, FieldPath)> {
         if let Some(v) = pick(&self.element.1) {
             return Some((v, self.element.0.key(field)));
         }
@@ -229,7 +233,10 @@ impl DesignSpec {
             if arms.iter().any(|a: &Arm| a.name == arm.name) {
                 return Err(source.invalid(
                     &arm_path.key("name"),
-                    format!("two arms are named `{}`: arm names must be unique", arm.name),
+                    format!(
+                        "two arms are named `{}`: arm names must be unique",
+                        arm.name
+                    ),
                 ));
             }
             if arm.elements.is_empty() {
@@ -238,7 +245,9 @@ impl DesignSpec {
                     format!("arm `{}` has no elements", arm.name),
                 ));
             }
-            arms.push(Arm { name: arm.name.clone() });
+            arms.push(Arm {
+                name: arm.name.clone(),
+            });
             for (ei, el) in arm.elements.iter().enumerate() {
                 let el_path = arm_path.key("elements").index(ei);
                 let cascade = Cascade {
@@ -267,18 +276,26 @@ fn resolve_element(
     c: &Cascade<'_>,
 ) -> Result<FoilElement, InputError> {
     let check = |path: FieldPath, name: &str, unit: &str, lim: Limits, v: f64| {
-        lim.check(name, unit, v).map_err(|e| source.out_of_range(&path, e))
+        lim.check(name, unit, v)
+            .map_err(|e| source.out_of_range(&path, e))
     };
-    let required = |name: &str, unit: &str, lim: Limits, pick: fn(&ElementProps) -> Option<f64>| {
-        match c.get(name, pick) {
+    let required =
+        |name: &str, unit: &str, lim: Limits, pick: fn(&ElementProps) -> Option<f64>| match c
+            .get(name, pick)
+        {
             Some((v, p)) => check(p, name, unit, lim, v),
             None => Err(source.invalid(
                 &path.key(name),
-                format!("no value for `{name}`: set it in [defaults], in the arm, or in the element"),
+                format!(
+                    "no value for `{name}`: set it in [defaults], in the arm, or in the element"
+                ),
             )),
-        }
-    };
-    let optional = |name: &str, unit: &str, lim: Limits, default: f64, pick: fn(&ElementProps) -> Option<f64>| {
+        };
+    let optional = |name: &str,
+                    unit: &str,
+                    lim: Limits,
+                    default: f64,
+                    pick: fn(&ElementProps) -> Option<f64>| {
         match c.get(name, pick) {
             Some((v, p)) => check(p, name, unit, lim, v),
             None => Ok(default),
@@ -287,10 +304,18 @@ fn resolve_element(
     use limits::*;
     let x_cm = check(path.key("x_cm"), "x_cm", "cm", POSITION_CM, el.x_cm)?;
     let y_cm = check(path.key("y_cm"), "y_cm", "cm", POSITION_CM, el.y_cm)?;
-    let dir_deg = check(path.key("span_dir_deg"), "span_dir_deg", "°", SPAN_DIR_DEG, el.span_dir_deg)?;
+    let dir_deg = check(
+        path.key("span_dir_deg"),
+        "span_dir_deg",
+        "°",
+        SPAN_DIR_DEG,
+        el.span_dir_deg,
+    )?;
     let span_cm = required("span_cm", "cm", SPAN_CM, |p| p.span_cm)?;
     let chord_cm = required("chord_cm", "cm", CHORD_CM, |p| p.chord_cm)?;
-    let area_cm2 = optional("area_cm2", "cm²", AREA_CM2, span_cm * chord_cm, |p| p.area_cm2)?;
+    let area_cm2 = optional("area_cm2", "cm²", AREA_CM2, span_cm * chord_cm, |p| {
+        p.area_cm2
+    })?;
     let mass_g = match c.get("mass_g", |p| p.mass_g) {
         Some((v, p)) => check(p, "mass_g", "g", MASS_G, v)?,
         None => {
@@ -300,16 +325,30 @@ fn resolve_element(
                     "no mass: give `mass_g`, or `density_g_cm3` and `thickness_mm` (and `fill`)",
                 )
             };
-            let density = c.get("density_g_cm3", |p| p.density_g_cm3).ok_or_else(missing)?;
-            let thickness = c.get("thickness_mm", |p| p.thickness_mm).ok_or_else(missing)?;
-            let density = check(density.1, "density_g_cm3", "g/cm³", DENSITY_G_CM3, density.0)?;
+            let density = c
+                .get("density_g_cm3", |p| p.density_g_cm3)
+                .ok_or_else(missing)?;
+            let thickness = c
+                .get("thickness_mm", |p| p.thickness_mm)
+                .ok_or_else(missing)?;
+            let density = check(
+                density.1,
+                "density_g_cm3",
+                "g/cm³",
+                DENSITY_G_CM3,
+                density.0,
+            )?;
             let thickness = check(thickness.1, "thickness_mm", "mm", THICKNESS_MM, thickness.0)?;
             let fill = optional("fill", "", FILL, 1.0, |p| p.fill)?;
             density * span_cm * chord_cm * (thickness / 10.0) * fill
         }
     };
-    let alpha_fwd = required("alpha_s_forward_deg", "°", ALPHA_S_DEG, |p| p.alpha_s_forward_deg)?;
-    let alpha_bwd = required("alpha_s_backward_deg", "°", ALPHA_S_DEG, |p| p.alpha_s_backward_deg)?;
+    let alpha_fwd = required("alpha_s_forward_deg", "°", ALPHA_S_DEG, |p| {
+        p.alpha_s_forward_deg
+    })?;
+    let alpha_bwd = required("alpha_s_backward_deg", "°", ALPHA_S_DEG, |p| {
+        p.alpha_s_backward_deg
+    })?;
     let stall = required("stall_deg", "°", STALL_DEG, |p| p.stall_deg)?;
     let drag_c = required("drag_chordwise", "", DRAG, |p| p.drag_chordwise)?;
     let drag_s = required("drag_spanwise", "", DRAG, |p| p.drag_spanwise)?;
@@ -343,7 +382,9 @@ impl ElementProps {
     /// in each of them, so a written file states a shared value once.
     fn factor_common(props: &mut [ElementProps]) -> ElementProps {
         let mut defaults = ElementProps::default();
-        let Some(mut first) = props.first().cloned() else { return defaults };
+        let Some(mut first) = props.first().cloned() else {
+            return defaults;
+        };
         for (j, slot) in defaults.values_mut().into_iter().enumerate() {
             let v = *first.values_mut()[j];
             if v.is_some() && props.iter_mut().all(|p| *p.values_mut()[j] == v) {
@@ -359,7 +400,7 @@ impl Design {
     /// The design as a file: every element written out in file units, values shared by all
     /// elements moved to `[defaults]`. Reading it back gives this design again (to rounding).
     pub fn to_spec(&self) -> DesignSpec {
-        use crate::units::{kg_to_g, m2_to_cm2, m_to_cm, rad_to_deg};
+        use crate::units::{kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
         let mut props: Vec<ElementProps> = self
             .elements
             .iter()
@@ -384,7 +425,10 @@ impl Design {
         let mut arms: Vec<ArmSpec> = self
             .arms
             .iter()
-            .map(|a| ArmSpec { name: a.name.clone(), ..ArmSpec::default() })
+            .map(|a| ArmSpec {
+                name: a.name.clone(),
+                ..ArmSpec::default()
+            })
             .collect();
         for (e, p) in self.elements.iter().zip(&props) {
             let mut spec = ElementSpec {
@@ -400,7 +444,10 @@ impl Design {
             name: self.name.clone(),
             description: self.description.clone(),
             defaults,
-            throw: self.throw.as_ref().map(crate::sim::throw::ThrowSpec::from_throw),
+            throw: self
+                .throw
+                .as_ref()
+                .map(crate::sim::throw::ThrowSpec::from_throw),
             arms,
         }
     }

@@ -50,7 +50,9 @@ pub struct Tuning {
 impl Tuning {
     /// No adjustments for a design with `arms` arms.
     pub fn none(arms: usize) -> Tuning {
-        Tuning { arms: vec![ArmTuning::default(); arms] }
+        Tuning {
+            arms: vec![ArmTuning::default(); arms],
+        }
     }
 
     /// Whether this changes nothing.
@@ -80,7 +82,12 @@ impl Design {
                 continue;
             }
             let tip = self.tip_element(arm);
-            for (i, e) in out.elements.iter_mut().enumerate().filter(|(_, e)| e.arm == arm) {
+            for (i, e) in out
+                .elements
+                .iter_mut()
+                .enumerate()
+                .filter(|(_, e)| e.arm == arm)
+            {
                 e.twist_rad += deg_to_rad(t.twist_deg);
                 e.dihedral_rad += deg_to_rad(t.dihedral_deg);
                 e.drag_chordwise += t.tape_drag;

@@ -198,7 +198,12 @@ impl Sample {
         self.position_m[2]
     }
 
-    fn new(t_s: f64, state: &State, frame: &FlightFrame, previous_direction_deg: Option<f64>) -> Sample {
+    fn new(
+        t_s: f64,
+        state: &State,
+        frame: &FlightFrame,
+        previous_direction_deg: Option<f64>,
+    ) -> Sample {
         let a = Angles::new(state, frame);
         let raw = rad_to_deg(a.direction_rad);
         let direction_deg = match previous_direction_deg {
@@ -299,7 +304,12 @@ pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Fli
         }
         let next_frame = FlightFrame::new(&next, Some(frame.x));
         let prev = *samples.last().expect("the release sample");
-        let sample = Sample::new(step as f64 * config.dt_s, &next, &next_frame, Some(prev.direction_deg));
+        let sample = Sample::new(
+            step as f64 * config.dt_s,
+            &next,
+            &next_frame,
+            Some(prev.direction_deg),
+        );
         if !sample_is_finite(&sample) {
             break StopReason::NonFinite;
         }
@@ -307,7 +317,11 @@ pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Fli
         frame = next_frame;
         if state.position.z <= 0.0 {
             let z0 = prev.position_m[2];
-            let s = if z0 > sample.position_m[2] { z0 / (z0 - sample.position_m[2]) } else { 1.0 };
+            let s = if z0 > sample.position_m[2] {
+                z0 / (z0 - sample.position_m[2])
+            } else {
+                1.0
+            };
             let mut landed = prev.lerp(&sample, s.clamp(0.0, 1.0));
             landed.position_m[2] = 0.0;
             samples.push(landed);
@@ -326,14 +340,25 @@ pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Fli
         }
     };
     let summary = FlightSummary::new(boomerang, throw, &samples, stop);
-    Flight { samples, stop, summary }
+    Flight {
+        samples,
+        stop,
+        summary,
+    }
 }
 
 fn sample_is_finite(s: &Sample) -> bool {
     s.position_m.iter().all(|v| v.is_finite())
-        && [s.speed_m_s, s.spin_hz, s.stand_up_deg, s.direction_deg, s.elevation_deg, s.incidence_deg]
-            .iter()
-            .all(|v| v.is_finite())
+        && [
+            s.speed_m_s,
+            s.spin_hz,
+            s.stand_up_deg,
+            s.direction_deg,
+            s.elevation_deg,
+            s.incidence_deg,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
 }
 
 fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> crate::dynamics::Derivative) -> State {
@@ -341,12 +366,15 @@ fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> crate::dynamics::Derivative
     let k2 = f(&s.advanced(&k1, h / 2.0));
     let k3 = f(&s.advanced(&k2, h / 2.0));
     let k4 = f(&s.advanced(&k3, h));
-    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| (a + 2.0 * b + 2.0 * c + d) / 6.0;
+    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| {
+        (a + 2.0 * b + 2.0 * c + d) / 6.0
+    };
     let d = crate::dynamics::Derivative {
         position: comb(k1.position, k2.position, k3.position, k4.position),
         velocity: comb(k1.velocity, k2.velocity, k3.velocity, k4.velocity),
         spin_axis: comb(k1.spin_axis, k2.spin_axis, k3.spin_axis, k4.spin_axis),
-        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s) / 6.0,
+        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s)
+            / 6.0,
     };
     s.advanced(&d, h)
 }

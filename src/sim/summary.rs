@@ -60,14 +60,22 @@ pub struct FlightSummary {
 
 impl FlightSummary {
     /// Summarises `samples` (at least one) of a flight of `boomerang` thrown as `throw`.
-    pub fn new(boomerang: &Boomerang, throw: &Throw, samples: &[Sample], stop: StopReason) -> FlightSummary {
+    pub fn new(
+        boomerang: &Boomerang,
+        throw: &Throw,
+        samples: &[Sample],
+        stop: StopReason,
+    ) -> FlightSummary {
         let first = samples[0];
         let last = *samples.last().expect("a flight has its release sample");
         let argmax = |key: &dyn Fn(&Sample) -> f64| {
-            samples.iter().enumerate().fold((0, f64::NEG_INFINITY), |best, (i, s)| {
-                let k = key(s);
-                if k > best.1 { (i, k) } else { best }
-            })
+            samples
+                .iter()
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |best, (i, s)| {
+                    let k = key(s);
+                    if k > best.1 { (i, k) } else { best }
+                })
         };
         let (range_i, range_m) = argmax(&|s| s.distance_m());
         let (height_i, max_height_m) = argmax(&|s| s.height_m());
@@ -76,7 +84,11 @@ impl FlightSummary {
             .iter()
             .filter(|s| (CATCH_BAND_M.0..=CATCH_BAND_M.1).contains(&s.height_m()))
             .min_by(|a, b| a.distance_m().total_cmp(&b.distance_m()))
-            .map(|s| Catch { distance_m: s.distance_m(), t_s: s.t_s, position_m: s.position_m });
+            .map(|s| Catch {
+                distance_m: s.distance_m(),
+                t_s: s.t_s,
+                position_m: s.position_m,
+            });
         let landed = stop == StopReason::Landed;
         FlightSummary {
             tip_speed_ratio: hz_to_rad_s(throw.spin_hz) * boomerang.mass.radius_m / throw.speed_m_s,

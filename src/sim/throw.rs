@@ -185,7 +185,11 @@ impl Throw {
         let aim = deg_to_rad(self.aim_deg);
         let stand_up = deg_to_rad(self.stand_up_deg);
         let incidence = deg_to_rad(self.incidence_deg);
-        let travel = Vector3::new(heading.cos() * aim.cos(), heading.sin() * aim.cos(), aim.sin());
+        let travel = Vector3::new(
+            heading.cos() * aim.cos(),
+            heading.sin() * aim.cos(),
+            aim.sin(),
+        );
         let x_hat = -travel;
         let left = Vector3::z().cross(&travel).normalize();
         let up = travel.cross(&left);

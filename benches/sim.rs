@@ -1,0 +1,34 @@
+//! The sample flight of classic2d with both presets, and one load evaluation (the inner loop).
+
+use std::hint::black_box;
+
+use boomsim::aero::{Flow, PhaseTable};
+use boomsim::design::Design;
+use boomsim::sim::{Preset, SimConfig, simulate};
+use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector3;
+
+fn flights(c: &mut Criterion) {
+    let design = Design::builtin("classic2d").unwrap();
+    let boomerang = design.boomerang();
+    let throw = design.throw.unwrap();
+    for preset in [Preset::Coarse, Preset::Fine] {
+        let config = SimConfig::preset(preset);
+        c.bench_function(&format!("sample flight, {}", preset.name()), |b| {
+            b.iter(|| simulate(black_box(&boomerang), black_box(&throw), black_box(&config)))
+        });
+    }
+    let table = PhaseTable::new(&boomerang, 32);
+    let flow = Flow {
+        velocity: Vector3::new(-15.0, 0.0, -0.3),
+        wind: Vector3::new(1.0, 0.5, 0.2),
+        spin_rad_s: 130.0,
+        air_density_kg_m3: 1.2,
+    };
+    c.bench_function("loads, 32 phases x 11 elements", |b| {
+        b.iter(|| table.loads(black_box(&flow)))
+    });
+}
+
+criterion_group!(benches, flights);
+criterion_main!(benches);
