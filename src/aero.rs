@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
-use crate::design::{BodyElement, Boomerang};
+use crate::design::{BodyElement, Boomerang, Section};
 
 /// Below this U² or u_p an element has no flow and no load.
 const NO_FLOW: f64 = 1e-12;
@@ -67,18 +67,8 @@ pub struct PhaseElement {
     pub aero_centre: Vector3<f64>,
     /// Area (m²).
     pub area_m2: f64,
-    /// α_s, leading edge first (rad).
-    pub alpha_s_forward_rad: f64,
-    /// α_s, trailing edge first (rad).
-    pub alpha_s_backward_rad: f64,
-    /// α_stall (rad).
-    pub stall_rad: f64,
-    /// DF_c.
-    pub drag_chordwise: f64,
-    /// DF_s.
-    pub drag_spanwise: f64,
-    /// K.
-    pub spanwise_lift: f64,
+    /// The section's aerodynamic data.
+    pub section: Section,
 }
 
 impl PhaseElement {
@@ -97,12 +87,7 @@ impl PhaseElement {
             span_axis: rot(&el.span_axis),
             aero_centre,
             area_m2: el.area_m2,
-            alpha_s_forward_rad: el.alpha_s_forward_rad,
-            alpha_s_backward_rad: el.alpha_s_backward_rad,
-            stall_rad: el.stall_rad,
-            drag_chordwise: el.drag_chordwise,
-            drag_spanwise: el.drag_spanwise,
-            spanwise_lift: el.spanwise_lift,
+            section: el.section,
         }
     }
 
@@ -120,16 +105,17 @@ impl PhaseElement {
         }
         let cos_l = u_c / u_p;
         let sin_l = u_s / u_p;
+        let sec = &self.section;
         let alpha_s = if u_c >= 0.0 {
-            self.alpha_s_forward_rad
+            sec.alpha_s_forward_rad
         } else {
-            self.alpha_s_backward_rad
+            sec.alpha_s_backward_rad
         };
         let alpha = (-u_n).atan2(u_p) + alpha_s * cos_l.abs();
         let (cos2, sin2) = (cos_l * cos_l, sin_l * sin_l);
         let q = air_density_kg_m3 * u2 * self.area_m2;
-        let lift = PI * q * saw(alpha, self.stall_rad) * (cos2 + self.spanwise_lift * sin2);
-        let drag = q * (self.drag_chordwise * cos2 + self.drag_spanwise * sin2);
+        let lift = PI * q * saw(alpha, sec.stall_rad) * (cos2 + sec.spanwise_lift * sin2);
+        let drag = q * (sec.drag_chordwise * cos2 + sec.drag_spanwise * sin2);
         // û = u/U; l̂ = normalize(n̂ − (n̂·û)û). The element axes are orthonormal, so
         // |n̂ − (n̂·û)û| = u_p/U and l̂ = (U² n̂ − u_n u)/(U u_p).
         let speed = u2.sqrt();
@@ -300,12 +286,12 @@ impl Lanes {
                     set(&mut b.ac_x_n, e.aero_centre.cross(&e.normal));
                     set(&mut b.ac_x_q, e.aero_centre.cross(&e.spin_velocity));
                     b.area[j] = e.area_m2;
-                    b.alpha_fwd[j] = e.alpha_s_forward_rad;
-                    b.alpha_bwd[j] = e.alpha_s_backward_rad;
-                    b.stall[j] = e.stall_rad;
-                    b.drag_c[j] = e.drag_chordwise;
-                    b.drag_s[j] = e.drag_spanwise;
-                    b.k[j] = e.spanwise_lift;
+                    b.alpha_fwd[j] = e.section.alpha_s_forward_rad;
+                    b.alpha_bwd[j] = e.section.alpha_s_backward_rad;
+                    b.stall[j] = e.section.stall_rad;
+                    b.drag_c[j] = e.section.drag_chordwise;
+                    b.drag_s[j] = e.section.drag_spanwise;
+                    b.k[j] = e.section.spanwise_lift;
                 }
                 b
             })

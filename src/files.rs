@@ -34,9 +34,8 @@ pub fn load_throw(path: &str) -> Result<Throw> {
     Ok(Throw::from_toml(path, &text)?)
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so that a
-/// failure never leaves a partial file behind. An existing file at `path` is replaced.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+/// A temporary file holding `bytes`, in the folder of `path` so that it can be renamed onto it.
+fn staged(path: &Path, bytes: &[u8]) -> Result<tempfile::NamedTempFile> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -50,7 +49,14 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
         .with_context(|| format!("cannot write in {}", dir.display()))?;
     tmp.write_all(bytes)
         .with_context(|| format!("cannot write {}", path.display()))?;
-    tmp.persist(path)
+    Ok(tmp)
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so that a
+/// failure never leaves a partial file behind. An existing file at `path` is replaced.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    staged(path, bytes)?
+        .persist(path)
         .map_err(|e| e.error)
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
@@ -58,17 +64,8 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Writes `bytes` to a new file at `path`, atomically, refusing to replace an existing file.
 pub fn write_new_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".boomsim-")
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot write in {}", dir.display()))?;
-    tmp.write_all(bytes)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    tmp.persist_noclobber(path)
+    staged(path, bytes)?
+        .persist_noclobber(path)
         .map_err(|e| e.error)
         .with_context(|| format!("cannot write {} (it may exist already)", path.display()))?;
     Ok(())

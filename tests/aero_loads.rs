@@ -6,7 +6,7 @@ mod common;
 use std::f64::consts::PI;
 
 use boomsim::aero::{Flow, PhaseElement, PhaseTable, saw};
-use boomsim::design::{BodyElement, Boomerang, MassProperties};
+use boomsim::design::{BodyElement, Boomerang, MassProperties, Section};
 use common::assert_close;
 use nalgebra::Vector3;
 
@@ -27,12 +27,14 @@ fn element(position: Vector3<f64>) -> BodyElement {
         chord_m: CHORD,
         area_m2: AREA,
         mass_kg: 0.004,
-        alpha_s_forward_rad: 2f64.to_radians(),
-        alpha_s_backward_rad: 1f64.to_radians(),
-        stall_rad: 12f64.to_radians(),
-        drag_chordwise: 0.05,
-        drag_spanwise: 0.08,
-        spanwise_lift: 0.4,
+        section: Section {
+            alpha_s_forward_rad: 2f64.to_radians(),
+            alpha_s_backward_rad: 1f64.to_radians(),
+            stall_rad: 12f64.to_radians(),
+            drag_chordwise: 0.05,
+            drag_spanwise: 0.08,
+            spanwise_lift: 0.4,
+        },
         dihedral_rad: 0.0,
         twist_rad: 0.0,
         aero_centre: 0.25,

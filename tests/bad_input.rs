@@ -191,7 +191,7 @@ fn tuning_changes_only_the_tuned_arm() {
     for (i, (a, b)) in t.elements.iter().zip(&d.elements).enumerate() {
         if a.arm == 1 {
             assert!((a.twist_rad - b.twist_rad - 1f64.to_radians()).abs() < 1e-12);
-            assert!((a.drag_chordwise - b.drag_chordwise - 0.02).abs() < 1e-12);
+            assert!((a.section.drag_chordwise - b.section.drag_chordwise - 0.02).abs() < 1e-12);
             let added = if i == tip { 0.002 } else { 0.0 };
             assert!((a.mass_kg - b.mass_kg - added).abs() < 1e-15);
         } else {

@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde::Serialize;
 
-use crate::design::{Boomerang, Design, builtin};
+use crate::design::{Boomerang, Design, MassProperties, builtin};
 use crate::files::load_design;
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
@@ -59,11 +59,9 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
     }
 }
 
-/// A design's mass properties and aligned elements, in file units.
+/// Mass properties in file units.
 #[derive(Debug, Serialize)]
-pub struct DesignJson {
-    name: String,
-    description: String,
+pub struct MassJson {
     mass_g: f64,
     i1_g_cm2: f64,
     i2_g_cm2: f64,
@@ -71,6 +69,30 @@ pub struct DesignJson {
     area_cm2: f64,
     radius_of_gyration_cm: f64,
     radius_cm: f64,
+}
+
+impl MassJson {
+    /// `m` in g, cm and g·cm².
+    pub fn new(m: &MassProperties) -> MassJson {
+        MassJson {
+            mass_g: kg_to_g(m.mass_kg),
+            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
+            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
+            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
+            area_cm2: m2_to_cm2(m.area_m2),
+            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
+            radius_cm: m_to_cm(m.radius_m),
+        }
+    }
+}
+
+/// A design's mass properties and aligned elements, in file units.
+#[derive(Debug, Serialize)]
+pub struct DesignJson {
+    name: String,
+    description: String,
+    #[serde(flatten)]
+    mass: MassJson,
     com_in_file_cm: [f64; 2],
     principal_axis_deg: f64,
     elements: Vec<ElementJson>,
@@ -110,13 +132,7 @@ impl DesignJson {
         DesignJson {
             name: design.name.clone(),
             description: design.description.clone(),
-            mass_g: kg_to_g(m.mass_kg),
-            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
-            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
-            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
-            area_cm2: m2_to_cm2(m.area_m2),
-            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
-            radius_cm: m_to_cm(m.radius_m),
+            mass: MassJson::new(m),
             com_in_file_cm: [m_to_cm(m.com_m[0]), m_to_cm(m.com_m[1])],
             principal_axis_deg: rad_to_deg(m.principal_angle_rad),
             elements: b
@@ -133,12 +149,12 @@ impl DesignJson {
                     chord_cm: m_to_cm(e.chord_m),
                     area_cm2: m2_to_cm2(e.area_m2),
                     mass_g: kg_to_g(e.mass_kg),
-                    alpha_s_forward_deg: rad_to_deg(e.alpha_s_forward_rad),
-                    alpha_s_backward_deg: rad_to_deg(e.alpha_s_backward_rad),
-                    stall_deg: rad_to_deg(e.stall_rad),
-                    drag_chordwise: e.drag_chordwise,
-                    drag_spanwise: e.drag_spanwise,
-                    spanwise_lift: e.spanwise_lift,
+                    alpha_s_forward_deg: rad_to_deg(e.section.alpha_s_forward_rad),
+                    alpha_s_backward_deg: rad_to_deg(e.section.alpha_s_backward_rad),
+                    stall_deg: rad_to_deg(e.section.stall_rad),
+                    drag_chordwise: e.section.drag_chordwise,
+                    drag_spanwise: e.section.drag_spanwise,
+                    spanwise_lift: e.section.spanwise_lift,
                     dihedral_deg: rad_to_deg(e.dihedral_rad),
                     twist_deg: rad_to_deg(e.twist_rad),
                     aero_centre: e.aero_centre,
@@ -201,7 +217,7 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
             kg_to_g(e.mass_kg),
             rad_to_deg(e.dihedral_rad),
             rad_to_deg(e.twist_rad),
-            rad_to_deg(e.alpha_s_forward_rad)
+            rad_to_deg(e.section.alpha_s_forward_rad)
         );
     }
     out

@@ -9,6 +9,7 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use super::design_cmd::MassJson;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::{Flight, SimConfig, Throw, simulate};
@@ -161,36 +162,11 @@ struct JsonReport<'a> {
     samples: &'a [crate::sim::Sample],
 }
 
-#[derive(Serialize)]
-struct MassJson {
-    mass_g: f64,
-    i1_g_cm2: f64,
-    i2_g_cm2: f64,
-    i3_g_cm2: f64,
-    area_cm2: f64,
-    radius_of_gyration_cm: f64,
-    radius_cm: f64,
-}
-
-/// Mass properties in the file units.
-fn mass_json(b: &Boomerang) -> MassJson {
-    let m = &b.mass;
-    MassJson {
-        mass_g: kg_to_g(m.mass_kg),
-        i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
-        i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
-        i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
-        area_cm2: m2_to_cm2(m.area_m2),
-        radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
-        radius_cm: m_to_cm(m.radius_m),
-    }
-}
-
 fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
     let report = JsonReport {
         design: &s.design.name,
         design_source: &s.design_source,
-        mass: mass_json(b),
+        mass: MassJson::new(&b.mass),
         throw: &s.throw,
         config: &s.config,
         summary: &f.summary,

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::design::{Arm, Design, FoilElement};
+use crate::design::{Arm, Design, FoilElement, Section};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::sim::throw::ThrowSpec;
 use crate::units::{cm_to_m, cm2_to_m2, deg_to_rad, g_to_kg};
@@ -365,12 +365,14 @@ fn resolve_element(
         chord_m: cm_to_m(chord_cm),
         area_m2: cm2_to_m2(area_cm2),
         mass_kg: g_to_kg(mass_g),
-        alpha_s_forward_rad: deg_to_rad(alpha_fwd),
-        alpha_s_backward_rad: deg_to_rad(alpha_bwd),
-        stall_rad: deg_to_rad(stall),
-        drag_chordwise: drag_c,
-        drag_spanwise: drag_s,
-        spanwise_lift: k,
+        section: Section {
+            alpha_s_forward_rad: deg_to_rad(alpha_fwd),
+            alpha_s_backward_rad: deg_to_rad(alpha_bwd),
+            stall_rad: deg_to_rad(stall),
+            drag_chordwise: drag_c,
+            drag_spanwise: drag_s,
+            spanwise_lift: k,
+        },
         dihedral_rad: deg_to_rad(dihedral),
         twist_rad: deg_to_rad(twist),
         aero_centre: ac,
@@ -409,12 +411,12 @@ impl Design {
                 chord_cm: Some(m_to_cm(e.chord_m)),
                 area_cm2: Some(m2_to_cm2(e.area_m2)),
                 mass_g: Some(kg_to_g(e.mass_kg)),
-                alpha_s_forward_deg: Some(rad_to_deg(e.alpha_s_forward_rad)),
-                alpha_s_backward_deg: Some(rad_to_deg(e.alpha_s_backward_rad)),
-                stall_deg: Some(rad_to_deg(e.stall_rad)),
-                drag_chordwise: Some(e.drag_chordwise),
-                drag_spanwise: Some(e.drag_spanwise),
-                spanwise_lift: Some(e.spanwise_lift),
+                alpha_s_forward_deg: Some(rad_to_deg(e.section.alpha_s_forward_rad)),
+                alpha_s_backward_deg: Some(rad_to_deg(e.section.alpha_s_backward_rad)),
+                stall_deg: Some(rad_to_deg(e.section.stall_rad)),
+                drag_chordwise: Some(e.section.drag_chordwise),
+                drag_spanwise: Some(e.section.drag_spanwise),
+                spanwise_lift: Some(e.section.spanwise_lift),
                 dihedral_deg: Some(rad_to_deg(e.dihedral_rad)),
                 twist_deg: Some(rad_to_deg(e.twist_rad)),
                 aero_centre: Some(e.aero_centre),

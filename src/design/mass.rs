@@ -8,7 +8,7 @@
 
 use nalgebra::Vector3;
 
-use super::{Arm, Design};
+use super::{Arm, Design, Section};
 
 /// Relative difference of I1 and I2 below which the plan is not rotated.
 const ISOTROPIC_REL: f64 = 1e-9;
@@ -62,18 +62,8 @@ pub struct BodyElement {
     pub area_m2: f64,
     /// Mass (kg).
     pub mass_kg: f64,
-    /// α_s forward (rad).
-    pub alpha_s_forward_rad: f64,
-    /// α_s backward (rad).
-    pub alpha_s_backward_rad: f64,
-    /// α_stall (rad).
-    pub stall_rad: f64,
-    /// DF_c.
-    pub drag_chordwise: f64,
-    /// DF_s.
-    pub drag_spanwise: f64,
-    /// K.
-    pub spanwise_lift: f64,
+    /// The section's aerodynamic data.
+    pub section: Section,
     /// Dihedral (rad).
     pub dihedral_rad: f64,
     /// Twist (rad).
@@ -183,12 +173,7 @@ impl Boomerang {
                     chord_m: e.chord_m,
                     area_m2: e.area_m2,
                     mass_kg: e.mass_kg,
-                    alpha_s_forward_rad: e.alpha_s_forward_rad,
-                    alpha_s_backward_rad: e.alpha_s_backward_rad,
-                    stall_rad: e.stall_rad,
-                    drag_chordwise: e.drag_chordwise,
-                    drag_spanwise: e.drag_spanwise,
-                    spanwise_lift: e.spanwise_lift,
+                    section: e.section,
                     dihedral_rad: e.dihedral_rad,
                     twist_rad: e.twist_rad,
                     aero_centre: e.aero_centre,

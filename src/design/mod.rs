@@ -43,24 +43,31 @@ pub struct FoilElement {
     pub area_m2: f64,
     /// Mass (kg).
     pub mass_kg: f64,
-    /// Inherent angle of attack, leading edge first (rad).
-    pub alpha_s_forward_rad: f64,
-    /// Inherent angle of attack, trailing edge first (rad).
-    pub alpha_s_backward_rad: f64,
-    /// Stall angle (rad).
-    pub stall_rad: f64,
-    /// Drag factor for chordwise flow, DF_c.
-    pub drag_chordwise: f64,
-    /// Drag factor for spanwise flow, DF_s.
-    pub drag_spanwise: f64,
-    /// K: fraction of lift produced by spanwise flow.
-    pub spanwise_lift: f64,
+    /// The section's aerodynamic data.
+    pub section: Section,
     /// Dihedral d (rad), tip up.
     pub dihedral_rad: f64,
     /// Twist τ (rad), leading edge up.
     pub twist_rad: f64,
     /// Aerodynamic centre as a fraction of the chord from the leading edge.
     pub aero_centre: f64,
+}
+
+/// A foil section's aerodynamic data (PHYSICS.md section 2), SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Section {
+    /// Inherent angle of attack α_s when the air meets the leading edge first (rad).
+    pub alpha_s_forward_rad: f64,
+    /// Inherent angle of attack α_s when the air meets the trailing edge first (rad).
+    pub alpha_s_backward_rad: f64,
+    /// Stall angle α_stall (rad).
+    pub stall_rad: f64,
+    /// Drag factor DF_c for chordwise flow.
+    pub drag_chordwise: f64,
+    /// Drag factor DF_s for spanwise flow.
+    pub drag_spanwise: f64,
+    /// K: fraction of lift produced by spanwise flow.
+    pub spanwise_lift: f64,
 }
 
 /// A validated design: arms, foil elements and, if the maker gave one, a recommended throw.

@@ -90,8 +90,8 @@ impl Design {
             {
                 e.twist_rad += deg_to_rad(t.twist_deg);
                 e.dihedral_rad += deg_to_rad(t.dihedral_deg);
-                e.drag_chordwise += t.tape_drag;
-                e.drag_spanwise += t.tape_drag;
+                e.section.drag_chordwise += t.tape_drag;
+                e.section.drag_spanwise += t.tape_drag;
                 if Some(i) == tip {
                     e.mass_kg += g_to_kg(t.added_mass_g);
                 }
