@@ -121,11 +121,7 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
     let (_, h) = area.dim_in_pixel();
     let (upper, lower) = area.split_vertically((h as f64 * 0.36).round() as u32);
     let t = time_range(ctx);
-    let panels: [(
-        &DrawingArea<DB, Shift>,
-        &str,
-        Vec<(&str, super::Rgb, Angle)>,
-    ); 2] = [
+    let panels = [
         (&upper, "direction (°)", vec![direction]),
         (&lower, "angle (°)", others.to_vec()),
     ];

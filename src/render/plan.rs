@@ -18,9 +18,16 @@ use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-/// The element's outline in the plan (cm): four corners, and its leading edge (the side the
-/// chord axis ĉ0 = ẑ × ŝ0 points to).
-fn outline_cm(e: &BodyElement) -> ([(f64, f64); 4], [(f64, f64); 2]) {
+/// A foil element drawn in the plan (cm).
+struct Outline {
+    /// The four corners, in order round the element.
+    corners: [(f64, f64); 4],
+    /// The ends of its leading edge: the side the chord axis ĉ0 = ẑ × ŝ0 points to.
+    leading_edge: [(f64, f64); 2],
+}
+
+/// The element's outline in the plan (cm).
+fn outline_cm(e: &BodyElement) -> Outline {
     let s = (e.span_dir_plan.x, e.span_dir_plan.y);
     let c = (-s.1, s.0);
     let (hs, hc) = (m_to_cm(e.span_m) / 2.0, m_to_cm(e.chord_m) / 2.0);
@@ -31,10 +38,23 @@ fn outline_cm(e: &BodyElement) -> ([(f64, f64); 4], [(f64, f64); 2]) {
             py + a * hs * s.1 + b * hc * c.1,
         )
     };
-    (
-        [at(-1.0, -1.0), at(1.0, -1.0), at(1.0, 1.0), at(-1.0, 1.0)],
-        [at(-1.0, 1.0), at(1.0, 1.0)],
-    )
+    Outline {
+        corners: [at(-1.0, -1.0), at(1.0, -1.0), at(1.0, 1.0), at(-1.0, 1.0)],
+        leading_edge: [at(-1.0, 1.0), at(1.0, 1.0)],
+    }
+}
+
+/// What the plan writes beside one arm.
+#[derive(Debug)]
+struct ArmNote {
+    /// The arm's name.
+    name: String,
+    /// Where the note goes: just beyond the arm's tip (cm).
+    at: (f64, f64),
+    /// Which way the arm points (unit vector in the plan).
+    dir: (f64, f64),
+    /// Its dihedral and twist.
+    text: String,
 }
 
 /// "2°", or "0–2°" when the arm's elements differ.
@@ -52,8 +72,8 @@ fn angle_span(values: impl Iterator<Item = f64>) -> String {
     }
 }
 
-/// Per arm: its name, where to write about it (cm), which way it points, and the text.
-fn arm_notes(b: &Boomerang) -> Vec<(String, (f64, f64), (f64, f64), String)> {
+/// One note per arm.
+fn arm_notes(b: &Boomerang) -> Vec<ArmNote> {
     b.arms
         .iter()
         .enumerate()
@@ -73,7 +93,12 @@ fn arm_notes(b: &Boomerang) -> Vec<(String, (f64, f64), (f64, f64), String)> {
                 angle_span(elements.iter().map(|e| rad_to_deg(e.dihedral_rad))),
                 angle_span(elements.iter().map(|e| rad_to_deg(e.twist_rad)))
             );
-            Some((arm.name.clone(), at, s, text))
+            Some(ArmNote {
+                name: arm.name.clone(),
+                at,
+                dir: s,
+                text,
+            })
         })
         .collect()
 }
@@ -113,7 +138,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     let radius_cm = m_to_cm(b.mass.radius_m);
     let mut extent = radius_cm;
     for e in &b.elements {
-        for (x, y) in outline_cm(e).0 {
+        for (x, y) in outline_cm(e).corners {
             extent = extent.max(x.abs()).max(y.abs());
         }
     }
@@ -137,7 +162,10 @@ pub(super) fn draw<DB: DrawingBackend>(
     let plot = chart.plotting_area();
     draw_circles_and_axes(plot, ctx, &view)?;
     for e in &b.elements {
-        let (corners, leading) = outline_cm(e);
+        let Outline {
+            corners,
+            leading_edge,
+        } = outline_cm(e);
         plot.draw(&Polygon::new(
             corners.to_vec(),
             ctx.colour(pal.element).filled(),
@@ -146,7 +174,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         ring.push(corners[0]);
         plot.draw(&PathElement::new(ring, ctx.stroke(pal.ink, 1)))?;
         plot.draw(&PathElement::new(
-            leading.to_vec(),
+            leading_edge.to_vec(),
             ctx.stroke(pal.leading_edge, ctx.line_w + 1),
         ))?;
     }
@@ -255,7 +283,13 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
 
 fn draw_arm_notes<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> DrawResult<DB> {
     let line = (ctx.small_px * 1.2).round() as i32;
-    for (name, at, dir, text) in arm_notes(ctx.report.boomerang) {
+    for ArmNote {
+        name,
+        at,
+        dir,
+        text,
+    } in arm_notes(ctx.report.boomerang)
+    {
         let hpos = if dir.0 > 0.35 {
             HPos::Left
         } else if dir.0 < -0.35 {
@@ -350,11 +384,34 @@ mod tests {
     fn element_outlines_are_to_scale() {
         let b = Design::builtin("classic2d").expect("built in").boomerang();
         for e in &b.elements {
-            let (c, lead) = outline_cm(e);
+            let Outline {
+                corners: c,
+                leading_edge: lead,
+            } = outline_cm(e);
             let d = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
             assert!((d(c[0], c[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
             assert!((d(c[1], c[2]) - m_to_cm(e.chord_m)).abs() < 1e-9);
             assert!((d(lead[0], lead[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn leading_edges_face_the_spin() {
+        // A right-handed boomerang spins counter-clockwise seen from above: a point at r moves
+        // along ẑ × r, and each element's leading edge must face that way.
+        for name in ["classic2d", "tri3"] {
+            let b = Design::builtin(name).expect("built in").boomerang();
+            for e in &b.elements {
+                let lead = outline_cm(e).leading_edge;
+                let mid = (0.5 * (lead[0].0 + lead[1].0), 0.5 * (lead[0].1 + lead[1].1));
+                let (px, py) = (m_to_cm(e.position.x), m_to_cm(e.position.y));
+                let motion = (-py, px);
+                let facing = (mid.0 - px) * motion.0 + (mid.1 - py) * motion.1;
+                assert!(
+                    facing > 0.0,
+                    "{name}: an element at ({px:.1}, {py:.1}) cm faces backwards"
+                );
+            }
         }
     }
 
@@ -364,7 +421,7 @@ mod tests {
         let notes = arm_notes(&b);
         assert_eq!(notes.len(), 3);
         assert!(
-            notes.iter().all(|n| n.3 == "dihedral 0.0°, twist 0.0°"),
+            notes.iter().all(|n| n.text == "dihedral 0.0°, twist 0.0°"),
             "{notes:?}"
         );
         assert_eq!(angle_span([0.0, 2.0].into_iter()), "0.0–2.0°");
