@@ -16,5 +16,6 @@ pub mod files;
 pub mod input;
 pub mod sim;
 pub mod theme;
+pub mod tui;
 pub mod units;
 pub mod cli;

@@ -5,6 +5,7 @@
 mod design_cmd;
 mod scenario;
 mod simulate;
+mod tui_cmd;
 
 use std::process::ExitCode;
 
@@ -18,6 +19,9 @@ pub use scenario::{Scenario, ScenarioArgs};
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand, the terminal UI's options.
+    #[command(flatten)]
+    tui: tui_cmd::TuiArgs,
 }
 
 #[derive(Debug, Subcommand)]
@@ -27,12 +31,8 @@ enum Command {
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
-}
-
-/// The options of a command as clap fills them in when none are given.
-fn default_args<T: clap::Args + clap::FromArgMatches>() -> T {
-    let cmd = T::augment_args(clap::Command::new("boomsim"));
-    T::from_arg_matches(&cmd.get_matches_from(["boomsim"])).expect("defaults parse")
+    /// Open the terminal UI (the default): change the throw and the tuning, watch the flight.
+    Tui(tui_cmd::TuiArgs),
 }
 
 /// Parses the command line, runs the command, and prints the error chain on failure.
@@ -41,7 +41,8 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
-        None => simulate::run(&default_args::<simulate::SimulateArgs>()),
+        Some(Command::Tui(args)) => tui_cmd::run(&args),
+        None => tui_cmd::run(&cli.tui),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

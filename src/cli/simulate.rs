@@ -66,7 +66,7 @@ fn describe_config(c: &SimConfig) -> String {
     )
 }
 
-fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
+pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     let m = &b.mass;
     let sum = &f.summary;
     let mut out = String::new();

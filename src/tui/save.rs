@@ -1,0 +1,191 @@
+//! Saving from the terminal UI: the current throw, and the tuned design when the boomerang is
+//! tuned, each to a new TOML file that `--throw` and `--design` load again.
+//!
+//! Files are named `<design>-throw-N.toml` and `<design>-tuned-N.toml` with the smallest N for
+//! which no such file exists, and written through [`write_new_atomically`], which refuses to
+//! replace a file: a file that appears between the choice of N and the write makes the save move
+//! on to the next N, never overwrite.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+
+use crate::design::{Design, Tuning};
+use crate::files::write_new_atomically;
+use crate::sim::Throw;
+
+/// What a save wrote.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Saved {
+    /// The throw file.
+    pub throw: PathBuf,
+    /// The tuned design file, when the boomerang was tuned.
+    pub design: Option<PathBuf>,
+}
+
+impl Saved {
+    /// The status line: what was written and the command that flies it again.
+    pub fn describe(&self, design_source: &str) -> String {
+        match &self.design {
+            Some(d) => format!(
+                "saved {} and {}: boomsim --design {} --throw {}",
+                self.throw.display(),
+                d.display(),
+                d.display(),
+                self.throw.display()
+            ),
+            None => format!(
+                "saved {}: boomsim --design {design_source} --throw {}",
+                self.throw.display(),
+                self.throw.display()
+            ),
+        }
+    }
+}
+
+/// How many numbers to try before giving up (a folder with that many saves is a sign of trouble).
+const MAX_TRIES: usize = 10_000;
+
+/// Makes a name safe for a file: letters, digits, `-` and `_`; anything else becomes `_`.
+fn file_stem(name: &str) -> String {
+    let s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
+    if s.is_empty() { "boomerang".to_string() } else { s }
+}
+
+/// The tuned design as saved: the tuning applied, renamed, with the throw as its recommended throw,
+/// so that `--design FILE` alone flies the saved throw.
+pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) -> Design {
+    let mut tuned = design.tuned(tuning);
+    tuned.name = format!("{}-tuned", design.name);
+    let adjustments: Vec<String> = tuning
+        .arms
+        .iter()
+        .zip(&design.arms)
+        .filter(|(t, _)| !t.is_zero())
+        .map(|(t, arm)| {
+            format!(
+                "{}: twist {:+} deg, dihedral {:+} deg, {} g at the tip, tape drag {}",
+                arm.name, t.twist_deg, t.dihedral_deg, t.added_mass_g, t.tape_drag
+            )
+        })
+        .collect();
+    tuned.description = format!("{} (tuned in boomsim: {})", design.description, adjustments.join("; "));
+    tuned.throw = Some(*throw);
+    tuned
+}
+
+/// Writes the throw (and, when `tuning` changes anything, the tuned design) into `dir`.
+pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Result<Saved> {
+    let stem = file_stem(&design.name);
+    let throw_text = throw.to_toml();
+    let design_text = (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
+    let free = |p: &Path| !p.exists();
+    for n in 1..=MAX_TRIES {
+        let throw_path = dir.join(format!("{stem}-throw-{n}.toml"));
+        let design_path = dir.join(format!("{stem}-tuned-{n}.toml"));
+        if !free(&throw_path) || (design_text.is_some() && !free(&design_path)) {
+            continue;
+        }
+        match write_new_atomically(&throw_path, throw_text.as_bytes()) {
+            Ok(()) => {}
+            // Taken since we looked: try the next number.
+            Err(_) if throw_path.exists() => continue,
+            Err(e) => return Err(e),
+        }
+        let design = match &design_text {
+            None => None,
+            Some(text) => {
+                if let Err(e) = write_new_atomically(&design_path, text.as_bytes()) {
+                    // Keep the pair together: without its design the throw file is misleading.
+                    let _ = std::fs::remove_file(&throw_path);
+                    if design_path.exists() {
+                        continue;
+                    }
+                    return Err(e);
+                }
+                Some(design_path)
+            }
+        };
+        return Ok(Saved { throw: throw_path, design });
+    }
+    anyhow::bail!("no free file name in {} after {MAX_TRIES} tries", dir.display())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::files::{load_design, load_throw};
+    use crate::sim::{SimConfig, simulate};
+
+    fn sample() -> (Design, Throw) {
+        let d = Design::builtin("classic2d").unwrap();
+        let t = d.throw.unwrap();
+        (d, t)
+    }
+
+    #[test]
+    fn an_untuned_save_writes_a_throw_that_loads_back_equal() {
+        let dir = tempfile::tempdir().unwrap();
+        let (design, mut throw) = sample();
+        throw.spin_hz = 23.5;
+        throw.height_m = 1.65;
+        let saved = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
+        assert_eq!(saved.throw, dir.path().join("classic2d-throw-1.toml"));
+        assert_eq!(saved.design, None);
+        assert_eq!(load_throw(saved.throw.to_str().unwrap()).unwrap(), throw);
+    }
+
+    #[test]
+    fn saving_never_overwrites_and_picks_the_next_free_number() {
+        let dir = tempfile::tempdir().unwrap();
+        let (design, throw) = sample();
+        std::fs::write(dir.path().join("classic2d-throw-1.toml"), "keep me").unwrap();
+        let a = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
+        let b = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
+        assert_eq!(a.throw.file_name().unwrap(), "classic2d-throw-2.toml");
+        assert_eq!(b.throw.file_name().unwrap(), "classic2d-throw-3.toml");
+        assert_eq!(std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap(), "keep me");
+    }
+
+    #[test]
+    fn a_tuned_save_round_trips_the_design_and_flies_the_same() {
+        let dir = tempfile::tempdir().unwrap();
+        let (design, throw) = sample();
+        let mut tuning = Tuning::none(2);
+        tuning.arms[0].twist_deg = 1.5;
+        tuning.arms[1].added_mass_g = 4.0;
+        tuning.arms[1].tape_drag = 0.05;
+        tuning.arms[0].dihedral_deg = -1.0;
+        // A tuned file already taken at 1: both files move on to 2 together.
+        std::fs::write(dir.path().join("classic2d-tuned-1.toml"), "x").unwrap();
+        let saved = save(dir.path(), &design, &tuning, &throw).unwrap();
+        assert_eq!(saved.throw.file_name().unwrap(), "classic2d-throw-2.toml");
+        let path = saved.design.clone().unwrap();
+        assert_eq!(path.file_name().unwrap(), "classic2d-tuned-2.toml");
+        let loaded = load_design(path.to_str().unwrap()).unwrap();
+        let expected = design.tuned(&tuning);
+        assert_eq!(loaded.name, "classic2d-tuned");
+        assert_eq!(loaded.throw, Some(throw));
+        assert_eq!(loaded.elements.len(), expected.elements.len());
+        for (a, b) in loaded.elements.iter().zip(&expected.elements) {
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + y.abs());
+            assert!(close(a.twist_rad, b.twist_rad), "twist {} vs {}", a.twist_rad, b.twist_rad);
+            assert!(close(a.dihedral_rad, b.dihedral_rad), "dihedral");
+            assert!(close(a.mass_kg, b.mass_kg), "mass {} vs {}", a.mass_kg, b.mass_kg);
+            assert!(close(a.drag_chordwise, b.drag_chordwise) && close(a.drag_spanwise, b.drag_spanwise));
+        }
+        let config = SimConfig::default();
+        let here = simulate(&expected.boomerang(), &throw, &config).summary;
+        let there = simulate(&loaded.boomerang(), &load_throw(saved.throw.to_str().unwrap()).unwrap(), &config).summary;
+        assert!((here.range_m - there.range_m).abs() < 1e-6, "range {} vs {}", here.range_m, there.range_m);
+        assert!((here.flight_time_s - there.flight_time_s).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_unwritable_folder_is_an_error_not_a_loop() {
+        let (design, throw) = sample();
+        let err = save(Path::new("/nonexistent/boomsim"), &design, &Tuning::none(2), &throw).unwrap_err();
+        assert!(format!("{err:#}").contains("/nonexistent/boomsim"), "{err:#}");
+    }
+}
