@@ -218,7 +218,12 @@ impl Widget for TopDown<'_> {
         let label_rows = 1.0 / f64::from(inner.height.max(2));
         y1 += (y1 - y0) * label_rows;
         let (xb, yb) = equal_aspect_bounds((x0, x1), (y0, y1), inner.width, inner.height);
-        let view_radius = [xb[0].abs(), xb[1].abs()].iter().fold(0f64, |a, b| a.max(*b)).hypot(yb[0].abs().max(yb[1].abs()));
+        // Aussie-round lines only as far as the flight goes (and the next one beyond it).
+        let range_m = self.flight.summary.range_m;
+        let aussie: Vec<f64> = AUSSIE_RADII_M.iter().copied().filter(|r| *r <= range_m + 10.0).collect();
+        // Every accuracy ring where they are at least 4 dots apart, else every other one.
+        let metres_per_dot = (xb[1] - xb[0]) / (f64::from(inner.width) * if self.ascii { 1.0 } else { 2.0 });
+        let ring_step = if 2.0 / metres_per_dot >= 4.0 { 1 } else { 2 };
         let ascii = self.ascii;
         let g = self.glyphs;
         let landing = self.flight.summary.landing_point_m.map(|p| screen([p[0], p[1], 0.0]));
@@ -234,10 +239,10 @@ impl Widget for TopDown<'_> {
             .y_bounds(yb)
             .marker(if ascii { Marker::Custom('.') } else { Marker::Braille })
             .paint(move |ctx: &mut Context| {
-                for r in ACCURACY_RADII_M {
-                    ctx.draw(&Circle { x: 0.0, y: 0.0, radius: r, color: colour(theme::ACCURACY_CIRCLE) });
+                for r in ACCURACY_RADII_M.iter().step_by(ring_step) {
+                    ctx.draw(&Circle { x: 0.0, y: 0.0, radius: *r, color: colour(theme::ACCURACY_CIRCLE) });
                 }
-                for r in AUSSIE_RADII_M.iter().filter(|r| **r < view_radius) {
+                for r in &aussie {
                     ctx.draw(&Circle { x: 0.0, y: 0.0, radius: *r, color: colour(theme::AUSSIE_LINE) });
                 }
                 ctx.layer();

@@ -124,13 +124,13 @@ impl TuningParam {
         }
     }
 
-    /// What the adjustment does, in a thrower's words.
+    /// What the adjustment is, in a thrower's words.
     pub fn hint(self) -> &'static str {
         match self {
-            TuningParam::Twist => "leading edge up: more lift",
-            TuningParam::Dihedral => "tip up: more stable, lays over less",
-            TuningParam::AddedMass => "weight at the tip: flies farther, spins longer",
-            TuningParam::TapeDrag => "drag: slows it, smaller and higher",
+            TuningParam::Twist => "bent in, leading edge up",
+            TuningParam::Dihedral => "bent in, tip up",
+            TuningParam::AddedMass => "weight taped on at the tip",
+            TuningParam::TapeDrag => "drag of tape flaps",
         }
     }
 

@@ -12,7 +12,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
 
 use crate::input::fmt_num;
-use crate::sim::{FlightSummary, Preset, ThrowParam};
+use crate::sim::{FlightSummary, ThrowParam};
 use crate::theme::{self, Ansi16, ThemeColour};
 
 use super::app::{App, Panel, Preview, StatusKind, return_distance_m};
@@ -276,7 +276,8 @@ fn word_wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
-/// One slider row: marker, label, value, unit, and a gauge with the range's ends.
+/// One slider row: marker, label, value, unit, and a gauge between the range's ends. The
+/// columns line up from row to row.
 fn slider_line(g: &Glyphs, width: u16, label: &str, value: f64, unit: &str, spec: &SliderSpec, selected: bool) -> Line<'static> {
     let width = width as usize;
     let label_cols = if width >= 44 { 15 } else { 10 };
@@ -285,8 +286,8 @@ fn slider_line(g: &Glyphs, width: u16, label: &str, value: f64, unit: &str, spec
     let value_text = spec.format(value);
     let lo = fmt_num(spec.min);
     let hi = fmt_num(spec.max);
-    let head = format!("{marker}{label:<label_cols$}{value_text:>6} {unit:<3} ");
-    let used = head.chars().count() + lo.len() + hi.len() + 2;
+    // marker, label, value (5), space, unit (3), space, low end (4), space, bar, space, high end (3)
+    let used = 2 + label_cols + 5 + 1 + 3 + 1 + 4 + 1 + 1 + 3;
     let bar_len = width.saturating_sub(used).max(3);
     let knob = (spec.fraction(value) * (bar_len - 1) as f64).round() as usize;
     let bar_style = if selected { Style::default().fg(Color::Cyan) } else { dim() };
@@ -295,12 +296,12 @@ fn slider_line(g: &Glyphs, width: u16, label: &str, value: f64, unit: &str, spec
     let label_style = if selected { bold().fg(Color::LightYellow) } else { Style::default() };
     Line::from(vec![
         Span::styled(format!("{marker}{label:<label_cols$}"), label_style),
-        Span::styled(format!("{value_text:>6} {unit:<3} "), if selected { bold() } else { Style::default() }),
-        Span::styled(format!("{lo} "), dim()),
+        Span::styled(format!("{value_text:>5} {unit:<3} "), if selected { bold() } else { Style::default() }),
+        Span::styled(format!("{lo:>4} "), dim()),
         Span::styled(filled, bar_style),
         Span::styled(g.knob.to_string(), if selected { Style::default().fg(Color::LightCyan) } else { Style::default() }),
         Span::styled(empty, dim()),
-        Span::styled(format!(" {hi}"), dim()),
+        Span::styled(format!(" {hi:<3}"), dim()),
     ])
 }
 
@@ -522,12 +523,7 @@ impl App {
                 "boomerang",
                 format!("{:.1} g, radius {:.1} cm", m.mass_kg * 1000.0, m.radius_m * 100.0),
             ));
-            let steps = match self.preset() {
-                Some(Preset::Coarse) => "coarse: fast".to_string(),
-                Some(Preset::Fine) => "fine: careful".to_string(),
-                None => "custom".to_string(),
-            };
-            lines.push(row("steps", format!("Δt {} s, {} phases ({steps})", self.config.dt_s, self.config.phases)));
+            lines.push(row("steps", format!("Δt {} s, {} spin phases", self.config.dt_s, self.config.phases)));
         }
         Paragraph::new(lines).render(inner, buf);
     }
@@ -552,7 +548,7 @@ impl App {
         TopDown { block: g.block(Line::from(top_down_title)), flight, wind_m_s: self.throw.wind_m_s, ascii: self.ascii, glyphs: *g }
             .render(field_area, buf);
 
-        let narrow = !side_by_side && area.width < 50;
+        let narrow = if side_by_side { area.width / 2 < 50 } else { area.width < 50 };
         let max_points = (area.width as usize * 2).max(8);
         let name = |long: &'static str, short: &'static str| if narrow { short } else { long };
         let spin_speed = vec![
