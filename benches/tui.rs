@@ -20,16 +20,25 @@ fn key_press(c: &mut Criterion) {
             app.settle();
         }
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test backend");
-        let name = if fine { "key_press_update_simulate_draw_120x40_fine" } else { "key_press_update_simulate_draw_120x40" };
+        let name = if fine {
+            "key_press_update_simulate_draw_120x40_fine"
+        } else {
+            "key_press_update_simulate_draw_120x40"
+        };
         let mut up = true;
         group.bench_function(name, |b| {
             b.iter(|| {
                 // Alternate → and ← so the throw stays near the sample.
                 let steps = if up { 1 } else { -1 };
                 up = !up;
-                app.update(black_box(Message::Adjust { steps, coarse: false }));
+                app.update(black_box(Message::Adjust {
+                    steps,
+                    coarse: false,
+                }));
                 app.settle();
-                terminal.draw(|f| f.render_widget(&app, f.area())).expect("draw");
+                terminal
+                    .draw(|f| f.render_widget(&app, f.area()))
+                    .expect("draw");
             })
         });
     }
@@ -39,7 +48,10 @@ fn key_press(c: &mut Criterion) {
         b.iter(|| {
             let steps = if up { 1 } else { -1 };
             up = !up;
-            app.update(Message::Adjust { steps, coarse: false });
+            app.update(Message::Adjust {
+                steps,
+                coarse: false,
+            });
             app.settle();
             black_box(app.compute_preview());
         })
@@ -47,7 +59,11 @@ fn key_press(c: &mut Criterion) {
     let app = App::sample();
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test backend");
     group.bench_function("draw_only_120x40", |b| {
-        b.iter(|| terminal.draw(|f| f.render_widget(black_box(&app), f.area())).expect("draw"))
+        b.iter(|| {
+            terminal
+                .draw(|f| f.render_widget(black_box(&app), f.area()))
+                .expect("draw");
+        })
     });
     group.finish();
 }

@@ -29,8 +29,13 @@ pub struct TuiArgs {
 /// Sets `stop` when the process is asked to end, so that the terminal is restored first.
 fn watch_signals(stop: &Arc<AtomicBool>) -> Result<()> {
     #[cfg(unix)]
-    for signal in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP, signal_hook::consts::SIGINT] {
-        signal_hook::flag::register(signal, Arc::clone(stop)).context("cannot watch for signals")?;
+    for signal in [
+        signal_hook::consts::SIGTERM,
+        signal_hook::consts::SIGHUP,
+        signal_hook::consts::SIGINT,
+    ] {
+        signal_hook::flag::register(signal, Arc::clone(stop))
+            .context("cannot watch for signals")?;
     }
     #[cfg(not(unix))]
     let _ = stop;
@@ -62,7 +67,13 @@ pub fn run(args: &TuiArgs) -> Result<()> {
             return Err(e).context("cannot open the terminal UI");
         }
     };
-    let result = tui::run(&mut terminal, &mut app, &mut TerminalEvents, Path::new("."), &stop);
+    let result = tui::run(
+        &mut terminal,
+        &mut app,
+        &mut TerminalEvents,
+        Path::new("."),
+        &stop,
+    );
     let restored = ratatui::try_restore().context("cannot restore the terminal");
     result.and(restored)
 }

@@ -159,12 +159,18 @@ pub struct App {
 }
 
 /// The opening status line.
-pub const WELCOME: &str = "←/→ change the selected value · ↑/↓ select · Tab tuning · ? help · q quit";
+pub const WELCOME: &str =
+    "←/→ change the selected value · ↑/↓ select · Tab tuning · ? help · q quit";
 
 impl App {
     /// The UI on a scenario: its design untuned, its throw, its settings. Simulates once.
     pub fn new(scenario: Scenario, ascii: bool) -> App {
-        let Scenario { design, design_source, throw, config } = scenario;
+        let Scenario {
+            design,
+            design_source,
+            throw,
+            config,
+        } = scenario;
         let throw_specs =
             ThrowParam::ALL.map(|p| throw_spec(p).including(p.get(&throw), p.limits()));
         let boomerang = design.boomerang();
@@ -200,7 +206,8 @@ impl App {
     /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
     /// opens with no options.
     pub fn sample() -> App {
-        let design = Design::builtin(crate::design::builtin::DEFAULT).expect("the default design is built in");
+        let design = Design::builtin(crate::design::builtin::DEFAULT)
+            .expect("the default design is built in");
         let throw = design.throw.expect("the default design has a sample throw");
         let scenario = Scenario {
             design,
@@ -240,7 +247,10 @@ impl App {
 
     /// The slider of a throw parameter (widened to include the starting throw).
     pub fn throw_spec(&self, p: ThrowParam) -> SliderSpec {
-        let i = ThrowParam::ALL.iter().position(|q| *q == p).expect("every parameter is in ALL");
+        let i = ThrowParam::ALL
+            .iter()
+            .position(|q| *q == p)
+            .expect("every parameter is in ALL");
         self.throw_specs[i]
     }
 
@@ -327,7 +337,14 @@ impl App {
             Message::ToggleHelp => self.help = !self.help,
             Message::ToggleAscii => {
                 self.ascii = !self.ascii;
-                self.info(if self.ascii { "plain ASCII plots and borders" } else { "Unicode plots and borders" }.to_string());
+                self.info(
+                    if self.ascii {
+                        "plain ASCII plots and borders"
+                    } else {
+                        "Unicode plots and borders"
+                    }
+                    .to_string(),
+                );
             }
             Message::Quit => self.quit = true,
         }
@@ -349,7 +366,10 @@ impl App {
         self.simulations += 1;
         self.flight_stale = false;
         if let (Some(change), Some(before)) = (self.change.take(), self.summary_before.take()) {
-            self.status = format!("{change}: {}", describe_effect(&before, &self.flight.summary));
+            self.status = format!(
+                "{change}: {}",
+                describe_effect(&before, &self.flight.summary)
+            );
             self.status_kind = StatusKind::Info;
         }
     }
@@ -396,7 +416,10 @@ impl App {
                     let mut throw = app.throw;
                     p.set(&mut throw, value);
                     let flight = simulate(&app.boomerang, &throw, &app.config);
-                    Some(StepOutcome { value, comes_back_m: return_distance_m(&flight.summary) })
+                    Some(StepOutcome {
+                        value,
+                        comes_back_m: return_distance_m(&flight.summary),
+                    })
                 }
                 Panel::Tuning => {
                     let p = app.selected_tuning()?;
@@ -410,18 +433,27 @@ impl App {
                     p.set(arm, value);
                     let boomerang = app.design.tuned(&tuning).boomerang();
                     let flight = simulate(&boomerang, &app.throw, &app.config);
-                    Some(StepOutcome { value, comes_back_m: return_distance_m(&flight.summary) })
+                    Some(StepOutcome {
+                        value,
+                        comes_back_m: return_distance_m(&flight.summary),
+                    })
                 }
             }
         };
-        let preview = Preview { down: outcome(self, -1), up: outcome(self, 1) };
+        let preview = Preview {
+            down: outcome(self, -1),
+            up: outcome(self, 1),
+        };
         self.preview = Some((key, preview));
         true
     }
 
     /// The name of the arm being tuned.
     pub fn arm_name(&self) -> &str {
-        self.design.arms.get(self.arm).map_or("?", |a| a.name.as_str())
+        self.design
+            .arms
+            .get(self.arm)
+            .map_or("?", |a| a.name.as_str())
     }
 
     fn info(&mut self, text: String) {
@@ -448,7 +480,11 @@ impl App {
     fn change_arm(&mut self, by: isize) {
         let arms = self.design.arms.len().max(1);
         self.arm = (self.arm as isize + by).rem_euclid(arms as isize) as usize;
-        self.info(format!("tuning the {} arm ({} of {arms})", self.arm_name(), self.arm + 1));
+        self.info(format!(
+            "tuning the {} arm ({} of {arms})",
+            self.arm_name(),
+            self.arm + 1
+        ));
     }
 
     fn adjust(&mut self, steps: i32, coarse: bool) {
@@ -460,7 +496,12 @@ impl App {
                 let new = spec.step(old, steps, coarse);
                 if new == old {
                     let end = if steps > 0 { "highest" } else { "lowest" };
-                    self.info(format!("{} is at its {end} ({} {})", p.label(), spec.format(new), p.unit()));
+                    self.info(format!(
+                        "{} is at its {end} ({} {})",
+                        p.label(),
+                        spec.format(new),
+                        p.unit()
+                    ));
                     return;
                 }
                 p.set(&mut self.throw, new);
@@ -471,7 +512,9 @@ impl App {
                 None => self.change_arm(steps.signum() as isize),
                 Some(p) => {
                     let spec = p.spec();
-                    let Some(arm) = self.tuning.arms.get_mut(self.arm) else { return };
+                    let Some(arm) = self.tuning.arms.get_mut(self.arm) else {
+                        return;
+                    };
                     let old = p.get(arm);
                     let new = spec.step(old, steps, coarse);
                     if new == old {
@@ -480,8 +523,17 @@ impl App {
                         return;
                     }
                     p.set(arm, new);
-                    let unit = if p.unit().is_empty() { String::new() } else { format!(" {}", p.unit()) };
-                    let what = format!("{} arm {} {}{unit}", self.arm_name(), p.label(), spec.format(new));
+                    let unit = if p.unit().is_empty() {
+                        String::new()
+                    } else {
+                        format!(" {}", p.unit())
+                    };
+                    let what = format!(
+                        "{} arm {} {}{unit}",
+                        self.arm_name(),
+                        p.label(),
+                        spec.format(new)
+                    );
                     self.changed(what);
                     self.boomerang_stale = true;
                 }
@@ -556,13 +608,20 @@ mod tests {
     fn a_change_marks_stale_and_settle_resimulates_once() {
         let mut app = App::sample();
         let before = app.flight().summary;
-        app.update(Message::Adjust { steps: 1, coarse: true });
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: true,
+        });
         assert!(app.is_stale());
         assert_eq!(app.throw.spin_hz, 23.0);
         app.settle();
         assert!(!app.is_stale());
         assert_ne!(app.flight().summary, before);
-        assert!(app.status.starts_with("spin 23.0 Hz: comes back"), "{}", app.status);
+        assert!(
+            app.status.starts_with("spin 23.0 Hz: comes back"),
+            "{}",
+            app.status
+        );
     }
 
     #[test]
@@ -572,18 +631,31 @@ mod tests {
             app.throw_row = row;
             let p = app.selected_param();
             for _ in 0..200 {
-                app.update(Message::Adjust { steps: 1, coarse: true });
+                app.update(Message::Adjust {
+                    steps: 1,
+                    coarse: true,
+                });
             }
             assert_eq!(p.get(&app.throw), app.throw_spec(p).max, "{p:?}");
-            app.throw.validate().expect("the slider's top is a valid throw");
+            app.throw
+                .validate()
+                .expect("the slider's top is a valid throw");
             for _ in 0..400 {
-                app.update(Message::Adjust { steps: -1, coarse: true });
+                app.update(Message::Adjust {
+                    steps: -1,
+                    coarse: true,
+                });
             }
             assert_eq!(p.get(&app.throw), app.throw_spec(p).min, "{p:?}");
-            app.throw.validate().expect("the slider's bottom is a valid throw");
+            app.throw
+                .validate()
+                .expect("the slider's bottom is a valid throw");
             app.update(Message::ResetThrow);
         }
-        app.update(Message::Adjust { steps: -1, coarse: false });
+        app.update(Message::Adjust {
+            steps: -1,
+            coarse: false,
+        });
         assert!(app.status.contains("lowest"), "{}", app.status);
     }
 
@@ -591,9 +663,22 @@ mod tests {
     fn tuning_changes_the_design_and_the_flight() {
         let mut app = App::sample();
         let before = app.flight().summary;
-        settled(&mut app, &[Message::SwitchPanel, Message::SelectNext, Message::SelectNext]);
+        settled(
+            &mut app,
+            &[
+                Message::SwitchPanel,
+                Message::SelectNext,
+                Message::SelectNext,
+            ],
+        );
         assert_eq!(app.selected_tuning(), Some(TuningParam::AddedMass));
-        settled(&mut app, &[Message::Adjust { steps: 1, coarse: true }]);
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: true,
+            }],
+        );
         assert_eq!(app.tuning.arms[0].added_mass_g, 5.0);
         assert!(app.tuning.arms[1].is_zero());
         let tuned = app.tuned_design();
@@ -613,7 +698,10 @@ mod tests {
         app.update(Message::SwitchPanel);
         app.update(Message::SelectPrevious);
         assert_eq!(app.selected_tuning(), None);
-        app.update(Message::Adjust { steps: 1, coarse: false });
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: false,
+        });
         assert_eq!(app.arm_name(), "dingle");
         app.update(Message::NextArm);
         assert_eq!(app.arm_name(), "lift");
@@ -625,7 +713,16 @@ mod tests {
     fn reset_brings_back_the_starting_throw_and_its_flight() {
         let mut app = App::sample();
         let start = app.flight().summary;
-        settled(&mut app, &[Message::SelectNext, Message::Adjust { steps: 3, coarse: true }]);
+        settled(
+            &mut app,
+            &[
+                Message::SelectNext,
+                Message::Adjust {
+                    steps: 3,
+                    coarse: true,
+                },
+            ],
+        );
         assert_ne!(app.throw, app.start_throw);
         settled(&mut app, &[Message::ResetThrow]);
         assert_eq!(app.throw, app.start_throw);
@@ -650,7 +747,13 @@ mod tests {
         assert_eq!(p.down.unwrap().value, 20.5);
         assert_eq!(p.up.unwrap().value, 21.5);
         let predicted = p.up.unwrap().comes_back_m;
-        settled(&mut app, &[Message::Adjust { steps: 1, coarse: false }]);
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
         assert_eq!(return_distance_m(&app.flight().summary), predicted);
         assert!(app.preview().is_none(), "a change invalidates the preview");
         assert!(app.compute_preview());
@@ -660,7 +763,10 @@ mod tests {
         // At the top of a slider there is no step up.
         app.throw_row = 0;
         for _ in 0..100 {
-            app.update(Message::Adjust { steps: 1, coarse: true });
+            app.update(Message::Adjust {
+                steps: 1,
+                coarse: true,
+            });
         }
         app.settle();
         app.compute_preview();
@@ -668,7 +774,13 @@ mod tests {
         // The arm chooser has nothing to preview.
         settled(&mut app, &[Message::SwitchPanel, Message::SelectPrevious]);
         app.compute_preview();
-        assert_eq!(app.preview(), Some(Preview { down: None, up: None }));
+        assert_eq!(
+            app.preview(),
+            Some(Preview {
+                down: None,
+                up: None
+            })
+        );
     }
 
     #[test]

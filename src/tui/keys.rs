@@ -18,14 +18,26 @@ pub fn message_for(key: KeyEvent, help_open: bool) -> Option<Message> {
     }
     if help_open {
         return match key.code {
-            KeyCode::Esc | KeyCode::Char('?') | KeyCode::Char('q') | KeyCode::Enter | KeyCode::F(1) => {
-                Some(Message::ToggleHelp)
-            }
+            KeyCode::Esc
+            | KeyCode::Char('?')
+            | KeyCode::Char('q')
+            | KeyCode::Enter
+            | KeyCode::F(1) => Some(Message::ToggleHelp),
             _ => None,
         };
     }
-    let fine = |steps| Some(Message::Adjust { steps, coarse: shift });
-    let coarse = |steps| Some(Message::Adjust { steps, coarse: true });
+    let fine = |steps| {
+        Some(Message::Adjust {
+            steps,
+            coarse: shift,
+        })
+    };
+    let coarse = |steps| {
+        Some(Message::Adjust {
+            steps,
+            coarse: true,
+        })
+    };
     match key.code {
         KeyCode::Up | KeyCode::Char('k') => Some(Message::SelectPrevious),
         KeyCode::Down | KeyCode::Char('j') => Some(Message::SelectNext),
@@ -80,20 +92,54 @@ mod tests {
 
     #[test]
     fn arrows_and_vi_keys_select_and_adjust() {
-        assert_eq!(message_for(press(KeyCode::Up), false), Some(Message::SelectPrevious));
-        assert_eq!(message_for(press(KeyCode::Char('k')), false), Some(Message::SelectPrevious));
-        assert_eq!(message_for(press(KeyCode::Down), false), Some(Message::SelectNext));
-        assert_eq!(message_for(press(KeyCode::Char('j')), false), Some(Message::SelectNext));
-        let fine = |steps| Some(Message::Adjust { steps, coarse: false });
-        let coarse = |steps| Some(Message::Adjust { steps, coarse: true });
+        assert_eq!(
+            message_for(press(KeyCode::Up), false),
+            Some(Message::SelectPrevious)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('k')), false),
+            Some(Message::SelectPrevious)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Down), false),
+            Some(Message::SelectNext)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('j')), false),
+            Some(Message::SelectNext)
+        );
+        let fine = |steps| {
+            Some(Message::Adjust {
+                steps,
+                coarse: false,
+            })
+        };
+        let coarse = |steps| {
+            Some(Message::Adjust {
+                steps,
+                coarse: true,
+            })
+        };
         assert_eq!(message_for(press(KeyCode::Left), false), fine(-1));
         assert_eq!(message_for(press(KeyCode::Char('h')), false), fine(-1));
         assert_eq!(message_for(press(KeyCode::Right), false), fine(1));
         assert_eq!(message_for(press(KeyCode::Char('l')), false), fine(1));
-        assert_eq!(message_for(with(KeyCode::Left, KeyModifiers::SHIFT), false), coarse(-1));
-        assert_eq!(message_for(with(KeyCode::Right, KeyModifiers::SHIFT), false), coarse(1));
-        assert_eq!(message_for(with(KeyCode::Char('L'), KeyModifiers::SHIFT), false), coarse(1));
-        assert_eq!(message_for(with(KeyCode::Char('H'), KeyModifiers::SHIFT), false), coarse(-1));
+        assert_eq!(
+            message_for(with(KeyCode::Left, KeyModifiers::SHIFT), false),
+            coarse(-1)
+        );
+        assert_eq!(
+            message_for(with(KeyCode::Right, KeyModifiers::SHIFT), false),
+            coarse(1)
+        );
+        assert_eq!(
+            message_for(with(KeyCode::Char('L'), KeyModifiers::SHIFT), false),
+            coarse(1)
+        );
+        assert_eq!(
+            message_for(with(KeyCode::Char('H'), KeyModifiers::SHIFT), false),
+            coarse(-1)
+        );
         assert_eq!(message_for(press(KeyCode::PageUp), false), coarse(1));
         assert_eq!(message_for(press(KeyCode::PageDown), false), coarse(-1));
     }
@@ -104,14 +150,20 @@ mod tests {
         assert_eq!(m('q'), Some(Message::Quit));
         assert_eq!(message_for(press(KeyCode::Esc), false), Some(Message::Quit));
         assert_eq!(m('r'), Some(Message::ResetThrow));
-        assert_eq!(message_for(with(KeyCode::Char('R'), KeyModifiers::SHIFT), false), Some(Message::ResetTuning));
+        assert_eq!(
+            message_for(with(KeyCode::Char('R'), KeyModifiers::SHIFT), false),
+            Some(Message::ResetTuning)
+        );
         assert_eq!(m('p'), Some(Message::TogglePreset));
         assert_eq!(m('s'), Some(Message::Save));
         assert_eq!(m('?'), Some(Message::ToggleHelp));
         assert_eq!(m('a'), Some(Message::ToggleAscii));
         assert_eq!(m('['), Some(Message::PreviousArm));
         assert_eq!(m(']'), Some(Message::NextArm));
-        assert_eq!(message_for(press(KeyCode::Tab), false), Some(Message::SwitchPanel));
+        assert_eq!(
+            message_for(press(KeyCode::Tab), false),
+            Some(Message::SwitchPanel)
+        );
         assert_eq!(m('z'), None);
     }
 
@@ -124,9 +176,18 @@ mod tests {
 
     #[test]
     fn the_help_overlay_takes_only_its_closing_keys() {
-        assert_eq!(message_for(press(KeyCode::Esc), true), Some(Message::ToggleHelp));
-        assert_eq!(message_for(press(KeyCode::Char('?')), true), Some(Message::ToggleHelp));
-        assert_eq!(message_for(press(KeyCode::Char('q')), true), Some(Message::ToggleHelp));
+        assert_eq!(
+            message_for(press(KeyCode::Esc), true),
+            Some(Message::ToggleHelp)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('?')), true),
+            Some(Message::ToggleHelp)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('q')), true),
+            Some(Message::ToggleHelp)
+        );
         assert_eq!(message_for(press(KeyCode::Right), true), None);
     }
 

@@ -72,7 +72,9 @@ pub fn run<B: Backend>(
     stop: &AtomicBool,
 ) -> Result<()> {
     let draw = |terminal: &mut Terminal<B>, app: &App| -> Result<()> {
-        terminal.draw(|frame| frame.render_widget(app, frame.area())).map_err(|e| anyhow!("cannot draw: {e}"))?;
+        terminal
+            .draw(|frame| frame.render_widget(app, frame.area()))
+            .map_err(|e| anyhow!("cannot draw: {e}"))?;
         Ok(())
     };
     loop {
@@ -127,7 +129,9 @@ mod tests {
         }
 
         fn read(&mut self) -> std::io::Result<Event> {
-            self.0.pop_front().ok_or_else(|| std::io::Error::other("script ran out"))
+            self.0
+                .pop_front()
+                .ok_or_else(|| std::io::Error::other("script ran out"))
         }
     }
 
@@ -139,10 +143,22 @@ mod tests {
     fn a_burst_of_keys_is_simulated_once() {
         let mut app = App::sample();
         let flights_before = app.simulations();
-        let mut events = Script((0..30).map(|_| key(KeyCode::Right)).chain([key(KeyCode::Char('q'))]).collect());
+        let mut events = Script(
+            (0..30)
+                .map(|_| key(KeyCode::Right))
+                .chain([key(KeyCode::Char('q'))])
+                .collect(),
+        );
         let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
         let dir = tempfile::tempdir().unwrap();
-        run(&mut terminal, &mut app, &mut events, dir.path(), &AtomicBool::new(false)).unwrap();
+        run(
+            &mut terminal,
+            &mut app,
+            &mut events,
+            dir.path(),
+            &AtomicBool::new(false),
+        )
+        .unwrap();
         assert!(app.quit);
         assert_eq!(app.throw.spin_hz, 21.0 + 30.0 * 0.5);
         // Thirty pending presses cost one simulation: of the state they lead to.
@@ -155,9 +171,20 @@ mod tests {
         let mut events = Script([key(KeyCode::Char('s')), key(KeyCode::Char('q'))].into());
         let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
         let dir = tempfile::tempdir().unwrap();
-        run(&mut terminal, &mut app, &mut events, dir.path(), &AtomicBool::new(false)).unwrap();
+        run(
+            &mut terminal,
+            &mut app,
+            &mut events,
+            dir.path(),
+            &AtomicBool::new(false),
+        )
+        .unwrap();
         assert!(dir.path().join("classic2d-throw-1.toml").exists());
-        assert!(app.status.contains("classic2d-throw-1.toml"), "{}", app.status);
+        assert!(
+            app.status.contains("classic2d-throw-1.toml"),
+            "{}",
+            app.status
+        );
     }
 
     #[test]
@@ -165,6 +192,13 @@ mod tests {
         let mut app = App::sample();
         let mut events = Script(VecDeque::new());
         let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
-        run(&mut terminal, &mut app, &mut events, Path::new("."), &AtomicBool::new(true)).unwrap();
+        run(
+            &mut terminal,
+            &mut app,
+            &mut events,
+            Path::new("."),
+            &AtomicBool::new(true),
+        )
+        .unwrap();
     }
 }

@@ -14,7 +14,7 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::canvas::{Canvas, Circle, Context, Line as CanvasLine};
+use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine, Points};
 use ratatui::widgets::{Block, Widget};
 
 use crate::sim::{Flight, Sample};
@@ -46,13 +46,22 @@ impl Series {
         value: impl Fn(&Sample) -> f64,
     ) -> Series {
         let stride = (samples.len() / max_points.max(2)).max(1);
-        let mut points: Vec<(f64, f64)> = samples.iter().step_by(stride).map(|s| (s.t_s, value(s))).collect();
+        let mut points: Vec<(f64, f64)> = samples
+            .iter()
+            .step_by(stride)
+            .map(|s| (s.t_s, value(s)))
+            .collect();
         if let Some(last) = samples.last() {
             if points.last().map(|p| p.0) != Some(last.t_s) {
                 points.push((last.t_s, value(last)));
             }
         }
-        Series { name, colour, ascii_mark, points }
+        Series {
+            name,
+            colour,
+            ascii_mark,
+            points,
+        }
     }
 }
 
@@ -71,13 +80,21 @@ fn nice_range(lo: f64, hi: f64, must_include: Option<f64>) -> (f64, f64) {
     }
     let raw = (hi - lo) / 4.0;
     let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * mag).find(|s| *s >= raw).unwrap_or(10.0 * mag);
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
     ((lo / step).floor() * step, (hi / step).ceil() * step)
 }
 
 /// Writes a number for an axis label: no decimals unless the range needs them.
 fn axis_number(v: f64, span: f64) -> String {
-    if span < 5.0 { format!("{v:.1}") } else { format!("{v:.0}") }
+    if span < 5.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.0}")
+    }
 }
 
 /// Quantities against time since release, with the y range written on the left edge.
@@ -102,7 +119,11 @@ impl TimePlot<'_> {
     pub fn legend(series: &[Series], ascii: bool) -> Vec<Span<'static>> {
         let mut spans = Vec::new();
         for s in series {
-            let text = if ascii { format!(" {}={}", s.ascii_mark, s.name) } else { format!(" {}", s.name) };
+            let text = if ascii {
+                format!(" {}={}", s.ascii_mark, s.name)
+            } else {
+                format!(" {}", s.name)
+            };
             spans.push(Span::styled(text, Style::default().fg(s.colour)));
         }
         spans
@@ -116,10 +137,22 @@ impl Widget for TimePlot<'_> {
         if inner.width < 4 || inner.height < 2 {
             return;
         }
-        let lo = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(f64::INFINITY, f64::min);
-        let hi = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(f64::NEG_INFINITY, f64::max);
+        let lo = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .fold(f64::INFINITY, f64::min);
+        let hi = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .fold(f64::NEG_INFINITY, f64::max);
         let (y0, y1) = nice_range(lo, hi, self.include);
-        let t_end = if self.t_end_s > 0.0 { self.t_end_s } else { 1.0 };
+        let t_end = if self.t_end_s > 0.0 {
+            self.t_end_s
+        } else {
+            1.0
+        };
         let ascii = self.ascii;
         let series = &self.series;
         let top_label = axis_number(y1, y1 - y0);
@@ -132,7 +165,11 @@ impl Widget for TimePlot<'_> {
         let canvas = Canvas::default()
             .x_bounds([0.0, t_end])
             .y_bounds([y0, y1])
-            .marker(if ascii { Marker::Custom(grid_mark) } else { Marker::Braille })
+            .marker(if ascii {
+                Marker::Custom(grid_mark)
+            } else {
+                Marker::Braille
+            })
             .paint(move |ctx: &mut Context| {
                 if zero_line {
                     ctx.draw(&CanvasLine::new(0.0, 0.0, t_end, 0.0, Color::DarkGray));
@@ -154,7 +191,12 @@ impl Widget for TimePlot<'_> {
         // The time axis' end, at the bottom right inside the plot.
         let w = time_label.chars().count() as u16;
         if inner.width > w + bottom_len + 1 {
-            buf.set_string(inner.right() - w, inner.bottom() - 1, &time_label, label_style);
+            buf.set_string(
+                inner.right() - w,
+                inner.bottom() - 1,
+                &time_label,
+                label_style,
+            );
         }
     }
 }
@@ -184,12 +226,32 @@ fn screen(p: [f64; 3]) -> (f64, f64) {
     (-p[1], p[0])
 }
 
+/// Points spaced `spacing_m` apart around a circle of `radius_m` about the thrower: rings drawn
+/// dotted, so that the solid flight path stands out from them even without colour.
+fn dotted_circle(radius_m: f64, spacing_m: f64) -> Vec<(f64, f64)> {
+    let n =
+        ((std::f64::consts::TAU * radius_m / spacing_m.max(1e-6)).round() as usize).clamp(8, 2000);
+    (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            (radius_m * a.cos(), radius_m * a.sin())
+        })
+        .collect()
+}
+
 /// Plot bounds with equal scales on both axes for a canvas of `cols` × `rows` cells, centred on
 /// the box [x0, x1] × [y0, y1] (screen metres).
-pub fn equal_aspect_bounds(x: (f64, f64), y: (f64, f64), cols: u16, rows: u16) -> ([f64; 2], [f64; 2]) {
+pub fn equal_aspect_bounds(
+    x: (f64, f64),
+    y: (f64, f64),
+    cols: u16,
+    rows: u16,
+) -> ([f64; 2], [f64; 2]) {
     let (cols, rows) = (f64::from(cols.max(1)), f64::from(rows.max(1)));
     // A cell is about twice as tall as it is wide: metres per cell width = m, per cell height = 2m.
-    let m = ((x.1 - x.0) / cols).max((y.1 - y.0) / (2.0 * rows)).max(1e-6);
+    let m = ((x.1 - x.0) / cols)
+        .max((y.1 - y.0) / (2.0 * rows))
+        .max(1e-6);
     let (cx, cy) = ((x.0 + x.1) / 2.0, (y.0 + y.1) / 2.0);
     let (hw, hh) = (m * cols / 2.0, m * rows);
     ([cx - hw, cx + hw], [cy - hh, cy + hh])
@@ -220,13 +282,22 @@ impl Widget for TopDown<'_> {
         let (xb, yb) = equal_aspect_bounds((x0, x1), (y0, y1), inner.width, inner.height);
         // Aussie-round lines only as far as the flight goes (and the next one beyond it).
         let range_m = self.flight.summary.range_m;
-        let aussie: Vec<f64> = AUSSIE_RADII_M.iter().copied().filter(|r| *r <= range_m + 10.0).collect();
+        let aussie: Vec<f64> = AUSSIE_RADII_M
+            .iter()
+            .copied()
+            .filter(|r| *r <= range_m + 10.0)
+            .collect();
         // Every accuracy ring where they are at least 4 dots apart, else every other one.
-        let metres_per_dot = (xb[1] - xb[0]) / (f64::from(inner.width) * if self.ascii { 1.0 } else { 2.0 });
+        let metres_per_dot =
+            (xb[1] - xb[0]) / (f64::from(inner.width) * if self.ascii { 1.0 } else { 2.0 });
         let ring_step = if 2.0 / metres_per_dot >= 4.0 { 1 } else { 2 };
         let ascii = self.ascii;
         let g = self.glyphs;
-        let landing = self.flight.summary.landing_point_m.map(|p| screen([p[0], p[1], 0.0]));
+        let landing = self
+            .flight
+            .summary
+            .landing_point_m
+            .map(|p| screen([p[0], p[1], 0.0]));
         let last = samples.last().map(|s| screen(s.position_m));
         let wind = if self.wind_m_s > 0.0 {
             format!("wind {} {:.1} m/s", g.wind_arrow, self.wind_m_s)
@@ -237,39 +308,88 @@ impl Widget for TopDown<'_> {
         let canvas = Canvas::default()
             .x_bounds(xb)
             .y_bounds(yb)
-            .marker(if ascii { Marker::Custom('.') } else { Marker::Braille })
+            .marker(if ascii {
+                Marker::Custom('.')
+            } else {
+                Marker::Braille
+            })
             .paint(move |ctx: &mut Context| {
                 for r in ACCURACY_RADII_M.iter().step_by(ring_step) {
-                    ctx.draw(&Circle { x: 0.0, y: 0.0, radius: *r, color: colour(theme::ACCURACY_CIRCLE) });
+                    let coords = dotted_circle(*r, 2.5 * metres_per_dot);
+                    ctx.draw(&Points {
+                        coords: &coords,
+                        color: colour(theme::ACCURACY_CIRCLE),
+                    });
                 }
                 for r in &aussie {
-                    ctx.draw(&Circle { x: 0.0, y: 0.0, radius: *r, color: colour(theme::AUSSIE_LINE) });
+                    let coords = dotted_circle(*r, 2.5 * metres_per_dot);
+                    ctx.draw(&Points {
+                        coords: &coords,
+                        color: colour(theme::AUSSIE_LINE),
+                    });
                 }
                 ctx.layer();
                 if ascii {
                     ctx.marker(Marker::Custom('*'));
                 }
                 for w in pts.windows(2) {
-                    ctx.draw(&CanvasLine::new(w[0].0, w[0].1, w[1].0, w[1].1, path_colour));
+                    ctx.draw(&CanvasLine::new(
+                        w[0].0,
+                        w[0].1,
+                        w[1].0,
+                        w[1].1,
+                        path_colour,
+                    ));
                 }
                 ctx.layer();
-                ctx.print(0.0, 0.0, Line::styled(g.thrower.to_string(), Style::default().fg(colour(theme::THROWER))));
+                ctx.print(
+                    0.0,
+                    0.0,
+                    Line::styled(
+                        g.thrower.to_string(),
+                        Style::default().fg(colour(theme::THROWER)),
+                    ),
+                );
                 match (landing, last) {
                     (Some((x, y)), _) => {
-                        ctx.print(x, y, Line::styled(g.landing.to_string(), Style::default().fg(colour(theme::LANDING))));
+                        ctx.print(
+                            x,
+                            y,
+                            Line::styled(
+                                g.landing.to_string(),
+                                Style::default().fg(colour(theme::LANDING)),
+                            ),
+                        );
                     }
                     (None, Some((x, y))) => {
-                        ctx.print(x, y, Line::styled(g.end.to_string(), Style::default().fg(colour(theme::LANDING))));
+                        ctx.print(
+                            x,
+                            y,
+                            Line::styled(
+                                g.end.to_string(),
+                                Style::default().fg(colour(theme::LANDING)),
+                            ),
+                        );
                     }
                     _ => {}
                 }
             });
         canvas.render(inner, buf);
-        buf.set_string(inner.x, inner.y, &wind, Style::default().fg(colour(theme::WIND)));
+        buf.set_string(
+            inner.x,
+            inner.y,
+            &wind,
+            Style::default().fg(colour(theme::WIND)),
+        );
         let scale = format!("{:.0} m across", xb[1] - xb[0]);
         let w = scale.len() as u16;
         if inner.width > w + wind.chars().count() as u16 + 2 {
-            buf.set_string(inner.right() - w, inner.y, &scale, Style::default().fg(Color::DarkGray));
+            buf.set_string(
+                inner.right() - w,
+                inner.y,
+                &scale,
+                Style::default().fg(Color::DarkGray),
+            );
         }
     }
 }
@@ -283,7 +403,10 @@ mod tests {
         let (xb, yb) = equal_aspect_bounds((-5.0, 15.0), (-2.0, 20.0), 40, 10);
         let per_col = (xb[1] - xb[0]) / 40.0;
         let per_row = (yb[1] - yb[0]) / 10.0;
-        assert!((per_row - 2.0 * per_col).abs() < 1e-12, "{per_col} {per_row}");
+        assert!(
+            (per_row - 2.0 * per_col).abs() < 1e-12,
+            "{per_col} {per_row}"
+        );
         assert!(xb[0] <= -5.0 && xb[1] >= 15.0 && yb[0] <= -2.0 && yb[1] >= 20.0);
     }
 

@@ -48,9 +48,21 @@ const MAX_TRIES: usize = 10_000;
 
 /// Makes a name safe for a file: letters, digits, `-` and `_`; anything else becomes `_`.
 fn file_stem(name: &str) -> String {
-    let s: String =
-        name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
-    if s.is_empty() { "boomerang".to_string() } else { s }
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() {
+        "boomerang".to_string()
+    } else {
+        s
+    }
 }
 
 /// The tuned design as saved: the tuning applied, renamed, with the throw as its recommended throw,
@@ -70,7 +82,11 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
             )
         })
         .collect();
-    tuned.description = format!("{} (tuned in boomsim: {})", design.description, adjustments.join("; "));
+    tuned.description = format!(
+        "{} (tuned in boomsim: {})",
+        design.description,
+        adjustments.join("; ")
+    );
     tuned.throw = Some(*throw);
     tuned
 }
@@ -79,11 +95,20 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
 pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Result<Saved> {
     let stem = file_stem(&design.name);
     let throw_text = throw.to_toml();
-    let design_text = (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
+    let design_text =
+        (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
     let free = |p: &Path| !p.exists();
+    // Files in the current folder are named plainly, as the user would type them.
+    let place = |name: String| {
+        if dir == Path::new(".") {
+            PathBuf::from(name)
+        } else {
+            dir.join(name)
+        }
+    };
     for n in 1..=MAX_TRIES {
-        let throw_path = dir.join(format!("{stem}-throw-{n}.toml"));
-        let design_path = dir.join(format!("{stem}-tuned-{n}.toml"));
+        let throw_path = place(format!("{stem}-throw-{n}.toml"));
+        let design_path = place(format!("{stem}-tuned-{n}.toml"));
         if !free(&throw_path) || (design_text.is_some() && !free(&design_path)) {
             continue;
         }
@@ -107,9 +132,15 @@ pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Resu
                 Some(design_path)
             }
         };
-        return Ok(Saved { throw: throw_path, design });
+        return Ok(Saved {
+            throw: throw_path,
+            design,
+        });
     }
-    anyhow::bail!("no free file name in {} after {MAX_TRIES} tries", dir.display())
+    anyhow::bail!(
+        "no free file name in {} after {MAX_TRIES} tries",
+        dir.display()
+    )
 }
 
 #[cfg(test)]
@@ -145,7 +176,10 @@ mod tests {
         let b = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
         assert_eq!(a.throw.file_name().unwrap(), "classic2d-throw-2.toml");
         assert_eq!(b.throw.file_name().unwrap(), "classic2d-throw-3.toml");
-        assert_eq!(std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap(), "keep me");
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap(),
+            "keep me"
+        );
     }
 
     #[test]
@@ -170,22 +204,54 @@ mod tests {
         assert_eq!(loaded.elements.len(), expected.elements.len());
         for (a, b) in loaded.elements.iter().zip(&expected.elements) {
             let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + y.abs());
-            assert!(close(a.twist_rad, b.twist_rad), "twist {} vs {}", a.twist_rad, b.twist_rad);
+            assert!(
+                close(a.twist_rad, b.twist_rad),
+                "twist {} vs {}",
+                a.twist_rad,
+                b.twist_rad
+            );
             assert!(close(a.dihedral_rad, b.dihedral_rad), "dihedral");
-            assert!(close(a.mass_kg, b.mass_kg), "mass {} vs {}", a.mass_kg, b.mass_kg);
-            assert!(close(a.drag_chordwise, b.drag_chordwise) && close(a.drag_spanwise, b.drag_spanwise));
+            assert!(
+                close(a.mass_kg, b.mass_kg),
+                "mass {} vs {}",
+                a.mass_kg,
+                b.mass_kg
+            );
+            assert!(
+                close(a.drag_chordwise, b.drag_chordwise)
+                    && close(a.drag_spanwise, b.drag_spanwise)
+            );
         }
         let config = SimConfig::default();
         let here = simulate(&expected.boomerang(), &throw, &config).summary;
-        let there = simulate(&loaded.boomerang(), &load_throw(saved.throw.to_str().unwrap()).unwrap(), &config).summary;
-        assert!((here.range_m - there.range_m).abs() < 1e-6, "range {} vs {}", here.range_m, there.range_m);
+        let there = simulate(
+            &loaded.boomerang(),
+            &load_throw(saved.throw.to_str().unwrap()).unwrap(),
+            &config,
+        )
+        .summary;
+        assert!(
+            (here.range_m - there.range_m).abs() < 1e-6,
+            "range {} vs {}",
+            here.range_m,
+            there.range_m
+        );
         assert!((here.flight_time_s - there.flight_time_s).abs() < 1e-9);
     }
 
     #[test]
     fn an_unwritable_folder_is_an_error_not_a_loop() {
         let (design, throw) = sample();
-        let err = save(Path::new("/nonexistent/boomsim"), &design, &Tuning::none(2), &throw).unwrap_err();
-        assert!(format!("{err:#}").contains("/nonexistent/boomsim"), "{err:#}");
+        let err = save(
+            Path::new("/nonexistent/boomsim"),
+            &design,
+            &Tuning::none(2),
+            &throw,
+        )
+        .unwrap_err();
+        assert!(
+            format!("{err:#}").contains("/nonexistent/boomsim"),
+            "{err:#}"
+        );
     }
 }

@@ -27,7 +27,13 @@ pub struct SliderSpec {
 
 impl SliderSpec {
     const fn new(min: f64, max: f64, fine: f64, coarse: f64, decimals: usize) -> SliderSpec {
-        SliderSpec { min, max, fine, coarse, decimals }
+        SliderSpec {
+            min,
+            max,
+            fine,
+            coarse,
+            decimals,
+        }
     }
 
     /// This spec with its range widened to include `v`, as far as `limits` allow.
@@ -35,7 +41,11 @@ impl SliderSpec {
         if !limits.contains(v) {
             return self;
         }
-        SliderSpec { min: self.min.min(v), max: self.max.max(v), ..self }
+        SliderSpec {
+            min: self.min.min(v),
+            max: self.max.max(v),
+            ..self
+        }
     }
 
     /// `v` moved by `steps` fine or coarse steps and kept inside the slider's range. Float noise
@@ -49,13 +59,21 @@ impl SliderSpec {
 
     /// Where `v` sits in the range, 0 at `min` and 1 at `max`.
     pub fn fraction(&self, v: f64) -> f64 {
-        if self.max > self.min { ((v - self.min) / (self.max - self.min)).clamp(0.0, 1.0) } else { 0.0 }
+        if self.max > self.min {
+            ((v - self.min) / (self.max - self.min)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
     }
 
     /// `v` with the slider's decimals.
     pub fn format(&self, v: f64) -> String {
         // Avoid "-0.0" for values that round to zero.
-        let v = if format!("{v:.*}", self.decimals).trim_start_matches('-').trim_matches(['0', '.']).is_empty() {
+        let v = if format!("{v:.*}", self.decimals)
+            .trim_start_matches('-')
+            .trim_matches(['0', '.'])
+            .is_empty()
+        {
             0.0
         } else {
             v
@@ -102,8 +120,12 @@ pub enum TuningParam {
 
 impl TuningParam {
     /// All of them, in screen order.
-    pub const ALL: [TuningParam; 4] =
-        [TuningParam::Twist, TuningParam::Dihedral, TuningParam::AddedMass, TuningParam::TapeDrag];
+    pub const ALL: [TuningParam; 4] = [
+        TuningParam::Twist,
+        TuningParam::Dihedral,
+        TuningParam::AddedMass,
+        TuningParam::TapeDrag,
+    ];
 
     /// A label for screens.
     pub fn label(self) -> &'static str {
@@ -148,7 +170,9 @@ impl TuningParam {
     pub fn spec(self) -> SliderSpec {
         let l = self.limits();
         match self {
-            TuningParam::Twist | TuningParam::Dihedral => SliderSpec::new(l.min, l.max, 0.5, 2.0, 1),
+            TuningParam::Twist | TuningParam::Dihedral => {
+                SliderSpec::new(l.min, l.max, 0.5, 2.0, 1)
+            }
             TuningParam::AddedMass => SliderSpec::new(l.min, l.max, 0.5, 5.0, 1),
             TuningParam::TapeDrag => SliderSpec::new(l.min, l.max, 0.01, 0.05, 2),
         }
@@ -183,13 +207,26 @@ mod tests {
     fn every_throw_slider_stays_inside_the_validation_limits() {
         for p in ThrowParam::ALL {
             let s = throw_spec(p);
-            assert!(p.limits().contains(s.min), "{p:?} slider min {} outside {:?}", s.min, p.limits());
-            assert!(p.limits().contains(s.max), "{p:?} slider max {} outside {:?}", s.max, p.limits());
+            assert!(
+                p.limits().contains(s.min),
+                "{p:?} slider min {} outside {:?}",
+                s.min,
+                p.limits()
+            );
+            assert!(
+                p.limits().contains(s.max),
+                "{p:?} slider max {} outside {:?}",
+                s.max,
+                p.limits()
+            );
             assert!(s.fine > 0.0 && s.coarse > s.fine, "{p:?} steps");
         }
         for p in TuningParam::ALL {
             let s = p.spec();
-            assert!(p.limits().contains(s.min) && p.limits().contains(s.max), "{p:?}");
+            assert!(
+                p.limits().contains(s.min) && p.limits().contains(s.max),
+                "{p:?}"
+            );
         }
     }
 

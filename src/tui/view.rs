@@ -184,22 +184,29 @@ impl Widget for &App {
             render_too_small(&g, area, buf);
             return;
         }
-        let [header, body, status] =
-            Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
+        let [header, body, status] = Layout::vertical([
+            Constraint::Length(1),
+            Constraint::Min(0),
+            Constraint::Length(1),
+        ])
+        .areas(area);
         self.render_header(&g, header, buf);
         self.render_status(&g, status, buf);
         let wide = area.width >= 110;
         let tall = area.height >= 32;
         let left_cols = if wide { 48 } else { 42 };
-        let [left, right] = Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
-        let [panel, rest] = Layout::vertical([Constraint::Length(12), Constraint::Min(0)]).areas(left);
+        let [left, right] =
+            Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
+        let [panel, rest] =
+            Layout::vertical([Constraint::Length(12), Constraint::Min(0)]).areas(left);
         let summary_rows = if tall { 14 } else { rest.height };
-        let [summary, below] = Layout::vertical([Constraint::Length(summary_rows), Constraint::Min(0)]).areas(rest);
+        let [summary, below] =
+            Layout::vertical([Constraint::Length(summary_rows), Constraint::Min(0)]).areas(rest);
         match self.panel {
             Panel::Throw => self.render_throw_panel(&g, panel, buf, wide),
             Panel::Tuning => self.render_tuning_panel(&g, panel, buf, wide),
         }
-        self.render_summary(&g, summary, buf, tall);
+        self.render_summary(&g, summary, buf);
         // Height over time where there is room for it, under the summary.
         self.render_plots(&g, right, (below.height >= 6).then_some(below), buf);
         if self.help {
@@ -220,13 +227,26 @@ fn render_too_small(g: &Glyphs, area: Rect, buf: &mut Buffer) {
     Paragraph::new(text)
         .alignment(ratatui::layout::Alignment::Center)
         .wrap(Wrap { trim: true })
-        .render(Rect { x: area.x, y, width: area.width, height: h }, buf);
+        .render(
+            Rect {
+                x: area.x,
+                y,
+                width: area.width,
+                height: h,
+            },
+            buf,
+        );
 }
 
 fn render_help(g: &Glyphs, area: Rect, buf: &mut Buffer) {
     let w = 80.min(area.width);
     let h = 22.min(area.height);
-    let rect = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+    let rect = Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    };
     Clear.render(rect, buf);
     let block = g
         .block(Line::styled(g.text(" Help · Esc or ? closes "), bold()))
@@ -234,8 +254,15 @@ fn render_help(g: &Glyphs, area: Rect, buf: &mut Buffer) {
     let inner = block.inner(rect);
     block.render(rect, buf);
     let mut lines: Vec<Line> = Vec::new();
-    for paragraph in HELP_TEXT {
-        lines.extend(word_wrap(&g.text(paragraph), inner.width as usize).into_iter().map(Line::raw));
+    for (i, paragraph) in HELP_TEXT.iter().enumerate() {
+        if i > 0 {
+            lines.push(Line::raw(""));
+        }
+        lines.extend(
+            word_wrap(&g.text(paragraph), inner.width as usize)
+                .into_iter()
+                .map(Line::raw),
+        );
     }
     lines.push(Line::raw(""));
     lines.push(Line::styled("Keys", bold()));
@@ -243,13 +270,22 @@ fn render_help(g: &Glyphs, area: Rect, buf: &mut Buffer) {
     let col = (inner.width / 2) as usize;
     for i in 0..half {
         let mut spans = Vec::new();
-        for (keys, what) in [KEY_HELP.get(i), KEY_HELP.get(i + half)].into_iter().flatten() {
+        for (keys, what) in [KEY_HELP.get(i), KEY_HELP.get(i + half)]
+            .into_iter()
+            .flatten()
+        {
             let keys = g.text(keys);
             let what = g.text(what);
             let cell = format!(" {keys:<15}{what}");
             let width = cell.chars().count();
-            spans.push(Span::styled(format!(" {keys:<15}"), Style::default().fg(Color::LightYellow)));
-            spans.push(Span::raw(format!("{what}{}", " ".repeat(col.saturating_sub(width)))));
+            spans.push(Span::styled(
+                format!(" {keys:<15}"),
+                Style::default().fg(Color::LightYellow),
+            ));
+            spans.push(Span::raw(format!(
+                "{what}{}",
+                " ".repeat(col.saturating_sub(width))
+            )));
         }
         lines.push(Line::from(spans));
     }
@@ -278,7 +314,15 @@ fn word_wrap(text: &str, width: usize) -> Vec<String> {
 
 /// One slider row: marker, label, value, unit, and a gauge between the range's ends. The
 /// columns line up from row to row.
-fn slider_line(g: &Glyphs, width: u16, label: &str, value: f64, unit: &str, spec: &SliderSpec, selected: bool) -> Line<'static> {
+fn slider_line(
+    g: &Glyphs,
+    width: u16,
+    label: &str,
+    value: f64,
+    unit: &str,
+    spec: &SliderSpec,
+    selected: bool,
+) -> Line<'static> {
     let width = width as usize;
     let label_cols = if width >= 44 { 15 } else { 10 };
     let marker = if selected { g.selected } else { "  " };
@@ -290,16 +334,34 @@ fn slider_line(g: &Glyphs, width: u16, label: &str, value: f64, unit: &str, spec
     let used = 2 + label_cols + 5 + 1 + 3 + 1 + 4 + 1 + 1 + 3;
     let bar_len = width.saturating_sub(used).max(3);
     let knob = (spec.fraction(value) * (bar_len - 1) as f64).round() as usize;
-    let bar_style = if selected { Style::default().fg(Color::Cyan) } else { dim() };
+    let bar_style = if selected {
+        Style::default().fg(Color::Cyan)
+    } else {
+        dim()
+    };
     let filled: String = std::iter::repeat_n(g.filled, knob).collect();
     let empty: String = std::iter::repeat_n(g.empty, bar_len - knob - 1).collect();
-    let label_style = if selected { bold().fg(Color::LightYellow) } else { Style::default() };
+    let label_style = if selected {
+        bold().fg(Color::LightYellow)
+    } else {
+        Style::default()
+    };
     Line::from(vec![
         Span::styled(format!("{marker}{label:<label_cols$}"), label_style),
-        Span::styled(format!("{value_text:>5} {unit:<3} "), if selected { bold() } else { Style::default() }),
+        Span::styled(
+            format!("{value_text:>5} {unit:<3} "),
+            if selected { bold() } else { Style::default() },
+        ),
         Span::styled(format!("{lo:>4} "), dim()),
         Span::styled(filled, bar_style),
-        Span::styled(g.knob.to_string(), if selected { Style::default().fg(Color::LightCyan) } else { Style::default() }),
+        Span::styled(
+            g.knob.to_string(),
+            if selected {
+                Style::default().fg(Color::LightCyan)
+            } else {
+                Style::default()
+            },
+        ),
         Span::styled(empty, dim()),
         Span::styled(format!(" {hi:<3}"), dim()),
     ])
@@ -364,9 +426,13 @@ impl App {
             None => format!("custom steps (Δt {} s)", self.config.dt_s),
         };
         let tuned = if self.tuning.is_zero() { "" } else { ", tuned" };
-        let left = g.text(&format!(" boomsim · {}{tuned} · {preset}", self.design_source));
+        let left = g.text(&format!(
+            " boomsim · {}{tuned} · {preset}",
+            self.design_source
+        ));
         let right = g.text("? help · q quit ");
-        let pad = (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
+        let pad =
+            (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
         Line::from(vec![
             Span::styled(left, bold()),
             Span::raw(" ".repeat(pad)),
@@ -390,15 +456,32 @@ impl App {
         block.render(area, buf);
         let mut lines = Vec::new();
         for (i, p) in ThrowParam::ALL.iter().enumerate() {
-            let label = if wide { p.label() } else { throw_short_label(*p) };
+            let label = if wide {
+                p.label()
+            } else {
+                throw_short_label(*p)
+            };
             let spec = self.throw_spec(*p);
-            lines.push(slider_line(g, inner.width, label, p.get(&self.throw), p.unit(), &spec, i == self.throw_row));
+            lines.push(slider_line(
+                g,
+                inner.width,
+                label,
+                p.get(&self.throw),
+                p.unit(),
+                &spec,
+                i == self.throw_row,
+            ));
         }
         let p = self.selected_param();
         let spec = self.throw_spec(p);
         let unit = g.text(p.unit());
         lines.push(Line::styled(
-            g.text(&format!("{}; steps {} / {} {unit}", throw_hint(p), spec.format(spec.fine), spec.format(spec.coarse))),
+            g.text(&format!(
+                "{}; steps {} / {} {unit}",
+                throw_hint(p),
+                spec.format(spec.fine),
+                spec.format(spec.coarse)
+            )),
             dim(),
         ));
         lines.push(preview_line(g, self.preview(), &spec));
@@ -417,14 +500,26 @@ impl App {
         lines.push(Line::from(vec![
             Span::styled(
                 format!("{marker}{:<label_cols$}", "arm"),
-                if chooser_selected { bold().fg(Color::LightYellow) } else { Style::default() },
+                if chooser_selected {
+                    bold().fg(Color::LightYellow)
+                } else {
+                    Style::default()
+                },
             ),
             Span::styled(g.text(&format!("◀ {} ▶", self.arm_name())), bold()),
             Span::styled(format!("  {} of {arms}  [ ]", self.arm + 1), dim()),
         ]));
         let arm = self.tuning.arms.get(self.arm).copied().unwrap_or_default();
         for (i, p) in TuningParam::ALL.iter().enumerate() {
-            lines.push(slider_line(g, inner.width, p.label(), p.get(&arm), p.unit(), &p.spec(), self.tuning_row == i + 1));
+            lines.push(slider_line(
+                g,
+                inner.width,
+                p.label(),
+                p.get(&arm),
+                p.unit(),
+                &p.spec(),
+                self.tuning_row == i + 1,
+            ));
         }
         let tuned: Vec<String> = self
             .tuning
@@ -449,15 +544,31 @@ impl App {
                 format!("{} {}", a.name, parts.join(" "))
             })
             .collect();
-        let tuned = if tuned.is_empty() { "no arm tuned (R removes all tuning)".to_string() } else { tuned.join("; ") };
-        lines.push(Line::styled(g.text(&tuned), Style::default().fg(Color::Cyan)));
+        let tuned = if tuned.is_empty() {
+            "no arm tuned (R removes all tuning)".to_string()
+        } else {
+            tuned.join("; ")
+        };
+        lines.push(Line::styled(
+            g.text(&tuned),
+            Style::default().fg(Color::Cyan),
+        ));
         lines.push(Line::raw(""));
         let hint = match self.selected_tuning() {
             None => "←/→ or [ ] choose the arm to tune".to_string(),
             Some(p) => {
                 let spec = p.spec();
-                let unit = if p.unit().is_empty() { String::new() } else { format!(" {}", p.unit()) };
-                format!("{}; steps {} / {}{unit}", p.hint(), spec.format(spec.fine), spec.format(spec.coarse))
+                let unit = if p.unit().is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", p.unit())
+                };
+                format!(
+                    "{}; steps {} / {}{unit}",
+                    p.hint(),
+                    spec.format(spec.fine),
+                    spec.format(spec.coarse)
+                )
             }
         };
         lines.push(Line::styled(g.text(&hint), dim()));
@@ -468,14 +579,17 @@ impl App {
         Paragraph::new(lines).render(inner, buf);
     }
 
-    fn render_summary(&self, g: &Glyphs, area: Rect, buf: &mut Buffer, tall: bool) {
+    fn render_summary(&self, g: &Glyphs, area: Rect, buf: &mut Buffer) {
         let block = g.block(Line::styled(" Flight ", bold()));
         let inner = block.inner(area);
         block.render(area, buf);
         let s: &FlightSummary = &self.flight().summary;
         let last = self.flight().samples.last().copied();
         let row = |label: &str, value: String| -> Line<'static> {
-            Line::from(vec![Span::styled(g.text(&format!("{label:<12}")), dim()), Span::raw(g.text(&value))])
+            Line::from(vec![
+                Span::styled(g.text(&format!("{label:<12}")), dim()),
+                Span::raw(g.text(&value)),
+            ])
         };
         let mut lines = Vec::new();
         let back = match return_distance_m(s) {
@@ -495,13 +609,30 @@ impl App {
             None => row("comes back", "no: still flying at the end".to_string()),
         };
         lines.push(back);
-        lines.push(row("range", format!("{:5.1} m at {:.1} s", s.range_m, s.range_t_s)));
-        lines.push(row("height", format!("{:5.1} m at {:.1} s", s.max_height_m, s.max_height_t_s)));
-        lines.push(row("time", format!("{:5.2} s, {}", s.flight_time_s, s.stop.describe())));
+        lines.push(row(
+            "range",
+            format!("{:5.1} m at {:.1} s", s.range_m, s.range_t_s),
+        ));
+        lines.push(row(
+            "height",
+            format!("{:5.1} m at {:.1} s", s.max_height_m, s.max_height_t_s),
+        ));
+        lines.push(row(
+            "time",
+            format!("{:5.2} s, {}", s.flight_time_s, s.stop.describe()),
+        ));
         match (s.landing_distance_m, s.landing_point_m) {
             (Some(d), Some(p)) => {
-                let ahead = if p[0] >= 0.0 { format!("{:.0} ahead", p[0]) } else { format!("{:.0} behind", -p[0]) };
-                let side = if p[1] <= 0.0 { format!("{:.0} right", -p[1]) } else { format!("{:.0} left", p[1]) };
+                let ahead = if p[0] >= 0.0 {
+                    format!("{:.0} ahead", p[0])
+                } else {
+                    format!("{:.0} behind", -p[0])
+                };
+                let side = if p[1] <= 0.0 {
+                    format!("{:.0} right", -p[1])
+                } else {
+                    format!("{:.0} left", p[1])
+                };
                 lines.push(row("landing", format!("{d:5.1} m: {ahead}, {side}")));
             }
             _ => {
@@ -510,20 +641,52 @@ impl App {
             }
         }
         lines.push(match s.catch {
-            Some(c) => row("catch", format!("{:5.1} m at {:.1} s, {:.1} m up", c.distance_m, c.t_s, c.position_m[2])),
+            Some(c) => row(
+                "catch",
+                format!(
+                    "{:5.1} m at {:.1} s, {:.1} m up",
+                    c.distance_m, c.t_s, c.position_m[2]
+                ),
+            ),
             None => row("catch", "none between 0.5 and 2.5 m up".to_string()),
         });
-        lines.push(row("spin left", format!("{:5.1} Hz ({:.0}%)", s.final_spin_hz, 100.0 * s.spin_left_fraction)));
-        lines.push(row("ωR/Vc", format!("{:5.2} at release", s.tip_speed_ratio)));
-        if tall {
+        lines.push(row(
+            "spin left",
+            format!(
+                "{:5.1} Hz ({:.0}%)",
+                s.final_spin_hz,
+                100.0 * s.spin_left_fraction
+            ),
+        ));
+        lines.push(row(
+            "ωR/Vc",
+            format!("{:5.2} at release", s.tip_speed_ratio),
+        ));
+        if inner.height >= 12 {
             lines.push(row("speed left", format!("{:5.1} m/s", s.final_speed_m_s)));
-            lines.push(row("stand-up", format!("{:5.1}° at least, at {:.1} s", s.min_stand_up_deg, s.min_stand_up_t_s)));
+            lines.push(row(
+                "stand-up",
+                format!(
+                    "{:5.1}° at least, at {:.1} s",
+                    s.min_stand_up_deg, s.min_stand_up_t_s
+                ),
+            ));
             let m = &self.boomerang().mass;
             lines.push(row(
                 "boomerang",
-                format!("{:.1} g, radius {:.1} cm", m.mass_kg * 1000.0, m.radius_m * 100.0),
+                format!(
+                    "{:.1} g, radius {:.1} cm",
+                    m.mass_kg * 1000.0,
+                    m.radius_m * 100.0
+                ),
             ));
-            lines.push(row("steps", format!("Δt {} s, {} spin phases", self.config.dt_s, self.config.phases)));
+            lines.push(row(
+                "steps",
+                format!(
+                    "Δt {} s, {} spin phases",
+                    self.config.dt_s, self.config.phases
+                ),
+            ));
         }
         Paragraph::new(lines).render(inner, buf);
     }
@@ -532,34 +695,99 @@ impl App {
         let flight = self.flight();
         let samples = &flight.samples;
         let t_end = samples.last().map_or(1.0, |s| s.t_s);
-        let rings = Span::styled(" rings 2-10 m ", Style::default().fg(colour(theme::ACCURACY_CIRCLE)));
+        let rings = Span::styled(
+            " rings 2-10 m ",
+            Style::default().fg(colour(theme::ACCURACY_CIRCLE)),
+        );
         let mut top_down_title = vec![
             Span::styled(" Field from above ", bold()),
-            Span::styled(g.text(&format!("{} you ", g.thrower)), Style::default().fg(colour(theme::THROWER))),
-            Span::styled(g.text(&format!("{} landing", g.landing)), Style::default().fg(colour(theme::LANDING))),
+            Span::styled(
+                g.text(&format!("{} you ", g.thrower)),
+                Style::default().fg(colour(theme::THROWER)),
+            ),
+            Span::styled(
+                g.text(&format!("{} landing", g.landing)),
+                Style::default().fg(colour(theme::LANDING)),
+            ),
         ];
         if area.width >= 50 {
             top_down_title.push(rings);
         }
         let side_by_side = area.width >= 60;
-        let plots_rows = if side_by_side { (area.height / 3).clamp(7, 14) } else { 10 };
+        let plots_rows = if side_by_side {
+            (area.height / 3).clamp(7, 14)
+        } else {
+            10
+        };
         let [field_area, plots_area] =
             Layout::vertical([Constraint::Min(8), Constraint::Length(plots_rows)]).areas(area);
-        TopDown { block: g.block(Line::from(top_down_title)), flight, wind_m_s: self.throw.wind_m_s, ascii: self.ascii, glyphs: *g }
-            .render(field_area, buf);
+        TopDown {
+            block: g.block(Line::from(top_down_title)),
+            flight,
+            wind_m_s: self.throw.wind_m_s,
+            ascii: self.ascii,
+            glyphs: *g,
+        }
+        .render(field_area, buf);
 
-        let narrow = if side_by_side { area.width / 2 < 50 } else { area.width < 50 };
+        let narrow = if side_by_side {
+            area.width / 2 < 50
+        } else {
+            area.width < 50
+        };
         let max_points = (area.width as usize * 2).max(8);
         let name = |long: &'static str, short: &'static str| if narrow { short } else { long };
         let spin_speed = vec![
-            Series::of("spin Hz", colour(theme::SPIN), 's', samples, max_points, |s| s.spin_hz),
-            Series::of("speed m/s", colour(theme::SPEED), 'v', samples, max_points, |s| s.speed_m_s),
+            Series::of(
+                "spin Hz",
+                colour(theme::SPIN),
+                's',
+                samples,
+                max_points,
+                |s| s.spin_hz,
+            ),
+            Series::of(
+                "speed m/s",
+                colour(theme::SPEED),
+                'v',
+                samples,
+                max_points,
+                |s| s.speed_m_s,
+            ),
         ];
         let angles = vec![
-            Series::of(name("stand-up", "stand"), colour(theme::STAND_UP), 'u', samples, max_points, |s| s.stand_up_deg),
-            Series::of(name("direction", "dir"), colour(theme::DIRECTION), 'd', samples, max_points, |s| s.direction_deg),
-            Series::of(name("elevation", "elev"), colour(theme::ELEVATION), 'e', samples, max_points, |s| s.elevation_deg),
-            Series::of(name("incidence", "incid"), colour(theme::INCIDENCE), 'i', samples, max_points, |s| s.incidence_deg),
+            Series::of(
+                name("stand-up", "stand"),
+                colour(theme::STAND_UP),
+                'u',
+                samples,
+                max_points,
+                |s| s.stand_up_deg,
+            ),
+            Series::of(
+                name("direction", "dir"),
+                colour(theme::DIRECTION),
+                'd',
+                samples,
+                max_points,
+                |s| s.direction_deg,
+            ),
+            Series::of(
+                name("elevation", "elev"),
+                colour(theme::ELEVATION),
+                'e',
+                samples,
+                max_points,
+                |s| s.elevation_deg,
+            ),
+            Series::of(
+                name("incidence", "incid"),
+                colour(theme::INCIDENCE),
+                'i',
+                samples,
+                max_points,
+                |s| s.incidence_deg,
+            ),
         ];
         let areas: [Rect; 2] = if side_by_side {
             Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(plots_area)
@@ -568,7 +796,14 @@ impl App {
         };
         let mut plots = vec![(areas[0], "", spin_speed), (areas[1], " °", angles)];
         if let Some(extra) = extra {
-            let height = vec![Series::of("height m", colour(theme::HEIGHT), 'h', samples, max_points, |s| s.height_m())];
+            let height = vec![Series::of(
+                "height m",
+                colour(theme::HEIGHT),
+                'h',
+                samples,
+                max_points,
+                |s| s.height_m(),
+            )];
             plots.push((extra, "", height));
         }
         for (area, unit, series) in plots {
@@ -579,10 +814,20 @@ impl App {
             let block = if area.height >= 7 {
                 g.block(Line::from(title))
             } else {
-                Block::new().borders(Borders::TOP).border_set(g.border).title(Line::from(title))
+                Block::new()
+                    .borders(Borders::TOP)
+                    .border_set(g.border)
+                    .title(Line::from(title))
             };
-            TimePlot { block, series, include: Some(0.0), ascii: self.ascii, t_end_s: t_end, glyphs: *g }
-                .render(area, buf);
+            TimePlot {
+                block,
+                series,
+                include: Some(0.0),
+                ascii: self.ascii,
+                t_end_s: t_end,
+                glyphs: *g,
+            }
+            .render(area, buf);
         }
     }
 }
@@ -644,9 +889,15 @@ mod tests {
                 .map(|l| l.chars().take(42).collect::<String>())
                 .find(|l| l.contains(throw_short_label(p)))
                 .unwrap_or_else(|| panic!("{p:?}\n{s}"));
-            assert!(line.contains(&spec.format(p.get(&app.throw))), "{p:?} value: {line}");
+            assert!(
+                line.contains(&spec.format(p.get(&app.throw))),
+                "{p:?} value: {line}"
+            );
             assert!(line.contains(p.unit()), "{p:?} unit: {line}");
-            assert!(line.contains(&fmt_num(spec.min)) && line.contains(&fmt_num(spec.max)), "{p:?} range: {line}");
+            assert!(
+                line.contains(&fmt_num(spec.min)) && line.contains(&fmt_num(spec.max)),
+                "{p:?} range: {line}"
+            );
         }
     }
 

@@ -1,0 +1,193 @@
+//! End to end: the real `boomsim` binary in a real pseudo-terminal (a private tmux server), driven
+//! with key presses, its screen read back with `tmux capture-pane`. Checks that the screen changes
+//! as the keys say, that a save writes a file and names it, that a too-small window and a resize
+//! are handled, and that quitting (q, Ctrl-C, SIGTERM) exits with status 0 and leaves the terminal
+//! restored: out of the alternate screen, with canonical mode and echo back on.
+//!
+//! Needs tmux. Without it the tests are skipped, except under CI (`CI` set), where a missing
+//! tmux is a failure: CI must install it.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use assert_cmd::cargo::cargo_bin;
+
+/// A tmux server of our own (its own socket), with one session running a command.
+struct Tmux {
+    socket: String,
+}
+
+impl Tmux {
+    /// Starts `command` in a `cols`×`rows` window, in folder `dir`.
+    fn start(name: &str, dir: &Path, cols: u16, rows: u16, command: &str) -> Option<Tmux> {
+        if Command::new("tmux").arg("-V").output().is_err() {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "tmux is needed for the terminal UI's end-to-end tests (apt-get install tmux)"
+            );
+            eprintln!("skipped: tmux is not installed");
+            return None;
+        }
+        let socket = format!("boomsim-test-{}-{name}", std::process::id());
+        let t = Tmux { socket };
+        let status = Command::new("tmux")
+            .args(["-L", &t.socket, "-f", "/dev/null", "new-session", "-d", "-s", "ui"])
+            .args(["-x", &cols.to_string(), "-y", &rows.to_string()])
+            .arg("-c")
+            .arg(dir)
+            .arg(command)
+            .env("TERM", "xterm-256color")
+            .env_remove("CI")
+            .status()
+            .expect("tmux runs");
+        assert!(status.success(), "tmux new-session failed");
+        Some(t)
+    }
+
+    fn tmux(&self, args: &[&str]) -> String {
+        let out = Command::new("tmux").args(["-L", &self.socket]).args(args).output().expect("tmux runs");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    fn screen(&self) -> String {
+        self.tmux(&["capture-pane", "-p", "-t", "ui"])
+    }
+
+    fn keys(&self, keys: &[&str]) {
+        for k in keys {
+            self.tmux(&["send-keys", "-t", "ui", k]);
+        }
+    }
+
+    /// Waits (up to 15 s) until the screen contains `text`; returns the screen.
+    fn wait_for(&self, text: &str) -> String {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if screen.contains(text) {
+                return screen;
+            }
+            assert!(start.elapsed() < Duration::from_secs(15), "timed out waiting for {text:?}; the screen:\n{screen}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    /// Whether the pane is in the alternate screen (the UI's).
+    fn alternate_screen(&self) -> bool {
+        self.tmux(&["display-message", "-p", "-t", "ui", "#{alternate_on}"]).trim() == "1"
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        let _ = Command::new("tmux").args(["-L", &self.socket, "kill-server"]).status();
+    }
+}
+
+/// A shell line that runs the UI, then reports its exit status and the terminal's mode.
+fn ui_then_report(extra: &str) -> String {
+    let bin = cargo_bin("boomsim");
+    format!(
+        "sh -c '{extra}\"{}\"; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
+        bin.display()
+    )
+}
+
+/// After the UI has exited: status 0, normal screen, cooked mode.
+fn assert_exited_cleanly(t: &Tmux) {
+    let screen = t.wait_for("tty:");
+    assert!(screen.contains("exit=0"), "the UI did not exit with status 0:\n{screen}");
+    let tty = screen.lines().find(|l| l.starts_with("tty:")).unwrap_or_else(|| panic!("no tty line:\n{screen}"));
+    assert!(
+        tty.split_whitespace().any(|w| w == "icanon") && tty.split_whitespace().any(|w| w == "echo"),
+        "the terminal was left in raw mode: {tty}"
+    );
+    assert!(!t.alternate_screen(), "the terminal was left in the alternate screen");
+    assert!(!screen.contains("comes back"), "the UI's screen was left behind:\n{screen}");
+}
+
+#[test]
+fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("keys", dir.path(), 100, 30, &ui_then_report("")) else { return };
+    let first = t.wait_for("comes back");
+    assert!(t.alternate_screen(), "the UI runs in the alternate screen");
+    assert!(first.contains("21.0 Hz"), "{first}");
+    assert!(first.contains("Field from above"), "{first}");
+
+    // → on the selected slider (spin): one fine step, re-simulated, reported in the status line.
+    t.keys(&["Right"]);
+    let after = t.wait_for("spin 21.5 Hz: comes back");
+    assert!(after.contains("21.5 Hz"), "{after}");
+    // ↓ then Shift+→ (coarse) on speed.
+    t.keys(&["Down", "S-Right"]);
+    t.wait_for("speed 17.0 m/s: comes back");
+    // r resets the throw.
+    t.keys(&["r"]);
+    t.wait_for("throw reset: comes back");
+
+    // The help overlay opens and closes.
+    t.keys(&["?"]);
+    t.wait_for("Esc or ? closes");
+    t.keys(&["Escape"]);
+    let closed = t.wait_for("comes back");
+    assert!(!closed.contains("Esc or ? closes"), "{closed}");
+
+    // s saves into the current folder, never overwriting, and says where.
+    t.keys(&["s"]);
+    t.wait_for("saved classic2d-throw-1.toml");
+    t.keys(&["s"]);
+    t.wait_for("saved classic2d-throw-2.toml");
+    let saved = std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap();
+    assert!(saved.contains("spin_hz = 21.0"), "{saved}");
+
+    // Too small, then big enough again.
+    t.tmux(&["resize-window", "-t", "ui", "-x", "60", "-y", "20"]);
+    t.wait_for("Please enlarge the window");
+    t.tmux(&["resize-window", "-t", "ui", "-x", "100", "-y", "30"]);
+    t.wait_for("comes back");
+
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn ctrl_c_quits_and_restores_the_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("ctrlc", dir.path(), 80, 24, &ui_then_report("")) else { return };
+    t.wait_for("comes back");
+    t.keys(&["C-c"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn sigterm_quits_and_restores_the_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    // Run the UI in the background so that its pid can be written down, and wait for it.
+    let bin = cargo_bin("boomsim");
+    let command = format!(
+        "sh -c '\"{}\" --ascii & echo $! > pid; wait $!; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
+        bin.display()
+    );
+    let Some(t) = Tmux::start("term", dir.path(), 80, 24, &command) else { return };
+    let screen = t.wait_for("comes back");
+    assert!(screen.is_ascii(), "--ascii draws plain ASCII:\n{screen}");
+    let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap();
+    let status = Command::new("kill").args(["-TERM", pid.trim()]).status().unwrap();
+    assert!(status.success());
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
+    let out = Command::new(cargo_bin("boomsim")).output().unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stdout.contains("range") && stdout.contains("catch"), "{stdout}");
+    assert!(stderr.contains("not a terminal") && stderr.contains("Run `boomsim` in a terminal"), "{stderr}");
+    let tui = Command::new(cargo_bin("boomsim")).args(["tui", "--spin-hz", "22"]).output().unwrap();
+    assert!(tui.status.success());
+    assert!(String::from_utf8_lossy(&tui.stdout).contains("spin 22.0 Hz"));
+}
