@@ -161,12 +161,12 @@ impl Widget for TimePlot<'_> {
         let time_label = format!("{t_end:.1} s");
         let label_style = Style::default().fg(Color::DarkGray);
         let zero_line = y0 < 0.0 && y1 > 0.0;
-        let grid_mark = self.glyphs.grid;
+        let zero_mark = self.glyphs.zero_line;
         let canvas = Canvas::default()
             .x_bounds([0.0, t_end])
             .y_bounds([y0, y1])
             .marker(if ascii {
-                Marker::Custom(grid_mark)
+                Marker::Custom(zero_mark)
             } else {
                 Marker::Braille
             })

@@ -67,8 +67,8 @@ pub struct Glyphs {
     pub end: &'static str,
     /// The wind's direction on screen (down: from +X towards the thrower).
     pub wind_arrow: &'static str,
-    /// Unused canvas cells in ASCII mode.
-    pub grid: char,
+    /// The zero line of a time plot in ASCII mode.
+    pub zero_line: char,
     /// The borders.
     pub border: border::Set<'static>,
 }
@@ -99,7 +99,7 @@ impl Glyphs {
                 landing: "X",
                 end: "?",
                 wind_arrow: "v",
-                grid: ' ',
+                zero_line: '.',
                 border: ASCII_BORDER,
             }
         } else {
@@ -113,7 +113,7 @@ impl Glyphs {
                 landing: "×",
                 end: "?",
                 wind_arrow: "↓",
-                grid: ' ',
+                zero_line: '.',
                 border: border::ROUNDED,
             }
         }
@@ -368,7 +368,7 @@ fn slider_line(
 }
 
 /// The preview line: how far from you one step each way would bring it back.
-fn preview_line(g: &Glyphs, preview: Option<Preview>, spec: &SliderSpec) -> Line<'static> {
+fn preview_line(g: &Glyphs, preview: Option<Preview>) -> Line<'static> {
     let Some(p) = preview else {
         return Line::styled(g.text("one step: working…"), dim());
     };
@@ -379,7 +379,6 @@ fn preview_line(g: &Glyphs, preview: Option<Preview>, spec: &SliderSpec) -> Line
             None => "no return".to_string(),
         },
     };
-    let _ = spec;
     Line::from(vec![
         Span::styled(g.text("one step: "), dim()),
         Span::styled(g.text("← "), Style::default().fg(Color::LightYellow)),
@@ -484,7 +483,7 @@ impl App {
             )),
             dim(),
         ));
-        lines.push(preview_line(g, self.preview(), &spec));
+        lines.push(preview_line(g, self.preview()));
         Paragraph::new(lines).render(inner, buf);
     }
 
@@ -573,7 +572,7 @@ impl App {
         };
         lines.push(Line::styled(g.text(&hint), dim()));
         match self.selected_tuning() {
-            Some(p) => lines.push(preview_line(g, self.preview(), &p.spec())),
+            Some(_) => lines.push(preview_line(g, self.preview())),
             None => lines.push(Line::raw("")),
         }
         Paragraph::new(lines).render(inner, buf);
