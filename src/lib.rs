@@ -10,6 +10,7 @@
 //! specified in `PHYSICS.md` (see the README).
 
 pub mod aero;
+pub mod cli;
 pub mod design;
 pub mod dynamics;
 pub mod files;
@@ -18,4 +19,3 @@ pub mod sim;
 pub mod theme;
 pub mod tui;
 pub mod units;
-pub mod cli;

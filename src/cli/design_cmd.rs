@@ -6,9 +6,9 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde::Serialize;
 
+use crate::design::{Boomerang, Design, MassProperties, builtin};
 use crate::files::load_design;
-use crate::design::{Boomerang, Design, builtin};
-use crate::units::{kg_m2_to_g_cm2, kg_to_g, m2_to_cm2, m_to_cm, rad_to_deg};
+use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
 /// Design subcommands.
 #[derive(Debug, Clone, Subcommand)]
@@ -47,11 +47,41 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             let d = load_design(design)?;
             let b = d.boomerang();
             if *json {
-                println!("{}", serde_json::to_string_pretty(&DesignJson::new(&d, &b))?);
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&DesignJson::new(&d, &b))?
+                );
             } else {
                 print!("{}", show_text(&d, &b));
             }
             Ok(())
+        }
+    }
+}
+
+/// Mass properties in file units.
+#[derive(Debug, Serialize)]
+pub struct MassJson {
+    mass_g: f64,
+    i1_g_cm2: f64,
+    i2_g_cm2: f64,
+    i3_g_cm2: f64,
+    area_cm2: f64,
+    radius_of_gyration_cm: f64,
+    radius_cm: f64,
+}
+
+impl MassJson {
+    /// `m` in g, cm and g·cm².
+    pub fn new(m: &MassProperties) -> MassJson {
+        MassJson {
+            mass_g: kg_to_g(m.mass_kg),
+            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
+            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
+            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
+            area_cm2: m2_to_cm2(m.area_m2),
+            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
+            radius_cm: m_to_cm(m.radius_m),
         }
     }
 }
@@ -61,13 +91,8 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
 pub struct DesignJson {
     name: String,
     description: String,
-    mass_g: f64,
-    i1_g_cm2: f64,
-    i2_g_cm2: f64,
-    i3_g_cm2: f64,
-    area_cm2: f64,
-    radius_of_gyration_cm: f64,
-    radius_cm: f64,
+    #[serde(flatten)]
+    mass: MassJson,
     com_in_file_cm: [f64; 2],
     principal_axis_deg: f64,
     elements: Vec<ElementJson>,
@@ -107,13 +132,7 @@ impl DesignJson {
         DesignJson {
             name: design.name.clone(),
             description: design.description.clone(),
-            mass_g: kg_to_g(m.mass_kg),
-            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
-            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
-            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
-            area_cm2: m2_to_cm2(m.area_m2),
-            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
-            radius_cm: m_to_cm(m.radius_m),
+            mass: MassJson::new(m),
             com_in_file_cm: [m_to_cm(m.com_m[0]), m_to_cm(m.com_m[1])],
             principal_axis_deg: rad_to_deg(m.principal_angle_rad),
             elements: b
@@ -130,12 +149,12 @@ impl DesignJson {
                     chord_cm: m_to_cm(e.chord_m),
                     area_cm2: m2_to_cm2(e.area_m2),
                     mass_g: kg_to_g(e.mass_kg),
-                    alpha_s_forward_deg: rad_to_deg(e.alpha_s_forward_rad),
-                    alpha_s_backward_deg: rad_to_deg(e.alpha_s_backward_rad),
-                    stall_deg: rad_to_deg(e.stall_rad),
-                    drag_chordwise: e.drag_chordwise,
-                    drag_spanwise: e.drag_spanwise,
-                    spanwise_lift: e.spanwise_lift,
+                    alpha_s_forward_deg: rad_to_deg(e.section.alpha_s_forward_rad),
+                    alpha_s_backward_deg: rad_to_deg(e.section.alpha_s_backward_rad),
+                    stall_deg: rad_to_deg(e.section.stall_rad),
+                    drag_chordwise: e.section.drag_chordwise,
+                    drag_spanwise: e.section.drag_spanwise,
+                    spanwise_lift: e.section.spanwise_lift,
                     dihedral_deg: rad_to_deg(e.dihedral_rad),
                     twist_deg: rad_to_deg(e.twist_rad),
                     aero_centre: e.aero_centre,
@@ -150,9 +169,21 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{}: {}", d.name, d.description);
     let _ = writeln!(out, "  M      {:8.2} g", kg_to_g(m.mass_kg));
-    let _ = writeln!(out, "  I1     {:8.1} g·cm²  (about x_b)", kg_m2_to_g_cm2(m.i1_kg_m2));
-    let _ = writeln!(out, "  I2     {:8.1} g·cm²  (about y_b)", kg_m2_to_g_cm2(m.i2_kg_m2));
-    let _ = writeln!(out, "  I3     {:8.1} g·cm²  (about the spin axis)", kg_m2_to_g_cm2(m.i3_kg_m2));
+    let _ = writeln!(
+        out,
+        "  I1     {:8.1} g·cm²  (about x_b)",
+        kg_m2_to_g_cm2(m.i1_kg_m2)
+    );
+    let _ = writeln!(
+        out,
+        "  I2     {:8.1} g·cm²  (about y_b)",
+        kg_m2_to_g_cm2(m.i2_kg_m2)
+    );
+    let _ = writeln!(
+        out,
+        "  I3     {:8.1} g·cm²  (about the spin axis)",
+        kg_m2_to_g_cm2(m.i3_kg_m2)
+    );
     let _ = writeln!(out, "  A_tot  {:8.1} cm²", m2_to_cm2(m.area_m2));
     let _ = writeln!(out, "  Rg     {:8.2} cm", m_to_cm(m.radius_of_gyration_m));
     let _ = writeln!(out, "  R      {:8.2} cm", m_to_cm(m.radius_m));
@@ -163,7 +194,10 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
         m_to_cm(m.com_m[1]),
         rad_to_deg(m.principal_angle_rad)
     );
-    let _ = writeln!(out, "\n  elements in the body frame (COM at the origin, principal axes):");
+    let _ = writeln!(
+        out,
+        "\n  elements in the body frame (COM at the origin, principal axes):"
+    );
     let _ = writeln!(
         out,
         "  {:>3} {:8} {:>7} {:>7} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5}",
@@ -183,7 +217,7 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
             kg_to_g(e.mass_kg),
             rad_to_deg(e.dihedral_rad),
             rad_to_deg(e.twist_rad),
-            rad_to_deg(e.alpha_s_forward_rad)
+            rad_to_deg(e.section.alpha_s_forward_rad)
         );
     }
     out
