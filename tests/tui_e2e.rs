@@ -32,7 +32,16 @@ impl Tmux {
         let socket = format!("boomsim-test-{}-{name}", std::process::id());
         let t = Tmux { socket };
         let status = Command::new("tmux")
-            .args(["-L", &t.socket, "-f", "/dev/null", "new-session", "-d", "-s", "ui"])
+            .args([
+                "-L",
+                &t.socket,
+                "-f",
+                "/dev/null",
+                "new-session",
+                "-d",
+                "-s",
+                "ui",
+            ])
             .args(["-x", &cols.to_string(), "-y", &rows.to_string()])
             .arg("-c")
             .arg(dir)
@@ -46,7 +55,11 @@ impl Tmux {
     }
 
     fn tmux(&self, args: &[&str]) -> String {
-        let out = Command::new("tmux").args(["-L", &self.socket]).args(args).output().expect("tmux runs");
+        let out = Command::new("tmux")
+            .args(["-L", &self.socket])
+            .args(args)
+            .output()
+            .expect("tmux runs");
         String::from_utf8_lossy(&out.stdout).into_owned()
     }
 
@@ -68,20 +81,27 @@ impl Tmux {
             if screen.contains(text) {
                 return screen;
             }
-            assert!(start.elapsed() < Duration::from_secs(15), "timed out waiting for {text:?}; the screen:\n{screen}");
+            assert!(
+                start.elapsed() < Duration::from_secs(15),
+                "timed out waiting for {text:?}; the screen:\n{screen}"
+            );
             std::thread::sleep(Duration::from_millis(50));
         }
     }
 
     /// Whether the pane is in the alternate screen (the UI's).
     fn alternate_screen(&self) -> bool {
-        self.tmux(&["display-message", "-p", "-t", "ui", "#{alternate_on}"]).trim() == "1"
+        self.tmux(&["display-message", "-p", "-t", "ui", "#{alternate_on}"])
+            .trim()
+            == "1"
     }
 }
 
 impl Drop for Tmux {
     fn drop(&mut self) {
-        let _ = Command::new("tmux").args(["-L", &self.socket, "kill-server"]).status();
+        let _ = Command::new("tmux")
+            .args(["-L", &self.socket, "kill-server"])
+            .status();
     }
 }
 
@@ -97,20 +117,35 @@ fn ui_then_report(extra: &str) -> String {
 /// After the UI has exited: status 0, normal screen, cooked mode.
 fn assert_exited_cleanly(t: &Tmux) {
     let screen = t.wait_for("tty:");
-    assert!(screen.contains("exit=0"), "the UI did not exit with status 0:\n{screen}");
-    let tty = screen.lines().find(|l| l.starts_with("tty:")).unwrap_or_else(|| panic!("no tty line:\n{screen}"));
     assert!(
-        tty.split_whitespace().any(|w| w == "icanon") && tty.split_whitespace().any(|w| w == "echo"),
+        screen.contains("exit=0"),
+        "the UI did not exit with status 0:\n{screen}"
+    );
+    let tty = screen
+        .lines()
+        .find(|l| l.starts_with("tty:"))
+        .unwrap_or_else(|| panic!("no tty line:\n{screen}"));
+    assert!(
+        tty.split_whitespace().any(|w| w == "icanon")
+            && tty.split_whitespace().any(|w| w == "echo"),
         "the terminal was left in raw mode: {tty}"
     );
-    assert!(!t.alternate_screen(), "the terminal was left in the alternate screen");
-    assert!(!screen.contains("comes back"), "the UI's screen was left behind:\n{screen}");
+    assert!(
+        !t.alternate_screen(),
+        "the terminal was left in the alternate screen"
+    );
+    assert!(
+        !screen.contains("comes back"),
+        "the UI's screen was left behind:\n{screen}"
+    );
 }
 
 #[test]
 fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(t) = Tmux::start("keys", dir.path(), 100, 30, &ui_then_report("")) else { return };
+    let Some(t) = Tmux::start("keys", dir.path(), 100, 30, &ui_then_report("")) else {
+        return;
+    };
     let first = t.wait_for("comes back");
     assert!(t.alternate_screen(), "the UI runs in the alternate screen");
     assert!(first.contains("21.0 Hz"), "{first}");
@@ -155,7 +190,9 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
 #[test]
 fn ctrl_c_quits_and_restores_the_terminal() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(t) = Tmux::start("ctrlc", dir.path(), 80, 24, &ui_then_report("")) else { return };
+    let Some(t) = Tmux::start("ctrlc", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
     t.wait_for("comes back");
     t.keys(&["C-c"]);
     assert_exited_cleanly(&t);
@@ -170,11 +207,16 @@ fn sigterm_quits_and_restores_the_terminal() {
         "sh -c '\"{}\" --ascii & echo $! > pid; wait $!; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
         bin.display()
     );
-    let Some(t) = Tmux::start("term", dir.path(), 80, 24, &command) else { return };
+    let Some(t) = Tmux::start("term", dir.path(), 80, 24, &command) else {
+        return;
+    };
     let screen = t.wait_for("comes back");
     assert!(screen.is_ascii(), "--ascii draws plain ASCII:\n{screen}");
     let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap();
-    let status = Command::new("kill").args(["-TERM", pid.trim()]).status().unwrap();
+    let status = Command::new("kill")
+        .args(["-TERM", pid.trim()])
+        .status()
+        .unwrap();
     assert!(status.success());
     assert_exited_cleanly(&t);
 }
@@ -185,9 +227,18 @@ fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
     assert!(out.status.success());
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stdout.contains("range") && stdout.contains("catch"), "{stdout}");
-    assert!(stderr.contains("not a terminal") && stderr.contains("Run `boomsim` in a terminal"), "{stderr}");
-    let tui = Command::new(cargo_bin("boomsim")).args(["tui", "--spin-hz", "22"]).output().unwrap();
+    assert!(
+        stdout.contains("range") && stdout.contains("catch"),
+        "{stdout}"
+    );
+    assert!(
+        stderr.contains("not a terminal") && stderr.contains("Run `boomsim` in a terminal"),
+        "{stderr}"
+    );
+    let tui = Command::new(cargo_bin("boomsim"))
+        .args(["tui", "--spin-hz", "22"])
+        .output()
+        .unwrap();
     assert!(tui.status.success());
     assert!(String::from_utf8_lossy(&tui.stdout).contains("spin 22.0 Hz"));
 }

@@ -11,7 +11,9 @@ use ratatui::backend::TestBackend;
 
 fn draw(app: &App, cols: u16, rows: u16) -> Terminal<TestBackend> {
     let mut terminal = Terminal::new(TestBackend::new(cols, rows)).expect("a test backend");
-    terminal.draw(|f| f.render_widget(app, f.area())).expect("draw");
+    terminal
+        .draw(|f| f.render_widget(app, f.area()))
+        .expect("draw");
     terminal
 }
 

@@ -218,8 +218,8 @@ mod tests {
                 b.mass_kg
             );
             assert!(
-                close(a.drag_chordwise, b.drag_chordwise)
-                    && close(a.drag_spanwise, b.drag_spanwise)
+                close(a.section.drag_chordwise, b.section.drag_chordwise)
+                    && close(a.section.drag_spanwise, b.section.drag_spanwise)
             );
         }
         let config = SimConfig::default();
