@@ -529,7 +529,7 @@ impl App {
                         format!(" {}", p.unit())
                     };
                     let what = format!(
-                        "{} arm {} {}{unit}",
+                        "{}: {} {}{unit}",
                         self.arm_name(),
                         p.label(),
                         spec.format(new)
