@@ -17,4 +17,5 @@ pub mod files;
 pub mod input;
 pub mod sim;
 pub mod theme;
+pub mod tui;
 pub mod units;
