@@ -221,6 +221,41 @@ fn sigterm_quits_and_restores_the_terminal() {
     assert_exited_cleanly(&t);
 }
 
+/// Whether process `pid` is still running (a zombie waiting to be reaped has ended).
+fn running(pid: &str) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .map(|stat| {
+            let state = stat.rsplit(')').next().unwrap_or("").trim_start();
+            !state.starts_with('Z') && !state.starts_with('X')
+        })
+        .unwrap_or(false)
+}
+
+#[test]
+fn a_hung_up_terminal_ends_the_process() {
+    // Regression: with its terminal gone (an SSH session dropped, a tmux window killed), the UI
+    // used to spin in crossterm's poll for ever. It must end within a second or two.
+    let dir = tempfile::tempdir().unwrap();
+    let bin = cargo_bin("boomsim");
+    let command = format!("sh -c 'echo $$ > pid; exec \"{}\"'", bin.display());
+    let Some(t) = Tmux::start("hup", dir.path(), 80, 24, &command) else {
+        return;
+    };
+    t.wait_for("comes back");
+    let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap();
+    let pid = pid.trim().to_string();
+    assert!(running(&pid));
+    drop(t);
+    let deadline = std::time::Instant::now() + Duration::from_secs(5);
+    while running(&pid) && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    if running(&pid) {
+        let _ = Command::new("kill").args(["-9", &pid]).status();
+        panic!("the UI kept running after its terminal hung up");
+    }
+}
+
 #[test]
 fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
     let out = Command::new(cargo_bin("boomsim")).output().unwrap();

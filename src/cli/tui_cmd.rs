@@ -6,7 +6,8 @@
 use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 use anyhow::{Context, Result};
 use clap::Args;
@@ -26,16 +27,26 @@ pub struct TuiArgs {
     pub ascii: bool,
 }
 
-/// Sets `stop` when the process is asked to end, so that the terminal is restored first.
+/// Sets `stop` when the process is asked to end (SIGTERM, SIGHUP, SIGINT), so that the event
+/// loop restores the terminal and returns. Should the loop not get there within half a second
+/// (crossterm 0.29 spins inside `poll` once the terminal has hung up, so the flag is never
+/// looked at), the watcher restores what it can and ends the process itself with the usual
+/// 128 + signal status: a closed SSH session never leaves a process spinning behind.
 fn watch_signals(stop: &Arc<AtomicBool>) -> Result<()> {
     #[cfg(unix)]
-    for signal in [
-        signal_hook::consts::SIGTERM,
-        signal_hook::consts::SIGHUP,
-        signal_hook::consts::SIGINT,
-    ] {
-        signal_hook::flag::register(signal, Arc::clone(stop))
+    {
+        use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+        let mut signals = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT])
             .context("cannot watch for signals")?;
+        let stop = Arc::clone(stop);
+        std::thread::spawn(move || {
+            if let Some(signal) = signals.forever().next() {
+                stop.store(true, Ordering::Relaxed);
+                std::thread::sleep(Duration::from_millis(500));
+                let _ = ratatui::try_restore();
+                std::process::exit(128 + signal);
+            }
+        });
     }
     #[cfg(not(unix))]
     let _ = stop;
