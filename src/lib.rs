@@ -18,4 +18,5 @@ pub mod input;
 pub mod render;
 pub mod sim;
 pub mod theme;
+pub mod tui;
 pub mod units;

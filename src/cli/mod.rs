@@ -6,6 +6,7 @@ mod design_cmd;
 mod render_cmd;
 mod scenario;
 mod simulate;
+mod tui_cmd;
 
 use std::process::ExitCode;
 
@@ -19,6 +20,9 @@ pub use scenario::{Scenario, ScenarioArgs};
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand, the terminal UI's options.
+    #[command(flatten)]
+    tui: tui_cmd::TuiArgs,
 }
 
 // Parsed once per run: the size of the variants does not matter.
@@ -32,12 +36,8 @@ enum Command {
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
-}
-
-/// The options of a command as clap fills them in when none are given.
-fn default_args<T: clap::Args + clap::FromArgMatches>() -> T {
-    let cmd = T::augment_args(clap::Command::new("boomsim"));
-    T::from_arg_matches(&cmd.get_matches_from(["boomsim"])).expect("defaults parse")
+    /// Open the terminal UI (the default): change the throw and the tuning, watch the flight.
+    Tui(tui_cmd::TuiArgs),
 }
 
 /// Parses the command line, runs the command, and prints the error chain on failure.
@@ -47,7 +47,8 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
-        None => simulate::run(&default_args::<simulate::SimulateArgs>()),
+        Some(Command::Tui(args)) => tui_cmd::run(&args),
+        None => tui_cmd::run(&cli.tui),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
