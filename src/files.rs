@@ -43,8 +43,13 @@ fn staged(path: &Path, bytes: &[u8]) -> Result<tempfile::NamedTempFile> {
     if path.is_dir() {
         bail!("cannot write {}: it is a folder", path.display());
     }
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".boomsim-")
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".boomsim-");
+    // tempfile makes owner-only files; the renamed result should be an ordinary file (0o666 less
+    // the umask), like one the user's other tools write.
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    let mut tmp = builder
         .tempfile_in(dir)
         .with_context(|| format!("cannot write in {}", dir.display()))?;
     tmp.write_all(bytes)

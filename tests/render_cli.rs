@@ -189,6 +189,23 @@ fn a_folder_in_the_way_of_a_figure_leaves_no_partial_file() {
     );
 }
 
+/// Regression: the atomic write used to leave figures readable by their owner only (0600).
+#[cfg(unix)]
+#[test]
+fn figures_get_the_permissions_of_an_ordinary_new_file() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "plan", "--size", "400x300"]);
+    assert!(ok, "{stderr}");
+    let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    let plain = dir.path().join("plain");
+    std::fs::write(&plain, b"").unwrap();
+    assert_eq!(
+        mode(&dir.path().join("output/classic2d-plan.png")),
+        mode(&plain)
+    );
+}
+
 #[cfg(unix)]
 #[test]
 fn a_folder_without_write_permission_is_refused() {
