@@ -77,7 +77,7 @@ fn figure_flags_choose_and_order_the_figures_once_each() {
         dir.path(),
         &[
             "-d", "tri3", "--out", out, "--figure", "plan", "--figure", "top", "--figure", "plan",
-            "--size", "400x300",
+            "--size", "480x360",
         ],
     );
     assert!(ok, "{stderr}");
@@ -95,7 +95,7 @@ fn svg_is_written_on_request() {
     let (ok, stdout, stderr) = render_in(
         dir.path(),
         &[
-            "--figure", "side", "--format", "svg", "--size", "400x300", "--yaw", "-20", "--pitch",
+            "--figure", "side", "--format", "svg", "--size", "480x360", "--yaw", "-20", "--pitch",
             "45",
         ],
     );
@@ -114,7 +114,7 @@ fn throw_overrides_reach_the_figures() {
     let dir = tempfile::tempdir().unwrap();
     let (ok, _, stderr) = render_in(
         dir.path(),
-        &["--figure", "angles", "--layover", "30", "--size", "400x300"],
+        &["--figure", "angles", "--layover", "30", "--size", "480x360"],
     );
     assert!(ok, "{stderr}");
     let (ok, _, stderr) = render_in(dir.path(), &["--figure", "angles", "--layover", "100"]);
@@ -138,7 +138,7 @@ fn an_unknown_figure_is_refused_with_the_list() {
 fn a_size_too_small_or_malformed_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     for (size, needle) in [
-        ("100x80", "too small to draw in: at least 320x240"),
+        ("100x80", "too small to draw in: at least 480x360"),
         ("640", "WIDTHxHEIGHT"),
         ("640xabc", "not a whole number"),
         ("20000x480", "too large"),
@@ -160,7 +160,7 @@ fn a_file_in_the_way_of_out_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("figures");
     std::fs::write(&file, "not a folder").unwrap();
-    let (ok, stdout, stderr) = render_in(dir.path(), &["--out", "figures", "--size", "400x300"]);
+    let (ok, stdout, stderr) = render_in(dir.path(), &["--out", "figures", "--size", "480x360"]);
     assert!(!ok && stdout.is_empty());
     assert!(
         stderr.contains("cannot write figures into figures: it is a file, not a folder"),
@@ -168,7 +168,7 @@ fn a_file_in_the_way_of_out_is_refused() {
     );
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "not a folder");
     // A folder that would have to be made inside a file.
-    let (ok, _, stderr) = render_in(dir.path(), &["--out", "figures/more", "--size", "400x300"]);
+    let (ok, _, stderr) = render_in(dir.path(), &["--out", "figures/more", "--size", "480x360"]);
     assert!(
         !ok && stderr.contains("cannot create the output folder figures/more"),
         "{stderr}"
@@ -180,7 +180,7 @@ fn a_folder_in_the_way_of_a_figure_leaves_no_partial_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("output");
     std::fs::create_dir_all(out.join("classic2d-top.png")).unwrap();
-    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "top", "--size", "400x300"]);
+    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "top", "--size", "480x360"]);
     assert!(!ok && stderr.contains("classic2d-top.png"), "{stderr}");
     assert_eq!(
         files_in(&out),
@@ -195,7 +195,7 @@ fn a_folder_in_the_way_of_a_figure_leaves_no_partial_file() {
 fn figures_get_the_permissions_of_an_ordinary_new_file() {
     use std::os::unix::fs::PermissionsExt;
     let dir = tempfile::tempdir().unwrap();
-    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "plan", "--size", "400x300"]);
+    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "plan", "--size", "480x360"]);
     assert!(ok, "{stderr}");
     let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
     let plain = dir.path().join("plain");
@@ -221,7 +221,7 @@ fn a_folder_without_write_permission_is_refused() {
     }
     let (ok, stdout, stderr) = render_in(
         dir.path(),
-        &["--out", "locked", "--figure", "plan", "--size", "400x300"],
+        &["--out", "locked", "--figure", "plan", "--size", "480x360"],
     );
     std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).unwrap();
     assert!(!ok && stdout.is_empty());

@@ -11,7 +11,7 @@ use clap::{Args, ValueEnum};
 
 use super::scenario::ScenarioArgs;
 use crate::files::write_atomically;
-use crate::render::{self, Figure, FigureOptions, FlightReport, MAX_SIDE_PX, MIN_SIZE_PX, View};
+use crate::render::{self, Figure, FigureOptions, FlightReport, View};
 use crate::sim::simulate;
 
 /// Figures on the command line.
@@ -103,7 +103,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     };
     let (w, h) = (num(w)?, num(h)?);
     FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
-    debug_assert!(w >= MIN_SIZE_PX.0 && h <= MAX_SIDE_PX);
     Ok((w, h))
 }
 

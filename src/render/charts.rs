@@ -64,12 +64,14 @@ where
         .set_all_tick_mark_size(4)
 }
 
-/// A tick label: whole numbers without decimals.
+/// A tick label: at most three decimals, trailing zeros dropped ("2", "2.5", "0.05").
 pub(super) fn number(v: &f64) -> String {
-    if (v - v.round()).abs() < 1e-9 {
-        format!("{:.0}", v.round() + 0.0)
+    let text = format!("{:.3}", v + 0.0);
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".to_string()
     } else {
-        format!("{v:.1}")
+        text.to_string()
     }
 }
 
@@ -330,5 +332,8 @@ mod tests {
         assert_eq!(number(&2.0), "2");
         assert_eq!(number(&-0.0), "0");
         assert_eq!(number(&2.5), "2.5");
+        assert_eq!(number(&0.05), "0.05");
+        assert_eq!(number(&-0.0001), "0");
+        assert_eq!(number(&20.0), "20");
     }
 }

@@ -122,7 +122,7 @@ impl<'a> Context<'a> {
 
 /// Joins `parts` with middle dots, dropping trailing parts beyond the first `keep` until the line
 /// fits in `width` pixels.
-fn fit_line<DB: DrawingBackend>(
+pub(super) fn fit_line<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     parts: &[String],
     keep: usize,

@@ -32,7 +32,7 @@ use crate::sim::{Flight, Throw};
 use crate::theme;
 
 /// Smallest image the figures can be drawn in (pixels).
-pub const MIN_SIZE_PX: (u32, u32) = (320, 240);
+pub const MIN_SIZE_PX: (u32, u32) = (480, 360);
 /// Largest image (pixels per side): beyond this the buffer alone would be hundreds of megabytes.
 pub const MAX_SIDE_PX: u32 = 8192;
 

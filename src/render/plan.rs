@@ -12,7 +12,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::DrawResult;
 use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::Ground;
-use super::layout::{Context, LegendItem, draw_legend, legend_height};
+use super::layout::{Context, LegendItem, draw_legend, fit_line, legend_height};
 use crate::design::{BodyElement, Boomerang};
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
@@ -193,15 +193,17 @@ pub(super) fn draw<DB: DrawingBackend>(
     draw_spin_sign(plot, ctx, &view)?;
 
     let m = &b.mass;
-    let text = format!(
-        "M {:.1} g   ·   I3 {:.0} g·cm²   ·   A_tot {:.0} cm²   ·   Rg {:.2} cm   ·   R {:.2} cm   ·   {} elements",
-        kg_to_g(m.mass_kg),
-        kg_m2_to_g_cm2(m.i3_kg_m2),
-        m2_to_cm2(m.area_m2),
-        m_to_cm(m.radius_of_gyration_m),
-        m_to_cm(m.radius_m),
-        b.elements.len()
-    );
+    let parts = [
+        format!("M {:.1} g", kg_to_g(m.mass_kg)),
+        format!("I3 {:.0} g·cm²", kg_m2_to_g_cm2(m.i3_kg_m2)),
+        format!("A_tot {:.0} cm²", m2_to_cm2(m.area_m2)),
+        format!("Rg {:.2} cm", m_to_cm(m.radius_of_gyration_m)),
+        format!("R {:.2} cm", m_to_cm(m.radius_m)),
+        format!("{} elements", b.elements.len()),
+    ];
+    let style = ctx.text(ctx.text_px);
+    let width = caption.dim_in_pixel().0.saturating_sub(2 * ctx.margin);
+    let text = fit_line(&caption, &parts, 5, &style, width);
     let (cw, ch) = caption.dim_in_pixel();
     caption.draw(&Text::new(
         text,
