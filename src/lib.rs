@@ -15,6 +15,7 @@ pub mod design;
 pub mod dynamics;
 pub mod files;
 pub mod input;
+pub mod render;
 pub mod sim;
 pub mod theme;
 pub mod tui;

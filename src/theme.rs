@@ -73,6 +73,22 @@ pub const SPIN: ThemeColour = c(23, 190, 207, Ansi16::LightCyan);
 pub const SPEED: ThemeColour = c(188, 80, 144, Ansi16::Magenta);
 /// Height.
 pub const HEIGHT: ThemeColour = c(31, 119, 180, Ansi16::LightBlue);
+/// The catch band (0.5–2.5 m up) in the side figure.
+pub const CATCH_BAND: ThemeColour = c(225, 240, 225, Ansi16::Green);
+/// The release height line in the side figure.
+pub const RELEASE_HEIGHT: ThemeColour = c(110, 110, 110, Ansi16::Gray);
+/// The centre of mass in the plan figure.
+pub const COM: ThemeColour = c(20, 20, 20, Ansi16::White);
+/// The principal axes in the plan figure.
+pub const PRINCIPAL_AXIS: ThemeColour = c(90, 110, 160, Ansi16::LightBlue);
+/// Text, axes and outlines in figures.
+pub const INK: ThemeColour = c(35, 35, 35, Ansi16::White);
+/// Grid lines in figures.
+pub const GRID: ThemeColour = c(225, 225, 225, Ansi16::DarkGray);
+/// A figure's background.
+pub const PAPER: ThemeColour = c(255, 255, 255, Ansi16::White);
+/// The ground of the field figures.
+pub const GROUND: ThemeColour = c(243, 246, 238, Ansi16::Green);
 /// Accuracy circles (2–10 m).
 pub const ACCURACY_CIRCLE: ThemeColour = c(120, 170, 120, Ansi16::Green);
 /// Aussie-round lines (20–50 m).
