@@ -68,6 +68,11 @@ macro_rules! element_props {
             pub fn props(&self) -> ElementProps {
                 ElementProps { $($field: self.$field,)* }
             }
+
+            /// Sets every property from `p`.
+            pub fn set_props(&mut self, p: &ElementProps) {
+                $(self.$field = p.$field;)*
+            }
         }
 
         impl ElementSpec {
@@ -403,44 +408,60 @@ impl Design {
     /// elements moved to `[defaults]`. Reading it back gives this design again (to rounding).
     pub fn to_spec(&self) -> DesignSpec {
         use crate::units::{kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
+        // Ten significant digits: exact for anything a maker types, free of conversion noise.
+        let tidy = |v: f64| format!("{v:.9e}").parse::<f64>().unwrap_or(v);
+        let some = |v: f64| Some(tidy(v));
         let mut props: Vec<ElementProps> = self
             .elements
             .iter()
-            .map(|e| ElementProps {
-                span_cm: Some(m_to_cm(e.span_m)),
-                chord_cm: Some(m_to_cm(e.chord_m)),
-                area_cm2: Some(m2_to_cm2(e.area_m2)),
-                mass_g: Some(kg_to_g(e.mass_kg)),
-                alpha_s_forward_deg: Some(rad_to_deg(e.section.alpha_s_forward_rad)),
-                alpha_s_backward_deg: Some(rad_to_deg(e.section.alpha_s_backward_rad)),
-                stall_deg: Some(rad_to_deg(e.section.stall_rad)),
-                drag_chordwise: Some(e.section.drag_chordwise),
-                drag_spanwise: Some(e.section.drag_spanwise),
-                spanwise_lift: Some(e.section.spanwise_lift),
-                dihedral_deg: Some(rad_to_deg(e.dihedral_rad)),
-                twist_deg: Some(rad_to_deg(e.twist_rad)),
-                aero_centre: Some(e.aero_centre),
-                ..ElementProps::default()
+            .map(|e| {
+                let outline = e.span_m * e.chord_m;
+                ElementProps {
+                    span_cm: some(m_to_cm(e.span_m)),
+                    chord_cm: some(m_to_cm(e.chord_m)),
+                    // Written only where it is not span × chord.
+                    area_cm2: ((e.area_m2 - outline).abs() > 1e-9 * outline)
+                        .then(|| tidy(m2_to_cm2(e.area_m2))),
+                    mass_g: some(kg_to_g(e.mass_kg)),
+                    alpha_s_forward_deg: some(rad_to_deg(e.section.alpha_s_forward_rad)),
+                    alpha_s_backward_deg: some(rad_to_deg(e.section.alpha_s_backward_rad)),
+                    stall_deg: some(rad_to_deg(e.section.stall_rad)),
+                    drag_chordwise: some(e.section.drag_chordwise),
+                    drag_spanwise: some(e.section.drag_spanwise),
+                    spanwise_lift: some(e.section.spanwise_lift),
+                    dihedral_deg: some(rad_to_deg(e.dihedral_rad)),
+                    twist_deg: some(rad_to_deg(e.twist_rad)),
+                    aero_centre: some(e.aero_centre),
+                    ..ElementProps::default()
+                }
             })
             .collect();
+        // Shared by every element → [defaults]; shared within an arm → the arm.
         let defaults = ElementProps::factor_common(&mut props);
-        let mut arms: Vec<ArmSpec> = self
-            .arms
-            .iter()
-            .map(|a| ArmSpec {
-                name: a.name.clone(),
+        let mut arms: Vec<ArmSpec> = Vec::with_capacity(self.arms.len());
+        for (ai, arm) in self.arms.iter().enumerate() {
+            let members: Vec<usize> = (0..self.elements.len())
+                .filter(|&i| self.elements[i].arm == ai)
+                .collect();
+            let mut arm_props: Vec<ElementProps> =
+                members.iter().map(|&i| props[i].clone()).collect();
+            let mut spec = ArmSpec {
+                name: arm.name.clone(),
                 ..ArmSpec::default()
-            })
-            .collect();
-        for (e, p) in self.elements.iter().zip(&props) {
-            let mut spec = ElementSpec {
-                x_cm: m_to_cm(e.position_m[0]),
-                y_cm: m_to_cm(e.position_m[1]),
-                span_dir_deg: rad_to_deg(e.span_dir[1].atan2(e.span_dir[0])),
-                ..ElementSpec::default()
             };
-            spec.set_props(p);
-            arms[e.arm].elements.push(spec);
+            spec.set_props(&ElementProps::factor_common(&mut arm_props));
+            for (&i, p) in members.iter().zip(&arm_props) {
+                let e = &self.elements[i];
+                let mut el = ElementSpec {
+                    x_cm: tidy(m_to_cm(e.position_m[0])),
+                    y_cm: tidy(m_to_cm(e.position_m[1])),
+                    span_dir_deg: tidy(rad_to_deg(e.span_dir[1].atan2(e.span_dir[0]))),
+                    ..ElementSpec::default()
+                };
+                el.set_props(p);
+                spec.elements.push(el);
+            }
+            arms.push(spec);
         }
         DesignSpec {
             name: self.name.clone(),
