@@ -167,7 +167,7 @@ fn a_broken_design_file_is_reported_with_its_path_and_line() {
     let path = dir.path().join("broken.toml");
     let text = std::fs::read_to_string(common::design_path("tri3"))
         .unwrap()
-        .replace("chord_cm = 4.2857", "chord_cm = -1");
+        .replace("chord_cm = 4.285714286", "chord_cm = -1");
     std::fs::write(&path, text).unwrap();
     let err = stderr_of_failure(&["simulate", "--design", path.to_str().unwrap()]);
     assert!(

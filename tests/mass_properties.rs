@@ -153,6 +153,22 @@ fn hex6_is_tri3_doubled() {
 }
 
 #[test]
+fn shipped_three_fold_symmetric_designs_are_not_rotated() {
+    // PHYSICS.md section 2: I1 and I2 equal to within 1e-9 relative → no rotation at all. The
+    // files give coordinates to 1e-9 cm so that tri3 and hex6 really are symmetric to that level.
+    for name in ["tri3", "hex6"] {
+        let m = design(name).boomerang().mass;
+        assert_eq!(m.principal_angle_rad, 0.0, "{name}");
+        assert!(
+            (m.i2_kg_m2 - m.i1_kg_m2) <= 1e-9 * m.i2_kg_m2,
+            "{name}: I1 {} I2 {}",
+            m.i1_kg_m2,
+            m.i2_kg_m2
+        );
+    }
+}
+
+#[test]
 fn built_in_copies_match_the_files() {
     for name in builtin::NAMES {
         let from_file = design(name);

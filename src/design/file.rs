@@ -408,8 +408,8 @@ impl Design {
     /// elements moved to `[defaults]`. Reading it back gives this design again (to rounding).
     pub fn to_spec(&self) -> DesignSpec {
         use crate::units::{kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
-        // Ten significant digits: exact for anything a maker types, free of conversion noise.
-        let tidy = |v: f64| format!("{v:.9e}").parse::<f64>().unwrap_or(v);
+        // Twelve significant digits: exact for anything a maker types, free of conversion noise.
+        let tidy = |v: f64| format!("{v:.11e}").parse::<f64>().unwrap_or(v);
         let some = |v: f64| Some(tidy(v));
         let mut props: Vec<ElementProps> = self
             .elements
