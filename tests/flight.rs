@@ -381,3 +381,45 @@ fn spin_too_low_and_non_finite_flights_stop_with_their_reason() {
         g.stop
     );
 }
+
+/// Numbers from an independent Python implementation of PHYSICS.md, written from the text
+/// alone (not from this code) for this check; it agreed with boomsim to 1e-12 m along the whole
+/// path. Tolerances are the printed digits of that reference.
+#[test]
+fn val_sample_flights_match_the_independent_python_implementation() {
+    let check = |name: &str, preset: Preset, want: [f64; 9]| {
+        let s = fly(&design(name), preset).summary;
+        let [range, range_t, height, time, lx, ly, catch, spin, stand] = want;
+        assert_close("range", s.range_m, range, 1e-4);
+        assert_close("range time", s.range_t_s, range_t, 5e-3);
+        assert_close("greatest height", s.max_height_m, height, 1e-4);
+        assert_close("flight time", s.flight_time_s, time, 1e-5);
+        let [x, y] = s.landing_point_m.unwrap();
+        assert_close("landing X", x, lx, 1e-4);
+        assert_close("landing Y", y, ly, 1e-4);
+        assert_close("catch", s.catch.unwrap().distance_m, catch, 1e-4);
+        assert_close("final spin", s.final_spin_hz, spin, 1e-4);
+        assert_close("least stand-up", s.min_stand_up_deg, stand, 1e-3);
+    };
+    check(
+        "classic2d",
+        Preset::Coarse,
+        [
+            17.6551, 2.33, 5.8874, 8.71856, 3.3955, -4.5607, 4.7087, 14.7875, 12.313,
+        ],
+    );
+    check(
+        "classic2d",
+        Preset::Fine,
+        [
+            17.8141, 2.35, 5.8545, 8.56712, 3.0788, -4.8873, 4.8052, 14.5875, 12.744,
+        ],
+    );
+    check(
+        "tri3",
+        Preset::Coarse,
+        [
+            18.641185, 2.33, 4.0276, 5.778553, 0.965287, -2.265477, 1.794589, 13.616740, 28.786200,
+        ],
+    );
+}
