@@ -7,7 +7,7 @@
 //! gyroscopic equations; [`sim`] integrates from the [`sim::throw`]'s initial state to a stop and
 //! reports the flight. [`render`] draws figures of a flight into images, and [`tui`] is the terminal
 //! UI. The physics modules (`design`, `aero`, `dynamics`, `sim`) do no I/O; the model is
-//! specified in `PHYSICS.md` (see the README).
+//! specified in `docs/PHYSICS.md`.
 
 pub mod aero;
 pub mod cli;
