@@ -793,7 +793,20 @@ impl App {
         } else {
             Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(plots_area)
         };
-        let mut plots = vec![(areas[0], "", spin_speed), (areas[1], " °", angles)];
+        // Where the rows allow, direction (unwrapped, it runs to hundreds of degrees) gets a plot
+        // of its own above the other angles, which would otherwise be squashed flat.
+        let mut plots = vec![(areas[0], "", spin_speed)];
+        if areas[1].height >= 10 {
+            let [dir_area, rest_area] =
+                Layout::vertical([Constraint::Ratio(2, 5), Constraint::Ratio(3, 5)])
+                    .areas(areas[1]);
+            let (direction, rest): (Vec<Series>, Vec<Series>) =
+                angles.into_iter().partition(|s| s.ascii_mark == 'd');
+            plots.push((dir_area, " °", direction));
+            plots.push((rest_area, " °", rest));
+        } else {
+            plots.push((areas[1], " °", angles));
+        }
         if let Some(extra) = extra {
             let height = vec![Series::of(
                 "height m",
