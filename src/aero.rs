@@ -204,11 +204,6 @@ impl PhaseTable {
         }
     }
 
-    /// The phase elements, phase-major (N × elements).
-    pub fn elements(&self) -> &[PhaseElement] {
-        &self.elements
-    }
-
     /// The same mean loads summed term by term as PHYSICS.md writes them (element force
     /// `L l̂ − D û`, torque `r_ac × f`): slower, kept to check [`PhaseTable::loads`] against.
     pub fn loads_by_element(&self, flow: &Flow) -> Loads {

@@ -121,15 +121,23 @@ fn wrap_half_turn(a: f64) -> f64 {
     a
 }
 
-impl Boomerang {
-    /// Works out the mass properties and places the design in its body plan frame.
-    pub fn new(design: &Design) -> Boomerang {
-        let mass_kg: f64 = design.elements.iter().map(|e| e.mass_kg).sum();
+impl Design {
+    /// Total mass (kg) and the centre of mass in the file's plan coordinates (m).
+    pub fn mass_and_com(&self) -> (f64, [f64; 2]) {
+        let mass_kg: f64 = self.elements.iter().map(|e| e.mass_kg).sum();
         let mut com = [0.0, 0.0];
-        for e in &design.elements {
+        for e in &self.elements {
             com[0] += e.mass_kg * e.position_m[0] / mass_kg;
             com[1] += e.mass_kg * e.position_m[1] / mass_kg;
         }
+        (mass_kg, com)
+    }
+}
+
+impl Boomerang {
+    /// Works out the mass properties and places the design in its body plan frame.
+    pub fn new(design: &Design) -> Boomerang {
+        let (mass_kg, com) = design.mass_and_com();
         let [jxx, jyy, jxy] = plan_inertia(design, com);
         let mean = 0.5 * (jxx + jyy);
         let half_diff = (0.25 * (jxx - jyy).powi(2) + jxy * jxy).sqrt();

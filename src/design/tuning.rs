@@ -64,7 +64,7 @@ impl Tuning {
 impl Design {
     /// The index of the tip element of `arm`: its element farthest from the design's COM.
     pub fn tip_element(&self, arm: usize) -> Option<usize> {
-        let com = self.boomerang().mass.com_m;
+        let (_, com) = self.mass_and_com();
         let dist = |e: &FoilElement| (e.position_m[0] - com[0]).hypot(e.position_m[1] - com[1]);
         self.elements
             .iter()
