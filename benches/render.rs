@@ -6,14 +6,17 @@ use std::hint::black_box;
 
 use boomsim::design::Design;
 use boomsim::render::{Figure, FigureOptions, FlightReport, encode_png, render_rgb};
-use boomsim::sim::{SimConfig, simulate};
+use boomsim::sim::{SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn figures(c: &mut Criterion) {
     let design = Design::builtin("classic2d").expect("built-in design");
     let boomerang = design.boomerang();
     let throw = design.throw.expect("the sample throw");
-    let flight = simulate(&boomerang, &throw, &SimConfig::default());
+    let flight = Simulator::new(&boomerang, &SimConfig::default())
+        .unwrap()
+        .fly(&throw)
+        .unwrap();
     let report = FlightReport {
         design_name: &design.name,
         boomerang: &boomerang,

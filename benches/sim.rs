@@ -4,7 +4,7 @@ use std::hint::black_box;
 
 use boomsim::aero::{Flow, PhaseTable};
 use boomsim::design::Design;
-use boomsim::sim::{Preset, SimConfig, simulate};
+use boomsim::sim::{Preset, SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 
@@ -13,10 +13,14 @@ fn flights(c: &mut Criterion) {
     let boomerang = design.boomerang();
     let throw = design.throw.unwrap();
     for preset in [Preset::Coarse, Preset::Fine] {
-        let config = SimConfig::preset(preset);
+        let sim = Simulator::new(&boomerang, &SimConfig::preset(preset)).unwrap();
         c.bench_function(&format!("sample flight, {}", preset.name()), |b| {
-            b.iter(|| simulate(black_box(&boomerang), black_box(&throw), black_box(&config)))
+            b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
         });
+        c.bench_function(
+            &format!("sample flight, summary only, {}", preset.name()),
+            |b| b.iter(|| black_box(&sim).fly_summary(black_box(&throw)).unwrap()),
+        );
     }
     let table = PhaseTable::new(&boomerang, 32);
     let flow = Flow {

@@ -14,12 +14,13 @@
 //! missing reference is a failure rather than something to create.
 
 mod common;
+use common::simulate;
 
 use std::path::{Path, PathBuf};
 
 use boomsim::design::{Boomerang, Design};
 use boomsim::render::{Figure, FigureOptions, FlightReport, Rgb, encode_png, render_rgb};
-use boomsim::sim::{Flight, Preset, SimConfig, Throw, simulate};
+use boomsim::sim::{Flight, Preset, SimConfig, Throw};
 use image::{Rgb as Pixel, RgbImage};
 
 /// Size of the reference images (pixels): large enough to read, small enough to commit.

@@ -7,8 +7,10 @@ mod common;
 use boomsim::aero::Loads;
 use boomsim::design::Design;
 use boomsim::dynamics::{Angles, Body, FlightFrame, State, derivative, incidence_rad};
-use boomsim::sim::{Integrator, Preset, SimConfig, StopReason, Throw, simulate};
-use common::{assert_close, design, fly};
+use boomsim::sim::{
+    Integrator, Preset, SimConfig, SimError, Simulator, StopReason, Throw, initial_state,
+};
+use common::{assert_close, design, fly, simulate};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 
@@ -20,7 +22,7 @@ fn sample_throw() -> Throw {
 fn sample_throw_initial_state_reads_back_as_the_throw() {
     // PHYSICS.md section 6 geometry, read back with section 7's angles: stand-up 50°,
     // elevation −10° (Hess's sign for aiming 10° up), direction −89°, incidence 0°.
-    let s = sample_throw().initial_state();
+    let s = initial_state(&sample_throw());
     let a = Angles::new(&s, &FlightFrame::new(&s, None));
     assert_close("stand-up", a.stand_up_rad.to_degrees(), 50.0, 1e-9);
     assert_close("elevation", a.elevation_rad.to_degrees(), -10.0, 1e-9);
@@ -42,7 +44,7 @@ fn sample_throw_initial_state_reads_back_as_the_throw() {
 fn incidence_at_release_tilts_the_velocity_onto_the_underside() {
     let mut t = sample_throw();
     t.incidence_deg = 7.0;
-    let s = t.initial_state();
+    let s = initial_state(&t);
     assert_close("incidence", incidence_rad(&s).to_degrees(), 7.0, 1e-9);
 }
 
@@ -92,7 +94,7 @@ proptest! {
 fn torque_directions_follow_hess() {
     // A positive T_x turns ẑ towards x̂ (the boomerang turns left); a positive T_y turns ẑ
     // towards ŷ (it lays over); T_z spins it up.
-    let state = sample_throw().initial_state();
+    let state = initial_state(&sample_throw());
     let frame = FlightFrame::new(&state, None);
     // No gravity, so that only the torque moves the frame.
     let body = Body {
@@ -149,7 +151,7 @@ fn without_air_the_path_is_euler_s_parabola_and_the_spin_is_constant() {
         ..SimConfig::preset(Preset::Coarse)
     };
     let flight = simulate(&d.boomerang(), &throw, &config);
-    let v0 = throw.initial_state().velocity;
+    let v0 = initial_state(&throw).velocity;
     let (dt, g) = (config.dt_s, config.gravity_m_s2);
     assert_eq!(flight.stop, StopReason::Landed);
     for (n, s) in flight
@@ -348,23 +350,54 @@ fn same_inputs_give_the_same_numbers() {
 }
 
 #[test]
-fn spin_too_low_and_non_finite_flights_stop_with_their_reason() {
+fn a_flight_that_blows_up_is_an_error_naming_the_step() {
+    // Regression (issue 7): absurdly dense air overflowed the loads and the flight was reported
+    // as a result. It is an error now, at the first step, with what to change.
     let d = design("classic2d");
-    // Absurdly dense air overflows the loads: the flight stops as non-finite, keeping only the
-    // finite samples before it.
     let config = SimConfig {
         air_density_kg_m3: 1e300,
         ..SimConfig::preset(Preset::Coarse)
     };
-    let f = simulate(&d.boomerang(), &sample_throw(), &config);
-    assert_eq!(f.stop, StopReason::NonFinite);
+    // ρ = 1e300 is outside the allowed settings: refused before flying.
+    assert!(matches!(
+        Simulator::new(&d.boomerang(), &config),
+        Err(SimError::Setting(_))
+    ));
+    // tri3 at 95 Hz in air of 4.2 kg/m³ with a 0.07 s RK4 step flew to a "range" of 1.1e16 m
+    // and exited 0.
+    let mut throw = design("tri3").throw.unwrap();
+    throw.spin_hz = 95.0;
+    let config = SimConfig {
+        dt_s: 0.07,
+        air_density_kg_m3: 4.2,
+        integrator: Integrator::Rk4,
+        ..SimConfig::preset(Preset::Coarse)
+    };
+    let err = Simulator::new(&design("tri3").boomerang(), &config)
+        .unwrap()
+        .fly(&throw)
+        .unwrap_err();
+    let SimError::Diverged { step, t_s, .. } = err else {
+        panic!("expected a divergence, got {err}");
+    };
     assert!(
-        f.samples
-            .iter()
-            .all(|s| s.position_m.iter().all(|v| v.is_finite()))
+        step <= 20 && t_s <= 1.4,
+        "caught late: step {step}, t {t_s}"
     );
-    assert!(!f.samples.is_empty());
-    // A throw at 1.05 Hz: drag brakes the spin below the 1 Hz where the gyroscopic model stops.
+    let text = err.to_string();
+    assert!(
+        text.contains(&format!("diverged at step {step}"))
+            && text.contains("smaller --dt")
+            && text.contains("--preset fine"),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_spin_stop_is_reported_at_1_hz_not_at_the_overshoot() {
+    // Regression (issue 7): a flight stopped for low spin reported the step's overshoot (once
+    // "spin left −115009 Hz"). The last sample is interpolated to where the spin crosses 1 Hz.
+    let d = design("classic2d");
     let mut slow = sample_throw();
     slow.spin_hz = 1.05;
     let g = simulate(
@@ -375,11 +408,28 @@ fn spin_too_low_and_non_finite_flights_stop_with_their_reason() {
             ..SimConfig::preset(Preset::Coarse)
         },
     );
-    assert!(
-        matches!(g.stop, StopReason::SpinTooLow | StopReason::TooSlow),
-        "{:?}",
-        g.stop
-    );
+    assert_eq!(g.stop, StopReason::SpinTooLow);
+    let last = g.samples.last().unwrap();
+    assert_close("final spin", last.spin_hz, 1.0, 1e-12);
+    assert_close("summary spin", g.summary.final_spin_hz, 1.0, 1e-12);
+    let before = g.samples[g.samples.len() - 2];
+    assert!(before.spin_hz > 1.0 && before.t_s < last.t_s);
+}
+
+#[test]
+fn summary_only_flights_give_the_same_summary_as_full_flights() {
+    for name in ["classic2d", "tri3", "hex6"] {
+        let d = design(name);
+        for preset in [Preset::Coarse, Preset::Fine] {
+            let sim = Simulator::new(&d.boomerang(), &SimConfig::preset(preset)).unwrap();
+            let throw = d.throw.unwrap();
+            assert_eq!(
+                sim.fly(&throw).unwrap().summary,
+                sim.fly_summary(&throw).unwrap(),
+                "{name} {preset:?}"
+            );
+        }
+    }
 }
 
 /// Numbers from an independent Python implementation of PHYSICS.md, written from the text

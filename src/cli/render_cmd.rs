@@ -12,7 +12,7 @@ use clap::{Args, ValueEnum};
 use super::scenario::ScenarioArgs;
 use crate::files::write_atomically;
 use crate::render::{self, Figure, FigureOptions, FlightReport, View};
-use crate::sim::simulate;
+use crate::sim::Simulator;
 
 /// Figures on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -162,7 +162,7 @@ fn prepare_folder(dir: &Path) -> Result<()> {
 pub fn run(args: &RenderArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
-    let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+    let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
     let report = FlightReport {
         design_name: &scenario.design.name,
         boomerang: &boomerang,

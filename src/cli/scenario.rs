@@ -1,14 +1,15 @@
-//! Design, throw and simulation options shared by `simulate`, `render` and the terminal UI, and
-//! their conversion into a validated [`Scenario`].
+//! Design, throw and simulation options shared by `simulate`, `render`, `solve` and the terminal
+//! UI, and their conversion into a validated [`Scenario`].
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 
-use crate::design::{Design, builtin};
+use crate::design::builtin;
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
-use crate::sim::throw::{STAND_UP_DEG, Throw, ThrowParam};
+pub use crate::scenario::Scenario;
 use crate::sim::{Integrator, Preset, SimConfig};
+use crate::throw::{STAND_UP_DEG, ThrowParam};
 
 /// Step presets on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -93,19 +94,9 @@ pub struct ScenarioArgs {
     /// Flight time limit (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub t_max: Option<f64>,
-}
-
-/// A validated design, throw and simulation settings, with where each came from.
-#[derive(Debug, Clone)]
-pub struct Scenario {
-    /// The design.
-    pub design: Design,
-    /// Its path or built-in name.
-    pub design_source: String,
-    /// The throw, overrides applied.
-    pub throw: Throw,
-    /// The simulation settings.
-    pub config: SimConfig,
+    /// The least range (m) a flight must reach to count as coming back (20 for Aussie round).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub min_range: Option<f64>,
 }
 
 fn flag_error(flag: &str, value: f64, limits: Limits, unit: &str) -> InputError {
@@ -203,6 +194,13 @@ impl ScenarioArgs {
                 SimConfig::T_MAX_S,
                 "s",
                 &mut config.t_max_s,
+            ),
+            (
+                "min-range",
+                self.min_range,
+                SimConfig::MIN_RANGE_M,
+                "m",
+                &mut config.min_range_m,
             ),
         ];
         for (flag, value, limits, unit, slot) in reals {

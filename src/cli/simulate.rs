@@ -12,7 +12,8 @@ use serde::Serialize;
 use super::design_cmd::MassJson;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
-use crate::sim::{Flight, SimConfig, Throw, simulate};
+use crate::sim::Simulator;
+use crate::sim::{Flight, SimConfig, Throw};
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
 
 /// Output formats.
@@ -44,7 +45,7 @@ pub struct SimulateArgs {
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
-    let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+    let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
     let text = match args.format {
         Format::Text => text_report(&scenario, &boomerang, &flight),
         Format::Json => json_report(&scenario, &boomerang, &flight)?,

@@ -14,7 +14,7 @@ use clap::Args;
 
 use super::scenario::ScenarioArgs;
 use super::simulate::text_report;
-use crate::sim::simulate;
+use crate::sim::Simulator;
 use crate::tui::{self, App, TerminalEvents};
 
 /// Options of the terminal UI.
@@ -58,7 +58,7 @@ pub fn run(args: &TuiArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     if !std::io::stdout().is_terminal() {
         let boomerang = scenario.design.boomerang();
-        let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+        let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
         print!("{}", text_report(&scenario, &boomerang, &flight));
         eprintln!(
             "boomsim: standard output is not a terminal, so here is the flight summary. \
@@ -67,7 +67,7 @@ pub fn run(args: &TuiArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let mut app = App::new(scenario, args.ascii);
+    let mut app = App::new(scenario, args.ascii)?;
     let stop = Arc::new(AtomicBool::new(false));
     watch_signals(&stop)?;
     // Installs the panic hook that restores the terminal.

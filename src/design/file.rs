@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::design::{Arm, Design, FoilElement, Section};
 use crate::input::{FieldPath, InputError, Limits, Source};
-use crate::sim::throw::ThrowSpec;
+use crate::throw::ThrowSpec;
 use crate::units::{cm_to_m, cm2_to_m2, deg_to_rad, g_to_kg};
 
 /// Defines the element property list once and the three places it may be written.
@@ -467,10 +467,7 @@ impl Design {
             name: self.name.clone(),
             description: self.description.clone(),
             defaults,
-            throw: self
-                .throw
-                .as_ref()
-                .map(crate::sim::throw::ThrowSpec::from_throw),
+            throw: self.throw.as_ref().map(crate::throw::ThrowSpec::from_throw),
             arms,
         }
     }

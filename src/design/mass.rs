@@ -39,6 +39,78 @@ pub struct MassProperties {
     pub principal_angle_rad: f64,
 }
 
+impl MassProperties {
+    /// Allowed total mass M (kg): 1 g to 5 kg.
+    pub const MASS_KG: (f64, f64) = (1e-3, 5.0);
+    /// Allowed total foil area (m²): 1 cm² to 1 m².
+    pub const AREA_M2: (f64, f64) = (1e-4, 1.0);
+    /// Allowed mass per foil area (kg/m²): 0.005 to 5 g/cm², tissue paper to solid steel plate.
+    pub const AREAL_DENSITY_KG_M2: (f64, f64) = (0.05, 50.0);
+    /// Allowed radius of gyration Rg (m): 5 mm to 1 m.
+    pub const RADIUS_OF_GYRATION_M: (f64, f64) = (5e-3, 1.0);
+    /// Allowed radius R (m): 1 cm to 2 m.
+    pub const RADIUS_M: (f64, f64) = (1e-2, 2.0);
+
+    /// Why a body with these mass properties cannot fly, if it cannot: M, I1, I2, I3, the area,
+    /// Rg and R must be finite and inside their ranges (the constants above), I1 and I2 positive.
+    pub fn implausible(&self) -> Option<String> {
+        use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
+        let inside = |v: f64, (lo, hi): (f64, f64)| v.is_finite() && v >= lo && v <= hi;
+        let fmt = |v: f64| {
+            if v.is_finite() && (v == 0.0 || (1e-3..1e6).contains(&v.abs())) {
+                format!("{v:.3}")
+            } else {
+                format!("{v:.3e}")
+            }
+        };
+        let m_g = kg_to_g(self.mass_kg);
+        if !inside(self.mass_kg, Self::MASS_KG) {
+            return Some(format!(
+                "total mass M = {} g is impossible: allowed 1 g to 5000 g (check the elements' mass_g, or density_g_cm3 × thickness_mm × fill)",
+                fmt(m_g)
+            ));
+        }
+        if !inside(self.area_m2, Self::AREA_M2) {
+            return Some(format!(
+                "total foil area = {} cm² is impossible: allowed 1 cm² to 10000 cm² (check span_cm and chord_cm)",
+                fmt(m2_to_cm2(self.area_m2))
+            ));
+        }
+        let areal = self.mass_kg / self.area_m2;
+        if !inside(areal, Self::AREAL_DENSITY_KG_M2) {
+            return Some(format!(
+                "mass per area M/A = {} g/cm² is impossible: allowed 0.005 g/cm² (tissue paper) to 5 g/cm² (steel plate)",
+                fmt(areal * 0.1)
+            ));
+        }
+        for (name, v) in [
+            ("I1", self.i1_kg_m2),
+            ("I2", self.i2_kg_m2),
+            ("I3", self.i3_kg_m2),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Some(format!(
+                    "moment of inertia {name} = {} g·cm² must be finite and positive",
+                    fmt(kg_m2_to_g_cm2(v))
+                ));
+            }
+        }
+        if !inside(self.radius_of_gyration_m, Self::RADIUS_OF_GYRATION_M) {
+            return Some(format!(
+                "radius of gyration Rg = {} cm is impossible: allowed 0.5 cm to 100 cm",
+                fmt(m_to_cm(self.radius_of_gyration_m))
+            ));
+        }
+        if !inside(self.radius_m, Self::RADIUS_M) {
+            return Some(format!(
+                "radius R (COM to the farthest element edge) = {} cm is impossible: allowed 1 cm to 200 cm",
+                fmt(m_to_cm(self.radius_m))
+            ));
+        }
+        None
+    }
+}
+
 /// A foil element in the body plan frame, with its axes worked out (PHYSICS.md section 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyElement {

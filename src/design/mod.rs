@@ -17,7 +17,7 @@ pub use mass::{BodyElement, Boomerang, MassProperties};
 pub use tuning::{ArmTuning, Tuning};
 
 use crate::input::{InputError, Source};
-use crate::sim::throw::Throw;
+use crate::throw::Throw;
 
 /// A named arm (a two-blader's lift arm and dingle arm, a three-blader's three arms).
 #[derive(Debug, Clone, PartialEq)]
@@ -90,7 +90,16 @@ impl Design {
     /// error messages.
     pub fn from_toml(name: &str, text: &str) -> Result<Design, InputError> {
         let source = Source { name, text };
-        DesignSpec::parse(source)?.to_design(source)
+        let design = DesignSpec::parse(source)?.to_design(source)?;
+        if let Some(reason) = design.boomerang().mass.implausible() {
+            return Err(InputError::Invalid {
+                source_name: name.to_string(),
+                location: None,
+                field: "elements".to_string(),
+                message: reason,
+            });
+        }
+        Ok(design)
     }
 
     /// The built-in design of this name (see [`builtin::NAMES`]).

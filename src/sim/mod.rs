@@ -5,19 +5,20 @@
 //! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
 //! stage) is an option, never a silent change of the default results.
 
+mod outcome;
+mod simulator;
 pub mod summary;
-pub mod throw;
 
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use crate::aero::{Flow, Loads, PhaseTable};
-use crate::design::Boomerang;
-use crate::dynamics::{Angles, Body, FlightFrame, State, derivative};
+use crate::dynamics::{Angles, FlightFrame, State};
 use crate::input::{Limits, RangeError};
-use crate::units::{rad_s_to_hz, rad_to_deg};
+pub use crate::throw::{Throw, ThrowParam};
+use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
+pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
+pub use simulator::{DivergenceCause, SimError, Simulator};
 pub use summary::{Catch, FlightSummary};
-pub use throw::{Throw, ThrowParam};
 
 /// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.
 pub const MIN_SPIN_RAD_S: f64 = 2.0 * std::f64::consts::PI;
@@ -77,6 +78,9 @@ pub struct SimConfig {
     pub gravity_m_s2: f64,
     /// Air density ρ (kg/m³). Default 1.2.
     pub air_density_kg_m3: f64,
+    /// The least range (m) a flight must reach to count as a return: below it the flight
+    /// [fell short](Return::FellShort). Default 10 m; 20 m is the Aussie-round minimum.
+    pub min_range_m: f64,
 }
 
 impl Default for SimConfig {
@@ -99,6 +103,8 @@ impl SimConfig {
     pub const GRAVITY_M_S2: Limits = Limits::closed(0.0, 30.0);
     /// Allowed ρ (kg/m³).
     pub const AIR_DENSITY_KG_M3: Limits = Limits::closed(0.0, 5.0);
+    /// Allowed minimum range (m).
+    pub const MIN_RANGE_M: Limits = Limits::closed(0.0, 200.0);
 
     /// A preset with the default environment.
     pub fn preset(preset: Preset) -> SimConfig {
@@ -114,6 +120,7 @@ impl SimConfig {
             integrator: Integrator::Euler,
             gravity_m_s2: STANDARD_GRAVITY_M_S2,
             air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
+            min_range_m: DEFAULT_MIN_RANGE_M,
         }
     }
 
@@ -133,6 +140,7 @@ impl SimConfig {
         Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
         Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
         Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
+        Self::MIN_RANGE_M.check("min-range", "m", self.min_range_m)?;
         Ok(())
     }
 }
@@ -149,8 +157,6 @@ pub enum StopReason {
     SpinTooLow,
     /// The speed fell to 0.1 m/s.
     TooSlow,
-    /// The state went non-finite (NaN or infinity); the last finite state is kept.
-    NonFinite,
 }
 
 impl StopReason {
@@ -161,7 +167,6 @@ impl StopReason {
             StopReason::TimeLimit => "time limit reached",
             StopReason::SpinTooLow => "spin fell below 1 Hz",
             StopReason::TooSlow => "speed fell below 0.1 m/s",
-            StopReason::NonFinite => "the state became non-finite",
         }
     }
 }
@@ -198,7 +203,7 @@ impl Sample {
         self.position_m[2]
     }
 
-    fn new(
+    pub(crate) fn new(
         t_s: f64,
         state: &State,
         frame: &FlightFrame,
@@ -223,7 +228,7 @@ impl Sample {
     }
 
     /// The sample a fraction `s` of the way from `self` to `next`.
-    fn lerp(&self, next: &Sample, s: f64) -> Sample {
+    pub(crate) fn lerp(&self, next: &Sample, s: f64) -> Sample {
         let l = |a: f64, b: f64| a + s * (b - a);
         Sample {
             t_s: l(self.t_s, next.t_s),
@@ -254,127 +259,26 @@ pub struct Flight {
     pub summary: FlightSummary,
 }
 
-/// Flies `throw` with `boomerang`. Inputs are assumed validated ([`Throw::validate`],
-/// [`SimConfig::validate`]); a flight that goes non-finite stops with [`StopReason::NonFinite`].
-pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Flight {
-    let table = PhaseTable::new(boomerang, config.phases.max(1));
-    let body = Body {
-        mass_kg: boomerang.mass.mass_kg,
-        i3_kg_m2: boomerang.mass.i3_kg_m2,
-        gravity_m_s2: config.gravity_m_s2,
-    };
-    let wind = throw.wind_velocity();
-    let loads_of = |state: &State, frame: &FlightFrame| -> Loads {
-        table.loads(&Flow {
-            velocity: frame.to_flight(&state.velocity),
-            wind: frame.to_flight(&wind),
-            spin_rad_s: state.spin_rad_s,
-            air_density_kg_m3: config.air_density_kg_m3,
-        })
-    };
-
-    let mut state = throw.initial_state();
-    let mut frame = FlightFrame::new(&state, None);
-    let capacity = (config.t_max_s / config.dt_s).ceil().min(1e7) as usize + 2;
-    let mut samples = Vec::with_capacity(capacity);
-    samples.push(Sample::new(0.0, &state, &frame, None));
-    let mut held = Loads::default();
-    let mut step: usize = 0;
-    let refresh = config.refresh.max(1);
-    let stop = loop {
-        let next = match config.integrator {
-            Integrator::Euler => {
-                if step.is_multiple_of(refresh) {
-                    held = loads_of(&state, &frame);
-                }
-                state.advanced(&derivative(&state, &frame, &held, &body), config.dt_s)
-            }
-            Integrator::Rk4 => {
-                let x0 = frame.x;
-                let f = |s: &State| {
-                    let fr = FlightFrame::new(s, Some(x0));
-                    derivative(s, &fr, &loads_of(s, &fr), &body)
-                };
-                rk4_step(&state, config.dt_s, f)
-            }
-        };
-        step += 1;
-        if !next.is_finite() {
-            break StopReason::NonFinite;
-        }
-        let next_frame = FlightFrame::new(&next, Some(frame.x));
-        let prev = *samples.last().expect("the release sample");
-        let sample = Sample::new(
-            step as f64 * config.dt_s,
-            &next,
-            &next_frame,
-            Some(prev.direction_deg),
-        );
-        if !sample_is_finite(&sample) {
-            break StopReason::NonFinite;
-        }
-        state = next;
-        frame = next_frame;
-        if state.position.z <= 0.0 {
-            let z0 = prev.position_m[2];
-            let s = if z0 > sample.position_m[2] {
-                z0 / (z0 - sample.position_m[2])
-            } else {
-                1.0
-            };
-            let mut landed = prev.lerp(&sample, s.clamp(0.0, 1.0));
-            landed.position_m[2] = 0.0;
-            samples.push(landed);
-            break StopReason::Landed;
-        }
-        samples.push(sample);
-        if state.spin_rad_s <= MIN_SPIN_RAD_S {
-            break StopReason::SpinTooLow;
-        }
-        if state.speed_m_s() <= MIN_SPEED_M_S {
-            break StopReason::TooSlow;
-        }
-        // Compare step counts, not accumulated times, so t_max = k·Δt stops after exactly k steps.
-        if step as f64 * config.dt_s >= config.t_max_s * (1.0 - 1e-12) {
-            break StopReason::TimeLimit;
-        }
-    };
-    let summary = FlightSummary::new(boomerang, throw, &samples, stop);
-    Flight {
-        samples,
-        stop,
-        summary,
+/// The state at release (PHYSICS.md section 6).
+pub fn initial_state(throw: &Throw) -> State {
+    let heading = -deg_to_rad(throw.wind_angle_deg);
+    let aim = deg_to_rad(throw.aim_deg);
+    let stand_up = deg_to_rad(throw.stand_up_deg);
+    let incidence = deg_to_rad(throw.incidence_deg);
+    let travel = Vector3::new(
+        heading.cos() * aim.cos(),
+        heading.sin() * aim.cos(),
+        aim.sin(),
+    );
+    let x_hat = -travel;
+    let left = Vector3::z().cross(&travel).normalize();
+    let up = travel.cross(&left);
+    let spin_axis = stand_up.cos() * up + stand_up.sin() * left;
+    let velocity = throw.speed_m_s * (-incidence.cos() * x_hat - incidence.sin() * spin_axis);
+    State {
+        position: Vector3::new(0.0, 0.0, throw.height_m),
+        velocity,
+        spin_axis,
+        spin_rad_s: hz_to_rad_s(throw.spin_hz),
     }
-}
-
-fn sample_is_finite(s: &Sample) -> bool {
-    s.position_m.iter().all(|v| v.is_finite())
-        && [
-            s.speed_m_s,
-            s.spin_hz,
-            s.stand_up_deg,
-            s.direction_deg,
-            s.elevation_deg,
-            s.incidence_deg,
-        ]
-        .iter()
-        .all(|v| v.is_finite())
-}
-
-fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> crate::dynamics::Derivative) -> State {
-    let k1 = f(s);
-    let k2 = f(&s.advanced(&k1, h / 2.0));
-    let k3 = f(&s.advanced(&k2, h / 2.0));
-    let k4 = f(&s.advanced(&k3, h));
-    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| {
-        (a + 2.0 * b + 2.0 * c + d) / 6.0
-    };
-    let d = crate::dynamics::Derivative {
-        position: comb(k1.position, k2.position, k3.position, k4.position),
-        velocity: comb(k1.velocity, k2.velocity, k3.velocity, k4.velocity),
-        spin_axis: comb(k1.spin_axis, k2.spin_axis, k3.spin_axis, k4.spin_axis),
-        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s)
-            / 6.0,
-    };
-    s.advanced(&d, h)
 }

@@ -3,8 +3,8 @@
 
 use serde::Serialize;
 
-use super::{Sample, StopReason, Throw};
-use crate::design::Boomerang;
+use super::{Return, Sample, SimConfig, StopReason, Throw};
+use crate::design::MassProperties;
 use crate::units::hz_to_rad_s;
 
 /// Height band in which a returning boomerang can be caught (m).
@@ -46,6 +46,8 @@ pub struct FlightSummary {
     pub landing_distance_m: Option<f64>,
     /// The catch, if it passed through the catch band after the range point.
     pub catch: Option<Catch>,
+    /// Whether it came back, and how near: caught, landed, fell short or not down.
+    pub outcome: Return,
     /// Spin at the end (Hz).
     pub final_spin_hz: f64,
     /// Share of the release spin left at the end.
@@ -59,54 +61,113 @@ pub struct FlightSummary {
 }
 
 impl FlightSummary {
-    /// Summarises `samples` (at least one) of a flight of `boomerang` thrown as `throw`.
+    /// Summarises `samples` (at least one) of a flight of a boomerang with mass properties
+    /// `mass` thrown as `throw`; `config` gives the minimum range of a return.
     pub fn new(
-        boomerang: &Boomerang,
+        mass: &MassProperties,
         throw: &Throw,
         samples: &[Sample],
         stop: StopReason,
+        config: &SimConfig,
     ) -> FlightSummary {
-        let first = samples[0];
-        let last = *samples.last().expect("a flight has its release sample");
-        let argmax = |key: &dyn Fn(&Sample) -> f64| {
-            samples
-                .iter()
-                .enumerate()
-                .fold((0, f64::NEG_INFINITY), |best, (i, s)| {
-                    let k = key(s);
-                    if k > best.1 { (i, k) } else { best }
-                })
-        };
-        let (range_i, range_m) = argmax(&|s| s.distance_m());
-        let (height_i, max_height_m) = argmax(&|s| s.height_m());
-        let (stand_i, neg_stand) = argmax(&|s| -s.stand_up_deg);
-        let catch = samples[range_i..]
-            .iter()
-            .filter(|s| (CATCH_BAND_M.0..=CATCH_BAND_M.1).contains(&s.height_m()))
-            .min_by(|a, b| a.distance_m().total_cmp(&b.distance_m()))
-            .map(|s| Catch {
-                distance_m: s.distance_m(),
-                t_s: s.t_s,
-                position_m: s.position_m,
-            });
+        let mut builder = SummaryBuilder::default();
+        for s in samples {
+            builder.add(s);
+        }
+        builder.finish(mass, throw, stop, config)
+    }
+}
+
+/// Builds a [`FlightSummary`] from a flight's samples one at a time, keeping none of them: the
+/// summary-only flights of searches and batches, and [`FlightSummary::new`], go through it, so
+/// both give the same numbers. Ties go to the earliest sample.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct SummaryBuilder {
+    first: Option<Sample>,
+    last: Option<Sample>,
+    range: Option<Sample>,
+    height: Option<Sample>,
+    least_stand_up: Option<Sample>,
+    /// The closest pass in the catch band since the current range point.
+    catch: Option<Sample>,
+}
+
+impl SummaryBuilder {
+    /// Takes the next sample of the flight.
+    pub(crate) fn add(&mut self, s: &Sample) {
+        let s = *s;
+        self.first.get_or_insert(s);
+        self.last = Some(s);
+        if self.range.is_none_or(|r| s.distance_m() > r.distance_m()) {
+            self.range = Some(s);
+            // The catch is looked for after the range point, the range point included.
+            self.catch = None;
+        }
+        if self.height.is_none_or(|h| s.height_m() > h.height_m()) {
+            self.height = Some(s);
+        }
+        if self
+            .least_stand_up
+            .is_none_or(|m| -s.stand_up_deg > -m.stand_up_deg)
+        {
+            self.least_stand_up = Some(s);
+        }
+        let in_band = (CATCH_BAND_M.0..=CATCH_BAND_M.1).contains(&s.height_m());
+        if in_band
+            && self
+                .catch
+                .is_none_or(|c| s.distance_m().total_cmp(&c.distance_m()).is_lt())
+        {
+            self.catch = Some(s);
+        }
+    }
+
+    /// The summary of the samples taken (at least one).
+    pub(crate) fn finish(
+        &self,
+        mass: &MassProperties,
+        throw: &Throw,
+        stop: StopReason,
+        config: &SimConfig,
+    ) -> FlightSummary {
+        let first = self.first.expect("a flight has its release sample");
+        let last = self.last.expect("a flight has its release sample");
+        let range = self.range.expect("a flight has its release sample");
+        let height = self.height.expect("a flight has its release sample");
+        let stand = self
+            .least_stand_up
+            .expect("a flight has its release sample");
+        let catch = self.catch.map(|s| Catch {
+            distance_m: s.distance_m(),
+            t_s: s.t_s,
+            position_m: s.position_m,
+        });
         let landed = stop == StopReason::Landed;
+        let landing_distance_m = landed.then_some(last.distance_m());
         FlightSummary {
-            tip_speed_ratio: hz_to_rad_s(throw.spin_hz) * boomerang.mass.radius_m / throw.speed_m_s,
-            range_m,
-            range_t_s: samples[range_i].t_s,
-            range_point_m: samples[range_i].position_m,
-            max_height_m,
-            max_height_t_s: samples[height_i].t_s,
+            tip_speed_ratio: hz_to_rad_s(throw.spin_hz) * mass.radius_m / throw.speed_m_s,
+            range_m: range.distance_m(),
+            range_t_s: range.t_s,
+            range_point_m: range.position_m,
+            max_height_m: height.height_m(),
+            max_height_t_s: height.t_s,
             flight_time_s: last.t_s,
             stop,
             landing_point_m: landed.then_some([last.position_m[0], last.position_m[1]]),
-            landing_distance_m: landed.then_some(last.distance_m()),
+            landing_distance_m,
             catch,
+            outcome: Return::new(
+                range.distance_m(),
+                config.min_range_m,
+                catch.as_ref(),
+                landing_distance_m,
+                &last,
+            ),
             final_spin_hz: last.spin_hz,
             spin_left_fraction: last.spin_hz / first.spin_hz,
             final_speed_m_s: last.speed_m_s,
-            min_stand_up_deg: -neg_stand,
-            min_stand_up_t_s: samples[stand_i].t_s,
+            min_stand_up_deg: stand.stand_up_deg,
+            min_stand_up_t_s: stand.t_s,
         }
     }
 }

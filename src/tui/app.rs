@@ -6,9 +6,11 @@
 //! settling, so holding a key down never queues up simulations of states already left behind.
 //! Saving is an [`Effect`] that the event loop performs and answers with [`Message::Saved`].
 
-use crate::cli::Scenario;
 use crate::design::{Boomerang, Design, Tuning};
-use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Throw, ThrowParam, simulate};
+use crate::scenario::Scenario;
+use crate::sim::{
+    Flight, FlightSummary, Preset, SimConfig, SimError, Simulator, Throw, ThrowParam,
+};
 
 use super::sliders::{SliderSpec, TuningParam, throw_spec};
 
@@ -163,8 +165,9 @@ pub const WELCOME: &str =
     "←/→ change the selected value · ↑/↓ select · Tab tuning · ? help · q quit";
 
 impl App {
-    /// The UI on a scenario: its design untuned, its throw, its settings. Simulates once.
-    pub fn new(scenario: Scenario, ascii: bool) -> App {
+    /// The UI on a scenario: its design untuned, its throw, its settings. Simulates once, and
+    /// fails if the settings are refused or that flight fails.
+    pub fn new(scenario: Scenario, ascii: bool) -> Result<App, SimError> {
         let Scenario {
             design,
             design_source,
@@ -174,8 +177,8 @@ impl App {
         let throw_specs =
             ThrowParam::ALL.map(|p| throw_spec(p).including(p.get(&throw), p.limits()));
         let boomerang = design.boomerang();
-        let flight = simulate(&boomerang, &throw, &config);
-        App {
+        let flight = simulate(&boomerang, &throw, &config)?;
+        Ok(App {
             tuning: Tuning::none(design.arms.len()),
             design,
             design_source,
@@ -200,7 +203,7 @@ impl App {
             summary_before: None,
             preview: None,
             simulations: 1,
-        }
+        })
     }
 
     /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
@@ -215,7 +218,7 @@ impl App {
             throw,
             config: SimConfig::preset(Preset::Coarse),
         };
-        let mut app = App::new(scenario, false);
+        let mut app = App::new(scenario, false).expect("the sample flies");
         app.compute_preview();
         app
     }
@@ -362,9 +365,20 @@ impl App {
         if !self.flight_stale {
             return;
         }
-        self.flight = simulate(&self.boomerang, &self.throw, &self.config);
         self.simulations += 1;
         self.flight_stale = false;
+        match simulate(&self.boomerang, &self.throw, &self.config) {
+            Ok(flight) => self.flight = flight,
+            Err(e) => {
+                // The screen keeps the last flight that flew; the status line says why this
+                // one did not.
+                self.change = None;
+                self.summary_before = None;
+                self.status = format!("this throw cannot be flown: {e}");
+                self.status_kind = StatusKind::Error;
+                return;
+            }
+        }
         if let (Some(change), Some(before)) = (self.change.take(), self.summary_before.take()) {
             self.status = format!(
                 "{change}: {}",
@@ -415,7 +429,7 @@ impl App {
                     }
                     let mut throw = app.throw;
                     p.set(&mut throw, value);
-                    let flight = simulate(&app.boomerang, &throw, &app.config);
+                    let flight = simulate(&app.boomerang, &throw, &app.config).ok()?;
                     Some(StepOutcome {
                         value,
                         comes_back_m: return_distance_m(&flight.summary),
@@ -432,7 +446,7 @@ impl App {
                     }
                     p.set(arm, value);
                     let boomerang = app.design.tuned(&tuning).boomerang();
-                    let flight = simulate(&boomerang, &app.throw, &app.config);
+                    let flight = simulate(&boomerang, &app.throw, &app.config).ok()?;
                     Some(StepOutcome {
                         value,
                         comes_back_m: return_distance_m(&flight.summary),
@@ -540,6 +554,15 @@ impl App {
             },
         }
     }
+}
+
+/// Flies `throw` through a [`Simulator`] built for this one flight.
+fn simulate(
+    boomerang: &crate::design::Boomerang,
+    throw: &Throw,
+    config: &SimConfig,
+) -> Result<Flight, SimError> {
+    Simulator::new(boomerang, config)?.fly(throw)
 }
 
 /// How far from the thrower a flight comes back: the nearer of the catch and the landing point

@@ -147,7 +147,7 @@ pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Resu
 mod tests {
     use super::*;
     use crate::files::{load_design, load_throw};
-    use crate::sim::{SimConfig, simulate};
+    use crate::sim::{SimConfig, Simulator};
 
     fn sample() -> (Design, Throw) {
         let d = Design::builtin("classic2d").unwrap();
@@ -223,13 +223,14 @@ mod tests {
             );
         }
         let config = SimConfig::default();
-        let here = simulate(&expected.boomerang(), &throw, &config).summary;
-        let there = simulate(
-            &loaded.boomerang(),
-            &load_throw(saved.throw.to_str().unwrap()).unwrap(),
-            &config,
-        )
-        .summary;
+        let here = Simulator::new(&expected.boomerang(), &config)
+            .unwrap()
+            .fly_summary(&throw)
+            .unwrap();
+        let there = Simulator::new(&loaded.boomerang(), &config)
+            .unwrap()
+            .fly_summary(&load_throw(saved.throw.to_str().unwrap()).unwrap())
+            .unwrap();
         assert!(
             (here.range_m - there.range_m).abs() < 1e-6,
             "range {} vs {}",

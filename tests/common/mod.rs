@@ -2,8 +2,9 @@
 //! (so the tests check the files a user edits, not only the copies compiled into the binary).
 #![allow(dead_code)]
 
+use boomsim::design::Boomerang;
 use boomsim::design::Design;
-use boomsim::sim::{Flight, Preset, SimConfig, simulate};
+use boomsim::sim::{Flight, Preset, SimConfig, Simulator, Throw};
 
 /// The path of a shipped design file.
 pub fn design_path(name: &str) -> String {
@@ -21,6 +22,15 @@ pub fn design(name: &str) -> Design {
 pub fn fly(design: &Design, preset: Preset) -> Flight {
     let throw = design.throw.expect("shipped designs carry a throw");
     simulate(&design.boomerang(), &throw, &SimConfig::preset(preset))
+}
+
+/// Flies `throw` through a [`Simulator`], panicking with the error if the settings are refused
+/// or the flight fails.
+pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Flight {
+    Simulator::new(boomerang, config)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .fly(throw)
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Asserts `|actual − expected| ≤ tol`, printing both.

@@ -1,12 +1,12 @@
-//! The throw: what the thrower chooses at release (PHYSICS.md section 6), its file format, its
-//! allowed ranges, and the initial state it gives.
+//! The throw: what the thrower chooses at release (PHYSICS.md section 6), its file format and its
+//! allowed ranges. It sits below [`crate::design`] (a design file may carry a recommended throw)
+//! and [`crate::sim`] (which turns it into the initial state, [`crate::sim::initial_state`]), so
+//! neither imports the other.
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::State;
 use crate::input::{FieldPath, InputError, Limits, Source};
-use crate::units::{deg_to_rad, hz_to_rad_s};
 
 /// A throw, in the thrower's units (validated: every value inside its [`ThrowParam`] range).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -177,30 +177,6 @@ impl Throw {
             self.incidence_deg,
             self.height_m
         )
-    }
-
-    /// The state at release (PHYSICS.md section 6).
-    pub fn initial_state(&self) -> State {
-        let heading = -deg_to_rad(self.wind_angle_deg);
-        let aim = deg_to_rad(self.aim_deg);
-        let stand_up = deg_to_rad(self.stand_up_deg);
-        let incidence = deg_to_rad(self.incidence_deg);
-        let travel = Vector3::new(
-            heading.cos() * aim.cos(),
-            heading.sin() * aim.cos(),
-            aim.sin(),
-        );
-        let x_hat = -travel;
-        let left = Vector3::z().cross(&travel).normalize();
-        let up = travel.cross(&left);
-        let spin_axis = stand_up.cos() * up + stand_up.sin() * left;
-        let velocity = self.speed_m_s * (-incidence.cos() * x_hat - incidence.sin() * spin_axis);
-        State {
-            position: Vector3::new(0.0, 0.0, self.height_m),
-            velocity,
-            spin_axis,
-            spin_rad_s: hz_to_rad_s(self.spin_hz),
-        }
     }
 
     /// The wind velocity in the field frame, W = (−w, 0, 0).

@@ -1,0 +1,209 @@
+//! What "comes back" means — one definition for the summary, the terminal UI, the figures and
+//! the searches.
+//!
+//! A flight that reaches the minimum range (default 10 m) and then passes through the catch
+//! band (0.5–2.5 m up) after its range point is **caught** at its closest horizontal pass to the
+//! thrower. One that reaches the minimum range but never passes through the band on the way back
+//! **lands** where it comes down. One whose range stays below the minimum **fell short**: it
+//! never counts as a return, however near it comes down (a dud dropped at one's feet is not a
+//! catch). One that stops in the air (time limit, spin or speed too low) without a catch is
+//! **not down**.
+
+use serde::Serialize;
+
+use super::Sample;
+use super::summary::Catch;
+
+/// The default minimum range of a return (m).
+pub const DEFAULT_MIN_RANGE_M: f64 = 10.0;
+
+/// Whether and how near a flight came back.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Return {
+    /// It passed through the catch band after the range point; closest pass.
+    Caught {
+        /// Horizontal distance from the thrower at the closest pass (m).
+        distance_m: f64,
+        /// When (s).
+        t_s: f64,
+    },
+    /// It came down without passing through the catch band after the range point.
+    Landed {
+        /// Horizontal distance from the thrower where it came down (m).
+        distance_m: f64,
+    },
+    /// Its range stayed below the minimum range: not a return.
+    FellShort {
+        /// Its range (m).
+        range_m: f64,
+        /// The minimum it needed (m).
+        min_range_m: f64,
+    },
+    /// It stopped in the air without a catch (time limit, spin or speed too low).
+    NotDown {
+        /// Horizontal distance from the thrower when it stopped (m).
+        distance_m: f64,
+        /// Height when it stopped (m).
+        height_m: f64,
+    },
+}
+
+impl Return {
+    /// The return of a flight with range `range_m`, its catch and its landing distance, and
+    /// `last` its final sample.
+    pub(crate) fn new(
+        range_m: f64,
+        min_range_m: f64,
+        catch: Option<&Catch>,
+        landing_distance_m: Option<f64>,
+        last: &Sample,
+    ) -> Return {
+        if range_m < min_range_m {
+            return Return::FellShort {
+                range_m,
+                min_range_m,
+            };
+        }
+        match (catch, landing_distance_m) {
+            (Some(c), _) => Return::Caught {
+                distance_m: c.distance_m,
+                t_s: c.t_s,
+            },
+            (None, Some(d)) => Return::Landed { distance_m: d },
+            (None, None) => Return::NotDown {
+                distance_m: last.distance_m(),
+                height_m: last.height_m(),
+            },
+        }
+    }
+
+    /// How far from the thrower it came back (m): the catch or the landing distance. `None` when
+    /// it fell short or did not come down: those are not returns.
+    pub fn distance_m(&self) -> Option<f64> {
+        match *self {
+            Return::Caught { distance_m, .. } | Return::Landed { distance_m } => Some(distance_m),
+            Return::FellShort { .. } | Return::NotDown { .. } => None,
+        }
+    }
+
+    /// Whether it was caught.
+    pub fn is_caught(&self) -> bool {
+        matches!(self, Return::Caught { .. })
+    }
+
+    /// Whether it was caught within `d` m of the thrower.
+    pub fn caught_within(&self, d: f64) -> bool {
+        matches!(*self, Return::Caught { distance_m, .. } if distance_m <= d)
+    }
+
+    /// The kind in one word, as in JSON and CSV: `caught`, `landed`, `fell_short`, `not_down`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Return::Caught { .. } => "caught",
+            Return::Landed { .. } => "landed",
+            Return::FellShort { .. } => "fell_short",
+            Return::NotDown { .. } => "not_down",
+        }
+    }
+
+    /// Whether `self` is a better return than `other`: a catch beats a landing, which beats not
+    /// coming down, which beats falling short; within a kind, nearer (or, falling short, farther
+    /// out) is better. A flight that fell short never beats one that came back.
+    pub fn is_better_than(&self, other: &Return) -> bool {
+        self.rank() < other.rank()
+    }
+
+    /// A sort key: (kind, distance), smaller is better.
+    fn rank(&self) -> (u8, f64) {
+        match *self {
+            Return::Caught { distance_m, .. } => (0, distance_m),
+            Return::Landed { distance_m } => (1, distance_m),
+            Return::NotDown { distance_m, .. } => (2, distance_m),
+            Return::FellShort { range_m, .. } => (3, -range_m),
+        }
+    }
+
+    /// The words every screen uses, e.g. `caught 0.4 m from you`, `lands 5.7 m from you`,
+    /// `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m up`.
+    pub fn describe(&self) -> String {
+        match *self {
+            Return::Caught { distance_m, .. } => format!("caught {distance_m:.1} m from you"),
+            Return::Landed { distance_m } => format!("lands {distance_m:.1} m from you"),
+            Return::FellShort {
+                range_m,
+                min_range_m,
+            } => format!(
+                "fell short: range {range_m:.1} m, under the {} m minimum",
+                crate::input::fmt_num(min_range_m)
+            ),
+            Return::NotDown {
+                distance_m,
+                height_m,
+            } => format!("not down: {distance_m:.1} m away, {height_m:.1} m up"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(x: f64, z: f64) -> Sample {
+        Sample {
+            t_s: 1.0,
+            position_m: [x, 0.0, z],
+            speed_m_s: 1.0,
+            spin_hz: 10.0,
+            stand_up_deg: 10.0,
+            direction_deg: 0.0,
+            elevation_deg: 0.0,
+            incidence_deg: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_dud_at_the_feet_fell_short_and_never_beats_a_far_landing() {
+        let catch = Catch {
+            distance_m: 0.4,
+            t_s: 0.14,
+            position_m: [0.4, 0.0, 1.0],
+        };
+        let dud = Return::new(3.0, 10.0, Some(&catch), Some(0.4), &sample(0.4, 0.0));
+        assert_eq!(
+            dud,
+            Return::FellShort {
+                range_m: 3.0,
+                min_range_m: 10.0
+            }
+        );
+        assert_eq!(dud.distance_m(), None);
+        let far = Return::new(18.0, 10.0, None, Some(12.0), &sample(12.0, 0.0));
+        assert_eq!(far, Return::Landed { distance_m: 12.0 });
+        assert!(far.is_better_than(&dud));
+        assert!(!dud.is_better_than(&far));
+        assert_eq!(
+            dud.describe(),
+            "fell short: range 3.0 m, under the 10 m minimum"
+        );
+    }
+
+    #[test]
+    fn a_catch_beats_a_nearer_landing_and_nearer_catches_win() {
+        let c = |d: f64| Catch {
+            distance_m: d,
+            t_s: 5.0,
+            position_m: [d, 0.0, 1.0],
+        };
+        let caught = Return::new(18.0, 10.0, Some(&c(3.0)), Some(1.0), &sample(1.0, 0.0));
+        assert_eq!(caught.distance_m(), Some(3.0));
+        let landed = Return::Landed { distance_m: 1.0 };
+        assert!(caught.is_better_than(&landed));
+        let nearer = Return::new(18.0, 10.0, Some(&c(1.0)), None, &sample(1.0, 3.0));
+        assert!(nearer.is_better_than(&caught));
+        assert!(!caught.is_better_than(&caught));
+        let up = Return::new(18.0, 10.0, None, None, &sample(4.0, 3.0));
+        assert_eq!(up.describe(), "not down: 4.0 m away, 3.0 m up");
+        assert!(landed.is_better_than(&up));
+    }
+}

@@ -1,0 +1,432 @@
+//! [`Simulator`]: the one entry point for flying throws. It validates the simulation settings and
+//! the body once, bounds the work a flight may take, builds the spin-phase table once, and then
+//! flies any number of throws — keeping the whole time series ([`Simulator::fly`]) or only the
+//! summary ([`Simulator::fly_summary`], for searches and batches).
+//!
+//! **Bounds.** Every flight it accepts finishes in bounded time and memory; anything larger is
+//! refused up front, naming the limit and the settings that exceed it:
+//! * at most [`Simulator::MAX_STEPS`] time steps (t_max / Δt);
+//! * at most [`Simulator::MAX_TABLE_ENTRIES`] element × spin-phase entries in the phase table
+//!   (its memory);
+//! * at most [`Simulator::MAX_LOAD_EVALUATIONS`] element-load evaluations in one flight (its
+//!   time: elements × phases × load refreshes, four a step for RK4).
+//!
+//! **Divergence.** A flight whose state goes non-finite, or whose mechanical energy per unit mass
+//! (½|V|² + g·Z + ½·Rg²·ω², translational, potential and spin) grows past four times what the
+//! throw could ever give it (its own energy with the release speed raised by the wind, plus a
+//! margin), has diverged: the step was too large for the loads. That is an error
+//! ([`SimError::Diverged`]) naming the step and what to change, never a result. Air can feed a
+//! boomerang energy only through the wind, and then only up to about the wind's own speed, so a
+//! real flight stays far inside that bound; a numerical blow-up crosses it within a few steps.
+
+use nalgebra::Vector3;
+
+use super::{
+    FlightSummary, Integrator, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason,
+    initial_state,
+};
+use crate::aero::{Flow, Loads, PhaseTable};
+use crate::design::{Boomerang, MassProperties};
+use crate::dynamics::{Body, Derivative, FlightFrame, State, derivative};
+use crate::input::{RangeError, fmt_num};
+use crate::sim::{Flight, Throw};
+use crate::units::rad_s_to_hz;
+
+/// Why a flight could not be flown, or stopped being a flight.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// A simulation setting is out of its range.
+    #[error("`--{}` = {} is out of range: allowed {}", .0.field, fmt_num(.0.value), .0.allowed)]
+    Setting(RangeError),
+    /// A throw value is out of its range.
+    #[error("throw: `{}` = {} is out of range: allowed {}", .0.field, fmt_num(.0.value), .0.allowed)]
+    Throw(RangeError),
+    /// The body's mass properties cannot fly.
+    #[error("design `{design}`: {reason}")]
+    Body {
+        /// The design's name.
+        design: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The flight would take too many steps.
+    #[error(
+        "the flight would take {} time steps (--t-max {} s / --dt {} s); at most {max} are allowed: use --dt {} s or more, or a shorter --t-max",
+        fmt_num(format!("{steps:.3e}").parse().unwrap_or(*steps)),
+        fmt_num(*t_max_s),
+        fmt_num(*dt_s),
+        fmt_num(*min_dt_s)
+    )]
+    TooManySteps {
+        /// Steps asked for.
+        steps: f64,
+        /// The limit.
+        max: usize,
+        /// Δt (s).
+        dt_s: f64,
+        /// t_max (s).
+        t_max_s: f64,
+        /// The least Δt that fits at this t_max (s).
+        min_dt_s: f64,
+    },
+    /// The spin-phase table would take too much memory.
+    #[error(
+        "the design's {elements} foil elements × --phases {phases} make {entries} phase-table entries; at most {max} are allowed: use fewer --phases (or a design with fewer elements)"
+    )]
+    TableTooLarge {
+        /// Foil elements.
+        elements: usize,
+        /// Spin phases N.
+        phases: usize,
+        /// elements × phases.
+        entries: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// The flight would take too long.
+    #[error(
+        "the flight would need {evaluations:.2e} element-load evaluations ({elements} elements × --phases {phases} × {refreshes} load refreshes); at most {max:.0e} are allowed: use fewer --phases, a larger --refresh, a larger --dt or a shorter --t-max"
+    )]
+    TooMuchWork {
+        /// Evaluations asked for.
+        evaluations: f64,
+        /// Foil elements.
+        elements: usize,
+        /// Spin phases N.
+        phases: usize,
+        /// How many times the loads are computed.
+        refreshes: f64,
+        /// The limit.
+        max: f64,
+    },
+    /// The flight blew up.
+    #[error(
+        "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. The time step is too large for these loads: use a smaller --dt, or --preset fine"
+    )]
+    Diverged {
+        /// The step that failed (1 = the first step).
+        step: usize,
+        /// Its time (s).
+        t_s: f64,
+        /// What gave it away.
+        cause: DivergenceCause,
+    },
+}
+
+/// What showed that a flight diverged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DivergenceCause {
+    /// The state went NaN or infinite.
+    NonFinite,
+    /// The energy per unit mass grew past its bound.
+    EnergyGrew {
+        /// ½|V|² + g·Z + ½·Rg²·ω² now (J/kg).
+        energy_j_kg: f64,
+        /// The bound (J/kg).
+        bound_j_kg: f64,
+        /// Speed now (m/s).
+        speed_m_s: f64,
+        /// Spin now (Hz).
+        spin_hz: f64,
+    },
+}
+
+impl std::fmt::Display for DivergenceCause {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DivergenceCause::NonFinite => {
+                write!(f, "the state became non-finite (NaN or infinite)")
+            }
+            DivergenceCause::EnergyGrew {
+                energy_j_kg,
+                bound_j_kg,
+                speed_m_s,
+                spin_hz,
+            } => write!(
+                f,
+                "speed {speed_m_s:.3e} m/s and spin {spin_hz:.3e} Hz carry {energy_j_kg:.3e} J/kg, more than the {bound_j_kg:.0} J/kg the throw and the wind could ever give"
+            ),
+        }
+    }
+}
+
+/// Flies throws of one boomerang with one set of simulation settings.
+#[derive(Debug, Clone)]
+pub struct Simulator {
+    config: SimConfig,
+    mass: MassProperties,
+    table: PhaseTable,
+    body: Body,
+    elements: usize,
+}
+
+/// Where a flight's samples go: all of them, or only into the summary.
+trait Recorder {
+    fn push(&mut self, sample: Sample);
+}
+
+impl Recorder for Vec<Sample> {
+    fn push(&mut self, sample: Sample) {
+        Vec::push(self, sample);
+    }
+}
+
+impl Recorder for super::summary::SummaryBuilder {
+    fn push(&mut self, sample: Sample) {
+        self.add(&sample);
+    }
+}
+
+impl Simulator {
+    /// The most time steps one flight may take (15 s at Δt = 5e-5 s).
+    pub const MAX_STEPS: usize = 300_000;
+    /// The most element × spin-phase entries in the phase table (about 100 MB).
+    pub const MAX_TABLE_ENTRIES: usize = 250_000;
+    /// The most element-load evaluations in one flight (a few seconds on one core).
+    pub const MAX_LOAD_EVALUATIONS: f64 = 1e9;
+
+    /// Validates `config` and the body, bounds the work, and builds the spin-phase table.
+    pub fn new(boomerang: &Boomerang, config: &SimConfig) -> Result<Simulator, SimError> {
+        config.validate().map_err(SimError::Setting)?;
+        if let Some(reason) = boomerang.mass.implausible() {
+            return Err(SimError::Body {
+                design: boomerang.name.clone(),
+                reason,
+            });
+        }
+        let steps = (config.t_max_s / config.dt_s * (1.0 - 1e-12)).ceil();
+        if steps > Self::MAX_STEPS as f64 {
+            return Err(SimError::TooManySteps {
+                steps,
+                max: Self::MAX_STEPS,
+                dt_s: config.dt_s,
+                t_max_s: config.t_max_s,
+                min_dt_s: config.t_max_s / Self::MAX_STEPS as f64,
+            });
+        }
+        let elements = boomerang.elements.len();
+        let entries = elements.saturating_mul(config.phases);
+        if entries > Self::MAX_TABLE_ENTRIES {
+            return Err(SimError::TableTooLarge {
+                elements,
+                phases: config.phases,
+                entries,
+                max: Self::MAX_TABLE_ENTRIES,
+            });
+        }
+        let refreshes = match config.integrator {
+            Integrator::Euler => (steps / config.refresh as f64).ceil(),
+            Integrator::Rk4 => 4.0 * steps,
+        };
+        let evaluations = refreshes * entries as f64;
+        if evaluations > Self::MAX_LOAD_EVALUATIONS {
+            return Err(SimError::TooMuchWork {
+                evaluations,
+                elements,
+                phases: config.phases,
+                refreshes,
+                max: Self::MAX_LOAD_EVALUATIONS,
+            });
+        }
+        Ok(Simulator {
+            config: *config,
+            mass: boomerang.mass,
+            table: PhaseTable::new(boomerang, config.phases),
+            body: Body {
+                mass_kg: boomerang.mass.mass_kg,
+                i3_kg_m2: boomerang.mass.i3_kg_m2,
+                gravity_m_s2: config.gravity_m_s2,
+            },
+            elements,
+        })
+    }
+
+    /// The settings it flies with.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The boomerang's mass properties.
+    pub fn mass(&self) -> &MassProperties {
+        &self.mass
+    }
+
+    /// How many foil elements the boomerang has.
+    pub fn elements(&self) -> usize {
+        self.elements
+    }
+
+    /// Validates `throw` and flies it, keeping one sample at release and one after every step.
+    pub fn fly(&self, throw: &Throw) -> Result<Flight, SimError> {
+        throw.validate().map_err(SimError::Throw)?;
+        let capacity = (self.config.t_max_s / self.config.dt_s).ceil() as usize + 2;
+        let mut samples = Vec::with_capacity(capacity.min(Self::MAX_STEPS + 2));
+        let stop = self.integrate(throw, &mut samples)?;
+        let summary = FlightSummary::new(&self.mass, throw, &samples, stop, &self.config);
+        Ok(Flight {
+            samples,
+            stop,
+            summary,
+        })
+    }
+
+    /// Validates `throw` and flies it, keeping only the summary: the same numbers as
+    /// `fly(throw)?.summary`, without the time series.
+    pub fn fly_summary(&self, throw: &Throw) -> Result<FlightSummary, SimError> {
+        throw.validate().map_err(SimError::Throw)?;
+        let mut builder = super::summary::SummaryBuilder::default();
+        let stop = self.integrate(throw, &mut builder)?;
+        Ok(builder.finish(&self.mass, throw, stop, &self.config))
+    }
+
+    /// The energy per unit mass past which a flight of `throw` has diverged (J/kg).
+    fn energy_bound_j_kg(&self, state: &State, throw: &Throw) -> f64 {
+        let g = self.config.gravity_m_s2;
+        let rg = self.mass.radius_of_gyration_m;
+        let v = state.speed_m_s() + throw.wind_m_s;
+        let budget = 0.5 * v * v
+            + g * state.position.z
+            + 0.5 * rg * rg * state.spin_rad_s * state.spin_rad_s;
+        // Four times the budget, plus the energy of 10 m/s for slow throws in calm air.
+        4.0 * budget + 50.0
+    }
+
+    fn energy_j_kg(&self, state: &State) -> f64 {
+        let rg = self.mass.radius_of_gyration_m;
+        0.5 * state.velocity.norm_squared()
+            + self.config.gravity_m_s2 * state.position.z
+            + 0.5 * rg * rg * state.spin_rad_s * state.spin_rad_s
+    }
+
+    /// The integration loop (PHYSICS.md section 5): steps from release to a stop, handing every
+    /// sample to `out`.
+    fn integrate(&self, throw: &Throw, out: &mut impl Recorder) -> Result<StopReason, SimError> {
+        let config = &self.config;
+        let wind = throw.wind_velocity();
+        let loads_of = |state: &State, frame: &FlightFrame| -> Loads {
+            self.table.loads(&Flow {
+                velocity: frame.to_flight(&state.velocity),
+                wind: frame.to_flight(&wind),
+                spin_rad_s: state.spin_rad_s,
+                air_density_kg_m3: config.air_density_kg_m3,
+            })
+        };
+
+        let mut state = initial_state(throw);
+        let bound = self.energy_bound_j_kg(&state, throw);
+        let mut frame = FlightFrame::new(&state, None);
+        let mut prev = Sample::new(0.0, &state, &frame, None);
+        out.push(prev);
+        let mut held = Loads::default();
+        let mut step: usize = 0;
+        let refresh = config.refresh.max(1);
+        let stop = loop {
+            let next = match config.integrator {
+                Integrator::Euler => {
+                    if step.is_multiple_of(refresh) {
+                        held = loads_of(&state, &frame);
+                    }
+                    state.advanced(&derivative(&state, &frame, &held, &self.body), config.dt_s)
+                }
+                Integrator::Rk4 => {
+                    let x0 = frame.x;
+                    let f = |s: &State| {
+                        let fr = FlightFrame::new(s, Some(x0));
+                        derivative(s, &fr, &loads_of(s, &fr), &self.body)
+                    };
+                    rk4_step(&state, config.dt_s, f)
+                }
+            };
+            step += 1;
+            let t_s = step as f64 * config.dt_s;
+            let diverged = |cause| SimError::Diverged { step, t_s, cause };
+            if !next.is_finite() {
+                return Err(diverged(DivergenceCause::NonFinite));
+            }
+            let energy = self.energy_j_kg(&next);
+            if energy > bound {
+                return Err(diverged(DivergenceCause::EnergyGrew {
+                    energy_j_kg: energy,
+                    bound_j_kg: bound,
+                    speed_m_s: next.speed_m_s(),
+                    spin_hz: rad_s_to_hz(next.spin_rad_s),
+                }));
+            }
+            let next_frame = FlightFrame::new(&next, Some(frame.x));
+            let sample = Sample::new(t_s, &next, &next_frame, Some(prev.direction_deg));
+            if !sample_is_finite(&sample) {
+                return Err(diverged(DivergenceCause::NonFinite));
+            }
+            if next.position.z <= 0.0 {
+                let z0 = prev.position_m[2];
+                let s = if z0 > sample.position_m[2] {
+                    z0 / (z0 - sample.position_m[2])
+                } else {
+                    1.0
+                };
+                let mut landed = prev.lerp(&sample, s.clamp(0.0, 1.0));
+                landed.position_m[2] = 0.0;
+                out.push(landed);
+                break StopReason::Landed;
+            }
+            if next.spin_rad_s <= MIN_SPIN_RAD_S {
+                // Stop where the spin crosses 1 Hz, not at the step's overshoot.
+                let (w0, w1) = (state.spin_rad_s, next.spin_rad_s);
+                let s = if w0 > w1 {
+                    (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
+                } else {
+                    1.0
+                };
+                let mut last = prev.lerp(&sample, s.clamp(0.0, 1.0));
+                last.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
+                out.push(last);
+                break StopReason::SpinTooLow;
+            }
+            state = next;
+            frame = next_frame;
+            prev = sample;
+            out.push(sample);
+            if state.speed_m_s() <= MIN_SPEED_M_S {
+                break StopReason::TooSlow;
+            }
+            // Compare step counts, not accumulated times, so t_max = k·Δt stops after exactly k
+            // steps.
+            if t_s >= config.t_max_s * (1.0 - 1e-12) {
+                break StopReason::TimeLimit;
+            }
+        };
+        Ok(stop)
+    }
+}
+
+fn sample_is_finite(s: &Sample) -> bool {
+    s.position_m.iter().all(|v| v.is_finite())
+        && [
+            s.speed_m_s,
+            s.spin_hz,
+            s.stand_up_deg,
+            s.direction_deg,
+            s.elevation_deg,
+            s.incidence_deg,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+}
+
+fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> Derivative) -> State {
+    let k1 = f(s);
+    let k2 = f(&s.advanced(&k1, h / 2.0));
+    let k3 = f(&s.advanced(&k2, h / 2.0));
+    let k4 = f(&s.advanced(&k3, h));
+    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| {
+        (a + 2.0 * b + 2.0 * c + d) / 6.0
+    };
+    let d = Derivative {
+        position: comb(k1.position, k2.position, k3.position, k4.position),
+        velocity: comb(k1.velocity, k2.velocity, k3.velocity, k4.velocity),
+        spin_axis: comb(k1.spin_axis, k2.spin_axis, k3.spin_axis, k4.spin_axis),
+        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s)
+            / 6.0,
+    };
+    s.advanced(&d, h)
+}
