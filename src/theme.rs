@@ -128,3 +128,37 @@ pub fn time_ramp(s: f64) -> (u8, u8, u8) {
     let (a, b) = (STOPS[i], STOPS[i + 1]);
     (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
+
+/// Map cells whose flight fell short: no colour of the value ramp.
+pub const FELL_SHORT: ThemeColour = c(200, 200, 200, Ansi16::DarkGray);
+/// Map cells whose flight has no value (not down, or no landing for `landing`).
+pub const NO_VALUE: ThemeColour = c(238, 238, 238, Ansi16::Gray);
+/// Map cells and scatter throws whose flight diverged.
+pub const DIVERGED: ThemeColour = c(90, 20, 60, Ansi16::Magenta);
+/// The outline of the map cells caught within 2 m.
+pub const CAUGHT_OUTLINE: ThemeColour = c(20, 20, 20, Ansi16::White);
+/// Catch points of a scatter.
+pub const CATCH_POINT: ThemeColour = c(20, 120, 60, Ansi16::LightGreen);
+
+/// Colour of a map value at `s` ∈ [0, 1] of the key: dark violet (least, or worst) through blue
+/// and green to yellow (most, or best), perceptually ordered and readable in grey.
+pub fn value_ramp(s: f64) -> (u8, u8, u8) {
+    const STOPS: [(u8, u8, u8); 5] = [
+        (68, 1, 84),
+        (59, 82, 139),
+        (33, 145, 140),
+        (94, 201, 98),
+        (253, 231, 37),
+    ];
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = s * (STOPS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}

@@ -3,7 +3,9 @@
 //! save, are the only code that touches the filesystem.
 
 mod design_cmd;
+mod map_cmd;
 mod render_cmd;
+mod scatter_cmd;
 mod scenario;
 mod simulate;
 mod tui_cmd;
@@ -36,6 +38,10 @@ enum Command {
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
+    /// Map how a boomerang comes back over two throw (or tuning) parameters: PNG, CSV or JSON.
+    Map(map_cmd::MapArgs),
+    /// Fly many throws scattered as a thrower scatters them: the share that comes back.
+    Scatter(scatter_cmd::ScatterArgs),
     /// Open the terminal UI (the default): change the throw and the tuning, watch the flight.
     Tui(tui_cmd::TuiArgs),
 }
@@ -47,6 +53,8 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
+        Some(Command::Map(args)) => map_cmd::run(&args),
+        Some(Command::Scatter(args)) => scatter_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };

@@ -92,7 +92,7 @@ pub struct RenderArgs {
 }
 
 /// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
+pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
@@ -126,7 +126,7 @@ fn parse_yaw(s: &str) -> Result<f64, String> {
 }
 
 /// A design name made safe for a file name: letters, digits, `-`, `_` and `.` kept.
-fn file_stem(name: &str) -> String {
+pub(super) fn file_stem(name: &str) -> String {
     let stem: String = name
         .chars()
         .map(|c| {
@@ -146,7 +146,7 @@ fn file_stem(name: &str) -> String {
 }
 
 /// Makes sure `dir` is a folder that can be written in, creating it if missing.
-fn prepare_folder(dir: &Path) -> Result<()> {
+pub(super) fn prepare_folder(dir: &Path) -> Result<()> {
     if dir.exists() && !dir.is_dir() {
         bail!(
             "cannot write figures into {}: it is a file, not a folder",

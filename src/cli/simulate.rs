@@ -39,16 +39,39 @@ pub struct SimulateArgs {
     /// Write to this file (atomically) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
+    /// Also fly N throws scattered around this one (default 1000) and say in what share of them
+    /// it comes back (see `boomsim scatter` for the spread options).
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000")]
+    pub scatter: Option<usize>,
+    #[command(flatten)]
+    pub spread: super::scatter_cmd::SpreadArgs,
 }
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
-    let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
+    let sim = Simulator::new(&boomerang, &scenario.config)?;
+    let flight = sim.fly(&scenario.throw)?;
+    let scatter = match args.scatter {
+        Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
+        Some(n) => {
+            let spec = args.spread.forgiveness(n)?;
+            let stats =
+                super::scatter_cmd::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
+            Some((spec, stats))
+        }
+        None => None,
+    };
     let text = match args.format {
-        Format::Text => text_report(&scenario, &boomerang, &flight),
-        Format::Json => json_report(&scenario, &boomerang, &flight)?,
+        Format::Text => {
+            let mut text = text_report(&scenario, &boomerang, &flight);
+            if let Some((spec, stats)) = &scatter {
+                let _ = writeln!(text, "{}", super::scatter_cmd::comes_back_line(stats, spec));
+            }
+            text
+        }
+        Format::Json => json_report(&scenario, &boomerang, &flight, scatter.as_ref())?,
         Format::Csv => csv_report(&flight),
     };
     match &args.out {
@@ -60,7 +83,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
 }
 
-fn describe_config(c: &SimConfig) -> String {
+pub(super) fn describe_config(c: &SimConfig) -> String {
     let preset = c
         .preset_name()
         .map_or("custom".to_string(), |p| p.name().to_string());
@@ -160,10 +183,27 @@ struct JsonReport<'a> {
     throw: &'a Throw,
     config: &'a SimConfig,
     summary: &'a crate::sim::FlightSummary,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scatter: Option<ScatterJson<'a>>,
     samples: &'a [crate::sim::Sample],
 }
 
-fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
+/// `simulate --scatter` in JSON: how the throws were scattered and what came of them.
+#[derive(Serialize)]
+struct ScatterJson<'a> {
+    spread: &'a crate::sim::batch::Forgiveness,
+    stats: &'a crate::sim::batch::ScatterStats,
+}
+
+fn json_report(
+    s: &Scenario,
+    b: &Boomerang,
+    f: &Flight,
+    scatter: Option<&(
+        crate::sim::batch::Forgiveness,
+        crate::sim::batch::ScatterStats,
+    )>,
+) -> Result<String> {
     let report = JsonReport {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -171,6 +211,7 @@ fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
         throw: &s.throw,
         config: &s.config,
         summary: &f.summary,
+        scatter: scatter.map(|(spread, stats)| ScatterJson { spread, stats }),
         samples: &f.samples,
     };
     let mut text = serde_json::to_string_pretty(&report)?;

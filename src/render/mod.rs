@@ -15,7 +15,9 @@ pub mod font;
 mod charts;
 mod field;
 mod layout;
+pub mod map;
 mod plan;
+pub mod scatter;
 mod top;
 mod trajectory3d;
 
@@ -147,6 +149,14 @@ pub enum RenderError {
     Draw {
         /// The figure.
         figure: Figure,
+        /// plotters' message.
+        message: String,
+    },
+    /// plotters failed while drawing a batch figure (`map`, `scatter`).
+    #[error("cannot draw the {figure} figure: {message}")]
+    DrawBatch {
+        /// The figure.
+        figure: &'static str,
         /// plotters' message.
         message: String,
     },

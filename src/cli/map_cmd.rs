@@ -1,0 +1,417 @@
+//! `boomsim map`: a return map over two parameters around a throw, as a PNG (or SVG), CSV or
+//! JSON; and the machinery every batch command shares: the progress bar on stderr (only on a
+//! terminal, only once the work has taken a second) and Ctrl-C, which stops the flights and
+//! writes nothing.
+//!
+//! **Shards.** `--shard K/N` computes the cells whose index `i` (row-major, the CSV's `cell`
+//! column) has `i mod N = K − 1`. Every shard's CSV carries the header; the full map's CSV is the
+//! header followed by all shards' rows sorted by `cell`:
+//! `{ head -n 1 part-1.csv; tail -q -n +2 part-*.csv | sort -t, -k1,1n; }`.
+
+use std::fmt::Write as _;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, mpsc};
+use std::time::{Duration, Instant};
+
+use anyhow::{Result, anyhow, bail};
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::render_cmd::{file_stem, parse_size, prepare_folder};
+use super::scatter_cmd::SpreadArgs;
+use super::scenario::ScenarioArgs;
+use crate::design::Tuning;
+use crate::files::write_atomically;
+use crate::render::map::{MapFigure, render_map_rgb, render_map_svg};
+use crate::render::{encode_png, font};
+use crate::sim::batch::{
+    self, Axis, BatchError, Control, MapSpec, MapValue, ReturnMap, Shard, column_name, compute_map,
+};
+use crate::sim::{FlightSummary, SimError};
+
+/// Output formats of `map`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum MapFormat {
+    /// A picture of the map.
+    #[default]
+    Png,
+    /// The same as SVG.
+    Svg,
+    /// One row per cell: axes, value, outcome and the flight's summary numbers.
+    Csv,
+    /// The axes, the settings and every cell.
+    Json,
+}
+
+/// Options of `boomsim map`.
+#[derive(Debug, Clone, Args)]
+pub struct MapArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// The horizontal axis, NAME=LOW:HIGH:COUNT: a throw parameter (spin, speed, layover, aim,
+    /// wind, wind-angle, height, incidence) or ARM.twist, ARM.dihedral, ARM.added-mass,
+    /// ARM.tape-drag. Default: layover ± 25° around the throw, 41 values.
+    #[arg(long, value_name = "NAME=LOW:HIGH:COUNT", allow_hyphen_values = true)]
+    pub x: Option<String>,
+    /// The vertical axis. Default: angle to the wind ± 45° around the throw, 41 values.
+    #[arg(long, value_name = "NAME=LOW:HIGH:COUNT", allow_hyphen_values = true)]
+    pub y: Option<String>,
+    /// What each cell shows: catch (how far from the thrower it comes back), range, time-aloft,
+    /// height, landing, or forgiveness (% of scattered throws that come back).
+    #[arg(long, value_name = "VALUE", default_value = "catch")]
+    pub value: String,
+    #[command(flatten)]
+    pub spread: SpreadArgs,
+    /// Scattered throws per cell for `--value forgiveness`.
+    #[arg(long, value_name = "K", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS)]
+    pub throws: usize,
+    /// Output format.
+    #[arg(long, short = 'f', value_enum, default_value = "png")]
+    pub format: MapFormat,
+    /// Write to this file (atomically). PNG and SVG default to output/DESIGN-map-VALUE.png;
+    /// CSV and JSON go to standard output.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Compute only every N-th cell, starting at the K-th (CSV and JSON only).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and a progress bar
+/// on stderr when stderr is a terminal and the work takes more than a second. `total` is the
+/// number of flights.
+pub(super) fn run_batch<T>(
+    total: usize,
+    work: impl FnOnce(&Control<'_>) -> Result<T, BatchError>,
+) -> Result<T> {
+    let cancel = Arc::new(AtomicBool::new(false));
+    #[cfg(unix)]
+    let ids: Vec<signal_hook::SigId> = {
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        let mut ids = Vec::new();
+        for sig in [SIGINT, SIGTERM] {
+            // A second Ctrl-C while stopping ends the process at once.
+            if let Ok(id) =
+                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
+            {
+                ids.push(id);
+            }
+            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
+                ids.push(id);
+            }
+        }
+        ids
+    };
+    let done = AtomicUsize::new(0);
+    let result = std::thread::scope(|scope| {
+        let (finished, wait) = mpsc::channel::<()>();
+        if std::io::stderr().is_terminal() {
+            let done = &done;
+            scope.spawn(move || progress(total, done, &wait));
+        }
+        let control = Control {
+            cancel: Some(&cancel),
+            done: Some(&done),
+        };
+        let r = work(&control);
+        drop(finished);
+        r
+    });
+    #[cfg(unix)]
+    for id in ids {
+        signal_hook::low_level::unregister(id);
+    }
+    match result {
+        Ok(v) => Ok(v),
+        Err(BatchError::Cancelled { done, total }) => Err(anyhow!(
+            "interrupted after {done} of {total} flights: nothing written"
+        )),
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Shows a progress bar once a second has passed, until `wait` is closed.
+fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
+    let start = Instant::now();
+    if wait.recv_timeout(Duration::from_secs(1)) != Err(mpsc::RecvTimeoutError::Timeout) {
+        return;
+    }
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(total as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    )
+    .with_elapsed(start.elapsed());
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} flights, {elapsed} gone, about {eta} left · Ctrl-C stops",
+    ) {
+        bar.set_style(style);
+    }
+    loop {
+        bar.set_position(done.load(Ordering::Relaxed) as u64);
+        if wait.recv_timeout(Duration::from_millis(100)) != Err(mpsc::RecvTimeoutError::Timeout) {
+            break;
+        }
+    }
+    bar.finish_and_clear();
+}
+
+/// The summary columns shared by the map's and the scatter's CSV.
+pub(super) fn summary_header() -> &'static str {
+    "outcome,return_m,range_m,max_height_m,flight_time_s,stop,landing_x_m,landing_y_m,landing_m,catch_m,catch_t_s,final_spin_hz,final_speed_m_s,min_stand_up_deg"
+}
+
+/// A number, or nothing.
+pub(super) fn fmt_opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| v.to_string())
+}
+
+/// The summary cells of a flight (empty numbers when it failed). Numbers are written in full
+/// (Rust's shortest round-trip form), so they read back to the same bits.
+pub(super) fn summary_cells(f: &Result<FlightSummary, SimError>) -> String {
+    let outcome = super::scatter_cmd::outcome_word(f);
+    match f {
+        Ok(s) => format!(
+            "{outcome},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            fmt_opt(s.outcome.distance_m()),
+            s.range_m,
+            s.max_height_m,
+            s.flight_time_s,
+            serde_json::to_value(s.stop)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default(),
+            fmt_opt(s.landing_point_m.map(|p| p[0])),
+            fmt_opt(s.landing_point_m.map(|p| p[1])),
+            fmt_opt(s.landing_distance_m),
+            fmt_opt(s.catch.map(|c| c.distance_m)),
+            fmt_opt(s.catch.map(|c| c.t_s)),
+            s.final_spin_hz,
+            s.final_speed_m_s,
+            s.min_stand_up_deg
+        ),
+        Err(_) => format!("{outcome},,,,,,,,,,,,,"),
+    }
+}
+
+fn axis_column(axis: &Axis, design: &crate::design::Design) -> String {
+    column_name(&axis.param.name(design), axis.param.unit())
+}
+
+/// The map as CSV: a header, then one row per cell in index order.
+pub fn csv_report(map: &ReturnMap, design: &crate::design::Design) -> String {
+    let mut out = String::new();
+    let forgiveness = map.spec.value == MapValue::Forgiveness;
+    let _ = write!(
+        out,
+        "cell,ix,iy,{},{},{},{}",
+        axis_column(&map.spec.x, design),
+        axis_column(&map.spec.y, design),
+        map.spec.value.column(),
+        summary_header()
+    );
+    if forgiveness {
+        out.push_str(",comes_back,of");
+    }
+    out.push('\n');
+    for c in &map.cells {
+        let flight = c.flight.as_ref().map(|f| f.summary).map_err(Clone::clone);
+        let _ = write!(
+            out,
+            "{},{},{},{},{},{},{}",
+            c.index,
+            c.ix,
+            c.iy,
+            c.x,
+            c.y,
+            fmt_opt(c.value()),
+            summary_cells(&flight)
+        );
+        if forgiveness {
+            match c.flight.as_ref().ok().and_then(|f| f.forgiveness) {
+                Some(s) => {
+                    let _ = write!(out, ",{},{}", s.count, s.of);
+                }
+                None => out.push_str(",,"),
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[derive(Serialize)]
+struct AxisJson {
+    name: String,
+    label: String,
+    unit: &'static str,
+    low: f64,
+    high: f64,
+    count: usize,
+}
+
+impl AxisJson {
+    fn new(a: &Axis, design: &crate::design::Design) -> AxisJson {
+        AxisJson {
+            name: a.param.name(design),
+            label: a.param.label(design),
+            unit: a.param.unit(),
+            low: a.low,
+            high: a.high,
+            count: a.count,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct CellJson<'a> {
+    cell: usize,
+    ix: usize,
+    iy: usize,
+    x: f64,
+    y: f64,
+    outcome: &'static str,
+    value: Option<f64>,
+    forgiveness: Option<batch::Share>,
+    summary: Option<&'a FlightSummary>,
+    error: Option<String>,
+}
+
+#[derive(Serialize)]
+struct MapJson<'a> {
+    design: &'a str,
+    design_source: &'a str,
+    throw: &'a crate::throw::Throw,
+    config: &'a crate::sim::SimConfig,
+    x: AxisJson,
+    y: AxisJson,
+    value: MapValue,
+    unit: &'static str,
+    forgiveness: Option<&'a batch::Forgiveness>,
+    shard: Shard,
+    cells: Vec<CellJson<'a>>,
+}
+
+fn json_report(map: &ReturnMap, s: &super::Scenario) -> Result<String> {
+    let report = MapJson {
+        design: &s.design.name,
+        design_source: &s.design_source,
+        throw: &map.throw,
+        config: &s.config,
+        x: AxisJson::new(&map.spec.x, &s.design),
+        y: AxisJson::new(&map.spec.y, &s.design),
+        value: map.spec.value,
+        unit: map.spec.value.unit(),
+        forgiveness: (map.spec.value == MapValue::Forgiveness).then_some(&map.spec.forgiveness),
+        shard: map.shard,
+        cells: map
+            .cells
+            .iter()
+            .map(|c| CellJson {
+                cell: c.index,
+                ix: c.ix,
+                iy: c.iy,
+                x: c.x,
+                y: c.y,
+                outcome: c.outcome(),
+                value: c.value(),
+                forgiveness: c.flight.as_ref().ok().and_then(|f| f.forgiveness),
+                summary: c.flight.as_ref().ok().map(|f| &f.summary),
+                error: c.flight.as_ref().err().map(|e| e.to_string()),
+            })
+            .collect(),
+    };
+    let mut text = serde_json::to_string_pretty(&report)?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// Runs `map`.
+pub fn run(args: &MapArgs) -> Result<()> {
+    let scenario = args.scenario.resolve()?;
+    let design = &scenario.design;
+    let value: MapValue = args.value.parse()?;
+    let mut spec = MapSpec::around(&scenario.throw, value);
+    if let Some(x) = &args.x {
+        spec.x = Axis::parse(x, design)?;
+    }
+    if let Some(y) = &args.y {
+        spec.y = Axis::parse(y, design)?;
+    }
+    if value == MapValue::Forgiveness && args.throws == 0 {
+        bail!("command line: `--throws` = 0: forgiveness needs at least one throw per cell");
+    }
+    spec.forgiveness = args.spread.forgiveness(args.throws)?;
+    let shard = match &args.shard {
+        Some(s) => Shard::parse(s)?,
+        None => Shard::default(),
+    };
+    let image = matches!(args.format, MapFormat::Png | MapFormat::Svg);
+    if image && !shard.is_whole() {
+        bail!(
+            "--shard draws part of a map: use --format csv (or json) for shards and concatenate them"
+        );
+    }
+    let tuning = Tuning::none(design.arms.len());
+    let cells = (0..spec.cells()).filter(|i| shard.has(*i)).count();
+    let map = run_batch(cells * spec.flights_per_cell(), |control| {
+        compute_map(
+            design,
+            &tuning,
+            &scenario.throw,
+            &scenario.config,
+            &spec,
+            shard,
+            control,
+        )
+    })?;
+    let bytes = match args.format {
+        MapFormat::Csv => csv_report(&map, design).into_bytes(),
+        MapFormat::Json => json_report(&map, &scenario)?.into_bytes(),
+        MapFormat::Png | MapFormat::Svg => {
+            font::register();
+            let figure = MapFigure {
+                design,
+                config: &scenario.config,
+                map: &map,
+            };
+            if args.format == MapFormat::Png {
+                encode_png(&render_map_rgb(&figure, args.size.0, args.size.1)?)?
+            } else {
+                render_map_svg(&figure, args.size.0, args.size.1)?.into_bytes()
+            }
+        }
+    };
+    let out = match (&args.out, image) {
+        (Some(p), _) => Some(p.clone()),
+        (None, true) => {
+            let ext = if args.format == MapFormat::Png {
+                "png"
+            } else {
+                "svg"
+            };
+            let dir = Path::new("output");
+            prepare_folder(dir)?;
+            Some(dir.join(format!(
+                "{}-map-{}.{ext}",
+                file_stem(&design.name),
+                value.name()
+            )))
+        }
+        (None, false) => None,
+    };
+    match out {
+        Some(path) => {
+            write_atomically(&path, &bytes)?;
+            if image {
+                println!("{}", path.display());
+            }
+        }
+        None => print!("{}", String::from_utf8_lossy(&bytes)),
+    }
+    Ok(())
+}

@@ -1,0 +1,388 @@
+//! `boomsim scatter`: fly N throws scattered around a throw as a thrower scatters them, and report
+//! the share that comes back, the share caught within 2 and 5 m, inside the 10 m circle and fallen
+//! short, and the landing spread; as text, CSV (every throw), JSON, or a PNG/SVG of the landing
+//! and catch points over the field. The spread options are shared with `map --value forgiveness`
+//! and `simulate --scatter`.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::map_cmd::{run_batch, summary_cells, summary_header};
+use super::render_cmd::{file_stem, parse_size, prepare_folder};
+use super::scenario::ScenarioArgs;
+use crate::files::write_atomically;
+use crate::input::{Limits, fmt_num};
+use crate::render::scatter::{ScatterFigure, render_scatter_rgb, render_scatter_svg};
+use crate::render::{encode_png, font};
+use crate::sim::batch::{self, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter};
+use crate::sim::{SimError, Simulator};
+use crate::throw::{Throw, ThrowParam};
+
+/// How a thrower scatters throws, and what counts as coming back.
+#[derive(Debug, Clone, Default, Args)]
+pub struct SpreadArgs {
+    /// Scatter of the spin, one standard deviation (Hz; default 1).
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    pub sigma_spin: Option<f64>,
+    /// Scatter of the speed (m/s; default 0.5).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub sigma_speed: Option<f64>,
+    /// Scatter of the layover (degrees; default 3).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub sigma_layover: Option<f64>,
+    /// Scatter of the aim (degrees; default 2).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub sigma_aim: Option<f64>,
+    /// Scatter of the wind speed (m/s; default 0.3).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub sigma_wind: Option<f64>,
+    /// Scatter of the angle to the wind (degrees; default 5).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub sigma_wind_angle: Option<f64>,
+    /// Scatter of the release height (m; default 0).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub sigma_height: Option<f64>,
+    /// Scatter of the incidence (degrees; default 0).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub sigma_incidence: Option<f64>,
+    /// Seed of the random draws: the same seed gives the same throws.
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
+    pub seed: u64,
+    /// A throw comes back when it is caught within this distance of the thrower (m).
+    #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
+    pub within: f64,
+}
+
+/// Allowed `--within` (m).
+const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
+
+impl SpreadArgs {
+    /// The validated spread with `throws` throws.
+    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
+        let mut spread = Spread::default();
+        let given = [
+            (ThrowParam::Spin, "sigma-spin", self.sigma_spin),
+            (ThrowParam::Speed, "sigma-speed", self.sigma_speed),
+            (ThrowParam::Layover, "sigma-layover", self.sigma_layover),
+            (ThrowParam::Aim, "sigma-aim", self.sigma_aim),
+            (ThrowParam::Wind, "sigma-wind", self.sigma_wind),
+            (
+                ThrowParam::WindAngle,
+                "sigma-wind-angle",
+                self.sigma_wind_angle,
+            ),
+            (ThrowParam::Height, "sigma-height", self.sigma_height),
+            (
+                ThrowParam::Incidence,
+                "sigma-incidence",
+                self.sigma_incidence,
+            ),
+        ];
+        for (p, flag, v) in given {
+            if let Some(v) = v {
+                let limits = Spread::limits(p);
+                if !limits.contains(v) {
+                    bail!(
+                        "command line: `--{flag}` = {} is out of range: allowed {}",
+                        fmt_num(v),
+                        limits.describe(p.unit())
+                    );
+                }
+                spread.set(p, v);
+            }
+        }
+        if !WITHIN_M.contains(self.within) {
+            bail!(
+                "command line: `--within` = {} is out of range: allowed {}",
+                fmt_num(self.within),
+                WITHIN_M.describe("m")
+            );
+        }
+        Ok(Forgiveness {
+            spread,
+            throws,
+            seed: self.seed,
+            within_m: self.within,
+        })
+    }
+}
+
+/// The spread in words: `σ spin 1 Hz, speed 0.5 m/s, …` (parameters that scatter only).
+pub(super) fn describe_spread(s: &Spread) -> String {
+    let parts: Vec<String> = ThrowParam::ALL
+        .into_iter()
+        .filter(|p| s.get(*p) > 0.0)
+        .map(|p| format!("{} {}{}", p.label(), fmt_num(s.get(p)), unit_gap(p.unit())))
+        .collect();
+    if parts.is_empty() {
+        "no scatter".to_string()
+    } else {
+        format!("σ {}", parts.join(", "))
+    }
+}
+
+fn unit_gap(unit: &str) -> String {
+    if unit == "°" {
+        unit.to_string()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+/// Output formats of `scatter`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum ScatterFormat {
+    /// The shares and the landing spread.
+    #[default]
+    Text,
+    /// Every throw with its outcome.
+    Csv,
+    /// The shares, the spread and every throw.
+    Json,
+    /// The landing and catch points over the field.
+    Png,
+    /// The same as SVG.
+    Svg,
+}
+
+/// Options of `boomsim scatter`.
+#[derive(Debug, Clone, Args)]
+pub struct ScatterArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub spread: SpreadArgs,
+    /// How many throws.
+    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS)]
+    pub throws: usize,
+    /// Output format.
+    #[arg(long, short = 'f', value_enum, default_value = "text")]
+    pub format: ScatterFormat,
+    /// Write to this file (atomically). PNG and SVG default to output/DESIGN-scatter.png.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    pub size: (u32, u32),
+}
+
+/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
+pub(super) fn fly_with_progress(
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> Result<Scatter> {
+    let scatter = run_batch(spec.throws, |control| {
+        fly_scatter(sim, throw, spec, control)
+    })?;
+    Ok(scatter)
+}
+
+/// Runs `scatter`.
+pub fn run(args: &ScatterArgs) -> Result<()> {
+    let scenario = args.scenario.resolve()?;
+    if args.throws == 0 {
+        bail!("command line: `--throws` = 0: at least one throw");
+    }
+    let spec = args.spread.forgiveness(args.throws)?;
+    let boomerang = scenario.design.boomerang();
+    let sim = Simulator::new(&boomerang, &scenario.config)?;
+    let base = sim.fly(&scenario.throw)?;
+    let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
+    let stats = scatter.stats();
+    let bytes = match args.format {
+        ScatterFormat::Text => text_report(&scenario, &scatter, &stats).into_bytes(),
+        ScatterFormat::Csv => csv_report(&scatter).into_bytes(),
+        ScatterFormat::Json => json_report(&scenario, &scatter, &stats)?.into_bytes(),
+        ScatterFormat::Png | ScatterFormat::Svg => {
+            font::register();
+            let figure = ScatterFigure {
+                design_name: &scenario.design.name,
+                config: &scenario.config,
+                scatter: &scatter,
+                stats: &stats,
+                base: &base,
+            };
+            if args.format == ScatterFormat::Png {
+                encode_png(&render_scatter_rgb(&figure, args.size.0, args.size.1)?)?
+            } else {
+                render_scatter_svg(&figure, args.size.0, args.size.1)?.into_bytes()
+            }
+        }
+    };
+    let image = matches!(args.format, ScatterFormat::Png | ScatterFormat::Svg);
+    let out = match (&args.out, image) {
+        (Some(p), _) => Some(p.clone()),
+        (None, true) => {
+            let ext = if args.format == ScatterFormat::Png {
+                "png"
+            } else {
+                "svg"
+            };
+            let dir = Path::new("output");
+            prepare_folder(dir)?;
+            Some(dir.join(format!(
+                "{}-scatter.{ext}",
+                file_stem(&scenario.design.name)
+            )))
+        }
+        (None, false) => None,
+    };
+    match out {
+        Some(path) => {
+            write_atomically(&path, &bytes)?;
+            if image {
+                println!("{}", path.display());
+            }
+        }
+        None => print!("{}", String::from_utf8_lossy(&bytes)),
+    }
+    Ok(())
+}
+
+/// A share as `37.4% (374 of 1000)`.
+pub(super) fn share(s: &batch::Share) -> String {
+    format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
+}
+
+/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter`.
+pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
+    format!(
+        "comes back in {:.0}% of throws ({} of {} scattered throws caught within {} m)",
+        stats.comes_back.percent(),
+        stats.comes_back.count,
+        stats.comes_back.of,
+        fmt_num(spec.within_m)
+    )
+}
+
+fn text_report(s: &super::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
+    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(
+        out,
+        "scatter  {} throws, seed {}: {}",
+        scatter.spec.throws,
+        scatter.spec.seed,
+        describe_spread(&scatter.spec.spread)
+    );
+    let _ = writeln!(
+        out,
+        "model    {}",
+        super::simulate::describe_config(&s.config)
+    );
+    let _ = writeln!(out);
+    let _ = writeln!(out, "{}", comes_back_line(stats, &scatter.spec));
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "caught within 2 m    {}",
+        share(&stats.caught_within_2m)
+    );
+    let _ = writeln!(
+        out,
+        "caught within 5 m    {}",
+        share(&stats.caught_within_5m)
+    );
+    let _ = writeln!(
+        out,
+        "landed inside 10 m   {}",
+        share(&stats.landed_within_10m)
+    );
+    let _ = writeln!(out, "fell short           {}", share(&stats.fell_short));
+    if stats.failed.count > 0 {
+        let _ = writeln!(out, "diverged             {}", share(&stats.failed));
+    }
+    match &stats.landing {
+        Some(l) => {
+            let _ = writeln!(
+                out,
+                "landing spread       {} landed; mean at X {:.1} m, Y {:.1} m ({:.1} m from the thrower); 1-σ ellipse {:.1} × {:.1} m, long axis at {:.0}° from X",
+                l.landed,
+                l.mean_m[0],
+                l.mean_m[1],
+                l.mean_m[0].hypot(l.mean_m[1]),
+                l.sigma_major_m,
+                l.sigma_minor_m,
+                l.major_axis_deg
+            );
+        }
+        None => {
+            let _ = writeln!(out, "landing spread       fewer than two throws landed");
+        }
+    }
+    out
+}
+
+fn csv_report(scatter: &Scatter) -> String {
+    let mut out = String::from("throw,");
+    for p in ThrowParam::ALL {
+        let _ = write!(out, "{},", p.field());
+    }
+    let _ = writeln!(out, "{}", summary_header());
+    for (k, t) in scatter.throws.iter().enumerate() {
+        let _ = write!(out, "{k},");
+        for p in ThrowParam::ALL {
+            let _ = write!(out, "{},", p.get(&t.throw));
+        }
+        let _ = writeln!(out, "{}", summary_cells(&t.flight));
+    }
+    out
+}
+
+#[derive(Serialize)]
+struct ThrowJson<'a> {
+    throw: &'a Throw,
+    outcome: &'static str,
+    summary: Option<&'a crate::sim::FlightSummary>,
+    error: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ScatterJson<'a> {
+    design: &'a str,
+    design_source: &'a str,
+    throw: &'a Throw,
+    config: &'a crate::sim::SimConfig,
+    scatter: &'a Forgiveness,
+    stats: &'a ScatterStats,
+    throws: Vec<ThrowJson<'a>>,
+}
+
+/// The outcome word of a flight that may have failed.
+pub(super) fn outcome_word(f: &Result<crate::sim::FlightSummary, SimError>) -> &'static str {
+    match f {
+        Ok(s) => s.outcome.kind(),
+        Err(SimError::Diverged { .. }) => "diverged",
+        Err(_) => "failed",
+    }
+}
+
+fn json_report(s: &super::Scenario, scatter: &Scatter, stats: &ScatterStats) -> Result<String> {
+    let report = ScatterJson {
+        design: &s.design.name,
+        design_source: &s.design_source,
+        throw: &s.throw,
+        config: &s.config,
+        scatter: &scatter.spec,
+        stats,
+        throws: scatter
+            .throws
+            .iter()
+            .map(|t| ThrowJson {
+                throw: &t.throw,
+                outcome: outcome_word(&t.flight),
+                summary: t.flight.as_ref().ok(),
+                error: t.flight.as_ref().err().map(|e| e.to_string()),
+            })
+            .collect(),
+    };
+    let mut text = serde_json::to_string_pretty(&report)?;
+    text.push('\n');
+    Ok(text)
+}

@@ -1,0 +1,640 @@
+//! The return-map figure: one coloured cell per throw of the map, with a labelled colour key,
+//! the outline of the cells caught within 2 m, fell-short cells greyed, failed flights marked,
+//! the given throw marked, axes with units, and a header naming the design, the value and the
+//! parameters held fixed. Also the sizes and header shared with the scatter figure. No file I/O.
+
+use image::RgbImage;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::font::FAMILY;
+use super::layout::{format_tick, nice_step};
+use super::{FigureOptions, RenderError, Rgb};
+use crate::design::Design;
+use crate::input::fmt_num;
+use crate::sim::SimConfig;
+use crate::sim::batch::{AxisParam, MapValue, ReturnMap, throw_param_name};
+use crate::theme;
+use crate::throw::ThrowParam;
+
+/// Distance within which the outlined cells are caught (m).
+pub const OUTLINE_WITHIN_M: f64 = 2.0;
+
+/// What the map figure shows.
+#[derive(Debug, Clone, Copy)]
+pub struct MapFigure<'a> {
+    /// The design (for its name and arm names).
+    pub design: &'a Design,
+    /// The settings the map was flown with.
+    pub config: &'a SimConfig,
+    /// The computed map (the whole map, not a shard).
+    pub map: &'a ReturnMap,
+}
+
+/// Text sizes and line widths scaled to the image, as in the flight figures.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Look {
+    pub title_px: f64,
+    pub text_px: f64,
+    pub small_px: f64,
+    pub line_w: u32,
+    pub margin: u32,
+}
+
+impl Look {
+    pub fn new(w: u32, h: u32) -> Look {
+        let s = (w as f64 / 1000.0).min(h as f64 / 750.0);
+        Look {
+            title_px: (22.0 * s).max(14.0),
+            text_px: (16.0 * s).max(11.0),
+            small_px: (14.0 * s).max(10.0),
+            line_w: ((2.4 * s).round() as u32).max(1),
+            margin: ((14.0 * s).round() as u32).max(6),
+        }
+    }
+
+    pub fn colour(c: Rgb) -> RGBColor {
+        RGBColor(c.0, c.1, c.2)
+    }
+
+    pub fn text(&self, size: f64) -> TextStyle<'static> {
+        TextStyle {
+            font: (FAMILY, size).into_font(),
+            color: Self::colour(theme::INK.rgb).to_backend_color(),
+            pos: Pos::default(),
+        }
+    }
+
+    pub fn bold(&self, size: f64) -> TextStyle<'static> {
+        let mut style = self.text(size);
+        style.font = (FAMILY, size, FontStyle::Bold).into_font();
+        style
+    }
+}
+
+/// A drawing result on backend `DB`.
+pub(super) type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Joins `parts` with middle dots, dropping trailing parts (never the first) until it fits.
+fn fit<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    parts: &[String],
+    style: &TextStyle<'_>,
+    width: u32,
+) -> String {
+    let mut n = parts.len();
+    loop {
+        let line = parts[..n].join("  ·  ");
+        let fits = area
+            .estimate_text_size(&line, style)
+            .map(|(w, _)| w <= width)
+            .unwrap_or(true);
+        if fits || n <= 1 {
+            return line;
+        }
+        n -= 1;
+    }
+}
+
+/// Draws a title and two lines of parts under it, a hairline, and returns the area below.
+pub(super) fn header<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    look: &Look,
+    title: &str,
+    lines: [&[String]; 2],
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = root.dim_in_pixel();
+    let m = look.margin as i32;
+    let gap = (look.text_px * 0.35).round() as i32;
+    let body = look.text(look.text_px);
+    let avail = w.saturating_sub(2 * look.margin);
+    let mut y = m;
+    root.draw_text(title, &look.bold(look.title_px), (m, y))?;
+    y += look.title_px.round() as i32 + gap;
+    for parts in lines {
+        root.draw_text(&fit(root, parts, &body, avail), &body, (m, y))?;
+        y += look.text_px.round() as i32 + gap;
+    }
+    root.draw(&PathElement::new(
+        vec![(m, y), (w as i32 - m, y)],
+        Look::colour(theme::GRID.rgb).stroke_width(1),
+    ))?;
+    Ok(root.split_vertically(y + gap).1)
+}
+
+/// One entry of a legend row: a swatch drawn by `kind` and a label.
+pub(super) enum Swatch {
+    /// A filled box.
+    Fill(Rgb),
+    /// A box outline.
+    Outline(Rgb),
+    /// A marker: circle with a ring.
+    Ring,
+    /// A cross.
+    Cross(Rgb),
+    /// A dot.
+    Dot(Rgb),
+    /// A plus.
+    Plus(Rgb),
+    /// A line.
+    Line(Rgb),
+}
+
+/// Draws a legend row centred in `area`.
+pub(super) fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    look: &Look,
+    items: &[(Swatch, String)],
+) -> Drawn<DB> {
+    let (w, h) = area.dim_in_pixel();
+    let style = look.text(look.small_px);
+    let sw = (look.small_px * 1.2).round() as i32;
+    let pad = (look.small_px * 0.45).round() as i32;
+    let spacing = (look.small_px * 1.4).round() as i32;
+    let widths: Vec<i32> = items
+        .iter()
+        .map(|(_, l)| {
+            area.estimate_text_size(l, &style)
+                .map(|(w, _)| w as i32)
+                .unwrap_or(0)
+        })
+        .collect();
+    let total: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>()
+        + spacing * (items.len() as i32 - 1).max(0);
+    let mut x = ((w as i32 - total) / 2).max(0);
+    let cy = h as i32 / 2;
+    let half = sw / 2;
+    let ink = Look::colour(theme::INK.rgb);
+    for ((swatch, label), tw) in items.iter().zip(widths) {
+        let (x0, y0, x1, y1) = (x, cy - half, x + sw, cy + half);
+        let centre = (x + half, cy);
+        match swatch {
+            Swatch::Fill(c) => {
+                area.draw(&Rectangle::new(
+                    [(x0, y0), (x1, y1)],
+                    Look::colour(*c).filled(),
+                ))?;
+                area.draw(&Rectangle::new([(x0, y0), (x1, y1)], ink.stroke_width(1)))?;
+            }
+            Swatch::Outline(c) => {
+                area.draw(&Rectangle::new(
+                    [(x0, y0), (x1, y1)],
+                    Look::colour(*c).stroke_width(look.line_w + 1),
+                ))?;
+            }
+            Swatch::Ring => {
+                area.draw(&Circle::new(centre, half, WHITE.filled()))?;
+                area.draw(&Circle::new(centre, half, ink.stroke_width(2)))?;
+                area.draw(&Circle::new(centre, 2, ink.filled()))?;
+            }
+            Swatch::Cross(c) => {
+                area.draw(&Cross::new(
+                    centre,
+                    half - 1,
+                    Look::colour(*c).stroke_width(2),
+                ))?;
+            }
+            Swatch::Dot(c) => {
+                area.draw(&Circle::new(
+                    centre,
+                    half / 2 + 1,
+                    Look::colour(*c).filled(),
+                ))?;
+            }
+            Swatch::Line(c) => {
+                area.draw(&PathElement::new(
+                    vec![(x0, cy), (x1, cy)],
+                    Look::colour(*c).stroke_width(2),
+                ))?;
+            }
+            Swatch::Plus(c) => {
+                let s = Look::colour(*c).stroke_width(look.line_w + 1);
+                area.draw(&PathElement::new(vec![(x0, cy), (x1, cy)], s))?;
+                area.draw(&PathElement::new(vec![(centre.0, y0), (centre.0, y1)], s))?;
+            }
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (x + sw + pad, cy),
+            style.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        x += sw + pad + tw + spacing;
+    }
+    Ok(())
+}
+
+/// An axis title with its unit: `layover (°)`, `tape flaps`.
+fn axis_title(label: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        label.to_string()
+    } else {
+        format!("{label} ({unit})")
+    }
+}
+
+/// A parameter value with its unit, as a header says it: `spin 21.0 Hz`, `layover 40°`.
+fn param_text(p: ThrowParam, v: f64) -> String {
+    match p {
+        ThrowParam::Spin | ThrowParam::Speed | ThrowParam::Wind => {
+            format!("{} {v:.1} {}", p.label(), p.unit())
+        }
+        ThrowParam::Height => format!("released at {v:.2} m"),
+        _ => format!("{} {v:.0}°", p.label()),
+    }
+}
+
+/// The value range of the key: `(low, high)`, from 0 for distances and shares.
+fn key_range(map: &ReturnMap) -> (f64, f64) {
+    let values = map
+        .cells
+        .iter()
+        .filter(|c| c.outcome() != "fell_short")
+        .filter_map(|c| c.value());
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    match map.spec.value {
+        MapValue::Forgiveness => (0.0, 100.0),
+        MapValue::Catch | MapValue::Landing | MapValue::Range | MapValue::Height => {
+            if hi.is_finite() {
+                let step = nice_step(hi / 5.0);
+                (0.0, (hi / step).ceil().max(1.0) * step)
+            } else {
+                (0.0, 10.0)
+            }
+        }
+        MapValue::TimeAloft => {
+            if lo.is_finite() && hi > lo {
+                let step = nice_step((hi - lo) / 5.0);
+                ((lo / step).floor() * step, (hi / step).ceil() * step)
+            } else if hi.is_finite() {
+                (0.0, hi.max(1.0))
+            } else {
+                (0.0, 10.0)
+            }
+        }
+    }
+}
+
+/// Where `v` sits on the key, 0 to 1, bright for the better end.
+fn key_share(value: MapValue, (lo, hi): (f64, f64), v: f64) -> f64 {
+    let s = ((v - lo) / (hi - lo).max(1e-12)).clamp(0.0, 1.0);
+    if value.smaller_is_better() {
+        1.0 - s
+    } else {
+        s
+    }
+}
+
+/// Draws the map into an RGB image of `width` × `height` pixels.
+pub fn render_map_rgb(
+    figure: &MapFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<RgbImage, RenderError> {
+    FigureOptions::check_size(width, height)?;
+    super::font::register();
+    let mut buf = vec![0u8; width as usize * height as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (width, height)).into_drawing_area();
+        draw(&root, figure).map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(RgbImage::from_raw(width, height, buf).expect("the buffer has w·h·3 bytes"))
+}
+
+/// Draws the map as an SVG document.
+pub fn render_map_svg(
+    figure: &MapFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<String, RenderError> {
+    FigureOptions::check_size(width, height)?;
+    super::font::register();
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
+        draw(&root, figure).map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(text)
+}
+
+fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> RenderError {
+    RenderError::DrawBatch {
+        figure: "map",
+        message: e.to_string(),
+    }
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) -> Drawn<DB> {
+    let map = fig.map;
+    let design = fig.design;
+    let (w, h) = root.dim_in_pixel();
+    let look = Look::new(w, h);
+    root.fill(&Look::colour(theme::PAPER.rgb))?;
+
+    // Header: what the cells show; what is held fixed; how it was flown and what came of it.
+    let value = map.spec.value;
+    let title = format!(
+        "{} — return map: {}",
+        design.name,
+        match value {
+            MapValue::Catch => "how far from the thrower it comes back".to_string(),
+            MapValue::Forgiveness => format!(
+                "share of scattered throws caught within {} m",
+                fmt_num(map.spec.forgiveness.within_m)
+            ),
+            v => v.label().to_string(),
+        }
+    );
+    let on_axis =
+        |p: ThrowParam| [map.spec.x.param, map.spec.y.param].contains(&AxisParam::Throw(p));
+    let mut fixed: Vec<String> = ThrowParam::ALL
+        .into_iter()
+        .filter(|p| !on_axis(*p))
+        .filter(|p| *p != ThrowParam::Incidence || map.throw.incidence_deg != 0.0)
+        .map(|p| param_text(p, p.get(&map.throw)))
+        .collect();
+    if map.throw.wind_m_s == 0.0 {
+        fixed.retain(|s| !s.starts_with("wind "));
+        fixed.push("calm".to_string());
+    }
+    for (arm, t) in map.tuning.arms.iter().enumerate() {
+        if !t.is_zero() {
+            fixed.push(format!("{} arm tuned", design.arms[arm].name));
+        }
+    }
+    let n = map.cells.len();
+    let count =
+        |f: &dyn Fn(&crate::sim::batch::MapCell) -> bool| map.cells.iter().filter(|c| f(c)).count();
+    let caught2 = count(&|c| {
+        c.flight
+            .as_ref()
+            .is_ok_and(|f| f.summary.outcome.caught_within(OUTLINE_WITHIN_M))
+    });
+    let short = count(&|c| c.outcome() == "fell_short");
+    let failed = count(&|c| c.flight.is_err());
+    let preset = fig
+        .config
+        .preset_name()
+        .map_or("custom steps".to_string(), |p| {
+            format!("{} preset", p.name())
+        });
+    let mut info = vec![
+        format!(
+            "{} × {} throws ({preset})",
+            map.spec.x.count, map.spec.y.count
+        ),
+        format!("{caught2} caught within 2 m"),
+        format!(
+            "{short} fell short of {} m",
+            fmt_num(fig.config.min_range_m)
+        ),
+    ];
+    if failed > 0 {
+        info.push(format!("{failed} diverged"));
+    }
+    if value == MapValue::Forgiveness {
+        info.push(format!(
+            "{} scattered throws a cell, seed {}",
+            map.spec.forgiveness.throws, map.spec.forgiveness.seed
+        ));
+    }
+    let _ = n;
+    let body = header(root, &look, &title, [&fixed, &info])?;
+
+    // Body: the chart, the key strip at its right, the legend row under both.
+    let (bw, bh) = body.dim_in_pixel();
+    let legend_h = (look.small_px * 2.2).round() as u32;
+    let (upper, lower) = body.split_vertically(bh.saturating_sub(legend_h));
+    let key_w = (look.small_px * 8.0).round() as u32;
+    let (chart_area, key_area) = upper.split_horizontally(bw.saturating_sub(key_w));
+
+    let (xa, ya) = (&map.spec.x, &map.spec.y);
+    let (dx, dy) = (xa.step(), ya.step());
+    let x_range = (xa.low - dx / 2.0)..(xa.high + dx / 2.0);
+    let y_range = (ya.low - dy / 2.0)..(ya.high + dy / 2.0);
+    let x_label = (look.small_px * 1.9 + look.text_px * 1.5).round() as u32;
+    let y_label = (look.small_px * 3.4 + look.text_px * 1.7).round() as u32;
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin_top(look.margin / 2)
+        .margin_bottom(look.margin / 2)
+        .margin_left(look.margin)
+        .margin_right(look.margin)
+        .x_label_area_size(x_label)
+        .y_label_area_size(y_label)
+        .build_cartesian_2d(x_range.clone(), y_range.clone())?;
+    let x_title = axis_title(&xa.param.label(design), xa.param.unit());
+    let y_title = axis_title(&ya.param.label(design), ya.param.unit());
+    let x_step = nice_step((xa.high - xa.low).abs().max(dx) / 8.0);
+    let y_step = nice_step((ya.high - ya.low).abs().max(dy) / 8.0);
+    let x_fmt = move |v: &f64| format_tick(*v, x_step);
+    let y_fmt = move |v: &f64| format_tick(*v, y_step);
+    let ink = Look::colour(theme::INK.rgb);
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(((x_range.end - x_range.start) / x_step).round() as usize + 1)
+        .y_labels(((y_range.end - y_range.start) / y_step).round() as usize + 1)
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .x_desc(x_title)
+        .y_desc(y_title)
+        .label_style(look.text(look.small_px))
+        .axis_desc_style(look.text(look.text_px))
+        .axis_style(ink.stroke_width(1))
+        .set_all_tick_mark_size(4)
+        .draw()?;
+
+    let range = key_range(map);
+    let nx = xa.count;
+    let ny = ya.count;
+    let mut grid: Vec<Option<&crate::sim::batch::MapCell>> = vec![None; nx * ny];
+    for c in &map.cells {
+        grid[c.iy * nx + c.ix] = Some(c);
+    }
+    let plot = chart.plotting_area();
+    let rect = |ix: usize, iy: usize| {
+        let (x, y) = (xa.value(ix), ya.value(iy));
+        [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)]
+    };
+    // Cells.
+    for c in map.cells.iter() {
+        let colour = match (&c.flight, c.outcome()) {
+            (Err(_), _) => theme::DIVERGED.rgb,
+            (Ok(_), "fell_short") => theme::FELL_SHORT.rgb,
+            (Ok(f), _) => match f.value {
+                Some(v) => theme::value_ramp(key_share(value, range, v)),
+                None => theme::NO_VALUE.rgb,
+            },
+        };
+        plot.draw(&Rectangle::new(
+            rect(c.ix, c.iy),
+            Look::colour(colour).filled(),
+        ))?;
+    }
+    // Failed flights carry a cross too, so they read without colour.
+    let cross = ((look.small_px * 0.3).round() as i32).max(2);
+    for c in map.cells.iter().filter(|c| c.flight.is_err()) {
+        plot.draw(&Cross::new((c.x, c.y), cross, WHITE.stroke_width(1)))?;
+    }
+    // The outline of the cells caught within 2 m: every edge between such a cell and one that
+    // is not (or the map's border).
+    let inside = |ix: isize, iy: isize| -> bool {
+        if ix < 0 || iy < 0 || ix as usize >= nx || iy as usize >= ny {
+            return false;
+        }
+        grid[iy as usize * nx + ix as usize].is_some_and(|c| {
+            c.flight
+                .as_ref()
+                .is_ok_and(|f| f.summary.outcome.caught_within(OUTLINE_WITHIN_M))
+        })
+    };
+    let outline = Look::colour(theme::CAUGHT_OUTLINE.rgb).stroke_width(look.line_w + 1);
+    for iy in 0..ny as isize {
+        for ix in 0..nx as isize {
+            if !inside(ix, iy) {
+                continue;
+            }
+            let [(x0, y0), (x1, y1)] = rect(ix as usize, iy as usize);
+            let edges = [
+                (inside(ix - 1, iy), [(x0, y0), (x0, y1)]),
+                (inside(ix + 1, iy), [(x1, y0), (x1, y1)]),
+                (inside(ix, iy - 1), [(x0, y0), (x1, y0)]),
+                (inside(ix, iy + 1), [(x0, y1), (x1, y1)]),
+            ];
+            for (neighbour, edge) in edges {
+                if !neighbour {
+                    plot.draw(&PathElement::new(edge.to_vec(), outline))?;
+                }
+            }
+        }
+    }
+    // The given throw.
+    let gx = xa.param.get(&map.throw, &map.tuning);
+    let gy = ya.param.get(&map.throw, &map.tuning);
+    let r = (look.small_px * 0.55).round() as i32;
+    let shown = x_range.contains(&gx) && y_range.contains(&gy);
+    if shown {
+        plot.draw(&Circle::new((gx, gy), r, WHITE.filled()))?;
+        plot.draw(&Circle::new((gx, gy), r, ink.stroke_width(2)))?;
+        plot.draw(&Circle::new((gx, gy), 2, ink.filled()))?;
+    }
+
+    draw_key(&key_area, &look, value, range, x_label)?;
+
+    let mut items = vec![
+        (
+            Swatch::Outline(theme::CAUGHT_OUTLINE.rgb),
+            format!("caught within {} m", fmt_num(OUTLINE_WITHIN_M)),
+        ),
+        (
+            Swatch::Fill(theme::FELL_SHORT.rgb),
+            "fell short".to_string(),
+        ),
+    ];
+    let no_value = map
+        .cells
+        .iter()
+        .any(|c| c.outcome() != "fell_short" && c.flight.as_ref().is_ok_and(|f| f.value.is_none()));
+    if no_value {
+        items.push((
+            Swatch::Fill(theme::NO_VALUE.rgb),
+            match value {
+                MapValue::Landing => "did not land".to_string(),
+                _ => "not down".to_string(),
+            },
+        ));
+    }
+    if failed > 0 {
+        items.push((Swatch::Fill(theme::DIVERGED.rgb), "diverged".to_string()));
+    }
+    items.push((
+        Swatch::Ring,
+        if shown {
+            format!(
+                "the given throw ({} {}, {} {})",
+                axis_name(xa.param),
+                fmt_num((gx * 10.0).round() / 10.0),
+                axis_name(ya.param),
+                fmt_num((gy * 10.0).round() / 10.0)
+            )
+        } else {
+            "the given throw is off the map".to_string()
+        },
+    ));
+    legend(&lower, &look, &items)
+}
+
+/// A short axis name for the legend.
+fn axis_name(p: AxisParam) -> &'static str {
+    match p {
+        AxisParam::Throw(t) => throw_param_name(t),
+        AxisParam::Tuning { value, .. } => value.name(),
+    }
+}
+
+/// The colour key: a vertical ramp with ticks, its title the value and unit.
+fn draw_key<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    look: &Look,
+    value: MapValue,
+    (lo, hi): (f64, f64),
+    bottom_pad: u32,
+) -> Drawn<DB> {
+    let (w, h) = area.dim_in_pixel();
+    let top = (look.small_px * 3.2).round() as i32;
+    let bottom = h as i32 - bottom_pad as i32 - (look.margin / 2) as i32;
+    let bar_w = (look.small_px * 1.3).round() as i32;
+    let x0 = (look.small_px * 1.2).round() as i32;
+    let ink = Look::colour(theme::INK.rgb);
+    let title = axis_title(
+        match value {
+            MapValue::Catch => "comes back",
+            MapValue::Forgiveness => "comes back in",
+            v => v.label(),
+        },
+        value.unit(),
+    );
+    area.draw(&Text::new(
+        title,
+        (w as i32 / 2, top - (look.small_px * 0.8) as i32),
+        look.text(look.small_px)
+            .pos(Pos::new(HPos::Center, VPos::Bottom)),
+    ))?;
+    let span = (bottom - top).max(2);
+    for y in top..bottom {
+        let t = (bottom - 1 - y) as f64 / (span - 1) as f64;
+        let v = lo + t * (hi - lo);
+        let c = theme::value_ramp(key_share(value, (lo, hi), v));
+        area.draw(&Rectangle::new(
+            [(x0, y), (x0 + bar_w, y + 1)],
+            Look::colour(c).filled(),
+        ))?;
+    }
+    area.draw(&Rectangle::new(
+        [(x0, top), (x0 + bar_w, bottom)],
+        ink.stroke_width(1),
+    ))?;
+    let step = nice_step((hi - lo) / 5.0);
+    let label = look
+        .text(look.small_px)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    let mut v = (lo / step).ceil() * step;
+    while v <= hi + step * 1e-9 {
+        let y = bottom - (((v - lo) / (hi - lo).max(1e-12)) * span as f64).round() as i32;
+        area.draw(&PathElement::new(
+            vec![(x0 + bar_w, y), (x0 + bar_w + 4, y)],
+            ink.stroke_width(1),
+        ))?;
+        area.draw(&Text::new(
+            format_tick(v, step),
+            (x0 + bar_w + 8, y),
+            label.clone(),
+        ))?;
+        v += step;
+    }
+    Ok(())
+}

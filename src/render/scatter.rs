@@ -1,0 +1,336 @@
+//! The scatter figure: where N scattered throws came down and where they were caught, seen from
+//! above over the field's circles (X into the wind to the right, the thrower's left up, one
+//! scale), with the mean landing point and the 1-σ ellipse of the landings, the given throw's own
+//! path for reference, and a header with the shares. No file I/O.
+
+use image::RgbImage;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::field::{Ground, circle_runs, ground_step};
+use super::layout::smooth_line;
+use super::map::{Drawn, Look, Swatch, header, legend};
+use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, FigureOptions, RenderError};
+use crate::input::fmt_num;
+use crate::sim::batch::{Scatter, ScatterStats};
+use crate::sim::{Flight, Return, SimConfig};
+use crate::theme;
+use crate::throw::ThrowParam;
+
+/// What the scatter figure shows.
+#[derive(Debug, Clone, Copy)]
+pub struct ScatterFigure<'a> {
+    /// The design's name.
+    pub design_name: &'a str,
+    /// The settings the throws were flown with.
+    pub config: &'a SimConfig,
+    /// The throws and their flights.
+    pub scatter: &'a Scatter,
+    /// What they add up to.
+    pub stats: &'a ScatterStats,
+    /// The flight of the throw scattered around (its path is drawn faintly).
+    pub base: &'a Flight,
+}
+
+/// Draws the scatter into an RGB image.
+pub fn render_scatter_rgb(
+    figure: &ScatterFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<RgbImage, RenderError> {
+    FigureOptions::check_size(width, height)?;
+    super::font::register();
+    let mut buf = vec![0u8; width as usize * height as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (width, height)).into_drawing_area();
+        draw(&root, figure).map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(RgbImage::from_raw(width, height, buf).expect("the buffer has w·h·3 bytes"))
+}
+
+/// Draws the scatter as an SVG document.
+pub fn render_scatter_svg(
+    figure: &ScatterFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<String, RenderError> {
+    FigureOptions::check_size(width, height)?;
+    super::font::register();
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
+        draw(&root, figure).map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(text)
+}
+
+fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> RenderError {
+    RenderError::DrawBatch {
+        figure: "scatter",
+        message: e.to_string(),
+    }
+}
+
+fn pct(s: &crate::sim::batch::Share) -> String {
+    format!("{:.0}%", s.percent())
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'_>) -> Drawn<DB> {
+    let (w, h) = root.dim_in_pixel();
+    let look = Look::new(w, h);
+    root.fill(&Look::colour(theme::PAPER.rgb))?;
+    let sc = fig.scatter;
+    let st = fig.stats;
+    let t = &sc.base;
+
+    let title = format!(
+        "{} — {} scattered throws: comes back in {} (caught within {} m)",
+        fig.design_name,
+        st.throws,
+        pct(&st.comes_back),
+        fmt_num(sc.spec.within_m)
+    );
+    let mut throw_line = vec![
+        format!("spin {:.1} Hz", t.spin_hz),
+        format!("speed {:.1} m/s", t.speed_m_s),
+        format!("layover {:.0}°", t.layover_deg()),
+        format!("aim {:.0}°", t.aim_deg),
+        if t.wind_m_s > 0.0 {
+            format!("wind {:.1} m/s", t.wind_m_s)
+        } else {
+            "calm".to_string()
+        },
+        format!("{:.0}° to the wind", t.wind_angle_deg),
+    ];
+    let sigmas: Vec<String> = ThrowParam::ALL
+        .into_iter()
+        .filter(|p| sc.spec.spread.get(*p) > 0.0)
+        .map(|p| {
+            let unit = if p.unit() == "°" {
+                "°".to_string()
+            } else {
+                format!(" {}", p.unit())
+            };
+            format!("{} ±{}{unit}", p.label(), fmt_num(sc.spec.spread.get(p)))
+        })
+        .collect();
+    throw_line.push(if sigmas.is_empty() {
+        "no scatter".to_string()
+    } else {
+        format!("1 σ: {}", sigmas.join(", "))
+    });
+    let mut shares = vec![
+        format!("caught within 2 m {}", pct(&st.caught_within_2m)),
+        format!("within 5 m {}", pct(&st.caught_within_5m)),
+        format!("landed inside 10 m {}", pct(&st.landed_within_10m)),
+        format!(
+            "fell short of {} m {}",
+            fmt_num(fig.config.min_range_m),
+            pct(&st.fell_short)
+        ),
+    ];
+    if st.failed.count > 0 {
+        shares.push(format!("diverged {}", pct(&st.failed)));
+    }
+    shares.push(format!("seed {}", sc.spec.seed));
+    let body = header(root, &look, &title, [&throw_line, &shares])?;
+
+    let (bw, bh) = body.dim_in_pixel();
+    let legend_h = (look.small_px * 2.2).round() as u32;
+    let (chart_area, lower) = body.split_vertically(bh.saturating_sub(legend_h));
+
+    // The ground: the 10 m circle and every point, one scale on both axes.
+    let (mut x0, mut x1, mut y0, mut y1) = (-10.5f64, 10.5f64, -10.5f64, 10.5f64);
+    let mut extend = |p: [f64; 2]| {
+        if p[0].is_finite() && p[1].is_finite() {
+            x0 = x0.min(p[0]);
+            x1 = x1.max(p[0]);
+            y0 = y0.min(p[1]);
+            y1 = y1.max(p[1]);
+        }
+    };
+    for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
+        if let Some(p) = f.landing_point_m {
+            extend(p);
+        }
+        if let Some(c) = f.catch {
+            extend([c.position_m[0], c.position_m[1]]);
+        }
+    }
+    let pad = 0.04 * (x1 - x0).max(y1 - y0);
+    let x_label = (look.small_px * 1.9 + look.text_px * 1.5).round() as u32;
+    let y_label = (look.small_px * 3.0 + look.text_px * 1.7).round() as u32;
+    let pw = bw.saturating_sub(x_label + 3 * look.margin).max(1) as f64;
+    let ph = (bh - legend_h).saturating_sub(x_label + look.margin).max(1) as f64;
+    let step_round = 1.0;
+    let ground = Ground {
+        x_min: ((x0 - pad) / step_round).floor() * step_round,
+        x_max: ((x1 + pad) / step_round).ceil() * step_round,
+        y_min: ((y0 - pad) / step_round).floor() * step_round,
+        y_max: ((y1 + pad) / step_round).ceil() * step_round,
+    }
+    .with_aspect(pw / ph);
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin_top(look.margin / 2)
+        .margin_bottom(look.margin / 2)
+        .margin_left(look.margin)
+        .margin_right(2 * look.margin)
+        .x_label_area_size(x_label)
+        .y_label_area_size(y_label)
+        .build_cartesian_2d(ground.x_min..ground.x_max, ground.y_min..ground.y_max)?;
+    chart
+        .plotting_area()
+        .fill(&Look::colour(theme::GROUND.rgb))?;
+    let step = ground_step(ground.size().0.max(ground.size().1));
+    let fmt = |v: &f64| format!("{v:.0}");
+    let ink = Look::colour(theme::INK.rgb);
+    chart
+        .configure_mesh()
+        .x_labels((ground.size().0 / step).round() as usize + 1)
+        .y_labels((ground.size().1 / step).round() as usize + 1)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .x_desc("X, into the wind (m)")
+        .y_desc("Y, thrower's left (m)")
+        .label_style(look.text(look.small_px))
+        .axis_desc_style(look.text(look.text_px))
+        .bold_line_style(Look::colour(theme::GRID.rgb).stroke_width(1))
+        .light_line_style(TRANSPARENT)
+        .axis_style(ink.stroke_width(1))
+        .set_all_tick_mark_size(4)
+        .draw()?;
+    let plot = chart.plotting_area();
+
+    // The field's circles, labelled along the lower right diagonal.
+    let circles = ACCURACY_CIRCLES_M
+        .iter()
+        .map(|r| (*r, theme::ACCURACY_CIRCLE.rgb))
+        .chain(AUSSIE_LINES_M.iter().map(|r| (*r, theme::AUSSIE_LINE.rgb)));
+    let small = look
+        .text(look.small_px * 0.9)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    let ray = -std::f64::consts::FRAC_PI_4 - std::f64::consts::FRAC_PI_8;
+    for (radius, colour) in circles {
+        for run in circle_runs(radius, &ground) {
+            smooth_line(plot, run, Look::colour(colour).stroke_width(2))?;
+        }
+        let (x, y) = (radius * ray.cos(), radius * ray.sin());
+        if ground.contains(x, y) {
+            let text = format!("{radius:.0} m");
+            let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
+            plot.draw(
+                &(EmptyElement::at((x, y))
+                    + Rectangle::new(
+                        [
+                            (-(tw as i32) / 2 - 2, -(th as i32) / 2 - 2),
+                            (tw as i32 / 2 + 2, th as i32 / 2 + 2),
+                        ],
+                        Look::colour(theme::GROUND.rgb).filled(),
+                    )
+                    + Text::new(text, (0, 0), small.clone())),
+            )?;
+        }
+    }
+
+    // The given throw's own path, faint, for orientation.
+    let path: Vec<(f64, f64)> = fig
+        .base
+        .samples
+        .iter()
+        .map(|s| (s.position_m[0], s.position_m[1]))
+        .filter(|(x, y)| ground.contains(*x, *y))
+        .collect();
+    if path.len() > 1 {
+        plot.draw(&PathElement::new(
+            path,
+            Look::colour(theme::SHADOW.rgb).stroke_width(1),
+        ))?;
+    }
+
+    // Landings (crosses: red when the flight came back far enough out, grey when it fell
+    // short) and catches (green dots).
+    let r = ((look.small_px * 0.28).round() as i32).max(2);
+    for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
+        if let Some(p) = f.landing_point_m {
+            let colour = if matches!(f.outcome, Return::FellShort { .. }) {
+                theme::RELEASE_HEIGHT.rgb
+            } else {
+                theme::LANDING.rgb
+            };
+            plot.draw(&Cross::new(
+                (p[0], p[1]),
+                r,
+                Look::colour(colour).stroke_width(1),
+            ))?;
+        }
+    }
+    for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
+        if let (Return::Caught { .. }, Some(c)) = (f.outcome, f.catch) {
+            plot.draw(&Circle::new(
+                (c.position_m[0], c.position_m[1]),
+                r - 1,
+                Look::colour(theme::CATCH_POINT.rgb).filled(),
+            ))?;
+        }
+    }
+
+    // Mean landing point and the 1-σ ellipse.
+    if let Some(l) = &st.landing {
+        let a = l.major_axis_deg.to_radians();
+        let pts: Vec<(f64, f64)> = (0..=180)
+            .map(|i| {
+                let u = std::f64::consts::TAU * i as f64 / 180.0;
+                let (ex, ey) = (l.sigma_major_m * u.cos(), l.sigma_minor_m * u.sin());
+                (
+                    l.mean_m[0] + ex * a.cos() - ey * a.sin(),
+                    l.mean_m[1] + ex * a.sin() + ey * a.cos(),
+                )
+            })
+            .collect();
+        plot.draw(&PathElement::new(pts, ink.stroke_width(look.line_w)))?;
+        let (mx, my) = (l.mean_m[0], l.mean_m[1]);
+        let arm = (look.small_px * 0.7).round() as i32;
+        let s = ink.stroke_width(look.line_w + 1);
+        plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(-arm, 0), (arm, 0)], s)))?;
+        plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(0, -arm), (0, arm)], s)))?;
+    }
+
+    // The thrower.
+    let tr = (look.small_px * 0.42).round() as i32;
+    plot.draw(
+        &(EmptyElement::at((0.0, 0.0))
+            + Circle::new((0, 0), tr + 1, Look::colour(theme::THROWER.rgb).filled())
+            + Text::new(
+                "thrower".to_string(),
+                (-tr - 3, tr + 2),
+                look.text(look.small_px)
+                    .pos(Pos::new(HPos::Right, VPos::Top)),
+            )),
+    )?;
+
+    let mut items = vec![
+        (Swatch::Dot(theme::CATCH_POINT.rgb), "catch".to_string()),
+        (Swatch::Cross(theme::LANDING.rgb), "landing".to_string()),
+        (
+            Swatch::Cross(theme::RELEASE_HEIGHT.rgb),
+            "landing, fell short".to_string(),
+        ),
+    ];
+    if let Some(l) = &st.landing {
+        items.push((
+            Swatch::Plus(theme::INK.rgb),
+            format!(
+                "mean landing, 1-σ ellipse {:.1} × {:.1} m",
+                l.sigma_major_m, l.sigma_minor_m
+            ),
+        ));
+    }
+    items.push((
+        Swatch::Line(theme::SHADOW.rgb),
+        "the given throw's path".to_string(),
+    ));
+    legend(&lower, &look, &items)
+}

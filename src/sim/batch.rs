@@ -1,0 +1,1354 @@
+//! Batches of flights: a **return map** over two parameters, a thrower's **scatter** of throws
+//! around one throw, and **forgiveness** (the share of scattered throws that come back). This is
+//! the library part: no files, no printing, no terminal.
+//!
+//! **Reproducible in parallel.** Flights run on rayon's pool, each independent of the others, and
+//! are collected in index order; every count and sum is taken afterwards, sequentially, in that
+//! order. So a map or a scatter gives the same numbers, bit for bit, whatever the thread count.
+//!
+//! **Seeded draws.** A scatter's throws are drawn up front from the seed: for throw `k`, eight
+//! standard normal numbers (one per [`ThrowParam`], in [`ThrowParam::ALL`] order, whether or not
+//! that parameter scatters) from a ChaCha8 stream, turned normal by Box–Muller with the pure-Rust
+//! `libm` functions. So the same seed gives the same throws on every machine, and changing one
+//! parameter's spread moves only that parameter. A drawn value outside the parameter's limits is
+//! brought back inside them (the angle to the wind wraps round; the others are clamped).
+//!
+//! **What comes back.** A throw *comes back* when it is caught within [`Forgiveness::within_m`]
+//! of the thrower (default [`DEFAULT_WITHIN_M`]): a catch by the definition of
+//! [`Return`](super::Return), near enough to take without running. A map cell's `forgiveness` is
+//! that share for K throws scattered around the cell's throw (the same K offsets for every cell,
+//! so neighbouring cells differ only by their throw).
+//!
+//! **Stopping.** Every flight first looks at [`Control::cancel`]; once it is set the batch ends
+//! with [`BatchError::Cancelled`] and returns nothing partial. [`Control::done`] counts finished
+//! flights, for a progress display.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::design::{ArmTuning, Design, Tuning};
+use crate::input::{Limits, fmt_num};
+use crate::throw::{Throw, ThrowParam};
+
+/// Default distance within which a caught throw counts as coming back (m).
+pub const DEFAULT_WITHIN_M: f64 = 5.0;
+/// Default number of scattered throws per map cell for `forgiveness`.
+pub const DEFAULT_FORGIVENESS_THROWS: usize = 50;
+/// Default number of throws in a scatter.
+pub const DEFAULT_SCATTER_THROWS: usize = 1000;
+/// Default seed of the draws.
+pub const DEFAULT_SEED: u64 = 1;
+/// The most cells a map may have.
+pub const MAX_CELLS: usize = 1_000_000;
+/// The most flights one batch may fly (cells × (1 + forgiveness throws), or scatter throws).
+pub const MAX_FLIGHTS: usize = 100_000_000;
+/// The most values along one axis.
+pub const MAX_AXIS_COUNT: usize = 1001;
+
+/// Why a batch could not be set up, or did not finish.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BatchError {
+    /// An axis or parameter was written wrongly.
+    #[error("{0}")]
+    Spec(String),
+    /// The batch would be too large.
+    #[error("{what}: {count} is more than the {max} allowed")]
+    TooLarge {
+        /// What was counted.
+        what: &'static str,
+        /// How many.
+        count: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// The simulation settings or the body were refused.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// [`Control::cancel`] was set.
+    #[error("interrupted after {done} of {total} flights")]
+    Cancelled {
+        /// Flights finished.
+        done: usize,
+        /// Flights planned.
+        total: usize,
+    },
+}
+
+/// Stop and progress signals shared with the caller.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Control<'a> {
+    /// Set it to stop the batch (for example from a Ctrl-C handler).
+    pub cancel: Option<&'a AtomicBool>,
+    /// Incremented after every flight.
+    pub done: Option<&'a AtomicUsize>,
+}
+
+impl Control<'_> {
+    fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    }
+
+    fn tick(&self) {
+        if let Some(d) = self.done {
+            d.fetch_add(1, Ordering::Relaxed);
+        }
+    }
+
+    fn done(&self) -> usize {
+        self.done.map_or(0, |d| d.load(Ordering::Relaxed))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameters an axis can sweep.
+
+/// A per-arm tuning value (see [`ArmTuning`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TuningValue {
+    /// Twist bent in (degrees).
+    Twist,
+    /// Dihedral bent in (degrees).
+    Dihedral,
+    /// Weight taped at the tip (g).
+    AddedMass,
+    /// Tape flaps' drag factor.
+    TapeDrag,
+}
+
+impl TuningValue {
+    /// All of them.
+    pub const ALL: [TuningValue; 4] = [
+        TuningValue::Twist,
+        TuningValue::Dihedral,
+        TuningValue::AddedMass,
+        TuningValue::TapeDrag,
+    ];
+
+    /// The name after `ARM.` on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            TuningValue::Twist => "twist",
+            TuningValue::Dihedral => "dihedral",
+            TuningValue::AddedMass => "added-mass",
+            TuningValue::TapeDrag => "tape-drag",
+        }
+    }
+
+    /// A label for screens.
+    pub fn label(self) -> &'static str {
+        match self {
+            TuningValue::Twist => "twist",
+            TuningValue::Dihedral => "dihedral",
+            TuningValue::AddedMass => "added mass",
+            TuningValue::TapeDrag => "tape flaps",
+        }
+    }
+
+    /// The unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            TuningValue::Twist | TuningValue::Dihedral => "°",
+            TuningValue::AddedMass => "g",
+            TuningValue::TapeDrag => "",
+        }
+    }
+
+    /// The allowed range.
+    pub fn limits(self) -> Limits {
+        match self {
+            TuningValue::Twist => ArmTuning::TWIST_DEG,
+            TuningValue::Dihedral => ArmTuning::DIHEDRAL_DEG,
+            TuningValue::AddedMass => ArmTuning::ADDED_MASS_G,
+            TuningValue::TapeDrag => ArmTuning::TAPE_DRAG,
+        }
+    }
+
+    /// The value in `t`.
+    pub fn get(self, t: &ArmTuning) -> f64 {
+        match self {
+            TuningValue::Twist => t.twist_deg,
+            TuningValue::Dihedral => t.dihedral_deg,
+            TuningValue::AddedMass => t.added_mass_g,
+            TuningValue::TapeDrag => t.tape_drag,
+        }
+    }
+
+    /// Sets the value in `t`.
+    pub fn set(self, t: &mut ArmTuning, v: f64) {
+        match self {
+            TuningValue::Twist => t.twist_deg = v,
+            TuningValue::Dihedral => t.dihedral_deg = v,
+            TuningValue::AddedMass => t.added_mass_g = v,
+            TuningValue::TapeDrag => t.tape_drag = v,
+        }
+    }
+}
+
+/// The command-line name of a throw parameter (as its override flag, without `--`).
+pub fn throw_param_name(p: ThrowParam) -> &'static str {
+    match p {
+        ThrowParam::Spin => "spin",
+        ThrowParam::Speed => "speed",
+        ThrowParam::Layover => "layover",
+        ThrowParam::Aim => "aim",
+        ThrowParam::Wind => "wind",
+        ThrowParam::WindAngle => "wind-angle",
+        ThrowParam::Height => "height",
+        ThrowParam::Incidence => "incidence",
+    }
+}
+
+/// What an axis sweeps: a throw parameter or one arm's tuning value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AxisParam {
+    /// A throw parameter.
+    Throw(ThrowParam),
+    /// A tuning value of arm `arm` (an index into [`Design::arms`]).
+    Tuning {
+        /// The arm.
+        arm: usize,
+        /// Which value.
+        value: TuningValue,
+    },
+}
+
+impl AxisParam {
+    /// Parses `layover`, `wind-angle`, … or `ARM.twist`, `ARM.dihedral`, `ARM.added-mass`,
+    /// `ARM.tape-drag` for an arm of `design`.
+    pub fn parse(name: &str, design: &Design) -> Result<AxisParam, BatchError> {
+        let name = name.trim();
+        if let Some((arm, value)) = name.rsplit_once('.') {
+            let arm_index = design
+                .arms
+                .iter()
+                .position(|a| a.name == arm)
+                .ok_or_else(|| {
+                    BatchError::Spec(format!(
+                        "`{name}`: design `{}` has no arm `{arm}` (its arms: {})",
+                        design.name,
+                        design
+                            .arms
+                            .iter()
+                            .map(|a| a.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                })?;
+            let value = TuningValue::ALL
+                .into_iter()
+                .find(|v| v.name() == value)
+                .ok_or_else(|| {
+                    BatchError::Spec(format!(
+                        "`{name}`: unknown tuning value `{value}`: expected one of {}",
+                        TuningValue::ALL.map(TuningValue::name).join(", ")
+                    ))
+                })?;
+            return Ok(AxisParam::Tuning {
+                arm: arm_index,
+                value,
+            });
+        }
+        let alias = match name {
+            "spin-hz" => "spin",
+            "to-wind" => "wind-angle",
+            other => other,
+        };
+        ThrowParam::ALL
+            .into_iter()
+            .find(|p| throw_param_name(*p) == alias)
+            .map(AxisParam::Throw)
+            .ok_or_else(|| {
+                BatchError::Spec(format!(
+                    "unknown parameter `{name}`: expected one of {}, or ARM.{} for an arm of the design",
+                    ThrowParam::ALL.map(throw_param_name).join(", "),
+                    TuningValue::ALL.map(TuningValue::name).join("|")
+                ))
+            })
+    }
+
+    /// The name as [`AxisParam::parse`] reads it.
+    pub fn name(&self, design: &Design) -> String {
+        match *self {
+            AxisParam::Throw(p) => throw_param_name(p).to_string(),
+            AxisParam::Tuning { arm, value } => {
+                format!("{}.{}", arm_name(design, arm), value.name())
+            }
+        }
+    }
+
+    /// A label for figures and screens, e.g. `layover`, `lift arm twist`.
+    pub fn label(&self, design: &Design) -> String {
+        match *self {
+            AxisParam::Throw(p) => p.label().to_string(),
+            AxisParam::Tuning { arm, value } => {
+                format!("{} arm {}", arm_name(design, arm), value.label())
+            }
+        }
+    }
+
+    /// The unit.
+    pub fn unit(&self) -> &'static str {
+        match *self {
+            AxisParam::Throw(p) => p.unit(),
+            AxisParam::Tuning { value, .. } => value.unit(),
+        }
+    }
+
+    /// The allowed range.
+    pub fn limits(&self) -> Limits {
+        match *self {
+            AxisParam::Throw(p) => p.limits(),
+            AxisParam::Tuning { value, .. } => value.limits(),
+        }
+    }
+
+    /// The value in `throw` and `tuning`.
+    pub fn get(&self, throw: &Throw, tuning: &Tuning) -> f64 {
+        match *self {
+            AxisParam::Throw(p) => p.get(throw),
+            AxisParam::Tuning { arm, value } => tuning.arms.get(arm).map_or(0.0, |t| value.get(t)),
+        }
+    }
+
+    fn is_tuning(&self) -> bool {
+        matches!(self, AxisParam::Tuning { .. })
+    }
+}
+
+fn arm_name(design: &Design, arm: usize) -> &str {
+    design.arms.get(arm).map_or("?", |a| a.name.as_str())
+}
+
+/// A column name for a parameter: `layover_deg`, `lift.twist_deg`, `speed_m_s`.
+pub fn column_name(name: &str, unit: &str) -> String {
+    let suffix = match unit {
+        "°" => "_deg",
+        "Hz" => "_hz",
+        "m/s" => "_m_s",
+        "m" => "_m",
+        "g" => "_g",
+        _ => "",
+    };
+    format!("{}{suffix}", name.replace('-', "_"))
+}
+
+/// One axis of a map: `count` values from `low` to `high`, evenly spaced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axis {
+    /// What it sweeps.
+    pub param: AxisParam,
+    /// First value.
+    pub low: f64,
+    /// Last value.
+    pub high: f64,
+    /// How many values (≥ 1; with 1 only `low`).
+    pub count: usize,
+}
+
+impl Axis {
+    /// Parses `NAME=LOW:HIGH:COUNT`, e.g. `layover=20:70:51` or `lift.twist=-3:3:25`.
+    pub fn parse(spec: &str, design: &Design) -> Result<Axis, BatchError> {
+        let bad = |why: &str| {
+            BatchError::Spec(format!(
+                "axis `{spec}`: {why}; write NAME=LOW:HIGH:COUNT, e.g. layover=20:70:51"
+            ))
+        };
+        let (name, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+        let param = AxisParam::parse(name, design)?;
+        let parts: Vec<&str> = range.split(':').collect();
+        let [lo, hi, n] = parts[..] else {
+            return Err(bad("expected three numbers after `=`"));
+        };
+        let num = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(&format!("`{s}` is not a number")))
+        };
+        let count = n
+            .trim()
+            .parse::<usize>()
+            .map_err(|_| bad(&format!("`{n}` is not a whole number of values")))?;
+        let axis = Axis {
+            param,
+            low: num(lo)?,
+            high: num(hi)?,
+            count,
+        };
+        axis.validate(design)?;
+        Ok(axis)
+    }
+
+    /// `count` values across `centre ± half_width`, kept inside the parameter's limits.
+    pub fn around(param: AxisParam, centre: f64, half_width: f64, count: usize) -> Axis {
+        let l = param.limits();
+        Axis {
+            param,
+            low: (centre - half_width).max(l.min),
+            high: (centre + half_width).min(l.max),
+            count,
+        }
+    }
+
+    /// Checks the count and that both ends lie inside the parameter's limits.
+    pub fn validate(&self, design: &Design) -> Result<(), BatchError> {
+        let name = self.param.name(design);
+        if self.count == 0 || self.count > MAX_AXIS_COUNT {
+            return Err(BatchError::Spec(format!(
+                "axis `{name}`: {} values; allowed 1 to {MAX_AXIS_COUNT}",
+                self.count
+            )));
+        }
+        if self.count > 1 && self.low >= self.high {
+            return Err(BatchError::Spec(format!(
+                "axis `{name}`: low {} must be below high {}",
+                fmt_num(self.low),
+                fmt_num(self.high)
+            )));
+        }
+        let limits = self.param.limits();
+        for v in [self.low, self.high] {
+            if !limits.contains(v) {
+                return Err(BatchError::Spec(format!(
+                    "axis `{name}`: {} is out of range: allowed {}",
+                    fmt_num(v),
+                    limits.describe(self.param.unit())
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The `i`-th value: `low + (high − low)·i/(count − 1)`, the last one exactly `high`.
+    pub fn value(&self, i: usize) -> f64 {
+        if self.count <= 1 || i == 0 {
+            self.low
+        } else if i + 1 >= self.count {
+            self.high
+        } else {
+            self.low + (self.high - self.low) * i as f64 / (self.count - 1) as f64
+        }
+    }
+
+    /// Distance between neighbouring values (the whole span for one value... or 1 when it is 0).
+    pub fn step(&self) -> f64 {
+        if self.count > 1 {
+            (self.high - self.low) / (self.count - 1) as f64
+        } else {
+            1.0
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scatter.
+
+/// A thrower's scatter: the standard deviation σ of each throw parameter, in its own unit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Spread {
+    /// σ per parameter, in [`ThrowParam::ALL`] order.
+    pub sigma: [f64; 8],
+}
+
+impl Default for Spread {
+    /// A club thrower's scatter: spin ±1 Hz, speed ±0.5 m/s, layover ±3°, aim ±2°, angle to the
+    /// wind ±5°, wind ±0.3 m/s; release height and incidence exact.
+    fn default() -> Spread {
+        let mut s = Spread::zero();
+        s.set(ThrowParam::Spin, 1.0);
+        s.set(ThrowParam::Speed, 0.5);
+        s.set(ThrowParam::Layover, 3.0);
+        s.set(ThrowParam::Aim, 2.0);
+        s.set(ThrowParam::WindAngle, 5.0);
+        s.set(ThrowParam::Wind, 0.3);
+        s
+    }
+}
+
+impl Spread {
+    /// No scatter at all.
+    pub fn zero() -> Spread {
+        Spread { sigma: [0.0; 8] }
+    }
+
+    fn index(p: ThrowParam) -> usize {
+        ThrowParam::ALL
+            .iter()
+            .position(|q| *q == p)
+            .expect("ALL lists every parameter")
+    }
+
+    /// σ of `p`.
+    pub fn get(&self, p: ThrowParam) -> f64 {
+        self.sigma[Self::index(p)]
+    }
+
+    /// Sets σ of `p`.
+    pub fn set(&mut self, p: ThrowParam, sigma: f64) {
+        self.sigma[Self::index(p)] = sigma;
+    }
+
+    /// The allowed σ of `p`: from 0 to half the parameter's range.
+    pub fn limits(p: ThrowParam) -> Limits {
+        let l = p.limits();
+        Limits::closed(0.0, (l.max - l.min) / 2.0)
+    }
+
+    /// `base` moved by `z` standard deviations (one standard normal number per parameter),
+    /// brought back inside the limits.
+    pub fn apply(&self, base: &Throw, z: &[f64; 8]) -> Throw {
+        let mut t = *base;
+        for (i, p) in ThrowParam::ALL.into_iter().enumerate() {
+            if self.sigma[i] == 0.0 {
+                continue;
+            }
+            let v = p.get(base) + self.sigma[i] * z[i];
+            p.set(&mut t, inside(p, v));
+        }
+        t
+    }
+
+    /// Whether nothing scatters.
+    pub fn is_zero(&self) -> bool {
+        self.sigma.iter().all(|s| *s == 0.0)
+    }
+}
+
+/// `v` brought inside `p`'s limits: the angle to the wind wraps round, the others are clamped
+/// (an open end is replaced by a value just inside it).
+fn inside(p: ThrowParam, v: f64) -> f64 {
+    let l = p.limits();
+    if l.contains(v) {
+        return v;
+    }
+    if p == ThrowParam::WindAngle {
+        let w = (v + 180.0).rem_euclid(360.0) - 180.0;
+        return if l.contains(w) { w } else { l.min };
+    }
+    let span = l.max - l.min;
+    if v <= l.min {
+        if l.min_open {
+            l.min + 1e-6 * span
+        } else {
+            l.min
+        }
+    } else if l.max_open {
+        l.max - 1e-6 * span
+    } else {
+        l.max
+    }
+}
+
+/// `n` sets of eight standard normal numbers drawn from `seed` (see the module docs).
+pub fn normal_draws(n: usize, seed: u64) -> Vec<[f64; 8]> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    // Uniform in (0, 1): 53 random bits, centred in their interval, never 0.
+    let mut uniform = move || ((rng.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64);
+    (0..n)
+        .map(|_| {
+            let mut z = [0.0; 8];
+            for pair in z.chunks_exact_mut(2) {
+                let (u1, u2) = (uniform(), uniform());
+                let r = (-2.0 * libm::log(u1)).sqrt();
+                let a = 2.0 * std::f64::consts::PI * u2;
+                pair[0] = r * libm::cos(a);
+                pair[1] = r * libm::sin(a);
+            }
+            z
+        })
+        .collect()
+}
+
+/// How a scatter is drawn and judged.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Forgiveness {
+    /// The thrower's scatter.
+    pub spread: Spread,
+    /// Throws drawn.
+    pub throws: usize,
+    /// Seed of the draws.
+    pub seed: u64,
+    /// A catch within this distance (m) comes back.
+    pub within_m: f64,
+}
+
+impl Default for Forgiveness {
+    /// The default spread, 1000 throws, seed 1, within 5 m.
+    fn default() -> Forgiveness {
+        Forgiveness {
+            spread: Spread::default(),
+            throws: DEFAULT_SCATTER_THROWS,
+            seed: DEFAULT_SEED,
+            within_m: DEFAULT_WITHIN_M,
+        }
+    }
+}
+
+impl Forgiveness {
+    /// The throws of this scatter around `base`.
+    pub fn throws_around(&self, base: &Throw) -> Vec<Throw> {
+        normal_draws(self.throws, self.seed)
+            .iter()
+            .map(|z| self.spread.apply(base, z))
+            .collect()
+    }
+}
+
+/// Whether a flight comes back: caught within `within_m`.
+pub fn comes_back(flight: &Result<FlightSummary, SimError>, within_m: f64) -> bool {
+    flight
+        .as_ref()
+        .is_ok_and(|s| s.outcome.caught_within(within_m))
+}
+
+/// One throw of a scatter and its flight.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScatterThrow {
+    /// The throw.
+    pub throw: Throw,
+    /// Its flight, or why it failed.
+    pub flight: Result<FlightSummary, SimError>,
+}
+
+/// A scatter of throws around one throw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scatter {
+    /// The throw scattered around.
+    pub base: Throw,
+    /// How it was drawn.
+    pub spec: Forgiveness,
+    /// Every throw, in draw order.
+    pub throws: Vec<ScatterThrow>,
+}
+
+/// Flies the scatter `spec` around `base`.
+pub fn fly_scatter(
+    sim: &Simulator,
+    base: &Throw,
+    spec: &Forgiveness,
+    control: &Control<'_>,
+) -> Result<Scatter, BatchError> {
+    if spec.throws > MAX_FLIGHTS {
+        return Err(BatchError::TooLarge {
+            what: "throws",
+            count: spec.throws,
+            max: MAX_FLIGHTS,
+        });
+    }
+    let throws = spec.throws_around(base);
+    let total = throws.len();
+    let flights = fly_all(sim, &throws, control).ok_or(BatchError::Cancelled {
+        done: control.done(),
+        total,
+    })?;
+    Ok(Scatter {
+        base: *base,
+        spec: *spec,
+        throws: throws
+            .into_iter()
+            .zip(flights)
+            .map(|(throw, flight)| ScatterThrow { throw, flight })
+            .collect(),
+    })
+}
+
+/// Flies `throws` in parallel, in order; `None` if cancelled.
+fn fly_all(
+    sim: &Simulator,
+    throws: &[Throw],
+    control: &Control<'_>,
+) -> Option<Vec<Result<FlightSummary, SimError>>> {
+    throws
+        .par_iter()
+        .map(|t| {
+            if control.cancelled() {
+                return None;
+            }
+            let r = sim.fly_summary(t);
+            control.tick();
+            Some(r)
+        })
+        .collect()
+}
+
+/// A share of throws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Share {
+    /// How many.
+    pub count: usize,
+    /// Out of.
+    pub of: usize,
+}
+
+impl Share {
+    /// The share in percent (0 when there were none).
+    pub fn percent(&self) -> f64 {
+        if self.of == 0 {
+            0.0
+        } else {
+            100.0 * self.count as f64 / self.of as f64
+        }
+    }
+}
+
+/// The landing spread: mean point and the 1-σ ellipse of the landing points (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LandingSpread {
+    /// Flights that came down.
+    pub landed: usize,
+    /// Mean landing point (X, Y).
+    pub mean_m: [f64; 2],
+    /// Standard deviation along the ellipse's major axis (m).
+    pub sigma_major_m: f64,
+    /// Standard deviation along its minor axis (m).
+    pub sigma_minor_m: f64,
+    /// Direction of the major axis, degrees counter-clockwise from +X.
+    pub major_axis_deg: f64,
+}
+
+/// What a scatter says.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ScatterStats {
+    /// Throws flown.
+    pub throws: usize,
+    /// Caught within [`Forgiveness::within_m`]: "comes back".
+    pub comes_back: Share,
+    /// Caught within 2 m.
+    pub caught_within_2m: Share,
+    /// Caught within 5 m.
+    pub caught_within_5m: Share,
+    /// Came down inside the 10 m circle.
+    pub landed_within_10m: Share,
+    /// Fell short of the minimum range.
+    pub fell_short: Share,
+    /// Flights that failed (diverged).
+    pub failed: Share,
+    /// The landing spread, when at least two came down.
+    pub landing: Option<LandingSpread>,
+}
+
+impl Scatter {
+    /// The counts and the landing spread (taken in draw order: the same whatever the threads).
+    pub fn stats(&self) -> ScatterStats {
+        let n = self.throws.len();
+        let count = |f: &dyn Fn(&Result<FlightSummary, SimError>) -> bool| Share {
+            count: self.throws.iter().filter(|t| f(&t.flight)).count(),
+            of: n,
+        };
+        let points: Vec<[f64; 2]> = self
+            .throws
+            .iter()
+            .filter_map(|t| t.flight.as_ref().ok().and_then(|s| s.landing_point_m))
+            .collect();
+        ScatterStats {
+            throws: n,
+            comes_back: count(&|f| comes_back(f, self.spec.within_m)),
+            caught_within_2m: count(&|f| comes_back(f, 2.0)),
+            caught_within_5m: count(&|f| comes_back(f, 5.0)),
+            landed_within_10m: count(&|f| {
+                f.as_ref()
+                    .is_ok_and(|s| s.landing_distance_m.is_some_and(|d| d <= 10.0))
+            }),
+            fell_short: count(&|f| {
+                f.as_ref()
+                    .is_ok_and(|s| matches!(s.outcome, super::Return::FellShort { .. }))
+            }),
+            failed: count(&|f| f.is_err()),
+            landing: landing_spread(&points),
+        }
+    }
+}
+
+/// Mean and 1-σ ellipse of `points` (sequential sums, in order); `None` below two points.
+pub fn landing_spread(points: &[[f64; 2]]) -> Option<LandingSpread> {
+    if points.len() < 2 {
+        return None;
+    }
+    let n = points.len() as f64;
+    let (mut sx, mut sy) = (0.0, 0.0);
+    for p in points {
+        sx += p[0];
+        sy += p[1];
+    }
+    let (mx, my) = (sx / n, sy / n);
+    let (mut cxx, mut cyy, mut cxy) = (0.0, 0.0, 0.0);
+    for p in points {
+        let (dx, dy) = (p[0] - mx, p[1] - my);
+        cxx += dx * dx;
+        cyy += dy * dy;
+        cxy += dx * dy;
+    }
+    let (cxx, cyy, cxy) = (cxx / (n - 1.0), cyy / (n - 1.0), cxy / (n - 1.0));
+    // Eigenvalues of the 2×2 covariance.
+    let mean = 0.5 * (cxx + cyy);
+    let diff = (0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy).sqrt();
+    let (l1, l2) = (mean + diff, (mean - diff).max(0.0));
+    let angle = 0.5 * libm::atan2(2.0 * cxy, cxx - cyy);
+    Some(LandingSpread {
+        landed: points.len(),
+        mean_m: [mx, my],
+        sigma_major_m: l1.sqrt(),
+        sigma_minor_m: l2.sqrt(),
+        major_axis_deg: angle.to_degrees(),
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Map.
+
+/// What a map cell shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MapValue {
+    /// How far from the thrower it came back: the catch, or where it landed (m).
+    Catch,
+    /// The range (m).
+    Range,
+    /// Time from release to the stop (s).
+    TimeAloft,
+    /// The greatest height (m).
+    Height,
+    /// Where it came down, from the thrower (m).
+    Landing,
+    /// The share of scattered throws around the cell that come back (%).
+    Forgiveness,
+}
+
+impl MapValue {
+    /// All of them.
+    pub const ALL: [MapValue; 6] = [
+        MapValue::Catch,
+        MapValue::Range,
+        MapValue::TimeAloft,
+        MapValue::Height,
+        MapValue::Landing,
+        MapValue::Forgiveness,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapValue::Catch => "catch",
+            MapValue::Range => "range",
+            MapValue::TimeAloft => "time-aloft",
+            MapValue::Height => "height",
+            MapValue::Landing => "landing",
+            MapValue::Forgiveness => "forgiveness",
+        }
+    }
+
+    /// A label for figures.
+    pub fn label(self) -> &'static str {
+        match self {
+            MapValue::Catch => "comes back",
+            MapValue::Range => "range",
+            MapValue::TimeAloft => "time aloft",
+            MapValue::Height => "greatest height",
+            MapValue::Landing => "landing distance",
+            MapValue::Forgiveness => "comes back in",
+        }
+    }
+
+    /// The unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            MapValue::TimeAloft => "s",
+            MapValue::Forgiveness => "%",
+            _ => "m",
+        }
+    }
+
+    /// The CSV column name.
+    pub fn column(self) -> &'static str {
+        match self {
+            MapValue::Catch => "value_catch_m",
+            MapValue::Range => "value_range_m",
+            MapValue::TimeAloft => "value_time_aloft_s",
+            MapValue::Height => "value_height_m",
+            MapValue::Landing => "value_landing_m",
+            MapValue::Forgiveness => "value_forgiveness_pct",
+        }
+    }
+
+    /// The value of a flight; `None` when it has none (for `catch`, a flight that fell short or
+    /// never came down; for `landing`, one that did not land). `forgiveness` comes from the
+    /// scatter, not from one flight.
+    pub fn of(self, s: &FlightSummary) -> Option<f64> {
+        match self {
+            MapValue::Catch => s.outcome.distance_m(),
+            MapValue::Range => Some(s.range_m),
+            MapValue::TimeAloft => Some(s.flight_time_s),
+            MapValue::Height => Some(s.max_height_m),
+            MapValue::Landing => s.landing_distance_m,
+            MapValue::Forgiveness => None,
+        }
+    }
+
+    /// Whether smaller is better (colour keys run from good to bad).
+    pub fn smaller_is_better(self) -> bool {
+        matches!(self, MapValue::Catch | MapValue::Landing)
+    }
+}
+
+impl std::str::FromStr for MapValue {
+    type Err = BatchError;
+    fn from_str(s: &str) -> Result<MapValue, BatchError> {
+        MapValue::ALL
+            .into_iter()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| {
+                BatchError::Spec(format!(
+                    "unknown map value `{s}`: expected one of {}",
+                    MapValue::ALL.map(MapValue::name).join(", ")
+                ))
+            })
+    }
+}
+
+/// Every `count`-th cell, starting at cell `index − 1` (1-based `index`): one part of a map
+/// split across machines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Shard {
+    /// Which part, 1 to `count`.
+    pub index: usize,
+    /// How many parts.
+    pub count: usize,
+}
+
+impl Default for Shard {
+    fn default() -> Shard {
+        Shard { index: 1, count: 1 }
+    }
+}
+
+impl Shard {
+    /// Parses `K/N`.
+    pub fn parse(s: &str) -> Result<Shard, BatchError> {
+        let bad = || BatchError::Spec(format!("shard `{s}`: write K/N with 1 ≤ K ≤ N, e.g. 2/8"));
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let index: usize = k.trim().parse().map_err(|_| bad())?;
+        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        if count == 0 || index == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// Whether cell `i` (0-based, row-major) is in this part.
+    pub fn has(&self, i: usize) -> bool {
+        i % self.count == self.index - 1
+    }
+
+    /// Whether this is the whole map.
+    pub fn is_whole(&self) -> bool {
+        self.count == 1
+    }
+}
+
+/// A map to compute: two axes around a throw, the value shown, and (for `forgiveness`) the
+/// scatter flown around every cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSpec {
+    /// Across.
+    pub x: Axis,
+    /// Up.
+    pub y: Axis,
+    /// What each cell shows.
+    pub value: MapValue,
+    /// The scatter of `forgiveness` (its `throws` per cell; unused for other values).
+    pub forgiveness: Forgiveness,
+}
+
+impl MapSpec {
+    /// The default axes: layover ± 25° × angle to the wind ± 45°, 41 × 41, centred on `throw`
+    /// (kept inside the limits).
+    pub fn around(throw: &Throw, value: MapValue) -> MapSpec {
+        MapSpec {
+            x: Axis::around(
+                AxisParam::Throw(ThrowParam::Layover),
+                throw.layover_deg(),
+                25.0,
+                41,
+            ),
+            y: Axis::around(
+                AxisParam::Throw(ThrowParam::WindAngle),
+                throw.wind_angle_deg,
+                45.0,
+                41,
+            ),
+            value,
+            forgiveness: Forgiveness {
+                throws: DEFAULT_FORGIVENESS_THROWS,
+                ..Forgiveness::default()
+            },
+        }
+    }
+
+    /// Cells in the map.
+    pub fn cells(&self) -> usize {
+        self.x.count * self.y.count
+    }
+
+    /// Flights per cell.
+    pub fn flights_per_cell(&self) -> usize {
+        if self.value == MapValue::Forgiveness {
+            1 + self.forgiveness.throws
+        } else {
+            1
+        }
+    }
+}
+
+/// A flown map cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellFlight {
+    /// The cell's own flight.
+    pub summary: FlightSummary,
+    /// Its value (see [`MapValue::of`]); for `forgiveness`, the share in percent.
+    pub value: Option<f64>,
+    /// For `forgiveness`: how many of the scattered throws came back.
+    pub forgiveness: Option<Share>,
+}
+
+/// One cell of a map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapCell {
+    /// Index in row-major order (`iy · nx + ix`), as in the CSV.
+    pub index: usize,
+    /// Column.
+    pub ix: usize,
+    /// Row.
+    pub iy: usize,
+    /// The x axis value.
+    pub x: f64,
+    /// The y axis value.
+    pub y: f64,
+    /// Its throw.
+    pub throw: Throw,
+    /// The flight, or why it failed.
+    pub flight: Result<CellFlight, SimError>,
+}
+
+impl MapCell {
+    /// The outcome in one word: the [`Return`](super::Return) kind, or `diverged` / `failed`.
+    pub fn outcome(&self) -> &'static str {
+        match &self.flight {
+            Ok(f) => f.summary.outcome.kind(),
+            Err(SimError::Diverged { .. }) => "diverged",
+            Err(_) => "failed",
+        }
+    }
+
+    /// The value, when the flight has one.
+    pub fn value(&self) -> Option<f64> {
+        self.flight.as_ref().ok().and_then(|f| f.value)
+    }
+}
+
+/// A computed map (or one shard of it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReturnMap {
+    /// What was computed.
+    pub spec: MapSpec,
+    /// The throw the axes are around.
+    pub throw: Throw,
+    /// The tuning the axes start from.
+    pub tuning: Tuning,
+    /// The part computed.
+    pub shard: Shard,
+    /// The cells of the shard, in index order.
+    pub cells: Vec<MapCell>,
+}
+
+/// Computes the map `spec` of `design` (tuned by `tuning`) around `throw`, flown with `config`:
+/// the cells of `shard`, in parallel, in index order.
+pub fn compute_map(
+    design: &Design,
+    tuning: &Tuning,
+    throw: &Throw,
+    config: &SimConfig,
+    spec: &MapSpec,
+    shard: Shard,
+    control: &Control<'_>,
+) -> Result<ReturnMap, BatchError> {
+    spec.x.validate(design)?;
+    spec.y.validate(design)?;
+    if spec.x.param == spec.y.param {
+        return Err(BatchError::Spec(format!(
+            "both axes sweep `{}`: choose two different parameters",
+            spec.x.param.name(design)
+        )));
+    }
+    let cells = spec.cells();
+    if cells > MAX_CELLS {
+        return Err(BatchError::TooLarge {
+            what: "map cells",
+            count: cells,
+            max: MAX_CELLS,
+        });
+    }
+    let flights = cells.saturating_mul(spec.flights_per_cell());
+    if flights > MAX_FLIGHTS {
+        return Err(BatchError::TooLarge {
+            what: "flights (cells × (1 + throws per cell))",
+            count: flights,
+            max: MAX_FLIGHTS,
+        });
+    }
+    let mut tuning = tuning.clone();
+    tuning.arms.resize(design.arms.len(), ArmTuning::default());
+
+    // One simulator per tuned design the map needs: one in all when no axis is a tuning value.
+    let nx = spec.x.count;
+    let tuned_x = spec.x.param.is_tuning();
+    let tuned_y = spec.y.param.is_tuning();
+    let variant_of = |ix: usize, iy: usize| -> usize {
+        match (tuned_x, tuned_y) {
+            (false, false) => 0,
+            (true, false) => ix,
+            (false, true) => iy,
+            (true, true) => iy * nx + ix,
+        }
+    };
+    let variants = match (tuned_x, tuned_y) {
+        (false, false) => 1,
+        (true, false) => nx,
+        (false, true) => spec.y.count,
+        (true, true) => cells,
+    };
+    let cell_at = |i: usize| (i % nx, i / nx);
+    let mut needed = vec![false; variants];
+    for i in (0..cells).filter(|i| shard.has(*i)) {
+        let (ix, iy) = cell_at(i);
+        needed[variant_of(ix, iy)] = true;
+    }
+    let cell_tuning = |ix: usize, iy: usize| -> Tuning {
+        let mut t = tuning.clone();
+        for (axis, i) in [(&spec.x, ix), (&spec.y, iy)] {
+            if let AxisParam::Tuning { arm, value } = axis.param {
+                value.set(&mut t.arms[arm], axis.value(i));
+            }
+        }
+        t
+    };
+    let simulators: Vec<Option<Result<Simulator, SimError>>> = (0..variants)
+        .into_par_iter()
+        .map(|v| {
+            if !needed[v] {
+                return None;
+            }
+            // A representative cell of the variant gives its tuning.
+            let (ix, iy) = match (tuned_x, tuned_y) {
+                (false, false) => (0, 0),
+                (true, false) => (v, 0),
+                (false, true) => (0, v),
+                (true, true) => cell_at(v),
+            };
+            let t = cell_tuning(ix, iy);
+            let boomerang = if t.is_zero() {
+                design.boomerang()
+            } else {
+                design.tuned(&t).boomerang()
+            };
+            Some(Simulator::new(&boomerang, config))
+        })
+        .collect();
+    // Settings refused for the design itself are an error of the whole map, not of a cell.
+    if !tuned_x && !tuned_y {
+        if let Some(Some(Err(e))) = simulators.first() {
+            return Err(BatchError::Sim(e.clone()));
+        }
+    }
+
+    let offsets = if spec.value == MapValue::Forgiveness {
+        normal_draws(spec.forgiveness.throws, spec.forgiveness.seed)
+    } else {
+        Vec::new()
+    };
+    let indices: Vec<usize> = (0..cells).filter(|i| shard.has(*i)).collect();
+    let total = indices.len() * spec.flights_per_cell();
+    let out: Option<Vec<MapCell>> = indices
+        .par_iter()
+        .map(|&i| {
+            let (ix, iy) = cell_at(i);
+            let (x, y) = (spec.x.value(ix), spec.y.value(iy));
+            let mut t = *throw;
+            for (axis, v) in [(&spec.x, x), (&spec.y, y)] {
+                if let AxisParam::Throw(p) = axis.param {
+                    p.set(&mut t, v);
+                }
+            }
+            let sim = simulators[variant_of(ix, iy)]
+                .as_ref()
+                .expect("every variant a shard's cells use is built");
+            let flight = fly_cell(sim, &t, spec, &offsets, control)?;
+            Some(MapCell {
+                index: i,
+                ix,
+                iy,
+                x,
+                y,
+                throw: t,
+                flight,
+            })
+        })
+        .collect();
+    let cells = out.ok_or(BatchError::Cancelled {
+        done: control.done(),
+        total,
+    })?;
+    Ok(ReturnMap {
+        spec: spec.clone(),
+        throw: *throw,
+        tuning,
+        shard,
+        cells,
+    })
+}
+
+/// Flies one cell (and its scatter, for `forgiveness`); `None` if cancelled.
+fn fly_cell(
+    sim: &Result<Simulator, SimError>,
+    throw: &Throw,
+    spec: &MapSpec,
+    offsets: &[[f64; 8]],
+    control: &Control<'_>,
+) -> Option<Result<CellFlight, SimError>> {
+    if control.cancelled() {
+        return None;
+    }
+    let sim = match sim {
+        Ok(s) => s,
+        Err(e) => {
+            for _ in 0..spec.flights_per_cell() {
+                control.tick();
+            }
+            return Some(Err(e.clone()));
+        }
+    };
+    let summary = sim.fly_summary(throw);
+    control.tick();
+    let summary = match summary {
+        Ok(s) => s,
+        Err(e) => {
+            for _ in 1..spec.flights_per_cell() {
+                control.tick();
+            }
+            return Some(Err(e));
+        }
+    };
+    if spec.value != MapValue::Forgiveness {
+        return Some(Ok(CellFlight {
+            summary,
+            value: spec.value.of(&summary),
+            forgiveness: None,
+        }));
+    }
+    let throws: Vec<Throw> = offsets
+        .iter()
+        .map(|z| spec.forgiveness.spread.apply(throw, z))
+        .collect();
+    let flights = fly_all(sim, &throws, control)?;
+    let share = Share {
+        count: flights
+            .iter()
+            .filter(|f| comes_back(f, spec.forgiveness.within_m))
+            .count(),
+        of: flights.len(),
+    };
+    Some(Ok(CellFlight {
+        summary,
+        value: Some(share.percent()),
+        forgiveness: Some(share),
+    }))
+}
+
+/// The share of `forgiveness.throws` scattered throws around `throw` that come back: what
+/// `simulate --scatter` and the terminal UI report as "comes back in P% of throws".
+pub fn forgiveness(
+    sim: &Simulator,
+    throw: &Throw,
+    forgiveness: &Forgiveness,
+    control: &Control<'_>,
+) -> Result<ScatterStats, BatchError> {
+    Ok(fly_scatter(sim, throw, forgiveness, control)?.stats())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_values_are_even_and_end_exactly() {
+        let a = Axis {
+            param: AxisParam::Throw(ThrowParam::Layover),
+            low: 20.0,
+            high: 70.0,
+            count: 51,
+        };
+        assert_eq!(a.value(0), 20.0);
+        assert_eq!(a.value(1), 21.0);
+        assert_eq!(a.value(50), 70.0);
+        assert_eq!(a.step(), 1.0);
+    }
+
+    #[test]
+    fn shards_partition_the_cells() {
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard { index: k, count: 3 }).collect();
+        for i in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.has(i)).count(), 1);
+        }
+        assert!(Shard::parse("0/3").is_err());
+        assert!(Shard::parse("4/3").is_err());
+        assert_eq!(Shard::parse("2/3"), Ok(Shard { index: 2, count: 3 }));
+    }
+
+    #[test]
+    fn draws_are_standard_normal_and_seeded() {
+        let z = normal_draws(4000, 7);
+        assert_eq!(z, normal_draws(4000, 7));
+        assert_ne!(z, normal_draws(4000, 8));
+        let all: Vec<f64> = z.iter().flatten().copied().collect();
+        let n = all.len() as f64;
+        let mean = all.iter().sum::<f64>() / n;
+        let var = all.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
+        // 32000 draws: the mean within 4 standard errors of 0, the variance within 5% of 1.
+        assert!(mean.abs() < 4.0 / n.sqrt(), "mean {mean}");
+        assert!((var - 1.0).abs() < 0.05, "variance {var}");
+    }
+
+    #[test]
+    fn drawn_values_stay_inside_the_limits() {
+        assert_eq!(inside(ThrowParam::WindAngle, 185.0), -175.0);
+        assert_eq!(inside(ThrowParam::Wind, -0.2), 0.0);
+        assert!(
+            ThrowParam::Spin
+                .limits()
+                .contains(inside(ThrowParam::Spin, 0.5))
+        );
+        assert_eq!(inside(ThrowParam::Layover, 95.0), 90.0);
+    }
+
+    #[test]
+    fn the_landing_ellipse_follows_the_points() {
+        // Points along a line at 45°: the major axis along it, no minor spread.
+        let pts: Vec<[f64; 2]> = (0..11).map(|i| [i as f64, i as f64]).collect();
+        let s = landing_spread(&pts).unwrap();
+        assert_eq!(s.mean_m, [5.0, 5.0]);
+        assert!(
+            (s.major_axis_deg - 45.0).abs() < 1e-9,
+            "{}",
+            s.major_axis_deg
+        );
+        assert!(s.sigma_minor_m < 1e-6);
+        let var = (0..11).map(|i| 2.0 * (i as f64 - 5.0).powi(2)).sum::<f64>() / 10.0;
+        assert!((s.sigma_major_m - var.sqrt()).abs() < 1e-12);
+    }
+}
