@@ -130,13 +130,36 @@ fn an_unwritable_out_fails_and_leaves_nothing_behind() {
     let dir = tempfile::tempdir().unwrap();
     let err = stderr_of_failure(&["simulate", "--out", dir.path().to_str().unwrap()]);
     assert!(err.contains("it is a folder"), "{err}");
-    let missing = dir.path().join("no/such/dir/f.txt");
-    let err = stderr_of_failure(&["simulate", "--out", missing.to_str().unwrap()]);
-    assert!(err.contains("cannot write in"), "{err}");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let inside = file.join("f.txt");
+    let err = stderr_of_failure(&["simulate", "--out", inside.to_str().unwrap()]);
+    assert!(
+        err.contains(&format!(
+            "cannot write the output into {}: it is a file, not a folder",
+            file.display()
+        )),
+        "{err}"
+    );
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
-        0,
+        1,
         "no temporary file left"
+    );
+}
+
+/// Like `render --out`, `simulate --out` creates a missing folder (it used to fail with
+/// "cannot write in").
+#[test]
+fn out_into_a_missing_folder_creates_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("no/such/dir/f.csv");
+    let out = stdout_of(&["simulate", "-f", "csv", "--out", path.to_str().unwrap()]);
+    assert!(out.is_empty());
+    assert!(std::fs::read_to_string(&path).unwrap().starts_with("t_s,"));
+    assert_eq!(
+        std::fs::read_dir(path.parent().unwrap()).unwrap().count(),
+        1
     );
 }
 

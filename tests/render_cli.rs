@@ -109,16 +109,126 @@ fn svg_is_written_on_request() {
     );
 }
 
+/// The decoded pixels of a PNG.
+fn pixels(path: &Path) -> Vec<u8> {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8()
+        .into_raw()
+}
+
+/// Regression: this test used to check only the exit status. An override must change the
+/// figure, exactly as the same value given in a throw file does.
 #[test]
 fn throw_overrides_reach_the_figures() {
     let dir = tempfile::tempdir().unwrap();
-    let (ok, _, stderr) = render_in(
-        dir.path(),
-        &["--figure", "angles", "--layover", "30", "--size", "480x360"],
+    let render = |out: &str, extra: &[&str]| {
+        let mut args = vec!["--figure", "angles", "--size", "480x360", "--out", out];
+        args.extend_from_slice(extra);
+        let (ok, _, stderr) = render_in(dir.path(), &args);
+        assert!(ok, "{stderr}");
+        pixels(&dir.path().join(out).join("classic2d-angles.png"))
+    };
+    let mut throw = boomsim::design::Design::builtin("classic2d")
+        .unwrap()
+        .throw
+        .unwrap();
+    throw.stand_up_deg = 60.0; // layover 30°
+    std::fs::write(dir.path().join("throw.toml"), throw.to_toml()).unwrap();
+    let default = render("default", &[]);
+    let overridden = render("flag", &["--layover", "30"]);
+    let from_file = render("file", &["--throw", "throw.toml"]);
+    assert_ne!(
+        default, overridden,
+        "--layover 30 did not change the figure"
     );
-    assert!(ok, "{stderr}");
+    assert!(
+        overridden == from_file,
+        "--layover 30 and a throw file with layover 30° drew different figures"
+    );
     let (ok, _, stderr) = render_in(dir.path(), &["--figure", "angles", "--layover", "100"]);
     assert!(!ok && stderr.contains("--layover"), "{stderr}");
+}
+
+/// Regression: ten renders of different throws run at once into one folder left figures of two
+/// throws mixed. Each render's set must replace the whole set at once: at the end every figure
+/// in the folder is, pixel for pixel, the figure of one and the same throw.
+#[test]
+fn concurrent_renders_into_one_folder_leave_one_throw_s_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let spins: Vec<String> = (0..10).map(|i| format!("{}", 16 + i)).collect();
+    let spawn = |spin: &str, out: &str| {
+        std::process::Command::new(assert_cmd::cargo::cargo_bin("boomsim"))
+            .current_dir(dir.path())
+            .args([
+                "render",
+                "--size",
+                "480x360",
+                "--spin-hz",
+                spin,
+                "--out",
+                out,
+            ])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    // The references, one folder each, then the race, all ten into `shared`.
+    let refs: Vec<_> = spins
+        .iter()
+        .map(|s| spawn(s, &format!("ref-{s}")))
+        .collect();
+    for child in refs {
+        let out = child.wait_with_output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // Three races: without the lock, one race mixes throws more often than not.
+    for race in 0..3 {
+        let racers: Vec<_> = spins.iter().map(|s| spawn(s, "shared")).collect();
+        for child in racers {
+            let out = child.wait_with_output().unwrap();
+            assert!(
+                out.status.success(),
+                "{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        check_one_throw(dir.path(), &spins, race);
+    }
+}
+
+/// Every figure in `dir/shared` equals the figure of one and the same reference throw.
+fn check_one_throw(dir: &Path, spins: &[String], race: usize) {
+    let shared = dir.join("shared");
+    let names = files_in(&shared);
+    assert_eq!(names.len(), 6, "six figures and nothing else: {names:?}");
+    let owner = |name: &str| -> Vec<&String> {
+        let got = pixels(&shared.join(name));
+        spins
+            .iter()
+            .filter(|s| pixels(&dir.join(format!("ref-{s}")).join(name)) == got)
+            .collect()
+    };
+    let first = owner(&names[0]);
+    assert_eq!(
+        first.len(),
+        1,
+        "race {race}: {} matches {first:?}",
+        names[0]
+    );
+    for name in &names[1..] {
+        assert_eq!(
+            owner(name),
+            first,
+            "race {race}: {name} is not from the same throw as {}",
+            names[0]
+        );
+    }
 }
 
 #[test]
@@ -175,17 +285,26 @@ fn a_file_in_the_way_of_out_is_refused() {
     );
 }
 
+/// Regression: a failure on one figure used to leave the figures before it written. The set is
+/// all or nothing: a folder in the way of the second figure leaves the first one unwritten too.
 #[test]
-fn a_folder_in_the_way_of_a_figure_leaves_no_partial_file() {
+fn a_folder_in_the_way_of_a_figure_leaves_no_partial_set() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("output");
     std::fs::create_dir_all(out.join("classic2d-top.png")).unwrap();
-    let (ok, _, stderr) = render_in(dir.path(), &["--figure", "top", "--size", "480x360"]);
-    assert!(!ok && stderr.contains("classic2d-top.png"), "{stderr}");
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &["--figure", "plan", "--figure", "top", "--size", "480x360"],
+    );
+    assert!(!ok && stdout.is_empty(), "{stdout}");
+    assert!(
+        stderr.contains("classic2d-top.png: it is a folder, not a file"),
+        "{stderr}"
+    );
     assert_eq!(
         files_in(&out),
         ["classic2d-top.png"],
-        "no temporary file left behind"
+        "no figure and no temporary left behind"
     );
 }
 

@@ -6,6 +6,7 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde::Serialize;
 
+use super::stdout::{print_text, write_stdout};
 use crate::design::{Boomerang, Design, MassProperties, builtin};
 use crate::files::load_design;
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
@@ -29,32 +30,31 @@ pub enum DesignCommand {
 /// Runs a design subcommand.
 pub fn run(cmd: &DesignCommand) -> Result<()> {
     match cmd {
-        DesignCommand::List => {
+        DesignCommand::List => write_stdout(|out| {
             for name in builtin::NAMES {
                 let d = Design::builtin(name).expect("built-in designs load");
                 let b = d.boomerang();
-                println!(
+                writeln!(
+                    out,
                     "{name:10} {:2} arms, {:2} elements, {:5.1} g  {}",
                     d.arms.len(),
                     d.elements.len(),
                     kg_to_g(b.mass.mass_kg),
                     d.description
-                );
+                )?;
             }
             Ok(())
-        }
+        }),
         DesignCommand::Show { design, json } => {
             let d = load_design(design)?;
             let b = d.boomerang();
             if *json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&DesignJson::new(&d, &b))?
-                );
+                let mut text = serde_json::to_string_pretty(&DesignJson::new(&d, &b))?;
+                text.push('\n');
+                print_text(&text)
             } else {
-                print!("{}", show_text(&d, &b));
+                print_text(&show_text(&d, &b))
             }
-            Ok(())
         }
     }
 }

@@ -6,6 +6,7 @@ mod design_cmd;
 mod render_cmd;
 mod scenario;
 mod simulate;
+mod stdout;
 mod tui_cmd;
 
 use std::process::ExitCode;
@@ -13,6 +14,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 pub use scenario::{Scenario, ScenarioArgs};
+pub use stdout::StdoutClosed;
 
 /// boomsim: a boomerang flight simulator.
 #[derive(Debug, Parser)]
@@ -40,7 +42,8 @@ enum Command {
     Tui(tui_cmd::TuiArgs),
 }
 
-/// Parses the command line, runs the command, and prints the error chain on failure.
+/// Parses the command line, runs the command, and prints the error chain on failure. A closed
+/// standard output ([`StdoutClosed`]) ends quietly with status 0.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -52,10 +55,11 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(err) if err.chain().any(|e| e.is::<StdoutClosed>()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err}");
+            stdout::eprint_line(&format!("error: {err}"));
             for cause in err.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
+                stdout::eprint_line(&format!("  caused by: {cause}"));
             }
             ExitCode::FAILURE
         }

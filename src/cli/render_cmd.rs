@@ -1,16 +1,19 @@
 //! `boomsim render`: simulate a flight and write its figures (PNG or SVG) into a folder, one file
 //! per figure named `DESIGN-FIGURE.EXT`, printing each path written.
 //!
-//! Every figure is drawn in memory before the first file is written, and each file is written
-//! through a temporary file and a rename, so a failure never leaves a half-written image.
+//! Every figure is drawn in memory before the first file is written, and the set is written all
+//! or nothing ([`write_set_atomically`]: staged in a temporary folder, then renamed into place
+//! under a lock on the output folder), so a failure never leaves a half-written image or a partial
+//! set, and concurrent renders into one folder never leave figures of different throws mixed.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{Context as _, Result, bail};
+use anyhow::Result;
 use clap::{Args, ValueEnum};
 
 use super::scenario::ScenarioArgs;
-use crate::files::write_atomically;
+use super::stdout::write_stdout;
+use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{self, Figure, FigureOptions, FlightReport, View};
 use crate::sim::simulate;
 
@@ -145,19 +148,6 @@ fn file_stem(name: &str) -> String {
     }
 }
 
-/// Makes sure `dir` is a folder that can be written in, creating it if missing.
-fn prepare_folder(dir: &Path) -> Result<()> {
-    if dir.exists() && !dir.is_dir() {
-        bail!(
-            "cannot write figures into {}: it is a file, not a folder",
-            dir.display()
-        );
-    }
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    Ok(())
-}
-
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
@@ -203,14 +193,17 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             figure.name(),
             args.format.extension()
         );
-        files.push((args.out.join(name), bytes));
+        files.push((name, bytes));
     }
-    prepare_folder(&args.out)?;
-    for (path, bytes) in files {
-        write_atomically(&path, &bytes)?;
-        println!("{}", path.display());
-    }
-    Ok(())
+    prepare_folder(&args.out, "figures")?;
+    remove_temporaries_on_signals()?;
+    let written = write_set_atomically(&args.out, &files)?;
+    write_stdout(|out| {
+        for path in &written {
+            writeln!(out, "{}", path.display())?;
+        }
+        Ok(())
+    })
 }
 
 #[cfg(test)]

@@ -1,9 +1,10 @@
 //! `boomsim simulate`: fly a throw and print or write the result as text, JSON or CSV.
 
 use std::fmt::Write as _;
+use std::io;
 use std::path::Path;
 
-use crate::files::write_atomically;
+use crate::files::{prepare_folder, remove_temporaries_on_signals, write_streamed};
 
 use anyhow::Result;
 use clap::{Args, ValueEnum};
@@ -11,6 +12,7 @@ use serde::Serialize;
 
 use super::design_cmd::MassJson;
 use super::scenario::{Scenario, ScenarioArgs};
+use super::stdout::write_stdout;
 use crate::design::Boomerang;
 use crate::sim::{Flight, SimConfig, Throw, simulate};
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
@@ -35,7 +37,7 @@ pub struct SimulateArgs {
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: Format,
-    /// Write to this file (atomically) instead of printing.
+    /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
 }
@@ -45,17 +47,23 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
-    let text = match args.format {
-        Format::Text => text_report(&scenario, &boomerang, &flight),
-        Format::Json => json_report(&scenario, &boomerang, &flight)?,
-        Format::Csv => csv_report(&flight),
+    // Streamed, never built whole in memory: a long time series goes straight to its file.
+    let write = |out: &mut dyn io::Write| match args.format {
+        Format::Text => out.write_all(text_report(&scenario, &boomerang, &flight).as_bytes()),
+        Format::Json => write_json(out, &scenario, &boomerang, &flight),
+        Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
-        None => {
-            print!("{text}");
-            Ok(())
+        Some(path) => {
+            let path = Path::new(path);
+            // Like `render --out`: a missing folder is created.
+            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                prepare_folder(dir, "the output")?;
+            }
+            remove_temporaries_on_signals()?;
+            write_streamed(path, false, write)
         }
+        None => write_stdout(write),
     }
 }
 
@@ -162,7 +170,7 @@ struct JsonReport<'a> {
     samples: &'a [crate::sim::Sample],
 }
 
-fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
+fn write_json(out: &mut dyn io::Write, s: &Scenario, b: &Boomerang, f: &Flight) -> io::Result<()> {
     let report = JsonReport {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -172,17 +180,17 @@ fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
         summary: &f.summary,
         samples: &f.samples,
     };
-    let mut text = serde_json::to_string_pretty(&report)?;
-    text.push('\n');
-    Ok(text)
+    // An I/O error inside serde_json comes back out as itself (a closed pipe stays one).
+    serde_json::to_writer_pretty(&mut *out, &report).map_err(io::Error::from)?;
+    out.write_all(b"\n")
 }
 
-fn csv_report(f: &Flight) -> String {
-    let mut out = String::from(
-        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
-    );
+fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
+    out.write_all(
+        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
+    )?;
     for s in &f.samples {
-        let _ = writeln!(
+        writeln!(
             out,
             "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
             s.t_s,
@@ -195,7 +203,7 @@ fn csv_report(f: &Flight) -> String {
             s.direction_deg,
             s.elevation_deg,
             s.incidence_deg
-        );
+        )?;
     }
-    out
+    Ok(())
 }

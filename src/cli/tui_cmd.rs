@@ -14,6 +14,7 @@ use clap::Args;
 
 use super::scenario::ScenarioArgs;
 use super::simulate::text_report;
+use super::stdout::{eprint_line, print_text};
 use crate::sim::simulate;
 use crate::tui::{self, App, TerminalEvents};
 
@@ -44,7 +45,8 @@ fn watch_signals(stop: &Arc<AtomicBool>) -> Result<()> {
                 stop.store(true, Ordering::Relaxed);
                 std::thread::sleep(Duration::from_millis(500));
                 let _ = ratatui::try_restore();
-                std::process::exit(128 + signal);
+                // A save interrupted half-way leaves no temporary file.
+                crate::files::exit_removing_temporaries(128 + signal);
             }
         });
     }
@@ -59,11 +61,11 @@ pub fn run(args: &TuiArgs) -> Result<()> {
     if !std::io::stdout().is_terminal() {
         let boomerang = scenario.design.boomerang();
         let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
-        print!("{}", text_report(&scenario, &boomerang, &flight));
-        eprintln!(
+        print_text(&text_report(&scenario, &boomerang, &flight))?;
+        eprint_line(
             "boomsim: standard output is not a terminal, so here is the flight summary. \
              Run `boomsim` in a terminal (80x24 or larger) to open the interactive UI; \
-             `boomsim simulate --help` lists the reports."
+             `boomsim simulate --help` lists the reports.",
         );
         return Ok(());
     }
