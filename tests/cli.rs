@@ -257,3 +257,46 @@ fn design_list_and_show() {
         serde_json::from_str(&stdout_of(&["design", "show", &path, "--json"])).unwrap();
     assert_eq!(json["elements"].as_array().unwrap().len(), 18);
 }
+
+/// Regression: clap read `-1e-09` and `-inf` as flags ("unexpected argument '-1'", "'-i'").
+/// Negative numbers in any notation are values, refused as out of range like any other.
+#[test]
+fn negative_numbers_in_any_notation_are_values() {
+    for (args, expected) in [
+        (
+            &["simulate", "--layover", "-1e-09"][..],
+            "`--layover` = -0.000000001 is out of range: allowed at least 0 and at most 90 °",
+        ),
+        (
+            &["simulate", "--spin-hz", "-inf"][..],
+            "`--spin-hz` = -inf is out of range: allowed greater than 1 and at most 100 Hz",
+        ),
+        (
+            &["simulate", "--dt", "-1E-3"][..],
+            "`--dt` = -0.001 is out of range",
+        ),
+        (
+            &["simulate", "--phases", "-3"][..],
+            "`--phases` = -3 is out of range",
+        ),
+        (
+            &["render", "--pitch", "-inf"][..],
+            "-inf° is outside 0° to 90°",
+        ),
+    ] {
+        let err = stderr_of_failure(args);
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+    // In range and negative: accepted.
+    let text = stdout_of(&[
+        "simulate",
+        "--aim",
+        "-5e0",
+        "--wind-angle",
+        "-45",
+        "--t-max",
+        "1",
+    ]);
+    assert!(text.contains("aim -5°, -45° to the wind"), "{text}");
+}

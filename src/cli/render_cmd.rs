@@ -83,11 +83,11 @@ pub struct RenderArgs {
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
     pub size: (u32, u32),
     /// 3-D view: tilt above the ground (degrees, 0 to 90).
-    #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
     pub pitch: f64,
     /// 3-D view: turn about the vertical (degrees; 0 looks along +X from behind the thrower,
     /// positive moves the viewpoint to the thrower's right).
-    #[arg(long, value_name = "DEG", default_value_t = View::default().yaw_deg, value_parser = parse_yaw, allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", default_value_t = View::default().yaw_deg, value_parser = parse_yaw, allow_hyphen_values = true)]
     pub yaw: f64,
     /// Image format.
     #[arg(long, value_enum, default_value = "png")]

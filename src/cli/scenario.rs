@@ -29,6 +29,10 @@ pub enum IntegratorArg {
 }
 
 /// Which boomerang, which throw, and how to simulate.
+///
+/// Every numeric flag takes `allow_hyphen_values`: clap's own negative-number test knows neither
+/// `-1e-09` nor `-inf`, and read them as flags ("unexpected argument '-1'"). Any value is parsed
+/// here and a value out of range is refused with the flag and the range, like every other.
 #[derive(Debug, Clone, Default, Args)]
 pub struct ScenarioArgs {
     /// Built-in design name (classic2d, tri3, hex6) or path to a design TOML file.
@@ -38,60 +42,60 @@ pub struct ScenarioArgs {
     #[arg(long, short = 't', value_name = "PATH")]
     pub throw: Option<String>,
     /// Spin at release (Hz).
-    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub spin_hz: Option<f64>,
     /// Speed at release (m/s).
-    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
     pub speed: Option<f64>,
     /// Layover (degrees from vertical); or give --stand-up.
     #[arg(
         long,
         value_name = "DEG",
         conflicts_with = "stand_up",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub layover: Option<f64>,
     /// Stand-up angle (degrees from horizontal), 90 − layover.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub stand_up: Option<f64>,
     /// Aim above the horizon (degrees).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub aim: Option<f64>,
     /// Wind speed (m/s).
-    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
     pub wind: Option<f64>,
     /// Launch angle to the wind (degrees to the right of straight into the wind).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub wind_angle: Option<f64>,
     /// Release height (m).
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub height: Option<f64>,
     /// Incidence at release (degrees).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub incidence: Option<f64>,
     /// Step preset; --dt, --phases and --refresh override its parts.
     #[arg(long, value_enum, default_value = "coarse")]
     pub preset: Option<PresetArg>,
     /// Time step (s).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Spin phases per revolution, N.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub phases: Option<i64>,
     /// Recompute the loads every this many steps (Euler).
-    #[arg(long, value_name = "STEPS")]
+    #[arg(long, value_name = "STEPS", allow_hyphen_values = true)]
     pub refresh: Option<i64>,
     /// Integrator.
     #[arg(long, value_enum, default_value = "euler")]
     pub integrator: Option<IntegratorArg>,
     /// Gravity (m/s²); 0 for none.
-    #[arg(long, value_name = "M_S2", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M_S2", allow_hyphen_values = true)]
     pub gravity: Option<f64>,
     /// Air density (kg/m³).
-    #[arg(long, value_name = "KG_M3", allow_negative_numbers = true)]
+    #[arg(long, value_name = "KG_M3", allow_hyphen_values = true)]
     pub air_density: Option<f64>,
     /// Flight time limit (s).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub t_max: Option<f64>,
 }
 
