@@ -200,3 +200,78 @@ fn tuning_changes_only_the_tuned_arm() {
     }
     assert!(d.tuned(&Tuning::none(2)) == d);
 }
+
+/// Regression: control characters in a name or description were printed raw to the terminal
+/// (an escape sequence acts on it). They are refused with the file, line and field.
+#[test]
+fn control_characters_in_names_and_descriptions_are_refused() {
+    let msg = design_error(&GOOD.replace(r#"name = "good""#, r#"name = "good\u001b[2J""#));
+    assert_eq!(
+        msg,
+        "bad.toml:1:8: `name`: contains the control character U+001B (character 5): names and \
+         descriptions are printed on the terminal, so they may hold only printable characters"
+    );
+    let msg = design_error(&GOOD.replace(
+        r#"name = "good""#,
+        "name = \"good\"\ndescription = \"one\\ntwo\"",
+    ));
+    assert!(
+        msg.starts_with(
+            "bad.toml:2:15: `description`: contains the control character U+000A (character 4)"
+        ),
+        "{msg}"
+    );
+    let msg = design_error(&GOOD.replace(r#"name = "dingle""#, r#"name = "ding\u0085le""#));
+    assert!(
+        msg.starts_with("bad.toml:20:8: `arm[1].name`: contains the control character U+0085"),
+        "{msg}"
+    );
+    // Printable Unicode is fine.
+    let d = Design::from_toml(
+        "ok.toml",
+        &GOOD.replace(r#"name = "good""#, "name = \"bümerang – 118°\""),
+    )
+    .unwrap();
+    assert_eq!(d.name, "bümerang – 118°");
+}
+
+/// Regression: `Design::tuned` added tape drag (and twist, dihedral, weight) without checking
+/// the sum, so a saved tuned design could exceed a drag factor of 2 and be refused on reload.
+/// Each sum is held within the file's limits, and the saved design loads again.
+#[test]
+fn a_tuned_design_stays_within_the_file_limits_and_reloads() {
+    use boomsim::design::{ArmTuning, Tuning};
+    let text = GOOD
+        .replace("drag_chordwise = 0.05", "drag_chordwise = 1.9")
+        .replace(
+            "[defaults]",
+            "[defaults]\ntwist_deg = 25.0\ndihedral_deg = -28.0",
+        )
+        .replace("mass_g = 4.0", "mass_g = 490.0");
+    let d = Design::from_toml("heavy.toml", &text).unwrap();
+    let mut tuning = Tuning::none(d.arms.len());
+    tuning.arms[0] = ArmTuning {
+        twist_deg: 10.0,
+        dihedral_deg: -10.0,
+        added_mass_g: 30.0,
+        tape_drag: 0.5,
+    };
+    let tuned = d.tuned(&tuning);
+    let reloaded = Design::from_toml("tuned.toml", &tuned.to_toml())
+        .unwrap_or_else(|e| panic!("a saved tuned design must load again: {e}"));
+    for e in reloaded.elements.iter().filter(|e| e.arm == 0) {
+        common::assert_close("drag_chordwise", e.section.drag_chordwise, 2.0, 1e-12);
+        common::assert_close("drag_spanwise", e.section.drag_spanwise, 0.55, 1e-12);
+        common::assert_close("twist", e.twist_rad.to_degrees(), 30.0, 1e-9);
+        common::assert_close("dihedral", e.dihedral_rad.to_degrees(), -30.0, 1e-9);
+    }
+    let tip = d.tip_element(0).unwrap();
+    common::assert_close(
+        "tip mass (g)",
+        reloaded.elements[tip].mass_kg * 1e3,
+        500.0,
+        1e-9,
+    );
+    // The other arm is untouched.
+    assert_eq!(reloaded.elements[2].section.drag_chordwise, 1.9);
+}

@@ -218,6 +218,8 @@ impl DesignSpec {
         if self.name.trim().is_empty() {
             return Err(source.invalid(&root.key("name"), "the design needs a name"));
         }
+        check_printable(source, &root.key("name"), &self.name)?;
+        check_printable(source, &root.key("description"), &self.description)?;
         let throw = match &self.throw {
             Some(t) => Some(t.to_throw(source, &root.key("throw"))?),
             None => None,
@@ -235,6 +237,7 @@ impl DesignSpec {
             if arm.name.trim().is_empty() {
                 return Err(source.invalid(&arm_path.key("name"), "every arm needs a name"));
             }
+            check_printable(source, &arm_path.key("name"), &arm.name)?;
             if arms.iter().any(|a: &Arm| a.name == arm.name) {
                 return Err(source.invalid(
                     &arm_path.key("name"),
@@ -270,6 +273,24 @@ impl DesignSpec {
             elements,
             throw,
         })
+    }
+}
+
+/// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) in a
+/// name or description: they are printed on the terminal, in the UI and in figure headers, where
+/// an escape sequence would act on the terminal instead of being shown.
+fn check_printable(source: Source<'_>, path: &FieldPath, text: &str) -> Result<(), InputError> {
+    match text.chars().enumerate().find(|(_, c)| c.is_control()) {
+        None => Ok(()),
+        Some((i, c)) => Err(source.invalid(
+            path,
+            format!(
+                "contains the control character U+{:04X} (character {}): names and descriptions \
+                 are printed on the terminal, so they may hold only printable characters",
+                c as u32,
+                i + 1
+            ),
+        )),
     }
 }
 

@@ -4,9 +4,15 @@
 //! the tip (added to the mass of the arm's element farthest from the untuned COM), and tape
 //! flaps add drag (added to both drag factors of every element of the arm). A zero tuning leaves
 //! the design unchanged.
+//!
+//! Each sum is held within the range a design file allows (drag factors at most 2, twist and
+//! dihedral within ±30°, an element's mass at most 500 g), so a tuned design saved from the
+//! terminal UI always loads again: a tape flap on an arm whose drag is already 1.9 gives 2, not
+//! 2.4.
 
 use serde::{Deserialize, Serialize};
 
+use super::file::limits;
 use super::{Design, FoilElement};
 use crate::input::Limits;
 use crate::units::{deg_to_rad, g_to_kg};
@@ -74,7 +80,8 @@ impl Design {
             .map(|(i, _)| i)
     }
 
-    /// This design with `tuning` applied. Arms beyond the tuning's length are left as they are.
+    /// This design with `tuning` applied, each sum held within the design file's limits (see the
+    /// module's documentation). Arms beyond the tuning's length are left as they are.
     pub fn tuned(&self, tuning: &Tuning) -> Design {
         let mut out = self.clone();
         for (arm, t) in tuning.arms.iter().enumerate().take(self.arms.len()) {
@@ -88,12 +95,28 @@ impl Design {
                 .enumerate()
                 .filter(|(_, e)| e.arm == arm)
             {
-                e.twist_rad += deg_to_rad(t.twist_deg);
-                e.dihedral_rad += deg_to_rad(t.dihedral_deg);
-                e.section.drag_chordwise += t.tape_drag;
-                e.section.drag_spanwise += t.tape_drag;
+                // The file's limits, converted once to SI (the sums stay exact inside them).
+                let within = |lim: Limits, to_si: fn(f64) -> f64, v: f64| {
+                    v.clamp(to_si(lim.min), to_si(lim.max))
+                };
+                let same = |v: f64| v;
+                e.twist_rad = within(
+                    limits::TWIST_DEG,
+                    deg_to_rad,
+                    e.twist_rad + deg_to_rad(t.twist_deg),
+                );
+                e.dihedral_rad = within(
+                    limits::DIHEDRAL_DEG,
+                    deg_to_rad,
+                    e.dihedral_rad + deg_to_rad(t.dihedral_deg),
+                );
+                e.section.drag_chordwise =
+                    within(limits::DRAG, same, e.section.drag_chordwise + t.tape_drag);
+                e.section.drag_spanwise =
+                    within(limits::DRAG, same, e.section.drag_spanwise + t.tape_drag);
                 if Some(i) == tip {
-                    e.mass_kg += g_to_kg(t.added_mass_g);
+                    e.mass_kg =
+                        within(limits::MASS_G, g_to_kg, e.mass_kg + g_to_kg(t.added_mass_g));
                 }
             }
         }
