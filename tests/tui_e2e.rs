@@ -73,20 +73,29 @@ impl Tmux {
         }
     }
 
-    /// Waits (up to 15 s) until the screen contains `text`; returns the screen.
-    fn wait_for(&self, text: &str) -> String {
+    /// Waits (up to 15 s) until `done` holds for the screen; returns the screen. `what` names the
+    /// condition in the failure message.
+    fn wait_until(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
         let start = Instant::now();
         loop {
             let screen = self.screen();
-            if screen.contains(text) {
+            if done(&screen) {
                 return screen;
             }
             assert!(
                 start.elapsed() < Duration::from_secs(15),
-                "timed out waiting for {text:?}; the screen:\n{screen}"
+                "timed out waiting for {what}; the screen:\n{screen}"
             );
             std::thread::sleep(Duration::from_millis(50));
         }
+    }
+
+    /// Waits until the screen contains `text`. Only for text that appears nowhere else: the
+    /// status line repeats a value and its verdict ("comes back"), and the help text says
+    /// "comes back" too, so waits on what the UI shows use [`Tmux::wait_until`] with a screen
+    /// condition ([`ui_shown`], [`slider_shows`]).
+    fn wait_for(&self, text: &str) -> String {
+        self.wait_until(&format!("{text:?}"), |screen| screen.contains(text))
     }
 
     /// Whether the pane is in the alternate screen (the UI's).
@@ -103,6 +112,33 @@ impl Drop for Tmux {
             .args(["-L", &self.socket, "kill-server"])
             .status();
     }
+}
+
+/// Whether the UI's main screen is up and not covered: the field plot's title and the Flight
+/// box's first row ("comes back …", the row the help overlay covers), with no help overlay and no
+/// "window too small" message.
+fn ui_shown(screen: &str) -> bool {
+    screen.contains("Field from above")
+        && screen.lines().any(|l| {
+            l.trim_start_matches(['│', '|', ' '])
+                .starts_with("comes back")
+        })
+        && !screen.contains("Esc or ? closes")
+        && !screen.contains("Please enlarge the window")
+}
+
+/// Whether the slider `name` shows `value` in its row of the Throw panel (not in the status
+/// line, which also names the value): e.g. `slider_shows(s, "spin", "21.5 Hz")`.
+fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
+    screen.lines().any(|l| {
+        // A panel row starts with its border; the status line does not.
+        let Some(row) = l.strip_prefix(['│', '|']) else {
+            return false;
+        };
+        let row = row.trim_start_matches(['▶', '>', ' ']);
+        row.strip_prefix(name)
+            .is_some_and(|rest| rest.trim_start().starts_with(value))
+    })
 }
 
 /// A shell line that runs the UI, then reports its exit status and the terminal's mode.
@@ -146,27 +182,48 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
     let Some(t) = Tmux::start("keys", dir.path(), 100, 30, &ui_then_report("")) else {
         return;
     };
-    let first = t.wait_for("comes back");
+    // Regression: every wait below used to be `wait_for("comes back")` or a status line, which
+    // the status line or the help text satisfies while the screen still shows something else
+    // (the help overlay up, the old value): the test passed or failed by timing. Each now waits
+    // for the screen state that the step is about.
+    let first = t.wait_until("the main screen", |s| {
+        ui_shown(s) && slider_shows(s, "spin", "21.0 Hz")
+    });
     assert!(t.alternate_screen(), "the UI runs in the alternate screen");
-    assert!(first.contains("21.0 Hz"), "{first}");
-    assert!(first.contains("Field from above"), "{first}");
+    assert!(slider_shows(&first, "speed", "15.0 m/s"), "{first}");
 
-    // → on the selected slider (spin): one fine step, re-simulated, reported in the status line.
+    // → on the selected slider (spin): one fine step, re-simulated, shown in the slider and
+    // reported in the status line.
     t.keys(&["Right"]);
-    let after = t.wait_for("spin 21.5 Hz: comes back");
-    assert!(after.contains("21.5 Hz"), "{after}");
+    t.wait_until("spin 21.5 Hz in the slider and the status line", |s| {
+        ui_shown(s) && slider_shows(s, "spin", "21.5 Hz") && s.contains("spin 21.5 Hz: comes back")
+    });
     // ↓ then Shift+→ (coarse) on speed.
     t.keys(&["Down", "S-Right"]);
-    t.wait_for("speed 17.0 m/s: comes back");
-    // r resets the throw.
+    t.wait_until("speed 17.0 m/s in the slider and the status line", |s| {
+        ui_shown(s)
+            && slider_shows(s, "speed", "17.0 m/s")
+            && s.contains("speed 17.0 m/s: comes back")
+    });
+    // r resets the throw: both values back.
     t.keys(&["r"]);
-    t.wait_for("throw reset: comes back");
+    t.wait_until("the throw reset", |s| {
+        ui_shown(s)
+            && slider_shows(s, "spin", "21.0 Hz")
+            && slider_shows(s, "speed", "15.0 m/s")
+            && s.contains("throw reset: comes back")
+    });
 
-    // The help overlay opens and closes.
+    // The help overlay opens and closes: closed means the overlay gone and the main screen
+    // whole again, not merely "comes back" somewhere (the help text itself says it).
     t.keys(&["?"]);
-    t.wait_for("Esc or ? closes");
+    t.wait_until("the help overlay", |s| {
+        s.contains("Esc or ? closes") && s.contains("watch \"comes back\" in the Flight box")
+    });
     t.keys(&["Escape"]);
-    let closed = t.wait_for("comes back");
+    let closed = t.wait_until("the help overlay closed", |s| {
+        ui_shown(s) && !s.contains("watch \"comes back\"") && slider_shows(s, "spin", "21.0 Hz")
+    });
     assert!(!closed.contains("Esc or ? closes"), "{closed}");
 
     // s saves into the current folder, never overwriting, and says where.
@@ -181,7 +238,7 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
     t.tmux(&["resize-window", "-t", "ui", "-x", "60", "-y", "20"]);
     t.wait_for("Please enlarge the window");
     t.tmux(&["resize-window", "-t", "ui", "-x", "100", "-y", "30"]);
-    t.wait_for("comes back");
+    t.wait_until("the main screen after the resize", ui_shown);
 
     t.keys(&["q"]);
     assert_exited_cleanly(&t);
@@ -193,7 +250,7 @@ fn ctrl_c_quits_and_restores_the_terminal() {
     let Some(t) = Tmux::start("ctrlc", dir.path(), 80, 24, &ui_then_report("")) else {
         return;
     };
-    t.wait_for("comes back");
+    t.wait_until("the main screen", ui_shown);
     t.keys(&["C-c"]);
     assert_exited_cleanly(&t);
 }
@@ -210,7 +267,7 @@ fn sigterm_quits_and_restores_the_terminal() {
     let Some(t) = Tmux::start("term", dir.path(), 80, 24, &command) else {
         return;
     };
-    let screen = t.wait_for("comes back");
+    let screen = t.wait_until("the main screen", ui_shown);
     assert!(screen.is_ascii(), "--ascii draws plain ASCII:\n{screen}");
     let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap();
     let status = Command::new("kill")
@@ -241,7 +298,7 @@ fn a_hung_up_terminal_ends_the_process() {
     let Some(t) = Tmux::start("hup", dir.path(), 80, 24, &command) else {
         return;
     };
-    t.wait_for("comes back");
+    t.wait_until("the main screen", ui_shown);
     let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap();
     let pid = pid.trim().to_string();
     assert!(running(&pid));

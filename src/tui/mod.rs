@@ -187,18 +187,41 @@ mod tests {
         );
     }
 
+    /// A signal sets the stop flag: the loop draws once and returns without reading the keys
+    /// still waiting. (This test used to assert nothing: it passed as long as `run` returned.)
     #[test]
     fn a_stop_flag_ends_the_loop() {
         let mut app = App::sample();
-        let mut events = Script(VecDeque::new());
+        let spin_before = app.throw.spin_hz;
+        let mut events = Script([key(KeyCode::Right), key(KeyCode::Char('s'))].into());
         let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+        let dir = tempfile::tempdir().unwrap();
         run(
             &mut terminal,
             &mut app,
             &mut events,
-            Path::new("."),
+            dir.path(),
             &AtomicBool::new(true),
         )
         .unwrap();
+        assert_eq!(events.0.len(), 2, "no key was read after the stop");
+        assert_eq!(app.throw.spin_hz, spin_before);
+        assert!(!app.quit, "stopped by the flag, not by a quit key");
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            0,
+            "nothing saved"
+        );
+        let screen: String = terminal
+            .backend()
+            .buffer()
+            .content
+            .iter()
+            .map(|c| c.symbol())
+            .collect();
+        assert!(
+            screen.contains("comes back"),
+            "the screen was drawn:\n{screen}"
+        );
     }
 }
