@@ -35,6 +35,7 @@ pub mod design;
 pub mod dynamics;
 pub mod files;
 pub mod input;
+pub mod present;
 pub mod render;
 pub mod scenario;
 pub mod sim;

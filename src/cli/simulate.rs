@@ -65,8 +65,15 @@ fn describe_config(c: &SimConfig) -> String {
         .preset_name()
         .map_or("custom".to_string(), |p| p.name().to_string());
     format!(
-        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s",
-        c.dt_s, c.phases, c.refresh, c.integrator, c.gravity_m_s2, c.air_density_kg_m3, c.t_max_s
+        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+        c.dt_s,
+        c.phases,
+        c.refresh,
+        c.integrator,
+        c.gravity_m_s2,
+        c.air_density_kg_m3,
+        c.t_max_s,
+        crate::input::fmt_num(c.min_range_m)
     )
 }
 
@@ -88,67 +95,9 @@ pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
     let _ = writeln!(out, "model    {}", describe_config(&s.config));
     let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "range            {:6.1} m at {:.1} s",
-        sum.range_m, sum.range_t_s
-    );
-    let _ = writeln!(
-        out,
-        "greatest height  {:6.1} m at {:.1} s",
-        sum.max_height_m, sum.max_height_t_s
-    );
-    let _ = writeln!(
-        out,
-        "flight time      {:6.2} s ({})",
-        sum.flight_time_s,
-        sum.stop.describe()
-    );
-    match (sum.landing_point_m, sum.landing_distance_m) {
-        (Some(p), Some(d)) => {
-            let _ = writeln!(
-                out,
-                "landing          {d:6.1} m from the thrower, at X {:.1} m, Y {:.1} m",
-                p[0], p[1]
-            );
-        }
-        _ => {
-            let last = f.samples.last().expect("a flight has samples");
-            let _ = writeln!(
-                out,
-                "landing          did not land; last seen {:.1} m from the thrower, {:.1} m up",
-                last.distance_m(),
-                last.height_m()
-            );
-        }
+    for row in crate::present::summary_rows(f) {
+        let _ = writeln!(out, "{:<17}{}", row.label, row.value);
     }
-    match sum.catch {
-        Some(c) => {
-            let _ = writeln!(
-                out,
-                "catch            {:6.1} m from the thrower at {:.1} s, {:.1} m up",
-                c.distance_m, c.t_s, c.position_m[2]
-            );
-        }
-        None => {
-            let _ = writeln!(
-                out,
-                "catch            none (never between 0.5 and 2.5 m up after the range point)"
-            );
-        }
-    }
-    let _ = writeln!(
-        out,
-        "spin left        {:6.1} Hz ({:.0}% of release)",
-        sum.final_spin_hz,
-        100.0 * sum.spin_left_fraction
-    );
-    let _ = writeln!(out, "speed left       {:6.1} m/s", sum.final_speed_m_s);
-    let _ = writeln!(
-        out,
-        "least stand-up   {:6.1}° at {:.1} s",
-        sum.min_stand_up_deg, sum.min_stand_up_t_s
-    );
     out
 }
 

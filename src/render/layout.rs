@@ -8,7 +8,6 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::font::FAMILY;
 use super::{DrawResult, Figure, FigureOptions, FlightReport, Rgb};
-use crate::sim::StopReason;
 
 /// Sizes and the data of one figure being drawn.
 pub(super) struct Context<'a> {
@@ -104,19 +103,7 @@ impl<'a> Context<'a> {
 
     /// The flight summary as the header says it.
     pub fn summary_parts(&self) -> Vec<String> {
-        let s = &self.report.flight.summary;
-        let mut parts = vec![
-            format!("range {:.1} m at {:.1} s", s.range_m, s.range_t_s),
-            format!("greatest height {:.1} m", s.max_height_m),
-            format!("flight time {:.2} s", s.flight_time_s),
-        ];
-        match (s.stop, s.landing_distance_m) {
-            (StopReason::Landed, Some(d)) => {
-                parts.push(format!("landed {d:.1} m from the thrower"))
-            }
-            (stop, _) => parts.push(stop.describe().to_string()),
-        }
-        parts
+        crate::present::summary_parts(&self.report.flight.summary)
     }
 }
 

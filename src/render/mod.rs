@@ -142,6 +142,19 @@ pub enum RenderError {
     /// The flight has no samples to draw.
     #[error("the flight has no samples to draw")]
     EmptyFlight,
+    /// A sample holds a non-finite or absurd value: such a flight has diverged and is not drawn
+    /// (plotters' line drawing does not end on such coordinates).
+    #[error(
+        "the flight cannot be drawn: at t = {t_s} s its {what} is {value}, beyond anything a flight reaches (it has diverged: use a smaller --dt, or --preset fine)"
+    )]
+    Unplottable {
+        /// When.
+        t_s: f64,
+        /// Which value.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
     /// plotters failed while drawing.
     #[error("cannot draw the {figure} figure: {message}")]
     Draw {
@@ -404,8 +417,40 @@ fn prepare(report: &FlightReport<'_>, options: &FigureOptions) -> Result<(u32, u
     if report.flight.samples.is_empty() {
         return Err(RenderError::EmptyFlight);
     }
+    check_plottable(&report.flight.samples)?;
     font::register();
     Ok((options.width_px, options.height_px))
+}
+
+/// Largest coordinate (m), speed (m/s), spin (Hz) or angle (degrees) a figure will draw.
+pub const MAX_PLOTTED_VALUE: f64 = 1e5;
+
+/// Refuses samples that plotters cannot draw in bounded time: non-finite or absurdly large.
+fn check_plottable(samples: &[crate::sim::Sample]) -> Result<(), RenderError> {
+    for s in samples {
+        let values = [
+            ("X position (m)", s.position_m[0]),
+            ("Y position (m)", s.position_m[1]),
+            ("height (m)", s.position_m[2]),
+            ("speed (m/s)", s.speed_m_s),
+            ("spin (Hz)", s.spin_hz),
+            ("stand-up angle (°)", s.stand_up_deg),
+            ("direction (°)", s.direction_deg),
+            ("elevation (°)", s.elevation_deg),
+            ("incidence (°)", s.incidence_deg),
+            ("time (s)", s.t_s),
+        ];
+        for (what, value) in values {
+            if !(value.is_finite() && value.abs() <= MAX_PLOTTED_VALUE) {
+                return Err(RenderError::Unplottable {
+                    t_s: s.t_s,
+                    what,
+                    value,
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 fn draw_error<E: std::error::Error + Send + Sync>(

@@ -124,12 +124,15 @@ impl Return {
         }
     }
 
-    /// The words every screen uses, e.g. `caught 0.4 m from you`, `lands 5.7 m from you`,
+    /// The words every screen uses, e.g. `caught 0.4 m from the thrower`, `lands 5.7 m from the
+    /// thrower`,
     /// `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m up`.
     pub fn describe(&self) -> String {
         match *self {
-            Return::Caught { distance_m, .. } => format!("caught {distance_m:.1} m from you"),
-            Return::Landed { distance_m } => format!("lands {distance_m:.1} m from you"),
+            Return::Caught { distance_m, .. } => {
+                format!("caught {distance_m:.1} m from the thrower")
+            }
+            Return::Landed { distance_m } => format!("lands {distance_m:.1} m from the thrower"),
             Return::FellShort {
                 range_m,
                 min_range_m,

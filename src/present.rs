@@ -1,0 +1,131 @@
+//! The words and numbers a person reads about a flight, written once for the command line, the
+//! figures and the terminal UI: the summary as labelled rows (text report, UI box) and as short
+//! parts (a figure's header), and the landing point in a thrower's words. Everything here is
+//! pure text: no terminal, no drawing.
+
+use crate::sim::{Flight, FlightSummary, Return, StopReason};
+
+/// How good a return is, for colouring it: near, middling, far, or none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Caught or landed within 3 m.
+    Near,
+    /// Within 10 m.
+    Middling,
+    /// Farther.
+    Far,
+    /// Fell short or did not come down.
+    NoReturn,
+}
+
+impl Verdict {
+    /// The verdict on a return.
+    pub fn of(r: &Return) -> Verdict {
+        match r.distance_m() {
+            Some(d) if d <= 3.0 => Verdict::Near,
+            Some(d) if d <= 10.0 => Verdict::Middling,
+            Some(_) => Verdict::Far,
+            None => Verdict::NoReturn,
+        }
+    }
+}
+
+/// One labelled line of a flight summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummaryRow {
+    /// The label, e.g. `range`.
+    pub label: &'static str,
+    /// The value in words and units, e.g. `17.7 m at 2.3 s`.
+    pub value: String,
+}
+
+/// Where a point lies for the thrower: `3.4 m ahead, 4.6 m right` (X ahead, +Y left).
+pub fn ahead_and_side(p: [f64; 2]) -> String {
+    let ahead = if p[0] >= 0.0 {
+        format!("{:.1} m ahead", p[0])
+    } else {
+        format!("{:.1} m behind", -p[0])
+    };
+    let side = if p[1] <= 0.0 {
+        format!("{:.1} m right", -p[1])
+    } else {
+        format!("{:.1} m left", p[1])
+    };
+    format!("{ahead}, {side}")
+}
+
+/// The flight summary as labelled rows, in the order a thrower reads them: the return first.
+pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
+    let s: &FlightSummary = &flight.summary;
+    let row = |label, value| SummaryRow { label, value };
+    let mut rows = vec![
+        row("comes back", s.outcome.describe()),
+        row(
+            "range",
+            format!("{:.1} m at {:.1} s", s.range_m, s.range_t_s),
+        ),
+        row(
+            "greatest height",
+            format!("{:.1} m at {:.1} s", s.max_height_m, s.max_height_t_s),
+        ),
+        row(
+            "flight time",
+            format!("{:.2} s ({})", s.flight_time_s, s.stop.describe()),
+        ),
+    ];
+    rows.push(match (s.landing_point_m, s.landing_distance_m) {
+        (Some(p), Some(d)) => row(
+            "landing",
+            format!("{d:.1} m from the thrower: {}", ahead_and_side(p)),
+        ),
+        _ => {
+            let last = flight.samples.last().copied();
+            let (d, h) = last.map_or((0.0, 0.0), |l| (l.distance_m(), l.height_m()));
+            row(
+                "landing",
+                format!("did not land; last seen {d:.1} m from the thrower, {h:.1} m up"),
+            )
+        }
+    });
+    rows.push(match s.catch {
+        Some(c) => row(
+            "catch",
+            format!(
+                "{:.1} m from the thrower at {:.1} s, {:.1} m up",
+                c.distance_m, c.t_s, c.position_m[2]
+            ),
+        ),
+        None => row(
+            "catch",
+            "none (never between 0.5 and 2.5 m up after the range point)".to_string(),
+        ),
+    });
+    rows.push(row(
+        "spin left",
+        format!(
+            "{:.1} Hz ({:.0}% of release)",
+            s.final_spin_hz,
+            100.0 * s.spin_left_fraction
+        ),
+    ));
+    rows.push(row("speed left", format!("{:.1} m/s", s.final_speed_m_s)));
+    rows.push(row(
+        "least stand-up",
+        format!("{:.1}° at {:.1} s", s.min_stand_up_deg, s.min_stand_up_t_s),
+    ));
+    rows
+}
+
+/// The flight summary in a few short parts, for a figure's header line.
+pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
+    let mut parts = vec![
+        s.outcome.describe(),
+        format!("range {:.1} m at {:.1} s", s.range_m, s.range_t_s),
+        format!("greatest height {:.1} m", s.max_height_m),
+        format!("flight time {:.2} s", s.flight_time_s),
+    ];
+    if s.stop != StopReason::Landed {
+        parts.push(s.stop.describe().to_string());
+    }
+    parts
+}
