@@ -247,6 +247,9 @@ fn a_tuned_design_stays_within_the_file_limits_and_reloads() {
             "[defaults]",
             "[defaults]\ntwist_deg = 25.0\ndihedral_deg = -28.0",
         )
+        // Big elements, so that 490 g each is still a possible mass per area (2.45 g/cm²).
+        .replace("span_cm = 3.0", "span_cm = 20.0")
+        .replace("chord_cm = 4.0", "chord_cm = 10.0")
         .replace("mass_g = 4.0", "mass_g = 490.0");
     let d = Design::from_toml("heavy.toml", &text).unwrap();
     let mut tuning = Tuning::none(d.arms.len());

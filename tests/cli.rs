@@ -265,7 +265,7 @@ fn negative_numbers_in_any_notation_are_values() {
     for (args, expected) in [
         (
             &["simulate", "--layover", "-1e-09"][..],
-            "`--layover` = -0.000000001 is out of range: allowed at least 0 and at most 90 °",
+            "`--layover` = -1e-9 is out of range: allowed at least 0 and at most 90 °",
         ),
         (
             &["simulate", "--spin-hz", "-inf"][..],

@@ -15,7 +15,7 @@ use super::scenario::ScenarioArgs;
 use super::stdout::write_stdout;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{self, Figure, FigureOptions, FlightReport, View};
-use crate::sim::simulate;
+use crate::sim::Simulator;
 
 /// Figures on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -152,7 +152,7 @@ fn file_stem(name: &str) -> String {
 pub fn run(args: &RenderArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
-    let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+    let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
     let report = FlightReport {
         design_name: &scenario.design.name,
         boomerang: &boomerang,
