@@ -273,3 +273,31 @@ fn an_interrupted_out_leaves_no_temporary_file() {
         );
     }
 }
+
+/// clap's own help and version output ignored write errors (`boomsim --help > /dev/full` exited
+/// 0); it now fails like every other output, and a closed pipe is still quiet.
+#[cfg(target_os = "linux")]
+#[test]
+fn help_and_version_follow_the_same_rules() {
+    for args in [
+        &["--help"][..],
+        &["simulate", "--help"][..],
+        &["--version"][..],
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = boomsim().args(args).stdout(full).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("No space left on device"),
+            "{args:?}"
+        );
+        let ok = boomsim().args(args).output().unwrap();
+        assert_eq!(ok.status.code(), Some(0), "{args:?}");
+    }
+    let bad = boomsim().args(["simulate", "--bogus"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("unexpected argument '--bogus'"));
+}

@@ -45,7 +45,10 @@ enum Command {
 /// Parses the command line, runs the command, and prints the error chain on failure. A closed
 /// standard output ([`StdoutClosed`]) ends quietly with status 0.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(&e),
+    };
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
@@ -53,6 +56,26 @@ pub fn main() -> ExitCode {
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };
+    finish(result)
+}
+
+/// Prints clap's message (help and version on stdout, errors on stderr) and gives its status
+/// (0 for help, 2 for a refused flag), with stdout's write errors treated as everywhere else:
+/// `boomsim --help > /dev/full` fails instead of passing silently.
+fn clap_exit(e: &clap::Error) -> ExitCode {
+    let status = ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
+    match e.print() {
+        Ok(()) => status,
+        Err(_) if e.use_stderr() => status,
+        Err(io) if io.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(io) => finish(Err(
+            anyhow::Error::new(io).context("cannot write to standard output")
+        )),
+    }
+}
+
+/// The exit status of a command's result, printing the error chain of a failure.
+fn finish(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) if err.chain().any(|e| e.is::<StdoutClosed>()) => ExitCode::SUCCESS,

@@ -129,11 +129,15 @@ impl Drop for Temporary {
     }
 }
 
-/// Renames `from` (inside a listed temporary folder) onto `to` under the registry lock, so that
-/// a signal never interrupts between the rename and the bookkeeping.
-pub fn rename_from_staging(from: &Path, to: &Path) -> io::Result<()> {
+/// Renames each `(from, to)` (`from` inside a listed temporary folder) in turn, all under the
+/// registry lock: a signal that arrives meanwhile is handled after the last rename, so it never
+/// leaves a set half-renamed. Stops at the first failure, naming its target.
+pub fn rename_all(pairs: &[(PathBuf, PathBuf)]) -> Result<(), (PathBuf, io::Error)> {
     let _list = registry();
-    std::fs::rename(from, to)
+    for (from, to) in pairs {
+        std::fs::rename(from, to).map_err(|e| (to.clone(), e))?;
+    }
+    Ok(())
 }
 
 /// Removes every listed temporary and ends the process with `code`. The lock is held until the

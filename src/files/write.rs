@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
-use super::cleanup::{Temporary, rename_from_staging};
+use super::cleanup::{Temporary, rename_all};
 use super::read::refuse_unless_regular;
 
 /// The folder a file at `path` is written in.
@@ -145,10 +145,14 @@ pub fn write_set_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<V
     for target in &targets {
         check_target(target)?;
     }
-    for ((name, _), target) in files.iter().zip(&targets) {
-        rename_from_staging(&staging.path().join(name), target)
-            .with_context(|| format!("cannot write {}", target.display()))?;
-    }
+    let renames: Vec<(PathBuf, PathBuf)> = files
+        .iter()
+        .zip(&targets)
+        .map(|((name, _), target)| (staging.path().join(name), target.clone()))
+        .collect();
+    rename_all(&renames).map_err(|(target, e)| {
+        anyhow::Error::new(e).context(format!("cannot write {}", target.display()))
+    })?;
     drop(staging);
     Ok(targets)
 }
@@ -204,10 +208,8 @@ mod tests {
     #[test]
     fn targets_that_are_not_regular_files_are_refused_and_symlinks_replaced() {
         use std::os::unix::fs::symlink;
-        let msg = format!(
-            "{:#}",
-            write_atomically(Path::new("/dev/null"), b"x").unwrap_err()
-        );
+        // Only checked, never written: a broken check run as root would replace /dev/null.
+        let msg = format!("{:#}", check_target(Path::new("/dev/null")).unwrap_err());
         assert_eq!(
             msg,
             "cannot write /dev/null: it is a character device, not a file"
