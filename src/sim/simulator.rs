@@ -151,13 +151,24 @@ impl std::fmt::Display for DivergenceCause {
 }
 
 /// Flies throws of one boomerang with one set of simulation settings.
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 pub struct Simulator {
     config: SimConfig,
     mass: MassProperties,
     table: PhaseTable,
     body: Body,
     elements: usize,
+}
+
+impl std::fmt::Debug for Simulator {
+    /// The settings and the body in brief: the phase table is too large to print.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulator")
+            .field("config", &self.config)
+            .field("mass", &self.mass)
+            .field("elements", &self.elements)
+            .finish_non_exhaustive()
+    }
 }
 
 /// Where a flight's samples go: all of them, or only into the summary.
@@ -182,8 +193,8 @@ impl Simulator {
     pub const MAX_STEPS: usize = 300_000;
     /// The most element × spin-phase entries in the phase table (about 100 MB).
     pub const MAX_TABLE_ENTRIES: usize = 250_000;
-    /// The most element-load evaluations in one flight (a few seconds on one core).
-    pub const MAX_LOAD_EVALUATIONS: f64 = 1e9;
+    /// The most element-load evaluations in one flight (about two seconds on one core).
+    pub const MAX_LOAD_EVALUATIONS: f64 = 2e8;
 
     /// Validates `config` and the body, bounds the work, and builds the spin-phase table.
     pub fn new(boomerang: &Boomerang, config: &SimConfig) -> Result<Simulator, SimError> {
