@@ -97,6 +97,14 @@ pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Resu
     let throw_text = throw.to_toml();
     let design_text =
         (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
+    // Tuning keeps every element value within the file's limits, but not the whole design's
+    // (a heavy weight on a tiny boomerang gives an impossible mass per area): a tuned design
+    // that would be refused on reload is refused now, before anything is written.
+    if let Some(text) = &design_text {
+        if let Err(e) = Design::from_toml("the tuned design", text) {
+            anyhow::bail!("not saved: the tuned design would not load again ({e})");
+        }
+    }
     let free = |p: &Path| !p.exists();
     // Files in the current folder are named plainly, as the user would type them.
     let place = |name: String| {
@@ -238,6 +246,32 @@ mod tests {
             there.range_m
         );
         assert!((here.flight_time_s - there.flight_time_s).abs() < 1e-9);
+    }
+
+    /// A tuning whose saved design would be refused on reload is refused at save time, and
+    /// nothing is written.
+    #[test]
+    fn a_tuned_design_that_would_not_reload_is_not_saved() {
+        let text = "name = \"tiny\"\n[defaults]\nspan_cm = 1.0\nchord_cm = 1.0\nmass_g = 1.0\n\
+            alpha_s_forward_deg = 2.0\nalpha_s_backward_deg = 1.0\nstall_deg = 12.0\n\
+            drag_chordwise = 0.05\ndrag_spanwise = 0.05\n\
+            [[arm]]\nname = \"a\"\nelements = [ { x_cm = 3.0, y_cm = 0.0, span_dir_deg = 0 } ]\n\
+            [[arm]]\nname = \"b\"\nelements = [ { x_cm = 0.0, y_cm = 3.0, span_dir_deg = 90 } ]\n";
+        let design = Design::from_toml("tiny.toml", text).unwrap();
+        let (_, throw) = sample();
+        let mut tuning = Tuning::none(2);
+        tuning.arms[0].added_mass_g = 30.0; // 31 g on 2 cm²: an impossible mass per area
+        let dir = tempfile::tempdir().unwrap();
+        let err = format!(
+            "{:#}",
+            save(dir.path(), &design, &tuning, &throw).unwrap_err()
+        );
+        assert!(
+            err.starts_with("not saved: the tuned design would not load again (")
+                && err.contains("mass per area"),
+            "{err}"
+        );
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
     }
 
     #[test]
