@@ -63,6 +63,29 @@ impl ThrowParam {
         ThrowParam::Incidence,
     ];
 
+    /// The short name used on the command line (`--free`, `--bound`), as the flags say it.
+    pub fn name(self) -> &'static str {
+        match self {
+            ThrowParam::Spin => "spin",
+            ThrowParam::Speed => "speed",
+            ThrowParam::Layover => "layover",
+            ThrowParam::Aim => "aim",
+            ThrowParam::Wind => "wind",
+            ThrowParam::WindAngle => "wind-angle",
+            ThrowParam::Height => "height",
+            ThrowParam::Incidence => "incidence",
+        }
+    }
+
+    /// The parameter of a command-line name: [`ThrowParam::name`], or the flag's own spelling
+    /// (`spin-hz`) or the file's field (`layover_deg`).
+    pub fn from_name(name: &str) -> Option<ThrowParam> {
+        let name = name.trim();
+        ThrowParam::ALL.into_iter().find(|p| {
+            p.name() == name || p.field() == name || (*p == ThrowParam::Spin && name == "spin-hz")
+        })
+    }
+
     /// The name used in throw files.
     pub fn field(self) -> &'static str {
         match self {

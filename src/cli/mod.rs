@@ -3,16 +3,18 @@
 //! save, are the only code that touches the filesystem.
 
 mod design_cmd;
+mod output;
 mod render_cmd;
 mod scenario;
 mod simulate;
+mod solve_cmd;
 mod tui_cmd;
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-pub use scenario::{Scenario, ScenarioArgs};
+pub use scenario::ScenarioArgs;
 
 /// boomsim: a boomerang flight simulator.
 #[derive(Debug, Parser)]
@@ -33,6 +35,9 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
+    /// Search the throw that brings the boomerang back to your feet (or the longest flight that
+    /// comes back), changing only the free parameters.
+    Solve(solve_cmd::SolveArgs),
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
@@ -47,6 +52,7 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
+        Some(Command::Solve(args)) => solve_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };

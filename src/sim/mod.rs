@@ -7,6 +7,7 @@
 
 mod outcome;
 mod simulator;
+pub mod solve;
 pub mod summary;
 
 use nalgebra::Vector3;

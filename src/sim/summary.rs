@@ -10,7 +10,8 @@ use crate::units::hz_to_rad_s;
 /// Height band in which a returning boomerang can be caught (m).
 pub const CATCH_BAND_M: (f64, f64) = (0.5, 2.5);
 
-/// The closest pass to the thrower after the range point, while in the catch band.
+/// A pass near the thrower: the closest after the range point, in the catch band (the catch) or
+/// at any height.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Catch {
     /// Horizontal distance from the thrower (m).
@@ -48,6 +49,9 @@ pub struct FlightSummary {
     pub catch: Option<Catch>,
     /// Whether it came back, and how near: caught, landed, fell short or not down.
     pub outcome: Return,
+    /// The closest horizontal pass to the thrower after the range point at any height (the
+    /// catch is the closest inside the catch band): how near a flight that was not caught came.
+    pub nearest_pass: Catch,
     /// Spin at the end (Hz).
     pub final_spin_hz: f64,
     /// Share of the release spin left at the end.
@@ -90,6 +94,8 @@ pub(crate) struct SummaryBuilder {
     least_stand_up: Option<Sample>,
     /// The closest pass in the catch band since the current range point.
     catch: Option<Sample>,
+    /// The closest pass at any height since the current range point.
+    nearest: Option<Sample>,
 }
 
 impl SummaryBuilder {
@@ -102,6 +108,13 @@ impl SummaryBuilder {
             self.range = Some(s);
             // The catch is looked for after the range point, the range point included.
             self.catch = None;
+            self.nearest = None;
+        }
+        if self
+            .nearest
+            .is_none_or(|c| s.distance_m().total_cmp(&c.distance_m()).is_lt())
+        {
+            self.nearest = Some(s);
         }
         if self.height.is_none_or(|h| s.height_m() > h.height_m()) {
             self.height = Some(s);
@@ -137,11 +150,13 @@ impl SummaryBuilder {
         let stand = self
             .least_stand_up
             .expect("a flight has its release sample");
-        let catch = self.catch.map(|s| Catch {
+        let pass = |s: Sample| Catch {
             distance_m: s.distance_m(),
             t_s: s.t_s,
             position_m: s.position_m,
-        });
+        };
+        let catch = self.catch.map(pass);
+        let nearest_pass = pass(self.nearest.expect("a flight has its release sample"));
         let landed = stop == StopReason::Landed;
         let landing_distance_m = landed.then_some(last.distance_m());
         FlightSummary {
@@ -163,6 +178,7 @@ impl SummaryBuilder {
                 landing_distance_m,
                 &last,
             ),
+            nearest_pass,
             final_spin_hz: last.spin_hz,
             spin_left_fraction: last.spin_hz / first.spin_hz,
             final_speed_m_s: last.speed_m_s,
