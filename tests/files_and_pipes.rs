@@ -301,3 +301,32 @@ fn help_and_version_follow_the_same_rules() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("unexpected argument '--bogus'"));
 }
+
+/// `solve` follows the same rules as `simulate`: `--out` into a missing folder creates it, a
+/// FIFO as `--out` is refused, and `--max-flights -3` is out of range, not a flag.
+#[cfg(unix)]
+#[test]
+fn solve_writes_its_throw_file_like_simulate() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("new/folder/throw.toml");
+    let run = boomsim()
+        .args(["solve", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(std::fs::read_to_string(&out).unwrap().contains("spin_hz"));
+    let fifo = dir.path().join("fifo.toml");
+    mkfifo(&fifo);
+    let err = refused(&["solve", "--out", fifo.to_str().unwrap()]);
+    assert!(err.contains("fifo.toml: it is a FIFO, not a file"), "{err}");
+    let err = refused(&["solve", "--max-flights", "-3"]);
+    assert!(
+        err.contains("`--max-flights` = -3 is out of range"),
+        "{err}"
+    );
+}

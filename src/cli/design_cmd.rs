@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde::Serialize;
 
-use super::stdout::{print_text, write_stdout};
+use super::output::{print, write_stdout};
 use crate::design::{Boomerang, Design, MassProperties, builtin};
 use crate::files::load_design;
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
@@ -51,9 +51,9 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             if *json {
                 let mut text = serde_json::to_string_pretty(&DesignJson::new(&d, &b))?;
                 text.push('\n');
-                print_text(&text)
+                print(&text)
             } else {
-                print_text(&show_text(&d, &b))
+                print(&show_text(&d, &b))
             }
         }
     }

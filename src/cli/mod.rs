@@ -3,18 +3,19 @@
 //! save, are the only code that touches the filesystem.
 
 mod design_cmd;
+mod output;
 mod render_cmd;
 mod scenario;
 mod simulate;
-mod stdout;
+mod solve_cmd;
 mod tui_cmd;
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-pub use scenario::{Scenario, ScenarioArgs};
-pub use stdout::StdoutClosed;
+pub use output::StdoutClosed;
+pub use scenario::ScenarioArgs;
 
 /// boomsim: a boomerang flight simulator.
 #[derive(Debug, Parser)]
@@ -35,6 +36,9 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
+    /// Search the throw that brings the boomerang back to your feet (or the longest flight that
+    /// comes back), changing only the free parameters.
+    Solve(solve_cmd::SolveArgs),
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
@@ -53,6 +57,7 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
+        Some(Command::Solve(args)) => solve_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };
@@ -80,9 +85,9 @@ fn finish(result: anyhow::Result<()>) -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) if err.chain().any(|e| e.is::<StdoutClosed>()) => ExitCode::SUCCESS,
         Err(err) => {
-            stdout::eprint_line(&format!("error: {err}"));
+            output::eprint_line(&format!("error: {err}"));
             for cause in err.chain().skip(1) {
-                stdout::eprint_line(&format!("  caused by: {cause}"));
+                output::eprint_line(&format!("  caused by: {cause}"));
             }
             ExitCode::FAILURE
         }

@@ -11,8 +11,8 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 
+use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
-use super::stdout::write_stdout;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{self, Figure, FigureOptions, FlightReport, View};
 use crate::sim::Simulator;

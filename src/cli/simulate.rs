@@ -4,15 +4,15 @@ use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
-use crate::files::{prepare_folder, remove_temporaries_on_signals, write_streamed};
+use crate::files::write_out;
 
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::design_cmd::MassJson;
+use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
-use super::stdout::write_stdout;
 use crate::design::Boomerang;
 use crate::sim::Simulator;
 use crate::sim::{Flight, SimConfig, Throw};
@@ -55,15 +55,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => {
-            let path = Path::new(path);
-            // Like `render --out`: a missing folder is created.
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                prepare_folder(dir, "the output")?;
-            }
-            remove_temporaries_on_signals()?;
-            write_streamed(path, false, write)
-        }
+        Some(path) => write_out(Path::new(path), write),
         None => write_stdout(write),
     }
 }

@@ -12,9 +12,9 @@ use std::time::Duration;
 use anyhow::{Context, Result};
 use clap::Args;
 
+use super::output::{eprint_line, print};
 use super::scenario::ScenarioArgs;
 use super::simulate::text_report;
-use super::stdout::{eprint_line, print_text};
 use crate::sim::Simulator;
 use crate::tui::{self, App, TerminalEvents};
 
@@ -61,7 +61,7 @@ pub fn run(args: &TuiArgs) -> Result<()> {
     if !std::io::stdout().is_terminal() {
         let boomerang = scenario.design.boomerang();
         let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
-        print_text(&text_report(&scenario, &boomerang, &flight))?;
+        print(&text_report(&scenario, &boomerang, &flight))?;
         eprint_line(
             "boomsim: standard output is not a terminal, so here is the flight summary. \
              Run `boomsim` in a terminal (80x24 or larger) to open the interactive UI; \

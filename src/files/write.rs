@@ -76,6 +76,18 @@ pub fn write_streamed(
     })
 }
 
+/// Writes a command's `--out FILE`: its folder created if missing (as `render --out` does), the
+/// temporaries removed should a signal interrupt the write, and the file written atomically
+/// over a regular file or a symlink (see [`write_streamed`]).
+pub fn write_out(path: &Path, write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        prepare_folder(dir, "the output")?;
+    }
+    super::cleanup::remove_temporaries_on_signals()
+        .context("cannot watch for signals during the write")?;
+    write_streamed(path, false, write)
+}
+
 /// Writes `bytes` to `path` atomically (see [`write_streamed`]); an existing regular file is
 /// replaced.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {

@@ -30,7 +30,7 @@ pub fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Res
 }
 
 /// Writes `text` to standard output (see [`write_stdout`]).
-pub fn print_text(text: &str) -> Result<()> {
+pub fn print(text: &str) -> Result<()> {
     write_stdout(|w| w.write_all(text.as_bytes()))
 }
 
