@@ -167,50 +167,25 @@ impl ScenarioArgs {
             config.refresh = count("refresh", v, SimConfig::REFRESH)?;
         }
         let reals = [
-            (
-                "dt",
-                self.dt,
-                SimConfig::DT_S,
-                "s",
-                &mut config.dt_s as &mut f64,
-            ),
-            (
-                "gravity",
-                self.gravity,
-                SimConfig::GRAVITY_M_S2,
-                "m/s²",
-                &mut config.gravity_m_s2,
-            ),
-            (
-                "air-density",
-                self.air_density,
-                SimConfig::AIR_DENSITY_KG_M3,
-                "kg/m³",
-                &mut config.air_density_kg_m3,
-            ),
-            (
-                "t-max",
-                self.t_max,
-                SimConfig::T_MAX_S,
-                "s",
-                &mut config.t_max_s,
-            ),
-            (
-                "min-range",
-                self.min_range,
-                SimConfig::MIN_RANGE_M,
-                "m",
-                &mut config.min_range_m,
-            ),
+            (self.dt, &mut config.dt_s as &mut f64),
+            (self.gravity, &mut config.gravity_m_s2),
+            (self.air_density, &mut config.air_density_kg_m3),
+            (self.t_max, &mut config.t_max_s),
+            (self.min_range, &mut config.min_range_m),
         ];
-        for (flag, value, limits, unit, slot) in reals {
+        for (value, slot) in reals {
             if let Some(v) = value {
-                if !limits.contains(v) {
-                    return Err(flag_error(flag, v, limits, unit).into());
-                }
                 *slot = v;
             }
         }
+        // SimConfig's own check names each setting as its flag does.
+        config.validate().map_err(|e| InputError::OutOfRange {
+            source_name: "command line".to_string(),
+            location: None,
+            field: format!("--{}", e.field),
+            value: e.value,
+            allowed: e.allowed,
+        })?;
         Ok(Scenario {
             design_source: self.design.clone(),
             design,
