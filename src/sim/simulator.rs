@@ -368,30 +368,40 @@ impl Simulator {
             if !sample_is_finite(&sample) {
                 return Err(diverged(DivergenceCause::NonFinite));
             }
-            if next.position.z <= 0.0 {
+            // Where in this step the COM reached the ground, and where the spin crossed 1 Hz:
+            // the flight stops at whichever came first, never at the step's overshoot.
+            let landing = (next.position.z <= 0.0).then(|| {
                 let z0 = prev.position_m[2];
-                let s = if z0 > sample.position_m[2] {
+                if z0 > sample.position_m[2] {
                     z0 / (z0 - sample.position_m[2])
                 } else {
                     1.0
-                };
-                let mut landed = prev.lerp(&sample, s.clamp(0.0, 1.0));
-                landed.position_m[2] = 0.0;
-                out.push(landed);
-                break StopReason::Landed;
-            }
-            if next.spin_rad_s <= MIN_SPIN_RAD_S {
-                // Stop where the spin crosses 1 Hz, not at the step's overshoot.
+                }
+            });
+            let spin_out = (next.spin_rad_s <= MIN_SPIN_RAD_S).then(|| {
                 let (w0, w1) = (state.spin_rad_s, next.spin_rad_s);
-                let s = if w0 > w1 {
+                if w0 > w1 {
                     (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
                 } else {
                     1.0
-                };
-                let mut last = prev.lerp(&sample, s.clamp(0.0, 1.0));
-                last.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
-                out.push(last);
-                break StopReason::SpinTooLow;
+                }
+            });
+            match (landing, spin_out) {
+                (Some(l), Some(w)) if w < l => {
+                    out.push(spin_stop(&prev, &sample, w));
+                    break StopReason::SpinTooLow;
+                }
+                (Some(l), _) => {
+                    let mut landed = prev.lerp(&sample, l.clamp(0.0, 1.0));
+                    landed.position_m[2] = 0.0;
+                    out.push(landed);
+                    break StopReason::Landed;
+                }
+                (None, Some(w)) => {
+                    out.push(spin_stop(&prev, &sample, w));
+                    break StopReason::SpinTooLow;
+                }
+                (None, None) => {}
             }
             state = next;
             frame = next_frame;
@@ -408,6 +418,14 @@ impl Simulator {
         };
         Ok(stop)
     }
+}
+
+/// The last sample of a flight whose spin crossed 1 Hz a fraction `w` of the way from `prev` to
+/// `next`: interpolated there, with the spin exactly 1 Hz.
+fn spin_stop(prev: &Sample, next: &Sample, w: f64) -> Sample {
+    let mut last = prev.lerp(next, w.clamp(0.0, 1.0));
+    last.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
+    last
 }
 
 fn sample_is_finite(s: &Sample) -> bool {
