@@ -19,11 +19,12 @@ use anyhow::{Result, anyhow, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::render_cmd::{file_stem, parse_size, prepare_folder};
+use super::output;
+use super::render_cmd::{file_stem, parse_size};
 use super::scatter_cmd::SpreadArgs;
 use super::scenario::ScenarioArgs;
 use crate::design::Tuning;
-use crate::files::write_atomically;
+use crate::files::{prepare_folder, write_out};
 use crate::render::map::{MapFigure, render_map_rgb, render_map_svg};
 use crate::render::{encode_png, font};
 use crate::sim::batch::{
@@ -296,7 +297,7 @@ struct MapJson<'a> {
     cells: Vec<CellJson<'a>>,
 }
 
-fn json_report(map: &ReturnMap, s: &super::Scenario) -> Result<String> {
+fn json_report(map: &ReturnMap, s: &crate::scenario::Scenario) -> Result<String> {
     let report = MapJson {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -395,7 +396,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
                 "svg"
             };
             let dir = Path::new("output");
-            prepare_folder(dir)?;
+            prepare_folder(dir, "the figure")?;
             Some(dir.join(format!(
                 "{}-map-{}.{ext}",
                 file_stem(&design.name),
@@ -406,12 +407,12 @@ pub fn run(args: &MapArgs) -> Result<()> {
     };
     match out {
         Some(path) => {
-            write_atomically(&path, &bytes)?;
+            write_out(&path, |w| w.write_all(&bytes))?;
             if image {
-                println!("{}", path.display());
+                output::print(&format!("{}\n", path.display()))?;
             }
+            Ok(())
         }
-        None => print!("{}", String::from_utf8_lossy(&bytes)),
+        None => output::write_stdout(|w| w.write_all(&bytes)),
     }
-    Ok(())
 }

@@ -4,17 +4,20 @@
 
 mod design_cmd;
 mod map_cmd;
+mod output;
 mod render_cmd;
 mod scatter_cmd;
 mod scenario;
 mod simulate;
+mod solve_cmd;
 mod tui_cmd;
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-pub use scenario::{Scenario, ScenarioArgs};
+pub use output::StdoutClosed;
+pub use scenario::ScenarioArgs;
 
 /// boomsim: a boomerang flight simulator.
 #[derive(Debug, Parser)]
@@ -35,6 +38,9 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
+    /// Search the throw that brings the boomerang back to your feet (or the longest flight that
+    /// comes back), changing only the free parameters.
+    Solve(solve_cmd::SolveArgs),
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
@@ -46,24 +52,50 @@ enum Command {
     Tui(tui_cmd::TuiArgs),
 }
 
-/// Parses the command line, runs the command, and prints the error chain on failure.
+/// Parses the command line, runs the command, and prints the error chain on failure. A closed
+/// standard output ([`StdoutClosed`]) ends quietly with status 0.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(&e),
+    };
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
+        Some(Command::Solve(args)) => solve_cmd::run(&args),
         Some(Command::Map(args)) => map_cmd::run(&args),
         Some(Command::Scatter(args)) => scatter_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };
+    finish(result)
+}
+
+/// Prints clap's message (help and version on stdout, errors on stderr) and gives its status
+/// (0 for help, 2 for a refused flag), with stdout's write errors treated as everywhere else:
+/// `boomsim --help > /dev/full` fails instead of passing silently.
+fn clap_exit(e: &clap::Error) -> ExitCode {
+    let status = ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
+    match e.print() {
+        Ok(()) => status,
+        Err(_) if e.use_stderr() => status,
+        Err(io) if io.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(io) => finish(Err(
+            anyhow::Error::new(io).context("cannot write to standard output")
+        )),
+    }
+}
+
+/// The exit status of a command's result, printing the error chain of a failure.
+fn finish(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(err) if err.chain().any(|e| e.is::<StdoutClosed>()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err}");
+            output::eprint_line(&format!("error: {err}"));
             for cause in err.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
+                output::eprint_line(&format!("  caused by: {cause}"));
             }
             ExitCode::FAILURE
         }

@@ -12,9 +12,10 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::map_cmd::{run_batch, summary_cells, summary_header};
-use super::render_cmd::{file_stem, parse_size, prepare_folder};
+use super::output;
+use super::render_cmd::{file_stem, parse_size};
 use super::scenario::ScenarioArgs;
-use crate::files::write_atomically;
+use crate::files::{prepare_folder, write_out};
 use crate::input::{Limits, fmt_num};
 use crate::render::scatter::{ScatterFigure, render_scatter_rgb, render_scatter_svg};
 use crate::render::{encode_png, font};
@@ -224,7 +225,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
                 "svg"
             };
             let dir = Path::new("output");
-            prepare_folder(dir)?;
+            prepare_folder(dir, "the figure")?;
             Some(dir.join(format!(
                 "{}-scatter.{ext}",
                 file_stem(&scenario.design.name)
@@ -234,14 +235,14 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     };
     match out {
         Some(path) => {
-            write_atomically(&path, &bytes)?;
+            write_out(&path, |w| w.write_all(&bytes))?;
             if image {
-                println!("{}", path.display());
+                output::print(&format!("{}\n", path.display()))?;
             }
+            Ok(())
         }
-        None => print!("{}", String::from_utf8_lossy(&bytes)),
+        None => output::write_stdout(|w| w.write_all(&bytes)),
     }
-    Ok(())
 }
 
 /// A share as `37.4% (374 of 1000)`.
@@ -260,7 +261,7 @@ pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> Strin
     )
 }
 
-fn text_report(s: &super::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
+fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
@@ -363,7 +364,11 @@ pub(super) fn outcome_word(f: &Result<crate::sim::FlightSummary, SimError>) -> &
     }
 }
 
-fn json_report(s: &super::Scenario, scatter: &Scatter, stats: &ScatterStats) -> Result<String> {
+fn json_report(
+    s: &crate::scenario::Scenario,
+    scatter: &Scatter,
+    stats: &ScatterStats,
+) -> Result<String> {
     let report = ScatterJson {
         design: &s.design.name,
         design_source: &s.design_source,

@@ -1,15 +1,17 @@
 //! `boomsim simulate`: fly a throw and print or write the result as text, JSON or CSV.
 
 use std::fmt::Write as _;
+use std::io;
 use std::path::Path;
 
-use crate::files::write_atomically;
+use crate::files::write_out;
 
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::design_cmd::MassJson;
+use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
@@ -36,7 +38,7 @@ pub struct SimulateArgs {
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: Format,
-    /// Write to this file (atomically) instead of printing.
+    /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
     /// Also fly N throws scattered around this one (default 1000) and say in what share of them
@@ -63,23 +65,21 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
         None => None,
     };
-    let text = match args.format {
+    // Streamed, never built whole in memory: a long time series goes straight to its file.
+    let write = |out: &mut dyn io::Write| match args.format {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
             if let Some((spec, stats)) = &scatter {
                 let _ = writeln!(text, "{}", super::scatter_cmd::comes_back_line(stats, spec));
             }
-            text
+            out.write_all(text.as_bytes())
         }
-        Format::Json => json_report(&scenario, &boomerang, &flight, scatter.as_ref())?,
-        Format::Csv => csv_report(&flight),
+        Format::Json => write_json(out, &scenario, &boomerang, &flight, scatter.as_ref()),
+        Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
-        None => {
-            print!("{text}");
-            Ok(())
-        }
+        Some(path) => write_out(Path::new(path), write),
+        None => write_stdout(write),
     }
 }
 
@@ -88,8 +88,15 @@ pub(super) fn describe_config(c: &SimConfig) -> String {
         .preset_name()
         .map_or("custom".to_string(), |p| p.name().to_string());
     format!(
-        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s",
-        c.dt_s, c.phases, c.refresh, c.integrator, c.gravity_m_s2, c.air_density_kg_m3, c.t_max_s
+        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+        c.dt_s,
+        c.phases,
+        c.refresh,
+        c.integrator,
+        c.gravity_m_s2,
+        c.air_density_kg_m3,
+        c.t_max_s,
+        crate::input::fmt_num(c.min_range_m)
     )
 }
 
@@ -111,67 +118,9 @@ pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
     let _ = writeln!(out, "model    {}", describe_config(&s.config));
     let _ = writeln!(out);
-    let _ = writeln!(
-        out,
-        "range            {:6.1} m at {:.1} s",
-        sum.range_m, sum.range_t_s
-    );
-    let _ = writeln!(
-        out,
-        "greatest height  {:6.1} m at {:.1} s",
-        sum.max_height_m, sum.max_height_t_s
-    );
-    let _ = writeln!(
-        out,
-        "flight time      {:6.2} s ({})",
-        sum.flight_time_s,
-        sum.stop.describe()
-    );
-    match (sum.landing_point_m, sum.landing_distance_m) {
-        (Some(p), Some(d)) => {
-            let _ = writeln!(
-                out,
-                "landing          {d:6.1} m from the thrower, at X {:.1} m, Y {:.1} m",
-                p[0], p[1]
-            );
-        }
-        _ => {
-            let last = f.samples.last().expect("a flight has samples");
-            let _ = writeln!(
-                out,
-                "landing          did not land; last seen {:.1} m from the thrower, {:.1} m up",
-                last.distance_m(),
-                last.height_m()
-            );
-        }
+    for row in crate::present::summary_rows(f) {
+        let _ = writeln!(out, "{:<17}{}", row.label, row.value);
     }
-    match sum.catch {
-        Some(c) => {
-            let _ = writeln!(
-                out,
-                "catch            {:6.1} m from the thrower at {:.1} s, {:.1} m up",
-                c.distance_m, c.t_s, c.position_m[2]
-            );
-        }
-        None => {
-            let _ = writeln!(
-                out,
-                "catch            none (never between 0.5 and 2.5 m up after the range point)"
-            );
-        }
-    }
-    let _ = writeln!(
-        out,
-        "spin left        {:6.1} Hz ({:.0}% of release)",
-        sum.final_spin_hz,
-        100.0 * sum.spin_left_fraction
-    );
-    let _ = writeln!(out, "speed left       {:6.1} m/s", sum.final_speed_m_s);
-    let _ = writeln!(
-        out,
-        "least stand-up   {:6.1}° at {:.1} s",
-        sum.min_stand_up_deg, sum.min_stand_up_t_s
-    );
     out
 }
 
@@ -195,15 +144,19 @@ struct ScatterJson<'a> {
     stats: &'a crate::sim::batch::ScatterStats,
 }
 
-fn json_report(
+/// The spread and the shares of `simulate --scatter`.
+type ScatterResult = (
+    crate::sim::batch::Forgiveness,
+    crate::sim::batch::ScatterStats,
+);
+
+fn write_json(
+    out: &mut dyn io::Write,
     s: &Scenario,
     b: &Boomerang,
     f: &Flight,
-    scatter: Option<&(
-        crate::sim::batch::Forgiveness,
-        crate::sim::batch::ScatterStats,
-    )>,
-) -> Result<String> {
+    scatter: Option<&ScatterResult>,
+) -> io::Result<()> {
     let report = JsonReport {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -214,17 +167,17 @@ fn json_report(
         scatter: scatter.map(|(spread, stats)| ScatterJson { spread, stats }),
         samples: &f.samples,
     };
-    let mut text = serde_json::to_string_pretty(&report)?;
-    text.push('\n');
-    Ok(text)
+    // An I/O error inside serde_json comes back out as itself (a closed pipe stays one).
+    serde_json::to_writer_pretty(&mut *out, &report).map_err(io::Error::from)?;
+    out.write_all(b"\n")
 }
 
-fn csv_report(f: &Flight) -> String {
-    let mut out = String::from(
-        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
-    );
+fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
+    out.write_all(
+        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
+    )?;
     for s in &f.samples {
-        let _ = writeln!(
+        writeln!(
             out,
             "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
             s.t_s,
@@ -237,7 +190,7 @@ fn csv_report(f: &Flight) -> String {
             s.direction_deg,
             s.elevation_deg,
             s.incidence_deg
-        );
+        )?;
     }
-    out
+    Ok(())
 }

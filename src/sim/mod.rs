@@ -8,6 +8,7 @@
 pub mod batch;
 mod outcome;
 mod simulator;
+pub mod solve;
 pub mod summary;
 
 use nalgebra::Vector3;
