@@ -97,6 +97,35 @@ fn map_cells_are_the_flights_of_their_throws() {
     }
 }
 
+/// Summary-only flights skip the angles the summary never reads: across throws that are caught,
+/// land, fall short or stay up, with both presets, they give the very numbers of full flights.
+#[test]
+fn summary_only_flights_are_bit_for_bit_the_full_flights_summaries() {
+    let (d, t) = classic();
+    let mut kinds = std::collections::BTreeSet::new();
+    for preset in [Preset::Coarse, Preset::Fine] {
+        let mut config = SimConfig::preset(preset);
+        config.t_max_s = 6.0;
+        let sim = Simulator::new(&d.boomerang(), &config).unwrap();
+        for layover in [0.0, 15.0, 40.0, 70.0, 90.0] {
+            for speed in [4.0, 9.0, 15.0, 25.0] {
+                let mut throw = t;
+                ThrowParam::Layover.set(&mut throw, layover);
+                ThrowParam::Speed.set(&mut throw, speed);
+                match (sim.fly(&throw), sim.fly_summary(&throw)) {
+                    (Ok(full), Ok(summary)) => {
+                        kinds.insert(summary.outcome.kind());
+                        assert_eq!(full.summary, summary, "layover {layover}, speed {speed}");
+                    }
+                    (Err(a), Err(b)) => assert_eq!(a, b),
+                    (a, b) => panic!("layover {layover}, speed {speed}: {a:?} but {b:?}"),
+                }
+            }
+        }
+    }
+    assert!(kinds.len() >= 3, "too few kinds of flight: {kinds:?}");
+}
+
 #[test]
 fn a_tuning_axis_flies_the_tuned_design() {
     let (d, t) = classic();

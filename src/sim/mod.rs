@@ -229,6 +229,23 @@ impl Sample {
         }
     }
 
+    /// The sample with only what a [`FlightSummary`] reads (time, position, speed, spin and the
+    /// stand-up angle, worked out exactly as in [`Sample::new`]); direction, elevation and
+    /// incidence are left at 0.
+    pub(crate) fn for_summary(t_s: f64, state: &State, frame: &FlightFrame) -> Sample {
+        Sample {
+            t_s,
+            position_m: state.position.into(),
+            speed_m_s: state.speed_m_s(),
+            spin_hz: rad_s_to_hz(state.spin_rad_s),
+            // Angles::new's stand-up, φ = atan2(ŷ·Ẑ, ẑ·Ẑ).
+            stand_up_deg: rad_to_deg(frame.y.z.atan2(frame.z.z)),
+            direction_deg: 0.0,
+            elevation_deg: 0.0,
+            incidence_deg: 0.0,
+        }
+    }
+
     /// The sample a fraction `s` of the way from `self` to `next`.
     pub(crate) fn lerp(&self, next: &Sample, s: f64) -> Sample {
         let l = |a: f64, b: f64| a + s * (b - a);

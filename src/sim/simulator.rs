@@ -173,16 +173,21 @@ impl std::fmt::Debug for Simulator {
 
 /// Where a flight's samples go: all of them, or only into the summary.
 trait Recorder {
+    /// Whether the samples must carry every reported angle. The summary reads only the stand-up
+    /// angle of its samples, so summary-only flights skip direction, elevation and incidence.
+    const ANGLES: bool;
     fn push(&mut self, sample: Sample);
 }
 
 impl Recorder for Vec<Sample> {
+    const ANGLES: bool = true;
     fn push(&mut self, sample: Sample) {
         Vec::push(self, sample);
     }
 }
 
 impl Recorder for super::summary::SummaryBuilder {
+    const ANGLES: bool = false;
     fn push(&mut self, sample: Sample) {
         self.add(&sample);
     }
@@ -311,7 +316,7 @@ impl Simulator {
 
     /// The integration loop (PHYSICS.md section 5): steps from release to a stop, handing every
     /// sample to `out`.
-    fn integrate(&self, throw: &Throw, out: &mut impl Recorder) -> Result<StopReason, SimError> {
+    fn integrate<R: Recorder>(&self, throw: &Throw, out: &mut R) -> Result<StopReason, SimError> {
         let config = &self.config;
         let wind = throw.wind_velocity();
         let loads_of = |state: &State, frame: &FlightFrame| -> Loads {
@@ -326,7 +331,14 @@ impl Simulator {
         let mut state = initial_state(throw);
         let bound = self.energy_bound_j_kg(&state, throw);
         let mut frame = FlightFrame::new(&state, None);
-        let mut prev = Sample::new(0.0, &state, &frame, None);
+        let sample_of = |t_s: f64, s: &State, f: &FlightFrame, previous: Option<f64>| {
+            if R::ANGLES {
+                Sample::new(t_s, s, f, previous)
+            } else {
+                Sample::for_summary(t_s, s, f)
+            }
+        };
+        let mut prev = sample_of(0.0, &state, &frame, None);
         out.push(prev);
         let mut held = Loads::default();
         let mut step: usize = 0;
@@ -364,7 +376,7 @@ impl Simulator {
                 }));
             }
             let next_frame = FlightFrame::new(&next, Some(frame.x));
-            let sample = Sample::new(t_s, &next, &next_frame, Some(prev.direction_deg));
+            let sample = sample_of(t_s, &next, &next_frame, Some(prev.direction_deg));
             if !sample_is_finite(&sample) {
                 return Err(diverged(DivergenceCause::NonFinite));
             }

@@ -96,25 +96,30 @@ pub(crate) struct SummaryBuilder {
     catch: Option<Sample>,
     /// The closest pass at any height since the current range point.
     nearest: Option<Sample>,
+    /// Horizontal distances of `range`, `catch` and `nearest` (m), kept so that each sample's
+    /// distance is worked out once.
+    range_d: f64,
+    catch_d: f64,
+    nearest_d: f64,
 }
 
 impl SummaryBuilder {
     /// Takes the next sample of the flight.
     pub(crate) fn add(&mut self, s: &Sample) {
         let s = *s;
+        let d = s.distance_m();
         self.first.get_or_insert(s);
         self.last = Some(s);
-        if self.range.is_none_or(|r| s.distance_m() > r.distance_m()) {
+        if self.range.is_none() || d > self.range_d {
             self.range = Some(s);
+            self.range_d = d;
             // The catch is looked for after the range point, the range point included.
             self.catch = None;
             self.nearest = None;
         }
-        if self
-            .nearest
-            .is_none_or(|c| s.distance_m().total_cmp(&c.distance_m()).is_lt())
-        {
+        if self.nearest.is_none() || d.total_cmp(&self.nearest_d).is_lt() {
             self.nearest = Some(s);
+            self.nearest_d = d;
         }
         if self.height.is_none_or(|h| s.height_m() > h.height_m()) {
             self.height = Some(s);
@@ -126,12 +131,9 @@ impl SummaryBuilder {
             self.least_stand_up = Some(s);
         }
         let in_band = (CATCH_BAND_M.0..=CATCH_BAND_M.1).contains(&s.height_m());
-        if in_band
-            && self
-                .catch
-                .is_none_or(|c| s.distance_m().total_cmp(&c.distance_m()).is_lt())
-        {
+        if in_band && (self.catch.is_none() || d.total_cmp(&self.catch_d).is_lt()) {
             self.catch = Some(s);
+            self.catch_d = d;
         }
     }
 

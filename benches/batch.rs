@@ -1,0 +1,57 @@
+//! Batches of flights (issue 10): the default 41 × 41 coarse return map around classic2d's sample
+//! throw (1681 flights) and a 1000-throw scatter, each on one and on two threads of rayon's pool.
+//! Wall-clock times: on a shared machine run them when it is quiet.
+
+use std::hint::black_box;
+
+use boomsim::design::{Design, Tuning};
+use boomsim::sim::batch::{
+    Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
+};
+use boomsim::sim::{Preset, SimConfig, Simulator};
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn batches(c: &mut Criterion) {
+    let design = Design::builtin("classic2d").unwrap();
+    let throw = design.throw.unwrap();
+    let config = SimConfig::preset(Preset::Coarse);
+    let spec = MapSpec::around(&throw, MapValue::Catch);
+    let tuning = Tuning::none(design.arms.len());
+    let sim = Simulator::new(&design.boomerang(), &config).unwrap();
+    let scatter = Forgiveness::default();
+    let mut group = c.benchmark_group("batch");
+    group.sample_size(10);
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        group.bench_function(format!("map 41x41 coarse, {threads} thread(s)"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    compute_map(
+                        &design,
+                        &tuning,
+                        black_box(&throw),
+                        &config,
+                        &spec,
+                        Shard::default(),
+                        &Control::default(),
+                    )
+                    .unwrap()
+                })
+            })
+        });
+        group.bench_function(format!("scatter 1000 coarse, {threads} thread(s)"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    fly_scatter(&sim, black_box(&throw), &scatter, &Control::default()).unwrap()
+                })
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, batches);
+criterion_main!(benches);
