@@ -419,7 +419,8 @@ impl Simulator {
             frame = next_frame;
             prev = sample;
             out.push(sample);
-            if state.speed_m_s() <= MIN_SPEED_M_S {
+            // The sample's speed is this state's |V|, already worked out.
+            if sample.speed_m_s <= MIN_SPEED_M_S {
                 break StopReason::TooSlow;
             }
             // Compare step counts, not accumulated times, so t_max = k·Δt stops after exactly k
