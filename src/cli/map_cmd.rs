@@ -148,7 +148,7 @@ fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
     )
     .with_elapsed(start.elapsed());
     if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{bar:40} {pos}/{len} flights, {elapsed} gone, about {eta} left · Ctrl-C stops",
+        "{bar:30} {pos}/{len} flights · about {eta} left · Ctrl-C stops",
     ) {
         bar.set_style(style);
     }
