@@ -204,34 +204,15 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .draw()?;
     let plot = chart.plotting_area();
 
-    // The field's circles, labelled along the lower right diagonal.
-    let circles = ACCURACY_CIRCLES_M
+    // The field's circles (labelled after the points, on the ray clearest of them).
+    let circles: Vec<(f64, crate::render::Rgb)> = ACCURACY_CIRCLES_M
         .iter()
         .map(|r| (*r, theme::ACCURACY_CIRCLE.rgb))
-        .chain(AUSSIE_LINES_M.iter().map(|r| (*r, theme::AUSSIE_LINE.rgb)));
-    let small = look
-        .text(look.small_px * 0.9)
-        .pos(Pos::new(HPos::Center, VPos::Center));
-    let ray = -std::f64::consts::FRAC_PI_4 - std::f64::consts::FRAC_PI_8;
-    for (radius, colour) in circles {
-        for run in circle_runs(radius, &ground) {
-            smooth_line(plot, run, Look::colour(colour).stroke_width(2))?;
-        }
-        let (x, y) = (radius * ray.cos(), radius * ray.sin());
-        if ground.contains(x, y) {
-            let text = format!("{radius:.0} m");
-            let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
-            plot.draw(
-                &(EmptyElement::at((x, y))
-                    + Rectangle::new(
-                        [
-                            (-(tw as i32) / 2 - 2, -(th as i32) / 2 - 2),
-                            (tw as i32 / 2 + 2, th as i32 / 2 + 2),
-                        ],
-                        Look::colour(theme::GROUND.rgb).filled(),
-                    )
-                    + Text::new(text, (0, 0), small.clone())),
-            )?;
+        .chain(AUSSIE_LINES_M.iter().map(|r| (*r, theme::AUSSIE_LINE.rgb)))
+        .collect();
+    for (radius, colour) in &circles {
+        for run in circle_runs(*radius, &ground) {
+            smooth_line(plot, run, Look::colour(*colour).stroke_width(2))?;
         }
     }
 
@@ -298,17 +279,70 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(0, -arm), (0, arm)], s)))?;
     }
 
+    // Circle labels on the diagonal ray with the fewest points near them, boxed.
+    let points: Vec<[f64; 2]> = sc
+        .throws
+        .iter()
+        .filter_map(|t| t.flight.as_ref().ok())
+        .flat_map(|f| {
+            f.landing_point_m
+                .into_iter()
+                .chain(f.catch.map(|c| [c.position_m[0], c.position_m[1]]))
+        })
+        .collect();
+    let crowding = |a: f64| {
+        ACCURACY_CIRCLES_M
+            .iter()
+            .map(|r| {
+                let (x, y) = (r * a.cos(), r * a.sin());
+                points
+                    .iter()
+                    .filter(|p| (p[0] - x).hypot(p[1] - y) < 1.0)
+                    .count()
+            })
+            .sum::<usize>()
+    };
+    let ray = (0..8)
+        .map(|i| std::f64::consts::FRAC_PI_4 * i as f64 + std::f64::consts::FRAC_PI_8)
+        .min_by_key(|a| crowding(*a))
+        .unwrap_or(0.0);
+    let small = look
+        .text(look.small_px * 0.9)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    for (radius, _) in &circles {
+        let (x, y) = (radius * ray.cos(), radius * ray.sin());
+        if ground.contains(x, y) {
+            let text = format!("{radius:.0} m");
+            let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
+            plot.draw(
+                &(EmptyElement::at((x, y))
+                    + Rectangle::new(
+                        [
+                            (-(tw as i32) / 2 - 2, -(th as i32) / 2 - 2),
+                            (tw as i32 / 2 + 2, th as i32 / 2 + 2),
+                        ],
+                        Look::colour(theme::GROUND.rgb).filled(),
+                    )
+                    + Text::new(text, (0, 0), small.clone())),
+            )?;
+        }
+    }
+
     // The thrower.
     let tr = (look.small_px * 0.42).round() as i32;
+    let label = look
+        .text(look.small_px)
+        .pos(Pos::new(HPos::Right, VPos::Top));
+    let (lw, lh) = plot.estimate_text_size("thrower", &label).unwrap_or((0, 0));
+    let (lx, ly) = (-tr - 3, tr + 2);
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
             + Circle::new((0, 0), tr + 1, Look::colour(theme::THROWER.rgb).filled())
-            + Text::new(
-                "thrower".to_string(),
-                (-tr - 3, tr + 2),
-                look.text(look.small_px)
-                    .pos(Pos::new(HPos::Right, VPos::Top)),
-            )),
+            + Rectangle::new(
+                [(lx - lw as i32 - 2, ly - 1), (lx + 2, ly + lh as i32 + 1)],
+                Look::colour(theme::GROUND.rgb).filled(),
+            )
+            + Text::new("thrower".to_string(), (lx, ly), label.clone())),
     )?;
 
     let mut items = vec![
