@@ -20,8 +20,8 @@
 //! so neighbouring cells differ only by their throw).
 //!
 //! **Stopping.** Every flight first looks at [`Control::cancel`]; once it is set the batch ends
-//! with [`BatchError::Cancelled`] and returns nothing partial. The `done` counter of [`Control`] counts finished
-//! flights, for a progress display.
+//! with [`BatchError::Cancelled`] and returns nothing partial. The `done` counter of [`Control`]
+//! counts finished flights, for a progress display.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
