@@ -7,6 +7,11 @@
 //!
 //! The rotated element geometry depends only on the design and N, never on the flight state, so
 //! it is worked out once in a [`PhaseTable`]; the flight only evaluates the flow.
+//!
+//! The rigid-body model (section 10) takes the loads at the instant instead, summed over the
+//! elements in their body-frame place: [`BodyTable`]. Both models use one section law,
+//! [`PhaseElement::load`] (the phase-averaged kernel is that law rearranged for speed, and tested
+//! against it).
 
 use std::f64::consts::PI;
 
@@ -17,7 +22,8 @@ use crate::design::{BodyElement, Boomerang, Section};
 /// Below this U² or u_p an element has no flow and no load.
 const NO_FLOW: f64 = 1e-12;
 
-/// Aerodynamic force and torque about the COM, in flight-frame (xyz) components.
+/// Aerodynamic force and torque about the COM: in flight-frame (xyz) components for Hess's model
+/// ([`PhaseTable`]), in body components for the rigid-body model ([`BodyTable`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Loads {
     /// Force (N).
@@ -55,6 +61,8 @@ pub fn saw(a: f64, s: f64) -> f64 {
 /// The geometry and section data of one element at one spin phase, everything in xyz.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhaseElement {
+    /// r, the element centre.
+    pub position: Vector3<f64>,
     /// ẑ × r: the spin velocity per unit ω of the element centre.
     pub spin_velocity: Vector3<f64>,
     /// n̂.
@@ -81,6 +89,7 @@ impl PhaseElement {
         let normal = rot(&el.normal);
         let aero_centre = rot(&el.aero_centre_position());
         PhaseElement {
+            position: r,
             spin_velocity,
             normal,
             chord_axis: rot(&el.chord_axis),
@@ -222,6 +231,58 @@ impl PhaseTable {
             force: force / n,
             torque: torque / n,
         }
+    }
+}
+
+/// The elements where the body frame puts them (spin phase 0), for the rigid-body model's loads
+/// at the instant (PHYSICS.md section 10).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyTable {
+    elements: Vec<PhaseElement>,
+}
+
+impl BodyTable {
+    /// The elements of `boomerang` in its body frame.
+    pub fn new(boomerang: &Boomerang) -> BodyTable {
+        BodyTable {
+            elements: boomerang
+                .elements
+                .iter()
+                .map(|e| PhaseElement::new(e, 0.0))
+                .collect(),
+        }
+    }
+
+    /// The elements, in the body frame.
+    pub fn elements(&self) -> &[PhaseElement] {
+        &self.elements
+    }
+
+    /// The force and torque about the COM, **summed** over the elements, in body components:
+    /// `relative` is the COM velocity relative to the air (V − W) and `angular_velocity` is Ω,
+    /// both in body components.
+    ///
+    /// PHYSICS.md section 10 writes this in XYZ: `r_w = R r` (likewise ĉ, ŝ, n̂, r_ac),
+    /// `u = V − W + (R Ω) × r_w`, then section 3's steps 2–7. A rotation keeps dot and cross
+    /// products, so `u·n̂_w = (Rᵀu)·n̂` with `Rᵀu = Rᵀ(V − W) + Ω × r`, and `r_ac,w × f_w =
+    /// R (r_ac × f)`: the same loads, seen in the body frame, where the geometry is fixed and
+    /// only one vector a stage has to be rotated. `tests/rigid.rs` checks it against the XYZ form.
+    pub fn loads(
+        &self,
+        relative: &Vector3<f64>,
+        angular_velocity: &Vector3<f64>,
+        air_density_kg_m3: f64,
+    ) -> Loads {
+        let mut force = Vector3::zeros();
+        let mut torque = Vector3::zeros();
+        for el in &self.elements {
+            let u = relative + angular_velocity.cross(&el.position);
+            if let Some(load) = el.load(&u, air_density_kg_m3) {
+                force += load.force;
+                torque += el.aero_centre.cross(&load.force);
+            }
+        }
+        Loads { force, torque }
     }
 }
 

@@ -5,6 +5,8 @@
 //! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
 //! stage) is an option, never a silent change of the default results.
 
+pub mod integrate;
+pub mod rigid;
 pub mod summary;
 pub mod throw;
 
@@ -198,7 +200,7 @@ impl Sample {
         self.position_m[2]
     }
 
-    fn new(
+    pub(crate) fn new(
         t_s: f64,
         state: &State,
         frame: &FlightFrame,
@@ -223,7 +225,7 @@ impl Sample {
     }
 
     /// The sample a fraction `s` of the way from `self` to `next`.
-    fn lerp(&self, next: &Sample, s: f64) -> Sample {
+    pub(crate) fn lerp(&self, next: &Sample, s: f64) -> Sample {
         let l = |a: f64, b: f64| a + s * (b - a);
         Sample {
             t_s: l(self.t_s, next.t_s),
@@ -347,7 +349,7 @@ pub fn simulate(boomerang: &Boomerang, throw: &Throw, config: &SimConfig) -> Fli
     }
 }
 
-fn sample_is_finite(s: &Sample) -> bool {
+pub(crate) fn sample_is_finite(s: &Sample) -> bool {
     s.position_m.iter().all(|v| v.is_finite())
         && [
             s.speed_m_s,

@@ -1,10 +1,15 @@
-//! The flight state, Hess's flight frame, the reported angles, and Hess's gyroscopic equations of
-//! motion (PHYSICS.md sections 1, 4 and 7). This module gives the state derivative and nothing
-//! else: integration lives in [`crate::sim`].
+//! The equations of motion: the flight state, Hess's flight frame and the reported angles
+//! (PHYSICS.md sections 1 and 7), shared by both models, and each model's state derivative —
+//! [`hess`] (section 4) and [`rigid`] (section 10). As in nyx, a model gives the derivative of
+//! its state and nothing else; the integrators ([`crate::sim::integrate`]) advance any state
+//! that is [`Integrable`], whatever the model.
+
+pub mod hess;
+pub mod rigid;
 
 use nalgebra::Vector3;
 
-use crate::aero::Loads;
+pub use hess::{Body, Derivative, derivative};
 
 /// Below this share of Vc the in-plane part of the velocity counts as vanished, and the previous
 /// x̂ is kept (projected onto the plane).
@@ -131,52 +136,24 @@ impl Angles {
     }
 }
 
-/// What the equations of motion need of the boomerang and the world.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Body {
-    /// Mass M (kg).
-    pub mass_kg: f64,
-    /// Moment of inertia about the spin axis, I3 (kg·m²).
-    pub i3_kg_m2: f64,
-    /// Gravitational acceleration g (m/s²); 0 is allowed.
-    pub gravity_m_s2: f64,
+/// A state the integrators can advance: a point of the state space and its tangent (the
+/// derivative), with `self + h·d` and RK4's weighted mean of four derivatives.
+pub trait Integrable: Sized {
+    /// The time derivative of the state.
+    type Derivative;
+
+    /// `self + h·d`, with whatever the state keeps within a step (Hess's ẑ stays a unit vector).
+    fn advanced(&self, d: &Self::Derivative, h: f64) -> Self;
+
+    /// RK4's `(k1 + 2 k2 + 2 k3 + k4) / 6`, component by component.
+    fn rk4_mean(k: [&Self::Derivative; 4]) -> Self::Derivative;
 }
 
-/// The time derivative of a [`State`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Derivative {
-    /// dX/dt = V.
-    pub position: Vector3<f64>,
-    /// dV/dt = F/M.
-    pub velocity: Vector3<f64>,
-    /// dẑ/dt = (T_x x̂ + T_y ŷ)/(I3 ω).
-    pub spin_axis: Vector3<f64>,
-    /// dω/dt = T_z/I3.
-    pub spin_rad_s: f64,
-}
+/// Equations of motion: the derivative of a state (nyx's `Dynamics::eom`).
+pub trait Dynamics {
+    /// The state these equations advance.
+    type State: Integrable;
 
-/// Hess's equations of motion in vector form (PHYSICS.md section 4): `loads` are the aerodynamic
-/// force and torque in flight-frame components; gravity is added here.
-pub fn derivative(state: &State, frame: &FlightFrame, loads: &Loads, body: &Body) -> Derivative {
-    let force =
-        frame.to_field(&loads.force) + Vector3::new(0.0, 0.0, -body.mass_kg * body.gravity_m_s2);
-    let t = loads.torque;
-    Derivative {
-        position: state.velocity,
-        velocity: force / body.mass_kg,
-        spin_axis: (t.x * frame.x + t.y * frame.y) / (body.i3_kg_m2 * state.spin_rad_s),
-        spin_rad_s: t.z / body.i3_kg_m2,
-    }
-}
-
-impl State {
-    /// `self + h·d`, with ẑ renormalized.
-    pub fn advanced(&self, d: &Derivative, h: f64) -> State {
-        State {
-            position: self.position + h * d.position,
-            velocity: self.velocity + h * d.velocity,
-            spin_axis: (self.spin_axis + h * d.spin_axis).normalize(),
-            spin_rad_s: self.spin_rad_s + h * d.spin_rad_s,
-        }
-    }
+    /// d(state)/dt at `state`.
+    fn derivative(&self, state: &Self::State) -> <Self::State as Integrable>::Derivative;
 }
