@@ -7,7 +7,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use super::integrate::rk4_step_of;
 use super::{
     Flight, FlightSummary, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason, Throw,
-    sample_is_finite,
+    initial_state as release_state,
 };
 use crate::aero::BodyTable;
 use crate::design::Boomerang;
@@ -40,6 +40,26 @@ pub enum RigidError {
         /// The largest Δt accepted at this spin, 1/(40 f) (s).
         max_dt_s: f64,
     },
+    /// The state went non-finite.
+    #[error("the rigid-body flight diverged at step {step}: the state became non-finite")]
+    Diverged {
+        /// The step that failed.
+        step: usize,
+    },
+}
+
+fn sample_is_finite(s: &Sample) -> bool {
+    s.position_m.iter().all(|v| v.is_finite())
+        && [
+            s.speed_m_s,
+            s.spin_hz,
+            s.stand_up_deg,
+            s.direction_deg,
+            s.elevation_deg,
+            s.incidence_deg,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
 }
 
 fn last_direction(samples: &[Sample]) -> Option<f64> {
@@ -120,7 +140,7 @@ impl Dynamics for RigidModel {
 /// spin phase 0 (`z_b = ẑ`, `x_b = x̂`, `y_b = ẑ × x̂`) turned about ẑ by the release phase β0;
 /// `Ω = (0, 0, ω)`.
 pub fn initial_state(throw: &Throw, release_phase_deg: f64) -> RigidState {
-    let hess = throw.initial_state();
+    let hess = release_state(throw);
     // Section 6's x̂ = −t, the direction of travel.
     let heading = -deg_to_rad(throw.wind_angle_deg);
     let aim = deg_to_rad(throw.aim_deg);
@@ -151,7 +171,7 @@ pub fn initial_state(throw: &Throw, release_phase_deg: f64) -> RigidState {
 ///
 /// Samples are taken at release, at the first step at or after every 0.01 s, and at the stop;
 /// a landing is interpolated to Z = 0 between the last two steps (section 5), and a flight that
-/// goes non-finite ends with a sample of its last finite state.
+/// goes non-finite is an error.
 pub fn simulate_rigid(
     boomerang: &Boomerang,
     throw: &Throw,
@@ -174,24 +194,11 @@ pub fn simulate_rigid(
     samples.push(Sample::new(0.0, &view, &frame, None));
     let mut next_mark: usize = 1;
     let mut step: usize = 0;
-    let mut sampled_step: usize = 0;
     let stop = loop {
         let next = rk4_step_of(&model, &state, dt).renormalized();
         step += 1;
         if !next.is_finite() {
-            // Keep the last finite state as the last sample.
-            if sampled_step + 1 != step {
-                let last = Sample::new(
-                    (step - 1) as f64 * dt,
-                    &view,
-                    &frame,
-                    last_direction(&samples),
-                );
-                if sample_is_finite(&last) {
-                    samples.push(last);
-                }
-            }
-            break StopReason::NonFinite;
+            return Err(RigidError::Diverged { step });
         }
         let t = step as f64 * dt;
         let next_view = next.reported(&next.rotation());
@@ -202,7 +209,7 @@ pub fn simulate_rigid(
             let before = Sample::new((step - 1) as f64 * dt, &view, &frame, last_direction);
             let after = Sample::new(t, &next_view, &next_frame, Some(before.direction_deg));
             if !sample_is_finite(&before) || !sample_is_finite(&after) {
-                break StopReason::NonFinite;
+                return Err(RigidError::Diverged { step });
             }
             let z0 = before.position_m[2];
             let s = if z0 > after.position_m[2] {
@@ -231,10 +238,9 @@ pub fn simulate_rigid(
         if due || stop.is_some() {
             let sample = Sample::new(t, &view, &frame, last_direction);
             if !sample_is_finite(&sample) {
-                break StopReason::NonFinite;
+                return Err(RigidError::Diverged { step });
             }
             samples.push(sample);
-            sampled_step = step;
             while next_mark as f64 * SAMPLE_INTERVAL_S <= t * (1.0 + 1e-12) {
                 next_mark += 1;
             }
@@ -243,7 +249,7 @@ pub fn simulate_rigid(
             break stop;
         }
     };
-    let summary = FlightSummary::new(boomerang, throw, &samples, stop);
+    let summary = FlightSummary::new(&boomerang.mass, throw, &samples, stop, config);
     Ok(Flight {
         samples,
         stop,
