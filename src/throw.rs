@@ -27,7 +27,19 @@ pub struct Throw {
     pub height_m: f64,
     /// Wind speed w (m/s), blowing from +X towards −X.
     pub wind_m_s: f64,
+    /// Release phase β0 (degrees): the body turned about ẑ at release, counter-clockwise seen
+    /// from the upper side. Only the rigid-body model (PHYSICS.md section 10) sees it: Hess's
+    /// averaged loads do not depend on the phase. Default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub release_phase_deg: f64,
 }
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// Allowed release phase β0 (degrees).
+pub const RELEASE_PHASE_DEG: Limits = Limits::closed(-180.0, 180.0);
 
 /// The parameters of a throw, for flags, sliders and errors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -160,6 +172,7 @@ impl Throw {
         for p in ThrowParam::ALL {
             p.limits().check(p.field(), p.unit(), p.get(self))?;
         }
+        RELEASE_PHASE_DEG.check("release_phase_deg", "°", self.release_phase_deg)?;
         Ok(())
     }
 
@@ -176,7 +189,11 @@ impl Throw {
             self.wind_m_s,
             self.incidence_deg,
             self.height_m
-        )
+        ) + &if self.release_phase_deg != 0.0 {
+            format!(", release phase {:.0}°", self.release_phase_deg)
+        } else {
+            String::new()
+        }
     }
 
     /// The wind velocity in the field frame, W = (−w, 0, 0).
@@ -213,6 +230,9 @@ pub struct ThrowSpec {
     /// Wind speed (m/s), default 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wind_m_s: Option<f64>,
+    /// Release phase β0 (degrees, −180 … 180), default 0: the rigid-body model's only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub release_phase_deg: Option<f64>,
 }
 
 /// Default release height (m): a thrower's shoulder.
@@ -231,6 +251,7 @@ impl ThrowSpec {
             incidence_deg: Some(t.incidence_deg),
             height_m: Some(t.height_m),
             wind_m_s: Some(t.wind_m_s),
+            release_phase_deg: (t.release_phase_deg != 0.0).then_some(t.release_phase_deg),
         }
     }
 
@@ -274,6 +295,13 @@ impl ThrowSpec {
             incidence_deg: or(ThrowParam::Incidence, self.incidence_deg, 0.0)?,
             height_m: or(ThrowParam::Height, self.height_m, DEFAULT_HEIGHT_M)?,
             wind_m_s: or(ThrowParam::Wind, self.wind_m_s, 0.0)?,
+            release_phase_deg: RELEASE_PHASE_DEG
+                .check(
+                    "release_phase_deg",
+                    "°",
+                    self.release_phase_deg.unwrap_or(0.0),
+                )
+                .map_err(|e| source.out_of_range(&path.key("release_phase_deg"), e))?,
         })
     }
 }

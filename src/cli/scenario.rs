@@ -8,8 +8,8 @@ use crate::design::builtin;
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
-use crate::sim::{Integrator, Preset, SimConfig};
-use crate::throw::{STAND_UP_DEG, ThrowParam};
+use crate::sim::{Integrator, Model, Preset, SimConfig, rigid};
+use crate::throw::{RELEASE_PHASE_DEG, STAND_UP_DEG, ThrowParam};
 
 /// Step presets on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -27,6 +27,15 @@ pub enum IntegratorArg {
     Euler,
     /// Fourth-order Runge–Kutta, loads at every stage.
     Rk4,
+}
+
+/// Physics models on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Hess's gyroscopic model, loads averaged over a revolution (the default).
+    Hess,
+    /// The rigid body, loads at the instant (PHYSICS.md section 10); Δt 1e-4 s unless --dt.
+    Rigid,
 }
 
 /// Which boomerang, which throw, and how to simulate.
@@ -70,6 +79,13 @@ pub struct ScenarioArgs {
     /// Incidence at release (degrees).
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub incidence: Option<f64>,
+    /// Release phase (degrees, −180 … 180): the body turned about its spin axis at release; only
+    /// the rigid model sees it.
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub release_phase: Option<f64>,
+    /// Physics model: hess (the default) or rigid.
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
     /// Step preset; --dt, --phases and --refresh override its parts.
     #[arg(long, value_enum, default_value = "coarse")]
     pub preset: Option<PresetArg>,
@@ -145,10 +161,21 @@ impl ScenarioArgs {
             }
             throw.stand_up_deg = s;
         }
+        if let Some(b) = self.release_phase {
+            if !RELEASE_PHASE_DEG.contains(b) {
+                return Err(flag_error("release-phase", b, RELEASE_PHASE_DEG, "°").into());
+            }
+            throw.release_phase_deg = b;
+        }
         let mut config = SimConfig::preset(match self.preset.unwrap_or(PresetArg::Coarse) {
             PresetArg::Coarse => Preset::Coarse,
             PresetArg::Fine => Preset::Fine,
         });
+        if self.model == Some(ModelArg::Rigid) {
+            // The rigid model's own step; --dt below overrides it.
+            config.model = Model::Rigid;
+            config.dt_s = rigid::DEFAULT_DT_S;
+        }
         config.integrator = match self.integrator.unwrap_or(IntegratorArg::Euler) {
             IntegratorArg::Euler => Integrator::Euler,
             IntegratorArg::Rk4 => Integrator::Rk4,

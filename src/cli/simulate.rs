@@ -60,7 +60,17 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
 }
 
-fn describe_config(c: &SimConfig) -> String {
+pub(super) fn describe_config(c: &SimConfig) -> String {
+    if c.model == crate::sim::Model::Rigid {
+        return format!(
+            "rigid body (Δt {} s, RK4, loads at the instant), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+            c.dt_s,
+            c.gravity_m_s2,
+            c.air_density_kg_m3,
+            c.t_max_s,
+            crate::input::fmt_num(c.min_range_m)
+        );
+    }
     let preset = c
         .preset_name()
         .map_or("custom".to_string(), |p| p.name().to_string());

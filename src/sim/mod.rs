@@ -43,6 +43,28 @@ pub enum Integrator {
     Rk4,
 }
 
+/// The physics model a flight is flown with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// Hess's gyroscopic model with phase-averaged loads (PHYSICS.md sections 3–5): the default.
+    #[default]
+    Hess,
+    /// The rigid body with loads at the instant (PHYSICS.md section 10): RK4 at a Δt that
+    /// resolves the spin ([`rigid::DEFAULT_DT_S`]); `phases`, `refresh` and `integrator` unused.
+    Rigid,
+}
+
+impl Model {
+    /// The model's name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Hess => "hess",
+            Model::Rigid => "rigid",
+        }
+    }
+}
+
 /// The named step settings of PHYSICS.md section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -83,6 +105,8 @@ pub struct SimConfig {
     /// The least range (m) a flight must reach to count as a return: below it the flight
     /// [fell short](Return::FellShort). Default 10 m; 20 m is the Aussie-round minimum.
     pub min_range_m: f64,
+    /// The physics model. Default [`Model::Hess`].
+    pub model: Model,
 }
 
 impl Default for SimConfig {
@@ -123,11 +147,25 @@ impl SimConfig {
             gravity_m_s2: STANDARD_GRAVITY_M_S2,
             air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
             min_range_m: DEFAULT_MIN_RANGE_M,
+            model: Model::Hess,
         }
     }
 
-    /// The preset these step settings are, if any.
+    /// The rigid-body model with its default step, [`rigid::DEFAULT_DT_S`], and the default
+    /// environment.
+    pub fn rigid() -> SimConfig {
+        SimConfig {
+            dt_s: rigid::DEFAULT_DT_S,
+            model: Model::Rigid,
+            ..SimConfig::preset(Preset::Coarse)
+        }
+    }
+
+    /// The preset these step settings are, if any (Hess's model only).
     pub fn preset_name(&self) -> Option<Preset> {
+        if self.model != Model::Hess {
+            return None;
+        }
         [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
             let q = SimConfig::preset(*p);
             q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh

@@ -1,19 +1,20 @@
 //! The rigid-body flight (PHYSICS.md section 10): the throw's initial attitude, classic RK4 at a
 //! fixed Δt that resolves the spin, samples every 0.01 s, and the stops, samples and summary Hess's
-//! flight uses (section 5, 7 and 8), so that the two models' flights compare one to one.
+//! flight uses (sections 5, 7 and 8), so that the two models' flights compare one to one.
 
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::integrate::rk4_step_of;
+use super::simulator::{Recorder, sample_is_finite};
 use super::{
-    Flight, FlightSummary, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason, Throw,
+    DivergenceCause, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, SimError, StopReason, Throw,
     initial_state as release_state,
 };
 use crate::aero::BodyTable;
 use crate::design::Boomerang;
 use crate::dynamics::rigid::{RigidBody, RigidDerivative, RigidState, derivative};
 use crate::dynamics::{Dynamics, FlightFrame};
-use crate::units::deg_to_rad;
+use crate::units::{deg_to_rad, rad_s_to_hz};
 
 /// Section 10's default time step (s): about 480 steps a revolution at 21 Hz.
 pub const DEFAULT_DT_S: f64 = 1e-4;
@@ -22,63 +23,22 @@ pub const MIN_STEPS_PER_REVOLUTION: f64 = 40.0;
 /// Time between output samples (s); the last state is always sampled too.
 pub const SAMPLE_INTERVAL_S: f64 = 0.01;
 
-/// Why a rigid-body flight cannot be flown.
-#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-pub enum RigidError {
-    /// Δt does not resolve the spin at release.
-    #[error(
-        "`--dt` = {dt_s} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {spin_hz} Hz, and the model needs at least {min}: use `--dt` of at most {max_dt_s:.3e} s",
-        min = MIN_STEPS_PER_REVOLUTION
-    )]
-    SpinNotResolved {
-        /// The Δt asked for (s).
-        dt_s: f64,
-        /// The spin at release (Hz).
-        spin_hz: f64,
-        /// 1/(f Δt).
-        steps_per_revolution: f64,
-        /// The largest Δt accepted at this spin, 1/(40 f) (s).
-        max_dt_s: f64,
-    },
-    /// The state went non-finite.
-    #[error("the rigid-body flight diverged at step {step}: the state became non-finite")]
-    Diverged {
-        /// The step that failed.
-        step: usize,
-    },
-}
-
-fn sample_is_finite(s: &Sample) -> bool {
-    s.position_m.iter().all(|v| v.is_finite())
-        && [
-            s.speed_m_s,
-            s.spin_hz,
-            s.stand_up_deg,
-            s.direction_deg,
-            s.elevation_deg,
-            s.incidence_deg,
-        ]
-        .iter()
-        .all(|v| v.is_finite())
-}
-
-fn last_direction(samples: &[Sample]) -> Option<f64> {
-    samples.last().map(|s| s.direction_deg)
-}
-
 /// Refuses a Δt with fewer than [`MIN_STEPS_PER_REVOLUTION`] steps per revolution at release.
-pub fn check_time_step(throw: &Throw, dt_s: f64) -> Result<(), RigidError> {
+pub fn check_time_step(throw: &Throw, dt_s: f64) -> Result<(), SimError> {
     let steps_per_revolution = 1.0 / (throw.spin_hz * dt_s);
     if steps_per_revolution >= MIN_STEPS_PER_REVOLUTION {
-        Ok(())
-    } else {
-        Err(RigidError::SpinNotResolved {
-            dt_s,
-            spin_hz: throw.spin_hz,
-            steps_per_revolution,
-            max_dt_s: 1.0 / (MIN_STEPS_PER_REVOLUTION * throw.spin_hz),
-        })
+        return Ok(());
     }
+    // 1/(40 f), rounded down to three significant digits so that the advice is accepted.
+    let max = 1.0 / (MIN_STEPS_PER_REVOLUTION * throw.spin_hz);
+    let scale = 10f64.powi(2 - max.log10().floor() as i32);
+    Err(SimError::SpinNotResolved {
+        dt_s,
+        spin_hz: throw.spin_hz,
+        steps_per_revolution,
+        min_steps: MIN_STEPS_PER_REVOLUTION,
+        max_dt_s: (max * scale).floor() / scale,
+    })
 }
 
 /// The rigid body of `boomerang` under gravity `gravity_m_s2`.
@@ -94,27 +54,35 @@ pub fn rigid_body(boomerang: &Boomerang, gravity_m_s2: f64) -> RigidBody {
 /// The rigid-body equations of motion with the loads at the instant: what RK4 evaluates at each
 /// stage.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RigidModel {
-    table: BodyTable,
+pub struct RigidModel<'a> {
+    table: &'a BodyTable,
     body: RigidBody,
     wind: Vector3<f64>,
     air_density_kg_m3: f64,
 }
 
-impl RigidModel {
-    /// The model of `boomerang` in wind `wind` (XYZ, m/s), air density ρ and gravity g.
+impl<'a> RigidModel<'a> {
+    /// The model of the elements `table` with mass and inertia `body`, in wind `wind` (XYZ, m/s)
+    /// and air density ρ.
     pub fn new(
-        boomerang: &Boomerang,
+        table: &'a BodyTable,
+        body: RigidBody,
         wind: Vector3<f64>,
         air_density_kg_m3: f64,
-        gravity_m_s2: f64,
-    ) -> RigidModel {
+    ) -> RigidModel<'a> {
         RigidModel {
-            table: BodyTable::new(boomerang),
-            body: rigid_body(boomerang, gravity_m_s2),
+            table,
+            body,
             wind,
             air_density_kg_m3,
         }
+    }
+
+    /// The mechanical energy per unit mass, ½|V|² + gZ + ½ Ω·IΩ/M (J/kg).
+    pub fn energy_j_kg(&self, s: &RigidState) -> f64 {
+        0.5 * s.velocity.norm_squared()
+            + self.body.gravity_m_s2 * s.position.z
+            + s.rotational_energy(&self.body) / self.body.mass_kg
     }
 
     /// The body's mass and inertia.
@@ -123,7 +91,7 @@ impl RigidModel {
     }
 }
 
-impl Dynamics for RigidModel {
+impl Dynamics for RigidModel<'_> {
     type State = RigidState;
 
     fn derivative(&self, s: &RigidState) -> RigidDerivative {
@@ -139,7 +107,7 @@ impl Dynamics for RigidModel {
 /// The state at release (PHYSICS.md sections 6 and 10): X, V, ẑ and ω of section 6; the body at
 /// spin phase 0 (`z_b = ẑ`, `x_b = x̂`, `y_b = ẑ × x̂`) turned about ẑ by the release phase β0;
 /// `Ω = (0, 0, ω)`.
-pub fn initial_state(throw: &Throw, release_phase_deg: f64) -> RigidState {
+pub fn initial_state(throw: &Throw) -> RigidState {
     let hess = release_state(throw);
     // Section 6's x̂ = −t, the direction of travel.
     let heading = -deg_to_rad(throw.wind_angle_deg);
@@ -151,7 +119,7 @@ pub fn initial_state(throw: &Throw, release_phase_deg: f64) -> RigidState {
     );
     let z_hat = hess.spin_axis;
     let y_hat = z_hat.cross(&x_hat);
-    let beta = deg_to_rad(release_phase_deg);
+    let beta = deg_to_rad(throw.release_phase_deg);
     let (c, s) = (beta.cos(), beta.sin());
     let x_b = c * x_hat + s * y_hat;
     let y_b = -s * x_hat + c * y_hat;
@@ -164,95 +132,107 @@ pub fn initial_state(throw: &Throw, release_phase_deg: f64) -> RigidState {
     }
 }
 
-/// Flies `throw` with the rigid-body model: RK4 at `config.dt_s` (section 10's default is
-/// [`DEFAULT_DT_S`]), with `config`'s t_max, g and ρ (its phases, refresh and integrator are
-/// Hess's and unused here). `release_phase_deg` is β0. Refuses a Δt that does not resolve the spin
-/// ([`check_time_step`]); otherwise inputs are assumed validated.
-///
-/// Samples are taken at release, at the first step at or after every 0.01 s, and at the stop;
-/// a landing is interpolated to Z = 0 between the last two steps (section 5), and a flight that
-/// goes non-finite is an error.
-pub fn simulate_rigid(
-    boomerang: &Boomerang,
+/// The rigid-body flight loop: RK4 at `config.dt_s` from release to a stop, handing samples to
+/// `out` — at release, at the first step at or after every 0.01 s, and at the stop. Stops and
+/// divergence are those of Hess's loop ([`super::Simulator`]): a landing is interpolated to Z = 0
+/// between the last two steps, a spin falling through 1 Hz to where it crosses, and a state that
+/// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
+/// an error.
+pub(super) fn integrate(
+    model: &RigidModel<'_>,
     throw: &Throw,
-    release_phase_deg: f64,
     config: &SimConfig,
-) -> Result<Flight, RigidError> {
+    bound_j_kg: f64,
+    out: &mut impl Recorder,
+) -> Result<StopReason, SimError> {
     let dt = config.dt_s;
-    check_time_step(throw, dt)?;
-    let model = RigidModel::new(
-        boomerang,
-        throw.wind_velocity(),
-        config.air_density_kg_m3,
-        config.gravity_m_s2,
-    );
-    let mut state = initial_state(throw, release_phase_deg);
+    let mut state = initial_state(throw);
     let mut view = state.reported(&state.rotation());
     let mut frame = FlightFrame::new(&view, None);
-    let capacity = (config.t_max_s / SAMPLE_INTERVAL_S).ceil().min(1e7) as usize + 2;
-    let mut samples = Vec::with_capacity(capacity);
-    samples.push(Sample::new(0.0, &view, &frame, None));
+    let mut last = Sample::new(0.0, &view, &frame, None);
+    out.push(last);
+    let mut last_step: usize = 0;
     let mut next_mark: usize = 1;
     let mut step: usize = 0;
-    let stop = loop {
-        let next = rk4_step_of(&model, &state, dt).renormalized();
+    loop {
+        let next = rk4_step_of(model, &state, dt).renormalized();
         step += 1;
+        let t_s = step as f64 * dt;
+        let diverged = |cause| SimError::Diverged { step, t_s, cause };
         if !next.is_finite() {
-            return Err(RigidError::Diverged { step });
+            return Err(diverged(DivergenceCause::NonFinite));
         }
-        let t = step as f64 * dt;
+        let energy = model.energy_j_kg(&next);
+        if energy > bound_j_kg {
+            return Err(diverged(DivergenceCause::EnergyGrew {
+                energy_j_kg: energy,
+                bound_j_kg,
+                speed_m_s: next.velocity.norm(),
+                spin_hz: rad_s_to_hz(next.angular_velocity.z),
+            }));
+        }
         let next_view = next.reported(&next.rotation());
         let next_frame = FlightFrame::new(&next_view, Some(frame.x));
-        let last_direction = last_direction(&samples);
-        if next.position.z <= 0.0 {
-            // Interpolate between the last two steps, as Hess's flight does.
-            let before = Sample::new((step - 1) as f64 * dt, &view, &frame, last_direction);
-            let after = Sample::new(t, &next_view, &next_frame, Some(before.direction_deg));
+        let landed = next.position.z <= 0.0;
+        let spin_low = next_view.spin_rad_s <= MIN_SPIN_RAD_S;
+        if landed || spin_low {
+            // Interpolate between the last two steps, as Hess's loop does.
+            let before = if last_step + 1 == step {
+                last
+            } else {
+                Sample::new(t_s - dt, &view, &frame, Some(last.direction_deg))
+            };
+            let after = Sample::new(t_s, &next_view, &next_frame, Some(before.direction_deg));
             if !sample_is_finite(&before) || !sample_is_finite(&after) {
-                return Err(RigidError::Diverged { step });
+                return Err(diverged(DivergenceCause::NonFinite));
             }
-            let z0 = before.position_m[2];
-            let s = if z0 > after.position_m[2] {
-                z0 / (z0 - after.position_m[2])
+            if landed {
+                let z0 = before.position_m[2];
+                let s = if z0 > after.position_m[2] {
+                    z0 / (z0 - after.position_m[2])
+                } else {
+                    1.0
+                };
+                let mut end = before.lerp(&after, s.clamp(0.0, 1.0));
+                end.position_m[2] = 0.0;
+                out.push(end);
+                return Ok(StopReason::Landed);
+            }
+            let (w0, w1) = (view.spin_rad_s, next_view.spin_rad_s);
+            let s = if w0 > w1 {
+                (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
             } else {
                 1.0
             };
-            let mut landed = before.lerp(&after, s.clamp(0.0, 1.0));
-            landed.position_m[2] = 0.0;
-            samples.push(landed);
-            break StopReason::Landed;
+            let mut end = before.lerp(&after, s.clamp(0.0, 1.0));
+            end.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
+            out.push(end);
+            return Ok(StopReason::SpinTooLow);
         }
         state = next;
         view = next_view;
         frame = next_frame;
-        let stop = if view.spin_rad_s <= MIN_SPIN_RAD_S {
-            Some(StopReason::SpinTooLow)
-        } else if view.speed_m_s() <= MIN_SPEED_M_S {
-            Some(StopReason::TooSlow)
-        } else if t >= config.t_max_s * (1.0 - 1e-12) {
-            Some(StopReason::TimeLimit)
-        } else {
-            None
-        };
-        let due = t >= next_mark as f64 * SAMPLE_INTERVAL_S * (1.0 - 1e-12);
-        if due || stop.is_some() {
-            let sample = Sample::new(t, &view, &frame, last_direction);
+        let too_slow = view.speed_m_s() <= MIN_SPEED_M_S;
+        // Step counts, not accumulated times, as in Hess's loop.
+        let time_up = t_s >= config.t_max_s * (1.0 - 1e-12);
+        let due = t_s >= next_mark as f64 * SAMPLE_INTERVAL_S * (1.0 - 1e-12);
+        if due || too_slow || time_up {
+            let sample = Sample::new(t_s, &view, &frame, Some(last.direction_deg));
             if !sample_is_finite(&sample) {
-                return Err(RigidError::Diverged { step });
+                return Err(diverged(DivergenceCause::NonFinite));
             }
-            samples.push(sample);
-            while next_mark as f64 * SAMPLE_INTERVAL_S <= t * (1.0 + 1e-12) {
+            out.push(sample);
+            last = sample;
+            last_step = step;
+            while next_mark as f64 * SAMPLE_INTERVAL_S <= t_s * (1.0 + 1e-12) {
                 next_mark += 1;
             }
         }
-        if let Some(stop) = stop {
-            break stop;
+        if too_slow {
+            return Ok(StopReason::TooSlow);
         }
-    };
-    let summary = FlightSummary::new(&boomerang.mass, throw, &samples, stop, config);
-    Ok(Flight {
-        samples,
-        stop,
-        summary,
-    })
+        if time_up {
+            return Ok(StopReason::TimeLimit);
+        }
+    }
 }

@@ -19,15 +19,16 @@
 //! boomerang energy only through the wind, and then only up to about the wind's own speed, so a
 //! real flight stays far inside that bound; a numerical blow-up crosses it within a few steps.
 
-use nalgebra::Vector3;
-
+use super::integrate::rk4_step;
+use super::rigid::{self, RigidModel};
 use super::{
-    FlightSummary, Integrator, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason,
+    FlightSummary, Integrator, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Model, Sample, SimConfig, StopReason,
     initial_state,
 };
-use crate::aero::{Flow, Loads, PhaseTable};
+use crate::aero::{BodyTable, Flow, Loads, PhaseTable};
 use crate::design::{Boomerang, MassProperties};
-use crate::dynamics::{Body, Derivative, FlightFrame, State, derivative};
+use crate::dynamics::rigid::RigidBody;
+use crate::dynamics::{Body, FlightFrame, State, derivative};
 use crate::input::{RangeError, fmt_num};
 use crate::sim::{Flight, Throw};
 use crate::units::rad_s_to_hz;
@@ -99,6 +100,26 @@ pub enum SimError {
         /// The limit.
         max: f64,
     },
+    /// The rigid-body model's time step does not resolve the spin at release.
+    #[error(
+        "`--dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",
+        fmt_num(*dt_s),
+        fmt_num(*spin_hz),
+        fmt_num(*min_steps),
+        fmt_num(*max_dt_s)
+    )]
+    SpinNotResolved {
+        /// Δt (s).
+        dt_s: f64,
+        /// The spin at release (Hz).
+        spin_hz: f64,
+        /// 1/(f Δt).
+        steps_per_revolution: f64,
+        /// The least steps per revolution accepted.
+        min_steps: f64,
+        /// The largest Δt accepted at this spin, 1/(40 f) rounded down to three digits (s).
+        max_dt_s: f64,
+    },
     /// The flight blew up.
     #[error(
         "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. The time step is too large for these loads: use a smaller --dt, or --preset fine"
@@ -157,6 +178,8 @@ pub struct Simulator {
     mass: MassProperties,
     table: PhaseTable,
     body: Body,
+    body_table: BodyTable,
+    rigid_body: RigidBody,
     elements: usize,
 }
 
@@ -172,7 +195,7 @@ impl std::fmt::Debug for Simulator {
 }
 
 /// Where a flight's samples go: all of them, or only into the summary.
-trait Recorder {
+pub(super) trait Recorder {
     fn push(&mut self, sample: Sample);
 }
 
@@ -216,7 +239,13 @@ impl Simulator {
             });
         }
         let elements = boomerang.elements.len();
-        let entries = elements.saturating_mul(config.phases);
+        // The rigid-body model has no phase table: every load evaluation is one pass over the
+        // elements.
+        let phases = match config.model {
+            Model::Hess => config.phases,
+            Model::Rigid => 1,
+        };
+        let entries = elements.saturating_mul(phases);
         if entries > Self::MAX_TABLE_ENTRIES {
             return Err(SimError::TableTooLarge {
                 elements,
@@ -225,16 +254,16 @@ impl Simulator {
                 max: Self::MAX_TABLE_ENTRIES,
             });
         }
-        let refreshes = match config.integrator {
-            Integrator::Euler => (steps / config.refresh as f64).ceil(),
-            Integrator::Rk4 => 4.0 * steps,
+        let refreshes = match (config.model, config.integrator) {
+            (Model::Hess, Integrator::Euler) => (steps / config.refresh as f64).ceil(),
+            (Model::Hess, Integrator::Rk4) | (Model::Rigid, _) => 4.0 * steps,
         };
         let evaluations = refreshes * entries as f64;
         if evaluations > Self::MAX_LOAD_EVALUATIONS {
             return Err(SimError::TooMuchWork {
                 evaluations,
                 elements,
-                phases: config.phases,
+                phases,
                 refreshes,
                 max: Self::MAX_LOAD_EVALUATIONS,
             });
@@ -242,12 +271,14 @@ impl Simulator {
         Ok(Simulator {
             config: *config,
             mass: boomerang.mass,
-            table: PhaseTable::new(boomerang, config.phases),
+            table: PhaseTable::new(boomerang, phases),
             body: Body {
                 mass_kg: boomerang.mass.mass_kg,
                 i3_kg_m2: boomerang.mass.i3_kg_m2,
                 gravity_m_s2: config.gravity_m_s2,
             },
+            body_table: BodyTable::new(boomerang),
+            rigid_body: rigid::rigid_body(boomerang, config.gravity_m_s2),
             elements,
         })
     }
@@ -268,9 +299,16 @@ impl Simulator {
     }
 
     /// Validates `throw` and flies it, keeping one sample at release and one after every step.
+    ///
+    /// With the rigid-body model, one sample at release, at every 0.01 s and at the stop; a Δt
+    /// with fewer than 40 steps per revolution at the throw's spin is refused.
     pub fn fly(&self, throw: &Throw) -> Result<Flight, SimError> {
-        throw.validate().map_err(SimError::Throw)?;
-        let capacity = (self.config.t_max_s / self.config.dt_s).ceil() as usize + 2;
+        self.check_throw(throw)?;
+        let interval = match self.config.model {
+            Model::Hess => self.config.dt_s,
+            Model::Rigid => rigid::SAMPLE_INTERVAL_S.max(self.config.dt_s),
+        };
+        let capacity = (self.config.t_max_s / interval).ceil() as usize + 2;
         let mut samples = Vec::with_capacity(capacity.min(Self::MAX_STEPS + 2));
         let stop = self.integrate(throw, &mut samples)?;
         let summary = FlightSummary::new(&self.mass, throw, &samples, stop, &self.config);
@@ -284,10 +322,19 @@ impl Simulator {
     /// Validates `throw` and flies it, keeping only the summary: the same numbers as
     /// `fly(throw)?.summary`, without the time series.
     pub fn fly_summary(&self, throw: &Throw) -> Result<FlightSummary, SimError> {
-        throw.validate().map_err(SimError::Throw)?;
+        self.check_throw(throw)?;
         let mut builder = super::summary::SummaryBuilder::default();
         let stop = self.integrate(throw, &mut builder)?;
         Ok(builder.finish(&self.mass, throw, stop, &self.config))
+    }
+
+    /// Validates `throw`, and for the rigid-body model that the step resolves its spin.
+    fn check_throw(&self, throw: &Throw) -> Result<(), SimError> {
+        throw.validate().map_err(SimError::Throw)?;
+        if self.config.model == Model::Rigid {
+            rigid::check_time_step(throw, self.config.dt_s)?;
+        }
+        Ok(())
     }
 
     /// The energy per unit mass past which a flight of `throw` has diverged (J/kg).
@@ -309,9 +356,30 @@ impl Simulator {
             + 0.5 * rg * rg * state.spin_rad_s * state.spin_rad_s
     }
 
-    /// The integration loop (PHYSICS.md section 5): steps from release to a stop, handing every
-    /// sample to `out`.
+    /// Flies `throw` with the configured model, handing the samples to `out`.
     fn integrate(&self, throw: &Throw, out: &mut impl Recorder) -> Result<StopReason, SimError> {
+        match self.config.model {
+            Model::Hess => self.integrate_hess(throw, out),
+            Model::Rigid => {
+                let bound = self.energy_bound_j_kg(&initial_state(throw), throw);
+                let model = RigidModel::new(
+                    &self.body_table,
+                    self.rigid_body,
+                    throw.wind_velocity(),
+                    self.config.air_density_kg_m3,
+                );
+                rigid::integrate(&model, throw, &self.config, bound, out)
+            }
+        }
+    }
+
+    /// Hess's integration loop (PHYSICS.md section 5): steps from release to a stop, handing
+    /// every sample to `out`.
+    fn integrate_hess(
+        &self,
+        throw: &Throw,
+        out: &mut impl Recorder,
+    ) -> Result<StopReason, SimError> {
         let config = &self.config;
         let wind = throw.wind_velocity();
         let loads_of = |state: &State, frame: &FlightFrame| -> Loads {
@@ -410,7 +478,7 @@ impl Simulator {
     }
 }
 
-fn sample_is_finite(s: &Sample) -> bool {
+pub(super) fn sample_is_finite(s: &Sample) -> bool {
     s.position_m.iter().all(|v| v.is_finite())
         && [
             s.speed_m_s,
@@ -422,22 +490,4 @@ fn sample_is_finite(s: &Sample) -> bool {
         ]
         .iter()
         .all(|v| v.is_finite())
-}
-
-fn rk4_step(s: &State, h: f64, f: impl Fn(&State) -> Derivative) -> State {
-    let k1 = f(s);
-    let k2 = f(&s.advanced(&k1, h / 2.0));
-    let k3 = f(&s.advanced(&k2, h / 2.0));
-    let k4 = f(&s.advanced(&k3, h));
-    let comb = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>, d: Vector3<f64>| {
-        (a + 2.0 * b + 2.0 * c + d) / 6.0
-    };
-    let d = Derivative {
-        position: comb(k1.position, k2.position, k3.position, k4.position),
-        velocity: comb(k1.velocity, k2.velocity, k3.velocity, k4.velocity),
-        spin_axis: comb(k1.spin_axis, k2.spin_axis, k3.spin_axis, k4.spin_axis),
-        spin_rad_s: (k1.spin_rad_s + 2.0 * k2.spin_rad_s + 2.0 * k3.spin_rad_s + k4.spin_rad_s)
-            / 6.0,
-    };
-    s.advanced(&d, h)
 }
