@@ -1,8 +1,9 @@
-//! The sample flight of classic2d with both presets, and one load evaluation (the inner loop).
+//! The sample flight of classic2d with both presets and with the rigid-body model, and one load
+//! evaluation of each model (the inner loops).
 
 use std::hint::black_box;
 
-use boomsim::aero::{Flow, PhaseTable};
+use boomsim::aero::{BodyTable, Flow, PhaseTable};
 use boomsim::design::Design;
 use boomsim::sim::{Preset, SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -34,5 +35,25 @@ fn flights(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, flights);
+/// The rigid-body model (PHYSICS.md section 10) on the sample throw, Δt 1e-4 s until it lands
+/// (about 13 700 RK4 steps, 55 000 load evaluations of 11 elements).
+fn rigid(c: &mut Criterion) {
+    let design = Design::builtin("classic2d").unwrap();
+    let boomerang = design.boomerang();
+    let throw = design.throw.unwrap();
+    let sim = Simulator::new(&boomerang, &SimConfig::rigid()).unwrap();
+    c.bench_function("sample flight, rigid", |b| {
+        b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
+    });
+    let table = BodyTable::new(&boomerang);
+    let (v, w) = (
+        Vector3::new(-15.0, 0.3, -0.3),
+        Vector3::new(3.0, -2.0, 130.0),
+    );
+    c.bench_function("loads at the instant, 11 elements", |b| {
+        b.iter(|| table.loads(black_box(&v), black_box(&w), 1.2))
+    });
+}
+
+criterion_group!(benches, flights, rigid);
 criterion_main!(benches);

@@ -120,7 +120,9 @@ impl PhaseElement {
         } else {
             sec.alpha_s_backward_rad
         };
-        let alpha = (-u_n).atan2(u_p) + alpha_s * cos_l.abs();
+        // α_m = atan2(−u_n, u_p) with u_p > 0: the kernel's arctangent, within 2 ulp of the
+        // platform's and the same on every machine.
+        let alpha = atan2_right_half(-u_n, u_p) + alpha_s * cos_l.abs();
         let (cos2, sin2) = (cos_l * cos_l, sin_l * sin_l);
         let q = air_density_kg_m3 * u2 * self.area_m2;
         let lift = PI * q * saw(alpha, sec.stall_rad) * (cos2 + sec.spanwise_lift * sin2);
