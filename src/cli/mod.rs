@@ -2,6 +2,7 @@
 //! validated [`Scenario`] (design, throw, simulation settings). This layer, and the terminal UI's
 //! save, are the only code that touches the filesystem.
 
+mod compare_cmd;
 mod design_cmd;
 mod render_cmd;
 mod scenario;
@@ -33,6 +34,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
+    /// Fly one throw with Hess's model and with the rigid body, and say how far the paths part.
+    Compare(compare_cmd::CompareArgs),
     /// List or inspect designs.
     #[command(subcommand)]
     Design(design_cmd::DesignCommand),
@@ -45,6 +48,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Compare(args)) => compare_cmd::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),

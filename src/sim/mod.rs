@@ -5,6 +5,7 @@
 //! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
 //! stage) is an option, never a silent change of the default results.
 
+pub mod compare;
 pub mod integrate;
 mod outcome;
 pub mod rigid;

@@ -1,0 +1,173 @@
+//! `boomsim compare`: one throw flown with Hess's model and with the rigid body; their summaries
+//! side by side, and how far the two paths part (text or JSON).
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::{Result, bail};
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::scenario::{Scenario, ScenarioArgs};
+use super::simulate::describe_config;
+use crate::files::write_atomically;
+use crate::present::summary_rows;
+use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
+use crate::sim::{FlightSummary, SimConfig, Throw, rigid};
+
+/// Output formats of `compare`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum CompareFormat {
+    /// Both summaries side by side and the separation of the paths.
+    #[default]
+    Text,
+    /// The same as JSON (settings and summaries, no time series).
+    Json,
+}
+
+/// Options of `boomsim compare`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct CompareArgs {
+    /// The design and throw; the step options (--preset, --dt, --phases, --refresh,
+    /// --integrator) are Hess's, the environment (--gravity, --air-density, --t-max) both's.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// The rigid model's time step (s).
+    #[arg(long, value_name = "S", default_value_t = rigid::DEFAULT_DT_S, allow_negative_numbers = true)]
+    pub rigid_dt: f64,
+    /// Output format.
+    #[arg(long, short = 'f', value_enum, default_value = "text")]
+    pub format: CompareFormat,
+    /// Write to this file (atomically) instead of printing.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: Option<String>,
+}
+
+/// Runs `compare`.
+pub fn run(args: &CompareArgs) -> Result<()> {
+    if args.scenario.model.is_some() {
+        bail!("`compare` flies the throw with both models: leave out --model");
+    }
+    if !SimConfig::DT_S.contains(args.rigid_dt) {
+        bail!(
+            "command line: `--rigid-dt` = {} is out of range: allowed {}",
+            crate::input::fmt_num(args.rigid_dt),
+            SimConfig::DT_S.describe("s")
+        );
+    }
+    let scenario = args.scenario.resolve()?;
+    let comparison = fly_both(&scenario, args.rigid_dt)?;
+    let text = match args.format {
+        CompareFormat::Text => text_report(&scenario, &comparison),
+        CompareFormat::Json => json_report(&scenario, &comparison)?,
+    };
+    match &args.out {
+        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}
+
+/// The scenario's throw with Hess's settings from the scenario and the rigid body at
+/// `rigid_dt_s` in the same environment.
+pub(super) fn fly_both(scenario: &Scenario, rigid_dt_s: f64) -> Result<Comparison> {
+    let hess = scenario.config;
+    let rigid = SimConfig {
+        dt_s: rigid_dt_s,
+        ..SimConfig {
+            t_max_s: hess.t_max_s,
+            gravity_m_s2: hess.gravity_m_s2,
+            air_density_kg_m3: hess.air_density_kg_m3,
+            min_range_m: hess.min_range_m,
+            ..SimConfig::rigid()
+        }
+    };
+    Ok(compare(
+        &scenario.boomerang(),
+        &scenario.throw,
+        &hess,
+        &rigid,
+    )?)
+}
+
+/// The separation in words: the largest, and when the paths first part by 1 m.
+pub fn describe_separation(s: &Separation) -> [String; 2] {
+    [
+        format!(
+            "largest separation {:.2} m at {:.2} s (over the {:.2} s both fly)",
+            s.max_m, s.max_t_s, s.compared_until_s
+        ),
+        match s.first_parted_t_s {
+            Some(t) => format!("first {PARTED_M:.0} m apart at {t:.2} s"),
+            None => format!("never {PARTED_M:.0} m apart"),
+        },
+    ]
+}
+
+fn text_report(s: &Scenario, c: &Comparison) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
+    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "hess     {}", describe_config(&c.hess_config));
+    let _ = writeln!(out, "rigid    {}", describe_config(&c.rigid_config));
+    let _ = writeln!(out);
+    let (hess, rigid) = (summary_rows(&c.hess), summary_rows(&c.rigid));
+    let width = hess
+        .iter()
+        .map(|r| r.value.chars().count())
+        .max()
+        .unwrap_or(0)
+        + 3;
+    let _ = writeln!(out, "{:<17}{:<width$}rigid body", "", "Hess");
+    for (h, r) in hess.iter().zip(&rigid) {
+        let _ = writeln!(out, "{:<17}{:<width$}{}", h.label, h.value, r.value);
+    }
+    let _ = writeln!(
+        out,
+        "{:<17}{:.2} (the same throw for both)",
+        "ωR/Vc at release", c.hess.summary.tip_speed_ratio
+    );
+    let _ = writeln!(out);
+    let [largest, parted] = describe_separation(&c.separation);
+    let _ = writeln!(out, "paths    {largest}");
+    let _ = writeln!(out, "         {parted}");
+    out
+}
+
+#[derive(Serialize)]
+struct ModelJson<'a> {
+    config: &'a SimConfig,
+    summary: &'a FlightSummary,
+}
+
+#[derive(Serialize)]
+struct JsonReport<'a> {
+    design: &'a str,
+    design_source: &'a str,
+    throw: &'a Throw,
+    hess: ModelJson<'a>,
+    rigid: ModelJson<'a>,
+    separation: &'a Separation,
+}
+
+fn json_report(s: &Scenario, c: &Comparison) -> Result<String> {
+    let report = JsonReport {
+        design: &s.design.name,
+        design_source: &s.design_source,
+        throw: &s.throw,
+        hess: ModelJson {
+            config: &c.hess_config,
+            summary: &c.hess.summary,
+        },
+        rigid: ModelJson {
+            config: &c.rigid_config,
+            summary: &c.rigid.summary,
+        },
+        separation: &c.separation,
+    };
+    let mut text = serde_json::to_string_pretty(&report)?;
+    text.push('\n');
+    Ok(text)
+}
