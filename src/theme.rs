@@ -55,6 +55,10 @@ const fn c(r: u8, g: u8, b: u8, ansi: Ansi16) -> ThemeColour {
     }
 }
 
+/// Hess's model, where two models are drawn together (the compare figure).
+pub const HESS: ThemeColour = c(31, 119, 180, Ansi16::LightBlue);
+/// The rigid-body model, where two models are drawn together.
+pub const RIGID: ThemeColour = c(214, 39, 40, Ansi16::LightRed);
 /// The flight path (when not coloured by time).
 pub const PATH: ThemeColour = c(31, 119, 180, Ansi16::LightBlue);
 /// The path's shadow on the ground.

@@ -19,7 +19,10 @@ use common::simulate;
 use std::path::{Path, PathBuf};
 
 use boomsim::design::{Boomerang, Design};
-use boomsim::render::{Figure, FigureOptions, FlightReport, Rgb, encode_png, render_rgb};
+use boomsim::render::{
+    CompareReport, Figure, FigureOptions, FlightReport, Rgb, encode_png, render_compare_rgb,
+    render_rgb,
+};
 use boomsim::sim::{Flight, Preset, SimConfig, Throw};
 use image::{Rgb as Pixel, RgbImage};
 
@@ -239,6 +242,48 @@ fn tri3_figures_match_their_references() {
         &Case::sample("tri3"),
         &[Figure::Trajectory3d, Figure::Angles],
     );
+}
+
+#[test]
+fn classic2d_compare_figure_matches_its_reference() {
+    // The sample throw with Hess's model (coarse) and the rigid body (Δt 1e-4 s). Only a picture
+    // shows the layout; the wobble it must show is checked in numbers too: the rigid model's
+    // stand-up, plotted from every 0.01 s sample, turns back and forth about twice a revolution
+    // (21 Hz: ~40 turns a second), Hess's never more than a few times.
+    let case = Case::sample("classic2d");
+    let comparison = boomsim::sim::compare::compare(
+        &case.boomerang,
+        &case.throw,
+        &SimConfig::preset(Preset::Coarse),
+        &SimConfig::rigid(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let turns = |f: &Flight| {
+        let s: Vec<f64> = f
+            .samples
+            .iter()
+            .filter(|s| s.t_s <= 1.0)
+            .map(|s| s.stand_up_deg)
+            .collect();
+        s.windows(3)
+            .filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0)
+            .count()
+    };
+    let (rigid, hess) = (turns(&comparison.rigid), turns(&comparison.hess));
+    assert!(
+        rigid >= 30 && hess <= 6,
+        "stand-up turns in the first second: rigid {rigid}, Hess {hess}"
+    );
+    let report = CompareReport {
+        design_name: &case.design.name,
+        boomerang: &case.boomerang,
+        throw: &case.throw,
+        comparison: &comparison,
+    };
+    let image = render_compare_rgb(&report, &options()).unwrap_or_else(|e| panic!("compare: {e}"));
+    if let Some(failure) = check_golden("classic2d-compare", &image) {
+        panic!("{failure}");
+    }
 }
 
 #[test]

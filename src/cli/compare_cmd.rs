@@ -13,7 +13,7 @@ use super::simulate::describe_config;
 use crate::files::write_atomically;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
-use crate::sim::{FlightSummary, SimConfig, Throw, rigid};
+use crate::sim::{FlightSummary, Model, SimConfig, Throw, rigid};
 
 /// Output formats of `compare`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -56,7 +56,7 @@ pub fn run(args: &CompareArgs) -> Result<()> {
         );
     }
     let scenario = args.scenario.resolve()?;
-    let comparison = fly_both(&scenario, args.rigid_dt)?;
+    let comparison = fly_both(&scenario, Some(args.rigid_dt))?;
     let text = match args.format {
         CompareFormat::Text => text_report(&scenario, &comparison),
         CompareFormat::Json => json_report(&scenario, &comparison)?,
@@ -70,10 +70,23 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     }
 }
 
-/// The scenario's throw with Hess's settings from the scenario and the rigid body at
-/// `rigid_dt_s` in the same environment.
-pub(super) fn fly_both(scenario: &Scenario, rigid_dt_s: f64) -> Result<Comparison> {
-    let hess = scenario.config;
+/// The scenario's throw with both models in the scenario's environment: Hess's steps from the
+/// scenario (the coarse preset when the scenario is the rigid model's), the rigid body at
+/// `rigid_dt_s` (the scenario's Δt when it is the rigid model's).
+pub(super) fn fly_both(scenario: &Scenario, rigid_dt_s: Option<f64>) -> Result<Comparison> {
+    let (hess, rigid_dt_s) = match scenario.config.model {
+        Model::Hess => (scenario.config, rigid_dt_s.unwrap_or(rigid::DEFAULT_DT_S)),
+        Model::Rigid => (
+            SimConfig {
+                t_max_s: scenario.config.t_max_s,
+                gravity_m_s2: scenario.config.gravity_m_s2,
+                air_density_kg_m3: scenario.config.air_density_kg_m3,
+                min_range_m: scenario.config.min_range_m,
+                ..SimConfig::default()
+            },
+            rigid_dt_s.unwrap_or(scenario.config.dt_s),
+        ),
+    };
     let rigid = SimConfig {
         dt_s: rigid_dt_s,
         ..SimConfig {

@@ -11,7 +11,7 @@ use clap::{Args, ValueEnum};
 
 use super::scenario::ScenarioArgs;
 use crate::files::write_atomically;
-use crate::render::{self, Figure, FigureOptions, FlightReport, View};
+use crate::render::{self, CompareReport, Figure, FigureOptions, FlightReport, View};
 use crate::sim::Simulator;
 
 /// Figures on the command line.
@@ -31,6 +31,8 @@ pub enum FigureArg {
     Side,
     /// The boomerang's plan form.
     Plan,
+    /// The throw flown with Hess's model and with the rigid body (not among the default six).
+    Compare,
 }
 
 impl From<FigureArg> for Figure {
@@ -42,6 +44,7 @@ impl From<FigureArg> for Figure {
             FigureArg::Top => Figure::Top,
             FigureArg::Side => Figure::Side,
             FigureArg::Plan => Figure::Plan,
+            FigureArg::Compare => Figure::Compare,
         }
     }
 }
@@ -73,7 +76,7 @@ pub struct RenderArgs {
     /// Folder to write the figures in (created if missing).
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
-    /// A figure to draw; repeat for several. Default: all six.
+    /// A figure to draw; repeat for several. Default: all six (`compare` only when asked for).
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
     /// Image size in pixels, WIDTHxHEIGHT.
@@ -188,14 +191,35 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     if figures.is_empty() {
         figures = Figure::ALL.to_vec();
     }
+    let comparison = if figures.contains(&Figure::Compare) {
+        Some(super::compare_cmd::fly_both(&scenario, None)?)
+    } else {
+        None
+    };
     // Draw everything first: a drawing failure writes nothing.
     let mut files = Vec::with_capacity(figures.len());
     for figure in figures {
-        let bytes = match args.format {
-            ImageFormat::Png => {
-                render::encode_png(&render::render_rgb(figure, &report, &options)?)?
+        let bytes = match (&comparison, figure) {
+            (Some(comparison), Figure::Compare) => {
+                let report = CompareReport {
+                    design_name: &scenario.design.name,
+                    boomerang: &boomerang,
+                    throw: &scenario.throw,
+                    comparison,
+                };
+                match args.format {
+                    ImageFormat::Png => {
+                        render::encode_png(&render::render_compare_rgb(&report, &options)?)?
+                    }
+                    ImageFormat::Svg => render::render_compare_svg(&report, &options)?.into_bytes(),
+                }
             }
-            ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
+            _ => match args.format {
+                ImageFormat::Png => {
+                    render::encode_png(&render::render_rgb(figure, &report, &options)?)?
+                }
+                ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
+            },
         };
         let name = format!(
             "{}-{}.{}",

@@ -13,6 +13,7 @@
 pub mod font;
 
 mod charts;
+mod compare;
 mod field;
 mod layout;
 mod plan;
@@ -51,6 +52,10 @@ pub enum Figure {
     Side,
     /// The boomerang's plan form as a maker sees it.
     Plan,
+    /// One throw flown with Hess's model and with the rigid body: both paths from above and in
+    /// 3-D, stand-up, incidence and spin against time. Drawn from a [`CompareReport`]
+    /// ([`render_compare_rgb`]), not one flight; not among [`Figure::ALL`].
+    Compare,
 }
 
 impl Figure {
@@ -73,6 +78,7 @@ impl Figure {
             Figure::Top => "top",
             Figure::Side => "side",
             Figure::Plan => "plan",
+            Figure::Compare => "compare",
         }
     }
 
@@ -85,6 +91,7 @@ impl Figure {
             Figure::Top => "flight from above",
             Figure::Side => "height",
             Figure::Plan => "plan form",
+            Figure::Compare => "Hess's model and the rigid body",
         }
     }
 }
@@ -163,6 +170,9 @@ pub enum RenderError {
         /// plotters' message.
         message: String,
     },
+    /// The compare figure needs two flights ([`render_compare_rgb`]).
+    #[error("the compare figure needs a flight of each model: draw it from a CompareReport")]
+    NeedsTwoFlights,
     /// The PNG encoder failed.
     #[error("cannot encode the PNG: {0}")]
     Encode(String),
@@ -225,6 +235,10 @@ pub struct Palette {
     pub grid: Rgb,
     /// Background. Default [`theme::PAPER`].
     pub paper: Rgb,
+    /// Hess's model in the compare figure. Default [`theme::HESS`].
+    pub hess: Rgb,
+    /// The rigid-body model in the compare figure. Default [`theme::RIGID`].
+    pub rigid: Rgb,
 }
 
 impl Default for Palette {
@@ -255,6 +269,8 @@ impl Default for Palette {
             ink: theme::INK.rgb,
             grid: theme::GRID.rgb,
             paper: theme::PAPER.rgb,
+            hess: theme::HESS.rgb,
+            rigid: theme::RIGID.rgb,
         }
     }
 }
@@ -368,12 +384,73 @@ pub struct FlightReport<'a> {
     pub flight: &'a Flight,
 }
 
+/// One throw flown with both models, for the compare figure.
+#[derive(Debug, Clone, Copy)]
+pub struct CompareReport<'a> {
+    /// The design's name, for the header.
+    pub design_name: &'a str,
+    /// The boomerang.
+    pub boomerang: &'a Boomerang,
+    /// The throw.
+    pub throw: &'a Throw,
+    /// The flights and their separation.
+    pub comparison: &'a crate::sim::compare::Comparison,
+}
+
+/// Draws the compare figure into an RGB image of the options' size.
+pub fn render_compare_rgb(
+    report: &CompareReport<'_>,
+    options: &FigureOptions,
+) -> Result<RgbImage, RenderError> {
+    let (w, h) = prepare_compare(report, options)?;
+    let mut buf = vec![0u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        compare::draw(&root, report, options).map_err(|e| draw_error(Figure::Compare, e))?;
+        root.present().map_err(|e| draw_error(Figure::Compare, e))?;
+    }
+    Ok(RgbImage::from_raw(w, h, buf).expect("the buffer has w·h·3 bytes"))
+}
+
+/// Draws the compare figure as an SVG document.
+pub fn render_compare_svg(
+    report: &CompareReport<'_>,
+    options: &FigureOptions,
+) -> Result<String, RenderError> {
+    let (w, h) = prepare_compare(report, options)?;
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
+        compare::draw(&root, report, options).map_err(|e| draw_error(Figure::Compare, e))?;
+        root.present().map_err(|e| draw_error(Figure::Compare, e))?;
+    }
+    Ok(text)
+}
+
+fn prepare_compare(
+    report: &CompareReport<'_>,
+    options: &FigureOptions,
+) -> Result<(u32, u32), RenderError> {
+    FigureOptions::check_size(options.width_px, options.height_px)?;
+    for f in [&report.comparison.hess, &report.comparison.rigid] {
+        if f.samples.is_empty() {
+            return Err(RenderError::EmptyFlight);
+        }
+        check_plottable(&f.samples)?;
+    }
+    font::register();
+    Ok((options.width_px, options.height_px))
+}
+
 /// Draws `figure` into an RGB image of the options' size.
 pub fn render_rgb(
     figure: Figure,
     report: &FlightReport<'_>,
     options: &FigureOptions,
 ) -> Result<RgbImage, RenderError> {
+    if figure == Figure::Compare {
+        return Err(RenderError::NeedsTwoFlights);
+    }
     let (w, h) = prepare(report, options)?;
     let mut buf = vec![0u8; w as usize * h as usize * 3];
     {
@@ -390,6 +467,9 @@ pub fn render_svg(
     report: &FlightReport<'_>,
     options: &FigureOptions,
 ) -> Result<String, RenderError> {
+    if figure == Figure::Compare {
+        return Err(RenderError::NeedsTwoFlights);
+    }
     let (w, h) = prepare(report, options)?;
     let mut text = String::new();
     {
@@ -414,6 +494,7 @@ pub fn encode_png(image: &RgbImage) -> Result<Vec<u8>, RenderError> {
 
 fn prepare(report: &FlightReport<'_>, options: &FigureOptions) -> Result<(u32, u32), RenderError> {
     FigureOptions::check_size(options.width_px, options.height_px)?;
+
     if report.flight.samples.is_empty() {
         return Err(RenderError::EmptyFlight);
     }
@@ -483,6 +564,8 @@ fn draw<DB: DrawingBackend>(
             Figure::Top => top::draw(&body, &ctx),
             Figure::Side => charts::draw_side(&body, &ctx),
             Figure::Plan => plan::draw(&body, &ctx),
+            // Refused before drawing, in render_rgb and render_svg.
+            Figure::Compare => Ok(()),
         }
     })();
     result.map_err(|e| draw_error(figure, e))

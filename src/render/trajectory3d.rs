@@ -26,12 +26,12 @@ use super::{DrawResult, View};
 type Area3d<'a, DB> = DrawingArea<DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>;
 
 /// A field point (X, Y, Z) in plotters' 3-D coordinates.
-fn p(x: f64, y: f64, z: f64) -> (f64, f64, f64) {
+pub(super) fn p(x: f64, y: f64, z: f64) -> (f64, f64, f64) {
     (x, z, -y)
 }
 
 /// The projection of a view: plotters' yaw 0 looks from the thrower's right, −90° from behind.
-fn projection(
+pub(super) fn projection(
     view: &View,
 ) -> impl Fn(ProjectionMatrixBuilder) -> plotters::coord::ranged3d::ProjectionMatrix {
     let (yaw, pitch) = (
@@ -48,7 +48,7 @@ fn projection(
 
 /// Pixel sizes of the box's three sides (plotters' x, y, z) that keep one scale on all axes and
 /// make the projected box fill `avail` pixels for `view`.
-fn fit_box(sides_m: (f64, f64, f64), view: &View, avail: (u32, u32)) -> (i32, i32, i32) {
+pub(super) fn fit_box(sides_m: (f64, f64, f64), view: &View, avail: (u32, u32)) -> (i32, i32, i32) {
     let k0 = 1000.0 / sides_m.0.max(sides_m.1).max(sides_m.2);
     let m = projection(view)(ProjectionMatrixBuilder::new());
     let (mut x0, mut x1, mut y0, mut y1) = (i32::MAX, i32::MIN, i32::MAX, i32::MIN);
