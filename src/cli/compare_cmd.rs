@@ -63,10 +63,7 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     };
     match &args.out {
         Some(path) => write_atomically(Path::new(path), text.as_bytes()),
-        None => {
-            print!("{text}");
-            Ok(())
-        }
+        None => super::output::print(&text),
     }
 }
 

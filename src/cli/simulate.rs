@@ -1,15 +1,17 @@
 //! `boomsim simulate`: fly a throw and print or write the result as text, JSON or CSV.
 
 use std::fmt::Write as _;
+use std::io;
 use std::path::Path;
 
-use crate::files::write_atomically;
+use crate::files::write_out;
 
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::design_cmd::MassJson;
+use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
@@ -36,7 +38,7 @@ pub struct SimulateArgs {
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: Format,
-    /// Write to this file (atomically) instead of printing.
+    /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
 }
@@ -46,17 +48,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
-    let text = match args.format {
-        Format::Text => text_report(&scenario, &boomerang, &flight),
-        Format::Json => json_report(&scenario, &boomerang, &flight)?,
-        Format::Csv => csv_report(&flight),
+    // Streamed, never built whole in memory: a long time series goes straight to its file.
+    let write = |out: &mut dyn io::Write| match args.format {
+        Format::Text => out.write_all(text_report(&scenario, &boomerang, &flight).as_bytes()),
+        Format::Json => write_json(out, &scenario, &boomerang, &flight),
+        Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
-        None => {
-            print!("{text}");
-            Ok(())
-        }
+        Some(path) => write_out(Path::new(path), write),
+        None => write_stdout(write),
     }
 }
 
@@ -122,7 +122,7 @@ struct JsonReport<'a> {
     samples: &'a [crate::sim::Sample],
 }
 
-fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
+fn write_json(out: &mut dyn io::Write, s: &Scenario, b: &Boomerang, f: &Flight) -> io::Result<()> {
     let report = JsonReport {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -132,17 +132,17 @@ fn json_report(s: &Scenario, b: &Boomerang, f: &Flight) -> Result<String> {
         summary: &f.summary,
         samples: &f.samples,
     };
-    let mut text = serde_json::to_string_pretty(&report)?;
-    text.push('\n');
-    Ok(text)
+    // An I/O error inside serde_json comes back out as itself (a closed pipe stays one).
+    serde_json::to_writer_pretty(&mut *out, &report).map_err(io::Error::from)?;
+    out.write_all(b"\n")
 }
 
-fn csv_report(f: &Flight) -> String {
-    let mut out = String::from(
-        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
-    );
+fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
+    out.write_all(
+        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
+    )?;
     for s in &f.samples {
-        let _ = writeln!(
+        writeln!(
             out,
             "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
             s.t_s,
@@ -155,7 +155,7 @@ fn csv_report(f: &Flight) -> String {
             s.direction_deg,
             s.elevation_deg,
             s.incidence_deg
-        );
+        )?;
     }
-    out
+    Ok(())
 }

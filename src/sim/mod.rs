@@ -10,6 +10,7 @@ pub mod integrate;
 mod outcome;
 pub mod rigid;
 mod simulator;
+pub mod solve;
 pub mod summary;
 
 use nalgebra::Vector3;

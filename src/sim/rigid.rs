@@ -5,7 +5,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::integrate::rk4_step_of;
-use super::simulator::{Recorder, sample_is_finite};
+use super::simulator::{Recorder, sample_is_finite, spin_stop};
 use super::{
     DivergenceCause, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, SimError, StopReason, Throw,
     initial_state as release_state,
@@ -186,28 +186,36 @@ pub(super) fn integrate(
             if !sample_is_finite(&before) || !sample_is_finite(&after) {
                 return Err(diverged(DivergenceCause::NonFinite));
             }
-            if landed {
+            // Where in this step the COM reached the ground, and where the spin crossed 1 Hz:
+            // the flight stops at whichever came first, as in Hess's loop.
+            let landing = landed.then(|| {
                 let z0 = before.position_m[2];
-                let s = if z0 > after.position_m[2] {
+                if z0 > after.position_m[2] {
                     z0 / (z0 - after.position_m[2])
                 } else {
                     1.0
-                };
-                let mut end = before.lerp(&after, s.clamp(0.0, 1.0));
-                end.position_m[2] = 0.0;
-                out.push(end);
-                return Ok(StopReason::Landed);
-            }
-            let (w0, w1) = (view.spin_rad_s, next_view.spin_rad_s);
-            let s = if w0 > w1 {
-                (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
-            } else {
-                1.0
-            };
-            let mut end = before.lerp(&after, s.clamp(0.0, 1.0));
-            end.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
-            out.push(end);
-            return Ok(StopReason::SpinTooLow);
+                }
+            });
+            let spin_out = spin_low.then(|| {
+                let (w0, w1) = (view.spin_rad_s, next_view.spin_rad_s);
+                if w0 > w1 {
+                    (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
+                } else {
+                    1.0
+                }
+            });
+            return Ok(match (landing, spin_out) {
+                (Some(l), w) if w.is_none_or(|w| w >= l) => {
+                    let mut end = before.lerp(&after, l.clamp(0.0, 1.0));
+                    end.position_m[2] = 0.0;
+                    out.push(end);
+                    StopReason::Landed
+                }
+                (_, w) => {
+                    out.push(spin_stop(&before, &after, w.unwrap_or(1.0)));
+                    StopReason::SpinTooLow
+                }
+            });
         }
         state = next;
         view = next_view;
