@@ -4,7 +4,9 @@
 //! validated and placed in its principal-axis body frame with its mass properties; [`aero`]
 //! sums the lift and drag of every element over one spin revolution into a force and a torque in
 //! Hess's flight frame; [`dynamics`] turns them into the time derivative of the state with Hess's
-//! gyroscopic equations; [`sim`] integrates from a [`throw`]'s initial state to a stop and
+//! gyroscopic equations — or, with [`sim::Model::Rigid`], the loads at the instant drive a rigid
+//! body with its full inertia (PHYSICS.md section 10); [`sim`] integrates from a [`throw`]'s
+//! initial state to a stop and
 //! reports the flight, its summary and whether it came back ([`sim::Return`]). [`sim::Simulator`]
 //! is the one entry point: it validates the settings once, bounds the work, and flies any number
 //! of throws. A [`scenario::Scenario`] bundles a design, a throw and the settings for the command
