@@ -98,3 +98,26 @@ fn the_release_phase_changes_a_two_blader_s_rigid_flight_only() {
     let hess90 = json(&["--release-phase", "90"]);
     assert_eq!(hess0["samples"], hess90["samples"]);
 }
+
+#[test]
+fn throw_files_carry_the_release_phase_and_refuse_it_out_of_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, phase: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(
+            &path,
+            format!("spin_hz = 21\nspeed_m_s = 15\nwind_angle_deg = 89\nlayover_deg = 40\naim_deg = 10\nrelease_phase_deg = {phase}\n"),
+        )
+        .unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let good = write("t90.toml", "90");
+    let text = stdout_of(&["simulate", "--model", "rigid", "--throw", &good]);
+    assert!(text.contains("release phase 90°"), "{text}");
+    let bad = write("t190.toml", "190");
+    let err = stderr_of_failure(&["simulate", "--throw", &bad]);
+    assert!(
+        err.contains(":6:21: `release_phase_deg` = 190 is out of range: allowed at least -180 and at most 180"),
+        "{err}"
+    );
+}
