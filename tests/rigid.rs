@@ -568,7 +568,8 @@ fn summary_only_flights_give_the_same_summary() {
 /// An independent Python implementation of section 10 (written from PHYSICS.md alone, for this
 /// check, without reading this code) flew these throws at Δt = 1e-4 s; along the whole flights
 /// its 0.01 s samples agree with this code's to 3.5e-13 m and 2e-12° (classic2d, tri3, hex6
-/// sample throws, classic2d at β0 = 90°, ρ = 0 with and without gravity). Its numbers, to 1e-9.
+/// sample throws, classic2d at β0 = 90°, ρ = 0 with and without gravity, classic2d with I1 = I2).
+/// Its numbers, to 1e-9.
 #[test]
 fn val_rigid_flights_match_the_independent_python_implementation() {
     let at = |f: &Flight, t: f64| *f.samples.iter().find(|s| (s.t_s - t).abs() < 1e-9).unwrap();
@@ -650,4 +651,26 @@ fn val_rigid_flights_match_the_independent_python_implementation() {
         21.0,
         None,
     );
+    // classic2d with I1 = I2 = I3/2 (section 10's "with I1 set equal to I2"): the independent
+    // implementation's flight too lands at 1.456 s, 3.5 m from Hess at 1 s.
+    let mut round = design("classic2d").boomerang();
+    round.mass.i1_kg_m2 = 0.5 * round.mass.i3_kg_m2;
+    round.mass.i2_kg_m2 = 0.5 * round.mass.i3_kg_m2;
+    let f = fly_rigid(&round, &throw_of("classic2d"), &SimConfig::rigid());
+    assert_close(
+        "I1 = I2 flight time",
+        f.summary.flight_time_s,
+        1.45572103588546,
+        1e-9,
+    );
+    let [x, y] = f.summary.landing_point_m.unwrap();
+    assert_close("I1 = I2 landing X", x, 5.3740472708974, 1e-9);
+    assert_close("I1 = I2 landing Y", y, -18.0194756863493, 1e-9);
+    let one = at(&f, 1.0).position_m;
+    for (k, want) in [2.61571229756258, -13.1448338325725, 1.5629484884903]
+        .iter()
+        .enumerate()
+    {
+        assert_close(&format!("I1 = I2 X[{k}] at 1 s"), one[k], *want, 1e-9);
+    }
 }
