@@ -80,6 +80,12 @@ fn simulate_flies_the_rigid_model_and_refuses_a_step_that_misses_the_spin() {
     );
     let err = stderr_of_failure(&["compare", "--model", "rigid"]);
     assert!(err.contains("leave out --model"), "{err}");
+    let err = stderr_of_failure(&["compare", "--rigid-dt", "0.002"]);
+    assert!(
+        err.contains("`--rigid-dt` = 0.002 s is too coarse")
+            && err.contains("--rigid-dt 0.00119 s or less"),
+        "{err}"
+    );
 }
 
 #[test]

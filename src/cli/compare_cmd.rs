@@ -11,9 +11,10 @@ use serde::Serialize;
 use super::scenario::{Scenario, ScenarioArgs};
 use super::simulate::describe_config;
 use crate::files::write_atomically;
+use crate::input::fmt_num;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
-use crate::sim::{FlightSummary, Model, SimConfig, Throw, rigid};
+use crate::sim::{FlightSummary, Model, SimConfig, SimError, Throw, rigid};
 
 /// Output formats of `compare`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -51,11 +52,26 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     if !SimConfig::DT_S.contains(args.rigid_dt) {
         bail!(
             "command line: `--rigid-dt` = {} is out of range: allowed {}",
-            crate::input::fmt_num(args.rigid_dt),
+            fmt_num(args.rigid_dt),
             SimConfig::DT_S.describe("s")
         );
     }
     let scenario = args.scenario.resolve()?;
+    if let Err(SimError::SpinNotResolved {
+        steps_per_revolution,
+        min_steps,
+        max_dt_s,
+        ..
+    }) = rigid::check_time_step(&scenario.throw, args.rigid_dt)
+    {
+        bail!(
+            "`--rigid-dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --rigid-dt {} s or less",
+            fmt_num(args.rigid_dt),
+            fmt_num(scenario.throw.spin_hz),
+            fmt_num(min_steps),
+            fmt_num(max_dt_s)
+        );
+    }
     let comparison = fly_both(&scenario, Some(args.rigid_dt))?;
     let text = match args.format {
         CompareFormat::Text => text_report(&scenario, &comparison),
