@@ -8,7 +8,7 @@ use super::integrate::rk4_step_of;
 use super::simulator::{Recorder, sample_is_finite, spin_stop};
 use super::{
     DivergenceCause, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, SimError, StopReason, Throw,
-    initial_state as release_state,
+    initial_state as release_state, release_direction,
 };
 use crate::aero::BodyTable;
 use crate::design::Boomerang;
@@ -109,14 +109,7 @@ impl Dynamics for RigidModel<'_> {
 /// `Ω = (0, 0, ω)`.
 pub fn initial_state(throw: &Throw) -> RigidState {
     let hess = release_state(throw);
-    // Section 6's x̂ = −t, the direction of travel.
-    let heading = -deg_to_rad(throw.wind_angle_deg);
-    let aim = deg_to_rad(throw.aim_deg);
-    let x_hat = -Vector3::new(
-        heading.cos() * aim.cos(),
-        heading.sin() * aim.cos(),
-        aim.sin(),
-    );
+    let x_hat = -release_direction(throw);
     let z_hat = hess.spin_axis;
     let y_hat = z_hat.cross(&x_hat);
     let beta = deg_to_rad(throw.release_phase_deg);
