@@ -221,6 +221,7 @@ fn throw() -> impl Strategy<Value = Throw> {
                 incidence_deg: incidence,
                 height_m: height,
                 wind_m_s: wind,
+                release_phase_deg: 0.0,
             },
         )
 }
@@ -244,6 +245,7 @@ fn config() -> impl Strategy<Value = SimConfig> {
                 gravity_m_s2: g,
                 air_density_kg_m3: rho,
                 min_range_m: min_range,
+                model: boomsim::sim::Model::Hess,
             },
         )
 }

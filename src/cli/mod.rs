@@ -2,6 +2,7 @@
 //! validated [`Scenario`] (design, throw, simulation settings). This layer, and the terminal UI's
 //! save, are the only code that touches the filesystem.
 
+mod compare_cmd;
 mod design_cmd;
 mod map_cmd;
 mod output;
@@ -38,6 +39,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
+    /// Fly one throw with Hess's model and with the rigid body, and say how far the paths part.
+    Compare(compare_cmd::CompareArgs),
     /// Search the throw that brings the boomerang back to your feet (or the longest flight that
     /// comes back), changing only the free parameters.
     Solve(solve_cmd::SolveArgs),
@@ -61,6 +64,7 @@ pub fn main() -> ExitCode {
     };
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Compare(args)) => compare_cmd::run(&args),
         Some(Command::Design(cmd)) => design_cmd::run(&cmd),
         Some(Command::Render(args)) => render_cmd::run(&args),
         Some(Command::Solve(args)) => solve_cmd::run(&args),

@@ -6,7 +6,10 @@
 //! stage) is an option, never a silent change of the default results.
 
 pub mod batch;
+pub mod compare;
+pub mod integrate;
 mod outcome;
+pub mod rigid;
 mod simulator;
 pub mod solve;
 pub mod summary;
@@ -41,6 +44,28 @@ pub enum Integrator {
     Euler,
     /// Classical fourth-order Runge–Kutta with loads evaluated at every stage (`refresh` unused).
     Rk4,
+}
+
+/// The physics model a flight is flown with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// Hess's gyroscopic model with phase-averaged loads (PHYSICS.md sections 3–5): the default.
+    #[default]
+    Hess,
+    /// The rigid body with loads at the instant (PHYSICS.md section 10): RK4 at a Δt that
+    /// resolves the spin ([`rigid::DEFAULT_DT_S`]); `phases`, `refresh` and `integrator` unused.
+    Rigid,
+}
+
+impl Model {
+    /// The model's name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Hess => "hess",
+            Model::Rigid => "rigid",
+        }
+    }
 }
 
 /// The named step settings of PHYSICS.md section 5.
@@ -83,6 +108,8 @@ pub struct SimConfig {
     /// The least range (m) a flight must reach to count as a return: below it the flight
     /// [fell short](Return::FellShort). Default 10 m; 20 m is the Aussie-round minimum.
     pub min_range_m: f64,
+    /// The physics model. Default [`Model::Hess`].
+    pub model: Model,
 }
 
 impl Default for SimConfig {
@@ -123,11 +150,25 @@ impl SimConfig {
             gravity_m_s2: STANDARD_GRAVITY_M_S2,
             air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
             min_range_m: DEFAULT_MIN_RANGE_M,
+            model: Model::Hess,
         }
     }
 
-    /// The preset these step settings are, if any.
+    /// The rigid-body model with its default step, [`rigid::DEFAULT_DT_S`], and the default
+    /// environment.
+    pub fn rigid() -> SimConfig {
+        SimConfig {
+            dt_s: rigid::DEFAULT_DT_S,
+            model: Model::Rigid,
+            ..SimConfig::preset(Preset::Coarse)
+        }
+    }
+
+    /// The preset these step settings are, if any (Hess's model only).
     pub fn preset_name(&self) -> Option<Preset> {
+        if self.model != Model::Hess {
+            return None;
+        }
         [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
             let q = SimConfig::preset(*p);
             q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
@@ -278,17 +319,23 @@ pub struct Flight {
     pub summary: FlightSummary,
 }
 
-/// The state at release (PHYSICS.md section 6).
-pub fn initial_state(throw: &Throw) -> State {
+/// The direction of travel at release, `t = (cos h_t cos e, sin h_t cos e, sin e)` with the
+/// heading `h_t = −θ_w` (PHYSICS.md section 6); x̂ at release is `−t`.
+pub fn release_direction(throw: &Throw) -> Vector3<f64> {
     let heading = -deg_to_rad(throw.wind_angle_deg);
     let aim = deg_to_rad(throw.aim_deg);
-    let stand_up = deg_to_rad(throw.stand_up_deg);
-    let incidence = deg_to_rad(throw.incidence_deg);
-    let travel = Vector3::new(
+    Vector3::new(
         heading.cos() * aim.cos(),
         heading.sin() * aim.cos(),
         aim.sin(),
-    );
+    )
+}
+
+/// The state at release (PHYSICS.md section 6).
+pub fn initial_state(throw: &Throw) -> State {
+    let stand_up = deg_to_rad(throw.stand_up_deg);
+    let incidence = deg_to_rad(throw.incidence_deg);
+    let travel = release_direction(throw);
     let x_hat = -travel;
     let left = Vector3::z().cross(&travel).normalize();
     let up = travel.cross(&left);

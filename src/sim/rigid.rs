@@ -1,0 +1,239 @@
+//! The rigid-body flight (PHYSICS.md section 10): the throw's initial attitude, classic RK4 at a
+//! fixed Δt that resolves the spin, samples every 0.01 s, and the stops, samples and summary Hess's
+//! flight uses (sections 5, 7 and 8), so that the two models' flights compare one to one.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::integrate::rk4_step_of;
+use super::simulator::{Recorder, sample_is_finite, spin_stop};
+use super::{
+    DivergenceCause, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, SimError, StopReason, Throw,
+    initial_state as release_state, release_direction,
+};
+use crate::aero::BodyTable;
+use crate::design::Boomerang;
+use crate::dynamics::rigid::{RigidBody, RigidDerivative, RigidState, derivative};
+use crate::dynamics::{Dynamics, FlightFrame};
+use crate::units::{deg_to_rad, rad_s_to_hz};
+
+/// Section 10's default time step (s): about 480 steps a revolution at 21 Hz.
+pub const DEFAULT_DT_S: f64 = 1e-4;
+/// The fewest steps per revolution at release that the rigid model accepts.
+pub const MIN_STEPS_PER_REVOLUTION: f64 = 40.0;
+/// Time between output samples (s); the last state is always sampled too.
+pub const SAMPLE_INTERVAL_S: f64 = 0.01;
+
+/// Refuses a Δt with fewer than [`MIN_STEPS_PER_REVOLUTION`] steps per revolution at release.
+pub fn check_time_step(throw: &Throw, dt_s: f64) -> Result<(), SimError> {
+    let steps_per_revolution = 1.0 / (throw.spin_hz * dt_s);
+    if steps_per_revolution >= MIN_STEPS_PER_REVOLUTION {
+        return Ok(());
+    }
+    // 1/(40 f), rounded down to three significant digits so that the advice is accepted.
+    let max = 1.0 / (MIN_STEPS_PER_REVOLUTION * throw.spin_hz);
+    let scale = 10f64.powi(2 - max.log10().floor() as i32);
+    Err(SimError::SpinNotResolved {
+        dt_s,
+        spin_hz: throw.spin_hz,
+        steps_per_revolution,
+        min_steps: MIN_STEPS_PER_REVOLUTION,
+        max_dt_s: (max * scale).floor() / scale,
+    })
+}
+
+/// The rigid body of `boomerang` under gravity `gravity_m_s2`.
+pub fn rigid_body(boomerang: &Boomerang, gravity_m_s2: f64) -> RigidBody {
+    let m = &boomerang.mass;
+    RigidBody {
+        mass_kg: m.mass_kg,
+        inertia_kg_m2: Vector3::new(m.i1_kg_m2, m.i2_kg_m2, m.i3_kg_m2),
+        gravity_m_s2,
+    }
+}
+
+/// The rigid-body equations of motion with the loads at the instant: what RK4 evaluates at each
+/// stage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidModel<'a> {
+    table: &'a BodyTable,
+    body: RigidBody,
+    wind: Vector3<f64>,
+    air_density_kg_m3: f64,
+}
+
+impl<'a> RigidModel<'a> {
+    /// The model of the elements `table` with mass and inertia `body`, in wind `wind` (XYZ, m/s)
+    /// and air density ρ.
+    pub fn new(
+        table: &'a BodyTable,
+        body: RigidBody,
+        wind: Vector3<f64>,
+        air_density_kg_m3: f64,
+    ) -> RigidModel<'a> {
+        RigidModel {
+            table,
+            body,
+            wind,
+            air_density_kg_m3,
+        }
+    }
+
+    /// The mechanical energy per unit mass, ½|V|² + gZ + ½ Ω·IΩ/M (J/kg).
+    pub fn energy_j_kg(&self, s: &RigidState) -> f64 {
+        0.5 * s.velocity.norm_squared()
+            + self.body.gravity_m_s2 * s.position.z
+            + s.rotational_energy(&self.body) / self.body.mass_kg
+    }
+
+    /// The body's mass and inertia.
+    pub fn body(&self) -> &RigidBody {
+        &self.body
+    }
+}
+
+impl Dynamics for RigidModel<'_> {
+    type State = RigidState;
+
+    fn derivative(&self, s: &RigidState) -> RigidDerivative {
+        let rotation = s.rotation();
+        let relative = rotation.transpose() * (s.velocity - self.wind);
+        let loads = self
+            .table
+            .loads(&relative, &s.angular_velocity, self.air_density_kg_m3);
+        derivative(s, &rotation, &loads, &self.body)
+    }
+}
+
+/// The state at release (PHYSICS.md sections 6 and 10): X, V, ẑ and ω of section 6; the body at
+/// spin phase 0 (`z_b = ẑ`, `x_b = x̂`, `y_b = ẑ × x̂`) turned about ẑ by the release phase β0;
+/// `Ω = (0, 0, ω)`.
+pub fn initial_state(throw: &Throw) -> RigidState {
+    let hess = release_state(throw);
+    let x_hat = -release_direction(throw);
+    let z_hat = hess.spin_axis;
+    let y_hat = z_hat.cross(&x_hat);
+    let beta = deg_to_rad(throw.release_phase_deg);
+    let (c, s) = (beta.cos(), beta.sin());
+    let x_b = c * x_hat + s * y_hat;
+    let y_b = -s * x_hat + c * y_hat;
+    let q = UnitQuaternion::from_basis_unchecked(&[x_b, y_b, z_hat]);
+    RigidState {
+        position: hess.position,
+        velocity: hess.velocity,
+        orientation: q.into_inner().normalize(),
+        angular_velocity: Vector3::new(0.0, 0.0, hess.spin_rad_s),
+    }
+}
+
+/// The rigid-body flight loop: RK4 at `config.dt_s` from release to a stop, handing samples to
+/// `out` — at release, at the first step at or after every 0.01 s, and at the stop. Stops and
+/// divergence are those of Hess's loop ([`super::Simulator`]): a landing is interpolated to Z = 0
+/// between the last two steps, a spin falling through 1 Hz to where it crosses, and a state that
+/// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
+/// an error.
+pub(super) fn integrate(
+    model: &RigidModel<'_>,
+    throw: &Throw,
+    config: &SimConfig,
+    bound_j_kg: f64,
+    out: &mut impl Recorder,
+) -> Result<StopReason, SimError> {
+    let dt = config.dt_s;
+    let mut state = initial_state(throw);
+    let mut view = state.reported(&state.rotation());
+    let mut frame = FlightFrame::new(&view, None);
+    let mut last = Sample::new(0.0, &view, &frame, None);
+    out.push(last);
+    let mut last_step: usize = 0;
+    let mut next_mark: usize = 1;
+    let mut step: usize = 0;
+    loop {
+        let next = rk4_step_of(model, &state, dt).renormalized();
+        step += 1;
+        let t_s = step as f64 * dt;
+        let diverged = |cause| SimError::Diverged { step, t_s, cause };
+        if !next.is_finite() {
+            return Err(diverged(DivergenceCause::NonFinite));
+        }
+        let energy = model.energy_j_kg(&next);
+        if energy > bound_j_kg {
+            return Err(diverged(DivergenceCause::EnergyGrew {
+                energy_j_kg: energy,
+                bound_j_kg,
+                speed_m_s: next.velocity.norm(),
+                spin_hz: rad_s_to_hz(next.angular_velocity.z),
+            }));
+        }
+        let next_view = next.reported(&next.rotation());
+        let next_frame = FlightFrame::new(&next_view, Some(frame.x));
+        let landed = next.position.z <= 0.0;
+        let spin_low = next_view.spin_rad_s <= MIN_SPIN_RAD_S;
+        if landed || spin_low {
+            // Interpolate between the last two steps, as Hess's loop does.
+            let before = if last_step + 1 == step {
+                last
+            } else {
+                Sample::new(t_s - dt, &view, &frame, Some(last.direction_deg))
+            };
+            let after = Sample::new(t_s, &next_view, &next_frame, Some(before.direction_deg));
+            if !sample_is_finite(&before) || !sample_is_finite(&after) {
+                return Err(diverged(DivergenceCause::NonFinite));
+            }
+            // Where in this step the COM reached the ground, and where the spin crossed 1 Hz:
+            // the flight stops at whichever came first, as in Hess's loop.
+            let landing = landed.then(|| {
+                let z0 = before.position_m[2];
+                if z0 > after.position_m[2] {
+                    z0 / (z0 - after.position_m[2])
+                } else {
+                    1.0
+                }
+            });
+            let spin_out = spin_low.then(|| {
+                let (w0, w1) = (view.spin_rad_s, next_view.spin_rad_s);
+                if w0 > w1 {
+                    (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
+                } else {
+                    1.0
+                }
+            });
+            return Ok(match (landing, spin_out) {
+                (Some(l), w) if w.is_none_or(|w| w >= l) => {
+                    let mut end = before.lerp(&after, l.clamp(0.0, 1.0));
+                    end.position_m[2] = 0.0;
+                    out.push(end);
+                    StopReason::Landed
+                }
+                (_, w) => {
+                    out.push(spin_stop(&before, &after, w.unwrap_or(1.0)));
+                    StopReason::SpinTooLow
+                }
+            });
+        }
+        state = next;
+        view = next_view;
+        frame = next_frame;
+        let too_slow = view.speed_m_s() <= MIN_SPEED_M_S;
+        // Step counts, not accumulated times, as in Hess's loop.
+        let time_up = t_s >= config.t_max_s * (1.0 - 1e-12);
+        let due = t_s >= next_mark as f64 * SAMPLE_INTERVAL_S * (1.0 - 1e-12);
+        if due || too_slow || time_up {
+            let sample = Sample::new(t_s, &view, &frame, Some(last.direction_deg));
+            if !sample_is_finite(&sample) {
+                return Err(diverged(DivergenceCause::NonFinite));
+            }
+            out.push(sample);
+            last = sample;
+            last_step = step;
+            while next_mark as f64 * SAMPLE_INTERVAL_S <= t_s * (1.0 + 1e-12) {
+                next_mark += 1;
+            }
+        }
+        if too_slow {
+            return Ok(StopReason::TooSlow);
+        }
+        if time_up {
+            return Ok(StopReason::TimeLimit);
+        }
+    }
+}
