@@ -1,5 +1,5 @@
 //! The command line: clap definitions, and the one place where raw arguments and files become a
-//! validated [`Scenario`] (design, throw, simulation settings). This layer, and the terminal UI's
+//! validated [`crate::scenario::Scenario`] (design, throw, simulation settings). This layer, and the terminal UI's
 //! save, are the only code that touches the filesystem.
 
 mod compare_cmd;

@@ -141,7 +141,16 @@ pub(super) fn draw_header<DB: DrawingBackend>(
     let title = ctx.bold(ctx.title_px);
     let body = ctx.text(ctx.text_px);
     let avail = w.saturating_sub(2 * ctx.margin);
-    let heading = format!("{}  —  {}", ctx.report.design_name, ctx.figure.heading());
+    // Hess's model is the default and goes unnamed; the rigid body is said.
+    let model = match ctx.report.flight.model {
+        crate::sim::Model::Hess => "",
+        crate::sim::Model::Rigid => "  (rigid-body model)",
+    };
+    let heading = format!(
+        "{}  —  {}{model}",
+        ctx.report.design_name,
+        ctx.figure.heading()
+    );
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
     let summary = fit_line(root, &ctx.summary_parts(), 3, &body, avail);
     let mut y = m;

@@ -21,7 +21,7 @@ use crate::input::{Limits, RangeError};
 pub use crate::throw::{Throw, ThrowParam};
 use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
-pub use simulator::{DivergenceCause, SimError, Simulator};
+pub use simulator::{DivergenceCause, Remedy, SimError, Simulator};
 pub use summary::{Catch, FlightSummary};
 
 /// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.
@@ -299,6 +299,8 @@ pub struct Flight {
     pub stop: StopReason,
     /// What a thrower reads off the flight.
     pub summary: FlightSummary,
+    /// The model that flew it.
+    pub model: Model,
 }
 
 /// The direction of travel at release, `t = (cos h_t cos e, sin h_t cos e, sin e)` with the

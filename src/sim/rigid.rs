@@ -151,7 +151,12 @@ pub(super) fn integrate(
         let next = rk4_step_of(model, &state, dt).renormalized();
         step += 1;
         let t_s = step as f64 * dt;
-        let diverged = |cause| SimError::Diverged { step, t_s, cause };
+        let diverged = |cause| SimError::Diverged {
+            step,
+            t_s,
+            cause,
+            advice: super::simulator::Remedy::RigidStep,
+        };
         if !next.is_finite() {
             return Err(diverged(DivergenceCause::NonFinite));
         }

@@ -122,7 +122,8 @@ pub enum SimError {
     },
     /// The flight blew up.
     #[error(
-        "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. The time step is too large for these loads: use a smaller --dt, or --preset fine"
+        "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. The time step is too large for these loads: {}",
+        advice.text()
     )]
     Diverged {
         /// The step that failed (1 = the first step).
@@ -131,7 +132,28 @@ pub enum SimError {
         t_s: f64,
         /// What gave it away.
         cause: DivergenceCause,
+        /// What to change, for the model that diverged.
+        advice: Remedy,
     },
+}
+
+/// What to change when a flight diverges: it depends on the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Remedy {
+    /// Hess's model: a smaller Δt or the fine preset.
+    HessStep,
+    /// The rigid-body model: a smaller Δt.
+    RigidStep,
+}
+
+impl Remedy {
+    /// The advice in words.
+    pub fn text(self) -> &'static str {
+        match self {
+            Remedy::HessStep => "use a smaller --dt, or --preset fine",
+            Remedy::RigidStep => "use a smaller --dt (the rigid-body model's default is 1e-4 s)",
+        }
+    }
 }
 
 /// What showed that a flight diverged.
@@ -316,6 +338,7 @@ impl Simulator {
             samples,
             stop,
             summary,
+            model: self.config.model,
         })
     }
 
@@ -418,7 +441,12 @@ impl Simulator {
             };
             step += 1;
             let t_s = step as f64 * config.dt_s;
-            let diverged = |cause| SimError::Diverged { step, t_s, cause };
+            let diverged = |cause| SimError::Diverged {
+                step,
+                t_s,
+                cause,
+                advice: Remedy::HessStep,
+            };
             if !next.is_finite() {
                 return Err(diverged(DivergenceCause::NonFinite));
             }
