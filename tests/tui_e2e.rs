@@ -89,6 +89,22 @@ impl Tmux {
         }
     }
 
+    /// Waits (up to 15 s) until `done` holds for the screen; returns the screen.
+    fn wait_until(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if done(&screen) {
+                return screen;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(15),
+                "timed out waiting until {what}; the screen:\n{screen}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
     /// Whether the pane is in the alternate screen (the UI's).
     fn alternate_screen(&self) -> bool {
         self.tmux(&["display-message", "-p", "-t", "ui", "#{alternate_on}"])
@@ -160,20 +176,22 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
     t.wait_for("speed 17.0 m/s: comes back");
     // r resets the throw.
     t.keys(&["r"]);
-    t.wait_for("throw reset: comes back");
+    t.wait_for("throw reset (u undoes it): comes back");
 
     // The help overlay opens and closes.
     t.keys(&["?"]);
     t.wait_for("Esc or ? closes");
     t.keys(&["Escape"]);
-    let closed = t.wait_for("comes back");
-    assert!(!closed.contains("Esc or ? closes"), "{closed}");
+    // The status line says "comes back" while the help is up too: wait for the help to go.
+    t.wait_until("the help closes", |s| !s.contains("Esc or ? closes"));
 
     // s saves into the current folder, never overwriting, and says where.
     t.keys(&["s"]);
     t.wait_for("saved classic2d-throw-1.toml");
+    // Saving again with nothing changed writes no second copy.
     t.keys(&["s"]);
-    t.wait_for("saved classic2d-throw-2.toml");
+    t.wait_for("already saved as classic2d-throw-1.toml");
+    assert!(!dir.path().join("classic2d-throw-2.toml").exists());
     let saved = std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap();
     assert!(saved.contains("spin_hz = 21.0"), "{saved}");
 

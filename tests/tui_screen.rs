@@ -1,28 +1,54 @@
 //! The terminal UI's whole screen for the sample flight (classic2d, its sample throw, coarse
-//! preset), drawn onto ratatui's `TestBackend` and compared with committed insta snapshots: at
-//! the 80×24 minimum and at 120×40, with the help overlay, in ASCII mode, on the tuning panel,
-//! and too small. The snapshots follow the flight model: when the physics changes, review the
-//! new screens (`cargo insta review`) and commit them.
+//! preset), drawn onto ratatui's `TestBackend` and compared with committed insta snapshots at
+//! 80×24 (the minimum), 100×30 and 120×40: the main screen with its one-step preview, the help,
+//! the tuning tab, an undo, the typed-value prompt, the quit question, ASCII mode and NO_COLOR.
+//! The snapshots follow the flight model: when the physics changes, review the new screens
+//! (`cargo insta review`) and commit them.
+//!
+//! Beside the pictures: no line is cut off at 80×24 (every slider's hint, every status message,
+//! the whole save command), ASCII mode draws only ASCII, NO_COLOR marks the active tab without
+//! colour, and every colour drawn keeps 3:1 contrast against a dark and a light background.
 
+use boomsim::theme::{Ansi16, contrast_ratio, xterm_rgb};
+use boomsim::tui::app::{Overlay, Question, SavedFiles};
+use boomsim::tui::keys::{KeyContext, message_for};
+use boomsim::tui::view::style::ansi_of;
 use boomsim::tui::{App, Message};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use ratatui::style::{Color, Modifier};
+
+const SIZES: [(u16, u16); 3] = [(80, 24), (100, 30), (120, 40)];
 
 fn draw(app: &App, cols: u16, rows: u16) -> Terminal<TestBackend> {
+    let mut app = app.clone();
+    app.screen = ratatui::layout::Rect::new(0, 0, cols, rows);
     let mut terminal = Terminal::new(TestBackend::new(cols, rows)).expect("a test backend");
     terminal
-        .draw(|f| f.render_widget(app, f.area()))
+        .draw(|f| f.render_widget(&app, f.area()))
         .expect("draw");
     terminal
 }
 
-/// Drives the app as the event loop does: key presses through the key map, then one settle and
-/// the idle-time preview.
+fn text(buf: &Buffer) -> String {
+    let mut out = String::new();
+    for y in 0..buf.area.height {
+        for x in 0..buf.area.width {
+            out.push_str(buf[(x, y)].symbol());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Drives the app as the event loop does: key presses through the key map, then the flight and
+/// the preview.
 fn press(app: &mut App, keys: &[KeyCode]) {
     for code in keys {
         let key = KeyEvent::new(*code, KeyModifiers::NONE);
-        if let Some(m) = boomsim::tui::keys::message_for(key, app.help) {
+        if let Some(m) = message_for(key, KeyContext::of(app)) {
             app.update(m);
         }
     }
@@ -30,41 +56,322 @@ fn press(app: &mut App, keys: &[KeyCode]) {
     app.compute_preview();
 }
 
-#[test]
-fn sample_flight_80x24() {
-    insta::assert_snapshot!(draw(&App::sample(), 80, 24).backend());
+/// One snapshot per size.
+fn snapshots(name: &str, app: &App) {
+    for (w, h) in SIZES {
+        insta::assert_snapshot!(format!("{name}_{w}x{h}"), draw(app, w, h).backend());
+    }
 }
 
 #[test]
-fn sample_flight_120x40() {
-    insta::assert_snapshot!(draw(&App::sample(), 120, 40).backend());
+fn main_screen() {
+    snapshots("main", &App::sample());
 }
 
 #[test]
-fn help_overlay_80x24() {
+fn help() {
     let mut app = App::sample();
     press(&mut app, &[KeyCode::Char('?')]);
-    assert!(app.help);
-    insta::assert_snapshot!(draw(&app, 80, 24).backend());
+    assert!(app.help());
+    snapshots("help", &app);
 }
 
 #[test]
-fn ascii_mode_80x24() {
-    let mut app = App::sample();
-    app.update(Message::ToggleAscii);
-    insta::assert_snapshot!(draw(&app, 80, 24).backend());
-}
-
-#[test]
-fn tuning_panel_after_two_keys_120x40() {
+fn tuning_tab() {
     let mut app = App::sample();
     // Tab to tuning, down to dihedral, one step up.
     press(&mut app, &[KeyCode::Tab, KeyCode::Down, KeyCode::Right]);
     assert_eq!(app.tuning.arms[0].dihedral_deg, 0.5);
-    insta::assert_snapshot!(draw(&app, 120, 40).backend());
+    snapshots("tuning", &app);
+}
+
+#[test]
+fn one_step_preview_of_layover() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Down, KeyCode::Down]);
+    assert!(app.preview().is_some());
+    snapshots("preview_layover", &app);
+}
+
+#[test]
+fn an_undo() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Down, KeyCode::Down, KeyCode::PageUp]);
+    press(&mut app, &[KeyCode::Char('u')]);
+    assert_eq!(app.throw, app.start_throw);
+    assert!(
+        app.status.starts_with("undid layover 45 °"),
+        "{}",
+        app.status
+    );
+    snapshots("undo", &app);
+}
+
+#[test]
+fn typed_value_prompt() {
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[KeyCode::Enter, KeyCode::Char('5'), KeyCode::Char('5')],
+    );
+    press(&mut app, &[KeyCode::Enter]);
+    assert!(matches!(&app.overlay, Overlay::Prompt(p) if p.error.is_some()));
+    snapshots("prompt", &app);
+}
+
+#[test]
+fn quit_question() {
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[KeyCode::Tab, KeyCode::Right, KeyCode::Char('q')],
+    );
+    assert_eq!(app.overlay, Overlay::Confirm(Question::Quit));
+    snapshots("quit_question", &app);
+}
+
+#[test]
+fn ascii_mode() {
+    let mut app = App::sample();
+    app.update(Message::ToggleAscii);
+    snapshots("ascii", &app);
+    for (w, h) in SIZES.into_iter().chain([(60, 20)]) {
+        for overlay in [
+            Overlay::None,
+            Overlay::Help,
+            Overlay::Confirm(Question::Quit),
+        ] {
+            app.overlay = overlay;
+            let s = text(draw(&app, w, h).backend().buffer());
+            let bad: String = s.chars().filter(|c| !c.is_ascii()).collect();
+            assert!(bad.is_empty(), "{w}x{h} non-ASCII: {bad:?}\n{s}");
+        }
+    }
+}
+
+#[test]
+fn no_color_marks_the_active_tab_without_colour() {
+    let mut app = App::sample();
+    app.colour = false;
+    snapshots("no_color", &app);
+    let t = draw(&app, 80, 24);
+    let buf = t.backend().buffer();
+    for y in 0..24 {
+        for x in 0..80 {
+            let c = &buf[(x, y)];
+            assert_eq!(
+                (c.fg, c.bg),
+                (Color::Reset, Color::Reset),
+                "colour at {x},{y}"
+            );
+        }
+    }
+    let top = text(buf).lines().nth(1).unwrap().to_string();
+    assert!(
+        top.contains("[Throw]") && !top.contains("[Tuning]"),
+        "{top}"
+    );
+    // And reversed, for good measure.
+    let x = top.find("[Throw]").unwrap() as u16;
+    assert!(buf[(x, 1)].modifier.contains(Modifier::REVERSED));
 }
 
 #[test]
 fn too_small_asks_for_a_larger_window() {
     insta::assert_snapshot!(draw(&App::sample(), 60, 16).backend());
+}
+
+/// Every colour on screen against the background it is drawn on, in xterm's palette: at least
+/// 3:1 (WCAG's figure for large text and graphics).
+fn assert_readable(app: &App, light: bool, what: &str) {
+    let background = if light { (255, 255, 255) } else { (0, 0, 0) };
+    for (w, h) in SIZES {
+        let t = draw(app, w, h);
+        let buf = t.backend().buffer();
+        for y in 0..h {
+            for x in 0..w {
+                let c = &buf[(x, y)];
+                if c.symbol().trim().is_empty() {
+                    continue;
+                }
+                let fg = ansi_of(c.fg).unwrap_or(Ansi16::Default);
+                let bg = match ansi_of(c.bg) {
+                    Some(Ansi16::Default) | None => background,
+                    Some(a) => xterm_rgb(a, light),
+                };
+                let ratio = contrast_ratio(xterm_rgb(fg, light), bg);
+                assert!(
+                    ratio >= 3.0,
+                    "{what} {w}x{h}: {:?} on {:?} at {x},{y} ({:?}) has contrast {ratio:.2}",
+                    c.fg,
+                    c.bg,
+                    c.symbol()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn colours_read_on_dark_and_light_backgrounds() {
+    for light in [false, true] {
+        let mut app = App::sample();
+        app.light = light;
+        assert_readable(&app, light, "main");
+        press(&mut app, &[KeyCode::Tab, KeyCode::Right]);
+        assert_readable(&app, light, "tuning");
+        press(&mut app, &[KeyCode::Char('?')]);
+        assert_readable(&app, light, "help");
+        app.overlay = Overlay::Confirm(Question::Quit);
+        assert_readable(&app, light, "question");
+        app.overlay = Overlay::None;
+        app.update(Message::Saved(Err("cannot write".into())));
+        assert_readable(&app, light, "error");
+    }
+}
+
+/// The screen's text with every run of whitespace made one space, so that wrapped text reads
+/// as one line again.
+fn flat(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// The text of a rectangle of the screen, rows joined.
+fn region(buf: &Buffer, x0: u16, x1: u16, y0: u16, y1: u16) -> String {
+    let mut out = String::new();
+    for y in y0..y1 {
+        for x in x0..x1 {
+            out.push_str(buf[(x, y)].symbol());
+        }
+        out.push(' ');
+    }
+    flat(&out)
+}
+
+#[test]
+fn nothing_is_cut_off_at_80x24() {
+    use boomsim::sim::ThrowParam;
+    use boomsim::tui::sliders::{TuningParam, throw_hint};
+    let mut app = App::sample();
+    // Every throw slider: its hint and its one-step line, whole.
+    for (i, p) in ThrowParam::ALL.iter().enumerate() {
+        app.throw_row = i;
+        app.compute_preview();
+        let t = draw(&app, 80, 24);
+        let left = region(t.backend().buffer(), 0, 42, 1, 23);
+        assert!(left.contains(throw_hint(*p)), "{p:?}: {left}");
+        assert!(
+            left.contains("one step") && !left.contains("working"),
+            "{p:?} one step: {left}"
+        );
+    }
+    // Every tuning slider.
+    press(&mut app, &[KeyCode::Tab]);
+    for (i, p) in TuningParam::ALL.iter().enumerate() {
+        app.tuning_row = i + 1;
+        app.compute_preview();
+        let t = draw(&app, 80, 24);
+        let left = region(t.backend().buffer(), 0, 42, 1, 23);
+        assert!(left.contains(p.hint()), "{p:?}: {left}");
+        assert!(
+            left.contains("one step") && !left.contains("working"),
+            "{p:?} one step: {left}"
+        );
+        assert!(
+            left.contains("change arm→tuned") || left.contains("change arm→ tuned"),
+            "{left}"
+        );
+    }
+    // The flight box, whole, including a catch that did not happen.
+    for throw in [app.start_throw, {
+        let mut t = app.start_throw;
+        t.speed_m_s = 30.0;
+        t
+    }] {
+        let mut a = App::sample();
+        a.throw = throw;
+        a.update(Message::Adjust {
+            steps: 0,
+            coarse: false,
+        });
+        a.update(Message::ToggleAscii);
+        a.update(Message::ToggleAscii);
+        let mut fresh = a.clone();
+        fresh.throw = throw;
+        fresh.update(Message::SelectNext);
+        fresh.update(Message::SelectPrevious);
+        fresh.update(Message::OpenPrompt);
+        for c in format!("{}", throw.spin_hz).chars() {
+            fresh.update(Message::PromptChar(c));
+        }
+        fresh.update(Message::Close);
+        let s = text(draw(&fresh, 80, 24).backend().buffer());
+        for label in [
+            "comes back",
+            "range",
+            "highest",
+            "flight time",
+            "landing",
+            "catch",
+            "spin left",
+            "ωR/Vc",
+        ] {
+            assert!(s.contains(label), "{label}\n{s}");
+        }
+    }
+    // Every status message the UI writes, whole: after each key, and the longest save.
+    let keys = [
+        KeyCode::Right,
+        KeyCode::Tab,
+        KeyCode::Char(']'),
+        KeyCode::Char('p'),
+        KeyCode::Char('r'),
+        KeyCode::Char('u'),
+        KeyCode::Char('a'),
+        KeyCode::Char('a'),
+        KeyCode::Char('z'),
+        KeyCode::Char('z'),
+        KeyCode::Esc,
+        KeyCode::Char('x'),
+    ];
+    let mut app = App::sample();
+    for k in keys {
+        press(&mut app, &[k]);
+        let status = app.status.clone();
+        let s = text(draw(&app, 80, 24).backend().buffer());
+        assert!(
+            flat(&s).contains(&flat(&status)),
+            "status {status:?} cut off:\n{s}"
+        );
+    }
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[KeyCode::Tab, KeyCode::Right, KeyCode::Char('p')],
+    );
+    app.update(Message::Saved(Ok(SavedFiles {
+        throw: "classic2d-throw-12.toml".into(),
+        design: Some("classic2d-tuned-12.toml".into()),
+    })));
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    let command =
+        "boomsim --design classic2d-tuned-12.toml --throw classic2d-throw-12.toml --preset fine";
+    assert!(
+        flat(&s).contains(command),
+        "the save command is cut off:\n{s}"
+    );
+    let s = flat(&s);
+    for label in ["comes back", "ωR/Vc"] {
+        assert!(s.contains(label), "{label} lost under a long status:\n{s}");
+    }
+    // The help: every key and its words.
+    app.overlay = Overlay::Help;
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    for (keys, what) in boomsim::tui::keys::KEY_HELP {
+        assert!(s.contains(keys) && s.contains(what), "{keys} {what}\n{s}");
+    }
+    assert!(
+        flat(&s).contains("the retreating arm meets it backwards"),
+        "{s}"
+    );
 }

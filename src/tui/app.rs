@@ -1,16 +1,28 @@
 //! The terminal UI's model and its update: the [`App`] state, the [`Message`]s that change it,
 //! and [`App::update`], which never touches the terminal or the filesystem.
 //!
-//! Changing the throw or the tuning only marks the flight stale; [`App::settle`] re-simulates
-//! once, however many messages came before it. The event loop drains every pending key before
-//! settling, so holding a key down never queues up simulations of states already left behind.
-//! Saving is an [`Effect`] that the event loop performs and answers with [`Message::Saved`].
+//! Changing the throw or the tuning only marks the flight stale. The flights themselves are
+//! [`Job`]s: [`App::next_job`] hands out the one the screen needs next (the flight of the current
+//! state first, then the one-step preview), anything may run it (the event loop's worker thread,
+//! or [`App::settle`] in place), and [`App::accept`] takes the result, dropping it if the state
+//! has moved on meanwhile. So a long flight never blocks a key, and holding a key down never
+//! queues up flights of states already left behind.
+//!
+//! Every change of the throw, the tuning or the preset is recorded for undo (`u`) and redo
+//! (Ctrl-R). Questions (quit with unsaved changes, remove all tuning), the typed-value prompt and
+//! the help are [`Overlay`]s; Esc closes them and never quits. Saving and suspending are
+//! [`Effect`]s that the event loop performs.
+
+use std::sync::Arc;
+
+use ratatui::layout::Rect;
 
 use crate::cli::Scenario;
 use crate::design::{Boomerang, Design, Tuning};
 use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Throw, ThrowParam, simulate};
 
 use super::sliders::{SliderSpec, TuningParam, throw_spec};
+use super::view::layout::{ScreenLayout, Target};
 
 /// Which panel the sliders show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,6 +35,37 @@ pub enum Panel {
 
 /// Rows of the tuning panel: the arm chooser, then the four adjustments.
 pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
+
+/// A question the UI asks before doing something that loses work.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Question {
+    /// Quit although the throw or the tuning is not saved.
+    Quit,
+    /// Remove the tuning of every arm.
+    RemoveTuning,
+}
+
+/// The typed-value prompt of a slider.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prompt {
+    /// What has been typed.
+    pub text: String,
+    /// What is wrong with the last value entered, if anything.
+    pub error: Option<String>,
+}
+
+/// What is drawn over the main screen, and takes the keys.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Overlay {
+    /// Nothing: the keys work the sliders.
+    None,
+    /// The help.
+    Help,
+    /// A typed value for the selected slider.
+    Prompt(Prompt),
+    /// A question, answered with y or n.
+    Confirm(Question),
+}
 
 /// Something the user asked for.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,18 +91,66 @@ pub enum Message {
     TogglePreset,
     /// Back to the throw the UI started with.
     ResetThrow,
-    /// Back to the untuned design.
+    /// Back to the untuned design (asks first).
     ResetTuning,
+    /// Undo the last change.
+    Undo,
+    /// Redo the last change undone.
+    Redo,
     /// Save the throw (and the tuned design) to files.
     Save,
     /// Show or hide the help overlay.
     ToggleHelp,
     /// Switch between Unicode plots and plain ASCII.
     ToggleAscii,
-    /// Leave the UI.
+    /// Keep the field plot's scale as it is now, or let it follow the flight again.
+    ToggleZoomLock,
+    /// Open the typed-value prompt on the selected slider.
+    OpenPrompt,
+    /// A character typed into the prompt.
+    PromptChar(char),
+    /// Backspace in the prompt.
+    PromptBackspace,
+    /// Enter in the prompt: check the value and set it.
+    PromptSubmit,
+    /// Esc: close the help, the prompt or a question. Never quits.
+    Close,
+    /// Yes to the question asked.
+    Yes,
+    /// Save, then quit (an answer to the quit question).
+    SaveAndQuit,
+    /// Leave the UI (asks first when there are unsaved changes; a second time, leaves).
     Quit,
-    /// The outcome of a save: the status line to show, or the error.
-    Saved(Result<String, String>),
+    /// Suspend to the shell (Ctrl-Z); `fg` comes back.
+    Suspend,
+    /// A left click at a screen cell.
+    Click {
+        /// Column.
+        column: u16,
+        /// Row.
+        row: u16,
+    },
+    /// A mouse wheel turn at a screen cell.
+    Wheel {
+        /// Column.
+        column: u16,
+        /// Row.
+        row: u16,
+        /// One step up (true) or down.
+        up: bool,
+    },
+    /// The outcome of a save: the files written and the command that flies them again, or the
+    /// error.
+    Saved(Result<SavedFiles, String>),
+}
+
+/// The files of a save, as the status line names them.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SavedFiles {
+    /// The throw file.
+    pub throw: String,
+    /// The tuned design file, when the boomerang was tuned.
+    pub design: Option<String>,
 }
 
 /// Work the event loop does on the model's behalf (the model itself does no I/O).
@@ -67,6 +158,8 @@ pub enum Message {
 pub enum Effect {
     /// Write the current throw (and tuned design) to new files, then send [`Message::Saved`].
     Save,
+    /// Give the terminal back to the shell and stop until `fg`, then redraw everything.
+    Suspend,
 }
 
 /// How the status line reads.
@@ -86,7 +179,8 @@ pub enum StatusKind {
 pub struct StepOutcome {
     /// The slider's value after the step.
     pub value: f64,
-    /// [`return_distance_m`] of the flight after the step.
+    /// [`return_distance_m`] of the flight after the step (`None`: it does not come down, or
+    /// the flight failed).
     pub comes_back_m: Option<f64>,
 }
 
@@ -101,13 +195,95 @@ pub struct Preview {
 
 /// Everything a preview depends on.
 #[derive(Debug, Clone, PartialEq)]
-struct PreviewKey {
+pub struct PreviewKey {
     panel: Panel,
     row: usize,
     arm: usize,
-    throw: Throw,
-    tuning: Tuning,
-    config: SimConfig,
+    state: State,
+}
+
+/// The part of the model that undo and redo restore, and that a flight depends on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    /// The throw.
+    pub throw: Throw,
+    /// The tuning.
+    pub tuning: Tuning,
+    /// The simulation settings.
+    pub config: SimConfig,
+}
+
+/// One recorded change: the state before it, and what it was.
+#[derive(Debug, Clone)]
+struct Change {
+    before: State,
+    what: String,
+}
+
+/// How many changes undo remembers.
+const UNDO_DEPTH: usize = 1000;
+
+/// A flight wanted by the screen.
+#[derive(Debug, Clone)]
+pub struct FlightJob {
+    /// The boomerang.
+    pub boomerang: Arc<Boomerang>,
+    /// The throw.
+    pub throw: Throw,
+}
+
+/// What a job is for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JobKind {
+    /// The flight on screen.
+    Main,
+    /// The one-step preview: flights down and up (either may be absent, at a slider's end).
+    Preview {
+        /// What the preview is for.
+        key: PreviewKey,
+        /// The slider's value after the step down and up.
+        values: [Option<f64>; 2],
+    },
+}
+
+/// Flights to simulate for the screen, and what they are for.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// Which job this is (results of superseded jobs are dropped).
+    pub id: u64,
+    /// What it is for.
+    pub kind: JobKind,
+    /// The simulation settings.
+    pub config: SimConfig,
+    /// The flights (for a preview: down and up, `None` at a slider's end).
+    pub flights: Vec<Option<FlightJob>>,
+}
+
+/// A job's flights, or each one's error.
+#[derive(Debug, Clone)]
+pub struct JobResult {
+    /// The job's id.
+    pub id: u64,
+    /// What it was for.
+    pub kind: JobKind,
+    /// One per flight of the job.
+    pub flights: Vec<Option<Result<Flight, String>>>,
+}
+
+impl Job {
+    /// Flies the job's flights (the part that may take long; it touches nothing but its input).
+    pub fn run(self) -> JobResult {
+        let config = self.config;
+        JobResult {
+            id: self.id,
+            kind: self.kind,
+            flights: self
+                .flights
+                .into_iter()
+                .map(|f| f.map(|f| Ok(simulate(&f.boomerang, &f.throw, &config))))
+                .collect(),
+        }
+    }
 }
 
 /// The terminal UI's whole state.
@@ -133,10 +309,18 @@ pub struct App {
     pub tuning_row: usize,
     /// The arm being tuned.
     pub arm: usize,
-    /// Whether the help overlay is shown.
-    pub help: bool,
+    /// What is drawn over the screen and takes the keys.
+    pub overlay: Overlay,
     /// Plain-ASCII plots and borders, for terminals or fonts without Braille and box drawing.
     pub ascii: bool,
+    /// Whether colours are used (off for `NO_COLOR` and dumb terminals).
+    pub colour: bool,
+    /// Colours for a light terminal background.
+    pub light: bool,
+    /// The field plot's locked view (screen metres: x range, y range), if locked.
+    pub zoom: Option<([f64; 2], [f64; 2])>,
+    /// The screen's size as of the last draw (for mouse clicks).
+    pub screen: Rect,
     /// The status line.
     pub status: String,
     /// How the status line reads.
@@ -144,23 +328,33 @@ pub struct App {
     /// Set when the user asked to leave.
     pub quit: bool,
     throw_specs: [SliderSpec; 8],
-    boomerang: Boomerang,
-    flight: Flight,
+    boomerang: Arc<Boomerang>,
+    flight: Result<Flight, String>,
     boomerang_stale: bool,
     flight_stale: bool,
+    /// The main job out for simulation, if any.
+    awaiting: Option<u64>,
+    /// The preview job out for simulation, if any.
+    awaiting_preview: Option<u64>,
+    next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
     /// The flight's summary before the pending changes.
-    summary_before: Option<FlightSummary>,
+    summary_before: Option<Option<FlightSummary>>,
     /// The last preview computed, and what it was computed for.
     preview: Option<(PreviewKey, Preview)>,
-    /// How many flights [`App::settle`] has simulated.
+    undo: Vec<Change>,
+    redo: Vec<Change>,
+    /// The throw and tuning of the last save, and what it wrote.
+    last_save: Option<(Throw, Tuning, SavedFiles)>,
+    /// Quit once the save under way has worked.
+    quit_after_save: bool,
+    /// How many flights have been simulated for the screen.
     simulations: u64,
 }
 
 /// The opening status line.
-pub const WELCOME: &str =
-    "←/→ change the selected value · ↑/↓ select · Tab tuning · ? help · q quit";
+pub const WELCOME: &str = "←/→ change · ↑/↓ select · Enter type · u undo · ? help · q quit";
 
 impl App {
     /// The UI on a scenario: its design untuned, its throw, its settings. Simulates once.
@@ -173,9 +367,8 @@ impl App {
         } = scenario;
         let throw_specs =
             ThrowParam::ALL.map(|p| throw_spec(p).including(p.get(&throw), p.limits()));
-        let boomerang = design.boomerang();
-        let flight = simulate(&boomerang, &throw, &config);
-        App {
+        let boomerang = Arc::new(design.boomerang());
+        let mut app = App {
             tuning: Tuning::none(design.arms.len()),
             design,
             design_source,
@@ -186,25 +379,38 @@ impl App {
             throw_row: 0,
             tuning_row: 1,
             arm: 0,
-            help: false,
+            overlay: Overlay::None,
             ascii,
+            colour: true,
+            light: false,
+            zoom: None,
+            screen: Rect::new(0, 0, 80, 24),
             status: WELCOME.to_string(),
             status_kind: StatusKind::Info,
             quit: false,
             throw_specs,
             boomerang,
-            flight,
+            flight: Err("not flown yet".to_string()),
             boomerang_stale: false,
-            flight_stale: false,
+            flight_stale: true,
+            awaiting: None,
+            awaiting_preview: None,
+            next_job_id: 0,
             change: None,
             summary_before: None,
             preview: None,
-            simulations: 1,
-        }
+            undo: Vec::new(),
+            redo: Vec::new(),
+            last_save: None,
+            quit_after_save: false,
+            simulations: 0,
+        };
+        app.settle();
+        app
     }
 
     /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
-    /// opens with no options.
+    /// opens with no options, its preview computed.
     pub fn sample() -> App {
         let design = Design::builtin(crate::design::builtin::DEFAULT)
             .expect("the default design is built in");
@@ -220,12 +426,18 @@ impl App {
         app
     }
 
-    /// The flight of the current throw and tuning (as of the last [`App::settle`]).
-    pub fn flight(&self) -> &Flight {
-        &self.flight
+    /// The flight of the current throw and tuning (as of the last accepted job), or why it
+    /// failed.
+    pub fn outcome(&self) -> Result<&Flight, &str> {
+        self.flight.as_ref().map_err(String::as_str)
     }
 
-    /// The tuned boomerang being flown (as of the last [`App::settle`]).
+    /// The flight on screen, if it did not fail.
+    pub fn flight(&self) -> Option<&Flight> {
+        self.flight.as_ref().ok()
+    }
+
+    /// The tuned boomerang being flown.
     pub fn boomerang(&self) -> &Boomerang {
         &self.boomerang
     }
@@ -235,9 +447,9 @@ impl App {
         self.simulations
     }
 
-    /// Whether a change is waiting for [`App::settle`].
+    /// Whether a change is waiting for its flight.
     pub fn is_stale(&self) -> bool {
-        self.flight_stale || self.boomerang_stale
+        self.flight_stale || self.boomerang_stale || self.awaiting.is_some()
     }
 
     /// The design with the current tuning applied.
@@ -269,6 +481,35 @@ impl App {
         self.config.preset_name()
     }
 
+    /// Whether the help is shown.
+    pub fn help(&self) -> bool {
+        self.overlay == Overlay::Help
+    }
+
+    /// The state undo and redo work on.
+    pub fn state(&self) -> State {
+        State {
+            throw: self.throw,
+            tuning: self.tuning.clone(),
+            config: self.config,
+        }
+    }
+
+    /// How many changes can be undone and redone.
+    pub fn history(&self) -> (usize, usize) {
+        (self.undo.len(), self.redo.len())
+    }
+
+    /// Whether the throw or the tuning differs from both the start and the last save.
+    pub fn unsaved(&self) -> bool {
+        let at_start = self.throw == self.start_throw && self.tuning.is_zero();
+        let saved = self
+            .last_save
+            .as_ref()
+            .is_some_and(|(t, u, _)| *t == self.throw && *u == self.tuning);
+        !at_start && !saved
+    }
+
     /// Applies a message. Returns the I/O the event loop must do for it, if any.
     pub fn update(&mut self, message: Message) -> Option<Effect> {
         match message {
@@ -296,23 +537,26 @@ impl App {
                     _ => Preset::Coarse,
                 };
                 let p = SimConfig::preset(next);
-                self.config.dt_s = p.dt_s;
-                self.config.phases = p.phases;
-                self.config.refresh = p.refresh;
-                self.changed(format!(
+                let what = format!(
                     "preset {} (Δt {} s, {} spin phases)",
                     next.name(),
                     p.dt_s,
                     p.phases
-                ));
+                );
+                self.record(&what);
+                self.config.dt_s = p.dt_s;
+                self.config.phases = p.phases;
+                self.config.refresh = p.refresh;
+                self.changed(what);
                 self.flight_stale = true;
             }
             Message::ResetThrow => {
                 if self.throw == self.start_throw {
                     self.info("the throw is already the starting throw".to_string());
                 } else {
+                    self.record("throw reset");
                     self.throw = self.start_throw;
-                    self.changed("throw reset".to_string());
+                    self.changed("throw reset (u undoes it)".to_string());
                     self.flight_stale = true;
                 }
             }
@@ -320,58 +564,217 @@ impl App {
                 if self.tuning.is_zero() {
                     self.info("the boomerang is not tuned".to_string());
                 } else {
-                    self.tuning = Tuning::none(self.design.arms.len());
-                    self.changed("tuning reset".to_string());
-                    self.boomerang_stale = true;
+                    self.overlay = Overlay::Confirm(Question::RemoveTuning);
                 }
             }
-            Message::Save => return Some(Effect::Save),
-            Message::Saved(Ok(text)) => {
-                self.status = text;
+            Message::Undo => self.undo_redo(true),
+            Message::Redo => self.undo_redo(false),
+            Message::Save => return self.save(),
+            Message::Saved(Ok(files)) => {
+                self.status = self.saved_status("saved", &files);
                 self.status_kind = StatusKind::Done;
+                self.last_save = Some((self.throw, self.tuning.clone(), files));
+                if self.quit_after_save {
+                    self.quit = true;
+                }
             }
             Message::Saved(Err(text)) => {
+                self.quit_after_save = false;
                 self.status = format!("not saved: {text}");
                 self.status_kind = StatusKind::Error;
             }
-            Message::ToggleHelp => self.help = !self.help,
+            Message::ToggleHelp => {
+                self.overlay = if self.help() {
+                    Overlay::None
+                } else {
+                    Overlay::Help
+                };
+            }
             Message::ToggleAscii => {
                 self.ascii = !self.ascii;
                 self.info(
                     if self.ascii {
-                        "plain ASCII plots and borders"
+                        "plain ASCII plots and borders (a: Unicode)"
                     } else {
-                        "Unicode plots and borders"
+                        "Unicode plots and borders (a: ASCII)"
                     }
                     .to_string(),
                 );
             }
-            Message::Quit => self.quit = true,
+            Message::ToggleZoomLock => self.toggle_zoom(),
+            Message::OpenPrompt => self.open_prompt(),
+            Message::PromptChar(c) => {
+                if let Overlay::Prompt(p) = &mut self.overlay {
+                    if p.text.chars().count() < 12 {
+                        p.text.push(c);
+                    }
+                    p.error = None;
+                }
+            }
+            Message::PromptBackspace => {
+                if let Overlay::Prompt(p) = &mut self.overlay {
+                    p.text.pop();
+                    p.error = None;
+                }
+            }
+            Message::PromptSubmit => self.submit_prompt(),
+            Message::Close => match self.overlay {
+                Overlay::None => {
+                    self.info("Esc closes the help, a prompt or a question; q quits".to_string())
+                }
+                _ => self.overlay = Overlay::None,
+            },
+            Message::Yes => match self.overlay {
+                Overlay::Confirm(Question::Quit) => self.quit = true,
+                Overlay::Confirm(Question::RemoveTuning) => {
+                    self.overlay = Overlay::None;
+                    self.record("tuning removed");
+                    self.tuning = Tuning::none(self.design.arms.len());
+                    self.changed("tuning removed (u undoes it)".to_string());
+                    self.boomerang_stale = true;
+                }
+                _ => {}
+            },
+            Message::SaveAndQuit => {
+                if self.overlay == Overlay::Confirm(Question::Quit) {
+                    self.overlay = Overlay::None;
+                    self.quit_after_save = true;
+                    return self.save();
+                }
+            }
+            Message::Quit => {
+                if self.overlay == Overlay::Confirm(Question::Quit) || !self.unsaved() {
+                    self.quit = true;
+                } else {
+                    self.overlay = Overlay::Confirm(Question::Quit);
+                }
+            }
+            Message::Suspend => return Some(Effect::Suspend),
+            Message::Click { column, row } => self.click(column, row),
+            Message::Wheel { column, row, up } => self.wheel(column, row, up),
         }
         None
     }
 
-    /// Re-simulates if anything changed since the last flight, and writes the change and its
-    /// effect on the return into the status line.
-    pub fn settle(&mut self) {
+    /// The next flights the screen needs, if any: the flight of the current state first, then,
+    /// when that is on screen, the one-step preview of the selected slider. Each job is handed
+    /// out once; a newer one supersedes it.
+    pub fn next_job(&mut self) -> Option<Job> {
         if self.boomerang_stale {
-            self.boomerang = self.tuned_design().boomerang();
+            self.boomerang = Arc::new(self.tuned_design().boomerang());
             self.boomerang_stale = false;
             self.flight_stale = true;
         }
-        if !self.flight_stale {
-            return;
+        if self.flight_stale {
+            self.flight_stale = false;
+            let id = self.new_job_id();
+            self.awaiting = Some(id);
+            return Some(Job {
+                id,
+                kind: JobKind::Main,
+                config: self.config,
+                flights: vec![Some(FlightJob {
+                    boomerang: Arc::clone(&self.boomerang),
+                    throw: self.throw,
+                })],
+            });
         }
-        self.flight = simulate(&self.boomerang, &self.throw, &self.config);
-        self.simulations += 1;
-        self.flight_stale = false;
-        if let (Some(change), Some(before)) = (self.change.take(), self.summary_before.take()) {
-            self.status = format!(
-                "{change}: {}",
-                describe_effect(&before, &self.flight.summary)
-            );
-            self.status_kind = StatusKind::Info;
+        if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
+            return None;
         }
+        let key = self.preview_key();
+        let mut values = [None, None];
+        let mut flights = vec![None, None];
+        for (i, steps) in [-1, 1].into_iter().enumerate() {
+            if let Some((value, flight)) = self.step_flight(steps) {
+                values[i] = Some(value);
+                flights[i] = Some(flight);
+            }
+        }
+        let id = self.new_job_id();
+        self.awaiting_preview = Some(id);
+        Some(Job {
+            id,
+            kind: JobKind::Preview { key, values },
+            config: self.config,
+            flights,
+        })
+    }
+
+    /// Takes a job's result. A result for a state left behind is dropped (a newer job is out).
+    pub fn accept(&mut self, result: JobResult) {
+        match result.kind {
+            JobKind::Main => {
+                if self.awaiting != Some(result.id) {
+                    return;
+                }
+                self.awaiting = None;
+                self.simulations += 1;
+                self.flight = result
+                    .flights
+                    .into_iter()
+                    .next()
+                    .flatten()
+                    .unwrap_or_else(|| Err("no flight".to_string()));
+                let after = self.flight().map(|f| f.summary);
+                if let (Some(change), Some(before)) =
+                    (self.change.take(), self.summary_before.take())
+                {
+                    self.status = format!("{change}: {}", describe_effect(before, after));
+                    self.status_kind = StatusKind::Info;
+                }
+                if let Err(e) = &self.flight {
+                    self.status = format!("the flight failed: {e}");
+                    self.status_kind = StatusKind::Error;
+                }
+            }
+            JobKind::Preview { key, values } => {
+                if self.awaiting_preview != Some(result.id) {
+                    return;
+                }
+                self.awaiting_preview = None;
+                let outcome = |i: usize| -> Option<StepOutcome> {
+                    let value = values[i]?;
+                    let flight = result.flights.get(i).cloned().flatten()?;
+                    Some(StepOutcome {
+                        value,
+                        comes_back_m: flight.ok().and_then(|f| return_distance_m(&f.summary)),
+                    })
+                };
+                let preview = Preview {
+                    down: outcome(0),
+                    up: outcome(1),
+                };
+                self.preview = Some((key, preview));
+            }
+        }
+    }
+
+    /// Whether a job is out (the screen shows the state before it).
+    pub fn busy(&self) -> bool {
+        self.awaiting.is_some()
+    }
+
+    /// Flies, here and now, whatever the current state needs on screen (not the preview).
+    pub fn settle(&mut self) {
+        while self.flight_stale || self.boomerang_stale || self.awaiting.is_some() {
+            if self.awaiting.is_some() && !self.flight_stale && !self.boomerang_stale {
+                // Handed out to someone else: fly it again here.
+                self.flight_stale = true;
+            }
+            match self.next_job() {
+                Some(job) => {
+                    let result = job.run();
+                    self.accept(result);
+                }
+                None => break,
+            }
+        }
+    }
+
+    fn new_job_id(&mut self) -> u64 {
+        self.next_job_id += 1;
+        self.next_job_id
     }
 
     fn preview_key(&self) -> PreviewKey {
@@ -382,9 +785,7 @@ impl App {
                 Panel::Tuning => self.tuning_row,
             },
             arm: self.arm,
-            throw: self.throw,
-            tuning: self.tuning.clone(),
-            config: self.config,
+            state: self.state(),
         }
     }
 
@@ -396,56 +797,64 @@ impl App {
         }
     }
 
-    /// Computes the preview of the selected slider (two more simulations) unless it is already
-    /// there. Returns whether anything new was computed, i.e. whether the screen should be drawn
-    /// again. The event loop calls this only when no key is waiting, so it never delays a key.
+    /// Computes the preview of the selected slider here and now, unless it is already there.
+    /// Returns whether anything new was computed.
     pub fn compute_preview(&mut self) -> bool {
-        if self.is_stale() || self.preview().is_some() {
+        self.settle();
+        if self.preview().is_some() {
             return false;
         }
-        let key = self.preview_key();
-        let outcome = |app: &App, steps: i32| -> Option<StepOutcome> {
-            match app.panel {
-                Panel::Throw => {
-                    let p = app.selected_param();
-                    let old = p.get(&app.throw);
-                    let value = app.throw_spec(p).step(old, steps, false);
-                    if value == old {
-                        return None;
-                    }
-                    let mut throw = app.throw;
-                    p.set(&mut throw, value);
-                    let flight = simulate(&app.boomerang, &throw, &app.config);
-                    Some(StepOutcome {
-                        value,
-                        comes_back_m: return_distance_m(&flight.summary),
-                    })
-                }
-                Panel::Tuning => {
-                    let p = app.selected_tuning()?;
-                    let mut tuning = app.tuning.clone();
-                    let arm = tuning.arms.get_mut(app.arm)?;
-                    let old = p.get(arm);
-                    let value = p.spec().step(old, steps, false);
-                    if value == old {
-                        return None;
-                    }
-                    p.set(arm, value);
-                    let boomerang = app.design.tuned(&tuning).boomerang();
-                    let flight = simulate(&boomerang, &app.throw, &app.config);
-                    Some(StepOutcome {
-                        value,
-                        comes_back_m: return_distance_m(&flight.summary),
-                    })
-                }
+        self.awaiting_preview = None;
+        match self.next_job() {
+            Some(job) => {
+                let result = job.run();
+                self.accept(result);
+                true
             }
-        };
-        let preview = Preview {
-            down: outcome(self, -1),
-            up: outcome(self, 1),
-        };
-        self.preview = Some((key, preview));
-        true
+            None => false,
+        }
+    }
+
+    /// The flight after `steps` fine steps of the selected slider, and the slider's value then;
+    /// `None` at the slider's end or on the arm chooser.
+    fn step_flight(&self, steps: i32) -> Option<(f64, FlightJob)> {
+        match self.panel {
+            Panel::Throw => {
+                let p = self.selected_param();
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, steps, false);
+                if value == old {
+                    return None;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                Some((
+                    value,
+                    FlightJob {
+                        boomerang: Arc::clone(&self.boomerang),
+                        throw,
+                    },
+                ))
+            }
+            Panel::Tuning => {
+                let p = self.selected_tuning()?;
+                let mut tuning = self.tuning.clone();
+                let arm = tuning.arms.get_mut(self.arm)?;
+                let old = p.get(arm);
+                let value = p.spec().step(old, steps, false);
+                if value == old {
+                    return None;
+                }
+                p.set(arm, value);
+                Some((
+                    value,
+                    FlightJob {
+                        boomerang: Arc::new(self.design.tuned(&tuning).boomerang()),
+                        throw: self.throw,
+                    },
+                ))
+            }
+        }
     }
 
     /// The name of the arm being tuned.
@@ -456,17 +865,105 @@ impl App {
             .map_or("?", |a| a.name.as_str())
     }
 
+    /// The status line for saved files: what was written and the whole command that flies
+    /// them again with these settings.
+    fn saved_status(&self, verb: &str, files: &SavedFiles) -> String {
+        let written = match &files.design {
+            Some(d) => format!("{} and {d}", files.throw),
+            None => files.throw.clone(),
+        };
+        format!(
+            "{verb} {written} · fly again: {}",
+            self.refly_command(files)
+        )
+    }
+
+    /// The command that flies saved files with the current simulation settings.
+    pub fn refly_command(&self, files: &SavedFiles) -> String {
+        let design = files.design.as_deref().unwrap_or(&self.design_source);
+        let mut cmd = format!("boomsim --design {design} --throw {}", files.throw);
+        for flag in model_flags(&self.config) {
+            cmd.push(' ');
+            cmd.push_str(&flag);
+        }
+        cmd
+    }
+
+    fn save(&mut self) -> Option<Effect> {
+        if let Some((t, u, files)) = &self.last_save {
+            if *t == self.throw && *u == self.tuning {
+                let files = files.clone();
+                self.status = self.saved_status("already saved as", &files);
+                self.status_kind = StatusKind::Done;
+                if self.quit_after_save {
+                    self.quit = true;
+                }
+                return None;
+            }
+        }
+        Some(Effect::Save)
+    }
+
     fn info(&mut self, text: String) {
         self.status = text;
         self.status_kind = StatusKind::Info;
     }
 
+    /// Records the state before a change, for undo.
+    fn record(&mut self, what: &str) {
+        self.undo.push(Change {
+            before: self.state(),
+            what: what.to_string(),
+        });
+        if self.undo.len() > UNDO_DEPTH {
+            self.undo.remove(0);
+        }
+        self.redo.clear();
+    }
+
     /// Notes a change of the simulated state for the status line.
     fn changed(&mut self, what: String) {
         if self.summary_before.is_none() {
-            self.summary_before = Some(self.flight.summary);
+            self.summary_before = Some(self.flight().map(|f| f.summary));
         }
         self.change = Some(what);
+    }
+
+    fn restore(&mut self, state: State) {
+        if state.tuning != self.tuning {
+            self.boomerang_stale = true;
+        }
+        self.throw = state.throw;
+        self.tuning = state.tuning;
+        self.config = state.config;
+        self.flight_stale = true;
+    }
+
+    fn undo_redo(&mut self, undo: bool) {
+        let (from, verb) = if undo {
+            (&mut self.undo, "undid")
+        } else {
+            (&mut self.redo, "redid")
+        };
+        let Some(change) = from.pop() else {
+            self.info(if undo {
+                "nothing to undo".to_string()
+            } else {
+                "nothing to redo".to_string()
+            });
+            return;
+        };
+        let back = Change {
+            before: self.state(),
+            what: change.what.clone(),
+        };
+        if undo {
+            self.redo.push(back);
+        } else {
+            self.undo.push(back);
+        }
+        self.changed(format!("{verb} {}", change.what));
+        self.restore(change.before);
     }
 
     fn select(&mut self, by: isize) {
@@ -487,59 +984,216 @@ impl App {
         ));
     }
 
-    fn adjust(&mut self, steps: i32, coarse: bool) {
+    /// The selected slider's spec, value and unit, unless the arm chooser is selected.
+    pub fn selected_slider(&self) -> Option<(String, SliderSpec, f64, &'static str)> {
+        match self.panel {
+            Panel::Throw => {
+                let p = self.selected_param();
+                Some((
+                    p.label().to_string(),
+                    self.throw_spec(p),
+                    p.get(&self.throw),
+                    p.unit(),
+                ))
+            }
+            Panel::Tuning => {
+                let p = self.selected_tuning()?;
+                let arm = self.tuning.arms.get(self.arm)?;
+                Some((
+                    format!("{} {}", self.arm_name(), p.label()),
+                    p.spec(),
+                    p.get(arm),
+                    p.unit(),
+                ))
+            }
+        }
+    }
+
+    /// Sets the selected slider to `new` (inside its range), recording the change.
+    fn set_selected(&mut self, new: f64) {
         match self.panel {
             Panel::Throw => {
                 let p = self.selected_param();
                 let spec = self.throw_spec(p);
-                let old = p.get(&self.throw);
-                let new = spec.step(old, steps, coarse);
-                if new == old {
-                    let end = if steps > 0 { "highest" } else { "lowest" };
-                    self.info(format!(
-                        "{} is at its {end} ({} {})",
-                        p.label(),
-                        spec.format(new),
-                        p.unit()
-                    ));
+                if new == p.get(&self.throw) {
                     return;
                 }
+                let what = format!("{} {} {}", p.label(), spec.format(new), p.unit());
+                self.record(&what);
                 p.set(&mut self.throw, new);
-                self.changed(format!("{} {} {}", p.label(), spec.format(new), p.unit()));
+                self.changed(what);
                 self.flight_stale = true;
             }
-            Panel::Tuning => match self.selected_tuning() {
-                None => self.change_arm(steps.signum() as isize),
-                Some(p) => {
-                    let spec = p.spec();
-                    let Some(arm) = self.tuning.arms.get_mut(self.arm) else {
-                        return;
-                    };
-                    let old = p.get(arm);
-                    let new = spec.step(old, steps, coarse);
-                    if new == old {
-                        let end = if steps > 0 { "highest" } else { "lowest" };
-                        self.info(format!("{} is at its {end}", p.label()));
-                        return;
-                    }
-                    p.set(arm, new);
-                    let unit = if p.unit().is_empty() {
-                        String::new()
-                    } else {
-                        format!(" {}", p.unit())
-                    };
-                    let what = format!(
-                        "{}: {} {}{unit}",
-                        self.arm_name(),
-                        p.label(),
-                        spec.format(new)
-                    );
-                    self.changed(what);
-                    self.boomerang_stale = true;
+            Panel::Tuning => {
+                let Some(p) = self.selected_tuning() else {
+                    return;
+                };
+                let Some(old) = self.tuning.arms.get(self.arm).map(|a| p.get(a)) else {
+                    return;
+                };
+                if new == old {
+                    return;
                 }
-            },
+                let unit = if p.unit().is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", p.unit())
+                };
+                let what = format!(
+                    "{}: {} {:+}{unit}",
+                    self.arm_name(),
+                    p.label(),
+                    p.spec().format(new).parse::<f64>().unwrap_or(new)
+                );
+                self.record(&what);
+                if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
+                    p.set(arm, new);
+                }
+                self.changed(what);
+                self.boomerang_stale = true;
+            }
         }
     }
+
+    fn adjust(&mut self, steps: i32, coarse: bool) {
+        if self.panel == Panel::Tuning && self.selected_tuning().is_none() {
+            self.change_arm(steps.signum() as isize);
+            return;
+        }
+        let Some((label, spec, old, unit)) = self.selected_slider() else {
+            return;
+        };
+        let new = spec.step(old, steps, coarse);
+        if new == old {
+            let end = if steps > 0 { "highest" } else { "lowest" };
+            self.info(format!(
+                "{label} is at its {end} ({} {unit})",
+                spec.format(new)
+            ));
+            return;
+        }
+        self.set_selected(new);
+    }
+
+    fn open_prompt(&mut self) {
+        match self.selected_slider() {
+            Some(_) => {
+                self.overlay = Overlay::Prompt(Prompt {
+                    text: String::new(),
+                    error: None,
+                });
+            }
+            None => self.info("←/→ or [ ] choose the arm; Enter types a value on a slider".into()),
+        }
+    }
+
+    fn submit_prompt(&mut self) {
+        let Overlay::Prompt(prompt) = &self.overlay else {
+            return;
+        };
+        let Some((_, spec, _, unit)) = self.selected_slider() else {
+            self.overlay = Overlay::None;
+            return;
+        };
+        match spec.parse(&prompt.text, unit) {
+            Ok(v) => {
+                self.overlay = Overlay::None;
+                self.set_selected(v);
+            }
+            Err(e) => {
+                if let Overlay::Prompt(p) = &mut self.overlay {
+                    p.error = Some(e);
+                }
+            }
+        }
+    }
+
+    fn toggle_zoom(&mut self) {
+        if self.zoom.take().is_some() {
+            self.info("zoom follows the flight (z locks it)".to_string());
+            return;
+        }
+        let layout = ScreenLayout::new(self, self.screen);
+        let Some(flight) = self.flight() else {
+            self.info("no flight to lock the zoom on".to_string());
+            return;
+        };
+        let view = super::plots::field_view(flight, layout.field_canvas, self.ascii);
+        self.zoom = Some(view);
+        self.info(format!(
+            "zoom locked at {:.0} m across: shapes compare from step to step (z unlocks)",
+            view.0[1] - view.0[0]
+        ));
+    }
+
+    fn click(&mut self, column: u16, row: u16) {
+        if self.overlay != Overlay::None {
+            return;
+        }
+        let layout = ScreenLayout::new(self, self.screen);
+        match layout.target(column, row) {
+            Some(Target::Tab(panel)) if panel != self.panel => {
+                self.update(Message::SwitchPanel);
+            }
+            Some(Target::Tab(_)) => {}
+            Some(Target::Row { row, gauge }) => {
+                self.select_row(row);
+                if let Some(fraction) = gauge {
+                    if let Some((_, spec, _, _)) = self.selected_slider() {
+                        self.set_selected(spec.at_fraction(fraction));
+                    }
+                }
+            }
+            None => {}
+        }
+    }
+
+    fn wheel(&mut self, column: u16, row: u16, up: bool) {
+        if self.overlay != Overlay::None {
+            return;
+        }
+        let layout = ScreenLayout::new(self, self.screen);
+        if let Some(Target::Row { row, .. }) = layout.target(column, row) {
+            self.select_row(row);
+        }
+        self.adjust(if up { 1 } else { -1 }, false);
+    }
+
+    fn select_row(&mut self, row: usize) {
+        match self.panel {
+            Panel::Throw => self.throw_row = row.min(ThrowParam::ALL.len() - 1),
+            Panel::Tuning => self.tuning_row = row.min(TUNING_ROWS - 1),
+        }
+    }
+}
+
+/// The command-line flags that give `config` (nothing for the defaults), so that a re-fly
+/// command reproduces the screen.
+pub fn model_flags(config: &SimConfig) -> Vec<String> {
+    let default = SimConfig::default();
+    let mut flags = Vec::new();
+    match config.preset_name() {
+        Some(Preset::Coarse) => {}
+        Some(p) => flags.push(format!("--preset {}", p.name())),
+        None => {
+            flags.push(format!("--dt {}", config.dt_s));
+            flags.push(format!("--phases {}", config.phases));
+            flags.push(format!("--refresh {}", config.refresh));
+        }
+    }
+    if config.integrator != default.integrator {
+        flags.push("--integrator rk4".to_string());
+    }
+    if config.gravity_m_s2 != default.gravity_m_s2 {
+        flags.push(format!("--gravity {}", config.gravity_m_s2));
+    }
+    if config.air_density_kg_m3 != default.air_density_kg_m3 {
+        flags.push(format!("--air-density {}", config.air_density_kg_m3));
+    }
+    if config.t_max_s != default.t_max_s {
+        flags.push(format!("--t-max {}", config.t_max_s));
+    }
+    flags
 }
 
 /// How far from the thrower a flight comes back: the nearer of the catch and the landing point
@@ -551,8 +1205,14 @@ pub fn return_distance_m(s: &FlightSummary) -> Option<f64> {
     }
 }
 
-fn describe_effect(before: &FlightSummary, after: &FlightSummary) -> String {
-    match (return_distance_m(before), return_distance_m(after)) {
+fn describe_effect(before: Option<FlightSummary>, after: Option<FlightSummary>) -> String {
+    let Some(after) = after else {
+        return "the flight failed".to_string();
+    };
+    match (
+        before.as_ref().and_then(return_distance_m),
+        return_distance_m(&after),
+    ) {
         (Some(b), Some(a)) => {
             let verdict = if a + 0.05 < b {
                 "closer"
@@ -584,7 +1244,7 @@ mod tests {
         let app = App::sample();
         assert_eq!(app.selected_param(), ThrowParam::Spin);
         assert_eq!(app.throw, app.design.throw.unwrap());
-        assert!(app.flight().samples.len() > 100);
+        assert!(app.flight().unwrap().samples.len() > 100);
         assert!(!app.is_stale());
     }
 
@@ -607,7 +1267,7 @@ mod tests {
     #[test]
     fn a_change_marks_stale_and_settle_resimulates_once() {
         let mut app = App::sample();
-        let before = app.flight().summary;
+        let before = app.flight().unwrap().summary;
         app.update(Message::Adjust {
             steps: 1,
             coarse: true,
@@ -616,7 +1276,7 @@ mod tests {
         assert_eq!(app.throw.spin_hz, 23.0);
         app.settle();
         assert!(!app.is_stale());
-        assert_ne!(app.flight().summary, before);
+        assert_ne!(app.flight().unwrap().summary, before);
         assert!(
             app.status.starts_with("spin 23.0 Hz: comes back"),
             "{}",
@@ -662,7 +1322,7 @@ mod tests {
     #[test]
     fn tuning_changes_the_design_and_the_flight() {
         let mut app = App::sample();
-        let before = app.flight().summary;
+        let before = app.flight().unwrap().summary;
         settled(
             &mut app,
             &[
@@ -686,10 +1346,13 @@ mod tests {
         let mass = |d: &Design| d.elements.iter().map(|e| e.mass_kg).sum::<f64>();
         assert!((mass(&tuned) - mass(&app.design) - 0.005).abs() < 1e-12);
         assert!((app.boomerang().mass.mass_kg - mass(&tuned)).abs() < 1e-12);
-        assert_ne!(app.flight().summary, before);
+        assert_ne!(app.flight().unwrap().summary, before);
         settled(&mut app, &[Message::ResetTuning]);
+        assert!(!app.tuning.is_zero(), "R asks first");
+        assert_eq!(app.overlay, Overlay::Confirm(Question::RemoveTuning));
+        settled(&mut app, &[Message::Yes]);
         assert!(app.tuning.is_zero());
-        assert_eq!(app.flight().summary, before);
+        assert_eq!(app.flight().unwrap().summary, before);
     }
 
     #[test]
@@ -712,7 +1375,7 @@ mod tests {
     #[test]
     fn reset_brings_back_the_starting_throw_and_its_flight() {
         let mut app = App::sample();
-        let start = app.flight().summary;
+        let start = app.flight().unwrap().summary;
         settled(
             &mut app,
             &[
@@ -726,7 +1389,7 @@ mod tests {
         assert_ne!(app.throw, app.start_throw);
         settled(&mut app, &[Message::ResetThrow]);
         assert_eq!(app.throw, app.start_throw);
-        assert_eq!(app.flight().summary, start);
+        assert_eq!(app.flight().unwrap().summary, start);
     }
 
     #[test]
@@ -754,7 +1417,7 @@ mod tests {
                 coarse: false,
             }],
         );
-        assert_eq!(return_distance_m(&app.flight().summary), predicted);
+        assert_eq!(return_distance_m(&app.flight().unwrap().summary), predicted);
         assert!(app.preview().is_none(), "a change invalidates the preview");
         assert!(app.compute_preview());
         assert!(!app.compute_preview(), "computed once");
@@ -783,13 +1446,250 @@ mod tests {
         );
     }
 
+    fn files(throw: &str, design: Option<&str>) -> SavedFiles {
+        SavedFiles {
+            throw: throw.to_string(),
+            design: design.map(str::to_string),
+        }
+    }
+
     #[test]
-    fn save_is_left_to_the_event_loop() {
+    fn save_is_left_to_the_event_loop_and_a_second_save_says_already_saved() {
         let mut app = App::sample();
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
         assert_eq!(app.update(Message::Save), Some(Effect::Save));
-        app.update(Message::Saved(Ok("saved x.toml".into())));
+        app.update(Message::Saved(Ok(files("x.toml", None))));
         assert_eq!(app.status_kind, StatusKind::Done);
+        assert_eq!(
+            app.status,
+            "saved x.toml · fly again: boomsim --design classic2d --throw x.toml"
+        );
+        assert!(!app.unsaved());
+        // Nothing changed: no second copy.
+        assert_eq!(app.update(Message::Save), None);
+        assert!(
+            app.status.starts_with("already saved as x.toml"),
+            "{}",
+            app.status
+        );
         app.update(Message::Saved(Err("disk full".into())));
         assert_eq!(app.status, "not saved: disk full");
+    }
+
+    #[test]
+    fn the_refly_command_carries_the_model_flags() {
+        let mut app = App::sample();
+        settled(&mut app, &[Message::TogglePreset]);
+        app.config.gravity_m_s2 = 9.7;
+        app.config.t_max_s = 20.0;
+        assert_eq!(
+            app.refly_command(&files("t.toml", Some("d.toml"))),
+            "boomsim --design d.toml --throw t.toml --preset fine --gravity 9.7 --t-max 20"
+        );
+        app.config.dt_s = 0.002;
+        assert!(
+            app.refly_command(&files("t.toml", None))
+                .contains("--dt 0.002 --phases 32 --refresh 3"),
+        );
+    }
+
+    #[test]
+    fn every_change_undoes_and_redoes() {
+        let mut app = App::sample();
+        let start = app.state();
+        let step = Message::Adjust {
+            steps: 1,
+            coarse: true,
+        };
+        settled(&mut app, &[step.clone(), Message::SelectNext, step.clone()]);
+        settled(&mut app, &[Message::SwitchPanel, step.clone()]);
+        settled(&mut app, &[Message::TogglePreset, Message::ResetThrow]);
+        let end = app.state();
+        assert_eq!(app.history(), (5, 0));
+        for _ in 0..5 {
+            settled(&mut app, &[Message::Undo]);
+        }
+        assert_eq!(app.state(), start);
+        assert!(
+            app.status.starts_with("undid spin 23.0 Hz: comes back"),
+            "{}",
+            app.status
+        );
+        settled(&mut app, &[Message::Undo]);
+        assert_eq!(app.status, "nothing to undo");
+        for _ in 0..5 {
+            settled(&mut app, &[Message::Redo]);
+        }
+        assert_eq!(app.state(), end);
+        assert_eq!(app.flight().unwrap().summary, {
+            let mut fresh = App::sample();
+            fresh.throw = end.throw;
+            fresh.tuning = end.tuning.clone();
+            fresh.config = end.config;
+            fresh.boomerang_stale = true;
+            fresh.settle();
+            fresh.flight().unwrap().summary
+        });
+        // A new change after an undo drops the redo list.
+        settled(&mut app, &[Message::Undo, step]);
+        assert_eq!(app.history().1, 0);
+    }
+
+    #[test]
+    fn quitting_with_unsaved_changes_asks_and_esc_never_quits() {
+        let mut app = App::sample();
+        app.update(Message::Quit);
+        assert!(app.quit, "nothing changed: q quits at once");
+        let mut app = App::sample();
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
+        app.update(Message::Quit);
+        assert!(!app.quit);
+        assert_eq!(app.overlay, Overlay::Confirm(Question::Quit));
+        app.update(Message::Close);
+        assert_eq!(app.overlay, Overlay::None);
+        app.update(Message::Close);
+        assert!(!app.quit);
+        assert!(app.status.contains("q quits"), "{}", app.status);
+        app.update(Message::Quit);
+        // A second Ctrl-C (or q) at the question quits.
+        app.update(Message::Quit);
+        assert!(app.quit);
+        // s at the question saves, then quits once the save worked.
+        let mut app = App::sample();
+        settled(
+            &mut app,
+            &[
+                Message::Adjust {
+                    steps: 1,
+                    coarse: false,
+                },
+                Message::Quit,
+            ],
+        );
+        assert_eq!(app.update(Message::SaveAndQuit), Some(Effect::Save));
+        assert!(!app.quit);
+        app.update(Message::Saved(Ok(files("a.toml", None))));
+        assert!(app.quit);
+    }
+
+    #[test]
+    fn a_typed_value_is_checked_against_the_slider_range() {
+        let mut app = App::sample();
+        app.update(Message::OpenPrompt);
+        for c in "55".chars() {
+            app.update(Message::PromptChar(c));
+        }
+        app.update(Message::PromptSubmit);
+        match &app.overlay {
+            Overlay::Prompt(p) => assert_eq!(
+                p.error.as_deref(),
+                Some("55 is outside the slider's range: 2.0 to 40.0 Hz")
+            ),
+            o => panic!("{o:?}"),
+        }
+        assert_eq!(app.throw.spin_hz, 21.0);
+        app.update(Message::PromptBackspace);
+        app.update(Message::PromptBackspace);
+        for c in "23.3".chars() {
+            app.update(Message::PromptChar(c));
+        }
+        app.update(Message::PromptSubmit);
+        assert_eq!(app.overlay, Overlay::None);
+        assert_eq!(app.throw.spin_hz, 23.3);
+        app.settle();
+        assert!(
+            app.status.starts_with("spin 23.3 Hz: comes back"),
+            "{}",
+            app.status
+        );
+        // Esc cancels.
+        app.update(Message::OpenPrompt);
+        app.update(Message::PromptChar('9'));
+        app.update(Message::Close);
+        assert_eq!(app.throw.spin_hz, 23.3);
+        app.update(Message::OpenPrompt);
+        app.update(Message::PromptChar('-'));
+        app.update(Message::PromptSubmit);
+        assert!(
+            matches!(&app.overlay, Overlay::Prompt(p) if p.error.as_deref() == Some("\"-\" is not a number"))
+        );
+    }
+
+    #[test]
+    fn clicks_select_rows_and_set_gauges_and_the_wheel_steps() {
+        let mut app = App::sample();
+        app.screen = Rect::new(0, 0, 80, 24);
+        let layout = ScreenLayout::new(&app, app.screen);
+        let inner = layout.panel_inner();
+        // The layout: the aim row, at the left of its label.
+        app.update(Message::Click {
+            column: inner.x + 2,
+            row: inner.y + 3,
+        });
+        assert_eq!(app.selected_param(), ThrowParam::Aim);
+        assert_eq!(
+            app.throw, app.start_throw,
+            "a click on a label only selects"
+        );
+        // The right end of the layover gauge sets 90.
+        let (start, len) = super::super::view::gauges::gauge_span(inner.width, layout.wide);
+        app.update(Message::Click {
+            column: inner.x + start + len - 1,
+            row: inner.y + 2,
+        });
+        assert_eq!(app.selected_param(), ThrowParam::Layover);
+        assert_eq!(app.throw.layover_deg(), 90.0);
+        // The wheel over the spin row steps spin.
+        app.update(Message::Wheel {
+            column: inner.x + 2,
+            row: inner.y,
+            up: true,
+        });
+        assert_eq!(app.throw.spin_hz, 21.5);
+        // The tuning tab.
+        let tabs = super::super::view::panels::tab_spans(&layout.look, app.panel, layout.panel);
+        app.update(Message::Click {
+            column: tabs[1].0 + 1,
+            row: layout.panel.y,
+        });
+        assert_eq!(app.panel, Panel::Tuning);
+    }
+
+    #[test]
+    fn a_job_left_behind_is_dropped() {
+        let mut app = App::sample();
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: false,
+        });
+        let old = app.next_job().expect("the new state's flight");
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: false,
+        });
+        let new = app.next_job().expect("the newer state's flight");
+        app.accept(old.run());
+        assert!(app.is_stale(), "the old flight does not count");
+        app.accept(new.run());
+        assert!(!app.is_stale());
+        assert_eq!(app.throw.spin_hz, 22.0);
+        // Then the preview.
+        let preview = app.next_job().expect("the preview");
+        assert!(matches!(preview.kind, JobKind::Preview { .. }));
+        assert!(app.next_job().is_none(), "handed out once");
+        app.accept(preview.run());
+        assert!(app.preview().is_some());
     }
 }

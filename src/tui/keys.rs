@@ -1,81 +1,173 @@
-//! The key map: a pure function from a key press to a [`Message`], and the key list the help
-//! overlay shows (kept beside the map so that the two cannot drift apart).
+//! The key map: a pure function from a key press (or a mouse event) to a [`Message`], and the
+//! key list the help overlay shows (kept beside the map so that the two cannot drift apart).
+//!
+//! What a key means depends on what is on screen ([`KeyContext`]): the sliders, the help, the
+//! typed-value prompt, or a question. Esc only ever closes or cancels; `q` and Ctrl-C quit
+//! (asking first when there are unsaved changes); Ctrl-Z suspends, whatever is on screen.
 
-use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
 
-use super::app::Message;
+use super::app::{App, Message, Overlay};
 
-/// The message for a key event, if the key means anything. Only presses count (Windows also
-/// reports releases). With the help overlay open, only the keys that close it, and Ctrl-C, work.
-pub fn message_for(key: KeyEvent, help_open: bool) -> Option<Message> {
+/// What the keys work on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KeyContext {
+    /// The sliders.
+    Normal,
+    /// The help overlay.
+    Help,
+    /// The typed-value prompt.
+    Prompt,
+    /// A question (y / n).
+    Confirm,
+}
+
+impl KeyContext {
+    /// The context of what `app` shows.
+    pub fn of(app: &App) -> KeyContext {
+        match app.overlay {
+            Overlay::None => KeyContext::Normal,
+            Overlay::Help => KeyContext::Help,
+            Overlay::Prompt(_) => KeyContext::Prompt,
+            Overlay::Confirm(_) => KeyContext::Confirm,
+        }
+    }
+}
+
+/// The message for a terminal event, if any: keys through [`message_for`], left clicks and the
+/// wheel through [`mouse_message`]; a resize needs only the redraw that follows every batch.
+pub fn event_message(event: &Event, context: KeyContext) -> Option<Message> {
+    match event {
+        Event::Key(key) => message_for(*key, context),
+        Event::Mouse(m) => mouse_message(*m),
+        _ => None,
+    }
+}
+
+/// The message for a mouse event: a left press clicks, the wheel steps.
+pub fn mouse_message(m: MouseEvent) -> Option<Message> {
+    let (column, row) = (m.column, m.row);
+    match m.kind {
+        MouseEventKind::Down(MouseButton::Left) => Some(Message::Click { column, row }),
+        MouseEventKind::ScrollUp => Some(Message::Wheel {
+            column,
+            row,
+            up: true,
+        }),
+        MouseEventKind::ScrollDown => Some(Message::Wheel {
+            column,
+            row,
+            up: false,
+        }),
+        _ => None,
+    }
+}
+
+/// The message for a key event, if the key means anything where it is pressed. Only presses
+/// count (Windows also reports releases).
+pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
     if key.kind != KeyEventKind::Press {
         return None;
     }
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
-    if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
-        return Some(Message::Quit);
-    }
-    if help_open {
+    if ctrl {
         return match key.code {
-            KeyCode::Esc
-            | KeyCode::Char('?')
-            | KeyCode::Char('q')
-            | KeyCode::Enter
-            | KeyCode::F(1) => Some(Message::ToggleHelp),
+            KeyCode::Char('c' | 'C') => Some(Message::Quit),
+            KeyCode::Char('z' | 'Z') => Some(Message::Suspend),
+            KeyCode::Char('r' | 'R') if context == KeyContext::Normal => Some(Message::Redo),
             _ => None,
         };
     }
-    let fine = |steps| {
-        Some(Message::Adjust {
-            steps,
-            coarse: shift,
-        })
-    };
-    let coarse = |steps| {
-        Some(Message::Adjust {
-            steps,
-            coarse: true,
-        })
-    };
-    match key.code {
-        KeyCode::Up | KeyCode::Char('k') => Some(Message::SelectPrevious),
-        KeyCode::Down | KeyCode::Char('j') => Some(Message::SelectNext),
-        KeyCode::Left | KeyCode::Char('h') => fine(-1),
-        KeyCode::Right | KeyCode::Char('l') => fine(1),
-        KeyCode::Char('H') => coarse(-1),
-        KeyCode::Char('L') => coarse(1),
-        KeyCode::PageDown => coarse(-1),
-        KeyCode::PageUp => coarse(1),
-        KeyCode::Tab | KeyCode::BackTab | KeyCode::Char('t') => Some(Message::SwitchPanel),
-        KeyCode::Char('[') => Some(Message::PreviousArm),
-        KeyCode::Char(']') => Some(Message::NextArm),
-        KeyCode::Char('p') => Some(Message::TogglePreset),
-        KeyCode::Char('r') => Some(Message::ResetThrow),
-        KeyCode::Char('R') => Some(Message::ResetTuning),
-        KeyCode::Char('s') => Some(Message::Save),
-        KeyCode::Char('?') | KeyCode::F(1) => Some(Message::ToggleHelp),
-        KeyCode::Char('a') => Some(Message::ToggleAscii),
-        KeyCode::Char('q') | KeyCode::Esc => Some(Message::Quit),
-        _ => None,
+    match context {
+        KeyContext::Help => match key.code {
+            KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter | KeyCode::F(1) => {
+                Some(Message::Close)
+            }
+            KeyCode::Char('q') => Some(Message::Quit),
+            _ => None,
+        },
+        KeyContext::Prompt => match key.code {
+            KeyCode::Esc => Some(Message::Close),
+            KeyCode::Enter => Some(Message::PromptSubmit),
+            KeyCode::Backspace => Some(Message::PromptBackspace),
+            KeyCode::Char(c) if c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e') => {
+                Some(Message::PromptChar(c))
+            }
+            _ => None,
+        },
+        KeyContext::Confirm => match key.code {
+            KeyCode::Char('y' | 'Y') | KeyCode::Enter => Some(Message::Yes),
+            KeyCode::Char('n' | 'N') | KeyCode::Esc => Some(Message::Close),
+            KeyCode::Char('s') => Some(Message::SaveAndQuit),
+            KeyCode::Char('q') => Some(Message::Quit),
+            _ => None,
+        },
+        KeyContext::Normal => {
+            let fine = |steps| {
+                Some(Message::Adjust {
+                    steps,
+                    coarse: shift,
+                })
+            };
+            let coarse = |steps| {
+                Some(Message::Adjust {
+                    steps,
+                    coarse: true,
+                })
+            };
+            match key.code {
+                KeyCode::Up | KeyCode::Char('k') => Some(Message::SelectPrevious),
+                KeyCode::Down | KeyCode::Char('j') => Some(Message::SelectNext),
+                KeyCode::Left | KeyCode::Char('h') => fine(-1),
+                KeyCode::Right | KeyCode::Char('l') => fine(1),
+                KeyCode::Char('H') => coarse(-1),
+                KeyCode::Char('L') => coarse(1),
+                KeyCode::PageDown => coarse(-1),
+                KeyCode::PageUp => coarse(1),
+                KeyCode::Enter | KeyCode::Char('=') => Some(Message::OpenPrompt),
+                KeyCode::Tab | KeyCode::BackTab | KeyCode::Char('t') => Some(Message::SwitchPanel),
+                KeyCode::Char('[') => Some(Message::PreviousArm),
+                KeyCode::Char(']') => Some(Message::NextArm),
+                KeyCode::Char('u') => Some(Message::Undo),
+                KeyCode::Char('p') => Some(Message::TogglePreset),
+                KeyCode::Char('r') => Some(Message::ResetThrow),
+                KeyCode::Char('R') => Some(Message::ResetTuning),
+                KeyCode::Char('s') => Some(Message::Save),
+                KeyCode::Char('z') => Some(Message::ToggleZoomLock),
+                KeyCode::Char('?') | KeyCode::F(1) => Some(Message::ToggleHelp),
+                KeyCode::Char('a') => Some(Message::ToggleAscii),
+                KeyCode::Char('q') => Some(Message::Quit),
+                KeyCode::Esc => Some(Message::Close),
+                _ => None,
+            }
+        }
     }
 }
 
-/// The keys, as the help overlay lists them: (keys, what they do). Each fits half the overlay.
-pub const KEY_HELP: [(&str, &str); 13] = [
+/// The keys, as the help overlay lists them: (keys, what they do), in two columns.
+pub const KEY_HELP: [(&str, &str); 19] = [
     ("↑ ↓  k j", "select a slider"),
     ("← →  h l", "small step down / up"),
-    ("Shift+← →  H L", "big step down / up"),
+    ("Shift+← → H L", "big step down / up"),
     ("PgDn PgUp", "big step down / up"),
+    ("Enter  =", "type a value"),
+    ("mouse", "click: select, set; wheel"),
     ("Tab  t", "throw ↔ tuning"),
     ("[ ]", "previous / next arm"),
+    ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),
-    ("R", "remove the tuning"),
+    ("R", "remove all tuning (asks)"),
     ("p", "preset coarse / fine"),
+    ("z", "lock / unlock the zoom"),
     ("s", "save to new files"),
-    ("a", "ASCII plots on / off"),
-    ("?  F1", "this help"),
-    ("q  Esc  Ctrl-C", "quit"),
+    ("a", "ASCII on / off"),
+    ("?  F1", "this help; Esc closes it"),
+    ("Ctrl-Z", "suspend; fg comes back"),
+    ("q  Ctrl-C", "quit (asks if not saved)"),
+    ("Shift+drag", "select text (not mouse)"),
 ];
 
 #[cfg(test)]
@@ -90,22 +182,24 @@ mod tests {
         KeyEvent::new(code, m)
     }
 
+    const N: KeyContext = KeyContext::Normal;
+
     #[test]
     fn arrows_and_vi_keys_select_and_adjust() {
         assert_eq!(
-            message_for(press(KeyCode::Up), false),
+            message_for(press(KeyCode::Up), N),
             Some(Message::SelectPrevious)
         );
         assert_eq!(
-            message_for(press(KeyCode::Char('k')), false),
+            message_for(press(KeyCode::Char('k')), N),
             Some(Message::SelectPrevious)
         );
         assert_eq!(
-            message_for(press(KeyCode::Down), false),
+            message_for(press(KeyCode::Down), N),
             Some(Message::SelectNext)
         );
         assert_eq!(
-            message_for(press(KeyCode::Char('j')), false),
+            message_for(press(KeyCode::Char('j')), N),
             Some(Message::SelectNext)
         );
         let fine = |steps| {
@@ -120,84 +214,174 @@ mod tests {
                 coarse: true,
             })
         };
-        assert_eq!(message_for(press(KeyCode::Left), false), fine(-1));
-        assert_eq!(message_for(press(KeyCode::Char('h')), false), fine(-1));
-        assert_eq!(message_for(press(KeyCode::Right), false), fine(1));
-        assert_eq!(message_for(press(KeyCode::Char('l')), false), fine(1));
+        assert_eq!(message_for(press(KeyCode::Left), N), fine(-1));
+        assert_eq!(message_for(press(KeyCode::Char('h')), N), fine(-1));
+        assert_eq!(message_for(press(KeyCode::Right), N), fine(1));
+        assert_eq!(message_for(press(KeyCode::Char('l')), N), fine(1));
         assert_eq!(
-            message_for(with(KeyCode::Left, KeyModifiers::SHIFT), false),
+            message_for(with(KeyCode::Left, KeyModifiers::SHIFT), N),
             coarse(-1)
         );
         assert_eq!(
-            message_for(with(KeyCode::Right, KeyModifiers::SHIFT), false),
+            message_for(with(KeyCode::Right, KeyModifiers::SHIFT), N),
             coarse(1)
         );
         assert_eq!(
-            message_for(with(KeyCode::Char('L'), KeyModifiers::SHIFT), false),
+            message_for(with(KeyCode::Char('L'), KeyModifiers::SHIFT), N),
             coarse(1)
         );
         assert_eq!(
-            message_for(with(KeyCode::Char('H'), KeyModifiers::SHIFT), false),
+            message_for(with(KeyCode::Char('H'), KeyModifiers::SHIFT), N),
             coarse(-1)
         );
-        assert_eq!(message_for(press(KeyCode::PageUp), false), coarse(1));
-        assert_eq!(message_for(press(KeyCode::PageDown), false), coarse(-1));
+        assert_eq!(message_for(press(KeyCode::PageUp), N), coarse(1));
+        assert_eq!(message_for(press(KeyCode::PageDown), N), coarse(-1));
     }
 
     #[test]
     fn commands() {
-        let m = |c| message_for(press(KeyCode::Char(c)), false);
+        let m = |c| message_for(press(KeyCode::Char(c)), N);
         assert_eq!(m('q'), Some(Message::Quit));
-        assert_eq!(message_for(press(KeyCode::Esc), false), Some(Message::Quit));
         assert_eq!(m('r'), Some(Message::ResetThrow));
         assert_eq!(
-            message_for(with(KeyCode::Char('R'), KeyModifiers::SHIFT), false),
+            message_for(with(KeyCode::Char('R'), KeyModifiers::SHIFT), N),
             Some(Message::ResetTuning)
+        );
+        assert_eq!(m('u'), Some(Message::Undo));
+        assert_eq!(
+            message_for(with(KeyCode::Char('r'), KeyModifiers::CONTROL), N),
+            Some(Message::Redo)
         );
         assert_eq!(m('p'), Some(Message::TogglePreset));
         assert_eq!(m('s'), Some(Message::Save));
         assert_eq!(m('?'), Some(Message::ToggleHelp));
         assert_eq!(m('a'), Some(Message::ToggleAscii));
+        assert_eq!(m('z'), Some(Message::ToggleZoomLock));
+        assert_eq!(m('='), Some(Message::OpenPrompt));
+        assert_eq!(
+            message_for(press(KeyCode::Enter), N),
+            Some(Message::OpenPrompt)
+        );
         assert_eq!(m('['), Some(Message::PreviousArm));
         assert_eq!(m(']'), Some(Message::NextArm));
         assert_eq!(
-            message_for(press(KeyCode::Tab), false),
+            message_for(press(KeyCode::Tab), N),
             Some(Message::SwitchPanel)
         );
-        assert_eq!(m('z'), None);
+        assert_eq!(m('x'), None);
     }
 
     #[test]
-    fn ctrl_c_quits_even_over_the_help() {
-        let ctrl_c = with(KeyCode::Char('c'), KeyModifiers::CONTROL);
-        assert_eq!(message_for(ctrl_c, false), Some(Message::Quit));
-        assert_eq!(message_for(ctrl_c, true), Some(Message::Quit));
+    fn esc_never_quits() {
+        // Regression: over a laggy link an arrow key arrives split, ESC then `[C`; Esc used to
+        // quit at once.
+        for context in [N, KeyContext::Help, KeyContext::Prompt, KeyContext::Confirm] {
+            assert_ne!(
+                message_for(press(KeyCode::Esc), context),
+                Some(Message::Quit)
+            );
+            assert_ne!(
+                message_for(press(KeyCode::Esc), context),
+                Some(Message::Yes)
+            );
+        }
+        assert_eq!(message_for(press(KeyCode::Esc), N), Some(Message::Close));
+        assert_ne!(
+            message_for(press(KeyCode::Char('[')), N),
+            Some(Message::Quit)
+        );
+        assert_eq!(message_for(press(KeyCode::Char('C')), N), None);
     }
 
     #[test]
-    fn the_help_overlay_takes_only_its_closing_keys() {
+    fn ctrl_c_quits_and_ctrl_z_suspends_everywhere() {
+        let ctrl = |c| with(KeyCode::Char(c), KeyModifiers::CONTROL);
+        for context in [N, KeyContext::Help, KeyContext::Prompt, KeyContext::Confirm] {
+            assert_eq!(message_for(ctrl('c'), context), Some(Message::Quit));
+            assert_eq!(message_for(ctrl('z'), context), Some(Message::Suspend));
+        }
+    }
+
+    #[test]
+    fn the_help_closes_on_its_keys_and_q_quits_as_it_says() {
+        let h = KeyContext::Help;
+        assert_eq!(message_for(press(KeyCode::Esc), h), Some(Message::Close));
         assert_eq!(
-            message_for(press(KeyCode::Esc), true),
-            Some(Message::ToggleHelp)
+            message_for(press(KeyCode::Char('?')), h),
+            Some(Message::Close)
         );
         assert_eq!(
-            message_for(press(KeyCode::Char('?')), true),
-            Some(Message::ToggleHelp)
+            message_for(press(KeyCode::Char('q')), h),
+            Some(Message::Quit)
+        );
+        assert_eq!(message_for(press(KeyCode::Right), h), None);
+    }
+
+    #[test]
+    fn the_prompt_takes_numbers_and_the_question_takes_y_or_n() {
+        let p = KeyContext::Prompt;
+        assert_eq!(
+            message_for(press(KeyCode::Char('2')), p),
+            Some(Message::PromptChar('2'))
         );
         assert_eq!(
-            message_for(press(KeyCode::Char('q')), true),
-            Some(Message::ToggleHelp)
+            message_for(press(KeyCode::Char('-')), p),
+            Some(Message::PromptChar('-'))
         );
-        assert_eq!(message_for(press(KeyCode::Right), true), None);
+        assert_eq!(message_for(press(KeyCode::Char('q')), p), None);
+        assert_eq!(
+            message_for(press(KeyCode::Enter), p),
+            Some(Message::PromptSubmit)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Backspace), p),
+            Some(Message::PromptBackspace)
+        );
+        let c = KeyContext::Confirm;
+        assert_eq!(
+            message_for(press(KeyCode::Char('y')), c),
+            Some(Message::Yes)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('n')), c),
+            Some(Message::Close)
+        );
+        assert_eq!(
+            message_for(press(KeyCode::Char('s')), c),
+            Some(Message::SaveAndQuit)
+        );
+    }
+
+    #[test]
+    fn clicks_and_the_wheel() {
+        let m = |kind| MouseEvent {
+            kind,
+            column: 3,
+            row: 4,
+            modifiers: KeyModifiers::NONE,
+        };
+        assert_eq!(
+            mouse_message(m(MouseEventKind::Down(MouseButton::Left))),
+            Some(Message::Click { column: 3, row: 4 })
+        );
+        assert_eq!(
+            mouse_message(m(MouseEventKind::ScrollUp)),
+            Some(Message::Wheel {
+                column: 3,
+                row: 4,
+                up: true
+            })
+        );
+        assert_eq!(mouse_message(m(MouseEventKind::Moved)), None);
     }
 
     #[test]
     fn releases_and_repeats_are_ignored() {
         let mut release = press(KeyCode::Right);
         release.kind = KeyEventKind::Release;
-        assert_eq!(message_for(release, false), None);
+        assert_eq!(message_for(release, N), None);
         let mut repeat = press(KeyCode::Char('q'));
         repeat.kind = KeyEventKind::Repeat;
-        assert_eq!(message_for(repeat, false), None);
+        assert_eq!(message_for(repeat, N), None);
     }
 }

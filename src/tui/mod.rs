@@ -2,13 +2,15 @@
 //!
 //! The Elm architecture: [`App`] is the model, [`Message`] what the user asked for,
 //! [`App::update`] the state change (no terminal, no files), and `impl Widget for &App` (in
-//! [`view`]) the drawing, with no side effects. [`keys::message_for`] maps key presses to messages.
-//! [`run`] is the event loop: it waits for input, drains every pending event, applies them, then
-//! re-simulates once and redraws, so a held key never builds a backlog; while no key is waiting it
-//! works out the one-step preview of the selected slider. Saving, the only I/O the UI does, is an
-//! [`Effect`] the loop carries out through [`save`]. Terminal set-up and restoring live in the
-//! `tui` command (`cli::tui_cmd`); the loop here works on any ratatui backend, which is how the
-//! tests and the benchmark drive it.
+//! [`view`]) the drawing, with no side effects. [`keys`] maps key presses and mouse events to
+//! messages. [`run`] is the event loop: it waits for input, drains every pending event, applies
+//! them, then hands the flight the new state needs to a [`worker`] thread and redraws; while the
+//! worker flies, keys keep working (q always quits) and the screen shows the last flight. When
+//! the flight is on screen and no key is waiting, the worker works out the one-step preview of
+//! the selected slider. Saving and suspending are [`Effect`]s the loop carries out (through
+//! [`save`] and the caller's [`Host`]). Terminal set-up and restoring live in the `tui` command
+//! (`cli::tui_cmd`); the loop here works on any ratatui backend, which is how the tests and the
+//! benchmark drive it.
 
 pub mod app;
 pub mod keys;
@@ -16,6 +18,7 @@ pub mod plots;
 pub mod save;
 pub mod sliders;
 pub mod view;
+pub mod worker;
 
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -25,8 +28,11 @@ use anyhow::{Result, anyhow};
 use crossterm::event::Event;
 use ratatui::Terminal;
 use ratatui::backend::Backend;
+use ratatui::layout::Rect;
 
 pub use app::{App, Effect, Message, Panel};
+
+use keys::KeyContext;
 
 /// Where events come from: the terminal, or a script in tests.
 pub trait EventSource {
@@ -50,17 +56,27 @@ impl EventSource for TerminalEvents {
     }
 }
 
-/// How often the loop looks at the stop flag while waiting for input.
-const STOP_CHECK: Duration = Duration::from_millis(200);
+/// What the event loop needs from whoever owns the terminal.
+pub trait Host {
+    /// Gives the terminal back to the shell and stops the process until it is continued
+    /// (`fg`); then takes the terminal again. The loop redraws everything afterwards.
+    fn suspend(&mut self) -> Result<()>;
+}
 
-/// The message for an event, if any: key presses through the key map; a resize needs only the
-/// redraw that follows every batch of events.
-pub fn message_for_event(event: &Event, help_open: bool) -> Option<Message> {
-    match event {
-        Event::Key(key) => keys::message_for(*key, help_open),
-        _ => None,
+/// A host that cannot suspend (tests, benchmarks): Ctrl-Z says so.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NoHost;
+
+impl Host for NoHost {
+    fn suspend(&mut self) -> Result<()> {
+        Ok(())
     }
 }
+
+/// How often the loop looks at the stop flag while waiting for input.
+const STOP_CHECK: Duration = Duration::from_millis(200);
+/// How often the loop looks for the worker's result while it flies.
+const WORKER_CHECK: Duration = Duration::from_millis(10);
 
 /// Runs the UI on `terminal` until the user quits, `stop` is set (a signal), or an error.
 /// Saves go into `save_dir`.
@@ -70,40 +86,72 @@ pub fn run<B: Backend>(
     events: &mut impl EventSource,
     save_dir: &Path,
     stop: &AtomicBool,
+    host: &mut dyn Host,
 ) -> Result<()> {
-    let draw = |terminal: &mut Terminal<B>, app: &App| -> Result<()> {
+    let worker = worker::Worker::start();
+    let draw = |terminal: &mut Terminal<B>, app: &mut App| -> Result<()> {
+        let size = terminal
+            .size()
+            .map_err(|e| anyhow!("cannot read the terminal's size: {e}"))?;
+        app.screen = Rect::new(0, 0, size.width, size.height);
         terminal
-            .draw(|frame| frame.render_widget(app, frame.area()))
+            .draw(|frame| frame.render_widget(&*app, frame.area()))
             .map_err(|e| anyhow!("cannot draw: {e}"))?;
         Ok(())
     };
     loop {
-        app.settle();
+        // The flight of the new state, or (with nothing waiting) the preview.
+        if app.is_stale() || !events.poll(Duration::ZERO)? {
+            if let Some(job) = app.next_job() {
+                worker.submit(job);
+            }
+        }
         draw(terminal, app)?;
         if app.quit || stop.load(Ordering::Relaxed) {
             return Ok(());
         }
-        // Idle: compute the preview, unless a key is already waiting.
-        if !events.poll(Duration::ZERO)? && app.compute_preview() {
-            draw(terminal, app)?;
-        }
-        while !events.poll(STOP_CHECK)? {
+        // Wait for a key, a signal or the worker's result.
+        loop {
+            if let Some(result) = worker.try_result() {
+                app.accept(result);
+                break;
+            }
+            let wait = if worker.busy() {
+                WORKER_CHECK
+            } else {
+                STOP_CHECK
+            };
+            if events.poll(wait)? {
+                break;
+            }
             if stop.load(Ordering::Relaxed) {
                 return Ok(());
             }
         }
-        // Everything that is waiting, then one simulation of the state it leads to.
-        loop {
+        // Everything that is waiting; the next turn flies the state it leads to.
+        while events.poll(Duration::ZERO)? {
             let event = events.read()?;
-            if let Some(message) = message_for_event(&event, app.help) {
-                if let Some(Effect::Save) = app.update(message) {
+            let Some(message) = keys::event_message(&event, KeyContext::of(app)) else {
+                continue;
+            };
+            match app.update(message) {
+                Some(Effect::Save) => {
                     let saved = save::save(save_dir, &app.design, &app.tuning, &app.throw)
-                        .map(|s| s.describe(&app.design_source))
+                        .map(|s| s.files())
                         .map_err(|e| format!("{e:#}"));
                     app.update(Message::Saved(saved));
                 }
+                Some(Effect::Suspend) => {
+                    host.suspend()?;
+                    terminal
+                        .clear()
+                        .map_err(|e| anyhow!("cannot redraw after suspend: {e}"))?;
+                    app.update(Message::Close);
+                    app.status = "back from suspend (Ctrl-Z suspends, fg resumes)".to_string();
+                }
+                None => {}
             }
-            if app.quit || !events.poll(Duration::ZERO)? {
+            if app.quit {
                 break;
             }
         }
@@ -139,46 +187,62 @@ mod tests {
         Event::Key(KeyEvent::new(code, KeyModifiers::NONE))
     }
 
+    fn run_script(app: &mut App, events: Vec<Event>, dir: &Path) {
+        let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
+        let stop = AtomicBool::new(false);
+        let mut script = Script(events.into());
+        // The loop returns when the app quits; a script that ends without quitting sets the
+        // stop flag, as a signal would.
+        struct Stopping<'a>(&'a mut Script, &'a AtomicBool);
+        impl EventSource for Stopping<'_> {
+            fn poll(&mut self, t: Duration) -> std::io::Result<bool> {
+                let ready = self.0.poll(t)?;
+                if !ready {
+                    self.1.store(true, Ordering::Relaxed);
+                }
+                Ok(ready)
+            }
+            fn read(&mut self) -> std::io::Result<Event> {
+                self.0.read()
+            }
+        }
+        run(
+            &mut terminal,
+            app,
+            &mut Stopping(&mut script, &stop),
+            dir,
+            &stop,
+            &mut NoHost,
+        )
+        .unwrap();
+    }
+
     #[test]
     fn a_burst_of_keys_is_simulated_once() {
         let mut app = App::sample();
         let flights_before = app.simulations();
-        let mut events = Script(
-            (0..30)
-                .map(|_| key(KeyCode::Right))
-                .chain([key(KeyCode::Char('q'))])
-                .collect(),
-        );
-        let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+        let events = (0..30)
+            .map(|_| key(KeyCode::Right))
+            .chain([key(KeyCode::Char('q')), key(KeyCode::Char('y'))])
+            .collect();
         let dir = tempfile::tempdir().unwrap();
-        run(
-            &mut terminal,
-            &mut app,
-            &mut events,
-            dir.path(),
-            &AtomicBool::new(false),
-        )
-        .unwrap();
+        run_script(&mut app, events, dir.path());
         assert!(app.quit);
         assert_eq!(app.throw.spin_hz, 21.0 + 30.0 * 0.5);
-        // Thirty pending presses cost one simulation: of the state they lead to.
-        assert_eq!(app.simulations() - flights_before, 1);
+        // Thirty pending presses cost at most one flight: of the state they lead to (the quit
+        // may come before the worker is done with it).
+        assert!(app.simulations() - flights_before <= 1);
     }
 
     #[test]
     fn the_loop_saves_and_shows_where() {
         let mut app = App::sample();
-        let mut events = Script([key(KeyCode::Char('s')), key(KeyCode::Char('q'))].into());
-        let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
         let dir = tempfile::tempdir().unwrap();
-        run(
-            &mut terminal,
+        run_script(
             &mut app,
-            &mut events,
+            vec![key(KeyCode::Char('s')), key(KeyCode::Char('q'))],
             dir.path(),
-            &AtomicBool::new(false),
-        )
-        .unwrap();
+        );
         assert!(dir.path().join("classic2d-throw-1.toml").exists());
         assert!(
             app.status.contains("classic2d-throw-1.toml"),
@@ -188,16 +252,42 @@ mod tests {
     }
 
     #[test]
+    fn q_with_unsaved_changes_asks_and_esc_stays() {
+        let mut app = App::sample();
+        let dir = tempfile::tempdir().unwrap();
+        run_script(
+            &mut app,
+            vec![
+                key(KeyCode::Right),
+                key(KeyCode::Char('q')),
+                key(KeyCode::Esc),
+                key(KeyCode::Esc),
+                key(KeyCode::Char('q')),
+            ],
+            dir.path(),
+        );
+        // The first q asked, Esc closed the question, the second Esc only said what it does;
+        // the last q asked again.
+        assert!(!app.quit, "Esc never quits");
+        assert_eq!(
+            app.overlay,
+            app::Overlay::Confirm(app::Question::Quit),
+            "{}",
+            app.status
+        );
+    }
+
+    #[test]
     fn a_stop_flag_ends_the_loop() {
         let mut app = App::sample();
-        let mut events = Script(VecDeque::new());
         let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
         run(
             &mut terminal,
             &mut app,
-            &mut events,
+            &mut Script(VecDeque::new()),
             Path::new("."),
             &AtomicBool::new(true),
+            &mut NoHost,
         )
         .unwrap();
     }

@@ -1,7 +1,10 @@
 //! The text plots: quantities against time, and the field seen from above.
 //!
 //! Both draw on ratatui's [`Canvas`]: Braille dots normally, one plain character per cell in
-//! ASCII mode (a different letter per series, so the plot reads without colour too).
+//! ASCII mode (a different letter per series, so the plot reads without colour too). Axis labels
+//! sit beside the curves, never on them: the values with their unit in a gutter on the left (and
+//! on the right for a second quantity with its own scale), the time below (0 s, the middle, the
+//! end).
 //!
 //! The top-down view is the field as the thrower sees it standing at the origin and looking into
 //! the wind: up the screen is +X (into the wind, downrange), right on the screen is the thrower's
@@ -20,7 +23,7 @@ use ratatui::widgets::{Block, Widget};
 use crate::sim::{Flight, Sample};
 use crate::theme;
 
-use super::view::{Glyphs, colour};
+use super::view::style::Look;
 
 /// One curve of a time plot.
 #[derive(Debug, Clone)]
@@ -97,21 +100,77 @@ fn axis_number(v: f64, span: f64) -> String {
     }
 }
 
-/// Quantities against time since release, with the y range written on the left edge.
+/// One value axis of a time plot: its curves, its unit, and its scale.
+#[derive(Debug, Clone)]
+pub struct Axis {
+    /// The curves on this scale.
+    pub series: Vec<Series>,
+    /// The unit written beside the top value.
+    pub unit: &'static str,
+    /// A value the range always includes (0 for most quantities).
+    pub include: Option<f64>,
+    /// Horizontal lines (a band's edges), in this axis' unit.
+    pub marks: Vec<f64>,
+    /// The marks' colour.
+    pub mark_colour: Color,
+}
+
+impl Axis {
+    /// An axis of some curves with a unit, including 0.
+    pub fn new(series: Vec<Series>, unit: &'static str) -> Axis {
+        Axis {
+            series,
+            unit,
+            include: Some(0.0),
+            marks: Vec::new(),
+            mark_colour: Color::Reset,
+        }
+    }
+
+    fn range(&self) -> (f64, f64) {
+        let values = || {
+            self.series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+        };
+        let lo = values()
+            .chain(self.marks.iter().copied())
+            .fold(f64::INFINITY, f64::min);
+        let hi = values()
+            .chain(self.marks.iter().copied())
+            .fold(f64::NEG_INFINITY, f64::max);
+        nice_range(lo, hi, self.include)
+    }
+
+    /// (top, middle, bottom) labels, the top one with the unit.
+    fn labels(&self, (y0, y1): (f64, f64)) -> [String; 3] {
+        let span = y1 - y0;
+        let unit = if self.unit.is_empty() || self.unit == "°" {
+            self.unit.to_string()
+        } else {
+            format!(" {}", self.unit)
+        };
+        [
+            format!("{}{unit}", axis_number(y1, span)),
+            axis_number((y0 + y1) / 2.0, span),
+            axis_number(y0, span),
+        ]
+    }
+}
+
+/// Quantities against time since release, with their scales beside the plot.
 #[derive(Debug, Clone)]
 pub struct TimePlot<'a> {
     /// The block (border and title) around the plot.
     pub block: Block<'a>,
-    /// The curves.
-    pub series: Vec<Series>,
-    /// A value the y range always includes (0 for most quantities).
-    pub include: Option<f64>,
-    /// Plain characters instead of Braille.
-    pub ascii: bool,
+    /// The scale on the left.
+    pub left: Axis,
+    /// A second quantity with its own scale, on the right.
+    pub right: Option<Axis>,
     /// The flight's duration (s), the x range.
     pub t_end_s: f64,
-    /// The symbols of the current mode.
-    pub glyphs: Glyphs,
+    /// Symbols and colours.
+    pub look: Look,
 }
 
 impl TimePlot<'_> {
@@ -130,74 +189,141 @@ impl TimePlot<'_> {
     }
 }
 
+/// Writes `text` right-aligned so that it ends at column `right` (exclusive).
+fn set_right(buf: &mut Buffer, right: u16, y: u16, text: &str, style: Style) {
+    let w = text.chars().count() as u16;
+    buf.set_string(right.saturating_sub(w), y, text, style);
+}
+
 impl Widget for TimePlot<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let inner = self.block.inner(area);
         self.block.render(area, buf);
-        if inner.width < 4 || inner.height < 2 {
+        if inner.width < 12 || inner.height < 2 {
             return;
         }
-        let lo = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .fold(f64::INFINITY, f64::min);
-        let hi = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .fold(f64::NEG_INFINITY, f64::max);
-        let (y0, y1) = nice_range(lo, hi, self.include);
+        let look = self.look;
+        let ascii = look.g.ascii;
+        let label_style = look.dim();
         let t_end = if self.t_end_s > 0.0 {
             self.t_end_s
         } else {
             1.0
         };
-        let ascii = self.ascii;
-        let series = &self.series;
-        let top_label = axis_number(y1, y1 - y0);
-        let bottom_label = axis_number(y0, y1 - y0);
-        let bottom_len = bottom_label.len() as u16;
-        let time_label = format!("{t_end:.1} s");
-        let label_style = Style::default().fg(Color::DarkGray);
-        let zero_line = y0 < 0.0 && y1 > 0.0;
-        let zero_mark = self.glyphs.zero_line;
+        let axes: Vec<(Axis, (f64, f64))> = std::iter::once(self.left)
+            .chain(self.right)
+            .map(|a| {
+                let r = a.range();
+                (a, r)
+            })
+            .collect();
+        let labels: Vec<[String; 3]> = axes
+            .iter()
+            .map(|(a, r)| a.labels(*r).map(|l| look.text(&l)))
+            .collect();
+        let gutter = |i: usize| {
+            labels.get(i).map_or(0, |l| {
+                l.iter().map(|s| s.chars().count()).max().unwrap_or(0) as u16
+            })
+        };
+        let (left_w, right_w) = (gutter(0), gutter(1));
+        let curve_rows = inner.height - 1;
+        let canvas_area = Rect {
+            x: inner.x + left_w,
+            y: inner.y,
+            width: inner
+                .width
+                .saturating_sub(left_w + right_w + u16::from(right_w > 0)),
+            height: curve_rows,
+        };
+        if canvas_area.width < 4 {
+            return;
+        }
+        // Each axis is drawn on a 0..1 canvas through its own scale.
+        let unit_y = |v: f64, (y0, y1): (f64, f64)| (v - y0) / (y1 - y0);
+        let zero_mark = look.g.zero_line;
+        let dim_colour = look.colour(theme::UI_DIM);
         let canvas = Canvas::default()
             .x_bounds([0.0, t_end])
-            .y_bounds([y0, y1])
+            .y_bounds([0.0, 1.0])
             .marker(if ascii {
                 Marker::Custom(zero_mark)
             } else {
                 Marker::Braille
             })
-            .paint(move |ctx: &mut Context| {
-                if zero_line {
-                    ctx.draw(&CanvasLine::new(0.0, 0.0, t_end, 0.0, Color::DarkGray));
-                    ctx.layer();
-                }
-                for s in series {
-                    if ascii {
-                        ctx.marker(Marker::Custom(s.ascii_mark));
+            .paint(|ctx: &mut Context| {
+                for (axis, r) in &axes {
+                    if r.0 < 0.0 && r.1 > 0.0 {
+                        let z = unit_y(0.0, *r);
+                        ctx.draw(&CanvasLine::new(0.0, z, t_end, z, dim_colour));
                     }
-                    for w in s.points.windows(2) {
-                        ctx.draw(&CanvasLine::new(w[0].0, w[0].1, w[1].0, w[1].1, s.colour));
+                    for m in &axis.marks {
+                        let y = unit_y(*m, *r);
+                        let n = (canvas_area.width as usize).max(2);
+                        let coords: Vec<(f64, f64)> = (0..n)
+                            .step_by(2)
+                            .map(|i| (t_end * i as f64 / n as f64, y))
+                            .collect();
+                        ctx.draw(&Points {
+                            coords: &coords,
+                            color: axis.mark_colour,
+                        });
                     }
-                    ctx.layer();
                 }
-                ctx.print(0.0, y1, Line::styled(top_label.clone(), label_style));
-                ctx.print(0.0, y0, Line::styled(bottom_label.clone(), label_style));
+                ctx.layer();
+                for (axis, r) in &axes {
+                    for s in &axis.series {
+                        if ascii {
+                            ctx.marker(Marker::Custom(s.ascii_mark));
+                        }
+                        for w in s.points.windows(2) {
+                            ctx.draw(&CanvasLine::new(
+                                w[0].0,
+                                unit_y(w[0].1, *r),
+                                w[1].0,
+                                unit_y(w[1].1, *r),
+                                s.colour,
+                            ));
+                        }
+                        ctx.layer();
+                    }
+                }
             });
-        canvas.render(inner, buf);
-        // The time axis' end, at the bottom right inside the plot.
-        let w = time_label.chars().count() as u16;
-        if inner.width > w + bottom_len + 1 {
-            buf.set_string(
-                inner.right() - w,
-                inner.bottom() - 1,
-                &time_label,
-                label_style,
-            );
+        canvas.render(canvas_area, buf);
+        // The value labels, beside the curves: top, middle (with room), bottom.
+        let rows = [
+            Some(canvas_area.y),
+            (curve_rows >= 5).then(|| canvas_area.y + curve_rows / 2),
+            Some(canvas_area.bottom() - 1),
+        ];
+        for (i, (axis, _)) in axes.iter().enumerate() {
+            let style = match axis.series.as_slice() {
+                [only] if axes.len() > 1 => Style::default().fg(only.colour),
+                _ => label_style,
+            };
+            for (k, y) in rows.iter().enumerate() {
+                let Some(y) = *y else { continue };
+                if curve_rows < 2 && k == 2 && y == canvas_area.y {
+                    continue;
+                }
+                if i == 0 {
+                    set_right(buf, canvas_area.x, y, &labels[0][k], style);
+                } else {
+                    buf.set_string(canvas_area.right() + 1, y, &labels[1][k], style);
+                }
+            }
         }
+        // The time axis, below the curves: 0 s, the middle, and the end.
+        let y = inner.bottom() - 1;
+        let mid = format!("{:.1}", t_end / 2.0);
+        let end = format!("{t_end:.1} s");
+        buf.set_string(canvas_area.x, y, "0 s", label_style);
+        let mid_x = canvas_area.x + canvas_area.width / 2;
+        let mid_w = mid.chars().count() as u16;
+        if canvas_area.width >= 16 {
+            buf.set_string(mid_x - mid_w / 2, y, &mid, label_style);
+        }
+        set_right(buf, canvas_area.right(), y, &end, label_style);
     }
 }
 
@@ -210,10 +336,10 @@ pub struct TopDown<'a> {
     pub flight: &'a Flight,
     /// Wind speed (m/s), blowing from +X towards −X (down the screen).
     pub wind_m_s: f64,
-    /// Plain characters instead of Braille.
-    pub ascii: bool,
-    /// The symbols of the current mode.
-    pub glyphs: Glyphs,
+    /// A locked view (screen metres), or `None` to fit the flight.
+    pub view: Option<([f64; 2], [f64; 2])>,
+    /// Symbols and colours.
+    pub look: Look,
 }
 
 /// Accuracy circles (m).
@@ -227,11 +353,13 @@ fn screen(p: [f64; 3]) -> (f64, f64) {
 }
 
 /// Points spaced `spacing_m` apart around a circle of `radius_m` about the thrower: rings drawn
-/// dotted, so that the solid flight path stands out from them even without colour.
-fn dotted_circle(radius_m: f64, spacing_m: f64) -> Vec<(f64, f64)> {
+/// dotted, so that the solid flight path stands out from them even without colour. `dash`
+/// points in a row, then as many left out (1: evenly dotted).
+fn dotted_circle(radius_m: f64, spacing_m: f64, dash: usize) -> Vec<(f64, f64)> {
     let n =
-        ((std::f64::consts::TAU * radius_m / spacing_m.max(1e-6)).round() as usize).clamp(8, 2000);
+        ((std::f64::consts::TAU * radius_m / spacing_m.max(1e-6)).round() as usize).clamp(8, 4000);
     (0..n)
+        .filter(|i| dash <= 1 || (i / dash).is_multiple_of(2))
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / n as f64;
             (radius_m * a.cos(), radius_m * a.sin())
@@ -257,6 +385,26 @@ pub fn equal_aspect_bounds(
     ([cx - hw, cx + hw], [cy - hh, cy + hh])
 }
 
+/// The view that fits `flight` on a canvas (the field plot's inside): the path and the thrower
+/// with a margin, the 2 m ring at least, and a free row at the top and the bottom for labels.
+pub fn field_view(flight: &Flight, canvas: Rect, _ascii: bool) -> ([f64; 2], [f64; 2]) {
+    let (mut x0, mut x1, mut y0, mut y1) = (-2.5f64, 2.5f64, -2.5f64, 2.5f64);
+    for s in &flight.samples {
+        let (x, y) = screen(s.position_m);
+        if x.is_finite() && y.is_finite() {
+            x0 = x0.min(x - 1.0);
+            x1 = x1.max(x + 1.0);
+            y0 = y0.min(y - 1.0);
+            y1 = y1.max(y + 1.0);
+        }
+    }
+    let label_rows = 1.0 / f64::from(canvas.height.max(2));
+    let h = y1 - y0;
+    y1 += h * label_rows;
+    y0 -= h * label_rows;
+    equal_aspect_bounds((x0, x1), (y0, y1), canvas.width, canvas.height)
+}
+
 impl Widget for TopDown<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let inner = self.block.inner(area);
@@ -264,22 +412,14 @@ impl Widget for TopDown<'_> {
         if inner.width < 4 || inner.height < 2 {
             return;
         }
+        let look = self.look;
+        let g = look.g;
+        let ascii = g.ascii;
         let samples = &self.flight.samples;
         let pts: Vec<(f64, f64)> = samples.iter().map(|s| screen(s.position_m)).collect();
-        // The path and the thrower, with a margin; the 2 m circle at least.
-        let (mut x0, mut x1, mut y0, mut y1) = (-2.5f64, 2.5f64, -2.5f64, 2.5f64);
-        for &(x, y) in &pts {
-            if x.is_finite() && y.is_finite() {
-                x0 = x0.min(x - 1.0);
-                x1 = x1.max(x + 1.0);
-                y0 = y0.min(y - 1.0);
-                y1 = y1.max(y + 1.0);
-            }
-        }
-        // A row of labels at the top: leave it free of the path.
-        let label_rows = 1.0 / f64::from(inner.height.max(2));
-        y1 += (y1 - y0) * label_rows;
-        let (xb, yb) = equal_aspect_bounds((x0, x1), (y0, y1), inner.width, inner.height);
+        let (xb, yb) = self
+            .view
+            .unwrap_or_else(|| field_view(self.flight, inner, ascii));
         // Aussie-round lines only as far as the flight goes (and the next one beyond it).
         let range_m = self.flight.summary.range_m;
         let aussie: Vec<f64> = AUSSIE_RADII_M
@@ -287,12 +427,8 @@ impl Widget for TopDown<'_> {
             .copied()
             .filter(|r| *r <= range_m + 10.0)
             .collect();
-        // Every accuracy ring where they are at least 4 dots apart, else every other one.
         let metres_per_dot =
-            (xb[1] - xb[0]) / (f64::from(inner.width) * if self.ascii { 1.0 } else { 2.0 });
-        let ring_step = if 2.0 / metres_per_dot >= 4.0 { 1 } else { 2 };
-        let ascii = self.ascii;
-        let g = self.glyphs;
+            (xb[1] - xb[0]) / (f64::from(inner.width) * if ascii { 1.0 } else { 2.0 });
         let landing = self
             .flight
             .summary
@@ -304,7 +440,64 @@ impl Widget for TopDown<'_> {
         } else {
             "calm".to_string()
         };
-        let path_colour = colour(theme::PATH);
+        let path_colour = look.colour(theme::PATH);
+        let ring_colour = look.colour(theme::ACCURACY_CIRCLE);
+        let aussie_colour = look.colour(theme::AUSSIE_LINE);
+        // The cell of a screen point, if it is inside the plot.
+        let cell = |x: f64, y: f64| -> Option<(u16, u16)> {
+            let c = ((x - xb[0]) / (xb[1] - xb[0]) * f64::from(inner.width)).floor();
+            let r = ((yb[1] - y) / (yb[1] - yb[0]) * f64::from(inner.height)).floor();
+            (c >= 0.0 && r >= 0.0 && c < f64::from(inner.width) && r < f64::from(inner.height))
+                .then_some((c as u16, r as u16))
+        };
+        // Ring labels: where each ring crosses the line left of you, else below, else right of
+        // you, else above; a label is written with a blank cell either side (so that neighbours
+        // never run together or into the ring's dots), never on the top or bottom row (wind,
+        // scale, downrange) or over your own cell.
+        let mut taken: Vec<(u16, u16, u16)> = Vec::new(); // (row, first col, last col)
+        if let Some((c, r)) = cell(0.0, 0.0) {
+            taken.push((r, c.saturating_sub(1), c + 1));
+        }
+        let mut labels: Vec<(u16, u16, String, Color)> = Vec::new();
+        let rings = ACCURACY_RADII_M
+            .iter()
+            .map(|r| (*r, ring_colour))
+            .chain(aussie.iter().map(|r| (*r, aussie_colour)));
+        for (r, colour) in rings {
+            let text = if r == 10.0 || r >= 20.0 {
+                format!("{r:.0} m")
+            } else {
+                format!("{r:.0}")
+            };
+            let w = text.chars().count() as u16;
+            for (x, y, align_right) in [
+                (-r, 0.0, true),
+                (0.0, -r, false),
+                (r, 0.0, false),
+                (0.0, r, false),
+            ] {
+                let Some((c, row)) = cell(x, y) else { continue };
+                let first = if align_right {
+                    (c + 1).saturating_sub(w)
+                } else {
+                    c.saturating_sub(w / 2)
+                };
+                let last = first + w - 1;
+                if row == 0 || row + 1 >= inner.height || last + 1 >= inner.width || first == 0 {
+                    continue;
+                }
+                let (a0, b0) = (first - 1, last + 1);
+                let clash = taken
+                    .iter()
+                    .any(|&(tr, a, b)| tr == row && a0 <= b && a <= b0);
+                if clash {
+                    continue;
+                }
+                taken.push((row, a0, b0));
+                labels.push((first, row, text.clone(), colour));
+                break;
+            }
+        }
         let canvas = Canvas::default()
             .x_bounds(xb)
             .y_bounds(yb)
@@ -314,18 +507,23 @@ impl Widget for TopDown<'_> {
                 Marker::Braille
             })
             .paint(move |ctx: &mut Context| {
-                for r in ACCURACY_RADII_M.iter().step_by(ring_step) {
-                    let coords = dotted_circle(*r, 2.5 * metres_per_dot);
+                for r in ACCURACY_RADII_M {
+                    let coords = dotted_circle(r, 2.5 * metres_per_dot, 1);
                     ctx.draw(&Points {
                         coords: &coords,
-                        color: colour(theme::ACCURACY_CIRCLE),
+                        color: ring_colour,
                     });
                 }
+                if ascii {
+                    ctx.layer();
+                    ctx.marker(Marker::Custom(':'));
+                }
                 for r in &aussie {
-                    let coords = dotted_circle(*r, 2.5 * metres_per_dot);
+                    // Dashed, unlike the dotted rings.
+                    let coords = dotted_circle(*r, 1.2 * metres_per_dot, 3);
                     ctx.draw(&Points {
                         coords: &coords,
-                        color: colour(theme::AUSSIE_LINE),
+                        color: aussie_colour,
                     });
                 }
                 ctx.layer();
@@ -347,50 +545,44 @@ impl Widget for TopDown<'_> {
                     0.0,
                     Line::styled(
                         g.thrower.to_string(),
-                        Style::default().fg(colour(theme::THROWER)),
+                        look.bold().fg(look.colour(theme::THROWER)),
                     ),
                 );
-                match (landing, last) {
-                    (Some((x, y)), _) => {
-                        ctx.print(
-                            x,
-                            y,
-                            Line::styled(
-                                g.landing.to_string(),
-                                Style::default().fg(colour(theme::LANDING)),
-                            ),
-                        );
-                    }
-                    (None, Some((x, y))) => {
-                        ctx.print(
-                            x,
-                            y,
-                            Line::styled(
-                                g.end.to_string(),
-                                Style::default().fg(colour(theme::LANDING)),
-                            ),
-                        );
-                    }
-                    _ => {}
+                let end = match (landing, last) {
+                    (Some(p), _) => Some((p, g.landing)),
+                    (None, Some(p)) => Some((p, g.end)),
+                    _ => None,
+                };
+                if let Some(((x, y), mark)) = end {
+                    ctx.print(
+                        x,
+                        y,
+                        Line::styled(
+                            mark.to_string(),
+                            look.bold().fg(look.colour(theme::LANDING)),
+                        ),
+                    );
                 }
             });
         canvas.render(inner, buf);
-        buf.set_string(
-            inner.x,
-            inner.y,
-            &wind,
-            Style::default().fg(colour(theme::WIND)),
-        );
-        let scale = format!("{:.0} m across", xb[1] - xb[0]);
-        let w = scale.len() as u16;
-        if inner.width > w + wind.chars().count() as u16 + 2 {
+        for (c, r, text, colour) in labels {
+            let padded = format!(" {text} ");
             buf.set_string(
-                inner.right() - w,
-                inner.y,
-                &scale,
-                Style::default().fg(Color::DarkGray),
+                inner.x + c - 1,
+                inner.y + r,
+                &padded,
+                Style::default().fg(colour),
             );
         }
+        buf.set_string(inner.x, inner.y, &wind, look.fg(theme::WIND));
+        let locked = if self.view.is_some() { " (locked)" } else { "" };
+        let scale = format!("{:.0} m across{locked}", xb[1] - xb[0]);
+        let w = scale.len() as u16;
+        if inner.width > w + wind.chars().count() as u16 + 2 {
+            buf.set_string(inner.right() - w, inner.y, &scale, look.dim());
+        }
+        let down = format!("{} downrange", g.up_arrow);
+        buf.set_string(inner.x, inner.bottom() - 1, &down, look.dim());
     }
 }
 
@@ -423,5 +615,11 @@ mod tests {
         let (lo, hi) = nice_range(-12.0, 340.0, Some(0.0));
         assert!(lo <= -12.0 && hi >= 340.0);
         assert_eq!(nice_range(5.0, 5.0, None), (5.0, 6.0));
+    }
+
+    #[test]
+    fn dashed_circles_leave_gaps() {
+        assert_eq!(dotted_circle(10.0, 1.0, 1).len(), 63);
+        assert!(dotted_circle(10.0, 1.0, 3).len() < 40);
     }
 }

@@ -4,15 +4,20 @@
 //! Files are named `<design>-throw-N.toml` and `<design>-tuned-N.toml` with the smallest N for
 //! which no such file exists, and written through [`write_new_atomically`], which refuses to
 //! replace a file: a file that appears between the choice of N and the write makes the save move
-//! on to the next N, never overwrite.
+//! on to the next N, never overwrite. A design saved from the UI and tuned again keeps its
+//! stem (`classic2d-tuned` saves as `classic2d-tuned-N.toml`, never `classic2d-tuned-tuned-N`),
+//! and its description notes each round of tuning once. A folder that cannot be written is
+//! named, with the reason in plain words.
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Result, anyhow};
 
 use crate::design::{Design, Tuning};
 use crate::files::write_new_atomically;
 use crate::sim::Throw;
+
+use super::app::SavedFiles;
 
 /// What a save wrote.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -24,23 +29,54 @@ pub struct Saved {
 }
 
 impl Saved {
-    /// The status line: what was written and the command that flies it again.
-    pub fn describe(&self, design_source: &str) -> String {
-        match &self.design {
-            Some(d) => format!(
-                "saved {} and {}: boomsim --design {} --throw {}",
-                self.throw.display(),
-                d.display(),
-                d.display(),
-                self.throw.display()
-            ),
-            None => format!(
-                "saved {}: boomsim --design {design_source} --throw {}",
-                self.throw.display(),
-                self.throw.display()
-            ),
+    /// The files as the status line names them.
+    pub fn files(&self) -> SavedFiles {
+        SavedFiles {
+            throw: self.throw.display().to_string(),
+            design: self.design.as_ref().map(|d| d.display().to_string()),
         }
     }
+}
+
+/// The suffix of a tuned design's name.
+const TUNED: &str = "-tuned";
+/// How a tuned design's description notes the tuning.
+const TUNED_NOTE: &str = " (tuned in boomsim: ";
+
+/// The design's name without the suffix a save from the UI gave it.
+fn untuned_name(name: &str) -> &str {
+    name.strip_suffix(TUNED).unwrap_or(name)
+}
+
+/// The folder and the reason a save failed, in plain words.
+fn cannot_write(dir: &Path, e: &std::io::Error) -> anyhow::Error {
+    let shown = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+    let why = match e.kind() {
+        std::io::ErrorKind::NotFound => "the folder does not exist".to_string(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+        std::io::ErrorKind::ReadOnlyFilesystem => "the file system is read-only".to_string(),
+        std::io::ErrorKind::StorageFull => "the disk is full".to_string(),
+        _ => e.to_string(),
+    };
+    anyhow!("cannot write in the folder {}: {why}", shown.display())
+}
+
+/// Checks that `dir` takes new files, by creating (and removing) a temporary one there.
+fn check_writable(dir: &Path) -> Result<()> {
+    if let Ok(meta) = std::fs::metadata(dir) {
+        if !meta.is_dir() {
+            let shown = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+            return Err(anyhow!(
+                "cannot write in {}: it is not a folder",
+                shown.display()
+            ));
+        }
+    }
+    tempfile::Builder::new()
+        .prefix(".boomsim-check")
+        .tempfile_in(dir)
+        .map(drop)
+        .map_err(|e| cannot_write(dir, &e))
 }
 
 /// How many numbers to try before giving up (a folder with that many saves is a sign of trouble).
@@ -69,7 +105,7 @@ fn file_stem(name: &str) -> String {
 /// so that `--design FILE` alone flies the saved throw.
 pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) -> Design {
     let mut tuned = design.tuned(tuning);
-    tuned.name = format!("{}-tuned", design.name);
+    tuned.name = format!("{}{TUNED}", untuned_name(&design.name));
     let adjustments: Vec<String> = tuning
         .arms
         .iter()
@@ -82,18 +118,20 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
             )
         })
         .collect();
-    tuned.description = format!(
-        "{} (tuned in boomsim: {})",
-        design.description,
-        adjustments.join("; ")
-    );
+    let adjustments = adjustments.join("; ");
+    tuned.description = match design.description.strip_suffix(')') {
+        // Tuned again: one note, each round after the one before.
+        Some(before) if before.contains(TUNED_NOTE) => format!("{before}; then {adjustments})"),
+        _ => format!("{}{TUNED_NOTE}{adjustments})", design.description),
+    };
     tuned.throw = Some(*throw);
     tuned
 }
 
 /// Writes the throw (and, when `tuning` changes anything, the tuned design) into `dir`.
 pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Result<Saved> {
-    let stem = file_stem(&design.name);
+    check_writable(dir)?;
+    let stem = file_stem(untuned_name(&design.name));
     let throw_text = throw.to_toml();
     let design_text =
         (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
@@ -249,9 +287,52 @@ mod tests {
             &throw,
         )
         .unwrap_err();
+        assert_eq!(
+            format!("{err:#}"),
+            "cannot write in the folder /nonexistent/boomsim: the folder does not exist"
+        );
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_read_only_folder_names_the_folder_and_the_cause() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::set_permissions(dir.path(), std::fs::Permissions::from_mode(0o555)).unwrap();
+        let (design, throw) = sample();
+        let result = save(dir.path(), &design, &Tuning::none(2), &throw);
+        std::fs::set_permissions(dir.path(), std::fs::Permissions::from_mode(0o755)).unwrap();
+        // (root may write anyway.)
+        if let Err(err) = result {
+            let text = format!("{err:#}");
+            assert!(
+                text.contains(&dir.path().display().to_string())
+                    && text.ends_with("permission denied"),
+                "{text}"
+            );
+        }
+    }
+
+    #[test]
+    fn tuning_a_saved_design_again_does_not_compound_its_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let (design, throw) = sample();
+        let mut tuning = Tuning::none(2);
+        tuning.arms[0].twist_deg = 1.0;
+        let first = save(dir.path(), &design, &tuning, &throw).unwrap();
+        let loaded = load_design(first.design.as_ref().unwrap().to_str().unwrap()).unwrap();
+        let mut again = Tuning::none(2);
+        again.arms[1].added_mass_g = 2.0;
+        let second = save(dir.path(), &loaded, &again, &throw).unwrap();
+        let path = second.design.unwrap();
+        assert_eq!(path.file_name().unwrap(), "classic2d-tuned-2.toml");
+        let twice = load_design(path.to_str().unwrap()).unwrap();
+        assert_eq!(twice.name, "classic2d-tuned");
+        assert_eq!(twice.description.matches("tuned in boomsim").count(), 1);
         assert!(
-            format!("{err:#}").contains("/nonexistent/boomsim"),
-            "{err:#}"
+            twice.description.contains("; then dingle"),
+            "{}",
+            twice.description
         );
     }
 }

@@ -6,7 +6,7 @@
 //! shows something and the coarse step is a useful stride. If a loaded throw starts outside a
 //! slider's range, the range is widened to include the starting value (never past the limits).
 
-use crate::design::ArmTuning;
+use crate::design::{ArmTuning, Design};
 use crate::input::Limits;
 use crate::sim::ThrowParam;
 
@@ -57,6 +57,37 @@ impl SliderSpec {
         ((moved / grain).round() * grain).clamp(self.min, self.max)
     }
 
+    /// The value at `fraction` of the range (a click on the gauge), on the fine steps' grid.
+    pub fn at_fraction(&self, fraction: f64) -> f64 {
+        let v = self.min + fraction.clamp(0.0, 1.0) * (self.max - self.min);
+        ((v / self.fine).round() * self.fine).clamp(self.min, self.max)
+    }
+
+    /// A typed value, checked against the slider's range: the value, or what is wrong with it
+    /// in words for the prompt (`unit` as the screen writes it).
+    pub fn parse(&self, text: &str, unit: &str) -> Result<f64, String> {
+        let text = text.trim();
+        if text.is_empty() {
+            return Err("type a number, or Esc to cancel".to_string());
+        }
+        let v: f64 = text
+            .parse()
+            .map_err(|_| format!("{text:?} is not a number"))?;
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
+        if !v.is_finite() || v < self.min || v > self.max {
+            return Err(format!(
+                "{text} is outside the slider's range: {} to {}{unit}",
+                self.format(self.min),
+                self.format(self.max)
+            ));
+        }
+        Ok(v)
+    }
+
     /// Where `v` sits in the range, 0 at `min` and 1 at `max`.
     pub fn fraction(&self, v: f64) -> f64 {
         if self.max > self.min {
@@ -96,12 +127,27 @@ pub fn throw_spec(p: ThrowParam) -> SliderSpec {
     }
 }
 
-/// A short label for narrow screens.
+/// A short label for narrow screens. The release height is never just "height": the flight
+/// box's "highest" is the greatest height of the flight.
 pub fn throw_short_label(p: ThrowParam) -> &'static str {
     match p {
         ThrowParam::WindAngle => "to wind",
-        ThrowParam::Height => "height",
+        ThrowParam::Height => "release ht",
         _ => p.label(),
+    }
+}
+
+/// What a throw slider is, in a thrower's words (one line of the slider panel).
+pub fn throw_hint(p: ThrowParam) -> &'static str {
+    match p {
+        ThrowParam::Spin => "spin at release",
+        ThrowParam::Speed => "how hard you throw",
+        ThrowParam::Layover => "tilt from vertical: 0 upright, 90 flat",
+        ThrowParam::Aim => "aim above the horizon",
+        ThrowParam::Wind => "wind speed, blowing in your face",
+        ThrowParam::WindAngle => "throw this far right of the wind",
+        ThrowParam::Height => "hand height at release",
+        ThrowParam::Incidence => "nose up against the flight at release",
     }
 }
 
@@ -153,6 +199,47 @@ impl TuningParam {
             TuningParam::Dihedral => "bent in, tip up",
             TuningParam::AddedMass => "weight taped on at the tip",
             TuningParam::TapeDrag => "drag of tape flaps",
+        }
+    }
+
+    /// The arm's own value that the adjustment adds to, in the slider's unit: the mean twist or
+    /// dihedral of the arm's elements, the arm's mass, or its mean chordwise drag factor.
+    pub fn base(self, design: &Design, arm: usize) -> f64 {
+        let elements: Vec<_> = design.elements.iter().filter(|e| e.arm == arm).collect();
+        let n = elements.len().max(1) as f64;
+        match self {
+            TuningParam::Twist => {
+                elements
+                    .iter()
+                    .map(|e| e.twist_rad.to_degrees())
+                    .sum::<f64>()
+                    / n
+            }
+            TuningParam::Dihedral => {
+                elements
+                    .iter()
+                    .map(|e| e.dihedral_rad.to_degrees())
+                    .sum::<f64>()
+                    / n
+            }
+            TuningParam::AddedMass => elements.iter().map(|e| e.mass_kg * 1000.0).sum(),
+            TuningParam::TapeDrag => {
+                elements
+                    .iter()
+                    .map(|e| e.section.drag_chordwise)
+                    .sum::<f64>()
+                    / n
+            }
+        }
+    }
+
+    /// What the base value is, for the tuning panel's column heading.
+    pub fn base_name(self) -> &'static str {
+        match self {
+            TuningParam::Twist => "arm twist",
+            TuningParam::Dihedral => "arm dihedral",
+            TuningParam::AddedMass => "arm mass",
+            TuningParam::TapeDrag => "arm drag DF_c",
         }
     }
 

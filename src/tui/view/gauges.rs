@@ -1,0 +1,172 @@
+//! The slider rows: marker, label, value, unit and a gauge between the range's ends (throw
+//! sliders), or the change, the arm's own value and the result (tuning sliders). The columns
+//! line up from row to row, and [`gauge_span`] says where the gauge is, for mouse clicks.
+
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+
+use crate::input::fmt_num;
+use crate::theme;
+
+use super::super::sliders::SliderSpec;
+use super::style::Look;
+
+/// Label columns: narrow or wide panels.
+pub fn label_cols(wide: bool) -> usize {
+    if wide { 15 } else { 10 }
+}
+
+/// Columns after the gauge: a space and the range's top.
+const THROW_TAIL: usize = 4;
+
+/// Where a throw slider's gauge is in its row: (offset from the row's start, length).
+pub fn gauge_span(width: u16, wide: bool) -> (u16, u16) {
+    let start = 2 + label_cols(wide) + 10 + 5;
+    let len = (width as usize).saturating_sub(start + THROW_TAIL).max(3);
+    (start as u16, len as u16)
+}
+
+/// Where a tuning slider's gauge is in its row: (offset, length).
+pub fn tuning_gauge_span(look: &Look, width: u16, wide: bool) -> (u16, u16) {
+    let start = 2 + label_cols(wide) + 5 + 3 + base_result_cols(look) + 1;
+    let len = (width as usize).saturating_sub(start).max(3);
+    (start as u16, len as u16)
+}
+
+fn base_result_cols(look: &Look) -> usize {
+    1 + 5 + look.text("→").chars().count() + 5
+}
+
+fn bar(look: &Look, len: u16, fraction: f64, selected: bool) -> Vec<Span<'static>> {
+    let len = len.max(3) as usize;
+    let knob = (fraction * (len - 1) as f64).round() as usize;
+    let bar_style = if selected {
+        look.fg(theme::UI_ACCENT)
+    } else {
+        look.dim()
+    };
+    let filled: String = std::iter::repeat_n(look.g.filled, knob).collect();
+    let empty: String = std::iter::repeat_n(look.g.empty, len - knob - 1).collect();
+    vec![
+        Span::styled(filled, bar_style),
+        Span::styled(
+            look.g.knob.to_string(),
+            if selected {
+                look.selected()
+            } else {
+                Style::default()
+            },
+        ),
+        Span::styled(empty, look.dim()),
+    ]
+}
+
+fn head(look: &Look, label: &str, selected: bool, wide: bool) -> Span<'static> {
+    let cols = label_cols(wide);
+    let marker = if selected { look.g.selected } else { "  " };
+    Span::styled(
+        format!("{marker}{:<cols$}", look.text(label)),
+        if selected {
+            look.selected()
+        } else {
+            Style::default()
+        },
+    )
+}
+
+/// One throw slider row.
+#[allow(clippy::too_many_arguments)]
+pub fn slider_line(
+    look: &Look,
+    width: u16,
+    label: &str,
+    value: f64,
+    unit: &str,
+    spec: &SliderSpec,
+    selected: bool,
+    wide: bool,
+) -> Line<'static> {
+    let unit = look.text(unit);
+    let (_, len) = gauge_span(width, wide);
+    let mut spans = vec![
+        head(look, label, selected, wide),
+        Span::styled(
+            format!("{:>5} {unit:<3} ", spec.format(value)),
+            if selected {
+                look.bold()
+            } else {
+                Style::default()
+            },
+        ),
+        Span::styled(format!("{:>4} ", fmt_num(spec.min)), look.dim()),
+    ];
+    spans.extend(bar(look, len, spec.fraction(value), selected));
+    spans.push(Span::styled(
+        format!(" {:<3}", fmt_num(spec.max)),
+        look.dim(),
+    ));
+    Line::from(spans)
+}
+
+/// The column headings above the tuning sliders.
+pub fn tuning_heading(look: &Look, wide: bool) -> Line<'static> {
+    let pad = 2 + label_cols(wide);
+    let arrow = look.text("→");
+    Line::styled(
+        format!(
+            "{:pad$}{:>8}{:>6}{arrow}{:<5}",
+            "", "change", "arm", "tuned"
+        ),
+        look.dim(),
+    )
+}
+
+/// One tuning slider row: the change, the arm's own value → the tuned value, a gauge.
+#[allow(clippy::too_many_arguments)]
+pub fn tuning_line(
+    look: &Look,
+    width: u16,
+    label: &str,
+    change: f64,
+    base: f64,
+    unit: &str,
+    spec: &SliderSpec,
+    selected: bool,
+    wide: bool,
+) -> Line<'static> {
+    let unit = look.text(unit);
+    let decimals = spec.decimals + usize::from(spec.decimals >= 2);
+    let num = |v: f64| {
+        let s = format!("{v:.decimals$}");
+        if s.trim_start_matches('-')
+            .trim_matches(['0', '.'])
+            .is_empty()
+        {
+            format!("{:.decimals$}", 0.0)
+        } else {
+            s
+        }
+    };
+    let change_text = if change == 0.0 {
+        spec.format(0.0)
+    } else {
+        format!("{:+.*}", spec.decimals, change)
+    };
+    let (_, len) = tuning_gauge_span(look, width, wide);
+    let mut spans = vec![
+        head(look, label, selected, wide),
+        Span::styled(
+            format!("{change_text:>5} {unit:<2}"),
+            if selected {
+                look.bold()
+            } else {
+                Style::default()
+            },
+        ),
+        Span::styled(format!(" {:>5}", num(base)), look.dim()),
+        Span::styled(look.text("→"), look.dim()),
+        Span::raw(format!("{:<5} ", num(base + change))),
+    ];
+    spans.extend(bar(look, len, spec.fraction(change), selected));
+    Line::from(spans)
+}

@@ -1,0 +1,202 @@
+//! Where everything goes on the screen, worked out once for drawing and for mouse clicks: the
+//! header, the slider panel and the flight box on the left, the field and the time plots on the
+//! right, and the status line at the bottom (as many rows as its text needs, up to three).
+//! Panels take the rows their wrapped text needs; the plots get what is left.
+
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+
+use crate::sim::ThrowParam;
+
+use super::super::app::{App, Panel, TUNING_ROWS};
+use super::gauges::{gauge_span, tuning_gauge_span};
+use super::panels::{panel_rows, row_offset, tab_spans};
+use super::style::{Look, wrapped_rows};
+
+/// The smallest screen the UI draws on.
+pub const MIN_COLS: u16 = 80;
+/// The smallest screen the UI draws on.
+pub const MIN_ROWS: u16 = 24;
+
+/// From this many rows the height plot (with the catch band) is drawn.
+pub const HEIGHT_PLOT_ROWS: u16 = 28;
+
+/// The time plots.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotKind {
+    /// Spin (left scale) and speed (right scale).
+    SpinSpeed,
+    /// Stand-up, elevation and incidence; the direction's total turn in the title.
+    Angles,
+    /// Height, with the catch band.
+    Height,
+    /// Direction of flight, unwrapped.
+    Direction,
+}
+
+/// What a click landed on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Target {
+    /// A tab.
+    Tab(Panel),
+    /// A slider-panel row, and where along its gauge (0 to 1), if on the gauge.
+    Row {
+        /// The row (throw: [`ThrowParam::ALL`]; tuning: 0 the arm chooser, then the adjustments).
+        row: usize,
+        /// The fraction along the gauge.
+        gauge: Option<f64>,
+    },
+}
+
+/// The screen's areas.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScreenLayout {
+    /// Too small to draw on: only a request for a larger window.
+    pub too_small: bool,
+    /// The whole screen.
+    pub area: Rect,
+    /// The top line.
+    pub header: Rect,
+    /// The status line(s).
+    pub status: Rect,
+    /// The slider panel.
+    pub panel: Rect,
+    /// Whether the left column is wide (long labels).
+    pub wide: bool,
+    /// The flight box.
+    pub summary: Rect,
+    /// The field from above (with its border).
+    pub field: Rect,
+    /// The inside of the field plot.
+    pub field_canvas: Rect,
+    /// The time plots.
+    pub plots: Vec<(PlotKind, Rect)>,
+    /// The look the layout was made for.
+    pub look: Look,
+    /// The panel shown.
+    pub panel_kind: Panel,
+}
+
+impl ScreenLayout {
+    /// The layout of `app` on `area`.
+    pub fn new(app: &App, area: Rect) -> ScreenLayout {
+        let look = Look::new(app.ascii, app.colour, app.light);
+        let mut l = ScreenLayout {
+            too_small: area.width < MIN_COLS || area.height < MIN_ROWS,
+            area,
+            header: Rect::default(),
+            status: Rect::default(),
+            panel: Rect::default(),
+            wide: false,
+            summary: Rect::default(),
+            field: Rect::default(),
+            field_canvas: Rect::default(),
+            plots: Vec::new(),
+            look,
+            panel_kind: app.panel,
+        };
+        if l.too_small {
+            return l;
+        }
+        let status_text = [Line::raw(look.text(&format!(" {}", app.status)))];
+        let status_rows = wrapped_rows(&status_text, area.width, 3).clamp(1, 3);
+        let [header, body, status] = Layout::vertical([
+            Constraint::Length(1),
+            Constraint::Min(0),
+            Constraint::Length(status_rows),
+        ])
+        .areas(area);
+        l.header = header;
+        l.status = status;
+        let left_cols = if area.width >= 110 {
+            50
+        } else if area.width >= 96 {
+            46
+        } else {
+            42
+        };
+        l.wide = left_cols >= 46;
+        let [left, right] =
+            Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
+        let panel_h = panel_rows(app, &look, left_cols, l.wide).min(left.height);
+        let [panel, summary] =
+            Layout::vertical([Constraint::Length(panel_h), Constraint::Min(0)]).areas(left);
+        l.panel = panel;
+        l.summary = summary;
+
+        let mut kinds = vec![PlotKind::SpinSpeed, PlotKind::Angles];
+        if area.height >= HEIGHT_PLOT_ROWS {
+            kinds.push(PlotKind::Height);
+        }
+        if body.height >= 34 {
+            kinds.push(PlotKind::Direction);
+        }
+        let columns: u16 = if right.width >= 70 { 2 } else { 1 };
+        let rows = (kinds.len() as u16).div_ceil(columns);
+        let plot_h = (body.height * 45 / 100 / rows).clamp(5, 8);
+        let plots_h = (rows * plot_h).min(body.height.saturating_sub(8));
+        let [field, plots] =
+            Layout::vertical([Constraint::Min(8), Constraint::Length(plots_h)]).areas(right);
+        l.field = field;
+        l.field_canvas = look.block(Line::raw("")).inner(field);
+        let row_areas =
+            Layout::vertical(vec![Constraint::Ratio(1, u32::from(rows)); rows as usize])
+                .split(plots);
+        for (i, kind) in kinds.into_iter().enumerate() {
+            let row = row_areas[i / columns as usize];
+            let cell = if columns == 2 {
+                let halves = Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)])
+                    .split(row);
+                halves[i % 2]
+            } else {
+                row
+            };
+            l.plots.push((kind, cell));
+        }
+        l
+    }
+
+    /// The inside of the slider panel.
+    pub fn panel_inner(&self) -> Rect {
+        self.look.block(Line::raw("")).inner(self.panel)
+    }
+
+    /// What is at a screen cell, for a click.
+    pub fn target(&self, column: u16, row: u16) -> Option<Target> {
+        if self.too_small {
+            return None;
+        }
+        if row == self.panel.y {
+            let spans = tab_spans(&self.look, self.panel_kind, self.panel);
+            for (panel, (x, w)) in [Panel::Throw, Panel::Tuning].into_iter().zip(spans) {
+                if column >= x && column < x + w {
+                    return Some(Target::Tab(panel));
+                }
+            }
+            return None;
+        }
+        let inner = self.panel_inner();
+        if column < inner.x || column >= inner.right() || row < inner.y || row >= inner.bottom() {
+            return None;
+        }
+        let rows = match self.panel_kind {
+            Panel::Throw => ThrowParam::ALL.len(),
+            Panel::Tuning => TUNING_ROWS,
+        };
+        let r = (0..rows).find(|r| inner.y + row_offset(self.panel_kind, *r) == row)?;
+        let (start, len) = match (self.panel_kind, r) {
+            (Panel::Tuning, 0) => {
+                return Some(Target::Row {
+                    row: r,
+                    gauge: None,
+                });
+            }
+            (Panel::Throw, _) => gauge_span(inner.width, self.wide),
+            (Panel::Tuning, _) => tuning_gauge_span(&self.look, inner.width, self.wide),
+        };
+        let x0 = inner.x + start;
+        let gauge = (column >= x0 && column < x0 + len)
+            .then(|| f64::from(column - x0) / f64::from(len.saturating_sub(1).max(1)));
+        Some(Target::Row { row: r, gauge })
+    }
+}

@@ -1,0 +1,195 @@
+//! Drawing: `impl Widget for &App`, a pure function of the model onto a buffer.
+//!
+//! The screen ([`layout`]): a header line, the slider panel ([`panels`], [`gauges`]) and the
+//! flight box ([`summary`]) on the left, the field and the time plots ([`plot_layout`]) on the
+//! right, and the status line at the bottom; the help ([`help`]), the typed-value prompt and the
+//! questions are drawn over it. Below 80×24 only a message asking for a larger window is drawn.
+//! Colours and symbols come from [`style`]; in ASCII mode every character drawn is plain ASCII.
+
+pub mod gauges;
+pub mod help;
+pub mod layout;
+pub mod panels;
+pub mod plot_layout;
+pub mod style;
+pub mod summary;
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Alignment, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
+
+use super::app::{App, Overlay, Question, StatusKind};
+use layout::{MIN_COLS, MIN_ROWS, ScreenLayout};
+use style::Look;
+
+use crate::theme;
+
+impl Widget for &App {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let layout = ScreenLayout::new(self, area);
+        let look = layout.look;
+        if layout.too_small {
+            render_too_small(&look, area, buf);
+            return;
+        }
+        render_header(self, &look, layout.header, buf);
+        render_status(self, &look, layout.status, buf);
+        panels::render_panel(self, &look, layout.panel, buf, layout.wide);
+        summary::render_summary(self, &look, layout.summary, buf);
+        plot_layout::render_plots(self, &look, &layout, buf);
+        match &self.overlay {
+            Overlay::None => {}
+            Overlay::Help => help::render_help(&look, area, buf),
+            Overlay::Prompt(p) => {
+                render_prompt(self, &look, &layout, &p.text, p.error.as_deref(), buf)
+            }
+            Overlay::Confirm(q) => render_question(self, &look, area, *q, buf),
+        }
+    }
+}
+
+fn render_too_small(look: &Look, area: Rect, buf: &mut Buffer) {
+    let text = vec![
+        Line::styled(look.text("Please enlarge the window"), look.bold()),
+        Line::raw(look.text(&format!("boomsim needs at least {MIN_COLS}×{MIN_ROWS};"))),
+        Line::raw(look.text(&format!("this one is {}×{}.", area.width, area.height))),
+        Line::styled("q quits", look.dim()),
+    ];
+    let h = (text.len() as u16).min(area.height);
+    let y = area.y + area.height.saturating_sub(h) / 2;
+    Paragraph::new(text)
+        .alignment(Alignment::Center)
+        .wrap(Wrap { trim: true })
+        .render(Rect::new(area.x, y, area.width, h), buf);
+}
+
+fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
+    let preset = match app.preset() {
+        Some(p) => format!("preset {}", p.name()),
+        None => format!("custom steps (Δt {} s)", app.config.dt_s),
+    };
+    let tuned = if app.tuning.is_zero() { "" } else { ", tuned" };
+    let unsaved = if app.unsaved() { " · not saved" } else { "" };
+    let left = look.text(&format!(
+        " boomsim · {}{tuned} · {preset}{unsaved}",
+        app.design_source
+    ));
+    let right = look.text("? help · q quit ");
+    let pad = (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
+    Line::from(vec![
+        Span::styled(left, look.bold()),
+        Span::raw(" ".repeat(pad)),
+        Span::styled(right, look.key()),
+    ])
+    .render(area, buf);
+}
+
+fn render_status(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
+    let style = match app.status_kind {
+        StatusKind::Info => Default::default(),
+        StatusKind::Done => look.fg(theme::UI_GOOD),
+        StatusKind::Error => look.bold().fg(look.colour(theme::UI_POOR)),
+    };
+    Paragraph::new(Line::styled(look.text(&format!(" {}", app.status)), style))
+        .wrap(Wrap { trim: false })
+        .render(area, buf);
+}
+
+/// A box of `lines` centred over `over`, as wide as the longest line (within `over`).
+fn render_box(look: &Look, over: Rect, title: &str, lines: Vec<Line<'_>>, buf: &mut Buffer) {
+    let longest = lines.iter().map(Line::width).max().unwrap_or(0) as u16;
+    let w = (longest.max(title.chars().count() as u16) + 4).min(over.width);
+    let rows = style::wrapped_rows(&lines, w.saturating_sub(2), 10);
+    let h = (rows + 2).min(over.height);
+    let rect = Rect::new(
+        over.x + (over.width - w) / 2,
+        over.y + (over.height - h) / 2,
+        w,
+        h,
+    );
+    Clear.render(rect, buf);
+    let block = look
+        .block(Line::styled(look.text(title), look.bold()))
+        .border_style(look.overlay());
+    let inner = block.inner(rect);
+    block.render(rect, buf);
+    Paragraph::new(lines)
+        .wrap(Wrap { trim: false })
+        .render(inner, buf);
+}
+
+fn render_prompt(
+    app: &App,
+    look: &Look,
+    layout: &ScreenLayout,
+    text: &str,
+    error: Option<&str>,
+    buf: &mut Buffer,
+) {
+    let Some((label, spec, value, unit)) = app.selected_slider() else {
+        return;
+    };
+    let unit_text = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    let mut lines = vec![
+        Line::from(vec![
+            Span::raw(look.text(&format!("{label} = "))),
+            Span::styled(format!("{text}_"), look.bold()),
+            Span::raw(look.text(&unit_text)),
+        ]),
+        Line::styled(
+            look.text(&format!(
+                "now {}, range {} to {}{unit_text}",
+                spec.format(value),
+                spec.format(spec.min),
+                spec.format(spec.max)
+            )),
+            look.dim(),
+        ),
+    ];
+    match error {
+        Some(e) => lines.push(Line::styled(look.text(e), look.fg(theme::UI_POOR))),
+        None => lines.push(Line::styled(
+            look.text("Enter sets it · Esc cancels"),
+            look.key(),
+        )),
+    }
+    let over = Rect::new(
+        layout.area.x,
+        layout.area.y,
+        layout.area.width,
+        layout.area.height,
+    );
+    render_box(look, over, " Type a value ", lines, buf);
+}
+
+fn render_question(app: &App, look: &Look, area: Rect, q: Question, buf: &mut Buffer) {
+    let (title, lines) = match q {
+        Question::Quit => (
+            " Quit without saving? ",
+            vec![
+                Line::raw(look.text(if app.tuning.is_zero() {
+                    "The throw has changed since it was last saved."
+                } else {
+                    "The throw or the tuning has changed since it was last saved."
+                })),
+                Line::styled(
+                    look.text("y quit · s save, then quit · n or Esc stay"),
+                    look.key(),
+                ),
+            ],
+        ),
+        Question::RemoveTuning => (
+            " Remove all tuning? ",
+            vec![
+                Line::raw(look.text("Every arm goes back to the design as loaded (u undoes it).")),
+                Line::styled(look.text("y remove · n or Esc keep"), look.key()),
+            ],
+        ),
+    };
+    render_box(look, area, title, lines, buf);
+}

@@ -1,0 +1,270 @@
+//! The slider panel: the throw sliders or, on the second tab, the tuning of one arm, under
+//! ratatui [`Tabs`] in the panel's top border; each with its hint and the one-step line. The
+//! panel's lines wrap rather than being cut off; [`panel_rows`] says how many rows they need.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Tabs, Widget, Wrap};
+
+use crate::sim::ThrowParam;
+use crate::theme;
+
+use super::super::app::{App, Panel, Preview, StepOutcome};
+use super::super::sliders::{TuningParam, throw_hint, throw_short_label};
+use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
+use super::style::{Look, wrapped_rows};
+
+/// The two tabs' titles, as drawn (the active one marked by brackets without colour).
+pub fn tab_titles(look: &Look, panel: Panel) -> [String; 2] {
+    let mark = |name: &str, on: bool| {
+        if on && !look.colour {
+            format!("[{name}]")
+        } else {
+            name.to_string()
+        }
+    };
+    [
+        mark("Throw", panel == Panel::Throw),
+        mark("Tuning", panel == Panel::Tuning),
+    ]
+}
+
+/// Where each tab's title is in the panel's top border: (first column, width), padding
+/// included, for mouse clicks. Matches [`Tabs`]' one-space padding and one-column divider.
+pub fn tab_spans(look: &Look, panel: Panel, area: Rect) -> [(u16, u16); 2] {
+    let [a, b] = tab_titles(look, panel);
+    let wa = a.chars().count() as u16 + 2;
+    let wb = b.chars().count() as u16 + 2;
+    let x = area.x + 1;
+    [(x, wa), (x + wa + 1, wb)]
+}
+
+/// The row (inside the panel's border) of a slider-panel row: throw rows from the top; on the
+/// tuning tab the arm chooser, the column headings, then the four adjustments.
+pub fn row_offset(panel: Panel, row: usize) -> u16 {
+    match panel {
+        Panel::Throw => row as u16,
+        Panel::Tuning => {
+            if row == 0 {
+                0
+            } else {
+                row as u16 + 1
+            }
+        }
+    }
+}
+
+/// The preview line: the step's size, and how far from you one step each way brings it back.
+fn preview_line(look: &Look, width: u16, step: String, preview: Option<Preview>) -> Line<'static> {
+    let Some(p) = preview else {
+        return Line::styled(look.text(&format!("one step {step}: working…")), look.dim());
+    };
+    let side = |o: Option<StepOutcome>| match o {
+        None => "end".to_string(),
+        Some(o) => match o.comes_back_m {
+            Some(d) => format!("{d:.1} m"),
+            None => "no return".to_string(),
+        },
+    };
+    let mut line = Line::from(vec![
+        Span::styled(look.text(&format!("one step {step}: ")), look.dim()),
+        Span::styled(look.text("← "), look.key()),
+        Span::raw(side(p.down)),
+        Span::styled(look.text(" · → "), look.key()),
+        Span::raw(side(p.up)),
+    ]);
+    // "from you" where it fits on the line.
+    if line.width() + 9 <= width as usize {
+        line.push_span(Span::styled(" from you", look.dim()));
+    }
+    line
+}
+
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+/// The throw panel's lines.
+pub fn throw_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
+    let mut lines = Vec::new();
+    for (i, p) in ThrowParam::ALL.iter().enumerate() {
+        let label = if wide {
+            p.label()
+        } else {
+            throw_short_label(*p)
+        };
+        lines.push(slider_line(
+            look,
+            width,
+            label,
+            p.get(&app.throw),
+            p.unit(),
+            &app.throw_spec(*p),
+            i == app.throw_row,
+            wide,
+        ));
+    }
+    let p = app.selected_param();
+    let spec = app.throw_spec(p);
+    lines.push(Line::styled(look.text(throw_hint(p)), look.dim()));
+    let step = look.text(&format!(
+        "{}{}",
+        spec.format(spec.fine),
+        unit_suffix(p.unit())
+    ));
+    lines.push(preview_line(look, width, step, app.preview()));
+    lines
+}
+
+/// The tuning panel's lines.
+pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
+    let mut lines = Vec::new();
+    let arms = app.design.arms.len();
+    let chooser_selected = app.tuning_row == 0;
+    let marker = if chooser_selected {
+        look.g.selected
+    } else {
+        "  "
+    };
+    let cols = label_cols(wide);
+    lines.push(Line::from(vec![
+        Span::styled(
+            format!("{marker}{:<cols$}", "arm"),
+            if chooser_selected {
+                look.selected()
+            } else {
+                Default::default()
+            },
+        ),
+        Span::styled(look.text(&format!("◀ {} ▶", app.arm_name())), look.bold()),
+        Span::styled(format!("  {} of {arms}  [ ]", app.arm + 1), look.dim()),
+    ]));
+    lines.push(tuning_heading(look, wide));
+    let arm = app.tuning.arms.get(app.arm).copied().unwrap_or_default();
+    for (i, p) in TuningParam::ALL.iter().enumerate() {
+        lines.push(tuning_line(
+            look,
+            width,
+            p.label(),
+            p.get(&arm),
+            p.base(&app.design, app.arm),
+            p.unit(),
+            &p.spec(),
+            app.tuning_row == i + 1,
+            wide,
+        ));
+    }
+    let tuned: Vec<String> = app
+        .tuning
+        .arms
+        .iter()
+        .zip(&app.design.arms)
+        .filter(|(t, _)| !t.is_zero())
+        .map(|(t, a)| {
+            let mut parts = Vec::new();
+            if t.twist_deg != 0.0 {
+                parts.push(format!("twist {:+.1}°", t.twist_deg));
+            }
+            if t.dihedral_deg != 0.0 {
+                parts.push(format!("dihedral {:+.1}°", t.dihedral_deg));
+            }
+            if t.added_mass_g != 0.0 {
+                parts.push(format!("+{:.1} g", t.added_mass_g));
+            }
+            if t.tape_drag != 0.0 {
+                parts.push(format!("tape +{:.2}", t.tape_drag));
+            }
+            format!("{} {}", a.name, parts.join(" "))
+        })
+        .collect();
+    let tuned = if tuned.is_empty() {
+        "no arm tuned".to_string()
+    } else {
+        format!("tuned: {}", tuned.join("; "))
+    };
+    lines.push(Line::styled(look.text(&tuned), look.fg(theme::UI_ACCENT)));
+    match app.selected_tuning() {
+        None => {
+            lines.push(Line::styled(
+                look.text("←/→ or [ ] choose the arm to tune"),
+                look.dim(),
+            ));
+        }
+        Some(p) => {
+            let spec = p.spec();
+            let unit = unit_suffix(p.unit());
+            lines.push(Line::styled(
+                look.text(&format!(
+                    "{}; {} to {}{unit}",
+                    p.hint(),
+                    crate::input::fmt_num(spec.min),
+                    crate::input::fmt_num(spec.max)
+                )),
+                look.dim(),
+            ));
+            let step = look.text(&format!("{}{unit}", spec.format(spec.fine)));
+            lines.push(preview_line(look, width, step, app.preview()));
+        }
+    }
+    lines
+}
+
+/// The panel's lines for the current tab.
+pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
+    match app.panel {
+        Panel::Throw => throw_lines(app, look, width, wide),
+        Panel::Tuning => tuning_lines(app, look, width, wide),
+    }
+}
+
+/// Rows the panel needs at `width` columns, borders included.
+pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool) -> u16 {
+    let inner = width.saturating_sub(2);
+    // Both tabs get the same height, so that switching does not move the boxes below.
+    let a = wrapped_rows(&throw_lines(app, look, inner, wide), inner, 30);
+    let b = wrapped_rows(&tuning_lines(app, look, inner, wide), inner, 30);
+    a.max(b) + 2
+}
+
+/// Draws the panel with its tabs.
+pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: bool) {
+    let block = look.block(Line::raw(""));
+    let inner = block.inner(area);
+    block.render(area, buf);
+    let titles = tab_titles(look, app.panel);
+    let selected = match app.panel {
+        Panel::Throw => 0,
+        Panel::Tuning => 1,
+    };
+    let tabs_width = titles
+        .iter()
+        .map(|t| t.chars().count() as u16 + 3)
+        .sum::<u16>();
+    Tabs::new(titles.to_vec())
+        .select(selected)
+        .style(look.dim())
+        .highlight_style(look.active_tab())
+        .divider(look.g.divider)
+        .render(
+            Rect::new(
+                area.x + 1,
+                area.y,
+                tabs_width.min(area.width.saturating_sub(2)),
+                1,
+            ),
+            buf,
+        );
+    let hint = look.text(" Tab ");
+    let x = area.x + 1 + tabs_width;
+    if x + hint.len() as u16 + 1 < area.right() {
+        buf.set_string(x, area.y, &hint, look.dim());
+    }
+    Paragraph::new(panel_lines(app, look, inner.width, wide))
+        .wrap(Wrap { trim: false })
+        .render(inner, buf);
+}

@@ -1,0 +1,150 @@
+//! The right-hand side: the field from above and the time plots, each with its own scale:
+//! spin (Hz) and speed (m/s) on one plot with a scale each side, the angles in degrees (the
+//! direction, which runs to hundreds of degrees, as "turned N°" in the title, and as a plot of
+//! its own where there is room), and height with the catch band from 28 rows up.
+
+use ratatui::buffer::Buffer;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
+
+use crate::theme;
+
+use super::super::app::App;
+use super::super::plots::{Axis, Series, TimePlot, TopDown};
+use super::layout::{PlotKind, ScreenLayout};
+use super::style::Look;
+
+/// The catch band's edges (m).
+const CATCH_BAND_M: [f64; 2] = [0.5, 2.5];
+
+/// Draws the field and the plots.
+pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buffer) {
+    let g = look.g;
+    let flight = match app.outcome() {
+        Ok(f) => f,
+        Err(e) => {
+            let area = layout.field;
+            let block = look.block(Line::styled(" Field from above ", look.bold()));
+            let inner = block.inner(area);
+            block.render(area, buf);
+            Paragraph::new(vec![
+                Line::styled(look.text("no flight to show:"), look.fg(theme::UI_POOR)),
+                Line::raw(look.text(e)),
+            ])
+            .wrap(Wrap { trim: false })
+            .render(inner, buf);
+            return;
+        }
+    };
+    let mut title = vec![
+        Span::styled(" Field from above ", look.bold()),
+        Span::styled(
+            look.text(&format!("{} you ", g.thrower)),
+            look.bold().fg(look.colour(theme::THROWER)),
+        ),
+        Span::styled(
+            look.text(&format!("{} landing ", g.landing)),
+            look.fg(theme::LANDING),
+        ),
+    ];
+    if layout.field.width >= 56 {
+        title.push(Span::styled(
+            look.text("rings 2–10 m "),
+            look.fg(theme::ACCURACY_CIRCLE),
+        ));
+    }
+    TopDown {
+        block: look.block(Line::from(title)),
+        flight,
+        wind_m_s: app.throw.wind_m_s,
+        view: app.zoom,
+        look: *look,
+    }
+    .render(layout.field, buf);
+
+    let samples = &flight.samples;
+    let t_end = samples.last().map_or(1.0, |s| s.t_s);
+    for (kind, area) in &layout.plots {
+        let area = *area;
+        let narrow = area.width < 50;
+        let name = |long: &'static str, short: &'static str| if narrow { short } else { long };
+        let max_points = (area.width as usize * 2).max(8);
+        let series = |name, c: theme::ThemeColour, mark, f: fn(&crate::sim::Sample) -> f64| {
+            Series::of(name, look.colour(c), mark, samples, max_points, f)
+        };
+        let (left, right, extra): (Axis, Option<Axis>, String) = match kind {
+            PlotKind::SpinSpeed => (
+                Axis::new(
+                    vec![series("spin Hz", theme::SPIN, 's', |s| s.spin_hz)],
+                    "Hz",
+                ),
+                Some(Axis::new(
+                    vec![series("speed m/s", theme::SPEED, 'v', |s| s.speed_m_s)],
+                    "m/s",
+                )),
+                String::new(),
+            ),
+            PlotKind::Angles => {
+                let turned = match (samples.first(), samples.last()) {
+                    (Some(a), Some(b)) => b.direction_deg - a.direction_deg,
+                    _ => 0.0,
+                };
+                (
+                    Axis::new(
+                        vec![
+                            series(name("stand-up", "stand"), theme::STAND_UP, 'u', |s| {
+                                s.stand_up_deg
+                            }),
+                            series(name("elevation", "elev"), theme::ELEVATION, 'e', |s| {
+                                s.elevation_deg
+                            }),
+                            series(name("incidence", "incid"), theme::INCIDENCE, 'i', |s| {
+                                s.incidence_deg
+                            }),
+                        ],
+                        "°",
+                    ),
+                    None,
+                    format!(" turned {turned:.0}°"),
+                )
+            }
+            PlotKind::Height => {
+                let mut a = Axis::new(
+                    vec![series("height m", theme::HEIGHT, 'h', |s| s.height_m())],
+                    "m",
+                );
+                a.marks = CATCH_BAND_M.to_vec();
+                a.mark_colour = look.colour(theme::CATCH_BAND);
+                (a, None, " · catch band 0.5–2.5 m".to_string())
+            }
+            PlotKind::Direction => (
+                Axis::new(
+                    vec![series("direction", theme::DIRECTION, 'd', |s| {
+                        s.direction_deg
+                    })],
+                    "°",
+                ),
+                None,
+                " of flight".to_string(),
+            ),
+        };
+        let mut title = vec![Span::raw(" ")];
+        title.extend(TimePlot::legend(&left.series, g.ascii));
+        if let Some(r) = &right {
+            title.extend(TimePlot::legend(&r.series, g.ascii));
+        }
+        title.push(Span::styled(look.text(&format!("{extra} ")), look.dim()));
+        let block = ratatui::widgets::Block::new()
+            .borders(Borders::TOP)
+            .border_set(g.border)
+            .title(Line::from(title));
+        TimePlot {
+            block,
+            left,
+            right,
+            t_end_s: t_end,
+            look: *look,
+        }
+        .render(area, buf);
+    }
+}

@@ -1,0 +1,101 @@
+//! The worker thread that flies the screen's [`Job`]s, so that the event loop never waits for a
+//! flight: a slot holding the newest job (a newer job replaces one not yet started, so a burst of
+//! keys never queues up flights of states already left behind) and a channel for the results.
+
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+use std::sync::{Arc, Condvar, Mutex};
+
+use super::app::{Job, JobResult};
+
+/// The newest job not yet started, and whether the UI has gone.
+#[derive(Default)]
+struct Slot {
+    job: Option<Job>,
+    closed: bool,
+}
+
+/// A thread that flies jobs one at a time.
+pub struct Worker {
+    slot: Arc<(Mutex<Slot>, Condvar)>,
+    results: Receiver<JobResult>,
+    /// Jobs submitted and not yet answered.
+    outstanding: std::cell::Cell<usize>,
+}
+
+impl Worker {
+    /// Starts the thread.
+    pub fn start() -> Worker {
+        let slot = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
+        let (send, results) = channel();
+        let theirs = Arc::clone(&slot);
+        std::thread::Builder::new()
+            .name("boomsim-flights".to_string())
+            .spawn(move || {
+                let (lock, ready) = &*theirs;
+                loop {
+                    let job = {
+                        let Ok(mut slot) = lock.lock() else { return };
+                        loop {
+                            if slot.closed {
+                                return;
+                            }
+                            if let Some(job) = slot.job.take() {
+                                break job;
+                            }
+                            slot = match ready.wait(slot) {
+                                Ok(s) => s,
+                                Err(_) => return,
+                            };
+                        }
+                    };
+                    if send.send(job.run()).is_err() {
+                        return;
+                    }
+                }
+            })
+            .expect("the flight worker thread starts");
+        Worker {
+            slot,
+            results,
+            outstanding: std::cell::Cell::new(0),
+        }
+    }
+
+    /// Hands over a job; one that was waiting and not yet started is dropped for it.
+    pub fn submit(&self, job: Job) {
+        let (lock, ready) = &*self.slot;
+        if let Ok(mut slot) = lock.lock() {
+            if slot.job.replace(job).is_none() {
+                self.outstanding.set(self.outstanding.get() + 1);
+            }
+            ready.notify_one();
+        }
+    }
+
+    /// A finished job's result, if one is there.
+    pub fn try_result(&self) -> Option<JobResult> {
+        match self.results.try_recv() {
+            Ok(r) => {
+                self.outstanding
+                    .set(self.outstanding.get().saturating_sub(1));
+                Some(r)
+            }
+            Err(TryRecvError::Empty | TryRecvError::Disconnected) => None,
+        }
+    }
+
+    /// Whether a job is waiting or being flown.
+    pub fn busy(&self) -> bool {
+        self.outstanding.get() > 0
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        let (lock, ready) = &*self.slot;
+        if let Ok(mut slot) = lock.lock() {
+            slot.closed = true;
+            ready.notify_one();
+        }
+    }
+}
