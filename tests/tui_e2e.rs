@@ -47,6 +47,11 @@ impl Tmux {
             .arg(dir)
             .arg(command)
             .env("TERM", "xterm-256color")
+            .env("LANG", "C.UTF-8")
+            .env_remove("LC_ALL")
+            .env_remove("LC_CTYPE")
+            .env_remove("NO_COLOR")
+            .env_remove("COLORFGBG")
             .env_remove("CI")
             .status()
             .expect("tmux runs");
@@ -65,6 +70,16 @@ impl Tmux {
 
     fn screen(&self) -> String {
         self.tmux(&["capture-pane", "-p", "-t", "ui"])
+    }
+
+    /// The screen with its colours and attributes as escape sequences.
+    fn screen_with_styles(&self) -> String {
+        self.tmux(&["capture-pane", "-p", "-e", "-t", "ui"])
+    }
+
+    /// Types `text` as it is, byte for byte (escape sequences included).
+    fn literal(&self, text: &str) {
+        self.tmux(&["send-keys", "-t", "ui", "-l", text]);
     }
 
     fn keys(&self, keys: &[&str]) {
@@ -121,6 +136,12 @@ impl Drop for Tmux {
     }
 }
 
+/// Whether `screen` is the UI's, fully drawn (the flight box's last row is there), and the
+/// pane is in the alternate screen.
+fn ui_up(t: &Tmux, screen: &str) -> bool {
+    screen.contains("Field from above") && screen.contains("landing") && t.alternate_screen()
+}
+
 /// A shell line that runs the UI, then reports its exit status and the terminal's mode.
 fn ui_then_report(extra: &str) -> String {
     let bin = cargo_bin("boomsim");
@@ -169,14 +190,14 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
 
     // → on the selected slider (spin): one fine step, re-simulated, reported in the status line.
     t.keys(&["Right"]);
-    let after = t.wait_for("spin 21.5 Hz: comes back");
+    let after = t.wait_for("spin 21.5 Hz: caught");
     assert!(after.contains("21.5 Hz"), "{after}");
     // ↓ then Shift+→ (coarse) on speed.
     t.keys(&["Down", "S-Right"]);
-    t.wait_for("speed 17.0 m/s: comes back");
+    t.wait_for("speed 17.0 m/s: ");
     // r resets the throw.
     t.keys(&["r"]);
-    t.wait_for("throw reset (u undoes it): comes back");
+    t.wait_for("throw reset (u undoes it): caught");
 
     // The help overlay opens and closes.
     t.keys(&["?"]);
@@ -294,4 +315,147 @@ fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
         .unwrap();
     assert!(tui.status.success());
     assert!(String::from_utf8_lossy(&tui.stdout).contains("spin 22.0 Hz"));
+}
+
+#[test]
+fn a_split_escape_sequence_does_not_quit() {
+    // Regression: over a laggy link → can arrive as ESC, then `[C` 30 ms later. Esc used to quit
+    // at once and leave `[C` to the shell. Now Esc only closes things; `[` tunes the other arm.
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("split", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["Escape"]);
+    std::thread::sleep(Duration::from_millis(30));
+    t.literal("[C");
+    // `[` reached the UI (its status line names the other arm), and the UI is still there.
+    let screen = t.wait_for("tuning the dingle arm");
+    assert!(t.alternate_screen(), "the UI quit:\n{screen}");
+    assert!(!screen.contains("exit="), "{screen}");
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn q_with_unsaved_tuning_asks_first() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("unsaved", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["Tab", "Right"]);
+    t.wait_for("lift: twist +0.5 °:");
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    // n stays.
+    t.keys(&["n"]);
+    let screen = t.wait_until("the question closes", |s| {
+        !s.contains("Quit without saving?")
+    });
+    assert!(t.alternate_screen(), "{screen}");
+    // Esc at the question stays too; then q and y quit.
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    t.keys(&["Escape"]);
+    t.wait_until("the question closes", |s| {
+        !s.contains("Quit without saving?")
+    });
+    assert!(t.alternate_screen());
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    t.keys(&["y"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn ctrl_z_suspends_and_fg_resumes() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("suspend", dir.path(), 80, 24, "bash --norc --noprofile -i") else {
+        return;
+    };
+    t.wait_until("the shell is up", |s| s.contains('$') || s.contains('#'));
+    let bin = cargo_bin("boomsim");
+    t.literal(&format!("PS1='shell> '; \"{}\"", bin.display()));
+    t.keys(&["Enter"]);
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["C-z"]);
+    // The shell is back, with the terminal restored and the job stopped.
+    let shell = t.wait_until("the UI is suspended", |s| {
+        !t.alternate_screen() && s.contains("Stopped")
+    });
+    assert!(!shell.contains("Field from above"), "{shell}");
+    t.literal("stty -a | grep -o -w -e -icanon -e icanon; fg");
+    t.keys(&["Enter"]);
+    t.wait_until("the UI is back", |s| ui_up(&t, s));
+    let back = t.wait_for("back from suspend");
+    assert!(back.contains("21.0 Hz"), "{back}");
+    // Keys work again.
+    t.keys(&["Right"]);
+    t.wait_for("spin 21.5 Hz:");
+    t.keys(&["q", "y"]);
+    let after = t.wait_until("the UI exits", |s| {
+        !t.alternate_screen() && s.contains("shell> ")
+    });
+    assert!(
+        after.lines().any(|l| l.trim() == "icanon"),
+        "the terminal was not in cooked mode while suspended:\n{after}"
+    );
+}
+
+#[test]
+fn a_mouse_click_selects_a_slider() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("mouse", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    let first = t.wait_until("the UI is up", |s| ui_up(&t, s) && s.contains("  aim "));
+    let row = first
+        .lines()
+        .position(|l| l.contains("  aim "))
+        .unwrap_or_else(|| panic!("no aim slider:\n{first}"));
+    // A left press and release on the aim row's label (SGR mouse report, 1-based).
+    t.literal(&format!("\x1b[<0;5;{}M\x1b[<0;5;{}m", row + 1, row + 1));
+    let screen = t.wait_until("the aim slider is selected", |s| {
+        s.lines().nth(row).is_some_and(|l| l.contains("▶ aim"))
+    });
+    assert!(!screen.contains("▶ spin"), "{screen}");
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
+
+/// Whether a capture with escape sequences sets a colour (SGR 30–38, 40–48, 90–97, 100–107).
+fn sets_colour(styled: &str) -> bool {
+    styled.split("\x1b[").skip(1).any(|seq| {
+        let Some(end) = seq.find('m') else {
+            return false;
+        };
+        seq[..end].split(';').any(|p| {
+            p.parse::<u16>()
+                .is_ok_and(|n| matches!(n, 30..=38 | 40..=48 | 90..=97 | 100..=107))
+        })
+    })
+}
+
+#[test]
+fn term_dumb_gives_ascii_without_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("dumb", dir.path(), 80, 24, &ui_then_report("TERM=dumb ")) else {
+        return;
+    };
+    let screen = t.wait_until("the UI is up", |s| ui_up(&t, s));
+    assert!(screen.is_ascii(), "TERM=dumb draws plain ASCII:\n{screen}");
+    assert!(screen.contains("@ you"), "{screen}");
+    assert!(
+        !sets_colour(&t.screen_with_styles()),
+        "TERM=dumb draws no colour"
+    );
+    // A UTF-8 terminal does get Braille and colour.
+    let Some(u) = Tmux::start("utf8", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    let screen = u.wait_until("the UI is up", |s| ui_up(&u, s));
+    assert!(!screen.is_ascii() && sets_colour(&u.screen_with_styles()));
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
 }

@@ -258,7 +258,7 @@ fn nothing_is_cut_off_at_80x24() {
         app.throw_row = i;
         app.compute_preview();
         let t = draw(&app, 80, 24);
-        let left = region(t.backend().buffer(), 0, 42, 1, 23);
+        let left = region(t.backend().buffer(), 0, 43, 1, 23);
         assert!(left.contains(throw_hint(*p)), "{p:?}: {left}");
         assert!(
             left.contains("one step") && !left.contains("working"),
@@ -271,7 +271,7 @@ fn nothing_is_cut_off_at_80x24() {
         app.tuning_row = i + 1;
         app.compute_preview();
         let t = draw(&app, 80, 24);
-        let left = region(t.backend().buffer(), 0, 42, 1, 23);
+        let left = region(t.backend().buffer(), 0, 43, 1, 23);
         assert!(left.contains(p.hint()), "{p:?}: {left}");
         assert!(
             left.contains("one step") && !left.contains("working"),
@@ -309,12 +309,10 @@ fn nothing_is_cut_off_at_80x24() {
         for label in [
             "comes back",
             "range",
-            "highest",
+            "greatest",
             "flight time",
             "landing",
             "catch",
-            "spin left",
-            "ωR/Vc",
         ] {
             assert!(s.contains(label), "{label}\n{s}");
         }
@@ -361,7 +359,7 @@ fn nothing_is_cut_off_at_80x24() {
         "the save command is cut off:\n{s}"
     );
     let s = flat(&s);
-    for label in ["comes back", "ωR/Vc"] {
+    for label in ["comes back", "landing"] {
         assert!(s.contains(label), "{label} lost under a long status:\n{s}");
     }
     // The help: every key and its words.

@@ -19,7 +19,7 @@ use crossterm::execute;
 
 use super::scenario::ScenarioArgs;
 use super::simulate::text_report;
-use crate::sim::simulate;
+use crate::sim::Simulator;
 use crate::tui::{self, App, Host, TerminalEvents};
 
 /// Terminal background, for the colours.
@@ -165,7 +165,7 @@ pub fn run(args: &TuiArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     if !std::io::stdout().is_terminal() {
         let boomerang = scenario.design.boomerang();
-        let flight = simulate(&boomerang, &scenario.throw, &scenario.config);
+        let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
         print!("{}", text_report(&scenario, &boomerang, &flight));
         eprintln!(
             "boomsim: standard output is not a terminal, so here is the flight summary. \

@@ -17,9 +17,10 @@ use std::sync::Arc;
 
 use ratatui::layout::Rect;
 
-use crate::cli::Scenario;
 use crate::design::{Boomerang, Design, Tuning};
-use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Throw, ThrowParam, simulate};
+use crate::scenario::Scenario;
+use crate::sim::{Flight, FlightSummary, Preset, Return, SimConfig, SimError, Simulator};
+use crate::throw::{Throw, ThrowParam};
 
 use super::sliders::{SliderSpec, TuningParam, throw_spec};
 use super::view::layout::{ScreenLayout, Target};
@@ -173,15 +174,21 @@ pub enum StatusKind {
     Error,
 }
 
-/// What one fine step of the selected slider would do: the value it would reach and how far
-/// from the thrower the boomerang would then come back.
+/// What one fine step of the selected slider would do: the value it would reach and whether
+/// and how near the boomerang would then come back.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepOutcome {
     /// The slider's value after the step.
     pub value: f64,
-    /// [`return_distance_m`] of the flight after the step (`None`: it does not come down, or
-    /// the flight failed).
-    pub comes_back_m: Option<f64>,
+    /// The flight's return after the step (`None`: the flight failed).
+    pub outcome: Option<Return>,
+}
+
+impl StepOutcome {
+    /// How far from the thrower it comes back (m), if it does (the library's one meaning).
+    pub fn comes_back_m(&self) -> Option<f64> {
+        self.outcome.and_then(|r| r.distance_m())
+    }
 }
 
 /// One fine step each way from the current value of the selected slider (`None` at an end).
@@ -223,13 +230,26 @@ struct Change {
 /// How many changes undo remembers.
 const UNDO_DEPTH: usize = 1000;
 
+/// A simulator for one boomerang and settings, or why there can be none.
+pub type SharedSimulator = Arc<Result<Simulator, SimError>>;
+
 /// A flight wanted by the screen.
 #[derive(Debug, Clone)]
 pub struct FlightJob {
-    /// The boomerang.
-    pub boomerang: Arc<Boomerang>,
+    /// The boomerang and the settings, ready to fly.
+    pub simulator: SharedSimulator,
     /// The throw.
     pub throw: Throw,
+}
+
+impl FlightJob {
+    /// Flies it: the flight, or the library's message for why it cannot be flown.
+    pub fn fly(&self) -> Result<Flight, String> {
+        match &*self.simulator {
+            Ok(sim) => sim.fly(&self.throw).map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        }
+    }
 }
 
 /// What a job is for.
@@ -240,7 +260,7 @@ pub enum JobKind {
     /// The one-step preview: flights down and up (either may be absent, at a slider's end).
     Preview {
         /// What the preview is for.
-        key: PreviewKey,
+        key: Box<PreviewKey>,
         /// The slider's value after the step down and up.
         values: [Option<f64>; 2],
     },
@@ -253,8 +273,6 @@ pub struct Job {
     pub id: u64,
     /// What it is for.
     pub kind: JobKind,
-    /// The simulation settings.
-    pub config: SimConfig,
     /// The flights (for a preview: down and up, `None` at a slider's end).
     pub flights: Vec<Option<FlightJob>>,
 }
@@ -273,14 +291,13 @@ pub struct JobResult {
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
-        let config = self.config;
         JobResult {
             id: self.id,
             kind: self.kind,
             flights: self
                 .flights
                 .into_iter()
-                .map(|f| f.map(|f| Ok(simulate(&f.boomerang, &f.throw, &config))))
+                .map(|f| f.map(|f| f.fly()))
                 .collect(),
         }
     }
@@ -329,6 +346,8 @@ pub struct App {
     pub quit: bool,
     throw_specs: [SliderSpec; 8],
     boomerang: Arc<Boomerang>,
+    /// The simulator of the tuned boomerang with the settings it was built for.
+    simulator: (SharedSimulator, SimConfig),
     flight: Result<Flight, String>,
     boomerang_stale: bool,
     flight_stale: bool,
@@ -368,6 +387,7 @@ impl App {
         let throw_specs =
             ThrowParam::ALL.map(|p| throw_spec(p).including(p.get(&throw), p.limits()));
         let boomerang = Arc::new(design.boomerang());
+        let simulator = (Arc::new(Simulator::new(&boomerang, &config)), config);
         let mut app = App {
             tuning: Tuning::none(design.arms.len()),
             design,
@@ -390,6 +410,7 @@ impl App {
             quit: false,
             throw_specs,
             boomerang,
+            simulator,
             flight: Err("not flown yet".to_string()),
             boomerang_stale: false,
             flight_stale: true,
@@ -664,17 +685,29 @@ impl App {
             self.boomerang = Arc::new(self.tuned_design().boomerang());
             self.boomerang_stale = false;
             self.flight_stale = true;
+            self.simulator = (
+                Arc::new(Simulator::new(&self.boomerang, &self.config)),
+                self.config,
+            );
+        }
+        if self.simulator.1 != self.config {
+            self.simulator = (
+                Arc::new(Simulator::new(&self.boomerang, &self.config)),
+                self.config,
+            );
+            self.flight_stale = true;
         }
         if self.flight_stale {
             self.flight_stale = false;
+            // A preview out for the old state is of no use any more.
+            self.awaiting_preview = None;
             let id = self.new_job_id();
             self.awaiting = Some(id);
             return Some(Job {
                 id,
                 kind: JobKind::Main,
-                config: self.config,
                 flights: vec![Some(FlightJob {
-                    boomerang: Arc::clone(&self.boomerang),
+                    simulator: Arc::clone(&self.simulator.0),
                     throw: self.throw,
                 })],
             });
@@ -695,8 +728,10 @@ impl App {
         self.awaiting_preview = Some(id);
         Some(Job {
             id,
-            kind: JobKind::Preview { key, values },
-            config: self.config,
+            kind: JobKind::Preview {
+                key: Box::new(key),
+                values,
+            },
             flights,
         })
     }
@@ -738,14 +773,14 @@ impl App {
                     let flight = result.flights.get(i).cloned().flatten()?;
                     Some(StepOutcome {
                         value,
-                        comes_back_m: flight.ok().and_then(|f| return_distance_m(&f.summary)),
+                        outcome: flight.ok().map(|f| f.summary.outcome),
                     })
                 };
                 let preview = Preview {
                     down: outcome(0),
                     up: outcome(1),
                 };
-                self.preview = Some((key, preview));
+                self.preview = Some((*key, preview));
             }
         }
     }
@@ -831,7 +866,7 @@ impl App {
                 Some((
                     value,
                     FlightJob {
-                        boomerang: Arc::clone(&self.boomerang),
+                        simulator: Arc::clone(&self.simulator.0),
                         throw,
                     },
                 ))
@@ -846,10 +881,11 @@ impl App {
                     return None;
                 }
                 p.set(arm, value);
+                let boomerang = self.design.tuned(&tuning).boomerang();
                 Some((
                     value,
                     FlightJob {
-                        boomerang: Arc::new(self.design.tuned(&tuning).boomerang()),
+                        simulator: Arc::new(Simulator::new(&boomerang, &self.config)),
                         throw: self.throw,
                     },
                 ))
@@ -1196,22 +1232,16 @@ pub fn model_flags(config: &SimConfig) -> Vec<String> {
     flags
 }
 
-/// How far from the thrower a flight comes back: the nearer of the catch and the landing point
-/// (a boomerang that lands at your feet could have been caught just before).
-pub fn return_distance_m(s: &FlightSummary) -> Option<f64> {
-    match (s.catch.map(|c| c.distance_m), s.landing_distance_m) {
-        (Some(c), Some(l)) => Some(c.min(l)),
-        (c, l) => c.or(l),
-    }
-}
-
+/// What a change did to the return, in the library's words: the new return, and whether it
+/// is nearer than before.
 fn describe_effect(before: Option<FlightSummary>, after: Option<FlightSummary>) -> String {
     let Some(after) = after else {
         return "the flight failed".to_string();
     };
+    let now = after.outcome.describe();
     match (
-        before.as_ref().and_then(return_distance_m),
-        return_distance_m(&after),
+        before.as_ref().and_then(|b| b.outcome.distance_m()),
+        after.outcome.distance_m(),
     ) {
         (Some(b), Some(a)) => {
             let verdict = if a + 0.05 < b {
@@ -1221,10 +1251,9 @@ fn describe_effect(before: Option<FlightSummary>, after: Option<FlightSummary>) 
             } else {
                 "about the same"
             };
-            format!("comes back {a:.1} m from you ({verdict}; was {b:.1} m)")
+            format!("{now} ({verdict}; was {b:.1} m)")
         }
-        (None, Some(a)) => format!("comes back {a:.1} m from you"),
-        (_, None) => format!("does not come down ({})", after.stop.describe()),
+        _ => now,
     }
 }
 
@@ -1278,7 +1307,7 @@ mod tests {
         assert!(!app.is_stale());
         assert_ne!(app.flight().unwrap().summary, before);
         assert!(
-            app.status.starts_with("spin 23.0 Hz: comes back"),
+            app.status.starts_with("spin 23.0 Hz: caught"),
             "{}",
             app.status
         );
@@ -1409,7 +1438,7 @@ mod tests {
         let p = app.preview().expect("the sample computes its preview");
         assert_eq!(p.down.unwrap().value, 20.5);
         assert_eq!(p.up.unwrap().value, 21.5);
-        let predicted = p.up.unwrap().comes_back_m;
+        let predicted = p.up.unwrap().comes_back_m();
         settled(
             &mut app,
             &[Message::Adjust {
@@ -1417,7 +1446,10 @@ mod tests {
                 coarse: false,
             }],
         );
-        assert_eq!(return_distance_m(&app.flight().unwrap().summary), predicted);
+        assert_eq!(
+            app.flight().unwrap().summary.outcome.distance_m(),
+            predicted
+        );
         assert!(app.preview().is_none(), "a change invalidates the preview");
         assert!(app.compute_preview());
         assert!(!app.compute_preview(), "computed once");
@@ -1517,7 +1549,7 @@ mod tests {
         }
         assert_eq!(app.state(), start);
         assert!(
-            app.status.starts_with("undid spin 23.0 Hz: comes back"),
+            app.status.starts_with("undid spin 23.0 Hz: caught"),
             "{}",
             app.status
         );
@@ -1610,7 +1642,7 @@ mod tests {
         assert_eq!(app.throw.spin_hz, 23.3);
         app.settle();
         assert!(
-            app.status.starts_with("spin 23.3 Hz: comes back"),
+            app.status.starts_with("spin 23.3 Hz: caught"),
             "{}",
             app.status
         );

@@ -8,7 +8,7 @@
 
 use crate::design::{ArmTuning, Design};
 use crate::input::Limits;
-use crate::sim::ThrowParam;
+use crate::throw::ThrowParam;
 
 /// The range and steps of one slider.
 #[derive(Debug, Clone, Copy, PartialEq)]

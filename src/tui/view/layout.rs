@@ -6,7 +6,7 @@
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 
-use crate::sim::ThrowParam;
+use crate::throw::ThrowParam;
 
 use super::super::app::{App, Panel, TUNING_ROWS};
 use super::gauges::{gauge_span, tuning_gauge_span};
@@ -113,7 +113,7 @@ impl ScreenLayout {
         } else if area.width >= 96 {
             46
         } else {
-            42
+            43
         };
         l.wide = left_cols >= 46;
         let [left, right] =

@@ -7,8 +7,9 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Tabs, Widget, Wrap};
 
-use crate::sim::ThrowParam;
+use crate::sim::Return;
 use crate::theme;
+use crate::throw::ThrowParam;
 
 use super::super::app::{App, Panel, Preview, StepOutcome};
 use super::super::sliders::{TuningParam, throw_hint, throw_short_label};
@@ -62,9 +63,11 @@ fn preview_line(look: &Look, width: u16, step: String, preview: Option<Preview>)
     };
     let side = |o: Option<StepOutcome>| match o {
         None => "end".to_string(),
-        Some(o) => match o.comes_back_m {
-            Some(d) => format!("{d:.1} m"),
-            None => "no return".to_string(),
+        Some(o) => match (o.comes_back_m(), o.outcome) {
+            (Some(d), _) => format!("{d:.1} m"),
+            (None, Some(Return::FellShort { .. })) => "fell short".to_string(),
+            (None, Some(_)) => "not down".to_string(),
+            (None, None) => "fails".to_string(),
         },
     };
     let mut line = Line::from(vec![
