@@ -130,13 +130,36 @@ fn an_unwritable_out_fails_and_leaves_nothing_behind() {
     let dir = tempfile::tempdir().unwrap();
     let err = stderr_of_failure(&["simulate", "--out", dir.path().to_str().unwrap()]);
     assert!(err.contains("it is a folder"), "{err}");
-    let missing = dir.path().join("no/such/dir/f.txt");
-    let err = stderr_of_failure(&["simulate", "--out", missing.to_str().unwrap()]);
-    assert!(err.contains("cannot write in"), "{err}");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let inside = file.join("f.txt");
+    let err = stderr_of_failure(&["simulate", "--out", inside.to_str().unwrap()]);
+    assert!(
+        err.contains(&format!(
+            "cannot write the output into {}: it is a file, not a folder",
+            file.display()
+        )),
+        "{err}"
+    );
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
-        0,
+        1,
         "no temporary file left"
+    );
+}
+
+/// Like `render --out`, `simulate --out` creates a missing folder (it used to fail with
+/// "cannot write in").
+#[test]
+fn out_into_a_missing_folder_creates_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("no/such/dir/f.csv");
+    let out = stdout_of(&["simulate", "-f", "csv", "--out", path.to_str().unwrap()]);
+    assert!(out.is_empty());
+    assert!(std::fs::read_to_string(&path).unwrap().starts_with("t_s,"));
+    assert_eq!(
+        std::fs::read_dir(path.parent().unwrap()).unwrap().count(),
+        1
     );
 }
 
@@ -233,4 +256,47 @@ fn design_list_and_show() {
     let json: serde_json::Value =
         serde_json::from_str(&stdout_of(&["design", "show", &path, "--json"])).unwrap();
     assert_eq!(json["elements"].as_array().unwrap().len(), 18);
+}
+
+/// Regression: clap read `-1e-09` and `-inf` as flags ("unexpected argument '-1'", "'-i'").
+/// Negative numbers in any notation are values, refused as out of range like any other.
+#[test]
+fn negative_numbers_in_any_notation_are_values() {
+    for (args, expected) in [
+        (
+            &["simulate", "--layover", "-1e-09"][..],
+            "`--layover` = -1e-9 is out of range: allowed at least 0 and at most 90 °",
+        ),
+        (
+            &["simulate", "--spin-hz", "-inf"][..],
+            "`--spin-hz` = -inf is out of range: allowed greater than 1 and at most 100 Hz",
+        ),
+        (
+            &["simulate", "--dt", "-1E-3"][..],
+            "`--dt` = -0.001 is out of range",
+        ),
+        (
+            &["simulate", "--phases", "-3"][..],
+            "`--phases` = -3 is out of range",
+        ),
+        (
+            &["render", "--pitch", "-inf"][..],
+            "-inf° is outside 0° to 90°",
+        ),
+    ] {
+        let err = stderr_of_failure(args);
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+    // In range and negative: accepted.
+    let text = stdout_of(&[
+        "simulate",
+        "--aim",
+        "-5e0",
+        "--wind-angle",
+        "-45",
+        "--t-max",
+        "1",
+    ]);
+    assert!(text.contains("aim -5°, -45° to the wind"), "{text}");
 }
