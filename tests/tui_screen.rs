@@ -120,6 +120,23 @@ fn typed_value_prompt() {
 }
 
 #[test]
+fn found_throw_preview() {
+    let mut app = App::sample();
+    app.update(Message::Find);
+    while let Some(job) = app.next_job() {
+        let r = job.run();
+        app.accept(r);
+    }
+    assert!(matches!(app.overlay, Overlay::Found(_)), "{}", app.status);
+    // The timing differs from run to run: the snapshot shows it as 0 ms.
+    if let Overlay::Found(f) = &mut app.overlay {
+        f.solution.elapsed = std::time::Duration::ZERO;
+    }
+    app.status = "found: Enter takes it, Esc discards it".to_string();
+    snapshots("found", &app);
+}
+
+#[test]
 fn quit_question() {
     let mut app = App::sample();
     press(

@@ -19,6 +19,7 @@ use ratatui::layout::Rect;
 
 use crate::design::{Boomerang, Design, Tuning};
 use crate::scenario::Scenario;
+use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
 use crate::sim::{Flight, FlightSummary, Preset, Return, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
@@ -66,6 +67,8 @@ pub enum Overlay {
     Prompt(Prompt),
     /// A question, answered with y or n.
     Confirm(Question),
+    /// The throw the search found: Enter takes it, Esc discards it.
+    Found(Box<Found>),
 }
 
 /// Something the user asked for.
@@ -106,6 +109,8 @@ pub enum Message {
     ToggleAscii,
     /// Keep the field plot's scale as it is now, or let it follow the flight again.
     ToggleZoomLock,
+    /// Search the throw that is caught at your feet (layover, aim and angle to the wind free).
+    Find,
     /// Open the typed-value prompt on the selected slider.
     OpenPrompt,
     /// A character typed into the prompt.
@@ -191,13 +196,40 @@ impl StepOutcome {
     }
 }
 
-/// One fine step each way from the current value of the selected slider (`None` at an end).
+/// The one fine step of any throw slider that brings the boomerang back best.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BestStep {
+    /// The slider.
+    pub param: ThrowParam,
+    /// −1 (down) or +1 (up).
+    pub steps: i32,
+    /// The step's size, in the slider's unit.
+    pub size: f64,
+    /// The return after it.
+    pub outcome: Return,
+    /// Whether it comes back better than now.
+    pub better: bool,
+}
+
+/// One fine step each way from the current value of the selected slider (`None` at an end),
+/// and the best one step of all the throw sliders.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Preview {
     /// One step down.
     pub down: Option<StepOutcome>,
     /// One step up.
     pub up: Option<StepOutcome>,
+    /// The best step of all the throw sliders, if any flew.
+    pub best: Option<BestStep>,
+}
+
+/// The throw the search found, shown until taken (Enter) or discarded (Esc).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Found {
+    /// What the search found.
+    pub solution: Solution,
+    /// The free sliders, as searched.
+    pub free: Vec<ThrowParam>,
 }
 
 /// Everything a preview depends on.
@@ -250,6 +282,25 @@ impl FlightJob {
             Err(e) => Err(e.to_string()),
         }
     }
+
+    /// Flies it for its summary only.
+    pub fn fly_summary(&self) -> Result<FlightSummary, String> {
+        match &*self.simulator {
+            Ok(sim) => sim.fly_summary(&self.throw).map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+}
+
+/// A search for the throw that is caught at the thrower's feet.
+#[derive(Debug, Clone)]
+pub struct SearchJob {
+    /// The boomerang and the settings.
+    pub simulator: SharedSimulator,
+    /// The throw to start from.
+    pub start: Throw,
+    /// What to search.
+    pub spec: SolveSpec,
 }
 
 /// What a job is for.
@@ -263,6 +314,13 @@ pub enum JobKind {
         key: Box<PreviewKey>,
         /// The slider's value after the step down and up.
         values: [Option<f64>; 2],
+        /// The other summaries' steps: (slider, −1 or +1), for the best step.
+        steps: Vec<(ThrowParam, i32)>,
+    },
+    /// The search (`f`).
+    Search {
+        /// The free sliders.
+        free: Vec<ThrowParam>,
     },
 }
 
@@ -275,6 +333,10 @@ pub struct Job {
     pub kind: JobKind,
     /// The flights (for a preview: down and up, `None` at a slider's end).
     pub flights: Vec<Option<FlightJob>>,
+    /// Flights flown for their summaries only (the best-step candidates).
+    pub summaries: Vec<FlightJob>,
+    /// A search, if the job is one.
+    pub search: Option<SearchJob>,
 }
 
 /// A job's flights, or each one's error.
@@ -286,11 +348,19 @@ pub struct JobResult {
     pub kind: JobKind,
     /// One per flight of the job.
     pub flights: Vec<Option<Result<Flight, String>>>,
+    /// One per summary-only flight of the job.
+    pub summaries: Vec<Result<FlightSummary, String>>,
+    /// The search's answer, if the job was one.
+    pub solution: Option<Result<Solution, String>>,
 }
 
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
+        let solution = self.search.map(|s| match &*s.simulator {
+            Ok(sim) => solve(sim, &s.start, &s.spec).map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        });
         JobResult {
             id: self.id,
             kind: self.kind,
@@ -299,6 +369,19 @@ impl Job {
                 .into_iter()
                 .map(|f| f.map(|f| f.fly()))
                 .collect(),
+            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
+            solution,
+        }
+    }
+
+    /// A job of flights only.
+    fn flights(id: u64, kind: JobKind, flights: Vec<Option<FlightJob>>) -> Job {
+        Job {
+            id,
+            kind,
+            flights,
+            summaries: Vec::new(),
+            search: None,
         }
     }
 }
@@ -355,6 +438,10 @@ pub struct App {
     awaiting: Option<u64>,
     /// The preview job out for simulation, if any.
     awaiting_preview: Option<u64>,
+    /// A search asked for and not yet handed out.
+    search_wanted: bool,
+    /// The search out, and the throw it started from.
+    awaiting_search: Option<(u64, Throw)>,
     next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
@@ -416,6 +503,8 @@ impl App {
             flight_stale: true,
             awaiting: None,
             awaiting_preview: None,
+            search_wanted: false,
+            awaiting_search: None,
             next_job_id: 0,
             change: None,
             summary_before: None,
@@ -623,6 +712,17 @@ impl App {
                 );
             }
             Message::ToggleZoomLock => self.toggle_zoom(),
+            Message::Find => {
+                if self.searching() {
+                    self.info("searching… (the search is already running)".to_string());
+                } else {
+                    self.search_wanted = true;
+                    self.info(format!(
+                        "searching… up to {} flights, layover, aim and angle to the wind free",
+                        SolveSpec::DEFAULT_MAX_FLIGHTS
+                    ));
+                }
+            }
             Message::OpenPrompt => self.open_prompt(),
             Message::PromptChar(c) => {
                 if let Overlay::Prompt(p) = &mut self.overlay {
@@ -653,6 +753,17 @@ impl App {
                     self.tuning = Tuning::none(self.design.arms.len());
                     self.changed("tuning removed (u undoes it)".to_string());
                     self.boomerang_stale = true;
+                }
+                Overlay::Found(_) => {
+                    let Overlay::Found(found) = std::mem::replace(&mut self.overlay, Overlay::None)
+                    else {
+                        return None;
+                    };
+                    let what = "found throw taken (u undoes it)".to_string();
+                    self.record("found throw");
+                    self.throw = found.solution.throw;
+                    self.changed(what);
+                    self.flight_stale = true;
                 }
                 _ => {}
             },
@@ -703,13 +814,39 @@ impl App {
             self.awaiting_preview = None;
             let id = self.new_job_id();
             self.awaiting = Some(id);
-            return Some(Job {
+            return Some(Job::flights(
                 id,
-                kind: JobKind::Main,
-                flights: vec![Some(FlightJob {
+                JobKind::Main,
+                vec![Some(FlightJob {
                     simulator: Arc::clone(&self.simulator.0),
                     throw: self.throw,
                 })],
+            ));
+        }
+        if self.search_wanted && self.awaiting.is_none() {
+            self.search_wanted = false;
+            let id = self.new_job_id();
+            self.awaiting_search = Some((id, self.throw));
+            let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
+            let mut spec = SolveSpec::new(Goal::Catch);
+            // Inside the sliders' ranges, so that the found throw is one the sliders can show.
+            spec.free = free
+                .iter()
+                .map(|&p| {
+                    let s = self.throw_spec(p);
+                    FreeParam::bounded(p, s.min, s.max).unwrap_or(FreeParam::full_range(p))
+                })
+                .collect();
+            return Some(Job {
+                id,
+                kind: JobKind::Search { free },
+                flights: Vec::new(),
+                summaries: Vec::new(),
+                search: Some(SearchJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    start: self.throw,
+                    spec,
+                }),
             });
         }
         if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
@@ -724,6 +861,25 @@ impl App {
                 flights[i] = Some(flight);
             }
         }
+        // Every throw slider one fine step each way, for the best step.
+        let mut steps = Vec::new();
+        let mut summaries = Vec::new();
+        for p in ThrowParam::ALL {
+            for dir in [-1, 1] {
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, dir, false);
+                if value == old {
+                    continue;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                steps.push((p, dir));
+                summaries.push(FlightJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    throw,
+                });
+            }
+        }
         let id = self.new_job_id();
         self.awaiting_preview = Some(id);
         Some(Job {
@@ -731,8 +887,11 @@ impl App {
             kind: JobKind::Preview {
                 key: Box::new(key),
                 values,
+                steps,
             },
             flights,
+            summaries,
+            search: None,
         })
     }
 
@@ -763,11 +922,62 @@ impl App {
                     self.status_kind = StatusKind::Error;
                 }
             }
-            JobKind::Preview { key, values } => {
+            JobKind::Search { free } => {
+                let Some((id, start)) = self.awaiting_search else {
+                    return;
+                };
+                if id != result.id {
+                    return;
+                }
+                self.awaiting_search = None;
+                match result.solution {
+                    Some(Ok(solution)) => {
+                        if start != self.throw {
+                            self.info(
+                                "the throw changed during the search: f searches again".into(),
+                            );
+                        } else if solution.throw == self.throw {
+                            self.info(format!(
+                                "the throw is already the best found ({}); f searched {} flights",
+                                solution.summary.outcome.describe(),
+                                solution.flights
+                            ));
+                        } else {
+                            self.info(format!(
+                                "found in {} flights ({} ms): Enter takes it, Esc discards it",
+                                solution.flights,
+                                solution.elapsed.as_millis()
+                            ));
+                            self.overlay = Overlay::Found(Box::new(Found { solution, free }));
+                        }
+                    }
+                    Some(Err(e)) => {
+                        self.status = format!("no search: {e}");
+                        self.status_kind = StatusKind::Error;
+                    }
+                    None => {}
+                }
+            }
+            JobKind::Preview { key, values, steps } => {
                 if self.awaiting_preview != Some(result.id) {
                     return;
                 }
                 self.awaiting_preview = None;
+                let now = self.flight().map(|f| f.summary.outcome);
+                let mut best: Option<BestStep> = None;
+                for ((param, dir), summary) in steps.iter().zip(&result.summaries) {
+                    let Ok(summary) = summary else { continue };
+                    let outcome = summary.outcome;
+                    if best.is_none_or(|b| outcome.is_better_than(&b.outcome)) {
+                        best = Some(BestStep {
+                            param: *param,
+                            steps: *dir,
+                            size: self.throw_spec(*param).fine,
+                            outcome,
+                            better: now.is_none_or(|n| outcome.is_better_than(&n)),
+                        });
+                    }
+                }
                 let outcome = |i: usize| -> Option<StepOutcome> {
                     let value = values[i]?;
                     let flight = result.flights.get(i).cloned().flatten()?;
@@ -779,6 +989,7 @@ impl App {
                 let preview = Preview {
                     down: outcome(0),
                     up: outcome(1),
+                    best,
                 };
                 self.preview = Some((*key, preview));
             }
@@ -788,6 +999,11 @@ impl App {
     /// Whether a job is out (the screen shows the state before it).
     pub fn busy(&self) -> bool {
         self.awaiting.is_some()
+    }
+
+    /// Whether a search is asked for or running.
+    pub fn searching(&self) -> bool {
+        self.search_wanted || self.awaiting_search.is_some()
     }
 
     /// Flies, here and now, whatever the current state needs on screen (not the preview).
@@ -1473,7 +1689,8 @@ mod tests {
             app.preview(),
             Some(Preview {
                 down: None,
-                up: None
+                up: None,
+                best: app.preview().and_then(|p| p.best),
             })
         );
     }
@@ -1723,5 +1940,91 @@ mod tests {
         assert!(app.next_job().is_none(), "handed out once");
         app.accept(preview.run());
         assert!(app.preview().is_some());
+    }
+
+    /// Runs every job the app hands out, here, until it needs none.
+    fn run_all(app: &mut App) {
+        while let Some(job) = app.next_job() {
+            let r = job.run();
+            app.accept(r);
+        }
+    }
+
+    #[test]
+    fn f_finds_a_throw_that_enter_takes_and_u_undoes() {
+        let mut app = App::sample();
+        let start = app.throw;
+        app.update(Message::Find);
+        assert!(app.searching());
+        assert!(app.status.starts_with("searching…"), "{}", app.status);
+        run_all(&mut app);
+        let Overlay::Found(found) = app.overlay.clone() else {
+            panic!("no found throw: {}", app.status);
+        };
+        assert!(found.solution.found, "{:?}", found.solution.summary.outcome);
+        assert!(found.solution.summary.outcome.caught_within(0.5));
+        // Only layover, aim and the angle to the wind moved, each inside its slider.
+        let t = found.solution.throw;
+        assert_eq!(
+            (t.spin_hz, t.speed_m_s, t.wind_m_s, t.height_m),
+            (
+                start.spin_hz,
+                start.speed_m_s,
+                start.wind_m_s,
+                start.height_m
+            )
+        );
+        for p in [ThrowParam::Layover, ThrowParam::Aim, ThrowParam::WindAngle] {
+            let spec = app.throw_spec(p);
+            assert!((spec.min..=spec.max).contains(&p.get(&t)), "{p:?}");
+        }
+        // Esc discards it.
+        app.update(Message::Close);
+        assert_eq!(app.throw, start);
+        // Again, and Enter takes it; u undoes it.
+        app.update(Message::Find);
+        run_all(&mut app);
+        assert!(matches!(app.overlay, Overlay::Found(_)));
+        app.update(Message::Yes);
+        app.settle();
+        assert_eq!(app.throw, t);
+        assert!(
+            app.status
+                .starts_with("found throw taken (u undoes it): caught"),
+            "{}",
+            app.status
+        );
+        assert!(app.flight().unwrap().summary.outcome.caught_within(0.5));
+        app.update(Message::Undo);
+        app.settle();
+        assert_eq!(app.throw, start);
+    }
+
+    #[test]
+    fn the_best_step_is_the_best_of_every_throw_slider() {
+        let mut app = App::sample();
+        let best = app.preview().and_then(|p| p.best).expect("a best step");
+        // Check it against every one-step flight.
+        let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
+        for p in ThrowParam::ALL {
+            for dir in [-1, 1] {
+                let mut t = app.throw;
+                let v = app.throw_spec(p).step(p.get(&t), dir, false);
+                p.set(&mut t, v);
+                let r = sim.fly_summary(&t).unwrap().outcome;
+                assert!(
+                    !r.is_better_than(&best.outcome),
+                    "{p:?} {dir}: {r:?} beats {best:?}"
+                );
+            }
+        }
+        // It follows the state.
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: true,
+        });
+        assert!(app.preview().is_none());
+        app.compute_preview();
+        assert!(app.preview().unwrap().best.is_some());
     }
 }

@@ -22,6 +22,8 @@ pub enum KeyContext {
     Prompt,
     /// A question (y / n).
     Confirm,
+    /// The found throw (Enter takes it, Esc discards it).
+    Found,
 }
 
 impl KeyContext {
@@ -32,6 +34,7 @@ impl KeyContext {
             Overlay::Help => KeyContext::Help,
             Overlay::Prompt(_) => KeyContext::Prompt,
             Overlay::Confirm(_) => KeyContext::Confirm,
+            Overlay::Found(_) => KeyContext::Found,
         }
     }
 }
@@ -105,6 +108,12 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
             KeyCode::Char('q') => Some(Message::Quit),
             _ => None,
         },
+        KeyContext::Found => match key.code {
+            KeyCode::Enter | KeyCode::Char('y' | 'Y') => Some(Message::Yes),
+            KeyCode::Esc | KeyCode::Char('n' | 'N') => Some(Message::Close),
+            KeyCode::Char('q') => Some(Message::Quit),
+            _ => None,
+        },
         KeyContext::Normal => {
             let fine = |steps| {
                 Some(Message::Adjust {
@@ -137,6 +146,7 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
                 KeyCode::Char('R') => Some(Message::ResetTuning),
                 KeyCode::Char('s') => Some(Message::Save),
                 KeyCode::Char('z') => Some(Message::ToggleZoomLock),
+                KeyCode::Char('f') => Some(Message::Find),
                 KeyCode::Char('?') | KeyCode::F(1) => Some(Message::ToggleHelp),
                 KeyCode::Char('a') => Some(Message::ToggleAscii),
                 KeyCode::Char('q') => Some(Message::Quit),
@@ -148,7 +158,7 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
 }
 
 /// The keys, as the help overlay lists them: (keys, what they do), in two columns.
-pub const KEY_HELP: [(&str, &str); 19] = [
+pub const KEY_HELP: [(&str, &str); 20] = [
     ("↑ ↓  k j", "select a slider"),
     ("← →  h l", "small step down / up"),
     ("Shift+← → H L", "big step down / up"),
@@ -163,6 +173,7 @@ pub const KEY_HELP: [(&str, &str); 19] = [
     ("p", "preset coarse / fine"),
     ("z", "lock / unlock the zoom"),
     ("s", "save to new files"),
+    ("f", "find a returning throw"),
     ("a", "ASCII on / off"),
     ("?  F1", "this help; Esc closes it"),
     ("Ctrl-Z", "suspend; fg comes back"),
@@ -268,6 +279,7 @@ mod tests {
             message_for(press(KeyCode::Tab), N),
             Some(Message::SwitchPanel)
         );
+        assert_eq!(m('f'), Some(Message::Find));
         assert_eq!(m('x'), None);
     }
 

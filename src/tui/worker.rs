@@ -1,17 +1,28 @@
 //! The worker thread that flies the screen's [`Job`]s, so that the event loop never waits for a
-//! flight: a slot holding the newest job (a newer job replaces one not yet started, so a burst of
-//! keys never queues up flights of states already left behind) and a channel for the results.
+//! flight: a slot holding the newest jobs not yet started (a new flight of the screen replaces
+//! the flight and the preview still waiting, so a burst of keys never queues up flights of states
+//! already left behind; a search waits beside them), taken the screen's flight first, then a
+//! search, then a preview; and a channel for the results.
 
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::sync::{Arc, Condvar, Mutex};
 
-use super::app::{Job, JobResult};
+use super::app::{Job, JobKind, JobResult};
 
-/// The newest job not yet started, and whether the UI has gone.
+/// The jobs not yet started, and whether the UI has gone.
 #[derive(Default)]
 struct Slot {
-    job: Option<Job>,
+    jobs: Vec<Job>,
     closed: bool,
+}
+
+/// The order jobs are taken in: the flight on screen, a search, a preview.
+fn priority(job: &Job) -> u8 {
+    match job.kind {
+        JobKind::Main => 0,
+        JobKind::Search { .. } => 1,
+        JobKind::Preview { .. } => 2,
+    }
 }
 
 /// A thread that flies jobs one at a time.
@@ -39,8 +50,10 @@ impl Worker {
                             if slot.closed {
                                 return;
                             }
-                            if let Some(job) = slot.job.take() {
-                                break job;
+                            if let Some(i) =
+                                (0..slot.jobs.len()).min_by_key(|&i| priority(&slot.jobs[i]))
+                            {
+                                break slot.jobs.remove(i);
                             }
                             slot = match ready.wait(slot) {
                                 Ok(s) => s,
@@ -61,13 +74,21 @@ impl Worker {
         }
     }
 
-    /// Hands over a job; one that was waiting and not yet started is dropped for it.
+    /// Hands over a job. A flight of the screen drops the flights and previews still waiting
+    /// (they are of a state left behind); a preview drops the previews waiting.
     pub fn submit(&self, job: Job) {
         let (lock, ready) = &*self.slot;
         if let Ok(mut slot) = lock.lock() {
-            if slot.job.replace(job).is_none() {
-                self.outstanding.set(self.outstanding.get() + 1);
-            }
+            let before = slot.jobs.len();
+            let p = priority(&job);
+            slot.jobs.retain(|j| {
+                let q = priority(j);
+                !(q == p || (p == 0 && q == 2))
+            });
+            let dropped = before - slot.jobs.len();
+            slot.jobs.push(job);
+            self.outstanding
+                .set(self.outstanding.get() + 1 - dropped.min(self.outstanding.get() + 1));
             ready.notify_one();
         }
     }

@@ -19,7 +19,7 @@ use ratatui::layout::{Alignment, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
-use super::app::{App, Overlay, Question, StatusKind};
+use super::app::{App, Found, Overlay, Question, StatusKind};
 use layout::{MIN_COLS, MIN_ROWS, ScreenLayout};
 use style::Look;
 
@@ -45,6 +45,7 @@ impl Widget for &App {
                 render_prompt(self, &look, &layout, &p.text, p.error.as_deref(), buf)
             }
             Overlay::Confirm(q) => render_question(self, &look, area, *q, buf),
+            Overlay::Found(f) => render_found(self, &look, area, f, buf),
         }
     }
 }
@@ -190,6 +191,67 @@ fn render_question(app: &App, look: &Look, area: Rect, q: Question, buf: &mut Bu
                 Line::styled(look.text("y remove · n or Esc keep"), look.key()),
             ],
         ),
+    };
+    render_box(look, area, title, lines, buf);
+}
+
+fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buffer) {
+    let s = &found.solution;
+    let mut lines = Vec::new();
+    for p in &found.free {
+        let spec = app.throw_spec(*p);
+        let (from, to) = (p.get(&s.start), p.get(&s.throw));
+        let changed = spec.format(from) != spec.format(to);
+        lines.push(Line::from(vec![
+            Span::styled(look.text(&format!("{:<14}", p.label())), look.dim()),
+            Span::styled(
+                look.text(&format!(
+                    "{} → {} {}",
+                    spec.format(from),
+                    spec.format(to),
+                    p.unit()
+                )),
+                if changed {
+                    look.bold()
+                } else {
+                    Default::default()
+                },
+            ),
+        ]));
+    }
+    let verdict = if s.found {
+        theme::UI_GOOD
+    } else {
+        theme::UI_POOR
+    };
+    lines.push(Line::styled(
+        look.text(&s.summary.outcome.describe()),
+        look.bold().fg(look.colour(verdict)),
+    ));
+    if !s.found {
+        lines.push(Line::raw(look.text(
+            "no throw inside the sliders' ranges is caught; this is the best found",
+        )));
+        for p in &s.pressed {
+            lines.push(Line::raw(look.text(&p.describe())));
+        }
+    }
+    lines.push(Line::styled(
+        look.text(&format!(
+            "{} flights, {} ms · spin, speed, wind, height and incidence held",
+            s.flights,
+            s.elapsed.as_millis()
+        )),
+        look.dim(),
+    ));
+    lines.push(Line::styled(
+        look.text("Enter takes it (u undoes) · Esc discards it"),
+        look.key(),
+    ));
+    let title = if s.found {
+        " Found a throw "
+    } else {
+        " Best throw found "
     };
     render_box(look, area, title, lines, buf);
 }

@@ -121,7 +121,43 @@ pub fn throw_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
         unit_suffix(p.unit())
     ));
     lines.push(preview_line(look, width, step, app.preview()));
+    lines.push(best_step_line(app, look));
     lines
+}
+
+/// The best next step over all the throw sliders.
+fn best_step_line(app: &App, look: &Look) -> Line<'static> {
+    let best = match app.preview() {
+        None => return Line::styled(look.text("best step: working…"), look.dim()),
+        Some(p) => p.best,
+    };
+    let Some(b) = best else {
+        return Line::styled(look.text("best step: none (f finds a throw)"), look.dim());
+    };
+    if !b.better {
+        return Line::styled(
+            look.text("best step: none brings it closer · f finds"),
+            look.dim(),
+        );
+    }
+    let spec = app.throw_spec(b.param);
+    let arrow = if b.steps < 0 { "←" } else { "→" };
+    let label = throw_short_label(b.param);
+    let to = match b.outcome.distance_m() {
+        Some(d) => format!("{d:.1} m"),
+        None => b.outcome.kind().replace('_', " "),
+    };
+    Line::from(vec![
+        Span::styled(look.text("best step: "), look.dim()),
+        Span::styled(look.text(&format!("{arrow} ")), look.key()),
+        Span::raw(look.text(&format!(
+            "{label} {}{}",
+            spec.format(b.size),
+            unit_suffix(b.param.unit())
+        ))),
+        Span::styled(look.text(" → "), look.dim()),
+        Span::styled(look.text(&to), look.bold()),
+    ])
 }
 
 /// The tuning panel's lines.

@@ -8,7 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::Line;
-use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 
 use crate::present::{self, Verdict};
 use crate::theme;
@@ -18,6 +18,9 @@ use super::style::{Look, wrapped_rows};
 
 /// The label column's width.
 const LABEL_COLS: u16 = 12;
+
+/// The rows that matter most: the return, range, greatest height, flight time, landing, catch.
+const CORE_ROWS: usize = 6;
 
 /// The rows the box shows, in order: (label, value, the value's style).
 fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
@@ -103,7 +106,16 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         .iter()
         .map(|(l, v, _)| row_height(look, l, v, inner_w))
         .sum();
-    if area.height < needed + 2 {
+    // The rows through the catch matter most: where a border would cost one of them, the box
+    // goes without its bottom border, then without any.
+    let core: u16 = all
+        .iter()
+        .take(CORE_ROWS)
+        .map(|(l, v, _)| row_height(look, l, v, inner_w))
+        .sum();
+    if area.height < core + 1 {
+        block = Block::new();
+    } else if area.height < needed + 2 {
         block = block.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT);
     }
     let inner = block.inner(area);
