@@ -498,3 +498,27 @@ fn term_dumb_gives_ascii_without_colour() {
     t.keys(&["q"]);
     assert_exited_cleanly(&t);
 }
+
+#[test]
+fn f_finds_a_throw_enter_takes_it_and_u_undoes_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("find", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the main screen", |s| {
+        ui_shown(s) && slider_shows(s, "layover", "40 °")
+    });
+    t.keys(&["f"]);
+    let found = t.wait_for("Found a throw");
+    assert!(found.contains("caught"), "{found}");
+    t.keys(&["Enter"]);
+    t.wait_until("the found throw in the sliders", |s| {
+        ui_shown(s) && !slider_shows(s, "layover", "40 °") && s.contains("found throw taken")
+    });
+    t.keys(&["u"]);
+    t.wait_until("the throw back", |s| {
+        ui_shown(s) && slider_shows(s, "layover", "40 °") && s.contains("undid found throw")
+    });
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
