@@ -194,6 +194,48 @@ fn no_color_marks_the_active_tab_without_colour() {
 }
 
 #[test]
+fn a_throw_that_cannot_be_flown_shows_why_whole() {
+    // A time step far too large for a fast, fast-spinning throw: the flight diverges. The UI
+    // shows the simulator's message, whole, instead of a flight, and never panics.
+    let mut app = App::sample();
+    app.config.dt_s = 0.09;
+    app.throw.spin_hz = 40.0;
+    app.throw.speed_m_s = 35.0;
+    app.update(Message::ToggleAscii);
+    app.update(Message::ToggleAscii);
+    app.update(Message::TogglePreset);
+    app.update(Message::Undo);
+    app.settle();
+    let Err(why) = app.outcome().map(|_| ()) else {
+        panic!("the throw flew");
+    };
+    let why = why.to_string();
+    assert!(why.contains("diverged"), "{why}");
+    for (w, h) in SIZES {
+        let s = text(draw(&app, w, h).backend().buffer());
+        let right = flat(
+            &region(
+                draw(&app, w, h).backend().buffer(),
+                match w {
+                    80 => 44,
+                    100 => 47,
+                    _ => 51,
+                },
+                w,
+                1,
+                h - 1,
+            )
+            .replace('│', " "),
+        );
+        assert!(
+            right.contains(&flat(&why)),
+            "{w}x{h}: the message is cut off:\n{s}"
+        );
+        assert!(s.contains("cannot be flown"), "{s}");
+    }
+}
+
+#[test]
 fn too_small_asks_for_a_larger_window() {
     insta::assert_snapshot!(draw(&App::sample(), 60, 16).backend());
 }

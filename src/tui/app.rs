@@ -917,8 +917,10 @@ impl App {
                     self.status = format!("{change}: {}", describe_effect(before, after));
                     self.status_kind = StatusKind::Info;
                 }
-                if let Err(e) = &self.flight {
-                    self.status = format!("the flight failed: {e}");
+                if self.flight.is_err() {
+                    self.status = "this throw cannot be flown (why: where the plots go); \
+                                   u undoes the last change"
+                        .to_string();
                     self.status_kind = StatusKind::Error;
                 }
             }

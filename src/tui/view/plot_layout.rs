@@ -4,6 +4,7 @@
 //! its own where there is room), and height with the catch band from 28 rows up.
 
 use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
 
@@ -23,13 +24,32 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
     let flight = match app.outcome() {
         Ok(f) => f,
         Err(e) => {
-            let area = layout.field;
+            // The whole right-hand side, so that the simulator's message is shown whole.
+            let bottom = layout
+                .plots
+                .iter()
+                .map(|(_, r)| r.bottom())
+                .max()
+                .unwrap_or(layout.field.bottom())
+                .max(layout.field.bottom());
+            let area = Rect {
+                height: bottom - layout.field.y,
+                ..layout.field
+            };
             let block = look.block(Line::styled(" Field from above ", look.bold()));
             let inner = block.inner(area);
             block.render(area, buf);
             Paragraph::new(vec![
-                Line::styled(look.text("no flight to show:"), look.fg(theme::UI_POOR)),
+                Line::styled(
+                    look.text("this throw cannot be flown:"),
+                    look.fg(theme::UI_POOR),
+                ),
                 Line::raw(look.text(e)),
+                Line::raw(""),
+                Line::styled(
+                    look.text("u undoes the last change; p switches the preset"),
+                    look.dim(),
+                ),
             ])
             .wrap(Wrap { trim: false })
             .render(inner, buf);

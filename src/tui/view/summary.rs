@@ -26,15 +26,13 @@ const CORE_ROWS: usize = 6;
 fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     let flight = match app.outcome() {
         Ok(f) => f,
-        Err(e) => {
-            return vec![
-                ("failed".to_string(), e.to_string(), look.fg(theme::UI_POOR)),
-                (
-                    String::new(),
-                    "u undoes the last change".to_string(),
-                    look.dim(),
-                ),
-            ];
+        Err(_) => {
+            // The simulator's message is drawn whole where the plots go.
+            return vec![(
+                "comes back".to_string(),
+                "no flight: this throw cannot be flown (why: on the right)".to_string(),
+                look.fg(theme::UI_POOR),
+            )];
         }
     };
     let verdict = match Verdict::of(&flight.summary.outcome) {
