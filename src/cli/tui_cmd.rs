@@ -14,8 +14,7 @@ use std::time::Duration;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use crossterm::event::{DisableMouseCapture, EnableMouseCapture};
-use crossterm::execute;
+use std::io::Write;
 
 use super::output::{eprint_line, print};
 use super::scenario::ScenarioArgs;
@@ -114,7 +113,7 @@ fn watch_signals(stop: &Arc<AtomicBool>) -> Result<()> {
             if let Some(signal) = signals.forever().next() {
                 stop.store(true, Ordering::Relaxed);
                 std::thread::sleep(Duration::from_millis(500));
-                let _ = execute!(std::io::stdout(), DisableMouseCapture);
+                let _ = mouse(false);
                 let _ = ratatui::try_restore();
                 // A save interrupted half-way leaves no temporary file.
                 crate::files::exit_removing_temporaries(128 + signal);
@@ -126,6 +125,18 @@ fn watch_signals(stop: &Arc<AtomicBool>) -> Result<()> {
     Ok(())
 }
 
+/// Mouse reports for button presses and the wheel only, in SGR form (xterm modes 1000 and 1006):
+/// no motion reports, which would flood a slow SSH link while the pointer moves.
+const MOUSE_ON: &str = "\x1b[?1000h\x1b[?1006h";
+/// Mouse reports off again.
+const MOUSE_OFF: &str = "\x1b[?1006l\x1b[?1000l";
+
+fn mouse(on: bool) -> std::io::Result<()> {
+    let mut out = std::io::stdout();
+    out.write_all(if on { MOUSE_ON } else { MOUSE_OFF }.as_bytes())?;
+    out.flush()
+}
+
 /// The real terminal: suspending gives it back to the shell.
 struct TerminalHost {
     mouse: bool,
@@ -134,14 +145,14 @@ struct TerminalHost {
 impl TerminalHost {
     fn take(&self) -> Result<()> {
         if self.mouse {
-            execute!(std::io::stdout(), EnableMouseCapture).context("cannot enable the mouse")?;
+            mouse(true).context("cannot enable the mouse")?;
         }
         Ok(())
     }
 
     fn give_back(&self) {
         if self.mouse {
-            let _ = execute!(std::io::stdout(), DisableMouseCapture);
+            let _ = mouse(false);
         }
         let _ = ratatui::try_restore();
     }
@@ -204,7 +215,7 @@ pub fn run(args: &TuiArgs) -> Result<()> {
         )
     });
     if host.mouse {
-        let _ = execute!(std::io::stdout(), DisableMouseCapture);
+        let _ = mouse(false);
     }
     let restored = ratatui::try_restore().context("cannot restore the terminal");
     result.and(restored)
