@@ -396,4 +396,36 @@ mod tests {
         repeat.kind = KeyEventKind::Repeat;
         assert_eq!(message_for(repeat, N), None);
     }
+
+    #[test]
+    fn every_key_the_help_lists_does_something() {
+        // Regression: the help listed q as quit while q in the help closed it.
+        for (keys, what) in KEY_HELP {
+            for k in keys.split_whitespace() {
+                let code = match k {
+                    "↑" => KeyCode::Up,
+                    "↓" => KeyCode::Down,
+                    "←" => KeyCode::Left,
+                    "→" => KeyCode::Right,
+                    "PgDn" => KeyCode::PageDown,
+                    "PgUp" => KeyCode::PageUp,
+                    "Enter" => KeyCode::Enter,
+                    "Tab" => KeyCode::Tab,
+                    "F1" => KeyCode::F(1),
+                    k if k.chars().count() == 1 => KeyCode::Char(k.chars().next().unwrap()),
+                    // Chords and the mouse are checked above.
+                    _ => continue,
+                };
+                assert!(
+                    message_for(press(code), N).is_some(),
+                    "{k} ({what}) does nothing"
+                );
+            }
+        }
+        // q quits from the help too, as the help says.
+        assert_eq!(
+            message_for(press(KeyCode::Char('q')), KeyContext::Help),
+            Some(Message::Quit)
+        );
+    }
 }
