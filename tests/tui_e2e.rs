@@ -162,6 +162,15 @@ fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
     })
 }
 
+/// [`ui_then_report`] with arguments for the UI.
+fn ui_then_report_with(args: &str) -> String {
+    let bin = cargo_bin("boomsim");
+    format!(
+        "sh -c '\"{}\" {args}; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
+        bin.display()
+    )
+}
+
 /// A shell line that runs the UI, then reports its exit status and the terminal's mode.
 fn ui_then_report(extra: &str) -> String {
     let bin = cargo_bin("boomsim");
@@ -459,8 +468,33 @@ fn a_mouse_click_selects_a_slider() {
         s.lines().nth(row).is_some_and(|l| l.contains("▶ aim"))
     });
     assert!(!screen.contains("▶ spin"), "{screen}");
+    let mouse_on = |t: &Tmux| t.tmux(&["display-message", "-p", "-t", "ui", "#{mouse_any_flag}"]);
+    assert_eq!(mouse_on(&t).trim(), "1", "the UI asks for mouse reports");
     t.keys(&["q"]);
     assert_exited_cleanly(&t);
+    assert_eq!(
+        mouse_on(&t).trim(),
+        "0",
+        "mouse reports are off again after the UI"
+    );
+    // --no-mouse leaves the mouse to the terminal.
+    let Some(n) = Tmux::start(
+        "nomouse",
+        dir.path(),
+        80,
+        24,
+        &ui_then_report_with("--no-mouse"),
+    ) else {
+        return;
+    };
+    n.wait_until("the UI is up", |s| ui_up(&n, s));
+    assert_eq!(
+        mouse_on(&n).trim(),
+        "0",
+        "--no-mouse asks for no mouse reports"
+    );
+    n.keys(&["q"]);
+    assert_exited_cleanly(&n);
 }
 
 /// Whether a capture with escape sequences sets a colour (SGR 30–38, 40–48, 90–97, 100–107).

@@ -417,9 +417,14 @@ impl Widget for TopDown<'_> {
         let ascii = g.ascii;
         let samples = &self.flight.samples;
         let pts: Vec<(f64, f64)> = samples.iter().map(|s| screen(s.position_m)).collect();
-        let (xb, yb) = self
-            .view
-            .unwrap_or_else(|| field_view(self.flight, inner, ascii));
+        // A locked view keeps its place and scale; refitted to the canvas so that circles stay
+        // round should the window change size.
+        let (xb, yb) = match self.view {
+            Some((x, y)) => {
+                equal_aspect_bounds((x[0], x[1]), (y[0], y[1]), inner.width, inner.height)
+            }
+            None => field_view(self.flight, inner, ascii),
+        };
         // Aussie-round lines only as far as the flight goes (and the next one beyond it).
         let range_m = self.flight.summary.range_m;
         let aussie: Vec<f64> = AUSSIE_RADII_M
