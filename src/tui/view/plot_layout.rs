@@ -86,8 +86,6 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
     let t_end = samples.last().map_or(1.0, |s| s.t_s);
     for (kind, area) in &layout.plots {
         let area = *area;
-        let narrow = area.width < 50;
-        let name = |long: &'static str, short: &'static str| if narrow { short } else { long };
         let max_points = (area.width as usize * 2).max(8);
         let series = |name, c: theme::ThemeColour, mark, f: fn(&crate::sim::Sample) -> f64| {
             Series::of(name, look.colour(c), mark, samples, max_points, f)
@@ -108,6 +106,29 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
                 let turned = match (samples.first(), samples.last()) {
                     (Some(a), Some(b)) => b.direction_deg - a.direction_deg,
                     _ => 0.0,
+                };
+                // The names as long as the title has room for, with the turn beside them.
+                let extra = look.text(&format!(" turned {turned:.0}°"));
+                let width = |names: [&str; 3]| {
+                    names
+                        .iter()
+                        .map(|n| n.chars().count() + if g.ascii { 3 } else { 1 })
+                        .sum::<usize>()
+                        + extra.chars().count()
+                        + 2
+                };
+                let tier = [
+                    ["stand-up", "elevation", "incidence"],
+                    ["stand", "elev", "incid"],
+                    ["up", "el", "in"],
+                ]
+                .into_iter()
+                .find(|names| width(*names) <= area.width as usize)
+                .unwrap_or(["up", "el", "in"]);
+                let name = |long: &'static str, _: &'static str| match long {
+                    "stand-up" => tier[0],
+                    "elevation" => tier[1],
+                    _ => tier[2],
                 };
                 (
                     Axis::new(
@@ -135,7 +156,7 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
                 );
                 a.marks = CATCH_BAND_M.to_vec();
                 a.mark_colour = look.colour(theme::CATCH_BAND);
-                (a, None, " · catch band 0.5–2.5 m".to_string())
+                (a, None, " · catch 0.5–2.5 m".to_string())
             }
             PlotKind::Direction => (
                 Axis::new(
