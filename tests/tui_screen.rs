@@ -421,6 +421,20 @@ fn nothing_is_cut_off_at_80x24() {
     for label in ["comes back", "landing"] {
         assert!(s.contains(label), "{label} lost under a long status:\n{s}");
     }
+    // The plots' titles keep their last words, in both modes and at every size.
+    for ascii in [false, true] {
+        let mut a = App::sample();
+        a.ascii = ascii;
+        for (w, h) in SIZES {
+            let s = text(draw(&a, w, h).backend().buffer());
+            let unit = if ascii { "deg" } else { "°" };
+            assert!(s.contains(&format!("turned 569{unit}")), "{w}x{h}:\n{s}");
+            assert!(s.contains("m/s") && s.contains("8.7 s"), "{w}x{h}:\n{s}");
+            if h >= 28 {
+                assert!(s.contains("catch 0.5"), "{w}x{h}:\n{s}");
+            }
+        }
+    }
     // The help: every key and its words.
     app.overlay = Overlay::Help;
     let s = text(draw(&app, 80, 24).backend().buffer());
