@@ -64,6 +64,10 @@ const fn c(r: u8, g: u8, b: u8, ansi: Ansi16, ansi_light: Ansi16) -> ThemeColour
     }
 }
 
+/// Hess's model, where two models are drawn together (the compare figure).
+pub const HESS: ThemeColour = c(31, 119, 180, Ansi16::LightBlue, Ansi16::Blue);
+/// The rigid-body model, where two models are drawn together.
+pub const RIGID: ThemeColour = c(214, 39, 40, Ansi16::LightRed, Ansi16::Red);
 /// The flight path (when not coloured by time).
 pub const PATH: ThemeColour = c(31, 119, 180, Ansi16::LightBlue, Ansi16::Blue);
 /// The path's shadow on the ground.
