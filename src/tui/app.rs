@@ -20,7 +20,7 @@ use ratatui::layout::Rect;
 use crate::design::{Boomerang, Design, Tuning};
 use crate::scenario::Scenario;
 use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
-use crate::sim::{Flight, FlightSummary, Preset, Return, SimConfig, SimError, Simulator};
+use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 use super::sliders::{SliderSpec, TuningParam, throw_spec};
@@ -641,6 +641,13 @@ impl App {
             }
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
+            Message::TogglePreset if self.config.model != Model::Hess => {
+                self.info(format!(
+                    "the presets are Hess's model's; the {} model keeps its Δt {} s",
+                    self.config.model.name(),
+                    self.config.dt_s
+                ));
+            }
             Message::TogglePreset => {
                 let next = match self.preset() {
                     Some(Preset::Coarse) => Preset::Fine,
@@ -1426,16 +1433,18 @@ impl App {
 pub fn model_flags(config: &SimConfig) -> Vec<String> {
     let default = SimConfig::default();
     let mut flags = Vec::new();
-    match config.preset_name() {
-        Some(Preset::Coarse) => {}
-        Some(p) => flags.push(format!("--preset {}", p.name())),
-        None => {
+    if config.model == Model::Rigid {
+        flags.push("--model rigid".to_string());
+        if config.dt_s != SimConfig::rigid().dt_s {
             flags.push(format!("--dt {}", config.dt_s));
-            flags.push(format!("--phases {}", config.phases));
-            flags.push(format!("--refresh {}", config.refresh));
         }
+    } else {
+        hess_step_flags(config, &mut flags);
     }
-    if config.integrator != default.integrator {
+    if config.min_range_m != default.min_range_m {
+        flags.push(format!("--min-range {}", config.min_range_m));
+    }
+    if config.integrator != default.integrator && config.model == Model::Hess {
         flags.push("--integrator rk4".to_string());
     }
     if config.gravity_m_s2 != default.gravity_m_s2 {
@@ -1448,6 +1457,19 @@ pub fn model_flags(config: &SimConfig) -> Vec<String> {
         flags.push(format!("--t-max {}", config.t_max_s));
     }
     flags
+}
+
+/// The step flags of Hess's model: a preset, or Δt, N and the refresh.
+fn hess_step_flags(config: &SimConfig, flags: &mut Vec<String>) {
+    match config.preset_name() {
+        Some(Preset::Coarse) => {}
+        Some(p) => flags.push(format!("--preset {}", p.name())),
+        None => {
+            flags.push(format!("--dt {}", config.dt_s));
+            flags.push(format!("--phases {}", config.phases));
+            flags.push(format!("--refresh {}", config.refresh));
+        }
+    }
 }
 
 /// What a change did to the return, in the library's words: the new return, and whether it
@@ -1742,6 +1764,13 @@ mod tests {
         assert_eq!(
             app.refly_command(&files("t.toml", Some("d.toml"))),
             "boomsim --design d.toml --throw t.toml --preset fine --gravity 9.7 --t-max 20"
+        );
+        let mut rigid = App::sample();
+        rigid.config = SimConfig::rigid();
+        rigid.config.min_range_m = 20.0;
+        assert_eq!(
+            rigid.refly_command(&files("t.toml", None)),
+            "boomsim --design classic2d --throw t.toml --model rigid --min-range 20"
         );
         app.config.dt_s = 0.002;
         assert!(

@@ -66,9 +66,10 @@ fn render_too_small(look: &Look, area: Rect, buf: &mut Buffer) {
 }
 
 fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
-    let preset = match app.preset() {
-        Some(p) => format!("preset {}", p.name()),
-        None => format!("custom steps (Δt {} s)", app.config.dt_s),
+    let preset = match (app.config.model, app.preset()) {
+        (crate::sim::Model::Rigid, _) => format!("rigid model (Δt {} s)", app.config.dt_s),
+        (_, Some(p)) => format!("preset {}", p.name()),
+        (_, None) => format!("custom steps (Δt {} s)", app.config.dt_s),
     };
     let tuned = if app.tuning.is_zero() { "" } else { ", tuned" };
     let unsaved = if app.unsaved() { " · not saved" } else { "" };

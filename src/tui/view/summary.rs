@@ -69,10 +69,15 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     ));
     out.push((
         "steps".to_string(),
-        format!(
-            "Δt {} s, {} spin phases",
-            app.config.dt_s, app.config.phases
-        ),
+        match app.config.model {
+            crate::sim::Model::Rigid => format!("rigid model, Δt {} s", app.config.dt_s),
+            crate::sim::Model::Hess => {
+                format!(
+                    "Δt {} s, {} spin phases",
+                    app.config.dt_s, app.config.phases
+                )
+            }
+        },
         Style::default(),
     ));
     out
