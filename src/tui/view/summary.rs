@@ -117,7 +117,8 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         .map(|(l, v, _)| row_height(look, l, v, inner_w))
         .sum();
     if area.height < core + 1 {
-        block = Block::new();
+        // No border at all; a blank column on the right keeps the text off the plots.
+        block = Block::new().padding(ratatui::widgets::Padding::right(1));
     } else if area.height < needed + 2 {
         block = block.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT);
     }
