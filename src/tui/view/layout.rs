@@ -147,7 +147,12 @@ impl ScreenLayout {
             let cell = if columns == 2 {
                 let halves = Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)])
                     .split(row);
-                halves[i % 2]
+                // A blank column between the two, so that their scales never run together.
+                let mut cell = halves[i % 2];
+                if i % 2 == 0 {
+                    cell.width = cell.width.saturating_sub(1);
+                }
+                cell
             } else {
                 row
             };
