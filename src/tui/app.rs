@@ -725,7 +725,8 @@ impl App {
                 } else {
                     self.search_wanted = true;
                     self.info(format!(
-                        "searching… up to {} flights, layover, aim and angle to the wind free",
+                        "searching… up to {} flights, layover, aim and angle to the wind free \
+                         (Esc cancels)",
                         SolveSpec::DEFAULT_MAX_FLIGHTS
                     ));
                 }
@@ -746,6 +747,11 @@ impl App {
                 }
             }
             Message::PromptSubmit => self.submit_prompt(),
+            Message::Close if self.overlay == Overlay::None && self.searching() => {
+                self.search_wanted = false;
+                self.awaiting_search = None;
+                self.info("search cancelled (Esc)".to_string());
+            }
             Message::Close => match self.overlay {
                 Overlay::None => {
                     self.info("Esc closes the help, a prompt or a question; q quits".to_string())
@@ -2057,5 +2063,21 @@ mod tests {
         assert!(app.preview().is_none());
         app.compute_preview();
         assert!(app.preview().unwrap().best.is_some());
+    }
+
+    #[test]
+    fn esc_cancels_a_search() {
+        let mut app = App::sample();
+        app.update(Message::Find);
+        let job = app.next_job().expect("the search");
+        app.update(Message::Close);
+        assert!(!app.searching());
+        assert_eq!(app.status, "search cancelled (Esc)");
+        app.accept(job.run());
+        assert_eq!(
+            app.overlay,
+            Overlay::None,
+            "a cancelled search shows nothing"
+        );
     }
 }

@@ -5,7 +5,8 @@
 //! [`view`]) the drawing, with no side effects. [`keys`] maps key presses and mouse events to
 //! messages. [`run`] is the event loop: it waits for input, drains every pending event, applies
 //! them, then hands the flight the new state needs to a [`worker`] thread and redraws; while the
-//! worker flies, keys keep working (q always quits) and the screen shows the last flight. When
+//! worker flies, keys keep working (q always quits) and the screen shows the last flight. A
+//! search (`f`) runs on a second worker, so that the screen's flights never wait behind it. When
 //! the flight is on screen and no key is waiting, the worker works out the one-step preview of
 //! the selected slider. Saving and suspending are [`Effect`]s the loop carries out (through
 //! [`save`] and the caller's [`Host`]). Terminal set-up and restoring live in the `tui` command
@@ -88,7 +89,10 @@ pub fn run<B: Backend>(
     stop: &AtomicBool,
     host: &mut dyn Host,
 ) -> Result<()> {
+    // Flights on one thread; a search (which may take many flights) on another, so that the
+    // screen's flights never wait behind it.
     let worker = worker::Worker::start();
+    let searcher = worker::Worker::start();
     let draw = |terminal: &mut Terminal<B>, app: &mut App| -> Result<()> {
         let size = terminal
             .size()
@@ -103,7 +107,11 @@ pub fn run<B: Backend>(
         // The flight of the new state, or (with nothing waiting) the preview.
         if app.is_stale() || !events.poll(Duration::ZERO)? {
             if let Some(job) = app.next_job() {
-                worker.submit(job);
+                if matches!(job.kind, app::JobKind::Search { .. }) {
+                    searcher.submit(job);
+                } else {
+                    worker.submit(job);
+                }
             }
         }
         draw(terminal, app)?;
@@ -112,11 +120,11 @@ pub fn run<B: Backend>(
         }
         // Wait for a key, a signal or the worker's result.
         loop {
-            if let Some(result) = worker.try_result() {
+            if let Some(result) = worker.try_result().or_else(|| searcher.try_result()) {
                 app.accept(result);
                 break;
             }
-            let wait = if worker.busy() {
+            let wait = if worker.busy() || searcher.busy() {
                 WORKER_CHECK
             } else {
                 STOP_CHECK
