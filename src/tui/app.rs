@@ -958,8 +958,13 @@ impl App {
                                 solution.flights
                             ));
                         } else {
+                            let what = if solution.found {
+                                "found"
+                            } else {
+                                "nothing caught; the best found"
+                            };
                             self.info(format!(
-                                "found in {} flights ({} ms): Enter takes it, Esc discards it",
+                                "{what} in {} flights ({} ms): Enter takes it, Esc discards it",
                                 solution.flights,
                                 solution.elapsed.as_millis()
                             ));
