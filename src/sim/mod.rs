@@ -21,7 +21,7 @@ use crate::input::{Limits, RangeError};
 pub use crate::throw::{Throw, ThrowParam};
 use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
-pub use simulator::{DivergenceCause, SimError, Simulator};
+pub use simulator::{DivergenceCause, Remedy, SimError, Simulator};
 pub use summary::{Catch, FlightSummary};
 
 /// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.
@@ -299,19 +299,27 @@ pub struct Flight {
     pub stop: StopReason,
     /// What a thrower reads off the flight.
     pub summary: FlightSummary,
+    /// The model that flew it.
+    pub model: Model,
+}
+
+/// The direction of travel at release, `t = (cos h_t cos e, sin h_t cos e, sin e)` with the
+/// heading `h_t = −θ_w` (PHYSICS.md section 6); x̂ at release is `−t`.
+pub fn release_direction(throw: &Throw) -> Vector3<f64> {
+    let heading = -deg_to_rad(throw.wind_angle_deg);
+    let aim = deg_to_rad(throw.aim_deg);
+    Vector3::new(
+        heading.cos() * aim.cos(),
+        heading.sin() * aim.cos(),
+        aim.sin(),
+    )
 }
 
 /// The state at release (PHYSICS.md section 6).
 pub fn initial_state(throw: &Throw) -> State {
-    let heading = -deg_to_rad(throw.wind_angle_deg);
-    let aim = deg_to_rad(throw.aim_deg);
     let stand_up = deg_to_rad(throw.stand_up_deg);
     let incidence = deg_to_rad(throw.incidence_deg);
-    let travel = Vector3::new(
-        heading.cos() * aim.cos(),
-        heading.sin() * aim.cos(),
-        aim.sin(),
-    );
+    let travel = release_direction(throw);
     let x_hat = -travel;
     let left = Vector3::z().cross(&travel).normalize();
     let up = travel.cross(&left);
