@@ -697,7 +697,12 @@ impl App {
             }
             Message::Saved(Err(text)) => {
                 self.quit_after_save = false;
-                self.status = format!("not saved: {text}");
+                // The save's own message may already say so.
+                self.status = if text.starts_with("not saved") {
+                    text
+                } else {
+                    format!("not saved: {text}")
+                };
                 self.status_kind = StatusKind::Error;
             }
             Message::ToggleHelp => {
