@@ -47,6 +47,11 @@ impl Tmux {
             .arg(dir)
             .arg(command)
             .env("TERM", "xterm-256color")
+            .env("LANG", "C.UTF-8")
+            .env_remove("LC_ALL")
+            .env_remove("LC_CTYPE")
+            .env_remove("NO_COLOR")
+            .env_remove("COLORFGBG")
             .env_remove("CI")
             .status()
             .expect("tmux runs");
@@ -65,6 +70,16 @@ impl Tmux {
 
     fn screen(&self) -> String {
         self.tmux(&["capture-pane", "-p", "-t", "ui"])
+    }
+
+    /// The screen with its colours and attributes as escape sequences.
+    fn screen_with_styles(&self) -> String {
+        self.tmux(&["capture-pane", "-p", "-e", "-t", "ui"])
+    }
+
+    /// Types `text` as it is, byte for byte (escape sequences included).
+    fn literal(&self, text: &str) {
+        self.tmux(&["send-keys", "-t", "ui", "-l", text]);
     }
 
     fn keys(&self, keys: &[&str]) {
@@ -114,6 +129,12 @@ impl Drop for Tmux {
     }
 }
 
+/// Whether `screen` is the UI's, fully drawn (the flight box's last row is there), and the
+/// pane is in the alternate screen.
+fn ui_up(t: &Tmux, screen: &str) -> bool {
+    screen.contains("Field from above") && screen.contains("landing") && t.alternate_screen()
+}
+
 /// Whether the UI's main screen is up and not covered: the field plot's title and the Flight
 /// box's first row ("comes back …", the row the help overlay covers), with no help overlay and no
 /// "window too small" message.
@@ -139,6 +160,15 @@ fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
         row.strip_prefix(name)
             .is_some_and(|rest| rest.trim_start().starts_with(value))
     })
+}
+
+/// [`ui_then_report`] with arguments for the UI.
+fn ui_then_report_with(args: &str) -> String {
+    let bin = cargo_bin("boomsim");
+    format!(
+        "sh -c '\"{}\" {args}; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
+        bin.display()
+    )
 }
 
 /// A shell line that runs the UI, then reports its exit status and the terminal's mode.
@@ -196,14 +226,12 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
     // reported in the status line.
     t.keys(&["Right"]);
     t.wait_until("spin 21.5 Hz in the slider and the status line", |s| {
-        ui_shown(s) && slider_shows(s, "spin", "21.5 Hz") && s.contains("spin 21.5 Hz: comes back")
+        ui_shown(s) && slider_shows(s, "spin", "21.5 Hz") && s.contains("spin 21.5 Hz: caught")
     });
     // ↓ then Shift+→ (coarse) on speed.
     t.keys(&["Down", "S-Right"]);
     t.wait_until("speed 17.0 m/s in the slider and the status line", |s| {
-        ui_shown(s)
-            && slider_shows(s, "speed", "17.0 m/s")
-            && s.contains("speed 17.0 m/s: comes back")
+        ui_shown(s) && slider_shows(s, "speed", "17.0 m/s") && s.contains("speed 17.0 m/s: ")
     });
     // r resets the throw: both values back.
     t.keys(&["r"]);
@@ -211,26 +239,28 @@ fn keys_change_the_screen_save_and_quit_restores_the_terminal() {
         ui_shown(s)
             && slider_shows(s, "spin", "21.0 Hz")
             && slider_shows(s, "speed", "15.0 m/s")
-            && s.contains("throw reset: comes back")
+            && s.contains("throw reset (u undoes it): caught")
     });
 
     // The help overlay opens and closes: closed means the overlay gone and the main screen
     // whole again, not merely "comes back" somewhere (the help text itself says it).
     t.keys(&["?"]);
     t.wait_until("the help overlay", |s| {
-        s.contains("Esc or ? closes") && s.contains("watch \"comes back\" in the Flight box")
+        s.contains("Esc or ? closes") && s.contains("\"comes back\" in the Flight box")
     });
     t.keys(&["Escape"]);
     let closed = t.wait_until("the help overlay closed", |s| {
-        ui_shown(s) && !s.contains("watch \"comes back\"") && slider_shows(s, "spin", "21.0 Hz")
+        ui_shown(s) && !s.contains("Esc or ? closes") && slider_shows(s, "spin", "21.0 Hz")
     });
     assert!(!closed.contains("Esc or ? closes"), "{closed}");
 
     // s saves into the current folder, never overwriting, and says where.
     t.keys(&["s"]);
     t.wait_for("saved classic2d-throw-1.toml");
+    // Saving again with nothing changed writes no second copy.
     t.keys(&["s"]);
-    t.wait_for("saved classic2d-throw-2.toml");
+    t.wait_for("already saved as classic2d-throw-1.toml");
+    assert!(!dir.path().join("classic2d-throw-2.toml").exists());
     let saved = std::fs::read_to_string(dir.path().join("classic2d-throw-1.toml")).unwrap();
     assert!(saved.contains("spin_hz = 21.0"), "{saved}");
 
@@ -333,4 +363,196 @@ fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
         .unwrap();
     assert!(tui.status.success());
     assert!(String::from_utf8_lossy(&tui.stdout).contains("spin 22.0 Hz"));
+}
+
+#[test]
+fn a_split_escape_sequence_does_not_quit() {
+    // Regression: over a laggy link → can arrive as ESC, then `[C` 30 ms later. Esc used to quit
+    // at once and leave `[C` to the shell. Now Esc only closes things; `[` tunes the other arm.
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("split", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["Escape"]);
+    std::thread::sleep(Duration::from_millis(30));
+    t.literal("[C");
+    // `[` reached the UI (its status line names the other arm), and the UI is still there.
+    let screen = t.wait_for("tuning the dingle arm");
+    assert!(t.alternate_screen(), "the UI quit:\n{screen}");
+    assert!(!screen.contains("exit="), "{screen}");
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn q_with_unsaved_tuning_asks_first() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("unsaved", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["Tab", "Right"]);
+    t.wait_for("lift: twist +0.5 °:");
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    // n stays.
+    t.keys(&["n"]);
+    let screen = t.wait_until("the question closes", |s| {
+        !s.contains("Quit without saving?")
+    });
+    assert!(t.alternate_screen(), "{screen}");
+    // Esc at the question stays too; then q and y quit.
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    t.keys(&["Escape"]);
+    t.wait_until("the question closes", |s| {
+        !s.contains("Quit without saving?")
+    });
+    assert!(t.alternate_screen());
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    t.keys(&["y"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn ctrl_z_suspends_and_fg_resumes() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("suspend", dir.path(), 80, 24, "bash --norc --noprofile -i") else {
+        return;
+    };
+    t.wait_until("the shell is up", |s| s.contains('$') || s.contains('#'));
+    let bin = cargo_bin("boomsim");
+    t.literal(&format!("PS1='shell> '; \"{}\"", bin.display()));
+    t.keys(&["Enter"]);
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["C-z"]);
+    // The shell is back, with the terminal restored and the job stopped.
+    let shell = t.wait_until("the UI is suspended", |s| {
+        !t.alternate_screen() && s.contains("Stopped")
+    });
+    assert!(!shell.contains("Field from above"), "{shell}");
+    t.literal("stty -a | grep -o -w -e -icanon -e icanon; fg");
+    t.keys(&["Enter"]);
+    t.wait_until("the UI is back", |s| ui_up(&t, s));
+    let back = t.wait_for("back from suspend");
+    assert!(back.contains("21.0 Hz"), "{back}");
+    // Keys work again.
+    t.keys(&["Right"]);
+    t.wait_for("spin 21.5 Hz:");
+    t.keys(&["q", "y"]);
+    let after = t.wait_until("the UI exits", |s| {
+        !t.alternate_screen() && s.contains("shell> ")
+    });
+    assert!(
+        after.lines().any(|l| l.trim() == "icanon"),
+        "the terminal was not in cooked mode while suspended:\n{after}"
+    );
+}
+
+#[test]
+fn a_mouse_click_selects_a_slider() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("mouse", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    let first = t.wait_until("the UI is up", |s| ui_up(&t, s) && s.contains("  aim "));
+    let row = first
+        .lines()
+        .position(|l| l.contains("  aim "))
+        .unwrap_or_else(|| panic!("no aim slider:\n{first}"));
+    // A left press and release on the aim row's label (SGR mouse report, 1-based).
+    t.literal(&format!("\x1b[<0;5;{}M\x1b[<0;5;{}m", row + 1, row + 1));
+    let screen = t.wait_until("the aim slider is selected", |s| {
+        s.lines().nth(row).is_some_and(|l| l.contains("▶ aim"))
+    });
+    assert!(!screen.contains("▶ spin"), "{screen}");
+    let mouse_on = |t: &Tmux| t.tmux(&["display-message", "-p", "-t", "ui", "#{mouse_any_flag}"]);
+    assert_eq!(mouse_on(&t).trim(), "1", "the UI asks for mouse reports");
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+    assert_eq!(
+        mouse_on(&t).trim(),
+        "0",
+        "mouse reports are off again after the UI"
+    );
+    // --no-mouse leaves the mouse to the terminal.
+    let Some(n) = Tmux::start(
+        "nomouse",
+        dir.path(),
+        80,
+        24,
+        &ui_then_report_with("--no-mouse"),
+    ) else {
+        return;
+    };
+    n.wait_until("the UI is up", |s| ui_up(&n, s));
+    assert_eq!(
+        mouse_on(&n).trim(),
+        "0",
+        "--no-mouse asks for no mouse reports"
+    );
+    n.keys(&["q"]);
+    assert_exited_cleanly(&n);
+}
+
+/// Whether a capture with escape sequences sets a colour (SGR 30–38, 40–48, 90–97, 100–107).
+fn sets_colour(styled: &str) -> bool {
+    styled.split("\x1b[").skip(1).any(|seq| {
+        let Some(end) = seq.find('m') else {
+            return false;
+        };
+        seq[..end].split(';').any(|p| {
+            p.parse::<u16>()
+                .is_ok_and(|n| matches!(n, 30..=38 | 40..=48 | 90..=97 | 100..=107))
+        })
+    })
+}
+
+#[test]
+fn term_dumb_gives_ascii_without_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("dumb", dir.path(), 80, 24, &ui_then_report("TERM=dumb ")) else {
+        return;
+    };
+    let screen = t.wait_until("the UI is up", |s| ui_up(&t, s));
+    assert!(screen.is_ascii(), "TERM=dumb draws plain ASCII:\n{screen}");
+    assert!(screen.contains("@ you"), "{screen}");
+    assert!(
+        !sets_colour(&t.screen_with_styles()),
+        "TERM=dumb draws no colour"
+    );
+    // A UTF-8 terminal does get Braille and colour.
+    let Some(u) = Tmux::start("utf8", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    let screen = u.wait_until("the UI is up", |s| ui_up(&u, s));
+    assert!(!screen.is_ascii() && sets_colour(&u.screen_with_styles()));
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}
+
+#[test]
+fn f_finds_a_throw_enter_takes_it_and_u_undoes_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("find", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the main screen", |s| {
+        ui_shown(s) && slider_shows(s, "layover", "40 °")
+    });
+    t.keys(&["f"]);
+    let found = t.wait_for("Found a throw");
+    assert!(found.contains("caught"), "{found}");
+    t.keys(&["Enter"]);
+    t.wait_until("the found throw in the sliders", |s| {
+        ui_shown(s) && !slider_shows(s, "layover", "40 °") && s.contains("found throw taken")
+    });
+    t.keys(&["u"]);
+    t.wait_until("the throw back", |s| {
+        ui_shown(s) && slider_shows(s, "layover", "40 °") && s.contains("undid found throw")
+    });
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
 }

@@ -1,0 +1,153 @@
+//! The flight box: the flight summary in the library's own words (`crate::present`, the same
+//! rows as `boomsim simulate`), the return first and coloured by how near it comes back, then
+//! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. Each row
+//! is a label column and a value that wraps under itself; rows are shown whole, in order, as
+//! many as the box holds.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::Line;
+use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
+
+use crate::present::{self, Verdict};
+use crate::theme;
+
+use super::super::app::App;
+use super::style::{Look, wrapped_rows};
+
+/// The label column's width.
+const LABEL_COLS: u16 = 12;
+
+/// The rows that matter most: the return, range, greatest height, flight time, landing, catch.
+const CORE_ROWS: usize = 6;
+
+/// The rows the box shows, in order: (label, value, the value's style).
+fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
+    let flight = match app.outcome() {
+        Ok(f) => f,
+        Err(_) => {
+            // The simulator's message is drawn whole where the plots go.
+            return vec![(
+                "comes back".to_string(),
+                "no flight: this throw cannot be flown (why: on the right)".to_string(),
+                look.fg(theme::UI_POOR),
+            )];
+        }
+    };
+    let verdict = match Verdict::of(&flight.summary.outcome) {
+        Verdict::Near => theme::UI_GOOD,
+        Verdict::Middling => theme::UI_FAIR,
+        Verdict::Far | Verdict::NoReturn => theme::UI_POOR,
+    };
+    let mut out: Vec<(String, String, Style)> = present::summary_rows(flight)
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let style = if i == 0 {
+                look.bold().fg(look.colour(verdict))
+            } else {
+                Style::default()
+            };
+            (r.label.to_string(), r.value, style)
+        })
+        .collect();
+    out.push((
+        "ωR/Vc".to_string(),
+        format!("{:.2} at release", flight.summary.tip_speed_ratio),
+        Style::default(),
+    ));
+    let m = &app.boomerang().mass;
+    out.push((
+        "boomerang".to_string(),
+        format!(
+            "{:.1} g, radius {:.1} cm",
+            m.mass_kg * 1000.0,
+            m.radius_m * 100.0
+        ),
+        Style::default(),
+    ));
+    out.push((
+        "steps".to_string(),
+        match app.config.model {
+            crate::sim::Model::Rigid => format!("rigid model, Δt {} s", app.config.dt_s),
+            crate::sim::Model::Hess => {
+                format!(
+                    "Δt {} s, {} spin phases",
+                    app.config.dt_s, app.config.phases
+                )
+            }
+        },
+        Style::default(),
+    ));
+    out
+}
+
+/// Rows the box needs for everything, borders included, at `width` columns.
+pub fn summary_rows_needed(app: &App, look: &Look, width: u16) -> u16 {
+    let inner = width.saturating_sub(2);
+    rows(app, look)
+        .iter()
+        .map(|(l, v, _)| row_height(look, l, v, inner))
+        .sum::<u16>()
+        + 2
+}
+
+fn row_height(look: &Look, label: &str, value: &str, width: u16) -> u16 {
+    let value_cols = width.saturating_sub(LABEL_COLS);
+    let l = wrapped_rows(&[Line::raw(look.text(label))], LABEL_COLS - 1, 4);
+    let v = wrapped_rows(&[Line::raw(look.text(value))], value_cols, 6);
+    l.max(v).max(1)
+}
+
+/// Draws the flight box; without room for its bottom border, it goes without.
+pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
+    let mut block = look.block(Line::styled(" Flight ", look.bold()));
+    let all = rows(app, look);
+    let inner_w = area.width.saturating_sub(2);
+    let needed: u16 = all
+        .iter()
+        .map(|(l, v, _)| row_height(look, l, v, inner_w))
+        .sum();
+    // The rows through the catch matter most: where a border would cost one of them, the box
+    // goes without its bottom border, then without any.
+    let core: u16 = all
+        .iter()
+        .take(CORE_ROWS)
+        .map(|(l, v, _)| row_height(look, l, v, inner_w))
+        .sum();
+    if area.height < core + 1 {
+        // No border at all; a blank column on the right keeps the text off the plots.
+        block = Block::new().padding(ratatui::widgets::Padding::right(1));
+    } else if area.height < needed + 2 {
+        block = block.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT);
+    }
+    let inner = block.inner(area);
+    block.render(area, buf);
+    let mut y = inner.y;
+    for (label, value, style) in all {
+        let h = row_height(look, &label, &value, inner.width);
+        if y + h > inner.bottom() {
+            break;
+        }
+        let label_style = if style == Style::default() {
+            look.dim()
+        } else {
+            look.bold()
+        };
+        Paragraph::new(Line::styled(look.text(&label), label_style))
+            .wrap(Wrap { trim: false })
+            .render(Rect::new(inner.x, y, LABEL_COLS - 1, h), buf);
+        Paragraph::new(Line::styled(look.text(&value), style))
+            .wrap(Wrap { trim: false })
+            .render(
+                Rect::new(inner.x + LABEL_COLS, y, inner.width - LABEL_COLS, h),
+                buf,
+            );
+        y += h;
+    }
+    if app.busy() && y < inner.bottom() {
+        Line::styled(look.text("simulating…"), look.dim())
+            .render(Rect::new(inner.x, y, inner.width, 1), buf);
+    }
+}
