@@ -208,15 +208,15 @@ pub fn time_ramp(s: f64) -> (u8, u8, u8) {
 }
 
 /// Map cells whose flight fell short: no colour of the value ramp.
-pub const FELL_SHORT: ThemeColour = c(200, 200, 200, Ansi16::DarkGray);
+pub const FELL_SHORT: ThemeColour = c(200, 200, 200, Ansi16::DarkGray, Ansi16::DarkGray);
 /// Map cells whose flight has no value (not down, or no landing for `landing`).
-pub const NO_VALUE: ThemeColour = c(238, 238, 238, Ansi16::Gray);
+pub const NO_VALUE: ThemeColour = c(238, 238, 238, Ansi16::Gray, Ansi16::DarkGray);
 /// Map cells and scatter throws whose flight diverged.
-pub const DIVERGED: ThemeColour = c(90, 20, 60, Ansi16::Magenta);
+pub const DIVERGED: ThemeColour = c(90, 20, 60, Ansi16::Magenta, Ansi16::Magenta);
 /// The outline of the map cells caught within 2 m.
-pub const CAUGHT_OUTLINE: ThemeColour = c(20, 20, 20, Ansi16::White);
+pub const CAUGHT_OUTLINE: ThemeColour = c(20, 20, 20, Ansi16::White, Ansi16::Black);
 /// Catch points of a scatter.
-pub const CATCH_POINT: ThemeColour = c(20, 120, 60, Ansi16::LightGreen);
+pub const CATCH_POINT: ThemeColour = c(20, 120, 60, Ansi16::LightGreen, Ansi16::Blue);
 
 /// Colour of a map value at `s` ∈ [0, 1] of the key: dark violet (least, or worst) through blue
 /// and green to yellow (most, or best), perceptually ordered and readable in grey.
