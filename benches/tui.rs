@@ -1,8 +1,10 @@
 //! The terminal UI's response to one key press: the update, the re-simulation of the sample
 //! flight, and the redraw of a 120×40 screen onto a `TestBackend`. The issue asks for well under
 //! a frame (16 ms) with the default (coarse) preset; the fine preset is measured for comparison.
-//! The idle-time preview (two more simulations, skipped while keys are waiting) is measured
-//! separately.
+//! The rigid-body model (`m`) is measured too: its key → frame is the time until the screen shows
+//! the rigid flight (the UI flies it on a worker thread and keeps showing the last flight until
+//! then). The idle-time preview (two more flights, and up to sixteen summary-only ones for the
+//! best step over all sliders, skipped while keys are waiting) is measured separately.
 
 use std::hint::black_box;
 
@@ -13,18 +15,23 @@ use ratatui::backend::TestBackend;
 
 fn key_press(c: &mut Criterion) {
     let mut group = c.benchmark_group("tui");
-    for fine in [false, true] {
+    for (name, switch) in [
+        ("key_press_update_simulate_draw_120x40", None),
+        (
+            "key_press_update_simulate_draw_120x40_fine",
+            Some(Message::TogglePreset),
+        ),
+        (
+            "key_press_update_simulate_draw_120x40_rigid",
+            Some(Message::ToggleModel),
+        ),
+    ] {
         let mut app = App::sample();
-        if fine {
-            app.update(Message::TogglePreset);
+        if let Some(m) = switch {
+            app.update(m);
             app.settle();
         }
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test backend");
-        let name = if fine {
-            "key_press_update_simulate_draw_120x40_fine"
-        } else {
-            "key_press_update_simulate_draw_120x40"
-        };
         let mut up = true;
         group.bench_function(name, |b| {
             b.iter(|| {
@@ -44,7 +51,7 @@ fn key_press(c: &mut Criterion) {
     }
     let mut app = App::sample();
     let mut up = true;
-    group.bench_function("idle_preview_two_flights", |b| {
+    group.bench_function("idle_preview_and_best_step", |b| {
         b.iter(|| {
             let steps = if up { 1 } else { -1 };
             up = !up;

@@ -93,6 +93,8 @@ pub enum Message {
     NextArm,
     /// Switch the step preset between coarse and fine.
     TogglePreset,
+    /// Switch the physics model between Hess's and the rigid body.
+    ToggleModel,
     /// Back to the throw the UI started with.
     ResetThrow,
     /// Back to the untuned design (asks first).
@@ -457,6 +459,8 @@ pub struct App {
     quit_after_save: bool,
     /// How many flights have been simulated for the screen.
     simulations: u64,
+    /// Hess's step settings (Δt, N, refresh) while the rigid model flies, for `m` back.
+    hess_steps: Option<(f64, usize, usize)>,
 }
 
 /// The opening status line.
@@ -514,6 +518,7 @@ impl App {
             last_save: None,
             quit_after_save: false,
             simulations: 0,
+            hess_steps: None,
         };
         app.settle();
         app
@@ -641,6 +646,41 @@ impl App {
             }
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
+            Message::ToggleModel => {
+                let (next, what) = match self.config.model {
+                    Model::Hess => {
+                        // Hess's step settings are kept for the way back.
+                        self.hess_steps =
+                            Some((self.config.dt_s, self.config.phases, self.config.refresh));
+                        (
+                            Model::Rigid,
+                            format!(
+                                "rigid-body model (Δt {} s)",
+                                crate::sim::rigid::DEFAULT_DT_S
+                            ),
+                        )
+                    }
+                    Model::Rigid => (Model::Hess, "Hess's model".to_string()),
+                };
+                self.record(&what);
+                match next {
+                    Model::Rigid => self.config.dt_s = crate::sim::rigid::DEFAULT_DT_S,
+                    Model::Hess => {
+                        let coarse = SimConfig::preset(Preset::Coarse);
+                        let (dt, phases, refresh) = self.hess_steps.take().unwrap_or((
+                            coarse.dt_s,
+                            coarse.phases,
+                            coarse.refresh,
+                        ));
+                        self.config.dt_s = dt;
+                        self.config.phases = phases;
+                        self.config.refresh = refresh;
+                    }
+                }
+                self.config.model = next;
+                self.changed(what);
+                self.flight_stale = true;
+            }
             Message::TogglePreset if self.config.model != Model::Hess => {
                 self.info(format!(
                     "the presets are Hess's model's; the {} model keeps its Δt {} s",
@@ -1686,6 +1726,30 @@ mod tests {
         assert_eq!(app.config.gravity_m_s2, 9.7);
         settled(&mut app, &[Message::TogglePreset]);
         assert_eq!(app.preset(), Some(Preset::Coarse));
+    }
+
+    #[test]
+    fn m_switches_to_the_rigid_body_and_back_to_the_same_hess_steps() {
+        let mut app = App::sample();
+        settled(&mut app, &[Message::TogglePreset]);
+        let hess = app.flight().unwrap().summary;
+        settled(&mut app, &[Message::ToggleModel]);
+        assert_eq!(app.config.model, Model::Rigid);
+        assert_eq!(app.config.dt_s, crate::sim::rigid::DEFAULT_DT_S);
+        let rigid = app.flight().unwrap();
+        assert_eq!(rigid.model, Model::Rigid);
+        assert_ne!(rigid.summary, hess, "the rigid body flies its own flight");
+        settled(&mut app, &[Message::ToggleModel]);
+        assert_eq!(app.config.model, Model::Hess);
+        assert_eq!(
+            app.preset(),
+            Some(Preset::Fine),
+            "Hess's fine steps come back"
+        );
+        assert_eq!(app.flight().unwrap().summary, hess);
+        // Undo goes back to the rigid body, and again to Hess's model.
+        settled(&mut app, &[Message::Undo]);
+        assert_eq!(app.config.model, Model::Rigid);
     }
 
     #[test]

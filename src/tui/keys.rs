@@ -142,6 +142,7 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
                 KeyCode::Char(']') => Some(Message::NextArm),
                 KeyCode::Char('u') => Some(Message::Undo),
                 KeyCode::Char('p') => Some(Message::TogglePreset),
+                KeyCode::Char('m') => Some(Message::ToggleModel),
                 KeyCode::Char('r') => Some(Message::ResetThrow),
                 KeyCode::Char('R') => Some(Message::ResetTuning),
                 KeyCode::Char('s') => Some(Message::Save),
@@ -158,7 +159,7 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
 }
 
 /// The keys, as the help overlay lists them: (keys, what they do), in two columns.
-pub const KEY_HELP: [(&str, &str); 20] = [
+pub const KEY_HELP: [(&str, &str); 21] = [
     ("↑ ↓  k j", "select a slider"),
     ("← →  h l", "small step down / up"),
     ("Shift+← → H L", "big step down / up"),
@@ -171,6 +172,7 @@ pub const KEY_HELP: [(&str, &str); 20] = [
     ("r", "reset the throw"),
     ("R", "remove all tuning (asks)"),
     ("p", "preset coarse / fine"),
+    ("m", "model Hess / rigid body"),
     ("z", "lock / unlock the zoom"),
     ("s", "save to new files"),
     ("f", "find a returning throw"),
@@ -264,6 +266,7 @@ mod tests {
             Some(Message::Redo)
         );
         assert_eq!(m('p'), Some(Message::TogglePreset));
+        assert_eq!(m('m'), Some(Message::ToggleModel));
         assert_eq!(m('s'), Some(Message::Save));
         assert_eq!(m('?'), Some(Message::ToggleHelp));
         assert_eq!(m('a'), Some(Message::ToggleAscii));
