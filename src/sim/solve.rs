@@ -23,6 +23,7 @@
 //! any catch beats any miss. Goal *time aloft within d m*: a flight that comes back (caught or
 //! landed) within d m scores minus its flight time; the others are scored as misses, as above.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use serde::Serialize;
@@ -273,6 +274,8 @@ fn as_filed(throw: &Throw) -> Throw {
 
 struct Search<'a> {
     sim: &'a Simulator,
+    /// Flights flown so far, for a caller that shows progress.
+    counter: &'a AtomicUsize,
     start: Throw,
     spec: &'a SolveSpec,
     flown: Vec<(Vec<f64>, f64, bool)>,
@@ -313,6 +316,7 @@ impl Search<'_> {
             self.best = Some((x.clone(), s, ok));
         }
         self.flown.push((x, s, ok));
+        self.counter.store(self.flown.len(), Ordering::Relaxed);
         s
     }
 
@@ -400,6 +404,17 @@ impl Search<'_> {
 
 /// Searches the free parameters of `start` for `spec.goal` with `sim`.
 pub fn solve(sim: &Simulator, start: &Throw, spec: &SolveSpec) -> Result<Solution, SolveError> {
+    solve_counting(sim, start, spec, &AtomicUsize::new(0))
+}
+
+/// [`solve`], keeping `flights` up to date with the number of flights flown so far, for a
+/// caller on another thread that shows the search's progress ("searching… 40 flights").
+pub fn solve_counting(
+    sim: &Simulator,
+    start: &Throw,
+    spec: &SolveSpec,
+    flights: &AtomicUsize,
+) -> Result<Solution, SolveError> {
     let began = Instant::now();
     if spec.free.is_empty() {
         return Err(SolveError::NothingFree);
@@ -435,6 +450,7 @@ pub fn solve(sim: &Simulator, start: &Throw, spec: &SolveSpec) -> Result<Solutio
         .collect();
     let mut search = Search {
         sim,
+        counter: flights,
         start: *start,
         spec,
         flown: Vec::new(),

@@ -19,7 +19,7 @@ use ratatui::layout::Rect;
 
 use crate::design::{Boomerang, Design, Tuning};
 use crate::scenario::Scenario;
-use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
+use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
@@ -303,6 +303,8 @@ pub struct SearchJob {
     pub start: Throw,
     /// What to search.
     pub spec: SolveSpec,
+    /// Flights flown so far, read by the UI while the search runs.
+    pub progress: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 /// What a job is for.
@@ -360,7 +362,8 @@ impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
         let solution = self.search.map(|s| match &*s.simulator {
-            Ok(sim) => solve(sim, &s.start, &s.spec).map_err(|e| e.to_string()),
+            Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
+                .map_err(|e| e.to_string()),
             Err(e) => Err(e.to_string()),
         });
         JobResult {
@@ -459,6 +462,8 @@ pub struct App {
     quit_after_save: bool,
     /// How many flights have been simulated for the screen.
     simulations: u64,
+    /// Flights the running search has flown (its worker keeps it up to date).
+    search_progress: Arc<std::sync::atomic::AtomicUsize>,
     /// Hess's step settings (Δt, N, refresh) while the rigid model flies, for `m` back.
     hess_steps: Option<(f64, usize, usize)>,
 }
@@ -519,6 +524,7 @@ impl App {
             quit_after_save: false,
             simulations: 0,
             hess_steps: None,
+            search_progress: Arc::default(),
         };
         app.settle();
         app
@@ -885,6 +891,8 @@ impl App {
             self.search_wanted = false;
             let id = self.new_job_id();
             self.awaiting_search = Some((id, self.throw));
+            self.search_progress
+                .store(0, std::sync::atomic::Ordering::Relaxed);
             let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
             let mut spec = SolveSpec::new(Goal::Catch);
             // Inside the sliders' ranges, so that the found throw is one the sliders can show.
@@ -904,6 +912,7 @@ impl App {
                     simulator: Arc::clone(&self.simulator.0),
                     start: self.throw,
                     spec,
+                    progress: Arc::clone(&self.search_progress),
                 }),
             });
         }
@@ -1064,6 +1073,24 @@ impl App {
     /// Whether a job is out (the screen shows the state before it).
     pub fn busy(&self) -> bool {
         self.awaiting.is_some()
+    }
+
+    /// While a search runs, puts how many flights it has flown into the status line
+    /// ("searching… 40 flights"); whether the status line changed.
+    pub fn show_search_progress(&mut self) -> bool {
+        if !self.searching() {
+            return false;
+        }
+        let n = self
+            .search_progress
+            .load(std::sync::atomic::Ordering::Relaxed);
+        let status = format!("searching… {n} flights (Esc cancels)");
+        if self.status == status {
+            return false;
+        }
+        self.status = status;
+        self.status_kind = StatusKind::Info;
+        true
     }
 
     /// Whether a search is asked for or running.
@@ -2059,6 +2086,32 @@ mod tests {
             let r = job.run();
             app.accept(r);
         }
+    }
+
+    #[test]
+    fn a_running_search_shows_how_many_flights_it_has_flown() {
+        let mut app = App::sample();
+        app.update(Message::Find);
+        // Run the jobs but hold back the search's answer: the search is still "running".
+        let mut search = None;
+        while let Some(job) = app.next_job() {
+            let r = job.run();
+            if r.solution.is_some() {
+                search = Some(r);
+                break;
+            }
+            app.accept(r);
+        }
+        let result = search.expect("a search job");
+        let flights = result.solution.as_ref().unwrap().as_ref().unwrap().flights;
+        assert!(app.show_search_progress());
+        assert_eq!(
+            app.status,
+            format!("searching… {flights} flights (Esc cancels)")
+        );
+        assert!(!app.show_search_progress(), "no change, no redraw");
+        app.accept(result);
+        assert!(!app.searching() && !app.show_search_progress());
     }
 
     #[test]

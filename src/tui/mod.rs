@@ -78,6 +78,8 @@ impl Host for NoHost {
 const STOP_CHECK: Duration = Duration::from_millis(200);
 /// How often the loop looks for the worker's result while it flies.
 const WORKER_CHECK: Duration = Duration::from_millis(10);
+/// How often a running search's flight count is redrawn.
+const PROGRESS_EVERY: Duration = Duration::from_millis(150);
 
 /// Runs the UI on `terminal` until the user quits, `stop` is set (a signal), or an error.
 /// Saves go into `save_dir`.
@@ -103,6 +105,7 @@ pub fn run<B: Backend>(
             .map_err(|e| anyhow!("cannot draw: {e}"))?;
         Ok(())
     };
+    let mut last_progress = std::time::Instant::now();
     loop {
         // The flight of the new state, or (with nothing waiting) the preview.
         if app.is_stale() || !events.poll(Duration::ZERO)? {
@@ -130,6 +133,14 @@ pub fn run<B: Backend>(
                 STOP_CHECK
             };
             if events.poll(wait)? {
+                break;
+            }
+            // A running search's count of flights, a few times a second.
+            if searcher.busy()
+                && last_progress.elapsed() >= PROGRESS_EVERY
+                && app.show_search_progress()
+            {
+                last_progress = std::time::Instant::now();
                 break;
             }
             if stop.load(Ordering::Relaxed) {
