@@ -159,7 +159,7 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
 }
 
 /// The keys, as the help overlay lists them: (keys, what they do), in two columns.
-pub const KEY_HELP: [(&str, &str); 21] = [
+pub const KEY_HELP: [(&str, &str); 20] = [
     ("↑ ↓  k j", "select a slider"),
     ("← →  h l", "small step down / up"),
     ("Shift+← → H L", "big step down / up"),
@@ -171,8 +171,7 @@ pub const KEY_HELP: [(&str, &str); 21] = [
     ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),
     ("R", "remove all tuning (asks)"),
-    ("p", "preset coarse / fine"),
-    ("m", "model Hess / rigid body"),
+    ("p  m", "preset / physics model"),
     ("z", "lock / unlock the zoom"),
     ("s", "save to new files"),
     ("f", "find a returning throw"),
