@@ -184,6 +184,22 @@ pub fn contrast_ratio(a: (u8, u8, u8), b: (u8, u8, u8)) -> f64 {
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 
+/// The colour at `s` ∈ [0, 1] along evenly spaced `stops`, mixed linearly between neighbours
+/// (a non-finite `s` is the first stop).
+fn ramp(stops: &[(u8, u8, u8)], s: f64) -> (u8, u8, u8) {
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = s * (stops.len() - 1) as f64;
+    let i = (x.floor() as usize).min(stops.len() - 2);
+    let f = x - i as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (stops[i], stops[i + 1]);
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
 /// Colour of a path point at `s` ∈ [0, 1] of the flight time: blue at release through green and
 /// yellow to red at the end (a perceptually ordered ramp, readable in grey).
 pub fn time_ramp(s: f64) -> (u8, u8, u8) {
@@ -194,17 +210,7 @@ pub fn time_ramp(s: f64) -> (u8, u8, u8) {
         (220, 200, 40),
         (210, 50, 30),
     ];
-    let s = if s.is_finite() {
-        s.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = s * (STOPS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - i as f64;
-    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    ramp(&STOPS, s)
 }
 
 /// Map cells whose flight fell short: no colour of the value ramp.
@@ -228,15 +234,5 @@ pub fn value_ramp(s: f64) -> (u8, u8, u8) {
         (94, 201, 98),
         (253, 231, 37),
     ];
-    let s = if s.is_finite() {
-        s.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = s * (STOPS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - i as f64;
-    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    ramp(&STOPS, s)
 }
