@@ -240,3 +240,12 @@ pub fn value_ramp(s: f64) -> (u8, u8, u8) {
     let (a, b) = (STOPS[i], STOPS[i + 1]);
     (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
+
+/// The terminal UI's map: caught within 2 m.
+pub const MAP_CAUGHT_2: ThemeColour = c(0, 160, 0, Ansi16::LightGreen, Ansi16::Green);
+/// The terminal UI's map: caught within 5 m.
+pub const MAP_CAUGHT_5: ThemeColour = c(205, 205, 0, Ansi16::Yellow, Ansi16::Yellow);
+/// The terminal UI's map: caught within 10 m.
+pub const MAP_CAUGHT_10: ThemeColour = c(230, 120, 0, Ansi16::LightRed, Ansi16::Red);
+/// The terminal UI's map: caught farther out, or landed.
+pub const MAP_FAR: ThemeColour = c(31, 119, 180, Ansi16::Blue, Ansi16::Blue);

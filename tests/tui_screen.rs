@@ -446,3 +446,29 @@ fn nothing_is_cut_off_at_80x24() {
         "{s}"
     );
 }
+
+/// The Map tab once its refined map is computed: the heatmap, the throw marked on its cell,
+/// the axes and the legend, whole at 80×24; and the same in ASCII.
+#[test]
+fn map_tab() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Tab, KeyCode::Tab]);
+    app.settle_map();
+    app.compute_preview();
+    for (w, h) in [(80, 24), (120, 40)] {
+        let t = draw(&app, w, h);
+        let s = text(t.backend().buffer());
+        for want in ["Catch map", "●", "x → layover 25…55 °", "≤2m", "failed"] {
+            assert!(s.contains(want), "{w}x{h}: no {want:?}\n{s}");
+        }
+        assert!(!s.contains("computing") && !s.contains("refining"), "{s}");
+        insta::assert_snapshot!(format!("map_{w}x{h}"), t.backend());
+    }
+    app.update(Message::ToggleAscii);
+    let t = draw(&app, 80, 24);
+    let s = text(t.backend().buffer());
+    let bad: String = s.chars().filter(|c| !c.is_ascii()).collect();
+    assert!(bad.is_empty(), "non-ASCII: {bad:?}\n{s}");
+    assert!(s.contains('@') && s.contains('#'), "{s}");
+    insta::assert_snapshot!("map_ascii_80x24", t.backend());
+}

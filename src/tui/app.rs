@@ -33,6 +33,76 @@ pub enum Panel {
     Throw,
     /// The per-arm field adjustments.
     Tuning,
+    /// The catch map around the throw (the throw sliders beside it).
+    Map,
+}
+
+/// The catch map's axes: x, then y.
+pub const MAP_AXES: [ThrowParam; 2] = [ThrowParam::Layover, ThrowParam::WindAngle];
+/// Cells a side of the first, coarse map.
+pub const MAP_COARSE: usize = 9;
+/// Cells a side of the refined map (the arrow keys move the throw by one of its cells).
+pub const MAP_FINE: usize = 21;
+
+/// How far the map reaches either side of the throw along `p`.
+pub fn map_half_width(p: ThrowParam) -> f64 {
+    match p {
+        ThrowParam::Layover => 15.0,
+        ThrowParam::WindAngle => 30.0,
+        _ => {
+            let s = throw_spec(p);
+            (s.max - s.min) / 4.0
+        }
+    }
+}
+
+/// The step of one refined map cell along `p`.
+pub fn map_cell(p: ThrowParam) -> f64 {
+    2.0 * map_half_width(p) / (MAP_FINE - 1) as f64
+}
+
+/// A computed catch map: `n` × `n` cells around a throw, row-major from the lowest y.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CatchMap {
+    /// Cells a side.
+    pub n: usize,
+    /// The throw at its centre.
+    pub centre: Throw,
+    /// Each cell's return, or why it could not be flown.
+    pub cells: Vec<Result<Return, String>>,
+}
+
+impl CatchMap {
+    /// The value of axis `a` (0 x, 1 y) at index `i`.
+    pub fn value(&self, a: usize, i: usize) -> f64 {
+        let p = MAP_AXES[a];
+        let h = map_half_width(p);
+        p.get(&self.centre) - h + 2.0 * h * i as f64 / (self.n - 1) as f64
+    }
+
+    /// The throws of the cells, row-major from the lowest y.
+    pub fn throws(centre: &Throw, n: usize) -> Vec<Throw> {
+        let map = CatchMap {
+            n,
+            centre: *centre,
+            cells: Vec::new(),
+        };
+        let mut out = Vec::with_capacity(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                let mut t = *centre;
+                MAP_AXES[0].set(&mut t, map.value(0, i));
+                MAP_AXES[1].set(&mut t, map.value(1, j));
+                out.push(t);
+            }
+        }
+        out
+    }
+
+    /// The cell at column `i`, row `j` (from the lowest y).
+    pub fn cell(&self, i: usize, j: usize) -> &Result<Return, String> {
+        &self.cells[j * self.n + i]
+    }
 }
 
 /// Rows of the tuning panel: the arm chooser, then the four adjustments.
@@ -326,6 +396,13 @@ pub enum JobKind {
         /// The free sliders.
         free: Vec<ThrowParam>,
     },
+    /// A catch map (its cells are the job's summary flights).
+    Map {
+        /// Cells a side.
+        n: usize,
+        /// The state it is a map of.
+        state: Box<State>,
+    },
 }
 
 /// Flights to simulate for the screen, and what they are for.
@@ -447,6 +524,10 @@ pub struct App {
     search_wanted: bool,
     /// The search out, and the throw it started from.
     awaiting_search: Option<(u64, Throw)>,
+    /// The map job out, if any.
+    awaiting_map: Option<u64>,
+    /// The last map computed, and the state it is of.
+    map: Option<(State, CatchMap)>,
     next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
@@ -514,6 +595,8 @@ impl App {
             awaiting_preview: None,
             search_wanted: false,
             awaiting_search: None,
+            awaiting_map: None,
+            map: None,
             next_job_id: 0,
             change: None,
             summary_before: None,
@@ -634,21 +717,21 @@ impl App {
     /// Applies a message. Returns the I/O the event loop must do for it, if any.
     pub fn update(&mut self, message: Message) -> Option<Effect> {
         match message {
+            Message::SelectPrevious if self.panel == Panel::Map => self.map_move(0, 1),
+            Message::SelectNext if self.panel == Panel::Map => self.map_move(0, -1),
+            Message::Adjust { steps, coarse } if self.panel == Panel::Map => {
+                self.map_move(if coarse { steps * 5 } else { steps }, 0)
+            }
             Message::SelectPrevious => self.select(-1),
             Message::SelectNext => self.select(1),
             Message::Adjust { steps, coarse } => self.adjust(steps, coarse),
             Message::SwitchPanel => {
-                self.panel = match self.panel {
+                let next = match self.panel {
                     Panel::Throw => Panel::Tuning,
-                    Panel::Tuning => Panel::Throw,
+                    Panel::Tuning => Panel::Map,
+                    Panel::Map => Panel::Throw,
                 };
-                self.info(match self.panel {
-                    Panel::Throw => "throw: ↑/↓ select, ←/→ change · Tab tuning".to_string(),
-                    Panel::Tuning => format!(
-                        "tuning the {} arm: ↑/↓ select, ←/→ change · [ ] other arm · Tab throw",
-                        self.arm_name()
-                    ),
-                });
+                self.switch_to(next);
             }
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
@@ -876,6 +959,7 @@ impl App {
             self.flight_stale = false;
             // A preview out for the old state is of no use any more.
             self.awaiting_preview = None;
+            self.awaiting_map = None;
             let id = self.new_job_id();
             self.awaiting = Some(id);
             return Some(Job::flights(
@@ -915,6 +999,9 @@ impl App {
                     progress: Arc::clone(&self.search_progress),
                 }),
             });
+        }
+        if let Some(job) = self.map_job() {
+            return Some(job);
         }
         if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
             return None;
@@ -1032,6 +1119,25 @@ impl App {
                     None => {}
                 }
             }
+            JobKind::Map { n, state } => {
+                if self.awaiting_map != Some(result.id) {
+                    return;
+                }
+                self.awaiting_map = None;
+                if *state != self.state() {
+                    return;
+                }
+                let map = CatchMap {
+                    n,
+                    centre: state.throw,
+                    cells: result
+                        .summaries
+                        .into_iter()
+                        .map(|s| s.map(|s| s.outcome))
+                        .collect(),
+                };
+                self.map = Some((*state, map));
+            }
             JobKind::Preview { key, values, steps } => {
                 if self.awaiting_preview != Some(result.id) {
                     return;
@@ -1115,6 +1221,119 @@ impl App {
         }
     }
 
+    /// The map job the Map tab needs next: coarse for a new state, then refined.
+    fn map_job(&mut self) -> Option<Job> {
+        if self.panel != Panel::Map
+            || self.awaiting.is_some()
+            || self.awaiting_map.is_some()
+            || self.flight_stale
+            || self.boomerang_stale
+        {
+            return None;
+        }
+        let state = self.state();
+        let n = match &self.map {
+            Some((s, m)) if *s == state && m.n >= MAP_FINE => return None,
+            Some((s, _)) if *s == state => MAP_FINE,
+            _ => MAP_COARSE,
+        };
+        let id = self.new_job_id();
+        self.awaiting_map = Some(id);
+        let summaries = CatchMap::throws(&self.throw, n)
+            .into_iter()
+            .map(|throw| FlightJob {
+                simulator: Arc::clone(&self.simulator.0),
+                throw,
+            })
+            .collect();
+        Some(Job {
+            id,
+            kind: JobKind::Map {
+                n,
+                state: Box::new(state),
+            },
+            flights: Vec::new(),
+            summaries,
+            search: None,
+        })
+    }
+
+    /// The map of the current state, if one is computed (coarse or refined).
+    pub fn map(&self) -> Option<&CatchMap> {
+        self.map
+            .as_ref()
+            .filter(|(s, _)| *s == self.state())
+            .map(|(_, m)| m)
+    }
+
+    /// The last map computed, even of a state left behind (drawn while the new one is computed).
+    pub fn last_map(&self) -> Option<&CatchMap> {
+        self.map.as_ref().map(|(_, m)| m)
+    }
+
+    /// Whether the Map tab waits for a map (or its refinement).
+    pub fn map_pending(&self) -> bool {
+        self.panel == Panel::Map && self.map().is_none_or(|m| m.n < MAP_FINE)
+    }
+
+    /// Computes the Map tab's maps here and now (coarse, then refined).
+    pub fn settle_map(&mut self) {
+        self.settle();
+        self.awaiting_map = None;
+        while let Some(job) = self.map_job() {
+            let result = job.run();
+            self.accept(result);
+        }
+    }
+
+    fn switch_to(&mut self, panel: Panel) {
+        self.panel = panel;
+        self.info(match self.panel {
+            Panel::Throw => "throw: ↑/↓ select, ←/→ change · Tab tuning".to_string(),
+            Panel::Tuning => format!(
+                "tuning the {} arm: ↑/↓ select, ←/→ change · [ ] other arm · Tab map",
+                self.arm_name()
+            ),
+            Panel::Map => format!(
+                "map: ←/→ {} by one cell, ↑/↓ {} · Tab throw",
+                MAP_AXES[0].label(),
+                MAP_AXES[1].label()
+            ),
+        });
+    }
+
+    /// Moves the throw by `dx`, `dy` refined map cells (inside the sliders).
+    fn map_move(&mut self, dx: i32, dy: i32) {
+        let mut throw = self.throw;
+        for (p, d) in MAP_AXES.into_iter().zip([dx, dy]) {
+            if d != 0 {
+                let spec = self.throw_spec(p);
+                let v = (p.get(&throw) + f64::from(d) * map_cell(p)).clamp(spec.min, spec.max);
+                p.set(&mut throw, v);
+            }
+        }
+        if throw == self.throw {
+            self.info("the throw is at the sliders' end".to_string());
+            return;
+        }
+        let what = MAP_AXES
+            .iter()
+            .map(|p| {
+                format!(
+                    "{} {} {}",
+                    p.label(),
+                    self.throw_spec(*p).format(p.get(&throw)),
+                    p.unit()
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        self.record(&what);
+        self.throw = throw;
+        self.changed(what);
+        self.flight_stale = true;
+    }
+
     fn new_job_id(&mut self) -> u64 {
         self.next_job_id += 1;
         self.next_job_id
@@ -1124,7 +1343,7 @@ impl App {
         PreviewKey {
             panel: self.panel,
             row: match self.panel {
-                Panel::Throw => self.throw_row,
+                Panel::Throw | Panel::Map => self.throw_row,
                 Panel::Tuning => self.tuning_row,
             },
             arm: self.arm,
@@ -1162,7 +1381,7 @@ impl App {
     /// `None` at the slider's end or on the arm chooser.
     fn step_flight(&self, steps: i32) -> Option<(f64, FlightJob)> {
         match self.panel {
-            Panel::Throw => {
+            Panel::Throw | Panel::Map => {
                 let p = self.selected_param();
                 let old = p.get(&self.throw);
                 let value = self.throw_spec(p).step(old, steps, false);
@@ -1312,7 +1531,7 @@ impl App {
 
     fn select(&mut self, by: isize) {
         let (row, rows) = match self.panel {
-            Panel::Throw => (&mut self.throw_row, ThrowParam::ALL.len()),
+            Panel::Throw | Panel::Map => (&mut self.throw_row, ThrowParam::ALL.len()),
             Panel::Tuning => (&mut self.tuning_row, TUNING_ROWS),
         };
         *row = (*row as isize + by).rem_euclid(rows as isize) as usize;
@@ -1331,7 +1550,7 @@ impl App {
     /// The selected slider's spec, value and unit, unless the arm chooser is selected.
     pub fn selected_slider(&self) -> Option<(String, SliderSpec, f64, &'static str)> {
         match self.panel {
-            Panel::Throw => {
+            Panel::Throw | Panel::Map => {
                 let p = self.selected_param();
                 Some((
                     p.label().to_string(),
@@ -1356,7 +1575,7 @@ impl App {
     /// Sets the selected slider to `new` (inside its range), recording the change.
     fn set_selected(&mut self, new: f64) {
         match self.panel {
-            Panel::Throw => {
+            Panel::Throw | Panel::Map => {
                 let p = self.selected_param();
                 let spec = self.throw_spec(p);
                 if new == p.get(&self.throw) {
@@ -1476,9 +1695,7 @@ impl App {
         }
         let layout = ScreenLayout::new(self, self.screen);
         match layout.target(column, row) {
-            Some(Target::Tab(panel)) if panel != self.panel => {
-                self.update(Message::SwitchPanel);
-            }
+            Some(Target::Tab(panel)) if panel != self.panel => self.switch_to(panel),
             Some(Target::Tab(_)) => {}
             Some(Target::Row { row, gauge }) => {
                 self.select_row(row);
@@ -1505,7 +1722,7 @@ impl App {
 
     fn select_row(&mut self, row: usize) {
         match self.panel {
-            Panel::Throw => self.throw_row = row.min(ThrowParam::ALL.len() - 1),
+            Panel::Throw | Panel::Map => self.throw_row = row.min(ThrowParam::ALL.len() - 1),
             Panel::Tuning => self.tuning_row = row.min(TUNING_ROWS - 1),
         }
     }
@@ -1589,6 +1806,72 @@ mod tests {
             app.update(m.clone());
         }
         app.settle();
+    }
+
+    #[test]
+    fn tab_cycles_throw_tuning_map() {
+        let mut app = App::sample();
+        for want in [Panel::Tuning, Panel::Map, Panel::Throw] {
+            settled(&mut app, &[Message::SwitchPanel]);
+            assert_eq!(app.panel, want);
+        }
+    }
+
+    #[test]
+    fn the_map_tab_computes_a_map_whose_centre_is_the_throw() {
+        let mut app = App::sample();
+        settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
+        assert_eq!(app.panel, Panel::Map);
+        assert!(app.map().is_none());
+        app.settle_map();
+        let map = app.map().expect("a map of the current throw");
+        assert_eq!(map.n, MAP_FINE);
+        assert_eq!(map.cells.len(), MAP_FINE * MAP_FINE);
+        let c = MAP_FINE / 2;
+        let single = FlightJob {
+            simulator: Arc::clone(&app.simulator.0),
+            throw: app.throw,
+        }
+        .fly_summary()
+        .unwrap();
+        assert_eq!(map.cell(c, c), &Ok(single.outcome));
+        assert_eq!(map.value(0, c), ThrowParam::Layover.get(&app.throw));
+        assert_eq!(map.value(1, c), ThrowParam::WindAngle.get(&app.throw));
+        // The other tabs compute no map.
+        let mut other = App::sample();
+        assert!(
+            other
+                .next_job()
+                .is_none_or(|j| !matches!(j.kind, JobKind::Map { .. }))
+        );
+    }
+
+    #[test]
+    fn arrows_on_the_map_move_the_throw_by_one_cell_and_undo_restores_it() {
+        let mut app = App::sample();
+        settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
+        let start = app.throw;
+        let (lay, wind) = (ThrowParam::Layover, ThrowParam::WindAngle);
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
+        let moved = lay.get(&app.throw) - lay.get(&start);
+        assert!((moved - map_cell(lay)).abs() < 1e-9, "{moved}");
+        assert_eq!(wind.get(&app.throw), wind.get(&start));
+        settled(&mut app, &[Message::SelectPrevious]);
+        let moved = wind.get(&app.throw) - wind.get(&start);
+        assert!((moved - map_cell(wind)).abs() < 1e-9, "{moved}");
+        settled(&mut app, &[Message::Undo]);
+        assert_eq!(wind.get(&app.throw), wind.get(&start));
+        settled(&mut app, &[Message::Undo]);
+        assert_eq!(app.throw, start);
+        // The map of the moved throw is stale and computed again around the throw.
+        app.settle_map();
+        assert_eq!(app.map().unwrap().centre, start);
     }
 
     #[test]

@@ -166,7 +166,7 @@ pub const KEY_HELP: [(&str, &str); 20] = [
     ("PgDn PgUp", "big step down / up"),
     ("Enter  =", "type a value"),
     ("mouse", "click: select, set; wheel"),
-    ("Tab  t", "throw ↔ tuning"),
+    ("Tab  t", "throw → tuning → map"),
     ("[ ]", "previous / next arm"),
     ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),

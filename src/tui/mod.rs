@@ -110,7 +110,11 @@ pub fn run<B: Backend>(
         // The flight of the new state, or (with nothing waiting) the preview.
         if app.is_stale() || !events.poll(Duration::ZERO)? {
             if let Some(job) = app.next_job() {
-                if matches!(job.kind, app::JobKind::Search { .. }) {
+                // Maps go beside the searches, so that the screen's flights never wait for one.
+                if matches!(
+                    job.kind,
+                    app::JobKind::Search { .. } | app::JobKind::Map { .. }
+                ) {
                     searcher.submit(job);
                 } else {
                     worker.submit(job);

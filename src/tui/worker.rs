@@ -22,6 +22,7 @@ fn priority(job: &Job) -> u8 {
         JobKind::Main => 0,
         JobKind::Search { .. } => 1,
         JobKind::Preview { .. } => 2,
+        JobKind::Map { .. } => 3,
     }
 }
 
@@ -83,7 +84,7 @@ impl Worker {
             let p = priority(&job);
             slot.jobs.retain(|j| {
                 let q = priority(j);
-                !(q == p || (p == 0 && q == 2))
+                !(q == p || (p == 0 && q >= 2))
             });
             let dropped = before - slot.jobs.len();
             slot.jobs.push(job);

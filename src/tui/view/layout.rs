@@ -173,7 +173,10 @@ impl ScreenLayout {
         }
         if row == self.panel.y {
             let spans = tab_spans(&self.look, self.panel_kind, self.panel);
-            for (panel, (x, w)) in [Panel::Throw, Panel::Tuning].into_iter().zip(spans) {
+            for (panel, (x, w)) in [Panel::Throw, Panel::Tuning, Panel::Map]
+                .into_iter()
+                .zip(spans)
+            {
                 if column >= x && column < x + w {
                     return Some(Target::Tab(panel));
                 }
@@ -185,7 +188,7 @@ impl ScreenLayout {
             return None;
         }
         let rows = match self.panel_kind {
-            Panel::Throw => ThrowParam::ALL.len(),
+            Panel::Throw | Panel::Map => ThrowParam::ALL.len(),
             Panel::Tuning => TUNING_ROWS,
         };
         let r = (0..rows).find(|r| inner.y + row_offset(self.panel_kind, *r) == row)?;
@@ -196,7 +199,7 @@ impl ScreenLayout {
                     gauge: None,
                 });
             }
-            (Panel::Throw, _) => gauge_span(inner.width, self.wide),
+            (Panel::Throw | Panel::Map, _) => gauge_span(inner.width, self.wide),
             (Panel::Tuning, _) => tuning_gauge_span(&self.look, inner.width, self.wide),
         };
         let x0 = inner.x + start;

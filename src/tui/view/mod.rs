@@ -9,6 +9,7 @@
 pub mod gauges;
 pub mod help;
 pub mod layout;
+pub mod map;
 pub mod panels;
 pub mod plot_layout;
 pub mod style;
@@ -38,6 +39,9 @@ impl Widget for &App {
         panels::render_panel(self, &look, layout.panel, buf, layout.wide);
         summary::render_summary(self, &look, layout.summary, buf);
         plot_layout::render_plots(self, &look, &layout, buf);
+        if self.panel == super::app::Panel::Map {
+            map::render_map(self, &look, layout.field, buf);
+        }
         match &self.overlay {
             Overlay::None => {}
             Overlay::Help => help::render_help(&look, area, buf),

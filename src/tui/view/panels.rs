@@ -17,7 +17,7 @@ use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
 use super::style::{Look, wrapped_rows};
 
 /// The two tabs' titles, as drawn (the active one marked by brackets without colour).
-pub fn tab_titles(look: &Look, panel: Panel) -> [String; 2] {
+pub fn tab_titles(look: &Look, panel: Panel) -> [String; 3] {
     let mark = |name: &str, on: bool| {
         if on && !look.colour {
             format!("[{name}]")
@@ -28,24 +28,26 @@ pub fn tab_titles(look: &Look, panel: Panel) -> [String; 2] {
     [
         mark("Throw", panel == Panel::Throw),
         mark("Tuning", panel == Panel::Tuning),
+        mark("Map", panel == Panel::Map),
     ]
 }
 
 /// Where each tab's title is in the panel's top border: (first column, width), padding
 /// included, for mouse clicks. Matches [`Tabs`]' one-space padding and one-column divider.
-pub fn tab_spans(look: &Look, panel: Panel, area: Rect) -> [(u16, u16); 2] {
-    let [a, b] = tab_titles(look, panel);
+pub fn tab_spans(look: &Look, panel: Panel, area: Rect) -> [(u16, u16); 3] {
+    let [a, b, c] = tab_titles(look, panel);
     let wa = a.chars().count() as u16 + 2;
     let wb = b.chars().count() as u16 + 2;
+    let wc = c.chars().count() as u16 + 2;
     let x = area.x + 1;
-    [(x, wa), (x + wa + 1, wb)]
+    [(x, wa), (x + wa + 1, wb), (x + wa + wb + 2, wc)]
 }
 
 /// The row (inside the panel's border) of a slider-panel row: throw rows from the top; on the
 /// tuning tab the arm chooser, the column headings, then the four adjustments.
 pub fn row_offset(panel: Panel, row: usize) -> u16 {
     match panel {
-        Panel::Throw => row as u16,
+        Panel::Throw | Panel::Map => row as u16,
         Panel::Tuning => {
             if row == 0 {
                 0
@@ -256,7 +258,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
 /// The panel's lines for the current tab.
 pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
     match app.panel {
-        Panel::Throw => throw_lines(app, look, width, wide),
+        Panel::Throw | Panel::Map => throw_lines(app, look, width, wide),
         Panel::Tuning => tuning_lines(app, look, width, wide),
     }
 }
@@ -279,6 +281,7 @@ pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: 
     let selected = match app.panel {
         Panel::Throw => 0,
         Panel::Tuning => 1,
+        Panel::Map => 2,
     };
     let tabs_width = titles
         .iter()
