@@ -418,6 +418,9 @@ pub struct Job {
     pub summaries: Vec<FlightJob>,
     /// A search, if the job is one.
     pub search: Option<SearchJob>,
+    /// For a map: the id of the map the UI still wants; once it differs (the state has moved
+    /// on), the job stops flying its cells.
+    pub live: Option<Arc<std::sync::atomic::AtomicU64>>,
 }
 
 /// A job's flights, or each one's error.
@@ -451,7 +454,16 @@ impl Job {
                 .into_iter()
                 .map(|f| f.map(|f| f.fly()))
                 .collect(),
-            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
+            summaries: self
+                .summaries
+                .iter()
+                .take_while(|_| {
+                    self.live
+                        .as_ref()
+                        .is_none_or(|l| l.load(std::sync::atomic::Ordering::Relaxed) == self.id)
+                })
+                .map(FlightJob::fly_summary)
+                .collect(),
             solution,
         }
     }
@@ -464,6 +476,7 @@ impl Job {
             flights,
             summaries: Vec::new(),
             search: None,
+            live: None,
         }
     }
 }
@@ -528,6 +541,8 @@ pub struct App {
     awaiting_map: Option<u64>,
     /// The last map computed, and the state it is of.
     map: Option<(State, CatchMap)>,
+    /// The id of the map job still wanted (0: none), read by the job as it flies.
+    map_live: Arc<std::sync::atomic::AtomicU64>,
     next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
@@ -597,6 +612,7 @@ impl App {
             awaiting_search: None,
             awaiting_map: None,
             map: None,
+            map_live: Arc::default(),
             next_job_id: 0,
             change: None,
             summary_before: None,
@@ -960,6 +976,7 @@ impl App {
             // A preview out for the old state is of no use any more.
             self.awaiting_preview = None;
             self.awaiting_map = None;
+            self.map_live.store(0, std::sync::atomic::Ordering::Relaxed);
             let id = self.new_job_id();
             self.awaiting = Some(id);
             return Some(Job::flights(
@@ -998,6 +1015,7 @@ impl App {
                     spec,
                     progress: Arc::clone(&self.search_progress),
                 }),
+                live: None,
             });
         }
         if let Some(job) = self.map_job() {
@@ -1046,6 +1064,7 @@ impl App {
             flights,
             summaries,
             search: None,
+            live: None,
         })
     }
 
@@ -1124,7 +1143,8 @@ impl App {
                     return;
                 }
                 self.awaiting_map = None;
-                if *state != self.state() {
+                // A map of a state left behind, or one cut short.
+                if *state != self.state() || result.summaries.len() != n * n {
                     return;
                 }
                 let map = CatchMap {
@@ -1239,6 +1259,8 @@ impl App {
         };
         let id = self.new_job_id();
         self.awaiting_map = Some(id);
+        self.map_live
+            .store(id, std::sync::atomic::Ordering::Relaxed);
         let summaries = CatchMap::throws(&self.throw, n)
             .into_iter()
             .map(|throw| FlightJob {
@@ -1255,6 +1277,7 @@ impl App {
             flights: Vec::new(),
             summaries,
             search: None,
+            live: Some(Arc::clone(&self.map_live)),
         })
     }
 
@@ -1844,6 +1867,27 @@ mod tests {
                 .next_job()
                 .is_none_or(|j| !matches!(j.kind, JobKind::Map { .. }))
         );
+    }
+
+    #[test]
+    fn a_map_job_of_a_state_left_behind_stops_flying() {
+        let mut app = App::sample();
+        settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
+        let job = app.next_job().expect("the coarse map");
+        assert!(matches!(job.kind, JobKind::Map { n: MAP_COARSE, .. }));
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: false,
+        });
+        let main = app.next_job().expect("the moved throw's flight");
+        assert_eq!(main.kind, JobKind::Main);
+        let result = job.run();
+        assert!(result.summaries.is_empty());
+        app.accept(result);
+        app.accept(main.run());
+        assert!(app.map().is_none());
+        app.settle_map();
+        assert_eq!(app.map().unwrap().centre, app.throw);
     }
 
     #[test]
