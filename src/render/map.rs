@@ -10,7 +10,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::font::FAMILY;
 use super::layout::{format_tick, nice_step};
-use super::{FigureOptions, RenderError, Rgb};
+use super::{RenderError, Rgb};
 use crate::design::Design;
 use crate::input::fmt_num;
 use crate::sim::SimConfig;
@@ -287,21 +287,13 @@ fn key_share(value: MapValue, (lo, hi): (f64, f64), v: f64) -> f64 {
     }
 }
 
-/// Draws the map into an RGB image of `width` × `height` pixels.
+/// Draws the map into an RGB image.
 pub fn render_map_rgb(
     figure: &MapFigure<'_>,
     width: u32,
     height: u32,
 ) -> Result<RgbImage, RenderError> {
-    FigureOptions::check_size(width, height)?;
-    super::font::register();
-    let mut buf = vec![0u8; width as usize * height as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (width, height)).into_drawing_area();
-        draw(&root, figure).map_err(draw_error)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(RgbImage::from_raw(width, height, buf).expect("the buffer has w·h·3 bytes"))
+    super::batch_figure::to_rgb(figure, width, height)
 }
 
 /// Draws the map as an SVG document.
@@ -310,21 +302,13 @@ pub fn render_map_svg(
     width: u32,
     height: u32,
 ) -> Result<String, RenderError> {
-    FigureOptions::check_size(width, height)?;
-    super::font::register();
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
-        draw(&root, figure).map_err(draw_error)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(text)
+    super::batch_figure::to_svg(figure, width, height)
 }
 
-fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> RenderError {
-    RenderError::DrawBatch {
-        figure: "map",
-        message: e.to_string(),
+impl super::batch_figure::BatchFigure for MapFigure<'_> {
+    const NAME: &'static str = "map";
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Drawn<DB> {
+        draw(root, self)
     }
 }
 

@@ -12,6 +12,7 @@
 
 pub mod font;
 
+mod batch_figure;
 mod charts;
 mod compare;
 mod field;

@@ -11,7 +11,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::smooth_line;
 use super::map::{Drawn, Look, Swatch, header, legend};
-use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, FigureOptions, RenderError};
+use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, RenderError};
 use crate::input::fmt_num;
 use crate::sim::batch::{Scatter, ScatterStats};
 use crate::sim::{Flight, Return, SimConfig};
@@ -39,15 +39,7 @@ pub fn render_scatter_rgb(
     width: u32,
     height: u32,
 ) -> Result<RgbImage, RenderError> {
-    FigureOptions::check_size(width, height)?;
-    super::font::register();
-    let mut buf = vec![0u8; width as usize * height as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (width, height)).into_drawing_area();
-        draw(&root, figure).map_err(draw_error)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(RgbImage::from_raw(width, height, buf).expect("the buffer has w·h·3 bytes"))
+    super::batch_figure::to_rgb(figure, width, height)
 }
 
 /// Draws the scatter as an SVG document.
@@ -56,21 +48,13 @@ pub fn render_scatter_svg(
     width: u32,
     height: u32,
 ) -> Result<String, RenderError> {
-    FigureOptions::check_size(width, height)?;
-    super::font::register();
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
-        draw(&root, figure).map_err(draw_error)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(text)
+    super::batch_figure::to_svg(figure, width, height)
 }
 
-fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> RenderError {
-    RenderError::DrawBatch {
-        figure: "scatter",
-        message: e.to_string(),
+impl super::batch_figure::BatchFigure for ScatterFigure<'_> {
+    const NAME: &'static str = "scatter";
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Drawn<DB> {
+        draw(root, self)
     }
 }
 
