@@ -362,6 +362,13 @@ impl Lanes {
     /// multiply-add: the same numbers).
     fn sums(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+        {
+            // SAFETY: the processor has just been seen to support AVX-512F and VL.
+            return unsafe { self.sums_avx512(v, w, rho) };
+        }
+        #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has just been seen to support AVX2.
             return unsafe { self.sums_avx2(v, w, rho) };
@@ -372,6 +379,15 @@ impl Lanes {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn sums_avx2(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
+        self.sums_portable(v, w, rho)
+    }
+
+    /// The same code with AVX-512's 32 vector registers, where the sixteen running sums and the
+    /// kernel's temporaries fit in registers (still four lanes a block and
+    /// the same operations in the same order: the same numbers).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,avx512f,avx512vl")]
+    fn sums_avx512(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         self.sums_portable(v, w, rho)
     }
 
@@ -432,11 +448,13 @@ impl Block {
             // One division for both 1/u_p and 1/U.
             let inv = 1.0 / (u_p * speed);
             let (inv_up, inv_speed) = (speed * inv, u_p * inv);
-            let alpha_s = if u_c >= 0.0 {
-                self.alpha_fwd[j]
-            } else {
-                self.alpha_bwd[j]
-            };
+            // α_s by the edge that goes first, selected bitwise from both values (a branch-free
+            // blend: a plain `if` here compiles to a per-lane choice of address, not a blend).
+            let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
+            let alpha_s = f64::from_bits(
+                (self.alpha_fwd[j].to_bits() & forward_mask)
+                    | (self.alpha_bwd[j].to_bits() & !forward_mask),
+            );
             // α_m = atan2(−u_n, u_p), u_p > 0.
             let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
             let inv_up2 = inv_up * inv_up;
@@ -490,11 +508,14 @@ pub fn atan2_right_half(y: f64, x: f64) -> f64 {
     let inverted = ay > x;
     let (m, big) = if inverted { (x, ay) } else { (ay, x) };
     let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
-    let z = if shifted {
-        (m - big) / (m + big)
+    // One division of the chosen operands (selecting the operands, not two quotients, keeps
+    // the divider to one pass a lane: the same quotient either way).
+    let (num, den) = if shifted {
+        (m - big, m + big)
     } else {
-        m / big
+        (m, big)
     };
+    let z = num / den;
     let w = z * z;
     let c = &ATAN_POLY;
     let p = c[9] + w * c[10];
@@ -536,9 +557,22 @@ mod tests {
         for k in 0..50 {
             let t = k as f64 * 0.37;
             let v = Vector3::new(-12.0 * t.cos(), 3.0 * t.sin(), -2.0 + 0.1 * k as f64);
-            let fast = table.lanes.sums(&v, 100.0 + k as f64, 1.2);
-            let portable = table.lanes.sums_portable(&v, 100.0 + k as f64, 1.2);
-            assert_eq!(fast, portable);
+            let w = 100.0 + k as f64;
+            let portable = table.lanes.sums_portable(&v, w, 1.2);
+            assert_eq!(table.lanes.sums(&v, w, 1.2), portable);
+            #[cfg(target_arch = "x86_64")]
+            {
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: just checked.
+                    assert_eq!(unsafe { table.lanes.sums_avx2(&v, w, 1.2) }, portable);
+                }
+                if std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512vl")
+                {
+                    // SAFETY: just checked.
+                    assert_eq!(unsafe { table.lanes.sums_avx512(&v, w, 1.2) }, portable);
+                }
+            }
         }
     }
 
