@@ -3,6 +3,7 @@
 //! parts (a figure's header), and the landing point in a thrower's words. Everything here is
 //! pure text: no terminal, no drawing.
 
+use crate::sim::batch::{Forgiveness, ScatterStats, Share};
 use crate::sim::{Flight, FlightSummary, Return, StopReason};
 
 /// How good a return is, for colouring it: near, middling, far, or none.
@@ -128,4 +129,25 @@ pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
         parts.push(s.stop.describe().to_string());
     }
     parts
+}
+
+/// "comes back in P% of throws": the share of a scatter's throws that come back, in the words of
+/// `simulate --scatter` (and the terminal UI's flight box).
+pub fn comes_back_share(share: &Share) -> String {
+    format!("comes back in {:.0}% of throws", share.percent())
+}
+
+/// The terminal UI's stand-in for [`comes_back_share`] while the share is computed.
+pub const COMES_BACK_COMPUTING: &str = "comes back in …% of throws";
+
+/// The whole "comes back in P% of throws" line of `simulate --scatter` and `scatter`, with the
+/// counts and what counts as coming back.
+pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
+    format!(
+        "{} ({} of {} scattered throws caught within {} m)",
+        comes_back_share(&stats.comes_back),
+        stats.comes_back.count,
+        stats.comes_back.of,
+        crate::input::fmt_num(spec.within_m)
+    )
 }

@@ -216,9 +216,9 @@ pub fn time_ramp(s: f64) -> (u8, u8, u8) {
 /// Map cells whose flight fell short: no colour of the value ramp.
 pub const FELL_SHORT: ThemeColour = c(200, 200, 200, Ansi16::DarkGray, Ansi16::DarkGray);
 /// Map cells whose flight has no value (not down, or no landing for `landing`).
-pub const NO_VALUE: ThemeColour = c(238, 238, 238, Ansi16::Gray, Ansi16::DarkGray);
+pub const NO_VALUE: ThemeColour = c(238, 238, 238, Ansi16::Gray, Ansi16::LightBlue);
 /// Map cells and scatter throws whose flight diverged.
-pub const DIVERGED: ThemeColour = c(90, 20, 60, Ansi16::Magenta, Ansi16::Magenta);
+pub const DIVERGED: ThemeColour = c(90, 20, 60, Ansi16::Magenta, Ansi16::LightRed);
 /// The outline of the map cells caught within 2 m.
 pub const CAUGHT_OUTLINE: ThemeColour = c(20, 20, 20, Ansi16::White, Ansi16::Black);
 /// Catch points of a scatter.
@@ -238,10 +238,10 @@ pub fn value_ramp(s: f64) -> (u8, u8, u8) {
 }
 
 /// The terminal UI's map: caught within 2 m.
-pub const MAP_CAUGHT_2: ThemeColour = c(0, 160, 0, Ansi16::LightGreen, Ansi16::Green);
+pub const MAP_CAUGHT_2: ThemeColour = c(0, 160, 0, Ansi16::LightGreen, Ansi16::Blue);
 /// The terminal UI's map: caught within 5 m.
-pub const MAP_CAUGHT_5: ThemeColour = c(205, 205, 0, Ansi16::Yellow, Ansi16::Yellow);
+pub const MAP_CAUGHT_5: ThemeColour = c(205, 205, 0, Ansi16::Yellow, Ansi16::Magenta);
 /// The terminal UI's map: caught within 10 m.
 pub const MAP_CAUGHT_10: ThemeColour = c(230, 120, 0, Ansi16::LightRed, Ansi16::Red);
 /// The terminal UI's map: caught farther out, or landed.
-pub const MAP_FAR: ThemeColour = c(31, 119, 180, Ansi16::Blue, Ansi16::Blue);
+pub const MAP_FAR: ThemeColour = c(31, 119, 180, Ansi16::LightBlue, Ansi16::DarkGray);

@@ -9,7 +9,7 @@
 //! the whole save command), ASCII mode draws only ASCII, NO_COLOR marks the active tab without
 //! colour, and every colour drawn keeps 3:1 contrast against a dark and a light background.
 
-use boomsim::theme::{Ansi16, contrast_ratio, xterm_rgb};
+use boomsim::theme::{self, Ansi16, contrast_ratio, xterm_rgb};
 use boomsim::tui::app::{Overlay, Question, SavedFiles};
 use boomsim::tui::keys::{KeyContext, message_for};
 use boomsim::tui::view::style::ansi_of;
@@ -258,6 +258,22 @@ fn assert_readable(app: &App, light: bool, what: &str) {
                     Some(Ansi16::Default) | None => background,
                     Some(a) => xterm_rgb(a, light),
                 };
+                if c.symbol() == "▀" {
+                    // A map's half-blocks: two cells, each against the terminal's background
+                    // (whatever the bucket beside it).
+                    for (half, colour) in [("top", c.fg), ("bottom", c.bg)] {
+                        let Some(a) = ansi_of(colour).filter(|a| *a != Ansi16::Default) else {
+                            continue;
+                        };
+                        let ratio = contrast_ratio(xterm_rgb(a, light), background);
+                        assert!(
+                            ratio >= 3.0,
+                            "{what} {w}x{h}: map cell ({half}) {colour:?} at {x},{y} has \
+                             contrast {ratio:.2} on the background"
+                        );
+                    }
+                    continue;
+                }
                 let ratio = contrast_ratio(xterm_rgb(fg, light), bg);
                 assert!(
                     ratio >= 3.0,
@@ -286,7 +302,39 @@ fn colours_read_on_dark_and_light_backgrounds() {
         app.overlay = Overlay::None;
         app.update(Message::Saved(Err("cannot write".into())));
         assert_readable(&app, light, "error");
+        // The Map tab: every bucket it shows, the outline, the throw's mark and the legend.
+        let mut map = map_app(80, 24, false, &[]);
+        map.light = light;
+        map.settle_map();
+        assert_readable(&map, light, "map");
+        let shown = map_colours(&map, light);
+        for c in [
+            theme::MAP_CAUGHT_2,
+            theme::MAP_CAUGHT_5,
+            theme::MAP_FAR,
+            theme::CAUGHT_OUTLINE,
+        ] {
+            let a = if light { c.ansi_light } else { c.ansi };
+            assert!(shown.contains(&a), "{a:?} not on the map: {shown:?}");
+        }
     }
+}
+
+/// The colours the map's half-blocks are drawn in, at 80×24.
+fn map_colours(app: &App, light: bool) -> Vec<Ansi16> {
+    let _ = light;
+    let t = draw(app, 80, 24);
+    let mut out: Vec<Ansi16> = Vec::new();
+    for c in &t.backend().buffer().content {
+        if c.symbol() == "▀" {
+            for a in [c.fg, c.bg].into_iter().filter_map(ansi_of) {
+                if !out.contains(&a) {
+                    out.push(a);
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The screen's text with every run of whitespace made one space, so that wrapped text reads
@@ -368,7 +416,7 @@ fn nothing_is_cut_off_at_80x24() {
         for label in [
             "comes back",
             "range",
-            "greatest",
+            "highest",
             "flight time",
             "landing",
             "catch",
@@ -447,28 +495,155 @@ fn nothing_is_cut_off_at_80x24() {
     );
 }
 
-/// The Map tab once its refined map is computed: the heatmap, the throw marked on its cell,
-/// the axes and the legend, whole at 80×24; and the same in ASCII.
-#[test]
-fn map_tab() {
+/// The app on the Map tab at `cols`×`rows`, its axes chosen with `keys` (`x`, `Y`, …), its
+/// refined map and the flight box's share computed.
+fn map_app(cols: u16, rows: u16, ascii: bool, keys: &[char]) -> App {
     let mut app = App::sample();
+    app.screen = ratatui::layout::Rect::new(0, 0, cols, rows);
+    app.ascii = ascii;
     press(&mut app, &[KeyCode::Tab, KeyCode::Tab]);
+    let codes: Vec<KeyCode> = keys.iter().map(|c| KeyCode::Char(*c)).collect();
+    press(&mut app, &codes);
     app.settle_map();
     app.compute_preview();
-    for (w, h) in [(80, 24), (120, 40)] {
+    app
+}
+
+/// The rows of the screen that hold map cells (half-blocks, or the cell characters between the
+/// box's borders under the "y ↑" line and above the "x →" one).
+fn map_rows(s: &str) -> (usize, usize) {
+    let lines: Vec<&str> = s.lines().collect();
+    let top = lines
+        .iter()
+        .position(|l| l.contains("y ↑") || l.contains("y ^"))
+        .expect("the y axis line");
+    let bottom = lines
+        .iter()
+        .position(|l| l.contains("x →") || l.contains("x ->"))
+        .expect("the x axis line");
+    (top, bottom - top - 1)
+}
+
+/// The Map tab over two different pairs of axes, at 80×24 and 100×30, in Unicode and ASCII:
+/// every row of the refined map on screen (one screen cell a cell), the throw marked, the
+/// outline of the cells caught within 2 m drawn, the axes named, the legend and the axis keys
+/// whole.
+#[test]
+fn map_tab() {
+    use boomsim::tui::view::map::grid_room;
+    // (name, keys choosing the axes, the axis lines' words)
+    let pairs: [(&str, &[char], [&str; 2]); 2] = [
+        ("layover_wind", &[], ["layover", "angle to wind"]),
+        ("aim_speed", &['x', 'Y', 'Y', 'Y'], ["aim", "speed"]),
+    ];
+    for (name, keys, words) in pairs {
+        for ascii in [false, true] {
+            for (w, h) in [(80, 24), (100, 30)] {
+                let app = map_app(w, h, ascii, keys);
+                let map = app.map().expect("the map of the throw");
+                assert!(map.refined(), "{name} {w}x{h}");
+                let (nx, ny) = (map.axes[0].count, map.axes[1].count);
+                assert_eq!(
+                    Some((nx, ny)),
+                    grid_room(&app, app.screen),
+                    "{name} {w}x{h}"
+                );
+                let t = draw(&app, w, h);
+                let s = text(t.backend().buffer());
+                let (_, drawn) = map_rows(&s);
+                let want = if ascii { ny } else { ny.div_ceil(2) };
+                assert_eq!(drawn, want, "{name} {w}x{h}: every map row on screen\n{s}");
+                let (marker, outline, le) = if ascii {
+                    ("@", "O", "<=")
+                } else {
+                    ("●", "outline", "≤")
+                };
+                for want in [
+                    "Catch map",
+                    marker,
+                    words[0],
+                    words[1],
+                    &format!("outline {le}2m"),
+                    "failed",
+                    "x/X y/Y: axes",
+                    "comes back in",
+                ] {
+                    assert!(s.contains(want), "{name} {w}x{h}: no {want:?}\n{s}");
+                }
+                assert!(s.contains(outline), "{name} {w}x{h}: no outline\n{s}");
+                assert!(!s.contains("computing") && !s.contains("refining"), "{s}");
+                if ascii {
+                    let bad: String = s.chars().filter(|c| !c.is_ascii()).collect();
+                    assert!(bad.is_empty(), "non-ASCII: {bad:?}\n{s}");
+                }
+                let mode = if ascii { "_ascii" } else { "" };
+                insta::assert_snapshot!(format!("map_{name}{mode}_{w}x{h}"), t.backend());
+            }
+        }
+    }
+}
+
+/// The outline is drawn in the outline colour (on a coloured screen) and as `O` without colour:
+/// never by colour alone.
+#[test]
+fn the_map_outline_is_drawn_with_and_without_colour() {
+    use boomsim::theme::CAUGHT_OUTLINE;
+    use boomsim::tui::view::style::ansi;
+    let mut app = map_app(80, 24, false, &[]);
+    let t = draw(&app, 80, 24);
+    let buf = t.backend().buffer();
+    let outline = ansi(CAUGHT_OUTLINE.ansi);
+    let cells = buf
+        .content
+        .iter()
+        .filter(|c| c.symbol() == "▀" && (c.fg == outline || c.bg == outline))
+        .count();
+    assert!(cells > 0, "no outline half-cell\n{}", text(buf));
+    app.colour = false;
+    app.settle_map();
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    let (top, rows) = map_rows(&s);
+    let grid: String = s.lines().skip(top + 1).take(rows).collect();
+    assert!(grid.contains('O') && grid.contains('#'), "{s}");
+}
+
+/// The flight box says "comes back in P% of throws" with the share `batch::forgiveness` gives
+/// for the throw on screen (same spread, seed and count), and dots while it is computed.
+#[test]
+fn the_flight_box_shows_the_share_of_returning_throws() {
+    use boomsim::sim::Simulator;
+    use boomsim::sim::batch::{Control, forgiveness};
+    use boomsim::tui::app::forgiveness_spec;
+    let mut app = App::sample();
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    assert!(s.contains("comes back in …% of throws"), "computing:\n{s}");
+    app.settle_forgiveness();
+    let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
+    let stats = forgiveness(&sim, &app.throw, &forgiveness_spec(), &Control::default()).unwrap();
+    let want = format!("comes back in {:.0}% of throws", stats.comes_back.percent());
+    for (w, h) in SIZES {
         let t = draw(&app, w, h);
         let s = text(t.backend().buffer());
-        for want in ["Catch map", "●", "x → layover 25…55 °", "≤2m", "failed"] {
-            assert!(s.contains(want), "{w}x{h}: no {want:?}\n{s}");
+        assert!(s.contains(&want), "{w}x{h}: no {want:?}\n{s}");
+        for label in [
+            "comes back",
+            "range",
+            "highest",
+            "flight time",
+            "landing",
+            "catch",
+        ] {
+            assert!(s.contains(label), "{w}x{h}: {label} lost\n{s}");
         }
-        assert!(!s.contains("computing") && !s.contains("refining"), "{s}");
-        insta::assert_snapshot!(format!("map_{w}x{h}"), t.backend());
+        if w == 80 {
+            insta::assert_snapshot!("share_80x24", t.backend());
+        }
     }
-    app.update(Message::ToggleAscii);
-    let t = draw(&app, 80, 24);
-    let s = text(t.backend().buffer());
-    let bad: String = s.chars().filter(|c| !c.is_ascii()).collect();
-    assert!(bad.is_empty(), "non-ASCII: {bad:?}\n{s}");
-    assert!(s.contains('@') && s.contains('#'), "{s}");
-    insta::assert_snapshot!("map_ascii_80x24", t.backend());
+    // Moved on: the old share is not shown as the new throw's.
+    press(&mut app, &[KeyCode::Right]);
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    assert!(
+        s.contains("comes back in …% of throws") && !s.contains(&want),
+        "{s}"
+    );
 }

@@ -250,15 +250,10 @@ pub(super) fn share(s: &batch::Share) -> String {
     format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
 }
 
-/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter`.
+/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter` (the words live in
+/// `present`, shared with the terminal UI).
 pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
-    format!(
-        "comes back in {:.0}% of throws ({} of {} scattered throws caught within {} m)",
-        stats.comes_back.percent(),
-        stats.comes_back.count,
-        stats.comes_back.of,
-        fmt_num(spec.within_m)
-    )
+    crate::present::comes_back_line(stats, spec)
 }
 
 fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {

@@ -19,10 +19,17 @@ use ratatui::layout::Rect;
 
 use crate::design::{Boomerang, Design, Tuning};
 use crate::scenario::Scenario;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use crate::sim::batch::{
+    self, Axis, AxisParam, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap,
+    ScatterStats, Shard,
+};
 use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
+use super::catch_map::{self, CatchMap, MapKey};
 use super::sliders::{SliderSpec, TuningParam, throw_spec};
 use super::view::layout::{ScreenLayout, Target};
 
@@ -37,71 +44,15 @@ pub enum Panel {
     Map,
 }
 
-/// The catch map's axes: x, then y.
-pub const MAP_AXES: [ThrowParam; 2] = [ThrowParam::Layover, ThrowParam::WindAngle];
-/// Cells a side of the first, coarse map.
-pub const MAP_COARSE: usize = 9;
-/// Cells a side of the refined map (the arrow keys move the throw by one of its cells).
-pub const MAP_FINE: usize = 21;
+/// Scattered throws behind the flight box's "comes back in P% of throws" (the spread, the seed
+/// and the 5 m of `simulate --scatter`'s defaults).
+pub const FORGIVENESS_THROWS: usize = 200;
 
-/// How far the map reaches either side of the throw along `p`.
-pub fn map_half_width(p: ThrowParam) -> f64 {
-    match p {
-        ThrowParam::Layover => 15.0,
-        ThrowParam::WindAngle => 30.0,
-        _ => {
-            let s = throw_spec(p);
-            (s.max - s.min) / 4.0
-        }
-    }
-}
-
-/// The step of one refined map cell along `p`.
-pub fn map_cell(p: ThrowParam) -> f64 {
-    2.0 * map_half_width(p) / (MAP_FINE - 1) as f64
-}
-
-/// A computed catch map: `n` × `n` cells around a throw, row-major from the lowest y.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CatchMap {
-    /// Cells a side.
-    pub n: usize,
-    /// The throw at its centre.
-    pub centre: Throw,
-    /// Each cell's return, or why it could not be flown.
-    pub cells: Vec<Result<Return, String>>,
-}
-
-impl CatchMap {
-    /// The value of axis `a` (0 x, 1 y) at index `i`.
-    pub fn value(&self, a: usize, i: usize) -> f64 {
-        let p = MAP_AXES[a];
-        let h = map_half_width(p);
-        p.get(&self.centre) - h + 2.0 * h * i as f64 / (self.n - 1) as f64
-    }
-
-    /// The throws of the cells, row-major from the lowest y.
-    pub fn throws(centre: &Throw, n: usize) -> Vec<Throw> {
-        let map = CatchMap {
-            n,
-            centre: *centre,
-            cells: Vec::new(),
-        };
-        let mut out = Vec::with_capacity(n * n);
-        for j in 0..n {
-            for i in 0..n {
-                let mut t = *centre;
-                MAP_AXES[0].set(&mut t, map.value(0, i));
-                MAP_AXES[1].set(&mut t, map.value(1, j));
-                out.push(t);
-            }
-        }
-        out
-    }
-
-    /// The cell at column `i`, row `j` (from the lowest y).
-    pub fn cell(&self, i: usize, j: usize) -> &Result<Return, String> {
-        &self.cells[j * self.n + i]
+/// How the flight box's share of returning throws is drawn and judged.
+pub fn forgiveness_spec() -> Forgiveness {
+    Forgiveness {
+        throws: FORGIVENESS_THROWS,
+        ..Forgiveness::default()
     }
 }
 
@@ -183,6 +134,13 @@ pub enum Message {
     ToggleZoomLock,
     /// Search the throw that is caught at your feet (layover, aim and angle to the wind free).
     Find,
+    /// The Map tab: sweep the next (or previous) slider along axis 0 (across) or 1 (up).
+    MapAxis {
+        /// 0: the x axis; 1: the y axis.
+        axis: usize,
+        /// The next slider (true) or the previous one.
+        forward: bool,
+    },
     /// Open the typed-value prompt on the selected slider.
     OpenPrompt,
     /// A character typed into the prompt.
@@ -396,13 +354,100 @@ pub enum JobKind {
         /// The free sliders.
         free: Vec<ThrowParam>,
     },
-    /// A catch map (its cells are the job's summary flights).
+    /// A catch map (coarse or refined), flown by `sim::batch::compute_map`.
     Map {
-        /// Cells a side.
-        n: usize,
-        /// The state it is a map of.
+        /// What it is a map of.
+        key: Box<MapKey>,
+    },
+    /// The share of scattered throws that come back, for the flight box.
+    Forgiveness {
+        /// The state it is for.
         state: Box<State>,
     },
+}
+
+/// Work of the library's batches (`sim::batch`), flown on a one-thread rayon pool of its own.
+#[derive(Debug, Clone)]
+pub enum BatchTask {
+    /// A catch map.
+    Map {
+        /// The untuned design.
+        design: Arc<Design>,
+        /// The tuning the map starts from.
+        tuning: Tuning,
+        /// The throw the map starts from.
+        throw: Throw,
+        /// The settings.
+        config: SimConfig,
+        /// The axes (what each cell shows is the catch).
+        spec: Box<MapSpec>,
+    },
+    /// "comes back in P% of throws".
+    Forgiveness {
+        /// The boomerang and the settings.
+        simulator: SharedSimulator,
+        /// The throw scattered around.
+        throw: Throw,
+        /// How.
+        spec: Forgiveness,
+    },
+}
+
+/// What a batch gave.
+#[derive(Debug, Clone)]
+pub enum BatchOutcome {
+    /// The map, or why there is none (cancelled included).
+    Map(Result<ReturnMap, BatchError>),
+    /// The share, or why there is none (cancelled included).
+    Forgiveness(Result<ScatterStats, BatchError>),
+}
+
+impl BatchTask {
+    /// Runs it on the batch pool, stopping early once `cancel` is set.
+    fn run(&self, cancel: &AtomicBool) -> BatchOutcome {
+        let control = Control {
+            cancel: Some(cancel),
+            done: None,
+        };
+        batch_pool().install(|| match self {
+            BatchTask::Map {
+                design,
+                tuning,
+                throw,
+                config,
+                spec,
+            } => BatchOutcome::Map(batch::compute_map(
+                design,
+                tuning,
+                throw,
+                config,
+                spec,
+                Shard::default(),
+                &control,
+            )),
+            BatchTask::Forgiveness {
+                simulator,
+                throw,
+                spec,
+            } => BatchOutcome::Forgiveness(match &**simulator {
+                Ok(sim) => batch::forgiveness(sim, throw, spec, &control),
+                Err(e) => Err(BatchError::Sim(e.clone())),
+            }),
+        })
+    }
+}
+
+/// The pool the UI's batches run on: one thread, so that a map or a scatter takes one core and
+/// leaves the other to the screen's flights (rayon's global pool would take them all).
+fn batch_pool() -> &'static rayon::ThreadPool {
+    static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .thread_name(|_| "boomsim-batch".to_string())
+            .build()
+            .expect("a one-thread pool starts")
+    })
 }
 
 /// Flights to simulate for the screen, and what they are for.
@@ -418,9 +463,11 @@ pub struct Job {
     pub summaries: Vec<FlightJob>,
     /// A search, if the job is one.
     pub search: Option<SearchJob>,
-    /// For a map: the id of the map the UI still wants; once it differs (the state has moved
-    /// on), the job stops flying its cells.
-    pub live: Option<Arc<std::sync::atomic::AtomicU64>>,
+    /// A batch of the library, if the job is one.
+    pub batch: Option<BatchTask>,
+    /// Set to stop the job early: its state was left behind, or (on a shared thread) a job that
+    /// goes first is waiting. Only batches look at it.
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 /// A job's flights, or each one's error.
@@ -436,6 +483,8 @@ pub struct JobResult {
     pub summaries: Vec<Result<FlightSummary, String>>,
     /// The search's answer, if the job was one.
     pub solution: Option<Result<Solution, String>>,
+    /// The batch's answer, if the job was one.
+    pub batch: Option<BatchOutcome>,
 }
 
 impl Job {
@@ -446,6 +495,10 @@ impl Job {
                 .map_err(|e| e.to_string()),
             Err(e) => Err(e.to_string()),
         });
+        let never = AtomicBool::new(false);
+        let batch = self
+            .batch
+            .map(|b| b.run(self.cancel.as_deref().unwrap_or(&never)));
         JobResult {
             id: self.id,
             kind: self.kind,
@@ -454,17 +507,9 @@ impl Job {
                 .into_iter()
                 .map(|f| f.map(|f| f.fly()))
                 .collect(),
-            summaries: self
-                .summaries
-                .iter()
-                .take_while(|_| {
-                    self.live
-                        .as_ref()
-                        .is_none_or(|l| l.load(std::sync::atomic::Ordering::Relaxed) == self.id)
-                })
-                .map(FlightJob::fly_summary)
-                .collect(),
+            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
             solution,
+            batch,
         }
     }
 
@@ -476,7 +521,8 @@ impl Job {
             flights,
             summaries: Vec::new(),
             search: None,
-            live: None,
+            batch: None,
+            cancel: None,
         }
     }
 }
@@ -537,12 +583,16 @@ pub struct App {
     search_wanted: bool,
     /// The search out, and the throw it started from.
     awaiting_search: Option<(u64, Throw)>,
-    /// The map job out, if any.
-    awaiting_map: Option<u64>,
-    /// The last map computed, and the state it is of.
-    map: Option<(State, CatchMap)>,
-    /// The id of the map job still wanted (0: none), read by the job as it flies.
-    map_live: Arc<std::sync::atomic::AtomicU64>,
+    /// The Map tab's axes: across, then up (never the same).
+    pub map_axes: [AxisParam; 2],
+    /// The map job out, what it is of, and its stop flag.
+    awaiting_map: Option<(u64, MapKey, Arc<AtomicBool>)>,
+    /// The last map computed (of the current state or not).
+    map: Option<CatchMap>,
+    /// The share of scattered throws that come back, and the state it is of.
+    forgiveness: Option<(State, Result<ScatterStats, String>)>,
+    /// The forgiveness job out, what it is for, and its stop flag.
+    awaiting_forgiveness: Option<(u64, State, Arc<AtomicBool>)>,
     next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
@@ -610,9 +660,14 @@ impl App {
             awaiting_preview: None,
             search_wanted: false,
             awaiting_search: None,
+            map_axes: [
+                AxisParam::Throw(ThrowParam::Layover),
+                AxisParam::Throw(ThrowParam::WindAngle),
+            ],
             awaiting_map: None,
             map: None,
-            map_live: Arc::default(),
+            forgiveness: None,
+            awaiting_forgiveness: None,
             next_job_id: 0,
             change: None,
             summary_before: None,
@@ -733,6 +788,7 @@ impl App {
     /// Applies a message. Returns the I/O the event loop must do for it, if any.
     pub fn update(&mut self, message: Message) -> Option<Effect> {
         match message {
+            Message::MapAxis { axis, forward } => self.change_map_axis(axis, forward),
             Message::SelectPrevious if self.panel == Panel::Map => self.map_move(0, 1),
             Message::SelectNext if self.panel == Panel::Map => self.map_move(0, -1),
             Message::Adjust { steps, coarse } if self.panel == Panel::Map => {
@@ -971,12 +1027,11 @@ impl App {
             );
             self.flight_stale = true;
         }
+        self.cancel_left_behind();
         if self.flight_stale {
             self.flight_stale = false;
             // A preview out for the old state is of no use any more.
             self.awaiting_preview = None;
-            self.awaiting_map = None;
-            self.map_live.store(0, std::sync::atomic::Ordering::Relaxed);
             let id = self.new_job_id();
             self.awaiting = Some(id);
             return Some(Job::flights(
@@ -1015,14 +1070,12 @@ impl App {
                     spec,
                     progress: Arc::clone(&self.search_progress),
                 }),
-                live: None,
+                batch: None,
+                cancel: None,
             });
         }
-        if let Some(job) = self.map_job() {
-            return Some(job);
-        }
         if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
-            return None;
+            return self.forgiveness_job().or_else(|| self.map_job());
         }
         let key = self.preview_key();
         let mut values = [None, None];
@@ -1064,7 +1117,8 @@ impl App {
             flights,
             summaries,
             search: None,
-            live: None,
+            batch: None,
+            cancel: None,
         })
     }
 
@@ -1138,25 +1192,61 @@ impl App {
                     None => {}
                 }
             }
-            JobKind::Map { n, state } => {
-                if self.awaiting_map != Some(result.id) {
+            JobKind::Map { key } => {
+                if self
+                    .awaiting_map
+                    .as_ref()
+                    .is_none_or(|(id, ..)| *id != result.id)
+                {
                     return;
                 }
                 self.awaiting_map = None;
-                // A map of a state left behind, or one cut short.
-                if *state != self.state() || result.summaries.len() != n * n {
+                let Some(BatchOutcome::Map(out)) = result.batch else {
+                    return;
+                };
+                let (axes, cells) = match out {
+                    Ok(map) => (
+                        [map.spec.x, map.spec.y],
+                        map.cells
+                            .into_iter()
+                            .map(|c| {
+                                c.flight
+                                    .map(|f| f.summary.outcome)
+                                    .map_err(|e| e.to_string())
+                            })
+                            .collect(),
+                    ),
+                    // Cut short (left behind, or a search went first): asked for again.
+                    Err(BatchError::Cancelled { .. }) => return,
+                    // The settings refused for the whole map: every cell says why.
+                    Err(e) => {
+                        let axes = [key.axes[0], key.axes[1]];
+                        let n = axes[0].count * axes[1].count;
+                        (axes, vec![Err(e.to_string()); n])
+                    }
+                };
+                self.map = Some(CatchMap {
+                    key: *key,
+                    axes,
+                    cells,
+                });
+            }
+            JobKind::Forgiveness { state } => {
+                if self
+                    .awaiting_forgiveness
+                    .as_ref()
+                    .is_none_or(|(id, ..)| *id != result.id)
+                {
                     return;
                 }
-                let map = CatchMap {
-                    n,
-                    centre: state.throw,
-                    cells: result
-                        .summaries
-                        .into_iter()
-                        .map(|s| s.map(|s| s.outcome))
-                        .collect(),
-                };
-                self.map = Some((*state, map));
+                self.awaiting_forgiveness = None;
+                match result.batch {
+                    Some(BatchOutcome::Forgiveness(Err(BatchError::Cancelled { .. }))) | None => {}
+                    Some(BatchOutcome::Forgiveness(out)) => {
+                        self.forgiveness = Some((*state, out.map_err(|e| e.to_string())));
+                    }
+                    Some(BatchOutcome::Map(_)) => {}
+                }
             }
             JobKind::Preview { key, values, steps } => {
                 if self.awaiting_preview != Some(result.id) {
@@ -1241,72 +1331,242 @@ impl App {
         }
     }
 
-    /// The map job the Map tab needs next: coarse for a new state, then refined.
-    fn map_job(&mut self) -> Option<Job> {
-        if self.panel != Panel::Map
-            || self.awaiting.is_some()
-            || self.awaiting_map.is_some()
-            || self.flight_stale
+    /// Stops the map and the forgiveness jobs whose state was left behind (they would still
+    /// hold the background thread).
+    fn cancel_left_behind(&mut self) {
+        let state = self.state();
+        if let Some((_, s, cancel)) = &self.awaiting_forgiveness {
+            if *s != state {
+                cancel.store(true, Ordering::Relaxed);
+                self.awaiting_forgiveness = None;
+            }
+        }
+        let key = self.map_key();
+        if let Some((_, k, cancel)) = &self.awaiting_map {
+            if Some(k) != key.as_ref() {
+                cancel.store(true, Ordering::Relaxed);
+                self.awaiting_map = None;
+            }
+        }
+    }
+
+    /// The forgiveness job the flight box needs next, if any.
+    fn forgiveness_job(&mut self) -> Option<Job> {
+        let state = self.state();
+        if self.awaiting_forgiveness.is_some()
             || self.boomerang_stale
+            || self.forgiveness.as_ref().is_some_and(|(s, _)| *s == state)
         {
             return None;
         }
-        let state = self.state();
-        let n = match &self.map {
-            Some((s, m)) if *s == state && m.n >= MAP_FINE => return None,
-            Some((s, _)) if *s == state => MAP_FINE,
-            _ => MAP_COARSE,
-        };
         let id = self.new_job_id();
-        self.awaiting_map = Some(id);
-        self.map_live
-            .store(id, std::sync::atomic::Ordering::Relaxed);
-        let summaries = CatchMap::throws(&self.throw, n)
-            .into_iter()
-            .map(|throw| FlightJob {
-                simulator: Arc::clone(&self.simulator.0),
-                throw,
-            })
-            .collect();
+        let cancel = Arc::new(AtomicBool::new(false));
+        self.awaiting_forgiveness = Some((id, state.clone(), Arc::clone(&cancel)));
         Some(Job {
             id,
-            kind: JobKind::Map {
-                n,
+            kind: JobKind::Forgiveness {
                 state: Box::new(state),
             },
             flights: Vec::new(),
-            summaries,
+            summaries: Vec::new(),
             search: None,
-            live: Some(Arc::clone(&self.map_live)),
+            batch: Some(BatchTask::Forgiveness {
+                simulator: Arc::clone(&self.simulator.0),
+                throw: self.throw,
+                spec: forgiveness_spec(),
+            }),
+            cancel: Some(cancel),
+        })
+    }
+
+    /// The share of scattered throws that come back, for the current state: `None` while it is
+    /// computed (the share of a state left behind is never shown as this one's).
+    pub fn forgiveness(&self) -> Option<&Result<ScatterStats, String>> {
+        let state = self.state();
+        self.forgiveness
+            .as_ref()
+            .filter(|(s, _)| *s == state)
+            .map(|(_, f)| f)
+    }
+
+    /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
+    /// slider).
+    pub fn axis_spec(&self, p: AxisParam) -> SliderSpec {
+        match p {
+            AxisParam::Throw(t) => self.throw_spec(t),
+            AxisParam::Tuning { value, .. } => catch_map::tuning_param(value).spec(),
+        }
+    }
+
+    /// The value of a map axis now.
+    pub fn axis_value(&self, p: AxisParam) -> f64 {
+        p.get(&self.throw, &self.tuning)
+    }
+
+    /// An axis's name on screen: `layover`, `lift arm twist`.
+    pub fn axis_label(&self, p: AxisParam) -> String {
+        match p {
+            AxisParam::Throw(t) => t.label().to_string(),
+            AxisParam::Tuning { arm, value } => format!(
+                "{} {}",
+                self.design.arms.get(arm).map_or("?", |a| a.name.as_str()),
+                catch_map::tuning_param(value).label()
+            ),
+        }
+    }
+
+    /// What the Map tab's map is of now: the state without the axes' values, and the axes
+    /// (those of the map computed or being computed while the throw sits on one of their cells,
+    /// else new ones around the throw, sized to the screen). `None` off the Map tab, or where
+    /// the screen has no room for a map.
+    pub fn map_key(&self) -> Option<MapKey> {
+        if self.panel != Panel::Map {
+            return None;
+        }
+        let room = super::view::map::grid_room(self, self.screen)?;
+        let mut throw = self.throw;
+        let mut tuning = self.tuning.clone();
+        for p in self.map_axes {
+            catch_map::set_axis(p, &mut throw, &mut tuning, 0.0);
+        }
+        let same = |k: &MapKey| {
+            k.throw == throw
+                && k.tuning == tuning
+                && k.config == self.config
+                && k.room == room
+                && (0..2).all(|a| {
+                    k.axes[a].param == self.map_axes[a]
+                        && catch_map::node(&k.axes[a], self.axis_value(self.map_axes[a])).is_some()
+                })
+        };
+        let known = self
+            .awaiting_map
+            .as_ref()
+            .map(|(_, k, _)| k)
+            .into_iter()
+            .chain(self.map.as_ref().map(|m| &m.key))
+            .find(|k| same(k));
+        if let Some(k) = known {
+            return Some(k.clone());
+        }
+        let axes = [0, 1].map(|a| {
+            let p = self.map_axes[a];
+            let spec = self.axis_spec(p);
+            let count = if a == 0 { room.0 } else { room.1 };
+            let step = catch_map::cell_step(p, &spec, count);
+            catch_map::window(p, self.axis_value(p), step, count, &spec)
+        });
+        Some(MapKey {
+            throw,
+            tuning,
+            config: self.config,
+            axes,
+            room,
+        })
+    }
+
+    /// The map job the Map tab needs next: coarse for a new map, then refined.
+    fn map_job(&mut self) -> Option<Job> {
+        if self.boomerang_stale || self.awaiting_map.is_some() {
+            return None;
+        }
+        let key = self.map_key()?;
+        let axes = match &self.map {
+            Some(m) if m.key == key && m.refined() => return None,
+            Some(m) if m.key == key => key.axes,
+            _ => key.axes.map(|a| Axis {
+                count: a.count.min(catch_map::COARSE),
+                ..a
+            }),
+        };
+        let id = self.new_job_id();
+        let cancel = Arc::new(AtomicBool::new(false));
+        self.awaiting_map = Some((id, key.clone(), Arc::clone(&cancel)));
+        let spec = MapSpec {
+            x: axes[0],
+            y: axes[1],
+            value: MapValue::Catch,
+            forgiveness: forgiveness_spec(),
+        };
+        Some(Job {
+            id,
+            kind: JobKind::Map { key: Box::new(key) },
+            flights: Vec::new(),
+            summaries: Vec::new(),
+            search: None,
+            batch: Some(BatchTask::Map {
+                design: Arc::new(self.design.clone()),
+                tuning: self.tuning.clone(),
+                throw: self.throw,
+                config: self.config,
+                spec: Box::new(spec),
+            }),
+            cancel: Some(cancel),
         })
     }
 
     /// The map of the current state, if one is computed (coarse or refined).
     pub fn map(&self) -> Option<&CatchMap> {
-        self.map
-            .as_ref()
-            .filter(|(s, _)| *s == self.state())
-            .map(|(_, m)| m)
+        let key = self.map_key()?;
+        self.map.as_ref().filter(|m| m.key == key)
     }
 
     /// The last map computed, even of a state left behind (drawn while the new one is computed).
     pub fn last_map(&self) -> Option<&CatchMap> {
-        self.map.as_ref().map(|(_, m)| m)
+        self.map.as_ref()
     }
 
     /// Whether the Map tab waits for a map (or its refinement).
     pub fn map_pending(&self) -> bool {
-        self.panel == Panel::Map && self.map().is_none_or(|m| m.n < MAP_FINE)
+        self.panel == Panel::Map && self.map().is_none_or(|m| !m.refined())
     }
 
-    /// Computes the Map tab's maps here and now (coarse, then refined).
+    /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
+    /// share of returning throws.
     pub fn settle_map(&mut self) {
         self.settle();
+        self.settle_forgiveness();
         self.awaiting_map = None;
         while let Some(job) = self.map_job() {
             let result = job.run();
             self.accept(result);
         }
+    }
+
+    /// Computes the flight box's "comes back in P% of throws" here and now.
+    pub fn settle_forgiveness(&mut self) {
+        self.settle();
+        self.awaiting_forgiveness = None;
+        if let Some(job) = self.forgiveness_job() {
+            let result = job.run();
+            self.accept(result);
+        }
+    }
+
+    /// The Map tab's `x` / `y` keys: the next or previous slider along an axis.
+    fn change_map_axis(&mut self, axis: usize, forward: bool) {
+        if self.panel != Panel::Map {
+            self.info("x and y choose the Map tab's axes (Tab to the map)".to_string());
+            return;
+        }
+        let axis = axis.min(1);
+        let other = self.map_axes[1 - axis];
+        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, self.arm, forward);
+        let name = self.axis_label(self.map_axes[axis]);
+        self.info(format!(
+            "map {}: {name} · {}",
+            ["across", "up"][axis],
+            self.map_keys_hint()
+        ));
+    }
+
+    /// The Map tab's arrow keys in words.
+    fn map_keys_hint(&self) -> String {
+        format!(
+            "←/→ {}, ↑/↓ {}",
+            self.axis_label(self.map_axes[0]),
+            self.axis_label(self.map_axes[1])
+        )
     }
 
     fn switch_to(&mut self, panel: Panel) {
@@ -1317,41 +1577,57 @@ impl App {
                 "tuning the {} arm: ↑/↓ select, ←/→ change · [ ] other arm · Tab map",
                 self.arm_name()
             ),
-            Panel::Map => format!(
-                "map: ←/→ {} by one cell, ↑/↓ {} · Tab throw",
-                MAP_AXES[0].label(),
-                MAP_AXES[1].label()
-            ),
+            Panel::Map => format!("map: {} · x/y axes · Tab throw", self.map_keys_hint()),
         });
     }
 
-    /// Moves the throw by `dx`, `dy` refined map cells (inside the sliders).
+    /// Moves the throw (or the tuning) by `dx`, `dy` cells of the refined map along its axes,
+    /// inside the sliders; onto the map's own cell values while it stays on the map.
     fn map_move(&mut self, dx: i32, dy: i32) {
+        let Some(key) = self.map_key() else {
+            self.info("the window is too small for a map".to_string());
+            return;
+        };
         let mut throw = self.throw;
-        for (p, d) in MAP_AXES.into_iter().zip([dx, dy]) {
-            if d != 0 {
-                let spec = self.throw_spec(p);
-                let v = (p.get(&throw) + f64::from(d) * map_cell(p)).clamp(spec.min, spec.max);
-                p.set(&mut throw, v);
+        let mut tuning = self.tuning.clone();
+        for (a, d) in [dx, dy].into_iter().enumerate() {
+            if d == 0 {
+                continue;
             }
+            let axis = key.axes[a];
+            let p = axis.param;
+            let spec = self.axis_spec(p);
+            let now = self.axis_value(p);
+            let v = match catch_map::node(&axis, now) {
+                Some(i) if (0..axis.count as i64).contains(&(i as i64 + i64::from(d))) => {
+                    axis.value((i as i64 + i64::from(d)) as usize)
+                }
+                _ => now + f64::from(d) * axis.step(),
+            };
+            catch_map::set_axis(p, &mut throw, &mut tuning, v.clamp(spec.min, spec.max));
         }
-        if throw == self.throw {
+        if throw == self.throw && tuning == self.tuning {
             self.info("the throw is at the sliders' end".to_string());
             return;
         }
-        let what = MAP_AXES
+        let what = self
+            .map_axes
             .iter()
-            .map(|p| {
+            .map(|&p| {
                 format!(
                     "{} {} {}",
-                    p.label(),
-                    self.throw_spec(*p).format(p.get(&throw)),
+                    self.axis_label(p),
+                    self.axis_spec(p).format(p.get(&throw, &tuning)),
                     p.unit()
                 )
             })
             .collect::<Vec<_>>()
             .join(", ");
         self.record(&what);
+        if tuning != self.tuning {
+            self.tuning = tuning;
+            self.boomerang_stale = true;
+        }
         self.throw = throw;
         self.changed(what);
         self.flight_stale = true;
@@ -1840,62 +2116,91 @@ mod tests {
         }
     }
 
-    #[test]
-    fn the_map_tab_computes_a_map_whose_centre_is_the_throw() {
+    /// Jobs handed out until one of the kind `want` (the others are dropped unrun).
+    fn job_of(app: &mut App, want: fn(&JobKind) -> bool) -> Job {
+        for _ in 0..10 {
+            match app.next_job() {
+                Some(job) if want(&job.kind) => return job,
+                Some(_) => {}
+                None => break,
+            }
+        }
+        panic!("no such job");
+    }
+
+    fn on_map_tab() -> App {
         let mut app = App::sample();
         settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
         assert_eq!(app.panel, Panel::Map);
+        app
+    }
+
+    #[test]
+    fn the_map_tab_computes_its_map_with_the_library_and_the_throw_on_a_cell() {
+        let mut app = on_map_tab();
         assert!(app.map().is_none());
         app.settle_map();
-        let map = app.map().expect("a map of the current throw");
-        assert_eq!(map.n, MAP_FINE);
-        assert_eq!(map.cells.len(), MAP_FINE * MAP_FINE);
-        let c = MAP_FINE / 2;
+        let map = app.map().expect("a map of the current throw").clone();
+        assert!(map.refined());
+        let room = super::super::view::map::grid_room(&app, app.screen).unwrap();
+        assert_eq!((map.axes[0].count, map.axes[1].count), room);
+        assert_eq!(map.cells.len(), room.0 * room.1);
+        // The same cells as the library's map over the same axes.
+        let spec = MapSpec {
+            x: map.axes[0],
+            y: map.axes[1],
+            value: MapValue::Catch,
+            forgiveness: forgiveness_spec(),
+        };
+        let lib = batch::compute_map(
+            &app.design,
+            &app.tuning,
+            &app.throw,
+            &app.config,
+            &spec,
+            Shard::default(),
+            &Control::default(),
+        )
+        .unwrap();
+        let outcomes: Vec<_> = lib
+            .cells
+            .iter()
+            .map(|c| {
+                c.flight
+                    .as_ref()
+                    .map(|f| f.summary.outcome)
+                    .map_err(|e| e.to_string())
+            })
+            .collect();
+        assert_eq!(map.cells, outcomes);
+        // The throw is on a cell, and that cell's flight is the throw's own.
+        let at = |a: usize| {
+            catch_map::node(&map.axes[a], app.axis_value(app.map_axes[a])).expect("on a cell")
+        };
         let single = FlightJob {
             simulator: Arc::clone(&app.simulator.0),
             throw: app.throw,
         }
         .fly_summary()
         .unwrap();
-        assert_eq!(map.cell(c, c), &Ok(single.outcome));
-        assert_eq!(map.value(0, c), ThrowParam::Layover.get(&app.throw));
-        assert_eq!(map.value(1, c), ThrowParam::WindAngle.get(&app.throw));
+        assert_eq!(map.cell(at(0), at(1)), &Ok(single.outcome));
         // The other tabs compute no map.
         let mut other = App::sample();
-        assert!(
-            other
-                .next_job()
-                .is_none_or(|j| !matches!(j.kind, JobKind::Map { .. }))
-        );
+        for _ in 0..5 {
+            assert!(
+                other
+                    .next_job()
+                    .is_none_or(|j| !matches!(j.kind, JobKind::Map { .. }))
+            );
+        }
     }
 
     #[test]
-    fn a_map_job_of_a_state_left_behind_stops_flying() {
-        let mut app = App::sample();
-        settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
-        let job = app.next_job().expect("the coarse map");
-        assert!(matches!(job.kind, JobKind::Map { n: MAP_COARSE, .. }));
-        app.update(Message::Adjust {
-            steps: 1,
-            coarse: false,
-        });
-        let main = app.next_job().expect("the moved throw's flight");
-        assert_eq!(main.kind, JobKind::Main);
-        let result = job.run();
-        assert!(result.summaries.is_empty());
-        app.accept(result);
-        app.accept(main.run());
-        assert!(app.map().is_none());
-        app.settle_map();
-        assert_eq!(app.map().unwrap().centre, app.throw);
-    }
-
-    #[test]
-    fn arrows_on_the_map_move_the_throw_by_one_cell_and_undo_restores_it() {
-        let mut app = App::sample();
-        settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
-        let start = app.throw;
-        let (lay, wind) = (ThrowParam::Layover, ThrowParam::WindAngle);
+    fn a_map_job_stays_while_the_throw_moves_on_the_map_and_stops_once_left_behind() {
+        let mut app = on_map_tab();
+        let job = job_of(&mut app, |k| matches!(k, JobKind::Map { .. }));
+        let cancel = Arc::clone(job.cancel.as_ref().unwrap());
+        // Along the map's axes the map stays what it is.
         settled(
             &mut app,
             &[Message::Adjust {
@@ -1903,19 +2208,150 @@ mod tests {
                 coarse: false,
             }],
         );
-        let moved = lay.get(&app.throw) - lay.get(&start);
-        assert!((moved - map_cell(lay)).abs() < 1e-9, "{moved}");
-        assert_eq!(wind.get(&app.throw), wind.get(&start));
-        settled(&mut app, &[Message::SelectPrevious]);
-        let moved = wind.get(&app.throw) - wind.get(&start);
-        assert!((moved - map_cell(wind)).abs() < 1e-9, "{moved}");
-        settled(&mut app, &[Message::Undo]);
-        assert_eq!(wind.get(&app.throw), wind.get(&start));
-        settled(&mut app, &[Message::Undo]);
-        assert_eq!(app.throw, start);
-        // The map of the moved throw is stale and computed again around the throw.
+        app.next_job();
+        assert!(!cancel.load(Ordering::Relaxed), "moving on the map kept it");
+        // Another preset is another map.
+        app.update(Message::TogglePreset);
+        app.next_job();
+        assert!(
+            cancel.load(Ordering::Relaxed),
+            "the map left behind was stopped"
+        );
+        let result = job.run();
+        assert!(matches!(
+            result.batch,
+            Some(BatchOutcome::Map(Err(BatchError::Cancelled { .. })))
+        ));
+        app.accept(result);
+        assert!(app.last_map().is_none());
         app.settle_map();
-        assert_eq!(app.map().unwrap().centre, start);
+        assert_eq!(app.map().unwrap().key.config, app.config);
+    }
+
+    #[test]
+    fn arrows_on_the_map_move_the_throw_one_cell_keep_the_map_and_undo_restores_it() {
+        let mut app = on_map_tab();
+        app.settle_map();
+        let key = app.map().unwrap().key.clone();
+        let start = app.throw;
+        let (lay, wind) = (ThrowParam::Layover, ThrowParam::WindAngle);
+        app.update(Message::Adjust {
+            steps: 1,
+            coarse: false,
+        });
+        let moved = lay.get(&app.throw) - lay.get(&start);
+        assert!((moved - key.axes[0].step()).abs() < 1e-9, "{moved}");
+        assert_eq!(wind.get(&app.throw), wind.get(&start));
+        app.update(Message::SelectPrevious);
+        let moved = wind.get(&app.throw) - wind.get(&start);
+        assert!((moved - key.axes[1].step()).abs() < 1e-9, "{moved}");
+        // The map is still the map of the moved throw: nothing to fly again.
+        assert_eq!(app.map().map(|m| &m.key), Some(&key));
+        settled(&mut app, &[Message::Undo, Message::Undo]);
+        assert_eq!(app.throw, start);
+        assert_eq!(app.map().map(|m| &m.key), Some(&key));
+    }
+
+    #[test]
+    fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
+        let mut app = on_map_tab();
+        // x: layover → aim (the next slider); y: angle to the wind → release height.
+        app.update(Message::MapAxis {
+            axis: 0,
+            forward: true,
+        });
+        app.update(Message::MapAxis {
+            axis: 1,
+            forward: true,
+        });
+        assert_eq!(
+            app.map_axes,
+            [
+                AxisParam::Throw(ThrowParam::Aim),
+                AxisParam::Throw(ThrowParam::Height)
+            ]
+        );
+        app.settle_map();
+        let key = app.map().unwrap().key.clone();
+        assert_eq!(key.axes.map(|a| a.param), app.map_axes);
+        let start = app.throw;
+        settled(
+            &mut app,
+            &[
+                Message::Adjust {
+                    steps: 1,
+                    coarse: false,
+                },
+                Message::SelectPrevious,
+            ],
+        );
+        let mut want = start;
+        want.aim_deg = key.axes[0].value(catch_map::node(&key.axes[0], start.aim_deg).unwrap() + 1);
+        want.height_m =
+            key.axes[1].value(catch_map::node(&key.axes[1], start.height_m).unwrap() + 1);
+        assert_eq!(app.throw, want, "aim and height moved, nothing else");
+        // An axis can be a tuning value of the arm being tuned: x backwards from aim passes
+        // layover, speed, spin, then wraps round to the arm's tape flaps.
+        for _ in 0..4 {
+            app.update(Message::MapAxis {
+                axis: 0,
+                forward: false,
+            });
+        }
+        let tape = AxisParam::Tuning {
+            arm: 0,
+            value: batch::TuningValue::TapeDrag,
+        };
+        assert_eq!(app.map_axes[0], tape);
+        let key = app.map_key().unwrap();
+        let throw = app.throw;
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
+        assert_eq!(app.throw, throw);
+        assert!((app.tuning.arms[0].tape_drag - key.axes[0].step()).abs() < 1e-12);
+        assert!(app.boomerang().mass.mass_kg > 0.0);
+        settled(&mut app, &[Message::Undo]);
+        assert!(app.tuning.is_zero());
+    }
+
+    #[test]
+    fn the_forgiveness_is_the_librarys_and_never_that_of_a_throw_left_behind() {
+        let mut app = App::sample();
+        assert!(app.forgiveness().is_none(), "computing at first");
+        app.settle_forgiveness();
+        let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
+        let want =
+            batch::forgiveness(&sim, &app.throw, &forgiveness_spec(), &Control::default()).unwrap();
+        assert_eq!(app.forgiveness(), Some(&Ok(want)));
+        assert_eq!(want.throws, FORGIVENESS_THROWS);
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
+        assert!(
+            app.forgiveness().is_none(),
+            "the old share is not this throw's"
+        );
+        // A job out for the old throw is stopped once the throw moves on.
+        let job = job_of(&mut app, |k| matches!(k, JobKind::Forgiveness { .. }));
+        let cancel = Arc::clone(job.cancel.as_ref().unwrap());
+        settled(
+            &mut app,
+            &[Message::Adjust {
+                steps: 1,
+                coarse: false,
+            }],
+        );
+        app.next_job();
+        assert!(cancel.load(Ordering::Relaxed));
     }
 
     #[test]
@@ -2402,9 +2838,15 @@ mod tests {
         // Then the preview.
         let preview = app.next_job().expect("the preview");
         assert!(matches!(preview.kind, JobKind::Preview { .. }));
-        assert!(app.next_job().is_none(), "handed out once");
+        // Then the flight box's share of returning throws, and nothing more.
+        let share = app.next_job().expect("the forgiveness");
+        assert!(matches!(share.kind, JobKind::Forgiveness { .. }));
+        assert!(app.next_job().is_none(), "each handed out once");
         app.accept(preview.run());
         assert!(app.preview().is_some());
+        app.accept(share.run());
+        assert!(app.forgiveness().is_some());
+        assert!(app.next_job().is_none());
     }
 
     /// Runs every job the app hands out, here, until it needs none.

@@ -150,6 +150,10 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
                 KeyCode::Char('f') => Some(Message::Find),
                 KeyCode::Char('?') | KeyCode::F(1) => Some(Message::ToggleHelp),
                 KeyCode::Char('a') => Some(Message::ToggleAscii),
+                KeyCode::Char(c @ ('x' | 'X' | 'y' | 'Y')) => Some(Message::MapAxis {
+                    axis: usize::from(c.eq_ignore_ascii_case(&'y')),
+                    forward: c.is_ascii_lowercase(),
+                }),
                 KeyCode::Char('q') => Some(Message::Quit),
                 KeyCode::Esc => Some(Message::Close),
                 _ => None,
@@ -162,8 +166,8 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
 pub const KEY_HELP: [(&str, &str); 20] = [
     ("↑ ↓  k j", "select a slider"),
     ("← →  h l", "small step down / up"),
-    ("Shift+← → H L", "big step down / up"),
-    ("PgDn PgUp", "big step down / up"),
+    ("Shift+← → H L", "big step; also PgDn PgUp"),
+    ("x X  y Y", "Map: next / prev. axis"),
     ("Enter  =", "type a value"),
     ("mouse", "click: select, set; wheel"),
     ("Tab  t", "throw → tuning → map"),
@@ -282,7 +286,21 @@ mod tests {
             Some(Message::SwitchPanel)
         );
         assert_eq!(m('f'), Some(Message::Find));
-        assert_eq!(m('x'), None);
+        assert_eq!(
+            m('x'),
+            Some(Message::MapAxis {
+                axis: 0,
+                forward: true
+            })
+        );
+        assert_eq!(
+            m('Y'),
+            Some(Message::MapAxis {
+                axis: 1,
+                forward: false
+            })
+        );
+        assert_eq!(m('w'), None);
     }
 
     #[test]

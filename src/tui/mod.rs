@@ -6,14 +6,16 @@
 //! messages. [`run`] is the event loop: it waits for input, drains every pending event, applies
 //! them, then hands the flight the new state needs to a [`worker`] thread and redraws; while the
 //! worker flies, keys keep working (q always quits) and the screen shows the last flight. A
-//! search (`f`) runs on a second worker, so that the screen's flights never wait behind it. When
-//! the flight is on screen and no key is waiting, the worker works out the one-step preview of
-//! the selected slider. Saving and suspending are [`Effect`]s the loop carries out (through
+//! search (`f`) runs on a second worker, so that the screen's flights never wait behind it; the
+//! Map tab's maps and the flight box's "comes back in P% of throws" run there too, after a
+//! search (which stops them while it runs), on a one-thread pool. When the flight is on screen
+//! and no key is waiting, the worker works out the one-step preview of the selected slider. Saving and suspending are [`Effect`]s the loop carries out (through
 //! [`save`] and the caller's [`Host`]). Terminal set-up and restoring live in the `tui` command
 //! (`cli::tui_cmd`); the loop here works on any ratatui backend, which is how the tests and the
 //! benchmark drive it.
 
 pub mod app;
+pub mod catch_map;
 pub mod keys;
 pub mod plots;
 pub mod save;
@@ -109,11 +111,14 @@ pub fn run<B: Backend>(
     loop {
         // The flight of the new state, or (with nothing waiting) the preview.
         if app.is_stale() || !events.poll(Duration::ZERO)? {
-            if let Some(job) = app.next_job() {
-                // Maps go beside the searches, so that the screen's flights never wait for one.
+            while let Some(job) = app.next_job() {
+                // Maps and the forgiveness go beside the searches (which stop them while they
+                // run), so that the screen's flights never wait for one.
                 if matches!(
                     job.kind,
-                    app::JobKind::Search { .. } | app::JobKind::Map { .. }
+                    app::JobKind::Search { .. }
+                        | app::JobKind::Map { .. }
+                        | app::JobKind::Forgiveness { .. }
                 ) {
                     searcher.submit(job);
                 } else {

@@ -2,8 +2,12 @@
 //! flight: a slot holding the newest jobs not yet started (a new flight of the screen replaces
 //! the flight and the preview still waiting, so a burst of keys never queues up flights of states
 //! already left behind; a search waits beside them), taken the screen's flight first, then a
-//! search, then a preview; and a channel for the results.
+//! search, then a preview, then the flight box's forgiveness, then a map; and a channel for the
+//! results. A job that can be stopped (the batches) gives way: when a job that goes before it
+//! is handed over while it runs, its stop flag is set, it ends early with nothing, and the UI
+//! asks for it again afterwards. So a map never holds up a search on the thread they share.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::sync::{Arc, Condvar, Mutex};
 
@@ -14,15 +18,19 @@ use super::app::{Job, JobKind, JobResult};
 struct Slot {
     jobs: Vec<Job>,
     closed: bool,
+    /// The job being flown: its priority and, if it can be stopped, its stop flag.
+    running: Option<(u8, Option<Arc<AtomicBool>>)>,
 }
 
-/// The order jobs are taken in: the flight on screen, a search, a preview.
+/// The order jobs are taken in: the flight on screen, a search, a preview, the forgiveness, a
+/// map.
 fn priority(job: &Job) -> u8 {
     match job.kind {
         JobKind::Main => 0,
         JobKind::Search { .. } => 1,
         JobKind::Preview { .. } => 2,
-        JobKind::Map { .. } => 3,
+        JobKind::Forgiveness { .. } => 3,
+        JobKind::Map { .. } => 4,
     }
 }
 
@@ -54,7 +62,9 @@ impl Worker {
                             if let Some(i) =
                                 (0..slot.jobs.len()).min_by_key(|&i| priority(&slot.jobs[i]))
                             {
-                                break slot.jobs.remove(i);
+                                let job = slot.jobs.remove(i);
+                                slot.running = Some((priority(&job), job.cancel.clone()));
+                                break job;
                             }
                             slot = match ready.wait(slot) {
                                 Ok(s) => s,
@@ -62,7 +72,11 @@ impl Worker {
                             };
                         }
                     };
-                    if send.send(job.run()).is_err() {
+                    let result = job.run();
+                    if let Ok(mut slot) = lock.lock() {
+                        slot.running = None;
+                    }
+                    if send.send(result).is_err() {
                         return;
                     }
                 }
@@ -76,12 +90,18 @@ impl Worker {
     }
 
     /// Hands over a job. A flight of the screen drops the flights and previews still waiting
-    /// (they are of a state left behind); a preview drops the previews waiting.
+    /// (they are of a state left behind); a preview drops the previews waiting; a job that goes
+    /// before the one running stops that one, if it can be stopped.
     pub fn submit(&self, job: Job) {
         let (lock, ready) = &*self.slot;
         if let Ok(mut slot) = lock.lock() {
             let before = slot.jobs.len();
             let p = priority(&job);
+            if let Some((q, Some(cancel))) = &slot.running {
+                if p < *q {
+                    cancel.store(true, Ordering::Relaxed);
+                }
+            }
             slot.jobs.retain(|j| {
                 let q = priority(j);
                 !(q == p || (p == 0 && q >= 2))

@@ -21,6 +21,12 @@ pub const MIN_ROWS: u16 = 24;
 /// From this many rows the height plot (with the catch band) is drawn.
 pub const HEIGHT_PLOT_ROWS: u16 = 28;
 
+/// Below this many rows the Map tab's map takes the time plots' place too.
+pub const MAP_WITH_PLOTS_ROWS: u16 = 32;
+
+/// The most rows the status line takes.
+pub const MAX_STATUS_ROWS: u16 = 3;
+
 /// The time plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlotKind {
@@ -80,6 +86,12 @@ pub struct ScreenLayout {
 impl ScreenLayout {
     /// The layout of `app` on `area`.
     pub fn new(app: &App, area: Rect) -> ScreenLayout {
+        ScreenLayout::with_status(app, area, None)
+    }
+
+    /// The layout of `app` on `area` with the status line taking `status_rows` rows (`None`: as
+    /// many as its text needs). The Map tab sizes its map for the longest status line.
+    pub fn with_status(app: &App, area: Rect, status_rows: Option<u16>) -> ScreenLayout {
         let look = Look::new(app.ascii, app.colour, app.light);
         let mut l = ScreenLayout {
             too_small: area.width < MIN_COLS || area.height < MIN_ROWS,
@@ -99,7 +111,9 @@ impl ScreenLayout {
             return l;
         }
         let status_text = [Line::raw(look.text(&format!(" {}", app.status)))];
-        let status_rows = wrapped_rows(&status_text, area.width, 3).clamp(1, 3);
+        let status_rows = status_rows.unwrap_or_else(|| {
+            wrapped_rows(&status_text, area.width, MAX_STATUS_ROWS).clamp(1, MAX_STATUS_ROWS)
+        });
         let [header, body, status] = Layout::vertical([
             Constraint::Length(1),
             Constraint::Min(0),
@@ -124,6 +138,11 @@ impl ScreenLayout {
         l.panel = panel;
         l.summary = summary;
 
+        if app.panel == Panel::Map && area.height < MAP_WITH_PLOTS_ROWS {
+            l.field = right;
+            l.field_canvas = look.block(Line::raw("")).inner(right);
+            return l;
+        }
         let mut kinds = vec![PlotKind::SpinSpeed, PlotKind::Angles];
         if area.height >= HEIGHT_PLOT_ROWS {
             kinds.push(PlotKind::Height);

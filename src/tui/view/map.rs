@@ -1,21 +1,27 @@
-//! The Map tab's catch map: the catch distance over two throw sliders around the throw, drawn
-//! over the field plot's box. Each cell is a half-block (two map rows a screen row, ▀ with its
-//! top cell's colour in front and its bottom one's behind) in one of a few buckets; in ASCII
-//! mode, or without colour, one character a cell (`#` `+` `-` `.` `:` blank `!`). The throw is
-//! marked on its cell (`●`, `@`), the cells caught within 2 m are the bright green (or `#`)
-//! region, and a legend line names the buckets.
+//! The Map tab's catch map: the catch distance over the two sliders chosen with `x` and `y`
+//! around the throw, drawn in the field plot's box (and, on short screens, the time plots'
+//! place too). Each cell is a half-block (two map rows a screen row, ▀ with its top cell's
+//! colour in front and its bottom one's behind) in one of a few buckets; in ASCII mode, or
+//! without colour, one character a cell (`#` `+` `-` `.` `:` blank `!`). The refined map has
+//! exactly one cell per screen cell, sized to the box ([`grid_room`]), so no row is ever left
+//! out. The cells caught within 2 m are outlined: their edge cells drawn in the outline colour,
+//! or as `O`. The throw is marked on its cell (`●`, `@`), and a legend and the axis keys close
+//! the box.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
 use crate::sim::Return;
+use crate::sim::batch::Axis;
 use crate::theme::{self, ThemeColour};
 
-use super::super::app::{App, CatchMap, MAP_AXES, MAP_FINE};
-use super::style::{Look, wrapped_rows};
+use super::super::app::App;
+use super::super::catch_map::{self, CatchMap, MAX_SIDE};
+use super::layout::{MAX_STATUS_ROWS, ScreenLayout};
+use super::style::Look;
 
 /// The buckets: colour, ASCII character, legend label.
 const BUCKETS: [(ThemeColour, char, &str); 7] = [
@@ -27,6 +33,9 @@ const BUCKETS: [(ThemeColour, char, &str); 7] = [
     (theme::FELL_SHORT, ' ', "short"),
     (theme::DIVERGED, '!', "failed"),
 ];
+
+/// The character of an outline cell where cells are characters.
+pub const OUTLINE_CHAR: char = 'O';
 
 /// A cell's bucket: caught within 2, 5, 10 m; caught farther or landed; not down; fell short;
 /// could not be flown.
@@ -42,13 +51,127 @@ pub fn bucket(cell: &Result<Return, String>) -> usize {
     }
 }
 
-/// Draws the Map tab's box on `area` (the field plot's place).
+/// Whether cells are characters (ASCII, or no colour) rather than coloured half-blocks.
+fn plain(look: &Look) -> bool {
+    look.g.ascii || !look.colour
+}
+
+/// The legend at `width` columns: every bucket, the outline and the throw's mark, each item
+/// kept whole on its line.
+fn legend(look: &Look, width: u16) -> Vec<Line<'static>> {
+    let mut items: Vec<(Span<'static>, String)> = Vec::new();
+    let label = |l: &str| look.text(l).replace('?', "<=");
+    for (colour, ch, name) in BUCKETS {
+        let swatch = if plain(look) {
+            Span::raw(if ch == ' ' { '_' } else { ch }.to_string())
+        } else {
+            Span::styled("█", look.fg(colour))
+        };
+        items.push((swatch, label(name)));
+    }
+    let outline = if plain(look) {
+        Span::raw(OUTLINE_CHAR.to_string())
+    } else {
+        Span::styled("█", look.fg(theme::CAUGHT_OUTLINE))
+    };
+    items.push((outline, label(" outline ≤2m")));
+    items.push((Span::styled(look.g.thrower, look.bold()), label(" throw")));
+    let mut lines: Vec<Line<'static>> = Vec::new();
+    let mut line: Vec<Span<'static>> = Vec::new();
+    let mut used = 0usize;
+    for (swatch, text) in items {
+        let w = 1 + text.chars().count();
+        if used > 0 && used + 1 + w > width as usize {
+            lines.push(Line::from(std::mem::take(&mut line)));
+            used = 0;
+        }
+        if used > 0 {
+            line.push(Span::raw(" "));
+            used += 1;
+        }
+        line.push(swatch);
+        line.push(Span::raw(text));
+        used += w;
+    }
+    lines.push(Line::from(line));
+    lines
+}
+
+/// The axis keys, under the legend.
+fn keys_line(look: &Look) -> Line<'static> {
+    Line::styled(look.text("x/X y/Y: axes · arrows: move throw"), look.key())
+}
+
+/// Rows of the box that are not map: the two axis lines, the legend, the keys.
+fn text_rows(look: &Look, width: u16) -> u16 {
+    2 + legend(look, width).len() as u16 + 1
+}
+
+/// The cells across and up the refined map has on `screen` (one a screen cell), with room
+/// kept for the longest status line so that the map never has to lose a row; `None` when
+/// there is no room for a map.
+pub fn grid_room(app: &App, screen: Rect) -> Option<(usize, usize)> {
+    let layout = ScreenLayout::with_status(app, screen, Some(MAX_STATUS_ROWS));
+    if layout.too_small {
+        return None;
+    }
+    let look = layout.look;
+    let inner = look.block(Line::raw("")).inner(layout.field);
+    let rows = inner.height.checked_sub(text_rows(&look, inner.width))? as usize;
+    let nx = (inner.width as usize).min(MAX_SIDE);
+    let ny = if plain(&look) { rows } else { 2 * rows }.min(MAX_SIDE);
+    (nx >= 3 && ny >= 3).then_some((nx, ny))
+}
+
+/// `i` of `n` scaled to `m` (nearest; the ends to the ends).
+fn scale(i: usize, n: usize, m: usize) -> usize {
+    if n <= 1 || m <= 1 {
+        0
+    } else {
+        (i * (m - 1) + (n - 1) / 2) / (n - 1)
+    }
+}
+
+/// An axis line: `y ↑ angle to wind 59…119 °`.
+fn axis_line(app: &App, look: &Look, arrow: &str, axis: &Axis) -> Line<'static> {
+    let spec = app.axis_spec(axis.param);
+    let text = format!(
+        "{arrow} {} {}…{} {}",
+        app.axis_label(axis.param),
+        spec.format(axis.low),
+        spec.format(axis.high),
+        axis.param.unit()
+    );
+    Line::styled(look.text(text.trim_end()), look.dim())
+}
+
+/// What each screen cell of a `dw` × `dh` grid shows (rows from the top): its bucket and
+/// whether it is on the outline of the ≤2 m cells.
+pub fn screen_cells(map: &CatchMap, dw: usize, dh: usize) -> Vec<(usize, bool)> {
+    let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
+    let (mx, my) = (map.axes[0].count, map.axes[1].count);
+    let mut buckets = Vec::with_capacity(dw * dh);
+    for r in 0..dh {
+        // Fine cells of the screen cell, then the flown cell nearest them.
+        let fj = ny - 1 - (r * ny / dh).min(ny - 1);
+        let mj = scale(fj, ny, my);
+        for c in 0..dw {
+            let fi = (c * nx / dw).min(nx - 1);
+            buckets.push(bucket(map.cell(scale(fi, nx, mx), mj)));
+        }
+    }
+    let inside: Vec<bool> = buckets.iter().map(|b| *b == 0).collect();
+    let edge = catch_map::outline(&inside, dw, dh);
+    buckets.into_iter().zip(edge).collect()
+}
+
+/// Draws the Map tab's box on `area`.
 pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     Clear.render(area, buf);
     let current = app.map();
     let map = current.or(app.last_map());
     let note = match current {
-        Some(m) if m.n >= MAP_FINE => "",
+        Some(m) if m.refined() => "",
         Some(_) => " · refining…",
         None => " · computing…",
     };
@@ -57,118 +180,92 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let inner = block.inner(area);
     block.render(area, buf);
     let Some(map) = map else {
+        if app.map_key().is_none() && inner.height > 0 {
+            Line::styled(look.text("no room for a map"), look.dim())
+                .render(Rect { height: 1, ..inner }, buf);
+        }
         return;
     };
-    let spec = |a: usize| app.throw_spec(MAP_AXES[a]);
-    let range = |a: usize| {
-        let p = MAP_AXES[a];
-        format!(
-            "{} {}…{} {}",
-            p.label(),
-            spec(a).format(map.value(a, 0)),
-            spec(a).format(map.value(a, map.n - 1)),
-            p.unit()
-        )
-    };
-    let plain = look.g.ascii || !look.colour;
-    let mut legend: Vec<Span<'static>> = Vec::new();
-    for (colour, ch, label) in BUCKETS {
-        let swatch = if plain {
-            Span::raw(if ch == ' ' {
-                "_".to_string()
-            } else {
-                ch.to_string()
-            })
-        } else {
-            Span::styled("█", look.fg(colour))
-        };
-        legend.push(swatch);
-        let label = if look.g.ascii {
-            label.replace('≤', "<=")
-        } else {
-            label.to_string()
-        };
-        legend.push(Span::raw(format!("{label} ")));
-    }
-    let legend = vec![Line::from(legend)];
-    let legend_rows = wrapped_rows(&legend, inner.width, 3);
-    let top = Line::styled(look.text(&format!("y ↑ {}", range(1))), look.dim());
-    let bottom = Line::styled(look.text(&format!("x → {}", range(0))), look.dim());
-    let rows = inner.height.saturating_sub(2 + legend_rows);
-    if rows < 2 || inner.width < 8 {
+    let plain = plain(look);
+    let rows = inner.height.saturating_sub(text_rows(look, inner.width)) as usize;
+    if rows < 1 || inner.width < 3 {
         return;
     }
-    top.render(Rect { height: 1, ..inner }, buf);
-    let grid = Rect::new(inner.x, inner.y + 1, inner.width, rows);
-    let n = map.n;
-    let w = (inner.width as usize).min(2 * n);
-    let x0 = grid.x + ((grid.width as usize - w) / 2) as u16;
-    // Half-rows (colour) or rows (plain) of map.
-    let h = if plain {
-        (rows as usize).min(n)
-    } else {
-        (2 * rows as usize).min(n)
+    let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
+    // One screen cell a fine cell; only a map of another window size is squeezed.
+    let dw = nx.min(inner.width as usize);
+    let dh = ny.min(if plain { rows } else { 2 * rows });
+    let grid_rows = if plain { dh } else { dh.div_ceil(2) } as u16;
+    axis_line(app, look, "y ↑", &map.key.axes[1]).render(Rect { height: 1, ..inner }, buf);
+    let x0 = inner.x + ((inner.width as usize - dw) / 2) as u16;
+    let y0 = inner.y + 1;
+    let cells = screen_cells(map, dw, dh);
+    // The throw's cell, when the map is over the axes chosen now.
+    let mark = (map.key.axes.map(|a| a.param) == app.map_axes)
+        .then(|| {
+            let at = |a: usize| catch_map::node(&map.key.axes[a], app.axis_value(app.map_axes[a]));
+            Some(((at(0)? * dw) / nx, ((ny - 1 - at(1)?) * dh) / ny))
+        })
+        .flatten();
+    let colour_of = |(b, edge): (usize, bool)| {
+        look.colour(if edge {
+            theme::CAUGHT_OUTLINE
+        } else {
+            BUCKETS[b].0
+        })
     };
-    let col = |c: usize| c * n / w;
-    let cell_row = |r: usize| n - 1 - r * n / h;
-    let centre = n / 2;
-    let mark_c = (2 * centre + 1) * w / (2 * n);
-    let mark_r = (2 * (n - 1 - centre) + 1) * h / (2 * n);
-    let colour_of = |i: usize, j: usize| look.colour(BUCKETS[bucket(map.cell(i, j))].0);
-    for c in 0..w {
+    for c in 0..dw {
         let x = x0 + c as u16;
-        let i = col(c);
         if plain {
-            for r in 0..h {
-                let ch = BUCKETS[bucket(map.cell(i, cell_row(r)))].1;
-                let ch = if c == mark_c && r == mark_r { '@' } else { ch };
-                buf[(x, grid.y + r as u16)]
+            for r in 0..dh {
+                let (b, edge) = cells[r * dw + c];
+                let ch = if mark == Some((c, r)) {
+                    look.g.thrower.chars().next().unwrap_or('@')
+                } else if edge {
+                    OUTLINE_CHAR
+                } else {
+                    BUCKETS[b].1
+                };
+                buf[(x, y0 + r as u16)]
                     .set_char(ch)
                     .set_style(Style::default());
             }
         } else {
-            for sr in 0..h.div_ceil(2) {
+            for sr in 0..dh.div_ceil(2) {
                 let (a, b) = (2 * sr, 2 * sr + 1);
-                let top = colour_of(i, cell_row(a));
-                let under = if b < h {
-                    colour_of(i, cell_row(b))
-                } else {
-                    ratatui::style::Color::Reset
-                };
-                let cell = &mut buf[(x, grid.y + sr as u16)];
-                if c == mark_c && (a == mark_r || b == mark_r) {
-                    let behind = if a == mark_r { top } else { under };
-                    cell.set_char('●').set_style(
-                        Style::default()
-                            .fg(look.colour(theme::CAUGHT_OUTLINE))
-                            .bg(behind),
-                    );
-                } else {
-                    cell.set_char('▀')
-                        .set_style(Style::default().fg(top).bg(under));
+                let cell = &mut buf[(x, y0 + sr as u16)];
+                if mark.is_some_and(|(mc, mr)| mc == c && (mr == a || mr == b)) {
+                    // On the terminal's own background, so that it reads on any bucket.
+                    cell.set_char('●')
+                        .set_style(look.bold().fg(look.colour(theme::THROWER)).bg(Color::Reset));
+                    continue;
                 }
+                let top = colour_of(cells[a * dw + c]);
+                let under = if b < dh {
+                    colour_of(cells[b * dw + c])
+                } else {
+                    Color::Reset
+                };
+                cell.set_char('▀')
+                    .set_style(Style::default().fg(top).bg(under));
             }
         }
     }
-    let below = grid.y + h_rows(plain, h) as u16;
-    bottom.render(Rect::new(inner.x, below, inner.width, 1), buf);
-    let throw_line = below + 1;
-    if throw_line < inner.bottom() {
-        Paragraph::new(legend).wrap(Wrap { trim: false }).render(
-            Rect::new(
-                inner.x,
-                throw_line,
-                inner.width,
-                inner.bottom() - throw_line,
-            ),
-            buf,
-        );
+    let below = y0 + grid_rows;
+    axis_line(app, look, "x →", &map.key.axes[0])
+        .render(Rect::new(inner.x, below, inner.width, 1), buf);
+    let legend = legend(look, inner.width);
+    let legend_rows = legend.len() as u16;
+    let legend_y = below + 1;
+    if legend_y + legend_rows <= inner.bottom() {
+        Paragraph::new(legend)
+            .wrap(Wrap { trim: false })
+            .render(Rect::new(inner.x, legend_y, inner.width, legend_rows), buf);
     }
-}
-
-/// Screen rows `h` map rows take.
-fn h_rows(plain: bool, h: usize) -> usize {
-    if plain { h } else { h.div_ceil(2) }
+    let keys_y = legend_y + legend_rows;
+    if keys_y < inner.bottom() {
+        keys_line(look).render(Rect::new(inner.x, keys_y, inner.width, 1), buf);
+    }
 }
 
 /// The number of cells in each bucket (for tests and the status).

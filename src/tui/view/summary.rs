@@ -19,8 +19,9 @@ use super::style::{Look, wrapped_rows};
 /// The label column's width.
 const LABEL_COLS: u16 = 12;
 
-/// The rows that matter most: the return, range, greatest height, flight time, landing, catch.
-const CORE_ROWS: usize = 6;
+/// The rows that matter most: the return, the share of scattered throws that come back, range,
+/// greatest height, flight time, landing, catch.
+const CORE_ROWS: usize = 7;
 
 /// The rows the box shows, in order: (label, value, the value's style).
 fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
@@ -49,9 +50,16 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
             } else {
                 Style::default()
             };
-            (r.label.to_string(), r.value, style)
+            // "greatest height" would take two rows of the label column.
+            let label = if r.label == "greatest height" {
+                "highest"
+            } else {
+                r.label
+            };
+            (label.to_string(), r.value, style)
         })
         .collect();
+    out.insert(1, forgiveness_row(app, look));
     out.push((
         "ωR/Vc".to_string(),
         format!("{:.2} at release", flight.summary.tip_speed_ratio),
@@ -81,6 +89,25 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         Style::default(),
     ));
     out
+}
+
+/// "comes back in P% of throws" of `boomsim simulate --scatter`, for the throw on screen; dim
+/// dots while it is computed (never the share of a throw left behind).
+fn forgiveness_row(app: &App, look: &Look) -> (String, String, Style) {
+    let label = "scatter".to_string();
+    match app.forgiveness() {
+        Some(Ok(stats)) => (
+            label,
+            present::comes_back_share(&stats.comes_back),
+            Style::default(),
+        ),
+        Some(Err(_)) => (
+            label,
+            "no share: the throws could not be flown".to_string(),
+            look.dim(),
+        ),
+        None => (label, present::COMES_BACK_COMPUTING.to_string(), look.dim()),
+    }
 }
 
 /// Rows the box needs for everything, borders included, at `width` columns.
