@@ -556,3 +556,43 @@ fn f_finds_a_throw_enter_takes_it_and_u_undoes_it() {
     t.keys(&["q"]);
     assert_exited_cleanly(&t);
 }
+
+/// Whether the Map tab shows a finished (refined) map over `x` across: the box's title has no
+/// "computing…" or "refining…", its x axis line (only the map box draws "x → ") names `x`, and
+/// the map's rows are drawn (half-blocks under the "y ↑" line).
+fn refined_map_over(screen: &str, x: &str) -> bool {
+    let lines: Vec<&str> = screen.lines().collect();
+    let title = lines.iter().any(|l| l.contains("╭ Catch map ─"));
+    let x_line = lines.iter().any(|l| l.contains(&format!("│x → {x} ")));
+    let cells = lines
+        .iter()
+        .skip_while(|l| !l.contains("│y ↑ "))
+        .skip(1)
+        .take_while(|l| !l.contains("│x → "))
+        .filter(|l| l.contains('▀'))
+        .count();
+    title && x_line && cells > 3
+}
+
+#[test]
+fn the_map_tab_draws_a_map_and_x_changes_its_axis() {
+    let dir = tempfile::tempdir().unwrap();
+    let bin = cargo_bin("boomsim");
+    let Some(t) = Tmux::start("map", dir.path(), 80, 24, &format!("{}", bin.display())) else {
+        return;
+    };
+    t.wait_until("the UI", |s| ui_up(&t, s));
+    t.keys(&["Tab", "Tab"]);
+    let screen = t.wait_until("a refined map over layover", |s| {
+        refined_map_over(s, "layover")
+    });
+    assert!(screen.contains("x/X y/Y: axes"), "{screen}");
+    // x: the next slider across (aim); the map is computed again over it.
+    t.keys(&["x"]);
+    let screen = t.wait_until("a refined map over aim", |s| refined_map_over(s, "aim"));
+    assert!(screen.contains("y ↑ angle to wind"), "{screen}");
+    // The arrows now move the aim: the slider shows it one cell (1°) up.
+    t.keys(&["Right"]);
+    t.wait_until("aim 11°", |s| slider_shows(s, "aim", "11 °"));
+    t.keys(&["q", "y"]);
+}

@@ -1610,10 +1610,13 @@ impl App {
             self.info("the throw is at the sliders' end".to_string());
             return;
         }
+        // Only the axes that moved, so that the status line stays one row.
         let what = self
             .map_axes
             .iter()
-            .map(|&p| {
+            .zip([dx, dy])
+            .filter(|(_, d)| *d != 0)
+            .map(|(&p, _)| {
                 format!(
                     "{} {} {}",
                     self.axis_label(p),

@@ -141,3 +141,79 @@ impl Drop for Worker {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::time::{Duration, Instant};
+
+    use super::*;
+    use crate::sim::batch::BatchError;
+    use crate::tui::app::{App, BatchOutcome, Message};
+
+    /// The jobs `app` hands out until one of the kind `want`.
+    fn job_of(app: &mut App, want: fn(&JobKind) -> bool) -> Job {
+        for _ in 0..10 {
+            if let Some(job) = app.next_job().filter(|j| want(&j.kind)) {
+                return job;
+            }
+        }
+        panic!("no such job");
+    }
+
+    fn wait_result(w: &Worker) -> JobResult {
+        let start = Instant::now();
+        loop {
+            if let Some(r) = w.try_result() {
+                return r;
+            }
+            assert!(start.elapsed() < Duration::from_secs(60), "no result");
+            std::thread::sleep(Duration::from_millis(1));
+        }
+    }
+
+    /// A map and a search share a thread: a search handed over while a map is being flown stops
+    /// the map (which comes back cancelled, to be asked for again), and is flown at once.
+    #[test]
+    fn a_search_stops_a_running_map_and_goes_first() {
+        let mut app = App::sample();
+        for m in [
+            Message::SwitchPanel,
+            Message::SwitchPanel,
+            Message::TogglePreset,
+        ] {
+            app.update(m);
+        }
+        app.settle();
+        let map = job_of(&mut app, |k| matches!(k, JobKind::Map { .. }));
+        app.update(Message::Find);
+        let search = job_of(&mut app, |k| matches!(k, JobKind::Search { .. }));
+        let w = Worker::start();
+        w.submit(map);
+        // Until the thread has taken the map.
+        let start = Instant::now();
+        while w.slot.0.lock().unwrap().running.is_none() {
+            assert!(
+                start.elapsed() < Duration::from_secs(10),
+                "the map never started"
+            );
+            std::thread::sleep(Duration::from_micros(200));
+        }
+        w.submit(search);
+        let first = wait_result(&w);
+        assert!(
+            matches!(first.kind, JobKind::Map { .. }),
+            "{:?}",
+            first.kind
+        );
+        assert!(
+            matches!(
+                first.batch,
+                Some(BatchOutcome::Map(Err(BatchError::Cancelled { .. })))
+            ),
+            "the map gave way"
+        );
+        let second = wait_result(&w);
+        assert!(matches!(second.kind, JobKind::Search { .. }));
+        assert!(matches!(second.solution, Some(Ok(_))));
+    }
+}
