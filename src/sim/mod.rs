@@ -255,7 +255,19 @@ impl Sample {
         let a = Angles::new(state, frame);
         let raw = rad_to_deg(a.direction_rad);
         let direction_deg = match previous_direction_deg {
-            Some(prev) => prev + (raw - prev + 180.0).rem_euclid(360.0) - 180.0,
+            Some(prev) => {
+                // The step's turn wrapped into [0°, 360°) before the 180° shift comes off.
+                // Between two steps it almost always is already, and then rem_euclid would
+                // return it unchanged (fmod of a value below its divisor is exact): skip the
+                // call there.
+                let x = raw - prev + 180.0;
+                let wrapped = if (0.0..360.0).contains(&x) {
+                    x
+                } else {
+                    x.rem_euclid(360.0)
+                };
+                prev + wrapped - 180.0
+            }
             None => raw,
         };
         Sample {
