@@ -44,9 +44,9 @@ pub enum Panel {
     Map,
 }
 
-/// Scattered throws behind the flight box's "comes back in P% of throws" (the spread, the seed
-/// and the 5 m of `simulate --scatter`'s defaults).
-pub const FORGIVENESS_THROWS: usize = 200;
+/// Scattered throws behind the flight box's "comes back in P% of throws": `simulate --scatter`'s
+/// default count (with its spread, seed and 5 m), so the UI and the command give the same share.
+pub const FORGIVENESS_THROWS: usize = crate::sim::batch::DEFAULT_SCATTER_THROWS;
 
 /// How the flight box's share of returning throws is drawn and judged.
 pub fn forgiveness_spec() -> Forgiveness {
@@ -1075,7 +1075,7 @@ impl App {
             });
         }
         if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
-            return self.forgiveness_job().or_else(|| self.map_job());
+            return self.map_job().or_else(|| self.forgiveness_job());
         }
         let key = self.preview_key();
         let mut values = [None, None];

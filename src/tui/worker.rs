@@ -2,8 +2,8 @@
 //! flight: a slot holding the newest jobs not yet started (a new flight of the screen replaces
 //! the flight and the preview still waiting, so a burst of keys never queues up flights of states
 //! already left behind; a search waits beside them), taken the screen's flight first, then a
-//! search, then a preview, then the flight box's forgiveness, then a map; and a channel for the
-//! results. A job that can be stopped (the batches) gives way: when a job that goes before it
+//! search, then a preview, then a map (asked for only while the Map tab shows), then the flight
+//! box's forgiveness; and a channel for the results. A job that can be stopped (the batches) gives way: when a job that goes before it
 //! is handed over while it runs, its stop flag is set, it ends early with nothing, and the UI
 //! asks for it again afterwards. So a map never holds up a search on the thread they share.
 
@@ -22,15 +22,15 @@ struct Slot {
     running: Option<(u8, Option<Arc<AtomicBool>>)>,
 }
 
-/// The order jobs are taken in: the flight on screen, a search, a preview, the forgiveness, a
-/// map.
+/// The order jobs are taken in: the flight on screen, a search, a preview, a map, the
+/// forgiveness (a thousand flights, drawn in one row, after the map the Map tab is showing).
 fn priority(job: &Job) -> u8 {
     match job.kind {
         JobKind::Main => 0,
         JobKind::Search { .. } => 1,
         JobKind::Preview { .. } => 2,
-        JobKind::Forgiveness { .. } => 3,
-        JobKind::Map { .. } => 4,
+        JobKind::Map { .. } => 3,
+        JobKind::Forgiveness { .. } => 4,
     }
 }
 
