@@ -1161,10 +1161,11 @@ pub fn compute_map(
         })
         .collect();
     // Settings refused for the design itself are an error of the whole map, not of a cell.
-    if !tuned_x && !tuned_y {
-        if let Some(Some(Err(e))) = simulators.first() {
-            return Err(BatchError::Sim(e.clone()));
-        }
+    if !tuned_x
+        && !tuned_y
+        && let Some(Some(Err(e))) = simulators.first()
+    {
+        return Err(BatchError::Sim(e.clone()));
     }
 
     let offsets = if spec.value == MapValue::Forgiveness {

@@ -1335,18 +1335,18 @@ impl App {
     /// hold the background thread).
     fn cancel_left_behind(&mut self) {
         let state = self.state();
-        if let Some((_, s, cancel)) = &self.awaiting_forgiveness {
-            if *s != state {
-                cancel.store(true, Ordering::Relaxed);
-                self.awaiting_forgiveness = None;
-            }
+        if let Some((_, s, cancel)) = &self.awaiting_forgiveness
+            && *s != state
+        {
+            cancel.store(true, Ordering::Relaxed);
+            self.awaiting_forgiveness = None;
         }
         let key = self.map_key();
-        if let Some((_, k, cancel)) = &self.awaiting_map {
-            if Some(k) != key.as_ref() {
-                cancel.store(true, Ordering::Relaxed);
-                self.awaiting_map = None;
-            }
+        if let Some((_, k, cancel)) = &self.awaiting_map
+            && Some(k) != key.as_ref()
+        {
+            cancel.store(true, Ordering::Relaxed);
+            self.awaiting_map = None;
         }
     }
 
@@ -1755,16 +1755,17 @@ impl App {
     }
 
     fn save(&mut self) -> Option<Effect> {
-        if let Some((t, u, files)) = &self.last_save {
-            if *t == self.throw && *u == self.tuning {
-                let files = files.clone();
-                self.status = self.saved_status("already saved as", &files);
-                self.status_kind = StatusKind::Done;
-                if self.quit_after_save {
-                    self.quit = true;
-                }
-                return None;
+        if let Some((t, u, files)) = &self.last_save
+            && *t == self.throw
+            && *u == self.tuning
+        {
+            let files = files.clone();
+            self.status = self.saved_status("already saved as", &files);
+            self.status_kind = StatusKind::Done;
+            if self.quit_after_save {
+                self.quit = true;
             }
+            return None;
         }
         Some(Effect::Save)
     }
@@ -2001,10 +2002,10 @@ impl App {
             Some(Target::Tab(_)) => {}
             Some(Target::Row { row, gauge }) => {
                 self.select_row(row);
-                if let Some(fraction) = gauge {
-                    if let Some((_, spec, _, _)) = self.selected_slider() {
-                        self.set_selected(spec.at_fraction(fraction));
-                    }
+                if let Some(fraction) = gauge
+                    && let Some((_, spec, _, _)) = self.selected_slider()
+                {
+                    self.set_selected(spec.at_fraction(fraction));
                 }
             }
             None => {}

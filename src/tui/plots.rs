@@ -54,10 +54,10 @@ impl Series {
             .step_by(stride)
             .map(|s| (s.t_s, value(s)))
             .collect();
-        if let Some(last) = samples.last() {
-            if points.last().map(|p| p.0) != Some(last.t_s) {
-                points.push((last.t_s, value(last)));
-            }
+        if let Some(last) = samples.last()
+            && points.last().map(|p| p.0) != Some(last.t_s)
+        {
+            points.push((last.t_s, value(last)));
         }
         Series {
             name,

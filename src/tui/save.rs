@@ -63,14 +63,14 @@ fn cannot_write(dir: &Path, e: &std::io::Error) -> anyhow::Error {
 
 /// Checks that `dir` takes new files, by creating (and removing) a temporary one there.
 fn check_writable(dir: &Path) -> Result<()> {
-    if let Ok(meta) = std::fs::metadata(dir) {
-        if !meta.is_dir() {
-            let shown = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
-            return Err(anyhow!(
-                "cannot write in {}: it is not a folder",
-                shown.display()
-            ));
-        }
+    if let Ok(meta) = std::fs::metadata(dir)
+        && !meta.is_dir()
+    {
+        let shown = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+        return Err(anyhow!(
+            "cannot write in {}: it is not a folder",
+            shown.display()
+        ));
     }
     tempfile::Builder::new()
         .prefix(".boomsim-check")
@@ -138,10 +138,10 @@ pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Resu
     // Tuning keeps every element value within the file's limits, but not the whole design's
     // (a heavy weight on a tiny boomerang gives an impossible mass per area): a tuned design
     // that would be refused on reload is refused now, before anything is written.
-    if let Some(text) = &design_text {
-        if let Err(e) = Design::from_toml("the tuned design", text) {
-            anyhow::bail!("not saved: the tuned design would not load again ({e})");
-        }
+    if let Some(text) = &design_text
+        && let Err(e) = Design::from_toml("the tuned design", text)
+    {
+        anyhow::bail!("not saved: the tuned design would not load again ({e})");
     }
     let free = |p: &Path| !p.exists();
     // Files in the current folder are named plainly, as the user would type them.

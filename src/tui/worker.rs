@@ -97,10 +97,10 @@ impl Worker {
         if let Ok(mut slot) = lock.lock() {
             let before = slot.jobs.len();
             let p = priority(&job);
-            if let Some((q, Some(cancel))) = &slot.running {
-                if p < *q {
-                    cancel.store(true, Ordering::Relaxed);
-                }
+            if let Some((q, Some(cancel))) = &slot.running
+                && p < *q
+            {
+                cancel.store(true, Ordering::Relaxed);
             }
             slot.jobs.retain(|j| {
                 let q = priority(j);
