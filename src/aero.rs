@@ -19,6 +19,9 @@ use nalgebra::Vector3;
 
 use crate::design::{BodyElement, Boomerang, Section};
 
+#[cfg(target_arch = "x86_64")]
+mod avx512;
+
 /// Below this U² or u_p an element has no flow and no load.
 const NO_FLOW: f64 = 1e-12;
 
@@ -357,9 +360,10 @@ impl Lanes {
         Lanes { blocks }
     }
 
-    /// Σ f and Σ r_ac × f over all elements and phases. Where the processor has AVX2 the same
-    /// code is compiled for it (wider lanes, the same IEEE operations in the same order, no fused
-    /// multiply-add: the same numbers).
+    /// Σ f and Σ r_ac × f over all elements and phases. Where the processor has AVX-512VL, the
+    /// kernel written out in intrinsics ([`avx512`]); else, where it has AVX2, the portable code
+    /// compiled for it. Every path does the same IEEE operations in the same order, with no fused
+    /// multiply-add: the same numbers (tested).
     fn sums(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx512f")
@@ -382,23 +386,27 @@ impl Lanes {
         self.sums_portable(v, w, rho)
     }
 
-    /// The same code with AVX-512's 32 vector registers, where the sixteen running sums and the
-    /// kernel's temporaries fit in registers (still four lanes a block and
-    /// the same operations in the same order: the same numbers).
+    /// The kernel written out in AVX-512VL intrinsics on 256-bit registers ([`avx512`]): the
+    /// same operations in the same order.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
     fn sums_avx512(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
-        self.sums_portable(v, w, rho)
+        // SAFETY: this function is only entered where the processor has these features.
+        let sums = unsafe { avx512::sums(&self.blocks, [v.x, v.y, v.z], w, rho) };
+        finish(&sums, v, w)
     }
 
     #[inline(always)]
     fn sums_portable(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let mut sum_a_n = [[0.0; LANES]; 3];
-        let mut sum_a_acn = [[0.0; LANES]; 3];
-        let mut sum_b = [0.0; LANES];
-        let mut sum_b_q = [[0.0; LANES]; 3];
-        let mut sum_b_ac = [[0.0; LANES]; 3];
-        let mut sum_b_acq = [[0.0; LANES]; 3];
+        let mut sums = Sums::default();
+        let Sums {
+            a_n: sum_a_n,
+            a_acn: sum_a_acn,
+            b: sum_b,
+            b_q: sum_b_q,
+            b_ac: sum_b_ac,
+            b_acq: sum_b_acq,
+        } = &mut sums;
         for block in &self.blocks {
             let (a, b) = block.coefficients(v, w, rho);
             for j in 0..LANES {
@@ -412,15 +420,32 @@ impl Lanes {
                 }
             }
         }
-        // Lanes are added in a fixed order: the same inputs give the same numbers.
-        let total = |x: &[[f64; LANES]; 3]| {
-            Vector3::new(x[0].iter().sum(), x[1].iter().sum(), x[2].iter().sum())
-        };
-        let sum_b: f64 = sum_b.iter().sum();
-        let force = total(&sum_a_n) + sum_b * v + w * total(&sum_b_q);
-        let torque = total(&sum_a_acn) + total(&sum_b_ac).cross(v) + w * total(&sum_b_acq);
-        (force, torque)
+        finish(&sums, v, w)
     }
+}
+
+/// The sixteen four-lane running sums of the element loop, before their lanes are added.
+#[derive(Debug, Clone, Copy, Default)]
+struct Sums {
+    a_n: [[f64; LANES]; 3],
+    a_acn: [[f64; LANES]; 3],
+    b: [f64; LANES],
+    b_q: [[f64; LANES]; 3],
+    b_ac: [[f64; LANES]; 3],
+    b_acq: [[f64; LANES]; 3],
+}
+
+/// Σ f and Σ r_ac × f from the running sums: lanes are added in a fixed order, so the same inputs
+/// give the same numbers.
+#[inline(always)]
+fn finish(s: &Sums, v: &Vector3<f64>, w: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let total = |x: &[[f64; LANES]; 3]| {
+        Vector3::new(x[0].iter().sum(), x[1].iter().sum(), x[2].iter().sum())
+    };
+    let sum_b: f64 = s.b.iter().sum();
+    let force = total(&s.a_n) + sum_b * v + w * total(&s.b_q);
+    let torque = total(&s.a_acn) + total(&s.b_ac).cross(v) + w * total(&s.b_acq);
+    (force, torque)
 }
 
 impl Block {
@@ -550,27 +575,52 @@ mod tests {
         assert_eq!(saw(-0.9, s), 0.0);
     }
 
+    /// Every build of the element loop (portable, AVX2, AVX-512VL intrinsics) gives the same
+    /// bits: over the built-in designs, phase counts whose last block is partly empty, odd and
+    /// even block counts (the intrinsics take six blocks at a time, then one by one), still air,
+    /// a flow straight along the spin axis, negative spin and violent flows.
     #[test]
     fn every_code_path_gives_the_same_bits() {
-        let design = crate::design::Design::builtin("classic2d").unwrap();
-        let table = PhaseTable::new(&design.boomerang(), 32);
-        for k in 0..50 {
-            let t = k as f64 * 0.37;
-            let v = Vector3::new(-12.0 * t.cos(), 3.0 * t.sin(), -2.0 + 0.1 * k as f64);
-            let w = 100.0 + k as f64;
-            let portable = table.lanes.sums_portable(&v, w, 1.2);
-            assert_eq!(table.lanes.sums(&v, w, 1.2), portable);
-            #[cfg(target_arch = "x86_64")]
-            {
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: just checked.
-                    assert_eq!(unsafe { table.lanes.sums_avx2(&v, w, 1.2) }, portable);
+        for name in ["classic2d", "tri3", "hex6"] {
+            let design = crate::design::Design::builtin(name).unwrap();
+            for phases in [1, 2, 5, 7, 12, 32] {
+                let table = PhaseTable::new(&design.boomerang(), phases);
+                let mut flows = vec![
+                    (Vector3::zeros(), 0.0),
+                    (Vector3::zeros(), 50.0),
+                    (Vector3::new(0.0, 0.0, -3.0), 0.0),
+                    (Vector3::new(-15.0, 0.0, 0.0), -120.0),
+                    (Vector3::new(3e3, -2e3, 1e3), 4e3),
+                ];
+                for k in 0..50 {
+                    let t = k as f64 * 0.37;
+                    let v = Vector3::new(-12.0 * t.cos(), 3.0 * t.sin(), -2.0 + 0.1 * k as f64);
+                    flows.push((v, 100.0 + k as f64));
                 }
-                if std::arch::is_x86_feature_detected!("avx512f")
-                    && std::arch::is_x86_feature_detected!("avx512vl")
-                {
-                    // SAFETY: just checked.
-                    assert_eq!(unsafe { table.lanes.sums_avx512(&v, w, 1.2) }, portable);
+                for (v, w) in flows {
+                    let portable = table.lanes.sums_portable(&v, w, 1.2);
+                    let same = |got: (Vector3<f64>, Vector3<f64>), path: &str| {
+                        let bits = |x: &Vector3<f64>| x.map(f64::to_bits);
+                        assert_eq!(
+                            (bits(&got.0), bits(&got.1)),
+                            (bits(&portable.0), bits(&portable.1)),
+                            "{path}: {name}, {phases} phases, v {v:?}, w {w}"
+                        );
+                    };
+                    same(table.lanes.sums(&v, w, 1.2), "dispatched");
+                    #[cfg(target_arch = "x86_64")]
+                    {
+                        if std::arch::is_x86_feature_detected!("avx2") {
+                            // SAFETY: just checked.
+                            same(unsafe { table.lanes.sums_avx2(&v, w, 1.2) }, "AVX2");
+                        }
+                        if std::arch::is_x86_feature_detected!("avx512f")
+                            && std::arch::is_x86_feature_detected!("avx512vl")
+                        {
+                            // SAFETY: just checked.
+                            same(unsafe { table.lanes.sums_avx512(&v, w, 1.2) }, "AVX-512VL");
+                        }
+                    }
                 }
             }
         }
