@@ -366,10 +366,11 @@ impl Lanes {
     /// multiply-add: the same numbers (tested).
     fn sums(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f")
+        if std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("avx512f")
             && std::arch::is_x86_feature_detected!("avx512vl")
         {
-            // SAFETY: the processor has just been seen to support AVX-512F and VL.
+            // SAFETY: the processor has just been seen to support AVX2, AVX-512F and VL.
             return unsafe { self.sums_avx512(v, w, rho) };
         }
         #[cfg(target_arch = "x86_64")]
@@ -614,7 +615,8 @@ mod tests {
                             // SAFETY: just checked.
                             same(unsafe { table.lanes.sums_avx2(&v, w, 1.2) }, "AVX2");
                         }
-                        if std::arch::is_x86_feature_detected!("avx512f")
+                        if std::arch::is_x86_feature_detected!("avx2")
+                            && std::arch::is_x86_feature_detected!("avx512f")
                             && std::arch::is_x86_feature_detected!("avx512vl")
                         {
                             // SAFETY: just checked.

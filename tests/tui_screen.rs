@@ -22,6 +22,16 @@ use ratatui::style::{Color, Modifier};
 
 const SIZES: [(u16, u16); 3] = [(80, 24), (100, 30), (120, 40)];
 
+/// The flight box's rows that must be on screen at every size.
+const FLIGHT_BOX_LABELS: [&str; 6] = [
+    "comes back",
+    "range",
+    "highest",
+    "flight time",
+    "landing",
+    "catch",
+];
+
 fn draw(app: &App, cols: u16, rows: u16) -> Terminal<TestBackend> {
     let mut app = app.clone();
     app.screen = ratatui::layout::Rect::new(0, 0, cols, rows);
@@ -413,14 +423,7 @@ fn nothing_is_cut_off_at_80x24() {
         }
         fresh.update(Message::Close);
         let s = text(draw(&fresh, 80, 24).backend().buffer());
-        for label in [
-            "comes back",
-            "range",
-            "highest",
-            "flight time",
-            "landing",
-            "catch",
-        ] {
+        for label in FLIGHT_BOX_LABELS {
             assert!(s.contains(label), "{label}\n{s}");
         }
     }
@@ -625,14 +628,7 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
         let t = draw(&app, w, h);
         let s = text(t.backend().buffer());
         assert!(s.contains(&want), "{w}x{h}: no {want:?}\n{s}");
-        for label in [
-            "comes back",
-            "range",
-            "highest",
-            "flight time",
-            "landing",
-            "catch",
-        ] {
+        for label in FLIGHT_BOX_LABELS {
             assert!(s.contains(label), "{w}x{h}: {label} lost\n{s}");
         }
         if w == 80 {
