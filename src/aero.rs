@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 use crate::design::{BodyElement, Boomerang, Section};
 
 #[cfg(target_arch = "x86_64")]
-mod avx512;
+mod simd;
 
 /// Below this U² or u_p an element has no flow and no load.
 const NO_FLOW: f64 = 1e-12;
@@ -360,10 +360,10 @@ impl Lanes {
         Lanes { blocks }
     }
 
-    /// Σ f and Σ r_ac × f over all elements and phases. Where the processor has AVX-512VL, the
-    /// kernel written out in intrinsics ([`avx512`]); else, where it has AVX2, the portable code
-    /// compiled for it. Every path does the same IEEE operations in the same order, with no fused
-    /// multiply-add: the same numbers (tested).
+    /// Σ f and Σ r_ac × f over all elements and phases: with the kernel written out in
+    /// intrinsics ([`simd`]) where the processor has AVX-512VL or AVX2, else the portable code.
+    /// Every path does the same IEEE operations in the same order, with no fused multiply-add: the
+    /// same numbers (tested).
     fn sums(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2")
@@ -381,19 +381,22 @@ impl Lanes {
         self.sums_portable(v, w, rho)
     }
 
+    /// The kernel in AVX2 intrinsics ([`simd`]), for processors without AVX-512.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn sums_avx2(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
-        self.sums_portable(v, w, rho)
+        // SAFETY: this function is only entered where the processor has AVX2.
+        let sums = unsafe { simd::sums_avx2(&self.blocks, [v.x, v.y, v.z], w, rho) };
+        finish(&sums, v, w)
     }
 
-    /// The kernel written out in AVX-512VL intrinsics on 256-bit registers ([`avx512`]): the
+    /// The kernel written out in AVX-512VL intrinsics on 256-bit registers ([`simd`]): the
     /// same operations in the same order.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
     fn sums_avx512(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
         // SAFETY: this function is only entered where the processor has these features.
-        let sums = unsafe { avx512::sums(&self.blocks, [v.x, v.y, v.z], w, rho) };
+        let sums = unsafe { simd::sums_avx512(&self.blocks, [v.x, v.y, v.z], w, rho) };
         finish(&sums, v, w)
     }
 
