@@ -10,7 +10,7 @@
 
 use std::fmt::Write as _;
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
@@ -24,7 +24,6 @@ use super::render_cmd::{file_stem, parse_size};
 use super::scatter_cmd::SpreadArgs;
 use super::scenario::ScenarioArgs;
 use crate::design::Tuning;
-use crate::files::{prepare_folder, write_out};
 use crate::render::map::{MapFigure, render_map_rgb, render_map_svg};
 use crate::render::{encode_png, font};
 use crate::sim::batch::{
@@ -387,32 +386,11 @@ pub fn run(args: &MapArgs) -> Result<()> {
             }
         }
     };
-    let out = match (&args.out, image) {
-        (Some(p), _) => Some(p.clone()),
-        (None, true) => {
-            let ext = if args.format == MapFormat::Png {
-                "png"
-            } else {
-                "svg"
-            };
-            let dir = Path::new("output");
-            prepare_folder(dir, "the figure")?;
-            Some(dir.join(format!(
-                "{}-map-{}.{ext}",
-                file_stem(&design.name),
-                value.name()
-            )))
-        }
-        (None, false) => None,
-    };
-    match out {
-        Some(path) => {
-            write_out(&path, |w| w.write_all(&bytes))?;
-            if image {
-                output::print(&format!("{}\n", path.display()))?;
-            }
-            Ok(())
-        }
-        None => output::write_stdout(|w| w.write_all(&bytes)),
-    }
+    output::write_report(
+        args.out.as_deref(),
+        image,
+        args.format == MapFormat::Png,
+        || format!("{}-map-{}", file_stem(&design.name), value.name()),
+        &bytes,
+    )
 }

@@ -39,3 +39,35 @@ pub fn eprint_line(line: &str) {
     let mut err = io::stderr().lock();
     let _ = writeln!(err, "{line}");
 }
+
+/// Where a batch command's output goes, and writes it there: `--out` if given; else a figure
+/// (`image`) into `output/<default_name>.<png|svg>`, the folder created as needed, and its path
+/// printed; else standard output.
+pub fn write_report(
+    out: Option<&std::path::Path>,
+    image: bool,
+    png: bool,
+    default_name: impl FnOnce() -> String,
+    bytes: &[u8],
+) -> Result<()> {
+    let path = match (out, image) {
+        (Some(p), _) => Some(p.to_path_buf()),
+        (None, true) => {
+            let dir = std::path::Path::new("output");
+            crate::files::prepare_folder(dir, "the figure")?;
+            let ext = if png { "png" } else { "svg" };
+            Some(dir.join(format!("{}.{ext}", default_name())))
+        }
+        (None, false) => None,
+    };
+    match path {
+        Some(path) => {
+            crate::files::write_out(&path, |w| w.write_all(bytes))?;
+            if image {
+                print(&format!("{}\n", path.display()))?;
+            }
+            Ok(())
+        }
+        None => write_stdout(|w| w.write_all(bytes)),
+    }
+}

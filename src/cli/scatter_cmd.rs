@@ -5,7 +5,7 @@
 //! and `simulate --scatter`.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
@@ -15,7 +15,6 @@ use super::map_cmd::{run_batch, summary_cells, summary_header};
 use super::output;
 use super::render_cmd::{file_stem, parse_size};
 use super::scenario::ScenarioArgs;
-use crate::files::{prepare_folder, write_out};
 use crate::input::{Limits, fmt_num};
 use crate::render::scatter::{ScatterFigure, render_scatter_rgb, render_scatter_svg};
 use crate::render::{encode_png, font};
@@ -216,33 +215,13 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
         }
     };
     let image = matches!(args.format, ScatterFormat::Png | ScatterFormat::Svg);
-    let out = match (&args.out, image) {
-        (Some(p), _) => Some(p.clone()),
-        (None, true) => {
-            let ext = if args.format == ScatterFormat::Png {
-                "png"
-            } else {
-                "svg"
-            };
-            let dir = Path::new("output");
-            prepare_folder(dir, "the figure")?;
-            Some(dir.join(format!(
-                "{}-scatter.{ext}",
-                file_stem(&scenario.design.name)
-            )))
-        }
-        (None, false) => None,
-    };
-    match out {
-        Some(path) => {
-            write_out(&path, |w| w.write_all(&bytes))?;
-            if image {
-                output::print(&format!("{}\n", path.display()))?;
-            }
-            Ok(())
-        }
-        None => output::write_stdout(|w| w.write_all(&bytes)),
-    }
+    output::write_report(
+        args.out.as_deref(),
+        image,
+        args.format == ScatterFormat::Png,
+        || format!("{}-scatter", file_stem(&scenario.design.name)),
+        &bytes,
+    )
 }
 
 /// A share as `37.4% (374 of 1000)`.
