@@ -271,7 +271,7 @@ impl BodyTable {
     /// `u = V − W + (R Ω) × r_w`, then section 3's steps 2–7. A rotation keeps dot and cross
     /// products, so `u·n̂_w = (Rᵀu)·n̂` with `Rᵀu = Rᵀ(V − W) + Ω × r`, and `r_ac,w × f_w =
     /// R (r_ac × f)`: the same loads, seen in the body frame, where the geometry is fixed and
-    /// only one vector a stage has to be rotated. `tests/rigid.rs` checks it against the XYZ form.
+    /// only one vector a stage has to be rotated. `tests/it/rigid.rs` checks it against the XYZ form.
     pub fn loads(
         &self,
         relative: &Vector3<f64>,

@@ -41,3 +41,8 @@ pub fn assert_close(what: &str, actual: f64, expected: f64, tol: f64) {
         "{what}: got {actual}, expected {expected} ± {tol}"
     );
 }
+
+/// The boomsim binary, ready for arguments (assert_cmd's `Command`).
+pub fn boomsim() -> assert_cmd::Command {
+    assert_cmd::Command::cargo_bin("boomsim").expect("the boomsim binary is built for the tests")
+}

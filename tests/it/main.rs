@@ -1,0 +1,25 @@
+//! The integration tests, compiled as one test binary (each binary links the whole crate, so one
+//! binary instead of one per file saves most of a fresh `cargo test`'s linking time). Each module
+//! is one behaviour; `common` holds the helpers they share (the shipped designs read from
+//! `designs/`, the boomsim binary, tolerances).
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod aero_loads;
+mod any_input;
+mod bad_input;
+mod batch;
+mod bounded;
+mod cli;
+mod compare_cli;
+mod figures;
+mod files_and_pipes;
+mod flight;
+mod map_cli;
+mod mass_properties;
+mod render_cli;
+mod rigid;
+mod solve;
+mod tui_e2e;
+mod tui_screen;

@@ -1,0 +1,300 @@
+//! `boomsim map`, `scatter` and `simulate --scatter` end to end: sampled map cells are the same
+//! numbers as `simulate` runs of those throws, the CSVs are byte-identical with one and two
+//! threads, `--shard` parts put together are the full map, Ctrl-C writes nothing, and refused
+//! options name the flag.
+use crate::common;
+
+use std::collections::HashMap;
+
+use common::boomsim;
+
+fn stdout_with(args: &[&str], threads: Option<&str>) -> String {
+    let mut cmd = boomsim();
+    cmd.args(args);
+    if let Some(n) = threads {
+        cmd.env("RAYON_NUM_THREADS", n);
+    }
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn stdout_of(args: &[&str]) -> String {
+    stdout_with(args, None)
+}
+
+/// CSV text as header and rows of named fields.
+fn rows(csv: &str) -> Vec<HashMap<String, String>> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    lines
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            assert_eq!(cells.len(), header.len(), "row {l}");
+            header
+                .iter()
+                .zip(cells)
+                .map(|(h, c)| (h.to_string(), c.to_string()))
+                .collect()
+        })
+        .collect()
+}
+
+const MAP: &[&str] = &[
+    "map",
+    "--x",
+    "layover=20:60:5",
+    "--y",
+    "wind-angle=60:110:6",
+    "--format",
+    "csv",
+];
+
+#[test]
+fn sampled_map_cells_equal_simulate_runs_of_their_throws() {
+    let map = rows(&stdout_of(MAP));
+    assert_eq!(map.len(), 30);
+    for i in [0usize, 7, 13, 22, 29] {
+        let cell = &map[i];
+        assert_eq!(cell["cell"], i.to_string());
+        let json = stdout_of(&[
+            "simulate",
+            "--layover",
+            &cell["layover_deg"],
+            "--wind-angle",
+            &cell["wind_angle_deg"],
+            "--format",
+            "json",
+        ]);
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let s = &v["summary"];
+        let num = |field: &str| -> f64 { cell[field].parse().unwrap() };
+        let pairs = [
+            ("range_m", s["range_m"].as_f64()),
+            ("max_height_m", s["max_height_m"].as_f64()),
+            ("flight_time_s", s["flight_time_s"].as_f64()),
+            ("final_spin_hz", s["final_spin_hz"].as_f64()),
+            ("min_stand_up_deg", s["min_stand_up_deg"].as_f64()),
+        ];
+        for (field, expected) in pairs {
+            assert_eq!(Some(num(field)), expected, "cell {i} {field}");
+        }
+        assert_eq!(cell["outcome"], s["outcome"]["kind"].as_str().unwrap());
+        match s["catch"]["distance_m"].as_f64() {
+            Some(d) => assert_eq!(num("catch_m"), d, "cell {i} catch"),
+            None => assert_eq!(cell["catch_m"], ""),
+        }
+        match s["outcome"]["distance_m"].as_f64() {
+            Some(d) => assert_eq!(num("value_catch_m"), d, "cell {i} value"),
+            None => assert_eq!(cell["value_catch_m"], ""),
+        }
+    }
+}
+
+#[test]
+fn csvs_are_byte_identical_with_one_and_two_threads() {
+    let forgiving = [
+        "map",
+        "--x",
+        "layover=30:50:3",
+        "--y",
+        "aim=5:15:3",
+        "--value",
+        "forgiveness",
+        "--throws",
+        "8",
+        "--format",
+        "csv",
+    ];
+    let scatter = ["scatter", "-n", "60", "--format", "csv"];
+    for args in [MAP, &forgiving[..], &scatter[..]] {
+        let one = stdout_with(args, Some("1"));
+        let two = stdout_with(args, Some("2"));
+        assert!(one.lines().count() > 9, "{args:?}");
+        assert!(one == two, "{args:?}: the CSV depends on the thread count");
+    }
+}
+
+#[test]
+fn shards_put_together_are_the_full_map() {
+    let full = stdout_of(MAP);
+    let mut parts = Vec::new();
+    for k in 1..=4 {
+        let shard = format!("{k}/4");
+        let mut args = MAP.to_vec();
+        args.extend(["--shard", &shard]);
+        parts.push(stdout_of(&args));
+    }
+    // As the README says: the header once, then every part's rows sorted by `cell`.
+    let header = parts[0].lines().next().unwrap().to_string();
+    let mut body: Vec<&str> = Vec::new();
+    for p in &parts {
+        assert_eq!(
+            p.lines().next().unwrap(),
+            header,
+            "every part has the header"
+        );
+        body.extend(p.lines().skip(1));
+    }
+    body.sort_by_key(|l| l.split(',').next().unwrap().parse::<usize>().unwrap());
+    let joined = std::iter::once(header.as_str())
+        .chain(body)
+        .map(|l| format!("{l}\n"))
+        .collect::<String>();
+    assert!(joined == full, "the shards do not add up to the full map");
+
+    // The same with the shell, as a batch scheduler's user would.
+    let dir = tempfile::tempdir().unwrap();
+    for (k, p) in parts.iter().enumerate() {
+        std::fs::write(dir.path().join(format!("part-{}.csv", k + 1)), p).unwrap();
+    }
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("{ head -n 1 part-1.csv; tail -q -n +2 part-*.csv | sort -t, -k1,1n; }")
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(String::from_utf8(out.stdout).unwrap() == full);
+}
+
+#[test]
+fn map_writes_a_png_and_says_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = boomsim()
+        .args([
+            "map",
+            "--x",
+            "layover=30:50:3",
+            "--y",
+            "aim=5:15:3",
+            "--size",
+            "640x480",
+        ])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let path = dir.path().join("output/classic2d-map-catch.png");
+    assert_eq!(
+        String::from_utf8(out.stdout).unwrap().trim(),
+        "output/classic2d-map-catch.png"
+    );
+    let img = image::open(&path).unwrap();
+    assert_eq!((img.width(), img.height()), (640, 480));
+}
+
+#[test]
+fn simulate_scatter_says_how_often_it_comes_back() {
+    let text = stdout_of(&["simulate", "--scatter", "40"]);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("comes back in "))
+        .unwrap_or_else(|| panic!("no share line in\n{text}"));
+    assert!(
+        line.contains("% of throws (") && line.contains("of 40 scattered throws"),
+        "{line}"
+    );
+    // With no spread every throw is the sample throw, caught 4.7 m away: all of them within 5 m.
+    let none = stdout_of(&[
+        "simulate",
+        "--scatter",
+        "10",
+        "--sigma-spin",
+        "0",
+        "--sigma-speed",
+        "0",
+        "--sigma-layover",
+        "0",
+        "--sigma-aim",
+        "0",
+        "--sigma-wind",
+        "0",
+        "--sigma-wind-angle",
+        "0",
+    ]);
+    assert!(
+        none.contains("comes back in 100% of throws (10 of 10"),
+        "{none}"
+    );
+    let json = stdout_of(&["simulate", "--scatter", "20", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["scatter"]["stats"]["throws"], 20);
+}
+
+#[test]
+fn scatter_reports_the_shares_and_the_spread() {
+    let text = stdout_of(&["scatter", "-n", "50", "--seed", "3"]);
+    for needle in [
+        "scatter  50 throws, seed 3",
+        "comes back in ",
+        "caught within 2 m",
+        "caught within 5 m",
+        "landed inside 10 m",
+        "fell short",
+        "landing spread",
+        "1-σ ellipse",
+    ] {
+        assert!(text.contains(needle), "{needle:?} missing in\n{text}");
+    }
+    assert_eq!(text, stdout_of(&["scatter", "-n", "50", "--seed", "3"]));
+    assert_ne!(text, stdout_of(&["scatter", "-n", "50", "--seed", "4"]));
+}
+
+#[test]
+fn refused_options_name_the_flag() {
+    let err = |args: &[&str]| {
+        let out = boomsim().args(args).output().unwrap();
+        assert!(!out.status.success(), "{args:?} should fail");
+        assert!(out.stdout.is_empty());
+        String::from_utf8(out.stderr).unwrap()
+    };
+    assert!(err(&["map", "--x", "layover=20:99:5"]).contains("out of range"));
+    assert!(err(&["map", "--value", "speed"]).contains("unknown map value `speed`"));
+    assert!(err(&["map", "--shard", "5/4", "--format", "csv"]).contains("shard `5/4`"));
+    assert!(err(&["map", "--shard", "1/4"]).contains("--format csv"));
+    assert!(err(&["scatter", "--sigma-spin", "-1"]).contains("`--sigma-spin` = -1"));
+    assert!(err(&["scatter", "--within", "-2"]).contains("`--within`"));
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_map_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("big.csv");
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("boomsim"))
+        .args([
+            "map",
+            "--x",
+            "layover=10:80:301",
+            "--y",
+            "wind-angle=0:150:301",
+            "--format",
+            "csv",
+            "--out",
+        ])
+        .arg(&out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let kill = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let result = child.wait_with_output().unwrap();
+    assert!(!result.status.success(), "an interrupted map fails");
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(stderr.contains("interrupted after"), "{stderr}");
+    assert!(stderr.contains("nothing written"), "{stderr}");
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert!(left.is_empty(), "files left behind: {left:?}");
+}

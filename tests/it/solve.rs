@@ -1,0 +1,173 @@
+//! `boomsim solve` end to end: the found throw is checked by flying the throw file it writes with
+//! `simulate`, not by trusting the solver's report; a search pinned by tight bounds fails and
+//! names the bound; a dud that falls short can never win; the same input gives the same answer.
+
+use crate::common;
+
+use assert_cmd::Command;
+use boomsim::sim::solve::{Goal, SolveSpec, score, solve};
+use boomsim::sim::{Return, SimConfig, Simulator};
+use serde_json::Value;
+
+fn boomsim() -> Command {
+    let mut c = common::boomsim();
+    c.timeout(std::time::Duration::from_secs(120));
+    c
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = boomsim().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_sample_throws_are_solved_to_a_catch_at_the_feet_checked_by_simulate() {
+    for design in ["classic2d", "tri3"] {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("found.toml");
+        let file = file.to_str().unwrap();
+        let out = boomsim()
+            .args(["solve", "--design", design, "--out", file])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{design}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let report = String::from_utf8(out.stdout).unwrap();
+        assert!(report.contains("search   found after"), "{report}");
+        // Fly the written file, as a thrower would, and read the catch from simulate.
+        let flown = json_of(&[
+            "simulate", "--design", design, "--throw", file, "--format", "json",
+        ]);
+        let outcome = &flown["summary"]["outcome"];
+        assert_eq!(outcome["kind"], "caught", "{design}: {outcome}");
+        let d = outcome["distance_m"].as_f64().unwrap();
+        assert!(d <= 0.5, "{design}: caught {d} m from the thrower");
+        // The solver reported the same flight.
+        let solved = json_of(&["solve", "--design", design, "--format", "json"]);
+        assert_eq!(solved["summary"], flown["summary"], "{design}");
+        // Only the free parameters moved.
+        for fixed in [
+            "spin_hz",
+            "speed_m_s",
+            "wind_m_s",
+            "height_m",
+            "incidence_deg",
+        ] {
+            assert_eq!(
+                solved["start"][fixed], solved["throw"][fixed],
+                "{design} {fixed}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_search_pinned_by_tight_bounds_fails_and_names_the_bound() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("never.toml");
+    let out = boomsim()
+        .args([
+            "solve",
+            "--bound",
+            "layover=0:5",
+            "--bound",
+            "aim=0:2",
+            "--bound",
+            "wind-angle=0:10",
+            "--out",
+            file.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        stderr.contains("no throw inside the bounds is caught")
+            && stderr.contains("needs more than 10° of angle to wind"),
+        "{stderr}"
+    );
+    // The best throw found is still shown, and no throw file is written for a failure.
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("search   not found") && stdout.contains("(at its bound)"));
+    assert!(!file.exists());
+}
+
+#[test]
+fn a_dud_that_falls_short_never_wins() {
+    // Regression (issue 8): `--speed 3.5 --aim -15 --height 0.2` "came back 0.4 m from you"
+    // after 0.14 s. It fell short; no search may report it, or anything like it, as found.
+    let out = boomsim()
+        .args(["solve", "--speed", "3.5", "--aim", "-15", "--height", "0.2"])
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "a 3.5 m/s throw cannot come back"
+    );
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["found"], false);
+    // Every flight that fell short scores worse than every flight that came back, however far.
+    let d = common::design("classic2d");
+    let sim = Simulator::new(&d.boomerang(), &SimConfig::default()).unwrap();
+    let mut dud = d.throw.unwrap();
+    dud.speed_m_s = 3.5;
+    dud.aim_deg = -15.0;
+    dud.height_m = 0.2;
+    let short = sim.fly_summary(&dud).unwrap();
+    assert!(matches!(short.outcome, Return::FellShort { .. }));
+    let far = sim.fly_summary(&d.throw.unwrap()).unwrap();
+    for goal in [Goal::Catch, Goal::TimeAloft { within_m: 20.0 }] {
+        let (s_short, ok_short) = score(&goal, &short);
+        let (s_far, _) = score(&goal, &far);
+        assert!(
+            !ok_short && s_short > s_far,
+            "{goal:?}: {s_short} vs {s_far}"
+        );
+    }
+}
+
+#[test]
+fn the_same_input_gives_the_same_answer() {
+    let d = common::design("tri3");
+    let sim = Simulator::new(&d.boomerang(), &SimConfig::default()).unwrap();
+    let spec = SolveSpec::new(Goal::TimeAloft { within_m: 15.0 });
+    let a = solve(&sim, &d.throw.unwrap(), &spec).unwrap();
+    let b = solve(&sim, &d.throw.unwrap(), &spec).unwrap();
+    assert_eq!(
+        (a.throw, a.summary, a.flights),
+        (b.throw, b.summary, b.flights)
+    );
+    assert!(a.flights <= spec.max_flights);
+}
+
+#[test]
+fn solve_refuses_unknown_names_and_bounds_outside_the_range() {
+    for (args, want) in [
+        (
+            vec!["--free", "layover,twist"],
+            "`twist` is not a throw parameter",
+        ),
+        (vec!["--bound", "layover=20"], "write NAME=LO:HI"),
+        (
+            vec!["--bound", "layover=-5:60"],
+            "outside layover's allowed range",
+        ),
+        (vec!["--bound", "spin=10:20"], "`spin` is not free"),
+        (vec!["--free", "aim,aim"], "named twice"),
+    ] {
+        let out = boomsim().arg("solve").args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        assert!(stderr.contains(want), "{args:?}: {stderr}");
+    }
+}
