@@ -41,7 +41,8 @@ fn is_zero(v: &f64) -> bool {
 /// Allowed release phase β0 (degrees).
 pub const RELEASE_PHASE_DEG: Limits = Limits::closed(-180.0, 180.0);
 
-/// The parameters of a throw, for flags, sliders and errors.
+/// The parameters of a throw a user can name: the keys of the registry [`THROW_PARAMS`], which
+/// holds everything else about each (its name as typed, label, unit, limits, steps, get and set).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ThrowParam {
     /// Spin (Hz).
@@ -60,10 +61,281 @@ pub enum ThrowParam {
     Height,
     /// Incidence (degrees).
     Incidence,
+    /// Stand-up (degrees): the layover seen from the other side, 90° − layover. An alias: it
+    /// names the same quantity as [`ThrowParam::Layover`], so it is not in [`ThrowParam::ALL`].
+    StandUp,
+    /// Release phase β0 (degrees): only the rigid-body model sees it, so it is not among the
+    /// thrower's eight ([`ThrowParam::ALL`]: sliders, scatter).
+    ReleasePhase,
 }
 
+/// One parameter of a throw, as every consumer sees it: flags, map axes, `solve --free` and
+/// `--bound`, scatter spreads, the terminal UI's sliders and typed values, file fields and the
+/// CSV/JSON columns. Adding a parameter is one entry of [`THROW_PARAMS`] (and its key).
+#[derive(Debug, Clone, Copy)]
+pub struct ThrowParamInfo {
+    /// The key.
+    pub param: ThrowParam,
+    /// The name as users type it, one spelling everywhere: the flag (`--wind-angle`), the map's
+    /// axes (`--x wind-angle=…`), `solve --free`/`--bound`, the scatter flag `--sigma-…`.
+    pub name: &'static str,
+    /// Older spellings still accepted, each with a note naming [`ThrowParamInfo::name`].
+    pub old_names: &'static [&'static str],
+    /// The field in throw files and the CSV/JSON column (`wind_angle_deg`).
+    pub field: &'static str,
+    /// A label for screens, figures and reports (`angle to wind`).
+    pub label: &'static str,
+    /// The label on narrow screens (`to wind`). The release height is never just "height": the
+    /// flight box's "highest" is the greatest height of the flight.
+    pub short_label: &'static str,
+    /// What it is, in a thrower's words (the flag's help and the slider's hint line).
+    pub hint: &'static str,
+    /// The unit on screens (`°`, `Hz`, `m/s`, `m`).
+    pub unit: &'static str,
+    /// The flag's value name (`DEG`).
+    pub value_name: &'static str,
+    /// The allowed range: a value outside it is refused before simulating.
+    pub limits: Limits,
+    /// The part of the range a thrower uses (the UI's slider), inside [`ThrowParamInfo::limits`].
+    pub typical: (f64, f64),
+    /// The default step (the slider's ←/→).
+    pub step: f64,
+    /// The big step (Shift+←/→, PgUp/PgDn).
+    pub big_step: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+    /// How far the UI's map reaches either side of the throw.
+    pub map_half_span: f64,
+    /// `solve`'s first step: a change a thrower would notice.
+    pub search_step: f64,
+    /// A club thrower's scatter, one standard deviation (`scatter`'s default; 0: exact).
+    pub scatter_sigma: f64,
+    /// The value in a throw.
+    pub get: fn(&Throw) -> f64,
+    /// Sets the value in a throw (unchecked: see [`Throw::validate`]).
+    pub set: fn(&mut Throw, f64),
+}
+
+/// The registry of throw parameters, in [`ThrowParam`] order: the eight a thrower varies
+/// ([`ThrowParam::ALL`]), then stand-up (the layover's alias) and the release phase.
+pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
+    ThrowParamInfo {
+        param: ThrowParam::Spin,
+        name: "spin",
+        old_names: &["spin-hz"],
+        field: "spin_hz",
+        label: "spin",
+        short_label: "spin",
+        hint: "spin at release",
+        unit: "Hz",
+        value_name: "HZ",
+        // Above the 1 Hz at which the gyroscopic model stops.
+        limits: Limits::above(1.0, 100.0),
+        typical: (2.0, 40.0),
+        step: 0.5,
+        big_step: 2.0,
+        decimals: 1,
+        map_half_span: 5.0,
+        search_step: 2.0,
+        scatter_sigma: 1.0,
+        get: |t| t.spin_hz,
+        set: |t, v| t.spin_hz = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Speed,
+        name: "speed",
+        old_names: &[],
+        field: "speed_m_s",
+        label: "speed",
+        short_label: "speed",
+        hint: "how hard you throw",
+        unit: "m/s",
+        value_name: "M_S",
+        // Above the 0.1 m/s at which the flight stops.
+        limits: Limits::above(0.1, 60.0),
+        typical: (3.0, 35.0),
+        step: 0.5,
+        big_step: 2.0,
+        decimals: 1,
+        map_half_span: 5.0,
+        search_step: 1.5,
+        scatter_sigma: 0.5,
+        get: |t| t.speed_m_s,
+        set: |t, v| t.speed_m_s = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Layover,
+        name: "layover",
+        old_names: &[],
+        field: "layover_deg",
+        label: "layover",
+        short_label: "layover",
+        hint: "tilt from vertical: 0 upright, 90 flat",
+        unit: "°",
+        value_name: "DEG",
+        limits: Limits::closed(0.0, 90.0),
+        typical: (0.0, 90.0),
+        step: 1.0,
+        big_step: 5.0,
+        decimals: 0,
+        map_half_span: 15.0,
+        search_step: 4.0,
+        scatter_sigma: 3.0,
+        get: |t| t.layover_deg(),
+        set: |t, v| t.stand_up_deg = 90.0 - v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Aim,
+        name: "aim",
+        old_names: &[],
+        field: "aim_deg",
+        label: "aim",
+        short_label: "aim",
+        hint: "aim above the horizon",
+        unit: "°",
+        value_name: "DEG",
+        limits: Limits::closed(-45.0, 80.0),
+        typical: (-15.0, 45.0),
+        step: 1.0,
+        big_step: 5.0,
+        decimals: 0,
+        map_half_span: 10.0,
+        search_step: 3.0,
+        scatter_sigma: 2.0,
+        get: |t| t.aim_deg,
+        set: |t, v| t.aim_deg = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Wind,
+        name: "wind",
+        old_names: &[],
+        field: "wind_m_s",
+        label: "wind",
+        short_label: "wind",
+        hint: "wind speed, blowing in your face",
+        unit: "m/s",
+        value_name: "M_S",
+        limits: Limits::closed(0.0, 20.0),
+        typical: (0.0, 10.0),
+        step: 0.1,
+        big_step: 1.0,
+        decimals: 1,
+        map_half_span: 2.0,
+        search_step: 0.5,
+        scatter_sigma: 0.3,
+        get: |t| t.wind_m_s,
+        set: |t, v| t.wind_m_s = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::WindAngle,
+        name: "wind-angle",
+        old_names: &["to-wind"],
+        field: "wind_angle_deg",
+        label: "angle to wind",
+        short_label: "to wind",
+        hint: "throw this far right of the wind",
+        unit: "°",
+        value_name: "DEG",
+        limits: Limits::closed(-180.0, 180.0),
+        typical: (-180.0, 180.0),
+        step: 1.0,
+        big_step: 10.0,
+        decimals: 0,
+        map_half_span: 30.0,
+        search_step: 8.0,
+        scatter_sigma: 5.0,
+        get: |t| t.wind_angle_deg,
+        set: |t, v| t.wind_angle_deg = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Height,
+        name: "height",
+        old_names: &[],
+        field: "height_m",
+        label: "release height",
+        short_label: "release ht",
+        hint: "hand height at release",
+        unit: "m",
+        value_name: "M",
+        limits: Limits::above(0.0, 20.0),
+        typical: (0.2, 4.0),
+        step: 0.05,
+        big_step: 0.25,
+        decimals: 2,
+        map_half_span: 1.0,
+        search_step: 0.3,
+        scatter_sigma: 0.0,
+        get: |t| t.height_m,
+        set: |t, v| t.height_m = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::Incidence,
+        name: "incidence",
+        old_names: &[],
+        field: "incidence_deg",
+        label: "incidence",
+        short_label: "incidence",
+        hint: "nose up against the flight at release",
+        unit: "°",
+        value_name: "DEG",
+        limits: Limits::closed(-45.0, 45.0),
+        typical: (-15.0, 25.0),
+        step: 0.5,
+        big_step: 2.0,
+        decimals: 1,
+        map_half_span: 5.0,
+        search_step: 2.0,
+        scatter_sigma: 0.0,
+        get: |t| t.incidence_deg,
+        set: |t, v| t.incidence_deg = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::StandUp,
+        name: "stand-up",
+        old_names: &[],
+        field: "stand_up_deg",
+        label: "stand-up",
+        short_label: "stand-up",
+        hint: "the disc's angle from horizontal, 90 − layover",
+        unit: "°",
+        value_name: "DEG",
+        limits: STAND_UP_DEG,
+        typical: (0.0, 90.0),
+        step: 1.0,
+        big_step: 5.0,
+        decimals: 0,
+        map_half_span: 15.0,
+        search_step: 4.0,
+        scatter_sigma: 0.0,
+        get: |t| t.stand_up_deg,
+        set: |t, v| t.stand_up_deg = v,
+    },
+    ThrowParamInfo {
+        param: ThrowParam::ReleasePhase,
+        name: "release-phase",
+        old_names: &[],
+        field: "release_phase_deg",
+        label: "release phase",
+        short_label: "phase",
+        hint: "the body turned about its spin axis at release; only the rigid model sees it",
+        unit: "°",
+        value_name: "DEG",
+        limits: RELEASE_PHASE_DEG,
+        typical: (-180.0, 180.0),
+        step: 5.0,
+        big_step: 30.0,
+        decimals: 0,
+        map_half_span: 90.0,
+        search_step: 30.0,
+        scatter_sigma: 0.0,
+        get: |t| t.release_phase_deg,
+        set: |t, v| t.release_phase_deg = v,
+    },
+];
+
 impl ThrowParam {
-    /// All parameters, in the order a thrower thinks of them.
+    /// The eight parameters a thrower varies, in the order a thrower thinks of them: the UI's
+    /// sliders, the scatter's draws (one standard normal number each, in this order).
     pub const ALL: [ThrowParam; 8] = [
         ThrowParam::Spin,
         ThrowParam::Speed,
@@ -75,109 +347,77 @@ impl ThrowParam {
         ThrowParam::Incidence,
     ];
 
-    /// The short name used on the command line (`--free`, `--bound`), as the flags say it.
-    pub fn name(self) -> &'static str {
-        match self {
-            ThrowParam::Spin => "spin",
-            ThrowParam::Speed => "speed",
-            ThrowParam::Layover => "layover",
-            ThrowParam::Aim => "aim",
-            ThrowParam::Wind => "wind",
-            ThrowParam::WindAngle => "wind-angle",
-            ThrowParam::Height => "height",
-            ThrowParam::Incidence => "incidence",
-        }
+    /// Every parameter a user can name: [`ThrowParam::ALL`], stand-up and the release phase.
+    pub fn every() -> impl Iterator<Item = ThrowParam> {
+        THROW_PARAMS.iter().map(|i| i.param)
     }
 
-    /// The parameter of a command-line name: [`ThrowParam::name`], or the flag's own spelling
-    /// (`spin-hz`) or the file's field (`layover_deg`).
+    /// Its entry in the registry.
+    pub fn info(self) -> &'static ThrowParamInfo {
+        &THROW_PARAMS[self as usize]
+    }
+
+    /// The name as users type it (see [`ThrowParamInfo::name`]).
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+
+    /// The parameter of a typed name: [`ThrowParamInfo::name`], an old spelling (`spin-hz`) or
+    /// the file's field (`layover_deg`).
     pub fn from_name(name: &str) -> Option<ThrowParam> {
         let name = name.trim();
-        ThrowParam::ALL.into_iter().find(|p| {
-            p.name() == name || p.field() == name || (*p == ThrowParam::Spin && name == "spin-hz")
-        })
+        THROW_PARAMS
+            .iter()
+            .find(|i| i.name == name || i.field == name || i.old_names.contains(&name))
+            .map(|i| i.param)
     }
 
-    /// The name used in throw files.
-    pub fn field(self) -> &'static str {
+    /// Every typed name, for error messages: `spin, speed, …, release-phase`.
+    pub fn names() -> String {
+        THROW_PARAMS
+            .iter()
+            .map(|i| i.name)
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The quantity it names: stand-up is the layover seen from the other side. Two parameters
+    /// with the same quantity cannot both be map axes or both be free.
+    pub fn quantity(self) -> ThrowParam {
         match self {
-            ThrowParam::Spin => "spin_hz",
-            ThrowParam::Speed => "speed_m_s",
-            ThrowParam::Layover => "layover_deg",
-            ThrowParam::Aim => "aim_deg",
-            ThrowParam::Wind => "wind_m_s",
-            ThrowParam::WindAngle => "wind_angle_deg",
-            ThrowParam::Height => "height_m",
-            ThrowParam::Incidence => "incidence_deg",
+            ThrowParam::StandUp => ThrowParam::Layover,
+            p => p,
         }
+    }
+
+    /// The name used in throw files (and the CSV/JSON column).
+    pub fn field(self) -> &'static str {
+        self.info().field
     }
 
     /// A label for screens.
     pub fn label(self) -> &'static str {
-        match self {
-            ThrowParam::Spin => "spin",
-            ThrowParam::Speed => "speed",
-            ThrowParam::Layover => "layover",
-            ThrowParam::Aim => "aim",
-            ThrowParam::Wind => "wind",
-            ThrowParam::WindAngle => "angle to wind",
-            ThrowParam::Height => "release height",
-            ThrowParam::Incidence => "incidence",
-        }
+        self.info().label
     }
 
     /// The unit for screens.
     pub fn unit(self) -> &'static str {
-        match self {
-            ThrowParam::Spin => "Hz",
-            ThrowParam::Speed | ThrowParam::Wind => "m/s",
-            ThrowParam::Height => "m",
-            _ => "°",
-        }
+        self.info().unit
     }
 
     /// The allowed range.
     pub fn limits(self) -> Limits {
-        match self {
-            // Above the 1 Hz at which the gyroscopic model stops.
-            ThrowParam::Spin => Limits::above(1.0, 100.0),
-            // Above the 0.1 m/s at which the flight stops.
-            ThrowParam::Speed => Limits::above(0.1, 60.0),
-            ThrowParam::Layover => Limits::closed(0.0, 90.0),
-            ThrowParam::Aim => Limits::closed(-45.0, 80.0),
-            ThrowParam::Wind => Limits::closed(0.0, 20.0),
-            ThrowParam::WindAngle => Limits::closed(-180.0, 180.0),
-            ThrowParam::Height => Limits::above(0.0, 20.0),
-            ThrowParam::Incidence => Limits::closed(-45.0, 45.0),
-        }
+        self.info().limits
     }
 
     /// The parameter's value in `throw`.
     pub fn get(self, throw: &Throw) -> f64 {
-        match self {
-            ThrowParam::Spin => throw.spin_hz,
-            ThrowParam::Speed => throw.speed_m_s,
-            ThrowParam::Layover => throw.layover_deg(),
-            ThrowParam::Aim => throw.aim_deg,
-            ThrowParam::Wind => throw.wind_m_s,
-            ThrowParam::WindAngle => throw.wind_angle_deg,
-            ThrowParam::Height => throw.height_m,
-            ThrowParam::Incidence => throw.incidence_deg,
-        }
+        (self.info().get)(throw)
     }
 
     /// Sets the parameter's value in `throw` (unchecked: see [`Throw::validate`]).
     pub fn set(self, throw: &mut Throw, v: f64) {
-        match self {
-            ThrowParam::Spin => throw.spin_hz = v,
-            ThrowParam::Speed => throw.speed_m_s = v,
-            ThrowParam::Layover => throw.stand_up_deg = 90.0 - v,
-            ThrowParam::Aim => throw.aim_deg = v,
-            ThrowParam::Wind => throw.wind_m_s = v,
-            ThrowParam::WindAngle => throw.wind_angle_deg = v,
-            ThrowParam::Height => throw.height_m = v,
-            ThrowParam::Incidence => throw.incidence_deg = v,
-        }
+        (self.info().set)(throw, v)
     }
 }
 
@@ -192,10 +432,12 @@ impl Throw {
 
     /// Checks every value against its range; the error names the field as in throw files.
     pub fn validate(&self) -> Result<(), crate::input::RangeError> {
-        for p in ThrowParam::ALL {
+        for p in ThrowParam::ALL
+            .into_iter()
+            .chain([ThrowParam::ReleasePhase])
+        {
             p.limits().check(p.field(), p.unit(), p.get(self))?;
         }
-        RELEASE_PHASE_DEG.check("release_phase_deg", "°", self.release_phase_deg)?;
         Ok(())
     }
 

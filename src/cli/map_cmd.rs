@@ -27,7 +27,7 @@ use crate::design::Tuning;
 use crate::render::map::{MapFigure, render_map_rgb, render_map_svg};
 use crate::render::{encode_png, font};
 use crate::sim::batch::{
-    self, Axis, BatchError, Control, MapSpec, MapValue, ReturnMap, Shard, column_name, compute_map,
+    self, Axis, BatchError, Control, MapSpec, MapValue, ReturnMap, Shard, compute_map,
 };
 use crate::sim::{FlightSummary, SimError};
 
@@ -199,7 +199,7 @@ pub(super) fn summary_cells(f: &Result<FlightSummary, SimError>) -> String {
 }
 
 fn axis_column(axis: &Axis, design: &crate::design::Design) -> String {
-    column_name(&axis.param.name(design), axis.param.unit())
+    axis.param.column(design)
 }
 
 /// The map as CSV: a header, then one row per cell in index order.
@@ -337,17 +337,17 @@ pub fn run(args: &MapArgs) -> Result<()> {
     let value: MapValue = args.value.parse()?;
     let mut spec = MapSpec::around(&scenario.throw, value);
     if let Some(x) = &args.x {
-        spec.x = Axis::parse(x, design)?;
+        spec.x = super::syntax::axis(x, design)?;
     }
     if let Some(y) = &args.y {
-        spec.y = Axis::parse(y, design)?;
+        spec.y = super::syntax::axis(y, design)?;
     }
     if value == MapValue::Forgiveness && args.throws == 0 {
         bail!("command line: `--throws` = 0: forgiveness needs at least one throw per cell");
     }
     spec.forgiveness = args.spread.forgiveness(args.throws)?;
     let shard = match &args.shard {
-        Some(s) => Shard::parse(s)?,
+        Some(s) => super::syntax::shard(s)?,
         None => Shard::default(),
     };
     let image = matches!(args.format, MapFormat::Png | MapFormat::Svg);

@@ -6,11 +6,13 @@ mod compare_cmd;
 mod design_cmd;
 mod map_cmd;
 mod output;
+pub mod params;
 mod render_cmd;
 mod scatter_cmd;
 mod scenario;
 mod simulate;
 mod solve_cmd;
+pub mod syntax;
 mod tui_cmd;
 
 use std::process::ExitCode;

@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use super::map_cmd::{run_batch, summary_cells, summary_header};
 use super::output;
+use super::params::{SigmaFlags, sigma_flag};
 use super::render_cmd::{file_stem, parse_size};
 use super::scenario::ScenarioArgs;
 use crate::input::{Limits, fmt_num};
@@ -25,30 +26,9 @@ use crate::throw::{Throw, ThrowParam};
 /// How a thrower scatters throws, and what counts as coming back.
 #[derive(Debug, Clone, Default, Args)]
 pub struct SpreadArgs {
-    /// Scatter of the spin, one standard deviation (Hz; default 1).
-    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
-    pub sigma_spin: Option<f64>,
-    /// Scatter of the speed (m/s; default 0.5).
-    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
-    pub sigma_speed: Option<f64>,
-    /// Scatter of the layover (degrees; default 3).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub sigma_layover: Option<f64>,
-    /// Scatter of the aim (degrees; default 2).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub sigma_aim: Option<f64>,
-    /// Scatter of the wind speed (m/s; default 0.3).
-    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
-    pub sigma_wind: Option<f64>,
-    /// Scatter of the angle to the wind (degrees; default 5).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub sigma_wind_angle: Option<f64>,
-    /// Scatter of the release height (m; default 0).
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub sigma_height: Option<f64>,
-    /// Scatter of the incidence (degrees; default 0).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub sigma_incidence: Option<f64>,
+    /// One `--sigma-NAME` per parameter a thrower varies, made from the registry.
+    #[command(flatten)]
+    pub sigma: SigmaFlags,
     /// Seed of the random draws: the same seed gives the same throws.
     #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
     pub seed: u64,
@@ -64,36 +44,17 @@ impl SpreadArgs {
     /// The validated spread with `throws` throws.
     pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
         let mut spread = Spread::default();
-        let given = [
-            (ThrowParam::Spin, "sigma-spin", self.sigma_spin),
-            (ThrowParam::Speed, "sigma-speed", self.sigma_speed),
-            (ThrowParam::Layover, "sigma-layover", self.sigma_layover),
-            (ThrowParam::Aim, "sigma-aim", self.sigma_aim),
-            (ThrowParam::Wind, "sigma-wind", self.sigma_wind),
-            (
-                ThrowParam::WindAngle,
-                "sigma-wind-angle",
-                self.sigma_wind_angle,
-            ),
-            (ThrowParam::Height, "sigma-height", self.sigma_height),
-            (
-                ThrowParam::Incidence,
-                "sigma-incidence",
-                self.sigma_incidence,
-            ),
-        ];
-        for (p, flag, v) in given {
-            if let Some(v) = v {
-                let limits = Spread::limits(p);
-                if !limits.contains(v) {
-                    bail!(
-                        "command line: `--{flag}` = {} is out of range: allowed {}",
-                        fmt_num(v),
-                        limits.describe(p.unit())
-                    );
-                }
-                spread.set(p, v);
+        for &(p, v) in &self.sigma.given {
+            let limits = Spread::limits(p);
+            if !limits.contains(v) {
+                bail!(
+                    "command line: `--{}` = {} is out of range: allowed {}",
+                    sigma_flag(p),
+                    fmt_num(v),
+                    limits.describe(p.unit())
+                );
             }
+            spread.set(p, v);
         }
         if !WITHIN_M.contains(self.within) {
             bail!(

@@ -4,12 +4,12 @@
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 
-use crate::design::builtin;
+use super::params::ThrowFlags;
+use crate::design::{Param, Tuning, builtin};
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
 use crate::sim::{Integrator, Model, Preset, SimConfig, rigid};
-use crate::throw::{RELEASE_PHASE_DEG, STAND_UP_DEG, ThrowParam};
 
 /// Step presets on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -42,7 +42,8 @@ pub enum ModelArg {
 ///
 /// Every numeric flag takes `allow_hyphen_values`: clap's own negative-number test knows neither
 /// `-1e-09` nor `-inf`, and read them as flags ("unexpected argument '-1'"). Any value is parsed
-/// here and a value out of range is refused with the flag and the range, like every other.
+/// here and a value out of range is refused with the flag and the range, like every other. The
+/// throw's flags come from the registry ([`ThrowFlags`]).
 #[derive(Debug, Clone, Default, Args)]
 pub struct ScenarioArgs {
     /// Built-in design name (classic2d, tri3, hex6) or path to a design TOML file.
@@ -51,42 +52,14 @@ pub struct ScenarioArgs {
     /// Throw TOML file; without it, the design's recommended throw.
     #[arg(long, short = 't', value_name = "PATH")]
     pub throw: Option<String>,
-    /// Spin at release (Hz).
-    #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
-    pub spin_hz: Option<f64>,
-    /// Speed at release (m/s).
-    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
-    pub speed: Option<f64>,
-    /// Layover (degrees from vertical); or give --stand-up.
-    #[arg(
-        long,
-        value_name = "DEG",
-        conflicts_with = "stand_up",
-        allow_hyphen_values = true
-    )]
-    pub layover: Option<f64>,
-    /// Stand-up angle (degrees from horizontal), 90 − layover.
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub stand_up: Option<f64>,
-    /// Aim above the horizon (degrees).
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub aim: Option<f64>,
-    /// Wind speed (m/s).
-    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
-    pub wind: Option<f64>,
-    /// Launch angle to the wind (degrees to the right of straight into the wind).
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub wind_angle: Option<f64>,
-    /// Release height (m).
-    #[arg(long, value_name = "M", allow_hyphen_values = true)]
-    pub height: Option<f64>,
-    /// Incidence at release (degrees).
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub incidence: Option<f64>,
-    /// Release phase (degrees, −180 … 180): the body turned about its spin axis at release; only
-    /// the rigid model sees it.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub release_phase: Option<f64>,
+    /// One flag per throw parameter (`--spin`, `--speed`, `--layover` or `--stand-up`, …),
+    /// made from the registry.
+    #[command(flatten)]
+    pub throw_flags: ThrowFlags,
+    /// Tune the design: ARM.NAME=VALUE (repeatable), NAME one of twist, dihedral, added-mass,
+    /// tape-drag; ARM an arm of the design or `all` (every arm), e.g. --tune dingle.twist=1.5.
+    #[arg(long, value_name = "ARM.NAME=VALUE", allow_hyphen_values = true)]
+    pub tune: Vec<String>,
     /// Physics model: hess (the default) or rigid.
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
@@ -141,36 +114,39 @@ impl ScenarioArgs {
                 design.name
             ),
         };
-        let overrides = [
-            (ThrowParam::Spin, "spin-hz", self.spin_hz),
-            (ThrowParam::Speed, "speed", self.speed),
-            (ThrowParam::Layover, "layover", self.layover),
-            (ThrowParam::Aim, "aim", self.aim),
-            (ThrowParam::Wind, "wind", self.wind),
-            (ThrowParam::WindAngle, "wind-angle", self.wind_angle),
-            (ThrowParam::Height, "height", self.height),
-            (ThrowParam::Incidence, "incidence", self.incidence),
-        ];
-        for (param, flag, value) in overrides {
-            if let Some(v) = value {
-                if !param.limits().contains(v) {
-                    return Err(flag_error(flag, v, param.limits(), param.unit()).into());
+        for &(param, flag, v) in &self.throw_flags.given {
+            if !param.limits().contains(v) {
+                return Err(flag_error(flag, v, param.limits(), param.unit()).into());
+            }
+            param.set(&mut throw, v);
+        }
+        let design = if self.tune.is_empty() {
+            design
+        } else {
+            let mut tuning = Tuning::none(design.arms.len());
+            for t in &self.tune {
+                let (param, v) = Param::parse_assignment(t, &design)
+                    .map_err(|e| anyhow::anyhow!("--tune: {e}"))?;
+                if !param.is_tuning() {
+                    bail!(
+                        "--tune `{t}`: `{}` is a throw parameter: give it as --{}",
+                        param.name(&design),
+                        param.name(&design)
+                    );
                 }
-                param.set(&mut throw, v);
+                if !param.limits().contains(v) {
+                    return Err(flag_error(
+                        &format!("tune {}", param.name(&design)),
+                        v,
+                        param.limits(),
+                        param.unit(),
+                    )
+                    .into());
+                }
+                param.set(&mut throw, &mut tuning, v);
             }
-        }
-        if let Some(s) = self.stand_up {
-            if !STAND_UP_DEG.contains(s) {
-                return Err(flag_error("stand-up", s, STAND_UP_DEG, "°").into());
-            }
-            throw.stand_up_deg = s;
-        }
-        if let Some(b) = self.release_phase {
-            if !RELEASE_PHASE_DEG.contains(b) {
-                return Err(flag_error("release-phase", b, RELEASE_PHASE_DEG, "°").into());
-            }
-            throw.release_phase_deg = b;
-        }
+            design.tuned(&tuning)
+        };
         let mut config = SimConfig::preset(match self.preset.unwrap_or(PresetArg::Coarse) {
             PresetArg::Coarse => Preset::Coarse,
             PresetArg::Fine => Preset::Fine,
@@ -218,7 +194,11 @@ impl ScenarioArgs {
             allowed: e.allowed,
         })?;
         Ok(Scenario {
-            design_source: self.design.clone(),
+            // A tuned design is named with its tuning, as the command line gives it again.
+            design_source: std::iter::once(self.design.clone())
+                .chain(self.tune.iter().map(|t| format!("--tune {t}")))
+                .collect::<Vec<_>>()
+                .join(" "),
             design,
             throw,
             config,

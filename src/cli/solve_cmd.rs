@@ -40,8 +40,8 @@ pub enum SolveFormat {
 pub struct SolveArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// The throw parameters the search may change, comma-separated: spin, speed, layover, aim,
-    /// wind, wind-angle, height, incidence.
+    /// The throw parameters the search may change, comma-separated: spin, speed, layover (or
+    /// stand-up), aim, wind, wind-angle, height, incidence, release-phase.
     #[arg(long, value_name = "NAMES", default_value = "layover,aim,wind-angle")]
     pub free: String,
     /// Narrow a free parameter's range, NAME=LO:HI (repeatable), e.g. layover=20:60.
@@ -88,8 +88,19 @@ impl SolveArgs {
         let mut free = Vec::new();
         for name in self.free.split(',').filter(|n| !n.trim().is_empty()) {
             let param = param_named(name, "--free")?;
-            if free.iter().any(|f: &FreeParam| f.param == param) {
-                bail!("--free: `{}` is named twice", param.name());
+            if let Some(f) = free
+                .iter()
+                .find(|f: &&FreeParam| f.param.quantity() == param.quantity())
+            {
+                bail!(
+                    "--free: `{}` is named twice{}",
+                    param.name(),
+                    if f.param == param {
+                        String::new()
+                    } else {
+                        format!(" (as `{}`)", f.param.name())
+                    }
+                );
             }
             free.push(FreeParam::full_range(param));
         }
@@ -141,7 +152,7 @@ impl SolveArgs {
 }
 
 fn names() -> String {
-    ThrowParam::ALL.map(|p| p.name()).join(", ")
+    ThrowParam::names()
 }
 
 fn param_named(name: &str, flag: &str) -> Result<ThrowParam> {
@@ -216,7 +227,7 @@ fn text_report(
     let _ = writeln!(o, "goal     {}", spec.goal.describe());
     let fixed: Vec<String> = ThrowParam::ALL
         .iter()
-        .filter(|p| !spec.free.iter().any(|f| f.param == **p))
+        .filter(|p| !spec.free.iter().any(|f| f.param.quantity() == p.quantity()))
         .map(|p| format!("{} {}", p.label(), value(*p, &sol.start)))
         .collect();
     let _ = writeln!(o, "fixed    {}", fixed.join(", "));

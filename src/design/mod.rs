@@ -5,15 +5,18 @@
 //! [`Design`] (validated, SI, the file's own plan coordinates) → [`Boomerang`] (COM at the
 //! origin, aligned with the principal axes, element axes with dihedral and twist worked out),
 //! which is what the aerodynamics and the flight use. A [`Tuning`] (the field adjustments a thrower
-//! makes per arm) turns one [`Design`] into another.
+//! makes per arm) turns one [`Design`] into another; [`params`] is the registry of every value a user
+//! can change ([`Param`]: the throw's parameters and the tuning of one arm or of all).
 
 pub mod builtin;
 pub mod file;
 mod mass;
+pub mod params;
 mod tuning;
 
 pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
 pub use mass::{BodyElement, Boomerang, MassProperties};
+pub use params::{Param, ParamError, TuningParam};
 pub use tuning::{ArmTuning, Tuning};
 
 use crate::input::{InputError, Source};

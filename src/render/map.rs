@@ -12,9 +12,10 @@ use super::font::FAMILY;
 use super::layout::{format_tick, nice_step};
 use super::{RenderError, Rgb};
 use crate::design::Design;
+use crate::design::Param;
 use crate::input::fmt_num;
 use crate::sim::SimConfig;
-use crate::sim::batch::{AxisParam, MapValue, ReturnMap, throw_param_name};
+use crate::sim::batch::{MapValue, ReturnMap};
 use crate::theme;
 use crate::throw::ThrowParam;
 
@@ -333,8 +334,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             v => v.label().to_string(),
         }
     );
-    let on_axis =
-        |p: ThrowParam| [map.spec.x.param, map.spec.y.param].contains(&AxisParam::Throw(p));
+    let on_axis = |p: ThrowParam| {
+        [map.spec.x.param, map.spec.y.param]
+            .iter()
+            .any(|a| a.overlaps(&Param::Throw(p)))
+    };
     let mut fixed: Vec<String> = ThrowParam::ALL
         .into_iter()
         .filter(|p| !on_axis(*p))
@@ -553,10 +557,10 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
 }
 
 /// A short axis name for the legend.
-fn axis_name(p: AxisParam) -> &'static str {
+fn axis_name(p: Param) -> &'static str {
     match p {
-        AxisParam::Throw(t) => throw_param_name(t),
-        AxisParam::Tuning { value, .. } => value.name(),
+        Param::Throw(t) => t.name(),
+        Param::Arm { value, .. } | Param::AllArms(value) => value.name(),
     }
 }
 

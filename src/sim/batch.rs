@@ -31,7 +31,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::{FlightSummary, SimConfig, SimError, Simulator};
-use crate::design::{ArmTuning, Design, Tuning};
+use crate::design::{ArmTuning, Design, Param, Tuning};
 use crate::input::{Limits, fmt_num};
 use crate::throw::{Throw, ThrowParam};
 
@@ -105,244 +105,13 @@ impl Control<'_> {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Parameters an axis can sweep.
-
-/// A per-arm tuning value (see [`ArmTuning`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum TuningValue {
-    /// Twist bent in (degrees).
-    Twist,
-    /// Dihedral bent in (degrees).
-    Dihedral,
-    /// Weight taped at the tip (g).
-    AddedMass,
-    /// Tape flaps' drag factor.
-    TapeDrag,
-}
-
-impl TuningValue {
-    /// All of them.
-    pub const ALL: [TuningValue; 4] = [
-        TuningValue::Twist,
-        TuningValue::Dihedral,
-        TuningValue::AddedMass,
-        TuningValue::TapeDrag,
-    ];
-
-    /// The name after `ARM.` on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            TuningValue::Twist => "twist",
-            TuningValue::Dihedral => "dihedral",
-            TuningValue::AddedMass => "added-mass",
-            TuningValue::TapeDrag => "tape-drag",
-        }
-    }
-
-    /// A label for screens.
-    pub fn label(self) -> &'static str {
-        match self {
-            TuningValue::Twist => "twist",
-            TuningValue::Dihedral => "dihedral",
-            TuningValue::AddedMass => "added mass",
-            TuningValue::TapeDrag => "tape flaps",
-        }
-    }
-
-    /// The unit.
-    pub fn unit(self) -> &'static str {
-        match self {
-            TuningValue::Twist | TuningValue::Dihedral => "°",
-            TuningValue::AddedMass => "g",
-            TuningValue::TapeDrag => "",
-        }
-    }
-
-    /// The allowed range.
-    pub fn limits(self) -> Limits {
-        match self {
-            TuningValue::Twist => ArmTuning::TWIST_DEG,
-            TuningValue::Dihedral => ArmTuning::DIHEDRAL_DEG,
-            TuningValue::AddedMass => ArmTuning::ADDED_MASS_G,
-            TuningValue::TapeDrag => ArmTuning::TAPE_DRAG,
-        }
-    }
-
-    /// The value in `t`.
-    pub fn get(self, t: &ArmTuning) -> f64 {
-        match self {
-            TuningValue::Twist => t.twist_deg,
-            TuningValue::Dihedral => t.dihedral_deg,
-            TuningValue::AddedMass => t.added_mass_g,
-            TuningValue::TapeDrag => t.tape_drag,
-        }
-    }
-
-    /// Sets the value in `t`.
-    pub fn set(self, t: &mut ArmTuning, v: f64) {
-        match self {
-            TuningValue::Twist => t.twist_deg = v,
-            TuningValue::Dihedral => t.dihedral_deg = v,
-            TuningValue::AddedMass => t.added_mass_g = v,
-            TuningValue::TapeDrag => t.tape_drag = v,
-        }
-    }
-}
-
-/// The command-line name of a throw parameter (as its override flag, without `--`).
-pub fn throw_param_name(p: ThrowParam) -> &'static str {
-    match p {
-        ThrowParam::Spin => "spin",
-        ThrowParam::Speed => "speed",
-        ThrowParam::Layover => "layover",
-        ThrowParam::Aim => "aim",
-        ThrowParam::Wind => "wind",
-        ThrowParam::WindAngle => "wind-angle",
-        ThrowParam::Height => "height",
-        ThrowParam::Incidence => "incidence",
-    }
-}
-
-/// What an axis sweeps: a throw parameter or one arm's tuning value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum AxisParam {
-    /// A throw parameter.
-    Throw(ThrowParam),
-    /// A tuning value of arm `arm` (an index into [`Design::arms`]).
-    Tuning {
-        /// The arm.
-        arm: usize,
-        /// Which value.
-        value: TuningValue,
-    },
-}
-
-impl AxisParam {
-    /// Parses `layover`, `wind-angle`, … or `ARM.twist`, `ARM.dihedral`, `ARM.added-mass`,
-    /// `ARM.tape-drag` for an arm of `design`.
-    pub fn parse(name: &str, design: &Design) -> Result<AxisParam, BatchError> {
-        let name = name.trim();
-        if let Some((arm, value)) = name.rsplit_once('.') {
-            let arm_index = design
-                .arms
-                .iter()
-                .position(|a| a.name == arm)
-                .ok_or_else(|| {
-                    BatchError::Spec(format!(
-                        "`{name}`: design `{}` has no arm `{arm}` (its arms: {})",
-                        design.name,
-                        design
-                            .arms
-                            .iter()
-                            .map(|a| a.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ))
-                })?;
-            let value = TuningValue::ALL
-                .into_iter()
-                .find(|v| v.name() == value)
-                .ok_or_else(|| {
-                    BatchError::Spec(format!(
-                        "`{name}`: unknown tuning value `{value}`: expected one of {}",
-                        TuningValue::ALL.map(TuningValue::name).join(", ")
-                    ))
-                })?;
-            return Ok(AxisParam::Tuning {
-                arm: arm_index,
-                value,
-            });
-        }
-        let alias = match name {
-            "spin-hz" => "spin",
-            "to-wind" => "wind-angle",
-            other => other,
-        };
-        ThrowParam::ALL
-            .into_iter()
-            .find(|p| throw_param_name(*p) == alias)
-            .map(AxisParam::Throw)
-            .ok_or_else(|| {
-                BatchError::Spec(format!(
-                    "unknown parameter `{name}`: expected one of {}, or ARM.{} for an arm of the design",
-                    ThrowParam::ALL.map(throw_param_name).join(", "),
-                    TuningValue::ALL.map(TuningValue::name).join("|")
-                ))
-            })
-    }
-
-    /// The name as [`AxisParam::parse`] reads it.
-    pub fn name(&self, design: &Design) -> String {
-        match *self {
-            AxisParam::Throw(p) => throw_param_name(p).to_string(),
-            AxisParam::Tuning { arm, value } => {
-                format!("{}.{}", arm_name(design, arm), value.name())
-            }
-        }
-    }
-
-    /// A label for figures and screens, e.g. `layover`, `lift arm twist`.
-    pub fn label(&self, design: &Design) -> String {
-        match *self {
-            AxisParam::Throw(p) => p.label().to_string(),
-            AxisParam::Tuning { arm, value } => {
-                format!("{} arm {}", arm_name(design, arm), value.label())
-            }
-        }
-    }
-
-    /// The unit.
-    pub fn unit(&self) -> &'static str {
-        match *self {
-            AxisParam::Throw(p) => p.unit(),
-            AxisParam::Tuning { value, .. } => value.unit(),
-        }
-    }
-
-    /// The allowed range.
-    pub fn limits(&self) -> Limits {
-        match *self {
-            AxisParam::Throw(p) => p.limits(),
-            AxisParam::Tuning { value, .. } => value.limits(),
-        }
-    }
-
-    /// The value in `throw` and `tuning`.
-    pub fn get(&self, throw: &Throw, tuning: &Tuning) -> f64 {
-        match *self {
-            AxisParam::Throw(p) => p.get(throw),
-            AxisParam::Tuning { arm, value } => tuning.arms.get(arm).map_or(0.0, |t| value.get(t)),
-        }
-    }
-
-    fn is_tuning(&self) -> bool {
-        matches!(self, AxisParam::Tuning { .. })
-    }
-}
-
-fn arm_name(design: &Design, arm: usize) -> &str {
-    design.arms.get(arm).map_or("?", |a| a.name.as_str())
-}
-
-/// A column name for a parameter: `layover_deg`, `lift.twist_deg`, `speed_m_s`.
-pub fn column_name(name: &str, unit: &str) -> String {
-    let suffix = match unit {
-        "°" => "_deg",
-        "Hz" => "_hz",
-        "m/s" => "_m_s",
-        "m" => "_m",
-        "g" => "_g",
-        _ => "",
-    };
-    format!("{}{suffix}", name.replace('-', "_"))
-}
+// Axes: what they sweep is a [`Param`] of the registry.
 
 /// One axis of a map: `count` values from `low` to `high`, evenly spaced.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
     /// What it sweeps.
-    pub param: AxisParam,
+    pub param: Param,
     /// First value.
     pub low: f64,
     /// Last value.
@@ -352,42 +121,8 @@ pub struct Axis {
 }
 
 impl Axis {
-    /// Parses `NAME=LOW:HIGH:COUNT`, e.g. `layover=20:70:51` or `lift.twist=-3:3:25`.
-    pub fn parse(spec: &str, design: &Design) -> Result<Axis, BatchError> {
-        let bad = |why: &str| {
-            BatchError::Spec(format!(
-                "axis `{spec}`: {why}; write NAME=LOW:HIGH:COUNT, e.g. layover=20:70:51"
-            ))
-        };
-        let (name, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
-        let param = AxisParam::parse(name, design)?;
-        let parts: Vec<&str> = range.split(':').collect();
-        let [lo, hi, n] = parts[..] else {
-            return Err(bad("expected three numbers after `=`"));
-        };
-        let num = |s: &str| {
-            s.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(&format!("`{s}` is not a number")))
-        };
-        let count = n
-            .trim()
-            .parse::<usize>()
-            .map_err(|_| bad(&format!("`{n}` is not a whole number of values")))?;
-        let axis = Axis {
-            param,
-            low: num(lo)?,
-            high: num(hi)?,
-            count,
-        };
-        axis.validate(design)?;
-        Ok(axis)
-    }
-
     /// `count` values across `centre ± half_width`, kept inside the parameter's limits.
-    pub fn around(param: AxisParam, centre: f64, half_width: f64, count: usize) -> Axis {
+    pub fn around(param: Param, centre: f64, half_width: f64, count: usize) -> Axis {
         let l = param.limits();
         Axis {
             param,
@@ -458,17 +193,13 @@ pub struct Spread {
 }
 
 impl Default for Spread {
-    /// A club thrower's scatter: spin ±1 Hz, speed ±0.5 m/s, layover ±3°, aim ±2°, angle to the
-    /// wind ±5°, wind ±0.3 m/s; release height and incidence exact.
+    /// A club thrower's scatter, the registry's `scatter_sigma`: spin ±1 Hz, speed ±0.5 m/s,
+    /// layover ±3°, aim ±2°, angle to the wind ±5°, wind ±0.3 m/s; release height and incidence
+    /// exact.
     fn default() -> Spread {
-        let mut s = Spread::zero();
-        s.set(ThrowParam::Spin, 1.0);
-        s.set(ThrowParam::Speed, 0.5);
-        s.set(ThrowParam::Layover, 3.0);
-        s.set(ThrowParam::Aim, 2.0);
-        s.set(ThrowParam::WindAngle, 5.0);
-        s.set(ThrowParam::Wind, 0.3);
-        s
+        Spread {
+            sigma: ThrowParam::ALL.map(|p| p.info().scatter_sigma),
+        }
     }
 }
 
@@ -478,21 +209,22 @@ impl Spread {
         Spread { sigma: [0.0; 8] }
     }
 
-    fn index(p: ThrowParam) -> usize {
-        ThrowParam::ALL
-            .iter()
-            .position(|q| *q == p)
-            .expect("ALL lists every parameter")
+    /// Where `p`'s σ is kept: its place in [`ThrowParam::ALL`] (stand-up is the layover's);
+    /// `None` for the release phase, which does not scatter.
+    fn index(p: ThrowParam) -> Option<usize> {
+        ThrowParam::ALL.iter().position(|q| *q == p.quantity())
     }
 
-    /// σ of `p`.
+    /// σ of `p` (0 for one that does not scatter).
     pub fn get(&self, p: ThrowParam) -> f64 {
-        self.sigma[Self::index(p)]
+        Self::index(p).map_or(0.0, |i| self.sigma[i])
     }
 
-    /// Sets σ of `p`.
+    /// Sets σ of `p` (one of [`ThrowParam::ALL`]; ignored for any other).
     pub fn set(&mut self, p: ThrowParam, sigma: f64) {
-        self.sigma[Self::index(p)] = sigma;
+        if let Some(i) = Self::index(p) {
+            self.sigma[i] = sigma;
+        }
     }
 
     /// The allowed σ of `p`: from 0 to half the parameter's range.
@@ -929,18 +661,6 @@ impl Default for Shard {
 }
 
 impl Shard {
-    /// Parses `K/N`.
-    pub fn parse(s: &str) -> Result<Shard, BatchError> {
-        let bad = || BatchError::Spec(format!("shard `{s}`: write K/N with 1 ≤ K ≤ N, e.g. 2/8"));
-        let (k, n) = s.split_once('/').ok_or_else(bad)?;
-        let index: usize = k.trim().parse().map_err(|_| bad())?;
-        let count: usize = n.trim().parse().map_err(|_| bad())?;
-        if count == 0 || index == 0 || index > count {
-            return Err(bad());
-        }
-        Ok(Shard { index, count })
-    }
-
     /// Whether cell `i` (0-based, row-major) is in this part.
     pub fn has(&self, i: usize) -> bool {
         i % self.count == self.index - 1
@@ -972,13 +692,13 @@ impl MapSpec {
     pub fn around(throw: &Throw, value: MapValue) -> MapSpec {
         MapSpec {
             x: Axis::around(
-                AxisParam::Throw(ThrowParam::Layover),
+                Param::Throw(ThrowParam::Layover),
                 throw.layover_deg(),
                 25.0,
                 41,
             ),
             y: Axis::around(
-                AxisParam::Throw(ThrowParam::WindAngle),
+                Param::Throw(ThrowParam::WindAngle),
                 throw.wind_angle_deg,
                 45.0,
                 41,
@@ -1080,10 +800,15 @@ pub fn compute_map(
 ) -> Result<ReturnMap, BatchError> {
     spec.x.validate(design)?;
     spec.y.validate(design)?;
-    if spec.x.param == spec.y.param {
+    if spec.x.param.overlaps(&spec.y.param) {
         return Err(BatchError::Spec(format!(
-            "both axes sweep `{}`: choose two different parameters",
-            spec.x.param.name(design)
+            "both axes sweep `{}`{}: choose two different parameters",
+            spec.x.param.name(design),
+            if spec.x.param == spec.y.param {
+                String::new()
+            } else {
+                format!(" (and `{}` changes it too)", spec.y.param.name(design))
+            }
         )));
     }
     let cells = spec.cells();
@@ -1131,9 +856,10 @@ pub fn compute_map(
     }
     let cell_tuning = |ix: usize, iy: usize| -> Tuning {
         let mut t = tuning.clone();
+        let mut throw = *throw;
         for (axis, i) in [(&spec.x, ix), (&spec.y, iy)] {
-            if let AxisParam::Tuning { arm, value } = axis.param {
-                value.set(&mut t.arms[arm], axis.value(i));
+            if axis.param.is_tuning() {
+                axis.param.set(&mut throw, &mut t, axis.value(i));
             }
         }
         t
@@ -1182,7 +908,7 @@ pub fn compute_map(
             let (x, y) = (spec.x.value(ix), spec.y.value(iy));
             let mut t = *throw;
             for (axis, v) in [(&spec.x, x), (&spec.y, y)] {
-                if let AxisParam::Throw(p) = axis.param {
+                if let Param::Throw(p) = axis.param {
                     p.set(&mut t, v);
                 }
             }
@@ -1289,7 +1015,7 @@ mod tests {
     #[test]
     fn axis_values_are_even_and_end_exactly() {
         let a = Axis {
-            param: AxisParam::Throw(ThrowParam::Layover),
+            param: Param::Throw(ThrowParam::Layover),
             low: 20.0,
             high: 70.0,
             count: 51,
@@ -1306,9 +1032,6 @@ mod tests {
         for i in 0..20 {
             assert_eq!(shards.iter().filter(|s| s.has(i)).count(), 1);
         }
-        assert!(Shard::parse("0/3").is_err());
-        assert!(Shard::parse("4/3").is_err());
-        assert_eq!(Shard::parse("2/3"), Ok(Shard { index: 2, count: 3 }));
     }
 
     #[test]

@@ -112,16 +112,7 @@ impl FreeParam {
 
     /// A first step of the search in this parameter's units: a change a thrower would notice.
     fn natural_step(&self) -> f64 {
-        match self.param {
-            ThrowParam::Spin => 2.0,
-            ThrowParam::Speed => 1.5,
-            ThrowParam::Layover => 4.0,
-            ThrowParam::Aim => 3.0,
-            ThrowParam::Wind => 0.5,
-            ThrowParam::WindAngle => 8.0,
-            ThrowParam::Height => 0.3,
-            ThrowParam::Incidence => 2.0,
-        }
+        self.param.info().search_step
     }
 }
 

@@ -17,20 +17,19 @@ use std::sync::Arc;
 
 use ratatui::layout::Rect;
 
-use crate::design::{Boomerang, Design, Tuning};
+use crate::design::{Boomerang, Design, Param, Tuning, TuningParam};
 use crate::scenario::Scenario;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::sim::batch::{
-    self, Axis, AxisParam, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap,
-    ScatterStats, Shard,
+    self, Axis, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap, ScatterStats, Shard,
 };
 use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 use super::catch_map::{self, CatchMap, MapKey};
-use super::sliders::{SliderSpec, TuningParam, throw_spec};
+use super::sliders::{SliderSpec, param_spec, throw_spec, tuning_spec};
 use super::view::layout::{ScreenLayout, Target};
 
 /// Which panel the sliders show.
@@ -584,7 +583,7 @@ pub struct App {
     /// The search out, and the throw it started from.
     awaiting_search: Option<(u64, Throw)>,
     /// The Map tab's axes: across, then up (never the same).
-    pub map_axes: [AxisParam; 2],
+    pub map_axes: [Param; 2],
     /// The map job out, what it is of, and its stop flag.
     awaiting_map: Option<(u64, MapKey, Arc<AtomicBool>)>,
     /// The last map computed (of the current state or not).
@@ -661,8 +660,8 @@ impl App {
             search_wanted: false,
             awaiting_search: None,
             map_axes: [
-                AxisParam::Throw(ThrowParam::Layover),
-                AxisParam::Throw(ThrowParam::WindAngle),
+                Param::Throw(ThrowParam::Layover),
+                Param::Throw(ThrowParam::WindAngle),
             ],
             awaiting_map: None,
             map: None,
@@ -1391,27 +1390,28 @@ impl App {
 
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
     /// slider).
-    pub fn axis_spec(&self, p: AxisParam) -> SliderSpec {
+    pub fn axis_spec(&self, p: Param) -> SliderSpec {
         match p {
-            AxisParam::Throw(t) => self.throw_spec(t),
-            AxisParam::Tuning { value, .. } => catch_map::tuning_param(value).spec(),
+            Param::Throw(t) => self.throw_spec(t),
+            p => param_spec(p),
         }
     }
 
     /// The value of a map axis now.
-    pub fn axis_value(&self, p: AxisParam) -> f64 {
+    pub fn axis_value(&self, p: Param) -> f64 {
         p.get(&self.throw, &self.tuning)
     }
 
     /// An axis's name on screen: `layover`, `lift arm twist`.
-    pub fn axis_label(&self, p: AxisParam) -> String {
+    pub fn axis_label(&self, p: Param) -> String {
         match p {
-            AxisParam::Throw(t) => t.label().to_string(),
-            AxisParam::Tuning { arm, value } => format!(
+            Param::Throw(t) => t.label().to_string(),
+            Param::Arm { arm, value } => format!(
                 "{} {}",
                 self.design.arms.get(arm).map_or("?", |a| a.name.as_str()),
-                catch_map::tuning_param(value).label()
+                value.label()
             ),
+            Param::AllArms(value) => format!("all {}", value.label()),
         }
     }
 
@@ -1705,7 +1705,7 @@ impl App {
                 let mut tuning = self.tuning.clone();
                 let arm = tuning.arms.get_mut(self.arm)?;
                 let old = p.get(arm);
-                let value = p.spec().step(old, steps, false);
+                let value = tuning_spec(p).step(old, steps, false);
                 if value == old {
                     return None;
                 }
@@ -1867,7 +1867,7 @@ impl App {
                 let arm = self.tuning.arms.get(self.arm)?;
                 Some((
                     format!("{} {}", self.arm_name(), p.label()),
-                    p.spec(),
+                    tuning_spec(p),
                     p.get(arm),
                     p.unit(),
                 ))
@@ -1909,7 +1909,7 @@ impl App {
                     "{}: {} {:+}{unit}",
                     self.arm_name(),
                     p.label(),
-                    p.spec().format(new).parse::<f64>().unwrap_or(new)
+                    tuning_spec(p).format(new).parse::<f64>().unwrap_or(new)
                 );
                 self.record(&what);
                 if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
@@ -1918,6 +1918,31 @@ impl App {
                 self.changed(what);
                 self.boomerang_stale = true;
             }
+        }
+    }
+
+    /// Sets any parameter (a typed `NAME=VALUE`), recording the change.
+    fn set_param(&mut self, p: Param, v: f64) {
+        if p.get(&self.throw, &self.tuning) == v {
+            return;
+        }
+        let what = format!(
+            "{} {}{}",
+            p.name(&self.design),
+            param_spec(p).format(v),
+            if p.unit().is_empty() {
+                String::new()
+            } else {
+                format!(" {}", p.unit())
+            }
+        );
+        self.record(&what);
+        p.set(&mut self.throw, &mut self.tuning, v);
+        self.changed(what);
+        if p.is_tuning() {
+            self.boomerang_stale = true;
+        } else {
+            self.flight_stale = true;
         }
     }
 
@@ -1957,6 +1982,30 @@ impl App {
         let Overlay::Prompt(prompt) = &self.overlay else {
             return;
         };
+        // `NAME=VALUE` sets any parameter of the registry by its name as typed.
+        if let Some((name, value)) = prompt.text.split_once('=') {
+            let typed = Param::parse(name, &self.design).and_then(|p| {
+                let spec = match p {
+                    Param::Throw(t) if ThrowParam::ALL.contains(&t) => self.throw_spec(t),
+                    p => param_spec(p),
+                };
+                spec.parse(value, p.unit())
+                    .map(|v| (p, v))
+                    .map_err(crate::design::ParamError)
+            });
+            match typed {
+                Ok((p, v)) => {
+                    self.overlay = Overlay::None;
+                    self.set_param(p, v);
+                }
+                Err(e) => {
+                    if let Overlay::Prompt(p) = &mut self.overlay {
+                        p.error = Some(e.0);
+                    }
+                }
+            }
+            return;
+        }
         let Some((_, spec, _, unit)) = self.selected_slider() else {
             self.overlay = Overlay::None;
             return;
@@ -2271,8 +2320,8 @@ mod tests {
         assert_eq!(
             app.map_axes,
             [
-                AxisParam::Throw(ThrowParam::Aim),
-                AxisParam::Throw(ThrowParam::Height)
+                Param::Throw(ThrowParam::Aim),
+                Param::Throw(ThrowParam::Height)
             ]
         );
         app.settle_map();
@@ -2302,9 +2351,9 @@ mod tests {
                 forward: false,
             });
         }
-        let tape = AxisParam::Tuning {
+        let tape = Param::Arm {
             arm: 0,
-            value: batch::TuningValue::TapeDrag,
+            value: TuningParam::TapeDrag,
         };
         assert_eq!(app.map_axes[0], tape);
         let key = app.map_key().unwrap();

@@ -7,45 +7,35 @@
 //! keys) leaves its cells as they are: the throw's mark moves to the next cell and nothing is
 //! flown again until the throw leaves the window or something else changes.
 
-use crate::design::Tuning;
+use crate::design::{Param, Tuning, TuningParam};
 use crate::sim::Return;
-use crate::sim::batch::{Axis, AxisParam, TuningValue};
+use crate::sim::batch::Axis;
 use crate::throw::{Throw, ThrowParam};
 
-use super::sliders::{SliderSpec, TuningParam};
+use super::sliders::SliderSpec;
 
 /// Cells along an axis of the first, coarse map (the refined one has one cell a screen cell).
 pub const COARSE: usize = 9;
 /// The most cells along an axis of the refined map.
 pub const MAX_SIDE: usize = 61;
 
-/// The tuning panel's adjustment for a tuning value of the library.
-pub fn tuning_param(v: TuningValue) -> TuningParam {
-    match v {
-        TuningValue::Twist => TuningParam::Twist,
-        TuningValue::Dihedral => TuningParam::Dihedral,
-        TuningValue::AddedMass => TuningParam::AddedMass,
-        TuningValue::TapeDrag => TuningParam::TapeDrag,
-    }
-}
-
 /// The axes the map can sweep, in the order `x` and `y` cycle through them: the eight throw
 /// sliders, then the four tuning values of arm `arm`.
-pub fn choices(arm: usize) -> Vec<AxisParam> {
+pub fn choices(arm: usize) -> Vec<Param> {
     ThrowParam::ALL
         .into_iter()
-        .map(AxisParam::Throw)
+        .map(Param::Throw)
         .chain(
-            TuningValue::ALL
+            TuningParam::ALL
                 .into_iter()
-                .map(|value| AxisParam::Tuning { arm, value }),
+                .map(|value| Param::Arm { arm, value }),
         )
         .collect()
 }
 
 /// The next axis after `now` (or before it, `forward` false) among [`choices`] of `arm`,
 /// skipping `other` (the two axes always differ).
-pub fn cycle(now: AxisParam, other: AxisParam, arm: usize, forward: bool) -> AxisParam {
+pub fn cycle(now: Param, other: Param, arm: usize, forward: bool) -> Param {
     let all = choices(arm);
     let n = all.len();
     let at = all.iter().position(|p| *p == now).unwrap_or(0);
@@ -62,31 +52,19 @@ pub fn cycle(now: AxisParam, other: AxisParam, arm: usize, forward: bool) -> Axi
 }
 
 /// How far the map reaches either side of the throw along `p`, in `p`'s unit: the part of a
-/// slider where the return changes but is still worth looking at.
-pub fn half_span(p: AxisParam) -> f64 {
+/// slider where the return changes but is still worth looking at (the registry's
+/// `map_half_span`).
+pub fn half_span(p: Param) -> f64 {
     match p {
-        AxisParam::Throw(t) => match t {
-            ThrowParam::Spin => 5.0,
-            ThrowParam::Speed => 5.0,
-            ThrowParam::Layover => 15.0,
-            ThrowParam::Aim => 10.0,
-            ThrowParam::Wind => 2.0,
-            ThrowParam::WindAngle => 30.0,
-            ThrowParam::Height => 1.0,
-            ThrowParam::Incidence => 5.0,
-        },
-        AxisParam::Tuning { value, .. } => match value {
-            TuningValue::Twist | TuningValue::Dihedral => 3.0,
-            TuningValue::AddedMass => 5.0,
-            TuningValue::TapeDrag => 0.2,
-        },
+        Param::Throw(t) => t.info().map_half_span,
+        Param::Arm { value, .. } | Param::AllArms(value) => value.info().map_half_span,
     }
 }
 
 /// The step between neighbouring cells of a `count`-cell axis along a slider: a whole number of
 /// the slider's fine steps, so that every cell is a value the slider can show, and about
 /// `2 × half_span` across.
-pub fn cell_step(p: AxisParam, spec: &SliderSpec, count: usize) -> f64 {
+pub fn cell_step(p: Param, spec: &SliderSpec, count: usize) -> f64 {
     let wanted = 2.0 * half_span(p) / count.saturating_sub(1).max(1) as f64;
     spec.fine * (wanted / spec.fine).round().max(1.0)
 }
@@ -94,7 +72,7 @@ pub fn cell_step(p: AxisParam, spec: &SliderSpec, count: usize) -> f64 {
 /// `count` values `step` apart with `centre` among them, kept inside the slider's range: the
 /// window is shifted by whole steps at an end of the slider, and has fewer values where the
 /// slider is too short for them all.
-pub fn window(param: AxisParam, centre: f64, step: f64, count: usize, spec: &SliderSpec) -> Axis {
+pub fn window(param: Param, centre: f64, step: f64, count: usize, spec: &SliderSpec) -> Axis {
     let eps = 1e-9 * step;
     let room_below = ((centre - spec.min + eps) / step).floor().max(0.0) as usize;
     let room_above = ((spec.max - centre + eps) / step).floor().max(0.0) as usize;
@@ -164,15 +142,8 @@ impl CatchMap {
 }
 
 /// Sets `p` to `v` in a throw and a tuning.
-pub fn set_axis(p: AxisParam, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
-    match p {
-        AxisParam::Throw(t) => t.set(throw, v),
-        AxisParam::Tuning { arm, value } => {
-            if let Some(a) = tuning.arms.get_mut(arm) {
-                tuning_param(value).set(a, v);
-            }
-        }
-    }
+pub fn set_axis(p: Param, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+    p.set(throw, tuning, v);
 }
 
 /// The cells of a `nx` × `ny` grid (row-major) that lie on the edge of the set `inside`: in the
@@ -258,7 +229,7 @@ mod tests {
     #[test]
     fn a_window_keeps_its_cells_on_the_slider_and_the_throw_on_a_cell() {
         let spec = super::super::sliders::throw_spec(ThrowParam::Layover);
-        let p = AxisParam::Throw(ThrowParam::Layover);
+        let p = Param::Throw(ThrowParam::Layover);
         let w = window(p, 40.0, 1.0, 31, &spec);
         assert_eq!((w.low, w.high, w.count), (25.0, 55.0, 31));
         assert_eq!(node(&w, 40.0), Some(15));
@@ -275,9 +246,9 @@ mod tests {
 
     #[test]
     fn the_axes_cycle_through_every_slider_and_never_meet() {
-        let lay = AxisParam::Throw(ThrowParam::Layover);
-        let aim = AxisParam::Throw(ThrowParam::Aim);
-        assert_eq!(cycle(lay, aim, 0, true), AxisParam::Throw(ThrowParam::Wind));
+        let lay = Param::Throw(ThrowParam::Layover);
+        let aim = Param::Throw(ThrowParam::Aim);
+        assert_eq!(cycle(lay, aim, 0, true), Param::Throw(ThrowParam::Wind));
         let mut p = lay;
         let mut seen = Vec::new();
         for _ in 0..choices(1).len() - 1 {
@@ -286,9 +257,9 @@ mod tests {
             seen.push(p);
         }
         assert_eq!(p, lay, "back where it started after every other choice");
-        assert!(seen.contains(&AxisParam::Tuning {
+        assert!(seen.contains(&Param::Arm {
             arm: 1,
-            value: TuningValue::TapeDrag
+            value: TuningParam::TapeDrag
         }));
         assert_eq!(cycle(cycle(lay, aim, 0, true), aim, 0, false), lay);
     }

@@ -1,12 +1,13 @@
 //! The sliders: which values the screen lets a thrower change, over what range, by what steps,
-//! and how each is written on screen.
+//! and how each is written on screen. Each slider is made from its parameter's registry entry
+//! ([`crate::throw::THROW_PARAMS`], [`crate::design::params::TUNING_PARAMS`]).
 //!
 //! A slider's range lies inside the value's validation limits (a throw the sliders reach always
 //! validates) but is narrower: the part of the range a thrower actually uses, so that the gauge
 //! shows something and the coarse step is a useful stride. If a loaded throw starts outside a
 //! slider's range, the range is widened to include the starting value (never past the limits).
 
-use crate::design::{ArmTuning, Design};
+use crate::design::{Param, TuningParam};
 use crate::input::Limits;
 use crate::throw::ThrowParam;
 
@@ -113,176 +114,34 @@ impl SliderSpec {
     }
 }
 
-/// The slider for a throw parameter (its range inside [`ThrowParam::limits`]).
+/// The slider for a throw parameter: the registry's typical range and steps (inside
+/// [`ThrowParam::limits`]).
 pub fn throw_spec(p: ThrowParam) -> SliderSpec {
-    match p {
-        ThrowParam::Spin => SliderSpec::new(2.0, 40.0, 0.5, 2.0, 1),
-        ThrowParam::Speed => SliderSpec::new(3.0, 35.0, 0.5, 2.0, 1),
-        ThrowParam::Layover => SliderSpec::new(0.0, 90.0, 1.0, 5.0, 0),
-        ThrowParam::Aim => SliderSpec::new(-15.0, 45.0, 1.0, 5.0, 0),
-        ThrowParam::Wind => SliderSpec::new(0.0, 10.0, 0.1, 1.0, 1),
-        ThrowParam::WindAngle => SliderSpec::new(-180.0, 180.0, 1.0, 10.0, 0),
-        ThrowParam::Height => SliderSpec::new(0.2, 4.0, 0.05, 0.25, 2),
-        ThrowParam::Incidence => SliderSpec::new(-15.0, 25.0, 0.5, 2.0, 1),
-    }
+    let i = p.info();
+    SliderSpec::new(i.typical.0, i.typical.1, i.step, i.big_step, i.decimals)
 }
 
-/// A short label for narrow screens. The release height is never just "height": the flight
-/// box's "highest" is the greatest height of the flight.
+/// A short label for narrow screens (the registry's [`crate::throw::ThrowParamInfo::short_label`]).
 pub fn throw_short_label(p: ThrowParam) -> &'static str {
-    match p {
-        ThrowParam::WindAngle => "to wind",
-        ThrowParam::Height => "release ht",
-        _ => p.label(),
-    }
+    p.info().short_label
 }
 
 /// What a throw slider is, in a thrower's words (one line of the slider panel).
 pub fn throw_hint(p: ThrowParam) -> &'static str {
+    p.info().hint
+}
+
+/// The slider of a tuning value: its whole allowed range, the registry's steps.
+pub fn tuning_spec(p: TuningParam) -> SliderSpec {
+    let i = p.info();
+    SliderSpec::new(i.limits.min, i.limits.max, i.step, i.big_step, i.decimals)
+}
+
+/// The slider of any parameter (a tuning value of one arm or of all arms: the tuning slider).
+pub fn param_spec(p: Param) -> SliderSpec {
     match p {
-        ThrowParam::Spin => "spin at release",
-        ThrowParam::Speed => "how hard you throw",
-        ThrowParam::Layover => "tilt from vertical: 0 upright, 90 flat",
-        ThrowParam::Aim => "aim above the horizon",
-        ThrowParam::Wind => "wind speed, blowing in your face",
-        ThrowParam::WindAngle => "throw this far right of the wind",
-        ThrowParam::Height => "hand height at release",
-        ThrowParam::Incidence => "nose up against the flight at release",
-    }
-}
-
-/// A field adjustment of one arm, for the tuning panel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum TuningParam {
-    /// Twist bent in (degrees).
-    Twist,
-    /// Dihedral bent in (degrees).
-    Dihedral,
-    /// Weight taped at the tip (g).
-    AddedMass,
-    /// Tape flaps' drag factor.
-    TapeDrag,
-}
-
-impl TuningParam {
-    /// All of them, in screen order.
-    pub const ALL: [TuningParam; 4] = [
-        TuningParam::Twist,
-        TuningParam::Dihedral,
-        TuningParam::AddedMass,
-        TuningParam::TapeDrag,
-    ];
-
-    /// A label for screens.
-    pub fn label(self) -> &'static str {
-        match self {
-            TuningParam::Twist => "twist",
-            TuningParam::Dihedral => "dihedral",
-            TuningParam::AddedMass => "added mass",
-            TuningParam::TapeDrag => "tape flaps",
-        }
-    }
-
-    /// The unit for screens.
-    pub fn unit(self) -> &'static str {
-        match self {
-            TuningParam::Twist | TuningParam::Dihedral => "°",
-            TuningParam::AddedMass => "g",
-            TuningParam::TapeDrag => "",
-        }
-    }
-
-    /// What the adjustment is, in a thrower's words.
-    pub fn hint(self) -> &'static str {
-        match self {
-            TuningParam::Twist => "bent in, leading edge up",
-            TuningParam::Dihedral => "bent in, tip up",
-            TuningParam::AddedMass => "weight taped on at the tip",
-            TuningParam::TapeDrag => "drag of tape flaps",
-        }
-    }
-
-    /// The arm's own value that the adjustment adds to, in the slider's unit: the mean twist or
-    /// dihedral of the arm's elements, the arm's mass, or its mean chordwise drag factor.
-    pub fn base(self, design: &Design, arm: usize) -> f64 {
-        let elements: Vec<_> = design.elements.iter().filter(|e| e.arm == arm).collect();
-        let n = elements.len().max(1) as f64;
-        match self {
-            TuningParam::Twist => {
-                elements
-                    .iter()
-                    .map(|e| e.twist_rad.to_degrees())
-                    .sum::<f64>()
-                    / n
-            }
-            TuningParam::Dihedral => {
-                elements
-                    .iter()
-                    .map(|e| e.dihedral_rad.to_degrees())
-                    .sum::<f64>()
-                    / n
-            }
-            TuningParam::AddedMass => elements.iter().map(|e| e.mass_kg * 1000.0).sum(),
-            TuningParam::TapeDrag => {
-                elements
-                    .iter()
-                    .map(|e| e.section.drag_chordwise)
-                    .sum::<f64>()
-                    / n
-            }
-        }
-    }
-
-    /// What the base value is, for the tuning panel's column heading.
-    pub fn base_name(self) -> &'static str {
-        match self {
-            TuningParam::Twist => "arm twist",
-            TuningParam::Dihedral => "arm dihedral",
-            TuningParam::AddedMass => "arm mass",
-            TuningParam::TapeDrag => "arm drag DF_c",
-        }
-    }
-
-    /// The allowed range ([`ArmTuning`]'s constants).
-    pub fn limits(self) -> Limits {
-        match self {
-            TuningParam::Twist => ArmTuning::TWIST_DEG,
-            TuningParam::Dihedral => ArmTuning::DIHEDRAL_DEG,
-            TuningParam::AddedMass => ArmTuning::ADDED_MASS_G,
-            TuningParam::TapeDrag => ArmTuning::TAPE_DRAG,
-        }
-    }
-
-    /// The slider: the whole allowed range.
-    pub fn spec(self) -> SliderSpec {
-        let l = self.limits();
-        match self {
-            TuningParam::Twist | TuningParam::Dihedral => {
-                SliderSpec::new(l.min, l.max, 0.5, 2.0, 1)
-            }
-            TuningParam::AddedMass => SliderSpec::new(l.min, l.max, 0.5, 5.0, 1),
-            TuningParam::TapeDrag => SliderSpec::new(l.min, l.max, 0.01, 0.05, 2),
-        }
-    }
-
-    /// The adjustment's value.
-    pub fn get(self, t: &ArmTuning) -> f64 {
-        match self {
-            TuningParam::Twist => t.twist_deg,
-            TuningParam::Dihedral => t.dihedral_deg,
-            TuningParam::AddedMass => t.added_mass_g,
-            TuningParam::TapeDrag => t.tape_drag,
-        }
-    }
-
-    /// Sets the adjustment.
-    pub fn set(self, t: &mut ArmTuning, v: f64) {
-        match self {
-            TuningParam::Twist => t.twist_deg = v,
-            TuningParam::Dihedral => t.dihedral_deg = v,
-            TuningParam::AddedMass => t.added_mass_g = v,
-            TuningParam::TapeDrag => t.tape_drag = v,
-        }
+        Param::Throw(t) => throw_spec(t),
+        Param::Arm { value, .. } | Param::AllArms(value) => tuning_spec(value),
     }
 }
 
@@ -309,7 +168,7 @@ mod tests {
             assert!(s.fine > 0.0 && s.coarse > s.fine, "{p:?} steps");
         }
         for p in TuningParam::ALL {
-            let s = p.spec();
+            let s = tuning_spec(p);
             assert!(
                 p.limits().contains(s.min) && p.limits().contains(s.max),
                 "{p:?}"

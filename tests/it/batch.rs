@@ -11,13 +11,14 @@ use crate::common;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use boomsim::design::{Design, Tuning};
+use boomsim::cli::syntax;
+use boomsim::design::{Design, Param, Tuning, TuningParam};
 use boomsim::render::encode_png;
 use boomsim::render::map::{MapFigure, render_map_rgb};
 use boomsim::render::scatter::{ScatterFigure, render_scatter_rgb};
 use boomsim::sim::batch::{
-    Axis, AxisParam, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap, Shard, Spread,
-    TuningValue, compute_map, fly_scatter,
+    Axis, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap, Shard, Spread,
+    compute_map, fly_scatter,
 };
 use boomsim::sim::{Preset, SimConfig, Simulator, Throw, ThrowParam};
 use image::RgbImage;
@@ -35,13 +36,13 @@ fn coarse() -> SimConfig {
 fn small_spec(value: MapValue) -> MapSpec {
     MapSpec {
         x: Axis {
-            param: AxisParam::Throw(ThrowParam::Layover),
+            param: Param::Throw(ThrowParam::Layover),
             low: 20.0,
             high: 60.0,
             count: 5,
         },
         y: Axis {
-            param: AxisParam::Throw(ThrowParam::Speed),
+            param: Param::Throw(ThrowParam::Speed),
             low: 8.0,
             high: 18.0,
             count: 4,
@@ -131,13 +132,13 @@ fn a_tuning_axis_flies_the_tuned_design() {
     let (d, t) = classic();
     let lift = d.arms.iter().position(|a| a.name == "lift").unwrap();
     let spec = MapSpec {
-        x: Axis::parse("lift.twist=-2:2:3", &d).unwrap(),
+        x: syntax::axis("lift.twist=-2:2:3", &d).unwrap(),
         ..small_spec(MapValue::Catch)
     };
     let m = map(&spec, Shard::default());
     for c in m.cells.iter().filter(|c| c.iy == 1) {
         let mut tuning = Tuning::none(d.arms.len());
-        TuningValue::Twist.set(&mut tuning.arms[lift], c.x);
+        TuningParam::Twist.set(&mut tuning.arms[lift], c.x);
         let sim = Simulator::new(&d.tuned(&tuning).boomerang(), &coarse()).unwrap();
         let mut throw = t;
         ThrowParam::Speed.set(&mut throw, c.y);
@@ -244,7 +245,7 @@ fn a_cancelled_batch_returns_nothing() {
 #[test]
 fn bad_axes_are_refused_with_the_reason() {
     let (d, _) = classic();
-    let err = |s: &str| Axis::parse(s, &d).unwrap_err().to_string();
+    let err = |s: &str| syntax::axis(s, &d).unwrap_err().to_string();
     assert!(
         err("layover=20:70").contains("three numbers"),
         "{}",
@@ -306,8 +307,8 @@ fn check_golden(name: &str, actual: &RgbImage) {
 fn golden_map_figure() {
     let (d, t) = classic();
     let spec = MapSpec {
-        x: Axis::parse("layover=10:70:25", &d).unwrap(),
-        y: Axis::parse("speed=6:20:15", &d).unwrap(),
+        x: syntax::axis("layover=10:70:25", &d).unwrap(),
+        y: syntax::axis("speed=6:20:15", &d).unwrap(),
         ..MapSpec::around(&t, MapValue::Catch)
     };
     let m = map(&spec, Shard::default());

@@ -367,8 +367,9 @@ fn region(buf: &Buffer, x0: u16, x1: u16, y0: u16, y1: u16) -> String {
 
 #[test]
 fn nothing_is_cut_off_at_80x24() {
+    use boomsim::design::TuningParam;
     use boomsim::sim::ThrowParam;
-    use boomsim::tui::sliders::{TuningParam, throw_hint};
+    use boomsim::tui::sliders::throw_hint;
     let mut app = App::sample();
     // Every throw slider: its hint and its one-step line, whole.
     for (i, p) in ThrowParam::ALL.iter().enumerate() {

@@ -12,9 +12,10 @@ use crate::theme;
 use crate::throw::ThrowParam;
 
 use super::super::app::{App, Panel, Preview, StepOutcome};
-use super::super::sliders::{TuningParam, throw_hint, throw_short_label};
+use super::super::sliders::{throw_hint, throw_short_label, tuning_spec};
 use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
 use super::style::{Look, wrapped_rows};
+use crate::design::TuningParam;
 
 /// The two tabs' titles, as drawn (the active one marked by brackets without colour).
 pub fn tab_titles(look: &Look, panel: Panel) -> [String; 3] {
@@ -195,7 +196,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             p.get(&arm),
             p.base(&app.design, app.arm),
             p.unit(),
-            &p.spec(),
+            &tuning_spec(*p),
             app.tuning_row == i + 1,
             wide,
         ));
@@ -237,7 +238,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             ));
         }
         Some(p) => {
-            let spec = p.spec();
+            let spec = tuning_spec(p);
             let unit = unit_suffix(p.unit());
             lines.push(Line::styled(
                 look.text(&format!(

@@ -1,0 +1,513 @@
+//! The parameter vocabulary: every value a user can change, one registry entry each. Throw
+//! parameters live in [`crate::throw::THROW_PARAMS`]; the field tuning of a design's arms lives
+//! here ([`TUNING_PARAMS`]), and [`Param`] names any of them the way users type it:
+//!
+//! * a throw parameter: `spin`, `layover`, `stand-up` (the layover's alias), `wind-angle`, …;
+//! * one arm's tuning: `ARM.twist`, `ARM.dihedral`, `ARM.added-mass`, `ARM.tape-drag` (`lift.twist`);
+//! * every arm's tuning at once: `all.twist`, … — the arms' mean adjustment; setting it shifts
+//!   every arm by the same offset, so their differences stay.
+//!
+//! Flags, map axes, `solve --free` and `--bound`, scatter spreads, the terminal UI's sliders,
+//! tuning rows and typed values, and the CSV/JSON columns all read these entries. Adding a
+//! parameter is one entry.
+
+use super::{ArmTuning, Design, Tuning};
+use crate::input::Limits;
+use crate::throw::{Throw, ThrowParam};
+
+/// A field adjustment of one arm: the keys of [`TUNING_PARAMS`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TuningParam {
+    /// Twist bent in (degrees).
+    Twist,
+    /// Dihedral bent in (degrees).
+    Dihedral,
+    /// Weight taped at the tip (g).
+    AddedMass,
+    /// Tape flaps' drag factor.
+    TapeDrag,
+}
+
+/// One tuning parameter, as every consumer sees it (see the module docs).
+#[derive(Debug, Clone, Copy)]
+pub struct TuningParamInfo {
+    /// The key.
+    pub param: TuningParam,
+    /// The name after `ARM.` as users type it (`added-mass`).
+    pub name: &'static str,
+    /// The field of [`ArmTuning`] (and of the CSV/JSON column after `ARM.`), `added_mass_g`.
+    pub field: &'static str,
+    /// A label for screens (`added mass`).
+    pub label: &'static str,
+    /// What it is, in a thrower's words.
+    pub hint: &'static str,
+    /// What the arm's own value is, for the tuning panel's column heading.
+    pub base_name: &'static str,
+    /// The unit on screens.
+    pub unit: &'static str,
+    /// The allowed adjustment.
+    pub limits: Limits,
+    /// The default step (the slider's ←/→).
+    pub step: f64,
+    /// The big step.
+    pub big_step: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+    /// How far the UI's map reaches either side of the current value.
+    pub map_half_span: f64,
+    /// `solve`'s first step.
+    pub search_step: f64,
+    /// The adjustment's value.
+    pub get: fn(&ArmTuning) -> f64,
+    /// Sets the adjustment (unchecked).
+    pub set: fn(&mut ArmTuning, f64),
+    /// The arm's own value that the adjustment adds to, in the same unit: the mean twist or
+    /// dihedral of the arm's elements, the arm's mass, or its mean chordwise drag factor.
+    pub base: fn(&Design, usize) -> f64,
+}
+
+/// The mean of `f` over the elements of `arm` (0 for an arm with none).
+fn arm_mean(design: &Design, arm: usize, f: fn(&super::FoilElement) -> f64) -> f64 {
+    let (sum, n) = design
+        .arm_elements(arm)
+        .fold((0.0, 0usize), |(s, n), e| (s + f(e), n + 1));
+    sum / n.max(1) as f64
+}
+
+/// The registry of tuning parameters, in [`TuningParam`] order (the tuning panel's rows).
+pub static TUNING_PARAMS: [TuningParamInfo; 4] = [
+    TuningParamInfo {
+        param: TuningParam::Twist,
+        name: "twist",
+        field: "twist_deg",
+        label: "twist",
+        hint: "bent in, leading edge up",
+        base_name: "arm twist",
+        unit: "°",
+        limits: ArmTuning::TWIST_DEG,
+        step: 0.5,
+        big_step: 2.0,
+        decimals: 1,
+        map_half_span: 3.0,
+        search_step: 1.0,
+        get: |t| t.twist_deg,
+        set: |t, v| t.twist_deg = v,
+        base: |d, arm| arm_mean(d, arm, |e| e.twist_rad.to_degrees()),
+    },
+    TuningParamInfo {
+        param: TuningParam::Dihedral,
+        name: "dihedral",
+        field: "dihedral_deg",
+        label: "dihedral",
+        hint: "bent in, tip up",
+        base_name: "arm dihedral",
+        unit: "°",
+        limits: ArmTuning::DIHEDRAL_DEG,
+        step: 0.5,
+        big_step: 2.0,
+        decimals: 1,
+        map_half_span: 3.0,
+        search_step: 1.0,
+        get: |t| t.dihedral_deg,
+        set: |t, v| t.dihedral_deg = v,
+        base: |d, arm| arm_mean(d, arm, |e| e.dihedral_rad.to_degrees()),
+    },
+    TuningParamInfo {
+        param: TuningParam::AddedMass,
+        name: "added-mass",
+        field: "added_mass_g",
+        label: "added mass",
+        hint: "weight taped on at the tip",
+        base_name: "arm mass",
+        unit: "g",
+        limits: ArmTuning::ADDED_MASS_G,
+        step: 0.5,
+        big_step: 5.0,
+        decimals: 1,
+        map_half_span: 5.0,
+        search_step: 2.0,
+        get: |t| t.added_mass_g,
+        set: |t, v| t.added_mass_g = v,
+        base: |d, arm| d.arm_elements(arm).map(|e| e.mass_kg * 1000.0).sum(),
+    },
+    TuningParamInfo {
+        param: TuningParam::TapeDrag,
+        name: "tape-drag",
+        field: "tape_drag",
+        label: "tape flaps",
+        hint: "drag of tape flaps",
+        base_name: "arm drag DF_c",
+        unit: "",
+        limits: ArmTuning::TAPE_DRAG,
+        step: 0.01,
+        big_step: 0.05,
+        decimals: 2,
+        map_half_span: 0.2,
+        search_step: 0.05,
+        get: |t| t.tape_drag,
+        set: |t, v| t.tape_drag = v,
+        base: |d, arm| arm_mean(d, arm, |e| e.section.drag_chordwise),
+    },
+];
+
+impl TuningParam {
+    /// All of them, in screen order.
+    pub const ALL: [TuningParam; 4] = [
+        TuningParam::Twist,
+        TuningParam::Dihedral,
+        TuningParam::AddedMass,
+        TuningParam::TapeDrag,
+    ];
+
+    /// Its entry in the registry.
+    pub fn info(self) -> &'static TuningParamInfo {
+        &TUNING_PARAMS[self as usize]
+    }
+
+    /// The name after `ARM.` on the command line.
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+
+    /// The parameter of a name after `ARM.` (`twist`), or of its field (`twist_deg`).
+    pub fn from_name(name: &str) -> Option<TuningParam> {
+        TUNING_PARAMS
+            .iter()
+            .find(|i| i.name == name || i.field == name)
+            .map(|i| i.param)
+    }
+
+    /// A label for screens.
+    pub fn label(self) -> &'static str {
+        self.info().label
+    }
+
+    /// The unit for screens.
+    pub fn unit(self) -> &'static str {
+        self.info().unit
+    }
+
+    /// What the adjustment is, in a thrower's words.
+    pub fn hint(self) -> &'static str {
+        self.info().hint
+    }
+
+    /// What the base value is, for the tuning panel's column heading.
+    pub fn base_name(self) -> &'static str {
+        self.info().base_name
+    }
+
+    /// The arm's own value the adjustment adds to (see [`TuningParamInfo::base`]).
+    pub fn base(self, design: &Design, arm: usize) -> f64 {
+        (self.info().base)(design, arm)
+    }
+
+    /// The allowed range ([`ArmTuning`]'s constants).
+    pub fn limits(self) -> Limits {
+        self.info().limits
+    }
+
+    /// The adjustment's value.
+    pub fn get(self, t: &ArmTuning) -> f64 {
+        (self.info().get)(t)
+    }
+
+    /// Sets the adjustment.
+    pub fn set(self, t: &mut ArmTuning, v: f64) {
+        (self.info().set)(t, v)
+    }
+}
+
+/// The word before the `.` of a tuning parameter that addresses every arm.
+pub const ALL_ARMS: &str = "all";
+
+/// Any parameter a user can change, as a map axis, a free parameter of `solve` or a typed value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Param {
+    /// A throw parameter.
+    Throw(ThrowParam),
+    /// A tuning value of arm `arm` (an index into [`Design::arms`]): `lift.twist`.
+    Arm {
+        /// The arm.
+        arm: usize,
+        /// Which value.
+        value: TuningParam,
+    },
+    /// A tuning value of every arm: `all.twist`, the arms' mean adjustment (see the module docs).
+    AllArms(TuningParam),
+}
+
+/// A parameter name that does not name a parameter of this design.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParamError(pub String);
+
+impl Param {
+    /// Every parameter of `design`: the throw's (with stand-up and the release phase), then
+    /// each tuning value of every arm, then of all arms together.
+    pub fn every(design: &Design) -> Vec<Param> {
+        let arms = (0..design.arms.len())
+            .flat_map(|arm| TuningParam::ALL.map(|value| Param::Arm { arm, value }));
+        ThrowParam::every()
+            .map(Param::Throw)
+            .chain(arms)
+            .chain(TuningParam::ALL.map(Param::AllArms))
+            .collect()
+    }
+
+    /// Parses a name as users type it for `design`: `layover`, `stand-up`, `wind-angle`, …,
+    /// `ARM.twist` for one of its arms, or `all.twist`. Old spellings (`spin-hz`) and file fields
+    /// (`layover_deg`, `lift.twist_deg`) are read too.
+    pub fn parse(name: &str, design: &Design) -> Result<Param, ParamError> {
+        let name = name.trim();
+        if let Some((arm, value)) = name.rsplit_once('.') {
+            let value = TuningParam::from_name(value).ok_or_else(|| {
+                ParamError(format!(
+                    "`{name}`: unknown tuning value `{value}`: expected one of {}",
+                    TuningParam::ALL.map(TuningParam::name).join(", ")
+                ))
+            })?;
+            if arm == ALL_ARMS {
+                return Ok(Param::AllArms(value));
+            }
+            let arm = design
+                .arms
+                .iter()
+                .position(|a| a.name == arm)
+                .ok_or_else(|| {
+                    ParamError(format!(
+                        "`{name}`: design `{}` has no arm `{arm}` (its arms: {}; or `{ALL_ARMS}` for every arm)",
+                        design.name,
+                        design
+                            .arms
+                            .iter()
+                            .map(|a| a.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                })?;
+            return Ok(Param::Arm { arm, value });
+        }
+        ThrowParam::from_name(name)
+            .map(Param::Throw)
+            .ok_or_else(|| {
+                ParamError(format!(
+                    "unknown parameter `{name}`: expected one of {}, or ARM.{} for an arm of the design (ARM `{ALL_ARMS}` for every arm)",
+                    ThrowParam::names(),
+                    TuningParam::ALL.map(TuningParam::name).join("|")
+                ))
+            })
+    }
+
+    /// Parses `NAME=VALUE` (`layover=35`, `all.twist=-1.5`): the parameter and the number, not yet
+    /// checked against the parameter's limits. The command line's `--tune` and the terminal
+    /// UI's typed values read it.
+    pub fn parse_assignment(text: &str, design: &Design) -> Result<(Param, f64), ParamError> {
+        let (name, value) = text.split_once('=').ok_or_else(|| {
+            ParamError(format!(
+                "`{}`: write NAME=VALUE, e.g. layover=35 or {ALL_ARMS}.twist=-1",
+                text.trim()
+            ))
+        })?;
+        let param = Param::parse(name, design)?;
+        let v = value
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| ParamError(format!("`{}` is not a number", value.trim())))?;
+        Ok((param, v))
+    }
+
+    /// The name as [`Param::parse`] reads it and users type it: `wind-angle`, `lift.twist`.
+    pub fn name(&self, design: &Design) -> String {
+        match *self {
+            Param::Throw(p) => p.name().to_string(),
+            Param::Arm { arm, value } => format!("{}.{}", arm_name(design, arm), value.name()),
+            Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.name()),
+        }
+    }
+
+    /// The CSV/JSON column: the file field (`layover_deg`, `speed_m_s`), after `ARM.` for a
+    /// tuning value (`lift.twist_deg`, `all.added_mass_g`). A column has no hyphen: one in an
+    /// arm's name is written `_`.
+    pub fn column(&self, design: &Design) -> String {
+        match *self {
+            Param::Throw(p) => p.field().to_string(),
+            Param::Arm { arm, value } => {
+                format!("{}.{}", arm_name(design, arm), value.info().field).replace('-', "_")
+            }
+            Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.info().field),
+        }
+    }
+
+    /// A label for figures and screens, e.g. `layover`, `lift arm twist`, `every arm's twist`.
+    pub fn label(&self, design: &Design) -> String {
+        match *self {
+            Param::Throw(p) => p.label().to_string(),
+            Param::Arm { arm, value } => {
+                format!("{} arm {}", arm_name(design, arm), value.label())
+            }
+            Param::AllArms(value) => format!("every arm's {}", value.label()),
+        }
+    }
+
+    /// The unit.
+    pub fn unit(&self) -> &'static str {
+        match *self {
+            Param::Throw(p) => p.unit(),
+            Param::Arm { value, .. } | Param::AllArms(value) => value.unit(),
+        }
+    }
+
+    /// The allowed range.
+    pub fn limits(&self) -> Limits {
+        match *self {
+            Param::Throw(p) => p.limits(),
+            Param::Arm { value, .. } | Param::AllArms(value) => value.limits(),
+        }
+    }
+
+    /// The default step (see [`crate::throw::ThrowParamInfo::step`]).
+    pub fn step(&self) -> f64 {
+        match *self {
+            Param::Throw(p) => p.info().step,
+            Param::Arm { value, .. } | Param::AllArms(value) => value.info().step,
+        }
+    }
+
+    /// `solve`'s first step in this parameter's unit.
+    pub fn search_step(&self) -> f64 {
+        match *self {
+            Param::Throw(p) => p.info().search_step,
+            Param::Arm { value, .. } | Param::AllArms(value) => value.info().search_step,
+        }
+    }
+
+    /// Whether it changes the design (a tuning value), not the throw.
+    pub fn is_tuning(&self) -> bool {
+        !matches!(self, Param::Throw(_))
+    }
+
+    /// Whether `self` and `other` change a common quantity (layover and stand-up; `all.twist`
+    /// and `lift.twist`): two such parameters cannot both be map axes or both be free.
+    pub fn overlaps(&self, other: &Param) -> bool {
+        match (*self, *other) {
+            (Param::Throw(a), Param::Throw(b)) => a.quantity() == b.quantity(),
+            (Param::Arm { arm: a, value: u }, Param::Arm { arm: b, value: v }) => a == b && u == v,
+            (Param::AllArms(u), Param::Arm { value: v, .. } | Param::AllArms(v))
+            | (Param::Arm { value: u, .. }, Param::AllArms(v)) => u == v,
+            _ => false,
+        }
+    }
+
+    /// The value in `throw` and `tuning` (for `all.*`, the arms' mean; 0 without arms).
+    pub fn get(&self, throw: &Throw, tuning: &Tuning) -> f64 {
+        match *self {
+            Param::Throw(p) => p.get(throw),
+            Param::Arm { arm, value } => tuning.arms.get(arm).map_or(0.0, |t| value.get(t)),
+            Param::AllArms(value) => {
+                let n = tuning.arms.len();
+                if n == 0 {
+                    0.0
+                } else {
+                    tuning.arms.iter().map(|t| value.get(t)).sum::<f64>() / n as f64
+                }
+            }
+        }
+    }
+
+    /// Sets the value in `throw` and `tuning` (unchecked for a throw parameter or one arm). For
+    /// `all.*`, every arm is shifted by the same offset so that their mean is `v`, each held
+    /// inside the adjustment's limits.
+    pub fn set(&self, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+        match *self {
+            Param::Throw(p) => p.set(throw, v),
+            Param::Arm { arm, value } => {
+                if let Some(t) = tuning.arms.get_mut(arm) {
+                    value.set(t, v);
+                }
+            }
+            Param::AllArms(value) => {
+                let offset = v - self.get(throw, tuning);
+                let l = value.limits();
+                for t in &mut tuning.arms {
+                    value.set(t, (value.get(t) + offset).clamp(l.min, l.max));
+                }
+            }
+        }
+    }
+}
+
+fn arm_name(design: &Design, arm: usize) -> &str {
+    design.arms.get(arm).map_or("?", |a| a.name.as_str())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_registries_are_in_key_order_and_their_names_are_unique() {
+        for (i, info) in crate::throw::THROW_PARAMS.iter().enumerate() {
+            assert_eq!(info.param as usize, i, "{}", info.name);
+            assert_eq!(ThrowParam::from_name(info.name), Some(info.param));
+            assert_eq!(ThrowParam::from_name(info.field), Some(info.param));
+            for old in info.old_names {
+                assert_eq!(ThrowParam::from_name(old), Some(info.param), "{old}");
+            }
+            let (lo, hi) = info.typical;
+            assert!(
+                info.limits.contains(lo) && info.limits.contains(hi),
+                "{}",
+                info.name
+            );
+            assert!(
+                info.step > 0.0 && info.big_step > info.step,
+                "{}",
+                info.name
+            );
+        }
+        for (i, info) in TUNING_PARAMS.iter().enumerate() {
+            assert_eq!(info.param as usize, i, "{}", info.name);
+            assert_eq!(TuningParam::from_name(info.name), Some(info.param));
+        }
+        let design = Design::builtin("classic2d").expect("built in");
+        let every = Param::every(&design);
+        let names: Vec<String> = every.iter().map(|p| p.name(&design)).collect();
+        for (p, n) in every.iter().zip(&names) {
+            assert_eq!(Param::parse(n, &design).as_ref(), Ok(p), "{n}");
+            assert_eq!(names.iter().filter(|m| *m == n).count(), 1, "{n} twice");
+        }
+    }
+
+    #[test]
+    fn all_arms_shifts_every_arm_by_one_offset() {
+        let design = Design::builtin("classic2d").expect("built in");
+        let mut throw = design.throw.expect("sample throw");
+        let mut tuning = Tuning::none(2);
+        tuning.arms[0].twist_deg = 1.0;
+        tuning.arms[1].twist_deg = -2.0;
+        let all = Param::AllArms(TuningParam::Twist);
+        assert_eq!(all.get(&throw, &tuning), -0.5);
+        all.set(&mut throw, &mut tuning, 1.5);
+        // +2° on each: the difference of 3° stays.
+        assert_eq!(
+            [tuning.arms[0].twist_deg, tuning.arms[1].twist_deg],
+            [3.0, 0.0]
+        );
+        assert_eq!(all.get(&throw, &tuning), 1.5);
+        let lift = Param::Arm {
+            arm: 0,
+            value: TuningParam::Twist,
+        };
+        assert!(all.overlaps(&lift) && lift.overlaps(&all));
+        assert!(!all.overlaps(&Param::AllArms(TuningParam::Dihedral)));
+        assert!(Param::Throw(ThrowParam::StandUp).overlaps(&Param::Throw(ThrowParam::Layover)));
+        assert!(matches!(
+            Param::parse("stand-up", &design),
+            Ok(Param::Throw(ThrowParam::StandUp))
+        ));
+    }
+}
