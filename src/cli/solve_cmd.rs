@@ -9,6 +9,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::scenario::{Scenario, ScenarioArgs};
+use crate::design::{Design, Param};
 use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
@@ -84,10 +85,10 @@ pub struct SolveArgs {
 
 impl SolveArgs {
     /// The search these options ask for; every name and bound is checked.
-    fn spec(&self) -> Result<SolveSpec> {
+    fn spec(&self, design: &Design) -> Result<SolveSpec> {
         let mut free = Vec::new();
         for name in self.free.split(',').filter(|n| !n.trim().is_empty()) {
-            let param = param_named(name, "--free")?;
+            let param = param_named(name, "--free", design)?;
             if let Some(f) = free
                 .iter()
                 .find(|f: &&FreeParam| f.param.quantity() == param.quantity())
@@ -111,7 +112,7 @@ impl SolveArgs {
             let (name, range) = b
                 .split_once('=')
                 .ok_or_else(|| anyhow!("--bound `{b}`: write NAME=LO:HI, e.g. layover=20:60"))?;
-            let param = param_named(name, "--bound")?;
+            let param = param_named(name, "--bound", design)?;
             let (lo, hi) = range
                 .split_once(':')
                 .and_then(|(l, h)| Some((l.trim().parse().ok()?, h.trim().parse().ok()?)))
@@ -155,20 +156,29 @@ fn names() -> String {
     ThrowParam::names()
 }
 
-fn param_named(name: &str, flag: &str) -> Result<ThrowParam> {
-    ThrowParam::from_name(name).ok_or_else(|| {
-        anyhow!(
+/// The throw parameter of a registry name. A tuning value is a parameter of the registry too,
+/// but the search flies one design: it is refused with the way to explore it.
+fn param_named(name: &str, flag: &str, design: &Design) -> Result<ThrowParam> {
+    match Param::parse(name, design) {
+        Ok(Param::Throw(p)) => Ok(p),
+        Ok(p) => bail!(
+            "{flag}: `{}` is a tuning value: solve searches the throw only ({}); map it with `boomsim map --x {}=LOW:HIGH:COUNT`",
+            p.name(design),
+            names(),
+            p.name(design)
+        ),
+        Err(_) => Err(anyhow!(
             "{flag}: `{}` is not a throw parameter: use {}",
             name.trim(),
             names()
-        )
-    })
+        )),
+    }
 }
 
 /// Runs `solve`.
 pub fn run(args: &SolveArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
-    let spec = args.spec()?;
+    let spec = args.spec(&scenario.design)?;
     let sim = scenario.simulator()?;
     let solution = solve(&sim, &scenario.throw, &spec)?;
     if solution.found

@@ -939,7 +939,8 @@ impl App {
             Message::OpenPrompt => self.open_prompt(),
             Message::PromptChar(c) => {
                 if let Overlay::Prompt(p) = &mut self.overlay {
-                    if p.text.chars().count() < 12 {
+                    // Room for a typed `NAME=VALUE` (`dingle.added-mass=12.5`).
+                    if p.text.chars().count() < 40 {
                         p.text.push(c);
                     }
                     p.error = None;

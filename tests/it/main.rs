@@ -18,6 +18,7 @@ mod files_and_pipes;
 mod flight;
 mod map_cli;
 mod mass_properties;
+mod params;
 mod render_cli;
 mod rigid;
 mod solve;

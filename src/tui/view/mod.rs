@@ -141,12 +141,18 @@ fn render_prompt(
     } else {
         format!(" {unit}")
     };
-    let mut lines = vec![
+    // A typed `NAME=VALUE` names its own parameter.
+    let typed = if text.contains('=') {
+        Line::from(Span::styled(format!("{text}_"), look.bold()))
+    } else {
         Line::from(vec![
             Span::raw(look.text(&format!("{label} = "))),
             Span::styled(format!("{text}_"), look.bold()),
             Span::raw(look.text(&unit_text)),
-        ]),
+        ])
+    };
+    let mut lines = vec![
+        typed,
         Line::styled(
             look.text(&format!(
                 "now {}, range {} to {}{unit_text}",

@@ -1,0 +1,224 @@
+//! The parameter vocabulary: every parameter of the registry (the throw's, and the tuning of each
+//! arm and of all arms) is read by its one name everywhere. For each: the flag gives the value,
+//! the value survives the throw (or design) file, a map axis of that name sweeps it, `solve
+//! --free` reads the name, and the terminal UI's typed `NAME=VALUE` sets it.
+
+use crate::common;
+
+use boomsim::cli::ScenarioArgs;
+use boomsim::cli::syntax;
+use boomsim::design::{Design, Param};
+use boomsim::sim::batch::{Control, Forgiveness, MapSpec, MapValue, Shard, compute_map};
+use boomsim::sim::{Preset, SimConfig, Simulator, Throw};
+use boomsim::tui::{App, Message};
+use clap::Parser;
+
+#[derive(Parser)]
+struct Flags {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+}
+
+/// A value of `p` inside its range, on its step grid, away from the sample throw's (and from 0).
+fn value_of(p: Param) -> f64 {
+    let step = p.step();
+    let (lo, hi) = match p {
+        Param::Throw(t) => t.info().typical,
+        _ => (p.limits().min, p.limits().max),
+    };
+    let k = (0.7 * (hi - lo) / step).round();
+    lo + k * step
+}
+
+fn resolve(args: &[String]) -> boomsim::scenario::Scenario {
+    let argv = std::iter::once("boomsim".to_string()).chain(args.iter().cloned());
+    Flags::try_parse_from(argv)
+        .unwrap_or_else(|e| panic!("{args:?}: {e}"))
+        .scenario
+        .resolve()
+        .unwrap_or_else(|e| panic!("{args:?}: {e}"))
+}
+
+/// For a tuning value: what the tuning changed in `tuned` against `design`, arm by arm.
+fn tuning_change(p: Param, design: &Design, tuned: &Design) -> Vec<f64> {
+    let (arms, value): (Vec<usize>, _) = match p {
+        Param::Arm { arm, value } => (vec![arm], value),
+        Param::AllArms(value) => ((0..design.arms.len()).collect(), value),
+        Param::Throw(_) => unreachable!("a tuning value"),
+    };
+    arms.into_iter()
+        .map(|a| value.base(tuned, a) - value.base(design, a))
+        .collect()
+}
+
+#[test]
+fn every_parameter_round_trips_through_flags_files_map_solve_and_the_ui() {
+    let design = common::design("classic2d");
+    let config = SimConfig::preset(Preset::Coarse);
+    let sample = design.throw.expect("a sample throw");
+    for p in Param::every(&design) {
+        let name = p.name(&design);
+        let v = value_of(p);
+        assert!(p.limits().contains(v), "{name}: test value {v}");
+
+        // Flag → value → file → value.
+        if let Param::Throw(t) = p {
+            let s = resolve(&[
+                "--design".into(),
+                "classic2d".into(),
+                format!("--{name}"),
+                v.to_string(),
+            ]);
+            assert_eq!(t.get(&s.throw), v, "--{name} {v}");
+            let back = Throw::from_toml("file", &s.throw.to_toml()).expect("reads back");
+            // Stand-up is written as layover (90 − v) and read back: exact to rounding.
+            common::assert_close(&format!("{name} from the file"), t.get(&back), v, 1e-12);
+        } else {
+            let s = resolve(&["--tune".into(), format!("{name}={v}")]);
+            for d in tuning_change(p, &design, &s.design) {
+                common::assert_close(&format!("--tune {name}={v}"), d, v, 1e-9);
+            }
+            let back = Design::from_toml("file", &s.design.to_toml()).expect("reads back");
+            for d in tuning_change(p, &design, &back) {
+                common::assert_close(&format!("{name} from the design file"), d, v, 1e-6);
+            }
+        }
+
+        // A map axis of that name sets the parameter in its cells.
+        let step = p.step();
+        let axis = syntax::axis(&format!("{name}={}:{}:2", v - step, v), &design)
+            .unwrap_or_else(|e| panic!("map --x {name}: {e}"));
+        assert_eq!(axis.param, p, "{name}");
+        let other = if p == Param::Throw(boomsim::sim::ThrowParam::Aim) {
+            "speed"
+        } else {
+            "aim"
+        };
+        let spec = MapSpec {
+            x: axis,
+            y: syntax::axis(&format!("{other}=10:10:1"), &design).expect("an axis"),
+            value: MapValue::Catch,
+            forgiveness: Forgiveness::default(),
+        };
+        let tuning = boomsim::design::Tuning::none(design.arms.len());
+        let map = compute_map(
+            &design,
+            &tuning,
+            &sample,
+            &config,
+            &spec,
+            Shard::default(),
+            &Control::default(),
+        )
+        .unwrap_or_else(|e| panic!("map --x {name}: {e}"));
+        let cell = &map.cells[1];
+        assert_eq!(cell.x, v);
+        let mut throw = sample;
+        let mut t = tuning.clone();
+        p.set(&mut throw, &mut t, v);
+        boomsim::design::Param::parse(other, &design)
+            .expect("a throw parameter")
+            .set(&mut throw, &mut t, 10.0);
+        assert_eq!(cell.throw, throw, "{name}: the cell's throw");
+        let sim = Simulator::new(&design.tuned(&t).boomerang(), &config).expect("flies");
+        assert_eq!(
+            cell.flight.as_ref().expect("flown").summary,
+            sim.fly_summary(&throw).expect("flies"),
+            "{name}: the cell is the lone flight with {name} = {v}"
+        );
+
+        // The terminal UI's typed value.
+        let mut app = App::sample();
+        app.update(Message::OpenPrompt);
+        for c in format!("{name}={v}").chars() {
+            app.update(Message::PromptChar(c));
+        }
+        app.update(Message::PromptSubmit);
+        assert_eq!(p.get(&app.throw, &app.tuning), v, "typed {name}={v}");
+    }
+}
+
+#[test]
+fn solve_reads_every_name_of_the_registry() {
+    let design = common::design("classic2d");
+    for p in Param::every(&design) {
+        let name = p.name(&design);
+        let out = common::boomsim()
+            .args([
+                "solve",
+                "--free",
+                &name,
+                "--max-flights",
+                "3",
+                "--format",
+                "json",
+            ])
+            .output()
+            .expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        if p.is_tuning() {
+            // The search flies one design: a tuning value is named as such, with the way to
+            // explore it.
+            assert!(
+                stderr.contains(&format!("`{name}` is a tuning value"))
+                    && stderr.contains(&format!("map --x {name}=")),
+                "{name}: {stderr}"
+            );
+        } else {
+            // Found or not in three flights, the name was read: the report names it.
+            let report = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                report.contains(&format!("\"name\": \"{name}\"")),
+                "solve --free {name}: {report}{stderr}"
+            );
+        }
+    }
+}
+
+#[test]
+fn old_spellings_keep_working_and_errors_name_the_flag_as_typed() {
+    let s = resolve(&["--spin-hz".into(), "23".into()]);
+    assert_eq!(s.throw.spin_hz, 23.0);
+    let err = common::boomsim()
+        .args(["simulate", "--spin-hz", "0"])
+        .output()
+        .expect("runs");
+    assert!(String::from_utf8_lossy(&err.stderr).contains("`--spin-hz` = 0"));
+    let err = common::boomsim()
+        .args(["simulate", "--spin", "0"])
+        .output()
+        .expect("runs");
+    assert!(String::from_utf8_lossy(&err.stderr).contains("`--spin` = 0"));
+    let design = common::design("classic2d");
+    // The file's field and the old map alias name the same parameters.
+    assert_eq!(
+        Param::parse("layover_deg", &design),
+        Param::parse("layover", &design)
+    );
+    assert_eq!(
+        Param::parse("to-wind", &design),
+        Param::parse("wind-angle", &design)
+    );
+}
+
+#[test]
+fn the_csv_columns_are_the_file_fields() {
+    let out = common::boomsim()
+        .args([
+            "map",
+            "--x",
+            "stand-up=40:50:2",
+            "--y",
+            "all.added-mass=0:1:2",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .expect("runs");
+    let csv = String::from_utf8_lossy(&out.stdout);
+    let header = csv.lines().next().unwrap_or_default();
+    assert!(
+        header.starts_with("cell,ix,iy,stand_up_deg,all.added_mass_g,"),
+        "{header}"
+    );
+}
