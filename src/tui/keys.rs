@@ -9,7 +9,7 @@ use crossterm::event::{
     Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 
-use super::app::{App, Message, Overlay};
+use super::app::{App, Message, Overlay, Target};
 
 /// What the keys work on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,28 +40,35 @@ impl KeyContext {
 }
 
 /// The message for a terminal event, if any: keys through [`message_for`], left clicks and the
-/// wheel through [`mouse_message`]; a resize needs only the redraw that follows every batch.
-pub fn event_message(event: &Event, context: KeyContext) -> Option<Message> {
+/// wheel through [`mouse_message`] (with `target`, what the screen's layout has at a column and
+/// row); a resize needs only the redraw that follows every batch.
+pub fn event_message(
+    event: &Event,
+    context: KeyContext,
+    target: impl Fn(u16, u16) -> Option<Target>,
+) -> Option<Message> {
     match event {
         Event::Key(key) => message_for(*key, context),
-        Event::Mouse(m) => mouse_message(*m),
+        Event::Mouse(m) => mouse_message(*m, target),
         _ => None,
     }
 }
 
-/// The message for a mouse event: a left press clicks, the wheel steps.
-pub fn mouse_message(m: MouseEvent) -> Option<Message> {
-    let (column, row) = (m.column, m.row);
+/// The message for a mouse event: a left press on something clickable clicks it, the wheel
+/// steps. `target` is what the screen's layout has at a column and row.
+pub fn mouse_message(
+    m: MouseEvent,
+    target: impl Fn(u16, u16) -> Option<Target>,
+) -> Option<Message> {
+    let on = target(m.column, m.row);
     match m.kind {
-        MouseEventKind::Down(MouseButton::Left) => Some(Message::Click { column, row }),
+        MouseEventKind::Down(MouseButton::Left) => on.map(Message::Click),
         MouseEventKind::ScrollUp => Some(Message::Wheel {
-            column,
-            row,
+            target: on,
             up: true,
         }),
         MouseEventKind::ScrollDown => Some(Message::Wheel {
-            column,
-            row,
+            target: on,
             up: false,
         }),
         _ => None,
@@ -392,19 +399,30 @@ mod tests {
             row: 4,
             modifiers: KeyModifiers::NONE,
         };
+        let row = Target::Row {
+            row: 2,
+            gauge: None,
+        };
+        // The layout is asked about the cell under the pointer.
+        let at = |column, r| (column, r) == (3, 4);
+        let layout = |column, r| at(column, r).then_some(row);
         assert_eq!(
-            mouse_message(m(MouseEventKind::Down(MouseButton::Left))),
-            Some(Message::Click { column: 3, row: 4 })
+            mouse_message(m(MouseEventKind::Down(MouseButton::Left)), layout),
+            Some(Message::Click(row))
         );
         assert_eq!(
-            mouse_message(m(MouseEventKind::ScrollUp)),
+            mouse_message(m(MouseEventKind::Down(MouseButton::Left)), |_, _| None),
+            None,
+            "a click on nothing clickable does nothing"
+        );
+        assert_eq!(
+            mouse_message(m(MouseEventKind::ScrollUp), layout),
             Some(Message::Wheel {
-                column: 3,
-                row: 4,
+                target: Some(row),
                 up: true
             })
         );
-        assert_eq!(mouse_message(m(MouseEventKind::Moved)), None);
+        assert_eq!(mouse_message(m(MouseEventKind::Moved), layout), None);
     }
 
     #[test]

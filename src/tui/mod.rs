@@ -36,6 +36,21 @@ use ratatui::layout::Rect;
 pub use app::{App, Effect, Message, Panel};
 
 use keys::KeyContext;
+use view::layout::{ScreenLayout, ViewGeometry};
+
+impl App {
+    /// The UI on a scenario: its design untuned, its throw, its settings, laid out by the view.
+    /// Simulates once.
+    pub fn new(scenario: crate::scenario::Scenario, ascii: bool) -> App {
+        App::with_geometry(scenario, ascii, &ViewGeometry)
+    }
+
+    /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
+    /// opens with no options, its preview computed.
+    pub fn sample() -> App {
+        App::sample_with_geometry(&ViewGeometry)
+    }
+}
 
 /// Where events come from: the terminal, or a script in tests.
 pub trait EventSource {
@@ -159,7 +174,10 @@ pub fn run<B: Backend>(
         // Everything that is waiting; the next turn flies the state it leads to.
         while events.poll(Duration::ZERO)? {
             let event = events.read()?;
-            let Some(message) = keys::event_message(&event, KeyContext::of(app)) else {
+            // Clicks become messages through the layout of the screen as it is now.
+            let layout = ScreenLayout::new(app, app.screen);
+            let target = |column, row| layout.target(column, row);
+            let Some(message) = keys::event_message(&event, KeyContext::of(app), target) else {
                 continue;
             };
             match app.update(message) {

@@ -8,7 +8,7 @@ use ratatui::text::Line;
 
 use crate::throw::ThrowParam;
 
-use super::super::app::{App, Panel, TUNING_ROWS};
+use super::super::app::{App, Geometry, Panel, TUNING_ROWS, Target};
 use super::gauges::{gauge_span, tuning_gauge_span};
 use super::panels::{panel_rows, row_offset, tab_spans};
 use super::style::{Look, wrapped_rows};
@@ -38,20 +38,6 @@ pub enum PlotKind {
     Height,
     /// Direction of flight, unwrapped.
     Direction,
-}
-
-/// What a click landed on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Target {
-    /// A tab.
-    Tab(Panel),
-    /// A slider-panel row, and where along its gauge (0 to 1), if on the gauge.
-    Row {
-        /// The row (throw: [`ThrowParam::ALL`]; tuning: 0 the arm chooser, then the adjustments).
-        row: usize,
-        /// The fraction along the gauge.
-        gauge: Option<f64>,
-    },
 }
 
 /// The screen's areas.
@@ -225,5 +211,19 @@ impl ScreenLayout {
         let gauge = (column >= x0 && column < x0 + len)
             .then(|| f64::from(column - x0) / f64::from(len.saturating_sub(1).max(1)));
         Some(Target::Row { row: r, gauge })
+    }
+}
+
+/// The view's answers to the model's questions about the screen, worked out by the layout.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ViewGeometry;
+
+impl Geometry for ViewGeometry {
+    fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)> {
+        super::map::grid_room(app, screen)
+    }
+
+    fn field_canvas(&self, app: &App, screen: Rect) -> Rect {
+        ScreenLayout::new(app, screen).field_canvas
     }
 }

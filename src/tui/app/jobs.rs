@@ -1,0 +1,726 @@
+//! The work the screen needs: flights, the one-step preview, searches, maps and the share of
+//! returning throws as [`Job`]s, the pool their batches run on, and the model's scheduling
+//! ([`App::next_job`] hands them out, [`App::accept`] takes their results).
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use crate::design::{Design, Tuning};
+use crate::sim::batch::{
+    self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
+};
+use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec};
+use crate::sim::{Flight, FlightSummary, SimConfig, SimError, Simulator};
+use crate::throw::{Throw, ThrowParam};
+
+use super::super::catch_map::{CatchMap, MapKey};
+use super::history::describe_effect;
+use super::{
+    App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
+    forgiveness_spec,
+};
+
+/// A simulator for one boomerang and settings, or why there can be none.
+pub type SharedSimulator = Arc<Result<Simulator, SimError>>;
+
+/// A flight wanted by the screen.
+#[derive(Debug, Clone)]
+pub struct FlightJob {
+    /// The boomerang and the settings, ready to fly.
+    pub simulator: SharedSimulator,
+    /// The throw.
+    pub throw: Throw,
+}
+
+impl FlightJob {
+    /// Flies it: the flight, or the library's message for why it cannot be flown.
+    pub fn fly(&self) -> Result<Flight, String> {
+        match &*self.simulator {
+            Ok(sim) => sim.fly(&self.throw).map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+
+    /// Flies it for its summary only.
+    pub fn fly_summary(&self) -> Result<FlightSummary, String> {
+        match &*self.simulator {
+            Ok(sim) => sim.fly_summary(&self.throw).map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+}
+
+/// A search for the throw that is caught at the thrower's feet.
+#[derive(Debug, Clone)]
+pub struct SearchJob {
+    /// The boomerang and the settings.
+    pub simulator: SharedSimulator,
+    /// The throw to start from.
+    pub start: Throw,
+    /// What to search.
+    pub spec: SolveSpec,
+    /// Flights flown so far, read by the UI while the search runs.
+    pub progress: Arc<std::sync::atomic::AtomicUsize>,
+}
+
+/// What a job is for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JobKind {
+    /// The flight on screen.
+    Main,
+    /// The one-step preview: flights down and up (either may be absent, at a slider's end).
+    Preview {
+        /// What the preview is for.
+        key: Box<PreviewKey>,
+        /// The slider's value after the step down and up.
+        values: [Option<f64>; 2],
+        /// The other summaries' steps: (slider, −1 or +1), for the best step.
+        steps: Vec<(ThrowParam, i32)>,
+    },
+    /// The search (`f`).
+    Search {
+        /// The free sliders.
+        free: Vec<ThrowParam>,
+    },
+    /// A catch map (coarse or refined), flown by `sim::batch::compute_map`.
+    Map {
+        /// What it is a map of.
+        key: Box<MapKey>,
+    },
+    /// The share of scattered throws that come back, for the flight box.
+    Forgiveness {
+        /// The state it is for.
+        state: Box<State>,
+    },
+}
+
+/// Work of the library's batches (`sim::batch`), flown on a one-thread rayon pool of its own.
+#[derive(Debug, Clone)]
+pub enum BatchTask {
+    /// A catch map.
+    Map {
+        /// The untuned design.
+        design: Arc<Design>,
+        /// The tuning the map starts from.
+        tuning: Tuning,
+        /// The throw the map starts from.
+        throw: Throw,
+        /// The settings.
+        config: SimConfig,
+        /// The axes (what each cell shows is the catch).
+        spec: Box<MapSpec>,
+    },
+    /// "comes back in P% of throws".
+    Forgiveness {
+        /// The boomerang and the settings.
+        simulator: SharedSimulator,
+        /// The throw scattered around.
+        throw: Throw,
+        /// How.
+        spec: Forgiveness,
+    },
+}
+
+/// What a batch gave.
+#[derive(Debug, Clone)]
+pub enum BatchOutcome {
+    /// The map, or why there is none (cancelled included).
+    Map(Result<ReturnMap, BatchError>),
+    /// The share, or why there is none (cancelled included).
+    Forgiveness(Result<ScatterStats, BatchError>),
+}
+
+impl BatchTask {
+    /// Runs it on the batch pool, stopping early once `cancel` is set.
+    pub(super) fn run(&self, cancel: &AtomicBool) -> BatchOutcome {
+        let control = Control {
+            cancel: Some(cancel),
+            done: None,
+        };
+        batch_pool().install(|| match self {
+            BatchTask::Map {
+                design,
+                tuning,
+                throw,
+                config,
+                spec,
+            } => BatchOutcome::Map(batch::compute_map(
+                design,
+                tuning,
+                throw,
+                config,
+                spec,
+                Shard::default(),
+                &control,
+            )),
+            BatchTask::Forgiveness {
+                simulator,
+                throw,
+                spec,
+            } => BatchOutcome::Forgiveness(match &**simulator {
+                Ok(sim) => batch::forgiveness(sim, throw, spec, &control),
+                Err(e) => Err(BatchError::Sim(e.clone())),
+            }),
+        })
+    }
+}
+
+/// The pool the UI's batches run on: one thread, so that a map or a scatter takes one core and
+/// leaves the other to the screen's flights (rayon's global pool would take them all).
+fn batch_pool() -> &'static rayon::ThreadPool {
+    static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .thread_name(|_| "boomsim-batch".to_string())
+            .build()
+            .expect("a one-thread pool starts")
+    })
+}
+
+/// Flights to simulate for the screen, and what they are for.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// Which job this is (results of superseded jobs are dropped).
+    pub id: u64,
+    /// What it is for.
+    pub kind: JobKind,
+    /// The flights (for a preview: down and up, `None` at a slider's end).
+    pub flights: Vec<Option<FlightJob>>,
+    /// Flights flown for their summaries only (the best-step candidates).
+    pub summaries: Vec<FlightJob>,
+    /// A search, if the job is one.
+    pub search: Option<SearchJob>,
+    /// A batch of the library, if the job is one.
+    pub batch: Option<BatchTask>,
+    /// Set to stop the job early: its state was left behind, or (on a shared thread) a job that
+    /// goes first is waiting. Only batches look at it.
+    pub cancel: Option<Arc<AtomicBool>>,
+}
+
+/// A job's flights, or each one's error.
+#[derive(Debug, Clone)]
+pub struct JobResult {
+    /// The job's id.
+    pub id: u64,
+    /// What it was for.
+    pub kind: JobKind,
+    /// One per flight of the job.
+    pub flights: Vec<Option<Result<Flight, String>>>,
+    /// One per summary-only flight of the job.
+    pub summaries: Vec<Result<FlightSummary, String>>,
+    /// The search's answer, if the job was one.
+    pub solution: Option<Result<Solution, String>>,
+    /// The batch's answer, if the job was one.
+    pub batch: Option<BatchOutcome>,
+}
+
+impl Job {
+    /// Flies the job's flights (the part that may take long; it touches nothing but its input).
+    pub fn run(self) -> JobResult {
+        let solution = self.search.map(|s| match &*s.simulator {
+            Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
+                .map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        });
+        let never = AtomicBool::new(false);
+        let batch = self
+            .batch
+            .map(|b| b.run(self.cancel.as_deref().unwrap_or(&never)));
+        JobResult {
+            id: self.id,
+            kind: self.kind,
+            flights: self
+                .flights
+                .into_iter()
+                .map(|f| f.map(|f| f.fly()))
+                .collect(),
+            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
+            solution,
+            batch,
+        }
+    }
+
+    /// A job of flights only.
+    fn flights(id: u64, kind: JobKind, flights: Vec<Option<FlightJob>>) -> Job {
+        Job {
+            id,
+            kind,
+            flights,
+            summaries: Vec::new(),
+            search: None,
+            batch: None,
+            cancel: None,
+        }
+    }
+}
+
+impl App {
+    /// The next flights the screen needs, if any: the flight of the current state first, then,
+    /// when that is on screen, the one-step preview of the selected slider. Each job is handed
+    /// out once; a newer one supersedes it.
+    pub fn next_job(&mut self) -> Option<Job> {
+        if self.boomerang_stale {
+            self.boomerang = Arc::new(self.tuned_design().boomerang());
+            self.boomerang_stale = false;
+            self.flight_stale = true;
+            self.simulator = (
+                Arc::new(Simulator::new(&self.boomerang, &self.config)),
+                self.config,
+            );
+        }
+        if self.simulator.1 != self.config {
+            self.simulator = (
+                Arc::new(Simulator::new(&self.boomerang, &self.config)),
+                self.config,
+            );
+            self.flight_stale = true;
+        }
+        self.cancel_left_behind();
+        if self.flight_stale {
+            self.flight_stale = false;
+            // A preview out for the old state is of no use any more.
+            self.awaiting_preview = None;
+            let id = self.new_job_id();
+            self.awaiting = Some(id);
+            return Some(Job::flights(
+                id,
+                JobKind::Main,
+                vec![Some(FlightJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    throw: self.throw,
+                })],
+            ));
+        }
+        if self.search_wanted && self.awaiting.is_none() {
+            self.search_wanted = false;
+            let id = self.new_job_id();
+            self.awaiting_search = Some((id, self.throw));
+            self.search_progress
+                .store(0, std::sync::atomic::Ordering::Relaxed);
+            let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
+            let mut spec = SolveSpec::new(Goal::Catch);
+            // Inside the sliders' ranges, so that the found throw is one the sliders can show.
+            spec.free = free
+                .iter()
+                .map(|&p| {
+                    let s = self.throw_spec(p);
+                    FreeParam::bounded(p, s.min, s.max).unwrap_or(FreeParam::full_range(p))
+                })
+                .collect();
+            return Some(Job {
+                id,
+                kind: JobKind::Search { free },
+                flights: Vec::new(),
+                summaries: Vec::new(),
+                search: Some(SearchJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    start: self.throw,
+                    spec,
+                    progress: Arc::clone(&self.search_progress),
+                }),
+                batch: None,
+                cancel: None,
+            });
+        }
+        if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
+            return self.map_job().or_else(|| self.forgiveness_job());
+        }
+        let key = self.preview_key();
+        let mut values = [None, None];
+        let mut flights = vec![None, None];
+        for (i, steps) in [-1, 1].into_iter().enumerate() {
+            if let Some((value, flight)) = self.step_flight(steps) {
+                values[i] = Some(value);
+                flights[i] = Some(flight);
+            }
+        }
+        // Every throw slider one fine step each way, for the best step.
+        let mut steps = Vec::new();
+        let mut summaries = Vec::new();
+        for p in ThrowParam::ALL {
+            for dir in [-1, 1] {
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, dir, false);
+                if value == old {
+                    continue;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                steps.push((p, dir));
+                summaries.push(FlightJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    throw,
+                });
+            }
+        }
+        let id = self.new_job_id();
+        self.awaiting_preview = Some(id);
+        Some(Job {
+            id,
+            kind: JobKind::Preview {
+                key: Box::new(key),
+                values,
+                steps,
+            },
+            flights,
+            summaries,
+            search: None,
+            batch: None,
+            cancel: None,
+        })
+    }
+
+    /// Takes a job's result. A result for a state left behind is dropped (a newer job is out).
+    pub fn accept(&mut self, result: JobResult) {
+        match result.kind {
+            JobKind::Main => {
+                if self.awaiting != Some(result.id) {
+                    return;
+                }
+                self.awaiting = None;
+                self.simulations += 1;
+                self.flight = result
+                    .flights
+                    .into_iter()
+                    .next()
+                    .flatten()
+                    .unwrap_or_else(|| Err("no flight".to_string()));
+                let after = self.flight().map(|f| f.summary);
+                if let (Some(change), Some(before)) =
+                    (self.change.take(), self.summary_before.take())
+                {
+                    self.status = format!("{change}: {}", describe_effect(before, after));
+                    self.status_kind = StatusKind::Info;
+                }
+                if self.flight.is_err() {
+                    self.status = "this throw cannot be flown (why: where the plots go); \
+                                   u undoes the last change"
+                        .to_string();
+                    self.status_kind = StatusKind::Error;
+                }
+            }
+            JobKind::Search { free } => {
+                let Some((id, start)) = self.awaiting_search else {
+                    return;
+                };
+                if id != result.id {
+                    return;
+                }
+                self.awaiting_search = None;
+                match result.solution {
+                    Some(Ok(solution)) => {
+                        if start != self.throw {
+                            self.info(
+                                "the throw changed during the search: f searches again".into(),
+                            );
+                        } else if solution.throw == self.throw {
+                            self.info(format!(
+                                "the throw is already the best found ({}); f searched {} flights",
+                                solution.summary.outcome.describe(),
+                                solution.flights
+                            ));
+                        } else {
+                            let what = if solution.found {
+                                "found"
+                            } else {
+                                "nothing caught; the best found"
+                            };
+                            self.info(format!(
+                                "{what} in {} flights ({} ms): Enter takes it, Esc discards it",
+                                solution.flights,
+                                solution.elapsed.as_millis()
+                            ));
+                            self.overlay = Overlay::Found(Box::new(Found { solution, free }));
+                        }
+                    }
+                    Some(Err(e)) => {
+                        self.status = format!("no search: {e}");
+                        self.status_kind = StatusKind::Error;
+                    }
+                    None => {}
+                }
+            }
+            JobKind::Map { key } => {
+                if self
+                    .awaiting_map
+                    .as_ref()
+                    .is_none_or(|(id, ..)| *id != result.id)
+                {
+                    return;
+                }
+                self.awaiting_map = None;
+                let Some(BatchOutcome::Map(out)) = result.batch else {
+                    return;
+                };
+                let (axes, cells) = match out {
+                    Ok(map) => (
+                        [map.spec.x, map.spec.y],
+                        map.cells
+                            .into_iter()
+                            .map(|c| {
+                                c.flight
+                                    .map(|f| f.summary.outcome)
+                                    .map_err(|e| e.to_string())
+                            })
+                            .collect(),
+                    ),
+                    // Cut short (left behind, or a search went first): asked for again.
+                    Err(BatchError::Cancelled { .. }) => return,
+                    // The settings refused for the whole map: every cell says why.
+                    Err(e) => {
+                        let axes = [key.axes[0], key.axes[1]];
+                        let n = axes[0].count * axes[1].count;
+                        (axes, vec![Err(e.to_string()); n])
+                    }
+                };
+                self.map = Some(CatchMap {
+                    key: *key,
+                    axes,
+                    cells,
+                });
+            }
+            JobKind::Forgiveness { state } => {
+                if self
+                    .awaiting_forgiveness
+                    .as_ref()
+                    .is_none_or(|(id, ..)| *id != result.id)
+                {
+                    return;
+                }
+                self.awaiting_forgiveness = None;
+                match result.batch {
+                    Some(BatchOutcome::Forgiveness(Err(BatchError::Cancelled { .. }))) | None => {}
+                    Some(BatchOutcome::Forgiveness(out)) => {
+                        self.forgiveness = Some((*state, out.map_err(|e| e.to_string())));
+                    }
+                    Some(BatchOutcome::Map(_)) => {}
+                }
+            }
+            JobKind::Preview { key, values, steps } => {
+                if self.awaiting_preview != Some(result.id) {
+                    return;
+                }
+                self.awaiting_preview = None;
+                let now = self.flight().map(|f| f.summary.outcome);
+                let mut best: Option<BestStep> = None;
+                for ((param, dir), summary) in steps.iter().zip(&result.summaries) {
+                    let Ok(summary) = summary else { continue };
+                    let outcome = summary.outcome;
+                    if best.is_none_or(|b| outcome.is_better_than(&b.outcome)) {
+                        best = Some(BestStep {
+                            param: *param,
+                            steps: *dir,
+                            size: self.throw_spec(*param).fine,
+                            outcome,
+                            better: now.is_none_or(|n| outcome.is_better_than(&n)),
+                        });
+                    }
+                }
+                let outcome = |i: usize| -> Option<StepOutcome> {
+                    let value = values[i]?;
+                    let flight = result.flights.get(i).cloned().flatten()?;
+                    Some(StepOutcome {
+                        value,
+                        outcome: flight.ok().map(|f| f.summary.outcome),
+                    })
+                };
+                let preview = Preview {
+                    down: outcome(0),
+                    up: outcome(1),
+                    best,
+                };
+                self.preview = Some((*key, preview));
+            }
+        }
+    }
+
+    /// Whether a job is out (the screen shows the state before it).
+    pub fn busy(&self) -> bool {
+        self.awaiting.is_some()
+    }
+
+    /// While a search runs, puts how many flights it has flown into the status line
+    /// ("searching… 40 flights"); whether the status line changed.
+    pub fn show_search_progress(&mut self) -> bool {
+        if !self.searching() {
+            return false;
+        }
+        let n = self
+            .search_progress
+            .load(std::sync::atomic::Ordering::Relaxed);
+        let status = format!("searching… {n} flights (Esc cancels)");
+        if self.status == status {
+            return false;
+        }
+        self.status = status;
+        self.status_kind = StatusKind::Info;
+        true
+    }
+
+    /// Whether a search is asked for or running.
+    pub fn searching(&self) -> bool {
+        self.search_wanted || self.awaiting_search.is_some()
+    }
+
+    /// Flies, here and now, whatever the current state needs on screen (not the preview).
+    pub fn settle(&mut self) {
+        while self.flight_stale || self.boomerang_stale || self.awaiting.is_some() {
+            if self.awaiting.is_some() && !self.flight_stale && !self.boomerang_stale {
+                // Handed out to someone else: fly it again here.
+                self.flight_stale = true;
+            }
+            match self.next_job() {
+                Some(job) => {
+                    let result = job.run();
+                    self.accept(result);
+                }
+                None => break,
+            }
+        }
+    }
+
+    /// Stops the map and the forgiveness jobs whose state was left behind (they would still
+    /// hold the background thread).
+    pub(super) fn cancel_left_behind(&mut self) {
+        let state = self.state();
+        if let Some((_, s, cancel)) = &self.awaiting_forgiveness
+            && *s != state
+        {
+            cancel.store(true, Ordering::Relaxed);
+            self.awaiting_forgiveness = None;
+        }
+        let key = self.map_key();
+        if let Some((_, k, cancel)) = &self.awaiting_map
+            && Some(k) != key.as_ref()
+        {
+            cancel.store(true, Ordering::Relaxed);
+            self.awaiting_map = None;
+        }
+    }
+
+    /// The forgiveness job the flight box needs next, if any.
+    pub(super) fn forgiveness_job(&mut self) -> Option<Job> {
+        let state = self.state();
+        if self.awaiting_forgiveness.is_some()
+            || self.boomerang_stale
+            || self.forgiveness.as_ref().is_some_and(|(s, _)| *s == state)
+        {
+            return None;
+        }
+        let id = self.new_job_id();
+        let cancel = Arc::new(AtomicBool::new(false));
+        self.awaiting_forgiveness = Some((id, state.clone(), Arc::clone(&cancel)));
+        Some(Job {
+            id,
+            kind: JobKind::Forgiveness {
+                state: Box::new(state),
+            },
+            flights: Vec::new(),
+            summaries: Vec::new(),
+            search: None,
+            batch: Some(BatchTask::Forgiveness {
+                simulator: Arc::clone(&self.simulator.0),
+                throw: self.throw,
+                spec: forgiveness_spec(),
+            }),
+            cancel: Some(cancel),
+        })
+    }
+
+    /// The share of scattered throws that come back, for the current state: `None` while it is
+    /// computed (the share of a state left behind is never shown as this one's).
+    pub fn forgiveness(&self) -> Option<&Result<ScatterStats, String>> {
+        let state = self.state();
+        self.forgiveness
+            .as_ref()
+            .filter(|(s, _)| *s == state)
+            .map(|(_, f)| f)
+    }
+
+    pub(super) fn new_job_id(&mut self) -> u64 {
+        self.next_job_id += 1;
+        self.next_job_id
+    }
+
+    pub(super) fn preview_key(&self) -> PreviewKey {
+        PreviewKey {
+            panel: self.panel,
+            row: match self.panel {
+                Panel::Throw | Panel::Map => self.throw_row,
+                Panel::Tuning => self.tuning_row,
+            },
+            arm: self.arm,
+            state: self.state(),
+        }
+    }
+
+    /// The preview of the selected slider, if it has been computed for the current state.
+    pub fn preview(&self) -> Option<Preview> {
+        match &self.preview {
+            Some((key, p)) if !self.is_stale() && *key == self.preview_key() => Some(*p),
+            _ => None,
+        }
+    }
+
+    /// Computes the preview of the selected slider here and now, unless it is already there.
+    /// Returns whether anything new was computed.
+    pub fn compute_preview(&mut self) -> bool {
+        self.settle();
+        if self.preview().is_some() {
+            return false;
+        }
+        self.awaiting_preview = None;
+        match self.next_job() {
+            Some(job) => {
+                let result = job.run();
+                self.accept(result);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The flight after `steps` fine steps of the selected slider, and the slider's value then;
+    /// `None` at the slider's end or on the arm chooser.
+    pub(super) fn step_flight(&self, steps: i32) -> Option<(f64, FlightJob)> {
+        match self.panel {
+            Panel::Throw | Panel::Map => {
+                let p = self.selected_param();
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, steps, false);
+                if value == old {
+                    return None;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                Some((
+                    value,
+                    FlightJob {
+                        simulator: Arc::clone(&self.simulator.0),
+                        throw,
+                    },
+                ))
+            }
+            Panel::Tuning => {
+                let p = self.selected_tuning()?;
+                let mut tuning = self.tuning.clone();
+                let arm = tuning.arms.get_mut(self.arm)?;
+                let old = p.get(arm);
+                let value = p.spec().step(old, steps, false);
+                if value == old {
+                    return None;
+                }
+                p.set(arm, value);
+                let boomerang = self.design.tuned(&tuning).boomerang();
+                Some((
+                    value,
+                    FlightJob {
+                        simulator: Arc::new(Simulator::new(&boomerang, &self.config)),
+                        throw: self.throw,
+                    },
+                ))
+            }
+        }
+    }
+}

@@ -1,0 +1,248 @@
+//! The Map tab's state: its axes, the map of the current state (coarse, then refined, kept while
+//! the throw moves on its cells), and the arrow keys that move the throw one cell.
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use crate::sim::batch::{Axis, AxisParam, MapSpec, MapValue};
+
+use super::super::catch_map::{self, CatchMap, MapKey};
+use super::super::sliders::SliderSpec;
+use super::jobs::{BatchTask, Job, JobKind};
+use super::{App, Panel, forgiveness_spec};
+
+impl App {
+    /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
+    /// slider).
+    pub fn axis_spec(&self, p: AxisParam) -> SliderSpec {
+        match p {
+            AxisParam::Throw(t) => self.throw_spec(t),
+            AxisParam::Tuning { value, .. } => catch_map::tuning_param(value).spec(),
+        }
+    }
+
+    /// The value of a map axis now.
+    pub fn axis_value(&self, p: AxisParam) -> f64 {
+        p.get(&self.throw, &self.tuning)
+    }
+
+    /// An axis's name on screen: `layover`, `lift arm twist`.
+    pub fn axis_label(&self, p: AxisParam) -> String {
+        match p {
+            AxisParam::Throw(t) => t.label().to_string(),
+            AxisParam::Tuning { arm, value } => format!(
+                "{} {}",
+                self.design.arms.get(arm).map_or("?", |a| a.name.as_str()),
+                catch_map::tuning_param(value).label()
+            ),
+        }
+    }
+
+    /// What the Map tab's map is of now: the state without the axes' values, and the axes
+    /// (those of the map computed or being computed while the throw sits on one of their cells,
+    /// else new ones around the throw, sized to the screen). `None` off the Map tab, or where
+    /// the screen has no room for a map.
+    pub fn map_key(&self) -> Option<MapKey> {
+        if self.panel != Panel::Map {
+            return None;
+        }
+        let room = self.geometry.map_room(self, self.screen)?;
+        let mut throw = self.throw;
+        let mut tuning = self.tuning.clone();
+        for p in self.map_axes {
+            catch_map::set_axis(p, &mut throw, &mut tuning, 0.0);
+        }
+        let same = |k: &MapKey| {
+            k.throw == throw
+                && k.tuning == tuning
+                && k.config == self.config
+                && k.room == room
+                && (0..2).all(|a| {
+                    k.axes[a].param == self.map_axes[a]
+                        && catch_map::node(&k.axes[a], self.axis_value(self.map_axes[a])).is_some()
+                })
+        };
+        let known = self
+            .awaiting_map
+            .as_ref()
+            .map(|(_, k, _)| k)
+            .into_iter()
+            .chain(self.map.as_ref().map(|m| &m.key))
+            .find(|k| same(k));
+        if let Some(k) = known {
+            return Some(k.clone());
+        }
+        let axes = [0, 1].map(|a| {
+            let p = self.map_axes[a];
+            let spec = self.axis_spec(p);
+            let count = if a == 0 { room.0 } else { room.1 };
+            let step = catch_map::cell_step(p, &spec, count);
+            catch_map::window(p, self.axis_value(p), step, count, &spec)
+        });
+        Some(MapKey {
+            throw,
+            tuning,
+            config: self.config,
+            axes,
+            room,
+        })
+    }
+
+    /// The map job the Map tab needs next: coarse for a new map, then refined.
+    pub(super) fn map_job(&mut self) -> Option<Job> {
+        if self.boomerang_stale || self.awaiting_map.is_some() {
+            return None;
+        }
+        let key = self.map_key()?;
+        let axes = match &self.map {
+            Some(m) if m.key == key && m.refined() => return None,
+            Some(m) if m.key == key => key.axes,
+            _ => key.axes.map(|a| Axis {
+                count: a.count.min(catch_map::COARSE),
+                ..a
+            }),
+        };
+        let id = self.new_job_id();
+        let cancel = Arc::new(AtomicBool::new(false));
+        self.awaiting_map = Some((id, key.clone(), Arc::clone(&cancel)));
+        let spec = MapSpec {
+            x: axes[0],
+            y: axes[1],
+            value: MapValue::Catch,
+            forgiveness: forgiveness_spec(),
+        };
+        Some(Job {
+            id,
+            kind: JobKind::Map { key: Box::new(key) },
+            flights: Vec::new(),
+            summaries: Vec::new(),
+            search: None,
+            batch: Some(BatchTask::Map {
+                design: Arc::new(self.design.clone()),
+                tuning: self.tuning.clone(),
+                throw: self.throw,
+                config: self.config,
+                spec: Box::new(spec),
+            }),
+            cancel: Some(cancel),
+        })
+    }
+
+    /// The map of the current state, if one is computed (coarse or refined).
+    pub fn map(&self) -> Option<&CatchMap> {
+        let key = self.map_key()?;
+        self.map.as_ref().filter(|m| m.key == key)
+    }
+
+    /// The last map computed, even of a state left behind (drawn while the new one is computed).
+    pub fn last_map(&self) -> Option<&CatchMap> {
+        self.map.as_ref()
+    }
+
+    /// Whether the Map tab waits for a map (or its refinement).
+    pub fn map_pending(&self) -> bool {
+        self.panel == Panel::Map && self.map().is_none_or(|m| !m.refined())
+    }
+
+    /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
+    /// share of returning throws.
+    pub fn settle_map(&mut self) {
+        self.settle();
+        self.settle_forgiveness();
+        self.awaiting_map = None;
+        while let Some(job) = self.map_job() {
+            let result = job.run();
+            self.accept(result);
+        }
+    }
+
+    /// Computes the flight box's "comes back in P% of throws" here and now.
+    pub fn settle_forgiveness(&mut self) {
+        self.settle();
+        self.awaiting_forgiveness = None;
+        if let Some(job) = self.forgiveness_job() {
+            let result = job.run();
+            self.accept(result);
+        }
+    }
+
+    /// The Map tab's `x` / `y` keys: the next or previous slider along an axis.
+    pub(super) fn change_map_axis(&mut self, axis: usize, forward: bool) {
+        if self.panel != Panel::Map {
+            self.info("x and y choose the Map tab's axes (Tab to the map)".to_string());
+            return;
+        }
+        let axis = axis.min(1);
+        let other = self.map_axes[1 - axis];
+        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, self.arm, forward);
+        let name = self.axis_label(self.map_axes[axis]);
+        self.info(format!(
+            "map {}: {name} · {}",
+            ["across", "up"][axis],
+            self.map_keys_hint()
+        ));
+    }
+
+    /// The Map tab's arrow keys in words.
+    pub(super) fn map_keys_hint(&self) -> String {
+        format!(
+            "←/→ {}, ↑/↓ {}",
+            self.axis_label(self.map_axes[0]),
+            self.axis_label(self.map_axes[1])
+        )
+    }
+
+    /// inside the sliders; onto the map's own cell values while it stays on the map.
+    pub(super) fn map_move(&mut self, dx: i32, dy: i32) {
+        let Some(key) = self.map_key() else {
+            self.info("the window is too small for a map".to_string());
+            return;
+        };
+        let mut throw = self.throw;
+        let mut tuning = self.tuning.clone();
+        for (a, d) in [dx, dy].into_iter().enumerate() {
+            if d == 0 {
+                continue;
+            }
+            let axis = key.axes[a];
+            let p = axis.param;
+            let spec = self.axis_spec(p);
+            let now = self.axis_value(p);
+            let v = match catch_map::node(&axis, now) {
+                Some(i) if (0..axis.count as i64).contains(&(i as i64 + i64::from(d))) => {
+                    axis.value((i as i64 + i64::from(d)) as usize)
+                }
+                _ => now + f64::from(d) * axis.step(),
+            };
+            catch_map::set_axis(p, &mut throw, &mut tuning, v.clamp(spec.min, spec.max));
+        }
+        if throw == self.throw && tuning == self.tuning {
+            self.info("the throw is at the sliders' end".to_string());
+            return;
+        }
+        // Only the axes that moved, so that the status line stays one row.
+        let what = self
+            .map_axes
+            .iter()
+            .zip([dx, dy])
+            .filter(|(_, d)| *d != 0)
+            .map(|(&p, _)| {
+                format!(
+                    "{} {} {}",
+                    self.axis_label(p),
+                    self.axis_spec(p).format(p.get(&throw, &tuning)),
+                    p.unit()
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        self.record(&what);
+        if tuning != self.tuning {
+            self.tuning = tuning;
+            self.boomerang_stale = true;
+        }
+        self.throw = throw;
+        self.changed(what);
+        self.flight_stale = true;
+    }
+}
