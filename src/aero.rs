@@ -19,8 +19,11 @@ use nalgebra::Vector3;
 
 use crate::design::{BodyElement, Boomerang, Section};
 
+pub mod inflow;
 #[cfg(target_arch = "x86_64")]
 mod simd;
+
+pub use inflow::InducedFlow;
 
 /// Below this U² or u_p an element has no flow and no load.
 const NO_FLOW: f64 = 1e-12;
@@ -218,14 +221,38 @@ impl PhaseTable {
         }
     }
 
+    /// The mean loads with the arm wake's induced flow (PHYSICS.md section 11): every element's
+    /// velocity relative to the air gains `induced.at(r) ẑ`. The same kernel as
+    /// [`PhaseTable::loads`] with the wake's terms added; [`PhaseTable::loads`] itself is left
+    /// exactly as it was, so that flights without inflow keep every bit.
+    pub fn loads_in_wake(&self, flow: &Flow, induced: &InducedFlow) -> Loads {
+        let mut v = flow.velocity - flow.wind;
+        v.z += induced.axial_m_s;
+        let (force, torque) =
+            self.lanes
+                .sums_in_wake(&v, flow.spin_rad_s, flow.air_density_kg_m3, induced);
+        let n = self.phases as f64;
+        Loads {
+            force: force / n,
+            torque: torque / n,
+        }
+    }
+
     /// The same mean loads summed term by term as PHYSICS.md writes them (element force
     /// `L l̂ − D û`, torque `r_ac × f`): slower, kept to check [`PhaseTable::loads`] against.
     pub fn loads_by_element(&self, flow: &Flow) -> Loads {
+        self.loads_by_element_in_wake(flow, &InducedFlow::default())
+    }
+
+    /// [`PhaseTable::loads_by_element`] with the arm wake's induced flow: `u = V − W + ω ẑ × r
+    /// + induced.at(r) ẑ`, term by term (to check [`PhaseTable::loads_in_wake`] against).
+    pub fn loads_by_element_in_wake(&self, flow: &Flow, induced: &InducedFlow) -> Loads {
         let relative = flow.velocity - flow.wind;
         let mut force = Vector3::zeros();
         let mut torque = Vector3::zeros();
         for el in &self.elements {
-            let u = relative + flow.spin_rad_s * el.spin_velocity;
+            let mut u = relative + flow.spin_rad_s * el.spin_velocity;
+            u.z += induced.at(&el.position);
             if let Some(load) = el.load(&u, flow.air_density_kg_m3) {
                 force += load.force;
                 torque += el.aero_centre.cross(&load.force);
@@ -282,6 +309,29 @@ impl BodyTable {
         let mut torque = Vector3::zeros();
         for el in &self.elements {
             let u = relative + angular_velocity.cross(&el.position);
+            if let Some(load) = el.load(&u, air_density_kg_m3) {
+                force += load.force;
+                torque += el.aero_centre.cross(&load.force);
+            }
+        }
+        Loads { force, torque }
+    }
+
+    /// [`BodyTable::loads`] with the arm wake's induced flow (PHYSICS.md section 11), in body
+    /// components (ẑ = z_b): every element's velocity gains `induced.at(r) ẑ`, r its body-frame
+    /// centre (`r_w · d̂ = r · Rᵀd̂`).
+    pub fn loads_in_wake(
+        &self,
+        relative: &Vector3<f64>,
+        angular_velocity: &Vector3<f64>,
+        air_density_kg_m3: f64,
+        induced: &InducedFlow,
+    ) -> Loads {
+        let mut force = Vector3::zeros();
+        let mut torque = Vector3::zeros();
+        for el in &self.elements {
+            let mut u = relative + angular_velocity.cross(&el.position);
+            u.z += induced.at(&el.position);
             if let Some(load) = el.load(&u, air_density_kg_m3) {
                 force += load.force;
                 torque += el.aero_centre.cross(&load.force);
@@ -381,6 +431,36 @@ impl Lanes {
         self.sums_portable(v, w, rho)
     }
 
+    /// [`Lanes::sums`] with the wake's term `t = g·r` added to every element's u_z (`v` already
+    /// carries ν in its z component). With q = ẑ × r = (−r_y, r_x, 0), `g·r = g_x q_y − g_y q_x`,
+    /// so the kernel needs no new element data; the force gains `ẑ Σ b t` and the torque
+    /// `Σ b t (r_ac × ẑ) = (Σ b t r_ac,y, −Σ b t r_ac,x, 0)`.
+    fn sums_in_wake(
+        &self,
+        v: &Vector3<f64>,
+        w: f64,
+        rho: f64,
+        induced: &InducedFlow,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let g = [induced.gradient_per_s[0], -induced.gradient_per_s[1]];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+        {
+            // SAFETY: the processor has just been seen to support AVX2, AVX-512F and VL.
+            let sums = unsafe { simd::sums_avx512_wake(&self.blocks, [v.x, v.y, v.z], w, rho, g) };
+            return finish_in_wake(&sums, v, w);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has just been seen to support AVX2.
+            let sums = unsafe { simd::sums_avx2_wake(&self.blocks, [v.x, v.y, v.z], w, rho, g) };
+            return finish_in_wake(&sums, v, w);
+        }
+        finish_in_wake(&self.running_sums::<true>(v, w, rho, g), v, w)
+    }
+
     /// The kernel in AVX2 intrinsics ([`simd`]), for processors without AVX-512.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
@@ -402,6 +482,19 @@ impl Lanes {
 
     #[inline(always)]
     fn sums_portable(&self, v: &Vector3<f64>, w: f64, rho: f64) -> (Vector3<f64>, Vector3<f64>) {
+        finish(&self.running_sums::<false>(v, w, rho, [0.0; 2]), v, w)
+    }
+
+    /// The running sums of the portable kernel; with `WAKE`, the wake's term `t = g·r` (`g` is
+    /// `(g_x, −g_y)`) in every u_z and its three sums.
+    #[inline(always)]
+    fn running_sums<const WAKE: bool>(
+        &self,
+        v: &Vector3<f64>,
+        w: f64,
+        rho: f64,
+        g: [f64; 2],
+    ) -> Sums {
         let mut sums = Sums::default();
         let Sums {
             a_n: sum_a_n,
@@ -410,9 +503,11 @@ impl Lanes {
             b_q: sum_b_q,
             b_ac: sum_b_ac,
             b_acq: sum_b_acq,
+            bt: sum_bt,
+            bt_ac: sum_bt_ac,
         } = &mut sums;
         for block in &self.blocks {
-            let (a, b) = block.coefficients(v, w, rho);
+            let (a, b, t) = block.coefficients::<WAKE>(v, w, rho, g);
             for j in 0..LANES {
                 sum_b[j] += b[j];
                 for d in 0..3 {
@@ -422,9 +517,15 @@ impl Lanes {
                     sum_b_ac[d][j] += b[j] * block.ac[d][j];
                     sum_b_acq[d][j] += b[j] * block.ac_x_q[d][j];
                 }
+                if WAKE {
+                    let bt = b[j] * t[j];
+                    sum_bt[j] += bt;
+                    sum_bt_ac[0][j] += bt * block.ac[0][j];
+                    sum_bt_ac[1][j] += bt * block.ac[1][j];
+                }
             }
         }
-        finish(&sums, v, w)
+        sums
     }
 }
 
@@ -437,6 +538,22 @@ struct Sums {
     b_q: [[f64; LANES]; 3],
     b_ac: [[f64; LANES]; 3],
     b_acq: [[f64; LANES]; 3],
+    /// The wake's Σ b t (zero without it).
+    bt: [f64; LANES],
+    /// The wake's Σ b t r_ac,x and Σ b t r_ac,y.
+    bt_ac: [[f64; LANES]; 2],
+}
+
+/// [`finish`] with the wake's terms: the force gains `ẑ Σ b t`, the torque `(Σ b t r_ac,y,
+/// −Σ b t r_ac,x, 0)`.
+#[inline(always)]
+fn finish_in_wake(s: &Sums, v: &Vector3<f64>, w: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let (mut force, mut torque) = finish(s, v, w);
+    let sum = |x: &[f64; LANES]| -> f64 { x.iter().sum() };
+    force.z += sum(&s.bt);
+    torque.x += sum(&s.bt_ac[1]);
+    torque.y -= sum(&s.bt_ac[0]);
+    (force, torque)
 }
 
 /// Σ f and Σ r_ac × f from the running sums: lanes are added in a fixed order, so the same inputs
@@ -453,15 +570,30 @@ fn finish(s: &Sums, v: &Vector3<f64>, w: f64) -> (Vector3<f64>, Vector3<f64>) {
 }
 
 impl Block {
-    /// The coefficients a, b of the block's elements, branch-free so that it vectorizes.
+    /// The coefficients a, b of the block's elements, branch-free so that it vectorizes; with
+    /// `WAKE`, also the wake's term `t = g_x q_y + (−g_y) q_x` added to u_z (`g` = (g_x, −g_y)).
     #[inline(always)]
-    fn coefficients(&self, v: &Vector3<f64>, w: f64, rho: f64) -> ([f64; LANES], [f64; LANES]) {
+    fn coefficients<const WAKE: bool>(
+        &self,
+        v: &Vector3<f64>,
+        w: f64,
+        rho: f64,
+        g: [f64; 2],
+    ) -> ([f64; LANES], [f64; LANES], [f64; LANES]) {
         let mut a_out = [0.0; LANES];
         let mut b_out = [0.0; LANES];
+        let mut t_out = [0.0; LANES];
         for j in 0..LANES {
             let ux = v.x + w * self.q[0][j];
             let uy = v.y + w * self.q[1][j];
             let uz = v.z + w * self.q[2][j];
+            let uz = if WAKE {
+                let t = g[0] * self.q[1][j] + g[1] * self.q[0][j];
+                t_out[j] = t;
+                uz + t
+            } else {
+                uz
+            };
             let dot = |e: &[[f64; LANES]; 3]| ux * e[0][j] + uy * e[1][j] + uz * e[2][j];
             let u_n = dot(&self.n);
             let u_c = dot(&self.c);
@@ -496,7 +628,7 @@ impl Block {
             a_out[j] = if flowing { a } else { 0.0 };
             b_out[j] = if flowing { b } else { 0.0 };
         }
-        (a_out, b_out)
+        (a_out, b_out, t_out)
     }
 }
 

@@ -17,6 +17,10 @@
 //! the entry points reach is `#[inline(always)]` (no closures that take arrays or the sums), so
 //! that every intrinsic is inlined into a function with its features: checked in the
 //! disassembly, which must show no calls.
+//!
+//! The arm wake (PHYSICS.md section 11) is the same kernel with `WAKE = true`: every element's
+//! u_z gains `t = g_x q_y + (−g_y) q_x` and three more sums are kept. With `WAKE = false` those
+//! lines are not compiled at all, so the kernel without inflow is the one it always was.
 
 use std::arch::x86_64::*;
 
@@ -115,6 +119,9 @@ struct Consts {
     vz: __m256d,
     w: __m256d,
     rho: __m256d,
+    /// The wake's gradient (g_x, −g_y), broadcast (zero without the wake).
+    gx: __m256d,
+    gy_neg: __m256d,
     zero: __m256d,
     one: __m256d,
     two: __m256d,
@@ -135,15 +142,25 @@ unsafe fn load(x: &[f64; LANES]) -> __m256d {
     unsafe { _mm256_loadu_pd(x.as_ptr()) }
 }
 
-/// The coefficients a, b of one block (see `Block::coefficients`, operation for operation).
+/// The coefficients a, b of one block, and with `WAKE` the wake's term t (see
+/// `Block::coefficients`, operation for operation).
 #[inline(always)]
-unsafe fn coefficients<S: Select>(b: &Block, k: &Consts) -> (__m256d, __m256d) {
+unsafe fn coefficients<S: Select, const WAKE: bool>(
+    b: &Block,
+    k: &Consts,
+) -> (__m256d, __m256d, __m256d) {
     unsafe {
         let add = |x, y| _mm256_add_pd(x, y);
         let mul = |x, y| _mm256_mul_pd(x, y);
         let ux = add(k.vx, mul(k.w, load(&b.q[0])));
         let uy = add(k.vy, mul(k.w, load(&b.q[1])));
         let uz = add(k.vz, mul(k.w, load(&b.q[2])));
+        let (uz, wake_t) = if WAKE {
+            let t = add(mul(k.gx, load(&b.q[1])), mul(k.gy_neg, load(&b.q[0])));
+            (add(uz, t), t)
+        } else {
+            (uz, k.zero)
+        };
         let dot = |e: &[[f64; LANES]; 3]| {
             add(
                 add(mul(ux, load(&e[0])), mul(uy, load(&e[1]))),
@@ -212,7 +229,7 @@ unsafe fn coefficients<S: Select>(b: &Block, k: &Consts) -> (__m256d, __m256d) {
             _mm256_xor_pd(add(mul(mul(lift, u_n), inv_up), drag), k.sign),
             inv_speed,
         );
-        (S::or_zero(flowing, a), S::or_zero(flowing, bb))
+        (S::or_zero(flowing, a), S::or_zero(flowing, bb), wake_t)
     }
 }
 
@@ -224,12 +241,14 @@ struct Running {
     b_q: [__m256d; 3],
     b_ac: [__m256d; 3],
     b_acq: [__m256d; 3],
+    bt: __m256d,
+    bt_ac: [__m256d; 2],
 }
 
 impl Running {
-    /// Adds one block's terms, each sum in the element order.
+    /// Adds one block's terms, each sum in the element order (with `WAKE`, the wake's too).
     #[inline(always)]
-    unsafe fn add(&mut self, blk: &Block, a: __m256d, b: __m256d) {
+    unsafe fn add<const WAKE: bool>(&mut self, blk: &Block, a: __m256d, b: __m256d, t: __m256d) {
         unsafe {
             let term = |acc: __m256d, c: __m256d, x: &[f64; LANES]| {
                 _mm256_add_pd(acc, _mm256_mul_pd(c, load(x)))
@@ -241,6 +260,12 @@ impl Running {
                 self.b_q[d] = term(self.b_q[d], b, &blk.q[d]);
                 self.b_ac[d] = term(self.b_ac[d], b, &blk.ac[d]);
                 self.b_acq[d] = term(self.b_acq[d], b, &blk.ac_x_q[d]);
+            }
+            if WAKE {
+                let bt = _mm256_mul_pd(b, t);
+                self.bt = _mm256_add_pd(self.bt, bt);
+                self.bt_ac[0] = term(self.bt_ac[0], bt, &blk.ac[0]);
+                self.bt_ac[1] = term(self.bt_ac[1], bt, &blk.ac[1]);
             }
         }
     }
@@ -261,6 +286,8 @@ impl Running {
             b_q: self.b_q.each_ref().map(out),
             b_ac: self.b_ac.each_ref().map(out),
             b_acq: self.b_acq.each_ref().map(out),
+            bt: out(&self.bt),
+            bt_ac: self.bt_ac.each_ref().map(out),
         }
     }
 }
@@ -273,7 +300,39 @@ impl Running {
 #[target_feature(enable = "avx2,avx512f,avx512vl")]
 pub(super) unsafe fn sums_avx512(blocks: &[Block], v: [f64; 3], w: f64, rho: f64) -> Sums {
     // SAFETY: the caller vouches for the features this function is compiled with.
-    unsafe { sums::<Avx512>(blocks, v, w, rho) }
+    unsafe { sums::<Avx512, false>(blocks, v, w, rho, [0.0; 2]) }
+}
+
+/// The running sums in the arm wake, gradient `g` = (g_x, −g_y), with AVX-512VL.
+///
+/// # Safety
+/// The processor must support AVX2, AVX-512F and AVX-512VL.
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+pub(super) unsafe fn sums_avx512_wake(
+    blocks: &[Block],
+    v: [f64; 3],
+    w: f64,
+    rho: f64,
+    g: [f64; 2],
+) -> Sums {
+    // SAFETY: the caller vouches for the features this function is compiled with.
+    unsafe { sums::<Avx512, true>(blocks, v, w, rho, g) }
+}
+
+/// The running sums in the arm wake with AVX2.
+///
+/// # Safety
+/// The processor must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn sums_avx2_wake(
+    blocks: &[Block],
+    v: [f64; 3],
+    w: f64,
+    rho: f64,
+    g: [f64; 2],
+) -> Sums {
+    // SAFETY: as above.
+    unsafe { sums::<Avx2, true>(blocks, v, w, rho, g) }
 }
 
 /// The same with AVX2.
@@ -283,12 +342,18 @@ pub(super) unsafe fn sums_avx512(blocks: &[Block], v: [f64; 3], w: f64, rho: f64
 #[target_feature(enable = "avx2")]
 pub(super) unsafe fn sums_avx2(blocks: &[Block], v: [f64; 3], w: f64, rho: f64) -> Sums {
     // SAFETY: as above.
-    unsafe { sums::<Avx2>(blocks, v, w, rho) }
+    unsafe { sums::<Avx2, false>(blocks, v, w, rho, [0.0; 2]) }
 }
 
 /// The kernel, inlined into the entry points above.
 #[inline(always)]
-unsafe fn sums<S: Select>(blocks: &[Block], v: [f64; 3], w: f64, rho: f64) -> Sums {
+unsafe fn sums<S: Select, const WAKE: bool>(
+    blocks: &[Block],
+    v: [f64; 3],
+    w: f64,
+    rho: f64,
+    g: [f64; 2],
+) -> Sums {
     unsafe {
         let k = Consts {
             vx: _mm256_set1_pd(v[0]),
@@ -296,6 +361,8 @@ unsafe fn sums<S: Select>(blocks: &[Block], v: [f64; 3], w: f64, rho: f64) -> Su
             vz: _mm256_set1_pd(v[2]),
             w: _mm256_set1_pd(w),
             rho: _mm256_set1_pd(rho),
+            gx: _mm256_set1_pd(g[0]),
+            gy_neg: _mm256_set1_pd(g[1]),
             zero: _mm256_setzero_pd(),
             one: _mm256_set1_pd(1.0),
             two: _mm256_set1_pd(2.0),
@@ -317,29 +384,31 @@ unsafe fn sums<S: Select>(blocks: &[Block], v: [f64; 3], w: f64, rho: f64) -> Su
             b_q: [z; 3],
             b_ac: [z; 3],
             b_acq: [z; 3],
+            bt: z,
+            bt_ac: [z; 2],
         };
         // Six blocks' coefficients side by side: six independent chains for the processor to
         // overlap (with AVX-512VL two gave a fifth off a load evaluation, six about two fifths,
         // more nothing; written out, because arrays of results measured a third slower).
         let mut groups = blocks.chunks_exact(6);
         for g in &mut groups {
-            let (a0, b0) = coefficients::<S>(&g[0], &k);
-            let (a1, b1) = coefficients::<S>(&g[1], &k);
-            let (a2, b2) = coefficients::<S>(&g[2], &k);
-            let (a3, b3) = coefficients::<S>(&g[3], &k);
-            let (a4, b4) = coefficients::<S>(&g[4], &k);
-            let (a5, b5) = coefficients::<S>(&g[5], &k);
+            let (a0, b0, t0) = coefficients::<S, WAKE>(&g[0], &k);
+            let (a1, b1, t1) = coefficients::<S, WAKE>(&g[1], &k);
+            let (a2, b2, t2) = coefficients::<S, WAKE>(&g[2], &k);
+            let (a3, b3, t3) = coefficients::<S, WAKE>(&g[3], &k);
+            let (a4, b4, t4) = coefficients::<S, WAKE>(&g[4], &k);
+            let (a5, b5, t5) = coefficients::<S, WAKE>(&g[5], &k);
             // Into the sums in the element order.
-            acc.add(&g[0], a0, b0);
-            acc.add(&g[1], a1, b1);
-            acc.add(&g[2], a2, b2);
-            acc.add(&g[3], a3, b3);
-            acc.add(&g[4], a4, b4);
-            acc.add(&g[5], a5, b5);
+            acc.add::<WAKE>(&g[0], a0, b0, t0);
+            acc.add::<WAKE>(&g[1], a1, b1, t1);
+            acc.add::<WAKE>(&g[2], a2, b2, t2);
+            acc.add::<WAKE>(&g[3], a3, b3, t3);
+            acc.add::<WAKE>(&g[4], a4, b4, t4);
+            acc.add::<WAKE>(&g[5], a5, b5, t5);
         }
         for blk in groups.remainder() {
-            let (a, b) = coefficients::<S>(blk, &k);
-            acc.add(blk, a, b);
+            let (a, b, t) = coefficients::<S, WAKE>(blk, &k);
+            acc.add::<WAKE>(blk, a, b, t);
         }
         acc.sums()
     }

@@ -8,13 +8,13 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::scenario::{Scenario, ScenarioArgs};
+use super::scenario::{InflowArg, Scenario, ScenarioArgs};
 use super::simulate::describe_config;
 use crate::files::write_atomically;
 use crate::input::fmt_num;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
-use crate::sim::{FlightSummary, Model, SimConfig, SimError, Throw, rigid};
+use crate::sim::{FlightSummary, Inflow, Model, SimConfig, SimError, Throw, rigid};
 
 /// Output formats of `compare`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -33,6 +33,12 @@ pub struct CompareArgs {
     /// --integrator) are Hess's, the environment (--gravity, --air-density, --t-max) both's.
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The arm wake of Hess's side only (overrides --inflow there).
+    #[arg(long, value_enum)]
+    pub hess_inflow: Option<InflowArg>,
+    /// The arm wake of the rigid side only (overrides --inflow there).
+    #[arg(long, value_enum)]
+    pub rigid_inflow: Option<InflowArg>,
     /// The rigid model's time step (s).
     #[arg(long, value_name = "S", default_value_t = rigid::DEFAULT_DT_S, allow_negative_numbers = true)]
     pub rigid_dt: f64,
@@ -72,7 +78,12 @@ pub fn run(args: &CompareArgs) -> Result<()> {
             fmt_num(max_dt_s)
         );
     }
-    let comparison = fly_both(&scenario, Some(args.rigid_dt))?;
+    let inflow = scenario.config.inflow;
+    let sides = (
+        args.hess_inflow.map_or(inflow, Inflow::from),
+        args.rigid_inflow.map_or(inflow, Inflow::from),
+    );
+    let comparison = fly_both(&scenario, Some(args.rigid_dt), sides)?;
     let text = match args.format {
         CompareFormat::Text => text_report(&scenario, &comparison),
         CompareFormat::Json => json_report(&scenario, &comparison)?,
@@ -85,8 +96,13 @@ pub fn run(args: &CompareArgs) -> Result<()> {
 
 /// The scenario's throw with both models in the scenario's environment: Hess's steps from the
 /// scenario (the coarse preset when the scenario is the rigid model's), the rigid body at
-/// `rigid_dt_s` (the scenario's Δt when it is the rigid model's).
-pub(super) fn fly_both(scenario: &Scenario, rigid_dt_s: Option<f64>) -> Result<Comparison> {
+/// `rigid_dt_s` (the scenario's Δt when it is the rigid model's); the arm wake of each side
+/// from `inflow` (Hess's, the rigid body's).
+pub(super) fn fly_both(
+    scenario: &Scenario,
+    rigid_dt_s: Option<f64>,
+    inflow: (Inflow, Inflow),
+) -> Result<Comparison> {
     let (hess, rigid_dt_s) = match scenario.config.model {
         Model::Hess => (scenario.config, rigid_dt_s.unwrap_or(rigid::DEFAULT_DT_S)),
         Model::Rigid => (
@@ -109,6 +125,14 @@ pub(super) fn fly_both(scenario: &Scenario, rigid_dt_s: Option<f64>) -> Result<C
             min_range_m: hess.min_range_m,
             ..SimConfig::rigid()
         }
+    };
+    let hess = SimConfig {
+        inflow: inflow.0,
+        ..hess
+    };
+    let rigid = SimConfig {
+        inflow: inflow.1,
+        ..rigid
     };
     Ok(compare(
         &scenario.boomerang(),

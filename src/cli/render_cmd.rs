@@ -182,7 +182,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         figures = Figure::ALL.to_vec();
     }
     let comparison = if figures.contains(&Figure::Compare) {
-        Some(super::compare_cmd::fly_both(&scenario, None)?)
+        let inflow = scenario.config.inflow;
+        Some(super::compare_cmd::fly_both(
+            &scenario,
+            None,
+            (inflow, inflow),
+        )?)
     } else {
         None
     };

@@ -8,7 +8,7 @@ use crate::design::builtin;
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
-use crate::sim::{Integrator, Model, Preset, SimConfig, rigid};
+use crate::sim::{Inflow, Integrator, Model, Preset, SimConfig, rigid};
 use crate::throw::{RELEASE_PHASE_DEG, STAND_UP_DEG, ThrowParam};
 
 /// Step presets on the command line.
@@ -36,6 +36,24 @@ pub enum ModelArg {
     Hess,
     /// The rigid body, loads at the instant (PHYSICS.md section 10); Δt 1e-4 s unless --dt.
     Rigid,
+}
+
+/// The arm wake on the command line (PHYSICS.md section 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InflowArg {
+    /// No induced flow: each arm meets undisturbed air (the paper's model, the default).
+    None,
+    /// Glauert's momentum inflow through the spin disc, with Pitt & Peters's fore–aft gradient.
+    Momentum,
+}
+
+impl From<InflowArg> for Inflow {
+    fn from(a: InflowArg) -> Inflow {
+        match a {
+            InflowArg::None => Inflow::None,
+            InflowArg::Momentum => Inflow::Momentum,
+        }
+    }
 }
 
 /// Which boomerang, which throw, and how to simulate.
@@ -90,6 +108,10 @@ pub struct ScenarioArgs {
     /// Physics model: hess (the default) or rigid.
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
+    /// The arm wake: none (the default) or momentum (the air each arm meets is pushed down by
+    /// the disc's thrust; both models).
+    #[arg(long, value_enum)]
+    pub inflow: Option<InflowArg>,
     /// Step preset; --dt, --phases and --refresh override its parts.
     #[arg(long, value_enum, default_value = "coarse")]
     pub preset: Option<PresetArg>,
@@ -179,6 +201,9 @@ impl ScenarioArgs {
             // The rigid model's own step; --dt below overrides it.
             config.model = Model::Rigid;
             config.dt_s = rigid::DEFAULT_DT_S;
+        }
+        if let Some(inflow) = self.inflow {
+            config.inflow = inflow.into();
         }
         config.integrator = match self.integrator.unwrap_or(IntegratorArg::Euler) {
             IntegratorArg::Euler => Integrator::Euler,

@@ -84,6 +84,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
 }
 
 pub(super) fn describe_config(c: &SimConfig) -> String {
+    let mut words = describe_steps(c);
+    if !c.inflow.is_none() {
+        words.push_str(&format!(", {}", c.inflow));
+    }
+    words
+}
+
+/// The model and its steps and environment, in words.
+fn describe_steps(c: &SimConfig) -> String {
     if c.model == crate::sim::Model::Rigid {
         return format!(
             "rigid body (Δt {} s, RK4, loads at the instant), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
@@ -184,12 +193,12 @@ fn write_json(
 
 fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
     out.write_all(
-        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg\n",
+        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg,inflow_m_s\n",
     )?;
     for s in &f.samples {
         writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
             s.t_s,
             s.position_m[0],
             s.position_m[1],
@@ -199,7 +208,8 @@ fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
             s.stand_up_deg,
             s.direction_deg,
             s.elevation_deg,
-            s.incidence_deg
+            s.incidence_deg,
+            s.inflow_m_s
         )?;
     }
     Ok(())

@@ -152,6 +152,45 @@ impl Integrable for RigidState {
     }
 }
 
+/// The rigid body's state with the arm wake's signed inflow ν (PHYSICS.md section 11): ν is one
+/// more state, integrated by RK4 with the others.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WakeState {
+    /// The body.
+    pub body: RigidState,
+    /// ν, the signed inflow (m/s).
+    pub inflow_m_s: f64,
+}
+
+/// The time derivative of a [`WakeState`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WakeDerivative {
+    /// The body's.
+    pub body: RigidDerivative,
+    /// dν/dt = (G(ν) − ν)/τ (m/s²).
+    pub inflow_m_s2: f64,
+}
+
+impl Integrable for WakeState {
+    type Derivative = WakeDerivative;
+
+    fn advanced(&self, d: &WakeDerivative, h: f64) -> WakeState {
+        WakeState {
+            body: self.body.advanced(&d.body, h),
+            inflow_m_s: self.inflow_m_s + h * d.inflow_m_s2,
+        }
+    }
+
+    fn rk4_mean([k1, k2, k3, k4]: [&WakeDerivative; 4]) -> WakeDerivative {
+        WakeDerivative {
+            body: RigidState::rk4_mean([&k1.body, &k2.body, &k3.body, &k4.body]),
+            inflow_m_s2: (k1.inflow_m_s2 + 2.0 * k2.inflow_m_s2 + 2.0 * k3.inflow_m_s2
+                + k4.inflow_m_s2)
+                / 6.0,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

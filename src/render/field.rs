@@ -192,6 +192,7 @@ mod tests {
             direction_deg: 0.0,
             elevation_deg: 0.0,
             incidence_deg: 0.0,
+            inflow_m_s: 0.0,
         }
     }
 

@@ -4,11 +4,20 @@
 //! The default integrator is PHYSICS.md's explicit Euler with loads refreshed every `refresh`
 //! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
 //! stage) is an option, never a silent change of the default results.
+//!
+//! The arm wake (PHYSICS.md section 11, [`Inflow::Momentum`]) is a model setting of both models,
+//! off by default: without it every result is bit for bit that of sections 3–10.
+//!
+//! The rooms run one way: [`Simulator`] → the models' loops (`hess`, [`rigid`]) → `record` (where
+//! samples go) and `error` ([`SimError`]).
 
 pub mod batch;
 pub mod compare;
+mod error;
+mod hess;
 pub mod integrate;
 mod outcome;
+mod record;
 pub mod rigid;
 mod simulator;
 pub mod solve;
@@ -22,7 +31,9 @@ use crate::input::{Limits, RangeError};
 pub use crate::throw::{Throw, ThrowParam};
 use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
-pub use simulator::{DivergenceCause, Remedy, SimError, Simulator};
+pub use error::{DivergenceCause, Remedy, SimError};
+pub use hess::InflowSolve;
+pub use simulator::Simulator;
 pub use summary::{Catch, FlightSummary};
 
 /// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.
@@ -68,6 +79,51 @@ impl Model {
     }
 }
 
+/// The arm wake: whether the arms fly through the air their own thrust pushes (PHYSICS.md
+/// section 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Inflow {
+    /// No induced flow: sections 3–10 exactly (the default).
+    #[default]
+    None,
+    /// Glauert's momentum inflow with Pitt & Peters's fore–aft gradient.
+    Momentum,
+}
+
+impl Inflow {
+    /// The setting's name as used on the command line (`--inflow`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Inflow::None => "none",
+            Inflow::Momentum => "momentum",
+        }
+    }
+
+    /// Whether it is the default, [`Inflow::None`].
+    pub fn is_none(&self) -> bool {
+        *self == Inflow::None
+    }
+
+    /// The other setting: what a toggle turns it into.
+    pub fn toggled(self) -> Inflow {
+        match self {
+            Inflow::None => Inflow::Momentum,
+            Inflow::Momentum => Inflow::None,
+        }
+    }
+}
+
+impl std::fmt::Display for Inflow {
+    /// The setting in a reader's words.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Inflow::None => "no arm wake",
+            Inflow::Momentum => "arm wake: momentum inflow",
+        })
+    }
+}
+
 /// The named step settings of PHYSICS.md section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -110,6 +166,10 @@ pub struct SimConfig {
     pub min_range_m: f64,
     /// The physics model. Default [`Model::Hess`].
     pub model: Model,
+    /// The arm wake (PHYSICS.md section 11). Default [`Inflow::None`]; left out of JSON when it
+    /// is the default, so output without inflow stays as it was.
+    #[serde(skip_serializing_if = "Inflow::is_none")]
+    pub inflow: Inflow,
 }
 
 impl Default for SimConfig {
@@ -151,6 +211,7 @@ impl SimConfig {
             air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
             min_range_m: DEFAULT_MIN_RANGE_M,
             model: Model::Hess,
+            inflow: Inflow::None,
         }
     }
 
@@ -200,6 +261,9 @@ pub enum StopReason {
     SpinTooLow,
     /// The speed fell to 0.1 m/s.
     TooSlow,
+    /// The arm wake's fixed point (PHYSICS.md section 11) was not bracketed and closed within
+    /// [`crate::aero::inflow::MAX_INFLOW_EVALUATIONS`] load evaluations at a refresh.
+    InflowUnsolved,
 }
 
 impl StopReason {
@@ -210,6 +274,9 @@ impl StopReason {
             StopReason::TimeLimit => "time limit reached",
             StopReason::SpinTooLow => "spin fell below 1 Hz",
             StopReason::TooSlow => "speed fell below 0.1 m/s",
+            StopReason::InflowUnsolved => {
+                "the arm wake's inflow had no fixed point within 100 load evaluations"
+            }
         }
     }
 }
@@ -233,6 +300,9 @@ pub struct Sample {
     pub elevation_deg: f64,
     /// Incidence α (degrees).
     pub incidence_deg: f64,
+    /// ν, the signed inflow of the arm wake (m/s; PHYSICS.md section 11): positive when the
+    /// thrust is along ẑ; 0 without inflow.
+    pub inflow_m_s: f64,
 }
 
 impl Sample {
@@ -279,6 +349,7 @@ impl Sample {
             direction_deg,
             elevation_deg: rad_to_deg(a.elevation_rad),
             incidence_deg: rad_to_deg(a.incidence_rad),
+            inflow_m_s: 0.0,
         }
     }
 
@@ -296,6 +367,7 @@ impl Sample {
             direction_deg: 0.0,
             elevation_deg: 0.0,
             incidence_deg: 0.0,
+            inflow_m_s: 0.0,
         }
     }
 
@@ -315,6 +387,7 @@ impl Sample {
             direction_deg: l(self.direction_deg, next.direction_deg),
             elevation_deg: l(self.elevation_deg, next.elevation_deg),
             incidence_deg: l(self.incidence_deg, next.incidence_deg),
+            inflow_m_s: l(self.inflow_m_s, next.inflow_m_s),
         }
     }
 }

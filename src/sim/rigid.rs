@@ -1,19 +1,25 @@
 //! The rigid-body flight (PHYSICS.md section 10): the throw's initial attitude, classic RK4 at a
 //! fixed Δt that resolves the spin, samples every 0.01 s, and the stops, samples and summary Hess's
-//! flight uses (sections 5, 7 and 8), so that the two models' flights compare one to one.
+//! flight uses (sections 5, 7 and 8), so that the two models' flights compare one to one. With
+//! the arm wake's inflow (section 11) the signed inflow ν is one more state, with Pitt & Peters's
+//! apparent-mass lag, integrated by RK4 with the others ([`RigidWakeModel`]).
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use super::error::{DivergenceCause, Remedy, SimError};
 use super::integrate::rk4_step_of;
-use super::simulator::{Recorder, sample_is_finite, spin_stop};
+use super::record::{Recorder, sample_is_finite, spin_stop};
 use super::{
-    DivergenceCause, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, SimError, StopReason, Throw,
+    MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason, Throw,
     initial_state as release_state, release_direction,
 };
 use crate::aero::BodyTable;
+use crate::aero::inflow::Oncoming;
 use crate::design::Boomerang;
-use crate::dynamics::rigid::{RigidBody, RigidDerivative, RigidState, derivative};
-use crate::dynamics::{Dynamics, FlightFrame};
+use crate::dynamics::rigid::{
+    RigidBody, RigidDerivative, RigidState, WakeDerivative, WakeState, derivative,
+};
+use crate::dynamics::{Dynamics, FlightFrame, Integrable};
 use crate::units::{deg_to_rad, rad_s_to_hz};
 
 /// Section 10's default time step (s): about 480 steps a revolution at 21 Hz.
@@ -104,6 +110,97 @@ impl Dynamics for RigidModel<'_> {
     }
 }
 
+/// The rigid-body equations with the arm wake (PHYSICS.md section 11): the loads evaluated with
+/// the state's ν and κ(ν), and ν lagging behind the inflow G(ν) that their thrust drives,
+/// `dν/dt = (G(ν) − ν)/τ` (Pitt & Peters's apparent mass, τ = (4/(3π)) R / V_T).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidWakeModel<'a> {
+    model: RigidModel<'a>,
+    radius_m: f64,
+}
+
+impl<'a> RigidWakeModel<'a> {
+    /// `model` with the arm wake of a disc of radius `radius_m` (R, section 2).
+    pub fn new(model: RigidModel<'a>, radius_m: f64) -> RigidWakeModel<'a> {
+        RigidWakeModel { model, radius_m }
+    }
+}
+
+impl Dynamics for RigidWakeModel<'_> {
+    type State = WakeState;
+
+    fn derivative(&self, s: &WakeState) -> WakeDerivative {
+        let m = &self.model;
+        let rotation = s.body.rotation();
+        // u0 = V − W in body components, whose third axis is ẑ = R z_b.
+        let relative = rotation.transpose() * (s.body.velocity - m.wind);
+        let oncoming = Oncoming::new(&relative, self.radius_m, m.air_density_kg_m3);
+        let nu = s.inflow_m_s;
+        let loads = m.table.loads_in_wake(
+            &relative,
+            &s.body.angular_velocity,
+            m.air_density_kg_m3,
+            &oncoming.induced(nu),
+        );
+        // T_n = F·ẑ: the body force's z_b component.
+        let target = oncoming.fixed_point_target(loads.force.z, nu);
+        WakeDerivative {
+            body: derivative(&s.body, &rotation, &loads, &m.body),
+            inflow_m_s2: (target - nu) / oncoming.lag_s(nu),
+        }
+    }
+}
+
+/// A state the rigid loop flies: the body's, with the arm wake's ν ([`WakeState`]) or without
+/// ([`RigidState`], ν = 0).
+pub trait RigidFlightState: Integrable + Copy {
+    /// The rigid body's state.
+    fn body(&self) -> &RigidState;
+    /// The state with q renormalized (after each step).
+    fn renormalized(&self) -> Self;
+    /// ν (m/s).
+    fn inflow_m_s(&self) -> f64;
+    /// The state at release.
+    fn at_release(throw: &Throw) -> Self;
+}
+
+impl RigidFlightState for RigidState {
+    fn body(&self) -> &RigidState {
+        self
+    }
+    fn renormalized(&self) -> RigidState {
+        RigidState::renormalized(self)
+    }
+    fn inflow_m_s(&self) -> f64 {
+        0.0
+    }
+    fn at_release(throw: &Throw) -> RigidState {
+        initial_state(throw)
+    }
+}
+
+impl RigidFlightState for WakeState {
+    fn body(&self) -> &RigidState {
+        &self.body
+    }
+    fn renormalized(&self) -> WakeState {
+        WakeState {
+            body: self.body.renormalized(),
+            inflow_m_s: self.inflow_m_s,
+        }
+    }
+    fn inflow_m_s(&self) -> f64 {
+        self.inflow_m_s
+    }
+    /// ν(0) = 0.
+    fn at_release(throw: &Throw) -> WakeState {
+        WakeState {
+            body: initial_state(throw),
+            inflow_m_s: 0.0,
+        }
+    }
+}
+
 /// The state at release (PHYSICS.md sections 6 and 10): X, V, ẑ and ω of section 6; the body at
 /// spin phase 0 (`z_b = ẑ`, `x_b = x̂`, `y_b = ẑ × x̂`) turned about ẑ by the release phase β0;
 /// `Ω = (0, 0, ω)`.
@@ -131,56 +228,89 @@ pub fn initial_state(throw: &Throw) -> RigidState {
 /// between the last two steps, a spin falling through 1 Hz to where it crosses, and a state that
 /// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
 /// an error.
-pub(super) fn integrate(
+///
+/// `dynamics` are the equations flown ([`RigidModel`], or [`RigidWakeModel`] around it), `model`
+/// the rigid model for the energy; samples carry the state's ν.
+pub(super) fn integrate<D>(
+    dynamics: &D,
     model: &RigidModel<'_>,
     throw: &Throw,
     config: &SimConfig,
     bound_j_kg: f64,
     out: &mut impl Recorder,
-) -> Result<StopReason, SimError> {
+) -> Result<StopReason, SimError>
+where
+    D: Dynamics,
+    D::State: RigidFlightState,
+{
     let dt = config.dt_s;
-    let mut state = initial_state(throw);
-    let mut view = state.reported(&state.rotation());
+    fn sample_of(
+        t_s: f64,
+        view: &crate::dynamics::State,
+        frame: &FlightFrame,
+        previous: Option<f64>,
+        inflow_m_s: f64,
+    ) -> Sample {
+        Sample {
+            inflow_m_s,
+            ..Sample::new(t_s, view, frame, previous)
+        }
+    }
+    let mut state = D::State::at_release(throw);
+    let mut view = state.body().reported(&state.body().rotation());
     let mut frame = FlightFrame::new(&view, None);
-    let mut last = Sample::new(0.0, &view, &frame, None);
+    let mut last = sample_of(0.0, &view, &frame, None, state.inflow_m_s());
     out.push(last);
     let mut last_step: usize = 0;
     let mut next_mark: usize = 1;
     let mut step: usize = 0;
     loop {
-        let next = rk4_step_of(model, &state, dt).renormalized();
+        let next = rk4_step_of(dynamics, &state, dt).renormalized();
         step += 1;
         let t_s = step as f64 * dt;
         let diverged = |cause| SimError::Diverged {
             step,
             t_s,
             cause,
-            advice: super::simulator::Remedy::RigidStep,
+            advice: Remedy::RigidStep,
         };
-        if !next.is_finite() {
+        if !next.body().is_finite() || !next.inflow_m_s().is_finite() {
             return Err(diverged(DivergenceCause::NonFinite));
         }
-        let energy = model.energy_j_kg(&next);
+        let (next_inflow_m_s, next) = (next.inflow_m_s(), next);
+        let energy = model.energy_j_kg(next.body());
         if energy > bound_j_kg {
             return Err(diverged(DivergenceCause::EnergyGrew {
                 energy_j_kg: energy,
                 bound_j_kg,
-                speed_m_s: next.velocity.norm(),
-                spin_hz: rad_s_to_hz(next.angular_velocity.z),
+                speed_m_s: next.body().velocity.norm(),
+                spin_hz: rad_s_to_hz(next.body().angular_velocity.z),
             }));
         }
-        let next_view = next.reported(&next.rotation());
+        let next_view = next.body().reported(&next.body().rotation());
         let next_frame = FlightFrame::new(&next_view, Some(frame.x));
-        let landed = next.position.z <= 0.0;
+        let landed = next.body().position.z <= 0.0;
         let spin_low = next_view.spin_rad_s <= MIN_SPIN_RAD_S;
         if landed || spin_low {
             // Interpolate between the last two steps, as Hess's loop does.
             let before = if last_step + 1 == step {
                 last
             } else {
-                Sample::new(t_s - dt, &view, &frame, Some(last.direction_deg))
+                sample_of(
+                    t_s - dt,
+                    &view,
+                    &frame,
+                    Some(last.direction_deg),
+                    state.inflow_m_s(),
+                )
             };
-            let after = Sample::new(t_s, &next_view, &next_frame, Some(before.direction_deg));
+            let after = sample_of(
+                t_s,
+                &next_view,
+                &next_frame,
+                Some(before.direction_deg),
+                next_inflow_m_s,
+            );
             if !sample_is_finite(&before) || !sample_is_finite(&after) {
                 return Err(diverged(DivergenceCause::NonFinite));
             }
@@ -223,7 +353,13 @@ pub(super) fn integrate(
         let time_up = t_s >= config.t_max_s * (1.0 - 1e-12);
         let due = t_s >= next_mark as f64 * SAMPLE_INTERVAL_S * (1.0 - 1e-12);
         if due || too_slow || time_up {
-            let sample = Sample::new(t_s, &view, &frame, Some(last.direction_deg));
+            let sample = sample_of(
+                t_s,
+                &view,
+                &frame,
+                Some(last.direction_deg),
+                state.inflow_m_s(),
+            );
             if !sample_is_finite(&sample) {
                 return Err(diverged(DivergenceCause::NonFinite));
             }

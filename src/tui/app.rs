@@ -2044,6 +2044,9 @@ pub fn model_flags(config: &SimConfig) -> Vec<String> {
     } else {
         hess_step_flags(config, &mut flags);
     }
+    if !config.inflow.is_none() {
+        flags.push(format!("--inflow {}", config.inflow.name()));
+    }
     if config.min_range_m != default.min_range_m {
         flags.push(format!("--min-range {}", config.min_range_m));
     }

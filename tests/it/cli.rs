@@ -103,7 +103,7 @@ fn csv_has_one_row_per_step() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg"
+        "t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg,inflow_m_s"
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 101, "release plus 100 steps of 0.01 s");
