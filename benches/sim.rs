@@ -1,11 +1,12 @@
 //! The sample flight of classic2d with both presets and with the rigid-body model, and one load
-//! evaluation of each model (the inner loops).
+//! evaluation of each model (the inner loops); each with the arm wake's inflow too (PHYSICS.md
+//! section 11), in the same run, with the mean load evaluations a refresh of Hess's fixed point.
 
 use std::hint::black_box;
 
-use boomsim::aero::{BodyTable, Flow, PhaseTable};
+use boomsim::aero::{BodyTable, Flow, InducedFlow, PhaseTable};
 use boomsim::design::Design;
-use boomsim::sim::{Preset, SimConfig, Simulator};
+use boomsim::sim::{Inflow, Preset, SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 
@@ -22,6 +23,23 @@ fn flights(c: &mut Criterion) {
             &format!("sample flight, summary only, {}", preset.name()),
             |b| b.iter(|| black_box(&sim).fly_summary(black_box(&throw)).unwrap()),
         );
+        let wake = SimConfig {
+            inflow: Inflow::Momentum,
+            ..SimConfig::preset(preset)
+        };
+        let sim = Simulator::new(&boomerang, &wake).unwrap();
+        let solves = sim.inflow_solves(&throw).unwrap();
+        let evaluations: usize = solves.iter().map(|s| s.evaluations).sum();
+        eprintln!(
+            "{}: {} refreshes, {:.2} load evaluations a refresh on average",
+            preset.name(),
+            solves.len(),
+            evaluations as f64 / solves.len() as f64
+        );
+        c.bench_function(
+            &format!("sample flight, {}, momentum inflow", preset.name()),
+            |b| b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap()),
+        );
     }
     let table = PhaseTable::new(&boomerang, 32);
     let flow = Flow {
@@ -33,6 +51,13 @@ fn flights(c: &mut Criterion) {
     c.bench_function("loads, 32 phases x 11 elements", |b| {
         b.iter(|| table.loads(black_box(&flow)))
     });
+    let induced = InducedFlow {
+        axial_m_s: 0.3,
+        gradient_per_s: [-3.4, 0.2],
+    };
+    c.bench_function("loads in the wake, 32 phases x 11 elements", |b| {
+        b.iter(|| table.loads_in_wake(black_box(&flow), black_box(&induced)))
+    });
 }
 
 /// The rigid-body model (PHYSICS.md section 10) on the sample throw, Δt 1e-4 s until it lands
@@ -43,6 +68,14 @@ fn rigid(c: &mut Criterion) {
     let throw = design.throw.unwrap();
     let sim = Simulator::new(&boomerang, &SimConfig::rigid()).unwrap();
     c.bench_function("sample flight, rigid", |b| {
+        b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
+    });
+    let wake = SimConfig {
+        inflow: Inflow::Momentum,
+        ..SimConfig::rigid()
+    };
+    let sim = Simulator::new(&boomerang, &wake).unwrap();
+    c.bench_function("sample flight, rigid, momentum inflow", |b| {
         b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
     });
     let table = BodyTable::new(&boomerang);

@@ -763,6 +763,79 @@ mod tests {
         }
     }
 
+    /// The arm wake's kernel (`WAKE = true`) gives the same bits on every code path, and a
+    /// zero induced flow gives exactly the loads without it.
+    #[test]
+    fn the_wake_kernel_gives_the_same_bits_on_every_path() {
+        for name in ["classic2d", "hex6"] {
+            let design = crate::design::Design::builtin(name).unwrap();
+            for phases in [1, 5, 12, 32] {
+                let table = PhaseTable::new(&design.boomerang(), phases);
+                for k in 0..40 {
+                    let t = k as f64 * 0.41;
+                    let v = Vector3::new(-12.0 * t.cos(), 2.0 * t.sin(), -1.0 + 0.1 * k as f64);
+                    let (w, g) = (90.0 + k as f64, [3.0 * t.sin(), -2.5 * t.cos()]);
+                    let portable = table.lanes.running_sums::<true>(&v, w, 1.2, g);
+                    let portable = finish_in_wake(&portable, &v, w);
+                    let bits = |x: &(Vector3<f64>, Vector3<f64>)| {
+                        (x.0.map(f64::to_bits), x.1.map(f64::to_bits))
+                    };
+                    let induced = InducedFlow {
+                        axial_m_s: 0.0,
+                        gradient_per_s: [g[0], -g[1]],
+                    };
+                    let dispatched = table.lanes.sums_in_wake(&v, w, 1.2, &induced);
+                    assert_eq!(bits(&dispatched), bits(&portable), "{name} {phases} {k}");
+                }
+                let flow = Flow {
+                    velocity: Vector3::new(-14.0, 0.0, -1.0),
+                    wind: Vector3::new(1.0, -0.5, 0.1),
+                    spin_rad_s: 120.0,
+                    air_density_kg_m3: 1.2,
+                };
+                let (a, b) = (
+                    table.loads(&flow),
+                    table.loads_in_wake(&flow, &InducedFlow::default()),
+                );
+                assert_eq!(a, b, "{name} {phases}: zero induced flow");
+            }
+        }
+    }
+
+    /// With the wake, the regrouped kernel agrees with the term-by-term sums of section 3 with
+    /// section 11's `u = V − W + ω ẑ × r + ν (1 + κ (r·d̂)/R) ẑ` to rounding.
+    #[test]
+    fn wake_sums_equal_the_element_by_element_sums() {
+        let design = crate::design::Design::builtin("tri3").unwrap();
+        let table = PhaseTable::new(&design.boomerang(), 12);
+        for k in 0..40 {
+            let t = k as f64 * 0.53;
+            let flow = Flow {
+                velocity: Vector3::new(-(6.0 + k as f64) * t.cos(), 0.0, -3.0 * t.sin()),
+                wind: Vector3::new(1.5 * t.sin(), -1.0, 0.3),
+                spin_rad_s: 60.0 + 4.0 * k as f64,
+                air_density_kg_m3: 1.2,
+            };
+            let induced = InducedFlow {
+                axial_m_s: 0.8 * t.cos(),
+                gradient_per_s: [9.0 * t.sin(), -4.0 * t.cos()],
+            };
+            let (a, b) = (
+                table.loads_in_wake(&flow, &induced),
+                table.loads_by_element_in_wake(&flow, &induced),
+            );
+            let scale = b.force.norm() + 1e-9;
+            assert!(
+                (a.force - b.force).norm() <= 1e-12 * scale,
+                "{a:?} vs {b:?}"
+            );
+            assert!(
+                (a.torque - b.torque).norm() <= 1e-12 * scale,
+                "{a:?} vs {b:?}"
+            );
+        }
+    }
+
     #[test]
     fn regrouped_sums_equal_the_element_by_element_sums() {
         // The hot loop regroups PHYSICS.md's sums; the term-by-term form must agree to rounding.

@@ -93,10 +93,16 @@ pub fn momentum_speed_m_s(
     } else {
         (0.0, upper)
     };
-    increasing_root(|v| g(v) - target, lo, hi, guess_m_s, |v| {
-        let s = vp.hypot(a + v);
-        if s > 0.0 { s + v * (a + v) / s } else { 0.0 }
-    })
+    increasing_root(
+        |v| g(v) - target,
+        lo,
+        hi,
+        guess_m_s,
+        |v| {
+            let s = vp.hypot(a + v);
+            if s > 0.0 { s + v * (a + v) / s } else { 0.0 }
+        },
+    )
 }
 
 /// The root of `f`, increasing on [lo, hi] with f(lo) ≤ 0 ≤ f(hi), by Newton's method kept
@@ -254,7 +260,7 @@ struct Point<L> {
 /// secant steps, doubling when the secant points the wrong way — each step carried half the
 /// tolerance past its estimate, so that a good estimate brackets at once. The bracket is then
 /// closed by secant steps kept at least half the tolerance inside it, with bisection whenever a
-/// step leaves it or two steps fail to halve it. It is closed when its ends are within
+/// step would leave it and after every three secant steps that did not close it. It is closed when its ends are within
 /// [`INFLOW_TOLERANCE_M_S`]: the root lies between them, so either end is within the tolerance
 /// of it, and the end where |h| is smaller is returned with its loads (no extra evaluation).
 ///
@@ -298,7 +304,8 @@ pub fn solve_fixed_point<L: Copy>(
     };
     file(current, &mut below, &mut above);
     let mut step: f64 = 0.0;
-    let mut widths: [f64; 2] = [f64::INFINITY; 2];
+    // Secant steps in a row inside the bracket; the fourth is a bisection.
+    let mut streak = 0;
     loop {
         if !current.h.is_finite() || evaluations >= MAX_INFLOW_EVALUATIONS {
             return Err(evaluations);
@@ -321,15 +328,15 @@ pub fn solve_fixed_point<L: Copy>(
                     };
                     return Ok(done(&best, slope, evaluations));
                 }
-                let halved = width <= 0.5 * widths[0];
-                widths = [widths[1], width];
                 let inside = |x: f64| x > lo && x < hi;
                 let falsi = b.x - b.h * (a.x - b.x) / (a.h - b.h);
+                let trusted = streak < 3;
                 let candidate = match secant.map(|s| current.x - current.h / s) {
-                    Some(x) if inside(x) && halved => x,
-                    _ if inside(falsi) && halved => falsi,
+                    Some(x) if inside(x) && trusted => x,
+                    _ if inside(falsi) && trusted => falsi,
                     _ => 0.5 * (lo + hi),
                 };
+                streak = if trusted { streak + 1 } else { 0 };
                 let margin = 0.5 * tol;
                 candidate.clamp(lo + margin, hi - margin)
             }
@@ -361,7 +368,10 @@ mod tests {
         // G(ν) = 0.3 − 2ν (slope −2, like hex6's): h = 3ν − 0.3, root 0.1.
         for start in [0.0, 0.1, -5.0, 7.0] {
             let fp = solve_fixed_point(start, 1.0, |x| (0.3 - 2.0 * x, ())).unwrap();
-            assert!((fp.inflow_m_s - 0.1).abs() <= INFLOW_TOLERANCE_M_S, "{fp:?}");
+            assert!(
+                (fp.inflow_m_s - 0.1).abs() <= INFLOW_TOLERANCE_M_S,
+                "{fp:?}"
+            );
             assert!(fp.evaluations <= 6, "{fp:?}");
         }
     }

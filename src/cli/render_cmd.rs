@@ -201,6 +201,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     boomerang: &boomerang,
                     throw: &scenario.throw,
                     comparison,
+                    labels: None,
                 };
                 match args.format {
                     ImageFormat::Png => {

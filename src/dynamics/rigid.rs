@@ -184,7 +184,9 @@ impl Integrable for WakeState {
     fn rk4_mean([k1, k2, k3, k4]: [&WakeDerivative; 4]) -> WakeDerivative {
         WakeDerivative {
             body: RigidState::rk4_mean([&k1.body, &k2.body, &k3.body, &k4.body]),
-            inflow_m_s2: (k1.inflow_m_s2 + 2.0 * k2.inflow_m_s2 + 2.0 * k3.inflow_m_s2
+            inflow_m_s2: (k1.inflow_m_s2
+                + 2.0 * k2.inflow_m_s2
+                + 2.0 * k3.inflow_m_s2
                 + k4.inflow_m_s2)
                 / 6.0,
         }

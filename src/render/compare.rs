@@ -49,6 +49,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         &c.hess,
         &c.rigid,
         c.separation.compared_until_s,
+        report.labels,
     )
 }
 
@@ -74,9 +75,10 @@ fn draw_header<DB: DrawingBackend>(
         )
     };
     let s = &c.separation;
+    let [first, second] = report.labels.unwrap_or(["Hess", "rigid body"]);
     let parts = vec![
-        ends("Hess", &c.hess),
-        ends("rigid body", &c.rigid),
+        ends(first, &c.hess),
+        ends(second, &c.rigid),
         match s.first_parted_t_s {
             Some(t) => format!("1 m apart at {t:.2} s"),
             None => "never 1 m apart".to_string(),
@@ -99,16 +101,17 @@ fn draw_header<DB: DrawingBackend>(
     Ok(root.split_vertically(y + gap).1)
 }
 
-fn legend(ctx: &Context<'_>) -> [LegendItem; 2] {
+fn legend(ctx: &Context<'_>, labels: Option<[&str; 2]>) -> [LegendItem; 2] {
     let pal = &ctx.options.palette;
+    let [first, second] = labels.unwrap_or(["Hess's model", "rigid body"]);
     [
         LegendItem {
-            label: "Hess's model".to_string(),
+            label: first.to_string(),
             colour: pal.hess,
             filled: false,
         },
         LegendItem {
-            label: "rigid body".to_string(),
+            label: second.to_string(),
             colour: pal.rigid,
             filled: false,
         },
@@ -289,10 +292,11 @@ fn draw_series<DB: DrawingBackend>(
     hess: &Flight,
     rigid: &Flight,
     until_s: f64,
+    labels: Option<[&str; 2]>,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let (legend_area, rest) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend_area, ctx, &legend(ctx))?;
+    draw_legend(&legend_area, ctx, &legend(ctx, labels))?;
     let t_end = until_s.max(0.1);
     let panels: [(&str, Pick); 3] = [
         ("stand-up (°)", |s| s.stand_up_deg),

@@ -406,6 +406,10 @@ pub struct CompareReport<'a> {
     pub throw: &'a Throw,
     /// The flights and their separation.
     pub comparison: &'a crate::sim::compare::Comparison,
+    /// What the two sides are called, in the header and the legend: `None` for the two models
+    /// ("Hess" and "rigid body"); e.g. two designs flown with one model (the README's tri3 against
+    /// hex6 in the arm wake).
+    pub labels: Option<[&'a str; 2]>,
 }
 
 /// Draws the compare figure into an RGB image of the options' size.

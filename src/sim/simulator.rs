@@ -233,7 +233,9 @@ impl Simulator {
                     self.config.air_density_kg_m3,
                 );
                 match self.config.inflow {
-                    Inflow::None => rigid::integrate(&model, &model, throw, &self.config, bound, out),
+                    Inflow::None => {
+                        rigid::integrate(&model, &model, throw, &self.config, bound, out)
+                    }
                     Inflow::Momentum => {
                         let wake = RigidWakeModel::new(model.clone(), self.mass.radius_m);
                         rigid::integrate(&wake, &model, throw, &self.config, bound, out)

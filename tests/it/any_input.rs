@@ -229,10 +229,16 @@ fn throw() -> impl Strategy<Value = Throw> {
 fn config() -> impl Strategy<Value = SimConfig> {
     (
         (-5.0..-1.0f64, 1usize..=720, 1usize..=1000, -2.0..2.48f64),
-        (any::<bool>(), 0.0..=30.0f64, 0.0..=5.0f64, 0.0..=200.0f64),
+        (
+            any::<bool>(),
+            0.0..=30.0f64,
+            0.0..=5.0f64,
+            0.0..=200.0f64,
+            any::<bool>(),
+        ),
     )
         .prop_map(
-            |((log_dt, phases, refresh, log_t), (rk4, g, rho, min_range))| SimConfig {
+            |((log_dt, phases, refresh, log_t), (rk4, g, rho, min_range, wake))| SimConfig {
                 dt_s: 10f64.powf(log_dt),
                 phases,
                 refresh,
@@ -246,6 +252,11 @@ fn config() -> impl Strategy<Value = SimConfig> {
                 air_density_kg_m3: rho,
                 min_range_m: min_range,
                 model: boomsim::sim::Model::Hess,
+                inflow: if wake {
+                    boomsim::sim::Inflow::Momentum
+                } else {
+                    boomsim::sim::Inflow::None
+                },
             },
         )
 }

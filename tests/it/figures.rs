@@ -279,6 +279,7 @@ fn classic2d_compare_figure_matches_its_reference() {
         boomerang: &case.boomerang,
         throw: &case.throw,
         comparison: &comparison,
+        labels: None,
     };
     let image = render_compare_rgb(&report, &options()).unwrap_or_else(|e| panic!("compare: {e}"));
     if let Some(failure) = check_golden("classic2d-compare", &image) {
