@@ -13,8 +13,8 @@ fn main() -> anyhow::Result<()> {
     let out = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "docs/arm-wake-tri3-hex6.png".to_string());
-    let tri3 = Design::builtin("tri3")?;
-    let hex6 = Design::builtin("hex6")?;
+    let tri3 = Design::builtin("tri3").expect("a built-in design");
+    let hex6 = Design::builtin("hex6").expect("a built-in design");
     let throw = tri3.throw.expect("tri3 carries its sample throw");
     let config = SimConfig {
         inflow: Inflow::Momentum,
@@ -31,7 +31,7 @@ fn main() -> anyhow::Result<()> {
     };
     let boomerang = tri3.boomerang();
     let report = CompareReport {
-        design_name: "tri3 and hex6, Hess with momentum inflow",
+        design_name: "tri3 against hex6 in the arm wake (Hess, momentum inflow)",
         boomerang: &boomerang,
         throw: &throw,
         comparison: &comparison,

@@ -74,7 +74,7 @@ pub fn momentum_speed_m_s(
     guess_m_s: f64,
 ) -> f64 {
     let denominator = 2.0 * air_density_kg_m3 * disc_area_m2;
-    if !(denominator > 0.0) || thrust_n == 0.0 || !thrust_n.is_finite() {
+    if denominator.is_nan() || denominator <= 0.0 || thrust_n == 0.0 || !thrust_n.is_finite() {
         return 0.0;
     }
     let target = thrust_n.abs() / denominator;

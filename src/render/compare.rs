@@ -65,7 +65,11 @@ fn draw_header<DB: DrawingBackend>(
     let gap = (ctx.text_px * 0.35).round() as i32;
     let avail = w.saturating_sub(2 * ctx.margin);
     let body = ctx.text(ctx.text_px);
-    let heading = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
+    // Named sides are not the two models: the design name says what they are.
+    let heading = match report.labels {
+        None => format!("{}  —  {}", report.design_name, Figure::Compare.heading()),
+        Some(_) => report.design_name.to_string(),
+    };
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
     let ends = |name: &str, f: &Flight| {
         format!(
