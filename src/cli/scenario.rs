@@ -9,7 +9,7 @@ use crate::design::{Param, Tuning, builtin};
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
-use crate::sim::{Integrator, Model, Preset, SimConfig, rigid};
+use crate::sim::{Inflow, Integrator, Model, Preset, SimConfig, rigid};
 
 /// Step presets on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -38,6 +38,24 @@ pub enum ModelArg {
     Rigid,
 }
 
+/// The arm wake on the command line (PHYSICS.md section 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InflowArg {
+    /// No induced flow: each arm meets undisturbed air (the paper's model, the default).
+    None,
+    /// Glauert's momentum inflow through the spin disc, with Pitt & Peters's fore–aft gradient.
+    Momentum,
+}
+
+impl From<InflowArg> for Inflow {
+    fn from(a: InflowArg) -> Inflow {
+        match a {
+            InflowArg::None => Inflow::None,
+            InflowArg::Momentum => Inflow::Momentum,
+        }
+    }
+}
+
 /// Which boomerang, which throw, and how to simulate.
 ///
 /// Every numeric flag takes `allow_hyphen_values`: clap's own negative-number test knows neither
@@ -63,6 +81,10 @@ pub struct ScenarioArgs {
     /// Physics model: hess (the default) or rigid.
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
+    /// The arm wake: none (the default) or momentum (the air each arm meets is pushed down by
+    /// the disc's thrust; both models).
+    #[arg(long, value_enum)]
+    pub inflow: Option<InflowArg>,
     /// Step preset; --dt, --phases and --refresh override its parts.
     #[arg(long, value_enum, default_value = "coarse")]
     pub preset: Option<PresetArg>,
@@ -155,6 +177,9 @@ impl ScenarioArgs {
             // The rigid model's own step; --dt below overrides it.
             config.model = Model::Rigid;
             config.dt_s = rigid::DEFAULT_DT_S;
+        }
+        if let Some(inflow) = self.inflow {
+            config.inflow = inflow.into();
         }
         config.integrator = match self.integrator.unwrap_or(IntegratorArg::Euler) {
             IntegratorArg::Euler => Integrator::Euler,
