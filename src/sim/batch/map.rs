@@ -1,0 +1,487 @@
+//! A return map: cells over two axes around a throw, each flown alone (and, for
+//! `forgiveness`, with a scatter around it), in parallel and collected in index order; shards
+//! of a map split across machines.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::scatter::{Forgiveness, Share, comes_back, fly_all, normal_draws};
+use super::{Axis, BatchError, Control, DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
+use crate::design::{ArmTuning, Design, Param, Tuning};
+use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::throw::{Throw, ThrowParam};
+
+/// What a map cell shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MapValue {
+    /// How far from the thrower it came back: the catch, or where it landed (m).
+    Catch,
+    /// The range (m).
+    Range,
+    /// Time from release to the stop (s).
+    TimeAloft,
+    /// The greatest height (m).
+    Height,
+    /// Where it came down, from the thrower (m).
+    Landing,
+    /// The share of scattered throws around the cell that come back (%).
+    Forgiveness,
+}
+
+impl MapValue {
+    /// All of them.
+    pub const ALL: [MapValue; 6] = [
+        MapValue::Catch,
+        MapValue::Range,
+        MapValue::TimeAloft,
+        MapValue::Height,
+        MapValue::Landing,
+        MapValue::Forgiveness,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapValue::Catch => "catch",
+            MapValue::Range => "range",
+            MapValue::TimeAloft => "time-aloft",
+            MapValue::Height => "height",
+            MapValue::Landing => "landing",
+            MapValue::Forgiveness => "forgiveness",
+        }
+    }
+
+    /// A label for figures.
+    pub fn label(self) -> &'static str {
+        match self {
+            MapValue::Catch => "comes back",
+            MapValue::Range => "range",
+            MapValue::TimeAloft => "time aloft",
+            MapValue::Height => "greatest height",
+            MapValue::Landing => "landing distance",
+            MapValue::Forgiveness => "comes back in",
+        }
+    }
+
+    /// The unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            MapValue::TimeAloft => "s",
+            MapValue::Forgiveness => "%",
+            _ => "m",
+        }
+    }
+
+    /// The CSV column name.
+    pub fn column(self) -> &'static str {
+        match self {
+            MapValue::Catch => "value_catch_m",
+            MapValue::Range => "value_range_m",
+            MapValue::TimeAloft => "value_time_aloft_s",
+            MapValue::Height => "value_height_m",
+            MapValue::Landing => "value_landing_m",
+            MapValue::Forgiveness => "value_forgiveness_pct",
+        }
+    }
+
+    /// The value of a flight; `None` when it has none (for `catch`, a flight that fell short or
+    /// never came down; for `landing`, one that did not land). `forgiveness` comes from the
+    /// scatter, not from one flight.
+    pub fn of(self, s: &FlightSummary) -> Option<f64> {
+        match self {
+            MapValue::Catch => s.outcome.distance_m(),
+            MapValue::Range => Some(s.range_m),
+            MapValue::TimeAloft => Some(s.flight_time_s),
+            MapValue::Height => Some(s.max_height_m),
+            MapValue::Landing => s.landing_distance_m,
+            MapValue::Forgiveness => None,
+        }
+    }
+
+    /// Whether smaller is better (colour keys run from good to bad).
+    pub fn smaller_is_better(self) -> bool {
+        matches!(self, MapValue::Catch | MapValue::Landing)
+    }
+}
+
+impl std::str::FromStr for MapValue {
+    type Err = BatchError;
+    fn from_str(s: &str) -> Result<MapValue, BatchError> {
+        MapValue::ALL
+            .into_iter()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| {
+                BatchError::Spec(format!(
+                    "unknown map value `{s}`: expected one of {}",
+                    MapValue::ALL.map(MapValue::name).join(", ")
+                ))
+            })
+    }
+}
+
+/// Every `count`-th cell, starting at cell `index − 1` (1-based `index`): one part of a map
+/// split across machines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Shard {
+    /// Which part, 1 to `count`.
+    pub index: usize,
+    /// How many parts.
+    pub count: usize,
+}
+
+impl Default for Shard {
+    fn default() -> Shard {
+        Shard { index: 1, count: 1 }
+    }
+}
+
+impl Shard {
+    /// Whether cell `i` (0-based, row-major) is in this part.
+    pub fn has(&self, i: usize) -> bool {
+        i % self.count == self.index - 1
+    }
+
+    /// Whether this is the whole map.
+    pub fn is_whole(&self) -> bool {
+        self.count == 1
+    }
+}
+
+/// A map to compute: two axes around a throw, the value shown, and (for `forgiveness`) the
+/// scatter flown around every cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSpec {
+    /// Across.
+    pub x: Axis,
+    /// Up.
+    pub y: Axis,
+    /// What each cell shows.
+    pub value: MapValue,
+    /// The scatter of `forgiveness` (its `throws` per cell; unused for other values).
+    pub forgiveness: Forgiveness,
+}
+
+impl MapSpec {
+    /// The default axes: layover ± 25° × angle to the wind ± 45°, 41 × 41, centred on `throw`
+    /// (kept inside the limits).
+    pub fn around(throw: &Throw, value: MapValue) -> MapSpec {
+        MapSpec {
+            x: Axis::around(
+                Param::Throw(ThrowParam::Layover),
+                throw.layover_deg(),
+                25.0,
+                41,
+            ),
+            y: Axis::around(
+                Param::Throw(ThrowParam::WindAngle),
+                throw.wind_angle_deg,
+                45.0,
+                41,
+            ),
+            value,
+            forgiveness: Forgiveness {
+                throws: DEFAULT_FORGIVENESS_THROWS,
+                ..Forgiveness::default()
+            },
+        }
+    }
+
+    /// Cells in the map.
+    pub fn cells(&self) -> usize {
+        self.x.count * self.y.count
+    }
+
+    /// Flights per cell.
+    pub fn flights_per_cell(&self) -> usize {
+        if self.value == MapValue::Forgiveness {
+            1 + self.forgiveness.throws
+        } else {
+            1
+        }
+    }
+}
+
+/// A flown map cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellFlight {
+    /// The cell's own flight.
+    pub summary: FlightSummary,
+    /// Its value (see [`MapValue::of`]); for `forgiveness`, the share in percent.
+    pub value: Option<f64>,
+    /// For `forgiveness`: how many of the scattered throws came back.
+    pub forgiveness: Option<Share>,
+}
+
+/// One cell of a map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapCell {
+    /// Index in row-major order (`iy · nx + ix`), as in the CSV.
+    pub index: usize,
+    /// Column.
+    pub ix: usize,
+    /// Row.
+    pub iy: usize,
+    /// The x axis value.
+    pub x: f64,
+    /// The y axis value.
+    pub y: f64,
+    /// Its throw.
+    pub throw: Throw,
+    /// The flight, or why it failed.
+    pub flight: Result<CellFlight, SimError>,
+}
+
+impl MapCell {
+    /// The outcome in one word: the [`Return`](crate::sim::Return) kind, or `diverged` / `failed`.
+    pub fn outcome(&self) -> &'static str {
+        match &self.flight {
+            Ok(f) => f.summary.outcome.kind(),
+            Err(SimError::Diverged { .. }) => "diverged",
+            Err(_) => "failed",
+        }
+    }
+
+    /// The value, when the flight has one.
+    pub fn value(&self) -> Option<f64> {
+        self.flight.as_ref().ok().and_then(|f| f.value)
+    }
+}
+
+/// A computed map (or one shard of it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReturnMap {
+    /// What was computed.
+    pub spec: MapSpec,
+    /// The throw the axes are around.
+    pub throw: Throw,
+    /// The tuning the axes start from.
+    pub tuning: Tuning,
+    /// The part computed.
+    pub shard: Shard,
+    /// The cells of the shard, in index order.
+    pub cells: Vec<MapCell>,
+}
+
+/// Computes the map `spec` of `design` (tuned by `tuning`) around `throw`, flown with `config`:
+/// the cells of `shard`, in parallel, in index order.
+pub fn compute_map(
+    design: &Design,
+    tuning: &Tuning,
+    throw: &Throw,
+    config: &SimConfig,
+    spec: &MapSpec,
+    shard: Shard,
+    control: &Control<'_>,
+) -> Result<ReturnMap, BatchError> {
+    spec.x.validate(design)?;
+    spec.y.validate(design)?;
+    if spec.x.param.overlaps(&spec.y.param) {
+        return Err(BatchError::Spec(format!(
+            "both axes sweep `{}`{}: choose two different parameters",
+            spec.x.param.name(design),
+            if spec.x.param == spec.y.param {
+                String::new()
+            } else {
+                format!(" (and `{}` changes it too)", spec.y.param.name(design))
+            }
+        )));
+    }
+    let cells = spec.cells();
+    if cells > MAX_CELLS {
+        return Err(BatchError::TooLarge {
+            what: "map cells",
+            count: cells,
+            max: MAX_CELLS,
+        });
+    }
+    let flights = cells.saturating_mul(spec.flights_per_cell());
+    if flights > MAX_FLIGHTS {
+        return Err(BatchError::TooLarge {
+            what: "flights (cells × (1 + throws per cell))",
+            count: flights,
+            max: MAX_FLIGHTS,
+        });
+    }
+    let mut tuning = tuning.clone();
+    tuning.arms.resize(design.arms.len(), ArmTuning::default());
+
+    // One simulator per tuned design the map needs: one in all when no axis is a tuning value.
+    let nx = spec.x.count;
+    let tuned_x = spec.x.param.is_tuning();
+    let tuned_y = spec.y.param.is_tuning();
+    let variant_of = |ix: usize, iy: usize| -> usize {
+        match (tuned_x, tuned_y) {
+            (false, false) => 0,
+            (true, false) => ix,
+            (false, true) => iy,
+            (true, true) => iy * nx + ix,
+        }
+    };
+    let variants = match (tuned_x, tuned_y) {
+        (false, false) => 1,
+        (true, false) => nx,
+        (false, true) => spec.y.count,
+        (true, true) => cells,
+    };
+    let cell_at = |i: usize| (i % nx, i / nx);
+    let mut needed = vec![false; variants];
+    for i in (0..cells).filter(|i| shard.has(*i)) {
+        let (ix, iy) = cell_at(i);
+        needed[variant_of(ix, iy)] = true;
+    }
+    let cell_tuning = |ix: usize, iy: usize| -> Tuning {
+        let mut t = tuning.clone();
+        let mut throw = *throw;
+        for (axis, i) in [(&spec.x, ix), (&spec.y, iy)] {
+            if axis.param.is_tuning() {
+                axis.param.set(&mut throw, &mut t, axis.value(i));
+            }
+        }
+        t
+    };
+    let simulators: Vec<Option<Result<Simulator, SimError>>> = (0..variants)
+        .into_par_iter()
+        .map(|v| {
+            if !needed[v] {
+                return None;
+            }
+            // A representative cell of the variant gives its tuning.
+            let (ix, iy) = match (tuned_x, tuned_y) {
+                (false, false) => (0, 0),
+                (true, false) => (v, 0),
+                (false, true) => (0, v),
+                (true, true) => cell_at(v),
+            };
+            let t = cell_tuning(ix, iy);
+            let boomerang = if t.is_zero() {
+                design.boomerang()
+            } else {
+                design.tuned(&t).boomerang()
+            };
+            Some(Simulator::new(&boomerang, config))
+        })
+        .collect();
+    // Settings refused for the design itself are an error of the whole map, not of a cell.
+    if !tuned_x
+        && !tuned_y
+        && let Some(Some(Err(e))) = simulators.first()
+    {
+        return Err(BatchError::Sim(e.clone()));
+    }
+
+    let offsets = if spec.value == MapValue::Forgiveness {
+        normal_draws(spec.forgiveness.throws, spec.forgiveness.seed)
+    } else {
+        Vec::new()
+    };
+    let indices: Vec<usize> = (0..cells).filter(|i| shard.has(*i)).collect();
+    let total = indices.len() * spec.flights_per_cell();
+    let out: Option<Vec<MapCell>> = indices
+        .par_iter()
+        .map(|&i| {
+            let (ix, iy) = cell_at(i);
+            let (x, y) = (spec.x.value(ix), spec.y.value(iy));
+            let mut t = *throw;
+            for (axis, v) in [(&spec.x, x), (&spec.y, y)] {
+                if let Param::Throw(p) = axis.param {
+                    p.set(&mut t, v);
+                }
+            }
+            let sim = simulators[variant_of(ix, iy)]
+                .as_ref()
+                .expect("every variant a shard's cells use is built");
+            let flight = fly_cell(sim, &t, spec, &offsets, control)?;
+            Some(MapCell {
+                index: i,
+                ix,
+                iy,
+                x,
+                y,
+                throw: t,
+                flight,
+            })
+        })
+        .collect();
+    let cells = out.ok_or(BatchError::Cancelled {
+        done: control.done(),
+        total,
+    })?;
+    Ok(ReturnMap {
+        spec: spec.clone(),
+        throw: *throw,
+        tuning,
+        shard,
+        cells,
+    })
+}
+
+/// Flies one cell (and its scatter, for `forgiveness`); `None` if cancelled.
+fn fly_cell(
+    sim: &Result<Simulator, SimError>,
+    throw: &Throw,
+    spec: &MapSpec,
+    offsets: &[[f64; 8]],
+    control: &Control<'_>,
+) -> Option<Result<CellFlight, SimError>> {
+    if control.cancelled() {
+        return None;
+    }
+    let sim = match sim {
+        Ok(s) => s,
+        Err(e) => {
+            for _ in 0..spec.flights_per_cell() {
+                control.tick();
+            }
+            return Some(Err(e.clone()));
+        }
+    };
+    let summary = sim.fly_summary(throw);
+    control.tick();
+    let summary = match summary {
+        Ok(s) => s,
+        Err(e) => {
+            for _ in 1..spec.flights_per_cell() {
+                control.tick();
+            }
+            return Some(Err(e));
+        }
+    };
+    if spec.value != MapValue::Forgiveness {
+        return Some(Ok(CellFlight {
+            summary,
+            value: spec.value.of(&summary),
+            forgiveness: None,
+        }));
+    }
+    let throws: Vec<Throw> = offsets
+        .iter()
+        .map(|z| spec.forgiveness.spread.apply(throw, z))
+        .collect();
+    let flights = fly_all(sim, &throws, control)?;
+    let share = Share {
+        count: flights
+            .iter()
+            .filter(|f| comes_back(f, spec.forgiveness.within_m))
+            .count(),
+        of: flights.len(),
+    };
+    Some(Ok(CellFlight {
+        summary,
+        value: Some(share.percent()),
+        forgiveness: Some(share),
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_cells() {
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard { index: k, count: 3 }).collect();
+        for i in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.has(i)).count(), 1);
+        }
+    }
+}
