@@ -8,8 +8,8 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use super::common::describe_config;
 use super::scenario::{InflowArg, Scenario, ScenarioArgs};
-use super::simulate::describe_config;
 use crate::files::write_atomically;
 use crate::input::fmt_num;
 use crate::present::summary_rows;

@@ -9,27 +9,22 @@
 //! `{ head -n 1 part-1.csv; tail -q -n +2 part-*.csv | sort -t, -k1,1n; }`.
 
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, mpsc};
-use std::time::{Duration, Instant};
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use super::common::{
+    SpreadArgs, file_stem, fmt_opt, parse_size, run_batch, summary_cells, summary_header,
+};
 use super::output;
-use super::render_cmd::{file_stem, parse_size};
-use super::scatter_cmd::SpreadArgs;
 use super::scenario::ScenarioArgs;
 use crate::design::Tuning;
 use crate::render::map::{MapFigure, render_map_rgb, render_map_svg};
 use crate::render::{encode_png, font};
-use crate::sim::batch::{
-    self, Axis, BatchError, Control, MapSpec, MapValue, ReturnMap, Shard, compute_map,
-};
-use crate::sim::{FlightSummary, SimError};
+use crate::sim::FlightSummary;
+use crate::sim::batch::{self, Axis, MapSpec, MapValue, ReturnMap, Shard, compute_map};
 
 /// Output formats of `map`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -80,122 +75,6 @@ pub struct MapArgs {
     /// Compute only every N-th cell, starting at the K-th (CSV and JSON only).
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-}
-
-/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and a progress bar
-/// on stderr when stderr is a terminal and the work takes more than a second. `total` is the
-/// number of flights.
-pub(super) fn run_batch<T>(
-    total: usize,
-    work: impl FnOnce(&Control<'_>) -> Result<T, BatchError>,
-) -> Result<T> {
-    let cancel = Arc::new(AtomicBool::new(false));
-    #[cfg(unix)]
-    let ids: Vec<signal_hook::SigId> = {
-        use signal_hook::consts::{SIGINT, SIGTERM};
-        let mut ids = Vec::new();
-        for sig in [SIGINT, SIGTERM] {
-            // A second Ctrl-C while stopping ends the process at once.
-            if let Ok(id) =
-                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
-            {
-                ids.push(id);
-            }
-            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
-                ids.push(id);
-            }
-        }
-        ids
-    };
-    let done = AtomicUsize::new(0);
-    let result = std::thread::scope(|scope| {
-        let (finished, wait) = mpsc::channel::<()>();
-        if std::io::stderr().is_terminal() {
-            let done = &done;
-            scope.spawn(move || progress(total, done, &wait));
-        }
-        let control = Control {
-            cancel: Some(&cancel),
-            done: Some(&done),
-        };
-        let r = work(&control);
-        drop(finished);
-        r
-    });
-    #[cfg(unix)]
-    for id in ids {
-        signal_hook::low_level::unregister(id);
-    }
-    match result {
-        Ok(v) => Ok(v),
-        Err(BatchError::Cancelled { done, total }) => Err(anyhow!(
-            "interrupted after {done} of {total} flights: nothing written"
-        )),
-        Err(e) => Err(e.into()),
-    }
-}
-
-/// Shows a progress bar once a second has passed, until `wait` is closed.
-fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
-    let start = Instant::now();
-    if wait.recv_timeout(Duration::from_secs(1)) != Err(mpsc::RecvTimeoutError::Timeout) {
-        return;
-    }
-    let bar = indicatif::ProgressBar::with_draw_target(
-        Some(total as u64),
-        indicatif::ProgressDrawTarget::stderr(),
-    )
-    .with_elapsed(start.elapsed());
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{bar:30} {pos}/{len} flights · about {eta} left · Ctrl-C stops",
-    ) {
-        bar.set_style(style);
-    }
-    loop {
-        bar.set_position(done.load(Ordering::Relaxed) as u64);
-        if wait.recv_timeout(Duration::from_millis(100)) != Err(mpsc::RecvTimeoutError::Timeout) {
-            break;
-        }
-    }
-    bar.finish_and_clear();
-}
-
-/// The summary columns shared by the map's and the scatter's CSV.
-pub(super) fn summary_header() -> &'static str {
-    "outcome,return_m,range_m,max_height_m,flight_time_s,stop,landing_x_m,landing_y_m,landing_m,catch_m,catch_t_s,final_spin_hz,final_speed_m_s,min_stand_up_deg"
-}
-
-/// A number, or nothing.
-pub(super) fn fmt_opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), |v| v.to_string())
-}
-
-/// The summary cells of a flight (empty numbers when it failed). Numbers are written in full
-/// (Rust's shortest round-trip form), so they read back to the same bits.
-pub(super) fn summary_cells(f: &Result<FlightSummary, SimError>) -> String {
-    let outcome = super::scatter_cmd::outcome_word(f);
-    match f {
-        Ok(s) => format!(
-            "{outcome},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            fmt_opt(s.outcome.distance_m()),
-            s.range_m,
-            s.max_height_m,
-            s.flight_time_s,
-            serde_json::to_value(s.stop)
-                .ok()
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default(),
-            fmt_opt(s.landing_point_m.map(|p| p[0])),
-            fmt_opt(s.landing_point_m.map(|p| p[1])),
-            fmt_opt(s.landing_distance_m),
-            fmt_opt(s.catch.map(|c| c.distance_m)),
-            fmt_opt(s.catch.map(|c| c.t_s)),
-            s.final_spin_hz,
-            s.final_speed_m_s,
-            s.min_stand_up_deg
-        ),
-        Err(_) => format!("{outcome},,,,,,,,,,,,,"),
-    }
 }
 
 fn axis_column(axis: &Axis, design: &crate::design::Design) -> String {

@@ -1,7 +1,16 @@
 //! The command line: clap definitions, and the one place where raw arguments and files become a
-//! validated [`crate::scenario::Scenario`] (design, throw, simulation settings). This layer, and the terminal UI's
-//! save, are the only code that touches the filesystem.
+//! validated [`crate::scenario::Scenario`] (design, throw, simulation settings). Files are read
+//! and written only through [`crate::files`] (the application edge: safe reads, atomic writes),
+//! called from here and from the terminal UI's save (`tui::save`); the library below does no I/O.
+//!
+//! The rooms: one file per command (`simulate`, `render_cmd`, `compare_cmd`, `solve_cmd`,
+//! `map_cmd`, `scatter_cmd`, `design_cmd`, `tui_cmd`); what several commands share in
+//! [`common`] (the batch runner, the CSV summary columns, the scatter options, image sizes, the
+//! settings in words), so commands import it and not each other; `scenario`'s options and
+//! [`params`]'s registry flags; [`syntax`], the small languages (`NAME=LO:HI:N`, `K/N`,
+//! `NAME=LO:HI`); `output`, standard output and reports.
 
+pub mod common;
 mod compare_cmd;
 mod design_cmd;
 mod map_cmd;

@@ -11,6 +11,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 
+use super::common::{file_stem, parse_size};
 use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
@@ -97,21 +98,6 @@ pub struct RenderArgs {
     pub format: ImageFormat,
 }
 
-/// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.
-pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
-    let num = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
-    };
-    let (w, h) = (num(w)?, num(h)?);
-    FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
-    Ok((w, h))
-}
-
 fn parse_angle(s: &str, (lo, hi): (f64, f64)) -> Result<f64, String> {
     let v: f64 = s
         .trim()
@@ -129,26 +115,6 @@ fn parse_pitch(s: &str) -> Result<f64, String> {
 
 fn parse_yaw(s: &str) -> Result<f64, String> {
     parse_angle(s, View::YAW_DEG)
-}
-
-/// A design name made safe for a file name: letters, digits, `-`, `_` and `.` kept.
-pub(super) fn file_stem(name: &str) -> String {
-    let stem: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    let stem = stem.trim_matches('.').to_string();
-    if stem.is_empty() {
-        "design".to_string()
-    } else {
-        stem
-    }
 }
 
 /// Runs `render`.

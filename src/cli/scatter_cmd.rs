@@ -11,88 +11,17 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::map_cmd::{run_batch, summary_cells, summary_header};
+use super::common::{
+    SpreadArgs, comes_back_line, describe_spread, file_stem, fly_with_progress, outcome_word,
+    parse_size, share, summary_cells, summary_header,
+};
 use super::output;
-use super::params::{SigmaFlags, sigma_flag};
-use super::render_cmd::{file_stem, parse_size};
 use super::scenario::ScenarioArgs;
-use crate::input::{Limits, fmt_num};
 use crate::render::scatter::{ScatterFigure, render_scatter_rgb, render_scatter_svg};
 use crate::render::{encode_png, font};
-use crate::sim::batch::{self, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter};
-use crate::sim::{SimError, Simulator};
+use crate::sim::Simulator;
+use crate::sim::batch::{self, Forgiveness, Scatter, ScatterStats};
 use crate::throw::{Throw, ThrowParam};
-
-/// How a thrower scatters throws, and what counts as coming back.
-#[derive(Debug, Clone, Default, Args)]
-pub struct SpreadArgs {
-    /// One `--sigma-NAME` per parameter a thrower varies, made from the registry.
-    #[command(flatten)]
-    pub sigma: SigmaFlags,
-    /// Seed of the random draws: the same seed gives the same throws.
-    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
-    pub seed: u64,
-    /// A throw comes back when it is caught within this distance of the thrower (m).
-    #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
-    pub within: f64,
-}
-
-/// Allowed `--within` (m).
-const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
-
-impl SpreadArgs {
-    /// The validated spread with `throws` throws.
-    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
-        let mut spread = Spread::default();
-        for &(p, v) in &self.sigma.given {
-            let limits = Spread::limits(p);
-            if !limits.contains(v) {
-                bail!(
-                    "command line: `--{}` = {} is out of range: allowed {}",
-                    sigma_flag(p),
-                    fmt_num(v),
-                    limits.describe(p.unit())
-                );
-            }
-            spread.set(p, v);
-        }
-        if !WITHIN_M.contains(self.within) {
-            bail!(
-                "command line: `--within` = {} is out of range: allowed {}",
-                fmt_num(self.within),
-                WITHIN_M.describe("m")
-            );
-        }
-        Ok(Forgiveness {
-            spread,
-            throws,
-            seed: self.seed,
-            within_m: self.within,
-        })
-    }
-}
-
-/// The spread in words: `σ spin 1 Hz, speed 0.5 m/s, …` (parameters that scatter only).
-pub(super) fn describe_spread(s: &Spread) -> String {
-    let parts: Vec<String> = ThrowParam::ALL
-        .into_iter()
-        .filter(|p| s.get(*p) > 0.0)
-        .map(|p| format!("{} {}{}", p.label(), fmt_num(s.get(p)), unit_gap(p.unit())))
-        .collect();
-    if parts.is_empty() {
-        "no scatter".to_string()
-    } else {
-        format!("σ {}", parts.join(", "))
-    }
-}
-
-fn unit_gap(unit: &str) -> String {
-    if unit == "°" {
-        unit.to_string()
-    } else {
-        format!(" {unit}")
-    }
-}
 
 /// Output formats of `scatter`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -129,18 +58,6 @@ pub struct ScatterArgs {
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
     pub size: (u32, u32),
-}
-
-/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
-pub(super) fn fly_with_progress(
-    sim: &Simulator,
-    throw: &Throw,
-    spec: &Forgiveness,
-) -> Result<Scatter> {
-    let scatter = run_batch(spec.throws, |control| {
-        fly_scatter(sim, throw, spec, control)
-    })?;
-    Ok(scatter)
 }
 
 /// Runs `scatter`.
@@ -185,17 +102,6 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     )
 }
 
-/// A share as `37.4% (374 of 1000)`.
-pub(super) fn share(s: &batch::Share) -> String {
-    format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
-}
-
-/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter` (the words live in
-/// `present`, shared with the terminal UI).
-pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
-    crate::present::comes_back_line(stats, spec)
-}
-
 fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
@@ -210,7 +116,7 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
     let _ = writeln!(
         out,
         "model    {}",
-        super::simulate::describe_config(&s.config)
+        super::common::describe_config(&s.config)
     );
     let _ = writeln!(out);
     let _ = writeln!(out, "{}", comes_back_line(stats, &scatter.spec));
@@ -288,15 +194,6 @@ struct ScatterJson<'a> {
     scatter: &'a Forgiveness,
     stats: &'a ScatterStats,
     throws: Vec<ThrowJson<'a>>,
-}
-
-/// The outcome word of a flight that may have failed.
-pub(super) fn outcome_word(f: &Result<crate::sim::FlightSummary, SimError>) -> &'static str {
-    match f {
-        Ok(s) => s.outcome.kind(),
-        Err(SimError::Diverged { .. }) => "diverged",
-        Err(_) => "failed",
-    }
 }
 
 fn json_report(

@@ -10,6 +10,7 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use super::common::describe_config;
 use super::design_cmd::MassJson;
 use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
@@ -46,7 +47,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000")]
     pub scatter: Option<usize>,
     #[command(flatten)]
-    pub spread: super::scatter_cmd::SpreadArgs,
+    pub spread: super::common::SpreadArgs,
 }
 
 /// Runs `simulate`.
@@ -59,8 +60,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
         Some(n) => {
             let spec = args.spread.forgiveness(n)?;
-            let stats =
-                super::scatter_cmd::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
+            let stats = super::common::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
             Some((spec, stats))
         }
         None => None,
@@ -70,7 +70,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
             if let Some((spec, stats)) = &scatter {
-                let _ = writeln!(text, "{}", super::scatter_cmd::comes_back_line(stats, spec));
+                let _ = writeln!(text, "{}", super::common::comes_back_line(stats, spec));
             }
             out.write_all(text.as_bytes())
         }
@@ -81,42 +81,6 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Some(path) => write_out(Path::new(path), write),
         None => write_stdout(write),
     }
-}
-
-pub(super) fn describe_config(c: &SimConfig) -> String {
-    let mut words = describe_steps(c);
-    if !c.inflow.is_none() {
-        words.push_str(&format!(", {}", c.inflow));
-    }
-    words
-}
-
-/// The model and its steps and environment, in words.
-fn describe_steps(c: &SimConfig) -> String {
-    if c.model == crate::sim::Model::Rigid {
-        return format!(
-            "rigid body (Δt {} s, RK4, loads at the instant), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
-            c.dt_s,
-            c.gravity_m_s2,
-            c.air_density_kg_m3,
-            c.t_max_s,
-            crate::input::fmt_num(c.min_range_m)
-        );
-    }
-    let preset = c
-        .preset_name()
-        .map_or("custom".to_string(), |p| p.name().to_string());
-    format!(
-        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
-        c.dt_s,
-        c.phases,
-        c.refresh,
-        c.integrator,
-        c.gravity_m_s2,
-        c.air_density_kg_m3,
-        c.t_max_s,
-        crate::input::fmt_num(c.min_range_m)
-    )
 }
 
 pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {

@@ -1,0 +1,307 @@
+//! What the commands share, in one place so that they import it and never each other: the
+//! batch runner (progress bar, Ctrl-C), the summary columns of the map's and the scatter's CSV,
+//! the scatter options (`SpreadArgs`, shared by `scatter`, `map --value forgiveness` and
+//! `simulate --scatter`), the image size and file-name helpers, and the settings in words.
+
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, mpsc};
+use std::time::{Duration, Instant};
+
+use anyhow::{Result, anyhow, bail};
+use clap::Args;
+
+use super::params::{SigmaFlags, sigma_flag};
+use crate::input::{Limits, fmt_num};
+use crate::render::FigureOptions;
+use crate::sim::batch::{
+    self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
+};
+use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::throw::{Throw, ThrowParam};
+
+/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and a progress bar
+/// on stderr when stderr is a terminal and the work takes more than a second. `total` is the
+/// number of flights.
+pub fn run_batch<T>(
+    total: usize,
+    work: impl FnOnce(&Control<'_>) -> Result<T, BatchError>,
+) -> Result<T> {
+    let cancel = Arc::new(AtomicBool::new(false));
+    #[cfg(unix)]
+    let ids: Vec<signal_hook::SigId> = {
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        let mut ids = Vec::new();
+        for sig in [SIGINT, SIGTERM] {
+            // A second Ctrl-C while stopping ends the process at once.
+            if let Ok(id) =
+                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
+            {
+                ids.push(id);
+            }
+            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
+                ids.push(id);
+            }
+        }
+        ids
+    };
+    let done = AtomicUsize::new(0);
+    let result = std::thread::scope(|scope| {
+        let (finished, wait) = mpsc::channel::<()>();
+        if std::io::stderr().is_terminal() {
+            let done = &done;
+            scope.spawn(move || progress(total, done, &wait));
+        }
+        let control = Control {
+            cancel: Some(&cancel),
+            done: Some(&done),
+        };
+        let r = work(&control);
+        drop(finished);
+        r
+    });
+    #[cfg(unix)]
+    for id in ids {
+        signal_hook::low_level::unregister(id);
+    }
+    match result {
+        Ok(v) => Ok(v),
+        Err(BatchError::Cancelled { done, total }) => Err(anyhow!(
+            "interrupted after {done} of {total} flights: nothing written"
+        )),
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Shows a progress bar once a second has passed, until `wait` is closed.
+fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
+    let start = Instant::now();
+    if wait.recv_timeout(Duration::from_secs(1)) != Err(mpsc::RecvTimeoutError::Timeout) {
+        return;
+    }
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(total as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    )
+    .with_elapsed(start.elapsed());
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:30} {pos}/{len} flights · about {eta} left · Ctrl-C stops",
+    ) {
+        bar.set_style(style);
+    }
+    loop {
+        bar.set_position(done.load(Ordering::Relaxed) as u64);
+        if wait.recv_timeout(Duration::from_millis(100)) != Err(mpsc::RecvTimeoutError::Timeout) {
+            break;
+        }
+    }
+    bar.finish_and_clear();
+}
+
+/// The summary columns shared by the map's and the scatter's CSV.
+pub fn summary_header() -> &'static str {
+    "outcome,return_m,range_m,max_height_m,flight_time_s,stop,landing_x_m,landing_y_m,landing_m,catch_m,catch_t_s,final_spin_hz,final_speed_m_s,min_stand_up_deg"
+}
+
+/// A number, or nothing.
+pub fn fmt_opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| v.to_string())
+}
+
+/// The summary cells of a flight (empty numbers when it failed). Numbers are written in full
+/// (Rust's shortest round-trip form), so they read back to the same bits.
+pub fn summary_cells(f: &Result<FlightSummary, SimError>) -> String {
+    let outcome = outcome_word(f);
+    match f {
+        Ok(s) => format!(
+            "{outcome},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            fmt_opt(s.outcome.distance_m()),
+            s.range_m,
+            s.max_height_m,
+            s.flight_time_s,
+            serde_json::to_value(s.stop)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default(),
+            fmt_opt(s.landing_point_m.map(|p| p[0])),
+            fmt_opt(s.landing_point_m.map(|p| p[1])),
+            fmt_opt(s.landing_distance_m),
+            fmt_opt(s.catch.map(|c| c.distance_m)),
+            fmt_opt(s.catch.map(|c| c.t_s)),
+            s.final_spin_hz,
+            s.final_speed_m_s,
+            s.min_stand_up_deg
+        ),
+        Err(_) => format!("{outcome},,,,,,,,,,,,,"),
+    }
+}
+
+/// The outcome word of a flight that may have failed.
+pub fn outcome_word(f: &Result<crate::sim::FlightSummary, SimError>) -> &'static str {
+    match f {
+        Ok(s) => s.outcome.kind(),
+        Err(SimError::Diverged { .. }) => "diverged",
+        Err(_) => "failed",
+    }
+}
+
+/// How a thrower scatters throws, and what counts as coming back.
+#[derive(Debug, Clone, Default, Args)]
+pub struct SpreadArgs {
+    /// One `--sigma-NAME` per parameter a thrower varies, made from the registry.
+    #[command(flatten)]
+    pub sigma: SigmaFlags,
+    /// Seed of the random draws: the same seed gives the same throws.
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
+    pub seed: u64,
+    /// A throw comes back when it is caught within this distance of the thrower (m).
+    #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
+    pub within: f64,
+}
+
+/// Allowed `--within` (m).
+const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
+
+impl SpreadArgs {
+    /// The validated spread with `throws` throws.
+    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
+        let mut spread = Spread::default();
+        for &(p, v) in &self.sigma.given {
+            let limits = Spread::limits(p);
+            if !limits.contains(v) {
+                bail!(
+                    "command line: `--{}` = {} is out of range: allowed {}",
+                    sigma_flag(p),
+                    fmt_num(v),
+                    limits.describe(p.unit())
+                );
+            }
+            spread.set(p, v);
+        }
+        if !WITHIN_M.contains(self.within) {
+            bail!(
+                "command line: `--within` = {} is out of range: allowed {}",
+                fmt_num(self.within),
+                WITHIN_M.describe("m")
+            );
+        }
+        Ok(Forgiveness {
+            spread,
+            throws,
+            seed: self.seed,
+            within_m: self.within,
+        })
+    }
+}
+
+/// The spread in words: `σ spin 1 Hz, speed 0.5 m/s, …` (parameters that scatter only).
+pub fn describe_spread(s: &Spread) -> String {
+    let parts: Vec<String> = ThrowParam::ALL
+        .into_iter()
+        .filter(|p| s.get(*p) > 0.0)
+        .map(|p| format!("{} {}{}", p.label(), fmt_num(s.get(p)), unit_gap(p.unit())))
+        .collect();
+    if parts.is_empty() {
+        "no scatter".to_string()
+    } else {
+        format!("σ {}", parts.join(", "))
+    }
+}
+
+fn unit_gap(unit: &str) -> String {
+    if unit == "°" {
+        unit.to_string()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
+pub fn fly_with_progress(sim: &Simulator, throw: &Throw, spec: &Forgiveness) -> Result<Scatter> {
+    let scatter = run_batch(spec.throws, |control| {
+        fly_scatter(sim, throw, spec, control)
+    })?;
+    Ok(scatter)
+}
+
+/// A share as `37.4% (374 of 1000)`.
+pub fn share(s: &batch::Share) -> String {
+    format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
+}
+
+/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter` (the words live in
+/// `present`, shared with the terminal UI).
+pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
+    crate::present::comes_back_line(stats, spec)
+}
+
+/// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+    };
+    let (w, h) = (num(w)?, num(h)?);
+    FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
+    Ok((w, h))
+}
+
+/// A design name made safe for a file name: letters, digits, `-`, `_` and `.` kept.
+pub fn file_stem(name: &str) -> String {
+    let stem: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let stem = stem.trim_matches('.').to_string();
+    if stem.is_empty() {
+        "design".to_string()
+    } else {
+        stem
+    }
+}
+
+pub fn describe_config(c: &SimConfig) -> String {
+    let mut words = describe_steps(c);
+    if !c.inflow.is_none() {
+        words.push_str(&format!(", {}", c.inflow));
+    }
+    words
+}
+
+/// The model and its steps and environment, in words.
+fn describe_steps(c: &SimConfig) -> String {
+    if c.model == crate::sim::Model::Rigid {
+        return format!(
+            "rigid body (Δt {} s, RK4, loads at the instant), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+            c.dt_s,
+            c.gravity_m_s2,
+            c.air_density_kg_m3,
+            c.t_max_s,
+            crate::input::fmt_num(c.min_range_m)
+        );
+    }
+    let preset = c
+        .preset_name()
+        .map_or("custom".to_string(), |p| p.name().to_string());
+    format!(
+        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+        c.dt_s,
+        c.phases,
+        c.refresh,
+        c.integrator,
+        c.gravity_m_s2,
+        c.air_density_kg_m3,
+        c.t_max_s,
+        crate::input::fmt_num(c.min_range_m)
+    )
+}
