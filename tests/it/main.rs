@@ -17,6 +17,7 @@ mod figures;
 mod files_and_pipes;
 mod flight;
 mod inflow;
+mod layout;
 mod map_cli;
 mod mass_properties;
 mod params;

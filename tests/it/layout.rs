@@ -1,0 +1,234 @@
+//! The shape of `src/`: data flows one way, from the physics up. This reads the `crate::…` and
+//! `super::…` paths of every file under `src/` (its code before `#[cfg(test)]`) and fails on a
+//! circle between the top-level modules, or between sibling modules inside one folder; and on a
+//! file over 1,000 lines. A path through a parent's `pub use` (`super::Axis` for `axes::Axis`)
+//! names the parent's item, not the sibling: such an import is not followed. A circle made by
+//! adding `use super::map::MapValue;` to `sim/batch/scatter.rs` was seen (`map ↔ scatter`).
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// Circles other work is opening as this is written, as `(folder, the modules of the circle)`:
+/// the lead empties this list as those branches merge. Any other circle fails, and so does a
+/// listed one that no longer exists (so the list cannot go stale).
+const KNOWN_CYCLES: &[(&str, &[&str])] = &[
+    // The terminal UI's model and its view, keys and plots: the TUI branch (issue 15 §2, app.rs
+    // stops importing the view).
+    ("tui", &["app", "keys", "plots", "view"]),
+    // render/map.rs ↔ render/batch_figure.rs: the figures branch.
+    ("render", &["batch_figure", "map"]),
+    // The view's layout and its map: the TUI branch.
+    ("tui/view", &["layout", "map"]),
+];
+
+const MAX_LINES: usize = 1000;
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("src/ is readable") {
+        let path = entry.expect("an entry").path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// The module path of a file: `src/sim/batch/map.rs` → `sim::batch::map`, `src/sim/mod.rs` →
+/// `sim`; `lib.rs` and `main.rs` are the root.
+fn module_of(src: &Path, file: &Path) -> Vec<String> {
+    let rel = file.strip_prefix(src).expect("under src");
+    let mut parts: Vec<String> = rel
+        .iter()
+        .map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string())
+        .collect();
+    if matches!(
+        parts.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
+        parts.pop();
+    }
+    parts
+}
+
+/// Every `crate::a::b` and `super::…::x` path in `code`, resolved to a path from the crate root.
+fn paths_in(code: &str, here: &[String], is_dir_module: bool) -> Vec<Vec<String>> {
+    let mut out = Vec::new();
+    for line in code.lines() {
+        let line = line.trim_start();
+        if line.starts_with("//") {
+            continue;
+        }
+        let bytes: Vec<char> = line.chars().collect();
+        let mut i = 0;
+        while i < bytes.len() {
+            let rest: String = bytes[i..].iter().collect();
+            let starts = (rest.starts_with("crate::") || rest.starts_with("super::"))
+                && (i == 0 || !(bytes[i - 1].is_alphanumeric() || bytes[i - 1] == '_'));
+            if !starts {
+                i += 1;
+                continue;
+            }
+            let segs: Vec<String> = rest
+                .split("::")
+                .map(|s| {
+                    s.chars()
+                        .take_while(|c| c.is_alphanumeric() || *c == '_')
+                        .collect::<String>()
+                })
+                .take_while(|s| !s.is_empty())
+                .collect();
+            i += segs.iter().map(|s| s.len() + 2).sum::<usize>().max(1);
+            // Resolve `super`s: a file's own module is `here`; its parent is one up (for a
+            // `mod.rs` or folder's file, `here` is already the folder).
+            let mut base: Vec<String> = if segs[0] == "crate" {
+                Vec::new()
+            } else {
+                let mut b = here.to_vec();
+                if !is_dir_module || !here.is_empty() {
+                    b.pop();
+                }
+                b
+            };
+            let mut rest_segs = &segs[1..];
+            if segs[0] == "super" {
+                while rest_segs.first().is_some_and(|s| s == "super") {
+                    base.pop();
+                    rest_segs = &rest_segs[1..];
+                }
+            }
+            base.extend(rest_segs.iter().cloned());
+            out.push(base);
+        }
+    }
+    out
+}
+
+/// The edges `a → b` between sibling modules (keyed by their folder), for every module named in
+/// `modules`.
+fn edges(src: &Path) -> BTreeMap<String, BTreeSet<(String, String)>> {
+    let mut files = Vec::new();
+    rust_files(src, &mut files);
+    let modules: BTreeSet<Vec<String>> = files.iter().map(|f| module_of(src, f)).collect();
+    let mut out: BTreeMap<String, BTreeSet<(String, String)>> = BTreeMap::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("readable");
+        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        let here = module_of(src, file);
+        let name = file.file_name().unwrap_or_default().to_string_lossy();
+        let is_dir_module = matches!(&*name, "mod.rs" | "lib.rs" | "main.rs");
+        for target in paths_in(code, &here, is_dir_module) {
+            let d = here.iter().zip(&target).take_while(|(a, b)| a == b).count();
+            if d >= here.len() || d >= target.len() {
+                continue; // a parent naming its child, or a module naming itself
+            }
+            if !modules.contains(&target[..=d].to_vec()) {
+                continue; // an item, not a module
+            }
+            out.entry(here[..d].join("/"))
+                .or_default()
+                .insert((here[d].clone(), target[d].clone()));
+        }
+    }
+    out
+}
+
+/// The circles of a directed graph, each as its sorted list of modules.
+fn cycles(edges: &BTreeSet<(String, String)>) -> Vec<Vec<String>> {
+    let nodes: BTreeSet<&String> = edges.iter().flat_map(|(a, b)| [a, b]).collect();
+    let reach = |from: &String| {
+        let mut seen = BTreeSet::new();
+        let mut stack = vec![from.clone()];
+        while let Some(n) = stack.pop() {
+            for (_, b) in edges.iter().filter(|(a, _)| *a == n) {
+                if seen.insert(b.clone()) {
+                    stack.push(b.clone());
+                }
+            }
+        }
+        seen
+    };
+    let reaches: BTreeMap<&String, BTreeSet<String>> =
+        nodes.iter().map(|n| (*n, reach(n))).collect();
+    let mut out: BTreeSet<Vec<String>> = BTreeSet::new();
+    for n in &nodes {
+        if reaches[n].contains(*n) {
+            let mut component: Vec<String> = nodes
+                .iter()
+                .filter(|m| reaches[n].contains(**m) && reaches[*m].contains(*n))
+                .map(|m| (*m).clone())
+                .collect();
+            component.sort();
+            out.insert(component);
+        }
+    }
+    out.into_iter().collect()
+}
+
+fn known(folder: &str, component: &[String]) -> bool {
+    KNOWN_CYCLES.iter().any(|(f, c)| {
+        *f == folder && c.len() == component.len() && c.iter().zip(component).all(|(a, b)| a == b)
+    })
+}
+
+fn src() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+}
+
+#[test]
+fn no_circle_between_modules() {
+    let mut found = Vec::new();
+    for (folder, e) in edges(&src()) {
+        for c in cycles(&e) {
+            if !known(&folder, &c) {
+                found.push(format!("src/{folder}: {}", c.join(" ↔ ")));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "modules that import each other:\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn the_check_sees_a_circle() {
+    // The test above must be able to fail: a made-up folder whose two files import each other.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let src = dir.path().join("src");
+    std::fs::create_dir_all(src.join("room")).expect("folders");
+    std::fs::write(src.join("lib.rs"), "pub mod room;\n").expect("written");
+    std::fs::write(src.join("room/mod.rs"), "mod a;\nmod b;\n").expect("written");
+    std::fs::write(src.join("room/a.rs"), "use super::b::Thing;\n").expect("written");
+    std::fs::write(
+        src.join("room/b.rs"),
+        "pub fn f() { crate::room::a::g(); }\n",
+    )
+    .expect("written");
+    let e = edges(&src);
+    assert_eq!(
+        cycles(&e["room"]),
+        vec![vec!["a".to_string(), "b".to_string()]]
+    );
+    // One way only is no circle.
+    std::fs::write(src.join("room/b.rs"), "pub fn f() {}\n").expect("written");
+    assert!(cycles(&edges(&src)["room"]).is_empty());
+}
+
+#[test]
+fn no_file_over_a_thousand_lines() {
+    let mut files = Vec::new();
+    rust_files(&src(), &mut files);
+    let long: Vec<String> = files
+        .iter()
+        .filter_map(|f| {
+            let n = std::fs::read_to_string(f)
+                .expect("readable")
+                .lines()
+                .count();
+            (n > MAX_LINES).then(|| format!("{} ({n} lines)", f.display()))
+        })
+        .collect();
+    assert!(long.is_empty(), "files over {MAX_LINES} lines: {long:?}");
+}
