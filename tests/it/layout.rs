@@ -122,7 +122,7 @@ fn edges(src: &Path) -> BTreeMap<String, BTreeSet<(String, String)>> {
             if d >= here.len() || d >= target.len() {
                 continue; // a parent naming its child, or a module naming itself
             }
-            if !modules.contains(&target[..=d].to_vec()) {
+            if !modules.contains(&target[..=d]) {
                 continue; // an item, not a module
             }
             out.entry(here[..d].join("/"))
