@@ -1,5 +1,5 @@
-//! `boomsim render`: simulate a flight and write its figures (PNG or SVG) into a folder, one file
-//! per figure named `DESIGN-FIGURE.EXT`, printing each path written.
+//! `boomsim render`: simulate a flight and write its figures (PNG, SVG or PDF) into a folder, one
+//! file per figure named `DESIGN-FIGURE.EXT`, printing each path written.
 //!
 //! Every figure is drawn in memory before the first file is written, and the set is written all
 //! or nothing ([`write_set_atomically`]: staged in a temporary folder, then renamed into place
@@ -30,11 +30,13 @@ pub enum FigureArg {
     SpinSpeed,
     /// The path from above, with the field.
     Top,
-    /// Height against time.
+    /// The flight from the side: height against downrange distance.
     Side,
+    /// Height against time.
+    Height,
     /// The boomerang's plan form.
     Plan,
-    /// The throw flown with Hess's model and with the rigid body (not among the default six).
+    /// The throw flown with Hess's model and with the rigid body (not among the default seven).
     Compare,
 }
 
@@ -46,6 +48,7 @@ impl From<FigureArg> for Figure {
             FigureArg::SpinSpeed => Figure::SpinSpeed,
             FigureArg::Top => Figure::Top,
             FigureArg::Side => Figure::Side,
+            FigureArg::Height => Figure::Height,
             FigureArg::Plan => Figure::Plan,
             FigureArg::Compare => Figure::Compare,
         }
@@ -58,8 +61,10 @@ pub enum ImageFormat {
     /// PNG, pixels exactly reproducible.
     #[default]
     Png,
-    /// SVG, text left to the viewer's sans-serif font.
+    /// SVG, the same drawing the PNG is rasterised from (text as text, in sans-serif).
     Svg,
+    /// PDF, one page a figure: vector, DejaVu Sans embedded (for LaTeX reports).
+    Pdf,
 }
 
 impl ImageFormat {
@@ -67,6 +72,7 @@ impl ImageFormat {
         match self {
             ImageFormat::Png => "png",
             ImageFormat::Svg => "svg",
+            ImageFormat::Pdf => "pdf",
         }
     }
 }
@@ -79,7 +85,7 @@ pub struct RenderArgs {
     /// Folder to write the figures in (created if missing).
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
-    /// A figure to draw; repeat for several. Default: all six (`compare` only when asked for).
+    /// A figure to draw; repeat for several. Default: all seven (`compare` only when asked for).
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
     /// Image size in pixels, WIDTHxHEIGHT.
@@ -202,6 +208,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                         render::encode_png(&render::render_compare_rgb(&report, &options)?)?
                     }
                     ImageFormat::Svg => render::render_compare_svg(&report, &options)?.into_bytes(),
+                    ImageFormat::Pdf => render::render_compare_pdf(&report, &options)?,
                 }
             }
             _ => match args.format {
@@ -209,6 +216,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     render::encode_png(&render::render_rgb(figure, &report, &options)?)?
                 }
                 ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
+                ImageFormat::Pdf => render::render_pdf(figure, &report, &options)?,
             },
         };
         let name = format!(

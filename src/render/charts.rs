@@ -6,11 +6,12 @@ use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::DrawResult;
 use super::layout::{
-    Context, LegendItem, box_pixels, clear_label, clearest, draw_legend, legend_height,
-    padded_range, pixel_points, smooth_line,
+    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, draw_legend, legend_height,
+    mark_at, mark_radius, padded_range, pixel_points, series_line,
 };
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
@@ -58,10 +59,10 @@ where
     let pal = &ctx.options.palette;
     mesh.label_style(ctx.text(ctx.small_px))
         .axis_desc_style(ctx.text(ctx.text_px))
-        .bold_line_style(ctx.stroke(pal.grid, 1))
+        .bold_line_style(ctx.stroke(pal.grid, ctx.hair))
         .light_line_style(TRANSPARENT)
-        .axis_style(ctx.stroke(pal.ink, 1))
-        .set_all_tick_mark_size(4)
+        .axis_style(ctx.stroke(pal.ink, ctx.hair))
+        .set_all_tick_mark_size(ctx.px(4.0))
 }
 
 /// A tick label: at most three decimals, trailing zeros dropped ("2", "2.5", "0.05").
@@ -86,12 +87,28 @@ fn with_legend<DB: DrawingBackend>(
     Ok(rest)
 }
 
-fn item(label: &str, colour: super::Rgb) -> LegendItem {
-    LegendItem {
-        label: label.to_string(),
-        colour,
-        filled: false,
+fn item(label: &str, colour: super::Rgb, dash: Dash) -> LegendItem {
+    LegendItem::line(label, colour, dash)
+}
+
+/// Ticks of an angle axis over `lo..hi` (degrees): every 90° (45° when the span is under 180°,
+/// finer steps of 1, 2 or 5 times a power of ten when under 45°), so a full turn reads as one.
+pub(super) fn angle_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let span = hi - lo;
+    let step = if span >= 360.0 {
+        90.0
+    } else if span >= 135.0 {
+        45.0
+    } else {
+        super::layout::nice_step(span / 6.0)
+    };
+    let mut v = (lo / step).ceil() * step;
+    let mut out = Vec::new();
+    while v <= hi + 1e-9 {
+        out.push(v + 0.0);
+        v += step;
     }
+    out
 }
 
 /// The flight's time span for the x axis (s).
@@ -108,16 +125,17 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
     type Angle = fn(&crate::sim::Sample) -> f64;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
-    let direction: (&str, super::Rgb, Angle) = ("direction", pal.direction, |s| s.direction_deg);
-    let others: [(&str, super::Rgb, Angle); 3] = [
-        ("stand-up", pal.stand_up, |s| s.stand_up_deg),
-        ("elevation", pal.elevation, |s| s.elevation_deg),
-        ("incidence", pal.incidence, |s| s.incidence_deg),
+    let direction: (&str, super::Rgb, Dash, Angle) =
+        ("direction", pal.direction, Dash::Solid, |s| s.direction_deg);
+    let others: [(&str, super::Rgb, Dash, Angle); 3] = [
+        ("stand-up", pal.stand_up, Dash::Solid, |s| s.stand_up_deg),
+        ("elevation", pal.elevation, Dash::Long, |s| s.elevation_deg),
+        ("incidence", pal.incidence, Dash::Dot, |s| s.incidence_deg),
     ];
     let items: Vec<_> = others
         .iter()
         .chain([&direction])
-        .map(|(l, c, _)| item(l, *c))
+        .map(|(l, c, d, _)| item(l, *c, *d))
         .collect();
     let area = with_legend(area, ctx, &items)?;
     let (_, h) = area.dim_in_pixel();
@@ -131,11 +149,12 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
         let (lo, hi) = padded_range(
             series
                 .iter()
-                .flat_map(|(_, _, f)| samples.iter().map(f))
+                .flat_map(|(_, _, _, f)| samples.iter().map(f))
                 .chain([0.0]),
             0.06,
             (-10.0, 90.0),
         );
+        let ticks = angle_ticks(lo, hi);
         let mut builder = chart_builder(panel, ctx, false);
         let last = i == 1;
         if !last {
@@ -143,24 +162,52 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
         }
         let mut chart = builder.build_cartesian_2d(t.clone(), lo..hi)?;
         let mut mesh = chart.configure_mesh();
+        // The angle ticks are drawn below, at multiples of 90° or 45°.
         style_mesh(&mut mesh, ctx)
             .x_label_formatter(&number)
             .y_label_formatter(&number)
-            .y_labels(if last { 10 } else { 5 })
+            .y_labels(0)
             .y_desc(name);
         if last {
             mesh.x_desc("time (s)");
         }
         mesh.draw()?;
+        let plot = chart.plotting_area();
+        let px0 = plot.get_pixel_range().0.start;
+        let base = panel.get_base_pixel();
+        let label = ctx
+            .text(ctx.small_px)
+            .pos(Pos::new(HPos::Right, VPos::Center));
+        for v in &ticks {
+            chart.draw_series(LineSeries::new(
+                [(t.start, *v), (t.end, *v)],
+                ctx.stroke(pal.grid, ctx.hair),
+            ))?;
+            let (_, y) = chart.plotting_area().map_coordinate(&(t.start, *v));
+            panel.draw(&PathElement::new(
+                vec![
+                    (px0 - base.0 - ctx.px(4.0), y - base.1),
+                    (px0 - base.0, y - base.1),
+                ],
+                ctx.stroke(pal.ink, ctx.hair),
+            ))?;
+            panel.draw(&Text::new(
+                number(v),
+                (px0 - base.0 - ctx.px(6.0), y - base.1),
+                label.clone(),
+            ))?;
+        }
         chart.draw_series(LineSeries::new(
             [(t.start, 0.0), (t.end, 0.0)],
-            ctx.stroke(pal.ink, 1),
+            ctx.stroke(pal.ink, ctx.hair),
         ))?;
-        for (_, c, f) in series {
-            smooth_line(
+        for (_, c, dash, f) in series {
+            series_line(
                 chart.plotting_area(),
+                ctx,
                 samples.iter().map(|s| (s.t_s, f(s))),
                 ctx.stroke(c, ctx.line_w),
+                dash,
             )?;
         }
     }
@@ -177,8 +224,8 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
         area,
         ctx,
         &[
-            item("spin (left axis)", pal.spin),
-            item("speed (right axis)", pal.speed),
+            item("spin (left axis)", pal.spin, Dash::Solid),
+            item("speed (right axis)", pal.speed, Dash::Long),
         ],
     )?;
     let top = |f: fn(&crate::sim::Sample) -> f64| samples.iter().map(f).fold(1.0, f64::max) * 1.1;
@@ -197,80 +244,128 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
         .configure_secondary_axes()
         .label_style(ctx.text_in(ctx.small_px, pal.speed))
         .axis_desc_style(ctx.text(ctx.text_px))
-        .axis_style(ctx.stroke(pal.ink, 1))
+        .axis_style(ctx.stroke(pal.ink, ctx.hair))
         .y_label_formatter(&number)
         .y_desc("speed (m/s)")
         .draw()?;
-    smooth_line(
+    series_line(
         chart.plotting_area(),
+        ctx,
         samples.iter().map(|s| (s.t_s, s.spin_hz)),
         ctx.stroke(pal.spin, ctx.line_w),
+        Dash::Solid,
     )?;
     let speed_top = top(|s| s.speed_m_s);
     let spin_top = top(|s| s.spin_hz);
     // The speed on the spin axis's scale, so it can be drawn on the primary coordinates.
     let on_spin_axis = |v: f64| v / speed_top * spin_top;
-    smooth_line(
+    series_line(
         chart.plotting_area(),
+        ctx,
         samples.iter().map(|s| (s.t_s, on_spin_axis(s.speed_m_s))),
         ctx.stroke(pal.speed, ctx.line_w),
+        Dash::Long,
     )?;
     Ok(())
 }
 
-pub(super) fn draw_side<DB: DrawingBackend>(
+/// The horizontal axis of a height chart: time, or the distance downrange (along the
+/// thrower's line to the range point, so the figure is the flight seen from the side).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Across {
+    /// Time (s): the height figure.
+    Time,
+    /// Downrange distance (m): the side figure.
+    Downrange,
+}
+
+/// The unit vector on the ground from the thrower towards the range point (+X when the range
+/// point is overhead).
+pub(super) fn downrange_dir(range_point_m: [f64; 3]) -> (f64, f64) {
+    let (x, y) = (range_point_m[0], range_point_m[1]);
+    let n = x.hypot(y);
+    if n > 1e-9 { (x / n, y / n) } else { (1.0, 0.0) }
+}
+
+/// Height against time (the height figure) or against downrange distance (the side figure),
+/// over the catch band and the release height, with the greatest height, the range point, the
+/// catch and the landing marked.
+pub(super) fn draw_height<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     ctx: &Context<'_>,
+    across: Across,
 ) -> DrawResult<DB> {
     use crate::sim::summary::CATCH_BAND_M;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
     let summary = &ctx.report.flight.summary;
     let release = ctx.report.throw.height_m;
-    let area = with_legend(
-        area,
-        ctx,
-        &[
-            item("height", pal.height),
-            item("release height", pal.release_height),
-            LegendItem {
-                label: "catch band".to_string(),
-                colour: pal.catch_band,
-                filled: true,
-            },
-        ],
-    )?;
-    let t = time_range(ctx);
+    let dir = downrange_dir(summary.range_point_m);
+    let down = |p: [f64; 3]| p[0] * dir.0 + p[1] * dir.1;
+    let h_of = |s: &crate::sim::Sample| match across {
+        Across::Time => s.t_s,
+        Across::Downrange => down(s.position_m),
+    };
+    let caught = match summary.outcome {
+        crate::sim::Return::Caught { .. } => summary.catch,
+        _ => None,
+    };
+    let mut items = vec![
+        item("height", pal.height, Dash::Solid),
+        item("release height", pal.release_height, Dash::Short),
+        LegendItem::area("catch band", pal.catch_band),
+        LegendItem::mark("greatest height", Mark::Peak, pal),
+        LegendItem::mark("range", Mark::Range, pal),
+    ];
+    if caught.is_some() {
+        items.push(LegendItem::mark("catch", Mark::Catch, pal));
+    }
+    if summary.landing_point_m.is_some() {
+        items.push(LegendItem::mark("landing", Mark::Landing, pal));
+    }
+    let area = with_legend(area, ctx, &items)?;
+    let x = match across {
+        Across::Time => time_range(ctx),
+        Across::Downrange => {
+            let (lo, hi) = padded_range(samples.iter().map(h_of).chain([0.0]), 0.04, (0.0, 1.0));
+            lo..hi
+        }
+    };
     let top = summary.max_height_m.max(release).max(CATCH_BAND_M.1) * 1.15;
-    let mut chart = chart_builder(&area, ctx, false).build_cartesian_2d(t.clone(), 0.0..top)?;
+    let mut chart = chart_builder(&area, ctx, false).build_cartesian_2d(x.clone(), 0.0..top)?;
     chart.plotting_area().draw(&Rectangle::new(
-        [(t.start, CATCH_BAND_M.0), (t.end, CATCH_BAND_M.1)],
+        [(x.start, CATCH_BAND_M.0), (x.end, CATCH_BAND_M.1)],
         ctx.colour(pal.catch_band).filled(),
     ))?;
     style_mesh(&mut chart.configure_mesh(), ctx)
         .x_label_formatter(&number)
         .y_label_formatter(&number)
-        .x_desc("time (s)")
+        .x_desc(match across {
+            Across::Time => "time (s)",
+            Across::Downrange => "downrange, towards the range point (m)",
+        })
         .y_desc("height (m)")
         .draw()?;
-    let dash = ((ctx.small_px * 0.6) as u32, (ctx.small_px * 0.4) as u32);
-    chart.draw_series(DashedLineSeries::new(
-        [(t.start, release), (t.end, release)],
-        dash.0,
-        dash.1,
-        ctx.stroke(pal.release_height, ctx.line_w),
-    ))?;
-    smooth_line(
+    series_line(
         chart.plotting_area(),
-        samples.iter().map(|s| (s.t_s, s.height_m())),
-        ctx.stroke(pal.height, ctx.line_w + 1),
+        ctx,
+        [(x.start, release), (x.end, release)],
+        ctx.stroke(pal.release_height, ctx.hair * 2),
+        Dash::Short,
+    )?;
+    series_line(
+        chart.plotting_area(),
+        ctx,
+        samples.iter().map(|s| (h_of(s), s.height_m())),
+        ctx.stroke(pal.height, ctx.thick()),
+        Dash::Solid,
     )?;
 
     let plot = chart.plotting_area();
     let small = ctx.text(ctx.small_px);
-    let r = (ctx.small_px * 0.42).round() as i32;
+    let r = mark_radius(ctx);
     let bounds = plot.get_pixel_range();
-    let mut avoid = pixel_points(plot, samples.iter().map(|s| (s.t_s, s.height_m())), 1);
+    let mut avoid = pixel_points(plot, samples.iter().map(|s| (h_of(s), s.height_m())), 1);
     // The release height's label just above its line, where the curve is farthest away.
     let text = format!("released at {release:.2} m");
     let (w, h) = plot.estimate_text_size(&text, &small)?;
@@ -278,8 +373,8 @@ pub(super) fn draw_side<DB: DrawingBackend>(
     let corners: Vec<_> = [0.97, 0.5, 0.25, 0.75, 0.03]
         .iter()
         .map(|f| {
-            let (x, y) = plot.map_coordinate(&(t.start + f * (t.end - t.start), release));
-            (x - (f * w as f64) as i32, y - size.1 - 3)
+            let (px, py) = plot.map_coordinate(&(x.start + f * (x.end - x.start), release));
+            (px - (f * w as f64) as i32, py - size.1 - ctx.px(3.0))
         })
         .collect();
     let corner = clearest(&corners, size, &avoid, &bounds, size.1);
@@ -287,38 +382,58 @@ pub(super) fn draw_side<DB: DrawingBackend>(
     plot.use_screen_coord()
         .draw(&Text::new(text, corner, small.clone()))?;
 
-    let marker = |at: (f64, f64), c: super::Rgb| {
-        EmptyElement::at(at)
-            + Circle::new((0, 0), r, ctx.colour(c).filled())
-            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))
+    let along = |t_s: f64, p: [f64; 3]| match across {
+        Across::Time => t_s,
+        Across::Downrange => down(p),
     };
-    let peak = (summary.max_height_t_s, summary.max_height_m);
-    let range = (summary.range_t_s, summary.range_point_m[2]);
-    for (at, c) in [(peak, pal.height), (range, pal.range_point)] {
-        plot.draw(&marker(at, c))?;
-        let (x, y) = plot.map_coordinate(&at);
-        avoid.extend(box_pixels((x - r, y - r), (2 * r, 2 * r)));
-    }
-    let peak_text = format!(
-        "greatest height {:.1} m at {:.1} s",
-        summary.max_height_m, summary.max_height_t_s
+    let peak_sample = samples
+        .iter()
+        .max_by(|a, b| a.height_m().total_cmp(&b.height_m()))
+        .expect("a flight has samples");
+    let peak = (
+        along(summary.max_height_t_s, peak_sample.position_m),
+        summary.max_height_m,
     );
-    clear_label(plot, &peak, &peak_text, &small, r + 4, &mut avoid, &bounds)?;
-    let range_text = format!("range point, {:.1} m out", summary.range_m);
-    clear_label(
-        plot,
-        &range,
-        &range_text,
-        &small,
-        r + 4,
-        &mut avoid,
-        &bounds,
-    )?;
-    if summary.landing_point_m.is_some() {
-        let at = (summary.flight_time_s, 0.0);
-        let cross = Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1));
-        plot.draw(&(EmptyElement::at(at) + cross))?;
-        clear_label(plot, &at, "landing", &small, r + 4, &mut avoid, &bounds)?;
+    let range = (
+        along(summary.range_t_s, summary.range_point_m),
+        summary.range_point_m[2],
+    );
+    let mut marks = vec![
+        (
+            peak,
+            Mark::Peak,
+            format!(
+                "greatest height {:.1} m at {:.1} s",
+                summary.max_height_m, summary.max_height_t_s
+            ),
+        ),
+        (
+            range,
+            Mark::Range,
+            format!("range {:.1} m", summary.range_m),
+        ),
+    ];
+    if let Some(c) = caught {
+        marks.push((
+            (along(c.t_s, c.position_m), c.position_m[2]),
+            Mark::Catch,
+            format!("caught {:.1} m from the thrower", c.distance_m),
+        ));
+    }
+    if let Some([lx, ly]) = summary.landing_point_m {
+        marks.push((
+            (along(summary.flight_time_s, [lx, ly, 0.0]), 0.0),
+            Mark::Landing,
+            "landing".to_string(),
+        ));
+    }
+    for (at, mark, _) in &marks {
+        mark_at(plot, ctx, at, *mark)?;
+        let (px, py) = plot.map_coordinate(at);
+        avoid.extend(box_pixels((px - r, py - r), (2 * r, 2 * r)));
+    }
+    for (at, _, text) in &marks {
+        clear_label(plot, at, text, &small, r + ctx.px(4.0), &mut avoid, &bounds)?;
     }
     Ok(())
 }
@@ -326,6 +441,26 @@ pub(super) fn draw_side<DB: DrawingBackend>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn angle_ticks_fall_on_right_angles() {
+        assert_eq!(
+            angle_ticks(-20.0, 400.0),
+            vec![0.0, 90.0, 180.0, 270.0, 360.0]
+        );
+        assert_eq!(angle_ticks(-10.0, 170.0), vec![0.0, 45.0, 90.0, 135.0]);
+        assert_eq!(
+            angle_ticks(-5.0, 60.0),
+            vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+        );
+    }
+
+    #[test]
+    fn downrange_points_at_the_range_point() {
+        let (x, y) = downrange_dir([3.0, -4.0, 2.0]);
+        assert!((x - 0.6).abs() < 1e-12 && (y + 0.8).abs() < 1e-12);
+        assert_eq!(downrange_dir([0.0, 0.0, 5.0]), (1.0, 0.0));
+    }
 
     #[test]
     fn numbers_drop_needless_decimals() {

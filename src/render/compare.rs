@@ -94,7 +94,7 @@ fn draw_header<DB: DrawingBackend>(
     let grid = ctx.colour(ctx.options.palette.grid);
     root.draw(&PathElement::new(
         vec![(m, y), (w as i32 - m, y)],
-        grid.stroke_width(1),
+        grid.stroke_width(ctx.hair),
     ))?;
     Ok(root.split_vertically(y + gap).1)
 }
@@ -106,11 +106,15 @@ fn legend(ctx: &Context<'_>) -> [LegendItem; 2] {
             label: "Hess's model".to_string(),
             colour: pal.hess,
             filled: false,
+            dash: super::layout::Dash::Solid,
+            mark: None,
         },
         LegendItem {
             label: "rigid body".to_string(),
             colour: pal.rigid,
             filled: false,
+            dash: super::layout::Dash::Solid,
+            mark: None,
         },
     ]
 }
@@ -152,7 +156,7 @@ fn draw_top<DB: DrawingBackend>(
         .chain(field.aussie_lines_m.iter().map(|r| (*r, pal.aussie_line)))
     {
         for run in circle_runs(r, &ground) {
-            smooth_line(plot, run, ctx.stroke(colour, 1))?;
+            smooth_line(plot, run, ctx.stroke(colour, ctx.hair))?;
         }
     }
     plot.draw(&Circle::new(
@@ -221,7 +225,7 @@ fn draw_3d<DB: DrawingBackend>(
         ],
         ctx.colour(pal.ground).filled(),
     ))?;
-    let grid = ctx.stroke(pal.grid, 1);
+    let grid = ctx.stroke(pal.grid, ctx.hair);
     let mut x = (ground.x_min / step).ceil() * step;
     while x <= ground.x_max + 1e-9 {
         plot.draw(&PathElement::new(
@@ -243,7 +247,7 @@ fn draw_3d<DB: DrawingBackend>(
             smooth_line(
                 plot,
                 run.into_iter().map(|(x, y)| p(x, y, 0.0)),
-                ctx.stroke(pal.accuracy_circle, 1),
+                ctx.stroke(pal.accuracy_circle, ctx.hair),
             )?;
         }
     }
@@ -253,7 +257,7 @@ fn draw_3d<DB: DrawingBackend>(
             f.samples
                 .iter()
                 .map(|s| p(s.position_m[0], s.position_m[1], 0.0)),
-            ctx.stroke(pal.shadow, 1),
+            ctx.stroke(pal.shadow, ctx.hair),
         )?;
     }
     plot.draw(&PathElement::new(

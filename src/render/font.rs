@@ -9,6 +9,9 @@ use plotters::style::{FontStyle, register_font};
 /// The family name the figures ask for.
 pub const FAMILY: &str = "sans-serif";
 
+/// The bundled font's own family name, which resvg and svg2pdf map [`FAMILY`] to.
+pub const DEJAVU: &str = "DejaVu Sans";
+
 static REGISTER: Once = Once::new();
 
 /// Registers DejaVu Sans (regular and bold) as [`FAMILY`]; later calls do nothing.

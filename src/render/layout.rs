@@ -3,10 +3,12 @@
 //! of time-coloured paths, and a few small drawing helpers.
 
 use plotters::coord::{CoordTranslate, Shift};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::font::FAMILY;
+use super::vector::SUPERSAMPLE;
 use super::{DrawResult, Figure, FigureOptions, FlightReport, Rgb};
 
 /// Sizes and the data of one figure being drawn.
@@ -17,18 +19,66 @@ pub(super) struct Context<'a> {
     pub report: &'a FlightReport<'a>,
     /// How it looks.
     pub options: &'a FigureOptions,
-    /// Header title text height (pixels).
+    /// Drawing pixels per image pixel: figures are drawn at [`SUPERSAMPLE`] times their size,
+    /// so every size below is in drawing pixels.
+    pub k: f64,
+    /// Header title text height (drawing pixels).
     pub title_px: f64,
-    /// Body text height (pixels).
+    /// Body text height.
     pub text_px: f64,
-    /// Small text: tick labels, annotations (pixels).
+    /// Small text: tick labels, annotations.
     pub small_px: f64,
-    /// Width of data lines (pixels).
+    /// Width of data lines.
     pub line_w: u32,
-    /// Width of the flight path (pixels).
+    /// Width of the flight path.
     pub path_w: u32,
-    /// Outer margin (pixels).
+    /// Width of hairlines: grid, axes, outlines.
+    pub hair: u32,
+    /// Outer margin.
     pub margin: u32,
+}
+
+/// Text and line sizes for an image `w`×`h` pixels, in drawing pixels (`k` per image pixel).
+/// They scale with the image; text never drops below what reads on a 640×480 figure (the small
+/// text's em is at least 11 image pixels: plotters' size is 1.24 em).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Sizes {
+    pub k: f64,
+    pub title_px: f64,
+    pub text_px: f64,
+    pub small_px: f64,
+    pub line_w: u32,
+    pub path_w: u32,
+    pub hair: u32,
+    pub margin: u32,
+}
+
+/// Least em of any text in a figure (image pixels).
+pub const MIN_TEXT_EM_PX: f64 = 11.0;
+
+impl Sizes {
+    pub fn new(w: u32, h: u32) -> Sizes {
+        let k = SUPERSAMPLE as f64;
+        // 1 at 1000×750.
+        let s = (w as f64 / 1000.0).min(h as f64 / 750.0);
+        let em = 1.24 * MIN_TEXT_EM_PX;
+        let px = |v: f64| ((v * k).round() as u32).max(1);
+        Sizes {
+            k,
+            title_px: (22.0 * s).max(em + 5.0) * k,
+            text_px: (16.0 * s).max(em + 1.5) * k,
+            small_px: (14.0 * s).max(em) * k,
+            line_w: px((2.2 * s).max(1.5)),
+            path_w: px((2.6 * s).max(2.0)),
+            hair: px(s.max(0.8)),
+            margin: px((14.0 * s).max(8.0)),
+        }
+    }
+
+    /// `v` image pixels in drawing pixels.
+    pub fn px(&self, v: f64) -> i32 {
+        (v * self.k).round() as i32
+    }
 }
 
 impl<'a> Context<'a> {
@@ -37,20 +87,30 @@ impl<'a> Context<'a> {
         report: &'a FlightReport<'a>,
         options: &'a FigureOptions,
     ) -> Context<'a> {
-        let (w, h) = (options.width_px as f64, options.height_px as f64);
-        // 1 at 1000×750; text never below legibility.
-        let s = (w / 1000.0).min(h / 750.0);
+        let z = Sizes::new(options.width_px, options.height_px);
         Context {
             figure,
             report,
             options,
-            title_px: (22.0 * s).max(14.0),
-            text_px: (16.0 * s).max(11.0),
-            small_px: (14.0 * s).max(10.0),
-            line_w: ((2.4 * s).round() as u32).max(1),
-            path_w: ((2.6 * s).round() as u32).max(2),
-            margin: ((14.0 * s).round() as u32).max(6),
+            k: z.k,
+            title_px: z.title_px,
+            text_px: z.text_px,
+            small_px: z.small_px,
+            line_w: z.line_w,
+            path_w: z.path_w,
+            hair: z.hair,
+            margin: z.margin,
         }
+    }
+
+    /// `v` image pixels in drawing pixels.
+    pub fn px(&self, v: f64) -> i32 {
+        (v * self.k).round() as i32
+    }
+
+    /// A data line made one image pixel heavier: markers, arrows, the legend's swatches.
+    pub fn thick(&self) -> u32 {
+        self.line_w + self.k as u32
     }
 
     /// A palette colour for plotters.
@@ -164,9 +224,119 @@ pub(super) fn draw_header<DB: DrawingBackend>(
     let grid = ctx.colour(ctx.options.palette.grid);
     root.draw(&PathElement::new(
         vec![(m, y), (w as i32 - m, y)],
-        grid.stroke_width(1),
+        grid.stroke_width(ctx.hair),
     ))?;
     Ok(root.split_vertically(y + gap).1)
+}
+
+/// A line's dash pattern: series drawn together differ in pattern as well as colour, so they
+/// read in grey and to a colour-blind reader.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Dash {
+    /// Unbroken.
+    Solid,
+    /// Long dashes.
+    Long,
+    /// Short dashes.
+    Short,
+    /// Dots.
+    Dot,
+}
+
+impl Dash {
+    /// Dash and gap lengths (drawing pixels) for a line of width `w`, none when solid.
+    fn pattern(self, ctx: &Context<'_>, w: u32) -> Option<(u32, u32)> {
+        let u = (ctx.small_px * 0.5).max(w as f64);
+        let (dash, gap) = match self {
+            Dash::Solid => return None,
+            Dash::Long => (2.4 * u, 0.9 * u),
+            Dash::Short => (1.0 * u, 0.8 * u),
+            Dash::Dot => (w as f64, 0.9 * u),
+        };
+        Some((dash.round() as u32, gap.round() as u32))
+    }
+}
+
+/// The marks of what matters on a figure, the same on every figure and in the legends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Mark {
+    /// Where it was caught: a filled circle, ringed.
+    Catch,
+    /// The point of greatest range: a filled diamond, outlined.
+    Range,
+    /// Where it came down: a heavy cross.
+    Landing,
+    /// The greatest height: a filled triangle, outlined.
+    Peak,
+}
+
+impl Mark {
+    /// The mark's colour.
+    pub fn colour(self, pal: &super::Palette) -> Rgb {
+        match self {
+            Mark::Catch => pal.catch,
+            Mark::Range => pal.range_point,
+            Mark::Landing => pal.landing,
+            Mark::Peak => pal.height,
+        }
+    }
+}
+
+/// Radius of a mark (drawing pixels).
+pub(super) fn mark_radius(ctx: &Context<'_>) -> i32 {
+    (ctx.small_px * 0.45).round() as i32
+}
+
+/// Draws `mark` centred on the drawing pixel `at`.
+pub(super) fn draw_mark<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+    at: BackendCoord,
+    mark: Mark,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let r = mark_radius(ctx);
+    let fill = ctx.colour(mark.colour(pal)).filled();
+    let edge = ctx.stroke(pal.ink, ctx.hair);
+    let (x, y) = at;
+    match mark {
+        Mark::Catch => {
+            area.draw(&Circle::new(at, r, fill))?;
+            area.draw(&Circle::new(at, r, edge))
+        }
+        Mark::Range => {
+            let d = r + r / 4;
+            let pts = vec![(x, y - d), (x + d, y), (x, y + d), (x - d, y)];
+            area.draw(&Polygon::new(pts.clone(), fill))?;
+            let mut ring = pts.clone();
+            ring.push(pts[0]);
+            area.draw(&PathElement::new(ring, edge))
+        }
+        Mark::Landing => area.draw(&Cross::new(
+            at,
+            r,
+            ctx.stroke(mark.colour(pal), ctx.thick()),
+        )),
+        Mark::Peak => {
+            let d = r + r / 4;
+            let pts = vec![(x, y - d), (x + d, y + d * 3 / 4), (x - d, y + d * 3 / 4)];
+            area.draw(&Polygon::new(pts.clone(), fill))?;
+            let mut ring = pts.clone();
+            ring.push(pts[0]);
+            area.draw(&PathElement::new(ring, edge))
+        }
+    }
+}
+
+/// Draws `mark` at the point `at` of a chart's plotting area.
+pub(super) fn mark_at<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    ctx: &Context<'_>,
+    at: &CT::From,
+    mark: Mark,
+) -> DrawResult<DB> {
+    let px = area.map_coordinate(at);
+    draw_mark(&area.use_screen_coord(), ctx, px, mark)
 }
 
 /// One entry of a legend row.
@@ -177,6 +347,39 @@ pub(super) struct LegendItem {
     pub colour: Rgb,
     /// A filled box (an area) rather than a line.
     pub filled: bool,
+    /// The line's pattern.
+    pub dash: Dash,
+    /// A mark instead of a line.
+    pub mark: Option<Mark>,
+}
+
+impl LegendItem {
+    /// A line of `colour` drawn with `dash`.
+    pub fn line(label: &str, colour: Rgb, dash: Dash) -> LegendItem {
+        LegendItem {
+            label: label.to_string(),
+            colour,
+            filled: false,
+            dash,
+            mark: None,
+        }
+    }
+
+    /// A filled area.
+    pub fn area(label: &str, colour: Rgb) -> LegendItem {
+        LegendItem {
+            filled: true,
+            ..LegendItem::line(label, colour, Dash::Solid)
+        }
+    }
+
+    /// A mark.
+    pub fn mark(label: &str, mark: Mark, pal: &super::Palette) -> LegendItem {
+        LegendItem {
+            mark: Some(mark),
+            ..LegendItem::line(label, mark.colour(pal), Dash::Solid)
+        }
+    }
 }
 
 /// Height of a legend row (pixels).
@@ -210,17 +413,17 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
     let cy = h as i32 / 2;
     for (item, tw) in items.iter().zip(widths) {
         let c = ctx.colour(item.colour);
-        if item.filled {
+        if let Some(mark) = item.mark {
+            draw_mark(area, ctx, (x + swatch / 2, cy), mark)?;
+        } else if item.filled {
             let hh = (ctx.text_px * 0.45).round() as i32;
             area.draw(&Rectangle::new(
                 [(x, cy - hh), (x + swatch, cy + hh)],
                 c.filled(),
             ))?;
         } else {
-            area.draw(&PathElement::new(
-                vec![(x, cy), (x + swatch, cy)],
-                c.stroke_width(ctx.line_w + 1),
-            ))?;
+            let style = c.stroke_width(ctx.line_w + ctx.hair / 2);
+            dashed(area, ctx, vec![(x, cy), (x + swatch, cy)], style, item.dash)?;
         }
         area.draw(&Text::new(
             item.label.clone(),
@@ -244,6 +447,7 @@ pub(super) fn draw_time_key<DB: DrawingBackend>(
     ctx: &Context<'_>,
 ) -> DrawResult<DB> {
     let (w, h) = area.dim_in_pixel();
+    let k = ctx.k as i32;
     let flight_time = ctx.report.flight.summary.flight_time_s.max(1e-9);
     let top = (h as f64 * 0.12).round() as i32;
     let bottom = (h as f64 * 0.88).round() as i32;
@@ -256,15 +460,17 @@ pub(super) fn draw_time_key<DB: DrawingBackend>(
             .pos(Pos::new(HPos::Center, VPos::Bottom)),
     ))?;
     let span = (bottom - top).max(1);
-    for y in top..bottom {
-        let s = (bottom - 1 - y) as f64 / (span - 1).max(1) as f64;
-        let c = ctx.colour((ctx.options.palette.time_ramp)(s));
-        area.draw(&Rectangle::new([(x0, y), (x0 + bar_w, y + 1)], c.filled()))?;
+    // One band per image pixel row.
+    for y in (top..bottom).step_by(k as usize) {
+        let s = (bottom - y - k) as f64 / (span - k).max(1) as f64;
+        let c = ctx.colour((ctx.options.palette.time_ramp)(s.clamp(0.0, 1.0)));
+        let y1 = (y + k).min(bottom);
+        area.draw(&Rectangle::new([(x0, y), (x0 + bar_w, y1)], c.filled()))?;
     }
     let ink = ctx.colour(ctx.options.palette.ink);
     area.draw(&Rectangle::new(
         [(x0, top), (x0 + bar_w, bottom)],
-        ink.stroke_width(1),
+        ink.stroke_width(ctx.hair),
     ))?;
     let step = nice_step(flight_time / 5.0);
     let label = ctx
@@ -274,12 +480,12 @@ pub(super) fn draw_time_key<DB: DrawingBackend>(
     while t <= flight_time + 1e-9 {
         let y = bottom - ((t / flight_time) * span as f64).round() as i32;
         area.draw(&PathElement::new(
-            vec![(x0 + bar_w, y), (x0 + bar_w + 4, y)],
-            ink.stroke_width(1),
+            vec![(x0 + bar_w, y), (x0 + bar_w + 4 * k, y)],
+            ink.stroke_width(ctx.hair),
         ))?;
         area.draw(&Text::new(
             format_tick(t, step),
-            (x0 + bar_w + 9, y),
+            (x0 + bar_w + 9 * k, y),
             label.clone(),
         ))?;
         t += step;
@@ -350,11 +556,58 @@ pub(super) fn smooth_line<DB: DrawingBackend, CT: CoordTranslate>(
     points: impl IntoIterator<Item = CT::From>,
     style: ShapeStyle,
 ) -> DrawResult<DB> {
-    let px = pixel_points(area, points, (3 * style.stroke_width as i32).max(2));
+    styled_line(area, ctx_free_min(style), points, style, None)
+}
+
+/// The least spacing of a line's points (drawing pixels): one stroke width, so that a densely
+/// sampled curve gives the renderer no sub-width segments to join.
+fn ctx_free_min(style: ShapeStyle) -> i32 {
+    (style.stroke_width as i32).max(2)
+}
+
+/// Draws a line through `points` with `dash` (solid when `None`).
+fn styled_line<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    min_px: i32,
+    points: impl IntoIterator<Item = CT::From>,
+    style: ShapeStyle,
+    dash: Option<(u32, u32)>,
+) -> DrawResult<DB> {
+    let px = pixel_points(area, points, min_px);
     if px.len() < 2 {
         return Ok(());
     }
-    area.use_screen_coord().draw(&PathElement::new(px, style))
+    let screen = area.use_screen_coord();
+    match dash {
+        None => screen.draw(&PathElement::new(px, style)),
+        Some((d, g)) => screen.draw(&DashedPathElement::new(px, d, g, style)),
+    }
+}
+
+/// Draws a series line through `points` (in `area`'s coordinates) with `dash`.
+pub(super) fn series_line<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    ctx: &Context<'_>,
+    points: impl IntoIterator<Item = CT::From>,
+    style: ShapeStyle,
+    dash: Dash,
+) -> DrawResult<DB> {
+    let pattern = dash.pattern(ctx, style.stroke_width);
+    styled_line(area, ctx_free_min(style), points, style, pattern)
+}
+
+/// Draws a line through drawing pixels with `dash`.
+fn dashed<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+    px: Vec<BackendCoord>,
+    style: ShapeStyle,
+    dash: Dash,
+) -> DrawResult<DB> {
+    match dash.pattern(ctx, style.stroke_width) {
+        None => area.draw(&PathElement::new(px, style)),
+        Some((d, g)) => area.draw(&DashedPathElement::new(px, d, g, style)),
+    }
 }
 
 /// Draws a path coloured by time: `points` are (coordinate, share of the flight time).
@@ -365,7 +618,7 @@ pub(super) fn time_coloured_line<DB: DrawingBackend, CT: CoordTranslate>(
     width: u32,
 ) -> DrawResult<DB> {
     let mut px: Vec<(BackendCoord, f64)> = Vec::new();
-    let min = (3 * width as i32).max(2);
+    let min = (width as i32).max(2);
     for (p, s) in points {
         let q = area.map_coordinate(&p);
         match px.last() {

@@ -8,9 +8,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::font::FAMILY;
+use super::RenderError;
+use super::batch_figure::{Drawn, Look, Swatch, header, legend};
 use super::layout::{format_tick, nice_step};
-use super::{RenderError, Rgb};
+use super::vector::SUPERSAMPLE;
 use crate::design::Design;
 use crate::input::fmt_num;
 use crate::sim::SimConfig;
@@ -30,198 +31,6 @@ pub struct MapFigure<'a> {
     pub config: &'a SimConfig,
     /// The computed map (the whole map, not a shard).
     pub map: &'a ReturnMap,
-}
-
-/// Text sizes and line widths scaled to the image, as in the flight figures.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Look {
-    pub title_px: f64,
-    pub text_px: f64,
-    pub small_px: f64,
-    pub line_w: u32,
-    pub margin: u32,
-}
-
-impl Look {
-    pub fn new(w: u32, h: u32) -> Look {
-        let s = (w as f64 / 1000.0).min(h as f64 / 750.0);
-        Look {
-            title_px: (22.0 * s).max(14.0),
-            text_px: (16.0 * s).max(11.0),
-            small_px: (14.0 * s).max(10.0),
-            line_w: ((2.4 * s).round() as u32).max(1),
-            margin: ((14.0 * s).round() as u32).max(6),
-        }
-    }
-
-    pub fn colour(c: Rgb) -> RGBColor {
-        RGBColor(c.0, c.1, c.2)
-    }
-
-    pub fn text(&self, size: f64) -> TextStyle<'static> {
-        TextStyle {
-            font: (FAMILY, size).into_font(),
-            color: Self::colour(theme::INK.rgb).to_backend_color(),
-            pos: Pos::default(),
-        }
-    }
-
-    pub fn bold(&self, size: f64) -> TextStyle<'static> {
-        let mut style = self.text(size);
-        style.font = (FAMILY, size, FontStyle::Bold).into_font();
-        style
-    }
-}
-
-/// A drawing result on backend `DB`.
-pub(super) type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
-
-/// Joins `parts` with middle dots, dropping trailing parts (never the first) until it fits.
-fn fit<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    parts: &[String],
-    style: &TextStyle<'_>,
-    width: u32,
-) -> String {
-    let mut n = parts.len();
-    loop {
-        let line = parts[..n].join("  ·  ");
-        let fits = area
-            .estimate_text_size(&line, style)
-            .map(|(w, _)| w <= width)
-            .unwrap_or(true);
-        if fits || n <= 1 {
-            return line;
-        }
-        n -= 1;
-    }
-}
-
-/// Draws a title and two lines of parts under it, a hairline, and returns the area below.
-pub(super) fn header<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    look: &Look,
-    title: &str,
-    lines: [&[String]; 2],
-) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let (w, _) = root.dim_in_pixel();
-    let m = look.margin as i32;
-    let gap = (look.text_px * 0.35).round() as i32;
-    let body = look.text(look.text_px);
-    let avail = w.saturating_sub(2 * look.margin);
-    let mut y = m;
-    root.draw_text(title, &look.bold(look.title_px), (m, y))?;
-    y += look.title_px.round() as i32 + gap;
-    for parts in lines {
-        root.draw_text(&fit(root, parts, &body, avail), &body, (m, y))?;
-        y += look.text_px.round() as i32 + gap;
-    }
-    root.draw(&PathElement::new(
-        vec![(m, y), (w as i32 - m, y)],
-        Look::colour(theme::GRID.rgb).stroke_width(1),
-    ))?;
-    Ok(root.split_vertically(y + gap).1)
-}
-
-/// One entry of a legend row: a swatch drawn by `kind` and a label.
-pub(super) enum Swatch {
-    /// A filled box.
-    Fill(Rgb),
-    /// A box outline.
-    Outline(Rgb),
-    /// A marker: circle with a ring.
-    Ring,
-    /// A cross.
-    Cross(Rgb),
-    /// A dot.
-    Dot(Rgb),
-    /// A plus.
-    Plus(Rgb),
-    /// A line.
-    Line(Rgb),
-}
-
-/// Draws a legend row centred in `area`.
-pub(super) fn legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    look: &Look,
-    items: &[(Swatch, String)],
-) -> Drawn<DB> {
-    let (w, h) = area.dim_in_pixel();
-    let style = look.text(look.small_px);
-    let sw = (look.small_px * 1.2).round() as i32;
-    let pad = (look.small_px * 0.45).round() as i32;
-    let spacing = (look.small_px * 1.4).round() as i32;
-    let widths: Vec<i32> = items
-        .iter()
-        .map(|(_, l)| {
-            area.estimate_text_size(l, &style)
-                .map(|(w, _)| w as i32)
-                .unwrap_or(0)
-        })
-        .collect();
-    let total: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>()
-        + spacing * (items.len() as i32 - 1).max(0);
-    let mut x = ((w as i32 - total) / 2).max(0);
-    let cy = h as i32 / 2;
-    let half = sw / 2;
-    let ink = Look::colour(theme::INK.rgb);
-    for ((swatch, label), tw) in items.iter().zip(widths) {
-        let (x0, y0, x1, y1) = (x, cy - half, x + sw, cy + half);
-        let centre = (x + half, cy);
-        match swatch {
-            Swatch::Fill(c) => {
-                area.draw(&Rectangle::new(
-                    [(x0, y0), (x1, y1)],
-                    Look::colour(*c).filled(),
-                ))?;
-                area.draw(&Rectangle::new([(x0, y0), (x1, y1)], ink.stroke_width(1)))?;
-            }
-            Swatch::Outline(c) => {
-                area.draw(&Rectangle::new(
-                    [(x0, y0), (x1, y1)],
-                    Look::colour(*c).stroke_width(look.line_w + 1),
-                ))?;
-            }
-            Swatch::Ring => {
-                area.draw(&Circle::new(centre, half, WHITE.filled()))?;
-                area.draw(&Circle::new(centre, half, ink.stroke_width(2)))?;
-                area.draw(&Circle::new(centre, 2, ink.filled()))?;
-            }
-            Swatch::Cross(c) => {
-                area.draw(&Cross::new(
-                    centre,
-                    half - 1,
-                    Look::colour(*c).stroke_width(2),
-                ))?;
-            }
-            Swatch::Dot(c) => {
-                area.draw(&Circle::new(
-                    centre,
-                    half / 2 + 1,
-                    Look::colour(*c).filled(),
-                ))?;
-            }
-            Swatch::Line(c) => {
-                area.draw(&PathElement::new(
-                    vec![(x0, cy), (x1, cy)],
-                    Look::colour(*c).stroke_width(2),
-                ))?;
-            }
-            Swatch::Plus(c) => {
-                let s = Look::colour(*c).stroke_width(look.line_w + 1);
-                area.draw(&PathElement::new(vec![(x0, cy), (x1, cy)], s))?;
-                area.draw(&PathElement::new(vec![(centre.0, y0), (centre.0, y1)], s))?;
-            }
-        }
-        area.draw(&Text::new(
-            label.clone(),
-            (x + sw + pad, cy),
-            style.pos(Pos::new(HPos::Left, VPos::Center)),
-        ))?;
-        x += sw + pad + tw + spacing;
-    }
-    Ok(())
 }
 
 /// An axis title with its unit: `layover (°)`, `tape flaps`.
@@ -303,6 +112,15 @@ pub fn render_map_svg(
     height: u32,
 ) -> Result<String, RenderError> {
     super::batch_figure::to_svg(figure, width, height)
+}
+
+/// Draws the map as a one-page PDF.
+pub fn render_map_pdf(
+    figure: &MapFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, RenderError> {
+    super::batch_figure::to_pdf(figure, width, height)
 }
 
 impl super::batch_figure::BatchFigure for MapFigure<'_> {
@@ -428,8 +246,8 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         .y_desc(y_title)
         .label_style(look.text(look.small_px))
         .axis_desc_style(look.text(look.text_px))
-        .axis_style(ink.stroke_width(1))
-        .set_all_tick_mark_size(4)
+        .axis_style(ink.stroke_width(look.hair))
+        .set_all_tick_mark_size(look.px(4.0))
         .draw()?;
 
     let range = key_range(map);
@@ -462,7 +280,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     // Failed flights carry a cross too, so they read without colour.
     let cross = ((look.small_px * 0.3).round() as i32).max(2);
     for c in map.cells.iter().filter(|c| c.flight.is_err()) {
-        plot.draw(&Cross::new((c.x, c.y), cross, WHITE.stroke_width(1)))?;
+        plot.draw(&Cross::new(
+            (c.x, c.y),
+            cross,
+            WHITE.stroke_width(look.hair),
+        ))?;
     }
     // The outline of the cells caught within 2 m: every edge between such a cell and one that
     // is not (or the map's border).
@@ -476,7 +298,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
                 .is_ok_and(|f| f.summary.outcome.caught_within(OUTLINE_WITHIN_M))
         })
     };
-    let outline = Look::colour(theme::CAUGHT_OUTLINE.rgb).stroke_width(look.line_w + 1);
+    let outline = Look::colour(theme::CAUGHT_OUTLINE.rgb).stroke_width(look.thick());
     for iy in 0..ny as isize {
         for ix in 0..nx as isize {
             if !inside(ix, iy) {
@@ -503,8 +325,8 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     let shown = x_range.contains(&gx) && y_range.contains(&gy);
     if shown {
         plot.draw(&Circle::new((gx, gy), r, WHITE.filled()))?;
-        plot.draw(&Circle::new((gx, gy), r, ink.stroke_width(2)))?;
-        plot.draw(&Circle::new((gx, gy), 2, ink.filled()))?;
+        plot.draw(&Circle::new((gx, gy), r, ink.stroke_width(2 * look.hair)))?;
+        plot.draw(&Circle::new((gx, gy), look.px(2.0), ink.filled()))?;
     }
 
     draw_key(&key_area, &look, value, range, x_label)?;
@@ -589,18 +411,19 @@ fn draw_key<DB: DrawingBackend>(
             .pos(Pos::new(HPos::Center, VPos::Bottom)),
     ))?;
     let span = (bottom - top).max(2);
-    for y in top..bottom {
-        let t = (bottom - 1 - y) as f64 / (span - 1) as f64;
+    let k = SUPERSAMPLE as i32;
+    for y in (top..bottom).step_by(k as usize) {
+        let t = ((bottom - k - y) as f64 / (span - k).max(1) as f64).clamp(0.0, 1.0);
         let v = lo + t * (hi - lo);
         let c = theme::value_ramp(key_share(value, (lo, hi), v));
         area.draw(&Rectangle::new(
-            [(x0, y), (x0 + bar_w, y + 1)],
+            [(x0, y), (x0 + bar_w, (y + k).min(bottom))],
             Look::colour(c).filled(),
         ))?;
     }
     area.draw(&Rectangle::new(
         [(x0, top), (x0 + bar_w, bottom)],
-        ink.stroke_width(1),
+        ink.stroke_width(look.hair),
     ))?;
     let step = nice_step((hi - lo) / 5.0);
     let label = look
@@ -610,12 +433,12 @@ fn draw_key<DB: DrawingBackend>(
     while v <= hi + step * 1e-9 {
         let y = bottom - (((v - lo) / (hi - lo).max(1e-12)) * span as f64).round() as i32;
         area.draw(&PathElement::new(
-            vec![(x0 + bar_w, y), (x0 + bar_w + 4, y)],
-            ink.stroke_width(1),
+            vec![(x0 + bar_w, y), (x0 + bar_w + look.px(4.0), y)],
+            ink.stroke_width(look.hair),
         ))?;
         area.draw(&Text::new(
             format_tick(v, step),
-            (x0 + bar_w + 8, y),
+            (x0 + bar_w + look.px(8.0), y),
             label.clone(),
         ))?;
         v += step;

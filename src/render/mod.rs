@@ -1,7 +1,8 @@
 //! Figures of a flight, drawn with plotters into in-memory images (PNG pixels or SVG text).
 //!
-//! Six figures ([`Figure`]): the flight in 3-D over the competition field, the reported angles,
-//! spin and speed, the top-down path, height against time, and the boomerang's plan form. Each
+//! Seven figures ([`Figure`]): the flight in 3-D over the competition field, the reported angles,
+//! spin and speed, the top-down path, the side view (height against downrange distance), height
+//! against time, and the boomerang's plan form. Each
 //! carries a header naming the design and the throw and a line with the flight summary.
 //!
 //! Everything that decides what a figure looks like is in [`FigureOptions`]: size, the 3-D view,
@@ -14,6 +15,7 @@ pub mod font;
 
 mod batch_figure;
 mod charts;
+pub mod colours;
 mod compare;
 mod field;
 mod layout;
@@ -22,6 +24,7 @@ mod plan;
 pub mod scatter;
 mod top;
 mod trajectory3d;
+pub mod vector;
 
 use std::fmt;
 use std::str::FromStr;
@@ -51,8 +54,11 @@ pub enum Figure {
     SpinSpeed,
     /// The path seen from above, with the field.
     Top,
-    /// Height against time, with the release height.
+    /// The flight seen from the side: height against the distance downrange (towards the range
+    /// point), with the catch band, the release height and the marks.
     Side,
+    /// Height against time, with the catch band, the release height and the marks.
+    Height,
     /// The boomerang's plan form as a maker sees it.
     Plan,
     /// One throw flown with Hess's model and with the rigid body: both paths from above and in
@@ -63,12 +69,13 @@ pub enum Figure {
 
 impl Figure {
     /// Every figure, in the order they are written.
-    pub const ALL: [Figure; 6] = [
+    pub const ALL: [Figure; 7] = [
         Figure::Trajectory3d,
         Figure::Angles,
         Figure::SpinSpeed,
         Figure::Top,
         Figure::Side,
+        Figure::Height,
         Figure::Plan,
     ];
 
@@ -80,6 +87,7 @@ impl Figure {
             Figure::SpinSpeed => "spin-speed",
             Figure::Top => "top",
             Figure::Side => "side",
+            Figure::Height => "height",
             Figure::Plan => "plan",
             Figure::Compare => "compare",
         }
@@ -92,7 +100,8 @@ impl Figure {
             Figure::Angles => "angles",
             Figure::SpinSpeed => "spin and speed",
             Figure::Top => "flight from above",
-            Figure::Side => "height",
+            Figure::Side => "from the side",
+            Figure::Height => "height against time",
             Figure::Plan => "plan form",
             Figure::Compare => "Hess's model and the rigid body",
         }
@@ -184,6 +193,10 @@ pub enum RenderError {
     /// The compare figure needs two flights ([`render_compare_rgb`]).
     #[error("the compare figure needs a flight of each model: draw it from a CompareReport")]
     NeedsTwoFlights,
+    /// The vector document could not be parsed, rasterised or converted to PDF (a defect: the
+    /// figures write the document themselves).
+    #[error("cannot turn the figure's vector drawing into pixels or PDF: {0}")]
+    Vector(String),
     /// The PNG encoder failed.
     #[error("cannot encode the PNG: {0}")]
     Encode(String),
@@ -196,23 +209,23 @@ pub type Rgb = (u8, u8, u8);
 #[derive(Debug, Clone, Copy)]
 pub struct Palette {
     /// Colour of the path at a share `s` ∈ [0, 1] of the flight time (trajectory3d, top).
-    /// Default [`theme::time_ramp`].
+    /// Default [`colours::time_ramp`] (viridis).
     pub time_ramp: fn(f64) -> Rgb,
-    /// The path's shadow on the ground. Default [`theme::SHADOW`].
+    /// The path's shadow on the ground. Default a light grey.
     pub shadow: Rgb,
-    /// Stand-up angle. Default [`theme::STAND_UP`].
+    /// Stand-up angle. Default Okabe–Ito vermillion.
     pub stand_up: Rgb,
-    /// Direction. Default [`theme::DIRECTION`].
+    /// Direction. Default Okabe–Ito blue.
     pub direction: Rgb,
-    /// Elevation. Default [`theme::ELEVATION`].
+    /// Elevation. Default Okabe–Ito bluish green.
     pub elevation: Rgb,
-    /// Incidence. Default [`theme::INCIDENCE`].
+    /// Incidence. Default Okabe–Ito reddish purple.
     pub incidence: Rgb,
-    /// Spin. Default [`theme::SPIN`].
+    /// Spin. Default Okabe–Ito blue.
     pub spin: Rgb,
-    /// Speed. Default [`theme::SPEED`].
+    /// Speed. Default Okabe–Ito orange.
     pub speed: Rgb,
-    /// Height. Default [`theme::HEIGHT`].
+    /// Height. Default Okabe–Ito blue.
     pub height: Rgb,
     /// The catch band. Default [`theme::CATCH_BAND`].
     pub catch_band: Rgb,
@@ -228,10 +241,12 @@ pub struct Palette {
     pub wind: Rgb,
     /// The thrower. Default [`theme::THROWER`].
     pub thrower: Rgb,
-    /// The range point. Default [`theme::RANGE_POINT`].
+    /// The range point. Default Okabe–Ito orange.
     pub range_point: Rgb,
-    /// The landing point. Default [`theme::LANDING`].
+    /// The landing point. Default Okabe–Ito vermillion.
     pub landing: Rgb,
+    /// The catch point. Default Okabe–Ito bluish green.
+    pub catch: Rgb,
     /// Foil elements in the plan. Default [`theme::ELEMENT`].
     pub element: Rgb,
     /// Leading edges in the plan. Default [`theme::LEADING_EDGE`].
@@ -246,24 +261,68 @@ pub struct Palette {
     pub grid: Rgb,
     /// Background. Default [`theme::PAPER`].
     pub paper: Rgb,
-    /// Hess's model in the compare figure. Default [`theme::HESS`].
+    /// Hess's model in the compare figure. Default Okabe–Ito blue.
     pub hess: Rgb,
-    /// The rigid-body model in the compare figure. Default [`theme::RIGID`].
+    /// The rigid-body model in the compare figure. Default Okabe–Ito vermillion.
     pub rigid: Rgb,
+}
+
+impl Palette {
+    /// The colours drawn together as distinct series or marks in one chart, by chart: what a
+    /// reader must tell apart (the figure tests hold them apart under deuteranopia).
+    pub fn series_groups(&self) -> Vec<(&'static str, Vec<(&'static str, Rgb)>)> {
+        vec![
+            (
+                "angles",
+                vec![
+                    ("stand-up", self.stand_up),
+                    ("direction", self.direction),
+                    ("elevation", self.elevation),
+                    ("incidence", self.incidence),
+                ],
+            ),
+            (
+                "spin-speed",
+                vec![("spin", self.spin), ("speed", self.speed)],
+            ),
+            (
+                "height, side",
+                vec![
+                    ("height", self.height),
+                    ("release height", self.release_height),
+                    ("range point", self.range_point),
+                    ("catch", self.catch),
+                    ("landing", self.landing),
+                ],
+            ),
+            (
+                "top, trajectory3d",
+                vec![
+                    ("range point", self.range_point),
+                    ("catch", self.catch),
+                    ("landing", self.landing),
+                ],
+            ),
+            (
+                "compare",
+                vec![("Hess", self.hess), ("rigid body", self.rigid)],
+            ),
+        ]
+    }
 }
 
 impl Default for Palette {
     fn default() -> Palette {
         Palette {
-            time_ramp: theme::time_ramp,
-            shadow: theme::SHADOW.rgb,
-            stand_up: theme::STAND_UP.rgb,
-            direction: theme::DIRECTION.rgb,
-            elevation: theme::ELEVATION.rgb,
-            incidence: theme::INCIDENCE.rgb,
-            spin: theme::SPIN.rgb,
-            speed: theme::SPEED.rgb,
-            height: theme::HEIGHT.rgb,
+            time_ramp: colours::time_ramp,
+            shadow: (200, 200, 200),
+            stand_up: colours::OI_VERMILLION,
+            direction: colours::OI_BLUE,
+            elevation: colours::OI_BLUISH_GREEN,
+            incidence: colours::OI_REDDISH_PURPLE,
+            spin: colours::OI_BLUE,
+            speed: colours::OI_ORANGE,
+            height: colours::OI_BLUE,
             catch_band: theme::CATCH_BAND.rgb,
             release_height: theme::RELEASE_HEIGHT.rgb,
             ground: theme::GROUND.rgb,
@@ -271,8 +330,9 @@ impl Default for Palette {
             aussie_line: theme::AUSSIE_LINE.rgb,
             wind: theme::WIND.rgb,
             thrower: theme::THROWER.rgb,
-            range_point: theme::RANGE_POINT.rgb,
-            landing: theme::LANDING.rgb,
+            range_point: colours::OI_ORANGE,
+            landing: colours::OI_VERMILLION,
+            catch: colours::OI_BLUISH_GREEN,
             element: theme::ELEMENT.rgb,
             leading_edge: theme::LEADING_EDGE.rgb,
             com: theme::COM.rgb,
@@ -280,8 +340,8 @@ impl Default for Palette {
             ink: theme::INK.rgb,
             grid: theme::GRID.rgb,
             paper: theme::PAPER.rgb,
-            hess: theme::HESS.rgb,
-            rigid: theme::RIGID.rgb,
+            hess: colours::OI_BLUE,
+            rigid: colours::OI_VERMILLION,
         }
     }
 }
@@ -408,34 +468,32 @@ pub struct CompareReport<'a> {
     pub comparison: &'a crate::sim::compare::Comparison,
 }
 
-/// Draws the compare figure into an RGB image of the options' size.
+/// Draws the compare figure into an RGB image of the options' size (the SVG of
+/// [`render_compare_svg`], rasterised).
 pub fn render_compare_rgb(
     report: &CompareReport<'_>,
     options: &FigureOptions,
 ) -> Result<RgbImage, RenderError> {
-    let (w, h) = prepare_compare(report, options)?;
-    let mut buf = vec![0u8; w as usize * h as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        compare::draw(&root, report, options).map_err(|e| draw_error(Figure::Compare, e))?;
-        root.present().map_err(|e| draw_error(Figure::Compare, e))?;
-    }
-    Ok(RgbImage::from_raw(w, h, buf).expect("the buffer has w·h·3 bytes"))
+    vector::rasterise(&render_compare_svg(report, options)?)
 }
 
-/// Draws the compare figure as an SVG document.
+/// Draws the compare figure as an SVG document, text in DejaVu Sans.
 pub fn render_compare_svg(
     report: &CompareReport<'_>,
     options: &FigureOptions,
 ) -> Result<String, RenderError> {
     let (w, h) = prepare_compare(report, options)?;
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-        compare::draw(&root, report, options).map_err(|e| draw_error(Figure::Compare, e))?;
-        root.present().map_err(|e| draw_error(Figure::Compare, e))?;
-    }
-    Ok(text)
+    vector::draw_svg(w, h, |root| {
+        compare::draw(root, report, options).map_err(|e| draw_error(Figure::Compare, e))
+    })
+}
+
+/// Draws the compare figure as a one-page PDF (vector, the font embedded).
+pub fn render_compare_pdf(
+    report: &CompareReport<'_>,
+    options: &FigureOptions,
+) -> Result<Vec<u8>, RenderError> {
+    vector::to_pdf(&render_compare_svg(report, options)?)
 }
 
 fn prepare_compare(
@@ -453,26 +511,18 @@ fn prepare_compare(
     Ok((options.width_px, options.height_px))
 }
 
-/// Draws `figure` into an RGB image of the options' size.
+/// Draws `figure` into an RGB image of the options' size: the SVG of [`render_svg`],
+/// rasterised by resvg, so the PNG and the SVG show the same picture.
 pub fn render_rgb(
     figure: Figure,
     report: &FlightReport<'_>,
     options: &FigureOptions,
 ) -> Result<RgbImage, RenderError> {
-    if figure == Figure::Compare {
-        return Err(RenderError::NeedsTwoFlights);
-    }
-    let (w, h) = prepare(report, options)?;
-    let mut buf = vec![0u8; w as usize * h as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        draw(figure, &root, report, options)?;
-        root.present().map_err(|e| draw_error(figure, e))?;
-    }
-    Ok(RgbImage::from_raw(w, h, buf).expect("the buffer has w·h·3 bytes"))
+    vector::rasterise(&render_svg(figure, report, options)?)
 }
 
-/// Draws `figure` as an SVG document. Text is left to the viewer's sans-serif font.
+/// Draws `figure` as an SVG document of the options' size (drawn at [`vector::SUPERSAMPLE`]
+/// times the size inside its view box), text in DejaVu Sans.
 pub fn render_svg(
     figure: Figure,
     report: &FlightReport<'_>,
@@ -482,13 +532,17 @@ pub fn render_svg(
         return Err(RenderError::NeedsTwoFlights);
     }
     let (w, h) = prepare(report, options)?;
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-        draw(figure, &root, report, options)?;
-        root.present().map_err(|e| draw_error(figure, e))?;
-    }
-    Ok(text)
+    vector::draw_svg(w, h, |root| draw(figure, root, report, options))
+}
+
+/// Draws `figure` as a one-page PDF: the same drawing as [`render_svg`], vector paths and text in
+/// the embedded DejaVu Sans, the page [`vector::PDF_DPI`] pixels to the inch.
+pub fn render_pdf(
+    figure: Figure,
+    report: &FlightReport<'_>,
+    options: &FigureOptions,
+) -> Result<Vec<u8>, RenderError> {
+    vector::to_pdf(&render_svg(figure, report, options)?)
 }
 
 /// Encodes an image as PNG bytes.
@@ -573,7 +627,8 @@ fn draw<DB: DrawingBackend>(
             Figure::Angles => charts::draw_angles(&body, &ctx),
             Figure::SpinSpeed => charts::draw_spin_speed(&body, &ctx),
             Figure::Top => top::draw(&body, &ctx),
-            Figure::Side => charts::draw_side(&body, &ctx),
+            Figure::Side => charts::draw_height(&body, &ctx, charts::Across::Downrange),
+            Figure::Height => charts::draw_height(&body, &ctx, charts::Across::Time),
             Figure::Plan => plan::draw(&body, &ctx),
             // Refused before drawing, in render_rgb and render_svg.
             Figure::Compare => Ok(()),
@@ -594,7 +649,7 @@ mod tests {
         let err = "trajectory".parse::<Figure>().unwrap_err();
         assert!(
             err.to_string()
-                .contains("trajectory3d, angles, spin-speed, top, side, plan"),
+                .contains("trajectory3d, angles, spin-speed, top, side, height, plan"),
             "{err}"
         );
     }

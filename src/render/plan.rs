@@ -118,16 +118,22 @@ pub(super) fn draw<DB: DrawingBackend>(
                 label: "foil element".to_string(),
                 colour: pal.element,
                 filled: true,
+                dash: super::layout::Dash::Solid,
+                mark: None,
             },
             LegendItem {
                 label: "leading edge".to_string(),
                 colour: pal.leading_edge,
                 filled: false,
+                dash: super::layout::Dash::Solid,
+                mark: None,
             },
             LegendItem {
                 label: "principal axes".to_string(),
                 colour: pal.principal_axis,
                 filled: false,
+                dash: super::layout::Dash::Solid,
+                mark: None,
             },
         ],
     )?;
@@ -172,10 +178,10 @@ pub(super) fn draw<DB: DrawingBackend>(
         ))?;
         let mut ring = corners.to_vec();
         ring.push(corners[0]);
-        plot.draw(&PathElement::new(ring, ctx.stroke(pal.ink, 1)))?;
+        plot.draw(&PathElement::new(ring, ctx.stroke(pal.ink, ctx.hair)))?;
         plot.draw(&PathElement::new(
             leading_edge.to_vec(),
-            ctx.stroke(pal.leading_edge, ctx.line_w + 1),
+            ctx.stroke(pal.leading_edge, ctx.thick()),
         ))?;
     }
     draw_arm_notes(plot, ctx)?;
@@ -183,10 +189,10 @@ pub(super) fn draw<DB: DrawingBackend>(
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
             + Circle::new((0, 0), r, ctx.stroke(pal.com, ctx.line_w))
-            + Cross::new((0, 0), r, ctx.stroke(pal.com, 1))
+            + Cross::new((0, 0), r, ctx.stroke(pal.com, ctx.hair))
             + Text::new(
                 "COM".to_string(),
-                (r + 3, r + 1),
+                (r + ctx.px(3.0), r + ctx.px(1.0)),
                 ctx.text(ctx.small_px).pos(Pos::new(HPos::Left, VPos::Top)),
             )),
     )?;
@@ -236,14 +242,14 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
             circle(r),
             dash.0,
             dash.1,
-            ctx.stroke(pal.shadow, 1),
+            ctx.stroke(pal.shadow, ctx.hair),
         ))?;
         let a = (-60f64).to_radians();
         plot.draw(
             &(EmptyElement::at((r * a.cos(), r * a.sin()))
                 + Text::new(
                     name.to_string(),
-                    (4, 2),
+                    (ctx.px(4.0), ctx.px(2.0)),
                     small.pos(Pos::new(HPos::Left, VPos::Top)),
                 )),
         )?;
@@ -268,7 +274,7 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
         &(EmptyElement::at((x_end, 0.0))
             + Text::new(
                 format!("x_b: I1 {:.0} g·cm²", kg_m2_to_g_cm2(m.i1_kg_m2)),
-                (0, -4),
+                (0, -ctx.px(4.0)),
                 blue.pos(Pos::new(HPos::Right, VPos::Bottom)),
             )),
     )?;
@@ -276,7 +282,7 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
         &(EmptyElement::at((0.0, y_end))
             + Text::new(
                 format!("y_b: I2 {:.0} g·cm²", kg_m2_to_g_cm2(m.i2_kg_m2)),
-                (6, 0),
+                (ctx.px(6.0), 0),
                 blue.pos(Pos::new(HPos::Left, VPos::Top)),
             )),
     )?;
@@ -322,7 +328,7 @@ fn draw_arm_notes<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> D
                 )
                 + Text::new(
                     text,
-                    (0, y1 + 2),
+                    (0, y1 + ctx.px(2.0)),
                     ctx.text(ctx.small_px).pos(Pos::new(hpos, vpos)),
                 )),
         )?;

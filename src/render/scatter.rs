@@ -8,9 +8,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::batch_figure::{Drawn, Look, Swatch, header, legend};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::smooth_line;
-use super::map::{Drawn, Look, Swatch, header, legend};
 use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, RenderError};
 use crate::input::fmt_num;
 use crate::sim::batch::{Scatter, ScatterStats};
@@ -49,6 +49,15 @@ pub fn render_scatter_svg(
     height: u32,
 ) -> Result<String, RenderError> {
     super::batch_figure::to_svg(figure, width, height)
+}
+
+/// Draws the scatter as a one-page PDF.
+pub fn render_scatter_pdf(
+    figure: &ScatterFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, RenderError> {
+    super::batch_figure::to_pdf(figure, width, height)
 }
 
 impl super::batch_figure::BatchFigure for ScatterFigure<'_> {
@@ -181,10 +190,10 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .y_desc("Y, thrower's left (m)")
         .label_style(look.text(look.small_px))
         .axis_desc_style(look.text(look.text_px))
-        .bold_line_style(Look::colour(theme::GRID.rgb).stroke_width(1))
+        .bold_line_style(Look::colour(theme::GRID.rgb).stroke_width(look.hair))
         .light_line_style(TRANSPARENT)
-        .axis_style(ink.stroke_width(1))
-        .set_all_tick_mark_size(4)
+        .axis_style(ink.stroke_width(look.hair))
+        .set_all_tick_mark_size(look.px(4.0))
         .draw()?;
     let plot = chart.plotting_area();
 
@@ -196,7 +205,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .collect();
     for (radius, colour) in &circles {
         for run in circle_runs(*radius, &ground) {
-            smooth_line(plot, run, Look::colour(*colour).stroke_width(2))?;
+            smooth_line(plot, run, Look::colour(*colour).stroke_width(2 * look.hair))?;
         }
     }
 
@@ -211,7 +220,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
     if path.len() > 1 {
         plot.draw(&PathElement::new(
             path,
-            Look::colour(theme::SHADOW.rgb).stroke_width(1),
+            Look::colour(theme::SHADOW.rgb).stroke_width(look.hair),
         ))?;
     }
 
@@ -228,7 +237,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
             plot.draw(&Cross::new(
                 (p[0], p[1]),
                 r,
-                Look::colour(colour).stroke_width(1),
+                Look::colour(colour).stroke_width(look.hair),
             ))?;
         }
     }
@@ -236,7 +245,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         if let (Return::Caught { .. }, Some(c)) = (f.outcome, f.catch) {
             plot.draw(&Circle::new(
                 (c.position_m[0], c.position_m[1]),
-                r - 1,
+                r - look.px(1.0),
                 Look::colour(theme::CATCH_POINT.rgb).filled(),
             ))?;
         }
@@ -258,7 +267,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         plot.draw(&PathElement::new(pts, ink.stroke_width(look.line_w)))?;
         let (mx, my) = (l.mean_m[0], l.mean_m[1]);
         let arm = (look.small_px * 0.7).round() as i32;
-        let s = ink.stroke_width(look.line_w + 1);
+        let s = ink.stroke_width(look.thick());
         plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(-arm, 0), (arm, 0)], s)))?;
         plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(0, -arm), (0, arm)], s)))?;
     }
@@ -302,8 +311,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
                 &(EmptyElement::at((x, y))
                     + Rectangle::new(
                         [
-                            (-(tw as i32) / 2 - 2, -(th as i32) / 2 - 2),
-                            (tw as i32 / 2 + 2, th as i32 / 2 + 2),
+                            (
+                                -(tw as i32) / 2 - look.px(2.0),
+                                -(th as i32) / 2 - look.px(2.0),
+                            ),
+                            (tw as i32 / 2 + look.px(2.0), th as i32 / 2 + look.px(2.0)),
                         ],
                         Look::colour(theme::GROUND.rgb).filled(),
                     )
@@ -318,12 +330,19 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .text(look.small_px)
         .pos(Pos::new(HPos::Right, VPos::Top));
     let (lw, lh) = plot.estimate_text_size("thrower", &label).unwrap_or((0, 0));
-    let (lx, ly) = (-tr - 3, tr + 2);
+    let (lx, ly) = (-tr - look.px(3.0), tr + look.px(2.0));
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
-            + Circle::new((0, 0), tr + 1, Look::colour(theme::THROWER.rgb).filled())
+            + Circle::new(
+                (0, 0),
+                tr + look.px(1.0),
+                Look::colour(theme::THROWER.rgb).filled(),
+            )
             + Rectangle::new(
-                [(lx - lw as i32 - 2, ly - 1), (lx + 2, ly + lh as i32 + 1)],
+                [
+                    (lx - lw as i32 - look.px(2.0), ly - look.px(1.0)),
+                    (lx + look.px(2.0), ly + lh as i32 + look.px(1.0)),
+                ],
                 Look::colour(theme::GROUND.rgb).filled(),
             )
             + Text::new("thrower".to_string(), (lx, ly), label.clone())),

@@ -12,8 +12,8 @@ use super::DrawResult;
 use super::charts::{chart_builder, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::{
-    Context, clear_label, draw_time_key, pixel_points, smooth_line, time_coloured_line,
-    time_key_width,
+    Context, LegendItem, Mark, clear_label, draw_legend, draw_time_key, legend_height, mark_at,
+    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
 use crate::sim::Sample;
 
@@ -48,6 +48,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     ctx: &Context<'_>,
 ) -> DrawResult<DB> {
     let samples = &ctx.report.flight.samples;
+    let (legend, area) = area.split_vertically(legend_height(ctx));
+    draw_legend(&legend, ctx, &mark_legend(ctx))?;
     let (w, _) = area.dim_in_pixel();
     let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
     let (pw, ph) = plot_size(&chart_area, ctx, false)?;
@@ -76,6 +78,41 @@ pub(super) fn draw<DB: DrawingBackend>(
     draw_time_key(&key_area, ctx)
 }
 
+/// The flight's catch, if it was caught.
+pub(super) fn caught(ctx: &Context<'_>) -> Option<crate::sim::summary::Catch> {
+    let summary = &ctx.report.flight.summary;
+    match summary.outcome {
+        crate::sim::Return::Caught { .. } => summary.catch,
+        _ => None,
+    }
+}
+
+/// The legend of the field figures' marks: range, and the catch or the landing when there is one.
+pub(super) fn mark_legend(ctx: &Context<'_>) -> Vec<LegendItem> {
+    let pal = &ctx.options.palette;
+    let summary = &ctx.report.flight.summary;
+    let mut items = vec![LegendItem::mark(
+        &format!("range {:.1} m", summary.range_m),
+        Mark::Range,
+        pal,
+    )];
+    if let Some(c) = caught(ctx) {
+        items.push(LegendItem::mark(
+            &format!("catch, {:.1} m from the thrower", c.distance_m),
+            Mark::Catch,
+            pal,
+        ));
+    }
+    if let Some(d) = summary.landing_distance_m {
+        items.push(LegendItem::mark(
+            &format!("landing, {d:.1} m out"),
+            Mark::Landing,
+            pal,
+        ));
+    }
+    items
+}
+
 fn draw_circles<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
@@ -94,7 +131,7 @@ fn draw_circles<DB: DrawingBackend>(
         .chain(field.aussie_lines_m.iter().map(|r| (*r, pal.aussie_line)));
     for (radius, colour) in circles {
         for run in circle_runs(radius, ground) {
-            smooth_line(plot, run, ctx.stroke(colour, ctx.line_w.min(2)))?;
+            smooth_line(plot, run, ctx.stroke(colour, ctx.hair * 2))?;
         }
         let (x, y) = (radius * ray.cos(), radius * ray.sin());
         if ground.contains(x, y) {
@@ -104,7 +141,7 @@ fn draw_circles<DB: DrawingBackend>(
                 format!("{radius:.0}")
             };
             let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
-            let pad = 2;
+            let pad = ctx.px(2.0);
             plot.draw(
                 &(EmptyElement::at((x, y))
                     + Rectangle::new(
@@ -130,7 +167,7 @@ fn draw_marks<DB: DrawingBackend>(
     let summary = &ctx.report.flight.summary;
     let pal = &ctx.options.palette;
     let small = ctx.text(ctx.small_px);
-    let r = (ctx.small_px * 0.42).round() as i32;
+    let r = mark_radius(ctx);
 
     // Range: a line from the thrower to the farthest point.
     let [rx, ry, _] = summary.range_point_m;
@@ -138,7 +175,7 @@ fn draw_marks<DB: DrawingBackend>(
         vec![(0.0, 0.0), (rx, ry)],
         (ctx.small_px * 0.5) as u32,
         (ctx.small_px * 0.4) as u32,
-        ctx.stroke(pal.range_point, 1),
+        ctx.stroke(pal.range_point, ctx.hair),
     ))?;
 
     // The path, coloured by time.
@@ -155,14 +192,14 @@ fn draw_marks<DB: DrawingBackend>(
     // The thrower, facing +X.
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
-            + Circle::new((0, 0), r + 1, ctx.colour(pal.thrower).filled())
+            + Circle::new((0, 0), r + ctx.px(1.0), ctx.colour(pal.thrower).filled())
             + PathElement::new(
                 vec![(0, 0), (3 * r, 0)],
                 ctx.stroke(pal.thrower, ctx.line_w),
             )
             + Text::new(
                 "thrower".to_string(),
-                (-r - 3, r + 2),
+                (-r - ctx.px(3.0), r + ctx.px(2.0)),
                 small.pos(Pos::new(HPos::Right, VPos::Top)),
             )),
     )?;
@@ -172,31 +209,38 @@ fn draw_marks<DB: DrawingBackend>(
         1,
     );
     let bounds = plot.get_pixel_range();
-    plot.draw(
-        &(EmptyElement::at((rx, ry))
-            + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
-            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))),
-    )?;
+    mark_at(plot, ctx, &(rx, ry), Mark::Range)?;
     clear_label(
         plot,
         &(rx, ry),
         &format!("range {:.1} m", summary.range_m),
         &small,
-        r + 4,
+        r + ctx.px(4.0),
         &mut avoid,
         &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
-        plot.draw(
-            &(EmptyElement::at((lx, ly))
-                + Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1))),
-        )?;
+        mark_at(plot, ctx, &(lx, ly), Mark::Landing)?;
         clear_label(
             plot,
             &(lx, ly),
             "landing",
             &small,
-            r + 4,
+            r + ctx.px(4.0),
+            &mut avoid,
+            &bounds,
+        )?;
+    }
+    // The catch on top of everything.
+    if let Some(c) = caught(ctx) {
+        let at = (c.position_m[0], c.position_m[1]);
+        mark_at(plot, ctx, &at, Mark::Catch)?;
+        clear_label(
+            plot,
+            &at,
+            "catch",
+            &small,
+            r + ctx.px(4.0),
             &mut avoid,
             &bounds,
         )?;
@@ -211,7 +255,7 @@ fn draw_marks<DB: DrawingBackend>(
         let len = 0.16 * gw.min(gh);
         let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
         let head = 0.3 * len;
-        let style = ctx.stroke(pal.wind, ctx.line_w + 1);
+        let style = ctx.stroke(pal.wind, ctx.thick());
         plot.draw(&PathElement::new(vec![(x0, cy), (x1, cy)], style))?;
         plot.draw(&PathElement::new(
             vec![
@@ -225,7 +269,7 @@ fn draw_marks<DB: DrawingBackend>(
             &(EmptyElement::at((cx, cy - 0.5 * head))
                 + Text::new(
                     format!("wind {wind:.1} m/s"),
-                    (0, 4),
+                    (0, ctx.px(4.0)),
                     text.pos(Pos::new(HPos::Center, VPos::Top)),
                 )),
         )?;

@@ -18,9 +18,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::layout::{
-    Context, clear_label, draw_time_key, format_tick, pixel_points, smooth_line,
-    time_coloured_line, time_key_width,
+    Context, Mark, clear_label, draw_legend, draw_time_key, format_tick, legend_height, mark_at,
+    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
+use super::top::{caught, mark_legend};
 use super::{DrawResult, View};
 
 type Area3d<'a, DB> = DrawingArea<DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>;
@@ -82,6 +83,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     let summary = &ctx.report.flight.summary;
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
+    let (legend, area) = area.split_vertically(legend_height(ctx));
+    draw_legend(&legend, ctx, &mark_legend(ctx))?;
     let (w, _) = area.dim_in_pixel();
     let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
 
@@ -172,7 +175,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             let [x, y, z] = s.position_m;
             plot.draw(&PathElement::new(
                 vec![p(x, y, 0.0), p(x, y, z)],
-                ctx.stroke(pal.shadow, 1),
+                ctx.stroke(pal.shadow, ctx.hair),
             ))?;
             next_t += 1.0;
         }
@@ -198,11 +201,11 @@ pub(super) fn draw<DB: DrawingBackend>(
         vec![p(0.0, 0.0, 0.0), p(rx, ry, 0.0)],
         (ctx.small_px * 0.5) as u32,
         (ctx.small_px * 0.4) as u32,
-        ctx.stroke(pal.range_point, 1),
+        ctx.stroke(pal.range_point, ctx.hair),
     ))?;
     plot.draw(&PathElement::new(
         vec![p(rx, ry, 0.0), p(rx, ry, rz)],
-        ctx.stroke(pal.range_point, 1),
+        ctx.stroke(pal.range_point, ctx.hair),
     ))?;
 
     // The path, coloured by time.
@@ -219,13 +222,9 @@ pub(super) fn draw<DB: DrawingBackend>(
         ctx.path_w,
     )?;
 
-    let r = (ctx.small_px * 0.42).round() as i32;
+    let r = mark_radius(ctx);
     let small = ctx.text(ctx.small_px);
-    plot.draw(
-        &(EmptyElement::at(p(rx, ry, rz))
-            + Circle::new((0, 0), r, ctx.colour(pal.range_point).filled())
-            + Circle::new((0, 0), r, ctx.stroke(pal.ink, 1))),
-    )?;
+    mark_at(plot, ctx, &p(rx, ry, rz), Mark::Range)?;
     // Labels go on the side of their point clearest of the path and its shadow.
     let position = |s: &crate::sim::Sample| p(s.position_m[0], s.position_m[1], s.position_m[2]);
     let mut avoid = pixel_points(plot, samples.iter().map(position), 1);
@@ -242,19 +241,36 @@ pub(super) fn draw<DB: DrawingBackend>(
         &p(rx, ry, rz),
         &range_text,
         &small,
-        r + 4,
+        r + ctx.px(4.0),
         &mut avoid,
         &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
-        let cross = Cross::new((0, 0), r + 1, ctx.stroke(pal.landing, ctx.line_w + 1));
-        plot.draw(&(EmptyElement::at(p(lx, ly, 0.0)) + cross))?;
+        mark_at(plot, ctx, &p(lx, ly, 0.0), Mark::Landing)?;
         clear_label(
             plot,
             &p(lx, ly, 0.0),
             "landing",
             &small,
-            r + 4,
+            r + ctx.px(4.0),
+            &mut avoid,
+            &bounds,
+        )?;
+    }
+    if let Some(c) = caught(ctx) {
+        let [cx, cy, cz] = c.position_m;
+        // A drop line to the ground under the catch, then the mark on top of the path.
+        plot.draw(&PathElement::new(
+            vec![p(cx, cy, 0.0), p(cx, cy, cz)],
+            ctx.stroke(pal.catch, ctx.hair),
+        ))?;
+        mark_at(plot, ctx, &p(cx, cy, cz), Mark::Catch)?;
+        clear_label(
+            plot,
+            &p(cx, cy, cz),
+            "catch",
+            &small,
+            r + ctx.px(4.0),
             &mut avoid,
             &bounds,
         )?;
@@ -273,7 +289,7 @@ fn draw_walls<DB: DrawingBackend>(
     z_step: f64,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
-    let grid = ctx.stroke(pal.grid, 1);
+    let grid = ctx.stroke(pal.grid, ctx.hair);
     let (fx, fy) = far;
     let (ox, oy) = (
         if fx == ground.x_min {
@@ -296,7 +312,7 @@ fn draw_walls<DB: DrawingBackend>(
         ))?;
         z += z_step;
     }
-    let edge = ctx.stroke(pal.ink, 1);
+    let edge = ctx.stroke(pal.ink, ctx.hair);
     plot.draw(&PathElement::new(
         vec![p(fx, fy, 0.0), p(fx, fy, z_top)],
         edge,
@@ -311,9 +327,9 @@ fn draw_walls<DB: DrawingBackend>(
     let base = plot.map_coordinate(&p(fx, fy, 0.0));
     let right = base.0 >= centre.0;
     let (dx, hpos) = if right {
-        (6, HPos::Left)
+        (ctx.px(6.0), HPos::Left)
     } else {
-        (-6, HPos::Right)
+        (-ctx.px(6.0), HPos::Right)
     };
     let mut z = z_step;
     while z <= z_top + 1e-9 {
@@ -355,7 +371,7 @@ fn draw_ground<DB: DrawingBackend>(
         ],
         ctx.colour(pal.ground).filled(),
     ))?;
-    let grid = ctx.stroke(pal.grid, 1);
+    let grid = ctx.stroke(pal.grid, ctx.hair);
     let mut x = g.x_min;
     while x <= g.x_max + 1e-9 {
         plot.draw(&PathElement::new(
@@ -372,7 +388,7 @@ fn draw_ground<DB: DrawingBackend>(
         ))?;
         y += step;
     }
-    let edge = ctx.stroke(pal.ink, 1);
+    let edge = ctx.stroke(pal.ink, ctx.hair);
     plot.draw(&PathElement::new(
         vec![
             p(g.x_min, g.y_min, 0.0),
@@ -404,23 +420,16 @@ fn draw_circles<DB: DrawingBackend>(
             smooth_line(
                 plot,
                 run.into_iter().map(|(x, y)| p(x, y, 0.0)),
-                ctx.stroke(colour, ctx.line_w.min(2)),
+                ctx.stroke(colour, ctx.hair * 2),
             )?;
         }
-        // Label the outer accuracy circle and the Aussie lines: the inner ones are too close.
-        let outer = field
-            .accuracy_circles_m
-            .iter()
-            .cloned()
-            .fold(f64::NEG_INFINITY, f64::max);
-        if radius >= outer
-            && let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians())
-        {
+        // Every ring labelled, on the side of the field nearest the viewer's left.
+        if let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians()) {
             plot.draw(
                 &(EmptyElement::at(p(x, y, 0.0))
                     + Text::new(
                         format!("{radius:.0} m"),
-                        (0, -2),
+                        (0, -ctx.px(2.0)),
                         small.pos(Pos::new(HPos::Center, VPos::Bottom)),
                     )),
             )?;
@@ -455,7 +464,7 @@ fn draw_wind<DB: DrawingBackend>(
     // The wind blows from +X towards −X.
     let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
     let head = 0.3 * len;
-    let style = ctx.stroke(pal.wind, ctx.line_w + 1);
+    let style = ctx.stroke(pal.wind, ctx.thick());
     plot.draw(&PathElement::new(
         vec![p(x0, cy, 0.0), p(x1, cy, 0.0)],
         style,
