@@ -1,11 +1,12 @@
-//! Rendering the six figures of the classic2d sample flight, at the default 1200×900 and at the
-//! golden tests' 640×480: pixels only, and pixels plus PNG encoding (what `boomsim render` does
-//! before writing).
+//! Rendering the seven figures of the classic2d sample flight, at the default 1200×900 and at the
+//! golden tests' 640×480, through the one vector path (plotters' SVG at 4×, rasterised by resvg):
+//! pixels only, pixels plus PNG encoding (what `boomsim render` does before writing), and the
+//! PDF.
 
 use std::hint::black_box;
 
 use boomsim::design::Design;
-use boomsim::render::{Figure, FigureOptions, FlightReport, encode_png, render_rgb};
+use boomsim::render::{Figure, FigureOptions, FlightReport, encode_png, render_pdf, render_rgb};
 use boomsim::sim::{SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -31,18 +32,25 @@ fn figures(c: &mut Criterion) {
             height_px: h,
             ..FigureOptions::default()
         };
-        group.bench_function(format!("six figures {w}x{h}, pixels"), |b| {
+        group.bench_function(format!("seven figures {w}x{h}, pixels"), |b| {
             b.iter(|| {
                 for f in Figure::ALL {
                     black_box(render_rgb(f, black_box(&report), &options).expect("renders"));
                 }
             })
         });
-        group.bench_function(format!("six figures {w}x{h}, pixels + PNG"), |b| {
+        group.bench_function(format!("seven figures {w}x{h}, pixels + PNG"), |b| {
             b.iter(|| {
                 for f in Figure::ALL {
                     let img = render_rgb(f, black_box(&report), &options).expect("renders");
                     black_box(encode_png(&img).expect("encodes"));
+                }
+            })
+        });
+        group.bench_function(format!("seven figures {w}x{h}, PDF"), |b| {
+            b.iter(|| {
+                for f in Figure::ALL {
+                    black_box(render_pdf(f, black_box(&report), &options).expect("renders"));
                 }
             })
         });

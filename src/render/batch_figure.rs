@@ -173,6 +173,8 @@ pub(super) enum Swatch {
     Fill(Rgb),
     /// A box outline.
     Outline(Rgb),
+    /// A filled box crossed by a white diagonal (a landed map cell).
+    Hatched(Rgb),
     /// A marker: circle with a ring.
     Ring,
     /// A cross.
@@ -222,6 +224,16 @@ pub(super) fn legend<DB: DrawingBackend>(
                 area.draw(&Rectangle::new(
                     [(x0, y0), (x1, y1)],
                     ink.stroke_width(look.hair),
+                ))?;
+            }
+            Swatch::Hatched(c) => {
+                area.draw(&Rectangle::new(
+                    [(x0, y0), (x1, y1)],
+                    Look::colour(*c).filled(),
+                ))?;
+                area.draw(&PathElement::new(
+                    vec![(x0, y1), (x1, y0)],
+                    WHITE.mix(0.85).stroke_width(look.hair * 2),
                 ))?;
             }
             Swatch::Outline(c) => {

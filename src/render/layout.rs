@@ -161,6 +161,34 @@ impl<'a> Context<'a> {
         ]
     }
 
+    /// The design's mass properties, for the plan's header.
+    pub fn design_parts(&self) -> Vec<String> {
+        use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
+        let m = &self.report.boomerang.mass;
+        vec![
+            format!("M {:.1} g", kg_to_g(m.mass_kg)),
+            format!("I3 {:.0} g·cm²", kg_m2_to_g_cm2(m.i3_kg_m2)),
+            format!("R {:.2} cm", m_to_cm(m.radius_m)),
+            format!("Rg {:.2} cm", m_to_cm(m.radius_of_gyration_m)),
+            format!("A_tot {:.0} cm²", m2_to_cm2(m.area_m2)),
+            format!(
+                "I1 {:.0}, I2 {:.0} g·cm²",
+                kg_m2_to_g_cm2(m.i1_kg_m2),
+                kg_m2_to_g_cm2(m.i2_kg_m2)
+            ),
+        ]
+    }
+
+    /// The design's arms and elements, for the plan's header.
+    pub fn design_counts(&self) -> Vec<String> {
+        let b = self.report.boomerang;
+        vec![
+            format!("{} arms", b.arms.len()),
+            format!("{} foil elements", b.elements.len()),
+            "seen from the upper (lift) side, body frame, COM at the origin".to_string(),
+        ]
+    }
+
     /// The flight summary as the header says it.
     pub fn summary_parts(&self) -> Vec<String> {
         crate::present::summary_parts(&self.report.flight.summary)
@@ -211,8 +239,14 @@ pub(super) fn draw_header<DB: DrawingBackend>(
         ctx.report.design_name,
         ctx.figure.heading()
     );
-    let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
-    let summary = fit_line(root, &ctx.summary_parts(), 3, &body, avail);
+    // The plan describes the design; every other figure the throw and its flight.
+    let (first, second) = if ctx.figure == Figure::Plan {
+        (ctx.design_parts(), ctx.design_counts())
+    } else {
+        (ctx.throw_parts(), ctx.summary_parts())
+    };
+    let throw = fit_line(root, &first, 5, &body, avail);
+    let summary = fit_line(root, &second, 3, &body, avail);
     let mut y = m;
     root.draw_text(&heading, &title, (m, y))?;
     y += ctx.title_px.round() as i32 + gap;

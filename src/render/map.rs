@@ -277,6 +277,14 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             Look::colour(colour).filled(),
         ))?;
     }
+    // Landed cells (came back far enough, but down on the ground rather than through the catch
+    // band) are hatched, so they never read as catches of the same distance.
+    let hatch = WHITE.mix(0.85).stroke_width(look.hair * 2);
+    let landed = map.cells.iter().any(|c| c.outcome() == "landed");
+    for c in map.cells.iter().filter(|c| c.outcome() == "landed") {
+        let [(x0, y0), (x1, y1)] = rect(c.ix, c.iy);
+        plot.draw(&PathElement::new(vec![(x0, y0), (x1, y1)], hatch))?;
+    }
     // Failed flights carry a cross too, so they read without colour.
     let cross = ((look.small_px * 0.3).round() as i32).max(2);
     for c in map.cells.iter().filter(|c| c.flight.is_err()) {
@@ -299,6 +307,9 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         })
     };
     let outline = Look::colour(theme::CAUGHT_OUTLINE.rgb).stroke_width(look.thick());
+    // A white halo under the outline, so it stands out on dark cells as on light ones.
+    let halo = WHITE.stroke_width(look.thick() + 2 * look.line_w);
+    let mut edges_drawn = Vec::new();
     for iy in 0..ny as isize {
         for ix in 0..nx as isize {
             if !inside(ix, iy) {
@@ -313,9 +324,14 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             ];
             for (neighbour, edge) in edges {
                 if !neighbour {
-                    plot.draw(&PathElement::new(edge.to_vec(), outline))?;
+                    edges_drawn.push(edge);
                 }
             }
+        }
+    }
+    for style in [halo, outline] {
+        for edge in &edges_drawn {
+            plot.draw(&PathElement::new(edge.to_vec(), style))?;
         }
     }
     // The given throw.
@@ -341,6 +357,12 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             "fell short".to_string(),
         ),
     ];
+    if landed {
+        items.push((
+            Swatch::Hatched(theme::value_ramp(0.5)),
+            "landed, not caught".to_string(),
+        ));
+    }
     let no_value = map
         .cells
         .iter()

@@ -1,7 +1,7 @@
 //! The plan figure: the boomerang as a maker sees it from its upper (lift) side, in its body
 //! frame (COM at the origin, principal axes along x_b and y_b), at one scale on both axes in
 //! centimetres. Every foil element is drawn to scale with its leading edge marked; each arm
-//! carries its dihedral and twist; the caption gives M, I3, A_tot, Rg and R.
+//! carries its dihedral and twist; the header gives M, I3, R, Rg, A_tot, I1 and I2.
 
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -12,9 +12,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::DrawResult;
 use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::Ground;
-use super::layout::{Context, LegendItem, draw_legend, fit_line, legend_height};
+use super::layout::{Context, LegendItem, draw_legend, legend_height};
 use crate::design::{BodyElement, Boomerang};
-use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
+use crate::units::{kg_m2_to_g_cm2, m_to_cm, rad_to_deg};
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
@@ -137,24 +137,25 @@ pub(super) fn draw<DB: DrawingBackend>(
             },
         ],
     )?;
-    let (_, h) = rest.dim_in_pixel();
-    let caption_h = (ctx.text_px * 2.0).round() as u32;
-    let (chart_area, caption) = rest.split_vertically(h - caption_h);
+    // The header gives M, I3, R, Rg and A_tot: the whole area is the plan.
+    let chart_area = rest;
 
-    let radius_cm = m_to_cm(b.mass.radius_m);
-    let mut extent = radius_cm;
+    // Fitted to the boomerang: its elements and the COM, with room for the arm notes.
+    let (mut x0, mut x1, mut y0, mut y1) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for e in &b.elements {
         for (x, y) in outline_cm(e).corners {
-            extent = extent.max(x.abs()).max(y.abs());
+            (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
         }
     }
-    let half = extent * 1.3 + 2.0;
+    // Wider at the sides, where the arm notes run out from the tips.
+    let span = (x1 - x0).max(y1 - y0);
+    let (pad_x, pad_y) = (0.45 * span + 2.0, 0.22 * span + 1.5);
     let (pw, ph) = plot_size(&chart_area, ctx, false)?;
     let view = Ground {
-        x_min: -half,
-        x_max: half,
-        y_min: -half,
-        y_max: half,
+        x_min: x0 - pad_x,
+        x_max: x1 + pad_x,
+        y_min: y0 - pad_y,
+        y_max: y1 + pad_y,
     }
     .with_aspect(pw as f64 / ph.max(1) as f64);
     let mut chart = chart_builder(&chart_area, ctx, false)
@@ -196,27 +197,7 @@ pub(super) fn draw<DB: DrawingBackend>(
                 ctx.text(ctx.small_px).pos(Pos::new(HPos::Left, VPos::Top)),
             )),
     )?;
-    draw_spin_sign(plot, ctx, &view)?;
-
-    let m = &b.mass;
-    let parts = [
-        format!("M {:.1} g", kg_to_g(m.mass_kg)),
-        format!("I3 {:.0} g·cm²", kg_m2_to_g_cm2(m.i3_kg_m2)),
-        format!("A_tot {:.0} cm²", m2_to_cm2(m.area_m2)),
-        format!("Rg {:.2} cm", m_to_cm(m.radius_of_gyration_m)),
-        format!("R {:.2} cm", m_to_cm(m.radius_m)),
-        format!("{} elements", b.elements.len()),
-    ];
-    let style = ctx.text(ctx.text_px);
-    let width = caption.dim_in_pixel().0.saturating_sub(2 * ctx.margin);
-    let text = fit_line(&caption, &parts, 5, &style, width);
-    let (cw, ch) = caption.dim_in_pixel();
-    caption.draw(&Text::new(
-        text,
-        (cw as i32 / 2, ch as i32 / 2),
-        ctx.text(ctx.text_px)
-            .pos(Pos::new(HPos::Center, VPos::Center)),
-    ))
+    draw_spin_sign(plot, ctx, &view)
 }
 
 fn draw_circles_and_axes<DB: DrawingBackend>(
@@ -336,7 +317,7 @@ fn draw_arm_notes<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> D
     Ok(())
 }
 
-/// A small counter-clockwise arrow in the top-left corner: the spin, seen from the upper side.
+/// A small counter-clockwise arrow in the bottom-left corner: the spin, seen from the upper side.
 fn draw_spin_sign<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
@@ -344,7 +325,8 @@ fn draw_spin_sign<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     let (w, _) = view.size();
     let r = 0.05 * w;
-    let c = (view.x_min + 0.09 * w, view.y_max - 0.09 * w);
+    // The bottom-left corner: the arms and their notes run across the middle.
+    let c = (view.x_min + 0.09 * w, view.y_min + 0.09 * w);
     let arc: Vec<_> = (0..=40)
         .map(|i| {
             let a = (30.0 + 270.0 * i as f64 / 40.0f64).to_radians();

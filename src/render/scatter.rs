@@ -300,7 +300,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .min_by_key(|a| crowding(*a))
         .unwrap_or(0.0);
     let small = look
-        .text(look.small_px * 0.9)
+        .text(look.small_px)
         .pos(Pos::new(HPos::Center, VPos::Center));
     for (radius, _) in &circles {
         let (x, y) = (radius * ray.cos(), radius * ray.sin());

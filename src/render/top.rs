@@ -122,7 +122,7 @@ fn draw_circles<DB: DrawingBackend>(
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
     let small = ctx
-        .text(ctx.small_px * 0.9)
+        .text(ctx.small_px)
         .pos(Pos::new(HPos::Center, VPos::Center));
     let circles = field
         .accuracy_circles_m

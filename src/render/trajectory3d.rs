@@ -167,7 +167,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         samples
             .iter()
             .map(|s| p(s.position_m[0], s.position_m[1], 0.0)),
-        ctx.stroke(pal.shadow, ctx.line_w),
+        ctx.stroke(pal.shadow, ctx.hair * 2),
     )?;
     let mut next_t = 1.0;
     for s in samples {
@@ -409,7 +409,7 @@ fn draw_circles<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
-    let small = ctx.text(ctx.small_px * 0.9);
+    let small = ctx.text(ctx.small_px);
     let circles = field
         .accuracy_circles_m
         .iter()

@@ -363,7 +363,7 @@ fn a_missing_field_circle_is_detected() {
 
 /// The theme's time ramp with red pushed up by 30: a slightly different path colour.
 fn redder_ramp(s: f64) -> Rgb {
-    let (r, g, b) = boomsim::theme::time_ramp(s);
+    let (r, g, b) = boomsim::render::colours::time_ramp(s);
     (r.saturating_add(30), g, b)
 }
 
@@ -433,4 +433,286 @@ fn a_size_change_is_a_mismatch() {
         &case.render(Figure::Side, &small),
     );
     assert!(!cmp.matches() && cmp.diff.is_none());
+}
+
+#[test]
+fn a_30_by_10_pixel_change_fails_the_suite() {
+    // The smallest change a reader would notice: a 30×10 px patch anywhere in a figure.
+    let case = Case::sample("classic2d");
+    let base = case.render(Figure::Side, &options());
+    let mut patched = base.clone();
+    for x in 300..330 {
+        for y in 200..210 {
+            let p = patched.get_pixel_mut(x, y);
+            *p = Pixel([255 - p[0], p[1] / 2, 255 - p[2]]);
+        }
+    }
+    assert_detected("a 30×10 px patch", &base, &patched);
+}
+
+/// How much darker each pixel of `with` is than of `without` (0–765), over the whole image.
+fn darkening(with: &RgbImage, without: &RgbImage) -> Vec<(f64, f64, f64)> {
+    with.enumerate_pixels()
+        .filter_map(|(x, y, a)| {
+            let b = without.get_pixel(x, y);
+            let d: i32 = (0..3).map(|c| (a[c] as i32 - b[c] as i32).abs()).sum();
+            (d > 0).then_some((x as f64 + 0.5, y as f64 + 0.5, d as f64))
+        })
+        .collect()
+}
+
+/// Fits a circle to the pixels `ink` (x, y, weight) that form one ring: from the weighted
+/// centroid, the weighted mean radius along each of 180 rays (2° apart), then a least-squares
+/// circle through those ray points, twice. Rays where something else crosses the ring (its
+/// label, the path) are left out: their weight is off the median by more than a fifth. Returns
+/// the centre, and the radii of the rays kept about it.
+fn fit_ring(ink: &[(f64, f64, f64)]) -> ((f64, f64), Vec<f64>) {
+    let w: f64 = ink.iter().map(|p| p.2).sum();
+    let mut c = (
+        ink.iter().map(|p| p.0 * p.2).sum::<f64>() / w,
+        ink.iter().map(|p| p.1 * p.2).sum::<f64>() / w,
+    );
+    let mut radii = Vec::new();
+    for _ in 0..3 {
+        let r0 = ink
+            .iter()
+            .map(|p| (p.0 - c.0).hypot(p.1 - c.1) * p.2)
+            .sum::<f64>()
+            / w;
+        // Per ray: weighted radius of the pixels within 1° of it and 6 px of the ring.
+        let mut rays = vec![(0.0, 0.0); 180];
+        for &(x, y, d) in ink {
+            let (dx, dy) = (x - c.0, y - c.1);
+            let r = dx.hypot(dy);
+            if (r - r0).abs() > 6.0 {
+                continue;
+            }
+            let a = dy.atan2(dx).to_degrees().rem_euclid(360.0);
+            let i = ((a / 2.0).round() as usize) % 180;
+            if (a - 2.0 * i as f64).abs() <= 1.0 || (a - 360.0).abs() <= 1.0 {
+                rays[i].0 += r * d;
+                rays[i].1 += d;
+            }
+        }
+        let mut weights: Vec<f64> = rays.iter().map(|r| r.1).collect();
+        weights.sort_by(f64::total_cmp);
+        let median = weights[90];
+        let kept: Vec<(f64, f64)> = rays
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| (r.1 - median).abs() <= 0.2 * median && r.1 > 0.0)
+            .map(|(i, r)| {
+                let a = (2.0 * i as f64).to_radians();
+                let rr = r.0 / r.1;
+                (c.0 + rr * a.cos(), c.1 + rr * a.sin())
+            })
+            .collect();
+        // Kåsa's algebraic fit: x² + y² + D x + E y + F = 0.
+        let n = kept.len() as f64;
+        let (mut sx, mut sy, mut sxx, mut syy, mut sxy, mut sz, mut sxz, mut syz) =
+            (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for &(x, y) in &kept {
+            let z = x * x + y * y;
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            syy += y * y;
+            sxy += x * y;
+            sz += z;
+            sxz += x * z;
+            syz += y * z;
+        }
+        let m = nalgebra::Matrix3::new(sxx, sxy, sx, sxy, syy, sy, sx, sy, n);
+        let v = nalgebra::Vector3::new(-sxz, -syz, -sz);
+        let sol = m.lu().solve(&v).expect("a ring's points fix a circle");
+        c = (-sol[0] / 2.0, -sol[1] / 2.0);
+        radii = kept
+            .iter()
+            .map(|&(x, y)| (x - c.0).hypot(y - c.1))
+            .collect();
+    }
+    (c, radii)
+}
+
+/// The top figure of the sample flight with only the field ring of `radius_m` (or none).
+fn top_with_ring(case: &Case, radius_m: Option<f64>) -> RgbImage {
+    let mut o = options();
+    o.field.accuracy_circles_m = radius_m.into_iter().collect();
+    o.field.aussie_lines_m.clear();
+    case.render(Figure::Top, &o)
+}
+
+#[test]
+fn a_ring_is_round_in_the_png() {
+    // The 6 m ring of the top figure, isolated as the pixels it darkens, measured along 180 rays
+    // about its fitted centre: a circle drawn with sub-pixel geometry keeps its radius to a few
+    // hundredths of a pixel; one snapped to whole pixels (the old bitmap path) swings by half a
+    // pixel and more.
+    let case = Case::sample("classic2d");
+    let ink = darkening(
+        &top_with_ring(&case, Some(6.0)),
+        &top_with_ring(&case, None),
+    );
+    let (_, radii) = fit_ring(&ink);
+    assert!(radii.len() >= 120, "only {} clear rays", radii.len());
+    let lo = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = radii.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    assert!(lo > 20.0, "the ring is {lo:.1} px across at least");
+    assert!(
+        hi - lo < 0.3,
+        "the ring's radius varies by {:.3} px ({lo:.3} to {hi:.3}) over {} rays",
+        hi - lo,
+        radii.len()
+    );
+}
+
+#[test]
+fn the_catch_marker_is_drawn_at_the_catch_point() {
+    // The 10 m ring gives the thrower's pixel (its centre) and the scale (its radius / 10 m) of
+    // the top figure, whose axes share one scale; the catch marker is found as the pixels that
+    // change with its fill colour, and its centre must be where the catch point maps.
+    let case = Case::sample("classic2d");
+    let catch = case
+        .flight
+        .summary
+        .catch
+        .expect("the sample throw is caught");
+    let ink = darkening(
+        &top_with_ring(&case, Some(10.0)),
+        &top_with_ring(&case, None),
+    );
+    let ((ox, oy), radii) = fit_ring(&ink);
+    let px_per_m = radii.iter().sum::<f64>() / radii.len() as f64 / 10.0;
+    let expected = (
+        ox + px_per_m * catch.position_m[0],
+        oy - px_per_m * catch.position_m[1],
+    );
+    let mut a = options();
+    let mut b = options();
+    a.palette.catch = (255, 0, 255);
+    b.palette.catch = (0, 255, 0);
+    let fill = darkening(&case.render(Figure::Top, &a), &case.render(Figure::Top, &b));
+    let near: Vec<_> = fill
+        .iter()
+        .filter(|p| (p.0 - expected.0).hypot(p.1 - expected.1) < 20.0)
+        .collect();
+    assert!(near.len() > 20, "no marker near {expected:?}");
+    let w: f64 = near.iter().map(|p| p.2).sum();
+    let centre = (
+        near.iter().map(|p| p.0 * p.2).sum::<f64>() / w,
+        near.iter().map(|p| p.1 * p.2).sum::<f64>() / w,
+    );
+    let off = (centre.0 - expected.0).hypot(centre.1 - expected.1);
+    assert!(
+        off < 0.75,
+        "the catch marker is centred at {centre:?}, {off:.2} px from the catch point's pixel {expected:?}"
+    );
+}
+
+#[test]
+fn series_colours_stay_apart_for_a_deuteranope_and_time_rises_in_lightness() {
+    use boomsim::render::Palette;
+    use boomsim::render::colours::{delta_e, deuteranopia, lab, time_ramp};
+    // CIE76 ΔE after Machado's deuteranopia simulation: 20 is plainly two colours side by side
+    // (the old angle chart's red and green came to 8).
+    const LEAST_DELTA_E: f64 = 20.0;
+    let palette = Palette::default();
+    let mut worst = (f64::INFINITY, String::new());
+    for (chart, series) in palette.series_groups() {
+        for (i, (a, ca)) in series.iter().enumerate() {
+            for (b, cb) in &series[i + 1..] {
+                let d = delta_e(deuteranopia(*ca), deuteranopia(*cb));
+                eprintln!("{chart}: {a} / {b}: ΔE {d:.1}");
+                if d < worst.0 {
+                    worst = (d, format!("{chart}: {a} / {b}"));
+                }
+            }
+        }
+    }
+    assert!(
+        worst.0 >= LEAST_DELTA_E,
+        "{} are only ΔE {:.1} apart under deuteranopia",
+        worst.1,
+        worst.0
+    );
+    let lightness: Vec<f64> = (0..=100)
+        .map(|i| lab(time_ramp(i as f64 / 100.0))[0])
+        .collect();
+    assert!(
+        lightness.windows(2).all(|w| w[1] > w[0]),
+        "the time map's lightness is not monotonic: {lightness:?}"
+    );
+    assert!(
+        lightness[100] - lightness[0] > 50.0,
+        "the time map spans only {:.0} of lightness",
+        lightness[100] - lightness[0]
+    );
+}
+
+#[test]
+fn text_is_at_least_11_px_at_640_by_480() {
+    use boomsim::render::{render_svg, vector::SUPERSAMPLE};
+    let case = Case::sample("classic2d");
+    let report = FlightReport {
+        design_name: &case.design.name,
+        boomerang: &case.boomerang,
+        throw: &case.throw,
+        flight: &case.flight,
+    };
+    for f in Figure::ALL {
+        let svg = render_svg(f, &report, &options()).expect("draws");
+        let sizes: Vec<f64> = svg
+            .split("font-size=\"")
+            .skip(1)
+            .map(|rest| rest.split('"').next().unwrap().parse::<f64>().unwrap())
+            .collect();
+        assert!(!sizes.is_empty(), "{f}: no text");
+        let least = sizes.iter().cloned().fold(f64::INFINITY, f64::min) / SUPERSAMPLE as f64;
+        assert!(least >= 11.0 - 1e-9, "{f}: text of {least:.2} px");
+    }
+}
+
+/// The README's figures: `docs/NAME.png`, the classic2d sample flight at 1000×750.
+const README_FIGURES: [Figure; 2] = [Figure::Trajectory3d, Figure::Side];
+
+#[test]
+fn readme_images_are_what_the_code_draws() {
+    // `UPDATE_GOLDEN=1 cargo test --test it figures::readme` redraws them.
+    let case = Case::sample("classic2d");
+    let size = FigureOptions {
+        width_px: 1000,
+        height_px: 750,
+        ..FigureOptions::default()
+    };
+    let mut failures = Vec::new();
+    for f in README_FIGURES {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("docs")
+            .join(format!("{}.png", f.name()));
+        let actual = case.render(f, &size);
+        if std::env::var_os("UPDATE_GOLDEN").is_some() {
+            write_png(&path, &actual);
+            eprintln!("updated {}", path.display());
+            continue;
+        }
+        let reference = image::open(&path)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+            .to_rgb8();
+        let cmp = compare(&reference, &actual);
+        if !cmp.matches() {
+            let actual_path = failure_dir().join(format!("docs-{}.actual.png", f.name()));
+            write_png(&actual_path, &actual);
+            failures.push(format!(
+                "{}: {:.3}% of pixels differ from what the code draws now ({})",
+                path.display(),
+                100.0 * cmp.share(),
+                actual_path.display()
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "the README's images are out of date (UPDATE_GOLDEN=1 cargo test --test it figures::readme):\n{}",
+        failures.join("\n")
+    );
 }

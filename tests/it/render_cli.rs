@@ -35,7 +35,7 @@ fn files_in(dir: &Path) -> Vec<String> {
 }
 
 #[test]
-fn render_writes_all_six_pngs_into_output_and_prints_their_paths() {
+fn render_writes_all_seven_pngs_into_output_and_prints_their_paths() {
     let dir = tempfile::tempdir().unwrap();
     let (ok, stdout, stderr) =
         render_in(dir.path(), &["--design", "classic2d", "--size", "480x360"]);
@@ -46,6 +46,7 @@ fn render_writes_all_six_pngs_into_output_and_prints_their_paths() {
         "spin-speed",
         "top",
         "side",
+        "height",
         "plan",
     ]
     .map(|f| format!("output/classic2d-{f}.png"));
@@ -60,7 +61,7 @@ fn render_writes_all_six_pngs_into_output_and_prints_their_paths() {
     }
     assert_eq!(
         files_in(&dir.path().join("output")).len(),
-        6,
+        7,
         "no temporary files left"
     );
 }
@@ -104,6 +105,77 @@ fn svg_is_written_on_request() {
         "{}",
         &text[..200.min(text.len())]
     );
+}
+
+#[test]
+fn pdf_is_a_vector_page_a_figure_with_the_font_embedded() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &[
+            "--format", "pdf", "--size", "640x480", "--figure", "side", "--figure", "compare",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let paths: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        paths,
+        ["output/classic2d-side.pdf", "output/classic2d-compare.pdf"]
+    );
+    for path in paths {
+        let bytes = std::fs::read(dir.path().join(path)).unwrap();
+        assert!(bytes.starts_with(b"%PDF-"), "{path}: no PDF header");
+        let doc = lopdf::Document::load_mem(&bytes).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let pages = doc.get_pages();
+        assert_eq!(pages.len(), 1, "{path}: one page a figure");
+        // The page is the figure at 150 pixels to the inch: 640×480 px is 307.2×230.4 pt.
+        let page = doc.get_dictionary(pages[&1]).unwrap();
+        let media: Vec<f32> = page
+            .get(b"MediaBox")
+            .and_then(|m| m.as_array())
+            .expect("a media box")
+            .iter()
+            .map(|v| v.as_float().unwrap())
+            .collect();
+        assert!(
+            (media[2] - 307.2).abs() < 0.1 && (media[3] - 230.4).abs() < 0.1,
+            "{path}: {media:?}"
+        );
+        // Vector text: a font whose program is embedded in the file, named DejaVu.
+        let mut embedded = false;
+        for object in doc.objects.values() {
+            if let Ok(d) = object.as_dict()
+                && d.has(b"FontFile2") | d.has(b"FontFile3")
+            {
+                let name = d.get(b"FontName").and_then(|n| n.as_name()).unwrap();
+                assert!(
+                    String::from_utf8_lossy(name).contains("DejaVu"),
+                    "{path}: {}",
+                    String::from_utf8_lossy(name)
+                );
+                embedded = true;
+            }
+        }
+        assert!(embedded, "{path}: no embedded font");
+        // The drawing operators of the page and the forms it draws.
+        let mut ops = Vec::new();
+        for object in doc.objects.values() {
+            if let Ok(stream) = object.as_stream()
+                && stream.dict.get(b"Subtype").and_then(|s| s.as_name()).ok() != Some(b"Image")
+                && !stream.dict.has(b"Length1")
+                && let Ok(data) = stream.decompressed_content()
+                && let Ok(content) = lopdf::content::Content::decode(&data)
+            {
+                ops.extend(content.operations);
+            }
+        }
+        let count = |op: &str| ops.iter().filter(|o| o.operator == op).count();
+        assert!(count("Tj") + count("TJ") > 10, "{path}: text drawn as text");
+        assert!(
+            count("l") + count("c") > 100,
+            "{path}: paths drawn as vectors"
+        );
+    }
 }
 
 /// The decoded pixels of a PNG.
@@ -203,7 +275,7 @@ fn concurrent_renders_into_one_folder_leave_one_throw_s_set() {
 fn check_one_throw(dir: &Path, spins: &[String], race: usize) {
     let shared = dir.join("shared");
     let names = files_in(&shared);
-    assert_eq!(names.len(), 6, "six figures and nothing else: {names:?}");
+    assert_eq!(names.len(), 7, "seven figures and nothing else: {names:?}");
     let owner = |name: &str| -> Vec<&String> {
         let got = pixels(&shared.join(name));
         spins
@@ -235,7 +307,7 @@ fn an_unknown_figure_is_refused_with_the_list() {
     assert!(!ok && stdout.is_empty());
     assert!(
         stderr.contains("trajectory")
-            && stderr.contains("trajectory3d, angles, spin-speed, top, side, plan"),
+            && stderr.contains("trajectory3d, angles, spin-speed, top, side, height, plan"),
         "{stderr}"
     );
     assert!(!dir.path().join("output").exists(), "nothing written");
