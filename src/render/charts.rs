@@ -312,9 +312,9 @@ pub(super) fn draw_height<DB: DrawingBackend>(
     };
     let mut items = vec![
         item("height", pal.height, Dash::Solid),
-        item("release height", pal.release_height, Dash::Short),
+        item("released", pal.release_height, Dash::Short),
         LegendItem::area("catch band", pal.catch_band),
-        LegendItem::mark("greatest height", Mark::Peak, pal),
+        LegendItem::mark("peak", Mark::Peak, pal),
         LegendItem::mark("range", Mark::Range, pal),
     ];
     if caught.is_some() {

@@ -432,7 +432,7 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
     let style = ctx.text(ctx.text_px);
     let swatch = (ctx.text_px * 1.8).round() as i32;
     let pad = (ctx.text_px * 0.5).round() as i32;
-    let spacing = (ctx.text_px * 1.6).round() as i32;
+    let mut spacing = (ctx.text_px * 1.6).round() as i32;
     let widths: Vec<i32> = items
         .iter()
         .map(|i| {
@@ -441,8 +441,13 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
                 .unwrap_or(0)
         })
         .collect();
-    let total: i32 = widths.iter().map(|tw| swatch + pad + tw).sum::<i32>()
-        + spacing * (items.len() as i32 - 1).max(0);
+    let gaps = (items.len() as i32 - 1).max(1);
+    let own: i32 = widths.iter().map(|tw| swatch + pad + tw).sum::<i32>();
+    // Closer together, down to the swatch-to-label gap, when the row would not fit.
+    if own + spacing * gaps > w as i32 {
+        spacing = ((w as i32 - own) / gaps).max(pad);
+    }
+    let total = own + spacing * (items.len() as i32 - 1).max(0);
     let mut x = ((w as i32 - total) / 2).max(0);
     let cy = h as i32 / 2;
     for (item, tw) in items.iter().zip(widths) {

@@ -219,7 +219,7 @@ pub struct Palette {
     pub direction: Rgb,
     /// Elevation. Default Okabe–Ito bluish green.
     pub elevation: Rgb,
-    /// Incidence. Default Okabe–Ito reddish purple.
+    /// Incidence. Default Okabe–Ito sky blue.
     pub incidence: Rgb,
     /// Spin. Default Okabe–Ito blue.
     pub spin: Rgb,
@@ -229,7 +229,7 @@ pub struct Palette {
     pub height: Rgb,
     /// The catch band. Default [`theme::CATCH_BAND`].
     pub catch_band: Rgb,
-    /// The release height. Default [`theme::RELEASE_HEIGHT`].
+    /// The release height. Default a dark grey, dashed.
     pub release_height: Rgb,
     /// The ground of the field figures. Default [`theme::GROUND`].
     pub ground: Rgb,
@@ -243,7 +243,7 @@ pub struct Palette {
     pub thrower: Rgb,
     /// The range point. Default Okabe–Ito orange.
     pub range_point: Rgb,
-    /// The landing point. Default Okabe–Ito vermillion.
+    /// The landing point. Default black (Okabe–Ito), a heavy cross.
     pub landing: Rgb,
     /// The catch point. Default Okabe–Ito bluish green.
     pub catch: Rgb,
@@ -319,19 +319,19 @@ impl Default for Palette {
             stand_up: colours::OI_VERMILLION,
             direction: colours::OI_BLUE,
             elevation: colours::OI_BLUISH_GREEN,
-            incidence: colours::OI_REDDISH_PURPLE,
+            incidence: colours::OI_SKY_BLUE,
             spin: colours::OI_BLUE,
             speed: colours::OI_ORANGE,
             height: colours::OI_BLUE,
             catch_band: theme::CATCH_BAND.rgb,
-            release_height: theme::RELEASE_HEIGHT.rgb,
+            release_height: (70, 70, 70),
             ground: theme::GROUND.rgb,
             accuracy_circle: theme::ACCURACY_CIRCLE.rgb,
             aussie_line: theme::AUSSIE_LINE.rgb,
             wind: theme::WIND.rgb,
             thrower: theme::THROWER.rgb,
             range_point: colours::OI_ORANGE,
-            landing: colours::OI_VERMILLION,
+            landing: colours::OI_BLACK,
             catch: colours::OI_BLUISH_GREEN,
             element: theme::ELEMENT.rgb,
             leading_edge: theme::LEADING_EDGE.rgb,

@@ -18,6 +18,11 @@ use crate::sim::{Flight, Return, SimConfig};
 use crate::theme;
 use crate::throw::ThrowParam;
 
+/// A caught throw's dot (Okabe–Ito blue).
+const CAUGHT: crate::render::Rgb = super::colours::OI_BLUE;
+/// A landed throw's cross (Okabe–Ito vermillion).
+const LANDED: crate::render::Rgb = super::colours::OI_VERMILLION;
+
 /// What the scatter figure shows.
 #[derive(Debug, Clone, Copy)]
 pub struct ScatterFigure<'a> {
@@ -80,7 +85,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
     let t = &sc.base;
 
     let title = format!(
-        "{} — {} scattered throws: comes back in {} (caught within {} m)",
+        "{} — {} scattered throws: {} caught within {} m",
         fig.design_name,
         st.throws,
         pct(&st.comes_back),
@@ -224,30 +229,33 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         ))?;
     }
 
-    // Landings (crosses: red when the flight came back far enough out, grey when it fell
-    // short) and catches (green dots).
+    // Each throw once, by its outcome's shape, half transparent so that crowds show: a caught
+    // throw as a dot where it was caught, any other as a cross where it came down (vermillion when
+    // it came back far enough out, grey when it fell short). Colours from Okabe–Ito, told apart
+    // by shape too.
     let r = ((look.small_px * 0.28).round() as i32).max(2);
     for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
-        if let Some(p) = f.landing_point_m {
-            let colour = if matches!(f.outcome, Return::FellShort { .. }) {
-                theme::RELEASE_HEIGHT.rgb
-            } else {
-                theme::LANDING.rgb
-            };
-            plot.draw(&Cross::new(
-                (p[0], p[1]),
-                r,
-                Look::colour(colour).stroke_width(look.hair),
-            ))?;
-        }
-    }
-    for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
-        if let (Return::Caught { .. }, Some(c)) = (f.outcome, f.catch) {
-            plot.draw(&Circle::new(
-                (c.position_m[0], c.position_m[1]),
-                r - look.px(1.0),
-                Look::colour(theme::CATCH_POINT.rgb).filled(),
-            ))?;
+        match (f.outcome, f.catch, f.landing_point_m) {
+            (Return::Caught { .. }, Some(c), _) => {
+                plot.draw(&Circle::new(
+                    (c.position_m[0], c.position_m[1]),
+                    r,
+                    Look::colour(CAUGHT).mix(0.5).filled(),
+                ))?;
+            }
+            (outcome, _, Some(p)) => {
+                let colour = if matches!(outcome, Return::FellShort { .. }) {
+                    theme::RELEASE_HEIGHT.rgb
+                } else {
+                    LANDED
+                };
+                plot.draw(&Cross::new(
+                    (p[0], p[1]),
+                    r,
+                    Look::colour(colour).mix(0.5).stroke_width(look.hair * 2),
+                ))?;
+            }
+            _ => {}
         }
     }
 
@@ -349,25 +357,22 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
     )?;
 
     let mut items = vec![
-        (Swatch::Dot(theme::CATCH_POINT.rgb), "catch".to_string()),
-        (Swatch::Cross(theme::LANDING.rgb), "landing".to_string()),
+        (Swatch::Dot(CAUGHT), "caught".to_string()),
+        (Swatch::Cross(LANDED), "landed".to_string()),
         (
             Swatch::Cross(theme::RELEASE_HEIGHT.rgb),
-            "landing, fell short".to_string(),
+            "fell short".to_string(),
         ),
     ];
     if let Some(l) = &st.landing {
         items.push((
             Swatch::Plus(theme::INK.rgb),
             format!(
-                "mean landing, 1-σ ellipse {:.1} × {:.1} m",
+                "mean landing, 1 σ {:.1} × {:.1} m",
                 l.sigma_major_m, l.sigma_minor_m
             ),
         ));
     }
-    items.push((
-        Swatch::Line(theme::SHADOW.rgb),
-        "the given throw's path".to_string(),
-    ));
+    items.push((Swatch::Line(theme::SHADOW.rgb), "given throw".to_string()));
     legend(&lower, &look, &items)
 }

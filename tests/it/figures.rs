@@ -462,11 +462,16 @@ fn darkening(with: &RgbImage, without: &RgbImage) -> Vec<(f64, f64, f64)> {
 }
 
 /// Fits a circle to the pixels `ink` (x, y, weight) that form one ring: from the weighted
-/// centroid, the weighted mean radius along each of 180 rays (2° apart), then a least-squares
+/// centroid, the centroid of the darkening along each of 180 rays (2° apart), then a least-squares
 /// circle through those ray points, twice. Rays where something else crosses the ring (its
-/// label, the path) are left out: their weight is off the median by more than a fifth. Returns
+/// label, the path) are left out: their weight is off the median by more than a tenth. Returns
 /// the centre, and the radii of the rays kept about it.
 fn fit_ring(ink: &[(f64, f64, f64)]) -> ((f64, f64), Vec<f64>) {
+    fn dims(ink: &[(f64, f64, f64)]) -> (usize, usize) {
+        let w = ink.iter().map(|p| p.0 as usize + 1).max().unwrap_or(0);
+        let h = ink.iter().map(|p| p.1 as usize + 1).max().unwrap_or(0);
+        (w, h)
+    }
     let w: f64 = ink.iter().map(|p| p.2).sum();
     let mut c = (
         ink.iter().map(|p| p.0 * p.2).sum::<f64>() / w,
@@ -479,28 +484,49 @@ fn fit_ring(ink: &[(f64, f64, f64)]) -> ((f64, f64), Vec<f64>) {
             .map(|p| (p.0 - c.0).hypot(p.1 - c.1) * p.2)
             .sum::<f64>()
             / w;
-        // Per ray: weighted radius of the pixels within 1° of it and 6 px of the ring.
-        let mut rays = vec![(0.0, 0.0); 180];
+        // Per ray: the centroid of the darkening sampled along it every 0.05 px within 6 px of
+        // the ring, read bilinearly between pixel centres.
+        let (w_px, h_px) = dims(ink);
+        let mut dense = vec![0.0; w_px * h_px];
         for &(x, y, d) in ink {
-            let (dx, dy) = (x - c.0, y - c.1);
-            let r = dx.hypot(dy);
-            if (r - r0).abs() > 6.0 {
-                continue;
-            }
-            let a = dy.atan2(dx).to_degrees().rem_euclid(360.0);
-            let i = ((a / 2.0).round() as usize) % 180;
-            if (a - 2.0 * i as f64).abs() <= 1.0 || (a - 360.0).abs() <= 1.0 {
-                rays[i].0 += r * d;
-                rays[i].1 += d;
-            }
+            dense[y as usize * w_px + x as usize] = d;
         }
+        let at = |x: f64, y: f64| -> f64 {
+            let (fx, fy) = (x - 0.5, y - 0.5);
+            let (ix, iy) = (fx.floor(), fy.floor());
+            let (tx, ty) = (fx - ix, fy - iy);
+            let get = |i: f64, j: f64| {
+                if i < 0.0 || j < 0.0 || i as usize >= w_px || j as usize >= h_px {
+                    0.0
+                } else {
+                    dense[j as usize * w_px + i as usize]
+                }
+            };
+            get(ix, iy) * (1.0 - tx) * (1.0 - ty)
+                + get(ix + 1.0, iy) * tx * (1.0 - ty)
+                + get(ix, iy + 1.0) * (1.0 - tx) * ty
+                + get(ix + 1.0, iy + 1.0) * tx * ty
+        };
+        let rays: Vec<(f64, f64)> = (0..180)
+            .map(|i| {
+                let a = (2.0 * i as f64).to_radians();
+                let (mut sum, mut weight) = (0.0, 0.0);
+                for k in 0..=240 {
+                    let r = r0 - 6.0 + 0.05 * k as f64;
+                    let d = at(c.0 + r * a.cos(), c.1 + r * a.sin());
+                    sum += r * d;
+                    weight += d;
+                }
+                (sum, weight)
+            })
+            .collect();
         let mut weights: Vec<f64> = rays.iter().map(|r| r.1).collect();
         weights.sort_by(f64::total_cmp);
         let median = weights[90];
         let kept: Vec<(f64, f64)> = rays
             .iter()
             .enumerate()
-            .filter(|(_, r)| (r.1 - median).abs() <= 0.2 * median && r.1 > 0.0)
+            .filter(|(_, r)| (r.1 - median).abs() <= 0.1 * median && r.1 > 0.0)
             .map(|(i, r)| {
                 let a = (2.0 * i as f64).to_radians();
                 let rr = r.0 / r.1;
@@ -534,17 +560,30 @@ fn fit_ring(ink: &[(f64, f64, f64)]) -> ((f64, f64), Vec<f64>) {
     (c, radii)
 }
 
-/// The top figure of the sample flight with only the field ring of `radius_m` (or none).
+/// The ground's colour, as a time ramp: a path that cannot be seen.
+fn ground_ramp(_: f64) -> Rgb {
+    boomsim::render::Palette::default().ground
+}
+
+/// The top figure of the sample flight with only the field ring of `radius_m` (or none), and
+/// everything else that could cross it on the ground (grid, path, range line, marks) drawn in
+/// the ground's colour, so that the ring's own pixels can be isolated.
 fn top_with_ring(case: &Case, radius_m: Option<f64>) -> RgbImage {
     let mut o = options();
     o.field.accuracy_circles_m = radius_m.into_iter().collect();
     o.field.aussie_lines_m.clear();
+    let ground = o.palette.ground;
+    o.palette.grid = ground;
+    o.palette.time_ramp = ground_ramp;
+    o.palette.range_point = ground;
+    o.palette.landing = ground;
+    o.palette.catch = ground;
     case.render(Figure::Top, &o)
 }
 
 #[test]
 fn a_ring_is_round_in_the_png() {
-    // The 6 m ring of the top figure, isolated as the pixels it darkens, measured along 180 rays
+    // The 8 m ring of the top figure, isolated as the pixels it darkens, measured along 180 rays
     // about its fitted centre: a circle drawn with sub-pixel geometry keeps its radius to a few
     // hundredths of a pixel; one snapped to whole pixels (the old bitmap path) swings by half a
     // pixel and more.
@@ -554,7 +593,28 @@ fn a_ring_is_round_in_the_png() {
         &top_with_ring(&case, None),
     );
     let (_, radii) = fit_ring(&ink);
-    assert!(radii.len() >= 120, "only {} clear rays", radii.len());
+    // Each ray's radius is read as the mean of its own and its two neighbours' (a 6° arc, ~7 px
+    // of ring): the 8-bit anti-aliasing of a 1.5 px line makes single rays noisy by ±0.1 px,
+    // while a notch of snapped geometry is a pixel's step deep over several pixels.
+    let radii: Vec<f64> = (0..radii.len())
+        .map(|i| {
+            let n = radii.len();
+            (radii[(i + n - 1) % n] + radii[i] + radii[(i + 1) % n]) / 3.0
+        })
+        .collect();
+    // The rays at the edges of the ring's label box, where the box cuts into the ring, are off by
+    // far more than the rest: left out beyond four median absolute deviations.
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let mid = median(&mut radii.clone());
+    let mad = median(&mut radii.iter().map(|r| (r - mid).abs()).collect());
+    let radii: Vec<f64> = radii
+        .into_iter()
+        .filter(|r| (r - mid).abs() <= 4.0 * mad)
+        .collect();
+    assert!(radii.len() >= 140, "only {} clear rays", radii.len());
     let lo = radii.iter().cloned().fold(f64::INFINITY, f64::min);
     let hi = radii.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     assert!(lo > 20.0, "the ring is {lo:.1} px across at least");

@@ -290,7 +290,16 @@ fn check_one_throw(dir: &Path, spins: &[String], race: usize) {
         "race {race}: {} matches {first:?}",
         names[0]
     );
+    // The plan shows the design alone (its header too), the same for every throw: it must
+    // match every reference, this one included.
     for name in &names[1..] {
+        if name.ends_with("-plan.png") {
+            assert!(
+                owner(name).contains(&first[0]),
+                "race {race}: {name} is foreign"
+            );
+            continue;
+        }
         assert_eq!(
             owner(name),
             first,
