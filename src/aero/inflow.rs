@@ -79,7 +79,7 @@ pub fn momentum_speed_m_s(
     }
     let target = thrust_n.abs() / denominator;
     let (vp, a) = (in_plane_m_s, along_m_s);
-    let g = |v: f64| v * vp.hypot(a + v);
+    let g = |v: f64| v * (vp * vp + (a + v) * (a + v)).sqrt();
     let upper = target.sqrt() + a.abs();
     let discriminant = a * a - 8.0 * vp * vp;
     let (lo, hi) = if a < 0.0 && discriminant > 0.0 {
@@ -99,7 +99,7 @@ pub fn momentum_speed_m_s(
         hi,
         guess_m_s,
         |v| {
-            let s = vp.hypot(a + v);
+            let s = (vp * vp + (a + v) * (a + v)).sqrt();
             if s > 0.0 { s + v * (a + v) / s } else { 0.0 }
         },
     )
@@ -151,7 +151,22 @@ pub fn skew_gradient(in_plane_m_s: f64, along_m_s: f64, speed_m_s: f64) -> (f64,
     let chi = in_plane_m_s
         .atan2(along_m_s + speed_m_s)
         .clamp(0.0, FRAC_PI_2);
-    (chi, PITT_PETERS_COEFFICIENT * (0.5 * chi).tan())
+    (chi, kappa_of(in_plane_m_s, along_m_s + speed_m_s))
+}
+
+/// κ = (15π/32) tan(χ/2) without trigonometry: with b = a + v and S = √(V_p² + b²),
+/// `tan(χ/2) = sin χ/(1 + cos χ) = V_p/(S + b)` for b ≥ 0 (χ ≤ 90°); for b < 0, χ is limited to
+/// 90° and tan(χ/2) = 1; no flow at all (V_p = b = 0) is hover, χ = 0.
+fn kappa_of(in_plane_m_s: f64, b: f64) -> f64 {
+    if b < 0.0 {
+        return PITT_PETERS_COEFFICIENT;
+    }
+    let s = (in_plane_m_s * in_plane_m_s + b * b).sqrt();
+    if s == 0.0 {
+        0.0
+    } else {
+        PITT_PETERS_COEFFICIENT * (in_plane_m_s / (s + b))
+    }
 }
 
 /// The air the disc meets: section 11's oncoming flow `u0 = V − W`, in components on a frame
@@ -174,7 +189,7 @@ impl Oncoming {
     /// The oncoming flow `relative` (u0 = V − W, components on a frame with ẑ third) on a disc
     /// of radius `radius_m` in air of density ρ.
     pub fn new(relative: &Vector3<f64>, radius_m: f64, air_density_kg_m3: f64) -> Oncoming {
-        let vp = relative.x.hypot(relative.y);
+        let vp = (relative.x * relative.x + relative.y * relative.y).sqrt();
         let downstream = if vp < NO_IN_PLANE_M_S {
             [0.0, 0.0]
         } else {
@@ -197,7 +212,7 @@ impl Oncoming {
     /// κ(ν): the gradient with v = |ν| and a = sign(ν) u0_n.
     pub fn kappa(&self, inflow_m_s: f64) -> f64 {
         let a = sign_of(inflow_m_s) * self.normal_m_s;
-        skew_gradient(self.in_plane_m_s, a, inflow_m_s.abs()).1
+        kappa_of(self.in_plane_m_s, a + inflow_m_s.abs())
     }
 
     /// The element velocities' extra term for a signed inflow ν: `ν (1 + κ(ν) (r·d̂)/R) ẑ`.
@@ -227,7 +242,10 @@ impl Oncoming {
     /// V_T = max(0.1, √(V_p² + (a + |ν|)²)) m/s and a = sign(ν) u0_n (s).
     pub fn lag_s(&self, inflow_m_s: f64) -> f64 {
         let a = sign_of(inflow_m_s) * self.normal_m_s;
-        let vt = self.in_plane_m_s.hypot(a + inflow_m_s.abs()).max(0.1);
+        let b = a + inflow_m_s.abs();
+        let vt = (self.in_plane_m_s * self.in_plane_m_s + b * b)
+            .sqrt()
+            .max(0.1);
         4.0 / (3.0 * PI) * self.radius_m / vt
     }
 }
