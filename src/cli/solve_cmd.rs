@@ -9,6 +9,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::scenario::{Scenario, ScenarioArgs};
+use crate::design::{Design, Param};
 use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
@@ -40,8 +41,8 @@ pub enum SolveFormat {
 pub struct SolveArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// The throw parameters the search may change, comma-separated: spin, speed, layover, aim,
-    /// wind, wind-angle, height, incidence.
+    /// The throw parameters the search may change, comma-separated: spin, speed, layover (or
+    /// stand-up), aim, wind, wind-angle, height, incidence, release-phase.
     #[arg(long, value_name = "NAMES", default_value = "layover,aim,wind-angle")]
     pub free: String,
     /// Narrow a free parameter's range, NAME=LO:HI (repeatable), e.g. layover=20:60.
@@ -84,12 +85,23 @@ pub struct SolveArgs {
 
 impl SolveArgs {
     /// The search these options ask for; every name and bound is checked.
-    fn spec(&self) -> Result<SolveSpec> {
+    fn spec(&self, design: &Design) -> Result<SolveSpec> {
         let mut free = Vec::new();
         for name in self.free.split(',').filter(|n| !n.trim().is_empty()) {
-            let param = param_named(name, "--free")?;
-            if free.iter().any(|f: &FreeParam| f.param == param) {
-                bail!("--free: `{}` is named twice", param.name());
+            let param = param_named(name, "--free", design)?;
+            if let Some(f) = free
+                .iter()
+                .find(|f: &&FreeParam| f.param.quantity() == param.quantity())
+            {
+                bail!(
+                    "--free: `{}` is named twice{}",
+                    param.name(),
+                    if f.param == param {
+                        String::new()
+                    } else {
+                        format!(" (as `{}`)", f.param.name())
+                    }
+                );
             }
             free.push(FreeParam::full_range(param));
         }
@@ -100,7 +112,7 @@ impl SolveArgs {
             let (name, range) = b
                 .split_once('=')
                 .ok_or_else(|| anyhow!("--bound `{b}`: write NAME=LO:HI, e.g. layover=20:60"))?;
-            let param = param_named(name, "--bound")?;
+            let param = param_named(name, "--bound", design)?;
             let (lo, hi) = range
                 .split_once(':')
                 .and_then(|(l, h)| Some((l.trim().parse().ok()?, h.trim().parse().ok()?)))
@@ -141,23 +153,32 @@ impl SolveArgs {
 }
 
 fn names() -> String {
-    ThrowParam::ALL.map(|p| p.name()).join(", ")
+    ThrowParam::names()
 }
 
-fn param_named(name: &str, flag: &str) -> Result<ThrowParam> {
-    ThrowParam::from_name(name).ok_or_else(|| {
-        anyhow!(
+/// The throw parameter of a registry name. A tuning value is a parameter of the registry too,
+/// but the search flies one design: it is refused with the way to explore it.
+fn param_named(name: &str, flag: &str, design: &Design) -> Result<ThrowParam> {
+    match Param::parse(name, design) {
+        Ok(Param::Throw(p)) => Ok(p),
+        Ok(p) => bail!(
+            "{flag}: `{}` is a tuning value: solve searches the throw only ({}); map it with `boomsim map --x {}=LOW:HIGH:COUNT`",
+            p.name(design),
+            names(),
+            p.name(design)
+        ),
+        Err(_) => Err(anyhow!(
             "{flag}: `{}` is not a throw parameter: use {}",
             name.trim(),
             names()
-        )
-    })
+        )),
+    }
 }
 
 /// Runs `solve`.
 pub fn run(args: &SolveArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
-    let spec = args.spec()?;
+    let spec = args.spec(&scenario.design)?;
     let sim = scenario.simulator()?;
     let solution = solve(&sim, &scenario.throw, &spec)?;
     if solution.found
@@ -216,7 +237,7 @@ fn text_report(
     let _ = writeln!(o, "goal     {}", spec.goal.describe());
     let fixed: Vec<String> = ThrowParam::ALL
         .iter()
-        .filter(|p| !spec.free.iter().any(|f| f.param == **p))
+        .filter(|p| !spec.free.iter().any(|f| f.param.quantity() == p.quantity()))
         .map(|p| format!("{} {}", p.label(), value(*p, &sol.start)))
         .collect();
     let _ = writeln!(o, "fixed    {}", fixed.join(", "));

@@ -19,6 +19,7 @@ mod flight;
 mod inflow;
 mod map_cli;
 mod mass_properties;
+mod params;
 mod render_cli;
 mod rigid;
 mod solve;
