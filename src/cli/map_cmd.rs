@@ -136,7 +136,7 @@ pub(super) fn run_batch<T>(
 }
 
 /// Shows a progress bar once a second has passed, until `wait` is closed.
-fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
+pub(super) fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
     let start = Instant::now();
     if wait.recv_timeout(Duration::from_secs(1)) != Err(mpsc::RecvTimeoutError::Timeout) {
         return;

@@ -8,21 +8,52 @@ use anyhow::{Result, anyhow, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::scenario::{Scenario, ScenarioArgs};
+use std::io::IsTerminal as _;
+use std::sync::atomic::{AtomicBool, AtomicUsize};
+use std::sync::{Arc, mpsc};
+
+use super::scenario::{IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
 use crate::files::write_out;
 use crate::input::fmt_num;
-use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
+use crate::sim::events::{Event, EventOptions};
+use crate::sim::solve::{FreeParam, Goal, Robust, Solution, SolveSpec, solve_controlled};
 use crate::sim::{FlightSummary, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 /// What to search for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum GoalArg {
-    /// Caught as near the thrower's feet as possible.
+    /// Caught as near the thrower's feet as possible (within --tolerance).
     #[default]
     Catch,
-    /// The longest flight that is caught or lands within --within metres (MTA).
+    /// The longest flight that is caught or lands within --within metres.
     TimeAloft,
+    /// Accuracy: the most points for where it lands untouched.
+    Accuracy,
+    /// Aussie Round: the most distance, catch and accuracy points.
+    Aussie,
+    /// Fast Catch: the least time for five throws and catches.
+    FastCatch,
+    /// Endurance: the most catches in 5 minutes.
+    Endurance,
+    /// MTA: the longest time aloft, caught inside the 50 m circle.
+    Mta,
+}
+
+impl GoalArg {
+    /// The library's goal.
+    fn goal(self, within_m: f64) -> Goal {
+        let event = |event| Goal::Event { event };
+        match self {
+            GoalArg::Catch => Goal::Catch,
+            GoalArg::TimeAloft => Goal::TimeAloft { within_m },
+            GoalArg::Accuracy => event(Event::Accuracy),
+            GoalArg::Aussie => event(Event::Aussie),
+            GoalArg::FastCatch => event(Event::FastCatch),
+            GoalArg::Endurance => event(Event::Endurance),
+            GoalArg::Mta => event(Event::Mta),
+        }
+    }
 }
 
 /// Output formats of `solve`.
@@ -66,14 +97,19 @@ pub struct SolveArgs {
         allow_hyphen_values = true
     )]
     pub tolerance: f64,
-    /// The most flights to fly.
-    #[arg(
-        long,
-        value_name = "N",
-        default_value = "400",
-        allow_hyphen_values = true
-    )]
-    pub max_flights: i64,
+    /// The most flights to fly (default 400; with --robust 150 candidates' scatters).
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub max_flights: Option<i64>,
+    /// Maximise the expected score over a fixed, seeded scatter of the thrower's spread (the
+    /// same throws for every candidate) instead of one throw's score.
+    #[arg(long)]
+    pub robust: bool,
+    /// With --robust: scattered throws per candidate.
+    #[arg(long, value_name = "N", default_value = "128", requires = "robust")]
+    pub robust_throws: usize,
+    /// Fast Catch and Endurance: the time to throw again once back in the bullseye (s).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub rethrow: Option<f64>,
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: SolveFormat,
@@ -96,11 +132,19 @@ impl SolveArgs {
         if free.is_empty() {
             bail!("--free: name at least one throw parameter ({})", names());
         }
+        let mut bounded: Vec<ThrowParam> = Vec::new();
         for b in &self.bound {
             let (name, range) = b
                 .split_once('=')
                 .ok_or_else(|| anyhow!("--bound `{b}`: write NAME=LO:HI, e.g. layover=20:60"))?;
             let param = param_named(name, "--bound")?;
+            if bounded.contains(&param) {
+                bail!(
+                    "--bound `{b}`: `{}` is bounded twice; give one --bound per parameter",
+                    param.name()
+                );
+            }
+            bounded.push(param);
             let (lo, hi) = range
                 .split_once(':')
                 .and_then(|(l, h)| Some((l.trim().parse().ok()?, h.trim().parse().ok()?)))
@@ -120,22 +164,50 @@ impl SolveArgs {
                 );
             }
         }
-        if !(1..=5000).contains(&self.max_flights) {
+        let mut robust = None;
+        if self.robust {
+            if !(1..=2000).contains(&self.robust_throws) {
+                bail!(
+                    "command line: `--robust-throws` = {} is out of range: allowed at least 1 and at most 2000",
+                    self.robust_throws
+                );
+            }
+            robust = Some(Robust {
+                throws: self.robust_throws,
+                ..Robust::default()
+            });
+        }
+        let per = robust.map_or(1, |r: Robust| r.throws as i64 + 1);
+        let max_flights = self.max_flights.unwrap_or(if robust.is_some() {
+            SolveSpec::DEFAULT_ROBUST_CANDIDATES as i64 * per
+        } else {
+            SolveSpec::DEFAULT_MAX_FLIGHTS as i64
+        });
+        let most = 5000 * per;
+        if !(1..=most).contains(&max_flights) {
             bail!(
-                "command line: `--max-flights` = {} is out of range: allowed at least 1 and at most 5000",
-                self.max_flights
+                "command line: `--max-flights` = {max_flights} is out of range: allowed at least 1 and at most {most}"
             );
+        }
+        let mut event_options = EventOptions::default();
+        if let Some(r) = self.rethrow {
+            let limits = crate::input::Limits::closed(0.0, 60.0);
+            if !limits.contains(r) {
+                bail!(
+                    "command line: `--rethrow` = {} is out of range: allowed {}",
+                    fmt_num(r),
+                    limits.describe("s")
+                );
+            }
+            event_options.rethrow_s = r;
         }
         Ok(SolveSpec {
             free,
-            goal: match self.goal {
-                GoalArg::Catch => Goal::Catch,
-                GoalArg::TimeAloft => Goal::TimeAloft {
-                    within_m: self.within,
-                },
-            },
+            goal: self.goal.goal(self.within),
             tolerance_m: self.tolerance,
-            max_flights: self.max_flights as usize, // checked above: 1 to 5000
+            max_flights: max_flights as usize, // checked above: positive
+            event_options,
+            robust,
         })
     }
 }
@@ -154,42 +226,138 @@ fn param_named(name: &str, flag: &str) -> Result<ThrowParam> {
     })
 }
 
-/// Runs `solve`.
+/// Runs `solve`: exit status 0 only when the goal is met; otherwise the best throw found is
+/// still reported (and written with --out) and the status is 1.
 pub fn run(args: &SolveArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let spec = args.spec()?;
     let sim = scenario.simulator()?;
-    let solution = solve(&sim, &scenario.throw, &spec)?;
-    if solution.found
-        && let Some(path) = &args.out
-    {
+    let solution = with_progress(spec.max_flights, |flights, cancel| {
+        solve_controlled(&sim, &scenario.throw, &spec, flights, Some(cancel))
+    })?;
+    if let Some(path) = &args.out {
         let text = solution.throw.to_toml();
         write_out(Path::new(path), |w| w.write_all(text.as_bytes()))?;
     }
+    let refly = refly_command(&args.scenario, &solution.throw, args.out.as_deref());
     let text = match args.format {
-        SolveFormat::Text => text_report(&scenario, &sim, &spec, &solution, args.out.as_deref()),
-        SolveFormat::Json => json_report(&scenario, &spec, &solution)?,
+        SolveFormat::Text => text_report(
+            &scenario,
+            &sim,
+            &spec,
+            &solution,
+            &refly,
+            args.out.as_deref(),
+        ),
+        SolveFormat::Json => json_report(&scenario, &spec, &solution, &refly)?,
     };
     super::output::print(&text)?;
     if !solution.found {
-        let mut why = format!(
-            "no throw inside the bounds {}",
-            match spec.goal {
-                Goal::Catch => "is caught".to_string(),
-                Goal::TimeAloft { within_m } =>
-                    format!("comes back within {} m", fmt_num(within_m)),
-            }
-        );
+        let mut why = solution.verdict();
         if !solution.pressed.is_empty() {
             let needs: Vec<String> = solution.pressed.iter().map(|p| p.describe()).collect();
-            let _ = write!(why, "; the best throw found {}", needs.join(" and "));
+            let _ = write!(why, "; the best throw {}", needs.join(" and "));
         }
-        if args.out.is_some() {
-            why.push_str(" (no throw file written)");
+        if let Some(path) = &args.out {
+            let _ = write!(why, " (the best throw is written to {path})");
         }
         bail!(why);
     }
     Ok(())
+}
+
+/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and the batch
+/// commands' progress line on stderr (a terminal only, after the first second).
+fn with_progress<T>(total: usize, work: impl FnOnce(&AtomicUsize, &AtomicBool) -> T) -> T {
+    let cancel = Arc::new(AtomicBool::new(false));
+    #[cfg(unix)]
+    let ids: Vec<signal_hook::SigId> = {
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        let mut ids = Vec::new();
+        for sig in [SIGINT, SIGTERM] {
+            // A second Ctrl-C while stopping ends the process at once.
+            if let Ok(id) =
+                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
+            {
+                ids.push(id);
+            }
+            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
+                ids.push(id);
+            }
+        }
+        ids
+    };
+    let done = AtomicUsize::new(0);
+    let result = std::thread::scope(|scope| {
+        let (finished, wait) = mpsc::channel::<()>();
+        if std::io::stderr().is_terminal() {
+            let done = &done;
+            scope.spawn(move || super::map_cmd::progress(total, done, &wait));
+        }
+        let r = work(&done, &cancel);
+        drop(finished);
+        r
+    });
+    #[cfg(unix)]
+    for id in ids {
+        signal_hook::low_level::unregister(id);
+    }
+    result
+}
+
+/// The command that flies `throw` with every setting that changes the result: the throw file
+/// when one was written, else every throw value in full (shortest round-trip form, the same
+/// bits), and the model settings given.
+fn refly_command(a: &ScenarioArgs, throw: &Throw, out: Option<&str>) -> String {
+    let mut c = format!("boomsim simulate --design {}", a.design);
+    match out {
+        Some(path) => {
+            let _ = write!(c, " --throw {path}");
+        }
+        None => {
+            let values = [
+                ("spin-hz", throw.spin_hz),
+                ("speed", throw.speed_m_s),
+                ("stand-up", throw.stand_up_deg),
+                ("aim", throw.aim_deg),
+                ("wind", throw.wind_m_s),
+                ("wind-angle", throw.wind_angle_deg),
+                ("height", throw.height_m),
+                ("incidence", throw.incidence_deg),
+                ("release-phase", throw.release_phase_deg),
+            ];
+            for (flag, v) in values {
+                let _ = write!(c, " --{flag} {v}");
+            }
+        }
+    }
+    if a.model == Some(ModelArg::Rigid) {
+        c.push_str(" --model rigid");
+    }
+    if a.preset == Some(PresetArg::Fine) {
+        c.push_str(" --preset fine");
+    }
+    if a.integrator == Some(IntegratorArg::Rk4) {
+        c.push_str(" --integrator rk4");
+    }
+    for (flag, v) in [("phases", a.phases), ("refresh", a.refresh)] {
+        if let Some(v) = v {
+            let _ = write!(c, " --{flag} {v}");
+        }
+    }
+    let reals = [
+        ("dt", a.dt),
+        ("gravity", a.gravity),
+        ("air-density", a.air_density),
+        ("t-max", a.t_max),
+        ("min-range", a.min_range),
+    ];
+    for (flag, v) in reals {
+        if let Some(v) = v {
+            let _ = write!(c, " --{flag} {v}");
+        }
+    }
+    c
 }
 
 /// A bound as a person writes it: at most three decimals.
@@ -209,6 +377,7 @@ fn text_report(
     sim: &Simulator,
     spec: &SolveSpec,
     sol: &Solution,
+    refly: &str,
     out: Option<&str>,
 ) -> String {
     let mut o = String::new();
@@ -220,10 +389,17 @@ fn text_report(
         .map(|p| format!("{} {}", p.label(), value(*p, &sol.start)))
         .collect();
     let _ = writeln!(o, "fixed    {}", fixed.join(", "));
-    let verdict = if sol.found { "found" } else { "not found" };
+    let _ = writeln!(o, "search   {}", sol.verdict());
+    let robust = match spec.robust {
+        Some(r) => format!(
+            ", each over {} scattered throws (seed {})",
+            r.throws, r.seed
+        ),
+        None => String::new(),
+    };
     let _ = writeln!(
         o,
-        "search   {verdict} after {} flights in {:.0} ms (Nelder–Mead, {} free)",
+        "         {} flights in {:.0} ms (Halton cover, then Nelder–Mead; {} free{robust})",
         sol.flights,
         sol.elapsed.as_secs_f64() * 1e3,
         spec.free.len()
@@ -238,13 +414,30 @@ fn text_report(
         };
         let _ = writeln!(
             o,
-            "{:<17}{} → {}   [{} to {}]{bound}",
+            "{:<17}{} → {}   ({})   [{} to {}]{bound}",
             p.label(),
             value(p, &sol.start),
             value(p, &sol.throw),
+            change(p, &sol.start, &sol.throw),
             short(f.lo),
             short(f.hi),
         );
+    }
+    if let Some(e) = &sol.event {
+        let _ = writeln!(o);
+        let _ = writeln!(o, "{:<17}{}", e.event.label(), e.describe());
+        for p in &e.parts {
+            let _ = writeln!(
+                o,
+                "  {:<15}{}   ({})",
+                p.name,
+                fmt_num((p.value * 100.0).round() / 100.0),
+                p.detail
+            );
+        }
+        if let Some(why) = e.zero_because {
+            let _ = writeln!(o, "  {:<15}{why}", "no score:");
+        }
     }
     let _ = writeln!(o);
     let flight = sim
@@ -253,15 +446,23 @@ fn text_report(
     for row in crate::present::summary_rows(&flight) {
         let _ = writeln!(o, "{:<17}{}", row.label, row.value);
     }
-    if let Some(path) = out.filter(|_| sol.found) {
-        let _ = writeln!(o);
-        let _ = writeln!(
-            o,
-            "wrote {path}; fly it with: boomsim simulate --design {} --throw {path}",
-            s.design_source
-        );
+    let _ = writeln!(o);
+    if let Some(path) = out {
+        let _ = writeln!(o, "wrote {path}");
     }
+    let _ = writeln!(o, "fly it with: {refly}");
     o
+}
+
+/// A change in a thrower's words: `+4.2°`, `no change`.
+fn change(p: ThrowParam, from: &Throw, to: &Throw) -> String {
+    let d = p.get(to) - p.get(from);
+    if d.abs() < 0.05 {
+        return "no change".to_string();
+    }
+    let unit = p.unit();
+    let sep = if unit == "°" { "" } else { " " };
+    format!("{d:+.1}{sep}{unit}")
 }
 
 #[derive(Serialize)]
@@ -279,7 +480,13 @@ struct SolveJson<'a> {
     design: &'a str,
     design_source: &'a str,
     goal: Goal,
-    found: bool,
+    met: bool,
+    verdict: String,
+    tolerance_m: f64,
+    event: Option<&'a crate::sim::events::EventScore>,
+    expected_score: Option<f64>,
+    refly: &'a str,
+    interrupted: bool,
     flights: usize,
     elapsed_ms: f64,
     free: Vec<FreeJson>,
@@ -289,12 +496,18 @@ struct SolveJson<'a> {
     summary: &'a FlightSummary,
 }
 
-fn json_report(s: &Scenario, spec: &SolveSpec, sol: &Solution) -> Result<String> {
+fn json_report(s: &Scenario, spec: &SolveSpec, sol: &Solution, refly: &str) -> Result<String> {
     let report = SolveJson {
         design: &s.design.name,
         design_source: &s.design_source,
         goal: spec.goal,
-        found: sol.found,
+        met: sol.found,
+        verdict: sol.verdict(),
+        tolerance_m: spec.tolerance_m,
+        event: sol.event.as_ref(),
+        expected_score: sol.expected,
+        refly,
+        interrupted: sol.interrupted,
         flights: sol.flights,
         elapsed_ms: sol.elapsed.as_secs_f64() * 1e3,
         free: spec

@@ -7,6 +7,7 @@
 
 pub mod batch;
 pub mod compare;
+pub mod events;
 pub mod integrate;
 mod outcome;
 pub mod rigid;

@@ -23,24 +23,32 @@
 //! any catch beats any miss. Goal *time aloft within d m*: a flight that comes back (caught or
 //! landed) within d m scores minus its flight time; the others are scored as misses, as above.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+use rayon::prelude::*;
 use serde::Serialize;
 
-use super::{FlightSummary, Return, SimError, Simulator};
+use super::batch::{self, Spread};
+use super::events::{self, Event, EventOptions, EventScore};
+use super::{FlightSummary, Return, SimError, Simulator, StopReason};
 use crate::throw::{Throw, ThrowParam};
 
 /// What the search is for.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "goal", rename_all = "kebab-case")]
 pub enum Goal {
-    /// Caught as near the thrower as possible.
+    /// Caught as near the thrower as possible; met when caught within the tolerance.
     Catch,
-    /// The longest flight that is caught, or lands, within `within_m` of the thrower (MTA).
+    /// The longest flight that is caught, or lands, within `within_m` of the thrower.
     TimeAloft {
         /// The greatest distance from the thrower that still counts (m).
         within_m: f64,
+    },
+    /// The best score in a competition event ([`super::events`]); met when the throw scores.
+    Event {
+        /// The event.
+        event: Event,
     },
 }
 
@@ -53,7 +61,19 @@ impl Goal {
                 "the longest flight that comes back within {} m",
                 crate::input::fmt_num(*within_m)
             ),
+            Goal::Event { event } => match event {
+                Event::FastCatch => "the fastest Fast Catch (five throws and catches)".to_string(),
+                Event::Endurance => "the most Endurance catches in 5 minutes".to_string(),
+                Event::Mta => "the longest MTA flight caught inside the circle".to_string(),
+                e => format!("the most {} points", e.label()),
+            },
         }
+    }
+
+    /// Whether the search stops at the first throw that meets the goal (then the nearest such
+    /// throw to the start is kept) rather than looking for the best score.
+    fn stops_when_met(&self) -> bool {
+        matches!(self, Goal::Catch)
     }
 }
 
@@ -125,6 +145,29 @@ impl FreeParam {
     }
 }
 
+/// The scatter a robust search averages over: the same throws (common random numbers) for
+/// every candidate, so that two candidates differ only by their own merit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Robust {
+    /// The thrower's scatter.
+    pub spread: Spread,
+    /// Scattered throws per candidate.
+    pub throws: usize,
+    /// Seed of the draws.
+    pub seed: u64,
+}
+
+impl Default for Robust {
+    /// The default club thrower's spread, 128 throws, seed 1.
+    fn default() -> Robust {
+        Robust {
+            spread: Spread::default(),
+            throws: 128,
+            seed: 1,
+        }
+    }
+}
+
 /// What to search and for what.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolveSpec {
@@ -132,10 +175,14 @@ pub struct SolveSpec {
     pub free: Vec<FreeParam>,
     /// The goal.
     pub goal: Goal,
-    /// Goal *catch*: stop once caught this near (m). Default 0.25 m.
+    /// Goal *catch*: met once caught this near (m). Default 0.25 m.
     pub tolerance_m: f64,
-    /// The most flights to fly. Default 400.
+    /// The most flights to fly (a robust search counts every scattered throw). Default 400.
     pub max_flights: usize,
+    /// The thrower's part of the event scores (the time to throw again).
+    pub event_options: EventOptions,
+    /// Maximise the expected score over a fixed scatter instead of one throw's score.
+    pub robust: Option<Robust>,
 }
 
 impl SolveSpec {
@@ -146,6 +193,8 @@ impl SolveSpec {
     pub const DEFAULT_TOLERANCE_M: f64 = 0.25;
     /// Default flight budget.
     pub const DEFAULT_MAX_FLIGHTS: usize = 400;
+    /// Default candidate budget of a robust search (each flies the scatter once).
+    pub const DEFAULT_ROBUST_CANDIDATES: usize = 150;
 
     /// The default search for `goal`: layover, aim and angle to the wind, each over its whole
     /// range.
@@ -158,7 +207,14 @@ impl SolveSpec {
             goal,
             tolerance_m: Self::DEFAULT_TOLERANCE_M,
             max_flights: Self::DEFAULT_MAX_FLIGHTS,
+            event_options: EventOptions::default(),
+            robust: None,
         }
+    }
+
+    /// Flights one candidate costs: one, or the scatter and the throw itself.
+    pub fn flights_per_candidate(&self) -> usize {
+        self.robust.map_or(1, |r| r.throws + 1)
     }
 }
 
@@ -172,7 +228,9 @@ pub enum Side {
     High,
 }
 
-/// A free parameter whose best value sits on one of its bounds.
+/// A free parameter whose best value sits on a bound that the thrower could move (a bound
+/// narrower than the parameter's allowed range: never the angle to the wind's ±180°, which
+/// wraps round, nor layover's 0°).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pressed {
     /// The parameter.
@@ -209,16 +267,90 @@ pub struct Solution {
     pub throw: Throw,
     /// Its flight.
     pub summary: FlightSummary,
-    /// Whether it meets the goal: caught (goal catch), or back within the distance (time aloft).
+    /// Whether it meets the goal: caught within the tolerance (goal catch), back within the
+    /// distance (time aloft), scoring (an event). Only then may a caller say "found".
     pub found: bool,
-    /// Its score (see the module docs).
+    /// The goal searched for.
+    pub goal: Goal,
+    /// The catch tolerance (m).
+    pub tolerance_m: f64,
+    /// Its cost (smaller is better; see the module docs).
     pub score: f64,
+    /// Goal event: what the throw scores.
+    pub event: Option<EventScore>,
+    /// A robust search: the expected score over the search's fixed scatter, in the event's unit.
+    pub expected: Option<f64>,
     /// How many flights were flown.
     pub flights: usize,
     /// How long the search took.
     pub elapsed: Duration,
-    /// The free parameters whose best value sits on a bound.
+    /// The free parameters whose best value sits on a bound that could be moved.
     pub pressed: Vec<Pressed>,
+    /// Whether the search was stopped (Ctrl-C) before it finished.
+    pub interrupted: bool,
+}
+
+impl Solution {
+    /// The verdict in words, the same on every screen: `found: caught 0.1 m from the thrower`, or
+    /// `best found: caught 6.5 m from the thrower (tolerance 0.25 m not reached after 400
+    /// flights)`.
+    pub fn verdict(&self) -> String {
+        let what = match &self.event {
+            Some(e) => format!("{} {}", e.event.label(), e.describe()),
+            None => return_words(&self.summary),
+        };
+        let what = match self.expected {
+            Some(x) => format!("{what}, expected {x:.2} over the scatter"),
+            None => what,
+        };
+        if self.found {
+            return format!("found: {what}");
+        }
+        let why = match self.goal {
+            Goal::Catch => format!(
+                "tolerance {} m not reached",
+                crate::input::fmt_num(self.tolerance_m)
+            ),
+            Goal::TimeAloft { within_m } => format!(
+                "nothing came back within {} m",
+                crate::input::fmt_num(within_m)
+            ),
+            Goal::Event { .. } => "no throw scored".to_string(),
+        };
+        let stopped = if self.interrupted {
+            "interrupted"
+        } else {
+            "after"
+        };
+        format!(
+            "best found: {what} ({why} {stopped} {} flights)",
+            self.flights
+        )
+    }
+
+    /// The free parameters' changes from the start: (parameter, from, to).
+    pub fn changes(&self, spec: &SolveSpec) -> Vec<(ThrowParam, f64, f64)> {
+        spec.free
+            .iter()
+            .map(|f| (f.param, f.param.get(&self.start), f.param.get(&self.throw)))
+            .collect()
+    }
+}
+
+/// A flight's return in the search's words: a flight stopped by the time limit is "still in the
+/// air", never caught.
+pub fn return_words(s: &FlightSummary) -> String {
+    if s.stop == StopReason::TimeLimit {
+        let last = s.outcome;
+        return match last {
+            Return::FellShort { .. } => last.describe(),
+            _ => format!(
+                "still in the air at the time limit ({:.1} s), not caught",
+                s.flight_time_s
+            ),
+        };
+    }
+    s.outcome.describe()
 }
 
 /// Why a search could not run.
@@ -235,34 +367,34 @@ pub enum SolveError {
     Repeated(&'static str),
 }
 
-const MISS: f64 = 1000.0;
-const SHORT: f64 = 2000.0;
 const FAILED: f64 = 3000.0;
 
-/// The score of a flight for `goal` (smaller is better; see the module docs), and whether it
-/// meets the goal.
+/// The cost of a flight for `goal` (smaller is better; see the module docs), and whether it
+/// comes back as the goal asks (goal catch: caught, at any distance; the tolerance is the
+/// search's). A flight stopped by the time limit is never caught.
 pub fn score(goal: &Goal, s: &FlightSummary) -> (f64, bool) {
-    let miss = |s: &FlightSummary| {
-        let p = &s.nearest_pass;
-        let h = p.position_m[2];
-        let (lo, hi) = super::summary::CATCH_BAND_M;
-        let outside = (lo - h).max(h - hi).max(0.0);
-        MISS + p.distance_m + 2.0 * outside
+    score_with(goal, s, &EventOptions::default())
+}
+
+/// [`score`] with the thrower's part of the event scores.
+pub fn score_with(goal: &Goal, s: &FlightSummary, opts: &EventOptions) -> (f64, bool) {
+    let in_air = s.stop == StopReason::TimeLimit;
+    let shape = |s: &FlightSummary| match s.outcome {
+        Return::FellShort { min_range_m, .. } => events::return_shape(s, min_range_m),
+        _ => events::return_shape(s, 0.0),
     };
     match (goal, s.outcome) {
-        (
-            _,
-            Return::FellShort {
-                range_m,
-                min_range_m,
-            },
-        ) => (SHORT + (min_range_m - range_m), false),
-        (Goal::Catch, Return::Caught { distance_m, .. }) => (distance_m, true),
-        (Goal::Catch, _) => (miss(s), false),
+        (Goal::Event { event }, _) => (
+            events::search_cost(*event, s, opts),
+            events::scores(*event, s, opts),
+        ),
+        (_, Return::FellShort { .. }) => (shape(s), false),
+        (Goal::Catch, Return::Caught { distance_m, .. }) if !in_air => (distance_m, true),
+        (Goal::Catch, _) => (shape(s).max(events::MISS), false),
         (Goal::TimeAloft { within_m }, r) => match r.distance_m() {
-            Some(d) if d <= *within_m => (-s.flight_time_s, true),
-            Some(d) => (MISS + d - within_m, false),
-            None => (miss(s), false),
+            Some(d) if d <= *within_m && !in_air => (-s.flight_time_s, true),
+            Some(d) if !in_air => (events::MISS + d - within_m, false),
+            _ => (shape(s).max(events::MISS), false),
         },
     }
 }
@@ -272,14 +404,41 @@ fn as_filed(throw: &Throw) -> Throw {
     Throw::from_toml("solve", &throw.to_toml()).unwrap_or(*throw)
 }
 
+/// The `i`-th point (from 1) of the Halton sequence in `n` dimensions: radical inverses in the
+/// first primes, a low-discrepancy cover of [0, 1)ⁿ.
+fn halton(i: usize, n: usize) -> Vec<f64> {
+    const PRIMES: [usize; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
+    PRIMES[..n]
+        .iter()
+        .map(|&b| {
+            let (mut f, mut r, mut k) = (1.0, 0.0, i);
+            while k > 0 {
+                f /= b as f64;
+                r += f * (k % b) as f64;
+                k /= b;
+            }
+            r
+        })
+        .collect()
+}
+
+/// One candidate flown: scaled position, cost, whether it meets the goal.
+type Flown = (Vec<f64>, f64, bool);
+
 struct Search<'a> {
     sim: &'a Simulator,
     /// Flights flown so far, for a caller that shows progress.
     counter: &'a AtomicUsize,
+    cancel: Option<&'a AtomicBool>,
     start: Throw,
     spec: &'a SolveSpec,
-    flown: Vec<(Vec<f64>, f64, bool)>,
-    best: Option<(Vec<f64>, f64, bool)>,
+    /// The robust search's standard normal draws.
+    draws: Vec<[f64; 8]>,
+    flown: Vec<Flown>,
+    flights: usize,
+    /// The flight count at which the current stage stops.
+    limit: usize,
+    best: Option<Flown>,
 }
 
 impl Search<'_> {
@@ -292,31 +451,79 @@ impl Search<'_> {
         as_filed(&t)
     }
 
-    fn done(&self) -> bool {
-        self.flown.len() >= self.spec.max_flights
-            || self.best.as_ref().is_some_and(|(_, s, ok)| {
-                *ok && matches!(self.spec.goal, Goal::Catch) && *s <= self.spec.tolerance_m
-            })
+    fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
-    /// The score at `x` (projected onto the box), flying it unless already flown.
+    fn out_of_flights(&self) -> bool {
+        self.flights + self.spec.flights_per_candidate() > self.limit.min(self.spec.max_flights)
+            || self.cancelled()
+    }
+
+    fn met_enough(&self) -> bool {
+        let best_met = self.best.as_ref().is_some_and(|b| b.2);
+        match self.spec.goal {
+            Goal::Catch => self.flown.iter().any(|f| f.2),
+            Goal::Event { event } => {
+                // Nothing beats the event's greatest score, caught in the bullseye.
+                best_met
+                    && event
+                        .max_points()
+                        .is_some_and(|m| self.best.as_ref().is_some_and(|b| b.1 <= -m + 0.01))
+            }
+            Goal::TimeAloft { .. } => false,
+        }
+    }
+
+    fn done(&self) -> bool {
+        self.out_of_flights() || self.met_enough()
+    }
+
+    /// The cost and verdict of one throw: its flight, or the mean over the fixed scatter.
+    fn judge(&mut self, t: &Throw) -> (f64, bool) {
+        let goal = &self.spec.goal;
+        let opts = &self.spec.event_options;
+        let one = |f: Result<FlightSummary, SimError>| match f {
+            Ok(s) => {
+                let (c, ok) = score_with(goal, &s, opts);
+                (
+                    c,
+                    ok && (*goal != Goal::Catch || c <= self.spec.tolerance_m),
+                )
+            }
+            Err(_) => (FAILED, false),
+        };
+        let nominal = one(self.sim.fly_summary(t));
+        self.flights += 1;
+        let Some(r) = self.spec.robust else {
+            return nominal;
+        };
+        let throws: Vec<Throw> = self.draws.iter().map(|z| r.spread.apply(t, z)).collect();
+        let costs: Vec<f64> = throws
+            .par_iter()
+            .map(|t| one(self.sim.fly_summary(t)).0)
+            .collect();
+        self.flights += throws.len();
+        // Summed in draw order: the same bits whatever the threads.
+        let mean = costs.iter().sum::<f64>() / costs.len().max(1) as f64;
+        (mean, nominal.1)
+    }
+
+    /// The cost at `x` (projected onto the box), flying it unless already flown.
     fn eval(&mut self, x: &[f64]) -> f64 {
         let x: Vec<f64> = x.iter().map(|u| u.clamp(0.0, 1.0)).collect();
         if let Some((_, s, _)) = self.flown.iter().find(|(y, _, _)| *y == x) {
             return *s;
         }
-        if self.flown.len() >= self.spec.max_flights {
+        if self.out_of_flights() {
             return f64::INFINITY;
         }
-        let (s, ok) = match self.sim.fly_summary(&self.throw_at(&x)) {
-            Ok(summary) => score(&self.spec.goal, &summary),
-            Err(_) => (FAILED, false),
-        };
+        let (s, ok) = self.judge(&self.throw_at(&x));
         if self.best.as_ref().is_none_or(|(_, b, _)| s < *b) {
             self.best = Some((x.clone(), s, ok));
         }
         self.flown.push((x, s, ok));
-        self.counter.store(self.flown.len(), Ordering::Relaxed);
+        self.counter.store(self.flights, Ordering::Relaxed);
         s
     }
 
@@ -350,7 +557,7 @@ impl Search<'_> {
                         .fold(0.0, f64::max)
                 })
                 .fold(0.0, f64::max);
-            if size < 1e-6 {
+            if size < 1e-5 {
                 break;
             }
             let worst = simplex[n].clone();
@@ -400,6 +607,38 @@ impl Search<'_> {
             }
         }
     }
+
+    /// Nelder–Mead from `x0`, restarted from the best point it reached with a fresh simplex of
+    /// smaller and smaller steps while the stage's flights last (a collapsed simplex is the
+    /// usual way Nelder–Mead stalls).
+    fn refine(&mut self, x0: &[f64], steps: &[f64]) {
+        let mut from = x0.to_vec();
+        let mut best = f64::INFINITY;
+        let mut shrink = 1.0;
+        for _ in 0..4 {
+            if self.done() {
+                return;
+            }
+            let before = self.flown.len();
+            let s: Vec<f64> = steps.iter().map(|v| v * shrink).collect();
+            self.nelder_mead(&from, &s);
+            // The best point reached from this start (not the search's overall best).
+            let Some((x, c, _)) = self.flown[before..]
+                .iter()
+                .chain(self.flown.iter().filter(|f| f.0 == from))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .cloned()
+            else {
+                return;
+            };
+            if self.flown.len() == before || c >= best {
+                return;
+            }
+            best = c;
+            from = x;
+            shrink *= 0.5;
+        }
+    }
 }
 
 /// Searches the free parameters of `start` for `spec.goal` with `sim`.
@@ -415,6 +654,34 @@ pub fn solve_counting(
     spec: &SolveSpec,
     flights: &AtomicUsize,
 ) -> Result<Solution, SolveError> {
+    solve_controlled(sim, start, spec, flights, None)
+}
+
+/// The change from the start a thrower notices, in natural steps (the angle to the wind the
+/// short way round).
+fn change_steps(spec: &SolveSpec, start: &Throw, t: &Throw) -> f64 {
+    spec.free
+        .iter()
+        .map(|f| {
+            let mut d = f.param.get(t) - f.param.get(start);
+            if f.param == ThrowParam::WindAngle {
+                d = (d + 180.0).rem_euclid(360.0) - 180.0;
+            }
+            (d / f.natural_step()).powi(2)
+        })
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// [`solve_counting`], stopped early (with the best found so far, marked interrupted) once
+/// `cancel` is set, for a Ctrl-C handler.
+pub fn solve_controlled(
+    sim: &Simulator,
+    start: &Throw,
+    spec: &SolveSpec,
+    flights: &AtomicUsize,
+    cancel: Option<&AtomicBool>,
+) -> Result<Solution, SolveError> {
     let began = Instant::now();
     if spec.free.is_empty() {
         return Err(SolveError::NothingFree);
@@ -425,6 +692,7 @@ pub fn solve_counting(
         }
     }
     sim.fly_summary(start).map_err(SolveError::Start)?;
+    let n = spec.free.len();
     let scaled = |f: &FreeParam, v: f64| {
         if f.hi > f.lo {
             (v - f.lo) / (f.hi - f.lo)
@@ -451,41 +719,119 @@ pub fn solve_counting(
     let mut search = Search {
         sim,
         counter: flights,
+        cancel,
         start: *start,
         spec,
+        draws: spec
+            .robust
+            .map_or(Vec::new(), |r| batch::normal_draws(r.throws, r.seed)),
         flown: Vec::new(),
+        flights: 0,
+        limit: spec.max_flights,
         best: None,
     };
-    search.nelder_mead(&x0, &steps);
-    // Restarts from the best point, with the first steps and then smaller ones, while the goal
-    // is not met and flights remain: a collapsed simplex is the usual way Nelder–Mead stalls.
-    let mut shrink = 1.0;
-    let mut restarts = 0;
-    while !search.done() && restarts < 6 {
-        let best = search.best.clone().expect("the start was flown").0;
-        let before = search.flown.len();
-        let s: Vec<f64> = steps.iter().map(|v| v * shrink).collect();
-        search.nelder_mead(&best, &s);
-        if search.flown.len() == before {
+    // 1. The given throw, then a Halton cover of the box (a third of the budget at most).
+    search.eval(&x0);
+    let per = spec.flights_per_candidate();
+    let global = (6 + 6 * n).min(spec.max_flights / per / 3);
+    search.limit = 1 + global * per;
+    for i in 1..=global {
+        if search.done() {
             break;
         }
-        shrink *= 0.5;
-        restarts += 1;
+        search.eval(&halton(i, n));
     }
-    let (x, score_best, found) = search.best.clone().expect("the start was flown");
+    // 2. Nelder–Mead from the given throw (the nearest, so that a thrower changes as little as
+    // possible), then from the best few distinct points of the cover, the flights left shared out.
+    let mut ranked: Vec<Flown> = search.flown[1..].to_vec();
+    ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut candidates: Vec<Vec<f64>> = vec![x0.clone()];
+    for (x, _, _) in ranked {
+        let apart = |c: &Vec<f64>| c.iter().zip(&x).any(|(a, b)| (a - b).abs() > 0.1);
+        if candidates.iter().all(apart) {
+            candidates.push(x);
+        }
+        if candidates.len() == 4 {
+            break;
+        }
+    }
+    for (k, c) in candidates.iter().enumerate() {
+        search.limit = spec.max_flights;
+        if search.done() {
+            break;
+        }
+        let left = spec.max_flights.saturating_sub(search.flights);
+        search.limit = search.flights + left / (candidates.len() - k);
+        search.refine(c, &steps);
+    }
+    search.limit = spec.max_flights;
+    // 3. Goal catch: the met throw nearest the start, pulled toward it while it still meets.
+    let pick = |search: &Search<'_>| -> Flown {
+        let met = search.flown.iter().filter(|f| f.2).min_by(|a, b| {
+            let da = change_steps(spec, start, &search.throw_at(&a.0));
+            let db = change_steps(spec, start, &search.throw_at(&b.0));
+            da.total_cmp(&db)
+        });
+        match met {
+            Some(m) if spec.goal.stops_when_met() => m.clone(),
+            _ => search.best.clone().expect("the start was flown"),
+        }
+    };
+    let mut chosen = pick(&search);
+    if chosen.2 && spec.goal.stops_when_met() {
+        let mut t = 0.5;
+        for _ in 0..4 {
+            if search.out_of_flights() {
+                break;
+            }
+            let x: Vec<f64> = x0
+                .iter()
+                .zip(&chosen.0)
+                .map(|(a, b)| b + t * (a - b))
+                .collect();
+            search.eval(&x);
+            let nearer = pick(&search);
+            if nearer.0 == chosen.0 {
+                t *= 0.5;
+            } else {
+                chosen = nearer;
+            }
+        }
+    }
+    let (x, cost, found) = chosen;
     let throw = search.throw_at(&x);
     let summary = sim
         .fly_summary(&throw)
         .expect("the best throw was flown once already");
+    let event = match spec.goal {
+        Goal::Event { event } => Some(events::score_event(event, &summary, &spec.event_options)),
+        _ => None,
+    };
+    let expected = match (spec.goal, spec.robust) {
+        (Goal::Event { event }, Some(r)) => {
+            let scattered: Vec<Option<FlightSummary>> = search
+                .draws
+                .par_iter()
+                .map(|z| sim.fly_summary(&r.spread.apply(&throw, z)).ok())
+                .collect();
+            let refs: Vec<Option<&FlightSummary>> = scattered.iter().map(Option::as_ref).collect();
+            events::expected_scores(&refs, &spec.event_options)
+                .into_iter()
+                .find(|e| e.event == event)
+                .and_then(|e| e.expected)
+        }
+        _ => None,
+    };
     let pressed = spec
         .free
         .iter()
         .zip(&x)
         .filter(|(f, _)| f.hi > f.lo)
         .filter_map(|(f, &u)| {
-            let side = if u <= 1e-9 {
+            let full = FreeParam::full_range(f.param);
+            let side = if u <= 1e-9 && f.lo > full.lo + 1e-9 {
                 Side::Low
-            } else if u >= 1.0 - 1e-9 {
+            } else if u >= 1.0 - 1e-9 && f.hi < full.hi - 1e-9 {
                 Side::High
             } else {
                 return None;
@@ -502,9 +848,14 @@ pub fn solve_counting(
         throw,
         summary,
         found,
-        score: score_best,
-        flights: search.flown.len(),
+        goal: spec.goal,
+        tolerance_m: spec.tolerance_m,
+        score: cost,
+        event,
+        expected,
+        flights: search.flights,
         elapsed: began.elapsed(),
         pressed,
+        interrupted: search.cancelled(),
     })
 }

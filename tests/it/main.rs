@@ -21,5 +21,6 @@ mod mass_properties;
 mod render_cli;
 mod rigid;
 mod solve;
+mod solve_search;
 mod tui_e2e;
 mod tui_screen;

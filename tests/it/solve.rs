@@ -41,7 +41,7 @@ fn the_sample_throws_are_solved_to_a_catch_at_the_feet_checked_by_simulate() {
             String::from_utf8_lossy(&out.stderr)
         );
         let report = String::from_utf8(out.stdout).unwrap();
-        assert!(report.contains("search   found after"), "{report}");
+        assert!(report.contains("search   found: caught"), "{report}");
         // Fly the written file, as a thrower would, and read the catch from simulate.
         let flown = json_of(&[
             "simulate", "--design", design, "--throw", file, "--format", "json",
@@ -90,14 +90,17 @@ fn a_search_pinned_by_tight_bounds_fails_and_names_the_bound() {
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert!(
-        stderr.contains("no throw inside the bounds is caught")
+        stderr.contains("best found: ")
+            && stderr.contains("(tolerance 0.25 m not reached after")
             && stderr.contains("needs more than 10° of angle to wind"),
         "{stderr}"
     );
-    // The best throw found is still shown, and no throw file is written for a failure.
+    // Layover's 0° cannot be moved, so it is never a hint.
+    assert!(!stderr.contains("less than 0° of layover"), "{stderr}");
+    // The best throw found is still shown, and written, with the failing status.
     let stdout = String::from_utf8(out.stdout).unwrap();
-    assert!(stdout.contains("search   not found") && stdout.contains("(at its bound)"));
-    assert!(!file.exists());
+    assert!(stdout.contains("search   best found: ") && stdout.contains("(at its bound)"));
+    assert!(file.exists(), "the best throw is written with --out");
 }
 
 #[test]
@@ -115,7 +118,7 @@ fn a_dud_that_falls_short_never_wins() {
         "a 3.5 m/s throw cannot come back"
     );
     let report: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(report["found"], false);
+    assert_eq!(report["met"], false);
     // Every flight that fell short scores worse than every flight that came back, however far.
     let d = common::design("classic2d");
     let sim = Simulator::new(&d.boomerang(), &SimConfig::default()).unwrap();
@@ -170,4 +173,95 @@ fn solve_refuses_unknown_names_and_bounds_outside_the_range() {
         let stderr = String::from_utf8(out.stderr).unwrap();
         assert!(stderr.contains(want), "{args:?}: {stderr}");
     }
+}
+
+#[test]
+fn a_repeated_bound_is_refused() {
+    let out = boomsim()
+        .args([
+            "solve",
+            "--bound",
+            "layover=0:50",
+            "--bound",
+            "layover=10:40",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("`layover` is bounded twice"), "{stderr}");
+}
+
+#[test]
+fn without_gravity_nothing_is_caught_and_nothing_is_claimed() {
+    // Regression (issue 17): `--gravity 0` "found" a catch 30.8 m out at the time limit.
+    let out = boomsim()
+        .args([
+            "solve",
+            "--design",
+            "tri3",
+            "--gravity",
+            "0",
+            "--max-flights",
+            "60",
+        ])
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["met"], false);
+    assert!(
+        report["verdict"]
+            .as_str()
+            .unwrap()
+            .starts_with("best found: "),
+        "{}",
+        report["verdict"]
+    );
+}
+
+#[test]
+fn the_printed_command_flies_to_the_reported_numbers_with_every_setting() {
+    // Regression (issue 17): the re-fly command left out --model, --preset, --gravity and
+    // --min-range, and flew 0.4 m where solve said 0.1 m.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("r.toml");
+    let file = file.to_str().unwrap();
+    let settings = [
+        "--preset",
+        "fine",
+        "--gravity",
+        "9.7",
+        "--min-range",
+        "12",
+        "--air-density",
+        "1.1",
+    ];
+    let out = boomsim()
+        .args([
+            "solve", "--design", "tri3", "--out", file, "--format", "json",
+        ])
+        .args(settings)
+        .output()
+        .unwrap();
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let refly = report["refly"].as_str().unwrap().to_string();
+    for s in settings {
+        assert!(refly.contains(s), "{refly} lacks {s}");
+    }
+    let words: Vec<&str> = refly.split(' ').skip(1).collect();
+    let flown = json_of(&[words.as_slice(), &["--format", "json"]].concat());
+    assert_eq!(flown["summary"], report["summary"], "{refly}");
+    // Without --out, the command carries the throw itself, to the bit.
+    let out = boomsim()
+        .args(["solve", "--design", "tri3", "--format", "json"])
+        .args(settings)
+        .output()
+        .unwrap();
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let refly = report["refly"].as_str().unwrap().to_string();
+    let words: Vec<&str> = refly.split(' ').skip(1).collect();
+    let flown = json_of(&[words.as_slice(), &["--format", "json"]].concat());
+    assert_eq!(flown["summary"], report["summary"], "{refly}");
 }
