@@ -151,3 +151,31 @@ pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
         crate::input::fmt_num(spec.within_m)
     )
 }
+
+/// A flight's event score as one row: `Aussie Round     14 points: distance 0 (range 15.7 m),
+/// catch 4 (caught), accuracy 10 (caught 0.21 m out)`, or with why it scores nothing.
+pub fn event_row(e: &crate::sim::events::EventScore) -> SummaryRow {
+    let parts: Vec<String> = e
+        .parts
+        .iter()
+        .map(|p| {
+            let v = if e.event.unit() == "points" {
+                crate::input::fmt_num(p.value)
+            } else {
+                format!("{:.1} s", p.value)
+            };
+            format!("{} {v} ({})", p.name, p.detail)
+        })
+        .collect();
+    let mut value = e.describe();
+    if !parts.is_empty() {
+        value = format!("{value}: {}", parts.join(", "));
+    }
+    if let Some(why) = e.zero_because {
+        value = format!("{value} ({why})");
+    }
+    SummaryRow {
+        label: e.event.label(),
+        value,
+    }
+}

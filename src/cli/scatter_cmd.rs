@@ -11,6 +11,8 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use crate::sim::events;
+
 use super::map_cmd::{run_batch, summary_cells, summary_header};
 use super::output;
 use super::render_cmd::{file_stem, parse_size};
@@ -168,6 +170,8 @@ pub struct ScatterArgs {
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
     pub size: (u32, u32),
+    #[command(flatten)]
+    pub events: super::simulate::EventArgs,
 }
 
 /// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
@@ -194,10 +198,11 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     let base = sim.fly(&scenario.throw)?;
     let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
     let stats = scatter.stats();
+    let expected = events::expected_over(&scatter, &args.events.options()?);
     let bytes = match args.format {
-        ScatterFormat::Text => text_report(&scenario, &scatter, &stats).into_bytes(),
+        ScatterFormat::Text => text_report(&scenario, &scatter, &stats, &expected).into_bytes(),
         ScatterFormat::Csv => csv_report(&scatter).into_bytes(),
-        ScatterFormat::Json => json_report(&scenario, &scatter, &stats)?.into_bytes(),
+        ScatterFormat::Json => json_report(&scenario, &scatter, &stats, &expected)?.into_bytes(),
         ScatterFormat::Png | ScatterFormat::Svg => {
             font::register();
             let figure = ScatterFigure {
@@ -235,7 +240,12 @@ pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> Strin
     crate::present::comes_back_line(stats, spec)
 }
 
-fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
+fn text_report(
+    s: &crate::scenario::Scenario,
+    scatter: &Scatter,
+    stats: &ScatterStats,
+    expected: &[events::Expected],
+) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
@@ -291,6 +301,14 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
             let _ = writeln!(out, "landing spread       fewer than two throws landed");
         }
     }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "expected score over the scatter, each event (rules: README, Events)"
+    );
+    for e in expected {
+        let _ = writeln!(out, "{:<21}{}", e.event.label(), e.describe());
+    }
     out
 }
 
@@ -326,6 +344,7 @@ struct ScatterJson<'a> {
     config: &'a crate::sim::SimConfig,
     scatter: &'a Forgiveness,
     stats: &'a ScatterStats,
+    expected: &'a [events::Expected],
     throws: Vec<ThrowJson<'a>>,
 }
 
@@ -342,6 +361,7 @@ fn json_report(
     s: &crate::scenario::Scenario,
     scatter: &Scatter,
     stats: &ScatterStats,
+    expected: &[events::Expected],
 ) -> Result<String> {
     let report = ScatterJson {
         design: &s.design.name,
@@ -350,6 +370,7 @@ fn json_report(
         config: &s.config,
         scatter: &scatter.spec,
         stats,
+        expected,
         throws: scatter
             .throws
             .iter()

@@ -15,6 +15,7 @@ use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
+use crate::sim::events::{self, EventOptions, EventScore};
 use crate::sim::{Flight, SimConfig, Throw};
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
 
@@ -47,6 +48,36 @@ pub struct SimulateArgs {
     pub scatter: Option<usize>,
     #[command(flatten)]
     pub spread: super::scatter_cmd::SpreadArgs,
+    #[command(flatten)]
+    pub events: EventArgs,
+}
+
+/// The thrower's part of the event scores (Fast Catch, Endurance).
+#[derive(Debug, Clone, Default, Args)]
+pub struct EventArgs {
+    /// Fast Catch and Endurance: the time to throw again once back in the bullseye (s); default
+    /// 1.5.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub rethrow: Option<f64>,
+}
+
+impl EventArgs {
+    /// The options, checked.
+    pub fn options(&self) -> Result<EventOptions> {
+        let mut o = EventOptions::default();
+        if let Some(r) = self.rethrow {
+            let limits = crate::input::Limits::closed(0.0, 60.0);
+            if !limits.contains(r) {
+                anyhow::bail!(
+                    "command line: `--rethrow` = {} is out of range: allowed {}",
+                    crate::input::fmt_num(r),
+                    limits.describe("s")
+                );
+            }
+            o.rethrow_s = r;
+        }
+        Ok(o)
+    }
 }
 
 /// Runs `simulate`.
@@ -55,6 +86,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
     let flight = sim.fly(&scenario.throw)?;
+    let scores = events::score_all(&flight.summary, &args.events.options()?);
     let scatter = match args.scatter {
         Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
         Some(n) => {
@@ -69,12 +101,27 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let write = |out: &mut dyn io::Write| match args.format {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
+            let _ = writeln!(
+                text,
+                "\nevents   the flight's score in each (rules: README, Events)"
+            );
+            for e in &scores {
+                let row = crate::present::event_row(e);
+                let _ = writeln!(text, "{:<17}{}", row.label, row.value);
+            }
             if let Some((spec, stats)) = &scatter {
                 let _ = writeln!(text, "{}", super::scatter_cmd::comes_back_line(stats, spec));
             }
             out.write_all(text.as_bytes())
         }
-        Format::Json => write_json(out, &scenario, &boomerang, &flight, scatter.as_ref()),
+        Format::Json => write_json(
+            out,
+            &scenario,
+            &boomerang,
+            &flight,
+            &scores,
+            scatter.as_ref(),
+        ),
         Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
@@ -142,6 +189,7 @@ struct JsonReport<'a> {
     throw: &'a Throw,
     config: &'a SimConfig,
     summary: &'a crate::sim::FlightSummary,
+    events: &'a [EventScore],
     #[serde(skip_serializing_if = "Option::is_none")]
     scatter: Option<ScatterJson<'a>>,
     samples: &'a [crate::sim::Sample],
@@ -165,6 +213,7 @@ fn write_json(
     s: &Scenario,
     b: &Boomerang,
     f: &Flight,
+    scores: &[EventScore],
     scatter: Option<&ScatterResult>,
 ) -> io::Result<()> {
     let report = JsonReport {
@@ -174,6 +223,7 @@ fn write_json(
         throw: &s.throw,
         config: &s.config,
         summary: &f.summary,
+        events: scores,
         scatter: scatter.map(|(spread, stats)| ScatterJson { spread, stats }),
         samples: &f.samples,
     };

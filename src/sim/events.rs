@@ -513,3 +513,25 @@ pub fn expected_scores(flights: &[Option<&FlightSummary>], opts: &EventOptions) 
         })
         .collect()
 }
+
+/// Each event's expected score over a scatter's throws (see [`expected_scores`]).
+pub fn expected_over(scatter: &super::batch::Scatter, opts: &EventOptions) -> Vec<Expected> {
+    let flights: Vec<Option<&FlightSummary>> = scatter
+        .throws
+        .iter()
+        .map(|t| t.flight.as_ref().ok())
+        .collect();
+    expected_scores(&flights, opts)
+}
+
+impl Expected {
+    /// In words: `11.3 points (scores in 82% of throws)`, `Fast Catch 41.0 s expected`.
+    pub fn describe(&self) -> String {
+        let share = format!("scores in {:.0}% of throws", 100.0 * self.scoring_share);
+        match self.expected {
+            Some(v) if self.event.unit() == "s" => format!("{v:.1} s ({share})"),
+            Some(v) => format!("{v:.2} {} ({share})", self.event.unit()),
+            None => format!("never completes ({share})"),
+        }
+    }
+}
