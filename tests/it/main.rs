@@ -13,6 +13,7 @@ mod batch;
 mod bounded;
 mod cli;
 mod compare_cli;
+mod events;
 mod figures;
 mod files_and_pipes;
 mod flight;
