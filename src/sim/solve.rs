@@ -318,12 +318,12 @@ impl Solution {
             Goal::Event { .. } => "no throw scored".to_string(),
         };
         let stopped = if self.interrupted {
-            "interrupted"
+            "; interrupted"
         } else {
-            "after"
+            ""
         };
         format!(
-            "best found: {what} ({why} {stopped} {} flights)",
+            "best found: {what} ({why}{stopped} after {} flights)",
             self.flights
         )
     }

@@ -2,6 +2,8 @@
 //! (so the tests check the files a user edits, not only the copies compiled into the binary).
 #![allow(dead_code)]
 
+pub mod starts;
+
 use boomsim::design::Boomerang;
 use boomsim::design::Design;
 use boomsim::sim::{Flight, Preset, SimConfig, Simulator, Throw};

@@ -92,7 +92,7 @@ fn a_search_pinned_by_tight_bounds_fails_and_names_the_bound() {
     assert!(
         stderr.contains("best found: ")
             && stderr.contains("(tolerance 0.25 m not reached after")
-            && stderr.contains("needs more than 10° of angle to wind"),
+            && stderr.contains("needs more than 5° of layover"),
         "{stderr}"
     );
     // Layover's 0° cannot be moved, so it is never a hint.
@@ -264,4 +264,78 @@ fn the_printed_command_flies_to_the_reported_numbers_with_every_setting() {
     let words: Vec<&str> = refly.split(' ').skip(1).collect();
     let flown = json_of(&[words.as_slice(), &["--format", "json"]].concat());
     assert_eq!(flown["summary"], report["summary"], "{refly}");
+}
+
+#[test]
+fn a_few_of_the_thirty_starts_end_to_end_are_caught_by_simulate_flying_the_written_file() {
+    for i in [0, 4, 8] {
+        let (design, t) = common::starts::start(i);
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("found.toml");
+        let file = file.to_str().unwrap();
+        let throw: Vec<String> = [
+            ("--stand-up", t.stand_up_deg),
+            ("--aim", t.aim_deg),
+            ("--wind", t.wind_m_s),
+            ("--wind-angle", t.wind_angle_deg),
+        ]
+        .iter()
+        .flat_map(|(f, v)| [f.to_string(), v.to_string()])
+        .collect();
+        let out = boomsim()
+            .args([
+                "solve", "--design", design, "--out", file, "--format", "json",
+            ])
+            .args(&throw)
+            .output()
+            .unwrap();
+        let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(report["met"], out.status.success(), "start {i}");
+        let flown = json_of(&[
+            "simulate", "--design", design, "--throw", file, "--format", "json",
+        ]);
+        assert_eq!(flown["summary"], report["summary"], "start {i}");
+        let outcome = &flown["summary"]["outcome"];
+        assert_eq!(outcome["kind"], "caught", "start {i}: {outcome}");
+        assert!(
+            outcome["distance_m"].as_f64().unwrap() <= 0.25,
+            "start {i}: {outcome}"
+        );
+    }
+}
+
+#[test]
+fn an_aussie_search_scores_what_simulate_scores_for_the_written_throw() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("aussie.toml");
+    let file = file.to_str().unwrap();
+    let solved = json_of(&[
+        "solve", "--goal", "aussie", "--out", file, "--format", "json",
+    ]);
+    assert_eq!(solved["met"], true);
+    let points = solved["event"]["score"].as_f64().unwrap();
+    assert!(points >= 10.0, "{}", solved["event"]);
+    let flown = json_of(&["simulate", "--throw", file, "--format", "json"]);
+    let aussie = flown["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["event"] == "aussie")
+        .unwrap();
+    assert_eq!(aussie["score"].as_f64(), Some(points), "{aussie}");
+    // The parts add up to the score.
+    let sum: f64 = aussie["parts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .sum();
+    assert_eq!(sum, points);
+    // scatter reports every event's expected score.
+    let scatter = json_of(&["scatter", "--throw", file, "-n", "40", "--format", "json"]);
+    let expected = scatter["expected"].as_array().unwrap();
+    assert_eq!(expected.len(), 5);
+    let e = expected.iter().find(|e| e["event"] == "aussie").unwrap();
+    let mean = e["expected"].as_f64().unwrap();
+    assert!((0.0..=20.0).contains(&mean), "{e}");
 }

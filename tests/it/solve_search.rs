@@ -12,19 +12,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rayon::prelude::*;
 
-const DESIGNS: [&str; 3] = ["classic2d", "tri3", "hex6"];
-
-/// The `i`-th of the 30 starting throws: values spread over the ranges by coprime strides.
-pub fn start(i: usize) -> (&'static str, Throw) {
-    let design = DESIGNS[i % 3];
-    let mut t = common::design(design).throw.unwrap();
-    let frac = |k: usize, m: usize| ((i * k) % m) as f64 / (m - 1) as f64;
-    ThrowParam::Layover.set(&mut t, 10.0 + 60.0 * frac(7, 11));
-    t.wind_angle_deg = 30.0 + 90.0 * frac(5, 13);
-    t.aim_deg = 25.0 * frac(3, 7);
-    t.wind_m_s = 4.0 * frac(11, 17);
-    (design, t)
-}
+use crate::common::starts::start;
 
 /// Flies the solution's throw the way `simulate --throw FILE` does: written as a throw file,
 /// read back, flown with the whole time series.
