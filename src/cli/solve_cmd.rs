@@ -12,7 +12,7 @@ use std::io::IsTerminal as _;
 use std::sync::atomic::{AtomicBool, AtomicUsize};
 use std::sync::{Arc, mpsc};
 
-use super::scenario::{IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
+use super::scenario::{InflowArg, IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
 use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::events::{Event, EventOptions};
@@ -333,6 +333,9 @@ fn refly_command(a: &ScenarioArgs, throw: &Throw, out: Option<&str>) -> String {
     }
     if a.model == Some(ModelArg::Rigid) {
         c.push_str(" --model rigid");
+    }
+    if a.inflow == Some(InflowArg::Momentum) {
+        c.push_str(" --inflow momentum");
     }
     if a.preset == Some(PresetArg::Fine) {
         c.push_str(" --preset fine");

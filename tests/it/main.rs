@@ -17,6 +17,7 @@ mod events;
 mod figures;
 mod files_and_pipes;
 mod flight;
+mod inflow;
 mod map_cli;
 mod mass_properties;
 mod render_cli;
