@@ -71,6 +71,21 @@ pub fn mm_to_m(mm: f64) -> f64 {
     mm * 1e-3
 }
 
+/// Millimetres to centimetres.
+pub fn mm_to_cm(mm: f64) -> f64 {
+    mm * 0.1
+}
+
+/// Inches to centimetres (the international inch, exactly 2.54 cm).
+pub fn in_to_cm(inches: f64) -> f64 {
+    inches * 2.54
+}
+
+/// Metres to millimetres.
+pub fn m_to_mm(m: f64) -> f64 {
+    m * 1e3
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

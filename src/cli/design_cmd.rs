@@ -1,4 +1,4 @@
-//! `boomsim design list` and `boomsim design show`.
+//! `boomsim design list`, `boomsim design show` and `boomsim design new`.
 
 use std::fmt::Write as _;
 
@@ -25,6 +25,54 @@ pub enum DesignCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Write a commented plan-form design from a few numbers, with a sample throw that comes back.
+    New(NewArgs),
+}
+
+/// Options of `boomsim design new`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct NewArgs {
+    /// Number of arms (2 to 6).
+    #[arg(long, default_value = "2", allow_hyphen_values = true)]
+    pub arms: i64,
+    /// A two-blader's elbow angle (degrees, 60 to 150; default 105).
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub elbow: Option<f64>,
+    /// Each arm's length from the elbow vertex (or hub centre) to the tip (cm, 8 to 60).
+    #[arg(
+        long,
+        value_name = "CM",
+        default_value = "30",
+        allow_hyphen_values = true
+    )]
+    pub length: f64,
+    /// The chord (cm, 1.5 to 12).
+    #[arg(
+        long,
+        value_name = "CM",
+        default_value = "5",
+        allow_hyphen_values = true
+    )]
+    pub chord: f64,
+    /// The sheet's thickness (mm, 1 to 15).
+    #[arg(
+        long,
+        value_name = "MM",
+        default_value = "6",
+        allow_hyphen_values = true
+    )]
+    pub thickness: f64,
+    /// A named material (birch-ply, beech, phenolic, fibreglass, polypropylene, hdpe, acrylic,
+    /// polycarbonate, pla) or a density in g/cm³.
+    #[arg(long, value_name = "NAME|G_CM3", default_value = "birch-ply")]
+    pub material: String,
+    /// The design's name (default: the output file's name).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// The design file to write (.toml; an existing file is not replaced). Standard output
+    /// without it.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: Option<String>,
 }
 
 /// Runs a design subcommand.
@@ -45,6 +93,7 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             }
             Ok(())
         }),
+        DesignCommand::New(args) => new_design(args),
         DesignCommand::Show { design, json } => {
             let d = load_design(design)?;
             let b = d.boomerang();
@@ -164,11 +213,52 @@ impl DesignJson {
     }
 }
 
+/// Where the mass comes from, one line a source: the elements (and what their mass was worked
+/// out from), then each weight.
+pub fn mass_source_lines(d: &Design) -> Vec<String> {
+    let elements_g: f64 = d.elements.iter().map(|e| kg_to_g(e.mass_kg)).sum();
+    let plan = d.arms.iter().any(|a| a.plan.is_some());
+    let what = if plan { "strips" } else { "elements" };
+    let src = &d.mass_sources;
+    let from = match (&src.material, src.computed_g, src.measured_g) {
+        (Some(mat), Some(c), Some(meas)) => format!(
+            "{}: {c:.2} g, scaled to the measured {} g",
+            mat.describe(),
+            crate::input::fmt_num(meas)
+        ),
+        (None, Some(c), Some(meas)) => format!(
+            "their own masses: {c:.2} g, scaled to the measured {} g",
+            crate::input::fmt_num(meas)
+        ),
+        (Some(mat), _, _) => format!("area × {}", mat.describe()),
+        _ => "their own mass_g or density × thickness × fill".to_string(),
+    };
+    let mut lines = vec![format!(
+        "{:8.2} g  {} {what} ({from})",
+        elements_g,
+        d.elements.len()
+    )];
+    for w in &d.weights {
+        lines.push(format!(
+            "{:+8.2} g  weight `{}` at ({:.2}, {:.2}) cm{}",
+            kg_to_g(w.mass_kg),
+            w.name,
+            m_to_cm(w.position_m[0]),
+            m_to_cm(w.position_m[1]),
+            if w.mass_kg < 0.0 { " (a hole)" } else { "" }
+        ));
+    }
+    lines
+}
+
 fn show_text(d: &Design, b: &Boomerang) -> String {
     let m = &b.mass;
     let mut out = String::new();
     let _ = writeln!(out, "{}: {}", d.name, d.description);
     let _ = writeln!(out, "  M      {:8.2} g", kg_to_g(m.mass_kg));
+    for line in mass_source_lines(d) {
+        let _ = writeln!(out, "         {line}");
+    }
     let _ = writeln!(
         out,
         "  I1     {:8.1} g·cm²  (about x_b)",
@@ -221,4 +311,98 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
         );
     }
     out
+}
+
+/// Runs `design new`: validates the numbers, writes the design with a first throw, searches the
+/// throw that brings it back (layover, aim and the angle to the wind, as `solve` does), and
+/// writes the design with that throw.
+fn new_design(args: &NewArgs) -> Result<()> {
+    use crate::design::starter::StarterArgs;
+    use crate::sim::solve::{Goal, SolveSpec, solve};
+    use crate::sim::{SimConfig, Simulator};
+    let name = match (&args.name, &args.out) {
+        (Some(n), _) => n.clone(),
+        (None, Some(out)) => std::path::Path::new(out)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "my-boomerang".to_string()),
+        (None, None) => "my-boomerang".to_string(),
+    };
+    if let Some(out) = &args.out {
+        let ext = std::path::Path::new(out)
+            .extension()
+            .map(|e| e.to_string_lossy().to_lowercase());
+        if ext.as_deref() != Some("toml") {
+            anyhow::bail!("--out {out}: a design file is TOML: name it FILE.toml");
+        }
+        if std::fs::symlink_metadata(out).is_ok() {
+            anyhow::bail!("--out {out}: the file exists; design new does not replace a design");
+        }
+    }
+    let starter = StarterArgs {
+        name,
+        arms: u32::try_from(args.arms).unwrap_or(u32::MAX),
+        elbow_deg: args.elbow,
+        length_cm: args.length,
+        chord_cm: args.chord,
+        thickness_mm: args.thickness,
+        material: args.material.clone(),
+    }
+    .validate()?;
+    let first = starter.first_throw();
+    let text = starter.to_toml(&first, &[]);
+    let design = Design::from_toml("design new", &text).map_err(|e| {
+        anyhow::anyhow!("design new made a design that does not load (a defect): {e}")
+    })?;
+    let sim = Simulator::new(&design.boomerang(), &SimConfig::default())?;
+    let solution = solve(&sim, &first, &SolveSpec::new(Goal::Catch))?;
+    let (throw, note) = if solution.found {
+        // Rounded as a thrower types it, if the rounded throw still comes back.
+        let mut rounded = solution.throw;
+        for p in crate::throw::ThrowParam::ALL {
+            p.set(&mut rounded, (p.get(&solution.throw) * 10.0).round() / 10.0);
+        }
+        let back = |t: &crate::throw::Throw| {
+            sim.fly_summary(t)
+                .is_ok_and(|s| matches!(s.outcome, crate::sim::Return::Caught { .. }))
+        };
+        let throw = if rounded.validate().is_ok() && back(&rounded) {
+            rounded
+        } else {
+            solution.throw
+        };
+        (
+            throw,
+            vec![
+                "The sample throw: found by `boomsim solve` (layover, aim and angle to the wind free)"
+                    .to_string(),
+                "so that it comes back to the thrower's feet. `simulate --design THIS_FILE` flies it."
+                    .to_string(),
+            ],
+        )
+    } else {
+        (
+            first,
+            vec![
+                "No throw was found that brings this design back (solve: layover, aim and angle to".to_string(),
+                "the wind free). Try `boomsim solve --design THIS_FILE --free spin,speed,layover,aim`.".to_string(),
+            ],
+        )
+    };
+    let text = starter.to_toml(&throw, &note);
+    match &args.out {
+        Some(out) => {
+            crate::files::write_new_atomically(std::path::Path::new(out), text.as_bytes())?;
+            super::output::eprint_line(&format!(
+                "wrote {out}: {}",
+                if solution.found {
+                    "its sample throw comes back"
+                } else {
+                    "no throw found that comes back (see the comment above [throw])"
+                }
+            ));
+            Ok(())
+        }
+        None => print(&text),
+    }
 }

@@ -6,6 +6,7 @@ mod compare_cmd;
 mod design_cmd;
 mod map_cmd;
 mod output;
+mod plan_cmd;
 mod render_cmd;
 mod scatter_cmd;
 mod scenario;
@@ -49,6 +50,8 @@ enum Command {
     Design(design_cmd::DesignCommand),
     /// Map how a boomerang comes back over two throw (or tuning) parameters: PNG, CSV or JSON.
     Map(map_cmd::MapArgs),
+    /// Draw a design's 1:1 cutting plan (PDF tiled onto A4 or Letter pages, or SVG).
+    Plan(plan_cmd::PlanArgs),
     /// Fly many throws scattered as a thrower scatters them: the share that comes back.
     Scatter(scatter_cmd::ScatterArgs),
     /// Open the terminal UI (the default): change the throw and the tuning, watch the flight.
@@ -70,6 +73,7 @@ pub fn main() -> ExitCode {
         Some(Command::Solve(args)) => solve_cmd::run(&args),
         Some(Command::Map(args)) => map_cmd::run(&args),
         Some(Command::Scatter(args)) => scatter_cmd::run(&args),
+        Some(Command::Plan(args)) => plan_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
         None => tui_cmd::run(&cli.tui),
     };

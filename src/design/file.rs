@@ -7,6 +7,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::design::material::{Material, MaterialSpec};
+use crate::design::plan_form::{self, HubSpec, PlanFormSpec};
+use crate::design::weights::{Body, MassSources, WeightSpec};
 use crate::design::{Arm, Design, FoilElement, Section};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::throw::ThrowSpec;
@@ -31,9 +34,12 @@ macro_rules! element_props {
             pub name: String,
             $($(#[doc = $doc])* #[serde(default, skip_serializing_if = "Option::is_none")]
             pub $field: Option<f64>,)*
-            /// The arm's foil elements.
-            #[serde(default)]
+            /// The arm's foil elements (or give a `plan`).
+            #[serde(default, skip_serializing_if = "Vec::is_empty")]
             pub elements: Vec<ElementSpec>,
+            /// The arm's plan form, cut into strips (instead of `elements`).
+            #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub plan: Option<PlanFormSpec>,
         }
 
         /// One foil element: where it is, which way its span points, and any overrides.
@@ -134,15 +140,28 @@ pub struct DesignSpec {
     /// One line about the design.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub description: String,
+    /// The measured total mass of the boomerang without its weights (g): the elements' masses
+    /// are scaled to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_g: Option<f64>,
     /// Element properties for every element unless an arm or element overrides them.
     #[serde(default)]
     pub defaults: ElementProps,
+    /// What the boomerang is cut from, for masses worked out from the strips' size.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub material: Option<MaterialSpec>,
+    /// How plan-form arms meet (a two-blader's elbow).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hub: Option<HubSpec>,
     /// The recommended throw, if the maker gives one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub throw: Option<ThrowSpec>,
     /// The arms, each with its elements.
     #[serde(default, rename = "arm")]
     pub arms: Vec<ArmSpec>,
+    /// Point masses added (coins, lead tape) or taken away (holes).
+    #[serde(default, rename = "weight", skip_serializing_if = "Vec::is_empty")]
+    pub weights: Vec<WeightSpec>,
 }
 
 /// Allowed ranges of element properties (in file units).
@@ -230,6 +249,39 @@ impl DesignSpec {
                 "the design has no arms: add at least one [[arm]] with elements",
             ));
         }
+        let material = match &self.material {
+            Some(m) => Some(m.to_material(source, &root.key("material"))?),
+            None => None,
+        };
+        let plan_form = self.arms.iter().any(|a| a.plan.is_some());
+        let elbow_deg = match self.hub.as_ref().and_then(|h| h.elbow_deg) {
+            Some(e) => {
+                let path = root.key("hub").key("elbow_deg");
+                let e = plan_form::limits::ELBOW_DEG
+                    .check("elbow_deg", "°", e)
+                    .map_err(|err| source.out_of_range(&path, err))?;
+                if self.arms.len() != 2 {
+                    return Err(source.invalid(
+                        &path,
+                        format!(
+                            "an elbow joins two arms; this design has {}: give each arm its direction_deg instead",
+                            self.arms.len()
+                        ),
+                    ));
+                }
+                Some(e)
+            }
+            None => None,
+        };
+        if plan_form && self.arms.len() < 2 {
+            return Err(source.invalid(
+                &root.key("arm"),
+                format!(
+                    "a boomerang needs at least 2 arms; this one has {}",
+                    self.arms.len()
+                ),
+            ));
+        }
         let mut arms = Vec::with_capacity(self.arms.len());
         let mut elements = Vec::new();
         for (ai, arm) in self.arms.iter().enumerate() {
@@ -247,24 +299,117 @@ impl DesignSpec {
                     ),
                 ));
             }
-            if arm.elements.is_empty() {
-                return Err(source.invalid(
-                    &arm_path.key("elements"),
-                    format!("arm `{}` has no elements", arm.name),
-                ));
-            }
+            let (specs, plan, el_base) = match &arm.plan {
+                Some(plan) => {
+                    let plan_path = arm_path.key("plan");
+                    if !arm.elements.is_empty() {
+                        return Err(source.invalid(
+                            &arm_path.key("elements"),
+                            format!(
+                                "arm `{}` has a plan and elements: give one or the other",
+                                arm.name
+                            ),
+                        ));
+                    }
+                    for (key, set) in [
+                        ("span_cm", arm.span_cm),
+                        ("chord_cm", arm.chord_cm),
+                        ("area_cm2", arm.area_cm2),
+                    ] {
+                        if set.is_some() {
+                            return Err(source.invalid(
+                                &arm_path.key(key),
+                                format!(
+                                    "arm `{}` is a plan form: its strips' {key} come from the plan; leave `{key}` out",
+                                    arm.name
+                                ),
+                            ));
+                        }
+                    }
+                    let hub_dir = elbow_deg.map(|e| plan_form::elbow_direction_deg(e, ai));
+                    let cut = plan_form::cut(source, &plan_path, plan, hub_dir)?;
+                    (cut.strips, Some(cut.plan), plan_path)
+                }
+                None => {
+                    if arm.elements.is_empty() {
+                        return Err(source.invalid(
+                            &arm_path.key("elements"),
+                            format!("arm `{}` has no elements", arm.name),
+                        ));
+                    }
+                    if elbow_deg.is_some() {
+                        return Err(source.invalid(
+                            &root.key("hub").key("elbow_deg"),
+                            format!(
+                                "the elbow sets plan-form arms' directions; arm `{}` is a list of elements",
+                                arm.name
+                            ),
+                        ));
+                    }
+                    (arm.elements.clone(), None, arm_path.key("elements"))
+                }
+            };
+            let is_plan = plan.is_some();
             arms.push(Arm {
                 name: arm.name.clone(),
+                plan,
             });
-            for (ei, el) in arm.elements.iter().enumerate() {
-                let el_path = arm_path.key("elements").index(ei);
+            for (ei, el) in specs.iter().enumerate() {
+                let el_path = if is_plan {
+                    el_base.clone()
+                } else {
+                    el_base.index(ei)
+                };
                 let cascade = Cascade {
                     defaults: &self.defaults,
                     arm: (arm_path.clone(), arm.props()),
                     element: (el_path.clone(), el.props()),
                 };
-                elements.push(resolve_element(source, ai, &el_path, el, &cascade)?);
+                elements.push(resolve_element(
+                    source,
+                    ai,
+                    &el_path,
+                    el,
+                    &cascade,
+                    material.as_ref(),
+                )?);
             }
+        }
+        if plan_form {
+            check_arms_apart(source, &root, &arms, &elements)?;
+        }
+        let mut sources = MassSources {
+            material,
+            ..MassSources::default()
+        };
+        if let Some(measured) = self.mass_g {
+            let path = root.key("mass_g");
+            let measured = crate::design::material::limits::MASS_G
+                .check("mass_g", "g", measured)
+                .map_err(|e| source.out_of_range(&path, e))?;
+            let computed_g: f64 = elements.iter().map(|e| e.mass_kg).sum::<f64>() * 1e3;
+            let factor = measured / computed_g;
+            for e in &mut elements {
+                e.mass_kg *= factor;
+                if !(e.mass_kg > 0.0 && e.mass_kg <= g_to_kg(limits::MASS_G.max)) {
+                    return Err(source.invalid(
+                        &path,
+                        format!(
+                            "scaling the elements' {computed_g:.2} g to the measured {measured} g gives an element of {:.1} g: allowed {}",
+                            e.mass_kg * 1e3,
+                            limits::MASS_G.describe("g")
+                        ),
+                    ));
+                }
+            }
+            sources.computed_g = Some(computed_g);
+            sources.measured_g = Some(measured);
+        }
+        let body = body_shapes(&arms, &elements);
+        let mut weights = Vec::with_capacity(self.weights.len());
+        for (wi, w) in self.weights.iter().enumerate() {
+            let path = root.key("weight").index(wi);
+            weights.push(w.to_point_mass(source, &path, wi, &body)?);
         }
         Ok(Design {
             name: self.name.clone(),
@@ -272,8 +417,84 @@ impl DesignSpec {
             arms,
             elements,
             throw,
+            weights,
+            mass_sources: sources,
         })
     }
+}
+
+/// The shapes whose union is the boomerang, for placing weights: each plan-form arm's outline
+/// and the hub (the hull of the arms' root edges and the origin), and for hand-written arms the
+/// convex hull of their elements.
+fn body_shapes<'a>(arms: &'a [Arm], elements: &[FoilElement]) -> Body<'a> {
+    let mut shapes = Vec::new();
+    let mut hub = vec![[0.0, 0.0]];
+    let mut corners = Vec::new();
+    for (ai, arm) in arms.iter().enumerate() {
+        match &arm.plan {
+            Some(plan) => {
+                shapes.push(plan.outline_m.clone());
+                hub.push(plan.outline_m[0]);
+                hub.push(plan.outline_m[plan.outline_m.len() - 1]);
+            }
+            None => {
+                for e in elements.iter().filter(|e| e.arm == ai) {
+                    corners.extend(plan_form::rectangle(
+                        e.position_m,
+                        e.span_dir,
+                        e.span_m,
+                        e.chord_m,
+                    ));
+                }
+            }
+        }
+    }
+    if hub.len() > 2 {
+        shapes.push(plan_form::convex_hull(&hub));
+    }
+    if !corners.is_empty() {
+        shapes.push(plan_form::convex_hull(&corners));
+    }
+    Body {
+        arms: arms
+            .iter()
+            .map(|a| (a.name.as_str(), a.plan.as_ref()))
+            .collect(),
+        shapes,
+    }
+}
+
+/// Refuses a plan-form design whose arms overlap: a strip of one arm overlapping a strip of
+/// another (by more than 0.01 mm).
+fn check_arms_apart(
+    source: Source<'_>,
+    root: &FieldPath,
+    arms: &[Arm],
+    elements: &[FoilElement],
+) -> Result<(), InputError> {
+    let rects: Vec<(usize, [[f64; 2]; 4])> = elements
+        .iter()
+        .map(|e| {
+            (
+                e.arm,
+                plan_form::rectangle(e.position_m, e.span_dir, e.span_m, e.chord_m),
+            )
+        })
+        .collect();
+    for (i, (ai, ra)) in rects.iter().enumerate() {
+        for (bi, rb) in rects.iter().skip(i + 1) {
+            if ai != bi && plan_form::convex_overlap(ra, rb, 1e-5) {
+                let (a, b) = (&arms[*ai].name, &arms[*bi].name);
+                return Err(source.invalid(
+                    &root.key("arm").index(*bi),
+                    format!(
+                        "arms `{a}` and `{b}` overlap at the hub: their strips cross; start the                          strips farther out (strips_start_cm) or open the angle between the arms"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) in a
@@ -300,6 +521,7 @@ fn resolve_element(
     path: &FieldPath,
     el: &ElementSpec,
     c: &Cascade<'_>,
+    material: Option<&Material>,
 ) -> Result<FoilElement, InputError> {
     let check = |path: FieldPath, name: &str, unit: &str, lim: Limits, v: f64| {
         lim.check(name, unit, v)
@@ -348,24 +570,24 @@ fn resolve_element(
             let missing = || {
                 source.invalid(
                     &path.key("mass_g"),
-                    "no mass: give `mass_g`, or `density_g_cm3` and `thickness_mm` (and `fill`)",
+                    "no mass: give `mass_g`, or `density_g_cm3` and `thickness_mm` (and `fill`), \
+                     or a [material] table",
                 )
             };
-            let density = c
-                .get("density_g_cm3", |p| p.density_g_cm3)
+            let from_file = |name: &str, pick: fn(&ElementProps) -> Option<f64>, lim, unit| {
+                c.get(name, pick)
+                    .map(|(v, p)| check(p, name, unit, lim, v))
+                    .transpose()
+            };
+            let density = from_file("density_g_cm3", |p| p.density_g_cm3, DENSITY_G_CM3, "g/cm³")?
+                .or(material.map(|m| m.density_g_cm3))
                 .ok_or_else(missing)?;
-            let thickness = c
-                .get("thickness_mm", |p| p.thickness_mm)
+            let thickness = from_file("thickness_mm", |p| p.thickness_mm, THICKNESS_MM, "mm")?
+                .or(material.map(|m| m.thickness_mm))
                 .ok_or_else(missing)?;
-            let density = check(
-                density.1,
-                "density_g_cm3",
-                "g/cm³",
-                DENSITY_G_CM3,
-                density.0,
-            )?;
-            let thickness = check(thickness.1, "thickness_mm", "mm", THICKNESS_MM, thickness.0)?;
-            let fill = optional("fill", "", FILL, 1.0, |p| p.fill)?;
+            let fill = optional("fill", "", FILL, material.map_or(1.0, |m| m.fill), |p| {
+                p.fill
+            })?;
             density * span_cm * chord_cm * (thickness / 10.0) * fill
         }
     };
@@ -490,6 +712,18 @@ impl Design {
             defaults,
             throw: self.throw.as_ref().map(crate::throw::ThrowSpec::from_throw),
             arms,
+            weights: self
+                .weights
+                .iter()
+                .map(|w| WeightSpec {
+                    name: Some(w.name.clone()),
+                    mass_g: tidy(kg_to_g(w.mass_kg)),
+                    x_cm: some(m_to_cm(w.position_m[0])),
+                    y_cm: some(m_to_cm(w.position_m[1])),
+                    ..WeightSpec::default()
+                })
+                .collect(),
+            ..DesignSpec::default()
         }
     }
 

@@ -4,7 +4,8 @@
 //! tensor about the COM is that of point masses plus each plate's own (m·span²/12 about its chord
 //! axis, m·chord²/12 about its span axis). The plan is rotated about the COM by the smallest angle
 //! that makes the tensor diagonal with I1 ≤ I2 (I1 about x_b); where I1 and I2 are equal to within
-//! 1e-9 relative, it is not rotated at all.
+//! 1e-9 relative, it is not rotated at all. Weights ([`super::PointMass`]) are point masses in
+//! the same sums: they move the COM and turn the principal axes.
 
 use nalgebra::Vector3;
 
@@ -178,6 +179,12 @@ fn plan_inertia(design: &Design, centre: [f64; 2]) -> [f64; 3] {
         jyy += e.mass_kg * x * x + about_span * sy * sy + about_chord * cy * cy;
         jxy += -e.mass_kg * x * y + about_span * sx * sy + about_chord * cx * cy;
     }
+    for w in &design.weights {
+        let (x, y) = (w.position_m[0] - centre[0], w.position_m[1] - centre[1]);
+        jxx += w.mass_kg * y * y;
+        jyy += w.mass_kg * x * x;
+        jxy += -w.mass_kg * x * y;
+    }
     [jxx, jyy, jxy]
 }
 
@@ -194,13 +201,19 @@ fn wrap_half_turn(a: f64) -> f64 {
 }
 
 impl Design {
-    /// Total mass (kg) and the centre of mass in the file's plan coordinates (m).
+    /// Total mass (kg) and the centre of mass in the file's plan coordinates (m), weights
+    /// included.
     pub fn mass_and_com(&self) -> (f64, [f64; 2]) {
-        let mass_kg: f64 = self.elements.iter().map(|e| e.mass_kg).sum();
+        let mass_kg: f64 = self.elements.iter().map(|e| e.mass_kg).sum::<f64>()
+            + self.weights.iter().map(|w| w.mass_kg).sum::<f64>();
         let mut com = [0.0, 0.0];
         for e in &self.elements {
             com[0] += e.mass_kg * e.position_m[0] / mass_kg;
             com[1] += e.mass_kg * e.position_m[1] / mass_kg;
+        }
+        for w in &self.weights {
+            com[0] += w.mass_kg * w.position_m[0] / mass_kg;
+            com[1] += w.mass_kg * w.position_m[1] / mass_kg;
         }
         (mass_kg, com)
     }

@@ -10,11 +10,18 @@
 pub mod builtin;
 pub mod file;
 mod mass;
+pub mod material;
+pub mod plan_form;
+pub mod starter;
 mod tuning;
+pub mod weights;
 
 pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
 pub use mass::{BodyElement, Boomerang, MassProperties};
+pub use material::Material;
+pub use plan_form::ArmPlan;
 pub use tuning::{ArmTuning, Tuning};
+pub use weights::{MassSources, PointMass};
 
 use crate::input::{InputError, Source};
 use crate::throw::Throw;
@@ -24,6 +31,8 @@ use crate::throw::Throw;
 pub struct Arm {
     /// The arm's name as written in the design file.
     pub name: String,
+    /// Its plan as drawn, for a plan-form arm.
+    pub plan: Option<ArmPlan>,
 }
 
 /// One foil element of a validated design, SI, in the design file's own plan coordinates.
@@ -83,6 +92,10 @@ pub struct Design {
     pub elements: Vec<FoilElement>,
     /// The recommended throw, if any.
     pub throw: Option<Throw>,
+    /// Point masses added (or, negative, taken away), in the file's plan coordinates.
+    pub weights: Vec<PointMass>,
+    /// Where the elements' masses came from.
+    pub mass_sources: MassSources,
 }
 
 impl Design {

@@ -19,6 +19,7 @@ mod field;
 mod layout;
 pub mod map;
 mod plan;
+pub mod plan_sheet;
 pub mod scatter;
 mod top;
 mod trajectory3d;

@@ -318,3 +318,189 @@ proptest! {
         }
     }
 }
+
+/// A random plan-form design: 1 to 6 arms, straight (by direction, or by a two-blader's elbow) or
+/// curved (a random centreline), chords constant, tapered or by stations, rounded tips, strips
+/// from anywhere, mass from a material or per strip, a measured total and weights anywhere.
+#[derive(Debug, Clone)]
+struct PlanGen {
+    elbow_deg: Option<f64>,
+    material: Option<(usize, f64, f64)>,
+    measured_g: Option<f64>,
+    arms: Vec<PlanArm>,
+    weights: Vec<(f64, f64, f64, Option<f64>)>,
+}
+
+#[derive(Debug, Clone)]
+struct PlanArm {
+    direction_deg: f64,
+    centreline: Option<Vec<(f64, f64)>>,
+    length_cm: f64,
+    chord: (f64, f64, u8),
+    strips_start_cm: f64,
+    strips: Option<i64>,
+    rounded: bool,
+}
+
+impl PlanGen {
+    fn text(&self) -> String {
+        let mut t = String::from(
+            "name = \"plan\"\n[defaults]\nalpha_s_forward_deg = 3\nalpha_s_backward_deg = 1\n\
+             stall_deg = 10\ndrag_chordwise = 0.03\ndrag_spanwise = 0.02\n",
+        );
+        if self.material.is_none() {
+            t.push_str("mass_g = 4\n");
+        }
+        if let Some(m) = self.measured_g {
+            t = format!("mass_g = {m}\n{t}");
+        }
+        if let Some((i, thick, fill)) = self.material {
+            let names = ["birch-ply", "phenolic", "polypropylene", "fibreglass"];
+            t.push_str(&format!(
+                "[material]\nname = \"{}\"\nthickness_mm = {thick}\nfill = {fill}\n",
+                names[i % names.len()]
+            ));
+        }
+        if let Some(e) = self.elbow_deg {
+            t.push_str(&format!("[hub]\nelbow_deg = {e}\n"));
+        }
+        for (i, a) in self.arms.iter().enumerate() {
+            t.push_str(&format!("[[arm]]\nname = \"arm{i}\"\n[arm.plan]\n"));
+            match &a.centreline {
+                Some(points) => {
+                    let p: Vec<String> =
+                        points.iter().map(|(x, y)| format!("[{x}, {y}]")).collect();
+                    t.push_str(&format!("centreline_cm = [{}]\n", p.join(", ")));
+                }
+                None => {
+                    if self.elbow_deg.is_none() {
+                        t.push_str(&format!("direction_deg = {}\n", a.direction_deg));
+                    }
+                    t.push_str(&format!("length_mm = {}\n", a.length_cm * 10.0));
+                }
+            }
+            match a.chord.2 % 3 {
+                0 => t.push_str(&format!("chord_cm = {}\n", a.chord.0)),
+                1 => t.push_str(&format!(
+                    "chord_root_cm = {}\nchord_tip_in = {}\n",
+                    a.chord.0,
+                    a.chord.1 / 2.54
+                )),
+                _ => t.push_str(&format!(
+                    "chords_cm = [{}, {}, {}]\n",
+                    a.chord.0, a.chord.1, a.chord.0
+                )),
+            }
+            t.push_str(&format!(
+                "strips_start_cm = {}\nrounded_tip = {}\n",
+                a.strips_start_cm, a.rounded
+            ));
+            if let Some(n) = a.strips {
+                t.push_str(&format!("strips = {n}\n"));
+            }
+        }
+        for (i, (m, x, y, along)) in self.weights.iter().enumerate() {
+            t.push_str(&format!("[[weight]]\nmass_g = {m}\n"));
+            match along {
+                Some(f) => t.push_str(&format!(
+                    "arm = \"arm{}\"\nalong = {f}\n",
+                    i % self.arms.len().max(1)
+                )),
+                None => t.push_str(&format!("x_cm = {x}\ny_cm = {y}\n")),
+            }
+        }
+        t
+    }
+}
+
+fn plan_arm() -> impl Strategy<Value = PlanArm> {
+    (
+        (
+            -360.0..360.0f64,
+            prop::option::weighted(
+                0.3,
+                prop::collection::vec((-40.0..40.0f64, -40.0..40.0f64), 2..6),
+            ),
+        ),
+        (0.5..60.0f64, 0.2..15.0f64, 0.2..15.0f64, any::<u8>()),
+        (0.0..20.0f64, prop::option::of(-2i64..60), any::<bool>()),
+    )
+        .prop_map(
+            |(
+                (direction_deg, centreline),
+                (length_cm, c0, c1, kind),
+                (strips_start_cm, strips, rounded),
+            )| PlanArm {
+                direction_deg,
+                centreline,
+                length_cm,
+                chord: (c0, c1, kind),
+                strips_start_cm,
+                strips,
+                rounded,
+            },
+        )
+}
+
+fn plan_design() -> impl Strategy<Value = PlanGen> {
+    (
+        prop::option::of(20.0..180.0f64),
+        prop::option::of((0usize..4, 0.1..20.0f64, 0.05..1.0f64)),
+        prop::option::of(0.5..300.0f64),
+        prop::collection::vec(plan_arm(), 1..7),
+        prop::collection::vec(
+            (
+                -60.0..120.0f64,
+                -30.0..30.0f64,
+                -30.0..30.0f64,
+                prop::option::of(0.0..1.2f64),
+            ),
+            0..3,
+        ),
+    )
+        .prop_map(|(elbow_deg, material, measured_g, arms, weights)| PlanGen {
+            elbow_deg,
+            material,
+            measured_g,
+            arms,
+            weights,
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    #[test]
+    fn any_plan_form_design_ends_in_a_named_error_or_a_physical_flight(
+        d in plan_design(),
+        m in mutation(),
+        t in throw(),
+        c in config(),
+    ) {
+        let text = mutate(&d.text(), &m);
+        let design = match Design::from_toml("plan.toml", &text) {
+            Ok(design) => design,
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.starts_with("plan.toml"), "unnamed error: {msg}");
+                return Ok(());
+            }
+        };
+        // A valid plan-form design draws: its plan has pages and every page a scale bar.
+        let b = design.boomerang();
+        let sheet = boomsim::render::plan_sheet::plan_sheet(&design, &b, boomsim::render::plan_sheet::Paper::A4);
+        prop_assert!(!sheet.pages.is_empty() && sheet.pages.len() <= 400);
+        prop_assert!(sheet.pages.iter().all(|p| p.contains("id=\"scale-bar\"")));
+        let sim = match Simulator::new(&b, &c) {
+            Ok(sim) => sim,
+            Err(e) => {
+                prop_assert!(!e.to_string().is_empty());
+                return Ok(());
+            }
+        };
+        match sim.fly(&t) {
+            Ok(flight) => check_flight(&flight, &t, &c),
+            Err(e) => prop_assert!(e.to_string().contains("diverged"), "{e}"),
+        }
+    }
+}

@@ -1,0 +1,313 @@
+//! The 1:1 cutting plan: pages of the paper's size, a scale bar that measures 100 mm in page
+//! units (SVG millimetres; PDF points through the page's form XObject), tiling with alignment
+//! marks when the plan is larger than a page, `plan`'s format following the extension, and a
+//! golden image of a tiled two-blader at A4.
+
+use std::path::{Path, PathBuf};
+
+use crate::common;
+
+use boomsim::design::Design;
+use boomsim::render::plan_sheet::{PT_PER_MM, Paper, plan_pdf, plan_sheet, plan_svg};
+use common::{assert_close, design};
+
+/// A small two-blader (8 cm arms) that fits on one page.
+fn small() -> Design {
+    let text = "name = \"small\"\n[material]\nname = \"birch-ply\"\nthickness_mm = 5\n[defaults]\n\
+                alpha_s_forward_deg = 4\nalpha_s_backward_deg = 0.5\nstall_deg = 10\n\
+                drag_chordwise = 0.025\ndrag_spanwise = 0.01\n[hub]\nelbow_deg = 100\n\
+                [[arm]]\nname = \"lift\"\n[arm.plan]\nlength_cm = 8\nchord_cm = 3\nstrips_start_cm = 2\nrounded_tip = true\n\
+                [[arm]]\nname = \"dingle\"\n[arm.plan]\nlength_cm = 8\nchord_cm = 3\nstrips_start_cm = 2\n\
+                [[weight]]\nname = \"coin\"\nmass_g = 2\narm = \"dingle\"\nalong = 0.8\n";
+    Design::from_toml("small.toml", text).unwrap()
+}
+
+/// The value of attribute `name` in the first element of `tag` whose text contains `marker`.
+fn attr(svg: &str, marker: &str, name: &str) -> f64 {
+    let at = svg
+        .find(marker)
+        .unwrap_or_else(|| panic!("no {marker} in the SVG"));
+    let start = svg[..at].rfind('<').unwrap();
+    let end = at + svg[at..].find('>').unwrap();
+    let tag = &svg[start..end];
+    let key = format!(" {name}=\"");
+    let v = tag.find(&key).map(|i| &tag[i + key.len()..]).unwrap();
+    let v = &v[..v.find('"').unwrap()];
+    v.trim_end_matches("mm").parse().unwrap()
+}
+
+#[test]
+fn svg_page_is_the_paper_in_millimetres_with_a_100_mm_scale_bar() {
+    let d = small();
+    let b = d.boomerang();
+    for (paper, w, h) in [(Paper::A4, 210.0, 297.0), (Paper::Letter, 215.9, 279.4)] {
+        let sheet = plan_sheet(&d, &b, paper);
+        assert_eq!(sheet.grid, (1, 1), "8 cm arms fit on one page");
+        let svg = &sheet.pages[0];
+        assert_eq!(plan_svg(&d, &b, paper), *svg);
+        assert_close("width (mm)", attr(svg, "<svg", "width"), w, 1e-9);
+        assert_close("height (mm)", attr(svg, "<svg", "height"), h, 1e-9);
+        assert!(
+            svg.contains(&format!("viewBox=\"0 0 {w} {h}\"")),
+            "user units are millimetres"
+        );
+        assert_close(
+            "scale bar (mm)",
+            attr(svg, "id=\"scale-bar\"", "width"),
+            100.0,
+            1e-9,
+        );
+        // usvg reads it the same way: the page 210 mm at 96 dpi, the bar 100 mm of it.
+        let opt = usvg::Options::default();
+        let tree = usvg::Tree::from_str(svg, &opt).unwrap();
+        let px_per_mm = 96.0 / 25.4;
+        assert_close(
+            "usvg page width (mm)",
+            tree.size().width() as f64 / px_per_mm,
+            w,
+            1e-3,
+        );
+        let bar = tree
+            .node_by_id("scale-bar")
+            .expect("the scale bar keeps its id");
+        let bbox = bar.abs_bounding_box();
+        assert_close(
+            "usvg scale bar (mm)",
+            bbox.width() as f64 / px_per_mm,
+            100.0,
+            1e-3,
+        );
+        // The name, the mass, I3, the weight and the leading edges are on it.
+        for words in [
+            "small — 1:1 plan",
+            "M ",
+            "I3 ",
+            "coin 2 g",
+            "bevel the red (leading) edge",
+            "COM",
+        ] {
+            assert!(svg.contains(words), "the plan shows `{words}`");
+        }
+    }
+}
+
+/// The numbers after `key` in the PDF's uncompressed text.
+fn numbers_after(pdf: &[u8], key: &str) -> Vec<Vec<f64>> {
+    let text = String::from_utf8_lossy(pdf);
+    text.match_indices(key)
+        .map(|(i, _)| {
+            text[i + key.len()..]
+                .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+                .filter(|s| !s.is_empty())
+                .take(6)
+                .filter_map(|s| s.parse().ok())
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn pdf_pages_are_the_paper_in_points_and_the_plan_fills_them_1_to_1() {
+    // One PDF page per sheet page, its MediaBox the paper in points (A4 595.28 × 841.89), the
+    // page's SVG drawn as a form XObject scaled to the whole MediaBox (`w 0 0 h 0 0 cm`). The SVG
+    // page is the paper in millimetres, so its 100 mm scale bar is 100 × 72/25.4 = 283.46 pt.
+    let d = design("classic2d-plan");
+    let b = d.boomerang();
+    for (paper, w_mm, h_mm) in [(Paper::A4, 210.0, 297.0), (Paper::Letter, 215.9, 279.4)] {
+        let sheet = plan_sheet(&d, &b, paper);
+        let pdf = plan_pdf(&d, &b, paper).unwrap();
+        assert!(pdf.starts_with(b"%PDF-"));
+        let boxes = numbers_after(&pdf, "/MediaBox [");
+        assert_eq!(boxes.len(), sheet.pages.len(), "a MediaBox per page");
+        let (pw, ph) = sheet.page_mm;
+        assert!(
+            (pw, ph) == (w_mm, h_mm) || (pw, ph) == (h_mm, w_mm),
+            "the paper, either way up"
+        );
+        for mb in &boxes {
+            assert_eq!(&mb[..2], &[0.0, 0.0]);
+            assert_close("MediaBox width (pt)", mb[2], pw * PT_PER_MM, 0.01);
+            assert_close("MediaBox height (pt)", mb[3], ph * PT_PER_MM, 0.01);
+        }
+        let count = numbers_after(&pdf, "/Count ");
+        assert_eq!(count[0][0] as usize, sheet.pages.len());
+        // The content stream that places each page's drawing.
+        let text = String::from_utf8_lossy(&pdf);
+        let placements = text.matches("/P0 Do").count();
+        assert_eq!(placements, sheet.pages.len());
+        let cm = format!(
+            "{} 0 0 {} 0 0 cm",
+            fmt_pt(pw * PT_PER_MM),
+            fmt_pt(ph * PT_PER_MM)
+        );
+        assert_eq!(
+            text.matches(&cm).count(),
+            sheet.pages.len(),
+            "each page drawn as `{cm}`"
+        );
+        // The scale bar in page units: the SVG's 100 mm over its page width, times the MediaBox.
+        for page in &sheet.pages {
+            let bar_pt =
+                attr(page, "id=\"scale-bar\"", "width") / attr(page, "<svg", "width") * boxes[0][2];
+            assert_close("scale bar (pt)", bar_pt, 100.0 * 72.0 / 25.4, 0.01);
+        }
+    }
+}
+
+/// A point value as pdf-writer writes an f32.
+fn fmt_pt(v: f64) -> String {
+    let v = v as f32;
+    let s = format!("{v}");
+    s
+}
+
+#[test]
+fn a_plan_larger_than_a_page_is_tiled_with_marks() {
+    // classic2d is 35 cm tip to tip: two A4 pages, each with its window's dashed edge, the four +
+    // marks, its name and its neighbour's.
+    let d = design("classic2d-plan");
+    let b = d.boomerang();
+    let sheet = plan_sheet(&d, &b, Paper::A4);
+    assert_eq!(sheet.grid, (1, 2));
+    assert!(
+        sheet.pages[0].contains("page A1 of 1×2 (right A2)"),
+        "{}",
+        sheet.pages[0]
+    );
+    assert!(sheet.pages[1].contains("page A2 of 1×2 (left A1)"));
+    for p in &sheet.pages {
+        assert!(p.contains("stroke-dasharray=\"2 2\""), "the window's edge");
+        assert_eq!(p.matches(" L").count() >= 8, true);
+        assert!(p.contains("id=\"scale-bar\""), "every page has a scale bar");
+    }
+    // The SVG is then one sheet the size of the whole plan.
+    let svg = plan_svg(&d, &b, Paper::A4);
+    assert!(attr(&svg, "<svg", "width") > 350.0);
+}
+
+const CHANNEL_TOLERANCE: u8 = 16;
+const ALLOWED_SHARE: f64 = 0.002;
+
+fn rasterise(svg: &str) -> image::RgbImage {
+    let mut opt = usvg::Options {
+        font_family: "DejaVu Sans".to_string(),
+        ..usvg::Options::default()
+    };
+    opt.fontdb_mut()
+        .load_font_data(dejavu::sans::regular().to_vec());
+    let tree = usvg::Tree::from_str(svg, &opt).unwrap();
+    // 2 px per mm.
+    let scale = 2.0 * 25.4 / 96.0;
+    let (w, h) = (
+        (tree.size().width() * scale).round() as u32,
+        (tree.size().height() * scale).round() as u32,
+    );
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h).unwrap();
+    pixmap.fill(resvg::tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::from_scale(scale, scale),
+        &mut pixmap.as_mut(),
+    );
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    image::RgbImage::from_raw(w, h, rgb).unwrap()
+}
+
+fn golden(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"))
+}
+
+#[test]
+fn golden_tiled_two_blader_on_a4() {
+    // Pixels of both A4 pages of classic2d-plan at 2 px/mm against the references (a pixel
+    // differs when a channel is more than 16/255 off; at most 0.2% may). UPDATE_GOLDEN=1 writes
+    // them; a missing reference is a failure with CI set, else created.
+    let d = design("classic2d-plan");
+    let b = d.boomerang();
+    let sheet = plan_sheet(&d, &b, Paper::A4);
+    for (i, page) in sheet.pages.iter().enumerate() {
+        let name = format!("plan-classic2d-a4-{}", i + 1);
+        let actual = rasterise(page);
+        let path = golden(&name);
+        let update = std::env::var_os("UPDATE_GOLDEN").is_some();
+        if update || (!path.exists() && std::env::var_os("CI").is_none()) {
+            actual.save(&path).unwrap();
+            eprintln!("wrote {}: open it and check it", path.display());
+            continue;
+        }
+        let reference = image::open(&path)
+            .unwrap_or_else(|e| panic!("{name}: no reference at {} ({e})", path.display()))
+            .to_rgb8();
+        assert_eq!(reference.dimensions(), actual.dimensions(), "{name}: size");
+        let differing = reference
+            .pixels()
+            .zip(actual.pixels())
+            .filter(|(a, b)| {
+                a.0.iter()
+                    .zip(b.0)
+                    .any(|(x, y)| x.abs_diff(y) > CHANNEL_TOLERANCE)
+            })
+            .count();
+        let share = differing as f64 / (actual.width() * actual.height()) as f64;
+        if share > ALLOWED_SHARE {
+            let out = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("target/golden/{name}.actual.png"));
+            std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+            actual.save(&out).unwrap();
+            panic!(
+                "{name}: {:.3}% of pixels differ (allowed {:.1}%); actual at {}",
+                100.0 * share,
+                100.0 * ALLOWED_SHARE,
+                out.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn plan_command_follows_the_extension() {
+    let dir = tempfile::tempdir().unwrap();
+    let pdf = dir.path().join("p.pdf");
+    let svg = dir.path().join("p.svg");
+    let design = common::design_path("classic2d-plan");
+    for (path, magic) in [(&pdf, &b"%PDF-"[..]), (&svg, &b"<svg"[..])] {
+        let out = common::boomsim()
+            .args([
+                "plan",
+                "--design",
+                &design,
+                "--out",
+                path.to_str().unwrap(),
+                "--paper",
+                "letter",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let bytes = std::fs::read(path).unwrap();
+        assert!(bytes.starts_with(magic), "{}", path.display());
+        let said = String::from_utf8_lossy(&out.stderr);
+        assert!(said.contains("print at 100%"), "{said}");
+    }
+    let out = common::boomsim()
+        .args([
+            "plan",
+            "--design",
+            "classic2d",
+            "--out",
+            dir.path().join("p.png").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("FILE.pdf or FILE.svg"), "{err}");
+}
