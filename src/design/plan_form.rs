@@ -640,7 +640,7 @@ fn finish(
             ..ElementSpec::default()
         });
     }
-    let plan = outline(&line, &chord, &strips, count, start, span);
+    let plan = outline(&line, &chord, count, start, span);
     if let Some((i, j)) = self_crossing(&plan.outline_m) {
         return Err(source.invalid(
             path,
@@ -730,14 +730,7 @@ fn chord_law(
 
 /// The arm's outline (m): both edges sampled at the root, the centreline's vertices, every strip
 /// boundary and along the rounded tip.
-fn outline(
-    line: &Polyline,
-    chord: &ChordLaw,
-    _strips: &[ElementSpec],
-    count: usize,
-    start: f64,
-    span: f64,
-) -> ArmPlan {
+fn outline(line: &Polyline, chord: &ChordLaw, count: usize, start: f64, span: f64) -> ArmPlan {
     let length = line.length();
     let mut stations: Vec<f64> = vec![0.0];
     stations.extend(line.at.iter().copied().filter(|&s| s > 0.0 && s < length));

@@ -292,7 +292,7 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
 
 /// The footer of every page: a 10 cm scale bar (its outer rectangle is exactly 100 mm wide, with
 /// `id="scale-bar"`), and the page's name.
-fn footer(page_w: f64, page_h: f64, label: &str) -> String {
+fn footer(page_h: f64, label: &str) -> String {
     let x = MARGIN_MM;
     let y = page_h - FOOTER_MM + 8.0;
     let mut s = String::new();
@@ -323,9 +323,9 @@ fn footer(page_w: f64, page_h: f64, label: &str) -> String {
     );
     let _ = writeln!(
         s,
-        r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="end">{}</text>"#,
-        num(page_w - MARGIN_MM),
-        num(y + 2.5),
+        r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3">{}</text>"#,
+        num(x),
+        num(y + 12.5),
         escape(label)
     );
     s
@@ -450,7 +450,7 @@ pub fn plan_sheet(design: &Design, b: &Boomerang, paper: Paper) -> PlanSheet {
             } else {
                 format!("{} 1:1 plan", design.name)
             };
-            content.push_str(&footer(w, h, &label));
+            content.push_str(&footer(h, &label));
             pages.push(page_svg(w, h, &content));
         }
     }
@@ -474,7 +474,7 @@ pub fn plan_svg(design: &Design, b: &Boomerang, paper: Paper) -> String {
     let content = format!(
         "<g transform=\"translate({m} {m})\">{}</g>\n{}",
         d.body,
-        footer(w, h, &format!("{} 1:1 plan", design.name)),
+        footer(h, &format!("{} 1:1 plan", design.name)),
         m = num(MARGIN_MM)
     );
     page_svg(w, h, &content)

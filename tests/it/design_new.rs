@@ -140,7 +140,8 @@ proptest! {
             Err(e) => {
                 let known = ["arms", "elbow", "length", "chord", "thickness", "material"];
                 prop_assert!(known.contains(&e.argument), "{e}");
-                prop_assert!(e.to_string().starts_with(&format!("--{}", e.argument)));
+                let flag = format!("--{}", e.argument);
+                prop_assert!(e.to_string().starts_with(&flag), "{}", e);
             }
             Ok(starter) => {
                 let text = starter.to_toml(&starter.first_throw(), &[]);

@@ -27,7 +27,7 @@ fn attr(svg: &str, marker: &str, name: &str) -> f64 {
     let at = svg
         .find(marker)
         .unwrap_or_else(|| panic!("no {marker} in the SVG"));
-    let start = svg[..at].rfind('<').unwrap();
+    let start = svg[..=at].rfind('<').unwrap();
     let end = at + svg[at..].find('>').unwrap();
     let tag = &svg[start..end];
     let key = format!(" {name}=\"");
@@ -156,9 +156,7 @@ fn pdf_pages_are_the_paper_in_points_and_the_plan_fills_them_1_to_1() {
 
 /// A point value as pdf-writer writes an f32.
 fn fmt_pt(v: f64) -> String {
-    let v = v as f32;
-    let s = format!("{v}");
-    s
+    format!("{}", v as f32)
 }
 
 #[test]
@@ -177,7 +175,7 @@ fn a_plan_larger_than_a_page_is_tiled_with_marks() {
     assert!(sheet.pages[1].contains("page A2 of 1×2 (left A1)"));
     for p in &sheet.pages {
         assert!(p.contains("stroke-dasharray=\"2 2\""), "the window's edge");
-        assert_eq!(p.matches(" L").count() >= 8, true);
+        assert!(p.matches(" L").count() >= 8, "the + marks");
         assert!(p.contains("id=\"scale-bar\""), "every page has a scale bar");
     }
     // The SVG is then one sheet the size of the whole plan.
