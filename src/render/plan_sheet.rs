@@ -10,8 +10,8 @@
 //!
 //! A plan larger than one page's drawing window is tiled: the drawing is cut into windows
 //! (portrait or landscape, whichever needs fewer pages), each window's edge drawn dashed with
-//! + alignment marks at its corners; trim one page along a dashed edge and lay it on the next so
-//! that the marks coincide. Pages are named by row letter and column number (A1, A2, B1 …).
+//! alignment crosses at its corners; trim one page along a dashed edge and lay it on the next so
+//! that the crosses coincide. Pages are named by row letter and column number (A1, A2, B1 …).
 //! This module does no I/O: it returns text and bytes.
 
 use std::collections::HashMap;
