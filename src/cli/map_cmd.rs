@@ -11,8 +11,8 @@
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, mpsc};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow, bail};
@@ -65,8 +65,9 @@ pub struct MapArgs {
     #[command(flatten)]
     pub spread: SpreadArgs,
     /// Scattered throws per cell for `--value forgiveness`.
-    #[arg(long, value_name = "K", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS)]
-    pub throws: usize,
+    #[arg(long, value_name = "K", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS as u64,
+        allow_negative_numbers = true, value_parser = super::counts::count(0, batch::MAX_FLIGHTS as u64))]
+    pub throws: u64,
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "png")]
     pub format: MapFormat,
@@ -75,38 +76,20 @@ pub struct MapArgs {
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
     /// Compute only every N-th cell, starting at the K-th (CSV and JSON only).
-    #[arg(long, value_name = "K/N")]
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
 }
 
-/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and a progress bar
-/// on stderr when stderr is a terminal and the work takes more than a second. `total` is the
-/// number of flights.
+/// Runs `work` with a progress bar on stderr when stderr is a terminal and the work takes more
+/// than a second. `total` is the number of flights. Ctrl-C and SIGTERM need nothing here: every
+/// command but the terminal UI ends at the first one, whatever it is doing (see [`super::main`]).
 pub(super) fn run_batch<T>(
     total: usize,
     work: impl FnOnce(&Control<'_>) -> Result<T, BatchError>,
 ) -> Result<T> {
-    let cancel = Arc::new(AtomicBool::new(false));
-    #[cfg(unix)]
-    let ids: Vec<signal_hook::SigId> = {
-        use signal_hook::consts::{SIGINT, SIGTERM};
-        let mut ids = Vec::new();
-        for sig in [SIGINT, SIGTERM] {
-            // A second Ctrl-C while stopping ends the process at once.
-            if let Ok(id) =
-                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
-            {
-                ids.push(id);
-            }
-            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
-                ids.push(id);
-            }
-        }
-        ids
-    };
     let done = AtomicUsize::new(0);
     let result = std::thread::scope(|scope| {
         let (finished, wait) = mpsc::channel::<()>();
@@ -115,17 +98,13 @@ pub(super) fn run_batch<T>(
             scope.spawn(move || progress(total, done, &wait));
         }
         let control = Control {
-            cancel: Some(&cancel),
+            cancel: None,
             done: Some(&done),
         };
         let r = work(&control);
         drop(finished);
         r
     });
-    #[cfg(unix)]
-    for id in ids {
-        signal_hook::low_level::unregister(id);
-    }
     match result {
         Ok(v) => Ok(v),
         Err(BatchError::Cancelled { done, total }) => Err(anyhow!(

@@ -3,6 +3,7 @@
 //! save, are the only code that touches the filesystem.
 
 mod compare_cmd;
+mod counts;
 mod design_cmd;
 mod map_cmd;
 mod output;
@@ -62,6 +63,17 @@ pub fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return clap_exit(&e),
     };
+    if !matches!(cli.command, Some(Command::Tui(_)) | None) {
+        // The first Ctrl-C or SIGTERM ends every command at once, in any phase (reading,
+        // flying, drawing, writing), removing the temporaries it made, with the signal's status
+        // (130, 143). The terminal UI watches for them itself, to restore the terminal first.
+        if let Err(e) = crate::files::remove_temporaries_on_signals() {
+            return finish(Err(
+                anyhow::Error::new(e).context("cannot watch for Ctrl-C and SIGTERM")
+            ));
+        }
+    }
+    cap_threads();
     let result = match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Compare(args)) => compare_cmd::run(&args),
@@ -74,6 +86,31 @@ pub fn main() -> ExitCode {
         None => tui_cmd::run(&cli.tui),
     };
     finish(result)
+}
+
+/// The most worker threads per CPU `RAYON_NUM_THREADS` may ask for: more only adds switching.
+const MAX_THREADS_PER_CPU: usize = 4;
+
+/// Caps rayon's pool at [`MAX_THREADS_PER_CPU`] threads per CPU, with a warning, when
+/// `RAYON_NUM_THREADS` asks for more (a typo of 99999999999 would otherwise start thousands).
+fn cap_threads() {
+    let Some(asked) = std::env::var("RAYON_NUM_THREADS")
+        .ok()
+        .and_then(|v| v.trim().parse::<u128>().ok())
+    else {
+        return;
+    };
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let cap = cpus.saturating_mul(MAX_THREADS_PER_CPU);
+    if asked > cap as u128 {
+        output::eprint_line(&format!(
+            "warning: RAYON_NUM_THREADS={asked} is more than {MAX_THREADS_PER_CPU} threads per CPU: using {cap} ({cpus} CPUs)"
+        ));
+        // Only fails when the pool exists already, which it cannot before the command runs.
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(cap)
+            .build_global();
+    }
 }
 
 /// Prints clap's message (help and version on stdout, errors on stderr) and gives its status

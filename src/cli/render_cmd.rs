@@ -83,7 +83,7 @@ pub struct RenderArgs {
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
     /// 3-D view: tilt above the ground (degrees, 0 to 90).
     #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
@@ -103,9 +103,18 @@ pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
     let num = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+        let n: i64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))?;
+        u32::try_from(n).map_err(|_| {
+            format!(
+                "{n} pixels is out of range: allowed at least {}x{} and at most {m}x{m}",
+                crate::render::MIN_SIZE_PX.0,
+                crate::render::MIN_SIZE_PX.1,
+                m = crate::render::MAX_SIDE_PX
+            )
+        })
     };
     let (w, h) = (num(w)?, num(h)?);
     FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;

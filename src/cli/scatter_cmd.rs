@@ -5,6 +5,7 @@
 //! and `simulate --scatter`.
 
 use std::fmt::Write as _;
+use std::io::{self, Write};
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
@@ -50,7 +51,8 @@ pub struct SpreadArgs {
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub sigma_incidence: Option<f64>,
     /// Seed of the random draws: the same seed gives the same throws.
-    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED,
+        allow_negative_numbers = true, value_parser = super::counts::count(0, u64::MAX))]
     pub seed: u64,
     /// A throw comes back when it is caught within this distance of the thrower (m).
     #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
@@ -62,7 +64,9 @@ const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
 
 impl SpreadArgs {
     /// The validated spread with `throws` throws.
-    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
+    pub fn forgiveness(&self, throws: u64) -> Result<Forgiveness> {
+        // The count flags' parsers stop at batch::MAX_FLIGHTS, far inside usize.
+        let throws = usize::try_from(throws)?;
         let mut spread = Spread::default();
         let given = [
             (ThrowParam::Spin, "sigma-spin", self.sigma_spin),
@@ -157,8 +161,9 @@ pub struct ScatterArgs {
     #[command(flatten)]
     pub spread: SpreadArgs,
     /// How many throws.
-    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS)]
-    pub throws: usize,
+    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS as u64,
+        allow_negative_numbers = true, value_parser = super::counts::count(1, batch::MAX_FLIGHTS as u64))]
+    pub throws: u64,
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: ScatterFormat,
@@ -166,11 +171,12 @@ pub struct ScatterArgs {
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
 }
 
-/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
+/// Flies the scatter `spec` around `throw` keeping every throw (for a figure or JSON; at most
+/// [`batch::MAX_KEPT_THROWS`]), with a progress bar.
 pub(super) fn fly_with_progress(
     sim: &Simulator,
     throw: &Throw,
@@ -182,23 +188,60 @@ pub(super) fn fly_with_progress(
     Ok(scatter)
 }
 
+/// The counts and the landing spread of the scatter `spec` around `throw`, drawn and flown a
+/// chunk at a time (memory bounded whatever the count), with a progress bar.
+pub(super) fn stats_with_progress(
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> Result<ScatterStats> {
+    run_batch(spec.throws, |control| {
+        batch::forgiveness(sim, throw, spec, control)
+    })
+}
+
 /// Runs `scatter`.
 pub fn run(args: &ScatterArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     if args.throws == 0 {
         bail!("command line: `--throws` = 0: at least one throw");
     }
+    let keeps_all = matches!(
+        args.format,
+        ScatterFormat::Json | ScatterFormat::Png | ScatterFormat::Svg
+    );
+    if keeps_all && args.throws > batch::MAX_KEPT_THROWS as u64 {
+        bail!(
+            "command line: `--throws` = {} is too many for `--format {}`, which holds every throw in memory: at most {} (text and csv take up to {}, a chunk at a time)",
+            args.throws,
+            format_name(args.format),
+            batch::MAX_KEPT_THROWS,
+            batch::MAX_FLIGHTS
+        );
+    }
     let spec = args.spread.forgiveness(args.throws)?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
-    let base = sim.fly(&scenario.throw)?;
-    let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
-    let stats = scatter.stats();
     let bytes = match args.format {
-        ScatterFormat::Text => text_report(&scenario, &scatter, &stats).into_bytes(),
-        ScatterFormat::Csv => csv_report(&scatter).into_bytes(),
-        ScatterFormat::Json => json_report(&scenario, &scatter, &stats)?.into_bytes(),
+        ScatterFormat::Text => {
+            let stats = stats_with_progress(&sim, &scenario.throw, &spec)?;
+            text_report(&scenario, &spec, &stats).into_bytes()
+        }
+        ScatterFormat::Csv => {
+            let write = |w: &mut dyn Write| write_csv(w, &sim, &scenario.throw, &spec);
+            return match args.out.as_deref() {
+                Some(path) => crate::files::write_out(path, write),
+                None => output::write_stdout(write),
+            };
+        }
+        ScatterFormat::Json => {
+            let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
+            json_report(&scenario, &scatter, &scatter.stats())?.into_bytes()
+        }
         ScatterFormat::Png | ScatterFormat::Svg => {
+            let base = sim.fly(&scenario.throw)?;
+            let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
+            let stats = scatter.stats();
             font::register();
             let figure = ScatterFigure {
                 design_name: &scenario.design.name,
@@ -214,14 +257,18 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
             }
         }
     };
-    let image = matches!(args.format, ScatterFormat::Png | ScatterFormat::Svg);
     output::write_report(
         args.out.as_deref(),
-        image,
+        keeps_all,
         args.format == ScatterFormat::Png,
         || format!("{}-scatter", file_stem(&scenario.design.name)),
         &bytes,
     )
+}
+
+fn format_name(f: ScatterFormat) -> String {
+    f.to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
 }
 
 /// A share as `37.4% (374 of 1000)`.
@@ -235,16 +282,16 @@ pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> Strin
     crate::present::comes_back_line(stats, spec)
 }
 
-fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
+fn text_report(s: &crate::scenario::Scenario, spec: &Forgiveness, stats: &ScatterStats) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
     let _ = writeln!(
         out,
         "scatter  {} throws, seed {}: {}",
-        scatter.spec.throws,
-        scatter.spec.seed,
-        describe_spread(&scatter.spec.spread)
+        spec.throws,
+        spec.seed,
+        describe_spread(&spec.spread)
     );
     let _ = writeln!(
         out,
@@ -252,7 +299,7 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
         super::simulate::describe_config(&s.config)
     );
     let _ = writeln!(out);
-    let _ = writeln!(out, "{}", comes_back_line(stats, &scatter.spec));
+    let _ = writeln!(out, "{}", comes_back_line(stats, spec));
     let _ = writeln!(out);
     let _ = writeln!(
         out,
@@ -294,20 +341,53 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
     out
 }
 
-fn csv_report(scatter: &Scatter) -> String {
-    let mut out = String::from("throw,");
+/// Flies the scatter a chunk at a time and writes every throw as a CSV row as its chunk lands:
+/// memory is bounded by the chunk, whatever the count.
+fn write_csv(
+    w: &mut dyn Write,
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> io::Result<()> {
+    let mut head = String::from("throw,");
     for p in ThrowParam::ALL {
-        let _ = write!(out, "{},", p.field());
+        let _ = write!(head, "{},", p.field());
     }
-    let _ = writeln!(out, "{}", summary_header());
-    for (k, t) in scatter.throws.iter().enumerate() {
-        let _ = write!(out, "{k},");
-        for p in ThrowParam::ALL {
-            let _ = write!(out, "{},", p.get(&t.throw));
-        }
-        let _ = writeln!(out, "{}", summary_cells(&t.flight));
+    let _ = writeln!(head, "{}", summary_header());
+    w.write_all(head.as_bytes())?;
+    let mut failed = None;
+    let flown = run_batch(spec.throws, |control| {
+        batch::fly_scatter_chunks(
+            sim,
+            throw,
+            spec,
+            control,
+            batch::SCATTER_CHUNK,
+            |first, chunk| {
+                let mut rows = String::new();
+                for (k, t) in chunk.iter().enumerate() {
+                    let _ = write!(rows, "{},", first + k);
+                    for p in ThrowParam::ALL {
+                        let _ = write!(rows, "{},", p.get(&t.throw));
+                    }
+                    let _ = writeln!(rows, "{}", summary_cells(&t.flight));
+                }
+                match w.write_all(rows.as_bytes()) {
+                    Ok(()) => true,
+                    Err(e) => {
+                        failed = Some(e);
+                        false
+                    }
+                }
+            },
+        )
+    });
+    if let Some(e) = failed {
+        return Err(e);
     }
-    out
+    flown
+        .map(|_| ())
+        .map_err(|e| io::Error::other(format!("{e:#}")))
 }
 
 #[derive(Serialize)]

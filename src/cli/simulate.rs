@@ -43,8 +43,9 @@ pub struct SimulateArgs {
     pub out: Option<String>,
     /// Also fly N throws scattered around this one (default 1000) and say in what share of them
     /// it comes back (see `boomsim scatter` for the spread options).
-    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000")]
-    pub scatter: Option<usize>,
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+    pub scatter: Option<u64>,
     #[command(flatten)]
     pub spread: super::scatter_cmd::SpreadArgs,
 }
@@ -59,8 +60,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
         Some(n) => {
             let spec = args.spread.forgiveness(n)?;
-            let stats =
-                super::scatter_cmd::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
+            let stats = super::scatter_cmd::stats_with_progress(&sim, &scenario.throw, &spec)?;
             Some((spec, stats))
         }
         None => None,

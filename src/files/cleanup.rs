@@ -154,7 +154,13 @@ pub fn exit_removing_temporaries(code: i32) -> ! {
 /// the process as the signal would have (killed by it; 128 + the signal where that fails).
 /// For the commands that write files; the terminal UI has its own watcher, which calls
 /// [`exit_removing_temporaries`].
+/// Starting it again does nothing: there is one watcher per process.
 pub fn remove_temporaries_on_signals() -> io::Result<()> {
+    static STARTED: Mutex<bool> = Mutex::new(false);
+    let mut started = STARTED.lock().unwrap_or_else(|e| e.into_inner());
+    if *started {
+        return Ok(());
+    }
     #[cfg(unix)]
     {
         use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
@@ -170,6 +176,7 @@ pub fn remove_temporaries_on_signals() -> io::Result<()> {
             }
         });
     }
+    *started = true;
     Ok(())
 }
 

@@ -546,24 +546,44 @@ fn inside(p: ThrowParam, v: f64) -> f64 {
     }
 }
 
+/// The stream of draws of a seed: for each throw in turn, eight standard normal numbers (see the
+/// module docs). Drawing them a chunk at a time gives the same numbers as drawing them all.
+#[derive(Debug, Clone)]
+pub struct Draws {
+    rng: ChaCha8Rng,
+}
+
+impl Draws {
+    /// The draws of `seed`, from the first throw.
+    pub fn new(seed: u64) -> Draws {
+        Draws {
+            rng: ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    /// Uniform in (0, 1): 53 random bits, centred in their interval, never 0.
+    fn uniform(&mut self) -> f64 {
+        ((self.rng.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// The next throw's eight numbers.
+    pub fn next_throw(&mut self) -> [f64; 8] {
+        let mut z = [0.0; 8];
+        for pair in z.chunks_exact_mut(2) {
+            let (u1, u2) = (self.uniform(), self.uniform());
+            let r = (-2.0 * libm::log(u1)).sqrt();
+            let a = 2.0 * std::f64::consts::PI * u2;
+            pair[0] = r * libm::cos(a);
+            pair[1] = r * libm::sin(a);
+        }
+        z
+    }
+}
+
 /// `n` sets of eight standard normal numbers drawn from `seed` (see the module docs).
 pub fn normal_draws(n: usize, seed: u64) -> Vec<[f64; 8]> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    // Uniform in (0, 1): 53 random bits, centred in their interval, never 0.
-    let mut uniform = move || ((rng.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64);
-    (0..n)
-        .map(|_| {
-            let mut z = [0.0; 8];
-            for pair in z.chunks_exact_mut(2) {
-                let (u1, u2) = (uniform(), uniform());
-                let r = (-2.0 * libm::log(u1)).sqrt();
-                let a = 2.0 * std::f64::consts::PI * u2;
-                pair[0] = r * libm::cos(a);
-                pair[1] = r * libm::sin(a);
-            }
-            z
-        })
-        .collect()
+    let mut draws = Draws::new(seed);
+    (0..n).map(|_| draws.next_throw()).collect()
 }
 
 /// How a scatter is drawn and judged.
@@ -592,7 +612,8 @@ impl Default for Forgiveness {
 }
 
 impl Forgiveness {
-    /// The throws of this scatter around `base`.
+    /// The throws of this scatter around `base` (all of them at once: for the few a figure or a
+    /// test keeps; [`fly_scatter_chunks`] draws them a chunk at a time).
     pub fn throws_around(&self, base: &Throw) -> Vec<Throw> {
         normal_draws(self.throws, self.seed)
             .iter()
@@ -628,13 +649,26 @@ pub struct Scatter {
     pub throws: Vec<ScatterThrow>,
 }
 
-/// Flies the scatter `spec` around `base`.
-pub fn fly_scatter(
+/// Throws drawn and flown at a time by a scatter (and by a map cell's `forgiveness`): what a
+/// batch holds in memory is a chunk's throws and flights (about 0.4 kB each), never the count's.
+pub const SCATTER_CHUNK: usize = 4096;
+
+/// The most throws a scatter may keep in memory all at once ([`fly_scatter`]: a figure or a JSON
+/// report of every throw), about 100 MB. Counts beyond it are streamed ([`fly_scatter_chunks`]).
+pub const MAX_KEPT_THROWS: usize = 250_000;
+
+/// Flies the scatter `spec` around `base` a chunk of `chunk` throws at a time (drawn, flown in
+/// parallel, handed to `each` in draw order with the index of the chunk's first throw, then
+/// dropped), and returns its [`ScatterStats`]. Memory is bounded by the chunk, whatever the
+/// count. `each` returning `false` stops the scatter with [`BatchError::Cancelled`].
+pub fn fly_scatter_chunks(
     sim: &Simulator,
     base: &Throw,
     spec: &Forgiveness,
     control: &Control<'_>,
-) -> Result<Scatter, BatchError> {
+    chunk: usize,
+    mut each: impl FnMut(usize, &[ScatterThrow]) -> bool,
+) -> Result<ScatterStats, BatchError> {
     if spec.throws > MAX_FLIGHTS {
         return Err(BatchError::TooLarge {
             what: "throws",
@@ -642,20 +676,62 @@ pub fn fly_scatter(
             max: MAX_FLIGHTS,
         });
     }
-    let throws = spec.throws_around(base);
-    let total = throws.len();
-    let flights = fly_all(sim, &throws, control).ok_or(BatchError::Cancelled {
+    let chunk = chunk.max(1);
+    let cancelled = || BatchError::Cancelled {
         done: control.done(),
-        total,
+        total: spec.throws,
+    };
+    let mut draws = Draws::new(spec.seed);
+    let mut tally = ScatterTally::new(spec.within_m);
+    let mut first = 0;
+    while first < spec.throws {
+        if control.cancelled() {
+            return Err(cancelled());
+        }
+        let n = chunk.min(spec.throws - first);
+        let throws: Vec<Throw> = (0..n)
+            .map(|_| spec.spread.apply(base, &draws.next_throw()))
+            .collect();
+        let flights = fly_all(sim, &throws, control).ok_or_else(cancelled)?;
+        let flown: Vec<ScatterThrow> = throws
+            .into_iter()
+            .zip(flights)
+            .map(|(throw, flight)| ScatterThrow { throw, flight })
+            .collect();
+        for t in &flown {
+            tally.add(&t.flight);
+        }
+        if !each(first, &flown) {
+            return Err(cancelled());
+        }
+        first += n;
+    }
+    Ok(tally.finish())
+}
+
+/// Flies the scatter `spec` around `base`, keeping every throw (at most [`MAX_KEPT_THROWS`]).
+pub fn fly_scatter(
+    sim: &Simulator,
+    base: &Throw,
+    spec: &Forgiveness,
+    control: &Control<'_>,
+) -> Result<Scatter, BatchError> {
+    if spec.throws > MAX_KEPT_THROWS {
+        return Err(BatchError::TooLarge {
+            what: "throws kept in memory",
+            count: spec.throws,
+            max: MAX_KEPT_THROWS,
+        });
+    }
+    let mut kept = Vec::with_capacity(spec.throws);
+    fly_scatter_chunks(sim, base, spec, control, SCATTER_CHUNK, |_, chunk| {
+        kept.extend_from_slice(chunk);
+        true
     })?;
     Ok(Scatter {
         base: *base,
         spec: *spec,
-        throws: throws
-            .into_iter()
-            .zip(flights)
-            .map(|(throw, flight)| ScatterThrow { throw, flight })
-            .collect(),
+        throws: kept,
     })
 }
 
@@ -737,33 +813,148 @@ pub struct ScatterStats {
 impl Scatter {
     /// The counts and the landing spread (taken in draw order: the same whatever the threads).
     pub fn stats(&self) -> ScatterStats {
-        let n = self.throws.len();
-        let count = |f: &dyn Fn(&Result<FlightSummary, SimError>) -> bool| Share {
-            count: self.throws.iter().filter(|t| f(&t.flight)).count(),
-            of: n,
-        };
-        let points: Vec<[f64; 2]> = self
-            .throws
-            .iter()
-            .filter_map(|t| t.flight.as_ref().ok().and_then(|s| s.landing_point_m))
-            .collect();
-        ScatterStats {
-            throws: n,
-            comes_back: count(&|f| comes_back(f, self.spec.within_m)),
-            caught_within_2m: count(&|f| comes_back(f, 2.0)),
-            caught_within_5m: count(&|f| comes_back(f, 5.0)),
-            landed_within_10m: count(&|f| {
-                f.as_ref()
-                    .is_ok_and(|s| s.landing_distance_m.is_some_and(|d| d <= 10.0))
-            }),
-            fell_short: count(&|f| {
-                f.as_ref()
-                    .is_ok_and(|s| matches!(s.outcome, super::Return::FellShort { .. }))
-            }),
-            failed: count(&|f| f.is_err()),
-            landing: landing_spread(&points),
+        let mut tally = ScatterTally::new(self.spec.within_m);
+        for t in &self.throws {
+            tally.add(&t.flight);
+        }
+        tally.finish()
+    }
+}
+
+/// Landing points kept to take the landing spread exactly in two passes (1 MB); beyond them the
+/// spread is taken in one pass about the mean of the first ones (see [`ScatterTally`]).
+const EXACT_SPREAD_POINTS: usize = 1 << 16;
+
+/// The counts of a scatter, and its landing spread, taken one flight at a time in draw order,
+/// in bounded memory. The mean landing point is the sequential sum of the points over their
+/// number, whatever the count. The covariance is taken in two passes about that mean while there
+/// are at most [`EXACT_SPREAD_POINTS`] landing points (as [`landing_spread`] does); beyond, as
+/// sums of the offsets from a pivot, the mean of those first points, less the mean offset's
+/// share (Σ(x−p)² − n·(x̄−p)²): with the pivot that near the mean, no precision worth a
+/// millimetre is lost.
+#[derive(Debug, Clone)]
+pub struct ScatterTally {
+    within_m: f64,
+    throws: usize,
+    comes_back: usize,
+    within_2m: usize,
+    within_5m: usize,
+    within_10m: usize,
+    fell_short: usize,
+    failed: usize,
+    landed: usize,
+    sum_m: [f64; 2],
+    points: Vec<[f64; 2]>,
+    /// The pivot and the sums of offsets from it (x, y, xx, yy, xy), once the points overflow.
+    pivot: Option<([f64; 2], [f64; 5])>,
+}
+
+impl ScatterTally {
+    /// An empty tally; a catch within `within_m` comes back.
+    pub fn new(within_m: f64) -> ScatterTally {
+        ScatterTally {
+            within_m,
+            throws: 0,
+            comes_back: 0,
+            within_2m: 0,
+            within_5m: 0,
+            within_10m: 0,
+            fell_short: 0,
+            failed: 0,
+            landed: 0,
+            sum_m: [0.0; 2],
+            points: Vec::new(),
+            pivot: None,
         }
     }
+
+    /// Counts the next flight.
+    pub fn add(&mut self, f: &Result<FlightSummary, SimError>) {
+        self.throws += 1;
+        let s = match f {
+            Ok(s) => s,
+            Err(_) => {
+                self.failed += 1;
+                return;
+            }
+        };
+        let count = |b: bool| usize::from(b);
+        self.comes_back += count(s.outcome.caught_within(self.within_m));
+        self.within_2m += count(s.outcome.caught_within(2.0));
+        self.within_5m += count(s.outcome.caught_within(5.0));
+        self.within_10m += count(s.landing_distance_m.is_some_and(|d| d <= 10.0));
+        self.fell_short += count(matches!(s.outcome, super::Return::FellShort { .. }));
+        let Some(p) = s.landing_point_m else {
+            return;
+        };
+        self.landed += 1;
+        self.sum_m[0] += p[0];
+        self.sum_m[1] += p[1];
+        if self.pivot.is_none() && self.points.len() < EXACT_SPREAD_POINTS {
+            self.points.push(p);
+            return;
+        }
+        let (pivot, sums) = self.pivot.get_or_insert_with(|| {
+            let n = self.points.len() as f64;
+            let pivot = [
+                self.points.iter().map(|q| q[0]).sum::<f64>() / n,
+                self.points.iter().map(|q| q[1]).sum::<f64>() / n,
+            ];
+            let mut sums = [0.0; 5];
+            for q in &self.points {
+                add_offset(&mut sums, pivot, *q);
+            }
+            (pivot, sums)
+        });
+        add_offset(sums, *pivot, p);
+        if !self.points.is_empty() {
+            self.points = Vec::new();
+        }
+    }
+
+    /// The counts and the landing spread.
+    pub fn finish(&self) -> ScatterStats {
+        let share = |count| Share {
+            count,
+            of: self.throws,
+        };
+        let landing = match self.pivot {
+            None => landing_spread(&self.points),
+            Some((_, [sx, sy, sxx, syy, sxy])) => {
+                let n = self.landed as f64;
+                let mean = [self.sum_m[0] / n, self.sum_m[1] / n];
+                let (dx, dy) = (sx / n, sy / n);
+                Some(spread_of(
+                    self.landed,
+                    mean,
+                    [
+                        (sxx - n * dx * dx) / (n - 1.0),
+                        (syy - n * dy * dy) / (n - 1.0),
+                        (sxy - n * dx * dy) / (n - 1.0),
+                    ],
+                ))
+            }
+        };
+        ScatterStats {
+            throws: self.throws,
+            comes_back: share(self.comes_back),
+            caught_within_2m: share(self.within_2m),
+            caught_within_5m: share(self.within_5m),
+            landed_within_10m: share(self.within_10m),
+            fell_short: share(self.fell_short),
+            failed: share(self.failed),
+            landing,
+        }
+    }
+}
+
+fn add_offset(sums: &mut [f64; 5], pivot: [f64; 2], p: [f64; 2]) {
+    let (dx, dy) = (p[0] - pivot[0], p[1] - pivot[1]);
+    sums[0] += dx;
+    sums[1] += dy;
+    sums[2] += dx * dx;
+    sums[3] += dy * dy;
+    sums[4] += dx * dy;
 }
 
 /// Mean and 1-σ ellipse of `points` (sequential sums, in order); `None` below two points.
@@ -785,19 +976,27 @@ pub fn landing_spread(points: &[[f64; 2]]) -> Option<LandingSpread> {
         cyy += dy * dy;
         cxy += dx * dy;
     }
-    let (cxx, cyy, cxy) = (cxx / (n - 1.0), cyy / (n - 1.0), cxy / (n - 1.0));
+    Some(spread_of(
+        points.len(),
+        [mx, my],
+        [cxx / (n - 1.0), cyy / (n - 1.0), cxy / (n - 1.0)],
+    ))
+}
+
+/// The landing spread of `landed` points with this mean and covariance (xx, yy, xy).
+fn spread_of(landed: usize, mean_m: [f64; 2], [cxx, cyy, cxy]: [f64; 3]) -> LandingSpread {
     // Eigenvalues of the 2×2 covariance.
     let mean = 0.5 * (cxx + cyy);
     let diff = (0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy).sqrt();
     let (l1, l2) = (mean + diff, (mean - diff).max(0.0));
     let angle = 0.5 * libm::atan2(2.0 * cxy, cxx - cyy);
-    Some(LandingSpread {
-        landed: points.len(),
-        mean_m: [mx, my],
+    LandingSpread {
+        landed,
+        mean_m,
         sigma_major_m: l1.sqrt(),
         sigma_minor_m: l2.sqrt(),
         major_axis_deg: angle.to_degrees(),
-    })
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1168,11 +1367,6 @@ pub fn compute_map(
         return Err(BatchError::Sim(e.clone()));
     }
 
-    let offsets = if spec.value == MapValue::Forgiveness {
-        normal_draws(spec.forgiveness.throws, spec.forgiveness.seed)
-    } else {
-        Vec::new()
-    };
     let indices: Vec<usize> = (0..cells).filter(|i| shard.has(*i)).collect();
     let total = indices.len() * spec.flights_per_cell();
     let out: Option<Vec<MapCell>> = indices
@@ -1189,7 +1383,7 @@ pub fn compute_map(
             let sim = simulators[variant_of(ix, iy)]
                 .as_ref()
                 .expect("every variant a shard's cells use is built");
-            let flight = fly_cell(sim, &t, spec, &offsets, control)?;
+            let flight = fly_cell(sim, &t, spec, control)?;
             Some(MapCell {
                 index: i,
                 ix,
@@ -1214,12 +1408,12 @@ pub fn compute_map(
     })
 }
 
-/// Flies one cell (and its scatter, for `forgiveness`); `None` if cancelled.
+/// Flies one cell (and its scatter, for `forgiveness`: the same draws for every cell, drawn a
+/// chunk at a time); `None` if cancelled.
 fn fly_cell(
     sim: &Result<Simulator, SimError>,
     throw: &Throw,
     spec: &MapSpec,
-    offsets: &[[f64; 8]],
     control: &Control<'_>,
 ) -> Option<Result<CellFlight, SimError>> {
     if control.cancelled() {
@@ -1252,17 +1446,22 @@ fn fly_cell(
             forgiveness: None,
         }));
     }
-    let throws: Vec<Throw> = offsets
-        .iter()
-        .map(|z| spec.forgiveness.spread.apply(throw, z))
-        .collect();
-    let flights = fly_all(sim, &throws, control)?;
+    let f = &spec.forgiveness;
+    let mut draws = Draws::new(f.seed);
+    let mut count = 0;
+    let mut first = 0;
+    while first < f.throws {
+        let n = SCATTER_CHUNK.min(f.throws - first);
+        let throws: Vec<Throw> = (0..n)
+            .map(|_| f.spread.apply(throw, &draws.next_throw()))
+            .collect();
+        let flights = fly_all(sim, &throws, control)?;
+        count += flights.iter().filter(|r| comes_back(r, f.within_m)).count();
+        first += n;
+    }
     let share = Share {
-        count: flights
-            .iter()
-            .filter(|f| comes_back(f, spec.forgiveness.within_m))
-            .count(),
-        of: flights.len(),
+        count,
+        of: f.throws,
     };
     Some(Ok(CellFlight {
         summary,
@@ -1272,14 +1471,15 @@ fn fly_cell(
 }
 
 /// The share of `forgiveness.throws` scattered throws around `throw` that come back: what
-/// `simulate --scatter` and the terminal UI report as "comes back in P% of throws".
+/// `simulate --scatter` and the terminal UI report as "comes back in P% of throws". Drawn and
+/// flown a chunk at a time: memory is bounded whatever the count.
 pub fn forgiveness(
     sim: &Simulator,
     throw: &Throw,
     forgiveness: &Forgiveness,
     control: &Control<'_>,
 ) -> Result<ScatterStats, BatchError> {
-    Ok(fly_scatter(sim, throw, forgiveness, control)?.stats())
+    fly_scatter_chunks(sim, throw, forgiveness, control, SCATTER_CHUNK, |_, _| true)
 }
 
 #[cfg(test)]
