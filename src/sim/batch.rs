@@ -884,9 +884,13 @@ impl ScatterTally {
         self.within_5m += count(s.outcome.caught_within(5.0));
         self.within_10m += count(s.landing_distance_m.is_some_and(|d| d <= 10.0));
         self.fell_short += count(matches!(s.outcome, super::Return::FellShort { .. }));
-        let Some(p) = s.landing_point_m else {
-            return;
-        };
+        if let Some(p) = s.landing_point_m {
+            self.add_landing(p);
+        }
+    }
+
+    /// Counts a landing point.
+    fn add_landing(&mut self, p: [f64; 2]) {
         self.landed += 1;
         self.sum_m[0] += p[0];
         self.sum_m[1] += p[1];
@@ -1509,6 +1513,58 @@ mod tests {
         assert!(Shard::parse("0/3").is_err());
         assert!(Shard::parse("4/3").is_err());
         assert_eq!(Shard::parse("2/3"), Ok(Shard { index: 2, count: 3 }));
+    }
+
+    #[test]
+    fn the_one_pass_landing_spread_is_the_two_pass_one() {
+        // Beyond EXACT_SPREAD_POINTS the tally switches to sums about a pivot: the ellipse must
+        // be the two-pass one to far better than a millimetre (points spread over ±40 m about
+        // a mean 30 m out, drifting so the pivot is not the final mean).
+        let n = 3 * EXACT_SPREAD_POINTS + 17;
+        let z = normal_draws(n, 7);
+        let points: Vec<[f64; 2]> = z
+            .iter()
+            .enumerate()
+            .map(|(i, z)| {
+                [
+                    30.0 + 10.0 * z[0] + 1e-5 * i as f64,
+                    -5.0 + 4.0 * z[1] + 3.0 * z[0],
+                ]
+            })
+            .collect();
+        let mut tally = ScatterTally::new(5.0);
+        for p in &points {
+            tally.add_landing(*p);
+        }
+        assert!(tally.pivot.is_some() && tally.points.is_empty());
+        let one = tally.finish().landing.unwrap();
+        let two = landing_spread(&points).unwrap();
+        assert_eq!(one.landed, n);
+        assert_eq!(
+            one.mean_m, two.mean_m,
+            "the mean is the same sum, bit for bit"
+        );
+        for (a, b) in [
+            (one.sigma_major_m, two.sigma_major_m),
+            (one.sigma_minor_m, two.sigma_minor_m),
+            (one.major_axis_deg, two.major_axis_deg),
+        ] {
+            assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "{a} against {b}");
+        }
+        // Below the switch, the tally is the two-pass spread bit for bit.
+        let mut small = ScatterTally::new(5.0);
+        for p in &points[..1000] {
+            small.add_landing(*p);
+        }
+        assert_eq!(small.finish().landing, landing_spread(&points[..1000]));
+    }
+
+    #[test]
+    fn draws_in_chunks_are_the_draws_at_once() {
+        let all = normal_draws(100, 3);
+        let mut d = Draws::new(3);
+        let chunked: Vec<[f64; 8]> = (0..100).map(|_| d.next_throw()).collect();
+        assert_eq!(all, chunked);
     }
 
     #[test]
