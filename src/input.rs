@@ -107,6 +107,16 @@ pub fn fmt_num(v: f64) -> String {
     }
 }
 
+/// `v` with `decimals` decimals, never `-0` (nor `-0.0`): a value that rounds to zero is zero,
+/// as a thrower would write it.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
 /// A value outside its allowed range, before the file and line are known.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RangeError {

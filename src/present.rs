@@ -112,7 +112,11 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     rows.push(row("speed left", format!("{:.1} m/s", s.final_speed_m_s)));
     rows.push(row(
         "least stand-up",
-        format!("{:.1}° at {:.1} s", s.min_stand_up_deg, s.min_stand_up_t_s),
+        format!(
+            "{}° at {:.1} s",
+            crate::input::fixed(s.min_stand_up_deg, 1),
+            s.min_stand_up_t_s
+        ),
     ));
     rows
 }

@@ -6,7 +6,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::input::{FieldPath, InputError, Limits, Source};
+use crate::input::{FieldPath, InputError, Limits, Source, fixed};
 
 /// A throw, in the thrower's units (validated: every value inside its [`ThrowParam`] range).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -202,18 +202,18 @@ impl Throw {
     /// The throw in one line, as throwers say it.
     pub fn describe(&self) -> String {
         format!(
-            "spin {:.1} Hz, speed {:.1} m/s, layover {:.0}° (stand-up {:.0}°), aim {:.0}°, {:.0}° to the wind, wind {:.1} m/s, incidence {:.0}°, released at {:.2} m",
+            "spin {:.1} Hz, speed {:.1} m/s, layover {}° (stand-up {}°), aim {}°, {}° to the wind, wind {:.1} m/s, incidence {}°, released at {:.2} m",
             self.spin_hz,
             self.speed_m_s,
-            self.layover_deg(),
-            self.stand_up_deg,
-            self.aim_deg,
-            self.wind_angle_deg,
+            fixed(self.layover_deg(), 0),
+            fixed(self.stand_up_deg, 0),
+            fixed(self.aim_deg, 0),
+            fixed(self.wind_angle_deg, 0),
             self.wind_m_s,
-            self.incidence_deg,
+            fixed(self.incidence_deg, 0),
             self.height_m
         ) + &if self.release_phase_deg != 0.0 {
-            format!(", release phase {:.0}°", self.release_phase_deg)
+            format!(", release phase {}°", fixed(self.release_phase_deg, 0))
         } else {
             String::new()
         }

@@ -65,11 +65,26 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     }) = rigid::check_time_step(&scenario.throw, args.rigid_dt)
     {
         bail!(
-            "`--rigid-dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --rigid-dt {} s or less",
+            "`--rigid-dt` = {} s is too coarse for the rigid-body model: it gives {} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --rigid-dt {} s or less",
             fmt_num(args.rigid_dt),
+            crate::sim::short_of(steps_per_revolution, min_steps),
             fmt_num(scenario.throw.spin_hz),
             fmt_num(min_steps),
             fmt_num(max_dt_s)
+        );
+    }
+    // The rigid body's work is bounded by `--rigid-dt`, not `--dt`: say so in the advice.
+    let rigid_config = SimConfig {
+        dt_s: args.rigid_dt,
+        t_max_s: scenario.config.t_max_s,
+        ..SimConfig::rigid()
+    };
+    if let Err(e @ (SimError::TooManySteps { .. } | SimError::TooMuchWork { .. })) =
+        crate::sim::Simulator::new(&scenario.boomerang(), &rigid_config)
+    {
+        bail!(
+            "for the rigid body, {}",
+            e.to_string().replace("--dt", "--rigid-dt")
         );
     }
     let comparison = fly_both(&scenario, Some(args.rigid_dt))?;

@@ -154,11 +154,22 @@ pub(super) fn file_stem(name: &str) -> String {
         .collect();
     let stem = stem.trim_matches('.').to_string();
     if stem.is_empty() {
-        "design".to_string()
-    } else {
-        stem
+        return "design".to_string();
     }
+    if stem.len() <= MAX_STEM {
+        return stem;
+    }
+    // A long name is cut (the stem is ASCII: any byte is a boundary) and told apart from others
+    // cut the same way by a hash of the whole name (FNV-1a), so that with the longest suffix
+    // (`-map-forgiveness.png`) a file name stays far inside the 255 bytes file systems allow.
+    let hash = name.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    });
+    format!("{}-{:08x}", &stem[..MAX_STEM - 9], hash as u32)
 }
+
+/// The longest file stem made from a design's name (bytes).
+const MAX_STEM: usize = 64;
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
@@ -228,9 +239,17 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         );
         files.push((name, bytes));
     }
+    let created = crate::files::missing_folders(&args.out);
     prepare_folder(&args.out, "figures")?;
     remove_temporaries_on_signals()?;
-    let written = write_set_atomically(&args.out, &files)?;
+    let written = match write_set_atomically(&args.out, &files) {
+        Ok(w) => w,
+        Err(e) => {
+            // A folder made for figures that could not be written is not left behind.
+            crate::files::remove_empty_folders(&created);
+            return Err(e);
+        }
+    };
     write_stdout(|out| {
         for path in &written {
             writeln!(out, "{}", path.display())?;
@@ -273,5 +292,14 @@ mod tests {
         assert_eq!(file_stem("classic2d"), "classic2d");
         assert_eq!(file_stem("my boom/2"), "my_boom_2");
         assert_eq!(file_stem(".."), "design");
+        let long = "a".repeat(300);
+        let stem = file_stem(&long);
+        assert_eq!(stem.len(), MAX_STEM);
+        assert!(stem.starts_with(&"a".repeat(55)));
+        assert_ne!(
+            stem,
+            file_stem(&format!("{long}b")),
+            "long names stay apart"
+        );
     }
 }

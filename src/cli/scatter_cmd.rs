@@ -324,14 +324,14 @@ fn text_report(s: &crate::scenario::Scenario, spec: &Forgiveness, stats: &Scatte
         Some(l) => {
             let _ = writeln!(
                 out,
-                "landing spread       {} landed; mean at X {:.1} m, Y {:.1} m ({:.1} m from the thrower); 1-σ ellipse {:.1} × {:.1} m, long axis at {:.0}° from X",
+                "landing spread       {} landed; mean at X {:.1} m, Y {:.1} m ({:.1} m from the thrower); 1-σ ellipse {:.1} × {:.1} m, long axis at {}° from X",
                 l.landed,
                 l.mean_m[0],
                 l.mean_m[1],
                 l.mean_m[0].hypot(l.mean_m[1]),
                 l.sigma_major_m,
                 l.sigma_minor_m,
-                l.major_axis_deg
+                crate::input::fixed(l.major_axis_deg, 0)
             );
         }
         None => {

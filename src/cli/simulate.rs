@@ -52,6 +52,11 @@ pub struct SimulateArgs {
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
+    if args.scatter.is_some() && args.format == Format::Csv {
+        anyhow::bail!(
+            "command line: `--scatter` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)"
+        );
+    }
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;

@@ -276,17 +276,28 @@ impl DesignSpec {
     }
 }
 
-/// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) in a
-/// name or description: they are printed on the terminal, in the UI and in figure headers, where
-/// an escape sequence would act on the terminal instead of being shown.
+/// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) or a
+/// bidirectional override or isolate (U+202A–U+202E, U+2066–U+2069, and the marks U+200E,
+/// U+200F, U+061C) in a name or description: they are printed on the terminal, in the UI and in
+/// figure headers, where an escape sequence would act on the terminal instead of being shown, and
+/// a bidi override would show the text reordered (a name that reads as another).
 fn check_printable(source: Source<'_>, path: &FieldPath, text: &str) -> Result<(), InputError> {
-    match text.chars().enumerate().find(|(_, c)| c.is_control()) {
+    let hidden = |c: char| {
+        c.is_control()
+            || matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}')
+    };
+    match text.chars().enumerate().find(|(_, c)| hidden(*c)) {
         None => Ok(()),
         Some((i, c)) => Err(source.invalid(
             path,
             format!(
-                "contains the control character U+{:04X} (character {}): names and descriptions \
+                "contains the {} U+{:04X} (character {}): names and descriptions \
                  are printed on the terminal, so they may hold only printable characters",
+                if c.is_control() {
+                    "control character"
+                } else {
+                    "bidirectional-text control"
+                },
                 c as u32,
                 i + 1
             ),

@@ -45,6 +45,24 @@ pub fn prepare_folder(dir: &Path, what: &str) -> Result<()> {
         .with_context(|| format!("cannot create the output folder {}", dir.display()))
 }
 
+/// The folders [`prepare_folder`] would create for `dir`, deepest first (empty when it exists).
+pub fn missing_folders(dir: &Path) -> Vec<PathBuf> {
+    dir.ancestors()
+        .take_while(|d| !d.as_os_str().is_empty() && fs::symlink_metadata(d).is_err())
+        .map(Path::to_path_buf)
+        .collect()
+}
+
+/// Removes the folders of `created` (deepest first, as [`missing_folders`] lists them) that are
+/// still empty: what a failed write leaves of the folders made for it.
+pub fn remove_empty_folders(created: &[PathBuf]) {
+    for d in created {
+        if fs::remove_dir(d).is_err() {
+            return;
+        }
+    }
+}
+
 /// Writes `path` atomically with whatever `write` produces: through a temporary file in the
 /// same folder, flushed to disk, then renamed onto `path` (with `no_clobber`, refusing to
 /// replace an existing file). A failure, or a signal, leaves neither a partial file nor the

@@ -91,13 +91,16 @@ impl<'a> Context<'a> {
             format!("spin {:.1} Hz", t.spin_hz),
             format!("speed {:.1} m/s", t.speed_m_s),
             format!("layover {:.0}°", t.layover_deg()),
-            format!("aim {:.0}°", t.aim_deg),
+            format!("aim {}°", crate::input::fixed(t.aim_deg, 0)),
             if t.wind_m_s > 0.0 {
                 format!("wind {:.1} m/s", t.wind_m_s)
             } else {
                 "calm".to_string()
             },
-            format!("launched {:.0}° right of the wind", t.wind_angle_deg),
+            format!(
+                "launched {}° right of the wind",
+                crate::input::fixed(t.wind_angle_deg, 0)
+            ),
         ]
     }
 

@@ -81,13 +81,13 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         format!("spin {:.1} Hz", t.spin_hz),
         format!("speed {:.1} m/s", t.speed_m_s),
         format!("layover {:.0}°", t.layover_deg()),
-        format!("aim {:.0}°", t.aim_deg),
+        format!("aim {}°", crate::input::fixed(t.aim_deg, 0)),
         if t.wind_m_s > 0.0 {
             format!("wind {:.1} m/s", t.wind_m_s)
         } else {
             "calm".to_string()
         },
-        format!("{:.0}° to the wind", t.wind_angle_deg),
+        format!("{}° to the wind", crate::input::fixed(t.wind_angle_deg, 0)),
     ];
     let sigmas: Vec<String> = ThrowParam::ALL
         .into_iter()

@@ -22,6 +22,7 @@ use crate::input::{Limits, RangeError};
 pub use crate::throw::{Throw, ThrowParam};
 use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
+pub(crate) use simulator::short_of;
 pub use simulator::{DivergenceCause, Remedy, SimError, Simulator};
 pub use summary::{Catch, FlightSummary};
 
@@ -181,6 +182,17 @@ impl SimConfig {
         Self::PHASES.check("phases", "", self.phases as f64)?;
         Self::REFRESH.check("refresh", "", self.refresh as f64)?;
         Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
+        // A flight always takes whole steps: a shorter t_max would report a step's time.
+        if self.t_max_s < self.dt_s {
+            return Err(RangeError {
+                field: "t-max".to_string(),
+                value: self.t_max_s,
+                allowed: format!(
+                    "at least one time step (--dt {} s)",
+                    crate::input::fmt_num(self.dt_s)
+                ),
+            });
+        }
         Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
         Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
         Self::MIN_RANGE_M.check("min-range", "m", self.min_range_m)?;

@@ -86,10 +86,10 @@ pub enum SimError {
     },
     /// The flight would take too long.
     #[error(
-        "the flight would need {evaluations:.2e} element-load evaluations ({elements} elements × --phases {phases} × {refreshes} load refreshes); at most {max:.0e} are allowed: use fewer --phases, a larger --refresh, a larger --dt or a shorter --t-max"
+        "the flight would need {evaluations:.2e} element-load evaluations ({breakdown}); at most {max:.0e} are allowed: {advice}"
     )]
     TooMuchWork {
-        /// Evaluations asked for.
+        /// Evaluations asked for (weighted, for the rigid body, by its cost per element).
         evaluations: f64,
         /// Foil elements.
         elements: usize,
@@ -99,11 +99,16 @@ pub enum SimError {
         refreshes: f64,
         /// The limit.
         max: f64,
+        /// How the count is made, in words.
+        breakdown: String,
+        /// What to change, for this model and integrator: only the settings that change it.
+        advice: &'static str,
     },
     /// The rigid-body model's time step does not resolve the spin at release.
     #[error(
-        "`--dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",
+        "`--dt` = {} s is too coarse for the rigid-body model: it gives {} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",
         fmt_num(*dt_s),
+        short_of(*steps_per_revolution, *min_steps),
         fmt_num(*spin_hz),
         fmt_num(*min_steps),
         fmt_num(*max_dt_s)
@@ -238,6 +243,18 @@ impl Recorder for super::summary::SummaryBuilder {
     }
 }
 
+/// `steps` (short of `min`) written with enough decimals that it reads as short of `min`: 39.99
+/// rather than a `40.0` "needing at least 40".
+pub fn short_of(steps: f64, min: f64) -> String {
+    for decimals in 1..=9 {
+        let text = format!("{steps:.decimals$}");
+        if text.parse::<f64>().is_ok_and(|v| v < min) {
+            return text;
+        }
+    }
+    format!("just under {}", fmt_num(min))
+}
+
 impl Simulator {
     /// The most time steps one flight may take (15 s at Δt = 5e-5 s).
     pub const MAX_STEPS: usize = 300_000;
@@ -245,6 +262,10 @@ impl Simulator {
     pub const MAX_TABLE_ENTRIES: usize = 250_000;
     /// The most element-load evaluations in one flight (about two seconds on one core).
     pub const MAX_LOAD_EVALUATIONS: f64 = 2e8;
+    /// What one rigid-body element-load evaluation costs, in Hess's phase-table evaluations:
+    /// measured 30 ns against 9 ns (a 2,006-element design, one core), so that the bound above
+    /// stands for the same two seconds in both models.
+    pub const RIGID_EVALUATION_COST: f64 = 3.3;
 
     /// Validates `config` and the body, bounds the work, and builds the spin-phase table.
     pub fn new(boomerang: &Boomerang, config: &SimConfig) -> Result<Simulator, SimError> {
@@ -285,7 +306,27 @@ impl Simulator {
             (Model::Hess, Integrator::Euler) => (steps / config.refresh as f64).ceil(),
             (Model::Hess, Integrator::Rk4) | (Model::Rigid, _) => 4.0 * steps,
         };
-        let evaluations = refreshes * entries as f64;
+        let (cost, breakdown, advice) = match (config.model, config.integrator) {
+            (Model::Hess, Integrator::Euler) => (
+                1.0,
+                format!("{elements} elements × --phases {phases} × {refreshes} load refreshes"),
+                "use fewer --phases, a larger --refresh, a larger --dt or a shorter --t-max",
+            ),
+            (Model::Hess, Integrator::Rk4) => (
+                1.0,
+                format!("{elements} elements × --phases {phases} × {refreshes} RK4 stages"),
+                "use fewer --phases, a larger --dt or a shorter --t-max (RK4 evaluates the loads at every stage: --refresh does not change it)",
+            ),
+            (Model::Rigid, _) => (
+                Self::RIGID_EVALUATION_COST,
+                format!(
+                    "{elements} elements × {refreshes} RK4 stages, each rigid-body evaluation counted {} times",
+                    Self::RIGID_EVALUATION_COST
+                ),
+                "use a larger --dt, a shorter --t-max or a design with fewer elements",
+            ),
+        };
+        let evaluations = refreshes * entries as f64 * cost;
         if evaluations > Self::MAX_LOAD_EVALUATIONS {
             return Err(SimError::TooMuchWork {
                 evaluations,
@@ -293,6 +334,8 @@ impl Simulator {
                 phases,
                 refreshes,
                 max: Self::MAX_LOAD_EVALUATIONS,
+                breakdown,
+                advice,
             });
         }
         Ok(Simulator {

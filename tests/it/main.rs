@@ -16,6 +16,7 @@ mod compare_cli;
 mod figures;
 mod files_and_pipes;
 mod flight;
+mod hostile;
 mod interrupt;
 mod map_cli;
 mod mass_properties;
