@@ -10,7 +10,6 @@ use serde::Serialize;
 
 use super::scenario::{Scenario, ScenarioArgs};
 use super::simulate::describe_config;
-use crate::files::write_atomically;
 use crate::input::fmt_num;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
@@ -36,9 +35,9 @@ pub struct CompareArgs {
     /// The rigid model's time step (s).
     #[arg(long, value_name = "S", default_value_t = rigid::DEFAULT_DT_S, allow_negative_numbers = true)]
     pub rigid_dt: f64,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: CompareFormat,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<CompareFormat>,
     /// Write to this file (atomically) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
@@ -46,6 +45,11 @@ pub struct CompareArgs {
 
 /// Runs `compare`.
 pub fn run(args: &CompareArgs) -> Result<()> {
+    let out = args.out.as_deref().map(Path::new);
+    if let Some(out) = out {
+        super::output::refuse_folder("compare", out, "compare.txt")?;
+    }
+    let format = super::output::choose_format("compare", args.format, out, CompareFormat::Text)?;
     if args.scenario.model.is_some() {
         bail!("`compare` flies the throw with both models: leave out --model");
     }
@@ -88,12 +92,15 @@ pub fn run(args: &CompareArgs) -> Result<()> {
         );
     }
     let comparison = fly_both(&scenario, Some(args.rigid_dt))?;
-    let text = match args.format {
+    let text = match format {
         CompareFormat::Text => text_report(&scenario, &comparison),
         CompareFormat::Json => json_report(&scenario, &comparison)?,
     };
     match &args.out {
-        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
+        // Its folder created if missing, as for every command's --out.
+        Some(path) => {
+            super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))
+        }
         None => super::output::print(&text),
     }
 }

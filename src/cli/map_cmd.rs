@@ -68,9 +68,9 @@ pub struct MapArgs {
     #[arg(long, value_name = "K", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS as u64,
         allow_negative_numbers = true, value_parser = super::counts::count(0, batch::MAX_FLIGHTS as u64))]
     pub throws: u64,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "png")]
-    pub format: MapFormat,
+    /// Output format [default: the --out file's extension, else png].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<MapFormat>,
     /// Write to this file (atomically). PNG and SVG default to output/DESIGN-map-VALUE.png;
     /// CSV and JSON go to standard output.
     #[arg(long, short = 'o', value_name = "FILE")]
@@ -311,6 +311,10 @@ fn json_report(map: &ReturnMap, s: &crate::scenario::Scenario) -> Result<String>
 
 /// Runs `map`.
 pub fn run(args: &MapArgs) -> Result<()> {
+    if let Some(out) = args.out.as_deref() {
+        output::refuse_folder("map", out, "map.png")?;
+    }
+    let format = output::choose_format("map", args.format, args.out.as_deref(), MapFormat::Png)?;
     let scenario = args.scenario.resolve()?;
     let design = &scenario.design;
     let value: MapValue = args.value.parse()?;
@@ -329,7 +333,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
         Some(s) => Shard::parse(s)?,
         None => Shard::default(),
     };
-    let image = matches!(args.format, MapFormat::Png | MapFormat::Svg);
+    let image = matches!(format, MapFormat::Png | MapFormat::Svg);
     if image && !shard.is_whole() {
         bail!(
             "--shard draws part of a map: use --format csv (or json) for shards and concatenate them"
@@ -348,7 +352,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
             control,
         )
     })?;
-    let bytes = match args.format {
+    let bytes = match format {
         MapFormat::Csv => csv_report(&map, design).into_bytes(),
         MapFormat::Json => json_report(&map, &scenario)?.into_bytes(),
         MapFormat::Png | MapFormat::Svg => {
@@ -358,7 +362,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
                 config: &scenario.config,
                 map: &map,
             };
-            if args.format == MapFormat::Png {
+            if format == MapFormat::Png {
                 encode_png(&render_map_rgb(&figure, args.size.0, args.size.1)?)?
             } else {
                 render_map_svg(&figure, args.size.0, args.size.1)?.into_bytes()
@@ -368,7 +372,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
     output::write_report(
         args.out.as_deref(),
         image,
-        args.format == MapFormat::Png,
+        format == MapFormat::Png,
         || format!("{}-map-{}", file_stem(&design.name), value.name()),
         &bytes,
     )

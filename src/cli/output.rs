@@ -7,8 +7,10 @@
 //! `> /dev/full`) is an error with exit status 1.
 
 use std::io::{self, BufWriter, Write};
+use std::path::Path;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
+use clap::ValueEnum;
 
 /// Standard output was closed by its reader before everything was written.
 #[derive(Debug, thiserror::Error)]
@@ -63,11 +65,166 @@ pub fn write_report(
     match path {
         Some(path) => {
             crate::files::write_out(&path, |w| w.write_all(bytes))?;
+            // A figure's path is the command's output; a report's is said on stderr.
             if image {
                 print(&format!("{}\n", path.display()))?;
+            } else {
+                eprint_line(&format!("wrote {}", path.display()));
             }
             Ok(())
         }
         None => write_stdout(|w| w.write_all(bytes)),
+    }
+}
+
+/// The file extensions that name a format (`.txt` is `text`), for every command.
+const EXTENSIONS: [(&str, &str); 8] = [
+    ("png", "png"),
+    ("svg", "svg"),
+    ("pdf", "pdf"),
+    ("csv", "csv"),
+    ("json", "json"),
+    ("txt", "text"),
+    ("text", "text"),
+    ("toml", "toml"),
+];
+
+/// The format an `--out` path's extension names, if it names one (`x.PNG` is `png`).
+fn extension_format(out: &Path) -> Option<&'static str> {
+    let ext = out.extension()?.to_str()?.to_ascii_lowercase();
+    EXTENSIONS
+        .iter()
+        .find(|(e, _)| *e == ext)
+        .map(|(_, format)| *format)
+}
+
+fn name_of<F: ValueEnum>(f: &F) -> String {
+    f.to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
+}
+
+/// The one rule of every command's output format: `--format` when given, else the format the
+/// `--out` file's extension names (`.png .svg .pdf .csv .json .txt .toml`), else `default`. A
+/// `--format` the extension contradicts, or an extension naming a format the command does not
+/// write, is an error saying so; an extension that names no format (`.out`, none) leaves the
+/// choice to `--format` or the default.
+pub fn choose_format<F: ValueEnum + Copy + PartialEq>(
+    command: &str,
+    given: Option<F>,
+    out: Option<&Path>,
+    default: F,
+) -> Result<F> {
+    let named = out.and_then(|p| extension_format(p).map(|f| (p, f)));
+    let Some((path, ext)) = named else {
+        return Ok(given.unwrap_or(default));
+    };
+    let from_ext = F::value_variants().iter().find(|v| name_of(*v) == ext);
+    match (given, from_ext) {
+        (Some(g), Some(e)) if g == *e => Ok(g),
+        (Some(g), _) => bail!(
+            "command line: `--format {}` but `--out {}` names a {ext} file: leave out --format, or give the file the .{} extension",
+            name_of(&g),
+            path.display(),
+            extension_of(&name_of(&g))
+        ),
+        (None, Some(e)) => Ok(*e),
+        (None, None) => {
+            let formats: Vec<String> = F::value_variants().iter().map(name_of).collect();
+            bail!(
+                "command line: `--out {}` names a {ext} file, but `{command}` writes {}",
+                path.display(),
+                words_or(&formats)
+            )
+        }
+    }
+}
+
+/// The usual extension of a format (`text` is `.txt`).
+fn extension_of(format: &str) -> &str {
+    if format == "text" { "txt" } else { format }
+}
+
+/// `a, b or c`.
+fn words_or(words: &[String]) -> String {
+    match words {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+/// Refuses an `--out` that is a folder (an existing one, or a path ending in `/`) where the
+/// command writes one file.
+pub fn refuse_folder(command: &str, out: &Path, example: &str) -> Result<()> {
+    let text = out.as_os_str().to_string_lossy();
+    if out.is_dir() || text.ends_with('/') {
+        bail!(
+            "command line: `--out {}` is a folder, but `{command}` writes one file: name the file, e.g. {}",
+            out.display(),
+            out.join(example).display()
+        );
+    }
+    Ok(())
+}
+
+/// Refuses an `--out` whose extension names a file format (`top.png`) where the command writes
+/// a set of files into a folder: it would silently make a folder of that name.
+pub fn refuse_file_name(command: &str, out: &Path) -> Result<()> {
+    if !out.is_dir()
+        && let Some(ext) = extension_format(out)
+    {
+        bail!(
+            "command line: `--out {}` names a {ext} file, but `{command}` writes its files into a folder: give a folder, e.g. `--out figures` (with `--figure NAME` for one figure)",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes `--out`'s file (see [`crate::files::write_out`]) and says so: "wrote PATH" on
+/// standard error, so that standard output stays the command's own.
+pub fn write_out_saying(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<()> {
+    crate::files::write_out(path, write)?;
+    eprint_line(&format!("wrote {}", path.display()));
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum F {
+        Text,
+        Csv,
+        Png,
+    }
+
+    fn choose(given: Option<F>, out: Option<&str>) -> Result<F> {
+        choose_format("cmd", given, out.map(Path::new), F::Text)
+    }
+
+    #[test]
+    fn the_format_follows_the_extension_unless_given() {
+        assert_eq!(choose(None, None).unwrap(), F::Text);
+        assert_eq!(choose(None, Some("a.csv")).unwrap(), F::Csv);
+        assert_eq!(choose(None, Some("a.PNG")).unwrap(), F::Png);
+        assert_eq!(choose(None, Some("a.txt")).unwrap(), F::Text);
+        assert_eq!(choose(None, Some("a.out")).unwrap(), F::Text);
+        assert_eq!(choose(Some(F::Csv), Some("a.out")).unwrap(), F::Csv);
+        assert_eq!(choose(Some(F::Png), Some("a.png")).unwrap(), F::Png);
+        let e = choose(Some(F::Csv), Some("x.png")).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "command line: `--format csv` but `--out x.png` names a png file: leave out --format, or give the file the .csv extension"
+        );
+        let e = choose(None, Some("x.json")).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "command line: `--out x.json` names a json file, but `cmd` writes text, csv or png"
+        );
     }
 }

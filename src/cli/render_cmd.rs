@@ -173,6 +173,7 @@ const MAX_STEM: usize = 64;
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
+    super::output::refuse_file_name("render", &args.out)?;
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;

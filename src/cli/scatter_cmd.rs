@@ -164,9 +164,9 @@ pub struct ScatterArgs {
     #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS as u64,
         allow_negative_numbers = true, value_parser = super::counts::count(1, batch::MAX_FLIGHTS as u64))]
     pub throws: u64,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: ScatterFormat,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<ScatterFormat>,
     /// Write to this file (atomically). PNG and SVG default to output/DESIGN-scatter.png.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<PathBuf>,
@@ -202,19 +202,28 @@ pub(super) fn stats_with_progress(
 
 /// Runs `scatter`.
 pub fn run(args: &ScatterArgs) -> Result<()> {
+    if let Some(out) = args.out.as_deref() {
+        output::refuse_folder("scatter", out, "scatter.csv")?;
+    }
+    let format = output::choose_format(
+        "scatter",
+        args.format,
+        args.out.as_deref(),
+        ScatterFormat::Text,
+    )?;
     let scenario = args.scenario.resolve()?;
     if args.throws == 0 {
         bail!("command line: `--throws` = 0: at least one throw");
     }
     let keeps_all = matches!(
-        args.format,
+        format,
         ScatterFormat::Json | ScatterFormat::Png | ScatterFormat::Svg
     );
     if keeps_all && args.throws > batch::MAX_KEPT_THROWS as u64 {
         bail!(
             "command line: `--throws` = {} is too many for `--format {}`, which holds every throw in memory: at most {} (text and csv take up to {}, a chunk at a time)",
             args.throws,
-            format_name(args.format),
+            format_name(format),
             batch::MAX_KEPT_THROWS,
             batch::MAX_FLIGHTS
         );
@@ -222,7 +231,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     let spec = args.spread.forgiveness(args.throws)?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
-    let bytes = match args.format {
+    let bytes = match format {
         ScatterFormat::Text => {
             let stats = stats_with_progress(&sim, &scenario.throw, &spec)?;
             text_report(&scenario, &spec, &stats).into_bytes()
@@ -230,7 +239,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
         ScatterFormat::Csv => {
             let write = |w: &mut dyn Write| write_csv(w, &sim, &scenario.throw, &spec);
             return match args.out.as_deref() {
-                Some(path) => crate::files::write_out(path, write),
+                Some(path) => output::write_out_saying(path, write),
                 None => output::write_stdout(write),
             };
         }
@@ -250,7 +259,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
                 stats: &stats,
                 base: &base,
             };
-            if args.format == ScatterFormat::Png {
+            if format == ScatterFormat::Png {
                 encode_png(&render_scatter_rgb(&figure, args.size.0, args.size.1)?)?
             } else {
                 render_scatter_svg(&figure, args.size.0, args.size.1)?.into_bytes()
@@ -260,7 +269,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     output::write_report(
         args.out.as_deref(),
         keeps_all,
-        args.format == ScatterFormat::Png,
+        format == ScatterFormat::Png,
         || format!("{}-scatter", file_stem(&scenario.design.name)),
         &bytes,
     )

@@ -4,8 +4,6 @@ use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
-use crate::files::write_out;
-
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -35,9 +33,9 @@ pub enum Format {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: Format,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<Format>,
     /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
@@ -52,7 +50,12 @@ pub struct SimulateArgs {
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    if args.scatter.is_some() && args.format == Format::Csv {
+    let out = args.out.as_deref().map(Path::new);
+    if let Some(out) = out {
+        super::output::refuse_folder("simulate", out, "flight.json")?;
+    }
+    let format = super::output::choose_format("simulate", args.format, out, Format::Text)?;
+    if args.scatter.is_some() && format == Format::Csv {
         anyhow::bail!(
             "command line: `--scatter` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)"
         );
@@ -71,7 +74,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         None => None,
     };
     // Streamed, never built whole in memory: a long time series goes straight to its file.
-    let write = |out: &mut dyn io::Write| match args.format {
+    let write = |out: &mut dyn io::Write| match format {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
             if let Some((spec, stats)) = &scatter {
@@ -83,7 +86,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_out(Path::new(path), write),
+        Some(path) => super::output::write_out_saying(Path::new(path), write),
         None => write_stdout(write),
     }
 }
