@@ -159,7 +159,7 @@ pub fn refuse_folder(command: &str, out: &Path, example: &str) -> Result<()> {
     let text = out.as_os_str().to_string_lossy();
     if out.is_dir() || text.ends_with('/') {
         bail!(
-            "command line: `--out {}` is a folder, but `{command}` writes one file: name the file, e.g. {}",
+            "command line: `--out {}`: it is a folder, not a file, and `{command}` writes one file: name it, e.g. {}",
             out.display(),
             out.join(example).display()
         );

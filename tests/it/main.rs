@@ -20,6 +20,7 @@ mod hostile;
 mod interrupt;
 mod map_cli;
 mod mass_properties;
+mod out_format;
 mod render_cli;
 mod rigid;
 mod scatter_chunks;

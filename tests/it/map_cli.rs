@@ -291,10 +291,13 @@ fn ctrl_c_stops_a_map_and_writes_nothing() {
         .unwrap();
     assert!(kill.success());
     let result = child.wait_with_output().unwrap();
-    assert!(!result.status.success(), "an interrupted map fails");
-    let stderr = String::from_utf8_lossy(&result.stderr);
-    assert!(stderr.contains("interrupted after"), "{stderr}");
-    assert!(stderr.contains("nothing written"), "{stderr}");
+    // The first Ctrl-C ends it at once, as SIGINT does (status 130 in a shell).
+    use std::os::unix::process::ExitStatusExt;
+    assert!(
+        result.status.signal() == Some(2) || result.status.code() == Some(130),
+        "an interrupted map ends as Ctrl-C ends it: {:?}",
+        result.status
+    );
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert!(left.is_empty(), "files left behind: {left:?}");
 }
