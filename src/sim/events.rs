@@ -463,55 +463,85 @@ pub struct Expected {
 /// throws' cycles, times the share caught. Fast Catch: a throw that is not caught is thrown
 /// again, so five catches take 5/p throws on average at the throws' mean cycle.
 pub fn expected_scores(flights: &[Option<&FlightSummary>], opts: &EventOptions) -> Vec<Expected> {
-    let n = flights.len().max(1) as f64;
-    Event::ALL
-        .iter()
-        .map(|&event| {
-            let scored: Vec<Option<EventScore>> = flights
-                .iter()
-                .map(|f| f.map(|s| score_event(event, s, opts)))
-                .collect();
-            let ok = |e: &Option<EventScore>| e.as_ref().is_some_and(|e| e.value_or_zero() > 0.0);
-            let share = scored.iter().filter(|e| ok(e)).count() as f64 / n;
-            let expected = match event {
-                Event::Accuracy | Event::Aussie | Event::Mta => Some(
-                    scored
-                        .iter()
-                        .map(|e| e.as_ref().map_or(0.0, |e| e.value_or_zero()))
-                        .sum::<f64>()
-                        / n,
-                ),
-                Event::FastCatch | Event::Endurance => {
-                    // Each throw's cycle: to the catch (or the landing) and back, then again.
-                    let cycle: f64 = flights
-                        .iter()
-                        .map(|f| {
-                            f.map_or(opts.rethrow_s, |s| {
-                                let (d, t) = catch_of(s).unwrap_or((
-                                    s.landing_distance_m.unwrap_or(0.0),
-                                    s.flight_time_s,
-                                ));
-                                t + run_back_s(d) + opts.rethrow_s
-                            })
-                        })
-                        .sum::<f64>()
-                        / n;
-                    if event == Event::FastCatch {
-                        (share > 0.0).then(|| {
-                            RULES.fast_catch_throws as f64 / share * cycle - opts.rethrow_s
-                        })
-                    } else {
+    let mut tally = ExpectedTally::new(*opts);
+    for f in flights {
+        tally.add(*f);
+    }
+    tally.finish()
+}
+
+/// The running sums behind [`expected_scores`], added a flight at a time in draw order, so a
+/// scatter flown a chunk at a time ([`super::batch::fly_scatter_chunks`]) needs no more memory
+/// than its chunk and gives the same bits as the whole list.
+#[derive(Debug, Clone)]
+pub struct ExpectedTally {
+    opts: EventOptions,
+    throws: usize,
+    /// Per event of [`Event::ALL`]: the sum of the scores (zeros included) and how many scored.
+    score_sum: [f64; Event::ALL.len()],
+    scoring: [usize; Event::ALL.len()],
+    /// The sum of the throws' cycles (to the catch or landing, back, and thrown again).
+    cycle_sum: f64,
+}
+
+impl ExpectedTally {
+    /// No flights yet.
+    pub fn new(opts: EventOptions) -> ExpectedTally {
+        ExpectedTally {
+            opts,
+            throws: 0,
+            score_sum: [0.0; Event::ALL.len()],
+            scoring: [0; Event::ALL.len()],
+            cycle_sum: 0.0,
+        }
+    }
+
+    /// One more throw's flight (`None`: the flight failed, and scores nothing).
+    pub fn add(&mut self, flight: Option<&FlightSummary>) {
+        let opts = &self.opts;
+        self.throws += 1;
+        for (k, &event) in Event::ALL.iter().enumerate() {
+            let score = flight.map(|s| score_event(event, s, opts));
+            let value = score.as_ref().map_or(0.0, |e| e.value_or_zero());
+            self.score_sum[k] += value;
+            if value > 0.0 {
+                self.scoring[k] += 1;
+            }
+        }
+        // Each throw's cycle: to the catch (or the landing) and back, then again.
+        self.cycle_sum += flight.map_or(opts.rethrow_s, |s| {
+            let (d, t) =
+                catch_of(s).unwrap_or((s.landing_distance_m.unwrap_or(0.0), s.flight_time_s));
+            t + run_back_s(d) + opts.rethrow_s
+        });
+    }
+
+    /// Each event's expected score over the flights added.
+    pub fn finish(&self) -> Vec<Expected> {
+        let n = self.throws.max(1) as f64;
+        let cycle = self.cycle_sum / n;
+        let opts = &self.opts;
+        Event::ALL
+            .iter()
+            .enumerate()
+            .map(|(k, &event)| {
+                let share = self.scoring[k] as f64 / n;
+                let expected = match event {
+                    Event::Accuracy | Event::Aussie | Event::Mta => Some(self.score_sum[k] / n),
+                    Event::FastCatch => (share > 0.0)
+                        .then(|| RULES.fast_catch_throws as f64 / share * cycle - opts.rethrow_s),
+                    Event::Endurance => {
                         Some(share * (RULES.endurance_time_s + opts.rethrow_s) / cycle)
                     }
+                };
+                Expected {
+                    event,
+                    expected,
+                    scoring_share: share,
                 }
-            };
-            Expected {
-                event,
-                expected,
-                scoring_share: share,
-            }
-        })
-        .collect()
+            })
+            .collect()
+    }
 }
 
 /// Each event's expected score over a scatter's throws (see [`expected_scores`]).
