@@ -10,7 +10,6 @@ use serde::Serialize;
 
 use super::scenario::{InflowArg, Scenario, ScenarioArgs};
 use super::simulate::describe_config;
-use crate::files::write_atomically;
 use crate::input::fmt_num;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
@@ -42,9 +41,9 @@ pub struct CompareArgs {
     /// The rigid model's time step (s).
     #[arg(long, value_name = "S", default_value_t = rigid::DEFAULT_DT_S, allow_negative_numbers = true)]
     pub rigid_dt: f64,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: CompareFormat,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<CompareFormat>,
     /// Write to this file (atomically) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
@@ -52,6 +51,11 @@ pub struct CompareArgs {
 
 /// Runs `compare`.
 pub fn run(args: &CompareArgs) -> Result<()> {
+    let out = args.out.as_deref().map(Path::new);
+    if let Some(out) = out {
+        super::output::refuse_folder("compare", out, "compare.txt")?;
+    }
+    let format = super::output::choose_format("compare", args.format, out, CompareFormat::Text)?;
     if args.scenario.model.is_some() {
         bail!("`compare` flies the throw with both models: leave out --model");
     }
@@ -71,11 +75,26 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     }) = rigid::check_time_step(&scenario.throw, args.rigid_dt)
     {
         bail!(
-            "`--rigid-dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --rigid-dt {} s or less",
+            "`--rigid-dt` = {} s is too coarse for the rigid-body model: it gives {} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --rigid-dt {} s or less",
             fmt_num(args.rigid_dt),
+            crate::sim::short_of(steps_per_revolution, min_steps),
             fmt_num(scenario.throw.spin_hz),
             fmt_num(min_steps),
             fmt_num(max_dt_s)
+        );
+    }
+    // The rigid body's work is bounded by `--rigid-dt`, not `--dt`: say so in the advice.
+    let rigid_config = SimConfig {
+        dt_s: args.rigid_dt,
+        t_max_s: scenario.config.t_max_s,
+        ..SimConfig::rigid()
+    };
+    if let Err(e @ (SimError::TooManySteps { .. } | SimError::TooMuchWork { .. })) =
+        crate::sim::Simulator::new(&scenario.boomerang(), &rigid_config)
+    {
+        bail!(
+            "for the rigid body, {}",
+            e.to_string().replace("--dt", "--rigid-dt")
         );
     }
     let inflow = scenario.config.inflow;
@@ -84,12 +103,15 @@ pub fn run(args: &CompareArgs) -> Result<()> {
         args.rigid_inflow.map_or(inflow, Inflow::from),
     );
     let comparison = fly_both(&scenario, Some(args.rigid_dt), sides)?;
-    let text = match args.format {
+    let text = match format {
         CompareFormat::Text => text_report(&scenario, &comparison),
         CompareFormat::Json => json_report(&scenario, &comparison)?,
     };
     match &args.out {
-        Some(path) => write_atomically(Path::new(path), text.as_bytes()),
+        // Its folder created if missing, as for every command's --out.
+        Some(path) => {
+            super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))
+        }
         None => super::output::print(&text),
     }
 }
