@@ -543,3 +543,57 @@ fn val_inflow_three_sample_throws_agree_with_an_independent_implementation() {
 /// 2 s; flight times and landing points within about 1e-10. The tolerances: position (m),
 /// stand-up (°), ν (m/s), flight time (s).
 const VAL_TOLERANCES: (f64, f64, f64, f64) = (1e-9, 1e-8, 1e-9, 1e-9);
+
+/// The binary end to end: `--inflow momentum` names itself on the model line and fills the CSV's
+/// `inflow_m_s` column; `compare` sets one side; a wrong word is refused naming the choices.
+#[test]
+fn the_command_line_takes_the_inflow() {
+    let out = common::boomsim()
+        .args(["simulate", "--design", "hex6", "--inflow", "momentum"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let model = text.lines().find(|l| l.starts_with("model")).unwrap();
+    assert!(model.ends_with(", arm wake: momentum inflow"), "{model}");
+    let csv = common::boomsim()
+        .args(["simulate", "--design", "hex6", "--inflow", "momentum"])
+        .args(["--format", "csv", "--t-max", "1"])
+        .output()
+        .unwrap();
+    let csv = String::from_utf8(csv.stdout).unwrap();
+    let last = csv.lines().last().unwrap();
+    let nu: f64 = last.rsplit(',').next().unwrap().parse().unwrap();
+    assert!(nu > 0.5 && nu < 1.2, "ν at 1 s: {nu} ({last})");
+    let plain = common::boomsim()
+        .args(["simulate", "--format", "csv", "--t-max", "0.1"])
+        .output()
+        .unwrap();
+    let plain = String::from_utf8(plain.stdout).unwrap();
+    assert!(plain.lines().skip(1).all(|l| l.ends_with(",0.000000")));
+    let compare = common::boomsim()
+        .args(["compare", "--design", "tri3", "--t-max", "0.5"])
+        .args(["--hess-inflow", "momentum"])
+        .output()
+        .unwrap();
+    let compare = String::from_utf8(compare.stdout).unwrap();
+    let line = |side: &str| {
+        compare
+            .lines()
+            .find(|l| l.starts_with(side))
+            .unwrap()
+            .to_string()
+    };
+    assert!(line("hess").contains("arm wake"), "{compare}");
+    assert!(!line("rigid").contains("arm wake"), "{compare}");
+    let bad = common::boomsim()
+        .args(["simulate", "--inflow", "glauert"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    let err = String::from_utf8(bad.stderr).unwrap();
+    assert!(
+        err.contains("--inflow") && err.contains("momentum"),
+        "{err}"
+    );
+}
