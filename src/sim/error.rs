@@ -14,6 +14,18 @@ fn inflow_note(per_refresh: usize) -> String {
     }
 }
 
+/// `steps` (short of `min`) written with enough decimals that it reads as short of `min`: 39.99
+/// rather than a `40.0` "needing at least 40".
+pub fn short_of(steps: f64, min: f64) -> String {
+    for decimals in 1..=9 {
+        let text = format!("{steps:.decimals$}");
+        if text.parse::<f64>().is_ok_and(|v| v < min) {
+            return text;
+        }
+    }
+    format!("just under {}", fmt_num(min))
+}
+
 /// Why a flight could not be flown, or stopped being a flight.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
@@ -67,7 +79,7 @@ pub enum SimError {
     },
     /// The flight would take too long.
     #[error(
-        "the flight would need {evaluations:.2e} element-load evaluations ({elements} elements × --phases {phases} × {refreshes} load refreshes{}); at most {max:.0e} are allowed: use fewer --phases, a larger --refresh, a larger --dt or a shorter --t-max",
+        "the flight would need {evaluations:.2e} element-load evaluations ({breakdown}{}); at most {max:.0e} are allowed: {advice}",
         inflow_note(*per_refresh)
     )]
     TooMuchWork {
@@ -84,11 +96,16 @@ pub enum SimError {
         per_refresh: usize,
         /// The limit.
         max: f64,
+        /// How the count is made, in words.
+        breakdown: String,
+        /// What to change, for this model and integrator: only the settings that change it.
+        advice: &'static str,
     },
     /// The rigid-body model's time step does not resolve the spin at release.
     #[error(
-        "`--dt` = {} s is too coarse for the rigid-body model: it gives {steps_per_revolution:.1} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",
+        "`--dt` = {} s is too coarse for the rigid-body model: it gives {} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",
         fmt_num(*dt_s),
+        short_of(*steps_per_revolution, *min_steps),
         fmt_num(*spin_hz),
         fmt_num(*min_steps),
         fmt_num(*max_dt_s)
