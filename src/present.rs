@@ -137,6 +137,26 @@ pub fn comes_back_share(share: &Share) -> String {
     format!("comes back in {:.0}% of throws", share.percent())
 }
 
+/// The share as the terminal UI's flight box says it, naming what it counts: "87% within 5 m of
+/// 1000 throws" (the usual spread of `simulate --scatter`).
+pub fn comes_back_within(share: &Share, spec: &Forgiveness) -> String {
+    format!(
+        "{:.0}% within {} m of {} throws",
+        share.percent(),
+        crate::input::fmt_num(spec.within_m),
+        share.of
+    )
+}
+
+/// The terminal UI's stand-in for [`comes_back_within`] while the share is computed.
+pub fn comes_back_within_computing(spec: &Forgiveness) -> String {
+    format!(
+        "…% within {} m of {} throws",
+        crate::input::fmt_num(spec.within_m),
+        spec.throws
+    )
+}
+
 /// The terminal UI's stand-in for [`comes_back_share`] while the share is computed.
 pub const COMES_BACK_COMPUTING: &str = "comes back in …% of throws";
 

@@ -218,6 +218,11 @@ pub fn run(args: &TuiArgs) -> Result<()> {
         let _ = mouse(false);
     }
     let restored = ratatui::try_restore().context("cannot restore the terminal");
+    if restored.is_ok()
+        && let Some(words) = app.farewell()
+    {
+        print(&format!("{words}\n"))?;
+    }
     result.and(restored)
 }
 

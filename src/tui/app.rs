@@ -149,7 +149,19 @@ impl StepOutcome {
     }
 }
 
-/// The one fine step of any throw slider that brings the boomerang back best.
+/// What a thrower controls at release: layover, aim, the angle to the wind, and spin and speed
+/// as strength. The best step looks only at these (never the wind, the release height or the
+/// incidence, which a thrower does not choose throw by throw).
+pub const THROWER_CONTROLS: [ThrowParam; 5] = [
+    ThrowParam::Layover,
+    ThrowParam::Aim,
+    ThrowParam::WindAngle,
+    ThrowParam::Spin,
+    ThrowParam::Speed,
+];
+
+/// The one fine step of any slider the thrower controls ([`THROWER_CONTROLS`]) that brings the
+/// boomerang back best.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BestStep {
     /// The slider.
@@ -165,14 +177,14 @@ pub struct BestStep {
 }
 
 /// One fine step each way from the current value of the selected slider (`None` at an end),
-/// and the best one step of all the throw sliders.
+/// and the best one step of the sliders the thrower controls.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Preview {
     /// One step down.
     pub down: Option<StepOutcome>,
     /// One step up.
     pub up: Option<StepOutcome>,
-    /// The best step of all the throw sliders, if any flew.
+    /// The best step of the sliders the thrower controls, if any flew.
     pub best: Option<BestStep>,
 }
 
@@ -183,6 +195,8 @@ pub struct Found {
     pub solution: Solution,
     /// The free sliders, as searched.
     pub free: Vec<ThrowParam>,
+    /// The found throw's flight, drawn in the field while the search's answer is asked.
+    pub flight: Option<Flight>,
 }
 
 /// Everything a preview depends on.
@@ -488,6 +502,15 @@ impl App {
                 };
                 self.switch_to(next);
             }
+            Message::PreviousPanel => {
+                let previous = match self.panel {
+                    Panel::Throw => Panel::Map,
+                    Panel::Tuning => Panel::Throw,
+                    Panel::Map => Panel::Tuning,
+                };
+                self.switch_to(previous);
+            }
+            Message::ShowPanel(panel) => self.switch_to(panel),
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
             Message::ToggleModel => {
@@ -623,10 +646,16 @@ impl App {
             Message::OpenPrompt => self.open_prompt(),
             Message::PromptChar(c) => {
                 if let Overlay::Prompt(p) = &mut self.overlay {
-                    if p.text.chars().count() < 12 {
-                        p.text.push(c);
+                    // `2,5` is two and a half, as a decimal comma writes it.
+                    let c = if c == ',' { '.' } else { c };
+                    if !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')) {
+                        p.error = Some(format!("{c:?} is not part of a number"));
+                    } else {
+                        if p.text.chars().count() < 12 {
+                            p.text.push(c);
+                        }
+                        p.error = None;
                     }
-                    p.error = None;
                 }
             }
             Message::PromptBackspace => {

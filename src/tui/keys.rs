@@ -9,7 +9,7 @@ use crossterm::event::{
     Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 
-use super::app::{App, Message, Overlay, Target};
+use super::app::{App, Message, Overlay, Panel, Target};
 
 /// What the keys work on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,9 +103,9 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
             KeyCode::Esc => Some(Message::Close),
             KeyCode::Enter => Some(Message::PromptSubmit),
             KeyCode::Backspace => Some(Message::PromptBackspace),
-            KeyCode::Char(c) if c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e') => {
-                Some(Message::PromptChar(c))
-            }
+            // Every character goes to the prompt, which reads a decimal comma as a point and
+            // refuses what cannot be part of a number (rather than dropping it unseen).
+            KeyCode::Char(c) => Some(Message::PromptChar(c)),
             _ => None,
         },
         KeyContext::Confirm => match key.code {
@@ -144,7 +144,11 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
                 KeyCode::PageDown => coarse(-1),
                 KeyCode::PageUp => coarse(1),
                 KeyCode::Enter | KeyCode::Char('=') => Some(Message::OpenPrompt),
-                KeyCode::Tab | KeyCode::BackTab | KeyCode::Char('t') => Some(Message::SwitchPanel),
+                KeyCode::Tab | KeyCode::Char('t') => Some(Message::SwitchPanel),
+                KeyCode::BackTab => Some(Message::PreviousPanel),
+                KeyCode::Char('1') => Some(Message::ShowPanel(Panel::Throw)),
+                KeyCode::Char('2') => Some(Message::ShowPanel(Panel::Tuning)),
+                KeyCode::Char('3') => Some(Message::ShowPanel(Panel::Map)),
                 KeyCode::Char('[') => Some(Message::PreviousArm),
                 KeyCode::Char(']') => Some(Message::NextArm),
                 KeyCode::Char('u') => Some(Message::Undo),
@@ -177,7 +181,7 @@ pub const KEY_HELP: [(&str, &str); 20] = [
     ("x X  y Y", "Map: next / prev. axis"),
     ("Enter  =", "type a value"),
     ("mouse", "click: select, set; wheel"),
-    ("Tab  t", "throw → tuning → map"),
+    ("Tab  S-Tab  1-3", "next / previous tab; a tab"),
     ("[ ]", "previous / next arm"),
     ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),
@@ -367,7 +371,11 @@ mod tests {
             message_for(press(KeyCode::Char('-')), p),
             Some(Message::PromptChar('-'))
         );
-        assert_eq!(message_for(press(KeyCode::Char('q')), p), None);
+        // Letters reach the prompt, which refuses them in words (they are not dropped unseen).
+        assert_eq!(
+            message_for(press(KeyCode::Char('q')), p),
+            Some(Message::PromptChar('q'))
+        );
         assert_eq!(
             message_for(press(KeyCode::Enter), p),
             Some(Message::PromptSubmit)

@@ -16,7 +16,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::text::{Line, Span};
+use ratatui::text::Span;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine, Points};
 use ratatui::widgets::{Block, Widget};
 
@@ -455,53 +455,65 @@ impl Widget for TopDown<'_> {
             (c >= 0.0 && r >= 0.0 && c < f64::from(inner.width) && r < f64::from(inner.height))
                 .then_some((c as u16, r as u16))
         };
-        // Ring labels: where each ring crosses the line left of you, else below, else right of
-        // you, else above; a label is written with a blank cell either side (so that neighbours
-        // never run together or into the ring's dots), never on the top or bottom row (wind,
-        // scale, downrange) or over your own cell.
-        let mut taken: Vec<(u16, u16, u16)> = Vec::new(); // (row, first col, last col)
-        if let Some((c, r)) = cell(0.0, 0.0) {
-            taken.push((r, c.saturating_sub(1), c + 1));
-        }
-        let mut labels: Vec<(u16, u16, String, Color)> = Vec::new();
-        let rings = ACCURACY_RADII_M
+        // The marks, drawn last, over the path and every label: the landing (or the end of a
+        // flight that did not land), the catch, and the thrower on top of all.
+        let end = match (landing, last) {
+            (Some(p), _) => Some((p, g.landing)),
+            (None, Some(p)) => Some((p, g.end)),
+            _ => None,
+        };
+        let catch = self
+            .flight
+            .summary
+            .catch
+            .as_ref()
+            .map(|c| screen(c.position_m));
+        let marks: Vec<((u16, u16), &str, Style)> = [
+            end.map(|(p, m)| (p, m, look.bold().fg(look.colour(theme::LANDING)))),
+            catch.map(|p| (p, g.catch, look.bold().fg(look.colour(theme::THROWER)))),
+            Some(((0.0, 0.0), g.thrower, look.bold().fg(look.colour(theme::THROWER)))),
+        ]
+        .into_iter()
+        .flatten()
+        .filter_map(|((x, y), m, style)| cell(x, y).map(|c| (c, m, style)))
+        .collect();
+        // Ring labels: few (10 m and the Aussie-round lines), each outside its ring where the
+        // ring crosses the thrower's row, on the side of the plot with more room, so that a
+        // label stays put while the view stays; never on the top or bottom row (wind, scale,
+        // downrange), over a mark, or run into another label.
+        let mut taken: Vec<(u16, u16, u16)> = marks
             .iter()
-            .map(|r| (*r, ring_colour))
+            .map(|&((c, r), _, _)| (r, c.saturating_sub(1), c + 1))
+            .collect(); // (row, first col, last col)
+        let mut labels: Vec<(u16, u16, String, Color)> = Vec::new();
+        let left_side = -xb[0] >= xb[1];
+        let rings = std::iter::once((10.0, ring_colour))
             .chain(aussie.iter().map(|r| (*r, aussie_colour)));
         for (r, colour) in rings {
-            let text = if r == 10.0 || r >= 20.0 {
-                format!("{r:.0} m")
-            } else {
-                format!("{r:.0}")
-            };
+            let text = format!("{r:.0} m");
             let w = text.chars().count() as u16;
-            for (x, y, align_right) in [
-                (-r, 0.0, true),
-                (0.0, -r, false),
-                (r, 0.0, false),
-                (0.0, r, false),
-            ] {
-                let Some((c, row)) = cell(x, y) else { continue };
-                let first = if align_right {
-                    (c + 1).saturating_sub(w)
-                } else {
-                    c.saturating_sub(w / 2)
-                };
-                let last = first + w - 1;
-                if row == 0 || row + 1 >= inner.height || last + 1 >= inner.width || first == 0 {
-                    continue;
-                }
-                let (a0, b0) = (first - 1, last + 1);
-                let clash = taken
-                    .iter()
-                    .any(|&(tr, a, b)| tr == row && a0 <= b && a <= b0);
-                if clash {
-                    continue;
-                }
-                taken.push((row, a0, b0));
-                labels.push((first, row, text.clone(), colour));
-                break;
+            let x = if left_side { -r } else { r };
+            let Some((c, row)) = cell(x, 0.0) else {
+                continue;
+            };
+            let first = if left_side {
+                c.saturating_sub(w + 1)
+            } else {
+                c + 2
+            };
+            let last = first + w - 1;
+            if row == 0 || row + 1 >= inner.height || last + 1 >= inner.width || first == 0 {
+                continue;
             }
+            let (a0, b0) = (first - 1, last + 1);
+            if taken
+                .iter()
+                .any(|&(tr, a, b)| tr == row && a0 <= b && a <= b0)
+            {
+                continue;
+            }
+            taken.push((row, a0, b0));
+            labels.push((first, row, text, colour));
         }
         let canvas = Canvas::default()
             .x_bounds(xb)
@@ -544,30 +556,6 @@ impl Widget for TopDown<'_> {
                         path_colour,
                     ));
                 }
-                ctx.layer();
-                ctx.print(
-                    0.0,
-                    0.0,
-                    Line::styled(
-                        g.thrower.to_string(),
-                        look.bold().fg(look.colour(theme::THROWER)),
-                    ),
-                );
-                let end = match (landing, last) {
-                    (Some(p), _) => Some((p, g.landing)),
-                    (None, Some(p)) => Some((p, g.end)),
-                    _ => None,
-                };
-                if let Some(((x, y), mark)) = end {
-                    ctx.print(
-                        x,
-                        y,
-                        Line::styled(
-                            mark.to_string(),
-                            look.bold().fg(look.colour(theme::LANDING)),
-                        ),
-                    );
-                }
             });
         canvas.render(inner, buf);
         for (c, r, text, colour) in labels {
@@ -588,6 +576,9 @@ impl Widget for TopDown<'_> {
         }
         let down = format!("{} downrange", g.up_arrow);
         buf.set_string(inner.x, inner.bottom() - 1, &down, look.dim());
+        for ((c, r), mark, style) in marks {
+            buf.set_string(inner.x + c, inner.y + r, mark, style);
+        }
     }
 }
 

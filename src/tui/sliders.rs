@@ -57,6 +57,14 @@ impl SliderSpec {
         ((moved / grain).round() * grain).clamp(self.min, self.max)
     }
 
+    /// `v` on the fine steps' grid (the nearest step) and inside the range: what the slider
+    /// shows, flown exactly.
+    /// (Read back from its decimals, so that a file writes `0.3`, never `0.30000000000000004`.)
+    pub fn at_value(&self, v: f64) -> f64 {
+        let on = ((v / self.fine).round() * self.fine).clamp(self.min, self.max);
+        format!("{on:.*}", self.decimals).parse().unwrap_or(on)
+    }
+
     /// The value at `fraction` of the range (a click on the gauge), on the fine steps' grid.
     pub fn at_fraction(&self, fraction: f64) -> f64 {
         let v = self.min + fraction.clamp(0.0, 1.0) * (self.max - self.min);

@@ -14,9 +14,10 @@ use crate::sim::{Flight, FlightSummary, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 use super::super::catch_map::{CatchMap, MapKey};
+use super::super::sliders::SliderSpec;
 use super::history::describe_effect;
 use super::{
-    App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
+    App, THROWER_CONTROLS, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
     forgiveness_spec,
 };
 
@@ -57,6 +58,8 @@ pub struct SearchJob {
     pub simulator: SharedSimulator,
     /// The throw to start from.
     pub start: Throw,
+    /// The free sliders and their steps: the found values are put on these.
+    pub grid: Vec<(ThrowParam, SliderSpec)>,
     /// What to search.
     pub spec: SolveSpec,
     /// Flights flown so far, read by the UI while the search runs.
@@ -211,18 +214,50 @@ pub struct JobResult {
     pub summaries: Vec<Result<FlightSummary, String>>,
     /// The search's answer, if the job was one.
     pub solution: Option<Result<Solution, String>>,
+    /// The found throw's whole flight (a search only), drawn in the field while it is offered.
+    pub found_flight: Option<Flight>,
     /// The batch's answer, if the job was one.
     pub batch: Option<BatchOutcome>,
+}
+
+/// The found throw with its free values on their sliders' fine steps, so that the screen, a
+/// value typed from it and the saved file all fly the same throw; flown again for its summary
+/// (the search's own best may sit between two steps; that one flight is not counted as the
+/// search's).
+fn on_slider_steps(
+    sim: &Simulator,
+    mut solution: Solution,
+    grid: &[(ThrowParam, SliderSpec)],
+) -> Solution {
+    let mut throw = solution.throw;
+    for (p, spec) in grid {
+        let on_step = spec.at_value(p.get(&throw));
+        p.set(&mut throw, on_step);
+    }
+    if throw != solution.throw
+        && let Ok(summary) = sim.fly_summary(&throw)
+    {
+        solution.found = summary.outcome.is_caught();
+        solution.throw = throw;
+        solution.summary = summary;
+    }
+    solution
 }
 
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
+        let search_simulator = self.search.as_ref().map(|s| Arc::clone(&s.simulator));
         let solution = self.search.map(|s| match &*s.simulator {
             Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
+                .map(|found| on_slider_steps(sim, found, &s.grid))
                 .map_err(|e| e.to_string()),
             Err(e) => Err(e.to_string()),
         });
+        let found_flight = match (&solution, search_simulator.as_deref()) {
+            (Some(Ok(found)), Some(Ok(sim))) => sim.fly(&found.throw).ok(),
+            _ => None,
+        };
         let never = AtomicBool::new(false);
         let batch = self
             .batch
@@ -237,6 +272,7 @@ impl Job {
                 .collect(),
             summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
             solution,
+            found_flight,
             batch,
         }
     }
@@ -308,6 +344,7 @@ impl App {
                     FreeParam::bounded(p, s.min, s.max).unwrap_or(FreeParam::full_range(p))
                 })
                 .collect();
+            let grid = free.iter().map(|&p| (p, self.throw_spec(p))).collect();
             return Some(Job {
                 id,
                 kind: JobKind::Search { free },
@@ -316,6 +353,7 @@ impl App {
                 search: Some(SearchJob {
                     simulator: Arc::clone(&self.simulator.0),
                     start: self.throw,
+                    grid,
                     spec,
                     progress: Arc::clone(&self.search_progress),
                 }),
@@ -335,10 +373,10 @@ impl App {
                 flights[i] = Some(flight);
             }
         }
-        // Every throw slider one fine step each way, for the best step.
+        // Every slider the thrower controls one fine step each way, for the best step.
         let mut steps = Vec::new();
         let mut summaries = Vec::new();
-        for p in ThrowParam::ALL {
+        for p in THROWER_CONTROLS {
             for dir in [-1, 1] {
                 let old = p.get(&self.throw);
                 let value = self.throw_spec(p).step(old, dir, false);
@@ -431,7 +469,11 @@ impl App {
                                 solution.flights,
                                 solution.elapsed.as_millis()
                             ));
-                            self.overlay = Overlay::Found(Box::new(Found { solution, free }));
+                            self.overlay = Overlay::Found(Box::new(Found {
+                                solution,
+                                free,
+                                flight: result.found_flight,
+                            }));
                         }
                     }
                     Some(Err(e)) => {

@@ -1,7 +1,7 @@
 //! What the user asks for ([`Message`]) and what the event loop does on the model's behalf
 //! ([`Effect`]).
 
-use super::Target;
+use super::{Panel, Target};
 
 /// Something the user asked for.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,8 +17,12 @@ pub enum Message {
         /// Coarse steps instead of fine ones.
         coarse: bool,
     },
-    /// Show the other panel (throw ↔ tuning).
+    /// Show the next panel (throw → tuning → map → throw).
     SwitchPanel,
+    /// Show the previous panel (Shift-Tab).
+    PreviousPanel,
+    /// Show this panel (1, 2, 3).
+    ShowPanel(Panel),
     /// Tune the previous arm.
     PreviousArm,
     /// Tune the next arm.

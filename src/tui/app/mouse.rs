@@ -40,16 +40,16 @@ impl App {
         }
     }
 
-    /// A wheel turn over `target` (`None`: over nothing clickable): selects the row under it,
-    /// then steps the selected slider.
+    /// A wheel turn over `target`: over a slider row, selects it and steps it; anywhere else
+    /// (the plots, the field) it does nothing, so that scrolling past never changes the throw.
     pub(super) fn wheel(&mut self, target: Option<Target>, up: bool) {
         if self.overlay != Overlay::None {
             return;
         }
         if let Some(Target::Row { row, .. }) = target {
             self.select_row(row);
+            self.adjust(if up { 1 } else { -1 }, false);
         }
-        self.adjust(if up { 1 } else { -1 }, false);
     }
 
     fn select_row(&mut self, row: usize) {

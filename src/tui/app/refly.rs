@@ -19,6 +19,21 @@ impl App {
         )
     }
 
+    /// What the shell is told on leaving, when anything was saved: the last files written and
+    /// the `simulate` command that flies them again with these settings.
+    pub fn farewell(&self) -> Option<String> {
+        let (_, _, files) = self.last_save.as_ref()?;
+        let written = match &files.design {
+            Some(d) => format!("{} and {d}", files.throw),
+            None => files.throw.clone(),
+        };
+        let command = self
+            .refly_command(files)
+            .replacen("boomsim ", "boomsim simulate ", 1);
+        Some(format!("boomsim: saved {written}
+fly it again: {command}"))
+    }
+
     /// The command that flies saved files with the current simulation settings.
     pub fn refly_command(&self, files: &SavedFiles) -> String {
         let design = files.design.as_deref().unwrap_or(&self.design_source);

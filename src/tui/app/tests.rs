@@ -885,3 +885,57 @@ fn esc_cancels_a_search() {
         "a cancelled search shows nothing"
     );
 }
+
+#[test]
+fn a_decimal_comma_is_a_point_and_letters_are_refused_in_words() {
+    let mut app = App::sample();
+    app.update(Message::SelectNext); // speed
+    app.update(Message::OpenPrompt);
+    for c in "2,5".chars() {
+        app.update(Message::PromptChar(c));
+    }
+    assert!(matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5" && p.error.is_none()));
+    app.update(Message::PromptChar('x'));
+    assert!(
+        matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5"
+            && p.error.as_deref() == Some("'x' is not part of a number")),
+        "{:?}",
+        app.overlay
+    );
+    app.update(Message::PromptBackspace);
+    app.update(Message::PromptBackspace);
+    app.update(Message::PromptChar('0'));
+    app.update(Message::PromptSubmit);
+    assert_eq!(app.throw.speed_m_s, 20.0, "2 then 0 typed after two backspaces");
+}
+
+#[test]
+fn shift_tab_goes_back_and_digits_jump_to_a_tab() {
+    let mut app = App::sample();
+    app.update(Message::PreviousPanel);
+    assert_eq!(app.panel, Panel::Map);
+    app.update(Message::PreviousPanel);
+    assert_eq!(app.panel, Panel::Tuning);
+    app.update(Message::ShowPanel(Panel::Throw));
+    assert_eq!(app.panel, Panel::Throw);
+}
+
+#[test]
+fn the_best_step_never_names_what_a_thrower_does_not_choose() {
+    // Whatever the wind and release height, the best step names neither (nor the incidence).
+    for (row, steps) in [(4, 0), (4, 15), (4, 40), (6, -8), (6, 10)] {
+        let mut app = App::sample();
+        app.throw_row = row;
+        app.update(Message::Adjust {
+            steps,
+            coarse: false,
+        });
+        app.compute_preview();
+        let best = app.preview().and_then(|p| p.best).expect("a best step");
+        assert!(
+            THROWER_CONTROLS.contains(&best.param),
+            "best step names {:?}",
+            best.param
+        );
+    }
+}

@@ -20,7 +20,7 @@ use ratatui::layout::{Alignment, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
-use super::app::{App, Found, Overlay, Question, StatusKind};
+use super::app::{App, Found, Overlay, Panel, Question, StatusKind};
 use layout::{MIN_COLS, MIN_ROWS, ScreenLayout};
 use style::Look;
 
@@ -49,7 +49,11 @@ impl Widget for &App {
                 render_prompt(self, &look, &layout, &p.text, p.error.as_deref(), buf)
             }
             Overlay::Confirm(q) => render_question(self, &look, area, *q, buf),
-            Overlay::Found(f) => render_found(self, &look, area, f, buf),
+            // Over the left column, so that the found path shows in the field beside it.
+            Overlay::Found(f) => {
+                let left = layout.panel.union(layout.summary);
+                render_found(self, &look, left, f, buf)
+            }
         }
     }
 }
@@ -81,7 +85,10 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         " boomsim · {}{tuned} · {preset}{unsaved}",
         app.design_source
     ));
-    let right = look.text("? help · q quit ");
+    let right = look.text(&hint_bar(
+        app.panel,
+        (area.width as usize).saturating_sub(left.chars().count() + 2),
+    ));
     let pad = (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
     Line::from(vec![
         Span::styled(left, look.bold()),
@@ -89,6 +96,33 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         Span::styled(right, look.key()),
     ])
     .render(area, buf);
+}
+
+/// The keys that matter on `panel`, most useful first, as many as fit in `room` columns, always
+/// ending with help and quit: the header's hint bar, which never goes away.
+pub fn hint_bar(panel: Panel, room: usize) -> String {
+    let keys: &[&str] = match panel {
+        Panel::Throw => &[
+            "f find a return",
+            "s save",
+            "u undo",
+            "m model",
+            "z zoom",
+            "Enter type",
+        ],
+        Panel::Tuning => &["←/→ change", "[ ] arm", "s save", "u undo", "Enter type"],
+        Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
+    };
+    let end = "? help · q quit ";
+    let mut bar = String::new();
+    for k in keys {
+        let more = format!("{bar}{k} · ");
+        if more.chars().count() + end.chars().count() > room {
+            break;
+        }
+        bar = more;
+    }
+    bar + end
 }
 
 fn render_status(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {

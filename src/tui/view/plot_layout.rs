@@ -10,7 +10,7 @@ use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
 
 use crate::theme;
 
-use super::super::app::App;
+use super::super::app::{App, Overlay};
 use super::super::plots::{Axis, Series, TimePlot, TopDown};
 use super::layout::{PlotKind, ScreenLayout};
 use super::style::Look;
@@ -21,7 +21,13 @@ const CATCH_BAND_M: [f64; 2] = [0.5, 2.5];
 /// Draws the field and the plots.
 pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buffer) {
     let g = look.g;
-    let flight = match app.outcome() {
+    // While the search's answer is asked, its flight, so that the path is seen before it is
+    // taken.
+    let found = match &app.overlay {
+        Overlay::Found(f) => f.flight.as_ref(),
+        _ => None,
+    };
+    let flight = match found.map_or_else(|| app.outcome(), Ok) {
         Ok(f) => f,
         Err(e) => {
             // The whole right-hand side, so that the simulator's message is shown whole.

@@ -29,6 +29,8 @@ pub struct Glyphs {
     pub thrower: &'static str,
     /// The landing point.
     pub landing: &'static str,
+    /// The catch: the flight's closest pass through the catch band.
+    pub catch: &'static str,
     /// The last point of a flight that did not land.
     pub end: &'static str,
     /// The wind's direction on screen (down: from +X towards the thrower).
@@ -67,6 +69,7 @@ impl Glyphs {
                 empty: '-',
                 thrower: "@",
                 landing: "X",
+                catch: "O",
                 end: "?",
                 wind_arrow: "v",
                 up_arrow: "^",
@@ -83,6 +86,7 @@ impl Glyphs {
                 empty: '─',
                 thrower: "●",
                 landing: "×",
+                catch: "○",
                 end: "?",
                 wind_arrow: "↓",
                 up_arrow: "↑",

@@ -13,7 +13,7 @@ use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 use crate::present::{self, Verdict};
 use crate::theme;
 
-use super::super::app::App;
+use super::super::app::{App, forgiveness_spec};
 use super::style::{Look, wrapped_rows};
 
 /// The label column's width.
@@ -60,11 +60,22 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         })
         .collect();
     out.insert(1, forgiveness_row(app, look));
-    out.push((
-        "ωR/Vc".to_string(),
-        format!("{:.2} at release", flight.summary.tip_speed_ratio),
-        Style::default(),
-    ));
+    // Below 1 the retreating tip moves backwards through the air (it meets still air at 1):
+    // the blade-element model is least trustworthy there, so it is flagged.
+    let ratio = flight.summary.tip_speed_ratio;
+    out.push(if ratio < 1.0 {
+        (
+            "ωR/Vc".to_string(),
+            format!("{ratio:.2} below 1: reverse flow at the retreating tip"),
+            look.bold().fg(look.colour(theme::UI_POOR)),
+        )
+    } else {
+        (
+            "ωR/Vc".to_string(),
+            format!("{ratio:.2} at release"),
+            Style::default(),
+        )
+    });
     let m = &app.boomerang().mass;
     out.push((
         "boomerang".to_string(),
@@ -91,14 +102,15 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     out
 }
 
-/// "comes back in P% of throws" of `boomsim simulate --scatter`, for the throw on screen; dim
+/// The share of `boomsim simulate --scatter`'s throws caught within its distance, for the throw
+/// on screen, naming the distance and the count; dim
 /// dots while it is computed (never the share of a throw left behind).
 fn forgiveness_row(app: &App, look: &Look) -> (String, String, Style) {
     let label = "scatter".to_string();
     match app.forgiveness() {
         Some(Ok(stats)) => (
             label,
-            present::comes_back_share(&stats.comes_back),
+            present::comes_back_within(&stats.comes_back, &forgiveness_spec()),
             Style::default(),
         ),
         Some(Err(_)) => (
@@ -106,7 +118,11 @@ fn forgiveness_row(app: &App, look: &Look) -> (String, String, Style) {
             "no share: the throws could not be flown".to_string(),
             look.dim(),
         ),
-        None => (label, present::COMES_BACK_COMPUTING.to_string(), look.dim()),
+        None => (
+            label,
+            present::comes_back_within_computing(&forgiveness_spec()),
+            look.dim(),
+        ),
     }
 }
 
