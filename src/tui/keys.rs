@@ -181,7 +181,7 @@ pub const KEY_HELP: [(&str, &str); 20] = [
     ("x X  y Y", "Map: next / prev. axis"),
     ("Enter  =", "type a value"),
     ("mouse", "click: select, set; wheel"),
-    ("Tab  S-Tab  1-3", "next / previous tab; a tab"),
+    ("Tab 1-3 S-Tab", "next, that, previous tab"),
     ("[ ]", "previous / next arm"),
     ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),

@@ -569,7 +569,7 @@ fn map_tab() {
                     &format!("outline {le}2m"),
                     "failed",
                     "x/X y/Y: axes",
-                    "comes back in",
+                    "within 5 m of 1000 throws",
                 ] {
                     assert!(s.contains(want), "{name} {w}x{h}: no {want:?}\n{s}");
                 }
@@ -610,8 +610,9 @@ fn the_map_outline_is_drawn_with_and_without_colour() {
     assert!(grid.contains('O') && grid.contains('#'), "{s}");
 }
 
-/// The flight box says "comes back in P% of throws" with the share `batch::forgiveness` gives
-/// for the throw on screen (same spread, seed and count), and dots while it is computed.
+/// The flight box says "P% within 5 m of 1000 throws" (naming what it counts) with the share
+/// `batch::forgiveness` gives for the throw on screen (same spread, seed and count), and dots
+/// while it is computed.
 #[test]
 fn the_flight_box_shows_the_share_of_returning_throws() {
     use boomsim::sim::Simulator;
@@ -619,11 +620,14 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
     use boomsim::tui::app::forgiveness_spec;
     let mut app = App::sample();
     let s = text(draw(&app, 80, 24).backend().buffer());
-    assert!(s.contains("comes back in …% of throws"), "computing:\n{s}");
+    assert!(s.contains("…% within 5 m of 1000 throws"), "computing:\n{s}");
     app.settle_forgiveness();
     let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
     let stats = forgiveness(&sim, &app.throw, &forgiveness_spec(), &Control::default()).unwrap();
-    let want = format!("comes back in {:.0}% of throws", stats.comes_back.percent());
+    let want = format!(
+        "{:.0}% within 5 m of 1000 throws",
+        stats.comes_back.percent()
+    );
     for (w, h) in SIZES {
         let t = draw(&app, w, h);
         let s = text(t.backend().buffer());
@@ -639,7 +643,7 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
     press(&mut app, &[KeyCode::Right]);
     let s = text(draw(&app, 80, 24).backend().buffer());
     assert!(
-        s.contains("comes back in …% of throws") && !s.contains(&want),
+        s.contains("…% within 5 m of 1000 throws") && !s.contains(&want),
         "{s}"
     );
 }
