@@ -471,7 +471,11 @@ impl Widget for TopDown<'_> {
         let marks: Vec<((u16, u16), &str, Style)> = [
             end.map(|(p, m)| (p, m, look.bold().fg(look.colour(theme::LANDING)))),
             catch.map(|p| (p, g.catch, look.bold().fg(look.colour(theme::THROWER)))),
-            Some(((0.0, 0.0), g.thrower, look.bold().fg(look.colour(theme::THROWER)))),
+            Some((
+                (0.0, 0.0),
+                g.thrower,
+                look.bold().fg(look.colour(theme::THROWER)),
+            )),
         ]
         .into_iter()
         .flatten()
@@ -487,8 +491,8 @@ impl Widget for TopDown<'_> {
             .collect(); // (row, first col, last col)
         let mut labels: Vec<(u16, u16, String, Color)> = Vec::new();
         let left_side = -xb[0] >= xb[1];
-        let rings = std::iter::once((10.0, ring_colour))
-            .chain(aussie.iter().map(|r| (*r, aussie_colour)));
+        let rings =
+            std::iter::once((10.0, ring_colour)).chain(aussie.iter().map(|r| (*r, aussie_colour)));
         for (r, colour) in rings {
             let text = format!("{r:.0} m");
             let w = text.chars().count() as u16;

@@ -620,7 +620,10 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
     use boomsim::tui::app::forgiveness_spec;
     let mut app = App::sample();
     let s = text(draw(&app, 80, 24).backend().buffer());
-    assert!(s.contains("…% within 5 m of 1000 throws"), "computing:\n{s}");
+    assert!(
+        s.contains("…% within 5 m of 1000 throws"),
+        "computing:\n{s}"
+    );
     app.settle_forgiveness();
     let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
     let stats = forgiveness(&sim, &app.throw, &forgiveness_spec(), &Control::default()).unwrap();
@@ -646,4 +649,203 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
         s.contains("…% within 5 m of 1000 throws") && !s.contains(&want),
         "{s}"
     );
+}
+
+/// The UI on a built-in design's own throw (with the wind changed by `wind_m_s`, if given), on
+/// the default preset, its flight and preview computed.
+fn on_design(name: &str, wind_m_s: Option<f64>) -> App {
+    use boomsim::design::Design;
+    use boomsim::scenario::Scenario;
+    use boomsim::sim::{Preset, SimConfig};
+    let design = Design::builtin(name).expect("a built-in design");
+    let mut throw = design.throw.expect("a sample throw");
+    if let Some(w) = wind_m_s {
+        throw.wind_m_s = w;
+    }
+    let mut app = App::new(
+        Scenario {
+            design,
+            design_source: name.to_string(),
+            throw,
+            config: SimConfig::preset(Preset::Coarse),
+        },
+        false,
+    );
+    app.compute_preview();
+    app
+}
+
+/// The field plot's inside as text.
+fn field_text(app: &App, cols: u16, rows: u16) -> String {
+    use boomsim::tui::view::layout::ScreenLayout;
+    let t = draw(app, cols, rows);
+    let buf = t.backend().buffer();
+    let canvas = ScreenLayout::new(app, ratatui::layout::Rect::new(0, 0, cols, rows)).field_canvas;
+    let mut out = String::new();
+    for y in canvas.top()..canvas.bottom() {
+        for x in canvas.left()..canvas.right() {
+            out.push_str(buf[(x, y)].symbol());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Issue 18 §1: the thrower is drawn over the path and every label, for the default throw of
+/// each design (and the windy throw the issue names), in colour, without colour and in ASCII, at
+/// 80×24 and 100×30 — the ● used to be covered by the path or a ring label.
+#[test]
+fn the_thrower_is_drawn_over_the_field_for_every_design() {
+    let mut cases: Vec<(String, App)> = boomsim::design::builtin::NAMES
+        .iter()
+        .map(|n| (n.to_string(), on_design(n, None)))
+        .collect();
+    cases.push((
+        "classic2d wind 3.5".to_string(),
+        on_design("classic2d", Some(3.5)),
+    ));
+    for (name, app) in cases {
+        for (colour, ascii) in [(true, false), (false, false), (false, true)] {
+            let mut a = app.clone();
+            a.colour = colour;
+            a.ascii = ascii;
+            let thrower = if ascii { "@" } else { "●" };
+            for (w, h) in [(80, 24), (100, 30)] {
+                let field = field_text(&a, w, h);
+                assert!(
+                    field.contains(thrower),
+                    "{name} {w}x{h} colour {colour} ascii {ascii}: no {thrower}\n{field}"
+                );
+                // Few ring labels, outward: never the 2…8 m rings' crowd near the centre.
+                for crowd in [" 4 ", " 6 ", " 8 "] {
+                    assert!(!field.contains(crowd), "{name} {w}x{h}: {crowd:?}\n{field}");
+                }
+            }
+        }
+    }
+    let tri3 = on_design("tri3", None);
+    insta::assert_snapshot!("thrower_tri3_100x30", draw(&tri3, 100, 30).backend());
+    let windy = on_design("classic2d", Some(3.5));
+    insta::assert_snapshot!("thrower_wind_80x24", draw(&windy, 80, 24).backend());
+    let mut plain = windy.clone();
+    plain.ascii = true;
+    insta::assert_snapshot!("thrower_wind_ascii_80x24", draw(&plain, 80, 24).backend());
+}
+
+/// Issue 18 §2: the best step only ever names what a thrower controls, never the wind or the
+/// release height (nor the incidence), whatever the design and the wind.
+#[test]
+fn the_best_step_never_names_wind_or_release_height() {
+    for name in boomsim::design::builtin::NAMES {
+        for wind in [None, Some(0.0), Some(3.5), Some(6.0)] {
+            let app = on_design(name, wind);
+            for (w, h) in [(80, 24), (100, 30)] {
+                let s = text(draw(&app, w, h).backend().buffer());
+                let line = s
+                    .lines()
+                    .find(|l| l.contains("best step"))
+                    .unwrap_or_else(|| panic!("{name} {wind:?} {w}x{h}: no best step\n{s}"));
+                for never in ["← wind", "→ wind", "release", "height", "incidence"] {
+                    assert!(!line.contains(never), "{name} {wind:?} {w}x{h}: {line}");
+                }
+            }
+        }
+    }
+    let windy = on_design("classic2d", Some(3.5));
+    insta::assert_snapshot!("best_step_wind_100x30", draw(&windy, 100, 30).backend());
+}
+
+/// Issue 18 §3: the header's hint bar stays after changes (it used to be the status line's
+/// welcome, gone at the first key) and names the keys of the tab shown.
+#[test]
+fn the_hint_bar_stays_after_changes_and_follows_the_tab() {
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[
+            KeyCode::Right,
+            KeyCode::Down,
+            KeyCode::Right,
+            KeyCode::Char('u'),
+        ],
+    );
+    for (w, h) in [(80, 24), (100, 30)] {
+        let s = text(draw(&app, w, h).backend().buffer());
+        let header = s.lines().next().unwrap();
+        assert!(
+            header.contains("f find") && header.ends_with("? help · q quit "),
+            "{w}x{h}: {header}"
+        );
+    }
+    insta::assert_snapshot!("hint_bar_after_changes_80x24", draw(&app, 80, 24).backend());
+    press(&mut app, &[KeyCode::Char('2')]);
+    let s = text(draw(&app, 100, 30).backend().buffer());
+    assert!(s.lines().next().unwrap().contains("[ ] arm"), "{s}");
+    press(&mut app, &[KeyCode::Char('3')]);
+    let s = text(draw(&app, 100, 30).backend().buffer());
+    assert!(s.lines().next().unwrap().contains("x/y axes"), "{s}");
+    press(&mut app, &[KeyCode::BackTab]);
+    let s = text(draw(&app, 100, 30).backend().buffer());
+    assert!(
+        s.lines().next().unwrap().contains("[ ] arm"),
+        "Shift-Tab goes back:\n{s}"
+    );
+}
+
+/// Issue 18 §8: ωR/Vc stays in the flight box and is flagged below 1 (tri3 at 15 Hz: 0.73),
+/// where the retreating tip meets still air and then reverse flow.
+#[test]
+fn a_tip_speed_ratio_below_one_is_flagged() {
+    let mut app = on_design("tri3", None);
+    let s = text(draw(&app, 100, 30).backend().buffer());
+    assert!(
+        flat(&s).contains("at release") && !flat(&s).contains("below 1"),
+        "{s}"
+    );
+    app.update(Message::OpenPrompt);
+    for c in "15".chars() {
+        app.update(Message::PromptChar(c));
+    }
+    app.update(Message::PromptSubmit);
+    app.settle();
+    app.compute_preview();
+    assert_eq!(app.throw.spin_hz, 15.0);
+    assert!(app.flight().unwrap().summary.tip_speed_ratio < 1.0);
+    for (w, h) in [(80, 24), (100, 30)] {
+        let t = draw(&app, w, h);
+        let s = flat(&text(t.backend().buffer()));
+        assert!(s.contains("0.73 below 1: reverse flow"), "{w}x{h}:\n{s}");
+        insta::assert_snapshot!(format!("tip_speed_ratio_below_one_{w}x{h}"), t.backend());
+    }
+}
+
+/// Issue 18 §4: the found throw's values sit on the sliders' steps, so that the screen, a value
+/// typed from it and the saved file fly the same throw.
+#[test]
+fn found_values_are_on_the_sliders_steps() {
+    for name in boomsim::design::builtin::NAMES {
+        let mut app = on_design(name, Some(3.5));
+        app.update(Message::Find);
+        app.settle();
+        while app.searching() {
+            match app.next_job() {
+                Some(job) => {
+                    let r = job.run();
+                    app.accept(r);
+                }
+                None => break,
+            }
+        }
+        let Overlay::Found(found) = &app.overlay else {
+            continue;
+        };
+        for p in &found.free {
+            let spec = app.throw_spec(*p);
+            let v = p.get(&found.solution.throw);
+            let shown: f64 = spec.format(v).parse().unwrap();
+            assert_eq!(v, shown, "{name} {p:?}: {v} is shown as {shown}");
+        }
+        let flown = found.flight.as_ref().expect("the found path");
+        assert_eq!(flown.summary, found.solution.summary, "{name}");
+    }
 }

@@ -17,8 +17,8 @@ use super::super::catch_map::{CatchMap, MapKey};
 use super::super::sliders::SliderSpec;
 use super::history::describe_effect;
 use super::{
-    App, THROWER_CONTROLS, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
-    forgiveness_spec,
+    App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
+    THROWER_CONTROLS, forgiveness_spec,
 };
 
 /// A simulator for one boomerang and settings, or why there can be none.

@@ -30,8 +30,10 @@ impl App {
         let command = self
             .refly_command(files)
             .replacen("boomsim ", "boomsim simulate ", 1);
-        Some(format!("boomsim: saved {written}
-fly it again: {command}"))
+        Some(format!(
+            "boomsim: saved {written}
+fly it again: {command}"
+        ))
     }
 
     /// The command that flies saved files with the current simulation settings.

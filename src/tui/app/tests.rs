@@ -906,7 +906,10 @@ fn a_decimal_comma_is_a_point_and_letters_are_refused_in_words() {
     app.update(Message::PromptBackspace);
     app.update(Message::PromptChar('0'));
     app.update(Message::PromptSubmit);
-    assert_eq!(app.throw.speed_m_s, 20.0, "2 then 0 typed after two backspaces");
+    assert_eq!(
+        app.throw.speed_m_s, 20.0,
+        "2 then 0 typed after two backspaces"
+    );
 }
 
 #[test]

@@ -114,10 +114,15 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
         Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
     };
     let end = "? help · q quit ";
+    let fits = |bar: &str| bar.chars().count() + end.chars().count() <= room;
     let mut bar = String::new();
     for k in keys {
         let more = format!("{bar}{k} · ");
-        if more.chars().count() + end.chars().count() > room {
+        if !fits(&more) {
+            // The search's key at least, in a word, where its words do not fit.
+            if bar.is_empty() && panel == Panel::Throw && fits("f find · ") {
+                bar = "f find · ".to_string();
+            }
             break;
         }
         bar = more;

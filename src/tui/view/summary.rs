@@ -61,21 +61,25 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         .collect();
     out.insert(1, forgiveness_row(app, look));
     // Below 1 the retreating tip moves backwards through the air (it meets still air at 1):
-    // the blade-element model is least trustworthy there, so it is flagged.
+    // the blade-element model is least trustworthy there, so it is flagged, high in the box
+    // where it is never cut off.
     let ratio = flight.summary.tip_speed_ratio;
-    out.push(if ratio < 1.0 {
-        (
-            "ωR/Vc".to_string(),
-            format!("{ratio:.2} below 1: reverse flow at the retreating tip"),
-            look.bold().fg(look.colour(theme::UI_POOR)),
-        )
+    if ratio < 1.0 {
+        out.insert(
+            2,
+            (
+                "ωR/Vc".to_string(),
+                format!("{ratio:.2} below 1: reverse flow"),
+                look.bold().fg(look.colour(theme::UI_POOR)),
+            ),
+        );
     } else {
-        (
+        out.push((
             "ωR/Vc".to_string(),
             format!("{ratio:.2} at release"),
             Style::default(),
-        )
-    });
+        ));
+    }
     let m = &app.boomerang().mass;
     out.push((
         "boomerang".to_string(),
