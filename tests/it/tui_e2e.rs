@@ -596,3 +596,44 @@ fn the_map_tab_draws_a_map_and_x_changes_its_axis() {
     t.wait_until("aim 11°", |s| slider_shows(s, "aim", "11 °"));
     t.keys(&["q", "y"]);
 }
+
+/// Issue 18 §10: "save, then quit" leaves the saved paths and the `simulate` command that
+/// flies them again in the shell (nothing was printed before), and that command flies them.
+#[test]
+fn save_then_quit_prints_the_paths_and_the_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("savequit", dir.path(), 100, 30, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI is up", |s| ui_up(&t, s));
+    t.keys(&["Tab", "Right"]);
+    t.wait_for("lift: twist +0.5 °:");
+    t.keys(&["q"]);
+    t.wait_for("Quit without saving?");
+    t.keys(&["s"]);
+    let screen = t.wait_for("exit=0");
+    assert!(!t.alternate_screen(), "{screen}");
+    assert!(
+        screen.contains("boomsim: saved classic2d-throw-1.toml and classic2d-tuned-1.toml"),
+        "{screen}"
+    );
+    assert!(
+        screen.contains(
+            "fly it again: boomsim simulate --design classic2d-tuned-1.toml --throw classic2d-throw-1.toml"
+        ),
+        "{screen}"
+    );
+    // The command flies the saved files.
+    let out = Command::new(cargo_bin("boomsim"))
+        .args([
+            "simulate",
+            "--design",
+            "classic2d-tuned-1.toml",
+            "--throw",
+            "classic2d-throw-1.toml",
+        ])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
