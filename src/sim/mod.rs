@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod compare;
 mod error;
+pub mod events;
 mod hess;
 pub mod integrate;
 mod outcome;

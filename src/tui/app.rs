@@ -35,15 +35,15 @@ use std::sync::atomic::AtomicBool;
 
 use ratatui::layout::Rect;
 
-use crate::design::{Boomerang, Design, Tuning};
+use crate::design::{Boomerang, Design, Param, Tuning, TuningParam};
 use crate::scenario::Scenario;
-use crate::sim::batch::{AxisParam, Forgiveness, ScatterStats};
+use crate::sim::batch::{Forgiveness, ScatterStats};
 use crate::sim::solve::{Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 use super::catch_map::{CatchMap, MapKey};
-use super::sliders::{SliderSpec, TuningParam, throw_spec};
+use super::sliders::{SliderSpec, param_spec, throw_spec, tuning_spec};
 
 use history::Change;
 pub use jobs::{
@@ -278,7 +278,7 @@ pub struct App {
     /// The search out, and the throw it started from.
     awaiting_search: Option<(u64, Throw)>,
     /// The Map tab's axes: across, then up (never the same).
-    pub map_axes: [AxisParam; 2],
+    pub map_axes: [Param; 2],
     /// The map job out, what it is of, and its stop flag.
     awaiting_map: Option<(u64, MapKey, Arc<AtomicBool>)>,
     /// The last map computed (of the current state or not).
@@ -358,8 +358,8 @@ impl App {
             search_wanted: false,
             awaiting_search: None,
             map_axes: [
-                AxisParam::Throw(ThrowParam::Layover),
-                AxisParam::Throw(ThrowParam::WindAngle),
+                Param::Throw(ThrowParam::Layover),
+                Param::Throw(ThrowParam::WindAngle),
             ],
             awaiting_map: None,
             map: None,
@@ -646,16 +646,14 @@ impl App {
             Message::OpenPrompt => self.open_prompt(),
             Message::PromptChar(c) => {
                 if let Overlay::Prompt(p) = &mut self.overlay {
-                    // `2,5` is two and a half, as a decimal comma writes it.
+                    // `2,5` is two and a half, as a decimal comma writes it. Letters stay
+                    // (a typed `NAME=VALUE`, `dingle.added-mass=12.5`); a value with letters
+                    // is refused in words on Enter, never dropped unseen.
                     let c = if c == ',' { '.' } else { c };
-                    if !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')) {
-                        p.error = Some(format!("{c:?} is not part of a number"));
-                    } else {
-                        if p.text.chars().count() < 12 {
-                            p.text.push(c);
-                        }
-                        p.error = None;
+                    if p.text.chars().count() < 40 {
+                        p.text.push(c);
                     }
+                    p.error = None;
                 }
             }
             Message::PromptBackspace => {
@@ -767,7 +765,7 @@ impl App {
                 let arm = self.tuning.arms.get(self.arm)?;
                 Some((
                     format!("{} {}", self.arm_name(), p.label()),
-                    p.spec(),
+                    tuning_spec(p),
                     p.get(arm),
                     p.unit(),
                 ))
@@ -809,7 +807,7 @@ impl App {
                     "{}: {} {:+}{unit}",
                     self.arm_name(),
                     p.label(),
-                    p.spec().format(new).parse::<f64>().unwrap_or(new)
+                    tuning_spec(p).format(new).parse::<f64>().unwrap_or(new)
                 );
                 self.record(&what);
                 if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
@@ -818,6 +816,31 @@ impl App {
                 self.changed(what);
                 self.boomerang_stale = true;
             }
+        }
+    }
+
+    /// Sets any parameter (a typed `NAME=VALUE`), recording the change.
+    fn set_param(&mut self, p: Param, v: f64) {
+        if p.get(&self.throw, &self.tuning) == v {
+            return;
+        }
+        let what = format!(
+            "{} {}{}",
+            p.name(&self.design),
+            param_spec(p).format(v),
+            if p.unit().is_empty() {
+                String::new()
+            } else {
+                format!(" {}", p.unit())
+            }
+        );
+        self.record(&what);
+        p.set(&mut self.throw, &mut self.tuning, v);
+        self.changed(what);
+        if p.is_tuning() {
+            self.boomerang_stale = true;
+        } else {
+            self.flight_stale = true;
         }
     }
 
@@ -857,6 +880,30 @@ impl App {
         let Overlay::Prompt(prompt) = &self.overlay else {
             return;
         };
+        // `NAME=VALUE` sets any parameter of the registry by its name as typed.
+        if let Some((name, value)) = prompt.text.split_once('=') {
+            let typed = Param::parse(name, &self.design).and_then(|p| {
+                let spec = match p {
+                    Param::Throw(t) if ThrowParam::ALL.contains(&t) => self.throw_spec(t),
+                    p => param_spec(p),
+                };
+                spec.parse(value, p.unit())
+                    .map(|v| (p, v))
+                    .map_err(crate::design::ParamError)
+            });
+            match typed {
+                Ok((p, v)) => {
+                    self.overlay = Overlay::None;
+                    self.set_param(p, v);
+                }
+                Err(e) => {
+                    if let Overlay::Prompt(p) = &mut self.overlay {
+                        p.error = Some(e.0);
+                    }
+                }
+            }
+            return;
+        }
         let Some((_, spec, _, unit)) = self.selected_slider() else {
             self.overlay = Overlay::None;
             return;

@@ -5,6 +5,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use super::super::sliders::tuning_spec;
 use crate::design::{Design, Tuning};
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
@@ -749,7 +750,7 @@ impl App {
                 let mut tuning = self.tuning.clone();
                 let arm = tuning.arms.get_mut(self.arm)?;
                 let old = p.get(arm);
-                let value = p.spec().step(old, steps, false);
+                let value = tuning_spec(p).step(old, steps, false);
                 if value == old {
                     return None;
                 }

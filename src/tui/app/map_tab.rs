@@ -4,36 +4,38 @@
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-use crate::sim::batch::{Axis, AxisParam, MapSpec, MapValue};
+use crate::design::Param;
+use crate::sim::batch::{Axis, MapSpec, MapValue};
 
 use super::super::catch_map::{self, CatchMap, MapKey};
-use super::super::sliders::SliderSpec;
+use super::super::sliders::{SliderSpec, param_spec};
 use super::jobs::{BatchTask, Job, JobKind};
 use super::{App, Panel, forgiveness_spec};
 
 impl App {
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
     /// slider).
-    pub fn axis_spec(&self, p: AxisParam) -> SliderSpec {
+    pub fn axis_spec(&self, p: Param) -> SliderSpec {
         match p {
-            AxisParam::Throw(t) => self.throw_spec(t),
-            AxisParam::Tuning { value, .. } => catch_map::tuning_param(value).spec(),
+            Param::Throw(t) => self.throw_spec(t),
+            p => param_spec(p),
         }
     }
 
     /// The value of a map axis now.
-    pub fn axis_value(&self, p: AxisParam) -> f64 {
+    pub fn axis_value(&self, p: Param) -> f64 {
         p.get(&self.throw, &self.tuning)
     }
 
     /// An axis's name on screen: `layover`, `lift arm twist`.
-    pub fn axis_label(&self, p: AxisParam) -> String {
+    pub fn axis_label(&self, p: Param) -> String {
         match p {
-            AxisParam::Throw(t) => t.label().to_string(),
-            AxisParam::Tuning { arm, value } => format!(
+            Param::Throw(t) => t.label().to_string(),
+            Param::AllArms(value) => format!("all {}", value.label()),
+            Param::Arm { arm, value } => format!(
                 "{} {}",
                 self.design.arms.get(arm).map_or("?", |a| a.name.as_str()),
-                catch_map::tuning_param(value).label()
+                value.label()
             ),
         }
     }

@@ -190,8 +190,8 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
     assert_eq!(
         app.map_axes,
         [
-            AxisParam::Throw(ThrowParam::Aim),
-            AxisParam::Throw(ThrowParam::Height)
+            Param::Throw(ThrowParam::Aim),
+            Param::Throw(ThrowParam::Height)
         ]
     );
     app.settle_map();
@@ -220,9 +220,9 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
             forward: false,
         });
     }
-    let tape = AxisParam::Tuning {
+    let tape = Param::Arm {
         arm: 0,
-        value: batch::TuningValue::TapeDrag,
+        value: TuningParam::TapeDrag,
     };
     assert_eq!(app.map_axes[0], tape);
     let key = app.map_key().unwrap();
@@ -891,25 +891,26 @@ fn a_decimal_comma_is_a_point_and_letters_are_refused_in_words() {
     let mut app = App::sample();
     app.update(Message::SelectNext); // speed
     app.update(Message::OpenPrompt);
-    for c in "2,5".chars() {
+    for c in "2,5x".chars() {
         app.update(Message::PromptChar(c));
     }
-    assert!(matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5" && p.error.is_none()));
-    app.update(Message::PromptChar('x'));
+    assert!(matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5x"));
+    // The letter is refused in words on Enter, not dropped (2.5 would be flown unseen).
+    app.update(Message::PromptSubmit);
     assert!(
-        matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5"
-            && p.error.as_deref() == Some("'x' is not part of a number")),
+        matches!(&app.overlay, Overlay::Prompt(p) if p.error.as_deref() == Some("\"2.5x\" is not a number")),
         "{:?}",
         app.overlay
     );
-    app.update(Message::PromptBackspace);
-    app.update(Message::PromptBackspace);
-    app.update(Message::PromptChar('0'));
+    assert_eq!(app.throw, app.start_throw);
+    for _ in 0..4 {
+        app.update(Message::PromptBackspace);
+    }
+    for c in "17,5".chars() {
+        app.update(Message::PromptChar(c));
+    }
     app.update(Message::PromptSubmit);
-    assert_eq!(
-        app.throw.speed_m_s, 20.0,
-        "2 then 0 typed after two backspaces"
-    );
+    assert_eq!(app.throw.speed_m_s, 17.5, "17,5 is seventeen and a half");
 }
 
 #[test]
