@@ -83,7 +83,7 @@ pub struct RenderArgs {
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
     /// 3-D view: tilt above the ground (degrees, 0 to 90).
     #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
@@ -103,9 +103,18 @@ pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
     let num = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+        let n: i64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))?;
+        u32::try_from(n).map_err(|_| {
+            format!(
+                "{n} pixels is out of range: allowed at least {}x{} and at most {m}x{m}",
+                crate::render::MIN_SIZE_PX.0,
+                crate::render::MIN_SIZE_PX.1,
+                m = crate::render::MAX_SIDE_PX
+            )
+        })
     };
     let (w, h) = (num(w)?, num(h)?);
     FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
@@ -145,14 +154,26 @@ pub(super) fn file_stem(name: &str) -> String {
         .collect();
     let stem = stem.trim_matches('.').to_string();
     if stem.is_empty() {
-        "design".to_string()
-    } else {
-        stem
+        return "design".to_string();
     }
+    if stem.len() <= MAX_STEM {
+        return stem;
+    }
+    // A long name is cut (the stem is ASCII: any byte is a boundary) and told apart from others
+    // cut the same way by a hash of the whole name (FNV-1a), so that with the longest suffix
+    // (`-map-forgiveness.png`) a file name stays far inside the 255 bytes file systems allow.
+    let hash = name.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    });
+    format!("{}-{:08x}", &stem[..MAX_STEM - 9], hash as u32)
 }
+
+/// The longest file stem made from a design's name (bytes).
+const MAX_STEM: usize = 64;
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
+    super::output::refuse_file_name("render", &args.out)?;
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
@@ -225,9 +246,17 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         );
         files.push((name, bytes));
     }
+    let created = crate::files::missing_folders(&args.out);
     prepare_folder(&args.out, "figures")?;
     remove_temporaries_on_signals()?;
-    let written = write_set_atomically(&args.out, &files)?;
+    let written = match write_set_atomically(&args.out, &files) {
+        Ok(w) => w,
+        Err(e) => {
+            // A folder made for figures that could not be written is not left behind.
+            crate::files::remove_empty_folders(&created);
+            return Err(e);
+        }
+    };
     write_stdout(|out| {
         for path in &written {
             writeln!(out, "{}", path.display())?;
@@ -270,5 +299,14 @@ mod tests {
         assert_eq!(file_stem("classic2d"), "classic2d");
         assert_eq!(file_stem("my boom/2"), "my_boom_2");
         assert_eq!(file_stem(".."), "design");
+        let long = "a".repeat(300);
+        let stem = file_stem(&long);
+        assert_eq!(stem.len(), MAX_STEM);
+        assert!(stem.starts_with(&"a".repeat(55)));
+        assert_ne!(
+            stem,
+            file_stem(&format!("{long}b")),
+            "long names stay apart"
+        );
     }
 }

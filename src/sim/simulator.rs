@@ -65,6 +65,10 @@ impl Simulator {
     pub const MAX_TABLE_ENTRIES: usize = 250_000;
     /// The most element-load evaluations in one flight (about two seconds on one core).
     pub const MAX_LOAD_EVALUATIONS: f64 = 2e8;
+    /// What one rigid-body element-load evaluation costs, in Hess's phase-table evaluations:
+    /// measured 30 ns against 9 ns (a 2,006-element design, one core), so that the bound above
+    /// stands for the same two seconds in both models.
+    pub const RIGID_EVALUATION_COST: f64 = 3.3;
 
     /// Validates `config` and the body, bounds the work, and builds the spin-phase table.
     pub fn new(boomerang: &Boomerang, config: &SimConfig) -> Result<Simulator, SimError> {
@@ -111,7 +115,27 @@ impl Simulator {
             (Model::Hess, Inflow::Momentum) => MAX_INFLOW_EVALUATIONS,
             _ => 1,
         };
-        let evaluations = refreshes * per_refresh as f64 * entries as f64;
+        let (cost, breakdown, advice) = match (config.model, config.integrator) {
+            (Model::Hess, Integrator::Euler) => (
+                1.0,
+                format!("{elements} elements × --phases {phases} × {refreshes} load refreshes"),
+                "use fewer --phases, a larger --refresh, a larger --dt or a shorter --t-max",
+            ),
+            (Model::Hess, Integrator::Rk4) => (
+                1.0,
+                format!("{elements} elements × --phases {phases} × {refreshes} RK4 stages"),
+                "use fewer --phases, a larger --dt or a shorter --t-max (RK4 evaluates the loads at every stage: --refresh does not change it)",
+            ),
+            (Model::Rigid, _) => (
+                Self::RIGID_EVALUATION_COST,
+                format!(
+                    "{elements} elements × {refreshes} RK4 stages, each rigid-body evaluation counted {} times",
+                    Self::RIGID_EVALUATION_COST
+                ),
+                "use a larger --dt, a shorter --t-max or a design with fewer elements",
+            ),
+        };
+        let evaluations = refreshes * per_refresh as f64 * entries as f64 * cost;
         if evaluations > Self::MAX_LOAD_EVALUATIONS {
             return Err(SimError::TooMuchWork {
                 evaluations,
@@ -120,6 +144,8 @@ impl Simulator {
                 refreshes,
                 per_refresh,
                 max: Self::MAX_LOAD_EVALUATIONS,
+                breakdown,
+                advice,
             });
         }
         Ok(Simulator {
