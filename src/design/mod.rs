@@ -12,17 +12,17 @@ pub mod builtin;
 pub mod file;
 mod mass;
 pub mod material;
+pub mod params;
 pub mod plan_form;
 pub mod starter;
-pub mod params;
 mod tuning;
 pub mod weights;
 
 pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
 pub use mass::{BodyElement, Boomerang, MassProperties};
 pub use material::Material;
-pub use plan_form::ArmPlan;
 pub use params::{Param, ParamError, TuningParam};
+pub use plan_form::ArmPlan;
 pub use tuning::{ArmTuning, Tuning};
 pub use weights::{MassSources, PointMass};
 

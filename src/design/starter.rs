@@ -297,7 +297,11 @@ impl Starter {
                 fmt_num(twist)
             );
             if self.elbow_deg.is_none() {
-                let dir = 90.0 + 360.0 * i as f64 / a.arms as f64;
+                // Evenly about the hub from +y, written within (−180°, 180°].
+                let mut dir = 90.0 + 360.0 * i as f64 / a.arms as f64;
+                if dir > 180.0 {
+                    dir -= 360.0;
+                }
                 let _ = writeln!(s, "direction_deg = {}", fmt_num(dir));
             }
             let _ = writeln!(
