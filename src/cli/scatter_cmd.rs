@@ -5,11 +5,14 @@
 //! and `simulate --scatter`.
 
 use std::fmt::Write as _;
+use std::io::{self, Write};
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
+
+use crate::sim::events;
 
 use super::map_cmd::{run_batch, summary_cells, summary_header};
 use super::output;
@@ -30,7 +33,8 @@ pub struct SpreadArgs {
     #[command(flatten)]
     pub sigma: SigmaFlags,
     /// Seed of the random draws: the same seed gives the same throws.
-    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED,
+        allow_negative_numbers = true, value_parser = super::counts::count(0, u64::MAX))]
     pub seed: u64,
     /// A throw comes back when it is caught within this distance of the thrower (m).
     #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
@@ -42,7 +46,9 @@ const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
 
 impl SpreadArgs {
     /// The validated spread with `throws` throws.
-    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
+    pub fn forgiveness(&self, throws: u64) -> Result<Forgiveness> {
+        // The count flags' parsers stop at batch::MAX_FLIGHTS, far inside usize.
+        let throws = usize::try_from(throws)?;
         let mut spread = Spread::default();
         for &(p, v) in &self.sigma.given {
             let limits = Spread::limits(p);
@@ -118,20 +124,24 @@ pub struct ScatterArgs {
     #[command(flatten)]
     pub spread: SpreadArgs,
     /// How many throws.
-    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS)]
-    pub throws: usize,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: ScatterFormat,
+    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS as u64,
+        allow_negative_numbers = true, value_parser = super::counts::count(1, batch::MAX_FLIGHTS as u64))]
+    pub throws: u64,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<ScatterFormat>,
     /// Write to this file (atomically). PNG and SVG default to output/DESIGN-scatter.png.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
+    #[command(flatten)]
+    pub events: super::simulate::EventArgs,
 }
 
-/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
+/// Flies the scatter `spec` around `throw` keeping every throw (for a figure or JSON; at most
+/// [`batch::MAX_KEPT_THROWS`]), with a progress bar.
 pub(super) fn fly_with_progress(
     sim: &Simulator,
     throw: &Throw,
@@ -143,23 +153,100 @@ pub(super) fn fly_with_progress(
     Ok(scatter)
 }
 
+/// The counts and the landing spread of the scatter `spec` around `throw`, drawn and flown a
+/// chunk at a time (memory bounded whatever the count), with a progress bar.
+pub(super) fn stats_with_progress(
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> Result<ScatterStats> {
+    run_batch(spec.throws, |control| {
+        batch::forgiveness(sim, throw, spec, control)
+    })
+}
+
+/// The counts, the landing spread and each event's expected score of the scatter `spec` around
+/// `throw`, drawn and flown a chunk at a time (memory bounded whatever the count), with a
+/// progress bar.
+fn stats_and_expected_with_progress(
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+    event_options: events::EventOptions,
+) -> Result<(ScatterStats, Vec<events::Expected>)> {
+    let mut tally = events::ExpectedTally::new(event_options);
+    let stats = run_batch(spec.throws, |control| {
+        batch::fly_scatter_chunks(
+            sim,
+            throw,
+            spec,
+            control,
+            batch::SCATTER_CHUNK,
+            |_, chunk| {
+                for t in chunk {
+                    tally.add(t.flight.as_ref().ok());
+                }
+                true
+            },
+        )
+    })?;
+    Ok((stats, tally.finish()))
+}
+
 /// Runs `scatter`.
 pub fn run(args: &ScatterArgs) -> Result<()> {
+    if let Some(out) = args.out.as_deref() {
+        output::refuse_folder("scatter", out, "scatter.csv")?;
+    }
+    let format = output::choose_format(
+        "scatter",
+        args.format,
+        args.out.as_deref(),
+        ScatterFormat::Text,
+    )?;
     let scenario = args.scenario.resolve()?;
     if args.throws == 0 {
         bail!("command line: `--throws` = 0: at least one throw");
     }
+    let keeps_all = matches!(
+        format,
+        ScatterFormat::Json | ScatterFormat::Png | ScatterFormat::Svg
+    );
+    if keeps_all && args.throws > batch::MAX_KEPT_THROWS as u64 {
+        bail!(
+            "command line: `--throws` = {} is too many for `--format {}`, which holds every throw in memory: at most {} (text and csv take up to {}, a chunk at a time)",
+            args.throws,
+            format_name(format),
+            batch::MAX_KEPT_THROWS,
+            batch::MAX_FLIGHTS
+        );
+    }
     let spec = args.spread.forgiveness(args.throws)?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
-    let base = sim.fly(&scenario.throw)?;
-    let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
-    let stats = scatter.stats();
-    let bytes = match args.format {
-        ScatterFormat::Text => text_report(&scenario, &scatter, &stats).into_bytes(),
-        ScatterFormat::Csv => csv_report(&scatter).into_bytes(),
-        ScatterFormat::Json => json_report(&scenario, &scatter, &stats)?.into_bytes(),
+    let event_options = args.events.options()?;
+    let bytes = match format {
+        ScatterFormat::Text => {
+            let (stats, expected) =
+                stats_and_expected_with_progress(&sim, &scenario.throw, &spec, event_options)?;
+            text_report(&scenario, &spec, &stats, &expected).into_bytes()
+        }
+        ScatterFormat::Csv => {
+            let write = |w: &mut dyn Write| write_csv(w, &sim, &scenario.throw, &spec);
+            return match args.out.as_deref() {
+                Some(path) => output::write_out_saying(path, write),
+                None => output::write_stdout(write),
+            };
+        }
+        ScatterFormat::Json => {
+            let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
+            let expected = events::expected_over(&scatter, &event_options);
+            json_report(&scenario, &scatter, &scatter.stats(), &expected)?.into_bytes()
+        }
         ScatterFormat::Png | ScatterFormat::Svg => {
+            let base = sim.fly(&scenario.throw)?;
+            let scatter = fly_with_progress(&sim, &scenario.throw, &spec)?;
+            let stats = scatter.stats();
             font::register();
             let figure = ScatterFigure {
                 design_name: &scenario.design.name,
@@ -168,21 +255,25 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
                 stats: &stats,
                 base: &base,
             };
-            if args.format == ScatterFormat::Png {
+            if format == ScatterFormat::Png {
                 encode_png(&render_scatter_rgb(&figure, args.size.0, args.size.1)?)?
             } else {
                 render_scatter_svg(&figure, args.size.0, args.size.1)?.into_bytes()
             }
         }
     };
-    let image = matches!(args.format, ScatterFormat::Png | ScatterFormat::Svg);
     output::write_report(
         args.out.as_deref(),
-        image,
-        args.format == ScatterFormat::Png,
+        keeps_all,
+        format == ScatterFormat::Png,
         || format!("{}-scatter", file_stem(&scenario.design.name)),
         &bytes,
     )
+}
+
+fn format_name(f: ScatterFormat) -> String {
+    f.to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
 }
 
 /// A share as `37.4% (374 of 1000)`.
@@ -196,16 +287,21 @@ pub(super) fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> Strin
     crate::present::comes_back_line(stats, spec)
 }
 
-fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &ScatterStats) -> String {
+fn text_report(
+    s: &crate::scenario::Scenario,
+    spec: &Forgiveness,
+    stats: &ScatterStats,
+    expected: &[events::Expected],
+) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
     let _ = writeln!(
         out,
         "scatter  {} throws, seed {}: {}",
-        scatter.spec.throws,
-        scatter.spec.seed,
-        describe_spread(&scatter.spec.spread)
+        spec.throws,
+        spec.seed,
+        describe_spread(&spec.spread)
     );
     let _ = writeln!(
         out,
@@ -213,7 +309,7 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
         super::simulate::describe_config(&s.config)
     );
     let _ = writeln!(out);
-    let _ = writeln!(out, "{}", comes_back_line(stats, &scatter.spec));
+    let _ = writeln!(out, "{}", comes_back_line(stats, spec));
     let _ = writeln!(out);
     let _ = writeln!(
         out,
@@ -238,37 +334,78 @@ fn text_report(s: &crate::scenario::Scenario, scatter: &Scatter, stats: &Scatter
         Some(l) => {
             let _ = writeln!(
                 out,
-                "landing spread       {} landed; mean at X {:.1} m, Y {:.1} m ({:.1} m from the thrower); 1-σ ellipse {:.1} × {:.1} m, long axis at {:.0}° from X",
+                "landing spread       {} landed; mean at X {:.1} m, Y {:.1} m ({:.1} m from the thrower); 1-σ ellipse {:.1} × {:.1} m, long axis at {}° from X",
                 l.landed,
                 l.mean_m[0],
                 l.mean_m[1],
                 l.mean_m[0].hypot(l.mean_m[1]),
                 l.sigma_major_m,
                 l.sigma_minor_m,
-                l.major_axis_deg
+                crate::input::fixed(l.major_axis_deg, 0)
             );
         }
         None => {
             let _ = writeln!(out, "landing spread       fewer than two throws landed");
         }
     }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "expected score over the scatter, each event (rules: README, Events)"
+    );
+    for e in expected {
+        let _ = writeln!(out, "{:<21}{}", e.event.label(), e.describe());
+    }
     out
 }
 
-fn csv_report(scatter: &Scatter) -> String {
-    let mut out = String::from("throw,");
+/// Flies the scatter a chunk at a time and writes every throw as a CSV row as its chunk lands:
+/// memory is bounded by the chunk, whatever the count.
+fn write_csv(
+    w: &mut dyn Write,
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> io::Result<()> {
+    let mut head = String::from("throw,");
     for p in ThrowParam::ALL {
-        let _ = write!(out, "{},", p.field());
+        let _ = write!(head, "{},", p.field());
     }
-    let _ = writeln!(out, "{}", summary_header());
-    for (k, t) in scatter.throws.iter().enumerate() {
-        let _ = write!(out, "{k},");
-        for p in ThrowParam::ALL {
-            let _ = write!(out, "{},", p.get(&t.throw));
-        }
-        let _ = writeln!(out, "{}", summary_cells(&t.flight));
+    let _ = writeln!(head, "{}", summary_header());
+    w.write_all(head.as_bytes())?;
+    let mut failed = None;
+    let flown = run_batch(spec.throws, |control| {
+        batch::fly_scatter_chunks(
+            sim,
+            throw,
+            spec,
+            control,
+            batch::SCATTER_CHUNK,
+            |first, chunk| {
+                let mut rows = String::new();
+                for (k, t) in chunk.iter().enumerate() {
+                    let _ = write!(rows, "{},", first + k);
+                    for p in ThrowParam::ALL {
+                        let _ = write!(rows, "{},", p.get(&t.throw));
+                    }
+                    let _ = writeln!(rows, "{}", summary_cells(&t.flight));
+                }
+                match w.write_all(rows.as_bytes()) {
+                    Ok(()) => true,
+                    Err(e) => {
+                        failed = Some(e);
+                        false
+                    }
+                }
+            },
+        )
+    });
+    if let Some(e) = failed {
+        return Err(e);
     }
-    out
+    flown
+        .map(|_| ())
+        .map_err(|e| io::Error::other(format!("{e:#}")))
 }
 
 #[derive(Serialize)]
@@ -287,6 +424,7 @@ struct ScatterJson<'a> {
     config: &'a crate::sim::SimConfig,
     scatter: &'a Forgiveness,
     stats: &'a ScatterStats,
+    expected: &'a [events::Expected],
     throws: Vec<ThrowJson<'a>>,
 }
 
@@ -303,6 +441,7 @@ fn json_report(
     s: &crate::scenario::Scenario,
     scatter: &Scatter,
     stats: &ScatterStats,
+    expected: &[events::Expected],
 ) -> Result<String> {
     let report = ScatterJson {
         design: &s.design.name,
@@ -311,6 +450,7 @@ fn json_report(
         config: &s.config,
         scatter: &scatter.spec,
         stats,
+        expected,
         throws: scatter
             .throws
             .iter()
