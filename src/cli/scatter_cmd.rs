@@ -264,7 +264,7 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
     };
     output::write_report(
         args.out.as_deref(),
-        keeps_all,
+        matches!(format, ScatterFormat::Png | ScatterFormat::Svg),
         format == ScatterFormat::Png,
         || format!("{}-scatter", file_stem(&scenario.design.name)),
         &bytes,
