@@ -154,6 +154,8 @@ pub fn message_for(key: KeyEvent, context: KeyContext) -> Option<Message> {
                 KeyCode::Char('u') => Some(Message::Undo),
                 KeyCode::Char('p') => Some(Message::TogglePreset),
                 KeyCode::Char('m') => Some(Message::ToggleModel),
+                KeyCode::Char('i') => Some(Message::ToggleInflow),
+                KeyCode::Char('e') => Some(Message::CycleEvent),
                 KeyCode::Char('r') => Some(Message::ResetThrow),
                 KeyCode::Char('R') => Some(Message::ResetTuning),
                 KeyCode::Char('s') => Some(Message::Save),
@@ -186,10 +188,10 @@ pub const KEY_HELP: [(&str, &str); 20] = [
     ("u  Ctrl-R", "undo / redo"),
     ("r", "reset the throw"),
     ("R", "remove all tuning (asks)"),
-    ("p  m", "preset / physics model"),
+    ("p  m  i", "preset, model, arm wake"),
     ("z", "lock / unlock the zoom"),
     ("s", "save to new files"),
-    ("f", "find a returning throw"),
+    ("f  e", "find / event to score"),
     ("a", "ASCII on / off"),
     ("?  F1", "this help; Esc closes it"),
     ("Ctrl-Z", "suspend; fg comes back"),
@@ -281,6 +283,8 @@ mod tests {
         );
         assert_eq!(m('p'), Some(Message::TogglePreset));
         assert_eq!(m('m'), Some(Message::ToggleModel));
+        assert_eq!(m('i'), Some(Message::ToggleInflow));
+        assert_eq!(m('e'), Some(Message::CycleEvent));
         assert_eq!(m('s'), Some(Message::Save));
         assert_eq!(m('?'), Some(Message::ToggleHelp));
         assert_eq!(m('a'), Some(Message::ToggleAscii));

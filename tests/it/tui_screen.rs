@@ -621,7 +621,10 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
     use boomsim::tui::app::forgiveness_spec;
     let mut app = App::sample();
     let s = text(draw(&app, 80, 24).backend().buffer());
-    assert!(s.contains("…% within 5 m of 1000 throws"), "computing:\n{s}");
+    assert!(
+        s.contains("…% within 5 m of 1000 throws"),
+        "computing:\n{s}"
+    );
     app.settle_forgiveness();
     let sim = Simulator::new(app.boomerang(), &app.config).unwrap();
     let stats = forgiveness(&sim, &app.throw, &forgiveness_spec(), &Control::default()).unwrap();
@@ -647,4 +650,37 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
         s.contains("…% within 5 m of 1000 throws") && !s.contains(&want),
         "{s}"
     );
+}
+
+#[test]
+fn the_arm_wake_on_is_named_in_the_header() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Char('i')]);
+    assert!(!app.config.inflow.is_none());
+    for (w, h) in SIZES {
+        let screen = text(draw(&app, w, h).backend().buffer());
+        let header = screen.lines().next().unwrap_or_default();
+        assert!(header.contains("· inflow momentum"), "{w}x{h}: {header}");
+    }
+    snapshots("inflow", &app);
+}
+
+#[test]
+fn a_chosen_event_is_scored_in_the_flight_box() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Char('e'), KeyCode::Char('e')]);
+    let score = app.event_score().expect("Aussie Round chosen");
+    for (w, h) in SIZES {
+        let screen = text(draw(&app, w, h).backend().buffer());
+        assert!(
+            screen.contains("event       Aussie Round"),
+            "{w}x{h}:\n{screen}"
+        );
+        let points = score.describe();
+        assert!(screen.contains(&points), "{w}x{h}: {points}\n{screen}");
+        for label in FLIGHT_BOX_LABELS {
+            assert!(screen.contains(label), "{w}x{h}: {label} is gone\n{screen}");
+        }
+    }
+    snapshots("event_aussie", &app);
 }

@@ -10,7 +10,8 @@ use crate::design::{Design, Tuning};
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
 };
-use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec};
+use crate::sim::events;
+use crate::sim::solve::{FreeParam, Goal, Solution, SolveSpec, score_with};
 use crate::sim::{Flight, FlightSummary, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
@@ -18,8 +19,8 @@ use super::super::catch_map::{CatchMap, MapKey};
 use super::super::sliders::SliderSpec;
 use super::history::describe_effect;
 use super::{
-    App, THROWER_CONTROLS, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
-    forgiveness_spec,
+    App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
+    THROWER_CONTROLS, forgiveness_spec,
 };
 
 /// A simulator for one boomerang and settings, or why there can be none.
@@ -224,11 +225,13 @@ pub struct JobResult {
 /// The found throw with its free values on their sliders' fine steps, so that the screen, a
 /// value typed from it and the saved file all fly the same throw; flown again for its summary
 /// (the search's own best may sit between two steps; that one flight is not counted as the
-/// search's).
+/// search's). It is judged again as the search judges: met only if caught within the tolerance
+/// (goal catch) or scoring (an event), its event score that of the throw on the steps.
 fn on_slider_steps(
     sim: &Simulator,
     mut solution: Solution,
     grid: &[(ThrowParam, SliderSpec)],
+    spec: &SolveSpec,
 ) -> Solution {
     let mut throw = solution.throw;
     for (p, spec) in grid {
@@ -238,11 +241,26 @@ fn on_slider_steps(
     if throw != solution.throw
         && let Ok(summary) = sim.fly_summary(&throw)
     {
-        solution.found = summary.outcome.is_caught();
+        let (cost, met) = score_with(&spec.goal, &summary, &spec.event_options);
+        solution.found = met && (spec.goal != Goal::Catch || cost <= spec.tolerance_m);
+        solution.score = cost;
+        if let Goal::Event { event } = spec.goal {
+            solution.event = Some(events::score_event(event, &summary, &spec.event_options));
+        }
         solution.throw = throw;
         solution.summary = summary;
     }
     solution
+}
+
+/// The search's verdict in `boomsim solve`'s words ("found: …", or "best found: … (tolerance …
+/// not reached after N flights)"), a found one with its count of flights too.
+pub fn verdict(solution: &Solution) -> String {
+    if solution.found {
+        format!("{} in {} flights", solution.verdict(), solution.flights)
+    } else {
+        solution.verdict()
+    }
 }
 
 impl Job {
@@ -251,7 +269,7 @@ impl Job {
         let search_simulator = self.search.as_ref().map(|s| Arc::clone(&s.simulator));
         let solution = self.search.map(|s| match &*s.simulator {
             Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
-                .map(|found| on_slider_steps(sim, found, &s.grid))
+                .map(|found| on_slider_steps(sim, found, &s.grid, &s.spec))
                 .map_err(|e| e.to_string()),
             Err(e) => Err(e.to_string()),
         });
@@ -336,7 +354,7 @@ impl App {
             self.search_progress
                 .store(0, std::sync::atomic::Ordering::Relaxed);
             let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
-            let mut spec = SolveSpec::new(Goal::Catch);
+            let mut spec = SolveSpec::new(self.goal());
             // Inside the sliders' ranges, so that the found throw is one the sliders can show.
             spec.free = free
                 .iter()
@@ -455,19 +473,13 @@ impl App {
                             );
                         } else if solution.throw == self.throw {
                             self.info(format!(
-                                "the throw is already the best found ({}); f searched {} flights",
-                                solution.summary.outcome.describe(),
-                                solution.flights
+                                "{}: the throw on screen already",
+                                verdict(&solution)
                             ));
                         } else {
-                            let what = if solution.found {
-                                "found"
-                            } else {
-                                "nothing caught; the best found"
-                            };
                             self.info(format!(
-                                "{what} in {} flights ({} ms): Enter takes it, Esc discards it",
-                                solution.flights,
+                                "{} ({} ms): Enter takes it, Esc discards it",
+                                verdict(&solution),
                                 solution.elapsed.as_millis()
                             ));
                             self.overlay = Overlay::Found(Box::new(Found {

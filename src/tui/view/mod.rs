@@ -81,8 +81,14 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     };
     let tuned = if app.tuning.is_zero() { "" } else { ", tuned" };
     let unsaved = if app.unsaved() { " · not saved" } else { "" };
+    // Said only when on, so that a flight without the arm wake looks as it always has.
+    let inflow = if app.config.inflow.is_none() {
+        String::new()
+    } else {
+        format!(" · inflow {}", app.config.inflow.name())
+    };
     let left = look.text(&format!(
-        " boomsim · {}{tuned} · {preset}{unsaved}",
+        " boomsim · {}{tuned} · {preset}{inflow}{unsaved}",
         app.design_source
     ));
     let right = look.text(&hint_bar(
@@ -269,14 +275,12 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
     } else {
         theme::UI_POOR
     };
+    // The words of `boomsim solve`: found, or the best found and the goal it did not reach.
     lines.push(Line::styled(
-        look.text(&s.summary.outcome.describe()),
+        look.text(&s.verdict()),
         look.bold().fg(look.colour(verdict)),
     ));
     if !s.found {
-        lines.push(Line::raw(look.text(
-            "no throw inside the sliders' ranges is caught; this is the best found",
-        )));
         for p in &s.pressed {
             lines.push(Line::raw(look.text(&p.describe())));
         }
