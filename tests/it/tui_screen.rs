@@ -672,13 +672,15 @@ fn a_chosen_event_is_scored_in_the_flight_box() {
     let score = app.event_score().expect("Aussie Round chosen");
     for (w, h) in SIZES {
         let screen = text(draw(&app, w, h).backend().buffer());
-        assert!(
-            screen.contains("event       Aussie Round"),
-            "{w}x{h}:\n{screen}"
-        );
-        let points = score.describe();
-        assert!(screen.contains(&points), "{w}x{h}: {points}\n{screen}");
-        for label in FLIGHT_BOX_LABELS {
+        let row = format!("Aussie      {}", score.describe());
+        assert!(screen.contains(&row), "{w}x{h}: {row}\n{screen}");
+        // At the smallest size the chosen event's row takes the catch row's place.
+        let labels = if w == 80 {
+            &FLIGHT_BOX_LABELS[..5]
+        } else {
+            &FLIGHT_BOX_LABELS[..]
+        };
+        for &label in labels {
             assert!(screen.contains(label), "{w}x{h}: {label} is gone\n{screen}");
         }
     }

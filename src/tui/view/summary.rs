@@ -1,6 +1,7 @@
 //! The flight box: the flight summary in the library's own words (`crate::present`, the same
 //! rows as `boomsim simulate`), the return first and coloured by how near it comes back (under it
-//! the score of the event chosen with `e`, if any), then
+//! the score of the event chosen with `e`, if any; at the smallest size it takes the catch
+//! row's place), then
 //! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. Each row
 //! is a label column and a value that wraps under itself; rows are shown whole, in order, as
 //! many as the box holds.
@@ -107,10 +108,15 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     out
 }
 
-/// The chosen event's score and its parts (`Aussie Round 14 points: distance 4, catch 4, accuracy
-/// 6`), or why it scores nothing; bold, as the thrower asked for it.
+/// The chosen event's score and its parts (`Aussie  14 points: distance 4, catch 4, accuracy 6`),
+/// or why it scores nothing; bold, as the thrower asked for it. The event names the row (Aussie
+/// Round as `Aussie`, to fit the label column).
 fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
-    let mut value = format!("{} {}", score.event.label(), score.describe());
+    let label = match score.event {
+        crate::sim::events::Event::Aussie => "Aussie",
+        e => e.label(),
+    };
+    let mut value = score.describe();
     if let Some(why) = score.zero_because {
         value.push_str(&format!(": {why}"));
     } else if !score.parts.is_empty() {
@@ -125,7 +131,7 @@ fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
             .collect();
         value.push_str(&format!(": {}", parts.join(", ")));
     }
-    ("event".to_string(), value, look.bold())
+    (label.to_string(), value, look.bold())
 }
 
 /// The share of `boomsim simulate --scatter`'s throws caught within its distance, for the throw
