@@ -4,8 +4,6 @@ use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
-use crate::files::write_out;
-
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -36,16 +34,17 @@ pub enum Format {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: Format,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<Format>,
     /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
     /// Also fly N throws scattered around this one (default 1000) and say in what share of them
     /// it comes back (see `boomsim scatter` for the spread options).
-    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000")]
-    pub scatter: Option<usize>,
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+    pub scatter: Option<u64>,
     #[command(flatten)]
     pub spread: super::scatter_cmd::SpreadArgs,
     #[command(flatten)]
@@ -82,6 +81,16 @@ impl EventArgs {
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
+    let out = args.out.as_deref().map(Path::new);
+    if let Some(out) = out {
+        super::output::refuse_folder("simulate", out, "flight.json")?;
+    }
+    let format = super::output::choose_format("simulate", args.format, out, Format::Text)?;
+    if args.scatter.is_some() && format == Format::Csv {
+        anyhow::bail!(
+            "command line: `--scatter` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)"
+        );
+    }
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
@@ -91,14 +100,13 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
         Some(n) => {
             let spec = args.spread.forgiveness(n)?;
-            let stats =
-                super::scatter_cmd::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
+            let stats = super::scatter_cmd::stats_with_progress(&sim, &scenario.throw, &spec)?;
             Some((spec, stats))
         }
         None => None,
     };
     // Streamed, never built whole in memory: a long time series goes straight to its file.
-    let write = |out: &mut dyn io::Write| match args.format {
+    let write = |out: &mut dyn io::Write| match format {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
             let _ = writeln!(
@@ -125,7 +133,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_out(Path::new(path), write),
+        Some(path) => super::output::write_out_saying(Path::new(path), write),
         None => write_stdout(write),
     }
 }
