@@ -27,6 +27,7 @@ mod map_tab;
 pub mod message;
 pub mod mouse;
 mod refly;
+mod settings;
 #[cfg(test)]
 mod tests;
 
@@ -38,6 +39,7 @@ use ratatui::layout::Rect;
 use crate::design::{Boomerang, Design, Param, Tuning, TuningParam};
 use crate::scenario::Scenario;
 use crate::sim::batch::{Forgiveness, ScatterStats};
+use crate::sim::events::Event;
 use crate::sim::solve::{Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
@@ -306,6 +308,8 @@ pub struct App {
     search_progress: Arc<std::sync::atomic::AtomicUsize>,
     /// Hess's step settings (Δt, N, refresh) while the rigid model flies, for `m` back.
     hess_steps: Option<(f64, usize, usize)>,
+    /// The competition event the flight box scores and `f` searches for, if any (`e`).
+    pub event: Option<Event>,
 }
 
 /// The opening status line.
@@ -375,6 +379,7 @@ impl App {
             quit_after_save: false,
             simulations: 0,
             hess_steps: None,
+            event: None,
             search_progress: Arc::default(),
         };
         app.settle();
@@ -513,6 +518,8 @@ impl App {
             Message::ShowPanel(panel) => self.switch_to(panel),
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
+            Message::ToggleInflow => self.toggle_inflow(),
+            Message::CycleEvent => self.cycle_event(),
             Message::ToggleModel => {
                 let (next, what) = match self.config.model {
                     Model::Hess => {
@@ -636,8 +643,12 @@ impl App {
                     self.info("searching… (the search is already running)".to_string());
                 } else {
                     self.search_wanted = true;
+                    let what = match self.event {
+                        Some(e) => format!("searching for the best {} score…", e.label()),
+                        None => "searching…".to_string(),
+                    };
                     self.info(format!(
-                        "searching… up to {} flights, layover, aim and angle to the wind free \
+                        "{what} up to {} flights, layover, aim and angle to the wind free \
                          (Esc cancels)",
                         SolveSpec::DEFAULT_MAX_FLIGHTS
                     ));

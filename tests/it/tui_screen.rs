@@ -652,6 +652,41 @@ fn the_flight_box_shows_the_share_of_returning_throws() {
     );
 }
 
+#[test]
+fn the_arm_wake_on_is_named_in_the_header() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Char('i')]);
+    assert!(!app.config.inflow.is_none());
+    for (w, h) in SIZES {
+        let screen = text(draw(&app, w, h).backend().buffer());
+        let header = screen.lines().next().unwrap_or_default();
+        assert!(header.contains("· inflow momentum"), "{w}x{h}: {header}");
+    }
+    snapshots("inflow", &app);
+}
+
+#[test]
+fn a_chosen_event_is_scored_in_the_flight_box() {
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Char('e'), KeyCode::Char('e')]);
+    let score = app.event_score().expect("Aussie Round chosen");
+    for (w, h) in SIZES {
+        let screen = text(draw(&app, w, h).backend().buffer());
+        let row = format!("Aussie      {}", score.describe());
+        assert!(screen.contains(&row), "{w}x{h}: {row}\n{screen}");
+        // At the smallest size the chosen event's row takes the catch row's place.
+        let labels = if w == 80 {
+            &FLIGHT_BOX_LABELS[..5]
+        } else {
+            &FLIGHT_BOX_LABELS[..]
+        };
+        for &label in labels {
+            assert!(screen.contains(label), "{w}x{h}: {label} is gone\n{screen}");
+        }
+    }
+    snapshots("event_aussie", &app);
+}
+
 /// The UI on a built-in design's own throw (with the wind changed by `wind_m_s`, if given), on
 /// the default preset, its flight and preview computed.
 fn on_design(name: &str, wind_m_s: Option<f64>) -> App {

@@ -31,6 +31,10 @@ pub enum Message {
     TogglePreset,
     /// Switch the physics model between Hess's and the rigid body.
     ToggleModel,
+    /// Switch the arm wake (PHYSICS.md section 11) between no inflow and the momentum inflow.
+    ToggleInflow,
+    /// Score the next competition event in the flight box (and search for it with `f`), or none.
+    CycleEvent,
     /// Back to the throw the UI started with.
     ResetThrow,
     /// Back to the untuned design (asks first).

@@ -1,5 +1,7 @@
 //! The flight box: the flight summary in the library's own words (`crate::present`, the same
-//! rows as `boomsim simulate`), the return first and coloured by how near it comes back, then
+//! rows as `boomsim simulate`), the return first and coloured by how near it comes back (under it
+//! the score of the event chosen with `e`, if any; at the smallest size it takes the catch
+//! row's place), then
 //! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. Each row
 //! is a label column and a value that wraps under itself; rows are shown whole, in order, as
 //! many as the box holds.
@@ -11,6 +13,7 @@ use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 
 use crate::present::{self, Verdict};
+use crate::sim::events::EventScore;
 use crate::theme;
 
 use super::super::app::{App, forgiveness_spec};
@@ -20,7 +23,7 @@ use super::style::{Look, wrapped_rows};
 const LABEL_COLS: u16 = 12;
 
 /// The rows that matter most: the return, the share of scattered throws that come back, range,
-/// greatest height, flight time, landing, catch.
+/// greatest height, flight time, landing, catch (and the chosen event's score, second).
 const CORE_ROWS: usize = 7;
 
 /// The rows the box shows, in order: (label, value, the value's style).
@@ -60,6 +63,9 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         })
         .collect();
     out.insert(1, forgiveness_row(app, look));
+    if let Some(score) = app.event_score() {
+        out.insert(1, event_row(&score, look));
+    }
     // Below 1 the retreating tip moves backwards through the air (it meets still air at 1):
     // the blade-element model is least trustworthy there, so it is flagged, high in the box
     // where it is never cut off.
@@ -104,6 +110,32 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         Style::default(),
     ));
     out
+}
+
+/// The chosen event's score and its parts (`Aussie  14 points: distance 4, catch 4, accuracy 6`),
+/// or why it scores nothing; bold, as the thrower asked for it. The event names the row (Aussie
+/// Round as `Aussie`, to fit the label column).
+fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
+    let label = match score.event {
+        crate::sim::events::Event::Aussie => "Aussie",
+        e => e.label(),
+    };
+    let mut value = score.describe();
+    if let Some(why) = score.zero_because {
+        value.push_str(&format!(": {why}"));
+    } else if !score.parts.is_empty() {
+        let parts: Vec<String> = score
+            .parts
+            .iter()
+            // Points add up to points; the timed events' parts are times.
+            .map(|p| match score.event.unit() {
+                "points" => format!("{} {}", p.name, crate::input::fmt_num(p.value)),
+                _ => format!("{} {:.1} s", p.name, p.value),
+            })
+            .collect();
+        value.push_str(&format!(": {}", parts.join(", ")));
+    }
+    (label.to_string(), value, look.bold())
 }
 
 /// The share of `boomsim simulate --scatter`'s throws caught within its distance, for the throw
@@ -160,7 +192,7 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     // goes without its bottom border, then without any.
     let core: u16 = all
         .iter()
-        .take(CORE_ROWS)
+        .take(CORE_ROWS + usize::from(app.event.is_some()))
         .map(|(l, v, _)| row_height(look, l, v, inner_w))
         .sum();
     if area.height < core + 1 {
