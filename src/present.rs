@@ -112,7 +112,11 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     rows.push(row("speed left", format!("{:.1} m/s", s.final_speed_m_s)));
     rows.push(row(
         "least stand-up",
-        format!("{:.1}° at {:.1} s", s.min_stand_up_deg, s.min_stand_up_t_s),
+        format!(
+            "{}° at {:.1} s",
+            crate::input::fixed(s.min_stand_up_deg, 1),
+            s.min_stand_up_t_s
+        ),
     ));
     rows
 }
@@ -137,6 +141,26 @@ pub fn comes_back_share(share: &Share) -> String {
     format!("comes back in {:.0}% of throws", share.percent())
 }
 
+/// The share as the terminal UI's flight box says it, naming what it counts: "87% within 5 m of
+/// 1000 throws" (the usual spread of `simulate --scatter`).
+pub fn comes_back_within(share: &Share, spec: &Forgiveness) -> String {
+    format!(
+        "{:.0}% within {} m of {} throws",
+        share.percent(),
+        crate::input::fmt_num(spec.within_m),
+        share.of
+    )
+}
+
+/// The terminal UI's stand-in for [`comes_back_within`] while the share is computed.
+pub fn comes_back_within_computing(spec: &Forgiveness) -> String {
+    format!(
+        "…% within {} m of {} throws",
+        crate::input::fmt_num(spec.within_m),
+        spec.throws
+    )
+}
+
 /// The terminal UI's stand-in for [`comes_back_share`] while the share is computed.
 pub const COMES_BACK_COMPUTING: &str = "comes back in …% of throws";
 
@@ -150,4 +174,32 @@ pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
         stats.comes_back.of,
         crate::input::fmt_num(spec.within_m)
     )
+}
+
+/// A flight's event score as one row: `Aussie Round     14 points: distance 0 (range 15.7 m),
+/// catch 4 (caught), accuracy 10 (caught 0.21 m out)`, or with why it scores nothing.
+pub fn event_row(e: &crate::sim::events::EventScore) -> SummaryRow {
+    let parts: Vec<String> = e
+        .parts
+        .iter()
+        .map(|p| {
+            let v = if e.event.unit() == "points" {
+                crate::input::fmt_num(p.value)
+            } else {
+                format!("{:.1} s", p.value)
+            };
+            format!("{} {v} ({})", p.name, p.detail)
+        })
+        .collect();
+    let mut value = e.describe();
+    if !parts.is_empty() {
+        value = format!("{value}: {}", parts.join(", "));
+    }
+    if let Some(why) = e.zero_because {
+        value = format!("{value} ({why})");
+    }
+    SummaryRow {
+        label: e.event.label(),
+        value,
+    }
 }

@@ -1,11 +1,11 @@
 //! What the commands share, in one place so that they import it and never each other: the
-//! batch runner (progress bar, Ctrl-C), the summary columns of the map's and the scatter's CSV,
+//! batch runner (progress bar), the summary columns of the map's and the scatter's CSV,
 //! the scatter options (`SpreadArgs`, shared by `scatter`, `map --value forgiveness` and
-//! `simulate --scatter`), the image size and file-name helpers, and the settings in words.
+//! `simulate --scatter`) and the event options (`EventArgs`, `simulate` and `scatter`), the image size and file-name helpers, and the settings in words.
 
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, mpsc};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow, bail};
@@ -17,34 +17,17 @@ use crate::render::FigureOptions;
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
 };
+use crate::sim::events::EventOptions;
 use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
-/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and a progress bar
-/// on stderr when stderr is a terminal and the work takes more than a second. `total` is the
-/// number of flights.
+/// Runs `work` with a progress bar on stderr when stderr is a terminal and the work takes more
+/// than a second. `total` is the number of flights. Ctrl-C and SIGTERM need nothing here: every
+/// command but the terminal UI ends at the first one, whatever it is doing (see [`super::main`]).
 pub fn run_batch<T>(
     total: usize,
     work: impl FnOnce(&Control<'_>) -> Result<T, BatchError>,
 ) -> Result<T> {
-    let cancel = Arc::new(AtomicBool::new(false));
-    #[cfg(unix)]
-    let ids: Vec<signal_hook::SigId> = {
-        use signal_hook::consts::{SIGINT, SIGTERM};
-        let mut ids = Vec::new();
-        for sig in [SIGINT, SIGTERM] {
-            // A second Ctrl-C while stopping ends the process at once.
-            if let Ok(id) =
-                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
-            {
-                ids.push(id);
-            }
-            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
-                ids.push(id);
-            }
-        }
-        ids
-    };
     let done = AtomicUsize::new(0);
     let result = std::thread::scope(|scope| {
         let (finished, wait) = mpsc::channel::<()>();
@@ -53,17 +36,13 @@ pub fn run_batch<T>(
             scope.spawn(move || progress(total, done, &wait));
         }
         let control = Control {
-            cancel: Some(&cancel),
+            cancel: None,
             done: Some(&done),
         };
         let r = work(&control);
         drop(finished);
         r
     });
-    #[cfg(unix)]
-    for id in ids {
-        signal_hook::low_level::unregister(id);
-    }
     match result {
         Ok(v) => Ok(v),
         Err(BatchError::Cancelled { done, total }) => Err(anyhow!(
@@ -74,7 +53,7 @@ pub fn run_batch<T>(
 }
 
 /// Shows a progress bar once a second has passed, until `wait` is closed.
-fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
+pub fn progress(total: usize, done: &AtomicUsize, wait: &mpsc::Receiver<()>) {
     let start = Instant::now();
     if wait.recv_timeout(Duration::from_secs(1)) != Err(mpsc::RecvTimeoutError::Timeout) {
         return;
@@ -152,7 +131,8 @@ pub struct SpreadArgs {
     #[command(flatten)]
     pub sigma: SigmaFlags,
     /// Seed of the random draws: the same seed gives the same throws.
-    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED)]
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SEED,
+        allow_negative_numbers = true, value_parser = super::counts::count(0, u64::MAX))]
     pub seed: u64,
     /// A throw comes back when it is caught within this distance of the thrower (m).
     #[arg(long, value_name = "M", default_value_t = batch::DEFAULT_WITHIN_M, allow_negative_numbers = true)]
@@ -164,7 +144,9 @@ const WITHIN_M: Limits = Limits::closed(0.0, 100.0);
 
 impl SpreadArgs {
     /// The validated spread with `throws` throws.
-    pub fn forgiveness(&self, throws: usize) -> Result<Forgiveness> {
+    pub fn forgiveness(&self, throws: u64) -> Result<Forgiveness> {
+        // The count flags' parsers stop at batch::MAX_FLIGHTS, far inside usize.
+        let throws = usize::try_from(throws)?;
         let mut spread = Spread::default();
         for &(p, v) in &self.sigma.given {
             let limits = Spread::limits(p);
@@ -216,12 +198,54 @@ fn unit_gap(unit: &str) -> String {
     }
 }
 
-/// Flies the scatter `spec` around `throw`, with a progress bar and Ctrl-C.
+/// Flies the scatter `spec` around `throw` keeping every throw (for a figure or JSON; at most
+/// [`batch::MAX_KEPT_THROWS`]), with a progress bar.
 pub fn fly_with_progress(sim: &Simulator, throw: &Throw, spec: &Forgiveness) -> Result<Scatter> {
     let scatter = run_batch(spec.throws, |control| {
         fly_scatter(sim, throw, spec, control)
     })?;
     Ok(scatter)
+}
+
+/// The counts and the landing spread of the scatter `spec` around `throw`, drawn and flown a
+/// chunk at a time (memory bounded whatever the count), with a progress bar.
+pub fn stats_with_progress(
+    sim: &Simulator,
+    throw: &Throw,
+    spec: &Forgiveness,
+) -> Result<ScatterStats> {
+    run_batch(spec.throws, |control| {
+        batch::forgiveness(sim, throw, spec, control)
+    })
+}
+
+/// The thrower's part of the event scores (Fast Catch, Endurance), shared by `simulate` and
+/// `scatter`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct EventArgs {
+    /// Fast Catch and Endurance: the time to throw again once back in the bullseye (s); default
+    /// 1.5.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub rethrow: Option<f64>,
+}
+
+impl EventArgs {
+    /// The options, checked.
+    pub fn options(&self) -> Result<EventOptions> {
+        let mut o = EventOptions::default();
+        if let Some(r) = self.rethrow {
+            let limits = Limits::closed(0.0, 60.0);
+            if !limits.contains(r) {
+                bail!(
+                    "command line: `--rethrow` = {} is out of range: allowed {}",
+                    fmt_num(r),
+                    limits.describe("s")
+                );
+            }
+            o.rethrow_s = r;
+        }
+        Ok(o)
+    }
 }
 
 /// A share as `37.4% (374 of 1000)`.
@@ -241,9 +265,18 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("expected WIDTHxHEIGHT in pixels, e.g. 1200x900, not `{s}`"))?;
     let num = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+        let n: i64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))?;
+        u32::try_from(n).map_err(|_| {
+            format!(
+                "{n} pixels is out of range: allowed at least {}x{} and at most {m}x{m}",
+                crate::render::MIN_SIZE_PX.0,
+                crate::render::MIN_SIZE_PX.1,
+                m = crate::render::MAX_SIDE_PX
+            )
+        })
     };
     let (w, h) = (num(w)?, num(h)?);
     FigureOptions::check_size(w, h).map_err(|e| e.to_string())?;
@@ -264,12 +297,24 @@ pub fn file_stem(name: &str) -> String {
         .collect();
     let stem = stem.trim_matches('.').to_string();
     if stem.is_empty() {
-        "design".to_string()
-    } else {
-        stem
+        return "design".to_string();
     }
+    if stem.len() <= MAX_STEM {
+        return stem;
+    }
+    // A long name is cut (the stem is ASCII: any byte is a boundary) and told apart from others
+    // cut the same way by a hash of the whole name (FNV-1a), so that with the longest suffix
+    // (`-map-forgiveness.png`) a file name stays far inside the 255 bytes file systems allow.
+    let hash = name.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    });
+    format!("{}-{:08x}", &stem[..MAX_STEM - 9], hash as u32)
 }
 
+/// The longest file stem made from a design's name (bytes).
+pub const MAX_STEM: usize = 64;
+
+/// The model, its steps and environment, and the inflow when one is on, in words.
 pub fn describe_config(c: &SimConfig) -> String {
     let mut words = describe_steps(c);
     if !c.inflow.is_none() {

@@ -1,5 +1,5 @@
-//! `boomsim render`: simulate a flight and write its figures (PNG or SVG) into a folder, one file
-//! per figure named `DESIGN-FIGURE.EXT`, printing each path written.
+//! `boomsim render`: simulate a flight and write its figures (PNG, SVG or PDF) into a folder, one
+//! file per figure named `DESIGN-FIGURE.EXT`, printing each path written.
 //!
 //! Every figure is drawn in memory before the first file is written, and the set is written all
 //! or nothing ([`write_set_atomically`]: staged in a temporary folder, then renamed into place
@@ -31,11 +31,13 @@ pub enum FigureArg {
     SpinSpeed,
     /// The path from above, with the field.
     Top,
-    /// Height against time.
+    /// The flight from the side: height against downrange distance.
     Side,
+    /// Height against time.
+    Height,
     /// The boomerang's plan form.
     Plan,
-    /// The throw flown with Hess's model and with the rigid body (not among the default six).
+    /// The throw flown with Hess's model and with the rigid body (not among the default seven).
     Compare,
 }
 
@@ -47,6 +49,7 @@ impl From<FigureArg> for Figure {
             FigureArg::SpinSpeed => Figure::SpinSpeed,
             FigureArg::Top => Figure::Top,
             FigureArg::Side => Figure::Side,
+            FigureArg::Height => Figure::Height,
             FigureArg::Plan => Figure::Plan,
             FigureArg::Compare => Figure::Compare,
         }
@@ -59,8 +62,10 @@ pub enum ImageFormat {
     /// PNG, pixels exactly reproducible.
     #[default]
     Png,
-    /// SVG, text left to the viewer's sans-serif font.
+    /// SVG, the same drawing the PNG is rasterised from (text as text, in sans-serif).
     Svg,
+    /// PDF, one page a figure: vector, DejaVu Sans embedded (for LaTeX reports).
+    Pdf,
 }
 
 impl ImageFormat {
@@ -68,6 +73,7 @@ impl ImageFormat {
         match self {
             ImageFormat::Png => "png",
             ImageFormat::Svg => "svg",
+            ImageFormat::Pdf => "pdf",
         }
     }
 }
@@ -80,11 +86,11 @@ pub struct RenderArgs {
     /// Folder to write the figures in (created if missing).
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
-    /// A figure to draw; repeat for several. Default: all six (`compare` only when asked for).
+    /// A figure to draw; repeat for several. Default: all seven (`compare` only when asked for).
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
     /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
     /// 3-D view: tilt above the ground (degrees, 0 to 90).
     #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
@@ -119,6 +125,7 @@ fn parse_yaw(s: &str) -> Result<f64, String> {
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
+    super::output::refuse_file_name("render", &args.out)?;
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
@@ -174,6 +181,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                         render::encode_png(&render::render_compare_rgb(&report, &options)?)?
                     }
                     ImageFormat::Svg => render::render_compare_svg(&report, &options)?.into_bytes(),
+                    ImageFormat::Pdf => render::render_compare_pdf(&report, &options)?,
                 }
             }
             _ => match args.format {
@@ -181,6 +189,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     render::encode_png(&render::render_rgb(figure, &report, &options)?)?
                 }
                 ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
+                ImageFormat::Pdf => render::render_pdf(figure, &report, &options)?,
             },
         };
         let name = format!(
@@ -191,9 +200,17 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         );
         files.push((name, bytes));
     }
+    let created = crate::files::missing_folders(&args.out);
     prepare_folder(&args.out, "figures")?;
     remove_temporaries_on_signals()?;
-    let written = write_set_atomically(&args.out, &files)?;
+    let written = match write_set_atomically(&args.out, &files) {
+        Ok(w) => w,
+        Err(e) => {
+            // A folder made for figures that could not be written is not left behind.
+            crate::files::remove_empty_folders(&created);
+            return Err(e);
+        }
+    };
     write_stdout(|out| {
         for path in &written {
             writeln!(out, "{}", path.display())?;
@@ -233,8 +250,18 @@ mod tests {
 
     #[test]
     fn file_stems_are_safe() {
+        use crate::cli::common::MAX_STEM;
         assert_eq!(file_stem("classic2d"), "classic2d");
         assert_eq!(file_stem("my boom/2"), "my_boom_2");
         assert_eq!(file_stem(".."), "design");
+        let long = "a".repeat(300);
+        let stem = file_stem(&long);
+        assert_eq!(stem.len(), MAX_STEM);
+        assert!(stem.starts_with(&"a".repeat(55)));
+        assert_ne!(
+            stem,
+            file_stem(&format!("{long}b")),
+            "long names stay apart"
+        );
     }
 }

@@ -4,8 +4,6 @@ use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
-use crate::files::write_out;
-
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -16,6 +14,7 @@ use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
+use crate::sim::events::{self, EventScore};
 use crate::sim::{Flight, SimConfig, Throw};
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
 
@@ -36,49 +35,78 @@ pub enum Format {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "text")]
-    pub format: Format,
+    /// Output format [default: the --out file's extension, else text].
+    #[arg(long, short = 'f', value_enum)]
+    pub format: Option<Format>,
     /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
     /// Also fly N throws scattered around this one (default 1000) and say in what share of them
     /// it comes back (see `boomsim scatter` for the spread options).
-    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000")]
-    pub scatter: Option<usize>,
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+    pub scatter: Option<u64>,
     #[command(flatten)]
     pub spread: super::common::SpreadArgs,
+    #[command(flatten)]
+    pub events: super::common::EventArgs,
 }
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
+    let out = args.out.as_deref().map(Path::new);
+    if let Some(out) = out {
+        super::output::refuse_folder("simulate", out, "flight.json")?;
+    }
+    let format = super::output::choose_format("simulate", args.format, out, Format::Text)?;
+    if args.scatter.is_some() && format == Format::Csv {
+        anyhow::bail!(
+            "command line: `--scatter` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)"
+        );
+    }
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
     let flight = sim.fly(&scenario.throw)?;
+    let scores = events::score_all(&flight.summary, &args.events.options()?);
     let scatter = match args.scatter {
         Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
         Some(n) => {
             let spec = args.spread.forgiveness(n)?;
-            let stats = super::common::fly_with_progress(&sim, &scenario.throw, &spec)?.stats();
+            let stats = super::common::stats_with_progress(&sim, &scenario.throw, &spec)?;
             Some((spec, stats))
         }
         None => None,
     };
     // Streamed, never built whole in memory: a long time series goes straight to its file.
-    let write = |out: &mut dyn io::Write| match args.format {
+    let write = |out: &mut dyn io::Write| match format {
         Format::Text => {
             let mut text = text_report(&scenario, &boomerang, &flight);
+            let _ = writeln!(
+                text,
+                "\nevents   the flight's score in each (rules: README, Events)"
+            );
+            for e in &scores {
+                let row = crate::present::event_row(e);
+                let _ = writeln!(text, "{:<17}{}", row.label, row.value);
+            }
             if let Some((spec, stats)) = &scatter {
                 let _ = writeln!(text, "{}", super::common::comes_back_line(stats, spec));
             }
             out.write_all(text.as_bytes())
         }
-        Format::Json => write_json(out, &scenario, &boomerang, &flight, scatter.as_ref()),
+        Format::Json => write_json(
+            out,
+            &scenario,
+            &boomerang,
+            &flight,
+            &scores,
+            scatter.as_ref(),
+        ),
         Format::Csv => write_csv(out, &flight),
     };
     match &args.out {
-        Some(path) => write_out(Path::new(path), write),
+        Some(path) => super::output::write_out_saying(Path::new(path), write),
         None => write_stdout(write),
     }
 }
@@ -115,6 +143,7 @@ struct JsonReport<'a> {
     throw: &'a Throw,
     config: &'a SimConfig,
     summary: &'a crate::sim::FlightSummary,
+    events: &'a [EventScore],
     #[serde(skip_serializing_if = "Option::is_none")]
     scatter: Option<ScatterJson<'a>>,
     samples: &'a [crate::sim::Sample],
@@ -138,6 +167,7 @@ fn write_json(
     s: &Scenario,
     b: &Boomerang,
     f: &Flight,
+    scores: &[EventScore],
     scatter: Option<&ScatterResult>,
 ) -> io::Result<()> {
     let report = JsonReport {
@@ -147,6 +177,7 @@ fn write_json(
         throw: &s.throw,
         config: &s.config,
         summary: &f.summary,
+        events: scores,
         scatter: scatter.map(|(spread, stats)| ScatterJson { spread, stats }),
         samples: &f.samples,
     };

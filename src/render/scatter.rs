@@ -8,15 +8,20 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::batch_figure::{Drawn, Look, Swatch, header, legend};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::smooth_line;
-use super::map::{Drawn, Look, Swatch, header, legend};
 use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, RenderError};
 use crate::input::fmt_num;
 use crate::sim::batch::{Scatter, ScatterStats};
 use crate::sim::{Flight, Return, SimConfig};
 use crate::theme;
 use crate::throw::ThrowParam;
+
+/// A caught throw's dot (Okabe–Ito blue).
+const CAUGHT: crate::render::Rgb = super::colours::OI_BLUE;
+/// A landed throw's cross (Okabe–Ito vermillion).
+const LANDED: crate::render::Rgb = super::colours::OI_VERMILLION;
 
 /// What the scatter figure shows.
 #[derive(Debug, Clone, Copy)]
@@ -51,6 +56,15 @@ pub fn render_scatter_svg(
     super::batch_figure::to_svg(figure, width, height)
 }
 
+/// Draws the scatter as a one-page PDF.
+pub fn render_scatter_pdf(
+    figure: &ScatterFigure<'_>,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, RenderError> {
+    super::batch_figure::to_pdf(figure, width, height)
+}
+
 impl super::batch_figure::BatchFigure for ScatterFigure<'_> {
     const NAME: &'static str = "scatter";
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Drawn<DB> {
@@ -71,7 +85,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
     let t = &sc.base;
 
     let title = format!(
-        "{} — {} scattered throws: comes back in {} (caught within {} m)",
+        "{} — {} scattered throws: {} caught within {} m",
         fig.design_name,
         st.throws,
         pct(&st.comes_back),
@@ -81,13 +95,13 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         format!("spin {:.1} Hz", t.spin_hz),
         format!("speed {:.1} m/s", t.speed_m_s),
         format!("layover {:.0}°", t.layover_deg()),
-        format!("aim {:.0}°", t.aim_deg),
+        format!("aim {}°", crate::input::fixed(t.aim_deg, 0)),
         if t.wind_m_s > 0.0 {
             format!("wind {:.1} m/s", t.wind_m_s)
         } else {
             "calm".to_string()
         },
-        format!("{:.0}° to the wind", t.wind_angle_deg),
+        format!("{}° to the wind", crate::input::fixed(t.wind_angle_deg, 0)),
     ];
     let sigmas: Vec<String> = ThrowParam::ALL
         .into_iter()
@@ -181,10 +195,10 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .y_desc("Y, thrower's left (m)")
         .label_style(look.text(look.small_px))
         .axis_desc_style(look.text(look.text_px))
-        .bold_line_style(Look::colour(theme::GRID.rgb).stroke_width(1))
+        .bold_line_style(Look::colour(theme::GRID.rgb).stroke_width(look.hair))
         .light_line_style(TRANSPARENT)
-        .axis_style(ink.stroke_width(1))
-        .set_all_tick_mark_size(4)
+        .axis_style(ink.stroke_width(look.hair))
+        .set_all_tick_mark_size(look.px(4.0))
         .draw()?;
     let plot = chart.plotting_area();
 
@@ -196,7 +210,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .collect();
     for (radius, colour) in &circles {
         for run in circle_runs(*radius, &ground) {
-            smooth_line(plot, run, Look::colour(*colour).stroke_width(2))?;
+            smooth_line(plot, run, Look::colour(*colour).stroke_width(2 * look.hair))?;
         }
     }
 
@@ -211,34 +225,37 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
     if path.len() > 1 {
         plot.draw(&PathElement::new(
             path,
-            Look::colour(theme::SHADOW.rgb).stroke_width(1),
+            Look::colour(theme::SHADOW.rgb).stroke_width(look.hair),
         ))?;
     }
 
-    // Landings (crosses: red when the flight came back far enough out, grey when it fell
-    // short) and catches (green dots).
+    // Each throw once, by its outcome's shape, half transparent so that crowds show: a caught
+    // throw as a dot where it was caught, any other as a cross where it came down (vermillion when
+    // it came back far enough out, grey when it fell short). Colours from Okabe–Ito, told apart
+    // by shape too.
     let r = ((look.small_px * 0.28).round() as i32).max(2);
     for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
-        if let Some(p) = f.landing_point_m {
-            let colour = if matches!(f.outcome, Return::FellShort { .. }) {
-                theme::RELEASE_HEIGHT.rgb
-            } else {
-                theme::LANDING.rgb
-            };
-            plot.draw(&Cross::new(
-                (p[0], p[1]),
-                r,
-                Look::colour(colour).stroke_width(1),
-            ))?;
-        }
-    }
-    for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
-        if let (Return::Caught { .. }, Some(c)) = (f.outcome, f.catch) {
-            plot.draw(&Circle::new(
-                (c.position_m[0], c.position_m[1]),
-                r - 1,
-                Look::colour(theme::CATCH_POINT.rgb).filled(),
-            ))?;
+        match (f.outcome, f.catch, f.landing_point_m) {
+            (Return::Caught { .. }, Some(c), _) => {
+                plot.draw(&Circle::new(
+                    (c.position_m[0], c.position_m[1]),
+                    r,
+                    Look::colour(CAUGHT).mix(0.5).filled(),
+                ))?;
+            }
+            (outcome, _, Some(p)) => {
+                let colour = if matches!(outcome, Return::FellShort { .. }) {
+                    theme::RELEASE_HEIGHT.rgb
+                } else {
+                    LANDED
+                };
+                plot.draw(&Cross::new(
+                    (p[0], p[1]),
+                    r,
+                    Look::colour(colour).mix(0.5).stroke_width(look.hair * 2),
+                ))?;
+            }
+            _ => {}
         }
     }
 
@@ -258,7 +275,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         plot.draw(&PathElement::new(pts, ink.stroke_width(look.line_w)))?;
         let (mx, my) = (l.mean_m[0], l.mean_m[1]);
         let arm = (look.small_px * 0.7).round() as i32;
-        let s = ink.stroke_width(look.line_w + 1);
+        let s = ink.stroke_width(look.thick());
         plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(-arm, 0), (arm, 0)], s)))?;
         plot.draw(&(EmptyElement::at((mx, my)) + PathElement::new(vec![(0, -arm), (0, arm)], s)))?;
     }
@@ -291,7 +308,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .min_by_key(|a| crowding(*a))
         .unwrap_or(0.0);
     let small = look
-        .text(look.small_px * 0.9)
+        .text(look.small_px)
         .pos(Pos::new(HPos::Center, VPos::Center));
     for (radius, _) in &circles {
         let (x, y) = (radius * ray.cos(), radius * ray.sin());
@@ -302,8 +319,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
                 &(EmptyElement::at((x, y))
                     + Rectangle::new(
                         [
-                            (-(tw as i32) / 2 - 2, -(th as i32) / 2 - 2),
-                            (tw as i32 / 2 + 2, th as i32 / 2 + 2),
+                            (
+                                -(tw as i32) / 2 - look.px(2.0),
+                                -(th as i32) / 2 - look.px(2.0),
+                            ),
+                            (tw as i32 / 2 + look.px(2.0), th as i32 / 2 + look.px(2.0)),
                         ],
                         Look::colour(theme::GROUND.rgb).filled(),
                     )
@@ -318,37 +338,41 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         .text(look.small_px)
         .pos(Pos::new(HPos::Right, VPos::Top));
     let (lw, lh) = plot.estimate_text_size("thrower", &label).unwrap_or((0, 0));
-    let (lx, ly) = (-tr - 3, tr + 2);
+    let (lx, ly) = (-tr - look.px(3.0), tr + look.px(2.0));
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
-            + Circle::new((0, 0), tr + 1, Look::colour(theme::THROWER.rgb).filled())
+            + Circle::new(
+                (0, 0),
+                tr + look.px(1.0),
+                Look::colour(theme::THROWER.rgb).filled(),
+            )
             + Rectangle::new(
-                [(lx - lw as i32 - 2, ly - 1), (lx + 2, ly + lh as i32 + 1)],
+                [
+                    (lx - lw as i32 - look.px(2.0), ly - look.px(1.0)),
+                    (lx + look.px(2.0), ly + lh as i32 + look.px(1.0)),
+                ],
                 Look::colour(theme::GROUND.rgb).filled(),
             )
             + Text::new("thrower".to_string(), (lx, ly), label.clone())),
     )?;
 
     let mut items = vec![
-        (Swatch::Dot(theme::CATCH_POINT.rgb), "catch".to_string()),
-        (Swatch::Cross(theme::LANDING.rgb), "landing".to_string()),
+        (Swatch::Dot(CAUGHT), "caught".to_string()),
+        (Swatch::Cross(LANDED), "landed".to_string()),
         (
             Swatch::Cross(theme::RELEASE_HEIGHT.rgb),
-            "landing, fell short".to_string(),
+            "fell short".to_string(),
         ),
     ];
     if let Some(l) = &st.landing {
         items.push((
             Swatch::Plus(theme::INK.rgb),
             format!(
-                "mean landing, 1-σ ellipse {:.1} × {:.1} m",
+                "mean landing, 1 σ {:.1} × {:.1} m",
                 l.sigma_major_m, l.sigma_minor_m
             ),
         ));
     }
-    items.push((
-        Swatch::Line(theme::SHADOW.rgb),
-        "the given throw's path".to_string(),
-    ));
+    items.push((Swatch::Line(theme::SHADOW.rgb), "given throw".to_string()));
     legend(&lower, &look, &items)
 }

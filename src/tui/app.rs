@@ -27,6 +27,7 @@ mod map_tab;
 pub mod message;
 pub mod mouse;
 mod refly;
+mod settings;
 #[cfg(test)]
 mod tests;
 
@@ -38,6 +39,7 @@ use ratatui::layout::Rect;
 use crate::design::{Boomerang, Design, Param, Tuning, TuningParam};
 use crate::scenario::Scenario;
 use crate::sim::batch::{Forgiveness, ScatterStats};
+use crate::sim::events::Event;
 use crate::sim::solve::{Solution, SolveSpec};
 use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
@@ -149,7 +151,19 @@ impl StepOutcome {
     }
 }
 
-/// The one fine step of any throw slider that brings the boomerang back best.
+/// What a thrower controls at release: layover, aim, the angle to the wind, and spin and speed
+/// as strength. The best step looks only at these (never the wind, the release height or the
+/// incidence, which a thrower does not choose throw by throw).
+pub const THROWER_CONTROLS: [ThrowParam; 5] = [
+    ThrowParam::Layover,
+    ThrowParam::Aim,
+    ThrowParam::WindAngle,
+    ThrowParam::Spin,
+    ThrowParam::Speed,
+];
+
+/// The one fine step of any slider the thrower controls ([`THROWER_CONTROLS`]) that brings the
+/// boomerang back best.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BestStep {
     /// The slider.
@@ -165,14 +179,14 @@ pub struct BestStep {
 }
 
 /// One fine step each way from the current value of the selected slider (`None` at an end),
-/// and the best one step of all the throw sliders.
+/// and the best one step of the sliders the thrower controls.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Preview {
     /// One step down.
     pub down: Option<StepOutcome>,
     /// One step up.
     pub up: Option<StepOutcome>,
-    /// The best step of all the throw sliders, if any flew.
+    /// The best step of the sliders the thrower controls, if any flew.
     pub best: Option<BestStep>,
 }
 
@@ -183,6 +197,8 @@ pub struct Found {
     pub solution: Solution,
     /// The free sliders, as searched.
     pub free: Vec<ThrowParam>,
+    /// The found throw's flight, drawn in the field while the search's answer is asked.
+    pub flight: Option<Flight>,
 }
 
 /// Everything a preview depends on.
@@ -292,6 +308,8 @@ pub struct App {
     search_progress: Arc<std::sync::atomic::AtomicUsize>,
     /// Hess's step settings (Δt, N, refresh) while the rigid model flies, for `m` back.
     hess_steps: Option<(f64, usize, usize)>,
+    /// The competition event the flight box scores and `f` searches for, if any (`e`).
+    pub event: Option<Event>,
 }
 
 /// The opening status line.
@@ -361,6 +379,7 @@ impl App {
             quit_after_save: false,
             simulations: 0,
             hess_steps: None,
+            event: None,
             search_progress: Arc::default(),
         };
         app.settle();
@@ -488,8 +507,19 @@ impl App {
                 };
                 self.switch_to(next);
             }
+            Message::PreviousPanel => {
+                let previous = match self.panel {
+                    Panel::Throw => Panel::Map,
+                    Panel::Tuning => Panel::Throw,
+                    Panel::Map => Panel::Tuning,
+                };
+                self.switch_to(previous);
+            }
+            Message::ShowPanel(panel) => self.switch_to(panel),
             Message::PreviousArm => self.change_arm(-1),
             Message::NextArm => self.change_arm(1),
+            Message::ToggleInflow => self.toggle_inflow(),
+            Message::CycleEvent => self.cycle_event(),
             Message::ToggleModel => {
                 let (next, what) = match self.config.model {
                     Model::Hess => {
@@ -613,8 +643,12 @@ impl App {
                     self.info("searching… (the search is already running)".to_string());
                 } else {
                     self.search_wanted = true;
+                    let what = match self.event {
+                        Some(e) => format!("searching for the best {} score…", e.label()),
+                        None => "searching…".to_string(),
+                    };
                     self.info(format!(
-                        "searching… up to {} flights, layover, aim and angle to the wind free \
+                        "{what} up to {} flights, layover, aim and angle to the wind free \
                          (Esc cancels)",
                         SolveSpec::DEFAULT_MAX_FLIGHTS
                     ));
@@ -623,7 +657,10 @@ impl App {
             Message::OpenPrompt => self.open_prompt(),
             Message::PromptChar(c) => {
                 if let Overlay::Prompt(p) = &mut self.overlay {
-                    // Room for a typed `NAME=VALUE` (`dingle.added-mass=12.5`).
+                    // `2,5` is two and a half, as a decimal comma writes it. Letters stay
+                    // (a typed `NAME=VALUE`, `dingle.added-mass=12.5`); a value with letters
+                    // is refused in words on Enter, never dropped unseen.
+                    let c = if c == ',' { '.' } else { c };
                     if p.text.chars().count() < 40 {
                         p.text.push(c);
                     }

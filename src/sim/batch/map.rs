@@ -5,7 +5,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::scatter::{Forgiveness, Share, comes_back, fly_all, normal_draws};
+use super::scatter::{Draws, Forgiveness, SCATTER_CHUNK, Share, comes_back, fly_all};
 use super::{Axis, BatchError, Control, DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
 use crate::design::{ArmTuning, Design, Param, Tuning};
 use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
@@ -370,11 +370,6 @@ pub fn compute_map(
         return Err(BatchError::Sim(e.clone()));
     }
 
-    let offsets = if spec.value == MapValue::Forgiveness {
-        normal_draws(spec.forgiveness.throws, spec.forgiveness.seed)
-    } else {
-        Vec::new()
-    };
     let indices: Vec<usize> = (0..cells).filter(|i| shard.has(*i)).collect();
     let total = indices.len() * spec.flights_per_cell();
     let out: Option<Vec<MapCell>> = indices
@@ -391,7 +386,7 @@ pub fn compute_map(
             let sim = simulators[variant_of(ix, iy)]
                 .as_ref()
                 .expect("every variant a shard's cells use is built");
-            let flight = fly_cell(sim, &t, spec, &offsets, control)?;
+            let flight = fly_cell(sim, &t, spec, control)?;
             Some(MapCell {
                 index: i,
                 ix,
@@ -416,12 +411,12 @@ pub fn compute_map(
     })
 }
 
-/// Flies one cell (and its scatter, for `forgiveness`); `None` if cancelled.
+/// Flies one cell (and its scatter, for `forgiveness`: the same draws for every cell, drawn a
+/// chunk at a time); `None` if cancelled.
 fn fly_cell(
     sim: &Result<Simulator, SimError>,
     throw: &Throw,
     spec: &MapSpec,
-    offsets: &[[f64; 8]],
     control: &Control<'_>,
 ) -> Option<Result<CellFlight, SimError>> {
     if control.cancelled() {
@@ -454,17 +449,22 @@ fn fly_cell(
             forgiveness: None,
         }));
     }
-    let throws: Vec<Throw> = offsets
-        .iter()
-        .map(|z| spec.forgiveness.spread.apply(throw, z))
-        .collect();
-    let flights = fly_all(sim, &throws, control)?;
+    let f = &spec.forgiveness;
+    let mut draws = Draws::new(f.seed);
+    let mut count = 0;
+    let mut first = 0;
+    while first < f.throws {
+        let n = SCATTER_CHUNK.min(f.throws - first);
+        let throws: Vec<Throw> = (0..n)
+            .map(|_| f.spread.apply(throw, &draws.next_throw()))
+            .collect();
+        let flights = fly_all(sim, &throws, control)?;
+        count += flights.iter().filter(|r| comes_back(r, f.within_m)).count();
+        first += n;
+    }
     let share = Share {
-        count: flights
-            .iter()
-            .filter(|f| comes_back(f, spec.forgiveness.within_m))
-            .count(),
-        of: flights.len(),
+        count,
+        of: f.throws,
     };
     Some(Ok(CellFlight {
         summary,

@@ -40,8 +40,9 @@ pub mod scatter;
 pub use axes::Axis;
 pub use map::{CellFlight, MapCell, MapSpec, MapValue, ReturnMap, Shard, compute_map};
 pub use scatter::{
-    Forgiveness, LandingSpread, Scatter, ScatterStats, ScatterThrow, Share, Spread, comes_back,
-    fly_scatter, forgiveness, landing_spread, normal_draws,
+    Draws, Forgiveness, LandingSpread, MAX_KEPT_THROWS, SCATTER_CHUNK, Scatter, ScatterStats,
+    ScatterTally, ScatterThrow, Share, Spread, comes_back, fly_scatter, fly_scatter_chunks,
+    forgiveness, landing_spread, normal_draws,
 };
 
 /// Default distance within which a caught throw counts as coming back (m).

@@ -1,7 +1,7 @@
 //! What the user asks for ([`Message`]) and what the event loop does on the model's behalf
 //! ([`Effect`]).
 
-use super::Target;
+use super::{Panel, Target};
 
 /// Something the user asked for.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,8 +17,12 @@ pub enum Message {
         /// Coarse steps instead of fine ones.
         coarse: bool,
     },
-    /// Show the other panel (throw ↔ tuning).
+    /// Show the next panel (throw → tuning → map → throw).
     SwitchPanel,
+    /// Show the previous panel (Shift-Tab).
+    PreviousPanel,
+    /// Show this panel (1, 2, 3).
+    ShowPanel(Panel),
     /// Tune the previous arm.
     PreviousArm,
     /// Tune the next arm.
@@ -27,6 +31,10 @@ pub enum Message {
     TogglePreset,
     /// Switch the physics model between Hess's and the rigid body.
     ToggleModel,
+    /// Switch the arm wake (PHYSICS.md section 11) between no inflow and the momentum inflow.
+    ToggleInflow,
+    /// Score the next competition event in the flight box (and search for it with `f`), or none.
+    CycleEvent,
     /// Back to the throw the UI started with.
     ResetThrow,
     /// Back to the untuned design (asks first).

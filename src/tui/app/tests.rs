@@ -885,3 +885,61 @@ fn esc_cancels_a_search() {
         "a cancelled search shows nothing"
     );
 }
+
+#[test]
+fn a_decimal_comma_is_a_point_and_letters_are_refused_in_words() {
+    let mut app = App::sample();
+    app.update(Message::SelectNext); // speed
+    app.update(Message::OpenPrompt);
+    for c in "2,5x".chars() {
+        app.update(Message::PromptChar(c));
+    }
+    assert!(matches!(&app.overlay, Overlay::Prompt(p) if p.text == "2.5x"));
+    // The letter is refused in words on Enter, not dropped (2.5 would be flown unseen).
+    app.update(Message::PromptSubmit);
+    assert!(
+        matches!(&app.overlay, Overlay::Prompt(p) if p.error.as_deref() == Some("\"2.5x\" is not a number")),
+        "{:?}",
+        app.overlay
+    );
+    assert_eq!(app.throw, app.start_throw);
+    for _ in 0..4 {
+        app.update(Message::PromptBackspace);
+    }
+    for c in "17,5".chars() {
+        app.update(Message::PromptChar(c));
+    }
+    app.update(Message::PromptSubmit);
+    assert_eq!(app.throw.speed_m_s, 17.5, "17,5 is seventeen and a half");
+}
+
+#[test]
+fn shift_tab_goes_back_and_digits_jump_to_a_tab() {
+    let mut app = App::sample();
+    app.update(Message::PreviousPanel);
+    assert_eq!(app.panel, Panel::Map);
+    app.update(Message::PreviousPanel);
+    assert_eq!(app.panel, Panel::Tuning);
+    app.update(Message::ShowPanel(Panel::Throw));
+    assert_eq!(app.panel, Panel::Throw);
+}
+
+#[test]
+fn the_best_step_never_names_what_a_thrower_does_not_choose() {
+    // Whatever the wind and release height, the best step names neither (nor the incidence).
+    for (row, steps) in [(4, 0), (4, 15), (4, 40), (6, -8), (6, 10)] {
+        let mut app = App::sample();
+        app.throw_row = row;
+        app.update(Message::Adjust {
+            steps,
+            coarse: false,
+        });
+        app.compute_preview();
+        let best = app.preview().and_then(|p| p.best).expect("a best step");
+        assert!(
+            THROWER_CONTROLS.contains(&best.param),
+            "best step names {:?}",
+            best.param
+        );
+    }
+}
