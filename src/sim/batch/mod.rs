@@ -12,7 +12,7 @@
 //! are collected in index order; every count and sum is taken afterwards, sequentially, in that
 //! order. So a map or a scatter gives the same numbers, bit for bit, whatever the thread count.
 //!
-//! **Seeded draws.** A scatter's throws are drawn up front from the seed: for throw `k`, eight
+//! **Seeded draws.** A scatter's throws are drawn in order from the seed, a chunk at a time: for throw `k`, eight
 //! standard normal numbers (one per [`ThrowParam`](crate::throw::ThrowParam), in [`ThrowParam::ALL`](crate::throw::ThrowParam::ALL) order, whether or not
 //! that parameter scatters) from a ChaCha8 stream, turned normal by Box–Muller with the pure-Rust
 //! `libm` functions. So the same seed gives the same throws on every machine, and changing one
