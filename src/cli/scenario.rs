@@ -76,6 +76,7 @@ pub struct ScenarioArgs {
     pub throw_flags: ThrowFlags,
     /// Tune the design: ARM.NAME=VALUE (repeatable), NAME one of twist, dihedral, added-mass,
     /// tape-drag; ARM an arm of the design or `all` (every arm), e.g. --tune dingle.twist=1.5.
+    /// A plan-form design's shape too: elbow=100, lift.length=20, all.chord-tip=4, weight1.mass=3.
     #[arg(long, value_name = "ARM.NAME=VALUE", allow_hyphen_values = true)]
     pub tune: Vec<String>,
     /// Physics model: hess (the default) or rigid.
@@ -165,9 +166,11 @@ impl ScenarioArgs {
                     )
                     .into());
                 }
-                param.set(&mut throw, &mut tuning, v);
+                param.set(&design, &mut throw, &mut tuning, v);
             }
-            design.tuned(&tuning)
+            design
+                .try_tuned(&tuning)
+                .map_err(|e| anyhow::anyhow!("--tune: {e}"))?
         };
         let mut config = SimConfig::preset(match self.preset.unwrap_or(PresetArg::Coarse) {
             PresetArg::Coarse => Preset::Coarse,

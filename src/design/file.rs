@@ -328,7 +328,19 @@ impl DesignSpec {
                     }
                     let hub_dir = elbow_deg.map(|e| plan_form::elbow_direction_deg(e, ai));
                     let cut = plan_form::cut(source, &plan_path, plan, hub_dir)?;
-                    (cut.strips, Some(cut.plan), plan_path)
+                    let strips = cut
+                        .strips
+                        .iter()
+                        .map(|s| ElementSpec {
+                            x_cm: s.x_cm,
+                            y_cm: s.y_cm,
+                            span_dir_deg: s.span_dir_deg,
+                            span_cm: Some(s.span_cm),
+                            chord_cm: Some(s.chord_cm),
+                            ..ElementSpec::default()
+                        })
+                        .collect();
+                    (strips, Some(cut.plan), plan_path)
                 }
                 None => {
                     if arm.elements.is_empty() {
@@ -419,6 +431,7 @@ impl DesignSpec {
             throw,
             weights,
             mass_sources: sources,
+            origin: None,
         })
     }
 }

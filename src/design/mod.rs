@@ -6,7 +6,8 @@
 //! origin, aligned with the principal axes, element axes with dihedral and twist worked out),
 //! which is what the aerodynamics and the flight use. A [`Tuning`] (the field adjustments a thrower
 //! makes per arm) turns one [`Design`] into another; [`params`] is the registry of every value a user
-//! can change ([`Param`]: the throw's parameters and the tuning of one arm or of all).
+//! can change ([`Param`]: the throw's parameters, the tuning of one arm or of all, and the
+//! [`shape`] of the design file: its plan form and weights, which cut the arms again).
 
 pub mod builtin;
 pub mod file;
@@ -14,15 +15,18 @@ mod mass;
 pub mod material;
 pub mod params;
 pub mod plan_form;
+pub mod shape;
 pub mod starter;
 mod tuning;
 pub mod weights;
+mod writer;
 
 pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
 pub use mass::{BodyElement, Boomerang, MassProperties};
 pub use material::Material;
-pub use params::{Param, ParamError, TuningParam};
+pub use params::{ALL_ARMS, Param, ParamError, TuningParam};
 pub use plan_form::ArmPlan;
+pub use shape::{DesignOrigin, ShapeParam, ShapeTarget, ShapeValue};
 pub use tuning::{ArmTuning, Tuning};
 pub use weights::{MassSources, PointMass};
 
@@ -99,6 +103,22 @@ pub struct Design {
     pub weights: Vec<PointMass>,
     /// Where the elements' masses came from.
     pub mass_sources: MassSources,
+    /// The design file it was read from, for its shape parameters and for writing it back with
+    /// its plan form (`None` for a design made otherwise).
+    pub origin: Option<std::sync::Arc<DesignOrigin>>,
+}
+
+/// `design` if its mass properties can fly, else the reason, as an error of file `name`.
+fn checked(name: &str, design: Design) -> Result<Design, InputError> {
+    match design.boomerang().mass.implausible() {
+        Some(reason) => Err(InputError::Invalid {
+            source_name: name.to_string(),
+            location: None,
+            field: "elements".to_string(),
+            message: reason,
+        }),
+        None => Ok(design),
+    }
 }
 
 impl Design {
@@ -106,15 +126,13 @@ impl Design {
     /// error messages.
     pub fn from_toml(name: &str, text: &str) -> Result<Design, InputError> {
         let source = Source { name, text };
-        let design = DesignSpec::parse(source)?.to_design(source)?;
-        if let Some(reason) = design.boomerang().mass.implausible() {
-            return Err(InputError::Invalid {
-                source_name: name.to_string(),
-                location: None,
-                field: "elements".to_string(),
-                message: reason,
-            });
-        }
+        let spec = DesignSpec::parse(source)?;
+        let mut design = checked(name, spec.to_design(source)?)?;
+        design.origin = Some(std::sync::Arc::new(DesignOrigin {
+            file: name.to_string(),
+            spec,
+            tunings: Vec::new(),
+        }));
         Ok(design)
     }
 

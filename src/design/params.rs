@@ -5,12 +5,15 @@
 //! * a throw parameter: `spin`, `layover`, `stand-up` (the layover's alias), `wind-angle`, …;
 //! * one arm's tuning: `ARM.twist`, `ARM.dihedral`, `ARM.added-mass`, `ARM.tape-drag` (`lift.twist`);
 //! * every arm's tuning at once: `all.twist`, … — the arms' mean adjustment; setting it shifts
-//!   every arm by the same offset, so their differences stay.
+//!   every arm by the same offset, so their differences stay;
+//! * the design file's shape ([`super::shape::SHAPE_PARAMS`]): `elbow`, `lift.length`,
+//!   `all.chord-tip`, `weight1.mass`, … — the file's own values; setting one cuts the arms again.
 //!
 //! Flags, map axes, `solve --free` and `--bound`, scatter spreads, the terminal UI's sliders,
 //! tuning rows and typed values, and the CSV/JSON columns all read these entries. Adding a
 //! parameter is one entry.
 
+use super::shape::{SHAPE_PARAMS, Scope, ShapeParam, ShapeTarget, ShapeValue};
 use super::{ArmTuning, Design, Tuning};
 use crate::input::Limits;
 use crate::throw::{Throw, ThrowParam};
@@ -236,6 +239,9 @@ pub enum Param {
     },
     /// A tuning value of every arm: `all.twist`, the arms' mean adjustment (see the module docs).
     AllArms(TuningParam),
+    /// A value of the design file's shape: `elbow`, `lift.length`, `all.chord-tip`,
+    /// `weight1.mass` (see [`super::shape`]).
+    Shape(ShapeParam),
 }
 
 /// A parameter name that does not name a parameter of this design.
@@ -249,11 +255,48 @@ impl Param {
     pub fn every(design: &Design) -> Vec<Param> {
         let arms = (0..design.arms.len())
             .flat_map(|arm| TuningParam::ALL.map(|value| Param::Arm { arm, value }));
+        let targets = std::iter::once(ShapeTarget::Design)
+            .chain((0..design.arms.len()).map(ShapeTarget::Arm))
+            .chain(std::iter::once(ShapeTarget::AllArms))
+            .chain((0..design.weights.len()).map(ShapeTarget::Weight));
+        let shapes = targets.flat_map(|target| {
+            SHAPE_PARAMS
+                .iter()
+                .filter(move |i| {
+                    matches!(
+                        (i.scope, target),
+                        (Scope::Design, ShapeTarget::Design)
+                            | (Scope::Arm, ShapeTarget::Arm(_) | ShapeTarget::AllArms)
+                            | (Scope::Weight, ShapeTarget::Weight(_))
+                    )
+                })
+                .map(move |i| ShapeParam {
+                    value: i.value,
+                    target,
+                })
+                .filter(move |p| design.shape_value(p).is_ok())
+                .map(Param::Shape)
+        });
         ThrowParam::every()
             .map(Param::Throw)
             .chain(arms)
             .chain(TuningParam::ALL.map(Param::AllArms))
+            .chain(shapes)
             .collect()
+    }
+
+    /// The shape parameter `value` of `target`, checked to apply to `design`.
+    fn shape(
+        name: &str,
+        value: ShapeValue,
+        target: ShapeTarget,
+        design: &Design,
+    ) -> Result<Param, ParamError> {
+        let p = ShapeParam { value, target };
+        design
+            .shape_value(&p)
+            .map(|_| Param::Shape(p))
+            .map_err(|why| ParamError(format!("`{name}`: {why}")))
     }
 
     /// Parses a name as users type it for `design`: `layover`, `stand-up`, `wind-angle`, …,
@@ -261,11 +304,30 @@ impl Param {
     /// (`layover_deg`, `lift.twist_deg`) are read too.
     pub fn parse(name: &str, design: &Design) -> Result<Param, ParamError> {
         let name = name.trim();
-        if let Some((arm, value)) = name.rsplit_once('.') {
-            let value = TuningParam::from_name(value).ok_or_else(|| {
+        if let Some((arm, value_name)) = name.rsplit_once('.') {
+            if let Some(value) = ShapeValue::from_name(value_name, Scope::Weight)
+                && let Some(w) = design.weights.iter().position(|w| w.name == arm)
+            {
+                return Param::shape(name, value, ShapeTarget::Weight(w), design);
+            }
+            if let Some(value) = ShapeValue::from_name(value_name, Scope::Arm) {
+                let target = match design.arms.iter().position(|a| a.name == arm) {
+                    Some(a) => ShapeTarget::Arm(a),
+                    None if arm == ALL_ARMS => ShapeTarget::AllArms,
+                    None => return Err(no_arm(name, arm, design)),
+                };
+                return Param::shape(name, value, target, design);
+            }
+            let value = TuningParam::from_name(value_name).ok_or_else(|| {
+                let weight_values = if design.weights.iter().any(|w| w.name == arm) {
+                    format!("; of a weight: {}", ShapeValue::names(Scope::Weight))
+                } else {
+                    String::new()
+                };
                 ParamError(format!(
-                    "`{name}`: unknown tuning value `{value}`: expected one of {}",
-                    TuningParam::ALL.map(TuningParam::name).join(", ")
+                    "`{name}`: unknown tuning value `{value_name}`: expected one of {}, or of a plan-form arm: {}{weight_values}",
+                    TuningParam::ALL.map(TuningParam::name).join(", "),
+                    ShapeValue::names(Scope::Arm)
                 ))
             })?;
             if arm == ALL_ARMS {
@@ -275,29 +337,21 @@ impl Param {
                 .arms
                 .iter()
                 .position(|a| a.name == arm)
-                .ok_or_else(|| {
-                    ParamError(format!(
-                        "`{name}`: design `{}` has no arm `{arm}` (its arms: {}; or `{ALL_ARMS}` for every arm)",
-                        design.name,
-                        design
-                            .arms
-                            .iter()
-                            .map(|a| a.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ))
-                })?;
+                .ok_or_else(|| no_arm(name, arm, design))?;
             return Ok(Param::Arm { arm, value });
         }
-        ThrowParam::from_name(name)
-            .map(Param::Throw)
-            .ok_or_else(|| {
-                ParamError(format!(
-                    "unknown parameter `{name}`: expected one of {}, or ARM.{} for an arm of the design (ARM `{ALL_ARMS}` for every arm)",
-                    ThrowParam::names(),
-                    TuningParam::ALL.map(TuningParam::name).join("|")
-                ))
-            })
+        if let Some(p) = ThrowParam::from_name(name) {
+            return Ok(Param::Throw(p));
+        }
+        if let Some(value) = ShapeValue::from_name(name, Scope::Design) {
+            return Param::shape(name, value, ShapeTarget::Design, design);
+        }
+        Err(ParamError(format!(
+            "unknown parameter `{name}`: expected one of {}, elbow, or ARM.{} for an arm of the design (ARM `{ALL_ARMS}` for every arm), or ARM.{} for a plan-form arm",
+            ThrowParam::names(),
+            TuningParam::ALL.map(TuningParam::name).join("|"),
+            ShapeValue::names(Scope::Arm).replace(", ", "|")
+        )))
     }
 
     /// Parses `NAME=VALUE` (`layover=35`, `all.twist=-1.5`): the parameter and the number, not yet
@@ -326,6 +380,7 @@ impl Param {
             Param::Throw(p) => p.name().to_string(),
             Param::Arm { arm, value } => format!("{}.{}", arm_name(design, arm), value.name()),
             Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.name()),
+            Param::Shape(p) => p.name(design),
         }
     }
 
@@ -339,6 +394,13 @@ impl Param {
                 format!("{}.{}", arm_name(design, arm), value.info().field).replace('-', "_")
             }
             Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.info().field),
+            Param::Shape(p) => {
+                let field = p.info().field;
+                match p.name(design).rsplit_once('.') {
+                    Some((owner, _)) => format!("{owner}.{field}").replace('-', "_"),
+                    None => field.to_string(),
+                }
+            }
         }
     }
 
@@ -350,6 +412,16 @@ impl Param {
                 format!("{} arm {}", arm_name(design, arm), value.label())
             }
             Param::AllArms(value) => format!("every arm's {}", value.label()),
+            Param::Shape(p) => match p.target {
+                ShapeTarget::Design => p.info().label.to_string(),
+                ShapeTarget::AllArms => format!("every arm's {}", p.info().label),
+                ShapeTarget::Arm(a) => format!("{} arm {}", arm_name(design, a), p.info().label),
+                ShapeTarget::Weight(_) => {
+                    let n = p.name(design);
+                    let owner = n.rsplit_once('.').map_or("", |(o, _)| o);
+                    format!("{owner} {}", p.info().label)
+                }
+            },
         }
     }
 
@@ -358,6 +430,7 @@ impl Param {
         match *self {
             Param::Throw(p) => p.unit(),
             Param::Arm { value, .. } | Param::AllArms(value) => value.unit(),
+            Param::Shape(p) => p.info().unit,
         }
     }
 
@@ -366,6 +439,7 @@ impl Param {
         match *self {
             Param::Throw(p) => p.limits(),
             Param::Arm { value, .. } | Param::AllArms(value) => value.limits(),
+            Param::Shape(p) => p.info().limits,
         }
     }
 
@@ -374,6 +448,7 @@ impl Param {
         match *self {
             Param::Throw(p) => p.info().step,
             Param::Arm { value, .. } | Param::AllArms(value) => value.info().step,
+            Param::Shape(p) => p.info().step,
         }
     }
 
@@ -382,10 +457,20 @@ impl Param {
         match *self {
             Param::Throw(p) => p.info().search_step,
             Param::Arm { value, .. } | Param::AllArms(value) => value.info().search_step,
+            Param::Shape(p) => p.info().search_step,
         }
     }
 
-    /// Whether it changes the design (a tuning value), not the throw.
+    /// How far a map around the current value reaches either side (the terminal UI's map).
+    pub fn map_half_span(&self) -> f64 {
+        match *self {
+            Param::Throw(p) => p.info().map_half_span,
+            Param::Arm { value, .. } | Param::AllArms(value) => value.info().map_half_span,
+            Param::Shape(p) => p.info().map_half_span,
+        }
+    }
+
+    /// Whether it changes the design (a tuning or shape value), not the throw.
     pub fn is_tuning(&self) -> bool {
         !matches!(self, Param::Throw(_))
     }
@@ -398,13 +483,17 @@ impl Param {
             (Param::Arm { arm: a, value: u }, Param::Arm { arm: b, value: v }) => a == b && u == v,
             (Param::AllArms(u), Param::Arm { value: v, .. } | Param::AllArms(v))
             | (Param::Arm { value: u, .. }, Param::AllArms(v)) => u == v,
+            (Param::Shape(a), Param::Shape(b)) => a.overlaps(&b),
             _ => false,
         }
     }
 
-    /// The value in `throw` and `tuning` (for `all.*`, the arms' mean; 0 without arms).
-    pub fn get(&self, throw: &Throw, tuning: &Tuning) -> f64 {
+    /// The value in `throw` and `tuning` for `design` (for `all.*`, the arms' mean; 0 without
+    /// arms). A shape value is the tuning's when it sets one, else the design file's (NaN for a
+    /// value the design does not have, which [`Param::parse`] refuses).
+    pub fn get(&self, design: &Design, throw: &Throw, tuning: &Tuning) -> f64 {
         match *self {
+            Param::Shape(p) => shape_get(&p, design, tuning),
             Param::Throw(p) => p.get(throw),
             Param::Arm { arm, value } => tuning.arms.get(arm).map_or(0.0, |t| value.get(t)),
             Param::AllArms(value) => {
@@ -421,8 +510,24 @@ impl Param {
     /// Sets the value in `throw` and `tuning` (unchecked for a throw parameter or one arm). For
     /// `all.*`, every arm is shifted by the same offset so that their mean is `v`, each held
     /// inside the adjustment's limits.
-    pub fn set(&self, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+    ///
+    /// A shape value is recorded in `tuning` (see [`Design::try_tuned`], which cuts the arms
+    /// again); `all.*` of a shape value records every arm's, shifted by the same offset.
+    pub fn set(&self, design: &Design, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
         match *self {
+            Param::Shape(p) if p.target == ShapeTarget::AllArms => {
+                let offset = v - shape_get(&p, design, tuning);
+                let l = p.info().limits;
+                for arm in 0..design.arms.len() {
+                    let one = ShapeParam {
+                        target: ShapeTarget::Arm(arm),
+                        ..p
+                    };
+                    let now = shape_get(&one, design, tuning);
+                    tuning.set_shape(one, (now + offset).clamp(l.min, l.max));
+                }
+            }
+            Param::Shape(p) => tuning.set_shape(p, v),
             Param::Throw(p) => p.set(throw, v),
             Param::Arm { arm, value } => {
                 if let Some(t) = tuning.arms.get_mut(arm) {
@@ -430,7 +535,7 @@ impl Param {
                 }
             }
             Param::AllArms(value) => {
-                let offset = v - self.get(throw, tuning);
+                let offset = v - self.get(design, throw, tuning);
                 let l = value.limits();
                 for t in &mut tuning.arms {
                     value.set(t, (value.get(t) + offset).clamp(l.min, l.max));
@@ -442,6 +547,40 @@ impl Param {
 
 fn arm_name(design: &Design, arm: usize) -> &str {
     design.arms.get(arm).map_or("?", |a| a.name.as_str())
+}
+
+/// A shape value: the tuning's, else the design file's (for `all`, the arms' mean of either).
+fn shape_get(p: &ShapeParam, design: &Design, tuning: &Tuning) -> f64 {
+    if p.target == ShapeTarget::AllArms {
+        let n = design.arms.len();
+        let sum: f64 = (0..n)
+            .map(|arm| {
+                let one = ShapeParam {
+                    target: ShapeTarget::Arm(arm),
+                    ..*p
+                };
+                shape_get(&one, design, tuning)
+            })
+            .sum();
+        return sum / n.max(1) as f64;
+    }
+    tuning
+        .shape_value(p)
+        .unwrap_or_else(|| design.shape_value(p).unwrap_or(f64::NAN))
+}
+
+/// The error for an arm name the design does not have.
+fn no_arm(name: &str, arm: &str, design: &Design) -> ParamError {
+    ParamError(format!(
+        "`{name}`: design `{}` has no arm `{arm}` (its arms: {}; or `{ALL_ARMS}` for every arm)",
+        design.name,
+        design
+            .arms
+            .iter()
+            .map(|a| a.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    ))
 }
 
 #[cfg(test)]
@@ -490,14 +629,14 @@ mod tests {
         tuning.arms[0].twist_deg = 1.0;
         tuning.arms[1].twist_deg = -2.0;
         let all = Param::AllArms(TuningParam::Twist);
-        assert_eq!(all.get(&throw, &tuning), -0.5);
-        all.set(&mut throw, &mut tuning, 1.5);
+        assert_eq!(all.get(&design, &throw, &tuning), -0.5);
+        all.set(&design, &mut throw, &mut tuning, 1.5);
         // +2° on each: the difference of 3° stays.
         assert_eq!(
             [tuning.arms[0].twist_deg, tuning.arms[1].twist_deg],
             [3.0, 0.0]
         );
-        assert_eq!(all.get(&throw, &tuning), 1.5);
+        assert_eq!(all.get(&design, &throw, &tuning), 1.5);
         let lift = Param::Arm {
             arm: 0,
             value: TuningParam::Twist,

@@ -33,7 +33,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::file::ElementSpec;
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::units::{cm_to_m, deg_to_rad, in_to_cm, mm_to_cm, rad_to_deg};
 
@@ -351,10 +350,25 @@ impl ChordLaw {
     }
 }
 
+/// One strip of a cut arm, as a hand-written element would give it (file units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Strip {
+    /// Centre in the plan (cm).
+    pub x_cm: f64,
+    /// Centre in the plan (cm).
+    pub y_cm: f64,
+    /// Span direction, counter-clockwise from +x (degrees).
+    pub span_dir_deg: f64,
+    /// Span (cm).
+    pub span_cm: f64,
+    /// Chord (cm).
+    pub chord_cm: f64,
+}
+
 /// An arm cut into strips, and its plan.
 pub struct CutArm {
-    /// The strips as element specs (position, span direction, span and chord set).
-    pub strips: Vec<ElementSpec>,
+    /// The strips.
+    pub strips: Vec<Strip>,
     /// The plan as drawn.
     pub plan: ArmPlan,
 }
@@ -631,13 +645,12 @@ fn finish(
         } else {
             chord.area(a, b) / (b - a)
         };
-        strips.push(ElementSpec {
+        strips.push(Strip {
             x_cm: centre[0],
             y_cm: centre[1],
             span_dir_deg: dir_deg,
-            span_cm: Some(b - a),
-            chord_cm: Some(chord_cm),
-            ..ElementSpec::default()
+            span_cm: b - a,
+            chord_cm,
         });
     }
     let plan = outline(&line, &chord, count, start, span);

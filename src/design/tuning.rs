@@ -13,8 +13,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::file::limits;
+use super::shape::ShapeParam;
 use super::{Design, FoilElement};
-use crate::input::Limits;
+use crate::input::{InputError, Limits};
 use crate::units::{deg_to_rad, g_to_kg};
 
 /// The adjustments to one arm.
@@ -46,11 +47,15 @@ impl ArmTuning {
     }
 }
 
-/// Adjustments for every arm of a design, indexed like [`Design::arms`].
+/// Adjustments for every arm of a design, indexed like [`Design::arms`], and the shape values
+/// set in its design file ([`super::shape`]).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Tuning {
     /// One entry per arm.
     pub arms: Vec<ArmTuning>,
+    /// Shape values set (`lift.length` = 20 cm), in the order set; each parameter once.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub shape: Vec<(ShapeParam, f64)>,
 }
 
 impl Tuning {
@@ -58,12 +63,26 @@ impl Tuning {
     pub fn none(arms: usize) -> Tuning {
         Tuning {
             arms: vec![ArmTuning::default(); arms],
+            shape: Vec::new(),
         }
     }
 
     /// Whether this changes nothing.
     pub fn is_zero(&self) -> bool {
-        self.arms.iter().all(ArmTuning::is_zero)
+        self.arms.iter().all(ArmTuning::is_zero) && self.shape.is_empty()
+    }
+
+    /// The shape value set for `p`, if any.
+    pub fn shape_value(&self, p: &ShapeParam) -> Option<f64> {
+        self.shape.iter().find(|(q, _)| q == p).map(|(_, v)| *v)
+    }
+
+    /// Sets the shape value of `p` (replacing an earlier one).
+    pub fn set_shape(&mut self, p: ShapeParam, v: f64) {
+        match self.shape.iter_mut().find(|(q, _)| *q == p) {
+            Some(slot) => slot.1 = v,
+            None => self.shape.push((p, v)),
+        }
     }
 }
 
@@ -80,10 +99,39 @@ impl Design {
             .map(|(i, _)| i)
     }
 
-    /// This design with `tuning` applied, each sum held within the design file's limits (see the
-    /// module's documentation). Arms beyond the tuning's length are left as they are.
+    /// This design with `tuning` applied: its shape values set and the arms cut again
+    /// ([`Design::reshaped`]), then the arm adjustments, each sum held within the design file's
+    /// limits (see the module's documentation). Arms beyond the tuning's length are left as they
+    /// are. Shape values the design refuses are an error.
+    pub fn try_tuned(&self, tuning: &Tuning) -> Result<Design, InputError> {
+        if tuning.shape.is_empty() {
+            return Ok(self.tuned_arms(tuning));
+        }
+        Ok(self.reshaped(&tuning.shape)?.tuned_arms(tuning))
+    }
+
+    /// [`Design::try_tuned`] for a tuning whose shape values are known to suit the design (the
+    /// command line, the map, `solve` and the UI's typed values check them with
+    /// [`Design::try_tuned`] first); should they not, only the arm adjustments are applied.
     pub fn tuned(&self, tuning: &Tuning) -> Design {
+        self.try_tuned(tuning)
+            .unwrap_or_else(|_| self.tuned_arms(tuning))
+    }
+
+    /// The arm adjustments of `tuning` applied to the cut elements (recorded in the design's
+    /// origin, so that a new cut applies them again).
+    fn tuned_arms(&self, tuning: &Tuning) -> Design {
         let mut out = self.clone();
+        if let Some(origin) = &self.origin
+            && tuning.arms.iter().any(|t| !t.is_zero())
+        {
+            let mut origin = (**origin).clone();
+            origin.tunings.push(Tuning {
+                arms: tuning.arms.clone(),
+                shape: Vec::new(),
+            });
+            out.origin = Some(std::sync::Arc::new(origin));
+        }
         for (arm, t) in tuning.arms.iter().enumerate().take(self.arms.len()) {
             if t.is_zero() {
                 continue;

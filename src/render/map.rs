@@ -339,8 +339,8 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         }
     }
     // The given throw.
-    let gx = xa.param.get(&map.throw, &map.tuning);
-    let gy = ya.param.get(&map.throw, &map.tuning);
+    let gx = xa.param.get(design, &map.throw, &map.tuning);
+    let gy = ya.param.get(design, &map.throw, &map.tuning);
     let r = (look.small_px * 0.55).round() as i32;
     let shown = x_range.contains(&gx) && y_range.contains(&gy);
     if shown {
@@ -405,6 +405,7 @@ fn axis_name(p: Param) -> &'static str {
     match p {
         Param::Throw(t) => t.name(),
         Param::Arm { value, .. } | Param::AllArms(value) => value.name(),
+        Param::Shape(s) => s.info().name,
     }
 }
 

@@ -832,7 +832,7 @@ impl App {
 
     /// Sets any parameter (a typed `NAME=VALUE`), recording the change.
     fn set_param(&mut self, p: Param, v: f64) {
-        if p.get(&self.throw, &self.tuning) == v {
+        if p.get(&self.design, &self.throw, &self.tuning) == v {
             return;
         }
         let what = format!(
@@ -846,7 +846,7 @@ impl App {
             }
         );
         self.record(&what);
-        p.set(&mut self.throw, &mut self.tuning, v);
+        p.set(&self.design, &mut self.throw, &mut self.tuning, v);
         self.changed(what);
         if p.is_tuning() {
             self.boomerang_stale = true;
@@ -901,6 +901,17 @@ impl App {
                 spec.parse(value, p.unit())
                     .map(|v| (p, v))
                     .map_err(crate::design::ParamError)
+            });
+            // A shape value must cut into a design that loads (arms apart, outline whole).
+            let typed = typed.and_then(|(p, v)| {
+                if let Param::Shape(_) = p {
+                    let (mut throw, mut tuning) = (self.throw, self.tuning.clone());
+                    p.set(&self.design, &mut throw, &mut tuning, v);
+                    if let Err(e) = self.design.try_tuned(&tuning) {
+                        return Err(crate::design::ParamError(e.to_string()));
+                    }
+                }
+                Ok((p, v))
             });
             match typed {
                 Ok((p, v)) => {

@@ -7,7 +7,7 @@
 //! keys) leaves its cells as they are: the throw's mark moves to the next cell and nothing is
 //! flown again until the throw leaves the window or something else changes.
 
-use crate::design::{Param, Tuning, TuningParam};
+use crate::design::{Design, Param, Tuning, TuningParam};
 use crate::sim::Return;
 use crate::sim::batch::Axis;
 use crate::throw::{Throw, ThrowParam};
@@ -55,10 +55,7 @@ pub fn cycle(now: Param, other: Param, arm: usize, forward: bool) -> Param {
 /// slider where the return changes but is still worth looking at (the registry's
 /// `map_half_span`).
 pub fn half_span(p: Param) -> f64 {
-    match p {
-        Param::Throw(t) => t.info().map_half_span,
-        Param::Arm { value, .. } | Param::AllArms(value) => value.info().map_half_span,
-    }
+    p.map_half_span()
 }
 
 /// The step between neighbouring cells of a `count`-cell axis along a slider: a whole number of
@@ -141,9 +138,9 @@ impl CatchMap {
     }
 }
 
-/// Sets `p` to `v` in a throw and a tuning.
-pub fn set_axis(p: Param, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
-    p.set(throw, tuning, v);
+/// Sets `p` to `v` in a throw and a tuning of `design`.
+pub fn set_axis(p: Param, design: &Design, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+    p.set(design, throw, tuning, v);
 }
 
 /// The cells of a `nx` × `ny` grid (row-major) that lie on the edge of the set `inside`: in the

@@ -1,5 +1,6 @@
 //! Saving from the terminal UI: the current throw, and the tuned design when the boomerang is
-//! tuned, each to a new TOML file that `--throw` and `--design` load again.
+//! tuned, each to a new TOML file that `--throw` and `--design` load again (a plan-form design
+//! keeps its plan form: [`Design::to_design_file`]).
 //!
 //! Files are named `<design>-throw-N.toml` and `<design>-tuned-N.toml` with the smallest N for
 //! which no such file exists, and written through [`write_new_atomically`], which refuses to
@@ -117,6 +118,13 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
                 arm.name, t.twist_deg, t.dihedral_deg, t.added_mass_g, t.tape_drag
             )
         })
+        .chain(tuning.shape.iter().map(|(p, v)| {
+            format!(
+                "{} {v} {}",
+                crate::design::Param::Shape(*p).name(design),
+                p.info().unit
+            )
+        }))
         .collect();
     let adjustments = adjustments.join("; ");
     tuned.description = match design.description.strip_suffix(')') {
@@ -133,8 +141,8 @@ pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Resu
     check_writable(dir)?;
     let stem = file_stem(untuned_name(&design.name));
     let throw_text = throw.to_toml();
-    let design_text =
-        (!tuning.is_zero()).then(|| tuned_design_for_saving(design, tuning, throw).to_toml());
+    let design_text = (!tuning.is_zero())
+        .then(|| tuned_design_for_saving(design, tuning, throw).to_design_file());
     // Tuning keeps every element value within the file's limits, but not the whole design's
     // (a heavy weight on a tiny boomerang gives an impossible mass per area): a tuned design
     // that would be refused on reload is refused now, before anything is written.
@@ -310,6 +318,34 @@ mod tests {
             "{err}"
         );
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+
+    /// A plan-form design is saved as its plan form, the tuning folded into its arms.
+    #[test]
+    fn a_tuned_plan_form_design_is_saved_with_its_plan_form() {
+        let dir = tempfile::tempdir().unwrap();
+        let design = load_design(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/designs/classic2d-plan.toml"
+        ))
+        .unwrap();
+        let throw = design.throw.unwrap();
+        let mut tuning = Tuning::none(2);
+        tuning.arms[1].twist_deg = 1.0;
+        let saved = save(dir.path(), &design, &tuning, &throw).unwrap();
+        let path = saved.design.unwrap();
+        assert_eq!(path.file_name().unwrap(), "classic2d-plan-tuned-1.toml");
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            text.contains("[arm.plan]") && !text.contains("elements"),
+            "{text}"
+        );
+        let loaded = load_design(path.to_str().unwrap()).unwrap();
+        let expected = design.tuned(&tuning);
+        for (a, b) in loaded.elements.iter().zip(&expected.elements) {
+            assert!((a.twist_rad - b.twist_rad).abs() < 1e-12);
+            assert_eq!(a.position_m, b.position_m);
+        }
     }
 
     #[test]

@@ -150,6 +150,10 @@ pub fn param_spec(p: Param) -> SliderSpec {
     match p {
         Param::Throw(t) => throw_spec(t),
         Param::Arm { value, .. } | Param::AllArms(value) => tuning_spec(value),
+        Param::Shape(s) => {
+            let i = s.info();
+            SliderSpec::new(i.limits.min, i.limits.max, i.step, i.big_step, i.decimals)
+        }
     }
 }
 

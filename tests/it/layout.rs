@@ -15,9 +15,6 @@ const KNOWN_CYCLES: &[(&str, &[&str])] = &[
     // The terminal UI's model and its view, keys and plots: the TUI branch (issue 15 §2, app.rs
     // stops importing the view).
     ("tui", &["app", "keys", "plots", "view"]),
-    // design/file.rs ↔ plan_form.rs ↔ weights.rs: came with main's `design new` and plan-form
-    // work (merged into reg); still to be opened.
-    ("design", &["file", "plan_form", "weights"]),
     // The view's layout and its map: the TUI branch.
     ("tui/view", &["layout", "map"]),
 ];

@@ -44,7 +44,7 @@ fn tuning_change(p: Param, design: &Design, tuned: &Design) -> Vec<f64> {
     let (arms, value): (Vec<usize>, _) = match p {
         Param::Arm { arm, value } => (vec![arm], value),
         Param::AllArms(value) => ((0..design.arms.len()).collect(), value),
-        Param::Throw(_) => unreachable!("a tuning value"),
+        Param::Throw(_) | Param::Shape(_) => unreachable!("a tuning value"),
     };
     arms.into_iter()
         .map(|a| value.base(tuned, a) - value.base(design, a))
@@ -115,10 +115,10 @@ fn every_parameter_round_trips_through_flags_files_map_solve_and_the_ui() {
         assert_eq!(cell.x, v);
         let mut throw = sample;
         let mut t = tuning.clone();
-        p.set(&mut throw, &mut t, v);
+        p.set(&design, &mut throw, &mut t, v);
         boomsim::design::Param::parse(other, &design)
             .expect("a throw parameter")
-            .set(&mut throw, &mut t, 10.0);
+            .set(&design, &mut throw, &mut t, 10.0);
         assert_eq!(cell.throw, throw, "{name}: the cell's throw");
         let sim = Simulator::new(&design.tuned(&t).boomerang(), &config).expect("flies");
         assert_eq!(
@@ -134,7 +134,11 @@ fn every_parameter_round_trips_through_flags_files_map_solve_and_the_ui() {
             app.update(Message::PromptChar(c));
         }
         app.update(Message::PromptSubmit);
-        assert_eq!(p.get(&app.throw, &app.tuning), v, "typed {name}={v}");
+        assert_eq!(
+            p.get(&app.design, &app.throw, &app.tuning),
+            v,
+            "typed {name}={v}"
+        );
     }
 }
 
@@ -156,22 +160,18 @@ fn solve_reads_every_name_of_the_registry() {
             .output()
             .expect("runs");
         let stderr = String::from_utf8_lossy(&out.stderr);
-        if p.is_tuning() {
-            // The search flies one design: a tuning value is named as such, with the way to
-            // explore it.
-            assert!(
-                stderr.contains(&format!("`{name}` is a tuning value"))
-                    && stderr.contains(&format!("map --x {name}=")),
-                "{name}: {stderr}"
-            );
-        } else {
-            // Found or not in three flights, the name was read: the report names it.
-            let report = String::from_utf8_lossy(&out.stdout);
-            assert!(
-                report.contains(&format!("\"name\": \"{name}\"")),
-                "solve --free {name}: {report}{stderr}"
-            );
-        }
+        // Found or not in three flights, the name was read: the report names it (a tuning
+        // value among the design's free values).
+        let report = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            report.contains(&format!("\"name\": \"{name}\"")),
+            "solve --free {name}: {report}{stderr}"
+        );
+        assert_eq!(
+            report.contains("\"design_free\""),
+            p.is_tuning(),
+            "solve --free {name}: {report}"
+        );
     }
 }
 
@@ -220,5 +220,215 @@ fn the_csv_columns_are_the_file_fields() {
     assert!(
         header.starts_with("cell,ix,iy,stand_up_deg,all.added_mass_g,"),
         "{header}"
+    );
+}
+
+/// classic2d's plan form with two weights, one along an arm and one at a plan position: every
+/// shape parameter of the registry applies to it.
+fn weighted_plan_form() -> (tempfile::TempDir, String) {
+    let text = std::fs::read_to_string(common::design_path("classic2d-plan")).expect("readable");
+    let text = format!(
+        "{text}\n[[weight]]\nname = \"coin\"\nmass_g = 3.0\narm = \"dingle\"\nalong = 0.8\n\n\
+         [[weight]]\nmass_g = 2.0\nx_cm = -12.0\ny_cm = 7.2\n"
+    );
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("weighted.toml");
+    std::fs::write(&path, text).expect("written");
+    (dir, path.display().to_string())
+}
+
+/// A shape value a little way from the file's own, inside its range.
+fn shape_value_of(p: Param, design: &Design, throw: &Throw) -> f64 {
+    let none = boomsim::design::Tuning::none(design.arms.len());
+    let now = p.get(design, throw, &none);
+    assert!(now.is_finite(), "{}", p.name(design));
+    let l = p.limits();
+    let up = now + 2.0 * p.step();
+    if l.contains(up) {
+        up
+    } else {
+        now - 2.0 * p.step()
+    }
+}
+
+#[test]
+fn every_shape_parameter_round_trips_through_tune_files_map_solve_and_the_ui() {
+    let (_dir, path) = weighted_plan_form();
+    let design = boomsim::files::load_design(&path).expect("loads");
+    let config = SimConfig::preset(Preset::Coarse);
+    let sample = design.throw.expect("a sample throw");
+    let none = boomsim::design::Tuning::none(design.arms.len());
+    let shapes: Vec<Param> = Param::every(&design)
+        .into_iter()
+        .filter(|p| matches!(p, Param::Shape(_)))
+        .collect();
+    let names: Vec<String> = shapes.iter().map(|p| p.name(&design)).collect();
+    for want in [
+        "elbow",
+        "lift.length",
+        "dingle.chord-tip",
+        "all.chord-tip",
+        "lift.strips-start",
+        "coin.mass",
+        "coin.along",
+        "weight2.x",
+        "weight2.y",
+    ] {
+        assert!(names.iter().any(|n| n == want), "{want} in {names:?}");
+    }
+    for (p, name) in shapes.iter().copied().zip(&names) {
+        let v = shape_value_of(p, &design, &sample);
+        // --tune NAME=V → the design cut again → its file → the value.
+        let s = resolve(&[
+            "--design".into(),
+            path.clone(),
+            "--tune".into(),
+            format!("{name}={v}"),
+        ]);
+        common::assert_close(
+            &format!("--tune {name}={v}"),
+            p.get(&s.design, &sample, &none),
+            v,
+            1e-9,
+        );
+        assert!(
+            s.design.elements != design.elements || s.design.weights != design.weights,
+            "--tune {name}={v} changed nothing"
+        );
+        let back = Design::from_toml("file", &s.design.to_design_file()).expect("reads back");
+        common::assert_close(
+            &format!("{name} from the design file"),
+            p.get(&back, &sample, &none),
+            v,
+            1e-9,
+        );
+        assert_eq!(
+            back.elements, s.design.elements,
+            "{name}: the written file's elements"
+        );
+        assert_eq!(
+            back.weights, s.design.weights,
+            "{name}: the written file's weights"
+        );
+
+        // A map axis of that name: its cell is the lone flight of the design cut with V.
+        let step = p.step();
+        let axis = syntax::axis(&format!("{name}={}:{}:2", v - step, v), &design)
+            .unwrap_or_else(|e| panic!("map --x {name}: {e}"));
+        assert_eq!(axis.param, p, "{name}");
+        let spec = MapSpec {
+            x: axis,
+            y: syntax::axis("aim=10:10:1", &design).expect("an axis"),
+            value: MapValue::Catch,
+            forgiveness: Forgiveness::default(),
+        };
+        let map = compute_map(
+            &design,
+            &none,
+            &sample,
+            &config,
+            &spec,
+            Shard::default(),
+            &Control::default(),
+        )
+        .unwrap_or_else(|e| panic!("map --x {name}: {e}"));
+        let cell = &map.cells[1];
+        assert_eq!(cell.x, v);
+        let (mut throw, mut t) = (sample, none.clone());
+        p.set(&design, &mut throw, &mut t, v);
+        throw.aim_deg = 10.0;
+        let tuned = design.try_tuned(&t).expect("the value cuts");
+        let sim = Simulator::new(&tuned.boomerang(), &config).expect("flies");
+        assert_eq!(
+            cell.flight.as_ref().expect("flown").summary,
+            sim.fly_summary(&throw).expect("flies"),
+            "{name}: the cell is the lone flight with {name} = {v}"
+        );
+
+        // solve --free reads the name, as a design value.
+        let out = common::boomsim()
+            .args([
+                "solve",
+                "--design",
+                &path,
+                "--free",
+                name,
+                "--max-flights",
+                "3",
+                "--format",
+                "json",
+            ])
+            .output()
+            .expect("runs");
+        let report = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            report.contains("\"design_free\"") && report.contains(&format!("\"name\": \"{name}\"")),
+            "solve --free {name}: {report}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+
+        // The terminal UI's typed value.
+        let scenario = resolve(&["--design".into(), path.clone()]);
+        let mut app = App::new(scenario, false);
+        app.update(Message::OpenPrompt);
+        for c in format!("{name}={v}").chars() {
+            app.update(Message::PromptChar(c));
+        }
+        app.update(Message::PromptSubmit);
+        assert_eq!(
+            p.get(&app.design, &app.throw, &app.tuning),
+            v,
+            "typed {name}={v}"
+        );
+    }
+}
+
+#[test]
+fn a_shape_parameter_the_design_lacks_is_refused_saying_why() {
+    let classic = common::design("classic2d");
+    let plan = common::design("classic2d-plan");
+    let err = |name: &str, d: &Design| Param::parse(name, d).expect_err(name).0;
+    assert!(
+        err("elbow", &classic).contains("has no elbow"),
+        "{}",
+        err("elbow", &classic)
+    );
+    let e = err("lift.length", &classic);
+    assert!(e.contains("arm `lift` is a list of elements"), "{e}");
+    let e = err("lift.direction", &plan);
+    assert!(
+        e.contains("takes its direction from the hub's elbow_deg"),
+        "{e}"
+    );
+    let e = err("weight1.mass", &plan);
+    assert!(e.contains("weight1"), "{e}");
+    let out = common::boomsim()
+        .args([
+            "map",
+            "--x",
+            "elbow=90:120:3",
+            "--y",
+            "dingle.twist=-3:3:3",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("`elbow`: design `classic2d` has no elbow"),
+        "{stderr}"
+    );
+    // A shape the file refuses fails the cut, naming why.
+    let mut t = boomsim::design::Tuning::none(2);
+    let p = Param::parse("lift.strips-start", &plan).expect("a shape value");
+    p.set(&plan, &mut plan.throw.unwrap(), &mut t, 30.0);
+    let e = plan
+        .try_tuned(&t)
+        .expect_err("strips beyond the tip")
+        .to_string();
+    assert!(
+        e.contains("strips_start_cm") && e.contains("beyond the arm's length"),
+        "{e}"
     );
 }

@@ -335,7 +335,7 @@ pub fn compute_map(
         let mut throw = *throw;
         for (axis, i) in [(&spec.x, ix), (&spec.y, iy)] {
             if axis.param.is_tuning() {
-                axis.param.set(&mut throw, &mut t, axis.value(i));
+                axis.param.set(design, &mut throw, &mut t, axis.value(i));
             }
         }
         t
@@ -354,12 +354,17 @@ pub fn compute_map(
                 (true, true) => cell_at(v),
             };
             let t = cell_tuning(ix, iy);
-            let boomerang = if t.is_zero() {
-                design.boomerang()
-            } else {
-                design.tuned(&t).boomerang()
-            };
-            Some(Simulator::new(&boomerang, config))
+            if t.is_zero() {
+                return Some(Simulator::new(&design.boomerang(), config));
+            }
+            // A shape the design refuses (arms overlapping at the hub, …) fails its cells.
+            Some(match design.try_tuned(&t) {
+                Ok(tuned) => Simulator::new(&tuned.boomerang(), config),
+                Err(e) => Err(SimError::Body {
+                    design: design.name.clone(),
+                    reason: e.to_string(),
+                }),
+            })
         })
         .collect();
     // Settings refused for the design itself are an error of the whole map, not of a cell.

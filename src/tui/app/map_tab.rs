@@ -24,7 +24,7 @@ impl App {
 
     /// The value of a map axis now.
     pub fn axis_value(&self, p: Param) -> f64 {
-        p.get(&self.throw, &self.tuning)
+        p.get(&self.design, &self.throw, &self.tuning)
     }
 
     /// An axis's name on screen: `layover`, `lift arm twist`.
@@ -32,6 +32,7 @@ impl App {
         match p {
             Param::Throw(t) => t.label().to_string(),
             Param::AllArms(value) => format!("all {}", value.label()),
+            Param::Shape(_) => p.label(&self.design),
             Param::Arm { arm, value } => format!(
                 "{} {}",
                 self.design.arms.get(arm).map_or("?", |a| a.name.as_str()),
@@ -52,7 +53,7 @@ impl App {
         let mut throw = self.throw;
         let mut tuning = self.tuning.clone();
         for p in self.map_axes {
-            catch_map::set_axis(p, &mut throw, &mut tuning, 0.0);
+            catch_map::set_axis(p, &self.design, &mut throw, &mut tuning, 0.0);
         }
         let same = |k: &MapKey| {
             k.throw == throw
@@ -216,7 +217,13 @@ impl App {
                 }
                 _ => now + f64::from(d) * axis.step(),
             };
-            catch_map::set_axis(p, &mut throw, &mut tuning, v.clamp(spec.min, spec.max));
+            catch_map::set_axis(
+                p,
+                &self.design,
+                &mut throw,
+                &mut tuning,
+                v.clamp(spec.min, spec.max),
+            );
         }
         if throw == self.throw && tuning == self.tuning {
             self.info("the throw is at the sliders' end".to_string());
@@ -232,7 +239,8 @@ impl App {
                 format!(
                     "{} {} {}",
                     self.axis_label(p),
-                    self.axis_spec(p).format(p.get(&throw, &tuning)),
+                    self.axis_spec(p)
+                        .format(p.get(&self.design, &throw, &tuning)),
                     p.unit()
                 )
             })
