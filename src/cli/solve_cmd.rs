@@ -17,7 +17,8 @@ use crate::design::{Design, Param};
 use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::events::{Event, EventOptions};
-use crate::sim::solve::{FreeParam, Goal, Robust, Solution, SolveSpec, solve_controlled};
+use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
+use crate::sim::solve_design::{DesignFree, DesignSolution, solve_design};
 use crate::sim::{FlightSummary, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
@@ -72,8 +73,9 @@ pub enum SolveFormat {
 pub struct SolveArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// The throw parameters the search may change, comma-separated: spin, speed, layover (or
-    /// stand-up), aim, wind, wind-angle, height, incidence, release-phase.
+    /// The parameters the search may change, comma-separated: the throw's (spin, speed, layover
+    /// or stand-up, aim, wind, wind-angle, height, incidence, release-phase) and the design's
+    /// (ARM.twist, all.dihedral, …; a plan form's elbow, ARM.length, weight1.mass, …).
     #[arg(long, value_name = "NAMES", default_value = "layover,aim,wind-angle")]
     pub free: String,
     /// Narrow a free parameter's range, NAME=LO:HI (repeatable), e.g. layover=20:60.
@@ -115,36 +117,51 @@ pub struct SolveArgs {
     #[arg(long, short = 'f', value_enum, default_value = "text")]
     pub format: SolveFormat,
     /// Write the found throw to this throw file (atomically); `simulate --throw FILE` flies it.
+    /// With design values free, the tuned design file instead (its plan form kept, the found
+    /// throw as its sample throw); `simulate --design FILE` flies it.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
 }
 
 impl SolveArgs {
-    /// The search these options ask for; every name and bound is checked.
-    fn spec(&self, design: &Design) -> Result<SolveSpec> {
+    /// The search these options ask for, and the design values free; every name and bound is
+    /// checked.
+    fn spec(&self, design: &Design) -> Result<(SolveSpec, Vec<DesignFree>)> {
         let mut free = Vec::new();
+        let mut design_free: Vec<DesignFree> = Vec::new();
+        let mut named: Vec<Param> = Vec::new();
         for name in self.free.split(',').filter(|n| !n.trim().is_empty()) {
             let param = param_named(name, "--free", design)?;
-            if let Some(f) = free
-                .iter()
-                .find(|f: &&FreeParam| f.param.quantity() == param.quantity())
-            {
+            if let Some(f) = named.iter().find(|f| f.overlaps(&param)) {
                 bail!(
                     "--free: `{}` is named twice{}",
-                    param.name(),
-                    if f.param == param {
+                    param.name(design),
+                    if *f == param {
                         String::new()
                     } else {
-                        format!(" (as `{}`)", f.param.name())
+                        format!(" (as `{}`)", f.name(design))
                     }
                 );
             }
-            free.push(FreeParam::full_range(param));
+            named.push(param);
+            match param {
+                Param::Throw(p) => free.push(FreeParam::full_range(p)),
+                p => design_free.push(DesignFree::full_range(p)),
+            }
         }
-        if free.is_empty() {
-            bail!("--free: name at least one throw parameter ({})", names());
+        if named.is_empty() {
+            bail!(
+                "--free: name at least one parameter: of the throw ({}), or of the design (ARM.twist, …)",
+                names()
+            );
         }
-        let mut bounded: Vec<ThrowParam> = Vec::new();
+        if named.len() > MAX_FREE {
+            bail!(
+                "--free: {} parameters are free; a search takes at most {MAX_FREE}",
+                named.len()
+            );
+        }
+        let mut bounded: Vec<Param> = Vec::new();
         for b in &self.bound {
             let (name, range) = b
                 .split_once('=')
@@ -153,7 +170,7 @@ impl SolveArgs {
             if bounded.contains(&param) {
                 bail!(
                     "--bound `{b}`: `{}` is bounded twice; give one --bound per parameter",
-                    param.name()
+                    param.name(design)
                 );
             }
             bounded.push(param);
@@ -161,10 +178,29 @@ impl SolveArgs {
                 .split_once(':')
                 .and_then(|(l, h)| Some((l.trim().parse().ok()?, h.trim().parse().ok()?)))
                 .ok_or_else(|| anyhow!("--bound `{b}`: write NAME=LO:HI with numbers"))?;
-            let slot = free.iter_mut().find(|f| f.param == param).ok_or_else(|| {
-                anyhow!("--bound `{b}`: `{}` is not free (see --free)", param.name())
-            })?;
-            *slot = FreeParam::bounded(param, lo, hi).map_err(|e| anyhow!("--bound: {e}"))?;
+            let not_free = || {
+                anyhow!(
+                    "--bound `{b}`: `{}` is not free (see --free)",
+                    param.name(design)
+                )
+            };
+            match param {
+                Param::Throw(p) => {
+                    let slot = free
+                        .iter_mut()
+                        .find(|f| f.param == p)
+                        .ok_or_else(not_free)?;
+                    *slot = FreeParam::bounded(p, lo, hi).map_err(|e| anyhow!("--bound: {e}"))?;
+                }
+                p => {
+                    let slot = design_free
+                        .iter_mut()
+                        .find(|f| f.param == p)
+                        .ok_or_else(not_free)?;
+                    *slot = DesignFree::bounded(p, lo, hi, design)
+                        .map_err(|e| anyhow!("--bound: {e}"))?;
+                }
+            }
         }
         let limits = crate::input::Limits::closed(0.0, 1000.0);
         for (flag, v) in [("within", self.within), ("tolerance", self.tolerance)] {
@@ -213,14 +249,15 @@ impl SolveArgs {
             }
             event_options.rethrow_s = r;
         }
-        Ok(SolveSpec {
+        let spec = SolveSpec {
             free,
             goal: self.goal.goal(self.within),
             tolerance_m: self.tolerance,
             max_flights: max_flights as usize, // checked above: positive
             event_options,
             robust,
-        })
+        };
+        Ok((spec, design_free))
     }
 }
 
@@ -228,30 +265,46 @@ fn names() -> String {
     ThrowParam::names()
 }
 
-/// The throw parameter of a registry name. A tuning value is a parameter of the registry too,
-/// but the search flies one design: it is refused with the way to explore it.
-fn param_named(name: &str, flag: &str, design: &Design) -> Result<ThrowParam> {
-    match Param::parse(name, design) {
-        Ok(Param::Throw(p)) => Ok(p),
-        Ok(p) => bail!(
-            "{flag}: `{}` is a tuning value: solve searches the throw only ({}); map it with `boomsim map --x {}=LOW:HIGH:COUNT`",
-            p.name(design),
-            names(),
-            p.name(design)
-        ),
-        Err(_) => Err(anyhow!(
-            "{flag}: `{}` is not a throw parameter: use {}",
-            name.trim(),
-            names()
-        )),
-    }
+/// The parameter of a registry name: the throw's, or a tuning or shape value of the design.
+fn param_named(name: &str, flag: &str, design: &Design) -> Result<Param> {
+    Param::parse(name, design).map_err(|e| {
+        if e.0.starts_with("unknown parameter") {
+            anyhow!(
+                "{flag}: `{}` is not a throw parameter, nor a value of the design: {e}",
+                name.trim()
+            )
+        } else {
+            anyhow!("{flag}: {e}")
+        }
+    })
+}
+
+/// What `--out` writes: a TOML file (a throw file, or with design values free a design file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum OutFile {
+    Toml,
+}
+
+/// `--out` by the one rule of output formats ([`super::output::choose_format`]): a folder, or
+/// an extension naming another format than TOML, is refused.
+fn check_out(out: &str) -> Result<()> {
+    let path = Path::new(out);
+    super::output::refuse_folder("solve", path, "found.toml")?;
+    super::output::choose_format("solve --out", None, Some(path), OutFile::Toml)?;
+    Ok(())
 }
 
 /// Runs `solve`: exit status 0 only when the goal is met; otherwise the best throw found is
 /// still reported (and written with --out) and the status is 1.
 pub fn run(args: &SolveArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
-    let spec = args.spec(&scenario.design)?;
+    let (spec, design_free) = args.spec(&scenario.design)?;
+    if let Some(out) = &args.out {
+        check_out(out)?;
+    }
+    if !design_free.is_empty() {
+        return run_design(args, &scenario, &spec, &design_free);
+    }
     let sim = scenario.simulator()?;
     let solution = with_progress(spec.max_flights, |flights, cancel| {
         solve_controlled(&sim, &scenario.throw, &spec, flights, Some(cancel))
@@ -267,12 +320,18 @@ pub fn run(args: &SolveArgs) -> Result<()> {
             &sim,
             &spec,
             &solution,
+            &[],
             &refly,
             args.out.as_deref(),
         ),
-        SolveFormat::Json => json_report(&scenario, &spec, &solution, &refly)?,
+        SolveFormat::Json => json_report(&scenario, &spec, &solution, &[], &refly)?,
     };
     super::output::print(&text)?;
+    finish(args, &solution)
+}
+
+/// Exit status 0 only when the goal was met; otherwise the verdict as the error.
+fn finish(args: &SolveArgs, solution: &Solution) -> Result<()> {
     if !solution.found {
         let mut why = solution.verdict();
         if !solution.pressed.is_empty() {
@@ -280,11 +339,115 @@ pub fn run(args: &SolveArgs) -> Result<()> {
             let _ = write!(why, "; the best throw {}", needs.join(" and "));
         }
         if let Some(path) = &args.out {
-            let _ = write!(why, " (the best throw is written to {path})");
+            let _ = write!(why, " (the best found is written to {path})");
         }
         bail!(why);
     }
     Ok(())
+}
+
+/// `solve` with design values free: the tuned design file to `--out`.
+fn run_design(
+    args: &SolveArgs,
+    scenario: &Scenario,
+    spec: &SolveSpec,
+    free: &[DesignFree],
+) -> Result<()> {
+    let found: DesignSolution = with_progress(spec.max_flights, |flights, cancel| {
+        solve_design(
+            &scenario.design,
+            &scenario.throw,
+            &scenario.config,
+            free,
+            spec,
+            flights,
+            Some(cancel),
+        )
+    })?;
+    if let Some(path) = &args.out {
+        write_out(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
+    }
+    let sim = Simulator::new(&found.design.boomerang(), &scenario.config)?;
+    let design = &scenario.design;
+    let lines: Vec<String> = free
+        .iter()
+        .zip(&found.values)
+        .map(|(f, (p, from, to))| {
+            let shown = |v: f64| {
+                let unit = p.unit();
+                let sep = if unit == "°" || unit.is_empty() {
+                    ""
+                } else {
+                    " "
+                };
+                format!("{v:.2}{sep}{unit}")
+            };
+            let d = to - from;
+            let change = if d.abs() < 0.005 {
+                "no change".to_string()
+            } else {
+                format!("{d:+.2}")
+            };
+            format!(
+                "{:<17}{} → {}   ({change})   [{} to {}]",
+                p.label(design),
+                shown(*from),
+                shown(*to),
+                short(f.lo),
+                short(f.hi)
+            )
+        })
+        .collect();
+    let refly = match &args.out {
+        Some(path) => format!(
+            "boomsim simulate --design {path}{}",
+            model_flags(&args.scenario)
+        ),
+        None => {
+            let mut c = refly_command(&args.scenario, &found.solution.throw, None);
+            let tunes: String = args
+                .scenario
+                .tune
+                .iter()
+                .map(|t| format!(" --tune {t}"))
+                .chain(
+                    found
+                        .values
+                        .iter()
+                        .map(|(p, _, v)| format!(" --tune {}={v}", p.name(design))),
+                )
+                .collect();
+            let at = c.find(" --spin-hz").unwrap_or(c.len());
+            c.insert_str(at, &tunes);
+            c
+        }
+    };
+    let design_json: Vec<FreeJson> = free
+        .iter()
+        .zip(&found.values)
+        .map(|(f, (p, from, to))| FreeJson {
+            name: p.name(design),
+            from: *from,
+            to: *to,
+            low: f.lo,
+            high: f.hi,
+            at_bound: None,
+        })
+        .collect();
+    let text = match args.format {
+        SolveFormat::Text => text_report(
+            scenario,
+            &sim,
+            spec,
+            &found.solution,
+            &lines,
+            &refly,
+            args.out.as_deref(),
+        ),
+        SolveFormat::Json => json_report(scenario, spec, &found.solution, &design_json, &refly)?,
+    };
+    super::output::print(&text)?;
+    finish(args, &found.solution)
 }
 
 /// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and the batch
@@ -352,6 +515,13 @@ fn refly_command(a: &ScenarioArgs, throw: &Throw, out: Option<&str>) -> String {
             }
         }
     }
+    c.push_str(&model_flags(a));
+    c
+}
+
+/// The model settings given, as flags (each with its leading space).
+fn model_flags(a: &ScenarioArgs) -> String {
+    let mut c = String::new();
     if a.model == Some(ModelArg::Rigid) {
         c.push_str(" --model rigid");
     }
@@ -401,6 +571,7 @@ fn text_report(
     sim: &Simulator,
     spec: &SolveSpec,
     sol: &Solution,
+    design_lines: &[String],
     refly: &str,
     out: Option<&str>,
 ) -> String {
@@ -426,9 +597,12 @@ fn text_report(
         "         {} flights in {:.0} ms (Halton cover, then Nelder–Mead; {} free{robust})",
         sol.flights,
         sol.elapsed.as_secs_f64() * 1e3,
-        spec.free.len()
+        spec.free.len() + design_lines.len()
     );
     let _ = writeln!(o);
+    for line in design_lines {
+        let _ = writeln!(o, "{line}");
+    }
     for f in &spec.free {
         let p = f.param;
         let bound = if sol.pressed.iter().any(|q| q.param == p) {
@@ -491,7 +665,7 @@ fn change(p: ThrowParam, from: &Throw, to: &Throw) -> String {
 
 #[derive(Serialize)]
 struct FreeJson {
-    name: &'static str,
+    name: String,
     from: f64,
     to: f64,
     low: f64,
@@ -514,13 +688,26 @@ struct SolveJson<'a> {
     flights: usize,
     elapsed_ms: f64,
     free: Vec<FreeJson>,
+    /// The design values free (a design search only).
+    #[serde(skip_serializing_if = "no_design_free")]
+    design_free: &'a [FreeJson],
     needs: Vec<String>,
     start: &'a Throw,
     throw: &'a Throw,
     summary: &'a FlightSummary,
 }
 
-fn json_report(s: &Scenario, spec: &SolveSpec, sol: &Solution, refly: &str) -> Result<String> {
+fn no_design_free(free: &&[FreeJson]) -> bool {
+    free.is_empty()
+}
+
+fn json_report(
+    s: &Scenario,
+    spec: &SolveSpec,
+    sol: &Solution,
+    design_free: &[FreeJson],
+    refly: &str,
+) -> Result<String> {
     let report = SolveJson {
         design: &s.design.name,
         design_source: &s.design_source,
@@ -538,7 +725,7 @@ fn json_report(s: &Scenario, spec: &SolveSpec, sol: &Solution, refly: &str) -> R
             .free
             .iter()
             .map(|f| FreeJson {
-                name: f.param.name(),
+                name: f.param.name().to_string(),
                 from: f.param.get(&sol.start),
                 to: f.param.get(&sol.throw),
                 low: f.lo,
@@ -550,6 +737,7 @@ fn json_report(s: &Scenario, spec: &SolveSpec, sol: &Solution, refly: &str) -> R
                     .map(|p| p.side),
             })
             .collect(),
+        design_free,
         needs: sol.pressed.iter().map(|p| p.describe()).collect(),
         start: &sol.start,
         throw: &sol.throw,

@@ -22,6 +22,7 @@ mod record;
 pub mod rigid;
 mod simulator;
 pub mod solve;
+pub mod solve_design;
 pub mod summary;
 
 use nalgebra::Vector3;

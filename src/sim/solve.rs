@@ -131,7 +131,7 @@ impl FreeParam {
     }
 
     /// A first step of the search in this parameter's units: a change a thrower would notice.
-    fn natural_step(&self) -> f64 {
+    pub(crate) fn natural_step(&self) -> f64 {
         self.param.info().search_step
     }
 }
@@ -398,7 +398,7 @@ fn as_filed(throw: &Throw) -> Throw {
 /// The `i`-th point (from 1) of the Halton sequence in `n` dimensions: radical inverses in the
 /// first primes, a low-discrepancy cover of [0, 1)ⁿ.
 fn halton(i: usize, n: usize) -> Vec<f64> {
-    const PRIMES: [usize; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
+    const PRIMES: [usize; MAX_FREE] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
     PRIMES[..n]
         .iter()
         .map(|&b| {
@@ -413,15 +413,78 @@ fn halton(i: usize, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The most free parameters a search takes (the Halton cover's dimensions).
+pub const MAX_FREE: usize = 12;
+
 /// One candidate flown: scaled position, cost, whether it meets the goal.
 type Flown = (Vec<f64>, f64, bool);
 
-struct Search<'a> {
+/// A simulator a point of the search flies with: the throw search's one, or a design
+/// candidate's own.
+pub(crate) enum SimRef<'a> {
+    /// The search's one simulator.
+    Borrowed(&'a Simulator),
+    /// A candidate design's.
+    Shared(std::sync::Arc<Simulator>),
+}
+
+impl std::ops::Deref for SimRef<'_> {
+    type Target = Simulator;
+    fn deref(&self) -> &Simulator {
+        match self {
+            SimRef::Borrowed(s) => s,
+            SimRef::Shared(s) => s,
+        }
+    }
+}
+
+/// The box a search moves in: what each of its points flies.
+pub(crate) trait Space: Sync {
+    /// The simulator and the throw of the point `x` (scaled: each coordinate 0 to 1 over its
+    /// bounds), or why that point cannot fly.
+    fn at(&self, x: &[f64]) -> Result<(SimRef<'_>, Throw), SimError>;
+    /// How far `x` is from the start, in natural steps (what a thrower or maker notices).
+    fn change(&self, x: &[f64]) -> f64;
+}
+
+/// The throw's free parameters, flown with one simulator.
+struct ThrowSpace<'a> {
     sim: &'a Simulator,
+    start: Throw,
+    spec: &'a SolveSpec,
+}
+
+impl ThrowSpace<'_> {
+    fn throw_at(&self, x: &[f64]) -> Throw {
+        throw_at(&self.start, &self.spec.free, x)
+    }
+}
+
+/// The throw at the scaled point `x` of `free` (its first coordinates), as a throw file holds it.
+pub(crate) fn throw_at(start: &Throw, free: &[FreeParam], x: &[f64]) -> Throw {
+    let mut t = *start;
+    for (f, &u) in free.iter().zip(x) {
+        f.param
+            .set(&mut t, f.lo + u.clamp(0.0, 1.0) * (f.hi - f.lo));
+    }
+    as_filed(&t)
+}
+
+impl Space for ThrowSpace<'_> {
+    fn at(&self, x: &[f64]) -> Result<(SimRef<'_>, Throw), SimError> {
+        Ok((SimRef::Borrowed(self.sim), self.throw_at(x)))
+    }
+
+    fn change(&self, x: &[f64]) -> f64 {
+        change_steps(self.spec, &self.start, &self.throw_at(x))
+    }
+}
+
+struct Search<'a> {
+    space: &'a dyn Space,
     /// Flights flown so far, for a caller that shows progress.
     counter: &'a AtomicUsize,
     cancel: Option<&'a AtomicBool>,
-    start: Throw,
     spec: &'a SolveSpec,
     /// The robust search's standard normal draws.
     draws: Vec<[f64; 8]>,
@@ -433,15 +496,6 @@ struct Search<'a> {
 }
 
 impl Search<'_> {
-    fn throw_at(&self, x: &[f64]) -> Throw {
-        let mut t = self.start;
-        for (f, &u) in self.spec.free.iter().zip(x) {
-            f.param
-                .set(&mut t, f.lo + u.clamp(0.0, 1.0) * (f.hi - f.lo));
-        }
-        as_filed(&t)
-    }
-
     fn cancelled(&self) -> bool {
         self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
     }
@@ -470,8 +524,15 @@ impl Search<'_> {
         self.out_of_flights() || self.met_enough()
     }
 
-    /// The cost and verdict of one throw: its flight, or the mean over the fixed scatter.
-    fn judge(&mut self, t: &Throw) -> (f64, bool) {
+    /// The cost and verdict of the point `x`: its flight, or the mean over the fixed scatter.
+    fn judge(&mut self, x: &[f64]) -> (f64, bool) {
+        let space = self.space;
+        let Ok((sim, t)) = space.at(x) else {
+            // A design that cannot be made or flown: counted as a failed flight.
+            self.flights += 1;
+            return (FAILED, false);
+        };
+        let t = &t;
         let goal = &self.spec.goal;
         let opts = &self.spec.event_options;
         let one = |f: Result<FlightSummary, SimError>| match f {
@@ -484,7 +545,7 @@ impl Search<'_> {
             }
             Err(_) => (FAILED, false),
         };
-        let nominal = one(self.sim.fly_summary(t));
+        let nominal = one(sim.fly_summary(t));
         self.flights += 1;
         let Some(r) = self.spec.robust else {
             return nominal;
@@ -492,7 +553,7 @@ impl Search<'_> {
         let throws: Vec<Throw> = self.draws.iter().map(|z| r.spread.apply(t, z)).collect();
         let costs: Vec<f64> = throws
             .par_iter()
-            .map(|t| one(self.sim.fly_summary(t)).0)
+            .map(|t| one(sim.fly_summary(t)).0)
             .collect();
         self.flights += throws.len();
         // Summed in draw order: the same bits whatever the threads.
@@ -509,7 +570,7 @@ impl Search<'_> {
         if self.out_of_flights() {
             return f64::INFINITY;
         }
-        let (s, ok) = self.judge(&self.throw_at(&x));
+        let (s, ok) = self.judge(&x);
         if self.best.as_ref().is_none_or(|(_, b, _)| s < *b) {
             self.best = Some((x.clone(), s, ok));
         }
@@ -683,35 +744,61 @@ pub fn solve_controlled(
         }
     }
     sim.fly_summary(start).map_err(SolveError::Start)?;
-    let n = spec.free.len();
-    let scaled = |f: &FreeParam, v: f64| {
-        if f.hi > f.lo {
-            (v - f.lo) / (f.hi - f.lo)
-        } else {
-            0.0
-        }
-    };
     let x0: Vec<f64> = spec
         .free
         .iter()
-        .map(|f| scaled(f, f.param.get(start)).clamp(0.0, 1.0))
+        .map(|f| scaled(f.lo, f.hi, f.param.get(start)))
         .collect();
     let steps: Vec<f64> = spec
         .free
         .iter()
-        .map(|f| {
-            if f.hi > f.lo {
-                (f.natural_step() / (f.hi - f.lo)).min(0.5)
-            } else {
-                0.0
-            }
-        })
+        .map(|f| first_step(f.lo, f.hi, f.natural_step()))
         .collect();
-    let mut search = Search {
+    let space = ThrowSpace {
         sim,
+        start: *start,
+        spec,
+    };
+    run_search(&space, start, spec, x0, &steps, flights, cancel, began).map(|(s, _)| s)
+}
+
+/// `v` scaled to 0 … 1 over `lo` … `hi` (0 for an empty interval), held inside.
+pub(crate) fn scaled(lo: f64, hi: f64, v: f64) -> f64 {
+    if hi > lo {
+        ((v - lo) / (hi - lo)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+/// A first step of `natural` over `lo` … `hi`, scaled (at most half the interval).
+pub(crate) fn first_step(lo: f64, hi: f64, natural: f64) -> f64 {
+    if hi > lo {
+        (natural / (hi - lo)).min(0.5)
+    } else {
+        0.0
+    }
+}
+
+/// The search over `space` from the scaled point `x0` with first steps `steps` (see the module
+/// docs): the solution, and the scaled point it was found at. `spec.free` are the first
+/// coordinates of the space.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn run_search(
+    space: &dyn Space,
+    start: &Throw,
+    spec: &SolveSpec,
+    x0: Vec<f64>,
+    steps: &[f64],
+    flights: &AtomicUsize,
+    cancel: Option<&AtomicBool>,
+    began: Instant,
+) -> Result<(Solution, Vec<f64>), SolveError> {
+    let n = x0.len();
+    let mut search = Search {
+        space,
         counter: flights,
         cancel,
-        start: *start,
         spec,
         draws: spec
             .robust
@@ -753,14 +840,14 @@ pub fn solve_controlled(
         }
         let left = spec.max_flights.saturating_sub(search.flights);
         search.limit = search.flights + left / (candidates.len() - k);
-        search.refine(c, &steps);
+        search.refine(c, steps);
     }
     search.limit = spec.max_flights;
     // 3. Goal catch: the met throw nearest the start, pulled toward it while it still meets.
     let pick = |search: &Search<'_>| -> Flown {
         let met = search.flown.iter().filter(|f| f.2).min_by(|a, b| {
-            let da = change_steps(spec, start, &search.throw_at(&a.0));
-            let db = change_steps(spec, start, &search.throw_at(&b.0));
+            let da = space.change(&a.0);
+            let db = space.change(&b.0);
             da.total_cmp(&db)
         });
         match met {
@@ -790,10 +877,8 @@ pub fn solve_controlled(
         }
     }
     let (x, cost, found) = chosen;
-    let throw = search.throw_at(&x);
-    let summary = sim
-        .fly_summary(&throw)
-        .expect("the best throw was flown once already");
+    let (sim, throw) = space.at(&x).map_err(SolveError::Start)?;
+    let summary = sim.fly_summary(&throw).map_err(SolveError::Start)?;
     let event = match spec.goal {
         Goal::Event { event } => Some(events::score_event(event, &summary, &spec.event_options)),
         _ => None,
@@ -834,7 +919,7 @@ pub fn solve_controlled(
             })
         })
         .collect();
-    Ok(Solution {
+    let solution = Solution {
         start: *start,
         throw,
         summary,
@@ -848,5 +933,6 @@ pub fn solve_controlled(
         elapsed: began.elapsed(),
         pressed,
         interrupted: search.cancelled(),
-    })
+    };
+    Ok((solution, x))
 }

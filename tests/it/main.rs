@@ -14,6 +14,7 @@ mod bounded;
 mod cli;
 mod compare_cli;
 mod design_new;
+mod design_search;
 mod events;
 mod figures;
 mod files_and_pipes;
