@@ -501,7 +501,8 @@ fn check_arms_apart(
                 return Err(source.invalid(
                     &root.key("arm").index(*bi),
                     format!(
-                        "arms `{a}` and `{b}` overlap at the hub: their strips cross; start the                          strips farther out (strips_start_cm) or open the angle between the arms"
+                        "arms `{a}` and `{b}` overlap at the hub: their strips cross; start the \
+                         strips farther out (strips_start_cm) or open the angle between the arms"
                     ),
                 ));
             }

@@ -182,6 +182,10 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     });
     let short = count(&|c| c.outcome() == "fell_short");
     let failed = count(&|c| c.flight.is_err());
+    // Cells whose flight diverged, and cells whose design (a shape the file refuses: arms
+    // overlapping at the hub, …) or settings could not be flown at all.
+    let diverged = count(&|c| c.outcome() == "diverged");
+    let refused = failed - diverged;
     let preset = fig
         .config
         .preset_name()
@@ -199,8 +203,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             fmt_num(fig.config.min_range_m)
         ),
     ];
-    if failed > 0 {
-        info.push(format!("{failed} diverged"));
+    if diverged > 0 {
+        info.push(format!("{diverged} diverged"));
+    }
+    if refused > 0 {
+        info.push(format!("{refused} refused (design or settings)"));
     }
     if value == MapValue::Forgiveness {
         info.push(format!(
@@ -381,7 +388,12 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         ));
     }
     if failed > 0 {
-        items.push((Swatch::Fill(theme::DIVERGED.rgb), "diverged".to_string()));
+        let what = match (diverged > 0, refused > 0) {
+            (true, false) => "diverged",
+            (false, true) => "refused",
+            _ => "diverged or refused",
+        };
+        items.push((Swatch::Fill(theme::DIVERGED.rgb), what.to_string()));
     }
     items.push((
         Swatch::Ring,

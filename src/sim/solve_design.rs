@@ -12,7 +12,8 @@
 //!
 //! **Search.** [`super::solve`]'s: a Halton cover of the box, then Nelder–Mead, over the throw's
 //! free parameters first and then the design's, each scaled to its bounds; goal and scores as
-//! there. The start is the design as given (the tuning values at 0, the shape values the file's).
+//! there. The start is the design as given (the tuning values at 0, the shape values the file's);
+//! design values are taken to a ten-thousandth of their unit.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize};
 use std::sync::{Arc, Mutex};
@@ -119,11 +120,16 @@ fn body_error(design: &Design, e: impl std::fmt::Display) -> SimError {
 }
 
 impl DesignSpace<'_> {
+    /// The design values at `x`, to a ten-thousandth of their unit (what a file holds plainly;
+    /// far finer than a maker bends or cuts), inside their bounds.
     fn values(&self, x: &[f64]) -> Vec<f64> {
         self.free
             .iter()
             .zip(&x[self.spec.free.len()..])
-            .map(|(f, &u)| f.lo + u.clamp(0.0, 1.0) * (f.hi - f.lo))
+            .map(|(f, &u)| {
+                let v = f.lo + u.clamp(0.0, 1.0) * (f.hi - f.lo);
+                ((v * 1e4).round() / 1e4).clamp(f.lo, f.hi)
+            })
             .collect()
     }
 
