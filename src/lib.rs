@@ -31,17 +31,31 @@
 //! # Ok::<(), boomsim::sim::SimError>(())
 //! ```
 
+/// Aerodynamic loads: each foil element's lift and drag, averaged over a spin revolution.
 pub mod aero;
+/// The command line: flags and files into a validated scenario, one file a command.
 pub mod cli;
+/// Boomerang designs: foil elements or plan forms, materials, weights, mass properties, tuning.
 pub mod design;
+/// The equations of motion: state and frames, Hess's gyroscopic model, the rigid body.
 pub mod dynamics;
+/// File I/O at the application edge: safe reads of designs and throws, atomic writes of outputs.
 pub mod files;
+/// Input errors and value ranges shared by design and throw files, flags and sliders.
 pub mod input;
+/// The words and numbers a person reads about a flight, written once for CLI, figures and UI.
 pub mod present;
+/// Figures of a flight and of batches (maps, scatters, plans), drawn as vectors and rasterised.
 pub mod render;
+/// A scenario: one flight's design, throw and settings, shared by CLI, UI and searches.
 pub mod scenario;
+/// The flight: integration, stops, samples, summary; events, maps, scatters, solve, compare.
 pub mod sim;
+/// The one colour theme shared by the figures and the terminal UI.
 pub mod theme;
+/// The throw: what the thrower chooses at release, its file, ranges and parameter registry.
 pub mod throw;
+/// The terminal UI: tune a throw and a boomerang and watch the flight change, over SSH.
 pub mod tui;
+/// Unit conversions at the file and screen boundary (everything inside the physics is SI).
 pub mod units;

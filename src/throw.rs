@@ -419,6 +419,17 @@ impl ThrowParam {
     pub fn set(self, throw: &mut Throw, v: f64) {
         (self.info().set)(throw, v)
     }
+
+    /// The change from `from` to `to` a thrower makes: the difference, with the angle to the
+    /// wind taken the short way round (from 89° to −172° is +99°, not −261°).
+    pub fn change(self, from: &Throw, to: &Throw) -> f64 {
+        let d = self.get(to) - self.get(from);
+        if self == ThrowParam::WindAngle {
+            (d + 180.0).rem_euclid(360.0) - 180.0
+        } else {
+            d
+        }
+    }
 }
 
 /// Allowed stand-up angle (degrees): the layover range seen from the other side.
@@ -587,5 +598,30 @@ impl Throw {
     /// The throw as a TOML file's text.
     pub fn to_toml(&self) -> String {
         toml::to_string(&ThrowSpec::from_throw(self)).expect("a throw always serializes")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The change a thrower makes goes the short way round the wind, and only for the angle to
+    /// the wind: 89° → −172° is +99°, −170° → 170° is −20°; layover and aim are plain differences.
+    #[test]
+    fn the_change_in_angle_to_the_wind_goes_the_short_way_round() {
+        let from = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        let mut to = from;
+        ThrowParam::WindAngle.set(&mut to, -172.0);
+        let mut start = from;
+        ThrowParam::WindAngle.set(&mut start, 89.0);
+        assert!((ThrowParam::WindAngle.change(&start, &to) - 99.0).abs() < 1e-12);
+        ThrowParam::WindAngle.set(&mut start, -170.0);
+        ThrowParam::WindAngle.set(&mut to, 170.0);
+        assert!((ThrowParam::WindAngle.change(&start, &to) + 20.0).abs() < 1e-12);
+        ThrowParam::Aim.set(&mut start, -40.0);
+        ThrowParam::Aim.set(&mut to, 170.0);
+        assert_eq!(ThrowParam::Aim.change(&start, &to), 210.0);
     }
 }

@@ -19,7 +19,7 @@ use crate::input::fmt_num;
 use crate::sim::events::{Event, EventOptions};
 use crate::sim::solve::{FreeParam, Goal, Robust, Solution, SolveSpec, solve_controlled};
 use crate::sim::{FlightSummary, Simulator};
-use crate::throw::{Throw, ThrowParam};
+use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
 
 /// What to search for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -336,19 +336,14 @@ fn refly_command(a: &ScenarioArgs, throw: &Throw, out: Option<&str>) -> String {
             let _ = write!(c, " --throw {path}");
         }
         None => {
-            let values = [
-                ("spin-hz", throw.spin_hz),
-                ("speed", throw.speed_m_s),
-                ("stand-up", throw.stand_up_deg),
-                ("aim", throw.aim_deg),
-                ("wind", throw.wind_m_s),
-                ("wind-angle", throw.wind_angle_deg),
-                ("height", throw.height_m),
-                ("incidence", throw.incidence_deg),
-                ("release-phase", throw.release_phase_deg),
-            ];
-            for (flag, v) in values {
-                let _ = write!(c, " --{flag} {v}");
+            // Every value under its registry name. The throw holds the stand-up and the
+            // layover is derived from it (90° − stand-up), so the stand-up is written, which
+            // keeps every bit; the layover would be one rounding away.
+            for info in THROW_PARAMS
+                .iter()
+                .filter(|i| i.param != ThrowParam::Layover)
+            {
+                let _ = write!(c, " --{} {}", info.name, (info.get)(throw));
             }
         }
     }
@@ -480,7 +475,7 @@ fn text_report(
 
 /// A change in a thrower's words: `+4.2°`, `no change`.
 fn change(p: ThrowParam, from: &Throw, to: &Throw) -> String {
-    let d = p.get(to) - p.get(from);
+    let d = p.change(from, to);
     if d.abs() < 0.05 {
         return "no change".to_string();
     }

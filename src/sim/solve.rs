@@ -653,13 +653,7 @@ pub fn solve_counting(
 fn change_steps(spec: &SolveSpec, start: &Throw, t: &Throw) -> f64 {
     spec.free
         .iter()
-        .map(|f| {
-            let mut d = f.param.get(t) - f.param.get(start);
-            if f.param == ThrowParam::WindAngle {
-                d = (d + 180.0).rem_euclid(360.0) - 180.0;
-            }
-            (d / f.natural_step()).powi(2)
-        })
+        .map(|f| (f.param.change(start, t) / f.natural_step()).powi(2))
         .sum::<f64>()
         .sqrt()
 }
