@@ -4,7 +4,7 @@
 //! pure text: no terminal, no drawing.
 
 use crate::sim::batch::{Forgiveness, ScatterStats, Share};
-use crate::sim::{Flight, FlightSummary, Return, StopReason};
+use crate::sim::{Flight, FlightSummary, Integrator, Model, Return, SimConfig, StopReason};
 
 /// How good a return is, for colouring it: near, middling, far, or none.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -202,4 +202,36 @@ pub fn event_row(e: &crate::sim::events::EventScore) -> SummaryRow {
         label: e.event.label(),
         value,
     }
+}
+
+/// The model, its steps and environment, and the inflow when one is on, in one sentence: what a
+/// report's `model` line says. Under Euler the loads are held for `refresh` steps; under RK4 they
+/// are evaluated at every stage, so `refresh` is not named.
+pub fn settings_words(c: &SimConfig) -> String {
+    let mut words = if c.model == Model::Rigid {
+        format!("rigid body (Δt {} s, RK4, loads at the instant)", c.dt_s)
+    } else {
+        let preset = c
+            .preset_name()
+            .map_or("custom".to_string(), |p| p.name().to_string());
+        let integration = match c.integrator {
+            Integrator::Euler => format!("loads every {} steps, Euler", c.refresh),
+            Integrator::Rk4 => "RK4, loads at every stage".to_string(),
+        };
+        format!(
+            "{preset} (Δt {} s, {} spin phases, {integration})",
+            c.dt_s, c.phases
+        )
+    };
+    words.push_str(&format!(
+        ", g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+        c.gravity_m_s2,
+        c.air_density_kg_m3,
+        c.t_max_s,
+        crate::input::fmt_num(c.min_range_m)
+    ));
+    if !c.inflow.is_none() {
+        words.push_str(&format!(", {}", c.inflow));
+    }
+    words
 }

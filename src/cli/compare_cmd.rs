@@ -8,9 +8,9 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::common::describe_config;
 use super::scenario::{InflowArg, Scenario, ScenarioArgs};
 use crate::input::fmt_num;
+use crate::present::settings_words;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation, compare};
 use crate::sim::{FlightSummary, Inflow, Model, SimConfig, SimError, Throw, rigid};
@@ -182,8 +182,8 @@ fn text_report(s: &Scenario, c: &Comparison) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
-    let _ = writeln!(out, "hess     {}", describe_config(&c.hess_config));
-    let _ = writeln!(out, "rigid    {}", describe_config(&c.rigid_config));
+    let _ = writeln!(out, "hess     {}", settings_words(&c.hess_config));
+    let _ = writeln!(out, "rigid    {}", settings_words(&c.rigid_config));
     let _ = writeln!(out);
     let (hess, rigid) = (summary_rows(&c.hess), summary_rows(&c.rigid));
     let width = hess

@@ -195,7 +195,7 @@ fn text_report(
     let _ = writeln!(
         out,
         "model    {}",
-        super::common::describe_config(&s.config)
+        crate::present::settings_words(&s.config)
     );
     let _ = writeln!(out);
     let _ = writeln!(out, "{}", comes_back_line(stats, spec));

@@ -8,11 +8,11 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::common::describe_config;
 use super::design_cmd::MassJson;
 use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
+use crate::present::settings_words;
 use crate::sim::Simulator;
 use crate::sim::events::{self, EventScore};
 use crate::sim::{Flight, SimConfig, Throw};
@@ -127,7 +127,7 @@ pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
     );
     let _ = writeln!(out, "throw    {}", s.throw.describe());
     let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
-    let _ = writeln!(out, "model    {}", describe_config(&s.config));
+    let _ = writeln!(out, "model    {}", settings_words(&s.config));
     let _ = writeln!(out);
     for row in crate::present::summary_rows(f) {
         let _ = writeln!(out, "{:<17}{}", row.label, row.value);

@@ -117,6 +117,40 @@ fn a_failed_render_leaves_no_folder_it_made() {
     assert!(dir.path().join("kept").is_dir() && !dir.path().join("kept/new").exists());
 }
 
+/// The report's `model` line says what applies: under RK4 the loads are evaluated at every
+/// stage, so no refresh count is named (`loads every 10 steps, Rk4` was printed before); under
+/// Euler the refresh count and the integrator's name are given in words.
+#[test]
+fn the_model_line_says_what_applies_to_each_integrator() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_line = |args: &[&str]| {
+        let o = run(dir.path(), args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        String::from_utf8(o.stdout)
+            .unwrap()
+            .lines()
+            .find(|l| l.starts_with("model "))
+            .expect("a model line")
+            .to_string()
+    };
+    let rk4 = model_line(&["simulate", "--integrator", "rk4"]);
+    assert!(
+        rk4.contains("12 spin phases, RK4, loads at every stage)"),
+        "{rk4}"
+    );
+    assert!(!rk4.contains("loads every"), "{rk4}");
+    let euler = model_line(&["simulate"]);
+    assert!(
+        euler.contains("12 spin phases, loads every 10 steps, Euler)"),
+        "{euler}"
+    );
+    let rigid = model_line(&["simulate", "--model", "rigid"]);
+    assert!(
+        rigid.contains("rigid body (Δt 0.0001 s, RK4, loads at the instant)"),
+        "{rigid}"
+    );
+}
+
 #[test]
 fn advice_names_only_what_applies() {
     let dir = tempfile::tempdir().unwrap();
