@@ -18,7 +18,7 @@ use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
 };
 use crate::sim::events::EventOptions;
-use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::sim::{FlightSummary, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 /// Runs `work` with a progress bar on stderr when stderr is a terminal and the work takes more
