@@ -393,4 +393,42 @@ mod tests {
             assert!(fp.evaluations <= 6, "{fp:?}");
         }
     }
+
+    /// No root: h(ν) = ν − G(ν) = −1 everywhere (G(ν) = ν + 1). The secant is flat, so the steps
+    /// double outwards and the search gives up at the bound; the flight then stops with
+    /// `StopReason::InflowUnsolved` rather than flying on with an unsolved wake.
+    #[test]
+    fn without_a_root_the_search_stops_at_its_bound() {
+        let result = solve_fixed_point(0.0, 1.0, |x| (x + 1.0, ()));
+        assert_eq!(result.unwrap_err(), MAX_INFLOW_EVALUATIONS);
+    }
+
+    /// A G that is not a number ends the search at once: no step is taken from NaN.
+    #[test]
+    fn a_load_that_is_not_a_number_ends_the_search_at_once() {
+        let result = solve_fixed_point(0.2, 1.0, |_| (f64::NAN, ()));
+        assert_eq!(result.unwrap_err(), 1);
+    }
+
+    /// A jump of G across the root (as hex6's smallest Glauert root disappearing at 2.9 s): h
+    /// goes from −1 to +1 at ν = 0.05 without passing through 0. The bracket still closes on the
+    /// jump to the tolerance, which is what the text's "closed when its ends are within the
+    /// tolerance" asks; the end with the smaller |h| is returned.
+    #[test]
+    fn a_jump_across_the_root_is_bracketed_to_the_tolerance() {
+        let g = |x: f64| {
+            if x < 0.05 {
+                (x + 1.0, ())
+            } else {
+                (x - 1.0, ())
+            }
+        };
+        for start in [0.0, 0.3, -2.0] {
+            let fp = solve_fixed_point(start, 1.0, g).unwrap();
+            assert!(
+                (fp.inflow_m_s - 0.05).abs() <= INFLOW_TOLERANCE_M_S,
+                "{start}: {fp:?}"
+            );
+        }
+    }
 }
