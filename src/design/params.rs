@@ -612,6 +612,28 @@ mod tests {
             assert_eq!(info.param as usize, i, "{}", info.name);
             assert_eq!(TuningParam::from_name(info.name), Some(info.param));
         }
+        for (i, info) in SHAPE_PARAMS.iter().enumerate() {
+            assert_eq!(info.value as usize, i, "{}", info.name);
+            assert_eq!(ShapeValue::ALL[i], info.value);
+            for name in [info.name, info.field] {
+                assert_eq!(
+                    ShapeValue::from_name(name, info.scope),
+                    Some(info.value),
+                    "{name}"
+                );
+            }
+            assert!(
+                info.step > 0.0 && info.big_step > info.step,
+                "{}",
+                info.name
+            );
+            // No shape name is also a tuning value's: `lift.NAME` reads one way.
+            assert_eq!(TuningParam::from_name(info.name), None, "{}", info.name);
+        }
+        assert_eq!(
+            ShapeValue::from_name("chord_tip", Scope::Arm),
+            Some(ShapeValue::ChordTip)
+        );
         let design = Design::builtin("classic2d").expect("built in");
         let every = Param::every(&design);
         let names: Vec<String> = every.iter().map(|p| p.name(&design)).collect();

@@ -188,13 +188,7 @@ impl Space for DesignSpace<'_> {
             .spec
             .free
             .iter()
-            .map(|f| {
-                let mut d = f.param.get(&throw) - f.param.get(&self.start);
-                if f.param == crate::throw::ThrowParam::WindAngle {
-                    d = (d + 180.0).rem_euclid(360.0) - 180.0;
-                }
-                (d / f.natural_step()).powi(2)
-            })
+            .map(|f| (f.param.change(&self.start, &throw) / f.natural_step()).powi(2))
             .sum();
         let made: f64 = self
             .free
