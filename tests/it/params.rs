@@ -224,7 +224,7 @@ fn the_csv_columns_are_the_file_fields() {
 }
 
 /// classic2d's plan form with two weights, one along an arm and one at a plan position: every
-/// shape parameter of the registry applies to it.
+/// shape parameter of the registry but an arm's direction (the elbow places its arms) applies.
 fn weighted_plan_form() -> (tempfile::TempDir, String) {
     let text = std::fs::read_to_string(common::design_path("classic2d-plan")).expect("readable");
     let text = format!(
@@ -251,9 +251,57 @@ fn shape_value_of(p: Param, design: &Design, throw: &Throw) -> f64 {
     }
 }
 
+/// A three-blader from `design new`: arms placed by their directions, no elbow.
+fn three_blader() -> (tempfile::TempDir, String) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("tri.toml").display().to_string();
+    let out = common::boomsim()
+        .args([
+            "design", "new", "--arms", "3", "--length", "20", "--out", &path,
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (dir, path)
+}
+
 #[test]
 fn every_shape_parameter_round_trips_through_tune_files_map_solve_and_the_ui() {
-    let (_dir, path) = weighted_plan_form();
+    let (_a, weighted) = weighted_plan_form();
+    shape_round_trips(
+        &weighted,
+        &[
+            "elbow",
+            "lift.length",
+            "dingle.chord-tip",
+            "all.chord-tip",
+            "lift.strips-start",
+            "coin.mass",
+            "coin.along",
+            "weight2.x",
+            "weight2.y",
+        ],
+    );
+    let (_b, tri) = three_blader();
+    shape_round_trips(
+        &tri,
+        &[
+            "arm1.direction",
+            "all.direction",
+            "arm2.length",
+            "all.chord",
+        ],
+    );
+}
+
+/// Every shape parameter of the design file at `path` (among them `want`): `--tune` → the
+/// design cut again → its written file → the value; a map axis; `solve --free`; the UI.
+fn shape_round_trips(path: &str, want: &[&str]) {
+    let path = path.to_string();
     let design = boomsim::files::load_design(&path).expect("loads");
     let config = SimConfig::preset(Preset::Coarse);
     let sample = design.throw.expect("a sample throw");
@@ -263,17 +311,7 @@ fn every_shape_parameter_round_trips_through_tune_files_map_solve_and_the_ui() {
         .filter(|p| matches!(p, Param::Shape(_)))
         .collect();
     let names: Vec<String> = shapes.iter().map(|p| p.name(&design)).collect();
-    for want in [
-        "elbow",
-        "lift.length",
-        "dingle.chord-tip",
-        "all.chord-tip",
-        "lift.strips-start",
-        "coin.mass",
-        "coin.along",
-        "weight2.x",
-        "weight2.y",
-    ] {
+    for want in want {
         assert!(names.iter().any(|n| n == want), "{want} in {names:?}");
     }
     for (p, name) in shapes.iter().copied().zip(&names) {
@@ -375,10 +413,12 @@ fn every_shape_parameter_round_trips_through_tune_files_map_solve_and_the_ui() {
             app.update(Message::PromptChar(c));
         }
         app.update(Message::PromptSubmit);
-        assert_eq!(
+        // (`all.*` is the arms' mean: exact to rounding.)
+        common::assert_close(
+            &format!("typed {name}={v}"),
             p.get(&app.design, &app.throw, &app.tuning),
             v,
-            "typed {name}={v}"
+            1e-12,
         );
     }
 }
