@@ -346,6 +346,20 @@ fn finish(args: &SolveArgs, solution: &Solution) -> Result<()> {
     Ok(())
 }
 
+/// The end of its interval a found design value sits on, when that bound is narrower than the
+/// parameter's range (one the maker could move).
+fn at_bound(f: &DesignFree, v: f64) -> Option<crate::sim::solve::Side> {
+    let full = DesignFree::full_range(f.param);
+    let eps = 1e-4;
+    if v <= f.lo + eps && f.lo > full.lo + eps {
+        Some(crate::sim::solve::Side::Low)
+    } else if v >= f.hi - eps && f.hi < full.hi - eps {
+        Some(crate::sim::solve::Side::High)
+    } else {
+        None
+    }
+}
+
 /// `solve` with design values free: the tuned design file to `--out`.
 fn run_design(
     args: &SolveArgs,
@@ -388,8 +402,13 @@ fn run_design(
             } else {
                 format!("{d:+.2}")
             };
+            let bound = if at_bound(f, *to).is_some() {
+                "   (at its bound)"
+            } else {
+                ""
+            };
             format!(
-                "{:<17}{} → {}   ({change})   [{} to {}]",
+                "{:<17}{} → {}   ({change})   [{} to {}]{bound}",
                 p.label(design),
                 shown(*from),
                 shown(*to),
@@ -417,8 +436,7 @@ fn run_design(
                         .map(|(p, _, v)| format!(" --tune {}={v}", p.name(design))),
                 )
                 .collect();
-            let at = c.find(" --spin-hz").unwrap_or(c.len());
-            c.insert_str(at, &tunes);
+            c.push_str(&tunes);
             c
         }
     };
@@ -431,7 +449,7 @@ fn run_design(
             to: *to,
             low: f.lo,
             high: f.hi,
-            at_bound: None,
+            at_bound: at_bound(f, *to),
         })
         .collect();
     let text = match args.format {
