@@ -251,7 +251,8 @@ pub struct ParamError(pub String);
 
 impl Param {
     /// Every parameter of `design`: the throw's (with stand-up and the release phase), then
-    /// each tuning value of every arm, then of all arms together.
+    /// each tuning value of every arm, then of all arms together, then the shape values its
+    /// design file has (the elbow, each plan-form arm's, all arms', each weight's).
     pub fn every(design: &Design) -> Vec<Param> {
         let arms = (0..design.arms.len())
             .flat_map(|arm| TuningParam::ALL.map(|value| Param::Arm { arm, value }));

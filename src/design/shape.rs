@@ -710,3 +710,61 @@ impl Design {
         Ok(design)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn classic2d_plan() -> DesignSpec {
+        let text = include_str!("../../designs/classic2d-plan.toml");
+        DesignSpec::parse(Source {
+            name: "classic2d-plan",
+            text,
+        })
+        .expect("parses")
+    }
+
+    #[test]
+    fn a_tip_chord_on_a_constant_chord_makes_a_taper_from_that_chord() {
+        let mut spec = classic2d_plan();
+        let tip = ShapeParam {
+            value: ShapeValue::ChordTip,
+            target: ShapeTarget::Arm(1),
+        };
+        assert_eq!(tip.get_in(&spec), Ok(5.0));
+        tip.set_in(&mut spec, 3.5).expect("sets");
+        let plan = spec.arms[1].plan.as_ref().expect("a plan form");
+        assert_eq!(
+            (plan.chord_cm, plan.chord_root_cm, plan.chord_tip_cm),
+            (None, Some(5.0), Some(3.5))
+        );
+        // The constant chord is gone: `chord` now names a taper, and says so.
+        let chord = ShapeParam {
+            value: ShapeValue::Chord,
+            ..tip
+        };
+        let why = chord.get_in(&spec).expect_err("tapered");
+        assert!(why.contains("dingle.chord-root"), "{why}");
+    }
+
+    #[test]
+    fn all_shifts_every_arm_by_one_offset_and_keeps_their_difference() {
+        let mut spec = classic2d_plan();
+        let all = ShapeParam {
+            value: ShapeValue::Length,
+            target: ShapeTarget::AllArms,
+        };
+        // (19.35 + 16.95) / 2
+        assert!((all.get_in(&spec).expect("a mean") - 18.15).abs() < 1e-12);
+        all.set_in(&mut spec, 19.15).expect("sets");
+        let len = |a: usize| spec.arms[a].plan.as_ref().and_then(|p| p.length_cm);
+        let (lift, dingle) = (len(0).expect("lift"), len(1).expect("dingle"));
+        assert!((lift - 20.35).abs() < 1e-12 && (dingle - 17.95).abs() < 1e-12);
+        // The elbow places both arms: their direction is not theirs to set.
+        let dir = ShapeParam {
+            value: ShapeValue::Direction,
+            target: ShapeTarget::Arm(0),
+        };
+        assert!(dir.set_in(&mut spec, 150.0).is_err());
+    }
+}
