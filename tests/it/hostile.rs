@@ -117,6 +117,18 @@ fn a_failed_render_leaves_no_folder_it_made() {
     assert!(dir.path().join("kept").is_dir() && !dir.path().join("kept/new").exists());
 }
 
+/// A mistyped built-in design name is answered as clap answers a mistyped flag.
+#[test]
+fn a_mistyped_design_name_gets_did_you_mean() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(dir.path(), &["simulate", "--design", "clasic2d"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("did you mean classic2d?"), "{err}");
+    let o = run(dir.path(), &["simulate", "--design", "boomerang"]);
+    assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
+}
+
 /// The report's `model` line says what applies: under RK4 the loads are evaluated at every
 /// stage, so no refresh count is named (`loads every 10 steps, Rk4` was printed before); under
 /// Euler the refresh count and the integrator's name are given in words.
