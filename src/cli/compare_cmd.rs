@@ -26,7 +26,10 @@ pub enum CompareFormat {
 }
 
 /// Options of `boomsim compare`.
+// The scenario's model flag is hidden from the help: compare flies both models, and refuses
+// the flag with that reason when it is typed.
 #[derive(Debug, Clone, Default, Args)]
+#[command(mut_arg("model", |a| a.hide(true)))]
 pub struct CompareArgs {
     /// The design and throw; the step options (--preset, --dt, --phases, --refresh,
     /// --integrator) are Hess's, the environment (--gravity, --air-density, --t-max) both's.
@@ -53,7 +56,7 @@ pub struct CompareArgs {
 pub fn run(args: &CompareArgs) -> Result<()> {
     let out = args.out.as_deref().map(Path::new);
     if let Some(out) = out {
-        super::output::refuse_folder("compare", out, "compare.txt")?;
+        super::output::refuse_folder("compare", out, "compare.txt", "")?;
     }
     let format = super::output::choose_format("compare", args.format, out, CompareFormat::Text)?;
     if args.scenario.model.is_some() {

@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use anyhow::Result;
-use clap::Subcommand;
+use clap::{Subcommand, ValueEnum};
 use serde::Serialize;
 
 use super::output::{print, write_stdout};
@@ -17,16 +17,65 @@ pub enum DesignCommand {
     /// List the built-in designs.
     List,
     /// Print a design's mass properties and its elements aligned with the principal axes.
-    Show {
-        /// Built-in design name or path to a design TOML file.
-        #[arg(value_name = "NAME_OR_PATH")]
-        design: String,
-        /// Print JSON (aligned element positions and axes included).
-        #[arg(long)]
-        json: bool,
-    },
+    Show(ShowArgs),
     /// Write a commented plan-form design from a few numbers, with a sample throw that comes back.
     New(NewArgs),
+}
+
+/// Output formats of `design show`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum ShowFormat {
+    /// Mass properties, each source of mass, and the aligned elements.
+    #[default]
+    Text,
+    /// The same as JSON (aligned element positions and axes included).
+    Json,
+}
+
+/// Options of `boomsim design show`: `--design` and `--format`, as every command takes them.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ShowArgs {
+    /// Built-in design name (classic2d, tri3, hex6) or path to a design TOML file. The old
+    /// `design show NAME` is read too, with a note, in this release only.
+    #[arg(long, short = 'd', value_name = "NAME_OR_PATH", default_value = builtin::DEFAULT)]
+    pub design: String,
+    /// Output format. The old `--json` is read as `--format json`, with a note.
+    #[arg(long, short = 'f', value_enum, default_value = "text")]
+    pub format: ShowFormat,
+    /// The old spelling of `--design`: the name as a bare word (hidden).
+    #[arg(value_name = "NAME_OR_PATH", hide = true, conflicts_with = "design")]
+    pub old_design: Option<String>,
+    /// The old spelling of `--format json` (hidden).
+    #[arg(long, hide = true, conflicts_with = "format")]
+    pub json: bool,
+}
+
+impl ShowArgs {
+    /// The design and the format asked for, saying so when an old spelling was read.
+    fn resolve(&self) -> (&str, ShowFormat) {
+        let design = match &self.old_design {
+            Some(name) => {
+                super::output::deprecated(
+                    &format!("design show {name}"),
+                    &format!("design show --design {name}"),
+                    "`--design` as in every command",
+                );
+                name.as_str()
+            }
+            None => self.design.as_str(),
+        };
+        let format = if self.json {
+            super::output::deprecated(
+                "design show --json",
+                "design show --format json",
+                "`--format` as in every command",
+            );
+            ShowFormat::Json
+        } else {
+            self.format
+        };
+        (design, format)
+    }
 }
 
 /// Options of `boomsim design new`.
@@ -94,10 +143,11 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             Ok(())
         }),
         DesignCommand::New(args) => new_design(args),
-        DesignCommand::Show { design, json } => {
+        DesignCommand::Show(args) => {
+            let (design, format) = args.resolve();
             let d = load_design(design)?;
             let b = d.boomerang();
-            if *json {
+            if format == ShowFormat::Json {
                 let mut text = serde_json::to_string_pretty(&DesignJson::new(&d, &b))?;
                 text.push('\n');
                 print(&text)

@@ -1,5 +1,6 @@
 //! `boomsim map`: a return map over two parameters around a throw, as a PNG (or SVG), CSV or
-//! JSON; and the machinery every batch command shares: the progress bar on stderr (only on a
+//! JSON (with `--value` repeated, several values of one computed map, a file each in a folder);
+//! and the machinery every batch command shares: the progress bar on stderr (only on a
 //! terminal, only once the work has taken a second) and Ctrl-C, which stops the flights and
 //! writes nothing.
 //!
@@ -54,21 +55,24 @@ pub struct MapArgs {
     #[arg(long, value_name = "NAME=LOW:HIGH:COUNT", allow_hyphen_values = true)]
     pub y: Option<String>,
     /// What each cell shows: catch (how far from the thrower it comes back), range, time-aloft,
-    /// height, landing, or forgiveness (% of scattered throws that come back).
-    #[arg(long, value_name = "VALUE", default_value = "catch")]
-    pub value: String,
+    /// height, landing, or forgiveness (% of scattered throws that come back). Repeat it for
+    /// several maps from one computation, one file per value (DESIGN-map-VALUE.EXT) in the
+    /// --out folder (default output/).
+    #[arg(long = "value", value_name = "VALUE", default_value = "catch")]
+    pub values: Vec<String>,
     #[command(flatten)]
     pub spread: SpreadArgs,
-    /// Scattered throws per cell for `--value forgiveness`.
-    #[arg(long, value_name = "K", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS as u64,
+    /// How many scattered throws to fly around each cell for `--value forgiveness` (besides the
+    /// cell's own throw).
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_FORGIVENESS_THROWS as u64,
         allow_negative_numbers = true, value_parser = super::counts::count(0, batch::MAX_FLIGHTS as u64))]
     pub throws: u64,
     /// Output format [default: the --out file's extension, else png].
     #[arg(long, short = 'f', value_enum)]
     pub format: Option<MapFormat>,
     /// Write to this file (atomically). PNG and SVG default to output/DESIGN-map-VALUE.png;
-    /// CSV and JSON go to standard output.
-    #[arg(long, short = 'o', value_name = "FILE")]
+    /// CSV and JSON go to standard output. With several --value, a folder.
+    #[arg(long, short = 'o', value_name = "FILE|DIR")]
     pub out: Option<PathBuf>,
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
@@ -210,23 +214,66 @@ fn json_report(map: &ReturnMap, s: &crate::scenario::Scenario) -> Result<String>
     Ok(text)
 }
 
-/// Runs `map`.
-pub fn run(args: &MapArgs) -> Result<()> {
-    if let Some(out) = args.out.as_deref() {
-        output::refuse_folder("map", out, "map.png")?;
+/// The values asked for, each once, in the order given.
+fn map_values(names: &[String]) -> Result<Vec<MapValue>> {
+    let mut values = Vec::new();
+    for name in names {
+        let v: MapValue = name.parse()?;
+        if !values.contains(&v) {
+            values.push(v);
+        }
     }
-    let format = output::choose_format("map", args.format, args.out.as_deref(), MapFormat::Png)?;
+    Ok(values)
+}
+
+impl MapFormat {
+    fn extension(self) -> &'static str {
+        match self {
+            MapFormat::Png => "png",
+            MapFormat::Svg => "svg",
+            MapFormat::Csv => "csv",
+            MapFormat::Json => "json",
+        }
+    }
+}
+
+/// Runs `map`: one value into one file (or standard output), or several values from one
+/// computation into a folder, one file each.
+pub fn run(args: &MapArgs) -> Result<()> {
+    let values = map_values(&args.values)?;
+    let several = values.len() > 1;
+    if let Some(out) = args.out.as_deref() {
+        if several {
+            output::refuse_file_name("map", out, "maps", "or give one --value for one file")?;
+        } else {
+            output::refuse_folder(
+                "map",
+                out,
+                "map.png",
+                " (a folder takes --value repeated: one file per value)",
+            )?;
+        }
+    }
+    // A folder's name says nothing of the format.
+    let named_out = if several { None } else { args.out.as_deref() };
+    let format = output::choose_format("map", args.format, named_out, MapFormat::Png)?;
     let scenario = args.scenario.resolve()?;
     let design = &scenario.design;
-    let value: MapValue = args.value.parse()?;
-    let mut spec = MapSpec::around(&scenario.throw, value);
+    // One map is flown for all the values: the forgiveness map when it is asked for (its cells
+    // fly their own throws too), else the first value's; the others are read from its cells.
+    let flown = if values.contains(&MapValue::Forgiveness) {
+        MapValue::Forgiveness
+    } else {
+        values[0]
+    };
+    let mut spec = MapSpec::around(&scenario.throw, flown);
     if let Some(x) = &args.x {
         spec.x = super::syntax::axis(x, design)?;
     }
     if let Some(y) = &args.y {
         spec.y = super::syntax::axis(y, design)?;
     }
-    if value == MapValue::Forgiveness && args.throws == 0 {
+    if flown == MapValue::Forgiveness && args.throws == 0 {
         bail!("command line: `--throws` = 0: forgiveness needs at least one throw per cell");
     }
     spec.forgiveness = args.spread.forgiveness(args.throws)?;
@@ -253,28 +300,76 @@ pub fn run(args: &MapArgs) -> Result<()> {
             control,
         )
     })?;
-    let bytes = match format {
-        MapFormat::Csv => csv_report(&map, design).into_bytes(),
-        MapFormat::Json => json_report(&map, &scenario)?.into_bytes(),
+    let stem = file_stem(&design.name);
+    if !several {
+        let bytes = map_bytes(&map, &scenario, format, args.size)?;
+        return output::write_report(
+            args.out.as_deref(),
+            image,
+            format == MapFormat::Png,
+            || format!("{stem}-map-{}", flown.name()),
+            &bytes,
+        );
+    }
+    // Every file made in memory first: a failure writes none of them.
+    let mut files = Vec::with_capacity(values.len());
+    for v in values {
+        let shown = map
+            .showing(v)
+            .expect("the flown map is the forgiveness one when forgiveness is asked for");
+        let name = format!("{stem}-map-{}.{}", v.name(), format.extension());
+        files.push((name, map_bytes(&shown, &scenario, format, args.size)?));
+    }
+    let dir = args.out.clone().unwrap_or_else(|| PathBuf::from("output"));
+    let created = crate::files::missing_folders(&dir);
+    crate::files::prepare_folder(&dir, "the maps")?;
+    let written = match crate::files::write_set_atomically(&dir, &files) {
+        Ok(w) => w,
+        Err(e) => {
+            // A folder made for maps that could not be written is not left behind.
+            crate::files::remove_empty_folders(&created);
+            return Err(e);
+        }
+    };
+    // As for one map: a figure's path is the command's output, a report's is said on stderr.
+    if image {
+        output::write_stdout(|out| {
+            for path in &written {
+                writeln!(out, "{}", path.display())?;
+            }
+            Ok(())
+        })
+    } else {
+        for path in &written {
+            output::eprint_line(&format!("wrote {}", path.display()));
+        }
+        Ok(())
+    }
+}
+
+/// The file of `map` in `format`.
+fn map_bytes(
+    map: &ReturnMap,
+    scenario: &crate::scenario::Scenario,
+    format: MapFormat,
+    (width, height): (u32, u32),
+) -> Result<Vec<u8>> {
+    let design = &scenario.design;
+    Ok(match format {
+        MapFormat::Csv => csv_report(map, design).into_bytes(),
+        MapFormat::Json => json_report(map, scenario)?.into_bytes(),
         MapFormat::Png | MapFormat::Svg => {
             font::register();
             let figure = MapFigure {
                 design,
                 config: &scenario.config,
-                map: &map,
+                map,
             };
             if format == MapFormat::Png {
-                encode_png(&render_map_rgb(&figure, args.size.0, args.size.1)?)?
+                encode_png(&render_map_rgb(&figure, width, height)?)?
             } else {
-                render_map_svg(&figure, args.size.0, args.size.1)?.into_bytes()
+                render_map_svg(&figure, width, height)?.into_bytes()
             }
         }
-    };
-    output::write_report(
-        args.out.as_deref(),
-        image,
-        format == MapFormat::Png,
-        || format!("{}-map-{}", file_stem(&design.name), value.name()),
-        &bytes,
-    )
+    })
 }

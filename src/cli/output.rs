@@ -154,12 +154,13 @@ fn words_or(words: &[String]) -> String {
 }
 
 /// Refuses an `--out` that is a folder (an existing one, or a path ending in `/`) where the
-/// command writes one file.
-pub fn refuse_folder(command: &str, out: &Path, example: &str) -> Result<()> {
+/// command writes one file; `more` is added to the message (how to write several, if the
+/// command can).
+pub fn refuse_folder(command: &str, out: &Path, example: &str, more: &str) -> Result<()> {
     let text = out.as_os_str().to_string_lossy();
     if out.is_dir() || text.ends_with('/') {
         bail!(
-            "command line: `--out {}`: it is a folder, not a file, and `{command}` writes one file: name it, e.g. {}",
+            "command line: `--out {}`: it is a folder, not a file, and `{command}` writes one file: name it, e.g. {}{more}",
             out.display(),
             out.join(example).display()
         );
@@ -168,17 +169,31 @@ pub fn refuse_folder(command: &str, out: &Path, example: &str) -> Result<()> {
 }
 
 /// Refuses an `--out` whose extension names a file format (`top.png`) where the command writes
-/// a set of files into a folder: it would silently make a folder of that name.
-pub fn refuse_file_name(command: &str, out: &Path) -> Result<()> {
+/// a set of files into a folder: it would silently make a folder of that name. `example` is a
+/// folder to suggest, `one` how to write a single file instead.
+pub fn refuse_file_name(command: &str, out: &Path, example: &str, one: &str) -> Result<()> {
     if !out.is_dir()
         && let Some(ext) = extension_format(out)
     {
         bail!(
-            "command line: `--out {}` names a {ext} file, but `{command}` writes its files into a folder: give a folder, e.g. `--out figures` (with `--figure NAME` for one figure)",
+            "command line: `--out {}` names a {ext} file, but `{command}` writes its files into a folder: give a folder, e.g. `--out {example}` ({one})",
             out.display()
         );
     }
     Ok(())
+}
+
+/// Says on standard error that an old spelling was read: `old` is now `new` (`why`, if not
+/// empty, says what changed). Old spellings are read for one release, then refused.
+pub fn deprecated(old: &str, new: &str, why: &str) {
+    let why = if why.is_empty() {
+        String::new()
+    } else {
+        format!(" ({why})")
+    };
+    eprint_line(&format!(
+        "warning: `{old}` is now `{new}`{why}: the old spelling is read in this release only"
+    ));
 }
 
 /// Writes `--out`'s file (see [`crate::files::write_out`]) and says so: "wrote PATH" on

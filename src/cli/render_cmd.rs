@@ -92,11 +92,14 @@ pub struct RenderArgs {
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
-    /// 3-D view: tilt above the ground (degrees, 0 to 90).
+    /// 3-D view: tilt above the ground (degrees, 0 to 90). Only the trajectory3d figure
+    /// changes with the view; every figure asked for is still drawn and rewritten (the others
+    /// the same as before): give --figure trajectory3d to write the 3-D one only.
     #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
     pub pitch: f64,
     /// 3-D view: turn about the vertical (degrees; 0 looks along +X from behind the thrower,
-    /// positive moves the viewpoint to the thrower's right).
+    /// positive moves the viewpoint to the thrower's right). Like --pitch, only trajectory3d
+    /// changes, but every figure asked for is rewritten.
     #[arg(long, value_name = "DEG", default_value_t = View::default().yaw_deg, value_parser = parse_yaw, allow_hyphen_values = true)]
     pub yaw: f64,
     /// Image format.
@@ -125,7 +128,12 @@ fn parse_yaw(s: &str) -> Result<f64, String> {
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
-    super::output::refuse_file_name("render", &args.out)?;
+    super::output::refuse_file_name(
+        "render",
+        &args.out,
+        "figures",
+        "with `--figure NAME` for one figure",
+    )?;
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;

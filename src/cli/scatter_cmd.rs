@@ -48,10 +48,15 @@ pub struct ScatterArgs {
     pub scenario: ScenarioArgs,
     #[command(flatten)]
     pub spread: SpreadArgs,
-    /// How many throws.
-    #[arg(long, short = 'n', value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS as u64,
+    /// How many scattered throws to fly. The old `-n N` is read too, with a note, in this
+    /// release only.
+    #[arg(long, value_name = "N", default_value_t = batch::DEFAULT_SCATTER_THROWS as u64,
         allow_negative_numbers = true, value_parser = super::counts::count(1, batch::MAX_FLIGHTS as u64))]
     pub throws: u64,
+    /// The old spelling of `--throws` (hidden).
+    #[arg(short = 'n', value_name = "N", hide = true, conflicts_with = "throws",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, batch::MAX_FLIGHTS as u64))]
+    pub old_throws: Option<u64>,
     /// Output format [default: the --out file's extension, else text].
     #[arg(long, short = 'f', value_enum)]
     pub format: Option<ScatterFormat>,
@@ -96,7 +101,7 @@ fn stats_and_expected_with_progress(
 /// Runs `scatter`.
 pub fn run(args: &ScatterArgs) -> Result<()> {
     if let Some(out) = args.out.as_deref() {
-        output::refuse_folder("scatter", out, "scatter.csv")?;
+        output::refuse_folder("scatter", out, "scatter.csv", "")?;
     }
     let format = output::choose_format(
         "scatter",
@@ -104,24 +109,32 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
         args.out.as_deref(),
         ScatterFormat::Text,
     )?;
+    let throws = match args.old_throws {
+        Some(n) => {
+            output::deprecated(
+                &format!("scatter -n {n}"),
+                &format!("scatter --throws {n}"),
+                "",
+            );
+            n
+        }
+        None => args.throws,
+    };
     let scenario = args.scenario.resolve()?;
-    if args.throws == 0 {
-        bail!("command line: `--throws` = 0: at least one throw");
-    }
     let keeps_all = matches!(
         format,
         ScatterFormat::Json | ScatterFormat::Png | ScatterFormat::Svg
     );
-    if keeps_all && args.throws > batch::MAX_KEPT_THROWS as u64 {
+    if keeps_all && throws > batch::MAX_KEPT_THROWS as u64 {
         bail!(
             "command line: `--throws` = {} is too many for `--format {}`, which holds every throw in memory: at most {} (text and csv take up to {}, a chunk at a time)",
-            args.throws,
+            throws,
             format_name(format),
             batch::MAX_KEPT_THROWS,
             batch::MAX_FLIGHTS
         );
     }
-    let spec = args.spread.forgiveness(args.throws)?;
+    let spec = args.spread.forgiveness(throws)?;
     let boomerang = scenario.design.boomerang();
     let sim = Simulator::new(&boomerang, &scenario.config)?;
     let event_options = args.events.options()?;

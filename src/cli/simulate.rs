@@ -41,11 +41,17 @@ pub struct SimulateArgs {
     /// Write to this file (atomically; its folder is created if missing) instead of printing.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
-    /// Also fly N throws scattered around this one (default 1000) and say in what share of them
-    /// it comes back (see `boomsim scatter` for the spread options).
-    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "1000",
+    /// Also fly throws scattered around this one (1000, or --throws) and say in what share of
+    /// them it comes back (see `boomsim scatter` for the spread options). The old `--scatter N`
+    /// is read as `--throws N`, with a note, in this release only.
+    #[arg(long, value_name = "N", num_args = 0..=1,
         allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
-    pub scatter: Option<u64>,
+    pub scatter: Option<Option<u64>>,
+    /// How many scattered throws to fly around this one (default 1000; giving it implies
+    /// --scatter).
+    #[arg(long, value_name = "N",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+    pub throws: Option<u64>,
     #[command(flatten)]
     pub spread: super::common::SpreadArgs,
     #[command(flatten)]
@@ -56,12 +62,18 @@ pub struct SimulateArgs {
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let out = args.out.as_deref().map(Path::new);
     if let Some(out) = out {
-        super::output::refuse_folder("simulate", out, "flight.json")?;
+        super::output::refuse_folder("simulate", out, "flight.json", "")?;
     }
     let format = super::output::choose_format("simulate", args.format, out, Format::Text)?;
-    if args.scatter.is_some() && format == Format::Csv {
+    let throws = scatter_throws(args)?;
+    if throws.is_some() && format == Format::Csv {
         anyhow::bail!(
-            "command line: `--scatter` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)"
+            "command line: `{}` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)",
+            if args.scatter.is_some() {
+                "--scatter"
+            } else {
+                "--throws"
+            }
         );
     }
     let scenario = args.scenario.resolve()?;
@@ -69,8 +81,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let sim = Simulator::new(&boomerang, &scenario.config)?;
     let flight = sim.fly(&scenario.throw)?;
     let scores = events::score_all(&flight.summary, &args.events.options()?);
-    let scatter = match args.scatter {
-        Some(0) => anyhow::bail!("command line: `--scatter` = 0: at least one throw"),
+    let scatter = match throws {
         Some(n) => {
             let spec = args.spread.forgiveness(n)?;
             let stats = super::common::stats_with_progress(&sim, &scenario.throw, &spec)?;
@@ -108,6 +119,27 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     match &args.out {
         Some(path) => super::output::write_out_saying(Path::new(path), write),
         None => write_stdout(write),
+    }
+}
+
+/// The throws of the scatter asked for, if any: `--throws N` (alone or with `--scatter`),
+/// `--scatter` alone (1000), or the old `--scatter N`, read with a note.
+fn scatter_throws(args: &SimulateArgs) -> Result<Option<u64>> {
+    match (args.scatter, args.throws) {
+        (Some(Some(n)), Some(_)) => anyhow::bail!(
+            "command line: `--scatter {n}` and `--throws`: give the count once, as --throws N"
+        ),
+        (Some(Some(n)), None) => {
+            super::output::deprecated(
+                &format!("simulate --scatter {n}"),
+                &format!("simulate --throws {n}"),
+                "one name for a throw count in every command",
+            );
+            Ok(Some(n))
+        }
+        (_, Some(n)) => Ok(Some(n)),
+        (Some(None), None) => Ok(Some(crate::sim::batch::DEFAULT_SCATTER_THROWS as u64)),
+        (None, None) => Ok(None),
     }
 }
 

@@ -27,7 +27,7 @@ pub enum GoalArg {
     /// Caught as near the thrower's feet as possible (within --tolerance).
     #[default]
     Catch,
-    /// The longest flight that is caught or lands within --within metres.
+    /// The longest flight that is caught or lands within --aloft-within metres (default 20).
     TimeAloft,
     /// Accuracy: the most points for where it lands untouched.
     Accuracy,
@@ -82,14 +82,20 @@ pub struct SolveArgs {
     /// What to search for.
     #[arg(long, value_enum, default_value = "catch")]
     pub goal: GoalArg,
-    /// With --goal time-aloft: the farthest from the thrower a flight may come back (m).
+    /// With --goal time-aloft: the farthest from the thrower a flight may be caught or land and
+    /// still count (m; default 20). It was `solve --within`, read with a note in this release
+    /// only: `--within` is the catch radius of `simulate --scatter`, `scatter` and `map`.
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub aloft_within: Option<f64>,
+    /// The old spelling of `--aloft-within` (hidden; see [`SolveArgs::aloft_within_m`]).
     #[arg(
         long,
         value_name = "M",
-        default_value = "20",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        hide = true,
+        conflicts_with = "aloft_within"
     )]
-    pub within: f64,
+    pub within: Option<f64>,
     /// With --goal catch: stop once caught this near (m).
     #[arg(
         long,
@@ -105,9 +111,15 @@ pub struct SolveArgs {
     /// same throws for every candidate) instead of one throw's score.
     #[arg(long)]
     pub robust: bool,
-    /// With --robust: scattered throws per candidate.
-    #[arg(long, value_name = "N", default_value = "128", requires = "robust")]
-    pub robust_throws: usize,
+    /// With --robust: how many scattered throws to fly around each candidate (default 128).
+    /// The old `--robust-throws N` is read too, with a note, in this release only.
+    #[arg(long, value_name = "N", requires = "robust",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, MAX_ROBUST_THROWS))]
+    pub throws: Option<u64>,
+    /// The old spelling of `--throws` (hidden).
+    #[arg(long, value_name = "N", requires = "robust", hide = true, conflicts_with = "throws",
+        allow_negative_numbers = true, value_parser = super::counts::count(1, MAX_ROBUST_THROWS))]
+    pub robust_throws: Option<u64>,
     /// Fast Catch and Endurance: the time to throw again once back in the bullseye (s).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub rethrow: Option<f64>,
@@ -166,8 +178,9 @@ impl SolveArgs {
             })?;
             *slot = FreeParam::bounded(param, lo, hi).map_err(|e| anyhow!("--bound: {e}"))?;
         }
+        let (within_flag, within_m) = self.aloft_within_m()?;
         let limits = crate::input::Limits::closed(0.0, 1000.0);
-        for (flag, v) in [("within", self.within), ("tolerance", self.tolerance)] {
+        for (flag, v) in [(within_flag, within_m), ("tolerance", self.tolerance)] {
             if !limits.contains(v) {
                 bail!(
                     "command line: `--{flag}` = {} is out of range: allowed {}",
@@ -178,14 +191,20 @@ impl SolveArgs {
         }
         let mut robust = None;
         if self.robust {
-            if !(1..=2000).contains(&self.robust_throws) {
-                bail!(
-                    "command line: `--robust-throws` = {} is out of range: allowed at least 1 and at most 2000",
-                    self.robust_throws
-                );
-            }
+            let throws = match self.robust_throws {
+                Some(n) => {
+                    super::output::deprecated(
+                        &format!("solve --robust-throws {n}"),
+                        &format!("solve --throws {n}"),
+                        "one name for a throw count in every command",
+                    );
+                    n
+                }
+                None => self.throws.unwrap_or(Robust::default().throws as u64),
+            };
             robust = Some(Robust {
-                throws: self.robust_throws,
+                // At most MAX_ROBUST_THROWS: the parser's range.
+                throws: throws as usize,
                 ..Robust::default()
             });
         }
@@ -215,12 +234,47 @@ impl SolveArgs {
         }
         Ok(SolveSpec {
             free,
-            goal: self.goal.goal(self.within),
+            goal: self.goal.goal(within_m),
             tolerance_m: self.tolerance,
             max_flights: max_flights as usize, // checked above: positive
             event_options,
             robust,
         })
+    }
+}
+
+/// The most scattered throws per candidate of a robust search.
+const MAX_ROBUST_THROWS: u64 = 2000;
+
+/// The time-aloft goal's limit when none is given (m).
+const DEFAULT_ALOFT_WITHIN_M: f64 = 20.0;
+
+impl SolveArgs {
+    /// The time-aloft goal's limit (m) and its flag as typed: `--aloft-within`, or the old
+    /// `solve --within` with a note. The two meanings of `--within` coincide only with
+    /// `--goal time-aloft` (both are "back within d m of the thrower"), so only there is the old
+    /// spelling read; with any other goal it did nothing and is refused, as is `--aloft-within`,
+    /// rather than ignored.
+    fn aloft_within_m(&self) -> Result<(&'static str, f64)> {
+        let time_aloft = self.goal == GoalArg::TimeAloft;
+        match (self.aloft_within, self.within) {
+            (None, None) => Ok(("aloft-within", DEFAULT_ALOFT_WITHIN_M)),
+            (Some(v), _) if time_aloft => Ok(("aloft-within", v)),
+            (Some(_), _) => bail!(
+                "command line: `--aloft-within` is the limit of `--goal time-aloft`: add --goal time-aloft, or leave it out"
+            ),
+            (None, Some(v)) if time_aloft => {
+                super::output::deprecated(
+                    &format!("solve --within {}", fmt_num(v)),
+                    &format!("--aloft-within {}", fmt_num(v)),
+                    "`--within` is the catch radius of `simulate --scatter`, `scatter` and `map`",
+                );
+                Ok(("within", v))
+            }
+            (None, Some(_)) => bail!(
+                "command line: `solve` has no `--within`: that is the catch radius of `simulate --scatter`, `scatter` and `map`; the search's goals take --tolerance (goal catch: how near the feet) and --aloft-within (goal time-aloft)"
+            ),
+        }
     }
 }
 

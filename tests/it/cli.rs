@@ -237,20 +237,22 @@ fn design_list_and_show() {
     for name in ["classic2d", "tri3", "hex6"] {
         assert!(list.contains(name), "{list}");
     }
-    let show = stdout_of(&["design", "show", "classic2d"]);
+    let show = stdout_of(&["design", "show", "--design", "classic2d"]);
     for needle in [
         "M ", "I1 ", "I2 ", "I3 ", "A_tot", "Rg ", "R ", "lift", "dingle",
     ] {
         assert!(show.contains(needle), "missing {needle} in\n{show}");
     }
-    let json: serde_json::Value =
-        serde_json::from_str(&stdout_of(&["design", "show", "tri3", "--json"])).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&stdout_of(&[
+        "design", "show", "--design", "tri3", "--format", "json",
+    ]))
+    .unwrap();
     assert_eq!(json["elements"].as_array().unwrap().len(), 9);
     assert!((json["mass_g"].as_f64().unwrap() - 44.4).abs() < 0.01);
     assert_eq!(json["elements"][0]["normal"].as_array().unwrap().len(), 3);
     let path = common::design_path("hex6");
     let json: serde_json::Value =
-        serde_json::from_str(&stdout_of(&["design", "show", &path, "--json"])).unwrap();
+        serde_json::from_str(&stdout_of(&["design", "show", "-d", &path, "-f", "json"])).unwrap();
     assert_eq!(json["elements"].as_array().unwrap().len(), 18);
 }
 

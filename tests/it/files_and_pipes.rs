@@ -85,7 +85,7 @@ fn inputs_that_are_not_regular_files_are_refused_by_name_at_once() {
             );
         }
     }
-    let err = refused(&["design", "show", fifo]);
+    let err = refused(&["design", "show", "--design", fifo]);
     assert!(err.contains("it is a FIFO, not a file"), "{err}");
     let err = refused(&["simulate", "--design", dir.path().to_str().unwrap()]);
     assert!(err.contains("it is a folder, not a file"), "{err}");
@@ -147,8 +147,8 @@ fn a_full_disk_on_standard_output_is_an_error() {
         &["simulate"][..],
         &["simulate", "--format", "csv"][..],
         &["design", "list"][..],
-        &["design", "show", "tri3"][..],
-        &["design", "show", "tri3", "--json"][..],
+        &["design", "show", "--design", "tri3"][..],
+        &["design", "show", "--design", "tri3", "--format", "json"][..],
     ] {
         let full = std::fs::OpenOptions::new()
             .write(true)

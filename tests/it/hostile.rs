@@ -169,11 +169,11 @@ fn silent_no_ops_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let o = run(
         dir.path(),
-        &["simulate", "--scatter", "20", "--format", "csv"],
+        &["simulate", "--throws", "20", "--format", "csv"],
     );
     assert_eq!(o.status.code(), Some(1));
     assert!(
-        stderr(&o).contains("`--scatter` with `--format csv`"),
+        stderr(&o).contains("`--throws` with `--format csv`"),
         "{}",
         stderr(&o)
     );

@@ -229,6 +229,7 @@ fn negative_whole_numbers_get_the_range_message() {
     for args in [
         &["scatter", "--throws", "-1"][..],
         &["scatter", "--seed", "-1"],
+        &["simulate", "--throws", "-5"],
         &["simulate", "--scatter", "-5"],
         &["map", "--throws", "-3", "--format", "csv"],
         &["render", "--size", "-1x-1"],

@@ -265,7 +265,7 @@ fn design_show_reports_each_source_of_mass() {
     )
     .unwrap();
     let out = common::boomsim()
-        .args(["design", "show", path.to_str().unwrap()])
+        .args(["design", "show", "--design", path.to_str().unwrap()])
         .output()
         .unwrap();
     assert!(

@@ -110,7 +110,7 @@ fn csvs_are_byte_identical_with_one_and_two_threads() {
         "--format",
         "csv",
     ];
-    let scatter = ["scatter", "-n", "60", "--format", "csv"];
+    let scatter = ["scatter", "--throws", "60", "--format", "csv"];
     for args in [MAP, &forgiving[..], &scatter[..]] {
         let one = stdout_with(args, Some("1"));
         let two = stdout_with(args, Some("2"));
@@ -193,7 +193,7 @@ fn map_writes_a_png_and_says_where() {
 
 #[test]
 fn simulate_scatter_says_how_often_it_comes_back() {
-    let text = stdout_of(&["simulate", "--scatter", "40"]);
+    let text = stdout_of(&["simulate", "--throws", "40"]);
     let line = text
         .lines()
         .find(|l| l.starts_with("comes back in "))
@@ -205,7 +205,7 @@ fn simulate_scatter_says_how_often_it_comes_back() {
     // With no spread every throw is the sample throw, caught 4.7 m away: all of them within 5 m.
     let none = stdout_of(&[
         "simulate",
-        "--scatter",
+        "--throws",
         "10",
         "--sigma-spin",
         "0",
@@ -224,14 +224,21 @@ fn simulate_scatter_says_how_often_it_comes_back() {
         none.contains("comes back in 100% of throws (10 of 10"),
         "{none}"
     );
-    let json = stdout_of(&["simulate", "--scatter", "20", "--format", "json"]);
+    let json = stdout_of(&[
+        "simulate",
+        "--scatter",
+        "--throws",
+        "20",
+        "--format",
+        "json",
+    ]);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["scatter"]["stats"]["throws"], 20);
 }
 
 #[test]
 fn scatter_reports_the_shares_and_the_spread() {
-    let text = stdout_of(&["scatter", "-n", "50", "--seed", "3"]);
+    let text = stdout_of(&["scatter", "--throws", "50", "--seed", "3"]);
     for needle in [
         "scatter  50 throws, seed 3",
         "comes back in ",
@@ -244,8 +251,14 @@ fn scatter_reports_the_shares_and_the_spread() {
     ] {
         assert!(text.contains(needle), "{needle:?} missing in\n{text}");
     }
-    assert_eq!(text, stdout_of(&["scatter", "-n", "50", "--seed", "3"]));
-    assert_ne!(text, stdout_of(&["scatter", "-n", "50", "--seed", "4"]));
+    assert_eq!(
+        text,
+        stdout_of(&["scatter", "--throws", "50", "--seed", "3"])
+    );
+    assert_ne!(
+        text,
+        stdout_of(&["scatter", "--throws", "50", "--seed", "4"])
+    );
 }
 
 #[test]
@@ -300,4 +313,102 @@ fn ctrl_c_stops_a_map_and_writes_nothing() {
     );
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert!(left.is_empty(), "files left behind: {left:?}");
+}
+
+/// Issue 16: `--value` repeated writes one file per value into a folder (`--out DIR`, default
+/// `output/`), named `DESIGN-map-VALUE.EXT`, each the very file one `--value` writes; one value
+/// into a folder, or several into a file name, is refused saying so.
+#[test]
+fn several_values_write_one_file_each_into_a_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let small = [
+        "map",
+        "--x",
+        "layover=30:50:3",
+        "--y",
+        "aim=5:15:2",
+        "--throws",
+        "4",
+    ];
+    let run = |args: &[&str]| boomsim().current_dir(d).args(args).output().unwrap();
+    let values = ["catch", "range", "forgiveness"];
+    let mut args = small.to_vec();
+    for v in values {
+        args.extend(["--value", v]);
+    }
+    args.extend(["--format", "csv", "--out", "maps"]);
+    let o = run(&args);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(o.stdout.is_empty());
+    let paths = values.map(|v| format!("maps/classic2d-map-{v}.csv"));
+    assert_eq!(
+        stderr,
+        paths
+            .iter()
+            .map(|p| format!("wrote {p}\n"))
+            .collect::<String>()
+    );
+    for (v, path) in values.iter().zip(&paths) {
+        let one = run(&[&small[..], &["--value", v, "--format", "csv"]].concat());
+        assert!(one.status.success());
+        let written = std::fs::read(d.join(path)).unwrap();
+        assert!(written == one.stdout, "{path} differs from `--value {v}`");
+    }
+    // Figures, with the default folder: each path printed, as for one map.
+    let o = run(&[
+        &small[..],
+        &[
+            "--value",
+            "height",
+            "--value",
+            "time-aloft",
+            "--size",
+            "480x360",
+        ],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        String::from_utf8(o.stdout).unwrap(),
+        "output/classic2d-map-height.png\noutput/classic2d-map-time-aloft.png\n"
+    );
+    let one = run(&[
+        &small[..],
+        &[
+            "--value",
+            "time-aloft",
+            "--size",
+            "480x360",
+            "--out",
+            "one.png",
+        ],
+    ]
+    .concat());
+    assert!(one.status.success());
+    assert!(
+        std::fs::read(d.join("one.png")).unwrap()
+            == std::fs::read(d.join("output/classic2d-map-time-aloft.png")).unwrap()
+    );
+    // Several values and a file name; one value and a folder.
+    let o = run(&[
+        &small[..],
+        &["--value", "catch", "--value", "range", "--out", "m.png"],
+    ]
+    .concat());
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("`--out m.png` names a png file, but `map` writes its files into a folder: give a folder, e.g. `--out maps` (or give one --value for one file)"),
+        "{err}"
+    );
+    assert!(!d.join("m.png").exists());
+    let o = run(&[&small[..], &["--value", "range", "--out", "maps/"]].concat());
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("it is a folder, not a file, and `map` writes one file: name it, e.g. maps/map.png (a folder takes --value repeated: one file per value)"),
+        "{err}"
+    );
 }

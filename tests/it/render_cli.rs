@@ -425,3 +425,61 @@ fn a_folder_without_write_permission_is_refused() {
     assert!(stderr.contains("cannot write in locked"), "{stderr}");
     assert!(files_in(&locked).is_empty());
 }
+
+/// Issue 16: `--yaw` and `--pitch` turn the 3-D figure only. Every figure asked for is still
+/// drawn and rewritten, as the help says, and the others come out byte for byte as without them
+/// (so a set in one folder never mixes views or throws); `--figure trajectory3d` writes the
+/// 3-D one alone.
+#[test]
+fn the_view_angles_change_the_3d_figure_only_and_the_help_says_all_are_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let size = ["--size", "480x360"];
+    let (ok, _, stderr) = render_in(dir.path(), &[&size[..], &["--out", "a"]].concat());
+    assert!(ok, "{stderr}");
+    let view = ["--yaw", "-40", "--pitch", "60"];
+    let (ok, stdout, stderr) = render_in(dir.path(), &[&size[..], &view, &["--out", "b"]].concat());
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.lines().count(), 7, "all seven are written: {stdout}");
+    let names = files_in(&dir.path().join("a"));
+    assert_eq!(names, files_in(&dir.path().join("b")));
+    assert_eq!(names.len(), 7);
+    for name in &names {
+        let a = std::fs::read(dir.path().join("a").join(name)).unwrap();
+        let b = std::fs::read(dir.path().join("b").join(name)).unwrap();
+        if name.contains("trajectory3d") {
+            assert_ne!(a, b, "{name}: the view turns the 3-D figure");
+        } else {
+            assert!(a == b, "{name}: the view changed a figure that has none");
+        }
+    }
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &[
+            &size[..],
+            &view,
+            &["--figure", "trajectory3d", "--out", "c"],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.trim(), "c/classic2d-trajectory3d.png");
+    assert_eq!(
+        files_in(&dir.path().join("c")),
+        ["classic2d-trajectory3d.png"]
+    );
+    let out = boomsim().args(["render", "--help"]).output().unwrap();
+    let help = String::from_utf8(out.stdout).unwrap();
+    for needle in [
+        "Only the trajectory3d figure changes with the view; every figure asked for is still drawn and rewritten",
+        "give --figure trajectory3d to write the 3-D one only",
+        "only trajectory3d changes, but every figure asked for is rewritten",
+    ] {
+        assert!(
+            help.split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ")
+                .contains(needle),
+            "{needle:?} missing in\n{help}"
+        );
+    }
+}

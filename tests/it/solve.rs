@@ -332,7 +332,9 @@ fn an_aussie_search_scores_what_simulate_scores_for_the_written_throw() {
         .sum();
     assert_eq!(sum, points);
     // scatter reports every event's expected score.
-    let scatter = json_of(&["scatter", "--throw", file, "-n", "40", "--format", "json"]);
+    let scatter = json_of(&[
+        "scatter", "--throw", file, "--throws", "40", "--format", "json",
+    ]);
     let expected = scatter["expected"].as_array().unwrap();
     assert_eq!(expected.len(), 5);
     let e = expected.iter().find(|e| e["event"] == "aussie").unwrap();

@@ -263,6 +263,30 @@ pub struct ReturnMap {
     pub cells: Vec<MapCell>,
 }
 
+impl ReturnMap {
+    /// The same map showing `value`. Every value but `forgiveness` is read from a cell's own
+    /// flight, which a map of any value holds (a forgiveness cell flies its own throw first,
+    /// the same flight), so one computed map gives the others without flying again, to the
+    /// same bits. `None` for `forgiveness` from a map that did not fly the scatters.
+    pub fn showing(&self, value: MapValue) -> Option<ReturnMap> {
+        if value == self.spec.value {
+            return Some(self.clone());
+        }
+        if value == MapValue::Forgiveness {
+            return None;
+        }
+        let mut map = self.clone();
+        map.spec.value = value;
+        for cell in &mut map.cells {
+            if let Ok(f) = &mut cell.flight {
+                f.value = value.of(&f.summary);
+                f.forgiveness = None;
+            }
+        }
+        Some(map)
+    }
+}
+
 /// Computes the map `spec` of `design` (tuned by `tuning`) around `throw`, flown with `config`:
 /// the cells of `shard`, in parallel, in index order.
 pub fn compute_map(
@@ -476,6 +500,52 @@ fn fly_cell(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A map read from another value's cells is the map computed for that value, bit for
+    /// bit: from a forgiveness map (whose cells fly their own throw besides the scatter) and
+    /// from a catch map, every other value; forgiveness only from a forgiveness map.
+    #[test]
+    fn a_map_shows_any_value_as_if_computed_for_it() {
+        let design = Design::builtin("classic2d").expect("a built-in design");
+        let throw = design.throw.expect("its sample throw");
+        let config = SimConfig::default();
+        let tuning = Tuning::none(design.arms.len());
+        let control = Control {
+            cancel: None,
+            done: None,
+        };
+        let map_of = |value: MapValue| {
+            let mut spec = MapSpec::around(&throw, value);
+            spec.x = Axis::around(Param::Throw(ThrowParam::Layover), 40.0, 10.0, 3);
+            spec.y = Axis::around(Param::Throw(ThrowParam::WindAngle), 80.0, 20.0, 2);
+            spec.forgiveness.throws = 4;
+            compute_map(
+                &design,
+                &tuning,
+                &throw,
+                &config,
+                &spec,
+                Shard::default(),
+                &control,
+            )
+            .expect("the map is computed")
+        };
+        let forgiveness = map_of(MapValue::Forgiveness);
+        let catch = map_of(MapValue::Catch);
+        assert!(catch.cells.iter().any(|c| c.value().is_some()));
+        for value in MapValue::ALL {
+            let computed = map_of(value);
+            assert_eq!(
+                forgiveness.showing(value).as_ref(),
+                Some(&computed),
+                "{value:?}"
+            );
+            if value != MapValue::Forgiveness {
+                assert_eq!(catch.showing(value).as_ref(), Some(&computed), "{value:?}");
+            }
+        }
+        assert_eq!(catch.showing(MapValue::Forgiveness), None);
+    }
 
     #[test]
     fn shards_partition_the_cells() {
