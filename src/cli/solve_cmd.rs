@@ -215,9 +215,14 @@ impl SolveArgs {
             SolveSpec::DEFAULT_MAX_FLIGHTS as i64
         });
         let most = 5000 * per;
-        if !(1..=most).contains(&max_flights) {
+        if !(per..=most).contains(&max_flights) {
+            let one = if robust.is_some() {
+                " (one candidate: its throw and its --throws scattered throws)"
+            } else {
+                ""
+            };
             bail!(
-                "command line: `--max-flights` = {max_flights} is out of range: allowed at least 1 and at most {most}"
+                "command line: `--max-flights` = {max_flights} is out of range: allowed at least {per}{one} and at most {most}"
             );
         }
         let mut event_options = EventOptions::default();

@@ -356,6 +356,16 @@ pub enum SolveError {
     /// A parameter is named twice.
     #[error("`{0}` is free twice")]
     Repeated(&'static str),
+    /// The budget cannot fly one candidate (a robust candidate flies its throw and its scatter).
+    #[error(
+        "a budget of {max_flights} flights cannot fly one candidate, which takes {per_candidate}"
+    )]
+    TooFewFlights {
+        /// The budget given.
+        max_flights: usize,
+        /// The flights of one candidate.
+        per_candidate: usize,
+    },
 }
 
 const FAILED: f64 = 3000.0;
@@ -675,6 +685,14 @@ pub fn solve_controlled(
         if spec.free[..i].iter().any(|g| g.param == f.param) {
             return Err(SolveError::Repeated(f.param.name()));
         }
+    }
+    // Regression (found by the command-line property test): `--robust --throws 5
+    // --max-flights 5` flew no candidate at all and then indexed the empty list of them.
+    if spec.max_flights < spec.flights_per_candidate() {
+        return Err(SolveError::TooFewFlights {
+            max_flights: spec.max_flights,
+            per_candidate: spec.flights_per_candidate(),
+        });
     }
     sim.fly_summary(start).map_err(SolveError::Start)?;
     let n = spec.free.len();

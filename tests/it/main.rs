@@ -7,6 +7,7 @@
 mod common;
 
 mod aero_loads;
+mod any_command;
 mod any_input;
 mod bad_input;
 mod batch;

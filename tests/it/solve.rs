@@ -341,3 +341,36 @@ fn an_aussie_search_scores_what_simulate_scores_for_the_written_throw() {
     let mean = e["expected"].as_f64().unwrap();
     assert!((0.0..=20.0).contains(&mean), "{e}");
 }
+
+/// Regression (found by `any_command`): `solve --robust --throws 5 --max-flights 5` panicked
+/// (the budget flew no candidate, then the search indexed the empty list). The command line
+/// refuses a budget under one candidate's flights, and so does the library.
+#[test]
+fn a_budget_under_one_robust_candidate_is_refused() {
+    let out = boomsim()
+        .args(["solve", "--robust", "--throws", "5", "--max-flights", "5"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("`--max-flights` = 5 is out of range: allowed at least 6 (one candidate: its throw and its --throws scattered throws)"),
+        "{err}"
+    );
+    let design = common::design("classic2d");
+    let throw = design.throw.unwrap();
+    let sim = Simulator::new(&design.boomerang(), &SimConfig::default()).unwrap();
+    let spec = SolveSpec {
+        max_flights: 5,
+        robust: Some(boomsim::sim::solve::Robust {
+            throws: 5,
+            ..Default::default()
+        }),
+        ..SolveSpec::new(Goal::Catch)
+    };
+    let e = solve(&sim, &throw, &spec).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "a budget of 5 flights cannot fly one candidate, which takes 6"
+    );
+}
