@@ -6,8 +6,8 @@
 
 use boomsim::design::Design;
 use boomsim::render::{CompareReport, FigureOptions, encode_png, render_compare_rgb};
-use boomsim::sim::compare::{Comparison, separation};
-use boomsim::sim::{Inflow, SimConfig, Simulator};
+use boomsim::sim::compare::{Side, compare_sides};
+use boomsim::sim::{Inflow, SimConfig};
 
 fn main() -> anyhow::Result<()> {
     let out = std::env::args()
@@ -20,22 +20,27 @@ fn main() -> anyhow::Result<()> {
         inflow: Inflow::Momentum,
         ..SimConfig::default()
     };
-    let a = Simulator::new(&tri3.boomerang(), &config)?.fly(&throw)?;
-    let b = Simulator::new(&hex6.boomerang(), &config)?.fly(&throw)?;
-    let comparison = Comparison {
-        hess_config: config,
-        rigid_config: config,
-        separation: separation(&a, &b),
-        hess: a,
-        rigid: b,
-    };
-    let boomerang = tri3.boomerang();
+    let (a, b) = (tri3.boomerang(), hex6.boomerang());
+    let comparison = compare_sides(
+        &throw,
+        [
+            Side {
+                label: "tri3",
+                boomerang: &a,
+                config,
+            },
+            Side {
+                label: "hex6",
+                boomerang: &b,
+                config,
+            },
+        ],
+    )?;
     let report = CompareReport {
-        design_name: "tri3 against hex6 in the arm wake (Hess, momentum inflow)",
-        boomerang: &boomerang,
+        design_name: "In the arm wake (Hess's model, momentum inflow)",
+        boomerang: &a,
         throw: &throw,
         comparison: &comparison,
-        labels: Some(["tri3", "hex6"]),
     };
     let image = render_compare_rgb(&report, &FigureOptions::default())?;
     std::fs::write(&out, encode_png(&image)?)?;

@@ -1,10 +1,11 @@
 //! The words and numbers a person reads about a flight, written once for the command line, the
 //! figures and the terminal UI: the summary as labelled rows (text report, UI box) and as short
-//! parts (a figure's header), and the landing point in a thrower's words. Everything here is
+//! parts (a figure's header), the landing point in a thrower's words, and what the sides of a
+//! comparison are called. Everything here is
 //! pure text: no terminal, no drawing.
 
 use crate::sim::batch::{Forgiveness, ScatterStats, Share};
-use crate::sim::{Flight, FlightSummary, Return, StopReason};
+use crate::sim::{Flight, FlightSummary, Model, Return, SimConfig, StopReason};
 
 /// How good a return is, for colouring it: near, middling, far, or none.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -202,4 +203,41 @@ pub fn event_row(e: &crate::sim::events::EventScore) -> SummaryRow {
         label: e.event.label(),
         value,
     }
+}
+
+/// What a model is called beside another: `Hess`, `rigid body`.
+pub fn model_label(model: Model) -> &'static str {
+    match model {
+        Model::Hess => "Hess",
+        Model::Rigid => "rigid body",
+    }
+}
+
+/// What the two sides of a comparison are called when the user names them not: their models
+/// (`Hess`, `rigid body`) and, when both fly one model, what else tells them apart — the arm
+/// wake (`Hess, momentum inflow`), the preset or Δt, and failing all that `(a)` and `(b)`.
+pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
+    let [a, b] = configs;
+    let mut labels = configs.map(|c| model_label(c.model).to_string());
+    if a.model != b.model {
+        return labels;
+    }
+    let steps = |c: &SimConfig| match (c.model, c.preset_name()) {
+        (Model::Hess, Some(p)) => p.name().to_string(),
+        _ => format!("Δt {} s", crate::input::fmt_num(c.dt_s)),
+    };
+    for (label, c) in labels.iter_mut().zip(configs) {
+        if a.inflow != b.inflow && !c.inflow.is_none() {
+            label.push_str(&format!(", {} inflow", c.inflow.name()));
+        }
+        if (a.dt_s, a.phases, a.refresh, a.integrator) != (b.dt_s, b.phases, b.refresh, b.integrator)
+        {
+            label.push_str(&format!(", {}", steps(c)));
+        }
+    }
+    if labels[0] == labels[1] {
+        labels[0].push_str(" (a)");
+        labels[1].push_str(" (b)");
+    }
+    labels
 }

@@ -6,9 +6,10 @@
 //! The rooms: one file per command (`simulate`, `render_cmd`, `compare_cmd`, `solve_cmd`,
 //! `map_cmd`, `scatter_cmd`, `design_cmd`, `tui_cmd`); what several commands share in
 //! [`common`] (the batch runner, the CSV summary columns, the scatter options, image sizes, the
-//! settings in words), so commands import it and not each other; `scenario`'s options and
-//! [`params`]'s registry flags; [`syntax`], the small languages (`NAME=LO:HI:N`, `K/N`,
-//! `NAME=LO:HI`); `output`, standard output and reports.
+//! settings in words) and `sides` (the two sides of `compare` and of the compare figure), so
+//! commands import them and not each other; `scenario`'s options and [`params`]'s registry flags;
+//! [`syntax`], the small languages (`NAME=LO:HI:N`, `K/N`, `NAME=LO:HI`); `output`, standard
+//! output and reports.
 
 pub mod common;
 mod compare_cmd;
@@ -21,6 +22,7 @@ mod plan_cmd;
 mod render_cmd;
 mod scatter_cmd;
 mod scenario;
+mod sides;
 mod simulate;
 mod solve_cmd;
 pub mod syntax;
@@ -52,7 +54,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Simulate a flight and write its figures as PNG (or SVG) files.
     Render(render_cmd::RenderArgs),
-    /// Fly one throw with Hess's model and with the rigid body, and say how far the paths part.
+    /// Fly one throw on two sides (Hess's model and the rigid body, or one model with and
+    /// without the arm wake, …), and say how far the paths part.
     Compare(compare_cmd::CompareArgs),
     /// Search the throw that brings the boomerang back to your feet (or the longest flight that
     /// comes back), changing only the free parameters.

@@ -8,12 +8,13 @@
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 
 use super::common::{file_stem, parse_size};
 use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
+use super::sides::SidesArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{self, CompareReport, Figure, FigureOptions, FlightReport, View};
 use crate::sim::Simulator;
@@ -37,7 +38,8 @@ pub enum FigureArg {
     Height,
     /// The boomerang's plan form.
     Plan,
-    /// The throw flown with Hess's model and with the rigid body (not among the default seven).
+    /// The throw flown on two sides, Hess's model and the rigid body unless --sides says
+    /// otherwise (not among the default seven).
     Compare,
 }
 
@@ -83,6 +85,9 @@ impl ImageFormat {
 pub struct RenderArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The two sides of the compare figure (as for `compare`).
+    #[command(flatten)]
+    pub sides: SidesArgs,
     /// Folder to write the figures in (created if missing).
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
@@ -155,13 +160,14 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         figures = Figure::ALL.to_vec();
     }
     let comparison = if figures.contains(&Figure::Compare) {
-        let inflow = scenario.config.inflow;
-        Some(super::compare_cmd::fly_both(
-            &scenario,
-            None,
-            (inflow, inflow),
-        )?)
+        let sides = args.sides.resolve(&scenario)?;
+        Some(super::sides::fly(&scenario, &sides)?)
     } else {
+        if args.sides.any() {
+            bail!(
+                "--sides, --inflow-a/-b, --hess-inflow, --rigid-inflow, --preset-a/-b, --label-a/-b and --rigid-dt set the sides of the compare figure: add --figure compare"
+            );
+        }
         None
     };
     // Draw everything first: a drawing failure writes nothing.
@@ -174,7 +180,6 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     boomerang: &boomerang,
                     throw: &scenario.throw,
                     comparison,
-                    labels: None,
                 };
                 match args.format {
                     ImageFormat::Png => {

@@ -235,14 +235,14 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
     style_mesh(&mut chart.configure_mesh(), ctx)
         .x_label_formatter(&number)
         .y_label_formatter(&number)
-        .y_label_style(ctx.text_in(ctx.small_px, pal.spin))
+        .y_label_style(ctx.text_of_series(ctx.small_px, pal.spin))
         .x_desc("time (s)")
         .y_desc("spin (Hz)")
         .axis_desc_style(ctx.text(ctx.text_px))
         .draw()?;
     chart
         .configure_secondary_axes()
-        .label_style(ctx.text_in(ctx.small_px, pal.speed))
+        .label_style(ctx.text_of_series(ctx.small_px, pal.speed))
         .axis_desc_style(ctx.text(ctx.text_px))
         .axis_style(ctx.stroke(pal.ink, ctx.hair))
         .y_label_formatter(&number)

@@ -96,6 +96,53 @@ fn from_linear(v: f64) -> u8 {
     (c * 255.0).round() as u8
 }
 
+/// WCAG 2's relative luminance of `c` (0 black to 1 white).
+pub fn luminance(c: Rgb) -> f64 {
+    0.2126 * to_linear(c.0) + 0.7152 * to_linear(c.1) + 0.0722 * to_linear(c.2)
+}
+
+/// WCAG 2's contrast ratio of two colours, 1 (the same) to 21 (black on white).
+pub fn contrast_ratio(a: Rgb, b: Rgb) -> f64 {
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+/// The least contrast coloured text keeps on the paper: WCAG's 4.5:1 for body text. A series'
+/// own colour (Okabe–Ito orange is 2.0:1 on white) reads as a line but not as small text.
+pub const TEXT_CONTRAST: f64 = 4.5;
+
+/// `c` darkened (towards black in linear light, its hue kept) just enough for text on `paper`
+/// to reach [`TEXT_CONTRAST`]; `c` itself when it already does.
+pub fn text_shade(c: Rgb, paper: Rgb) -> Rgb {
+    if contrast_ratio(c, paper) >= TEXT_CONTRAST {
+        return c;
+    }
+    let v = [to_linear(c.0), to_linear(c.1), to_linear(c.2)];
+    let at = |k: f64| {
+        (
+            from_linear(v[0] * k),
+            from_linear(v[1] * k),
+            from_linear(v[2] * k),
+        )
+    };
+    // Bisection on the scale of linear light: contrast falls as the scale rises.
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if contrast_ratio(at(mid), paper) >= TEXT_CONTRAST {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // The rounding to 8 bits can lose a little: step down until it holds.
+    let mut k = lo;
+    while contrast_ratio(at(k), paper) < TEXT_CONTRAST && k > 0.0 {
+        k = (k - 0.002).max(0.0);
+    }
+    at(k)
+}
+
 /// How `c` looks to a deuteranope (Machado et al. 2009, severity 1.0, in linear sRGB).
 pub fn deuteranopia(c: Rgb) -> Rgb {
     const M: [[f64; 3]; 3] = [

@@ -1,7 +1,14 @@
-//! The compare figure: one throw flown with Hess's model and with the rigid body. Left, both
-//! paths from above (over the field's circles) and in 3-D with their shadows; right, stand-up,
-//! incidence and spin against time over the span both fly. The rigid model's curves are drawn
-//! through every 0.01 s sample, never thinned, so its wobble at the spin rate shows.
+//! The compare figure: one throw flown on two labelled sides (Hess's model and the rigid body, or
+//! one model with and without the arm wake, …). Left, both paths from above (over the field's
+//! circles) and in 3-D with their shadows; right, stand-up, incidence and spin against time over
+//! the span both fly.
+//!
+//! A side sampled less often than it steps (the rigid body: every 0.01 s, while it nods at once
+//! and twice the spin rate, 21 and 42 Hz for the sample throw) is drawn against time as a band:
+//! the least and greatest value over the steps between each two samples
+//! ([`crate::sim::SampleBand`]). A line through its samples would alias the nodding into a
+//! zig-zag of the wrong frequency; the band shows how far it really swings. Its path, which the
+//! nodding hardly moves, is a line through the samples.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -9,13 +16,35 @@ use plotters::prelude::*;
 use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::{
-    Context, LegendItem, draw_legend, fit_line, legend_height, padded_range, smooth_line,
+    Context, LegendItem, draw_legend, fit_line, legend_height, padded_range, series_line,
+    smooth_line,
 };
 use super::trajectory3d::{fit_box, p, projection};
-use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport};
-use crate::sim::{Flight, Sample};
+use super::layout::Dash;
+use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
+use crate::sim::compare::FlownSide;
+use crate::sim::{Flight, Model, Sample, SampleBand, Span};
 
 type Pick = fn(&Sample) -> f64;
+type PickBand = fn(&SampleBand) -> Span;
+
+/// Whether the sides are the classic pair: Hess's model, then the rigid body, called so.
+fn classic(sides: &[FlownSide; 2]) -> bool {
+    sides[0].config.model == Model::Hess
+        && sides[1].config.model == Model::Rigid
+        && sides[0].label == "Hess"
+        && sides[1].label == "rigid body"
+}
+
+/// How side B's lines are drawn: a second pattern when it is a line like side A's, so the two
+/// read apart in grey; the rigid body's own solid, thinner line when its curves are bands.
+fn second_dash(sides: &[FlownSide; 2]) -> Dash {
+    if sides[1].bands.is_empty() {
+        Dash::Long
+    } else {
+        Dash::Solid
+    }
+}
 
 pub(super) fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -23,12 +52,13 @@ pub(super) fn draw<DB: DrawingBackend>(
     options: &FigureOptions,
 ) -> DrawResult<DB> {
     let c = report.comparison;
-    // The layout helpers size text from a one-flight context; the rigid flight stands in.
+    let [a, b] = &c.sides;
+    // The layout helpers size text from a one-flight context; side B stands in.
     let single = FlightReport {
         design_name: report.design_name,
         boomerang: report.boomerang,
         throw: report.throw,
-        flight: &c.rigid,
+        flight: &b.flight,
     };
     let ctx = Context::new(Figure::Compare, &single, options);
     root.fill(&ctx.colour(options.palette.paper))?;
@@ -36,21 +66,16 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (w, h) = body.dim_in_pixel();
     let (left, right) = body.split_horizontally((w as f64 * 0.44).round() as u32);
     let (top, three_d) = left.split_vertically((h as f64 * 0.5).round() as u32);
+    let dash = second_dash(&c.sides);
     draw_top(
         &top,
         &ctx,
-        c.hess.samples.as_slice(),
-        c.rigid.samples.as_slice(),
+        a.flight.samples.as_slice(),
+        b.flight.samples.as_slice(),
+        dash,
     )?;
-    draw_3d(&three_d, &ctx, &c.hess, &c.rigid)?;
-    draw_series(
-        &right,
-        &ctx,
-        &c.hess,
-        &c.rigid,
-        c.separation.compared_until_s,
-        report.labels,
-    )
+    draw_3d(&three_d, &ctx, &a.flight, &b.flight, dash)?;
+    draw_series(&right, &ctx, &c.sides, c.separation.compared_until_s)
 }
 
 /// The header: design and figure, the throw, and how the two flights end and part.
@@ -60,15 +85,16 @@ fn draw_header<DB: DrawingBackend>(
     report: &CompareReport<'_>,
 ) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
     let c = report.comparison;
+    let [a, b] = &c.sides;
     let (w, _) = root.dim_in_pixel();
     let m = ctx.margin as i32;
     let gap = (ctx.text_px * 0.35).round() as i32;
     let avail = w.saturating_sub(2 * ctx.margin);
     let body = ctx.text(ctx.text_px);
-    // Named sides are not the two models: the design name says what they are.
-    let heading = match report.labels {
-        None => format!("{}  —  {}", report.design_name, Figure::Compare.heading()),
-        Some(_) => report.design_name.to_string(),
+    let heading = if classic(&c.sides) {
+        format!("{}  —  {}", report.design_name, Figure::Compare.heading())
+    } else {
+        format!("{}  —  {} and {}", report.design_name, a.label, b.label)
     };
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
     let ends = |name: &str, f: &Flight| {
@@ -79,10 +105,9 @@ fn draw_header<DB: DrawingBackend>(
         )
     };
     let s = &c.separation;
-    let [first, second] = report.labels.unwrap_or(["Hess", "rigid body"]);
     let parts = vec![
-        ends(first, &c.hess),
-        ends(second, &c.rigid),
+        ends(&a.label, &a.flight),
+        ends(&b.label, &b.flight),
         match s.first_parted_t_s {
             Some(t) => format!("1 m apart at {t:.2} s"),
             None => "never 1 m apart".to_string(),
@@ -105,28 +130,27 @@ fn draw_header<DB: DrawingBackend>(
     Ok(root.split_vertically(y + gap).1)
 }
 
-fn legend(ctx: &Context<'_>, labels: Option<[&str; 2]>) -> [LegendItem; 2] {
+fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> [LegendItem; 2] {
     let pal = &ctx.options.palette;
-    let [first, second] = labels.unwrap_or(["Hess's model", "rigid body"]);
+    let [a, b] = if classic(sides) {
+        ["Hess's model".to_string(), "rigid body".to_string()]
+    } else {
+        [sides[0].label.clone(), sides[1].label.clone()]
+    };
+    let item = |label: &str, side: &FlownSide, colour: Rgb, dash: Dash| {
+        if side.bands.is_empty() {
+            LegendItem::line(label, colour, dash)
+        } else {
+            LegendItem::area(&format!("{label} (its range between samples)"), colour)
+        }
+    };
     [
-        LegendItem {
-            label: first.to_string(),
-            colour: pal.hess,
-            filled: false,
-            dash: super::layout::Dash::Solid,
-            mark: None,
-        },
-        LegendItem {
-            label: second.to_string(),
-            colour: pal.rigid,
-            filled: false,
-            dash: super::layout::Dash::Solid,
-            mark: None,
-        },
+        item(&a, &sides[0], pal.hess, Dash::Solid),
+        item(&b, &sides[1], pal.rigid, second_dash(sides)),
     ]
 }
 
-/// The rigid model's lines: a little thinner, and through every sample.
+/// Side B's path lines: a little thinner, through every sample.
 fn rigid_width(ctx: &Context<'_>) -> u32 {
     ctx.line_w.saturating_sub(1).max(1)
 }
@@ -136,6 +160,7 @@ fn draw_top<DB: DrawingBackend>(
     ctx: &Context<'_>,
     hess: &[Sample],
     rigid: &[Sample],
+    dash: Dash,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let both: Vec<Sample> = hess.iter().chain(rigid).copied().collect();
@@ -176,13 +201,13 @@ fn draw_top<DB: DrawingBackend>(
         hess.iter().map(|s| (s.position_m[0], s.position_m[1])),
         ctx.stroke(pal.hess, ctx.path_w),
     )?;
-    plot.draw(&PathElement::new(
-        rigid
-            .iter()
-            .map(|s| (s.position_m[0], s.position_m[1]))
-            .collect::<Vec<_>>(),
+    series_line(
+        plot,
+        ctx,
+        rigid.iter().map(|s| (s.position_m[0], s.position_m[1])),
         ctx.stroke(pal.rigid, rigid_width(ctx)),
-    ))?;
+        dash,
+    )?;
     for (samples, colour) in [(hess, pal.hess), (rigid, pal.rigid)] {
         if let Some(last) = samples.last() {
             plot.draw(&Cross::new(
@@ -200,13 +225,14 @@ fn draw_3d<DB: DrawingBackend>(
     ctx: &Context<'_>,
     hess: &Flight,
     rigid: &Flight,
+    dash: Dash,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let both: Vec<Sample> = hess.samples.iter().chain(&rigid.samples).copied().collect();
-    let ground = Ground::around(&both, 10.5, 0.04, 1.0);
+    // Fitted to the two flights, as the trajectory3d figure's box is.
+    let ground = Ground::fitted(&both, 2.5, 0.05);
     let step = ground_step(ground.size().0.max(ground.size().1));
-    let ground = Ground::around(&both, 10.5, 0.04, step);
-    let top_m = both.iter().map(|s| s.position_m[2]).fold(2.0, f64::max) * 1.1;
+    let top_m = both.iter().map(|s| s.position_m[2]).fold(2.0, f64::max) * 1.06;
     let (aw, ah) = area.dim_in_pixel();
     let m = ctx.margin;
     let (gw, gh) = ground.size();
@@ -281,14 +307,16 @@ fn draw_3d<DB: DrawingBackend>(
             .map(|s| p(s.position_m[0], s.position_m[1], s.position_m[2])),
         ctx.stroke(pal.hess, ctx.path_w),
     )?;
-    plot.draw(&PathElement::new(
+    series_line(
+        plot,
+        ctx,
         rigid
             .samples
             .iter()
-            .map(|s| p(s.position_m[0], s.position_m[1], s.position_m[2]))
-            .collect::<Vec<_>>(),
+            .map(|s| p(s.position_m[0], s.position_m[1], s.position_m[2])),
         ctx.stroke(pal.rigid, rigid_width(ctx)),
-    ))?;
+        dash,
+    )?;
     let note = format!("3-D, one scale; grid {step:.0} m");
     area.draw_text(&note, &ctx.text(ctx.small_px), (m as i32, m as i32))?;
     Ok(())
@@ -297,22 +325,21 @@ fn draw_3d<DB: DrawingBackend>(
 fn draw_series<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     ctx: &Context<'_>,
-    hess: &Flight,
-    rigid: &Flight,
+    sides: &[FlownSide; 2],
     until_s: f64,
-    labels: Option<[&str; 2]>,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let (legend_area, rest) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend_area, ctx, &legend(ctx, labels))?;
+    draw_legend(&legend_area, ctx, &legend(ctx, sides))?;
     let t_end = until_s.max(0.1);
-    let panels: [(&str, Pick); 3] = [
-        ("stand-up (°)", |s| s.stand_up_deg),
-        ("incidence (°)", |s| s.incidence_deg),
-        ("spin (Hz)", |s| s.spin_hz),
+    let panels: [(&str, Pick, PickBand); 3] = [
+        ("stand-up (°)", |s| s.stand_up_deg, |b| b.stand_up_deg),
+        ("incidence (°)", |s| s.incidence_deg, |b| b.incidence_deg),
+        ("spin (Hz)", |s| s.spin_hz, |b| b.spin_hz),
     ];
+    let dash = second_dash(sides);
     let rows = rest.split_evenly((3, 1));
-    for (i, ((name, pick), panel)) in panels.into_iter().zip(rows.iter()).enumerate() {
+    for (i, ((name, pick, pick_band), panel)) in panels.into_iter().zip(rows.iter()).enumerate() {
         let within = |f: &Flight| -> Vec<(f64, f64)> {
             f.samples
                 .iter()
@@ -320,8 +347,27 @@ fn draw_series<DB: DrawingBackend>(
                 .map(|s| (s.t_s, pick(s)))
                 .collect()
         };
-        let (hp, rp) = (within(hess), within(rigid));
-        let (lo, hi) = padded_range(hp.iter().chain(&rp).map(|(_, v)| *v), 0.06, (0.0, 1.0));
+        let lines = [within(&sides[0].flight), within(&sides[1].flight)];
+        let bands: [Vec<&SampleBand>; 2] = [0, 1].map(|k| {
+            sides[k]
+                .bands
+                .iter()
+                .filter(|b| b.t_to_s <= t_end + 1e-9)
+                .collect()
+        });
+        let band_values = bands.iter().flatten().flat_map(|b| {
+            let s = pick_band(b);
+            [s.min, s.max]
+        });
+        let (lo, hi) = padded_range(
+            lines
+                .iter()
+                .flatten()
+                .map(|(_, v)| *v)
+                .chain(band_values),
+            0.06,
+            (0.0, 1.0),
+        );
         let last = i == 2;
         let mut builder = chart_builder(panel, ctx, false);
         if !last {
@@ -338,8 +384,56 @@ fn draw_series<DB: DrawingBackend>(
             mesh.x_desc("time (s), over the span both fly");
         }
         mesh.draw()?;
-        smooth_line(chart.plotting_area(), hp, ctx.stroke(pal.hess, ctx.line_w))?;
-        chart.draw_series(LineSeries::new(rp, ctx.stroke(pal.rigid, rigid_width(ctx))))?;
+        let plot = chart.plotting_area();
+        // Side B first, side A over it.
+        let looks = [(pal.hess, Dash::Solid), (pal.rigid, dash)];
+        for k in [1, 0] {
+            let (colour, dash) = looks[k];
+            if bands[k].is_empty() {
+                series_line(
+                    plot,
+                    ctx,
+                    lines[k].iter().copied(),
+                    ctx.stroke(colour, ctx.line_w),
+                    dash,
+                )?;
+            } else {
+                draw_band(plot, ctx, &bands[k], pick_band, colour)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A banded side: filled between the least and the greatest value of each interval between
+/// samples (plotted at the interval's middle, from the first sample to the last), edged by thin
+/// lines so that a band narrower than a line still shows.
+fn draw_band<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
+    plot: &DrawingArea<DB, CT>,
+    ctx: &Context<'_>,
+    bands: &[&SampleBand],
+    pick: PickBand,
+    colour: Rgb,
+) -> DrawResult<DB> {
+    let (Some(first), Some(last)) = (bands.first(), bands.last()) else {
+        return Ok(());
+    };
+    let colour = ctx.colour(colour);
+    let edge = |end: fn(Span) -> f64| -> Vec<(f64, f64)> {
+        std::iter::once((first.t_from_s, end(pick(first))))
+            .chain(
+                bands
+                    .iter()
+                    .map(|b| (0.5 * (b.t_from_s + b.t_to_s), end(pick(b)))),
+            )
+            .chain(std::iter::once((last.t_to_s, end(pick(last)))))
+            .collect()
+    };
+    let (upper, lower) = (edge(|s| s.max), edge(|s| s.min));
+    let outline: Vec<(f64, f64)> = upper.iter().chain(lower.iter().rev()).copied().collect();
+    plot.draw(&Polygon::new(outline, colour.mix(0.35).filled()))?;
+    for line in [upper, lower] {
+        smooth_line(plot, line, colour.stroke_width(ctx.hair))?;
     }
     Ok(())
 }

@@ -44,6 +44,31 @@ impl Ground {
         }
     }
 
+    /// The ground a 3-D view needs: the flight's own extent (its path, the thrower and the 2 m
+    /// ring about them, `keep_radius_m`), with a margin of `pad` of the larger side (at least
+    /// 1 m) and not rounded out to the grid, so the box follows the flight rather than the
+    /// field: a short flight is not drawn small in a box of mostly empty ground.
+    pub fn fitted(samples: &[Sample], keep_radius_m: f64, pad: f64) -> Ground {
+        let r = keep_radius_m;
+        let (mut x0, mut x1, mut y0, mut y1) = (-r, r, -r, r);
+        for s in samples {
+            let [x, y, _] = s.position_m;
+            if x.is_finite() && y.is_finite() {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+        }
+        let p = (pad * (x1 - x0).max(y1 - y0)).max(1.0);
+        Ground {
+            x_min: x0 - p,
+            x_max: x1 + p,
+            y_min: y0 - p,
+            y_max: y1 + p,
+        }
+    }
+
     /// Widens the shorter side about its middle so that the sides are exactly in the ratio
     /// `x_over_y`: a figure with equal scales on both axes.
     pub fn with_aspect(self, x_over_y: f64) -> Ground {
@@ -212,6 +237,33 @@ mod tests {
         assert!((w / h - 2.0).abs() < 1e-12 && h == 40.0, "{w} x {h}");
         let (w, h) = g.with_aspect(0.5).size();
         assert!((w / h - 0.5).abs() < 1e-12 && w == 35.0, "{w} x {h}");
+    }
+
+    #[test]
+    fn a_fitted_ground_follows_the_flight_with_a_small_margin() {
+        // A flight from the thrower to 17 m out and 21 m right: the ground is its extent (with
+        // the thrower's 2.5 m about the origin) and 5% of its larger side (23.5 m) on every edge,
+        // not rounded out to a 5 m grid as the field view's is.
+        let g = Ground::fitted(&[sample(17.0, -21.0), sample(3.0, 2.0)], 2.5, 0.05);
+        let p = 0.05 * 23.5;
+        let want = Ground {
+            x_min: -2.5 - p,
+            x_max: 17.0 + p,
+            y_min: -21.0 - p,
+            y_max: 2.5 + p,
+        };
+        for (a, b) in [
+            (g.x_min, want.x_min),
+            (g.x_max, want.x_max),
+            (g.y_min, want.y_min),
+            (g.y_max, want.y_max),
+        ] {
+            assert!((a - b).abs() < 1e-12, "{g:?} against {want:?}");
+        }
+        // A flight that stays near the thrower keeps at least a metre of margin.
+        let g = Ground::fitted(&[sample(1.0, 1.0)], 2.5, 0.05);
+        assert_eq!(g.x_min, -3.5);
+        assert_eq!(g.x_max, 3.5);
     }
 
     #[test]

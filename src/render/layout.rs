@@ -123,6 +123,12 @@ impl<'a> Context<'a> {
         self.text_in(size, self.options.palette.ink)
     }
 
+    /// Text in a series' colour `c`, darkened where it would not read on the paper
+    /// ([`super::colours::text_shade`]): tick labels in their series' hue, still legible.
+    pub fn text_of_series(&self, size: f64, c: Rgb) -> TextStyle<'static> {
+        self.text_in(size, super::colours::text_shade(c, self.options.palette.paper))
+    }
+
     /// Text in colour `c`.
     pub fn text_in(&self, size: f64, c: Rgb) -> TextStyle<'static> {
         TextStyle {
@@ -281,16 +287,27 @@ pub(super) enum Dash {
 }
 
 impl Dash {
-    /// Dash and gap lengths (drawing pixels) for a line of width `w`, none when solid.
+    /// Dash and gap lengths (drawing pixels) for a line of width `w` (already [`Dash::width`]),
+    /// none when solid.
     fn pattern(self, ctx: &Context<'_>, w: u32) -> Option<(u32, u32)> {
         let u = (ctx.small_px * 0.5).max(w as f64);
         let (dash, gap) = match self {
             Dash::Solid => return None,
             Dash::Long => (2.4 * u, 0.9 * u),
             Dash::Short => (1.0 * u, 0.8 * u),
-            Dash::Dot => (w as f64, 0.9 * u),
+            Dash::Dot => (w as f64, 0.6 * u),
         };
         Some((dash.round() as u32, gap.round() as u32))
+    }
+
+    /// The stroke width a line of width `w` is drawn at with this pattern: dots half as heavy
+    /// again, since a dotted line inks a third of its length (and the light sky blue of
+    /// incidence went faint at 640×480 at the data lines' width).
+    fn width(self, w: u32) -> u32 {
+        match self {
+            Dash::Dot => (w * 3).div_ceil(2),
+            _ => w,
+        }
     }
 }
 
@@ -634,6 +651,10 @@ pub(super) fn series_line<DB: DrawingBackend, CT: CoordTranslate>(
     style: ShapeStyle,
     dash: Dash,
 ) -> DrawResult<DB> {
+    let style = ShapeStyle {
+        stroke_width: dash.width(style.stroke_width),
+        ..style
+    };
     let pattern = dash.pattern(ctx, style.stroke_width);
     styled_line(area, ctx_free_min(style), points, style, pattern)
 }
@@ -646,6 +667,10 @@ fn dashed<DB: DrawingBackend>(
     style: ShapeStyle,
     dash: Dash,
 ) -> DrawResult<DB> {
+    let style = ShapeStyle {
+        stroke_width: dash.width(style.stroke_width),
+        ..style
+    };
     match dash.pattern(ctx, style.stroke_width) {
         None => area.draw(&PathElement::new(px, style)),
         Some((d, g)) => area.draw(&DashedPathElement::new(px, d, g, style)),

@@ -43,6 +43,29 @@ fn axis_title(label: &str, unit: &str) -> String {
     }
 }
 
+/// What a map axis shows of its parameter: a throw parameter as it is; a tuning value as the
+/// arm's own value plus the adjustment (the arm's twist −1.5° and an offset of 1° read −0.5°, not
+/// "twist 1"), named after what it then is (`lift arm twist`, `lift arm mass`). `all.*` shows
+/// the arms' mean. Returns the value to add to the parameter's and the axis's name (no unit).
+fn shown(param: Param, design: &Design) -> (f64, String) {
+    let arm_name = |arm: usize| design.arms.get(arm).map_or("?", |a| a.name.as_str());
+    match param {
+        Param::Throw(p) => (0.0, p.label().to_string()),
+        Param::Arm { arm, value } => (
+            value.base(design, arm),
+            format!("{} {}", arm_name(arm), value.base_name()),
+        ),
+        Param::AllArms(value) => {
+            let n = design.arms.len().max(1);
+            let mean = (0..design.arms.len())
+                .map(|arm| value.base(design, arm))
+                .sum::<f64>()
+                / n as f64;
+            (mean, format!("{}, mean of every arm", value.base_name()))
+        }
+    }
+}
+
 /// A parameter value with its unit, as a header says it: `spin 21.0 Hz`, `layover 40°`.
 fn param_text(p: ThrowParam, v: f64) -> String {
     match p {
@@ -54,7 +77,18 @@ fn param_text(p: ThrowParam, v: f64) -> String {
     }
 }
 
-/// The value range of the key: `(low, high)`, from 0 for distances and shares.
+/// The farthest distance the key of a `catch` or `landing` map tells apart (m): beyond it a
+/// throw does not come back in a thrower's sense, and the key's last colour stands for that
+/// distance or more ("≥ 25"), so that one far landing does not wash out the near cells.
+pub const KEY_CAP_M: f64 = 25.0;
+
+/// Whether the key's last colour stands for its top value or more (`≥` on its label).
+fn key_is_open(value: MapValue) -> bool {
+    matches!(value, MapValue::Catch | MapValue::Landing)
+}
+
+/// The value range of the key: `(low, high)`, from 0 for distances and shares; a catch or
+/// landing key stops at [`KEY_CAP_M`].
 fn key_range(map: &ReturnMap) -> (f64, f64) {
     let values = map
         .cells
@@ -67,11 +101,16 @@ fn key_range(map: &ReturnMap) -> (f64, f64) {
     match map.spec.value {
         MapValue::Forgiveness => (0.0, 100.0),
         MapValue::Catch | MapValue::Landing | MapValue::Range | MapValue::Height => {
-            if hi.is_finite() {
+            let top = if hi.is_finite() {
                 let step = nice_step(hi / 5.0);
-                (0.0, (hi / step).ceil().max(1.0) * step)
+                (hi / step).ceil().max(1.0) * step
             } else {
-                (0.0, 10.0)
+                10.0
+            };
+            if key_is_open(map.spec.value) {
+                (0.0, top.min(KEY_CAP_M))
+            } else {
+                (0.0, top)
             }
         }
         MapValue::TimeAloft => {
@@ -219,9 +258,12 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     let (chart_area, key_area) = upper.split_horizontally(bw.saturating_sub(key_w));
 
     let (xa, ya) = (&map.spec.x, &map.spec.y);
+    let ((x_base, x_name), (y_base, y_name)) =
+        (shown(xa.param, design), shown(ya.param, design));
+    // Every position on the chart is a shown value: the parameter's plus the base.
     let (dx, dy) = (xa.step(), ya.step());
-    let x_range = (xa.low - dx / 2.0)..(xa.high + dx / 2.0);
-    let y_range = (ya.low - dy / 2.0)..(ya.high + dy / 2.0);
+    let x_range = (xa.low + x_base - dx / 2.0)..(xa.high + x_base + dx / 2.0);
+    let y_range = (ya.low + y_base - dy / 2.0)..(ya.high + y_base + dy / 2.0);
     let x_label = (look.small_px * 1.9 + look.text_px * 1.5).round() as u32;
     let y_label = (look.small_px * 3.4 + look.text_px * 1.7).round() as u32;
     let mut chart = ChartBuilder::on(&chart_area)
@@ -232,8 +274,8 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)
         .build_cartesian_2d(x_range.clone(), y_range.clone())?;
-    let x_title = axis_title(&xa.param.label(design), xa.param.unit());
-    let y_title = axis_title(&ya.param.label(design), ya.param.unit());
+    let x_title = axis_title(&x_name, xa.param.unit());
+    let y_title = axis_title(&y_name, ya.param.unit());
     let x_step = nice_step((xa.high - xa.low).abs().max(dx) / 8.0);
     let y_step = nice_step((ya.high - ya.low).abs().max(dy) / 8.0);
     let x_fmt = move |v: &f64| format_tick(*v, x_step);
@@ -263,7 +305,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     }
     let plot = chart.plotting_area();
     let rect = |ix: usize, iy: usize| {
-        let (x, y) = (xa.value(ix), ya.value(iy));
+        let (x, y) = (xa.value(ix) + x_base, ya.value(iy) + y_base);
         [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)]
     };
     // Cells.
@@ -293,7 +335,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     let cross = ((look.small_px * 0.3).round() as i32).max(2);
     for c in map.cells.iter().filter(|c| c.flight.is_err()) {
         plot.draw(&Cross::new(
-            (c.x, c.y),
+            (c.x + x_base, c.y + y_base),
             cross,
             WHITE.stroke_width(look.hair),
         ))?;
@@ -339,11 +381,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         }
     }
     // The given throw.
-    let gx = xa.param.get(&map.throw, &map.tuning);
-    let gy = ya.param.get(&map.throw, &map.tuning);
+    let gx = xa.param.get(&map.throw, &map.tuning) + x_base;
+    let gy = ya.param.get(&map.throw, &map.tuning) + y_base;
     let r = (look.small_px * 0.55).round() as i32;
-    let shown = x_range.contains(&gx) && y_range.contains(&gy);
-    if shown {
+    let given_shown = x_range.contains(&gx) && y_range.contains(&gy);
+    if given_shown {
         plot.draw(&Circle::new((gx, gy), r, WHITE.filled()))?;
         plot.draw(&Circle::new((gx, gy), r, ink.stroke_width(2 * look.hair)))?;
         plot.draw(&Circle::new((gx, gy), look.px(2.0), ink.filled()))?;
@@ -385,13 +427,11 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     }
     items.push((
         Swatch::Ring,
-        if shown {
+        if given_shown {
             format!(
-                "the given throw ({} {}, {} {})",
-                axis_name(xa.param),
-                fmt_num((gx * 10.0).round() / 10.0),
-                axis_name(ya.param),
-                fmt_num((gy * 10.0).round() / 10.0)
+                "the given throw ({}, {})",
+                value_text(&x_name, gx, xa.param.unit()),
+                value_text(&y_name, gy, ya.param.unit())
             )
         } else {
             "the given throw is off the map".to_string()
@@ -400,11 +440,15 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     legend(&lower, &look, &items)
 }
 
-/// A short axis name for the legend.
-fn axis_name(p: Param) -> &'static str {
-    match p {
-        Param::Throw(t) => t.name(),
-        Param::Arm { value, .. } | Param::AllArms(value) => value.name(),
+/// An axis's value as the legend says it: `layover 40°`, `speed 15 m/s`, `lift arm twist
+/// -0.5°`, to a tenth.
+fn value_text(name: &str, v: f64, unit: &str) -> String {
+    // `+ 0.0` turns a −0 into 0.
+    let v = fmt_num((v * 10.0).round() / 10.0 + 0.0);
+    match unit {
+        "" => format!("{name} {v}"),
+        "°" => format!("{name} {v}°"),
+        u => format!("{name} {v} {u}"),
     }
 }
 
@@ -462,8 +506,15 @@ fn draw_key<DB: DrawingBackend>(
             vec![(x0 + bar_w, y), (x0 + bar_w + look.px(4.0), y)],
             ink.stroke_width(look.hair),
         ))?;
+        // The last colour holds every value from the top up.
+        let last = v + step > hi + step * 1e-9;
+        let text = if last && key_is_open(value) {
+            format!("≥ {}", format_tick(v, step))
+        } else {
+            format_tick(v, step)
+        };
         area.draw(&Text::new(
-            format_tick(v, step),
+            text,
             (x0 + bar_w + look.px(8.0), y),
             label.clone(),
         ))?;

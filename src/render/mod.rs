@@ -62,8 +62,9 @@ pub enum Figure {
     Height,
     /// The boomerang's plan form as a maker sees it.
     Plan,
-    /// One throw flown with Hess's model and with the rigid body: both paths from above and in
-    /// 3-D, stand-up, incidence and spin against time. Drawn from a [`CompareReport`]
+    /// One throw flown on two sides (Hess's model and the rigid body unless told otherwise):
+    /// both paths from above and in 3-D, stand-up, incidence and spin against time (a side
+    /// sampled less often than it steps as a band). Drawn from a [`CompareReport`]
     /// ([`render_compare_rgb`]), not one flight; not among [`Figure::ALL`].
     Compare,
 }
@@ -262,9 +263,10 @@ pub struct Palette {
     pub grid: Rgb,
     /// Background. Default [`theme::PAPER`].
     pub paper: Rgb,
-    /// Hess's model in the compare figure. Default Okabe–Ito blue.
+    /// The compare figure's side A (Hess's model in the classic pair). Default Okabe–Ito blue.
     pub hess: Rgb,
-    /// The rigid-body model in the compare figure. Default Okabe–Ito vermillion.
+    /// The compare figure's side B (the rigid body in the classic pair). Default Okabe–Ito
+    /// vermillion.
     pub rigid: Rgb,
 }
 
@@ -456,10 +458,12 @@ pub struct FlightReport<'a> {
     pub flight: &'a Flight,
 }
 
-/// One throw flown with both models, for the compare figure.
+/// One throw flown on two sides, for the compare figure. The sides' labels (in the comparison)
+/// name them in the header and the legend; the classic pair (Hess, rigid body) is headed
+/// "Hess's model and the rigid body".
 #[derive(Debug, Clone, Copy)]
 pub struct CompareReport<'a> {
-    /// The design's name, for the header.
+    /// The design's name (or what the two sides share), for the header.
     pub design_name: &'a str,
     /// The boomerang.
     pub boomerang: &'a Boomerang,
@@ -467,10 +471,6 @@ pub struct CompareReport<'a> {
     pub throw: &'a Throw,
     /// The flights and their separation.
     pub comparison: &'a crate::sim::compare::Comparison,
-    /// What the two sides are called, in the header and the legend: `None` for the two models
-    /// ("Hess" and "rigid body"); e.g. two designs flown with one model (the README's tri3 against
-    /// hex6 in the arm wake).
-    pub labels: Option<[&'a str; 2]>,
 }
 
 /// Draws the compare figure into an RGB image of the options' size (the SVG of
@@ -506,7 +506,7 @@ fn prepare_compare(
     options: &FigureOptions,
 ) -> Result<(u32, u32), RenderError> {
     FigureOptions::check_size(options.width_px, options.height_px)?;
-    for f in [&report.comparison.hess, &report.comparison.rigid] {
+    for f in report.comparison.sides.iter().map(|s| &s.flight) {
         if f.samples.is_empty() {
             return Err(RenderError::EmptyFlight);
         }

@@ -7,6 +7,9 @@
 //! and not mirrored. The axes are drawn here (ground grid, height scale on the back walls) rather
 //! than by plotters, so that every axis is labelled and in metres at one scale: the box's pixel
 //! size is set per axis from the metres it spans and fitted to the area for the chosen view.
+//! The box is fitted to the flight ([`Ground::fitted`]): its ground the path's extent with a
+//! small margin, its height the greatest height with a little headroom, not rounded out to the
+//! grid.
 
 use plotters::coord::Shift;
 use plotters::coord::cartesian::Cartesian3d;
@@ -23,6 +26,11 @@ use super::layout::{
 };
 use super::top::{caught, mark_legend};
 use super::{DrawResult, View};
+
+/// The ground the 3-D box keeps about the thrower however short the flight (m): the 2 m ring.
+const FITTED_KEEP_RADIUS_M: f64 = 2.5;
+/// The box's margin about the flight, a share of the ground's larger side.
+const FITTED_PAD: f64 = 0.05;
 
 type Area3d<'a, DB> = DrawingArea<DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>;
 
@@ -88,13 +96,16 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
 
-    let first = Ground::around(samples, 10.5, 0.04, 1.0);
-    let step = ground_step(first.size().0.max(first.size().1));
-    let ground = Ground::around(samples, 10.5, 0.04, step);
+    // The box follows the flight: its ground is the path's extent (and the thrower's 2 m ring)
+    // with a small margin, its height the greatest height with a little headroom, all at one
+    // scale so that the path's shape reads true.
+    let ground = Ground::fitted(samples, FITTED_KEEP_RADIUS_M, FITTED_PAD);
+    let step = ground_step(ground.size().0.max(ground.size().1));
     let top_m = samples
         .iter()
         .map(|s| s.position_m[2])
         .fold(field.thrower_height_m, f64::max);
+    let z_top = top_m * 1.06;
     let label_px = ctx.small_px;
     let (mx, my) = (
         (label_px * 3.2).round() as u32,
@@ -103,26 +114,12 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (gw, gh) = ground.size();
     let (aw, ah) = chart_area.dim_in_pixel();
     let avail = (aw.saturating_sub(2 * mx), ah.saturating_sub(2 * my));
+    let sides_px = fit_box((gw, z_top, gh), &ctx.options.view, avail);
     // The finest height step whose labels stand at least 1.6 lines apart at the fitted scale.
-    let (z_step, z_top, sides_px) = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]
+    let z_step = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]
         .into_iter()
-        .map(|step| {
-            let z_top = ((top_m * 1.08) / step).ceil() * step;
-            (
-                step,
-                z_top,
-                fit_box((gw, z_top, gh), &ctx.options.view, avail),
-            )
-        })
-        .find(|(step, z_top, px)| step * px.1 as f64 / z_top >= 1.6 * label_px)
-        .unwrap_or_else(|| {
-            let z_top = (top_m * 1.08 / 100.0).ceil() * 100.0;
-            (
-                100.0,
-                z_top,
-                fit_box((gw, z_top, gh), &ctx.options.view, avail),
-            )
-        });
+        .find(|step| step * sides_px.1 as f64 / z_top >= 1.6 * label_px)
+        .unwrap_or(200.0);
     let mut chart = ChartBuilder::on(&chart_area)
         .margin_left(mx)
         .margin_right(mx)
@@ -303,7 +300,7 @@ fn draw_walls<DB: DrawingBackend>(
             ground.y_min
         },
     );
-    // Two back walls through the far corner, with a line every z_step.
+    // Two back walls through the far corner, with a line every z_step and one at the top.
     let mut z = 0.0;
     while z <= z_top + 1e-9 {
         plot.draw(&PathElement::new(
@@ -311,6 +308,12 @@ fn draw_walls<DB: DrawingBackend>(
             grid,
         ))?;
         z += z_step;
+    }
+    if z - z_step < z_top - 1e-9 {
+        plot.draw(&PathElement::new(
+            vec![p(ox, fy, z_top), p(fx, fy, z_top), p(fx, oy, z_top)],
+            grid,
+        ))?;
     }
     let edge = ctx.stroke(pal.ink, ctx.hair);
     plot.draw(&PathElement::new(
@@ -372,7 +375,7 @@ fn draw_ground<DB: DrawingBackend>(
         ctx.colour(pal.ground).filled(),
     ))?;
     let grid = ctx.stroke(pal.grid, ctx.hair);
-    let mut x = g.x_min;
+    let mut x = first_multiple(g.x_min, step);
     while x <= g.x_max + 1e-9 {
         plot.draw(&PathElement::new(
             vec![p(x, g.y_min, 0.0), p(x, g.y_max, 0.0)],
@@ -380,7 +383,7 @@ fn draw_ground<DB: DrawingBackend>(
         ))?;
         x += step;
     }
-    let mut y = g.y_min;
+    let mut y = first_multiple(g.y_min, step);
     while y <= g.y_max + 1e-9 {
         plot.draw(&PathElement::new(
             vec![p(g.x_min, y, 0.0), p(g.x_max, y, 0.0)],
@@ -554,6 +557,12 @@ fn outward_label(dir: (i32, i32), dist: f64) -> ((i32, i32), Pos) {
     )
 }
 
+/// The first multiple of `step` at or above `v` (a grid line or tick on a ground that does not
+/// start on one).
+pub(super) fn first_multiple(v: f64, step: f64) -> f64 {
+    (v / step - 1e-9).ceil() * step
+}
+
 /// Tick labels along the two ground edges nearest the viewer, and the axis names.
 fn draw_axis_labels<DB: DrawingBackend>(
     plot: &Area3d<'_, DB>,
@@ -582,7 +591,7 @@ fn draw_axis_labels<DB: DrawingBackend>(
     };
     let gap = ctx.small_px * 1.3;
     let off = outward((mid_x, ny), gap);
-    let mut x = g.x_min;
+    let mut x = first_multiple(g.x_min, step);
     while x <= g.x_max + 1e-9 {
         plot.draw(
             &(EmptyElement::at(p(x, ny, 0.0))
@@ -594,7 +603,7 @@ fn draw_axis_labels<DB: DrawingBackend>(
     let at = p(mid_x + step / 2.0, ny, 0.0);
     label(plot, bounds, at, "X, into the wind (m)", title, pos, &small)?;
     let off = outward((nx, mid_y), gap * 1.2);
-    let mut y = g.y_min;
+    let mut y = first_multiple(g.y_min, step);
     while y <= g.y_max + 1e-9 {
         plot.draw(
             &(EmptyElement::at(p(nx, y, 0.0))

@@ -1,9 +1,16 @@
-//! Two flights of one throw side by side — Hess's model and the rigid body — and how far their
-//! paths part: the largest separation and when, and when they first part by a given distance.
+//! Two flights of one throw side by side, and how far their paths part: the largest separation
+//! and when, and when they first part by a given distance.
+//!
+//! The two sides are labelled flights: each its own model, arm wake and steps (and, for a
+//! caller that has two, its own boomerang). The classic pair is Hess's model against the rigid
+//! body ([`Pairing::hess_and_rigid`]); the same model with and without the arm wake, or on two
+//! presets, is another. This is the one place that pairs settings for a comparison: `compare`,
+//! `render --figure compare` and the README's examples all come here.
 
 use serde::Serialize;
 
-use super::{Flight, Model, SimConfig, SimError, Simulator, Throw};
+use super::record::SampleBand;
+use super::{Flight, Inflow, Model, Preset, SimConfig, SimError, Simulator, Throw, rigid};
 use crate::design::Boomerang;
 
 /// The separation at which two paths count as parted (m).
@@ -76,45 +83,255 @@ pub fn separation(a: &Flight, b: &Flight) -> Separation {
     out
 }
 
-/// One throw flown with both models.
+/// What one side of a comparison changes from the base settings; everything else is the base's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SideSpec {
+    /// The model it flies.
+    pub model: Model,
+    /// Its arm wake; `None` for the base's.
+    pub inflow: Option<Inflow>,
+    /// Its steps, for a Hess side; `None` for the base's (the coarse preset when the base is
+    /// the rigid model's).
+    pub preset: Option<Preset>,
+}
+
+impl SideSpec {
+    /// A side flying `model` with the base's settings.
+    pub fn model(model: Model) -> SideSpec {
+        SideSpec {
+            model,
+            ..SideSpec::default()
+        }
+    }
+}
+
+/// How the settings of the two sides are made from one base (a scenario's settings).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pairing {
+    /// The base settings: the environment (g, ρ, t_max, the least range) of both sides, and the
+    /// steps of a Hess side when they are Hess's.
+    pub base: SimConfig,
+    /// The rigid sides' Δt (s); `None` for the base's when the base is the rigid model's, else
+    /// [`rigid::DEFAULT_DT_S`].
+    pub rigid_dt_s: Option<f64>,
+    /// What each side changes.
+    pub sides: [SideSpec; 2],
+}
+
+impl Pairing {
+    /// Hess's model against the rigid body, both with the base's arm wake.
+    pub fn hess_and_rigid(base: SimConfig) -> Pairing {
+        Pairing {
+            base,
+            rigid_dt_s: None,
+            sides: [SideSpec::model(Model::Hess), SideSpec::model(Model::Rigid)],
+        }
+    }
+
+    /// Whether it is the classic pair: Hess's model first, the rigid body second.
+    pub fn is_hess_and_rigid(&self) -> bool {
+        self.sides[0].model == Model::Hess && self.sides[1].model == Model::Rigid
+    }
+
+    /// The settings each side flies with.
+    ///
+    /// * A Hess side: the base's steps and integrator when the base is Hess's (the coarse preset
+    ///   when it is the rigid model's), the side's preset when it has one.
+    /// * A rigid side: Δt from [`Pairing::rigid_dt_s`], RK4 (its `phases`, `refresh` and
+    ///   `integrator` are the unused defaults of [`SimConfig::rigid`]).
+    /// * Both: the base's environment, and the side's arm wake or else the base's.
+    pub fn configs(&self) -> [SimConfig; 2] {
+        let base = &self.base;
+        let environment = |c: SimConfig| SimConfig {
+            t_max_s: base.t_max_s,
+            gravity_m_s2: base.gravity_m_s2,
+            air_density_kg_m3: base.air_density_kg_m3,
+            min_range_m: base.min_range_m,
+            ..c
+        };
+        let hess = match base.model {
+            Model::Hess => *base,
+            Model::Rigid => environment(SimConfig::default()),
+        };
+        let rigid_dt_s = self.rigid_dt_s.unwrap_or(match base.model {
+            Model::Hess => rigid::DEFAULT_DT_S,
+            Model::Rigid => base.dt_s,
+        });
+        self.sides.map(|side| {
+            let config = match side.model {
+                Model::Hess => match side.preset {
+                    Some(p) => {
+                        let steps = SimConfig::preset(p);
+                        SimConfig {
+                            dt_s: steps.dt_s,
+                            phases: steps.phases,
+                            refresh: steps.refresh,
+                            ..hess
+                        }
+                    }
+                    None => hess,
+                },
+                Model::Rigid => SimConfig {
+                    dt_s: rigid_dt_s,
+                    ..environment(SimConfig::rigid())
+                },
+            };
+            SimConfig {
+                model: side.model,
+                inflow: side.inflow.unwrap_or(base.inflow),
+                ..config
+            }
+        })
+    }
+}
+
+/// One side of a comparison, to fly: what it is called and what it flies.
+#[derive(Debug, Clone, Copy)]
+pub struct Side<'a> {
+    /// What the side is called in reports and figures ("Hess", "rigid body", "tri3").
+    pub label: &'a str,
+    /// The boomerang it flies.
+    pub boomerang: &'a Boomerang,
+    /// Its settings.
+    pub config: SimConfig,
+}
+
+/// One side flown.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlownSide {
+    /// What it is called.
+    pub label: String,
+    /// Its settings.
+    pub config: SimConfig,
+    /// Its flight.
+    pub flight: Flight,
+    /// The range of the charted quantities between samples ([`Simulator::fly_banded`]): empty
+    /// when every step is a sample (Hess's model).
+    pub bands: Vec<SampleBand>,
+}
+
+/// One throw flown on two sides.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Comparison {
-    /// Hess's settings.
-    pub hess_config: SimConfig,
-    /// Hess's flight.
-    pub hess: Flight,
-    /// The rigid model's settings.
-    pub rigid_config: SimConfig,
-    /// The rigid body's flight.
-    pub rigid: Flight,
+    /// The two sides, in the order given.
+    pub sides: [FlownSide; 2],
     /// How far the paths part.
     pub separation: Separation,
 }
 
+/// Flies `throw` on both sides and measures how far the paths part.
+pub fn compare_sides(throw: &Throw, sides: [Side<'_>; 2]) -> Result<Comparison, SimError> {
+    let fly = |side: &Side<'_>| -> Result<FlownSide, SimError> {
+        let (flight, bands) = Simulator::new(side.boomerang, &side.config)?.fly_banded(throw)?;
+        Ok(FlownSide {
+            label: side.label.to_string(),
+            config: side.config,
+            flight,
+            bands,
+        })
+    };
+    let [a, b] = &sides;
+    let (a, b) = (fly(a)?, fly(b)?);
+    let separation = separation(&a.flight, &b.flight);
+    Ok(Comparison {
+        sides: [a, b],
+        separation,
+    })
+}
+
 /// Flies `throw` with Hess's model under `hess_config` and with the rigid body under
-/// `rigid_config` (whose `model` fields are set here), and measures how far the paths part.
+/// `rigid_config` (whose `model` fields are set here), labelled "Hess" and "rigid body", and
+/// measures how far the paths part.
 pub fn compare(
     boomerang: &Boomerang,
     throw: &Throw,
     hess_config: &SimConfig,
     rigid_config: &SimConfig,
 ) -> Result<Comparison, SimError> {
-    let hess_config = SimConfig {
-        model: Model::Hess,
-        ..*hess_config
-    };
-    let rigid_config = SimConfig {
-        model: Model::Rigid,
-        ..*rigid_config
-    };
-    let hess = Simulator::new(boomerang, &hess_config)?.fly(throw)?;
-    let rigid = Simulator::new(boomerang, &rigid_config)?.fly(throw)?;
-    let separation = separation(&hess, &rigid);
-    Ok(Comparison {
-        hess_config,
-        hess,
-        rigid_config,
-        rigid,
-        separation,
-    })
+    compare_sides(
+        throw,
+        [
+            Side {
+                label: "Hess",
+                boomerang,
+                config: SimConfig {
+                    model: Model::Hess,
+                    ..*hess_config
+                },
+            },
+            Side {
+                label: "rigid body",
+                boomerang,
+                config: SimConfig {
+                    model: Model::Rigid,
+                    ..*rigid_config
+                },
+            },
+        ],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_classic_pair_keeps_hess_s_steps_and_gives_the_rigid_body_its_own() {
+        let base = SimConfig {
+            t_max_s: 4.0,
+            inflow: Inflow::Momentum,
+            ..SimConfig::preset(Preset::Fine)
+        };
+        let [hess, rigid] = Pairing::hess_and_rigid(base).configs();
+        assert_eq!(hess, base);
+        assert_eq!(
+            rigid,
+            SimConfig {
+                t_max_s: 4.0,
+                inflow: Inflow::Momentum,
+                ..SimConfig::rigid()
+            }
+        );
+        // From a rigid base: Hess on the coarse preset, the rigid body at the base's Δt.
+        let base = SimConfig {
+            dt_s: 5e-5,
+            gravity_m_s2: 9.0,
+            ..SimConfig::rigid()
+        };
+        let [hess, rigid] = Pairing::hess_and_rigid(base).configs();
+        assert_eq!(
+            hess,
+            SimConfig {
+                gravity_m_s2: 9.0,
+                ..SimConfig::default()
+            }
+        );
+        assert_eq!(rigid, base);
+    }
+
+    #[test]
+    fn one_model_on_both_sides_differs_only_where_a_side_says() {
+        let pairing = Pairing {
+            base: SimConfig::default(),
+            rigid_dt_s: None,
+            sides: [
+                SideSpec::model(Model::Hess),
+                SideSpec {
+                    inflow: Some(Inflow::Momentum),
+                    preset: Some(Preset::Fine),
+                    ..SideSpec::model(Model::Hess)
+                },
+            ],
+        };
+        let [a, b] = pairing.configs();
+        assert_eq!(a, SimConfig::default());
+        assert_eq!(
+            b,
+            SimConfig {
+                inflow: Inflow::Momentum,
+                ..SimConfig::preset(Preset::Fine)
+            }
+        );
+        assert!(!pairing.is_hess_and_rigid());
+    }
 }

@@ -35,6 +35,7 @@ pub(crate) use error::short_of;
 pub use error::{DivergenceCause, Remedy, SimError};
 pub use hess::InflowSolve;
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
+pub use record::{SampleBand, Span};
 pub use simulator::Simulator;
 pub use summary::{Catch, FlightSummary};
 

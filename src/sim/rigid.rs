@@ -223,7 +223,8 @@ pub fn initial_state(throw: &Throw) -> RigidState {
 }
 
 /// The rigid-body flight loop: RK4 at `config.dt_s` from release to a stop, handing samples to
-/// `out` — at release, at the first step at or after every 0.01 s, and at the stop. Stops and
+/// `out` — at release, at the first step at or after every 0.01 s, and at the stop — and, when
+/// the recorder asks for them ([`Recorder::STEPS`]), every step between. Stops and
 /// divergence are those of Hess's loop ([`super::Simulator`]): a landing is interpolated to Z = 0
 /// between the last two steps, a spin falling through 1 Hz to where it crosses, and a state that
 /// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
@@ -231,17 +232,18 @@ pub fn initial_state(throw: &Throw) -> RigidState {
 ///
 /// `dynamics` are the equations flown ([`RigidModel`], or [`RigidWakeModel`] around it), `model`
 /// the rigid model for the energy; samples carry the state's ν.
-pub(super) fn integrate<D>(
+pub(super) fn integrate<D, R>(
     dynamics: &D,
     model: &RigidModel<'_>,
     throw: &Throw,
     config: &SimConfig,
     bound_j_kg: f64,
-    out: &mut impl Recorder,
+    out: &mut R,
 ) -> Result<StopReason, SimError>
 where
     D: Dynamics,
     D::State: RigidFlightState,
+    R: Recorder,
 {
     let dt = config.dt_s;
     fn sample_of(
@@ -348,6 +350,11 @@ where
         state = next;
         view = next_view;
         frame = next_frame;
+        if R::STEPS {
+            // Every step's charted quantities, for the range between samples (the direction,
+            // which needs the previous sample's, is not among them).
+            out.step(&sample_of(t_s, &view, &frame, None, state.inflow_m_s()));
+        }
         let too_slow = view.speed_m_s() <= MIN_SPEED_M_S;
         // Step counts, not accumulated times, as in Hess's loop.
         let time_up = t_s >= config.t_max_s * (1.0 - 1e-12);

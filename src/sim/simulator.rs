@@ -1,7 +1,8 @@
 //! [`Simulator`]: the one entry point for flying throws. It validates the simulation settings and
 //! the body once, bounds the work a flight may take, builds the spin-phase table once, and then
-//! flies any number of throws — keeping the whole time series ([`Simulator::fly`]) or only the
-//! summary ([`Simulator::fly_summary`], for searches and batches).
+//! flies any number of throws — keeping the whole time series ([`Simulator::fly`]; with the range
+//! between samples, [`Simulator::fly_banded`]) or only the summary ([`Simulator::fly_summary`],
+//! for searches and batches).
 //!
 //! **Bounds.** Every flight it accepts finishes in bounded time and memory; anything larger is
 //! refused up front, naming the limit and the settings that exceed it:
@@ -25,7 +26,7 @@
 
 use super::error::SimError;
 use super::hess::{self, HessFlight, InflowSolve};
-use super::record::Recorder;
+use super::record::{BandRecorder, Recorder, SampleBand};
 use super::rigid::{self, RigidModel, RigidWakeModel};
 use super::{FlightSummary, Inflow, Integrator, Model, SimConfig, StopReason, initial_state};
 use crate::aero::inflow::MAX_INFLOW_EVALUATIONS;
@@ -184,20 +185,42 @@ impl Simulator {
     /// with fewer than 40 steps per revolution at the throw's spin is refused.
     pub fn fly(&self, throw: &Throw) -> Result<Flight, SimError> {
         self.check_throw(throw)?;
+        let mut samples = Vec::with_capacity(self.sample_capacity());
+        let stop = self.integrate(throw, &mut samples)?;
+        Ok(self.flight(throw, samples, stop))
+    }
+
+    /// [`Simulator::fly`], and the range of the charted quantities over the steps between every
+    /// two samples ([`SampleBand`], one per interval): the samples are bit for bit those of
+    /// `fly`. Hess's model samples every step, so it has no bands (an empty list).
+    pub fn fly_banded(&self, throw: &Throw) -> Result<(Flight, Vec<SampleBand>), SimError> {
+        if self.config.model == Model::Hess {
+            return Ok((self.fly(throw)?, Vec::new()));
+        }
+        self.check_throw(throw)?;
+        let mut out = BandRecorder::with_capacity(self.sample_capacity());
+        let stop = self.integrate(throw, &mut out)?;
+        Ok((self.flight(throw, out.samples, stop), out.bands))
+    }
+
+    /// How many samples a flight can take.
+    fn sample_capacity(&self) -> usize {
         let interval = match self.config.model {
             Model::Hess => self.config.dt_s,
             Model::Rigid => rigid::SAMPLE_INTERVAL_S.max(self.config.dt_s),
         };
         let capacity = (self.config.t_max_s / interval).ceil() as usize + 2;
-        let mut samples = Vec::with_capacity(capacity.min(Self::MAX_STEPS + 2));
-        let stop = self.integrate(throw, &mut samples)?;
+        capacity.min(Self::MAX_STEPS + 2)
+    }
+
+    fn flight(&self, throw: &Throw, samples: Vec<crate::sim::Sample>, stop: StopReason) -> Flight {
         let summary = FlightSummary::new(&self.mass, throw, &samples, stop, &self.config);
-        Ok(Flight {
+        Flight {
             samples,
             stop,
             summary,
             model: self.config.model,
-        })
+        }
     }
 
     /// Validates `throw` and flies it, keeping only the summary: the same numbers as
@@ -269,5 +292,84 @@ impl Simulator {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::Design;
+    use crate::sim::Sample;
+
+    /// Keeps every sample and every step between samples, to check the bands against.
+    #[derive(Default)]
+    struct EveryStep {
+        samples: Vec<Sample>,
+        /// Each sample's index into `all`.
+        at: Vec<usize>,
+        all: Vec<Sample>,
+    }
+
+    impl Recorder for EveryStep {
+        const ANGLES: bool = true;
+        const STEPS: bool = true;
+        fn push(&mut self, sample: Sample) {
+            self.at.push(self.all.len());
+            self.all.push(sample);
+            self.samples.push(sample);
+        }
+        fn step(&mut self, state: &Sample) {
+            self.all.push(*state);
+        }
+    }
+
+    #[test]
+    fn bands_are_the_range_of_every_step_between_samples_and_leave_the_samples_alone() {
+        // classic2d nods at the spin rate (21 Hz) while sampled at 100 Hz: the steps between
+        // samples reach past them, so a band that missed a step would show.
+        let design = Design::builtin("classic2d").expect("built in");
+        let throw = design.throw.expect("a sample throw");
+        let config = SimConfig {
+            t_max_s: 0.5,
+            ..SimConfig::rigid()
+        };
+        let sim = Simulator::new(&design.boomerang(), &config).expect("valid");
+        let plain = sim.fly(&throw).expect("flies");
+        let (banded, bands) = sim.fly_banded(&throw).expect("flies");
+        assert_eq!(plain, banded, "the samples and summary are bit for bit fly's");
+        let mut every = EveryStep::default();
+        sim.integrate(&throw, &mut every).expect("flies");
+        assert_eq!(every.samples, plain.samples);
+        assert_eq!(bands.len(), plain.samples.len() - 1);
+        let mut wider = 0;
+        for (i, band) in bands.iter().enumerate() {
+            let steps = &every.all[every.at[i]..=every.at[i + 1]];
+            let span = |f: fn(&Sample) -> f64| {
+                steps.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                })
+            };
+            assert_eq!(band.t_from_s, plain.samples[i].t_s);
+            assert_eq!(band.t_to_s, plain.samples[i + 1].t_s);
+            for (got, want) in [
+                (band.stand_up_deg, span(|s| s.stand_up_deg)),
+                (band.incidence_deg, span(|s| s.incidence_deg)),
+                (band.spin_hz, span(|s| s.spin_hz)),
+            ] {
+                assert_eq!((got.min, got.max), want, "interval {i}");
+            }
+            let ends = [plain.samples[i].incidence_deg, plain.samples[i + 1].incidence_deg];
+            if band.incidence_deg.max > ends[0].max(ends[1]) + 0.1 {
+                wider += 1;
+            }
+        }
+        assert!(
+            wider > bands.len() / 4,
+            "the steps between samples reach past them in only {wider} of {} intervals",
+            bands.len()
+        );
+        // Hess's model samples every step: nothing between samples.
+        let hess = Simulator::new(&design.boomerang(), &SimConfig::default()).expect("valid");
+        assert!(hess.fly_banded(&throw).expect("flies").1.is_empty());
     }
 }

@@ -346,3 +346,36 @@ fn golden_scatter_figure() {
         &render_scatter_rgb(&fig, SIZE.0, SIZE.1).unwrap(),
     );
 }
+
+#[test]
+fn the_map_names_its_axes_from_the_registry_and_shows_tuning_as_the_arm_s_own_value() {
+    // A tuning axis sweeps an adjustment, but the figure shows what the arm then is: lift's
+    // twist (its elements' mean, −1.5° in the design file) plus the offset, so the given throw
+    // (no tuning) sits at −1.5°, not at "twist 0".
+    use boomsim::render::map::render_map_svg;
+    let (d, t) = classic();
+    let spec = MapSpec {
+        x: syntax::axis("lift.twist=-2:2:5", &d).unwrap(),
+        y: syntax::axis("wind-angle=60:120:4", &d).unwrap(),
+        ..MapSpec::around(&t, MapValue::Catch)
+    };
+    let m = map(&spec, Shard::default());
+    let fig = MapFigure {
+        design: &d,
+        config: &coarse(),
+        map: &m,
+    };
+    let svg = render_map_svg(&fig, 800, 600).unwrap();
+    let lift = d.arms.iter().position(|a| a.name == "lift").unwrap();
+    let base = TuningParam::Twist.base(&d, lift);
+    assert!((base - -1.5).abs() < 1e-9, "lift's twist is {base}°");
+    for needle in [
+        "lift arm twist (°)",
+        "angle to wind (°)",
+        "the given throw (lift arm twist -1.5°, angle to wind 89°)",
+        "≥ ",
+    ] {
+        assert!(svg.contains(needle), "missing {needle:?} in the map's text");
+    }
+    assert!(!svg.contains("wind-angle"), "the typed name is not a label");
+}

@@ -127,3 +127,95 @@ fn throw_files_carry_the_release_phase_and_refuse_it_out_of_range() {
         "{err}"
     );
 }
+
+#[test]
+fn one_model_with_and_without_the_arm_wake_compares_as_two_labelled_sides() {
+    // The same model on both sides: side B's flight is exactly `simulate --inflow momentum`'s,
+    // side A's plain `simulate`'s, and the report names the sides by what sets them apart.
+    let args = [
+        "compare", "--design", "tri3", "--sides", "hess,hess", "--inflow-b", "momentum",
+    ];
+    let text = stdout_of(&args);
+    for needle in [
+        "a        Hess: coarse (Δt 0.01 s",
+        "b        Hess, momentum inflow: coarse (Δt 0.01 s",
+        ", arm wake: momentum inflow",
+        "Hess, momentum inflow\n",
+        "paths    largest separation",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout_of(&[&args[..], &["--format", "json"]].concat())).unwrap();
+    let simulate = |extra: &[&str]| -> serde_json::Value {
+        let v: serde_json::Value = serde_json::from_str(&stdout_of(
+            &[&["simulate", "--design", "tri3", "--format", "json"], extra].concat(),
+        ))
+        .unwrap();
+        v["summary"].clone()
+    };
+    assert_eq!(json["a"]["label"], "Hess");
+    assert_eq!(json["b"]["label"], "Hess, momentum inflow");
+    assert_eq!(json["a"]["config"]["model"], "hess");
+    assert!(json["a"]["config"].get("inflow").is_none());
+    assert_eq!(json["b"]["config"]["inflow"], "momentum");
+    assert_eq!(json["a"]["summary"], simulate(&[]));
+    assert_eq!(json["b"]["summary"], simulate(&["--inflow", "momentum"]));
+    assert!(json.get("hess").is_none() && json.get("rigid").is_none());
+    let max = json["separation"]["max_m"].as_f64().unwrap();
+    assert!(max > 1.0, "the wake moves tri3's catch by metres: {max} m");
+
+    // Two presets, own labels.
+    let text = stdout_of(&[
+        "compare", "--sides", "hess,hess", "--preset-b", "fine", "--label-a", "coarse steps",
+        "--label-b", "fine steps", "--t-max", "1",
+    ]);
+    assert!(
+        text.contains("a        coarse steps: coarse (")
+            && text.contains("b        fine steps: fine (")
+            && text.contains("coarse steps"),
+        "{text}"
+    );
+    // The classic pair in the other order keeps the models' names.
+    let text = stdout_of(&["compare", "--sides", "rigid,hess", "--t-max", "0.5"]);
+    assert!(
+        text.contains("rigid    rigid body (") && text.contains("\nhess     coarse ("),
+        "{text}"
+    );
+}
+
+#[test]
+fn side_options_that_name_no_side_or_one_twice_are_refused() {
+    for (args, needle) in [
+        (
+            &["compare", "--sides", "hess,hess", "--hess-inflow", "momentum"][..],
+            "both sides fly the Hess",
+        ),
+        (
+            &["compare", "--sides", "hess,hess", "--rigid-inflow", "momentum"][..],
+            "no side flies the rigid body",
+        ),
+        (
+            &["compare", "--hess-inflow", "momentum", "--inflow-a", "none"][..],
+            "both set the arm wake of side A",
+        ),
+        (
+            &["compare", "--preset-b", "fine"][..],
+            "side B flies the rigid body, whose step is --rigid-dt",
+        ),
+        (
+            &["compare", "--sides", "hess,hess", "--rigid-dt", "1e-4"][..],
+            "`--rigid-dt`: no side flies the rigid body",
+        ),
+        (&["compare", "--sides", "hess"][..], "give two models"),
+        (&["compare", "--sides", "hess,euler"][..], "`euler` is not a model"),
+        (&["compare", "--label-a", ""][..], "a label is 1 to 60 characters"),
+        (
+            &["render", "--inflow-b", "momentum", "--figure", "side"][..],
+            "add --figure compare",
+        ),
+    ] {
+        let err = stderr_of_failure(args);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

@@ -247,9 +247,10 @@ fn tri3_figures_match_their_references() {
 #[test]
 fn classic2d_compare_figure_matches_its_reference() {
     // The sample throw with Hess's model (coarse) and the rigid body (Δt 1e-4 s). Only a picture
-    // shows the layout; the wobble it must show is checked in numbers too: the rigid model's
-    // stand-up, plotted from every 0.01 s sample, turns back and forth about twice a revolution
-    // (21 Hz: ~40 turns a second), Hess's never more than a few times.
+    // shows the layout; what the rigid body's band must show is checked in numbers too. A
+    // two-blader nods at the spin rate: its stand-up and incidence swing by several degrees
+    // every revolution (48 ms at 21 Hz), so over each 0.01 s between samples they move by a
+    // good part of that swing, while Hess's averaged model has no nodding and no band at all.
     let case = Case::sample("classic2d");
     let comparison = boomsim::sim::compare::compare(
         &case.boomerang,
@@ -258,28 +259,30 @@ fn classic2d_compare_figure_matches_its_reference() {
         &SimConfig::rigid(),
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let turns = |f: &Flight| {
-        let s: Vec<f64> = f
-            .samples
+    let [hess, rigid] = &comparison.sides;
+    assert!(hess.bands.is_empty(), "Hess's model samples every step");
+    assert_eq!(rigid.bands.len(), rigid.flight.samples.len() - 1);
+    let first_second: Vec<_> = rigid.bands.iter().filter(|b| b.t_to_s <= 1.0).collect();
+    let mean_width = |f: fn(&boomsim::sim::SampleBand) -> boomsim::sim::Span| {
+        first_second
             .iter()
-            .filter(|s| s.t_s <= 1.0)
-            .map(|s| s.stand_up_deg)
-            .collect();
-        s.windows(3)
-            .filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0)
-            .count()
+            .map(|b| f(b).max - f(b).min)
+            .sum::<f64>()
+            / first_second.len() as f64
     };
-    let (rigid, hess) = (turns(&comparison.rigid), turns(&comparison.hess));
+    let (stand_up, incidence) = (
+        mean_width(|b| b.stand_up_deg),
+        mean_width(|b| b.incidence_deg),
+    );
     assert!(
-        rigid >= 30 && hess <= 6,
-        "stand-up turns in the first second: rigid {rigid}, Hess {hess}"
+        stand_up > 1.0 && incidence > 2.0,
+        "mean band width over the first second: stand-up {stand_up:.2}°, incidence {incidence:.2}°"
     );
     let report = CompareReport {
         design_name: &case.design.name,
         boomerang: &case.boomerang,
         throw: &case.throw,
         comparison: &comparison,
-        labels: None,
     };
     let image = render_compare_rgb(&report, &options()).unwrap_or_else(|e| panic!("compare: {e}"));
     if let Some(failure) = check_golden("classic2d-compare", &image) {
@@ -776,4 +779,41 @@ fn readme_images_are_what_the_code_draws() {
         "the README's images are out of date (UPDATE_GOLDEN=1 cargo test --test it figures::readme):\n{}",
         failures.join("\n")
     );
+}
+
+#[test]
+fn series_tick_labels_keep_text_contrast_on_the_paper() {
+    // The spin-speed chart labels each axis in its series' colour. Okabe–Ito orange is a good
+    // line but, at 2.0:1 on white, poor small text: the labels take a darker shade of the hue
+    // with at least WCAG's 4.5:1.
+    use boomsim::render::colours::{TEXT_CONTRAST, contrast_ratio};
+    use boomsim::render::{Palette, render_svg};
+    let case = Case::sample("classic2d");
+    let report = FlightReport {
+        design_name: &case.design.name,
+        boomerang: &case.boomerang,
+        throw: &case.throw,
+        flight: &case.flight,
+    };
+    let paper = Palette::default().paper;
+    assert!(contrast_ratio(Palette::default().speed, paper) < TEXT_CONTRAST);
+    for f in [Figure::SpinSpeed, Figure::Angles] {
+        let svg = render_svg(f, &report, &options()).expect("draws");
+        let mut colours = 0;
+        for text in svg.split("<text").skip(1) {
+            let tag = text.split('>').next().unwrap();
+            let Some(hex) = tag.split("fill=\"#").nth(1) else {
+                continue;
+            };
+            let v = u32::from_str_radix(&hex[..6], 16).expect("a hex colour");
+            let c: Rgb = ((v >> 16) as u8, (v >> 8) as u8, v as u8);
+            colours += 1;
+            let ratio = contrast_ratio(c, paper);
+            assert!(
+                ratio >= TEXT_CONTRAST,
+                "{f}: text in {c:?} has contrast {ratio:.2}:1 on the paper"
+            );
+        }
+        assert!(colours > 10, "{f}: only {colours} coloured texts found");
+    }
 }

@@ -425,3 +425,25 @@ fn a_folder_without_write_permission_is_refused() {
     assert!(stderr.contains("cannot write in locked"), "{stderr}");
     assert!(files_in(&locked).is_empty());
 }
+
+#[test]
+fn the_compare_figure_takes_compare_s_sides_and_names_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, stdout, stderr) = render_in(
+        dir.path(),
+        &[
+            "--design", "tri3", "--figure", "compare", "--sides", "hess,hess", "--inflow-b",
+            "momentum", "--format", "svg", "--size", "640x480",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.trim(), "output/tri3-compare.svg");
+    let svg = std::fs::read_to_string(dir.path().join("output/tri3-compare.svg")).unwrap();
+    for needle in [
+        "tri3  —  Hess and Hess, momentum inflow",
+        "Hess, momentum inflow: caught",
+    ] {
+        assert!(svg.contains(needle), "missing {needle:?} in the figure's text");
+    }
+    assert!(!svg.contains("rigid body"), "no rigid side");
+}
