@@ -230,7 +230,8 @@ pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
         if a.inflow != b.inflow && !c.inflow.is_none() {
             label.push_str(&format!(", {} inflow", c.inflow.name()));
         }
-        if (a.dt_s, a.phases, a.refresh, a.integrator) != (b.dt_s, b.phases, b.refresh, b.integrator)
+        if (a.dt_s, a.phases, a.refresh, a.integrator)
+            != (b.dt_s, b.phases, b.refresh, b.integrator)
         {
             label.push_str(&format!(", {}", steps(c)));
         }

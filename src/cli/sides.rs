@@ -131,8 +131,7 @@ impl SidesArgs {
         for (flag, label) in [("--label-a", &self.label_a), ("--label-b", &self.label_b)] {
             if let Some(l) = label {
                 let n = l.chars().count();
-                if l.trim().is_empty() || n > MAX_LABEL_CHARS || l.chars().any(char::is_control)
-                {
+                if l.trim().is_empty() || n > MAX_LABEL_CHARS || l.chars().any(char::is_control) {
                     bail!(
                         "command line: `{flag}` = {l:?}: a label is 1 to {MAX_LABEL_CHARS} characters of text on one line ({n} given)"
                     );
@@ -308,6 +307,10 @@ mod tests {
         assert_eq!(parse_sides("hess,rigid"), Ok([Model::Hess, Model::Rigid]));
         assert_eq!(parse_sides("hess, hess"), Ok([Model::Hess, Model::Hess]));
         assert!(parse_sides("hess").unwrap_err().contains("two models"));
-        assert!(parse_sides("hess,rk4").unwrap_err().contains("`rk4` is not a model"));
+        assert!(
+            parse_sides("hess,rk4")
+                .unwrap_err()
+                .contains("`rk4` is not a model")
+        );
     }
 }

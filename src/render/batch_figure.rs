@@ -197,7 +197,7 @@ pub(super) fn legend<DB: DrawingBackend>(
     let style = look.text(look.small_px);
     let sw = (look.small_px * 1.2).round() as i32;
     let pad = (look.small_px * 0.45).round() as i32;
-    let spacing = (look.small_px * 1.4).round() as i32;
+    let mut spacing = (look.small_px * 1.4).round() as i32;
     let widths: Vec<i32> = items
         .iter()
         .map(|(_, l)| {
@@ -206,8 +206,13 @@ pub(super) fn legend<DB: DrawingBackend>(
                 .unwrap_or(0)
         })
         .collect();
-    let total: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>()
-        + spacing * (items.len() as i32 - 1).max(0);
+    let own: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>();
+    let gaps = (items.len() as i32 - 1).max(1);
+    // Closer together, down to twice the swatch-to-label gap, when the row would not fit.
+    if own + spacing * gaps > w as i32 {
+        spacing = ((w as i32 - own) / gaps).max(2 * pad);
+    }
+    let total = own + spacing * (items.len() as i32 - 1).max(0);
     let mut x = ((w as i32 - total) / 2).max(0);
     let cy = h as i32 / 2;
     let half = sw / 2;

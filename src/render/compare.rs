@@ -6,21 +6,21 @@
 //! A side sampled less often than it steps (the rigid body: every 0.01 s, while it nods at once
 //! and twice the spin rate, 21 and 42 Hz for the sample throw) is drawn against time as a band:
 //! the least and greatest value over the steps between each two samples
-//! ([`crate::sim::SampleBand`]). A line through its samples would alias the nodding into a
-//! zig-zag of the wrong frequency; the band shows how far it really swings. Its path, which the
-//! nodding hardly moves, is a line through the samples.
+//! ([`crate::sim::SampleBand`]), taken over a turn about each interval. A line through its
+//! samples would alias the nodding into a zig-zag of the wrong frequency; the band shows how far
+//! it really swings. Its path, which the nodding hardly moves, is a line through the samples.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
+use super::layout::Dash;
 use super::layout::{
     Context, LegendItem, draw_legend, fit_line, legend_height, padded_range, series_line,
     smooth_line,
 };
 use super::trajectory3d::{fit_box, p, projection};
-use super::layout::Dash;
 use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
 use crate::sim::compare::FlownSide;
 use crate::sim::{Flight, Model, Sample, SampleBand, Span};
@@ -141,7 +141,7 @@ fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> [LegendItem; 2] {
         if side.bands.is_empty() {
             LegendItem::line(label, colour, dash)
         } else {
-            LegendItem::area(&format!("{label} (its range between samples)"), colour)
+            LegendItem::area(&format!("{label} (range over a turn)"), colour)
         }
     };
     [
@@ -360,11 +360,7 @@ fn draw_series<DB: DrawingBackend>(
             [s.min, s.max]
         });
         let (lo, hi) = padded_range(
-            lines
-                .iter()
-                .flatten()
-                .map(|(_, v)| *v)
-                .chain(band_values),
+            lines.iter().flatten().map(|(_, v)| *v).chain(band_values),
             0.06,
             (0.0, 1.0),
         );
@@ -405,9 +401,11 @@ fn draw_series<DB: DrawingBackend>(
     Ok(())
 }
 
-/// A banded side: filled between the least and the greatest value of each interval between
-/// samples (plotted at the interval's middle, from the first sample to the last), edged by thin
-/// lines so that a band narrower than a line still shows.
+/// A banded side: filled between the least and the greatest value over a turn about each
+/// interval between samples (the intervals whose middles lie within half a revolution at the
+/// interval's spin), edged by thin lines so that a band narrower than a line still shows. Taken
+/// over a whole turn, the band is the swing of the nodding itself; interval by interval (0.01 s
+/// is a fifth of a turn at 21 Hz) its edges would beat against the sampling.
 fn draw_band<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
     plot: &DrawingArea<DB, CT>,
     ctx: &Context<'_>,
@@ -419,17 +417,29 @@ fn draw_band<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f64
         return Ok(());
     };
     let colour = ctx.colour(colour);
-    let edge = |end: fn(Span) -> f64| -> Vec<(f64, f64)> {
-        std::iter::once((first.t_from_s, end(pick(first))))
-            .chain(
-                bands
-                    .iter()
-                    .map(|b| (0.5 * (b.t_from_s + b.t_to_s), end(pick(b)))),
-            )
-            .chain(std::iter::once((last.t_to_s, end(pick(last)))))
+    let mid = |b: &SampleBand| 0.5 * (b.t_from_s + b.t_to_s);
+    let over_a_turn = |i: usize| -> (f64, f64) {
+        let b = bands[i];
+        let half_turn_s = 0.5 / (0.5 * (b.spin_hz.min + b.spin_hz.max)).max(1.0);
+        let near = |j: &usize| (mid(bands[*j]) - mid(b)).abs() <= half_turn_s;
+        let before = (0..i).rev().take_while(&near);
+        let after = (i..bands.len()).take_while(&near);
+        before
+            .chain(after)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), j| {
+                let s = pick(bands[j]);
+                (lo.min(s.min), hi.max(s.max))
+            })
+    };
+    let ranges: Vec<(f64, f64)> = (0..bands.len()).map(over_a_turn).collect();
+    let (first_range, last_range) = (ranges[0], ranges[ranges.len() - 1]);
+    let edge = |end: fn((f64, f64)) -> f64| -> Vec<(f64, f64)> {
+        std::iter::once((first.t_from_s, end(first_range)))
+            .chain(bands.iter().zip(&ranges).map(|(b, r)| (mid(b), end(*r))))
+            .chain(std::iter::once((last.t_to_s, end(last_range))))
             .collect()
     };
-    let (upper, lower) = (edge(|s| s.max), edge(|s| s.min));
+    let (upper, lower) = (edge(|r| r.1), edge(|r| r.0));
     let outline: Vec<(f64, f64)> = upper.iter().chain(lower.iter().rev()).copied().collect();
     plot.draw(&Polygon::new(outline, colour.mix(0.35).filled()))?;
     for line in [upper, lower] {

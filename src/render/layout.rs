@@ -126,7 +126,10 @@ impl<'a> Context<'a> {
     /// Text in a series' colour `c`, darkened where it would not read on the paper
     /// ([`super::colours::text_shade`]): tick labels in their series' hue, still legible.
     pub fn text_of_series(&self, size: f64, c: Rgb) -> TextStyle<'static> {
-        self.text_in(size, super::colours::text_shade(c, self.options.palette.paper))
+        self.text_in(
+            size,
+            super::colours::text_shade(c, self.options.palette.paper),
+        )
     }
 
     /// Text in colour `c`.

@@ -258,8 +258,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
     let (chart_area, key_area) = upper.split_horizontally(bw.saturating_sub(key_w));
 
     let (xa, ya) = (&map.spec.x, &map.spec.y);
-    let ((x_base, x_name), (y_base, y_name)) =
-        (shown(xa.param, design), shown(ya.param, design));
+    let ((x_base, x_name), (y_base, y_name)) = (shown(xa.param, design), shown(ya.param, design));
     // Every position on the chart is a shown value: the parameter's plus the base.
     let (dx, dy) = (xa.step(), ya.step());
     let x_range = (xa.low + x_base - dx / 2.0)..(xa.high + x_base + dx / 2.0);
@@ -429,7 +428,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
         Swatch::Ring,
         if given_shown {
             format!(
-                "the given throw ({}, {})",
+                "given throw: {}, {}",
                 value_text(&x_name, gx, xa.param.unit()),
                 value_text(&y_name, gy, ya.param.unit())
             )

@@ -21,8 +21,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::layout::{
-    Context, Mark, clear_label, draw_legend, draw_time_key, format_tick, legend_height, mark_at,
-    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
+    Context, Mark, box_pixels, clear_label, draw_legend, draw_time_key, format_tick, legend_height,
+    mark_at, mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
 use super::top::{caught, mark_legend};
 use super::{DrawResult, View};
@@ -156,7 +156,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 
     draw_walls(plot, ctx, &ground, far, z_top, z_step)?;
     draw_ground(plot, ctx, &ground, step)?;
-    draw_circles(plot, ctx, &ground)?;
+    let ring_labels = draw_circles(plot, ctx, &ground)?;
 
     // The shadow, and a drop line from the path to it every second.
     smooth_line(
@@ -225,6 +225,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     // Labels go on the side of their point clearest of the path and its shadow.
     let position = |s: &crate::sim::Sample| p(s.position_m[0], s.position_m[1], s.position_m[2]);
     let mut avoid = pixel_points(plot, samples.iter().map(position), 1);
+    avoid.extend(ring_labels);
     avoid.extend(pixel_points(
         plot,
         samples
@@ -405,11 +406,14 @@ fn draw_ground<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Draws the field's rings and their labels; returns the labels' outlines (pixels), which the
+/// marks' labels keep clear of.
 fn draw_circles<DB: DrawingBackend>(
     plot: &Area3d<'_, DB>,
     ctx: &Context<'_>,
     ground: &Ground,
-) -> DrawResult<DB> {
+) -> Result<Vec<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut boxes = Vec::new();
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
     let small = ctx.text(ctx.small_px);
@@ -428,17 +432,22 @@ fn draw_circles<DB: DrawingBackend>(
         }
         // Every ring labelled, on the side of the field nearest the viewer's left.
         if let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians()) {
+            let text = format!("{radius:.0} m");
+            let (w, h) = plot.estimate_text_size(&text, &small)?;
+            let (ax, ay) = plot.map_coordinate(&p(x, y, 0.0));
+            let (w, h) = (w as i32, h as i32);
+            boxes.extend(box_pixels((ax - w / 2, ay - ctx.px(2.0) - h), (w, h)));
             plot.draw(
                 &(EmptyElement::at(p(x, y, 0.0))
                     + Text::new(
-                        format!("{radius:.0} m"),
+                        text,
                         (0, -ctx.px(2.0)),
                         small.pos(Pos::new(HPos::Center, VPos::Bottom)),
                     )),
             )?;
         }
     }
-    Ok(())
+    Ok(boxes)
 }
 
 fn draw_wind<DB: DrawingBackend>(

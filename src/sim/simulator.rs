@@ -336,7 +336,10 @@ mod tests {
         let sim = Simulator::new(&design.boomerang(), &config).expect("valid");
         let plain = sim.fly(&throw).expect("flies");
         let (banded, bands) = sim.fly_banded(&throw).expect("flies");
-        assert_eq!(plain, banded, "the samples and summary are bit for bit fly's");
+        assert_eq!(
+            plain, banded,
+            "the samples and summary are bit for bit fly's"
+        );
         let mut every = EveryStep::default();
         sim.integrate(&throw, &mut every).expect("flies");
         assert_eq!(every.samples, plain.samples);
@@ -345,9 +348,12 @@ mod tests {
         for (i, band) in bands.iter().enumerate() {
             let steps = &every.all[every.at[i]..=every.at[i + 1]];
             let span = |f: fn(&Sample) -> f64| {
-                steps.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                    (lo.min(v), hi.max(v))
-                })
+                steps
+                    .iter()
+                    .map(f)
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                        (lo.min(v), hi.max(v))
+                    })
             };
             assert_eq!(band.t_from_s, plain.samples[i].t_s);
             assert_eq!(band.t_to_s, plain.samples[i + 1].t_s);
@@ -358,7 +364,10 @@ mod tests {
             ] {
                 assert_eq!((got.min, got.max), want, "interval {i}");
             }
-            let ends = [plain.samples[i].incidence_deg, plain.samples[i + 1].incidence_deg];
+            let ends = [
+                plain.samples[i].incidence_deg,
+                plain.samples[i + 1].incidence_deg,
+            ];
             if band.incidence_deg.max > ends[0].max(ends[1]) + 0.1 {
                 wider += 1;
             }

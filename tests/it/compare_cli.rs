@@ -133,7 +133,13 @@ fn one_model_with_and_without_the_arm_wake_compares_as_two_labelled_sides() {
     // The same model on both sides: side B's flight is exactly `simulate --inflow momentum`'s,
     // side A's plain `simulate`'s, and the report names the sides by what sets them apart.
     let args = [
-        "compare", "--design", "tri3", "--sides", "hess,hess", "--inflow-b", "momentum",
+        "compare",
+        "--design",
+        "tri3",
+        "--sides",
+        "hess,hess",
+        "--inflow-b",
+        "momentum",
     ];
     let text = stdout_of(&args);
     for needle in [
@@ -167,8 +173,17 @@ fn one_model_with_and_without_the_arm_wake_compares_as_two_labelled_sides() {
 
     // Two presets, own labels.
     let text = stdout_of(&[
-        "compare", "--sides", "hess,hess", "--preset-b", "fine", "--label-a", "coarse steps",
-        "--label-b", "fine steps", "--t-max", "1",
+        "compare",
+        "--sides",
+        "hess,hess",
+        "--preset-b",
+        "fine",
+        "--label-a",
+        "coarse steps",
+        "--label-b",
+        "fine steps",
+        "--t-max",
+        "1",
     ]);
     assert!(
         text.contains("a        coarse steps: coarse (")
@@ -188,11 +203,23 @@ fn one_model_with_and_without_the_arm_wake_compares_as_two_labelled_sides() {
 fn side_options_that_name_no_side_or_one_twice_are_refused() {
     for (args, needle) in [
         (
-            &["compare", "--sides", "hess,hess", "--hess-inflow", "momentum"][..],
+            &[
+                "compare",
+                "--sides",
+                "hess,hess",
+                "--hess-inflow",
+                "momentum",
+            ][..],
             "both sides fly the Hess",
         ),
         (
-            &["compare", "--sides", "hess,hess", "--rigid-inflow", "momentum"][..],
+            &[
+                "compare",
+                "--sides",
+                "hess,hess",
+                "--rigid-inflow",
+                "momentum",
+            ][..],
             "no side flies the rigid body",
         ),
         (
@@ -208,8 +235,14 @@ fn side_options_that_name_no_side_or_one_twice_are_refused() {
             "`--rigid-dt`: no side flies the rigid body",
         ),
         (&["compare", "--sides", "hess"][..], "give two models"),
-        (&["compare", "--sides", "hess,euler"][..], "`euler` is not a model"),
-        (&["compare", "--label-a", ""][..], "a label is 1 to 60 characters"),
+        (
+            &["compare", "--sides", "hess,euler"][..],
+            "`euler` is not a model",
+        ),
+        (
+            &["compare", "--label-a", ""][..],
+            "a label is 1 to 60 characters",
+        ),
         (
             &["render", "--inflow-b", "momentum", "--figure", "side"][..],
             "add --figure compare",

@@ -432,8 +432,18 @@ fn the_compare_figure_takes_compare_s_sides_and_names_them() {
     let (ok, stdout, stderr) = render_in(
         dir.path(),
         &[
-            "--design", "tri3", "--figure", "compare", "--sides", "hess,hess", "--inflow-b",
-            "momentum", "--format", "svg", "--size", "640x480",
+            "--design",
+            "tri3",
+            "--figure",
+            "compare",
+            "--sides",
+            "hess,hess",
+            "--inflow-b",
+            "momentum",
+            "--format",
+            "svg",
+            "--size",
+            "640x480",
         ],
     );
     assert!(ok, "{stderr}");
@@ -443,7 +453,10 @@ fn the_compare_figure_takes_compare_s_sides_and_names_them() {
         "tri3  —  Hess and Hess, momentum inflow",
         "Hess, momentum inflow: caught",
     ] {
-        assert!(svg.contains(needle), "missing {needle:?} in the figure's text");
+        assert!(
+            svg.contains(needle),
+            "missing {needle:?} in the figure's text"
+        );
     }
     assert!(!svg.contains("rigid body"), "no rigid side");
 }
