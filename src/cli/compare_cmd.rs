@@ -9,9 +9,9 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::common::describe_config;
 use super::scenario::{Scenario, ScenarioArgs};
 use super::sides::{Sides, SidesArgs, fly};
+use crate::present::settings_words;
 use crate::present::summary_rows;
 use crate::sim::compare::{Comparison, PARTED_M, Separation};
 use crate::sim::{FlightSummary, SimConfig, Throw};
@@ -93,7 +93,7 @@ fn text_report(s: &Scenario, sides: &Sides, c: &Comparison) -> String {
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
     let _ = writeln!(out, "throw    {}", s.throw.describe());
     for (key, side) in sides.keys.iter().zip(&c.sides) {
-        let config = describe_config(&side.config);
+        let config = settings_words(&side.config);
         if sides.labelled() {
             let _ = writeln!(out, "{key:<9}{}: {config}", side.label);
         } else {
