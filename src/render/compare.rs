@@ -105,9 +105,19 @@ fn draw_header<DB: DrawingBackend>(
         )
     };
     let s = &c.separation;
+    let mut both = [ends(&a.label, &a.flight), ends(&b.label, &b.flight)];
+    // Long labels: the returns in fewer words rather than off the edge.
+    let fits = |parts: &[String; 2]| {
+        root.estimate_text_size(&parts.join("  ·  "), &body)
+            .is_ok_and(|(w, _)| w <= avail)
+    };
+    if !fits(&both) {
+        both = both.map(|e| e.replace(" from the thrower", ""));
+    }
+    let [end_a, end_b] = both;
     let parts = vec![
-        ends(&a.label, &a.flight),
-        ends(&b.label, &b.flight),
+        end_a,
+        end_b,
         match s.first_parted_t_s {
             Some(t) => format!("1 m apart at {t:.2} s"),
             None => "never 1 m apart".to_string(),
