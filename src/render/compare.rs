@@ -147,11 +147,15 @@ fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> [LegendItem; 2] {
     } else {
         [sides[0].label.clone(), sides[1].label.clone()]
     };
+    // A band beside a line says what it is; two bands need no words for it.
+    let one_band = sides[0].bands.is_empty() != sides[1].bands.is_empty();
     let item = |label: &str, side: &FlownSide, colour: Rgb, dash: Dash| {
         if side.bands.is_empty() {
             LegendItem::line(label, colour, dash)
-        } else {
+        } else if one_band {
             LegendItem::area(&format!("{label} (range over a turn)"), colour)
+        } else {
+            LegendItem::area(label, colour)
         }
     };
     [
