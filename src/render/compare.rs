@@ -114,6 +114,19 @@ fn draw_header<DB: DrawingBackend>(
     if !fits(&both) {
         both = both.map(|e| e.replace(" from the thrower", ""));
     }
+    if !fits(&both) {
+        // Still too long: each return's first words only (`not down`, `caught 4.7 m`).
+        let short = |side: &FlownSide| {
+            let outcome = side.flight.summary.outcome.describe();
+            let first = outcome
+                .split([':', ','])
+                .next()
+                .unwrap_or(&outcome)
+                .to_string();
+            format!("{}: {}", side.label, first.replace(" from the thrower", ""))
+        };
+        both = [short(a), short(b)];
+    }
     let [end_a, end_b] = both;
     let parts = vec![
         end_a,
