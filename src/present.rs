@@ -121,6 +121,44 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     rows
 }
 
+/// [`summary_rows`] in the shorter words of a narrow screen (the terminal UI's flight box): the
+/// landing and the catch without "from the thrower" (the return, first, already says from
+/// where), and the least stand-up as `stand-up  least 12.3° at 7.7 s`, so that no label needs
+/// two rows.
+pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
+    let s: &FlightSummary = &flight.summary;
+    summary_rows(flight)
+        .into_iter()
+        .map(|row| match row.label {
+            "landing" => match (s.landing_point_m, s.landing_distance_m) {
+                (Some(p), Some(d)) => SummaryRow {
+                    label: "landing",
+                    value: format!("{d:.1} m: {}", ahead_and_side(p)),
+                },
+                _ => row,
+            },
+            "catch" => match s.catch {
+                Some(c) => SummaryRow {
+                    label: "catch",
+                    value: format!(
+                        "{:.1} m at {:.1} s, {:.1} m up",
+                        c.distance_m, c.t_s, c.position_m[2]
+                    ),
+                },
+                None => SummaryRow {
+                    label: "catch",
+                    value: "none (never 0.5–2.5 m up on the way back)".to_string(),
+                },
+            },
+            "least stand-up" => SummaryRow {
+                label: "stand-up",
+                value: format!("least {}", row.value),
+            },
+            _ => row,
+        })
+        .collect()
+}
+
 /// The flight summary in a few short parts, for a figure's header line.
 pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
     let mut parts = vec![

@@ -137,7 +137,8 @@ impl Return {
                 range_m,
                 min_range_m,
             } => format!(
-                "fell short: range {range_m:.1} m, under the {} m minimum",
+                "fell short: range {} m, under the {} m minimum",
+                short_range(range_m, min_range_m),
                 crate::input::fmt_num(min_range_m)
             ),
             Return::NotDown {
@@ -146,6 +147,19 @@ impl Return {
             } => format!("not down: {distance_m:.1} m away, {height_m:.1} m up"),
         }
     }
+}
+
+/// A range that fell short of `min_range_m`, written so that it reads as under it: one decimal,
+/// or as many more (up to four) as it takes not to round up to the minimum (9.96 m under a
+/// 10 m minimum is "9.96", never "10.0"); past that, cut down rather than rounded.
+fn short_range(range_m: f64, min_range_m: f64) -> String {
+    for decimals in 1..=4 {
+        let text = crate::input::fixed(range_m, decimals);
+        if text.parse::<f64>().is_ok_and(|shown| shown < min_range_m) {
+            return text;
+        }
+    }
+    crate::input::fixed((range_m * 1e4).floor() / 1e4, 4)
 }
 
 #[cfg(test)]
@@ -189,6 +203,23 @@ mod tests {
         assert_eq!(
             dud.describe(),
             "fell short: range 3.0 m, under the 10 m minimum"
+        );
+        // Regression (issue 18): 9.96 m was written "10.0 m, under the 10 m minimum".
+        let just = Return::FellShort {
+            range_m: 9.96,
+            min_range_m: 10.0,
+        };
+        assert_eq!(
+            just.describe(),
+            "fell short: range 9.96 m, under the 10 m minimum"
+        );
+        let hair = Return::FellShort {
+            range_m: 9.999_999,
+            min_range_m: 10.0,
+        };
+        assert_eq!(
+            hair.describe(),
+            "fell short: range 9.9999 m, under the 10 m minimum"
         );
     }
 

@@ -14,18 +14,20 @@
 //! suspending are [`Effect`]s that the event loop performs.
 //!
 //! The model never imports the view: what it must know of the screen (the room for a map, the
-//! field plot's canvas) it asks through [`Geometry`], which the view implements and the UI's
+//! field plot's view of a flight) it asks through [`Geometry`], which the view implements and the UI's
 //! entry point hands over; clicks arrive as [`Target`]s the event loop found through the layout.
 //!
 //! The rooms: [`message`] (what the user asks for), [`jobs`] (the flights, maps and searches,
 //! their pool and their scheduling), [`history`] (undo), [`map_tab`] (the Map tab's state),
-//! [`mouse`] (clicks and the wheel), [`refly`] (the command that flies saved files again).
+//! [`mouse`] (clicks and the wheel), [`refly`] (the command that flies saved files again),
+//! [`other_model`] (the other model's flight after `m`).
 
 mod history;
 pub mod jobs;
 mod map_tab;
 pub mod message;
 pub mod mouse;
+pub mod other_model;
 mod refly;
 mod settings;
 #[cfg(test)]
@@ -53,6 +55,7 @@ pub use jobs::{
 };
 pub use message::{Effect, Message, SavedFiles};
 pub use mouse::Target;
+pub use other_model::OtherModel;
 pub use refly::model_flags;
 
 /// What the model must know of the screen, answered by the view's layout (the model itself
@@ -60,8 +63,9 @@ pub use refly::model_flags;
 pub trait Geometry: std::fmt::Debug + Send + Sync {
     /// The Map tab's grid, cells across and up, on `screen` (`None`: no room for a map).
     fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)>;
-    /// The inside of the field plot's frame on `screen`.
-    fn field_canvas(&self, app: &App, screen: Rect) -> Rect;
+    /// The view (screen metres: x range, y range) that fits `flight` in the field plot on
+    /// `screen`, as the field plot draws it (what `z` locks).
+    fn field_view(&self, app: &App, flight: &Flight, screen: Rect) -> ([f64; 2], [f64; 2]);
 }
 
 /// Which panel the sliders show.
@@ -269,6 +273,12 @@ pub struct App {
     /// The simulator of the tuned boomerang with the settings it was built for.
     simulator: (SharedSimulator, SimConfig),
     flight: Result<Flight, String>,
+    /// The state the flight on screen is of (`None` before the first).
+    flight_state: Option<State>,
+    /// The state of the main job out, if any.
+    main_state: Option<State>,
+    /// The other model's flight, kept when the model was switched ([`other_model`]).
+    other_model: Option<OtherModel>,
     boomerang_stale: bool,
     flight_stale: bool,
     /// The main job out for simulation, if any.
@@ -355,6 +365,9 @@ impl App {
             boomerang,
             simulator,
             flight: Err("not flown yet".to_string()),
+            flight_state: None,
+            main_state: None,
+            other_model: None,
             boomerang_stale: false,
             flight_stale: true,
             awaiting: None,
@@ -814,12 +827,14 @@ impl App {
                 } else {
                     format!(" {}", p.unit())
                 };
-                let what = format!(
-                    "{}: {} {:+}{unit}",
-                    self.arm_name(),
-                    p.label(),
-                    tuning_spec(p).format(new).parse::<f64>().unwrap_or(new)
-                );
+                // "+0.5 °", "-1 °", and back at none "0 °" (never "+0 °").
+                let shown = tuning_spec(p).format(new).parse::<f64>().unwrap_or(new);
+                let change = if shown == 0.0 {
+                    "0".to_string()
+                } else {
+                    format!("{shown:+}")
+                };
+                let what = format!("{}: {} {change}{unit}", self.arm_name(), p.label());
                 self.record(&what);
                 if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
                     p.set(arm, new);
@@ -937,12 +952,11 @@ impl App {
             self.info("zoom follows the flight (z locks it)".to_string());
             return;
         }
-        let canvas = self.geometry.field_canvas(self, self.screen);
         let Some(flight) = self.flight() else {
             self.info("no flight to lock the zoom on".to_string());
             return;
         };
-        let view = super::plots::field_view(flight, canvas, self.ascii);
+        let view = self.geometry.field_view(self, flight, self.screen);
         self.zoom = Some(view);
         self.info(format!(
             "zoom locked at {:.0} m across: shapes compare from step to step (z unlocks)",

@@ -17,7 +17,6 @@
 pub mod app;
 pub mod catch_map;
 pub mod keys;
-pub mod plots;
 pub mod save;
 pub mod sliders;
 pub mod view;
@@ -36,7 +35,8 @@ use ratatui::layout::Rect;
 pub use app::{App, Effect, Message, Panel};
 
 use keys::KeyContext;
-use view::layout::{ScreenLayout, ViewGeometry};
+use view::ViewGeometry;
+use view::layout::ScreenLayout;
 
 impl App {
     /// The UI on a scenario: its design untuned, its throw, its settings, laid out by the view.
@@ -175,9 +175,12 @@ pub fn run<B: Backend>(
         while events.poll(Duration::ZERO)? {
             let event = events.read()?;
             // Clicks become messages through the layout of the screen as it is now.
-            let layout = ScreenLayout::new(app, app.screen);
-            let target = |column, row| layout.target(column, row);
-            let Some(message) = keys::event_message(&event, KeyContext::of(app), target) else {
+            let message = {
+                let layout = ScreenLayout::new(app, app.screen);
+                let target = |column, row| view::target_at(app, &layout, column, row);
+                keys::event_message(&event, KeyContext::of(app), target)
+            };
+            let Some(message) = message else {
                 continue;
             };
             match app.update(message) {

@@ -1,5 +1,6 @@
 //! The shape of `src/`: data flows one way, from the physics up. This reads the `crate::…` and
-//! `super::…` paths of every file under `src/` (its code before `#[cfg(test)]`) and fails on a
+//! `super::…` paths of every file under `src/` (its code before `#[cfg(test)]`; a test module's
+//! `tests.rs` not at all) and fails on a
 //! circle between the top-level modules, or between sibling modules inside one folder; and on a
 //! file over 1,000 lines. A path through a parent's `pub use` (`super::Axis` for `axes::Axis`)
 //! names the parent's item, not the sibling: such an import is not followed. A circle made by
@@ -12,14 +13,9 @@ use std::path::{Path, PathBuf};
 /// the lead empties this list as those branches merge. Any other circle fails, and so does a
 /// listed one that no longer exists (so the list cannot go stale).
 const KNOWN_CYCLES: &[(&str, &[&str])] = &[
-    // The terminal UI's model and its view, keys and plots: the TUI branch (issue 15 §2, app.rs
-    // stops importing the view).
-    ("tui", &["app", "keys", "plots", "view"]),
     // design/file.rs ↔ plan_form.rs ↔ weights.rs: came with main's `design new` and plan-form
     // work (merged into reg); still to be opened.
     ("design", &["file", "plan_form", "weights"]),
-    // The view's layout and its map: the TUI branch.
-    ("tui/view", &["layout", "map"]),
 ];
 
 const MAX_LINES: usize = 1000;
@@ -113,6 +109,11 @@ fn edges(src: &Path) -> BTreeMap<String, BTreeSet<(String, String)>> {
     let modules: BTreeSet<Vec<String>> = files.iter().map(|f| module_of(src, f)).collect();
     let mut out: BTreeMap<String, BTreeSet<(String, String)>> = BTreeMap::new();
     for file in &files {
+        // A `tests.rs` is a test module's file (`#[cfg(test)] mod tests;`): all of it is test
+        // code, which may reach anywhere, like the code after a `#[cfg(test)]`.
+        if file.file_name().is_some_and(|n| n == "tests.rs") {
+            continue;
+        }
         let text = std::fs::read_to_string(file).expect("readable");
         let code = text.split("#[cfg(test)]").next().unwrap_or_default();
         let here = module_of(src, file);

@@ -641,3 +641,66 @@ fn save_then_quit_prints_the_paths_and_the_command() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// Issue 18 §5: a click on a map cell takes that throw. The UI in tmux, on the Map tab at
+/// 80×24: a left click (an SGR mouse report, as a terminal sends it) on the map's top-left cell
+/// sets layover to the low end of the x axis and the angle to the wind to the top of the y
+/// axis, in the sliders; `u` gives the throw back.
+#[test]
+fn clicking_a_map_cell_takes_that_throw() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start("mapclick", dir.path(), 80, 24, &ui_then_report("")) else {
+        return;
+    };
+    t.wait_until("the UI", |s| ui_up(&t, s));
+    t.keys(&["3"]);
+    let screen = t.wait_until("a refined map over layover", |s| {
+        refined_map_over(s, "layover")
+    });
+    let lines: Vec<&str> = screen.lines().collect();
+    // The axes' ranges, from their lines: `x → layover 26…54 °`, `y ↑ angle to wind 59…119 °`.
+    let range = |marker: &str| -> (String, String) {
+        let line = lines
+            .iter()
+            .find(|l| l.contains(marker))
+            .unwrap_or_else(|| panic!("no {marker:?} line:\n{screen}"));
+        let rest = &line[line.find(marker).unwrap() + marker.len()..];
+        let span = rest
+            .split_whitespace()
+            .find(|w| w.contains('…'))
+            .unwrap_or_else(|| panic!("no range in {line:?}"));
+        let (lo, hi) = span.split_once('…').unwrap();
+        (lo.to_string(), hi.to_string())
+    };
+    let (layover_low, _) = range("x → layover");
+    let (_, to_wind_high) = range("y ↑ angle to wind");
+    // The map's top-left cell: the first half-block on the row under the y axis line.
+    let top = lines.iter().position(|l| l.contains("│y ↑ ")).unwrap() + 1;
+    let column = lines[top]
+        .chars()
+        .position(|c| c == '▀')
+        .unwrap_or_else(|| panic!("no map cell on row {top}:\n{screen}"));
+    assert!(
+        !slider_shows(&screen, "layover", &format!("{layover_low} °")),
+        "the throw is on that cell already:\n{screen}"
+    );
+    // A left press and release there (SGR mouse report, 1-based).
+    t.literal(&format!(
+        "\x1b[<0;{c};{r}M\x1b[<0;{c};{r}m",
+        c = column + 1,
+        r = top + 1
+    ));
+    let taken = t.wait_until("the cell's throw in the sliders", |s| {
+        slider_shows(s, "layover", &format!("{layover_low} °"))
+            && slider_shows(s, "to wind", &format!("{to_wind_high} °"))
+            && s.contains("map cell layover")
+    });
+    // The map stays (the cell is its own): still a refined map over the same axes.
+    assert!(refined_map_over(&taken, "layover"), "{taken}");
+    t.keys(&["u"]);
+    t.wait_until("the throw back", |s| {
+        slider_shows(s, "layover", "40 °") && s.contains("undid map cell")
+    });
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
+}

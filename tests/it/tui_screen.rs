@@ -514,7 +514,7 @@ fn map_app(cols: u16, rows: u16, ascii: bool, keys: &[char]) -> App {
 }
 
 /// The rows of the screen that hold map cells (half-blocks, or the cell characters between the
-/// box's borders under the "y ↑" line and above the "x →" one).
+/// box's borders under the "y ↑" line and above the x axis's ticks, over the "x →" line).
 fn map_rows(s: &str) -> (usize, usize) {
     let lines: Vec<&str> = s.lines().collect();
     let top = lines
@@ -525,7 +525,7 @@ fn map_rows(s: &str) -> (usize, usize) {
         .iter()
         .position(|l| l.contains("x →") || l.contains("x ->"))
         .expect("the x axis line");
-    (top, bottom - top - 1)
+    (top, bottom - top - 2)
 }
 
 /// The Map tab over two different pairs of axes, at 80×24 and 100×30, in Unicode and ASCII:
@@ -884,4 +884,271 @@ fn found_values_are_on_the_sliders_steps() {
         let flown = found.flight.as_ref().expect("the found path");
         assert_eq!(flown.summary, found.solution.summary, "{name}");
     }
+}
+
+/// Snapshots at 80×24 and 100×30.
+fn snapshots_small(name: &str, app: &App) {
+    for (w, h) in [(80, 24), (100, 30)] {
+        insta::assert_snapshot!(format!("{name}_{w}x{h}"), draw(app, w, h).backend());
+    }
+}
+
+/// Issue 18 §5: a click on a map cell takes that throw (through the event loop's message
+/// path: the screen's layout and the map find the cell, the model takes it), undoably; the
+/// map's axes have ticks (values at the first, middle and last cell), the same over the coarse
+/// map as over the refined one; the Map tab's "one cell" lines say what the arrows do there.
+#[test]
+fn a_map_cell_click_takes_its_throw_and_the_axes_have_ticks() {
+    use boomsim::tui::app::Target;
+    use boomsim::tui::view::layout::ScreenLayout;
+    use boomsim::tui::view::target_at;
+    for ascii in [false, true] {
+        for (w, h) in [(80, 24), (100, 30)] {
+            let mut app = map_app(w, h, ascii, &[]);
+            let map = app.map().expect("the refined map").clone();
+            let s = text(draw(&app, w, h).backend().buffer());
+            // The ticks: the y axis's ends and middle in the gutter, the x axis's under the map.
+            let y = &map.key.axes[1];
+            let x = &map.key.axes[0];
+            let spec_y = app.axis_spec(y.param);
+            let spec_x = app.axis_spec(x.param);
+            let tick = if ascii { "+" } else { "┤" };
+            for v in [y.low, y.high] {
+                let want = format!("{}{tick}", spec_y.format(v));
+                assert!(s.contains(&want), "{w}x{h}: no y tick {want:?}\n{s}");
+            }
+            let ticks_row = s
+                .lines()
+                .find(|l| {
+                    l.contains(&format!(" {} ", spec_x.format(x.low)))
+                        && l.contains(&format!(" {}", spec_x.format(x.high)))
+                })
+                .unwrap_or_else(|| panic!("{w}x{h}: no x ticks\n{s}"));
+            assert!(
+                ticks_row.contains(&spec_x.format(x.value((x.count - 1) / 2))),
+                "{ticks_row}"
+            );
+            // The one-cell lines: the axes and their cells' sizes, and the neighbours' returns.
+            assert!(
+                flat(&s).contains(&format!("one cell layover {} ", spec_x.format(x.step())))
+                    && (flat(&s).contains("one cell to wind")
+                        || flat(&s).contains("one cell angle to wind")),
+                "{w}x{h}: {s}"
+            );
+            // The coarse map, while the refined one is computed, has the same axes and ticks:
+            // another spin (not an axis) asks for a new map, coarse first.
+            let mut coarse = app.clone();
+            coarse.update(Message::ShowPanel(boomsim::tui::Panel::Throw));
+            coarse.update(Message::Adjust {
+                steps: 1,
+                coarse: false,
+            });
+            coarse.update(Message::ShowPanel(boomsim::tui::Panel::Map));
+            coarse.settle();
+            while let Some(job) = coarse.next_job() {
+                let is_map = matches!(job.kind, boomsim::tui::app::JobKind::Map { .. });
+                let r = job.run();
+                coarse.accept(r);
+                if is_map {
+                    break;
+                }
+            }
+            assert!(
+                coarse.map().is_some_and(|m| !m.refined()),
+                "{w}x{h}: the coarse map"
+            );
+            let axes_text = |a: &App| {
+                use boomsim::tui::view::map::Y_GUTTER;
+                let field = ScreenLayout::new(a, a.screen).field;
+                let t = draw(a, w, h);
+                let buf = t.backend().buffer();
+                let s = text(buf);
+                let ax = s
+                    .lines()
+                    .position(|l| l.contains("x →") || l.contains("x ->"))
+                    .expect("the x axis line") as u16;
+                let inside = |y0, y1| region(buf, field.x + 1, field.right() - 1, y0, y1);
+                [
+                    region(buf, field.x + 1, field.x + 1 + Y_GUTTER, field.y + 2, ax - 1),
+                    inside(field.y + 1, field.y + 2),
+                    inside(ax - 1, ax + 1),
+                ]
+            };
+            let while_coarse = axes_text(&coarse);
+            coarse.settle_map();
+            assert!(coarse.map().is_some_and(|m| m.refined()));
+            assert_eq!(while_coarse, axes_text(&coarse), "{w}x{h}");
+            // A click on the map's top-left cell: the lowest layover, the highest angle to the
+            // wind, undoable.
+            let layout = ScreenLayout::new(&app, app.screen);
+            let corner = (layout.field.y..layout.field.bottom())
+                .flat_map(|r| (layout.field.x..layout.field.right()).map(move |c| (c, r)))
+                .find_map(|(c, r)| match target_at(&app, &layout, c, r) {
+                    Some(t @ Target::MapCell { .. }) => Some(t),
+                    _ => None,
+                })
+                .expect("a map cell on screen");
+            let before = app.throw;
+            app.update(Message::Click(corner));
+            app.settle();
+            app.compute_preview();
+            assert_eq!(app.throw.wind_angle_deg, y.high, "{w}x{h}");
+            assert!(app.status.starts_with("map cell layover"), "{}", app.status);
+            assert_eq!(app.map().map(|m| &m.key), Some(&map.key), "the map stays");
+            let mode = if ascii { "_ascii" } else { "" };
+            insta::assert_snapshot!(
+                format!("map_cell_clicked{mode}_{w}x{h}"),
+                draw(&app, w, h).backend()
+            );
+            app.update(Message::Undo);
+            app.settle();
+            assert_eq!(app.throw, before);
+        }
+    }
+}
+
+/// Issue 18 §6: after `m` the Hess path stays as a faint trace in the field, the flight box's
+/// second row says what Hess's model gave ("with Hess …") and the status line says it and why
+/// the two differ; `m` again shows the reverse.
+#[test]
+fn the_other_models_path_stays_after_m() {
+    let mut app = App::sample();
+    let hess = app.flight().unwrap().summary;
+    // The rigid flight only (its preview and its 1000 scattered throws would take long in a
+    // debug build: the screen says "working…" and "…%" for them).
+    app.update(Message::ToggleModel);
+    app.settle();
+    for (w, h) in [(80, 24), (100, 30)] {
+        let s = text(draw(&app, w, h).backend().buffer());
+        assert!(
+            flat(&s).contains(&format!("with Hess {}", hess.outcome.describe())),
+            "{w}x{h}:\n{s}"
+        );
+        assert!(s.contains("··· with Hess"), "{w}x{h}: the trace's note\n{s}");
+        assert!(flat(&s).contains("A two-blader is not a gyroscope"), "{s}");
+    }
+    snapshots_small("model_switch_rigid", &app);
+    let mut plain = app.clone();
+    plain.ascii = true;
+    let s = text(draw(&plain, 80, 24).backend().buffer());
+    assert!(s.contains("~~ with Hess") && s.contains('~'), "{s}");
+    insta::assert_snapshot!("model_switch_rigid_ascii_80x24", draw(&plain, 80, 24).backend());
+    let rigid = app.flight().unwrap().summary;
+    press(&mut app, &[KeyCode::Char('m')]);
+    let s = text(draw(&app, 100, 30).backend().buffer());
+    assert!(
+        flat(&s).contains(&format!("rigid body {}", rigid.outcome.describe())),
+        "the reverse:\n{s}"
+    );
+    assert!(app.status.contains("with the rigid body"), "{}", app.status);
+    insta::assert_snapshot!("model_switch_back_100x30", draw(&app, 100, 30).backend());
+}
+
+/// The letters of the angles plot's rows of curves, and how many rows of curves it has.
+fn angles_plot(s: &str) -> (String, usize) {
+    let lines: Vec<&str> = s.lines().collect();
+    let top = lines
+        .iter()
+        .position(|l| l.contains("u=stand-up") || l.contains("u=stand "))
+        .unwrap_or_else(|| panic!("no angles legend\n{s}"));
+    let rows: Vec<&str> = lines[top + 1..]
+        .iter()
+        .take_while(|l| !l.contains("=") && !l.trim_start().starts_with("0 s"))
+        .copied()
+        .collect();
+    // The plot's own columns only: right of the flight box.
+    let cut = |l: &str| l.chars().skip(45).collect::<String>();
+    (rows.iter().map(|l| cut(l)).collect(), rows.len())
+}
+
+/// Issue 18 §9: without colour (NO_COLOR) and in ASCII mode each curve has its own letter with
+/// a legend ("u=stand-up"), at least five rows of curves a plot, and where curves meet their
+/// letters take turns, so the stand-up curve (drawn first) is never hidden.
+#[test]
+fn curves_are_told_apart_without_colour() {
+    for (colour, ascii, name) in [(false, false, "no_color"), (true, true, "ascii")] {
+        let mut app = App::sample();
+        app.colour = colour;
+        app.ascii = ascii;
+        for (w, h) in [(80, 24), (100, 30)] {
+            let s = text(draw(&app, w, h).backend().buffer());
+            for legend in ["s=spin Hz", "v=speed m/s", "u=stand", "e=elev", "i=incid"] {
+                assert!(s.contains(legend), "{name} {w}x{h}: no {legend:?}\n{s}");
+            }
+            let (cells, rows) = angles_plot(&s);
+            assert!(rows >= 5, "{name} {w}x{h}: {rows} rows of curves\n{s}");
+            for letter in ['u', 'e', 'i'] {
+                assert!(
+                    cells.contains(letter),
+                    "{name} {w}x{h}: no {letter:?} curve\n{s}"
+                );
+            }
+        }
+    }
+}
+
+/// Issue 18 §10: `z` keeps the scale at 80 columns (the lock is said on the bottom row); the
+/// layout does not move when the status line wraps (a long message is drawn over the rows
+/// above it); the flight box at 80×24 has its border and title, and no label or value breaks
+/// between a number and its unit; the wording.
+#[test]
+fn small_things_of_the_thrower() {
+    use boomsim::tui::view::layout::ScreenLayout;
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Char('z')]);
+    assert!(app.zoom.is_some());
+    for (w, h) in [(80, 24), (100, 30)] {
+        let s = text(draw(&app, w, h).backend().buffer());
+        assert!(
+            s.contains(" m across") && s.contains("zoom locked"),
+            "{w}x{h}: the scale hidden by z\n{s}"
+        );
+    }
+    insta::assert_snapshot!("zoom_locked_80x24", draw(&app, 80, 24).backend());
+
+    // A status line of one row and one of three: the same layout, the long one over the rows
+    // above.
+    let short = App::sample();
+    let mut long = App::sample();
+    long.status = "x ".repeat(100);
+    for (w, h) in SIZES {
+        let area = ratatui::layout::Rect::new(0, 0, w, h);
+        let (a, b) = (ScreenLayout::new(&short, area), ScreenLayout::new(&long, area));
+        assert_eq!(
+            (a.panel, a.summary, a.field, &a.plots),
+            (b.panel, b.summary, b.field, &b.plots),
+            "{w}x{h}: the layout moved with the status line"
+        );
+        let s = text(draw(&long, w, h).backend().buffer());
+        assert!(flat(&s).contains(&flat(&long.status)), "{w}x{h}:\n{s}");
+    }
+
+    // The flight box at 80×24: bordered, titled; "stand-up" not broken over two rows.
+    let s = text(draw(&App::sample(), 80, 24).backend().buffer());
+    assert!(
+        s.lines().any(|l| l.contains("╭ Flight ")),
+        "no Flight box title\n{s}"
+    );
+    let s = text(draw(&App::sample(), 100, 30).backend().buffer());
+    assert!(flat(&s).contains("stand-up least"), "{s}");
+    assert!(!s.lines().any(|l| l.trim_end().ends_with("least")), "{s}");
+
+    // "→ end from you": at the slider's end the one-step line says "at the end".
+    let mut app = App::sample();
+    let top = app.throw_spec(boomsim::sim::ThrowParam::Spin).max;
+    press(&mut app, &[KeyCode::Enter]);
+    let typed: Vec<KeyCode> = format!("{top}").chars().map(KeyCode::Char).collect();
+    press(&mut app, &typed);
+    press(&mut app, &[KeyCode::Enter]);
+    assert_eq!(app.throw.spin_hz, top);
+    let s = text(draw(&app, 80, 24).backend().buffer());
+    let line = s.lines().find(|l| l.contains("one step")).unwrap();
+    assert!(
+        line.contains("→ at the end") && !line.contains("end from you"),
+        "{line}"
+    );
+    // "twist +0 °": back at none the change reads "twist 0 °".
+    let mut app = App::sample();
+    press(&mut app, &[KeyCode::Tab, KeyCode::Right, KeyCode::Left]);
+    assert!(app.status.starts_with("lift: twist 0 °:"), "{}", app.status);
 }

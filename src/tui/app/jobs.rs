@@ -338,6 +338,7 @@ impl App {
             self.awaiting_preview = None;
             let id = self.new_job_id();
             self.awaiting = Some(id);
+            self.main_state = Some(self.state());
             return Some(Job::flights(
                 id,
                 JobKind::Main,
@@ -437,17 +438,24 @@ impl App {
                 }
                 self.awaiting = None;
                 self.simulations += 1;
+                let state = self.main_state.take();
+                // The other model's flight of this throw stays, after `m` (or its undo).
+                let switched = self.keep_other_model(state.as_ref());
                 self.flight = result
                     .flights
                     .into_iter()
                     .next()
                     .flatten()
                     .unwrap_or_else(|| Err("no flight".to_string()));
+                self.flight_state = state;
                 let after = self.flight().map(|f| f.summary);
                 if let (Some(change), Some(before)) =
                     (self.change.take(), self.summary_before.take())
                 {
-                    self.status = format!("{change}: {}", describe_effect(before, after));
+                    self.status = switched
+                        .then(|| self.model_switch_status(&change))
+                        .flatten()
+                        .unwrap_or_else(|| format!("{change}: {}", describe_effect(before, after)));
                     self.status_kind = StatusKind::Info;
                 }
                 if self.flight.is_err() {

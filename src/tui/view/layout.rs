@@ -1,14 +1,15 @@
 //! Where everything goes on the screen, worked out once for drawing and for mouse clicks: the
 //! header, the slider panel and the flight box on the left, the field and the time plots on the
-//! right, and the status line at the bottom (as many rows as its text needs, up to three).
-//! Panels take the rows their wrapped text needs; the plots get what is left.
+//! right, and the status line at the bottom: one row, whatever its text, so that nothing moves
+//! when a message is long (a longer one is drawn over the rows above it, up to three; see
+//! [`status_rows`]). Panels take the rows their wrapped text needs; the plots get what is left.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 
 use crate::throw::ThrowParam;
 
-use super::super::app::{App, Geometry, Panel, TUNING_ROWS, Target};
+use super::super::app::{App, Panel, TUNING_ROWS, Target};
 use super::gauges::{gauge_span, tuning_gauge_span};
 use super::panels::{panel_rows, row_offset, tab_spans};
 use super::style::{Look, wrapped_rows};
@@ -24,8 +25,28 @@ pub const HEIGHT_PLOT_ROWS: u16 = 28;
 /// Below this many rows the Map tab's map takes the time plots' place too.
 pub const MAP_WITH_PLOTS_ROWS: u16 = 32;
 
-/// The most rows the status line takes.
+/// Whether the time plots are drawn one character a cell, a letter a curve (ASCII mode, or no
+/// colour to tell Braille curves apart).
+pub fn plain_plots(look: &Look) -> bool {
+    look.g.ascii || !look.colour
+}
+
+/// Rows of curves a plot has at least where curves are letters (three rows told the curves of
+/// a plot apart from none: issue 18).
+pub const PLAIN_CURVE_ROWS: u16 = 5;
+
+/// Rows the field plot keeps at least where the plots are plain.
+pub const PLAIN_FIELD_ROWS: u16 = 9;
+
+/// The most rows the status line's text takes (drawn over the rows above the status row).
 pub const MAX_STATUS_ROWS: u16 = 3;
+
+/// The rows the status line's text takes at `width` columns, 1 to [`MAX_STATUS_ROWS`]: the
+/// status row and the rows above it that a long message is drawn over.
+pub fn status_rows(app: &App, look: &Look, width: u16) -> u16 {
+    let status_text = [Line::raw(look.text(&format!(" {}", app.status)))];
+    wrapped_rows(&status_text, width, MAX_STATUS_ROWS).clamp(1, MAX_STATUS_ROWS)
+}
 
 /// The time plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,8 +96,9 @@ impl ScreenLayout {
         ScreenLayout::with_status(app, area, None)
     }
 
-    /// The layout of `app` on `area` with the status line taking `status_rows` rows (`None`: as
-    /// many as its text needs). The Map tab sizes its map for the longest status line.
+    /// The layout of `app` on `area` with the status line taking `status_rows` rows (`None`: its
+    /// one row). The Map tab sizes its map for the longest status line, so that one drawn over
+    /// the rows above never covers a map cell.
     pub fn with_status(app: &App, area: Rect, status_rows: Option<u16>) -> ScreenLayout {
         let look = Look::new(app.ascii, app.colour, app.light);
         let mut l = ScreenLayout {
@@ -96,10 +118,7 @@ impl ScreenLayout {
         if l.too_small {
             return l;
         }
-        let status_text = [Line::raw(look.text(&format!(" {}", app.status)))];
-        let status_rows = status_rows.unwrap_or_else(|| {
-            wrapped_rows(&status_text, area.width, MAX_STATUS_ROWS).clamp(1, MAX_STATUS_ROWS)
-        });
+        let status_rows = status_rows.unwrap_or(1);
         let [header, body, status] = Layout::vertical([
             Constraint::Length(1),
             Constraint::Min(0),
@@ -137,16 +156,34 @@ impl ScreenLayout {
             kinds.push(PlotKind::Direction);
         }
         let columns: u16 = if right.width >= 70 { 2 } else { 1 };
-        let rows = (kinds.len() as u16).div_ceil(columns);
+        let mut rows = (kinds.len() as u16).div_ceil(columns);
         let plot_h = (body.height * 45 / 100 / rows).clamp(5, 8);
-        let plots_h = (rows * plot_h).min(body.height.saturating_sub(8));
+        let plain = plain_plots(&look);
+        let row_heights: Vec<u16> = if plain {
+            // One character a cell: at least PLAIN_CURVE_ROWS rows of curves each, the time axis
+            // only under the lowest plot of a column (they share it); plots that do not fit
+            // with a field of PLAIN_FIELD_ROWS are left out, the last first.
+            let ph = plot_h.max(PLAIN_CURVE_ROWS + 2);
+            let total = |n: u16| n * ph - n.saturating_sub(1);
+            while rows > 1 && total(rows) + PLAIN_FIELD_ROWS > body.height {
+                rows -= 1;
+            }
+            kinds.truncate(usize::from(rows * columns));
+            (0..rows).map(|r| ph - u16::from(r + 1 < rows)).collect()
+        } else {
+            vec![(rows * plot_h).min(body.height.saturating_sub(8))]
+        };
+        let plots_h: u16 = row_heights.iter().sum();
         let [field, plots] =
             Layout::vertical([Constraint::Min(8), Constraint::Length(plots_h)]).areas(right);
         l.field = field;
         l.field_canvas = look.block(Line::raw("")).inner(field);
-        let row_areas =
+        let row_areas = if plain {
+            Layout::vertical(row_heights.iter().map(|h| Constraint::Length(*h))).split(plots)
+        } else {
             Layout::vertical(vec![Constraint::Ratio(1, u32::from(rows)); rows as usize])
-                .split(plots);
+                .split(plots)
+        };
         for (i, kind) in kinds.into_iter().enumerate() {
             let row = row_areas[i / columns as usize];
             let cell = if columns == 2 {
@@ -214,16 +251,3 @@ impl ScreenLayout {
     }
 }
 
-/// The view's answers to the model's questions about the screen, worked out by the layout.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct ViewGeometry;
-
-impl Geometry for ViewGeometry {
-    fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)> {
-        super::map::grid_room(app, screen)
-    }
-
-    fn field_canvas(&self, app: &App, screen: Rect) -> Rect {
-        ScreenLayout::new(app, screen).field_canvas
-    }
-}

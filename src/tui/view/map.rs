@@ -102,10 +102,14 @@ fn keys_line(look: &Look) -> Line<'static> {
     Line::styled(look.text("x/X y/Y: axes · arrows: move throw"), look.key())
 }
 
-/// Rows of the box that are not map: the two axis lines, the legend, the keys.
+/// Rows of the box that are not map: the two axis lines, the x axis's tick values, the
+/// legend, the keys.
 fn text_rows(look: &Look, width: u16) -> u16 {
-    2 + legend(look, width).len() as u16 + 1
+    3 + legend(look, width).len() as u16 + 1
 }
+
+/// Columns left of the map for the y axis's tick values (up to five characters) and the tick.
+pub const Y_GUTTER: u16 = 6;
 
 /// The cells across and up the refined map has on `screen` (one a screen cell), with room
 /// kept for the longest status line so that the map never has to lose a row; `None` when
@@ -118,7 +122,7 @@ pub fn grid_room(app: &App, screen: Rect) -> Option<(usize, usize)> {
     let look = layout.look;
     let inner = look.block(Line::raw("")).inner(layout.field);
     let rows = inner.height.checked_sub(text_rows(&look, inner.width))? as usize;
-    let nx = (inner.width as usize).min(MAX_SIDE);
+    let nx = (inner.width.saturating_sub(Y_GUTTER) as usize).min(MAX_SIDE);
     let ny = if plain(&look) { rows } else { 2 * rows }.min(MAX_SIDE);
     (nx >= 3 && ny >= 3).then_some((nx, ny))
 }
@@ -165,11 +169,107 @@ pub fn screen_cells(map: &CatchMap, dw: usize, dh: usize) -> Vec<(usize, bool)> 
     buckets.into_iter().zip(edge).collect()
 }
 
+/// Where the map's cells are on screen: the first column and row, the cells drawn across and
+/// up (sub-rows: two a screen row with half-blocks), and whether cells are characters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Grid {
+    x0: u16,
+    y0: u16,
+    dw: usize,
+    dh: usize,
+    plain: bool,
+}
+
+impl Grid {
+    /// Screen rows the cells take.
+    fn rows(&self) -> u16 {
+        let rows = if self.plain {
+            self.dh
+        } else {
+            self.dh.div_ceil(2)
+        };
+        rows as u16
+    }
+
+    /// The screen row of sub-row `r` (rows from the top).
+    fn row_of(&self, r: usize) -> u16 {
+        let row = if self.plain { r } else { r / 2 };
+        self.y0 + row as u16
+    }
+}
+
+/// The map drawn on the Map tab's box `area` (the current one, or while it is computed the last
+/// one), and where its cells go.
+fn drawn_grid<'a>(app: &'a App, look: &Look, area: Rect) -> Option<(&'a CatchMap, Grid)> {
+    let map = app.map().or(app.last_map())?;
+    let inner = look.block(Line::raw("")).inner(area);
+    let plain = plain(look);
+    let rows = inner.height.saturating_sub(text_rows(look, inner.width)) as usize;
+    let room = inner.width.saturating_sub(Y_GUTTER) as usize;
+    if rows < 1 || room < 3 {
+        return None;
+    }
+    let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
+    // One screen cell a fine cell; only a map of another window size is squeezed.
+    let dw = nx.min(room);
+    let dh = ny.min(if plain { rows } else { 2 * rows });
+    let x0 = inner.x + Y_GUTTER + ((room - dw) / 2) as u16;
+    Some((
+        map,
+        Grid {
+            x0,
+            y0: inner.y + 1,
+            dw,
+            dh,
+            plain,
+        },
+    ))
+}
+
+/// The map cell under a click at (`column`, `row`) of the Map tab's box `area`: the values of
+/// both axes there, when the map drawn is over the axes chosen now. With half-blocks a screen
+/// cell holds two map cells: a click takes the upper one, or the lower one when the throw is on
+/// the upper one already (a second click on the same screen cell).
+pub fn cell_at(
+    app: &App,
+    look: &Look,
+    area: Rect,
+    column: u16,
+    row: u16,
+) -> Option<[(crate::design::Param, f64); 2]> {
+    let (map, g) = drawn_grid(app, look, area)?;
+    if map.key.axes.map(|a| a.param) != app.map_axes
+        || column < g.x0
+        || column >= g.x0 + g.dw as u16
+        || row < g.y0
+        || row >= g.y0 + g.rows()
+    {
+        return None;
+    }
+    let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
+    let fine_col = |c: usize| (c * nx / g.dw).min(nx - 1);
+    let fine_row = |r: usize| ny - 1 - (r * ny / g.dh).min(ny - 1);
+    let i = fine_col(usize::from(column - g.x0));
+    let mut r = usize::from(row - g.y0);
+    if !g.plain {
+        r *= 2;
+        let now = catch_map::node(&map.key.axes[1], app.axis_value(app.map_axes[1]));
+        let now_i = catch_map::node(&map.key.axes[0], app.axis_value(app.map_axes[0]));
+        if r + 1 < g.dh && now == Some(fine_row(r)) && now_i == Some(i) {
+            r += 1;
+        }
+    }
+    let j = fine_row(r);
+    Some([
+        (map.key.axes[0].param, map.key.axes[0].value(i)),
+        (map.key.axes[1].param, map.key.axes[1].value(j)),
+    ])
+}
+
 /// Draws the Map tab's box on `area`.
 pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     Clear.render(area, buf);
     let current = app.map();
-    let map = current.or(app.last_map());
     let note = match current {
         Some(m) if m.refined() => "",
         Some(_) => " · refining…",
@@ -179,26 +279,22 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let block = look.block(Line::styled(title, look.bold()));
     let inner = block.inner(area);
     block.render(area, buf);
-    let Some(map) = map else {
+    let Some((map, g)) = drawn_grid(app, look, area) else {
         if app.map_key().is_none() && inner.height > 0 {
             Line::styled(look.text("no room for a map"), look.dim())
                 .render(Rect { height: 1, ..inner }, buf);
         }
         return;
     };
-    let plain = plain(look);
-    let rows = inner.height.saturating_sub(text_rows(look, inner.width)) as usize;
-    if rows < 1 || inner.width < 3 {
-        return;
-    }
+    let Grid {
+        x0,
+        y0,
+        dw,
+        dh,
+        plain,
+    } = g;
     let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
-    // One screen cell a fine cell; only a map of another window size is squeezed.
-    let dw = nx.min(inner.width as usize);
-    let dh = ny.min(if plain { rows } else { 2 * rows });
-    let grid_rows = if plain { dh } else { dh.div_ceil(2) } as u16;
     axis_line(app, look, "y ↑", &map.key.axes[1]).render(Rect { height: 1, ..inner }, buf);
-    let x0 = inner.x + ((inner.width as usize - dw) / 2) as u16;
-    let y0 = inner.y + 1;
     let cells = screen_cells(map, dw, dh);
     // The throw's cell, when the map is over the axes chosen now.
     let mark = (map.key.axes.map(|a| a.param) == app.map_axes)
@@ -251,7 +347,8 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
             }
         }
     }
-    let below = y0 + grid_rows;
+    render_ticks(app, look, map, &g, inner, buf);
+    let below = y0 + g.rows() + 1;
     axis_line(app, look, "x →", &map.key.axes[0])
         .render(Rect::new(inner.x, below, inner.width, 1), buf);
     let legend = legend(look, inner.width);
@@ -265,6 +362,59 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let keys_y = legend_y + legend_rows;
     if keys_y < inner.bottom() {
         keys_line(look).render(Rect::new(inner.x, keys_y, inner.width, 1), buf);
+    }
+}
+
+/// The axes' ticks: the y values of the highest, the middle and the lowest row in the gutter
+/// left of the map (each with a `┤`), and the x values of the first, the middle and the last
+/// column on the row under it (starting at, centred on and ending at their columns). The values
+/// are the refined map's, so that they stay put while the coarse map is refined.
+fn render_ticks(app: &App, look: &Look, map: &CatchMap, g: &Grid, inner: Rect, buf: &mut Buffer) {
+    let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
+    let style = look.dim();
+    let tick = if look.g.ascii { "+" } else { "┤" };
+    let y_axis = &map.key.axes[1];
+    let y_spec = app.axis_spec(y_axis.param);
+    let mut used_rows: Vec<u16> = Vec::new();
+    for k in [ny - 1, (ny - 1) / 2, 0] {
+        let r = ((ny - 1 - k) * g.dh) / ny;
+        let y = g.row_of(r.min(g.dh.saturating_sub(1)));
+        if used_rows.contains(&y) {
+            continue;
+        }
+        used_rows.push(y);
+        let text: String = look
+            .text(&y_spec.format(y_axis.value(k)))
+            .chars()
+            .take(usize::from(Y_GUTTER) - 1)
+            .collect();
+        let w = text.chars().count() as u16;
+        buf.set_string(g.x0 - 1 - w, y, &text, style);
+        buf.set_string(g.x0 - 1, y, tick, style);
+    }
+    let x_axis = &map.key.axes[0];
+    let x_spec = app.axis_spec(x_axis.param);
+    let y = g.y0 + g.rows();
+    if y >= inner.bottom() {
+        return;
+    }
+    let mut taken_to = inner.x;
+    for (n, k) in [0, (nx - 1) / 2, nx - 1].into_iter().enumerate() {
+        let c = g.x0 + ((k * g.dw) / nx) as u16;
+        let text = look.text(&x_spec.format(x_axis.value(k)));
+        let w = text.chars().count() as u16;
+        // The first value starts at its column, the middle one is centred on it, the last ends
+        // at it.
+        let start = match n {
+            0 => c,
+            1 => c.saturating_sub(w / 2),
+            _ => (c + 1).saturating_sub(w),
+        };
+        if start < taken_to || start + w > inner.right() {
+            continue;
+        }
+        buf.set_string(start, y, &text, style);
+        taken_to = start + w + 1;
     }
 }
 

@@ -12,6 +12,7 @@ pub mod layout;
 pub mod map;
 pub mod panels;
 pub mod plot_layout;
+pub mod plots;
 pub mod style;
 pub mod summary;
 
@@ -20,11 +21,39 @@ use ratatui::layout::{Alignment, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
-use super::app::{App, Found, Overlay, Panel, Question, StatusKind};
+use super::app::{App, Found, Geometry, Overlay, Panel, Question, StatusKind, Target};
+use crate::sim::Flight;
 use layout::{MIN_COLS, MIN_ROWS, ScreenLayout};
 use style::Look;
 
 use crate::theme;
+
+/// The view's answers to the model's questions about the screen, worked out by the layout.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ViewGeometry;
+
+impl Geometry for ViewGeometry {
+    fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)> {
+        map::grid_room(app, screen)
+    }
+
+    fn field_view(&self, app: &App, flight: &Flight, screen: Rect) -> ([f64; 2], [f64; 2]) {
+        let canvas = ScreenLayout::new(app, screen).field_canvas;
+        plots::field_view(flight, app.other_model().map(|o| &o.flight), canvas)
+    }
+}
+
+/// What a click at (`column`, `row`) lands on: a cell of the Map tab's map (the throw there),
+/// or what the layout has there (a tab, a slider row).
+pub fn target_at(app: &App, layout: &ScreenLayout, column: u16, row: u16) -> Option<Target> {
+    if app.panel == Panel::Map
+        && !layout.too_small
+        && let Some(values) = map::cell_at(app, &layout.look, layout.field, column, row)
+    {
+        return Some(Target::MapCell { values });
+    }
+    layout.target(column, row)
+}
 
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
@@ -35,13 +64,14 @@ impl Widget for &App {
             return;
         }
         render_header(self, &look, layout.header, buf);
-        render_status(self, &look, layout.status, buf);
         panels::render_panel(self, &look, layout.panel, buf, layout.wide);
         summary::render_summary(self, &look, layout.summary, buf);
         plot_layout::render_plots(self, &look, &layout, buf);
         if self.panel == super::app::Panel::Map {
             map::render_map(self, &look, layout.field, buf);
         }
+        // Last, over the rows above it where a message is long.
+        render_status(self, &look, layout.status, buf);
         match &self.overlay {
             Overlay::None => {}
             Overlay::Help => help::render_help(&look, area, buf),
@@ -136,12 +166,21 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
     bar + end
 }
 
+/// The status line: its one row, and a message too long for it drawn over the rows above (up
+/// to three in all), so that the layout never moves with the message.
 fn render_status(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let style = match app.status_kind {
         StatusKind::Info => Default::default(),
         StatusKind::Done => look.fg(theme::UI_GOOD),
         StatusKind::Error => look.bold().fg(look.colour(theme::UI_POOR)),
     };
+    let rows = layout::status_rows(app, look, area.width).min(area.bottom());
+    let area = Rect {
+        y: area.bottom() - rows,
+        height: rows,
+        ..area
+    };
+    Clear.render(area, buf);
     Paragraph::new(Line::styled(look.text(&format!(" {}", app.status)), style))
         .wrap(Wrap { trim: false })
         .render(area, buf);

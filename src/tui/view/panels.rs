@@ -64,14 +64,10 @@ fn preview_line(look: &Look, width: u16, step: String, preview: Option<Preview>)
     let Some(p) = preview else {
         return Line::styled(look.text(&format!("one step {step}: working…")), look.dim());
     };
+    // At a slider's end there is no step: "at the end", never "end from you".
     let side = |o: Option<StepOutcome>| match o {
-        None => "end".to_string(),
-        Some(o) => match (o.comes_back_m(), o.outcome) {
-            (Some(d), _) => format!("{d:.1} m"),
-            (None, Some(Return::FellShort { .. })) => "fell short".to_string(),
-            (None, Some(_)) => "not down".to_string(),
-            (None, None) => "fails".to_string(),
-        },
+        None => "at the end".to_string(),
+        Some(o) => outcome_words(o.outcome),
     };
     let mut line = Line::from(vec![
         Span::styled(look.text(&format!("one step {step}: ")), look.dim()),
@@ -80,11 +76,97 @@ fn preview_line(look: &Look, width: u16, step: String, preview: Option<Preview>)
         Span::styled(look.text(" · → "), look.key()),
         Span::raw(side(p.up)),
     ]);
-    // "from you" where it fits on the line.
-    if line.width() + 9 <= width as usize {
+    // "from you" after the last distance, where it fits on the line.
+    let ends_in_metres = p.up.is_some_and(|o| o.comes_back_m().is_some());
+    if ends_in_metres && line.width() + 9 <= width as usize {
         line.push_span(Span::styled(" from you", look.dim()));
     }
     line
+}
+
+/// How one step (or one map cell) away comes back, in a few words: the distance it comes back
+/// from you, or why it does not.
+fn outcome_words(outcome: Option<Return>) -> String {
+    match (outcome.and_then(|r| r.distance_m()), outcome) {
+        (Some(d), _) => format!("{d:.1} m"),
+        (None, Some(Return::FellShort { .. })) => "fell short".to_string(),
+        (None, Some(_)) => "not down".to_string(),
+        (None, None) => "fails".to_string(),
+    }
+}
+
+/// The Map tab's "one cell" lines, in place of the slider's hint and its one-step line: what the
+/// arrow keys do there (one cell along each of the map's axes, with the cell's size) and how the
+/// throw comes back on the neighbouring cells, read off the map (nothing is flown for them).
+fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
+    let map = app.map().filter(|m| m.refined());
+    let keys = [["←", "→"], ["↓", "↑"]];
+    (0..2)
+        .map(|a| {
+            let p = app.map_axes[a];
+            let label = match p {
+                crate::design::Param::Throw(t) if !wide => throw_short_label(t).to_string(),
+                p => app.axis_label(p),
+            };
+            let Some(map) = map else {
+                return Line::styled(
+                    look.text(&format!("one cell {} {}: working…", keys[a].join(""), label)),
+                    look.dim(),
+                );
+            };
+            let axis = map.key.axes[a];
+            let size = format!(
+                "{}{}",
+                app.axis_spec(p).format(axis.step()),
+                unit_suffix(p.unit())
+            );
+            let here = [0, 1].map(|b| {
+                crate::tui::catch_map::node(&map.key.axes[b], app.axis_value(app.map_axes[b]))
+            });
+            let side = |d: i64| -> String {
+                let (Some(i), Some(j)) = (here[0], here[1]) else {
+                    return "off the map".to_string();
+                };
+                let (mut i, mut j) = (i as i64, j as i64);
+                if a == 0 {
+                    i += d;
+                } else {
+                    j += d;
+                }
+                if i < 0 || j < 0 || i >= axis_count(map, 0) || j >= axis_count(map, 1) {
+                    return "edge".to_string();
+                }
+                match map.cell(i as usize, j as usize) {
+                    Ok(r) => outcome_words(Some(*r)),
+                    Err(_) => "fails".to_string(),
+                }
+            };
+            let head = format!("one cell {label} {size}: ");
+            let tail_width = |h: &str| {
+                look.text(&format!("{h}{} {} · {} {}", keys[a][0], side(-1), keys[a][1], side(1)))
+                    .chars()
+                    .count()
+            };
+            // Without "one cell", then without the axis's name, where the line would not fit
+            // on its one row.
+            let head = [head, format!("{label} {size}: "), format!("{size}: ")]
+                .into_iter()
+                .find(|h| tail_width(h) <= width as usize)
+                .unwrap_or_default();
+            Line::from(vec![
+                Span::styled(look.text(&head), look.dim()),
+                Span::styled(look.text(&format!("{} ", keys[a][0])), look.key()),
+                Span::raw(side(-1)),
+                Span::styled(look.text(&format!(" · {} ", keys[a][1])), look.key()),
+                Span::raw(side(1)),
+            ])
+        })
+        .collect()
+}
+
+/// Cells along axis `a` of the refined map.
+fn axis_count(map: &crate::tui::catch_map::CatchMap, a: usize) -> i64 {
+    map.key.axes[a].count as i64
 }
 
 fn unit_suffix(unit: &str) -> String {
@@ -95,8 +177,17 @@ fn unit_suffix(unit: &str) -> String {
     }
 }
 
-/// The throw panel's lines.
-pub fn throw_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
+/// The throw panel's lines; with `map_lines`, the Map tab's "one cell" lines in place of the
+/// slider's hint and one-step line (as many lines, each kept to one row). The panel's height is
+/// measured without them: it must not depend on the map, whose room depends on the panel's
+/// height.
+pub fn throw_lines(
+    app: &App,
+    look: &Look,
+    width: u16,
+    wide: bool,
+    map_lines: bool,
+) -> Vec<Line<'static>> {
     let mut lines = Vec::new();
     for (i, p) in ThrowParam::ALL.iter().enumerate() {
         let label = if wide {
@@ -115,15 +206,19 @@ pub fn throw_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
             wide,
         ));
     }
-    let p = app.selected_param();
-    let spec = app.throw_spec(p);
-    lines.push(Line::styled(look.text(throw_hint(p)), look.dim()));
-    let step = look.text(&format!(
-        "{}{}",
-        spec.format(spec.fine),
-        unit_suffix(p.unit())
-    ));
-    lines.push(preview_line(look, width, step, app.preview()));
+    if map_lines {
+        lines.extend(map_step_lines(app, look, width, wide));
+    } else {
+        let p = app.selected_param();
+        let spec = app.throw_spec(p);
+        lines.push(Line::styled(look.text(throw_hint(p)), look.dim()));
+        let step = look.text(&format!(
+            "{}{}",
+            spec.format(spec.fine),
+            unit_suffix(p.unit())
+        ));
+        lines.push(preview_line(look, width, step, app.preview()));
+    }
     lines.push(best_step_line(app, look));
     lines
 }
@@ -259,7 +354,8 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
 /// The panel's lines for the current tab.
 pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
     match app.panel {
-        Panel::Throw | Panel::Map => throw_lines(app, look, width, wide),
+        Panel::Throw => throw_lines(app, look, width, wide, false),
+        Panel::Map => throw_lines(app, look, width, wide, true),
         Panel::Tuning => tuning_lines(app, look, width, wide),
     }
 }
@@ -268,7 +364,7 @@ pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
 pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool) -> u16 {
     let inner = width.saturating_sub(2);
     // Both tabs get the same height, so that switching does not move the boxes below.
-    let a = wrapped_rows(&throw_lines(app, look, inner, wide), inner, 30);
+    let a = wrapped_rows(&throw_lines(app, look, inner, wide, false), inner, 30);
     let b = wrapped_rows(&tuning_lines(app, look, inner, wide), inner, 30);
     a.max(b) + 2
 }

@@ -11,7 +11,7 @@ use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
 use crate::theme;
 
 use super::super::app::{App, Overlay};
-use super::super::plots::{Axis, Series, TimePlot, TopDown};
+use super::plots::{Axis, Series, TimePlot, TopDown};
 use super::layout::{PlotKind, ScreenLayout};
 use super::style::Look;
 
@@ -79,17 +79,24 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
             look.fg(theme::ACCURACY_CIRCLE),
         ));
     }
+    // The other model's path after `m`, faint (not while a found throw is shown).
+    let trace = app
+        .other_model()
+        .filter(|_| found.is_none())
+        .map(|o| (&o.flight, o.label()));
     TopDown {
         block: look.block(Line::from(title)),
         flight,
         wind_m_s: app.throw.wind_m_s,
         view: app.zoom,
+        trace,
         look: *look,
     }
     .render(layout.field, buf);
 
     let samples = &flight.samples;
     let t_end = samples.last().map_or(1.0, |s| s.t_s);
+    let plain_legend = super::layout::plain_plots(look);
     for (kind, area) in &layout.plots {
         let area = *area;
         let max_points = (area.width as usize * 2).max(8);
@@ -118,7 +125,7 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
                 let width = |names: [&str; 3]| {
                     names
                         .iter()
-                        .map(|n| n.chars().count() + if g.ascii { 3 } else { 1 })
+                        .map(|n| n.chars().count() + if plain_legend { 3 } else { 1 })
                         .sum::<usize>()
                         + extra.chars().count()
                         + 2
@@ -175,11 +182,18 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
                 " of flight".to_string(),
             ),
         };
+        let plain = super::layout::plain_plots(look);
         let mut title = vec![Span::raw(" ")];
-        title.extend(TimePlot::legend(&left.series, g.ascii));
+        title.extend(TimePlot::legend(&left.series, plain));
         if let Some(r) = &right {
-            title.extend(TimePlot::legend(&r.series, g.ascii));
+            title.extend(TimePlot::legend(&r.series, plain));
         }
+        // Where curves are letters, a plot right above another leaves the time axis to it.
+        let time_axis = !plain
+            || !layout
+                .plots
+                .iter()
+                .any(|(_, r)| r.x == area.x && r.y == area.bottom());
         title.push(Span::styled(look.text(&format!("{extra} ")), look.dim()));
         let block = ratatui::widgets::Block::new()
             .borders(Borders::TOP)
@@ -190,6 +204,7 @@ pub fn render_plots(app: &App, look: &Look, layout: &ScreenLayout, buf: &mut Buf
             left,
             right,
             t_end_s: t_end,
+            time_axis,
             look: *look,
         }
         .render(area, buf);

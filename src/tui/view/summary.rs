@@ -2,22 +2,24 @@
 //! rows as `boomsim simulate`), the return first and coloured by how near it comes back (under it
 //! the score of the event chosen with `e`, if any; at the smallest size it takes the catch
 //! row's place), then
-//! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. Each row
-//! is a label column and a value that wraps under itself; rows are shown whole, in order, as
-//! many as the box holds.
+//! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. After `m`,
+//! the other model's return of the same throw is the second row ("with Hess"). Each row is a
+//! label column (no label needs two rows: the short words of `present::short_summary_rows`) and
+//! a value that wraps under itself, never between a number and its unit ("17.0 m behind" stays
+//! whole); rows are shown whole, in order, as many as the box holds.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::Line;
-use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Borders, Widget};
 
 use crate::present::{self, Verdict};
 use crate::sim::events::EventScore;
 use crate::theme;
 
 use super::super::app::{App, forgiveness_spec};
-use super::style::{Look, wrapped_rows};
+use super::style::Look;
 
 /// The label column's width.
 const LABEL_COLS: u16 = 12;
@@ -44,7 +46,7 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         Verdict::Middling => theme::UI_FAIR,
         Verdict::Far | Verdict::NoReturn => theme::UI_POOR,
     };
-    let mut out: Vec<(String, String, Style)> = present::summary_rows(flight)
+    let mut out: Vec<(String, String, Style)> = present::short_summary_rows(flight)
         .into_iter()
         .enumerate()
         .map(|(i, r)| {
@@ -65,6 +67,16 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     out.insert(1, forgiveness_row(app, look));
     if let Some(score) = app.event_score() {
         out.insert(1, event_row(&score, look));
+    }
+    if let Some(other) = app.other_model() {
+        out.insert(
+            1,
+            (
+                other.label().to_string(),
+                other.flight.summary.outcome.describe(),
+                look.dim(),
+            ),
+        );
     }
     // Below 1 the retreating tip moves backwards through the air (it meets still air at 1):
     // the blade-element model is least trustworthy there, so it is flagged, high in the box
@@ -172,11 +184,60 @@ pub fn summary_rows_needed(app: &App, look: &Look, width: u16) -> u16 {
         + 2
 }
 
-fn row_height(look: &Look, label: &str, value: &str, width: u16) -> u16 {
-    let value_cols = width.saturating_sub(LABEL_COLS);
-    let l = wrapped_rows(&[Line::raw(look.text(label))], LABEL_COLS - 1, 4);
-    let v = wrapped_rows(&[Line::raw(look.text(value))], value_cols, 6);
-    l.max(v).max(1)
+fn row_height(look: &Look, _label: &str, value: &str, width: u16) -> u16 {
+    wrap_value(&look.text(value), width.saturating_sub(LABEL_COLS)).len() as u16
+}
+
+/// Whether `word` is a unit (with the punctuation after it) that must stay on the line of the
+/// number before it.
+fn is_unit(word: &str) -> bool {
+    matches!(
+        word.trim_end_matches([',', ')', ':', ';', '.']),
+        "m" | "s" | "Hz" | "m/s" | "°" | "deg" | "g" | "cm" | "%"
+    )
+}
+
+/// `text` wrapped at spaces into lines of at most `width` characters (at least one line), a
+/// number and the unit after it kept together; a word longer than a line is cut.
+pub fn wrap_value(text: &str, width: u16) -> Vec<String> {
+    let width = usize::from(width.max(1));
+    let mut words: Vec<String> = Vec::new();
+    for w in text.split(' ').filter(|w| !w.is_empty()) {
+        match words.last_mut() {
+            Some(prev) if is_unit(w) && prev.ends_with(|c: char| c.is_ascii_digit()) => {
+                prev.push(' ');
+                prev.push_str(w);
+            }
+            _ => words.push(w.to_string()),
+        }
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in words {
+        let (n, w) = (line.chars().count(), word.chars().count());
+        if n > 0 && n + 1 + w <= width {
+            line.push(' ');
+            line.push_str(&word);
+            continue;
+        }
+        if n > 0 {
+            lines.push(std::mem::take(&mut line));
+        }
+        let chars: Vec<char> = word.chars().collect();
+        let mut chunks = chars.chunks(width).peekable();
+        while let Some(chunk) = chunks.next() {
+            let piece: String = chunk.iter().collect();
+            if chunks.peek().is_some() {
+                lines.push(piece);
+            } else {
+                line = piece;
+            }
+        }
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
 
 /// Draws the flight box; without room for its bottom border, it goes without.
@@ -192,7 +253,9 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     // goes without its bottom border, then without any.
     let core: u16 = all
         .iter()
-        .take(CORE_ROWS + usize::from(app.event.is_some()))
+        .take(
+            CORE_ROWS + usize::from(app.event.is_some()) + usize::from(app.other_model().is_some()),
+        )
         .map(|(l, v, _)| row_height(look, l, v, inner_w))
         .sum();
     if area.height < core + 1 {
@@ -214,19 +277,43 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         } else {
             look.bold()
         };
-        Paragraph::new(Line::styled(look.text(&label), label_style))
-            .wrap(Wrap { trim: false })
-            .render(Rect::new(inner.x, y, LABEL_COLS - 1, h), buf);
-        Paragraph::new(Line::styled(look.text(&value), style))
-            .wrap(Wrap { trim: false })
-            .render(
-                Rect::new(inner.x + LABEL_COLS, y, inner.width - LABEL_COLS, h),
+        Line::styled(look.text(&label), label_style)
+            .render(Rect::new(inner.x, y, LABEL_COLS - 1, 1), buf);
+        let value_cols = inner.width.saturating_sub(LABEL_COLS);
+        for (k, text) in wrap_value(&look.text(&value), value_cols)
+            .into_iter()
+            .enumerate()
+        {
+            Line::styled(text, style).render(
+                Rect::new(inner.x + LABEL_COLS, y + k as u16, value_cols, 1),
                 buf,
             );
+        }
         y += h;
     }
     if app.busy() && y < inner.bottom() {
         Line::styled(look.text("simulating…"), look.dim())
             .render(Rect::new(inner.x, y, inner.width, 1), buf);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_value;
+
+    #[test]
+    fn values_wrap_between_words_never_between_a_number_and_its_unit() {
+        // Regression (issue 18): "17.0 / m behind" at 80×24.
+        assert_eq!(
+            wrap_value("5.7 m: 17.0 m behind, 4.6 m right", 14),
+            ["5.7 m: 17.0 m", "behind, 4.6 m", "right"]
+        );
+        assert_eq!(
+            wrap_value("caught 4.7 m from the thrower", 29),
+            ["caught 4.7 m from the thrower"]
+        );
+        assert_eq!(wrap_value("12.3° at 7.7 s", 6), ["12.3°", "at", "7.7 s"]);
+        assert_eq!(wrap_value("", 10), [""]);
+        assert_eq!(wrap_value("abcdefgh", 3), ["abc", "def", "gh"]);
     }
 }

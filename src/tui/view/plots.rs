@@ -23,7 +23,7 @@ use ratatui::widgets::{Block, Widget};
 use crate::sim::{Flight, Sample};
 use crate::theme;
 
-use super::view::style::Look;
+use super::style::Look;
 
 /// One curve of a time plot.
 #[derive(Debug, Clone)]
@@ -169,16 +169,19 @@ pub struct TimePlot<'a> {
     pub right: Option<Axis>,
     /// The flight's duration (s), the x range.
     pub t_end_s: f64,
+    /// Whether the time axis is written under the curves (a plot right above another one
+    /// with the same times may leave it to that one).
+    pub time_axis: bool,
     /// Symbols and colours.
     pub look: Look,
 }
 
 impl TimePlot<'_> {
-    /// The legend: each series' name in its colour (with its letter in ASCII mode).
-    pub fn legend(series: &[Series], ascii: bool) -> Vec<Span<'static>> {
+    /// The legend: each series' name in its colour (with its letter where curves are letters).
+    pub fn legend(series: &[Series], plain: bool) -> Vec<Span<'static>> {
         let mut spans = Vec::new();
         for s in series {
-            let text = if ascii {
+            let text = if plain {
                 format!(" {}={}", s.ascii_mark, s.name)
             } else {
                 format!(" {}", s.name)
@@ -186,6 +189,57 @@ impl TimePlot<'_> {
             spans.push(Span::styled(text, Style::default().fg(s.colour)));
         }
         spans
+    }
+}
+
+/// Draws `curves` (each with its scale) one letter a cell on `area`, over what is there (the
+/// zero line): each curve's cells along its path, and where curves cross or run together their
+/// letters taken in turn column by column (`ueue`), so that no curve hides another.
+fn draw_letter_curves(curves: &[(&Series, (f64, f64))], t_end: f64, area: Rect, buf: &mut Buffer) {
+    let (w, h) = (usize::from(area.width), usize::from(area.height));
+    if w == 0 || h == 0 {
+        return;
+    }
+    let mut claims: Vec<Vec<usize>> = vec![Vec::new(); w * h];
+    let cell = |t: f64, v: f64, (y0, y1): (f64, f64)| -> Option<(f64, f64)> {
+        let x = t / t_end * (w - 1) as f64;
+        let y = (1.0 - (v - y0) / (y1 - y0)) * (h - 1) as f64;
+        (x.is_finite() && y.is_finite()).then_some((x, y))
+    };
+    for (k, (series, range)) in curves.iter().enumerate() {
+        for pair in series.points.windows(2) {
+            let (Some(a), Some(b)) = (
+                cell(pair[0].0, pair[0].1, *range),
+                cell(pair[1].0, pair[1].1, *range),
+            ) else {
+                continue;
+            };
+            let n = (b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil().clamp(1.0, 4096.0) as usize;
+            for step in 0..=n {
+                let f = step as f64 / n as f64;
+                let (c, r) = (
+                    (a.0 + f * (b.0 - a.0)).round(),
+                    (a.1 + f * (b.1 - a.1)).round(),
+                );
+                if c < 0.0 || r < 0.0 || c >= w as f64 || r >= h as f64 {
+                    continue;
+                }
+                let at = &mut claims[r as usize * w + c as usize];
+                if !at.contains(&k) {
+                    at.push(k);
+                }
+            }
+        }
+    }
+    for (i, at) in claims.iter().enumerate() {
+        if at.is_empty() {
+            continue;
+        }
+        let (c, r) = (i % w, i / w);
+        let series = curves[at[c % at.len()]].0;
+        buf[(area.x + c as u16, area.y + r as u16)]
+            .set_char(series.ascii_mark)
+            .set_style(Style::default().fg(series.colour));
     }
 }
 
@@ -204,6 +258,9 @@ impl Widget for TimePlot<'_> {
         }
         let look = self.look;
         let ascii = look.g.ascii;
+        // Curves as letters, one a cell: in ASCII mode, and without colour (where Braille curves
+        // would all look alike).
+        let plain = ascii || !look.colour;
         let label_style = look.dim();
         let t_end = if self.t_end_s > 0.0 {
             self.t_end_s
@@ -227,7 +284,7 @@ impl Widget for TimePlot<'_> {
             })
         };
         let (left_w, right_w) = (gutter(0), gutter(1));
-        let curve_rows = inner.height - 1;
+        let curve_rows = inner.height - u16::from(self.time_axis);
         let canvas_area = Rect {
             x: inner.x + left_w,
             y: inner.y,
@@ -246,7 +303,7 @@ impl Widget for TimePlot<'_> {
         let canvas = Canvas::default()
             .x_bounds([0.0, t_end])
             .y_bounds([0.0, 1.0])
-            .marker(if ascii {
+            .marker(if plain {
                 Marker::Custom(zero_mark)
             } else {
                 Marker::Braille
@@ -270,12 +327,12 @@ impl Widget for TimePlot<'_> {
                         });
                     }
                 }
+                if plain {
+                    return;
+                }
                 ctx.layer();
                 for (axis, r) in &axes {
                     for s in &axis.series {
-                        if ascii {
-                            ctx.marker(Marker::Custom(s.ascii_mark));
-                        }
                         for w in s.points.windows(2) {
                             ctx.draw(&CanvasLine::new(
                                 w[0].0,
@@ -290,6 +347,13 @@ impl Widget for TimePlot<'_> {
                 }
             });
         canvas.render(canvas_area, buf);
+        if plain {
+            let curves: Vec<(&Series, (f64, f64))> = axes
+                .iter()
+                .flat_map(|(a, r)| a.series.iter().map(move |s| (s, *r)))
+                .collect();
+            draw_letter_curves(&curves, t_end, canvas_area, buf);
+        }
         // The value labels, beside the curves: top, middle (with room), bottom.
         let rows = [
             Some(canvas_area.y),
@@ -314,6 +378,9 @@ impl Widget for TimePlot<'_> {
             }
         }
         // The time axis, below the curves: 0 s, the middle, and the end.
+        if !self.time_axis {
+            return;
+        }
         let y = inner.bottom() - 1;
         let mid = format!("{:.1}", t_end / 2.0);
         let end = format!("{t_end:.1} s");
@@ -338,6 +405,9 @@ pub struct TopDown<'a> {
     pub wind_m_s: f64,
     /// A locked view (screen metres), or `None` to fit the flight.
     pub view: Option<([f64; 2], [f64; 2])>,
+    /// The other model's flight of the same throw, drawn as a faint dotted trace under the path,
+    /// and what it is ("Hess", "rigid").
+    pub trace: Option<(&'a Flight, &'a str)>,
     /// Symbols and colours.
     pub look: Look,
 }
@@ -367,6 +437,32 @@ fn dotted_circle(radius_m: f64, spacing_m: f64, dash: usize) -> Vec<(f64, f64)> 
         .collect()
 }
 
+/// Points `spacing_m` apart along a flight's path (screen metres): a dotted trace.
+fn dotted_path(samples: &[Sample], spacing_m: f64) -> Vec<(f64, f64)> {
+    let spacing_m = spacing_m.max(1e-6);
+    let mut out = Vec::new();
+    let mut to_next = 0.0;
+    for w in samples.windows(2) {
+        let (a, b) = (screen(w[0].position_m), screen(w[1].position_m));
+        let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+        if !len.is_finite() {
+            continue;
+        }
+        let mut at = to_next;
+        while at <= len {
+            let f = if len > 0.0 { at / len } else { 0.0 };
+            out.push((a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
+            at += spacing_m;
+        }
+        to_next = at - len;
+        // Bounded for any input: a path far longer than the plot is thinned, never unbounded.
+        if out.len() > 20_000 {
+            break;
+        }
+    }
+    out
+}
+
 /// Plot bounds with equal scales on both axes for a canvas of `cols` × `rows` cells, centred on
 /// the box [x0, x1] × [y0, y1] (screen metres).
 pub fn equal_aspect_bounds(
@@ -385,11 +481,12 @@ pub fn equal_aspect_bounds(
     ([cx - hw, cx + hw], [cy - hh, cy + hh])
 }
 
-/// The view that fits `flight` on a canvas (the field plot's inside): the path and the thrower
-/// with a margin, the 2 m ring at least, and a free row at the top and the bottom for labels.
-pub fn field_view(flight: &Flight, canvas: Rect, _ascii: bool) -> ([f64; 2], [f64; 2]) {
+/// The view that fits `flight` (and `also`, a trace beside it) on a canvas (the field plot's
+/// inside): the paths and the thrower with a margin, the 2 m ring at least, and a free row at
+/// the top and the bottom for labels.
+pub fn field_view(flight: &Flight, also: Option<&Flight>, canvas: Rect) -> ([f64; 2], [f64; 2]) {
     let (mut x0, mut x1, mut y0, mut y1) = (-2.5f64, 2.5f64, -2.5f64, 2.5f64);
-    for s in &flight.samples {
+    for s in flight.samples.iter().chain(also.into_iter().flat_map(|f| &f.samples)) {
         let (x, y) = screen(s.position_m);
         if x.is_finite() && y.is_finite() {
             x0 = x0.min(x - 1.0);
@@ -423,7 +520,7 @@ impl Widget for TopDown<'_> {
             Some((x, y)) => {
                 equal_aspect_bounds((x[0], x[1]), (y[0], y[1]), inner.width, inner.height)
             }
-            None => field_view(self.flight, inner, ascii),
+            None => field_view(self.flight, self.trace.map(|(f, _)| f), inner),
         };
         // Aussie-round lines only as far as the flight goes (and the next one beyond it).
         let range_m = self.flight.summary.range_m;
@@ -446,6 +543,11 @@ impl Widget for TopDown<'_> {
             "calm".to_string()
         };
         let path_colour = look.colour(theme::PATH);
+        let trace_colour = look.colour(theme::UI_DIM);
+        // The trace: a dot every few dots' length along the other model's path.
+        let trace: Vec<(f64, f64)> = self.trace.map_or_else(Vec::new, |(f, _)| {
+            dotted_path(&f.samples, if ascii { 2.0 } else { 3.0 } * metres_per_dot)
+        });
         let ring_colour = look.colour(theme::ACCURACY_CIRCLE);
         let aussie_colour = look.colour(theme::AUSSIE_LINE);
         // The cell of a screen point, if it is inside the plot.
@@ -547,6 +649,16 @@ impl Widget for TopDown<'_> {
                         color: aussie_colour,
                     });
                 }
+                if !trace.is_empty() {
+                    ctx.layer();
+                    if ascii {
+                        ctx.marker(Marker::Custom('~'));
+                    }
+                    ctx.draw(&Points {
+                        coords: &trace,
+                        color: trace_colour,
+                    });
+                }
                 ctx.layer();
                 if ascii {
                     ctx.marker(Marker::Custom('*'));
@@ -572,14 +684,35 @@ impl Widget for TopDown<'_> {
             );
         }
         buf.set_string(inner.x, inner.y, &wind, look.fg(theme::WIND));
-        let locked = if self.view.is_some() { " (locked)" } else { "" };
-        let scale = format!("{:.0} m across{locked}", xb[1] - xb[0]);
+        // The scale always (a locked zoom says so on the bottom row, so that the scale is never
+        // pushed off a narrow plot: issue 18).
+        let scale = format!("{:.0} m across", xb[1] - xb[0]);
         let w = scale.len() as u16;
-        if inner.width > w + wind.chars().count() as u16 + 2 {
+        if inner.width > w + wind.chars().count() as u16 + 1 {
             buf.set_string(inner.right() - w, inner.y, &scale, look.dim());
         }
         let down = format!("{} downrange", g.up_arrow);
         buf.set_string(inner.x, inner.bottom() - 1, &down, look.dim());
+        let left = inner.x + down.chars().count() as u16 + 1;
+        let mut notes: Vec<(String, Style)> = Vec::new();
+        if let Some((_, name)) = self.trace {
+            let mark = if ascii { "~~" } else { "···" };
+            notes.push((format!("{mark} {name}"), Style::default().fg(trace_colour)));
+        }
+        if self.view.is_some() {
+            notes.push(("zoom locked".to_string(), look.dim()));
+        }
+        // The notes that fit, right-aligned on the bottom row, the last one nearest the corner.
+        let mut right = inner.right();
+        for (text, style) in notes.into_iter().rev() {
+            let w = text.chars().count() as u16;
+            if right < left + w {
+                continue;
+            }
+            right -= w;
+            buf.set_string(right, inner.bottom() - 1, &text, style);
+            right = right.saturating_sub(1);
+        }
         for ((c, r), mark, style) in marks {
             buf.set_string(inner.x + c, inner.y + r, mark, style);
         }
@@ -615,6 +748,28 @@ mod tests {
         let (lo, hi) = nice_range(-12.0, 340.0, Some(0.0));
         assert!(lo <= -12.0 && hi >= 340.0);
         assert_eq!(nice_range(5.0, 5.0, None), (5.0, 6.0));
+    }
+
+    /// Two curves that run together for half the plot, then part: both letters show along
+    /// the shared half (taking turns), each alone after it; drawn on an 8 × 4 plot.
+    #[test]
+    fn letter_curves_take_turns_where_they_meet() {
+        let series = |mark, end: f64| Series {
+            name: "x",
+            colour: Color::Reset,
+            ascii_mark: mark,
+            points: vec![(0.0, 0.0), (1.0, 0.0), (2.0, end)],
+        };
+        let (a, b) = (series('u', 0.0), series('e', 3.0));
+        let area = Rect::new(0, 0, 8, 4);
+        let mut buf = Buffer::empty(area);
+        draw_letter_curves(&[(&a, (0.0, 3.0)), (&b, (0.0, 3.0))], 2.0, area, &mut buf);
+        let row = |y: u16| -> String { (0..8).map(|x| buf[(x, y)].symbol()).collect() };
+        let bottom = row(3);
+        // The shared stretch (columns 0–3) alternates; then u stays on the bottom row.
+        assert_eq!(&bottom[..4], "ueue", "{bottom}");
+        assert_eq!(&bottom[4..], "uuuu", "{bottom}");
+        assert!(row(0).ends_with('e'), "e climbs to the top: {}", row(0));
     }
 
     #[test]

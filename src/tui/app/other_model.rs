@@ -1,0 +1,173 @@
+//! The other model's flight after `m`: when the flight on screen comes from the other physics
+//! model than the one before it, of the same throw and tuning, the one before is kept, drawn as
+//! a faint trace in the field and named in the flight box ("with Hess  caught 4.7 m from the
+//! thrower"), and the status line says what it was and, in one line, why the two differ (the
+//! README's "How far Hess's model holds"). Switching back shows the reverse. A change of the
+//! throw or the tuning lets the trace go: it would be another throw's.
+
+use crate::design::Tuning;
+use crate::sim::{Flight, Model};
+use crate::throw::Throw;
+
+use super::{App, State};
+
+/// The flight of the model not on screen, for the throw and tuning on screen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OtherModel {
+    /// The model it was flown with.
+    pub model: Model,
+    /// The throw.
+    pub throw: Throw,
+    /// The tuning.
+    pub tuning: Tuning,
+    /// Its flight.
+    pub flight: Flight,
+}
+
+impl OtherModel {
+    /// The flight box's label for it: "with Hess", "rigid body".
+    pub fn label(&self) -> &'static str {
+        match self.model {
+            Model::Hess => "with Hess",
+            Model::Rigid => "rigid body",
+        }
+    }
+}
+
+/// The model's name in a sentence.
+fn model_words(model: Model) -> &'static str {
+    match model {
+        Model::Hess => "Hess's model",
+        Model::Rigid => "the rigid body",
+    }
+}
+
+/// Why the two models part for a boomerang of `arms` arms thrown at `tip_speed_ratio` (ωR/Vc at
+/// release), in one line: the README's "How far Hess's model holds", whose three readings are
+/// slow spin (ωR/Vc near 1 or below), the two-blader that nods at the spin rate, and the
+/// three-blader that is the rotor Hess had in mind.
+pub fn why_they_differ(arms: usize, tip_speed_ratio: f64) -> String {
+    if tip_speed_ratio < 1.1 {
+        format!(
+            "At ωR/Vc {tip_speed_ratio:.2} one turn's loads are no longer one flight state's: \
+             Hess's average over the turn comes apart."
+        )
+    } else if arms == 2 {
+        "A two-blader is not a gyroscope: it nods at the spin rate, which Hess's average leaves \
+         out."
+            .to_string()
+    } else {
+        format!(
+            "{arms} arms make the rotor Hess had in mind: the two agree for seconds, then part by \
+             about a metre."
+        )
+    }
+}
+
+impl App {
+    /// The other model's flight of the throw and tuning on screen, if it was flown just before
+    /// the model was switched.
+    pub fn other_model(&self) -> Option<&OtherModel> {
+        self.other_model.as_ref().filter(|o| {
+            o.model != self.config.model && o.throw == self.throw && o.tuning == self.tuning
+        })
+    }
+
+    /// Takes the flight of the job just accepted, of `state`: when it is the other model's
+    /// flight of the same throw and tuning as the one on screen, that one is kept as the
+    /// other model's. Returns whether the model was switched.
+    pub(super) fn keep_other_model(&mut self, state: Option<&State>) -> bool {
+        let (Some(new), Some(old), Ok(flight)) = (state, &self.flight_state, &self.flight) else {
+            return false;
+        };
+        if new.config.model == old.config.model
+            || new.throw != old.throw
+            || new.tuning != old.tuning
+        {
+            return false;
+        }
+        self.other_model = Some(OtherModel {
+            model: old.config.model,
+            throw: old.throw,
+            tuning: old.tuning.clone(),
+            flight: flight.clone(),
+        });
+        true
+    }
+
+    /// The status line after a switch of model: the new return, what the other model said, and
+    /// why they differ.
+    pub(super) fn model_switch_status(&self, change: &str) -> Option<String> {
+        let other = self.other_model()?;
+        let now = self.flight()?;
+        Some(format!(
+            "{change}: {}; was {} with {}. {}",
+            now.summary.outcome.describe(),
+            other.flight.summary.outcome.describe(),
+            model_words(other.model),
+            why_they_differ(self.design.arms.len(), now.summary.tip_speed_ratio)
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use crate::tui::app::{App, Message};
+
+    fn settled(app: &mut App, m: Message) {
+        app.update(m);
+        app.settle();
+    }
+
+    /// Issue 18 §6: after `m` the Hess flight stays as the other model's, the status line says
+    /// what it was and why the two differ; `m` again shows the reverse; a change of the throw
+    /// lets it go.
+    #[test]
+    fn m_keeps_the_other_models_flight_and_says_was_and_why() {
+        let mut app = App::sample();
+        let hess = app.flight().unwrap().clone();
+        assert!(app.other_model().is_none(), "no trace before a switch");
+        settled(&mut app, Message::ToggleModel);
+        assert_eq!(app.config.model, Model::Rigid);
+        let other = app.other_model().expect("Hess's flight kept");
+        assert_eq!(other.model, Model::Hess);
+        assert_eq!(other.flight, hess);
+        let rigid = app.flight().unwrap().clone();
+        assert!(
+            app.status.contains(&format!(
+                "; was {} with Hess's model. A two-blader is not a gyroscope",
+                hess.summary.outcome.describe()
+            )),
+            "{}",
+            app.status
+        );
+        settled(&mut app, Message::ToggleModel);
+        let other = app.other_model().expect("the rigid flight kept");
+        assert_eq!(other.model, Model::Rigid);
+        assert_eq!(other.flight, rigid);
+        assert!(app.status.contains("with the rigid body"), "{}", app.status);
+        // Undo is a switch too.
+        settled(&mut app, Message::Undo);
+        assert_eq!(app.other_model().map(|o| o.model), Some(Model::Hess));
+        // Another throw: the trace would be another throw's.
+        settled(
+            &mut app,
+            Message::Adjust {
+                steps: 1,
+                coarse: false,
+            },
+        );
+        assert!(app.other_model().is_none());
+    }
+
+    #[test]
+    fn each_reading_of_the_readme_has_its_case() {
+        assert!(why_they_differ(3, 0.73).contains("ωR/Vc 0.73"));
+        assert!(why_they_differ(2, 0.9).contains("ωR/Vc 0.90"));
+        assert!(why_they_differ(2, 1.42).starts_with("A two-blader is not a gyroscope"));
+        assert!(why_they_differ(3, 1.32).starts_with("3 arms make the rotor Hess"));
+        assert!(why_they_differ(6, 1.32).starts_with("6 arms"));
+    }
+}
