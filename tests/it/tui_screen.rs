@@ -674,13 +674,9 @@ fn a_chosen_event_is_scored_in_the_flight_box() {
         let screen = text(draw(&app, w, h).backend().buffer());
         let row = format!("Aussie      {}", score.describe());
         assert!(screen.contains(&row), "{w}x{h}: {row}\n{screen}");
-        // At the smallest size the chosen event's row takes the catch row's place.
-        let labels = if w == 80 {
-            &FLIGHT_BOX_LABELS[..5]
-        } else {
-            &FLIGHT_BOX_LABELS[..]
-        };
-        for &label in labels {
+        // Every row through the catch, at every size (at 80×24 the box gives up its border
+        // for them).
+        for label in FLIGHT_BOX_LABELS {
             assert!(screen.contains(label), "{w}x{h}: {label} is gone\n{screen}");
         }
     }
@@ -912,7 +908,7 @@ fn a_map_cell_click_takes_its_throw_and_the_axes_have_ticks() {
             let x = &map.key.axes[0];
             let spec_y = app.axis_spec(y.param);
             let spec_x = app.axis_spec(x.param);
-            let tick = if ascii { "+" } else { "┤" };
+            let tick = if ascii { "|" } else { "┤" };
             for v in [y.low, y.high] {
                 let want = format!("{}{tick}", spec_y.format(v));
                 assert!(s.contains(&want), "{w}x{h}: no y tick {want:?}\n{s}");
@@ -930,9 +926,9 @@ fn a_map_cell_click_takes_its_throw_and_the_axes_have_ticks() {
             );
             // The one-cell lines: the axes and their cells' sizes, and the neighbours' returns.
             assert!(
-                flat(&s).contains(&format!("one cell layover {} ", spec_x.format(x.step())))
-                    && (flat(&s).contains("one cell to wind")
-                        || flat(&s).contains("one cell angle to wind")),
+                flat(&s).contains(&format!("layover {} ", spec_x.format(x.step())))
+                    && flat(&s).contains(&format!("to wind {} ", spec_y.format(y.step())))
+                    && (ascii || flat(&s).contains("one cell layover")),
                 "{w}x{h}: {s}"
             );
             // The coarse map, while the refined one is computed, has the same axes and ticks:
@@ -1040,7 +1036,7 @@ fn the_other_models_path_stays_after_m() {
         flat(&s).contains(&format!("rigid body {}", rigid.outcome.describe())),
         "the reverse:\n{s}"
     );
-    assert!(app.status.contains("with the rigid body"), "{}", app.status);
+    assert!(app.status.contains(", rigid body). "), "{}", app.status);
     insta::assert_snapshot!("model_switch_back_100x30", draw(&app, 100, 30).backend());
 }
 
@@ -1049,7 +1045,7 @@ fn angles_plot(s: &str) -> (String, usize) {
     let lines: Vec<&str> = s.lines().collect();
     let top = lines
         .iter()
-        .position(|l| l.contains("u=stand-up") || l.contains("u=stand "))
+        .position(|l| l.contains(" u=") && l.contains(" e=") && l.contains(" i="))
         .unwrap_or_else(|| panic!("no angles legend\n{s}"));
     let rows: Vec<&str> = lines[top + 1..]
         .iter()
@@ -1072,7 +1068,8 @@ fn curves_are_told_apart_without_colour() {
         app.ascii = ascii;
         for (w, h) in [(80, 24), (100, 30)] {
             let s = text(draw(&app, w, h).backend().buffer());
-            for legend in ["s=spin Hz", "v=speed m/s", "u=stand", "e=elev", "i=incid"] {
+            // The angles' names as long as the plot's title has room for (u=stand-up, u=up).
+            for legend in ["s=spin Hz", "v=speed m/s", " u=", " e=", " i="] {
                 assert!(s.contains(legend), "{name} {w}x{h}: no {legend:?}\n{s}");
             }
             let (cells, rows) = angles_plot(&s);

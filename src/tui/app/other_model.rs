@@ -38,7 +38,7 @@ impl OtherModel {
 fn model_words(model: Model) -> &'static str {
     match model {
         Model::Hess => "Hess's model",
-        Model::Rigid => "the rigid body",
+        Model::Rigid => "rigid body",
     }
 }
 
@@ -101,7 +101,7 @@ impl App {
         let other = self.other_model()?;
         let now = self.flight()?;
         Some(format!(
-            "{change}: {}; was {} with {}. {}",
+            "{change}: {} (was: {}, {}). {}",
             now.summary.outcome.describe(),
             other.flight.summary.outcome.describe(),
             model_words(other.model),
@@ -137,7 +137,7 @@ mod tests {
         let rigid = app.flight().unwrap().clone();
         assert!(
             app.status.contains(&format!(
-                "; was {} with Hess's model. A two-blader is not a gyroscope",
+                " (was: {}, Hess's model). A two-blader is not a gyroscope",
                 hess.summary.outcome.describe()
             )),
             "{}",
@@ -147,7 +147,7 @@ mod tests {
         let other = app.other_model().expect("the rigid flight kept");
         assert_eq!(other.model, Model::Rigid);
         assert_eq!(other.flight, rigid);
-        assert!(app.status.contains("with the rigid body"), "{}", app.status);
+        assert!(app.status.contains(", rigid body). "), "{}", app.status);
         // Undo is a switch too.
         settled(&mut app, Message::Undo);
         assert_eq!(app.other_model().map(|o| o.model), Some(Model::Hess));

@@ -372,7 +372,8 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
 fn render_ticks(app: &App, look: &Look, map: &CatchMap, g: &Grid, inner: Rect, buf: &mut Buffer) {
     let (nx, ny) = (map.key.axes[0].count, map.key.axes[1].count);
     let style = look.dim();
-    let tick = if look.g.ascii { "+" } else { "┤" };
+    // Not `+`, which is a cell's character in ASCII mode.
+    let tick = if look.g.ascii { "|" } else { "┤" };
     let y_axis = &map.key.axes[1];
     let y_spec = app.axis_spec(y_axis.param);
     let mut used_rows: Vec<u16> = Vec::new();

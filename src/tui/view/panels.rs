@@ -101,64 +101,86 @@ fn outcome_words(outcome: Option<Return>) -> String {
 fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
     let map = app.map().filter(|m| m.refined());
     let keys = [["←", "→"], ["↓", "↑"]];
-    (0..2)
+    let names = [0, 1].map(|a| {
+        let p = app.map_axes[a];
+        let short = match p {
+            crate::design::Param::Throw(t) => throw_short_label(t).to_string(),
+            p => app.axis_label(p),
+        };
+        let label = if wide { app.axis_label(p) } else { short.clone() };
+        (label, short)
+    });
+    let Some(map) = map else {
+        return (0..2)
+            .map(|a| {
+                Line::styled(
+                    look.text(&format!("one cell {} {}: working…", keys[a].join(""), names[a].0)),
+                    look.dim(),
+                )
+            })
+            .collect();
+    };
+    let here = [0, 1]
+        .map(|b| crate::tui::catch_map::node(&map.key.axes[b], app.axis_value(app.map_axes[b])));
+    // The return one cell down and up each axis, read off the map.
+    let side = |a: usize, d: i64| -> String {
+        let (Some(i), Some(j)) = (here[0], here[1]) else {
+            return "off the map".to_string();
+        };
+        let (mut i, mut j) = (i as i64, j as i64);
+        if a == 0 {
+            i += d;
+        } else {
+            j += d;
+        }
+        if i < 0 || j < 0 || i >= axis_count(map, 0) || j >= axis_count(map, 1) {
+            return "edge".to_string();
+        }
+        match map.cell(i as usize, j as usize) {
+            Ok(r) => outcome_words(Some(*r)),
+            Err(_) => "fails".to_string(),
+        }
+    };
+    let parts: Vec<(String, [String; 2])> = (0..2)
         .map(|a| {
             let p = app.map_axes[a];
-            let label = match p {
-                crate::design::Param::Throw(t) if !wide => throw_short_label(t).to_string(),
-                p => app.axis_label(p),
-            };
-            let Some(map) = map else {
-                return Line::styled(
-                    look.text(&format!("one cell {} {}: working…", keys[a].join(""), label)),
-                    look.dim(),
-                );
-            };
-            let axis = map.key.axes[a];
             let size = format!(
                 "{}{}",
-                app.axis_spec(p).format(axis.step()),
+                app.axis_spec(p).format(map.key.axes[a].step()),
                 unit_suffix(p.unit())
             );
-            let here = [0, 1].map(|b| {
-                crate::tui::catch_map::node(&map.key.axes[b], app.axis_value(app.map_axes[b]))
-            });
-            let side = |d: i64| -> String {
-                let (Some(i), Some(j)) = (here[0], here[1]) else {
-                    return "off the map".to_string();
-                };
-                let (mut i, mut j) = (i as i64, j as i64);
-                if a == 0 {
-                    i += d;
-                } else {
-                    j += d;
-                }
-                if i < 0 || j < 0 || i >= axis_count(map, 0) || j >= axis_count(map, 1) {
-                    return "edge".to_string();
-                }
-                match map.cell(i as usize, j as usize) {
-                    Ok(r) => outcome_words(Some(*r)),
-                    Err(_) => "fails".to_string(),
-                }
-            };
-            let head = format!("one cell {label} {size}: ");
-            let tail_width = |h: &str| {
-                look.text(&format!("{h}{} {} · {} {}", keys[a][0], side(-1), keys[a][1], side(1)))
-                    .chars()
-                    .count()
-            };
-            // Without "one cell", then without the axis's name, where the line would not fit
-            // on its one row.
-            let head = [head, format!("{label} {size}: "), format!("{size}: ")]
-                .into_iter()
-                .find(|h| tail_width(h) <= width as usize)
-                .unwrap_or_default();
+            (size, [side(a, -1), side(a, 1)])
+        })
+        .collect();
+    let heads = |a: usize| -> [String; 5] {
+        let ((label, short), size) = (&names[a], &parts[a].0);
+        [
+            format!("one cell {label} {size}: "),
+            format!("one cell {short} {size}: "),
+            format!("{label} {size}: "),
+            format!("{short} {size}: "),
+            format!("{size}: "),
+        ]
+    };
+    let line_width = |a: usize, head: &str| {
+        let [down, up] = &parts[a].1;
+        look.text(&format!("{head}{} {down} · {} {up}", keys[a][0], keys[a][1]))
+            .chars()
+            .count()
+    };
+    // The same words on both lines: the first form that keeps each on its one row.
+    let form = (0..5)
+        .find(|&k| (0..2).all(|a| line_width(a, &heads(a)[k]) <= width as usize))
+        .unwrap_or(4);
+    (0..2)
+        .map(|a| {
+            let [down, up] = parts[a].1.clone();
             Line::from(vec![
-                Span::styled(look.text(&head), look.dim()),
+                Span::styled(look.text(&heads(a)[form]), look.dim()),
                 Span::styled(look.text(&format!("{} ", keys[a][0])), look.key()),
-                Span::raw(side(-1)),
+                Span::raw(down),
                 Span::styled(look.text(&format!(" · {} ", keys[a][1])), look.key()),
-                Span::raw(side(1)),
+                Span::raw(up),
             ])
         })
         .collect()

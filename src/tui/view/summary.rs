@@ -1,7 +1,6 @@
-//! The flight box: the flight summary in the library's own words (`crate::present`, the same
-//! rows as `boomsim simulate`), the return first and coloured by how near it comes back (under it
-//! the score of the event chosen with `e`, if any; at the smallest size it takes the catch
-//! row's place), then
+//! The flight box: the flight summary in the library's own words (`crate::present`: the rows of
+//! `boomsim simulate`, the landing and the catch in fewer words), the return first and coloured by how near it comes back (under it
+//! the score of the event chosen with `e`, if any), then
 //! ωR/Vc, the boomerang and the steps where there is room; or why the flight failed. After `m`,
 //! the other model's return of the same throw is the second row ("with Hess"). Each row is a
 //! label column (no label needs two rows: the short words of `present::short_summary_rows`) and
@@ -240,30 +239,34 @@ pub fn wrap_value(text: &str, width: u16) -> Vec<String> {
     lines
 }
 
-/// Draws the flight box; without room for its bottom border, it goes without.
+/// Draws the flight box: bordered where every row fits, else with its title and sides over
+/// the rows that matter most, else with its title alone (the sides' two columns given to the
+/// values), else without any border.
 pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
-    let mut block = look.block(Line::styled(" Flight ", look.bold()));
     let all = rows(app, look);
-    let inner_w = area.width.saturating_sub(2);
-    let needed: u16 = all
-        .iter()
-        .map(|(l, v, _)| row_height(look, l, v, inner_w))
-        .sum();
-    // The rows through the catch matter most: where a border would cost one of them, the box
-    // goes without its bottom border, then without any.
-    let core: u16 = all
-        .iter()
-        .take(
-            CORE_ROWS + usize::from(app.event.is_some()) + usize::from(app.other_model().is_some()),
-        )
-        .map(|(l, v, _)| row_height(look, l, v, inner_w))
-        .sum();
-    if area.height < core + 1 {
-        // No border at all; a blank column on the right keeps the text off the plots.
-        block = Block::new().padding(ratatui::widgets::Padding::right(1));
-    } else if area.height < needed + 2 {
-        block = block.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT);
-    }
+    // The rows through the catch matter most.
+    let core_rows = CORE_ROWS
+        + usize::from(app.event.is_some())
+        + usize::from(app.other_model().is_some());
+    let height = |inner_w: u16, n: usize| -> u16 {
+        all.iter()
+            .take(n)
+            .map(|(l, v, _)| row_height(look, l, v, inner_w))
+            .sum()
+    };
+    let titled = || look.block(Line::styled(" Flight ", look.bold()));
+    // A blank column on the right keeps the text off the plots where there is no side border.
+    let right_pad = ratatui::widgets::Padding::right(1);
+    let w = area.width;
+    let block = if height(w.saturating_sub(2), all.len()) + 2 <= area.height {
+        titled()
+    } else if height(w.saturating_sub(2), core_rows) < area.height {
+        titled().borders(Borders::TOP | Borders::LEFT | Borders::RIGHT)
+    } else if height(w.saturating_sub(1), core_rows) < area.height {
+        titled().borders(Borders::TOP).padding(right_pad)
+    } else {
+        Block::new().padding(right_pad)
+    };
     let inner = block.inner(area);
     block.render(area, buf);
     let mut y = inner.y;
