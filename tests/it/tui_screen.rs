@@ -965,7 +965,13 @@ fn a_map_cell_click_takes_its_throw_and_the_axes_have_ticks() {
                     .expect("the x axis line") as u16;
                 let inside = |y0, y1| region(buf, field.x + 1, field.right() - 1, y0, y1);
                 [
-                    region(buf, field.x + 1, field.x + 1 + Y_GUTTER, field.y + 2, ax - 1),
+                    region(
+                        buf,
+                        field.x + 1,
+                        field.x + 1 + Y_GUTTER,
+                        field.y + 2,
+                        ax - 1,
+                    ),
                     inside(field.y + 1, field.y + 2),
                     inside(ax - 1, ax + 1),
                 ]
@@ -1020,7 +1026,10 @@ fn the_other_models_path_stays_after_m() {
             flat(&s).contains(&format!("with Hess {}", hess.outcome.describe())),
             "{w}x{h}:\n{s}"
         );
-        assert!(s.contains("··· with Hess"), "{w}x{h}: the trace's note\n{s}");
+        assert!(
+            s.contains("··· with Hess"),
+            "{w}x{h}: the trace's note\n{s}"
+        );
         assert!(flat(&s).contains("A two-blader is not a gyroscope"), "{s}");
     }
     snapshots_small("model_switch_rigid", &app);
@@ -1028,7 +1037,10 @@ fn the_other_models_path_stays_after_m() {
     plain.ascii = true;
     let s = text(draw(&plain, 80, 24).backend().buffer());
     assert!(s.contains("~~ with Hess") && s.contains('~'), "{s}");
-    insta::assert_snapshot!("model_switch_rigid_ascii_80x24", draw(&plain, 80, 24).backend());
+    insta::assert_snapshot!(
+        "model_switch_rigid_ascii_80x24",
+        draw(&plain, 80, 24).backend()
+    );
     let rigid = app.flight().unwrap().summary;
     press(&mut app, &[KeyCode::Char('m')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
@@ -1110,7 +1122,10 @@ fn small_things_of_the_thrower() {
     long.status = "x ".repeat(100);
     for (w, h) in SIZES {
         let area = ratatui::layout::Rect::new(0, 0, w, h);
-        let (a, b) = (ScreenLayout::new(&short, area), ScreenLayout::new(&long, area));
+        let (a, b) = (
+            ScreenLayout::new(&short, area),
+            ScreenLayout::new(&long, area),
+        );
         assert_eq!(
             (a.panel, a.summary, a.field, &a.plots),
             (b.panel, b.summary, b.field, &b.plots),

@@ -155,7 +155,11 @@ mod tests {
             }
         }
         let (nx, ny) = (map.axes[0].count, map.axes[1].count);
-        assert_eq!(hits, nx * ny.div_ceil(2), "one hit a screen cell of the map");
+        assert_eq!(
+            hits,
+            nx * ny.div_ceil(2),
+            "one hit a screen cell of the map"
+        );
         // The map's top-left screen cell: the lowest layover, the highest angle to the wind.
         let (x0, y0) = (0..field.height)
             .flat_map(|r| (0..field.width).map(move |c| (field.x + c, field.y + r)))

@@ -250,4 +250,3 @@ impl ScreenLayout {
         Some(Target::Row { row: r, gauge })
     }
 }
-

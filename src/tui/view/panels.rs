@@ -107,14 +107,22 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
             crate::design::Param::Throw(t) => throw_short_label(t).to_string(),
             p => app.axis_label(p),
         };
-        let label = if wide { app.axis_label(p) } else { short.clone() };
+        let label = if wide {
+            app.axis_label(p)
+        } else {
+            short.clone()
+        };
         (label, short)
     });
     let Some(map) = map else {
         return (0..2)
             .map(|a| {
                 Line::styled(
-                    look.text(&format!("one cell {} {}: working…", keys[a].join(""), names[a].0)),
+                    look.text(&format!(
+                        "one cell {} {}: working…",
+                        keys[a].join(""),
+                        names[a].0
+                    )),
                     look.dim(),
                 )
             })
@@ -164,9 +172,12 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
     };
     let line_width = |a: usize, head: &str| {
         let [down, up] = &parts[a].1;
-        look.text(&format!("{head}{} {down} · {} {up}", keys[a][0], keys[a][1]))
-            .chars()
-            .count()
+        look.text(&format!(
+            "{head}{} {down} · {} {up}",
+            keys[a][0], keys[a][1]
+        ))
+        .chars()
+        .count()
     };
     // The same words on both lines: the first form that keeps each on its one row.
     let form = (0..5)

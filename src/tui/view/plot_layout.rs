@@ -11,8 +11,8 @@ use ratatui::widgets::{Borders, Paragraph, Widget, Wrap};
 use crate::theme;
 
 use super::super::app::{App, Overlay};
-use super::plots::{Axis, Series, TimePlot, TopDown};
 use super::layout::{PlotKind, ScreenLayout};
+use super::plots::{Axis, Series, TimePlot, TopDown};
 use super::style::Look;
 
 /// The catch band's edges (m).

@@ -214,7 +214,11 @@ fn draw_letter_curves(curves: &[(&Series, (f64, f64))], t_end: f64, area: Rect, 
             ) else {
                 continue;
             };
-            let n = (b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil().clamp(1.0, 4096.0) as usize;
+            let n = (b.0 - a.0)
+                .abs()
+                .max((b.1 - a.1).abs())
+                .ceil()
+                .clamp(1.0, 4096.0) as usize;
             for step in 0..=n {
                 let f = step as f64 / n as f64;
                 let (c, r) = (
@@ -486,7 +490,11 @@ pub fn equal_aspect_bounds(
 /// the top and the bottom for labels.
 pub fn field_view(flight: &Flight, also: Option<&Flight>, canvas: Rect) -> ([f64; 2], [f64; 2]) {
     let (mut x0, mut x1, mut y0, mut y1) = (-2.5f64, 2.5f64, -2.5f64, 2.5f64);
-    for s in flight.samples.iter().chain(also.into_iter().flat_map(|f| &f.samples)) {
+    for s in flight
+        .samples
+        .iter()
+        .chain(also.into_iter().flat_map(|f| &f.samples))
+    {
         let (x, y) = screen(s.position_m);
         if x.is_finite() && y.is_finite() {
             x0 = x0.min(x - 1.0);

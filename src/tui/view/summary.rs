@@ -245,9 +245,8 @@ pub fn wrap_value(text: &str, width: u16) -> Vec<String> {
 pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let all = rows(app, look);
     // The rows through the catch matter most.
-    let core_rows = CORE_ROWS
-        + usize::from(app.event.is_some())
-        + usize::from(app.other_model().is_some());
+    let core_rows =
+        CORE_ROWS + usize::from(app.event.is_some()) + usize::from(app.other_model().is_some());
     let height = |inner_w: u16, n: usize| -> u16 {
         all.iter()
             .take(n)
