@@ -18,7 +18,7 @@ use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
 };
 use crate::sim::events::EventOptions;
-use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::sim::{FlightSummary, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 /// Runs `work` with a progress bar on stderr when stderr is a terminal and the work takes more
@@ -313,40 +313,3 @@ pub fn file_stem(name: &str) -> String {
 
 /// The longest file stem made from a design's name (bytes).
 pub const MAX_STEM: usize = 64;
-
-/// The model, its steps and environment, and the inflow when one is on, in words.
-pub fn describe_config(c: &SimConfig) -> String {
-    let mut words = describe_steps(c);
-    if !c.inflow.is_none() {
-        words.push_str(&format!(", {}", c.inflow));
-    }
-    words
-}
-
-/// The model and its steps and environment, in words.
-fn describe_steps(c: &SimConfig) -> String {
-    if c.model == crate::sim::Model::Rigid {
-        return format!(
-            "rigid body (Δt {} s, RK4, loads at the instant), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
-            c.dt_s,
-            c.gravity_m_s2,
-            c.air_density_kg_m3,
-            c.t_max_s,
-            crate::input::fmt_num(c.min_range_m)
-        );
-    }
-    let preset = c
-        .preset_name()
-        .map_or("custom".to_string(), |p| p.name().to_string());
-    format!(
-        "{preset} (Δt {} s, {} spin phases, loads every {} steps, {:?}), g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
-        c.dt_s,
-        c.phases,
-        c.refresh,
-        c.integrator,
-        c.gravity_m_s2,
-        c.air_density_kg_m3,
-        c.t_max_s,
-        crate::input::fmt_num(c.min_range_m)
-    )
-}
