@@ -184,7 +184,7 @@ mod tests {
         let wind = Param::Throw(ThrowParam::WindAngle);
         assert_eq!(values[0], (lay, map.key.axes[0].low));
         assert_eq!(values[1], (wind, map.key.axes[1].high));
-        assert!((lay.get(&app.throw, &app.tuning) - map.key.axes[0].low).abs() < 1e-9);
+        assert!((lay.get(&app.design, &app.throw, &app.tuning) - map.key.axes[0].low).abs() < 1e-9);
         assert_eq!(app.throw.wind_angle_deg, map.key.axes[1].high);
         assert!(app.status.starts_with("map cell layover"), "{}", app.status);
         assert_eq!(app.map().map(|m| &m.key), Some(&map.key), "the map stays");
