@@ -14,7 +14,6 @@ use std::sync::{Arc, mpsc};
 
 use super::scenario::{InflowArg, IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
 use crate::design::{Design, Param};
-use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::events::{Event, EventOptions};
 use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
@@ -370,19 +369,11 @@ pub fn run(args: &SolveArgs) -> Result<()> {
     })?;
     if let Some(path) = &args.out {
         let text = solution.throw.to_toml();
-        write_out(Path::new(path), |w| w.write_all(text.as_bytes()))?;
+        super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))?;
     }
     let refly = refly_command(&args.scenario, &solution.throw, args.out.as_deref());
     let text = match args.format {
-        SolveFormat::Text => text_report(
-            &scenario,
-            &sim,
-            &spec,
-            &solution,
-            &[],
-            &refly,
-            args.out.as_deref(),
-        ),
+        SolveFormat::Text => text_report(&scenario, &sim, &spec, &solution, &[], &refly),
         SolveFormat::Json => json_report(&scenario, &spec, &solution, &[], &refly)?,
     };
     super::output::print(&text)?;
@@ -438,7 +429,7 @@ fn run_design(
         )
     })?;
     if let Some(path) = &args.out {
-        write_out(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
+        super::output::write_out_saying(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
     }
     let sim = Simulator::new(&found.design.boomerang(), &scenario.config)?;
     let design = &scenario.design;
@@ -512,15 +503,7 @@ fn run_design(
         })
         .collect();
     let text = match args.format {
-        SolveFormat::Text => text_report(
-            scenario,
-            &sim,
-            spec,
-            &found.solution,
-            &lines,
-            &refly,
-            args.out.as_deref(),
-        ),
+        SolveFormat::Text => text_report(scenario, &sim, spec, &found.solution, &lines, &refly),
         SolveFormat::Json => json_report(scenario, spec, &found.solution, &design_json, &refly)?,
     };
     super::output::print(&text)?;
@@ -645,7 +628,6 @@ fn text_report(
     sol: &Solution,
     design_lines: &[String],
     refly: &str,
-    out: Option<&str>,
 ) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "design   {} ({})", s.design.name, s.design_source);
@@ -717,9 +699,6 @@ fn text_report(
         let _ = writeln!(o, "{:<17}{}", row.label, row.value);
     }
     let _ = writeln!(o);
-    if let Some(path) = out {
-        let _ = writeln!(o, "wrote {path}");
-    }
     let _ = writeln!(o, "fly it with: {refly}");
     o
 }
