@@ -242,8 +242,13 @@ pub(super) fn legend<DB: DrawingBackend>(
                 ))?;
             }
             Swatch::Outline(c) => {
-                area.draw(&Rectangle::new(
-                    [(x0, y0), (x1, y1)],
+                // A closed path, not a stroked rectangle: plotters' SVG backend writes a
+                // rectangle's outline without its width, which left a hairline box in the key
+                // where the map draws a thick dark outline.
+                let inset = (look.thick() / 2) as i32;
+                let (a0, b0, a1, b1) = (x0 + inset, y0 + inset, x1 - inset, y1 - inset);
+                area.draw(&PathElement::new(
+                    vec![(a0, b0), (a1, b0), (a1, b1), (a0, b1), (a0, b0)],
                     Look::colour(*c).stroke_width(look.thick()),
                 ))?;
             }
