@@ -450,7 +450,8 @@ fn run_design(
             let change = if d.abs() < 0.005 {
                 "no change".to_string()
             } else {
-                format!("{d:+.2}")
+                let shown = shown(d);
+                if d > 0.0 { format!("+{shown}") } else { shown }
             };
             let bound = if at_bound(f, *to).is_some() {
                 "   (at its bound)"
