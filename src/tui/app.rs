@@ -30,6 +30,7 @@ mod refly;
 mod settings;
 #[cfg(test)]
 mod tests;
+pub mod tuning_tab;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -45,7 +46,7 @@ use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simula
 use crate::throw::{Throw, ThrowParam};
 
 use super::catch_map::{CatchMap, MapKey};
-use super::sliders::{SliderSpec, param_spec, throw_spec, tuning_spec};
+use super::sliders::{SliderSpec, param_spec, throw_spec};
 
 use history::Change;
 pub use jobs::{
@@ -162,12 +163,13 @@ pub const THROWER_CONTROLS: [ThrowParam; 5] = [
     ThrowParam::Speed,
 ];
 
-/// The one fine step of any slider the thrower controls ([`THROWER_CONTROLS`]) that brings the
-/// boomerang back best.
+/// The one fine step that brings the boomerang back best: of any slider the thrower controls
+/// ([`THROWER_CONTROLS`]) on the Throw and Map tabs, of any tuning value (of one arm or of all
+/// arms, the throw held) on the Tuning tab.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BestStep {
     /// The slider.
-    pub param: ThrowParam,
+    pub param: Param,
     /// −1 (down) or +1 (up).
     pub steps: i32,
     /// The step's size, in the slider's unit.
@@ -186,7 +188,8 @@ pub struct Preview {
     pub down: Option<StepOutcome>,
     /// One step up.
     pub up: Option<StepOutcome>,
-    /// The best step of the sliders the thrower controls, if any flew.
+    /// The best step of the sliders the thrower controls (on the Tuning tab: of the tuning
+    /// values), if any flew.
     pub best: Option<BestStep>,
 }
 
@@ -728,14 +731,6 @@ impl App {
         None
     }
 
-    /// The name of the arm being tuned.
-    pub fn arm_name(&self) -> &str {
-        self.design
-            .arms
-            .get(self.arm)
-            .map_or("?", |a| a.name.as_str())
-    }
-
     fn info(&mut self, text: String) {
         self.status = text;
         self.status_kind = StatusKind::Info;
@@ -747,16 +742,6 @@ impl App {
             Panel::Tuning => (&mut self.tuning_row, TUNING_ROWS),
         };
         *row = (*row as isize + by).rem_euclid(rows as isize) as usize;
-    }
-
-    fn change_arm(&mut self, by: isize) {
-        let arms = self.design.arms.len().max(1);
-        self.arm = (self.arm as isize + by).rem_euclid(arms as isize) as usize;
-        self.info(format!(
-            "tuning the {} arm ({} of {arms})",
-            self.arm_name(),
-            self.arm + 1
-        ));
     }
 
     /// The selected slider's spec, value and unit, unless the arm chooser is selected.
@@ -771,16 +756,7 @@ impl App {
                     p.unit(),
                 ))
             }
-            Panel::Tuning => {
-                let p = self.selected_tuning()?;
-                let arm = self.tuning.arms.get(self.arm)?;
-                Some((
-                    format!("{} {}", self.arm_name(), p.label()),
-                    tuning_spec(p),
-                    p.get(arm),
-                    p.unit(),
-                ))
-            }
+            Panel::Tuning => self.tuning_slider(),
         }
     }
 
@@ -799,34 +775,7 @@ impl App {
                 self.changed(what);
                 self.flight_stale = true;
             }
-            Panel::Tuning => {
-                let Some(p) = self.selected_tuning() else {
-                    return;
-                };
-                let Some(old) = self.tuning.arms.get(self.arm).map(|a| p.get(a)) else {
-                    return;
-                };
-                if new == old {
-                    return;
-                }
-                let unit = if p.unit().is_empty() {
-                    String::new()
-                } else {
-                    format!(" {}", p.unit())
-                };
-                let what = format!(
-                    "{}: {} {:+}{unit}",
-                    self.arm_name(),
-                    p.label(),
-                    tuning_spec(p).format(new).parse::<f64>().unwrap_or(new)
-                );
-                self.record(&what);
-                if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
-                    p.set(arm, new);
-                }
-                self.changed(what);
-                self.boomerang_stale = true;
-            }
+            Panel::Tuning => self.set_tuning_row(new),
         }
     }
 

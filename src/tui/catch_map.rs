@@ -20,22 +20,26 @@ pub const COARSE: usize = 9;
 pub const MAX_SIDE: usize = 61;
 
 /// The axes the map can sweep, in the order `x` and `y` cycle through them: the eight throw
-/// sliders, then the four tuning values of arm `arm`.
-pub fn choices(arm: usize) -> Vec<Param> {
+/// sliders, then the four tuning values of arm `arm` (when the Tuning tab tunes one arm), then
+/// the four tuning values of all arms at once (`all.twist`: one offset to every arm).
+pub fn choices(arm: Option<usize>) -> Vec<Param> {
+    let one_arm = arm.into_iter().flat_map(|arm| {
+        TuningParam::ALL
+            .into_iter()
+            .map(move |value| Param::Arm { arm, value })
+    });
     ThrowParam::ALL
         .into_iter()
         .map(Param::Throw)
-        .chain(
-            TuningParam::ALL
-                .into_iter()
-                .map(|value| Param::Arm { arm, value }),
-        )
+        .chain(one_arm)
+        .chain(TuningParam::ALL.into_iter().map(Param::AllArms))
         .collect()
 }
 
 /// The next axis after `now` (or before it, `forward` false) among [`choices`] of `arm`,
-/// skipping `other` (the two axes always differ).
-pub fn cycle(now: Param, other: Param, arm: usize, forward: bool) -> Param {
+/// skipping `other` and what changes the same quantity (the two axes always differ: never
+/// `all.twist` across `lift.twist`).
+pub fn cycle(now: Param, other: Param, arm: Option<usize>, forward: bool) -> Param {
     let all = choices(arm);
     let n = all.len();
     let at = all.iter().position(|p| *p == now).unwrap_or(0);
@@ -47,7 +51,7 @@ pub fn cycle(now: Param, other: Param, arm: usize, forward: bool) -> Param {
                 all[(at + n - k % n) % n]
             }
         })
-        .find(|p| *p != other)
+        .find(|p| *p != other && !p.overlaps(&other))
         .unwrap_or(now)
 }
 
@@ -248,11 +252,14 @@ mod tests {
     fn the_axes_cycle_through_every_slider_and_never_meet() {
         let lay = Param::Throw(ThrowParam::Layover);
         let aim = Param::Throw(ThrowParam::Aim);
-        assert_eq!(cycle(lay, aim, 0, true), Param::Throw(ThrowParam::Wind));
+        assert_eq!(
+            cycle(lay, aim, Some(0), true),
+            Param::Throw(ThrowParam::Wind)
+        );
         let mut p = lay;
         let mut seen = Vec::new();
-        for _ in 0..choices(1).len() - 1 {
-            p = cycle(p, aim, 1, true);
+        for _ in 0..choices(Some(1)).len() - 1 {
+            p = cycle(p, aim, Some(1), true);
             assert_ne!(p, aim);
             seen.push(p);
         }
@@ -261,6 +268,35 @@ mod tests {
             arm: 1,
             value: TuningParam::TapeDrag
         }));
-        assert_eq!(cycle(cycle(lay, aim, 0, true), aim, 0, false), lay);
+        // The all-arms axes come last, after the arm's own.
+        let at = |p: Param| seen.iter().position(|q| *q == p);
+        assert!(
+            at(Param::AllArms(TuningParam::Twist))
+                > at(Param::Arm {
+                    arm: 1,
+                    value: TuningParam::TapeDrag
+                })
+        );
+        assert_eq!(
+            cycle(cycle(lay, aim, Some(0), true), aim, Some(0), false),
+            lay
+        );
+        // With all arms chosen on the Tuning tab, no one arm's values.
+        let all = choices(None);
+        assert_eq!(all.len(), ThrowParam::ALL.len() + TuningParam::ALL.len());
+        assert!(all.iter().all(|p| !matches!(p, Param::Arm { .. })));
+        // An axis never overlaps the other: all.twist is skipped beside lift.twist.
+        let lift_twist = Param::Arm {
+            arm: 0,
+            value: TuningParam::Twist,
+        };
+        let lift_tape = Param::Arm {
+            arm: 0,
+            value: TuningParam::TapeDrag,
+        };
+        assert_eq!(
+            cycle(lift_tape, lift_twist, Some(0), true),
+            Param::AllArms(TuningParam::Dihedral)
+        );
     }
 }

@@ -95,6 +95,59 @@ fn tuning_tab() {
     snapshots("tuning", &app);
 }
 
+/// Issue 18 §7: the arm chooser's last place tunes all arms at once: each row shows the arms'
+/// mean change and a step adds one offset to every arm (the lift arm two twist steps up, then
+/// all arms one: lift +1.5°, dingle +0.5°); the plan picks out every arm, and the best step
+/// looks over the tuning values with the throw held.
+#[test]
+fn tuning_all_arms_at_once() {
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[
+            KeyCode::Tab,
+            KeyCode::Right,
+            KeyCode::Right,
+            KeyCode::Char(']'),
+            KeyCode::Char(']'),
+            KeyCode::Right,
+        ],
+    );
+    assert!(app.all_arms());
+    assert_eq!(app.tuning.arms[0].twist_deg, 1.5);
+    assert_eq!(app.tuning.arms[1].twist_deg, 0.5);
+    for (w, h) in [(80, 24), (100, 30)] {
+        let t = draw(&app, w, h);
+        let s = text(t.backend().buffer());
+        let panel = boomsim::tui::view::layout::ScreenLayout::new(
+            &app,
+            ratatui::layout::Rect::new(0, 0, w, h),
+        )
+        .panel_inner();
+        let panel = region(
+            t.backend().buffer(),
+            panel.left(),
+            panel.right(),
+            panel.top(),
+            panel.bottom(),
+        );
+        assert!(panel.contains("◀ all arms ▶ each of 2"), "{w}x{h}:\n{s}");
+        assert!(
+            panel.contains("tuned: lift twist +1.5°; dingle twist +0.5°"),
+            "{w}x{h}:\n{s}"
+        );
+        let best = s
+            .lines()
+            .find(|l| l.contains("best step"))
+            .unwrap_or_else(|| panic!("{w}x{h}: no best step\n{s}"));
+        for throw_slider in ["spin", "speed", "layover", "aim", "wind"] {
+            assert!(!best.contains(throw_slider), "{w}x{h}: {best}");
+        }
+        assert!(s.contains("╭ Plan "), "{w}x{h}: no plan\n{s}");
+        insta::assert_snapshot!(format!("tuning_all_arms_{w}x{h}"), t.backend());
+    }
+}
+
 #[test]
 fn one_step_preview_of_layover() {
     let mut app = App::sample();
@@ -814,16 +867,17 @@ fn the_hint_bar_stays_after_changes_and_follows_the_tab() {
         );
     }
     insta::assert_snapshot!("hint_bar_after_changes_80x24", draw(&app, 80, 24).backend());
+    // The Tuning tab's search first (issue 18 §7), as the Throw tab's.
     press(&mut app, &[KeyCode::Char('2')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
-    assert!(s.lines().next().unwrap().contains("[ ] arm"), "{s}");
+    assert!(s.lines().next().unwrap().contains("f find a tuning"), "{s}");
     press(&mut app, &[KeyCode::Char('3')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
     assert!(s.lines().next().unwrap().contains("x/y axes"), "{s}");
     press(&mut app, &[KeyCode::BackTab]);
     let s = text(draw(&app, 100, 30).backend().buffer());
     assert!(
-        s.lines().next().unwrap().contains("[ ] arm"),
+        s.lines().next().unwrap().contains("f find a tuning"),
         "Shift-Tab goes back:\n{s}"
     );
 }

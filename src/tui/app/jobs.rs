@@ -5,8 +5,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use super::super::sliders::tuning_spec;
-use crate::design::{Design, Tuning};
+use crate::design::{Design, Param, Tuning};
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
 };
@@ -22,6 +21,9 @@ use super::{
     App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
     THROWER_CONTROLS, forgiveness_spec,
 };
+
+/// What a summary of a preview stopped early says (the preview is asked for again).
+const CANCELLED: &str = "cancelled";
 
 /// A simulator for one boomerang and settings, or why there can be none.
 pub type SharedSimulator = Arc<Result<Simulator, SimError>>;
@@ -79,8 +81,8 @@ pub enum JobKind {
         key: Box<PreviewKey>,
         /// The slider's value after the step down and up.
         values: [Option<f64>; 2],
-        /// The other summaries' steps: (slider, −1 or +1), for the best step.
-        steps: Vec<(ThrowParam, i32)>,
+        /// The summaries' steps: (parameter, −1 or +1), for the best step.
+        steps: Vec<(Param, i32)>,
     },
     /// The search (`f`).
     Search {
@@ -289,7 +291,15 @@ impl Job {
                 .into_iter()
                 .map(|f| f.map(|f| f.fly()))
                 .collect(),
-            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
+            // A preview's candidates stop once its stop flag is set.
+            summaries: self
+                .summaries
+                .iter()
+                .map(|f| match &self.cancel {
+                    Some(c) if c.load(Ordering::Relaxed) => Err(CANCELLED.to_string()),
+                    _ => f.fly_summary(),
+                })
+                .collect(),
             solution,
             found_flight,
             batch,
@@ -392,27 +402,17 @@ impl App {
                 flights[i] = Some(flight);
             }
         }
-        // Every slider the thrower controls one fine step each way, for the best step.
-        let mut steps = Vec::new();
-        let mut summaries = Vec::new();
-        for p in THROWER_CONTROLS {
-            for dir in [-1, 1] {
-                let old = p.get(&self.throw);
-                let value = self.throw_spec(p).step(old, dir, false);
-                if value == old {
-                    continue;
-                }
-                let mut throw = self.throw;
-                p.set(&mut throw, value);
-                steps.push((p, dir));
-                summaries.push(FlightJob {
-                    simulator: Arc::clone(&self.simulator.0),
-                    throw,
-                });
-            }
-        }
+        // The best step's candidates: on the Tuning tab every tuning value one fine step each
+        // way with the throw held, elsewhere every slider the thrower controls.
+        let (steps, summaries) = match self.panel {
+            Panel::Tuning => self.tuning_step_candidates(),
+            Panel::Throw | Panel::Map => self.throw_step_candidates(),
+        };
         let id = self.new_job_id();
         self.awaiting_preview = Some(id);
+        // A flight of the screen handed to the worker while the preview runs stops it (its
+        // state is left behind), so that a key is never kept waiting behind the candidates.
+        let cancel = Arc::new(AtomicBool::new(false));
         Some(Job {
             id,
             kind: JobKind::Preview {
@@ -424,8 +424,32 @@ impl App {
             summaries,
             search: None,
             batch: None,
-            cancel: None,
+            cancel: Some(cancel),
         })
+    }
+
+    /// Every slider the thrower controls ([`THROWER_CONTROLS`]) one fine step each way: the
+    /// best step's candidates on the Throw and Map tabs.
+    fn throw_step_candidates(&self) -> (Vec<(Param, i32)>, Vec<FlightJob>) {
+        let mut steps = Vec::new();
+        let mut summaries = Vec::new();
+        for p in THROWER_CONTROLS {
+            for dir in [-1, 1] {
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, dir, false);
+                if value == old {
+                    continue;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                steps.push((Param::Throw(p), dir));
+                summaries.push(FlightJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    throw,
+                });
+            }
+        }
+        (steps, summaries)
     }
 
     /// Takes a job's result. A result for a state left behind is dropped (a newer job is out).
@@ -557,6 +581,14 @@ impl App {
                     return;
                 }
                 self.awaiting_preview = None;
+                // Stopped before its end: asked for again.
+                if result
+                    .summaries
+                    .iter()
+                    .any(|s| matches!(s, Err(e) if e == CANCELLED))
+                {
+                    return;
+                }
                 let now = self.flight().map(|f| f.summary.outcome);
                 let mut best: Option<BestStep> = None;
                 for ((param, dir), summary) in steps.iter().zip(&result.summaries) {
@@ -566,7 +598,7 @@ impl App {
                         best = Some(BestStep {
                             param: *param,
                             steps: *dir,
-                            size: self.throw_spec(*param).fine,
+                            size: self.axis_spec(*param).fine,
                             outcome,
                             better: now.is_none_or(|n| outcome.is_better_than(&n)),
                         });
@@ -758,23 +790,11 @@ impl App {
                 ))
             }
             Panel::Tuning => {
-                let p = self.selected_tuning()?;
-                let mut tuning = self.tuning.clone();
-                let arm = tuning.arms.get_mut(self.arm)?;
-                let old = p.get(arm);
-                let value = tuning_spec(p).step(old, steps, false);
-                if value == old {
+                let value = self.selected_tuning()?;
+                if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
                     return None;
                 }
-                p.set(arm, value);
-                let boomerang = self.design.tuned(&tuning).boomerang();
-                Some((
-                    value,
-                    FlightJob {
-                        simulator: Arc::new(Simulator::new(&boomerang, &self.config)),
-                        throw: self.throw,
-                    },
-                ))
+                self.tuning_step_flight(self.tuning_param(value), steps)
             }
         }
     }

@@ -176,7 +176,8 @@ impl App {
         }
         let axis = axis.min(1);
         let other = self.map_axes[1 - axis];
-        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, self.arm, forward);
+        let arm = (!self.all_arms()).then_some(self.arm);
+        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, arm, forward);
         let name = self.axis_label(self.map_axes[axis]);
         self.info(format!(
             "map {}: {name} · {}",

@@ -212,14 +212,20 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
     want.aim_deg = key.axes[0].value(catch_map::node(&key.axes[0], start.aim_deg).unwrap() + 1);
     want.height_m = key.axes[1].value(catch_map::node(&key.axes[1], start.height_m).unwrap() + 1);
     assert_eq!(app.throw, want, "aim and height moved, nothing else");
-    // An axis can be a tuning value of the arm being tuned: x backwards from aim passes
-    // layover, speed, spin, then wraps round to the arm's tape flaps.
-    for _ in 0..4 {
-        app.update(Message::MapAxis {
-            axis: 0,
-            forward: false,
-        });
-    }
+    // An axis can be a tuning value of all arms at once, or of the arm being tuned: x
+    // backwards from aim passes layover, speed, spin, then wraps round to all arms' tape flaps,
+    // and four more back to the arm's own.
+    let back = |app: &mut App, n: usize| {
+        for _ in 0..n {
+            app.update(Message::MapAxis {
+                axis: 0,
+                forward: false,
+            });
+        }
+    };
+    back(&mut app, 4);
+    assert_eq!(app.map_axes[0], Param::AllArms(TuningParam::TapeDrag));
+    back(&mut app, 4);
     let tape = Param::Arm {
         arm: 0,
         value: TuningParam::TapeDrag,
@@ -403,8 +409,13 @@ fn the_arm_chooser_moves_between_arms() {
         coarse: false,
     });
     assert_eq!(app.arm_name(), "dingle");
+    // After the last arm, all arms at once; then the first again.
+    app.update(Message::NextArm);
+    assert_eq!(app.arm_name(), "all arms");
     app.update(Message::NextArm);
     assert_eq!(app.arm_name(), "lift");
+    app.update(Message::PreviousArm);
+    assert!(app.all_arms());
     app.update(Message::PreviousArm);
     assert_eq!(app.arm, 1);
 }
@@ -937,7 +948,7 @@ fn the_best_step_never_names_what_a_thrower_does_not_choose() {
         app.compute_preview();
         let best = app.preview().and_then(|p| p.best).expect("a best step");
         assert!(
-            THROWER_CONTROLS.contains(&best.param),
+            matches!(best.param, Param::Throw(p) if THROWER_CONTROLS.contains(&p)),
             "best step names {:?}",
             best.param
         );

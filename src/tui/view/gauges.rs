@@ -26,9 +26,15 @@ pub fn gauge_span(width: u16, wide: bool) -> (u16, u16) {
     (start as u16, len as u16)
 }
 
+/// Columns of a tuning row's unit: "°" and "g" take two with the space after them, ASCII's
+/// "deg" three.
+fn tuning_unit_cols(look: &Look) -> usize {
+    if look.g.ascii { 3 } else { 2 }
+}
+
 /// Where a tuning slider's gauge is in its row: (offset, length).
 pub fn tuning_gauge_span(look: &Look, width: u16, wide: bool) -> (u16, u16) {
-    let start = 2 + label_cols(wide) + 5 + 3 + base_result_cols(look) + 1;
+    let start = 2 + label_cols(wide) + 5 + 1 + tuning_unit_cols(look) + base_result_cols(look) + 1;
     let len = (width as usize).saturating_sub(start).max(3);
     (start as u16, len as u16)
 }
@@ -114,8 +120,12 @@ pub fn tuning_heading(look: &Look, wide: bool) -> Line<'static> {
     let arrow = look.text("→");
     Line::styled(
         format!(
-            "{:pad$}{:>8}{:>6}{arrow}{:<5}",
-            "", "change", "arm", "tuned"
+            "{:pad$}{:>c$}{:>6}{arrow}{:<5}",
+            "",
+            "change",
+            "arm",
+            "tuned",
+            c = 6 + tuning_unit_cols(look)
         ),
         look.dim(),
     )
@@ -156,7 +166,7 @@ pub fn tuning_line(
     let mut spans = vec![
         head(look, label, selected, wide),
         Span::styled(
-            format!("{change_text:>5} {unit:<2}"),
+            format!("{change_text:>5} {unit:<w$}", w = tuning_unit_cols(look)),
             if selected {
                 look.bold()
             } else {

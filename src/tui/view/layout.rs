@@ -1,7 +1,8 @@
 //! Where everything goes on the screen, worked out once for drawing and for mouse clicks: the
-//! header, the slider panel and the flight box on the left, the field and the time plots on the
-//! right, and the status line at the bottom (as many rows as its text needs, up to three).
-//! Panels take the rows their wrapped text needs; the plots get what is left.
+//! header, the slider panel and the flight box on the left, the field and the time plots (on the
+//! Tuning tab the plan) on the right, and the status line at the bottom (as many rows as its
+//! text needs, up to three). Panels take the rows their wrapped text needs; the plots get what
+//! is left.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
@@ -63,6 +64,8 @@ pub struct ScreenLayout {
     pub field_canvas: Rect,
     /// The time plots.
     pub plots: Vec<(PlotKind, Rect)>,
+    /// The boomerang's plan (the Tuning tab, in the time plots' place).
+    pub plan: Option<Rect>,
     /// The look the layout was made for.
     pub look: Look,
     /// The panel shown.
@@ -90,6 +93,7 @@ impl ScreenLayout {
             field: Rect::default(),
             field_canvas: Rect::default(),
             plots: Vec::new(),
+            plan: None,
             look,
             panel_kind: app.panel,
         };
@@ -144,6 +148,12 @@ impl ScreenLayout {
             Layout::vertical([Constraint::Min(8), Constraint::Length(plots_h)]).areas(right);
         l.field = field;
         l.field_canvas = look.block(Line::raw("")).inner(field);
+        // The Tuning tab draws the plan where the time plots go (the field keeps its size, so
+        // that the path does not jump between the tabs).
+        if app.panel == Panel::Tuning {
+            l.plan = Some(plots);
+            return l;
+        }
         let row_areas =
             Layout::vertical(vec![Constraint::Ratio(1, u32::from(rows)); rows as usize])
                 .split(plots);

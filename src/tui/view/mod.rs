@@ -2,8 +2,9 @@
 //!
 //! The screen ([`layout`]): a header line, the slider panel ([`panels`], [`gauges`]) and the
 //! flight box ([`summary`]) on the left, the field and the time plots ([`plot_layout`]) on the
-//! right, and the status line at the bottom; the help ([`help`]), the typed-value prompt and the
-//! questions are drawn over it. Below 80×24 only a message asking for a larger window is drawn.
+//! right (on the Tuning tab the boomerang's [`plan`] in the time plots' place), and the status
+//! line at the bottom; the help ([`help`]), the typed-value prompt and the questions are drawn
+//! over it. Below 80×24 only a message asking for a larger window is drawn.
 //! Colours and symbols come from [`style`]; in ASCII mode every character drawn is plain ASCII.
 
 pub mod gauges;
@@ -11,6 +12,7 @@ pub mod help;
 pub mod layout;
 pub mod map;
 pub mod panels;
+pub mod plan;
 pub mod plot_layout;
 pub mod style;
 pub mod summary;
@@ -41,6 +43,9 @@ impl Widget for &App {
         plot_layout::render_plots(self, &look, &layout, buf);
         if self.panel == super::app::Panel::Map {
             map::render_map(self, &look, layout.field, buf);
+        }
+        if let Some(area) = layout.plan {
+            plan::render_plan(self, &look, area, buf);
         }
         match &self.overlay {
             Overlay::None => {}
@@ -116,7 +121,14 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
             "z zoom",
             "Enter type",
         ],
-        Panel::Tuning => &["←/→ change", "[ ] arm", "s save", "u undo", "Enter type"],
+        Panel::Tuning => &[
+            "f find a tuning",
+            "←/→ change",
+            "[ ] arm",
+            "s save",
+            "u undo",
+            "Enter type",
+        ],
         Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
     };
     let end = "? help · q quit ";
@@ -126,7 +138,7 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
         let more = format!("{bar}{k} · ");
         if !fits(&more) {
             // The search's key at least, in a word, where its words do not fit.
-            if bar.is_empty() && panel == Panel::Throw && fits("f find · ") {
+            if bar.is_empty() && panel != Panel::Map && fits("f find · ") {
                 bar = "f find · ".to_string();
             }
             break;

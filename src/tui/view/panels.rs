@@ -15,7 +15,7 @@ use super::super::app::{App, Panel, Preview, StepOutcome};
 use super::super::sliders::{throw_hint, throw_short_label, tuning_spec};
 use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
 use super::style::{Look, wrapped_rows};
-use crate::design::TuningParam;
+use crate::design::{Param, TuningParam};
 
 /// The two tabs' titles, as drawn (the active one marked by brackets without colour).
 pub fn tab_titles(look: &Look, panel: Panel) -> [String; 3] {
@@ -128,14 +128,23 @@ pub fn throw_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
     lines
 }
 
-/// The best next step over all the throw sliders.
+/// The best next step: over the sliders the thrower controls, or (on the Tuning tab) over the
+/// tuning values with the throw held.
 fn best_step_line(app: &App, look: &Look) -> Line<'static> {
     let best = match app.preview() {
         None => return Line::styled(look.text("best step: working…"), look.dim()),
         Some(p) => p.best,
     };
     let Some(b) = best else {
-        return Line::styled(look.text("best step: none (f finds a throw)"), look.dim());
+        let what = if app.panel == Panel::Tuning {
+            "a tuning"
+        } else {
+            "a throw"
+        };
+        return Line::styled(
+            look.text(&format!("best step: none (f finds {what})")),
+            look.dim(),
+        );
     };
     if !b.better {
         return Line::styled(
@@ -143,9 +152,12 @@ fn best_step_line(app: &App, look: &Look) -> Line<'static> {
             look.dim(),
         );
     }
-    let spec = app.throw_spec(b.param);
+    let spec = app.axis_spec(b.param);
     let arrow = if b.steps < 0 { "←" } else { "→" };
-    let label = throw_short_label(b.param);
+    let label = match b.param {
+        Param::Throw(p) => throw_short_label(p).to_string(),
+        p => app.axis_label(p),
+    };
     let to = match b.outcome.distance_m() {
         Some(d) => format!("{d:.1} m"),
         None => b.outcome.kind().replace('_', " "),
@@ -184,17 +196,23 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             },
         ),
         Span::styled(look.text(&format!("◀ {} ▶", app.arm_name())), look.bold()),
-        Span::styled(format!("  {} of {arms}  [ ]", app.arm + 1), look.dim()),
+        Span::styled(
+            if app.all_arms() {
+                format!("  each of {arms} [ ]")
+            } else {
+                format!("  {} of {arms}  [ ]", app.arm + 1)
+            },
+            look.dim(),
+        ),
     ]));
     lines.push(tuning_heading(look, wide));
-    let arm = app.tuning.arms.get(app.arm).copied().unwrap_or_default();
     for (i, p) in TuningParam::ALL.iter().enumerate() {
         lines.push(tuning_line(
             look,
             width,
             p.label(),
-            p.get(&arm),
-            p.base(&app.design, app.arm),
+            app.tuning_param(*p).get(&app.throw, &app.tuning),
+            app.tuning_base(*p),
             p.unit(),
             &tuning_spec(*p),
             app.tuning_row == i + 1,
@@ -253,6 +271,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             lines.push(preview_line(look, width, step, app.preview()));
         }
     }
+    lines.push(best_step_line(app, look));
     lines
 }
 
