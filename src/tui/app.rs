@@ -30,6 +30,7 @@ mod refly;
 mod settings;
 #[cfg(test)]
 mod tests;
+pub mod tuning_search;
 pub mod tuning_tab;
 
 use std::sync::Arc;
@@ -202,6 +203,8 @@ pub struct Found {
     pub free: Vec<ThrowParam>,
     /// The found throw's flight, drawn in the field while the search's answer is asked.
     pub flight: Option<Flight>,
+    /// A tuning search's answer (the Tuning tab's `f`): the tuning found, the throw held.
+    pub tuning: Option<tuning_search::FoundTuning>,
 }
 
 /// Everything a preview depends on.
@@ -281,7 +284,7 @@ pub struct App {
     /// A search asked for and not yet handed out.
     search_wanted: bool,
     /// The search out, and the throw it started from.
-    awaiting_search: Option<(u64, Throw)>,
+    awaiting_search: Option<(u64, Throw, Tuning)>,
     /// The Map tab's axes: across, then up (never the same).
     pub map_axes: [Param; 2],
     /// The map job out, what it is of, and its stop flag.
@@ -650,9 +653,13 @@ impl App {
                         Some(e) => format!("searching for the best {} score…", e.label()),
                         None => "searching…".to_string(),
                     };
+                    let free = if self.panel == Panel::Tuning {
+                        format!("{}, the throw held", self.tuning_search_words())
+                    } else {
+                        "layover, aim and angle to the wind free".to_string()
+                    };
                     self.info(format!(
-                        "{what} up to {} flights, layover, aim and angle to the wind free \
-                         (Esc cancels)",
+                        "{what} up to {} flights, {free} (Esc cancels)",
                         SolveSpec::DEFAULT_MAX_FLIGHTS
                     ));
                 }
@@ -702,6 +709,13 @@ impl App {
                     else {
                         return None;
                     };
+                    if let Some(t) = found.tuning {
+                        self.record("found tuning");
+                        self.tuning = t.tuning;
+                        self.changed("found tuning taken (u undoes it)".to_string());
+                        self.boomerang_stale = true;
+                        return None;
+                    }
                     let what = "found throw taken (u undoes it)".to_string();
                     self.record("found throw");
                     self.throw = found.solution.throw;

@@ -106,6 +106,21 @@ impl SliderSpec {
         }
     }
 
+    /// A change `v` with its sign: the slider's decimals, or one more where `v` needs it to be
+    /// shown as flown (a tuning search's values sit on hundredths of a degree), `0.0` for none.
+    pub fn format_change(&self, v: f64) -> String {
+        if v == 0.0 {
+            return self.format(0.0);
+        }
+        let shown = |d: usize| format!("{v:+.d$}");
+        let exact = |d: usize| shown(d).parse::<f64>().is_ok_and(|s| (s - v).abs() < 1e-9);
+        shown(if exact(self.decimals) {
+            self.decimals
+        } else {
+            self.decimals + 1
+        })
+    }
+
     /// `v` with the slider's decimals.
     pub fn format(&self, v: f64) -> String {
         // Avoid "-0.0" for values that round to zero.
@@ -207,6 +222,15 @@ mod tests {
         assert_eq!(s.max, 55.0);
         let t = throw_spec(ThrowParam::Spin).including(500.0, ThrowParam::Spin.limits());
         assert_eq!(t.max, 40.0);
+    }
+
+    #[test]
+    fn a_change_shows_the_hundredths_it_needs() {
+        let s = tuning_spec(TuningParam::Twist);
+        assert_eq!(s.format_change(0.0), "0.0");
+        assert_eq!(s.format_change(1.5), "+1.5");
+        assert_eq!(s.format_change(1.77), "+1.77");
+        assert_eq!(s.format_change(-5.79), "-5.79");
     }
 
     #[test]

@@ -91,6 +91,12 @@ impl Tmux {
     /// Waits (up to 15 s) until `done` holds for the screen; returns the screen. `what` names the
     /// condition in the failure message.
     fn wait_until(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+        self.wait_within(Duration::from_secs(15), what, done)
+    }
+
+    /// [`Tmux::wait_until`] with a limit of its own (a search of a few hundred flights in a
+    /// debug build on a busy machine).
+    fn wait_within(&self, limit: Duration, what: &str, done: impl Fn(&str) -> bool) -> String {
         let start = Instant::now();
         loop {
             let screen = self.screen();
@@ -98,7 +104,7 @@ impl Tmux {
                 return screen;
             }
             assert!(
-                start.elapsed() < Duration::from_secs(15),
+                start.elapsed() < limit,
                 "timed out waiting for {what}; the screen:\n{screen}"
             );
             std::thread::sleep(Duration::from_millis(50));
@@ -640,4 +646,85 @@ fn save_then_quit_prints_the_paths_and_the_command() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// The distance in "caught D m from the thrower" on a line starting with `label` (the flight
+/// box's "comes back" row, or `simulate`'s).
+fn caught_m(text: &str, label: &str) -> Option<f64> {
+    text.lines().find_map(|l| {
+        let row = l.trim_start_matches(['│', '|', ' ']);
+        let rest = row.strip_prefix(label)?.trim_start();
+        let d = rest.strip_prefix("caught ")?.split_whitespace().next()?;
+        d.parse().ok()
+    })
+}
+
+/// Issue 18 §7 (must be shown): on the Tuning tab `f` searches the tuning values with the throw
+/// held. tri3 thrown at 15 Hz (ωR/Vc 0.73) does not come back to the thrower as designed; `f`
+/// with all arms chosen finds the twist (every arm the same offset) that brings it back within
+/// 2 m, Enter takes it, `s` saves it, and `boomsim simulate` on the saved files flies the same
+/// catch.
+#[test]
+fn f_on_the_tuning_tab_finds_a_tuning_that_simulate_confirms() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(t) = Tmux::start(
+        "tunefind",
+        dir.path(),
+        100,
+        30,
+        &ui_then_report_with("--design tri3 --spin 15"),
+    ) else {
+        return;
+    };
+    let first = t.wait_until("tri3 at 15 Hz", |s| {
+        ui_shown(s) && slider_shows(s, "spin", "15.0 Hz")
+    });
+    let before = caught_m(&first, "comes back");
+    assert!(
+        before.is_none_or(|d| d > 2.0),
+        "tri3 at 15 Hz already comes back within 2 m:\n{first}"
+    );
+    // The Tuning tab (its twist row selected) and all arms (the place before the first arm).
+    t.keys(&["2", "["]);
+    t.wait_until("all arms' twist selected", |s| {
+        s.contains("◀ all arms ▶") && s.contains("▶ twist")
+    });
+    t.keys(&["f"]);
+    let found = t.wait_within(Duration::from_secs(120), "the tuning found", |s| {
+        s.contains("Found a tuning") || s.contains("Best tuning found")
+    });
+    assert!(
+        found.contains("all twist") && found.contains("all dihedral"),
+        "{found}"
+    );
+    t.keys(&["Enter"]);
+    let taken = t.wait_until("the found tuning flown", |s| {
+        ui_shown(s) && s.contains("found tuning taken (u undoes it): caught")
+    });
+    let ui_m = caught_m(&taken, "comes back").unwrap_or_else(|| panic!("not caught:\n{taken}"));
+    assert!(ui_m <= 2.0, "caught {ui_m} m:\n{taken}");
+    t.keys(&["s"]);
+    t.wait_for("saved tri3-throw-1.toml and tri3-tuned-1.toml");
+    let out = Command::new(cargo_bin("boomsim"))
+        .args([
+            "simulate",
+            "--design",
+            "tri3-tuned-1.toml",
+            "--throw",
+            "tri3-throw-1.toml",
+        ])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("spin 15.0 Hz"), "{stdout}");
+    let simulated = caught_m(&stdout, "comes back").unwrap_or_else(|| panic!("{stdout}"));
+    assert_eq!(simulated, ui_m, "simulate:\n{stdout}\nthe UI:\n{taken}");
+    t.keys(&["q"]);
+    assert_exited_cleanly(&t);
 }

@@ -68,6 +68,8 @@ pub struct SearchJob {
     pub spec: SolveSpec,
     /// Flights flown so far, read by the UI while the search runs.
     pub progress: Arc<std::sync::atomic::AtomicUsize>,
+    /// The Tuning tab's search: the tuning values free, the throw held (`None`: a throw search).
+    pub tuning: Option<super::tuning_search::TuningSearch>,
 }
 
 /// What a job is for.
@@ -220,6 +222,8 @@ pub struct JobResult {
     pub solution: Option<Result<Solution, String>>,
     /// The found throw's whole flight (a search only), drawn in the field while it is offered.
     pub found_flight: Option<Flight>,
+    /// A tuning search's tuning (the Tuning tab's `f`), if the job was one that found any.
+    pub found_tuning: Option<super::tuning_search::FoundTuning>,
     /// The batch's answer, if the job was one.
     pub batch: Option<BatchOutcome>,
 }
@@ -268,6 +272,21 @@ pub fn verdict(solution: &Solution) -> String {
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
+        if let Some(s) = &self.search
+            && let Some(t) = &s.tuning
+        {
+            let (solution, found_tuning, found_flight) = t.run(s);
+            return JobResult {
+                id: self.id,
+                kind: self.kind,
+                flights: Vec::new(),
+                summaries: Vec::new(),
+                solution: Some(solution),
+                found_flight,
+                found_tuning,
+                batch: None,
+            };
+        }
         let search_simulator = self.search.as_ref().map(|s| Arc::clone(&s.simulator));
         let solution = self.search.map(|s| match &*s.simulator {
             Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
@@ -302,6 +321,7 @@ impl Job {
                 .collect(),
             solution,
             found_flight,
+            found_tuning: None,
             batch,
         }
     }
@@ -360,9 +380,12 @@ impl App {
         if self.search_wanted && self.awaiting.is_none() {
             self.search_wanted = false;
             let id = self.new_job_id();
-            self.awaiting_search = Some((id, self.throw));
+            self.awaiting_search = Some((id, self.throw, self.tuning.clone()));
             self.search_progress
                 .store(0, std::sync::atomic::Ordering::Relaxed);
+            if self.panel == Panel::Tuning {
+                return Some(self.tuning_search_job(id));
+            }
             let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
             let mut spec = SolveSpec::new(self.goal());
             // Inside the sliders' ranges, so that the found throw is one the sliders can show.
@@ -385,6 +408,7 @@ impl App {
                     grid,
                     spec,
                     progress: Arc::clone(&self.search_progress),
+                    tuning: None,
                 }),
                 batch: None,
                 cancel: None,
@@ -482,13 +506,23 @@ impl App {
                 }
             }
             JobKind::Search { free } => {
-                let Some((id, start)) = self.awaiting_search else {
+                let Some((id, start, start_tuning)) = self.awaiting_search.take() else {
                     return;
                 };
                 if id != result.id {
+                    self.awaiting_search = Some((id, start, start_tuning));
                     return;
                 }
-                self.awaiting_search = None;
+                if let Some(found) = result.found_tuning {
+                    self.accept_tuning_search(
+                        start,
+                        start_tuning,
+                        result.solution,
+                        found,
+                        result.found_flight,
+                    );
+                    return;
+                }
                 match result.solution {
                     Some(Ok(solution)) => {
                         if start != self.throw {
@@ -510,6 +544,7 @@ impl App {
                                 solution,
                                 free,
                                 flight: result.found_flight,
+                                tuning: None,
                             }));
                         }
                     }

@@ -91,7 +91,8 @@ impl App {
         Some((
             format!("{} {}", self.arm_name(), value.label()),
             tuning_spec(value),
-            self.tuning_param(value).get(&self.throw, &self.tuning),
+            self.tuning_param(value)
+                .get(&self.design, &self.throw, &self.tuning),
             value.unit(),
         ))
     }
@@ -106,7 +107,7 @@ impl App {
             return;
         }
         let p = self.tuning_param(value);
-        if new == p.get(&self.throw, &self.tuning) {
+        if new == p.get(&self.design, &self.throw, &self.tuning) {
             return;
         }
         let unit = if value.unit().is_empty() {
@@ -121,7 +122,7 @@ impl App {
             tuning_spec(value).format(new).parse::<f64>().unwrap_or(new)
         );
         self.record(&what);
-        p.set(&mut self.throw, &mut self.tuning, new);
+        p.set(&self.design, &mut self.throw, &mut self.tuning, new);
         self.changed(what);
         self.boomerang_stale = true;
     }
@@ -129,14 +130,14 @@ impl App {
     /// The flight with `p` moved `steps` fine steps and the throw held, and `p`'s value then;
     /// `None` at the slider's end (or where the step changes no arm).
     pub(super) fn tuning_step_flight(&self, p: Param, steps: i32) -> Option<(f64, FlightJob)> {
-        let old = p.get(&self.throw, &self.tuning);
+        let old = p.get(&self.design, &self.throw, &self.tuning);
         let value = param_spec(p).step(old, steps, false);
         if value == old {
             return None;
         }
         let mut throw = self.throw;
         let mut tuning = self.tuning.clone();
-        p.set(&mut throw, &mut tuning, value);
+        p.set(&self.design, &mut throw, &mut tuning, value);
         if tuning == self.tuning {
             return None;
         }

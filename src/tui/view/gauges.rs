@@ -157,11 +157,7 @@ pub fn tuning_line(
             s
         }
     };
-    let change_text = if change == 0.0 {
-        spec.format(0.0)
-    } else {
-        format!("{:+.*}", spec.decimals, change)
-    };
+    let change_text = spec.format_change(change);
     let (_, len) = tuning_gauge_span(look, width, wide);
     let mut spans = vec![
         head(look, label, selected, wide),

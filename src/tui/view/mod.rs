@@ -266,6 +266,24 @@ fn render_question(app: &App, look: &Look, area: Rect, q: Question, buf: &mut Bu
 fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buffer) {
     let s = &found.solution;
     let mut lines = Vec::new();
+    // A tuning found: each free value from → to, at the precision flown.
+    for (p, from, to) in found.tuning.iter().flat_map(|t| &t.values) {
+        let changed = (to - from).abs() > 1e-9;
+        lines.push(Line::from(vec![
+            Span::styled(
+                look.text(&format!("{:<14}", app.axis_label(*p))),
+                look.dim(),
+            ),
+            Span::styled(
+                look.text(&format!("{from:+.2} → {to:+.2} {}", p.unit())),
+                if changed {
+                    look.bold()
+                } else {
+                    Default::default()
+                },
+            ),
+        ]));
+    }
     for p in &found.free {
         let spec = app.throw_spec(*p);
         let (from, to) = (p.get(&s.start), p.get(&s.throw));
@@ -302,9 +320,14 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
             lines.push(Line::raw(look.text(&p.describe())));
         }
     }
+    let held = if found.tuning.is_some() {
+        "the throw held"
+    } else {
+        "spin, speed, wind, height and incidence held"
+    };
     lines.push(Line::styled(
         look.text(&format!(
-            "{} flights, {} ms · spin, speed, wind, height and incidence held",
+            "{} flights, {} ms · {held}",
             s.flights,
             s.elapsed.as_millis()
         )),
@@ -314,10 +337,11 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
         look.text("Enter takes it (u undoes) · Esc discards it"),
         look.key(),
     ));
-    let title = if s.found {
-        " Found a throw "
-    } else {
-        " Best throw found "
+    let title = match (found.tuning.is_some(), s.found) {
+        (true, true) => " Found a tuning ",
+        (true, false) => " Best tuning found ",
+        (false, true) => " Found a throw ",
+        (false, false) => " Best throw found ",
     };
     render_box(look, area, title, lines, buf);
 }

@@ -211,7 +211,8 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             look,
             width,
             p.label(),
-            app.tuning_param(*p).get(&app.throw, &app.tuning),
+            app.tuning_param(*p)
+                .get(&app.design, &app.throw, &app.tuning),
             app.tuning_base(*p),
             p.unit(),
             &tuning_spec(*p),
@@ -219,7 +220,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             wide,
         ));
     }
-    let tuned: Vec<String> = app
+    let tuned: Vec<(&str, String)> = app
         .tuning
         .arms
         .iter()
@@ -227,11 +228,18 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
         .filter(|(t, _)| !t.is_zero())
         .map(|(t, a)| {
             let mut parts = Vec::new();
+            let change = |p: TuningParam, v: f64| tuning_spec(p).format_change(v);
             if t.twist_deg != 0.0 {
-                parts.push(format!("twist {:+.1}°", t.twist_deg));
+                parts.push(format!(
+                    "twist {}°",
+                    change(TuningParam::Twist, t.twist_deg)
+                ));
             }
             if t.dihedral_deg != 0.0 {
-                parts.push(format!("dihedral {:+.1}°", t.dihedral_deg));
+                parts.push(format!(
+                    "dihedral {}°",
+                    change(TuningParam::Dihedral, t.dihedral_deg)
+                ));
             }
             if t.added_mass_g != 0.0 {
                 parts.push(format!("+{:.1} g", t.added_mass_g));
@@ -239,13 +247,18 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             if t.tape_drag != 0.0 {
                 parts.push(format!("tape +{:.2}", t.tape_drag));
             }
-            format!("{} {}", a.name, parts.join(" "))
+            (a.name.as_str(), parts.join(" "))
         })
         .collect();
+    // Every arm tuned alike (all arms at once): said once.
+    let alike = arms > 1 && app.tuning.arms.windows(2).all(|w| w[0] == w[1]);
     let tuned = if tuned.is_empty() {
         "no arm tuned".to_string()
+    } else if alike {
+        format!("tuned: all arms {}", tuned[0].1)
     } else {
-        format!("tuned: {}", tuned.join("; "))
+        let each: Vec<String> = tuned.iter().map(|(a, t)| format!("{a} {t}")).collect();
+        format!("tuned: {}", each.join("; "))
     };
     lines.push(Line::styled(look.text(&tuned), look.fg(theme::UI_ACCENT)));
     match app.selected_tuning() {
