@@ -89,7 +89,8 @@ pub fn forgiveness_spec() -> Forgiveness {
     }
 }
 
-/// Rows of the tuning panel: the arm chooser, then the four adjustments.
+/// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a
+/// plan-form design has its plan form's rows after them: [`App::tuning_rows`]).
 pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
 
 /// A question the UI asks before doing something that loses work.
@@ -753,7 +754,10 @@ impl App {
     fn select(&mut self, by: isize) {
         let (row, rows) = match self.panel {
             Panel::Throw | Panel::Map => (&mut self.throw_row, ThrowParam::ALL.len()),
-            Panel::Tuning => (&mut self.tuning_row, TUNING_ROWS),
+            Panel::Tuning => {
+                let rows = self.tuning_rows();
+                (&mut self.tuning_row, rows)
+            }
         };
         *row = (*row as isize + by).rem_euclid(rows as isize) as usize;
     }
@@ -819,7 +823,7 @@ impl App {
     }
 
     fn adjust(&mut self, steps: i32, coarse: bool) {
-        if self.panel == Panel::Tuning && self.selected_tuning().is_none() {
+        if self.panel == Panel::Tuning && self.tuning_row == 0 {
             self.change_arm(steps.signum() as isize);
             return;
         }

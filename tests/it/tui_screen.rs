@@ -148,6 +148,77 @@ fn tuning_all_arms_at_once() {
     }
 }
 
+/// Issue 19 §4: a plan-form design (`designs/classic2d-plan.toml`) shows its length, chord and
+/// elbow as sliders on the Tuning tab, and its plan is drawn there (Braille, or ASCII), cut
+/// again as they move: the elbow five degrees wider.
+#[test]
+fn tuning_a_plan_form_design() {
+    use boomsim::scenario::Scenario;
+    use boomsim::sim::{Preset, SimConfig};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+    let design = boomsim::files::load_design(path).expect("loads");
+    let throw = design.throw.expect("a sample throw");
+    let mut app = App::new(
+        Scenario {
+            design,
+            design_source: "classic2d-plan.toml".to_string(),
+            throw,
+            config: SimConfig::preset(Preset::Coarse),
+        },
+        false,
+    );
+    let plan_before = {
+        let mut a = app.clone();
+        press(&mut a, &[KeyCode::Char('2')]);
+        text(draw(&a, 100, 30).backend().buffer())
+    };
+    // The Tuning tab, down from the twist to the elbow, one big step up.
+    press(
+        &mut app,
+        &[
+            KeyCode::Char('2'),
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::PageUp,
+        ],
+    );
+    assert!(app.status.starts_with("elbow 123.0 °: "), "{}", app.status);
+    for (w, h) in [(80, 24), (100, 30)] {
+        let t = draw(&app, w, h);
+        let s = text(t.backend().buffer());
+        for row in [
+            "│ length 19.35 cm 0",
+            "│ chord 5.00 cm 0",
+            "│▶ elbow 123.0 ° 40",
+        ] {
+            assert!(
+                s.lines().any(|l| flat(l).starts_with(row)),
+                "{w}x{h}: no {row:?}\n{s}"
+            );
+        }
+        assert!(s.contains("╭ Plan "), "{w}x{h}:\n{s}");
+        insta::assert_snapshot!(format!("tuning_plan_form_{w}x{h}"), t.backend());
+    }
+    // The plan follows the elbow.
+    let after = text(draw(&app, 100, 30).backend().buffer());
+    let plan = |s: &str| -> Vec<String> {
+        s.lines()
+            .skip_while(|l| !l.contains("╭ Plan "))
+            .map(|l| l.chars().skip(46).collect())
+            .collect()
+    };
+    assert_ne!(plan(&plan_before), plan(&after), "the plan did not change");
+    let mut ascii = app.clone();
+    ascii.ascii = true;
+    let t = draw(&ascii, 80, 24);
+    assert!(text(t.backend().buffer()).is_ascii());
+    insta::assert_snapshot!("tuning_plan_form_ascii_80x24", t.backend());
+}
+
 #[test]
 fn one_step_preview_of_layover() {
     let mut app = App::sample();

@@ -824,13 +824,7 @@ impl App {
                     },
                 ))
             }
-            Panel::Tuning => {
-                let value = self.selected_tuning()?;
-                if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
-                    return None;
-                }
-                self.tuning_step_flight(self.tuning_param(value), steps)
-            }
+            Panel::Tuning => self.tuning_step_flight(self.selected_row_param()?, steps),
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::throw::ThrowParam;
 
-use super::{App, Overlay, Panel, TUNING_ROWS};
+use super::{App, Overlay, Panel};
 
 /// What a click landed on.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,7 +55,7 @@ impl App {
     fn select_row(&mut self, row: usize) {
         match self.panel {
             Panel::Throw | Panel::Map => self.throw_row = row.min(ThrowParam::ALL.len() - 1),
-            Panel::Tuning => self.tuning_row = row.min(TUNING_ROWS - 1),
+            Panel::Tuning => self.tuning_row = row.min(self.tuning_rows() - 1),
         }
     }
 }

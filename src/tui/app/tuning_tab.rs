@@ -5,15 +5,26 @@
 
 use std::sync::Arc;
 
-use crate::design::{Param, TuningParam};
+use crate::design::{Param, ShapeParam, ShapeTarget, ShapeValue, TuningParam};
 use crate::sim::Simulator;
 
-use super::super::sliders::{SliderSpec, param_spec, tuning_spec};
+use super::super::sliders::{SliderSpec, param_spec};
 use super::App;
 use super::jobs::FlightJob;
 
 /// What the arm chooser and the status line call every arm at once.
 pub const ALL_ARMS_NAME: &str = "all arms";
+
+/// The plan form's values a plan-form design shows as rows under the tuning values, when the
+/// arm chosen (or every arm) has them: its length and chord (a tapered arm's root and tip
+/// chords), then the design's elbow.
+const SHAPE_ROWS: [ShapeValue; 5] = [
+    ShapeValue::Length,
+    ShapeValue::Chord,
+    ShapeValue::ChordRoot,
+    ShapeValue::ChordTip,
+    ShapeValue::Elbow,
+];
 
 impl App {
     /// The arm chooser's places: each arm, then all arms at once (not for a one-armed design,
@@ -37,6 +48,70 @@ impl App {
                 arm: self.arm,
                 value,
             }
+        }
+    }
+
+    /// The plan-form rows of the arm chosen (or of all arms), after the tuning values: each
+    /// shape value the design file has for it ([`SHAPE_ROWS`]; a constant chord, or else the
+    /// root and tip chords). None for a design of hand-written elements.
+    pub fn shape_rows(&self) -> Vec<ShapeParam> {
+        let arm = if self.all_arms() {
+            ShapeTarget::AllArms
+        } else {
+            ShapeTarget::Arm(self.arm)
+        };
+        let has = |p: &ShapeParam| self.design.shape_value(p).is_ok();
+        let constant_chord = has(&ShapeParam {
+            value: ShapeValue::Chord,
+            target: arm,
+        });
+        SHAPE_ROWS
+            .iter()
+            .filter(|v| {
+                !(constant_chord && matches!(v, ShapeValue::ChordRoot | ShapeValue::ChordTip))
+            })
+            .map(|&value| ShapeParam {
+                value,
+                target: if value == ShapeValue::Elbow {
+                    ShapeTarget::Design
+                } else {
+                    arm
+                },
+            })
+            .filter(has)
+            .collect()
+    }
+
+    /// How many rows the Tuning tab has: the arm chooser, the tuning values, the plan form's.
+    pub fn tuning_rows(&self) -> usize {
+        super::TUNING_ROWS + self.shape_rows().len()
+    }
+
+    /// The selected plan-form row's value, if a plan-form row is selected.
+    pub fn selected_shape(&self) -> Option<ShapeParam> {
+        let i = self.tuning_row.checked_sub(super::TUNING_ROWS)?;
+        self.shape_rows().get(i).copied()
+    }
+
+    /// The parameter of the selected tuning row (a tuning value of the arm chosen or of all
+    /// arms, or a plan-form value), unless the arm chooser is selected.
+    pub fn selected_row_param(&self) -> Option<Param> {
+        if let Some(p) = self.selected_shape() {
+            return Some(Param::Shape(p));
+        }
+        let value = self.selected_tuning()?;
+        if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
+            return None;
+        }
+        Some(self.tuning_param(value))
+    }
+
+    /// A row's label: `twist`, or a plan-form value's (`length`, `elbow`).
+    pub fn row_label(p: Param) -> &'static str {
+        match p {
+            Param::Arm { value, .. } | Param::AllArms(value) => value.label(),
+            Param::Shape(s) => s.info().label,
+            Param::Throw(t) => t.label(),
         }
     }
 
@@ -67,6 +142,8 @@ impl App {
     pub(super) fn change_arm(&mut self, by: isize) {
         let places = self.arm_choices();
         self.arm = (self.arm as isize + by).rem_euclid(places as isize) as usize;
+        // Another arm may have fewer plan-form rows (a tapered arm's two chords, or one).
+        self.tuning_row = self.tuning_row.min(self.tuning_rows() - 1);
         let arms = self.design.arms.len();
         if self.all_arms() {
             self.info(format!(
@@ -84,45 +161,57 @@ impl App {
     /// The selected tuning row's slider: its label, spec, value and unit (`None` on the arm
     /// chooser).
     pub(super) fn tuning_slider(&self) -> Option<(String, SliderSpec, f64, &'static str)> {
-        let value = self.selected_tuning()?;
-        if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
-            return None;
-        }
+        let p = self.selected_row_param()?;
+        let whose = match p {
+            Param::Shape(ShapeParam {
+                target: ShapeTarget::Design,
+                ..
+            }) => String::new(),
+            _ => format!("{} ", self.arm_name()),
+        };
         Some((
-            format!("{} {}", self.arm_name(), value.label()),
-            tuning_spec(value),
-            self.tuning_param(value)
-                .get(&self.design, &self.throw, &self.tuning),
-            value.unit(),
+            format!("{whose}{}", Self::row_label(p)),
+            param_spec(p),
+            p.get(&self.design, &self.throw, &self.tuning),
+            p.unit(),
         ))
     }
 
     /// Sets the selected tuning row to `new`, recording the change (all arms: every arm moves by
-    /// the same offset).
+    /// the same offset). A plan-form value that the design refuses (arms overlapping at the hub,
+    /// an outline crossing itself) is not set; the status line says why.
     pub(super) fn set_tuning_row(&mut self, new: f64) {
-        let Some(value) = self.selected_tuning() else {
+        let Some(p) = self.selected_row_param() else {
             return;
         };
-        if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
-            return;
-        }
-        let p = self.tuning_param(value);
         if new == p.get(&self.design, &self.throw, &self.tuning) {
             return;
         }
-        let unit = if value.unit().is_empty() {
+        let mut tuning = self.tuning.clone();
+        let mut throw = self.throw;
+        p.set(&self.design, &mut throw, &mut tuning, new);
+        let unit = if p.unit().is_empty() {
             String::new()
         } else {
-            format!(" {}", value.unit())
+            format!(" {}", p.unit())
         };
-        let what = format!(
-            "{}: {} {:+}{unit}",
-            self.arm_name(),
-            value.label(),
-            tuning_spec(value).format(new).parse::<f64>().unwrap_or(new)
-        );
+        let spec = param_spec(p);
+        let what = match p {
+            Param::Shape(s) => format!("{} {}{unit}", s.name(&self.design), spec.format(new)),
+            _ => format!(
+                "{}: {} {:+}{unit}",
+                self.arm_name(),
+                Self::row_label(p),
+                spec.format(new).parse::<f64>().unwrap_or(new)
+            ),
+        };
+        if let Err(e) = self.design.try_tuned(&tuning) {
+            self.status = format!("not set: {what}: {e}");
+            self.status_kind = super::StatusKind::Error;
+            return;
+        }
         self.record(&what);
-        p.set(&self.design, &mut self.throw, &mut self.tuning, new);
+        self.tuning = tuning;
         self.changed(what);
         self.boomerang_stale = true;
     }
@@ -141,7 +230,8 @@ impl App {
         if tuning == self.tuning {
             return None;
         }
-        let boomerang = self.design.tuned(&tuning).boomerang();
+        // A plan-form step the design refuses is no step.
+        let boomerang = self.design.try_tuned(&tuning).ok()?.boomerang();
         Some((
             value,
             FlightJob {
@@ -290,6 +380,118 @@ mod tests {
         app.compute_preview();
         let best = app.preview().and_then(|p| p.best).expect("a best step");
         assert!(!best.param.is_tuning(), "{:?}", best.param);
+    }
+
+    /// The plan-form design of the UI at `classic2d-plan.toml`'s sample throw.
+    fn plan_form_app() -> App {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+        let design = crate::files::load_design(path).expect("loads");
+        let throw = design.throw.expect("a sample throw");
+        let mut app = App::new(
+            crate::scenario::Scenario {
+                design,
+                design_source: path.to_string(),
+                throw,
+                config: crate::sim::SimConfig::preset(crate::sim::Preset::Coarse),
+            },
+            false,
+        );
+        app.update(Message::ShowPanel(Panel::Tuning));
+        app
+    }
+
+    /// Issue 19 §4: a plan-form design's Tuning tab has its length, chord and elbow as rows
+    /// (a design of hand-written elements has none); a step of the elbow cuts the arms again
+    /// (the plan and the flight follow), undo takes it back, and the save keeps the plan form.
+    #[test]
+    fn a_plan_form_design_has_length_chord_and_elbow_rows_that_cut_the_arms_again() {
+        use crate::design::{ShapeTarget, ShapeValue};
+        assert!(
+            App::sample().shape_rows().is_empty(),
+            "classic2d is elements"
+        );
+        let mut app = plan_form_app();
+        let rows: Vec<ShapeValue> = app.shape_rows().iter().map(|p| p.value).collect();
+        assert_eq!(
+            rows,
+            [ShapeValue::Length, ShapeValue::Chord, ShapeValue::Elbow]
+        );
+        assert_eq!(app.tuning_rows(), 8);
+        // Down from the twist to the elbow (the last row), one step up.
+        for _ in 0..6 {
+            app.update(Message::SelectNext);
+        }
+        let elbow = app.selected_shape().expect("a plan-form row");
+        assert_eq!(elbow.target, ShapeTarget::Design);
+        let before = app.tuned_design();
+        step(&mut app, 1);
+        assert_eq!(
+            Param::Shape(elbow).get(&app.design, &app.throw, &app.tuning),
+            119.0
+        );
+        assert!(app.status.starts_with("elbow 119.0 °: "), "{}", app.status);
+        let after = app.tuned_design();
+        // The arms turned apart by half a degree each, the strips with them.
+        let dir =
+            |d: &crate::design::Design| d.elements[0].span_dir[1].atan2(d.elements[0].span_dir[0]);
+        assert!(
+            ((dir(&after) - dir(&before)).to_degrees() - 0.5).abs() < 1e-9,
+            "{} → {}",
+            dir(&before).to_degrees(),
+            dir(&after).to_degrees()
+        );
+        let tuned = after.boomerang();
+        let sim = Simulator::new(&tuned, &app.config).expect("flies");
+        assert_eq!(
+            app.flight().expect("flown").summary,
+            sim.fly_summary(&app.throw).expect("flies")
+        );
+        // Saved with its plan form, the new elbow written, and flown the same.
+        let dir_ = tempfile::tempdir().expect("a folder");
+        let saved = crate::tui::save::save(dir_.path(), &app.design, &app.tuning, &app.throw)
+            .expect("saved");
+        let path = saved.design.expect("a design file");
+        let text = std::fs::read_to_string(&path).expect("written");
+        assert!(
+            text.contains("[arm.plan]") && text.contains("elbow_deg = 119"),
+            "{text}"
+        );
+        let loaded = crate::files::load_design(path.to_str().expect("a path")).expect("loads");
+        for (a, b) in loaded.elements.iter().zip(&after.elements) {
+            assert!((a.position_m[0] - b.position_m[0]).abs() < 1e-9);
+            assert!((a.position_m[1] - b.position_m[1]).abs() < 1e-9);
+        }
+        app.update(Message::Undo);
+        app.settle();
+        assert!(app.tuning.is_zero());
+        assert_eq!(app.tuned_design().elements, before.elements);
+    }
+
+    /// A plan-form value the design refuses is never set: shortening the lift arm step by step
+    /// until its strips would start beyond its tip leaves a tuning that always cuts into a
+    /// design, and the status line says why.
+    #[test]
+    fn a_refused_plan_form_value_is_not_set() {
+        let mut app = plan_form_app();
+        for _ in 0..4 {
+            app.update(Message::SelectNext);
+        }
+        assert_eq!(
+            app.selected_shape().map(|p| p.value),
+            Some(crate::design::ShapeValue::Length)
+        );
+        let mut refused = false;
+        for _ in 0..20 {
+            app.update(Message::Adjust {
+                steps: -1,
+                coarse: true,
+            });
+            refused |= app.status.starts_with("not set: lift.length");
+            assert!(app.design.try_tuned(&app.tuning).is_ok(), "{}", app.status);
+        }
+        assert!(refused, "{}", app.status);
+        let length = app.selected_slider().expect("the length row").2;
+        assert!(length > 4.95, "{length}");
     }
 
     /// A preview stopped early (its state left behind) is dropped and asked for again, never

@@ -70,6 +70,8 @@ pub struct ScreenLayout {
     pub look: Look,
     /// The panel shown.
     pub panel_kind: Panel,
+    /// The Tuning tab's rows (a plan-form design's plan rows after the tuning values).
+    pub tuning_rows: usize,
 }
 
 impl ScreenLayout {
@@ -96,6 +98,7 @@ impl ScreenLayout {
             plan: None,
             look,
             panel_kind: app.panel,
+            tuning_rows: app.tuning_rows(),
         };
         if l.too_small {
             return l;
@@ -122,7 +125,7 @@ impl ScreenLayout {
         l.wide = left_cols >= 46;
         let [left, right] =
             Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
-        let panel_h = panel_rows(app, &look, left_cols, l.wide).min(left.height);
+        let panel_h = panel_rows(app, &look, left_cols, l.wide, left.height).min(left.height);
         let [panel, summary] =
             Layout::vertical([Constraint::Length(panel_h), Constraint::Min(0)]).areas(left);
         l.panel = panel;
@@ -204,7 +207,7 @@ impl ScreenLayout {
         }
         let rows = match self.panel_kind {
             Panel::Throw | Panel::Map => ThrowParam::ALL.len(),
-            Panel::Tuning => TUNING_ROWS,
+            Panel::Tuning => self.tuning_rows,
         };
         let r = (0..rows).find(|r| inner.y + row_offset(self.panel_kind, *r) == row)?;
         let (start, len) = match (self.panel_kind, r) {
@@ -214,7 +217,9 @@ impl ScreenLayout {
                     gauge: None,
                 });
             }
+            // The plan form's rows are drawn as the throw sliders are.
             (Panel::Throw | Panel::Map, _) => gauge_span(inner.width, self.wide),
+            (Panel::Tuning, r) if r >= TUNING_ROWS => gauge_span(inner.width, self.wide),
             (Panel::Tuning, _) => tuning_gauge_span(&self.look, inner.width, self.wide),
         };
         let x0 = inner.x + start;

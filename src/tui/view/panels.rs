@@ -11,8 +11,9 @@ use crate::sim::Return;
 use crate::theme;
 use crate::throw::ThrowParam;
 
+use super::super::app::TUNING_ROWS;
 use super::super::app::{App, Panel, Preview, StepOutcome};
-use super::super::sliders::{throw_hint, throw_short_label, tuning_spec};
+use super::super::sliders::{param_spec, throw_hint, throw_short_label, tuning_spec};
 use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
 use super::style::{Look, wrapped_rows};
 use crate::design::{Param, TuningParam};
@@ -220,6 +221,20 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             wide,
         ));
     }
+    // A plan-form design's plan: length, chord, elbow, as the throw sliders are drawn.
+    for (i, sp) in app.shape_rows().into_iter().enumerate() {
+        let p = Param::Shape(sp);
+        lines.push(slider_line(
+            look,
+            width,
+            sp.info().label,
+            p.get(&app.design, &app.throw, &app.tuning),
+            p.unit(),
+            &param_spec(p),
+            app.tuning_row == TUNING_ROWS + i,
+            wide,
+        ));
+    }
     let tuned: Vec<(&str, String)> = app
         .tuning
         .arms
@@ -252,16 +267,29 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
         .collect();
     // Every arm tuned alike (all arms at once): said once.
     let alike = arms > 1 && app.tuning.arms.windows(2).all(|w| w[0] == w[1]);
-    let tuned = if tuned.is_empty() {
-        "no arm tuned".to_string()
-    } else if alike {
-        format!("tuned: all arms {}", tuned[0].1)
+    // The plan form's values changed, by name: `elbow 123.0°`.
+    let shaped = app.tuning.shape.iter().map(|(sp, v)| {
+        let p = Param::Shape(*sp);
+        format!(
+            "{} {}{}",
+            p.name(&app.design),
+            param_spec(p).format(*v),
+            p.unit()
+        )
+    });
+    let each: Vec<String> = if alike && !tuned.is_empty() {
+        vec![format!("all arms {}", tuned[0].1)]
     } else {
-        let each: Vec<String> = tuned.iter().map(|(a, t)| format!("{a} {t}")).collect();
+        tuned.iter().map(|(a, t)| format!("{a} {t}")).collect()
+    };
+    let each: Vec<String> = each.into_iter().chain(shaped).collect();
+    let tuned = if each.is_empty() {
+        "no arm tuned".to_string()
+    } else {
         format!("tuned: {}", each.join("; "))
     };
     lines.push(Line::styled(look.text(&tuned), look.fg(theme::UI_ACCENT)));
-    match app.selected_tuning() {
+    match app.selected_row_param() {
         None => {
             lines.push(Line::styled(
                 look.text("←/→ or [ ] choose the arm to tune"),
@@ -269,17 +297,25 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             ));
         }
         Some(p) => {
-            let spec = tuning_spec(p);
+            let spec = param_spec(p);
             let unit = unit_suffix(p.unit());
-            lines.push(Line::styled(
-                look.text(&format!(
-                    "{}; {} to {}{unit}",
-                    p.hint(),
-                    crate::input::fmt_num(spec.min),
-                    crate::input::fmt_num(spec.max)
-                )),
-                look.dim(),
+            let hint = match p {
+                Param::Shape(sp) => sp.info().hint,
+                Param::Arm { value, .. } | Param::AllArms(value) => value.hint(),
+                Param::Throw(t) => throw_hint(t),
+            };
+            // The range where it fits on the line.
+            let with_range = look.text(&format!(
+                "{hint}; {} to {}{unit}",
+                crate::input::fmt_num(spec.min),
+                crate::input::fmt_num(spec.max)
             ));
+            let text = if with_range.chars().count() <= width as usize {
+                with_range
+            } else {
+                look.text(hint)
+            };
+            lines.push(Line::styled(text, look.dim()));
             let step = look.text(&format!("{}{unit}", spec.format(spec.fine)));
             lines.push(preview_line(look, width, step, app.preview()));
         }
@@ -297,13 +333,25 @@ pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
 }
 
 /// Rows the panel needs at `width` columns, borders included.
-pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool) -> u16 {
+/// `room` is the left column's height: both tabs get the same height, so that switching does not
+/// move the boxes below, unless that would take the flight box's first nine rows (a plan-form
+/// design's longer Tuning tab on a short screen): then each tab takes its own.
+pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> u16 {
     let inner = width.saturating_sub(2);
-    // Both tabs get the same height, so that switching does not move the boxes below.
     let a = wrapped_rows(&throw_lines(app, look, inner, wide), inner, 30);
     let b = wrapped_rows(&tuning_lines(app, look, inner, wide), inner, 30);
-    a.max(b) + 2
+    let both = a.max(b) + 2;
+    if room.saturating_sub(both) >= FLIGHT_BOX_ROWS {
+        return both;
+    }
+    match app.panel {
+        Panel::Tuning => b + 2,
+        Panel::Throw | Panel::Map => a + 2,
+    }
 }
+
+/// The flight box's rows that the panel's equal height never takes.
+const FLIGHT_BOX_ROWS: u16 = 9;
 
 /// Draws the panel with its tabs.
 pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: bool) {
