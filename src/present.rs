@@ -1,6 +1,7 @@
 //! The words and numbers a person reads about a flight, written once for the command line, the
 //! figures and the terminal UI: the summary as labelled rows (text report, UI box) and as short
-//! parts (a figure's header), and the landing point in a thrower's words. Everything here is
+//! parts (a figure's header), the landing point in a thrower's words, and what the sides of a
+//! comparison are called. Everything here is
 //! pure text: no terminal, no drawing.
 
 use crate::sim::batch::{Forgiveness, ScatterStats, Share};
@@ -121,6 +122,44 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     rows
 }
 
+/// [`summary_rows`] in the shorter words of a narrow screen (the terminal UI's flight box): the
+/// landing and the catch without "from the thrower" (the return, first, already says from
+/// where), and the least stand-up as `stand-up  least 12.3° at 7.7 s`, so that no label needs
+/// two rows.
+pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
+    let s: &FlightSummary = &flight.summary;
+    summary_rows(flight)
+        .into_iter()
+        .map(|row| match row.label {
+            "landing" => match (s.landing_point_m, s.landing_distance_m) {
+                (Some(p), Some(d)) => SummaryRow {
+                    label: "landing",
+                    value: format!("{d:.1} m: {}", ahead_and_side(p)),
+                },
+                _ => row,
+            },
+            "catch" => match s.catch {
+                Some(c) => SummaryRow {
+                    label: "catch",
+                    value: format!(
+                        "{:.1} m at {:.1} s, {:.1} m up",
+                        c.distance_m, c.t_s, c.position_m[2]
+                    ),
+                },
+                None => SummaryRow {
+                    label: "catch",
+                    value: "none (never 0.5–2.5 m up on the way back)".to_string(),
+                },
+            },
+            "least stand-up" => SummaryRow {
+                label: "stand-up",
+                value: format!("least {}", row.value),
+            },
+            _ => row,
+        })
+        .collect()
+}
+
 /// The flight summary in a few short parts, for a figure's header line.
 pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
     let mut parts = vec![
@@ -202,6 +241,44 @@ pub fn event_row(e: &crate::sim::events::EventScore) -> SummaryRow {
         label: e.event.label(),
         value,
     }
+}
+
+/// What a model is called beside another: `Hess`, `rigid body`.
+pub fn model_label(model: Model) -> &'static str {
+    match model {
+        Model::Hess => "Hess",
+        Model::Rigid => "rigid body",
+    }
+}
+
+/// What the two sides of a comparison are called when the user names them not: their models
+/// (`Hess`, `rigid body`) and, when both fly one model, what else tells them apart — the arm
+/// wake (`Hess, momentum inflow`), the preset or Δt, and failing all that `(a)` and `(b)`.
+pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
+    let [a, b] = configs;
+    let mut labels = configs.map(|c| model_label(c.model).to_string());
+    if a.model != b.model {
+        return labels;
+    }
+    let steps = |c: &SimConfig| match (c.model, c.preset_name()) {
+        (Model::Hess, Some(p)) => p.name().to_string(),
+        _ => format!("Δt {} s", crate::input::fmt_num(c.dt_s)),
+    };
+    for (label, c) in labels.iter_mut().zip(configs) {
+        if a.inflow != b.inflow && !c.inflow.is_none() {
+            label.push_str(&format!(", {} inflow", c.inflow.name()));
+        }
+        if (a.dt_s, a.phases, a.refresh, a.integrator)
+            != (b.dt_s, b.phases, b.refresh, b.integrator)
+        {
+            label.push_str(&format!(", {}", steps(c)));
+        }
+    }
+    if labels[0] == labels[1] {
+        labels[0].push_str(" (a)");
+        labels[1].push_str(" (b)");
+    }
+    labels
 }
 
 /// The model, its steps and environment, and the inflow when one is on, in one sentence: what a

@@ -8,12 +8,13 @@
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 
 use super::common::{file_stem, parse_size};
 use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
+use super::sides::SidesArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{self, CompareReport, Figure, FigureOptions, FlightReport, View};
 use crate::sim::Simulator;
@@ -37,7 +38,8 @@ pub enum FigureArg {
     Height,
     /// The boomerang's plan form.
     Plan,
-    /// The throw flown with Hess's model and with the rigid body (not among the default seven).
+    /// The throw flown on two sides, Hess's model and the rigid body unless --sides says
+    /// otherwise (not among the default seven).
     Compare,
 }
 
@@ -83,6 +85,9 @@ impl ImageFormat {
 pub struct RenderArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The two sides of the compare figure (as for `compare`).
+    #[command(flatten)]
+    pub sides: SidesArgs,
     /// Folder to write the figures in (created if missing).
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
@@ -92,11 +97,14 @@ pub struct RenderArgs {
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
-    /// 3-D view: tilt above the ground (degrees, 0 to 90).
+    /// 3-D view: tilt above the ground (degrees, 0 to 90). Only the trajectory3d figure
+    /// changes with the view; every figure asked for is still drawn and rewritten (the others
+    /// the same as before): give --figure trajectory3d to write the 3-D one only.
     #[arg(long, value_name = "DEG", default_value_t = View::default().pitch_deg, value_parser = parse_pitch, allow_hyphen_values = true)]
     pub pitch: f64,
     /// 3-D view: turn about the vertical (degrees; 0 looks along +X from behind the thrower,
-    /// positive moves the viewpoint to the thrower's right).
+    /// positive moves the viewpoint to the thrower's right). Like --pitch, only trajectory3d
+    /// changes, but every figure asked for is rewritten.
     #[arg(long, value_name = "DEG", default_value_t = View::default().yaw_deg, value_parser = parse_yaw, allow_hyphen_values = true)]
     pub yaw: f64,
     /// Image format.
@@ -125,7 +133,12 @@ fn parse_yaw(s: &str) -> Result<f64, String> {
 
 /// Runs `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
-    super::output::refuse_file_name("render", &args.out)?;
+    super::output::refuse_file_name(
+        "render",
+        &args.out,
+        "figures",
+        "with `--figure NAME` for one figure",
+    )?;
     let scenario = args.scenario.resolve()?;
     let boomerang = scenario.design.boomerang();
     let flight = Simulator::new(&boomerang, &scenario.config)?.fly(&scenario.throw)?;
@@ -155,13 +168,14 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         figures = Figure::ALL.to_vec();
     }
     let comparison = if figures.contains(&Figure::Compare) {
-        let inflow = scenario.config.inflow;
-        Some(super::compare_cmd::fly_both(
-            &scenario,
-            None,
-            (inflow, inflow),
-        )?)
+        let sides = args.sides.resolve(&scenario)?;
+        Some(super::sides::fly(&scenario, &sides)?)
     } else {
+        if args.sides.any() {
+            bail!(
+                "--sides, --inflow-a/-b, --hess-inflow, --rigid-inflow, --preset-a/-b, --label-a/-b and --rigid-dt set the sides of the compare figure: add --figure compare"
+            );
+        }
         None
     };
     // Draw everything first: a drawing failure writes nothing.
@@ -174,7 +188,6 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     boomerang: &boomerang,
                     throw: &scenario.throw,
                     comparison,
-                    labels: None,
                 };
                 match args.format {
                     ImageFormat::Png => {

@@ -7,6 +7,7 @@
 mod common;
 
 mod aero_loads;
+mod any_command;
 mod any_input;
 mod bad_input;
 mod batch;
@@ -26,10 +27,12 @@ mod layout;
 mod maker_mass;
 mod map_cli;
 mod mass_properties;
+mod names;
 mod out_format;
 mod params;
 mod plan_form;
 mod plan_sheet;
+mod readme_commands;
 mod render_cli;
 mod rigid;
 mod scatter_chunks;

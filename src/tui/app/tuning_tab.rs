@@ -198,12 +198,16 @@ impl App {
         let spec = param_spec(p);
         let what = match p {
             Param::Shape(s) => format!("{} {}{unit}", s.name(&self.design), spec.format(new)),
-            _ => format!(
-                "{}: {} {:+}{unit}",
-                self.arm_name(),
-                Self::row_label(p),
-                spec.format(new).parse::<f64>().unwrap_or(new)
-            ),
+            _ => {
+                // "+0.5 °", "-1 °", and back at none "0 °" (never "+0 °").
+                let shown = spec.format(new).parse::<f64>().unwrap_or(new);
+                let change = if shown == 0.0 {
+                    "0".to_string()
+                } else {
+                    format!("{shown:+}")
+                };
+                format!("{}: {} {change}{unit}", self.arm_name(), Self::row_label(p))
+            }
         };
         if let Err(e) = self.design.try_tuned(&tuning) {
             self.status = format!("not set: {what}: {e}");

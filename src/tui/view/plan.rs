@@ -20,7 +20,7 @@ use crate::design::plan_form::rectangle;
 use crate::theme;
 
 use super::super::app::App;
-use super::super::plots::equal_aspect_bounds;
+use super::plots::equal_aspect_bounds;
 use super::style::Look;
 
 /// One arm as drawn: its closed outlines (m) and where its name goes.
