@@ -209,7 +209,7 @@ pub struct Found {
     /// The found throw's flight, drawn in the field while the search's answer is asked.
     pub flight: Option<Flight>,
     /// A tuning search's answer (the Tuning tab's `f`): the tuning found, the throw held.
-    pub tuning: Option<tuning_search::FoundTuning>,
+    pub tuning: Option<jobs::FoundTuning>,
 }
 
 /// Everything a preview depends on.

@@ -55,6 +55,28 @@ impl FlightJob {
     }
 }
 
+/// What the Tuning tab's search (`tuning_search`) found, in the UI's terms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoundTuning {
+    /// The whole tuning found (the tuning on screen with the found changes).
+    pub tuning: Tuning,
+    /// Each free value: the parameter, its value at the start and found (as the rows show it).
+    pub values: Vec<(Param, f64, f64)>,
+}
+
+/// A tuning search to run.
+#[derive(Debug, Clone)]
+pub struct TuningSearch {
+    /// The untuned design.
+    pub design: Arc<Design>,
+    /// The tuning on screen, where the search starts.
+    pub tuning: Tuning,
+    /// The settings.
+    pub config: SimConfig,
+    /// The free values, as the rows name them (`all.twist`, `lift.dihedral`).
+    pub free: Vec<Param>,
+}
+
 /// A search for the throw that is caught at the thrower's feet.
 #[derive(Debug, Clone)]
 pub struct SearchJob {
@@ -69,7 +91,7 @@ pub struct SearchJob {
     /// Flights flown so far, read by the UI while the search runs.
     pub progress: Arc<std::sync::atomic::AtomicUsize>,
     /// The Tuning tab's search: the tuning values free, the throw held (`None`: a throw search).
-    pub tuning: Option<super::tuning_search::TuningSearch>,
+    pub tuning: Option<TuningSearch>,
 }
 
 /// What a job is for.
@@ -223,7 +245,7 @@ pub struct JobResult {
     /// The found throw's whole flight (a search only), drawn in the field while it is offered.
     pub found_flight: Option<Flight>,
     /// A tuning search's tuning (the Tuning tab's `f`), if the job was one that found any.
-    pub found_tuning: Option<super::tuning_search::FoundTuning>,
+    pub found_tuning: Option<FoundTuning>,
     /// The batch's answer, if the job was one.
     pub batch: Option<BatchOutcome>,
 }

@@ -13,38 +13,17 @@
 
 use std::sync::Arc;
 
-use crate::design::{Design, Param, Tuning, TuningParam};
+use crate::design::{Param, Tuning, TuningParam};
 use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
 use crate::sim::solve_design::{DesignFree, solve_design};
-use crate::sim::{Flight, SimConfig, Simulator};
+use crate::sim::{Flight, Simulator};
 
+pub use super::jobs::{FoundTuning, TuningSearch};
 use super::jobs::{Job, JobKind, SearchJob};
 use super::{App, Found, Overlay, StatusKind};
 
 /// The tuning values the Tuning tab's `f` frees: what a maker bends.
 pub const SEARCHED: [TuningParam; 2] = [TuningParam::Twist, TuningParam::Dihedral];
-
-/// What the search found, in the UI's terms.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FoundTuning {
-    /// The whole tuning found (the tuning on screen with the found changes).
-    pub tuning: Tuning,
-    /// Each free value: the parameter, its value at the start and found (as the rows show it).
-    pub values: Vec<(Param, f64, f64)>,
-}
-
-/// A tuning search to run.
-#[derive(Debug, Clone)]
-pub struct TuningSearch {
-    /// The untuned design.
-    pub design: Arc<Design>,
-    /// The tuning on screen, where the search starts.
-    pub tuning: Tuning,
-    /// The settings.
-    pub config: SimConfig,
-    /// The free values, as the rows name them (`all.twist`, `lift.dihedral`).
-    pub free: Vec<Param>,
-}
 
 /// `v` on a hundredth of its unit (read back from its decimals, so that a file writes `1.77`).
 fn on_hundredths(v: f64) -> f64 {
