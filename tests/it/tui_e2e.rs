@@ -374,7 +374,8 @@ fn without_a_terminal_it_prints_the_summary_and_says_how_to_open_the_ui() {
 #[test]
 fn a_split_escape_sequence_does_not_quit() {
     // Regression: over a laggy link → can arrive as ESC, then `[C` 30 ms later. Esc used to quit
-    // at once and leave `[C` to the shell. Now Esc only closes things; `[` tunes the other arm.
+    // at once and leave `[C` to the shell. Now Esc only closes things; `[` tunes the arm before
+    // the first: all arms at once.
     let dir = tempfile::tempdir().unwrap();
     let Some(t) = Tmux::start("split", dir.path(), 80, 24, &ui_then_report("")) else {
         return;
@@ -383,8 +384,8 @@ fn a_split_escape_sequence_does_not_quit() {
     t.keys(&["Escape"]);
     std::thread::sleep(Duration::from_millis(30));
     t.literal("[C");
-    // `[` reached the UI (its status line names the other arm), and the UI is still there.
-    let screen = t.wait_for("tuning the dingle arm");
+    // `[` reached the UI (its status line says what it tunes now), and the UI is still there.
+    let screen = t.wait_for("tuning all 2 arms at once");
     assert!(t.alternate_screen(), "the UI quit:\n{screen}");
     assert!(!screen.contains("exit="), "{screen}");
     t.keys(&["q"]);
