@@ -14,7 +14,6 @@ use std::sync::{Arc, mpsc};
 
 use super::scenario::{InflowArg, IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
 use crate::design::{Design, Param};
-use crate::files::write_out;
 use crate::input::fmt_num;
 use crate::sim::events::{Event, EventOptions};
 use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
@@ -370,19 +369,11 @@ pub fn run(args: &SolveArgs) -> Result<()> {
     })?;
     if let Some(path) = &args.out {
         let text = solution.throw.to_toml();
-        write_out(Path::new(path), |w| w.write_all(text.as_bytes()))?;
+        super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))?;
     }
     let refly = refly_command(&args.scenario, &solution.throw, args.out.as_deref());
     let text = match args.format {
-        SolveFormat::Text => text_report(
-            &scenario,
-            &sim,
-            &spec,
-            &solution,
-            &[],
-            &refly,
-            args.out.as_deref(),
-        ),
+        SolveFormat::Text => text_report(&scenario, &sim, &spec, &solution, &[], &refly),
         SolveFormat::Json => json_report(&scenario, &spec, &solution, &[], &refly)?,
     };
     super::output::print(&text)?;
@@ -405,6 +396,20 @@ fn finish(args: &SolveArgs, solution: &Solution) -> Result<()> {
     Ok(())
 }
 
+/// The end of its interval a found design value sits on, when that bound is narrower than the
+/// parameter's range (one the maker could move).
+fn at_bound(f: &DesignFree, v: f64) -> Option<crate::sim::solve::Side> {
+    let full = DesignFree::full_range(f.param);
+    let eps = 1e-4;
+    if v <= f.lo + eps && f.lo > full.lo + eps {
+        Some(crate::sim::solve::Side::Low)
+    } else if v >= f.hi - eps && f.hi < full.hi - eps {
+        Some(crate::sim::solve::Side::High)
+    } else {
+        None
+    }
+}
+
 /// `solve` with design values free: the tuned design file to `--out`.
 fn run_design(
     args: &SolveArgs,
@@ -424,7 +429,7 @@ fn run_design(
         )
     })?;
     if let Some(path) = &args.out {
-        write_out(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
+        super::output::write_out_saying(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
     }
     let sim = Simulator::new(&found.design.boomerang(), &scenario.config)?;
     let design = &scenario.design;
@@ -447,8 +452,13 @@ fn run_design(
             } else {
                 format!("{d:+.2}")
             };
+            let bound = if at_bound(f, *to).is_some() {
+                "   (at its bound)"
+            } else {
+                ""
+            };
             format!(
-                "{:<17}{} → {}   ({change})   [{} to {}]",
+                "{:<17}{} → {}   ({change})   [{} to {}]{bound}",
                 p.label(design),
                 shown(*from),
                 shown(*to),
@@ -476,8 +486,7 @@ fn run_design(
                         .map(|(p, _, v)| format!(" --tune {}={v}", p.name(design))),
                 )
                 .collect();
-            let at = c.find(" --spin-hz").unwrap_or(c.len());
-            c.insert_str(at, &tunes);
+            c.push_str(&tunes);
             c
         }
     };
@@ -490,19 +499,11 @@ fn run_design(
             to: *to,
             low: f.lo,
             high: f.hi,
-            at_bound: None,
+            at_bound: at_bound(f, *to),
         })
         .collect();
     let text = match args.format {
-        SolveFormat::Text => text_report(
-            scenario,
-            &sim,
-            spec,
-            &found.solution,
-            &lines,
-            &refly,
-            args.out.as_deref(),
-        ),
+        SolveFormat::Text => text_report(scenario, &sim, spec, &found.solution, &lines, &refly),
         SolveFormat::Json => json_report(scenario, spec, &found.solution, &design_json, &refly)?,
     };
     super::output::print(&text)?;
@@ -627,7 +628,6 @@ fn text_report(
     sol: &Solution,
     design_lines: &[String],
     refly: &str,
-    out: Option<&str>,
 ) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "design   {} ({})", s.design.name, s.design_source);
@@ -699,9 +699,6 @@ fn text_report(
         let _ = writeln!(o, "{:<17}{}", row.label, row.value);
     }
     let _ = writeln!(o);
-    if let Some(path) = out {
-        let _ = writeln!(o, "wrote {path}");
-    }
     let _ = writeln!(o, "fly it with: {refly}");
     o
 }

@@ -46,7 +46,7 @@ fn axis_title(label: &str, unit: &str) -> String {
 /// What a map axis shows of its parameter: a throw parameter as it is; a tuning value as the
 /// arm's own value plus the adjustment (the arm's twist −1.5° and an offset of 1° read −0.5°, not
 /// "twist 1"), named after what it then is (`lift arm twist`, `lift arm mass`). `all.*` shows
-/// the arms' mean. Returns the value to add to the parameter's and the axis's name (no unit).
+/// the arms' mean; a shape value (`elbow`, `lift.length`) is shown as it is. Returns the value to add to the parameter's and the axis's name (no unit).
 fn shown(param: Param, design: &Design) -> (f64, String) {
     let arm_name = |arm: usize| design.arms.get(arm).map_or("?", |a| a.name.as_str());
     match param {
@@ -63,7 +63,7 @@ fn shown(param: Param, design: &Design) -> (f64, String) {
                 / n as f64;
             (mean, format!("{}, mean of every arm", value.base_name()))
         }
-        // A shape value is the file's own value already (`elbow`, `lift arm length`).
+        // A shape value is the design file's own value already.
         Param::Shape(_) => (0.0, param.label(design)),
     }
 }
