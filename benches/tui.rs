@@ -4,11 +4,14 @@
 //! The rigid-body model (`m`) is measured too: its key → frame is the time until the screen shows
 //! the rigid flight (the UI flies it on a worker thread and keeps showing the last flight until
 //! then). The idle-time preview (two more flights, and up to sixteen summary-only ones for the
-//! best step over all sliders, skipped while keys are waiting) is measured separately.
+//! best step over all sliders, skipped while keys are waiting) is measured separately, and so is a
+//! key on the Tuning tab of a plan-form design (the elbow one step: the arms cut again, flown and
+//! the plan redrawn).
 
 use std::hint::black_box;
 
-use boomsim::tui::{App, Message};
+use boomsim::sim::{Preset, SimConfig};
+use boomsim::tui::{App, Message, Panel};
 use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -49,6 +52,30 @@ fn key_press(c: &mut Criterion) {
             })
         });
     }
+    // The Tuning tab of a plan-form design: a step of the elbow cuts the arms again, flies the
+    // new boomerang and redraws the plan (issue 19 §4).
+    let mut app = plan_form_app();
+    app.update(Message::ShowPanel(Panel::Tuning));
+    for _ in 0..6 {
+        app.update(Message::SelectNext);
+    }
+    app.settle();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test backend");
+    let mut up = true;
+    group.bench_function("key_press_tuning_elbow_recut_simulate_draw_120x40", |b| {
+        b.iter(|| {
+            let steps = if up { 1 } else { -1 };
+            up = !up;
+            app.update(black_box(Message::Adjust {
+                steps,
+                coarse: false,
+            }));
+            app.settle();
+            terminal
+                .draw(|f| f.render_widget(&app, f.area()))
+                .expect("draw");
+        })
+    });
     let mut app = App::sample();
     let mut up = true;
     group.bench_function("idle_preview_and_best_step", |b| {
@@ -73,6 +100,22 @@ fn key_press(c: &mut Criterion) {
         })
     });
     group.finish();
+}
+
+/// The UI on `designs/classic2d-plan.toml` and its sample throw, coarse preset.
+fn plan_form_app() -> App {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+    let design = boomsim::files::load_design(path).expect("loads");
+    let throw = design.throw.expect("a sample throw");
+    App::new(
+        boomsim::scenario::Scenario {
+            design,
+            design_source: path.to_string(),
+            throw,
+            config: SimConfig::preset(Preset::Coarse),
+        },
+        false,
+    )
 }
 
 criterion_group!(benches, key_press);
