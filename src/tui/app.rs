@@ -32,6 +32,8 @@ mod refly;
 mod settings;
 #[cfg(test)]
 mod tests;
+pub mod tuning_search;
+pub mod tuning_tab;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -47,7 +49,7 @@ use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simula
 use crate::throw::{Throw, ThrowParam};
 
 use super::catch_map::{CatchMap, MapKey};
-use super::sliders::{SliderSpec, param_spec, throw_spec, tuning_spec};
+use super::sliders::{SliderSpec, param_spec, throw_spec};
 
 use history::Change;
 pub use jobs::{
@@ -91,7 +93,8 @@ pub fn forgiveness_spec() -> Forgiveness {
     }
 }
 
-/// Rows of the tuning panel: the arm chooser, then the four adjustments.
+/// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a
+/// plan-form design has its plan form's rows after them: [`App::tuning_rows`]).
 pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
 
 /// A question the UI asks before doing something that loses work.
@@ -166,12 +169,13 @@ pub const THROWER_CONTROLS: [ThrowParam; 5] = [
     ThrowParam::Speed,
 ];
 
-/// The one fine step of any slider the thrower controls ([`THROWER_CONTROLS`]) that brings the
-/// boomerang back best.
+/// The one fine step that brings the boomerang back best: of any slider the thrower controls
+/// ([`THROWER_CONTROLS`]) on the Throw and Map tabs, of any tuning value (of one arm or of all
+/// arms, the throw held) on the Tuning tab.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BestStep {
     /// The slider.
-    pub param: ThrowParam,
+    pub param: Param,
     /// −1 (down) or +1 (up).
     pub steps: i32,
     /// The step's size, in the slider's unit.
@@ -190,7 +194,8 @@ pub struct Preview {
     pub down: Option<StepOutcome>,
     /// One step up.
     pub up: Option<StepOutcome>,
-    /// The best step of the sliders the thrower controls, if any flew.
+    /// The best step of the sliders the thrower controls (on the Tuning tab: of the tuning
+    /// values), if any flew.
     pub best: Option<BestStep>,
 }
 
@@ -203,6 +208,8 @@ pub struct Found {
     pub free: Vec<ThrowParam>,
     /// The found throw's flight, drawn in the field while the search's answer is asked.
     pub flight: Option<Flight>,
+    /// A tuning search's answer (the Tuning tab's `f`): the tuning found, the throw held.
+    pub tuning: Option<jobs::FoundTuning>,
 }
 
 /// Everything a preview depends on.
@@ -288,7 +295,7 @@ pub struct App {
     /// A search asked for and not yet handed out.
     search_wanted: bool,
     /// The search out, and the throw it started from.
-    awaiting_search: Option<(u64, Throw)>,
+    awaiting_search: Option<(u64, Throw, Tuning)>,
     /// The Map tab's axes: across, then up (never the same).
     pub map_axes: [Param; 2],
     /// The map job out, what it is of, and its stop flag.
@@ -660,9 +667,13 @@ impl App {
                         Some(e) => format!("searching for the best {} score…", e.label()),
                         None => "searching…".to_string(),
                     };
+                    let free = if self.panel == Panel::Tuning {
+                        format!("{}, the throw held", self.tuning_search_words())
+                    } else {
+                        "layover, aim and angle to the wind free".to_string()
+                    };
                     self.info(format!(
-                        "{what} up to {} flights, layover, aim and angle to the wind free \
-                         (Esc cancels)",
+                        "{what} up to {} flights, {free} (Esc cancels)",
                         SolveSpec::DEFAULT_MAX_FLIGHTS
                     ));
                 }
@@ -712,6 +723,13 @@ impl App {
                     else {
                         return None;
                     };
+                    if let Some(t) = found.tuning {
+                        self.record("found tuning");
+                        self.tuning = t.tuning;
+                        self.changed("found tuning taken (u undoes it)".to_string());
+                        self.boomerang_stale = true;
+                        return None;
+                    }
                     let what = "found throw taken (u undoes it)".to_string();
                     self.record("found throw");
                     self.throw = found.solution.throw;
@@ -741,14 +759,6 @@ impl App {
         None
     }
 
-    /// The name of the arm being tuned.
-    pub fn arm_name(&self) -> &str {
-        self.design
-            .arms
-            .get(self.arm)
-            .map_or("?", |a| a.name.as_str())
-    }
-
     fn info(&mut self, text: String) {
         self.status = text;
         self.status_kind = StatusKind::Info;
@@ -757,19 +767,12 @@ impl App {
     fn select(&mut self, by: isize) {
         let (row, rows) = match self.panel {
             Panel::Throw | Panel::Map => (&mut self.throw_row, ThrowParam::ALL.len()),
-            Panel::Tuning => (&mut self.tuning_row, TUNING_ROWS),
+            Panel::Tuning => {
+                let rows = self.tuning_rows();
+                (&mut self.tuning_row, rows)
+            }
         };
         *row = (*row as isize + by).rem_euclid(rows as isize) as usize;
-    }
-
-    fn change_arm(&mut self, by: isize) {
-        let arms = self.design.arms.len().max(1);
-        self.arm = (self.arm as isize + by).rem_euclid(arms as isize) as usize;
-        self.info(format!(
-            "tuning the {} arm ({} of {arms})",
-            self.arm_name(),
-            self.arm + 1
-        ));
     }
 
     /// The selected slider's spec, value and unit, unless the arm chooser is selected.
@@ -784,16 +787,7 @@ impl App {
                     p.unit(),
                 ))
             }
-            Panel::Tuning => {
-                let p = self.selected_tuning()?;
-                let arm = self.tuning.arms.get(self.arm)?;
-                Some((
-                    format!("{} {}", self.arm_name(), p.label()),
-                    tuning_spec(p),
-                    p.get(arm),
-                    p.unit(),
-                ))
-            }
+            Panel::Tuning => self.tuning_slider(),
         }
     }
 
@@ -812,36 +806,7 @@ impl App {
                 self.changed(what);
                 self.flight_stale = true;
             }
-            Panel::Tuning => {
-                let Some(p) = self.selected_tuning() else {
-                    return;
-                };
-                let Some(old) = self.tuning.arms.get(self.arm).map(|a| p.get(a)) else {
-                    return;
-                };
-                if new == old {
-                    return;
-                }
-                let unit = if p.unit().is_empty() {
-                    String::new()
-                } else {
-                    format!(" {}", p.unit())
-                };
-                // "+0.5 °", "-1 °", and back at none "0 °" (never "+0 °").
-                let shown = tuning_spec(p).format(new).parse::<f64>().unwrap_or(new);
-                let change = if shown == 0.0 {
-                    "0".to_string()
-                } else {
-                    format!("{shown:+}")
-                };
-                let what = format!("{}: {} {change}{unit}", self.arm_name(), p.label());
-                self.record(&what);
-                if let Some(arm) = self.tuning.arms.get_mut(self.arm) {
-                    p.set(arm, new);
-                }
-                self.changed(what);
-                self.boomerang_stale = true;
-            }
+            Panel::Tuning => self.set_tuning_row(new),
         }
     }
 
@@ -871,7 +836,7 @@ impl App {
     }
 
     fn adjust(&mut self, steps: i32, coarse: bool) {
-        if self.panel == Panel::Tuning && self.selected_tuning().is_none() {
+        if self.panel == Panel::Tuning && self.tuning_row == 0 {
             self.change_arm(steps.signum() as isize);
             return;
         }

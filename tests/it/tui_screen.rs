@@ -95,6 +95,130 @@ fn tuning_tab() {
     snapshots("tuning", &app);
 }
 
+/// Issue 18 §7: the arm chooser's last place tunes all arms at once: each row shows the arms'
+/// mean change and a step adds one offset to every arm (the lift arm two twist steps up, then
+/// all arms one: lift +1.5°, dingle +0.5°); the plan picks out every arm, and the best step
+/// looks over the tuning values with the throw held.
+#[test]
+fn tuning_all_arms_at_once() {
+    let mut app = App::sample();
+    press(
+        &mut app,
+        &[
+            KeyCode::Tab,
+            KeyCode::Right,
+            KeyCode::Right,
+            KeyCode::Char(']'),
+            KeyCode::Char(']'),
+            KeyCode::Right,
+        ],
+    );
+    assert!(app.all_arms());
+    assert_eq!(app.tuning.arms[0].twist_deg, 1.5);
+    assert_eq!(app.tuning.arms[1].twist_deg, 0.5);
+    for (w, h) in [(80, 24), (100, 30)] {
+        let t = draw(&app, w, h);
+        let s = text(t.backend().buffer());
+        let panel = boomsim::tui::view::layout::ScreenLayout::new(
+            &app,
+            ratatui::layout::Rect::new(0, 0, w, h),
+        )
+        .panel_inner();
+        let panel = region(
+            t.backend().buffer(),
+            panel.left(),
+            panel.right(),
+            panel.top(),
+            panel.bottom(),
+        );
+        assert!(panel.contains("◀ all arms ▶ each of 2"), "{w}x{h}:\n{s}");
+        assert!(
+            panel.contains("tuned: lift twist +1.5°; dingle twist +0.5°"),
+            "{w}x{h}:\n{s}"
+        );
+        let best = s
+            .lines()
+            .find(|l| l.contains("best step"))
+            .unwrap_or_else(|| panic!("{w}x{h}: no best step\n{s}"));
+        for throw_slider in ["spin", "speed", "layover", "aim", "wind"] {
+            assert!(!best.contains(throw_slider), "{w}x{h}: {best}");
+        }
+        assert!(s.contains("╭ Plan "), "{w}x{h}: no plan\n{s}");
+        insta::assert_snapshot!(format!("tuning_all_arms_{w}x{h}"), t.backend());
+    }
+}
+
+/// Issue 19 §4: a plan-form design (`designs/classic2d-plan.toml`) shows its length, chord and
+/// elbow as sliders on the Tuning tab, and its plan is drawn there (Braille, or ASCII), cut
+/// again as they move: the elbow five degrees wider.
+#[test]
+fn tuning_a_plan_form_design() {
+    use boomsim::scenario::Scenario;
+    use boomsim::sim::{Preset, SimConfig};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+    let design = boomsim::files::load_design(path).expect("loads");
+    let throw = design.throw.expect("a sample throw");
+    let mut app = App::new(
+        Scenario {
+            design,
+            design_source: "classic2d-plan.toml".to_string(),
+            throw,
+            config: SimConfig::preset(Preset::Coarse),
+        },
+        false,
+    );
+    let plan_before = {
+        let mut a = app.clone();
+        press(&mut a, &[KeyCode::Char('2')]);
+        text(draw(&a, 100, 30).backend().buffer())
+    };
+    // The Tuning tab, down from the twist to the elbow, one big step up.
+    press(
+        &mut app,
+        &[
+            KeyCode::Char('2'),
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::Down,
+            KeyCode::PageUp,
+        ],
+    );
+    assert!(app.status.starts_with("elbow 123.0 °: "), "{}", app.status);
+    for (w, h) in [(80, 24), (100, 30)] {
+        let t = draw(&app, w, h);
+        let s = text(t.backend().buffer());
+        for row in [
+            "│ length 19.35 cm 0",
+            "│ chord 5.00 cm 0",
+            "│▶ elbow 123.0 ° 40",
+        ] {
+            assert!(
+                s.lines().any(|l| flat(l).starts_with(row)),
+                "{w}x{h}: no {row:?}\n{s}"
+            );
+        }
+        assert!(s.contains("╭ Plan "), "{w}x{h}:\n{s}");
+        insta::assert_snapshot!(format!("tuning_plan_form_{w}x{h}"), t.backend());
+    }
+    // The plan follows the elbow.
+    let after = text(draw(&app, 100, 30).backend().buffer());
+    let plan = |s: &str| -> Vec<String> {
+        s.lines()
+            .skip_while(|l| !l.contains("╭ Plan "))
+            .map(|l| l.chars().skip(46).collect())
+            .collect()
+    };
+    assert_ne!(plan(&plan_before), plan(&after), "the plan did not change");
+    let mut ascii = app.clone();
+    ascii.ascii = true;
+    let t = draw(&ascii, 80, 24);
+    assert!(text(t.backend().buffer()).is_ascii());
+    insta::assert_snapshot!("tuning_plan_form_ascii_80x24", t.backend());
+}
+
 #[test]
 fn one_step_preview_of_layover() {
     let mut app = App::sample();
@@ -810,16 +934,17 @@ fn the_hint_bar_stays_after_changes_and_follows_the_tab() {
         );
     }
     insta::assert_snapshot!("hint_bar_after_changes_80x24", draw(&app, 80, 24).backend());
+    // The Tuning tab's search first (issue 18 §7), as the Throw tab's.
     press(&mut app, &[KeyCode::Char('2')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
-    assert!(s.lines().next().unwrap().contains("[ ] arm"), "{s}");
+    assert!(s.lines().next().unwrap().contains("f find a tuning"), "{s}");
     press(&mut app, &[KeyCode::Char('3')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
     assert!(s.lines().next().unwrap().contains("x/y axes"), "{s}");
     press(&mut app, &[KeyCode::BackTab]);
     let s = text(draw(&app, 100, 30).backend().buffer());
     assert!(
-        s.lines().next().unwrap().contains("[ ] arm"),
+        s.lines().next().unwrap().contains("f find a tuning"),
         "Shift-Tab goes back:\n{s}"
     );
 }

@@ -5,8 +5,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use super::super::sliders::tuning_spec;
-use crate::design::{Design, Tuning};
+use crate::design::{Design, Param, Tuning};
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
 };
@@ -22,6 +21,9 @@ use super::{
     App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
     THROWER_CONTROLS, forgiveness_spec,
 };
+
+/// What a summary of a preview stopped early says (the preview is asked for again).
+const CANCELLED: &str = "cancelled";
 
 /// A simulator for one boomerang and settings, or why there can be none.
 pub type SharedSimulator = Arc<Result<Simulator, SimError>>;
@@ -53,6 +55,28 @@ impl FlightJob {
     }
 }
 
+/// What the Tuning tab's search (`tuning_search`) found, in the UI's terms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoundTuning {
+    /// The whole tuning found (the tuning on screen with the found changes).
+    pub tuning: Tuning,
+    /// Each free value: the parameter, its value at the start and found (as the rows show it).
+    pub values: Vec<(Param, f64, f64)>,
+}
+
+/// A tuning search to run.
+#[derive(Debug, Clone)]
+pub struct TuningSearch {
+    /// The untuned design.
+    pub design: Arc<Design>,
+    /// The tuning on screen, where the search starts.
+    pub tuning: Tuning,
+    /// The settings.
+    pub config: SimConfig,
+    /// The free values, as the rows name them (`all.twist`, `lift.dihedral`).
+    pub free: Vec<Param>,
+}
+
 /// A search for the throw that is caught at the thrower's feet.
 #[derive(Debug, Clone)]
 pub struct SearchJob {
@@ -66,6 +90,8 @@ pub struct SearchJob {
     pub spec: SolveSpec,
     /// Flights flown so far, read by the UI while the search runs.
     pub progress: Arc<std::sync::atomic::AtomicUsize>,
+    /// The Tuning tab's search: the tuning values free, the throw held (`None`: a throw search).
+    pub tuning: Option<TuningSearch>,
 }
 
 /// What a job is for.
@@ -79,8 +105,8 @@ pub enum JobKind {
         key: Box<PreviewKey>,
         /// The slider's value after the step down and up.
         values: [Option<f64>; 2],
-        /// The other summaries' steps: (slider, −1 or +1), for the best step.
-        steps: Vec<(ThrowParam, i32)>,
+        /// The summaries' steps: (parameter, −1 or +1), for the best step.
+        steps: Vec<(Param, i32)>,
     },
     /// The search (`f`).
     Search {
@@ -218,6 +244,8 @@ pub struct JobResult {
     pub solution: Option<Result<Solution, String>>,
     /// The found throw's whole flight (a search only), drawn in the field while it is offered.
     pub found_flight: Option<Flight>,
+    /// A tuning search's tuning (the Tuning tab's `f`), if the job was one that found any.
+    pub found_tuning: Option<FoundTuning>,
     /// The batch's answer, if the job was one.
     pub batch: Option<BatchOutcome>,
 }
@@ -266,6 +294,21 @@ pub fn verdict(solution: &Solution) -> String {
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
+        if let Some(s) = &self.search
+            && let Some(t) = &s.tuning
+        {
+            let (solution, found_tuning, found_flight) = t.run(s);
+            return JobResult {
+                id: self.id,
+                kind: self.kind,
+                flights: Vec::new(),
+                summaries: Vec::new(),
+                solution: Some(solution),
+                found_flight,
+                found_tuning,
+                batch: None,
+            };
+        }
         let search_simulator = self.search.as_ref().map(|s| Arc::clone(&s.simulator));
         let solution = self.search.map(|s| match &*s.simulator {
             Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
@@ -289,9 +332,18 @@ impl Job {
                 .into_iter()
                 .map(|f| f.map(|f| f.fly()))
                 .collect(),
-            summaries: self.summaries.iter().map(FlightJob::fly_summary).collect(),
+            // A preview's candidates stop once its stop flag is set.
+            summaries: self
+                .summaries
+                .iter()
+                .map(|f| match &self.cancel {
+                    Some(c) if c.load(Ordering::Relaxed) => Err(CANCELLED.to_string()),
+                    _ => f.fly_summary(),
+                })
+                .collect(),
             solution,
             found_flight,
+            found_tuning: None,
             batch,
         }
     }
@@ -351,9 +403,12 @@ impl App {
         if self.search_wanted && self.awaiting.is_none() {
             self.search_wanted = false;
             let id = self.new_job_id();
-            self.awaiting_search = Some((id, self.throw));
+            self.awaiting_search = Some((id, self.throw, self.tuning.clone()));
             self.search_progress
                 .store(0, std::sync::atomic::Ordering::Relaxed);
+            if self.panel == Panel::Tuning {
+                return Some(self.tuning_search_job(id));
+            }
             let free: Vec<ThrowParam> = SolveSpec::DEFAULT_FREE.to_vec();
             let mut spec = SolveSpec::new(self.goal());
             // Inside the sliders' ranges, so that the found throw is one the sliders can show.
@@ -376,6 +431,7 @@ impl App {
                     grid,
                     spec,
                     progress: Arc::clone(&self.search_progress),
+                    tuning: None,
                 }),
                 batch: None,
                 cancel: None,
@@ -393,27 +449,17 @@ impl App {
                 flights[i] = Some(flight);
             }
         }
-        // Every slider the thrower controls one fine step each way, for the best step.
-        let mut steps = Vec::new();
-        let mut summaries = Vec::new();
-        for p in THROWER_CONTROLS {
-            for dir in [-1, 1] {
-                let old = p.get(&self.throw);
-                let value = self.throw_spec(p).step(old, dir, false);
-                if value == old {
-                    continue;
-                }
-                let mut throw = self.throw;
-                p.set(&mut throw, value);
-                steps.push((p, dir));
-                summaries.push(FlightJob {
-                    simulator: Arc::clone(&self.simulator.0),
-                    throw,
-                });
-            }
-        }
+        // The best step's candidates: on the Tuning tab every tuning value one fine step each
+        // way with the throw held, elsewhere every slider the thrower controls.
+        let (steps, summaries) = match self.panel {
+            Panel::Tuning => self.tuning_step_candidates(),
+            Panel::Throw | Panel::Map => self.throw_step_candidates(),
+        };
         let id = self.new_job_id();
         self.awaiting_preview = Some(id);
+        // A flight of the screen handed to the worker while the preview runs stops it (its
+        // state is left behind), so that a key is never kept waiting behind the candidates.
+        let cancel = Arc::new(AtomicBool::new(false));
         Some(Job {
             id,
             kind: JobKind::Preview {
@@ -425,8 +471,32 @@ impl App {
             summaries,
             search: None,
             batch: None,
-            cancel: None,
+            cancel: Some(cancel),
         })
+    }
+
+    /// Every slider the thrower controls ([`THROWER_CONTROLS`]) one fine step each way: the
+    /// best step's candidates on the Throw and Map tabs.
+    fn throw_step_candidates(&self) -> (Vec<(Param, i32)>, Vec<FlightJob>) {
+        let mut steps = Vec::new();
+        let mut summaries = Vec::new();
+        for p in THROWER_CONTROLS {
+            for dir in [-1, 1] {
+                let old = p.get(&self.throw);
+                let value = self.throw_spec(p).step(old, dir, false);
+                if value == old {
+                    continue;
+                }
+                let mut throw = self.throw;
+                p.set(&mut throw, value);
+                steps.push((Param::Throw(p), dir));
+                summaries.push(FlightJob {
+                    simulator: Arc::clone(&self.simulator.0),
+                    throw,
+                });
+            }
+        }
+        (steps, summaries)
     }
 
     /// Takes a job's result. A result for a state left behind is dropped (a newer job is out).
@@ -466,13 +536,23 @@ impl App {
                 }
             }
             JobKind::Search { free } => {
-                let Some((id, start)) = self.awaiting_search else {
+                let Some((id, start, start_tuning)) = self.awaiting_search.take() else {
                     return;
                 };
                 if id != result.id {
+                    self.awaiting_search = Some((id, start, start_tuning));
                     return;
                 }
-                self.awaiting_search = None;
+                if let Some(found) = result.found_tuning {
+                    self.accept_tuning_search(
+                        start,
+                        start_tuning,
+                        result.solution,
+                        found,
+                        result.found_flight,
+                    );
+                    return;
+                }
                 match result.solution {
                     Some(Ok(solution)) => {
                         if start != self.throw {
@@ -494,6 +574,7 @@ impl App {
                                 solution,
                                 free,
                                 flight: result.found_flight,
+                                tuning: None,
                             }));
                         }
                     }
@@ -565,6 +646,14 @@ impl App {
                     return;
                 }
                 self.awaiting_preview = None;
+                // Stopped before its end: asked for again.
+                if result
+                    .summaries
+                    .iter()
+                    .any(|s| matches!(s, Err(e) if e == CANCELLED))
+                {
+                    return;
+                }
                 let now = self.flight().map(|f| f.summary.outcome);
                 let mut best: Option<BestStep> = None;
                 for ((param, dir), summary) in steps.iter().zip(&result.summaries) {
@@ -574,7 +663,7 @@ impl App {
                         best = Some(BestStep {
                             param: *param,
                             steps: *dir,
-                            size: self.throw_spec(*param).fine,
+                            size: self.axis_spec(*param).fine,
                             outcome,
                             better: now.is_none_or(|n| outcome.is_better_than(&n)),
                         });
@@ -765,25 +854,7 @@ impl App {
                     },
                 ))
             }
-            Panel::Tuning => {
-                let p = self.selected_tuning()?;
-                let mut tuning = self.tuning.clone();
-                let arm = tuning.arms.get_mut(self.arm)?;
-                let old = p.get(arm);
-                let value = tuning_spec(p).step(old, steps, false);
-                if value == old {
-                    return None;
-                }
-                p.set(arm, value);
-                let boomerang = self.design.tuned(&tuning).boomerang();
-                Some((
-                    value,
-                    FlightJob {
-                        simulator: Arc::new(Simulator::new(&boomerang, &self.config)),
-                        throw: self.throw,
-                    },
-                ))
-            }
+            Panel::Tuning => self.tuning_step_flight(self.selected_row_param()?, steps),
         }
     }
 }

@@ -1,8 +1,9 @@
 //! Where everything goes on the screen, worked out once for drawing and for mouse clicks: the
-//! header, the slider panel and the flight box on the left, the field and the time plots on the
-//! right, and the status line at the bottom: one row, whatever its text, so that nothing moves
-//! when a message is long (a longer one is drawn over the rows above it, up to three; see
-//! [`status_rows`]). Panels take the rows their wrapped text needs; the plots get what is left.
+//! header, the slider panel and the flight box on the left, the field and the time plots (on the
+//! Tuning tab the plan) on the right, and the status line at the bottom: one row, whatever its
+//! text, so that nothing moves when a message is long (a longer one is drawn over the rows above
+//! it, up to three; see [`status_rows`]). Panels take the rows their wrapped text needs; the
+//! plots get what is left.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
@@ -84,10 +85,14 @@ pub struct ScreenLayout {
     pub field_canvas: Rect,
     /// The time plots.
     pub plots: Vec<(PlotKind, Rect)>,
+    /// The boomerang's plan (the Tuning tab, in the time plots' place).
+    pub plan: Option<Rect>,
     /// The look the layout was made for.
     pub look: Look,
     /// The panel shown.
     pub panel_kind: Panel,
+    /// The Tuning tab's rows (a plan-form design's plan rows after the tuning values).
+    pub tuning_rows: usize,
 }
 
 impl ScreenLayout {
@@ -112,8 +117,10 @@ impl ScreenLayout {
             field: Rect::default(),
             field_canvas: Rect::default(),
             plots: Vec::new(),
+            plan: None,
             look,
             panel_kind: app.panel,
+            tuning_rows: app.tuning_rows(),
         };
         if l.too_small {
             return l;
@@ -137,7 +144,7 @@ impl ScreenLayout {
         l.wide = left_cols >= 46;
         let [left, right] =
             Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
-        let panel_h = panel_rows(app, &look, left_cols, l.wide).min(left.height);
+        let panel_h = panel_rows(app, &look, left_cols, l.wide, left.height).min(left.height);
         let [panel, summary] =
             Layout::vertical([Constraint::Length(panel_h), Constraint::Min(0)]).areas(left);
         l.panel = panel;
@@ -178,6 +185,12 @@ impl ScreenLayout {
             Layout::vertical([Constraint::Min(8), Constraint::Length(plots_h)]).areas(right);
         l.field = field;
         l.field_canvas = look.block(Line::raw("")).inner(field);
+        // The Tuning tab draws the plan where the time plots go (the field keeps its size, so
+        // that the path does not jump between the tabs).
+        if app.panel == Panel::Tuning {
+            l.plan = Some(plots);
+            return l;
+        }
         let row_areas = if plain {
             Layout::vertical(row_heights.iter().map(|h| Constraint::Length(*h))).split(plots)
         } else {
@@ -231,7 +244,7 @@ impl ScreenLayout {
         }
         let rows = match self.panel_kind {
             Panel::Throw | Panel::Map => ThrowParam::ALL.len(),
-            Panel::Tuning => TUNING_ROWS,
+            Panel::Tuning => self.tuning_rows,
         };
         let r = (0..rows).find(|r| inner.y + row_offset(self.panel_kind, *r) == row)?;
         let (start, len) = match (self.panel_kind, r) {
@@ -241,7 +254,9 @@ impl ScreenLayout {
                     gauge: None,
                 });
             }
+            // The plan form's rows are drawn as the throw sliders are.
             (Panel::Throw | Panel::Map, _) => gauge_span(inner.width, self.wide),
+            (Panel::Tuning, r) if r >= TUNING_ROWS => gauge_span(inner.width, self.wide),
             (Panel::Tuning, _) => tuning_gauge_span(&self.look, inner.width, self.wide),
         };
         let x0 = inner.x + start;

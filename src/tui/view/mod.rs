@@ -2,8 +2,9 @@
 //!
 //! The screen ([`layout`]): a header line, the slider panel ([`panels`], [`gauges`]) and the
 //! flight box ([`summary`]) on the left, the field and the time plots ([`plot_layout`]) on the
-//! right, and the status line at the bottom; the help ([`help`]), the typed-value prompt and the
-//! questions are drawn over it. Below 80×24 only a message asking for a larger window is drawn.
+//! right (on the Tuning tab the boomerang's [`plan`] in the time plots' place), and the status
+//! line at the bottom; the help ([`help`]), the typed-value prompt and the questions are drawn
+//! over it. Below 80×24 only a message asking for a larger window is drawn.
 //! Colours and symbols come from [`style`]; in ASCII mode every character drawn is plain ASCII.
 
 pub mod gauges;
@@ -11,6 +12,7 @@ pub mod help;
 pub mod layout;
 pub mod map;
 pub mod panels;
+pub mod plan;
 pub mod plot_layout;
 pub mod plots;
 pub mod style;
@@ -69,6 +71,9 @@ impl Widget for &App {
         plot_layout::render_plots(self, &look, &layout, buf);
         if self.panel == super::app::Panel::Map {
             map::render_map(self, &look, layout.field, buf);
+        }
+        if let Some(area) = layout.plan {
+            plan::render_plan(self, &look, area, buf);
         }
         // Last, over the rows above it where a message is long.
         render_status(self, &look, layout.status, buf);
@@ -146,7 +151,14 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
             "z zoom",
             "Enter type",
         ],
-        Panel::Tuning => &["←/→ change", "[ ] arm", "s save", "u undo", "Enter type"],
+        Panel::Tuning => &[
+            "f find a tuning",
+            "←/→ change",
+            "[ ] arm",
+            "s save",
+            "u undo",
+            "Enter type",
+        ],
         Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
     };
     let end = "? help · q quit ";
@@ -156,7 +168,7 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
         let more = format!("{bar}{k} · ");
         if !fits(&more) {
             // The search's key at least, in a word, where its words do not fit.
-            if bar.is_empty() && panel == Panel::Throw && fits("f find · ") {
+            if bar.is_empty() && panel != Panel::Map && fits("f find · ") {
                 bar = "f find · ".to_string();
             }
             break;
@@ -293,6 +305,24 @@ fn render_question(app: &App, look: &Look, area: Rect, q: Question, buf: &mut Bu
 fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buffer) {
     let s = &found.solution;
     let mut lines = Vec::new();
+    // A tuning found: each free value from → to, at the precision flown.
+    for (p, from, to) in found.tuning.iter().flat_map(|t| &t.values) {
+        let changed = (to - from).abs() > 1e-9;
+        lines.push(Line::from(vec![
+            Span::styled(
+                look.text(&format!("{:<14}", app.axis_label(*p))),
+                look.dim(),
+            ),
+            Span::styled(
+                look.text(&format!("{from:+.2} → {to:+.2} {}", p.unit())),
+                if changed {
+                    look.bold()
+                } else {
+                    Default::default()
+                },
+            ),
+        ]));
+    }
     for p in &found.free {
         let spec = app.throw_spec(*p);
         let (from, to) = (p.get(&s.start), p.get(&s.throw));
@@ -329,9 +359,14 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
             lines.push(Line::raw(look.text(&p.describe())));
         }
     }
+    let held = if found.tuning.is_some() {
+        "the throw held"
+    } else {
+        "spin, speed, wind, height and incidence held"
+    };
     lines.push(Line::styled(
         look.text(&format!(
-            "{} flights, {} ms · spin, speed, wind, height and incidence held",
+            "{} flights, {} ms · {held}",
             s.flights,
             s.elapsed.as_millis()
         )),
@@ -341,10 +376,11 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
         look.text("Enter takes it (u undoes) · Esc discards it"),
         look.key(),
     ));
-    let title = if s.found {
-        " Found a throw "
-    } else {
-        " Best throw found "
+    let title = match (found.tuning.is_some(), s.found) {
+        (true, true) => " Found a tuning ",
+        (true, false) => " Best tuning found ",
+        (false, true) => " Found a throw ",
+        (false, false) => " Best throw found ",
     };
     render_box(look, area, title, lines, buf);
 }

@@ -11,11 +11,12 @@ use crate::sim::Return;
 use crate::theme;
 use crate::throw::ThrowParam;
 
+use super::super::app::TUNING_ROWS;
 use super::super::app::{App, Panel, Preview, StepOutcome};
-use super::super::sliders::{throw_hint, throw_short_label, tuning_spec};
+use super::super::sliders::{param_spec, throw_hint, throw_short_label, tuning_spec};
 use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
 use super::style::{Look, wrapped_rows};
-use crate::design::TuningParam;
+use crate::design::{Param, TuningParam};
 
 /// The two tabs' titles, as drawn (the active one marked by brackets without colour).
 pub fn tab_titles(look: &Look, panel: Panel) -> [String; 3] {
@@ -256,14 +257,23 @@ pub fn throw_lines(
     lines
 }
 
-/// The best next step over all the throw sliders.
+/// The best next step: over the sliders the thrower controls, or (on the Tuning tab) over the
+/// tuning values with the throw held.
 fn best_step_line(app: &App, look: &Look) -> Line<'static> {
     let best = match app.preview() {
         None => return Line::styled(look.text("best step: working…"), look.dim()),
         Some(p) => p.best,
     };
     let Some(b) = best else {
-        return Line::styled(look.text("best step: none (f finds a throw)"), look.dim());
+        let what = if app.panel == Panel::Tuning {
+            "a tuning"
+        } else {
+            "a throw"
+        };
+        return Line::styled(
+            look.text(&format!("best step: none (f finds {what})")),
+            look.dim(),
+        );
     };
     if !b.better {
         return Line::styled(
@@ -271,9 +281,12 @@ fn best_step_line(app: &App, look: &Look) -> Line<'static> {
             look.dim(),
         );
     }
-    let spec = app.throw_spec(b.param);
+    let spec = app.axis_spec(b.param);
     let arrow = if b.steps < 0 { "←" } else { "→" };
-    let label = throw_short_label(b.param);
+    let label = match b.param {
+        Param::Throw(p) => throw_short_label(p).to_string(),
+        p => app.axis_label(p),
+    };
     let to = match b.outcome.distance_m() {
         Some(d) => format!("{d:.1} m"),
         None => b.outcome.kind().replace('_', " "),
@@ -312,24 +325,45 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             },
         ),
         Span::styled(look.text(&format!("◀ {} ▶", app.arm_name())), look.bold()),
-        Span::styled(format!("  {} of {arms}  [ ]", app.arm + 1), look.dim()),
+        Span::styled(
+            if app.all_arms() {
+                format!("  each of {arms} [ ]")
+            } else {
+                format!("  {} of {arms}  [ ]", app.arm + 1)
+            },
+            look.dim(),
+        ),
     ]));
     lines.push(tuning_heading(look, wide));
-    let arm = app.tuning.arms.get(app.arm).copied().unwrap_or_default();
     for (i, p) in TuningParam::ALL.iter().enumerate() {
         lines.push(tuning_line(
             look,
             width,
             p.label(),
-            p.get(&arm),
-            p.base(&app.design, app.arm),
+            app.tuning_param(*p)
+                .get(&app.design, &app.throw, &app.tuning),
+            app.tuning_base(*p),
             p.unit(),
             &tuning_spec(*p),
             app.tuning_row == i + 1,
             wide,
         ));
     }
-    let tuned: Vec<String> = app
+    // A plan-form design's plan: length, chord, elbow, as the throw sliders are drawn.
+    for (i, sp) in app.shape_rows().into_iter().enumerate() {
+        let p = Param::Shape(sp);
+        lines.push(slider_line(
+            look,
+            width,
+            sp.info().label,
+            p.get(&app.design, &app.throw, &app.tuning),
+            p.unit(),
+            &param_spec(p),
+            app.tuning_row == TUNING_ROWS + i,
+            wide,
+        ));
+    }
+    let tuned: Vec<(&str, String)> = app
         .tuning
         .arms
         .iter()
@@ -337,11 +371,18 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
         .filter(|(t, _)| !t.is_zero())
         .map(|(t, a)| {
             let mut parts = Vec::new();
+            let change = |p: TuningParam, v: f64| tuning_spec(p).format_change(v);
             if t.twist_deg != 0.0 {
-                parts.push(format!("twist {:+.1}°", t.twist_deg));
+                parts.push(format!(
+                    "twist {}°",
+                    change(TuningParam::Twist, t.twist_deg)
+                ));
             }
             if t.dihedral_deg != 0.0 {
-                parts.push(format!("dihedral {:+.1}°", t.dihedral_deg));
+                parts.push(format!(
+                    "dihedral {}°",
+                    change(TuningParam::Dihedral, t.dihedral_deg)
+                ));
             }
             if t.added_mass_g != 0.0 {
                 parts.push(format!("+{:.1} g", t.added_mass_g));
@@ -349,16 +390,34 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             if t.tape_drag != 0.0 {
                 parts.push(format!("tape +{:.2}", t.tape_drag));
             }
-            format!("{} {}", a.name, parts.join(" "))
+            (a.name.as_str(), parts.join(" "))
         })
         .collect();
-    let tuned = if tuned.is_empty() {
+    // Every arm tuned alike (all arms at once): said once.
+    let alike = arms > 1 && app.tuning.arms.windows(2).all(|w| w[0] == w[1]);
+    // The plan form's values changed, by name: `elbow 123.0°`.
+    let shaped = app.tuning.shape.iter().map(|(sp, v)| {
+        let p = Param::Shape(*sp);
+        format!(
+            "{} {}{}",
+            p.name(&app.design),
+            param_spec(p).format(*v),
+            p.unit()
+        )
+    });
+    let each: Vec<String> = if alike && !tuned.is_empty() {
+        vec![format!("all arms {}", tuned[0].1)]
+    } else {
+        tuned.iter().map(|(a, t)| format!("{a} {t}")).collect()
+    };
+    let each: Vec<String> = each.into_iter().chain(shaped).collect();
+    let tuned = if each.is_empty() {
         "no arm tuned".to_string()
     } else {
-        format!("tuned: {}", tuned.join("; "))
+        format!("tuned: {}", each.join("; "))
     };
     lines.push(Line::styled(look.text(&tuned), look.fg(theme::UI_ACCENT)));
-    match app.selected_tuning() {
+    match app.selected_row_param() {
         None => {
             lines.push(Line::styled(
                 look.text("←/→ or [ ] choose the arm to tune"),
@@ -366,21 +425,30 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             ));
         }
         Some(p) => {
-            let spec = tuning_spec(p);
+            let spec = param_spec(p);
             let unit = unit_suffix(p.unit());
-            lines.push(Line::styled(
-                look.text(&format!(
-                    "{}; {} to {}{unit}",
-                    p.hint(),
-                    crate::input::fmt_num(spec.min),
-                    crate::input::fmt_num(spec.max)
-                )),
-                look.dim(),
+            let hint = match p {
+                Param::Shape(sp) => sp.info().hint,
+                Param::Arm { value, .. } | Param::AllArms(value) => value.hint(),
+                Param::Throw(t) => throw_hint(t),
+            };
+            // The range where it fits on the line.
+            let with_range = look.text(&format!(
+                "{hint}; {} to {}{unit}",
+                crate::input::fmt_num(spec.min),
+                crate::input::fmt_num(spec.max)
             ));
+            let text = if with_range.chars().count() <= width as usize {
+                with_range
+            } else {
+                look.text(hint)
+            };
+            lines.push(Line::styled(text, look.dim()));
             let step = look.text(&format!("{}{unit}", spec.format(spec.fine)));
             lines.push(preview_line(look, width, step, app.preview()));
         }
     }
+    lines.push(best_step_line(app, look));
     lines
 }
 
@@ -394,13 +462,25 @@ pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
 }
 
 /// Rows the panel needs at `width` columns, borders included.
-pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool) -> u16 {
+/// `room` is the left column's height: both tabs get the same height, so that switching does not
+/// move the boxes below, unless that would take the flight box's first nine rows (a plan-form
+/// design's longer Tuning tab on a short screen): then each tab takes its own.
+pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> u16 {
     let inner = width.saturating_sub(2);
-    // Both tabs get the same height, so that switching does not move the boxes below.
     let a = wrapped_rows(&throw_lines(app, look, inner, wide, false), inner, 30);
     let b = wrapped_rows(&tuning_lines(app, look, inner, wide), inner, 30);
-    a.max(b) + 2
+    let both = a.max(b) + 2;
+    if room.saturating_sub(both) >= FLIGHT_BOX_ROWS {
+        return both;
+    }
+    match app.panel {
+        Panel::Tuning => b + 2,
+        Panel::Throw | Panel::Map => a + 2,
+    }
 }
+
+/// The flight box's rows that the panel's equal height never takes.
+const FLIGHT_BOX_ROWS: u16 = 9;
 
 /// Draws the panel with its tabs.
 pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: bool) {
