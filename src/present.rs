@@ -281,6 +281,15 @@ pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
     labels
 }
 
+/// The steps in short, for a screen's row and a status line: `Δt 0.01 s, 12 spin phases` for
+/// Hess's model, `rigid model, Δt 0.0001 s` for the rigid body.
+pub fn steps_words(c: &SimConfig) -> String {
+    match c.model {
+        Model::Rigid => format!("rigid model, Δt {} s", c.dt_s),
+        Model::Hess => format!("Δt {} s, {} spin phases", c.dt_s, c.phases),
+    }
+}
+
 /// The model, its steps and environment, and the inflow when one is on, in one sentence: what a
 /// report's `model` line says. Under Euler the loads are held for `refresh` steps; under RK4 they
 /// are evaluated at every stage, so `refresh` is not named.
@@ -295,10 +304,7 @@ pub fn settings_words(c: &SimConfig) -> String {
             Integrator::Euler => format!("loads every {} steps, Euler", c.refresh),
             Integrator::Rk4 => "RK4, loads at every stage".to_string(),
         };
-        format!(
-            "{preset} (Δt {} s, {} spin phases, {integration})",
-            c.dt_s, c.phases
-        )
+        format!("{preset} ({}, {integration})", steps_words(c))
     };
     words.push_str(&format!(
         ", g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",

@@ -589,10 +589,9 @@ impl App {
                 };
                 let p = SimConfig::preset(next);
                 let what = format!(
-                    "preset {} (Δt {} s, {} spin phases)",
+                    "preset {} ({})",
                     next.name(),
-                    p.dt_s,
-                    p.phases
+                    crate::present::steps_words(&p)
                 );
                 self.record(&what);
                 self.config.dt_s = p.dt_s;

@@ -109,15 +109,7 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     ));
     out.push((
         "steps".to_string(),
-        match app.config.model {
-            crate::sim::Model::Rigid => format!("rigid model, Δt {} s", app.config.dt_s),
-            crate::sim::Model::Hess => {
-                format!(
-                    "Δt {} s, {} spin phases",
-                    app.config.dt_s, app.config.phases
-                )
-            }
-        },
+        crate::present::steps_words(&app.config),
         Style::default(),
     ));
     out
