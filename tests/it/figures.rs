@@ -817,3 +817,56 @@ fn series_tick_labels_keep_text_contrast_on_the_paper() {
         assert!(colours > 10, "{f}: only {colours} coloured texts found");
     }
 }
+
+/// The makers' map in the README (`docs/maker-elbow-twist.png`) is what the commands the README
+/// gives draw now: `design new` with its defaults, then the map over the elbow and the dingle's
+/// twist. `UPDATE_GOLDEN=1 cargo test --test it figures::readme` redraws it.
+#[test]
+fn readme_makers_map_is_what_the_commands_draw() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        let o = common::boomsim()
+            .current_dir(dir.path())
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    };
+    run(&["design", "new", "--out", "my.toml"]);
+    run(&[
+        "map",
+        "--design",
+        "my.toml",
+        "--x",
+        "elbow=90:120:31",
+        "--y",
+        "dingle.twist=-3:3:31",
+        "--out",
+        "elbow-twist.png",
+    ]);
+    let actual = image::open(dir.path().join("elbow-twist.png"))
+        .unwrap()
+        .to_rgb8();
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/maker-elbow-twist.png");
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        write_png(&path, &actual);
+        return;
+    }
+    let reference = image::open(&path).unwrap().to_rgb8();
+    let cmp = compare(&reference, &actual);
+    if !cmp.matches() {
+        let actual_path = failure_dir().join("docs-maker-elbow-twist.actual.png");
+        write_png(&actual_path, &actual);
+        panic!(
+            "{}: {:.3}% of pixels differ from what the README's commands draw now ({}); \
+             UPDATE_GOLDEN=1 cargo test --test it figures::readme redraws it",
+            path.display(),
+            100.0 * cmp.share(),
+            actual_path.display()
+        );
+    }
+}
