@@ -3,6 +3,7 @@
 //! the scatter options (`SpreadArgs`, shared by `scatter`, `map --value forgiveness` and
 //! `simulate --scatter`) and the event options (`EventArgs`, `simulate` and `scatter`), the image size and file-name helpers, and the settings in words.
 
+use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -313,3 +314,64 @@ pub fn file_stem(name: &str) -> String {
 
 /// The longest file stem made from a design's name (bytes).
 pub const MAX_STEM: usize = 64;
+
+/// Mass properties in file units.
+#[derive(Debug, serde::Serialize)]
+pub struct MassJson {
+    mass_g: f64,
+    i1_g_cm2: f64,
+    i2_g_cm2: f64,
+    i3_g_cm2: f64,
+    area_cm2: f64,
+    radius_of_gyration_cm: f64,
+    radius_cm: f64,
+}
+
+impl MassJson {
+    /// `m` in g, cm and g·cm².
+    pub fn new(m: &crate::design::MassProperties) -> MassJson {
+        MassJson {
+            mass_g: crate::units::kg_to_g(m.mass_kg),
+            i1_g_cm2: crate::units::kg_m2_to_g_cm2(m.i1_kg_m2),
+            i2_g_cm2: crate::units::kg_m2_to_g_cm2(m.i2_kg_m2),
+            i3_g_cm2: crate::units::kg_m2_to_g_cm2(m.i3_kg_m2),
+            area_cm2: crate::units::m2_to_cm2(m.area_m2),
+            radius_of_gyration_cm: crate::units::m_to_cm(m.radius_of_gyration_m),
+            radius_cm: crate::units::m_to_cm(m.radius_m),
+        }
+    }
+}
+
+/// `simulate`'s text report of one flight: the design and its mass, the throw, the model's
+/// settings and the summary rows (also what the terminal UI prints after save-then-quit).
+pub fn text_report(
+    s: &super::scenario::Scenario,
+    b: &crate::design::Boomerang,
+    f: &crate::sim::Flight,
+) -> String {
+    let m = &b.mass;
+    let sum = &f.summary;
+    let mut out = String::new();
+    let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
+    let _ = writeln!(
+        out,
+        "         M {:.1} g, I3 {:.0} g·cm², area {:.0} cm², Rg {:.2} cm, R {:.2} cm",
+        crate::units::kg_to_g(m.mass_kg),
+        crate::units::kg_m2_to_g_cm2(m.i3_kg_m2),
+        crate::units::m2_to_cm2(m.area_m2),
+        crate::units::m_to_cm(m.radius_of_gyration_m),
+        crate::units::m_to_cm(m.radius_m)
+    );
+    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
+    let _ = writeln!(
+        out,
+        "model    {}",
+        crate::present::settings_words(&s.config)
+    );
+    let _ = writeln!(out);
+    for row in crate::present::summary_rows(f) {
+        let _ = writeln!(out, "{:<17}{}", row.label, row.value);
+    }
+    out
+}

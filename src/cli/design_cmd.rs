@@ -6,8 +6,9 @@ use anyhow::Result;
 use clap::{Subcommand, ValueEnum};
 use serde::Serialize;
 
+use super::common::MassJson;
 use super::output::{print, write_stdout};
-use crate::design::{Boomerang, Design, MassProperties, builtin};
+use crate::design::{Boomerang, Design, builtin};
 use crate::files::load_design;
 use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
 
@@ -154,33 +155,6 @@ pub fn run(cmd: &DesignCommand) -> Result<()> {
             } else {
                 print(&show_text(&d, &b))
             }
-        }
-    }
-}
-
-/// Mass properties in file units.
-#[derive(Debug, Serialize)]
-pub struct MassJson {
-    mass_g: f64,
-    i1_g_cm2: f64,
-    i2_g_cm2: f64,
-    i3_g_cm2: f64,
-    area_cm2: f64,
-    radius_of_gyration_cm: f64,
-    radius_cm: f64,
-}
-
-impl MassJson {
-    /// `m` in g, cm and g·cm².
-    pub fn new(m: &MassProperties) -> MassJson {
-        MassJson {
-            mass_g: kg_to_g(m.mass_kg),
-            i1_g_cm2: kg_m2_to_g_cm2(m.i1_kg_m2),
-            i2_g_cm2: kg_m2_to_g_cm2(m.i2_kg_m2),
-            i3_g_cm2: kg_m2_to_g_cm2(m.i3_kg_m2),
-            area_cm2: m2_to_cm2(m.area_m2),
-            radius_of_gyration_cm: m_to_cm(m.radius_of_gyration_m),
-            radius_cm: m_to_cm(m.radius_m),
         }
     }
 }

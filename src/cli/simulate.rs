@@ -8,15 +8,13 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use super::design_cmd::MassJson;
+use super::common::{MassJson, text_report};
 use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
-use crate::present::settings_words;
 use crate::sim::Simulator;
 use crate::sim::events::{self, EventScore};
 use crate::sim::{Flight, SimConfig, Throw};
-use crate::units::{kg_m2_to_g_cm2, kg_to_g, m_to_cm, m2_to_cm2};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -141,30 +139,6 @@ fn scatter_throws(args: &SimulateArgs) -> Result<Option<u64>> {
         (Some(None), None) => Ok(Some(crate::sim::batch::DEFAULT_SCATTER_THROWS as u64)),
         (None, None) => Ok(None),
     }
-}
-
-pub(super) fn text_report(s: &Scenario, b: &Boomerang, f: &Flight) -> String {
-    let m = &b.mass;
-    let sum = &f.summary;
-    let mut out = String::new();
-    let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
-    let _ = writeln!(
-        out,
-        "         M {:.1} g, I3 {:.0} g·cm², area {:.0} cm², Rg {:.2} cm, R {:.2} cm",
-        kg_to_g(m.mass_kg),
-        kg_m2_to_g_cm2(m.i3_kg_m2),
-        m2_to_cm2(m.area_m2),
-        m_to_cm(m.radius_of_gyration_m),
-        m_to_cm(m.radius_m)
-    );
-    let _ = writeln!(out, "throw    {}", s.throw.describe());
-    let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
-    let _ = writeln!(out, "model    {}", settings_words(&s.config));
-    let _ = writeln!(out);
-    for row in crate::present::summary_rows(f) {
-        let _ = writeln!(out, "{:<17}{}", row.label, row.value);
-    }
-    out
 }
 
 #[derive(Serialize)]

@@ -16,9 +16,9 @@ use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use std::io::Write;
 
+use super::common::text_report;
 use super::output::{eprint_line, print};
 use super::scenario::ScenarioArgs;
-use super::simulate::text_report;
 use crate::sim::Simulator;
 use crate::tui::{self, App, Host, TerminalEvents};
 

@@ -230,3 +230,38 @@ fn no_file_over_a_thousand_lines() {
         .collect();
     assert!(long.is_empty(), "files over {MAX_LINES} lines: {long:?}");
 }
+
+/// The commands in `cli/` import what they share from `cli/common.rs` (and the small shared
+/// rooms beside it), never each other: no edge from one command's file to another's.
+#[test]
+fn no_command_imports_another() {
+    let commands = [
+        "compare_cmd",
+        "design_cmd",
+        "map_cmd",
+        "plan_cmd",
+        "render_cmd",
+        "scatter_cmd",
+        "simulate",
+        "solve_cmd",
+        "tui_cmd",
+    ];
+    let edges = edges(&src());
+    let between: Vec<_> = edges
+        .get("cli")
+        .into_iter()
+        .flatten()
+        .filter(|(a, b)| commands.contains(&a.as_str()) && commands.contains(&b.as_str()))
+        .collect();
+    assert!(
+        between.is_empty(),
+        "commands importing each other: {between:?}"
+    );
+    // The check sees such an edge: `cli` has edges at all (commands → common).
+    assert!(
+        edges
+            .get("cli")
+            .is_some_and(|e| e.iter().any(|(a, b)| a == "simulate" && b == "common")),
+        "the check reads cli's imports"
+    );
+}
