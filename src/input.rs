@@ -23,6 +23,24 @@ pub struct Limits {
 }
 
 impl Limits {
+    /// The closed interval inside the range that a search may take: an open end is moved in
+    /// by a hair (1e-9 of its size, at least 1e-9), a closed end kept.
+    pub fn searchable(&self) -> (f64, f64) {
+        let nudge = |v: f64| v.abs().max(1.0) * 1e-9;
+        (
+            if self.min_open {
+                self.min + nudge(self.min)
+            } else {
+                self.min
+            },
+            if self.max_open {
+                self.max - nudge(self.max)
+            } else {
+                self.max
+            },
+        )
+    }
+
     /// `min ≤ v ≤ max`.
     pub const fn closed(min: f64, max: f64) -> Self {
         Limits {

@@ -91,21 +91,8 @@ pub struct FreeParam {
 impl FreeParam {
     /// The parameter free over its whole allowed range (open ends moved in by a hair).
     pub fn full_range(param: ThrowParam) -> FreeParam {
-        let l = param.limits();
-        let nudge = |v: f64| v.abs().max(1.0) * 1e-9;
-        FreeParam {
-            param,
-            lo: if l.min_open {
-                l.min + nudge(l.min)
-            } else {
-                l.min
-            },
-            hi: if l.max_open {
-                l.max - nudge(l.max)
-            } else {
-                l.max
-            },
-        }
+        let (lo, hi) = param.limits().searchable();
+        FreeParam { param, lo, hi }
     }
 
     /// The parameter free over `lo..=hi`, checked against its allowed range.

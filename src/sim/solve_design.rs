@@ -40,21 +40,8 @@ pub struct DesignFree {
 impl DesignFree {
     /// Free over the parameter's whole range (open ends moved in by a hair).
     pub fn full_range(param: Param) -> DesignFree {
-        let l = param.limits();
-        let nudge = |v: f64| v.abs().max(1.0) * 1e-9;
-        DesignFree {
-            param,
-            lo: if l.min_open {
-                l.min + nudge(l.min)
-            } else {
-                l.min
-            },
-            hi: if l.max_open {
-                l.max - nudge(l.max)
-            } else {
-                l.max
-            },
-        }
+        let (lo, hi) = param.limits().searchable();
+        DesignFree { param, lo, hi }
     }
 
     /// Free over `lo..=hi`, checked against the parameter's range.
