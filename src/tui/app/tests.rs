@@ -954,3 +954,35 @@ fn the_best_step_never_names_what_a_thrower_does_not_choose() {
         );
     }
 }
+
+/// Issue 18 §7: the Tuning tab's `f` does not run inside `update`: it is a job for the search
+/// thread. While it is out, a key still changes the tuning and the new boomerang is flown.
+#[test]
+fn a_tuning_search_is_a_job_and_keys_answer_while_it_runs() {
+    let mut app = App::sample();
+    settled(&mut app, &[Message::SwitchPanel]);
+    assert_eq!(app.panel, Panel::Tuning);
+    app.update(Message::Find);
+    assert!(app.searching());
+    let search = app.next_job().expect("the tuning search, handed out");
+    assert!(
+        search.search.as_ref().is_some_and(|s| s.tuning.is_some()),
+        "a search over the tuning values"
+    );
+    let outcome = |app: &App| app.flight.as_ref().map(|f| f.summary.outcome).ok();
+    let before = (app.tuning.clone(), outcome(&app));
+    app.update(Message::Adjust {
+        steps: 4,
+        coarse: false,
+    });
+    // The key's flight is its own job, handed out while the search is still out.
+    while let Some(job) = app.next_job() {
+        assert!(job.search.is_none(), "only one search at a time");
+        let result = job.run();
+        app.accept(result);
+    }
+    assert_ne!(app.tuning, before.0, "the key changed the tuning");
+    assert_ne!(outcome(&app), before.1, "and the new boomerang flew");
+    // The search's answer still comes back and is taken.
+    app.accept(search.run());
+}
