@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::font::FAMILY;
-use super::layout::Sizes;
+use super::layout::{Sizes, fit_line};
 use super::vector::{self, SUPERSAMPLE};
 use super::{FigureOptions, RenderError, Rgb};
 use crate::theme;
@@ -120,27 +120,6 @@ impl Look {
 /// A drawing result on backend `DB`.
 pub(super) type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
-/// Joins `parts` with middle dots, dropping trailing parts (never the first) until it fits.
-fn fit<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    parts: &[String],
-    style: &TextStyle<'_>,
-    width: u32,
-) -> String {
-    let mut n = parts.len();
-    loop {
-        let line = parts[..n].join("  ·  ");
-        let fits = area
-            .estimate_text_size(&line, style)
-            .map(|(w, _)| w <= width)
-            .unwrap_or(true);
-        if fits || n <= 1 {
-            return line;
-        }
-        n -= 1;
-    }
-}
-
 /// Draws a title and two lines of parts under it, a hairline, and returns the area below.
 pub(super) fn header<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -157,7 +136,7 @@ pub(super) fn header<DB: DrawingBackend>(
     root.draw_text(title, &look.bold(look.title_px), (m, y))?;
     y += look.title_px.round() as i32 + gap;
     for parts in lines {
-        root.draw_text(&fit(root, parts, &body, avail), &body, (m, y))?;
+        root.draw_text(&fit_line(root, parts, 1, &body, avail), &body, (m, y))?;
         y += look.text_px.round() as i32 + gap;
     }
     root.draw(&PathElement::new(
