@@ -9,6 +9,8 @@ use std::fmt;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
+use crate::units::fmt_num;
+
 /// An allowed interval for a numeric field. Ends may be open (`<`) or closed (`≤`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits {
@@ -111,27 +113,6 @@ impl Limits {
             fmt_num(self.min),
             fmt_num(self.max)
         )
-    }
-}
-
-/// A number as a person would write it: no trailing `.0` noise, no exponent for common sizes.
-pub fn fmt_num(v: f64) -> String {
-    if v.is_finite() && v != 0.0 && !(1e-4..1e15).contains(&v.abs()) {
-        format!("{v:e}")
-    } else if v == v.trunc() && v.abs() < 1e15 {
-        format!("{}", v as i64)
-    } else {
-        format!("{v}")
-    }
-}
-
-/// `v` with `decimals` decimals, never `-0` (nor `-0.0`): a value that rounds to zero is zero,
-/// as a thrower would write it.
-pub fn fixed(v: f64, decimals: usize) -> String {
-    let text = format!("{v:.decimals$}");
-    match text.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        _ => text,
     }
 }
 

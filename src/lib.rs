@@ -25,7 +25,7 @@
 //! println!(
 //!     "range {:.1} m, {}",
 //!     flight.summary.range_m,
-//!     flight.summary.outcome.describe()
+//!     boomsim::present::return_words(&flight.summary.outcome)
 //! );
 //! assert!(flight.summary.range_m > 15.0);
 //! # Ok::<(), boomsim::sim::SimError>(())
@@ -43,7 +43,7 @@ pub mod dynamics;
 pub mod files;
 /// Input errors and value ranges shared by design and throw files, flags and sliders.
 pub mod input;
-/// The words and numbers a person reads about a flight, written once for CLI, figures and UI.
+/// The words a person reads (returns, stops, summaries, verdicts, re-fly commands), written once.
 pub mod present;
 /// Figures of a flight and of batches (maps, scatters, plans), drawn as vectors and rasterised.
 pub mod render;
@@ -57,5 +57,5 @@ pub mod theme;
 pub mod throw;
 /// The terminal UI: tune a throw and a boomerang and watch the flight change, over SSH.
 pub mod tui;
-/// Unit conversions at the file and screen boundary (everything inside the physics is SI).
+/// Unit conversions and how numbers are written, at the file and screen boundary (inside: SI).
 pub mod units;

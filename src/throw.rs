@@ -6,7 +6,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::input::{FieldPath, InputError, Limits, Source, fixed};
+use crate::input::{FieldPath, InputError, Limits, Source};
 
 /// A throw, in the thrower's units (validated: every value inside its [`ThrowParam`] range).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -450,26 +450,6 @@ impl Throw {
             p.limits().check(p.field(), p.unit(), p.get(self))?;
         }
         Ok(())
-    }
-
-    /// The throw in one line, as throwers say it.
-    pub fn describe(&self) -> String {
-        format!(
-            "spin {:.1} Hz, speed {:.1} m/s, layover {}° (stand-up {}°), aim {}°, {}° to the wind, wind {:.1} m/s, incidence {}°, released at {:.2} m",
-            self.spin_hz,
-            self.speed_m_s,
-            fixed(self.layover_deg(), 0),
-            fixed(self.stand_up_deg, 0),
-            fixed(self.aim_deg, 0),
-            fixed(self.wind_angle_deg, 0),
-            self.wind_m_s,
-            fixed(self.incidence_deg, 0),
-            self.height_m
-        ) + &if self.release_phase_deg != 0.0 {
-            format!(", release phase {}°", fixed(self.release_phase_deg, 0))
-        } else {
-            String::new()
-        }
     }
 
     /// The wind velocity in the field frame, W = (−w, 0, 0).

@@ -1,4 +1,4 @@
-//! Unit conversions at the file and screen boundary.
+//! Unit conversions at the file and screen boundary, and how a number is written there.
 //!
 //! Everything inside the physics is SI (m, kg, s, rad). Files, flags and screens speak the
 //! throwers' and makers' units: grams, centimetres, degrees and hertz. This is the one place
@@ -86,6 +86,52 @@ pub fn m_to_mm(m: f64) -> f64 {
     m * 1e3
 }
 
+// Writing numbers. The library's own error messages (allowed ranges, refused values) need
+// them as much as `present` does, so they live here, below both.
+
+/// A number as a person would write it: no trailing `.0` noise, no exponent for common sizes.
+pub fn fmt_num(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && !(1e-4..1e15).contains(&v.abs()) {
+        format!("{v:e}")
+    } else if v == v.trunc() && v.abs() < 1e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v}")
+    }
+}
+
+/// `v` with `decimals` decimals, never `-0` (nor `-0.0`): a value that rounds to zero is zero,
+/// as a thrower would write it.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
+/// `v` with at most `decimals` decimals, trailing zeros dropped and never `-0`: `2`, `2.5`,
+/// `0.05` (three decimals) — a tick label, a search bound.
+pub fn trimmed(v: f64, decimals: usize) -> String {
+    let text = fixed(v, decimals);
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
+/// A number already written, with its unit: `4.2°` (no space before a degree sign), `3.1 m/s`,
+/// `1.5` (no unit).
+pub fn with_unit(number: &str, unit: &str) -> String {
+    let sep = if unit == "°" || unit.is_empty() {
+        ""
+    } else {
+        " "
+    };
+    format!("{number}{sep}{unit}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -96,5 +142,23 @@ mod tests {
         assert!((rad_s_to_hz(hz_to_rad_s(21.0)) - 21.0).abs() < 1e-12);
         assert!((kg_m2_to_g_cm2(1e-7) - 1.0).abs() < 1e-12);
         assert!((m2_to_cm2(cm2_to_m2(12.0)) - 12.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn numbers_are_written_without_noise() {
+        assert_eq!(fmt_num(10.0), "10");
+        assert_eq!(fmt_num(0.25), "0.25");
+        assert_eq!(fmt_num(1e-5), "1e-5");
+        assert_eq!(fixed(-0.04, 1), "0.0");
+        assert_eq!(fixed(-0.06, 1), "-0.1");
+        assert_eq!(trimmed(2.0, 3), "2");
+        assert_eq!(trimmed(2.5, 3), "2.5");
+        assert_eq!(trimmed(0.0504, 3), "0.05");
+        assert_eq!(trimmed(-0.0001, 3), "0");
+        assert_eq!(trimmed(-1.25, 3), "-1.25");
+        assert_eq!(trimmed(120.0, 0), "120");
+        assert_eq!(with_unit("4.2", "°"), "4.2°");
+        assert_eq!(with_unit("3.1", "m/s"), "3.1 m/s");
+        assert_eq!(with_unit("1.5", ""), "1.5");
     }
 }

@@ -13,14 +13,15 @@ use anyhow::{Result, anyhow, bail};
 use clap::Args;
 
 use super::params::{SigmaFlags, sigma_flag};
-use crate::input::{Limits, fmt_num};
+use crate::input::Limits;
 use crate::render::FigureOptions;
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
 };
 use crate::sim::events::EventOptions;
 use crate::sim::{FlightSummary, SimError, Simulator};
-use crate::throw::{Throw, ThrowParam};
+use crate::throw::Throw;
+use crate::units::fmt_num;
 
 /// Runs `work` with a progress bar on stderr when stderr is a terminal and the work takes more
 /// than a second. `total` is the number of flights. Ctrl-C and SIGTERM need nothing here: every
@@ -174,28 +175,6 @@ impl SpreadArgs {
             seed: self.seed,
             within_m: self.within,
         })
-    }
-}
-
-/// The spread in words: `σ spin 1 Hz, speed 0.5 m/s, …` (parameters that scatter only).
-pub fn describe_spread(s: &Spread) -> String {
-    let parts: Vec<String> = ThrowParam::ALL
-        .into_iter()
-        .filter(|p| s.get(*p) > 0.0)
-        .map(|p| format!("{} {}{}", p.label(), fmt_num(s.get(p)), unit_gap(p.unit())))
-        .collect();
-    if parts.is_empty() {
-        "no scatter".to_string()
-    } else {
-        format!("σ {}", parts.join(", "))
-    }
-}
-
-fn unit_gap(unit: &str) -> String {
-    if unit == "°" {
-        unit.to_string()
-    } else {
-        format!(" {unit}")
     }
 }
 
@@ -362,7 +341,7 @@ pub fn text_report(
         crate::units::m_to_cm(m.radius_of_gyration_m),
         crate::units::m_to_cm(m.radius_m)
     );
-    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "throw    {}", crate::present::throw_words(&s.throw));
     let _ = writeln!(out, "         ωR/Vc at release {:.2}", sum.tip_speed_ratio);
     let _ = writeln!(
         out,

@@ -13,7 +13,7 @@ use super::scenario::{Scenario, ScenarioArgs};
 use super::sides::{Sides, SidesArgs, fly};
 use crate::present::settings_words;
 use crate::present::summary_rows;
-use crate::sim::compare::{Comparison, PARTED_M, Separation};
+use crate::sim::compare::{Comparison, Separation};
 use crate::sim::{FlightSummary, SimConfig, Throw};
 
 /// Output formats of `compare`.
@@ -77,24 +77,10 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     }
 }
 
-/// The separation in words: the largest, and when the paths first part by 1 m.
-pub fn describe_separation(s: &Separation) -> [String; 2] {
-    [
-        format!(
-            "largest separation {:.2} m at {:.2} s (over the {:.2} s both fly)",
-            s.max_m, s.max_t_s, s.compared_until_s
-        ),
-        match s.first_parted_t_s {
-            Some(t) => format!("first {PARTED_M:.0} m apart at {t:.2} s"),
-            None => format!("never {PARTED_M:.0} m apart"),
-        },
-    ]
-}
-
 fn text_report(s: &Scenario, sides: &Sides, c: &Comparison) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
-    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "throw    {}", crate::present::throw_words(&s.throw));
     for (key, side) in sides.keys.iter().zip(&c.sides) {
         let config = settings_words(&side.config);
         if sides.labelled() {
@@ -123,7 +109,7 @@ fn text_report(s: &Scenario, sides: &Sides, c: &Comparison) -> String {
         "ωR/Vc at release", a.flight.summary.tip_speed_ratio
     );
     let _ = writeln!(out);
-    let [largest, parted] = describe_separation(&c.separation);
+    let [largest, parted] = crate::present::separation_words(&c.separation);
     let _ = writeln!(out, "paths    {largest}");
     let _ = writeln!(out, "         {parted}");
     out

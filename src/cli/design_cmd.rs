@@ -247,14 +247,14 @@ pub fn mass_source_lines(d: &Design) -> Vec<String> {
     let from = match (&src.material, src.computed_g, src.measured_g) {
         (Some(mat), Some(c), Some(meas)) => format!(
             "{}: {c:.2} g, scaled to the measured {} g",
-            mat.describe(),
-            crate::input::fmt_num(meas)
+            crate::present::material_words(mat),
+            crate::units::fmt_num(meas)
         ),
         (None, Some(c), Some(meas)) => format!(
             "their own masses: {c:.2} g, scaled to the measured {} g",
-            crate::input::fmt_num(meas)
+            crate::units::fmt_num(meas)
         ),
-        (Some(mat), _, _) => format!("area × {}", mat.describe()),
+        (Some(mat), _, _) => format!("area × {}", crate::present::material_words(mat)),
         _ => "their own mass_g or density × thickness × fill".to_string(),
     };
     let mut lines = vec![format!(

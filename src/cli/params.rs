@@ -132,7 +132,7 @@ impl Args for SigmaFlags {
             let help = format!(
                 "Scatter of the {}, one standard deviation ({unit}; default {})",
                 info.label,
-                crate::input::fmt_num(info.scatter_sigma)
+                crate::units::fmt_num(info.scatter_sigma)
             );
             cmd = cmd.arg(number_arg(id, info.value_name).help(help));
         }

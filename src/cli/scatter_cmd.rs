@@ -13,8 +13,8 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::common::{
-    EventArgs, SpreadArgs, comes_back_line, describe_spread, file_stem, fly_with_progress,
-    outcome_word, parse_size, run_batch, share, summary_cells, summary_header,
+    EventArgs, SpreadArgs, comes_back_line, file_stem, fly_with_progress, outcome_word, parse_size,
+    run_batch, share, summary_cells, summary_header,
 };
 use super::output;
 use super::scenario::ScenarioArgs;
@@ -197,13 +197,13 @@ fn text_report(
 ) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "design   {} ({})", s.design.name, s.design_source);
-    let _ = writeln!(out, "throw    {}", s.throw.describe());
+    let _ = writeln!(out, "throw    {}", crate::present::throw_words(&s.throw));
     let _ = writeln!(
         out,
         "scatter  {} throws, seed {}: {}",
         spec.throws,
         spec.seed,
-        describe_spread(&spec.spread)
+        crate::present::spread_words(&spec.spread)
     );
     let _ = writeln!(
         out,
@@ -243,7 +243,7 @@ fn text_report(
                 l.mean_m[0].hypot(l.mean_m[1]),
                 l.sigma_major_m,
                 l.sigma_minor_m,
-                crate::input::fixed(l.major_axis_deg, 0)
+                crate::units::fixed(l.major_axis_deg, 0)
             );
         }
         None => {
@@ -256,7 +256,12 @@ fn text_report(
         "expected score over the scatter, each event (rules: README, Events)"
     );
     for e in expected {
-        let _ = writeln!(out, "{:<21}{}", e.event.label(), e.describe());
+        let _ = writeln!(
+            out,
+            "{:<21}{}",
+            e.event.label(),
+            crate::present::expected_words(e)
+        );
     }
     out
 }

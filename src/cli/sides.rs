@@ -8,10 +8,10 @@ use anyhow::{Result, bail};
 use clap::Args;
 
 use super::scenario::{InflowArg, PresetArg, Scenario};
-use crate::input::fmt_num;
 use crate::present::{model_label, side_labels};
 use crate::sim::compare::{Comparison, Pairing, Side, SideSpec, compare_sides};
 use crate::sim::{Inflow, Model, Preset, SimConfig, SimError, Simulator, rigid};
+use crate::units::fmt_num;
 
 /// The most characters a side's label may have.
 pub const MAX_LABEL_CHARS: usize = 60;

@@ -12,14 +12,15 @@ use std::io::IsTerminal as _;
 use std::sync::atomic::{AtomicBool, AtomicUsize};
 use std::sync::{Arc, mpsc};
 
-use super::scenario::{InflowArg, IntegratorArg, ModelArg, PresetArg, Scenario, ScenarioArgs};
+use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::{Design, Param};
-use crate::input::fmt_num;
+use crate::present::{Refly, ThrowGiven, change_words, value_words};
 use crate::sim::events::{Event, EventOptions};
 use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
 use crate::sim::solve_design::{DesignFree, DesignSolution, solve_design};
-use crate::sim::{FlightSummary, Simulator};
-use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
+use crate::sim::{FlightSummary, SimConfig, Simulator};
+use crate::throw::{Throw, ThrowParam};
+use crate::units::{fmt_num, trimmed, with_unit};
 
 /// What to search for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -371,7 +372,11 @@ pub fn run(args: &SolveArgs) -> Result<()> {
         let text = solution.throw.to_toml();
         super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))?;
     }
-    let refly = refly_command(&args.scenario, &solution.throw, args.out.as_deref());
+    let throw = match &args.out {
+        Some(path) => ThrowGiven::File(path),
+        None => ThrowGiven::Values(&solution.throw),
+    };
+    let refly = refly_command(&args.scenario, &scenario.config, throw, []);
     let text = match args.format {
         SolveFormat::Text => text_report(&scenario, &sim, &spec, &solution, &[], &refly),
         SolveFormat::Json => json_report(&scenario, &spec, &solution, &[], &refly)?,
@@ -383,9 +388,13 @@ pub fn run(args: &SolveArgs) -> Result<()> {
 /// Exit status 0 only when the goal was met; otherwise the verdict as the error.
 fn finish(args: &SolveArgs, solution: &Solution) -> Result<()> {
     if !solution.found {
-        let mut why = solution.verdict();
+        let mut why = crate::present::verdict(solution);
         if !solution.pressed.is_empty() {
-            let needs: Vec<String> = solution.pressed.iter().map(|p| p.describe()).collect();
+            let needs: Vec<String> = solution
+                .pressed
+                .iter()
+                .map(crate::present::pressed_words)
+                .collect();
             let _ = write!(why, "; the best throw {}", needs.join(" and "));
         }
         if let Some(path) = &args.out {
@@ -437,15 +446,7 @@ fn run_design(
         .iter()
         .zip(&found.values)
         .map(|(f, (p, from, to))| {
-            let shown = |v: f64| {
-                let unit = p.unit();
-                let sep = if unit == "°" || unit.is_empty() {
-                    ""
-                } else {
-                    " "
-                };
-                format!("{v:.2}{sep}{unit}")
-            };
+            let shown = |v: f64| with_unit(&format!("{v:.2}"), p.unit());
             let d = to - from;
             let change = if d.abs() < 0.005 {
                 "no change".to_string()
@@ -463,33 +464,29 @@ fn run_design(
                 p.label(design),
                 shown(*from),
                 shown(*to),
-                short(f.lo),
-                short(f.hi)
+                trimmed(f.lo, 3),
+                trimmed(f.hi, 3)
             )
         })
         .collect();
     let refly = match &args.out {
-        Some(path) => format!(
-            "boomsim simulate --design {path}{}",
-            model_flags(&args.scenario)
-        ),
-        None => {
-            let mut c = refly_command(&args.scenario, &found.solution.throw, None);
-            let tunes: String = args
-                .scenario
-                .tune
-                .iter()
-                .map(|t| format!(" --tune {t}"))
-                .chain(
-                    found
-                        .values
-                        .iter()
-                        .map(|(p, _, v)| format!(" --tune {}={v}", p.name(design))),
-                )
-                .collect();
-            c.push_str(&tunes);
-            c
+        // The written design holds the found values and the found throw.
+        Some(path) => Refly {
+            design: path,
+            throw: ThrowGiven::InDesign,
+            tunes: Vec::new(),
+            config: &scenario.config,
         }
+        .simulate_command(),
+        None => refly_command(
+            &args.scenario,
+            &scenario.config,
+            ThrowGiven::Values(&found.solution.throw),
+            found
+                .values
+                .iter()
+                .map(|(p, _, v)| format!("{}={v}", p.name(design))),
+        ),
     };
     let design_json: Vec<FreeJson> = free
         .iter()
@@ -550,76 +547,22 @@ fn with_progress<T>(total: usize, work: impl FnOnce(&AtomicUsize, &AtomicBool) -
     result
 }
 
-/// The command that flies `throw` with every setting that changes the result: the throw file
-/// when one was written, else every throw value in full (shortest round-trip form, the same
-/// bits), and the model settings given.
-fn refly_command(a: &ScenarioArgs, throw: &Throw, out: Option<&str>) -> String {
-    let mut c = format!("boomsim simulate --design {}", a.design);
-    match out {
-        Some(path) => {
-            let _ = write!(c, " --throw {path}");
-        }
-        None => {
-            // Every value under its registry name. The throw holds the stand-up and the
-            // layover is derived from it (90° − stand-up), so the stand-up is written, which
-            // keeps every bit; the layover would be one rounding away.
-            for info in THROW_PARAMS
-                .iter()
-                .filter(|i| i.param != ThrowParam::Layover)
-            {
-                let _ = write!(c, " --{} {}", info.name, (info.get)(throw));
-            }
-        }
+/// The command that flies the found throw again with every setting that changes its result:
+/// the throw file when one was written, else every throw value in full (shortest round-trip
+/// form, the same bits); the tuning given, then `more` tuning values; the model settings used.
+fn refly_command(
+    a: &ScenarioArgs,
+    config: &SimConfig,
+    throw: ThrowGiven,
+    more: impl IntoIterator<Item = String>,
+) -> String {
+    Refly {
+        design: &a.design,
+        throw,
+        tunes: a.tune.iter().cloned().chain(more).collect(),
+        config,
     }
-    c.push_str(&model_flags(a));
-    c
-}
-
-/// The model settings given, as flags (each with its leading space).
-fn model_flags(a: &ScenarioArgs) -> String {
-    let mut c = String::new();
-    if a.model == Some(ModelArg::Rigid) {
-        c.push_str(" --model rigid");
-    }
-    if a.inflow == Some(InflowArg::Momentum) {
-        c.push_str(" --inflow momentum");
-    }
-    if a.preset == Some(PresetArg::Fine) {
-        c.push_str(" --preset fine");
-    }
-    if a.integrator == Some(IntegratorArg::Rk4) {
-        c.push_str(" --integrator rk4");
-    }
-    for (flag, v) in [("phases", a.phases), ("refresh", a.refresh)] {
-        if let Some(v) = v {
-            let _ = write!(c, " --{flag} {v}");
-        }
-    }
-    let reals = [
-        ("dt", a.dt),
-        ("gravity", a.gravity),
-        ("air-density", a.air_density),
-        ("t-max", a.t_max),
-        ("min-range", a.min_range),
-    ];
-    for (flag, v) in reals {
-        if let Some(v) = v {
-            let _ = write!(c, " --{flag} {v}");
-        }
-    }
-    c
-}
-
-/// A bound as a person writes it: at most three decimals.
-fn short(v: f64) -> String {
-    let s = format!("{v:.3}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-fn value(p: ThrowParam, t: &Throw) -> String {
-    let unit = p.unit();
-    let sep = if unit == "°" { "" } else { " " };
-    format!("{:.1}{sep}{unit}", p.get(t))
+    .simulate_command()
 }
 
 fn text_report(
@@ -632,14 +575,14 @@ fn text_report(
 ) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "design   {} ({})", s.design.name, s.design_source);
-    let _ = writeln!(o, "goal     {}", spec.goal.describe());
+    let _ = writeln!(o, "goal     {}", crate::present::goal_words(&spec.goal));
     let fixed: Vec<String> = ThrowParam::ALL
         .iter()
         .filter(|p| !spec.free.iter().any(|f| f.param.quantity() == p.quantity()))
-        .map(|p| format!("{} {}", p.label(), value(*p, &sol.start)))
+        .map(|p| format!("{} {}", p.label(), value_words(*p, &sol.start)))
         .collect();
     let _ = writeln!(o, "fixed    {}", fixed.join(", "));
-    let _ = writeln!(o, "search   {}", sol.verdict());
+    let _ = writeln!(o, "search   {}", crate::present::verdict(sol));
     let robust = match spec.robust {
         Some(r) => format!(
             ", each over {} scattered throws (seed {})",
@@ -669,16 +612,21 @@ fn text_report(
             o,
             "{:<17}{} → {}   ({})   [{} to {}]{bound}",
             p.label(),
-            value(p, &sol.start),
-            value(p, &sol.throw),
-            change(p, &sol.start, &sol.throw),
-            short(f.lo),
-            short(f.hi),
+            value_words(p, &sol.start),
+            value_words(p, &sol.throw),
+            change_words(p, &sol.start, &sol.throw),
+            trimmed(f.lo, 3),
+            trimmed(f.hi, 3),
         );
     }
     if let Some(e) = &sol.event {
         let _ = writeln!(o);
-        let _ = writeln!(o, "{:<17}{}", e.event.label(), e.describe());
+        let _ = writeln!(
+            o,
+            "{:<17}{}",
+            e.event.label(),
+            crate::present::score_words(e)
+        );
         for p in &e.parts {
             let _ = writeln!(
                 o,
@@ -702,17 +650,6 @@ fn text_report(
     let _ = writeln!(o);
     let _ = writeln!(o, "fly it with: {refly}");
     o
-}
-
-/// A change in a thrower's words: `+4.2°`, `no change`.
-fn change(p: ThrowParam, from: &Throw, to: &Throw) -> String {
-    let d = p.change(from, to);
-    if d.abs() < 0.05 {
-        return "no change".to_string();
-    }
-    let unit = p.unit();
-    let sep = if unit == "°" { "" } else { " " };
-    format!("{d:+.1}{sep}{unit}")
 }
 
 #[derive(Serialize)]
@@ -765,7 +702,7 @@ fn json_report(
         design_source: &s.design_source,
         goal: spec.goal,
         met: sol.found,
-        verdict: sol.verdict(),
+        verdict: crate::present::verdict(sol),
         tolerance_m: spec.tolerance_m,
         event: sol.event.as_ref(),
         expected_score: sol.expected,
@@ -790,7 +727,11 @@ fn json_report(
             })
             .collect(),
         design_free,
-        needs: sol.pressed.iter().map(|p| p.describe()).collect(),
+        needs: sol
+            .pressed
+            .iter()
+            .map(crate::present::pressed_words)
+            .collect(),
         start: &sol.start,
         throw: &sol.throw,
         summary: &sol.summary,

@@ -221,21 +221,6 @@ impl MaterialSpec {
     }
 }
 
-impl Material {
-    /// The material in words: `birch-ply (0.68 g/cm³), 6 mm, fill 0.8`.
-    pub fn describe(&self) -> String {
-        let what = match &self.name {
-            Some(n) => format!("{n} ({} g/cm³)", crate::input::fmt_num(self.density_g_cm3)),
-            None => format!("{} g/cm³", crate::input::fmt_num(self.density_g_cm3)),
-        };
-        format!(
-            "{what}, {} mm, fill {}",
-            crate::input::fmt_num(self.thickness_mm),
-            crate::input::fmt_num(self.fill)
-        )
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

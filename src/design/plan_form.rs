@@ -598,8 +598,8 @@ fn finish(
             &path.key("strips_start_cm"),
             format!(
                 "the strips start {} cm out, at or beyond the arm's length {} cm",
-                crate::input::fmt_num(start),
-                crate::input::fmt_num(length)
+                crate::units::fmt_num(start),
+                crate::units::fmt_num(length)
             ),
         ));
     }
@@ -617,8 +617,8 @@ fn finish(
             &path.key("strips"),
             format!(
                 "{count} strips over {} cm are {} cm each: a strip may be at most {} cm; use more strips",
-                crate::input::fmt_num(strips_len),
-                crate::input::fmt_num(span),
+                crate::units::fmt_num(strips_len),
+                crate::units::fmt_num(span),
                 limits::MAX_STRIP_CM
             ),
         ));

@@ -14,8 +14,9 @@ use std::fmt::Write as _;
 use thiserror::Error;
 
 use super::material;
-use crate::input::{Limits, fmt_num};
+use crate::input::Limits;
 use crate::throw::Throw;
+use crate::units::fmt_num;
 
 /// The numbers a maker starts from.
 #[derive(Debug, Clone, PartialEq)]

@@ -67,13 +67,7 @@ where
 
 /// A tick label: at most three decimals, trailing zeros dropped ("2", "2.5", "0.05").
 pub(super) fn number(v: &f64) -> String {
-    let text = format!("{:.3}", v + 0.0);
-    let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" {
-        "0".to_string()
-    } else {
-        text.to_string()
-    }
+    crate::units::trimmed(*v, 3)
 }
 
 /// The legend row above a chart, and the area left for the chart.

@@ -100,7 +100,7 @@ fn draw_header<DB: DrawingBackend>(
     let ends = |name: &str, f: &Flight| {
         format!(
             "{name}: {}, {:.2} s",
-            f.summary.outcome.describe(),
+            crate::present::return_words(&f.summary.outcome),
             f.summary.flight_time_s
         )
     };
@@ -117,7 +117,7 @@ fn draw_header<DB: DrawingBackend>(
     if !fits(&both) {
         // Still too long: each return's first words only (`not down`, `caught 4.7 m`).
         let short = |side: &FlownSide| {
-            let outcome = side.flight.summary.outcome.describe();
+            let outcome = crate::present::return_words(&side.flight.summary.outcome);
             let first = outcome
                 .split([':', ','])
                 .next()

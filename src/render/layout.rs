@@ -160,7 +160,7 @@ impl<'a> Context<'a> {
             format!("spin {:.1} Hz", t.spin_hz),
             format!("speed {:.1} m/s", t.speed_m_s),
             format!("layover {:.0}°", t.layover_deg()),
-            format!("aim {}°", crate::input::fixed(t.aim_deg, 0)),
+            format!("aim {}°", crate::units::fixed(t.aim_deg, 0)),
             if t.wind_m_s > 0.0 {
                 format!("wind {:.1} m/s", t.wind_m_s)
             } else {
@@ -168,7 +168,7 @@ impl<'a> Context<'a> {
             },
             format!(
                 "launched {}° right of the wind",
-                crate::input::fixed(t.wind_angle_deg, 0)
+                crate::units::fixed(t.wind_angle_deg, 0)
             ),
         ]
     }

@@ -14,11 +14,11 @@ use super::layout::{format_tick, nice_step};
 use super::vector::SUPERSAMPLE;
 use crate::design::Design;
 use crate::design::Param;
-use crate::input::fmt_num;
 use crate::sim::SimConfig;
 use crate::sim::batch::{MapValue, ReturnMap};
 use crate::theme;
 use crate::throw::ThrowParam;
+use crate::units::fmt_num;
 
 /// Distance within which the outlined cells are caught (m).
 pub const OUTLINE_WITHIN_M: f64 = 2.0;

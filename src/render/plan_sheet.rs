@@ -256,7 +256,7 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
             num(p[0] + 3.0),
             num(p[1] - 2.5),
             escape(&w.name),
-            crate::input::fmt_num((kg_to_g(w.mass_kg) * 100.0).round() / 100.0)
+            crate::units::fmt_num((kg_to_g(w.mass_kg) * 100.0).round() / 100.0)
         );
     }
     // The title block.
@@ -271,7 +271,7 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
         ),
     ];
     if let Some(mat) = &design.mass_sources.material {
-        lines.push(format!("material: {}", mat.describe()));
+        lines.push(format!("material: {}", crate::present::material_words(mat)));
     }
     for (i, line) in lines.iter().enumerate() {
         let _ = writeln!(

@@ -12,11 +12,11 @@ use super::batch_figure::{Drawn, Look, Swatch, header, legend};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::smooth_line;
 use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, RenderError};
-use crate::input::fmt_num;
 use crate::sim::batch::{Scatter, ScatterStats};
 use crate::sim::{Flight, Return, SimConfig};
 use crate::theme;
 use crate::throw::ThrowParam;
+use crate::units::fmt_num;
 
 /// A caught throw's dot (Okabe–Ito blue).
 const CAUGHT: crate::render::Rgb = super::colours::OI_BLUE;
@@ -95,13 +95,13 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         format!("spin {:.1} Hz", t.spin_hz),
         format!("speed {:.1} m/s", t.speed_m_s),
         format!("layover {:.0}°", t.layover_deg()),
-        format!("aim {}°", crate::input::fixed(t.aim_deg, 0)),
+        format!("aim {}°", crate::units::fixed(t.aim_deg, 0)),
         if t.wind_m_s > 0.0 {
             format!("wind {:.1} m/s", t.wind_m_s)
         } else {
             "calm".to_string()
         },
-        format!("{}° to the wind", crate::input::fixed(t.wind_angle_deg, 0)),
+        format!("{}° to the wind", crate::units::fixed(t.wind_angle_deg, 0)),
     ];
     let sigmas: Vec<String> = ThrowParam::ALL
         .into_iter()

@@ -2,7 +2,8 @@
 //! ([`DivergenceCause`]) and what to change ([`Remedy`]): shared by the [`super::Simulator`] and
 //! both models' loops, which it depends on none of.
 
-use crate::input::{RangeError, fmt_num};
+use crate::input::RangeError;
+use crate::units::fmt_num;
 
 /// The words for a refresh's worst case in [`SimError::TooMuchWork`]: nothing for one
 /// evaluation a refresh.

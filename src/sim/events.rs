@@ -192,17 +192,6 @@ pub struct EventScore {
 }
 
 impl EventScore {
-    /// The score in words: `14 points`, `Fast Catch 52.3 s`, `not completed`.
-    pub fn describe(&self) -> String {
-        match self.score {
-            Some(v) => match self.event.unit() {
-                "s" => format!("{v:.1} s"),
-                unit => format!("{} {unit}", crate::input::fmt_num(v)),
-            },
-            None => "no score".to_string(),
-        }
-    }
-
     /// The score as a number where more is better and nothing counts as 0 (Fast Catch: 0 when not
     /// completed, otherwise the time, which callers compare the other way).
     pub fn value_or_zero(&self) -> f64 {
@@ -329,7 +318,7 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
                 out.parts.push(part(
                     "back to the bullseye",
                     back,
-                    format!("at {} m/s", crate::input::fmt_num(RULES.run_speed_m_s)),
+                    format!("at {} m/s", crate::units::fmt_num(RULES.run_speed_m_s)),
                 ));
                 out.parts.push(part(
                     "time to throw again",
@@ -552,16 +541,4 @@ pub fn expected_over(scatter: &super::batch::Scatter, opts: &EventOptions) -> Ve
         .map(|t| t.flight.as_ref().ok())
         .collect();
     expected_scores(&flights, opts)
-}
-
-impl Expected {
-    /// In words: `11.3 points (scores in 82% of throws)`, `Fast Catch 41.0 s expected`.
-    pub fn describe(&self) -> String {
-        let share = format!("scores in {:.0}% of throws", 100.0 * self.scoring_share);
-        match self.expected {
-            Some(v) if self.event.unit() == "s" => format!("{v:.1} s ({share})"),
-            Some(v) => format!("{v:.2} {} ({share})", self.event.unit()),
-            None => format!("never completes ({share})"),
-        }
-    }
 }

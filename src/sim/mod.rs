@@ -253,7 +253,7 @@ impl SimConfig {
                 value: self.t_max_s,
                 allowed: format!(
                     "at least one time step (--dt {} s)",
-                    crate::input::fmt_num(self.dt_s)
+                    crate::units::fmt_num(self.dt_s)
                 ),
             });
         }
@@ -279,21 +279,6 @@ pub enum StopReason {
     /// The arm wake's fixed point (PHYSICS.md section 11) was not bracketed and closed within
     /// [`crate::aero::inflow::MAX_INFLOW_EVALUATIONS`] load evaluations at a refresh.
     InflowUnsolved,
-}
-
-impl StopReason {
-    /// The reason in words.
-    pub fn describe(self) -> &'static str {
-        match self {
-            StopReason::Landed => "landed",
-            StopReason::TimeLimit => "time limit reached",
-            StopReason::SpinTooLow => "spin fell below 1 Hz",
-            StopReason::TooSlow => "speed fell below 0.1 m/s",
-            StopReason::InflowUnsolved => {
-                "the arm wake's inflow had no fixed point within 100 load evaluations"
-            }
-        }
-    }
 }
 
 /// One reported instant of a flight (PHYSICS.md section 7), in the units charts use.

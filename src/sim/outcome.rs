@@ -123,43 +123,6 @@ impl Return {
             Return::FellShort { range_m, .. } => (3, -range_m),
         }
     }
-
-    /// The words every screen uses, e.g. `caught 0.4 m from the thrower`, `lands 5.7 m from the
-    /// thrower`,
-    /// `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m up`.
-    pub fn describe(&self) -> String {
-        match *self {
-            Return::Caught { distance_m, .. } => {
-                format!("caught {distance_m:.1} m from the thrower")
-            }
-            Return::Landed { distance_m } => format!("lands {distance_m:.1} m from the thrower"),
-            Return::FellShort {
-                range_m,
-                min_range_m,
-            } => format!(
-                "fell short: range {} m, under the {} m minimum",
-                short_range(range_m, min_range_m),
-                crate::input::fmt_num(min_range_m)
-            ),
-            Return::NotDown {
-                distance_m,
-                height_m,
-            } => format!("not down: {distance_m:.1} m away, {height_m:.1} m up"),
-        }
-    }
-}
-
-/// A range that fell short of `min_range_m`, written so that it reads as under it: one decimal,
-/// or as many more (up to four) as it takes not to round up to the minimum (9.96 m under a
-/// 10 m minimum is "9.96", never "10.0"); past that, cut down rather than rounded.
-fn short_range(range_m: f64, min_range_m: f64) -> String {
-    for decimals in 1..=4 {
-        let text = crate::input::fixed(range_m, decimals);
-        if text.parse::<f64>().is_ok_and(|shown| shown < min_range_m) {
-            return text;
-        }
-    }
-    crate::input::fixed((range_m * 1e4).floor() / 1e4, 4)
 }
 
 #[cfg(test)]
@@ -200,27 +163,6 @@ mod tests {
         assert_eq!(far, Return::Landed { distance_m: 12.0 });
         assert!(far.is_better_than(&dud));
         assert!(!dud.is_better_than(&far));
-        assert_eq!(
-            dud.describe(),
-            "fell short: range 3.0 m, under the 10 m minimum"
-        );
-        // Regression (issue 18): 9.96 m was written "10.0 m, under the 10 m minimum".
-        let just = Return::FellShort {
-            range_m: 9.96,
-            min_range_m: 10.0,
-        };
-        assert_eq!(
-            just.describe(),
-            "fell short: range 9.96 m, under the 10 m minimum"
-        );
-        let hair = Return::FellShort {
-            range_m: 9.999_999,
-            min_range_m: 10.0,
-        };
-        assert_eq!(
-            hair.describe(),
-            "fell short: range 9.9999 m, under the 10 m minimum"
-        );
     }
 
     #[test]
@@ -238,7 +180,13 @@ mod tests {
         assert!(nearer.is_better_than(&caught));
         assert!(!caught.is_better_than(&caught));
         let up = Return::new(18.0, 10.0, None, None, &sample(4.0, 3.0));
-        assert_eq!(up.describe(), "not down: 4.0 m away, 3.0 m up");
+        assert_eq!(
+            up,
+            Return::NotDown {
+                distance_m: 4.0,
+                height_m: 3.0
+            }
+        );
         assert!(landed.is_better_than(&up));
     }
 }

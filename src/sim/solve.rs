@@ -53,23 +53,6 @@ pub enum Goal {
 }
 
 impl Goal {
-    /// The goal in words.
-    pub fn describe(&self) -> String {
-        match self {
-            Goal::Catch => "caught at the thrower's feet".to_string(),
-            Goal::TimeAloft { within_m } => format!(
-                "the longest flight that comes back within {} m",
-                crate::input::fmt_num(*within_m)
-            ),
-            Goal::Event { event } => match event {
-                Event::FastCatch => "the fastest Fast Catch (five throws and catches)".to_string(),
-                Event::Endurance => "the most Endurance catches in 5 minutes".to_string(),
-                Event::Mta => "the longest MTA flight caught inside the circle".to_string(),
-                e => format!("the most {} points", e.label()),
-            },
-        }
-    }
-
     /// Whether the search stops at the first throw that meets the goal (then the nearest such
     /// throw to the start is kept) rather than looking for the best score.
     fn stops_when_met(&self) -> bool {
@@ -219,23 +202,6 @@ pub struct Pressed {
     pub bound: f64,
 }
 
-impl Pressed {
-    /// In a thrower's words: `needs more than 60° of layover`.
-    pub fn describe(&self) -> String {
-        let more = match self.side {
-            Side::High => "more",
-            Side::Low => "less",
-        };
-        let unit = self.param.unit();
-        let sep = if unit == "°" { "" } else { " " };
-        format!(
-            "needs {more} than {}{sep}{unit} of {}",
-            crate::input::fmt_num(self.bound),
-            self.param.label()
-        )
-    }
-}
-
 /// What the search found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
@@ -269,43 +235,6 @@ pub struct Solution {
 }
 
 impl Solution {
-    /// The verdict in words, the same on every screen: `found: caught 0.1 m from the thrower`, or
-    /// `best found: caught 6.5 m from the thrower (tolerance 0.25 m not reached after 400
-    /// flights)`.
-    pub fn verdict(&self) -> String {
-        let what = match &self.event {
-            Some(e) => format!("{} {}", e.event.label(), e.describe()),
-            None => return_words(&self.summary),
-        };
-        let what = match self.expected {
-            Some(x) => format!("{what}, expected {x:.2} over the scatter"),
-            None => what,
-        };
-        if self.found {
-            return format!("found: {what}");
-        }
-        let why = match self.goal {
-            Goal::Catch => format!(
-                "tolerance {} m not reached",
-                crate::input::fmt_num(self.tolerance_m)
-            ),
-            Goal::TimeAloft { within_m } => format!(
-                "nothing came back within {} m",
-                crate::input::fmt_num(within_m)
-            ),
-            Goal::Event { .. } => "no throw scored".to_string(),
-        };
-        let stopped = if self.interrupted {
-            "; interrupted"
-        } else {
-            ""
-        };
-        format!(
-            "best found: {what} ({why}{stopped} after {} flights)",
-            self.flights
-        )
-    }
-
     /// The free parameters' changes from the start: (parameter, from, to).
     pub fn changes(&self, spec: &SolveSpec) -> Vec<(ThrowParam, f64, f64)> {
         spec.free
@@ -313,22 +242,6 @@ impl Solution {
             .map(|f| (f.param, f.param.get(&self.start), f.param.get(&self.throw)))
             .collect()
     }
-}
-
-/// A flight's return in the search's words: a flight stopped by the time limit is "still in the
-/// air", never caught.
-pub fn return_words(s: &FlightSummary) -> String {
-    if s.stop == StopReason::TimeLimit {
-        let last = s.outcome;
-        return match last {
-            Return::FellShort { .. } => last.describe(),
-            _ => format!(
-                "still in the air at the time limit ({:.1} s), not caught",
-                s.flight_time_s
-            ),
-        };
-    }
-    s.outcome.describe()
 }
 
 /// Why a search could not run.

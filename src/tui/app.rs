@@ -58,7 +58,6 @@ pub use jobs::{
 pub use message::{Effect, Message, SavedFiles};
 pub use mouse::Target;
 pub use other_model::OtherModel;
-pub use refly::model_flags;
 
 /// What the model must know of the screen, answered by the view's layout (the model itself
 /// never imports the view). `screen` is the terminal's area.
@@ -799,7 +798,7 @@ impl App {
                 if new == p.get(&self.throw) {
                     return;
                 }
-                let what = format!("{} {} {}", p.label(), spec.format(new), p.unit());
+                let what = crate::present::set_words(p.label(), &spec.format(new), p.unit());
                 self.record(&what);
                 p.set(&mut self.throw, new);
                 self.changed(what);
@@ -814,16 +813,8 @@ impl App {
         if p.get(&self.design, &self.throw, &self.tuning) == v {
             return;
         }
-        let what = format!(
-            "{} {}{}",
-            p.name(&self.design),
-            param_spec(p).format(v),
-            if p.unit().is_empty() {
-                String::new()
-            } else {
-                format!(" {}", p.unit())
-            }
-        );
+        let what =
+            crate::present::set_words(&p.name(&self.design), &param_spec(p).format(v), p.unit());
         self.record(&what);
         p.set(&self.design, &mut self.throw, &mut self.tuning, v);
         self.changed(what);

@@ -374,7 +374,7 @@ fn rigid_with_inflow_follows_hess_with_inflow_over_tri3_s_first_second() {
 /// A stop of its own: a fixed point that is not found stops the flight with its own words.
 #[test]
 fn an_unsolved_inflow_has_its_own_stop_words() {
-    let words = StopReason::InflowUnsolved.describe();
+    let words = boomsim::present::stop_words(StopReason::InflowUnsolved);
     assert!(
         words.contains("arm wake") && words.contains("100"),
         "{words}"

@@ -267,6 +267,33 @@ fn the_printed_command_flies_to_the_reported_numbers_with_every_setting() {
 }
 
 #[test]
+fn the_printed_command_keeps_the_tuning_given() {
+    // Regression (issue 15): the re-fly command of a throw-only search left out `--tune`, so it
+    // flew the untuned design.
+    let tune = ["--tune", "all.twist=1.5"];
+    let out = boomsim()
+        .args(["solve", "--design", "tri3", "--format", "json"])
+        .args(tune)
+        .output()
+        .unwrap();
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let refly = report["refly"].as_str().unwrap().to_string();
+    assert!(refly.contains(" --tune all.twist=1.5"), "{refly}");
+    let words: Vec<&str> = refly.split(' ').skip(1).collect();
+    let flown = json_of(&[words.as_slice(), &["--format", "json"]].concat());
+    assert_eq!(flown["summary"], report["summary"], "{refly}");
+    // The tuning matters: without it the same throw flies elsewhere.
+    let untuned: Vec<&str> = refly
+        .trim_end_matches(" --tune all.twist=1.5")
+        .split(' ')
+        .skip(1)
+        .collect();
+    assert_eq!(untuned.len() + 2, words.len(), "{refly}");
+    let untuned = json_of(&[untuned.as_slice(), &["--format", "json"]].concat());
+    assert_ne!(untuned["summary"], report["summary"]);
+}
+
+#[test]
 fn a_few_of_the_thirty_starts_end_to_end_are_caught_by_simulate_flying_the_written_file() {
     for i in [0, 4, 8] {
         let (design, t) = common::starts::start(i);

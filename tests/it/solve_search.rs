@@ -36,9 +36,12 @@ fn check_claim(what: &str, sim: &Simulator, sol: &Solution, tolerance_m: f64) ->
             outcome.caught_within(tolerance_m) && sol.summary.stop != StopReason::TimeLimit,
             "{what}: said found but {outcome:?} (tolerance {tolerance_m} m)"
         );
-        assert!(sol.verdict().starts_with("found: caught"), "{what}");
+        assert!(
+            boomsim::present::verdict(sol).starts_with("found: caught"),
+            "{what}"
+        );
     } else {
-        let v = sol.verdict();
+        let v = boomsim::present::verdict(sol);
         assert!(
             v.starts_with("best found: ") && v.contains("not reached after"),
             "{what}: {v}"

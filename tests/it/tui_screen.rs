@@ -796,7 +796,7 @@ fn a_chosen_event_is_scored_in_the_flight_box() {
     let score = app.event_score().expect("Aussie Round chosen");
     for (w, h) in SIZES {
         let screen = text(draw(&app, w, h).backend().buffer());
-        let row = format!("Aussie      {}", score.describe());
+        let row = format!("Aussie      {}", boomsim::present::score_words(&score));
         assert!(screen.contains(&row), "{w}x{h}: {row}\n{screen}");
         // Every row through the catch, at every size (at 80×24 the box gives up its border
         // for them).
@@ -1148,7 +1148,10 @@ fn the_other_models_path_stays_after_m() {
     for (w, h) in [(80, 24), (100, 30)] {
         let s = text(draw(&app, w, h).backend().buffer());
         assert!(
-            flat(&s).contains(&format!("with Hess {}", hess.outcome.describe())),
+            flat(&s).contains(&format!(
+                "with Hess {}",
+                boomsim::present::return_words(&hess.outcome)
+            )),
             "{w}x{h}:\n{s}"
         );
         assert!(
@@ -1170,7 +1173,10 @@ fn the_other_models_path_stays_after_m() {
     press(&mut app, &[KeyCode::Char('m')]);
     let s = text(draw(&app, 100, 30).backend().buffer());
     assert!(
-        flat(&s).contains(&format!("rigid body {}", rigid.outcome.describe())),
+        flat(&s).contains(&format!(
+            "rigid body {}",
+            boomsim::present::return_words(&rigid.outcome)
+        )),
         "the reverse:\n{s}"
     );
     assert!(app.status.contains(", rigid body). "), "{}", app.status);

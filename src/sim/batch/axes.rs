@@ -3,7 +3,7 @@
 
 use super::{BatchError, MAX_AXIS_COUNT};
 use crate::design::{Design, Param};
-use crate::input::fmt_num;
+use crate::units::fmt_num;
 
 /// One axis of a map: `count` values from `low` to `high`, evenly spaced.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,8 +1,6 @@
 //! Undo and redo: every change of the throw, the tuning or the settings is recorded with the
 //! state before it, and what it did to the return is said once the flight is re-simulated.
 
-use crate::sim::FlightSummary;
-
 use super::{App, State};
 
 /// One recorded change: the state before it, and what it was.
@@ -71,33 +69,5 @@ impl App {
         }
         self.changed(format!("{verb} {}", change.what));
         self.restore(change.before);
-    }
-}
-
-/// What a change did to the return, in the library's words: the new return, and whether it
-/// is nearer than before.
-pub(super) fn describe_effect(
-    before: Option<FlightSummary>,
-    after: Option<FlightSummary>,
-) -> String {
-    let Some(after) = after else {
-        return "the flight failed".to_string();
-    };
-    let now = after.outcome.describe();
-    match (
-        before.as_ref().and_then(|b| b.outcome.distance_m()),
-        after.outcome.distance_m(),
-    ) {
-        (Some(b), Some(a)) => {
-            let verdict = if a + 0.05 < b {
-                "closer"
-            } else if a > b + 0.05 {
-                "farther"
-            } else {
-                "about the same"
-            };
-            format!("{now} ({verdict}; was {b:.1} m)")
-        }
-        _ => now,
     }
 }

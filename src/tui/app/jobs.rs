@@ -16,7 +16,6 @@ use crate::throw::{Throw, ThrowParam};
 
 use super::super::catch_map::{CatchMap, MapKey};
 use super::super::sliders::SliderSpec;
-use super::history::describe_effect;
 use super::{
     App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
     THROWER_CONTROLS, forgiveness_spec,
@@ -281,16 +280,6 @@ fn on_slider_steps(
     solution
 }
 
-/// The search's verdict in `boomsim solve`'s words ("found: …", or "best found: … (tolerance …
-/// not reached after N flights)"), a found one with its count of flights too.
-pub fn verdict(solution: &Solution) -> String {
-    if solution.found {
-        format!("{} in {} flights", solution.verdict(), solution.flights)
-    } else {
-        solution.verdict()
-    }
-}
-
 impl Job {
     /// Flies the job's flights (the part that may take long; it touches nothing but its input).
     pub fn run(self) -> JobResult {
@@ -525,7 +514,12 @@ impl App {
                     self.status = switched
                         .then(|| self.model_switch_status(&change))
                         .flatten()
-                        .unwrap_or_else(|| format!("{change}: {}", describe_effect(before, after)));
+                        .unwrap_or_else(|| {
+                            format!(
+                                "{change}: {}",
+                                crate::present::effect_words(before.as_ref(), after.as_ref())
+                            )
+                        });
                     self.status_kind = StatusKind::Info;
                 }
                 if self.flight.is_err() {
@@ -562,12 +556,12 @@ impl App {
                         } else if solution.throw == self.throw {
                             self.info(format!(
                                 "{}: the throw on screen already",
-                                verdict(&solution)
+                                crate::present::verdict_in_flights(&solution)
                             ));
                         } else {
                             self.info(format!(
                                 "{} ({} ms): Enter takes it, Esc discards it",
-                                verdict(&solution),
+                                crate::present::verdict_in_flights(&solution),
                                 solution.elapsed.as_millis()
                             ));
                             self.overlay = Overlay::Found(Box::new(Found {

@@ -237,12 +237,12 @@ impl App {
             .zip([dx, dy])
             .filter(|(_, d)| *d != 0)
             .map(|(&p, _)| {
-                format!(
-                    "{} {} {}",
-                    self.axis_label(p),
-                    self.axis_spec(p)
+                crate::present::set_words(
+                    &self.axis_label(p),
+                    &self
+                        .axis_spec(p)
                         .format(p.get(&self.design, &throw, &tuning)),
-                    p.unit()
+                    p.unit(),
                 )
             })
             .collect::<Vec<_>>()

@@ -72,12 +72,12 @@ impl App {
             "map cell {}",
             values
                 .iter()
-                .map(|&(p, _)| format!(
-                    "{} {} {}",
-                    self.axis_label(p),
-                    self.axis_spec(p)
+                .map(|&(p, _)| crate::present::set_words(
+                    &self.axis_label(p),
+                    &self
+                        .axis_spec(p)
                         .format(p.get(&self.design, &throw, &tuning)),
-                    p.unit()
+                    p.unit(),
                 ))
                 .collect::<Vec<_>>()
                 .join(", ")

@@ -102,8 +102,8 @@ impl App {
         let now = self.flight()?;
         Some(format!(
             "{change}: {} (was: {}, {}). {}",
-            now.summary.outcome.describe(),
-            other.flight.summary.outcome.describe(),
+            crate::present::return_words(&now.summary.outcome),
+            crate::present::return_words(&other.flight.summary.outcome),
             model_words(other.model),
             why_they_differ(self.design.arms.len(), now.summary.tip_speed_ratio)
         ))
@@ -138,7 +138,7 @@ mod tests {
         assert!(
             app.status.contains(&format!(
                 " (was: {}, Hess's model). A two-blader is not a gyroscope",
-                hess.summary.outcome.describe()
+                crate::present::return_words(&hess.summary.outcome)
             )),
             "{}",
             app.status

@@ -1,7 +1,7 @@
 //! Saving and flying again: the status line after a save and the command (with the model's
-//! flags) that flies the saved files again.
+//! flags, in [`crate::present::Refly`]'s words) that flies the saved files again.
 
-use crate::sim::{Model, Preset, SimConfig};
+use crate::present::{Refly, ThrowGiven};
 
 use super::{App, Effect, SavedFiles, StatusKind};
 
@@ -27,9 +27,7 @@ impl App {
             Some(d) => format!("{} and {d}", files.throw),
             None => files.throw.clone(),
         };
-        let command = self
-            .refly_command(files)
-            .replacen("boomsim ", "boomsim simulate ", 1);
+        let command = self.refly(files).simulate_command();
         Some(format!(
             "boomsim: saved {written}
 fly it again: {command}"
@@ -38,13 +36,18 @@ fly it again: {command}"
 
     /// The command that flies saved files with the current simulation settings.
     pub fn refly_command(&self, files: &SavedFiles) -> String {
-        let design = files.design.as_deref().unwrap_or(&self.design_source);
-        let mut cmd = format!("boomsim --design {design} --throw {}", files.throw);
-        for flag in model_flags(&self.config) {
-            cmd.push(' ');
-            cmd.push_str(&flag);
+        self.refly(files).ui_command()
+    }
+
+    /// The saved files and the settings on screen, as a re-fly command: the design file when
+    /// one was saved (it holds the tuning), else the design as it was opened.
+    fn refly<'a>(&'a self, files: &'a SavedFiles) -> Refly<'a> {
+        Refly {
+            design: files.design.as_deref().unwrap_or(&self.design_source),
+            throw: ThrowGiven::File(&files.throw),
+            tunes: Vec::new(),
+            config: &self.config,
         }
-        cmd
     }
 
     pub(super) fn save(&mut self) -> Option<Effect> {
@@ -61,52 +64,5 @@ fly it again: {command}"
             return None;
         }
         Some(Effect::Save)
-    }
-}
-
-/// The command-line flags that give `config` (nothing for the defaults), so that a re-fly
-/// command reproduces the screen.
-pub fn model_flags(config: &SimConfig) -> Vec<String> {
-    let default = SimConfig::default();
-    let mut flags = Vec::new();
-    if config.model == Model::Rigid {
-        flags.push("--model rigid".to_string());
-        if config.dt_s != SimConfig::rigid().dt_s {
-            flags.push(format!("--dt {}", config.dt_s));
-        }
-    } else {
-        hess_step_flags(config, &mut flags);
-    }
-    if !config.inflow.is_none() {
-        flags.push(format!("--inflow {}", config.inflow.name()));
-    }
-    if config.min_range_m != default.min_range_m {
-        flags.push(format!("--min-range {}", config.min_range_m));
-    }
-    if config.integrator != default.integrator && config.model == Model::Hess {
-        flags.push("--integrator rk4".to_string());
-    }
-    if config.gravity_m_s2 != default.gravity_m_s2 {
-        flags.push(format!("--gravity {}", config.gravity_m_s2));
-    }
-    if config.air_density_kg_m3 != default.air_density_kg_m3 {
-        flags.push(format!("--air-density {}", config.air_density_kg_m3));
-    }
-    if config.t_max_s != default.t_max_s {
-        flags.push(format!("--t-max {}", config.t_max_s));
-    }
-    flags
-}
-
-/// The step flags of Hess's model: a preset, or Δt, N and the refresh.
-fn hess_step_flags(config: &SimConfig, flags: &mut Vec<String>) {
-    match config.preset_name() {
-        Some(Preset::Coarse) => {}
-        Some(p) => flags.push(format!("--preset {}", p.name())),
-        None => {
-            flags.push(format!("--dt {}", config.dt_s));
-            flags.push(format!("--phases {}", config.phases));
-            flags.push(format!("--refresh {}", config.refresh));
-        }
     }
 }

@@ -64,11 +64,12 @@ impl App {
 
 #[cfg(test)]
 mod tests {
+    use crate::present::model_flags;
+    use crate::present::verdict_in_flights as verdict;
     use crate::sim::events::{self, Event, EventOptions};
     use crate::sim::solve::Goal;
     use crate::sim::{Inflow, Simulator};
-    use crate::tui::app::jobs::verdict;
-    use crate::tui::app::{App, Message, Overlay, model_flags};
+    use crate::tui::app::{App, Message, Overlay};
 
     fn settled(app: &mut App, messages: &[Message]) {
         for m in messages {

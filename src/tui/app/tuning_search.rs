@@ -196,7 +196,7 @@ impl App {
             self.info("the throw or the tuning changed during the search: f searches again".into());
             return;
         }
-        let verdict = super::jobs::verdict(&solution);
+        let verdict = crate::present::verdict_in_flights(&solution);
         if found.tuning == self.tuning {
             self.info(format!("{verdict}: the tuning on screen already"));
             return;

@@ -190,24 +190,18 @@ impl App {
         let mut tuning = self.tuning.clone();
         let mut throw = self.throw;
         p.set(&self.design, &mut throw, &mut tuning, new);
-        let unit = if p.unit().is_empty() {
-            String::new()
-        } else {
-            format!(" {}", p.unit())
-        };
         let spec = param_spec(p);
         let what = match p {
-            Param::Shape(s) => format!("{} {}{unit}", s.name(&self.design), spec.format(new)),
-            _ => {
-                // "+0.5 °", "-1 °", and back at none "0 °" (never "+0 °").
-                let shown = spec.format(new).parse::<f64>().unwrap_or(new);
-                let change = if shown == 0.0 {
-                    "0".to_string()
-                } else {
-                    format!("{shown:+}")
-                };
-                format!("{}: {} {change}{unit}", self.arm_name(), Self::row_label(p))
+            Param::Shape(s) => {
+                crate::present::set_words(&s.name(&self.design), &spec.format(new), p.unit())
             }
+            _ => crate::present::offset_words(
+                self.arm_name(),
+                Self::row_label(p),
+                // The offset as the row shows it: back at none "0", never "+0".
+                spec.format(new).parse::<f64>().unwrap_or(new),
+                p.unit(),
+            ),
         };
         if let Err(e) = self.design.try_tuned(&tuning) {
             self.status = format!("not set: {what}: {e}");

@@ -5,8 +5,8 @@
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
-use crate::input::fmt_num;
 use crate::theme;
+use crate::units::fmt_num;
 
 use super::super::sliders::SliderSpec;
 use super::style::Look;

@@ -351,12 +351,12 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
     };
     // The words of `boomsim solve`: found, or the best found and the goal it did not reach.
     lines.push(Line::styled(
-        look.text(&s.verdict()),
+        look.text(&crate::present::verdict(s)),
         look.bold().fg(look.colour(verdict)),
     ));
     if !s.found {
         for p in &s.pressed {
-            lines.push(Line::raw(look.text(&p.describe())));
+            lines.push(Line::raw(look.text(&crate::present::pressed_words(p))));
         }
     }
     let held = if found.tuning.is_some() {

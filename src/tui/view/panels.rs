@@ -435,8 +435,8 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             // The range where it fits on the line.
             let with_range = look.text(&format!(
                 "{hint}; {} to {}{unit}",
-                crate::input::fmt_num(spec.min),
-                crate::input::fmt_num(spec.max)
+                crate::units::fmt_num(spec.min),
+                crate::units::fmt_num(spec.max)
             ));
             let text = if with_range.chars().count() <= width as usize {
                 with_range

@@ -72,7 +72,7 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
             1,
             (
                 other.label().to_string(),
-                other.flight.summary.outcome.describe(),
+                crate::present::return_words(&other.flight.summary.outcome),
                 look.dim(),
             ),
         );
@@ -123,7 +123,7 @@ fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
         crate::sim::events::Event::Aussie => "Aussie",
         e => e.label(),
     };
-    let mut value = score.describe();
+    let mut value = crate::present::score_words(score);
     if let Some(why) = score.zero_because {
         value.push_str(&format!(": {why}"));
     } else if !score.parts.is_empty() {
@@ -132,7 +132,7 @@ fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
             .iter()
             // Points add up to points; the timed events' parts are times.
             .map(|p| match score.event.unit() {
-                "points" => format!("{} {}", p.name, crate::input::fmt_num(p.value)),
+                "points" => format!("{} {}", p.name, crate::units::fmt_num(p.value)),
                 _ => format!("{} {:.1} s", p.name, p.value),
             })
             .collect();

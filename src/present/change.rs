@@ -1,0 +1,133 @@
+//! What changed: a value as it was set, a throw value and how far it moved (in `solve`'s
+//! report), and what a change in the terminal UI did to the return.
+
+use crate::sim::FlightSummary;
+use crate::throw::{Throw, ThrowParam};
+use crate::units::with_unit;
+
+use super::flight::return_words;
+
+/// A value as it was set, for the terminal UI's status line and undo list: `spin 10.0 Hz`,
+/// `elbow 119.0 °`, `weights 2` (no unit). The unit stands apart from the number, as in the
+/// UI's slider rows, whose units line up in a column.
+pub fn set_words(name: &str, shown: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        format!("{name} {shown}")
+    } else {
+        format!("{name} {shown} {unit}")
+    }
+}
+
+/// A tuning offset as it was set on one arm: `lift: twist +0.5 °`, and back at none `lift:
+/// twist 0 °` (never `+0`). `shown` is the offset as the row shows it.
+pub fn offset_words(arm: &str, label: &str, shown: f64, unit: &str) -> String {
+    let change = if shown == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{shown:+}")
+    };
+    format!("{arm}: {}", set_words(label, &change, unit))
+}
+
+/// A throw value as a report writes it: one decimal and the unit, `45.0°`, `9.5 Hz`.
+pub fn value_words(p: ThrowParam, t: &Throw) -> String {
+    with_unit(&format!("{:.1}", p.get(t)), p.unit())
+}
+
+/// A throw value's change in a thrower's words: `+4.2°`, `-1.0 Hz`, `no change` (under 0.05);
+/// the angle to the wind goes the short way round ([`ThrowParam::change`]).
+pub fn change_words(p: ThrowParam, from: &Throw, to: &Throw) -> String {
+    let d = p.change(from, to);
+    if d.abs() < 0.05 {
+        return "no change".to_string();
+    }
+    with_unit(&format!("{d:+.1}"), p.unit())
+}
+
+/// What a change did to the return: the new return, and whether it comes back nearer than
+/// before (`lands 3.1 m from the thrower (closer; was 5.2 m)`), or that the flight failed.
+pub fn effect_words(before: Option<&FlightSummary>, after: Option<&FlightSummary>) -> String {
+    let Some(after) = after else {
+        return "the flight failed".to_string();
+    };
+    let now = return_words(&after.outcome);
+    match (
+        before.and_then(|b| b.outcome.distance_m()),
+        after.outcome.distance_m(),
+    ) {
+        (Some(b), Some(a)) => {
+            let verdict = if a + 0.05 < b {
+                "closer"
+            } else if a > b + 0.05 {
+                "farther"
+            } else {
+                "about the same"
+            };
+            format!("{now} ({verdict}; was {b:.1} m)")
+        }
+        _ => now,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Return;
+
+    #[test]
+    fn a_value_set_reads_as_its_row_shows_it() {
+        assert_eq!(set_words("spin", "10.0", "Hz"), "spin 10.0 Hz");
+        assert_eq!(set_words("weights", "2", ""), "weights 2");
+        assert_eq!(
+            offset_words("lift", "twist", 0.5, "°"),
+            "lift: twist +0.5 °"
+        );
+        assert_eq!(offset_words("lift", "twist", -1.0, "°"), "lift: twist -1 °");
+        assert_eq!(offset_words("lift", "twist", 0.0, "°"), "lift: twist 0 °");
+    }
+
+    #[test]
+    fn a_change_under_a_twentieth_is_no_change_and_the_wind_goes_the_short_way() {
+        let from = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        let mut to = from;
+        ThrowParam::Spin.set(&mut to, from.spin_hz + 0.04);
+        assert_eq!(change_words(ThrowParam::Spin, &from, &to), "no change");
+        ThrowParam::Spin.set(&mut to, from.spin_hz - 1.0);
+        assert_eq!(change_words(ThrowParam::Spin, &from, &to), "-1.0 Hz");
+        let mut start = from;
+        ThrowParam::WindAngle.set(&mut start, 89.0);
+        ThrowParam::WindAngle.set(&mut to, -172.0);
+        assert_eq!(change_words(ThrowParam::WindAngle, &start, &to), "+99.0°");
+        assert_eq!(value_words(ThrowParam::WindAngle, &to), "-172.0°");
+    }
+
+    #[test]
+    fn an_effect_says_closer_or_farther_only_past_five_centimetres() {
+        let design = crate::design::Design::builtin("classic2d").expect("a built-in design");
+        let throw = design.throw.expect("its sample throw");
+        let flown = crate::sim::Simulator::new(&design.boomerang(), &Default::default())
+            .and_then(|sim| sim.fly_summary(&throw))
+            .expect("the sample throw flies");
+        let summary = |d: f64| FlightSummary {
+            outcome: Return::Landed { distance_m: d },
+            ..flown
+        };
+        let (far, near, same) = (summary(5.2), summary(3.1), summary(5.23));
+        assert_eq!(
+            effect_words(Some(&far), Some(&near)),
+            "lands 3.1 m from the thrower (closer; was 5.2 m)"
+        );
+        assert_eq!(
+            effect_words(Some(&near), Some(&far)),
+            "lands 5.2 m from the thrower (farther; was 3.1 m)"
+        );
+        assert!(effect_words(Some(&far), Some(&same)).contains("(about the same; was 5.2 m)"));
+        assert_eq!(
+            effect_words(None, Some(&near)),
+            "lands 3.1 m from the thrower"
+        );
+        assert_eq!(effect_words(Some(&far), None), "the flight failed");
+    }
+}

@@ -1,0 +1,402 @@
+//! A flight's words: its return and why it stopped, the summary as labelled rows (text report,
+//! UI box) and as short parts (a figure's header), the landing point in a thrower's words, the
+//! throw in one line and what a flight scores in an event.
+
+use crate::sim::events::{EventScore, Expected};
+use crate::sim::{Flight, FlightSummary, Return, StopReason};
+use crate::throw::Throw;
+use crate::units::{fixed, fmt_num};
+
+/// How good a return is, for colouring it: near, middling, far, or none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Caught or landed within 3 m.
+    Near,
+    /// Within 10 m.
+    Middling,
+    /// Farther.
+    Far,
+    /// Fell short or did not come down.
+    NoReturn,
+}
+
+impl Verdict {
+    /// The verdict on a return.
+    pub fn of(r: &Return) -> Verdict {
+        match r.distance_m() {
+            Some(d) if d <= 3.0 => Verdict::Near,
+            Some(d) if d <= 10.0 => Verdict::Middling,
+            Some(_) => Verdict::Far,
+            None => Verdict::NoReturn,
+        }
+    }
+}
+
+/// One labelled line of a flight summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummaryRow {
+    /// The label, e.g. `range`.
+    pub label: &'static str,
+    /// The value in words and units, e.g. `17.7 m at 2.3 s`.
+    pub value: String,
+}
+
+/// Where a point lies for the thrower: `3.4 m ahead, 4.6 m right` (X ahead, +Y left).
+pub fn ahead_and_side(p: [f64; 2]) -> String {
+    let ahead = if p[0] >= 0.0 {
+        format!("{:.1} m ahead", p[0])
+    } else {
+        format!("{:.1} m behind", -p[0])
+    };
+    let side = if p[1] <= 0.0 {
+        format!("{:.1} m right", -p[1])
+    } else {
+        format!("{:.1} m left", p[1])
+    };
+    format!("{ahead}, {side}")
+}
+
+/// The flight summary as labelled rows, in the order a thrower reads them: the return first.
+pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
+    let s: &FlightSummary = &flight.summary;
+    let row = |label, value| SummaryRow { label, value };
+    let mut rows = vec![
+        row("comes back", return_words(&s.outcome)),
+        row(
+            "range",
+            format!("{:.1} m at {:.1} s", s.range_m, s.range_t_s),
+        ),
+        row(
+            "greatest height",
+            format!("{:.1} m at {:.1} s", s.max_height_m, s.max_height_t_s),
+        ),
+        row(
+            "flight time",
+            format!("{:.2} s ({})", s.flight_time_s, stop_words(s.stop)),
+        ),
+    ];
+    rows.push(match (s.landing_point_m, s.landing_distance_m) {
+        (Some(p), Some(d)) => row(
+            "landing",
+            format!("{d:.1} m from the thrower: {}", ahead_and_side(p)),
+        ),
+        _ => {
+            let last = flight.samples.last().copied();
+            let (d, h) = last.map_or((0.0, 0.0), |l| (l.distance_m(), l.height_m()));
+            row(
+                "landing",
+                format!("did not land; last seen {d:.1} m from the thrower, {h:.1} m up"),
+            )
+        }
+    });
+    rows.push(match s.catch {
+        Some(c) => row(
+            "catch",
+            format!(
+                "{:.1} m from the thrower at {:.1} s, {:.1} m up",
+                c.distance_m, c.t_s, c.position_m[2]
+            ),
+        ),
+        None => row(
+            "catch",
+            "none (never between 0.5 and 2.5 m up after the range point)".to_string(),
+        ),
+    });
+    rows.push(row(
+        "spin left",
+        format!(
+            "{:.1} Hz ({:.0}% of release)",
+            s.final_spin_hz,
+            100.0 * s.spin_left_fraction
+        ),
+    ));
+    rows.push(row("speed left", format!("{:.1} m/s", s.final_speed_m_s)));
+    rows.push(row(
+        "least stand-up",
+        format!(
+            "{}° at {:.1} s",
+            fixed(s.min_stand_up_deg, 1),
+            s.min_stand_up_t_s
+        ),
+    ));
+    rows
+}
+
+/// [`summary_rows`] in the shorter words of a narrow screen (the terminal UI's flight box): the
+/// landing and the catch without "from the thrower" (the return, first, already says from
+/// where), and the least stand-up as `stand-up  least 12.3° at 7.7 s`, so that no label needs
+/// two rows.
+pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
+    let s: &FlightSummary = &flight.summary;
+    summary_rows(flight)
+        .into_iter()
+        .map(|row| match row.label {
+            "landing" => match (s.landing_point_m, s.landing_distance_m) {
+                (Some(p), Some(d)) => SummaryRow {
+                    label: "landing",
+                    value: format!("{d:.1} m: {}", ahead_and_side(p)),
+                },
+                _ => row,
+            },
+            "catch" => match s.catch {
+                Some(c) => SummaryRow {
+                    label: "catch",
+                    value: format!(
+                        "{:.1} m at {:.1} s, {:.1} m up",
+                        c.distance_m, c.t_s, c.position_m[2]
+                    ),
+                },
+                None => SummaryRow {
+                    label: "catch",
+                    value: "none (never 0.5–2.5 m up on the way back)".to_string(),
+                },
+            },
+            "least stand-up" => SummaryRow {
+                label: "stand-up",
+                value: format!("least {}", row.value),
+            },
+            _ => row,
+        })
+        .collect()
+}
+
+/// The flight summary in a few short parts, for a figure's header line.
+pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
+    let mut parts = vec![
+        return_words(&s.outcome),
+        format!("range {:.1} m at {:.1} s", s.range_m, s.range_t_s),
+        format!("greatest height {:.1} m", s.max_height_m),
+        format!("flight time {:.2} s", s.flight_time_s),
+    ];
+    if s.stop != StopReason::Landed {
+        parts.push(stop_words(s.stop).to_string());
+    }
+    parts
+}
+
+/// A flight's event score as one row: `Aussie Round     14 points: distance 0 (range 15.7 m),
+/// catch 4 (caught), accuracy 10 (caught 0.21 m out)`, or with why it scores nothing.
+pub fn event_row(e: &EventScore) -> SummaryRow {
+    let parts: Vec<String> = e
+        .parts
+        .iter()
+        .map(|p| {
+            let v = if e.event.unit() == "points" {
+                fmt_num(p.value)
+            } else {
+                format!("{:.1} s", p.value)
+            };
+            format!("{} {v} ({})", p.name, p.detail)
+        })
+        .collect();
+    let mut value = score_words(e);
+    if !parts.is_empty() {
+        value = format!("{value}: {}", parts.join(", "));
+    }
+    if let Some(why) = e.zero_because {
+        value = format!("{value} ({why})");
+    }
+    SummaryRow {
+        label: e.event.label(),
+        value,
+    }
+}
+
+/// A return in the words every screen uses: `caught 0.4 m from the thrower`, `lands 5.7 m from
+/// the thrower`, `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m
+/// up`.
+pub fn return_words(r: &Return) -> String {
+    match *r {
+        Return::Caught { distance_m, .. } => {
+            format!("caught {distance_m:.1} m from the thrower")
+        }
+        Return::Landed { distance_m } => format!("lands {distance_m:.1} m from the thrower"),
+        Return::FellShort {
+            range_m,
+            min_range_m,
+        } => format!(
+            "fell short: range {} m, under the {} m minimum",
+            short_range(range_m, min_range_m),
+            fmt_num(min_range_m)
+        ),
+        Return::NotDown {
+            distance_m,
+            height_m,
+        } => format!("not down: {distance_m:.1} m away, {height_m:.1} m up"),
+    }
+}
+
+/// A range that fell short of `min_range_m`, written so that it reads as under it: one decimal,
+/// or as many more (up to four) as it takes not to round up to the minimum (9.96 m under a
+/// 10 m minimum is "9.96", never "10.0"); past that, cut down rather than rounded.
+fn short_range(range_m: f64, min_range_m: f64) -> String {
+    for decimals in 1..=4 {
+        let text = fixed(range_m, decimals);
+        if text.parse::<f64>().is_ok_and(|shown| shown < min_range_m) {
+            return text;
+        }
+    }
+    fixed((range_m * 1e4).floor() / 1e4, 4)
+}
+
+/// Why a flight stopped, in words.
+pub fn stop_words(stop: StopReason) -> &'static str {
+    match stop {
+        StopReason::Landed => "landed",
+        StopReason::TimeLimit => "time limit reached",
+        StopReason::SpinTooLow => "spin fell below 1 Hz",
+        StopReason::TooSlow => "speed fell below 0.1 m/s",
+        StopReason::InflowUnsolved => {
+            "the arm wake's inflow had no fixed point within 100 load evaluations"
+        }
+    }
+}
+
+/// The throw in one line, as throwers say it.
+pub fn throw_words(t: &Throw) -> String {
+    let mut words = format!(
+        "spin {:.1} Hz, speed {:.1} m/s, layover {}° (stand-up {}°), aim {}°, {}° to the wind, wind {:.1} m/s, incidence {}°, released at {:.2} m",
+        t.spin_hz,
+        t.speed_m_s,
+        fixed(t.layover_deg(), 0),
+        fixed(t.stand_up_deg, 0),
+        fixed(t.aim_deg, 0),
+        fixed(t.wind_angle_deg, 0),
+        t.wind_m_s,
+        fixed(t.incidence_deg, 0),
+        t.height_m
+    );
+    if t.release_phase_deg != 0.0 {
+        words.push_str(&format!(
+            ", release phase {}°",
+            fixed(t.release_phase_deg, 0)
+        ));
+    }
+    words
+}
+
+/// A score in words: `14 points`, `52.3 s`, `no score`.
+pub fn score_words(e: &EventScore) -> String {
+    match e.score {
+        Some(v) => match e.event.unit() {
+            "s" => format!("{v:.1} s"),
+            unit => format!("{} {unit}", fmt_num(v)),
+        },
+        None => "no score".to_string(),
+    }
+}
+
+/// An expected score in words: `11.30 points (scores in 82% of throws)`, `41.0 s (scores in 90%
+/// of throws)`, `never completes (scores in 0% of throws)`.
+pub fn expected_words(e: &Expected) -> String {
+    let share = format!("scores in {:.0}% of throws", 100.0 * e.scoring_share);
+    match e.expected {
+        Some(v) if e.event.unit() == "s" => format!("{v:.1} s ({share})"),
+        Some(v) => format!("{v:.2} {} ({share})", e.event.unit()),
+        None => format!("never completes ({share})"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::events::Event;
+
+    #[test]
+    fn a_return_reads_as_the_thrower_sees_it() {
+        let caught = Return::Caught {
+            distance_m: 0.44,
+            t_s: 5.0,
+        };
+        assert_eq!(return_words(&caught), "caught 0.4 m from the thrower");
+        assert_eq!(
+            return_words(&Return::Landed { distance_m: 5.66 }),
+            "lands 5.7 m from the thrower"
+        );
+        let up = Return::NotDown {
+            distance_m: 4.0,
+            height_m: 3.0,
+        };
+        assert_eq!(return_words(&up), "not down: 4.0 m away, 3.0 m up");
+        let dud = Return::FellShort {
+            range_m: 3.0,
+            min_range_m: 10.0,
+        };
+        assert_eq!(
+            return_words(&dud),
+            "fell short: range 3.0 m, under the 10 m minimum"
+        );
+    }
+
+    #[test]
+    fn a_range_that_fell_short_never_reads_as_the_minimum() {
+        // Regression (issue 18): 9.96 m was written "10.0 m, under the 10 m minimum".
+        let words = |range_m| {
+            return_words(&Return::FellShort {
+                range_m,
+                min_range_m: 10.0,
+            })
+        };
+        assert_eq!(
+            words(9.96),
+            "fell short: range 9.96 m, under the 10 m minimum"
+        );
+        assert_eq!(
+            words(9.999_999),
+            "fell short: range 9.9999 m, under the 10 m minimum"
+        );
+    }
+
+    #[test]
+    fn every_stop_has_its_own_words() {
+        let all = [
+            StopReason::Landed,
+            StopReason::TimeLimit,
+            StopReason::SpinTooLow,
+            StopReason::TooSlow,
+            StopReason::InflowUnsolved,
+        ];
+        let words: std::collections::BTreeSet<&str> = all.iter().map(|&s| stop_words(s)).collect();
+        assert_eq!(words.len(), all.len());
+        assert_eq!(stop_words(StopReason::SpinTooLow), "spin fell below 1 Hz");
+    }
+
+    #[test]
+    fn the_throw_in_one_line_names_the_release_phase_only_when_it_is_set() {
+        let mut t = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        t.stand_up_deg = 70.0;
+        t.aim_deg = -0.2;
+        let line = throw_words(&t);
+        assert!(
+            line.contains("layover 20° (stand-up 70°), aim 0°,"),
+            "{line}"
+        );
+        assert!(!line.contains("release phase"), "{line}");
+        t.release_phase_deg = 45.0;
+        assert!(throw_words(&t).ends_with(", release phase 45°"));
+    }
+
+    #[test]
+    fn scores_read_in_their_event_s_unit() {
+        let score = |event, score| EventScore {
+            event,
+            score,
+            parts: Vec::new(),
+            zero_because: None,
+        };
+        assert_eq!(score_words(&score(Event::Aussie, Some(14.0))), "14 points");
+        assert_eq!(score_words(&score(Event::FastCatch, Some(52.34))), "52.3 s");
+        assert_eq!(score_words(&score(Event::Mta, None)), "no score");
+        let expected = Expected {
+            event: Event::Aussie,
+            expected: Some(11.3),
+            scoring_share: 0.82,
+        };
+        assert_eq!(
+            expected_words(&expected),
+            "11.30 points (scores in 82% of throws)"
+        );
+    }
+}

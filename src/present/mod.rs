@@ -1,0 +1,44 @@
+//! The words a person reads, written once for the command line, the figures and the terminal UI.
+//! Everything here is pure text: no terminal, no drawing, and no physics of its own — the
+//! library below (`throw`, `design`, `sim`) answers in numbers and kinds, and this turns them
+//! into a thrower's words.
+//!
+//! * [`flight`]: a flight's words: its return and why it stopped, the summary as labelled rows
+//!   (text report, UI box) and as short parts (a figure's header), the landing point, the throw
+//!   in one line, event scores.
+//! * [`batch`]: many flights' words: a scatter's spread and the share that comes back, and how
+//!   far two models' paths part.
+//! * [`settings`]: the model settings: what the sides of a comparison are called, the steps and
+//!   the settings in a sentence, the flags that give them, and the command that flies a throw
+//!   again.
+//! * [`search`]: a search's words: the goal, the verdict, the bounds a found throw presses on.
+//! * [`change`]: what changed: a value as it was set, a throw value and how far it moved, and
+//!   what a change in the terminal UI did to the return.
+//! * [`design`]: a design's words: its material.
+//!
+//! Numbers are written with [`crate::units::fmt_num`], [`crate::units::fixed`],
+//! [`crate::units::trimmed`] and [`crate::units::with_unit`]: the library's own error messages
+//! (an allowed range, a refused value) need them too, and this module sits above the library,
+//! so they live in `units`, below both.
+
+pub mod batch;
+pub mod change;
+pub mod design;
+pub mod flight;
+pub mod search;
+pub mod settings;
+
+pub use batch::{
+    COMES_BACK_COMPUTING, comes_back_line, comes_back_share, comes_back_within,
+    comes_back_within_computing, separation_words, spread_words,
+};
+pub use change::{change_words, effect_words, offset_words, set_words, value_words};
+pub use design::material_words;
+pub use flight::{
+    SummaryRow, Verdict, ahead_and_side, event_row, expected_words, return_words, score_words,
+    short_summary_rows, stop_words, summary_parts, summary_rows, throw_words,
+};
+pub use search::{goal_words, pressed_words, search_return_words, verdict, verdict_in_flights};
+pub use settings::{
+    Refly, ThrowGiven, model_flags, model_label, settings_words, side_labels, steps_words,
+};

@@ -1,0 +1,271 @@
+//! The model settings in words: what a model and the sides of a comparison are called, the
+//! steps and the settings in a sentence, the flags that give them, and the one command that
+//! flies a throw again with every setting that changes its result (for `solve`'s report and the
+//! terminal UI's save alike).
+
+use std::fmt::Write as _;
+
+use crate::sim::{Integrator, Model, Preset, SimConfig};
+use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
+use crate::units::fmt_num;
+
+/// What a model is called beside another: `Hess`, `rigid body`.
+pub fn model_label(model: Model) -> &'static str {
+    match model {
+        Model::Hess => "Hess",
+        Model::Rigid => "rigid body",
+    }
+}
+
+/// What the two sides of a comparison are called when the user names them not: their models
+/// (`Hess`, `rigid body`) and, when both fly one model, what else tells them apart — the arm
+/// wake (`Hess, momentum inflow`), the preset or Δt, and failing all that `(a)` and `(b)`.
+pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
+    let [a, b] = configs;
+    let mut labels = configs.map(|c| model_label(c.model).to_string());
+    if a.model != b.model {
+        return labels;
+    }
+    let steps = |c: &SimConfig| match (c.model, c.preset_name()) {
+        (Model::Hess, Some(p)) => p.name().to_string(),
+        _ => format!("Δt {} s", fmt_num(c.dt_s)),
+    };
+    for (label, c) in labels.iter_mut().zip(configs) {
+        if a.inflow != b.inflow && !c.inflow.is_none() {
+            label.push_str(&format!(", {} inflow", c.inflow.name()));
+        }
+        if (a.dt_s, a.phases, a.refresh, a.integrator)
+            != (b.dt_s, b.phases, b.refresh, b.integrator)
+        {
+            label.push_str(&format!(", {}", steps(c)));
+        }
+    }
+    if labels[0] == labels[1] {
+        labels[0].push_str(" (a)");
+        labels[1].push_str(" (b)");
+    }
+    labels
+}
+
+/// The steps in short, for a screen's row and a status line: `Δt 0.01 s, 12 spin phases` for
+/// Hess's model, `rigid model, Δt 0.0001 s` for the rigid body.
+pub fn steps_words(c: &SimConfig) -> String {
+    match c.model {
+        Model::Rigid => format!("rigid model, Δt {} s", c.dt_s),
+        Model::Hess => format!("Δt {} s, {} spin phases", c.dt_s, c.phases),
+    }
+}
+
+/// The model, its steps and environment, and the inflow when one is on, in one sentence: what a
+/// report's `model` line says. Under Euler the loads are held for `refresh` steps; under RK4 they
+/// are evaluated at every stage, so `refresh` is not named.
+pub fn settings_words(c: &SimConfig) -> String {
+    let mut words = if c.model == Model::Rigid {
+        format!("rigid body (Δt {} s, RK4, loads at the instant)", c.dt_s)
+    } else {
+        let preset = c
+            .preset_name()
+            .map_or("custom".to_string(), |p| p.name().to_string());
+        let integration = match c.integrator {
+            Integrator::Euler => format!("loads every {} steps, Euler", c.refresh),
+            Integrator::Rk4 => "RK4, loads at every stage".to_string(),
+        };
+        format!("{preset} ({}, {integration})", steps_words(c))
+    };
+    words.push_str(&format!(
+        ", g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
+        c.gravity_m_s2,
+        c.air_density_kg_m3,
+        c.t_max_s,
+        fmt_num(c.min_range_m)
+    ));
+    if !c.inflow.is_none() {
+        words.push_str(&format!(", {}", c.inflow));
+    }
+    words
+}
+
+/// The command-line flags that give `config`, nothing for a default: `--model rigid`, a preset
+/// (or Δt, the spin phases and the refresh when no preset matches), `--inflow`, `--min-range`,
+/// `--integrator`, `--gravity`, `--air-density`, `--t-max`. Each value is written in Rust's
+/// shortest round-trip form, so the flags give back the same bits.
+pub fn model_flags(config: &SimConfig) -> Vec<String> {
+    let default = SimConfig::default();
+    let mut flags = Vec::new();
+    if config.model == Model::Rigid {
+        flags.push("--model rigid".to_string());
+        if config.dt_s != SimConfig::rigid().dt_s {
+            flags.push(format!("--dt {}", config.dt_s));
+        }
+    } else {
+        match config.preset_name() {
+            Some(Preset::Coarse) => {}
+            Some(p) => flags.push(format!("--preset {}", p.name())),
+            None => {
+                flags.push(format!("--dt {}", config.dt_s));
+                flags.push(format!("--phases {}", config.phases));
+                flags.push(format!("--refresh {}", config.refresh));
+            }
+        }
+    }
+    if !config.inflow.is_none() {
+        flags.push(format!("--inflow {}", config.inflow.name()));
+    }
+    if config.min_range_m != default.min_range_m {
+        flags.push(format!("--min-range {}", config.min_range_m));
+    }
+    if config.integrator != default.integrator && config.model == Model::Hess {
+        flags.push("--integrator rk4".to_string());
+    }
+    if config.gravity_m_s2 != default.gravity_m_s2 {
+        flags.push(format!("--gravity {}", config.gravity_m_s2));
+    }
+    if config.air_density_kg_m3 != default.air_density_kg_m3 {
+        flags.push(format!("--air-density {}", config.air_density_kg_m3));
+    }
+    if config.t_max_s != default.t_max_s {
+        flags.push(format!("--t-max {}", config.t_max_s));
+    }
+    flags
+}
+
+/// Where a re-fly command takes its throw from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ThrowGiven<'a> {
+    /// A throw file: `--throw PATH`.
+    File(&'a str),
+    /// Every value of the throw as a flag, under its registry name, to the bit.
+    Values(&'a Throw),
+    /// The design file's own sample throw: no throw flag.
+    InDesign,
+}
+
+/// The command that flies a throw again with every setting that changes its result: the design
+/// as given, the throw, the tuning values on top of the design, and the model's flags.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refly<'a> {
+    /// The design as the command line names it: a built-in name or a file.
+    pub design: &'a str,
+    /// The throw.
+    pub throw: ThrowGiven<'a>,
+    /// Tuning values on top of the design, as `--tune` takes them (`dingle.twist=1.5`), in order.
+    pub tunes: Vec<String>,
+    /// The simulation settings.
+    pub config: &'a SimConfig,
+}
+
+impl Refly<'_> {
+    /// `boomsim simulate …`: prints the flight.
+    pub fn simulate_command(&self) -> String {
+        self.command("boomsim simulate")
+    }
+
+    /// `boomsim …`: opens the terminal UI on it.
+    pub fn ui_command(&self) -> String {
+        self.command("boomsim")
+    }
+
+    fn command(&self, program: &str) -> String {
+        let mut c = format!("{program} --design {}", self.design);
+        match self.throw {
+            ThrowGiven::File(path) => {
+                let _ = write!(c, " --throw {path}");
+            }
+            ThrowGiven::Values(throw) => {
+                // Every value under its registry name. The throw holds the stand-up and the
+                // layover is derived from it (90° − stand-up), so the stand-up is written, which
+                // keeps every bit; the layover would be one rounding away.
+                for info in THROW_PARAMS
+                    .iter()
+                    .filter(|i| i.param != ThrowParam::Layover)
+                {
+                    let _ = write!(c, " --{} {}", info.name, (info.get)(throw));
+                }
+            }
+            ThrowGiven::InDesign => {}
+        }
+        for t in &self.tunes {
+            let _ = write!(c, " --tune {t}");
+        }
+        for flag in model_flags(self.config) {
+            let _ = write!(c, " {flag}");
+        }
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_settings_need_no_flags_and_each_other_setting_one() {
+        assert!(model_flags(&SimConfig::default()).is_empty());
+        let c = SimConfig {
+            gravity_m_s2: 9.7,
+            t_max_s: 20.0,
+            ..SimConfig::default()
+        };
+        assert_eq!(model_flags(&c), ["--gravity 9.7", "--t-max 20"]);
+        let mut rigid = SimConfig::rigid();
+        rigid.min_range_m = 20.0;
+        assert_eq!(model_flags(&rigid), ["--model rigid", "--min-range 20"]);
+        let custom = SimConfig {
+            dt_s: 0.002,
+            ..SimConfig::default()
+        };
+        assert_eq!(
+            model_flags(&custom)[..3],
+            [
+                "--dt 0.002".to_string(),
+                format!("--phases {}", custom.phases),
+                format!("--refresh {}", custom.refresh)
+            ]
+        );
+    }
+
+    #[test]
+    fn a_refly_command_names_the_throw_the_tuning_and_the_settings() {
+        let throw = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        let config = SimConfig {
+            min_range_m: 12.0,
+            ..SimConfig::default()
+        };
+        let refly = Refly {
+            design: "classic2d",
+            throw: ThrowGiven::File("t.toml"),
+            tunes: vec!["all.twist=1.5".to_string()],
+            config: &config,
+        };
+        assert_eq!(
+            refly.simulate_command(),
+            "boomsim simulate --design classic2d --throw t.toml --tune all.twist=1.5 --min-range 12"
+        );
+        assert!(
+            refly
+                .ui_command()
+                .starts_with("boomsim --design classic2d --throw")
+        );
+        let values = Refly {
+            throw: ThrowGiven::Values(&throw),
+            tunes: Vec::new(),
+            ..refly.clone()
+        }
+        .simulate_command();
+        for info in THROW_PARAMS {
+            let flag = format!(" --{} ", info.name);
+            assert_eq!(
+                values.contains(&flag),
+                info.param != ThrowParam::Layover,
+                "{values}: {flag}"
+            );
+        }
+        let in_design = Refly {
+            throw: ThrowGiven::InDesign,
+            ..refly
+        };
+        assert!(!in_design.simulate_command().contains("--throw"));
+    }
+}
