@@ -228,17 +228,6 @@ impl EventArgs {
     }
 }
 
-/// A share as `37.4% (374 of 1000)`.
-pub fn share(s: &batch::Share) -> String {
-    format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
-}
-
-/// The "comes back in P% of throws" line of `simulate --scatter` and `scatter` (the words live in
-/// `present`, shared with the terminal UI).
-pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
-    crate::present::comes_back_line(stats, spec)
-}
-
 /// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.
 pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s

@@ -13,8 +13,8 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::common::{
-    EventArgs, SpreadArgs, comes_back_line, file_stem, fly_with_progress, outcome_word, parse_size,
-    run_batch, share, summary_cells, summary_header,
+    EventArgs, SpreadArgs, file_stem, fly_with_progress, outcome_word, parse_size, run_batch,
+    summary_cells, summary_header,
 };
 use super::output;
 use super::scenario::ScenarioArgs;
@@ -211,26 +211,34 @@ fn text_report(
         crate::present::settings_words(&s.config)
     );
     let _ = writeln!(out);
-    let _ = writeln!(out, "{}", comes_back_line(stats, spec));
+    let _ = writeln!(out, "{}", crate::present::comes_back_line(stats, spec));
     let _ = writeln!(out);
     let _ = writeln!(
         out,
         "caught within 2 m    {}",
-        share(&stats.caught_within_2m)
+        crate::present::share_words(&stats.caught_within_2m)
     );
     let _ = writeln!(
         out,
         "caught within 5 m    {}",
-        share(&stats.caught_within_5m)
+        crate::present::share_words(&stats.caught_within_5m)
     );
     let _ = writeln!(
         out,
         "landed inside 10 m   {}",
-        share(&stats.landed_within_10m)
+        crate::present::share_words(&stats.landed_within_10m)
     );
-    let _ = writeln!(out, "fell short           {}", share(&stats.fell_short));
+    let _ = writeln!(
+        out,
+        "fell short           {}",
+        crate::present::share_words(&stats.fell_short)
+    );
     if stats.failed.count > 0 {
-        let _ = writeln!(out, "diverged             {}", share(&stats.failed));
+        let _ = writeln!(
+            out,
+            "diverged             {}",
+            crate::present::share_words(&stats.failed)
+        );
     }
     match &stats.landing {
         Some(l) => {

@@ -100,7 +100,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 let _ = writeln!(text, "{:<17}{}", row.label, row.value);
             }
             if let Some((spec, stats)) = &scatter {
-                let _ = writeln!(text, "{}", super::common::comes_back_line(stats, spec));
+                let _ = writeln!(text, "{}", crate::present::comes_back_line(stats, spec));
             }
             out.write_all(text.as_bytes())
         }

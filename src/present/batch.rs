@@ -21,6 +21,11 @@ pub fn spread_words(s: &Spread) -> String {
     }
 }
 
+/// A share as a table row writes it, its percent right-aligned: ` 37.4% (374 of 1000)`.
+pub fn share_words(s: &Share) -> String {
+    format!("{:5.1}% ({} of {})", s.percent(), s.count, s.of)
+}
+
 /// "comes back in P% of throws": the share of a scatter's throws that come back, in the words of
 /// `simulate --scatter` (and the terminal UI's flight box).
 pub fn comes_back_share(share: &Share) -> String {

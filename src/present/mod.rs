@@ -30,7 +30,7 @@ pub mod settings;
 
 pub use batch::{
     COMES_BACK_COMPUTING, comes_back_line, comes_back_share, comes_back_within,
-    comes_back_within_computing, separation_words, spread_words,
+    comes_back_within_computing, separation_words, share_words, spread_words,
 };
 pub use change::{change_words, effect_words, offset_words, set_words, value_words};
 pub use design::material_words;
