@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow, bail};
 use clap::Args;
+use clap::parser::ValueSource;
 
 use super::params::{SigmaFlags, sigma_flag};
 use crate::input::Limits;
@@ -123,6 +124,39 @@ pub fn outcome_word(f: &Result<crate::sim::FlightSummary, SimError>) -> &'static
         Ok(s) => s.outcome.kind(),
         Err(SimError::Diverged { .. }) => "diverged",
         Err(_) => "failed",
+    }
+}
+
+/// The flags typed on the command line itself, by clap's id (`seed`, `sigma-spin`), not those
+/// filled in from their defaults: what lets a command refuse a flag that would change nothing,
+/// rather than ignore it.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Given(std::collections::BTreeSet<String>);
+
+impl Given {
+    /// The flags typed in `m` (one subcommand's matches, its flattened options included).
+    pub fn of(m: &clap::ArgMatches) -> Given {
+        Given(
+            m.ids()
+                .filter(|id| m.value_source(id.as_str()) == Some(ValueSource::CommandLine))
+                .map(|id| id.as_str().to_string())
+                .collect(),
+        )
+    }
+
+    /// Whether the flag of id `id` was typed.
+    pub fn has(&self, id: &str) -> bool {
+        self.0.contains(id)
+    }
+
+    /// The first typed flag of the scatter's options ([`SpreadArgs`]: `--seed`, `--within`, a
+    /// `--sigma-NAME`), as typed.
+    pub fn spread_flag(&self) -> Option<String> {
+        ["seed", "within"]
+            .into_iter()
+            .chain(crate::throw::ThrowParam::ALL.into_iter().map(sigma_flag))
+            .find(|id| self.has(id))
+            .map(|id| format!("--{id}"))
     }
 }
 

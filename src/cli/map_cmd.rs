@@ -80,6 +80,9 @@ pub struct MapArgs {
     /// Compute only every N-th cell, starting at the K-th (CSV and JSON only).
     #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
+    /// The flags typed (filled in after parsing).
+    #[arg(skip)]
+    pub given: super::common::Given,
 }
 
 fn axis_column(axis: &Axis, design: &crate::design::Design) -> String {
@@ -272,6 +275,15 @@ pub fn run(args: &MapArgs) -> Result<()> {
     }
     if let Some(y) = &args.y {
         spec.y = super::syntax::axis(y, design)?;
+    }
+    let throws_flag = args.given.has("throws").then(|| "--throws".to_string());
+    if let (false, Some(flag)) = (
+        flown == MapValue::Forgiveness,
+        throws_flag.or_else(|| args.given.spread_flag()),
+    ) {
+        bail!(
+            "command line: `{flag}` is an option of the scattered throws of `--value forgiveness`, and no --value here flies them: add --value forgiveness, or leave it out"
+        );
     }
     if flown == MapValue::Forgiveness && args.throws == 0 {
         bail!("command line: `--throws` = 0: forgiveness needs at least one throw per cell");

@@ -30,7 +30,7 @@ mod tui_cmd;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 pub use output::StdoutClosed;
 pub use scenario::ScenarioArgs;
@@ -76,7 +76,7 @@ enum Command {
 /// Parses the command line, runs the command, and prints the error chain on failure. A closed
 /// standard output ([`StdoutClosed`]) ends quietly with status 0.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match parse() {
         Ok(cli) => cli,
         Err(e) => return clap_exit(&e),
     };
@@ -104,6 +104,23 @@ pub fn main() -> ExitCode {
         None => tui_cmd::run(&cli.tui),
     };
     finish(result)
+}
+
+/// Parses the command line, and tells the commands that refuse a flag which would change
+/// nothing which flags were typed ([`common::Given`]).
+fn parse() -> Result<Cli, clap::Error> {
+    let matches = Cli::command().try_get_matches()?;
+    let mut cli = Cli::from_arg_matches(&matches).map_err(|e| e.format(&mut Cli::command()))?;
+    if let Some((_, sub)) = matches.subcommand() {
+        let given = common::Given::of(sub);
+        match &mut cli.command {
+            Some(Command::Simulate(a)) => a.given = given,
+            Some(Command::Map(a)) => a.given = given,
+            Some(Command::Solve(a)) => a.given = given,
+            _ => {}
+        }
+    }
+    Ok(cli)
 }
 
 /// The most worker threads per CPU `RAYON_NUM_THREADS` may ask for: more only adds switching.

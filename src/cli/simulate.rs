@@ -54,6 +54,9 @@ pub struct SimulateArgs {
     pub spread: super::common::SpreadArgs,
     #[command(flatten)]
     pub events: super::common::EventArgs,
+    /// The flags typed (filled in after parsing).
+    #[arg(skip)]
+    pub given: super::common::Given,
 }
 
 /// Runs `simulate`.
@@ -64,6 +67,11 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     let format = super::output::choose_format("simulate", args.format, out, Format::Text)?;
     let throws = scatter_throws(args)?;
+    if let (None, Some(flag)) = (throws, args.given.spread_flag()) {
+        anyhow::bail!(
+            "command line: `{flag}` is an option of the scattered throws, and none are flown: add --throws N (or --scatter), or leave it out"
+        );
+    }
     if throws.is_some() && format == Format::Csv {
         anyhow::bail!(
             "command line: `{}` with `--format csv`: the CSV is the flight's time series and has no place for the share that comes back; use --format text or json (or `boomsim scatter --format csv` for every scattered throw)",

@@ -133,6 +133,9 @@ pub struct SolveArgs {
     /// throw as its sample throw); `simulate --design FILE` flies it.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub out: Option<String>,
+    /// The flags typed (filled in after parsing).
+    #[arg(skip)]
+    pub given: super::common::Given,
 }
 
 impl SolveArgs {
@@ -215,6 +218,7 @@ impl SolveArgs {
             }
         }
         let (within_flag, within_m) = self.aloft_within_m()?;
+        self.refuse_what_the_goal_ignores()?;
         let limits = crate::input::Limits::closed(0.0, 1000.0);
         for (flag, v) in [(within_flag, within_m), ("tolerance", self.tolerance)] {
             if !limits.contains(v) {
@@ -317,6 +321,29 @@ impl SolveArgs {
                 "command line: `solve` has no `--within`: that is the catch radius of `simulate --scatter`, `scatter` and `map`; the search's goals take --tolerance (goal catch: how near the feet) and --aloft-within (goal time-aloft)"
             ),
         }
+    }
+}
+
+impl SolveArgs {
+    /// `--tolerance` (how near the feet goal catch stops) and `--rethrow` (Fast Catch's and
+    /// Endurance's time to throw again) change nothing under other goals: refused there, as
+    /// `--aloft-within` is, rather than ignored.
+    fn refuse_what_the_goal_ignores(&self) -> Result<()> {
+        let goal = self
+            .goal
+            .to_possible_value()
+            .map_or(String::new(), |v| v.get_name().to_string());
+        if self.given.has("tolerance") && self.goal != GoalArg::Catch {
+            bail!(
+                "command line: `--tolerance` is how near the feet `--goal catch` stops; with --goal {goal} it changes nothing: leave it out"
+            );
+        }
+        if self.rethrow.is_some() && !matches!(self.goal, GoalArg::FastCatch | GoalArg::Endurance) {
+            bail!(
+                "command line: `--rethrow` counts only in Fast Catch and Endurance; with --goal {goal} it changes nothing: leave it out, or give --goal fast-catch or endurance"
+            );
+        }
+        Ok(())
     }
 }
 

@@ -46,24 +46,30 @@ pub fn change_words(p: ThrowParam, from: &Throw, to: &Throw) -> String {
 
 /// What a change did to the return: the new return, and whether it comes back nearer than
 /// before (`lands 3.1 m from the thrower (closer; was 5.2 m)`), or that the flight failed.
+/// Nearer and farther are judged on the distances as shown, to a tenth of a metre, so the words
+/// never say "farther" between two equal numbers (5.34 m after 5.28 m is "about the same; was
+/// 5.3 m").
 pub fn effect_words(before: Option<&FlightSummary>, after: Option<&FlightSummary>) -> String {
     let Some(after) = after else {
         return "the flight failed".to_string();
     };
     let now = return_words(&after.outcome);
+    let shown = |d: f64| format!("{d:.1}");
     match (
         before.and_then(|b| b.outcome.distance_m()),
         after.outcome.distance_m(),
     ) {
         (Some(b), Some(a)) => {
-            let verdict = if a + 0.05 < b {
+            let (was, is) = (shown(b), shown(a));
+            let tenths = |s: &str| s.parse::<f64>().unwrap_or(f64::NAN);
+            let verdict = if tenths(&is) < tenths(&was) {
                 "closer"
-            } else if a > b + 0.05 {
+            } else if tenths(&is) > tenths(&was) {
                 "farther"
             } else {
                 "about the same"
             };
-            format!("{now} ({verdict}; was {b:.1} m)")
+            format!("{now} ({verdict}; was {was} m)")
         }
         _ => now,
     }
@@ -104,7 +110,7 @@ mod tests {
     }
 
     #[test]
-    fn an_effect_says_closer_or_farther_only_past_five_centimetres() {
+    fn an_effect_says_closer_or_farther_only_when_the_shown_distances_differ() {
         let design = crate::design::Design::builtin("classic2d").expect("a built-in design");
         let throw = design.throw.expect("its sample throw");
         let flown = crate::sim::Simulator::new(&design.boomerang(), &Default::default())
@@ -115,6 +121,12 @@ mod tests {
             ..flown
         };
         let (far, near, same) = (summary(5.2), summary(3.1), summary(5.23));
+        // Regression: 5.34 m after 5.28 m read "caught 5.3 m … (farther; was 5.3 m)".
+        assert_eq!(
+            effect_words(Some(&summary(5.28)), Some(&summary(5.34))),
+            "lands 5.3 m from the thrower (about the same; was 5.3 m)"
+        );
+        assert!(effect_words(Some(&summary(5.34)), Some(&summary(5.36))).contains("(farther;"));
         assert_eq!(
             effect_words(Some(&far), Some(&near)),
             "lands 3.1 m from the thrower (closer; was 5.2 m)"

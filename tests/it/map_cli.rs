@@ -322,18 +322,19 @@ fn ctrl_c_stops_a_map_and_writes_nothing() {
 fn several_values_write_one_file_each_into_a_folder() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let small = [
-        "map",
-        "--x",
-        "layover=30:50:3",
-        "--y",
-        "aim=5:15:2",
-        "--throws",
-        "4",
-    ];
+    let small = ["map", "--x", "layover=30:50:3", "--y", "aim=5:15:2"];
+    // The scattered throws around each cell are forgiveness's: only it takes --throws.
+    let throws = |v: &str| {
+        if v == "forgiveness" {
+            vec!["--throws", "4"]
+        } else {
+            vec![]
+        }
+    };
     let run = |args: &[&str]| boomsim().current_dir(d).args(args).output().unwrap();
     let values = ["catch", "range", "forgiveness"];
     let mut args = small.to_vec();
+    args.extend(throws("forgiveness"));
     for v in values {
         args.extend(["--value", v]);
     }
@@ -351,8 +352,12 @@ fn several_values_write_one_file_each_into_a_folder() {
             .collect::<String>()
     );
     for (v, path) in values.iter().zip(&paths) {
-        let one = run(&[&small[..], &["--value", v, "--format", "csv"]].concat());
-        assert!(one.status.success());
+        let one = run(&[&small[..], &throws(v), &["--value", v, "--format", "csv"]].concat());
+        assert!(
+            one.status.success(),
+            "{}",
+            String::from_utf8_lossy(&one.stderr)
+        );
         let written = std::fs::read(d.join(path)).unwrap();
         assert!(written == one.stdout, "{path} differs from `--value {v}`");
     }

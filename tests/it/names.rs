@@ -2,7 +2,8 @@
 //! (solve's time-aloft limit is `--aloft-within`), a throw count is `--throws N`, `design show`
 //! takes `--design` and `--format` as every command does, and `compare` does not offer the
 //! `--model` it refuses. Each old spelling still works in this release, with a note on stderr,
-//! and gives exactly what the new one gives.
+//! and gives exactly what the new one gives. A flag that would change nothing (a scatter option
+//! with no scatter, goal catch's tolerance under another goal) is refused, not ignored.
 
 use std::process::Output;
 
@@ -268,4 +269,77 @@ fn compare_does_not_offer_the_model_it_refuses() {
         err.contains("`compare` flies the throw with both models: leave out --model"),
         "{err}"
     );
+}
+
+#[test]
+fn a_flag_that_would_change_nothing_is_refused_not_ignored() {
+    // The scatter's options without a scatter.
+    for flag in [["--seed", "3"], ["--within", "3"], ["--sigma-spin", "1"]] {
+        let err = refused(&[&["simulate"][..], &flag].concat());
+        assert!(
+            err.contains(&format!(
+                "`{}` is an option of the scattered throws",
+                flag[0]
+            )) && err.contains("add --throws N"),
+            "{err}"
+        );
+        // With the scatter they count.
+        ok(&[&["simulate", "--throws", "8"][..], &flag].concat());
+    }
+    // The forgiveness map's options without it.
+    let grid = [
+        "map",
+        "--x",
+        "layover=30:40:2",
+        "--y",
+        "aim=5:10:2",
+        "--format",
+        "csv",
+    ];
+    for flag in [["--throws", "4"], ["--seed", "2"], ["--sigma-aim", "2"]] {
+        let err = refused(&[&grid[..], &["--value", "range"], &flag].concat());
+        assert!(
+            err.contains(&format!(
+                "`{}` is an option of the scattered throws",
+                flag[0]
+            )) && err.contains("add --value forgiveness"),
+            "{err}"
+        );
+        let csv = stdout(&ok(
+            &[&grid[..], &["--value", "forgiveness"], &flag].concat()
+        ));
+        assert_eq!(csv.lines().count(), 5, "{csv}");
+    }
+    // Goal catch's tolerance, and Fast Catch's and Endurance's time to throw again.
+    let err = refused(&["solve", "--goal", "mta", "--tolerance", "0.3"]);
+    assert!(err.contains("with --goal mta it changes nothing"), "{err}");
+    let err = refused(&["solve", "--goal", "aussie", "--rethrow", "2"]);
+    assert!(
+        err.contains("`--rethrow` counts only in Fast Catch and Endurance"),
+        "{err}"
+    );
+    // Their defaults are never taken for a typed flag: these run (a search not met exits 1
+    // with its report on standard output).
+    for args in [
+        &["simulate"][..],
+        &grid[..],
+        &["solve", "--goal", "mta", "--max-flights", "5"],
+        &[
+            "solve",
+            "--goal",
+            "fast-catch",
+            "--rethrow",
+            "2",
+            "--max-flights",
+            "5",
+        ],
+        &["solve", "--tolerance", "0.3", "--max-flights", "5"],
+    ] {
+        let o = run(args);
+        assert!(
+            o.status.success() || (args[0] == "solve" && !o.stdout.is_empty()),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
 }
