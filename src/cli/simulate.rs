@@ -157,7 +157,7 @@ struct JsonReport<'a> {
     throw: &'a Throw,
     config: &'a SimConfig,
     summary: &'a crate::sim::FlightSummary,
-    events: &'a [EventScore],
+    events: Vec<crate::present::events::ScoreSheet>,
     #[serde(skip_serializing_if = "Option::is_none")]
     scatter: Option<ScatterJson<'a>>,
     samples: &'a [crate::sim::Sample],
@@ -191,7 +191,7 @@ fn write_json(
         throw: &s.throw,
         config: &s.config,
         summary: &f.summary,
-        events: scores,
+        events: scores.iter().map(crate::present::score_sheet).collect(),
         scatter: scatter.map(|(spread, stats)| ScatterJson { spread, stats }),
         samples: &f.samples,
     };

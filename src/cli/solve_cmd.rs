@@ -660,10 +660,11 @@ fn text_report(
                 "  {:<15}{}   ({})",
                 p.name,
                 fmt_num((p.value * 100.0).round() / 100.0),
-                p.detail
+                crate::present::basis_words(&p.basis)
             );
         }
         if let Some(why) = e.zero_because {
+            let why = crate::present::no_score_words(why);
             let _ = writeln!(o, "  {:<15}{why}", "no score:");
         }
     }
@@ -697,7 +698,7 @@ struct SolveJson<'a> {
     met: bool,
     verdict: String,
     tolerance_m: f64,
-    event: Option<&'a crate::sim::events::EventScore>,
+    event: Option<crate::present::events::ScoreSheet>,
     expected_score: Option<f64>,
     refly: &'a str,
     interrupted: bool,
@@ -731,7 +732,7 @@ fn json_report(
         met: sol.found,
         verdict: crate::present::verdict(sol),
         tolerance_m: spec.tolerance_m,
-        event: sol.event.as_ref(),
+        event: sol.event.as_ref().map(crate::present::score_sheet),
         expected_score: sol.expected,
         refly,
         interrupted: sol.interrupted,

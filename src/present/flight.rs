@@ -1,8 +1,7 @@
 //! A flight's words: its return and why it stopped, the summary as labelled rows (text report,
 //! UI box) and as short parts (a figure's header), the landing point in a thrower's words, the
-//! throw in one line and what a flight scores in an event.
+//! throw in one line.
 
-use crate::sim::events::{EventScore, Expected};
 use crate::sim::{Flight, FlightSummary, Return, StopReason};
 use crate::throw::Throw;
 use crate::units::{fixed, fmt_num};
@@ -174,34 +173,6 @@ pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
     parts
 }
 
-/// A flight's event score as one row: `Aussie Round     14 points: distance 0 (range 15.7 m),
-/// catch 4 (caught), accuracy 10 (caught 0.21 m out)`, or with why it scores nothing.
-pub fn event_row(e: &EventScore) -> SummaryRow {
-    let parts: Vec<String> = e
-        .parts
-        .iter()
-        .map(|p| {
-            let v = if e.event.unit() == "points" {
-                fmt_num(p.value)
-            } else {
-                format!("{:.1} s", p.value)
-            };
-            format!("{} {v} ({})", p.name, p.detail)
-        })
-        .collect();
-    let mut value = score_words(e);
-    if !parts.is_empty() {
-        value = format!("{value}: {}", parts.join(", "));
-    }
-    if let Some(why) = e.zero_because {
-        value = format!("{value} ({why})");
-    }
-    SummaryRow {
-        label: e.event.label(),
-        value,
-    }
-}
-
 /// A return in the words every screen uses: `caught 0.4 m from the thrower`, `lands 5.7 m from
 /// the thrower`, `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m
 /// up`.
@@ -275,32 +246,9 @@ pub fn throw_words(t: &Throw) -> String {
     words
 }
 
-/// A score in words: `14 points`, `52.3 s`, `no score`.
-pub fn score_words(e: &EventScore) -> String {
-    match e.score {
-        Some(v) => match e.event.unit() {
-            "s" => format!("{v:.1} s"),
-            unit => format!("{} {unit}", fmt_num(v)),
-        },
-        None => "no score".to_string(),
-    }
-}
-
-/// An expected score in words: `11.30 points (scores in 82% of throws)`, `41.0 s (scores in 90%
-/// of throws)`, `never completes (scores in 0% of throws)`.
-pub fn expected_words(e: &Expected) -> String {
-    let share = format!("scores in {:.0}% of throws", 100.0 * e.scoring_share);
-    match e.expected {
-        Some(v) if e.event.unit() == "s" => format!("{v:.1} s ({share})"),
-        Some(v) => format!("{v:.2} {} ({share})", e.event.unit()),
-        None => format!("never completes ({share})"),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::events::Event;
 
     #[test]
     fn a_return_reads_as_the_thrower_sees_it() {
@@ -376,27 +324,5 @@ mod tests {
         assert!(!line.contains("release phase"), "{line}");
         t.release_phase_deg = 45.0;
         assert!(throw_words(&t).ends_with(", release phase 45°"));
-    }
-
-    #[test]
-    fn scores_read_in_their_event_s_unit() {
-        let score = |event, score| EventScore {
-            event,
-            score,
-            parts: Vec::new(),
-            zero_because: None,
-        };
-        assert_eq!(score_words(&score(Event::Aussie, Some(14.0))), "14 points");
-        assert_eq!(score_words(&score(Event::FastCatch, Some(52.34))), "52.3 s");
-        assert_eq!(score_words(&score(Event::Mta, None)), "no score");
-        let expected = Expected {
-            event: Event::Aussie,
-            expected: Some(11.3),
-            scoring_share: 0.82,
-        };
-        assert_eq!(
-            expected_words(&expected),
-            "11.30 points (scores in 82% of throws)"
-        );
     }
 }

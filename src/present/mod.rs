@@ -5,7 +5,9 @@
 //!
 //! * [`flight`]: a flight's words: its return and why it stopped, the summary as labelled rows
 //!   (text report, UI box) and as short parts (a figure's header), the landing point, the throw
-//!   in one line, event scores.
+//!   in one line.
+//! * [`events`]: an event score's words: the score, its parts, why it is zero, the expected
+//!   score, and the score sheet JSON carries.
 //! * [`batch`]: many flights' words: a scatter's spread and the share that comes back, and how
 //!   far two models' paths part.
 //! * [`settings`]: the model settings: what the sides of a comparison are called, the steps and
@@ -24,6 +26,7 @@
 pub mod batch;
 pub mod change;
 pub mod design;
+pub mod events;
 pub mod flight;
 pub mod search;
 pub mod settings;
@@ -34,9 +37,13 @@ pub use batch::{
 };
 pub use change::{change_words, effect_words, offset_words, set_words, value_words};
 pub use design::material_words;
+pub use events::{
+    basis_words, event_row, expected_words, no_score_words, score_sheet, score_words,
+    short_event_row,
+};
 pub use flight::{
-    SummaryRow, Verdict, ahead_and_side, event_row, expected_words, return_words, score_words,
-    short_summary_rows, stop_words, summary_parts, summary_rows, throw_words,
+    SummaryRow, Verdict, ahead_and_side, return_words, short_summary_rows, stop_words,
+    summary_parts, summary_rows, throw_words,
 };
 pub use search::{goal_words, pressed_words, search_return_words, verdict, verdict_in_flights};
 pub use settings::{

@@ -6,7 +6,8 @@ use crate::sim::solve::{Goal, Pressed, Side, Solution};
 use crate::sim::{FlightSummary, Return, StopReason};
 use crate::units::{fmt_num, with_unit};
 
-use super::flight::{return_words, score_words};
+use super::events::score_words;
+use super::flight::return_words;
 
 /// The goal in words: `caught at the thrower's feet`, `the most Aussie Round points`.
 pub fn goal_words(goal: &Goal) -> String {

@@ -167,18 +167,70 @@ impl Default for EventOptions {
 }
 
 /// One part of a score, e.g. `distance 4 points (range 43.2 m)`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Part {
     /// What it is for.
     pub name: &'static str,
     /// Its value in the event's unit (points; seconds or catches for the timed events).
     pub value: f64,
-    /// What it was measured from.
-    pub detail: String,
+    /// What it was measured from ([`crate::present`] words it).
+    pub basis: Basis,
+}
+
+/// What a part of a score was measured from: the numbers; [`crate::present`] has the words.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Basis {
+    /// The flight's range (m): Aussie Round's distance points.
+    Range {
+        /// The range (m).
+        range_m: f64,
+    },
+    /// Where it came back for accuracy points: caught, or down untouched, this far from the
+    /// centre (m; to the centimetre, as the rings' lines need).
+    Ring {
+        /// Caught, rather than down.
+        caught: bool,
+        /// The distance from the centre (m).
+        distance_m: f64,
+    },
+    /// Whether it was caught: Aussie Round's catch points.
+    Catch {
+        /// Caught.
+        caught: bool,
+    },
+    /// Caught this far from the centre (m): the timed events' flight.
+    CaughtAt {
+        /// The distance from the centre (m).
+        distance_m: f64,
+    },
+    /// The run back to the bullseye, at this speed (m/s).
+    RunBack {
+        /// The thrower's speed (m/s).
+        speed_m_s: f64,
+    },
+    /// The time to throw again, the thrower's (`--rethrow`), assumed.
+    Rethrow,
+}
+
+/// Why a throw scores nothing in an event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoScore {
+    /// It did not pass [`Rules::min_range_m`].
+    Short,
+    /// Accuracy: it landed outside the last circle.
+    LandedOutside,
+    /// It did not come down.
+    NotDown,
+    /// Aussie Round: not caught, and down outside the last circle.
+    NotCaughtAndOutside,
+    /// Not caught.
+    NotCaught,
+    /// MTA: caught outside [`Rules::mta_radius_m`].
+    CaughtOutside,
 }
 
 /// What a flight scores in one event.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct EventScore {
     /// The event.
     pub event: Event,
@@ -188,7 +240,7 @@ pub struct EventScore {
     /// The parts that make it up.
     pub parts: Vec<Part>,
     /// Why it scores nothing, if it does not.
-    pub zero_because: Option<&'static str>,
+    pub zero_because: Option<NoScore>,
 }
 
 impl EventScore {
@@ -232,12 +284,8 @@ fn landing_of(s: &FlightSummary) -> Option<f64> {
     s.landing_distance_m
 }
 
-fn part(name: &'static str, value: f64, detail: String) -> Part {
-    Part {
-        name,
-        value,
-        detail,
-    }
+fn part(name: &'static str, value: f64, basis: Basis) -> Part {
+    Part { name, value, basis }
 }
 
 /// The cycle after a catch `d_m` out: back to the bullseye (s).
@@ -254,22 +302,25 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
         parts: Vec::new(),
         zero_because: None,
     };
-    let range = format!("range {:.1} m", s.range_m);
+    let range = Basis::Range { range_m: s.range_m };
     match event {
         Event::Accuracy => {
             out.score = Some(0.0);
             if short {
-                out.zero_because = Some("did not pass 20 m");
+                out.zero_because = Some(NoScore::Short);
             } else if let Some(d) = landing_of(s) {
                 let p = ring_points(d);
-                out.parts
-                    .push(part("accuracy", p, format!("lands {d:.2} m out")));
+                let ring = Basis::Ring {
+                    caught: false,
+                    distance_m: d,
+                };
+                out.parts.push(part("accuracy", p, ring));
                 out.score = Some(p);
                 if p == 0.0 {
-                    out.zero_because = Some("landed outside the 10 m circle");
+                    out.zero_because = Some(NoScore::LandedOutside);
                 }
             } else {
-                out.zero_because = Some("did not come down");
+                out.zero_because = Some(NoScore::NotDown);
             }
         }
         Event::Aussie => {
@@ -277,9 +328,9 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
             let caught = catch_of(s);
             let back = caught.map(|c| c.0).or(landing_of(s));
             if short {
-                out.zero_because = Some("did not pass 20 m");
+                out.zero_because = Some(NoScore::Short);
             } else if caught.is_none() && back.is_none_or(|d| d > RULES.ring_radius_m[4]) {
-                out.zero_because = Some("not caught and down outside the 10 m circle");
+                out.zero_because = Some(NoScore::NotCaughtAndOutside);
             } else {
                 let dist = RULES
                     .aussie_distance
@@ -296,17 +347,17 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
                 out.parts.push(part(
                     "catch",
                     catch_p,
-                    if caught.is_some() {
-                        "caught".to_string()
-                    } else {
-                        "not caught".to_string()
+                    Basis::Catch {
+                        caught: caught.is_some(),
                     },
                 ));
                 let d = back.expect("caught, or down inside 10 m");
                 let acc = ring_points(d);
-                let how = if caught.is_some() { "caught" } else { "lands" };
-                out.parts
-                    .push(part("accuracy", acc, format!("{how} {d:.2} m out")));
+                let ring = Basis::Ring {
+                    caught: caught.is_some(),
+                    distance_m: d,
+                };
+                out.parts.push(part("accuracy", acc, ring));
                 out.score = Some(dist + catch_p + acc);
             }
         }
@@ -314,17 +365,16 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
             Some((d, t)) if !short => {
                 let back = run_back_s(d);
                 out.parts
-                    .push(part("flight", t, format!("caught {d:.1} m out")));
+                    .push(part("flight", t, Basis::CaughtAt { distance_m: d }));
                 out.parts.push(part(
                     "back to the bullseye",
                     back,
-                    format!("at {} m/s", crate::units::fmt_num(RULES.run_speed_m_s)),
+                    Basis::RunBack {
+                        speed_m_s: RULES.run_speed_m_s,
+                    },
                 ));
-                out.parts.push(part(
-                    "time to throw again",
-                    opts.rethrow_s,
-                    "assumed (--rethrow)".to_string(),
-                ));
+                out.parts
+                    .push(part("time to throw again", opts.rethrow_s, Basis::Rethrow));
                 let n = RULES.fast_catch_throws as f64;
                 if event == Event::FastCatch {
                     out.score = Some(n * (t + back) + (n - 1.0) * opts.rethrow_s);
@@ -340,9 +390,9 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
             }
             _ => {
                 out.zero_because = Some(if short {
-                    "did not pass 20 m"
+                    NoScore::Short
                 } else {
-                    "not caught"
+                    NoScore::NotCaught
                 });
                 if event == Event::Endurance {
                     out.score = Some(0.0);
@@ -352,11 +402,11 @@ pub fn score_event(event: Event, s: &FlightSummary, opts: &EventOptions) -> Even
         Event::Mta => match catch_of(s) {
             Some((d, t)) if d <= RULES.mta_radius_m => {
                 out.parts
-                    .push(part("time aloft", t, format!("caught {d:.1} m out")));
+                    .push(part("time aloft", t, Basis::CaughtAt { distance_m: d }));
                 out.score = Some(t);
             }
-            Some(_) => out.zero_because = Some("caught outside the 50 m circle"),
-            None => out.zero_because = Some("not caught"),
+            Some(_) => out.zero_because = Some(NoScore::CaughtOutside),
+            None => out.zero_because = Some(NoScore::NotCaught),
         },
     }
     out

@@ -7,7 +7,9 @@
 use crate::common;
 
 use boomsim::sim::batch::{Spread, normal_draws};
-use boomsim::sim::events::{Event, EventOptions, RULES, ring_points, score_event, search_cost};
+use boomsim::sim::events::{
+    Event, EventOptions, NoScore, RULES, ring_points, score_event, search_cost,
+};
 use boomsim::sim::solve::{Goal, Robust, SolveSpec, solve};
 use boomsim::sim::{Catch, FlightSummary, Return, SimConfig, Simulator, StopReason};
 use rayon::prelude::*;
@@ -88,7 +90,11 @@ fn accuracy_needs_twenty_metres_and_a_landing_and_ignores_the_catch() {
     let short = flight(19.9, None, 1.0, 4.0);
     let e = score_event(Event::Accuracy, &short, &EventOptions::default());
     assert_eq!(e.score, Some(0.0));
-    assert_eq!(e.zero_because, Some("did not pass 20 m"));
+    assert_eq!(e.zero_because, Some(NoScore::Short));
+    assert_eq!(
+        boomsim::present::event_row(&e).value,
+        "0 points (did not pass 20 m)"
+    );
     // Untouched: a pass through the catch band does not count, where it lands does.
     let caught = flight(25.0, Some((0.5, 5.8)), 7.0, 6.0);
     assert_eq!(score(Event::Accuracy, &caught), Some(4.0));

@@ -115,30 +115,11 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
     out
 }
 
-/// The chosen event's score and its parts (`Aussie  14 points: distance 4, catch 4, accuracy 6`),
-/// or why it scores nothing; bold, as the thrower asked for it. The event names the row (Aussie
-/// Round as `Aussie`, to fit the label column).
+/// The chosen event's score and its parts in [`crate::present::short_event_row`]'s words; bold,
+/// as the thrower asked for it.
 fn event_row(score: &EventScore, look: &Look) -> (String, String, Style) {
-    let label = match score.event {
-        crate::sim::events::Event::Aussie => "Aussie",
-        e => e.label(),
-    };
-    let mut value = crate::present::score_words(score);
-    if let Some(why) = score.zero_because {
-        value.push_str(&format!(": {why}"));
-    } else if !score.parts.is_empty() {
-        let parts: Vec<String> = score
-            .parts
-            .iter()
-            // Points add up to points; the timed events' parts are times.
-            .map(|p| match score.event.unit() {
-                "points" => format!("{} {}", p.name, crate::units::fmt_num(p.value)),
-                _ => format!("{} {:.1} s", p.name, p.value),
-            })
-            .collect();
-        value.push_str(&format!(": {}", parts.join(", ")));
-    }
-    (label.to_string(), value, look.bold())
+    let row = crate::present::short_event_row(score);
+    (row.label.to_string(), row.value, look.bold())
 }
 
 /// The share of `boomsim simulate --scatter`'s throws caught within its distance, for the throw
