@@ -4,8 +4,9 @@
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-use crate::design::Param;
+use crate::design::{Param, Tuning};
 use crate::sim::batch::{Axis, MapSpec, MapValue};
+use crate::throw::Throw;
 
 use super::super::catch_map::{self, CatchMap, MapKey};
 use super::super::sliders::{SliderSpec, param_spec};
@@ -231,22 +232,40 @@ impl App {
             return;
         }
         // Only the axes that moved, so that the status line stays one row.
-        let what = self
+        let moved = self
             .map_axes
-            .iter()
+            .into_iter()
             .zip([dx, dy])
             .filter(|(_, d)| *d != 0)
-            .map(|(&p, _)| {
+            .map(|(p, _)| p);
+        let what = self.axes_words(moved, &throw, &tuning);
+        self.take_axes(what, throw, tuning);
+    }
+
+    /// The axes `params` as `throw` and `tuning` set them, in the status line's words: `layover
+    /// 30 °, angle to wind 95 °`.
+    pub(super) fn axes_words(
+        &self,
+        params: impl IntoIterator<Item = Param>,
+        throw: &Throw,
+        tuning: &Tuning,
+    ) -> String {
+        params
+            .into_iter()
+            .map(|p| {
                 crate::present::set_words(
                     &self.axis_label(p),
-                    &self
-                        .axis_spec(p)
-                        .format(p.get(&self.design, &throw, &tuning)),
+                    &self.axis_spec(p).format(p.get(&self.design, throw, tuning)),
                     p.unit(),
                 )
             })
             .collect::<Vec<_>>()
-            .join(", ");
+            .join(", ")
+    }
+
+    /// Takes a throw and tuning moved on the map's axes as one change named `what`, recorded for
+    /// undo, and flies it.
+    pub(super) fn take_axes(&mut self, what: String, throw: Throw, tuning: Tuning) {
         self.record(&what);
         if tuning != self.tuning {
             self.tuning = tuning;

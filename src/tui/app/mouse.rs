@@ -70,26 +70,9 @@ impl App {
         }
         let what = format!(
             "map cell {}",
-            values
-                .iter()
-                .map(|&(p, _)| crate::present::set_words(
-                    &self.axis_label(p),
-                    &self
-                        .axis_spec(p)
-                        .format(p.get(&self.design, &throw, &tuning)),
-                    p.unit(),
-                ))
-                .collect::<Vec<_>>()
-                .join(", ")
+            self.axes_words(values.map(|(p, _)| p), &throw, &tuning)
         );
-        self.record(&what);
-        if tuning != self.tuning {
-            self.tuning = tuning;
-            self.boomerang_stale = true;
-        }
-        self.throw = throw;
-        self.changed(what);
-        self.flight_stale = true;
+        self.take_axes(what, throw, tuning);
     }
 
     /// A wheel turn over `target`: over a slider row, selects it and steps it; anywhere else
