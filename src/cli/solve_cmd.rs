@@ -296,6 +296,27 @@ const MAX_ROBUST_THROWS: u64 = 2000;
 const DEFAULT_ALOFT_WITHIN_M: f64 = 20.0;
 
 impl SolveArgs {
+    /// `--tolerance` (how near the feet goal catch stops) and `--rethrow` (Fast Catch's and
+    /// Endurance's time to throw again) change nothing under other goals: refused there, as
+    /// `--aloft-within` is, rather than ignored.
+    fn refuse_what_the_goal_ignores(&self) -> Result<()> {
+        let goal = self
+            .goal
+            .to_possible_value()
+            .map_or(String::new(), |v| v.get_name().to_string());
+        if self.given.has("tolerance") && self.goal != GoalArg::Catch {
+            bail!(
+                "command line: `--tolerance` is how near the feet `--goal catch` stops; with --goal {goal} it changes nothing: leave it out"
+            );
+        }
+        if self.rethrow.is_some() && !matches!(self.goal, GoalArg::FastCatch | GoalArg::Endurance) {
+            bail!(
+                "command line: `--rethrow` counts only in Fast Catch and Endurance; with --goal {goal} it changes nothing: leave it out, or give --goal fast-catch or endurance"
+            );
+        }
+        Ok(())
+    }
+
     /// The time-aloft goal's limit (m) and its flag as typed: `--aloft-within`, or the old
     /// `solve --within` with a note. The two meanings of `--within` coincide only with
     /// `--goal time-aloft` (both are "back within d m of the thrower"), so only there is the old
@@ -321,29 +342,6 @@ impl SolveArgs {
                 "command line: `solve` has no `--within`: that is the catch radius of `simulate --scatter`, `scatter` and `map`; the search's goals take --tolerance (goal catch: how near the feet) and --aloft-within (goal time-aloft)"
             ),
         }
-    }
-}
-
-impl SolveArgs {
-    /// `--tolerance` (how near the feet goal catch stops) and `--rethrow` (Fast Catch's and
-    /// Endurance's time to throw again) change nothing under other goals: refused there, as
-    /// `--aloft-within` is, rather than ignored.
-    fn refuse_what_the_goal_ignores(&self) -> Result<()> {
-        let goal = self
-            .goal
-            .to_possible_value()
-            .map_or(String::new(), |v| v.get_name().to_string());
-        if self.given.has("tolerance") && self.goal != GoalArg::Catch {
-            bail!(
-                "command line: `--tolerance` is how near the feet `--goal catch` stops; with --goal {goal} it changes nothing: leave it out"
-            );
-        }
-        if self.rethrow.is_some() && !matches!(self.goal, GoalArg::FastCatch | GoalArg::Endurance) {
-            bail!(
-                "command line: `--rethrow` counts only in Fast Catch and Endurance; with --goal {goal} it changes nothing: leave it out, or give --goal fast-catch or endurance"
-            );
-        }
-        Ok(())
     }
 }
 
