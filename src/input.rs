@@ -93,11 +93,7 @@ impl Limits {
 
     /// The range in words, e.g. `greater than 0 and at most 30 cm`.
     pub fn describe(&self, unit: &str) -> String {
-        let unit = if unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {unit}")
-        };
+        let unit = crate::units::spaced_unit(unit);
         let lo = if self.min_open {
             "greater than"
         } else {

@@ -132,6 +132,16 @@ pub fn with_unit(number: &str, unit: &str) -> String {
     format!("{number}{sep}{unit}")
 }
 
+/// The unit after a space, as the terminal UI's columns write every unit, the degree sign
+/// too (` Hz`, ` °`); nothing for no unit.
+pub fn spaced_unit(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -160,5 +170,7 @@ mod tests {
         assert_eq!(with_unit("4.2", "°"), "4.2°");
         assert_eq!(with_unit("3.1", "m/s"), "3.1 m/s");
         assert_eq!(with_unit("1.5", ""), "1.5");
+        assert_eq!(spaced_unit("°"), " °");
+        assert_eq!(spaced_unit(""), "");
     }
 }

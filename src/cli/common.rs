@@ -1,7 +1,9 @@
 //! What the commands share, in one place so that they import it and never each other: the
 //! batch runner (progress bar), the summary columns of the map's and the scatter's CSV,
 //! the scatter options (`SpreadArgs`, shared by `scatter`, `map --value forgiveness` and
-//! `simulate --scatter`) and the event options (`EventArgs`, `simulate` and `scatter`), the image size and file-name helpers, and the settings in words.
+//! `simulate --scatter`) and the event options (`EventArgs`, `simulate` and `scatter`), the
+//! flags typed (`Given`), the image size and file-name helpers, the mass JSON and `simulate`'s
+//! text report (laid out from [`crate::present`]'s words).
 
 use std::fmt::Write as _;
 use std::io::IsTerminal;

@@ -472,13 +472,7 @@ fn run_design(
         .zip(&found.values)
         .map(|(f, (p, from, to))| {
             let shown = |v: f64| with_unit(&format!("{v:.2}"), p.unit());
-            let d = to - from;
-            let change = if d.abs() < 0.005 {
-                "no change".to_string()
-            } else {
-                let shown = shown(d);
-                if d > 0.0 { format!("+{shown}") } else { shown }
-            };
+            let change = crate::present::signed_change_words(to - from, 2, p.unit());
             let bound = if at_bound(f, *to).is_some() {
                 "   (at its bound)"
             } else {

@@ -1,7 +1,7 @@
 //! The words of many flights: a scatter's spread and the share of its throws that comes back,
 //! and how far two models' paths of one throw part.
 
-use crate::sim::batch::{Forgiveness, ScatterStats, Share, Spread};
+use crate::sim::batch::{Forgiveness, MapValue, ScatterStats, Share, Spread};
 use crate::sim::compare::{PARTED_M, Separation};
 use crate::throw::ThrowParam;
 use crate::units::{fmt_num, with_unit};
@@ -65,6 +65,19 @@ pub fn comes_back_line(stats: &ScatterStats, spec: &Forgiveness) -> String {
         stats.comes_back.of,
         fmt_num(spec.within_m)
     )
+}
+
+/// What a map's cells show, as a figure's colour bar names it: `comes back`, `range`, `time
+/// aloft`, `greatest height`, `landing distance`, `comes back in` (a share).
+pub fn map_value_words(v: MapValue) -> &'static str {
+    match v {
+        MapValue::Catch => "comes back",
+        MapValue::Range => "range",
+        MapValue::TimeAloft => "time aloft",
+        MapValue::Height => "greatest height",
+        MapValue::Landing => "landing distance",
+        MapValue::Forgiveness => "comes back in",
+    }
 }
 
 /// The separation in words: the largest, and when the paths first part by 1 m.

@@ -3,7 +3,7 @@
 
 use crate::sim::FlightSummary;
 use crate::throw::{Throw, ThrowParam};
-use crate::units::with_unit;
+use crate::units::{spaced_unit, with_unit};
 
 use super::flight::return_words;
 
@@ -11,11 +11,7 @@ use super::flight::return_words;
 /// `elbow 119.0 °`, `weights 2` (no unit). The unit stands apart from the number, as in the
 /// UI's slider rows, whose units line up in a column.
 pub fn set_words(name: &str, shown: &str, unit: &str) -> String {
-    if unit.is_empty() {
-        format!("{name} {shown}")
-    } else {
-        format!("{name} {shown} {unit}")
-    }
+    format!("{name} {shown}{}", spaced_unit(unit))
 }
 
 /// A tuning offset as it was set on one arm: `lift: twist +0.5 °`, and back at none `lift:
@@ -37,11 +33,16 @@ pub fn value_words(p: ThrowParam, t: &Throw) -> String {
 /// A throw value's change in a thrower's words: `+4.2°`, `-1.0 Hz`, `no change` (under 0.05);
 /// the angle to the wind goes the short way round ([`ThrowParam::change`]).
 pub fn change_words(p: ThrowParam, from: &Throw, to: &Throw) -> String {
-    let d = p.change(from, to);
-    if d.abs() < 0.05 {
+    signed_change_words(p.change(from, to), 1, p.unit())
+}
+
+/// A change by `d` with `decimals` decimals and its unit: `+4.2°`, `-0.35 g`; `no change` when
+/// it would show as zero (under half the last decimal).
+pub fn signed_change_words(d: f64, decimals: usize, unit: &str) -> String {
+    if d.abs() < 0.5 / 10f64.powi(decimals as i32) {
         return "no change".to_string();
     }
-    with_unit(&format!("{d:+.1}"), p.unit())
+    with_unit(&format!("{d:+.decimals$}"), unit)
 }
 
 /// What a change did to the return: the new return, and whether it comes back nearer than
@@ -107,6 +108,9 @@ mod tests {
         ThrowParam::WindAngle.set(&mut to, -172.0);
         assert_eq!(change_words(ThrowParam::WindAngle, &start, &to), "+99.0°");
         assert_eq!(value_words(ThrowParam::WindAngle, &to), "-172.0°");
+        assert_eq!(signed_change_words(0.0049, 2, "g"), "no change");
+        assert_eq!(signed_change_words(-0.35, 2, "g"), "-0.35 g");
+        assert_eq!(signed_change_words(1.5, 2, ""), "+1.50");
     }
 
     #[test]

@@ -223,6 +223,23 @@ pub fn stop_words(stop: StopReason) -> &'static str {
     }
 }
 
+/// The throw as a figure's header says it, in short parts: `spin 21.0 Hz`, `speed 15.0 m/s`,
+/// `layover 40°`, `aim 10°`, `wind 1.8 m/s` (or `calm`); the figure adds the angle to the wind
+/// in its own words.
+pub fn throw_parts(t: &Throw) -> Vec<String> {
+    vec![
+        format!("spin {:.1} Hz", t.spin_hz),
+        format!("speed {:.1} m/s", t.speed_m_s),
+        format!("layover {:.0}°", t.layover_deg()),
+        format!("aim {}°", fixed(t.aim_deg, 0)),
+        if t.wind_m_s > 0.0 {
+            format!("wind {:.1} m/s", t.wind_m_s)
+        } else {
+            "calm".to_string()
+        },
+    ]
+}
+
 /// The throw in one line, as throwers say it.
 pub fn throw_words(t: &Throw) -> String {
     let mut words = format!(

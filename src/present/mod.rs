@@ -33,9 +33,11 @@ pub mod settings;
 
 pub use batch::{
     COMES_BACK_COMPUTING, comes_back_line, comes_back_share, comes_back_within,
-    comes_back_within_computing, separation_words, share_words, spread_words,
+    comes_back_within_computing, map_value_words, separation_words, share_words, spread_words,
 };
-pub use change::{change_words, effect_words, offset_words, set_words, value_words};
+pub use change::{
+    change_words, effect_words, offset_words, set_words, signed_change_words, value_words,
+};
 pub use design::material_words;
 pub use events::{
     basis_words, event_row, expected_words, no_score_words, score_sheet, score_words,
@@ -43,9 +45,10 @@ pub use events::{
 };
 pub use flight::{
     SummaryRow, Verdict, ahead_and_side, return_words, short_summary_rows, stop_words,
-    summary_parts, summary_rows, throw_words,
+    summary_parts, summary_rows, throw_parts, throw_words,
 };
 pub use search::{goal_words, pressed_words, search_return_words, verdict, verdict_in_flights};
 pub use settings::{
-    Refly, ThrowGiven, model_flags, model_label, settings_words, side_labels, steps_words,
+    Refly, ThrowGiven, inflow_words, model_flags, model_label, settings_words, side_labels,
+    steps_words,
 };

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use crate::sim::{Integrator, Model, Preset, SimConfig};
+use crate::sim::{Inflow, Integrator, Model, Preset, SimConfig};
 use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
 use crate::units::fmt_num;
 
@@ -80,9 +80,17 @@ pub fn settings_words(c: &SimConfig) -> String {
         fmt_num(c.min_range_m)
     ));
     if !c.inflow.is_none() {
-        words.push_str(&format!(", {}", c.inflow));
+        words.push_str(&format!(", {}", inflow_words(c.inflow)));
     }
     words
+}
+
+/// The arm wake's setting in a reader's words: `no arm wake`, `arm wake: momentum inflow`.
+pub fn inflow_words(inflow: Inflow) -> &'static str {
+    match inflow {
+        Inflow::None => "no arm wake",
+        Inflow::Momentum => "arm wake: momentum inflow",
+    }
 }
 
 /// The command-line flags that give `config`, nothing for a default: `--model rigid`, a preset

@@ -153,24 +153,16 @@ impl<'a> Context<'a> {
         self.colour(c).stroke_width(width)
     }
 
-    /// The throw as the header says it.
+    /// The throw as the header says it: [`crate::present::throw_parts`] and where it was
+    /// launched from the wind.
     pub fn throw_parts(&self) -> Vec<String> {
         let t = self.report.throw;
-        vec![
-            format!("spin {:.1} Hz", t.spin_hz),
-            format!("speed {:.1} m/s", t.speed_m_s),
-            format!("layover {:.0}°", t.layover_deg()),
-            format!("aim {}°", crate::units::fixed(t.aim_deg, 0)),
-            if t.wind_m_s > 0.0 {
-                format!("wind {:.1} m/s", t.wind_m_s)
-            } else {
-                "calm".to_string()
-            },
-            format!(
-                "launched {}° right of the wind",
-                crate::units::fixed(t.wind_angle_deg, 0)
-            ),
-        ]
+        let mut parts = crate::present::throw_parts(t);
+        parts.push(format!(
+            "launched {}° right of the wind",
+            crate::units::fixed(t.wind_angle_deg, 0)
+        ));
+        parts
     }
 
     /// The design's mass properties, for the plan's header.

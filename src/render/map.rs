@@ -190,7 +190,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
                 "share of scattered throws caught within {} m",
                 fmt_num(map.spec.forgiveness.within_m)
             ),
-            v => v.label().to_string(),
+            v => crate::present::map_value_words(v).to_string(),
         }
     );
     let on_axis = |p: ThrowParam| {
@@ -479,14 +479,7 @@ fn draw_key<DB: DrawingBackend>(
     let bar_w = (look.small_px * 1.3).round() as i32;
     let x0 = (look.small_px * 1.2).round() as i32;
     let ink = Look::colour(theme::INK.rgb);
-    let title = axis_title(
-        match value {
-            MapValue::Catch => "comes back",
-            MapValue::Forgiveness => "comes back in",
-            v => v.label(),
-        },
-        value.unit(),
-    );
+    let title = axis_title(crate::present::map_value_words(value), value.unit());
     area.draw(&Text::new(
         title,
         (w as i32 / 2, top - (look.small_px * 0.8) as i32),

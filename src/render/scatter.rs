@@ -91,28 +91,21 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
         pct(&st.comes_back),
         fmt_num(sc.spec.within_m)
     );
-    let mut throw_line = vec![
-        format!("spin {:.1} Hz", t.spin_hz),
-        format!("speed {:.1} m/s", t.speed_m_s),
-        format!("layover {:.0}°", t.layover_deg()),
-        format!("aim {}°", crate::units::fixed(t.aim_deg, 0)),
-        if t.wind_m_s > 0.0 {
-            format!("wind {:.1} m/s", t.wind_m_s)
-        } else {
-            "calm".to_string()
-        },
-        format!("{}° to the wind", crate::units::fixed(t.wind_angle_deg, 0)),
-    ];
+    let mut throw_line = crate::present::throw_parts(t);
+    throw_line.push(format!(
+        "{}° to the wind",
+        crate::units::fixed(t.wind_angle_deg, 0)
+    ));
     let sigmas: Vec<String> = ThrowParam::ALL
         .into_iter()
         .filter(|p| sc.spec.spread.get(*p) > 0.0)
         .map(|p| {
-            let unit = if p.unit() == "°" {
-                "°".to_string()
-            } else {
-                format!(" {}", p.unit())
-            };
-            format!("{} ±{}{unit}", p.label(), fmt_num(sc.spec.spread.get(p)))
+            let sigma = format!("±{}", fmt_num(sc.spec.spread.get(p)));
+            format!(
+                "{} {}",
+                p.label(),
+                crate::units::with_unit(&sigma, p.unit())
+            )
         })
         .collect();
     throw_line.push(if sigmas.is_empty() {

@@ -239,38 +239,6 @@ pub fn compare_sides(throw: &Throw, sides: [Side<'_>; 2]) -> Result<Comparison, 
     })
 }
 
-/// Flies `throw` with Hess's model under `hess_config` and with the rigid body under
-/// `rigid_config` (whose `model` fields are set here), labelled "Hess" and "rigid body", and
-/// measures how far the paths part.
-pub fn compare(
-    boomerang: &Boomerang,
-    throw: &Throw,
-    hess_config: &SimConfig,
-    rigid_config: &SimConfig,
-) -> Result<Comparison, SimError> {
-    compare_sides(
-        throw,
-        [
-            Side {
-                label: "Hess",
-                boomerang,
-                config: SimConfig {
-                    model: Model::Hess,
-                    ..*hess_config
-                },
-            },
-            Side {
-                label: "rigid body",
-                boomerang,
-                config: SimConfig {
-                    model: Model::Rigid,
-                    ..*rigid_config
-                },
-            },
-        ],
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -118,16 +118,6 @@ impl Inflow {
     }
 }
 
-impl std::fmt::Display for Inflow {
-    /// The setting in a reader's words.
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Inflow::None => "no arm wake",
-            Inflow::Momentum => "arm wake: momentum inflow",
-        })
-    }
-}
-
 /// The named step settings of PHYSICS.md section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]

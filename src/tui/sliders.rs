@@ -82,11 +82,7 @@ impl SliderSpec {
         let v: f64 = text
             .parse()
             .map_err(|_| format!("{text:?} is not a number"))?;
-        let unit = if unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {unit}")
-        };
+        let unit = crate::units::spaced_unit(unit);
         if !v.is_finite() || v < self.min || v > self.max {
             return Err(format!(
                 "{text} is outside the slider's range: {} to {}{unit}",

@@ -252,11 +252,17 @@ fn classic2d_compare_figure_matches_its_reference() {
     // every revolution (48 ms at 21 Hz), so over each 0.01 s between samples they move by a
     // good part of that swing, while Hess's averaged model has no nodding and no band at all.
     let case = Case::sample("classic2d");
-    let comparison = boomsim::sim::compare::compare(
-        &case.boomerang,
+    let side = |config: SimConfig| boomsim::sim::compare::Side {
+        label: boomsim::present::model_label(config.model),
+        boomerang: &case.boomerang,
+        config,
+    };
+    let comparison = boomsim::sim::compare::compare_sides(
         &case.throw,
-        &SimConfig::preset(Preset::Coarse),
-        &SimConfig::rigid(),
+        [
+            side(SimConfig::preset(Preset::Coarse)),
+            side(SimConfig::rigid()),
+        ],
     )
     .unwrap_or_else(|e| panic!("{e}"));
     let [hess, rigid] = &comparison.sides;

@@ -52,18 +52,6 @@ impl MapValue {
         }
     }
 
-    /// A label for figures.
-    pub fn label(self) -> &'static str {
-        match self {
-            MapValue::Catch => "comes back",
-            MapValue::Range => "range",
-            MapValue::TimeAloft => "time aloft",
-            MapValue::Height => "greatest height",
-            MapValue::Landing => "landing distance",
-            MapValue::Forgiveness => "comes back in",
-        }
-    }
-
     /// The unit.
     pub fn unit(self) -> &'static str {
         match self {

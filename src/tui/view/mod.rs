@@ -232,11 +232,7 @@ fn render_prompt(
     let Some((label, spec, value, unit)) = app.selected_slider() else {
         return;
     };
-    let unit_text = if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    };
+    let unit_text = crate::units::spaced_unit(unit);
     // A typed `NAME=VALUE` names its own parameter.
     let typed = if text.contains('=') {
         Line::from(Span::styled(format!("{text}_"), look.bold()))

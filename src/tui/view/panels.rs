@@ -156,7 +156,7 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
             let size = format!(
                 "{}{}",
                 app.axis_spec(p).format(map.key.axes[a].step()),
-                unit_suffix(p.unit())
+                crate::units::spaced_unit(p.unit())
             );
             (size, [side(a, -1), side(a, 1)])
         })
@@ -203,14 +203,6 @@ fn axis_count(map: &crate::tui::catch_map::CatchMap, a: usize) -> i64 {
     map.key.axes[a].count as i64
 }
 
-fn unit_suffix(unit: &str) -> String {
-    if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    }
-}
-
 /// The throw panel's lines; with `map_lines`, the Map tab's "one cell" lines in place of the
 /// slider's hint and one-step line (as many lines, each kept to one row). The panel's height is
 /// measured without them: it must not depend on the map, whose room depends on the panel's
@@ -249,7 +241,7 @@ pub fn throw_lines(
         let step = look.text(&format!(
             "{}{}",
             spec.format(spec.fine),
-            unit_suffix(p.unit())
+            crate::units::spaced_unit(p.unit())
         ));
         lines.push(preview_line(look, width, step, app.preview()));
     }
@@ -287,17 +279,14 @@ fn best_step_line(app: &App, look: &Look) -> Line<'static> {
         Param::Throw(p) => throw_short_label(p).to_string(),
         p => app.axis_label(p),
     };
-    let to = match b.outcome.distance_m() {
-        Some(d) => format!("{d:.1} m"),
-        None => b.outcome.kind().replace('_', " "),
-    };
+    let to = outcome_words(Some(b.outcome));
     Line::from(vec![
         Span::styled(look.text("best step: "), look.dim()),
         Span::styled(look.text(&format!("{arrow} ")), look.key()),
         Span::raw(look.text(&format!(
             "{label} {}{}",
             spec.format(b.size),
-            unit_suffix(b.param.unit())
+            crate::units::spaced_unit(b.param.unit())
         ))),
         Span::styled(look.text(" → "), look.dim()),
         Span::styled(look.text(&to), look.bold()),
@@ -426,7 +415,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
         }
         Some(p) => {
             let spec = param_spec(p);
-            let unit = unit_suffix(p.unit());
+            let unit = crate::units::spaced_unit(p.unit());
             let hint = match p {
                 Param::Shape(sp) => sp.info().hint,
                 Param::Arm { value, .. } | Param::AllArms(value) => value.hint(),

@@ -145,13 +145,8 @@ impl Axis {
     /// (top, middle, bottom) labels, the top one with the unit.
     fn labels(&self, (y0, y1): (f64, f64)) -> [String; 3] {
         let span = y1 - y0;
-        let unit = if self.unit.is_empty() || self.unit == "°" {
-            self.unit.to_string()
-        } else {
-            format!(" {}", self.unit)
-        };
         [
-            format!("{}{unit}", axis_number(y1, span)),
+            crate::units::with_unit(&axis_number(y1, span), self.unit),
             axis_number((y0 + y1) / 2.0, span),
             axis_number(y0, span),
         ]
