@@ -10,9 +10,10 @@
 //! reports the flight, its summary and whether it came back ([`sim::Return`]). [`sim::Simulator`]
 //! is the one entry point: it validates the settings once, bounds the work, and flies any number
 //! of throws. A [`scenario::Scenario`] bundles a design, a throw and the settings for the command
-//! line and the terminal UI. [`render`] draws figures of a flight into images, and [`tui`] is the
-//! terminal UI. The physics modules (`throw`, `design`, `aero`, `dynamics`, `sim`) do no I/O; the
-//! model is specified in `docs/PHYSICS.md`.
+//! line and the terminal UI. [`present`] turns the library's numbers and kinds into the words a
+//! person reads, once for all of them; [`render`] draws figures of a flight into images, and
+//! [`tui`] is the terminal UI. The physics modules (`throw`, `design`, `aero`, `dynamics`, `sim`)
+//! do no I/O; the model is specified in `docs/PHYSICS.md`.
 //!
 //! ```
 //! use boomsim::design::Design;

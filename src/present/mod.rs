@@ -8,18 +8,19 @@
 //!   in one line.
 //! * [`events`]: an event score's words: the score, its parts, why it is zero, the expected
 //!   score, and the score sheet JSON carries.
-//! * [`batch`]: many flights' words: a scatter's spread and the share that comes back, and how
-//!   far two models' paths part.
-//! * [`settings`]: the model settings: what the sides of a comparison are called, the steps and
-//!   the settings in a sentence, the flags that give them, and the command that flies a throw
-//!   again.
+//! * [`batch`]: many flights' words: a scatter's spread and the share that comes back, what a
+//!   map's cells show, and how far two models' paths part.
+//! * [`settings`]: the model settings: what the sides of a comparison are called, the steps, the
+//!   arm wake and the settings in a sentence, the flags that give them, and the command that
+//!   flies a throw again ([`Refly`]).
 //! * [`search`]: a search's words: the goal, the verdict, the bounds a found throw presses on.
 //! * [`change`]: what changed: a value as it was set, a throw value and how far it moved, and
 //!   what a change in the terminal UI did to the return.
 //! * [`design`]: a design's words: its material.
 //!
 //! Numbers are written with [`crate::units::fmt_num`], [`crate::units::fixed`],
-//! [`crate::units::trimmed`] and [`crate::units::with_unit`]: the library's own error messages
+//! [`crate::units::trimmed`], [`crate::units::with_unit`] and [`crate::units::spaced_unit`]:
+//! the library's own error messages
 //! (an allowed range, a refused value) need them too, and this module sits above the library,
 //! so they live in `units`, below both.
 
