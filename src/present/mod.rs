@@ -3,20 +3,20 @@
 //! library below (`throw`, `design`, `sim`) answers in numbers and kinds, and this turns them
 //! into a thrower's words.
 //!
-//! * [`flight`]: a flight's words: its return and why it stopped, the summary as labelled rows
+//! * [`flight`](crate::present::flight): a flight's words: its return and why it stopped, the summary as labelled rows
 //!   (text report, UI box) and as short parts (a figure's header), the landing point, the throw
 //!   in one line.
-//! * [`events`]: an event score's words: the score, its parts, why it is zero, the expected
+//! * [`events`](crate::present::events): an event score's words: the score, its parts, why it is zero, the expected
 //!   score, and the score sheet JSON carries.
-//! * [`batch`]: many flights' words: a scatter's spread and the share that comes back, what a
+//! * [`batch`](crate::present::batch): many flights' words: a scatter's spread and the share that comes back, what a
 //!   map's cells show, and how far two models' paths part.
-//! * [`settings`]: the model settings: what the sides of a comparison are called, the steps, the
+//! * [`settings`](crate::present::settings): the model settings: what the sides of a comparison are called, the steps, the
 //!   arm wake and the settings in a sentence, the flags that give them, and the command that
-//!   flies a throw again ([`Refly`]).
-//! * [`search`]: a search's words: the goal, the verdict, the bounds a found throw presses on.
-//! * [`change`]: what changed: a value as it was set, a throw value and how far it moved, and
+//!   flies a throw again ([`Refly`](crate::present::Refly)).
+//! * [`search`](crate::present::search): a search's words: the goal, the verdict, the bounds a found throw presses on.
+//! * [`change`](crate::present::change): what changed: a value as it was set, a throw value and how far it moved, and
 //!   what a change in the terminal UI did to the return.
-//! * [`design`]: a design's words: its material.
+//! * [`design`](crate::present::design): a design's words: its material.
 //!
 //! Numbers are written with [`crate::units::fmt_num`], [`crate::units::fixed`],
 //! [`crate::units::trimmed`], [`crate::units::with_unit`] and [`crate::units::spaced_unit`]:
