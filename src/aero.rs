@@ -6,11 +6,11 @@
 //! are summed over the elements and averaged over the phases, in flight-frame components.
 //!
 //! The rotated element geometry depends only on the design and N, never on the flight state, so
-//! it is worked out once in a [`PhaseTable`]; the flight only evaluates the flow.
+//! it is worked out once in a [`PhaseTable`](crate::aero::PhaseTable); the flight only evaluates the flow.
 //!
 //! The rigid-body model (section 10) takes the loads at the instant instead, summed over the
-//! elements in their body-frame place: [`BodyTable`]. Both models use one section law,
-//! [`PhaseElement::load`] (the phase-averaged kernel is that law rearranged for speed, and tested
+//! elements in their body-frame place: [`BodyTable`](crate::aero::BodyTable). Both models use one section law,
+//! [`PhaseElement::load`](crate::aero::PhaseElement::load) (the phase-averaged kernel is that law rearranged for speed, and tested
 //! against it).
 
 use std::f64::consts::PI;

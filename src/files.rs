@@ -1,7 +1,7 @@
 //! File I/O at the application edge: designs and throws loaded by built-in name or path, read
-//! safely ([`read_input`]: regular files only, at most 1 MiB, never blocking), and outputs written
-//! atomically ([`write_streamed`], [`write_set_atomically`]) through `.boomsim-*` temporaries that
-//! never outlive the process ([`cleanup`]). The physics modules never touch the filesystem; the
+//! safely ([`read_input`](crate::files::read_input): regular files only, at most 1 MiB, never blocking), and outputs written
+//! atomically ([`write_streamed`](crate::files::write_streamed), [`write_set_atomically`](crate::files::write_set_atomically)) through `.boomsim-*` temporaries that
+//! never outlive the process ([`cleanup`](crate::files::cleanup)). The physics modules never touch the filesystem; the
 //! CLI and the terminal UI come through here.
 
 pub mod cleanup;

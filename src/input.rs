@@ -2,7 +2,7 @@
 //!
 //! A broken input is reported with the file, the line and column, the field, the value and the
 //! allowed range. The physics library does no I/O: callers hand it a file's text and the name to
-//! report it under, and it answers with an [`InputError`] that says where the problem is.
+//! report it under, and it answers with an [`InputError`](crate::input::InputError) that says where the problem is.
 
 use std::fmt;
 

@@ -1,4 +1,4 @@
-//! A [`Scenario`]: the design, the throw and the simulation settings of one flight, with where
+//! A [`Scenario`](crate::scenario::Scenario): the design, the throw and the simulation settings of one flight, with where
 //! the design came from — what the command line, the terminal UI and the searches share. It is
 //! built by the caller (the CLI reads files and flags into one); this module does no I/O.
 

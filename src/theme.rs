@@ -3,7 +3,7 @@
 //! Each quantity has a true colour for figures and two of the 16 standard terminal colours, one
 //! for dark terminal backgrounds and one for light ones, so the terminal UI reads well over SSH
 //! without true colour. Every stand-in is chosen to keep at least 3:1 contrast against its
-//! background in xterm's standard palette ([`xterm_rgb`], [`contrast_ratio`]); the UI's tests
+//! background in xterm's standard palette ([`xterm_rgb`](crate::theme::xterm_rgb), [`contrast_ratio`](crate::theme::contrast_ratio)); the UI's tests
 //! check that on rendered screens. Neither plotters nor ratatui is named here: each layer converts.
 
 /// One of the 16 standard ANSI terminal colours.

@@ -5,10 +5,10 @@
 //!
 //! The rooms: one file per command (`simulate`, `render_cmd`, `compare_cmd`, `solve_cmd`,
 //! `map_cmd`, `scatter_cmd`, `design_cmd`, `tui_cmd`); what several commands share in
-//! [`common`] (the batch runner, the CSV summary columns, the scatter options, image sizes,
+//! [`common`](crate::cli::common) (the batch runner, the CSV summary columns, the scatter options, image sizes,
 //! `simulate`'s text report laid out from [`crate::present`]'s words) and `sides` (the two sides of `compare` and of the compare figure), so
-//! commands import them and not each other; `scenario`'s options and [`params`]'s registry flags;
-//! [`syntax`], the small languages (`NAME=LO:HI:N`, `K/N`, `NAME=LO:HI`); `output`, standard
+//! commands import them and not each other; `scenario`'s options and [`params`](crate::cli::params)'s registry flags;
+//! [`syntax`](crate::cli::syntax), the small languages (`NAME=LO:HI:N`, `K/N`, `NAME=LO:HI`); `output`, standard
 //! output and reports.
 
 pub mod common;

@@ -1,13 +1,13 @@
 //! Boomerang designs: foil elements grouped into arms, their mass properties, and the
 //! principal-axis alignment that places them in the body plan frame.
 //!
-//! The pipeline is [`DesignSpec`] (the TOML file, in maker's units, with defaults) →
-//! [`Design`] (validated, SI, the file's own plan coordinates) → [`Boomerang`] (COM at the
+//! The pipeline is [`DesignSpec`](crate::design::DesignSpec) (the TOML file, in maker's units, with defaults) →
+//! [`Design`](crate::design::Design) (validated, SI, the file's own plan coordinates) → [`Boomerang`](crate::design::Boomerang) (COM at the
 //! origin, aligned with the principal axes, element axes with dihedral and twist worked out),
-//! which is what the aerodynamics and the flight use. A [`Tuning`] (the field adjustments a thrower
-//! makes per arm) turns one [`Design`] into another; [`params`] is the registry of every value a user
-//! can change ([`Param`]: the throw's parameters, the tuning of one arm or of all, and the
-//! [`shape`] of the design file: its plan form and weights, which cut the arms again).
+//! which is what the aerodynamics and the flight use. A [`Tuning`](crate::design::Tuning) (the field adjustments a thrower
+//! makes per arm) turns one [`Design`](crate::design::Design) into another; [`params`](crate::design::params) is the registry of every value a user
+//! can change ([`Param`](crate::design::Param): the throw's parameters, the tuning of one arm or of all, and the
+//! [`shape`](crate::design::shape) of the design file: its plan form and weights, which cut the arms again).
 
 pub mod builtin;
 pub mod file;

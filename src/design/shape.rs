@@ -10,7 +10,7 @@
 //! * `WEIGHT.mass`, `WEIGHT.along`, `WEIGHT.x`, `WEIGHT.y`: a `[[weight]]` by its name
 //!   (`weight1`, … unless the file names it).
 //!
-//! Unlike a tuning value (an adjustment added to the cut elements, [`super::tuning`]), a shape
+//! Unlike a tuning value (an adjustment added to the cut elements, `tuning`), a shape
 //! value is the design file's own value: setting one edits the file as read ([`DesignOrigin`])
 //! and cuts the arms into strips again, so the strips, their masses and the weights follow as if
 //! the maker had written the new value. Each applies only where the design has that geometry:

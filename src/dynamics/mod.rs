@@ -1,8 +1,8 @@
 //! The equations of motion: the flight state, Hess's flight frame and the reported angles
 //! (PHYSICS.md sections 1 and 7), shared by both models, and each model's state derivative —
-//! [`hess`] (section 4) and [`rigid`] (section 10). As in nyx, a model gives the derivative of
+//! [`hess`](crate::dynamics::hess) (section 4) and [`rigid`](crate::dynamics::rigid) (section 10). As in nyx, a model gives the derivative of
 //! its state and nothing else; the integrators ([`crate::sim::integrate`]) advance any state
-//! that is [`Integrable`], whatever the model.
+//! that is [`Integrable`](crate::dynamics::Integrable), whatever the model.
 
 pub mod hess;
 pub mod rigid;

@@ -6,7 +6,7 @@
 //!   times reads in grey too. The ramp stops at 0.85 of viridis: its last, pale yellow eighth
 //!   would vanish on the light ground.
 //! * Series drawn together are taken from the **Okabe–Ito** palette (Okabe & Ito, *Color
-//!   Universal Design*, 2008), each with its own dash pattern ([`super::layout::Dash`]) or
+//!   Universal Design*, 2008), each with its own dash pattern (`layout::Dash`) or
 //!   marker, so two lines never depend on hue alone.
 //! * [`deuteranopia`] simulates the commonest colour-vision deficiency with Machado, Oliveira &
 //!   Fernandes's matrix (IEEE TVCG 15(6), 2009, severity 1.0, applied in linear sRGB), and

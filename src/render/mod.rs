@@ -1,14 +1,14 @@
 //! Figures of a flight, drawn with plotters into in-memory images (PNG pixels or SVG text).
 //!
-//! Seven figures ([`Figure`]): the flight in 3-D over the competition field, the reported angles,
+//! Seven figures ([`Figure`](crate::render::Figure)): the flight in 3-D over the competition field, the reported angles,
 //! spin and speed, the top-down path, the side view (height against downrange distance), height
 //! against time, and the boomerang's plan form. Each
 //! carries a header naming the design and the throw and a line with the flight summary.
 //!
-//! Everything that decides what a figure looks like is in [`FigureOptions`]: size, the 3-D view,
-//! the colours ([`Palette`], from [`crate::theme`] by default) and the field marks
-//! ([`FieldMarks`]). Text is drawn with DejaVu Sans compiled into the binary (registered once, see
-//! [`font`]), never a font of the machine, so the same input gives the same pixels everywhere.
+//! Everything that decides what a figure looks like is in [`FigureOptions`](crate::render::FigureOptions): size, the 3-D view,
+//! the colours ([`Palette`](crate::render::Palette), from [`crate::theme`] by default) and the field marks
+//! ([`FieldMarks`](crate::render::FieldMarks)). Text is drawn with DejaVu Sans compiled into the binary (registered once, see
+//! [`font`](crate::render::font)), never a font of the machine, so the same input gives the same pixels everywhere.
 //! This module does no file I/O: the caller writes the bytes.
 
 pub mod font;

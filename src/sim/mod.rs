@@ -5,11 +5,11 @@
 //! steps and held constant in flight-frame components between refreshes. RK4 (loads at every
 //! stage) is an option, never a silent change of the default results.
 //!
-//! The arm wake (PHYSICS.md section 11, [`Inflow::Momentum`]) is a model setting of both models,
+//! The arm wake (PHYSICS.md section 11, [`Inflow::Momentum`](crate::sim::Inflow::Momentum)) is a model setting of both models,
 //! off by default: without it every result is bit for bit that of sections 3–10.
 //!
-//! The rooms run one way: [`Simulator`] → the models' loops (`hess`, [`rigid`]) → `record` (where
-//! samples go) and `error` ([`SimError`]).
+//! The rooms run one way: [`Simulator`](crate::sim::Simulator) → the models' loops (`hess`, [`rigid`](crate::sim::rigid)) → `record` (where
+//! samples go) and `error` ([`SimError`](crate::sim::SimError)).
 
 pub mod batch;
 pub mod compare;

@@ -9,7 +9,7 @@
 //! down never queues up flights of states already left behind.
 //!
 //! Every change of the throw, the tuning or the preset is recorded for undo (`u`) and redo
-//! (Ctrl-R) ([`history`]). Questions (quit with unsaved changes, remove all tuning), the
+//! (Ctrl-R) (`history`). Questions (quit with unsaved changes, remove all tuning), the
 //! typed-value prompt and the help are [`Overlay`]s; Esc closes them and never quits. Saving and
 //! suspending are [`Effect`]s that the event loop performs.
 //!
@@ -18,8 +18,8 @@
 //! entry point hands over; clicks arrive as [`Target`]s the event loop found through the layout.
 //!
 //! The rooms: [`message`] (what the user asks for), [`jobs`] (the flights, maps and searches,
-//! their pool and their scheduling), [`history`] (undo), [`map_tab`] (the Map tab's state),
-//! [`mouse`] (clicks and the wheel), [`refly`] (the command that flies saved files again),
+//! their pool and their scheduling), `history` (undo), `map_tab` (the Map tab's state),
+//! [`mouse`] (clicks and the wheel), `refly` (the command that flies saved files again),
 //! [`other_model`] (the other model's flight after `m`).
 
 mod history;

@@ -1,16 +1,16 @@
 //! The terminal UI: tune a throw and a boomerang and watch the flight change, over SSH.
 //!
-//! The Elm architecture: [`App`] is the model, [`Message`] what the user asked for,
-//! [`App::update`] the state change (no terminal, no files), and `impl Widget for &App` (in
-//! [`view`]) the drawing, with no side effects. [`keys`] maps key presses and mouse events to
-//! messages. [`run`] is the event loop: it waits for input, drains every pending event, applies
-//! them, then hands the flight the new state needs to a [`worker`] thread and redraws; while the
+//! The Elm architecture: [`App`](crate::tui::App) is the model, [`Message`](crate::tui::Message) what the user asked for,
+//! [`App::update`](crate::tui::App::update) the state change (no terminal, no files), and `impl Widget for &App` (in
+//! [`view`](crate::tui::view)) the drawing, with no side effects. [`keys`](crate::tui::keys) maps key presses and mouse events to
+//! messages. [`run`](crate::tui::run) is the event loop: it waits for input, drains every pending event, applies
+//! them, then hands the flight the new state needs to a [`worker`](crate::tui::worker) thread and redraws; while the
 //! worker flies, keys keep working (q always quits) and the screen shows the last flight. A
 //! search (`f`) runs on a second worker, so that the screen's flights never wait behind it; the
 //! Map tab's maps and the flight box's "comes back in P% of throws" run there too, after a
 //! search (which stops them while it runs), on a one-thread pool. When the flight is on screen
-//! and no key is waiting, the worker works out the one-step preview of the selected slider. Saving and suspending are [`Effect`]s the loop carries out (through
-//! [`save`] and the caller's [`Host`]). Terminal set-up and restoring live in the `tui` command
+//! and no key is waiting, the worker works out the one-step preview of the selected slider. Saving and suspending are [`Effect`](crate::tui::Effect)s the loop carries out (through
+//! [`save`](crate::tui::save) and the caller's [`Host`](crate::tui::Host)). Terminal set-up and restoring live in the `tui` command
 //! (`cli::tui_cmd`); the loop here works on any ratatui backend, which is how the tests and the
 //! benchmark drive it.
 

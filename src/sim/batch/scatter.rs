@@ -389,7 +389,7 @@ const EXACT_SPREAD_POINTS: usize = 1 << 16;
 /// The counts of a scatter, and its landing spread, taken one flight at a time in draw order,
 /// in bounded memory. The mean landing point is the sequential sum of the points over their
 /// number, whatever the count. The covariance is taken in two passes about that mean while there
-/// are at most [`EXACT_SPREAD_POINTS`] landing points (as [`landing_spread`] does); beyond, as
+/// are at most `EXACT_SPREAD_POINTS` landing points (as [`landing_spread`] does); beyond, as
 /// sums of the offsets from a pivot, the mean of those first points, less the mean offset's
 /// share (Σ(x−p)² − n·(x̄−p)²): with the pivot that near the mean, no precision worth a
 /// millimetre is lost.

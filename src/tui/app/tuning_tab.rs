@@ -52,7 +52,7 @@ impl App {
     }
 
     /// The plan-form rows of the arm chosen (or of all arms), after the tuning values: each
-    /// shape value the design file has for it ([`SHAPE_ROWS`]; a constant chord, or else the
+    /// shape value the design file has for it (`SHAPE_ROWS`; a constant chord, or else the
     /// root and tip chords). None for a design of hand-written elements.
     pub fn shape_rows(&self) -> Vec<ShapeParam> {
         let arm = if self.all_arms() {
