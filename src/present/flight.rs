@@ -197,6 +197,26 @@ pub fn return_words(r: &Return) -> String {
     }
 }
 
+/// [`return_words`] without "from the thrower", for a line that says it already or has no room
+/// for it: `caught 0.4 m`, `lands 5.7 m`; a return that did not come back reads as in full.
+pub fn brief_return_words(r: &Return) -> String {
+    match *r {
+        Return::Caught { distance_m, .. } => format!("caught {distance_m:.1} m"),
+        Return::Landed { distance_m } => format!("lands {distance_m:.1} m"),
+        _ => return_words(r),
+    }
+}
+
+/// A return in its first words only, for the narrowest line: `caught 0.4 m`, `lands 5.7 m`,
+/// `fell short`, `not down`.
+pub fn first_return_words(r: &Return) -> String {
+    match r {
+        Return::FellShort { .. } => "fell short".to_string(),
+        Return::NotDown { .. } => "not down".to_string(),
+        _ => brief_return_words(r),
+    }
+}
+
 /// A range that fell short of `min_range_m`, written so that it reads as under it: one decimal,
 /// or as many more (up to four) as it takes not to round up to the minimum (9.96 m under a
 /// 10 m minimum is "9.96", never "10.0"); past that, cut down rather than rounded.
@@ -291,6 +311,11 @@ mod tests {
             return_words(&dud),
             "fell short: range 3.0 m, under the 10 m minimum"
         );
+        assert_eq!(brief_return_words(&caught), "caught 0.4 m");
+        assert_eq!(brief_return_words(&up), return_words(&up));
+        assert_eq!(first_return_words(&up), "not down");
+        assert_eq!(first_return_words(&dud), "fell short");
+        assert_eq!(first_return_words(&caught), "caught 0.4 m");
     }
 
     #[test]

@@ -97,35 +97,35 @@ fn draw_header<DB: DrawingBackend>(
         format!("{}  —  {} and {}", report.design_name, a.label, b.label)
     };
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
-    let ends = |name: &str, f: &Flight| {
+    let ends = |side: &FlownSide, words: fn(&crate::sim::Return) -> String| {
+        let s = &side.flight.summary;
         format!(
-            "{name}: {}, {:.2} s",
-            crate::present::return_words(&f.summary.outcome),
-            f.summary.flight_time_s
+            "{}: {}, {:.2} s",
+            side.label,
+            words(&s.outcome),
+            s.flight_time_s
         )
     };
     let s = &c.separation;
-    let mut both = [ends(&a.label, &a.flight), ends(&b.label, &b.flight)];
+    let mut both = [a, b].map(|side| ends(side, crate::present::return_words));
     // Long labels: the returns in fewer words rather than off the edge.
     let fits = |parts: &[String; 2]| {
         root.estimate_text_size(&parts.join("  ·  "), &body)
             .is_ok_and(|(w, _)| w <= avail)
     };
     if !fits(&both) {
-        both = both.map(|e| e.replace(" from the thrower", ""));
+        both = [a, b].map(|side| ends(side, crate::present::brief_return_words));
     }
     if !fits(&both) {
         // Still too long: each return's first words only (`not down`, `caught 4.7 m`).
-        let short = |side: &FlownSide| {
-            let outcome = crate::present::return_words(&side.flight.summary.outcome);
-            let first = outcome
-                .split([':', ','])
-                .next()
-                .unwrap_or(&outcome)
-                .to_string();
-            format!("{}: {}", side.label, first.replace(" from the thrower", ""))
-        };
-        both = [short(a), short(b)];
+        both = [a, b].map(|side| {
+            let outcome = &side.flight.summary.outcome;
+            format!(
+                "{}: {}",
+                side.label,
+                crate::present::first_return_words(outcome)
+            )
+        });
     }
     let [end_a, end_b] = both;
     let parts = vec![
