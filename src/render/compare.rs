@@ -17,8 +17,8 @@ use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::Dash;
 use super::layout::{
-    Context, LegendItem, draw_legend, fit_line, legend_height, padded_range, series_line,
-    smooth_line,
+    Context, LegendItem, draw_legend, ellipsized, fit_line, legend_height, padded_range,
+    series_line, smooth_line,
 };
 use super::trajectory3d::{fit_box, p, projection};
 use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
@@ -96,6 +96,19 @@ fn draw_header<DB: DrawingBackend>(
     } else {
         format!("{}  —  {} and {}", report.design_name, a.label, b.label)
     };
+    // Labels too long for the title: the figure's own heading (the legend names the sides).
+    let title = ctx.bold(ctx.title_px);
+    let generic = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
+    let heading = [heading, generic]
+        .into_iter()
+        .find(|h| {
+            root.estimate_text_size(h, &title)
+                .is_ok_and(|(w, _)| w <= avail)
+        })
+        .unwrap_or_else(|| {
+            let generic = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
+            ellipsized(root, &generic, &title, avail)
+        });
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
     let ends = |side: &FlownSide, words: fn(&crate::sim::Return) -> String| {
         let s = &side.flight.summary;
@@ -127,6 +140,22 @@ fn draw_header<DB: DrawingBackend>(
             )
         });
     }
+    if !fits(&both) {
+        // Labels longer than half the line: each cut with an ellipsis to its half.
+        let sep = root
+            .estimate_text_size("  ·  ", &body)
+            .map_or(0, |(w, _)| w);
+        let half = avail.saturating_sub(sep) / 2;
+        both = [a, b].map(|side| {
+            let words = format!(
+                ": {}",
+                crate::present::first_return_words(&side.flight.summary.outcome)
+            );
+            let words_w = root.estimate_text_size(&words, &body).map_or(0, |(w, _)| w);
+            let label = ellipsized(root, &side.label, &body, half.saturating_sub(words_w));
+            format!("{label}{words}")
+        });
+    }
     let [end_a, end_b] = both;
     let parts = vec![
         end_a,
@@ -139,7 +168,7 @@ fn draw_header<DB: DrawingBackend>(
     ];
     let summary = fit_line(root, &parts, 2, &body, avail);
     let mut y = m;
-    root.draw_text(&heading, &ctx.bold(ctx.title_px), (m, y))?;
+    root.draw_text(&heading, &title, (m, y))?;
     y += ctx.title_px.round() as i32 + gap;
     root.draw_text(&throw, &body, (m, y))?;
     y += ctx.text_px.round() as i32 + gap;

@@ -222,6 +222,38 @@ pub(super) fn fit_line<DB: DrawingBackend>(
     }
 }
 
+/// `text` as it fits in `width` pixels: whole, or cut at a character and ended with "…" (at
+/// least the ellipsis).
+pub(super) fn ellipsized<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    style: &TextStyle<'_>,
+    width: u32,
+) -> String {
+    let fits = |s: &str| {
+        area.estimate_text_size(s, style)
+            .map(|(w, _)| w <= width)
+            .unwrap_or(true)
+    };
+    if fits(text) {
+        return text.to_string();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    // The longest cut that fits, found by halving (the width grows with every character).
+    let (mut lo, mut hi) = (0, chars.len());
+    while lo < hi {
+        let mid = (lo + hi).div_ceil(2);
+        let cut: String = chars[..mid].iter().collect();
+        if fits(&format!("{}…", cut.trim_end())) {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    let cut: String = chars[..lo].iter().collect();
+    format!("{}…", cut.trim_end())
+}
+
 /// Draws the three header lines and returns the area below them.
 pub(super) fn draw_header<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -457,6 +489,35 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
         })
         .collect();
     let gaps = (items.len() as i32 - 1).max(1);
+    // Labels too long for the row even at the closest spacing are cut with an ellipsis to a
+    // fair share of it (the widest cap under which they all fit; shorter labels stay whole), so
+    // that every item keeps its swatch and its first words on the figure.
+    let mut labels: Vec<String> = items.iter().map(|i| i.label.clone()).collect();
+    let mut widths = widths;
+    let room = w as i32 - pad * gaps - (swatch + pad) * items.len() as i32;
+    if widths.iter().sum::<i32>() > room {
+        let mut sorted = widths.clone();
+        sorted.sort_unstable();
+        let mut rest = room.max(0);
+        let mut cap = 0;
+        for (k, &wk) in sorted.iter().enumerate() {
+            let share = rest / (sorted.len() - k) as i32;
+            if wk > share {
+                cap = share;
+                break;
+            }
+            rest -= wk;
+        }
+        for (label, tw) in labels.iter_mut().zip(widths.iter_mut()) {
+            if *tw > cap {
+                *label = ellipsized(area, label, &style, cap.max(0) as u32);
+                *tw = area
+                    .estimate_text_size(label, &style)
+                    .map(|(w, _)| w as i32)
+                    .unwrap_or(0);
+            }
+        }
+    }
     let own: i32 = widths.iter().map(|tw| swatch + pad + tw).sum::<i32>();
     // Closer together, down to the swatch-to-label gap, when the row would not fit.
     if own + spacing * gaps > w as i32 {
@@ -465,7 +526,7 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
     let total = own + spacing * (items.len() as i32 - 1).max(0);
     let mut x = ((w as i32 - total) / 2).max(0);
     let cy = h as i32 / 2;
-    for (item, tw) in items.iter().zip(widths) {
+    for ((item, label), tw) in items.iter().zip(labels).zip(widths) {
         let c = ctx.colour(item.colour);
         if let Some(mark) = item.mark {
             draw_mark(area, ctx, (x + swatch / 2, cy), mark)?;
@@ -480,7 +541,7 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
             dashed(area, ctx, vec![(x, cy), (x + swatch, cy)], style, item.dash)?;
         }
         area.draw(&Text::new(
-            item.label.clone(),
+            label,
             (x + swatch + pad, cy),
             style.pos(Pos::new(HPos::Left, VPos::Center)),
         ))?;

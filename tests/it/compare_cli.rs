@@ -252,3 +252,42 @@ fn side_options_that_name_no_side_or_one_twice_are_refused() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// The pixels of the `cols` columns at the right edge of `png`, over its top `rows` rows (the
+/// header and the legend), that are not the paper's white.
+fn ink_at_right_edge(png: &std::path::Path, cols: u32, rows: u32) -> Vec<(u32, u32)> {
+    let img = image::open(png).unwrap().to_rgb8();
+    let (w, _) = img.dimensions();
+    (w - cols..w)
+        .flat_map(|x| (0..rows).map(move |y| (x, y)))
+        .filter(|&(x, y)| img.get_pixel(x, y).0 != [255, 255, 255])
+        .collect()
+}
+
+#[test]
+fn the_compare_figure_keeps_long_labels_inside_it() {
+    // Regression: two 60-character labels (the most allowed) ran the title, the summary line
+    // and the legend off a 640×480 figure's right edge. The same figure at its usual labels
+    // keeps its golden (figures::classic2d_compare_figure_matches_its_reference).
+    let dir = tempfile::tempdir().unwrap();
+    let a = "a label of exactly sixty characters, which is the most, alas";
+    let b = "and another label of sixty characters, which is the most too";
+    assert_eq!((a.chars().count(), b.chars().count()), (60, 60));
+    let out = dir.path().join("long");
+    stdout_of(&[
+        "render",
+        "--figure",
+        "compare",
+        "--label-a",
+        a,
+        "--label-b",
+        b,
+        "--size",
+        "640x480",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let png = out.join("classic2d-compare.png");
+    let ink = ink_at_right_edge(&png, 4, 110);
+    assert!(ink.is_empty(), "text at the right edge: {ink:?}");
+}
