@@ -1295,3 +1295,45 @@ fn small_things_of_the_thrower() {
     press(&mut app, &[KeyCode::Tab, KeyCode::Right, KeyCode::Left]);
     assert!(app.status.starts_with("lift: twist 0 °:"), "{}", app.status);
 }
+
+#[test]
+fn a_long_design_path_gives_way_to_the_state_and_help_in_the_header() {
+    // Regression: a design opened from a long path pushed "not saved" and "? help · q quit" off
+    // the header row, or ran them together.
+    let mut app = App::sample();
+    app.design_source =
+        "some/rather/long/folder/name/for/designs/my-very-long-design-name-for-testing.toml"
+            .to_string();
+    press(&mut app, &[KeyCode::Right]);
+    assert!(app.unsaved());
+    for ascii in [false, true] {
+        app.ascii = ascii;
+        for (w, h) in SIZES {
+            let screen = text(draw(&app, w, h).backend().buffer());
+            let header = screen.lines().next().unwrap_or_default();
+            let (dot, help) = if ascii {
+                (" | ", "? help | q quit")
+            } else {
+                (" · ", "? help · q quit")
+            };
+            assert!(
+                header.contains(&format!("{dot}not saved")) && header.trim_end().ends_with(help),
+                "{w}x{h}: {header}"
+            );
+            // The file's name, whole or cut, and never the folders when they do not fit.
+            assert!(header.contains("my-very-long"), "{w}x{h}: {header}");
+            assert!(!header.contains("some/rather"), "{w}x{h}: {header}");
+        }
+    }
+    // A short one stays whole.
+    let mut short = App::sample();
+    short.design_source = "designs/tri3.toml".to_string();
+    let header = text(draw(&short, 80, 24).backend().buffer());
+    assert!(
+        header
+            .lines()
+            .next()
+            .unwrap()
+            .contains("boomsim · designs/tri3.toml")
+    );
+}

@@ -122,10 +122,22 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     } else {
         format!(" · inflow {}", app.config.inflow.name())
     };
-    let left = look.text(&format!(
-        " boomsim · {}{tuned} · {preset}{inflow}{unsaved}",
-        app.design_source
-    ));
+    // A design path so long that the state or "? help · q quit" would fall off the row gives
+    // way to them (a path that fits, if only just, is shown whole).
+    let rest = look.text(&format!("{tuned} · {preset}{inflow}{unsaved}"));
+    let whole = look.text(&format!(" boomsim · {}{rest}", app.design_source));
+    let width = area.width as usize;
+    let left = if whole.chars().count() + HELP_AND_QUIT.trim_end().chars().count() <= width {
+        whole
+    } else {
+        let room = width
+            .saturating_sub(" boomsim · ".chars().count() + rest.chars().count())
+            .saturating_sub(HELP_AND_QUIT.chars().count() + 1);
+        look.text(&format!(
+            " boomsim · {}{rest}",
+            design_in(&app.design_source, room)
+        ))
+    };
     let right = look.text(&hint_bar(
         app.panel,
         (area.width as usize).saturating_sub(left.chars().count() + 2),
@@ -137,6 +149,26 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         Span::styled(right, look.key()),
     ])
     .render(area, buf);
+}
+
+/// The hint bar's end, which the header always shows.
+const HELP_AND_QUIT: &str = "? help · q quit ";
+
+/// The design as the header names it in `room` columns: its path, else its file name, else the
+/// file name cut with an ellipsis (at least its first letter; three columns kept for the
+/// ellipsis, which ASCII writes `...`).
+fn design_in(source: &str, room: usize) -> String {
+    if source.chars().count() <= room {
+        return source.to_string();
+    }
+    let name = std::path::Path::new(source)
+        .file_name()
+        .map_or(source.to_string(), |n| n.to_string_lossy().into_owned());
+    if name.chars().count() <= room {
+        return name;
+    }
+    let keep: String = name.chars().take(room.saturating_sub(3).max(1)).collect();
+    format!("{keep}…")
 }
 
 /// The keys that matter on `panel`, most useful first, as many as fit in `room` columns, always
@@ -161,7 +193,7 @@ pub fn hint_bar(panel: Panel, room: usize) -> String {
         ],
         Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
     };
-    let end = "? help · q quit ";
+    let end = HELP_AND_QUIT;
     let fits = |bar: &str| bar.chars().count() + end.chars().count() <= room;
     let mut bar = String::new();
     for k in keys {
