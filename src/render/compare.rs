@@ -91,24 +91,22 @@ fn draw_header<DB: DrawingBackend>(
     let gap = (ctx.text_px * 0.35).round() as i32;
     let avail = w.saturating_sub(2 * ctx.margin);
     let body = ctx.text(ctx.text_px);
-    let heading = if classic(&c.sides) {
-        format!("{}  —  {}", report.design_name, Figure::Compare.heading())
-    } else {
-        format!("{}  —  {} and {}", report.design_name, a.label, b.label)
-    };
-    // Labels too long for the title: the figure's own heading (the legend names the sides).
+    // The sides' labels in the title where they fit; else the figure's own heading (the legend
+    // names the sides), cut with an ellipsis only if even that is too long.
     let title = ctx.bold(ctx.title_px);
     let generic = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
-    let heading = [heading, generic]
-        .into_iter()
-        .find(|h| {
-            root.estimate_text_size(h, &title)
-                .is_ok_and(|(w, _)| w <= avail)
-        })
-        .unwrap_or_else(|| {
-            let generic = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
-            ellipsized(root, &generic, &title, avail)
-        });
+    let named = (!classic(&c.sides))
+        .then(|| format!("{}  —  {} and {}", report.design_name, a.label, b.label));
+    let heading = match named {
+        Some(h)
+            if root
+                .estimate_text_size(&h, &title)
+                .is_ok_and(|(w, _)| w <= avail) =>
+        {
+            h
+        }
+        _ => ellipsized(root, &generic, &title, avail),
+    };
     let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
     let ends = |side: &FlownSide, words: fn(&crate::sim::Return) -> String| {
         let s = &side.flight.summary;
