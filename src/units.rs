@@ -61,16 +61,6 @@ pub fn rad_s_to_hz(rad_s: f64) -> f64 {
     rad_s / (2.0 * PI)
 }
 
-/// Density: g/cm³ to kg/m³.
-pub fn g_cm3_to_kg_m3(rho: f64) -> f64 {
-    rho * 1e3
-}
-
-/// Millimetres to metres.
-pub fn mm_to_m(mm: f64) -> f64 {
-    mm * 1e-3
-}
-
 /// Millimetres to centimetres.
 pub fn mm_to_cm(mm: f64) -> f64 {
     mm * 0.1

@@ -134,11 +134,6 @@ impl Event {
         }
     }
 
-    /// Whether a smaller score is better (Fast Catch's time).
-    pub fn lower_is_better(self) -> bool {
-        self == Event::FastCatch
-    }
-
     /// The best score the event allows, when it has one (20 for Aussie Round).
     pub fn max_points(self) -> Option<f64> {
         match self {

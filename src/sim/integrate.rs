@@ -4,11 +4,6 @@
 
 use crate::dynamics::{Dynamics, Integrable};
 
-/// One explicit (forward) Euler step with the derivative `d` at `s`: `s + h·d`.
-pub fn euler_step<S: Integrable>(s: &S, h: f64, d: &S::Derivative) -> S {
-    s.advanced(d, h)
-}
-
 /// One classic fourth-order Runge–Kutta step, the derivative evaluated at every stage:
 /// `k1 = f(s)`, `k2 = f(s + h/2 k1)`, `k3 = f(s + h/2 k2)`, `k4 = f(s + h k3)`, then
 /// `s + h (k1 + 2 k2 + 2 k3 + k4)/6`.

@@ -87,11 +87,6 @@ impl Return {
         }
     }
 
-    /// Whether it was caught.
-    pub fn is_caught(&self) -> bool {
-        matches!(self, Return::Caught { .. })
-    }
-
     /// Whether it was caught within `d` m of the thrower.
     pub fn caught_within(&self, d: f64) -> bool {
         matches!(*self, Return::Caught { distance_m, .. } if distance_m <= d)

@@ -172,17 +172,6 @@ impl Default for Forgiveness {
     }
 }
 
-impl Forgiveness {
-    /// The throws of this scatter around `base` (all of them at once: for the few a figure or a
-    /// test keeps; [`fly_scatter_chunks`] draws them a chunk at a time).
-    pub fn throws_around(&self, base: &Throw) -> Vec<Throw> {
-        normal_draws(self.throws, self.seed)
-            .iter()
-            .map(|z| self.spread.apply(base, z))
-            .collect()
-    }
-}
-
 /// Whether a flight comes back: caught within `within_m`.
 pub fn comes_back(flight: &Result<FlightSummary, SimError>, within_m: f64) -> bool {
     flight
