@@ -35,18 +35,21 @@
 /// Aerodynamic loads: each foil element's lift and drag, averaged over a spin revolution.
 pub mod aero;
 /// The command line: flags and files into a validated scenario, one file a command.
+#[cfg(feature = "cli")]
 pub mod cli;
 /// Boomerang designs: foil elements or plan forms, materials, weights, mass properties, tuning.
 pub mod design;
 /// The equations of motion: state and frames, Hess's gyroscopic model, the rigid body.
 pub mod dynamics;
 /// File I/O at the application edge: safe reads of designs and throws, atomic writes of outputs.
+#[cfg(feature = "files")]
 pub mod files;
 /// Input errors and value ranges shared by design and throw files, flags and sliders.
 pub mod input;
 /// The words a person reads (returns, stops, summaries, verdicts, re-fly commands), written once.
 pub mod present;
 /// Figures of a flight and of batches (maps, scatters, plans), drawn as vectors and rasterised.
+#[cfg(feature = "render")]
 pub mod render;
 /// A scenario: one flight's design, throw and settings, shared by CLI, UI and searches.
 pub mod scenario;
@@ -57,6 +60,7 @@ pub mod theme;
 /// The throw: what the thrower chooses at release, its file, ranges and parameter registry.
 pub mod throw;
 /// The terminal UI: tune a throw and a boomerang and watch the flight change, over SSH.
+#[cfg(feature = "tui")]
 pub mod tui;
 /// Unit conversions and how numbers are written, at the file and screen boundary (inside: SI).
 pub mod units;

@@ -32,7 +32,7 @@ use crate::dynamics::{Angles, FlightFrame, State};
 use crate::input::{Limits, RangeError};
 pub use crate::throw::{Throw, ThrowParam};
 use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
-pub(crate) use error::short_of;
+pub use error::short_of;
 pub use error::{DivergenceCause, Remedy, SimError};
 pub use hess::InflowSolve;
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
