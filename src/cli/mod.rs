@@ -4,7 +4,8 @@
 //! called from here and from the terminal UI's save (`tui::save`); the library below does no I/O.
 //!
 //! The rooms: one file per command (`simulate`, `render_cmd`, `compare_cmd`, `solve_cmd`,
-//! `map_cmd`, `scatter_cmd`, `design_cmd`, `tui_cmd`); what several commands share in
+//! `map_cmd`, `scatter_cmd`, `design_cmd`, `tui_cmd`, and `install_cmd` for the shell
+//! completions and manual pages); what several commands share in
 //! [`common`](crate::cli::common) (the batch runner, the CSV summary columns, the scatter options, image sizes,
 //! `simulate`'s text report laid out from [`crate::present`]'s words) and `sides` (the two sides of `compare` and of the compare figure), so
 //! commands import them and not each other; `scenario`'s options and [`params`](crate::cli::params)'s registry flags;
@@ -15,6 +16,7 @@ pub mod common;
 mod compare_cmd;
 mod counts;
 mod design_cmd;
+mod install_cmd;
 mod map_cmd;
 mod output;
 pub mod params;
@@ -71,6 +73,10 @@ enum Command {
     Scatter(scatter_cmd::ScatterArgs),
     /// Open the terminal UI (the default): change the throw and the tuning, watch the flight.
     Tui(tui_cmd::TuiArgs),
+    /// Print the shell's tab-completion script (bash, zsh, fish, powershell, elvish).
+    Completions(install_cmd::CompletionsArgs),
+    /// Print the manual page boomsim(1) as roff, or write every command's page into a folder.
+    Man(install_cmd::ManArgs),
 }
 
 /// Parses the command line, runs the command, and prints the error chain on failure. A closed
@@ -101,6 +107,8 @@ pub fn main() -> ExitCode {
         Some(Command::Scatter(args)) => scatter_cmd::run(&args),
         Some(Command::Plan(args)) => plan_cmd::run(&args),
         Some(Command::Tui(args)) => tui_cmd::run(&args),
+        Some(Command::Completions(args)) => install_cmd::run_completions(&args),
+        Some(Command::Man(args)) => install_cmd::run_man(&args),
         None => tui_cmd::run(&cli.tui),
     };
     finish(result)

@@ -22,6 +22,7 @@ mod files_and_pipes;
 mod flight;
 mod hostile;
 mod inflow;
+mod install;
 mod interrupt;
 mod layout;
 mod maker_mass;
