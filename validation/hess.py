@@ -224,8 +224,8 @@ def make_sample(t, x, v, z, omega, x_hat, nu, previous):
     if previous is not None:
         last = previous[8]
         direction += 360.0 * round((last - direction) / 360.0)
-    return (t, x[0], x[1], x[2], float(np.linalg.norm(v)), omega / (2.0 * math.pi), stand, elev,
-            direction, inc, nu)
+    return (t, float(x[0]), float(x[1]), float(x[2]), float(np.linalg.norm(v)),
+            omega / (2.0 * math.pi), stand, elev, direction, inc, nu)
 
 
 def _landing(above, below):
@@ -252,7 +252,7 @@ def report(flight):
         "max_height_m": max(r[3] for r in s),
         "flight_time_s": last[0],
         "stop": flight.stop,
-        "landing_m": (last[1], last[2]) if flight.stop == "landed" else None,
+        "landing_m": (float(last[1]), float(last[2])) if flight.stop == "landed" else None,
         "landing_distance_m": math.hypot(last[1], last[2]),
         "catch_m": catch[0] if catch else None,
         "catch_t_s": catch[1] if catch else None,

@@ -5,6 +5,7 @@ equations, a unit quaternion, classic RK4 at a fixed step with the quaternion re
 each step, samples every 0.01 s and the last, stops as section 5.
 
     python3 validation/rigid.py classic2d [--beta DEG] [--rho R] [--round] [--inflow] [--t-max S]
+                                          [--raw-stage-rotation]
 
 prints the report (section 8) and the position at 1 s.
 """
@@ -53,8 +54,11 @@ class Rigid:
     """State vector s = (X[3], V[3], q[4], Omega[3], nu)."""
 
     def __init__(self, design, dt=1e-4, rho=1.2, g=9.81, t_max=15.0, inflow=False,
-                 inertia=None):
+                 inertia=None, raw_stage_rotation=False):
         self.d = design
+        # Section 10 does not say what R(q) is for an RK4 stage's q + h k, which is not unit:
+        # R(q/|q|) by default; the unit-quaternion formula applied to q as it stands if asked.
+        self.raw_stage_rotation = raw_stage_rotation
         self.dt = dt
         self.rho = rho
         self.g = g
@@ -67,7 +71,7 @@ class Rigid:
     def derivative(self, s, wind):
         e = self.el
         q = s[6:10]
-        R = rotation(q / math.sqrt(q.dot(q)))
+        R = rotation(q if self.raw_stage_rotation else q / math.sqrt(q.dot(q)))
         om = s[10:13]
         nu = s[13]
         b = R.T @ (s[3:6] - wind)  # V - W in body components
@@ -113,8 +117,8 @@ class Rigid:
         stand, elev, direction, inc = angles_deg(v, x_hat, y_hat, z)
         if previous is not None:
             direction += 360.0 * round((previous[8] - direction) / 360.0)
-        r = (t, s[0], s[1], s[2], float(np.linalg.norm(v)), s[12] / (2.0 * math.pi), stand, elev,
-             direction, inc, s[13])
+        r = (t, float(s[0]), float(s[1]), float(s[2]), float(np.linalg.norm(v)),
+             float(s[12]) / (2.0 * math.pi), stand, elev, direction, inc, float(s[13]))
         return r, x_hat
 
     def fly(self, throw, release_phase_deg=0.0):
@@ -171,10 +175,13 @@ def main(argv=None):
     p.add_argument("--t-max", type=float, default=15.0)
     p.add_argument("--round", action="store_true", help="I1 = I2 = I3/2")
     p.add_argument("--inflow", action="store_true")
+    p.add_argument("--raw-stage-rotation", action="store_true",
+                   help="R(q) of an RK4 stage's q + h k as it stands, not of q/|q|")
     a = p.parse_args(argv)
     d = Design(design_path(a.design))
     inertia = (0.5 * d.i3, 0.5 * d.i3, d.i3) if a.round else None
-    m = Rigid(d, dt=a.dt, rho=a.rho, g=a.g, t_max=a.t_max, inflow=a.inflow, inertia=inertia)
+    m = Rigid(d, dt=a.dt, rho=a.rho, g=a.g, t_max=a.t_max, inflow=a.inflow, inertia=inertia,
+              raw_stage_rotation=a.raw_stage_rotation)
     f = m.fly(d.throw, a.beta)
     for k, val in report(f).items():
         print(f"{k:20} {val}")

@@ -432,9 +432,11 @@ fn summary_only_flights_give_the_same_summary_as_full_flights() {
     }
 }
 
-/// Numbers from an independent Python implementation of PHYSICS.md, written from the text
-/// alone (not from this code) for this check; it agreed with boomsim to 1e-12 m along the whole
-/// path. Tolerances are the printed digits of that reference.
+/// Numbers from an independent Python implementation of PHYSICS.md sections 1–9, written from
+/// the text alone (not from this code) for this check: `validation/hess.py`, re-run with
+/// `python3 validation/check.py hess` (see `validation/README.md`). Along the whole path it
+/// agrees with boomsim to 1e-12 m (`validation/paths.py`). Tolerances are the printed digits of
+/// that reference.
 #[test]
 fn val_sample_flights_match_the_independent_python_implementation() {
     let check = |name: &str, preset: Preset, want: [f64; 9]| {

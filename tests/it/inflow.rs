@@ -4,7 +4,7 @@
 //! Hess's fixed point holds to its tolerance at every refresh; hex6 (two tri3s joined at the
 //! centre) flies tri3's path without inflow and not with it; the rigid model without air has no
 //! inflow and conserves as before. And the numbers an independent implementation of section 11
-//! found (`val_inflow_*`).
+//! found (`val_inflow_*`; `validation/hess.py`).
 
 use crate::common;
 
@@ -391,12 +391,14 @@ fn at_step(flight: &Flight, t_s: f64) -> boomsim::sim::Sample {
 }
 
 /// An independent implementation of PHYSICS.md sections 1–9 and 11 (Python, written from the text
-/// alone without reading this code; `/work/indep/results.md`, its "reading A", the pure forward
-/// Euler that sections 4–5 write) flew the three sample throws with inflow, Hess's model, coarse
+/// alone without reading this code: `validation/hess.py` with `--inflow`, the pure forward Euler
+/// that sections 4–5 write; re-run with `python3 validation/check.py inflow`, see
+/// `validation/README.md`) flew the three sample throws with inflow, Hess's model, coarse
 /// preset. Its numbers, and how closely this code meets them: the state at 0.5, 1 and 2 s
 /// (position, stand-up), the ν solved at those refreshes, the flight time and the landing point.
-/// Each implementation may stop anywhere within 1e-9 m/s of each refresh's root, so the two
-/// differ from about the ninth digit; the agreement found is stated in each tolerance.
+/// This code may stop anywhere within 1e-9 m/s of each refresh's root (the independent
+/// implementation closes its bracket to rounding), so the two differ from about the ninth digit;
+/// the agreement found is stated in each tolerance.
 #[test]
 fn val_inflow_three_sample_throws_agree_with_an_independent_implementation() {
     struct At {
@@ -540,8 +542,10 @@ fn val_inflow_three_sample_throws_agree_with_an_independent_implementation() {
 
 /// The agreement found with the independent implementation (its numbers are given to 12
 /// digits): positions within 2e-10 m, stand-up within 1.3e-9°, ν within 1e-10 m/s at 0.5, 1 and
-/// 2 s; flight times and landing points within about 1e-10. The tolerances: position (m),
-/// stand-up (°), ν (m/s), flight time (s).
+/// 2 s; flight times within 6e-11 s and landing points within 6.3e-10 m. `validation/hess.py`
+/// re-run (`python3 validation/check.py inflow`) meets the same numbers within 2.2e-10 m,
+/// 1.6e-9°, 1.7e-10 m/s, 6.5e-11 s and 6.5e-10 m. The tolerances: position (m), stand-up (°),
+/// ν (m/s), flight time (s).
 const VAL_TOLERANCES: (f64, f64, f64, f64) = (1e-9, 1e-8, 1e-9, 1e-9);
 
 /// The binary end to end: `--inflow momentum` names itself on the model line and fills the CSV's

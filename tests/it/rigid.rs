@@ -354,7 +354,8 @@ fn rigid_flight_converges_as_the_step_halves() {
     // 4× a halving, second order and not RK4's fourth: the loads are only piecewise smooth in
     // the state (the sawtooth's corners at ±α_stall, the switch of α_s where u_c changes sign,
     // |cos Λ|), and every element crosses such a corner several times a revolution, each
-    // crossing leaving an O(Δt²) error. The independent implementation sees the same.
+    // crossing leaving an O(Δt²) error. The independent implementation sees the same
+    // (`validation/rigid.py`, `python3 validation/check.py extras`: 2.4e-5, 5.9e-6, 1.4e-6 m).
     let d = design("classic2d");
     let b = d.boomerang();
     let throw = throw_of("classic2d");
@@ -397,9 +398,9 @@ fn three_bladers_follow_hess_over_the_first_second() {
     // (both at 1.0 s): against Hess coarse (the default), tri3 0.172 m and hex6 0.174 m, most of
     // it the coarse preset's own error; against a converged Hess (RK4, Δt 1e-3 s, N = 96),
     // tri3 0.097 m and hex6 0.081 m — the independent implementation finds 0.097 m and 0.081 m
-    // against its own converged Hess, and PHYSICS.md "about 0.1 m". The test allows 0.25 m and
-    // 0.12 m: a quarter above the measurement, far below the metres a wobbling two-blader
-    // parts by.
+    // against its own converged Hess (`python3 validation/check.py extras`), and PHYSICS.md
+    // "about 0.1 m". The test allows 0.25 m and 0.12 m: a quarter above the measurement, far
+    // below the metres a wobbling two-blader parts by.
     for name in ["tri3", "hex6"] {
         let d = design(name);
         let b = d.boomerang();
@@ -432,11 +433,12 @@ fn classic2d_lays_over_far_faster_than_hess() {
     // comes down after about 1.4 s (measured 1.371 s, 5.1 m from a converged Hess at 1 s).
     //
     // The text also says that "with I1 set equal to I2 it follows Hess". Neither this code nor
-    // the independent implementation finds that for I1 = I2 = I3/2 (I3 kept): 3.57 m from Hess
-    // at 1 s here, 3.5 m there. A symmetric flat rotor nutates in space at (I3/I1)·Ω_z = 2ω,
-    // exactly the frequency of a two-blader's twice-a-revolution load ripple, so the ripple
-    // drives the nutation at resonance; a three-blader's ripple is at 3ω, off resonance. The test
-    // keeps the measurement (between 2 and 5 m), so that a change to it is seen.
+    // the independent implementation (`validation/rigid.py`) finds that for I1 = I2 = I3/2 (I3
+    // kept): 3.57 m from a converged Hess at 1 s in both (`python3 validation/check.py extras`).
+    // A symmetric flat rotor nutates in space at (I3/I1)·Ω_z = 2ω, exactly the frequency of a
+    // two-blader's twice-a-revolution load ripple, so the ripple drives the nutation at
+    // resonance; a three-blader's ripple is at 3ω, off resonance. The test keeps the measurement
+    // (between 2 and 5 m), so that a change to it is seen.
     let d = design("classic2d");
     let throw = throw_of("classic2d");
     let b = d.boomerang();
@@ -565,11 +567,15 @@ fn summary_only_flights_give_the_same_summary() {
     );
 }
 
-/// An independent Python implementation of section 10 (written from PHYSICS.md alone, for this
-/// check, without reading this code) flew these throws at Δt = 1e-4 s; along the whole flights
-/// its 0.01 s samples agree with this code's to 3.5e-13 m and 2e-12° (classic2d, tri3, hex6
-/// sample throws, classic2d at β0 = 90°, ρ = 0 with and without gravity, classic2d with I1 = I2).
-/// Its numbers, to 1e-9.
+/// An independent Python implementation of section 10, `validation/rigid.py` (written from
+/// PHYSICS.md alone, for this check, without reading this code; re-run with
+/// `python3 validation/check.py rigid`, a few minutes; see `validation/README.md`), flew these
+/// throws at Δt = 1e-4 s. Along the whole flights its 0.01 s samples agree with this code's to
+/// 4.3e-13 m and 6.2e-12° (`validation/paths.py`: classic2d, tri3, hex6 sample throws, classic2d
+/// at β0 = 90°, ρ = 0 with and without gravity; classic2d with I1 = I2 through the numbers
+/// below). Its numbers, to 1e-9. Section 10 does not say how an RK4 stage's non-unit quaternion
+/// `q + h k` becomes a rotation: both take that of q/|q|; the unit formula applied to q as it
+/// stands moves classic2d's landing by 1.7e-9 m, more than this test allows.
 #[test]
 fn val_rigid_flights_match_the_independent_python_implementation() {
     let at = |f: &Flight, t: f64| *f.samples.iter().find(|s| (s.t_s - t).abs() < 1e-9).unwrap();
@@ -652,7 +658,7 @@ fn val_rigid_flights_match_the_independent_python_implementation() {
         None,
     );
     // classic2d with I1 = I2 = I3/2 (section 10's "with I1 set equal to I2"): the independent
-    // implementation's flight too lands at 1.456 s, 3.5 m from Hess at 1 s.
+    // implementation's flight too lands at 1.456 s, 3.57 m from a converged Hess at 1 s.
     let mut round = design("classic2d").boomerang();
     round.mass.i1_kg_m2 = 0.5 * round.mass.i3_kg_m2;
     round.mass.i2_kg_m2 = 0.5 * round.mass.i3_kg_m2;
