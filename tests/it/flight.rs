@@ -464,7 +464,7 @@ fn val_sample_flights_match_the_independent_python_implementation() {
         "classic2d",
         Preset::Fine,
         [
-            17.8141, 2.35, 5.8545, 8.56712, 3.0788, -4.8873, 4.8052, 14.5875, 12.744,
+            17.8141, 2.345, 5.8545, 8.56712, 3.0788, -4.8873, 4.8052, 14.5875, 12.744,
         ],
     );
     check(
