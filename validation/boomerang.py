@@ -172,18 +172,11 @@ class Elements:
                 rot.append(np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]))
         turn = lambda v: np.concatenate([v @ q.T for q in rot])  # noqa: E731
         rep = lambda v: np.tile(v, len(rot))  # noqa: E731
-        self.r = turn(d.r)
-        self.r_ac = turn(d.r_ac)
-        self.c_hat = turn(d.c_hat)
-        self.s_hat = turn(d.s_hat)
-        self.n_hat = turn(d.n_hat)
+        for name in ("r", "r_ac", "c_hat", "s_hat", "n_hat"):
+            setattr(self, name, turn(getattr(d, name)))
         self.area = rep(d.area_m2)
-        self.alpha_fwd = rep(d.alpha_fwd)
-        self.alpha_bwd = rep(d.alpha_bwd)
-        self.stall = rep(d.stall)
-        self.drag_c = rep(d.drag_c)
-        self.drag_s = rep(d.drag_s)
-        self.k = rep(d.k)
+        for name in ("alpha_fwd", "alpha_bwd", "stall", "drag_c", "drag_s", "k"):
+            setattr(self, name, rep(getattr(d, name)))
         # Columns, for speed.
         for name in ("r", "r_ac", "c_hat", "s_hat", "n_hat"):
             v = getattr(self, name)
