@@ -432,9 +432,10 @@ fn classic2d_lays_over_far_faster_than_hess() {
     // PHYSICS.md section 10: classic2d (I1 ≪ I2) lays over far faster than Hess's model says and
     // comes down after about 1.4 s (measured 1.371 s, 5.1 m from a converged Hess at 1 s).
     //
-    // The text also says that "with I1 set equal to I2 it follows Hess". Neither this code nor
-    // the independent implementation (`validation/rigid.py`) finds that for I1 = I2 = I3/2 (I3
-    // kept): 3.57 m from a converged Hess at 1 s in both (`python3 validation/check.py extras`).
+    // With I1 = I2 = I3/2 (I3 kept) the text says its stand-up stays near Hess's but it still
+    // parts by about 3.5 m after 1 s: this code and the independent implementation
+    // (`validation/rigid.py`) both find 3.57 m from a converged Hess at 1 s
+    // (`python3 validation/check.py extras`).
     // A symmetric flat rotor nutates in space at (I3/I1)·Ω_z = 2ω, exactly the frequency of a
     // two-blader's twice-a-revolution load ripple, so the ripple drives the nutation at
     // resonance; a three-blader's ripple is at 3ω, off resonance. The test keeps the measurement
