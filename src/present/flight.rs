@@ -89,6 +89,13 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
         }
     });
     rows.push(match s.catch {
+        Some(c) if far_pass(s) => row(
+            "catch",
+            format!(
+                "none that comes back (through the band {:.1} m from the thrower at {:.1} s, past half the range)",
+                c.distance_m, c.t_s
+            ),
+        ),
         Some(c) => row(
             "catch",
             format!(
@@ -121,9 +128,15 @@ pub fn summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     rows
 }
 
+/// Whether the flight's pass through the catch band was too far out to be a catch: it passed the
+/// minimum range but was not caught ([`Return`] has the definition).
+fn far_pass(s: &FlightSummary) -> bool {
+    s.catch.is_some() && matches!(s.outcome, Return::Landed { .. } | Return::NotBack { .. })
+}
+
 /// [`summary_rows`] in the shorter words of a narrow screen (the terminal UI's flight box): the
 /// landing and the catch without "from the thrower" (the return, first, already says from
-/// where), and the least stand-up as `stand-up  least 12.3° at 7.7 s`, so that no label needs
+/// where), a flight that does not come back as `not back: down 17.0 m`, and the least stand-up as `stand-up  least 12.3° at 7.7 s`, so that no label needs
 /// two rows.
 pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
     let s: &FlightSummary = &flight.summary;
@@ -138,6 +151,13 @@ pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
                 _ => row,
             },
             "catch" => match s.catch {
+                Some(c) if far_pass(s) => SummaryRow {
+                    label: "catch",
+                    value: format!(
+                        "none that comes back (band {:.1} m out at {:.1} s)",
+                        c.distance_m, c.t_s
+                    ),
+                },
                 Some(c) => SummaryRow {
                     label: "catch",
                     value: format!(
@@ -149,6 +169,10 @@ pub fn short_summary_rows(flight: &Flight) -> Vec<SummaryRow> {
                     label: "catch",
                     value: "none (never 0.5–2.5 m up on the way back)".to_string(),
                 },
+            },
+            "comes back" => SummaryRow {
+                label: "comes back",
+                value: short_return_words(&s.outcome),
             },
             "least stand-up" => SummaryRow {
                 label: "stand-up",
@@ -174,14 +198,22 @@ pub fn summary_parts(s: &FlightSummary) -> Vec<String> {
 }
 
 /// A return in the words every screen uses: `caught 0.4 m from the thrower`, `lands 5.7 m from
-/// the thrower`, `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m
-/// up`.
+/// the thrower`, `does not come back: catchable 18.5 m from the thrower, past half its 19.2 m
+/// range`, `fell short: range 3.2 m, under the 10 m minimum`, `not down: 4.1 m away, 3.0 m up`.
 pub fn return_words(r: &Return) -> String {
     match *r {
         Return::Caught { distance_m, .. } => {
             format!("caught {distance_m:.1} m from the thrower")
         }
         Return::Landed { distance_m } => format!("lands {distance_m:.1} m from the thrower"),
+        Return::NotBack {
+            distance_m,
+            range_m,
+            catchable,
+        } => format!(
+            "does not come back: {} {distance_m:.1} m from the thrower, past half its {range_m:.1} m range",
+            not_back_verb(catchable)
+        ),
         Return::FellShort {
             range_m,
             min_range_m,
@@ -197,20 +229,42 @@ pub fn return_words(r: &Return) -> String {
     }
 }
 
+/// What a flight that does not come back did far out: `catchable` (it passed through the catch
+/// band) or `down`.
+fn not_back_verb(catchable: bool) -> &'static str {
+    if catchable { "catchable" } else { "down" }
+}
+
 /// [`return_words`] without "from the thrower", for a line that says it already or has no room
-/// for it: `caught 0.4 m`, `lands 5.7 m`; a return that did not come back reads as in full.
+/// for it: `caught 0.4 m`, `lands 5.7 m`, `not back: catchable 18.5 m`; a flight that fell
+/// short or is not down reads as in full.
 pub fn brief_return_words(r: &Return) -> String {
     match *r {
         Return::Caught { distance_m, .. } => format!("caught {distance_m:.1} m"),
         Return::Landed { distance_m } => format!("lands {distance_m:.1} m"),
+        Return::NotBack {
+            distance_m,
+            catchable,
+            ..
+        } => format!("not back: {} {distance_m:.1} m", not_back_verb(catchable)),
+        _ => return_words(r),
+    }
+}
+
+/// [`return_words`] for a narrow box whose range row says how far it went: a flight that does
+/// not come back as `not back: down 17.0 m`, the others in full.
+pub fn short_return_words(r: &Return) -> String {
+    match r {
+        Return::NotBack { .. } => brief_return_words(r),
         _ => return_words(r),
     }
 }
 
 /// A return in its first words only, for the narrowest line: `caught 0.4 m`, `lands 5.7 m`,
-/// `fell short`, `not down`.
+/// `not back`, `fell short`, `not down`.
 pub fn first_return_words(r: &Return) -> String {
     match r {
+        Return::NotBack { .. } => "not back".to_string(),
         Return::FellShort { .. } => "fell short".to_string(),
         Return::NotDown { .. } => "not down".to_string(),
         _ => brief_return_words(r),
@@ -316,6 +370,23 @@ mod tests {
         assert_eq!(first_return_words(&up), "not down");
         assert_eq!(first_return_words(&dud), "fell short");
         assert_eq!(first_return_words(&caught), "caught 0.4 m");
+        let far = Return::NotBack {
+            distance_m: 18.54,
+            range_m: 19.2,
+            catchable: true,
+        };
+        assert_eq!(
+            return_words(&far),
+            "does not come back: catchable 18.5 m from the thrower, past half its 19.2 m range"
+        );
+        assert_eq!(brief_return_words(&far), "not back: catchable 18.5 m");
+        assert_eq!(first_return_words(&far), "not back");
+        let down = Return::NotBack {
+            distance_m: 12.0,
+            range_m: 19.2,
+            catchable: false,
+        };
+        assert!(return_words(&down).starts_with("does not come back: down 12.0 m from"));
     }
 
     #[test]

@@ -46,7 +46,8 @@ pub use events::{
 };
 pub use flight::{
     SummaryRow, Verdict, ahead_and_side, brief_return_words, first_return_words, return_words,
-    short_summary_rows, stop_words, summary_parts, summary_rows, throw_parts, throw_words,
+    short_return_words, short_summary_rows, stop_words, summary_parts, summary_rows, throw_parts,
+    throw_words,
 };
 pub use search::{goal_words, pressed_words, search_return_words, verdict, verdict_in_flights};
 pub use settings::{

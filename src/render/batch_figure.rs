@@ -173,20 +173,31 @@ pub(super) fn legend<DB: DrawingBackend>(
     items: &[(Swatch, String)],
 ) -> Drawn<DB> {
     let (w, h) = area.dim_in_pixel();
-    let style = look.text(look.small_px);
+    let mut style = look.text(look.small_px);
     let sw = (look.small_px * 1.2).round() as i32;
     let pad = (look.small_px * 0.45).round() as i32;
     let mut spacing = (look.small_px * 1.4).round() as i32;
-    let widths: Vec<i32> = items
-        .iter()
-        .map(|(_, l)| {
-            area.estimate_text_size(l, &style)
-                .map(|(w, _)| w as i32)
-                .unwrap_or(0)
-        })
-        .collect();
-    let own: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>();
+    let widths_in = |style: &TextStyle<'_>| -> Vec<i32> {
+        items
+            .iter()
+            .map(|(_, l)| {
+                area.estimate_text_size(l, style)
+                    .map(|(w, _)| w as i32)
+                    .unwrap_or(0)
+            })
+            .collect()
+    };
+    let mut widths = widths_in(&style);
     let gaps = (items.len() as i32 - 1).max(1);
+    // A row too long even at the closest spacing is written smaller, so that it stays inside.
+    let swatches = items.len() as i32 * (sw + pad) + 2 * pad * gaps;
+    let text: i32 = widths.iter().sum();
+    if swatches + text > w as i32 && text > 0 {
+        let share = f64::from((w as i32 - swatches - 2).max(1)) / f64::from(text);
+        style = look.text(look.small_px * share.clamp(0.6, 1.0));
+        widths = widths_in(&style);
+    }
+    let own: i32 = widths.iter().map(|tw| sw + pad + tw).sum::<i32>();
     // Closer together, down to twice the swatch-to-label gap, when the row would not fit.
     if own + spacing * gaps > w as i32 {
         spacing = ((w as i32 - own) / gaps).max(2 * pad);

@@ -417,15 +417,22 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
             "landed, not caught".to_string(),
         ));
     }
-    let no_value = map
-        .cells
-        .iter()
-        .any(|c| c.outcome() != "fell_short" && c.flight.as_ref().is_ok_and(|f| f.value.is_none()));
-    if no_value {
+    // Cells without a value: those that do not come back, and the others (not down).
+    let no_value = |back: bool| {
+        map.cells.iter().any(|c| {
+            c.outcome() != "fell_short"
+                && (c.outcome() == "not_back") == back
+                && c.flight.as_ref().is_ok_and(|f| f.value.is_none())
+        })
+    };
+    let (not_back, not_down) = (no_value(true), no_value(false));
+    if not_back || not_down {
         items.push((
             Swatch::Fill(theme::NO_VALUE.rgb),
-            match value {
-                MapValue::Landing => "did not land".to_string(),
+            match (value, not_back, not_down) {
+                (MapValue::Landing, _, _) => "did not land".to_string(),
+                (_, true, true) => "not back or not down".to_string(),
+                (_, true, false) => "does not come back".to_string(),
                 _ => "not down".to_string(),
             },
         ));

@@ -224,8 +224,8 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
 
     // Each throw once, by its outcome's shape, half transparent so that crowds show: a caught
     // throw as a dot where it was caught, any other as a cross where it came down (vermillion when
-    // it came back far enough out, grey when it fell short). Colours from Okabe–Ito, told apart
-    // by shape too.
+    // it passed the minimum range but was not caught on its way back, grey when it fell short).
+    // Colours from Okabe–Ito, told apart by shape too.
     let r = ((look.small_px * 0.28).round() as i32).max(2);
     for f in sc.throws.iter().filter_map(|t| t.flight.as_ref().ok()) {
         match (f.outcome, f.catch, f.landing_point_m) {
@@ -351,7 +351,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &ScatterFigure<'
 
     let mut items = vec![
         (Swatch::Dot(CAUGHT), "caught".to_string()),
-        (Swatch::Cross(LANDED), "landed".to_string()),
+        (Swatch::Cross(LANDED), "down, not caught".to_string()),
         (
             Swatch::Cross(theme::RELEASE_HEIGHT.rgb),
             "fell short".to_string(),

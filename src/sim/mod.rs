@@ -35,7 +35,7 @@ use crate::units::{deg_to_rad, hz_to_rad_s, rad_s_to_hz, rad_to_deg};
 pub(crate) use error::short_of;
 pub use error::{DivergenceCause, Remedy, SimError};
 pub use hess::InflowSolve;
-pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
+pub use outcome::{DEFAULT_MIN_RANGE_M, RETURN_SHARE_OF_RANGE, Return};
 pub use record::{SampleBand, Span};
 pub use simulator::Simulator;
 pub use summary::{Catch, FlightSummary};

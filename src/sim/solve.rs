@@ -18,7 +18,9 @@
 //! **Scores** (smaller is better). Goal *catch*: a caught flight scores its catch distance. A
 //! flight that came back but was not caught scores 1000 m plus how near its nearest pass came
 //! plus twice how far that pass was outside the 0.5–2.5 m band, so the search still sees which way
-//! is better; one that fell short scores 2000 m plus what its range lacked; one whose flight
+//! is better (one through the catch band only past half its range, which is no catch, 1000 m plus
+//! 100 times that distance over its range); one that fell short scores 2000 m plus what its range
+//! lacked; one whose flight
 //! failed (diverged) 3000 m. So a flight that fell short can never beat one that came back, and
 //! any catch beats any miss. Goal *time aloft within d m*: a flight that comes back (caught or
 //! landed) within d m scores minus its flight time; the others are scored as misses, as above.
@@ -291,7 +293,16 @@ pub fn score_with(goal: &Goal, s: &FlightSummary, opts: &EventOptions) -> (f64, 
         ),
         (_, Return::FellShort { .. }) => (shape(s), false),
         (Goal::Catch, Return::Caught { distance_m, .. }) if !in_air => (distance_m, true),
+        // Through the catch band only past half its range: a miss, the nearer (for its range)
+        // the better.
+        (Goal::Catch, _) if !in_air && s.catch.is_some() => {
+            let d = s.catch.map_or(0.0, |c| c.distance_m);
+            (events::MISS + 100.0 * d / s.range_m.max(1e-9), false)
+        }
         (Goal::Catch, _) => (shape(s).max(events::MISS), false),
+        (Goal::TimeAloft { within_m }, Return::NotBack { distance_m, .. }) if !in_air => {
+            (events::MISS + (distance_m - within_m).max(0.0), false)
+        }
         (Goal::TimeAloft { within_m }, r) => match r.distance_m() {
             Some(d) if d <= *within_m && !in_air => (-s.flight_time_s, true),
             Some(d) if !in_air => (events::MISS + d - within_m, false),

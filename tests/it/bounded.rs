@@ -247,5 +247,6 @@ fn a_dud_at_the_feet_fell_short_and_is_not_a_return() {
         .output()
         .unwrap();
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(json["summary"]["outcome"]["kind"], "landed");
+    // Past the minimum now, but down at its farthest point: it does not come back (issue 27).
+    assert_eq!(json["summary"]["outcome"]["kind"], "not_back");
 }

@@ -34,6 +34,7 @@ mod plan_form;
 mod plan_sheet;
 mod readme_commands;
 mod render_cli;
+mod returns;
 mod rigid;
 mod scatter_chunks;
 mod solve;

@@ -88,7 +88,9 @@ fn sampled_map_cells_equal_simulate_runs_of_their_throws() {
             Some(d) => assert_eq!(num("catch_m"), d, "cell {i} catch"),
             None => assert_eq!(cell["catch_m"], ""),
         }
-        match s["outcome"]["distance_m"].as_f64() {
+        // The value is how far it came back: none when it does not come back.
+        let back = matches!(cell["outcome"].as_str(), "caught" | "landed");
+        match s["outcome"]["distance_m"].as_f64().filter(|_| back) {
             Some(d) => assert_eq!(num("value_catch_m"), d, "cell {i} value"),
             None => assert_eq!(cell["value_catch_m"], ""),
         }

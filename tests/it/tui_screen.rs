@@ -1175,7 +1175,7 @@ fn the_other_models_path_stays_after_m() {
     assert!(
         flat(&s).contains(&format!(
             "rigid body {}",
-            boomsim::present::return_words(&rigid.outcome)
+            boomsim::present::short_return_words(&rigid.outcome)
         )),
         "the reverse:\n{s}"
     );

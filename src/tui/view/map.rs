@@ -37,14 +37,14 @@ const BUCKETS: [(ThemeColour, char, &str); 7] = [
 /// The character of an outline cell where cells are characters.
 pub const OUTLINE_CHAR: char = 'O';
 
-/// A cell's bucket: caught within 2, 5, 10 m; caught farther or landed; not down; fell short;
+/// A cell's bucket: caught within 2, 5, 10 m; caught farther, landed or not back; not down; fell short;
 /// could not be flown.
 pub fn bucket(cell: &Result<Return, String>) -> usize {
     match cell {
         Ok(Return::Caught { distance_m, .. }) if *distance_m <= 2.0 => 0,
         Ok(Return::Caught { distance_m, .. }) if *distance_m <= 5.0 => 1,
         Ok(Return::Caught { distance_m, .. }) if *distance_m <= 10.0 => 2,
-        Ok(Return::Caught { .. } | Return::Landed { .. }) => 3,
+        Ok(Return::Caught { .. } | Return::Landed { .. } | Return::NotBack { .. }) => 3,
         Ok(Return::NotDown { .. }) => 4,
         Ok(Return::FellShort { .. }) => 5,
         Err(_) => 6,

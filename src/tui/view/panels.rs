@@ -91,6 +91,7 @@ fn outcome_words(outcome: Option<Return>) -> String {
     match (outcome.and_then(|r| r.distance_m()), outcome) {
         (Some(d), _) => format!("{d:.1} m"),
         (None, Some(Return::FellShort { .. })) => "fell short".to_string(),
+        (None, Some(Return::NotBack { .. })) => "not back".to_string(),
         (None, Some(_)) => "not down".to_string(),
         (None, None) => "fails".to_string(),
     }

@@ -72,7 +72,7 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
             1,
             (
                 other.label().to_string(),
-                crate::present::return_words(&other.flight.summary.outcome),
+                crate::present::short_return_words(&other.flight.summary.outcome),
                 look.dim(),
             ),
         );
