@@ -491,18 +491,32 @@ pub struct ThrowSpec {
     pub release_phase_deg: Option<f64>,
 }
 
+/// The layover a file gives for the stand-up `stand_up_deg`: the shortest decimal `L` with
+/// 90 − `L` = `stand_up_deg` bit for bit, if there is one.
+fn filed_layover(stand_up_deg: f64) -> Option<f64> {
+    let exact = 90.0 - stand_up_deg;
+    (0..=15)
+        .filter_map(|decimals| format!("{exact:.decimals$}").parse::<f64>().ok())
+        .chain([exact])
+        .find(|&l| 90.0 - l == stand_up_deg)
+}
+
 /// Default release height (m): a thrower's shoulder.
 pub const DEFAULT_HEIGHT_M: f64 = 1.8;
 
 impl ThrowSpec {
-    /// The file form of a throw (layover written, as throwers say it).
+    /// The file form of a throw (layover written, as throwers say it), reading back as the same
+    /// throw bit for bit: the layover in the fewest digits that give the stand-up flown (a
+    /// layover of 5.4 is `5.4`, never `5.400000000000006`, the 90° − stand-up it reads as), or,
+    /// for the few stand-ups no layover reads as exactly, the stand-up.
     pub fn from_throw(t: &Throw) -> ThrowSpec {
+        let layover = filed_layover(t.stand_up_deg);
         ThrowSpec {
             spin_hz: Some(t.spin_hz),
             speed_m_s: Some(t.speed_m_s),
             wind_angle_deg: Some(t.wind_angle_deg),
-            stand_up_deg: None,
-            layover_deg: Some(t.layover_deg()),
+            stand_up_deg: layover.is_none().then_some(t.stand_up_deg),
+            layover_deg: layover,
             aim_deg: Some(t.aim_deg),
             incidence_deg: Some(t.incidence_deg),
             height_m: Some(t.height_m),
@@ -587,6 +601,40 @@ mod tests {
 
     /// The change a thrower makes goes the short way round the wind, and only for the angle to
     /// the wind: 89° → −172° is +99°, −170° → 170° is −20°; layover and aim are plain differences.
+    /// Regression (issue 27): a layover of 5.4 was written `5.400000000000006`.
+    #[test]
+    fn a_filed_throw_gives_the_layover_as_typed_and_reads_back_bit_for_bit() {
+        let mut t = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        for layover in [5.4, 40.9, 26.058436213991783, 0.0, 45.0, 89.9, 90.0, 1e-9] {
+            ThrowParam::Layover.set(&mut t, layover);
+            let text = t.to_toml();
+            let back = Throw::from_toml("t", &text).expect("reads back");
+            assert_eq!(
+                back.stand_up_deg.to_bits(),
+                t.stand_up_deg.to_bits(),
+                "{text}"
+            );
+            assert_eq!(back, t);
+            assert!(text.ends_with('\n'));
+        }
+        ThrowParam::Layover.set(&mut t, 5.4);
+        assert!(
+            t.to_toml().contains("layover_deg = 5.4\n"),
+            "{}",
+            t.to_toml()
+        );
+        // A stand-up no layover reads back as exactly is written as the stand-up.
+        t.stand_up_deg = 0.1;
+        let text = t.to_toml();
+        assert!(
+            text.contains("stand_up_deg = 0.1\n") && !text.contains("layover"),
+            "{text}"
+        );
+        assert_eq!(Throw::from_toml("t", &text).expect("reads back"), t);
+    }
+
     #[test]
     fn the_change_in_angle_to_the_wind_goes_the_short_way_round() {
         let from = crate::design::Design::builtin("classic2d")

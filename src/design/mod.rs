@@ -131,6 +131,7 @@ impl Design {
         design.origin = Some(std::sync::Arc::new(DesignOrigin {
             file: name.to_string(),
             spec,
+            text: text.into(),
             tunings: Vec::new(),
         }));
         Ok(design)

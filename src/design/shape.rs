@@ -37,6 +37,9 @@ pub struct DesignOrigin {
     pub file: String,
     /// The file as read, with the shape values set since.
     pub spec: DesignSpec,
+    /// The file's text as read: its comments are kept, and its description rebuilt from the
+    /// values when it was made from them, when the design is written back.
+    pub text: Arc<str>,
     /// The arm tunings applied to the cut design since, in order (replayed after a new cut).
     pub tunings: Vec<Tuning>,
 }
@@ -702,6 +705,7 @@ impl Design {
         design.origin = Some(Arc::new(DesignOrigin {
             file: origin.file.clone(),
             spec,
+            text: origin.text.clone(),
             tunings: Vec::new(),
         }));
         for t in &origin.tunings {

@@ -16,7 +16,7 @@ use thiserror::Error;
 use super::material;
 use crate::input::Limits;
 use crate::throw::Throw;
-use crate::units::fmt_num;
+use crate::units::{fmt_num, trimmed};
 
 /// The numbers a maker starts from.
 #[derive(Debug, Clone, PartialEq)]
@@ -194,6 +194,72 @@ impl StarterArgs {
     }
 }
 
+/// The values a plan-form design's description names (see [`plan_description`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanWords {
+    /// Number of arms.
+    pub arms: usize,
+    /// A two-blader's elbow (degrees).
+    pub elbow_deg: Option<f64>,
+    /// Each arm's length (cm).
+    pub length_cm: f64,
+    /// The chord (cm).
+    pub chord_cm: f64,
+    /// The sheet's thickness (mm).
+    pub thickness_mm: f64,
+    /// The material's name, or its density (g/cm³).
+    pub material: String,
+}
+
+/// A plan-form design's description as `design new` writes it, from its values: `two-blader, 105
+/// degree elbow, 30 cm arms, 5 cm chord, 6 mm birch-ply`, or `3-blader, …`.
+pub fn plan_description(w: &PlanWords) -> String {
+    let shape = match w.elbow_deg {
+        Some(e) => format!("two-blader, {} degree elbow", trimmed(e, 4)),
+        None => format!("{}-blader", w.arms),
+    };
+    format!(
+        "{shape}, {} cm arms, {} cm chord, {} mm {}",
+        trimmed(w.length_cm, 4),
+        trimmed(w.chord_cm, 4),
+        trimmed(w.thickness_mm, 4),
+        w.material
+    )
+}
+
+impl PlanWords {
+    /// The values of a design file that [`plan_description`] names, when it has them all: arms
+    /// of one length and one constant chord, the thickness in mm, a named material or a density.
+    pub fn of(spec: &super::DesignSpec) -> Option<PlanWords> {
+        use super::{ShapeParam, ShapeTarget, ShapeValue};
+        let get = |value, target| ShapeParam { value, target }.get_in(spec).ok();
+        let each = |value| -> Option<f64> {
+            let all: Vec<f64> = (0..spec.arms.len())
+                .map(|a| get(value, ShapeTarget::Arm(a)))
+                .collect::<Option<_>>()?;
+            let first = *all.first()?;
+            all.iter().all(|&v| v == first).then_some(first)
+        };
+        let material = spec.material.as_ref()?;
+        Some(PlanWords {
+            arms: spec.arms.len(),
+            elbow_deg: if spec.arms.len() == 2 {
+                Some(get(ShapeValue::Elbow, ShapeTarget::Design)?)
+            } else {
+                None
+            },
+            length_cm: each(ShapeValue::Length)?,
+            chord_cm: each(ShapeValue::Chord)?,
+            thickness_mm: material.thickness_mm?,
+            material: match (&material.name, material.density_g_cm3) {
+                (Some(name), _) => name.clone(),
+                (None, Some(d)) => fmt_num(d),
+                (None, None) => return None,
+            },
+        })
+    }
+}
+
 impl Starter {
     /// A first sample throw, before any search: `classic2d`'s, its spin scaled so the tips move
     /// as fast as `classic2d`'s (21 Hz at its 19.35 cm lift arm).
@@ -218,18 +284,17 @@ impl Starter {
             a.name
         );
         let _ = writeln!(s, "name = {:?}", a.name);
-        let shape = match self.elbow_deg {
-            Some(e) => format!("two-blader, {} degree elbow", fmt_num(e)),
-            None => format!("{}-blader", a.arms),
-        };
-        let _ = writeln!(
-            s,
-            "description = \"{shape}, {} cm arms, {} cm chord, {} mm {}\"",
-            fmt_num(a.length_cm),
-            fmt_num(a.chord_cm),
-            fmt_num(a.thickness_mm),
-            a.material
-        );
+        let description = plan_description(&PlanWords {
+            arms: a.arms as usize,
+            elbow_deg: self.elbow_deg,
+            length_cm: a.length_cm,
+            chord_cm: a.chord_cm,
+            thickness_mm: a.thickness_mm,
+            // As the file names it, so that the words are the file's values.
+            material: material::named(&a.material)
+                .map_or_else(|| fmt_num(self.density_g_cm3), |m| m.name.to_string()),
+        });
+        let _ = writeln!(s, "description = \"{description}\"");
         let _ = writeln!(
             s,
             "# Weighed it? Give the measured mass (without the weights) and the strips are scaled to it:\n# mass_g = 62\n"

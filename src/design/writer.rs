@@ -5,8 +5,10 @@
 //! the text; the caller writes it.
 
 use super::file::{ElementProps, limits};
+use super::starter::{PlanWords, plan_description};
 use super::weights::WeightSpec;
-use super::{ArmTuning, Design};
+use super::{ArmTuning, Design, DesignOrigin, DesignSpec};
+use crate::input::Source;
 use crate::throw::ThrowSpec;
 use crate::units::m_to_cm;
 
@@ -49,25 +51,37 @@ fn fold(own: &mut ElementProps, inherited: &ElementProps, t: &ArmTuning) {
     }
 }
 
+/// The first line of a file this writer wrote, after the design's name.
+const WRITTEN: &str =
+    ": written by boomsim (the plan form as read, with the shape and tuning set since).";
+
 impl Design {
     /// The design as a design file's text, keeping its plan form (see the module docs). The
-    /// name, description and sample throw are this design's. Tuning is folded into the file as a
+    /// name, description and sample throw are this design's; a description that began with the
+    /// words `design new` makes from the values ([`plan_description`]) begins with those words
+    /// for the values now. Tuning is folded into the file as a
     /// maker would write it: twist, dihedral and tape drag into the arm's values (into each
     /// element's for an arm of elements), a weight taped on at a tip as a `[[weight]]` at the
-    /// centre of the arm's tip strip. Reading the text back gives this design: the same elements
-    /// bit for bit when nothing was tuned, and to rounding (the sum of two angles converted once
-    /// rather than twice) when it was.
+    /// centre of the arm's tip strip. The comments of the file it was read from are kept, each
+    /// above the table or value it was above ([`keep_comments`]). Reading the text back gives
+    /// this design: the same elements bit for bit when nothing was tuned, and to rounding (the
+    /// sum of two angles converted once rather than twice) when it was; and writing that back
+    /// gives the same text.
     pub fn to_design_file(&self) -> String {
         let Some(origin) = self
             .origin
             .as_deref()
             .filter(|o| o.spec.arms.iter().any(|a| a.plan.is_some()))
         else {
-            return self.to_toml();
+            let body = self.to_toml();
+            return match self.origin.as_deref() {
+                Some(origin) => keep_comments(&origin.text, &body),
+                None => body,
+            };
         };
         let mut spec = origin.spec.clone();
         spec.name = self.name.clone();
-        spec.description = self.description.clone();
+        spec.description = rebuilt_description(origin, &self.description);
         spec.throw = self.throw.as_ref().map(ThrowSpec::from_throw);
         let mut tip_g = vec![0.0; spec.arms.len()];
         for tuning in &origin.tunings {
@@ -109,9 +123,158 @@ impl Design {
             });
         }
         let body = toml::to_string(&spec).expect("a design file always serializes");
-        format!(
-            "# {}: written by boomsim (the plan form as read, with the shape and tuning set since).\n{body}",
-            spec.name
-        )
+        let kept = keep_comments(&origin.text, &body);
+        format!("# {}{WRITTEN}\n{kept}", spec.name)
     }
+}
+
+/// `description` with the words `design new` makes from the values of the file as read
+/// replaced by the words for the values now (`origin`'s shape values set since), when the file's
+/// description began with them; otherwise `description` as it is.
+fn rebuilt_description(origin: &DesignOrigin, description: &str) -> String {
+    let source = Source {
+        name: &origin.file,
+        text: &origin.text,
+    };
+    let (Ok(read), Some(now)) = (DesignSpec::parse(source), PlanWords::of(&origin.spec)) else {
+        return description.to_string();
+    };
+    let Some(before) = PlanWords::of(&read).map(|w| plan_description(&w)) else {
+        return description.to_string();
+    };
+    match description.strip_prefix(&before) {
+        Some(rest) if read.description.starts_with(&before) => {
+            format!("{}{rest}", plan_description(&now))
+        }
+        _ => description.to_string(),
+    }
+}
+
+/// Where a line of a TOML file sits: its table (with the count of that header so far, so that
+/// each `[[arm]]` and its `[arm.plan]` are told apart) and its key; `None` for a line that is
+/// neither a header nor a key (a comment, a blank line, the rest of a value over several lines).
+fn anchor(line: &str, table: &mut String, seen: &mut Vec<(String, usize)>) -> Option<String> {
+    let code = code_part(line).0.trim();
+    if code.starts_with('[') {
+        let header = code.to_string();
+        let n = match seen.iter_mut().find(|(h, _)| *h == header) {
+            Some((_, n)) => {
+                *n += 1;
+                *n
+            }
+            None => {
+                seen.push((header.clone(), 0));
+                0
+            }
+        };
+        *table = format!("{header}#{n}");
+        return Some(table.clone());
+    }
+    let (key, _) = code.split_once('=')?;
+    let key = key.trim();
+    let bare = !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.' | '"'));
+    bare.then(|| format!("{table}/{key}"))
+}
+
+/// A line split at its comment: the code, and the comment with the spaces before it (`""` when
+/// there is none). A `#` inside a string is not a comment.
+fn code_part(line: &str) -> (&str, &str) {
+    let mut quote: Option<char> = None;
+    let mut escaped = false;
+    for (i, c) in line.char_indices() {
+        match quote {
+            Some('"') if escaped => escaped = false,
+            Some('"') if c == '\\' => escaped = true,
+            Some(q) if c == q => quote = None,
+            Some(_) => {}
+            None if c == '"' || c == '\'' => quote = Some(c),
+            None if c == '#' => {
+                let code = line[..i].trim_end();
+                return (code, &line[code.len()..]);
+            }
+            None => {}
+        }
+    }
+    (line, "")
+}
+
+/// `body` (a design file as serialized, without comments) with the comments of `read` (the file
+/// it was read from): each block of comment lines above the header or key it was above, each
+/// comment after a value after the same value, and comments above something `body` no longer has
+/// above the next thing it has (at the end, those after the last). The first line this writer
+/// wrote into `read` is left out (the caller writes it again). Writing `body` back with the
+/// comments of its own output gives that output again.
+pub(crate) fn keep_comments(read: &str, body: &str) -> String {
+    let has: std::collections::BTreeSet<String> = {
+        let (mut table, mut seen) = (String::new(), Vec::new());
+        body.lines()
+            .filter_map(|l| anchor(l, &mut table, &mut seen))
+            .collect()
+    };
+    let mut above: Vec<(String, Vec<&str>)> = Vec::new();
+    let mut after: Vec<(String, &str)> = Vec::new();
+    let mut block: Vec<&str> = Vec::new();
+    let (mut table, mut seen) = (String::new(), Vec::new());
+    for line in read.lines() {
+        let trimmed = line.trim();
+        if trimmed.starts_with('#') {
+            if !(trimmed.starts_with("# ") && trimmed.ends_with(WRITTEN) && block.is_empty()) {
+                block.push(line);
+            }
+            continue;
+        }
+        if trimmed.is_empty() {
+            if !block.is_empty() {
+                block.push(line);
+            }
+            continue;
+        }
+        let Some(at) = anchor(line, &mut table, &mut seen).filter(|a| has.contains(a)) else {
+            continue;
+        };
+        let comment = code_part(line).1;
+        if !comment.is_empty() {
+            after.push((at.clone(), comment));
+        }
+        while block.last().is_some_and(|l| l.trim().is_empty()) {
+            block.pop();
+        }
+        if !block.is_empty() {
+            above.push((at, std::mem::take(&mut block)));
+        }
+    }
+    while block.last().is_some_and(|l| l.trim().is_empty()) {
+        block.pop();
+    }
+    let mut out = String::with_capacity(body.len() + read.len());
+    let (mut table, mut seen) = (String::new(), Vec::new());
+    for line in body.lines() {
+        let at = anchor(line, &mut table, &mut seen);
+        if let Some(at) = &at {
+            for (_, lines) in above.iter().filter(|(a, _)| a == at) {
+                for l in lines {
+                    out.push_str(l);
+                    out.push('\n');
+                }
+            }
+        }
+        out.push_str(line);
+        if let Some(at) = &at
+            && let Some((_, comment)) = after.iter().find(|(a, _)| a == at)
+        {
+            out.push_str(comment);
+        }
+        out.push('\n');
+    }
+    if !block.is_empty() {
+        out.push('\n');
+        for l in block {
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    out
 }

@@ -17,6 +17,7 @@ use anyhow::{Result, anyhow};
 use crate::design::{Design, Tuning};
 use crate::files::write_new_atomically;
 use crate::sim::Throw;
+use crate::units::{trimmed, with_unit};
 
 use super::app::SavedFiles;
 
@@ -112,28 +113,53 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
         .iter()
         .zip(&design.arms)
         .filter(|(t, _)| !t.is_zero())
-        .map(|(t, arm)| {
-            format!(
-                "{}: twist {:+} deg, dihedral {:+} deg, {} g at the tip, tape drag {}",
-                arm.name, t.twist_deg, t.dihedral_deg, t.added_mass_g, t.tape_drag
-            )
-        })
-        .chain(tuning.shape.iter().map(|(p, v)| {
-            format!(
-                "{} {v} {}",
-                crate::design::Param::Shape(*p).name(design),
-                p.info().unit
-            )
-        }))
+        .map(|(t, arm)| format!("{}: {}", arm.name, arm_adjustments(t)))
+        .chain(
+            tuning
+                .shape
+                .iter()
+                .filter(|(p, v)| design.shape_value(p).ok() != Some(*v))
+                .map(|(p, v)| {
+                    format!(
+                        "{} to {}",
+                        crate::design::Param::Shape(*p).name(design),
+                        with_unit(&trimmed(*v, 4), p.info().unit)
+                    )
+                }),
+        )
         .collect();
     let adjustments = adjustments.join("; ");
     tuned.description = match design.description.strip_suffix(')') {
+        _ if adjustments.is_empty() => design.description.clone(),
         // Tuned again: one note, each round after the one before.
         Some(before) if before.contains(TUNED_NOTE) => format!("{before}; then {adjustments})"),
         _ => format!("{}{TUNED_NOTE}{adjustments})", design.description),
     };
     tuned.throw = Some(*throw);
     tuned
+}
+
+/// An arm's adjustments in a description's words, only those it has, each as the UI shows it:
+/// `twist -0.2°, 4 g at the tip`.
+fn arm_adjustments(t: &crate::design::ArmTuning) -> String {
+    let signed = |v: f64| {
+        let text = trimmed(v, 4);
+        if text.starts_with('-') || text == "0" {
+            text
+        } else {
+            format!("+{text}")
+        }
+    };
+    [
+        (t.twist_deg != 0.0).then(|| format!("twist {}°", signed(t.twist_deg))),
+        (t.dihedral_deg != 0.0).then(|| format!("dihedral {}°", signed(t.dihedral_deg))),
+        (t.added_mass_g != 0.0).then(|| format!("{} g at the tip", trimmed(t.added_mass_g, 4))),
+        (t.tape_drag != 0.0).then(|| format!("tape drag {}", trimmed(t.tape_drag, 4))),
+    ]
+    .into_iter()
+    .flatten()
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 /// Writes the throw (and, when `tuning` changes anything, the tuned design) into `dir`.
@@ -381,6 +407,58 @@ mod tests {
                     && text.ends_with("permission denied"),
                 "{text}"
             );
+        }
+    }
+
+    /// Regression (issue 27): a tuned `design new` design was saved as "two-blader, 105 degree
+    /// elbow, … (tuned in boomsim: lift: twist -0.19999999999999996 deg, dihedral +0 deg, 0 g at
+    /// the tip, tape drag 0; elbow 111 °)", without design new's comments.
+    #[test]
+    fn a_tuned_plan_form_saves_its_values_words_and_comments_and_saves_again_the_same() {
+        use crate::design::starter::StarterArgs;
+        use crate::design::{ShapeParam, ShapeTarget, ShapeValue};
+        let starter = StarterArgs::default().validate().unwrap();
+        let made = starter.to_toml(&starter.first_throw(), &[]);
+        let design = Design::from_toml("my-boomerang.toml", &made).unwrap();
+        let throw = design.throw.unwrap();
+        let mut tuning = Tuning::none(2);
+        // Two steps of -0.1 as the sliders once took them.
+        tuning.arms[0].twist_deg = -0.19999999999999996;
+        let elbow = ShapeParam {
+            value: ShapeValue::Elbow,
+            target: ShapeTarget::Design,
+        };
+        tuning.shape.push((elbow, 111.0));
+        let dir = tempfile::tempdir().unwrap();
+        let saved = save(dir.path(), &design, &tuning, &throw).unwrap();
+        let path = saved.design.unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let loaded = load_design(path.to_str().unwrap()).unwrap();
+        assert_eq!(
+            loaded.description,
+            "two-blader, 111 degree elbow, 30 cm arms, 5 cm chord, 6 mm birch-ply \
+             (tuned in boomsim: lift: twist -0.2°; elbow to 111°)"
+        );
+        assert_eq!(loaded.shape_value(&elbow), Ok(111.0));
+        // design new's explanations are kept, each where it was.
+        for comment in [
+            "# Weighed it? Give the measured mass (without the weights) and the strips are scaled to it:\n# mass_g = 62\n",
+            "# The trailing arm: its leading edge is on the inside of the elbow.\n[[arm]]\n",
+            "name = \"birch-ply\"  # Finnish birch plywood",
+            "# The two arms meet at the elbow vertex (the plan origin), the elbow opening towards +y.\n[hub]\n",
+        ] {
+            assert!(text.contains(comment), "{comment} in\n{text}");
+        }
+        assert!(text.ends_with('\n') && !text.ends_with("\n\n"), "{text}");
+        // Save → load → save: the same bytes.
+        assert_eq!(loaded.to_design_file(), text);
+        let again = Design::from_toml("again", &loaded.to_design_file()).unwrap();
+        assert_eq!(again.to_design_file(), text);
+        // And the same boomerang.
+        let expected = design.tuned(&tuning);
+        for (a, b) in loaded.elements.iter().zip(&expected.elements) {
+            assert!((a.twist_rad - b.twist_rad).abs() < 1e-12);
+            assert_eq!(a.position_m, b.position_m);
         }
     }
 
