@@ -15,7 +15,9 @@ use anyhow::{Result, bail};
 use crate::design::{Design, builtin};
 use crate::sim::Throw;
 
-pub use cleanup::{exit_removing_temporaries, remove_temporaries_on_signals};
+pub use cleanup::{
+    defer_signals, exit_removing_temporaries, remove_temporaries_on_signals, stop_deferring,
+};
 pub use read::{MAX_INPUT_BYTES, read_input};
 pub use write::{
     check_target, missing_folders, prepare_folder, remove_empty_folders, write_atomically,

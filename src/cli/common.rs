@@ -379,3 +379,21 @@ pub fn text_report(
     }
     out
 }
+
+/// A command stopped by a signal after it reported what it had (a search's best so far): ends
+/// with the signal's status, 128 + the signal (130 for Ctrl-C), saying what was kept.
+#[derive(Debug)]
+pub struct Interrupted {
+    /// The signal.
+    pub signal: i32,
+    /// What was reported or written before stopping.
+    pub what: String,
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "interrupted: {}", self.what)
+    }
+}
+
+impl std::error::Error for Interrupted {}

@@ -168,6 +168,10 @@ fn finish(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) if err.chain().any(|e| e.is::<StdoutClosed>()) => ExitCode::SUCCESS,
+        Err(ref err) if let Some(i) = err.downcast_ref::<common::Interrupted>() => {
+            output::eprint_line(&i.to_string());
+            ExitCode::from(u8::try_from(128 + i.signal).unwrap_or(1))
+        }
         Err(err) => {
             output::eprint_line(&format!("error: {err}"));
             for cause in err.chain().skip(1) {

@@ -390,9 +390,10 @@ pub fn run(args: &SolveArgs) -> Result<()> {
         return run_design(args, &scenario, &spec, &design_free);
     }
     let sim = scenario.simulator()?;
-    let solution = with_progress(spec.max_flights, |flights, cancel| {
+    let (solution, signal) = with_progress(spec.max_flights, |flights, cancel| {
         solve_controlled(&sim, &scenario.throw, &spec, flights, Some(cancel))
-    })?;
+    });
+    let solution = solution?;
     if let Some(path) = &args.out {
         let text = solution.throw.to_toml();
         super::output::write_out_saying(Path::new(path), |w| w.write_all(text.as_bytes()))?;
@@ -407,6 +408,7 @@ pub fn run(args: &SolveArgs) -> Result<()> {
         SolveFormat::Json => json_report(&scenario, &spec, &solution, &[], &refly)?,
     };
     super::output::print(&text)?;
+    stopped_by(signal, args)?;
     finish(args, &solution)
 }
 
@@ -451,7 +453,7 @@ fn run_design(
     spec: &SolveSpec,
     free: &[DesignFree],
 ) -> Result<()> {
-    let found: DesignSolution = with_progress(spec.max_flights, |flights, cancel| {
+    let (found, signal) = with_progress(spec.max_flights, |flights, cancel| {
         solve_design(
             &scenario.design,
             &scenario.throw,
@@ -461,7 +463,8 @@ fn run_design(
             flights,
             Some(cancel),
         )
-    })?;
+    });
+    let found: DesignSolution = found?;
     if let Some(path) = &args.out {
         super::output::write_out_saying(Path::new(path), |w| w.write_all(found.text.as_bytes()))?;
     }
@@ -524,30 +527,20 @@ fn run_design(
         SolveFormat::Json => json_report(scenario, spec, &found.solution, &design_json, &refly)?,
     };
     super::output::print(&text)?;
+    stopped_by(signal, args)?;
     finish(args, &found.solution)
 }
 
-/// Runs `work` with a Ctrl-C (and SIGTERM) handler that sets its cancel flag, and the batch
-/// commands' progress line on stderr (a terminal only, after the first second).
-fn with_progress<T>(total: usize, work: impl FnOnce(&AtomicUsize, &AtomicBool) -> T) -> T {
+/// Runs `work` with its cancel flag set by the first Ctrl-C (or SIGTERM, SIGHUP) instead of the
+/// process ending ([`crate::files::defer_signals`]; a second ends it at once), and the batch
+/// commands' progress line on stderr (a terminal only, after the first second). Returns what
+/// `work` returned and the signal that stopped it, if one did.
+fn with_progress<T>(
+    total: usize,
+    work: impl FnOnce(&AtomicUsize, &AtomicBool) -> T,
+) -> (T, Option<i32>) {
     let cancel = Arc::new(AtomicBool::new(false));
-    #[cfg(unix)]
-    let ids: Vec<signal_hook::SigId> = {
-        use signal_hook::consts::{SIGINT, SIGTERM};
-        let mut ids = Vec::new();
-        for sig in [SIGINT, SIGTERM] {
-            // A second Ctrl-C while stopping ends the process at once.
-            if let Ok(id) =
-                signal_hook::flag::register_conditional_shutdown(sig, 130, cancel.clone())
-            {
-                ids.push(id);
-            }
-            if let Ok(id) = signal_hook::flag::register(sig, cancel.clone()) {
-                ids.push(id);
-            }
-        }
-        ids
-    };
+    crate::files::defer_signals(cancel.clone());
     let done = AtomicUsize::new(0);
     let result = std::thread::scope(|scope| {
         let (finished, wait) = mpsc::channel::<()>();
@@ -559,11 +552,23 @@ fn with_progress<T>(total: usize, work: impl FnOnce(&AtomicUsize, &AtomicBool) -
         drop(finished);
         r
     });
-    #[cfg(unix)]
-    for id in ids {
-        signal_hook::low_level::unregister(id);
+    (result, crate::files::stop_deferring())
+}
+
+/// After a search stopped by a signal has printed (and with `--out` written) its best so far:
+/// the error that ends the command with the signal's status (130 for Ctrl-C).
+fn stopped_by(signal: Option<i32>, args: &SolveArgs) -> Result<()> {
+    match signal {
+        Some(signal) => Err(super::common::Interrupted {
+            signal,
+            what: match &args.out {
+                Some(path) => format!("the best throw so far is shown above and written to {path}"),
+                None => "the best throw so far is shown above".to_string(),
+            },
+        }
+        .into()),
+        None => Ok(()),
     }
-    result
 }
 
 /// The command that flies the found throw again with every setting that changes its result:
@@ -611,9 +616,14 @@ fn text_report(
     };
     let _ = writeln!(
         o,
-        "         {} flights in {:.0} ms (Halton cover, then Nelder–Mead; {} free{robust})",
+        "         {} flights in {:.0} ms{} (Halton cover, then Nelder–Mead; {} free{robust})",
         sol.flights,
         sol.elapsed.as_secs_f64() * 1e3,
+        if sol.interrupted {
+            ", interrupted: the best so far"
+        } else {
+            ""
+        },
         spec.free.len() + design_lines.len()
     );
     let _ = writeln!(o);

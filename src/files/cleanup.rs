@@ -7,11 +7,16 @@
 //! have: a temporary is therefore either not yet created, listed and removed, or already renamed
 //! into place — never left behind. (SIGKILL cannot be caught: a `kill -9` during a write can
 //! still leave one temporary.) Dropping a [`Temporary`] on an error path removes it as well.
+//!
+//! A search that can report its best so far ([`defer_signals`]) takes the first signal instead:
+//! the watcher sets the search's stop flag and remembers the signal; the search then reports
+//! and ends with the signal's status. A second signal ends the process at once, as above.
 
 use std::fs::File;
 use std::io;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, MutexGuard};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 /// The temporaries that exist under their temporary names.
 static REGISTRY: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
@@ -150,6 +155,39 @@ pub fn exit_removing_temporaries(code: i32) -> ! {
     std::process::exit(code)
 }
 
+/// The stop flag of a search that takes the first signal, and the signal once it came.
+type Deferred = Option<(Arc<AtomicBool>, Option<i32>)>;
+static DEFERRED: Mutex<Deferred> = Mutex::new(None);
+
+fn deferred() -> MutexGuard<'static, Deferred> {
+    DEFERRED.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// From now until [`stop_deferring`], the first SIGINT, SIGTERM or SIGHUP sets `stop` instead of
+/// ending the process (a second ends it at once): for a search that reports its best so far.
+pub fn defer_signals(stop: Arc<AtomicBool>) {
+    *deferred() = Some((stop, None));
+}
+
+/// Ends [`defer_signals`]: the signal that came meanwhile, if one did (the caller reports, then
+/// ends with its status, 128 + the signal). Signals from now on end the process at once.
+pub fn stop_deferring() -> Option<i32> {
+    deferred().take().and_then(|(_, signal)| signal)
+}
+
+/// Whether the watcher passes `signal` to a deferring search (the first while one defers).
+fn deferred_to_a_search(signal: i32) -> bool {
+    let mut d = deferred();
+    match d.as_mut() {
+        Some((stop, got @ None)) => {
+            *got = Some(signal);
+            stop.store(true, Ordering::SeqCst);
+            true
+        }
+        _ => false,
+    }
+}
+
 /// Starts the watcher that removes the temporaries on SIGINT, SIGTERM or SIGHUP and then ends
 /// the process as the signal would have (killed by it; 128 + the signal where that fails).
 /// For the commands that write files; the terminal UI has its own watcher, which calls
@@ -166,7 +204,10 @@ pub fn remove_temporaries_on_signals() -> io::Result<()> {
         use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
         let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])?;
         std::thread::spawn(move || {
-            if let Some(signal) = signals.forever().next() {
+            for signal in signals.forever() {
+                if deferred_to_a_search(signal) {
+                    continue;
+                }
                 let list = registry();
                 for path in list.iter() {
                     remove(path);

@@ -250,3 +250,63 @@ fn negative_whole_numbers_get_the_range_message() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("write K/N with 1 ≤ K ≤ N"), "{err}");
 }
+
+/// Regression (issue 33, item 8): `solve --model rigid --design tri3 --max-flights 2000`
+/// interrupted after 3 s exited 130 with nothing printed and no file. The first Ctrl-C stops the
+/// search; its best so far is printed, marked interrupted, and written with `--out`; then the
+/// status is 130.
+#[test]
+fn ctrl_c_during_solve_prints_and_writes_the_best_so_far_then_exits_130() {
+    for format in ["json", "text"] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut child = Command::new(binary())
+            .args(["solve", "--model", "rigid", "--design", "tri3"])
+            .args([
+                "--max-flights",
+                "2000",
+                "--out",
+                "best.toml",
+                "--format",
+                format,
+            ])
+            .current_dir(dir.path())
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("boomsim starts");
+        // Well into the search (reading tri3 and building its simulator take a few ms).
+        wait_for_cpu(&mut child, Duration::from_millis(1000));
+        let pid = libc::pid_t::try_from(child.id()).expect("a pid fits");
+        // SAFETY: kill with a valid signal number has no memory preconditions.
+        assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0, "kill works");
+        let status = wait_at_most(&mut child, Duration::from_secs(20), "solve");
+        let out = child.wait_with_output().expect("its output");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(status.code(), Some(130), "{format}: {status:?}; {stderr}");
+        assert!(
+            stderr.contains(
+                "interrupted: the best throw so far is shown above and written to best.toml"
+            ),
+            "{format}: {stderr}"
+        );
+        let written = std::fs::read_to_string(dir.path().join("best.toml"))
+            .expect("the best so far is written");
+        let written = boomsim::sim::Throw::from_toml("best.toml", &written).expect("a throw file");
+        if format == "json" {
+            let report: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+            assert_eq!(report["interrupted"], true, "{report}");
+            assert!(report["flights"].as_u64().unwrap() < 2000, "{report}");
+            let shown: boomsim::sim::Throw =
+                serde_json::from_value(report["throw"].clone()).expect("the throw");
+            assert_eq!(shown, written, "the throw shown is the throw written");
+        } else {
+            assert!(
+                stdout.contains(", interrupted: the best so far (Halton cover"),
+                "{stdout}"
+            );
+            assert!(stdout.contains("fly it with: boomsim simulate"), "{stdout}");
+        }
+    }
+}
