@@ -106,7 +106,7 @@ pub struct SolveArgs {
         allow_hyphen_values = true
     )]
     pub tolerance: f64,
-    /// The most flights to fly (default 400; with --robust 150 candidates' scatters).
+    /// The most flights to fly (default 1000; with --robust 150 candidates' scatters).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub max_flights: Option<i64>,
     /// Maximise the expected score over a fixed, seeded scatter of the thrower's spread (the

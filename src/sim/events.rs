@@ -452,7 +452,8 @@ fn squash(x: f64) -> f64 {
 
 /// The cost a search minimises for `event` (smaller is better): minus the score, plus less than
 /// one point of [`return_shape`] so that among equal scores (and where the score is a flat zero,
-/// below 20 m) the nearer return wins. Endurance is searched on its continuous catch rate and
+/// below 20 m) the nearer return wins; for Accuracy, of a flight past 20 m that lands, less than
+/// one point of its landing distance (the nearer landing wins). Endurance is searched on its continuous catch rate and
 /// Fast Catch on its time (plus 10 000 s and the shape when it does not complete).
 pub fn search_cost(event: Event, s: &FlightSummary, opts: &EventOptions) -> f64 {
     let min_range = if event == Event::Mta {
@@ -463,7 +464,12 @@ pub fn search_cost(event: Event, s: &FlightSummary, opts: &EventOptions) -> f64 
     let shape = squash(return_shape(s, min_range));
     let e = score_event(event, s, opts);
     match event {
-        Event::Accuracy | Event::Aussie => -e.value_or_zero() + 0.99 * shape,
+        // Accuracy scores where the flight lands: between rings, the nearer landing wins.
+        Event::Accuracy => match landing_of(s) {
+            Some(d) if s.range_m >= min_range => -e.value_or_zero() + 0.99 * squash(d),
+            _ => -e.value_or_zero() + 0.99 * shape,
+        },
+        Event::Aussie => -e.value_or_zero() + 0.99 * shape,
         Event::FastCatch => match e.score {
             Some(t) => t,
             None => 10_000.0 + return_shape(s, min_range),

@@ -7,13 +7,19 @@
 //! aim and the angle to the wind — what a thrower changes between throws; spin and speed are the
 //! thrower's strength and stay fixed unless named), each inside its bounds, for a [`Goal`].
 //!
-//! **Method.** Nelder–Mead on the free parameters scaled to [0, 1] over their bounds, points
-//! outside the box projected onto it, from the given throw (moved inside the bounds if it lies
-//! outside them); restarted from the best point with a
-//! fresh simplex while flights remain and the goal is not met. It needs no derivatives (a flight's
-//! return jumps where it starts or stops passing through the catch band) and is deterministic: the
-//! same input gives the same answer. Flights are summary-only ([`Simulator::fly_summary`]); a throw
-//! already flown is not flown again.
+//! **Method.** In rounds over the free parameters scaled to [0, 1] over their bounds (points
+//! outside the box projected onto it). The given throw is flown first (moved inside the bounds
+//! if it lies outside them); a throw that cannot fly scores as a failed flight and the search goes
+//! on, so it does not depend on where it starts. Each round flies a Halton cover of the box, side
+//! by side on the machine's threads (the first round 12 points per free parameter, each later
+//! round as many new points as all before it, so the cover's spacing shrinks), then Nelder–Mead
+//! from the best few (4) distinct points of the cover not refined from yet — in the first round
+//! from the given throw first — each restarted from its best point with a fresh, smaller simplex
+//! while it improves, within its share of the flights. Rounds go on until the goal is met or the
+//! flights run out. It needs no derivatives (a flight's return jumps where it starts or stops
+//! passing through the catch band) and is deterministic: the same input gives the same answer,
+//! whatever the threads. Flights are summary-only ([`Simulator::fly_summary`]); a throw already
+//! flown is not flown again.
 //!
 //! **Scores** (smaller is better). Goal *catch*: a caught flight scores its catch distance. A
 //! flight that came back but was not caught scores 1000 m plus how near its nearest pass came
@@ -23,6 +29,7 @@
 //! any catch beats any miss. Goal *time aloft within d m*: a flight that comes back (caught or
 //! landed) within d m scores minus its flight time; the others are scored as misses, as above.
 
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -138,7 +145,7 @@ pub struct SolveSpec {
     pub goal: Goal,
     /// Goal *catch*: met once caught this near (m). Default 0.25 m.
     pub tolerance_m: f64,
-    /// The most flights to fly (a robust search counts every scattered throw). Default 400.
+    /// The most flights to fly (a robust search counts every scattered throw). Default 1000.
     pub max_flights: usize,
     /// The thrower's part of the event scores (the time to throw again).
     pub event_options: EventOptions,
@@ -153,7 +160,7 @@ impl SolveSpec {
     /// Default catch tolerance (m).
     pub const DEFAULT_TOLERANCE_M: f64 = 0.25;
     /// Default flight budget.
-    pub const DEFAULT_MAX_FLIGHTS: usize = 400;
+    pub const DEFAULT_MAX_FLIGHTS: usize = 1000;
     /// Default candidate budget of a robust search (each flies the scatter once).
     pub const DEFAULT_ROBUST_CANDIDATES: usize = 150;
 
@@ -247,9 +254,17 @@ impl Solution {
 /// Why a search could not run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
-    /// The starting throw cannot be flown.
-    #[error("the starting throw cannot be flown: {0}")]
-    Start(SimError),
+    /// No point of the box the search tried could fly (or, searching the design, be made).
+    #[error("nothing the search tried could fly ({tried} tried); the first could not: {reason}")]
+    NothingFlies {
+        /// The points tried.
+        tried: usize,
+        /// Why the first could not.
+        reason: SimError,
+    },
+    /// The throw found cannot be flown again (a defect: it was flown by the search).
+    #[error("the throw found cannot be flown again (a defect): {0}")]
+    Refly(SimError),
     /// Nothing is free.
     #[error("nothing to search: give at least one free parameter")]
     NothingFree,
@@ -326,6 +341,13 @@ fn halton(i: usize, n: usize) -> Vec<f64> {
 /// The most free parameters a search takes (the Halton cover's dimensions).
 pub const MAX_FREE: usize = 12;
 
+/// The first round's cover: this many points per free parameter.
+const COVER_PER_FREE: usize = 12;
+/// The most basins refined in each round.
+const BASINS_PER_ROUND: usize = 4;
+/// The most flights (candidates) one basin's refinement takes, per free parameter.
+const BASIN_FLIGHTS_PER_FREE: usize = 40;
+
 /// One candidate flown: scaled position, cost, whether it meets the goal.
 type Flown = (Vec<f64>, f64, bool);
 
@@ -399,10 +421,24 @@ struct Search<'a> {
     /// The robust search's standard normal draws.
     draws: Vec<[f64; 8]>,
     flown: Vec<Flown>,
+    /// Where each point flown is in `flown`, by its coordinates' bits.
+    index: HashMap<Vec<u64>, usize>,
     flights: usize,
     /// The flight count at which the current stage stops.
     limit: usize,
     best: Option<Flown>,
+    /// Why the first point that could not fly could not (a throw that diverged, a candidate
+    /// design that cannot be made), and whether any point flew.
+    failure: Option<SimError>,
+    flew: bool,
+}
+
+/// What judging one point found: its cost, whether it meets the goal, the flights it took, and
+/// why it could not fly (if it could not).
+type Judged = (f64, bool, usize, Option<SimError>);
+
+fn key(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
 }
 
 impl Search<'_> {
@@ -435,19 +471,18 @@ impl Search<'_> {
     }
 
     /// The cost and verdict of the point `x`: its flight, or the mean over the fixed scatter.
-    fn judge(&mut self, x: &[f64]) -> (f64, bool) {
-        let space = self.space;
-        let Ok((sim, t)) = space.at(x) else {
+    fn judge(&self, x: &[f64]) -> Judged {
+        let (sim, t) = match self.space.at(x) {
+            Ok(st) => st,
             // A design that cannot be made or flown: counted as a failed flight.
-            self.flights += 1;
-            return (FAILED, false);
+            Err(e) => return (FAILED, false, 1, Some(e)),
         };
         let t = &t;
         let goal = &self.spec.goal;
         let opts = &self.spec.event_options;
-        let one = |f: Result<FlightSummary, SimError>| match f {
+        let one = |f: &Result<FlightSummary, SimError>| match f {
             Ok(s) => {
-                let (c, ok) = score_with(goal, &s, opts);
+                let (c, ok) = score_with(goal, s, opts);
                 (
                     c,
                     ok && (*goal != Goal::Catch || c <= self.spec.tolerance_m),
@@ -455,38 +490,92 @@ impl Search<'_> {
             }
             Err(_) => (FAILED, false),
         };
-        let nominal = one(sim.fly_summary(t));
-        self.flights += 1;
+        let flight = sim.fly_summary(t);
+        let nominal = one(&flight);
+        let failure = flight.err();
         let Some(r) = self.spec.robust else {
-            return nominal;
+            return (nominal.0, nominal.1, 1, failure);
         };
         let throws: Vec<Throw> = self.draws.iter().map(|z| r.spread.apply(t, z)).collect();
         let costs: Vec<f64> = throws
             .par_iter()
-            .map(|t| one(sim.fly_summary(t)).0)
+            .map(|t| one(&sim.fly_summary(t)).0)
             .collect();
-        self.flights += throws.len();
         // Summed in draw order: the same bits whatever the threads.
         let mean = costs.iter().sum::<f64>() / costs.len().max(1) as f64;
-        (mean, nominal.1)
+        (mean, nominal.1, 1 + throws.len(), failure)
+    }
+
+    /// Keeps what judging `x` found.
+    fn record(&mut self, x: Vec<f64>, (s, ok, used, failure): Judged) {
+        self.flights += used;
+        match failure {
+            Some(e) => {
+                self.failure.get_or_insert(e);
+            }
+            None => self.flew = true,
+        }
+        if self.best.as_ref().is_none_or(|(_, b, _)| s < *b) {
+            self.best = Some((x.clone(), s, ok));
+        }
+        self.index.insert(key(&x), self.flown.len());
+        self.flown.push((x, s, ok));
+        self.counter.store(self.flights, Ordering::Relaxed);
     }
 
     /// The cost at `x` (projected onto the box), flying it unless already flown.
     fn eval(&mut self, x: &[f64]) -> f64 {
         let x: Vec<f64> = x.iter().map(|u| u.clamp(0.0, 1.0)).collect();
-        if let Some((_, s, _)) = self.flown.iter().find(|(y, _, _)| *y == x) {
-            return *s;
+        if let Some(&i) = self.index.get(&key(&x)) {
+            return self.flown[i].1;
         }
         if self.out_of_flights() {
             return f64::INFINITY;
         }
-        let (s, ok) = self.judge(&x);
-        if self.best.as_ref().is_none_or(|(_, b, _)| s < *b) {
-            self.best = Some((x.clone(), s, ok));
-        }
-        self.flown.push((x, s, ok));
-        self.counter.store(self.flights, Ordering::Relaxed);
+        let judged = self.judge(&x);
+        let s = judged.0;
+        self.record(x, judged);
         s
+    }
+
+    /// Flies the points of `xs` not flown yet (projected onto the box), as many as the stage's
+    /// flights allow, side by side on the machine's threads; they are kept in the order given,
+    /// so the search is the same whatever the threads.
+    fn eval_all(&mut self, xs: Vec<Vec<f64>>) {
+        let per = self.spec.flights_per_candidate();
+        let room = self
+            .limit
+            .min(self.spec.max_flights)
+            .saturating_sub(self.flights)
+            / per;
+        let mut todo: Vec<Vec<f64>> = Vec::new();
+        let mut seen = std::collections::HashSet::new();
+        for x in xs {
+            if todo.len() == room {
+                break;
+            }
+            let x: Vec<f64> = x.iter().map(|u| u.clamp(0.0, 1.0)).collect();
+            if !self.index.contains_key(&key(&x)) && seen.insert(key(&x)) {
+                todo.push(x);
+            }
+        }
+        let this = &*self;
+        let judged: Vec<Option<Judged>> = todo
+            .par_iter()
+            .map(|x| {
+                if this.cancelled() {
+                    return None;
+                }
+                let j = this.judge(x);
+                this.counter.fetch_add(j.2, Ordering::Relaxed);
+                Some(j)
+            })
+            .collect();
+        for (x, j) in todo.into_iter().zip(judged) {
+            if let Some(j) = j {
+                self.record(x, j);
+            }
+        }
     }
 
     /// One Nelder–Mead run from `x0` with initial steps `steps` (scaled units).
@@ -655,7 +744,6 @@ pub fn solve_controlled(
             per_candidate: spec.flights_per_candidate(),
         });
     }
-    sim.fly_summary(start).map_err(SolveError::Start)?;
     let x0: Vec<f64> = spec
         .free
         .iter()
@@ -716,45 +804,79 @@ pub(crate) fn run_search(
             .robust
             .map_or(Vec::new(), |r| batch::normal_draws(r.throws, r.seed)),
         flown: Vec::new(),
+        index: HashMap::new(),
         flights: 0,
         limit: spec.max_flights,
         best: None,
+        failure: None,
+        flew: false,
     };
-    // 1. The given throw, then a Halton cover of the box (a third of the budget at most).
-    search.eval(&x0);
+    // 1. The given throw, flown even when the search is stopped at once (so there is always a
+    // best so far). A throw that cannot fly is a point like any other: the search goes on.
+    let judged = search.judge(&x0);
+    search.record(x0.clone(), judged);
+    // 2. Rounds: a Halton cover of the box (each round's as many new points as all before it,
+    // so the cover's spacing shrinks), flown side by side; then Nelder–Mead from the best few
+    // distinct points of the cover not refined from yet (in the first round from the given
+    // throw first: the nearest, so that a thrower changes as little as possible), each with a
+    // share of the flights. Until the goal is met or the flights run out.
     let per = spec.flights_per_candidate();
-    let global = (6 + 6 * n).min(spec.max_flights / per / 3);
-    search.limit = 1 + global * per;
-    for i in 1..=global {
-        if search.done() {
-            break;
+    let candidates = spec.max_flights / per;
+    let mut cover: usize = (COVER_PER_FREE * n).min(candidates / 4).max(1);
+    let per_basin = (candidates / 8).clamp(4 * (n + 1), BASIN_FLIGHTS_PER_FREE * n);
+    let mut halton_next = 1;
+    let mut cover_points: Vec<usize> = Vec::new();
+    let mut refined: Vec<Vec<f64>> = Vec::new();
+    let mut first = true;
+    while !search.done() {
+        let before = search.flown.len();
+        search.eval_all(
+            (halton_next..halton_next + cover)
+                .map(|i| halton(i, n))
+                .collect(),
+        );
+        halton_next += cover;
+        cover_points.extend(before..search.flown.len());
+        // Distinct: apart by half the cover's spacing in some coordinate.
+        let apart_by = 0.5 * (halton_next as f64).powf(-1.0 / n as f64);
+        let mut ranked: Vec<&Flown> = cover_points.iter().map(|&i| &search.flown[i]).collect();
+        ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let mut basins: Vec<Vec<f64>> = if first { vec![x0.clone()] } else { Vec::new() };
+        for (x, c, _) in ranked {
+            if basins.len() == BASINS_PER_ROUND {
+                break;
+            }
+            let apart = |c: &Vec<f64>| c.iter().zip(x).any(|(a, b)| (a - b).abs() > apart_by);
+            if *c < FAILED && basins.iter().chain(&refined).all(apart) {
+                basins.push(x.clone());
+            }
         }
-        search.eval(&halton(i, n));
-    }
-    // 2. Nelder–Mead from the given throw (the nearest, so that a thrower changes as little as
-    // possible), then from the best few distinct points of the cover, the flights left shared out.
-    let mut ranked: Vec<Flown> = search.flown[1..].to_vec();
-    ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
-    let mut candidates: Vec<Vec<f64>> = vec![x0.clone()];
-    for (x, _, _) in ranked {
-        let apart = |c: &Vec<f64>| c.iter().zip(&x).any(|(a, b)| (a - b).abs() > 0.1);
-        if candidates.iter().all(apart) {
-            candidates.push(x);
+        for b in basins {
+            search.limit = spec.max_flights;
+            if search.done() {
+                break;
+            }
+            search.limit = search.flights + per_basin * per;
+            let before = search.flown.len();
+            search.refine(&b, steps);
+            if let Some(end) = search.flown[before..]
+                .iter()
+                .min_by(|p, q| p.1.total_cmp(&q.1))
+            {
+                refined.push(end.0.clone());
+            }
+            refined.push(b);
         }
-        if candidates.len() == 4 {
-            break;
-        }
-    }
-    for (k, c) in candidates.iter().enumerate() {
+        first = false;
+        cover = halton_next - 1;
         search.limit = spec.max_flights;
-        if search.done() {
-            break;
-        }
-        let left = spec.max_flights.saturating_sub(search.flights);
-        search.limit = search.flights + left / (candidates.len() - k);
-        search.refine(c, steps);
     }
-    search.limit = spec.max_flights;
+    if !search.flew {
+        return Err(SolveError::NothingFlies {
+            tried: search.flown.len(),
+            reason: search.failure.expect("a point that did not fly says why"),
+        });
+    }
     // 3. Goal catch: the met throw nearest the start, pulled toward it while it still meets.
     let pick = |search: &Search<'_>| -> Flown {
         let met = search.flown.iter().filter(|f| f.2).min_by(|a, b| {
@@ -789,8 +911,8 @@ pub(crate) fn run_search(
         }
     }
     let (x, cost, found) = chosen;
-    let (sim, throw) = space.at(&x).map_err(SolveError::Start)?;
-    let summary = sim.fly_summary(&throw).map_err(SolveError::Start)?;
+    let (sim, throw) = space.at(&x).map_err(SolveError::Refly)?;
+    let summary = sim.fly_summary(&throw).map_err(SolveError::Refly)?;
     let event = match spec.goal {
         Goal::Event { event } => Some(events::score_event(event, &summary, &spec.event_options)),
         _ => None,

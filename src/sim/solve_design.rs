@@ -10,9 +10,10 @@
 //! that cannot fly scores as a failed flight. Candidates are cut and built once each (a point
 //! that moves only the throw reuses its design's simulator).
 //!
-//! **Search.** [`super::solve`]'s: a Halton cover of the box, then Nelder–Mead, over the throw's
-//! free parameters first and then the design's, each scaled to its bounds; goal and scores as
-//! there. The start is the design as given (the tuning values at 0, the shape values the file's);
+//! **Search.** [`super::solve`]'s: rounds of a Halton cover of the box and Nelder–Mead from its
+//! best distinct points, over the throw's free parameters first and then the design's, each
+//! scaled to its bounds; goal and scores as there. A candidate that cannot be made is a point like
+//! any other (the start included); only if none the search tries can fly is that an error. The start is the design as given (the tuning values at 0, the shape values the file's);
 //! design values are taken to a ten-thousandth of their unit.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize};
@@ -240,9 +241,6 @@ pub fn solve_design(
         free.iter()
             .map(|f| first_step(f.lo, f.hi, f.param.search_step())),
     );
-    // The start must fly: the design as given, with the given throw.
-    let (sim, t) = space.at(&x0).map_err(SolveError::Start)?;
-    sim.fly_summary(&t).map_err(SolveError::Start)?;
     let (mut solution, x) =
         solve::run_search(&space, start, spec, x0, &steps, flights, cancel, began)?;
     // The found design's file, its sample throw the found throw, read back and flown: what
@@ -250,13 +248,13 @@ pub fn solve_design(
     let values = space.values(&x);
     let (_, text) = space
         .filed(&values, &solution.throw)
-        .map_err(SolveError::Start)?;
+        .map_err(SolveError::Refly)?;
     let filed = Design::from_toml("the tuned design", &text)
-        .map_err(|e| SolveError::Start(body_error(design, e)))?;
+        .map_err(|e| SolveError::Refly(body_error(design, e)))?;
     let throw = filed.throw.unwrap_or(solution.throw);
     solution.summary = Simulator::new(&filed.boomerang(), config)
         .and_then(|s| s.fly_summary(&throw))
-        .map_err(SolveError::Start)?;
+        .map_err(SolveError::Refly)?;
     solution.throw = throw;
     Ok(DesignSolution {
         solution,

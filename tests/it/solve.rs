@@ -401,3 +401,111 @@ fn a_budget_under_one_robust_candidate_is_refused() {
         "a budget of 5 flights cannot fly one candidate, which takes 6"
     );
 }
+
+/// A two-blader of 60 cm arms cut from 1 mm ply (what `design new --arms 2 --length 60 --chord 5
+/// --thickness 1` makes), whose sample throw diverges under the coarse preset.
+const THIN: &str = r#"name = "thin"
+[material]
+name = "birch-ply"
+thickness_mm = 1
+fill = 0.8
+[defaults]
+alpha_s_forward_deg = 4.0
+alpha_s_backward_deg = 0.5
+stall_deg = 10.0
+drag_chordwise = 0.025
+drag_spanwise = 0.01
+spanwise_lift = 0.4
+aero_centre = 0.25
+[hub]
+elbow_deg = 105
+[throw]
+spin_hz = 8.0
+speed_m_s = 15.0
+wind_angle_deg = 89.0
+layover_deg = 40.0
+aim_deg = 10.0
+incidence_deg = 0.0
+height_m = 1.8
+wind_m_s = 1.8
+[[arm]]
+name = "lift"
+dihedral_deg = 5
+twist_deg = -1.5
+[arm.plan]
+length_cm = 60
+chord_cm = 5
+strips_start_cm = 2.42
+[[arm]]
+name = "dingle"
+dihedral_deg = 4
+twist_deg = 3
+[arm.plan]
+length_cm = 60
+chord_cm = 5
+strips_start_cm = 2.42
+"#;
+
+/// Regression (issue 33, item 11): solve refused to search whenever the given throw diverged
+/// ("the starting throw cannot be flown"), though the search does not depend on where it starts.
+/// The diverging start is a point like any other: the search goes on and reports its best.
+#[test]
+fn a_start_that_diverges_is_searched_from_not_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("thin.toml");
+    std::fs::write(&file, THIN).unwrap();
+    let file = file.to_str().unwrap();
+    let flown = boomsim()
+        .args(["simulate", "--design", file])
+        .output()
+        .unwrap();
+    assert!(
+        String::from_utf8_lossy(&flown.stderr).contains("the flight diverged"),
+        "the start diverges: {flown:?}"
+    );
+    let out = boomsim()
+        .args([
+            "solve",
+            "--design",
+            file,
+            "--max-flights",
+            "120",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("cannot be flown"), "{err}");
+    let report: Value = serde_json::from_slice(&out.stdout).expect("a report");
+    assert_eq!(report["met"], out.status.success(), "{report}");
+    assert!(report["flights"].as_u64().unwrap() > 1, "{report}");
+}
+
+/// Regression (issue 33, item 11): `solve --design TWO --free elbow --bound elbow=40:50` said
+/// "the starting throw cannot be flown" of a throw that flies: every candidate in the bound has
+/// its arms overlapping at the hub. It now says that nothing it tried could fly, and why.
+#[test]
+fn a_design_bound_where_nothing_can_be_made_says_so_not_that_the_start_cannot_fly() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("two.toml");
+    let two = THIN
+        .replace("thickness_mm = 1", "thickness_mm = 6")
+        .replace("length_cm = 60", "length_cm = 30")
+        .replace("spin_hz = 8.0", "spin_hz = 14.0");
+    std::fs::write(&file, two).unwrap();
+    let file = file.to_str().unwrap();
+    let out = boomsim()
+        .args(["solve", "--design", file, "--free", "elbow"])
+        .args(["--bound", "elbow=40:50", "--max-flights", "40"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("starting throw"), "{err}");
+    assert!(
+        err.contains("nothing the search tried could fly (40 tried); the first could not:")
+            && err.contains("overlap at the hub"),
+        "{err}"
+    );
+}
