@@ -1,7 +1,7 @@
 //! Does `solve` find what a brute-force grid finds? The README's figures for the search come
-//! from this harness. Run with `cargo run --release --example solve_vs_grid` (about ten minutes
-//! on an idle two-core machine; `-- --starts 40` for a shorter run, `-- --design-starts 0` to skip
-//! the design search).
+//! from this harness. Run with `cargo run --release --example solve_vs_grid` (the grids alone fly
+//! about 650,000 flights, minutes; `-- --starts 40` for a shorter run, `-- --design-starts 0` to
+//! skip the design search; the README's figures: `-- --starts 120 --design-starts 12`).
 //!
 //! From a fixed seed it draws starts (spin 10–25 Hz, speed 12–22 m/s, wind 0–4 m/s, layover
 //! 10–70°, angle to the wind 0–180°, aim 0–30°) on the three built-in designs and a `design new`
