@@ -112,6 +112,39 @@ impl Limits {
     }
 }
 
+/// What `c` is, when no name or label a user gives may hold it: a control character (C0, DEL
+/// or C1: escape sequences, newlines, tabs, bells), a bidirectional override, isolate or mark
+/// (U+202A–U+202E, U+2066–U+2069, U+200E, U+200F, U+061C), a line or paragraph separator
+/// (U+2028, U+2029) or a noncharacter (U+FDD0–U+FDEF and every U+xxFFFE, U+xxFFFF, of which
+/// U+FFFE and U+FFFF are not allowed in XML). Names are printed on the terminal, in the UI, in
+/// CSV headers and in the figures' SVG and PDF, where an escape sequence would act on the
+/// terminal instead of being shown, a bidi override would show the text reordered (a name that
+/// reads as another), and a character XML does not allow would make the SVG unreadable.
+pub fn unprintable_kind(c: char) -> Option<&'static str> {
+    let code = c as u32;
+    if c.is_control() {
+        Some("control character")
+    } else if matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}')
+    {
+        Some("bidirectional-text control")
+    } else if matches!(c, '\u{2028}' | '\u{2029}') {
+        Some("line separator")
+    } else if (0xFDD0..=0xFDEF).contains(&code) || code & 0xFFFE == 0xFFFE {
+        Some("noncharacter")
+    } else {
+        None
+    }
+}
+
+/// The first character of `text` that no name may hold (see [`unprintable_kind`]), in words:
+/// `the control character U+001B (character 3)`.
+pub fn first_unprintable(text: &str) -> Option<String> {
+    text.chars().enumerate().find_map(|(i, c)| {
+        unprintable_kind(c)
+            .map(|kind| format!("the {kind} U+{:04X} (character {})", c as u32, i + 1))
+    })
+}
+
 /// A value outside its allowed range, before the file and line are known.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RangeError {
@@ -315,6 +348,38 @@ mod tests {
         assert_eq!(l.describe("cm"), "greater than 0 and at most 30 cm");
         let e = l.check("chord_cm", "cm", -4.0).unwrap_err();
         assert_eq!(e.value, -4.0);
+    }
+
+    #[test]
+    fn a_name_may_hold_no_control_bidi_or_xml_invalid_character() {
+        for ok in [
+            "lift",
+            "coin 2",
+            "Bumerang-Ä",
+            "\u{200B}zw",
+            "日本",
+            "a\u{0301}",
+        ] {
+            assert_eq!(first_unprintable(ok), None, "{ok:?}");
+        }
+        for (bad, words) in [
+            (
+                "co\u{1b}[2Jin",
+                "the control character U+001B (character 3)",
+            ),
+            ("a\u{7}", "the control character U+0007 (character 2)"),
+            (
+                "\u{202E}x",
+                "the bidirectional-text control U+202E (character 1)",
+            ),
+            ("a\u{2028}b", "the line separator U+2028 (character 2)"),
+            ("a\u{FFFE}", "the noncharacter U+FFFE (character 2)"),
+            ("\u{FFFF}", "the noncharacter U+FFFF (character 1)"),
+            ("\u{FDD0}", "the noncharacter U+FDD0 (character 1)"),
+            ("\u{10FFFF}", "the noncharacter U+10FFFF (character 1)"),
+        ] {
+            assert_eq!(first_unprintable(bad).as_deref(), Some(words), "{bad:?}");
+        }
     }
 
     #[test]

@@ -130,8 +130,13 @@ impl SidesArgs {
         }
         for (flag, label) in [("--label-a", &self.label_a), ("--label-b", &self.label_b)] {
             if let Some(l) = label {
+                if let Some(what) = crate::input::first_unprintable(l) {
+                    bail!(
+                        "command line: `{flag}` = {l:?}: contains {what}: a label is printed on the terminal and in the figures, so it may hold only printable characters"
+                    );
+                }
                 let n = l.chars().count();
-                if l.trim().is_empty() || n > MAX_LABEL_CHARS || l.chars().any(char::is_control) {
+                if l.trim().is_empty() || n > MAX_LABEL_CHARS {
                     bail!(
                         "command line: `{flag}` = {l:?}: a label is 1 to {MAX_LABEL_CHARS} characters of text on one line ({n} given)"
                     );

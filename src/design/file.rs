@@ -286,19 +286,10 @@ impl DesignSpec {
         let mut elements = Vec::new();
         for (ai, arm) in self.arms.iter().enumerate() {
             let arm_path = root.key("arm").index(ai);
-            if arm.name.trim().is_empty() {
-                return Err(source.invalid(&arm_path.key("name"), "every arm needs a name"));
-            }
-            check_printable(source, &arm_path.key("name"), &arm.name)?;
-            if arms.iter().any(|a: &Arm| a.name == arm.name) {
-                return Err(source.invalid(
-                    &arm_path.key("name"),
-                    format!(
-                        "two arms are named `{}`: arm names must be unique",
-                        arm.name
-                    ),
-                ));
-            }
+            check_owner_name(source, &arm_path.key("name"), "arm", &arm.name)?;
+            let taken: Vec<(String, &str)> =
+                arms.iter().map(|a: &Arm| (a.name.clone(), "arm")).collect();
+            check_unique_name(source, &arm_path.key("name"), "arm", &arm.name, &taken)?;
             let (specs, plan, el_base) = match &arm.plan {
                 Some(plan) => {
                     let plan_path = arm_path.key("plan");
@@ -418,10 +409,33 @@ impl DesignSpec {
             sources.measured_g = Some(measured);
         }
         let body = body_shapes(&arms, &elements);
-        let mut weights = Vec::with_capacity(self.weights.len());
+        let mut weights: Vec<super::weights::PointMass> = Vec::with_capacity(self.weights.len());
+        let mut taken: Vec<(String, &str)> = arms.iter().map(|a| (a.name.clone(), "arm")).collect();
         for (wi, w) in self.weights.iter().enumerate() {
             let path = root.key("weight").index(wi);
-            weights.push(w.to_point_mass(source, &path, wi, &body)?);
+            let weight = w.to_point_mass(source, &path, wi, &body)?;
+            let name_path = path.key("name");
+            if let Some(name) = &w.name {
+                check_owner_name(source, &name_path, "weight", name)?;
+            }
+            // An unnamed weight's automatic name (`weight2`) is taken as a given one is.
+            if w.name.is_none()
+                && let Some((other, what)) = taken
+                    .iter()
+                    .find(|(n, _)| column_spelling(n) == column_spelling(&weight.name))
+            {
+                return Err(source.invalid(
+                    &path,
+                    format!(
+                        "this weight has no name, so it is called `{}`, as {what} `{other}` is: \
+                         give this weight a name",
+                        weight.name
+                    ),
+                ));
+            }
+            check_unique_name(source, &name_path, "weight", &weight.name, &taken)?;
+            taken.push((weight.name.clone(), "weight"));
+            weights.push(weight);
         }
         Ok(Design {
             name: self.name.clone(),
@@ -511,33 +525,121 @@ fn check_arms_apart(
     Ok(())
 }
 
-/// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) or a
-/// bidirectional override or isolate (U+202A–U+202E, U+2066–U+2069, and the marks U+200E,
-/// U+200F, U+061C) in a name or description: they are printed on the terminal, in the UI and in
-/// figure headers, where an escape sequence would act on the terminal instead of being shown, and
-/// a bidi override would show the text reordered (a name that reads as another).
+/// Refuses a name or description holding a character no name may hold (see
+/// [`crate::input::unprintable_kind`]: control characters, bidi controls, line separators,
+/// noncharacters).
 fn check_printable(source: Source<'_>, path: &FieldPath, text: &str) -> Result<(), InputError> {
-    let hidden = |c: char| {
-        c.is_control()
-            || matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}')
-    };
-    match text.chars().enumerate().find(|(_, c)| hidden(*c)) {
+    match crate::input::first_unprintable(text) {
         None => Ok(()),
-        Some((i, c)) => Err(source.invalid(
+        Some(what) => Err(source.invalid(
             path,
             format!(
-                "contains the {} U+{:04X} (character {}): names and descriptions \
-                 are printed on the terminal, so they may hold only printable characters",
-                if c.is_control() {
-                    "control character"
-                } else {
-                    "bidirectional-text control"
-                },
-                c as u32,
-                i + 1
+                "contains {what}: names and descriptions are printed on the terminal, so they \
+                 may hold only printable characters"
             ),
         )),
     }
+}
+
+/// Refuses an arm's or a weight's name that cannot be typed before a value's name
+/// (`NAME.twist=1` in `--tune`, `--x`, `--free`) or would not head CSV columns of its own:
+/// empty, starting or ending with a space, `all` (every arm), or holding `.`, `,` or `=`.
+fn check_owner_name(
+    source: Source<'_>,
+    path: &FieldPath,
+    what: &str,
+    name: &str,
+) -> Result<(), InputError> {
+    check_printable(source, path, name)?;
+    let why = if name.trim().is_empty() {
+        Some(format!("every {what} needs a name"))
+    } else if name.trim() != name {
+        Some(format!(
+            "`{name}` starts or ends with a space, which `{}.…=` on the command line cannot \
+             keep: leave the spaces out",
+            name.trim()
+        ))
+    } else if name == super::ALL_ARMS {
+        Some(format!(
+            "`{name}` means every arm (`{name}.twist=1`): give the {what} another name"
+        ))
+    } else {
+        name.chars().find(|c| matches!(c, '.' | ',' | '=')).map(|c| {
+            format!(
+                "`{name}` holds `{c}`, which separates a value's name (`{what}.twist=1`) or the \
+                 CSV's columns: give the {what} a name without `.`, `,` or `=`"
+            )
+        })
+    };
+    match why {
+        Some(why) => Err(source.invalid(path, why)),
+        None => Ok(()),
+    }
+}
+
+/// How a name is spelt in a CSV or JSON column (`ab-c.twist_deg` is `ab_c.twist_deg`): two arms
+/// or weights whose names are spelt alike would share their columns.
+fn column_spelling(name: &str) -> String {
+    name.replace('-', "_")
+}
+
+/// `wanted`, or `wanted-2`, `wanted-3`, …: the first that no arm or weight of `spec` (an unnamed
+/// weight by its automatic name) is named or spelt alike in the columns, for a weight the
+/// design writer adds.
+pub(super) fn free_name(spec: &DesignSpec, wanted: &str) -> String {
+    let taken: Vec<String> = spec
+        .arms
+        .iter()
+        .map(|a| a.name.clone())
+        .chain(spec.weights.iter().enumerate().map(|(i, w)| {
+            w.name
+                .clone()
+                .unwrap_or_else(|| super::weights::automatic_name(i))
+        }))
+        .map(|n| column_spelling(&n))
+        .collect();
+    (1..)
+        .map(|k| {
+            if k == 1 {
+                wanted.to_string()
+            } else {
+                format!("{wanted}-{k}")
+            }
+        })
+        .find(|n| !taken.contains(&column_spelling(n)))
+        .expect("some name is free")
+}
+
+/// Refuses the `what` named `name` at `path` when an earlier arm or weight (`taken`: name and
+/// what it is) has the same name, or one spelt alike in the columns.
+fn check_unique_name(
+    source: Source<'_>,
+    path: &FieldPath,
+    what: &str,
+    name: &str,
+    taken: &[(String, &str)],
+) -> Result<(), InputError> {
+    let Some((other, other_what)) = taken
+        .iter()
+        .find(|(n, _)| column_spelling(n) == column_spelling(name))
+    else {
+        return Ok(());
+    };
+    let message = if other == name && *other_what == what {
+        format!("two {what}s are named `{name}`: {what} names must be unique")
+    } else if other == name {
+        format!(
+            "{other_what} `{other}` has this name too: arms and weights are named alike in \
+             `NAME.value` and the columns, so their names must be unique"
+        )
+    } else {
+        format!(
+            "`{name}` and {other_what} `{other}` are one name in the CSV and JSON columns \
+             (`{}.…`): give names that differ in more than `-` and `_`",
+            column_spelling(name)
+        )
+    };
+    Err(source.invalid(path, message))
 }
 
 fn resolve_element(
@@ -755,5 +857,39 @@ impl Design {
     /// The design as TOML text (see [`Design::to_spec`]).
     pub fn to_toml(&self) -> String {
         toml::to_string(&self.to_spec()).expect("a design always serializes")
+    }
+}
+
+#[cfg(test)]
+mod name_tests {
+    use super::*;
+
+    #[test]
+    fn a_written_weight_takes_a_name_no_arm_or_weight_has() {
+        let spec = DesignSpec {
+            arms: vec![
+                ArmSpec {
+                    name: "lift".to_string(),
+                    ..ArmSpec::default()
+                },
+                ArmSpec {
+                    name: "lift_tip-2".to_string(),
+                    ..ArmSpec::default()
+                },
+            ],
+            weights: vec![
+                WeightSpec {
+                    name: Some("lift-tip".to_string()),
+                    ..WeightSpec::default()
+                },
+                WeightSpec::default(),
+            ],
+            ..DesignSpec::default()
+        };
+        // `lift-tip` is a weight's, `lift-tip-2` an arm's once `-` is `_`.
+        assert_eq!(free_name(&spec, "lift-tip"), "lift-tip-3");
+        // The unnamed second weight is `weight2`.
+        assert_eq!(free_name(&spec, "weight2"), "weight2-2");
+        assert_eq!(free_name(&spec, "dingle-tip"), "dingle-tip");
     }
 }

@@ -228,7 +228,7 @@ fn weight_name(spec: &DesignSpec, i: usize) -> String {
     spec.weights
         .get(i)
         .and_then(|w| w.name.clone())
-        .unwrap_or_else(|| format!("weight{}", i + 1))
+        .unwrap_or_else(|| super::weights::automatic_name(i))
 }
 
 /// A weight's plan position (cm), or why it has none (placed along an arm).

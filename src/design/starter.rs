@@ -109,11 +109,16 @@ fn range(argument: &'static str, v: f64, lim: Limits, unit: &str) -> Result<f64,
 impl StarterArgs {
     /// Checks the arguments, naming the first that cannot make a boomerang.
     pub fn validate(&self) -> Result<Starter, StarterError> {
-        if self.name.trim().is_empty() || self.name.chars().any(char::is_control) {
+        if self.name.trim().is_empty() || crate::input::first_unprintable(&self.name).is_some() {
             return Err(StarterError {
                 argument: "name",
                 value: format!("{:?}", self.name),
-                reason: "a design needs a name of printable characters".to_string(),
+                reason: match crate::input::first_unprintable(&self.name) {
+                    Some(what) => {
+                        format!("contains {what}: a design needs a name of printable characters")
+                    }
+                    None => "a design needs a name of printable characters".to_string(),
+                },
             });
         }
         range("arms", self.arms as f64, limits::ARMS, "")?;
@@ -228,7 +233,11 @@ impl Starter {
             fmt_num(a.length_cm),
             fmt_num(a.chord_cm),
             fmt_num(a.thickness_mm),
-            a.material
+            // A density alone reads as one: `1 mm 0.3 g/cm³ sheet`, not `1 mm 0.3`.
+            match material::named(&a.material) {
+                Some(_) => a.material.clone(),
+                None => format!("{} g/cm³ sheet", a.material.trim()),
+            }
         );
         let _ = writeln!(
             s,

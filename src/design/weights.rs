@@ -89,6 +89,11 @@ pub struct Body<'a> {
     pub shapes: Vec<Vec<[f64; 2]>>,
 }
 
+/// The name of the `index`th weight (from 0) when the file gives it none: `weight1`, `weight2`, ….
+pub fn automatic_name(index: usize) -> String {
+    format!("weight{}", index + 1)
+}
+
 impl WeightSpec {
     /// Validates the weight at `path`.
     pub fn to_point_mass(
@@ -98,10 +103,7 @@ impl WeightSpec {
         index: usize,
         body: &Body<'_>,
     ) -> Result<PointMass, InputError> {
-        let name = self
-            .name
-            .clone()
-            .unwrap_or_else(|| format!("weight{}", index + 1));
+        let name = self.name.clone().unwrap_or_else(|| automatic_name(index));
         let mass_g = limits::MASS_G
             .check("mass_g", "g", self.mass_g)
             .map_err(|e| source.out_of_range(&path.key("mass_g"), e))?;

@@ -100,8 +100,9 @@ impl Design {
                 continue;
             };
             let at = self.elements[tip].position_m;
+            let name = super::file::free_name(&spec, &format!("{}-tip", self.arms[ai].name));
             spec.weights.push(WeightSpec {
-                name: Some(format!("{}-tip", self.arms[ai].name)),
+                name: Some(name),
                 mass_g: *grams,
                 x_cm: Some(m_to_cm(at[0])),
                 y_cm: Some(m_to_cm(at[1])),

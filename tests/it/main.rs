@@ -40,3 +40,4 @@ mod solve;
 mod solve_search;
 mod tui_e2e;
 mod tui_screen;
+mod user_names;
