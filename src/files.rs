@@ -18,8 +18,8 @@ use crate::sim::Throw;
 pub use cleanup::{exit_removing_temporaries, remove_temporaries_on_signals};
 pub use read::{MAX_INPUT_BYTES, read_input};
 pub use write::{
-    check_target, missing_folders, prepare_folder, remove_empty_folders, write_atomically,
-    write_new_atomically, write_out, write_set_atomically, write_streamed,
+    Stream, check_target, missing_folders, prepare_folder, remove_empty_folders, stream_named,
+    write_atomically, write_new_atomically, write_out, write_set_atomically, write_streamed,
 };
 
 /// Reads a design: a built-in name, or else a file path.

@@ -278,7 +278,11 @@ pub fn mass_source_lines(d: &Design) -> Vec<String> {
 fn show_text(d: &Design, b: &Boomerang) -> String {
     let m = &b.mass;
     let mut out = String::new();
-    let _ = writeln!(out, "{}: {}", d.name, d.description);
+    if d.description.trim().is_empty() {
+        let _ = writeln!(out, "{}", d.name);
+    } else {
+        let _ = writeln!(out, "{}: {}", d.name, d.description);
+    }
     let _ = writeln!(out, "  M      {:8.2} g", kg_to_g(m.mass_kg));
     for line in mass_source_lines(d) {
         let _ = writeln!(out, "         {line}");
@@ -356,7 +360,10 @@ fn new_design(args: &NewArgs) -> Result<()> {
         let ext = std::path::Path::new(out)
             .extension()
             .map(|e| e.to_string_lossy().to_lowercase());
-        if ext.as_deref() != Some("toml") {
+        // A standard stream (`--out -`) takes the TOML as it is.
+        if ext.as_deref() != Some("toml")
+            && crate::files::stream_named(std::path::Path::new(out))?.is_none()
+        {
             anyhow::bail!("--out {out}: a design file is TOML: name it FILE.toml");
         }
         if std::fs::symlink_metadata(out).is_ok() {
@@ -415,6 +422,11 @@ fn new_design(args: &NewArgs) -> Result<()> {
     };
     let text = starter.to_toml(&throw, &note);
     match &args.out {
+        Some(out) if crate::files::stream_named(std::path::Path::new(out))?.is_some() => {
+            super::output::write_out_saying(std::path::Path::new(out), |w| {
+                std::io::Write::write_all(w, text.as_bytes())
+            })
+        }
         Some(out) => {
             crate::files::write_new_atomically(std::path::Path::new(out), text.as_bytes())?;
             super::output::eprint_line(&format!(

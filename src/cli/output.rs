@@ -9,7 +9,7 @@
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 
 /// Standard output was closed by its reader before everything was written.
@@ -63,6 +63,9 @@ pub fn write_report(
         (None, false) => None,
     };
     match path {
+        Some(path) if crate::files::stream_named(&path)?.is_some() => {
+            write_out_saying(&path, |w| w.write_all(bytes))
+        }
         Some(path) => {
             crate::files::write_out(&path, |w| w.write_all(bytes))?;
             // A figure's path is the command's output; a report's is said on stderr.
@@ -198,10 +201,24 @@ pub fn deprecated(old: &str, new: &str, why: &str) {
 
 /// Writes `--out`'s file (see [`crate::files::write_out`]) and says so: "wrote PATH" on
 /// standard error, so that standard output stays the command's own.
+///
+/// An `--out` that names a standard stream (`-`, `/dev/stdout`, `/dev/stderr`; see
+/// [`crate::files::stream_named`]) is written to that stream, as the user asked, and nothing is
+/// said: no file is made, and the link in `/dev` is never replaced.
 pub fn write_out_saying(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> Result<()> {
+    match crate::files::stream_named(path)? {
+        Some(crate::files::Stream::Stdout) => return write_stdout(write),
+        Some(crate::files::Stream::Stderr) => {
+            let mut err = io::stderr().lock();
+            return write(&mut err)
+                .and_then(|()| err.flush())
+                .context("cannot write to standard error");
+        }
+        None => {}
+    }
     crate::files::write_out(path, write)?;
     eprint_line(&format!("wrote {}", path.display()));
     Ok(())

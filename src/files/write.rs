@@ -18,12 +18,81 @@ fn folder_of(path: &Path) -> &Path {
     }
 }
 
+/// A standard stream that an output path names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stream {
+    /// `-`, `/dev/stdout`, `/dev/fd/1`, `/proc/self/fd/1`.
+    Stdout,
+    /// `/dev/stderr`, `/dev/fd/2`, `/proc/self/fd/2`.
+    Stderr,
+}
+
+/// The standard stream `path` names, if it names one: `-` and `/dev/stdout` (with
+/// `/dev/fd/1`, `/proc/self/fd/1`) are standard output, `/dev/stderr` (`/dev/fd/2`,
+/// `/proc/self/fd/2`) standard error. Another descriptor (`/dev/stdin`, `/dev/fd/3`) is
+/// refused: boomsim writes its output to a file or to one of those two streams, never by
+/// renaming a file onto a descriptor's name.
+pub fn stream_named(path: &Path) -> Result<Option<Stream>> {
+    let Some(text) = path.to_str() else {
+        return Ok(None);
+    };
+    match text {
+        "-" | "/dev/stdout" | "/dev/fd/1" | "/proc/self/fd/1" => Ok(Some(Stream::Stdout)),
+        "/dev/stderr" | "/dev/fd/2" | "/proc/self/fd/2" => Ok(Some(Stream::Stderr)),
+        _ if text == "/dev/stdin"
+            || text.starts_with("/dev/fd/")
+            || text.starts_with("/proc/self/fd/") =>
+        {
+            bail!(
+                "cannot write {text}: boomsim writes to a file, to standard output (- or \
+                 /dev/stdout) or to standard error (/dev/stderr), not to another descriptor: \
+                 redirect standard output instead"
+            )
+        }
+        _ => Ok(None),
+    }
+}
+
+/// The system folders no output is ever written in: their files are devices, links to the
+/// process's descriptors and the kernel's own, and replacing one (as root) breaks the machine.
+const SYSTEM_FOLDERS: [&str; 3] = ["/dev", "/proc", "/sys"];
+
+/// The system folder ([`SYSTEM_FOLDERS`]) that the folder `dir` is in or is: as written, or
+/// once it or any folder above it is resolved (`/tmp/../dev`, a symlink to `/dev/shm`).
+fn system_folder(dir: &Path) -> Option<&'static str> {
+    let written = std::path::absolute(dir).ok()?;
+    SYSTEM_FOLDERS.into_iter().find(|root| {
+        written
+            .ancestors()
+            .any(|d| d.starts_with(root) || fs::canonicalize(d).is_ok_and(|r| r.starts_with(root)))
+    })
+}
+
+/// Refuses to write `shown` into the folder `dir` when that is a system folder or inside one;
+/// a file (`file`) may go to standard output instead, which the error says.
+fn refuse_system_folder(dir: &Path, shown: &Path, file: bool) -> Result<()> {
+    match system_folder(dir) {
+        Some(root) => bail!(
+            "cannot write {}: it is in {root}, where boomsim never writes{}",
+            shown.display(),
+            if file {
+                " (give --out - for standard output)"
+            } else {
+                ""
+            }
+        ),
+        None => Ok(()),
+    }
+}
+
 /// Refuses an output target that exists and is neither a regular file nor a symlink (a folder,
-/// a FIFO, a device, a socket): renaming onto it would replace it, or fail half-way.
+/// a FIFO, a device, a socket): renaming onto it would replace it, or fail half-way. A target
+/// in `/dev`, `/proc` or `/sys` is refused whatever it is (`/dev/stdout` is a symlink there).
 ///
 /// A symlink is not followed: the rename replaces the link itself by the new regular file and
 /// leaves the file it pointed at untouched.
 pub fn check_target(path: &Path) -> Result<()> {
+    refuse_system_folder(folder_of(path), path, true)?;
     match fs::symlink_metadata(path) {
         Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(()),
         Err(e) => Err(e).with_context(|| format!("cannot write {}", path.display())),
@@ -35,6 +104,13 @@ pub fn check_target(path: &Path) -> Result<()> {
 
 /// Makes sure `dir` is a folder to write `what` into, creating it (and its parents) if missing.
 pub fn prepare_folder(dir: &Path, what: &str) -> Result<()> {
+    if stream_named(dir)?.is_some() {
+        bail!(
+            "cannot write {what} into {}: it names a standard stream, not a folder",
+            dir.display()
+        );
+    }
+    refuse_system_folder(dir, dir, false)?;
     if dir.exists() && !dir.is_dir() {
         bail!(
             "cannot write {what} into {}: it is a file, not a folder",
@@ -98,6 +174,13 @@ pub fn write_streamed(
 /// temporaries removed should a signal interrupt the write, and the file written atomically
 /// over a regular file or a symlink (see [`write_streamed`]).
 pub fn write_out(path: &Path, write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Result<()> {
+    if stream_named(path)?.is_some() {
+        bail!(
+            "cannot write {} as a file: it names a standard stream",
+            path.display()
+        );
+    }
+    refuse_system_folder(folder_of(path), path, true)?;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         prepare_folder(dir, "the output")?;
     }
@@ -234,15 +317,84 @@ mod tests {
         assert_eq!(names_in(dir.path()), ["a.png", "b.png"]);
     }
 
+    #[test]
+    fn the_standard_streams_are_named_and_other_descriptors_refused() {
+        for out in ["-", "/dev/stdout", "/dev/fd/1", "/proc/self/fd/1"] {
+            assert_eq!(
+                stream_named(Path::new(out)).unwrap(),
+                Some(Stream::Stdout),
+                "{out}"
+            );
+        }
+        for out in ["/dev/stderr", "/dev/fd/2", "/proc/self/fd/2"] {
+            assert_eq!(
+                stream_named(Path::new(out)).unwrap(),
+                Some(Stream::Stderr),
+                "{out}"
+            );
+        }
+        for out in ["/dev/stdin", "/dev/fd/0", "/dev/fd/3", "/proc/self/fd/7"] {
+            let msg = format!("{:#}", stream_named(Path::new(out)).unwrap_err());
+            assert!(msg.contains("not to another descriptor"), "{msg}");
+        }
+        for out in ["x.csv", "./-", "out/-", "/devices/x"] {
+            assert_eq!(stream_named(Path::new(out)).unwrap(), None, "{out}");
+        }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn nothing_in_dev_proc_or_sys_is_ever_a_target() {
+        // Only checked, never written (a broken check run as root would replace the links).
+        for out in [
+            "/dev/stdout",
+            "/dev/stderr",
+            "/dev/fd/5",
+            "/dev/null",
+            "/dev/shm/new.csv",
+            "/dev/no/such/folder/x.csv",
+            "/proc/self/fd/1",
+            "/sys/kernel/x",
+            "/tmp/../dev/stdout",
+        ] {
+            let msg = format!("{:#}", check_target(Path::new(out)).unwrap_err());
+            assert!(msg.contains("where boomsim never writes"), "{out}: {msg}");
+            let msg = format!(
+                "{:#}",
+                prepare_folder(Path::new(out), "figures").unwrap_err()
+            );
+            assert!(
+                msg.contains("where boomsim never writes")
+                    || msg.contains("a standard stream")
+                    || msg.contains("not to another descriptor"),
+                "{out}: {msg}"
+            );
+        }
+        // A folder that is a symlink into /dev is refused as /dev is.
+        let dir = tempfile::tempdir().unwrap();
+        let link = dir.path().join("devices");
+        std::os::unix::fs::symlink("/dev", &link).unwrap();
+        let msg = format!("{:#}", check_target(&link.join("stdout")).unwrap_err());
+        assert!(
+            msg.contains("it is in /dev, where boomsim never writes"),
+            "{msg}"
+        );
+        // A symlink to /dev/stdout outside /dev is an ordinary link: the link is replaced.
+        let out = dir.path().join("out.csv");
+        std::os::unix::fs::symlink("/dev/stdout", &out).unwrap();
+        check_target(&out).unwrap();
+        assert!(system_folder(Path::new("relative/x")).is_none());
+    }
+
     #[cfg(unix)]
     #[test]
     fn targets_that_are_not_regular_files_are_refused_and_symlinks_replaced() {
         use std::os::unix::fs::symlink;
         // Only checked, never written: a broken check run as root would replace /dev/null.
         let msg = format!("{:#}", check_target(Path::new("/dev/null")).unwrap_err());
-        assert_eq!(
-            msg,
-            "cannot write /dev/null: it is a character device, not a file"
+        assert!(
+            msg.starts_with("cannot write /dev/null: it is in /dev, where boomsim never writes"),
+            "{msg}"
         );
         let dir = tempfile::tempdir().unwrap();
         let fifo = dir.path().join("fifo");
