@@ -20,6 +20,7 @@ mod compare;
 mod field;
 mod layout;
 pub mod map;
+mod pdf;
 mod plan;
 pub mod plan_sheet;
 pub mod scatter;

@@ -540,5 +540,6 @@ pub fn plan_pdf(design: &Design, b: &Boomerang, paper: Paper) -> Result<Vec<u8>,
         pdf.stream(content_id, &content.finish());
         pdf.extend(&chunk);
     }
-    Ok(pdf.finish())
+    // The same bytes every run (svg2pdf's own order varies).
+    super::pdf::canonical(&pdf.finish()).map_err(PlanError::Pdf)
 }

@@ -106,10 +106,12 @@ pub(super) fn rasterise(svg: &str) -> Result<RgbImage, RenderError> {
 /// the embedded (subset) DejaVu Sans, the page `width / PDF_DPI` inches wide.
 pub(super) fn to_pdf(svg: &str) -> Result<Vec<u8>, RenderError> {
     let tree = tree(svg)?;
-    svg2pdf::to_pdf(
+    let pdf = svg2pdf::to_pdf(
         &tree,
         svg2pdf::ConversionOptions::default(),
         svg2pdf::PageOptions { dpi: PDF_DPI },
     )
-    .map_err(|e| RenderError::Vector(e.to_string()))
+    .map_err(|e| RenderError::Vector(e.to_string()))?;
+    // The same bytes every run (svg2pdf's own order varies).
+    super::pdf::canonical(&pdf).map_err(RenderError::Vector)
 }

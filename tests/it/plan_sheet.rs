@@ -117,7 +117,7 @@ fn pdf_pages_are_the_paper_in_points_and_the_plan_fills_them_1_to_1() {
         let sheet = plan_sheet(&d, &b, paper);
         let pdf = plan_pdf(&d, &b, paper).unwrap();
         assert!(pdf.starts_with(b"%PDF-"));
-        let boxes = numbers_after(&pdf, "/MediaBox [");
+        let boxes = numbers_after(&pdf, "/MediaBox");
         assert_eq!(boxes.len(), sheet.pages.len(), "a MediaBox per page");
         let (pw, ph) = sheet.page_mm;
         assert!(
