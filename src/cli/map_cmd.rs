@@ -48,7 +48,10 @@ pub struct MapArgs {
     pub scenario: ScenarioArgs,
     /// The horizontal axis, NAME=LOW:HIGH:COUNT: a throw parameter (spin, speed, layover, aim,
     /// wind, wind-angle, height, incidence) or ARM.twist, ARM.dihedral, ARM.added-mass,
-    /// ARM.tape-drag. Default: layover ± 25° around the throw, 41 values.
+    /// ARM.tape-drag; for a plan-form design also its shape: elbow, ARM.length, ARM.chord,
+    /// ARM.chord-root, ARM.chord-tip, ARM.strips-start, ARM.direction, and WEIGHT.mass,
+    /// WEIGHT.along, WEIGHT.x, WEIGHT.y (ARM `all` for every arm). Default: layover ± 25°
+    /// around the throw, 41 values.
     #[arg(long, value_name = "NAME=LOW:HIGH:COUNT", allow_hyphen_values = true)]
     pub x: Option<String>,
     /// The vertical axis. Default: angle to the wind ± 45° around the throw, 41 values.

@@ -52,7 +52,7 @@ pub struct Cli {
 enum Command {
     /// Simulate a flight and print its summary (text), or write it with its time series (json, csv).
     Simulate(simulate::SimulateArgs),
-    /// Simulate a flight and write its figures as PNG (or SVG) files.
+    /// Simulate a flight and write its figures as PNG, SVG or PDF files.
     Render(render_cmd::RenderArgs),
     /// Fly one throw on two sides (Hess's model and the rigid body, or one model with and
     /// without the arm wake, …), and say how far the paths part.

@@ -204,21 +204,23 @@ fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
     out.write_all(
         b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg,inflow_m_s\n",
     )?;
+    // Six decimals, never `-0.000000` (a value that rounds to zero is zero).
+    let f6 = |v: f64| crate::units::fixed(v, 6);
     for s in &f.samples {
         writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            "{:.4},{},{},{},{},{},{},{},{},{},{}",
             s.t_s,
-            s.position_m[0],
-            s.position_m[1],
-            s.position_m[2],
-            s.speed_m_s,
-            s.spin_hz,
-            s.stand_up_deg,
-            s.direction_deg,
-            s.elevation_deg,
-            s.incidence_deg,
-            s.inflow_m_s
+            f6(s.position_m[0]),
+            f6(s.position_m[1]),
+            f6(s.position_m[2]),
+            f6(s.speed_m_s),
+            f6(s.spin_hz),
+            f6(s.stand_up_deg),
+            f6(s.direction_deg),
+            f6(s.elevation_deg),
+            f6(s.incidence_deg),
+            f6(s.inflow_m_s)
         )?;
     }
     Ok(())

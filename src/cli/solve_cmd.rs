@@ -479,7 +479,8 @@ fn run_design(
                 ""
             };
             format!(
-                "{:<17}{} → {}   ({change})   [{} to {}]{bound}",
+                // At least one space after a long label (`dingle arm dihedral 0.00°`).
+                "{:<16} {} → {}   ({change})   [{} to {}]{bound}",
                 p.label(design),
                 shown(*from),
                 shown(*to),
@@ -629,7 +630,7 @@ fn text_report(
         };
         let _ = writeln!(
             o,
-            "{:<17}{} → {}   ({})   [{} to {}]{bound}",
+            "{:<16} {} → {}   ({})   [{} to {}]{bound}",
             p.label(),
             value_words(p, &sol.start),
             value_words(p, &sol.throw),

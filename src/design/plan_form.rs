@@ -580,7 +580,10 @@ fn finish(
 ) -> Result<CutArm, InputError> {
     let line = Polyline::new(line_cm);
     let length = line.length();
-    if !limits::LENGTH_CM.contains(length) {
+    // A straight arm's length was checked as given (length_*); the length of its two-point line
+    // may round past the limit (100 cm at 5° is 100.00000000000001), so only a centreline's own
+    // length is checked here.
+    if straight_dir_deg.is_none() && !limits::LENGTH_CM.contains(length) {
         return Err(source.out_of_range(
             &path.key("centreline_cm"),
             crate::input::RangeError {
