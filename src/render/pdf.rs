@@ -12,12 +12,10 @@ use lopdf::{Dictionary, Document, Object, ObjectId};
 /// Every object reachable from `obj`, in first-met order, appended to `order`.
 fn walk(doc: &Document, obj: &Object, seen: &mut HashSet<ObjectId>, order: &mut Vec<ObjectId>) {
     match obj {
-        Object::Reference(id) => {
-            if seen.insert(*id) {
-                order.push(*id);
-                if let Some(target) = doc.objects.get(id) {
-                    walk(doc, target, seen, order);
-                }
+        Object::Reference(id) if seen.insert(*id) => {
+            order.push(*id);
+            if let Some(target) = doc.objects.get(id) {
+                walk(doc, target, seen, order);
             }
         }
         Object::Array(items) => {
