@@ -109,11 +109,16 @@ fn range(argument: &'static str, v: f64, lim: Limits, unit: &str) -> Result<f64,
 impl StarterArgs {
     /// Checks the arguments, naming the first that cannot make a boomerang.
     pub fn validate(&self) -> Result<Starter, StarterError> {
-        if self.name.trim().is_empty() || self.name.chars().any(char::is_control) {
+        if self.name.trim().is_empty() || crate::input::first_unprintable(&self.name).is_some() {
             return Err(StarterError {
                 argument: "name",
                 value: format!("{:?}", self.name),
-                reason: "a design needs a name of printable characters".to_string(),
+                reason: match crate::input::first_unprintable(&self.name) {
+                    Some(what) => {
+                        format!("contains {what}: a design needs a name of printable characters")
+                    }
+                    None => "a design needs a name of printable characters".to_string(),
+                },
             });
         }
         range("arms", self.arms as f64, limits::ARMS, "")?;
@@ -227,6 +232,11 @@ pub fn plan_description(w: &PlanWords) -> String {
     )
 }
 
+/// A material given as a density alone, in a description's words: `0.3 g/cm³ sheet`.
+fn density_words(density_g_cm3: f64) -> String {
+    format!("{} g/cm³ sheet", fmt_num(density_g_cm3))
+}
+
 impl PlanWords {
     /// The values of a design file that [`plan_description`] names, when it has them all: arms
     /// of one length and one constant chord, the thickness in mm, a named material or a density.
@@ -253,7 +263,7 @@ impl PlanWords {
             thickness_mm: material.thickness_mm?,
             material: match (&material.name, material.density_g_cm3) {
                 (Some(name), _) => name.clone(),
-                (None, Some(d)) => fmt_num(d),
+                (None, Some(d)) => density_words(d),
                 (None, None) => return None,
             },
         })
@@ -290,9 +300,12 @@ impl Starter {
             length_cm: a.length_cm,
             chord_cm: a.chord_cm,
             thickness_mm: a.thickness_mm,
-            // As the file names it, so that the words are the file's values.
-            material: material::named(&a.material)
-                .map_or_else(|| fmt_num(self.density_g_cm3), |m| m.name.to_string()),
+            // As the file names it, so that the words are the file's values; a density alone
+            // reads as one: `1 mm 0.3 g/cm³ sheet`, not `1 mm 0.3`.
+            material: material::named(&a.material).map_or_else(
+                || density_words(self.density_g_cm3),
+                |m| m.name.to_string(),
+            ),
         });
         let _ = writeln!(s, "description = \"{description}\"");
         let _ = writeln!(
