@@ -701,9 +701,19 @@ impl App {
                 self.awaiting_search = None;
                 self.info("search cancelled (Esc)".to_string());
             }
-            Message::Close => match self.overlay {
+            Message::Close => match &self.overlay {
                 Overlay::None => {
                     self.info("Esc closes the help, a prompt or a question; q quits".to_string())
+                }
+                // The status line said "Enter takes it": it must not outlive the offer.
+                Overlay::Found(found) => {
+                    let what = if found.tuning.is_some() {
+                        "found tuning discarded (f searches again)"
+                    } else {
+                        "found throw discarded (f searches again)"
+                    };
+                    self.overlay = Overlay::None;
+                    self.info(what.to_string());
                 }
                 _ => self.overlay = Overlay::None,
             },

@@ -117,10 +117,13 @@ impl SliderSpec {
         })
     }
 
-    /// `v` with the slider's decimals.
+    /// `v` with the slider's decimals, or as many more (up to [`MORE_DECIMALS`]) as it has: a
+    /// value from a file or a `design new` plan (layover 40.9 on a whole-degree slider) is
+    /// shown as it is flown, so that typing what is shown flies the same throw.
     pub fn format(&self, v: f64) -> String {
+        let decimals = self.decimals_of(v);
         // Avoid "-0.0" for values that round to zero.
-        let v = if format!("{v:.*}", self.decimals)
+        let v = if format!("{v:.*}", decimals)
             .trim_start_matches('-')
             .trim_matches(['0', '.'])
             .is_empty()
@@ -129,9 +132,24 @@ impl SliderSpec {
         } else {
             v
         };
-        format!("{v:.*}", self.decimals)
+        format!("{v:.*}", decimals)
+    }
+
+    /// The decimals that show `v` as it is: the slider's, or the fewest more that do.
+    fn decimals_of(&self, v: f64) -> usize {
+        let exact = |d: usize| {
+            format!("{v:.d$}")
+                .parse::<f64>()
+                .is_ok_and(|s| (s - v).abs() <= 1e-9 * v.abs().max(1.0))
+        };
+        (self.decimals..=self.decimals + MORE_DECIMALS)
+            .find(|&d| exact(d))
+            .unwrap_or(self.decimals + MORE_DECIMALS)
     }
 }
+
+/// The most decimals a value is shown with beyond its slider's.
+pub const MORE_DECIMALS: usize = 4;
 
 /// The slider for a throw parameter: the registry's typical range and steps (inside
 /// [`ThrowParam::limits`]).
@@ -230,9 +248,27 @@ mod tests {
     }
 
     #[test]
+    fn a_value_off_the_sliders_steps_is_shown_with_the_decimals_it_has() {
+        // Regression (issue 30 §2): a `design new` throw's layover 40.9 was shown `41`, and
+        // typing 41 flew another throw; three steps up showed 44 and saved 43.9.
+        let s = throw_spec(ThrowParam::Layover);
+        assert_eq!(s.decimals, 0);
+        assert_eq!(s.format(40.9), "40.9");
+        assert_eq!(s.format(s.step(40.9, 3, false)), "43.9");
+        assert_eq!(s.format(16.25), "16.25");
+        assert_eq!(s.format(41.0), "41");
+        // Float noise is not a decimal.
+        assert_eq!(s.format(0.1 + 0.2 + 40.7), "41");
+        let h = throw_spec(ThrowParam::Height);
+        assert_eq!(h.format(1.8), "1.80");
+    }
+
+    #[test]
     fn formatting_never_shows_minus_zero() {
         let s = throw_spec(ThrowParam::Incidence);
-        assert_eq!(s.format(-0.01), "0.0");
+        assert_eq!(s.format(-1e-12), "0.0");
         assert_eq!(s.format(-0.5), "-0.5");
+        // A real hundredth is shown (issue 30 §2), with its sign.
+        assert_eq!(s.format(-0.01), "-0.01");
     }
 }

@@ -14,13 +14,19 @@ use std::time::{Duration, Instant};
 use assert_cmd::cargo::cargo_bin;
 
 /// A tmux server of our own (its own socket), with one session running a command.
-struct Tmux {
+pub(crate) struct Tmux {
     socket: String,
 }
 
 impl Tmux {
     /// Starts `command` in a `cols`×`rows` window, in folder `dir`.
-    fn start(name: &str, dir: &Path, cols: u16, rows: u16, command: &str) -> Option<Tmux> {
+    pub(crate) fn start(
+        name: &str,
+        dir: &Path,
+        cols: u16,
+        rows: u16,
+        command: &str,
+    ) -> Option<Tmux> {
         if Command::new("tmux").arg("-V").output().is_err() {
             assert!(
                 std::env::var_os("CI").is_none(),
@@ -59,7 +65,7 @@ impl Tmux {
         Some(t)
     }
 
-    fn tmux(&self, args: &[&str]) -> String {
+    pub(crate) fn tmux(&self, args: &[&str]) -> String {
         let out = Command::new("tmux")
             .args(["-L", &self.socket])
             .args(args)
@@ -68,7 +74,7 @@ impl Tmux {
         String::from_utf8_lossy(&out.stdout).into_owned()
     }
 
-    fn screen(&self) -> String {
+    pub(crate) fn screen(&self) -> String {
         self.tmux(&["capture-pane", "-p", "-t", "ui"])
     }
 
@@ -78,11 +84,11 @@ impl Tmux {
     }
 
     /// Types `text` as it is, byte for byte (escape sequences included).
-    fn literal(&self, text: &str) {
+    pub(crate) fn literal(&self, text: &str) {
         self.tmux(&["send-keys", "-t", "ui", "-l", text]);
     }
 
-    fn keys(&self, keys: &[&str]) {
+    pub(crate) fn keys(&self, keys: &[&str]) {
         for k in keys {
             self.tmux(&["send-keys", "-t", "ui", k]);
         }
@@ -90,13 +96,18 @@ impl Tmux {
 
     /// Waits (up to 15 s) until `done` holds for the screen; returns the screen. `what` names the
     /// condition in the failure message.
-    fn wait_until(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+    pub(crate) fn wait_until(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
         self.wait_within(Duration::from_secs(15), what, done)
     }
 
     /// [`Tmux::wait_until`] with a limit of its own (a search of a few hundred flights in a
     /// debug build on a busy machine).
-    fn wait_within(&self, limit: Duration, what: &str, done: impl Fn(&str) -> bool) -> String {
+    pub(crate) fn wait_within(
+        &self,
+        limit: Duration,
+        what: &str,
+        done: impl Fn(&str) -> bool,
+    ) -> String {
         let start = Instant::now();
         loop {
             let screen = self.screen();
@@ -144,7 +155,7 @@ fn ui_up(t: &Tmux, screen: &str) -> bool {
 /// Whether the UI's main screen is up and not covered: the field plot's title and the Flight
 /// box's first row ("comes back …", the row the help overlay covers), with no help overlay and no
 /// "window too small" message.
-fn ui_shown(screen: &str) -> bool {
+pub(crate) fn ui_shown(screen: &str) -> bool {
     screen.contains("Field from above")
         && screen.lines().any(|l| {
             l.trim_start_matches(['│', '|', ' '])
@@ -156,7 +167,7 @@ fn ui_shown(screen: &str) -> bool {
 
 /// Whether the slider `name` shows `value` in its row of the Throw panel (not in the status
 /// line, which also names the value): e.g. `slider_shows(s, "spin", "21.5 Hz")`.
-fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
+pub(crate) fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
     screen.lines().any(|l| {
         // A panel row starts with its border; the status line does not.
         let Some(row) = l.strip_prefix(['│', '|']) else {
@@ -169,7 +180,7 @@ fn slider_shows(screen: &str, name: &str, value: &str) -> bool {
 }
 
 /// [`ui_then_report`] with arguments for the UI.
-fn ui_then_report_with(args: &str) -> String {
+pub(crate) fn ui_then_report_with(args: &str) -> String {
     let bin = cargo_bin("boomsim");
     format!(
         "sh -c '\"{}\" {args}; echo \"exit=$?\"; echo \"tty: $(stty -a | tr \" ;\" \"\\n\\n\" | grep -x -e icanon -e -icanon -e echo -e -echo | tr \"\\n\" \" \")\"; sleep 60'",
@@ -651,7 +662,7 @@ fn save_then_quit_prints_the_paths_and_the_command() {
 
 /// The distance in "caught D m from the thrower" on a line starting with `label` (the flight
 /// box's "comes back" row, or `simulate`'s).
-fn caught_m(text: &str, label: &str) -> Option<f64> {
+pub(crate) fn caught_m(text: &str, label: &str) -> Option<f64> {
     text.lines().find_map(|l| {
         let row = l.trim_start_matches(['│', '|', ' ']);
         let rest = row.strip_prefix(label)?.trim_start();
@@ -662,8 +673,8 @@ fn caught_m(text: &str, label: &str) -> Option<f64> {
 
 /// Issue 18 §7 (must be shown): on the Tuning tab `f` searches the tuning values with the throw
 /// held. tri3 thrown at 15 Hz (ωR/Vc 0.73) does not come back to the thrower as designed; `f`
-/// with all arms chosen finds the twist (every arm the same offset) that brings it back within
-/// 2 m, Enter takes it, `s` saves it, and `boomsim simulate` on the saved files flies the same
+/// (with all arms chosen, which no longer narrows it: issue 30 §6) finds every arm's twist and
+/// dihedral that bring it back within 2 m, Enter takes it, `s` saves it, and `boomsim simulate` on the saved files flies the same
 /// catch.
 #[test]
 fn f_on_the_tuning_tab_finds_a_tuning_that_simulate_confirms() {
@@ -694,10 +705,10 @@ fn f_on_the_tuning_tab_finds_a_tuning_that_simulate_confirms() {
     let found = t.wait_within(Duration::from_secs(120), "the tuning found", |s| {
         s.contains("Found a tuning") || s.contains("Best tuning found")
     });
-    assert!(
-        found.contains("all twist") && found.contains("all dihedral"),
-        "{found}"
-    );
+    // Every arm's own twist and dihedral (issue 30 §6), whichever arm the rows show.
+    for v in ["arm1 twist", "arm2 dihedral", "arm3 twist"] {
+        assert!(found.contains(v), "{found}");
+    }
     t.keys(&["Enter"]);
     let taken = t.wait_until("the found tuning flown", |s| {
         ui_shown(s) && s.contains("found tuning taken (u undoes it): caught")

@@ -1266,10 +1266,11 @@ fn small_things_of_the_thrower() {
         assert!(flat(&s).contains(&flat(&long.status)), "{w}x{h}:\n{s}");
     }
 
-    // The flight box at 80×24: bordered, titled; "stand-up" not broken over two rows.
+    // The flight box at 80×24: bordered, titled (its title row the border under the panel,
+    // issue 30 §5); "stand-up" not broken over two rows.
     let s = text(draw(&App::sample(), 80, 24).backend().buffer());
     assert!(
-        s.lines().any(|l| l.contains("╭ Flight ")),
+        s.lines().any(|l| l.contains("├ Flight ")),
         "no Flight box title\n{s}"
     );
     let s = text(draw(&App::sample(), 100, 30).backend().buffer());

@@ -2,11 +2,12 @@
 //! model than the one before it, of the same throw and tuning, the one before is kept, drawn as
 //! a faint trace in the field and named in the flight box ("with Hess  caught 4.7 m from the
 //! thrower"), and the status line says what it was and, in one line, why the two differ (the
-//! README's "How far Hess's model holds"). Switching back shows the reverse. A change of the
-//! throw or the tuning lets the trace go: it would be another throw's.
+//! README's "How far Hess's model holds"). Switching back shows the reverse. Any other change
+//! (the throw, the tuning, the arm wake `i`, the steps, an undo) lets the trace go: it was flown
+//! with settings no longer on screen.
 
 use crate::design::Tuning;
-use crate::sim::{Flight, Model};
+use crate::sim::{Flight, Model, SimConfig};
 use crate::throw::Throw;
 
 use super::{App, State};
@@ -20,6 +21,8 @@ pub struct OtherModel {
     pub throw: Throw,
     /// The tuning.
     pub tuning: Tuning,
+    /// The settings it was flown with (its model's steps).
+    pub config: SimConfig,
     /// Its flight.
     pub flight: Flight,
 }
@@ -64,12 +67,25 @@ pub fn why_they_differ(arms: usize, tip_speed_ratio: f64) -> String {
     }
 }
 
+/// Whether two settings fly the same air, arm wake, time limit and return rule (the step
+/// settings are each model's own).
+fn same_air_and_wake(a: &SimConfig, b: &SimConfig) -> bool {
+    a.inflow == b.inflow
+        && a.gravity_m_s2 == b.gravity_m_s2
+        && a.air_density_kg_m3 == b.air_density_kg_m3
+        && a.t_max_s == b.t_max_s
+        && a.min_range_m == b.min_range_m
+}
+
 impl App {
     /// The other model's flight of the throw and tuning on screen, if it was flown just before
     /// the model was switched.
     pub fn other_model(&self) -> Option<&OtherModel> {
         self.other_model.as_ref().filter(|o| {
-            o.model != self.config.model && o.throw == self.throw && o.tuning == self.tuning
+            o.model != self.config.model
+                && o.throw == self.throw
+                && o.tuning == self.tuning
+                && same_air_and_wake(&o.config, &self.config)
         })
     }
 
@@ -84,12 +100,16 @@ impl App {
             || new.throw != old.throw
             || new.tuning != old.tuning
         {
+            // Any other change (the throw, the tuning, the arm wake, the steps, an undo) lets
+            // the comparison go: it was flown with settings no longer on screen.
+            self.other_model = None;
             return false;
         }
         self.other_model = Some(OtherModel {
             model: old.config.model,
             throw: old.throw,
             tuning: old.tuning.clone(),
+            config: old.config,
             flight: flight.clone(),
         });
         true
@@ -160,6 +180,31 @@ mod tests {
             },
         );
         assert!(app.other_model().is_none());
+    }
+
+    /// Issue 30 §10: `m m i` on classic2d kept the rigid flight (without the arm wake) beside
+    /// a flight with it, and undoing everything kept it too.
+    #[test]
+    fn a_comparison_goes_when_the_arm_wake_changes_and_stays_gone_on_undo() {
+        let mut app = App::sample();
+        settled(&mut app, Message::ToggleModel);
+        settled(&mut app, Message::ToggleModel);
+        assert_eq!(app.other_model().map(|o| o.model), Some(Model::Rigid));
+        settled(&mut app, Message::ToggleInflow);
+        assert!(!app.config.inflow.is_none());
+        assert!(app.other_model().is_none(), "flown without the arm wake");
+        // Undoing `i` does not bring the old comparison back; undoing the `m`s flies new ones,
+        // each with the settings beside it.
+        settled(&mut app, Message::Undo);
+        assert!(app.config.inflow.is_none());
+        assert!(app.other_model().is_none(), "undoing brought it back");
+        settled(&mut app, Message::Undo);
+        settled(&mut app, Message::Undo);
+        assert_eq!(app.config.model, Model::Hess);
+        let other = app
+            .other_model()
+            .expect("the rigid flight of the last switch");
+        assert!(other.config.inflow.is_none());
     }
 
     #[test]

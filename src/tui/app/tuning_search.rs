@@ -1,8 +1,8 @@
 //! The Tuning tab's `f`: which twist and dihedral bring the boomerang back at this throw?
 //!
-//! The search is `boomsim solve --free`'s over the design ([`crate::sim::solve_design`]): the
-//! twist and dihedral of the arm chosen (or of all arms at once: one offset to every arm), the
-//! throw held, for the goal of the Throw tab's `f` (a catch at the thrower's feet, or the chosen
+//! The search is `boomsim solve --free`'s over the design ([`crate::sim::solve_design`]): every
+//! arm's twist and dihedral, each arm its own value (whichever arm the rows show), the throw
+//! held, for the goal of the Throw tab's `f` (a catch at the thrower's feet, or the chosen
 //! event's best score). It starts from the boomerang on screen (the tuning so far applied) and
 //! searches changes to it, each kept inside the adjustment's range for every arm. The found
 //! values are put on a hundredth of their unit (the precision the rows then show: the return
@@ -128,20 +128,22 @@ impl TuningSearch {
 }
 
 impl App {
-    /// The values the Tuning tab's `f` frees: twist and dihedral of the arm chosen, or of all
-    /// arms at once.
+    /// The values the Tuning tab's `f` frees: every arm's twist and dihedral, each arm its
+    /// own value ("find me a tuning"), whichever arm the rows show.
     pub fn tuning_search_free(&self) -> Vec<Param> {
-        SEARCHED.iter().map(|&v| self.tuning_param(v)).collect()
+        (0..self.design.arms.len())
+            .flat_map(|arm| SEARCHED.map(|value| Param::Arm { arm, value }))
+            .collect()
     }
 
-    /// The free values in words, for the status line: `all arms' twist and dihedral free`.
-    pub(super) fn tuning_search_words(&self) -> String {
-        let whose = if self.all_arms() {
-            "all arms'".to_string()
-        } else {
-            format!("the {} arm's", self.arm_name())
-        };
-        format!("{whose} twist and dihedral free")
+    /// The free values in words, for the status line: `every arm's twist and dihedral free
+    /// (6 values, each arm its own)`.
+    pub fn tuning_search_words(&self) -> String {
+        let n = self.tuning_search_free().len();
+        if self.design.arms.len() == 1 {
+            return "the arm's twist and dihedral free".to_string();
+        }
+        format!("every arm's twist and dihedral free ({n} values, each arm its own)")
     }
 
     /// The Tuning tab's search job (`id` already noted as awaited).

@@ -300,7 +300,8 @@ mod tests {
         assert_eq!(app.tuning.arms[0].twist_deg, 1.0);
         assert_eq!(app.tuning.arms[1].twist_deg, 0.5);
         assert!(
-            app.status.starts_with("all arms: twist +0.8 °: "),
+            // The mean change as it is (issue 30 §2: it used to read +0.8).
+            app.status.starts_with("all arms: twist +0.75 °: "),
             "{}",
             app.status
         );

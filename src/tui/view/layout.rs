@@ -77,6 +77,8 @@ pub struct ScreenLayout {
     pub panel: Rect,
     /// Whether the left column is wide (long labels).
     pub wide: bool,
+    /// Whether the left column is short (the panel leaves out the slider's hint).
+    pub brief: bool,
     /// The flight box.
     pub summary: Rect,
     /// The field from above (with its border).
@@ -113,6 +115,7 @@ impl ScreenLayout {
             status: Rect::default(),
             panel: Rect::default(),
             wide: false,
+            brief: false,
             summary: Rect::default(),
             field: Rect::default(),
             field_canvas: Rect::default(),
@@ -144,6 +147,7 @@ impl ScreenLayout {
         l.wide = left_cols >= 46;
         let [left, right] =
             Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
+        l.brief = super::panels::brief(left.height);
         let panel_h = panel_rows(app, &look, left_cols, l.wide, left.height).min(left.height);
         let [panel, summary] =
             Layout::vertical([Constraint::Length(panel_h), Constraint::Min(0)]).areas(left);

@@ -66,8 +66,8 @@ impl Widget for &App {
             return;
         }
         render_header(self, &look, layout.header, buf);
-        panels::render_panel(self, &look, layout.panel, buf, layout.wide);
-        summary::render_summary(self, &look, layout.summary, buf);
+        panels::render_panel(self, &look, layout.panel, buf, layout.wide, layout.brief);
+        summary::render_summary(self, &look, layout.summary, buf, layout.brief);
         plot_layout::render_plots(self, &look, &layout, buf);
         if self.panel == super::app::Panel::Map {
             map::render_map(self, &look, layout.field, buf);
@@ -84,7 +84,8 @@ impl Widget for &App {
                 render_prompt(self, &look, &layout, &p.text, p.error.as_deref(), buf)
             }
             Overlay::Confirm(q) => render_question(self, &look, area, *q, buf),
-            // Over the left column, so that the found path shows in the field beside it.
+            // Over the left column's top, so that the found path shows in the field beside it
+            // and its numbers in the flight box below.
             Overlay::Found(f) => {
                 let left = layout.panel.union(layout.summary);
                 render_found(self, &look, left, f, buf)
@@ -109,39 +110,7 @@ fn render_too_small(look: &Look, area: Rect, buf: &mut Buffer) {
 }
 
 fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
-    let preset = match (app.config.model, app.preset()) {
-        (crate::sim::Model::Rigid, _) => format!("rigid model (Δt {} s)", app.config.dt_s),
-        (_, Some(p)) => format!("preset {}", p.name()),
-        (_, None) => format!("custom steps (Δt {} s)", app.config.dt_s),
-    };
-    let tuned = if app.tuning.is_zero() { "" } else { ", tuned" };
-    let unsaved = if app.unsaved() { " · not saved" } else { "" };
-    // Said only when on, so that a flight without the arm wake looks as it always has.
-    let inflow = if app.config.inflow.is_none() {
-        String::new()
-    } else {
-        format!(" · inflow {}", app.config.inflow.name())
-    };
-    // A design path so long that the state or "? help · q quit" would fall off the row gives
-    // way to them (a path that fits, if only just, is shown whole).
-    let rest = look.text(&format!("{tuned} · {preset}{inflow}{unsaved}"));
-    let whole = look.text(&format!(" boomsim · {}{rest}", app.design_source));
-    let width = area.width as usize;
-    let left = if whole.chars().count() + HELP_AND_QUIT.trim_end().chars().count() <= width {
-        whole
-    } else {
-        let room = width
-            .saturating_sub(" boomsim · ".chars().count() + rest.chars().count())
-            .saturating_sub(HELP_AND_QUIT.chars().count() + 1);
-        look.text(&format!(
-            " boomsim · {}{rest}",
-            design_in(&app.design_source, room)
-        ))
-    };
-    let right = look.text(&hint_bar(
-        app.panel,
-        (area.width as usize).saturating_sub(left.chars().count() + 2),
-    ));
+    let (left, right) = header_words(app, look, area.width as usize);
     let pad = (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
     Line::from(vec![
         Span::styled(left, look.bold()),
@@ -149,6 +118,87 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         Span::styled(right, look.key()),
     ])
     .render(area, buf);
+}
+
+/// The header's two sides in `width` columns: the state on the left (the design, the tuning,
+/// the steps, the arm wake, "not saved") and the keys on the right. The keys needed now (the
+/// search, save when there is something to save, undo when there is something to undo, the
+/// arm on the Tuning tab, help and quit) are always there: the other keys go first, then the
+/// left side's words are shortened ("boomsim · " goes, then "preset "), then the keys' own
+/// words, then the steps go (but for "rigid") and the arm wake's name, then the design's path
+/// gives way to its file name and then to its first letters.
+fn header_words(app: &App, look: &Look, width: usize) -> (String, String) {
+    let (steps, short_steps) = match (app.config.model, app.preset()) {
+        (crate::sim::Model::Rigid, _) => (
+            format!("rigid model (Δt {} s)", app.config.dt_s),
+            "rigid".to_string(),
+        ),
+        (_, Some(p)) => (format!("preset {}", p.name()), p.name().to_string()),
+        (_, None) => (
+            format!("custom steps (Δt {} s)", app.config.dt_s),
+            format!("Δt {} s", app.config.dt_s),
+        ),
+    };
+    let tuned = if app.tuning.is_zero() { "" } else { ", tuned" };
+    let unsaved = if app.unsaved() { " · not saved" } else { "" };
+    // Said only when on, so that a flight without the arm wake looks as it always has.
+    let (inflow, short_inflow) = if app.config.inflow.is_none() {
+        (String::new(), "")
+    } else {
+        (
+            format!(" · inflow {}", app.config.inflow.name()),
+            " · inflow",
+        )
+    };
+    // The rigid model is said in the fewest words too; the steps of Hess's model go.
+    let model = match app.config.model {
+        crate::sim::Model::Rigid => " · rigid",
+        crate::sim::Model::Hess => "",
+    };
+    let needs = HintNeeds {
+        save: app.unsaved(),
+        undo: app.history().0 > 0,
+    };
+    let lefts = [
+        format!(" boomsim · {{}}{tuned} · {steps}{inflow}{unsaved}"),
+        format!(" {{}}{tuned} · {steps}{inflow}{unsaved}"),
+        format!(" {{}}{tuned} · {short_steps}{inflow}{unsaved}"),
+        format!(" {{}}{tuned}{model}{short_inflow}{unsaved}"),
+    ];
+    let count = |t: &str| t.chars().count();
+    let fill = |form: &str, design: &str| look.text(&form.replacen("{}", design, 1));
+    // The needed keys at least one space from the left side; the others only where two are
+    // left between.
+    let with_keys = |left: String, short: bool| {
+        let room = width.saturating_sub(count(&left) + 2);
+        let right = look.text(&hint_bar(app.panel, needs, short, room));
+        (count(&left) + 1 + count(&right) <= width).then_some((left, right))
+    };
+    // The keys' short words before the left side loses the steps and the arm wake's name.
+    let (full, fewest) = lefts.split_at(lefts.len() - 1);
+    for (forms, short) in [(full, false), (full, true), (fewest, false), (fewest, true)] {
+        for form in forms {
+            if let Some(both) = with_keys(fill(form, &app.design_source), short) {
+                return both;
+            }
+        }
+    }
+    // The design's path cut to what is left.
+    let last = &lefts[lefts.len() - 1];
+    let needed = look.text(&hint_bar(app.panel, needs, true, 0));
+    let room = width.saturating_sub(count(&fill(last, "")) + count(&needed) + 1);
+    with_keys(fill(last, &design_in(&app.design_source, room)), true)
+        .unwrap_or_else(|| (String::new(), needed))
+}
+
+/// What the header's keys must show besides the tab's own: save when there is something to
+/// save, undo when there is something to undo.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct HintNeeds {
+    /// Something to save.
+    pub save: bool,
+    /// Something to undo.
+    pub undo: bool,
 }
 
 /// The hint bar's end, which the header always shows.
@@ -171,43 +221,77 @@ fn design_in(source: &str, room: usize) -> String {
     format!("{keep}…")
 }
 
-/// The keys that matter on `panel`, most useful first, as many as fit in `room` columns, always
-/// ending with help and quit: the header's hint bar, which never goes away.
-pub fn hint_bar(panel: Panel, room: usize) -> String {
-    let keys: &[&str] = match panel {
-        Panel::Throw => &[
-            "f find a return",
-            "s save",
-            "u undo",
-            "m model",
-            "z zoom",
-            "Enter type",
-        ],
-        Panel::Tuning => &[
-            "f find a tuning",
-            "←/→ change",
-            "[ ] arm",
-            "s save",
-            "u undo",
-            "Enter type",
-        ],
-        Panel::Map => &["←↑↓→ move", "x/y axes", "s save", "u undo"],
+/// One key of the hint bar: its words, its short words, and whether it is needed now.
+struct Hint {
+    long: &'static str,
+    short: &'static str,
+    needed: bool,
+}
+
+/// The keys of `panel` in the hint bar's order.
+fn hints(panel: Panel, needs: HintNeeds) -> Vec<Hint> {
+    let h = |long, short, needed| Hint {
+        long,
+        short,
+        needed,
     };
-    let end = HELP_AND_QUIT;
-    let fits = |bar: &str| bar.chars().count() + end.chars().count() <= room;
-    let mut bar = String::new();
-    for k in keys {
-        let more = format!("{bar}{k} · ");
-        if !fits(&more) {
-            // The search's key at least, in a word, where its words do not fit.
-            if bar.is_empty() && panel != Panel::Map && fits("f find · ") {
-                bar = "f find · ".to_string();
-            }
-            break;
-        }
-        bar = more;
+    match panel {
+        Panel::Throw => vec![
+            h("f find a return", "f find", true),
+            h("s save", "s save", needs.save),
+            h("u undo", "u undo", needs.undo),
+            h("m model", "m model", false),
+            h("z zoom", "z zoom", false),
+            h("Enter type", "Enter type", false),
+        ],
+        Panel::Tuning => vec![
+            h("f find a tuning", "f find", true),
+            h("←/→ change", "←/→", false),
+            h("[ ] arm", "[ ] arm", true),
+            h("s save", "s save", needs.save),
+            h("u undo", "u undo", needs.undo),
+            h("Enter type", "Enter type", false),
+        ],
+        Panel::Map => vec![
+            h("←↑↓→ move", "←↑↓→", true),
+            h("x/y axes", "x/y", true),
+            h("s save", "s save", needs.save),
+            h("u undo", "u undo", needs.undo),
+        ],
     }
-    bar + end
+}
+
+/// The keys that matter on `panel`, in `room` columns: the keys needed now always (the search,
+/// save and undo when there is something to save or undo, the arm on the Tuning tab; with
+/// `short` in their short words, two spaces apart), the others in their order as many as fit, always ending with
+/// help and quit: the header's hint bar, which never goes away.
+pub fn hint_bar(panel: Panel, needs: HintNeeds, short: bool, room: usize) -> String {
+    let keys = hints(panel, needs);
+    let words = |k: &Hint| if short { k.short } else { k.long };
+    // The short bar parts its keys with two spaces (help and quit as ever).
+    let gap = if short { "  " } else { " · " };
+    let bar = |shown: &[bool]| -> String {
+        let mut bar = String::new();
+        for (k, on) in keys.iter().zip(shown) {
+            if *on {
+                bar.push_str(words(k));
+                bar.push_str(gap);
+            }
+        }
+        bar + HELP_AND_QUIT
+    };
+    let mut shown: Vec<bool> = keys.iter().map(|k| k.needed).collect();
+    // The others, in order, while they fit.
+    for i in 0..keys.len() {
+        if shown[i] {
+            continue;
+        }
+        shown[i] = true;
+        if bar(&shown).chars().count() > room {
+            shown[i] = false;
+        }
+    }
+    bar(&shown)
 }
 
 /// The status line: its one row, and a message too long for it drawn over the rows above (up
@@ -232,13 +316,31 @@ fn render_status(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
 
 /// A box of `lines` centred over `over`, as wide as the longest line (within `over`).
 fn render_box(look: &Look, over: Rect, title: &str, lines: Vec<Line<'_>>, buf: &mut Buffer) {
+    render_box_at(look, over, false, title, lines, buf);
+}
+
+/// [`render_box`], at the top of `over` with `top`.
+fn render_box_at(
+    look: &Look,
+    over: Rect,
+    top: bool,
+    title: &str,
+    lines: Vec<Line<'_>>,
+    buf: &mut Buffer,
+) {
     let longest = lines.iter().map(Line::width).max().unwrap_or(0) as u16;
-    let w = (longest.max(title.chars().count() as u16) + 4).min(over.width);
-    let rows = style::wrapped_rows(&lines, w.saturating_sub(2), 10);
+    // A box over the left column is as wide as it, so that no corner of the boxes under it
+    // shows beside it.
+    let w = if top {
+        over.width
+    } else {
+        (longest.max(title.chars().count() as u16) + 4).min(over.width)
+    };
+    let rows = style::wrapped_rows(&lines, w.saturating_sub(2), over.height);
     let h = (rows + 2).min(over.height);
     let rect = Rect::new(
         over.x + (over.width - w) / 2,
-        over.y + (over.height - h) / 2,
+        over.y + if top { 0 } else { (over.height - h) / 2 },
         w,
         h,
     );
@@ -388,9 +490,9 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
         }
     }
     let held = if found.tuning.is_some() {
-        "the throw held"
+        format!("{}, the throw held", app.tuning_search_words())
     } else {
-        "spin, speed, wind, height and incidence held"
+        "spin, speed, wind, height and incidence held".to_string()
     };
     lines.push(Line::styled(
         look.text(&format!(
@@ -410,5 +512,7 @@ fn render_found(app: &App, look: &Look, area: Rect, found: &Found, buf: &mut Buf
         (false, true) => " Found a throw ",
         (false, false) => " Best throw found ",
     };
-    render_box(look, area, title, lines, buf);
+    // Over the slider panel, so that the flight box under it (the found flight's numbers, its
+    // title saying so) stays in sight where there is room.
+    render_box_at(look, area, true, title, lines, buf);
 }

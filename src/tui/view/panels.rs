@@ -1,11 +1,12 @@
 //! The slider panel: the throw sliders or, on the second tab, the tuning of one arm, under
 //! ratatui [`Tabs`] in the panel's top border; each with its hint and the one-step line. The
-//! panel's lines wrap rather than being cut off; [`panel_rows`] says how many rows they need.
+//! panel's lines take one row each (cut with an ellipsis where longer); [`panel_rows`] says how
+//! many rows the panel takes.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Paragraph, Tabs, Widget, Wrap};
+use ratatui::widgets::{Borders, Paragraph, Tabs, Widget};
 
 use crate::sim::Return;
 use crate::theme;
@@ -15,7 +16,7 @@ use super::super::app::TUNING_ROWS;
 use super::super::app::{App, Panel, Preview, StepOutcome};
 use super::super::sliders::{param_spec, throw_hint, throw_short_label, tuning_spec};
 use super::gauges::{label_cols, slider_line, tuning_heading, tuning_line};
-use super::style::{Look, wrapped_rows};
+use super::style::{Look, one_row};
 use crate::design::{Param, TuningParam};
 
 /// The two tabs' titles, as drawn (the active one marked by brackets without colour).
@@ -269,7 +270,7 @@ fn best_step_line(app: &App, look: &Look) -> Line<'static> {
     };
     if !b.better {
         return Line::styled(
-            look.text("best step: none brings it closer · f finds"),
+            look.text("best step: none comes closer · f finds"),
             look.dim(),
         );
     }
@@ -405,7 +406,18 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
     } else {
         format!("tuned: {}", each.join("; "))
     };
-    lines.push(Line::styled(look.text(&tuned), look.fg(theme::UI_ACCENT)));
+    // Two rows, whatever it says (the second cut with an ellipsis where it needs more), so
+    // that the panel's height never changes as arms are tuned.
+    let mut tuned_rows = super::summary::wrap_value(&look.text(&tuned), width);
+    if tuned_rows.len() > 2 {
+        let rest = tuned_rows[1..].join(" ");
+        tuned_rows.truncate(1);
+        tuned_rows.push(rest);
+    }
+    tuned_rows.resize(2, String::new());
+    for row in tuned_rows {
+        lines.push(Line::styled(row, look.fg(theme::UI_ACCENT)));
+    }
     match app.selected_row_param() {
         None => {
             lines.push(Line::styled(
@@ -450,21 +462,35 @@ pub fn panel_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'
     }
 }
 
+/// Whether a left column of `rows` rows is short: the panel and the flight box then share the
+/// border between them (the flight box's title row), so that the flight box keeps its rows
+/// through the catch (at 80×24 with an event scored).
+pub fn brief(rows: u16) -> bool {
+    rows < BRIEF_BELOW_ROWS
+}
+
+/// The left column's height below which the panel is [`brief`].
+const BRIEF_BELOW_ROWS: u16 = 26;
+
 /// Rows the panel needs at `width` columns, borders included.
 /// `room` is the left column's height: both tabs get the same height, so that switching does not
 /// move the boxes below, unless that would take the flight box's first nine rows (a plan-form
 /// design's longer Tuning tab on a short screen): then each tab takes its own.
+/// Every line takes one row (cut with an ellipsis where it is longer), so that the panel's
+/// height, and the flight box's place under it, never change with what the lines say.
 pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> u16 {
     let inner = width.saturating_sub(2);
-    let a = wrapped_rows(&throw_lines(app, look, inner, wide, false), inner, 30);
-    let b = wrapped_rows(&tuning_lines(app, look, inner, wide), inner, 30);
-    let both = a.max(b) + 2;
+    let a = throw_lines(app, look, inner, wide, false).len() as u16;
+    let b = tuning_lines(app, look, inner, wide).len() as u16;
+    // One border row fewer where the flight box's title row is the border between them.
+    let borders = if brief(room) { 1 } else { 2 };
+    let both = a.max(b) + borders;
     if room.saturating_sub(both) >= FLIGHT_BOX_ROWS {
         return both;
     }
     match app.panel {
-        Panel::Tuning => b + 2,
-        Panel::Throw | Panel::Map => a + 2,
+        Panel::Tuning => b + borders,
+        Panel::Throw | Panel::Map => a + borders,
     }
 }
 
@@ -472,8 +498,12 @@ pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> 
 const FLIGHT_BOX_ROWS: u16 = 9;
 
 /// Draws the panel with its tabs.
-pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: bool) {
-    let block = look.block(Line::raw(""));
+/// `brief`: without its bottom border, which the flight box's title row draws (see [`brief`]).
+pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: bool, brief: bool) {
+    let mut block = look.block(Line::raw(""));
+    if brief {
+        block = block.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT);
+    }
     let inner = block.inner(area);
     block.render(area, buf);
     let titles = tab_titles(look, app.panel);
@@ -505,7 +535,9 @@ pub fn render_panel(app: &App, look: &Look, area: Rect, buf: &mut Buffer, wide: 
     if x + hint.len() as u16 + 1 < area.right() {
         buf.set_string(x, area.y, &hint, look.dim());
     }
-    Paragraph::new(panel_lines(app, look, inner.width, wide))
-        .wrap(Wrap { trim: false })
-        .render(inner, buf);
+    let lines: Vec<Line<'static>> = panel_lines(app, look, inner.width, wide)
+        .into_iter()
+        .map(|l| one_row(look, l, inner.width))
+        .collect();
+    Paragraph::new(lines).render(inner, buf);
 }

@@ -7,7 +7,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::border;
-use ratatui::text::Line;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::theme::{self, Ansi16, ThemeColour};
@@ -274,4 +274,30 @@ pub fn wrapped_rows(lines: &[Line<'_>], width: u16, max: u16) -> u16 {
         .rev()
         .find(|&y| (0..width).any(|x| buf[(x, y)].symbol() != " "))
         .map_or(0, |y| y + 1)
+}
+
+/// `line` kept to one row of `width` columns: cut with an ellipsis (`...` in ASCII mode) where
+/// it is longer, so that a panel's rows never depend on what its lines say.
+pub fn one_row(look: &Look, line: Line<'static>, width: u16) -> Line<'static> {
+    let width = usize::from(width);
+    if line.width() <= width {
+        return line;
+    }
+    let dots = look.text("…");
+    let keep = width.saturating_sub(dots.chars().count());
+    let mut out = Line::default().style(line.style);
+    let mut used = 0;
+    for span in line.spans {
+        let n = span.content.chars().count();
+        if used + n <= keep {
+            used += n;
+            out.push_span(span);
+            continue;
+        }
+        let part: String = span.content.chars().take(keep - used).collect();
+        out.push_span(Span::styled(part, span.style));
+        break;
+    }
+    out.push_span(Span::raw(dots));
+    out
 }

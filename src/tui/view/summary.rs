@@ -5,31 +5,52 @@
 //! the other model's return of the same throw is the second row ("with Hess"). Each row is a
 //! label column (no label needs two rows: the short words of `present::short_summary_rows`) and
 //! a value that wraps under itself, never between a number and its unit ("17.0 m behind" stays
-//! whole); rows are shown whole, in order, as many as the box holds.
+//! whole); rows are shown in order, as many as the box holds (the last cut with an ellipsis
+//! where it needs more rows than are left). The box keeps one form whatever its rows say (its
+//! title and sides), so that its first number never moves; while a search's answer is offered
+//! it shows that flight's numbers, as the plots do, and its title says so.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::Line;
-use ratatui::widgets::{Block, Borders, Widget};
+use ratatui::widgets::{Borders, Widget};
 
 use crate::present::{self, Verdict};
 use crate::sim::events::EventScore;
 use crate::theme;
 
-use super::super::app::{App, forgiveness_spec};
+use super::super::app::{App, Overlay, forgiveness_spec};
 use super::style::Look;
+use crate::sim::Flight;
 
 /// The label column's width.
 const LABEL_COLS: u16 = 12;
 
-/// The rows that matter most: the return, the share of scattered throws that come back, range,
-/// greatest height, flight time, landing, catch (and the chosen event's score, second).
-const CORE_ROWS: usize = 7;
+/// The found throw's (or tuning's) flight, while the search's answer is offered: the box then
+/// shows its numbers, as the plots show its curves, and says so in its title.
+fn found_flight(app: &App) -> Option<&Flight> {
+    match &app.overlay {
+        Overlay::Found(f) => f.flight.as_ref(),
+        _ => None,
+    }
+}
+
+/// The box's title: whose flight its numbers are.
+fn title(app: &App) -> &'static str {
+    match &app.overlay {
+        Overlay::Found(f) if f.flight.is_some() && f.tuning.is_some() => {
+            " Flight of the tuning found "
+        }
+        Overlay::Found(f) if f.flight.is_some() => " Flight of the throw found ",
+        _ => " Flight ",
+    }
+}
 
 /// The rows the box shows, in order: (label, value, the value's style).
 fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
-    let flight = match app.outcome() {
+    let found = found_flight(app);
+    let flight = match found.map_or_else(|| app.outcome(), Ok) {
         Ok(f) => f,
         Err(_) => {
             // The simulator's message is drawn whole where the plots go.
@@ -63,11 +84,24 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
             (label.to_string(), r.value, style)
         })
         .collect();
-    out.insert(1, forgiveness_row(app, look));
-    if let Some(score) = app.event_score() {
-        out.insert(1, event_row(&score, look));
+    if found.is_some() {
+        // The share of scattered throws and the other model are the screen's throw's: the
+        // found one has neither.
+        if let Some(event) = app.event {
+            let score = crate::sim::events::score_event(
+                event,
+                &flight.summary,
+                &crate::sim::events::EventOptions::default(),
+            );
+            out.insert(1, event_row(&score, look));
+        }
+    } else {
+        out.insert(1, forgiveness_row(app, look));
+        if let Some(score) = app.event_score() {
+            out.insert(1, event_row(&score, look));
+        }
     }
-    if let Some(other) = app.other_model() {
+    if let Some(other) = app.other_model().filter(|_| found.is_none()) {
         out.insert(
             1,
             (
@@ -212,39 +246,41 @@ pub fn wrap_value(text: &str, width: u16) -> Vec<String> {
     lines
 }
 
-/// Draws the flight box: bordered where every row fits, else with its title and sides over
-/// the rows that matter most, else with its title alone (the sides' two columns given to the
-/// values), else without any border.
-pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
+/// Draws the flight box: its title and sides, and its bottom edge where every row fits; the
+/// rows in order, as many as it holds (the last one cut with an ellipsis where it needs more
+/// rows than are left).
+/// With `joined`, its title row is the border under the slider panel too (its corners drawn
+/// as joints: see [`super::panels::brief`]).
+pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer, joined: bool) {
     let all = rows(app, look);
-    // The rows through the catch matter most.
-    let core_rows =
-        CORE_ROWS + usize::from(app.event.is_some()) + usize::from(app.other_model().is_some());
-    let height = |inner_w: u16, n: usize| -> u16 {
+    let height = |inner_w: u16| -> u16 {
         all.iter()
-            .take(n)
             .map(|(l, v, _)| row_height(look, l, v, inner_w))
             .sum()
     };
-    let titled = || look.block(Line::styled(" Flight ", look.bold()));
-    // A blank column on the right keeps the text off the plots where there is no side border.
-    let right_pad = ratatui::widgets::Padding::right(1);
-    let w = area.width;
-    let block = if height(w.saturating_sub(2), all.len()) + 2 <= area.height {
-        titled()
-    } else if height(w.saturating_sub(2), core_rows) < area.height {
-        titled().borders(Borders::TOP | Borders::LEFT | Borders::RIGHT)
-    } else if height(w.saturating_sub(1), core_rows) < area.height {
-        titled().borders(Borders::TOP).padding(right_pad)
+    // One form whatever the rows say, so that nothing in the box moves from one step to the
+    // next: its title and sides always, its bottom edge where every row fits above it.
+    let titled = look.block(Line::styled(look.text(title(app)), look.bold()));
+    let block = if height(area.width.saturating_sub(2)) + 2 <= area.height {
+        titled
     } else {
-        Block::new().padding(right_pad)
+        titled.borders(Borders::TOP | Borders::LEFT | Borders::RIGHT)
     };
     let inner = block.inner(area);
     block.render(area, buf);
+    if joined && area.width >= 2 && area.height > 0 {
+        let (left, right) = if look.g.ascii {
+            ("+", "+")
+        } else {
+            ("├", "┤")
+        };
+        buf[(area.x, area.y)].set_symbol(left);
+        buf[(area.right() - 1, area.y)].set_symbol(right);
+    }
     let mut y = inner.y;
     for (label, value, style) in all {
         let h = row_height(look, &label, &value, inner.width);
-        if y + h > inner.bottom() {
+        if y >= inner.bottom() {
             break;
         }
         let label_style = if style == Style::default() {
@@ -255,10 +291,21 @@ pub fn render_summary(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         Line::styled(look.text(&label), label_style)
             .render(Rect::new(inner.x, y, LABEL_COLS - 1, 1), buf);
         let value_cols = inner.width.saturating_sub(LABEL_COLS);
-        for (k, text) in wrap_value(&look.text(&value), value_cols)
-            .into_iter()
-            .enumerate()
-        {
+        // A row the box's last rows cannot hold whole is cut there, with an ellipsis.
+        let room = usize::from(inner.bottom() - y);
+        let mut wrapped = wrap_value(&look.text(&value), value_cols);
+        if wrapped.len() > room {
+            wrapped.truncate(room);
+            if let Some(last) = wrapped.last_mut() {
+                let dots = look.text("…");
+                let keep = usize::from(value_cols).saturating_sub(dots.chars().count() + 1);
+                *last = format!(
+                    "{} {dots}",
+                    last.chars().take(keep).collect::<String>().trim_end()
+                );
+            }
+        }
+        for (k, text) in wrapped.into_iter().enumerate() {
             Line::styled(text, style).render(
                 Rect::new(inner.x + LABEL_COLS, y + k as u16, value_cols, 1),
                 buf,
