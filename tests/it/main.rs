@@ -39,4 +39,5 @@ mod scatter_chunks;
 mod solve;
 mod solve_search;
 mod tui_e2e;
+mod tui_e2e_second_pass;
 mod tui_screen;

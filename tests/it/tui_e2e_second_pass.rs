@@ -1,0 +1,359 @@
+//! End to end, issue 30 (the terminal UI's second pass: nothing hidden, nothing stale, nothing
+//! rounded away): the real binary in tmux, each complaint at 80×24 and 120×40, in Unicode
+//! (`--unicode`) and in ASCII (`--ascii`), every step waiting for the screen state it is about.
+//! Needs tmux, as `tui_e2e` does (skipped without it, except under CI).
+
+use std::time::Duration;
+
+use super::tui_e2e::{Tmux, caught_m, slider_shows, ui_shown, ui_then_report_with};
+
+/// The screens every complaint is tried on: (columns, rows, ASCII).
+const SCREENS: [(u16, u16, bool); 4] = [
+    (80, 24, false),
+    (80, 24, true),
+    (120, 40, false),
+    (120, 40, true),
+];
+
+/// A screen of the UI in one mode: what the UI writes is looked for as that mode writes it.
+struct Ui {
+    t: Tmux,
+    ascii: bool,
+    what: String,
+}
+
+impl Ui {
+    /// `text` as the mode draws it (the few characters these tests look for).
+    fn t(&self, text: &str) -> String {
+        if !self.ascii {
+            return text.to_string();
+        }
+        text.replace('·', "|")
+            .replace('→', "->")
+            .replace('←', "<-")
+            .replace('°', "deg")
+            .replace('…', "...")
+    }
+
+    /// Waits until `done` holds, naming the screen in the failure message.
+    fn wait(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+        self.t
+            .wait_until(&format!("{what} ({})", self.what), |s| done(s))
+    }
+
+    /// [`Ui::wait`] for a search (a few hundred flights in a debug build on a busy machine).
+    fn wait_search(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+        self.t.wait_within(
+            Duration::from_secs(180),
+            &format!("{what} ({})", self.what),
+            |s| done(s),
+        )
+    }
+}
+
+/// Runs `check` on the UI opened with `args` on each of [`SCREENS`].
+fn on_each_screen(name: &str, args: &str, check: impl Fn(&Ui)) {
+    for (cols, rows, ascii) in SCREENS {
+        let dir = tempfile::tempdir().unwrap();
+        let mode = if ascii { "--ascii" } else { "--unicode" };
+        let Some(t) = Tmux::start(
+            &format!("{name}-{cols}x{rows}-{}", if ascii { "a" } else { "u" }),
+            dir.path(),
+            cols,
+            rows,
+            &ui_then_report_with(&format!("{args} {mode}")),
+        ) else {
+            return;
+        };
+        let ui = Ui {
+            t,
+            ascii,
+            what: format!("{cols}x{rows} {mode}"),
+        };
+        ui.wait("the main screen", ui_shown);
+        check(&ui);
+        ui.t.keys(&["q", "y"]);
+    }
+}
+
+/// The header line.
+fn header(screen: &str) -> &str {
+    screen.lines().next().unwrap_or("")
+}
+
+/// The status line (the last row).
+fn status(screen: &str) -> &str {
+    screen.lines().last().unwrap_or("")
+}
+
+/// Whether a search's answer is offered, its box drawn whole (its title, and its last line).
+fn offered(screen: &str) -> bool {
+    [
+        "Found a throw",
+        "Best throw found",
+        "Found a tuning",
+        "Best tuning found",
+    ]
+    .iter()
+    .any(|t| screen.contains(t))
+        && screen.contains("Esc discards")
+}
+
+/// The flight box's value of the row `label` (its first line), where it is in sight.
+fn flight_row<'a>(screen: &'a str, label: &str) -> Option<&'a str> {
+    screen.lines().find_map(|l| {
+        let row = l.strip_prefix(['│', '|'])?;
+        let value = row.strip_prefix(label)?;
+        value.starts_with(' ').then(|| {
+            let value = value.trim_start();
+            // The flight box's right side, then the plots.
+            value.split(['│', '|']).next().unwrap_or(value).trim_end()
+        })
+    })
+}
+
+/// Where the flight box's first row ("comes back") is: (row, column).
+fn comes_back_at(screen: &str) -> Option<(usize, usize)> {
+    screen.lines().enumerate().find_map(|(r, l)| {
+        let at = l.find("comes back")?;
+        // Not the status line, nor the help.
+        (r + 1 < screen.lines().count()).then(|| (r, l[..at].chars().count()))
+    })
+}
+
+/// Issue 30 §1: at every size the keys needed now stay in the header: `s save` and `u undo`
+/// once there is something to save and undo (after a found throw is taken, with the arm wake
+/// on), `[ ] arm` on the Tuning tab. They used to go first (`… not saved   f find a return ·
+/// ? help · q quit`).
+#[test]
+fn the_keys_needed_now_stay_in_the_header() {
+    on_each_screen("keys-now", "--design tri3 --spin 15", |ui| {
+        ui.t.keys(&["f"]);
+        ui.wait_search("the throw found", offered);
+        ui.t.keys(&["Enter"]);
+        let s = ui.wait("the found throw taken", |s| {
+            ui_shown(s) && s.contains("found throw taken")
+        });
+        let needs = |s: &str, tab: &[&str]| {
+            let h = header(s);
+            for k in ["s save", "u undo", "? help", "q quit"].iter().chain(tab) {
+                assert!(
+                    h.contains(&ui.t(k)),
+                    "{}: no {k:?} in the header:\n{s}",
+                    ui.what
+                );
+            }
+        };
+        needs(&s, &["f find"]);
+        ui.t.keys(&["i"]);
+        let s = ui.wait("the arm wake on", |s| {
+            ui_shown(s) && header(s).contains("inflow")
+        });
+        needs(&s, &["f find"]);
+        ui.t.keys(&["Tab"]);
+        let s = ui.wait("the Tuning tab", |s| s.contains("arm1") && ui_shown(s));
+        needs(&s, &["[ ] arm", "f find"]);
+    });
+}
+
+/// Issue 30 §2: a value off its slider's steps is shown with the decimals it has: layover
+/// 40.9 was shown `41` (and the prompt said `now 41`, and typing 41 flew another throw); three
+/// steps up showed 44 and saved 43.9.
+#[test]
+fn a_value_is_shown_with_the_decimals_it_has() {
+    on_each_screen("decimals", "--layover 40.9", |ui| {
+        ui.wait("layover 40.9", |s| {
+            slider_shows(s, "layover", &ui.t("40.9 °"))
+        });
+        ui.t.keys(&["Down", "Down"]);
+        ui.wait("layover selected", |s| {
+            s.lines()
+                .any(|l| l.contains(&format!("{} layover", if ui.ascii { ">" } else { "▶" })))
+        });
+        ui.t.keys(&["Enter"]);
+        let s = ui.wait("the prompt", |s| s.contains("Type a value"));
+        assert!(s.contains("now 40.9,"), "{}:\n{s}", ui.what);
+        ui.t.keys(&["Escape"]);
+        ui.wait("the prompt closed", |s| !s.contains("Type a value"));
+        for shown in ["41.9", "42.9", "43.9"] {
+            ui.t.keys(&["Right"]);
+            ui.wait(&format!("layover {shown}"), |s| {
+                slider_shows(s, "layover", &ui.t(&format!("{shown} °")))
+                    && s.contains(&ui.t(&format!("layover {shown} °:")))
+            });
+        }
+    });
+}
+
+/// Issue 30 §3: Esc on a found throw leaves no stale "Enter takes it" in the status line.
+#[test]
+fn a_discarded_find_leaves_no_stale_prompt() {
+    on_each_screen("discard", "--design tri3 --spin 15", |ui| {
+        ui.t.keys(&["f"]);
+        let s = ui.wait_search("the throw found", offered);
+        assert!(s.contains("Enter takes it"), "{}:\n{s}", ui.what);
+        ui.t.keys(&["Escape"]);
+        let s = ui.wait("the find discarded", |s| {
+            !offered(s) && s.contains("found throw discarded")
+        });
+        assert!(!s.contains("Enter takes it"), "{}:\n{s}", ui.what);
+    });
+}
+
+/// Issue 30 §4: while a found throw is offered, the flight box shows the found throw's
+/// numbers (as the plots show its curves) and says so; they are the numbers the throw has
+/// once taken. They used to be the old flight's (`range 11.7 m`, `flight time 2.77 s`).
+#[test]
+fn the_found_overlay_shows_one_flights_numbers() {
+    on_each_screen("one-flight", "--design tri3 --spin 15", |ui| {
+        let before = ui.t.screen();
+        let rows = ["range", "highest", "flight time"];
+        let old: Vec<Option<String>> = rows
+            .iter()
+            .map(|r| flight_row(&before, r).map(str::to_string))
+            .collect();
+        ui.t.keys(&["f"]);
+        let s = ui.wait_search("the throw found", offered);
+        assert!(
+            s.contains("Flight of the throw found"),
+            "{}: the flight box does not say whose numbers it shows:\n{s}",
+            ui.what
+        );
+        let during: Vec<Option<String>> = rows
+            .iter()
+            .map(|r| flight_row(&s, r).map(str::to_string))
+            .collect();
+        assert!(during.iter().any(Option::is_some), "{}:\n{s}", ui.what);
+        ui.t.keys(&["Enter"]);
+        let taken = ui.wait("the found throw taken", |s| {
+            ui_shown(s) && s.contains("found throw taken")
+        });
+        for ((row, d), o) in rows.iter().zip(&during).zip(&old) {
+            let Some(d) = d else { continue };
+            assert_eq!(
+                Some(d.as_str()),
+                flight_row(&taken, row),
+                "{}: {row} shown with the offer is not the found throw's:\n{s}\n{taken}",
+                ui.what
+            );
+            assert_ne!(Some(d), o.as_ref(), "{}: {row}", ui.what);
+        }
+    });
+}
+
+/// Issue 30 §5: the flight box keeps one form (its title and sides) and its first number one
+/// place while the throw is stepped, the model switched, an event chosen and the tab changed.
+/// With `--wind 3.5` at 80×24 it used to lose its frame (`comes back` at column 0), get it back
+/// after a few steps, and take a third form with `m`.
+#[test]
+fn the_flight_box_keeps_its_frame_and_place() {
+    on_each_screen("frame", "--wind 3.5", |ui| {
+        let first = ui.t.screen();
+        let at = comes_back_at(&first).unwrap_or_else(|| panic!("{}:\n{first}", ui.what));
+        let side = if ui.ascii { '|' } else { '│' };
+        let check = |s: &str, after: &str| {
+            assert_eq!(
+                comes_back_at(s),
+                Some(at),
+                "{}: the flight box's first row moved after {after}:\n{first}\n{s}",
+                ui.what
+            );
+            let line = s.lines().nth(at.0).unwrap();
+            assert!(
+                line.starts_with(side) && line.contains(&format!("{side}comes back")),
+                "{}: no side border after {after}:\n{s}",
+                ui.what
+            );
+        };
+        check(&first, "nothing");
+        ui.t.keys(&["Down", "Down"]);
+        for to in ["35", "30", "25"] {
+            ui.t.keys(&["PageDown"]);
+            let s = ui.wait(&format!("layover {to}"), |s| {
+                ui_shown(s)
+                    && slider_shows(s, "layover", &ui.t(&format!("{to} °")))
+                    && status(s).contains(&ui.t(&format!("layover {to} °:")))
+            });
+            check(&s, &format!("PgDn to {to}"));
+        }
+        ui.t.keys(&["m"]);
+        let s = ui.wait("the rigid model", |s| {
+            ui_shown(s) && flight_row(s, "with Hess").is_some()
+        });
+        check(&s, "m");
+        ui.t.keys(&["e"]);
+        let s = ui.wait("an event scored", |s| ui_shown(s) && s.contains("scoring"));
+        check(&s, "e");
+        ui.t.keys(&["Tab"]);
+        let s = ui.wait("the Tuning tab", |s| ui_shown(s) && s.contains("arm"));
+        check(&s, "Tab");
+    });
+}
+
+/// Issue 30 §6: `f` on the Tuning tab searches every arm's twist and dihedral, each arm its
+/// own value, says so, and finds tri3 at 15 Hz a tuning that brings it back within 2 m (it
+/// used to search the first arm only: best found 2.3 m).
+#[test]
+fn f_on_the_tuning_tab_searches_every_arm() {
+    on_each_screen("every-arm", "--design tri3 --spin 15", |ui| {
+        ui.t.keys(&["2"]);
+        ui.wait("the Tuning tab", |s| s.contains("arm1"));
+        ui.t.keys(&["f"]);
+        let found = ui.wait_search("the tuning found", offered);
+        // The box says what was searched.
+        let flat: String = found.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(
+            flat.contains("every arm's twist") && flat.contains("(6 values,"),
+            "{}:\n{found}",
+            ui.what
+        );
+        for v in [
+            "arm1 twist",
+            "arm1 dihedral",
+            "arm2 twist",
+            "arm2 dihedral",
+            "arm3 twist",
+            "arm3 dihedral",
+        ] {
+            assert!(found.contains(v), "{}: {v} not searched:\n{found}", ui.what);
+        }
+        ui.t.keys(&["Enter"]);
+        let taken = ui.wait("the tuning taken", |s| {
+            ui_shown(s) && s.contains("found tuning taken")
+        });
+        let m = caught_m(&taken, "comes back")
+            .unwrap_or_else(|| panic!("{}: not caught:\n{taken}", ui.what));
+        assert!(m <= 2.0, "{}: caught {m} m:\n{taken}", ui.what);
+    });
+}
+
+/// Issue 30 §10: `m m i` on classic2d kept `rigid body  lands 18.8 m` (flown without the arm
+/// wake) beside a flight with it, and undoing kept it too. A change of the settings lets the
+/// comparison go.
+#[test]
+fn a_comparison_goes_with_the_settings_it_was_flown_with() {
+    on_each_screen("stale-compare", "", |ui| {
+        ui.t.keys(&["m"]);
+        ui.wait("the rigid model", |s| {
+            ui_shown(s) && flight_row(s, "with Hess").is_some()
+        });
+        ui.t.keys(&["m"]);
+        ui.wait("Hess again, beside the rigid body", |s| {
+            ui_shown(s) && flight_row(s, "rigid body").is_some()
+        });
+        ui.t.keys(&["i"]);
+        let s = ui.wait("the arm wake on, flown", |s| {
+            ui_shown(s) && header(s).contains("inflow") && s.contains("arm wake: inflow")
+        });
+        assert!(
+            !s.contains("rigid body"),
+            "{}: the rigid flight without the arm wake is still shown:\n{s}",
+            ui.what
+        );
+        ui.t.keys(&["u"]);
+        let s = ui.wait("the arm wake undone", |s| {
+            ui_shown(s) && !header(s).contains("inflow") && s.contains("undid")
+        });
+        assert!(!s.contains("rigid body"), "{}:\n{s}", ui.what);
+    });
+}
