@@ -45,5 +45,6 @@ mod small_things;
 mod solve;
 mod solve_search;
 mod tui_e2e;
+mod tui_e2e_second_pass;
 mod tui_screen;
 mod user_names;
