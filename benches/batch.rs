@@ -1,5 +1,6 @@
 //! Batches of flights (issue 10): the default 41 × 41 coarse return map around classic2d's sample
-//! throw (1681 flights) and a 1000-throw scatter, each on one and on two threads of rayon's pool.
+//! throw (1681 flights) and a 1000-throw scatter, each on one and on two threads of rayon's pool,
+//! and a 21 × 21 rigid-body map on two threads.
 //! Wall-clock times: on a shared machine run them when it is quiet.
 
 use std::hint::black_box;
@@ -53,5 +54,40 @@ fn batches(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, batches);
+/// A 21 × 21 rigid-body map around classic2d's sample throw on two threads, at the rigid model's
+/// default adaptive step (issue 28: at the fixed step Δt 1e-4 s it took 24 s).
+fn rigid_map(c: &mut Criterion) {
+    let design = Design::builtin("classic2d").unwrap();
+    let throw = design.throw.unwrap();
+    let config = SimConfig::rigid();
+    let mut spec = MapSpec::around(&throw, MapValue::Catch);
+    spec.x.count = 21;
+    spec.y.count = 21;
+    let tuning = Tuning::none(design.arms.len());
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let mut group = c.benchmark_group("batch");
+    group.sample_size(10);
+    group.bench_function("map 21x21 rigid adaptive, 2 threads", |b| {
+        b.iter(|| {
+            pool.install(|| {
+                compute_map(
+                    &design,
+                    &tuning,
+                    black_box(&throw),
+                    &config,
+                    &spec,
+                    Shard::default(),
+                    &Control::default(),
+                )
+                .unwrap()
+            })
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, batches, rigid_map);
 criterion_main!(benches);

@@ -1,4 +1,5 @@
-//! The sample flight of classic2d with both presets and with the rigid-body model, and one load
+//! The sample flight of classic2d with both presets, classic2d's and tri3's with the rigid-body model
+//! (adaptive and fixed step), and one load
 //! evaluation of each model (the inner loops); each with the arm wake's inflow too (PHYSICS.md
 //! section 11), in the same run, with the mean load evaluations a refresh of Hess's fixed point.
 
@@ -60,24 +61,40 @@ fn flights(c: &mut Criterion) {
     });
 }
 
-/// The rigid-body model (PHYSICS.md section 10) on the sample throw, Δt 1e-4 s until it lands
-/// (about 13 700 RK4 steps, 55 000 load evaluations of 11 elements).
+/// The rigid-body model (PHYSICS.md section 10) on the sample throws of classic2d and tri3, at
+/// its default adaptive step and at the fixed step Δt 1e-4 s (`--dt 1e-4`, section 10's RK4 and
+/// the rigid model's only step before the adaptive one), with and without the arm wake, in the
+/// same run; the step counts are printed.
 fn rigid(c: &mut Criterion) {
+    for name in ["classic2d", "tri3"] {
+        let design = Design::builtin(name).unwrap();
+        let boomerang = design.boomerang();
+        let throw = design.throw.unwrap();
+        for inflow in [Inflow::None, Inflow::Momentum] {
+            for (step, config) in [
+                ("adaptive", SimConfig::rigid()),
+                ("fixed 1e-4 s", SimConfig::rigid_fixed(1e-4)),
+            ] {
+                let config = SimConfig { inflow, ..config };
+                let sim = Simulator::new(&boomerang, &config).unwrap();
+                let count = sim.step_count(&throw).unwrap().unwrap();
+                let wake = if inflow.is_none() {
+                    ""
+                } else {
+                    ", momentum inflow"
+                };
+                eprintln!(
+                    "{name}, rigid, {step}{wake}: {} steps, {} taken again, {} evaluations",
+                    count.steps, count.rejected, count.evaluations
+                );
+                c.bench_function(&format!("{name} sample flight, rigid, {step}{wake}"), |b| {
+                    b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
+                });
+            }
+        }
+    }
     let design = Design::builtin("classic2d").unwrap();
     let boomerang = design.boomerang();
-    let throw = design.throw.unwrap();
-    let sim = Simulator::new(&boomerang, &SimConfig::rigid()).unwrap();
-    c.bench_function("sample flight, rigid", |b| {
-        b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
-    });
-    let wake = SimConfig {
-        inflow: Inflow::Momentum,
-        ..SimConfig::rigid()
-    };
-    let sim = Simulator::new(&boomerang, &wake).unwrap();
-    c.bench_function("sample flight, rigid, momentum inflow", |b| {
-        b.iter(|| black_box(&sim).fly(black_box(&throw)).unwrap())
-    });
     let table = BodyTable::new(&boomerang);
     let (v, w) = (
         Vector3::new(-15.0, 0.3, -0.3),

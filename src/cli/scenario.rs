@@ -9,7 +9,7 @@ use crate::design::{Param, Tuning, builtin};
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
-use crate::sim::{Inflow, Integrator, Model, Preset, SimConfig, rigid};
+use crate::sim::{Inflow, Integrator, Model, Preset, RigidStep, SimConfig, rigid};
 
 /// Step presets on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -89,7 +89,8 @@ pub struct ScenarioArgs {
     /// Step preset; --dt, --phases and --refresh override its parts.
     #[arg(long, value_enum, default_value = "coarse")]
     pub preset: Option<PresetArg>,
-    /// Time step (s).
+    /// Time step (s). The rigid-body model flies section 10's fixed-step RK4 at it instead of
+    /// its adaptive step.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Spin phases per revolution, N.
@@ -177,9 +178,14 @@ impl ScenarioArgs {
             PresetArg::Fine => Preset::Fine,
         });
         if self.model == Some(ModelArg::Rigid) {
-            // The rigid model's own step; --dt below overrides it.
+            // The rigid model's own, adaptive step; --dt flies the fixed step instead.
             config.model = Model::Rigid;
             config.dt_s = rigid::DEFAULT_DT_S;
+            config.rigid_step = if self.dt.is_some() {
+                RigidStep::Fixed
+            } else {
+                RigidStep::Adaptive
+            };
         }
         if let Some(inflow) = self.inflow {
             config.inflow = inflow.into();

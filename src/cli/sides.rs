@@ -218,7 +218,9 @@ impl SidesArgs {
         // A rigid side whose step comes from --rigid-dt (or its default) is checked in those
         // words; one at the scenario's own --dt gets the simulator's, which name --dt.
         if (self.rigid_dt.is_some() || scenario.config.model == Model::Hess)
-            && let Some(config) = configs.iter().find(|c| c.model == Model::Rigid)
+            && let Some(config) = configs
+                .iter()
+                .find(|c| c.model == Model::Rigid && !c.is_rigid_adaptive())
         {
             check_rigid_step(scenario, config)?;
         }

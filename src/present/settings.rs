@@ -5,7 +5,8 @@
 
 use std::fmt::Write as _;
 
-use crate::sim::{Inflow, Integrator, Model, Preset, SimConfig};
+use crate::sim::rigid::{self, adaptive};
+use crate::sim::{Inflow, Integrator, Model, Preset, RigidStep, SimConfig};
 use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
 use crate::units::fmt_num;
 
@@ -28,14 +29,15 @@ pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
     }
     let steps = |c: &SimConfig| match (c.model, c.preset_name()) {
         (Model::Hess, Some(p)) => p.name().to_string(),
+        (Model::Rigid, _) if c.is_rigid_adaptive() => "adaptive step".to_string(),
         _ => format!("Δt {} s", fmt_num(c.dt_s)),
     };
     for (label, c) in labels.iter_mut().zip(configs) {
         if a.inflow != b.inflow && !c.inflow.is_none() {
             label.push_str(&format!(", {} inflow", c.inflow.name()));
         }
-        if (a.dt_s, a.phases, a.refresh, a.integrator)
-            != (b.dt_s, b.phases, b.refresh, b.integrator)
+        if (a.dt_s, a.phases, a.refresh, a.integrator, a.rigid_step)
+            != (b.dt_s, b.phases, b.refresh, b.integrator, b.rigid_step)
         {
             label.push_str(&format!(", {}", steps(c)));
         }
@@ -48,19 +50,43 @@ pub fn side_labels(configs: &[SimConfig; 2]) -> [String; 2] {
 }
 
 /// The steps in short, for a screen's row and a status line: `Δt 0.01 s, 12 spin phases` for
-/// Hess's model, `rigid model, Δt 0.0001 s` for the rigid body.
+/// Hess's model, `rigid model, adaptive step` (or `rigid model, Δt 0.0001 s` at a fixed step) for
+/// the rigid body.
 pub fn steps_words(c: &SimConfig) -> String {
     match c.model {
-        Model::Rigid => format!("rigid model, Δt {} s", c.dt_s),
+        Model::Rigid => format!("rigid model, {}", rigid_step_words(c)),
         Model::Hess => format!("Δt {} s, {} spin phases", c.dt_s, c.phases),
     }
+}
+
+/// The rigid model's step in short: `adaptive step`, or `Δt 0.0001 s` at a fixed step.
+pub fn rigid_step_words(c: &SimConfig) -> String {
+    match c.rigid_step {
+        RigidStep::Adaptive => "adaptive step".to_string(),
+        RigidStep::Fixed => format!("Δt {} s", c.dt_s),
+    }
+}
+
+/// What the rigid model's adaptive step does and guarantees, for the model line: the pair, its
+/// tolerance, and its tested agreement with section 10's fixed step.
+fn adaptive_step_words() -> String {
+    format!(
+        "adaptive step: Dormand–Prince 5(4) at tolerance {}, tested within 1 mm of RK4 at Δt {} s",
+        fmt_num(adaptive::TOLERANCE),
+        rigid::DEFAULT_DT_S
+    )
 }
 
 /// The model, its steps and environment, and the inflow when one is on, in one sentence: what a
 /// report's `model` line says. Under Euler the loads are held for `refresh` steps; under RK4 they
 /// are evaluated at every stage, so `refresh` is not named.
 pub fn settings_words(c: &SimConfig) -> String {
-    let mut words = if c.model == Model::Rigid {
+    let mut words = if c.is_rigid_adaptive() {
+        format!(
+            "rigid body ({}; loads at the instant)",
+            adaptive_step_words()
+        )
+    } else if c.model == Model::Rigid {
         format!("rigid body (Δt {} s, RK4, loads at the instant)", c.dt_s)
     } else {
         let preset = c
@@ -102,7 +128,8 @@ pub fn model_flags(config: &SimConfig) -> Vec<String> {
     let mut flags = Vec::new();
     if config.model == Model::Rigid {
         flags.push("--model rigid".to_string());
-        if config.dt_s != SimConfig::rigid().dt_s {
+        // Without --dt, the adaptive step; with it, the fixed step (even at its default Δt).
+        if !config.is_rigid_adaptive() {
             flags.push(format!("--dt {}", config.dt_s));
         }
     } else {
@@ -218,6 +245,11 @@ mod tests {
         let mut rigid = SimConfig::rigid();
         rigid.min_range_m = 20.0;
         assert_eq!(model_flags(&rigid), ["--model rigid", "--min-range 20"]);
+        // The fixed step is named even at its default Δt: without --dt the step is adaptive.
+        assert_eq!(
+            model_flags(&SimConfig::rigid_fixed(1e-4)),
+            ["--model rigid", "--dt 0.0001"]
+        );
         let custom = SimConfig {
             dt_s: 0.002,
             ..SimConfig::default()

@@ -10,7 +10,9 @@
 use serde::Serialize;
 
 use super::record::SampleBand;
-use super::{Flight, Inflow, Model, Preset, SimConfig, SimError, Simulator, Throw, rigid};
+use super::{
+    Flight, Inflow, Model, Preset, RigidStep, SimConfig, SimError, Simulator, Throw, rigid,
+};
 use crate::design::Boomerang;
 
 /// The separation at which two paths count as parted (m).
@@ -111,8 +113,8 @@ pub struct Pairing {
     /// The base settings: the environment (g, ρ, t_max, the least range) of both sides, and the
     /// steps of a Hess side when they are Hess's.
     pub base: SimConfig,
-    /// The rigid sides' Δt (s); `None` for the base's when the base is the rigid model's, else
-    /// [`rigid::DEFAULT_DT_S`].
+    /// The rigid sides' fixed Δt (s); `None` for the base's step when the base is the rigid
+    /// model's, else the adaptive step ([`SimConfig::rigid`]).
     pub rigid_dt_s: Option<f64>,
     /// What each side changes.
     pub sides: [SideSpec; 2],
@@ -137,7 +139,8 @@ impl Pairing {
     ///
     /// * A Hess side: the base's steps and integrator when the base is Hess's (the coarse preset
     ///   when it is the rigid model's), the side's preset when it has one.
-    /// * A rigid side: Δt from [`Pairing::rigid_dt_s`], RK4 (its `phases`, `refresh` and
+    /// * A rigid side: the fixed Δt of [`Pairing::rigid_dt_s`], else the base's rigid step when
+    ///   the base is the rigid model's, else the adaptive step (its `phases`, `refresh` and
     ///   `integrator` are the unused defaults of [`SimConfig::rigid`]).
     /// * Both: the base's environment, and the side's arm wake or else the base's.
     pub fn configs(&self) -> [SimConfig; 2] {
@@ -157,6 +160,12 @@ impl Pairing {
             Model::Hess => rigid::DEFAULT_DT_S,
             Model::Rigid => base.dt_s,
         });
+        // A step given is the fixed step; else the base's rigid step, or the adaptive default.
+        let rigid_step = match (self.rigid_dt_s, base.model) {
+            (Some(_), _) => RigidStep::Fixed,
+            (None, Model::Rigid) => base.rigid_step,
+            (None, Model::Hess) => RigidStep::Adaptive,
+        };
         self.sides.map(|side| {
             let config = match side.model {
                 Model::Hess => match side.preset {
@@ -173,6 +182,7 @@ impl Pairing {
                 },
                 Model::Rigid => SimConfig {
                     dt_s: rigid_dt_s,
+                    rigid_step,
                     ..environment(SimConfig::rigid())
                 },
             };
@@ -262,9 +272,8 @@ mod tests {
         );
         // From a rigid base: Hess on the coarse preset, the rigid body at the base's Δt.
         let base = SimConfig {
-            dt_s: 5e-5,
             gravity_m_s2: 9.0,
-            ..SimConfig::rigid()
+            ..SimConfig::rigid_fixed(5e-5)
         };
         let [hess, rigid] = Pairing::hess_and_rigid(base).configs();
         assert_eq!(

@@ -125,7 +125,7 @@ pub enum SimError {
     },
     /// The flight blew up.
     #[error(
-        "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. The time step is too large for these loads: {}",
+        "the flight diverged at step {step} (t = {t_s:.3} s): {cause}. {}",
         advice.text()
     )]
     Diverged {
@@ -145,16 +145,25 @@ pub enum SimError {
 pub enum Remedy {
     /// Hess's model: a smaller Δt or the fine preset.
     HessStep,
-    /// The rigid-body model: a smaller Δt.
+    /// The rigid-body model at a fixed step: a smaller Δt.
     RigidStep,
+    /// The rigid-body model's adaptive step: a fixed step instead.
+    RigidAdaptive,
 }
 
 impl Remedy {
     /// The advice in words.
     pub fn text(self) -> &'static str {
         match self {
-            Remedy::HessStep => "use a smaller --dt, or --preset fine",
-            Remedy::RigidStep => "use a smaller --dt (the rigid-body model's default is 1e-4 s)",
+            Remedy::HessStep => {
+                "The time step is too large for these loads: use a smaller --dt, or --preset fine"
+            }
+            Remedy::RigidStep => {
+                "The time step is too large for these loads: use a smaller --dt (the rigid-body model's fixed step is 1e-4 s by default)"
+            }
+            Remedy::RigidAdaptive => {
+                "The adaptive step could not follow these loads: fly it at a fixed step, --dt 1e-4 (or smaller)"
+            }
         }
     }
 }
@@ -175,6 +184,19 @@ pub enum DivergenceCause {
         /// Spin now (Hz).
         spin_hz: f64,
     },
+    /// The rigid model's adaptive step had to fall below its least step to keep its error
+    /// within tolerance.
+    StepCollapsed {
+        /// The step it asked for (s).
+        step_s: f64,
+        /// The least step (s).
+        min_step_s: f64,
+    },
+    /// The rigid model's adaptive step took as many steps as it may (its work bound).
+    StepLimit {
+        /// The most steps tried.
+        max_steps: usize,
+    },
 }
 
 impl std::fmt::Display for DivergenceCause {
@@ -192,6 +214,14 @@ impl std::fmt::Display for DivergenceCause {
                 f,
                 "speed {speed_m_s:.3e} m/s and spin {spin_hz:.3e} Hz carry {energy_j_kg:.3e} J/kg, more than the {bound_j_kg:.0} J/kg the throw and the wind could ever give"
             ),
+            DivergenceCause::StepCollapsed { step_s, min_step_s } => write!(
+                f,
+                "the adaptive step fell to {step_s:.1e} s, below its least step of {} s",
+                fmt_num(*min_step_s)
+            ),
+            DivergenceCause::StepLimit { max_steps } => {
+                write!(f, "the adaptive step took its most steps, {max_steps}")
+            }
         }
     }
 }

@@ -24,3 +24,203 @@ pub fn rk4_step<S: Integrable>(s: &S, h: f64, mut f: impl FnMut(&S) -> S::Deriva
 pub fn rk4_step_of<D: Dynamics>(dynamics: &D, s: &D::State, h: f64) -> D::State {
     rk4_step(s, h, |s| dynamics.derivative(s))
 }
+
+/// Dormand and Prince's stage weights a_ij, row by row (row 7 is the fifth-order solution's b).
+const DP_A: [&[f64]; 6] = [
+    &[1.0 / 5.0],
+    &[3.0 / 40.0, 9.0 / 40.0],
+    &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0],
+    &[
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+    ],
+    &[
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+    ],
+    &[
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// The fifth-order solution minus the embedded fourth-order one, per stage: `y5 − y4 = h Σ e_j k_j`.
+const DP_E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+/// Shampine's continuous extension of the pair (Hairer, Nørsett and Wanner's `dopri5`).
+const DP_D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+
+/// `s + h Σ w_j k_j`, one stage at a time (the zero weights skipped).
+fn combined<S: Integrable>(s: &S, h: f64, weights: &[f64], k: &[S::Derivative]) -> S
+where
+    S: Clone,
+{
+    let mut out = s.clone();
+    for (w, k) in weights.iter().zip(k) {
+        if *w != 0.0 {
+            out = out.advanced(k, h * w);
+        }
+    }
+    out
+}
+
+/// One step of Dormand and Prince's embedded Runge–Kutta pair 5(4) (the pair of MATLAB's `ode45`
+/// and scipy's `RK45`): the fifth-order solution, the difference the fourth-order one would make
+/// (for error control) and the seven stages, which give the state anywhere in the step
+/// ([`Dp54Step::at`], fourth order) and whose last is the derivative at the step's end (the next
+/// step's first stage: six derivative evaluations a step).
+#[derive(Debug, Clone)]
+pub struct Dp54Step<S: Integrable> {
+    /// The state at the step's start.
+    pub start: S,
+    /// The fifth-order state at its end.
+    pub end: S,
+    /// The embedded fourth-order state at its end: `end` minus this is the error estimate.
+    pub embedded: S,
+    /// The step (s).
+    pub h: f64,
+    /// The stages k1 … k7; k7 is the derivative at `end`.
+    pub stages: [S::Derivative; 7],
+}
+
+impl<S> Dp54Step<S>
+where
+    S: Integrable + Clone,
+    S::Derivative: Copy,
+{
+    /// Takes one step of `h` from `s`, whose derivative `k1` is known, with the derivative `f`.
+    pub fn new(s: &S, k1: S::Derivative, h: f64, mut f: impl FnMut(&S) -> S::Derivative) -> Self {
+        let mut stages = [k1; 7];
+        // The last stage is the fifth-order solution itself (its weights are b): FSAL.
+        let mut end = s.clone();
+        for (i, a) in DP_A.iter().enumerate() {
+            end = combined(s, h, a, &stages[..=i]);
+            stages[i + 1] = f(&end);
+        }
+        let b = DP_A[DP_A.len() - 1];
+        let mut embedded_weights = [0.0; 7];
+        for (j, w) in embedded_weights.iter_mut().enumerate() {
+            *w = b.get(j).copied().unwrap_or(0.0) - DP_E[j];
+        }
+        Dp54Step {
+            start: s.clone(),
+            embedded: combined(s, h, &embedded_weights, &stages),
+            end,
+            h,
+            stages,
+        }
+    }
+
+    /// The state at `θ h` into the step (0 ≤ θ ≤ 1), by the pair's continuous extension: fourth
+    /// order, `start` at θ = 0 and `end` (up to rounding) at θ = 1.
+    pub fn at(&self, theta: f64) -> S {
+        let b = DP_A[DP_A.len() - 1];
+        let t1 = 1.0 - theta;
+        let hermite = theta * theta * (3.0 - 2.0 * theta);
+        let mut weights = [0.0; 7];
+        for (j, w) in weights.iter_mut().enumerate() {
+            *w = hermite * b.get(j).copied().unwrap_or(0.0) + theta * theta * t1 * t1 * DP_D[j];
+        }
+        weights[0] += theta * t1 * t1;
+        weights[6] -= theta * theta * t1;
+        combined(&self.start, self.h, &weights, &self.stages)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A point (t, y) of a scalar equation with time as a state, so that y' may depend on t.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct Point {
+        t: f64,
+        y: f64,
+    }
+
+    impl Integrable for Point {
+        type Derivative = Point;
+        fn advanced(&self, d: &Point, h: f64) -> Point {
+            Point {
+                t: self.t + h * d.t,
+                y: self.y + h * d.y,
+            }
+        }
+        fn rk4_mean([a, b, c, d]: [&Point; 4]) -> Point {
+            Point {
+                t: (a.t + 2.0 * b.t + 2.0 * c.t + d.t) / 6.0,
+                y: (a.y + 2.0 * b.y + 2.0 * c.y + d.y) / 6.0,
+            }
+        }
+    }
+
+    #[test]
+    fn dormand_prince_is_exact_for_quartics_and_its_dense_output_too() {
+        // y' = 4t³ (y = t⁴): within the pair's fifth order and the dense output's fourth.
+        let f = |p: &Point| Point {
+            t: 1.0,
+            y: 4.0 * p.t.powi(3),
+        };
+        let start = Point { t: 0.5, y: 0.0625 };
+        let h = 0.7;
+        let step = Dp54Step::new(&start, f(&start), h, f);
+        let exact = |t: f64| t.powi(4);
+        assert!((step.end.y - exact(1.2)).abs() < 1e-14, "{:?}", step.end);
+        for theta in [0.0, 0.1, 0.37, 0.5, 0.81, 1.0] {
+            let p = step.at(theta);
+            let t = 0.5 + theta * h;
+            assert!((p.t - t).abs() < 1e-15, "{theta}: t {}", p.t);
+            assert!(
+                (p.y - exact(t)).abs() < 1e-14,
+                "{theta}: {} vs {}",
+                p.y,
+                exact(t)
+            );
+        }
+        // The last stage is the derivative at the end (the next step's first).
+        assert!((step.stages[6].y - 4.0 * 1.2f64.powi(3)).abs() < 1e-13);
+    }
+
+    #[test]
+    fn dormand_prince_errors_fall_at_their_orders() {
+        // y' = y from y(0) = 1: the step's error falls as h⁶ (fifth order), the embedded
+        // estimate as h⁵, and the dense output's error mid-step as h⁵ (fourth order).
+        let f = |p: &Point| Point { t: 1.0, y: p.y };
+        let start = Point { t: 0.0, y: 1.0 };
+        let errors = |h: f64| {
+            let s = Dp54Step::new(&start, f(&start), h, f);
+            (
+                (s.end.y - h.exp()).abs(),
+                (s.end.y - s.embedded.y).abs(),
+                (s.at(0.5).y - (h / 2.0).exp()).abs(),
+            )
+        };
+        let (a, b) = (errors(0.2), errors(0.1));
+        assert!((a.0 / b.0).log2() > 5.5, "end: {} then {}", a.0, b.0);
+        assert!((a.1 / b.1).log2() > 4.5, "estimate: {} then {}", a.1, b.1);
+        assert!((a.2 / b.2).log2() > 4.5, "dense: {} then {}", a.2, b.2);
+    }
+}

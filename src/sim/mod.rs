@@ -36,7 +36,7 @@ pub(crate) use error::short_of;
 pub use error::{DivergenceCause, Remedy, SimError};
 pub use hess::InflowSolve;
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
-pub use record::{SampleBand, Span};
+pub use record::{SampleBand, Span, StepCount};
 pub use simulator::Simulator;
 pub use summary::{Catch, FlightSummary};
 
@@ -68,8 +68,9 @@ pub enum Model {
     /// Hess's gyroscopic model with phase-averaged loads (PHYSICS.md sections 3–5): the default.
     #[default]
     Hess,
-    /// The rigid body with loads at the instant (PHYSICS.md section 10): RK4 at a Δt that
-    /// resolves the spin ([`rigid::DEFAULT_DT_S`]); `phases`, `refresh` and `integrator` unused.
+    /// The rigid body with loads at the instant (PHYSICS.md section 10): an adaptive step by
+    /// default, or RK4 at a fixed Δt that resolves the spin ([`RigidStep`]); `phases`, `refresh`
+    /// and `integrator` unused.
     Rigid,
 }
 
@@ -115,6 +116,28 @@ impl Inflow {
             Inflow::None => Inflow::Momentum,
             Inflow::Momentum => Inflow::None,
         }
+    }
+}
+
+/// How the rigid-body model steps through a flight (PHYSICS.md section 10's integration, or an
+/// adaptive step that agrees with it). Hess's model does not use it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RigidStep {
+    /// Classic RK4 at the fixed step `dt_s`, exactly as section 10 writes it: what `--dt` gives.
+    #[default]
+    Fixed,
+    /// Dormand and Prince's embedded Runge–Kutta pair 5(4) with error control, its step chosen
+    /// as the flight goes and its samples on the same 0.01 s grid by the pair's dense output
+    /// ([`rigid::adaptive`]); `dt_s` is not used. The rigid model's default
+    /// ([`SimConfig::rigid`]).
+    Adaptive,
+}
+
+impl RigidStep {
+    /// Whether it is the fixed step (what a configuration without the field means).
+    pub fn is_fixed(&self) -> bool {
+        *self == RigidStep::Fixed
     }
 }
 
@@ -164,6 +187,11 @@ pub struct SimConfig {
     /// is the default, so output without inflow stays as it was.
     #[serde(skip_serializing_if = "Inflow::is_none")]
     pub inflow: Inflow,
+    /// How the rigid-body model steps: [`RigidStep::Adaptive`] for [`SimConfig::rigid`], else
+    /// [`RigidStep::Fixed`] at `dt_s`; Hess's model does not use it. Left out of JSON when fixed,
+    /// so a fixed-step flight's output stays as it was.
+    #[serde(skip_serializing_if = "RigidStep::is_fixed")]
+    pub rigid_step: RigidStep,
 }
 
 impl Default for SimConfig {
@@ -206,17 +234,34 @@ impl SimConfig {
             min_range_m: DEFAULT_MIN_RANGE_M,
             model: Model::Hess,
             inflow: Inflow::None,
+            rigid_step: RigidStep::Fixed,
         }
     }
 
-    /// The rigid-body model with its default step, [`rigid::DEFAULT_DT_S`], and the default
-    /// environment.
+    /// The rigid-body model with its default, adaptive step ([`RigidStep::Adaptive`]), and the
+    /// default environment. `dt_s` is section 10's fixed step, [`rigid::DEFAULT_DT_S`], the one
+    /// the adaptive step agrees with; [`SimConfig::rigid_fixed`] flies it.
     pub fn rigid() -> SimConfig {
         SimConfig {
-            dt_s: rigid::DEFAULT_DT_S,
+            rigid_step: RigidStep::Adaptive,
+            ..SimConfig::rigid_fixed(rigid::DEFAULT_DT_S)
+        }
+    }
+
+    /// The rigid-body model at the fixed step `dt_s` (classic RK4, section 10 exactly: what
+    /// `--model rigid --dt S` flies), and the default environment.
+    pub fn rigid_fixed(dt_s: f64) -> SimConfig {
+        SimConfig {
+            dt_s,
             model: Model::Rigid,
+            rigid_step: RigidStep::Fixed,
             ..SimConfig::preset(Preset::Coarse)
         }
+    }
+
+    /// Whether it flies the rigid model's adaptive step.
+    pub fn is_rigid_adaptive(&self) -> bool {
+        self.model == Model::Rigid && self.rigid_step == RigidStep::Adaptive
     }
 
     /// The preset these step settings are, if any (Hess's model only).
@@ -237,7 +282,7 @@ impl SimConfig {
         Self::REFRESH.check("refresh", "", self.refresh as f64)?;
         Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
         // A flight always takes whole steps: a shorter t_max would report a step's time.
-        if self.t_max_s < self.dt_s {
+        if self.t_max_s < self.dt_s && !self.is_rigid_adaptive() {
             return Err(RangeError {
                 field: "t-max".to_string(),
                 value: self.t_max_s,

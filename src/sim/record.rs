@@ -22,6 +22,33 @@ pub(crate) trait Recorder {
     fn push(&mut self, sample: Sample);
     /// Sees one step's state between samples (not kept as a sample).
     fn step(&mut self, _state: &Sample) {}
+    /// Hears how many steps the flight took, at its end (the rigid model's adaptive step only).
+    fn steps_taken(&mut self, _count: StepCount) {}
+}
+
+/// How many steps a rigid flight took ([`crate::sim::Simulator::step_count`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct StepCount {
+    /// Steps taken (accepted).
+    pub steps: usize,
+    /// Steps tried and taken again shorter (the adaptive step's rejections; 0 at a fixed step).
+    pub rejected: usize,
+    /// Derivative evaluations (passes over the elements).
+    pub evaluations: usize,
+}
+
+/// Keeps only a flight's step count.
+#[derive(Debug, Default)]
+pub(crate) struct StepCounter {
+    pub count: StepCount,
+}
+
+impl Recorder for StepCounter {
+    const ANGLES: bool = false;
+    fn push(&mut self, _sample: Sample) {}
+    fn steps_taken(&mut self, count: StepCount) {
+        self.count = count;
+    }
 }
 
 /// The least and greatest value of a quantity over an interval.

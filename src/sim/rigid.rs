@@ -1,8 +1,11 @@
 //! The rigid-body flight (PHYSICS.md section 10): the throw's initial attitude, classic RK4 at a
-//! fixed Δt that resolves the spin, samples every 0.01 s, and the stops, samples and summary Hess's
-//! flight uses (sections 5, 7 and 8), so that the two models' flights compare one to one. With
-//! the arm wake's inflow (section 11) the signed inflow ν is one more state, with Pitt & Peters's
-//! apparent-mass lag, integrated by RK4 with the others ([`RigidWakeModel`]).
+//! fixed Δt that resolves the spin (`--dt`), or by default an adaptive step that agrees with it
+//! ([`adaptive`]), samples every 0.01 s, and the stops, samples and summary Hess's flight uses
+//! (sections 5, 7 and 8), so that the two models' flights compare one to one. With the arm wake's
+//! inflow (section 11) the signed inflow ν is one more state, with Pitt & Peters's apparent-mass
+//! lag, integrated with the others ([`RigidWakeModel`]).
+
+pub mod adaptive;
 
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -10,7 +13,7 @@ use super::error::{DivergenceCause, Remedy, SimError};
 use super::integrate::rk4_step_of;
 use super::record::{Recorder, sample_is_finite, spin_stop};
 use super::{
-    MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason, Throw,
+    MIN_SPEED_M_S, MIN_SPIN_RAD_S, RigidStep, Sample, SimConfig, StopReason, Throw,
     initial_state as release_state, release_direction,
 };
 use crate::aero::BodyTable;
@@ -153,7 +156,7 @@ impl Dynamics for RigidWakeModel<'_> {
 
 /// A state the rigid loop flies: the body's, with the arm wake's ν ([`WakeState`]) or without
 /// ([`RigidState`], ν = 0).
-pub trait RigidFlightState: Integrable + Copy {
+pub trait RigidFlightState: Integrable<Derivative: Copy> + Copy {
     /// The rigid body's state.
     fn body(&self) -> &RigidState;
     /// The state with q renormalized (after each step).
@@ -162,6 +165,24 @@ pub trait RigidFlightState: Integrable + Copy {
     fn inflow_m_s(&self) -> f64;
     /// The state at release.
     fn at_release(throw: &Throw) -> Self;
+    /// The adaptive step's error ratio of a step from `self` to `end`, whose embedded
+    /// lower-order end is `embedded`: the largest over the components of
+    /// |end − embedded| / (tolerance × (1 + size)); at most 1 accepts the step
+    /// ([`adaptive::TOLERANCE`]).
+    fn error_ratio(&self, end: &Self, embedded: &Self) -> f64;
+}
+
+/// A rigid state's thirteen components: X, V, q and Ω.
+fn components(s: &RigidState) -> [f64; 13] {
+    let (x, v, q, w) = (
+        s.position,
+        s.velocity,
+        s.orientation.coords,
+        s.angular_velocity,
+    );
+    [
+        x.x, x.y, x.z, v.x, v.y, v.z, q.x, q.y, q.z, q.w, w.x, w.y, w.z,
+    ]
 }
 
 impl RigidFlightState for RigidState {
@@ -176,6 +197,9 @@ impl RigidFlightState for RigidState {
     }
     fn at_release(throw: &Throw) -> RigidState {
         initial_state(throw)
+    }
+    fn error_ratio(&self, end: &RigidState, embedded: &RigidState) -> f64 {
+        adaptive::error_ratio(components(self), components(end), components(embedded))
     }
 }
 
@@ -198,6 +222,15 @@ impl RigidFlightState for WakeState {
             body: initial_state(throw),
             inflow_m_s: 0.0,
         }
+    }
+    fn error_ratio(&self, end: &WakeState, embedded: &WakeState) -> f64 {
+        self.body
+            .error_ratio(&end.body, &embedded.body)
+            .max(adaptive::error_ratio(
+                [self.inflow_m_s],
+                [end.inflow_m_s],
+                [embedded.inflow_m_s],
+            ))
     }
 }
 
@@ -222,7 +255,43 @@ pub fn initial_state(throw: &Throw) -> RigidState {
     }
 }
 
-/// The rigid-body flight loop: RK4 at `config.dt_s` from release to a stop, handing samples to
+/// A sample of the reported state `view` seen in `frame`, carrying ν.
+fn sample_of(
+    t_s: f64,
+    view: &crate::dynamics::State,
+    frame: &FlightFrame,
+    previous: Option<f64>,
+    inflow_m_s: f64,
+) -> Sample {
+    Sample {
+        inflow_m_s,
+        ..Sample::new(t_s, view, frame, previous)
+    }
+}
+
+/// Whether a step's end `next` is still a flight: finite, and with no more energy per unit mass
+/// than `bound_j_kg`.
+fn check_state<S: RigidFlightState>(
+    next: &S,
+    model: &RigidModel<'_>,
+    bound_j_kg: f64,
+) -> Result<(), DivergenceCause> {
+    if !next.body().is_finite() || !next.inflow_m_s().is_finite() {
+        return Err(DivergenceCause::NonFinite);
+    }
+    let energy = model.energy_j_kg(next.body());
+    if energy > bound_j_kg {
+        return Err(DivergenceCause::EnergyGrew {
+            energy_j_kg: energy,
+            bound_j_kg,
+            speed_m_s: next.body().velocity.norm(),
+            spin_hz: rad_s_to_hz(next.body().angular_velocity.z),
+        });
+    }
+    Ok(())
+}
+
+/// The rigid-body flight loop: with [`RigidStep::Adaptive`], [`adaptive::integrate`]; else RK4 at `config.dt_s` from release to a stop, handing samples to
 /// `out` — at release, at the first step at or after every 0.01 s, and at the stop — and, when
 /// the recorder asks for them ([`Recorder::STEPS`]), every step between. Stops and
 /// divergence are those of Hess's loop ([`super::Simulator`]): a landing is interpolated to Z = 0
@@ -245,19 +314,10 @@ where
     D::State: RigidFlightState,
     R: Recorder,
 {
-    let dt = config.dt_s;
-    fn sample_of(
-        t_s: f64,
-        view: &crate::dynamics::State,
-        frame: &FlightFrame,
-        previous: Option<f64>,
-        inflow_m_s: f64,
-    ) -> Sample {
-        Sample {
-            inflow_m_s,
-            ..Sample::new(t_s, view, frame, previous)
-        }
+    if config.rigid_step == RigidStep::Adaptive {
+        return adaptive::integrate(dynamics, model, throw, config, bound_j_kg, out);
     }
+    let dt = config.dt_s;
     let mut state = D::State::at_release(throw);
     let mut view = state.body().reported(&state.body().rotation());
     let mut frame = FlightFrame::new(&view, None);
@@ -276,19 +336,8 @@ where
             cause,
             advice: Remedy::RigidStep,
         };
-        if !next.body().is_finite() || !next.inflow_m_s().is_finite() {
-            return Err(diverged(DivergenceCause::NonFinite));
-        }
-        let (next_inflow_m_s, next) = (next.inflow_m_s(), next);
-        let energy = model.energy_j_kg(next.body());
-        if energy > bound_j_kg {
-            return Err(diverged(DivergenceCause::EnergyGrew {
-                energy_j_kg: energy,
-                bound_j_kg,
-                speed_m_s: next.body().velocity.norm(),
-                spin_hz: rad_s_to_hz(next.body().angular_velocity.z),
-            }));
-        }
+        check_state(&next, model, bound_j_kg).map_err(diverged)?;
+        let next_inflow_m_s = next.inflow_m_s();
         let next_view = next.body().reported(&next.body().rotation());
         let next_frame = FlightFrame::new(&next_view, Some(frame.x));
         let landed = next.body().position.z <= 0.0;

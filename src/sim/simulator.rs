@@ -26,7 +26,7 @@
 
 use super::error::SimError;
 use super::hess::{self, HessFlight, InflowSolve};
-use super::record::{BandRecorder, Recorder, SampleBand};
+use super::record::{BandRecorder, Recorder, SampleBand, StepCount, StepCounter};
 use super::rigid::{self, RigidModel, RigidWakeModel};
 use super::{FlightSummary, Inflow, Integrator, Model, SimConfig, StopReason, initial_state};
 use crate::aero::inflow::MAX_INFLOW_EVALUATIONS;
@@ -106,9 +106,11 @@ impl Simulator {
                 max: Self::MAX_TABLE_ENTRIES,
             });
         }
+        // The rigid model's count (and its adaptive step's bound) is rigid::adaptive::step_bound's.
         let refreshes = match (config.model, config.integrator) {
             (Model::Hess, Integrator::Euler) => (steps / config.refresh as f64).ceil(),
-            (Model::Hess, Integrator::Rk4) | (Model::Rigid, _) => 4.0 * steps,
+            (Model::Hess, Integrator::Rk4) => 4.0 * steps,
+            (Model::Rigid, _) => rigid::adaptive::step_bound(config).max_evaluations(),
         };
         // Hess's model with the arm wake may take up to MAX_INFLOW_EVALUATIONS load evaluations
         // a refresh to solve its fixed point; the rigid model's ν is a state (one a stage).
@@ -126,6 +128,14 @@ impl Simulator {
                 1.0,
                 format!("{elements} elements × --phases {phases} × {refreshes} RK4 stages"),
                 "use fewer --phases, a larger --dt or a shorter --t-max (RK4 evaluates the loads at every stage: --refresh does not change it)",
+            ),
+            (Model::Rigid, _) if config.is_rigid_adaptive() => (
+                Self::RIGID_EVALUATION_COST,
+                format!(
+                    "{elements} elements × up to {refreshes} stages of the adaptive step, each rigid-body evaluation counted {} times",
+                    Self::RIGID_EVALUATION_COST
+                ),
+                "use a shorter --t-max or a design with fewer elements",
             ),
             (Model::Rigid, _) => (
                 Self::RIGID_EVALUATION_COST,
@@ -181,8 +191,8 @@ impl Simulator {
 
     /// Validates `throw` and flies it, keeping one sample at release and one after every step.
     ///
-    /// With the rigid-body model, one sample at release, at every 0.01 s and at the stop; a Δt
-    /// with fewer than 40 steps per revolution at the throw's spin is refused.
+    /// With the rigid-body model, one sample at release, at every 0.01 s and at the stop; a fixed
+    /// Δt with fewer than 40 steps per revolution at the throw's spin is refused.
     pub fn fly(&self, throw: &Throw) -> Result<Flight, SimError> {
         self.check_throw(throw)?;
         let mut samples = Vec::with_capacity(self.sample_capacity());
@@ -232,10 +242,32 @@ impl Simulator {
         Ok(builder.finish(&self.mass, throw, stop, &self.config))
     }
 
+    /// How many steps the rigid-body model takes to fly `throw` (none for Hess's model, which
+    /// steps at its fixed Δt): at a fixed step, the steps to the stop; at the adaptive step, those
+    /// taken and those taken again, and the derivative evaluations.
+    pub fn step_count(&self, throw: &Throw) -> Result<Option<StepCount>, SimError> {
+        if self.config.model == Model::Hess {
+            return Ok(None);
+        }
+        if self.config.is_rigid_adaptive() {
+            self.check_throw(throw)?;
+            let mut counter = StepCounter::default();
+            self.integrate(throw, &mut counter)?;
+            return Ok(Some(counter.count));
+        }
+        let summary = self.fly_summary(throw)?;
+        let steps = (summary.flight_time_s / self.config.dt_s * (1.0 - 1e-12)).ceil() as usize;
+        Ok(Some(StepCount {
+            steps,
+            rejected: 0,
+            evaluations: 4 * steps,
+        }))
+    }
+
     /// Validates `throw`, and for the rigid-body model that the step resolves its spin.
     fn check_throw(&self, throw: &Throw) -> Result<(), SimError> {
         throw.validate().map_err(SimError::Throw)?;
-        if self.config.model == Model::Rigid {
+        if self.config.model == Model::Rigid && !self.config.is_rigid_adaptive() {
             rigid::check_time_step(throw, self.config.dt_s)?;
         }
         Ok(())

@@ -548,8 +548,8 @@ impl App {
                         (
                             Model::Rigid,
                             format!(
-                                "rigid-body model (Δt {} s)",
-                                crate::sim::rigid::DEFAULT_DT_S
+                                "rigid-body model ({})",
+                                crate::present::settings::rigid_step_words(&SimConfig::rigid())
                             ),
                         )
                     }
@@ -557,7 +557,10 @@ impl App {
                 };
                 self.record(&what);
                 match next {
-                    Model::Rigid => self.config.dt_s = crate::sim::rigid::DEFAULT_DT_S,
+                    Model::Rigid => {
+                        self.config.dt_s = crate::sim::rigid::DEFAULT_DT_S;
+                        self.config.rigid_step = crate::sim::RigidStep::Adaptive;
+                    }
                     Model::Hess => {
                         let coarse = SimConfig::preset(Preset::Coarse);
                         let (dt, phases, refresh) = self.hess_steps.take().unwrap_or((
@@ -568,6 +571,7 @@ impl App {
                         self.config.dt_s = dt;
                         self.config.phases = phases;
                         self.config.refresh = refresh;
+                        self.config.rigid_step = crate::sim::RigidStep::Fixed;
                     }
                 }
                 self.config.model = next;

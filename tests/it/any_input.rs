@@ -257,6 +257,7 @@ fn config() -> impl Strategy<Value = SimConfig> {
                 } else {
                     boomsim::sim::Inflow::None
                 },
+                rigid_step: boomsim::sim::RigidStep::Fixed,
             },
         )
 }

@@ -34,7 +34,7 @@ fn compare_prints_both_summaries_and_the_separation() {
     let text = stdout_of(&["compare", "--design", "classic2d"]);
     for needle in [
         "hess     coarse (Δt 0.01 s",
-        "rigid    rigid body (Δt 0.0001 s, RK4",
+        "rigid    rigid body (adaptive step: Dormand–Prince 5(4)",
         "Hess",
         "rigid body",
         "flight time      8.72 s (landed)",
@@ -53,6 +53,7 @@ fn compare_json_carries_both_models_and_the_separation() {
     assert_eq!(v["hess"]["config"]["model"], "hess");
     assert_eq!(v["rigid"]["config"]["model"], "rigid");
     assert_eq!(v["rigid"]["config"]["dt_s"], 1e-4);
+    assert_eq!(v["rigid"]["config"]["rigid_step"], "adaptive");
     let sep = &v["separation"];
     let max = sep["max_m"].as_f64().unwrap();
     assert!(max > 0.1 && max < 5.0, "tri3's paths part by {max} m");
@@ -63,7 +64,13 @@ fn compare_json_carries_both_models_and_the_separation() {
 fn simulate_flies_the_rigid_model_and_refuses_a_step_that_misses_the_spin() {
     let text = stdout_of(&["simulate", "--model", "rigid"]);
     assert!(
-        text.contains("rigid body (Δt 0.0001 s") && text.contains("1.37 s (landed)"),
+        text.contains("rigid body (adaptive step") && text.contains("1.37 s (landed)"),
+        "{text}"
+    );
+    // --dt flies section 10's fixed step, and says so.
+    let text = stdout_of(&["simulate", "--model", "rigid", "--dt", "1e-4"]);
+    assert!(
+        text.contains("rigid body (Δt 0.0001 s, RK4") && text.contains("1.37 s (landed)"),
         "{text}"
     );
     let err = stderr_of_failure(&["simulate", "--model", "rigid", "--dt", "0.002"]);

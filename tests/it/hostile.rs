@@ -156,10 +156,15 @@ fn the_model_line_says_what_applies_to_each_integrator() {
         euler.contains("12 spin phases, loads every 10 steps, Euler)"),
         "{euler}"
     );
-    let rigid = model_line(&["simulate", "--model", "rigid"]);
+    let rigid = model_line(&["simulate", "--model", "rigid", "--dt", "1e-4"]);
     assert!(
         rigid.contains("rigid body (Δt 0.0001 s, RK4, loads at the instant)"),
         "{rigid}"
+    );
+    let adaptive = model_line(&["simulate", "--model", "rigid"]);
+    assert!(
+        adaptive.contains("rigid body (adaptive step: Dormand–Prince 5(4) at tolerance 1e-6, tested within 1 mm of RK4 at Δt 0.0001 s; loads at the instant)"),
+        "{adaptive}"
     );
 }
 
@@ -284,13 +289,28 @@ fn the_rigid_models_work_is_bounded_as_documented() {
     let o = run(
         dir.path(),
         &[
-            "simulate", "--design", &design, "--model", "rigid", "--t-max", "1",
+            "simulate", "--design", &design, "--model", "rigid", "--t-max", "1", "--dt", "1e-4",
         ],
     );
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
     assert!(
         err.contains("2.65e8 element-load evaluations (2006 elements × 40000 RK4 stages"),
+        "{err}"
+    );
+    // The adaptive step (the default) is bounded by as many evaluations as that fixed step.
+    let o = run(
+        dir.path(),
+        &[
+            "simulate", "--design", &design, "--model", "rigid", "--t-max", "1",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains(
+            "2.65e8 element-load evaluations (2006 elements × up to 39997 stages of the adaptive step"
+        ),
         "{err}"
     );
     assert!(

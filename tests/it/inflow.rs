@@ -131,7 +131,7 @@ fn without_inflow_every_bit_is_unchanged() {
     for (name, preset, model, samples, hash) in frozen {
         let config = match model {
             Model::Hess => SimConfig::preset(preset),
-            Model::Rigid => SimConfig::rigid(),
+            Model::Rigid => SimConfig::rigid_fixed(1e-4),
         };
         assert_eq!(config.inflow, Inflow::None, "the default is no inflow");
         let flight = fly(name, &config);

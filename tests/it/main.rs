@@ -35,6 +35,7 @@ mod plan_sheet;
 mod readme_commands;
 mod render_cli;
 mod rigid;
+mod rigid_adaptive;
 mod scatter_chunks;
 mod solve;
 mod solve_search;

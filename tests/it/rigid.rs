@@ -29,11 +29,9 @@ fn throw_of(name: &str) -> Throw {
     design(name).throw.expect("shipped designs carry a throw")
 }
 
+/// Section 10's fixed-step RK4 at `dt_s` (what `--dt` flies): the numbers below are its.
 fn rigid_config(dt_s: f64) -> SimConfig {
-    SimConfig {
-        dt_s,
-        ..SimConfig::rigid()
-    }
+    SimConfig::rigid_fixed(dt_s)
 }
 
 fn fly_rigid(b: &Boomerang, throw: &Throw, config: &SimConfig) -> Flight {
@@ -126,7 +124,7 @@ fn without_air_the_path_is_the_parabola() {
     let throw = throw_of("classic2d");
     let config = SimConfig {
         air_density_kg_m3: 0.0,
-        ..SimConfig::rigid()
+        ..rigid_config(1e-4)
     };
     let f = fly_rigid(&d.boomerang(), &throw, &config);
     assert_eq!(f.stop, StopReason::Landed);
@@ -404,7 +402,7 @@ fn three_bladers_follow_hess_over_the_first_second() {
         let d = design(name);
         let b = d.boomerang();
         let throw = throw_of(name);
-        let rigid = fly_rigid(&b, &throw, &SimConfig::rigid());
+        let rigid = fly_rigid(&b, &throw, &rigid_config(1e-4));
         let coarse = simulate(&b, &throw, &SimConfig::preset(Preset::Coarse));
         let converged = simulate(
             &b,
@@ -440,7 +438,7 @@ fn classic2d_lays_over_far_faster_than_hess() {
     let d = design("classic2d");
     let throw = throw_of("classic2d");
     let b = d.boomerang();
-    let f = fly_rigid(&b, &throw, &SimConfig::rigid());
+    let f = fly_rigid(&b, &throw, &rigid_config(1e-4));
     assert_eq!(f.stop, StopReason::Landed);
     assert!(
         (1.2..=1.6).contains(&f.summary.flight_time_s),
@@ -478,7 +476,7 @@ fn classic2d_lays_over_far_faster_than_hess() {
     let mut round = b.clone();
     round.mass.i1_kg_m2 = 0.5 * b.mass.i3_kg_m2;
     round.mass.i2_kg_m2 = 0.5 * b.mass.i3_kg_m2;
-    let r = fly_rigid(&round, &throw, &SimConfig::rigid());
+    let r = fly_rigid(&round, &throw, &rigid_config(1e-4));
     let (sep_round, at_round) = separation(&r, &hess, 1.0);
     println!(
         "own inertia {sep:.4} m at {at:.2} s; I1 = I2 = I3/2 {sep_round:.4} m at {at_round:.2} s"
@@ -498,7 +496,7 @@ fn tri3_turned_by_a_third_of_a_turn_flies_the_same_path() {
     let mut throw = throw_of("tri3");
     let config = SimConfig {
         t_max_s: 2.0,
-        ..SimConfig::rigid()
+        ..rigid_config(1e-4)
     };
     let a = fly_rigid(&b, &throw, &config);
     throw.release_phase_deg = 120.0;
@@ -509,7 +507,7 @@ fn tri3_turned_by_a_third_of_a_turn_flies_the_same_path() {
     let mut t2 = throw_of("classic2d");
     let config = SimConfig {
         t_max_s: 1.0,
-        ..SimConfig::rigid()
+        ..rigid_config(1e-4)
     };
     let x = fly_rigid(&two, &t2, &config);
     t2.release_phase_deg = 90.0;
@@ -558,7 +556,7 @@ fn summary_only_flights_give_the_same_summary() {
     let d = design("classic2d");
     let b = d.boomerang();
     let throw = throw_of("classic2d");
-    let sim = Simulator::new(&b, &SimConfig::rigid()).unwrap();
+    let sim = Simulator::new(&b, &rigid_config(1e-4)).unwrap();
     assert_eq!(
         sim.fly_summary(&throw).unwrap(),
         sim.fly(&throw).unwrap().summary
@@ -584,7 +582,7 @@ fn val_rigid_flights_match_the_independent_python_implementation() {
         throw.release_phase_deg = beta;
         let config = SimConfig {
             air_density_kg_m3: rho,
-            ..SimConfig::rigid()
+            ..rigid_config(1e-4)
         };
         let f = fly_rigid(&design(name).boomerang(), &throw, &config);
         let s = f.summary;
@@ -656,7 +654,7 @@ fn val_rigid_flights_match_the_independent_python_implementation() {
     let mut round = design("classic2d").boomerang();
     round.mass.i1_kg_m2 = 0.5 * round.mass.i3_kg_m2;
     round.mass.i2_kg_m2 = 0.5 * round.mass.i3_kg_m2;
-    let f = fly_rigid(&round, &throw_of("classic2d"), &SimConfig::rigid());
+    let f = fly_rigid(&round, &throw_of("classic2d"), &rigid_config(1e-4));
     assert_close(
         "I1 = I2 flight time",
         f.summary.flight_time_s,

@@ -110,7 +110,10 @@ fn render_too_small(look: &Look, area: Rect, buf: &mut Buffer) {
 
 fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let preset = match (app.config.model, app.preset()) {
-        (crate::sim::Model::Rigid, _) => format!("rigid model (Δt {} s)", app.config.dt_s),
+        (crate::sim::Model::Rigid, _) => format!(
+            "rigid model ({})",
+            crate::present::settings::rigid_step_words(&app.config)
+        ),
         (_, Some(p)) => format!("preset {}", p.name()),
         (_, None) => format!("custom steps (Δt {} s)", app.config.dt_s),
     };

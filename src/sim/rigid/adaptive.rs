@@ -1,0 +1,346 @@
+//! The rigid-body flight at an adaptive step, the rigid model's default
+//! ([`RigidStep::Adaptive`](crate::sim::RigidStep::Adaptive)): Dormand and Prince's embedded pair
+//! 5(4) ([`Dp54Step`]) with error control on every state (X, V, q, Ω and the arm wake's ν), its
+//! samples on the fixed-step flight's 0.01 s grid by the pair's dense output, and the landing and
+//! the spin's fall to 1 Hz found on that output where they happen within a step.
+//!
+//! **What it guarantees.** Each step's error estimate, component by component, is at most
+//! [`TOLERANCE`] × (1 + the component's size) in its own units (m, m/s, the unit quaternion,
+//! rad/s); a step that misses is taken again, shorter. No step is longer than
+//! 1/[`MIN_STEPS_PER_REVOLUTION`] of a revolution at the current spin, so the steps follow the
+//! rotation that drives the loads. With this tolerance the whole flight stays within 1 mm of
+//! section 10's fixed-step RK4 at Δt 1e-4 s: `tests/it/rigid_adaptive.rs` checks it for the
+//! built-in designs and a `design new` plan form, with and without the arm wake. `--dt` flies the
+//! fixed step instead ([`super::integrate`]); the tolerance does not apply there.
+//!
+//! **Its bound.** At most [`step_bound`]'s steps a flight (their derivative evaluations no more
+//! than the fixed step's at Δt 1e-4 s), none shorter than [`MIN_STEP_S`]: a flight that needs
+//! more, or less, stops as diverged, with the advice to fly the fixed step.
+
+use std::f64::consts::TAU;
+
+use super::{
+    DEFAULT_DT_S, RigidFlightState, RigidModel, SAMPLE_INTERVAL_S, check_state, sample_of,
+};
+use crate::dynamics::{Dynamics, FlightFrame, Integrable};
+use crate::sim::error::{DivergenceCause, Remedy, SimError};
+use crate::sim::integrate::Dp54Step;
+use crate::sim::record::{Recorder, StepCount, sample_is_finite};
+use crate::sim::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, RigidStep, SimConfig, StopReason, Throw};
+use crate::units::rad_s_to_hz;
+
+/// The error control's tolerance: a step's error estimate in each state component is at most
+/// this × (1 + the component's size).
+pub const TOLERANCE: f64 = 1e-6;
+/// The fewest steps a revolution at the current spin: the longest step.
+pub const MIN_STEPS_PER_REVOLUTION: f64 = 12.0;
+/// The least step (s): a flight that needs a shorter one to keep within [`TOLERANCE`] stops as
+/// diverged.
+pub const MIN_STEP_S: f64 = 1e-8;
+/// The first step, as a share of a revolution at the release spin (the control lengthens it).
+const FIRST_STEPS_PER_REVOLUTION: f64 = 100.0;
+/// The step-size controller: the next step is `h · SAFETY · ratio^(−1/5)`, kept within
+/// [`SHRINK_MOST`, `GROW_MOST`] times the last.
+const SAFETY: f64 = 0.9;
+const SHRINK_MOST: f64 = 0.2;
+const GROW_MOST: f64 = 5.0;
+/// The range between samples is sampled at the fixed step's Δt: the points of each band.
+const BAND_POINTS_PER_SAMPLE: usize = (SAMPLE_INTERVAL_S / DEFAULT_DT_S + 0.5) as usize;
+
+/// The most a rigid flight may take, for the up-front work bound ([`crate::sim::Simulator`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepBound {
+    /// The most steps (tried steps, for the adaptive step: those taken again included).
+    pub max_steps: usize,
+    /// Derivative evaluations (passes over the elements) a step: 4 for RK4, 6 for the adaptive
+    /// pair (its first stage is the last step's last).
+    pub evaluations_per_step: usize,
+    /// Evaluations besides the steps' (the adaptive pair's first derivative at release).
+    pub extra_evaluations: usize,
+    /// The shortest step (s).
+    pub min_step_s: f64,
+}
+
+impl StepBound {
+    /// The most derivative evaluations in a flight.
+    pub fn max_evaluations(&self) -> f64 {
+        self.evaluations_per_step as f64 * self.max_steps as f64 + self.extra_evaluations as f64
+    }
+}
+
+/// The most steps and derivative evaluations a rigid flight under `config` may take, and its
+/// shortest step. Fixed: ⌈t_max/Δt⌉ RK4 steps of Δt. Adaptive: as many tried steps as make no
+/// more evaluations than the fixed step at Δt 1e-4 s would (a flight that needs more stops as
+/// diverged), none shorter than [`MIN_STEP_S`]. A typical flight takes about 1/40 of that
+/// (`tests/it/rigid_adaptive.rs` prints the counts).
+pub fn step_bound(config: &SimConfig) -> StepBound {
+    let steps_at = |dt_s: f64| (config.t_max_s / dt_s * (1.0 - 1e-12)).ceil();
+    match config.rigid_step {
+        RigidStep::Fixed => StepBound {
+            max_steps: steps_at(config.dt_s) as usize,
+            evaluations_per_step: 4,
+            extra_evaluations: 0,
+            min_step_s: config.dt_s,
+        },
+        RigidStep::Adaptive => StepBound {
+            max_steps: (4.0 * steps_at(DEFAULT_DT_S) / 6.0).floor().max(1.0) as usize,
+            evaluations_per_step: 6,
+            extra_evaluations: 1,
+            min_step_s: MIN_STEP_S,
+        },
+    }
+}
+
+/// `|end − embedded| / (TOLERANCE (1 + max(|start|, |end|)))` for one component.
+fn scaled_error(start: f64, end: f64, embedded: f64) -> f64 {
+    (end - embedded).abs() / (TOLERANCE * (1.0 + start.abs().max(end.abs())))
+}
+/// The largest [`scaled_error`] over the components given as `(start, end, embedded)` slices.
+pub(super) fn error_ratio<const N: usize>(
+    start: [f64; N],
+    end: [f64; N],
+    embedded: [f64; N],
+) -> f64 {
+    (0..N)
+        .map(|i| scaled_error(start[i], end[i], embedded[i]))
+        .fold(0.0, f64::max)
+}
+
+/// Where in `step` (a share θ of it) `g` falls through zero, `g(0) > 0 ≥ g(1)`: by the Illinois
+/// false position on the dense output, to 1e-13 of the step.
+fn crossing<S>(step: &Dp54Step<S>, g: impl Fn(&S) -> f64) -> f64
+where
+    S: Integrable + Clone,
+    S::Derivative: Copy,
+{
+    let (mut a, mut b) = (0.0, 1.0);
+    let (mut ga, mut gb) = (g(&step.start), g(&step.at(1.0)));
+    if gb > 0.0 {
+        return 1.0;
+    }
+    if ga <= 0.0 {
+        return 0.0;
+    }
+    let mut side = 0;
+    for _ in 0..100 {
+        if b - a <= 1e-13 {
+            break;
+        }
+        let mut m = (a * gb - b * ga) / (gb - ga);
+        if !(m > a && m < b) {
+            m = 0.5 * (a + b);
+        }
+        let gm = g(&step.at(m));
+        if gm > 0.0 {
+            a = m;
+            ga = gm;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = m;
+            gb = gm;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}
+
+/// The rigid-body flight loop at the adaptive step: from release to a stop, handing samples to
+/// `out` at release, at every multiple of 0.01 s (by the dense output) and at the stop, and, when
+/// the recorder asks for them ([`Recorder::STEPS`]), at every multiple of Δt 1e-4 s between (the
+/// fixed step's points, so that the bands are those of the fixed-step flight). Stops and
+/// divergence are those of the fixed-step loop ([`super::integrate`]), the landing and the spin's
+/// fall to 1 Hz found where they happen within the step rather than by a straight line between
+/// its ends; besides, a step that must fall below [`MIN_STEP_S`], or more steps than
+/// [`step_bound`] allows, is divergence.
+pub(super) fn integrate<D, R>(
+    dynamics: &D,
+    model: &RigidModel<'_>,
+    throw: &Throw,
+    config: &SimConfig,
+    bound_j_kg: f64,
+    out: &mut R,
+) -> Result<StopReason, SimError>
+where
+    D: Dynamics,
+    D::State: RigidFlightState,
+    R: Recorder,
+{
+    let limit = step_bound(config);
+    let t_max = config.t_max_s;
+    let points_per_sample = if R::STEPS { BAND_POINTS_PER_SAMPLE } else { 1 };
+    let point_time = |j: usize| {
+        if j.is_multiple_of(points_per_sample) {
+            (j / points_per_sample) as f64 * SAMPLE_INTERVAL_S
+        } else {
+            j as f64 * DEFAULT_DT_S
+        }
+    };
+    let mut state = D::State::at_release(throw);
+    let mut k1 = dynamics.derivative(&state);
+    let view = state.body().reported(&state.body().rotation());
+    let mut frame = FlightFrame::new(&view, None);
+    let mut last = sample_of(0.0, &view, &frame, None, state.inflow_m_s());
+    out.push(last);
+    let mut t = 0.0;
+    let mut h = TAU / (view.spin_rad_s.abs().max(MIN_SPIN_RAD_S) * FIRST_STEPS_PER_REVOLUTION);
+    let mut next_point: usize = 1;
+    let (mut tries, mut accepted) = (0usize, 0usize);
+    let mut rejected_last = false;
+    let count = |steps: usize, tries: usize| StepCount {
+        steps,
+        rejected: tries - steps,
+        evaluations: 6 * tries + 1,
+    };
+    loop {
+        let spin = state.body().angular_velocity.z.abs().max(MIN_SPIN_RAD_S);
+        h = h.min(TAU / (spin * MIN_STEPS_PER_REVOLUTION));
+        let final_step = t + h >= t_max * (1.0 - 1e-12);
+        if final_step {
+            h = t_max - t;
+        }
+        let diverged = |step, t_s, cause| SimError::Diverged {
+            step,
+            t_s,
+            cause,
+            advice: Remedy::RigidAdaptive,
+        };
+        tries += 1;
+        if tries > limit.max_steps {
+            return Err(diverged(
+                accepted + 1,
+                t,
+                DivergenceCause::StepLimit {
+                    max_steps: limit.max_steps,
+                },
+            ));
+        }
+        let step = Dp54Step::new(&state, k1, h, |s| dynamics.derivative(s));
+        let ratio = step.start.error_ratio(&step.end, &step.embedded);
+        if !(ratio <= 1.0) {
+            // Rejected (a non-finite estimate too): again, shorter.
+            let factor = if ratio.is_finite() {
+                (SAFETY * ratio.powf(-0.2)).max(SHRINK_MOST)
+            } else {
+                SHRINK_MOST
+            };
+            h *= factor;
+            rejected_last = true;
+            if h < MIN_STEP_S {
+                return Err(diverged(
+                    accepted + 1,
+                    t,
+                    DivergenceCause::StepCollapsed {
+                        step_s: h,
+                        min_step_s: MIN_STEP_S,
+                    },
+                ));
+            }
+            continue;
+        }
+        accepted += 1;
+        let t_next = if final_step { t_max } else { t + h };
+        let next = step.end;
+        check_state(&next, model, bound_j_kg).map_err(|c| diverged(accepted, t_next, c))?;
+        let next_view = next.body().reported(&next.body().rotation());
+        // Where in the step the flight stops, if it does: the earlier of the landing and the
+        // spin's fall through 1 Hz, on the dense output.
+        let landing = (next.body().position.z <= 0.0)
+            .then(|| crossing(&step, |s: &D::State| s.body().position.z));
+        let spin_out = (next_view.spin_rad_s <= MIN_SPIN_RAD_S).then(|| {
+            crossing(&step, |s: &D::State| {
+                s.body().angular_velocity.z - MIN_SPIN_RAD_S
+            })
+        });
+        let stop = match (landing, spin_out) {
+            (Some(l), w) if w.is_none_or(|w| w >= l) => Some((l, StopReason::Landed)),
+            (_, Some(w)) => Some((w, StopReason::SpinTooLow)),
+            _ => None,
+        };
+        let t_end = stop.map_or(t_next, |(theta, _)| t + theta * h);
+        let at = |t_s: f64| step.at(((t_s - t) / h).clamp(0.0, 1.0));
+        // Samples (and band points) due within the step, before any stop.
+        loop {
+            let t_s = point_time(next_point);
+            let due = if stop.is_some() {
+                t_s < t_end
+            } else {
+                t_s <= t_end * (1.0 + 1e-12)
+            };
+            if !due {
+                break;
+            }
+            let s = at(t_s);
+            let v = s.body().reported(&s.body().rotation());
+            let f = FlightFrame::new(&v, Some(frame.x));
+            if next_point.is_multiple_of(points_per_sample) {
+                let sample = sample_of(t_s, &v, &f, Some(last.direction_deg), s.inflow_m_s());
+                if !sample_is_finite(&sample) {
+                    return Err(diverged(accepted, t_s, DivergenceCause::NonFinite));
+                }
+                out.push(sample);
+                last = sample;
+            } else {
+                out.step(&sample_of(t_s, &v, &f, None, s.inflow_m_s()));
+            }
+            frame = f;
+            next_point += 1;
+        }
+        if let Some((theta, reason)) = stop {
+            let s = step.at(theta);
+            let v = s.body().reported(&s.body().rotation());
+            let f = FlightFrame::new(&v, Some(frame.x));
+            let mut end = sample_of(t_end, &v, &f, Some(last.direction_deg), s.inflow_m_s());
+            match reason {
+                StopReason::Landed => end.position_m[2] = 0.0,
+                _ => end.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S),
+            }
+            if !sample_is_finite(&end) {
+                return Err(diverged(accepted, t_end, DivergenceCause::NonFinite));
+            }
+            out.push(end);
+            out.steps_taken(count(accepted, tries));
+            return Ok(reason);
+        }
+        let next_frame = FlightFrame::new(&next_view, Some(frame.x));
+        let too_slow = next_view.speed_m_s() <= MIN_SPEED_M_S;
+        if too_slow || final_step {
+            if last.t_s < t_next * (1.0 - 1e-12) {
+                let sample = sample_of(
+                    t_next,
+                    &next_view,
+                    &next_frame,
+                    Some(last.direction_deg),
+                    next.inflow_m_s(),
+                );
+                if !sample_is_finite(&sample) {
+                    return Err(diverged(accepted, t_next, DivergenceCause::NonFinite));
+                }
+                out.push(sample);
+            }
+            out.steps_taken(count(accepted, tries));
+            return Ok(if too_slow {
+                StopReason::TooSlow
+            } else {
+                StopReason::TimeLimit
+            });
+        }
+        frame = next_frame;
+        state = next;
+        k1 = step.stages[6];
+        t = t_next;
+        // After a step taken again the next may not grow (Hairer, Nørsett and Wanner II.4).
+        let grow_most = if rejected_last { 1.0 } else { GROW_MOST };
+        rejected_last = false;
+        h *= if ratio > 0.0 {
+            (SAFETY * ratio.powf(-0.2)).clamp(SHRINK_MOST, grow_most)
+        } else {
+            grow_most
+        };
+    }
+}
