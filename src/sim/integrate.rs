@@ -74,10 +74,7 @@ const DP_D: [f64; 7] = [
 ];
 
 /// `s + h Σ w_j k_j`, one stage at a time (the zero weights skipped).
-fn combined<S: Integrable>(s: &S, h: f64, weights: &[f64], k: &[S::Derivative]) -> S
-where
-    S: Clone,
-{
+fn combined<S: Integrable + Clone>(s: &S, h: f64, weights: &[f64], k: &[S::Derivative]) -> S {
     let mut out = s.clone();
     for (w, k) in weights.iter().zip(k) {
         if *w != 0.0 {

@@ -222,7 +222,7 @@ where
         }
         let step = Dp54Step::new(&state, k1, h, |s| dynamics.derivative(s));
         let ratio = step.start.error_ratio(&step.end, &step.embedded);
-        if !(ratio <= 1.0) {
+        if ratio.is_nan() || ratio > 1.0 {
             // Rejected (a non-finite estimate too): again, shorter.
             let factor = if ratio.is_finite() {
                 (SAFETY * ratio.powf(-0.2)).max(SHRINK_MOST)
