@@ -40,6 +40,7 @@ mod render_cli;
 mod reproducible;
 mod returns;
 mod rigid;
+mod rigid_adaptive;
 mod scatter_chunks;
 mod small_things;
 mod solve;

@@ -130,7 +130,10 @@ fn render_header(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
 fn header_words(app: &App, look: &Look, width: usize) -> (String, String) {
     let (steps, short_steps) = match (app.config.model, app.preset()) {
         (crate::sim::Model::Rigid, _) => (
-            format!("rigid model (Δt {} s)", app.config.dt_s),
+            format!(
+                "rigid model ({})",
+                crate::present::settings::rigid_step_words(&app.config)
+            ),
             "rigid".to_string(),
         ),
         (_, Some(p)) => (format!("preset {}", p.name()), p.name().to_string()),
