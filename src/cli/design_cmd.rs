@@ -337,13 +337,41 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
     out
 }
 
+/// The simulator `design new` flies a new design with, and whether it is the fine preset's: the
+/// default (coarse) step, or, for a boomerang too light for its size for that step (its first
+/// throw diverges), the fine preset's; too light even for that is refused naming `--thickness`.
+pub fn starter_simulator(
+    design: &Design,
+    first: &crate::throw::Throw,
+    thickness_mm: f64,
+) -> Result<(crate::sim::Simulator, bool)> {
+    use crate::sim::{Preset, SimConfig, SimError, Simulator};
+    let boomerang = design.boomerang();
+    let flies = |config: SimConfig| {
+        Simulator::new(&boomerang, &config).and_then(|sim| sim.fly_summary(first).map(|_| sim))
+    };
+    match flies(SimConfig::default()) {
+        Ok(sim) => Ok((sim, false)),
+        Err(SimError::Diverged { .. }) => match flies(SimConfig::preset(Preset::Fine)) {
+            Ok(sim) => Ok((sim, true)),
+            Err(SimError::Diverged { .. }) => anyhow::bail!(
+                "--thickness {}: the boomerang is too light for its size to be flown (its \
+                 flight diverges even at the fine preset's step); use a thicker sheet, a denser \
+                 --material or shorter arms",
+                crate::units::fmt_num(thickness_mm)
+            ),
+            Err(e) => Err(e.into()),
+        },
+        Err(e) => Err(e.into()),
+    }
+}
+
 /// Runs `design new`: validates the numbers, writes the design with a first throw, searches the
 /// throw that brings it back (layover, aim and the angle to the wind, as `solve` does), and
 /// writes the design with that throw.
 fn new_design(args: &NewArgs) -> Result<()> {
     use crate::design::starter::StarterArgs;
     use crate::sim::solve::{Goal, SolveSpec, solve};
-    use crate::sim::{SimConfig, Simulator};
     let name = match (&args.name, &args.out) {
         (Some(n), _) => n.clone(),
         (None, Some(out)) => std::path::Path::new(out)
@@ -352,6 +380,8 @@ fn new_design(args: &NewArgs) -> Result<()> {
             .unwrap_or_else(|| "my-boomerang".to_string()),
         (None, None) => "my-boomerang".to_string(),
     };
+    // A name taken from the file's name is the file name's fault, not --name's.
+    let name_from_out = args.name.is_none() && args.out.is_some();
     if let Some(out) = &args.out {
         let ext = std::path::Path::new(out)
             .extension()
@@ -359,8 +389,17 @@ fn new_design(args: &NewArgs) -> Result<()> {
         if ext.as_deref() != Some("toml") {
             anyhow::bail!("--out {out}: a design file is TOML: name it FILE.toml");
         }
-        if std::fs::symlink_metadata(out).is_ok() {
-            anyhow::bail!("--out {out}: the file exists; design new does not replace a design");
+        match std::fs::symlink_metadata(out) {
+            Ok(m) if m.file_type().is_symlink() => anyhow::bail!(
+                "--out {out}: a symlink is there (to {}); design new does not replace it: name a new file",
+                std::fs::read_link(out)
+                    .map(|t| t.display().to_string())
+                    .unwrap_or_else(|_| "somewhere unreadable".to_string())
+            ),
+            Ok(_) => {
+                anyhow::bail!("--out {out}: the file exists; design new does not replace a design")
+            }
+            Err(_) => {}
         }
     }
     let starter = StarterArgs {
@@ -372,13 +411,27 @@ fn new_design(args: &NewArgs) -> Result<()> {
         thickness_mm: args.thickness,
         material: args.material.clone(),
     }
-    .validate()?;
+    .validate()
+    .map_err(|e| match (e.argument, &args.out) {
+        ("name", Some(out)) if name_from_out => anyhow::anyhow!(
+            "--out {out}: the design's name is taken from the file's name, and {}; name the \
+             file otherwise, or give --name",
+            e.reason
+        ),
+        _ => e.into(),
+    })?;
     let first = starter.first_throw();
     let text = starter.to_toml(&first, &[]);
     let design = Design::from_toml("design new", &text).map_err(|e| {
         anyhow::anyhow!("design new made a design that does not load (a defect): {e}")
     })?;
-    let sim = Simulator::new(&design.boomerang(), &SimConfig::default())?;
+    let (sim, fine) = starter_simulator(&design, &first, args.thickness)?;
+    let fly_it = if fine {
+        "`simulate --design THIS_FILE --preset fine` flies it (this boomerang is light for its \
+         size: the default step diverges on it)"
+    } else {
+        "`simulate --design THIS_FILE` flies it"
+    };
     let solution = solve(&sim, &first, &SolveSpec::new(Goal::Catch))?;
     let (throw, note) = if solution.found {
         // Rounded as a thrower types it, if the rounded throw still comes back.
@@ -400,29 +453,48 @@ fn new_design(args: &NewArgs) -> Result<()> {
             vec![
                 "The sample throw: found by `boomsim solve` (layover, aim and angle to the wind free)"
                     .to_string(),
-                "so that it comes back to the thrower's feet. `simulate --design THIS_FILE` flies it."
-                    .to_string(),
+                "so that it comes back to the thrower's feet.".to_string(),
+                format!("{fly_it}."),
             ],
         )
     } else {
         (
             first,
             vec![
-                "No throw was found that brings this design back (solve: layover, aim and angle to".to_string(),
-                "the wind free). Try `boomsim solve --design THIS_FILE --free spin,speed,layover,aim`.".to_string(),
+                "No throw was found that brings this design back (solve: layover, aim and angle to"
+                    .to_string(),
+                format!(
+                    "the wind free). Try `boomsim solve --design THIS_FILE --free spin,speed,layover,aim{}`.",
+                    if fine { " --preset fine" } else { "" }
+                ),
             ],
         )
     };
     let text = starter.to_toml(&throw, &note);
     match &args.out {
         Some(out) => {
-            crate::files::write_new_atomically(std::path::Path::new(out), text.as_bytes())?;
+            // A missing folder is made, as every --out does.
+            let path = std::path::Path::new(out);
+            let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+            let created = dir.map(crate::files::missing_folders).unwrap_or_default();
+            if let Some(dir) = dir {
+                crate::files::prepare_folder(dir, "the design")?;
+            }
+            if let Err(e) = crate::files::write_new_atomically(path, text.as_bytes()) {
+                crate::files::remove_empty_folders(&created);
+                return Err(e);
+            }
             super::output::eprint_line(&format!(
-                "wrote {out}: {}",
+                "wrote {out}: {}{}",
                 if solution.found {
                     "its sample throw comes back"
                 } else {
                     "no throw found that comes back (see the comment above [throw])"
+                },
+                if fine {
+                    "; fly it with --preset fine: the default step diverges on so light a boomerang"
+                } else {
+                    ""
                 }
             ));
             Ok(())

@@ -276,6 +276,17 @@ pub fn run(args: &MapArgs) -> Result<()> {
     if let Some(y) = &args.y {
         spec.y = super::syntax::axis(y, design)?;
     }
+    // The release phase turns the boomerang about its spin axis at release: Hess's model
+    // averages the loads over a revolution, so there it changes nothing.
+    if scenario.config.model == crate::sim::Model::Hess {
+        for (flag, axis) in [("--x", &spec.x), ("--y", &spec.y)] {
+            if axis.param == crate::design::Param::Throw(crate::throw::ThrowParam::ReleasePhase) {
+                bail!(
+                    "command line: `{flag} release-phase=…` maps a value that changes nothing under Hess's model (its loads are the mean over a revolution): give --model rigid, or map another parameter"
+                );
+            }
+        }
+    }
     let throws_flag = args.given.has("throws").then(|| "--throws".to_string());
     if let (false, Some(flag)) = (
         flown == MapValue::Forgiveness,

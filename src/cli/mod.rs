@@ -129,10 +129,14 @@ const MAX_THREADS_PER_CPU: usize = 4;
 /// Caps rayon's pool at [`MAX_THREADS_PER_CPU`] threads per CPU, with a warning, when
 /// `RAYON_NUM_THREADS` asks for more (a typo of 99999999999 would otherwise start thousands).
 fn cap_threads() {
-    let Some(asked) = std::env::var("RAYON_NUM_THREADS")
-        .ok()
-        .and_then(|v| v.trim().parse::<u128>().ok())
-    else {
+    let Ok(value) = std::env::var("RAYON_NUM_THREADS") else {
+        return;
+    };
+    let Ok(asked) = value.trim().parse::<u128>() else {
+        // rayon ignores it: say so rather than run on a count the user did not ask for.
+        output::eprint_line(&format!(
+            "warning: RAYON_NUM_THREADS={value:?} is not a number of threads (a whole number, 0 or more): it is ignored, and one thread a CPU is used"
+        ));
         return;
     };
     let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());

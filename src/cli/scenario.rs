@@ -147,9 +147,19 @@ impl ScenarioArgs {
             design
         } else {
             let mut tuning = Tuning::none(design.arms.len());
+            let mut given: Vec<(Param, &String)> = Vec::new();
             for t in &self.tune {
                 let (param, v) = Param::parse_assignment(t, &design)
                     .map_err(|e| anyhow::anyhow!("--tune: {e}"))?;
+                // Two --tune setting one value (`all.twist` and `lift.twist`) would mean
+                // whichever came last: refused, as a repeated --bound is.
+                if let Some((_, first)) = given.iter().find(|(p, _)| p.overlaps(&param)) {
+                    bail!(
+                        "--tune `{first}` and --tune `{t}` both set `{}`: give each value once",
+                        param.name(&design)
+                    );
+                }
+                given.push((param, t));
                 if !param.is_tuning() {
                     bail!(
                         "--tune `{t}`: `{}` is a throw parameter: give it as --{}",

@@ -215,6 +215,13 @@ impl SidesArgs {
             sides: specs,
         };
         let configs = pairing.configs();
+        // Two sides that fly alike compare nothing: the same model, wake and step.
+        if configs[0] == configs[1] {
+            bail!(
+                "`--sides {}`: both sides fly the same model with the same arm wake and step, so they would compare nothing: set one side apart (--inflow-a/--inflow-b, --preset-a/--preset-b), or compare two models",
+                sides_text(models)
+            );
+        }
         // A rigid side whose step comes from --rigid-dt (or its default) is checked in those
         // words; one at the scenario's own --dt gets the simulator's, which name --dt.
         if (self.rigid_dt.is_some() || scenario.config.model == Model::Hess)

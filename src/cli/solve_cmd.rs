@@ -107,7 +107,7 @@ pub struct SolveArgs {
     )]
     pub tolerance: f64,
     /// The most flights to fly (default 400; with --robust 150 candidates' scatters).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = max_flights_value)]
     pub max_flights: Option<i64>,
     /// Maximise the expected score over a fixed, seeded scatter of the thrower's spread (the
     /// same throws for every candidate) instead of one throw's score.
@@ -289,6 +289,16 @@ impl SolveArgs {
     }
 }
 
+/// `--max-flights`' text as a whole number, worded as the other count flags are (`1e12` is "not a
+/// whole number", not clap's "invalid digit"); its range depends on `--robust`, checked later.
+fn max_flights_value(s: &str) -> Result<i64, String> {
+    let v: i128 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a whole number"))?;
+    Ok(i64::try_from(v).unwrap_or(if v < 0 { i64::MIN } else { i64::MAX }))
+}
+
 /// The most scattered throws per candidate of a robust search.
 const MAX_ROBUST_THROWS: u64 = 2000;
 
@@ -383,13 +393,33 @@ fn check_out(out: &str) -> Result<()> {
 pub fn run(args: &SolveArgs) -> Result<()> {
     let scenario = args.scenario.resolve()?;
     let (spec, design_free) = args.spec(&scenario.design)?;
+    // Hess's model averages the loads over a revolution: the release phase changes nothing.
+    if scenario.config.model == crate::sim::Model::Hess
+        && spec
+            .free
+            .iter()
+            .any(|f| f.param == crate::throw::ThrowParam::ReleasePhase)
+    {
+        bail!(
+            "command line: `--free release-phase` searches a value that changes nothing under Hess's model (its loads are the mean over a revolution): give --model rigid, or leave it out"
+        );
+    }
     if let Some(out) = &args.out {
         check_out(out)?;
     }
+    let sim = scenario.simulator()?;
+    sim.check_command_work(
+        spec.max_flights,
+        &format!("--max-flights {}", spec.max_flights),
+        if spec.robust.is_some() {
+            "use a smaller --max-flights or fewer --throws"
+        } else {
+            "use a smaller --max-flights"
+        },
+    )?;
     if !design_free.is_empty() {
         return run_design(args, &scenario, &spec, &design_free);
     }
-    let sim = scenario.simulator()?;
     let solution = with_progress(spec.max_flights, |flights, cancel| {
         solve_controlled(&sim, &scenario.throw, &spec, flights, Some(cancel))
     })?;

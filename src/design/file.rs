@@ -8,12 +8,13 @@
 use serde::{Deserialize, Serialize};
 
 use crate::design::material::{Material, MaterialSpec};
+use crate::design::plan_checks;
 use crate::design::plan_form::{self, HubSpec, PlanFormSpec};
 use crate::design::weights::{Body, MassSources, WeightSpec};
 use crate::design::{Arm, Design, FoilElement, Section};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::throw::ThrowSpec;
-use crate::units::{cm_to_m, cm2_to_m2, deg_to_rad, g_to_kg};
+use crate::units::{cm_to_m, cm2_to_m2, deg_to_rad, g_to_kg, m_to_cm};
 
 /// Defines the element property list once and the three places it may be written.
 macro_rules! element_props {
@@ -478,37 +479,83 @@ fn body_shapes<'a>(arms: &'a [Arm], elements: &[FoilElement]) -> Body<'a> {
 }
 
 /// Refuses a plan-form design whose arms overlap: a strip of one arm overlapping a strip of
-/// another (by more than 0.01 mm).
+/// another (by more than 0.01 mm), or a strip of a plan-form arm overlapping a strip of the same
+/// arm that is not its neighbour (the arm doubles back on itself).
+///
+/// The pairs are found by a sweep along x over the strips' bounding boxes
+/// ([`plan_checks::first_pair_meeting`]), so a design of many strips spread over the plan is
+/// checked in about linear time, not by trying every pair.
 fn check_arms_apart(
     source: Source<'_>,
     root: &FieldPath,
     arms: &[Arm],
     elements: &[FoilElement],
 ) -> Result<(), InputError> {
-    let rects: Vec<(usize, [[f64; 2]; 4])> = elements
+    let rects: Vec<[[f64; 2]; 4]> = elements
         .iter()
-        .map(|e| {
-            (
-                e.arm,
-                plan_form::rectangle(e.position_m, e.span_dir, e.span_m, e.chord_m),
-            )
-        })
+        .map(|e| plan_form::rectangle(e.position_m, e.span_dir, e.span_m, e.chord_m))
         .collect();
-    for (i, (ai, ra)) in rects.iter().enumerate() {
-        for (bi, rb) in rects.iter().skip(i + 1) {
-            if ai != bi && plan_form::convex_overlap(ra, rb, 1e-5) {
-                let (a, b) = (&arms[*ai].name, &arms[*bi].name);
-                return Err(source.invalid(
-                    &root.key("arm").index(*bi),
-                    format!(
-                        "arms `{a}` and `{b}` overlap at the hub: their strips cross; start the \
-                         strips farther out (strips_start_cm) or open the angle between the arms"
-                    ),
-                ));
-            }
-        }
+    // Each strip's index within its arm, to tell neighbours.
+    let mut within = Vec::with_capacity(elements.len());
+    let mut count = vec![0usize; arms.len()];
+    for e in elements {
+        within.push(count[e.arm]);
+        count[e.arm] += 1;
     }
-    Ok(())
+    let boxes: Vec<[f64; 4]> = rects.iter().map(|r| plan_checks::bounding_box(r)).collect();
+    // The first pair in the file's order is the one reported, as when every pair was tried.
+    let first = plan_checks::first_pair_meeting(&boxes, |a, b| {
+        let (ea, eb) = (&elements[a], &elements[b]);
+        let clash = if ea.arm != eb.arm {
+            true
+        } else {
+            arms[ea.arm].plan.is_some() && within[b] - within[a] > 1
+        };
+        clash && plan_form::convex_overlap(&rects[a], &rects[b], 1e-5)
+    });
+    let Some((a, b)) = first else {
+        return Ok(());
+    };
+    let (ai, bi) = (elements[a].arm, elements[b].arm);
+    let (na, nb) = (&arms[ai].name, &arms[bi].name);
+    if ai == bi {
+        return Err(source.invalid(
+            &root.key("arm").index(ai).key("plan"),
+            format!(
+                "arm `{na}` overlaps itself: its strips {} and {} lie on each other, so their \
+                 area and mass would count twice; the centreline doubles back or bends too \
+                 sharply for the chord",
+                within[a] + 1,
+                within[b] + 1
+            ),
+        ));
+    }
+    // Where they overlap: near the hub when one of them is its arm's first strip.
+    let at = |e: &FoilElement| e.position_m;
+    let (pa, pb) = (at(&elements[a]), at(&elements[b]));
+    let mid = [
+        m_to_cm(0.5 * (pa[0] + pb[0])),
+        m_to_cm(0.5 * (pa[1] + pb[1])),
+    ];
+    let what = if within[a] == 0 || within[b] == 0 {
+        "overlap at the hub: their strips cross; start the strips farther out (strips_start_cm) \
+         or open the angle between the arms"
+            .to_string()
+    } else {
+        format!(
+            "overlap away from the hub, at about ({:.1}, {:.1}) cm in the plan: strip {} of `{na}` \
+             lies on strip {} of `{nb}` (the arms cross or lie side by side); move or turn one arm \
+             so that they do not overlap",
+            mid[0],
+            mid[1],
+            within[a] + 1,
+            within[b] + 1
+        )
+    };
+    Err(source.invalid(
+        &root.key("arm").index(bi),
+        format!("arms `{na}` and `{nb}` {what}"),
+    ))
 }
 
 /// Refuses a control character (C0, DEL or C1: escape sequences, newlines, tabs, bells) or a
@@ -517,11 +564,7 @@ fn check_arms_apart(
 /// figure headers, where an escape sequence would act on the terminal instead of being shown, and
 /// a bidi override would show the text reordered (a name that reads as another).
 fn check_printable(source: Source<'_>, path: &FieldPath, text: &str) -> Result<(), InputError> {
-    let hidden = |c: char| {
-        c.is_control()
-            || matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}')
-    };
-    match text.chars().enumerate().find(|(_, c)| hidden(*c)) {
+    match first_unprintable(text) {
         None => Ok(()),
         Some((i, c)) => Err(source.invalid(
             path,
@@ -534,10 +577,23 @@ fn check_printable(source: Source<'_>, path: &FieldPath, text: &str) -> Result<(
                     "bidirectional-text control"
                 },
                 c as u32,
-                i + 1
+                i
             ),
         )),
     }
+}
+
+/// The first character (its position from 1, and itself) that a name or description may not
+/// hold: a control character, or a bidirectional override, isolate or mark.
+pub fn first_unprintable(text: &str) -> Option<(usize, char)> {
+    let hidden = |c: char| {
+        c.is_control()
+            || matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}')
+    };
+    text.chars()
+        .enumerate()
+        .find(|(_, c)| hidden(*c))
+        .map(|(i, c)| (i + 1, c))
 }
 
 fn resolve_element(

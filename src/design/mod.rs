@@ -14,6 +14,7 @@ pub mod file;
 mod mass;
 pub mod material;
 pub mod params;
+pub mod plan_checks;
 pub mod plan_form;
 pub mod shape;
 pub mod starter;

@@ -257,11 +257,11 @@ impl Polyline {
     }
 }
 
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (b[0] - a[0]).hypot(b[1] - a[1])
 }
 
-fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+pub(super) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
@@ -269,7 +269,7 @@ fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] + b[0], a[1] + b[1]]
 }
 
-fn unit(a: [f64; 2]) -> [f64; 2] {
+pub(super) fn unit(a: [f64; 2]) -> [f64; 2] {
     let n = a[0].hypot(a[1]);
     [a[0] / n, a[1] / n]
 }
@@ -530,6 +530,7 @@ pub fn cut(
                 }
                 cm.push([x, y]);
             }
+            super::plan_checks::check_centreline(source, &path.key(key), &cm)?;
             cm
         }
         None => {
@@ -813,30 +814,29 @@ fn outline(line: &Polyline, chord: &ChordLaw, count: usize, start: f64, span: f6
     }
 }
 
-/// Two edges of a closed polygon that cross (not neighbours), if any.
+/// Two edges of a closed polygon that cross (not neighbours), if any: the first pair (i, j),
+/// i < j, in the polygon's order.
 pub fn self_crossing(poly: &[[f64; 2]]) -> Option<(usize, usize)> {
     let n = poly.len();
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
-                continue;
-            }
-            let (c, d) = (poly[j], poly[(j + 1) % n]);
-            if segments_cross(a, b, c, d) {
-                return Some((i, j));
-            }
-        }
-    }
-    None
+    let edge = |i: usize| (poly[i], poly[(i + 1) % n]);
+    let boxes: Vec<[f64; 4]> = (0..n)
+        .map(|i| {
+            let (a, b) = edge(i);
+            super::plan_checks::bounding_box(&[a, b])
+        })
+        .collect();
+    super::plan_checks::first_pair_meeting(&boxes, |i, j| {
+        let ((a, b), (c, d)) = (edge(i), edge(j));
+        j >= i + 2 && !(i == 0 && j == n - 1) && segments_cross(a, b, c, d)
+    })
 }
 
-fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 }
 
 /// Whether segments ab and cd cross at a point inside both (touching ends do not count).
-fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+pub(super) fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let scale = dist(a, b).max(dist(c, d)).powi(2) * 1e-12;
     let (d1, d2) = (cross(c, d, a), cross(c, d, b));
     let (d3, d4) = (cross(a, b, c), cross(a, b, d));

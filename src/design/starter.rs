@@ -80,6 +80,9 @@ pub mod limits {
     pub const DENSITY_G_CM3: Limits = Limits::closed(0.3, 3.0);
     /// The whole boomerang's mass (g).
     pub const MASS_G: f64 = 2000.0;
+    /// The least mass of the whole boomerang (g): a design's least (worked out here as the
+    /// file's strips will give it).
+    pub const MIN_MASS_G: f64 = 1.0;
 }
 
 /// The default elbow of a two-blader (degrees).
@@ -109,7 +112,8 @@ fn range(argument: &'static str, v: f64, lim: Limits, unit: &str) -> Result<f64,
 impl StarterArgs {
     /// Checks the arguments, naming the first that cannot make a boomerang.
     pub fn validate(&self) -> Result<Starter, StarterError> {
-        if self.name.trim().is_empty() || self.name.chars().any(char::is_control) {
+        // The rule a design file's name is loaded by: a name written is a name that loads.
+        if self.name.trim().is_empty() || super::file::first_unprintable(&self.name).is_some() {
             return Err(StarterError {
                 argument: "name",
                 value: format!("{:?}", self.name),
@@ -173,8 +177,27 @@ impl StarterArgs {
                 ),
             });
         }
-        let mass_g =
-            self.arms as f64 * room * chord * thickness * 0.1 * density * material::DEFAULT_FILL;
+        // The strips' area as the file cuts it: from the (rounded) strips' start to the tip,
+        // the rounded tip's semicircle in place of the last half chord.
+        let strips_start_cm = (strips_start_cm * 100.0).round() / 100.0;
+        let room = length - strips_start_cm;
+        let tip_cut = chord * chord * (0.5 - std::f64::consts::PI / 8.0);
+        let mass_g = self.arms as f64
+            * (room * chord - tip_cut)
+            * thickness
+            * 0.1
+            * density
+            * material::DEFAULT_FILL;
+        if mass_g < limits::MIN_MASS_G * (1.0 + 1e-9) {
+            return Err(StarterError {
+                argument: "thickness",
+                value: fmt_num(thickness),
+                reason: format!(
+                    "with these arms, length, chord and material the boomerang weighs {mass_g:.2} g: at least {} g; use a thicker sheet, a denser --material or larger arms",
+                    limits::MIN_MASS_G
+                ),
+            });
+        }
         if mass_g > limits::MASS_G {
             return Err(StarterError {
                 argument: "thickness",
@@ -189,7 +212,7 @@ impl StarterArgs {
             args: self.clone(),
             elbow_deg,
             density_g_cm3: density,
-            strips_start_cm: (strips_start_cm * 100.0).round() / 100.0,
+            strips_start_cm,
         })
     }
 }
@@ -217,7 +240,8 @@ impl Starter {
             "# {}: a plan-form design written by `boomsim design new`.\n#\n# Lengths in cm, masses in g, angles in degrees. Each arm is given by its plan form\n# ([arm.plan]): boomsim cuts it into strip elements (one per 2.5 cm unless `strips` says),\n# exactly as a hand-written element list would give. Length keys name their unit: _cm, _mm\n# or _in (length_in = 12).",
             a.name
         );
-        let _ = writeln!(s, "name = {:?}", a.name);
+        // A TOML string: `{:?}` would write Rust's `\u{200b}`, which TOML does not read.
+        let _ = writeln!(s, "name = {}", toml::Value::String(a.name.clone()));
         let shape = match self.elbow_deg {
             Some(e) => format!("two-blader, {} degree elbow", fmt_num(e)),
             None => format!("{}-blader", a.arms),

@@ -54,6 +54,8 @@ pub mod limits {
     use crate::input::Limits;
     /// A weight's mass (g): a hole down to −50 g, a weight up to 100 g.
     pub const MASS_G: Limits = Limits::closed(-50.0, 100.0);
+    /// The least size of a weight's mass (g): reports show it to 0.01 g.
+    pub const LEAST_MASS_G: f64 = 0.005;
     /// Fraction along an arm.
     pub const ALONG: Limits = Limits::closed(0.0, 1.0);
 }
@@ -109,6 +111,18 @@ impl WeightSpec {
             return Err(source.invalid(
                 &path.key("mass_g"),
                 "a weight of 0 g changes nothing: give its mass, negative for a hole",
+            ));
+        }
+        // Reports show a weight to 0.01 g: one that reads +0.00 g is no weight a scale shows.
+        if mass_g.abs() < limits::LEAST_MASS_G {
+            return Err(source.invalid(
+                &path.key("mass_g"),
+                format!(
+                    "a weight of {} g reads 0.00 g in every report and changes nothing a scale \
+                     could show: give at least {} g (negative for a hole)",
+                    crate::units::fmt_num(mass_g),
+                    limits::LEAST_MASS_G
+                ),
             ));
         }
         let coords = [

@@ -102,6 +102,24 @@ pub enum SimError {
         /// What to change, for this model and integrator: only the settings that change it.
         advice: &'static str,
     },
+    /// The whole command would take too long: its flights' work together.
+    #[error(
+        "{count} would fly {flights} flights of up to {per_flight:.2e} element-load evaluations each: {evaluations:.2e} in all, and one command may take at most {max:.0e} (about ten hours of one core): {advice}"
+    )]
+    CommandTooMuchWork {
+        /// Evaluations asked for, in all.
+        evaluations: f64,
+        /// Flights.
+        flights: usize,
+        /// The most one flight takes.
+        per_flight: f64,
+        /// The limit.
+        max: f64,
+        /// The flights as asked for (`--throws 100000000`).
+        count: String,
+        /// What to change.
+        advice: String,
+    },
     /// The rigid-body model's time step does not resolve the spin at release.
     #[error(
         "`--dt` = {} s is too coarse for the rigid-body model: it gives {} steps per revolution at the release spin of {} Hz, and the model needs at least {}: use --dt {} s or less",

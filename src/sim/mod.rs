@@ -37,7 +37,7 @@ pub use error::{DivergenceCause, Remedy, SimError};
 pub use hess::InflowSolve;
 pub use outcome::{DEFAULT_MIN_RANGE_M, Return};
 pub use record::{SampleBand, Span};
-pub use simulator::Simulator;
+pub use simulator::{FlightWork, Simulator, check_command_work};
 pub use summary::{Catch, FlightSummary};
 
 /// Spin below which the gyroscopic model no longer holds (rad/s): 1 Hz.

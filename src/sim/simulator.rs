@@ -10,7 +10,12 @@
 //! * at most [`Simulator::MAX_TABLE_ENTRIES`] element × spin-phase entries in the phase table
 //!   (its memory);
 //! * at most [`Simulator::MAX_LOAD_EVALUATIONS`] element-load evaluations in one flight (its
-//!   time: elements × phases × load refreshes, four a step for RK4).
+//!   time: elements × phases × load refreshes, four a step for RK4);
+//! * and a whole command (a scatter, a map, a search) at most
+//!   [`Simulator::MAX_COMMAND_EVALUATIONS`] in all its flights
+//!   ([`Simulator::check_command_work`]).
+//!
+//! All of them count from one estimate of a flight's cost, [`Simulator::flight_work`].
 //!
 //! **Divergence.** A flight whose state goes non-finite, or whose mechanical energy per unit mass
 //! (½|V|² + g·Z + ½·Rg²·ω², translational, potential and spin) grows past four times what the
@@ -46,6 +51,8 @@ pub struct Simulator {
     body_table: BodyTable,
     rigid_body: RigidBody,
     elements: usize,
+    /// The most element-load evaluations one flight may take.
+    flight_evaluations: f64,
 }
 
 impl std::fmt::Debug for Simulator {
@@ -70,6 +77,11 @@ impl Simulator {
     /// measured 30 ns against 9 ns (a 2,006-element design, one core), so that the bound above
     /// stands for the same two seconds in both models.
     pub const RIGID_EVALUATION_COST: f64 = 3.3;
+    /// The most element-load evaluations one command may take across all its flights, at the
+    /// most each flight may take (about ten hours of one core): the documented largest scatter,
+    /// 100,000,000 throws of a built-in design at the coarse preset (up to 3.2e12), fits; days of
+    /// work are refused up front.
+    pub const MAX_COMMAND_EVALUATIONS: f64 = 4e12;
 
     /// Validates `config` and the body, bounds the work, and builds the spin-phase table.
     pub fn new(boomerang: &Boomerang, config: &SimConfig) -> Result<Simulator, SimError> {
@@ -80,7 +92,7 @@ impl Simulator {
                 reason,
             });
         }
-        let steps = (config.t_max_s / config.dt_s * (1.0 - 1e-12)).ceil();
+        let steps = Self::flight_steps(config);
         if steps > Self::MAX_STEPS as f64 {
             return Err(SimError::TooManySteps {
                 steps,
@@ -106,6 +118,52 @@ impl Simulator {
                 max: Self::MAX_TABLE_ENTRIES,
             });
         }
+        let work = Self::flight_work(config, elements);
+        if work.evaluations > Self::MAX_LOAD_EVALUATIONS {
+            return Err(SimError::TooMuchWork {
+                evaluations: work.evaluations,
+                elements,
+                phases,
+                refreshes: work.refreshes,
+                per_refresh: work.per_refresh,
+                max: Self::MAX_LOAD_EVALUATIONS,
+                breakdown: work.breakdown,
+                advice: work.advice,
+            });
+        }
+        Ok(Simulator {
+            config: *config,
+            mass: boomerang.mass,
+            table: PhaseTable::new(boomerang, phases),
+            body: Body {
+                mass_kg: boomerang.mass.mass_kg,
+                i3_kg_m2: boomerang.mass.i3_kg_m2,
+                gravity_m_s2: config.gravity_m_s2,
+            },
+            body_table: BodyTable::new(boomerang),
+            rigid_body: rigid::rigid_body(boomerang, config.gravity_m_s2),
+            elements,
+            flight_evaluations: work.evaluations,
+        })
+    }
+
+    /// The most time steps one flight may take with `config`: t_max / Δt, rounded up.
+    pub fn flight_steps(config: &SimConfig) -> f64 {
+        (config.t_max_s / config.dt_s * (1.0 - 1e-12)).ceil()
+    }
+
+    /// The most work one flight of `elements` foil elements may take with `config`: the
+    /// per-flight cost estimate of each model, in element-load evaluations counted at a
+    /// phase-table evaluation's cost, over [`Simulator::flight_steps`]. Every bound on work (one
+    /// flight's, a whole command's) is made from this one estimate.
+    pub fn flight_work(config: &SimConfig, elements: usize) -> FlightWork {
+        let steps = Self::flight_steps(config);
+        // The rigid-body model has no phase table: every load evaluation is one pass over the
+        // elements.
+        let phases = match config.model {
+            Model::Hess => config.phases,
+            Model::Rigid => 1,
+        };
         let refreshes = match (config.model, config.integrator) {
             (Model::Hess, Integrator::Euler) => (steps / config.refresh as f64).ceil(),
             (Model::Hess, Integrator::Rk4) | (Model::Rigid, _) => 4.0 * steps,
@@ -136,32 +194,39 @@ impl Simulator {
                 "use a larger --dt, a shorter --t-max or a design with fewer elements",
             ),
         };
-        let evaluations = refreshes * per_refresh as f64 * entries as f64 * cost;
-        if evaluations > Self::MAX_LOAD_EVALUATIONS {
-            return Err(SimError::TooMuchWork {
-                evaluations,
-                elements,
-                phases,
-                refreshes,
-                per_refresh,
-                max: Self::MAX_LOAD_EVALUATIONS,
-                breakdown,
-                advice,
-            });
+        let entries = elements.saturating_mul(phases);
+        FlightWork {
+            evaluations: refreshes * per_refresh as f64 * entries as f64 * cost,
+            refreshes,
+            per_refresh,
+            breakdown,
+            advice,
         }
-        Ok(Simulator {
-            config: *config,
-            mass: boomerang.mass,
-            table: PhaseTable::new(boomerang, phases),
-            body: Body {
-                mass_kg: boomerang.mass.mass_kg,
-                i3_kg_m2: boomerang.mass.i3_kg_m2,
-                gravity_m_s2: config.gravity_m_s2,
-            },
-            body_table: BodyTable::new(boomerang),
-            rigid_body: rigid::rigid_body(boomerang, config.gravity_m_s2),
-            elements,
-        })
+    }
+
+    /// The most element-load evaluations one flight may take ([`Simulator::flight_work`]).
+    pub fn flight_evaluations(&self) -> f64 {
+        self.flight_evaluations
+    }
+
+    /// Refuses a command that would fly `flights` flights with this simulator when their work,
+    /// at the most each flight may take, exceeds [`Simulator::MAX_COMMAND_EVALUATIONS`].
+    /// `count` names the flights as the user asked for them (`--throws 1000000`), `fewer` says
+    /// how to ask for fewer.
+    pub fn check_command_work(
+        &self,
+        flights: usize,
+        count: &str,
+        fewer: &str,
+    ) -> Result<(), SimError> {
+        check_command_work(
+            flights as f64 * self.flight_evaluations,
+            flights,
+            self.flight_evaluations,
+            count,
+            fewer,
+            &self.config,
+        )
     }
 
     /// The settings it flies with.
@@ -293,6 +358,46 @@ impl Simulator {
             }
         }
     }
+}
+
+/// The most work one flight may take, and how it is counted ([`Simulator::flight_work`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlightWork {
+    /// Element-load evaluations, counted at a phase-table evaluation's cost.
+    pub evaluations: f64,
+    /// How many times the loads are computed.
+    pub refreshes: f64,
+    /// The most load evaluations a refresh may take.
+    pub per_refresh: usize,
+    /// How the count is made, in words.
+    pub breakdown: String,
+    /// What to change to make a flight cheaper, for this model and integrator.
+    pub advice: &'static str,
+}
+
+/// Refuses a command of `flights` flights that would take more than
+/// [`Simulator::MAX_COMMAND_EVALUATIONS`] element-load evaluations in all (`evaluations`, the
+/// most each flight may take summed; `per_flight` the most one of them takes).
+pub fn check_command_work(
+    evaluations: f64,
+    flights: usize,
+    per_flight: f64,
+    count: &str,
+    fewer: &str,
+    config: &SimConfig,
+) -> Result<(), SimError> {
+    if evaluations <= Simulator::MAX_COMMAND_EVALUATIONS {
+        return Ok(());
+    }
+    let cheaper = Simulator::flight_work(config, 0).advice;
+    Err(SimError::CommandTooMuchWork {
+        evaluations,
+        flights,
+        per_flight,
+        max: Simulator::MAX_COMMAND_EVALUATIONS,
+        count: count.to_string(),
+        advice: format!("{fewer}, or make each flight cheaper: {cheaper}"),
+    })
 }
 
 #[cfg(test)]

@@ -30,6 +30,7 @@ mod mass_properties;
 mod names;
 mod out_format;
 mod params;
+mod plan_and_work;
 mod plan_form;
 mod plan_sheet;
 mod readme_commands;

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::scatter::{Draws, Forgiveness, SCATTER_CHUNK, Share, comes_back, fly_all};
 use super::{Axis, BatchError, Control, DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
 use crate::design::{ArmTuning, Design, Param, Tuning};
-use crate::sim::{FlightSummary, SimConfig, SimError, Simulator};
+use crate::sim::{FlightSummary, SimConfig, SimError, Simulator, check_command_work};
 use crate::throw::{Throw, ThrowParam};
 
 /// What a map cell shows.
@@ -389,6 +389,32 @@ pub fn compute_map(
 
     let indices: Vec<usize> = (0..cells).filter(|i| shard.has(*i)).collect();
     let total = indices.len() * spec.flights_per_cell();
+    // The whole map's work, each cell at the most its variant's flights may take.
+    let (mut work, mut per_flight) = (0.0_f64, 0.0_f64);
+    for &i in &indices {
+        let (ix, iy) = cell_at(i);
+        if let Some(Ok(sim)) = &simulators[variant_of(ix, iy)] {
+            work += spec.flights_per_cell() as f64 * sim.flight_evaluations();
+            per_flight = per_flight.max(sim.flight_evaluations());
+        }
+    }
+    check_command_work(
+        work,
+        total,
+        per_flight,
+        &format!(
+            "the map's {} cells × {} flights each",
+            indices.len(),
+            spec.flights_per_cell()
+        ),
+        if spec.flights_per_cell() > 1 {
+            "use fewer cells (the axes' counts, or --shard K/N to split the map) or fewer --throws"
+        } else {
+            "use fewer cells (the axes' counts, or --shard K/N to split the map)"
+        },
+        config,
+    )
+    .map_err(BatchError::Sim)?;
     let out: Option<Vec<MapCell>> = indices
         .par_iter()
         .map(|&i| {

@@ -237,6 +237,12 @@ pub fn fly_scatter_chunks(
             max: MAX_FLIGHTS,
         });
     }
+    sim.check_command_work(
+        spec.throws,
+        &format!("--throws {}", spec.throws),
+        "use fewer --throws",
+    )
+    .map_err(BatchError::Sim)?;
     let chunk = chunk.max(1);
     let cancelled = || BatchError::Cancelled {
         done: control.done(),
