@@ -2,7 +2,6 @@
 //! segments meet, and the sweep over bounding boxes that finds overlapping pairs (strips, outline
 //! edges) in about linear time rather than by trying every pair.
 
-use super::plan_form::{cross, dist, sub, unit};
 use crate::input::{FieldPath, InputError, Source};
 
 /// Refuses a centreline that turns back on itself at a point (the next segment goes back along
@@ -140,40 +139,21 @@ pub fn first_pair_meeting(
     first
 }
 
-#[cfg(test)]
-mod tests {
-    use super::super::plan_form::{segments_cross, self_crossing};
+/// The distance between two plan points.
+pub(super) fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (b[0] - a[0]).hypot(b[1] - a[1])
+}
 
-    #[test]
-    fn the_sweep_finds_the_pair_trying_every_pair_finds() {
-        // Zig-zag polygons from a fixed sequence: some cross themselves, some not.
-        let mut seed = 7_u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let mut crossed = 0;
-        for _ in 0..200 {
-            let n = 3 + (next() * 12.0) as usize;
-            let poly: Vec<[f64; 2]> = (0..n).map(|_| [next() * 10.0, next() * 10.0]).collect();
-            let mut every = None;
-            'all: for i in 0..n {
-                for j in i + 2..n {
-                    if i == 0 && j == n - 1 {
-                        continue;
-                    }
-                    let (a, b, c, d) = (poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]);
-                    if segments_cross(a, b, c, d) {
-                        every = Some((i, j));
-                        break 'all;
-                    }
-                }
-            }
-            assert_eq!(self_crossing(&poly), every, "{poly:?}");
-            crossed += usize::from(every.is_some());
-        }
-        assert!(crossed > 20 && crossed < 200, "{crossed}");
-    }
+pub(super) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+pub(super) fn unit(a: [f64; 2]) -> [f64; 2] {
+    let n = a[0].hypot(a[1]);
+    [a[0] / n, a[1] / n]
+}
+
+/// The cross product of (a − o) and (b − o).
+pub(super) fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 }

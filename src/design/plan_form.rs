@@ -33,6 +33,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::plan_checks::{cross, dist, sub, unit};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::units::{cm_to_m, deg_to_rad, in_to_cm, mm_to_cm, rad_to_deg};
 
@@ -257,21 +258,8 @@ impl Polyline {
     }
 }
 
-pub(super) fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (b[0] - a[0]).hypot(b[1] - a[1])
-}
-
-pub(super) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-    [a[0] - b[0], a[1] - b[1]]
-}
-
 fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] + b[0], a[1] + b[1]]
-}
-
-pub(super) fn unit(a: [f64; 2]) -> [f64; 2] {
-    let n = a[0].hypot(a[1]);
-    [a[0] / n, a[1] / n]
 }
 
 /// The outline's width as a function of arc length: linear pieces, then the rounded tip.
@@ -831,10 +819,6 @@ pub fn self_crossing(poly: &[[f64; 2]]) -> Option<(usize, usize)> {
     })
 }
 
-pub(super) fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-}
-
 /// Whether segments ab and cd cross at a point inside both (touching ends do not count).
 pub(super) fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let scale = dist(a, b).max(dist(c, d)).powi(2) * 1e-12;
@@ -955,6 +939,39 @@ mod tests {
         assert_eq!(hull.len(), 4);
         assert!(inside([1.5, 0.5], &hull));
         assert!(!inside([2.5, 0.5], &hull));
+    }
+
+    #[test]
+    fn the_sweep_finds_the_pair_trying_every_pair_finds() {
+        // Zig-zag polygons from a fixed sequence: some cross themselves, some not.
+        let mut seed = 7_u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut crossed = 0;
+        for _ in 0..200 {
+            let n = 3 + (next() * 12.0) as usize;
+            let poly: Vec<[f64; 2]> = (0..n).map(|_| [next() * 10.0, next() * 10.0]).collect();
+            let mut every = None;
+            'all: for i in 0..n {
+                for j in i + 2..n {
+                    if i == 0 && j == n - 1 {
+                        continue;
+                    }
+                    let (a, b, c, d) = (poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]);
+                    if segments_cross(a, b, c, d) {
+                        every = Some((i, j));
+                        break 'all;
+                    }
+                }
+            }
+            assert_eq!(self_crossing(&poly), every, "{poly:?}");
+            crossed += usize::from(every.is_some());
+        }
+        assert!(crossed > 20 && crossed < 200, "{crossed}");
     }
 
     #[test]

@@ -147,6 +147,13 @@ fn solve_reads_every_name_of_the_registry() {
     let design = common::design("classic2d");
     for p in Param::every(&design) {
         let name = p.name(&design);
+        // The release phase changes nothing under Hess's model, so it is searched under the
+        // rigid model's.
+        let model = if name == "release-phase" {
+            "rigid"
+        } else {
+            "hess"
+        };
         let out = common::boomsim()
             .args([
                 "solve",
@@ -156,6 +163,8 @@ fn solve_reads_every_name_of_the_registry() {
                 "3",
                 "--format",
                 "json",
+                "--model",
+                model,
             ])
             .output()
             .expect("runs");
