@@ -33,6 +33,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::plan_checks::{cross, dist, sub, unit};
 use crate::input::{FieldPath, InputError, Limits, Source};
 use crate::units::{cm_to_m, deg_to_rad, in_to_cm, mm_to_cm, rad_to_deg};
 
@@ -257,21 +258,8 @@ impl Polyline {
     }
 }
 
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (b[0] - a[0]).hypot(b[1] - a[1])
-}
-
-fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-    [a[0] - b[0], a[1] - b[1]]
-}
-
 fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] + b[0], a[1] + b[1]]
-}
-
-fn unit(a: [f64; 2]) -> [f64; 2] {
-    let n = a[0].hypot(a[1]);
-    [a[0] / n, a[1] / n]
 }
 
 /// The outline's width as a function of arc length: linear pieces, then the rounded tip.
@@ -530,6 +518,7 @@ pub fn cut(
                 }
                 cm.push([x, y]);
             }
+            super::plan_checks::check_centreline(source, &path.key(key), &cm)?;
             cm
         }
         None => {
@@ -816,30 +805,25 @@ fn outline(line: &Polyline, chord: &ChordLaw, count: usize, start: f64, span: f6
     }
 }
 
-/// Two edges of a closed polygon that cross (not neighbours), if any.
+/// Two edges of a closed polygon that cross (not neighbours), if any: the first pair (i, j),
+/// i < j, in the polygon's order.
 pub fn self_crossing(poly: &[[f64; 2]]) -> Option<(usize, usize)> {
     let n = poly.len();
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
-                continue;
-            }
-            let (c, d) = (poly[j], poly[(j + 1) % n]);
-            if segments_cross(a, b, c, d) {
-                return Some((i, j));
-            }
-        }
-    }
-    None
-}
-
-fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    let edge = |i: usize| (poly[i], poly[(i + 1) % n]);
+    let boxes: Vec<[f64; 4]> = (0..n)
+        .map(|i| {
+            let (a, b) = edge(i);
+            super::plan_checks::bounding_box(&[a, b])
+        })
+        .collect();
+    super::plan_checks::first_pair_meeting(&boxes, |i, j| {
+        let ((a, b), (c, d)) = (edge(i), edge(j));
+        j >= i + 2 && !(i == 0 && j == n - 1) && segments_cross(a, b, c, d)
+    })
 }
 
 /// Whether segments ab and cd cross at a point inside both (touching ends do not count).
-fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+pub(super) fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let scale = dist(a, b).max(dist(c, d)).powi(2) * 1e-12;
     let (d1, d2) = (cross(c, d, a), cross(c, d, b));
     let (d3, d4) = (cross(a, b, c), cross(a, b, d));
@@ -958,6 +942,39 @@ mod tests {
         assert_eq!(hull.len(), 4);
         assert!(inside([1.5, 0.5], &hull));
         assert!(!inside([2.5, 0.5], &hull));
+    }
+
+    #[test]
+    fn the_sweep_finds_the_pair_trying_every_pair_finds() {
+        // Zig-zag polygons from a fixed sequence: some cross themselves, some not.
+        let mut seed = 7_u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut crossed = 0;
+        for _ in 0..200 {
+            let n = 3 + (next() * 12.0) as usize;
+            let poly: Vec<[f64; 2]> = (0..n).map(|_| [next() * 10.0, next() * 10.0]).collect();
+            let mut every = None;
+            'all: for i in 0..n {
+                for j in i + 2..n {
+                    if i == 0 && j == n - 1 {
+                        continue;
+                    }
+                    let (a, b, c, d) = (poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]);
+                    if segments_cross(a, b, c, d) {
+                        every = Some((i, j));
+                        break 'all;
+                    }
+                }
+            }
+            assert_eq!(self_crossing(&poly), every, "{poly:?}");
+            crossed += usize::from(every.is_some());
+        }
+        assert!(crossed > 20 && crossed < 200, "{crossed}");
     }
 
     #[test]

@@ -33,6 +33,7 @@ mod names;
 mod out_format;
 mod out_paths;
 mod params;
+mod plan_and_work;
 mod plan_form;
 mod plan_sheet;
 mod readme_commands;
