@@ -14,7 +14,8 @@ fn figures(c: &mut Criterion) {
     let design = Design::builtin("classic2d").expect("built-in design");
     let boomerang = design.boomerang();
     let throw = design.throw.expect("the sample throw");
-    let flight = Simulator::new(&boomerang, &SimConfig::default())
+    let config = SimConfig::default();
+    let flight = Simulator::new(&boomerang, &config)
         .unwrap()
         .fly(&throw)
         .unwrap();
@@ -23,6 +24,7 @@ fn figures(c: &mut Criterion) {
         boomerang: &boomerang,
         throw: &throw,
         flight: &flight,
+        config: &config,
     };
     let mut group = c.benchmark_group("render");
     group.sample_size(10);

@@ -2,17 +2,26 @@
 //! sample throw with Hess's model and the momentum inflow (PHYSICS.md section 11), drawn by the
 //! compare figure with the two designs as its sides. Without inflow the two paths are one.
 //! Run with `cargo run --release --example arm_wake [OUT.png]` (default
-//! `docs/arm-wake-tri3-hex6.png`).
+//! `docs/arm-wake-tri3-hex6.png`). The figure tests include this file to check that the README's
+//! image is what [`draw`] draws now.
 
 use boomsim::design::Design;
 use boomsim::render::{CompareReport, FigureOptions, encode_png, render_compare_rgb};
 use boomsim::sim::compare::{Side, compare_sides};
 use boomsim::sim::{Inflow, SimConfig};
 
+#[allow(dead_code)]
 fn main() -> anyhow::Result<()> {
     let out = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "docs/arm-wake-tri3-hex6.png".to_string());
+    std::fs::write(&out, encode_png(&draw()?)?)?;
+    println!("{out}");
+    Ok(())
+}
+
+/// The figure, as the README shows it.
+pub fn draw() -> anyhow::Result<image::RgbImage> {
     let tri3 = Design::builtin("tri3").expect("a built-in design");
     let hex6 = Design::builtin("hex6").expect("a built-in design");
     let throw = tri3.throw.expect("tri3 carries its sample throw");
@@ -42,8 +51,5 @@ fn main() -> anyhow::Result<()> {
         throw: &throw,
         comparison: &comparison,
     };
-    let image = render_compare_rgb(&report, &FigureOptions::default())?;
-    std::fs::write(&out, encode_png(&image)?)?;
-    println!("{out}");
-    Ok(())
+    Ok(render_compare_rgb(&report, &FigureOptions::default())?)
 }

@@ -16,7 +16,7 @@ use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
 use super::sides::SidesArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
-use crate::render::{self, CompareReport, Figure, FigureOptions, FlightReport, View};
+use crate::render::{self, CompareReport, Figure, FigureOptions, FlightReport, PrintedSize, View};
 use crate::sim::Simulator;
 
 /// Figures on the command line.
@@ -94,9 +94,11 @@ pub struct RenderArgs {
     /// A figure to draw; repeat for several. Default: all seven (`compare` only when asked for).
     #[arg(long = "figure", value_enum, value_name = "NAME")]
     pub figures: Vec<FigureArg>,
-    /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size, allow_hyphen_values = true)]
-    pub size: (u32, u32),
+    /// Image size: pixels, WIDTHxHEIGHT (1200x900), or a printed size in inches, centimetres or
+    /// millimetres (3.4x2.55in, 8.6x6.5cm, 86x65mm): the SVG and PDF come out at that size,
+    /// every text at least 7 pt, laid out at 150 pixels to the inch (the PNG's pixels).
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_figure_size, allow_hyphen_values = true)]
+    pub size: FigureSize,
     /// 3-D view: tilt above the ground (degrees, 0 to 90). Only the trajectory3d figure
     /// changes with the view; every figure asked for is still drawn and rewritten (the others
     /// the same as before): give --figure trajectory3d to write the 3-D one only.
@@ -110,6 +112,80 @@ pub struct RenderArgs {
     /// Image format.
     #[arg(long, value_enum, default_value = "png")]
     pub format: ImageFormat,
+}
+
+/// A figure's size as given: pixels, or a printed size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FigureSize {
+    /// Width and height in pixels.
+    Pixels(u32, u32),
+    /// A size on paper.
+    Printed(PrintedSize),
+}
+
+/// Units of a printed size, in inches each.
+const PRINTED_UNITS: [(&str, f64); 3] = [("in", 1.0), ("cm", 1.0 / 2.54), ("mm", 1.0 / 25.4)];
+
+/// Parses `--size`: `WxH` in pixels (as [`parse_size`]), or `WxHin`, `WxHcm`, `WxHmm` (the unit
+/// after the height, or after both numbers) for a printed size, checked so that it is laid out
+/// in at least the least pixel size.
+pub fn parse_figure_size(s: &str) -> Result<FigureSize, String> {
+    let t = s.trim();
+    let Some((unit, per)) = PRINTED_UNITS
+        .iter()
+        .find(|(u, _)| t.to_ascii_lowercase().ends_with(u))
+        .copied()
+    else {
+        return parse_size(s).map(|(w, h)| FigureSize::Pixels(w, h));
+    };
+    let body = &t[..t.len() - unit.len()];
+    let (w, h) = body.split_once(['x', 'X']).ok_or_else(|| {
+        format!(
+            "expected WIDTHxHEIGHT with a unit, e.g. 3.4x2.55in, 8.6x6.5cm or 86x65mm, not `{s}`"
+        )
+    })?;
+    let w = w.trim();
+    let w = w
+        .strip_suffix(unit)
+        .or_else(|| w.strip_suffix(&unit.to_ascii_uppercase()))
+        .unwrap_or(w);
+    let num = |v: &str| -> Result<f64, String> {
+        let n: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{}` is not a number of {unit}", v.trim()))?;
+        if n.is_finite() && n > 0.0 {
+            Ok(n)
+        } else {
+            Err(format!("`{}` is not a positive number of {unit}", v.trim()))
+        }
+    };
+    let size = PrintedSize {
+        width_in: num(w)? * per,
+        height_in: num(h)? * per,
+    };
+    let (min_w, min_h) = PrintedSize::min_in();
+    let (px_w, px_h) = size.pixels();
+    let shown = |inches: f64| crate::units::trimmed(inches / per, 2);
+    if px_w < render::MIN_SIZE_PX.0 || px_h < render::MIN_SIZE_PX.1 {
+        return Err(format!(
+            "a printed size of {}x{}{unit} is too small to draw in: at least {}x{}{unit}",
+            shown(size.width_in),
+            shown(size.height_in),
+            crate::units::trimmed((min_w / per * 100.0).ceil() / 100.0, 2),
+            crate::units::trimmed((min_h / per * 100.0).ceil() / 100.0, 2),
+        ));
+    }
+    if px_w > render::MAX_SIDE_PX || px_h > render::MAX_SIDE_PX {
+        let max = render::MAX_SIDE_PX as f64 / render::vector::PDF_DPI as f64;
+        return Err(format!(
+            "a printed size of {}x{}{unit} is too large: at most {} {unit} a side",
+            shown(size.width_in),
+            shown(size.height_in),
+            crate::units::trimmed((max / per * 100.0).floor() / 100.0, 2),
+        ));
+    }
+    Ok(FigureSize::Printed(size))
 }
 
 fn parse_angle(s: &str, (lo, hi): (f64, f64)) -> Result<f64, String> {
@@ -147,15 +223,22 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         boomerang: &boomerang,
         throw: &scenario.throw,
         flight: &flight,
+        config: &scenario.config,
+    };
+    let base = match args.size {
+        FigureSize::Pixels(width_px, height_px) => FigureOptions {
+            width_px,
+            height_px,
+            ..FigureOptions::default()
+        },
+        FigureSize::Printed(size) => FigureOptions::printed(size),
     };
     let options = FigureOptions {
-        width_px: args.size.0,
-        height_px: args.size.1,
         view: View {
             pitch_deg: args.pitch,
             yaw_deg: args.yaw,
         },
-        ..FigureOptions::default()
+        ..base
     };
     let mut figures: Vec<Figure> = Vec::new();
     for f in &args.figures {
@@ -252,6 +335,44 @@ mod tests {
             parse_size("100x80")
         );
         assert!(parse_size("99999x480").unwrap_err().contains("too large"));
+    }
+
+    #[test]
+    fn printed_sizes_parse_in_inches_centimetres_and_millimetres() {
+        let inches = |s: &str| match parse_figure_size(s) {
+            Ok(FigureSize::Printed(p)) => (p.width_in, p.height_in),
+            other => panic!("{s}: {other:?}"),
+        };
+        assert_eq!(inches("3.4x2.55in"), (3.4, 2.55));
+        assert_eq!(inches("3.4inx2.55in"), (3.4, 2.55));
+        let (w, h) = inches("8.6x6.5cm");
+        assert!((w - 8.6 / 2.54).abs() < 1e-12 && (h - 6.5 / 2.54).abs() < 1e-12);
+        let (w, h) = inches("86x65mm");
+        assert!((w - 86.0 / 25.4).abs() < 1e-12 && (h - 65.0 / 25.4).abs() < 1e-12);
+        assert_eq!(
+            parse_figure_size("1200x900"),
+            Ok(FigureSize::Pixels(1200, 900))
+        );
+        let small = parse_figure_size("2x1.5in").unwrap_err();
+        assert!(
+            small.contains("too small") && small.contains("3.2x2.4in"),
+            "{small}"
+        );
+        assert!(
+            parse_figure_size("axbmm")
+                .unwrap_err()
+                .contains("not a number of mm")
+        );
+        assert!(
+            parse_figure_size("-3x2in")
+                .unwrap_err()
+                .contains("positive")
+        );
+        assert!(
+            parse_figure_size("100x100in")
+                .unwrap_err()
+                .contains("too large")
+        );
     }
 
     #[test]

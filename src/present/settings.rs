@@ -85,6 +85,37 @@ pub fn settings_words(c: &SimConfig) -> String {
     words
 }
 
+/// What a figure's header says of the settings that change a flight's numbers, nothing for the
+/// defaults, in the text report's words: the model when it is the rigid body (`rigid body`, with
+/// its `Δt` when not its default), the preset when it is not coarse (`preset fine`, or the steps
+/// when no preset matches), RK4 when asked for, and the arm wake when it is on (`arm wake:
+/// momentum inflow`).
+pub fn figure_settings_parts(c: &SimConfig) -> Vec<String> {
+    let mut parts = Vec::new();
+    match c.model {
+        Model::Rigid => {
+            parts.push(model_label(Model::Rigid).to_string());
+            if c.dt_s != SimConfig::rigid().dt_s {
+                parts.push(format!("Δt {} s", fmt_num(c.dt_s)));
+            }
+        }
+        Model::Hess => {
+            match c.preset_name() {
+                Some(Preset::Coarse) => {}
+                Some(p) => parts.push(format!("preset {}", p.name())),
+                None => parts.push(steps_words(c)),
+            }
+            if c.integrator == Integrator::Rk4 {
+                parts.push("RK4".to_string());
+            }
+        }
+    }
+    if !c.inflow.is_none() {
+        parts.push(inflow_words(c.inflow).to_string());
+    }
+    parts
+}
+
 /// The arm wake's setting in a reader's words: `no arm wake`, `arm wake: momentum inflow`.
 pub fn inflow_words(inflow: Inflow) -> &'static str {
     match inflow {
@@ -205,6 +236,25 @@ impl Refly<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_figure_names_the_model_the_wake_and_the_preset_only_when_not_the_defaults() {
+        assert!(figure_settings_parts(&SimConfig::default()).is_empty());
+        let wake = SimConfig {
+            inflow: Inflow::Momentum,
+            ..SimConfig::default()
+        };
+        assert_eq!(figure_settings_parts(&wake), ["arm wake: momentum inflow"]);
+        let fine = SimConfig {
+            inflow: Inflow::Momentum,
+            ..SimConfig::preset(Preset::Fine)
+        };
+        assert_eq!(
+            figure_settings_parts(&fine),
+            ["preset fine", "arm wake: momentum inflow"]
+        );
+        assert_eq!(figure_settings_parts(&SimConfig::rigid()), ["rigid body"]);
+    }
 
     #[test]
     fn the_default_settings_need_no_flags_and_each_other_setting_one() {

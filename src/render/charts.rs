@@ -10,8 +10,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::DrawResult;
 use super::layout::{
-    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, draw_legend, legend_height,
-    mark_at, mark_radius, padded_range, pixel_points, series_line,
+    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, legend_above, mark_radius,
+    padded_range, pixel_points, series_line,
 };
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
@@ -76,26 +76,25 @@ fn with_legend<DB: DrawingBackend>(
     ctx: &Context<'_>,
     items: &[LegendItem],
 ) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let (legend, rest) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend, ctx, items)?;
-    Ok(rest)
+    legend_above(area, ctx, items)
 }
 
 fn item(label: &str, colour: super::Rgb, dash: Dash) -> LegendItem {
     LegendItem::line(label, colour, dash)
 }
 
-/// Ticks of an angle axis over `lo..hi` (degrees): every 90° (45° when the span is under 180°,
-/// finer steps of 1, 2 or 5 times a power of ten when under 45°), so a full turn reads as one.
+/// Ticks of an angle axis over `lo..hi` (degrees): the finest of 1, 2, 5, 10, 15, 30, 45, 90, 180
+/// … degrees that gives at most [`MOST_ANGLE_TICKS`], so there are always at least three (a panel
+/// over −40…80° is labelled every 30°, a full turn every 90°).
 pub(super) fn angle_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let span = hi - lo;
-    let step = if span >= 360.0 {
-        90.0
-    } else if span >= 135.0 {
-        45.0
-    } else {
-        super::layout::nice_step(span / 6.0)
-    };
+    const STEPS: [f64; 12] = [
+        0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 45.0, 90.0, 180.0,
+    ];
+    let span = (hi - lo).max(1e-9);
+    let step = STEPS
+        .into_iter()
+        .find(|s| span / s <= MOST_ANGLE_TICKS as f64)
+        .unwrap_or_else(|| 90.0 * (span / 90.0 / MOST_ANGLE_TICKS as f64).ceil());
     let mut v = (lo / step).ceil() * step;
     let mut out = Vec::new();
     while v <= hi + 1e-9 {
@@ -104,6 +103,9 @@ pub(super) fn angle_ticks(lo: f64, hi: f64) -> Vec<f64> {
     }
     out
 }
+
+/// The most labelled ticks on an angle axis.
+pub(super) const MOST_ANGLE_TICKS: usize = 7;
 
 /// The flight's time span for the x axis (s).
 fn time_range(ctx: &Context<'_>) -> std::ops::Range<f64> {
@@ -119,11 +121,20 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
     type Angle = fn(&crate::sim::Sample) -> f64;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
-    let direction: (&str, super::Rgb, Dash, Angle) =
-        ("direction", pal.direction, Dash::Solid, |s| s.direction_deg);
+    // The legend says each angle's zero and sign where a reader could guess wrong: the direction
+    // is measured from into the wind, growing to the thrower's left; the elevation keeps Hess's
+    // sign (PHYSICS.md section 7), negative while climbing.
+    let direction: (&str, super::Rgb, Dash, Angle) = (
+        "direction (0° upwind, + left)",
+        pal.direction,
+        Dash::Solid,
+        |s| s.direction_deg,
+    );
     let others: [(&str, super::Rgb, Dash, Angle); 3] = [
         ("stand-up", pal.stand_up, Dash::Solid, |s| s.stand_up_deg),
-        ("elevation", pal.elevation, Dash::Long, |s| s.elevation_deg),
+        ("elevation (climbing < 0)", pal.elevation, Dash::Long, |s| {
+            s.elevation_deg
+        }),
         ("incidence", pal.incidence, Dash::Dot, |s| s.incidence_deg),
     ];
     let items: Vec<_> = others
@@ -208,58 +219,49 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Spin and speed against time in two panels over one time axis, each with its own grid: two
+/// y-axes on one chart would cross their curves where the scales happen to meet.
 pub(super) fn draw_spin_speed<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     ctx: &Context<'_>,
 ) -> DrawResult<DB> {
+    type Pick = fn(&crate::sim::Sample) -> f64;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
-    let area = with_legend(
-        area,
-        ctx,
-        &[
-            item("spin (left axis)", pal.spin, Dash::Solid),
-            item("speed (right axis)", pal.speed, Dash::Long),
-        ],
-    )?;
-    let top = |f: fn(&crate::sim::Sample) -> f64| samples.iter().map(f).fold(1.0, f64::max) * 1.1;
-    let mut chart = chart_builder(&area, ctx, true)
-        .build_cartesian_2d(time_range(ctx), 0.0..top(|s| s.spin_hz))?
-        .set_secondary_coord(time_range(ctx), 0.0..top(|s| s.speed_m_s));
-    style_mesh(&mut chart.configure_mesh(), ctx)
-        .x_label_formatter(&number)
-        .y_label_formatter(&number)
-        .y_label_style(ctx.text_of_series(ctx.small_px, pal.spin))
-        .x_desc("time (s)")
-        .y_desc("spin (Hz)")
-        .axis_desc_style(ctx.text(ctx.text_px))
-        .draw()?;
-    chart
-        .configure_secondary_axes()
-        .label_style(ctx.text_of_series(ctx.small_px, pal.speed))
-        .axis_desc_style(ctx.text(ctx.text_px))
-        .axis_style(ctx.stroke(pal.ink, ctx.hair))
-        .y_label_formatter(&number)
-        .y_desc("speed (m/s)")
-        .draw()?;
-    series_line(
-        chart.plotting_area(),
-        ctx,
-        samples.iter().map(|s| (s.t_s, s.spin_hz)),
-        ctx.stroke(pal.spin, ctx.line_w),
-        Dash::Solid,
-    )?;
-    let speed_top = top(|s| s.speed_m_s);
-    let spin_top = top(|s| s.spin_hz);
-    // The speed on the spin axis's scale, so it can be drawn on the primary coordinates.
-    let on_spin_axis = |v: f64| v / speed_top * spin_top;
-    series_line(
-        chart.plotting_area(),
-        ctx,
-        samples.iter().map(|s| (s.t_s, on_spin_axis(s.speed_m_s))),
-        ctx.stroke(pal.speed, ctx.line_w),
-        Dash::Long,
-    )?;
+    let panels: [(&str, super::Rgb, Dash, Pick); 2] = [
+        ("spin (Hz)", pal.spin, Dash::Solid, |s| s.spin_hz),
+        ("speed (m/s)", pal.speed, Dash::Long, |s| s.speed_m_s),
+    ];
+    let rows = area.split_evenly((2, 1));
+    let t = time_range(ctx);
+    for (i, ((name, colour, dash, pick), panel)) in panels.into_iter().zip(rows.iter()).enumerate()
+    {
+        let top = samples.iter().map(pick).fold(1.0, f64::max) * 1.1;
+        let last = i == 1;
+        let mut builder = chart_builder(panel, ctx, false);
+        if !last {
+            builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
+        }
+        let mut chart = builder.build_cartesian_2d(t.clone(), 0.0..top)?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, ctx)
+            .x_label_formatter(&number)
+            .y_label_formatter(&number)
+            .y_labels(6)
+            .y_label_style(ctx.text_of_series(ctx.small_px, colour))
+            .y_desc(name);
+        if last {
+            mesh.x_desc("time (s)");
+        }
+        mesh.draw()?;
+        series_line(
+            chart.plotting_area(),
+            ctx,
+            samples.iter().map(|s| (s.t_s, pick(s))),
+            ctx.stroke(colour, ctx.line_w),
+            dash,
+        )?;
+    }
     Ok(())
 }
 
@@ -408,10 +410,20 @@ pub(super) fn draw_height<DB: DrawingBackend>(
         ),
     ];
     if let Some(c) = caught {
+        // From the side the catch sits at its distance along the downrange line, not at its
+        // distance from the thrower: the label says both.
+        let words = match across {
+            Across::Time => format!("caught {:.1} m from the thrower", c.distance_m),
+            Across::Downrange => format!(
+                "caught {:.1} m downrange ({:.1} m from the thrower)",
+                down(c.position_m),
+                c.distance_m
+            ),
+        };
         marks.push((
             (along(c.t_s, c.position_m), c.position_m[2]),
             Mark::Catch,
-            format!("caught {:.1} m from the thrower", c.distance_m),
+            words,
         ));
     }
     if let Some([lx, ly]) = summary.landing_point_m {
@@ -421,10 +433,28 @@ pub(super) fn draw_height<DB: DrawingBackend>(
             "landing".to_string(),
         ));
     }
+    // The marks, the greatest height last: where it falls on another mark (the range point at
+    // the top of a climb) it is lifted clear, with a hairline down to where it is.
+    let mut placed: Vec<(i32, i32)> = Vec::new();
+    marks.sort_by_key(|(_, mark, _)| *mark == Mark::Peak);
     for (at, mark, _) in &marks {
-        mark_at(plot, ctx, at, *mark)?;
         let (px, py) = plot.map_coordinate(at);
-        avoid.extend(box_pixels((px - r, py - r), (2 * r, 2 * r)));
+        let covered = placed
+            .iter()
+            .any(|(qx, qy)| (qx - px).pow(2) + (qy - py).pow(2) < (3 * r).pow(2));
+        let spot = if *mark == Mark::Peak && covered {
+            let lifted = (px, py - 3 * r);
+            plot.use_screen_coord().draw(&PathElement::new(
+                vec![(px, py), lifted],
+                ctx.stroke(pal.ink, ctx.hair),
+            ))?;
+            lifted
+        } else {
+            (px, py)
+        };
+        super::layout::draw_mark(&plot.use_screen_coord(), ctx, spot, *mark)?;
+        placed.push(spot);
+        avoid.extend(box_pixels((spot.0 - r, spot.1 - r), (2 * r, 2 * r)));
     }
     for (at, _, text) in &marks {
         clear_label(plot, at, text, &small, r + ctx.px(4.0), &mut avoid, &bounds)?;
@@ -442,8 +472,18 @@ mod tests {
             angle_ticks(-20.0, 400.0),
             vec![0.0, 90.0, 180.0, 270.0, 360.0]
         );
-        assert_eq!(angle_ticks(-10.0, 170.0), vec![0.0, 45.0, 90.0, 135.0]);
-        assert_eq!(angle_ticks(-5.0, 60.0), vec![0.0, 20.0, 40.0, 60.0]);
+        assert_eq!(
+            angle_ticks(-10.0, 170.0),
+            vec![0.0, 30.0, 60.0, 90.0, 120.0, 150.0]
+        );
+        assert_eq!(
+            angle_ticks(-5.0, 60.0),
+            vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+        );
+        // hex6 with the arm wake: −40…80° had two labelled ticks (0 and 50).
+        let ticks = angle_ticks(-40.0, 85.0);
+        assert!(ticks.len() >= 4, "{ticks:?}");
+        assert_eq!(ticks, vec![-30.0, 0.0, 30.0, 60.0]);
     }
 
     #[test]

@@ -17,8 +17,8 @@ use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::Dash;
 use super::layout::{
-    Context, LegendItem, draw_legend, ellipsized, fit_line, legend_height, padded_range,
-    series_line, smooth_line,
+    Context, LegendItem, Mark, ellipsized, fit_line, legend_above, padded_range, series_line,
+    smooth_line,
 };
 use super::trajectory3d::{fit_box, p, projection};
 use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
@@ -59,6 +59,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         boomerang: report.boomerang,
         throw: report.throw,
         flight: &b.flight,
+        config: &b.config,
     };
     let ctx = Context::new(Figure::Compare, &single, options);
     root.fill(&ctx.colour(options.palette.paper))?;
@@ -95,8 +96,9 @@ fn draw_header<DB: DrawingBackend>(
     // names the sides), cut with an ellipsis only if even that is too long.
     let title = ctx.bold(ctx.title_px);
     let generic = format!("{}  —  {}", report.design_name, Figure::Compare.heading());
+    // Not the classic pair: the legend names each side in full; the title says what it is.
     let named = (!classic(&c.sides))
-        .then(|| format!("{}  —  {} and {}", report.design_name, a.label, b.label));
+        .then(|| format!("{}  —  one throw flown two ways", report.design_name));
     let heading = match named {
         Some(h)
             if root
@@ -180,12 +182,38 @@ fn draw_header<DB: DrawingBackend>(
     Ok(root.split_vertically(y + gap).1)
 }
 
-fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> [LegendItem; 2] {
+/// A side in full: its model and every setting that is not the default (the arm wake, the preset,
+/// the steps), in the text report's words; `no arm wake` when only the other side has one.
+fn side_words(side: &FlownSide, other: &FlownSide) -> String {
+    let mut parts = vec![match side.config.model {
+        Model::Hess => "Hess's model".to_string(),
+        Model::Rigid => "rigid body".to_string(),
+    }];
+    parts.extend(
+        crate::present::figure_settings_parts(&side.config)
+            .into_iter()
+            .filter(|p| p != "rigid body"),
+    );
+    if side.config.inflow.is_none() && !other.config.inflow.is_none() {
+        parts.push(crate::present::inflow_words(side.config.inflow).to_string());
+    }
+    parts.join(", ")
+}
+
+fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> Vec<LegendItem> {
     let pal = &ctx.options.palette;
+    // The classic pair is named by its models; any other by its labels and each side in full.
     let [a, b] = if classic(sides) {
         ["Hess's model".to_string(), "rigid body".to_string()]
     } else {
-        [sides[0].label.clone(), sides[1].label.clone()]
+        [(0, 1), (1, 0)].map(|(i, j)| {
+            let words = side_words(&sides[i], &sides[j]);
+            if words == sides[i].label {
+                words
+            } else {
+                format!("{}: {words}", sides[i].label)
+            }
+        })
     };
     // A band beside a line says what it is; two bands need no words for it.
     let one_band = sides[0].bands.is_empty() != sides[1].bands.is_empty();
@@ -198,9 +226,10 @@ fn legend(ctx: &Context<'_>, sides: &[FlownSide; 2]) -> [LegendItem; 2] {
             LegendItem::area(label, colour)
         }
     };
-    [
+    vec![
         item(&a, &sides[0], pal.hess, Dash::Solid),
         item(&b, &sides[1], pal.rigid, second_dash(sides)),
+        LegendItem::mark("where each stops", Mark::Landing, pal),
     ]
 }
 
@@ -383,8 +412,7 @@ fn draw_series<DB: DrawingBackend>(
     until_s: f64,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
-    let (legend_area, rest) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend_area, ctx, &legend(ctx, sides))?;
+    let rest = legend_above(area, ctx, &legend(ctx, sides))?;
     let t_end = until_s.max(0.1);
     let panels: [(&str, Pick, PickBand); 3] = [
         ("stand-up (°)", |s| s.stand_up_deg, |b| b.stand_up_deg),
@@ -392,8 +420,8 @@ fn draw_series<DB: DrawingBackend>(
         ("spin (Hz)", |s| s.spin_hz, |b| b.spin_hz),
     ];
     let dash = second_dash(sides);
-    let rows = rest.split_evenly((3, 1));
-    for (i, ((name, pick, pick_band), panel)) in panels.into_iter().zip(rows.iter()).enumerate() {
+    let rows = rest.split_evenly((4, 1));
+    for ((name, pick, pick_band), panel) in panels.into_iter().zip(rows.iter()) {
         let within = |f: &Flight| -> Vec<(f64, f64)> {
             f.samples
                 .iter()
@@ -418,11 +446,8 @@ fn draw_series<DB: DrawingBackend>(
             0.06,
             (0.0, 1.0),
         );
-        let last = i == 2;
         let mut builder = chart_builder(panel, ctx, false);
-        if !last {
-            builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
-        }
+        builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
         let mut chart = builder.build_cartesian_2d(0.0..t_end, lo..hi)?;
         let mut mesh = chart.configure_mesh();
         style_mesh(&mut mesh, ctx)
@@ -430,9 +455,6 @@ fn draw_series<DB: DrawingBackend>(
             .y_label_formatter(&number)
             .y_labels(5)
             .y_desc(name);
-        if last {
-            mesh.x_desc("time (s), over the span both fly");
-        }
         mesh.draw()?;
         let plot = chart.plotting_area();
         // Side B first, side A over it.
@@ -452,7 +474,58 @@ fn draw_series<DB: DrawingBackend>(
             }
         }
     }
-    Ok(())
+    draw_separation(&rows[3], ctx, sides, t_end)
+}
+
+/// The last panel: how far apart the two paths are (m) against time, with the 1 m at which the
+/// header says they part marked, so the header's "1 m apart at 2.53 s" can be read off.
+fn draw_separation<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+    sides: &[FlownSide; 2],
+    t_end: f64,
+) -> DrawResult<DB> {
+    use crate::sim::compare::{PARTED_M, distances};
+    let pal = &ctx.options.palette;
+    let apart: Vec<(f64, f64)> = distances(&sides[0].flight, &sides[1].flight)
+        .into_iter()
+        .filter(|(t, _)| *t <= t_end + 1e-9)
+        .collect();
+    let top = apart.iter().map(|(_, d)| *d).fold(PARTED_M, f64::max) * 1.1;
+    let mut chart = chart_builder(panel, ctx, false).build_cartesian_2d(0.0..t_end, 0.0..top)?;
+    let mut mesh = chart.configure_mesh();
+    style_mesh(&mut mesh, ctx)
+        .x_label_formatter(&number)
+        .y_label_formatter(&number)
+        .y_labels(5)
+        .y_desc("apart (m)")
+        .x_desc("time (s), over the span both fly");
+    mesh.draw()?;
+    let plot = chart.plotting_area();
+    series_line(
+        plot,
+        ctx,
+        [(0.0, PARTED_M), (t_end, PARTED_M)],
+        ctx.stroke(pal.release_height, ctx.hair * 2),
+        Dash::Short,
+    )?;
+    let (x, y) = plot.map_coordinate(&(0.0, PARTED_M));
+    plot.use_screen_coord().draw(&Text::new(
+        format!("{} m", crate::units::trimmed(PARTED_M, 1)),
+        (x + ctx.px(4.0), y - ctx.px(2.0)),
+        ctx.text(ctx.small_px)
+            .pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Bottom,
+            )),
+    ))?;
+    series_line(
+        plot,
+        ctx,
+        apart,
+        ctx.stroke(pal.ink, ctx.line_w),
+        Dash::Solid,
+    )
 }
 
 /// A banded side: filled between the least and the greatest value over a turn about each

@@ -7,6 +7,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+pub(super) use super::legend::{legend_above, wrap_parts};
+
 use super::font::FAMILY;
 use super::vector::SUPERSAMPLE;
 use super::{DrawResult, Figure, FigureOptions, FlightReport, Rgb};
@@ -58,10 +60,16 @@ pub const MIN_TEXT_EM_PX: f64 = 11.0;
 
 impl Sizes {
     pub fn new(w: u32, h: u32) -> Sizes {
+        Sizes::with_least_em(w, h, MIN_TEXT_EM_PX)
+    }
+
+    /// As [`Sizes::new`], no text's em under `least_em_px` image pixels (a printed figure's
+    /// 7 pt).
+    pub fn with_least_em(w: u32, h: u32, least_em_px: f64) -> Sizes {
         let k = SUPERSAMPLE as f64;
         // 1 at 1000×750.
         let s = (w as f64 / 1000.0).min(h as f64 / 750.0);
-        let em = 1.24 * MIN_TEXT_EM_PX;
+        let em = 1.24 * least_em_px.max(MIN_TEXT_EM_PX);
         let px = |v: f64| ((v * k).round() as u32).max(1);
         Sizes {
             k,
@@ -87,7 +95,11 @@ impl<'a> Context<'a> {
         report: &'a FlightReport<'a>,
         options: &'a FigureOptions,
     ) -> Context<'a> {
-        let z = Sizes::new(options.width_px, options.height_px);
+        let z = Sizes::with_least_em(
+            options.width_px,
+            options.height_px,
+            options.min_text_em_px(),
+        );
         Context {
             figure,
             report,
@@ -106,6 +118,13 @@ impl<'a> Context<'a> {
     /// `v` image pixels in drawing pixels.
     pub fn px(&self, v: f64) -> i32 {
         (v * self.k).round() as i32
+    }
+
+    /// Whether the figure is laid out for print at a column's width ([`super::PrintedSize`]):
+    /// its 7 pt text fills more of the figure, so the header keeps to three short lines and the
+    /// legends to their marks' names (the header gives the numbers).
+    pub fn compact(&self) -> bool {
+        self.options.printed.is_some()
     }
 
     /// A data line made one image pixel heavier: markers, arrows, the legend's swatches.
@@ -262,34 +281,59 @@ pub(super) fn draw_header<DB: DrawingBackend>(
     let (w, _) = root.dim_in_pixel();
     let m = ctx.margin as i32;
     let gap = (ctx.text_px * 0.35).round() as i32;
-    let title = ctx.bold(ctx.title_px);
+    let title_px = if ctx.compact() {
+        ctx.text_px
+    } else {
+        ctx.title_px
+    };
+    let title = ctx.bold(title_px);
     let body = ctx.text(ctx.text_px);
     let avail = w.saturating_sub(2 * ctx.margin);
-    // Hess's model is the default and goes unnamed; the rigid body is said.
-    let model = match ctx.report.flight.model {
-        crate::sim::Model::Hess => "",
-        crate::sim::Model::Rigid => "  (rigid-body model)",
+    let heading = format!("{}  —  {}", ctx.report.design_name, ctx.figure.heading());
+    // What changes the numbers, when not the defaults (the model, the arm wake, the preset), in
+    // the text report's words: in the title where it fits, else a line of its own.
+    let settings = crate::present::figure_settings_parts(ctx.report.config);
+    let mut lines: Vec<(String, &TextStyle<'_>, f64)> = Vec::new();
+    let with_settings = format!("{heading}  ({})", settings.join(", "));
+    let fits_title = |t: &str| {
+        root.estimate_text_size(t, &title)
+            .is_ok_and(|(tw, _)| tw <= avail)
     };
-    let heading = format!(
-        "{}  —  {}{model}",
-        ctx.report.design_name,
-        ctx.figure.heading()
-    );
+    if settings.is_empty() {
+        lines.push((ellipsized(root, &heading, &title, avail), &title, title_px));
+    } else if fits_title(&with_settings) {
+        lines.push((with_settings, &title, title_px));
+    } else {
+        lines.push((ellipsized(root, &heading, &title, avail), &title, title_px));
+        for l in wrap_parts(root, &settings, settings.len(), &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+    }
     // The plan describes the design; every other figure the throw and its flight.
     let (first, second) = if ctx.figure == Figure::Plan {
         (ctx.design_parts(), ctx.design_counts())
     } else {
         (ctx.throw_parts(), ctx.summary_parts())
     };
-    let throw = fit_line(root, &first, 5, &body, avail);
-    let summary = fit_line(root, &second, 3, &body, avail);
+    if ctx.compact() {
+        // One line each, as many parts as fit (at least the first two, cut if even they do not).
+        for parts in [&first, &second] {
+            let line = fit_line(root, parts, 2, &body, avail);
+            lines.push((ellipsized(root, &line, &body, avail), &body, ctx.text_px));
+        }
+    } else {
+        for l in wrap_parts(root, &first, 5, &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+        for l in wrap_parts(root, &second, 3, &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+    }
     let mut y = m;
-    root.draw_text(&heading, &title, (m, y))?;
-    y += ctx.title_px.round() as i32 + gap;
-    root.draw_text(&throw, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
-    root.draw_text(&summary, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
+    for (text, style, size) in &lines {
+        root.draw_text(text, style, (m, y))?;
+        y += size.round() as i32 + gap;
+    }
     // A hairline under the header.
     let grid = ctx.colour(ctx.options.palette.grid);
     root.draw(&PathElement::new(

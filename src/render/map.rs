@@ -326,8 +326,25 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &MapFigure<'_>) 
                 None => theme::NO_VALUE.rgb,
             },
         };
-        plot.draw(&Rectangle::new(
-            rect(c.ix, c.iy),
+        // Each cell reaches an image pixel into its neighbours: anti-aliased, two edges that
+        // merely meet each let the paper show through half a pixel, a light seam at every cell
+        // boundary that reads as a grid. Overlapping, the later cell's edge blends into the
+        // earlier cell's colour instead, so equal cells tile as one colour.
+        let [a, b] = rect(c.ix, c.iy);
+        let (pa, pb) = (plot.map_coordinate(&a), plot.map_coordinate(&b));
+        let k = SUPERSAMPLE as i32;
+        let ext = |inner: bool| if inner { k } else { 0 };
+        let (x0, x1) = (
+            pa.0.min(pb.0) - ext(c.ix > 0),
+            pa.0.max(pb.0) + ext(c.ix + 1 < nx),
+        );
+        // Screen y runs down: the cell above (iy + 1) is at smaller y.
+        let (y0, y1) = (
+            pa.1.min(pb.1) - ext(c.iy + 1 < ny),
+            pa.1.max(pb.1) + ext(c.iy > 0),
+        );
+        plot.use_screen_coord().draw(&Rectangle::new(
+            [(x0, y0), (x1, y1)],
             Look::colour(colour).filled(),
         ))?;
     }

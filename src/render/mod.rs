@@ -19,6 +19,7 @@ pub mod colours;
 mod compare;
 mod field;
 mod layout;
+mod legend;
 pub mod map;
 mod plan;
 pub mod plan_sheet;
@@ -36,7 +37,7 @@ use plotters::prelude::*;
 use thiserror::Error;
 
 use crate::design::Boomerang;
-use crate::sim::{Flight, Throw};
+use crate::sim::{Flight, SimConfig, Throw};
 use crate::theme;
 
 /// Smallest image the figures can be drawn in (pixels).
@@ -235,7 +236,7 @@ pub struct Palette {
     pub release_height: Rgb,
     /// The ground of the field figures. Default [`theme::GROUND`].
     pub ground: Rgb,
-    /// Accuracy circles. Default [`theme::ACCURACY_CIRCLE`].
+    /// Accuracy circles. Default a neutral mid grey, apart in hue from the catch and the path.
     pub accuracy_circle: Rgb,
     /// Aussie-round lines. Default [`theme::AUSSIE_LINE`].
     pub aussie_line: Rgb,
@@ -329,7 +330,9 @@ impl Default for Palette {
             catch_band: theme::CATCH_BAND.rgb,
             release_height: (70, 70, 70),
             ground: theme::GROUND.rgb,
-            accuracy_circle: theme::ACCURACY_CIRCLE.rgb,
+            // A neutral grey: the rings in green merged with the catch marker and the path's
+            // last seconds (viridis ends in green), what a thrower looks at most.
+            accuracy_circle: (150, 150, 150),
             aussie_line: theme::AUSSIE_LINE.rgb,
             wind: theme::WIND.rgb,
             thrower: theme::THROWER.rgb,
@@ -405,13 +408,45 @@ impl Default for View {
     }
 }
 
+/// A figure's size on paper (inches), for a journal column or a newsletter: the figure is laid
+/// out at [`vector::PDF_DPI`] pixels to the inch with every text at least [`MIN_PRINTED_TEXT_PT`],
+/// the SVG says its width and height in inches and the PDF page is that size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrintedSize {
+    /// Width (inches).
+    pub width_in: f64,
+    /// Height (inches).
+    pub height_in: f64,
+}
+
+/// The least text size of a figure given a printed size (points): a journal's smallest legible
+/// type.
+pub const MIN_PRINTED_TEXT_PT: f64 = 7.0;
+
+impl PrintedSize {
+    /// The pixels the figure is laid out in: [`vector::PDF_DPI`] to the inch.
+    pub fn pixels(self) -> (u32, u32) {
+        let px = |inches: f64| (inches * vector::PDF_DPI as f64).round() as u32;
+        (px(self.width_in), px(self.height_in))
+    }
+
+    /// The smallest printed size that is laid out in at least [`MIN_SIZE_PX`] (inches).
+    pub fn min_in() -> (f64, f64) {
+        let dpi = vector::PDF_DPI as f64;
+        (MIN_SIZE_PX.0 as f64 / dpi, MIN_SIZE_PX.1 as f64 / dpi)
+    }
+}
+
 /// Everything that decides how a figure looks.
 #[derive(Debug, Clone)]
 pub struct FigureOptions {
-    /// Width (pixels). Default 1200.
+    /// Width (pixels). Default 1200. For a [`PrintedSize`], its [`PrintedSize::pixels`].
     pub width_px: u32,
     /// Height (pixels). Default 900.
     pub height_px: u32,
+    /// The size on paper, when one was asked for (`--size 3.4x2.55in`): text at least
+    /// [`MIN_PRINTED_TEXT_PT`] and the SVG sized in inches. Default none: a screen figure.
+    pub printed: Option<PrintedSize>,
     /// The 3-D view. Default [`View::default`].
     pub view: View,
     /// Colours. Default the shared theme.
@@ -425,6 +460,7 @@ impl Default for FigureOptions {
         FigureOptions {
             width_px: 1200,
             height_px: 900,
+            printed: None,
             view: View::default(),
             palette: Palette::default(),
             field: FieldMarks::default(),
@@ -433,6 +469,47 @@ impl Default for FigureOptions {
 }
 
 impl FigureOptions {
+    /// Options for a figure printed at `size`: laid out in its [`PrintedSize::pixels`].
+    pub fn printed(size: PrintedSize) -> FigureOptions {
+        let (width_px, height_px) = size.pixels();
+        FigureOptions {
+            width_px,
+            height_px,
+            printed: Some(size),
+            ..FigureOptions::default()
+        }
+    }
+
+    /// The least em of any text (image pixels): [`layout::MIN_TEXT_EM_PX`] on screen, and
+    /// [`MIN_PRINTED_TEXT_PT`] at the layout's [`vector::PDF_DPI`] for a printed size.
+    pub fn min_text_em_px(&self) -> f64 {
+        match self.printed {
+            None => layout::MIN_TEXT_EM_PX,
+            // A hair over, so that rounding never leaves a text at 6.999 pt.
+            Some(_) => MIN_PRINTED_TEXT_PT / 72.0 * vector::PDF_DPI as f64 * 1.001,
+        }
+    }
+
+    /// A drawn document given the printed size, when there is one: its width and height in
+    /// inches (the view box, and so the drawing, unchanged).
+    fn sized_for_print(&self, svg: String) -> String {
+        match self.printed {
+            None => svg,
+            Some(p) => svg.replacen(
+                &format!(
+                    r#"<svg width="{}" height="{}" "#,
+                    self.width_px, self.height_px
+                ),
+                &format!(
+                    r#"<svg width="{}in" height="{}in" "#,
+                    crate::units::trimmed(p.width_in, 4),
+                    crate::units::trimmed(p.height_in, 4)
+                ),
+                1,
+            ),
+        }
+    }
+
     /// Checks the size against [`MIN_SIZE_PX`] and [`MAX_SIDE_PX`].
     pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
         if width > MAX_SIDE_PX || height > MAX_SIDE_PX {
@@ -456,6 +533,9 @@ pub struct FlightReport<'a> {
     pub throw: &'a Throw,
     /// The simulated flight.
     pub flight: &'a Flight,
+    /// The settings it was flown with: the header names the model, the arm wake and the preset
+    /// when they are not the defaults ([`crate::present::figure_settings_parts`]).
+    pub config: &'a SimConfig,
 }
 
 /// One throw flown on two sides, for the compare figure. The sides' labels (in the comparison)
@@ -479,11 +559,18 @@ pub fn render_compare_rgb(
     report: &CompareReport<'_>,
     options: &FigureOptions,
 ) -> Result<RgbImage, RenderError> {
-    vector::rasterise(&render_compare_svg(report, options)?)
+    vector::rasterise(&compare_document(report, options)?)
 }
 
 /// Draws the compare figure as an SVG document, text in DejaVu Sans.
 pub fn render_compare_svg(
+    report: &CompareReport<'_>,
+    options: &FigureOptions,
+) -> Result<String, RenderError> {
+    Ok(options.sized_for_print(compare_document(report, options)?))
+}
+
+fn compare_document(
     report: &CompareReport<'_>,
     options: &FigureOptions,
 ) -> Result<String, RenderError> {
@@ -498,7 +585,7 @@ pub fn render_compare_pdf(
     report: &CompareReport<'_>,
     options: &FigureOptions,
 ) -> Result<Vec<u8>, RenderError> {
-    vector::to_pdf(&render_compare_svg(report, options)?)
+    vector::to_pdf(&compare_document(report, options)?)
 }
 
 fn prepare_compare(
@@ -523,12 +610,21 @@ pub fn render_rgb(
     report: &FlightReport<'_>,
     options: &FigureOptions,
 ) -> Result<RgbImage, RenderError> {
-    vector::rasterise(&render_svg(figure, report, options)?)
+    vector::rasterise(&document(figure, report, options)?)
 }
 
 /// Draws `figure` as an SVG document of the options' size (drawn at [`vector::SUPERSAMPLE`]
 /// times the size inside its view box), text in DejaVu Sans.
 pub fn render_svg(
+    figure: Figure,
+    report: &FlightReport<'_>,
+    options: &FigureOptions,
+) -> Result<String, RenderError> {
+    Ok(options.sized_for_print(document(figure, report, options)?))
+}
+
+/// The drawn document at the options' pixel size (what the PNG and the PDF are made from).
+fn document(
     figure: Figure,
     report: &FlightReport<'_>,
     options: &FigureOptions,
@@ -547,7 +643,7 @@ pub fn render_pdf(
     report: &FlightReport<'_>,
     options: &FigureOptions,
 ) -> Result<Vec<u8>, RenderError> {
-    vector::to_pdf(&render_svg(figure, report, options)?)
+    vector::to_pdf(&document(figure, report, options)?)
 }
 
 /// Encodes an image as PNG bytes.

@@ -58,7 +58,10 @@ const PAD_MM: f64 = 12.0;
 const TITLE_MM: f64 = 30.0;
 /// The scale bar's length (mm).
 pub const SCALE_BAR_MM: f64 = 100.0;
-const FONT: &str = "DejaVu Sans";
+/// The font the plan names: DejaVu Sans (embedded in the PDF), else the viewer's sans-serif.
+const FONT: &str = "DejaVu Sans, sans-serif";
+/// The family usvg is told to use for the PDF (the bundled font).
+const PDF_FONT: &str = "DejaVu Sans";
 const LEADING_COLOUR: &str = "#c0392b";
 
 /// A plan laid out on pages.
@@ -87,7 +90,170 @@ pub enum PlanError {
 struct Drawing {
     width_mm: f64,
     height_mm: f64,
-    body: String,
+    /// Each piece of the drawing with the box (x0, y0, x1, y1, mm) it covers, in drawing order:
+    /// a tiled page carries only the pieces its window shows.
+    items: Vec<([f64; 4], String)>,
+}
+
+impl Drawing {
+    /// The whole drawing.
+    fn body(&self) -> String {
+        self.items.iter().map(|(_, svg)| svg.as_str()).collect()
+    }
+
+    /// The pieces that reach into the window `x0..x1` × `y0..y1` (mm), in drawing order.
+    fn window(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> String {
+        self.items
+            .iter()
+            .filter(|(b, _)| b[0] <= x1 && b[2] >= x0 && b[1] <= y1 && b[3] >= y0)
+            .map(|(_, svg)| svg.as_str())
+            .collect()
+    }
+}
+
+/// The box (x0, y0, x1, y1) of `points`, widened by `pad` on every side.
+fn bounds(points: &[[f64; 2]], pad: f64) -> [f64; 4] {
+    points
+        .iter()
+        .fold([f64::MAX, f64::MAX, f64::MIN, f64::MIN], |b, p| {
+            [
+                b[0].min(p[0] - pad),
+                b[1].min(p[1] - pad),
+                b[2].max(p[0] + pad),
+                b[3].max(p[1] + pad),
+            ]
+        })
+}
+
+/// The distance from `p` to the nearest edge of the closed polygon `poly`.
+fn boundary_distance(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len2 = dx * dx + dy * dy;
+            let t = if len2 > 0.0 {
+                (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// How far inside another piece of wood a point of an edge may be and still be drawn as an
+/// edge (m): the outlines meet along shared lines, where rounding puts a point either side.
+const EDGE_TOLERANCE_M: f64 = 2e-4;
+/// The length an edge is tested in (m).
+const EDGE_PIECE_M: f64 = 5e-4;
+
+/// Whether `p` lies inside `poly` by more than [`EDGE_TOLERANCE_M`].
+pub fn within_wood(p: [f64; 2], poly: &[[f64; 2]]) -> bool {
+    crate::design::plan_form::inside(p, poly) && boundary_distance(p, poly) > EDGE_TOLERANCE_M
+}
+
+/// The runs of `edge` (plan metres) that lie in none of `others` — where the edge is an edge of
+/// the cut piece, not a line across another arm's wood or the hub (a bevel line drawn there
+/// would run into the next arm). Tested in pieces of [`EDGE_PIECE_M`], each kept when its
+/// middle is not [`within_wood`] of another shape.
+pub fn clip_edge(edge: &[[f64; 2]], others: &[&[[f64; 2]]]) -> Vec<Vec<[f64; 2]>> {
+    let keep = |p: [f64; 2]| !others.iter().any(|o| within_wood(p, o));
+    let mut runs: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut run: Vec<[f64; 2]> = Vec::new();
+    for w in edge.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+        let n = ((len / EDGE_PIECE_M).ceil() as usize).max(1);
+        let at = |f: f64| [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+        for i in 0..n {
+            let (f0, f1) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
+            if keep(at(0.5 * (f0 + f1))) {
+                if run.is_empty() {
+                    run.push(at(f0));
+                }
+                // Within one segment the run is straight: only its ends are points.
+                if i + 1 == n {
+                    run.push(b);
+                }
+            } else if !run.is_empty() {
+                run.push(at(f0));
+                runs.push(std::mem::take(&mut run));
+            }
+        }
+    }
+    if run.len() > 1 {
+        runs.push(run);
+    }
+    runs.retain(|r| r.len() > 1);
+    runs
+}
+
+/// The edge marks of `design` (plan metres): for each arm (by index), the runs of its leading
+/// edge where the maker bevels — a plan-form arm's leading edge clipped to what is not another
+/// arm's wood or the hub ([`clip_edge`]), a hand-written arm's elements' leading edges whole.
+pub fn edge_marks(design: &Design) -> Vec<(usize, Vec<[f64; 2]>)> {
+    let shapes = wood(design);
+    let mut marks = Vec::new();
+    for (ai, arm) in design.arms.iter().enumerate() {
+        match &arm.plan {
+            Some(plan) => {
+                let others: Vec<&[[f64; 2]]> = shapes
+                    .iter()
+                    .filter(|(owner, _)| *owner != Some(ai))
+                    .map(|(_, s)| s.as_slice())
+                    .collect();
+                for run in clip_edge(&plan.leading_edge_m, &others) {
+                    marks.push((ai, run));
+                }
+            }
+            None => {
+                for e in design.arm_elements(ai) {
+                    let r = crate::design::plan_form::rectangle(
+                        e.position_m,
+                        e.span_dir,
+                        e.span_m,
+                        e.chord_m,
+                    );
+                    marks.push((ai, vec![r[3], r[2]]));
+                }
+            }
+        }
+    }
+    marks
+}
+
+/// The pieces of wood the plan's outline is the union of (plan metres), each with the arm it
+/// belongs to: plan-form arms' outlines, hand-written arms' element rectangles, and the hub (no
+/// arm) that joins plan-form arms at the middle.
+fn wood(design: &Design) -> Vec<(Option<usize>, Vec<[f64; 2]>)> {
+    let mut shapes = Vec::new();
+    let mut hub = vec![[0.0, 0.0]];
+    for (ai, arm) in design.arms.iter().enumerate() {
+        match &arm.plan {
+            Some(plan) => {
+                shapes.push((Some(ai), plan.outline_m.clone()));
+                hub.push(plan.outline_m[0]);
+                hub.push(plan.outline_m[plan.outline_m.len() - 1]);
+            }
+            None => {
+                for e in design.arm_elements(ai) {
+                    let r = crate::design::plan_form::rectangle(
+                        e.position_m,
+                        e.span_dir,
+                        e.span_m,
+                        e.chord_m,
+                    );
+                    shapes.push((Some(ai), r.to_vec()));
+                }
+            }
+        }
+    }
+    if hub.len() > 2 {
+        shapes.push((None, crate::design::plan_form::convex_hull(&hub)));
+    }
+    shapes
 }
 
 fn num(v: f64) -> String {
@@ -123,36 +289,13 @@ fn path_d(points: &[[f64; 2]], close: bool) -> String {
 /// Draws the plan of `design` (mass properties `b`) in its own millimetre coordinates.
 fn drawing(design: &Design, b: &Boomerang) -> Drawing {
     // The shapes in plan metres: plan-form arms' outlines and the hub, or element rectangles.
-    let mut shapes: Vec<Vec<[f64; 2]>> = Vec::new();
-    let mut leading: Vec<Vec<[f64; 2]>> = Vec::new();
-    let mut centrelines: Vec<Vec<[f64; 2]>> = Vec::new();
-    let mut hub = vec![[0.0, 0.0]];
-    for (ai, arm) in design.arms.iter().enumerate() {
-        match &arm.plan {
-            Some(plan) => {
-                shapes.push(plan.outline_m.clone());
-                leading.push(plan.leading_edge_m.clone());
-                centrelines.push(plan.centreline_m.clone());
-                hub.push(plan.outline_m[0]);
-                hub.push(plan.outline_m[plan.outline_m.len() - 1]);
-            }
-            None => {
-                for e in design.arm_elements(ai) {
-                    let r = crate::design::plan_form::rectangle(
-                        e.position_m,
-                        e.span_dir,
-                        e.span_m,
-                        e.chord_m,
-                    );
-                    leading.push(vec![r[3], r[2]]);
-                    shapes.push(r.to_vec());
-                }
-            }
-        }
-    }
-    if hub.len() > 2 {
-        shapes.push(crate::design::plan_form::convex_hull(&hub));
-    }
+    let shapes: Vec<Vec<[f64; 2]>> = wood(design).into_iter().map(|(_, s)| s).collect();
+    let leading: Vec<Vec<[f64; 2]>> = edge_marks(design).into_iter().map(|(_, r)| r).collect();
+    let centrelines: Vec<Vec<[f64; 2]>> = design
+        .arms
+        .iter()
+        .filter_map(|arm| arm.plan.as_ref().map(|p| p.centreline_m.clone()))
+        .collect();
     let all = shapes.iter().flatten();
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
     for p in all {
@@ -169,35 +312,51 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
     // Plan metres → drawing millimetres, y turned down.
     let at = |p: [f64; 2]| [ox + m_to_mm(p[0] - x0), PAD_MM + m_to_mm(y1 - p[1])];
     let to = |v: &[[f64; 2]]| v.iter().map(|&p| at(p)).collect::<Vec<_>>();
-    let mut s = String::new();
+    let mut items: Vec<([f64; 4], String)> = Vec::new();
     // The union's outline: every shape stroked, then every shape filled white over the strokes'
     // inner halves, which leaves the outer boundary.
-    let _ = writeln!(
-        s,
-        r#"<g fill="none" stroke="black" stroke-width="0.8" stroke-linejoin="round">"#
-    );
     for sh in &shapes {
-        let _ = writeln!(s, r#"<path d="{}"/>"#, path_d(&to(sh), true));
+        let mm = to(sh);
+        items.push((
+            bounds(&mm, 1.0),
+            format!(
+                "<path d=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"0.8\" stroke-linejoin=\"round\"/>\n",
+                path_d(&mm, true)
+            ),
+        ));
     }
-    let _ = writeln!(s, "</g>\n<g fill=\"white\" stroke=\"none\">");
     for sh in &shapes {
-        let _ = writeln!(s, r#"<path d="{}"/>"#, path_d(&to(sh), true));
+        let mm = to(sh);
+        items.push((
+            bounds(&mm, 1.0),
+            format!(
+                "<path d=\"{}\" fill=\"white\" stroke=\"none\"/>\n",
+                path_d(&mm, true)
+            ),
+        ));
     }
-    let _ = writeln!(s, "</g>");
     for c in &centrelines {
-        let _ = writeln!(
-            s,
-            r##"<path d="{}" fill="none" stroke="#888888" stroke-width="0.25" stroke-dasharray="4 1.5 1 1.5"/>"##,
-            path_d(&to(c), false)
-        );
+        let mm = to(c);
+        items.push((
+            bounds(&mm, 1.0),
+            format!(
+                r##"<path d="{}" fill="none" stroke="#888888" stroke-width="0.25" stroke-dasharray="4 1.5 1 1.5"/>"##,
+                path_d(&mm, false)
+            ) + "\n",
+        ));
     }
     for l in &leading {
-        let _ = writeln!(
-            s,
-            r#"<path d="{}" fill="none" stroke="{LEADING_COLOUR}" stroke-width="0.9" stroke-linecap="round"/>"#,
-            path_d(&to(l), false)
-        );
+        let mm = to(l);
+        items.push((
+            bounds(&mm, 1.0),
+            format!(
+                r#"<path d="{}" fill="none" stroke="{LEADING_COLOUR}" stroke-width="0.9" stroke-linecap="round"/>"#,
+                path_d(&mm, false)
+            ) + "\n",
+        ));
     }
+    // A text's reach from its anchor (mm): about 0.6 em a character, 3 mm type.
+    let reach = |text: &str, size: f64| 0.62 * size * text.chars().count() as f64 + size;
     // Each arm's label along its centreline, between the root and the tip.
     for (ai, arm) in design.arms.iter().enumerate() {
         let (mid, dir) = match &arm.plan {
@@ -220,21 +379,26 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
         } else if angle < -90.0 {
             angle += 180.0;
         }
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="middle" dominant-baseline="central" transform="rotate({} {} {})">{}: bevel the red (leading) edge</text>"#,
-            num(p[0]),
-            num(p[1]),
-            num(angle),
-            num(p[0]),
-            num(p[1]),
-            escape(&arm.name)
-        );
+        let label = format!("{}: bevel the red (leading) edge", arm.name);
+        let r = 0.5 * reach(&label, 3.0);
+        items.push((
+            [p[0] - r, p[1] - r, p[0] + r, p[1] + r],
+            format!(
+                r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="middle" dominant-baseline="central" transform="rotate({} {} {})">{}</text>"#,
+                num(p[0]),
+                num(p[1]),
+                num(angle),
+                num(p[0]),
+                num(p[1]),
+                escape(&label)
+            ) + "\n",
+        ));
     }
     // The COM.
     let com = at(b.mass.com_m);
-    let _ = writeln!(
-        s,
+    items.push((
+        [com[0] - 5.0, com[1] - 5.0, com[0] + 20.0, com[1] + 5.0],
+        format!(
         r#"<g stroke="black" stroke-width="0.3" fill="none"><circle cx="{x}" cy="{y}" r="2.5"/><path d="M{l} {y} L{r} {y} M{x} {t} L{x} {bo}"/></g><text x="{tx}" y="{y}" font-family="{FONT}" font-size="3" dominant-baseline="central">COM</text>"#,
         x = num(com[0]),
         y = num(com[1]),
@@ -243,21 +407,28 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
         t = num(com[1] - 4.0),
         bo = num(com[1] + 4.0),
         tx = num(com[0] + 4.5)
-    );
+    ) + "\n",
+    ));
     for w in &design.weights {
         let p = at(w.position_m);
         let fill = if w.mass_kg > 0.0 { "black" } else { "white" };
         let what = if w.mass_kg > 0.0 { "" } else { " (hole)" };
-        let _ = writeln!(
-            s,
-            r#"<circle cx="{}" cy="{}" r="2" fill="{fill}" stroke="black" stroke-width="0.3"/><text x="{}" y="{}" font-family="{FONT}" font-size="3">{} {} g{what}</text>"#,
-            num(p[0]),
-            num(p[1]),
-            num(p[0] + 3.0),
-            num(p[1] - 2.5),
-            escape(&w.name),
+        let label = format!(
+            "{} {} g{what}",
+            w.name,
             crate::units::fmt_num((kg_to_g(w.mass_kg) * 100.0).round() / 100.0)
         );
+        items.push((
+            [p[0] - 3.0, p[1] - 6.0, p[0] + 3.0 + reach(&label, 3.0), p[1] + 3.0],
+            format!(
+                r#"<circle cx="{}" cy="{}" r="2" fill="{fill}" stroke="black" stroke-width="0.3"/><text x="{}" y="{}" font-family="{FONT}" font-size="3">{}</text>"#,
+                num(p[0]),
+                num(p[1]),
+                num(p[0] + 3.0),
+                num(p[1] - 2.5),
+                escape(&label)
+            ) + "\n",
+        ));
     }
     // The title block.
     let ty = PAD_MM + plan_h + PAD_MM;
@@ -274,19 +445,22 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
         lines.push(format!("material: {}", crate::present::material_words(mat)));
     }
     for (i, line) in lines.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{}" font-family="{FONT}" font-size="{}">{}</text>"#,
-            num(PAD_MM),
-            num(ty + 5.0 + 6.0 * i as f64),
-            if i == 0 { "4.5" } else { "3.2" },
-            escape(line)
-        );
+        let (y, size) = (ty + 5.0 + 6.0 * i as f64, if i == 0 { 4.5 } else { 3.2 });
+        items.push((
+            [PAD_MM, y - size, PAD_MM + reach(line, size), y + 1.0],
+            format!(
+                r#"<text x="{}" y="{}" font-family="{FONT}" font-size="{}">{}</text>"#,
+                num(PAD_MM),
+                num(y),
+                size,
+                escape(line)
+            ) + "\n",
+        ));
     }
     Drawing {
         width_mm,
         height_mm,
-        body: s,
+        items,
     }
 }
 
@@ -315,10 +489,12 @@ fn footer(page_h: f64, label: &str) -> String {
     }
     let _ = writeln!(
         s,
-        r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3">0</text><text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="end">10 cm: print at 100% and check this bar</text>"#,
+        r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3">0</text><text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="middle">10</text><text x="{}" y="{}" font-family="{FONT}" font-size="3">cm: print at 100% and check this bar</text>"#,
         num(x),
         num(y + 7.5),
         num(x + SCALE_BAR_MM),
+        num(y + 7.5),
+        num(x + SCALE_BAR_MM + 4.0),
         num(y + 7.5)
     );
     let _ = writeln!(
@@ -381,12 +557,19 @@ pub fn plan_sheet(design: &Design, b: &Boomerang, paper: Paper) -> PlanSheet {
                 num(win.0),
                 num(win.1)
             );
+            // A tiled page carries only what its window shows (a 2 m design's 88 pages each
+            // carried the whole drawing: 36 MB).
+            let shown = if tiled {
+                d.window(wx, wy, wx + win.0, wy + win.1)
+            } else {
+                d.body()
+            };
             let _ = writeln!(
                 content,
                 r#"<g clip-path="url(#window)"><g transform="translate({} {})">{}</g></g>"#,
                 num(dx - wx),
                 num(dy - wy),
-                d.body
+                shown
             );
             let label = if tiled {
                 let mut neighbours = Vec::new();
@@ -473,7 +656,7 @@ pub fn plan_svg(design: &Design, b: &Boomerang, paper: Paper) -> String {
     let h = d.height_mm + MARGIN_MM + FOOTER_MM;
     let content = format!(
         "<g transform=\"translate({m} {m})\">{}</g>\n{}",
-        d.body,
+        d.body(),
         footer(h, &format!("{} 1:1 plan", design.name)),
         m = num(MARGIN_MM)
     );
@@ -483,7 +666,7 @@ pub fn plan_svg(design: &Design, b: &Boomerang, paper: Paper) -> String {
 /// usvg's options with the bundled font.
 fn usvg_options() -> usvg::Options<'static> {
     let mut options = usvg::Options {
-        font_family: FONT.to_string(),
+        font_family: PDF_FONT.to_string(),
         ..usvg::Options::default()
     };
     options

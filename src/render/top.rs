@@ -12,7 +12,7 @@ use super::DrawResult;
 use super::charts::{chart_builder, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::{
-    Context, LegendItem, Mark, clear_label, draw_legend, draw_time_key, legend_height, mark_at,
+    Context, Dash, LegendItem, Mark, clear_label, draw_time_key, legend_above, mark_at,
     mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
 use crate::sim::Sample;
@@ -48,8 +48,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     ctx: &Context<'_>,
 ) -> DrawResult<DB> {
     let samples = &ctx.report.flight.samples;
-    let (legend, area) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend, ctx, &mark_legend(ctx))?;
+    let area = legend_above(area, ctx, &field_legend(ctx, false))?;
     let (w, _) = area.dim_in_pixel();
     let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
     let (pw, ph) = plot_size(&chart_area, ctx, false)?;
@@ -91,24 +90,88 @@ pub(super) fn caught(ctx: &Context<'_>) -> Option<crate::sim::summary::Catch> {
 pub(super) fn mark_legend(ctx: &Context<'_>) -> Vec<LegendItem> {
     let pal = &ctx.options.palette;
     let summary = &ctx.report.flight.summary;
+    // A printed figure's legend names the marks only: its header gives the distances.
+    let brief = ctx.compact();
     let mut items = vec![LegendItem::mark(
-        &format!("range {:.1} m", summary.range_m),
+        &if brief {
+            "range".to_string()
+        } else {
+            format!("range {:.1} m", summary.range_m)
+        },
         Mark::Range,
         pal,
     )];
     if let Some(c) = caught(ctx) {
         items.push(LegendItem::mark(
-            &format!("catch, {:.1} m from the thrower", c.distance_m),
+            &if brief {
+                "catch".to_string()
+            } else {
+                format!("catch, {:.1} m from the thrower", c.distance_m)
+            },
             Mark::Catch,
             pal,
         ));
     }
     if let Some(d) = summary.landing_distance_m {
         items.push(LegendItem::mark(
-            &format!("landing, {d:.1} m out"),
+            &if brief {
+                "landing".to_string()
+            } else {
+                format!("landing, {d:.1} m out")
+            },
             Mark::Landing,
             pal,
         ));
+    }
+    items
+}
+
+/// The legend of a field figure: its marks ([`mark_legend`]), then what is drawn on the ground —
+/// the grey accuracy rings, the tan Aussie-round lines where the ground reaches them, and the
+/// grey shadow of the path when `shadow` (the 3-D figure) — so no line on the field goes
+/// unexplained.
+pub(super) fn field_legend(ctx: &Context<'_>, shadow: bool) -> Vec<LegendItem> {
+    let pal = &ctx.options.palette;
+    let field = &ctx.options.field;
+    let samples = &ctx.report.flight.samples;
+    let mut items = mark_legend(ctx);
+    let span = |radii: &[f64]| match radii {
+        [] => None,
+        [one] => Some(format!("{} m", crate::units::trimmed(*one, 1))),
+        [first, .., last] => Some(format!(
+            "{}–{} m",
+            crate::units::trimmed(*first, 1),
+            crate::units::trimmed(*last, 1)
+        )),
+    };
+    if let Some(r) = span(&field.accuracy_circles_m) {
+        items.push(LegendItem::line(
+            &if ctx.compact() {
+                format!("rings {r}")
+            } else {
+                format!("accuracy rings {r}")
+            },
+            pal.accuracy_circle,
+            Dash::Solid,
+        ));
+    }
+    let ground = Ground::around(samples, 10.5, 0.04, 1.0);
+    let reached: Vec<f64> = field
+        .aussie_lines_m
+        .iter()
+        .copied()
+        .filter(|r| !circle_runs(*r, &ground).is_empty())
+        .collect();
+    // Each line is labelled with its distance on the field.
+    if !reached.is_empty() {
+        items.push(LegendItem::line(
+            "Aussie-round lines",
+            pal.aussie_line,
+            Dash::Solid,
+        ));
+    }
+    if shadow {
+        items.push(LegendItem::line("shadow", pal.shadow, Dash::Solid));
     }
     items
 }
@@ -133,8 +196,15 @@ fn draw_circles<DB: DrawingBackend>(
         for run in circle_runs(radius, ground) {
             smooth_line(plot, run, ctx.stroke(colour, ctx.hair * 2))?;
         }
-        let (x, y) = (radius * ray.cos(), radius * ray.sin());
-        if ground.contains(x, y) {
+        // On the ray clear of the path, or where the circle first shows going round from it (a
+        // 20 m line the ray misses is labelled too).
+        let on_ray = (radius * ray.cos(), radius * ray.sin());
+        let spot = if ground.contains(on_ray.0, on_ray.1) {
+            Some(on_ray)
+        } else {
+            super::field::circle_label_point(radius, ground, ray)
+        };
+        if let Some((x, y)) = spot {
             let text = if radius >= 10.0 {
                 format!("{radius:.0} m")
             } else {

@@ -21,10 +21,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::layout::{
-    Context, Mark, box_pixels, clear_label, draw_legend, draw_time_key, format_tick, legend_height,
-    mark_at, mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
+    Context, Mark, box_pixels, clear_label, draw_time_key, format_tick, legend_above, mark_at,
+    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
-use super::top::{caught, mark_legend};
+use super::top::{caught, field_legend};
 use super::{DrawResult, View};
 
 /// The ground the 3-D box keeps about the thrower however short the flight (m): the 2 m ring.
@@ -91,8 +91,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     let summary = &ctx.report.flight.summary;
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
-    let (legend, area) = area.split_vertically(legend_height(ctx));
-    draw_legend(&legend, ctx, &mark_legend(ctx))?;
+    let area = legend_above(area, ctx, &field_legend(ctx, true))?;
     let (w, _) = area.dim_in_pixel();
     let (chart_area, key_area) = area.split_horizontally(w - time_key_width(ctx));
 

@@ -70,7 +70,52 @@ pub(super) fn draw_svg(
     // document its target size and keep the view box.
     let head = format!(r#"<svg width="{kw}" height="{kh}" "#);
     let sized = format!(r#"<svg width="{width}" height="{height}" "#);
-    Ok(text.replacen(&head, &sized, 1))
+    Ok(with_minus_signs(&text.replacen(&head, &sized, 1)))
+}
+
+/// The minus sign: U+2212, as a printed figure sets negative numbers.
+pub const MINUS: char = '\u{2212}';
+
+/// `svg` with every hyphen-minus in its text that begins a negative number ("-10", "(-0.5",
+/// "to -3") set as the minus sign (U+2212): a hyphen before a digit, or before a point and a
+/// digit, not preceded by a letter or digit (so "tri-3" and "2026-01" keep their hyphens). Every
+/// figure's text passes through here, tick labels and headers alike, so none prints "-10".
+pub fn with_minus_signs(svg: &str) -> String {
+    let mut out = String::with_capacity(svg.len() + 64);
+    let mut rest = svg;
+    while let Some(open) = rest.find("<text") {
+        let Some(body) = rest[open..].find('>').map(|i| open + i + 1) else {
+            break;
+        };
+        let Some(close) = rest[body..].find("</text>").map(|i| body + i) else {
+            break;
+        };
+        out.push_str(&rest[..body]);
+        out.push_str(&minus_signs_in(&rest[body..close]));
+        rest = &rest[close..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// [`with_minus_signs`] on one text's content.
+pub fn minus_signs_in(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len() + 8);
+    for (i, &c) in chars.iter().enumerate() {
+        let before = i.checked_sub(1).map(|j| chars[j]);
+        let next = chars.get(i + 1).copied();
+        let after_point = chars.get(i + 2).copied();
+        let number_follows = next.is_some_and(|n| n.is_ascii_digit())
+            || (next == Some('.') && after_point.is_some_and(|n| n.is_ascii_digit()));
+        let word_before = before.is_some_and(|b| b.is_alphanumeric() || b == '_');
+        if c == '-' && number_follows && !word_before {
+            out.push(MINUS);
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 fn tree(svg: &str) -> Result<usvg::Tree, RenderError> {
@@ -103,7 +148,8 @@ pub(super) fn rasterise(svg: &str) -> Result<RgbImage, RenderError> {
 }
 
 /// Converts a document from [`draw_svg`] into a one-page PDF: vector paths, the text as text in
-/// the embedded (subset) DejaVu Sans, the page `width / PDF_DPI` inches wide.
+/// the embedded (subset) DejaVu Sans, the page `width / PDF_DPI` inches wide (a figure asked for in
+/// inches or millimetres is laid out at `PDF_DPI` pixels to the inch, so its page is that size).
 pub(super) fn to_pdf(svg: &str) -> Result<Vec<u8>, RenderError> {
     let tree = tree(svg)?;
     svg2pdf::to_pdf(

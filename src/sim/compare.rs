@@ -54,24 +54,13 @@ pub fn position_at(flight: &Flight, t_s: f64) -> [f64; 3] {
 pub fn separation(a: &Flight, b: &Flight) -> Separation {
     let end = |f: &Flight| f.samples.last().map_or(0.0, |s| s.t_s);
     let until = end(a).min(end(b));
-    let mut times: Vec<f64> = a
-        .samples
-        .iter()
-        .chain(&b.samples)
-        .map(|s| s.t_s)
-        .filter(|t| *t <= until)
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times.dedup();
     let mut out = Separation {
         max_m: 0.0,
         max_t_s: 0.0,
         first_parted_t_s: None,
         compared_until_s: until,
     };
-    for t in times {
-        let (p, q) = (position_at(a, t), position_at(b, t));
-        let d = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt();
+    for (t, d) in distances(a, b) {
         if d > out.max_m {
             out.max_m = d;
             out.max_t_s = t;
@@ -81,6 +70,29 @@ pub fn separation(a: &Flight, b: &Flight) -> Separation {
         }
     }
     out
+}
+
+/// The distance between the two COM positions (m) at every sample time of either flight up to
+/// the earlier stop, in time order: what [`separation`] summarises and the compare figure draws.
+pub fn distances(a: &Flight, b: &Flight) -> Vec<(f64, f64)> {
+    let end = |f: &Flight| f.samples.last().map_or(0.0, |s| s.t_s);
+    let until = end(a).min(end(b));
+    let mut times: Vec<f64> = a
+        .samples
+        .iter()
+        .chain(&b.samples)
+        .map(|s| s.t_s)
+        .filter(|t| *t <= until)
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    times
+        .into_iter()
+        .map(|t| {
+            let (p, q) = (position_at(a, t), position_at(b, t));
+            (t, (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt())
+        })
+        .collect()
 }
 
 /// What one side of a comparison changes from the base settings; everything else is the base's.

@@ -372,7 +372,7 @@ fn the_map_names_its_axes_from_the_registry_and_shows_tuning_as_the_arm_s_own_va
     for needle in [
         "lift arm twist (°)",
         "angle to wind (°)",
-        "given throw: lift arm twist -1.5°, angle to wind 89°",
+        "given throw: lift arm twist \u{2212}1.5°, angle to wind 89°",
         "≥ ",
     ] {
         assert!(svg.contains(needle), "missing {needle:?} in the map's text");

@@ -41,6 +41,7 @@ struct Case {
     boomerang: Boomerang,
     throw: Throw,
     flight: Flight,
+    config: SimConfig,
 }
 
 impl Case {
@@ -50,12 +51,14 @@ impl Case {
         let boomerang = design.boomerang();
         let mut throw = design.throw.expect("shipped designs carry a throw");
         tweak(&mut throw);
-        let flight = simulate(&boomerang, &throw, &SimConfig::preset(Preset::Coarse));
+        let config = SimConfig::preset(Preset::Coarse);
+        let flight = simulate(&boomerang, &throw, &config);
         Case {
             design,
             boomerang,
             throw,
             flight,
+            config,
         }
     }
 
@@ -69,6 +72,7 @@ impl Case {
             boomerang: &self.boomerang,
             throw: &self.throw,
             flight: &self.flight,
+            config: &self.config,
         };
         render_rgb(figure, &report, options).unwrap_or_else(|e| panic!("{figure}: {e}"))
     }
@@ -575,13 +579,17 @@ fn ground_ramp(_: f64) -> Rgb {
     boomsim::render::Palette::default().ground
 }
 
-/// The top figure of the sample flight with only the field ring of `radius_m` (or none), and
+/// The top figure of the sample flight with only the field ring of `radius_m`, drawn in its
+/// colour when `shown` (else in the ground's, so the legend and the layout stay the same), and
 /// everything else that could cross it on the ground (grid, path, range line, marks) drawn in
 /// the ground's colour, so that the ring's own pixels can be isolated.
-fn top_with_ring(case: &Case, radius_m: Option<f64>) -> RgbImage {
+fn top_with_ring(case: &Case, radius_m: f64, shown: bool) -> RgbImage {
     let mut o = options();
-    o.field.accuracy_circles_m = radius_m.into_iter().collect();
+    o.field.accuracy_circles_m = vec![radius_m];
     o.field.aussie_lines_m.clear();
+    if !shown {
+        o.palette.accuracy_circle = o.palette.ground;
+    }
     let ground = o.palette.ground;
     o.palette.grid = ground;
     o.palette.time_ramp = ground_ramp;
@@ -591,6 +599,29 @@ fn top_with_ring(case: &Case, radius_m: Option<f64>) -> RgbImage {
     case.render(Figure::Top, &o)
 }
 
+/// The pixels the ring of `radius_m` darkens in the top figure's plot (its legend swatch, above
+/// the plot, left out).
+fn ring_ink(case: &Case, radius_m: f64) -> Vec<(f64, f64, f64)> {
+    let without = top_with_ring(case, radius_m, false);
+    let ground = boomsim::render::Palette::default().ground;
+    // The plot's top: the first row that is mostly ground (the swatch is a short line).
+    let plot_top = (0..without.height())
+        .find(|&y| {
+            (0..without.width())
+                .filter(|&x| {
+                    let p = without.get_pixel(x, y);
+                    (p[0], p[1], p[2]) == ground
+                })
+                .count()
+                > without.width() as usize / 4
+        })
+        .unwrap_or(0);
+    darkening(&top_with_ring(case, radius_m, true), &without)
+        .into_iter()
+        .filter(|p| p.1 as u32 > plot_top + 1)
+        .collect()
+}
+
 #[test]
 fn a_ring_is_round_in_the_png() {
     // The 8 m ring of the top figure, isolated as the pixels it darkens, measured along 180 rays
@@ -598,10 +629,7 @@ fn a_ring_is_round_in_the_png() {
     // hundredths of a pixel; one snapped to whole pixels (the old bitmap path) swings by half a
     // pixel and more.
     let case = Case::sample("classic2d");
-    let ink = darkening(
-        &top_with_ring(&case, Some(6.0)),
-        &top_with_ring(&case, None),
-    );
+    let ink = ring_ink(&case, 6.0);
     let (_, radii) = fit_ring(&ink);
     // Each ray's radius is read as the mean of its own and its two neighbours' (a 6° arc, ~7 px
     // of ring): the 8-bit anti-aliasing of a 1.5 px line makes single rays noisy by ±0.1 px,
@@ -647,10 +675,7 @@ fn the_catch_marker_is_drawn_at_the_catch_point() {
         .summary
         .catch
         .expect("the sample throw is caught");
-    let ink = darkening(
-        &top_with_ring(&case, Some(10.0)),
-        &top_with_ring(&case, None),
-    );
+    let ink = ring_ink(&case, 10.0);
     let ((ox, oy), radii) = fit_ring(&ink);
     let px_per_m = radii.iter().sum::<f64>() / radii.len() as f64 / 10.0;
     let expected = (
@@ -728,6 +753,7 @@ fn text_is_at_least_11_px_at_640_by_480() {
         boomerang: &case.boomerang,
         throw: &case.throw,
         flight: &case.flight,
+        config: &case.config,
     };
     for f in Figure::ALL {
         let svg = render_svg(f, &report, &options()).expect("draws");
@@ -739,6 +765,37 @@ fn text_is_at_least_11_px_at_640_by_480() {
         assert!(!sizes.is_empty(), "{f}: no text");
         let least = sizes.iter().cloned().fold(f64::INFINITY, f64::min) / SUPERSAMPLE as f64;
         assert!(least >= 11.0 - 1e-9, "{f}: text of {least:.2} px");
+    }
+}
+
+#[path = "../../examples/arm_wake.rs"]
+mod arm_wake_example;
+
+#[test]
+fn readme_arm_wake_image_is_what_the_example_draws() {
+    // `cargo run --release --example arm_wake` draws docs/arm-wake-tri3-hex6.png; nothing
+    // checked it while the figures changed. `UPDATE_GOLDEN=1 cargo test --test it
+    // figures::readme` redraws it with the others.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/arm-wake-tri3-hex6.png");
+    let actual = arm_wake_example::draw().unwrap_or_else(|e| panic!("{e}"));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        write_png(&path, &actual);
+        eprintln!("updated {}", path.display());
+        return;
+    }
+    let reference = image::open(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+        .to_rgb8();
+    let cmp = compare(&reference, &actual);
+    if !cmp.matches() {
+        let actual_path = failure_dir().join("docs-arm-wake-tri3-hex6.actual.png");
+        write_png(&actual_path, &actual);
+        panic!(
+            "{}: {:.3}% of pixels differ from what the example draws now ({})",
+            path.display(),
+            100.0 * cmp.share(),
+            actual_path.display()
+        );
     }
 }
 
@@ -800,6 +857,7 @@ fn series_tick_labels_keep_text_contrast_on_the_paper() {
         boomerang: &case.boomerang,
         throw: &case.throw,
         flight: &case.flight,
+        config: &case.config,
     };
     let paper = Palette::default().paper;
     assert!(contrast_ratio(Palette::default().speed, paper) < TEXT_CONTRAST);

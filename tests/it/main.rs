@@ -18,6 +18,7 @@ mod design_new;
 mod design_search;
 mod events;
 mod figures;
+mod figures_print;
 mod files_and_pipes;
 mod flight;
 mod hostile;

@@ -309,3 +309,79 @@ fn plan_command_follows_the_extension() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("FILE.pdf or FILE.svg"), "{err}");
 }
+
+#[test]
+fn bevel_lines_stay_on_their_own_arm() {
+    // A two-blader's dingle arm has its leading edge inside the elbow: drawn whole, it ran about
+    // 20 mm past the inner corner into the lift arm's wood. The marks are what is left of each
+    // leading edge outside every other arm: no point of them lies inside another arm.
+    use boomsim::render::plan_sheet::{edge_marks, within_wood};
+    for d in [small(), design("classic2d-plan")] {
+        let outlines: Vec<Vec<[f64; 2]>> = d
+            .arms
+            .iter()
+            .map(|a| a.plan.as_ref().expect("plan-form arms").outline_m.clone())
+            .collect();
+        let into_other = |arm: usize, points: &[[f64; 2]]| {
+            points.windows(2).any(|w| {
+                (0..=20).any(|k| {
+                    let f = k as f64 / 20.0;
+                    let p = [
+                        w[0][0] + f * (w[1][0] - w[0][0]),
+                        w[0][1] + f * (w[1][1] - w[0][1]),
+                    ];
+                    outlines
+                        .iter()
+                        .enumerate()
+                        .any(|(j, o)| j != arm && within_wood(p, o))
+                })
+            })
+        };
+        // The test can fail: some whole leading edge does run into the other arm.
+        assert!(
+            d.arms
+                .iter()
+                .enumerate()
+                .any(|(i, a)| into_other(i, &a.plan.as_ref().expect("plan").leading_edge_m)),
+            "{}: no leading edge crosses another arm, so this shows nothing",
+            d.name
+        );
+        let marks = edge_marks(&d);
+        for i in 0..d.arms.len() {
+            assert!(
+                marks.iter().any(|(a, _)| *a == i),
+                "{}: arm {i} has no bevel line",
+                d.name
+            );
+        }
+        for (arm, run) in &marks {
+            assert!(
+                !into_other(*arm, run),
+                "{}: arm {arm}'s bevel line {run:?} runs into another arm",
+                d.name
+            );
+        }
+    }
+}
+
+#[test]
+fn a_tiled_page_carries_only_what_it_shows() {
+    // Every page of a tiled plan used to carry the whole drawing. classic2d-plan on A4 is two
+    // pages side by side: each arm's label is on the page that shows it, not on both.
+    let d = design("classic2d-plan");
+    let b = d.boomerang();
+    let sheet = plan_sheet(&d, &b, Paper::A4);
+    assert_eq!(sheet.pages.len(), 2);
+    let whole = plan_svg(&d, &b, Paper::A4);
+    for arm in &d.arms {
+        let label = format!("{}: bevel", arm.name);
+        let on: Vec<usize> = (0..2)
+            .filter(|i| sheet.pages[*i].contains(&label))
+            .collect();
+        assert_eq!(on.len(), 1, "{label} is on pages {on:?}");
+        assert!(whole.contains(&label));
+    }
+    // The plan names a generic family after DejaVu Sans, so a viewer without it stays sans-serif.
+    assert!(whole.contains("font-family=\"DejaVu Sans, sans-serif\""));
+    assert!(!whole.contains("font-family=\"DejaVu Sans\""));
+}

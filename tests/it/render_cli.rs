@@ -508,8 +508,10 @@ fn the_compare_figure_takes_compare_s_sides_and_names_them() {
     assert_eq!(stdout.trim(), "output/tri3-compare.svg");
     let svg = std::fs::read_to_string(dir.path().join("output/tri3-compare.svg")).unwrap();
     for needle in [
-        "tri3  —  Hess and Hess, momentum inflow",
+        // The title says what the figure is; the legend names each side in full.
+        "tri3  —  one throw flown two ways",
         "Hess, momentum inflow: caught",
+        "Hess: Hess's model, no arm wake",
     ] {
         assert!(
             svg.contains(needle),

@@ -1,0 +1,323 @@
+//! Figures as a journal or a newsletter prints them: a column-width figure's text is at least
+//! 7 pt on paper (read from the SVG's font sizes against its physical width, and the PDF page's
+//! size), no number is set with a hyphen for its minus sign, and a figure says which settings
+//! changed its numbers (the arm wake, the model, the preset).
+
+use crate::common;
+
+use boomsim::design::{Boomerang, Design};
+use boomsim::render::{
+    CompareReport, Figure, FigureOptions, FlightReport, PrintedSize, render_compare_pdf,
+    render_compare_svg, render_pdf, render_svg,
+};
+use boomsim::sim::compare::{Comparison, Side, compare_sides};
+use boomsim::sim::{Flight, Inflow, SimConfig, Throw};
+
+/// A design flown with its own throw under `config`.
+struct Flown {
+    design: Design,
+    boomerang: Boomerang,
+    throw: Throw,
+    flight: Flight,
+    config: SimConfig,
+}
+
+impl Flown {
+    fn new(name: &str, config: SimConfig) -> Flown {
+        let design = common::design(name);
+        let boomerang = design.boomerang();
+        let throw = design.throw.expect("shipped designs carry a throw");
+        let flight = common::simulate(&boomerang, &throw, &config);
+        Flown {
+            design,
+            boomerang,
+            throw,
+            flight,
+            config,
+        }
+    }
+
+    fn report(&self) -> FlightReport<'_> {
+        FlightReport {
+            design_name: &self.design.name,
+            boomerang: &self.boomerang,
+            throw: &self.throw,
+            flight: &self.flight,
+            config: &self.config,
+        }
+    }
+
+    /// The throw flown with and without the arm wake.
+    fn comparison(&self) -> Comparison {
+        let side = |label: &'static str, inflow| Side {
+            label,
+            boomerang: &self.boomerang,
+            config: SimConfig {
+                inflow,
+                ..SimConfig::default()
+            },
+        };
+        compare_sides(
+            &self.throw,
+            [
+                side("Hess", Inflow::None),
+                side("Hess, momentum inflow", Inflow::Momentum),
+            ],
+        )
+        .unwrap_or_else(|e| panic!("{e}"))
+    }
+}
+
+/// A journal's single column: 3.4 × 2.55 in.
+const COLUMN: PrintedSize = PrintedSize {
+    width_in: 3.4,
+    height_in: 2.55,
+};
+
+/// An attribute's value in the document's opening tag.
+fn svg_attribute<'a>(svg: &'a str, name: &str) -> &'a str {
+    let head = &svg[..svg.find('>').expect("an svg tag")];
+    let from = head
+        .find(&format!(" {name}=\""))
+        .unwrap_or_else(|| panic!("no {name} in {head}"))
+        + name.len()
+        + 3;
+    &head[from..from + head[from..].find('"').expect("a closing quote")]
+}
+
+/// The smallest text of an SVG document on paper (points): its font sizes in view-box units
+/// against its width in inches.
+fn least_text_pt(svg: &str) -> f64 {
+    let width = svg_attribute(svg, "width");
+    let inches: f64 = width
+        .strip_suffix("in")
+        .unwrap_or_else(|| panic!("width {width} is not in inches"))
+        .parse()
+        .expect("a number of inches");
+    let view_width: f64 = svg_attribute(svg, "viewBox")
+        .split_whitespace()
+        .nth(2)
+        .expect("a view box")
+        .parse()
+        .expect("a number");
+    let pt_per_unit = inches * 72.0 / view_width;
+    let sizes: Vec<f64> = svg
+        .split("font-size=\"")
+        .skip(1)
+        .map(|rest| rest.split('"').next().unwrap().parse::<f64>().unwrap())
+        .collect();
+    assert!(!sizes.is_empty(), "no text");
+    sizes.iter().cloned().fold(f64::INFINITY, f64::min) * pt_per_unit
+}
+
+/// The PDF's page width and height (points).
+fn pdf_page_pt(pdf: &[u8]) -> (f64, f64) {
+    let text = String::from_utf8_lossy(pdf);
+    let from = text.find("/MediaBox [").expect("a media box") + "/MediaBox [".len();
+    let numbers: Vec<f64> = text[from..from + text[from..].find(']').unwrap()]
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    (numbers[2] - numbers[0], numbers[3] - numbers[1])
+}
+
+#[test]
+fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
+    let flown = Flown::new("classic2d", SimConfig::default());
+    let options = FigureOptions::printed(COLUMN);
+    let report = flown.report();
+    let check = |name: &str, svg: &str, pdf: &[u8]| {
+        assert_eq!(svg_attribute(svg, "width"), "3.4in", "{name}");
+        assert_eq!(svg_attribute(svg, "height"), "2.55in", "{name}");
+        let least = least_text_pt(svg);
+        assert!(least >= 7.0, "{name}: text of {least:.2} pt");
+        let (w, h) = pdf_page_pt(pdf);
+        // The page is the layout's pixels at 150 to the inch: within half a pixel of the size.
+        assert!((w - 3.4 * 72.0).abs() < 0.25, "{name}: page {w} pt wide");
+        assert!((h - 2.55 * 72.0).abs() < 0.25, "{name}: page {h} pt high");
+    };
+    for f in Figure::ALL {
+        let svg = render_svg(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let pdf = render_pdf(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
+        check(f.name(), &svg, &pdf);
+    }
+    let comparison = flown.comparison();
+    let compare = CompareReport {
+        design_name: &flown.design.name,
+        boomerang: &flown.boomerang,
+        throw: &flown.throw,
+        comparison: &comparison,
+    };
+    let svg = render_compare_svg(&compare, &options).expect("draws");
+    let pdf = render_compare_pdf(&compare, &options).expect("draws");
+    check("compare", &svg, &pdf);
+    // A screen figure says its size in pixels, as before.
+    let screen = render_svg(Figure::Top, &report, &FigureOptions::default()).expect("draws");
+    assert_eq!(svg_attribute(&screen, "width"), "1200");
+}
+
+/// Every text's content in an SVG document.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .map(|t| {
+            let body = &t[t.find('>').expect("a text tag") + 1..];
+            body[..body.find("</text>").expect("a closing tag")]
+                .trim()
+                .to_string()
+        })
+        .collect()
+}
+
+/// Where a text sets a number's sign with a hyphen-minus: a '-' before a digit (or a point and a
+/// digit) that does not join two words.
+fn hyphen_before_digit(text: &str) -> bool {
+    let c: Vec<char> = text.chars().collect();
+    (0..c.len()).any(|i| {
+        c[i] == '-'
+            && (c.get(i + 1).is_some_and(|n| n.is_ascii_digit())
+                || (c.get(i + 1) == Some(&'.') && c.get(i + 2).is_some_and(|n| n.is_ascii_digit())))
+            && !(i > 0 && c[i - 1].is_alphanumeric())
+    })
+}
+
+#[test]
+fn no_figure_sets_a_minus_sign_as_a_hyphen() {
+    // classic2d's top and 3-D figures have negative metres on their axes, its angles negative
+    // degrees, and hex6 with the arm wake a stand-up that goes below zero.
+    let mut minus_signs = 0;
+    for (name, config) in [
+        ("classic2d", SimConfig::default()),
+        (
+            "hex6",
+            SimConfig {
+                inflow: Inflow::Momentum,
+                ..SimConfig::default()
+            },
+        ),
+    ] {
+        let flown = Flown::new(name, config);
+        let report = flown.report();
+        let mut svgs: Vec<(String, String)> = Figure::ALL
+            .iter()
+            .map(|f| {
+                let svg = render_svg(*f, &report, &FigureOptions::default()).expect("draws");
+                (f.name().to_string(), svg)
+            })
+            .collect();
+        let comparison = flown.comparison();
+        let compare = CompareReport {
+            design_name: &flown.design.name,
+            boomerang: &flown.boomerang,
+            throw: &flown.throw,
+            comparison: &comparison,
+        };
+        svgs.push((
+            "compare".to_string(),
+            render_compare_svg(&compare, &FigureOptions::default()).expect("draws"),
+        ));
+        for (figure, svg) in &svgs {
+            for t in texts(svg) {
+                assert!(
+                    !hyphen_before_digit(&t),
+                    "{name} {figure}: `{t}` sets a minus sign as a hyphen"
+                );
+                minus_signs += t.matches('\u{2212}').count();
+            }
+        }
+    }
+    assert!(
+        minus_signs > 10,
+        "only {minus_signs} minus signs: the figures' negative numbers went missing"
+    );
+}
+
+#[test]
+fn a_figure_flown_with_the_arm_wake_names_it() {
+    let wake = SimConfig {
+        inflow: Inflow::Momentum,
+        ..SimConfig::default()
+    };
+    let with = Flown::new("hex6", wake);
+    let without = Flown::new("hex6", SimConfig::default());
+    for f in Figure::ALL {
+        let named = |flown: &Flown| {
+            texts(&render_svg(f, &flown.report(), &FigureOptions::default()).expect("draws"))
+                .iter()
+                .any(|t| t.contains("arm wake: momentum inflow"))
+        };
+        assert!(named(&with), "{f} with the arm wake does not name it");
+        assert!(!named(&without), "{f} without the arm wake names it");
+    }
+    // The compare figure names each side in full.
+    let comparison = with.comparison();
+    let compare = CompareReport {
+        design_name: &with.design.name,
+        boomerang: &with.boomerang,
+        throw: &with.throw,
+        comparison: &comparison,
+    };
+    let svg = render_compare_svg(&compare, &FigureOptions::default()).expect("draws");
+    let all = texts(&svg).join("\n");
+    assert!(all.contains("no arm wake"), "{all}");
+    assert!(all.contains("arm wake: moment"), "{all}");
+    // The rigid body and a preset other than coarse are named too.
+    let rigid = Flown::new("classic2d", SimConfig::rigid());
+    let svg = render_svg(Figure::Top, &rigid.report(), &FigureOptions::default()).expect("draws");
+    assert!(texts(&svg).iter().any(|t| t.contains("rigid body")));
+}
+
+#[test]
+fn map_cells_tile_without_seams() {
+    // Throws far too slow to come back: every cell is the one "fell short" grey, with nothing
+    // drawn over the cells. Drawn edge to edge, each cell's anti-aliased edge let the paper show
+    // through, a light line at every boundary that read as a grid; the cells must tile as one
+    // colour.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m.png");
+    common::boomsim()
+        .args(["map", "--x", "speed=1:2:6", "--y", "spin=5:6:6", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    let image = image::open(&out).unwrap().to_rgb8();
+    let grey = boomsim::theme::FELL_SHORT.rgb;
+    let is_grey =
+        |p: &image::Rgb<u8>| (0..3).all(|c| p[c].abs_diff([grey.0, grey.1, grey.2][c]) <= 2);
+    // The cells: the longest run across the middle row of pixels near the grey (a seam is a
+    // lighter grey, text and axes dark), then down the middle of that run.
+    let near_grey =
+        |p: &image::Rgb<u8>| (0..3).all(|c| p[c].abs_diff([grey.0, grey.1, grey.2][c]) <= 40);
+    let longest = |pixels: &mut dyn Iterator<Item = (u32, bool)>| {
+        let (mut best, mut start) = ((0, 0), None);
+        for (i, grey) in pixels {
+            match (grey, start) {
+                (true, None) => start = Some(i),
+                (false, Some(s)) => {
+                    if i - s > best.1 - best.0 {
+                        best = (s, i - 1);
+                    }
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        best
+    };
+    let (w, h) = image.dimensions();
+    let (x0, x1) = longest(&mut (0..w).map(|x| (x, near_grey(image.get_pixel(x, h / 2)))));
+    let (y0, y1) = longest(&mut (0..h).map(|y| (y, near_grey(image.get_pixel((x0 + x1) / 2, y)))));
+    assert!(x1 > x0 + 500 && y1 > y0 + 400, "no map of cells found");
+    let mut seams = 0;
+    for y in y0 + 3..y1 - 3 {
+        for x in x0 + 3..x1 - 3 {
+            if !is_grey(image.get_pixel(x, y)) {
+                seams += 1;
+            }
+        }
+    }
+    assert_eq!(
+        seams, 0,
+        "{seams} pixels between the cells are not the cells' grey"
+    );
+}
