@@ -10,9 +10,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::DrawResult;
 use super::layout::{
-    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, legend_above, mark_radius,
-    padded_range, pixel_points, series_line,
+    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, mark_radius, padded_range,
+    pixel_points, series_line,
 };
+use super::legend::legend_above;
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
 /// axis when `right`).

@@ -17,9 +17,9 @@ use super::charts::{chart_builder, number, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::Dash;
 use super::layout::{
-    Context, LegendItem, Mark, ellipsized, fit_line, legend_above, padded_range, series_line,
-    smooth_line,
+    Context, LegendItem, Mark, ellipsized, fit_line, padded_range, series_line, smooth_line,
 };
+use super::legend::legend_above;
 use super::trajectory3d::{fit_box, p, projection};
 use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
 use crate::sim::compare::FlownSide;

@@ -1,10 +1,11 @@
-//! Legends and header lines that wrap: a legend's items in as many rows as the figure's width
+//! The flight figures' header, and legends and header lines that wrap: a legend's items in as many rows as the figure's width
 //! needs (at most three), and a header's parts on more lines when even the parts that must stay
 //! do not fit (a narrow, printed figure).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::Figure;
 use super::layout::{Context, LegendItem, draw_legend, ellipsized, fit_line, legend_height};
 
 /// `parts` joined with middle dots as [`fit_line`] joins them, on as many lines as they need when
@@ -102,4 +103,74 @@ pub(super) fn legend_above<DB: DrawingBackend>(
         }
     }
     Ok(rest)
+}
+
+/// Draws the three header lines and returns the area below them.
+pub(super) fn draw_header<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = root.dim_in_pixel();
+    let m = ctx.margin as i32;
+    let gap = (ctx.text_px * 0.35).round() as i32;
+    let title_px = if ctx.compact() {
+        ctx.text_px
+    } else {
+        ctx.title_px
+    };
+    let title = ctx.bold(title_px);
+    let body = ctx.text(ctx.text_px);
+    let avail = w.saturating_sub(2 * ctx.margin);
+    let heading = format!("{}  —  {}", ctx.report.design_name, ctx.figure.heading());
+    // What changes the numbers, when not the defaults (the model, the arm wake, the preset), in
+    // the text report's words: in the title where it fits, else a line of its own.
+    let settings = crate::present::figure_settings_parts(ctx.report.config);
+    let mut lines: Vec<(String, &TextStyle<'_>, f64)> = Vec::new();
+    let with_settings = format!("{heading}  ({})", settings.join(", "));
+    let fits_title = |t: &str| {
+        root.estimate_text_size(t, &title)
+            .is_ok_and(|(tw, _)| tw <= avail)
+    };
+    if settings.is_empty() {
+        lines.push((ellipsized(root, &heading, &title, avail), &title, title_px));
+    } else if fits_title(&with_settings) {
+        lines.push((with_settings, &title, title_px));
+    } else {
+        lines.push((ellipsized(root, &heading, &title, avail), &title, title_px));
+        for l in wrap_parts(root, &settings, settings.len(), &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+    }
+    // The plan describes the design; every other figure the throw and its flight.
+    let (first, second) = if ctx.figure == Figure::Plan {
+        (ctx.design_parts(), ctx.design_counts())
+    } else {
+        (ctx.throw_parts(), ctx.summary_parts())
+    };
+    if ctx.compact() {
+        // One line each, as many parts as fit (at least the first two, cut if even they do not).
+        for parts in [&first, &second] {
+            let line = fit_line(root, parts, 2, &body, avail);
+            lines.push((ellipsized(root, &line, &body, avail), &body, ctx.text_px));
+        }
+    } else {
+        for l in wrap_parts(root, &first, 5, &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+        for l in wrap_parts(root, &second, 3, &body, avail) {
+            lines.push((l, &body, ctx.text_px));
+        }
+    }
+    let mut y = m;
+    for (text, style, size) in &lines {
+        root.draw_text(text, style, (m, y))?;
+        y += size.round() as i32 + gap;
+    }
+    // A hairline under the header.
+    let grid = ctx.colour(ctx.options.palette.grid);
+    root.draw(&PathElement::new(
+        vec![(m, y), (w as i32 - m, y)],
+        grid.stroke_width(ctx.hair),
+    ))?;
+    Ok(root.split_vertically(y + gap).1)
 }

@@ -722,7 +722,7 @@ fn draw<DB: DrawingBackend>(
     let ctx = layout::Context::new(figure, report, options);
     let result = (|| -> DrawResult<DB> {
         root.fill(&ctx.colour(options.palette.paper))?;
-        let body = layout::draw_header(root, &ctx)?;
+        let body = legend::draw_header(root, &ctx)?;
         match figure {
             Figure::Trajectory3d => trajectory3d::draw(&body, &ctx),
             Figure::Angles => charts::draw_angles(&body, &ctx),

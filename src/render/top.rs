@@ -12,9 +12,10 @@ use super::DrawResult;
 use super::charts::{chart_builder, plot_size, style_mesh};
 use super::field::{Ground, circle_runs, ground_step};
 use super::layout::{
-    Context, Dash, LegendItem, Mark, clear_label, draw_time_key, legend_above, mark_at,
-    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
+    Context, Dash, LegendItem, Mark, clear_label, draw_time_key, mark_at, mark_radius,
+    pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
+use super::legend::legend_above;
 use crate::sim::Sample;
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;

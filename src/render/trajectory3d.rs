@@ -21,9 +21,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::layout::{
-    Context, Mark, box_pixels, clear_label, draw_time_key, format_tick, legend_above, mark_at,
-    mark_radius, pixel_points, smooth_line, time_coloured_line, time_key_width,
+    Context, Mark, box_pixels, clear_label, draw_time_key, format_tick, mark_at, mark_radius,
+    pixel_points, smooth_line, time_coloured_line, time_key_width,
 };
+use super::legend::legend_above;
 use super::top::{caught, field_legend};
 use super::{DrawResult, View};
 

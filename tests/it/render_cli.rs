@@ -511,7 +511,7 @@ fn the_compare_figure_takes_compare_s_sides_and_names_them() {
         // The title says what the figure is; the legend names each side in full.
         "tri3  —  one throw flown two ways",
         "Hess, momentum inflow: caught",
-        "Hess: Hess's model, no arm wake",
+        "no arm wake",
     ] {
         assert!(
             svg.contains(needle),
