@@ -58,10 +58,16 @@ pub const MIN_TEXT_EM_PX: f64 = 11.0;
 
 impl Sizes {
     pub fn new(w: u32, h: u32) -> Sizes {
+        Sizes::with_least_em(w, h, MIN_TEXT_EM_PX)
+    }
+
+    /// As [`Sizes::new`], no text's em under `least_em_px` image pixels (a printed figure's
+    /// 7 pt).
+    pub fn with_least_em(w: u32, h: u32, least_em_px: f64) -> Sizes {
         let k = SUPERSAMPLE as f64;
         // 1 at 1000×750.
         let s = (w as f64 / 1000.0).min(h as f64 / 750.0);
-        let em = 1.24 * MIN_TEXT_EM_PX;
+        let em = 1.24 * least_em_px.max(MIN_TEXT_EM_PX);
         let px = |v: f64| ((v * k).round() as u32).max(1);
         Sizes {
             k,
@@ -87,7 +93,11 @@ impl<'a> Context<'a> {
         report: &'a FlightReport<'a>,
         options: &'a FigureOptions,
     ) -> Context<'a> {
-        let z = Sizes::new(options.width_px, options.height_px);
+        let z = Sizes::with_least_em(
+            options.width_px,
+            options.height_px,
+            options.min_text_em_px(),
+        );
         Context {
             figure,
             report,
@@ -106,6 +116,13 @@ impl<'a> Context<'a> {
     /// `v` image pixels in drawing pixels.
     pub fn px(&self, v: f64) -> i32 {
         (v * self.k).round() as i32
+    }
+
+    /// Whether the figure is laid out for print at a column's width ([`super::PrintedSize`]):
+    /// its 7 pt text fills more of the figure, so the header keeps to three short lines and the
+    /// legends to their marks' names (the header gives the numbers).
+    pub fn compact(&self) -> bool {
+        self.options.printed.is_some()
     }
 
     /// A data line made one image pixel heavier: markers, arrows, the legend's swatches.
@@ -252,51 +269,6 @@ pub(super) fn ellipsized<DB: DrawingBackend>(
     }
     let cut: String = chars[..lo].iter().collect();
     format!("{}…", cut.trim_end())
-}
-
-/// Draws the three header lines and returns the area below them.
-pub(super) fn draw_header<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    ctx: &Context<'_>,
-) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let (w, _) = root.dim_in_pixel();
-    let m = ctx.margin as i32;
-    let gap = (ctx.text_px * 0.35).round() as i32;
-    let title = ctx.bold(ctx.title_px);
-    let body = ctx.text(ctx.text_px);
-    let avail = w.saturating_sub(2 * ctx.margin);
-    // Hess's model is the default and goes unnamed; the rigid body is said.
-    let model = match ctx.report.flight.model {
-        crate::sim::Model::Hess => "",
-        crate::sim::Model::Rigid => "  (rigid-body model)",
-    };
-    let heading = format!(
-        "{}  —  {}{model}",
-        ctx.report.design_name,
-        ctx.figure.heading()
-    );
-    // The plan describes the design; every other figure the throw and its flight.
-    let (first, second) = if ctx.figure == Figure::Plan {
-        (ctx.design_parts(), ctx.design_counts())
-    } else {
-        (ctx.throw_parts(), ctx.summary_parts())
-    };
-    let throw = fit_line(root, &first, 5, &body, avail);
-    let summary = fit_line(root, &second, 3, &body, avail);
-    let mut y = m;
-    root.draw_text(&heading, &title, (m, y))?;
-    y += ctx.title_px.round() as i32 + gap;
-    root.draw_text(&throw, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
-    root.draw_text(&summary, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
-    // A hairline under the header.
-    let grid = ctx.colour(ctx.options.palette.grid);
-    root.draw(&PathElement::new(
-        vec![(m, y), (w as i32 - m, y)],
-        grid.stroke_width(ctx.hair),
-    ))?;
-    Ok(root.split_vertically(y + gap).1)
 }
 
 /// A line's dash pattern: series drawn together differ in pattern as well as colour, so they
