@@ -113,7 +113,9 @@ fn least_text_pt(svg: &str) -> f64 {
 /// The PDF's page width and height (points).
 fn pdf_page_pt(pdf: &[u8]) -> (f64, f64) {
     let text = String::from_utf8_lossy(pdf);
-    let from = text.find("/MediaBox [").expect("a media box") + "/MediaBox [".len();
+    // lopdf (which puts every PDF in one fixed order) writes `/MediaBox[`, svg2pdf `/MediaBox [`.
+    let from = text.find("/MediaBox").expect("a media box") + "/MediaBox".len();
+    let from = from + text[from..].find('[').expect("its numbers") + 1;
     let numbers: Vec<f64> = text[from..from + text[from..].find(']').unwrap()]
         .split_whitespace()
         .map(|v| v.parse().unwrap())

@@ -197,7 +197,8 @@ fn a_whole_command_is_bounded_in_work_naming_the_limit_and_the_flags() {
                 && err.contains("element-load evaluations")
                 && err.contains("at most 4e12")
                 && err.contains(fewer)
-                && err.contains("--dt"),
+                // How to make each flight cheaper (the rigid model's adaptive step: --t-max).
+                && err.contains("--t-max"),
             "{args:?}: {err}"
         );
         assert!(o.stdout.is_empty(), "{args:?}");
@@ -243,11 +244,11 @@ fn design_new_gives_a_design_that_loads_and_flies_or_names_the_flag() {
     ));
     assert!(fly(boomsim::sim::SimConfig::preset(boomsim::sim::Preset::Fine)).is_ok());
 
-    // Names TOML must escape its own way: Rust's `"\u{200b}zw"` is not TOML.
+    // Names TOML must escape its own way: Rust's `"\u{200b}zw"` is not TOML. (A line separator,
+    // U+2028, is refused up front by the one printable-name rule, naming --name: see below.)
     for name in [
         "\u{200b}zw",
         "\u{301}a",
-        "a\u{2028}b",
         "\u{feff}c",
         "d\u{ad}e",
         "\u{e0001}f",
@@ -258,6 +259,13 @@ fn design_new_gives_a_design_that_loads_and_flies_or_names_the_flag() {
             .unwrap_or_else(|e| panic!("{name:?}: {e}"));
         assert_eq!(design.name, name);
     }
+    let o = run(dir.path(), &["design", "new", "--name", "a\u{2028}b"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--name") && stderr(&o).contains("U+2028"),
+        "{}",
+        stderr(&o)
+    );
 
     // 0.435 g: refused up front, naming the flag and the limit.
     let o = run(

@@ -82,8 +82,11 @@ fn header(screen: &str) -> &str {
 }
 
 /// The status line (the last row).
-fn status(screen: &str) -> &str {
-    screen.lines().last().unwrap_or("")
+/// The status line, which may take the screen's last two rows (a long "what it did", such as
+/// "does not come back: catchable … past half its … range", wraps): the last two rows joined.
+fn status(screen: &str) -> String {
+    let rows: Vec<&str> = screen.lines().collect();
+    rows[rows.len().saturating_sub(2)..].join(" ")
 }
 
 /// Whether a search's answer is offered, its box drawn whole (its title, and its last line).
