@@ -325,10 +325,8 @@ impl Starter {
             thickness_mm: a.thickness_mm,
             // As the file names it, so that the words are the file's values; a density alone
             // reads as one: `1 mm 0.3 g/cm³ sheet`, not `1 mm 0.3`.
-            material: material::named(&a.material).map_or_else(
-                || density_words(self.density_g_cm3),
-                |m| m.name.to_string(),
-            ),
+            material: material::named(&a.material)
+                .map_or_else(|| density_words(self.density_g_cm3), |m| m.name.to_string()),
         });
         let _ = writeln!(s, "description = \"{description}\"");
         let _ = writeln!(

@@ -63,7 +63,7 @@ impl Design {
     /// maker would write it: twist, dihedral and tape drag into the arm's values (into each
     /// element's for an arm of elements), a weight taped on at a tip as a `[[weight]]` at the
     /// centre of the arm's tip strip. The comments of the file it was read from are kept, each
-    /// above the table or value it was above ([`keep_comments`]). Reading the text back gives
+    /// above the table or value it was above (`keep_comments`). Reading the text back gives
     /// this design: the same elements bit for bit when nothing was tuned, and to rounding (the
     /// sum of two angles converted once rather than twice) when it was; and writing that back
     /// gives the same text.

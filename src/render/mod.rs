@@ -481,7 +481,7 @@ impl FigureOptions {
         }
     }
 
-    /// The least em of any text (image pixels): [`layout::MIN_TEXT_EM_PX`] on screen, and
+    /// The least em of any text (image pixels): `layout::MIN_TEXT_EM_PX` on screen, and
     /// [`MIN_PRINTED_TEXT_PT`] at the layout's [`vector::PDF_DPI`] for a printed size.
     pub fn min_text_em_px(&self) -> f64 {
         match self.printed {

@@ -149,14 +149,14 @@ const EDGE_TOLERANCE_M: f64 = 2e-4;
 /// The length an edge is tested in (m).
 const EDGE_PIECE_M: f64 = 5e-4;
 
-/// Whether `p` lies inside `poly` by more than [`EDGE_TOLERANCE_M`].
+/// Whether `p` lies inside `poly` by more than `EDGE_TOLERANCE_M`.
 pub fn within_wood(p: [f64; 2], poly: &[[f64; 2]]) -> bool {
     crate::design::plan_form::inside(p, poly) && boundary_distance(p, poly) > EDGE_TOLERANCE_M
 }
 
 /// The runs of `edge` (plan metres) that lie in none of `others` — where the edge is an edge of
 /// the cut piece, not a line across another arm's wood or the hub (a bevel line drawn there
-/// would run into the next arm). Tested in pieces of [`EDGE_PIECE_M`], each kept when its
+/// would run into the next arm). Tested in pieces of `EDGE_PIECE_M`, each kept when its
 /// middle is not [`within_wood`] of another shape.
 pub fn clip_edge(edge: &[[f64; 2]], others: &[&[[f64; 2]]]) -> Vec<Vec<[f64; 2]>> {
     let keep = |p: [f64; 2]| !others.iter().any(|o| within_wood(p, o));

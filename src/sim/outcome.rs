@@ -250,7 +250,9 @@ mod tests {
             }
         );
         assert_eq!(far.kind(), "not_back");
-        assert!(!far.comes_back() && !matches!(far, Return::Caught { .. }) && !far.caught_within(20.0));
+        assert!(
+            !far.comes_back() && !matches!(far, Return::Caught { .. }) && !far.caught_within(20.0)
+        );
         assert_eq!(far.distance_m(), None);
         // Caught far out but down within half the range: it came back, to the ground.
         let low = Return::new(19.2, 10.0, Some(&c(18.5)), Some(9.6), &sample(9.6, 0.0));

@@ -263,7 +263,9 @@ fn ctrl_c_during_solve_prints_and_writes_the_best_so_far_then_exits_130() {
             // The fixed step and a tolerance no throw meets keep it searching well past the
             // signal (the adaptive step finds tri3 a catch within the default 0.25 m in half a
             // second).
-            .args(["solve", "--model", "rigid", "--dt", "1e-4", "--design", "tri3"])
+            .args([
+                "solve", "--model", "rigid", "--dt", "1e-4", "--design", "tri3",
+            ])
             .args([
                 "--tolerance",
                 "0.0001",

@@ -1,5 +1,5 @@
 //! The rigid-body flight at an adaptive step, the rigid model's default
-//! ([`RigidStep::Adaptive`](crate::sim::RigidStep::Adaptive)): Dormand and Prince's embedded pair
+//! ([`RigidStep::Adaptive`]): Dormand and Prince's embedded pair
 //! 5(4) ([`Dp54Step`]) with error control on every state (X, V, q, Ω and the arm wake's ν), its
 //! samples on the fixed-step flight's 0.01 s grid by the pair's dense output, and the landing and
 //! the spin's fall to 1 Hz found on that output where they happen within a step.
@@ -11,7 +11,7 @@
 //! rotation that drives the loads. With this tolerance the whole flight stays within 1 mm of
 //! section 10's fixed-step RK4 at Δt 1e-4 s: `tests/it/rigid_adaptive.rs` checks it for the
 //! built-in designs and a `design new` plan form, with and without the arm wake. `--dt` flies the
-//! fixed step instead ([`super::integrate`]); the tolerance does not apply there.
+//! fixed step instead (`super::integrate`); the tolerance does not apply there.
 //!
 //! **Its bound.** At most [`step_bound`]'s steps a flight (their derivative evaluations no more
 //! than the fixed step's at Δt 1e-4 s), none shorter than [`MIN_STEP_S`]: a flight that needs
