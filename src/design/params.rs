@@ -513,19 +513,22 @@ impl Param {
     /// inside the adjustment's limits.
     ///
     /// A shape value is recorded in `tuning` (see [`Design::try_tuned`], which cuts the arms
-    /// again); `all.*` of a shape value records every arm's, shifted by the same offset.
+    /// again); `all.*` of a shape value records every arm's, shifted by the same offset and not
+    /// held inside the range (so that the arms' mean is `v`, or the shape is refused).
     pub fn set(&self, design: &Design, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
         match *self {
             Param::Shape(p) if p.target == ShapeTarget::AllArms => {
+                // Not held inside the range, unlike an arm's adjustment: a clamped arm would
+                // leave the arms' mean (the value a map labels its cell with) short of `v`, so
+                // an arm pushed out of range is refused by the file's check instead.
                 let offset = v - shape_get(&p, design, tuning);
-                let l = p.info().limits;
                 for arm in 0..design.arms.len() {
                     let one = ShapeParam {
                         target: ShapeTarget::Arm(arm),
                         ..p
                     };
                     let now = shape_get(&one, design, tuning);
-                    tuning.set_shape(one, (now + offset).clamp(l.min, l.max));
+                    tuning.set_shape(one, now + offset);
                 }
             }
             Param::Shape(p) => tuning.set_shape(p, v),

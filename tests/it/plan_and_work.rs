@@ -442,3 +442,67 @@ fn overlapping_tunes_are_refused_in_either_order() {
     );
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// The issue's `TWO` with arms of 95 and 5 cm.
+fn two_unequal() -> String {
+    let arm = |name: &str, cm: u32| {
+        format!(
+            "[[arm]]\nname = \"{name}\"\n[arm.plan]\nlength_cm = {cm}\nchord_cm = 5\n\
+strips_start_cm = 2.42\n"
+        )
+    };
+    format!(
+        "{H}[hub]\nelbow_deg = 105\n{}{}",
+        arm("lift", 95),
+        arm("dingle", 5)
+    )
+}
+
+#[test]
+fn all_length_is_the_arms_mean_and_an_arm_pushed_out_of_range_is_refused() {
+    // `--tune all.length=99` on arms of 95 and 5 cm flew 100 and 54 cm (the first arm held at
+    // the limit, their mean 77) while a map over `all.length` labelled the cell 99.
+    use boomsim::design::params::Param;
+    let text = two_unequal();
+    let design = Design::from_toml("two.toml", &text).unwrap();
+    let all = Param::parse("all.length", &design).unwrap();
+    let mut throw = design.throw.unwrap();
+    let mut tuning = boomsim::design::Tuning::none(design.arms.len());
+    all.set(&design, &mut throw, &mut tuning, 52.0);
+    assert_eq!(all.get(&design, &throw, &tuning), 52.0);
+    let tuned = design.try_tuned(&tuning).unwrap();
+    let length = |d: &Design, arm: &str| {
+        Param::parse(&format!("{arm}.length"), d).unwrap().get(
+            d,
+            &throw,
+            &boomsim::design::Tuning::none(d.arms.len()),
+        )
+    };
+    assert_eq!(
+        (length(&tuned, "lift"), length(&tuned, "dingle")),
+        (97.0, 7.0)
+    );
+    all.set(&design, &mut throw, &mut tuning, 99.0);
+    assert_eq!(all.get(&design, &throw, &tuning), 99.0);
+    let err = design.try_tuned(&tuning).unwrap_err().to_string();
+    assert!(err.contains("`arm[0].plan.length_cm` = 144"), "{err}");
+
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("two.toml"), &text).unwrap();
+    let o = run(
+        dir.path(),
+        &[
+            "simulate",
+            "--design",
+            "two.toml",
+            "--tune",
+            "all.length=99",
+        ],
+    );
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("= 144 is out of range"),
+        "{}",
+        stderr(&o)
+    );
+}
