@@ -111,15 +111,39 @@ pub struct Design {
 
 /// `design` if its mass properties can fly, else the reason, as an error of file `name`.
 fn checked(name: &str, design: Design) -> Result<Design, InputError> {
-    match design.boomerang().mass.implausible() {
-        Some(reason) => Err(InputError::Invalid {
-            source_name: name.to_string(),
-            location: None,
-            field: "elements".to_string(),
-            message: reason,
-        }),
-        None => Ok(design),
-    }
+    let mass = &design.boomerang().mass;
+    let Some(reason) = mass.implausible() else {
+        return Ok(design);
+    };
+    let (lo, hi) = mass::MassProperties::MASS_KG;
+    let weights_kg: f64 = design.weights.iter().map(|w| w.mass_kg).sum();
+    let elements_kg = mass.mass_kg - weights_kg;
+    // A total mass the weights carry out of range is the weights' fault, not the elements'.
+    let weights_fault = !design.weights.is_empty()
+        && !(lo..=hi).contains(&mass.mass_kg)
+        && (lo..=hi).contains(&elements_kg);
+    let (field, message) = if weights_fault {
+        let g = crate::units::kg_to_g;
+        let count = design.weights.len();
+        let entries = if count == 1 { "entry adds" } else { "entries add" };
+        let message = format!(
+            "total mass M = {:.1} g is impossible: allowed {} g to {} g: the {count} [[weight]] {entries} {:.1} g to the elements' {:.1} g: lighten or remove weights",
+            g(mass.mass_kg),
+            g(lo),
+            g(hi),
+            g(weights_kg),
+            g(elements_kg),
+        );
+        ("weight", message)
+    } else {
+        ("elements", reason)
+    };
+    Err(InputError::Invalid {
+        source_name: name.to_string(),
+        location: None,
+        field: field.to_string(),
+        message,
+    })
 }
 
 impl Design {

@@ -284,3 +284,18 @@ fn design_show_reports_each_source_of_mass() {
         "{text}"
     );
 }
+
+/// Regression (issue 33, item 11): 50 weights of 100 g carry the total past 5 kg; the refusal
+/// blamed "the elements' mass_g". It now names the `[[weight]]` entries and the limit.
+#[test]
+fn weights_that_make_the_boomerang_too_heavy_are_blamed_by_name() {
+    let weights = "[[weight]]\nmass_g = 100\nx_cm = 8\ny_cm = 0\n".repeat(50);
+    let err = load(&stick(BIRCH, &weights)).unwrap_err().to_string();
+    assert!(err.contains("`weight`"), "names the weights: {err}");
+    assert!(
+        err.contains("the 50 [[weight]] entries add 5000.0 g"),
+        "says what they add: {err}"
+    );
+    assert!(err.contains("allowed 1 g to 5000 g"), "gives the limit: {err}");
+    assert!(!err.contains("elements' mass_g"), "does not blame the elements: {err}");
+}
