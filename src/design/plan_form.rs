@@ -573,13 +573,12 @@ fn finish(
     // may round past the limit (100 cm at 5° is 100.00000000000001), so only a centreline's own
     // length is checked here.
     if straight_dir_deg.is_none() && !limits::LENGTH_CM.contains(length) {
-        return Err(source.out_of_range(
+        return Err(source.invalid(
             &path.key("centreline_cm"),
-            crate::input::RangeError {
-                field: "centreline length".to_string(),
-                value: length,
-                allowed: limits::LENGTH_CM.describe("cm"),
-            },
+            format!(
+                "the arm's length measured along its centreline is {length:.2} cm: allowed {}",
+                limits::LENGTH_CM.describe("cm")
+            ),
         ));
     }
     let chord = chord_law(source, path, spec, length)?;

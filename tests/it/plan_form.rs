@@ -308,3 +308,20 @@ fn errors_point_at_the_line() {
         + 1;
     assert!(err.contains(&format!("t.toml:{line}:")), "{err}");
 }
+
+/// Regression (issue 33, item 11): a centreline too long was refused as "`centreline_cm` =
+/// 298.48", a length shown as if it were a point. It now says what was measured, and how.
+#[test]
+fn a_centreline_too_long_says_it_is_the_length_along_it() {
+    let err = load(&two_arms(
+        "centreline_cm = [[0, 0], [90, 0], [90, 60]]\nchord_cm = 5",
+        GOOD,
+    ))
+    .unwrap_err();
+    assert!(err.contains("`arm[0].plan.centreline_cm`"), "names the field: {err}");
+    assert!(
+        err.contains("the arm's length measured along its centreline is"),
+        "says it is a length along the line: {err}"
+    );
+    assert!(!err.contains("= 150"), "not shown as a point value: {err}");
+}
