@@ -175,6 +175,14 @@ fn clap_exit(e: &clap::Error) -> ExitCode {
     }
 }
 
+/// The exit status when standard output was not open when the command started (`>&-`): the
+/// report would be lost, so nothing is run; exit status 1, with the reason on standard error.
+pub fn refuse_closed_stdout() -> ExitCode {
+    finish(Err(anyhow::anyhow!(
+        "standard output is not open (started with `>&-`?), so the report would be lost: send it to a file (`> report.txt`, or `--out FILE`), or to `/dev/null` to discard it"
+    )))
+}
+
 /// The exit status of a command's result, printing the error chain of a failure.
 fn finish(result: anyhow::Result<()>) -> ExitCode {
     match result {

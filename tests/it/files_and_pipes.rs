@@ -330,3 +330,32 @@ fn solve_writes_its_throw_file_like_simulate() {
         "{err}"
     );
 }
+
+/// Regression (issue 33, item 11): with standard output closed (`>&-`, descriptor 1 not open)
+/// every command exited 0 and its report was lost, as Rust's runtime puts `/dev/null` there.
+/// It is now an error with exit status 1 saying so; `> /dev/null`, asked for, still succeeds.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_closed_standard_output_is_an_error() {
+    let bin = cargo_bin("boomsim");
+    for command in ["\"$0\" simulate >&-", "\"$0\" design show >&-"] {
+        let out = Command::new("sh")
+            .args(["-c", command])
+            .arg(&bin)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{command}: {err}");
+        assert!(
+            err.contains("standard output is not open"),
+            "{command}: {err}"
+        );
+    }
+    let discarded = Command::new("sh")
+        .args(["-c", "\"$0\" simulate > /dev/null"])
+        .arg(&bin)
+        .output()
+        .unwrap();
+    assert_eq!(discarded.status.code(), Some(0));
+    assert!(discarded.stderr.is_empty());
+}
