@@ -125,7 +125,11 @@ fn checked(name: &str, design: Design) -> Result<Design, InputError> {
     let (field, message) = if weights_fault {
         let g = crate::units::kg_to_g;
         let count = design.weights.len();
-        let entries = if count == 1 { "entry adds" } else { "entries add" };
+        let entries = if count == 1 {
+            "entry adds"
+        } else {
+            "entries add"
+        };
         let message = format!(
             "total mass M = {:.1} g is impossible: allowed {} g to {} g: the {count} [[weight]] {entries} {:.1} g to the elements' {:.1} g: lighten or remove weights",
             g(mass.mass_kg),

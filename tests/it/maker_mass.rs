@@ -296,6 +296,12 @@ fn weights_that_make_the_boomerang_too_heavy_are_blamed_by_name() {
         err.contains("the 50 [[weight]] entries add 5000.0 g"),
         "says what they add: {err}"
     );
-    assert!(err.contains("allowed 1 g to 5000 g"), "gives the limit: {err}");
-    assert!(!err.contains("elements' mass_g"), "does not blame the elements: {err}");
+    assert!(
+        err.contains("allowed 1 g to 5000 g"),
+        "gives the limit: {err}"
+    );
+    assert!(
+        !err.contains("elements' mass_g"),
+        "does not blame the elements: {err}"
+    );
 }

@@ -318,7 +318,10 @@ fn a_centreline_too_long_says_it_is_the_length_along_it() {
         GOOD,
     ))
     .unwrap_err();
-    assert!(err.contains("`arm[0].plan.centreline_cm`"), "names the field: {err}");
+    assert!(
+        err.contains("`arm[0].plan.centreline_cm`"),
+        "names the field: {err}"
+    );
     assert!(
         err.contains("the arm's length measured along its centreline is"),
         "says it is a length along the line: {err}"
