@@ -19,7 +19,7 @@ use super::layout::Dash;
 use super::layout::{
     Context, LegendItem, Mark, ellipsized, fit_line, padded_range, series_line, smooth_line,
 };
-use super::legend::legend_above;
+use super::legend::{below_header, legend_above};
 use super::trajectory3d::{fit_box, p, projection};
 use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
 use crate::sim::compare::FlownSide;
@@ -174,12 +174,7 @@ fn draw_header<DB: DrawingBackend>(
     y += ctx.text_px.round() as i32 + gap;
     root.draw_text(&summary, &body, (m, y))?;
     y += ctx.text_px.round() as i32 + gap;
-    let grid = ctx.colour(ctx.options.palette.grid);
-    root.draw(&PathElement::new(
-        vec![(m, y), (w as i32 - m, y)],
-        grid.stroke_width(ctx.hair),
-    ))?;
-    Ok(root.split_vertically(y + gap).1)
+    below_header(root, ctx, y, gap)
 }
 
 /// A side in full: its model and every setting that is not the default (the arm wake, the preset,

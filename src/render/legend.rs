@@ -166,7 +166,19 @@ pub(super) fn draw_header<DB: DrawingBackend>(
         root.draw_text(text, style, (m, y))?;
         y += size.round() as i32 + gap;
     }
-    // A hairline under the header.
+    below_header(root, ctx, y, gap)
+}
+
+/// The hairline under a header whose last line ends at `y`, and the area below it (`gap` under
+/// the line): every figure's header ends so, the compare figure's too.
+pub(super) fn below_header<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    ctx: &Context<'_>,
+    y: i32,
+    gap: i32,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = root.dim_in_pixel();
+    let m = ctx.margin as i32;
     let grid = ctx.colour(ctx.options.palette.grid);
     root.draw(&PathElement::new(
         vec![(m, y), (w as i32 - m, y)],

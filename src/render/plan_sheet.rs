@@ -209,19 +209,20 @@ pub fn edge_marks(design: &Design) -> Vec<(usize, Vec<[f64; 2]>)> {
                 }
             }
             None => {
-                for e in design.arm_elements(ai) {
-                    let r = crate::design::plan_form::rectangle(
-                        e.position_m,
-                        e.span_dir,
-                        e.span_m,
-                        e.chord_m,
-                    );
+                for r in element_rectangles(design, ai) {
                     marks.push((ai, vec![r[3], r[2]]));
                 }
             }
         }
     }
     marks
+}
+
+/// The rectangles of a hand-written arm's elements (plan metres), its wood and its edge marks.
+fn element_rectangles(design: &Design, arm: usize) -> impl Iterator<Item = [[f64; 2]; 4]> + '_ {
+    design
+        .arm_elements(arm)
+        .map(|e| crate::design::plan_form::rectangle(e.position_m, e.span_dir, e.span_m, e.chord_m))
 }
 
 /// The pieces of wood the plan's outline is the union of (plan metres), each with the arm it
@@ -238,13 +239,7 @@ fn wood(design: &Design) -> Vec<(Option<usize>, Vec<[f64; 2]>)> {
                 hub.push(plan.outline_m[plan.outline_m.len() - 1]);
             }
             None => {
-                for e in design.arm_elements(ai) {
-                    let r = crate::design::plan_form::rectangle(
-                        e.position_m,
-                        e.span_dir,
-                        e.span_m,
-                        e.chord_m,
-                    );
+                for r in element_rectangles(design, ai) {
                     shapes.push((Some(ai), r.to_vec()));
                 }
             }
