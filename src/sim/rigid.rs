@@ -168,7 +168,7 @@ pub trait RigidFlightState: Integrable<Derivative: Copy> + Copy {
     /// The adaptive step's error ratio of a step from `self` to `end`, whose embedded
     /// lower-order end is `embedded`: the largest over the components of
     /// |end − embedded| / (tolerance × (1 + size)); at most 1 accepts the step
-    /// ([`adaptive::TOLERANCE`]).
+    /// ([`adaptive::TOLERANCE`] for the body, [`adaptive::INFLOW_TOLERANCE`] for ν).
     fn error_ratio(&self, end: &Self, embedded: &Self) -> f64;
 }
 
@@ -199,7 +199,12 @@ impl RigidFlightState for RigidState {
         initial_state(throw)
     }
     fn error_ratio(&self, end: &RigidState, embedded: &RigidState) -> f64 {
-        adaptive::error_ratio(components(self), components(end), components(embedded))
+        adaptive::error_ratio(
+            adaptive::TOLERANCE,
+            components(self),
+            components(end),
+            components(embedded),
+        )
     }
 }
 
@@ -227,6 +232,7 @@ impl RigidFlightState for WakeState {
         self.body
             .error_ratio(&end.body, &embedded.body)
             .max(adaptive::error_ratio(
+                adaptive::INFLOW_TOLERANCE,
                 [self.inflow_m_s],
                 [end.inflow_m_s],
                 [embedded.inflow_m_s],

@@ -163,7 +163,7 @@ fn the_model_line_says_what_applies_to_each_integrator() {
     );
     let adaptive = model_line(&["simulate", "--model", "rigid"]);
     assert!(
-        adaptive.contains("rigid body (adaptive step: Dormand–Prince 5(4) at tolerance 1e-6, tested within 1 mm of RK4 at Δt 0.0001 s; loads at the instant)"),
+        adaptive.contains("rigid body (adaptive step: Dormand–Prince 5(4) at tolerance 5e-7, tested within 1 mm of RK4 at Δt 0.0001 s; loads at the instant)"),
         "{adaptive}"
     );
 }

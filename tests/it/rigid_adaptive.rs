@@ -80,6 +80,10 @@ fn adaptive_flights_stay_within_a_millimetre_of_the_fixed_step() {
         ("tri3", 20.0, 18.0, 2.0, 75.0, -160.0),
         ("hex6", 11.0, 27.0, 0.0, 85.0, 10.0),
         ("classic2d", 25.0, 30.0, 4.5, 45.0, -60.0),
+        // Two more, added with the PI step control and ν's own tolerance: the first strayed
+        // 1.3 mm under the earlier controller at tolerance 1e-6.
+        ("tri3", 12.0, 14.0, 1.0, 55.0, 90.0),
+        ("hex6", 18.0, 16.0, 3.5, 70.0, -30.0),
     ];
     for (name, spin, speed, wind, stand, phase) in hidden {
         let d = design(name);
@@ -119,8 +123,8 @@ fn adaptive_flights_stay_within_a_millimetre_of_the_fixed_step() {
                 "{name}, {}: flight times {dt} s apart",
                 inflow.name()
             );
-            // At least twice fewer (most flights: five to ten times; tri3 with the wake, whose
-            // ν keeps the step short, about 2.3 times).
+            // At least twice fewer (most flights: four to eight times; the fewest, classic2d at
+            // 25 Hz and 30 m/s, 3.3 times).
             assert!(
                 ca.evaluations * 2 < cf.evaluations,
                 "{name}: {} evaluations vs {}",

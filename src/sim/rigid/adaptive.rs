@@ -13,6 +13,15 @@
 //! built-in designs and a `design new` plan form, with and without the arm wake. `--dt` flies the
 //! fixed step instead (`super::integrate`); the tolerance does not apply there.
 //!
+//! **Why the tolerance is tight for a fifth-order pair.** The section law is not smooth in the
+//! spin phase: lift turns at the stall angle and at twice it, and the angle of attack jumps where
+//! an element's air comes from behind (PHYSICS.md section 3). A step across such a place errs in
+//! proportion to the step, not to its fifth power, so the pair's estimate misjudges it: a quarter
+//! to a third of the steps tried are taken again, the fixed step's own error falls only as Δt², and a
+//! flight's distance from the fixed step does not fall steadily with the tolerance (at 1e-6 one
+//! throw of the test strayed 1.3 mm, at 7e-7 another 1.1 mm). At 5e-7 with the
+//! proportional–integral control every flight of the test stays within 0.65 mm.
+//!
 //! **Its bound.** At most [`step_bound`]'s steps a flight (their derivative evaluations no more
 //! than the fixed step's at Δt 1e-4 s), none shorter than [`MIN_STEP_S`]: a flight that needs
 //! more, or less, stops as diverged, with the advice to fly the fixed step.
@@ -29,9 +38,16 @@ use crate::sim::record::{Recorder, StepCount, sample_is_finite};
 use crate::sim::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, RigidStep, SimConfig, StopReason, Throw};
 use crate::units::rad_s_to_hz;
 
-/// The error control's tolerance: a step's error estimate in each state component is at most
-/// this × (1 + the component's size).
-pub const TOLERANCE: f64 = 1e-6;
+/// The error control's tolerance: a step's error estimate in each component of the body's state
+/// (X, V, q, Ω) is at most this × (1 + the component's size).
+pub const TOLERANCE: f64 = 5e-7;
+/// The tolerance on the arm wake's lag state ν (its error estimate at most this × (1 + |ν|), in
+/// m/s): ten times the body's. ν enters the loads only through the air speed at the elements
+/// (tens of m/s), so an error of 5e-6 m/s in it turns their angles of attack by about 2e-7 rad,
+/// no more than the body's own tolerance does; held to the body's tolerance, ν set the step for
+/// the whole flight (tri3's sample throw with the wake took 2.6 times the evaluations, and came
+/// no nearer the fixed step).
+pub const INFLOW_TOLERANCE: f64 = 10.0 * TOLERANCE;
 /// The fewest steps a revolution at the current spin: the longest step.
 pub const MIN_STEPS_PER_REVOLUTION: f64 = 12.0;
 /// The least step (s): a flight that needs a shorter one to keep within [`TOLERANCE`] stops as
@@ -39,9 +55,15 @@ pub const MIN_STEPS_PER_REVOLUTION: f64 = 12.0;
 pub const MIN_STEP_S: f64 = 1e-8;
 /// The first step, as a share of a revolution at the release spin (the control lengthens it).
 const FIRST_STEPS_PER_REVOLUTION: f64 = 100.0;
-/// The step-size controller: the next step is `h · SAFETY · ratio^(−1/5)`, kept within
-/// [`SHRINK_MOST`, `GROW_MOST`] times the last.
+/// The step-size controller: after a step taken, the next is `h · SAFETY · ratio^(−(1/5 −
+/// 0.75 β)) · last^β` with `last` the previous step taken's ratio (at least 1e-4), the
+/// proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it (β =
+/// [`PI_BETA`]), which damps the step's swings where the loads change abruptly (an element
+/// entering reverse flow or stall within a step); after a step taken again, `h · SAFETY ·
+/// ratio^(−1/5)`. Each is kept within [`SHRINK_MOST`, `GROW_MOST`] times the last.
 const SAFETY: f64 = 0.9;
+/// The integral gain β of the step-size control (DOPRI5's default).
+const PI_BETA: f64 = 0.04;
 const SHRINK_MOST: f64 = 0.2;
 const GROW_MOST: f64 = 5.0;
 /// The range between samples is sampled at the fixed step's Δt: the points of each band.
@@ -91,18 +113,20 @@ pub fn step_bound(config: &SimConfig) -> StepBound {
     }
 }
 
-/// `|end − embedded| / (TOLERANCE (1 + max(|start|, |end|)))` for one component.
-fn scaled_error(start: f64, end: f64, embedded: f64) -> f64 {
-    (end - embedded).abs() / (TOLERANCE * (1.0 + start.abs().max(end.abs())))
+/// `|end − embedded| / (tolerance (1 + max(|start|, |end|)))` for one component.
+fn scaled_error(tolerance: f64, start: f64, end: f64, embedded: f64) -> f64 {
+    (end - embedded).abs() / (tolerance * (1.0 + start.abs().max(end.abs())))
 }
-/// The largest [`scaled_error`] over the components given as `(start, end, embedded)` slices.
+/// The largest [`scaled_error`] at `tolerance` over the components given as `(start, end,
+/// embedded)` arrays.
 pub(super) fn error_ratio<const N: usize>(
+    tolerance: f64,
     start: [f64; N],
     end: [f64; N],
     embedded: [f64; N],
 ) -> f64 {
     (0..N)
-        .map(|i| scaled_error(start[i], end[i], embedded[i]))
+        .map(|i| scaled_error(tolerance, start[i], end[i], embedded[i]))
         .fold(0.0, f64::max)
 }
 
@@ -192,6 +216,8 @@ where
     let mut next_point: usize = 1;
     let (mut tries, mut accepted) = (0usize, 0usize);
     let mut rejected_last = false;
+    // The last taken step's error ratio, for the controller's integral term.
+    let mut last_ratio: f64 = 1e-4;
     let count = |steps: usize, tries: usize| StepCount {
         steps,
         rejected: tries - steps,
@@ -337,8 +363,11 @@ where
         // After a step taken again the next may not grow (Hairer, Nørsett and Wanner II.4).
         let grow_most = if rejected_last { 1.0 } else { GROW_MOST };
         rejected_last = false;
+        let previous = last_ratio;
+        last_ratio = ratio.max(1e-4);
         h *= if ratio > 0.0 {
-            (SAFETY * ratio.powf(-0.2)).clamp(SHRINK_MOST, grow_most)
+            (SAFETY * ratio.powf(-(0.2 - 0.75 * PI_BETA)) * previous.powf(PI_BETA))
+                .clamp(SHRINK_MOST, grow_most)
         } else {
             grow_most
         };
