@@ -422,12 +422,3 @@ fn render_ticks(app: &App, look: &Look, map: &CatchMap, g: &Grid, inner: Rect, b
         taken_to = start + w + 1;
     }
 }
-
-/// The number of cells in each bucket (for tests and the status).
-pub fn bucket_counts(map: &CatchMap) -> [usize; 7] {
-    let mut out = [0; 7];
-    for c in &map.cells {
-        out[bucket(c)] += 1;
-    }
-    out
-}

@@ -180,16 +180,6 @@ fn forgiveness_row(app: &App, look: &Look) -> (String, String, Style) {
     }
 }
 
-/// Rows the box needs for everything, borders included, at `width` columns.
-pub fn summary_rows_needed(app: &App, look: &Look, width: u16) -> u16 {
-    let inner = width.saturating_sub(2);
-    rows(app, look)
-        .iter()
-        .map(|(l, v, _)| row_height(look, l, v, inner))
-        .sum::<u16>()
-        + 2
-}
-
 fn row_height(look: &Look, _label: &str, value: &str, width: u16) -> u16 {
     wrap_value(&look.text(value), width.saturating_sub(LABEL_COLS)).len() as u16
 }
