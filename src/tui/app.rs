@@ -17,10 +17,14 @@
 //! field plot's view of a flight) it asks through [`Geometry`], which the view implements and the UI's
 //! entry point hands over; clicks arrive as [`Target`]s the event loop found through the layout.
 //!
-//! The rooms: [`message`] (what the user asks for), [`jobs`] (the flights, maps and searches,
-//! their pool and their scheduling), `history` (undo), `map_tab` (the Map tab's state),
-//! [`mouse`] (clicks and the wheel), `refly` (the command that flies saved files again),
-//! [`other_model`] (the other model's flight after `m`).
+//! The rooms: [`state`] (the tab, and what undo restores), [`overlay`] (what is drawn over the
+//! screen: help, prompt, question, a search's answer), [`status`] (the status line's kinds),
+//! [`preview`] (the one-step preview and the best step), [`message`] (what the user asks for),
+//! [`jobs`] (the flights, maps and searches, their pool and their scheduling), [`slots`] (the
+//! jobs out, one slot per kind), `history` (undo),
+//! `map_tab` (the Map tab's state), [`mouse`] (clicks and the wheel), `refly` (the command that
+//! flies saved files again), [`other_model`] (the other model's flight after `m`),
+//! [`tuning_tab`] and [`tuning_search`] (the Tuning tab and its `f`).
 
 mod history;
 pub mod jobs;
@@ -28,36 +32,47 @@ mod map_tab;
 pub mod message;
 pub mod mouse;
 pub mod other_model;
+pub mod overlay;
+pub mod preview;
 mod refly;
 mod settings;
+pub mod slots;
+pub mod state;
+pub mod status;
 #[cfg(test)]
 mod tests;
 pub mod tuning_search;
 pub mod tuning_tab;
 
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
 
 use ratatui::layout::Rect;
 
 use crate::design::{Boomerang, Design, Param, Tuning, TuningParam};
 use crate::scenario::Scenario;
-use crate::sim::batch::{Forgiveness, ScatterStats};
+use crate::sim::batch::ScatterStats;
 use crate::sim::events::Event;
-use crate::sim::solve::{Solution, SolveSpec};
-use crate::sim::{Flight, FlightSummary, Model, Preset, Return, SimConfig, Simulator};
+use crate::sim::solve::SolveSpec;
+use crate::sim::{Flight, FlightSummary, Model, Preset, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
-use super::catch_map::{CatchMap, MapKey};
+use super::catch_map::CatchMap;
 use super::sliders::{SliderSpec, param_spec, throw_spec};
 
 use history::Change;
 pub use jobs::{
-    BatchOutcome, BatchTask, FlightJob, Job, JobKind, JobResult, SearchJob, SharedSimulator,
+    BatchOutcome, BatchTask, FORGIVENESS_THROWS, FlightJob, Job, JobKind, JobResult, SearchJob,
+    SharedSimulator, forgiveness_spec,
 };
 pub use message::{Effect, Message, SavedFiles};
 pub use mouse::Target;
 pub use other_model::OtherModel;
+pub use overlay::{Found, FoundTuning, Overlay, Prompt, Question};
+pub use preview::{BestStep, Preview, PreviewKey, StepOutcome, THROWER_CONTROLS};
+use slots::{Slot, Slots};
+pub use state::{Panel, State};
+pub use status::{StatusKind, WELCOME};
+pub use tuning_tab::TUNING_ROWS;
 
 /// What the model must know of the screen, answered by the view's layout (the model itself
 /// never imports the view). `screen` is the terminal's area.
@@ -68,177 +83,6 @@ pub trait Geometry: std::fmt::Debug + Send + Sync {
     /// `screen`, as the field plot draws it (what `z` locks).
     fn field_view(&self, app: &App, flight: &Flight, screen: Rect) -> ([f64; 2], [f64; 2]);
 }
-
-/// Which panel the sliders show.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Panel {
-    /// The eight throw parameters.
-    Throw,
-    /// The per-arm field adjustments.
-    Tuning,
-    /// The catch map around the throw (the throw sliders beside it).
-    Map,
-}
-
-/// Scattered throws behind the flight box's "comes back in P% of throws": `simulate --scatter`'s
-/// default count (with its spread, seed and 5 m), so the UI and the command give the same share.
-pub const FORGIVENESS_THROWS: usize = crate::sim::batch::DEFAULT_SCATTER_THROWS;
-
-/// How the flight box's share of returning throws is drawn and judged.
-pub fn forgiveness_spec() -> Forgiveness {
-    Forgiveness {
-        throws: FORGIVENESS_THROWS,
-        ..Forgiveness::default()
-    }
-}
-
-/// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a
-/// plan-form design has its plan form's rows after them: [`App::tuning_rows`]).
-pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
-
-/// A question the UI asks before doing something that loses work.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Question {
-    /// Quit although the throw or the tuning is not saved.
-    Quit,
-    /// Remove the tuning of every arm.
-    RemoveTuning,
-}
-
-/// The typed-value prompt of a slider.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Prompt {
-    /// What has been typed.
-    pub text: String,
-    /// What is wrong with the last value entered, if anything.
-    pub error: Option<String>,
-}
-
-/// What is drawn over the main screen, and takes the keys.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Overlay {
-    /// Nothing: the keys work the sliders.
-    None,
-    /// The help.
-    Help,
-    /// A typed value for the selected slider.
-    Prompt(Prompt),
-    /// A question, answered with y or n.
-    Confirm(Question),
-    /// The throw the search found: Enter takes it, Esc discards it.
-    Found(Box<Found>),
-}
-
-/// How the status line reads.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StatusKind {
-    /// Plain information.
-    Info,
-    /// Something worked (a save).
-    Done,
-    /// Something failed.
-    Error,
-}
-
-/// What one fine step of the selected slider would do: the value it would reach and whether
-/// and how near the boomerang would then come back.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepOutcome {
-    /// The slider's value after the step.
-    pub value: f64,
-    /// The flight's return after the step (`None`: the flight failed).
-    pub outcome: Option<Return>,
-}
-
-impl StepOutcome {
-    /// How far from the thrower it comes back (m), if it does (the library's one meaning).
-    pub fn comes_back_m(&self) -> Option<f64> {
-        self.outcome.and_then(|r| r.distance_m())
-    }
-}
-
-/// What a thrower controls at release: layover, aim, the angle to the wind, and spin and speed
-/// as strength. The best step looks only at these (never the wind, the release height or the
-/// incidence, which a thrower does not choose throw by throw).
-pub const THROWER_CONTROLS: [ThrowParam; 5] = [
-    ThrowParam::Layover,
-    ThrowParam::Aim,
-    ThrowParam::WindAngle,
-    ThrowParam::Spin,
-    ThrowParam::Speed,
-];
-
-/// The one fine step that brings the boomerang back best: of any slider the thrower controls
-/// ([`THROWER_CONTROLS`]) on the Throw and Map tabs, of any tuning value (of one arm or of all
-/// arms, the throw held) on the Tuning tab.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BestStep {
-    /// The slider.
-    pub param: Param,
-    /// −1 (down) or +1 (up).
-    pub steps: i32,
-    /// The step's size, in the slider's unit.
-    pub size: f64,
-    /// The return after it.
-    pub outcome: Return,
-    /// Whether it comes back better than now.
-    pub better: bool,
-}
-
-/// One fine step each way from the current value of the selected slider (`None` at an end),
-/// and the best one step of the sliders the thrower controls.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Preview {
-    /// One step down.
-    pub down: Option<StepOutcome>,
-    /// One step up.
-    pub up: Option<StepOutcome>,
-    /// The best step of the sliders the thrower controls (on the Tuning tab: of the tuning
-    /// values), if any flew.
-    pub best: Option<BestStep>,
-}
-
-/// The throw the search found, shown until taken (Enter) or discarded (Esc).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Found {
-    /// What the search found.
-    pub solution: Solution,
-    /// The free sliders, as searched.
-    pub free: Vec<ThrowParam>,
-    /// The found throw's flight, drawn in the field while the search's answer is asked.
-    pub flight: Option<Flight>,
-    /// A tuning search's answer (the Tuning tab's `f`): the tuning found, the throw held.
-    pub tuning: Option<jobs::FoundTuning>,
-}
-
-/// Everything a preview depends on.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PreviewKey {
-    panel: Panel,
-    row: usize,
-    arm: usize,
-    state: State,
-}
-
-/// The part of the model that undo and redo restore, and that a flight depends on.
-#[derive(Debug, Clone, PartialEq)]
-pub struct State {
-    /// The throw.
-    pub throw: Throw,
-    /// The tuning.
-    pub tuning: Tuning,
-    /// The simulation settings.
-    pub config: SimConfig,
-}
-
-/// A map job out: its id, what it is of, its stop flag, and its flights done of how many.
-type AwaitedMap = (
-    u64,
-    MapKey,
-    Arc<AtomicBool>,
-    Arc<std::sync::atomic::AtomicUsize>,
-    usize,
-);
 
 /// The terminal UI's whole state.
 #[derive(Debug, Clone)]
@@ -290,31 +134,20 @@ pub struct App {
     flight: Result<Flight, String>,
     /// The state the flight on screen is of (`None` before the first).
     flight_state: Option<State>,
-    /// The state of the main job out, if any.
-    main_state: Option<State>,
     /// The other model's flight, kept when the model was switched ([`other_model`]).
     other_model: Option<OtherModel>,
     boomerang_stale: bool,
     flight_stale: bool,
-    /// The main job out for simulation, if any.
-    awaiting: Option<u64>,
-    /// The preview job out for simulation, if any.
-    awaiting_preview: Option<u64>,
+    /// The jobs out, one slot per kind.
+    jobs: Slots,
     /// A search asked for and not yet handed out.
     search_wanted: bool,
-    /// The search out, and the throw it started from.
-    awaiting_search: Option<(u64, Throw, Tuning)>,
     /// The Map tab's axes: across, then up (never the same).
     pub map_axes: [Param; 2],
-    /// The map job out, what it is of, its stop flag, and its flights done of how many.
-    awaiting_map: Option<AwaitedMap>,
     /// The last map computed (of the current state or not).
     map: Option<CatchMap>,
     /// The share of scattered throws that come back, and the state it is of.
     forgiveness: Option<(State, Result<ScatterStats, String>)>,
-    /// The forgiveness job out, what it is for, and its stop flag.
-    awaiting_forgiveness: Option<(u64, State, Arc<AtomicBool>)>,
-    next_job_id: u64,
     /// What the last change was, for the status line once the flight is re-simulated.
     change: Option<String>,
     /// The flight's summary before the pending changes.
@@ -336,9 +169,6 @@ pub struct App {
     /// The competition event the flight box scores and `f` searches for, if any (`e`).
     pub event: Option<Event>,
 }
-
-/// The opening status line.
-pub const WELCOME: &str = "←/→ change · ↑/↓ select · Enter type · u undo · ? help · q quit";
 
 impl App {
     /// The UI on a scenario: its design untuned, its throw, its settings, laid out on the screen
@@ -381,23 +211,17 @@ impl App {
             simulator,
             flight: Err("not flown yet".to_string()),
             flight_state: None,
-            main_state: None,
             other_model: None,
             boomerang_stale: false,
             flight_stale: true,
-            awaiting: None,
-            awaiting_preview: None,
+            jobs: Slots::default(),
             search_wanted: false,
-            awaiting_search: None,
             map_axes: [
                 Param::Throw(ThrowParam::Layover),
                 Param::Throw(ThrowParam::WindAngle),
             ],
-            awaiting_map: None,
             map: None,
             forgiveness: None,
-            awaiting_forgiveness: None,
-            next_job_id: 0,
             change: None,
             summary_before: None,
             preview: None,
@@ -454,7 +278,7 @@ impl App {
 
     /// Whether a change is waiting for its flight.
     pub fn is_stale(&self) -> bool {
-        self.flight_stale || self.boomerang_stale || self.awaiting.is_some()
+        self.flight_stale || self.boomerang_stale || self.jobs.is_out(Slot::Main)
     }
 
     /// The design with the current tuning applied.
@@ -712,7 +536,7 @@ impl App {
             Message::PromptSubmit => self.submit_prompt(),
             Message::Close if self.overlay == Overlay::None && self.searching() => {
                 self.search_wanted = false;
-                self.awaiting_search = None;
+                self.jobs.forget(Slot::Search);
                 self.info("search cancelled (Esc)".to_string());
             }
             Message::Close => match &self.overlay {

@@ -1,7 +1,8 @@
 //! Undo and redo: every change of the throw, the tuning or the settings is recorded with the
 //! state before it, and what it did to the return is said once the flight is re-simulated.
 
-use super::{App, State};
+use super::App;
+use super::state::State;
 
 /// One recorded change: the state before it, and what it was.
 #[derive(Debug, Clone)]

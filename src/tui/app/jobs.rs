@@ -16,10 +16,25 @@ use crate::throw::{Throw, ThrowParam};
 
 use super::super::catch_map::{CatchMap, MapKey};
 use super::super::sliders::SliderSpec;
-use super::{
-    App, BestStep, Found, Overlay, Panel, Preview, PreviewKey, State, StatusKind, StepOutcome,
-    THROWER_CONTROLS, forgiveness_spec,
-};
+use super::App;
+pub use super::overlay::FoundTuning;
+use super::overlay::{Found, Overlay};
+use super::preview::{BestStep, Preview, PreviewKey, StepOutcome, THROWER_CONTROLS};
+use super::slots::{Awaited, Out, Slot};
+use super::state::{Panel, State};
+use super::status::StatusKind;
+
+/// Scattered throws behind the flight box's "comes back in P% of throws": `simulate --scatter`'s
+/// default count (with its spread, seed and 5 m), so the UI and the command give the same share.
+pub const FORGIVENESS_THROWS: usize = crate::sim::batch::DEFAULT_SCATTER_THROWS;
+
+/// How the flight box's share of returning throws is drawn and judged.
+pub fn forgiveness_spec() -> Forgiveness {
+    Forgiveness {
+        throws: FORGIVENESS_THROWS,
+        ..Forgiveness::default()
+    }
+}
 
 /// What a summary of a preview stopped early says (the preview is asked for again).
 const CANCELLED: &str = "cancelled";
@@ -52,15 +67,6 @@ impl FlightJob {
             Err(e) => Err(e.to_string()),
         }
     }
-}
-
-/// What the Tuning tab's search (`tuning_search`) found, in the UI's terms.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FoundTuning {
-    /// The whole tuning found (the tuning on screen with the found changes).
-    pub tuning: Tuning,
-    /// Each free value: the parameter, its value at the start and found (as the rows show it).
-    pub values: Vec<(Param, f64, f64)>,
 }
 
 /// A tuning search to run.
@@ -382,10 +388,10 @@ impl App {
         if self.flight_stale {
             self.flight_stale = false;
             // A preview out for the old state is of no use any more.
-            self.awaiting_preview = None;
-            let id = self.new_job_id();
-            self.awaiting = Some(id);
-            self.main_state = Some(self.state());
+            self.jobs.forget(Slot::Preview);
+            let id = self.jobs.new_id();
+            self.jobs
+                .put(Slot::Main, id, None, Awaited::Main(self.state()));
             return Some(Job::flights(
                 id,
                 JobKind::Main,
@@ -395,10 +401,14 @@ impl App {
                 })],
             ));
         }
-        if self.search_wanted && self.awaiting.is_none() {
+        if self.search_wanted && !self.jobs.is_out(Slot::Main) {
             self.search_wanted = false;
-            let id = self.new_job_id();
-            self.awaiting_search = Some((id, self.throw, self.tuning.clone()));
+            let id = self.jobs.new_id();
+            let awaited = Awaited::Search {
+                throw: self.throw,
+                tuning: self.tuning.clone(),
+            };
+            self.jobs.put(Slot::Search, id, None, awaited);
             self.search_progress
                 .store(0, std::sync::atomic::Ordering::Relaxed);
             if self.panel == Panel::Tuning {
@@ -432,7 +442,10 @@ impl App {
                 cancel: None,
             });
         }
-        if self.awaiting.is_some() || self.awaiting_preview.is_some() || self.preview().is_some() {
+        if self.jobs.is_out(Slot::Main)
+            || self.jobs.is_out(Slot::Preview)
+            || self.preview().is_some()
+        {
             return self.map_job().or_else(|| self.forgiveness_job());
         }
         let key = self.preview_key();
@@ -450,11 +463,16 @@ impl App {
             Panel::Tuning => self.tuning_step_candidates(),
             Panel::Throw | Panel::Map => self.throw_step_candidates(),
         };
-        let id = self.new_job_id();
-        self.awaiting_preview = Some(id);
+        let id = self.jobs.new_id();
         // A flight of the screen handed to the worker while the preview runs stops it (its
         // state is left behind), so that a key is never kept waiting behind the candidates.
         let cancel = Arc::new(AtomicBool::new(false));
+        self.jobs.put(
+            Slot::Preview,
+            id,
+            Some(Arc::clone(&cancel)),
+            Awaited::Preview,
+        );
         Some(Job {
             id,
             kind: JobKind::Preview {
@@ -498,12 +516,14 @@ impl App {
     pub fn accept(&mut self, result: JobResult) {
         match result.kind {
             JobKind::Main => {
-                if self.awaiting != Some(result.id) {
+                let Some(out) = self.jobs.take(Slot::Main, result.id) else {
                     return;
-                }
-                self.awaiting = None;
+                };
                 self.simulations += 1;
-                let state = self.main_state.take();
+                let state = match out.awaited {
+                    Awaited::Main(state) => Some(state),
+                    _ => None,
+                };
                 // The other model's flight of this throw stays, after `m` (or its undo).
                 let switched = self.keep_other_model(state.as_ref());
                 self.flight = result
@@ -536,13 +556,17 @@ impl App {
                 }
             }
             JobKind::Search { free } => {
-                let Some((id, start, start_tuning)) = self.awaiting_search.take() else {
+                let Some(Out {
+                    awaited:
+                        Awaited::Search {
+                            throw: start,
+                            tuning: start_tuning,
+                        },
+                    ..
+                }) = self.jobs.take(Slot::Search, result.id)
+                else {
                     return;
                 };
-                if id != result.id {
-                    self.awaiting_search = Some((id, start, start_tuning));
-                    return;
-                }
                 if let Some(found) = result.found_tuning {
                     self.accept_tuning_search(
                         start,
@@ -586,14 +610,9 @@ impl App {
                 }
             }
             JobKind::Map { key } => {
-                if self
-                    .awaiting_map
-                    .as_ref()
-                    .is_none_or(|(id, ..)| *id != result.id)
-                {
+                if self.jobs.take(Slot::Map, result.id).is_none() {
                     return;
                 }
-                self.awaiting_map = None;
                 let Some(BatchOutcome::Map(out)) = result.batch else {
                     return;
                 };
@@ -625,14 +644,9 @@ impl App {
                 });
             }
             JobKind::Forgiveness { state } => {
-                if self
-                    .awaiting_forgiveness
-                    .as_ref()
-                    .is_none_or(|(id, ..)| *id != result.id)
-                {
+                if self.jobs.take(Slot::Forgiveness, result.id).is_none() {
                     return;
                 }
-                self.awaiting_forgiveness = None;
                 match result.batch {
                     Some(BatchOutcome::Forgiveness(Err(BatchError::Cancelled { .. }))) | None => {}
                     Some(BatchOutcome::Forgiveness(out)) => {
@@ -642,10 +656,9 @@ impl App {
                 }
             }
             JobKind::Preview { key, values, steps } => {
-                if self.awaiting_preview != Some(result.id) {
+                if self.jobs.take(Slot::Preview, result.id).is_none() {
                     return;
                 }
-                self.awaiting_preview = None;
                 // Stopped before its end: asked for again.
                 if result
                     .summaries
@@ -689,7 +702,7 @@ impl App {
 
     /// Whether a job is out (the screen shows the state before it).
     pub fn busy(&self) -> bool {
-        self.awaiting.is_some()
+        self.jobs.is_out(Slot::Main)
     }
 
     /// While a search runs, puts how many flights it has flown into the status line
@@ -712,13 +725,13 @@ impl App {
 
     /// Whether a search is asked for or running.
     pub fn searching(&self) -> bool {
-        self.search_wanted || self.awaiting_search.is_some()
+        self.search_wanted || self.jobs.is_out(Slot::Search)
     }
 
     /// Flies, here and now, whatever the current state needs on screen (not the preview).
     pub fn settle(&mut self) {
-        while self.flight_stale || self.boomerang_stale || self.awaiting.is_some() {
-            if self.awaiting.is_some() && !self.flight_stale && !self.boomerang_stale {
+        while self.flight_stale || self.boomerang_stale || self.jobs.is_out(Slot::Main) {
+            if self.jobs.is_out(Slot::Main) && !self.flight_stale && !self.boomerang_stale {
                 // Handed out to someone else: fly it again here.
                 self.flight_stale = true;
             }
@@ -736,33 +749,42 @@ impl App {
     /// hold the background thread).
     pub(super) fn cancel_left_behind(&mut self) {
         let state = self.state();
-        if let Some((_, s, cancel)) = &self.awaiting_forgiveness
+        if let Some(Out {
+            awaited: Awaited::Forgiveness(s),
+            ..
+        }) = self.jobs.get(Slot::Forgiveness)
             && *s != state
         {
-            cancel.store(true, Ordering::Relaxed);
-            self.awaiting_forgiveness = None;
+            self.jobs.stop(Slot::Forgiveness);
         }
         let key = self.map_key();
-        if let Some((_, k, cancel, ..)) = &self.awaiting_map
+        if let Some(Out {
+            awaited: Awaited::Map { key: k, .. },
+            ..
+        }) = self.jobs.get(Slot::Map)
             && Some(k) != key.as_ref()
         {
-            cancel.store(true, Ordering::Relaxed);
-            self.awaiting_map = None;
+            self.jobs.stop(Slot::Map);
         }
     }
 
     /// The forgiveness job the flight box needs next, if any.
     pub(super) fn forgiveness_job(&mut self) -> Option<Job> {
         let state = self.state();
-        if self.awaiting_forgiveness.is_some()
+        if self.jobs.is_out(Slot::Forgiveness)
             || self.boomerang_stale
             || self.forgiveness.as_ref().is_some_and(|(s, _)| *s == state)
         {
             return None;
         }
-        let id = self.new_job_id();
+        let id = self.jobs.new_id();
         let cancel = Arc::new(AtomicBool::new(false));
-        self.awaiting_forgiveness = Some((id, state.clone(), Arc::clone(&cancel)));
+        self.jobs.put(
+            Slot::Forgiveness,
+            id,
+            Some(Arc::clone(&cancel)),
+            Awaited::Forgiveness(state.clone()),
+        );
         Some(Job {
             id,
             kind: JobKind::Forgiveness {
@@ -788,11 +810,6 @@ impl App {
             .as_ref()
             .filter(|(s, _)| *s == state)
             .map(|(_, f)| f)
-    }
-
-    pub(super) fn new_job_id(&mut self) -> u64 {
-        self.next_job_id += 1;
-        self.next_job_id
     }
 
     pub(super) fn preview_key(&self) -> PreviewKey {
@@ -822,7 +839,7 @@ impl App {
         if self.preview().is_some() {
             return false;
         }
-        self.awaiting_preview = None;
+        self.jobs.forget(Slot::Preview);
         match self.next_job() {
             Some(job) => {
                 let result = job.run();

@@ -10,8 +10,10 @@ use crate::throw::Throw;
 
 use super::super::catch_map::{self, CatchMap, MapKey};
 use super::super::sliders::{SliderSpec, param_spec};
-use super::jobs::{BatchTask, Job, JobKind};
-use super::{App, Panel, forgiveness_spec};
+use super::App;
+use super::jobs::{BatchTask, Job, JobKind, forgiveness_spec};
+use super::slots::{Awaited, Out, Slot};
+use super::state::Panel;
 
 impl App {
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
@@ -66,10 +68,14 @@ impl App {
                         && catch_map::node(&k.axes[a], self.axis_value(self.map_axes[a])).is_some()
                 })
         };
-        let known = self
-            .awaiting_map
-            .as_ref()
-            .map(|(_, k, ..)| k)
+        let out = match self.jobs.get(Slot::Map) {
+            Some(Out {
+                awaited: Awaited::Map { key, .. },
+                ..
+            }) => Some(key),
+            _ => None,
+        };
+        let known = out
             .into_iter()
             .chain(self.map.as_ref().map(|m| &m.key))
             .find(|k| same(k));
@@ -94,7 +100,7 @@ impl App {
 
     /// The map job the Map tab needs next: coarse for a new map, then refined.
     pub(super) fn map_job(&mut self) -> Option<Job> {
-        if self.boomerang_stale || self.awaiting_map.is_some() {
+        if self.boomerang_stale || self.jobs.is_out(Slot::Map) {
             return None;
         }
         let key = self.map_key()?;
@@ -106,17 +112,20 @@ impl App {
                 ..a
             }),
         };
-        let id = self.new_job_id();
+        let id = self.jobs.new_id();
         let cancel = Arc::new(AtomicBool::new(false));
         let done = Arc::new(AtomicUsize::new(0));
         let total = axes[0].count * axes[1].count;
-        self.awaiting_map = Some((
+        self.jobs.put(
+            Slot::Map,
             id,
-            key.clone(),
-            Arc::clone(&cancel),
-            Arc::clone(&done),
-            total,
-        ));
+            Some(Arc::clone(&cancel)),
+            Awaited::Map {
+                key: key.clone(),
+                done: Arc::clone(&done),
+                total,
+            },
+        );
         let spec = MapSpec {
             x: axes[0],
             y: axes[1],
@@ -144,9 +153,13 @@ impl App {
     /// The map being flown: its cells flown so far, of how many (the coarse map's, then the
     /// refined one's), for the Map tab's title.
     pub fn map_progress(&self) -> Option<(usize, usize)> {
-        self.awaiting_map
-            .as_ref()
-            .map(|(_, _, _, done, total)| (done.load(Ordering::Relaxed).min(*total), *total))
+        match self.jobs.get(Slot::Map) {
+            Some(Out {
+                awaited: Awaited::Map { done, total, .. },
+                ..
+            }) => Some((done.load(Ordering::Relaxed).min(*total), *total)),
+            _ => None,
+        }
     }
 
     /// The map of the current state, if one is computed (coarse or refined).
@@ -160,17 +173,12 @@ impl App {
         self.map.as_ref()
     }
 
-    /// Whether the Map tab waits for a map (or its refinement).
-    pub fn map_pending(&self) -> bool {
-        self.panel == Panel::Map && self.map().is_none_or(|m| !m.refined())
-    }
-
     /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
     /// share of returning throws.
     pub fn settle_map(&mut self) {
         self.settle();
         self.settle_forgiveness();
-        self.awaiting_map = None;
+        self.jobs.forget(Slot::Map);
         while let Some(job) = self.map_job() {
             let result = job.run();
             self.accept(result);
@@ -180,7 +188,7 @@ impl App {
     /// Computes the flight box's "comes back in P% of throws" here and now.
     pub fn settle_forgiveness(&mut self) {
         self.settle();
-        self.awaiting_forgiveness = None;
+        self.jobs.forget(Slot::Forgiveness);
         if let Some(job) = self.forgiveness_job() {
             let result = job.run();
             self.accept(result);

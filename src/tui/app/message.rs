@@ -1,7 +1,8 @@
 //! What the user asks for ([`Message`]) and what the event loop does on the model's behalf
 //! ([`Effect`]).
 
-use super::{Panel, Target};
+use super::mouse::Target;
+use super::state::Panel;
 
 /// Something the user asked for.
 #[derive(Debug, Clone, PartialEq)]

@@ -4,7 +4,9 @@
 use crate::design::Param;
 use crate::throw::ThrowParam;
 
-use super::{App, Overlay, Panel};
+use super::App;
+use super::overlay::Overlay;
+use super::state::Panel;
 
 /// What a click landed on.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -10,7 +10,8 @@ use crate::design::Tuning;
 use crate::sim::{Flight, Model, SimConfig};
 use crate::throw::Throw;
 
-use super::{App, State};
+use super::App;
+use super::state::State;
 
 /// The flight of the model not on screen, for the throw and tuning on screen.
 #[derive(Debug, Clone, PartialEq)]

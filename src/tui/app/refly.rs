@@ -3,7 +3,9 @@
 
 use crate::present::{Refly, ThrowGiven};
 
-use super::{App, Effect, SavedFiles, StatusKind};
+use super::App;
+use super::message::{Effect, SavedFiles};
+use super::status::StatusKind;
 
 impl App {
     /// The status line for saved files: what was written and the whole command that flies

@@ -18,9 +18,12 @@ use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
 use crate::sim::solve_design::{DesignFree, solve_design};
 use crate::sim::{Flight, Simulator};
 
-pub use super::jobs::{FoundTuning, TuningSearch};
+use super::App;
+pub use super::jobs::TuningSearch;
 use super::jobs::{Job, JobKind, SearchJob};
-use super::{App, Found, Overlay, StatusKind};
+pub use super::overlay::FoundTuning;
+use super::overlay::{Found, Overlay};
+use super::status::StatusKind;
 
 /// The tuning values the Tuning tab's `f` frees: what a maker bends.
 pub const SEARCHED: [TuningParam; 2] = [TuningParam::Twist, TuningParam::Dihedral];

@@ -11,6 +11,11 @@ use crate::sim::Simulator;
 use super::super::sliders::{SliderSpec, param_spec};
 use super::App;
 use super::jobs::FlightJob;
+use super::status::StatusKind;
+
+/// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a
+/// plan-form design has its plan form's rows after them: [`App::tuning_rows`]).
+pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
 
 /// What the arm chooser and the status line call every arm at once.
 pub const ALL_ARMS_NAME: &str = "all arms";
@@ -84,12 +89,12 @@ impl App {
 
     /// How many rows the Tuning tab has: the arm chooser, the tuning values, the plan form's.
     pub fn tuning_rows(&self) -> usize {
-        super::TUNING_ROWS + self.shape_rows().len()
+        TUNING_ROWS + self.shape_rows().len()
     }
 
     /// The selected plan-form row's value, if a plan-form row is selected.
     pub fn selected_shape(&self) -> Option<ShapeParam> {
-        let i = self.tuning_row.checked_sub(super::TUNING_ROWS)?;
+        let i = self.tuning_row.checked_sub(TUNING_ROWS)?;
         self.shape_rows().get(i).copied()
     }
 
@@ -205,7 +210,7 @@ impl App {
         };
         if let Err(e) = self.design.try_tuned(&tuning) {
             self.status = format!("not set: {what}: {}", self.refusal_words(&e));
-            self.status_kind = super::StatusKind::Error;
+            self.status_kind = StatusKind::Error;
             return;
         }
         self.record(&what);
