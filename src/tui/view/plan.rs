@@ -261,6 +261,23 @@ pub fn render_plan(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
                 .map(move |r| (x, r))
             })
             .find(|p| clear(*p))
+            // Pushed against the frame and an outline both (the dingle of a plan form at
+            // 80×24): a column or a few along the row, or a row or two up or down.
+            .or_else(|| {
+                let (x, r) = place(0.0)?;
+                (1..=3u16)
+                    .flat_map(|d| {
+                        [
+                            (x.checked_sub(d), Some(r)),
+                            (Some(x + d), Some(r)),
+                            (Some(x), r.checked_sub(d)),
+                            (Some(x), Some(r + d)),
+                        ]
+                    })
+                    .filter_map(|(x, r)| Some((x?, r?)))
+                    .filter(|&(x, r)| x + w <= inner.width && r < inner.height)
+                    .find(|p| clear(*p))
+            })
             .or_else(|| place(0.0))
         else {
             continue;
