@@ -32,7 +32,7 @@ pub fn tuning_unit_words(p: TuningParam) -> &'static str {
 pub fn tuning_own_words(p: TuningParam) -> &'static str {
     match p {
         TuningParam::Twist | TuningParam::Dihedral => "own: as made",
-        TuningParam::AddedMass => "own: no weight",
+        TuningParam::AddedMass => "own: arm mass",
         TuningParam::TapeDrag => "own: the arm's DF_c",
     }
 }

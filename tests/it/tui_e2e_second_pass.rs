@@ -537,19 +537,91 @@ fn layout_collisions_are_gone() {
         ui.t.keys(&["Tab"]);
         let s = ui.wait("the plan", |s| s.contains("arm3") && s.contains("span"));
         assert!(!s.contains("cm across"), "{}:\n{s}", ui.what);
-        let mut plan: Vec<&str> = s.lines().skip_while(|l| !l.contains("Plan")).collect();
-        plan.pop(); // the status line
-        for name in ["arm1", "arm2", "arm3"] {
-            let line = plan.iter().find(|l| l.contains(name)).unwrap();
-            let chars: Vec<char> = line.chars().collect();
-            let at = line[..line.find(name).unwrap()].chars().count();
-            for c in [chars.get(at.wrapping_sub(1)), chars.get(at + name.len())] {
-                assert!(
-                    matches!(c, Some(' ' | '│' | '|')),
-                    "{}: {name} touches the outline: {line:?}",
-                    ui.what
-                );
+        names_stand_clear(ui, &s, &["arm1", "arm2", "arm3"]);
+    });
+    // A plan form's names, as made and with the elbow opened (the dingle's name stood against
+    // the outline at 80×24: `⠉⠱dingle│`).
+    let plan_form = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+    on_each_screen("plan-form", &format!("--design {plan_form}"), |ui| {
+        ui.t.keys(&["2"]);
+        let s = ui.wait("the plan", |s| {
+            ui_shown(s) && s.contains("dingle") && s.contains("span")
+        });
+        names_stand_clear(ui, &s, &["lift", "dingle"]);
+        ui.t.keys(&["Down", "Down", "Down", "Down", "Down", "Down"]);
+        let marker = if ui.ascii { "> elbow" } else { "▶ elbow" };
+        ui.wait("the elbow selected", |s| s.contains(marker));
+        ui.t.keys(&["PageUp"]);
+        let s = ui.wait("the elbow opened", |s| {
+            ui_shown(s) && status(s).contains(&ui.t("elbow 123.0 °:")) && s.contains("dingle")
+        });
+        names_stand_clear(ui, &s, &["lift", "dingle"]);
+    });
+}
+
+/// Each of `names` stands clear in the plan of `s`: a space or the plan's frame either side.
+fn names_stand_clear(ui: &Ui, s: &str, names: &[&str]) {
+    let rows: Vec<Vec<char>> = s.lines().map(|l| l.chars().collect()).collect();
+    // The plan's box: its title row, and the column of its left side.
+    let (top, left) = rows
+        .iter()
+        .enumerate()
+        .find_map(|(r, l)| {
+            let text: String = l.iter().collect();
+            let b = text.find(" Plan ")?;
+            Some((r, text[..b].chars().count().checked_sub(1)?))
+        })
+        .unwrap_or_else(|| panic!("{}: no plan:\n{s}", ui.what));
+    // Below the title, above the status line, inside the box.
+    for name in names {
+        let found = rows[top + 1..rows.len() - 1].iter().find_map(|l| {
+            let inside: String = l.iter().skip(left).collect();
+            let at = inside.find(name)?;
+            Some((l, left + inside[..at].chars().count()))
+        });
+        let (line, at) =
+            found.unwrap_or_else(|| panic!("{}: no {name} in the plan:\n{s}", ui.what));
+        for c in [
+            line.get(at.wrapping_sub(1)),
+            line.get(at + name.chars().count()),
+        ] {
+            assert!(
+                matches!(c, Some(' ' | '│' | '|')),
+                "{}: {name} touches the outline: {:?}\n{s}",
+                ui.what,
+                line.iter().collect::<String>()
+            );
+        }
+    }
+}
+
+/// Issue 30 §7 on the Tuning tab: the line under the selected row says what the "own" column
+/// holds, on each of the four tuning rows, at every size. The added mass's (`own: no weight`)
+/// did not fit beside its hint at 80 columns, and misread the column, which is the arm's own
+/// mass.
+#[test]
+fn the_tuning_tab_says_what_own_is_on_every_row() {
+    on_each_screen("own", "--design tri3", |ui| {
+        ui.t.keys(&["2"]);
+        ui.wait("the Tuning tab", |s| {
+            ui_shown(s) && s.contains("arm1") && s.contains("own")
+        });
+        let marker = if ui.ascii { ">" } else { "▶" };
+        let rows = [
+            ("twist", "own: as made"),
+            ("dihedral", "own: as made"),
+            ("added mass", "own: arm mass"),
+            ("tape flaps", "own: the arm's DF_c"),
+        ];
+        for (i, (row, own)) in rows.iter().enumerate() {
+            if i > 0 {
+                ui.t.keys(&["Down"]);
             }
+            ui.wait(&format!("{row} selected, and what own is"), |s| {
+                s.lines().any(|l| l.contains(&format!("{marker} {row}")))
+                    && s.lines()
+                        .any(|l| l.starts_with(['│', '|']) && l.contains(own))
+            });
         }
     });
 }
@@ -586,5 +658,72 @@ fn the_smaller_things() {
                     })
             })
         });
+    });
+}
+
+/// The last `n` rows of the screen as one line of single-spaced words (the status line takes
+/// up to three rows, wrapped at spaces).
+fn last_rows(screen: &str, n: usize) -> String {
+    let rows: Vec<&str> = screen.lines().collect();
+    rows[rows.len().saturating_sub(n)..]
+        .join(" ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Issue 30 §11: a refused elbow says what can be done on this screen: open the angle again,
+/// or the value to type to start the strips farther out (`all.strips-start=6`), never the
+/// file's `strips_start_cm` (which has no slider); and typing what it says lets the elbow
+/// through. classic2d-plan's first strips cross at the hub below about 53°.
+#[test]
+fn a_refused_elbow_says_what_to_type_and_that_works() {
+    let plan_form = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/classic2d-plan.toml");
+    on_each_screen("elbow-refused", &format!("--design {plan_form}"), |ui| {
+        ui.t.keys(&["2", "Down", "Down", "Down", "Down", "Down", "Down"]);
+        let marker = if ui.ascii { "> elbow" } else { "▶ elbow" };
+        ui.wait("the elbow selected", |s| ui_shown(s) && s.contains(marker));
+        let type_in = |text: &str| {
+            ui.t.keys(&["Enter"]);
+            ui.wait("the prompt", |s| s.contains("Type a value"));
+            ui.t.literal(text);
+            ui.t.keys(&["Enter"]);
+        };
+        type_in("50");
+        let s = ui.wait("the elbow refused, with the advice", |s| {
+            let said = last_rows(s, 3);
+            !s.contains("Type a value")
+                && said.contains(&ui.t("not set: elbow 50.0 °:"))
+                && said.contains("Enter, then all.strips-start=")
+        });
+        let said = last_rows(&s, 3);
+        assert!(
+            said.contains("open the angle between the arms again")
+                && !said.contains("strips_start"),
+            "{}: {said}",
+            ui.what
+        );
+        let advised: String = said
+            .split("all.strips-start=")
+            .nth(1)
+            .unwrap_or_default()
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.')
+            .collect();
+        assert_eq!(advised, "6", "{}: {said}", ui.what);
+        type_in(&format!("all.strips-start={advised}"));
+        ui.wait("the strips started farther out", |s| {
+            ui_shown(s) && last_rows(s, 3).contains("all.strips-start 6.00 cm:")
+        });
+        type_in("50");
+        let s = ui.wait("the elbow taken", |s| {
+            ui_shown(s) && last_rows(s, 3).contains(&ui.t("elbow 50.0 °:"))
+        });
+        assert!(!last_rows(&s, 3).contains("not set"), "{}:\n{s}", ui.what);
+        assert!(
+            slider_shows(&s, "elbow", &ui.t("50.0 °")),
+            "{}:\n{s}",
+            ui.what
+        );
     });
 }
