@@ -21,8 +21,8 @@
 //! screen: help, prompt, question, a search's answer), [`status`] (the status line's kinds),
 //! [`preview`] (the one-step preview and the best step), [`message`] (what the user asks for),
 //! [`jobs`] (the flights, maps and searches, their pool and their scheduling), [`slots`] (the
-//! jobs out, one slot per kind), `history` (undo),
-//! `map_tab` (the Map tab's state), [`mouse`] (clicks and the wheel), `refly` (the command that
+//! jobs out, one slot per kind), [`tabs`] (the tabs' own state: the Map tab's), `history` (undo),
+//! `map_tab` (the Map tab's maps and moves), [`mouse`] (clicks and the wheel), `refly` (the command that
 //! flies saved files again), [`other_model`] (the other model's flight after `m`),
 //! [`tuning_tab`] and [`tuning_search`] (the Tuning tab and its `f`).
 
@@ -39,6 +39,7 @@ mod settings;
 pub mod slots;
 pub mod state;
 pub mod status;
+pub mod tabs;
 #[cfg(test)]
 mod tests;
 pub mod tuning_search;
@@ -56,7 +57,6 @@ use crate::sim::solve::SolveSpec;
 use crate::sim::{Flight, FlightSummary, Model, Preset, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
-use super::catch_map::CatchMap;
 use super::sliders::{SliderSpec, param_spec, throw_spec};
 
 use history::Change;
@@ -72,6 +72,7 @@ pub use preview::{BestStep, Preview, PreviewKey, StepOutcome, THROWER_CONTROLS};
 use slots::{Slot, Slots};
 pub use state::{Panel, State};
 pub use status::{StatusKind, WELCOME};
+pub use tabs::MapTab;
 pub use tuning_tab::TUNING_ROWS;
 
 /// What the model must know of the screen, answered by the view's layout (the model itself
@@ -142,10 +143,8 @@ pub struct App {
     jobs: Slots,
     /// A search asked for and not yet handed out.
     search_wanted: bool,
-    /// The Map tab's axes: across, then up (never the same).
-    pub map_axes: [Param; 2],
-    /// The last map computed (of the current state or not).
-    map: Option<CatchMap>,
+    /// The Map tab's own state: its axes and the last map computed.
+    pub map_tab: MapTab,
     /// The share of scattered throws that come back, and the state it is of.
     forgiveness: Option<(State, Result<ScatterStats, String>)>,
     /// What the last change was, for the status line once the flight is re-simulated.
@@ -216,11 +215,7 @@ impl App {
             flight_stale: true,
             jobs: Slots::default(),
             search_wanted: false,
-            map_axes: [
-                Param::Throw(ThrowParam::Layover),
-                Param::Throw(ThrowParam::WindAngle),
-            ],
-            map: None,
+            map_tab: MapTab::default(),
             forgiveness: None,
             change: None,
             summary_before: None,

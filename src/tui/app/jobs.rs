@@ -637,7 +637,7 @@ impl App {
                         (axes, vec![Err(e.to_string()); n])
                     }
                 };
-                self.map = Some(CatchMap {
+                self.map_tab.keep(CatchMap {
                     key: *key,
                     axes,
                     cells,

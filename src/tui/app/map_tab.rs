@@ -55,7 +55,7 @@ impl App {
         let room = self.geometry.map_room(self, self.screen)?;
         let mut throw = self.throw;
         let mut tuning = self.tuning.clone();
-        for p in self.map_axes {
+        for p in self.map_tab.axes {
             catch_map::set_axis(p, &self.design, &mut throw, &mut tuning, 0.0);
         }
         let same = |k: &MapKey| {
@@ -64,8 +64,9 @@ impl App {
                 && k.config == self.config
                 && k.room == room
                 && (0..2).all(|a| {
-                    k.axes[a].param == self.map_axes[a]
-                        && catch_map::node(&k.axes[a], self.axis_value(self.map_axes[a])).is_some()
+                    k.axes[a].param == self.map_tab.axes[a]
+                        && catch_map::node(&k.axes[a], self.axis_value(self.map_tab.axes[a]))
+                            .is_some()
                 })
         };
         let out = match self.jobs.get(Slot::Map) {
@@ -77,13 +78,13 @@ impl App {
         };
         let known = out
             .into_iter()
-            .chain(self.map.as_ref().map(|m| &m.key))
+            .chain(self.map_tab.last().map(|m| &m.key))
             .find(|k| same(k));
         if let Some(k) = known {
             return Some(k.clone());
         }
         let axes = [0, 1].map(|a| {
-            let p = self.map_axes[a];
+            let p = self.map_tab.axes[a];
             let spec = self.axis_spec(p);
             let count = if a == 0 { room.0 } else { room.1 };
             let step = catch_map::cell_step(p, &spec, count);
@@ -104,7 +105,7 @@ impl App {
             return None;
         }
         let key = self.map_key()?;
-        let axes = match &self.map {
+        let axes = match self.map_tab.last() {
             Some(m) if m.key == key && m.refined() => return None,
             Some(m) if m.key == key => key.axes,
             _ => key.axes.map(|a| Axis {
@@ -165,12 +166,12 @@ impl App {
     /// The map of the current state, if one is computed (coarse or refined).
     pub fn map(&self) -> Option<&CatchMap> {
         let key = self.map_key()?;
-        self.map.as_ref().filter(|m| m.key == key)
+        self.map_tab.map_of(&key)
     }
 
     /// The last map computed, even of a state left behind (drawn while the new one is computed).
     pub fn last_map(&self) -> Option<&CatchMap> {
-        self.map.as_ref()
+        self.map_tab.last()
     }
 
     /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
@@ -201,14 +202,12 @@ impl App {
             self.info("x and y choose the Map tab's axes (Tab to the map)".to_string());
             return;
         }
-        let axis = axis.min(1);
-        let other = self.map_axes[1 - axis];
         let arm = (!self.all_arms()).then_some(self.arm);
-        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, arm, forward);
-        let name = self.axis_label(self.map_axes[axis]);
+        let now = self.map_tab.cycle_axis(axis, arm, forward);
+        let name = self.axis_label(now);
         self.info(format!(
             "map {}: {name} · {}",
-            ["across", "up"][axis],
+            ["across", "up"][axis.min(1)],
             self.map_keys_hint()
         ));
     }
@@ -217,8 +216,8 @@ impl App {
     pub(super) fn map_keys_hint(&self) -> String {
         format!(
             "←/→ {}, ↑/↓ {}",
-            self.axis_label(self.map_axes[0]),
-            self.axis_label(self.map_axes[1])
+            self.axis_label(self.map_tab.axes[0]),
+            self.axis_label(self.map_tab.axes[1])
         )
     }
 
@@ -258,7 +257,8 @@ impl App {
         }
         // Only the axes that moved, so that the status line stays one row.
         let moved = self
-            .map_axes
+            .map_tab
+            .axes
             .into_iter()
             .zip([dx, dy])
             .filter(|(_, d)| *d != 0)

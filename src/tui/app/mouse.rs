@@ -52,7 +52,7 @@ impl App {
     /// Takes the throw (and tuning) of a map cell: both axes set to the cell's values, recorded
     /// for undo. The map stays (the cell is one of its own), only its mark moves.
     fn take_map_cell(&mut self, values: [(Param, f64); 2]) {
-        if self.panel != Panel::Map || values.map(|(p, _)| p) != self.map_axes {
+        if self.panel != Panel::Map || values.map(|(p, _)| p) != self.map_tab.axes {
             return;
         }
         let mut throw = self.throw;
@@ -139,7 +139,7 @@ mod tests {
                 if let Some(Target::MapCell { values }) = hit {
                     hits += 1;
                     for (a, (p, v)) in values.iter().enumerate() {
-                        assert_eq!(*p, app.map_axes[a]);
+                        assert_eq!(*p, app.map_tab.axes[a]);
                         assert!(catch_map::node(&map.key.axes[a], *v).is_some(), "{v}");
                     }
                 }

@@ -98,7 +98,7 @@ fn the_map_tab_computes_its_map_with_the_library_and_the_throw_on_a_cell() {
     assert_eq!(map.cells, outcomes);
     // The throw is on a cell, and that cell's flight is the throw's own.
     let at = |a: usize| {
-        catch_map::node(&map.axes[a], app.axis_value(app.map_axes[a])).expect("on a cell")
+        catch_map::node(&map.axes[a], app.axis_value(app.map_tab.axes[a])).expect("on a cell")
     };
     let single = FlightJob {
         simulator: Arc::clone(&app.simulator.0),
@@ -188,7 +188,7 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
         forward: true,
     });
     assert_eq!(
-        app.map_axes,
+        app.map_tab.axes,
         [
             Param::Throw(ThrowParam::Aim),
             Param::Throw(ThrowParam::Height)
@@ -196,7 +196,7 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
     );
     app.settle_map();
     let key = app.map().unwrap().key.clone();
-    assert_eq!(key.axes.map(|a| a.param), app.map_axes);
+    assert_eq!(key.axes.map(|a| a.param), app.map_tab.axes);
     let start = app.throw;
     settled(
         &mut app,
@@ -224,13 +224,13 @@ fn changing_the_axes_moves_the_arrow_keys_along_the_new_ones() {
         }
     };
     back(&mut app, 4);
-    assert_eq!(app.map_axes[0], Param::AllArms(TuningParam::TapeDrag));
+    assert_eq!(app.map_tab.axes[0], Param::AllArms(TuningParam::TapeDrag));
     back(&mut app, 4);
     let tape = Param::Arm {
         arm: 0,
         value: TuningParam::TapeDrag,
     };
-    assert_eq!(app.map_axes[0], tape);
+    assert_eq!(app.map_tab.axes[0], tape);
     let key = app.map_key().unwrap();
     let throw = app.throw;
     settled(

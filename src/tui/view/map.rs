@@ -238,7 +238,7 @@ pub fn cell_at(
     row: u16,
 ) -> Option<[(crate::design::Param, f64); 2]> {
     let (map, g) = drawn_grid(app, look, area)?;
-    if map.key.axes.map(|a| a.param) != app.map_axes
+    if map.key.axes.map(|a| a.param) != app.map_tab.axes
         || column < g.x0
         || column >= g.x0 + g.dw as u16
         || row < g.y0
@@ -253,8 +253,8 @@ pub fn cell_at(
     let mut r = usize::from(row - g.y0);
     if !g.plain {
         r *= 2;
-        let now = catch_map::node(&map.key.axes[1], app.axis_value(app.map_axes[1]));
-        let now_i = catch_map::node(&map.key.axes[0], app.axis_value(app.map_axes[0]));
+        let now = catch_map::node(&map.key.axes[1], app.axis_value(app.map_tab.axes[1]));
+        let now_i = catch_map::node(&map.key.axes[0], app.axis_value(app.map_tab.axes[0]));
         if r + 1 < g.dh && now == Some(fine_row(r)) && now_i == Some(i) {
             r += 1;
         }
@@ -301,9 +301,10 @@ pub fn render_map(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     axis_line(app, look, "y ↑", &map.key.axes[1]).render(Rect { height: 1, ..inner }, buf);
     let cells = screen_cells(map, dw, dh);
     // The throw's cell, when the map is over the axes chosen now.
-    let mark = (map.key.axes.map(|a| a.param) == app.map_axes)
+    let mark = (map.key.axes.map(|a| a.param) == app.map_tab.axes)
         .then(|| {
-            let at = |a: usize| catch_map::node(&map.key.axes[a], app.axis_value(app.map_axes[a]));
+            let at =
+                |a: usize| catch_map::node(&map.key.axes[a], app.axis_value(app.map_tab.axes[a]));
             Some(((at(0)? * dw) / nx, ((ny - 1 - at(1)?) * dh) / ny))
         })
         .flatten();

@@ -105,7 +105,7 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
     let map = app.map().filter(|m| m.refined());
     let keys = [["←", "→"], ["↓", "↑"]];
     let names = [0, 1].map(|a| {
-        let p = app.map_axes[a];
+        let p = app.map_tab.axes[a];
         let short = match p {
             crate::design::Param::Throw(t) => throw_short_label(t).to_string(),
             p => app.axis_label(p),
@@ -131,8 +131,9 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
             })
             .collect();
     };
-    let here = [0, 1]
-        .map(|b| crate::tui::catch_map::node(&map.key.axes[b], app.axis_value(app.map_axes[b])));
+    let here = [0, 1].map(|b| {
+        crate::tui::catch_map::node(&map.key.axes[b], app.axis_value(app.map_tab.axes[b]))
+    });
     // The return one cell down and up each axis, read off the map.
     let side = |a: usize, d: i64| -> String {
         let (Some(i), Some(j)) = (here[0], here[1]) else {
@@ -154,7 +155,7 @@ fn map_step_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'s
     };
     let parts: Vec<(String, [String; 2])> = (0..2)
         .map(|a| {
-            let p = app.map_axes[a];
+            let p = app.map_tab.axes[a];
             let size = format!(
                 "{}{}",
                 app.axis_spec(p).format(map.key.axes[a].step()),
