@@ -10,8 +10,10 @@ use crate::throw::Throw;
 
 use super::super::catch_map::{self, CatchMap, MapKey};
 use super::super::sliders::{SliderSpec, param_spec};
-use super::jobs::{BatchTask, Job, JobKind};
-use super::{App, Panel, forgiveness_spec};
+use super::App;
+use super::jobs::{BatchTask, Job, JobKind, forgiveness_spec};
+use super::slots::{Awaited, Out, Slot};
+use super::state::Panel;
 
 impl App {
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
@@ -53,7 +55,7 @@ impl App {
         let room = self.geometry.map_room(self, self.screen)?;
         let mut throw = self.throw;
         let mut tuning = self.tuning.clone();
-        for p in self.map_axes {
+        for p in self.map_tab.axes {
             catch_map::set_axis(p, &self.design, &mut throw, &mut tuning, 0.0);
         }
         let same = |k: &MapKey| {
@@ -62,22 +64,27 @@ impl App {
                 && k.config == self.config
                 && k.room == room
                 && (0..2).all(|a| {
-                    k.axes[a].param == self.map_axes[a]
-                        && catch_map::node(&k.axes[a], self.axis_value(self.map_axes[a])).is_some()
+                    k.axes[a].param == self.map_tab.axes[a]
+                        && catch_map::node(&k.axes[a], self.axis_value(self.map_tab.axes[a]))
+                            .is_some()
                 })
         };
-        let known = self
-            .awaiting_map
-            .as_ref()
-            .map(|(_, k, ..)| k)
+        let out = match self.jobs.get(Slot::Map) {
+            Some(Out {
+                awaited: Awaited::Map { key, .. },
+                ..
+            }) => Some(key),
+            _ => None,
+        };
+        let known = out
             .into_iter()
-            .chain(self.map.as_ref().map(|m| &m.key))
+            .chain(self.map_tab.last().map(|m| &m.key))
             .find(|k| same(k));
         if let Some(k) = known {
             return Some(k.clone());
         }
         let axes = [0, 1].map(|a| {
-            let p = self.map_axes[a];
+            let p = self.map_tab.axes[a];
             let spec = self.axis_spec(p);
             let count = if a == 0 { room.0 } else { room.1 };
             let step = catch_map::cell_step(p, &spec, count);
@@ -94,11 +101,11 @@ impl App {
 
     /// The map job the Map tab needs next: coarse for a new map, then refined.
     pub(super) fn map_job(&mut self) -> Option<Job> {
-        if self.boomerang_stale || self.awaiting_map.is_some() {
+        if self.boomerang_stale || self.jobs.is_out(Slot::Map) {
             return None;
         }
         let key = self.map_key()?;
-        let axes = match &self.map {
+        let axes = match self.map_tab.last() {
             Some(m) if m.key == key && m.refined() => return None,
             Some(m) if m.key == key => key.axes,
             _ => key.axes.map(|a| Axis {
@@ -106,17 +113,20 @@ impl App {
                 ..a
             }),
         };
-        let id = self.new_job_id();
+        let id = self.jobs.new_id();
         let cancel = Arc::new(AtomicBool::new(false));
         let done = Arc::new(AtomicUsize::new(0));
         let total = axes[0].count * axes[1].count;
-        self.awaiting_map = Some((
+        self.jobs.put(
+            Slot::Map,
             id,
-            key.clone(),
-            Arc::clone(&cancel),
-            Arc::clone(&done),
-            total,
-        ));
+            Some(Arc::clone(&cancel)),
+            Awaited::Map {
+                key: key.clone(),
+                done: Arc::clone(&done),
+                total,
+            },
+        );
         let spec = MapSpec {
             x: axes[0],
             y: axes[1],
@@ -144,25 +154,24 @@ impl App {
     /// The map being flown: its cells flown so far, of how many (the coarse map's, then the
     /// refined one's), for the Map tab's title.
     pub fn map_progress(&self) -> Option<(usize, usize)> {
-        self.awaiting_map
-            .as_ref()
-            .map(|(_, _, _, done, total)| (done.load(Ordering::Relaxed).min(*total), *total))
+        match self.jobs.get(Slot::Map) {
+            Some(Out {
+                awaited: Awaited::Map { done, total, .. },
+                ..
+            }) => Some((done.load(Ordering::Relaxed).min(*total), *total)),
+            _ => None,
+        }
     }
 
     /// The map of the current state, if one is computed (coarse or refined).
     pub fn map(&self) -> Option<&CatchMap> {
         let key = self.map_key()?;
-        self.map.as_ref().filter(|m| m.key == key)
+        self.map_tab.map_of(&key)
     }
 
     /// The last map computed, even of a state left behind (drawn while the new one is computed).
     pub fn last_map(&self) -> Option<&CatchMap> {
-        self.map.as_ref()
-    }
-
-    /// Whether the Map tab waits for a map (or its refinement).
-    pub fn map_pending(&self) -> bool {
-        self.panel == Panel::Map && self.map().is_none_or(|m| !m.refined())
+        self.map_tab.last()
     }
 
     /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
@@ -170,7 +179,7 @@ impl App {
     pub fn settle_map(&mut self) {
         self.settle();
         self.settle_forgiveness();
-        self.awaiting_map = None;
+        self.jobs.forget(Slot::Map);
         while let Some(job) = self.map_job() {
             let result = job.run();
             self.accept(result);
@@ -180,7 +189,7 @@ impl App {
     /// Computes the flight box's "comes back in P% of throws" here and now.
     pub fn settle_forgiveness(&mut self) {
         self.settle();
-        self.awaiting_forgiveness = None;
+        self.jobs.forget(Slot::Forgiveness);
         if let Some(job) = self.forgiveness_job() {
             let result = job.run();
             self.accept(result);
@@ -193,14 +202,12 @@ impl App {
             self.info("x and y choose the Map tab's axes (Tab to the map)".to_string());
             return;
         }
-        let axis = axis.min(1);
-        let other = self.map_axes[1 - axis];
         let arm = (!self.all_arms()).then_some(self.arm);
-        self.map_axes[axis] = catch_map::cycle(self.map_axes[axis], other, arm, forward);
-        let name = self.axis_label(self.map_axes[axis]);
+        let now = self.map_tab.cycle_axis(axis, arm, forward);
+        let name = self.axis_label(now);
         self.info(format!(
             "map {}: {name} · {}",
-            ["across", "up"][axis],
+            ["across", "up"][axis.min(1)],
             self.map_keys_hint()
         ));
     }
@@ -209,8 +216,8 @@ impl App {
     pub(super) fn map_keys_hint(&self) -> String {
         format!(
             "←/→ {}, ↑/↓ {}",
-            self.axis_label(self.map_axes[0]),
-            self.axis_label(self.map_axes[1])
+            self.axis_label(self.map_tab.axes[0]),
+            self.axis_label(self.map_tab.axes[1])
         )
     }
 
@@ -250,7 +257,8 @@ impl App {
         }
         // Only the axes that moved, so that the status line stays one row.
         let moved = self
-            .map_axes
+            .map_tab
+            .axes
             .into_iter()
             .zip([dx, dy])
             .filter(|(_, d)| *d != 0)
