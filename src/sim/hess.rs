@@ -5,20 +5,20 @@
 
 use serde::Serialize;
 
-use super::error::{DivergenceCause, Remedy, SimError};
+use super::config::{Inflow, Integrator, SimConfig};
+use super::error::{Remedy, SimError};
 use super::integrate::rk4_step;
-use super::record::{Recorder, sample_is_finite, spin_stop};
-use super::{
-    Inflow, Integrator, MIN_SPEED_M_S, MIN_SPIN_RAD_S, Sample, SimConfig, StopReason, Throw,
-    initial_state,
-};
+use super::record::Recorder;
+use super::release::initial_state;
+use super::sample::Sample;
+use super::stop::{self, MIN_SPEED_M_S, StopReason, energy_bound_j_kg};
 use crate::aero::inflow::{Oncoming, solve_fixed_point};
 use crate::aero::{Flow, Loads, PhaseTable};
 use crate::dynamics::{Body, Derivative, FlightFrame, State, derivative};
-use crate::units::rad_s_to_hz;
+use crate::throw::Throw;
 
 /// One load evaluation's solve of the arm wake (Hess's model with inflow): where it was solved
-/// and what it took. For tests and benchmarks ([`super::Simulator::inflow_solves`]).
+/// and what it took. For tests and benchmarks ([`crate::sim::Simulator::inflow_solves`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct InflowSolve {
     /// The time of the state the loads were evaluated at (s).
@@ -41,16 +41,6 @@ pub(super) struct HessFlight<'a> {
     pub radius_of_gyration_m: f64,
     /// R, the spin disc's radius (m).
     pub radius_m: f64,
-}
-
-/// The energy per unit mass past which a flight of `throw` from `state` has diverged (J/kg):
-/// four times its own energy with the release speed raised by the wind, plus 50 J/kg.
-pub(super) fn energy_bound_j_kg(state: &State, throw: &Throw, g: f64, rg: f64) -> f64 {
-    let v = state.speed_m_s() + throw.wind_m_s;
-    let budget =
-        0.5 * v * v + g * state.position.z + 0.5 * rg * rg * state.spin_rad_s * state.spin_rad_s;
-    // Four times the budget, plus the energy of 10 m/s for slow throws in calm air.
-    4.0 * budget + 50.0
 }
 
 /// ½|V|² + g·Z + ½·Rg²·ω² (J/kg).
@@ -149,7 +139,7 @@ impl HessFlight<'_> {
         let mut held = Loads::default();
         let mut step: usize = 0;
         let refresh = config.refresh.max(1);
-        let stop = loop {
+        let reason = loop {
             let t_now = step as f64 * config.dt_s;
             let next = match config.integrator {
                 Integrator::Euler => {
@@ -189,58 +179,24 @@ impl HessFlight<'_> {
                 cause,
                 advice: Remedy::HessStep,
             };
-            if !next.is_finite() {
-                return Err(diverged(DivergenceCause::NonFinite));
-            }
-            let energy = energy_j_kg(&next, g, rg);
-            if energy > bound {
-                return Err(diverged(DivergenceCause::EnergyGrew {
-                    energy_j_kg: energy,
-                    bound_j_kg: bound,
-                    speed_m_s: next.speed_m_s(),
-                    spin_hz: rad_s_to_hz(next.spin_rad_s),
-                }));
-            }
+            stop::check_step(
+                next.is_finite(),
+                || energy_j_kg(&next, g, rg),
+                bound,
+                || (next.speed_m_s(), next.spin_rad_s),
+            )
+            .map_err(diverged)?;
             let next_frame = FlightFrame::new(&next, Some(frame.x));
             let mut sample = sample_of(t_s, &next, &next_frame, Some(prev.direction_deg));
             sample.inflow_m_s = wake.inflow_m_s;
-            if !sample_is_finite(&sample) {
-                return Err(diverged(DivergenceCause::NonFinite));
-            }
+            stop::check_sample(&sample).map_err(diverged)?;
             // Where in this step the COM reached the ground, and where the spin crossed 1 Hz:
             // the flight stops at whichever came first, never at the step's overshoot.
-            let landing = (next.position.z <= 0.0).then(|| {
-                let z0 = prev.position_m[2];
-                if z0 > sample.position_m[2] {
-                    z0 / (z0 - sample.position_m[2])
-                } else {
-                    1.0
-                }
-            });
-            let spin_out = (next.spin_rad_s <= MIN_SPIN_RAD_S).then(|| {
-                let (w0, w1) = (state.spin_rad_s, next.spin_rad_s);
-                if w0 > w1 {
-                    (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
-                } else {
-                    1.0
-                }
-            });
-            match (landing, spin_out) {
-                (Some(l), Some(w)) if w < l => {
-                    out.push(spin_stop(&prev, &sample, w));
-                    break StopReason::SpinTooLow;
-                }
-                (Some(l), _) => {
-                    let mut landed = prev.lerp(&sample, l.clamp(0.0, 1.0));
-                    landed.position_m[2] = 0.0;
-                    out.push(landed);
-                    break StopReason::Landed;
-                }
-                (None, Some(w)) => {
-                    out.push(spin_stop(&prev, &sample, w));
-                    break StopReason::SpinTooLow;
-                }
-                (None, None) => {}
+            if let Some((last, reason)) =
+                stop::within_step(&prev, &sample, [state.spin_rad_s, next.spin_rad_s])
+            {
+                out.push(last);
+                break reason;
             }
             state = next;
             frame = next_frame;
@@ -256,6 +212,6 @@ impl HessFlight<'_> {
                 break StopReason::TimeLimit;
             }
         };
-        Ok(stop)
+        Ok(reason)
     }
 }

@@ -20,8 +20,7 @@
 
 use serde::Serialize;
 
-use super::Sample;
-use super::summary::Catch;
+use super::sample::Sample;
 
 /// The default minimum range of a return (m).
 pub const DEFAULT_MIN_RANGE_M: f64 = 10.0;
@@ -29,6 +28,18 @@ pub const DEFAULT_MIN_RANGE_M: f64 = 10.0;
 /// A flight comes back when it is caught, or comes down, within this share of its range from
 /// the thrower (see the module docs for why).
 pub const RETURN_SHARE_OF_RANGE: f64 = 0.5;
+
+/// A pass near the thrower: the closest after the range point, in the catch band (the catch) or
+/// at any height.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Catch {
+    /// Horizontal distance from the thrower (m).
+    pub distance_m: f64,
+    /// When (s).
+    pub t_s: f64,
+    /// Where (m).
+    pub position_m: [f64; 3],
+}
 
 /// Whether and how near a flight came back.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

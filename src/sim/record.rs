@@ -1,13 +1,11 @@
 //! Where a flight's samples go ([`Recorder`]: the whole time series, only the summary, or the
-//! time series with the range of the charted quantities between samples, [`SampleBand`]) and the
-//! sample-level helpers both models' loops share (the spin stop's last sample, the finiteness
-//! check): below the loops, which depend on it and never on each other.
+//! time series with the range of the charted quantities between samples, [`SampleBand`]): below
+//! the loops, which depend on it and never on each other.
 
 use serde::Serialize;
 
+use super::sample::Sample;
 use super::summary::SummaryBuilder;
-use super::{MIN_SPIN_RAD_S, Sample};
-use crate::units::rad_s_to_hz;
 
 /// Where a flight's samples go: all of them, or only into the summary.
 pub(crate) trait Recorder {
@@ -160,26 +158,4 @@ impl Recorder for SummaryBuilder {
     fn push(&mut self, sample: Sample) {
         self.add(&sample);
     }
-}
-
-/// The last sample of a flight whose spin crossed 1 Hz a fraction `w` of the way from `prev` to
-/// `next`: interpolated there, with the spin exactly 1 Hz.
-pub(crate) fn spin_stop(prev: &Sample, next: &Sample, w: f64) -> Sample {
-    let mut last = prev.lerp(next, w.clamp(0.0, 1.0));
-    last.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S);
-    last
-}
-
-pub(crate) fn sample_is_finite(s: &Sample) -> bool {
-    s.position_m.iter().all(|v| v.is_finite())
-        && [
-            s.speed_m_s,
-            s.spin_hz,
-            s.stand_up_deg,
-            s.direction_deg,
-            s.elevation_deg,
-            s.incidence_deg,
-        ]
-        .iter()
-        .all(|v| v.is_finite())
 }

@@ -9,13 +9,14 @@ pub mod adaptive;
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+pub use super::config::DEFAULT_RIGID_DT_S as DEFAULT_DT_S;
+use super::config::{RigidStep, SimConfig};
 use super::error::{DivergenceCause, Remedy, SimError};
 use super::integrate::rk4_step_of;
-use super::record::{Recorder, sample_is_finite, spin_stop};
-use super::{
-    MIN_SPEED_M_S, MIN_SPIN_RAD_S, RigidStep, Sample, SimConfig, StopReason, Throw,
-    initial_state as release_state, release_direction,
-};
+use super::record::Recorder;
+use super::release::{initial_state as release_state, release_direction};
+use super::sample::Sample;
+use super::stop::{self, MIN_SPEED_M_S, StopReason};
 use crate::aero::BodyTable;
 use crate::aero::inflow::Oncoming;
 use crate::design::Boomerang;
@@ -23,10 +24,9 @@ use crate::dynamics::rigid::{
     RigidBody, RigidDerivative, RigidState, WakeDerivative, WakeState, derivative,
 };
 use crate::dynamics::{Dynamics, FlightFrame, Integrable};
-use crate::units::{deg_to_rad, rad_s_to_hz};
+use crate::throw::Throw;
+use crate::units::deg_to_rad;
 
-/// Section 10's default time step (s): about 480 steps a revolution at 21 Hz.
-pub const DEFAULT_DT_S: f64 = 1e-4;
 /// The fewest steps per revolution at release that the rigid model accepts.
 pub const MIN_STEPS_PER_REVOLUTION: f64 = 40.0;
 /// Time between output samples (s); the last state is always sampled too.
@@ -276,25 +276,18 @@ fn check_state<S: RigidFlightState>(
     model: &RigidModel<'_>,
     bound_j_kg: f64,
 ) -> Result<(), DivergenceCause> {
-    if !next.body().is_finite() || !next.inflow_m_s().is_finite() {
-        return Err(DivergenceCause::NonFinite);
-    }
-    let energy = model.energy_j_kg(next.body());
-    if energy > bound_j_kg {
-        return Err(DivergenceCause::EnergyGrew {
-            energy_j_kg: energy,
-            bound_j_kg,
-            speed_m_s: next.body().velocity.norm(),
-            spin_hz: rad_s_to_hz(next.body().angular_velocity.z),
-        });
-    }
-    Ok(())
+    stop::check_step(
+        next.body().is_finite() && next.inflow_m_s().is_finite(),
+        || model.energy_j_kg(next.body()),
+        bound_j_kg,
+        || (next.body().velocity.norm(), next.body().angular_velocity.z),
+    )
 }
 
 /// The rigid-body flight loop: with [`RigidStep::Adaptive`], [`adaptive::integrate`]; else RK4 at `config.dt_s` from release to a stop, handing samples to
 /// `out` — at release, at the first step at or after every 0.01 s, and at the stop — and, when
 /// the recorder asks for them ([`Recorder::STEPS`]), every step between. Stops and
-/// divergence are those of Hess's loop ([`super::Simulator`]): a landing is interpolated to Z = 0
+/// divergence are those of Hess's loop ([`crate::sim::Simulator`]): a landing is interpolated to Z = 0
 /// between the last two steps, a spin falling through 1 Hz to where it crosses, and a state that
 /// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
 /// an error.
@@ -340,9 +333,7 @@ where
         let next_inflow_m_s = next.inflow_m_s();
         let next_view = next.body().reported(&next.body().rotation());
         let next_frame = FlightFrame::new(&next_view, Some(frame.x));
-        let landed = next.body().position.z <= 0.0;
-        let spin_low = next_view.spin_rad_s <= MIN_SPIN_RAD_S;
-        if landed || spin_low {
+        if stop::ends_flight(next.body().position.z, next_view.spin_rad_s) {
             // Interpolate between the last two steps, as Hess's loop does.
             let before = if last_step + 1 == step {
                 last
@@ -362,39 +353,14 @@ where
                 Some(before.direction_deg),
                 next_inflow_m_s,
             );
-            if !sample_is_finite(&before) || !sample_is_finite(&after) {
-                return Err(diverged(DivergenceCause::NonFinite));
+            stop::check_sample(&before).map_err(diverged)?;
+            stop::check_sample(&after).map_err(diverged)?;
+            if let Some((end, reason)) =
+                stop::within_step(&before, &after, [view.spin_rad_s, next_view.spin_rad_s])
+            {
+                out.push(end);
+                return Ok(reason);
             }
-            // Where in this step the COM reached the ground, and where the spin crossed 1 Hz:
-            // the flight stops at whichever came first, as in Hess's loop.
-            let landing = landed.then(|| {
-                let z0 = before.position_m[2];
-                if z0 > after.position_m[2] {
-                    z0 / (z0 - after.position_m[2])
-                } else {
-                    1.0
-                }
-            });
-            let spin_out = spin_low.then(|| {
-                let (w0, w1) = (view.spin_rad_s, next_view.spin_rad_s);
-                if w0 > w1 {
-                    (w0 - MIN_SPIN_RAD_S) / (w0 - w1)
-                } else {
-                    1.0
-                }
-            });
-            return Ok(match (landing, spin_out) {
-                (Some(l), w) if w.is_none_or(|w| w >= l) => {
-                    let mut end = before.lerp(&after, l.clamp(0.0, 1.0));
-                    end.position_m[2] = 0.0;
-                    out.push(end);
-                    StopReason::Landed
-                }
-                (_, w) => {
-                    out.push(spin_stop(&before, &after, w.unwrap_or(1.0)));
-                    StopReason::SpinTooLow
-                }
-            });
         }
         state = next;
         view = next_view;
@@ -416,9 +382,7 @@ where
                 Some(last.direction_deg),
                 state.inflow_m_s(),
             );
-            if !sample_is_finite(&sample) {
-                return Err(diverged(DivergenceCause::NonFinite));
-            }
+            stop::check_sample(&sample).map_err(diverged)?;
             out.push(sample);
             last = sample;
             last_step = step;

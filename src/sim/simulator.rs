@@ -25,21 +25,26 @@
 //! boomerang energy only through the wind, and then only up to about the wind's own speed, so a
 //! real flight stays far inside that bound; a numerical blow-up crosses it within a few steps.
 //!
-//! The modules run one way: the simulator calls the models' loops ([`super::hess`],
-//! [`super::rigid`]), which hand their samples to a [`Recorder`] ([`super::record`]) and fail
-//! with [`SimError`] ([`super::error`]); neither loop knows the simulator.
+//! The modules run one way: the simulator calls the models' loops (`hess`, [`super::rigid`]),
+//! which end a flight through `stop`, hand their samples to a [`Recorder`] (`record`) and fail
+//! with [`SimError`] (`error`); neither loop knows the simulator.
 
+use super::config::{Inflow, Integrator, Model, SimConfig};
 use super::error::SimError;
-use super::hess::{self, HessFlight, InflowSolve};
+use super::flight::Flight;
+use super::hess::{HessFlight, InflowSolve};
 use super::record::{BandRecorder, Recorder, SampleBand, StepCount, StepCounter};
+use super::release::initial_state;
 use super::rigid::{self, RigidModel, RigidWakeModel};
-use super::{FlightSummary, Inflow, Integrator, Model, SimConfig, StopReason, initial_state};
+use super::sample::Sample;
+use super::stop::{StopReason, energy_bound_j_kg};
+use super::summary::FlightSummary;
 use crate::aero::inflow::MAX_INFLOW_EVALUATIONS;
 use crate::aero::{BodyTable, PhaseTable};
 use crate::design::{Boomerang, MassProperties};
 use crate::dynamics::Body;
 use crate::dynamics::rigid::RigidBody;
-use crate::sim::{Flight, Throw};
+use crate::throw::Throw;
 
 /// Flies throws of one boomerang with one set of simulation settings.
 #[derive(Clone)]
@@ -290,12 +295,7 @@ impl Simulator {
     /// The flight of `throw` from the right-handed flight's `samples`: a left-handed throw is
     /// flown as the right-handed throw with its numbers and mirrored here (Y → −Y,
     /// [`crate::throw::Hand`]); the model never sees the hand.
-    fn flight(
-        &self,
-        throw: &Throw,
-        mut samples: Vec<crate::sim::Sample>,
-        stop: StopReason,
-    ) -> Flight {
+    fn flight(&self, throw: &Throw, mut samples: Vec<Sample>, stop: StopReason) -> Flight {
         let summary = FlightSummary::new(&self.mass, throw, &samples, stop, &self.config);
         if !throw.hand.is_right() {
             for s in &mut samples {
@@ -380,7 +380,7 @@ impl Simulator {
         match self.config.model {
             Model::Hess => self.hess().integrate(throw, out, None),
             Model::Rigid => {
-                let bound = hess::energy_bound_j_kg(
+                let bound = energy_bound_j_kg(
                     &initial_state(throw),
                     throw,
                     self.config.gravity_m_s2,

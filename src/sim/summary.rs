@@ -3,24 +3,17 @@
 
 use serde::Serialize;
 
-use super::{Hand, Return, Sample, SimConfig, StopReason, Throw};
+use super::config::SimConfig;
+pub use super::outcome::Catch;
+use super::outcome::Return;
+use super::sample::Sample;
+use super::stop::StopReason;
 use crate::design::MassProperties;
+use crate::throw::{Hand, Throw};
 use crate::units::hz_to_rad_s;
 
 /// Height band in which a returning boomerang can be caught (m).
 pub const CATCH_BAND_M: (f64, f64) = (0.5, 2.5);
-
-/// A pass near the thrower: the closest after the range point, in the catch band (the catch) or
-/// at any height.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Catch {
-    /// Horizontal distance from the thrower (m).
-    pub distance_m: f64,
-    /// When (s).
-    pub t_s: f64,
-    /// Where (m).
-    pub position_m: [f64; 3],
-}
 
 /// A flight in a few numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -23,10 +23,12 @@ use super::{
     DEFAULT_DT_S, RigidFlightState, RigidModel, SAMPLE_INTERVAL_S, check_state, sample_of,
 };
 use crate::dynamics::{Dynamics, FlightFrame, Integrable};
+use crate::sim::config::{RigidStep, SimConfig};
 use crate::sim::error::{DivergenceCause, Remedy, SimError};
 use crate::sim::integrate::Dp54Step;
-use crate::sim::record::{Recorder, StepCount, sample_is_finite};
-use crate::sim::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, RigidStep, SimConfig, StopReason, Throw};
+use crate::sim::record::{Recorder, StepCount};
+use crate::sim::stop::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, StopReason};
+use crate::throw::Throw;
 use crate::units::rad_s_to_hz;
 
 /// The error control's tolerance: a step's error estimate in each state component is at most
@@ -280,7 +282,7 @@ where
             let f = FlightFrame::new(&v, Some(frame.x));
             if next_point.is_multiple_of(points_per_sample) {
                 let sample = sample_of(t_s, &v, &f, Some(last.direction_deg), s.inflow_m_s());
-                if !sample_is_finite(&sample) {
+                if !sample.is_finite() {
                     return Err(diverged(accepted, t_s, DivergenceCause::NonFinite));
                 }
                 out.push(sample);
@@ -300,7 +302,7 @@ where
                 StopReason::Landed => end.position_m[2] = 0.0,
                 _ => end.spin_hz = rad_s_to_hz(MIN_SPIN_RAD_S),
             }
-            if !sample_is_finite(&end) {
+            if !end.is_finite() {
                 return Err(diverged(accepted, t_end, DivergenceCause::NonFinite));
             }
             out.push(end);
@@ -318,7 +320,7 @@ where
                     Some(last.direction_deg),
                     next.inflow_m_s(),
                 );
-                if !sample_is_finite(&sample) {
+                if !sample.is_finite() {
                     return Err(diverged(accepted, t_next, DivergenceCause::NonFinite));
                 }
                 out.push(sample);

@@ -1,0 +1,263 @@
+//! How to fly: the model, its step settings and the environment ([`SimConfig`]), the named
+//! presets of PHYSICS.md section 5, and each setting's allowed range.
+
+use serde::Serialize;
+
+use super::outcome::DEFAULT_MIN_RANGE_M;
+use crate::input::{Limits, RangeError};
+use crate::units::fmt_num;
+
+/// Standard gravity (m/s²).
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
+/// Default air density (kg/m³).
+pub const DEFAULT_AIR_DENSITY_KG_M3: f64 = 1.2;
+/// Default flight time limit (s).
+pub const DEFAULT_T_MAX_S: f64 = 15.0;
+/// The rigid model's fixed time step, PHYSICS.md section 10's (s): about 480 steps a revolution
+/// at 21 Hz ([`crate::sim::rigid::DEFAULT_DT_S`]).
+pub const DEFAULT_RIGID_DT_S: f64 = 1e-4;
+
+/// The time-stepping method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// Explicit Euler with loads refreshed every `refresh` steps (PHYSICS.md section 5).
+    Euler,
+    /// Classical fourth-order Runge–Kutta with loads evaluated at every stage (`refresh` unused).
+    Rk4,
+}
+
+/// The physics model a flight is flown with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// Hess's gyroscopic model with phase-averaged loads (PHYSICS.md sections 3–5): the default.
+    #[default]
+    Hess,
+    /// The rigid body with loads at the instant (PHYSICS.md section 10): an adaptive step by
+    /// default, or RK4 at a fixed Δt that resolves the spin ([`RigidStep`]); `phases`, `refresh`
+    /// and `integrator` unused.
+    Rigid,
+}
+
+impl Model {
+    /// The model's name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Hess => "hess",
+            Model::Rigid => "rigid",
+        }
+    }
+}
+
+/// The arm wake: whether the arms fly through the air their own thrust pushes (PHYSICS.md
+/// section 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Inflow {
+    /// No induced flow: sections 3–10 exactly (the default).
+    #[default]
+    None,
+    /// Glauert's momentum inflow with Pitt & Peters's fore–aft gradient.
+    Momentum,
+}
+
+impl Inflow {
+    /// The setting's name as used on the command line (`--inflow`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Inflow::None => "none",
+            Inflow::Momentum => "momentum",
+        }
+    }
+
+    /// Whether it is the default, [`Inflow::None`].
+    pub fn is_none(&self) -> bool {
+        *self == Inflow::None
+    }
+
+    /// The other setting: what a toggle turns it into.
+    pub fn toggled(self) -> Inflow {
+        match self {
+            Inflow::None => Inflow::Momentum,
+            Inflow::Momentum => Inflow::None,
+        }
+    }
+}
+
+/// How the rigid-body model steps through a flight (PHYSICS.md section 10's integration, or an
+/// adaptive step that agrees with it). Hess's model does not use it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RigidStep {
+    /// Classic RK4 at the fixed step `dt_s`, exactly as section 10 writes it: what `--dt` gives.
+    #[default]
+    Fixed,
+    /// Dormand and Prince's embedded Runge–Kutta pair 5(4) with error control, its step chosen
+    /// as the flight goes and its samples on the same 0.01 s grid by the pair's dense output
+    /// ([`crate::sim::rigid::adaptive`]); `dt_s` is not used. The rigid model's default
+    /// ([`SimConfig::rigid`]).
+    Adaptive,
+}
+
+impl RigidStep {
+    /// Whether it is the fixed step (what a configuration without the field means).
+    pub fn is_fixed(&self) -> bool {
+        *self == RigidStep::Fixed
+    }
+}
+
+/// The named step settings of PHYSICS.md section 5.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    /// Δt = 0.01 s, N = 12, refresh = 10.
+    Coarse,
+    /// Δt = 0.005 s, N = 32, refresh = 3: the more trustworthy.
+    Fine,
+}
+
+impl Preset {
+    /// The preset's name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Coarse => "coarse",
+            Preset::Fine => "fine",
+        }
+    }
+}
+
+/// How to simulate: step settings and the environment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SimConfig {
+    /// Time step Δt (s).
+    pub dt_s: f64,
+    /// N, the spin phases per revolution over which loads are averaged.
+    pub phases: usize,
+    /// Loads are recomputed every `refresh` steps (Euler only).
+    pub refresh: usize,
+    /// Flight time limit t_max (s). Default 15 s.
+    pub t_max_s: f64,
+    /// The integrator. Default Euler.
+    pub integrator: Integrator,
+    /// Gravitational acceleration g (m/s²); 0 allowed. Default 9.81.
+    pub gravity_m_s2: f64,
+    /// Air density ρ (kg/m³). Default 1.2.
+    pub air_density_kg_m3: f64,
+    /// The least range (m) a flight must reach to count as a return: below it the flight
+    /// [fell short](crate::sim::Return::FellShort). Default 10 m; 20 m is the Aussie-round minimum.
+    pub min_range_m: f64,
+    /// The physics model. Default [`Model::Hess`].
+    pub model: Model,
+    /// The arm wake (PHYSICS.md section 11). Default [`Inflow::None`]; left out of JSON when it
+    /// is the default, so output without inflow stays as it was.
+    #[serde(skip_serializing_if = "Inflow::is_none")]
+    pub inflow: Inflow,
+    /// How the rigid-body model steps: [`RigidStep::Adaptive`] for [`SimConfig::rigid`], else
+    /// [`RigidStep::Fixed`] at `dt_s`; Hess's model does not use it. Left out of JSON when fixed,
+    /// so a fixed-step flight's output stays as it was.
+    #[serde(skip_serializing_if = "RigidStep::is_fixed")]
+    pub rigid_step: RigidStep,
+}
+
+impl Default for SimConfig {
+    /// The coarse preset, Euler, standard gravity, ρ = 1.2, t_max = 15 s.
+    fn default() -> Self {
+        SimConfig::preset(Preset::Coarse)
+    }
+}
+
+impl SimConfig {
+    /// Allowed Δt (s).
+    pub const DT_S: Limits = Limits::above(0.0, 0.1);
+    /// Allowed N.
+    pub const PHASES: Limits = Limits::closed(1.0, 720.0);
+    /// Allowed refresh.
+    pub const REFRESH: Limits = Limits::closed(1.0, 1000.0);
+    /// Allowed t_max (s).
+    pub const T_MAX_S: Limits = Limits::above(0.0, 300.0);
+    /// Allowed g (m/s²).
+    pub const GRAVITY_M_S2: Limits = Limits::closed(0.0, 30.0);
+    /// Allowed ρ (kg/m³).
+    pub const AIR_DENSITY_KG_M3: Limits = Limits::closed(0.0, 5.0);
+    /// Allowed minimum range (m).
+    pub const MIN_RANGE_M: Limits = Limits::closed(0.0, 200.0);
+
+    /// A preset with the default environment.
+    pub fn preset(preset: Preset) -> SimConfig {
+        let (dt_s, phases, refresh) = match preset {
+            Preset::Coarse => (0.01, 12, 10),
+            Preset::Fine => (0.005, 32, 3),
+        };
+        SimConfig {
+            dt_s,
+            phases,
+            refresh,
+            t_max_s: DEFAULT_T_MAX_S,
+            integrator: Integrator::Euler,
+            gravity_m_s2: STANDARD_GRAVITY_M_S2,
+            air_density_kg_m3: DEFAULT_AIR_DENSITY_KG_M3,
+            min_range_m: DEFAULT_MIN_RANGE_M,
+            model: Model::Hess,
+            inflow: Inflow::None,
+            rigid_step: RigidStep::Fixed,
+        }
+    }
+
+    /// The rigid-body model with its default, adaptive step ([`RigidStep::Adaptive`]), and the
+    /// default environment. `dt_s` is section 10's fixed step, [`DEFAULT_RIGID_DT_S`], the one
+    /// the adaptive step agrees with; [`SimConfig::rigid_fixed`] flies it.
+    pub fn rigid() -> SimConfig {
+        SimConfig {
+            rigid_step: RigidStep::Adaptive,
+            ..SimConfig::rigid_fixed(DEFAULT_RIGID_DT_S)
+        }
+    }
+
+    /// The rigid-body model at the fixed step `dt_s` (classic RK4, section 10 exactly: what
+    /// `--model rigid --dt S` flies), and the default environment.
+    pub fn rigid_fixed(dt_s: f64) -> SimConfig {
+        SimConfig {
+            dt_s,
+            model: Model::Rigid,
+            rigid_step: RigidStep::Fixed,
+            ..SimConfig::preset(Preset::Coarse)
+        }
+    }
+
+    /// Whether it flies the rigid model's adaptive step.
+    pub fn is_rigid_adaptive(&self) -> bool {
+        self.model == Model::Rigid && self.rigid_step == RigidStep::Adaptive
+    }
+
+    /// The preset these step settings are, if any (Hess's model only).
+    pub fn preset_name(&self) -> Option<Preset> {
+        if self.model != Model::Hess {
+            return None;
+        }
+        [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
+            let q = SimConfig::preset(*p);
+            q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
+        })
+    }
+
+    /// Checks every setting against its range; the error names the flag.
+    pub fn validate(&self) -> Result<(), RangeError> {
+        Self::DT_S.check("dt", "s", self.dt_s)?;
+        Self::PHASES.check("phases", "", self.phases as f64)?;
+        Self::REFRESH.check("refresh", "", self.refresh as f64)?;
+        Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
+        // A flight always takes whole steps: a shorter t_max would report a step's time.
+        if self.t_max_s < self.dt_s && !self.is_rigid_adaptive() {
+            return Err(RangeError {
+                field: "t-max".to_string(),
+                value: self.t_max_s,
+                allowed: format!("at least one time step (--dt {} s)", fmt_num(self.dt_s)),
+            });
+        }
+        Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
+        Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
+        Self::MIN_RANGE_M.check("min-range", "m", self.min_range_m)?;
+        Ok(())
+    }
+}
