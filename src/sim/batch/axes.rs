@@ -1,7 +1,8 @@
 //! One axis of a map: a parameter of the registry swept over `count` evenly spaced values, and
 //! its check against the parameter's limits.
 
-use super::{BatchError, MAX_AXIS_COUNT};
+use super::error::BatchError;
+use super::limits::MAX_AXIS_COUNT;
 use crate::design::{Design, Param};
 use crate::units::fmt_num;
 

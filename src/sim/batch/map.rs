@@ -5,8 +5,11 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::axes::Axis;
+use super::control::Control;
+use super::error::BatchError;
+use super::limits::{DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
 use super::scatter::{Draws, Forgiveness, SCATTER_CHUNK, Share, comes_back, fly_all};
-use super::{Axis, BatchError, Control, DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
 use crate::design::{ArmTuning, Design, Param, Tuning};
 use crate::sim::{FlightSummary, SimConfig, SimError, Simulator, check_command_work};
 use crate::throw::{Throw, ThrowParam};

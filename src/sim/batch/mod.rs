@@ -5,8 +5,10 @@
 //! **How the rooms fit.** [`axes`] is one axis of a map (a registry [`Param`](crate::design::Param)
 //! swept over evenly spaced values); [`scatter`] draws a thrower's throws around one throw, flies
 //! them and counts what comes back; [`map`] flies a grid of cells over two axes, and for
-//! `forgiveness` a scatter around every cell. This file holds what all three share: the limits,
-//! the errors and the stop/progress signals. Data flows one way: `map` → `axes`, `scatter` → here.
+//! `forgiveness` a scatter around every cell. What all three share has its own rooms below them:
+//! `limits` (defaults and sizes), `error` ([`BatchError`]) and `control` ([`Control`], the
+//! stop/progress signals). Data flows one way: `map` → `axes`, `scatter`; all → `limits`,
+//! `error`, `control`. This file is the face: `mod` lines and `pub use`.
 //!
 //! **Reproducible in parallel.** Flights run on rayon's pool, each independent of the others, and
 //! are collected in index order; every count and sum is taken afterwards, sequentially, in that
@@ -29,87 +31,23 @@
 //! with [`BatchError::Cancelled`] and returns nothing partial. The `done` counter of [`Control`]
 //! counts finished flights, for a progress display.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-
-use super::SimError;
-
 pub mod axes;
+mod control;
+mod error;
+mod limits;
 pub mod map;
 pub mod scatter;
 
 pub use axes::Axis;
+pub use control::Control;
+pub use error::BatchError;
+pub use limits::{
+    DEFAULT_FORGIVENESS_THROWS, DEFAULT_SCATTER_THROWS, DEFAULT_SEED, DEFAULT_WITHIN_M,
+    MAX_AXIS_COUNT, MAX_CELLS, MAX_FLIGHTS,
+};
 pub use map::{CellFlight, MapCell, MapSpec, MapValue, ReturnMap, Shard, compute_map};
 pub use scatter::{
     Draws, Forgiveness, LandingSpread, MAX_KEPT_THROWS, SCATTER_CHUNK, Scatter, ScatterStats,
     ScatterTally, ScatterThrow, Share, Spread, comes_back, fly_scatter, fly_scatter_chunks,
     forgiveness, landing_spread, normal_draws,
 };
-
-/// Default distance within which a caught throw counts as coming back (m).
-pub const DEFAULT_WITHIN_M: f64 = 5.0;
-/// Default number of scattered throws per map cell for `forgiveness`.
-pub const DEFAULT_FORGIVENESS_THROWS: usize = 50;
-/// Default number of throws in a scatter.
-pub const DEFAULT_SCATTER_THROWS: usize = 1000;
-/// Default seed of the draws.
-pub const DEFAULT_SEED: u64 = 1;
-/// The most cells a map may have.
-pub const MAX_CELLS: usize = 1_000_000;
-/// The most flights one batch may fly (cells × (1 + forgiveness throws), or scatter throws).
-pub const MAX_FLIGHTS: usize = 100_000_000;
-/// The most values along one axis.
-pub const MAX_AXIS_COUNT: usize = 1001;
-
-/// Why a batch could not be set up, or did not finish.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum BatchError {
-    /// An axis or parameter was written wrongly.
-    #[error("{0}")]
-    Spec(String),
-    /// The batch would be too large.
-    #[error("{what}: {count} is more than the {max} allowed")]
-    TooLarge {
-        /// What was counted.
-        what: &'static str,
-        /// How many.
-        count: usize,
-        /// The limit.
-        max: usize,
-    },
-    /// The simulation settings or the body were refused.
-    #[error(transparent)]
-    Sim(#[from] SimError),
-    /// [`Control::cancel`] was set.
-    #[error("interrupted after {done} of {total} flights")]
-    Cancelled {
-        /// Flights finished.
-        done: usize,
-        /// Flights planned.
-        total: usize,
-    },
-}
-
-/// Stop and progress signals shared with the caller.
-#[derive(Debug, Default, Clone, Copy)]
-pub struct Control<'a> {
-    /// Set it to stop the batch (for example from a Ctrl-C handler).
-    pub cancel: Option<&'a AtomicBool>,
-    /// Incremented after every flight.
-    pub done: Option<&'a AtomicUsize>,
-}
-
-impl Control<'_> {
-    pub(crate) fn cancelled(&self) -> bool {
-        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
-    }
-
-    pub(crate) fn tick(&self) {
-        if let Some(d) = self.done {
-            d.fetch_add(1, Ordering::Relaxed);
-        }
-    }
-
-    pub(crate) fn done(&self) -> usize {
-        self.done.map_or(0, |d| d.load(Ordering::Relaxed))
-    }
-}

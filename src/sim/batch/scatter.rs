@@ -7,9 +7,9 @@ use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::{
-    BatchError, Control, DEFAULT_SCATTER_THROWS, DEFAULT_SEED, DEFAULT_WITHIN_M, MAX_FLIGHTS,
-};
+use super::control::Control;
+use super::error::BatchError;
+use super::limits::{DEFAULT_SCATTER_THROWS, DEFAULT_SEED, DEFAULT_WITHIN_M, MAX_FLIGHTS};
 use crate::input::Limits;
 use crate::sim::{FlightSummary, SimError, Simulator};
 use crate::throw::{Throw, ThrowParam};
