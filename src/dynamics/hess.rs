@@ -3,7 +3,9 @@
 
 use nalgebra::Vector3;
 
-use super::{FlightFrame, Integrable, State};
+use super::equations::Integrable;
+use super::frame::FlightFrame;
+use super::state::State;
 use crate::aero::Loads;
 
 /// What the equations of motion need of the boomerang and the world.

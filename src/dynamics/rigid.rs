@@ -4,7 +4,8 @@
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
-use super::{Integrable, State};
+use super::equations::Integrable;
+use super::state::State;
 use crate::aero::Loads;
 
 /// The state of the rigid body.
