@@ -1,6 +1,6 @@
 //! The element loop written out in x86 intrinsics on 256-bit registers, once, for two
 //! instruction sets: AVX-512VL (selections in mask registers) and AVX2 (vector-mask blends). Both
-//! do the same IEEE operations, in the same order, as [`super::Block::coefficients`] and the
+//! do the same IEEE operations, in the same order, as [`super::block::Block::coefficients`] and the
 //! running sums of `Lanes::sums_portable`, so the same bits (tested against it on every path).
 //!
 //! Why by hand: the compiler's build of the portable code works one block at a time, and one
@@ -24,7 +24,8 @@
 
 use std::arch::x86_64::*;
 
-use super::{ATAN_POLY, Block, LANES, NO_FLOW, Sums};
+use super::block::{Block, LANES, Sums};
+use super::section::{ATAN_POLY, NO_FLOW};
 
 /// Comparisons and selections: the part of the kernel that differs between the instruction
 /// sets. Every method is a plain IEEE comparison or a choice of whole lanes.

@@ -1,0 +1,199 @@
+//! The section law for one element (PHYSICS.md section 3, steps 2–7), shared by both models:
+//! the sawtooth lift curve, an element at a spin phase ([`PhaseElement`]) and its load
+//! ([`ElementLoad`]), and the branch-free arctangent the law and the kernel both use.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+use crate::design::{BodyElement, Section};
+
+/// Below this U² or u_p an element has no flow and no load.
+pub(super) const NO_FLOW: f64 = 1e-12;
+
+/// The sawtooth lift curve: `a` up to the stall angle `s`, falling linearly to zero at `2s`, zero
+/// beyond; odd in `a`.
+pub fn saw(a: f64, s: f64) -> f64 {
+    let m = a.abs();
+    if m <= s {
+        a
+    } else if m <= 2.0 * s {
+        a.signum() * (2.0 * s - m)
+    } else {
+        0.0
+    }
+}
+
+/// The geometry and section data of one element at one spin phase, everything in xyz.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhaseElement {
+    /// r, the element centre.
+    pub position: Vector3<f64>,
+    /// ẑ × r: the spin velocity per unit ω of the element centre.
+    pub spin_velocity: Vector3<f64>,
+    /// n̂.
+    pub normal: Vector3<f64>,
+    /// ĉ (trailing → leading edge).
+    pub chord_axis: Vector3<f64>,
+    /// ŝ.
+    pub span_axis: Vector3<f64>,
+    /// r_ac, where the load acts.
+    pub aero_centre: Vector3<f64>,
+    /// Area (m²).
+    pub area_m2: f64,
+    /// The section's aerodynamic data.
+    pub section: Section,
+}
+
+impl PhaseElement {
+    /// `el` rotated by `phase_rad` about ẑ.
+    pub fn new(el: &BodyElement, phase_rad: f64) -> PhaseElement {
+        let (c, s) = (phase_rad.cos(), phase_rad.sin());
+        let rot = |v: &Vector3<f64>| Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z);
+        let r = rot(&el.position);
+        let spin_velocity = Vector3::z().cross(&r);
+        let normal = rot(&el.normal);
+        let aero_centre = rot(&el.aero_centre_position());
+        PhaseElement {
+            position: r,
+            spin_velocity,
+            normal,
+            chord_axis: rot(&el.chord_axis),
+            span_axis: rot(&el.span_axis),
+            aero_centre,
+            area_m2: el.area_m2,
+            section: el.section,
+        }
+    }
+
+    /// The load on this element moving at `u` relative to the air (PHYSICS.md section 3, steps
+    /// 2–7), or `None` where there is no flow.
+    #[inline]
+    pub fn load(&self, u: &Vector3<f64>, air_density_kg_m3: f64) -> Option<ElementLoad> {
+        let u_n = u.dot(&self.normal);
+        let u_c = u.dot(&self.chord_axis);
+        let u_s = u.dot(&self.span_axis);
+        let u2 = u.norm_squared();
+        let u_p = (u_c * u_c + u_s * u_s).sqrt();
+        if u2 < NO_FLOW || u_p < NO_FLOW {
+            return None;
+        }
+        let cos_l = u_c / u_p;
+        let sin_l = u_s / u_p;
+        let sec = &self.section;
+        let alpha_s = if u_c >= 0.0 {
+            sec.alpha_s_forward_rad
+        } else {
+            sec.alpha_s_backward_rad
+        };
+        // α_m = atan2(−u_n, u_p) with u_p > 0: the kernel's arctangent, within 2 ulp of the
+        // platform's and the same on every machine.
+        let alpha = atan2_right_half(-u_n, u_p) + alpha_s * cos_l.abs();
+        let (cos2, sin2) = (cos_l * cos_l, sin_l * sin_l);
+        let q = air_density_kg_m3 * u2 * self.area_m2;
+        let lift = PI * q * saw(alpha, sec.stall_rad) * (cos2 + sec.spanwise_lift * sin2);
+        let drag = q * (sec.drag_chordwise * cos2 + sec.drag_spanwise * sin2);
+        // û = u/U; l̂ = normalize(n̂ − (n̂·û)û). The element axes are orthonormal, so
+        // |n̂ − (n̂·û)û| = u_p/U and l̂ = (U² n̂ − u_n u)/(U u_p).
+        let speed = u2.sqrt();
+        let lift_dir = (u2 * self.normal - u_n * u) / (speed * u_p);
+        let force = lift * lift_dir - (drag / speed) * u;
+        Some(ElementLoad {
+            cos_approach: cos_l,
+            sin_approach: sin_l,
+            attack_rad: alpha,
+            lift,
+            drag,
+            lift_dir,
+            force,
+        })
+    }
+}
+
+/// The load on one element, with the angles it came from (for tests and inspection).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementLoad {
+    /// cos Λ = u_c/u_p: positive when the leading edge goes first.
+    pub cos_approach: f64,
+    /// sin Λ = u_s/u_p: positive when the element moves towards its tip.
+    pub sin_approach: f64,
+    /// Angle of attack α = α_m + α_s|cos Λ| (rad).
+    pub attack_rad: f64,
+    /// Signed lift L (N).
+    pub lift: f64,
+    /// Drag D (N).
+    pub drag: f64,
+    /// l̂: the lift direction, perpendicular to the motion on the n̂ side.
+    pub lift_dir: Vector3<f64>,
+    /// The element force `L l̂ − D û` (N).
+    pub force: Vector3<f64>,
+}
+
+impl ElementLoad {
+    /// The angle of approach Λ (rad).
+    pub fn approach_rad(&self) -> f64 {
+        self.sin_approach.atan2(self.cos_approach)
+    }
+}
+
+/// [`saw`] without branches: `sign(a)·min(|a|, max(2s − |a|, 0))`, the same values.
+#[inline(always)]
+pub(super) fn saw_branchless(a: f64, s: f64) -> f64 {
+    let m = a.abs();
+    let t = 2.0 * s - m;
+    let t = if t > 0.0 { t } else { 0.0 };
+    let v = if m < t { m } else { t };
+    if a < 0.0 { -v } else { v }
+}
+
+/// Coefficients of atan(z)/z as a polynomial in z² on |z| ≤ tan(π/8): a near-minimax fit at
+/// Chebyshev nodes made for this crate, error below 1e-16.
+pub(super) const ATAN_POLY: [f64; 11] = [
+    0.9999999999999999,
+    -0.33333333333325643,
+    0.19999999998350315,
+    -0.14285714146049389,
+    0.11111104904439731,
+    -0.09090745416029132,
+    0.07689582164045268,
+    -0.06637126692214745,
+    0.05672608149469574,
+    -0.04303922769818982,
+    0.02061024855919267,
+];
+
+/// atan2(y, x) for x > 0, without branches (so the hot loop vectorizes) and with a single
+/// division, within 2 ulp of the platform's: with m = min(|y|, x) and M = max(|y|, x), the angle
+/// of m/M ≤ 1 is folded by atan(t) = π/4 + atan((t−1)/(t+1)) when t > tan(π/8), and by
+/// atan(|y|/x) = π/2 − atan(x/|y|) when |y| > x.
+#[inline(always)]
+pub fn atan2_right_half(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+    let ay = y.abs();
+    let inverted = ay > x;
+    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
+    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
+    // One division of the chosen operands (selecting the operands, not two quotients, keeps
+    // the divider to one pass a lane: the same quotient either way).
+    let (num, den) = if shifted {
+        (m - big, m + big)
+    } else {
+        (m, big)
+    };
+    let z = num / den;
+    let w = z * z;
+    let c = &ATAN_POLY;
+    let p = c[9] + w * c[10];
+    let p = c[8] + w * p;
+    let p = c[7] + w * p;
+    let p = c[6] + w * p;
+    let p = c[5] + w * p;
+    let p = c[4] + w * p;
+    let p = c[3] + w * p;
+    let p = c[2] + w * p;
+    let p = c[1] + w * p;
+    let p = c[0] + w * p;
+    let r = z * p + if shifted { FRAC_PI_4 } else { 0.0 };
+    let r = if inverted { FRAC_PI_2 - r } else { r };
+    if y < 0.0 { -r } else { r }
+}
