@@ -61,8 +61,8 @@ impl PhaseElement {
             chord_axis: rot(&el.chord_axis),
             span_axis: rot(&el.span_axis),
             aero_centre,
-            area_m2: el.area_m2,
-            section: el.section,
+            area_m2: el.foil.area_m2,
+            section: el.foil.section,
         }
     }
 

@@ -255,25 +255,25 @@ impl DesignJson {
                 .elements
                 .iter()
                 .map(|e| ElementJson {
-                    arm: b.arms[e.arm].name.clone(),
+                    arm: b.arms[e.foil.arm].name.clone(),
                     position_cm: cm3(&e.position),
                     span_axis: e.span_axis.into(),
                     chord_axis: e.chord_axis.into(),
                     normal: e.normal.into(),
                     aero_centre_cm: cm3(&e.aero_centre_position()),
-                    span_cm: m_to_cm(e.span_m),
-                    chord_cm: m_to_cm(e.chord_m),
-                    area_cm2: m2_to_cm2(e.area_m2),
-                    mass_g: kg_to_g(e.mass_kg),
-                    alpha_s_forward_deg: rad_to_deg(e.section.alpha_s_forward_rad),
-                    alpha_s_backward_deg: rad_to_deg(e.section.alpha_s_backward_rad),
-                    stall_deg: rad_to_deg(e.section.stall_rad),
-                    drag_chordwise: e.section.drag_chordwise,
-                    drag_spanwise: e.section.drag_spanwise,
-                    spanwise_lift: e.section.spanwise_lift,
-                    dihedral_deg: rad_to_deg(e.dihedral_rad),
-                    twist_deg: rad_to_deg(e.twist_rad),
-                    aero_centre: e.aero_centre,
+                    span_cm: m_to_cm(e.foil.span_m),
+                    chord_cm: m_to_cm(e.foil.chord_m),
+                    area_cm2: m2_to_cm2(e.foil.area_m2),
+                    mass_g: kg_to_g(e.foil.mass_kg),
+                    alpha_s_forward_deg: rad_to_deg(e.foil.section.alpha_s_forward_rad),
+                    alpha_s_backward_deg: rad_to_deg(e.foil.section.alpha_s_backward_rad),
+                    stall_deg: rad_to_deg(e.foil.section.stall_rad),
+                    drag_chordwise: e.foil.section.drag_chordwise,
+                    drag_spanwise: e.foil.section.drag_spanwise,
+                    spanwise_lift: e.foil.section.spanwise_lift,
+                    dihedral_deg: rad_to_deg(e.foil.dihedral_rad),
+                    twist_deg: rad_to_deg(e.foil.twist_rad),
+                    aero_centre: e.foil.aero_centre,
                 })
                 .collect(),
         }
@@ -387,16 +387,16 @@ fn show_text(d: &Design, b: &Boomerang) -> String {
             out,
             "  {:>3} {:8} {:7.2} {:7.2} {:7.1} {:5.2} {:5.2} {:5.2} {:5.1} {:5.1} {:5.1}",
             i,
-            b.arms[e.arm].name,
+            b.arms[e.foil.arm].name,
             m_to_cm(e.position.x),
             m_to_cm(e.position.y),
             rad_to_deg(e.span_dir_plan.y.atan2(e.span_dir_plan.x)),
-            m_to_cm(e.span_m),
-            m_to_cm(e.chord_m),
-            kg_to_g(e.mass_kg),
-            rad_to_deg(e.dihedral_rad),
-            rad_to_deg(e.twist_rad),
-            rad_to_deg(e.section.alpha_s_forward_rad)
+            m_to_cm(e.foil.span_m),
+            m_to_cm(e.foil.chord_m),
+            kg_to_g(e.foil.mass_kg),
+            rad_to_deg(e.foil.dihedral_rad),
+            rad_to_deg(e.foil.twist_rad),
+            rad_to_deg(e.foil.section.alpha_s_forward_rad)
         );
     }
     out

@@ -9,7 +9,7 @@
 
 use nalgebra::Vector3;
 
-use super::{Arm, Design, Section};
+use super::{Arm, Design, FoilElement};
 
 /// Relative difference of I1 and I2 below which the plan is not rotated.
 const ISOTROPIC_REL: f64 = 1e-9;
@@ -112,11 +112,14 @@ impl MassProperties {
     }
 }
 
-/// A foil element in the body plan frame, with its axes worked out (PHYSICS.md section 2).
+/// A foil element in the body plan frame, with its axes worked out (PHYSICS.md section 2): the
+/// design's element (`foil`: its arm, size, mass, section, dihedral, twist and aerodynamic
+/// centre, and its place in the design file's plan coordinates) and where the body frame puts it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyElement {
-    /// Index of the arm it belongs to.
-    pub arm: usize,
+    /// The element as the design gives it (its `position_m` and `span_dir` are in the design's
+    /// plan coordinates; [`BodyElement::position`] and the axes are the body frame's).
+    pub foil: FoilElement,
     /// Centre in the body frame (m); z is 0.
     pub position: Vector3<f64>,
     /// ŝ0: the in-plane span direction.
@@ -127,28 +130,12 @@ pub struct BodyElement {
     pub chord_axis: Vector3<f64>,
     /// n̂: element normal after dihedral and twist.
     pub normal: Vector3<f64>,
-    /// Span (m).
-    pub span_m: f64,
-    /// Chord (m).
-    pub chord_m: f64,
-    /// Area (m²).
-    pub area_m2: f64,
-    /// Mass (kg).
-    pub mass_kg: f64,
-    /// The section's aerodynamic data.
-    pub section: Section,
-    /// Dihedral (rad).
-    pub dihedral_rad: f64,
-    /// Twist (rad).
-    pub twist_rad: f64,
-    /// Aerodynamic centre, fraction of chord from the leading edge.
-    pub aero_centre: f64,
 }
 
 impl BodyElement {
     /// Where the element's lift and drag act: `r + (0.5 − f_ac)·chord·ĉ`.
     pub fn aero_centre_position(&self) -> Vector3<f64> {
-        self.position + (0.5 - self.aero_centre) * self.chord_m * self.chord_axis
+        self.position + (0.5 - self.foil.aero_centre) * self.foil.chord_m * self.chord_axis
     }
 }
 
@@ -256,20 +243,12 @@ impl Boomerang {
                 let normal = ct * n1 - st * c0;
                 let chord_axis = ct * c0 + st * n1;
                 BodyElement {
-                    arm: e.arm,
+                    foil: e.clone(),
                     position: Vector3::new(px, py, 0.0),
                     span_dir_plan: s0,
                     span_axis,
                     chord_axis,
                     normal,
-                    span_m: e.span_m,
-                    chord_m: e.chord_m,
-                    area_m2: e.area_m2,
-                    mass_kg: e.mass_kg,
-                    section: e.section,
-                    dihedral_rad: e.dihedral_rad,
-                    twist_rad: e.twist_rad,
-                    aero_centre: e.aero_centre,
                 }
             })
             .collect();

@@ -42,7 +42,7 @@ fn outline_cm(e: &BodyElement, flip: f64) -> Outline {
 fn outline_right_cm(e: &BodyElement) -> Outline {
     let s = (e.span_dir_plan.x, e.span_dir_plan.y);
     let c = (-s.1, s.0);
-    let (hs, hc) = (m_to_cm(e.span_m) / 2.0, m_to_cm(e.chord_m) / 2.0);
+    let (hs, hc) = (m_to_cm(e.foil.span_m) / 2.0, m_to_cm(e.foil.chord_m) / 2.0);
     let (px, py) = (m_to_cm(e.position.x), m_to_cm(e.position.y));
     let at = |a: f64, b: f64| {
         (
@@ -90,20 +90,20 @@ fn arm_notes(b: &Boomerang, flip: f64) -> Vec<ArmNote> {
         .iter()
         .enumerate()
         .filter_map(|(i, arm)| {
-            let elements: Vec<_> = b.elements.iter().filter(|e| e.arm == i).collect();
+            let elements: Vec<_> = b.elements.iter().filter(|e| e.foil.arm == i).collect();
             let tip = elements
                 .iter()
                 .max_by(|a, c| a.position.norm().total_cmp(&c.position.norm()))?;
             let s = (tip.span_dir_plan.x, flip * tip.span_dir_plan.y);
-            let reach = m_to_cm(tip.span_m) / 2.0 + 1.2;
+            let reach = m_to_cm(tip.foil.span_m) / 2.0 + 1.2;
             let at = (
                 m_to_cm(tip.position.x) + reach * s.0,
                 flip * m_to_cm(tip.position.y) + reach * s.1,
             );
             let text = format!(
                 "dihedral {}, twist {}",
-                angle_span(elements.iter().map(|e| rad_to_deg(e.dihedral_rad))),
-                angle_span(elements.iter().map(|e| rad_to_deg(e.twist_rad)))
+                angle_span(elements.iter().map(|e| rad_to_deg(e.foil.dihedral_rad))),
+                angle_span(elements.iter().map(|e| rad_to_deg(e.foil.twist_rad)))
             );
             Some(ArmNote {
                 name: arm.name.clone(),
@@ -480,9 +480,9 @@ mod tests {
                 leading_edge: lead,
             } = outline_cm(e, 1.0);
             let d = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
-            assert!((d(c[0], c[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
-            assert!((d(c[1], c[2]) - m_to_cm(e.chord_m)).abs() < 1e-9);
-            assert!((d(lead[0], lead[1]) - m_to_cm(e.span_m)).abs() < 1e-9);
+            assert!((d(c[0], c[1]) - m_to_cm(e.foil.span_m)).abs() < 1e-9);
+            assert!((d(c[1], c[2]) - m_to_cm(e.foil.chord_m)).abs() < 1e-9);
+            assert!((d(lead[0], lead[1]) - m_to_cm(e.foil.span_m)).abs() < 1e-9);
         }
     }
 

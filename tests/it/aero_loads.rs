@@ -6,7 +6,7 @@ use crate::common;
 use std::f64::consts::PI;
 
 use boomsim::aero::{Flow, PhaseElement, PhaseTable, saw};
-use boomsim::design::{BodyElement, Boomerang, MassProperties, Section};
+use boomsim::design::{BodyElement, Boomerang, FoilElement, MassProperties, Section};
 use common::assert_close;
 use nalgebra::Vector3;
 
@@ -17,27 +17,31 @@ const CHORD: f64 = 0.04;
 /// A flat element at `position` whose span points along +y: ĉ = ẑ × ŷ = −x̂, n̂ = ẑ.
 fn element(position: Vector3<f64>) -> BodyElement {
     BodyElement {
-        arm: 0,
+        foil: FoilElement {
+            arm: 0,
+            position_m: [position.x, position.y],
+            span_dir: [0.0, 1.0],
+            span_m: 0.03,
+            chord_m: CHORD,
+            area_m2: AREA,
+            mass_kg: 0.004,
+            section: Section {
+                alpha_s_forward_rad: 2f64.to_radians(),
+                alpha_s_backward_rad: 1f64.to_radians(),
+                stall_rad: 12f64.to_radians(),
+                drag_chordwise: 0.05,
+                drag_spanwise: 0.08,
+                spanwise_lift: 0.4,
+            },
+            dihedral_rad: 0.0,
+            twist_rad: 0.0,
+            aero_centre: 0.25,
+        },
         position,
         span_dir_plan: Vector3::y(),
         span_axis: Vector3::y(),
         chord_axis: -Vector3::x(),
         normal: Vector3::z(),
-        span_m: 0.03,
-        chord_m: CHORD,
-        area_m2: AREA,
-        mass_kg: 0.004,
-        section: Section {
-            alpha_s_forward_rad: 2f64.to_radians(),
-            alpha_s_backward_rad: 1f64.to_radians(),
-            stall_rad: 12f64.to_radians(),
-            drag_chordwise: 0.05,
-            drag_spanwise: 0.08,
-            spanwise_lift: 0.4,
-        },
-        dihedral_rad: 0.0,
-        twist_rad: 0.0,
-        aero_centre: 0.25,
     }
 }
 
