@@ -142,11 +142,6 @@ impl Pairing {
         }
     }
 
-    /// Whether it is the classic pair: Hess's model first, the rigid body second.
-    pub fn is_hess_and_rigid(&self) -> bool {
-        self.sides[0].model == Model::Hess && self.sides[1].model == Model::Rigid
-    }
-
     /// The settings each side flies with.
     ///
     /// * A Hess side: the base's steps and integrator when the base is Hess's (the coarse preset
@@ -321,6 +316,5 @@ mod tests {
                 ..SimConfig::preset(Preset::Fine)
             }
         );
-        assert!(!pairing.is_hess_and_rigid());
     }
 }
