@@ -265,3 +265,222 @@ fn no_command_imports_another() {
         "the check reads cli's imports"
     );
 }
+
+/// Folders whose face (`mod.rs`, or `folder.rs` beside the folder) is only a face: its children
+/// never import an item the face itself defines (an arrow back up, tying parent and child both
+/// ways). An item the face re-exports (`pub use child::X`) is the child's, not the face's. Each
+/// helper's folders are one line here.
+const CLEAN_FOLDERS: &[&str] = &["aero", "dynamics", "sim", "sim/batch"];
+
+/// The names of the items `code` defines at its top level (a line that starts at column 0 with
+/// an item keyword, after any visibility): `pub use` and `mod` lines define nothing.
+fn items_defined(code: &str) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for line in code.lines() {
+        if line.starts_with(char::is_whitespace) || line.starts_with("//") {
+            continue;
+        }
+        let mut rest = line;
+        if let Some(r) = rest.strip_prefix("pub") {
+            rest = r.trim_start();
+            if rest.starts_with('(') {
+                rest = rest.split_once(')').map_or("", |(_, r)| r).trim_start();
+            }
+        }
+        for qualifier in ["unsafe ", "async ", "extern \"C\" "] {
+            rest = rest.strip_prefix(qualifier).unwrap_or(rest);
+        }
+        if let Some(r) = rest.strip_prefix("const fn ") {
+            rest = r;
+        } else {
+            let Some((keyword, r)) = rest.split_once(' ') else {
+                continue;
+            };
+            if !matches!(
+                keyword,
+                "struct" | "enum" | "fn" | "const" | "static" | "trait" | "type" | "union"
+            ) {
+                continue;
+            }
+            rest = r;
+        }
+        let name: String = rest
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        if !name.is_empty() {
+            out.insert(name);
+        }
+    }
+    out
+}
+
+/// The paths of a `use` tree, `super::{a::{B, c}, D as E}` → `super::a::B`, `super::a::c`,
+/// `super::D` (a `self` leaf names its prefix).
+fn expand_use(tree: &str) -> Vec<String> {
+    let tree = tree.trim();
+    let Some(open) = tree.find('{') else {
+        // `a::B as C` names `a::B`.
+        let path = tree.split(" as ").next().unwrap_or_default().trim();
+        return vec![path.to_string()];
+    };
+    let prefix: String = tree[..open]
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .collect();
+    let inner = &tree[open + 1..tree.rfind('}').unwrap_or(tree.len())];
+    // Split the group at its top-level commas.
+    let (mut depth, mut start, mut parts) = (0, 0, Vec::new());
+    for (i, c) in inner.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(&inner[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(&inner[start..]);
+    let mut out = Vec::new();
+    for part in parts.into_iter().filter(|p| !p.trim().is_empty()) {
+        for leaf in expand_use(part) {
+            out.push(if leaf == "self" {
+                prefix.trim_end_matches("::").to_string()
+            } else {
+                format!("{prefix}{leaf}")
+            });
+        }
+    }
+    out
+}
+
+/// Every path `code` names: its `use` declarations expanded, and the paths written out in it,
+/// one per line so that [`paths_in`] can resolve them.
+fn named_paths(code: &str) -> String {
+    let mut out = String::new();
+    let mut statement: Option<String> = None;
+    for line in code.lines() {
+        let trimmed = line.trim_start();
+        if trimmed.starts_with("//") {
+            continue;
+        }
+        if statement.is_none() {
+            let after_vis = trimmed
+                .strip_prefix("pub ")
+                .or_else(|| {
+                    trimmed
+                        .strip_prefix("pub(")
+                        .and_then(|r| r.split_once(") "))
+                        .map(|(_, r)| r)
+                })
+                .unwrap_or(trimmed);
+            if let Some(tree) = after_vis.strip_prefix("use ") {
+                statement = Some(String::new());
+                statement.as_mut().expect("just set").push_str(tree);
+            } else {
+                out.push_str(line);
+                out.push('\n');
+                continue;
+            }
+        } else {
+            let s = statement.as_mut().expect("a use in progress");
+            s.push(' ');
+            s.push_str(trimmed);
+        }
+        if let Some(s) = statement.take_if(|s| s.contains(';')) {
+            for path in expand_use(s.trim_end_matches(';')) {
+                out.push_str(&path);
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// Where a child of `folder` imports an item defined in `folder`'s face: `file: path` lines.
+fn imports_from_face(src: &Path, folder: &str) -> Vec<String> {
+    let dir = src.join(folder);
+    let face = if dir.join("mod.rs").exists() {
+        dir.join("mod.rs")
+    } else {
+        src.join(format!("{folder}.rs"))
+    };
+    let face_text = std::fs::read_to_string(&face).expect("the face is readable");
+    let defined = items_defined(face_text.split("#[cfg(test)]").next().unwrap_or_default());
+    let face_module: Vec<String> = folder.split('/').map(str::to_string).collect();
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    files.sort();
+    let mut out = Vec::new();
+    for file in files.iter().filter(|f| **f != face) {
+        if file.file_name().is_some_and(|n| n == "tests.rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(file).expect("readable");
+        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        let here = module_of(src, file);
+        let is_dir_module = file.file_name().is_some_and(|n| n == "mod.rs");
+        for path in paths_in(&named_paths(code), &here, is_dir_module) {
+            let Some((name, module)) = path.split_last() else {
+                continue;
+            };
+            if *module == face_module[..] && defined.contains(name) {
+                let rel = file.strip_prefix(src).unwrap_or(file).display().to_string();
+                out.push(format!("src/{rel}: {}::{name}", folder.replace('/', "::")));
+            }
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+#[test]
+fn no_child_imports_from_its_face() {
+    let found: Vec<String> = CLEAN_FOLDERS
+        .iter()
+        .flat_map(|f| imports_from_face(&src(), f))
+        .collect();
+    assert!(
+        found.is_empty(),
+        "children importing an item their folder's face defines (move it into a room of its \
+         own and import it from there):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn the_check_sees_an_import_from_the_face() {
+    // The test above must be able to fail: a made-up folder whose face defines a type that a
+    // child imports, once in a nested, multi-line group and once written out in the code.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let src = dir.path().join("src");
+    std::fs::create_dir_all(src.join("room")).expect("folders");
+    std::fs::write(
+        src.join("room/mod.rs"),
+        "mod a;\nmod b;\npub use b::Other;\n\n/// A thing.\npub(crate) struct Thing;\npub const LIMIT: f64 = 1.0;\n",
+    )
+    .expect("written");
+    std::fs::write(
+        src.join("room/a.rs"),
+        "use super::{\n    b::{self, Other},\n    Thing,\n};\npub fn f() -> f64 { crate::room::LIMIT }\n",
+    )
+    .expect("written");
+    std::fs::write(src.join("room/b.rs"), "pub struct Other;\n").expect("written");
+    assert_eq!(
+        imports_from_face(&src, "room"),
+        vec![
+            "src/room/a.rs: room::LIMIT".to_string(),
+            "src/room/a.rs: room::Thing".to_string()
+        ]
+    );
+    // A re-export is the child's item: importing it through the face is no arrow back up.
+    std::fs::write(
+        src.join("room/a.rs"),
+        "use super::Other;\nuse super::b::Other as O;\n",
+    )
+    .expect("written");
+    assert!(imports_from_face(&src, "room").is_empty());
+}
