@@ -14,7 +14,7 @@ use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
 use crate::sim::events::{self, EventScore};
-use crate::sim::{Flight, SimConfig, Throw};
+use crate::sim::{Flight, Sample, SimConfig, Throw};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -201,27 +201,21 @@ fn write_json(
 }
 
 fn write_csv(out: &mut dyn io::Write, f: &Flight) -> io::Result<()> {
-    out.write_all(
-        b"t_s,x_m,y_m,z_m,speed_m_s,spin_hz,stand_up_deg,direction_deg,elevation_deg,incidence_deg,inflow_m_s\n",
-    )?;
-    // Six decimals, never `-0.000000` (a value that rounds to zero is zero).
-    let f6 = |v: f64| crate::units::fixed(v, 6);
+    // The columns are the sample's own list (Sample::COLUMNS, Sample::values): a quantity added
+    // to the sample is a column here too.
+    writeln!(out, "{}", Sample::COLUMNS.join(","))?;
+    // Time to four decimals; the rest to six, never `-0.000000` (a value that rounds to zero is
+    // zero).
+    let mut line = String::new();
     for s in &f.samples {
-        writeln!(
-            out,
-            "{:.4},{},{},{},{},{},{},{},{},{},{}",
-            s.t_s,
-            f6(s.position_m[0]),
-            f6(s.position_m[1]),
-            f6(s.position_m[2]),
-            f6(s.speed_m_s),
-            f6(s.spin_hz),
-            f6(s.stand_up_deg),
-            f6(s.direction_deg),
-            f6(s.elevation_deg),
-            f6(s.incidence_deg),
-            f6(s.inflow_m_s)
-        )?;
+        let [t_s, rest @ ..] = s.values();
+        line.clear();
+        line.push_str(&format!("{t_s:.4}"));
+        for v in rest {
+            line.push(',');
+            line.push_str(&crate::units::fixed(v, 6));
+        }
+        writeln!(out, "{line}")?;
     }
     Ok(())
 }
