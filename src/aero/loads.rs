@@ -4,7 +4,8 @@
 use nalgebra::Vector3;
 
 /// Aerodynamic force and torque about the COM: in flight-frame (xyz) components for Hess's model
-/// ([`PhaseTable`]), in body components for the rigid-body model ([`BodyTable`]).
+/// ([`PhaseTable`](crate::aero::PhaseTable)), in body components for the rigid-body model
+/// ([`BodyTable`](crate::aero::BodyTable)).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Loads {
     /// Force (N).
