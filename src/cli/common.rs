@@ -272,20 +272,28 @@ pub struct EventArgs {
 impl EventArgs {
     /// The options, checked.
     pub fn options(&self) -> Result<EventOptions> {
-        let mut o = EventOptions::default();
-        if let Some(r) = self.rethrow {
-            let limits = Limits::closed(0.0, 60.0);
-            if !limits.contains(r) {
-                bail!(
-                    "command line: `--rethrow` = {} is out of range: allowed {}",
-                    fmt_num(r),
-                    limits.describe("s")
-                );
-            }
-            o.rethrow_s = r;
-        }
-        Ok(o)
+        event_options(self.rethrow)
     }
+}
+
+/// The allowed `--rethrow` (s).
+const RETHROW_S: Limits = Limits::closed(0.0, 60.0);
+
+/// The event options of a `--rethrow` as given (`simulate`, `scatter` and `solve` read it),
+/// checked against [`RETHROW_S`].
+pub fn event_options(rethrow: Option<f64>) -> Result<EventOptions> {
+    let mut o = EventOptions::default();
+    if let Some(r) = rethrow {
+        if !RETHROW_S.contains(r) {
+            bail!(
+                "command line: `--rethrow` = {} is out of range: allowed {}",
+                fmt_num(r),
+                RETHROW_S.describe("s")
+            );
+        }
+        o.rethrow_s = r;
+    }
+    Ok(o)
 }
 
 /// Parses `WIDTHxHEIGHT` and checks it against the sizes the figures can be drawn at.

@@ -15,7 +15,7 @@ use std::sync::{Arc, mpsc};
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::{Design, Param};
 use crate::present::{Refly, ThrowGiven, change_words, value_words};
-use crate::sim::events::{Event, EventOptions};
+use crate::sim::events::Event;
 use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
 use crate::sim::solve_design::{DesignFree, DesignSolution, solve_design};
 use crate::sim::{FlightSummary, SimConfig, Simulator};
@@ -270,18 +270,7 @@ impl SolveArgs {
                 "command line: `--max-flights` = {max_flights} is out of range: allowed at least {per}{one} and at most {most}"
             );
         }
-        let mut event_options = EventOptions::default();
-        if let Some(r) = self.rethrow {
-            let limits = crate::input::Limits::closed(0.0, 60.0);
-            if !limits.contains(r) {
-                bail!(
-                    "command line: `--rethrow` = {} is out of range: allowed {}",
-                    fmt_num(r),
-                    limits.describe("s")
-                );
-            }
-            event_options.rethrow_s = r;
-        }
+        let event_options = super::common::event_options(self.rethrow)?;
         let spec = SolveSpec {
             free,
             goal: self.goal.goal(within_m),
