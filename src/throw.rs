@@ -139,7 +139,7 @@ pub enum ThrowParam {
     /// names the same quantity as [`ThrowParam::Layover`], so it is not in [`ThrowParam::ALL`].
     StandUp,
     /// Release phase β0 (degrees): only the rigid-body model sees it, so it is not among the
-    /// thrower's eight ([`ThrowParam::ALL`]: sliders, scatter).
+    /// parameters a thrower varies ([`ThrowParam::ALL`]: sliders, scatter).
     ReleasePhase,
 }
 
@@ -182,6 +182,12 @@ pub struct ThrowParamInfo {
     pub map_half_span: f64,
     /// `solve`'s first step: a change a thrower would notice.
     pub search_step: f64,
+    /// Whether it is one of the parameters a thrower varies ([`ThrowParam::ALL`]: the UI's
+    /// sliders, one scatter draw each), not an alias (stand-up) or the rigid model's only
+    /// (the release phase).
+    pub varied: bool,
+    /// How the throw's line in reports writes it ([`crate::present::throw_words`]).
+    pub phrase: Phrase,
     /// A club thrower's scatter, one standard deviation (`scatter`'s default; 0: exact).
     pub scatter_sigma: f64,
     /// The value in a throw.
@@ -190,9 +196,39 @@ pub struct ThrowParamInfo {
     pub set: fn(&mut Throw, f64),
 }
 
-/// The registry of throw parameters, in [`ThrowParam`] order: the eight a thrower varies
+/// How a throw parameter is written in the throw's line of a report: `spin 23.0 Hz, speed
+/// 25.0 m/s, layover 45° (stand-up 45°), …` ([`crate::present::throw_words`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Phrase {
+    /// The words, `{}` standing for the value.
+    pub text: &'static str,
+    /// The value's decimals (never written `-0`: [`crate::units::fixed`]).
+    pub decimals: usize,
+    /// Its place in the line: the line goes in this order, not the registry's.
+    pub place: u8,
+    /// When it is written, and how it joins the phrase before.
+    pub when: Written,
+}
+
+/// When a [`Phrase`] is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Written {
+    /// Always, after `, `.
+    Always,
+    /// Always, after a space: part of the phrase before (the stand-up in brackets after the
+    /// layover).
+    Joined,
+    /// Only when the value is not 0 (the release phase, which only the rigid model sees).
+    UnlessZero,
+}
+
+/// The registry of throw parameters, in [`ThrowParam`] order: those a thrower varies
 /// ([`ThrowParam::ALL`]), then stand-up (the layover's alias) and the release phase.
-pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
+pub static THROW_PARAMS: [ThrowParamInfo; REGISTRY.len()] = REGISTRY;
+
+/// [`THROW_PARAMS`]' entries, as a constant so that [`ThrowParam::VARIED`] and
+/// [`ThrowParam::ALL`] are worked out from them when the crate is compiled.
+const REGISTRY: [ThrowParamInfo; 10] = [
     ThrowParamInfo {
         param: ThrowParam::Spin,
         name: "spin",
@@ -211,6 +247,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 1,
         map_half_span: 5.0,
         search_step: 2.0,
+        varied: true,
+        phrase: Phrase {
+            text: "spin {} Hz",
+            decimals: 1,
+            place: 0,
+            when: Written::Always,
+        },
         scatter_sigma: 1.0,
         get: |t| t.spin_hz,
         set: |t, v| t.spin_hz = v,
@@ -233,6 +276,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 1,
         map_half_span: 5.0,
         search_step: 1.5,
+        varied: true,
+        phrase: Phrase {
+            text: "speed {} m/s",
+            decimals: 1,
+            place: 1,
+            when: Written::Always,
+        },
         scatter_sigma: 0.5,
         get: |t| t.speed_m_s,
         set: |t, v| t.speed_m_s = v,
@@ -254,6 +304,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 0,
         map_half_span: 15.0,
         search_step: 4.0,
+        varied: true,
+        phrase: Phrase {
+            text: "layover {}°",
+            decimals: 0,
+            place: 2,
+            when: Written::Always,
+        },
         scatter_sigma: 3.0,
         get: |t| t.layover_deg(),
         set: |t, v| t.stand_up_deg = 90.0 - v,
@@ -275,6 +332,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 0,
         map_half_span: 10.0,
         search_step: 3.0,
+        varied: true,
+        phrase: Phrase {
+            text: "aim {}°",
+            decimals: 0,
+            place: 4,
+            when: Written::Always,
+        },
         scatter_sigma: 2.0,
         get: |t| t.aim_deg,
         set: |t, v| t.aim_deg = v,
@@ -296,6 +360,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 1,
         map_half_span: 2.0,
         search_step: 0.5,
+        varied: true,
+        phrase: Phrase {
+            text: "wind {} m/s",
+            decimals: 1,
+            place: 6,
+            when: Written::Always,
+        },
         scatter_sigma: 0.3,
         get: |t| t.wind_m_s,
         set: |t, v| t.wind_m_s = v,
@@ -317,6 +388,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 0,
         map_half_span: 30.0,
         search_step: 8.0,
+        varied: true,
+        phrase: Phrase {
+            text: "{}° to the wind",
+            decimals: 0,
+            place: 5,
+            when: Written::Always,
+        },
         scatter_sigma: 5.0,
         get: |t| t.wind_angle_deg,
         set: |t, v| t.wind_angle_deg = v,
@@ -338,6 +416,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 2,
         map_half_span: 1.0,
         search_step: 0.3,
+        varied: true,
+        phrase: Phrase {
+            text: "released at {} m",
+            decimals: 2,
+            place: 8,
+            when: Written::Always,
+        },
         scatter_sigma: 0.0,
         get: |t| t.height_m,
         set: |t, v| t.height_m = v,
@@ -359,6 +444,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 1,
         map_half_span: 5.0,
         search_step: 2.0,
+        varied: true,
+        phrase: Phrase {
+            text: "incidence {}°",
+            decimals: 0,
+            place: 7,
+            when: Written::Always,
+        },
         scatter_sigma: 0.0,
         get: |t| t.incidence_deg,
         set: |t, v| t.incidence_deg = v,
@@ -380,6 +472,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 0,
         map_half_span: 15.0,
         search_step: 4.0,
+        varied: false,
+        phrase: Phrase {
+            text: "(stand-up {}°)",
+            decimals: 0,
+            place: 3,
+            when: Written::Joined,
+        },
         scatter_sigma: 0.0,
         get: |t| t.stand_up_deg,
         set: |t, v| t.stand_up_deg = v,
@@ -401,6 +500,13 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
         decimals: 0,
         map_half_span: 90.0,
         search_step: 30.0,
+        varied: false,
+        phrase: Phrase {
+            text: "release phase {}°",
+            decimals: 0,
+            place: 9,
+            when: Written::UnlessZero,
+        },
         scatter_sigma: 0.0,
         get: |t| t.release_phase_deg,
         set: |t, v| t.release_phase_deg = v,
@@ -408,18 +514,34 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
 ];
 
 impl ThrowParam {
-    /// The eight parameters a thrower varies, in the order a thrower thinks of them: the UI's
-    /// sliders, the scatter's draws (one standard normal number each, in this order).
-    pub const ALL: [ThrowParam; 8] = [
-        ThrowParam::Spin,
-        ThrowParam::Speed,
-        ThrowParam::Layover,
-        ThrowParam::Aim,
-        ThrowParam::Wind,
-        ThrowParam::WindAngle,
-        ThrowParam::Height,
-        ThrowParam::Incidence,
-    ];
+    /// How many parameters a thrower varies: the registry's entries marked
+    /// [`ThrowParamInfo::varied`], the length of [`ThrowParam::ALL`] (and of a scatter's draw).
+    pub const VARIED: usize = {
+        let (mut i, mut n) = (0, 0);
+        while i < REGISTRY.len() {
+            if REGISTRY[i].varied {
+                n += 1;
+            }
+            i += 1;
+        }
+        n
+    };
+
+    /// The parameters a thrower varies, in registry order (the order a thrower thinks of
+    /// them): the UI's sliders, the scatter's draws (one standard normal number each, in this
+    /// order).
+    pub const ALL: [ThrowParam; ThrowParam::VARIED] = {
+        let mut all = [ThrowParam::Spin; ThrowParam::VARIED];
+        let (mut i, mut n) = (0, 0);
+        while i < REGISTRY.len() {
+            if REGISTRY[i].varied {
+                all[n] = REGISTRY[i].param;
+                n += 1;
+            }
+            i += 1;
+        }
+        all
+    };
 
     /// Every parameter a user can name: [`ThrowParam::ALL`], stand-up and the release phase.
     pub fn every() -> impl Iterator<Item = ThrowParam> {

@@ -3,7 +3,7 @@
 //! throw in one line.
 
 use crate::sim::{Flight, FlightSummary, Return, StopReason};
-use crate::throw::Throw;
+use crate::throw::{Throw, Written};
 use crate::units::{fixed, fmt_num};
 
 /// How good a return is, for colouring it: near, middling, far, or none.
@@ -347,8 +347,9 @@ pub fn hand_words(hand: crate::throw::Hand) -> String {
     format!("{}-handed", hand.name())
 }
 
-/// The throw in one line, as throwers say it; a left-handed throw says so first and gives the
-/// angle to the wind as left of it.
+/// The throw in one line, as throwers say it: every parameter of the registry
+/// ([`crate::throw::THROW_PARAMS`]) by its [`crate::throw::Phrase`], in their places; a
+/// left-handed throw says so first and gives the angle to the wind as left of it.
 pub fn throw_words(t: &Throw) -> String {
     if !t.hand.is_right() {
         let right = Throw {
@@ -360,23 +361,22 @@ pub fn throw_words(t: &Throw) -> String {
             throw_words(&right).replacen(&to_wind_words(&right), &to_wind_words(t), 1)
         );
     }
-    let mut words = format!(
-        "spin {:.1} Hz, speed {:.1} m/s, layover {}° (stand-up {}°), aim {}°, {}° to the wind, wind {:.1} m/s, incidence {}°, released at {:.2} m",
-        t.spin_hz,
-        t.speed_m_s,
-        fixed(t.layover_deg(), 0),
-        fixed(t.stand_up_deg, 0),
-        fixed(t.aim_deg, 0),
-        fixed(t.wind_angle_deg, 0),
-        t.wind_m_s,
-        fixed(t.incidence_deg, 0),
-        t.height_m
-    );
-    if t.release_phase_deg != 0.0 {
-        words.push_str(&format!(
-            ", release phase {}°",
-            fixed(t.release_phase_deg, 0)
-        ));
+    let mut phrases: Vec<_> = crate::throw::THROW_PARAMS
+        .iter()
+        .map(|i| (i.phrase, (i.get)(t)))
+        .collect();
+    phrases.sort_by_key(|(p, _)| p.place);
+    let mut words = String::new();
+    for (p, v) in phrases {
+        let sep = match p.when {
+            Written::UnlessZero if v == 0.0 => continue,
+            Written::Joined => " ",
+            Written::Always | Written::UnlessZero => ", ",
+        };
+        if !words.is_empty() {
+            words.push_str(sep);
+        }
+        words.push_str(&p.text.replacen("{}", &fixed(v, p.decimals), 1));
     }
     words
 }

@@ -447,7 +447,7 @@ struct Search<'a> {
     cancel: Option<&'a AtomicBool>,
     spec: &'a SolveSpec,
     /// The robust search's standard normal draws.
-    draws: Vec<[f64; 8]>,
+    draws: Vec<[f64; ThrowParam::VARIED]>,
     flown: Vec<Flown>,
     /// Where each point flown is in `flown`, by its coordinates' bits.
     index: HashMap<Vec<u64>, usize>,

@@ -283,7 +283,7 @@ pub struct App {
     pub quit: bool,
     /// The view's answers about the screen.
     geometry: &'static dyn Geometry,
-    throw_specs: [SliderSpec; 8],
+    throw_specs: [SliderSpec; ThrowParam::VARIED],
     boomerang: Arc<Boomerang>,
     /// The simulator of the tuned boomerang with the settings it was built for.
     simulator: (SharedSimulator, SimConfig),

@@ -18,7 +18,7 @@ use crate::throw::{Throw, ThrowParam};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Spread {
     /// σ per parameter, in [`ThrowParam::ALL`] order.
-    pub sigma: [f64; 8],
+    pub sigma: [f64; ThrowParam::VARIED],
 }
 
 impl Default for Spread {
@@ -35,7 +35,9 @@ impl Default for Spread {
 impl Spread {
     /// No scatter at all.
     pub fn zero() -> Spread {
-        Spread { sigma: [0.0; 8] }
+        Spread {
+            sigma: [0.0; ThrowParam::VARIED],
+        }
     }
 
     /// Where `p`'s σ is kept: its place in [`ThrowParam::ALL`] (stand-up is the layover's);
@@ -64,7 +66,7 @@ impl Spread {
 
     /// `base` moved by `z` standard deviations (one standard normal number per parameter),
     /// brought back inside the limits.
-    pub fn apply(&self, base: &Throw, z: &[f64; 8]) -> Throw {
+    pub fn apply(&self, base: &Throw, z: &[f64; ThrowParam::VARIED]) -> Throw {
         let mut t = *base;
         for (i, p) in ThrowParam::ALL.into_iter().enumerate() {
             if self.sigma[i] == 0.0 {
@@ -128,8 +130,8 @@ impl Draws {
     }
 
     /// The next throw's eight numbers.
-    pub fn next_throw(&mut self) -> [f64; 8] {
-        let mut z = [0.0; 8];
+    pub fn next_throw(&mut self) -> [f64; ThrowParam::VARIED] {
+        let mut z = [0.0; ThrowParam::VARIED];
         for pair in z.chunks_exact_mut(2) {
             let (u1, u2) = (self.uniform(), self.uniform());
             let r = (-2.0 * libm::log(u1)).sqrt();
@@ -142,7 +144,7 @@ impl Draws {
 }
 
 /// `n` sets of eight standard normal numbers drawn from `seed` (see the module docs).
-pub fn normal_draws(n: usize, seed: u64) -> Vec<[f64; 8]> {
+pub fn normal_draws(n: usize, seed: u64) -> Vec<[f64; ThrowParam::VARIED]> {
     let mut draws = Draws::new(seed);
     (0..n).map(|_| draws.next_throw()).collect()
 }
@@ -649,7 +651,7 @@ mod tests {
     fn draws_in_chunks_are_the_draws_at_once() {
         let all = normal_draws(100, 3);
         let mut d = Draws::new(3);
-        let chunked: Vec<[f64; 8]> = (0..100).map(|_| d.next_throw()).collect();
+        let chunked: Vec<[f64; ThrowParam::VARIED]> = (0..100).map(|_| d.next_throw()).collect();
         assert_eq!(all, chunked);
     }
 
