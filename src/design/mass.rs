@@ -9,7 +9,8 @@
 
 use nalgebra::Vector3;
 
-use super::{Arm, Design, Section};
+use super::element::{Arm, Section};
+use super::validated::Design;
 
 /// Relative difference of I1 and I2 below which the plan is not rotated.
 const ISOTROPIC_REL: f64 = 1e-9;
@@ -201,6 +202,11 @@ fn wrap_half_turn(a: f64) -> f64 {
 }
 
 impl Design {
+    /// Mass properties and the aligned body, ready to fly.
+    pub fn boomerang(&self) -> Boomerang {
+        Boomerang::new(self)
+    }
+
     /// Total mass (kg) and the centre of mass in the file's plan coordinates (m), weights
     /// included.
     pub fn mass_and_com(&self) -> (f64, [f64; 2]) {

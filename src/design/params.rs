@@ -13,8 +13,10 @@
 //! tuning rows and typed values, and the CSV/JSON columns all read these entries. Adding a
 //! parameter is one entry.
 
+use super::element::FoilElement;
 use super::shape::{SHAPE_PARAMS, Scope, ShapeParam, ShapeTarget, ShapeValue};
-use super::{ArmTuning, Design, Tuning};
+use super::tuning::{ArmTuning, Tuning};
+use super::validated::Design;
 use crate::input::Limits;
 use crate::throw::{Throw, ThrowParam};
 
@@ -71,7 +73,7 @@ pub struct TuningParamInfo {
 }
 
 /// The mean of `f` over the elements of `arm` (0 for an arm with none).
-fn arm_mean(design: &Design, arm: usize, f: fn(&super::FoilElement) -> f64) -> f64 {
+fn arm_mean(design: &Design, arm: usize, f: fn(&FoilElement) -> f64) -> f64 {
     let (sum, n) = design
         .arm_elements(arm)
         .fold((0.0, 0usize), |(s, n), e| (s + f(e), n + 1));

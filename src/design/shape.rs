@@ -11,38 +11,20 @@
 //!   (`weight1`, … unless the file names it).
 //!
 //! Unlike a tuning value (an adjustment added to the cut elements, `tuning`), a shape
-//! value is the design file's own value: setting one edits the file as read ([`DesignOrigin`])
+//! value is the design file's own value: setting one edits the file as read ([`super::DesignOrigin`])
 //! and cuts the arms into strips again, so the strips, their masses and the weights follow as if
 //! the maker had written the new value. Each applies only where the design has that geometry:
 //! `elbow` on a design without one, `lift.length` on a curved arm or a list of elements, the
 //! `along` of a weight placed by x and y are refused, saying why. Setting `chord-root` or
 //! `chord-tip` of an arm of constant chord makes it a tapered arm (the other end keeps the chord).
 
-use std::sync::Arc;
-
 use serde::{Deserialize, Serialize};
 
 use super::file::{DesignSpec, limits as file_limits};
 use super::plan_form::{PlanFormSpec, limits as plan_limits};
 use super::weights::{WeightSpec, limits as weight_limits};
-use super::{Design, Tuning};
-use crate::input::{InputError, Limits, Source};
+use crate::input::Limits;
 use crate::units::{in_to_cm, mm_to_cm};
-
-/// The design file a design was read from, kept so that its shape can be set and the arms cut
-/// again, and so that it can be written back with its plan form ([`Design::to_design_file`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DesignOrigin {
-    /// The file's path or the built-in design's name, for messages.
-    pub file: String,
-    /// The file as read, with the shape values set since.
-    pub spec: DesignSpec,
-    /// The file's text as read: its comments are kept, and its description rebuilt from the
-    /// values when it was made from them, when the design is written back.
-    pub text: Arc<str>,
-    /// The arm tunings applied to the cut design since, in order (replayed after a new cut).
-    pub tunings: Vec<Tuning>,
-}
 
 /// Which value of the shape: the keys of [`SHAPE_PARAMS`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -89,11 +71,11 @@ pub enum Scope {
 pub enum ShapeTarget {
     /// The design itself (`elbow`).
     Design,
-    /// One arm, an index into [`Design::arms`].
+    /// One arm, an index into [`super::Design::arms`].
     Arm(usize),
     /// Every arm (`all.length`).
     AllArms,
-    /// One weight, an index into [`Design::weights`].
+    /// One weight, an index into [`super::Design::weights`].
     Weight(usize),
 }
 
@@ -583,25 +565,6 @@ impl ShapeParam {
         self.value.info()
     }
 
-    /// The name as users type it: `elbow`, `lift.length`, `all.chord-tip`, `coin.mass`.
-    pub fn name(&self, design: &Design) -> String {
-        let n = self.info().name;
-        match self.target {
-            ShapeTarget::Design => n.to_string(),
-            ShapeTarget::Arm(a) => {
-                format!(
-                    "{}.{n}",
-                    design.arms.get(a).map_or("?", |a| a.name.as_str())
-                )
-            }
-            ShapeTarget::AllArms => format!("{}.{n}", super::ALL_ARMS),
-            ShapeTarget::Weight(w) => format!(
-                "{}.{n}",
-                design.weights.get(w).map_or("?", |w| w.name.as_str())
-            ),
-        }
-    }
-
     /// The value in a design file (for `all`, the arms' mean), or why the file has none.
     pub fn get_in(&self, spec: &DesignSpec) -> Result<f64, String> {
         let get = self.info().get;
@@ -659,66 +622,10 @@ impl ShapeParam {
     }
 }
 
-impl Design {
-    /// The value of a shape parameter in the design file this design was read from, or why it
-    /// has none (a design not read from a file has no shape parameters).
-    pub fn shape_value(&self, p: &ShapeParam) -> Result<f64, String> {
-        let origin = self
-            .origin
-            .as_ref()
-            .ok_or_else(|| format!("design `{}` was not read from a design file", self.name))?;
-        p.get_in(&origin.spec)
-    }
-
-    /// This design with the shape values `settings` set in its file and the arms cut again;
-    /// the arm tunings applied since it was read are applied again, in order. The name,
-    /// description and sample throw stay this design's. A shape the file refuses (an outline
-    /// crossing itself, arms overlapping at the hub, a weight off the boomerang) is the file's
-    /// error, naming the field.
-    pub fn reshaped(&self, settings: &[(ShapeParam, f64)]) -> Result<Design, InputError> {
-        let Some(origin) = self.origin.as_deref() else {
-            return Err(InputError::Invalid {
-                source_name: self.name.clone(),
-                location: None,
-                field: "design".to_string(),
-                message: "a design not read from a design file has no shape parameters".to_string(),
-            });
-        };
-        let mut spec = origin.spec.clone();
-        for (p, v) in settings {
-            p.set_in(&mut spec, *v)
-                .map_err(|message| InputError::Invalid {
-                    source_name: origin.file.clone(),
-                    location: None,
-                    field: p.name(self),
-                    message,
-                })?;
-        }
-        let source = Source {
-            name: &origin.file,
-            text: "",
-        };
-        let mut design = super::checked(&origin.file, spec.to_design(source)?)?;
-        design.name = self.name.clone();
-        design.description = self.description.clone();
-        design.throw = self.throw;
-        design.hand = self.hand;
-        design.origin = Some(Arc::new(DesignOrigin {
-            file: origin.file.clone(),
-            spec,
-            text: origin.text.clone(),
-            tunings: Vec::new(),
-        }));
-        for t in &origin.tunings {
-            design = design.tuned(t);
-        }
-        Ok(design)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input::Source;
 
     fn classic2d_plan() -> DesignSpec {
         let text = include_str!("../../designs/classic2d-plan.toml");

@@ -271,8 +271,8 @@ fn density_words(density_g_cm3: f64) -> String {
 impl PlanWords {
     /// The values of a design file that [`plan_description`] names, when it has them all: arms
     /// of one length and one constant chord, the thickness in mm, a named material or a density.
-    pub fn of(spec: &super::DesignSpec) -> Option<PlanWords> {
-        use super::{ShapeParam, ShapeTarget, ShapeValue};
+    pub fn of(spec: &super::file::DesignSpec) -> Option<PlanWords> {
+        use super::shape::{ShapeParam, ShapeTarget, ShapeValue};
         let get = |value, target| ShapeParam { value, target }.get_in(spec).ok();
         let each = |value| -> Option<f64> {
             let all: Vec<f64> = (0..spec.arms.len())
@@ -305,7 +305,7 @@ impl Starter {
     /// A first sample throw, before any search: `classic2d`'s, its spin scaled so the tips move
     /// as fast as `classic2d`'s (21 Hz at its 19.35 cm lift arm).
     pub fn first_throw(&self) -> Throw {
-        let mut t = super::Design::builtin("classic2d")
+        let mut t = super::validated::Design::builtin("classic2d")
             .and_then(|d| d.throw)
             .expect("classic2d has a sample throw");
         t.spin_hz = (21.0 * 19.35 / self.args.length_cm)

@@ -4,11 +4,14 @@
 //! in; any other design is written element by element ([`Design::to_toml`]). The library returns
 //! the text; the caller writes it.
 
-use super::file::{ElementProps, limits};
+use super::blueprint::DesignOrigin;
+use super::file::{ArmSpec, DesignSpec, ElementProps, ElementSpec, free_name, limits};
 use super::starter::{PlanWords, plan_description};
+use super::tuning::ArmTuning;
+use super::validated::Design;
 use super::weights::WeightSpec;
-use super::{ArmTuning, Design, DesignOrigin, DesignSpec};
 use crate::input::Source;
+use crate::throw::{Throw, ThrowSpec};
 use crate::units::m_to_cm;
 
 /// Adds `t`'s twist, dihedral and tape drag to the properties `own` (inheriting from
@@ -114,7 +117,7 @@ impl Design {
                 continue;
             };
             let at = self.elements[tip].position_m;
-            let name = super::file::free_name(&spec, &format!("{}-tip", self.arms[ai].name));
+            let name = free_name(&spec, &format!("{}-tip", self.arms[ai].name));
             spec.weights.push(WeightSpec {
                 name: Some(name),
                 mass_g: *grams,
@@ -278,4 +281,102 @@ pub(crate) fn keep_comments(read: &str, body: &str) -> String {
         }
     }
     out
+}
+
+impl Design {
+    /// The design as a file: every element written out in file units, values shared by all
+    /// elements moved to `[defaults]`. Reading it back gives this design again (to rounding).
+    pub fn to_spec(&self) -> DesignSpec {
+        use crate::units::{kg_to_g, m_to_cm, m2_to_cm2, rad_to_deg};
+        // Twelve significant digits: exact for anything a maker types, free of conversion noise.
+        let tidy = |v: f64| format!("{v:.11e}").parse::<f64>().unwrap_or(v);
+        let some = |v: f64| Some(tidy(v));
+        let mut props: Vec<ElementProps> = self
+            .elements
+            .iter()
+            .map(|e| {
+                let outline = e.span_m * e.chord_m;
+                ElementProps {
+                    span_cm: some(m_to_cm(e.span_m)),
+                    chord_cm: some(m_to_cm(e.chord_m)),
+                    // Written only where it is not span × chord.
+                    area_cm2: ((e.area_m2 - outline).abs() > 1e-9 * outline)
+                        .then(|| tidy(m2_to_cm2(e.area_m2))),
+                    mass_g: some(kg_to_g(e.mass_kg)),
+                    alpha_s_forward_deg: some(rad_to_deg(e.section.alpha_s_forward_rad)),
+                    alpha_s_backward_deg: some(rad_to_deg(e.section.alpha_s_backward_rad)),
+                    stall_deg: some(rad_to_deg(e.section.stall_rad)),
+                    drag_chordwise: some(e.section.drag_chordwise),
+                    drag_spanwise: some(e.section.drag_spanwise),
+                    spanwise_lift: some(e.section.spanwise_lift),
+                    dihedral_deg: some(rad_to_deg(e.dihedral_rad)),
+                    twist_deg: some(rad_to_deg(e.twist_rad)),
+                    aero_centre: some(e.aero_centre),
+                    ..ElementProps::default()
+                }
+            })
+            .collect();
+        // Shared by every element → [defaults]; shared within an arm → the arm.
+        let defaults = ElementProps::factor_common(&mut props);
+        let mut arms: Vec<ArmSpec> = Vec::with_capacity(self.arms.len());
+        for (ai, arm) in self.arms.iter().enumerate() {
+            let members: Vec<usize> = (0..self.elements.len())
+                .filter(|&i| self.elements[i].arm == ai)
+                .collect();
+            let mut arm_props: Vec<ElementProps> =
+                members.iter().map(|&i| props[i].clone()).collect();
+            let mut spec = ArmSpec {
+                name: arm.name.clone(),
+                ..ArmSpec::default()
+            };
+            spec.set_props(&ElementProps::factor_common(&mut arm_props));
+            for (&i, p) in members.iter().zip(&arm_props) {
+                let e = &self.elements[i];
+                let mut el = ElementSpec {
+                    x_cm: tidy(m_to_cm(e.position_m[0])),
+                    y_cm: tidy(m_to_cm(e.position_m[1])),
+                    span_dir_deg: tidy(rad_to_deg(e.span_dir[1].atan2(e.span_dir[0]))),
+                    ..ElementSpec::default()
+                };
+                el.set_props(p);
+                spec.elements.push(el);
+            }
+            arms.push(spec);
+        }
+        DesignSpec {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            defaults,
+            hand: (!self.hand.is_right()).then_some(self.hand),
+            throw: self.throw.as_ref().map(|t| self.throw_spec(t)),
+            arms,
+            weights: self
+                .weights
+                .iter()
+                .map(|w| WeightSpec {
+                    name: Some(w.name.clone()),
+                    mass_g: tidy(kg_to_g(w.mass_kg)),
+                    x_cm: some(m_to_cm(w.position_m[0])),
+                    y_cm: some(m_to_cm(w.position_m[1])),
+                    ..WeightSpec::default()
+                })
+                .collect(),
+            ..DesignSpec::default()
+        }
+    }
+
+    /// The file form of the design's throw `t`: its hand is the design's (written once, at the
+    /// top), so the table leaves it out.
+    pub fn throw_spec(&self, t: &Throw) -> ThrowSpec {
+        let mut spec = ThrowSpec::from_throw(t);
+        if t.hand == self.hand {
+            spec.hand = None;
+        }
+        spec
+    }
+
+    /// The design as TOML text (see [`Design::to_spec`]).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(&self.to_spec()).expect("a design always serializes")
+    }
 }

@@ -265,3 +265,170 @@ fn no_command_imports_another() {
         "the check reads cli's imports"
     );
 }
+
+/// The folders whose face (`mod.rs`, or `NAME.rs` beside the folder) holds only `mod` lines,
+/// `pub use` and docs, so that no file inside imports an item the face itself defines (an arrow
+/// back up: parent and child tied both ways). One folder a line, so that merging is one line each.
+const CLEAN_FOLDERS: &[&str] = &[
+    "design", //
+];
+
+/// The names of the items `code` defines (not those it re-exports with `use`).
+fn items_defined(code: &str) -> BTreeSet<String> {
+    let kinds = [
+        "struct",
+        "enum",
+        "fn",
+        "const",
+        "static",
+        "type",
+        "trait",
+        "union",
+        "macro_rules!",
+    ];
+    let mut out = BTreeSet::new();
+    for line in code.lines() {
+        let mut words = line.split_whitespace().peekable();
+        // Visibility and qualifiers before the kind: `pub(crate) const fn`, `pub unsafe fn`.
+        while let Some(w) = words.peek() {
+            if w.starts_with("pub") || matches!(*w, "const" | "unsafe" | "async" | "extern") {
+                // `const` is a qualifier only before `fn`; otherwise it is the kind.
+                if *w == "const" {
+                    let mut ahead = words.clone();
+                    ahead.next();
+                    if ahead.peek() != Some(&"fn") {
+                        break;
+                    }
+                }
+                words.next();
+            } else {
+                break;
+            }
+        }
+        let Some(kind) = words.next() else { continue };
+        if !kinds.contains(&kind) || line.starts_with(char::is_whitespace) {
+            continue;
+        }
+        if let Some(name) = words.next() {
+            let name: String = name
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            if !name.is_empty() {
+                out.insert(name);
+            }
+        }
+    }
+    out
+}
+
+/// Every path `code` names from `crate::` or `super::`, resolved from the crate root, with the
+/// names of a `{…}` group (`use super::{A, b::C}`) each its own path.
+fn named_paths(code: &str, here: &[String], is_dir_module: bool) -> Vec<Vec<String>> {
+    let code: String = code
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("//"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    // `prefix::{a, b::c}` → `prefix::a`, `prefix::b::c`, one level of braces.
+    let mut flat = String::new();
+    let mut rest = code.as_str();
+    while let Some(open) = rest.find("::{") {
+        let start = rest[..open]
+            .rfind(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
+            .map_or(0, |i| i + 1);
+        let Some(close) = rest[open..].find('}') else {
+            break;
+        };
+        flat.push_str(&rest[..start]);
+        let prefix = &rest[start..open];
+        for part in rest[open + 3..open + close].split(',') {
+            let part = part.trim();
+            if !part.is_empty() {
+                flat.push_str(&format!(" {prefix}::{part};"));
+            }
+        }
+        rest = &rest[open + close + 1..];
+    }
+    flat.push_str(rest);
+    paths_in(&flat, here, is_dir_module)
+}
+
+/// The imports of an item its folder's face defines, in the files inside `folder`.
+fn arrows_back_up(src: &Path, folder: &str) -> Vec<String> {
+    let dir = src.join(folder);
+    let face = if dir.join("mod.rs").exists() {
+        dir.join("mod.rs")
+    } else {
+        src.join(format!("{folder}.rs"))
+    };
+    let face_text = std::fs::read_to_string(&face).expect("the face is readable");
+    let face_code = face_text.split("#[cfg(test)]").next().unwrap_or_default();
+    let defined = items_defined(face_code);
+    let folder_path: Vec<String> = folder.split('/').map(str::to_string).collect();
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    let mut found = Vec::new();
+    for file in files.iter().filter(|f| **f != face) {
+        if file.file_name().is_some_and(|n| n == "tests.rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(file).expect("readable");
+        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        let here = module_of(src, file);
+        let name = file.file_name().unwrap_or_default().to_string_lossy();
+        let is_dir_module = name == "mod.rs";
+        for path in named_paths(code, &here, is_dir_module) {
+            if path.len() == folder_path.len() + 1
+                && path.starts_with(&folder_path)
+                && defined.contains(&path[folder_path.len()])
+            {
+                found.push(format!(
+                    "{}: {}",
+                    file.strip_prefix(src).unwrap_or(file).display(),
+                    path.join("::")
+                ));
+            }
+        }
+    }
+    found.sort();
+    found.dedup();
+    found
+}
+
+#[test]
+fn no_child_imports_from_its_folders_face() {
+    let found: Vec<String> = CLEAN_FOLDERS
+        .iter()
+        .flat_map(|f| arrows_back_up(&src(), f))
+        .collect();
+    assert!(
+        found.is_empty(),
+        "files importing an item their folder's face defines (move the item into a room of \
+         its own and import it from there):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn the_check_sees_an_arrow_back_up() {
+    // A made-up folder whose face defines `Thing`, and a child that imports it; a re-exported
+    // item (`Other`, from `b`) is not the face's.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let src = dir.path().join("src");
+    std::fs::create_dir_all(src.join("room")).expect("folders");
+    std::fs::write(
+        src.join("room/mod.rs"),
+        "mod a;\nmod b;\npub use b::Other;\npub struct Thing;\n",
+    )
+    .expect("written");
+    std::fs::write(
+        src.join("room/a.rs"),
+        "use super::{Other, Thing};\nuse crate::room::b::Other as O;\n",
+    )
+    .expect("written");
+    std::fs::write(src.join("room/b.rs"), "pub struct Other;\n").expect("written");
+    assert_eq!(arrows_back_up(&src, "room"), vec!["room/a.rs: room::Thing"]);
+    std::fs::write(src.join("room/a.rs"), "use super::Other;\n").expect("written");
+    assert!(arrows_back_up(&src, "room").is_empty());
+}

@@ -1,9 +1,9 @@
 //! The checks across a plan-form design's arms: that no two arms' strips lie on each other, and
 //! that the arms are one piece.
 
+use crate::design::element::{Arm, FoilElement};
 use crate::design::plan_checks;
 use crate::design::plan_form;
-use crate::design::{Arm, FoilElement};
 use crate::input::{FieldPath, InputError, Source};
 use crate::units::m_to_cm;
 

@@ -1,9 +1,10 @@
 //! The strips' masses of a design file with a `[profile]`: from the carved solid
 //! ([`crate::design::solid`]), its volume × the material's density.
 
-use super::{ArmSpec, DesignSpec, ElementProps, ProfileSpec};
+use crate::design::element::{Arm, FoilElement};
+use crate::design::file::{ArmSpec, DesignSpec, ElementProps};
 use crate::design::material::Material;
-use crate::design::{Arm, FoilElement};
+use crate::design::solid::ProfileSpec;
 use crate::input::{FieldPath, InputError, Source};
 
 impl DesignSpec {

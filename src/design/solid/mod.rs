@@ -31,7 +31,7 @@ pub use profile::{Profile, ProfileSpec};
 
 use thiserror::Error;
 
-use super::Arm;
+use super::element::Arm;
 
 /// The grid's cell (m): 1 mm, finer than a printer's nozzle needs for the outline and a
 /// rounded edge sampled every millimetre.
