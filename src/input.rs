@@ -11,6 +11,39 @@ use toml::de::{DeTable, DeValue};
 
 use crate::units::fmt_num;
 
+/// What every parameter registry says of one value a user can change (the throw's
+/// [`crate::throw::THROW_PARAMS`], the tuning's [`crate::design::params::TUNING_PARAMS`], the
+/// shape's [`crate::design::shape::SHAPE_PARAMS`]): one schema, read by the flags, map axes,
+/// `solve --free`, the terminal UI's sliders and rows and the CSV/JSON columns. Each registry's
+/// entry adds what only its kind has (a throw's old spellings and scatter, a tuning's base).
+#[derive(Debug, Clone, Copy)]
+pub struct ParamMeta {
+    /// The name as users type it (for a tuning or shape value, after `ARM.` or `WEIGHT.`):
+    /// `wind-angle`, `added-mass`, `chord-tip`.
+    pub name: &'static str,
+    /// The file's field and the CSV/JSON column: `wind_angle_deg`, `added_mass_g`,
+    /// `chord_tip_cm`.
+    pub field: &'static str,
+    /// A label for screens, figures and reports.
+    pub label: &'static str,
+    /// What it is, in a thrower's or maker's words (a flag's help, a slider's hint line).
+    pub hint: &'static str,
+    /// The unit on screens (`°`, `Hz`, `m/s`, `cm`, `g`, or none).
+    pub unit: &'static str,
+    /// The allowed range: a value outside it is refused.
+    pub limits: Limits,
+    /// The default step (a slider's ←/→).
+    pub step: f64,
+    /// The big step (Shift+←/→, PgUp/PgDn).
+    pub big_step: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+    /// How far the UI's map reaches either side of the current value.
+    pub map_half_span: f64,
+    /// `solve`'s first step: a change a thrower would notice.
+    pub search_step: f64,
+}
+
 /// An allowed interval for a numeric field. Ends may be open (`<`) or closed (`≤`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits {

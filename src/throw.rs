@@ -6,7 +6,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::input::{FieldPath, InputError, Limits, Source};
+use crate::input::{FieldPath, InputError, Limits, ParamMeta, Source};
 
 /// A throw, in the thrower's units (validated: every value inside its [`ThrowParam`] range).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -150,38 +150,19 @@ pub enum ThrowParam {
 pub struct ThrowParamInfo {
     /// The key.
     pub param: ThrowParam,
-    /// The name as users type it, one spelling everywhere: the flag (`--wind-angle`), the map's
-    /// axes (`--x wind-angle=…`), `solve --free`/`--bound`, the scatter flag `--sigma-…`.
-    pub name: &'static str,
-    /// Older spellings still accepted, each with a note naming [`ThrowParamInfo::name`].
+    /// What every registry says of it: name as typed (the flag `--wind-angle`, the map's axes,
+    /// `solve --free`/`--bound`, the scatter flag `--sigma-…`), field (`wind_angle_deg`), label,
+    /// hint, unit, limits, steps.
+    pub meta: ParamMeta,
+    /// Older spellings still accepted, each with a note naming [`ParamMeta::name`].
     pub old_names: &'static [&'static str],
-    /// The field in throw files and the CSV/JSON column (`wind_angle_deg`).
-    pub field: &'static str,
-    /// A label for screens, figures and reports (`angle to wind`).
-    pub label: &'static str,
     /// The label on narrow screens (`to wind`). The release height is never just "height": the
     /// flight box's "highest" is the greatest height of the flight.
     pub short_label: &'static str,
-    /// What it is, in a thrower's words (the flag's help and the slider's hint line).
-    pub hint: &'static str,
-    /// The unit on screens (`°`, `Hz`, `m/s`, `m`).
-    pub unit: &'static str,
     /// The flag's value name (`DEG`).
     pub value_name: &'static str,
-    /// The allowed range: a value outside it is refused before simulating.
-    pub limits: Limits,
-    /// The part of the range a thrower uses (the UI's slider), inside [`ThrowParamInfo::limits`].
+    /// The part of the range a thrower uses (the UI's slider), inside [`ParamMeta::limits`].
     pub typical: (f64, f64),
-    /// The default step (the slider's ←/→).
-    pub step: f64,
-    /// The big step (Shift+←/→, PgUp/PgDn).
-    pub big_step: f64,
-    /// Decimals shown.
-    pub decimals: usize,
-    /// How far the UI's map reaches either side of the throw.
-    pub map_half_span: f64,
-    /// `solve`'s first step: a change a thrower would notice.
-    pub search_step: f64,
     /// Whether it is one of the parameters a thrower varies ([`ThrowParam::ALL`]: the UI's
     /// sliders, one scatter draw each), not an alias (stand-up) or the rigid model's only
     /// (the release phase).
@@ -231,22 +212,24 @@ pub static THROW_PARAMS: [ThrowParamInfo; REGISTRY.len()] = REGISTRY;
 const REGISTRY: [ThrowParamInfo; 10] = [
     ThrowParamInfo {
         param: ThrowParam::Spin,
-        name: "spin",
+        meta: ParamMeta {
+            name: "spin",
+            field: "spin_hz",
+            label: "spin",
+            hint: "spin at release",
+            unit: "Hz",
+            // Above the 1 Hz at which the gyroscopic model stops.
+            limits: Limits::above(1.0, 100.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 2.0,
+        },
         old_names: &["spin-hz"],
-        field: "spin_hz",
-        label: "spin",
         short_label: "spin",
-        hint: "spin at release",
-        unit: "Hz",
         value_name: "HZ",
-        // Above the 1 Hz at which the gyroscopic model stops.
-        limits: Limits::above(1.0, 100.0),
         typical: (2.0, 40.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 2.0,
         varied: true,
         phrase: Phrase {
             text: "spin {} Hz",
@@ -260,22 +243,24 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Speed,
-        name: "speed",
+        meta: ParamMeta {
+            name: "speed",
+            field: "speed_m_s",
+            label: "speed",
+            hint: "how hard you throw",
+            unit: "m/s",
+            // Above the 0.1 m/s at which the flight stops.
+            limits: Limits::above(0.1, 60.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 1.5,
+        },
         old_names: &[],
-        field: "speed_m_s",
-        label: "speed",
         short_label: "speed",
-        hint: "how hard you throw",
-        unit: "m/s",
         value_name: "M_S",
-        // Above the 0.1 m/s at which the flight stops.
-        limits: Limits::above(0.1, 60.0),
         typical: (3.0, 35.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 1.5,
         varied: true,
         phrase: Phrase {
             text: "speed {} m/s",
@@ -289,21 +274,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Layover,
-        name: "layover",
+        meta: ParamMeta {
+            name: "layover",
+            field: "layover_deg",
+            label: "layover",
+            hint: "tilt from vertical: 0 upright, 90 flat",
+            unit: "°",
+            limits: Limits::closed(0.0, 90.0),
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 15.0,
+            search_step: 4.0,
+        },
         old_names: &[],
-        field: "layover_deg",
-        label: "layover",
         short_label: "layover",
-        hint: "tilt from vertical: 0 upright, 90 flat",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(0.0, 90.0),
         typical: (0.0, 90.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 15.0,
-        search_step: 4.0,
         varied: true,
         phrase: Phrase {
             text: "layover {}°",
@@ -317,21 +304,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Aim,
-        name: "aim",
+        meta: ParamMeta {
+            name: "aim",
+            field: "aim_deg",
+            label: "aim",
+            hint: "aim above the horizon",
+            unit: "°",
+            limits: Limits::closed(-45.0, 80.0),
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 10.0,
+            search_step: 3.0,
+        },
         old_names: &[],
-        field: "aim_deg",
-        label: "aim",
         short_label: "aim",
-        hint: "aim above the horizon",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-45.0, 80.0),
         typical: (-15.0, 45.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 10.0,
-        search_step: 3.0,
         varied: true,
         phrase: Phrase {
             text: "aim {}°",
@@ -345,21 +334,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Wind,
-        name: "wind",
+        meta: ParamMeta {
+            name: "wind",
+            field: "wind_m_s",
+            label: "wind",
+            hint: "wind speed, blowing in your face",
+            unit: "m/s",
+            limits: Limits::closed(0.0, 20.0),
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 1,
+            map_half_span: 2.0,
+            search_step: 0.5,
+        },
         old_names: &[],
-        field: "wind_m_s",
-        label: "wind",
         short_label: "wind",
-        hint: "wind speed, blowing in your face",
-        unit: "m/s",
         value_name: "M_S",
-        limits: Limits::closed(0.0, 20.0),
         typical: (0.0, 10.0),
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 1,
-        map_half_span: 2.0,
-        search_step: 0.5,
         varied: true,
         phrase: Phrase {
             text: "wind {} m/s",
@@ -373,21 +364,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::WindAngle,
-        name: "wind-angle",
+        meta: ParamMeta {
+            name: "wind-angle",
+            field: "wind_angle_deg",
+            label: "angle to wind",
+            hint: "throw this far right of the wind",
+            unit: "°",
+            limits: Limits::closed(-180.0, 180.0),
+            step: 1.0,
+            big_step: 10.0,
+            decimals: 0,
+            map_half_span: 30.0,
+            search_step: 8.0,
+        },
         old_names: &["to-wind"],
-        field: "wind_angle_deg",
-        label: "angle to wind",
         short_label: "to wind",
-        hint: "throw this far right of the wind",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-180.0, 180.0),
         typical: (-180.0, 180.0),
-        step: 1.0,
-        big_step: 10.0,
-        decimals: 0,
-        map_half_span: 30.0,
-        search_step: 8.0,
         varied: true,
         phrase: Phrase {
             text: "{}° to the wind",
@@ -401,21 +394,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Height,
-        name: "height",
+        meta: ParamMeta {
+            name: "height",
+            field: "height_m",
+            label: "release height",
+            hint: "hand height at release",
+            unit: "m",
+            limits: Limits::above(0.0, 20.0),
+            step: 0.05,
+            big_step: 0.25,
+            decimals: 2,
+            map_half_span: 1.0,
+            search_step: 0.3,
+        },
         old_names: &[],
-        field: "height_m",
-        label: "release height",
         short_label: "release ht",
-        hint: "hand height at release",
-        unit: "m",
         value_name: "M",
-        limits: Limits::above(0.0, 20.0),
         typical: (0.2, 4.0),
-        step: 0.05,
-        big_step: 0.25,
-        decimals: 2,
-        map_half_span: 1.0,
-        search_step: 0.3,
         varied: true,
         phrase: Phrase {
             text: "released at {} m",
@@ -429,21 +424,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::Incidence,
-        name: "incidence",
+        meta: ParamMeta {
+            name: "incidence",
+            field: "incidence_deg",
+            label: "incidence",
+            hint: "nose up against the flight at release",
+            unit: "°",
+            limits: Limits::closed(-45.0, 45.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 2.0,
+        },
         old_names: &[],
-        field: "incidence_deg",
-        label: "incidence",
         short_label: "incidence",
-        hint: "nose up against the flight at release",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-45.0, 45.0),
         typical: (-15.0, 25.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 2.0,
         varied: true,
         phrase: Phrase {
             text: "incidence {}°",
@@ -457,21 +454,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::StandUp,
-        name: "stand-up",
+        meta: ParamMeta {
+            name: "stand-up",
+            field: "stand_up_deg",
+            label: "stand-up",
+            hint: "the disc's angle from horizontal, 90 − layover",
+            unit: "°",
+            limits: STAND_UP_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 15.0,
+            search_step: 4.0,
+        },
         old_names: &[],
-        field: "stand_up_deg",
-        label: "stand-up",
         short_label: "stand-up",
-        hint: "the disc's angle from horizontal, 90 − layover",
-        unit: "°",
         value_name: "DEG",
-        limits: STAND_UP_DEG,
         typical: (0.0, 90.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 15.0,
-        search_step: 4.0,
         varied: false,
         phrase: Phrase {
             text: "(stand-up {}°)",
@@ -485,21 +484,23 @@ const REGISTRY: [ThrowParamInfo; 10] = [
     },
     ThrowParamInfo {
         param: ThrowParam::ReleasePhase,
-        name: "release-phase",
+        meta: ParamMeta {
+            name: "release-phase",
+            field: "release_phase_deg",
+            label: "release phase",
+            hint: "the body turned about its spin axis at release; only the rigid model sees it",
+            unit: "°",
+            limits: RELEASE_PHASE_DEG,
+            step: 5.0,
+            big_step: 30.0,
+            decimals: 0,
+            map_half_span: 90.0,
+            search_step: 30.0,
+        },
         old_names: &[],
-        field: "release_phase_deg",
-        label: "release phase",
         short_label: "phase",
-        hint: "the body turned about its spin axis at release; only the rigid model sees it",
-        unit: "°",
         value_name: "DEG",
-        limits: RELEASE_PHASE_DEG,
         typical: (-180.0, 180.0),
-        step: 5.0,
-        big_step: 30.0,
-        decimals: 0,
-        map_half_span: 90.0,
-        search_step: 30.0,
         varied: false,
         phrase: Phrase {
             text: "release phase {}°",
@@ -553,18 +554,18 @@ impl ThrowParam {
         &THROW_PARAMS[self as usize]
     }
 
-    /// The name as users type it (see [`ThrowParamInfo::name`]).
+    /// The name as users type it (see [`ParamMeta::name`]).
     pub fn name(self) -> &'static str {
-        self.info().name
+        self.info().meta.name
     }
 
-    /// The parameter of a typed name: [`ThrowParamInfo::name`], an old spelling (`spin-hz`) or
+    /// The parameter of a typed name: [`ParamMeta::name`], an old spelling (`spin-hz`) or
     /// the file's field (`layover_deg`).
     pub fn from_name(name: &str) -> Option<ThrowParam> {
         let name = name.trim();
         THROW_PARAMS
             .iter()
-            .find(|i| i.name == name || i.field == name || i.old_names.contains(&name))
+            .find(|i| i.meta.name == name || i.meta.field == name || i.old_names.contains(&name))
             .map(|i| i.param)
     }
 
@@ -572,7 +573,7 @@ impl ThrowParam {
     pub fn names() -> String {
         THROW_PARAMS
             .iter()
-            .map(|i| i.name)
+            .map(|i| i.meta.name)
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -591,28 +592,28 @@ impl ThrowParam {
     pub fn hint_for(self, hand: Hand) -> &'static str {
         match (self, hand) {
             (ThrowParam::WindAngle, Hand::Left) => "throw this far left of the wind",
-            _ => self.info().hint,
+            _ => self.info().meta.hint,
         }
     }
 
     /// The name used in throw files (and the CSV/JSON column).
     pub fn field(self) -> &'static str {
-        self.info().field
+        self.info().meta.field
     }
 
     /// A label for screens.
     pub fn label(self) -> &'static str {
-        self.info().label
+        self.info().meta.label
     }
 
     /// The unit for screens.
     pub fn unit(self) -> &'static str {
-        self.info().unit
+        self.info().meta.unit
     }
 
     /// The allowed range.
     pub fn limits(self) -> Limits {
-        self.info().limits
+        self.info().meta.limits
     }
 
     /// The parameter's value in `throw`.

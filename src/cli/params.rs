@@ -46,7 +46,7 @@ impl Args for ThrowFlags {
     fn augment_args(mut cmd: Command) -> Command {
         for info in &THROW_PARAMS {
             let p = info.param;
-            let mut help = format!("{} ({})", sentence(info.hint), allowed(p));
+            let mut help = format!("{} ({})", sentence(info.meta.hint), allowed(p));
             if !info.old_names.is_empty() {
                 let old: Vec<String> = info.old_names.iter().map(|o| format!("--{o}")).collect();
                 help.push_str(&format!(
@@ -54,11 +54,11 @@ impl Args for ThrowFlags {
                     old.join(", ")
                 ));
             }
-            let mut arg = number_arg(info.name, info.value_name).help(help);
+            let mut arg = number_arg(info.meta.name, info.value_name).help(help);
             // Two names of one quantity (layover, stand-up) exclude each other.
             for other in THROW_PARAMS.iter() {
                 if other.param != p && other.param.quantity() == p.quantity() {
-                    arg = arg.conflicts_with(other.name);
+                    arg = arg.conflicts_with(other.meta.name);
                 }
             }
             cmd = cmd.arg(arg);
@@ -66,7 +66,7 @@ impl Args for ThrowFlags {
                 cmd = cmd.arg(
                     number_arg(old, info.value_name)
                         .hide(true)
-                        .conflicts_with(info.name),
+                        .conflicts_with(info.meta.name),
                 );
             }
         }
@@ -82,7 +82,7 @@ impl FromArgMatches for ThrowFlags {
     fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
         let mut given = Vec::new();
         for info in &THROW_PARAMS {
-            for id in std::iter::once(&info.name).chain(info.old_names) {
+            for id in std::iter::once(&info.meta.name).chain(info.old_names) {
                 if let Some(v) = m.get_one::<f64>(id) {
                     given.push((info.param, *id, *v));
                 }
@@ -124,14 +124,14 @@ impl Args for SigmaFlags {
         for p in ThrowParam::ALL {
             let info = p.info();
             let id = sigma_flag(p);
-            let unit = if info.unit == "°" {
+            let unit = if info.meta.unit == "°" {
                 "degrees"
             } else {
-                info.unit
+                info.meta.unit
             };
             let help = format!(
                 "Scatter of the {}, one standard deviation ({unit}; default {})",
-                info.label,
+                info.meta.label,
                 crate::units::fmt_num(info.scatter_sigma)
             );
             cmd = cmd.arg(number_arg(id, info.value_name).help(help));

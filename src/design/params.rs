@@ -17,7 +17,7 @@ use super::element::FoilElement;
 use super::shape::{SHAPE_PARAMS, Scope, ShapeParam, ShapeTarget, ShapeValue};
 use super::tuning::{ArmTuning, Tuning};
 use super::validated::Design;
-use crate::input::Limits;
+use crate::input::{Limits, ParamMeta};
 use crate::throw::{Throw, ThrowParam};
 
 /// A field adjustment of one arm: the keys of [`TUNING_PARAMS`].
@@ -39,30 +39,12 @@ pub enum TuningParam {
 pub struct TuningParamInfo {
     /// The key.
     pub param: TuningParam,
-    /// The name after `ARM.` as users type it (`added-mass`).
-    pub name: &'static str,
-    /// The field of [`ArmTuning`] (and of the CSV/JSON column after `ARM.`), `added_mass_g`.
-    pub field: &'static str,
-    /// A label for screens (`added mass`).
-    pub label: &'static str,
-    /// What it is, in a thrower's words.
-    pub hint: &'static str,
+    /// What every registry says of it: the name after `ARM.` (`added-mass`), the field of
+    /// [`ArmTuning`] and the column after `ARM.` (`added_mass_g`), label, hint, unit, the allowed
+    /// adjustment, steps.
+    pub meta: ParamMeta,
     /// What the arm's own value is, for the tuning panel's column heading.
     pub base_name: &'static str,
-    /// The unit on screens.
-    pub unit: &'static str,
-    /// The allowed adjustment.
-    pub limits: Limits,
-    /// The default step (the slider's ←/→).
-    pub step: f64,
-    /// The big step.
-    pub big_step: f64,
-    /// Decimals shown.
-    pub decimals: usize,
-    /// How far the UI's map reaches either side of the current value.
-    pub map_half_span: f64,
-    /// `solve`'s first step.
-    pub search_step: f64,
     /// The adjustment's value.
     pub get: fn(&ArmTuning) -> f64,
     /// Sets the adjustment (unchecked).
@@ -84,72 +66,80 @@ fn arm_mean(design: &Design, arm: usize, f: fn(&FoilElement) -> f64) -> f64 {
 pub static TUNING_PARAMS: [TuningParamInfo; 4] = [
     TuningParamInfo {
         param: TuningParam::Twist,
-        name: "twist",
-        field: "twist_deg",
-        label: "twist",
-        hint: "bent in, leading edge up",
+        meta: ParamMeta {
+            name: "twist",
+            field: "twist_deg",
+            label: "twist",
+            hint: "bent in, leading edge up",
+            unit: "°",
+            limits: ArmTuning::TWIST_DEG,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 3.0,
+            search_step: 1.0,
+        },
         base_name: "arm twist",
-        unit: "°",
-        limits: ArmTuning::TWIST_DEG,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 3.0,
-        search_step: 1.0,
         get: |t| t.twist_deg,
         set: |t, v| t.twist_deg = v,
         base: |d, arm| arm_mean(d, arm, |e| e.twist_rad.to_degrees()),
     },
     TuningParamInfo {
         param: TuningParam::Dihedral,
-        name: "dihedral",
-        field: "dihedral_deg",
-        label: "dihedral",
-        hint: "bent in, tip up",
+        meta: ParamMeta {
+            name: "dihedral",
+            field: "dihedral_deg",
+            label: "dihedral",
+            hint: "bent in, tip up",
+            unit: "°",
+            limits: ArmTuning::DIHEDRAL_DEG,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 3.0,
+            search_step: 1.0,
+        },
         base_name: "arm dihedral",
-        unit: "°",
-        limits: ArmTuning::DIHEDRAL_DEG,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 3.0,
-        search_step: 1.0,
         get: |t| t.dihedral_deg,
         set: |t, v| t.dihedral_deg = v,
         base: |d, arm| arm_mean(d, arm, |e| e.dihedral_rad.to_degrees()),
     },
     TuningParamInfo {
         param: TuningParam::AddedMass,
-        name: "added-mass",
-        field: "added_mass_g",
-        label: "added mass",
-        hint: "weight taped on at the tip",
+        meta: ParamMeta {
+            name: "added-mass",
+            field: "added_mass_g",
+            label: "added mass",
+            hint: "weight taped on at the tip",
+            unit: "g",
+            limits: ArmTuning::ADDED_MASS_G,
+            step: 0.5,
+            big_step: 5.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 2.0,
+        },
         base_name: "arm mass",
-        unit: "g",
-        limits: ArmTuning::ADDED_MASS_G,
-        step: 0.5,
-        big_step: 5.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 2.0,
         get: |t| t.added_mass_g,
         set: |t, v| t.added_mass_g = v,
         base: |d, arm| d.arm_elements(arm).map(|e| e.mass_kg * 1000.0).sum(),
     },
     TuningParamInfo {
         param: TuningParam::TapeDrag,
-        name: "tape-drag",
-        field: "tape_drag",
-        label: "tape flaps",
-        hint: "drag of tape flaps",
+        meta: ParamMeta {
+            name: "tape-drag",
+            field: "tape_drag",
+            label: "tape flaps",
+            hint: "drag of tape flaps",
+            unit: "",
+            limits: ArmTuning::TAPE_DRAG,
+            step: 0.01,
+            big_step: 0.05,
+            decimals: 2,
+            map_half_span: 0.2,
+            search_step: 0.05,
+        },
         base_name: "arm drag DF_c",
-        unit: "",
-        limits: ArmTuning::TAPE_DRAG,
-        step: 0.01,
-        big_step: 0.05,
-        decimals: 2,
-        map_half_span: 0.2,
-        search_step: 0.05,
         get: |t| t.tape_drag,
         set: |t, v| t.tape_drag = v,
         base: |d, arm| arm_mean(d, arm, |e| e.section.drag_chordwise),
@@ -172,30 +162,30 @@ impl TuningParam {
 
     /// The name after `ARM.` on the command line.
     pub fn name(self) -> &'static str {
-        self.info().name
+        self.info().meta.name
     }
 
     /// The parameter of a name after `ARM.` (`twist`), or of its field (`twist_deg`).
     pub fn from_name(name: &str) -> Option<TuningParam> {
         TUNING_PARAMS
             .iter()
-            .find(|i| i.name == name || i.field == name)
+            .find(|i| i.meta.name == name || i.meta.field == name)
             .map(|i| i.param)
     }
 
     /// A label for screens.
     pub fn label(self) -> &'static str {
-        self.info().label
+        self.info().meta.label
     }
 
     /// The unit for screens.
     pub fn unit(self) -> &'static str {
-        self.info().unit
+        self.info().meta.unit
     }
 
     /// What the adjustment is, in a thrower's words.
     pub fn hint(self) -> &'static str {
-        self.info().hint
+        self.info().meta.hint
     }
 
     /// What the base value is, for the tuning panel's column heading.
@@ -210,7 +200,7 @@ impl TuningParam {
 
     /// The allowed range ([`ArmTuning`]'s constants).
     pub fn limits(self) -> Limits {
-        self.info().limits
+        self.info().meta.limits
     }
 
     /// The adjustment's value.
@@ -394,11 +384,11 @@ impl Param {
         match *self {
             Param::Throw(p) => p.field().to_string(),
             Param::Arm { arm, value } => {
-                format!("{}.{}", arm_name(design, arm), value.info().field).replace('-', "_")
+                format!("{}.{}", arm_name(design, arm), value.info().meta.field).replace('-', "_")
             }
-            Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.info().field),
+            Param::AllArms(value) => format!("{ALL_ARMS}.{}", value.info().meta.field),
             Param::Shape(p) => {
-                let field = p.info().field;
+                let field = p.info().meta.field;
                 match p.name(design).rsplit_once('.') {
                     Some((owner, _)) => format!("{owner}.{field}").replace('-', "_"),
                     None => field.to_string(),
@@ -416,61 +406,53 @@ impl Param {
             }
             Param::AllArms(value) => format!("every arm's {}", value.label()),
             Param::Shape(p) => match p.target {
-                ShapeTarget::Design => p.info().label.to_string(),
-                ShapeTarget::AllArms => format!("every arm's {}", p.info().label),
-                ShapeTarget::Arm(a) => format!("{} arm {}", arm_name(design, a), p.info().label),
+                ShapeTarget::Design => p.info().meta.label.to_string(),
+                ShapeTarget::AllArms => format!("every arm's {}", p.info().meta.label),
+                ShapeTarget::Arm(a) => {
+                    format!("{} arm {}", arm_name(design, a), p.info().meta.label)
+                }
                 ShapeTarget::Weight(_) => {
                     let n = p.name(design);
                     let owner = n.rsplit_once('.').map_or("", |(o, _)| o);
-                    format!("{owner} {}", p.info().label)
+                    format!("{owner} {}", p.info().meta.label)
                 }
             },
         }
     }
 
+    /// What its registry says of it (name, field, label, unit, limits, steps), the same schema
+    /// for a throw, a tuning and a shape value.
+    pub fn meta(&self) -> &'static ParamMeta {
+        match *self {
+            Param::Throw(p) => &p.info().meta,
+            Param::Arm { value, .. } | Param::AllArms(value) => &value.info().meta,
+            Param::Shape(p) => &p.info().meta,
+        }
+    }
+
     /// The unit.
     pub fn unit(&self) -> &'static str {
-        match *self {
-            Param::Throw(p) => p.unit(),
-            Param::Arm { value, .. } | Param::AllArms(value) => value.unit(),
-            Param::Shape(p) => p.info().unit,
-        }
+        self.meta().unit
     }
 
     /// The allowed range.
     pub fn limits(&self) -> Limits {
-        match *self {
-            Param::Throw(p) => p.limits(),
-            Param::Arm { value, .. } | Param::AllArms(value) => value.limits(),
-            Param::Shape(p) => p.info().limits,
-        }
+        self.meta().limits
     }
 
-    /// The default step (see [`crate::throw::ThrowParamInfo::step`]).
+    /// The default step (see [`ParamMeta::step`]).
     pub fn step(&self) -> f64 {
-        match *self {
-            Param::Throw(p) => p.info().step,
-            Param::Arm { value, .. } | Param::AllArms(value) => value.info().step,
-            Param::Shape(p) => p.info().step,
-        }
+        self.meta().step
     }
 
     /// `solve`'s first step in this parameter's unit.
     pub fn search_step(&self) -> f64 {
-        match *self {
-            Param::Throw(p) => p.info().search_step,
-            Param::Arm { value, .. } | Param::AllArms(value) => value.info().search_step,
-            Param::Shape(p) => p.info().search_step,
-        }
+        self.meta().search_step
     }
 
     /// How far a map around the current value reaches either side (the terminal UI's map).
     pub fn map_half_span(&self) -> f64 {
-        match *self {
-            Param::Throw(p) => p.info().map_half_span,
-            Param::Arm { value, .. } | Param::AllArms(value) => value.info().map_half_span,
-            Param::Shape(p) => p.info().map_half_span,
-        }
+        self.meta().map_half_span
     }
 
     /// Whether it changes the design (a tuning or shape value), not the throw.
@@ -596,32 +578,32 @@ mod tests {
     #[test]
     fn the_registries_are_in_key_order_and_their_names_are_unique() {
         for (i, info) in crate::throw::THROW_PARAMS.iter().enumerate() {
-            assert_eq!(info.param as usize, i, "{}", info.name);
-            assert_eq!(ThrowParam::from_name(info.name), Some(info.param));
-            assert_eq!(ThrowParam::from_name(info.field), Some(info.param));
+            assert_eq!(info.param as usize, i, "{}", info.meta.name);
+            assert_eq!(ThrowParam::from_name(info.meta.name), Some(info.param));
+            assert_eq!(ThrowParam::from_name(info.meta.field), Some(info.param));
             for old in info.old_names {
                 assert_eq!(ThrowParam::from_name(old), Some(info.param), "{old}");
             }
             let (lo, hi) = info.typical;
             assert!(
-                info.limits.contains(lo) && info.limits.contains(hi),
+                info.meta.limits.contains(lo) && info.meta.limits.contains(hi),
                 "{}",
-                info.name
+                info.meta.name
             );
             assert!(
-                info.step > 0.0 && info.big_step > info.step,
+                info.meta.step > 0.0 && info.meta.big_step > info.meta.step,
                 "{}",
-                info.name
+                info.meta.name
             );
         }
         for (i, info) in TUNING_PARAMS.iter().enumerate() {
-            assert_eq!(info.param as usize, i, "{}", info.name);
-            assert_eq!(TuningParam::from_name(info.name), Some(info.param));
+            assert_eq!(info.param as usize, i, "{}", info.meta.name);
+            assert_eq!(TuningParam::from_name(info.meta.name), Some(info.param));
         }
         for (i, info) in SHAPE_PARAMS.iter().enumerate() {
-            assert_eq!(info.value as usize, i, "{}", info.name);
+            assert_eq!(info.value as usize, i, "{}", info.meta.name);
             assert_eq!(ShapeValue::ALL[i], info.value);
-            for name in [info.name, info.field] {
+            for name in [info.meta.name, info.meta.field] {
                 assert_eq!(
                     ShapeValue::from_name(name, info.scope),
                     Some(info.value),
@@ -629,12 +611,17 @@ mod tests {
                 );
             }
             assert!(
-                info.step > 0.0 && info.big_step > info.step,
+                info.meta.step > 0.0 && info.meta.big_step > info.meta.step,
                 "{}",
-                info.name
+                info.meta.name
             );
             // No shape name is also a tuning value's: `lift.NAME` reads one way.
-            assert_eq!(TuningParam::from_name(info.name), None, "{}", info.name);
+            assert_eq!(
+                TuningParam::from_name(info.meta.name),
+                None,
+                "{}",
+                info.meta.name
+            );
         }
         assert_eq!(
             ShapeValue::from_name("chord_tip", Scope::Arm),

@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 use super::file::{DesignSpec, limits as file_limits};
 use super::plan_form::{PlanFormSpec, limits as plan_limits};
 use super::weights::{WeightSpec, limits as weight_limits};
-use crate::input::Limits;
+use crate::input::ParamMeta;
 use crate::units::{in_to_cm, mm_to_cm};
 
 /// Which value of the shape: the keys of [`SHAPE_PARAMS`].
@@ -95,29 +95,10 @@ pub struct ShapeParamInfo {
     pub value: ShapeValue,
     /// What it belongs to.
     pub scope: Scope,
-    /// The name as users type it (after `ARM.` or `WEIGHT.`): `chord-tip`.
-    pub name: &'static str,
-    /// The file's key, in the unit of [`ShapeParamInfo::unit`] (`chord_tip_cm`); its stem
-    /// (`chord_tip`) is read too.
-    pub field: &'static str,
-    /// A label for screens.
-    pub label: &'static str,
-    /// What it is, in a maker's words.
-    pub hint: &'static str,
-    /// The unit.
-    pub unit: &'static str,
-    /// The allowed range (the design file's).
-    pub limits: Limits,
-    /// The default step (a slider's ←/→).
-    pub step: f64,
-    /// The big step.
-    pub big_step: f64,
-    /// Decimals shown.
-    pub decimals: usize,
-    /// How far the UI's map reaches either side of the current value.
-    pub map_half_span: f64,
-    /// `solve`'s first step.
-    pub search_step: f64,
+    /// What every registry says of it: the name after `ARM.` or `WEIGHT.` (`chord-tip`), the file's
+    /// key in the unit (`chord_tip_cm`, whose stem `chord_tip` is read too), label, hint, unit, the
+    /// design file's range, steps.
+    pub meta: ParamMeta,
     /// The value in a design file, of arm or weight `index` (0 for the design); or why the
     /// file has no such value.
     pub get: fn(&DesignSpec, usize) -> Result<f64, String>,
@@ -273,17 +254,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Elbow,
         scope: Scope::Design,
-        name: "elbow",
-        field: "elbow_deg",
-        label: "elbow",
-        hint: "the angle between a two-blader's arms",
-        unit: "°",
-        limits: plan_limits::ELBOW_DEG,
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 1,
-        map_half_span: 15.0,
-        search_step: 5.0,
+        meta: ParamMeta {
+            name: "elbow",
+            field: "elbow_deg",
+            label: "elbow",
+            hint: "the angle between a two-blader's arms",
+            unit: "°",
+            limits: plan_limits::ELBOW_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 1,
+            map_half_span: 15.0,
+            search_step: 5.0,
+        },
         get: |s, _| {
             s.hub.as_ref().and_then(|h| h.elbow_deg).ok_or_else(|| {
                 format!(
@@ -302,17 +285,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Length,
         scope: Scope::Arm,
-        name: "length",
-        field: "length_cm",
-        label: "length",
-        hint: "along the centreline, root to tip",
-        unit: "cm",
-        limits: plan_limits::LENGTH_CM,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 2,
-        map_half_span: 4.0,
-        search_step: 2.0,
+        meta: ParamMeta {
+            name: "length",
+            field: "length_cm",
+            label: "length",
+            hint: "along the centreline, root to tip",
+            unit: "cm",
+            limits: plan_limits::LENGTH_CM,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 2,
+            map_half_span: 4.0,
+            search_step: 2.0,
+        },
         get: |s, a| {
             straight(s, a, "length")?;
             let p = plan(s, a)?;
@@ -329,17 +314,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Chord,
         scope: Scope::Arm,
-        name: "chord",
-        field: "chord_cm",
-        label: "chord",
-        hint: "the arm's width, root to tip",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord",
+            field: "chord_cm",
+            label: "chord",
+            hint: "the arm's width, root to tip",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: chord_get,
         set: |s, a, v| {
             chord_get(s, a)?;
@@ -351,51 +338,57 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::ChordRoot,
         scope: Scope::Arm,
-        name: "chord-root",
-        field: "chord_root_cm",
-        label: "root chord",
-        hint: "the arm's width at the root",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord-root",
+            field: "chord_root_cm",
+            label: "root chord",
+            hint: "the arm's width at the root",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: |s, a| chord_end(s, a, false),
         set: |s, a, v| set_chord_end(s, a, false, v),
     },
     ShapeParamInfo {
         value: ShapeValue::ChordTip,
         scope: Scope::Arm,
-        name: "chord-tip",
-        field: "chord_tip_cm",
-        label: "tip chord",
-        hint: "the arm's width at the tip",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord-tip",
+            field: "chord_tip_cm",
+            label: "tip chord",
+            hint: "the arm's width at the tip",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: |s, a| chord_end(s, a, true),
         set: |s, a, v| set_chord_end(s, a, true, v),
     },
     ShapeParamInfo {
         value: ShapeValue::StripsStart,
         scope: Scope::Arm,
-        name: "strips-start",
-        field: "strips_start_cm",
-        label: "strips' start",
-        hint: "how far out along the arm the lifting strips begin",
-        unit: "cm",
-        limits: plan_limits::STRIPS_START_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "strips-start",
+            field: "strips_start_cm",
+            label: "strips' start",
+            hint: "how far out along the arm the lifting strips begin",
+            unit: "cm",
+            limits: plan_limits::STRIPS_START_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, a| {
             let p = plan(s, a)?;
             Ok(cm_of(p.strips_start_cm, p.strips_start_mm, p.strips_start_in).unwrap_or(0.0))
@@ -409,17 +402,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Direction,
         scope: Scope::Arm,
-        name: "direction",
-        field: "direction_deg",
-        label: "direction",
-        hint: "a straight arm's direction from the hub, counter-clockwise from +x",
-        unit: "°",
-        limits: plan_limits::DIRECTION_DEG,
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 1,
-        map_half_span: 10.0,
-        search_step: 5.0,
+        meta: ParamMeta {
+            name: "direction",
+            field: "direction_deg",
+            label: "direction",
+            hint: "a straight arm's direction from the hub, counter-clockwise from +x",
+            unit: "°",
+            limits: plan_limits::DIRECTION_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 1,
+            map_half_span: 10.0,
+            search_step: 5.0,
+        },
         get: direction_get,
         set: |s, a, v| {
             direction_get(s, a)?;
@@ -430,17 +425,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Mass,
         scope: Scope::Weight,
-        name: "mass",
-        field: "mass_g",
-        label: "mass",
-        hint: "a weight's mass, negative for a hole",
-        unit: "g",
-        limits: weight_limits::MASS_G,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 3.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "mass",
+            field: "mass_g",
+            label: "mass",
+            hint: "a weight's mass, negative for a hole",
+            unit: "g",
+            limits: weight_limits::MASS_G,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 3.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(weight(s, w)?.mass_g),
         set: |s, w, v| {
             weight(s, w)?;
@@ -451,17 +448,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Along,
         scope: Scope::Weight,
-        name: "along",
-        field: "along",
-        label: "place along the arm",
-        hint: "0 at the root, 1 at the tip",
-        unit: "",
-        limits: weight_limits::ALONG,
-        step: 0.01,
-        big_step: 0.05,
-        decimals: 2,
-        map_half_span: 0.2,
-        search_step: 0.1,
+        meta: ParamMeta {
+            name: "along",
+            field: "along",
+            label: "place along the arm",
+            hint: "0 at the root, 1 at the tip",
+            unit: "",
+            limits: weight_limits::ALONG,
+            step: 0.01,
+            big_step: 0.05,
+            decimals: 2,
+            map_half_span: 0.2,
+            search_step: 0.1,
+        },
         get: along_get,
         set: |s, w, v| {
             along_get(s, w)?;
@@ -472,34 +471,38 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::X,
         scope: Scope::Weight,
-        name: "x",
-        field: "x_cm",
-        label: "x",
-        hint: "a weight's plan position",
-        unit: "cm",
-        limits: file_limits::POSITION_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "x",
+            field: "x_cm",
+            label: "x",
+            hint: "a weight's plan position",
+            unit: "cm",
+            limits: file_limits::POSITION_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(position(s, w)?[0]),
         set: |s, w, v| set_position(s, w, 0, v),
     },
     ShapeParamInfo {
         value: ShapeValue::Y,
         scope: Scope::Weight,
-        name: "y",
-        field: "y_cm",
-        label: "y",
-        hint: "a weight's plan position",
-        unit: "cm",
-        limits: file_limits::POSITION_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "y",
+            field: "y_cm",
+            label: "y",
+            hint: "a weight's plan position",
+            unit: "cm",
+            limits: file_limits::POSITION_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(position(s, w)?[1]),
         set: |s, w, v| set_position(s, w, 1, v),
     },
@@ -533,10 +536,11 @@ impl ShapeValue {
             .iter()
             .filter(|i| i.scope == scope)
             .find(|i| {
-                i.name == name
-                    || i.field == name
-                    || i.name.replace('-', "_") == name
-                    || i.field
+                i.meta.name == name
+                    || i.meta.field == name
+                    || i.meta.name.replace('-', "_") == name
+                    || i.meta
+                        .field
                         .rsplit_once('_')
                         .is_some_and(|(stem, _)| stem == name)
             })
@@ -548,7 +552,7 @@ impl ShapeValue {
         SHAPE_PARAMS
             .iter()
             .filter(|i| i.scope == scope)
-            .map(|i| i.name)
+            .map(|i| i.meta.name)
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -592,7 +596,7 @@ impl ShapeParam {
             ShapeTarget::Weight(w) if w < spec.weights.len() => (info.set)(spec, w, v),
             ShapeTarget::AllArms => {
                 let offset = v - self.get_in(spec)?;
-                let l = info.limits;
+                let l = info.meta.limits;
                 for a in 0..spec.arms.len() {
                     let now = (info.get)(spec, a)?;
                     (info.set)(spec, a, (now + offset).clamp(l.min, l.max))?;

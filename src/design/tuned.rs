@@ -180,7 +180,7 @@ impl Design {
 impl ShapeParam {
     /// The name as users type it: `elbow`, `lift.length`, `all.chord-tip`, `coin.mass`.
     pub fn name(&self, design: &Design) -> String {
-        let n = self.info().name;
+        let n = self.info().meta.name;
         match self.target {
             ShapeTarget::Design => n.to_string(),
             ShapeTarget::Arm(a) => {

@@ -285,7 +285,7 @@ impl Refly<'_> {
                     .iter()
                     .filter(|i| i.param != ThrowParam::Layover)
                 {
-                    let _ = write!(c, " --{} {}", info.name, (info.get)(throw));
+                    let _ = write!(c, " --{} {}", info.meta.name, (info.get)(throw));
                 }
                 if !throw.hand.is_right() {
                     let _ = write!(c, " --hand {}", throw.hand.name());
@@ -388,7 +388,7 @@ mod tests {
         }
         .simulate_command();
         for info in THROW_PARAMS {
-            let flag = format!(" --{} ", info.name);
+            let flag = format!(" --{} ", info.meta.name);
             assert_eq!(
                 values.contains(&flag),
                 info.param != ThrowParam::Layover,

@@ -115,7 +115,7 @@ impl FreeParam {
 
     /// A first step of the search in this parameter's units: a change a thrower would notice.
     pub(crate) fn natural_step(&self) -> f64 {
-        self.param.info().search_step
+        self.param.info().meta.search_step
     }
 
     /// Whether the interval is the whole circle (the angle to the wind over −180° … 180°): then

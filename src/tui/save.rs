@@ -123,7 +123,7 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
                     format!(
                         "{} to {}",
                         crate::design::Param::Shape(*p).name(design),
-                        with_unit(&trimmed(*v, 4), p.info().unit)
+                        with_unit(&trimmed(*v, 4), p.info().meta.unit)
                     )
                 }),
         )

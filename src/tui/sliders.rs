@@ -155,7 +155,13 @@ pub const MORE_DECIMALS: usize = 4;
 /// [`ThrowParam::limits`]).
 pub fn throw_spec(p: ThrowParam) -> SliderSpec {
     let i = p.info();
-    SliderSpec::new(i.typical.0, i.typical.1, i.step, i.big_step, i.decimals)
+    SliderSpec::new(
+        i.typical.0,
+        i.typical.1,
+        i.meta.step,
+        i.meta.big_step,
+        i.meta.decimals,
+    )
 }
 
 /// A short label for narrow screens (the registry's [`crate::throw::ThrowParamInfo::short_label`]).
@@ -165,7 +171,7 @@ pub fn throw_short_label(p: ThrowParam) -> &'static str {
 
 /// What a throw slider is, in a thrower's words (one line of the slider panel).
 pub fn throw_hint(p: ThrowParam) -> &'static str {
-    p.info().hint
+    p.info().meta.hint
 }
 
 /// [`throw_hint`] for a throw with `hand`: the angle to the wind of a left-handed throw is to
@@ -176,8 +182,12 @@ pub fn throw_hint_for(p: ThrowParam, hand: crate::throw::Hand) -> &'static str {
 
 /// The slider of a tuning value: its whole allowed range, the registry's steps.
 pub fn tuning_spec(p: TuningParam) -> SliderSpec {
-    let i = p.info();
-    SliderSpec::new(i.limits.min, i.limits.max, i.step, i.big_step, i.decimals)
+    whole_range(&p.info().meta)
+}
+
+/// A slider over the whole allowed range of a parameter, with its registry's steps.
+fn whole_range(m: &crate::input::ParamMeta) -> SliderSpec {
+    SliderSpec::new(m.limits.min, m.limits.max, m.step, m.big_step, m.decimals)
 }
 
 /// The slider of any parameter (a tuning value of one arm or of all arms: the tuning slider).
@@ -185,10 +195,7 @@ pub fn param_spec(p: Param) -> SliderSpec {
     match p {
         Param::Throw(t) => throw_spec(t),
         Param::Arm { value, .. } | Param::AllArms(value) => tuning_spec(value),
-        Param::Shape(s) => {
-            let i = s.info();
-            SliderSpec::new(i.limits.min, i.limits.max, i.step, i.big_step, i.decimals)
-        }
+        Param::Shape(s) => whole_range(&s.info().meta),
     }
 }
 

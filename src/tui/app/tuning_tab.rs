@@ -110,7 +110,7 @@ impl App {
     pub fn row_label(p: Param) -> &'static str {
         match p {
             Param::Arm { value, .. } | Param::AllArms(value) => value.label(),
-            Param::Shape(s) => s.info().label,
+            Param::Shape(s) => s.info().meta.label,
             Param::Throw(t) => t.label(),
         }
     }

@@ -349,7 +349,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
         lines.push(slider_line(
             look,
             width,
-            sp.info().label,
+            sp.info().meta.label,
             p.get(&app.design, &app.throw, &app.tuning),
             p.unit(),
             &param_spec(p),
@@ -433,7 +433,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             let spec = param_spec(p);
             let unit = crate::units::spaced_unit(p.unit());
             let hint = match p {
-                Param::Shape(sp) => sp.info().hint,
+                Param::Shape(sp) => sp.info().meta.hint,
                 Param::Arm { value, .. } | Param::AllArms(value) => value.hint(),
                 Param::Throw(t) => throw_hint_for(t, app.throw.hand),
             };
