@@ -482,4 +482,34 @@ mod tests {
         t.release_phase_deg = 45.0;
         assert!(throw_words(&t).ends_with(", release phase 45°"));
     }
+
+    /// The line written from the registry is the line written by hand before it (issue 26),
+    /// the same text for the same throw.
+    #[test]
+    fn the_throw_line_from_the_registry_is_the_hand_written_one() {
+        let base = crate::design::Design::builtin("classic2d")
+            .and_then(|d| d.throw)
+            .expect("classic2d's sample throw");
+        let by_hand = |t: &Throw| {
+            format!(
+                "spin {:.1} Hz, speed {:.1} m/s, layover {}° (stand-up {}°), aim {}°, {}° to the wind, wind {:.1} m/s, incidence {}°, released at {:.2} m",
+                t.spin_hz,
+                t.speed_m_s,
+                fixed(t.layover_deg(), 0),
+                fixed(t.stand_up_deg, 0),
+                fixed(t.aim_deg, 0),
+                fixed(t.wind_angle_deg, 0),
+                t.wind_m_s,
+                fixed(t.incidence_deg, 0),
+                t.height_m
+            )
+        };
+        let mut odd = base;
+        (odd.spin_hz, odd.speed_m_s, odd.stand_up_deg) = (33.25, 0.15, 89.5);
+        (odd.aim_deg, odd.wind_angle_deg, odd.wind_m_s) = (-0.4, -179.6, 19.95);
+        (odd.incidence_deg, odd.height_m) = (-7.5, 0.005);
+        for t in [base, odd] {
+            assert_eq!(throw_words(&t), by_hand(&t));
+        }
+    }
 }
