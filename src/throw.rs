@@ -6,7 +6,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::input::{FieldPath, InputError, Limits, Source};
+use crate::input::{FieldPath, InputError, Limits, ParamMeta, Source};
 
 /// A throw, in the thrower's units (validated: every value inside its [`ThrowParam`] range).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -139,7 +139,7 @@ pub enum ThrowParam {
     /// names the same quantity as [`ThrowParam::Layover`], so it is not in [`ThrowParam::ALL`].
     StandUp,
     /// Release phase β0 (degrees): only the rigid-body model sees it, so it is not among the
-    /// thrower's eight ([`ThrowParam::ALL`]: sliders, scatter).
+    /// parameters a thrower varies ([`ThrowParam::ALL`]: sliders, scatter).
     ReleasePhase,
 }
 
@@ -150,38 +150,25 @@ pub enum ThrowParam {
 pub struct ThrowParamInfo {
     /// The key.
     pub param: ThrowParam,
-    /// The name as users type it, one spelling everywhere: the flag (`--wind-angle`), the map's
-    /// axes (`--x wind-angle=…`), `solve --free`/`--bound`, the scatter flag `--sigma-…`.
-    pub name: &'static str,
-    /// Older spellings still accepted, each with a note naming [`ThrowParamInfo::name`].
+    /// What every registry says of it: name as typed (the flag `--wind-angle`, the map's axes,
+    /// `solve --free`/`--bound`, the scatter flag `--sigma-…`), field (`wind_angle_deg`), label,
+    /// hint, unit, limits, steps.
+    pub meta: ParamMeta,
+    /// Older spellings still accepted, each with a note naming [`ParamMeta::name`].
     pub old_names: &'static [&'static str],
-    /// The field in throw files and the CSV/JSON column (`wind_angle_deg`).
-    pub field: &'static str,
-    /// A label for screens, figures and reports (`angle to wind`).
-    pub label: &'static str,
     /// The label on narrow screens (`to wind`). The release height is never just "height": the
     /// flight box's "highest" is the greatest height of the flight.
     pub short_label: &'static str,
-    /// What it is, in a thrower's words (the flag's help and the slider's hint line).
-    pub hint: &'static str,
-    /// The unit on screens (`°`, `Hz`, `m/s`, `m`).
-    pub unit: &'static str,
     /// The flag's value name (`DEG`).
     pub value_name: &'static str,
-    /// The allowed range: a value outside it is refused before simulating.
-    pub limits: Limits,
-    /// The part of the range a thrower uses (the UI's slider), inside [`ThrowParamInfo::limits`].
+    /// The part of the range a thrower uses (the UI's slider), inside [`ParamMeta::limits`].
     pub typical: (f64, f64),
-    /// The default step (the slider's ←/→).
-    pub step: f64,
-    /// The big step (Shift+←/→, PgUp/PgDn).
-    pub big_step: f64,
-    /// Decimals shown.
-    pub decimals: usize,
-    /// How far the UI's map reaches either side of the throw.
-    pub map_half_span: f64,
-    /// `solve`'s first step: a change a thrower would notice.
-    pub search_step: f64,
+    /// Whether it is one of the parameters a thrower varies ([`ThrowParam::ALL`]: the UI's
+    /// sliders, one scatter draw each), not an alias (stand-up) or the rigid model's only
+    /// (the release phase).
+    pub varied: bool,
+    /// How the throw's line in reports writes it ([`crate::present::throw_words`]).
+    pub phrase: Phrase,
     /// A club thrower's scatter, one standard deviation (`scatter`'s default; 0: exact).
     pub scatter_sigma: f64,
     /// The value in a throw.
@@ -190,217 +177,337 @@ pub struct ThrowParamInfo {
     pub set: fn(&mut Throw, f64),
 }
 
-/// The registry of throw parameters, in [`ThrowParam`] order: the eight a thrower varies
+/// How a throw parameter is written in the throw's line of a report: `spin 23.0 Hz, speed
+/// 25.0 m/s, layover 45° (stand-up 45°), …` ([`crate::present::throw_words`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Phrase {
+    /// The words, `{}` standing for the value.
+    pub text: &'static str,
+    /// The value's decimals (never written `-0`: [`crate::units::fixed`]).
+    pub decimals: usize,
+    /// Its place in the line: the line goes in this order, not the registry's.
+    pub place: u8,
+    /// When it is written, and how it joins the phrase before.
+    pub when: Written,
+}
+
+/// When a [`Phrase`] is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Written {
+    /// Always, after `, `.
+    Always,
+    /// Always, after a space: part of the phrase before (the stand-up in brackets after the
+    /// layover).
+    Joined,
+    /// Only when the value is not 0 (the release phase, which only the rigid model sees).
+    UnlessZero,
+}
+
+/// The registry of throw parameters, in [`ThrowParam`] order: those a thrower varies
 /// ([`ThrowParam::ALL`]), then stand-up (the layover's alias) and the release phase.
-pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
+pub static THROW_PARAMS: [ThrowParamInfo; REGISTRY.len()] = REGISTRY;
+
+/// [`THROW_PARAMS`]' entries, as a constant so that [`ThrowParam::VARIED`] and
+/// [`ThrowParam::ALL`] are worked out from them when the crate is compiled.
+const REGISTRY: [ThrowParamInfo; 10] = [
     ThrowParamInfo {
         param: ThrowParam::Spin,
-        name: "spin",
+        meta: ParamMeta {
+            name: "spin",
+            field: "spin_hz",
+            label: "spin",
+            hint: "spin at release",
+            unit: "Hz",
+            // Above the 1 Hz at which the gyroscopic model stops.
+            limits: Limits::above(1.0, 100.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 2.0,
+        },
         old_names: &["spin-hz"],
-        field: "spin_hz",
-        label: "spin",
         short_label: "spin",
-        hint: "spin at release",
-        unit: "Hz",
         value_name: "HZ",
-        // Above the 1 Hz at which the gyroscopic model stops.
-        limits: Limits::above(1.0, 100.0),
         typical: (2.0, 40.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 2.0,
+        varied: true,
+        phrase: Phrase {
+            text: "spin {} Hz",
+            decimals: 1,
+            place: 0,
+            when: Written::Always,
+        },
         scatter_sigma: 1.0,
         get: |t| t.spin_hz,
         set: |t, v| t.spin_hz = v,
     },
     ThrowParamInfo {
         param: ThrowParam::Speed,
-        name: "speed",
+        meta: ParamMeta {
+            name: "speed",
+            field: "speed_m_s",
+            label: "speed",
+            hint: "how hard you throw",
+            unit: "m/s",
+            // Above the 0.1 m/s at which the flight stops.
+            limits: Limits::above(0.1, 60.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 1.5,
+        },
         old_names: &[],
-        field: "speed_m_s",
-        label: "speed",
         short_label: "speed",
-        hint: "how hard you throw",
-        unit: "m/s",
         value_name: "M_S",
-        // Above the 0.1 m/s at which the flight stops.
-        limits: Limits::above(0.1, 60.0),
         typical: (3.0, 35.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 1.5,
+        varied: true,
+        phrase: Phrase {
+            text: "speed {} m/s",
+            decimals: 1,
+            place: 1,
+            when: Written::Always,
+        },
         scatter_sigma: 0.5,
         get: |t| t.speed_m_s,
         set: |t, v| t.speed_m_s = v,
     },
     ThrowParamInfo {
         param: ThrowParam::Layover,
-        name: "layover",
+        meta: ParamMeta {
+            name: "layover",
+            field: "layover_deg",
+            label: "layover",
+            hint: "tilt from vertical: 0 upright, 90 flat",
+            unit: "°",
+            limits: Limits::closed(0.0, 90.0),
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 15.0,
+            search_step: 4.0,
+        },
         old_names: &[],
-        field: "layover_deg",
-        label: "layover",
         short_label: "layover",
-        hint: "tilt from vertical: 0 upright, 90 flat",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(0.0, 90.0),
         typical: (0.0, 90.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 15.0,
-        search_step: 4.0,
+        varied: true,
+        phrase: Phrase {
+            text: "layover {}°",
+            decimals: 0,
+            place: 2,
+            when: Written::Always,
+        },
         scatter_sigma: 3.0,
         get: |t| t.layover_deg(),
         set: |t, v| t.stand_up_deg = 90.0 - v,
     },
     ThrowParamInfo {
         param: ThrowParam::Aim,
-        name: "aim",
+        meta: ParamMeta {
+            name: "aim",
+            field: "aim_deg",
+            label: "aim",
+            hint: "aim above the horizon",
+            unit: "°",
+            limits: Limits::closed(-45.0, 80.0),
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 10.0,
+            search_step: 3.0,
+        },
         old_names: &[],
-        field: "aim_deg",
-        label: "aim",
         short_label: "aim",
-        hint: "aim above the horizon",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-45.0, 80.0),
         typical: (-15.0, 45.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 10.0,
-        search_step: 3.0,
+        varied: true,
+        phrase: Phrase {
+            text: "aim {}°",
+            decimals: 0,
+            place: 4,
+            when: Written::Always,
+        },
         scatter_sigma: 2.0,
         get: |t| t.aim_deg,
         set: |t, v| t.aim_deg = v,
     },
     ThrowParamInfo {
         param: ThrowParam::Wind,
-        name: "wind",
+        meta: ParamMeta {
+            name: "wind",
+            field: "wind_m_s",
+            label: "wind",
+            hint: "wind speed, blowing in your face",
+            unit: "m/s",
+            limits: Limits::closed(0.0, 20.0),
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 1,
+            map_half_span: 2.0,
+            search_step: 0.5,
+        },
         old_names: &[],
-        field: "wind_m_s",
-        label: "wind",
         short_label: "wind",
-        hint: "wind speed, blowing in your face",
-        unit: "m/s",
         value_name: "M_S",
-        limits: Limits::closed(0.0, 20.0),
         typical: (0.0, 10.0),
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 1,
-        map_half_span: 2.0,
-        search_step: 0.5,
+        varied: true,
+        phrase: Phrase {
+            text: "wind {} m/s",
+            decimals: 1,
+            place: 6,
+            when: Written::Always,
+        },
         scatter_sigma: 0.3,
         get: |t| t.wind_m_s,
         set: |t, v| t.wind_m_s = v,
     },
     ThrowParamInfo {
         param: ThrowParam::WindAngle,
-        name: "wind-angle",
+        meta: ParamMeta {
+            name: "wind-angle",
+            field: "wind_angle_deg",
+            label: "angle to wind",
+            hint: "throw this far right of the wind",
+            unit: "°",
+            limits: Limits::closed(-180.0, 180.0),
+            step: 1.0,
+            big_step: 10.0,
+            decimals: 0,
+            map_half_span: 30.0,
+            search_step: 8.0,
+        },
         old_names: &["to-wind"],
-        field: "wind_angle_deg",
-        label: "angle to wind",
         short_label: "to wind",
-        hint: "throw this far right of the wind",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-180.0, 180.0),
         typical: (-180.0, 180.0),
-        step: 1.0,
-        big_step: 10.0,
-        decimals: 0,
-        map_half_span: 30.0,
-        search_step: 8.0,
+        varied: true,
+        phrase: Phrase {
+            text: "{}° to the wind",
+            decimals: 0,
+            place: 5,
+            when: Written::Always,
+        },
         scatter_sigma: 5.0,
         get: |t| t.wind_angle_deg,
         set: |t, v| t.wind_angle_deg = v,
     },
     ThrowParamInfo {
         param: ThrowParam::Height,
-        name: "height",
+        meta: ParamMeta {
+            name: "height",
+            field: "height_m",
+            label: "release height",
+            hint: "hand height at release",
+            unit: "m",
+            limits: Limits::above(0.0, 20.0),
+            step: 0.05,
+            big_step: 0.25,
+            decimals: 2,
+            map_half_span: 1.0,
+            search_step: 0.3,
+        },
         old_names: &[],
-        field: "height_m",
-        label: "release height",
         short_label: "release ht",
-        hint: "hand height at release",
-        unit: "m",
         value_name: "M",
-        limits: Limits::above(0.0, 20.0),
         typical: (0.2, 4.0),
-        step: 0.05,
-        big_step: 0.25,
-        decimals: 2,
-        map_half_span: 1.0,
-        search_step: 0.3,
+        varied: true,
+        phrase: Phrase {
+            text: "released at {} m",
+            decimals: 2,
+            place: 8,
+            when: Written::Always,
+        },
         scatter_sigma: 0.0,
         get: |t| t.height_m,
         set: |t, v| t.height_m = v,
     },
     ThrowParamInfo {
         param: ThrowParam::Incidence,
-        name: "incidence",
+        meta: ParamMeta {
+            name: "incidence",
+            field: "incidence_deg",
+            label: "incidence",
+            hint: "nose up against the flight at release",
+            unit: "°",
+            limits: Limits::closed(-45.0, 45.0),
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 5.0,
+            search_step: 2.0,
+        },
         old_names: &[],
-        field: "incidence_deg",
-        label: "incidence",
         short_label: "incidence",
-        hint: "nose up against the flight at release",
-        unit: "°",
         value_name: "DEG",
-        limits: Limits::closed(-45.0, 45.0),
         typical: (-15.0, 25.0),
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 5.0,
-        search_step: 2.0,
+        varied: true,
+        phrase: Phrase {
+            text: "incidence {}°",
+            decimals: 0,
+            place: 7,
+            when: Written::Always,
+        },
         scatter_sigma: 0.0,
         get: |t| t.incidence_deg,
         set: |t, v| t.incidence_deg = v,
     },
     ThrowParamInfo {
         param: ThrowParam::StandUp,
-        name: "stand-up",
+        meta: ParamMeta {
+            name: "stand-up",
+            field: "stand_up_deg",
+            label: "stand-up",
+            hint: "the disc's angle from horizontal, 90 − layover",
+            unit: "°",
+            limits: STAND_UP_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 0,
+            map_half_span: 15.0,
+            search_step: 4.0,
+        },
         old_names: &[],
-        field: "stand_up_deg",
-        label: "stand-up",
         short_label: "stand-up",
-        hint: "the disc's angle from horizontal, 90 − layover",
-        unit: "°",
         value_name: "DEG",
-        limits: STAND_UP_DEG,
         typical: (0.0, 90.0),
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 0,
-        map_half_span: 15.0,
-        search_step: 4.0,
+        varied: false,
+        phrase: Phrase {
+            text: "(stand-up {}°)",
+            decimals: 0,
+            place: 3,
+            when: Written::Joined,
+        },
         scatter_sigma: 0.0,
         get: |t| t.stand_up_deg,
         set: |t, v| t.stand_up_deg = v,
     },
     ThrowParamInfo {
         param: ThrowParam::ReleasePhase,
-        name: "release-phase",
+        meta: ParamMeta {
+            name: "release-phase",
+            field: "release_phase_deg",
+            label: "release phase",
+            hint: "the body turned about its spin axis at release; only the rigid model sees it",
+            unit: "°",
+            limits: RELEASE_PHASE_DEG,
+            step: 5.0,
+            big_step: 30.0,
+            decimals: 0,
+            map_half_span: 90.0,
+            search_step: 30.0,
+        },
         old_names: &[],
-        field: "release_phase_deg",
-        label: "release phase",
         short_label: "phase",
-        hint: "the body turned about its spin axis at release; only the rigid model sees it",
-        unit: "°",
         value_name: "DEG",
-        limits: RELEASE_PHASE_DEG,
         typical: (-180.0, 180.0),
-        step: 5.0,
-        big_step: 30.0,
-        decimals: 0,
-        map_half_span: 90.0,
-        search_step: 30.0,
+        varied: false,
+        phrase: Phrase {
+            text: "release phase {}°",
+            decimals: 0,
+            place: 9,
+            when: Written::UnlessZero,
+        },
         scatter_sigma: 0.0,
         get: |t| t.release_phase_deg,
         set: |t, v| t.release_phase_deg = v,
@@ -408,18 +515,34 @@ pub static THROW_PARAMS: [ThrowParamInfo; 10] = [
 ];
 
 impl ThrowParam {
-    /// The eight parameters a thrower varies, in the order a thrower thinks of them: the UI's
-    /// sliders, the scatter's draws (one standard normal number each, in this order).
-    pub const ALL: [ThrowParam; 8] = [
-        ThrowParam::Spin,
-        ThrowParam::Speed,
-        ThrowParam::Layover,
-        ThrowParam::Aim,
-        ThrowParam::Wind,
-        ThrowParam::WindAngle,
-        ThrowParam::Height,
-        ThrowParam::Incidence,
-    ];
+    /// How many parameters a thrower varies: the registry's entries marked
+    /// [`ThrowParamInfo::varied`], the length of [`ThrowParam::ALL`] (and of a scatter's draw).
+    pub const VARIED: usize = {
+        let (mut i, mut n) = (0, 0);
+        while i < REGISTRY.len() {
+            if REGISTRY[i].varied {
+                n += 1;
+            }
+            i += 1;
+        }
+        n
+    };
+
+    /// The parameters a thrower varies, in registry order (the order a thrower thinks of
+    /// them): the UI's sliders, the scatter's draws (one standard normal number each, in this
+    /// order).
+    pub const ALL: [ThrowParam; ThrowParam::VARIED] = {
+        let mut all = [ThrowParam::Spin; ThrowParam::VARIED];
+        let (mut i, mut n) = (0, 0);
+        while i < REGISTRY.len() {
+            if REGISTRY[i].varied {
+                all[n] = REGISTRY[i].param;
+                n += 1;
+            }
+            i += 1;
+        }
+        all
+    };
 
     /// Every parameter a user can name: [`ThrowParam::ALL`], stand-up and the release phase.
     pub fn every() -> impl Iterator<Item = ThrowParam> {
@@ -431,18 +554,18 @@ impl ThrowParam {
         &THROW_PARAMS[self as usize]
     }
 
-    /// The name as users type it (see [`ThrowParamInfo::name`]).
+    /// The name as users type it (see [`ParamMeta::name`]).
     pub fn name(self) -> &'static str {
-        self.info().name
+        self.info().meta.name
     }
 
-    /// The parameter of a typed name: [`ThrowParamInfo::name`], an old spelling (`spin-hz`) or
+    /// The parameter of a typed name: [`ParamMeta::name`], an old spelling (`spin-hz`) or
     /// the file's field (`layover_deg`).
     pub fn from_name(name: &str) -> Option<ThrowParam> {
         let name = name.trim();
         THROW_PARAMS
             .iter()
-            .find(|i| i.name == name || i.field == name || i.old_names.contains(&name))
+            .find(|i| i.meta.name == name || i.meta.field == name || i.old_names.contains(&name))
             .map(|i| i.param)
     }
 
@@ -450,7 +573,7 @@ impl ThrowParam {
     pub fn names() -> String {
         THROW_PARAMS
             .iter()
-            .map(|i| i.name)
+            .map(|i| i.meta.name)
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -469,28 +592,28 @@ impl ThrowParam {
     pub fn hint_for(self, hand: Hand) -> &'static str {
         match (self, hand) {
             (ThrowParam::WindAngle, Hand::Left) => "throw this far left of the wind",
-            _ => self.info().hint,
+            _ => self.info().meta.hint,
         }
     }
 
     /// The name used in throw files (and the CSV/JSON column).
     pub fn field(self) -> &'static str {
-        self.info().field
+        self.info().meta.field
     }
 
     /// A label for screens.
     pub fn label(self) -> &'static str {
-        self.info().label
+        self.info().meta.label
     }
 
     /// The unit for screens.
     pub fn unit(self) -> &'static str {
-        self.info().unit
+        self.info().meta.unit
     }
 
     /// The allowed range.
     pub fn limits(self) -> Limits {
-        self.info().limits
+        self.info().meta.limits
     }
 
     /// The parameter's value in `throw`.

@@ -11,38 +11,20 @@
 //!   (`weight1`, … unless the file names it).
 //!
 //! Unlike a tuning value (an adjustment added to the cut elements, `tuning`), a shape
-//! value is the design file's own value: setting one edits the file as read ([`DesignOrigin`])
+//! value is the design file's own value: setting one edits the file as read ([`super::DesignOrigin`])
 //! and cuts the arms into strips again, so the strips, their masses and the weights follow as if
 //! the maker had written the new value. Each applies only where the design has that geometry:
 //! `elbow` on a design without one, `lift.length` on a curved arm or a list of elements, the
 //! `along` of a weight placed by x and y are refused, saying why. Setting `chord-root` or
 //! `chord-tip` of an arm of constant chord makes it a tapered arm (the other end keeps the chord).
 
-use std::sync::Arc;
-
 use serde::{Deserialize, Serialize};
 
 use super::file::{DesignSpec, limits as file_limits};
 use super::plan_form::{PlanFormSpec, limits as plan_limits};
 use super::weights::{WeightSpec, limits as weight_limits};
-use super::{Design, Tuning};
-use crate::input::{InputError, Limits, Source};
+use crate::input::ParamMeta;
 use crate::units::{in_to_cm, mm_to_cm};
-
-/// The design file a design was read from, kept so that its shape can be set and the arms cut
-/// again, and so that it can be written back with its plan form ([`Design::to_design_file`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DesignOrigin {
-    /// The file's path or the built-in design's name, for messages.
-    pub file: String,
-    /// The file as read, with the shape values set since.
-    pub spec: DesignSpec,
-    /// The file's text as read: its comments are kept, and its description rebuilt from the
-    /// values when it was made from them, when the design is written back.
-    pub text: Arc<str>,
-    /// The arm tunings applied to the cut design since, in order (replayed after a new cut).
-    pub tunings: Vec<Tuning>,
-}
 
 /// Which value of the shape: the keys of [`SHAPE_PARAMS`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -89,11 +71,11 @@ pub enum Scope {
 pub enum ShapeTarget {
     /// The design itself (`elbow`).
     Design,
-    /// One arm, an index into [`Design::arms`].
+    /// One arm, an index into [`super::Design::arms`].
     Arm(usize),
     /// Every arm (`all.length`).
     AllArms,
-    /// One weight, an index into [`Design::weights`].
+    /// One weight, an index into [`super::Design::weights`].
     Weight(usize),
 }
 
@@ -113,29 +95,10 @@ pub struct ShapeParamInfo {
     pub value: ShapeValue,
     /// What it belongs to.
     pub scope: Scope,
-    /// The name as users type it (after `ARM.` or `WEIGHT.`): `chord-tip`.
-    pub name: &'static str,
-    /// The file's key, in the unit of [`ShapeParamInfo::unit`] (`chord_tip_cm`); its stem
-    /// (`chord_tip`) is read too.
-    pub field: &'static str,
-    /// A label for screens.
-    pub label: &'static str,
-    /// What it is, in a maker's words.
-    pub hint: &'static str,
-    /// The unit.
-    pub unit: &'static str,
-    /// The allowed range (the design file's).
-    pub limits: Limits,
-    /// The default step (a slider's ←/→).
-    pub step: f64,
-    /// The big step.
-    pub big_step: f64,
-    /// Decimals shown.
-    pub decimals: usize,
-    /// How far the UI's map reaches either side of the current value.
-    pub map_half_span: f64,
-    /// `solve`'s first step.
-    pub search_step: f64,
+    /// What every registry says of it: the name after `ARM.` or `WEIGHT.` (`chord-tip`), the file's
+    /// key in the unit (`chord_tip_cm`, whose stem `chord_tip` is read too), label, hint, unit, the
+    /// design file's range, steps.
+    pub meta: ParamMeta,
     /// The value in a design file, of arm or weight `index` (0 for the design); or why the
     /// file has no such value.
     pub get: fn(&DesignSpec, usize) -> Result<f64, String>,
@@ -291,17 +254,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Elbow,
         scope: Scope::Design,
-        name: "elbow",
-        field: "elbow_deg",
-        label: "elbow",
-        hint: "the angle between a two-blader's arms",
-        unit: "°",
-        limits: plan_limits::ELBOW_DEG,
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 1,
-        map_half_span: 15.0,
-        search_step: 5.0,
+        meta: ParamMeta {
+            name: "elbow",
+            field: "elbow_deg",
+            label: "elbow",
+            hint: "the angle between a two-blader's arms",
+            unit: "°",
+            limits: plan_limits::ELBOW_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 1,
+            map_half_span: 15.0,
+            search_step: 5.0,
+        },
         get: |s, _| {
             s.hub.as_ref().and_then(|h| h.elbow_deg).ok_or_else(|| {
                 format!(
@@ -320,17 +285,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Length,
         scope: Scope::Arm,
-        name: "length",
-        field: "length_cm",
-        label: "length",
-        hint: "along the centreline, root to tip",
-        unit: "cm",
-        limits: plan_limits::LENGTH_CM,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 2,
-        map_half_span: 4.0,
-        search_step: 2.0,
+        meta: ParamMeta {
+            name: "length",
+            field: "length_cm",
+            label: "length",
+            hint: "along the centreline, root to tip",
+            unit: "cm",
+            limits: plan_limits::LENGTH_CM,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 2,
+            map_half_span: 4.0,
+            search_step: 2.0,
+        },
         get: |s, a| {
             straight(s, a, "length")?;
             let p = plan(s, a)?;
@@ -347,17 +314,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Chord,
         scope: Scope::Arm,
-        name: "chord",
-        field: "chord_cm",
-        label: "chord",
-        hint: "the arm's width, root to tip",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord",
+            field: "chord_cm",
+            label: "chord",
+            hint: "the arm's width, root to tip",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: chord_get,
         set: |s, a, v| {
             chord_get(s, a)?;
@@ -369,51 +338,57 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::ChordRoot,
         scope: Scope::Arm,
-        name: "chord-root",
-        field: "chord_root_cm",
-        label: "root chord",
-        hint: "the arm's width at the root",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord-root",
+            field: "chord_root_cm",
+            label: "root chord",
+            hint: "the arm's width at the root",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: |s, a| chord_end(s, a, false),
         set: |s, a, v| set_chord_end(s, a, false, v),
     },
     ShapeParamInfo {
         value: ShapeValue::ChordTip,
         scope: Scope::Arm,
-        name: "chord-tip",
-        field: "chord_tip_cm",
-        label: "tip chord",
-        hint: "the arm's width at the tip",
-        unit: "cm",
-        limits: plan_limits::CHORD_CM,
-        step: 0.1,
-        big_step: 0.5,
-        decimals: 2,
-        map_half_span: 1.5,
-        search_step: 0.5,
+        meta: ParamMeta {
+            name: "chord-tip",
+            field: "chord_tip_cm",
+            label: "tip chord",
+            hint: "the arm's width at the tip",
+            unit: "cm",
+            limits: plan_limits::CHORD_CM,
+            step: 0.1,
+            big_step: 0.5,
+            decimals: 2,
+            map_half_span: 1.5,
+            search_step: 0.5,
+        },
         get: |s, a| chord_end(s, a, true),
         set: |s, a, v| set_chord_end(s, a, true, v),
     },
     ShapeParamInfo {
         value: ShapeValue::StripsStart,
         scope: Scope::Arm,
-        name: "strips-start",
-        field: "strips_start_cm",
-        label: "strips' start",
-        hint: "how far out along the arm the lifting strips begin",
-        unit: "cm",
-        limits: plan_limits::STRIPS_START_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "strips-start",
+            field: "strips_start_cm",
+            label: "strips' start",
+            hint: "how far out along the arm the lifting strips begin",
+            unit: "cm",
+            limits: plan_limits::STRIPS_START_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, a| {
             let p = plan(s, a)?;
             Ok(cm_of(p.strips_start_cm, p.strips_start_mm, p.strips_start_in).unwrap_or(0.0))
@@ -427,17 +402,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Direction,
         scope: Scope::Arm,
-        name: "direction",
-        field: "direction_deg",
-        label: "direction",
-        hint: "a straight arm's direction from the hub, counter-clockwise from +x",
-        unit: "°",
-        limits: plan_limits::DIRECTION_DEG,
-        step: 1.0,
-        big_step: 5.0,
-        decimals: 1,
-        map_half_span: 10.0,
-        search_step: 5.0,
+        meta: ParamMeta {
+            name: "direction",
+            field: "direction_deg",
+            label: "direction",
+            hint: "a straight arm's direction from the hub, counter-clockwise from +x",
+            unit: "°",
+            limits: plan_limits::DIRECTION_DEG,
+            step: 1.0,
+            big_step: 5.0,
+            decimals: 1,
+            map_half_span: 10.0,
+            search_step: 5.0,
+        },
         get: direction_get,
         set: |s, a, v| {
             direction_get(s, a)?;
@@ -448,17 +425,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Mass,
         scope: Scope::Weight,
-        name: "mass",
-        field: "mass_g",
-        label: "mass",
-        hint: "a weight's mass, negative for a hole",
-        unit: "g",
-        limits: weight_limits::MASS_G,
-        step: 0.5,
-        big_step: 2.0,
-        decimals: 1,
-        map_half_span: 3.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "mass",
+            field: "mass_g",
+            label: "mass",
+            hint: "a weight's mass, negative for a hole",
+            unit: "g",
+            limits: weight_limits::MASS_G,
+            step: 0.5,
+            big_step: 2.0,
+            decimals: 1,
+            map_half_span: 3.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(weight(s, w)?.mass_g),
         set: |s, w, v| {
             weight(s, w)?;
@@ -469,17 +448,19 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::Along,
         scope: Scope::Weight,
-        name: "along",
-        field: "along",
-        label: "place along the arm",
-        hint: "0 at the root, 1 at the tip",
-        unit: "",
-        limits: weight_limits::ALONG,
-        step: 0.01,
-        big_step: 0.05,
-        decimals: 2,
-        map_half_span: 0.2,
-        search_step: 0.1,
+        meta: ParamMeta {
+            name: "along",
+            field: "along",
+            label: "place along the arm",
+            hint: "0 at the root, 1 at the tip",
+            unit: "",
+            limits: weight_limits::ALONG,
+            step: 0.01,
+            big_step: 0.05,
+            decimals: 2,
+            map_half_span: 0.2,
+            search_step: 0.1,
+        },
         get: along_get,
         set: |s, w, v| {
             along_get(s, w)?;
@@ -490,34 +471,38 @@ pub static SHAPE_PARAMS: [ShapeParamInfo; 11] = [
     ShapeParamInfo {
         value: ShapeValue::X,
         scope: Scope::Weight,
-        name: "x",
-        field: "x_cm",
-        label: "x",
-        hint: "a weight's plan position",
-        unit: "cm",
-        limits: file_limits::POSITION_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "x",
+            field: "x_cm",
+            label: "x",
+            hint: "a weight's plan position",
+            unit: "cm",
+            limits: file_limits::POSITION_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(position(s, w)?[0]),
         set: |s, w, v| set_position(s, w, 0, v),
     },
     ShapeParamInfo {
         value: ShapeValue::Y,
         scope: Scope::Weight,
-        name: "y",
-        field: "y_cm",
-        label: "y",
-        hint: "a weight's plan position",
-        unit: "cm",
-        limits: file_limits::POSITION_CM,
-        step: 0.1,
-        big_step: 1.0,
-        decimals: 2,
-        map_half_span: 2.0,
-        search_step: 1.0,
+        meta: ParamMeta {
+            name: "y",
+            field: "y_cm",
+            label: "y",
+            hint: "a weight's plan position",
+            unit: "cm",
+            limits: file_limits::POSITION_CM,
+            step: 0.1,
+            big_step: 1.0,
+            decimals: 2,
+            map_half_span: 2.0,
+            search_step: 1.0,
+        },
         get: |s, w| Ok(position(s, w)?[1]),
         set: |s, w, v| set_position(s, w, 1, v),
     },
@@ -551,10 +536,11 @@ impl ShapeValue {
             .iter()
             .filter(|i| i.scope == scope)
             .find(|i| {
-                i.name == name
-                    || i.field == name
-                    || i.name.replace('-', "_") == name
-                    || i.field
+                i.meta.name == name
+                    || i.meta.field == name
+                    || i.meta.name.replace('-', "_") == name
+                    || i.meta
+                        .field
                         .rsplit_once('_')
                         .is_some_and(|(stem, _)| stem == name)
             })
@@ -566,7 +552,7 @@ impl ShapeValue {
         SHAPE_PARAMS
             .iter()
             .filter(|i| i.scope == scope)
-            .map(|i| i.name)
+            .map(|i| i.meta.name)
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -581,25 +567,6 @@ impl ShapeParam {
     /// Its entry in the registry.
     pub fn info(&self) -> &'static ShapeParamInfo {
         self.value.info()
-    }
-
-    /// The name as users type it: `elbow`, `lift.length`, `all.chord-tip`, `coin.mass`.
-    pub fn name(&self, design: &Design) -> String {
-        let n = self.info().name;
-        match self.target {
-            ShapeTarget::Design => n.to_string(),
-            ShapeTarget::Arm(a) => {
-                format!(
-                    "{}.{n}",
-                    design.arms.get(a).map_or("?", |a| a.name.as_str())
-                )
-            }
-            ShapeTarget::AllArms => format!("{}.{n}", super::ALL_ARMS),
-            ShapeTarget::Weight(w) => format!(
-                "{}.{n}",
-                design.weights.get(w).map_or("?", |w| w.name.as_str())
-            ),
-        }
     }
 
     /// The value in a design file (for `all`, the arms' mean), or why the file has none.
@@ -629,7 +596,7 @@ impl ShapeParam {
             ShapeTarget::Weight(w) if w < spec.weights.len() => (info.set)(spec, w, v),
             ShapeTarget::AllArms => {
                 let offset = v - self.get_in(spec)?;
-                let l = info.limits;
+                let l = info.meta.limits;
                 for a in 0..spec.arms.len() {
                     let now = (info.get)(spec, a)?;
                     (info.set)(spec, a, (now + offset).clamp(l.min, l.max))?;
@@ -659,66 +626,10 @@ impl ShapeParam {
     }
 }
 
-impl Design {
-    /// The value of a shape parameter in the design file this design was read from, or why it
-    /// has none (a design not read from a file has no shape parameters).
-    pub fn shape_value(&self, p: &ShapeParam) -> Result<f64, String> {
-        let origin = self
-            .origin
-            .as_ref()
-            .ok_or_else(|| format!("design `{}` was not read from a design file", self.name))?;
-        p.get_in(&origin.spec)
-    }
-
-    /// This design with the shape values `settings` set in its file and the arms cut again;
-    /// the arm tunings applied since it was read are applied again, in order. The name,
-    /// description and sample throw stay this design's. A shape the file refuses (an outline
-    /// crossing itself, arms overlapping at the hub, a weight off the boomerang) is the file's
-    /// error, naming the field.
-    pub fn reshaped(&self, settings: &[(ShapeParam, f64)]) -> Result<Design, InputError> {
-        let Some(origin) = self.origin.as_deref() else {
-            return Err(InputError::Invalid {
-                source_name: self.name.clone(),
-                location: None,
-                field: "design".to_string(),
-                message: "a design not read from a design file has no shape parameters".to_string(),
-            });
-        };
-        let mut spec = origin.spec.clone();
-        for (p, v) in settings {
-            p.set_in(&mut spec, *v)
-                .map_err(|message| InputError::Invalid {
-                    source_name: origin.file.clone(),
-                    location: None,
-                    field: p.name(self),
-                    message,
-                })?;
-        }
-        let source = Source {
-            name: &origin.file,
-            text: "",
-        };
-        let mut design = super::checked(&origin.file, spec.to_design(source)?)?;
-        design.name = self.name.clone();
-        design.description = self.description.clone();
-        design.throw = self.throw;
-        design.hand = self.hand;
-        design.origin = Some(Arc::new(DesignOrigin {
-            file: origin.file.clone(),
-            spec,
-            text: origin.text.clone(),
-            tunings: Vec::new(),
-        }));
-        for t in &origin.tunings {
-            design = design.tuned(t);
-        }
-        Ok(design)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input::Source;
 
     fn classic2d_plan() -> DesignSpec {
         let text = include_str!("../../designs/classic2d-plan.toml");
