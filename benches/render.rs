@@ -6,7 +6,7 @@
 use std::hint::black_box;
 
 use boomsim::design::Design;
-use boomsim::render::{Figure, FigureOptions, FlightReport, encode_png, render_pdf, render_rgb};
+use boomsim::render::{Figure, FigureOptions, FlightReport, Render, encode_png};
 use boomsim::sim::{SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -37,14 +37,14 @@ fn figures(c: &mut Criterion) {
         group.bench_function(format!("seven figures {w}x{h}, pixels"), |b| {
             b.iter(|| {
                 for f in Figure::ALL {
-                    black_box(render_rgb(f, black_box(&report), &options).expect("renders"));
+                    black_box(black_box(&report).figure(f).rgb(&options).expect("renders"));
                 }
             })
         });
         group.bench_function(format!("seven figures {w}x{h}, pixels + PNG"), |b| {
             b.iter(|| {
                 for f in Figure::ALL {
-                    let img = render_rgb(f, black_box(&report), &options).expect("renders");
+                    let img = black_box(&report).figure(f).rgb(&options).expect("renders");
                     black_box(encode_png(&img).expect("encodes"));
                 }
             })
@@ -52,7 +52,7 @@ fn figures(c: &mut Criterion) {
         group.bench_function(format!("seven figures {w}x{h}, PDF"), |b| {
             b.iter(|| {
                 for f in Figure::ALL {
-                    black_box(render_pdf(f, black_box(&report), &options).expect("renders"));
+                    black_box(black_box(&report).figure(f).pdf(&options).expect("renders"));
                 }
             })
         });

@@ -6,7 +6,7 @@
 //! image is what [`draw`] draws now.
 
 use boomsim::design::Design;
-use boomsim::render::{CompareReport, FigureOptions, encode_png, render_compare_rgb};
+use boomsim::render::{CompareReport, FigureOptions, Render, encode_png};
 use boomsim::sim::compare::{Side, compare_sides};
 use boomsim::sim::{Inflow, SimConfig};
 
@@ -51,5 +51,5 @@ pub fn draw() -> anyhow::Result<image::RgbImage> {
         throw: &throw,
         comparison: &comparison,
     };
-    Ok(render_compare_rgb(&report, &FigureOptions::default())?)
+    Ok(report.rgb(&FigureOptions::default())?)
 }

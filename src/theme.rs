@@ -167,20 +167,39 @@ pub fn xterm_rgb(a: Ansi16, light_background: bool) -> (u8, u8, u8) {
     }
 }
 
+/// The one sRGB transfer rule (IEC 61966-2-1), used by the terminal UI's contrast checks and the
+/// figures' colour science alike: an 8-bit channel to linear light (0 to 1). Its threshold is the
+/// standard's 0.04045; WCAG 2.0 printed 0.03928, which no 8-bit value can tell apart (10/255 ≈
+/// 0.0392 lies below both, 11/255 ≈ 0.0431 above both), so every contrast ratio is the same.
+pub fn srgb_to_linear(c: u8) -> f64 {
+    let c = f64::from(c) / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Linear light (clamped to 0–1) back to an 8-bit sRGB channel: the inverse of
+/// [`srgb_to_linear`], rounded.
+pub fn linear_to_srgb(v: f64) -> u8 {
+    let v = v.clamp(0.0, 1.0);
+    let c = if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    };
+    (c * 255.0).round() as u8
+}
+
+/// WCAG 2's relative luminance of an sRGB colour (0 black to 1 white).
+pub fn luminance((r, g, b): (u8, u8, u8)) -> f64 {
+    0.2126 * srgb_to_linear(r) + 0.7152 * srgb_to_linear(g) + 0.0722 * srgb_to_linear(b)
+}
+
 /// WCAG 2 contrast ratio of two sRGB colours (1 to 21).
 pub fn contrast_ratio(a: (u8, u8, u8), b: (u8, u8, u8)) -> f64 {
-    fn lum((r, g, b): (u8, u8, u8)) -> f64 {
-        let lin = |c: u8| {
-            let c = f64::from(c) / 255.0;
-            if c <= 0.03928 {
-                c / 12.92
-            } else {
-                ((c + 0.055) / 1.055).powf(2.4)
-            }
-        };
-        0.2126 * lin(r) + 0.7152 * lin(g) + 0.0722 * lin(b)
-    }
-    let (la, lb) = (lum(a), lum(b));
+    let (la, lb) = (luminance(a), luminance(b));
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 
@@ -245,3 +264,22 @@ pub const MAP_CAUGHT_5: ThemeColour = c(205, 205, 0, Ansi16::Yellow, Ansi16::Mag
 pub const MAP_CAUGHT_10: ThemeColour = c(230, 120, 0, Ansi16::LightRed, Ansi16::Red);
 /// The terminal UI's map: caught farther out, or landed.
 pub const MAP_FAR: ThemeColour = c(31, 119, 180, Ansi16::LightBlue, Ansi16::DarkGray);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wcag_threshold_and_the_standard_agree_on_every_byte() {
+        // WCAG 2.0's 0.03928 and IEC 61966-2-1's 0.04045 put every 8-bit value on the same side,
+        // so the one rule gives the ratios either would.
+        for n in 0..=255u8 {
+            let c = f64::from(n) / 255.0;
+            assert_eq!(c <= 0.03928, c <= 0.04045, "{n}");
+        }
+        assert!((contrast_ratio((0, 0, 0), (255, 255, 255)) - 21.0).abs() < 1e-12);
+        for n in [0u8, 10, 11, 128, 255] {
+            assert_eq!(linear_to_srgb(srgb_to_linear(n)), n);
+        }
+    }
+}

@@ -111,6 +111,21 @@ pub fn trimmed(v: f64, decimals: usize) -> String {
     }
 }
 
+/// A readable axis step: 1, 2 or 5 times a power of ten, the least at least `raw` (a hair under
+/// counts, so float noise in `raw` never doubles the step); 1 when `raw` is not a positive
+/// number. The one "nice step" of the figures' ticks, their keys and the terminal UI's plots.
+pub fn nice_step(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|s| *s >= raw * (1.0 - 1e-9))
+        .unwrap_or(10.0 * p)
+}
+
 /// A number already written, with its unit: `4.2°` (no space before a degree sign), `3.1 m/s`,
 /// `1.5` (no unit).
 pub fn with_unit(number: &str, unit: &str) -> String {
@@ -135,6 +150,16 @@ pub fn spaced_unit(unit: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nice_steps() {
+        assert_eq!(nice_step(0.3), 0.5);
+        assert_eq!(nice_step(1.0), 1.0);
+        assert_eq!(nice_step(1.2), 2.0);
+        assert_eq!(nice_step(4.0), 5.0);
+        assert_eq!(nice_step(7.0), 10.0);
+        assert_eq!(nice_step(f64::NAN), 1.0);
+    }
 
     #[test]
     fn round_trips() {

@@ -22,9 +22,8 @@ use super::common::{
 use super::output;
 use super::scenario::ScenarioArgs;
 use crate::design::Tuning;
-use crate::render::FigureSize;
-use crate::render::map::{MapFigure, render_map_pdf, render_map_rgb, render_map_svg};
-use crate::render::{encode_png, font};
+use crate::render::map::MapFigure;
+use crate::render::{FigureSize, Render, font};
 use crate::sim::FlightSummary;
 use crate::sim::batch::{self, Axis, MapSpec, MapValue, ReturnMap, Shard, compute_map};
 
@@ -398,9 +397,9 @@ fn map_bytes(
                 map,
             };
             match format {
-                MapFormat::Png => encode_png(&render_map_rgb(&figure, size)?)?,
-                MapFormat::Pdf => render_map_pdf(&figure, size)?,
-                _ => render_map_svg(&figure, size)?.into_bytes(),
+                MapFormat::Png => figure.png(&size)?,
+                MapFormat::Pdf => figure.pdf(&size)?,
+                _ => figure.svg(&size)?.into_bytes(),
             }
         }
     })

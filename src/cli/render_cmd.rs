@@ -16,7 +16,9 @@ use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
 use super::sides::SidesArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
-use crate::render::{self, CompareReport, Figure, FigureOptions, FigureSize, FlightReport, View};
+use crate::render::{
+    self, CompareReport, Figure, FigureOptions, FigureSize, FlightReport, Render, RenderError, View,
+};
 use crate::sim::Simulator;
 
 /// Figures on the command line.
@@ -195,13 +197,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     throw: &scenario.throw,
                     comparison,
                 };
-                match args.format {
-                    ImageFormat::Png => {
-                        render::encode_png(&render::render_compare_rgb(&report, &options)?)?
-                    }
-                    ImageFormat::Svg => render::render_compare_svg(&report, &options)?.into_bytes(),
-                    ImageFormat::Pdf => render::render_compare_pdf(&report, &options)?,
-                }
+                encoded(&report, &options, args.format)?
             }
             (_, Figure::Solid) => {
                 let (solid, lines) = super::solid_cmd::solid_and_words(&scenario.design)?;
@@ -210,23 +206,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                     solid: &solid,
                     lines: &lines,
                 };
-                match args.format {
-                    ImageFormat::Png => {
-                        render::encode_png(&render::solid::render_solid_rgb(&report, &options)?)?
-                    }
-                    ImageFormat::Svg => {
-                        render::solid::render_solid_svg(&report, &options)?.into_bytes()
-                    }
-                    ImageFormat::Pdf => render::solid::render_solid_pdf(&report, &options)?,
-                }
+                encoded(&report, &options, args.format)?
             }
-            _ => match args.format {
-                ImageFormat::Png => {
-                    render::encode_png(&render::render_rgb(figure, &report, &options)?)?
-                }
-                ImageFormat::Svg => render::render_svg(figure, &report, &options)?.into_bytes(),
-                ImageFormat::Pdf => render::render_pdf(figure, &report, &options)?,
-            },
+            _ => encoded(&report.figure(figure), &options, args.format)?,
         };
         let name = format!(
             "{}-{}.{}",
@@ -252,6 +234,19 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             writeln!(out, "{}", path.display())?;
         }
         Ok(())
+    })
+}
+
+/// `figure` in the format asked for, from its one drawing.
+fn encoded<F: Render>(
+    figure: &F,
+    options: &F::Options,
+    format: ImageFormat,
+) -> Result<Vec<u8>, RenderError> {
+    Ok(match format {
+        ImageFormat::Png => figure.png(options)?,
+        ImageFormat::Svg => figure.svg(options)?.into_bytes(),
+        ImageFormat::Pdf => figure.pdf(options)?,
     })
 }
 

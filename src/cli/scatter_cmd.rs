@@ -18,11 +18,8 @@ use super::common::{
 };
 use super::output;
 use super::scenario::ScenarioArgs;
-use crate::render::FigureSize;
-use crate::render::scatter::{
-    ScatterFigure, render_scatter_pdf, render_scatter_rgb, render_scatter_svg,
-};
-use crate::render::{encode_png, font};
+use crate::render::scatter::ScatterFigure;
+use crate::render::{FigureSize, Render, font};
 use crate::sim::Simulator;
 use crate::sim::batch::{self, Forgiveness, Scatter, ScatterStats};
 use crate::sim::events;
@@ -176,9 +173,9 @@ pub fn run(args: &ScatterArgs) -> Result<()> {
                 base: &base,
             };
             match format {
-                ScatterFormat::Png => encode_png(&render_scatter_rgb(&figure, args.size)?)?,
-                ScatterFormat::Pdf => render_scatter_pdf(&figure, args.size)?,
-                _ => render_scatter_svg(&figure, args.size)?.into_bytes(),
+                ScatterFormat::Png => figure.png(&args.size)?,
+                ScatterFormat::Pdf => figure.pdf(&args.size)?,
+                _ => figure.svg(&args.size)?.into_bytes(),
             }
         }
     };

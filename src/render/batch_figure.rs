@@ -1,15 +1,18 @@
 //! What the batch figures (map, scatter) share: sizing, the header and legend row, and the one
-//! vector drawing path ([`super::vector`]) with its error, so each figure only says how it draws.
+//! vector drawing path ([`super::vector`]) with its error, so each figure only says how it draws
+//! (and its [`Render`](super::output::Render) is the [`document`] at a [`FigureSize`]).
 
-use image::RgbImage;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::colours::Rgb;
+use super::context::{Sizes, ellipsized, fit_line};
+use super::error::RenderError;
 use super::font::FAMILY;
-use super::layout::{Sizes, ellipsized, fit_line};
+use super::options::FigureOptions;
+use super::size::FigureSize;
 use super::vector::{self, SUPERSAMPLE};
-use super::{FigureOptions, FigureSize, RenderError, Rgb};
 use crate::theme;
 
 /// A batch figure that can draw itself on any plotters backend.
@@ -30,23 +33,9 @@ fn draw_error<E: std::error::Error + Send + Sync>(
     }
 }
 
-/// Draws `fig` into an RGB image of `size`'s pixels: its drawing ([`document`]) rasterised.
-pub(super) fn to_rgb<F: BatchFigure>(fig: &F, size: FigureSize) -> Result<RgbImage, RenderError> {
-    vector::rasterise(&document(fig, size)?)
-}
-
-/// Draws `fig` as an SVG document of `size` (in inches for a printed size).
-pub(super) fn to_svg<F: BatchFigure>(fig: &F, size: FigureSize) -> Result<String, RenderError> {
-    Ok(size.sized_for_print(document(fig, size)?))
-}
-
-/// Draws `fig` as a one-page PDF of `size` (a printed size's page is that size).
-pub(super) fn to_pdf<F: BatchFigure>(fig: &F, size: FigureSize) -> Result<Vec<u8>, RenderError> {
-    vector::to_pdf(&document(fig, size)?)
-}
-
-/// The drawn document at `size`'s pixels (what the PNG and the PDF are made from).
-fn document<F: BatchFigure>(fig: &F, size: FigureSize) -> Result<String, RenderError> {
+/// The drawn document at `size`'s pixels (the [`Render::draw_svg`](super::output::Render::draw_svg)
+/// of the map and the scatter).
+pub(super) fn document<F: BatchFigure>(fig: &F, size: FigureSize) -> Result<String, RenderError> {
     let (width, height) = size.pixels();
     FigureOptions::check_size(width, height)?;
     let look = Look::new(size);

@@ -8,12 +8,14 @@ use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::DrawResult;
-use super::layout::{
-    Context, Dash, LegendItem, Mark, box_pixels, clear_label, clearest, mark_radius, padded_range,
-    pixel_points, series_line,
-};
-use super::legend::legend_above;
+use super::colours::Rgb;
+use super::context::Context;
+use super::error::DrawResult;
+use super::legend::{LegendItem, legend_above};
+use super::lines::{Dash, pixel_points, series_line};
+use super::marks::{Mark, mark_radius};
+use super::placement::{box_pixels, clear_label, clearest};
+use super::ticks::padded_range;
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
 /// axis when `right`).
@@ -80,7 +82,7 @@ fn with_legend<DB: DrawingBackend>(
     legend_above(area, ctx, items)
 }
 
-fn item(label: &str, colour: super::Rgb, dash: Dash) -> LegendItem {
+fn item(label: &str, colour: Rgb, dash: Dash) -> LegendItem {
     LegendItem::line(label, colour, dash)
 }
 
@@ -125,13 +127,13 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
     // The legend says each angle's zero and sign where a reader could guess wrong: the direction
     // is measured from into the wind, growing to the thrower's left; the elevation keeps Hess's
     // sign (PHYSICS.md section 7), negative while climbing.
-    let direction: (&str, super::Rgb, Dash, Angle) = (
+    let direction: (&str, Rgb, Dash, Angle) = (
         "direction (0° upwind, + left)",
         pal.direction,
         Dash::Solid,
         |s| s.direction_deg,
     );
-    let others: [(&str, super::Rgb, Dash, Angle); 3] = [
+    let others: [(&str, Rgb, Dash, Angle); 3] = [
         ("stand-up", pal.stand_up, Dash::Solid, |s| s.stand_up_deg),
         ("elevation (climbing < 0)", pal.elevation, Dash::Long, |s| {
             s.elevation_deg
@@ -229,7 +231,7 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
     type Pick = fn(&crate::sim::Sample) -> f64;
     let pal = &ctx.options.palette;
     let samples = &ctx.report.flight.samples;
-    let panels: [(&str, super::Rgb, Dash, Pick); 2] = [
+    let panels: [(&str, Rgb, Dash, Pick); 2] = [
         ("spin (Hz)", pal.spin, Dash::Solid, |s| s.spin_hz),
         ("speed (m/s)", pal.speed, Dash::Long, |s| s.speed_m_s),
     ];
@@ -453,7 +455,7 @@ pub(super) fn draw_height<DB: DrawingBackend>(
         } else {
             (px, py)
         };
-        super::layout::draw_mark(&plot.use_screen_coord(), ctx, spot, *mark)?;
+        super::marks::draw_mark(&plot.use_screen_coord(), ctx, spot, *mark)?;
         placed.push(spot);
         avoid.extend(box_pixels((spot.0 - r, spot.1 - r), (2 * r, 2 * r)));
     }

@@ -6,7 +6,7 @@
 //!   times reads in grey too. The ramp stops at 0.85 of viridis: its last, pale yellow eighth
 //!   would vanish on the light ground.
 //! * Series drawn together are taken from the **Okabe–Ito** palette (Okabe & Ito, *Color
-//!   Universal Design*, 2008), each with its own dash pattern (`layout::Dash`) or
+//!   Universal Design*, 2008), each with its own dash pattern (`lines::Dash`) or
 //!   marker, so two lines never depend on hue alone.
 //! * [`deuteranopia`] simulates the commonest colour-vision deficiency with Machado, Oliveira &
 //!   Fernandes's matrix (IEEE TVCG 15(6), 2009, severity 1.0, applied in linear sRGB), and
@@ -16,7 +16,12 @@
 //! The terminal UI keeps its own colours in [`crate::theme`]; the figures take those they share
 //! with it (ink, paper, grid, ground, the field's circles) from there.
 
-use super::Rgb;
+// The one sRGB rule (in the theme, shared with the terminal UI's contrast checks).
+pub use crate::theme::{contrast_ratio, luminance};
+use crate::theme::{linear_to_srgb as from_linear, srgb_to_linear as to_linear};
+
+/// An RGB colour, 0–255 per channel.
+pub type Rgb = (u8, u8, u8);
 
 /// Okabe–Ito black.
 pub const OI_BLACK: Rgb = (0, 0, 0);
@@ -80,36 +85,6 @@ pub fn time_ramp(s: f64) -> Rgb {
         0.0
     };
     viridis(s * TIME_END)
-}
-
-fn to_linear(c: u8) -> f64 {
-    let c = f64::from(c) / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-fn from_linear(v: f64) -> u8 {
-    let v = v.clamp(0.0, 1.0);
-    let c = if v <= 0.003_130_8 {
-        12.92 * v
-    } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
-    };
-    (c * 255.0).round() as u8
-}
-
-/// WCAG 2's relative luminance of `c` (0 black to 1 white).
-pub fn luminance(c: Rgb) -> f64 {
-    0.2126 * to_linear(c.0) + 0.7152 * to_linear(c.1) + 0.0722 * to_linear(c.2)
-}
-
-/// WCAG 2's contrast ratio of two colours, 1 (the same) to 21 (black on white).
-pub fn contrast_ratio(a: Rgb, b: Rgb) -> f64 {
-    let (la, lb) = (luminance(a), luminance(b));
-    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 
 /// The least contrast coloured text keeps on the paper: WCAG's 4.5:1 for body text. A series'

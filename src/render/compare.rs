@@ -14,14 +14,22 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::charts::{chart_builder, number, plot_size, style_mesh};
+use super::colours::Rgb;
+use super::context::{Context, ellipsized, fit_line};
+use super::error::{DrawResult, RenderError, draw_error};
 use super::field::{Ground, circle_runs, ground_step};
-use super::layout::Dash;
-use super::layout::{
-    Context, LegendItem, Mark, ellipsized, fit_line, padded_range, series_line, smooth_line,
-};
-use super::legend::{below_header, legend_above};
-use super::trajectory3d::{fit_box, p, projection};
-use super::{CompareReport, DrawResult, Figure, FigureOptions, FlightReport, Rgb};
+use super::figure::Figure;
+use super::flight::check_plottable;
+use super::legend::{LegendItem, draw_header_lines, legend_above};
+use super::lines::{Dash, series_line, smooth_line};
+use super::marks::Mark;
+use super::options::FigureOptions;
+use super::output::Render;
+use super::report::{CompareReport, FlightReport};
+use super::size::FigureSize;
+use super::ticks::padded_range;
+use super::trajectory3d::{fit_box, ground_plane, p, projection};
+use super::{font, vector};
 use crate::sim::compare::FlownSide;
 use crate::sim::{Flight, Model, Sample, SampleBand, Span};
 
@@ -46,7 +54,30 @@ fn second_dash(sides: &[FlownSide; 2]) -> Dash {
     }
 }
 
-pub(super) fn draw<DB: DrawingBackend>(
+impl Render for CompareReport<'_> {
+    type Options = FigureOptions;
+
+    fn size(options: &FigureOptions) -> FigureSize {
+        options.size()
+    }
+
+    fn draw_svg(&self, options: &FigureOptions) -> Result<String, RenderError> {
+        FigureOptions::check_size(options.width_px, options.height_px)?;
+        for f in self.comparison.sides.iter().map(|s| &s.flight) {
+            if f.samples.is_empty() {
+                return Err(RenderError::EmptyFlight);
+            }
+            check_plottable(&f.samples)?;
+        }
+        font::register();
+        let (w, h) = (options.width_px, options.height_px);
+        vector::draw_svg(w, h, |root| {
+            draw(root, self, options).map_err(|e| draw_error(Figure::Compare, e))
+        })
+    }
+}
+
+fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     report: &CompareReport<'_>,
     options: &FigureOptions,
@@ -88,8 +119,6 @@ fn draw_header<DB: DrawingBackend>(
     let c = report.comparison;
     let [a, b] = &c.sides;
     let (w, _) = root.dim_in_pixel();
-    let m = ctx.margin as i32;
-    let gap = (ctx.text_px * 0.35).round() as i32;
     let avail = w.saturating_sub(2 * ctx.margin);
     let body = ctx.text(ctx.text_px);
     // The sides' labels in the title where they fit; else the figure's own heading (the legend
@@ -167,14 +196,15 @@ fn draw_header<DB: DrawingBackend>(
         format!("{:.1} m apart at {:.2} s", s.max_m, s.max_t_s),
     ];
     let summary = fit_line(root, &parts, 2, &body, avail);
-    let mut y = m;
-    root.draw_text(&heading, &title, (m, y))?;
-    y += ctx.title_px.round() as i32 + gap;
-    root.draw_text(&throw, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
-    root.draw_text(&summary, &body, (m, y))?;
-    y += ctx.text_px.round() as i32 + gap;
-    below_header(root, ctx, y, gap)
+    draw_header_lines(
+        root,
+        ctx,
+        &[
+            (heading, &title, ctx.title_px),
+            (throw, &body, ctx.text_px),
+            (summary, &body, ctx.text_px),
+        ],
+    )
 }
 
 /// A side in full: its model and every setting that is not the default (the arm wake, the preset,
@@ -327,32 +357,7 @@ fn draw_3d<DB: DrawingBackend>(
     chart.set_3d_pixel_range(sides);
     chart.with_projection(projection(&ctx.options.view));
     let plot = chart.plotting_area();
-    plot.draw(&Polygon::new(
-        vec![
-            p(ground.x_min, ground.y_min, 0.0),
-            p(ground.x_max, ground.y_min, 0.0),
-            p(ground.x_max, ground.y_max, 0.0),
-            p(ground.x_min, ground.y_max, 0.0),
-        ],
-        ctx.colour(pal.ground).filled(),
-    ))?;
-    let grid = ctx.stroke(pal.grid, ctx.hair);
-    let mut x = (ground.x_min / step).ceil() * step;
-    while x <= ground.x_max + 1e-9 {
-        plot.draw(&PathElement::new(
-            vec![p(x, ground.y_min, 0.0), p(x, ground.y_max, 0.0)],
-            grid,
-        ))?;
-        x += step;
-    }
-    let mut y = (ground.y_min / step).ceil() * step;
-    while y <= ground.y_max + 1e-9 {
-        plot.draw(&PathElement::new(
-            vec![p(ground.x_min, y, 0.0), p(ground.x_max, y, 0.0)],
-            grid,
-        ))?;
-        y += step;
-    }
+    ground_plane(plot, ctx, &ground, step)?;
     for r in &ctx.options.field.accuracy_circles_m {
         for run in circle_runs(*r, &ground) {
             smooth_line(
@@ -414,15 +419,15 @@ fn draw_3d<DB: DrawingBackend>(
     for (at, text) in [
         (
             p(ground.x_max, 0.0, 0.0),
-            format!("X {} m", super::layout::format_tick(ground.x_max, 1.0)),
+            format!("X {} m", super::ticks::format_tick(ground.x_max, 1.0)),
         ),
         (
             p(0.0, ground.y_max, 0.0),
-            format!("Y {} m", super::layout::format_tick(ground.y_max, 1.0)),
+            format!("Y {} m", super::ticks::format_tick(ground.y_max, 1.0)),
         ),
         (
             p(0.0, 0.0, top_m),
-            format!("{} m up", super::layout::format_tick(top_m, 1.0)),
+            format!("{} m up", super::ticks::format_tick(top_m, 1.0)),
         ),
     ] {
         plot.draw(&Text::new(text, at, small.clone()))?;

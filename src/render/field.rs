@@ -121,12 +121,10 @@ impl Ground {
     }
 }
 
-/// A grid step (m) giving 4 to 10 lines over `span_m`.
+/// A grid step (m) giving 4 to 10 lines over `span_m`: the nice step of a tenth of it, between
+/// 1 m and 200 m.
 pub(super) fn ground_step(span_m: f64) -> f64 {
-    [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]
-        .into_iter()
-        .find(|s| span_m / s <= 10.0)
-        .unwrap_or(200.0)
+    crate::units::nice_step(span_m / 10.0).clamp(1.0, 200.0)
 }
 
 /// The parts of the circle of `radius_m` about the thrower that lie on `ground`, as runs of

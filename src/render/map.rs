@@ -3,15 +3,16 @@
 //! the given throw marked, axes with units, and a header naming the design, the value and the
 //! parameters held fixed. Also the sizes and header shared with the scatter figure. No file I/O.
 
-use image::RgbImage;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::batch_figure::{Drawn, Look, Swatch, header, legend, legend_height};
-use super::layout::{format_tick, nice_step};
+use super::error::RenderError;
+use super::output::Render;
+use super::size::FigureSize;
+use super::ticks::format_tick;
 use super::vector::SUPERSAMPLE;
-use super::{FigureSize, RenderError};
 use crate::design::Design;
 use crate::design::Param;
 use crate::sim::SimConfig;
@@ -19,6 +20,7 @@ use crate::sim::batch::{MapValue, ReturnMap};
 use crate::theme;
 use crate::throw::ThrowParam;
 use crate::units::fmt_num;
+use crate::units::nice_step;
 
 /// Distance within which the outlined cells are caught (m).
 pub const OUTLINE_WITHIN_M: f64 = 2.0;
@@ -138,19 +140,16 @@ fn key_share(value: MapValue, (lo, hi): (f64, f64), v: f64) -> f64 {
     }
 }
 
-/// Draws the map into an RGB image.
-pub fn render_map_rgb(figure: &MapFigure<'_>, size: FigureSize) -> Result<RgbImage, RenderError> {
-    super::batch_figure::to_rgb(figure, size)
-}
+impl Render for MapFigure<'_> {
+    type Options = FigureSize;
 
-/// Draws the map as an SVG document.
-pub fn render_map_svg(figure: &MapFigure<'_>, size: FigureSize) -> Result<String, RenderError> {
-    super::batch_figure::to_svg(figure, size)
-}
+    fn size(size: &FigureSize) -> FigureSize {
+        *size
+    }
 
-/// Draws the map as a one-page PDF.
-pub fn render_map_pdf(figure: &MapFigure<'_>, size: FigureSize) -> Result<Vec<u8>, RenderError> {
-    super::batch_figure::to_pdf(figure, size)
+    fn draw_svg(&self, size: &FigureSize) -> Result<String, RenderError> {
+        super::batch_figure::document(self, *size)
+    }
 }
 
 impl super::batch_figure::BatchFigure for MapFigure<'_> {

@@ -9,10 +9,11 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::DrawResult;
 use super::charts::{chart_builder, number, plot_size, style_mesh};
+use super::context::Context;
+use super::error::DrawResult;
 use super::field::Ground;
-use super::layout::{Context, LegendItem, draw_legend, legend_height};
+use super::legend::{LegendItem, draw_legend, legend_height};
 use crate::design::{BodyElement, Boomerang};
 use crate::units::{kg_m2_to_g_cm2, m_to_cm, rad_to_deg};
 
@@ -131,21 +132,21 @@ pub(super) fn draw<DB: DrawingBackend>(
                 label: "foil element".to_string(),
                 colour: pal.element,
                 filled: true,
-                dash: super::layout::Dash::Solid,
+                dash: super::lines::Dash::Solid,
                 mark: None,
             },
             LegendItem {
                 label: "leading edge".to_string(),
                 colour: pal.leading_edge,
                 filled: false,
-                dash: super::layout::Dash::Solid,
+                dash: super::lines::Dash::Solid,
                 mark: None,
             },
             LegendItem {
                 label: "principal axes".to_string(),
                 colour: pal.principal_axis,
                 filled: false,
-                dash: super::layout::Dash::Solid,
+                dash: super::lines::Dash::Solid,
                 mark: None,
             },
         ],

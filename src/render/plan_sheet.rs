@@ -60,8 +60,6 @@ const TITLE_MM: f64 = 30.0;
 pub const SCALE_BAR_MM: f64 = 100.0;
 /// The font the plan names: DejaVu Sans (embedded in the PDF), else the viewer's sans-serif.
 const FONT: &str = "DejaVu Sans, sans-serif";
-/// The family usvg is told to use for the PDF (the bundled font).
-const PDF_FONT: &str = "DejaVu Sans";
 const LEADING_COLOUR: &str = "#c0392b";
 
 /// A plan laid out on pages.
@@ -683,16 +681,11 @@ pub fn plan_svg(design: &Design, b: &Boomerang, paper: Paper) -> String {
     page_svg(w, h, &content)
 }
 
-/// usvg's options with the bundled font.
-fn usvg_options() -> usvg::Options<'static> {
-    let mut options = usvg::Options {
-        font_family: PDF_FONT.to_string(),
-        ..usvg::Options::default()
-    };
-    options
-        .fontdb_mut()
-        .load_font_data(dejavu::sans::regular().to_vec());
-    options
+/// A page of [`plan_sheet`] in pixels, `px_per_mm` to the millimetre, drawn by the figures'
+/// one rasteriser ([`super::vector::rasterise_scaled`]) with the bundled font.
+pub fn page_rgb(page_svg: &str, px_per_mm: f32) -> Result<image::RgbImage, PlanError> {
+    super::vector::rasterise_scaled(page_svg, px_per_mm * 25.4 / 96.0)
+        .map_err(|e| PlanError::Svg(e.to_string()))
 }
 
 /// Points per millimetre in PDF.
@@ -704,7 +697,7 @@ pub const PT_PER_MM: f64 = 72.0 / 25.4;
 pub fn plan_pdf(design: &Design, b: &Boomerang, paper: Paper) -> Result<Vec<u8>, PlanError> {
     use pdf_writer::{Content, Finish, Name, Pdf, Rect, Ref};
     let sheet = plan_sheet(design, b, paper);
-    let options = usvg_options();
+    let options = super::vector::options();
     let mut alloc = Ref::new(1);
     let catalog = alloc.bump();
     let tree_id = alloc.bump();

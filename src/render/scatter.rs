@@ -4,15 +4,18 @@
 //! the 1-σ ellipse of the landings drawn (so every landing it summarises is plotted), the given
 //! throw's own path for reference, and a header with the shares. No file I/O.
 
-use image::RgbImage;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::batch_figure::{Drawn, Look, Swatch, header, legend, legend_height};
+use super::colours::Rgb;
+use super::error::RenderError;
 use super::field::{Ground, circle_runs, ground_step};
-use super::layout::smooth_line;
-use super::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M, FigureSize, RenderError};
+use super::lines::smooth_line;
+use super::options::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M};
+use super::output::Render;
+use super::size::FigureSize;
 use crate::sim::batch::{Scatter, ScatterStats};
 use crate::sim::{Flight, Return, SimConfig};
 use crate::theme;
@@ -20,11 +23,11 @@ use crate::throw::ThrowParam;
 use crate::units::fmt_num;
 
 /// A caught throw's dot (Okabe–Ito blue).
-const CAUGHT: crate::render::Rgb = super::colours::OI_BLUE;
+const CAUGHT: Rgb = super::colours::OI_BLUE;
 /// A landed throw's cross (Okabe–Ito vermillion).
-const LANDED: crate::render::Rgb = super::colours::OI_VERMILLION;
+const LANDED: Rgb = super::colours::OI_VERMILLION;
 /// The given throw's path: lighter than the grey rings, as the flight figures' shadow.
-const GIVEN_PATH: crate::render::Rgb = (200, 200, 200);
+const GIVEN_PATH: Rgb = (200, 200, 200);
 
 /// What the scatter figure shows.
 #[derive(Debug, Clone, Copy)]
@@ -41,28 +44,16 @@ pub struct ScatterFigure<'a> {
     pub base: &'a Flight,
 }
 
-/// Draws the scatter into an RGB image.
-pub fn render_scatter_rgb(
-    figure: &ScatterFigure<'_>,
-    size: FigureSize,
-) -> Result<RgbImage, RenderError> {
-    super::batch_figure::to_rgb(figure, size)
-}
+impl Render for ScatterFigure<'_> {
+    type Options = FigureSize;
 
-/// Draws the scatter as an SVG document.
-pub fn render_scatter_svg(
-    figure: &ScatterFigure<'_>,
-    size: FigureSize,
-) -> Result<String, RenderError> {
-    super::batch_figure::to_svg(figure, size)
-}
+    fn size(size: &FigureSize) -> FigureSize {
+        *size
+    }
 
-/// Draws the scatter as a one-page PDF.
-pub fn render_scatter_pdf(
-    figure: &ScatterFigure<'_>,
-    size: FigureSize,
-) -> Result<Vec<u8>, RenderError> {
-    super::batch_figure::to_pdf(figure, size)
+    fn draw_svg(&self, size: &FigureSize) -> Result<String, RenderError> {
+        super::batch_figure::document(self, *size)
+    }
 }
 
 impl super::batch_figure::BatchFigure for ScatterFigure<'_> {
@@ -200,7 +191,7 @@ fn draw<DB: DrawingBackend>(
     let plot = chart.plotting_area();
 
     // The field's circles (labelled after the points, on the ray clearest of them).
-    let circles: Vec<(f64, crate::render::Rgb)> = ACCURACY_CIRCLES_M
+    let circles: Vec<(f64, Rgb)> = ACCURACY_CIRCLES_M
         .iter()
         .map(|r| (*r, super::colours::ACCURACY_GREY))
         .chain(AUSSIE_LINES_M.iter().map(|r| (*r, theme::AUSSIE_LINE.rgb)))

@@ -4,12 +4,17 @@
 //! says what the mesh holds and leaves out. Drawn through the one SVG path ([`super::vector`]), so
 //! the PNG, SVG and PDF show one picture.
 
-use image::RgbImage;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::layout::Sizes;
-use super::{FigureOptions, RenderError, font::FAMILY, vector};
+use super::colours::Rgb;
+use super::context::Sizes;
+use super::error::RenderError;
+use super::font::FAMILY;
+use super::options::FigureOptions;
+use super::output::Render;
+use super::size::FigureSize;
+use super::vector;
 use crate::design::solid::Solid;
 
 /// What the solid figure draws: the design's name, its mesh, and the header's lines.
@@ -28,36 +33,20 @@ pub struct SolidReport<'a> {
 const ELEVATION_DEG: f64 = 50.0;
 const AZIMUTH_DEG: f64 = -60.0;
 
-/// Draws the solid figure into an RGB image of the options' size.
-pub fn render_solid_rgb(
-    report: &SolidReport<'_>,
-    options: &FigureOptions,
-) -> Result<RgbImage, RenderError> {
-    vector::rasterise(&document(report, options)?)
-}
+impl Render for SolidReport<'_> {
+    type Options = FigureOptions;
 
-/// Draws the solid figure as an SVG document.
-pub fn render_solid_svg(
-    report: &SolidReport<'_>,
-    options: &FigureOptions,
-) -> Result<String, RenderError> {
-    Ok(options.sized_for_print(document(report, options)?))
-}
+    fn size(options: &FigureOptions) -> FigureSize {
+        options.size()
+    }
 
-/// Draws the solid figure as a one-page PDF.
-pub fn render_solid_pdf(
-    report: &SolidReport<'_>,
-    options: &FigureOptions,
-) -> Result<Vec<u8>, RenderError> {
-    vector::to_pdf(&document(report, options)?)
-}
-
-fn document(report: &SolidReport<'_>, options: &FigureOptions) -> Result<String, RenderError> {
-    FigureOptions::check_size(options.width_px, options.height_px)?;
-    let (w, h) = (options.width_px, options.height_px);
-    vector::draw_svg(w, h, |root| {
-        draw(root, report, options).map_err(|e| RenderError::Vector(e.to_string()))
-    })
+    fn draw_svg(&self, options: &FigureOptions) -> Result<String, RenderError> {
+        FigureOptions::check_size(options.width_px, options.height_px)?;
+        let (w, h) = (options.width_px, options.height_px);
+        vector::draw_svg(w, h, |root| {
+            draw(root, self, options).map_err(|e| RenderError::Vector(e.to_string()))
+        })
+    }
 }
 
 /// A triangle as drawn: its screen corners and shade, and its depth for the painter's order.
@@ -158,7 +147,7 @@ fn draw<DB: DrawingBackend>(
         options.min_text_em_px(),
     );
     let pal = &options.palette;
-    let rgb = |c: super::Rgb| RGBColor(c.0, c.1, c.2);
+    let rgb = |c: Rgb| RGBColor(c.0, c.1, c.2);
     root.fill(&rgb(pal.paper))?;
     let (w, h) = root.dim_in_pixel();
     let margin = z.margin as i32;

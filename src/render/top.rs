@@ -8,14 +8,13 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::DrawResult;
 use super::charts::{chart_builder, plot_size, style_mesh};
+use super::context::Context;
+use super::error::DrawResult;
 use super::field::{Ground, circle_runs, ground_step};
-use super::layout::{
-    Context, Dash, LegendItem, Mark, clear_label, draw_time_key, mark_at, mark_radius,
-    pixel_points, smooth_line, time_coloured_line, time_key_width,
-};
-use super::legend::legend_above;
+use super::legend::{LegendItem, draw_time_key, legend_above, time_key_width};
+use super::lines::{Dash, pixel_points, smooth_line, time_coloured_line};
+use super::marks::{Mark, labelled_mark, mark_radius};
 use crate::sim::Sample;
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -296,24 +295,23 @@ fn draw_marks<DB: DrawingBackend>(
         1,
     );
     let bounds = plot.get_pixel_range();
-    mark_at(plot, ctx, &(rx, ry), Mark::Range)?;
-    clear_label(
+    let range_text = format!("range {:.1} m", summary.range_m);
+    labelled_mark(
         plot,
+        ctx,
         &(rx, ry),
-        &format!("range {:.1} m", summary.range_m),
-        &small,
-        r + ctx.px(4.0),
+        Mark::Range,
+        &range_text,
         &mut avoid,
         &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
-        mark_at(plot, ctx, &(lx, ly), Mark::Landing)?;
-        clear_label(
+        labelled_mark(
             plot,
+            ctx,
             &(lx, ly),
+            Mark::Landing,
             "landing",
-            &small,
-            r + ctx.px(4.0),
             &mut avoid,
             &bounds,
         )?;
@@ -321,16 +319,7 @@ fn draw_marks<DB: DrawingBackend>(
     // The catch on top of everything.
     if let Some(c) = caught(ctx) {
         let at = (c.position_m[0], c.position_m[1]);
-        mark_at(plot, ctx, &at, Mark::Catch)?;
-        clear_label(
-            plot,
-            &at,
-            "catch",
-            &small,
-            r + ctx.px(4.0),
-            &mut avoid,
-            &bounds,
-        )?;
+        labelled_mark(plot, ctx, &at, Mark::Catch, "catch", &mut avoid, &bounds)?;
     }
 
     // The wind, in the corner clearest of the path; it blows from +X towards −X.

@@ -19,14 +19,16 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::context::Context;
+use super::error::DrawResult;
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
-use super::layout::{
-    Context, Mark, box_pixels, clear_label, draw_time_key, format_tick, mark_at, mark_radius,
-    pixel_points, smooth_line, time_coloured_line, time_key_width,
-};
-use super::legend::legend_above;
+use super::legend::{draw_time_key, legend_above, time_key_width};
+use super::lines::{pixel_points, smooth_line, time_coloured_line};
+use super::marks::{Mark, labelled_mark};
+use super::options::View;
+use super::placement::box_pixels;
+use super::ticks::format_tick;
 use super::top::{caught, field_legend};
-use super::{DrawResult, View};
 
 /// The ground the 3-D box keeps about the thrower however short the flight (m): the 2 m ring.
 const FITTED_KEEP_RADIUS_M: f64 = 2.5;
@@ -219,9 +221,6 @@ pub(super) fn draw<DB: DrawingBackend>(
         ctx.path_w,
     )?;
 
-    let r = mark_radius(ctx);
-    let small = ctx.text(ctx.small_px);
-    mark_at(plot, ctx, &p(rx, ry, rz), Mark::Range)?;
     // Labels go on the side of their point clearest of the path and its shadow.
     let position = |s: &crate::sim::Sample| p(s.position_m[0], s.position_m[1], s.position_m[2]);
     let mut avoid = pixel_points(plot, samples.iter().map(position), 1);
@@ -234,23 +233,24 @@ pub(super) fn draw<DB: DrawingBackend>(
         1,
     ));
     let range_text = format!("range {:.1} m", summary.range_m);
-    clear_label(
+    let range_at = p(rx, ry, rz);
+    labelled_mark(
         plot,
-        &p(rx, ry, rz),
+        ctx,
+        &range_at,
+        Mark::Range,
         &range_text,
-        &small,
-        r + ctx.px(4.0),
         &mut avoid,
         &bounds,
     )?;
     if let Some([lx, ly]) = summary.landing_point_m {
-        mark_at(plot, ctx, &p(lx, ly, 0.0), Mark::Landing)?;
-        clear_label(
+        let at = p(lx, ly, 0.0);
+        labelled_mark(
             plot,
-            &p(lx, ly, 0.0),
+            ctx,
+            &at,
+            Mark::Landing,
             "landing",
-            &small,
-            r + ctx.px(4.0),
             &mut avoid,
             &bounds,
         )?;
@@ -262,16 +262,8 @@ pub(super) fn draw<DB: DrawingBackend>(
             vec![p(cx, cy, 0.0), p(cx, cy, cz)],
             ctx.stroke(pal.catch, ctx.hair),
         ))?;
-        mark_at(plot, ctx, &p(cx, cy, cz), Mark::Catch)?;
-        clear_label(
-            plot,
-            &p(cx, cy, cz),
-            "catch",
-            &small,
-            r + ctx.px(4.0),
-            &mut avoid,
-            &bounds,
-        )?;
+        let at = p(cx, cy, cz);
+        labelled_mark(plot, ctx, &at, Mark::Catch, "catch", &mut avoid, &bounds)?;
     }
     draw_wind(plot, ctx, &bounds, &ground, samples)?;
     draw_axis_labels(plot, ctx, &bounds, &ground, near, step)?;
@@ -366,6 +358,31 @@ fn draw_ground<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
     let g = ground;
+    ground_plane(plot, ctx, g, step)?;
+    let edge = ctx.stroke(pal.ink, ctx.hair);
+    plot.draw(&PathElement::new(
+        vec![
+            p(g.x_min, g.y_min, 0.0),
+            p(g.x_max, g.y_min, 0.0),
+            p(g.x_max, g.y_max, 0.0),
+            p(g.x_min, g.y_max, 0.0),
+            p(g.x_min, g.y_min, 0.0),
+        ],
+        edge,
+    ))?;
+    Ok(())
+}
+
+/// The ground of a 3-D box filled, with its grid every `step` metres: the trajectory3d figure's
+/// and the compare figure's inset.
+pub(super) fn ground_plane<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+    step: f64,
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    let g = ground;
     plot.draw(&Polygon::new(
         vec![
             p(g.x_min, g.y_min, 0.0),
@@ -392,17 +409,6 @@ fn draw_ground<DB: DrawingBackend>(
         ))?;
         y += step;
     }
-    let edge = ctx.stroke(pal.ink, ctx.hair);
-    plot.draw(&PathElement::new(
-        vec![
-            p(g.x_min, g.y_min, 0.0),
-            p(g.x_max, g.y_min, 0.0),
-            p(g.x_max, g.y_max, 0.0),
-            p(g.x_min, g.y_max, 0.0),
-            p(g.x_min, g.y_min, 0.0),
-        ],
-        edge,
-    ))?;
     Ok(())
 }
 

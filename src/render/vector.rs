@@ -17,14 +17,12 @@ use plotters::prelude::*;
 use resvg::tiny_skia;
 use resvg::usvg;
 
-use super::RenderError;
+use super::error::RenderError;
 use super::font;
+pub use super::size::PDF_DPI;
 
 /// How many times the target size the vector drawing is made at.
 pub const SUPERSAMPLE: u32 = 4;
-
-/// Resolution the PDF page is laid out at: a 1200×900 figure is an 8 × 6 inch page.
-pub const PDF_DPI: f32 = 150.0;
 
 /// The font database resvg and svg2pdf read: the bundled DejaVu Sans, regular and bold, and
 /// nothing else, built once per process.
@@ -41,7 +39,9 @@ fn fonts() -> Arc<usvg::fontdb::Database> {
         .clone()
 }
 
-fn options() -> usvg::Options<'static> {
+/// usvg's options for every document the crate draws, figures and the cutting plan alike: the
+/// bundled font and nothing else.
+pub(super) fn options() -> usvg::Options<'static> {
     usvg::Options {
         font_family: font::DEJAVU.to_string(),
         fontdb: fonts(),
@@ -127,17 +127,38 @@ fn tree(svg: &str) -> Result<usvg::Tree, RenderError> {
 pub(super) fn rasterise(svg: &str) -> Result<RgbImage, RenderError> {
     let tree = tree(svg)?;
     let size = tree.size().to_int_size();
-    let (w, h) = (size.width(), size.height());
+    pixels(
+        &tree,
+        size.width(),
+        size.height(),
+        tiny_skia::Transform::identity(),
+    )
+}
+
+/// Rasterises any SVG document at `scale` image pixels per unit of its size (a cutting-plan page
+/// sized in millimetres at `px_per_mm · 25.4 / 96`), on white.
+pub fn rasterise_scaled(svg: &str, scale: f32) -> Result<RgbImage, RenderError> {
+    let tree = tree(svg)?;
+    let (w, h) = (
+        (tree.size().width() * scale).round() as u32,
+        (tree.size().height() * scale).round() as u32,
+    );
+    pixels(&tree, w, h, tiny_skia::Transform::from_scale(scale, scale))
+}
+
+/// `tree` drawn by resvg through `transform` into a `w`×`h` RGB image over white.
+fn pixels(
+    tree: &usvg::Tree,
+    w: u32,
+    h: u32,
+    transform: tiny_skia::Transform,
+) -> Result<RgbImage, RenderError> {
     let mut pixmap = tiny_skia::Pixmap::new(w, h).ok_or(RenderError::TooLarge {
         width: w,
         height: h,
     })?;
     pixmap.fill(tiny_skia::Color::WHITE);
-    resvg::render(
-        &tree,
-        tiny_skia::Transform::identity(),
-        &mut pixmap.as_mut(),
-    );
+    resvg::render(tree, transform, &mut pixmap.as_mut());
     // Opaque over white: the premultiplied channels are the colour.
     let rgb: Vec<u8> = pixmap
         .data()

@@ -77,6 +77,19 @@ pub const RULES: Rules = Rules {
     default_rethrow_s: 1.5,
 };
 
+impl Rules {
+    /// The lines a field is marked with for the Aussie Round (m radius): the minimum range and
+    /// the distance lines, inside out. The figures and the terminal UI draw these.
+    pub const fn aussie_lines_m(&self) -> [f64; 4] {
+        [
+            self.min_range_m,
+            self.aussie_distance[0].0,
+            self.aussie_distance[1].0,
+            self.aussie_distance[2].0,
+        ]
+    }
+}
+
 /// A competition event.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]

@@ -2,20 +2,18 @@
 //! N copies of one flight, results do not depend on the thread count, shards partition the map,
 //! and the map and scatter figures match their golden images.
 //!
-//! Golden images follow `tests/figures.rs`: decoded pixels compared with a per-channel tolerance
-//! of 16/255, at most 0.02% of pixels may differ; `UPDATE_GOLDEN=1 cargo test --test it batch::`
-//! rewrites the references (open them before committing); with `CI` set a missing reference fails.
+//! Golden images go through the one harness ([`crate::golden`]) at the figures' tolerance.
 
 use crate::common;
+use crate::golden;
 
-use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
 use boomsim::cli::syntax;
 use boomsim::design::{Design, Param, Tuning, TuningParam};
-use boomsim::render::map::{MapFigure, render_map_rgb};
-use boomsim::render::scatter::{ScatterFigure, render_scatter_rgb};
-use boomsim::render::{FigureSize, encode_png};
+use boomsim::render::map::MapFigure;
+use boomsim::render::scatter::ScatterFigure;
+use boomsim::render::{FigureSize, Render};
 use boomsim::sim::batch::{
     Axis, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap, Shard, Spread,
     compute_map, fly_scatter,
@@ -262,45 +260,9 @@ fn bad_axes_are_refused_with_the_reason() {
 // ---- golden images ----------------------------------------------------------------------
 
 const SIZE: (u32, u32) = (640, 480);
-const CHANNEL_TOLERANCE: u8 = 16;
-const ALLOWED_SHARE: f64 = 0.0002;
 
 fn check_golden(name: &str, actual: &RgbImage) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden")
-        .join(format!("{name}.png"));
-    let write = |p: &Path, img: &RgbImage| {
-        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
-        std::fs::write(p, encode_png(img).unwrap()).unwrap();
-    };
-    if std::env::var_os("UPDATE_GOLDEN").is_some()
-        || (!path.exists() && std::env::var_os("CI").is_none())
-    {
-        write(&path, actual);
-        eprintln!("wrote {}: open it, check it, commit it", path.display());
-        return;
-    }
-    assert!(path.exists(), "{name}: no reference at {}", path.display());
-    let reference = image::open(&path).unwrap().to_rgb8();
-    assert_eq!(reference.dimensions(), actual.dimensions(), "{name}: size");
-    let differing = reference
-        .pixels()
-        .zip(actual.pixels())
-        .filter(|(r, a)| (0..3).any(|c| r[c].abs_diff(a[c]) > CHANNEL_TOLERANCE))
-        .count();
-    let share = differing as f64 / (SIZE.0 * SIZE.1) as f64;
-    if share > ALLOWED_SHARE {
-        let target = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
-        let out = target.join("golden").join(format!("{name}.actual.png"));
-        write(&out, actual);
-        panic!(
-            "{name}: {:.3}% of pixels differ ({differing}); actual image at {}",
-            100.0 * share,
-            out.display()
-        );
-    }
+    golden::assert_matches(name, actual, golden::FIGURE);
 }
 
 #[test]
@@ -319,7 +281,7 @@ fn golden_map_figure() {
     };
     check_golden(
         "classic2d-map",
-        &render_map_rgb(&fig, FigureSize::Pixels(SIZE.0, SIZE.1)).unwrap(),
+        &fig.rgb(&FigureSize::Pixels(SIZE.0, SIZE.1)).unwrap(),
     );
 }
 
@@ -343,7 +305,7 @@ fn golden_scatter_figure() {
     };
     check_golden(
         "classic2d-scatter",
-        &render_scatter_rgb(&fig, FigureSize::Pixels(SIZE.0, SIZE.1)).unwrap(),
+        &fig.rgb(&FigureSize::Pixels(SIZE.0, SIZE.1)).unwrap(),
     );
 }
 
@@ -352,7 +314,6 @@ fn the_map_names_its_axes_from_the_registry_and_shows_tuning_as_the_arm_s_own_va
     // A tuning axis sweeps an adjustment, but the figure shows what the arm then is: lift's
     // twist (its elements' mean, −1.5° in the design file) plus the offset, so the given throw
     // (no tuning) sits at −1.5°, not at "twist 0".
-    use boomsim::render::map::render_map_svg;
     let (d, t) = classic();
     let spec = MapSpec {
         x: syntax::axis("lift.twist=-2:2:5", &d).unwrap(),
@@ -365,7 +326,7 @@ fn the_map_names_its_axes_from_the_registry_and_shows_tuning_as_the_arm_s_own_va
         config: &coarse(),
         map: &m,
     };
-    let svg = render_map_svg(&fig, FigureSize::Pixels(800, 600)).unwrap();
+    let svg = fig.svg(&FigureSize::Pixels(800, 600)).unwrap();
     let lift = d.arms.iter().position(|a| a.name == "lift").unwrap();
     let base = TuningParam::Twist.base(&d, lift);
     assert!((base - -1.5).abs() < 1e-9, "lift's twist is {base}°");

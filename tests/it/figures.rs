@@ -1,39 +1,26 @@
 //! Golden-image regression tests of the figures.
 //!
 //! Every figure of the classic2d sample flight, and tri3's trajectory3d and angles figures, are
-//! drawn in memory at 640×480 and compared with the references in `tests/golden/`. Decoded pixels
-//! are compared, never PNG bytes: a pixel differs when any channel is more than
-//! [`CHANNEL_TOLERANCE`] away (anti-aliased text edges), and a figure fails when more than
-//! [`ALLOWED_SHARE`] of its pixels differ. The suite also proves that the comparison catches real
-//! changes — one degree more layover, a missing field circle, a changed path colour — and
-//! absorbs faint noise.
-//!
-//! On a mismatch the actual image and a difference image are written side by side under
-//! `target/golden/`, and the failure names the figure, the share of differing pixels and the
-//! paths. `UPDATE_GOLDEN=1 cargo test --test it figures::` rewrites the references; with `CI` set, a
-//! missing reference is a failure rather than something to create.
+//! drawn in memory at 640×480 and compared with the references in `tests/golden/` through the
+//! one harness ([`crate::golden`], at its [`FIGURE`] tolerance). The suite also proves that the
+//! comparison catches real changes — one degree more layover, a missing field circle, a changed
+//! path colour — and absorbs faint noise.
 
 use crate::common;
+use crate::golden::{self, FIGURE};
 use common::simulate;
 
-use std::path::{Path, PathBuf};
-
 use boomsim::design::{Boomerang, Design};
-use boomsim::render::{
-    CompareReport, Figure, FigureOptions, FlightReport, Rgb, encode_png, render_compare_rgb,
-    render_rgb,
-};
+use boomsim::render::{CompareReport, Figure, FigureOptions, FlightReport, Render, Rgb};
 use boomsim::sim::{Flight, Preset, SimConfig, Throw};
 use image::{Rgb as Pixel, RgbImage};
 
 /// Size of the reference images (pixels): large enough to read, small enough to commit.
 const SIZE: (u32, u32) = (640, 480);
 /// Largest channel difference (of 255) that still counts as the same pixel.
-const CHANNEL_TOLERANCE: u8 = 16;
-/// Largest share of differing pixels a figure may have and still match: 0.02%, about 60 pixels
-/// at 640×480. The smallest change the suite must catch, the 2 m circle missing from the 3-D
-/// view, changes several times that.
-const ALLOWED_SHARE: f64 = 0.0002;
+const CHANNEL_TOLERANCE: u8 = FIGURE.channel;
+/// Largest share of differing pixels a figure may have and still match.
+const ALLOWED_SHARE: f64 = FIGURE.share;
 
 /// A design flown with its own throw, owning everything a [`FlightReport`] borrows.
 struct Case {
@@ -74,7 +61,10 @@ impl Case {
             flight: &self.flight,
             config: &self.config,
         };
-        render_rgb(figure, &report, options).unwrap_or_else(|e| panic!("{figure}: {e}"))
+        report
+            .figure(figure)
+            .rgb(options)
+            .unwrap_or_else(|e| panic!("{figure}: {e}"))
     }
 }
 
@@ -86,137 +76,14 @@ fn options() -> FigureOptions {
     }
 }
 
-/// How two images differ.
-struct Comparison {
-    /// Pixels with a channel more than [`CHANNEL_TOLERANCE`] apart.
-    differing: usize,
-    /// All pixels.
-    total: usize,
-    /// The reference faded to grey with the differing pixels in red, or `None` when the sizes
-    /// differ.
-    diff: Option<RgbImage>,
-}
-
-impl Comparison {
-    fn share(&self) -> f64 {
-        self.differing as f64 / self.total.max(1) as f64
-    }
-
-    fn matches(&self) -> bool {
-        self.diff.is_some() && self.share() <= ALLOWED_SHARE
-    }
-}
-
-fn compare(reference: &RgbImage, actual: &RgbImage) -> Comparison {
-    let total = (actual.width() * actual.height()) as usize;
-    if reference.dimensions() != actual.dimensions() {
-        return Comparison {
-            differing: total,
-            total,
-            diff: None,
-        };
-    }
-    let mut diff = RgbImage::new(actual.width(), actual.height());
-    let mut differing = 0;
-    for ((r, a), d) in reference
-        .pixels()
-        .zip(actual.pixels())
-        .zip(diff.pixels_mut())
-    {
-        let worst = (0..3).map(|c| r[c].abs_diff(a[c])).max().unwrap_or(0);
-        *d = if worst > CHANNEL_TOLERANCE {
-            differing += 1;
-            Pixel([230, 0, 0])
-        } else {
-            let grey = (r[0] as u16 + r[1] as u16 + r[2] as u16) / 3;
-            let faded = (170 + grey / 3) as u8;
-            Pixel([faded, faded, faded])
-        };
-    }
-    Comparison {
-        differing,
-        total,
-        diff: Some(diff),
-    }
-}
-
-fn golden_path(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden")
-        .join(format!("{name}.png"))
-}
-
-fn failure_dir() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
-    target.join("golden")
-}
-
-fn write_png(path: &Path, image: &RgbImage) {
-    std::fs::create_dir_all(path.parent().expect("a folder")).expect("create folder");
-    let bytes = encode_png(image).expect("encode PNG");
-    std::fs::write(path, bytes).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+/// `actual` against the golden image `name`, at the figures' tolerance.
+fn compare(reference: &RgbImage, actual: &RgbImage) -> golden::Comparison {
+    golden::compare(reference, actual, FIGURE)
 }
 
 /// Compares `actual` with the reference `name`; returns a failure message, or `None` on a match.
 fn check_golden(name: &str, actual: &RgbImage) -> Option<String> {
-    let path = golden_path(name);
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        write_png(&path, actual);
-        eprintln!("updated {}", path.display());
-        return None;
-    }
-    if !path.exists() {
-        if std::env::var_os("CI").is_some() {
-            return Some(format!(
-                "{name}: no reference at {} (create it with UPDATE_GOLDEN=1 cargo test --test it figures::, check it, commit it)",
-                path.display()
-            ));
-        }
-        write_png(&path, actual);
-        eprintln!(
-            "created {}: open it, check it, and commit it",
-            path.display()
-        );
-        return None;
-    }
-    let reference = image::open(&path)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
-        .to_rgb8();
-    let cmp = compare(&reference, actual);
-    if cmp.matches() {
-        return None;
-    }
-    let dir = failure_dir();
-    let actual_path = dir.join(format!("{name}.actual.png"));
-    let diff_path = dir.join(format!("{name}.diff.png"));
-    write_png(&actual_path, actual);
-    let what = match &cmp.diff {
-        Some(diff) => {
-            write_png(&diff_path, diff);
-            format!(
-                "{:.3}% of pixels differ ({} of {}; allowed {:.3}% at a tolerance of {CHANNEL_TOLERANCE}/255 per channel)\n  difference: {}",
-                100.0 * cmp.share(),
-                cmp.differing,
-                cmp.total,
-                100.0 * ALLOWED_SHARE,
-                diff_path.display()
-            )
-        }
-        None => format!(
-            "the size changed from {}x{} to {}x{}",
-            reference.width(),
-            reference.height(),
-            actual.width(),
-            actual.height()
-        ),
-    };
-    Some(format!(
-        "{name}: {what}\n  reference: {}\n  actual: {}\n  if the change is intended: UPDATE_GOLDEN=1 cargo test --test it figures::",
-        path.display(),
-        actual_path.display()
-    ))
+    golden::check(name, &golden::reference(name), actual, FIGURE)
 }
 
 fn check_all(case: &Case, figures: &[Figure]) {
@@ -294,7 +161,9 @@ fn classic2d_compare_figure_matches_its_reference() {
         throw: &case.throw,
         comparison: &comparison,
     };
-    let image = render_compare_rgb(&report, &options()).unwrap_or_else(|e| panic!("compare: {e}"));
+    let image = report
+        .rgb(&options())
+        .unwrap_or_else(|e| panic!("compare: {e}"));
     if let Some(failure) = check_golden("classic2d-compare", &image) {
         panic!("{failure}");
     }
@@ -746,7 +615,7 @@ fn series_colours_stay_apart_for_a_deuteranope_and_time_rises_in_lightness() {
 
 #[test]
 fn text_is_at_least_11_px_at_640_by_480() {
-    use boomsim::render::{render_svg, vector::SUPERSAMPLE};
+    use boomsim::render::vector::SUPERSAMPLE;
     let case = Case::sample("classic2d");
     let report = FlightReport {
         design_name: &case.design.name,
@@ -756,7 +625,7 @@ fn text_is_at_least_11_px_at_640_by_480() {
         config: &case.config,
     };
     for f in Figure::ALL {
-        let svg = render_svg(f, &report, &options()).expect("draws");
+        let svg = report.figure(f).svg(&options()).expect("draws");
         let sizes: Vec<f64> = svg
             .split("font-size=\"")
             .skip(1)
@@ -776,26 +645,10 @@ fn readme_arm_wake_image_is_what_the_example_draws() {
     // `cargo run --release --example arm_wake` draws docs/arm-wake-tri3-hex6.png; nothing
     // checked it while the figures changed. `UPDATE_GOLDEN=1 cargo test --test it
     // figures::readme` redraws it with the others.
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/arm-wake-tri3-hex6.png");
     let actual = arm_wake_example::draw().unwrap_or_else(|e| panic!("{e}"));
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        write_png(&path, &actual);
-        eprintln!("updated {}", path.display());
-        return;
-    }
-    let reference = image::open(&path)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
-        .to_rgb8();
-    let cmp = compare(&reference, &actual);
-    if !cmp.matches() {
-        let actual_path = failure_dir().join("docs-arm-wake-tri3-hex6.actual.png");
-        write_png(&actual_path, &actual);
-        panic!(
-            "{}: {:.3}% of pixels differ from what the example draws now ({})",
-            path.display(),
-            100.0 * cmp.share(),
-            actual_path.display()
-        );
+    let path = golden::docs_image("arm-wake-tri3-hex6.png");
+    if let Some(failure) = golden::check("docs-arm-wake-tri3-hex6", &path, &actual, FIGURE) {
+        panic!("what the example draws now differs from the README's image: {failure}");
     }
 }
 
@@ -813,29 +666,10 @@ fn readme_images_are_what_the_code_draws() {
     };
     let mut failures = Vec::new();
     for f in README_FIGURES {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("docs")
-            .join(format!("{}.png", f.name()));
+        let path = golden::docs_image(&format!("{}.png", f.name()));
         let actual = case.render(f, &size);
-        if std::env::var_os("UPDATE_GOLDEN").is_some() {
-            write_png(&path, &actual);
-            eprintln!("updated {}", path.display());
-            continue;
-        }
-        let reference = image::open(&path)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
-            .to_rgb8();
-        let cmp = compare(&reference, &actual);
-        if !cmp.matches() {
-            let actual_path = failure_dir().join(format!("docs-{}.actual.png", f.name()));
-            write_png(&actual_path, &actual);
-            failures.push(format!(
-                "{}: {:.3}% of pixels differ from what the code draws now ({})",
-                path.display(),
-                100.0 * cmp.share(),
-                actual_path.display()
-            ));
-        }
+        let name = format!("docs-{}", f.name());
+        failures.extend(golden::check(&name, &path, &actual, FIGURE));
     }
     assert!(
         failures.is_empty(),
@@ -849,8 +683,8 @@ fn series_tick_labels_keep_text_contrast_on_the_paper() {
     // The spin-speed chart labels each axis in its series' colour. Okabe–Ito orange is a good
     // line but, at 2.0:1 on white, poor small text: the labels take a darker shade of the hue
     // with at least WCAG's 4.5:1.
+    use boomsim::render::Palette;
     use boomsim::render::colours::{TEXT_CONTRAST, contrast_ratio};
-    use boomsim::render::{Palette, render_svg};
     let case = Case::sample("classic2d");
     let report = FlightReport {
         design_name: &case.design.name,
@@ -862,7 +696,7 @@ fn series_tick_labels_keep_text_contrast_on_the_paper() {
     let paper = Palette::default().paper;
     assert!(contrast_ratio(Palette::default().speed, paper) < TEXT_CONTRAST);
     for f in [Figure::SpinSpeed, Figure::Angles] {
-        let svg = render_svg(f, &report, &options()).expect("draws");
+        let svg = report.figure(f).svg(&options()).expect("draws");
         let mut colours = 0;
         for text in svg.split("<text").skip(1) {
             let tag = text.split('>').next().unwrap();
@@ -915,23 +749,9 @@ fn readme_makers_map_is_what_the_commands_draw() {
     let actual = image::open(dir.path().join("elbow-twist.png"))
         .unwrap()
         .to_rgb8();
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/maker-elbow-twist.png");
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        write_png(&path, &actual);
-        return;
-    }
-    let reference = image::open(&path).unwrap().to_rgb8();
-    let cmp = compare(&reference, &actual);
-    if !cmp.matches() {
-        let actual_path = failure_dir().join("docs-maker-elbow-twist.actual.png");
-        write_png(&actual_path, &actual);
-        panic!(
-            "{}: {:.3}% of pixels differ from what the README's commands draw now ({}); \
-             UPDATE_GOLDEN=1 cargo test --test it figures::readme redraws it",
-            path.display(),
-            100.0 * cmp.share(),
-            actual_path.display()
-        );
+    let path = golden::docs_image("maker-elbow-twist.png");
+    if let Some(failure) = golden::check("docs-maker-elbow-twist", &path, &actual, FIGURE) {
+        panic!("what the README's commands draw now differs from its image: {failure}");
     }
 }
 
@@ -972,7 +792,7 @@ fn the_solid_figure_matches_its_reference() {
         solid: &solid,
         lines: &lines,
     };
-    let image = boomsim::render::solid::render_solid_rgb(&report, &options()).unwrap();
+    let image = report.rgb(&options()).unwrap();
     if let Some(failure) = check_golden("small-solid", &image) {
         panic!("{failure}");
     }

@@ -7,12 +7,10 @@ use crate::common;
 
 use boomsim::design::{Boomerang, Design};
 use boomsim::design::{Param, Tuning};
-use boomsim::render::FigureSize;
-use boomsim::render::map::{MapFigure, render_map_pdf, render_map_svg};
-use boomsim::render::scatter::{ScatterFigure, render_scatter_pdf, render_scatter_svg};
+use boomsim::render::map::MapFigure;
+use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{
-    CompareReport, Figure, FigureOptions, FlightReport, PrintedSize, render_compare_pdf,
-    render_compare_svg, render_pdf, render_svg,
+    CompareReport, Figure, FigureOptions, FigureSize, FlightReport, PrintedSize, Render,
 };
 use boomsim::sim::batch::{
     Axis, Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
@@ -146,8 +144,14 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         assert!((h - 2.55 * 72.0).abs() < 0.25, "{name}: page {h} pt high");
     };
     for f in Figure::ALL {
-        let svg = render_svg(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
-        let pdf = render_pdf(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let svg = report
+            .figure(f)
+            .svg(&options)
+            .unwrap_or_else(|e| panic!("{f}: {e}"));
+        let pdf = report
+            .figure(f)
+            .pdf(&options)
+            .unwrap_or_else(|e| panic!("{f}: {e}"));
         check(f.name(), &svg, &pdf);
     }
     let comparison = flown.comparison();
@@ -157,8 +161,8 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         throw: &flown.throw,
         comparison: &comparison,
     };
-    let svg = render_compare_svg(&compare, &options).expect("draws");
-    let pdf = render_compare_pdf(&compare, &options).expect("draws");
+    let svg = compare.svg(&options).expect("draws");
+    let pdf = compare.pdf(&options).expect("draws");
     check("compare", &svg, &pdf);
     // The map and the scatter, flown small.
     let size = FigureSize::Printed(COLUMN);
@@ -193,8 +197,8 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         config: &flown.config,
         map: &map,
     };
-    let svg = render_map_svg(&figure, size).expect("draws");
-    let pdf = render_map_pdf(&figure, size).expect("draws");
+    let svg = figure.svg(&size).expect("draws");
+    let pdf = figure.pdf(&size).expect("draws");
     check("map", &svg, &pdf);
     let sim = Simulator::new(&flown.boomerang, &flown.config).expect("flies");
     let spec = Forgiveness {
@@ -210,11 +214,14 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         stats: &stats,
         base: &flown.flight,
     };
-    let svg = render_scatter_svg(&figure, size).expect("draws");
-    let pdf = render_scatter_pdf(&figure, size).expect("draws");
+    let svg = figure.svg(&size).expect("draws");
+    let pdf = figure.pdf(&size).expect("draws");
     check("scatter", &svg, &pdf);
     // A screen figure says its size in pixels, as before.
-    let screen = render_svg(Figure::Top, &report, &FigureOptions::default()).expect("draws");
+    let screen = report
+        .figure(Figure::Top)
+        .svg(&FigureOptions::default())
+        .expect("draws");
     assert_eq!(svg_attribute(&screen, "width"), "1200");
 }
 
@@ -263,7 +270,10 @@ fn no_figure_sets_a_minus_sign_as_a_hyphen() {
         let mut svgs: Vec<(String, String)> = Figure::ALL
             .iter()
             .map(|f| {
-                let svg = render_svg(*f, &report, &FigureOptions::default()).expect("draws");
+                let svg = report
+                    .figure(*f)
+                    .svg(&FigureOptions::default())
+                    .expect("draws");
                 (f.name().to_string(), svg)
             })
             .collect();
@@ -276,7 +286,7 @@ fn no_figure_sets_a_minus_sign_as_a_hyphen() {
         };
         svgs.push((
             "compare".to_string(),
-            render_compare_svg(&compare, &FigureOptions::default()).expect("draws"),
+            compare.svg(&FigureOptions::default()).expect("draws"),
         ));
         for (figure, svg) in &svgs {
             for t in texts(svg) {
@@ -304,9 +314,15 @@ fn a_figure_flown_with_the_arm_wake_names_it() {
     let without = Flown::new("hex6", SimConfig::default());
     for f in Figure::ALL {
         let named = |flown: &Flown| {
-            texts(&render_svg(f, &flown.report(), &FigureOptions::default()).expect("draws"))
-                .iter()
-                .any(|t| t.contains("arm wake: momentum inflow"))
+            texts(
+                &flown
+                    .report()
+                    .figure(f)
+                    .svg(&FigureOptions::default())
+                    .expect("draws"),
+            )
+            .iter()
+            .any(|t| t.contains("arm wake: momentum inflow"))
         };
         assert!(named(&with), "{f} with the arm wake does not name it");
         assert!(!named(&without), "{f} without the arm wake names it");
@@ -319,13 +335,17 @@ fn a_figure_flown_with_the_arm_wake_names_it() {
         throw: &with.throw,
         comparison: &comparison,
     };
-    let svg = render_compare_svg(&compare, &FigureOptions::default()).expect("draws");
+    let svg = compare.svg(&FigureOptions::default()).expect("draws");
     let all = texts(&svg).join("\n");
     assert!(all.contains("no arm wake"), "{all}");
     assert!(all.contains("arm wake: moment"), "{all}");
     // The rigid body and a preset other than coarse are named too.
     let rigid = Flown::new("classic2d", SimConfig::rigid());
-    let svg = render_svg(Figure::Top, &rigid.report(), &FigureOptions::default()).expect("draws");
+    let svg = rigid
+        .report()
+        .figure(Figure::Top)
+        .svg(&FigureOptions::default())
+        .expect("draws");
     assert!(texts(&svg).iter().any(|t| t.contains("rigid body")));
 }
 
@@ -416,8 +436,11 @@ fn built_ins_that_fly_alike_say_so_in_the_header_and_no_other_does() {
     }
     let note = |name: &str, config: SimConfig| {
         let flown = Flown::new(name, config);
-        let svg =
-            render_svg(Figure::Top, &flown.report(), &FigureOptions::default()).expect("draws");
+        let svg = flown
+            .report()
+            .figure(Figure::Top)
+            .svg(&FigureOptions::default())
+            .expect("draws");
         texts(&svg)
             .into_iter()
             .map(|t| t.replace("&apos;", "'"))

@@ -22,6 +22,7 @@ mod figures;
 mod figures_print;
 mod files_and_pipes;
 mod flight;
+mod golden;
 mod hostile;
 mod inflow;
 mod install;

@@ -3,9 +3,8 @@
 //! marks when the plan is larger than a page, `plan`'s format following the extension, and a
 //! golden image of a tiled two-blader at A4.
 
-use std::path::{Path, PathBuf};
-
 use crate::common;
+use crate::golden;
 
 use boomsim::design::Design;
 use boomsim::render::plan_sheet::{PT_PER_MM, Paper, plan_pdf, plan_sheet, plan_svg};
@@ -183,86 +182,21 @@ fn a_plan_larger_than_a_page_is_tiled_with_marks() {
     assert!(attr(&svg, "<svg", "width") > 350.0);
 }
 
-const CHANNEL_TOLERANCE: u8 = 16;
-const ALLOWED_SHARE: f64 = 0.002;
-
+/// A page at 2 px per mm, through the crate's one rasteriser.
 fn rasterise(svg: &str) -> image::RgbImage {
-    let mut opt = usvg::Options {
-        font_family: "DejaVu Sans".to_string(),
-        ..usvg::Options::default()
-    };
-    opt.fontdb_mut()
-        .load_font_data(dejavu::sans::regular().to_vec());
-    let tree = usvg::Tree::from_str(svg, &opt).unwrap();
-    // 2 px per mm.
-    let scale = 2.0 * 25.4 / 96.0;
-    let (w, h) = (
-        (tree.size().width() * scale).round() as u32,
-        (tree.size().height() * scale).round() as u32,
-    );
-    let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h).unwrap();
-    pixmap.fill(resvg::tiny_skia::Color::WHITE);
-    resvg::render(
-        &tree,
-        resvg::tiny_skia::Transform::from_scale(scale, scale),
-        &mut pixmap.as_mut(),
-    );
-    let rgb: Vec<u8> = pixmap
-        .data()
-        .chunks(4)
-        .flat_map(|p| [p[0], p[1], p[2]])
-        .collect();
-    image::RgbImage::from_raw(w, h, rgb).unwrap()
-}
-
-fn golden(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"))
+    boomsim::render::plan_sheet::page_rgb(svg, 2.0).expect("the page rasterises")
 }
 
 #[test]
 fn golden_tiled_two_blader_on_a4() {
-    // Pixels of both A4 pages of classic2d-plan at 2 px/mm against the references (a pixel
-    // differs when a channel is more than 16/255 off; at most 0.2% may). UPDATE_GOLDEN=1 writes
-    // them; a missing reference is a failure with CI set, else created.
+    // Pixels of both A4 pages of classic2d-plan at 2 px/mm against the references, through the
+    // one harness at the plan pages' tolerance.
     let d = design("classic2d-plan");
     let b = d.boomerang();
     let sheet = plan_sheet(&d, &b, Paper::A4);
     for (i, page) in sheet.pages.iter().enumerate() {
         let name = format!("plan-classic2d-a4-{}", i + 1);
-        let actual = rasterise(page);
-        let path = golden(&name);
-        let update = std::env::var_os("UPDATE_GOLDEN").is_some();
-        if update || (!path.exists() && std::env::var_os("CI").is_none()) {
-            actual.save(&path).unwrap();
-            eprintln!("wrote {}: open it and check it", path.display());
-            continue;
-        }
-        let reference = image::open(&path)
-            .unwrap_or_else(|e| panic!("{name}: no reference at {} ({e})", path.display()))
-            .to_rgb8();
-        assert_eq!(reference.dimensions(), actual.dimensions(), "{name}: size");
-        let differing = reference
-            .pixels()
-            .zip(actual.pixels())
-            .filter(|(a, b)| {
-                a.0.iter()
-                    .zip(b.0)
-                    .any(|(x, y)| x.abs_diff(y) > CHANNEL_TOLERANCE)
-            })
-            .count();
-        let share = differing as f64 / (actual.width() * actual.height()) as f64;
-        if share > ALLOWED_SHARE {
-            let out = Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join(format!("target/golden/{name}.actual.png"));
-            std::fs::create_dir_all(out.parent().unwrap()).unwrap();
-            actual.save(&out).unwrap();
-            panic!(
-                "{name}: {:.3}% of pixels differ (allowed {:.1}%); actual at {}",
-                100.0 * share,
-                100.0 * ALLOWED_SHARE,
-                out.display()
-            );
-        }
+        golden::assert_matches(&name, &rasterise(page), golden::PLAN_PAGE);
     }
 }
 

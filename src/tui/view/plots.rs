@@ -20,6 +20,7 @@ use ratatui::text::Span;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine, Points};
 use ratatui::widgets::{Block, Widget};
 
+use crate::sim::events::RULES;
 use crate::sim::{Flight, Sample};
 use crate::theme;
 
@@ -81,13 +82,7 @@ fn nice_range(lo: f64, hi: f64, must_include: Option<f64>) -> (f64, f64) {
     if hi - lo < 1e-9 {
         hi = lo + 1.0;
     }
-    let raw = (hi - lo) / 4.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * mag)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * mag);
+    let step = crate::units::nice_step((hi - lo) / 4.0);
     ((lo / step).floor() * step, (hi / step).ceil() * step)
 }
 
@@ -411,10 +406,10 @@ pub struct TopDown<'a> {
     pub look: Look,
 }
 
-/// Accuracy circles (m).
-pub const ACCURACY_RADII_M: [f64; 5] = [2.0, 4.0, 6.0, 8.0, 10.0];
-/// Aussie-round distance lines (m).
-pub const AUSSIE_RADII_M: [f64; 4] = [20.0, 30.0, 40.0, 50.0];
+/// Accuracy circles (m): the rings of the rules ([`RULES`]).
+pub const ACCURACY_RADII_M: [f64; 5] = RULES.ring_radius_m;
+/// Aussie-round distance lines (m): the 20 m minimum and the distance lines of the rules.
+pub const AUSSIE_RADII_M: [f64; 4] = RULES.aussie_lines_m();
 
 /// Screen coordinates of a field point: right = −Y, up = +X.
 fn screen(p: [f64; 3]) -> (f64, f64) {
