@@ -483,6 +483,7 @@ fn draw_series<DB: DrawingBackend>(
         let mut chart = builder.build_cartesian_2d(0.0..t_end, lo..hi)?;
         let mut mesh = chart.configure_mesh();
         style_mesh(&mut mesh, ctx)
+            .x_labels(time_labels(panel, ctx))
             .x_label_formatter(&number)
             .y_label_formatter(&number)
             .y_labels(5)
@@ -509,6 +510,13 @@ fn draw_series<DB: DrawingBackend>(
     draw_separation(&rows[3], ctx, sides, t_end)
 }
 
+/// How many time ticks a panel of the right-hand column takes: one per six small ems of its
+/// width, 3 to 10 (plotters' ten crowded the narrow column).
+fn time_labels<DB: DrawingBackend>(panel: &DrawingArea<DB, Shift>, ctx: &Context<'_>) -> usize {
+    let (w, _) = panel.dim_in_pixel();
+    ((w as f64 / (6.0 * ctx.small_px)) as usize).clamp(3, 10)
+}
+
 /// The last panel: how far apart the two paths are (m) against time, with the 1 m at which the
 /// header says they part marked, so the header's "1 m apart at 2.53 s" can be read off.
 fn draw_separation<DB: DrawingBackend>(
@@ -527,6 +535,7 @@ fn draw_separation<DB: DrawingBackend>(
     let mut chart = chart_builder(panel, ctx, false).build_cartesian_2d(0.0..t_end, 0.0..top)?;
     let mut mesh = chart.configure_mesh();
     style_mesh(&mut mesh, ctx)
+        .x_labels(time_labels(panel, ctx))
         .x_label_formatter(&number)
         .y_label_formatter(&number)
         .y_labels(5)

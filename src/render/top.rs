@@ -339,10 +339,24 @@ fn draw_marks<DB: DrawingBackend>(
             ],
             style,
         ))?;
+        let words = format!("wind {wind:.1} m/s");
+        // A halo of the ground's colour under the words, so a field line they cross breaks
+        // there instead of striking through them.
+        let (px, py) = plot.map_coordinate(&(cx, cy - 0.5 * head));
+        let (w, h) = plot.estimate_text_size(&words, &text)?;
+        let (w, h, pad) = (w as i32, h as i32, ctx.px(2.0));
+        let top = py + ctx.px(4.0);
+        plot.use_screen_coord().draw(&Rectangle::new(
+            [
+                (px - w / 2 - pad, top - pad),
+                (px + w / 2 + pad, top + h + pad),
+            ],
+            ctx.colour(pal.ground).filled(),
+        ))?;
         plot.draw(
             &(EmptyElement::at((cx, cy - 0.5 * head))
                 + Text::new(
-                    format!("wind {wind:.1} m/s"),
+                    words,
                     (0, ctx.px(4.0)),
                     text.pos(Pos::new(HPos::Center, VPos::Top)),
                 )),

@@ -462,3 +462,156 @@ fn built_ins_that_fly_alike_say_so_in_the_header_and_no_other_does() {
     assert_eq!(note("tri3", SimConfig::rigid()), None);
     assert_eq!(note("classic2d", SimConfig::default()), None);
 }
+
+/// A text's box in an SVG document (drawing pixels): plotters writes `x`, `y`, a `dy` for its
+/// vertical anchor and `text-anchor`; the width and height are the bundled font's own layout
+/// box for the text at its size, as plotters measured it when it placed the text.
+#[derive(Debug, Clone)]
+struct TextBox {
+    text: String,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
+impl TextBox {
+    /// The share of the smaller box that `other` covers.
+    fn overlap(&self, other: &TextBox) -> f64 {
+        let span = |a: (f64, f64), b: (f64, f64)| (a.1.min(b.1) - a.0.max(b.0)).max(0.0);
+        let area = |t: &TextBox| (t.x.1 - t.x.0) * (t.y.1 - t.y.0);
+        let common = span(self.x, other.x) * span(self.y, other.y);
+        common / area(self).min(area(other)).max(1.0)
+    }
+}
+
+/// Every unrotated text of `svg` with its box.
+fn text_boxes(svg: &str) -> Vec<TextBox> {
+    use plotters::style::{FontDesc, FontFamily, FontStyle};
+    boomsim::render::font::register();
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let key = format!(" {name}=\"");
+        let at = tag.find(&key)? + key.len();
+        Some(tag[at..at + tag[at..].find('"')?].to_string())
+    };
+    let mut out = Vec::new();
+    for chunk in svg.split("<text").skip(1) {
+        let close = chunk.find('>').expect("a text tag");
+        let tag = &chunk[..close];
+        if tag.contains("transform=") {
+            continue;
+        }
+        let body = &chunk[close + 1..chunk.find("</text>").expect("a closing tag")];
+        let text = body
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&amp;", "&");
+        let num = |name: &str| -> f64 {
+            attr(tag, name)
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("text `{text}` has no number {name}"))
+        };
+        let (x, y, size) = (num("x"), num("y"), num("font-size"));
+        let style = if attr(tag, "font-weight").as_deref() == Some("bold") {
+            FontStyle::Bold
+        } else {
+            FontStyle::Normal
+        };
+        let font = FontDesc::new(FontFamily::Name("sans-serif"), size * 1.24, style);
+        let (w, h) = font.box_size(&text).expect("the bundled font measures");
+        let (w, h) = (w as f64, h as f64);
+        let xs = match attr(tag, "text-anchor").as_deref() {
+            Some("middle") => (x - w / 2.0, x + w / 2.0),
+            Some("end") => (x - w, x),
+            _ => (x, x + w),
+        };
+        let ys = match attr(tag, "dy").as_deref() {
+            Some("0.76em") => (y, y + h),
+            Some("-0.5ex") => (y - h, y),
+            _ => (y - h / 2.0, y + h / 2.0),
+        };
+        out.push(TextBox { text, x: xs, y: ys });
+    }
+    out
+}
+
+/// The pairs of texts in `svg` whose boxes overlap by more than a tenth of the smaller (a
+/// robust measure: the font's layout boxes include its line gap, so touching lines of one
+/// paragraph overlap by a sliver, never by a tenth).
+fn colliding_texts(svg: &str) -> Vec<String> {
+    let boxes = text_boxes(svg);
+    let mut out = Vec::new();
+    for (i, a) in boxes.iter().enumerate() {
+        for b in &boxes[i + 1..] {
+            let share = a.overlap(b);
+            if share > 0.1 {
+                out.push(format!(
+                    "`{}` and `{}` ({:.0}%)",
+                    a.text,
+                    b.text,
+                    100.0 * share
+                ));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+#[ignore = "fails today: at a 3.4 in column the 3-D figure's ring labels `2 m` and `4 m` overlap \
+            (found by this check, not yet fixed); run with --ignored"]
+fn no_figure_draws_a_text_over_another() {
+    // Every flight figure of the three built-ins (and hex6 with the wake, whose angles and
+    // labels move), the compare figure, on screen and at a column's width: no text's box covers
+    // another's (tick labels, marks' labels, the field's ring labels, the wind, the legends).
+    let mut checked = 0;
+    for (name, config) in [
+        ("classic2d", SimConfig::default()),
+        ("tri3", SimConfig::default()),
+        (
+            "hex6",
+            SimConfig {
+                inflow: Inflow::Momentum,
+                ..SimConfig::default()
+            },
+        ),
+    ] {
+        let flown = Flown::new(name, config);
+        let report = flown.report();
+        for options in [FigureOptions::default(), FigureOptions::printed(COLUMN)] {
+            let mut svgs: Vec<(String, String)> = Figure::ALL
+                .iter()
+                .map(|f| {
+                    let svg = report.figure(*f).svg(&options).expect("draws");
+                    (f.name().to_string(), svg)
+                })
+                .collect();
+            let comparison = flown.comparison();
+            let compare = CompareReport {
+                design_name: &flown.design.name,
+                boomerang: &flown.boomerang,
+                throw: &flown.throw,
+                comparison: &comparison,
+            };
+            svgs.push(("compare".to_string(), compare.svg(&options).expect("draws")));
+            for (figure, svg) in &svgs {
+                let found = colliding_texts(svg);
+                assert!(
+                    found.is_empty(),
+                    "{name} {figure} at {}×{}: texts drawn over each other: {}",
+                    options.width_px,
+                    options.height_px,
+                    found.join("; ")
+                );
+                checked += text_boxes(svg).len();
+            }
+        }
+    }
+    assert!(checked > 500, "only {checked} texts measured");
+}
+
+#[test]
+fn the_label_check_sees_two_texts_on_one_spot() {
+    let svg = r#"<svg><text x="100" y="100" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">landing</text><text x="120" y="110" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">catch</text><text x="100" y="400" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">range</text></svg>"#;
+    let found = colliding_texts(svg);
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(found[0].starts_with("`landing` and `catch`"), "{found:?}");
+}
