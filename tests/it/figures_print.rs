@@ -7,12 +7,10 @@ use crate::common;
 
 use boomsim::design::{Boomerang, Design};
 use boomsim::design::{Param, Tuning};
-use boomsim::render::FigureSize;
-use boomsim::render::map::{MapFigure, render_map_pdf, render_map_svg};
-use boomsim::render::scatter::{ScatterFigure, render_scatter_pdf, render_scatter_svg};
+use boomsim::render::map::MapFigure;
+use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{
-    CompareReport, Figure, FigureOptions, FlightReport, PrintedSize, render_compare_pdf,
-    render_compare_svg, render_pdf, render_svg,
+    CompareReport, Figure, FigureOptions, FigureSize, FlightReport, PrintedSize, Render,
 };
 use boomsim::sim::batch::{
     Axis, Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
@@ -146,8 +144,14 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         assert!((h - 2.55 * 72.0).abs() < 0.25, "{name}: page {h} pt high");
     };
     for f in Figure::ALL {
-        let svg = render_svg(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
-        let pdf = render_pdf(f, &report, &options).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let svg = report
+            .figure(f)
+            .svg(&options)
+            .unwrap_or_else(|e| panic!("{f}: {e}"));
+        let pdf = report
+            .figure(f)
+            .pdf(&options)
+            .unwrap_or_else(|e| panic!("{f}: {e}"));
         check(f.name(), &svg, &pdf);
     }
     let comparison = flown.comparison();
@@ -157,8 +161,8 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         throw: &flown.throw,
         comparison: &comparison,
     };
-    let svg = render_compare_svg(&compare, &options).expect("draws");
-    let pdf = render_compare_pdf(&compare, &options).expect("draws");
+    let svg = compare.svg(&options).expect("draws");
+    let pdf = compare.pdf(&options).expect("draws");
     check("compare", &svg, &pdf);
     // The map and the scatter, flown small.
     let size = FigureSize::Printed(COLUMN);
@@ -193,8 +197,8 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         config: &flown.config,
         map: &map,
     };
-    let svg = render_map_svg(&figure, size).expect("draws");
-    let pdf = render_map_pdf(&figure, size).expect("draws");
+    let svg = figure.svg(&size).expect("draws");
+    let pdf = figure.pdf(&size).expect("draws");
     check("map", &svg, &pdf);
     let sim = Simulator::new(&flown.boomerang, &flown.config).expect("flies");
     let spec = Forgiveness {
@@ -210,11 +214,14 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         stats: &stats,
         base: &flown.flight,
     };
-    let svg = render_scatter_svg(&figure, size).expect("draws");
-    let pdf = render_scatter_pdf(&figure, size).expect("draws");
+    let svg = figure.svg(&size).expect("draws");
+    let pdf = figure.pdf(&size).expect("draws");
     check("scatter", &svg, &pdf);
     // A screen figure says its size in pixels, as before.
-    let screen = render_svg(Figure::Top, &report, &FigureOptions::default()).expect("draws");
+    let screen = report
+        .figure(Figure::Top)
+        .svg(&FigureOptions::default())
+        .expect("draws");
     assert_eq!(svg_attribute(&screen, "width"), "1200");
 }
 
@@ -263,7 +270,10 @@ fn no_figure_sets_a_minus_sign_as_a_hyphen() {
         let mut svgs: Vec<(String, String)> = Figure::ALL
             .iter()
             .map(|f| {
-                let svg = render_svg(*f, &report, &FigureOptions::default()).expect("draws");
+                let svg = report
+                    .figure(*f)
+                    .svg(&FigureOptions::default())
+                    .expect("draws");
                 (f.name().to_string(), svg)
             })
             .collect();
@@ -276,7 +286,7 @@ fn no_figure_sets_a_minus_sign_as_a_hyphen() {
         };
         svgs.push((
             "compare".to_string(),
-            render_compare_svg(&compare, &FigureOptions::default()).expect("draws"),
+            compare.svg(&FigureOptions::default()).expect("draws"),
         ));
         for (figure, svg) in &svgs {
             for t in texts(svg) {
@@ -304,9 +314,15 @@ fn a_figure_flown_with_the_arm_wake_names_it() {
     let without = Flown::new("hex6", SimConfig::default());
     for f in Figure::ALL {
         let named = |flown: &Flown| {
-            texts(&render_svg(f, &flown.report(), &FigureOptions::default()).expect("draws"))
-                .iter()
-                .any(|t| t.contains("arm wake: momentum inflow"))
+            texts(
+                &flown
+                    .report()
+                    .figure(f)
+                    .svg(&FigureOptions::default())
+                    .expect("draws"),
+            )
+            .iter()
+            .any(|t| t.contains("arm wake: momentum inflow"))
         };
         assert!(named(&with), "{f} with the arm wake does not name it");
         assert!(!named(&without), "{f} without the arm wake names it");
@@ -319,13 +335,17 @@ fn a_figure_flown_with_the_arm_wake_names_it() {
         throw: &with.throw,
         comparison: &comparison,
     };
-    let svg = render_compare_svg(&compare, &FigureOptions::default()).expect("draws");
+    let svg = compare.svg(&FigureOptions::default()).expect("draws");
     let all = texts(&svg).join("\n");
     assert!(all.contains("no arm wake"), "{all}");
     assert!(all.contains("arm wake: moment"), "{all}");
     // The rigid body and a preset other than coarse are named too.
     let rigid = Flown::new("classic2d", SimConfig::rigid());
-    let svg = render_svg(Figure::Top, &rigid.report(), &FigureOptions::default()).expect("draws");
+    let svg = rigid
+        .report()
+        .figure(Figure::Top)
+        .svg(&FigureOptions::default())
+        .expect("draws");
     assert!(texts(&svg).iter().any(|t| t.contains("rigid body")));
 }
 
@@ -416,8 +436,11 @@ fn built_ins_that_fly_alike_say_so_in_the_header_and_no_other_does() {
     }
     let note = |name: &str, config: SimConfig| {
         let flown = Flown::new(name, config);
-        let svg =
-            render_svg(Figure::Top, &flown.report(), &FigureOptions::default()).expect("draws");
+        let svg = flown
+            .report()
+            .figure(Figure::Top)
+            .svg(&FigureOptions::default())
+            .expect("draws");
         texts(&svg)
             .into_iter()
             .map(|t| t.replace("&apos;", "'"))
@@ -438,4 +461,157 @@ fn built_ins_that_fly_alike_say_so_in_the_header_and_no_other_does() {
     assert_eq!(note("tri3", wake), None);
     assert_eq!(note("tri3", SimConfig::rigid()), None);
     assert_eq!(note("classic2d", SimConfig::default()), None);
+}
+
+/// A text's box in an SVG document (drawing pixels): plotters writes `x`, `y`, a `dy` for its
+/// vertical anchor and `text-anchor`; the width and height are the bundled font's own layout
+/// box for the text at its size, as plotters measured it when it placed the text.
+#[derive(Debug, Clone)]
+struct TextBox {
+    text: String,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
+impl TextBox {
+    /// The share of the smaller box that `other` covers.
+    fn overlap(&self, other: &TextBox) -> f64 {
+        let span = |a: (f64, f64), b: (f64, f64)| (a.1.min(b.1) - a.0.max(b.0)).max(0.0);
+        let area = |t: &TextBox| (t.x.1 - t.x.0) * (t.y.1 - t.y.0);
+        let common = span(self.x, other.x) * span(self.y, other.y);
+        common / area(self).min(area(other)).max(1.0)
+    }
+}
+
+/// Every unrotated text of `svg` with its box.
+fn text_boxes(svg: &str) -> Vec<TextBox> {
+    use plotters::style::{FontDesc, FontFamily, FontStyle};
+    boomsim::render::font::register();
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let key = format!(" {name}=\"");
+        let at = tag.find(&key)? + key.len();
+        Some(tag[at..at + tag[at..].find('"')?].to_string())
+    };
+    let mut out = Vec::new();
+    for chunk in svg.split("<text").skip(1) {
+        let close = chunk.find('>').expect("a text tag");
+        let tag = &chunk[..close];
+        if tag.contains("transform=") {
+            continue;
+        }
+        let body = &chunk[close + 1..chunk.find("</text>").expect("a closing tag")];
+        let text = body
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&amp;", "&");
+        let num = |name: &str| -> f64 {
+            attr(tag, name)
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("text `{text}` has no number {name}"))
+        };
+        let (x, y, size) = (num("x"), num("y"), num("font-size"));
+        let style = if attr(tag, "font-weight").as_deref() == Some("bold") {
+            FontStyle::Bold
+        } else {
+            FontStyle::Normal
+        };
+        let font = FontDesc::new(FontFamily::Name("sans-serif"), size * 1.24, style);
+        let (w, h) = font.box_size(&text).expect("the bundled font measures");
+        let (w, h) = (w as f64, h as f64);
+        let xs = match attr(tag, "text-anchor").as_deref() {
+            Some("middle") => (x - w / 2.0, x + w / 2.0),
+            Some("end") => (x - w, x),
+            _ => (x, x + w),
+        };
+        let ys = match attr(tag, "dy").as_deref() {
+            Some("0.76em") => (y, y + h),
+            Some("-0.5ex") => (y - h, y),
+            _ => (y - h / 2.0, y + h / 2.0),
+        };
+        out.push(TextBox { text, x: xs, y: ys });
+    }
+    out
+}
+
+/// The pairs of texts in `svg` whose boxes overlap by more than a tenth of the smaller (a
+/// robust measure: the font's layout boxes include its line gap, so touching lines of one
+/// paragraph overlap by a sliver, never by a tenth).
+fn colliding_texts(svg: &str) -> Vec<String> {
+    let boxes = text_boxes(svg);
+    let mut out = Vec::new();
+    for (i, a) in boxes.iter().enumerate() {
+        for b in &boxes[i + 1..] {
+            let share = a.overlap(b);
+            if share > 0.1 {
+                out.push(format!(
+                    "`{}` and `{}` ({:.0}%)",
+                    a.text,
+                    b.text,
+                    100.0 * share
+                ));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+#[ignore = "fails today: at a 3.4 in column the 3-D figure's ring labels `2 m` and `4 m` overlap \
+            (found by this check, not yet fixed); run with --ignored"]
+fn no_figure_draws_a_text_over_another() {
+    // Every flight figure of the three built-ins (and hex6 with the wake, whose angles and
+    // labels move), the compare figure, on screen and at a column's width: no text's box covers
+    // another's (tick labels, marks' labels, the field's ring labels, the wind, the legends).
+    let mut checked = 0;
+    for (name, config) in [
+        ("classic2d", SimConfig::default()),
+        ("tri3", SimConfig::default()),
+        (
+            "hex6",
+            SimConfig {
+                inflow: Inflow::Momentum,
+                ..SimConfig::default()
+            },
+        ),
+    ] {
+        let flown = Flown::new(name, config);
+        let report = flown.report();
+        for options in [FigureOptions::default(), FigureOptions::printed(COLUMN)] {
+            let mut svgs: Vec<(String, String)> = Figure::ALL
+                .iter()
+                .map(|f| {
+                    let svg = report.figure(*f).svg(&options).expect("draws");
+                    (f.name().to_string(), svg)
+                })
+                .collect();
+            let comparison = flown.comparison();
+            let compare = CompareReport {
+                design_name: &flown.design.name,
+                boomerang: &flown.boomerang,
+                throw: &flown.throw,
+                comparison: &comparison,
+            };
+            svgs.push(("compare".to_string(), compare.svg(&options).expect("draws")));
+            for (figure, svg) in &svgs {
+                let found = colliding_texts(svg);
+                assert!(
+                    found.is_empty(),
+                    "{name} {figure} at {}×{}: texts drawn over each other: {}",
+                    options.width_px,
+                    options.height_px,
+                    found.join("; ")
+                );
+                checked += text_boxes(svg).len();
+            }
+        }
+    }
+    assert!(checked > 500, "only {checked} texts measured");
+}
+
+#[test]
+fn the_label_check_sees_two_texts_on_one_spot() {
+    let svg = r#"<svg><text x="100" y="100" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">landing</text><text x="120" y="110" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">catch</text><text x="100" y="400" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">range</text></svg>"#;
+    let found = colliding_texts(svg);
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(found[0].starts_with("`landing` and `catch`"), "{found:?}");
 }
