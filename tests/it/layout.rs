@@ -16,11 +16,6 @@ const KNOWN_CYCLES: &[(&str, &[&str])] = &[];
 
 const MAX_LINES: usize = 1000;
 
-/// Folders whose face (`mod.rs`) holds only `mod` lines, `pub use` and docs: no file inside
-/// imports an item the face itself defines (an arrow back up). One folder a line, so each branch
-/// that cleans a folder adds one.
-const CLEAN_FOLDERS: &[&str] = &["render"];
-
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for entry in std::fs::read_dir(dir).expect("src/ is readable") {
         let path = entry.expect("an entry").path();
@@ -168,160 +163,6 @@ fn cycles(edges: &BTreeSet<(String, String)>) -> Vec<Vec<String>> {
     out.into_iter().collect()
 }
 
-/// The paths a `use` tree names, braces expanded: `super::{a::B, c}` gives `super::a::B` and
-/// `super::c` (the edges above read paths one `::` at a time and stop at a brace).
-fn expand_use(tree: &str) -> Vec<String> {
-    let tree = tree.trim();
-    let Some(open) = tree.find('{') else {
-        return vec![tree.to_string()];
-    };
-    let prefix = &tree[..open];
-    let close = tree.rfind('}').filter(|c| *c > open).unwrap_or(tree.len());
-    let inner = &tree[open + 1..close];
-    let (mut depth, mut start, mut parts) = (0, 0, Vec::new());
-    for (i, c) in inner.char_indices() {
-        match c {
-            '{' => depth += 1,
-            '}' => depth -= 1,
-            ',' if depth == 0 => {
-                parts.push(&inner[start..i]);
-                start = i + 1;
-            }
-            _ => {}
-        }
-    }
-    parts.push(&inner[start..]);
-    parts
-        .into_iter()
-        .filter(|p| !p.trim().is_empty())
-        .flat_map(expand_use)
-        .map(|p| format!("{prefix}{p}"))
-        .collect()
-}
-
-/// Every path `code` names, `use` trees expanded, resolved from the crate root.
-fn all_paths(code: &str, here: &[String], is_dir_module: bool) -> Vec<Vec<String>> {
-    let mut text = code.to_string();
-    let mut open: Option<String> = None;
-    for line in code.lines() {
-        let t = line.trim_start();
-        let t = ["pub(crate) ", "pub(super) ", "pub "]
-            .iter()
-            .find_map(|p| t.strip_prefix(p))
-            .unwrap_or(t);
-        if open.is_none()
-            && let Some(rest) = t.strip_prefix("use ")
-        {
-            open = Some(rest.to_string());
-        } else if let Some(stmt) = open.as_mut() {
-            stmt.push_str(line.trim());
-        }
-        if let Some(stmt) = open.take_if(|s| s.contains(';')) {
-            let tree = &stmt[..stmt.find(';').expect("contains one")];
-            if tree.contains('{') {
-                text.push('\n');
-                text.push_str(&expand_use(tree).join("\n"));
-            }
-        }
-    }
-    paths_in(&text, here, is_dir_module)
-}
-
-/// The items a face defines itself (not its `pub use`): its top-level `struct`, `enum`, `fn`,
-/// `const`, `static`, `type` and `trait` names.
-fn defined_in(face: &str) -> BTreeSet<String> {
-    let code = face.split("#[cfg(test)]").next().unwrap_or_default();
-    code.lines()
-        .filter(|l| !l.starts_with(' ') && !l.starts_with('\t'))
-        .filter_map(|l| {
-            let l = l
-                .strip_prefix("pub(crate) ")
-                .or_else(|| l.strip_prefix("pub(super) "))
-                .unwrap_or(l);
-            let words: Vec<&str> = l.split_whitespace().collect();
-            let words = if words.first() == Some(&"pub") {
-                &words[1..]
-            } else {
-                &words[..]
-            };
-            let kinds = ["struct", "enum", "fn", "const", "static", "type", "trait"];
-            match words {
-                [kind, name, ..] if kinds.contains(kind) => Some(
-                    name.chars()
-                        .take_while(|c| c.is_alphanumeric() || *c == '_')
-                        .collect(),
-                ),
-                _ => None,
-            }
-        })
-        .collect()
-}
-
-/// The arrows back up in `folder` (a path under `src`): files inside it naming an item its face
-/// defines, as `file: path`.
-fn arrows_back_up(src: &Path, folder: &str) -> Vec<String> {
-    let dir = src.join(folder);
-    let face = std::fs::read_to_string(dir.join("mod.rs")).expect("the folder has a mod.rs");
-    let defined = defined_in(&face);
-    let top: Vec<String> = folder.split('/').map(str::to_string).collect();
-    let mut files = Vec::new();
-    rust_files(&dir, &mut files);
-    let mut found = Vec::new();
-    for file in files {
-        let name = file.file_name().unwrap_or_default().to_string_lossy();
-        if file == dir.join("mod.rs") || name == "tests.rs" {
-            continue;
-        }
-        let text = std::fs::read_to_string(&file).expect("readable");
-        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
-        let here = module_of(src, &file);
-        for path in all_paths(code, &here, name == "mod.rs") {
-            let up = path.len() > top.len()
-                && path[..top.len()] == top[..]
-                && defined.contains(&path[top.len()]);
-            if up {
-                found.push(format!("{}: {}", file.display(), path.join("::")));
-            }
-        }
-    }
-    found
-}
-
-#[test]
-fn clean_faces_define_nothing_their_children_import() {
-    let found: Vec<String> = CLEAN_FOLDERS
-        .iter()
-        .flat_map(|f| arrows_back_up(&src(), f))
-        .collect();
-    assert!(
-        found.is_empty(),
-        "children importing what their folder's face defines (move it to a room of its own):\n{}",
-        found.join("\n")
-    );
-}
-
-#[test]
-fn the_face_check_sees_an_arrow_back_up() {
-    // A face that defines a type its child imports, through a brace group, fails; one that only
-    // re-exports the child's type does not.
-    let dir = tempfile::tempdir().expect("a temporary folder");
-    let src = dir.path().join("src");
-    std::fs::create_dir_all(src.join("room")).expect("folders");
-    std::fs::write(src.join("lib.rs"), "pub mod room;\n").expect("written");
-    std::fs::write(
-        src.join("room/mod.rs"),
-        "mod a;\nmod b;\npub use b::Other;\npub struct Thing;\n",
-    )
-    .expect("written");
-    std::fs::write(src.join("room/a.rs"), "use super::{b::Other, Thing};\n").expect("written");
-    std::fs::write(src.join("room/b.rs"), "pub struct Other;\n").expect("written");
-    let found = arrows_back_up(&src, "room");
-    assert_eq!(found.len(), 1, "{found:?}");
-    assert!(found[0].ends_with("room::Thing"), "{found:?}");
-    std::fs::write(src.join("room/a.rs"), "use super::Other;\n").expect("written");
-    assert!(arrows_back_up(&src, "room").is_empty());
-}
-
 fn known(folder: &str, component: &[String]) -> bool {
     KNOWN_CYCLES.iter().any(|(f, c)| {
         *f == folder && c.len() == component.len() && c.iter().zip(component).all(|(a, b)| a == b)
@@ -429,7 +270,7 @@ fn no_command_imports_another() {
 /// never import an item the face itself defines (an arrow back up, tying parent and child both
 /// ways). An item the face re-exports (`pub use child::X`) is the child's, not the face's. Each
 /// helper's folders are one line here.
-const CLEAN_FOLDERS: &[&str] = &["aero", "design", "dynamics", "sim", "sim/batch"];
+const CLEAN_FOLDERS: &[&str] = &["aero", "design", "dynamics", "render", "sim", "sim/batch"];
 
 /// The names of the items `code` defines at its top level (a line that starts at column 0 with
 /// an item keyword, after any visibility): `pub use` and `mod` lines define nothing.
