@@ -23,6 +23,12 @@ after=$(realpath "$2")
 here=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Both run as `boomsim` (clap's usage line names the binary's file).
+mkdir -p "$work/bin/before" "$work/bin/after"
+cp "$before" "$work/bin/before/boomsim"
+cp "$after" "$work/bin/after/boomsim"
+before=$work/bin/before/boomsim
+after=$work/bin/after/boomsim
 
 # One command a line, the arguments after `boomsim`. A line may set up files first with the
 # `design new --out new.toml` that the next line uses: each line runs in a fresh folder where
