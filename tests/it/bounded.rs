@@ -250,3 +250,31 @@ fn a_dud_at_the_feet_fell_short_and_is_not_a_return() {
     // Past the minimum now, but down at its farthest point: it does not come back (issue 27).
     assert_eq!(json["summary"]["outcome"]["kind"], "not_back");
 }
+
+/// A map whose two axes both tune the design makes every cell a design of its own. It held one
+/// simulator (about 60 KB) a cell until the map was done: 14,400 cells took 870 MB, and the
+/// largest map allowed (a million cells) would take some 60 GB. Now each cell builds its own
+/// as it flies, so the same map runs in a few megabytes: here under a 700 MB address-space limit
+/// (`ulimit -v`), which the old code broke at about 390 MB of it, aborting.
+#[test]
+fn a_map_over_two_tuning_axes_holds_one_design_a_thread_not_one_a_cell() {
+    let bin = assert_cmd::cargo::cargo_bin("boomsim");
+    let script = format!(
+        "ulimit -v 700000 && exec '{}' map --x dingle.twist=-4:4:120 --y lift.twist=-4:4:120 \
+         --height 0.3 --speed 8 --format csv",
+        bin.display()
+    );
+    let out = std::process::Command::new("sh")
+        .args(["-c", &script])
+        .output()
+        .expect("sh runs");
+    assert!(
+        out.status.success(),
+        "the map ran out of memory or failed: {:?}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8(out.stdout).unwrap();
+    // A header and one row a cell.
+    assert_eq!(csv.lines().count(), 1 + 120 * 120);
+}

@@ -355,33 +355,62 @@ pub fn compute_map(
         }
         t
     };
-    let simulators: Vec<Option<Result<Simulator, SimError>>> = (0..variants)
-        .into_par_iter()
-        .map(|v| {
-            if !needed[v] {
-                return None;
-            }
-            // A representative cell of the variant gives its tuning.
-            let (ix, iy) = match (tuned_x, tuned_y) {
-                (false, false) => (0, 0),
-                (true, false) => (v, 0),
-                (false, true) => (0, v),
-                (true, true) => cell_at(v),
-            };
-            let t = cell_tuning(ix, iy);
-            if t.is_zero() {
-                return Some(Simulator::new(&design.boomerang(), config));
-            }
-            // A shape the design refuses (arms overlapping at the hub, …) fails its cells.
-            Some(match design.try_tuned(&t) {
-                Ok(tuned) => Simulator::new(&tuned.boomerang(), config),
-                Err(e) => Err(SimError::Body {
-                    design: design.name.clone(),
-                    reason: e.to_string(),
-                }),
+    // The simulator of variant `v` (a tuned design flown with `config`).
+    let build = |v: usize| -> Result<Simulator, SimError> {
+        // A representative cell of the variant gives its tuning.
+        let (ix, iy) = match (tuned_x, tuned_y) {
+            (false, false) => (0, 0),
+            (true, false) => (v, 0),
+            (false, true) => (0, v),
+            (true, true) => cell_at(v),
+        };
+        let t = cell_tuning(ix, iy);
+        if t.is_zero() {
+            return Simulator::new(&design.boomerang(), config);
+        }
+        // A shape the design refuses (arms overlapping at the hub, …) fails its cells.
+        match design.try_tuned(&t) {
+            Ok(tuned) => Simulator::new(&tuned.boomerang(), config),
+            Err(e) => Err(SimError::Body {
+                design: design.name.clone(),
+                reason: e.to_string(),
+            }),
+        }
+    };
+    // When both axes tune the design, every cell is a variant of its own: a simulator is some
+    // 60 KB, so holding one a cell would take tens of gigabytes at the largest map allowed
+    // (MAX_CELLS). Then each variant's work is taken as it is built, the simulator dropped, and
+    // each cell builds its own again when it flies (the same simulator: building is
+    // deterministic), so memory stays at one simulator a thread. Otherwise the variants are at
+    // most one an axis value and are kept.
+    let kept = !(tuned_x && tuned_y);
+    let simulators: Vec<Option<Result<Simulator, SimError>>> = if kept {
+        (0..variants)
+            .into_par_iter()
+            .map(|v| needed[v].then(|| build(v)))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let evaluations: Vec<Option<f64>> = if kept {
+        simulators
+            .iter()
+            .map(|s| {
+                s.as_ref()
+                    .and_then(|r| r.as_ref().ok())
+                    .map(Simulator::flight_evaluations)
             })
-        })
-        .collect();
+            .collect()
+    } else {
+        (0..variants)
+            .into_par_iter()
+            .map(|v| {
+                needed[v]
+                    .then(|| build(v).ok().map(|s| s.flight_evaluations()))
+                    .flatten()
+            })
+            .collect()
+    };
     // Settings refused for the design itself are an error of the whole map, not of a cell.
     if !tuned_x
         && !tuned_y
@@ -396,9 +425,9 @@ pub fn compute_map(
     let (mut work, mut per_flight) = (0.0_f64, 0.0_f64);
     for &i in &indices {
         let (ix, iy) = cell_at(i);
-        if let Some(Ok(sim)) = &simulators[variant_of(ix, iy)] {
-            work += spec.flights_per_cell() as f64 * sim.flight_evaluations();
-            per_flight = per_flight.max(sim.flight_evaluations());
+        if let Some(evaluations) = evaluations[variant_of(ix, iy)] {
+            work += spec.flights_per_cell() as f64 * evaluations;
+            per_flight = per_flight.max(evaluations);
         }
     }
     check_command_work(
@@ -429,9 +458,18 @@ pub fn compute_map(
                     p.set(&mut t, v);
                 }
             }
-            let sim = simulators[variant_of(ix, iy)]
-                .as_ref()
-                .expect("every variant a shard's cells use is built");
+            let own;
+            let sim = if kept {
+                simulators[variant_of(ix, iy)]
+                    .as_ref()
+                    .expect("every variant a shard's cells use is built")
+            } else {
+                if control.cancelled() {
+                    return None;
+                }
+                own = build(variant_of(ix, iy));
+                &own
+            };
             let flight = fly_cell(sim, &t, spec, control)?;
             Some(MapCell {
                 index: i,
