@@ -280,7 +280,7 @@ impl EventArgs {
 const RETHROW_S: Limits = Limits::closed(0.0, 60.0);
 
 /// The event options of a `--rethrow` as given (`simulate`, `scatter` and `solve` read it),
-/// checked against [`RETHROW_S`].
+/// checked against `RETHROW_S`.
 pub fn event_options(rethrow: Option<f64>) -> Result<EventOptions> {
     let mut o = EventOptions::default();
     if let Some(r) = rethrow {

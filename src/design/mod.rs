@@ -9,11 +9,11 @@
 //! can change ([`Param`](crate::design::Param): the throw's parameters, the tuning of one arm or of all, and the
 //! [`shape`](crate::design::shape) of the design file: its plan form and weights, which cut the arms again).
 //!
-//! The rooms, from the bottom up: [`file`] (the format) and [`element`] (arms and foil
-//! elements) → [`shape`] (the shape registry over a file) and `tuning` (the arm adjustments) →
-//! [`blueprint`] (the file as read, with its shape values set) → [`validated`] (the [`Design`])
-//! → `mass` and [`cut`] (a blueprint cut into a design) → `tuned` (a design tuned and reshaped)
-//! → [`params`] (every parameter as users type it), `writer` and [`starter`]. Each imports only
+//! The rooms, from the bottom up: [`file`](crate::design::file) (the format) and [`element`](crate::design::element) (arms and foil
+//! elements) → [`shape`](crate::design::shape) (the shape registry over a file) and `tuning` (the arm adjustments) →
+//! [`blueprint`](crate::design::blueprint) (the file as read, with its shape values set) → [`validated`](crate::design::validated) (the [`Design`](crate::design::Design))
+//! → `mass` and [`cut`](crate::design::cut) (a blueprint cut into a design) → `tuned` (a design tuned and reshaped)
+//! → [`params`](crate::design::params) (every parameter as users type it), `writer` and [`starter`](crate::design::starter). Each imports only
 //! rooms below it; this face holds only `mod` lines and `pub use`.
 
 pub mod blueprint;

@@ -1,22 +1,22 @@
 //! Figures of a flight, drawn with plotters into in-memory images (PNG pixels, SVG text, PDF).
 //!
-//! Seven figures of a flight ([`Figure`]): the flight in 3-D over the competition field, the
+//! Seven figures of a flight ([`Figure`](crate::render::Figure)): the flight in 3-D over the competition field, the
 //! reported angles, spin and speed, the top-down path, the side view (height against downrange
 //! distance), height against time, and the boomerang's plan form; besides them the compare
 //! figure, the map, the scatter and the solid. Each carries a header naming the design and the
 //! throw and a line with the flight summary.
 //!
-//! Everything that decides what a figure looks like is in [`FigureOptions`]: size, the 3-D view,
-//! the colours ([`Palette`], from [`crate::theme`] by default) and the field marks
-//! ([`FieldMarks`]). Text is drawn with DejaVu Sans compiled into the binary (registered once,
-//! see [`font`]), never a font of the machine, so the same input gives the same pixels
+//! Everything that decides what a figure looks like is in [`FigureOptions`](crate::render::FigureOptions): size, the 3-D view,
+//! the colours ([`Palette`](crate::render::Palette), from [`crate::theme`] by default) and the field marks
+//! ([`FieldMarks`](crate::render::FieldMarks)). Text is drawn with DejaVu Sans compiled into the binary (registered once,
+//! see [`font`](crate::render::font)), never a font of the machine, so the same input gives the same pixels
 //! everywhere. This module does no file I/O: the caller writes the bytes.
 //!
-//! How the rooms fit: what a figure is drawn from (`report`: [`FlightReport`],
-//! [`CompareReport`]; the map, scatter and solid have their own), how it looks (`options`,
-//! `size`, `palette`), and the one trait that draws it ([`Render`], in `output`: each figure
+//! How the rooms fit: what a figure is drawn from (`report`: [`FlightReport`](crate::render::FlightReport),
+//! [`CompareReport`](crate::render::CompareReport); the map, scatter and solid have their own), how it looks (`options`,
+//! `size`, `palette`), and the one trait that draws it ([`Render`](crate::render::Render), in `output`: each figure
 //! draws itself once as SVG, and `rgb`, `png`, `svg` and `pdf` come from that one drawing, made
-//! by [`vector`]). A flight's figures are [`FlightReport::figure`] (`flight`). The drawing
+//! by [`vector`](crate::render::vector)). A flight's figures are [`FlightReport::figure`](crate::render::FlightReport::figure) (`flight`). The drawing
 //! helpers sit below the figures that use them: `context` (sizes and styles), `legend` (the
 //! header, legend rows, the time key), `lines` (dashes), `marks`, `ticks`, `placement` (labels
 //! clear of the path and of each other), `field` (the ground and its circles) and `charts`. This
