@@ -1,9 +1,12 @@
 //! The plan triangulated on a square grid (marching squares) and raised to the profile's height:
-//! see the parent module for the method.
+//! see the parent module for the method. [`Heightfield::build`] is here, where the carving is.
 
 use std::collections::HashMap;
 
-use super::{EdgeKind, Heightfield, PlanShape, Profile};
+use super::error::{CELL_M, MAX_TRIANGLES, SolidError};
+use super::heightfield::Heightfield;
+use super::plan::{EdgeKind, PlanShape};
+use super::profile::Profile;
 use crate::design::plan_form::inside;
 
 /// The shapes' summed area (m²): at least the plan's.
@@ -393,5 +396,21 @@ pub fn carve(shapes: &[PlanShape], profile: &Profile, cell: f64) -> Heightfield 
         heights_m,
         triangles: b.triangles,
         outline: b.outline,
+    }
+}
+
+impl Heightfield {
+    /// Carves `shapes` to `profile`, refusing a mesh of more than [`MAX_TRIANGLES`] before
+    /// building it.
+    pub fn build(shapes: &[PlanShape], profile: &Profile) -> Result<Heightfield, SolidError> {
+        let estimate = estimate_triangles(shapes, CELL_M);
+        if estimate > MAX_TRIANGLES {
+            return Err(SolidError::TooLarge {
+                estimate,
+                area_cm2: area_m2(shapes) * 1e4,
+                limit: MAX_TRIANGLES,
+            });
+        }
+        Ok(carve(shapes, profile, CELL_M))
     }
 }
