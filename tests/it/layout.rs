@@ -283,6 +283,7 @@ const CLEAN_FOLDERS: &[&str] = &[
     "sim",
     "sim/batch",
     "sim/rigid",
+    "sim/solve",
     "tui",
     "tui/view",
 ];

@@ -2,7 +2,7 @@
 //! simplices while it improves (see [`super`]'s method). It works in the box's unwrapped
 //! coordinates; each point it flies is put into the box by [`Search::eval`].
 
-use super::Search;
+use super::search::Search;
 
 impl Search<'_> {
     /// One Nelder–Mead run from `x0` with initial steps `steps` (scaled units).
