@@ -270,7 +270,15 @@ fn no_command_imports_another() {
 /// never import an item the face itself defines (an arrow back up, tying parent and child both
 /// ways). An item the face re-exports (`pub use child::X`) is the child's, not the face's. Each
 /// helper's folders are one line here.
-const CLEAN_FOLDERS: &[&str] = &["aero", "design", "dynamics", "render", "sim", "sim/batch"];
+const CLEAN_FOLDERS: &[&str] = &[
+    "aero",
+    "design",
+    "dynamics",
+    "render",
+    "sim",
+    "sim/batch",
+    "tui/app",
+];
 
 /// The names of the items `code` defines at its top level (a line that starts at column 0 with
 /// an item keyword, after any visibility): `pub use` and `mod` lines define nothing.

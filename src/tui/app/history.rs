@@ -1,7 +1,8 @@
-//! Undo and redo: every change of the throw, the tuning or the settings is recorded with the
-//! state before it, and what it did to the return is said once the flight is re-simulated.
+//! Undo and redo ([`History`]): every change of the throw, the tuning or the settings is recorded
+//! with the state before it; undo gives that state back and keeps the one it leaves for redo.
+//! (What a change did to the return is said once the flight is re-simulated: the model's
+//! `changed`.)
 
-use super::App;
 use super::state::State;
 
 /// One recorded change: the state before it, and what it was.
@@ -14,11 +15,19 @@ pub(super) struct Change {
 /// How many changes undo remembers.
 const UNDO_DEPTH: usize = 1000;
 
-impl App {
-    /// Records the state before a change, for undo.
-    pub(super) fn record(&mut self, what: &str) {
+/// The changes that can be undone, and those undone that can be redone.
+#[derive(Debug, Clone, Default)]
+pub(super) struct History {
+    undo: Vec<Change>,
+    redo: Vec<Change>,
+}
+
+impl History {
+    /// Records `before`, the state before a change named `what`, for undo; a new change forgets
+    /// what could be redone.
+    pub(super) fn record(&mut self, before: State, what: &str) {
         self.undo.push(Change {
-            before: self.state(),
+            before,
             what: what.to_string(),
         });
         if self.undo.len() > UNDO_DEPTH {
@@ -27,48 +36,25 @@ impl App {
         self.redo.clear();
     }
 
-    /// Notes a change of the simulated state for the status line.
-    pub(super) fn changed(&mut self, what: String) {
-        if self.summary_before.is_none() {
-            self.summary_before = Some(self.flight().map(|f| f.summary));
-        }
-        self.change = Some(what);
-    }
-
-    pub(super) fn restore(&mut self, state: State) {
-        if state.tuning != self.tuning {
-            self.boomerang_stale = true;
-        }
-        self.throw = state.throw;
-        self.tuning = state.tuning;
-        self.config = state.config;
-        self.flight_stale = true;
-    }
-
-    pub(super) fn undo_redo(&mut self, undo: bool) {
-        let (from, verb) = if undo {
-            (&mut self.undo, "undid")
+    /// Undoes (`undo`) or redoes the last change, `now` being the state on screen: the change
+    /// taken back (its state to restore), with `now` kept to go the other way. `None`: nothing
+    /// to undo or redo.
+    pub(super) fn step(&mut self, undo: bool, now: State) -> Option<Change> {
+        let (from, to) = if undo {
+            (&mut self.undo, &mut self.redo)
         } else {
-            (&mut self.redo, "redid")
+            (&mut self.redo, &mut self.undo)
         };
-        let Some(change) = from.pop() else {
-            self.info(if undo {
-                "nothing to undo".to_string()
-            } else {
-                "nothing to redo".to_string()
-            });
-            return;
-        };
-        let back = Change {
-            before: self.state(),
+        let change = from.pop()?;
+        to.push(Change {
+            before: now,
             what: change.what.clone(),
-        };
-        if undo {
-            self.redo.push(back);
-        } else {
-            self.undo.push(back);
-        }
-        self.changed(format!("{verb} {}", change.what));
-        self.restore(change.before);
+        });
+        Some(change)
+    }
+
+    /// How many changes can be undone and redone.
+    pub(super) fn counts(&self) -> (usize, usize) {
+        (self.undo.len(), self.redo.len())
     }
 }

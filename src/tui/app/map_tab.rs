@@ -10,8 +10,8 @@ use crate::throw::Throw;
 
 use super::super::catch_map::{self, CatchMap, MapKey};
 use super::super::sliders::{SliderSpec, param_spec};
-use super::App;
 use super::jobs::{BatchTask, Job, JobKind, forgiveness_spec};
+use super::model::App;
 use super::slots::{Awaited, Out, Slot};
 use super::state::Panel;
 

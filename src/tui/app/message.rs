@@ -1,7 +1,8 @@
-//! What the user asks for ([`Message`]) and what the event loop does on the model's behalf
-//! ([`Effect`]).
+//! What the user asks for ([`Message`]; a click names what it landed on, a [`Target`]) and what
+//! the event loop does on the model's behalf ([`Effect`]).
 
-use super::mouse::Target;
+use crate::design::Param;
+
 use super::state::Panel;
 
 /// Something the user asked for.
@@ -93,6 +94,26 @@ pub enum Message {
     /// The outcome of a save: the files written and the command that flies them again, or the
     /// error.
     Saved(Result<SavedFiles, String>),
+}
+
+/// What a click landed on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Target {
+    /// A tab.
+    Tab(Panel),
+    /// A slider-panel row, and where along its gauge (0 to 1), if on the gauge.
+    Row {
+        /// The row (throw: [`ThrowParam::ALL`](crate::throw::ThrowParam::ALL); tuning: 0 the
+        /// arm chooser, then the adjustments).
+        row: usize,
+        /// The fraction along the gauge.
+        gauge: Option<f64>,
+    },
+    /// A cell of the Map tab's map: the values of its two axes there (across, then up).
+    MapCell {
+        /// Each axis and its value at the cell.
+        values: [(Param, f64); 2],
+    },
 }
 
 /// The files of a save, as the status line names them.

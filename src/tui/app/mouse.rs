@@ -2,30 +2,13 @@
 //! (a [`Target`]), and the model acts on that.
 
 use crate::design::Param;
+
 use crate::throw::ThrowParam;
 
-use super::App;
+use super::message::Target;
+use super::model::App;
 use super::overlay::Overlay;
 use super::state::Panel;
-
-/// What a click landed on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Target {
-    /// A tab.
-    Tab(Panel),
-    /// A slider-panel row, and where along its gauge (0 to 1), if on the gauge.
-    Row {
-        /// The row (throw: [`ThrowParam::ALL`]; tuning: 0 the arm chooser, then the adjustments).
-        row: usize,
-        /// The fraction along the gauge.
-        gauge: Option<f64>,
-    },
-    /// A cell of the Map tab's map: the values of its two axes there (across, then up).
-    MapCell {
-        /// Each axis and its value at the cell.
-        values: [(Param, f64); 2],
-    },
-}
 
 impl App {
     /// A left click on `target`: a tab shows its panel, a row is selected, a gauge sets its

@@ -10,7 +10,6 @@ use crate::design::Tuning;
 use crate::sim::{Flight, Model, SimConfig};
 use crate::throw::Throw;
 
-use super::App;
 use super::state::State;
 
 /// The flight of the model not on screen, for the throw and tuning on screen.
@@ -35,6 +34,47 @@ impl OtherModel {
             Model::Hess => "with Hess",
             Model::Rigid => "rigid body",
         }
+    }
+
+    /// Whether it is the other model's flight of the throw and tuning on screen, `now`, flown
+    /// in the same air with the same arm wake.
+    pub fn is_beside(&self, now: &State) -> bool {
+        self.model != now.config.model
+            && self.throw == now.throw
+            && self.tuning == now.tuning
+            && same_air_and_wake(&self.config, &now.config)
+    }
+
+    /// What to keep when the flight of `new` replaces `flight`, the flight of `old`: `flight`
+    /// as the other model's when only the model was switched (same throw and tuning), else
+    /// nothing (any other change lets the comparison go: it was flown with settings no longer
+    /// on screen).
+    pub fn kept(new: &State, old: &State, flight: &Flight) -> Option<OtherModel> {
+        if new.config.model == old.config.model
+            || new.throw != old.throw
+            || new.tuning != old.tuning
+        {
+            return None;
+        }
+        Some(OtherModel {
+            model: old.config.model,
+            throw: old.throw,
+            tuning: old.tuning.clone(),
+            config: old.config,
+            flight: flight.clone(),
+        })
+    }
+
+    /// The status line after a switch of model (`change`) to the flight `now` of a boomerang
+    /// of `arms` arms: the new return, what this, the other model, said, and why they differ.
+    pub fn switch_words(&self, change: &str, now: &Flight, arms: usize) -> String {
+        format!(
+            "{change}: {} (was: {}, {}). {}",
+            crate::present::return_words(&now.summary.outcome),
+            crate::present::return_words(&self.flight.summary.outcome),
+            model_words(self.model),
+            why_they_differ(arms, now.summary.tip_speed_ratio)
+        )
     }
 }
 
@@ -76,59 +116,6 @@ fn same_air_and_wake(a: &SimConfig, b: &SimConfig) -> bool {
         && a.air_density_kg_m3 == b.air_density_kg_m3
         && a.t_max_s == b.t_max_s
         && a.min_range_m == b.min_range_m
-}
-
-impl App {
-    /// The other model's flight of the throw and tuning on screen, if it was flown just before
-    /// the model was switched.
-    pub fn other_model(&self) -> Option<&OtherModel> {
-        self.other_model.as_ref().filter(|o| {
-            o.model != self.config.model
-                && o.throw == self.throw
-                && o.tuning == self.tuning
-                && same_air_and_wake(&o.config, &self.config)
-        })
-    }
-
-    /// Takes the flight of the job just accepted, of `state`: when it is the other model's
-    /// flight of the same throw and tuning as the one on screen, that one is kept as the
-    /// other model's. Returns whether the model was switched.
-    pub(super) fn keep_other_model(&mut self, state: Option<&State>) -> bool {
-        let (Some(new), Some(old), Ok(flight)) = (state, &self.flight_state, &self.flight) else {
-            return false;
-        };
-        if new.config.model == old.config.model
-            || new.throw != old.throw
-            || new.tuning != old.tuning
-        {
-            // Any other change (the throw, the tuning, the arm wake, the steps, an undo) lets
-            // the comparison go: it was flown with settings no longer on screen.
-            self.other_model = None;
-            return false;
-        }
-        self.other_model = Some(OtherModel {
-            model: old.config.model,
-            throw: old.throw,
-            tuning: old.tuning.clone(),
-            config: old.config,
-            flight: flight.clone(),
-        });
-        true
-    }
-
-    /// The status line after a switch of model: the new return, what the other model said, and
-    /// why they differ.
-    pub(super) fn model_switch_status(&self, change: &str) -> Option<String> {
-        let other = self.other_model()?;
-        let now = self.flight()?;
-        Some(format!(
-            "{change}: {} (was: {}, {}). {}",
-            crate::present::return_words(&now.summary.outcome),
-            crate::present::return_words(&other.flight.summary.outcome),
-            model_words(other.model),
-            why_they_differ(self.design.arms.len(), now.summary.tip_speed_ratio)
-        ))
-    }
 }
 
 #[cfg(test)]

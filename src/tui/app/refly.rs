@@ -3,8 +3,8 @@
 
 use crate::present::{Refly, ThrowGiven};
 
-use super::App;
 use super::message::{Effect, SavedFiles};
+use super::model::App;
 use super::status::StatusKind;
 
 impl App {

@@ -6,7 +6,7 @@
 use crate::sim::events::{self, Event, EventOptions, EventScore};
 use crate::sim::solve::Goal;
 
-use super::App;
+use super::model::App;
 
 impl App {
     /// `i`: the momentum inflow on or off, undoable.

@@ -1,11 +1,15 @@
 //! The model driven with messages: every change, job and overlay.
 
+use std::sync::Arc;
 use std::sync::atomic::Ordering;
 
 use ratatui::layout::Rect;
 
 use super::*;
+use crate::design::{Design, Param, TuningParam};
 use crate::sim::batch::{self, BatchError, Control, MapSpec, MapValue, Shard};
+use crate::sim::{Model, Preset, SimConfig, Simulator};
+use crate::throw::ThrowParam;
 use crate::tui::catch_map;
 use crate::tui::view::layout::ScreenLayout;
 

@@ -18,9 +18,9 @@ use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
 use crate::sim::solve_design::{DesignFree, solve_design};
 use crate::sim::{Flight, Simulator};
 
-use super::App;
 pub use super::jobs::TuningSearch;
 use super::jobs::{Job, JobKind, SearchJob};
+use super::model::App;
 pub use super::overlay::FoundTuning;
 use super::overlay::{Found, Overlay};
 use super::status::StatusKind;

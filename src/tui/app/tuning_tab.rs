@@ -9,8 +9,8 @@ use crate::design::{Param, ShapeParam, ShapeTarget, ShapeValue, TuningParam};
 use crate::sim::Simulator;
 
 use super::super::sliders::{SliderSpec, param_spec};
-use super::App;
 use super::jobs::FlightJob;
+use super::model::App;
 use super::status::StatusKind;
 
 /// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a

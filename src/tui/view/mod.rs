@@ -34,7 +34,7 @@ use crate::theme;
 #[derive(Debug, Clone, Copy, Default)]
 pub struct ViewGeometry;
 
-impl Geometry for ViewGeometry {
+impl Geometry<App> for ViewGeometry {
     fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)> {
         map::grid_room(app, screen)
     }
