@@ -374,7 +374,10 @@ fn named_paths(code: &str) -> String {
         if trimmed.starts_with("//") {
             continue;
         }
-        if statement.is_none() {
+        if let Some(s) = statement.as_mut() {
+            s.push(' ');
+            s.push_str(trimmed);
+        } else {
             let after_vis = trimmed
                 .strip_prefix("pub ")
                 .or_else(|| {
@@ -385,17 +388,12 @@ fn named_paths(code: &str) -> String {
                 })
                 .unwrap_or(trimmed);
             if let Some(tree) = after_vis.strip_prefix("use ") {
-                statement = Some(String::new());
-                statement.as_mut().expect("just set").push_str(tree);
+                statement = Some(tree.to_string());
             } else {
                 out.push_str(line);
                 out.push('\n');
                 continue;
             }
-        } else {
-            let s = statement.as_mut().expect("a use in progress");
-            s.push(' ');
-            s.push_str(trimmed);
         }
         if let Some(s) = statement.take_if(|s| s.contains(';')) {
             for path in expand_use(s.trim_end_matches(';')) {
