@@ -66,5 +66,4 @@ pub use overlay::{Found, FoundTuning, Overlay, Prompt, Question};
 pub use preview::{BestStep, Preview, PreviewKey, StepOutcome, THROWER_CONTROLS};
 pub use state::{Panel, State};
 pub use status::{StatusKind, WELCOME};
-pub use tabs::MapTab;
-pub use tuning_tab::TUNING_ROWS;
+pub use tabs::{MapTab, TUNING_ROWS, ThrowTab, TuningTab};

@@ -497,7 +497,7 @@ fn nothing_is_cut_off_at_80x24() {
     let mut app = App::sample();
     // Every throw slider: its hint and its one-step line, whole.
     for (i, p) in ThrowParam::ALL.iter().enumerate() {
-        app.throw_row = i;
+        app.throw_tab.row = i;
         app.compute_preview();
         let t = draw(&app, 80, 24);
         let left = region(t.backend().buffer(), 0, 43, 1, 23);
@@ -510,7 +510,7 @@ fn nothing_is_cut_off_at_80x24() {
     // Every tuning slider.
     press(&mut app, &[KeyCode::Tab]);
     for (i, p) in TuningParam::ALL.iter().enumerate() {
-        app.tuning_row = i + 1;
+        app.tuning_tab.row = i + 1;
         app.compute_preview();
         let t = draw(&app, 80, 24);
         let left = region(t.backend().buffer(), 0, 43, 1, 23);

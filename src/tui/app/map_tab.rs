@@ -202,7 +202,7 @@ impl App {
             self.info("x and y choose the Map tab's axes (Tab to the map)".to_string());
             return;
         }
-        let arm = (!self.all_arms()).then_some(self.arm);
+        let arm = (!self.all_arms()).then_some(self.tuning_tab.arm);
         let now = self.map_tab.cycle_axis(axis, arm, forward);
         let name = self.axis_label(now);
         self.info(format!(

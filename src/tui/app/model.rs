@@ -15,7 +15,7 @@ use crate::sim::events::Event;
 use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
-use super::super::sliders::{SliderSpec, throw_spec};
+use super::super::sliders::SliderSpec;
 use super::geometry::Geometry;
 use super::history::History;
 use super::jobs::SharedSimulator;
@@ -26,7 +26,7 @@ use super::preview::{Preview, PreviewKey};
 use super::slots::{Slot, Slots};
 use super::state::{Panel, State};
 use super::status::{StatusKind, WELCOME};
-use super::tabs::MapTab;
+use super::tabs::{MapTab, ThrowTab, TuningTab};
 
 /// The terminal UI's whole state.
 #[derive(Debug, Clone)]
@@ -45,12 +45,10 @@ pub struct App {
     pub config: SimConfig,
     /// Which panel the sliders show.
     pub panel: Panel,
-    /// The selected throw slider, an index into [`ThrowParam::ALL`].
-    pub throw_row: usize,
-    /// The selected tuning row: 0 the arm chooser, then [`TuningParam::ALL`].
-    pub tuning_row: usize,
-    /// The arm being tuned.
-    pub arm: usize,
+    /// The Throw tab's own state: its sliders and the row selected (the Map tab's too).
+    pub throw_tab: ThrowTab,
+    /// The Tuning tab's own state: the arm tuned and the row selected.
+    pub tuning_tab: TuningTab,
     /// What is drawn over the screen and takes the keys.
     pub overlay: Overlay,
     /// Plain-ASCII plots and borders, for terminals or fonts without Braille and box drawing.
@@ -71,7 +69,6 @@ pub struct App {
     pub quit: bool,
     /// The view's answers about the screen.
     pub(super) geometry: &'static dyn Geometry<App>,
-    pub(super) throw_specs: [SliderSpec; ThrowParam::VARIED],
     pub(super) boomerang: Arc<Boomerang>,
     /// The simulator of the tuned boomerang with the settings it was built for.
     pub(super) simulator: (SharedSimulator, SimConfig),
@@ -127,8 +124,6 @@ impl App {
             throw,
             config,
         } = scenario;
-        let throw_specs =
-            ThrowParam::ALL.map(|p| throw_spec(p).including(p.get(&throw), p.limits()));
         let boomerang = Arc::new(design.boomerang());
         let simulator = (Arc::new(Simulator::new(&boomerang, &config)), config);
         let mut app = App {
@@ -139,9 +134,8 @@ impl App {
             start_throw: throw,
             config,
             panel: Panel::Throw,
-            throw_row: 0,
-            tuning_row: 1,
-            arm: 0,
+            throw_tab: ThrowTab::new(&throw),
+            tuning_tab: TuningTab::default(),
             overlay: Overlay::None,
             ascii,
             colour: true,
@@ -152,7 +146,6 @@ impl App {
             status_kind: StatusKind::Info,
             quit: false,
             geometry,
-            throw_specs,
             boomerang,
             simulator,
             flight: Err("not flown yet".to_string()),
@@ -229,21 +222,17 @@ impl App {
 
     /// The slider of a throw parameter (widened to include the starting throw).
     pub fn throw_spec(&self, p: ThrowParam) -> SliderSpec {
-        let i = ThrowParam::ALL
-            .iter()
-            .position(|q| *q == p)
-            .expect("every parameter is in ALL");
-        self.throw_specs[i]
+        self.throw_tab.spec(p)
     }
 
     /// The selected throw parameter.
     pub fn selected_param(&self) -> ThrowParam {
-        ThrowParam::ALL[self.throw_row]
+        self.throw_tab.selected()
     }
 
     /// The selected tuning adjustment, unless the arm chooser is selected.
     pub fn selected_tuning(&self) -> Option<TuningParam> {
-        self.tuning_row.checked_sub(1).map(|i| TuningParam::ALL[i])
+        self.tuning_tab.selected_tuning()
     }
 
     /// The preset the settings are, if they are one.

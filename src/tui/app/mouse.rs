@@ -3,8 +3,6 @@
 
 use crate::design::Param;
 
-use crate::throw::ThrowParam;
-
 use super::message::Target;
 use super::model::App;
 use super::overlay::Overlay;
@@ -74,8 +72,8 @@ impl App {
 
     fn select_row(&mut self, row: usize) {
         match self.panel {
-            Panel::Throw | Panel::Map => self.throw_row = row.min(ThrowParam::ALL.len() - 1),
-            Panel::Tuning => self.tuning_row = row.min(self.tuning_rows() - 1),
+            Panel::Throw | Panel::Map => self.throw_tab.select_row(row),
+            Panel::Tuning => self.tuning_tab.select_row(&self.design, row),
         }
     }
 }

@@ -498,10 +498,10 @@ impl App {
         PreviewKey {
             panel: self.panel,
             row: match self.panel {
-                Panel::Throw | Panel::Map => self.throw_row,
-                Panel::Tuning => self.tuning_row,
+                Panel::Throw | Panel::Map => self.throw_tab.row,
+                Panel::Tuning => self.tuning_tab.row,
             },
-            arm: self.arm,
+            arm: self.tuning_tab.arm,
             state: self.state(),
         }
     }

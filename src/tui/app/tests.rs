@@ -335,7 +335,7 @@ fn a_change_marks_stale_and_settle_resimulates_once() {
 fn throw_sliders_clamp_at_their_range_and_the_throw_stays_valid() {
     let mut app = App::sample();
     for row in 0..ThrowParam::ALL.len() {
-        app.throw_row = row;
+        app.throw_tab.row = row;
         let p = app.selected_param();
         for _ in 0..200 {
             app.update(Message::Adjust {
@@ -421,7 +421,7 @@ fn the_arm_chooser_moves_between_arms() {
     app.update(Message::PreviousArm);
     assert!(app.all_arms());
     app.update(Message::PreviousArm);
-    assert_eq!(app.arm, 1);
+    assert_eq!(app.tuning_tab.arm, 1);
 }
 
 #[test]
@@ -503,7 +503,7 @@ fn the_preview_flies_one_step_each_way_and_follows_the_selection() {
     app.update(Message::SelectNext);
     assert!(app.preview().is_none());
     // At the top of a slider there is no step up.
-    app.throw_row = 0;
+    app.throw_tab.row = 0;
     for _ in 0..100 {
         app.update(Message::Adjust {
             steps: 1,
@@ -944,7 +944,7 @@ fn the_best_step_never_names_what_a_thrower_does_not_choose() {
     // Whatever the wind and release height, the best step names neither (nor the incidence).
     for (row, steps) in [(4, 0), (4, 15), (4, 40), (6, -8), (6, 10)] {
         let mut app = App::sample();
-        app.throw_row = row;
+        app.throw_tab.row = row;
         app.update(Message::Adjust {
             steps,
             coarse: false,

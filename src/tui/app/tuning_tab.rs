@@ -1,101 +1,51 @@
-//! The Tuning tab's model: which arm the rows tune, or every arm at once (the arm chooser's last
-//! place, the registry's `all.*` parameters: one offset added to each arm, so that the arms'
-//! differences stay), the rows' sliders, and the best one step over the tuning values with the
-//! throw held (every value of every arm, and of all arms at once, one fine step each way).
+//! The Tuning tab's part of the model: what its rows set (a value of the arm tuned, or of every
+//! arm at once: the registry's `all.*` parameters, one offset added to each arm, so that the
+//! arms' differences stay; or a plan-form value), the rows' sliders, setting one (refused in
+//! words where the design cannot take it), and the best one step over the tuning values with the
+//! throw held (every value of every arm, and of all arms at once, one fine step each way). The
+//! tab's own state, the arm and the row selected, is [`TuningTab`].
 
 use std::sync::Arc;
 
-use crate::design::{Param, ShapeParam, ShapeTarget, ShapeValue, TuningParam};
+use crate::design::{Param, ShapeParam, ShapeTarget, TuningParam};
 use crate::sim::Simulator;
 
 use super::super::sliders::{SliderSpec, param_spec};
 use super::jobs::FlightJob;
 use super::model::App;
 use super::status::StatusKind;
-
-/// Rows of the tuning panel of any design: the arm chooser, then the four adjustments (a
-/// plan-form design has its plan form's rows after them: [`App::tuning_rows`]).
-pub const TUNING_ROWS: usize = 1 + TuningParam::ALL.len();
-
-/// What the arm chooser and the status line call every arm at once.
-pub const ALL_ARMS_NAME: &str = "all arms";
-
-/// The plan form's values a plan-form design shows as rows under the tuning values, when the
-/// arm chosen (or every arm) has them: its length and chord (a tapered arm's root and tip
-/// chords), then the design's elbow.
-const SHAPE_ROWS: [ShapeValue; 5] = [
-    ShapeValue::Length,
-    ShapeValue::Chord,
-    ShapeValue::ChordRoot,
-    ShapeValue::ChordTip,
-    ShapeValue::Elbow,
-];
+use super::tabs::TuningTab;
 
 impl App {
-    /// The arm chooser's places: each arm, then all arms at once (not for a one-armed design,
-    /// where that is the arm itself).
+    /// The arm chooser's places ([`TuningTab::arm_choices`]).
     pub fn arm_choices(&self) -> usize {
-        let arms = self.design.arms.len();
-        if arms > 1 { arms + 1 } else { arms.max(1) }
+        TuningTab::arm_choices(&self.design)
     }
 
     /// Whether the tuning rows tune every arm at once.
     pub fn all_arms(&self) -> bool {
-        self.design.arms.len() > 1 && self.arm >= self.design.arms.len()
+        self.tuning_tab.all_arms(&self.design)
     }
 
     /// The parameter a tuning row sets: `value` of the arm being tuned, or of all arms.
     pub fn tuning_param(&self, value: TuningParam) -> Param {
-        if self.all_arms() {
-            Param::AllArms(value)
-        } else {
-            Param::Arm {
-                arm: self.arm,
-                value,
-            }
-        }
+        self.tuning_tab.param(&self.design, value)
     }
 
-    /// The plan-form rows of the arm chosen (or of all arms), after the tuning values: each
-    /// shape value the design file has for it (`SHAPE_ROWS`; a constant chord, or else the
-    /// root and tip chords). None for a design of hand-written elements.
+    /// The plan-form rows of the arm chosen (or of all arms), after the tuning values
+    /// ([`TuningTab::shape_rows`]).
     pub fn shape_rows(&self) -> Vec<ShapeParam> {
-        let arm = if self.all_arms() {
-            ShapeTarget::AllArms
-        } else {
-            ShapeTarget::Arm(self.arm)
-        };
-        let has = |p: &ShapeParam| self.design.shape_value(p).is_ok();
-        let constant_chord = has(&ShapeParam {
-            value: ShapeValue::Chord,
-            target: arm,
-        });
-        SHAPE_ROWS
-            .iter()
-            .filter(|v| {
-                !(constant_chord && matches!(v, ShapeValue::ChordRoot | ShapeValue::ChordTip))
-            })
-            .map(|&value| ShapeParam {
-                value,
-                target: if value == ShapeValue::Elbow {
-                    ShapeTarget::Design
-                } else {
-                    arm
-                },
-            })
-            .filter(has)
-            .collect()
+        self.tuning_tab.shape_rows(&self.design)
     }
 
     /// How many rows the Tuning tab has: the arm chooser, the tuning values, the plan form's.
     pub fn tuning_rows(&self) -> usize {
-        TUNING_ROWS + self.shape_rows().len()
+        self.tuning_tab.rows(&self.design)
     }
 
     /// The selected plan-form row's value, if a plan-form row is selected.
     pub fn selected_shape(&self) -> Option<ShapeParam> {
-        let i = self.tuning_row.checked_sub(TUNING_ROWS)?;
-        self.shape_rows().get(i).copied()
+        self.tuning_tab.selected_shape(&self.design)
     }
 
     /// The parameter of the selected tuning row (a tuning value of the arm chosen or of all
@@ -105,7 +55,7 @@ impl App {
             return Some(Param::Shape(p));
         }
         let value = self.selected_tuning()?;
-        if self.tuning.arms.get(self.arm).is_none() && !self.all_arms() {
+        if self.tuning.arms.get(self.tuning_tab.arm).is_none() && !self.all_arms() {
             return None;
         }
         Some(self.tuning_param(value))
@@ -122,13 +72,7 @@ impl App {
 
     /// The name of the arm being tuned, or "all arms".
     pub fn arm_name(&self) -> &str {
-        if self.all_arms() {
-            return ALL_ARMS_NAME;
-        }
-        self.design
-            .arms
-            .get(self.arm)
-            .map_or("?", |a| a.name.as_str())
+        self.tuning_tab.arm_name(&self.design)
     }
 
     /// The arm's own value that a row's change adds to (all arms: the arms' mean), as the
@@ -138,17 +82,14 @@ impl App {
         if self.all_arms() {
             (0..arms).map(|a| value.base(&self.design, a)).sum::<f64>() / arms as f64
         } else {
-            value.base(&self.design, self.arm)
+            value.base(&self.design, self.tuning_tab.arm)
         }
     }
 
     /// `[` / `]` (and ←/→ on the arm chooser): the previous or next arm, after the last one
     /// all arms at once, then the first again.
     pub(super) fn change_arm(&mut self, by: isize) {
-        let places = self.arm_choices();
-        self.arm = (self.arm as isize + by).rem_euclid(places as isize) as usize;
-        // Another arm may have fewer plan-form rows (a tapered arm's two chords, or one).
-        self.tuning_row = self.tuning_row.min(self.tuning_rows() - 1);
+        self.tuning_tab.change_arm(&self.design, by);
         let arms = self.design.arms.len();
         if self.all_arms() {
             self.info(format!(
@@ -158,7 +99,7 @@ impl App {
             self.info(format!(
                 "tuning the {} arm ({} of {arms})",
                 self.arm_name(),
-                self.arm + 1
+                self.tuning_tab.arm + 1
             ));
         }
     }
@@ -357,7 +298,7 @@ mod tests {
     fn all_arms_stops_each_arm_at_the_limit() {
         let mut app = App::sample();
         app.update(Message::ShowPanel(Panel::Tuning));
-        app.arm = app.design.arms.len();
+        app.tuning_tab.arm = app.design.arms.len();
         for _ in 0..30 {
             app.update(Message::Adjust {
                 steps: 1,

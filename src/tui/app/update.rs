@@ -292,14 +292,10 @@ impl App {
     }
 
     fn select(&mut self, by: isize) {
-        let (row, rows) = match self.panel {
-            Panel::Throw | Panel::Map => (&mut self.throw_row, ThrowParam::ALL.len()),
-            Panel::Tuning => {
-                let rows = self.tuning_rows();
-                (&mut self.tuning_row, rows)
-            }
-        };
-        *row = (*row as isize + by).rem_euclid(rows as isize) as usize;
+        match self.panel {
+            Panel::Throw | Panel::Map => self.throw_tab.select(by),
+            Panel::Tuning => self.tuning_tab.select(&self.design, by),
+        }
     }
 
     /// The selected slider's spec, value and unit, unless the arm chooser is selected.
@@ -357,7 +353,7 @@ impl App {
     /// Moves the selected slider by `steps` fine (or coarse) steps; on the arm chooser, to
     /// another arm.
     pub(super) fn adjust(&mut self, steps: i32, coarse: bool) {
-        if self.panel == Panel::Tuning && self.tuning_row == 0 {
+        if self.panel == Panel::Tuning && self.tuning_tab.row == 0 {
             self.change_arm(steps.signum() as isize);
             return;
         }

@@ -231,7 +231,7 @@ pub fn throw_lines(
             p.get(&app.throw),
             p.unit(),
             &app.throw_spec(*p),
-            i == app.throw_row,
+            i == app.throw_tab.row,
             wide,
         ));
     }
@@ -303,7 +303,7 @@ fn best_step_line(app: &App, look: &Look) -> Line<'static> {
 pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<'static>> {
     let mut lines = Vec::new();
     let arms = app.design.arms.len();
-    let chooser_selected = app.tuning_row == 0;
+    let chooser_selected = app.tuning_tab.row == 0;
     let marker = if chooser_selected {
         look.g.selected
     } else {
@@ -324,7 +324,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             if app.all_arms() {
                 format!("  each of {arms} [ ]")
             } else {
-                format!("  {} of {arms}  [ ]", app.arm + 1)
+                format!("  {} of {arms}  [ ]", app.tuning_tab.arm + 1)
             },
             look.dim(),
         ),
@@ -340,7 +340,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             app.tuning_base(*p),
             crate::present::tuning_unit_words(*p),
             &tuning_spec(*p),
-            app.tuning_row == i + 1,
+            app.tuning_tab.row == i + 1,
             wide,
         ));
     }
@@ -354,7 +354,7 @@ pub fn tuning_lines(app: &App, look: &Look, width: u16, wide: bool) -> Vec<Line<
             p.get(&app.design, &app.throw, &app.tuning),
             p.unit(),
             &param_spec(p),
-            app.tuning_row == TUNING_ROWS + i,
+            app.tuning_tab.row == TUNING_ROWS + i,
             wide,
         ));
     }

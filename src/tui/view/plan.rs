@@ -183,7 +183,7 @@ pub fn render_plan(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
         })
         .fold(0.0, f64::max);
     let scale = format!("span {:.0} cm", span_m * 100.0);
-    let tuned_arm = |i: usize| app.all_arms() || i == app.arm;
+    let tuned_arm = |i: usize| app.all_arms() || i == app.tuning_tab.arm;
     let accent = look.colour(theme::UI_ACCENT);
     let other = look.colour(theme::ELEMENT);
     let ascii = look.g.ascii;
