@@ -266,27 +266,26 @@ fn no_command_imports_another() {
     );
 }
 
-/// Folders whose face (`mod.rs`, or `folder.rs` beside the folder) is only a face: its children
-/// never import an item the face itself defines (an arrow back up, tying parent and child both
-/// ways). An item the face re-exports (`pub use child::X`) is the child's, not the face's. Each
-/// helper's folders are one line here.
-const CLEAN_FOLDERS: &[&str] = &[
-    "aero",
-    "cli",
-    "design",
-    "design/cut",
-    "design/solid",
-    "dynamics",
-    "files",
-    "present",
-    "render",
-    "sim",
-    "sim/batch",
-    "sim/rigid",
-    "sim/solve",
-    "tui",
-    "tui/view",
-];
+/// Every folder under `src/` (`sim/batch`, …): each one's face (`mod.rs`, or `folder.rs` beside
+/// the folder) is only a face, its children never importing an item the face itself defines (an
+/// arrow back up, tying parent and child both ways). An item the face re-exports (`pub use
+/// child::X`) is the child's, not the face's.
+fn folders(src: &Path) -> Vec<String> {
+    fn walk(src: &Path, dir: &Path, out: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).expect("a readable folder") {
+            let path = entry.expect("an entry").path();
+            if path.is_dir() {
+                let rel = path.strip_prefix(src).expect("under src");
+                out.push(rel.to_string_lossy().replace('\\', "/"));
+                walk(src, &path, out);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(src, src, &mut out);
+    out.sort();
+    out
+}
 
 /// The names of the items `code` defines at its top level (a line that starts at column 0 with
 /// an item keyword, after any visibility): `pub use` and `mod` lines define nothing.
@@ -453,7 +452,13 @@ fn imports_from_face(src: &Path, folder: &str) -> Vec<String> {
 
 #[test]
 fn no_child_imports_from_its_face() {
-    let found: Vec<String> = CLEAN_FOLDERS
+    let folders = folders(&src());
+    // The walk sees the folders (18 when this was written), so the check is not vacuous.
+    assert!(
+        folders.iter().any(|f| f == "sim/batch") && folders.iter().any(|f| f == "tui/app"),
+        "{folders:?}"
+    );
+    let found: Vec<String> = folders
         .iter()
         .flat_map(|f| imports_from_face(&src(), f))
         .collect();

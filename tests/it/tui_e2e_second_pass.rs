@@ -637,7 +637,13 @@ fn the_smaller_things() {
             s.contains("Type a value")
                 && boxed(s, "Type a value").contains("NAME=VALUE sets any value by name: spin=")
         });
-        ui.t.keys(&["Escape", "?"]);
+        // Escape and the next key sent together can arrive in one read, which the terminal
+        // reads as Alt and that key (`?` was lost so under load): each Escape is waited out.
+        ui.t.keys(&["Escape"]);
+        ui.wait("the prompt closed", |s| {
+            ui_shown(s) && !s.contains("Type a value")
+        });
+        ui.t.keys(&["?"]);
         ui.wait(
             "the help with the return definition, NAME=VALUE and what is not saved",
             |s| {
@@ -647,7 +653,11 @@ fn the_smaller_things() {
                     && s.contains("(p, m, i are not saved)")
             },
         );
-        ui.t.keys(&["Escape", "m", "3"]);
+        ui.t.keys(&["Escape"]);
+        ui.wait("the help closed", |s| {
+            ui_shown(s) && !s.contains("Esc or ? closes")
+        });
+        ui.t.keys(&["m", "3"]);
         ui.wait("the rigid map counting its cells", |s| {
             s.lines().any(|l| {
                 l.contains("Catch map")
