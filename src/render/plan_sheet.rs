@@ -8,8 +8,10 @@
 //! a title block with the design's name, mass, I3 and material. Every page's footer carries a
 //! 10 cm scale bar, so a maker can check that the page printed at 100%.
 //!
-//! A plan larger than one page's drawing window is tiled: the drawing is cut into windows
-//! (portrait or landscape, whichever needs fewer pages), each window's edge drawn dashed with
+//! A plan larger than one page's drawing window is tiled: what is drawn is cut into windows
+//! (portrait or landscape, whichever needs fewer pages, and of two that need as many the one
+//! whose emptiest page is fuller), laid so that the slack is shared by the first and last
+//! column and row (no last page with a sliver of the plan), each window's edge drawn dashed with
 //! alignment crosses at its corners; trim one page along a dashed edge and lay it on the next so
 //! that the crosses coincide. Pages are named by row letter and column number (A1, A2, B1 …).
 //! This module does no I/O: it returns text and bytes.
@@ -71,6 +73,12 @@ pub struct PlanSheet {
     pub page_mm: (f64, f64),
     /// Rows and columns of pages.
     pub grid: (usize, usize),
+    /// What each page shows: its window (x0, y0, x1, y1) in the drawing's millimetres, in page
+    /// order. A tiled plan's windows abut, laid evenly over what is drawn.
+    pub windows_mm: Vec<[f64; 4]>,
+    /// The box (x0, y0, x1, y1) of everything drawn, in the drawing's millimetres: the outline,
+    /// its marks and labels, and the title block.
+    pub drawn_mm: [f64; 4],
 }
 
 /// A plan that could not be written as PDF.
@@ -88,6 +96,8 @@ pub enum PlanError {
 struct Drawing {
     width_mm: f64,
     height_mm: f64,
+    /// The box (x0, y0, x1, y1, mm) of everything drawn: the union of the pieces' boxes.
+    drawn_mm: [f64; 4],
     /// Each piece of the drawing with the box (x0, y0, x1, y1, mm) it covers, in drawing order:
     /// a tiled page carries only the pieces its window shows.
     items: Vec<([f64; 4], String)>,
@@ -381,9 +391,15 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
             angle += 180.0;
         }
         let label = format!("{}: bevel the red (leading) edge", arm.name);
-        let r = 0.5 * reach(&label, 3.0);
+        // The turned text's box: half its length and half its height along the page's axes.
+        let (half_len, half_h) = (0.5 * reach(&label, 3.0), 0.5 * 3.0);
+        let (cos, sin) = (
+            angle.to_radians().cos().abs(),
+            angle.to_radians().sin().abs(),
+        );
+        let (rx, ry) = (cos * half_len + sin * half_h, sin * half_len + cos * half_h);
         items.push((
-            [p[0] - r, p[1] - r, p[0] + r, p[1] + r],
+            [p[0] - rx, p[1] - ry, p[0] + rx, p[1] + ry],
             format!(
                 r#"<text x="{}" y="{}" font-family="{FONT}" font-size="3" text-anchor="middle" dominant-baseline="central" transform="rotate({} {} {})">{}</text>"#,
                 num(p[0]),
@@ -466,9 +482,20 @@ fn drawing(design: &Design, b: &Boomerang) -> Drawing {
             ) + "\n",
         ));
     }
+    let drawn_mm = items
+        .iter()
+        .fold([f64::MAX, f64::MAX, f64::MIN, f64::MIN], |b, (i, _)| {
+            [
+                b[0].min(i[0]),
+                b[1].min(i[1]),
+                b[2].max(i[2]),
+                b[3].max(i[3]),
+            ]
+        });
     Drawing {
         width_mm,
         height_mm,
+        drawn_mm,
         items,
     }
 }
@@ -524,39 +551,129 @@ fn page_svg(w: f64, h: f64, content: &str) -> String {
     )
 }
 
+/// The paper a tiled plan keeps around what is drawn, at its outer edges (mm).
+const TILE_PAD_MM: f64 = 3.0;
+
+/// One side of a tiling: `count` windows `window_mm` long, the first starting at `start_mm` (in
+/// the drawing), abutting.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Side {
+    count: usize,
+    start_mm: f64,
+    window_mm: f64,
+}
+
+impl Side {
+    /// The fewest windows that cover `lo..hi` (mm), laid so that the slack (what the last window
+    /// would hang past the drawing) is split between the two ends: the end pages each carry
+    /// more than half a window of the plan, never a sliver of it.
+    fn over(lo: f64, hi: f64, window_mm: f64) -> Side {
+        let span = hi - lo;
+        let count = (span / window_mm - 1e-9).ceil().max(1.0) as usize;
+        let slack = count as f64 * window_mm - span;
+        Side {
+            count,
+            start_mm: lo - 0.5 * slack,
+            window_mm,
+        }
+    }
+
+    /// The share of the emptiest window that `lo..hi` covers.
+    fn least_share(&self, lo: f64, hi: f64) -> f64 {
+        (0..self.count)
+            .map(|i| {
+                let a = self.start_mm + i as f64 * self.window_mm;
+                ((hi.min(a + self.window_mm) - lo.max(a)) / self.window_mm).max(0.0)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// A tiling of the drawing: columns and rows of windows, and the page (mm) they are printed on.
+#[derive(Debug, Clone, Copy)]
+struct Tiling {
+    cols: Side,
+    rows: Side,
+    page_mm: (f64, f64),
+}
+
+impl Tiling {
+    /// The tiling of `drawn` (x0, y0, x1, y1, mm), padded by [`TILE_PAD_MM`], on pages `w`×`h`.
+    fn of(drawn: [f64; 4], (w, h): (f64, f64)) -> Tiling {
+        let win = (w - 2.0 * MARGIN_MM, h - MARGIN_MM - FOOTER_MM);
+        let p = TILE_PAD_MM;
+        Tiling {
+            cols: Side::over(drawn[0] - p, drawn[2] + p, win.0),
+            rows: Side::over(drawn[1] - p, drawn[3] + p, win.1),
+            page_mm: (w, h),
+        }
+    }
+
+    fn pages(&self) -> usize {
+        self.cols.count * self.rows.count
+    }
+
+    /// How full the emptiest page is: the least shares of its column and its row multiplied.
+    fn least_fill(&self, drawn: [f64; 4]) -> f64 {
+        self.cols.least_share(drawn[0], drawn[2]) * self.rows.least_share(drawn[1], drawn[3])
+    }
+}
+
+/// The tiling of `d` on `paper`: portrait or landscape, whichever takes fewer pages, and of two
+/// that take as many, the one whose emptiest page is fuller.
+fn tiling(d: &Drawing, paper: Paper) -> Tiling {
+    let (pw, ph) = paper.size_mm();
+    let portrait = Tiling::of(d.drawn_mm, (pw, ph));
+    let landscape = Tiling::of(d.drawn_mm, (ph, pw));
+    let better = landscape.pages() < portrait.pages()
+        || (landscape.pages() == portrait.pages()
+            && landscape.least_fill(d.drawn_mm) > portrait.least_fill(d.drawn_mm) + 1e-9);
+    if better { landscape } else { portrait }
+}
+
 /// Lays the plan of `design` out on pages of `paper`.
 pub fn plan_sheet(design: &Design, b: &Boomerang, paper: Paper) -> PlanSheet {
     let d = drawing(design, b);
     let (pw, ph) = paper.size_mm();
-    let grid = |w: f64, h: f64| {
-        let win = (w - 2.0 * MARGIN_MM, h - MARGIN_MM - FOOTER_MM);
-        let cols = (d.width_mm / win.0 - 1e-9).ceil().max(1.0) as usize;
-        let rows = (d.height_mm / win.1 - 1e-9).ceil().max(1.0) as usize;
-        (rows, cols, win)
+    // A drawing that fits a page's window, its own margins and all, is centred on it (portrait
+    // if it fits either way up); a larger one is tiled over what is drawn.
+    let fits = |(w, h): (f64, f64)| {
+        d.width_mm / (w - 2.0 * MARGIN_MM) - 1e-9 <= 1.0
+            && d.height_mm / (h - MARGIN_MM - FOOTER_MM) - 1e-9 <= 1.0
     };
-    let portrait = grid(pw, ph);
-    let landscape = grid(ph, pw);
-    let ((rows, cols, win), (w, h)) = if landscape.0 * landscape.1 < portrait.0 * portrait.1 {
-        (landscape, (ph, pw))
-    } else {
-        (portrait, (pw, ph))
+    let ((w, h), tiles) = match [(pw, ph), (ph, pw)].into_iter().find(|page| fits(*page)) {
+        Some(page) => (page, None),
+        None => {
+            let t = tiling(&d, paper);
+            (t.page_mm, Some(t))
+        }
     };
+    let (rows, cols) = tiles.map_or((1, 1), |t| (t.rows.count, t.cols.count));
+    let win = (w - 2.0 * MARGIN_MM, h - MARGIN_MM - FOOTER_MM);
     let tiled = rows * cols > 1;
     let mut pages = Vec::with_capacity(rows * cols);
+    let mut windows_mm = Vec::with_capacity(rows * cols);
     for r in 0..rows {
         for c in 0..cols {
             let name = format!("{}{}", (b'A' + (r % 26) as u8) as char, c + 1);
-            // Where the window's top-left corner falls in the drawing; a single page centres it.
-            let (wx, wy, dx, dy) = if tiled {
-                (c as f64 * win.0, r as f64 * win.1, MARGIN_MM, MARGIN_MM)
-            } else {
-                (
+            // Where the window's top-left corner falls in the drawing, and where the drawing's
+            // corner goes on the page; a whole drawing is centred.
+            let (wx, wy, dx, dy) = match tiles {
+                Some(t) => (
+                    t.cols.start_mm + c as f64 * win.0,
+                    t.rows.start_mm + r as f64 * win.1,
+                    MARGIN_MM,
+                    MARGIN_MM,
+                ),
+                None => (
                     0.0,
                     0.0,
                     MARGIN_MM + 0.5 * (win.0 - d.width_mm),
                     MARGIN_MM + 0.5 * (win.1 - d.height_mm),
-                )
+                ),
             };
+            let (x0, y0) = (wx + MARGIN_MM - dx, wy + MARGIN_MM - dy);
+            windows_mm.push([x0, y0, x0 + win.0, y0 + win.1]);
             let mut content = String::new();
             let _ = writeln!(
                 content,
@@ -653,6 +770,8 @@ pub fn plan_sheet(design: &Design, b: &Boomerang, paper: Paper) -> PlanSheet {
         pages,
         page_mm: (w, h),
         grid: (rows, cols),
+        windows_mm,
+        drawn_mm: d.drawn_mm,
     }
 }
 
@@ -738,4 +857,27 @@ pub fn plan_pdf(design: &Design, b: &Boomerang, paper: Paper) -> Result<Vec<u8>,
     }
     // The same bytes every run (svg2pdf's own order varies).
     super::pdf::canonical(&pdf.finish()).map_err(PlanError::Pdf)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_side_shares_its_slack_between_its_ends() {
+        // 556 mm over 190 mm windows: three, hanging 7 mm past each end.
+        let s = Side::over(10.0, 566.0, 190.0);
+        assert_eq!(s.count, 3);
+        assert!((s.start_mm - 3.0).abs() < 1e-9, "{s:?}");
+        assert!((s.least_share(10.0, 566.0) - 183.0 / 190.0).abs() < 1e-9);
+        // A hair over two windows: three, and the last no longer carries 1 mm of the plan —
+        // each end carries just over half a window.
+        let s = Side::over(0.0, 381.0, 190.0);
+        assert_eq!(s.count, 3);
+        let least = s.least_share(0.0, 381.0);
+        assert!(least > 0.5 && least < 0.51, "{least}");
+        // What fits one window is centred in it.
+        let s = Side::over(20.0, 120.0, 190.0);
+        assert_eq!((s.count, s.start_mm), (1, -25.0));
+    }
 }

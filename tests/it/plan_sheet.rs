@@ -319,3 +319,134 @@ fn a_tiled_page_carries_only_what_it_shows() {
     assert!(whole.contains("font-family=\"DejaVu Sans, sans-serif\""));
     assert!(!whole.contains("font-family=\"DejaVu Sans\""));
 }
+
+/// The file `design new` writes for these arguments (its first throw: the plan does not need it).
+fn starter(args: boomsim::design::starter::StarterArgs) -> Design {
+    let s = args.validate().unwrap();
+    Design::from_toml("starter", &s.to_toml(&s.first_throw(), &[])).unwrap()
+}
+
+/// The corners of the outline's strokes in `svg` (a whole-plan sheet, [`plan_svg`]), in the
+/// drawing's millimetres (the sheet's group moves the drawing; its paths keep their own).
+fn outline_points(svg: &str) -> Vec<[f64; 2]> {
+    svg.lines()
+        .filter(|l| l.contains("stroke=\"black\" stroke-width=\"0.8\""))
+        .flat_map(|l| {
+            let d = l.split("d=\"").nth(1).unwrap().split('"').next().unwrap();
+            let n: Vec<f64> = d
+                .split(['M', 'L', 'Z', ' '])
+                .filter(|s| !s.is_empty())
+                .map(|s| s.parse().unwrap())
+                .collect();
+            n.chunks(2).map(|p| [p[0], p[1]]).collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn a_tiled_plan_is_spread_evenly_over_its_pages() {
+    // `design new --elbow 130` on A4 was cut from the drawing's left edge into four portrait
+    // columns of 190 mm, the fourth carrying the last 2 mm of the drawing's margin and nothing
+    // of the plan. The windows are now laid over what is drawn with the slack shared by the
+    // first and last column: three pages, each end page more than half full.
+    use boomsim::design::starter::StarterArgs;
+    let wide = starter(StarterArgs {
+        elbow_deg: Some(130.0),
+        ..StarterArgs::default()
+    });
+    let sheet = plan_sheet(&wide, &wide.boomerang(), Paper::A4);
+    assert_eq!(sheet.grid, (1, 3), "{:?}", sheet.windows_mm);
+    let designs = [
+        wide,
+        starter(StarterArgs::default()),
+        starter(StarterArgs {
+            elbow_deg: Some(80.0),
+            length_cm: 60.0,
+            ..StarterArgs::default()
+        }),
+        starter(StarterArgs {
+            arms: 3,
+            length_cm: 40.0,
+            ..StarterArgs::default()
+        }),
+        design("classic2d-plan"),
+    ];
+    for d in &designs {
+        let b = d.boomerang();
+        for paper in [Paper::A4, Paper::Letter] {
+            let sheet = plan_sheet(d, &b, paper);
+            let (rows, cols) = sheet.grid;
+            let what = format!("{} on {paper:?}, {rows}×{cols}", d.name);
+            assert!(rows * cols > 1, "{what}: tiled");
+            assert_eq!(sheet.windows_mm.len(), rows * cols, "{what}");
+            let (pw, ph) = sheet.page_mm;
+            let win = (pw - 20.0, ph - 34.0);
+            // Never more pages than cutting the whole drawing from its corner took: the sheet
+            // is the drawing with a 10 mm margin on three sides and the 24 mm footer below.
+            let whole = plan_svg(d, &b, paper);
+            let (dw, dh) = (
+                attr(&whole, "<svg", "width") - 20.0,
+                attr(&whole, "<svg", "height") - 34.0,
+            );
+            let old = [paper.size_mm(), (paper.size_mm().1, paper.size_mm().0)]
+                .map(|(w, h)| ((dw / (w - 20.0)).ceil() * (dh / (h - 34.0)).ceil()) as usize);
+            assert!(
+                rows * cols <= old[0].min(old[1]),
+                "{what}: more pages than the {old:?} of old"
+            );
+            // The windows abut, row by row and column by column.
+            for r in 0..rows {
+                for c in 0..cols {
+                    let w = sheet.windows_mm[r * cols + c];
+                    assert_close("window width (mm)", w[2] - w[0], win.0, 1e-9);
+                    assert_close("window height (mm)", w[3] - w[1], win.1, 1e-9);
+                    if c > 0 {
+                        assert_close(
+                            "abut across",
+                            w[0],
+                            sheet.windows_mm[r * cols + c - 1][2],
+                            1e-9,
+                        );
+                    }
+                    if r > 0 {
+                        assert_close(
+                            "abut down",
+                            w[1],
+                            sheet.windows_mm[(r - 1) * cols + c][3],
+                            1e-9,
+                        );
+                    }
+                }
+            }
+            let (x0, y0) = (sheet.windows_mm[0][0], sheet.windows_mm[0][1]);
+            let (x1, y1) = (x0 + cols as f64 * win.0, y0 + rows as f64 * win.1);
+            // Every corner of the outline is on a page.
+            let points = outline_points(&whole);
+            assert!(points.len() > 10, "{what}: {} outline points", points.len());
+            for p in &points {
+                assert!(
+                    (x0..=x1).contains(&p[0]) && (y0..=y1).contains(&p[1]),
+                    "{what}: outline point {p:?} on no page ({x0}..{x1} × {y0}..{y1})"
+                );
+            }
+            // No end column or row carries a sliver: along a side cut into two or more, every
+            // window holds more than half its length of what is drawn.
+            let drawn = sheet.drawn_mm;
+            for (count, start, len, lo, hi, side) in [
+                (cols, x0, win.0, drawn[0], drawn[2], "column"),
+                (rows, y0, win.1, drawn[1], drawn[3], "row"),
+            ] {
+                for i in 0..count {
+                    let a = start + i as f64 * len;
+                    let share = (hi.min(a + len) - lo.max(a)) / len;
+                    assert!(
+                        count < 2 || share > 0.5,
+                        "{what}: {side} {} holds {:.0}% of a window",
+                        i + 1,
+                        100.0 * share
+                    );
+                }
+            }
+        }
+    }
+}
