@@ -14,7 +14,7 @@ use super::error::DrawResult;
 use super::legend::{LegendItem, legend_above};
 use super::lines::{Dash, pixel_points, series_line};
 use super::marks::{Mark, mark_radius};
-use super::placement::{box_pixels, clear_label, clearest};
+use super::placement::{Taken, box_pixels, clear_label, clearest};
 use super::ticks::padded_range;
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
@@ -73,6 +73,63 @@ pub(super) fn number(v: &f64) -> String {
     crate::units::trimmed(*v, 3)
 }
 
+/// How many tick labels an axis `length_px` long takes when each needs `room_px` of it: as many
+/// as fit, at least 2, at most `most` (what the axis takes when there is room). plotters then
+/// labels the finest 1–2–5 step that gives no more, so a narrow panel's labels thin out instead
+/// of running together ("−15−10−5").
+pub(super) fn labels_that_fit(length_px: u32, room_px: f64, most: usize) -> usize {
+    (((length_px as f64 / room_px.max(1.0)).floor() as usize) + 1).clamp(2, most.max(2))
+}
+
+/// The room a horizontal axis's tick label needs: the widest of `labels` as drawn (its minus
+/// sign set, [`super::vector::minus_signs_in`]: wider than the hyphen plotters measures) and a
+/// gap of half a small em.
+pub(super) fn x_label_room(ctx: &Context<'_>, labels: &[String]) -> f64 {
+    let font = ctx.text(ctx.small_px).font;
+    let widest = labels
+        .iter()
+        .map(|l| {
+            font.box_size(&super::vector::minus_signs_in(l))
+                .map_or(0, |(w, _)| w)
+        })
+        .max()
+        .unwrap_or(0);
+    widest as f64 + 0.5 * ctx.small_px / 1.24
+}
+
+/// The room a vertical axis's tick label needs: its line's height (the font's, with its line
+/// gap) and a quarter of that between.
+pub(super) fn y_label_room(ctx: &Context<'_>) -> f64 {
+    let (_, h) = ctx.text(ctx.small_px).font.box_size("0").unwrap_or((0, 0));
+    1.25 * (h as f64).max(ctx.small_px)
+}
+
+/// The tick counts of a field chart's two axes (a plot `plot_px` in size over `ground`): one a
+/// grid `step` where the labels fit (`format`ted as drawn), fewer where they would crowd.
+pub(super) fn ground_labels(
+    ctx: &Context<'_>,
+    ground: &super::field::Ground,
+    step: f64,
+    plot_px: (u32, u32),
+    format: impl Fn(&f64) -> String,
+) -> (usize, usize) {
+    let (w, h) = ground.size();
+    let ends = [ground.x_min, ground.x_max, ground.y_min, ground.y_max]
+        .map(|v| format(&((v / step).trunc() * step)));
+    (
+        labels_that_fit(
+            plot_px.0,
+            x_label_room(ctx, &ends[..2]),
+            (w / step).round() as usize + 1,
+        ),
+        labels_that_fit(
+            plot_px.1,
+            y_label_room(ctx),
+            (h / step).round() as usize + 1,
+        ),
+    )
+}
+
 /// The legend row above a chart, and the area left for the chart.
 fn with_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -88,23 +145,31 @@ fn item(label: &str, colour: Rgb, dash: Dash) -> LegendItem {
 
 /// Ticks of an angle axis over `lo..hi` (degrees): the finest of 1, 2, 5, 10, 15, 30, 45, 90, 180
 /// … degrees that gives at most [`MOST_ANGLE_TICKS`], so there are always at least three (a panel
-/// over −40…80° is labelled every 30°, a full turn every 90°).
-pub(super) fn angle_ticks(lo: f64, hi: f64) -> Vec<f64> {
+/// over −40…80° is labelled every 30°, a full turn every 90°); and no more than `most` of them
+/// (at least one): a short panel, whose labels would otherwise stand on each other, takes the
+/// next coarser step.
+pub(super) fn angle_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
     const STEPS: [f64; 12] = [
         0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 45.0, 90.0, 180.0,
     ];
     let span = (hi - lo).max(1e-9);
-    let step = STEPS
+    let ticks = |step: f64| {
+        let mut v = (lo / step).ceil() * step;
+        let mut out = Vec::new();
+        while v <= hi + 1e-9 {
+            out.push(v + 0.0);
+            v += step;
+        }
+        out
+    };
+    let beyond = 90.0 * (span / 90.0 / MOST_ANGLE_TICKS as f64).ceil();
+    STEPS
         .into_iter()
-        .find(|s| span / s <= MOST_ANGLE_TICKS as f64)
-        .unwrap_or_else(|| 90.0 * (span / 90.0 / MOST_ANGLE_TICKS as f64).ceil());
-    let mut v = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    while v <= hi + 1e-9 {
-        out.push(v + 0.0);
-        v += step;
-    }
-    out
+        .filter(|s| span / s <= MOST_ANGLE_TICKS as f64)
+        .chain((0..64).map(|k| beyond * 2f64.powi(k)))
+        .map(ticks)
+        .find(|t| t.len() <= most.max(1))
+        .unwrap_or_default()
 }
 
 /// The most labelled ticks on an angle axis.
@@ -162,13 +227,18 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
             0.06,
             (-10.0, 90.0),
         );
-        let ticks = angle_ticks(lo, hi);
         let mut builder = chart_builder(panel, ctx, false);
         let last = i == 1;
         if !last {
             builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
         }
         let mut chart = builder.build_cartesian_2d(t.clone(), lo..hi)?;
+        let (_, plot_h) = chart.plotting_area().dim_in_pixel();
+        let ticks = angle_ticks(
+            lo,
+            hi,
+            labels_that_fit(plot_h, y_label_room(ctx), MOST_ANGLE_TICKS + 1),
+        );
         let mut mesh = chart.configure_mesh();
         // The angle ticks are drawn below, at multiples of 90° or 45°.
         style_mesh(&mut mesh, ctx)
@@ -246,11 +316,12 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
             builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
         }
         let mut chart = builder.build_cartesian_2d(t.clone(), 0.0..top)?;
+        let (_, plot_h) = chart.plotting_area().dim_in_pixel();
         let mut mesh = chart.configure_mesh();
         style_mesh(&mut mesh, ctx)
             .x_label_formatter(&number)
             .y_label_formatter(&number)
-            .y_labels(6)
+            .y_labels(labels_that_fit(plot_h, y_label_room(ctx), 6))
             .y_label_style(ctx.text_of_series(ctx.small_px, colour))
             .y_desc(name);
         if last {
@@ -336,9 +407,12 @@ pub(super) fn draw_height<DB: DrawingBackend>(
         [(x.start, CATCH_BAND_M.0), (x.end, CATCH_BAND_M.1)],
         ctx.colour(pal.catch_band).filled(),
     ))?;
+    // plotters' eleven height ticks, fewer where a printed column's panel would stack them.
+    let (_, plot_h) = chart.plotting_area().dim_in_pixel();
     style_mesh(&mut chart.configure_mesh(), ctx)
         .x_label_formatter(&number)
         .y_label_formatter(&number)
+        .y_labels(labels_that_fit(plot_h, y_label_room(ctx), 11))
         .x_desc(match across {
             Across::Time => "time (s)",
             Across::Downrange => "downrange, towards the range point (m)",
@@ -364,7 +438,11 @@ pub(super) fn draw_height<DB: DrawingBackend>(
     let small = ctx.text(ctx.small_px);
     let r = mark_radius(ctx);
     let bounds = plot.get_pixel_range();
-    let mut avoid = pixel_points(plot, samples.iter().map(|s| (h_of(s), s.height_m())), 1);
+    let mut avoid = Taken::path(pixel_points(
+        plot,
+        samples.iter().map(|s| (h_of(s), s.height_m())),
+        1,
+    ));
     // The release height's label just above its line, where the curve is farthest away.
     let text = format!("released at {release:.2} m");
     let (w, h) = plot.estimate_text_size(&text, &small)?;
@@ -376,8 +454,8 @@ pub(super) fn draw_height<DB: DrawingBackend>(
             (px - (f * w as f64) as i32, py - size.1 - ctx.px(3.0))
         })
         .collect();
-    let corner = clearest(&corners, size, &avoid, &bounds, size.1);
-    avoid.extend(box_pixels(corner, size));
+    let corner = clearest(&corners, size, &avoid.path, &bounds, size.1);
+    avoid.add_label(corner, size);
     plot.use_screen_coord()
         .draw(&Text::new(text, corner, small.clone()))?;
 
@@ -415,8 +493,12 @@ pub(super) fn draw_height<DB: DrawingBackend>(
     if let Some(c) = caught {
         // From the side the catch sits at its distance along the downrange line, not at its
         // distance from the thrower: the label says both.
+        // A printed column's label keeps to the axis's distance: its header gives the other.
         let words = match across {
             Across::Time => format!("caught {:.1} m from the thrower", c.distance_m),
+            Across::Downrange if ctx.compact() => {
+                format!("caught {:.1} m downrange", down(c.position_m))
+            }
             Across::Downrange => format!(
                 "caught {:.1} m downrange ({:.1} m from the thrower)",
                 down(c.position_m),
@@ -457,7 +539,9 @@ pub(super) fn draw_height<DB: DrawingBackend>(
         };
         super::marks::draw_mark(&plot.use_screen_coord(), ctx, spot, *mark)?;
         placed.push(spot);
-        avoid.extend(box_pixels((spot.0 - r, spot.1 - r), (2 * r, 2 * r)));
+        avoid
+            .path
+            .extend(box_pixels((spot.0 - r, spot.1 - r), (2 * r, 2 * r)));
     }
     for (at, _, text) in &marks {
         clear_label(plot, at, text, &small, r + ctx.px(4.0), &mut avoid, &bounds)?;
@@ -471,22 +555,26 @@ mod tests {
 
     #[test]
     fn angle_ticks_fall_on_right_angles() {
+        const ALL: usize = usize::MAX;
         assert_eq!(
-            angle_ticks(-20.0, 400.0),
+            angle_ticks(-20.0, 400.0, ALL),
             vec![0.0, 90.0, 180.0, 270.0, 360.0]
         );
         assert_eq!(
-            angle_ticks(-10.0, 170.0),
+            angle_ticks(-10.0, 170.0, ALL),
             vec![0.0, 30.0, 60.0, 90.0, 120.0, 150.0]
         );
         assert_eq!(
-            angle_ticks(-5.0, 60.0),
+            angle_ticks(-5.0, 60.0, ALL),
             vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
         );
         // hex6 with the arm wake: −40…80° had two labelled ticks (0 and 50).
-        let ticks = angle_ticks(-40.0, 85.0);
+        let ticks = angle_ticks(-40.0, 85.0, ALL);
         assert!(ticks.len() >= 4, "{ticks:?}");
         assert_eq!(ticks, vec![-30.0, 0.0, 30.0, 60.0]);
+        // A short panel: no more than it has room for, on the next coarser step.
+        assert_eq!(angle_ticks(-10.0, 170.0, 4), vec![0.0, 45.0, 90.0, 135.0]);
+        assert_eq!(angle_ticks(-20.0, 400.0, 3), vec![0.0, 180.0, 360.0]);
     }
 
     #[test]
@@ -494,6 +582,17 @@ mod tests {
         let (x, y) = downrange_dir([3.0, -4.0, 2.0]);
         assert!((x - 0.6).abs() < 1e-12 && (y + 0.8).abs() < 1e-12);
         assert_eq!(downrange_dir([0.0, 0.0, 5.0]), (1.0, 0.0));
+    }
+
+    #[test]
+    fn a_narrow_axis_takes_fewer_labels() {
+        // Room for every label: the axis's own count.
+        assert_eq!(labels_that_fit(1000, 100.0, 9), 9);
+        // 750 px at 130 px a label: five gaps, six labels.
+        assert_eq!(labels_that_fit(750, 130.0, 9), 6);
+        // Never fewer than two, never more than asked.
+        assert_eq!(labels_that_fit(50, 130.0, 9), 2);
+        assert_eq!(labels_that_fit(5000, 10.0, 4), 4);
     }
 
     #[test]

@@ -11,9 +11,12 @@
 //! it really swings. Its path, which the nodding hardly moves, is a line through the samples.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::charts::{chart_builder, number, plot_size, style_mesh};
+use super::charts::{
+    chart_builder, ground_labels, labels_that_fit, number, plot_size, style_mesh, y_label_room,
+};
 use super::colours::Rgb;
 use super::context::{Context, ellipsized, fit_line};
 use super::error::{DrawResult, RenderError, draw_error};
@@ -95,6 +98,13 @@ fn draw<DB: DrawingBackend>(
     let ctx = Context::new(Figure::Compare, &single, options);
     root.fill(&ctx.colour(options.palette.paper))?;
     let body = draw_header(root, &ctx, report)?;
+    // A printed column is too narrow for the legend over the right-hand column (three rows
+    // there left its panels no height): it runs across the figure under the header.
+    let body = if ctx.compact() {
+        legend_above(&body, &ctx, &legend(&ctx, &c.sides))?
+    } else {
+        body
+    };
     let (w, h) = body.dim_in_pixel();
     let (left, right) = body.split_horizontally((w as f64 * 0.44).round() as u32);
     let (top, three_d) = left.split_vertically((h as f64 * 0.5).round() as u32);
@@ -279,9 +289,12 @@ fn draw_top<DB: DrawingBackend>(
         .build_cartesian_2d(ground.x_min..ground.x_max, ground.y_min..ground.y_max)?;
     chart.plotting_area().fill(&ctx.colour(pal.ground))?;
     let fmt = |v: &f64| format!("{v:.0}");
+    // The panel is narrow: a label a grid step where they fit, fewer where they would run
+    // together.
+    let (x_labels, y_labels) = ground_labels(ctx, &ground, step, (pw, ph), fmt);
     style_mesh(&mut chart.configure_mesh(), ctx)
-        .x_labels((ground.size().0 / step).round() as usize + 1)
-        .y_labels((ground.size().1 / step).round() as usize + 1)
+        .x_labels(x_labels)
+        .y_labels(y_labels)
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
         .x_desc("X, into the wind (m)")
@@ -444,7 +457,11 @@ fn draw_series<DB: DrawingBackend>(
     until_s: f64,
 ) -> DrawResult<DB> {
     let pal = &ctx.options.palette;
-    let rest = legend_above(area, ctx, &legend(ctx, sides))?;
+    let rest = if ctx.compact() {
+        area.clone()
+    } else {
+        legend_above(area, ctx, &legend(ctx, sides))?
+    };
     let t_end = until_s.max(0.1);
     let panels: [(&str, Pick, PickBand); 3] = [
         ("stand-up (°)", |s| s.stand_up_deg, |b| b.stand_up_deg),
@@ -452,7 +469,20 @@ fn draw_series<DB: DrawingBackend>(
         ("spin (Hz)", |s| s.spin_hz, |b| b.spin_hz),
     ];
     let dash = second_dash(sides);
-    let rows = rest.split_evenly((4, 1));
+    // On a printed column only the last panel numbers the time axis and names it: it takes
+    // the height of that on top of its share, so the four plots are as tall.
+    let rows = if ctx.compact() {
+        let (_, h) = rest.dim_in_pixel();
+        let named = (ctx.small_px * 1.9 + ctx.text_px * 1.5).round() as u32;
+        let extra = named.saturating_sub(ctx.px(6.0).max(1) as u32);
+        let share = h.saturating_sub(extra) / 4;
+        let (upper, last) = rest.split_vertically(3 * share);
+        let mut rows = upper.split_evenly((3, 1));
+        rows.push(last);
+        rows
+    } else {
+        rest.split_evenly((4, 1))
+    };
     for ((name, pick, pick_band), panel) in panels.into_iter().zip(rows.iter()) {
         let within = |f: &Flight| -> Vec<(f64, f64)> {
             f.samples
@@ -478,16 +508,27 @@ fn draw_series<DB: DrawingBackend>(
             0.06,
             (0.0, 1.0),
         );
+        // On a printed column the panels share the time axis numbered under the last one: the
+        // others keep its ticks, not its numbers nor the height they take.
+        let numbered = !ctx.compact();
         let mut builder = chart_builder(panel, ctx, false);
-        builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
+        builder.x_label_area_size(if numbered {
+            (ctx.small_px * 1.9).round() as u32
+        } else {
+            ctx.px(6.0).max(1) as u32
+        });
         let mut chart = builder.build_cartesian_2d(0.0..t_end, lo..hi)?;
+        let y_labels = value_labels(&chart, ctx);
         let mut mesh = chart.configure_mesh();
         style_mesh(&mut mesh, ctx)
             .x_labels(time_labels(panel, ctx))
             .x_label_formatter(&number)
             .y_label_formatter(&number)
-            .y_labels(5)
+            .y_labels(y_labels)
             .y_desc(name);
+        if !numbered {
+            mesh.x_label_style(ctx.text(ctx.small_px).color(&TRANSPARENT));
+        }
         mesh.draw()?;
         let plot = chart.plotting_area();
         // Side B first, side A over it.
@@ -517,6 +558,16 @@ fn time_labels<DB: DrawingBackend>(panel: &DrawingArea<DB, Shift>, ctx: &Context
     ((w as f64 / (6.0 * ctx.small_px)) as usize).clamp(3, 10)
 }
 
+/// How many value ticks a panel of the right-hand column takes: five, fewer where its height
+/// would stack them on each other (the four short panels at 640×480).
+fn value_labels<DB: DrawingBackend>(
+    chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &Context<'_>,
+) -> usize {
+    let (_, h) = chart.plotting_area().dim_in_pixel();
+    labels_that_fit(h, y_label_room(ctx), 5)
+}
+
 /// The last panel: how far apart the two paths are (m) against time, with the 1 m at which the
 /// header says they part marked, so the header's "1 m apart at 2.53 s" can be read off.
 fn draw_separation<DB: DrawingBackend>(
@@ -533,12 +584,13 @@ fn draw_separation<DB: DrawingBackend>(
         .collect();
     let top = apart.iter().map(|(_, d)| *d).fold(PARTED_M, f64::max) * 1.1;
     let mut chart = chart_builder(panel, ctx, false).build_cartesian_2d(0.0..t_end, 0.0..top)?;
+    let y_labels = value_labels(&chart, ctx);
     let mut mesh = chart.configure_mesh();
     style_mesh(&mut mesh, ctx)
         .x_labels(time_labels(panel, ctx))
         .x_label_formatter(&number)
         .y_label_formatter(&number)
-        .y_labels(5)
+        .y_labels(y_labels)
         .y_desc("apart (m)")
         .x_desc("time (s), over the span both fly");
     mesh.draw()?;

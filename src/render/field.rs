@@ -158,18 +158,10 @@ pub(super) fn circle_runs(radius_m: f64, ground: &Ground) -> Vec<Vec<(f64, f64)>
 }
 
 /// A point on the circle of `radius_m` that lies on `ground`, for its label: the first visible
-/// one going round from `start_rad` (counter-clockwise from +X).
+/// one going round from `start_rad` (counter-clockwise from +X) where `taken` says nothing is
+/// yet (another ring's label, the wind's arrow and its words): the one rule by which every
+/// field figure labels its rings. `None` when the ring shows nowhere free: it goes unlabelled.
 pub(super) fn circle_label_point(
-    radius_m: f64,
-    ground: &Ground,
-    start_rad: f64,
-) -> Option<(f64, f64)> {
-    circle_label_point_clear_of(radius_m, ground, start_rad, &|_, _| false)
-}
-
-/// As [`circle_label_point`], skipping points where `taken` says another mark already is (the
-/// wind's arrow and its words).
-pub(super) fn circle_label_point_clear_of(
     radius_m: f64,
     ground: &Ground,
     start_rad: f64,
@@ -308,7 +300,29 @@ mod tests {
         );
         assert!(runs.iter().flatten().all(|p| g.contains(p.0, p.1)));
         assert!(circle_runs(60.0, &g).is_empty());
-        assert!(circle_label_point(60.0, &g, 0.0).is_none());
+        assert!(circle_label_point(60.0, &g, 0.0, &|_, _| false).is_none());
+    }
+
+    #[test]
+    fn a_ring_label_goes_round_its_ring_past_what_is_taken() {
+        let g = Ground {
+            x_min: -20.0,
+            x_max: 20.0,
+            y_min: -20.0,
+            y_max: 20.0,
+        };
+        let free = circle_label_point(10.0, &g, 0.0, &|_, _| false).expect("on the ground");
+        assert!(
+            (free.0 - 10.0).abs() < 1e-9 && free.1.abs() < 1e-9,
+            "{free:?}"
+        );
+        // Another label over the ring's first quarter: the label goes on round, past it.
+        let (x, y) = circle_label_point(10.0, &g, 0.0, &|x, y| x > 0.0 && y >= 0.0)
+            .expect("a free point further round");
+        assert!(x <= 0.0 && y > 0.0, "({x}, {y})");
+        assert!((x.hypot(y) - 10.0).abs() < 1e-9, "on the ring");
+        // Nowhere free: unlabelled.
+        assert_eq!(circle_label_point(10.0, &g, 0.0, &|_, _| true), None);
     }
 
     #[test]

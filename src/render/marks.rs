@@ -9,7 +9,7 @@ use super::context::Context;
 use super::error::DrawResult;
 use super::lines::BackendCoord;
 use super::palette::Palette;
-use super::placement::{Bounds, clear_label};
+use super::placement::{Bounds, Taken, clear_label};
 
 /// The marks of what matters on a figure, the same on every figure and in the legends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,18 +94,19 @@ pub(super) fn mark_at<DB: DrawingBackend, CT: CoordTranslate>(
 }
 
 /// Draws `mark` at the point `at` of a chart's plotting area and `text` beside it, in the small
-/// text, on the side clearest of `avoid` (a mark's radius and 4 px away), adding the label's box
-/// to `avoid`: how the field figures label their range point, landing and catch.
+/// text, on the side clearest of `taken` and on no label placed (a mark's radius and 4 px away;
+/// [`clear_label`]), adding the label's box to `taken`: how the field figures label their range
+/// point, landing and catch.
 pub(super) fn labelled_mark<DB: DrawingBackend, CT: CoordTranslate>(
     area: &DrawingArea<DB, CT>,
     ctx: &Context<'_>,
     at: &CT::From,
     mark: Mark,
     text: &str,
-    avoid: &mut Vec<(i32, i32)>,
+    taken: &mut Taken,
     bounds: &Bounds,
 ) -> DrawResult<DB> {
     mark_at(area, ctx, at, mark)?;
     let gap = mark_radius(ctx) + ctx.px(4.0);
-    clear_label(area, at, text, &ctx.text(ctx.small_px), gap, avoid, bounds)
+    clear_label(area, at, text, &ctx.text(ctx.small_px), gap, taken, bounds)
 }

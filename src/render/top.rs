@@ -8,13 +8,14 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::charts::{chart_builder, plot_size, style_mesh};
+use super::charts::{chart_builder, ground_labels, plot_size, style_mesh};
 use super::context::Context;
 use super::error::DrawResult;
 use super::field::{Ground, circle_runs, ground_step};
 use super::legend::{LegendItem, draw_time_key, legend_above, time_key_width};
 use super::lines::{Dash, pixel_points, smooth_line, time_coloured_line};
 use super::marks::{Mark, labelled_mark, mark_radius};
+use super::placement::{LabelBox, Taken};
 use crate::sim::Sample;
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -59,10 +60,10 @@ pub(super) fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(ground.x_min..ground.x_max, ground.y_min..ground.y_max)?;
     let pal = &ctx.options.palette;
     chart.plotting_area().fill(&ctx.colour(pal.ground))?;
-    let x_labels = (ground.size().0 / step).round() as usize + 1;
-    let y_labels = (ground.size().1 / step).round() as usize + 1;
     let x_fmt = |v: &f64| format!("{v:.0}");
     let y_fmt = |v: &f64| format!("{v:.0}");
+    // A label a grid step, fewer where they would run together (a printed column).
+    let (x_labels, y_labels) = ground_labels(ctx, &ground, step, (pw, ph), x_fmt);
     style_mesh(&mut chart.configure_mesh(), ctx)
         .x_labels(x_labels)
         .y_labels(y_labels)
@@ -72,9 +73,67 @@ pub(super) fn draw<DB: DrawingBackend>(
         .y_desc("Y, thrower's left (m)")
         .draw()?;
     let plot = chart.plotting_area();
-    draw_circles(plot, ctx, &ground, label_ray(samples))?;
-    draw_marks(plot, ctx, &ground)?;
+    // The texts that stay where they are (the thrower's name, the wind's words) first: the
+    // rings' labels keep off them, and the marks' labels off all of these.
+    let mut fixed = vec![thrower_label_box(plot, ctx)?];
+    fixed.extend(wind_words_box(plot, ctx, &ground)?);
+    let rings = draw_circles(plot, ctx, &ground, label_ray(samples), &fixed)?;
+    fixed.extend(rings);
+    draw_marks(plot, ctx, &ground, fixed)?;
     draw_time_key(&key_area, ctx)
+}
+
+/// The thrower's name: right of the thrower's dot and under it.
+const THROWER: &str = "thrower";
+
+/// Where the thrower's name is drawn: its offset from the thrower (drawing pixels) and anchor.
+fn thrower_label_at(ctx: &Context<'_>) -> ((i32, i32), Pos) {
+    let r = mark_radius(ctx);
+    (
+        (-r - ctx.px(3.0), r + ctx.px(2.0)),
+        Pos::new(HPos::Right, VPos::Top),
+    )
+}
+
+/// The thrower's name's box (drawing pixels).
+fn thrower_label_box<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+) -> Result<LabelBox, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (off, pos) = thrower_label_at(ctx);
+    let (w, h) = plot.estimate_text_size(THROWER, &ctx.text(ctx.small_px))?;
+    let (x, y) = plot.map_coordinate(&(0.0, 0.0));
+    Ok(LabelBox::anchored(
+        (x + off.0, y + off.1),
+        (w as i32, h as i32),
+        pos,
+    ))
+}
+
+/// The wind's words' box on its halo (drawing pixels), under the arrow; none when calm (the
+/// word "calm" sits where the arrow would, which the rings' labels already keep off).
+fn wind_words_box<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+) -> Result<Option<LabelBox>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let wind = ctx.report.throw.wind_m_s;
+    if wind <= 0.0 {
+        return Ok(None);
+    }
+    let WindSpot { at: (cx, cy), len } = wind_spot(ctx, ground);
+    let text = ctx.text_in(ctx.small_px, ctx.options.palette.wind);
+    let (px, py) = plot.map_coordinate(&(cx, cy - 0.5 * 0.3 * len));
+    let (w, h) = plot.estimate_text_size(&wind_words(wind), &text)?;
+    let (w, h) = (w as i32, h as i32);
+    Ok(Some(
+        LabelBox::at((px - w / 2, py + ctx.px(4.0)), (w, h)).padded(ctx.px(2.0)),
+    ))
+}
+
+/// The wind's words.
+fn wind_words(wind_m_s: f64) -> String {
+    format!("wind {wind_m_s:.1} m/s")
 }
 
 /// The flight's catch, if it was caught.
@@ -176,19 +235,22 @@ pub(super) fn field_legend(ctx: &Context<'_>, shadow: bool) -> Vec<LegendItem> {
     items
 }
 
+/// Draws the field's rings and their labels, clear of each other, of the wind's arrow and of the
+/// `fixed` texts' boxes; returns the labels' boxes (on their halos).
 fn draw_circles<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
     ground: &Ground,
     ray: f64,
-) -> DrawResult<DB> {
+    fixed: &[LabelBox],
+) -> Result<Vec<LabelBox>, DrawingAreaErrorKind<DB::ErrorType>> {
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
     let small = ctx
         .text(ctx.small_px)
         .pos(Pos::new(HPos::Center, VPos::Center));
     let wind_box = wind_spot(ctx, ground).area(ground);
-    let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
+    let mut placed: Vec<LabelBox> = Vec::new();
     let circles = field
         .accuracy_circles_m
         .iter()
@@ -205,26 +267,25 @@ fn draw_circles<DB: DrawingBackend>(
         };
         let (tw, th) = plot.estimate_text_size(&text, &small).unwrap_or((0, 0));
         let pad = ctx.px(2.0);
-        // The label's box (drawing pixels) centred at a point of the ground.
+        // The label's box (drawing pixels) on its halo, centred at a point of the ground.
         let label_box = |x: f64, y: f64| {
             let (px, py) = plot.map_coordinate(&(x, y));
-            let (hw, hh) = (tw as i32 / 2 + pad, th as i32 / 2 + pad);
-            (px - hw, py - hh, px + hw, py + hh)
-        };
-        let overlaps = |a: (i32, i32, i32, i32), b: &(i32, i32, i32, i32)| {
-            a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+            let (hw, hh) = (tw as i32 / 2, th as i32 / 2);
+            LabelBox::at((px - hw, py - hh), (2 * hw, 2 * hh)).padded(pad)
         };
         // On the ray clear of the path, or where the circle first shows going round from it (a
         // 20 m line the ray misses is labelled too), never on the wind's arrow and words nor on
         // another circle's label.
         let on_ray = (radius * ray.cos(), radius * ray.sin());
         let taken = |x: f64, y: f64| {
-            wind_box.contains(x, y) || placed.iter().any(|b| overlaps(label_box(x, y), b))
+            wind_box.contains(x, y)
+                || label_box(x, y).meets_any(&placed)
+                || label_box(x, y).meets_any(fixed)
         };
         let spot = if ground.contains(on_ray.0, on_ray.1) && !taken(on_ray.0, on_ray.1) {
             Some(on_ray)
         } else {
-            super::field::circle_label_point_clear_of(radius, ground, ray, &taken)
+            super::field::circle_label_point(radius, ground, ray, &taken)
         };
         if let Some((x, y)) = spot {
             placed.push(label_box(x, y));
@@ -241,13 +302,16 @@ fn draw_circles<DB: DrawingBackend>(
             )?;
         }
     }
-    Ok(())
+    Ok(placed)
 }
 
+/// Draws the range line, the path, the thrower, the marks with their labels (on none of the
+/// `placed` texts) and the wind.
 fn draw_marks<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
     ground: &Ground,
+    placed: Vec<LabelBox>,
 ) -> DrawResult<DB> {
     let samples = &ctx.report.flight.samples;
     let summary = &ctx.report.flight.summary;
@@ -276,6 +340,7 @@ fn draw_marks<DB: DrawingBackend>(
     )?;
 
     // The thrower, facing +X.
+    let (off, pos) = thrower_label_at(ctx);
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
             + Circle::new((0, 0), r + ctx.px(1.0), ctx.colour(pal.thrower).filled())
@@ -283,17 +348,14 @@ fn draw_marks<DB: DrawingBackend>(
                 vec![(0, 0), (3 * r, 0)],
                 ctx.stroke(pal.thrower, ctx.line_w),
             )
-            + Text::new(
-                "thrower".to_string(),
-                (-r - ctx.px(3.0), r + ctx.px(2.0)),
-                small.pos(Pos::new(HPos::Right, VPos::Top)),
-            )),
+            + Text::new(THROWER.to_string(), off, small.pos(pos))),
     )?;
-    let mut avoid = pixel_points(
+    let mut avoid = Taken::path(pixel_points(
         plot,
         samples.iter().map(|s| (s.position_m[0], s.position_m[1])),
         1,
-    );
+    ));
+    avoid.labels = placed;
     let bounds = plot.get_pixel_range();
     let range_text = format!("range {:.1} m", summary.range_m);
     labelled_mark(
@@ -339,7 +401,7 @@ fn draw_marks<DB: DrawingBackend>(
             ],
             style,
         ))?;
-        let words = format!("wind {wind:.1} m/s");
+        let words = wind_words(wind);
         // A halo of the ground's colour under the words, so a field line they cross breaks
         // there instead of striking through them.
         let (px, py) = plot.map_coordinate(&(cx, cy - 0.5 * head));

@@ -26,7 +26,7 @@ use super::legend::{draw_time_key, legend_above, time_key_width};
 use super::lines::{pixel_points, smooth_line, time_coloured_line};
 use super::marks::{Mark, labelled_mark};
 use super::options::View;
-use super::placement::box_pixels;
+use super::placement::{LabelBox, Taken, tick_stride};
 use super::ticks::format_tick;
 use super::top::{caught, field_legend};
 
@@ -156,9 +156,34 @@ pub(super) fn draw<DB: DrawingBackend>(
         .max_by_key(|c| depth(c.0, c.1, 0.0))
         .expect("four corners");
 
-    draw_walls(plot, ctx, &ground, far, z_top, z_step)?;
+    // The texts that cannot move (the scales' numbers and names) first, so that the labels
+    // placed after them (the rings', the marks') keep off them.
+    let mut fixed = draw_walls(plot, ctx, &ground, far, z_top, z_step)?;
     draw_ground(plot, ctx, &ground, step)?;
-    let ring_labels = draw_circles(plot, ctx, &ground)?;
+    let axis = axis_texts(plot, ctx, &bounds, &ground, near, step)?;
+    let wind = wind_words(
+        plot,
+        ctx,
+        &bounds,
+        &ground,
+        samples,
+        &walls_and(&fixed, &axis),
+    )?;
+    // A scale's number gives way to a name or the wind's words that have nowhere else to go:
+    // its neighbours still give the scale.
+    let words: Vec<LabelBox> = axis
+        .iter()
+        .filter(|t| t.by_corner)
+        .map(|t| t.bbox)
+        .chain([wind.bbox])
+        .collect();
+    let axis: Vec<Text3d> = axis
+        .into_iter()
+        .filter(|t| t.by_corner || !t.bbox.meets_any(&words))
+        .collect();
+    fixed.extend(axis.iter().map(|t| t.bbox));
+    fixed.push(wind.bbox);
+    let ring_labels = draw_circles(plot, ctx, &ground, &fixed)?;
 
     // The shadow, and a drop line from the path to it every second.
     smooth_line(
@@ -223,15 +248,18 @@ pub(super) fn draw<DB: DrawingBackend>(
 
     // Labels go on the side of their point clearest of the path and its shadow.
     let position = |s: &crate::sim::Sample| p(s.position_m[0], s.position_m[1], s.position_m[2]);
-    let mut avoid = pixel_points(plot, samples.iter().map(position), 1);
-    avoid.extend(ring_labels);
-    avoid.extend(pixel_points(
+    let mut avoid = Taken::path(pixel_points(plot, samples.iter().map(position), 1));
+    avoid.path.extend(pixel_points(
         plot,
         samples
             .iter()
             .map(|s| p(s.position_m[0], s.position_m[1], 0.0)),
         1,
     ));
+    for b in ring_labels {
+        avoid.add_label((b.left, b.top), (b.right - b.left, b.bottom - b.top));
+    }
+    avoid.labels.extend(fixed);
     let range_text = format!("range {:.1} m", summary.range_m);
     let range_at = p(rx, ry, rz);
     labelled_mark(
@@ -265,8 +293,9 @@ pub(super) fn draw<DB: DrawingBackend>(
         let at = p(cx, cy, cz);
         labelled_mark(plot, ctx, &at, Mark::Catch, "catch", &mut avoid, &bounds)?;
     }
-    draw_wind(plot, ctx, &bounds, &ground, samples)?;
-    draw_axis_labels(plot, ctx, &bounds, &ground, near, step)?;
+    draw_wind(plot, ctx, &ground, samples)?;
+    draw_texts(plot, std::slice::from_ref(&wind))?;
+    draw_texts(plot, &axis)?;
     draw_time_key(&key_area, ctx)
 }
 
@@ -277,7 +306,7 @@ fn draw_walls<DB: DrawingBackend>(
     far: (f64, f64),
     z_top: f64,
     z_step: f64,
-) -> DrawResult<DB> {
+) -> Result<Vec<LabelBox>, DrawingAreaErrorKind<DB::ErrorType>> {
     let pal = &ctx.options.palette;
     let grid = ctx.stroke(pal.grid, ctx.hair);
     let (fx, fy) = far;
@@ -327,27 +356,35 @@ fn draw_walls<DB: DrawingBackend>(
     } else {
         (-ctx.px(6.0), HPos::Right)
     };
+    // Each text's box, which the labels placed later keep off.
+    let mut boxes = Vec::new();
+    let mut text_at = |at: (f64, f64, f64), text: String, off: (i32, i32), pos: Pos| {
+        let (w, h) = plot.estimate_text_size(&text, &small)?;
+        let a = plot.map_coordinate(&at);
+        boxes.push(LabelBox::anchored(
+            (a.0 + off.0, a.1 + off.1),
+            (w as i32, h as i32),
+            pos,
+        ));
+        plot.draw(&(EmptyElement::at(at) + Text::new(text, off, small.pos(pos))))
+    };
     let mut z = z_step;
     while z <= z_top + 1e-9 {
-        plot.draw(
-            &(EmptyElement::at(p(fx, fy, z))
-                + Text::new(
-                    format_tick(z, z_step),
-                    (dx, 0),
-                    small.pos(Pos::new(hpos, VPos::Center)),
-                )),
+        text_at(
+            p(fx, fy, z),
+            format_tick(z, z_step),
+            (dx, 0),
+            Pos::new(hpos, VPos::Center),
         )?;
         z += z_step;
     }
-    plot.draw(
-        &(EmptyElement::at(p(fx, fy, z_top))
-            + Text::new(
-                "height (m)".to_string(),
-                (0, -(ctx.small_px * 0.8) as i32),
-                small.pos(Pos::new(HPos::Center, VPos::Bottom)),
-            )),
+    text_at(
+        p(fx, fy, z_top),
+        "height (m)".to_string(),
+        (0, -(ctx.small_px * 0.8) as i32),
+        Pos::new(HPos::Center, VPos::Bottom),
     )?;
-    Ok(())
+    Ok(boxes)
 }
 
 fn draw_ground<DB: DrawingBackend>(
@@ -412,14 +449,15 @@ pub(super) fn ground_plane<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draws the field's rings and their labels; returns the labels' outlines (pixels), which the
-/// marks' labels keep clear of.
+/// Draws the field's rings and their labels, clear of each other and of the `fixed` texts'
+/// boxes; returns the labels' boxes, which the marks' labels keep clear of.
 fn draw_circles<DB: DrawingBackend>(
     plot: &Area3d<'_, DB>,
     ctx: &Context<'_>,
     ground: &Ground,
-) -> Result<Vec<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let mut boxes = Vec::new();
+    fixed: &[LabelBox],
+) -> Result<Vec<LabelBox>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut placed: Vec<LabelBox> = Vec::new();
     let pal = &ctx.options.palette;
     let field = &ctx.options.field;
     let small = ctx.text(ctx.small_px);
@@ -436,13 +474,24 @@ fn draw_circles<DB: DrawingBackend>(
                 ctx.stroke(colour, ctx.hair * 2),
             )?;
         }
-        // Every ring labelled, on the side of the field nearest the viewer's left.
-        if let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians()) {
-            let text = format!("{radius:.0} m");
-            let (w, h) = plot.estimate_text_size(&text, &small)?;
+        // Every ring labelled, on the side of the field nearest the viewer's left, or where it
+        // first shows going round from there clear of the rings' labels already placed (a small
+        // figure draws the 2 m and 4 m rings' labels on one spot); a ring with no clear point
+        // goes unlabelled: the legend names the rings.
+        let text = format!("{radius:.0} m");
+        let (w, h) = plot.estimate_text_size(&text, &small)?;
+        let (w, h) = (w as i32, h as i32);
+        let corner = |x: f64, y: f64| {
             let (ax, ay) = plot.map_coordinate(&p(x, y, 0.0));
-            let (w, h) = (w as i32, h as i32);
-            boxes.extend(box_pixels((ax - w / 2, ay - ctx.px(2.0) - h), (w, h)));
+            (ax - w / 2, ay - ctx.px(2.0) - h)
+        };
+        let label_box = |x: f64, y: f64| LabelBox::at(corner(x, y), (w, h));
+        let taken = |x: f64, y: f64| {
+            let b = label_box(x, y);
+            b.meets_any(&placed) || b.meets_any(fixed)
+        };
+        if let Some((x, y)) = circle_label_point(radius, ground, 150f64.to_radians(), &taken) {
+            placed.push(label_box(x, y));
             plot.draw(
                 &(EmptyElement::at(p(x, y, 0.0))
                     + Text::new(
@@ -453,33 +502,93 @@ fn draw_circles<DB: DrawingBackend>(
             )?;
         }
     }
-    Ok(boxes)
+    Ok(placed)
 }
 
-fn draw_wind<DB: DrawingBackend>(
+/// The boxes of `walls` and of the `axis` texts.
+fn walls_and(walls: &[LabelBox], axis: &[Text3d]) -> Vec<LabelBox> {
+    walls
+        .iter()
+        .copied()
+        .chain(axis.iter().map(|t| t.bbox))
+        .collect()
+}
+
+/// Where the wind's arrow goes: its middle (m) and length (m), in the corner clearest of the path.
+fn wind_arrow(ground: &Ground, samples: &[crate::sim::Sample]) -> ((f64, f64), f64) {
+    let (gw, gh) = ground.size();
+    (
+        ground.clearest_corner(samples, 0.16 * gw.min(gh)),
+        0.18 * gw.min(gh),
+    )
+}
+
+/// The wind's words: beyond the arrow's tail, where the wind comes from, or (where a scale's
+/// numbers are already there, `fixed`) beyond its tip, above it or below it; "calm" on the
+/// corner when there is no wind.
+fn wind_words<DB: DrawingBackend>(
     plot: &Area3d<'_, DB>,
     ctx: &Context<'_>,
     bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
     ground: &Ground,
     samples: &[crate::sim::Sample],
-) -> DrawResult<DB> {
+    fixed: &[LabelBox],
+) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
     let pal = &ctx.options.palette;
     let wind = ctx.report.throw.wind_m_s;
-    let (gw, gh) = ground.size();
-    let len = 0.18 * gw.min(gh);
-    let (cx, cy) = ground.clearest_corner(samples, 0.16 * gw.min(gh));
+    let ((cx, cy), len) = wind_arrow(ground, samples);
     let small = ctx.text_in(ctx.small_px, pal.wind);
     if wind <= 0.0 {
-        return plot.draw(
-            &(EmptyElement::at(p(cx, cy, 0.0))
-                + Text::new(
-                    "calm".to_string(),
-                    (0, 0),
-                    small.pos(Pos::new(HPos::Center, VPos::Center)),
-                )),
-        );
+        return Text3d::centred(plot, "calm", p(cx, cy, 0.0), (0, 0), &small);
     }
     // The wind blows from +X towards −X.
+    let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
+    let (tail, tip) = (
+        plot.map_coordinate(&p(x0, cy, 0.0)),
+        plot.map_coordinate(&p(x1, cy, 0.0)),
+    );
+    let words = format!("wind {wind:.1} m/s");
+    let away = ctx.small_px * 0.9;
+    // Above or below the arrow: clear of its ends on the screen, however it slants.
+    let beside = (0, (tail.1 - tip.1).abs() / 2 + (0.5 * away) as i32);
+    let spots = [
+        (
+            p(x0, cy, 0.0),
+            outward_label((tail.0 - tip.0, tail.1 - tip.1), away),
+        ),
+        (
+            p(x1, cy, 0.0),
+            outward_label((tip.0 - tail.0, tip.1 - tail.1), away),
+        ),
+        (
+            p(cx, cy, 0.0),
+            ((0, beside.1), Pos::new(HPos::Center, VPos::Top)),
+        ),
+        (
+            p(cx, cy, 0.0),
+            ((0, -beside.1), Pos::new(HPos::Center, VPos::Bottom)),
+        ),
+    ];
+    let mut laid = Vec::new();
+    for (at, (off, pos)) in spots {
+        laid.push(Text3d::inside(plot, bounds, &words, at, off, pos, &small)?);
+    }
+    let free = laid.iter().position(|t| !t.bbox.meets_any(fixed));
+    Ok(laid.swap_remove(free.unwrap_or(0)))
+}
+
+/// Draws the wind's arrow (none when calm).
+fn draw_wind<DB: DrawingBackend>(
+    plot: &Area3d<'_, DB>,
+    ctx: &Context<'_>,
+    ground: &Ground,
+    samples: &[crate::sim::Sample],
+) -> DrawResult<DB> {
+    let pal = &ctx.options.palette;
+    if ctx.report.throw.wind_m_s <= 0.0 {
+        return Ok(());
+    }
+    let ((cx, cy), len) = wind_arrow(ground, samples);
     let (x0, x1) = (cx + len / 2.0, cx - len / 2.0);
     let head = 0.3 * len;
     let style = ctx.stroke(pal.wind, ctx.thick());
@@ -494,56 +603,6 @@ fn draw_wind<DB: DrawingBackend>(
             p(x1 + head, cy - 0.5 * head, 0.0),
         ],
         style,
-    ))?;
-    // The label beyond the arrow's tail, where the wind comes from.
-    let (tail, tip) = (
-        plot.map_coordinate(&p(x0, cy, 0.0)),
-        plot.map_coordinate(&p(x1, cy, 0.0)),
-    );
-    let (off, pos) = outward_label((tail.0 - tip.0, tail.1 - tip.1), ctx.small_px * 0.9);
-    label(
-        plot,
-        bounds,
-        p(x0, cy, 0.0),
-        &format!("wind {wind:.1} m/s"),
-        off,
-        pos,
-        &small,
-    )
-}
-
-/// Draws `text` at `at` moved by `off` pixels and anchored at `pos`, shifted back inside
-/// `bounds` (absolute pixel ranges) if it would stick out of them.
-fn label<DB: DrawingBackend>(
-    plot: &Area3d<'_, DB>,
-    bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
-    at: (f64, f64, f64),
-    text: &str,
-    off: (i32, i32),
-    pos: Pos,
-    style: &TextStyle<'_>,
-) -> DrawResult<DB> {
-    let a = plot.map_coordinate(&at);
-    let (w, h) = plot.estimate_text_size(text, style)?;
-    let (w, h) = (w as i32, h as i32);
-    let mut x = a.0 + off.0
-        - match pos.h_pos {
-            HPos::Left => 0,
-            HPos::Center => w / 2,
-            HPos::Right => w,
-        };
-    let mut y = a.1 + off.1
-        - match pos.v_pos {
-            VPos::Top => 0,
-            VPos::Center => h / 2,
-            VPos::Bottom => h,
-        };
-    x = x.min(bounds.0.end - w).max(bounds.0.start);
-    y = y.min(bounds.1.end - h).max(bounds.1.start);
-    plot.use_screen_coord().draw(&Text::new(
-        text.to_string(),
-        (x, y),
-        style.pos(Pos::new(HPos::Left, VPos::Top)),
     ))
 }
 
@@ -578,18 +637,82 @@ pub(super) fn first_multiple(v: f64, step: f64) -> f64 {
     (v / step - 1e-9).ceil() * step
 }
 
-/// Tick labels along the two ground edges nearest the viewer, and the axis names.
-fn draw_axis_labels<DB: DrawingBackend>(
+/// A text of the 3-D figure laid out before it is drawn, so that the labels placed after it (the
+/// rings', the marks', the wind's) keep off it.
+struct Text3d {
+    text: String,
+    /// Where it is anchored, and the offset from there (pixels).
+    at: (f64, f64, f64),
+    off: (i32, i32),
+    style: TextStyle<'static>,
+    /// Its box (drawing pixels).
+    bbox: LabelBox,
+    /// Drawn by its box's corner (a name moved inside the chart), else centred on its point
+    /// moved by `off` (a tick label).
+    by_corner: bool,
+}
+
+impl Text3d {
+    /// `text` centred on the point `at` moved by `off` pixels: a tick label.
+    fn centred<DB: DrawingBackend>(
+        plot: &Area3d<'_, DB>,
+        text: &str,
+        at: (f64, f64, f64),
+        off: (i32, i32),
+        style: &TextStyle<'static>,
+    ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
+        let style = style.pos(Pos::new(HPos::Center, VPos::Center));
+        let (w, h) = plot.estimate_text_size(text, &style)?;
+        let a = plot.map_coordinate(&at);
+        Ok(Text3d {
+            text: text.to_string(),
+            at,
+            off,
+            bbox: LabelBox::anchored((a.0 + off.0, a.1 + off.1), (w as i32, h as i32), style.pos),
+            style,
+            by_corner: false,
+        })
+    }
+
+    /// `text` at the point `at` moved by `off` pixels and anchored at `pos`, shifted back inside
+    /// `bounds` (absolute pixel ranges) where it would stick out of them.
+    fn inside<DB: DrawingBackend>(
+        plot: &Area3d<'_, DB>,
+        bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
+        text: &str,
+        at: (f64, f64, f64),
+        off: (i32, i32),
+        pos: Pos,
+        style: &TextStyle<'static>,
+    ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
+        let (w, h) = plot.estimate_text_size(text, style)?;
+        let (w, h) = (w as i32, h as i32);
+        let a = plot.map_coordinate(&at);
+        let b = LabelBox::anchored((a.0 + off.0, a.1 + off.1), (w, h), pos);
+        let x = b.left.min(bounds.0.end - w).max(bounds.0.start);
+        let y = b.top.min(bounds.1.end - h).max(bounds.1.start);
+        Ok(Text3d {
+            text: text.to_string(),
+            at,
+            off,
+            style: style.pos(Pos::new(HPos::Left, VPos::Top)),
+            bbox: LabelBox::at((x, y), (w, h)),
+            by_corner: true,
+        })
+    }
+}
+
+/// Tick labels along the two ground edges nearest the viewer (every tick's where they have
+/// room, every second or fifth where they would run together), and the axis names.
+fn axis_texts<DB: DrawingBackend>(
     plot: &Area3d<'_, DB>,
     ctx: &Context<'_>,
     bounds: &(std::ops::Range<i32>, std::ops::Range<i32>),
     ground: &Ground,
     near: (f64, f64),
     step: f64,
-) -> DrawResult<DB> {
-    let small = ctx
-        .text(ctx.small_px)
-        .pos(Pos::new(HPos::Center, VPos::Center));
+) -> Result<Vec<Text3d>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let small = ctx.text(ctx.small_px);
     let g = ground;
     let (mid_x, mid_y) = (0.5 * (g.x_min + g.x_max), 0.5 * (g.y_min + g.y_max));
     let (nx, ny) = near;
@@ -604,39 +727,83 @@ fn draw_axis_labels<DB: DrawingBackend>(
             (dy / n * dist).round() as i32,
         )
     };
+    // One edge's ticks, thinned to a stride at which their labels do not meet.
+    let row = |lo: f64, hi: f64, off: (i32, i32), at: &dyn Fn(f64) -> (f64, f64, f64)| {
+        let mut ticks = Vec::new();
+        let mut v = first_multiple(lo, step);
+        while v <= hi + 1e-9 {
+            let text = Text3d::centred(plot, &format_tick(v, step), at(v), off, &small)?;
+            ticks.push(((v / step).round() as i64, text));
+            v += step;
+        }
+        let boxes: Vec<(i64, LabelBox)> = ticks.iter().map(|(i, t)| (*i, t.bbox)).collect();
+        let k = tick_stride(&boxes);
+        Ok::<_, DrawingAreaErrorKind<DB::ErrorType>>(
+            ticks
+                .into_iter()
+                .filter(|(i, _)| i % k == 0)
+                .map(|(_, t)| t)
+                .collect::<Vec<_>>(),
+        )
+    };
+    let title = |text: &str, at: (f64, f64, f64), (off, pos): ((i32, i32), Pos)| {
+        Text3d::inside(plot, bounds, text, at, off, pos, &small)
+    };
     let gap = ctx.small_px * 1.3;
-    let off = outward((mid_x, ny), gap);
-    let mut x = first_multiple(g.x_min, step);
-    while x <= g.x_max + 1e-9 {
-        plot.draw(
-            &(EmptyElement::at(p(x, ny, 0.0))
-                + Text::new(format_tick(x, step), off, small.clone())),
-        )?;
-        x += step;
-    }
-    let (title, pos) = outward_label(outward((mid_x, ny), 1000.0), gap * 2.0);
-    let at = p(mid_x + step / 2.0, ny, 0.0);
-    label(plot, bounds, at, "X, into the wind (m)", title, pos, &small)?;
-    let off = outward((nx, mid_y), gap * 1.2);
-    let mut y = first_multiple(g.y_min, step);
-    while y <= g.y_max + 1e-9 {
-        plot.draw(
-            &(EmptyElement::at(p(nx, y, 0.0))
-                + Text::new(format_tick(y, step), off, small.clone())),
-        )?;
-        y += step;
-    }
-    let (title, pos) = outward_label(outward((nx, mid_y), 1000.0), gap * 2.2);
-    let at = p(nx, mid_y + step / 2.0, 0.0);
-    label(
-        plot,
-        bounds,
-        at,
-        "Y, thrower's left (m)",
-        title,
-        pos,
-        &small,
+    let x_ticks = row(g.x_min, g.x_max, outward((mid_x, ny), gap), &|x| {
+        p(x, ny, 0.0)
+    })?;
+    let y_ticks = row(g.y_min, g.y_max, outward((nx, mid_y), gap * 1.2), &|y| {
+        p(nx, y, 0.0)
+    })?;
+    // An axis's name goes farther out where it would cover the numbers (a small chart moves it
+    // back inside, onto them); numbers it still covers give way to it (see `draw`).
+    let ticks: Vec<LabelBox> = x_ticks.iter().chain(&y_ticks).map(|t| t.bbox).collect();
+    let name = |text: &str, at: (f64, f64, f64), dir: (i32, i32), gap: f64| {
+        let mut first = None;
+        for k in [1.0, 1.5, 2.0, 3.0] {
+            let t = title(text, at, outward_label(dir, gap * k))?;
+            if !t.bbox.meets_any(&ticks) {
+                return Ok(t);
+            }
+            first.get_or_insert(t);
+        }
+        Ok::<_, DrawingAreaErrorKind<DB::ErrorType>>(first.expect("four tries"))
+    };
+    let x_name = name(
+        "X, into the wind (m)",
+        p(mid_x + step / 2.0, ny, 0.0),
+        outward((mid_x, ny), 1000.0),
+        gap * 2.0,
     )?;
+    let y_name = name(
+        "Y, thrower's left (m)",
+        p(nx, mid_y + step / 2.0, 0.0),
+        outward((nx, mid_y), 1000.0),
+        gap * 2.2,
+    )?;
+    let mut texts = x_ticks;
+    texts.push(x_name);
+    texts.extend(y_ticks);
+    texts.push(y_name);
+    Ok(texts)
+}
+
+/// Draws texts laid out beforehand ([`Text3d`]).
+fn draw_texts<DB: DrawingBackend>(plot: &Area3d<'_, DB>, texts: &[Text3d]) -> DrawResult<DB> {
+    for t in texts {
+        if t.by_corner {
+            plot.use_screen_coord().draw(&Text::new(
+                t.text.clone(),
+                (t.bbox.left, t.bbox.top),
+                t.style.clone(),
+            ))?;
+        } else {
+            plot.draw(
+                &(EmptyElement::at(t.at) + Text::new(t.text.clone(), t.off, t.style.clone())),
+            )?;
+        }
+    }
     Ok(())
 }
 

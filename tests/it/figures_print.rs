@@ -500,9 +500,14 @@ fn text_boxes(svg: &str) -> Vec<TextBox> {
             continue;
         }
         let body = &chunk[close + 1..chunk.find("</text>").expect("a closing tag")];
+        // plotters writes each text on a line of its own between the tags: the newlines are
+        // not drawn, and measured they would widen every box by two missing glyphs.
         let text = body
+            .trim()
             .replace("&lt;", "<")
             .replace("&gt;", ">")
+            .replace("&apos;", "'")
+            .replace("&quot;", "\"")
             .replace("&amp;", "&");
         let num = |name: &str| -> f64 {
             attr(tag, name)
@@ -556,13 +561,17 @@ fn colliding_texts(svg: &str) -> Vec<String> {
 }
 
 #[test]
-#[ignore = "fails today: at a 3.4 in column the 3-D figure's ring labels `2 m` and `4 m` overlap \
-            (found by this check, not yet fixed); run with --ignored"]
+#[ignore = "fails today at a 3.4 in column (on screen every figure passes): the 3-D figure's Y \
+            name on its numbers, the plan's arm notes on the axes' numbers and on each other \
+            (tri3, hex6), compare's value numbers in its short panels and its 3-D inset's `X 16 m` \
+            on `8 m up`, tri3's angles `0` on `180`; run with --ignored"]
 fn no_figure_draws_a_text_over_another() {
     // Every flight figure of the three built-ins (and hex6 with the wake, whose angles and
     // labels move), the compare figure, on screen and at a column's width: no text's box covers
     // another's (tick labels, marks' labels, the field's ring labels, the wind, the legends).
+    // Every figure is checked before the test fails, so that one run lists every collision.
     let mut checked = 0;
+    let mut failures = Vec::new();
     for (name, config) in [
         ("classic2d", SimConfig::default()),
         ("tri3", SimConfig::default()),
@@ -594,17 +603,23 @@ fn no_figure_draws_a_text_over_another() {
             svgs.push(("compare".to_string(), compare.svg(&options).expect("draws")));
             for (figure, svg) in &svgs {
                 let found = colliding_texts(svg);
-                assert!(
-                    found.is_empty(),
-                    "{name} {figure} at {}×{}: texts drawn over each other: {}",
-                    options.width_px,
-                    options.height_px,
-                    found.join("; ")
-                );
+                if !found.is_empty() {
+                    failures.push(format!(
+                        "{name} {figure} at {}×{}: {}",
+                        options.width_px,
+                        options.height_px,
+                        found.join("; ")
+                    ));
+                }
                 checked += text_boxes(svg).len();
             }
         }
     }
+    assert!(
+        failures.is_empty(),
+        "texts drawn over each other:\n{}",
+        failures.join("\n")
+    );
     assert!(checked > 500, "only {checked} texts measured");
 }
 
