@@ -366,7 +366,10 @@ fn named_paths(code: &str) -> String {
         if trimmed.starts_with("//") {
             continue;
         }
-        if statement.is_none() {
+        if let Some(s) = statement.as_mut() {
+            s.push(' ');
+            s.push_str(trimmed);
+        } else {
             let after_vis = trimmed
                 .strip_prefix("pub ")
                 .or_else(|| {
@@ -384,10 +387,6 @@ fn named_paths(code: &str) -> String {
                 out.push('\n');
                 continue;
             }
-        } else {
-            let s = statement.as_mut().expect("a use in progress");
-            s.push(' ');
-            s.push_str(trimmed);
         }
         if let Some(s) = statement.take_if(|s| s.contains(';')) {
             for path in expand_use(s.trim_end_matches(';')) {
