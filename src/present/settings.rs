@@ -12,10 +12,7 @@ use crate::units::fmt_num;
 
 /// What a model is called beside another: `Hess`, `rigid body`.
 pub fn model_label(model: Model) -> &'static str {
-    match model {
-        Model::Hess => "Hess",
-        Model::Rigid => "rigid body",
-    }
+    model.label()
 }
 
 /// What the two sides of a comparison are called when the user names them not: their models
@@ -93,8 +90,10 @@ pub fn settings_words(c: &SimConfig) -> String {
             .preset_name()
             .map_or("custom".to_string(), |p| p.name().to_string());
         let integration = match c.integrator {
-            Integrator::Euler => format!("loads every {} steps, Euler", c.refresh),
-            Integrator::Rk4 => "RK4, loads at every stage".to_string(),
+            Integrator::Euler => {
+                format!("loads every {} steps, {}", c.refresh, c.integrator.label())
+            }
+            Integrator::Rk4 => format!("{}, loads at every stage", c.integrator.label()),
         };
         format!("{preset} ({}, {integration})", steps_words(c))
     };
@@ -132,7 +131,7 @@ pub fn figure_settings_parts(c: &SimConfig) -> Vec<String> {
                 None => parts.push(steps_words(c)),
             }
             if c.integrator == Integrator::Rk4 {
-                parts.push("RK4".to_string());
+                parts.push(c.integrator.label().to_string());
             }
         }
     }
@@ -184,10 +183,7 @@ pub fn twin_note(boomerang: &crate::design::Boomerang, c: &SimConfig) -> Option<
 
 /// The arm wake's setting in a reader's words: `no arm wake`, `arm wake: momentum inflow`.
 pub fn inflow_words(inflow: Inflow) -> &'static str {
-    match inflow {
-        Inflow::None => "no arm wake",
-        Inflow::Momentum => "arm wake: momentum inflow",
-    }
+    inflow.label()
 }
 
 /// The command-line flags that give `config`, nothing for a default: `--model rigid`, a preset

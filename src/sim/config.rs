@@ -1,5 +1,6 @@
 //! How to fly: the model, its step settings and the environment ([`SimConfig`]), the named
-//! presets of PHYSICS.md section 5, and each setting's allowed range.
+//! presets of PHYSICS.md section 5, each setting's allowed range, and what each value of an
+//! enumerated setting is called ([`Choices`]: its name as typed, its label, its help).
 
 use serde::Serialize;
 
@@ -17,6 +18,59 @@ pub const DEFAULT_T_MAX_S: f64 = 15.0;
 /// at 21 Hz ([`crate::sim::rigid::DEFAULT_DT_S`]).
 pub const DEFAULT_RIGID_DT_S: f64 = 1e-4;
 
+/// What one value of an enumerated setting is called, in one place: its name as typed (the
+/// flag's value, `--model rigid`, and the name JSON writes), its label in a reader's words, and
+/// the flag's help for it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Choice {
+    /// The name as typed: `rigid`, `momentum`.
+    pub name: &'static str,
+    /// What a reader calls it: `rigid body`, `arm wake: momentum inflow`.
+    pub label: &'static str,
+    /// The flag's help for this value (`--help`'s "Possible values").
+    pub help: &'static str,
+}
+
+/// An enumerated model setting: every value, and what each is called ([`Choice`]), in the
+/// order of the enum's variants, so that a value's choice is `CHOICES[value as usize]`.
+pub trait Choices: Copy + PartialEq + 'static {
+    /// Every value, in the order of its variants.
+    const ALL: &'static [Self];
+    /// What each value is called, in the order of [`Choices::ALL`].
+    const CHOICES: &'static [Choice];
+}
+
+/// The inherent `choice`, `name`, `label` and `from_name` of an enumerated setting, read from
+/// its [`Choices`].
+macro_rules! named_by_choices {
+    ($t:ty) => {
+        impl $t {
+            /// What this value is called ([`Choices::CHOICES`]).
+            pub fn choice(self) -> &'static Choice {
+                &<$t as Choices>::CHOICES[self as usize]
+            }
+
+            /// The name as typed on the command line (and as JSON writes it).
+            pub fn name(self) -> &'static str {
+                self.choice().name
+            }
+
+            /// What a reader calls it.
+            pub fn label(self) -> &'static str {
+                self.choice().label
+            }
+
+            /// The value named `name` as typed.
+            pub fn from_name(name: &str) -> Option<$t> {
+                <$t as Choices>::ALL
+                    .iter()
+                    .copied()
+                    .find(|v| v.name() == name)
+            }
+        }
+    };
+}
+
 /// The time-stepping method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -26,6 +80,24 @@ pub enum Integrator {
     /// Classical fourth-order Runge–Kutta with loads evaluated at every stage (`refresh` unused).
     Rk4,
 }
+
+impl Choices for Integrator {
+    const ALL: &'static [Integrator] = &[Integrator::Euler, Integrator::Rk4];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "euler",
+            label: "Euler",
+            help: "Explicit Euler with held loads (PHYSICS.md, the default)",
+        },
+        Choice {
+            name: "rk4",
+            label: "RK4",
+            help: "Fourth-order Runge–Kutta, loads at every stage",
+        },
+    ];
+}
+
+named_by_choices!(Integrator);
 
 /// The physics model a flight is flown with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -40,15 +112,23 @@ pub enum Model {
     Rigid,
 }
 
-impl Model {
-    /// The model's name as used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Hess => "hess",
-            Model::Rigid => "rigid",
-        }
-    }
+impl Choices for Model {
+    const ALL: &'static [Model] = &[Model::Hess, Model::Rigid];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "hess",
+            label: "Hess",
+            help: "Hess's gyroscopic model, loads averaged over a revolution (the default)",
+        },
+        Choice {
+            name: "rigid",
+            label: "rigid body",
+            help: "The rigid body, loads at the instant (PHYSICS.md section 10); Δt 1e-4 s unless --dt",
+        },
+    ];
 }
+
+named_by_choices!(Model);
 
 /// The arm wake: whether the arms fly through the air their own thrust pushes (PHYSICS.md
 /// section 11).
@@ -62,15 +142,25 @@ pub enum Inflow {
     Momentum,
 }
 
-impl Inflow {
-    /// The setting's name as used on the command line (`--inflow`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Inflow::None => "none",
-            Inflow::Momentum => "momentum",
-        }
-    }
+impl Choices for Inflow {
+    const ALL: &'static [Inflow] = &[Inflow::None, Inflow::Momentum];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "none",
+            label: "no arm wake",
+            help: "No induced flow: each arm meets undisturbed air (the paper's model, the default)",
+        },
+        Choice {
+            name: "momentum",
+            label: "arm wake: momentum inflow",
+            help: "Glauert's momentum inflow through the spin disc, with Pitt & Peters's fore–aft gradient",
+        },
+    ];
+}
 
+named_by_choices!(Inflow);
+
+impl Inflow {
     /// Whether it is the default, [`Inflow::None`].
     pub fn is_none(&self) -> bool {
         *self == Inflow::None
@@ -117,15 +207,23 @@ pub enum Preset {
     Fine,
 }
 
-impl Preset {
-    /// The preset's name as used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Coarse => "coarse",
-            Preset::Fine => "fine",
-        }
-    }
+impl Choices for Preset {
+    const ALL: &'static [Preset] = &[Preset::Coarse, Preset::Fine];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "coarse",
+            label: "coarse",
+            help: "Δt 0.01 s, 12 spin phases, loads refreshed every 10 steps",
+        },
+        Choice {
+            name: "fine",
+            label: "fine",
+            help: "Δt 0.005 s, 32 spin phases, loads refreshed every 3 steps",
+        },
+    ];
 }
+
+named_by_choices!(Preset);
 
 /// How to simulate: step settings and the environment.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -235,7 +333,7 @@ impl SimConfig {
         if self.model != Model::Hess {
             return None;
         }
-        [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
+        Preset::ALL.iter().copied().find(|p| {
             let q = SimConfig::preset(*p);
             q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
         })

@@ -34,8 +34,8 @@ pub mod summary;
 
 pub use crate::throw::{Hand, Throw, ThrowParam};
 pub use config::{
-    DEFAULT_AIR_DENSITY_KG_M3, DEFAULT_T_MAX_S, Inflow, Integrator, Model, Preset, RigidStep,
-    STANDARD_GRAVITY_M_S2, SimConfig,
+    Choice, Choices, DEFAULT_AIR_DENSITY_KG_M3, DEFAULT_T_MAX_S, Inflow, Integrator, Model, Preset,
+    RigidStep, STANDARD_GRAVITY_M_S2, SimConfig,
 };
 pub use error::short_of;
 pub use error::{DivergenceCause, Remedy, SimError};
