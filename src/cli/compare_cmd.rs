@@ -55,7 +55,7 @@ pub fn run(args: &CompareArgs) -> Result<()> {
         super::output::refuse_folder("compare", out, "compare.txt", "")?;
     }
     let format = super::output::choose_format("compare", args.format, out, CompareFormat::Text)?;
-    if args.scenario.model.is_some() {
+    if args.scenario.settings.has(crate::sim::Setting::Model) {
         bail!(
             "`compare` flies the throw with both models: leave out --model (--sides A,B sets the two sides' models)"
         );

@@ -8,7 +8,8 @@
 //! completions and manual pages); what several commands share in
 //! [`common`](crate::cli::common) (the batch runner, the CSV summary columns, the scatter options, image sizes,
 //! `simulate`'s text report laid out from [`crate::present`]'s words) and `sides` (the two sides of `compare` and of the compare figure), so
-//! commands import them and not each other; `scenario`'s options and [`params`](crate::cli::params)'s registry flags;
+//! commands import them and not each other; `scenario`'s options, [`params`](crate::cli::params)'s throw flags and
+//! [`settings`](crate::cli::settings)'s model-setting flags, both made from their registries;
 //! [`syntax`](crate::cli::syntax), the small languages (`NAME=LO:HI:N`, `K/N`, `NAME=LO:HI`); `output`, standard
 //! output and reports.
 
@@ -24,6 +25,7 @@ mod plan_cmd;
 mod render_cmd;
 mod scatter_cmd;
 mod scenario;
+pub mod settings;
 mod sides;
 mod simulate;
 mod solid_cmd;

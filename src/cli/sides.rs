@@ -7,10 +7,11 @@
 use anyhow::{Result, bail};
 use clap::Args;
 
-use super::scenario::{InflowArg, PresetArg, Scenario};
+use super::scenario::Scenario;
+use super::settings::choice_of;
 use crate::present::{model_label, side_labels};
 use crate::sim::compare::{Comparison, Pairing, Side, SideSpec, compare_sides};
-use crate::sim::{Inflow, Model, Preset, SimConfig, SimError, Simulator, rigid};
+use crate::sim::{Inflow, Model, Preset, Setting, SimConfig, SimError, Simulator, rigid};
 use crate::units::fmt_num;
 
 /// The most characters a side's label may have.
@@ -24,23 +25,23 @@ pub struct SidesArgs {
     #[arg(long, value_name = "A,B", value_parser = parse_sides)]
     pub sides: Option<[Model; 2]>,
     /// The arm wake of side A only (overrides --inflow there).
-    #[arg(long, value_enum)]
-    pub inflow_a: Option<InflowArg>,
+    #[arg(long, value_parser = choice_of::<Inflow>())]
+    pub inflow_a: Option<Inflow>,
     /// The arm wake of side B only (overrides --inflow there).
-    #[arg(long, value_enum)]
-    pub inflow_b: Option<InflowArg>,
+    #[arg(long, value_parser = choice_of::<Inflow>())]
+    pub inflow_b: Option<Inflow>,
     /// The arm wake of the side flying Hess's model (overrides --inflow there).
-    #[arg(long, value_enum)]
-    pub hess_inflow: Option<InflowArg>,
+    #[arg(long, value_parser = choice_of::<Inflow>())]
+    pub hess_inflow: Option<Inflow>,
     /// The arm wake of the side flying the rigid body (overrides --inflow there).
-    #[arg(long, value_enum)]
-    pub rigid_inflow: Option<InflowArg>,
+    #[arg(long, value_parser = choice_of::<Inflow>())]
+    pub rigid_inflow: Option<Inflow>,
     /// The step preset of side A, a Hess side (overrides --preset, --dt, --phases, --refresh).
-    #[arg(long, value_enum)]
-    pub preset_a: Option<PresetArg>,
+    #[arg(long, value_parser = choice_of::<Preset>())]
+    pub preset_a: Option<Preset>,
     /// The step preset of side B, a Hess side.
-    #[arg(long, value_enum)]
-    pub preset_b: Option<PresetArg>,
+    #[arg(long, value_parser = choice_of::<Preset>())]
+    pub preset_b: Option<Preset>,
     /// What side A is called in the report and the figure [default: its model, and what sets
     /// it apart].
     #[arg(long, value_name = "TEXT")]
@@ -67,13 +68,6 @@ fn parse_sides(s: &str) -> Result<[Model; 2], String> {
         _ => Err(format!(
             "`{s}`: give two models, A,B, e.g. hess,rigid or hess,hess"
         )),
-    }
-}
-
-fn preset(p: PresetArg) -> Preset {
-    match p {
-        PresetArg::Coarse => Preset::Coarse,
-        PresetArg::Fine => Preset::Fine,
     }
 }
 
@@ -119,13 +113,14 @@ impl SidesArgs {
 
     /// Checks what needs no scenario: the rigid step's range and the labels.
     pub fn check(&self) -> Result<()> {
-        if let Some(dt) = self.rigid_dt
-            && !SimConfig::DT_S.contains(dt)
+        let dt_limits = Setting::Dt.limits();
+        if let (Some(dt), Some(limits)) = (self.rigid_dt, dt_limits)
+            && !limits.contains(dt)
         {
             bail!(
                 "command line: `--rigid-dt` = {} is out of range: allowed {}",
                 fmt_num(dt),
-                SimConfig::DT_S.describe("s")
+                limits.describe(Setting::Dt.info().unit)
             );
         }
         for (flag, label) in [("--label-a", &self.label_a), ("--label-b", &self.label_b)] {
@@ -167,14 +162,14 @@ impl SidesArgs {
             }
         };
         let mut inflow: [Option<(&str, Inflow)>; 2] = [None, None];
-        let mut set = |flag: &'static str, side: usize, value: InflowArg| -> Result<()> {
+        let mut set = |flag: &'static str, side: usize, value: Inflow| -> Result<()> {
             if let Some((other, _)) = inflow[side] {
                 bail!(
                     "`{flag}` and `{other}` both set the arm wake of side {}",
                     ["A", "B"][side]
                 );
             }
-            inflow[side] = Some((flag, value.into()));
+            inflow[side] = Some((flag, value));
             Ok(())
         };
         if let Some(v) = self.hess_inflow {
@@ -205,7 +200,7 @@ impl SidesArgs {
                         ["A", "B"][side]
                     );
                 }
-                specs[side].preset = Some(preset(p));
+                specs[side].preset = Some(p);
             }
         }
         if self.rigid_dt.is_some() && !models.contains(&Model::Rigid) {

@@ -1,12 +1,13 @@
 //! The model settings in words: what a model and the sides of a comparison are called, the
 //! steps and the settings in a sentence, the flags that give them, and the one command that
 //! flies a throw again with every setting that changes its result (for `solve`'s report and the
-//! terminal UI's save alike).
+//! terminal UI's save alike). What each setting is called, its part of the sentence and its
+//! flag are the registry's ([`crate::sim::SETTINGS`]); here they are put together.
 
 use std::fmt::Write as _;
 
 use crate::sim::rigid::{self, adaptive};
-use crate::sim::{Inflow, Integrator, Model, Preset, RigidStep, SimConfig};
+use crate::sim::{Inflow, Integrator, Model, Preset, RigidStep, SimConfig, settings_in_order};
 use crate::throw::{THROW_PARAMS, Throw, ThrowParam};
 use crate::units::fmt_num;
 
@@ -76,7 +77,8 @@ fn adaptive_step_words() -> String {
 
 /// The model, its steps and environment, and the inflow when one is on, in one sentence: what a
 /// report's `model` line says. Under Euler the loads are held for `refresh` steps; under RK4 they
-/// are evaluated at every stage, so `refresh` is not named.
+/// are evaluated at every stage, so `refresh` is not named. After the steps, each setting's own
+/// part ([`crate::sim::SentencePart`]), in their order.
 pub fn settings_words(c: &SimConfig) -> String {
     let mut words = if c.is_rigid_adaptive() {
         format!(
@@ -97,15 +99,10 @@ pub fn settings_words(c: &SimConfig) -> String {
         };
         format!("{preset} ({}, {integration})", steps_words(c))
     };
-    words.push_str(&format!(
-        ", g {} m/s², ρ {} kg/m³, t_max {} s, returns from {} m",
-        c.gravity_m_s2,
-        c.air_density_kg_m3,
-        c.t_max_s,
-        fmt_num(c.min_range_m)
-    ));
-    if !c.inflow.is_none() {
-        words.push_str(&format!(", {}", inflow_words(c.inflow)));
+    for setting in settings_in_order(|s| s.sentence.map(|p| p.place)) {
+        if let Some(part) = setting.sentence.and_then(|p| (p.text)(c)) {
+            let _ = write!(words, ", {part}");
+        }
     }
     words
 }
@@ -186,49 +183,16 @@ pub fn inflow_words(inflow: Inflow) -> &'static str {
     inflow.label()
 }
 
-/// The command-line flags that give `config`, nothing for a default: `--model rigid`, a preset
-/// (or Δt, the spin phases and the refresh when no preset matches), `--inflow`, `--min-range`,
-/// `--integrator`, `--gravity`, `--air-density`, `--t-max`. Each value is written in Rust's
-/// shortest round-trip form, so the flags give back the same bits.
+/// The command-line flags that give `config`, nothing for a default: each setting's
+/// ([`crate::sim::ReflyFlag`]) in their order: `--model rigid`, a preset (or Δt, the spin phases
+/// and the refresh when no preset matches), `--inflow`, `--min-range`, `--integrator`,
+/// `--gravity`, `--air-density`, `--t-max`. Each value is written in Rust's shortest round-trip
+/// form, so the flags give back the same bits.
 pub fn model_flags(config: &SimConfig) -> Vec<String> {
-    let default = SimConfig::default();
-    let mut flags = Vec::new();
-    if config.model == Model::Rigid {
-        flags.push("--model rigid".to_string());
-        // Without --dt, the adaptive step; with it, the fixed step (even at its default Δt).
-        if !config.is_rigid_adaptive() {
-            flags.push(format!("--dt {}", config.dt_s));
-        }
-    } else {
-        match config.preset_name() {
-            Some(Preset::Coarse) => {}
-            Some(p) => flags.push(format!("--preset {}", p.name())),
-            None => {
-                flags.push(format!("--dt {}", config.dt_s));
-                flags.push(format!("--phases {}", config.phases));
-                flags.push(format!("--refresh {}", config.refresh));
-            }
-        }
-    }
-    if !config.inflow.is_none() {
-        flags.push(format!("--inflow {}", config.inflow.name()));
-    }
-    if config.min_range_m != default.min_range_m {
-        flags.push(format!("--min-range {}", config.min_range_m));
-    }
-    if config.integrator != default.integrator && config.model == Model::Hess {
-        flags.push("--integrator rk4".to_string());
-    }
-    if config.gravity_m_s2 != default.gravity_m_s2 {
-        flags.push(format!("--gravity {}", config.gravity_m_s2));
-    }
-    if config.air_density_kg_m3 != default.air_density_kg_m3 {
-        flags.push(format!("--air-density {}", config.air_density_kg_m3));
-    }
-    if config.t_max_s != default.t_max_s {
-        flags.push(format!("--t-max {}", config.t_max_s));
-    }
-    flags
+    settings_in_order(|s| Some(s.refly.place))
+        .iter()
+        .filter_map(|s| s.refly_flag(config))
+        .collect()
 }
 
 /// Where a re-fly command takes its throw from.

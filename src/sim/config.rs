@@ -1,12 +1,11 @@
 //! How to fly: the model, its step settings and the environment ([`SimConfig`]), the named
 //! presets of PHYSICS.md section 5, each setting's allowed range, and what each value of an
-//! enumerated setting is called ([`Choices`]: its name as typed, its label, its help).
+//! enumerated setting is called ([`Choices`]: its name as typed, its label, its help). The
+//! settings' registry over these is [`crate::sim::SETTINGS`] (`settings.rs`).
 
 use serde::Serialize;
 
 use super::outcome::DEFAULT_MIN_RANGE_M;
-use crate::input::{Limits, RangeError};
-use crate::units::fmt_num;
 
 /// Standard gravity (m/s²).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
@@ -225,7 +224,9 @@ impl Choices for Preset {
 
 named_by_choices!(Preset);
 
-/// How to simulate: step settings and the environment.
+/// How to simulate: step settings and the environment. Each field a user sets is an entry of
+/// the settings' registry ([`crate::sim::SETTINGS`]), which holds its flag, its range and its
+/// words, and checks it ([`SimConfig::validate`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SimConfig {
     /// Time step Δt (s).
@@ -266,21 +267,6 @@ impl Default for SimConfig {
 }
 
 impl SimConfig {
-    /// Allowed Δt (s).
-    pub const DT_S: Limits = Limits::above(0.0, 0.1);
-    /// Allowed N.
-    pub const PHASES: Limits = Limits::closed(1.0, 720.0);
-    /// Allowed refresh.
-    pub const REFRESH: Limits = Limits::closed(1.0, 1000.0);
-    /// Allowed t_max (s).
-    pub const T_MAX_S: Limits = Limits::above(0.0, 300.0);
-    /// Allowed g (m/s²).
-    pub const GRAVITY_M_S2: Limits = Limits::closed(0.0, 30.0);
-    /// Allowed ρ (kg/m³).
-    pub const AIR_DENSITY_KG_M3: Limits = Limits::closed(0.0, 5.0);
-    /// Allowed minimum range (m).
-    pub const MIN_RANGE_M: Limits = Limits::closed(0.0, 200.0);
-
     /// A preset with the default environment.
     pub fn preset(preset: Preset) -> SimConfig {
         let (dt_s, phases, refresh) = match preset {
@@ -337,25 +323,5 @@ impl SimConfig {
             let q = SimConfig::preset(*p);
             q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
         })
-    }
-
-    /// Checks every setting against its range; the error names the flag.
-    pub fn validate(&self) -> Result<(), RangeError> {
-        Self::DT_S.check("dt", "s", self.dt_s)?;
-        Self::PHASES.check("phases", "", self.phases as f64)?;
-        Self::REFRESH.check("refresh", "", self.refresh as f64)?;
-        Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
-        // A flight always takes whole steps: a shorter t_max would report a step's time.
-        if self.t_max_s < self.dt_s && !self.is_rigid_adaptive() {
-            return Err(RangeError {
-                field: "t-max".to_string(),
-                value: self.t_max_s,
-                allowed: format!("at least one time step (--dt {} s)", fmt_num(self.dt_s)),
-            });
-        }
-        Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
-        Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
-        Self::MIN_RANGE_M.check("min-range", "m", self.min_range_m)?;
-        Ok(())
     }
 }

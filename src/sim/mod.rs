@@ -10,8 +10,9 @@
 //!
 //! The rooms run one way: [`Simulator`](crate::sim::Simulator) → the models' loops (`hess`,
 //! [`rigid`](crate::sim::rigid)) → `stop` (how a flight ends, shared by both), `record` (where
-//! samples go) and `error` ([`SimError`](crate::sim::SimError)) → `sample`, `release` and
-//! `config` (what a flight is flown with). This file is the face: `mod` lines and `pub use`.
+//! samples go) and `error` ([`SimError`](crate::sim::SimError)) → `sample`, `release`,
+//! `settings` (the model settings' registry, [`SETTINGS`](crate::sim::SETTINGS), and the check
+//! made from it) and `config` (what a flight is flown with). This file is the face: `mod` lines and `pub use`.
 
 pub mod batch;
 pub mod compare;
@@ -26,6 +27,7 @@ mod record;
 mod release;
 pub mod rigid;
 mod sample;
+mod settings;
 mod simulator;
 pub mod solve;
 pub mod solve_design;
@@ -45,6 +47,10 @@ pub use outcome::{Catch, DEFAULT_MIN_RANGE_M, RETURN_SHARE_OF_RANGE, Return};
 pub use record::{SampleBand, Span, StepCount};
 pub use release::{initial_state, release_direction};
 pub use sample::Sample;
+pub use settings::{
+    CrossCheck, Place, ReflyFlag, SETTINGS, SentencePart, Setting, SettingInfo, SettingKind,
+    SettingValue, settings_in_order,
+};
 pub use simulator::{FlightWork, Simulator, check_command_work};
 pub use stop::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, StopReason};
 pub use summary::FlightSummary;
