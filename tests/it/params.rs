@@ -481,3 +481,71 @@ fn a_shape_parameter_the_design_lacks_is_refused_saying_why() {
         "{e}"
     );
 }
+
+/// The model settings' registry ([`boomsim::sim::SETTINGS`]) is the settings' vocabulary as the
+/// throw's is the throw's: each entry is a flag of the scenario commands, shown in the help with
+/// its value name and help; a number out of its range is refused naming the flag and the range;
+/// and each value other than the default is named by the re-fly flags
+/// ([`boomsim::present::model_flags`]), which, typed again, give the same settings to the bit.
+#[test]
+fn every_model_setting_is_a_flag_checked_by_name_and_given_back_by_the_refly_flags() {
+    use boomsim::sim::{SETTINGS, SettingKind};
+    let out = common::boomsim()
+        .args(["simulate", "--help"])
+        .output()
+        .expect("boomsim runs");
+    let help = String::from_utf8(out.stdout).expect("UTF-8 help");
+    for info in &SETTINGS {
+        let flag = format!("--{}", info.flag);
+        assert!(
+            help.contains(&format!(
+                "{flag} <{}>\n          {}",
+                info.value_name, info.help
+            )),
+            "{flag} in the help:\n{help}"
+        );
+        let values: Vec<String> = match info.kind {
+            SettingKind::Real { limits, .. } | SettingKind::Count { limits, .. } => {
+                let (lo, hi) = limits.searchable();
+                let v = lo + 0.7 * (hi - lo);
+                vec![match info.kind {
+                    SettingKind::Count { .. } => v.round().to_string(),
+                    _ => v.to_string(),
+                }]
+            }
+            SettingKind::Choice { choices, .. } => {
+                choices.iter().map(|c| c.name.to_string()).collect()
+            }
+        };
+        for v in values {
+            let config = resolve(&[flag.clone(), v.clone()]).config;
+            let refly = boomsim::present::model_flags(&config);
+            if config != SimConfig::default() {
+                assert!(
+                    refly.iter().any(|f| f.starts_with(&format!("{flag} "))),
+                    "{flag} {v}: {refly:?}"
+                );
+            }
+            let again: Vec<String> = refly
+                .iter()
+                .flat_map(|f| f.split(' ').map(str::to_string))
+                .collect();
+            assert_eq!(resolve(&again).config, config, "{flag} {v}: {refly:?}");
+        }
+        if let Some(limits) = info.setting.limits() {
+            let outside = limits.max + 1.0;
+            let argv = ["boomsim".to_string(), flag.clone(), outside.to_string()];
+            let e = Flags::try_parse_from(argv)
+                .expect("a number is a value")
+                .scenario
+                .resolve()
+                .expect_err("out of range")
+                .to_string();
+            assert!(
+                e.contains(&format!("`{flag}` = "))
+                    && e.contains(&format!("allowed {}", limits.describe(info.unit))),
+                "{e}"
+            );
+        }
+    }
+}
