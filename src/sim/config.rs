@@ -1,11 +1,11 @@
 //! How to fly: the model, its step settings and the environment ([`SimConfig`]), the named
-//! presets of PHYSICS.md section 5, and each setting's allowed range.
+//! presets of PHYSICS.md section 5, each setting's allowed range, and what each value of an
+//! enumerated setting is called ([`Choices`]: its name as typed, its label, its help). The
+//! settings' registry over these is [`crate::sim::SETTINGS`] (`settings.rs`).
 
 use serde::Serialize;
 
 use super::outcome::DEFAULT_MIN_RANGE_M;
-use crate::input::{Limits, RangeError};
-use crate::units::fmt_num;
 
 /// Standard gravity (m/s²).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
@@ -17,6 +17,59 @@ pub const DEFAULT_T_MAX_S: f64 = 15.0;
 /// at 21 Hz ([`crate::sim::rigid::DEFAULT_DT_S`]).
 pub const DEFAULT_RIGID_DT_S: f64 = 1e-4;
 
+/// What one value of an enumerated setting is called, in one place: its name as typed (the
+/// flag's value, `--model rigid`, and the name JSON writes), its label in a reader's words, and
+/// the flag's help for it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Choice {
+    /// The name as typed: `rigid`, `momentum`.
+    pub name: &'static str,
+    /// What a reader calls it: `rigid body`, `arm wake: momentum inflow`.
+    pub label: &'static str,
+    /// The flag's help for this value (`--help`'s "Possible values").
+    pub help: &'static str,
+}
+
+/// An enumerated model setting: every value, and what each is called ([`Choice`]), in the
+/// order of the enum's variants, so that a value's choice is `CHOICES[value as usize]`.
+pub trait Choices: Copy + PartialEq + 'static {
+    /// Every value, in the order of its variants.
+    const ALL: &'static [Self];
+    /// What each value is called, in the order of [`Choices::ALL`].
+    const CHOICES: &'static [Choice];
+}
+
+/// The inherent `choice`, `name`, `label` and `from_name` of an enumerated setting, read from
+/// its [`Choices`].
+macro_rules! named_by_choices {
+    ($t:ty) => {
+        impl $t {
+            /// What this value is called ([`Choices::CHOICES`]).
+            pub fn choice(self) -> &'static Choice {
+                &<$t as Choices>::CHOICES[self as usize]
+            }
+
+            /// The name as typed on the command line (and as JSON writes it).
+            pub fn name(self) -> &'static str {
+                self.choice().name
+            }
+
+            /// What a reader calls it.
+            pub fn label(self) -> &'static str {
+                self.choice().label
+            }
+
+            /// The value named `name` as typed.
+            pub fn from_name(name: &str) -> Option<$t> {
+                <$t as Choices>::ALL
+                    .iter()
+                    .copied()
+                    .find(|v| v.name() == name)
+            }
+        }
+    };
+}
+
 /// The time-stepping method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -26,6 +79,24 @@ pub enum Integrator {
     /// Classical fourth-order Runge–Kutta with loads evaluated at every stage (`refresh` unused).
     Rk4,
 }
+
+impl Choices for Integrator {
+    const ALL: &'static [Integrator] = &[Integrator::Euler, Integrator::Rk4];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "euler",
+            label: "Euler",
+            help: "Explicit Euler with held loads (PHYSICS.md, the default)",
+        },
+        Choice {
+            name: "rk4",
+            label: "RK4",
+            help: "Fourth-order Runge–Kutta, loads at every stage",
+        },
+    ];
+}
+
+named_by_choices!(Integrator);
 
 /// The physics model a flight is flown with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -40,15 +111,23 @@ pub enum Model {
     Rigid,
 }
 
-impl Model {
-    /// The model's name as used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Hess => "hess",
-            Model::Rigid => "rigid",
-        }
-    }
+impl Choices for Model {
+    const ALL: &'static [Model] = &[Model::Hess, Model::Rigid];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "hess",
+            label: "Hess",
+            help: "Hess's gyroscopic model, loads averaged over a revolution (the default)",
+        },
+        Choice {
+            name: "rigid",
+            label: "rigid body",
+            help: "The rigid body, loads at the instant (PHYSICS.md section 10); Δt 1e-4 s unless --dt",
+        },
+    ];
 }
+
+named_by_choices!(Model);
 
 /// The arm wake: whether the arms fly through the air their own thrust pushes (PHYSICS.md
 /// section 11).
@@ -62,15 +141,25 @@ pub enum Inflow {
     Momentum,
 }
 
-impl Inflow {
-    /// The setting's name as used on the command line (`--inflow`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Inflow::None => "none",
-            Inflow::Momentum => "momentum",
-        }
-    }
+impl Choices for Inflow {
+    const ALL: &'static [Inflow] = &[Inflow::None, Inflow::Momentum];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "none",
+            label: "no arm wake",
+            help: "No induced flow: each arm meets undisturbed air (the paper's model, the default)",
+        },
+        Choice {
+            name: "momentum",
+            label: "arm wake: momentum inflow",
+            help: "Glauert's momentum inflow through the spin disc, with Pitt & Peters's fore–aft gradient",
+        },
+    ];
+}
 
+named_by_choices!(Inflow);
+
+impl Inflow {
     /// Whether it is the default, [`Inflow::None`].
     pub fn is_none(&self) -> bool {
         *self == Inflow::None
@@ -117,17 +206,27 @@ pub enum Preset {
     Fine,
 }
 
-impl Preset {
-    /// The preset's name as used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Coarse => "coarse",
-            Preset::Fine => "fine",
-        }
-    }
+impl Choices for Preset {
+    const ALL: &'static [Preset] = &[Preset::Coarse, Preset::Fine];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "coarse",
+            label: "coarse",
+            help: "Δt 0.01 s, 12 spin phases, loads refreshed every 10 steps",
+        },
+        Choice {
+            name: "fine",
+            label: "fine",
+            help: "Δt 0.005 s, 32 spin phases, loads refreshed every 3 steps",
+        },
+    ];
 }
 
-/// How to simulate: step settings and the environment.
+named_by_choices!(Preset);
+
+/// How to simulate: step settings and the environment. Each field a user sets is an entry of
+/// the settings' registry ([`crate::sim::SETTINGS`]), which holds its flag, its range and its
+/// words, and checks it ([`SimConfig::validate`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SimConfig {
     /// Time step Δt (s).
@@ -168,21 +267,6 @@ impl Default for SimConfig {
 }
 
 impl SimConfig {
-    /// Allowed Δt (s).
-    pub const DT_S: Limits = Limits::above(0.0, 0.1);
-    /// Allowed N.
-    pub const PHASES: Limits = Limits::closed(1.0, 720.0);
-    /// Allowed refresh.
-    pub const REFRESH: Limits = Limits::closed(1.0, 1000.0);
-    /// Allowed t_max (s).
-    pub const T_MAX_S: Limits = Limits::above(0.0, 300.0);
-    /// Allowed g (m/s²).
-    pub const GRAVITY_M_S2: Limits = Limits::closed(0.0, 30.0);
-    /// Allowed ρ (kg/m³).
-    pub const AIR_DENSITY_KG_M3: Limits = Limits::closed(0.0, 5.0);
-    /// Allowed minimum range (m).
-    pub const MIN_RANGE_M: Limits = Limits::closed(0.0, 200.0);
-
     /// A preset with the default environment.
     pub fn preset(preset: Preset) -> SimConfig {
         let (dt_s, phases, refresh) = match preset {
@@ -235,29 +319,9 @@ impl SimConfig {
         if self.model != Model::Hess {
             return None;
         }
-        [Preset::Coarse, Preset::Fine].into_iter().find(|p| {
+        Preset::ALL.iter().copied().find(|p| {
             let q = SimConfig::preset(*p);
             q.dt_s == self.dt_s && q.phases == self.phases && q.refresh == self.refresh
         })
-    }
-
-    /// Checks every setting against its range; the error names the flag.
-    pub fn validate(&self) -> Result<(), RangeError> {
-        Self::DT_S.check("dt", "s", self.dt_s)?;
-        Self::PHASES.check("phases", "", self.phases as f64)?;
-        Self::REFRESH.check("refresh", "", self.refresh as f64)?;
-        Self::T_MAX_S.check("t-max", "s", self.t_max_s)?;
-        // A flight always takes whole steps: a shorter t_max would report a step's time.
-        if self.t_max_s < self.dt_s && !self.is_rigid_adaptive() {
-            return Err(RangeError {
-                field: "t-max".to_string(),
-                value: self.t_max_s,
-                allowed: format!("at least one time step (--dt {} s)", fmt_num(self.dt_s)),
-            });
-        }
-        Self::GRAVITY_M_S2.check("gravity", "m/s²", self.gravity_m_s2)?;
-        Self::AIR_DENSITY_KG_M3.check("air-density", "kg/m³", self.air_density_kg_m3)?;
-        Self::MIN_RANGE_M.check("min-range", "m", self.min_range_m)?;
-        Ok(())
     }
 }
