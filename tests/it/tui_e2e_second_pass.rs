@@ -219,9 +219,10 @@ fn the_found_overlay_shows_one_flights_numbers() {
         // The found box and the flight box are one frame's: waited for together, so a frame
         // caught half drawn (the box up, the rows below not yet redrawn) is waited past. A
         // flight box that never says whose numbers it shows times the wait out.
-        let s = ui.wait_search("the throw found, the flight box saying it is its flight", |s| {
-            offered(s) && s.contains("Flight of the throw found")
-        });
+        let s = ui.wait_search(
+            "the throw found, the flight box saying it is its flight",
+            |s| offered(s) && s.contains("Flight of the throw found"),
+        );
         let during: Vec<Option<String>> = rows
             .iter()
             .map(|r| flight_row(&s, r).map(str::to_string))
