@@ -5,7 +5,7 @@
 
 use std::hint::black_box;
 
-use boomsim::design::{Design, Tuning};
+use boomsim::design::{Adjustments, Design};
 use boomsim::sim::batch::{
     Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
@@ -17,7 +17,7 @@ fn batches(c: &mut Criterion) {
     let throw = design.throw.unwrap();
     let config = SimConfig::preset(Preset::Coarse);
     let spec = MapSpec::around(&throw, MapValue::Catch);
-    let tuning = Tuning::none(design.arms.len());
+    let tuning = Adjustments::none(design.arms.len());
     let sim = Simulator::new(&design.boomerang(), &config).unwrap();
     let scatter = Forgiveness::default();
     let mut group = c.benchmark_group("batch");
@@ -63,7 +63,7 @@ fn rigid_map(c: &mut Criterion) {
     let mut spec = MapSpec::around(&throw, MapValue::Catch);
     spec.x.count = 21;
     spec.y.count = 21;
-    let tuning = Tuning::none(design.arms.len());
+    let tuning = Adjustments::none(design.arms.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build()

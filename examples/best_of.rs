@@ -11,7 +11,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use boomsim::aero::{Flow, PhaseTable};
-use boomsim::design::{Design, Tuning};
+use boomsim::design::{Adjustments, Design};
 use boomsim::sim::batch::{
     Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
@@ -68,7 +68,7 @@ fn main() {
 
     let config = SimConfig::preset(Preset::Coarse);
     let spec = MapSpec::around(&throw, MapValue::Catch);
-    let tuning = Tuning::none(design.arms.len());
+    let tuning = Adjustments::none(design.arms.len());
     let sim = Simulator::new(&boomerang, &config).expect("valid");
     let scatter = Forgiveness::default();
     let mut times = Vec::new();

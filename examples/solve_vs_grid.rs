@@ -27,7 +27,7 @@
 use std::time::{Duration, Instant};
 
 use boomsim::design::starter::StarterArgs;
-use boomsim::design::{Design, Param, Tuning};
+use boomsim::design::{Adjustments, Design, Param};
 use boomsim::sim::events::{self, Event, EventOptions};
 use boomsim::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
 use boomsim::sim::solve_design::{DesignFree, solve_design};
@@ -418,10 +418,10 @@ fn design_search(config: &SimConfig, n: usize) {
         let twist = Param::parse("dingle.twist", &s.design).expect("a dingle arm");
         let sims: Vec<(f64, Simulator)> = (-4..=4)
             .map(|v| {
-                let mut tuning = Tuning::none(s.design.arms.len());
+                let mut tuning = Adjustments::none(s.design.arms.len());
                 let mut t = s.throw;
                 twist.set(&s.design, &mut t, &mut tuning, f64::from(v));
-                let d = s.design.try_tuned(&tuning).expect("a tuned design");
+                let d = s.design.adjusted(&tuning).expect("a tuned design");
                 (
                     f64::from(v),
                     Simulator::new(&d.boomerang(), config).expect("it flies"),

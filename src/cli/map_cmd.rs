@@ -21,7 +21,7 @@ use super::common::{
 };
 use super::output;
 use super::scenario::ScenarioArgs;
-use crate::design::Tuning;
+use crate::design::Adjustments;
 use crate::render::map::MapFigure;
 use crate::render::{FigureSize, Render, font};
 use crate::sim::FlightSummary;
@@ -318,7 +318,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
             "--shard draws part of a map: use --format csv (or json) for shards and concatenate them"
         );
     }
-    let tuning = Tuning::none(design.arms.len());
+    let tuning = Adjustments::none(design.arms.len());
     let cells = (0..spec.cells()).filter(|i| shard.has(*i)).count();
     let map = run_batch(cells * spec.flights_per_cell(), |control| {
         compute_map(

@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 
 use super::params::ThrowFlags;
 use super::settings::SettingFlags;
-use crate::design::{Param, Tuning, builtin};
+use crate::design::{Adjustments, Param, builtin};
 use crate::files::{load_design, load_throw};
 use crate::input::{InputError, Limits};
 pub use crate::scenario::Scenario;
@@ -109,7 +109,7 @@ impl ScenarioArgs {
         let design = if self.tune.is_empty() {
             design
         } else {
-            let mut tuning = Tuning::none(design.arms.len());
+            let mut tuning = Adjustments::none(design.arms.len());
             let mut given: Vec<(Param, &String)> = Vec::new();
             for t in &self.tune {
                 let (param, v) = Param::parse_assignment(t, &design)
@@ -142,7 +142,7 @@ impl ScenarioArgs {
                 param.set(&design, &mut throw, &mut tuning, v);
             }
             design
-                .try_tuned(&tuning)
+                .adjusted(&tuning)
                 .map_err(|e| anyhow::anyhow!("--tune: {e}"))?
         };
         // The settings' own check names each as its flag does.

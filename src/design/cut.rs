@@ -7,11 +7,10 @@ use std::sync::Arc;
 
 use super::blueprint::DesignOrigin;
 use super::builtin;
-use super::element::{Arm, FoilElement, Section};
+use super::element::{ALL_ARMS, Arm, FoilElement, Section};
 use super::file::{DesignSpec, ElementProps, ElementSpec, column_spelling, limits};
 use super::mass::MassProperties;
 use super::material::{self, Material};
-use super::params::ALL_ARMS;
 use super::plan_form;
 use super::validated::Design;
 use super::weights::{Body, MassSources, PointMass};

@@ -3,6 +3,10 @@
 
 use super::plan_form::ArmPlan;
 
+/// The word before the `.` of a tuning or shape parameter that addresses every arm; no arm may
+/// be named so.
+pub const ALL_ARMS: &str = "all";
+
 /// A named arm (a two-blader's lift arm and dingle arm, a three-blader's three arms).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Arm {

@@ -16,6 +16,7 @@
 //! → [`params`](crate::design::params) (every parameter as users type it), `writer` and [`starter`](crate::design::starter). Each imports only
 //! rooms below it; this face holds only `mod` lines and `pub use`.
 
+mod adjustments;
 pub mod blueprint;
 pub mod builtin;
 pub mod cut;
@@ -26,6 +27,7 @@ pub mod material;
 pub mod params;
 pub mod plan_checks;
 pub mod plan_form;
+mod reshape;
 pub mod shape;
 pub mod solid;
 pub mod starter;
@@ -35,13 +37,15 @@ pub mod validated;
 pub mod weights;
 mod writer;
 
+pub use adjustments::Adjustments;
 pub use blueprint::DesignOrigin;
-pub use element::{Arm, FoilElement, Section};
+pub use element::{ALL_ARMS, Arm, FoilElement, Section};
 pub use file::{ArmSpec, DesignSpec, ElementProps, ElementSpec};
 pub use mass::{BodyElement, Boomerang, MassProperties};
 pub use material::Material;
-pub use params::{ALL_ARMS, Param, ParamError, TuningParam};
+pub use params::{Param, ParamError, TuningParam};
 pub use plan_form::ArmPlan;
+pub use reshape::ShapeSettings;
 pub use shape::{ShapeParam, ShapeTarget, ShapeValue};
 pub use tuning::{ArmTuning, Tuning};
 pub use validated::Design;

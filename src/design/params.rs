@@ -13,9 +13,10 @@
 //! tuning rows and typed values, and the CSV/JSON columns all read these entries. Adding a
 //! parameter is one entry.
 
-use super::element::FoilElement;
+use super::adjustments::Adjustments;
+use super::element::{ALL_ARMS, FoilElement};
 use super::shape::{SHAPE_PARAMS, Scope, ShapeParam, ShapeTarget, ShapeValue};
-use super::tuning::{ArmTuning, Tuning};
+use super::tuning::ArmTuning;
 use super::validated::Design;
 use crate::input::{Limits, ParamMeta};
 use crate::throw::{Throw, ThrowParam};
@@ -213,9 +214,6 @@ impl TuningParam {
         (self.info().set)(t, v)
     }
 }
-
-/// The word before the `.` of a tuning parameter that addresses every arm.
-pub const ALL_ARMS: &str = "all";
 
 /// Any parameter a user can change, as a map axis, a free parameter of `solve` or a typed value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -473,59 +471,59 @@ impl Param {
         }
     }
 
-    /// The value in `throw` and `tuning` for `design` (for `all.*`, the arms' mean; 0 without
-    /// arms). A shape value is the tuning's when it sets one, else the design file's (NaN for a
+    /// The value in `throw` and `adjustments` for `design` (for `all.*`, the arms' mean; 0 without
+    /// arms). A shape value is the one `adjustments` sets, if any, else the design file's (NaN for a
     /// value the design does not have, which [`Param::parse`] refuses).
-    pub fn get(&self, design: &Design, throw: &Throw, tuning: &Tuning) -> f64 {
+    pub fn get(&self, design: &Design, throw: &Throw, adjustments: &Adjustments) -> f64 {
         match *self {
-            Param::Shape(p) => shape_get(&p, design, tuning),
+            Param::Shape(p) => shape_get(&p, design, adjustments),
             Param::Throw(p) => p.get(throw),
-            Param::Arm { arm, value } => tuning.arms.get(arm).map_or(0.0, |t| value.get(t)),
+            Param::Arm { arm, value } => adjustments.arms.get(arm).map_or(0.0, |t| value.get(t)),
             Param::AllArms(value) => {
-                let n = tuning.arms.len();
+                let n = adjustments.arms.len();
                 if n == 0 {
                     0.0
                 } else {
-                    tuning.arms.iter().map(|t| value.get(t)).sum::<f64>() / n as f64
+                    adjustments.arms.iter().map(|t| value.get(t)).sum::<f64>() / n as f64
                 }
             }
         }
     }
 
-    /// Sets the value in `throw` and `tuning` (unchecked for a throw parameter or one arm). For
+    /// Sets the value in `throw` and `adjustments` (unchecked for a throw parameter or one arm). For
     /// `all.*`, every arm is shifted by the same offset so that their mean is `v`, each held
     /// inside the adjustment's limits.
     ///
-    /// A shape value is recorded in `tuning` (see [`Design::try_tuned`], which cuts the arms
+    /// A shape value is recorded in `adjustments` (see [`Design::adjusted`], which cuts the arms
     /// again); `all.*` of a shape value records every arm's, shifted by the same offset and not
     /// held inside the range (so that the arms' mean is `v`, or the shape is refused).
-    pub fn set(&self, design: &Design, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+    pub fn set(&self, design: &Design, throw: &mut Throw, adjustments: &mut Adjustments, v: f64) {
         match *self {
             Param::Shape(p) if p.target == ShapeTarget::AllArms => {
                 // Not held inside the range, unlike an arm's adjustment: a clamped arm would
                 // leave the arms' mean (the value a map labels its cell with) short of `v`, so
                 // an arm pushed out of range is refused by the file's check instead.
-                let offset = v - shape_get(&p, design, tuning);
+                let offset = v - shape_get(&p, design, adjustments);
                 for arm in 0..design.arms.len() {
                     let one = ShapeParam {
                         target: ShapeTarget::Arm(arm),
                         ..p
                     };
-                    let now = shape_get(&one, design, tuning);
-                    tuning.set_shape(one, now + offset);
+                    let now = shape_get(&one, design, adjustments);
+                    adjustments.shape.set(one, now + offset);
                 }
             }
-            Param::Shape(p) => tuning.set_shape(p, v),
+            Param::Shape(p) => adjustments.shape.set(p, v),
             Param::Throw(p) => p.set(throw, v),
             Param::Arm { arm, value } => {
-                if let Some(t) = tuning.arms.get_mut(arm) {
+                if let Some(t) = adjustments.arms.get_mut(arm) {
                     value.set(t, v);
                 }
             }
             Param::AllArms(value) => {
-                let offset = v - self.get(design, throw, tuning);
+                let offset = v - self.get(design, throw, adjustments);
                 let l = value.limits();
-                for t in &mut tuning.arms {
+                for t in &mut adjustments.arms {
                     value.set(t, (value.get(t) + offset).clamp(l.min, l.max));
                 }
             }
@@ -537,8 +535,8 @@ fn arm_name(design: &Design, arm: usize) -> &str {
     design.arms.get(arm).map_or("?", |a| a.name.as_str())
 }
 
-/// A shape value: the tuning's, else the design file's (for `all`, the arms' mean of either).
-fn shape_get(p: &ShapeParam, design: &Design, tuning: &Tuning) -> f64 {
+/// A shape value: the one `adjustments` sets, else the design file's (for `all`, the arms' mean of either).
+fn shape_get(p: &ShapeParam, design: &Design, adjustments: &Adjustments) -> f64 {
     if p.target == ShapeTarget::AllArms {
         let n = design.arms.len();
         let sum: f64 = (0..n)
@@ -547,13 +545,14 @@ fn shape_get(p: &ShapeParam, design: &Design, tuning: &Tuning) -> f64 {
                     target: ShapeTarget::Arm(arm),
                     ..*p
                 };
-                shape_get(&one, design, tuning)
+                shape_get(&one, design, adjustments)
             })
             .sum();
         return sum / n.max(1) as f64;
     }
-    tuning
-        .shape_value(p)
+    adjustments
+        .shape
+        .value(p)
         .unwrap_or_else(|| design.shape_value(p).unwrap_or(f64::NAN))
 }
 
@@ -640,7 +639,7 @@ mod tests {
     fn all_arms_shifts_every_arm_by_one_offset() {
         let design = Design::builtin("classic2d").expect("built in");
         let mut throw = design.throw.expect("sample throw");
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         tuning.arms[0].twist_deg = 1.0;
         tuning.arms[1].twist_deg = -2.0;
         let all = Param::AllArms(TuningParam::Twist);

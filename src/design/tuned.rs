@@ -1,6 +1,6 @@
-//! A design tuned and reshaped: the arm adjustments of a [`Tuning`] applied to the cut
-//! elements, and the shape values set in the design's blueprint ([`DesignOrigin`]), which is cut
-//! again ([`super::cut`]).
+//! A design tuned: the arm adjustments of a [`Tuning`] applied to the cut elements, and
+//! recorded in the design's blueprint ([`DesignOrigin`](super::blueprint::DesignOrigin)) so that a new cut (`reshape`) applies
+//! them again.
 //!
 //! Twist and dihedral are bent in (added to every element of the arm), weights are taped on at
 //! the tip (added to the mass of the arm's element farthest from the untuned COM), and tape
@@ -14,15 +14,11 @@
 
 use std::sync::Arc;
 
-use super::blueprint::DesignOrigin;
-use super::cut::checked;
 use super::element::FoilElement;
 use super::file::limits as file_limits;
-use super::params::ALL_ARMS;
-use super::shape::{ShapeParam, ShapeTarget};
 use super::tuning::Tuning;
 use super::validated::Design;
-use crate::input::{InputError, Limits, Source};
+use crate::input::Limits;
 use crate::units::{deg_to_rad, g_to_kg};
 
 impl Design {
@@ -38,37 +34,17 @@ impl Design {
             .map(|(i, _)| i)
     }
 
-    /// This design with `tuning` applied: its shape values set and the arms cut again
-    /// ([`Design::reshaped`]), then the arm adjustments, each sum held within the design file's
-    /// limits (see the module's documentation). Arms beyond the tuning's length are left as they
-    /// are. Shape values the design refuses are an error.
-    pub fn try_tuned(&self, tuning: &Tuning) -> Result<Design, InputError> {
-        if tuning.shape.is_empty() {
-            return Ok(self.tuned_arms(tuning));
-        }
-        Ok(self.reshaped(&tuning.shape)?.tuned_arms(tuning))
-    }
-
-    /// [`Design::try_tuned`] for a tuning whose shape values are known to suit the design (the
-    /// command line, the map, `solve` and the UI's typed values check them with
-    /// [`Design::try_tuned`] first); should they not, only the arm adjustments are applied.
+    /// This design with the arm adjustments of `tuning` applied, each sum held within the design
+    /// file's limits (see the module's documentation), and recorded in the design's blueprint so
+    /// that a new cut applies them again. Arms beyond the tuning's length are left as they are.
+    /// It cannot fail: shape values, which can, are [`Design::reshaped`]'s.
     pub fn tuned(&self, tuning: &Tuning) -> Design {
-        self.try_tuned(tuning)
-            .unwrap_or_else(|_| self.tuned_arms(tuning))
-    }
-
-    /// The arm adjustments of `tuning` applied to the cut elements (recorded in the design's
-    /// origin, so that a new cut applies them again).
-    fn tuned_arms(&self, tuning: &Tuning) -> Design {
         let mut out = self.clone();
         if let Some(origin) = &self.origin
             && tuning.arms.iter().any(|t| !t.is_zero())
         {
             let mut origin = (**origin).clone();
-            origin.tunings.push(Tuning {
-                arms: tuning.arms.clone(),
-                shape: Vec::new(),
-            });
+            origin.tunings.push(tuning.clone());
             out.origin = Some(Arc::new(origin));
         }
         for (arm, t) in tuning.arms.iter().enumerate().take(self.arms.len()) {
@@ -117,83 +93,5 @@ impl Design {
             }
         }
         out
-    }
-}
-
-impl Design {
-    /// The value of a shape parameter in the design file this design was read from, or why it
-    /// has none (a design not read from a file has no shape parameters).
-    pub fn shape_value(&self, p: &ShapeParam) -> Result<f64, String> {
-        let origin = self
-            .origin
-            .as_ref()
-            .ok_or_else(|| format!("design `{}` was not read from a design file", self.name))?;
-        p.get_in(&origin.spec)
-    }
-
-    /// This design with the shape values `settings` set in its file and the arms cut again;
-    /// the arm tunings applied since it was read are applied again, in order. The name,
-    /// description and sample throw stay this design's. A shape the file refuses (an outline
-    /// crossing itself, arms overlapping at the hub, a weight off the boomerang) is the file's
-    /// error, naming the field.
-    pub fn reshaped(&self, settings: &[(ShapeParam, f64)]) -> Result<Design, InputError> {
-        let Some(origin) = self.origin.as_deref() else {
-            return Err(InputError::Invalid {
-                source_name: self.name.clone(),
-                location: None,
-                field: "design".to_string(),
-                message: "a design not read from a design file has no shape parameters".to_string(),
-            });
-        };
-        let mut spec = origin.spec.clone();
-        for (p, v) in settings {
-            p.set_in(&mut spec, *v)
-                .map_err(|message| InputError::Invalid {
-                    source_name: origin.file.clone(),
-                    location: None,
-                    field: p.name(self),
-                    message,
-                })?;
-        }
-        let source = Source {
-            name: &origin.file,
-            text: "",
-        };
-        let mut design = checked(&origin.file, spec.to_design(source)?)?;
-        design.name = self.name.clone();
-        design.description = self.description.clone();
-        design.throw = self.throw;
-        design.hand = self.hand;
-        design.origin = Some(Arc::new(DesignOrigin {
-            file: origin.file.clone(),
-            spec,
-            text: origin.text.clone(),
-            tunings: Vec::new(),
-        }));
-        for t in &origin.tunings {
-            design = design.tuned(t);
-        }
-        Ok(design)
-    }
-}
-
-impl ShapeParam {
-    /// The name as users type it: `elbow`, `lift.length`, `all.chord-tip`, `coin.mass`.
-    pub fn name(&self, design: &Design) -> String {
-        let n = self.info().meta.name;
-        match self.target {
-            ShapeTarget::Design => n.to_string(),
-            ShapeTarget::Arm(a) => {
-                format!(
-                    "{}.{n}",
-                    design.arms.get(a).map_or("?", |a| a.name.as_str())
-                )
-            }
-            ShapeTarget::AllArms => format!("{}.{n}", ALL_ARMS),
-            ShapeTarget::Weight(w) => format!(
-                "{}.{n}",
-                design.weights.get(w).map_or("?", |w| w.name.as_str())
-            ),
-        }
     }
 }

@@ -1,10 +1,11 @@
 //! Field tuning: the adjustments a thrower makes to a finished boomerang, per arm (twist and
 //! dihedral bent in, weight taped at the tip, tape flaps), and their allowed ranges. Applying
-//! them to a design is `tuned`'s.
+//! them to a design is `tuned`'s. Shape values (the design file's plan form and weights) are not
+//! tuning: they cut the arms again from the design's blueprint (`reshape`); what `--tune` sets,
+//! both together, is an [`super::adjustments::Adjustments`].
 
 use serde::{Deserialize, Serialize};
 
-use super::shape::ShapeParam;
 use crate::input::Limits;
 
 /// The adjustments to one arm.
@@ -36,15 +37,11 @@ impl ArmTuning {
     }
 }
 
-/// Adjustments for every arm of a design, indexed like [`super::Design::arms`], and the shape values
-/// set in its design file ([`super::shape`]).
+/// Adjustments for every arm of a design, indexed like [`super::Design::arms`].
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Tuning {
     /// One entry per arm.
     pub arms: Vec<ArmTuning>,
-    /// Shape values set (`lift.length` = 20 cm), in the order set; each parameter once.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub shape: Vec<(ShapeParam, f64)>,
 }
 
 impl Tuning {
@@ -52,25 +49,11 @@ impl Tuning {
     pub fn none(arms: usize) -> Tuning {
         Tuning {
             arms: vec![ArmTuning::default(); arms],
-            shape: Vec::new(),
         }
     }
 
     /// Whether this changes nothing.
     pub fn is_zero(&self) -> bool {
-        self.arms.iter().all(ArmTuning::is_zero) && self.shape.is_empty()
-    }
-
-    /// The shape value set for `p`, if any.
-    pub fn shape_value(&self, p: &ShapeParam) -> Option<f64> {
-        self.shape.iter().find(|(q, _)| q == p).map(|(_, v)| *v)
-    }
-
-    /// Sets the shape value of `p` (replacing an earlier one).
-    pub fn set_shape(&mut self, p: ShapeParam, v: f64) {
-        match self.shape.iter_mut().find(|(q, _)| *q == p) {
-            Some(slot) => slot.1 = v,
-            None => self.shape.push((p, v)),
-        }
+        self.arms.iter().all(ArmTuning::is_zero)
     }
 }

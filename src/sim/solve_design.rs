@@ -3,7 +3,7 @@
 //! back — "which twist makes my boomerang come back at my 18 Hz, 14 m/s throw?".
 //!
 //! **What is flown.** Each candidate is the design as its file holds it: the values set
-//! ([`Design::try_tuned`]: a shape value cuts the arms again), the design written as a design
+//! ([`Design::adjusted`]: a shape value cuts the arms again), the design written as a design
 //! file ([`Design::to_design_file`], which keeps the plan form) and read back. So the file the
 //! search writes flies exactly what the search flew, bit for bit. A candidate the design refuses
 //! (arms overlapping at the hub, an outline crossing itself, impossible mass properties) or
@@ -24,7 +24,7 @@ use super::solve::{
     self, FreeParam, SimRef, Solution, SolveError, SolveSpec, Space, first_step, scaled,
 };
 use super::{SimConfig, SimError, Simulator};
-use crate::design::{Design, Param, Tuning};
+use crate::design::{Adjustments, Design, Param};
 use crate::throw::Throw;
 
 /// A design value the search may change, and its interval.
@@ -124,14 +124,14 @@ impl DesignSpace<'_> {
     /// The design with `values` set, as its file reads, with `throw` as its sample throw: the
     /// design read back and the file's text.
     fn filed(&self, values: &[f64], throw: &Throw) -> Result<(Design, String), SimError> {
-        let mut tuning = Tuning::none(self.design.arms.len());
+        let mut tuning = Adjustments::none(self.design.arms.len());
         let mut t = *throw;
         for (f, &v) in self.free.iter().zip(values) {
             f.param.set(self.design, &mut t, &mut tuning, v);
         }
         let mut tuned = self
             .design
-            .try_tuned(&tuning)
+            .adjusted(&tuning)
             .map_err(|e| body_error(self.design, e))?;
         tuned.throw = Some(*throw);
         tuned.name = self.name.clone();
@@ -205,7 +205,7 @@ pub fn solve_design(
     if free.is_empty() && spec.free.is_empty() {
         return Err(SolveError::NothingFree);
     }
-    let tuning = Tuning::none(design.arms.len());
+    let tuning = Adjustments::none(design.arms.len());
     let from: Vec<f64> = free
         .iter()
         .map(|f| f.param.get(design, start, &tuning))

@@ -7,7 +7,7 @@
 //! keys) leaves its cells as they are: the throw's mark moves to the next cell and nothing is
 //! flown again until the throw leaves the window or something else changes.
 
-use crate::design::{Design, Param, Tuning, TuningParam};
+use crate::design::{Adjustments, Design, Param, TuningParam};
 use crate::sim::Return;
 use crate::sim::batch::Axis;
 use crate::throw::{Throw, ThrowParam};
@@ -110,7 +110,7 @@ pub struct MapKey {
     /// The throw, with the axes' throw values set to 0.
     pub throw: Throw,
     /// The tuning, with the axes' tuning values set to 0.
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// The simulation settings.
     pub config: crate::sim::SimConfig,
     /// The refined map's axes: across, then up.
@@ -143,7 +143,7 @@ impl CatchMap {
 }
 
 /// Sets `p` to `v` in a throw and a tuning of `design`.
-pub fn set_axis(p: Param, design: &Design, throw: &mut Throw, tuning: &mut Tuning, v: f64) {
+pub fn set_axis(p: Param, design: &Design, throw: &mut Throw, tuning: &mut Adjustments, v: f64) {
     p.set(design, throw, tuning, v);
 }
 

@@ -14,8 +14,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow};
 
-use crate::design::{Design, Tuning};
+use crate::design::{Adjustments, Design};
 use crate::files::write_new_atomically;
+use crate::input::InputError;
 use crate::sim::Throw;
 use crate::units::{trimmed, with_unit};
 
@@ -104,9 +105,14 @@ fn file_stem(name: &str) -> String {
 }
 
 /// The tuned design as saved: the tuning applied, renamed, with the throw as its recommended throw,
-/// so that `--design FILE` alone flies the saved throw.
-pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) -> Design {
-    let mut tuned = design.tuned(tuning);
+/// so that `--design FILE` alone flies the saved throw. A shape value the design refuses is the
+/// error.
+pub fn tuned_design_for_saving(
+    design: &Design,
+    tuning: &Adjustments,
+    throw: &Throw,
+) -> Result<Design, InputError> {
+    let mut tuned = design.adjusted(tuning)?;
     tuned.name = format!("{}{TUNED}", untuned_name(&design.name));
     let adjustments: Vec<String> = tuning
         .arms
@@ -137,7 +143,7 @@ pub fn tuned_design_for_saving(design: &Design, tuning: &Tuning, throw: &Throw) 
     };
     tuned.throw = Some(*throw);
     // Made for the hand that throws it: a left-handed save says `hand = "left"`.
-    tuned.with_hand(throw.hand)
+    Ok(tuned.with_hand(throw.hand))
 }
 
 /// An arm's adjustments in a description's words, only those it has, each as the UI shows it:
@@ -164,12 +170,18 @@ fn arm_adjustments(t: &crate::design::ArmTuning) -> String {
 }
 
 /// Writes the throw (and, when `tuning` changes anything, the tuned design) into `dir`.
-pub fn save(dir: &Path, design: &Design, tuning: &Tuning, throw: &Throw) -> Result<Saved> {
+pub fn save(dir: &Path, design: &Design, tuning: &Adjustments, throw: &Throw) -> Result<Saved> {
     check_writable(dir)?;
     let stem = file_stem(untuned_name(&design.name));
     let throw_text = throw.to_toml();
-    let design_text = (!tuning.is_zero())
-        .then(|| tuned_design_for_saving(design, tuning, throw).to_design_file());
+    let design_text = match tuning.is_zero() {
+        true => None,
+        false => Some(
+            tuned_design_for_saving(design, tuning, throw)
+                .map_err(|e| anyhow!("not saved: the tuning does not cut ({e})"))?
+                .to_design_file(),
+        ),
+    };
     // Tuning keeps every element value within the file's limits, but not the whole design's
     // (a heavy weight on a tiny boomerang gives an impossible mass per area): a tuned design
     // that would be refused on reload is refused now, before anything is written.
@@ -242,7 +254,7 @@ mod tests {
         let (design, mut throw) = sample();
         throw.spin_hz = 23.5;
         throw.height_m = 1.65;
-        let saved = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
+        let saved = save(dir.path(), &design, &Adjustments::none(2), &throw).unwrap();
         assert_eq!(saved.throw, dir.path().join("classic2d-throw-1.toml"));
         assert_eq!(saved.design, None);
         assert_eq!(load_throw(saved.throw.to_str().unwrap()).unwrap(), throw);
@@ -253,8 +265,8 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let (design, throw) = sample();
         std::fs::write(dir.path().join("classic2d-throw-1.toml"), "keep me").unwrap();
-        let a = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
-        let b = save(dir.path(), &design, &Tuning::none(2), &throw).unwrap();
+        let a = save(dir.path(), &design, &Adjustments::none(2), &throw).unwrap();
+        let b = save(dir.path(), &design, &Adjustments::none(2), &throw).unwrap();
         assert_eq!(a.throw.file_name().unwrap(), "classic2d-throw-2.toml");
         assert_eq!(b.throw.file_name().unwrap(), "classic2d-throw-3.toml");
         assert_eq!(
@@ -267,7 +279,7 @@ mod tests {
     fn a_tuned_save_round_trips_the_design_and_flies_the_same() {
         let dir = tempfile::tempdir().unwrap();
         let (design, throw) = sample();
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         tuning.arms[0].twist_deg = 1.5;
         tuning.arms[1].added_mass_g = 4.0;
         tuning.arms[1].tape_drag = 0.05;
@@ -279,7 +291,7 @@ mod tests {
         let path = saved.design.clone().unwrap();
         assert_eq!(path.file_name().unwrap(), "classic2d-tuned-2.toml");
         let loaded = load_design(path.to_str().unwrap()).unwrap();
-        let expected = design.tuned(&tuning);
+        let expected = design.adjusted(&tuning).expect("cuts");
         assert_eq!(loaded.name, "classic2d-tuned");
         assert_eq!(loaded.throw, Some(throw));
         assert_eq!(loaded.elements.len(), expected.elements.len());
@@ -332,7 +344,7 @@ mod tests {
             [[arm]]\nname = \"b\"\nelements = [ { x_cm = 0.0, y_cm = 3.0, span_dir_deg = 90 } ]\n";
         let design = Design::from_toml("tiny.toml", text).unwrap();
         let (_, throw) = sample();
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         tuning.arms[0].added_mass_g = 30.0; // 31 g on 2 cm²: an impossible mass per area
         let dir = tempfile::tempdir().unwrap();
         let err = format!(
@@ -357,7 +369,7 @@ mod tests {
         ))
         .unwrap();
         let throw = design.throw.unwrap();
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         tuning.arms[1].twist_deg = 1.0;
         let saved = save(dir.path(), &design, &tuning, &throw).unwrap();
         let path = saved.design.unwrap();
@@ -368,7 +380,7 @@ mod tests {
             "{text}"
         );
         let loaded = load_design(path.to_str().unwrap()).unwrap();
-        let expected = design.tuned(&tuning);
+        let expected = design.adjusted(&tuning).expect("cuts");
         for (a, b) in loaded.elements.iter().zip(&expected.elements) {
             assert!((a.twist_rad - b.twist_rad).abs() < 1e-12);
             assert_eq!(a.position_m, b.position_m);
@@ -381,7 +393,7 @@ mod tests {
         let err = save(
             Path::new("/nonexistent/boomsim"),
             &design,
-            &Tuning::none(2),
+            &Adjustments::none(2),
             &throw,
         )
         .unwrap_err();
@@ -398,7 +410,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         std::fs::set_permissions(dir.path(), std::fs::Permissions::from_mode(0o555)).unwrap();
         let (design, throw) = sample();
-        let result = save(dir.path(), &design, &Tuning::none(2), &throw);
+        let result = save(dir.path(), &design, &Adjustments::none(2), &throw);
         std::fs::set_permissions(dir.path(), std::fs::Permissions::from_mode(0o755)).unwrap();
         // (root may write anyway.)
         if let Err(err) = result {
@@ -422,14 +434,14 @@ mod tests {
         let made = starter.to_toml(&starter.first_throw(), &[]);
         let design = Design::from_toml("my-boomerang.toml", &made).unwrap();
         let throw = design.throw.unwrap();
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         // Two steps of -0.1 as the sliders once took them.
         tuning.arms[0].twist_deg = -0.19999999999999996;
         let elbow = ShapeParam {
             value: ShapeValue::Elbow,
             target: ShapeTarget::Design,
         };
-        tuning.shape.push((elbow, 111.0));
+        tuning.shape.set(elbow, 111.0);
         let dir = tempfile::tempdir().unwrap();
         let saved = save(dir.path(), &design, &tuning, &throw).unwrap();
         let path = saved.design.unwrap();
@@ -456,7 +468,7 @@ mod tests {
         let again = Design::from_toml("again", &loaded.to_design_file()).unwrap();
         assert_eq!(again.to_design_file(), text);
         // And the same boomerang.
-        let expected = design.tuned(&tuning);
+        let expected = design.adjusted(&tuning).expect("cuts");
         for (a, b) in loaded.elements.iter().zip(&expected.elements) {
             assert!((a.twist_rad - b.twist_rad).abs() < 1e-12);
             assert_eq!(a.position_m, b.position_m);
@@ -467,11 +479,11 @@ mod tests {
     fn tuning_a_saved_design_again_does_not_compound_its_name() {
         let dir = tempfile::tempdir().unwrap();
         let (design, throw) = sample();
-        let mut tuning = Tuning::none(2);
+        let mut tuning = Adjustments::none(2);
         tuning.arms[0].twist_deg = 1.0;
         let first = save(dir.path(), &design, &tuning, &throw).unwrap();
         let loaded = load_design(first.design.as_ref().unwrap().to_str().unwrap()).unwrap();
-        let mut again = Tuning::none(2);
+        let mut again = Adjustments::none(2);
         again.arms[1].added_mass_g = 2.0;
         let second = save(dir.path(), &loaded, &again, &throw).unwrap();
         let path = second.design.unwrap();

@@ -10,7 +10,7 @@ use crate::golden;
 use std::sync::atomic::AtomicBool;
 
 use boomsim::cli::syntax;
-use boomsim::design::{Design, Param, Tuning, TuningParam};
+use boomsim::design::{Adjustments, Design, Param, TuningParam};
 use boomsim::render::map::MapFigure;
 use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{FigureSize, Render};
@@ -57,7 +57,7 @@ fn map(spec: &MapSpec, shard: Shard) -> ReturnMap {
     let (d, t) = classic();
     compute_map(
         &d,
-        &Tuning::none(d.arms.len()),
+        &Adjustments::none(d.arms.len()),
         &t,
         &coarse(),
         spec,
@@ -135,9 +135,10 @@ fn a_tuning_axis_flies_the_tuned_design() {
     };
     let m = map(&spec, Shard::default());
     for c in m.cells.iter().filter(|c| c.iy == 1) {
-        let mut tuning = Tuning::none(d.arms.len());
+        let mut tuning = Adjustments::none(d.arms.len());
         TuningParam::Twist.set(&mut tuning.arms[lift], c.x);
-        let sim = Simulator::new(&d.tuned(&tuning).boomerang(), &coarse()).unwrap();
+        let sim =
+            Simulator::new(&d.adjusted(&tuning).expect("cuts").boomerang(), &coarse()).unwrap();
         let mut throw = t;
         ThrowParam::Speed.set(&mut throw, c.y);
         assert_eq!(
@@ -230,7 +231,7 @@ fn a_cancelled_batch_returns_nothing() {
     };
     let r = compute_map(
         &d,
-        &Tuning::none(d.arms.len()),
+        &Adjustments::none(d.arms.len()),
         &t,
         &coarse(),
         &small_spec(MapValue::Catch),

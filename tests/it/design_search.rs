@@ -5,7 +5,7 @@
 
 use crate::common;
 
-use boomsim::design::{Design, Param, Tuning};
+use boomsim::design::{Adjustments, Design, Param, Tuning};
 use serde_json::Value;
 
 fn json_of(args: &[&str]) -> Value {
@@ -60,7 +60,7 @@ fn a_plan_form_design_written_and_read_back_is_the_same_design_bit_for_bit() {
     assert_round_trips("design new --arms 3", &made);
     // Cut again with a new shape: the written file is the new shape.
     let plan = common::design("classic2d-plan");
-    let mut t = Tuning::none(2);
+    let mut t = Adjustments::none(2);
     let mut throw = plan.throw.expect("a sample throw");
     for (name, v) in [
         ("elbow", 104.0),
@@ -71,7 +71,7 @@ fn a_plan_form_design_written_and_read_back_is_the_same_design_bit_for_bit() {
             .expect("a shape value")
             .set(&plan, &mut throw, &mut t, v);
     }
-    let reshaped = plan.try_tuned(&t).expect("cuts");
+    let reshaped = plan.adjusted(&t).expect("cuts");
     assert_ne!(reshaped.elements, plan.elements);
     assert_round_trips("classic2d-plan reshaped", &reshaped);
     let text = reshaped.to_design_file();

@@ -5,8 +5,8 @@
 
 use crate::common;
 
+use boomsim::design::{Adjustments, Param};
 use boomsim::design::{Boomerang, Design};
-use boomsim::design::{Param, Tuning};
 use boomsim::render::map::MapFigure;
 use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{
@@ -181,7 +181,7 @@ fn a_column_width_figure_of_each_kind_prints_its_text_at_7_pt_or_more() {
         },
         ..MapSpec::around(&flown.throw, MapValue::Catch)
     };
-    let tuning = Tuning::none(flown.design.arms.len());
+    let tuning = Adjustments::none(flown.design.arms.len());
     let map = compute_map(
         &flown.design,
         &tuning,

@@ -100,7 +100,7 @@ fn every_parameter_round_trips_through_flags_files_map_solve_and_the_ui() {
             value: MapValue::Catch,
             forgiveness: Forgiveness::default(),
         };
-        let tuning = boomsim::design::Tuning::none(design.arms.len());
+        let tuning = boomsim::design::Adjustments::none(design.arms.len());
         let map = compute_map(
             &design,
             &tuning,
@@ -120,7 +120,8 @@ fn every_parameter_round_trips_through_flags_files_map_solve_and_the_ui() {
             .expect("a throw parameter")
             .set(&design, &mut throw, &mut t, 10.0);
         assert_eq!(cell.throw, throw, "{name}: the cell's throw");
-        let sim = Simulator::new(&design.tuned(&t).boomerang(), &config).expect("flies");
+        let sim = Simulator::new(&design.adjusted(&t).expect("cuts").boomerang(), &config)
+            .expect("flies");
         assert_eq!(
             cell.flight.as_ref().expect("flown").summary,
             sim.fly_summary(&throw).expect("flies"),
@@ -248,7 +249,7 @@ fn weighted_plan_form() -> (tempfile::TempDir, String) {
 
 /// A shape value a little way from the file's own, inside its range.
 fn shape_value_of(p: Param, design: &Design, throw: &Throw) -> f64 {
-    let none = boomsim::design::Tuning::none(design.arms.len());
+    let none = boomsim::design::Adjustments::none(design.arms.len());
     let now = p.get(design, throw, &none);
     assert!(now.is_finite(), "{}", p.name(design));
     let l = p.limits();
@@ -314,7 +315,7 @@ fn shape_round_trips(path: &str, want: &[&str]) {
     let design = boomsim::files::load_design(&path).expect("loads");
     let config = SimConfig::preset(Preset::Coarse);
     let sample = design.throw.expect("a sample throw");
-    let none = boomsim::design::Tuning::none(design.arms.len());
+    let none = boomsim::design::Adjustments::none(design.arms.len());
     let shapes: Vec<Param> = Param::every(&design)
         .into_iter()
         .filter(|p| matches!(p, Param::Shape(_)))
@@ -384,7 +385,7 @@ fn shape_round_trips(path: &str, want: &[&str]) {
         let (mut throw, mut t) = (sample, none.clone());
         p.set(&design, &mut throw, &mut t, v);
         throw.aim_deg = 10.0;
-        let tuned = design.try_tuned(&t).expect("the value cuts");
+        let tuned = design.adjusted(&t).expect("the value cuts");
         let sim = Simulator::new(&tuned.boomerang(), &config).expect("flies");
         assert_eq!(
             cell.flight.as_ref().expect("flown").summary,
@@ -469,11 +470,11 @@ fn a_shape_parameter_the_design_lacks_is_refused_saying_why() {
         "{stderr}"
     );
     // A shape the file refuses fails the cut, naming why.
-    let mut t = boomsim::design::Tuning::none(2);
+    let mut t = boomsim::design::Adjustments::none(2);
     let p = Param::parse("lift.strips-start", &plan).expect("a shape value");
     p.set(&plan, &mut plan.throw.unwrap(), &mut t, 30.0);
     let e = plan
-        .try_tuned(&t)
+        .adjusted(&t)
         .expect_err("strips beyond the tip")
         .to_string();
     assert!(

@@ -475,15 +475,15 @@ fn all_length_is_the_arms_mean_and_an_arm_pushed_out_of_range_is_refused() {
     let design = Design::from_toml("two.toml", &text).unwrap();
     let all = Param::parse("all.length", &design).unwrap();
     let mut throw = design.throw.unwrap();
-    let mut tuning = boomsim::design::Tuning::none(design.arms.len());
+    let mut tuning = boomsim::design::Adjustments::none(design.arms.len());
     all.set(&design, &mut throw, &mut tuning, 52.0);
     assert_eq!(all.get(&design, &throw, &tuning), 52.0);
-    let tuned = design.try_tuned(&tuning).unwrap();
+    let tuned = design.adjusted(&tuning).unwrap();
     let length = |d: &Design, arm: &str| {
         Param::parse(&format!("{arm}.length"), d).unwrap().get(
             d,
             &throw,
-            &boomsim::design::Tuning::none(d.arms.len()),
+            &boomsim::design::Adjustments::none(d.arms.len()),
         )
     };
     assert_eq!(
@@ -492,7 +492,7 @@ fn all_length_is_the_arms_mean_and_an_arm_pushed_out_of_range_is_refused() {
     );
     all.set(&design, &mut throw, &mut tuning, 99.0);
     assert_eq!(all.get(&design, &throw, &tuning), 99.0);
-    let err = design.try_tuned(&tuning).unwrap_err().to_string();
+    let err = design.adjusted(&tuning).unwrap_err().to_string();
     assert!(err.contains("`arm[0].plan.length_cm` = 144"), "{err}");
 
     let dir = tempfile::tempdir().unwrap();

@@ -10,7 +10,7 @@ use super::control::Control;
 use super::error::BatchError;
 use super::limits::{DEFAULT_FORGIVENESS_THROWS, MAX_CELLS, MAX_FLIGHTS};
 use super::scatter::{Draws, Forgiveness, SCATTER_CHUNK, Share, comes_back, fly_all};
-use crate::design::{ArmTuning, Design, Param, Tuning};
+use crate::design::{Adjustments, ArmTuning, Design, Param};
 use crate::sim::{FlightSummary, SimConfig, SimError, Simulator, check_command_work};
 use crate::throw::{Throw, ThrowParam};
 
@@ -247,7 +247,7 @@ pub struct ReturnMap {
     /// The throw the axes are around.
     pub throw: Throw,
     /// The tuning the axes start from.
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// The part computed.
     pub shard: Shard,
     /// The cells of the shard, in index order.
@@ -282,7 +282,7 @@ impl ReturnMap {
 /// the cells of `shard`, in parallel, in index order.
 pub fn compute_map(
     design: &Design,
-    tuning: &Tuning,
+    tuning: &Adjustments,
     throw: &Throw,
     config: &SimConfig,
     spec: &MapSpec,
@@ -345,7 +345,7 @@ pub fn compute_map(
         let (ix, iy) = cell_at(i);
         needed[variant_of(ix, iy)] = true;
     }
-    let cell_tuning = |ix: usize, iy: usize| -> Tuning {
+    let cell_tuning = |ix: usize, iy: usize| -> Adjustments {
         let mut t = tuning.clone();
         let mut throw = *throw;
         for (axis, i) in [(&spec.x, ix), (&spec.y, iy)] {
@@ -369,7 +369,7 @@ pub fn compute_map(
             return Simulator::new(&design.boomerang(), config);
         }
         // A shape the design refuses (arms overlapping at the hub, …) fails its cells.
-        match design.try_tuned(&t) {
+        match design.adjusted(&t) {
             Ok(tuned) => Simulator::new(&tuned.boomerang(), config),
             Err(e) => Err(SimError::Body {
                 design: design.name.clone(),
@@ -569,7 +569,7 @@ mod tests {
         let design = Design::builtin("classic2d").expect("a built-in design");
         let throw = design.throw.expect("its sample throw");
         let config = SimConfig::default();
-        let tuning = Tuning::none(design.arms.len());
+        let tuning = Adjustments::none(design.arms.len());
         let control = Control {
             cancel: None,
             done: None,

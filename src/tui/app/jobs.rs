@@ -6,7 +6,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::design::{Design, Param, Tuning};
+use crate::design::{Adjustments, Design, Param};
 use crate::sim::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
 };
@@ -72,7 +72,7 @@ pub struct TuningSearch {
     /// The untuned design.
     pub design: Arc<Design>,
     /// The tuning on screen, where the search starts.
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// The settings.
     pub config: SimConfig,
     /// The free values, as the rows name them (`all.twist`, `lift.dihedral`).
@@ -135,7 +135,7 @@ pub enum BatchTask {
         /// The untuned design.
         design: Arc<Design>,
         /// The tuning the map starts from.
-        tuning: Tuning,
+        tuning: Adjustments,
         /// The throw the map starts from.
         throw: Throw,
         /// The settings.

@@ -4,7 +4,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-use crate::design::{Param, Tuning};
+use crate::design::{Adjustments, Param};
 use crate::sim::batch::{Axis, MapSpec, MapValue};
 use crate::throw::Throw;
 
@@ -14,6 +14,7 @@ use super::jobs::{BatchTask, Job, JobKind, forgiveness_spec};
 use super::model::App;
 use super::slots::{Awaited, Out, Slot};
 use super::state::Panel;
+use super::status::StatusKind;
 
 impl App {
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
@@ -273,7 +274,7 @@ impl App {
         &self,
         params: impl IntoIterator<Item = Param>,
         throw: &Throw,
-        tuning: &Tuning,
+        tuning: &Adjustments,
     ) -> String {
         params
             .into_iter()
@@ -290,12 +291,14 @@ impl App {
 
     /// Takes a throw and tuning moved on the map's axes as one change named `what`, recorded for
     /// undo, and flies it.
-    pub(super) fn take_axes(&mut self, what: String, throw: Throw, tuning: Tuning) {
-        self.record(&what);
-        if tuning != self.tuning {
-            self.tuning = tuning;
-            self.boomerang_stale = true;
+    pub(super) fn take_axes(&mut self, what: String, throw: Throw, tuning: Adjustments) {
+        let before = self.state();
+        if let Err(e) = self.set_tuning(tuning) {
+            self.status = format!("not taken: {what}: {}", self.refusal_words(&e));
+            self.status_kind = StatusKind::Error;
+            return;
         }
+        self.history.record(before, &what);
         self.throw = throw;
         self.changed(what);
         self.flight_stale = true;

@@ -8,7 +8,8 @@ use std::sync::Arc;
 
 use ratatui::layout::Rect;
 
-use crate::design::{Boomerang, Design, Tuning, TuningParam};
+use crate::design::{Adjustments, Boomerang, Design, TuningParam};
+use crate::input::InputError;
 use crate::scenario::Scenario;
 use crate::sim::batch::ScatterStats;
 use crate::sim::events::Event;
@@ -39,8 +40,12 @@ pub struct App {
     pub throw: Throw,
     /// The throw the UI started with (what `r` goes back to).
     pub start_throw: Throw,
-    /// The field adjustments, one entry per arm.
-    pub tuning: Tuning,
+    /// What the Tuning tab sets on top of the design (the arms' field tuning and the shape
+    /// values), changed only through [`App::set_tuning`], which cuts it first.
+    pub tuning: Adjustments,
+    /// The design with [`App::tuning`] applied: cut when the tuning changes, so that a tuning
+    /// on screen is always one that cuts.
+    tuned: Arc<Design>,
     /// How the flight is simulated.
     pub config: SimConfig,
     /// Which panel the sliders show.
@@ -96,7 +101,7 @@ pub struct App {
     /// The changes undo and redo work through.
     pub(super) history: History,
     /// The throw and tuning of the last save, and what it wrote.
-    pub(super) last_save: Option<(Throw, Tuning, SavedFiles)>,
+    pub(super) last_save: Option<(Throw, Adjustments, SavedFiles)>,
     /// Quit once the save under way has worked.
     pub(super) quit_after_save: bool,
     /// How many flights have been simulated for the screen.
@@ -127,7 +132,8 @@ impl App {
         let boomerang = Arc::new(design.boomerang());
         let simulator = (Arc::new(Simulator::new(&boomerang, &config)), config);
         let mut app = App {
-            tuning: Tuning::none(design.arms.len()),
+            tuning: Adjustments::none(design.arms.len()),
+            tuned: Arc::new(design.clone()),
             design,
             design_source,
             throw,
@@ -216,8 +222,21 @@ impl App {
     }
 
     /// The design with the current tuning applied.
-    pub fn tuned_design(&self) -> Design {
-        self.design.tuned(&self.tuning)
+    pub fn tuned_design(&self) -> &Design {
+        &self.tuned
+    }
+
+    /// Sets the tuning to `adjustments`, cutting the design with it first: a shape the design
+    /// refuses leaves the tuning as it was and is the error. The boomerang is flown again when
+    /// the tuning changes.
+    pub fn set_tuning(&mut self, adjustments: Adjustments) -> Result<(), InputError> {
+        if adjustments == self.tuning {
+            return Ok(());
+        }
+        self.tuned = Arc::new(self.design.adjusted(&adjustments)?);
+        self.tuning = adjustments;
+        self.boomerang_stale = true;
+        Ok(())
     }
 
     /// The slider of a throw parameter (widened to include the starting throw).

@@ -6,7 +6,7 @@
 //! (the throw, the tuning, the arm wake `i`, the steps, an undo) lets the trace go: it was flown
 //! with settings no longer on screen.
 
-use crate::design::Tuning;
+use crate::design::Adjustments;
 use crate::sim::{Flight, Model, SimConfig};
 use crate::throw::Throw;
 
@@ -20,7 +20,7 @@ pub struct OtherModel {
     /// The throw.
     pub throw: Throw,
     /// The tuning.
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// The settings it was flown with (its model's steps).
     pub config: SimConfig,
     /// Its flight.

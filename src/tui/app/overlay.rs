@@ -2,7 +2,7 @@
 //! typed-value prompt, a question before work is lost, and a search's answer ([`Found`]) until it
 //! is taken or discarded.
 
-use crate::design::{Param, Tuning};
+use crate::design::{Adjustments, Param};
 use crate::sim::Flight;
 use crate::sim::solve::Solution;
 use crate::throw::ThrowParam;
@@ -57,7 +57,7 @@ pub struct Found {
 #[derive(Debug, Clone, PartialEq)]
 pub struct FoundTuning {
     /// The whole tuning found (the tuning on screen with the found changes).
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// Each free value: the parameter, its value at the start and found (as the rows show it).
     pub values: Vec<(Param, f64, f64)>,
 }

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-use crate::design::Tuning;
+use crate::design::Adjustments;
 use crate::throw::Throw;
 
 use super::super::catch_map::MapKey;
@@ -42,7 +42,7 @@ pub enum Awaited {
         /// The throw on screen when it started.
         throw: Throw,
         /// The tuning on screen when it started.
-        tuning: Tuning,
+        tuning: Adjustments,
     },
     /// A catch map: what it is of, and its cells flown so far of how many.
     Map {

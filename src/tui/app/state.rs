@@ -1,7 +1,7 @@
 //! What the sliders are on (the tab, [`Panel`]) and the part of the model that undo and redo
 //! restore and a flight depends on ([`State`]).
 
-use crate::design::Tuning;
+use crate::design::Adjustments;
 use crate::sim::SimConfig;
 use crate::throw::Throw;
 
@@ -22,7 +22,7 @@ pub struct State {
     /// The throw.
     pub throw: Throw,
     /// The tuning.
-    pub tuning: Tuning,
+    pub tuning: Adjustments,
     /// The simulation settings.
     pub config: SimConfig,
 }

@@ -388,7 +388,7 @@ fn tuning_changes_the_design_and_the_flight() {
     );
     assert_eq!(app.tuning.arms[0].added_mass_g, 5.0);
     assert!(app.tuning.arms[1].is_zero());
-    let tuned = app.tuned_design();
+    let tuned = app.tuned_design().clone();
     assert_ne!(tuned, app.design);
     let mass = |d: &Design| d.elements.iter().map(|e| e.mass_kg).sum::<f64>();
     assert!((mass(&tuned) - mass(&app.design) - 0.005).abs() < 1e-12);
@@ -617,9 +617,8 @@ fn every_change_undoes_and_redoes() {
     assert_eq!(app.flight().unwrap().summary, {
         let mut fresh = App::sample();
         fresh.throw = end.throw;
-        fresh.tuning = end.tuning.clone();
+        fresh.set_tuning(end.tuning.clone()).expect("cuts");
         fresh.config = end.config;
-        fresh.boomerang_stale = true;
         fresh.settle();
         fresh.flight().unwrap().summary
     });

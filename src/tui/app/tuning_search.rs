@@ -13,7 +13,7 @@
 
 use std::sync::Arc;
 
-use crate::design::{Param, Tuning, TuningParam};
+use crate::design::{Adjustments, Param, TuningParam};
 use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
 use crate::sim::solve_design::{DesignFree, solve_design};
 use crate::sim::{Flight, Simulator};
@@ -67,7 +67,10 @@ impl TuningSearch {
     ) {
         let design = &*self.design;
         // The boomerang on screen is the design the search changes.
-        let base = design.tuned(&self.tuning);
+        let base = match design.adjusted(&self.tuning) {
+            Ok(d) => d,
+            Err(e) => return (Err(e.to_string()), None, None),
+        };
         let free: Result<Vec<DesignFree>, String> = self
             .free
             .iter()
@@ -103,8 +106,12 @@ impl TuningSearch {
         }
         let mut solution = found.solution;
         solution.throw = job.start;
-        let flown = Simulator::new(&design.tuned(&tuning).boomerang(), &self.config)
-            .and_then(|sim| sim.fly(&job.start));
+        let tuned = match design.adjusted(&tuning) {
+            Ok(d) => d,
+            Err(e) => return (Err(e.to_string()), None, None),
+        };
+        let flown =
+            Simulator::new(&tuned.boomerang(), &self.config).and_then(|sim| sim.fly(&job.start));
         let flight = match flown {
             Ok(f) => f,
             Err(e) => return (Err(e.to_string()), None, None),
@@ -183,7 +190,7 @@ impl App {
     pub(super) fn accept_tuning_search(
         &mut self,
         start: crate::throw::Throw,
-        start_tuning: Tuning,
+        start_tuning: Adjustments,
         solution: Option<Result<Solution, String>>,
         found: FoundTuning,
         flight: Option<Flight>,

@@ -149,13 +149,13 @@ impl App {
                 p.unit(),
             ),
         };
-        if let Err(e) = self.design.try_tuned(&tuning) {
+        let before = self.state();
+        if let Err(e) = self.set_tuning(tuning) {
             self.status = format!("not set: {what}: {}", self.refusal_words(&e));
             self.status_kind = StatusKind::Error;
             return;
         }
-        self.record(&what);
-        self.tuning = tuning;
+        self.history.record(before, &what);
         self.changed(what);
         self.boomerang_stale = true;
     }
@@ -198,7 +198,7 @@ impl App {
             return None;
         }
         // A plan-form step the design refuses is no step.
-        let boomerang = self.design.try_tuned(&tuning).ok()?.boomerang();
+        let boomerang = self.design.adjusted(&tuning).ok()?.boomerang();
         Some((
             value,
             FlightJob {
@@ -275,7 +275,7 @@ mod tests {
             app.status
         );
         // The flight is the tuned boomerang's.
-        let tuned = app.design.tuned(&app.tuning).boomerang();
+        let tuned = app.design.adjusted(&app.tuning).expect("cuts").boomerang();
         let sim = Simulator::new(&tuned, &app.config).expect("flies");
         let want = sim.fly_summary(&app.throw).expect("flies");
         assert_eq!(app.flight().expect("flown").summary, want);
@@ -391,14 +391,14 @@ mod tests {
         }
         let elbow = app.selected_shape().expect("a plan-form row");
         assert_eq!(elbow.target, ShapeTarget::Design);
-        let before = app.tuned_design();
+        let before = app.tuned_design().clone();
         step(&mut app, 1);
         assert_eq!(
             Param::Shape(elbow).get(&app.design, &app.throw, &app.tuning),
             119.0
         );
         assert!(app.status.starts_with("elbow 119.0 °: "), "{}", app.status);
-        let after = app.tuned_design();
+        let after = app.tuned_design().clone();
         // The arms turned apart by half a degree each, the strips with them.
         let dir =
             |d: &crate::design::Design| d.elements[0].span_dir[1].atan2(d.elements[0].span_dir[0]);
@@ -455,11 +455,44 @@ mod tests {
                 coarse: true,
             });
             refused |= app.status.starts_with("not set: lift.length");
-            assert!(app.design.try_tuned(&app.tuning).is_ok(), "{}", app.status);
+            assert!(app.design.adjusted(&app.tuning).is_ok(), "{}", app.status);
         }
         assert!(refused, "{}", app.status);
         let length = app.selected_slider().expect("the length row").2;
         assert!(length > 4.95, "{length}");
+    }
+
+    /// Issue 26: a tuning the design refuses is never on screen, not even in part. Setting it
+    /// is the file's error, and the tuning, the design flown and the undo history
+    /// stay as they were; a tuning that cuts is the design flown, its shape and its arms.
+    #[test]
+    fn a_tuning_the_design_refuses_changes_nothing() {
+        let mut app = plan_form_app();
+        let elbow = crate::design::Param::parse("elbow", &app.design).expect("a plan form");
+        let twist = crate::design::Param::parse("lift.twist", &app.design).expect("an arm");
+        let mut fine = app.tuning.clone();
+        let (mut throw, start) = (app.throw, app.tuning.clone());
+        elbow.set(&app.design, &mut throw, &mut fine, 100.0);
+        twist.set(&app.design, &mut throw, &mut fine, 1.5);
+        app.set_tuning(fine.clone()).expect("cuts");
+        assert_eq!(app.tuning, fine);
+        assert_eq!(
+            *app.tuned_design(),
+            app.design.adjusted(&fine).expect("cuts")
+        );
+        assert_ne!(app.tuned_design().elements, app.design.elements);
+        // A lift arm 1 cm long, shorter than where its strips start: the file refuses it.
+        let mut refused = fine.clone();
+        let length = crate::design::Param::parse("lift.length", &app.design).expect("a plan form");
+        length.set(&app.design, &mut throw, &mut refused, 1.0);
+        let before = (app.tuned_design().clone(), app.tuning.clone());
+        let err = app.set_tuning(refused).expect_err("refused").to_string();
+        assert!(
+            err.contains("classic2d-plan.toml") && err.contains("length 1 cm"),
+            "{err}"
+        );
+        assert_eq!((app.tuned_design().clone(), app.tuning.clone()), before);
+        assert_ne!(app.tuning, start);
     }
 
     /// A preview stopped early (its state left behind) is dropped and asked for again, never

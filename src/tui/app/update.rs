@@ -5,7 +5,7 @@
 //! typed-value prompt, the questions and the search's answer are [`Overlay`]s, and Esc closes
 //! them and never quits.
 
-use crate::design::{Param, Tuning};
+use crate::design::{Adjustments, Param};
 use crate::sim::solve::SolveSpec;
 use crate::sim::{Model, Preset, SimConfig};
 use crate::throw::ThrowParam;
@@ -240,7 +240,8 @@ impl App {
                 Overlay::Confirm(Question::RemoveTuning) => {
                     self.overlay = Overlay::None;
                     self.record("tuning removed");
-                    self.tuning = Tuning::none(self.design.arms.len());
+                    self.set_tuning(Adjustments::none(self.design.arms.len()))
+                        .expect("a design untuned is the design");
                     self.changed("tuning removed (u undoes it)".to_string());
                     self.boomerang_stale = true;
                 }
@@ -250,8 +251,14 @@ impl App {
                         return None;
                     };
                     if let Some(t) = found.tuning {
-                        self.record("found tuning");
-                        self.tuning = t.tuning;
+                        let before = self.state();
+                        if let Err(e) = self.set_tuning(t.tuning) {
+                            self.status =
+                                format!("found tuning not taken: {}", self.refusal_words(&e));
+                            self.status_kind = StatusKind::Error;
+                            return None;
+                        }
+                        self.history.record(before, "found tuning");
                         self.changed("found tuning taken (u undoes it)".to_string());
                         self.boomerang_stale = true;
                         return None;
@@ -340,8 +347,16 @@ impl App {
         }
         let what =
             crate::present::set_words(&p.name(&self.design), &param_spec(p).format(v), p.unit());
-        self.record(&what);
-        p.set(&self.design, &mut self.throw, &mut self.tuning, v);
+        let before = self.state();
+        let (mut throw, mut tuning) = (self.throw, self.tuning.clone());
+        p.set(&self.design, &mut throw, &mut tuning, v);
+        if let Err(e) = self.set_tuning(tuning) {
+            self.status = format!("not set: {what}: {}", self.refusal_words(&e));
+            self.status_kind = StatusKind::Error;
+            return;
+        }
+        self.history.record(before, &what);
+        self.throw = throw;
         self.changed(what);
         if p.is_tuning() {
             self.boomerang_stale = true;
@@ -404,7 +419,7 @@ impl App {
                 if let Param::Shape(_) = p {
                     let (mut throw, mut tuning) = (self.throw, self.tuning.clone());
                     p.set(&self.design, &mut throw, &mut tuning, v);
-                    if let Err(e) = self.design.try_tuned(&tuning) {
+                    if let Err(e) = self.design.adjusted(&tuning) {
                         return Err(crate::design::ParamError(self.refusal_words(&e)));
                     }
                 }
@@ -484,12 +499,14 @@ impl App {
         self.change = Some(what);
     }
 
+    /// Puts `state` back (undo, redo). Its tuning cut when it was set, so it cuts again; were
+    /// it refused, the tuning stays and the status says why.
     fn restore(&mut self, state: State) {
-        if state.tuning != self.tuning {
-            self.boomerang_stale = true;
+        if let Err(e) = self.set_tuning(state.tuning) {
+            self.status = format!("tuning not restored: {}", self.refusal_words(&e));
+            self.status_kind = StatusKind::Error;
         }
         self.throw = state.throw;
-        self.tuning = state.tuning;
         self.config = state.config;
         self.flight_stale = true;
     }

@@ -124,9 +124,9 @@ fn draw_segments(ctx: &mut Context<'_>, segments: &[Segment], colour: Color) {
 /// Draws the plan in `area` (with its frame).
 pub fn render_plan(app: &App, look: &Look, area: Rect, buf: &mut Buffer) {
     let tuned = app.tuned_design();
-    let mut arms = arm_drawings(&tuned);
+    let mut arms = arm_drawings(tuned);
     let (_, mut com) = tuned.mass_and_com();
-    let mut weights = weight_points(app, &tuned);
+    let mut weights = weight_points(app, tuned);
     // A left-handed boomerang is the mirror image of the file's plan (y → −y), as the plan
     // figure and the cutting plan draw it.
     if app.throw.hand == crate::throw::Hand::Left {
