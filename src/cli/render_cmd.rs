@@ -14,55 +14,13 @@ use clap::{Args, ValueEnum};
 use super::common::{file_stem, parse_figure_size};
 use super::output::write_stdout;
 use super::scenario::ScenarioArgs;
+use super::settings::choice_of;
 use super::sides::SidesArgs;
 use crate::files::{prepare_folder, remove_temporaries_on_signals, write_set_atomically};
 use crate::render::{
     self, CompareReport, Figure, FigureOptions, FigureSize, FlightReport, Render, RenderError, View,
 };
 use crate::sim::Simulator;
-
-/// Figures on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FigureArg {
-    /// The flight in 3-D over the field.
-    #[value(name = "trajectory3d")]
-    Trajectory3d,
-    /// Stand-up, direction, elevation and incidence against time.
-    Angles,
-    /// Spin and speed against time.
-    #[value(name = "spin-speed")]
-    SpinSpeed,
-    /// The path from above, with the field.
-    Top,
-    /// The flight from the side: height against downrange distance.
-    Side,
-    /// Height against time.
-    Height,
-    /// The boomerang's plan form.
-    Plan,
-    /// The throw flown on two sides, Hess's model and the rigid body unless --sides says
-    /// otherwise (not among the default seven).
-    Compare,
-    /// The plan form's solid as `boomsim solid` writes it, shaded (a plan-form design; not
-    /// among the default seven).
-    Solid,
-}
-
-impl From<FigureArg> for Figure {
-    fn from(f: FigureArg) -> Figure {
-        match f {
-            FigureArg::Trajectory3d => Figure::Trajectory3d,
-            FigureArg::Angles => Figure::Angles,
-            FigureArg::SpinSpeed => Figure::SpinSpeed,
-            FigureArg::Top => Figure::Top,
-            FigureArg::Side => Figure::Side,
-            FigureArg::Height => Figure::Height,
-            FigureArg::Plan => Figure::Plan,
-            FigureArg::Compare => Figure::Compare,
-            FigureArg::Solid => Figure::Solid,
-        }
-    }
-}
 
 /// Image formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -98,8 +56,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "DIR", default_value = "output")]
     pub out: PathBuf,
     /// A figure to draw; repeat for several. Default: all seven (`compare` only when asked for).
-    #[arg(long = "figure", value_enum, value_name = "NAME")]
-    pub figures: Vec<FigureArg>,
+    #[arg(long = "figure", value_name = "NAME", value_parser = choice_of::<Figure>())]
+    pub figures: Vec<Figure>,
     /// Image size: pixels, WIDTHxHEIGHT (1200x900), or a printed size in inches, centimetres or
     /// millimetres (3.4x2.55in, 8.6x6.5cm, 86x65mm): the SVG and PDF come out at that size,
     /// every text at least 7 pt, laid out at 150 pixels to the inch (the PNG's pixels).
@@ -166,8 +124,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         ..base
     };
     let mut figures: Vec<Figure> = Vec::new();
-    for f in &args.figures {
-        let f = Figure::from(*f);
+    for &f in &args.figures {
         if !figures.contains(&f) {
             figures.push(f);
         }

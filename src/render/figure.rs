@@ -6,6 +6,8 @@ use std::str::FromStr;
 
 use thiserror::Error;
 
+use crate::sim::{Choice, Choices};
+
 /// The figures `render` can draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Figure {
@@ -50,33 +52,83 @@ impl Figure {
 
     /// The name used on the command line and in file names.
     pub fn name(self) -> &'static str {
-        match self {
-            Figure::Trajectory3d => "trajectory3d",
-            Figure::Angles => "angles",
-            Figure::SpinSpeed => "spin-speed",
-            Figure::Top => "top",
-            Figure::Side => "side",
-            Figure::Height => "height",
-            Figure::Plan => "plan",
-            Figure::Compare => "compare",
-            Figure::Solid => "solid",
-        }
+        self.choice().name
     }
 
     /// What the figure shows, for its header.
     pub fn heading(self) -> &'static str {
-        match self {
-            Figure::Trajectory3d => "flight in 3-D",
-            Figure::Angles => "angles",
-            Figure::SpinSpeed => "spin and speed",
-            Figure::Top => "flight from above",
-            Figure::Side => "from the side",
-            Figure::Height => "height against time",
-            Figure::Plan => "plan form",
-            Figure::Compare => "Hess's model and the rigid body",
-            Figure::Solid => "the solid to print",
-        }
+        self.choice().label
     }
+
+    /// Its name, header words and `--figure` help ([`Choices::CHOICES`]).
+    pub fn choice(self) -> &'static Choice {
+        &<Figure as Choices>::CHOICES[self as usize]
+    }
+}
+
+/// Every figure, `compare` and `solid` too, each named once: `render --figure` reads its values
+/// and their help from here.
+impl Choices for Figure {
+    const ALL: &'static [Figure] = &[
+        Figure::Trajectory3d,
+        Figure::Angles,
+        Figure::SpinSpeed,
+        Figure::Top,
+        Figure::Side,
+        Figure::Height,
+        Figure::Plan,
+        Figure::Compare,
+        Figure::Solid,
+    ];
+    const CHOICES: &'static [Choice] = &[
+        Choice {
+            name: "trajectory3d",
+            label: "flight in 3-D",
+            help: "The flight in 3-D over the field",
+        },
+        Choice {
+            name: "angles",
+            label: "angles",
+            help: "Stand-up, direction, elevation and incidence against time",
+        },
+        Choice {
+            name: "spin-speed",
+            label: "spin and speed",
+            help: "Spin and speed against time",
+        },
+        Choice {
+            name: "top",
+            label: "flight from above",
+            help: "The path from above, with the field",
+        },
+        Choice {
+            name: "side",
+            label: "from the side",
+            help: "The flight from the side: height against downrange distance",
+        },
+        Choice {
+            name: "height",
+            label: "height against time",
+            help: "Height against time",
+        },
+        Choice {
+            name: "plan",
+            label: "plan form",
+            help: "The boomerang's plan form",
+        },
+        Choice {
+            name: "compare",
+            label: "Hess's model and the rigid body",
+            help: "The throw flown on two sides, Hess's model and the rigid body unless --sides \
+                   says otherwise (not among the default seven)",
+        },
+        Choice {
+            name: "solid",
+            label: "the solid to print",
+            help: "The plan form's solid as `boomsim solid` writes it, shaded (a plan-form \
+                   design; not among the default seven)",
+        },
+    ];
 }
 
 impl fmt::Display for Figure {

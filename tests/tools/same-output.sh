@@ -104,6 +104,15 @@ commands=(
     "simulate --layover 95"
     "map --x nosuch=1:2:3"
     "solve --free nosuch"
+    "render --help"
+    "render --figure nosuch --out figs"
+    "render --figure angles --figure angles --figure spin-speed --out figs"
+    "simulate --design $here/designs/classic2d-plan.toml --tune lift.length=1"
+    "simulate --design $here/designs/classic2d-plan.toml --tune lift.twist=1 --tune elbow=100 --tune all.chord=6 --format json"
+    "map --design $here/designs/classic2d-plan.toml --tune dingle.twist=1 --x elbow=100:120:10 --y lift.twist=-1:1:1 --format csv"
+    "map --design $here/designs/classic2d-plan.toml --x lift.length=1:30:29 --y layover=20:40:20 --format csv"
+    "solve --design $here/designs/classic2d-plan.toml --free elbow,dingle.twist --max-flights 60"
+    "simulate --design $here/designs/classic2d-plan.toml --tune all.length=25 --format csv"
 )
 
 status=0
