@@ -39,16 +39,18 @@ pub enum Figure {
 }
 
 impl Figure {
-    /// Every figure, in the order they are written.
-    pub const ALL: [Figure; 7] = [
-        Figure::Trajectory3d,
-        Figure::Angles,
-        Figure::SpinSpeed,
-        Figure::Top,
-        Figure::Side,
-        Figure::Height,
-        Figure::Plan,
-    ];
+    /// Every flight figure, in the order they are written: the table's first seven (compare
+    /// and solid are drawn from other reports).
+    pub const ALL: [Figure; 7] = {
+        let every = <Figure as Choices>::ALL;
+        let mut out = [Figure::Trajectory3d; 7];
+        let mut i = 0;
+        while i < out.len() {
+            out[i] = every[i];
+            i += 1;
+        }
+        out
+    };
 
     /// The name used on the command line and in file names.
     pub fn name(self) -> &'static str {

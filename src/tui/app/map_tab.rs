@@ -14,7 +14,6 @@ use super::jobs::{BatchTask, Job, JobKind, forgiveness_spec};
 use super::model::App;
 use super::slots::{Awaited, Out, Slot};
 use super::state::Panel;
-use super::status::StatusKind;
 
 impl App {
     /// The slider of a map axis (a throw slider, widened to the starting throw, or a tuning
@@ -292,13 +291,9 @@ impl App {
     /// Takes a throw and tuning moved on the map's axes as one change named `what`, recorded for
     /// undo, and flies it.
     pub(super) fn take_axes(&mut self, what: String, throw: Throw, tuning: Adjustments) {
-        let before = self.state();
-        if let Err(e) = self.set_tuning(tuning) {
-            self.status = format!("not taken: {what}: {}", self.refusal_words(&e));
-            self.status_kind = StatusKind::Error;
+        if !self.take_tuning(tuning, &what, "not taken") {
             return;
         }
-        self.history.record(before, &what);
         self.throw = throw;
         self.changed(what);
         self.flight_stale = true;

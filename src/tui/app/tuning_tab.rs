@@ -13,7 +13,6 @@ use crate::sim::Simulator;
 use super::super::sliders::{SliderSpec, param_spec};
 use super::jobs::FlightJob;
 use super::model::App;
-use super::status::StatusKind;
 use super::tabs::TuningTab;
 
 impl App {
@@ -149,13 +148,9 @@ impl App {
                 p.unit(),
             ),
         };
-        let before = self.state();
-        if let Err(e) = self.set_tuning(tuning) {
-            self.status = format!("not set: {what}: {}", self.refusal_words(&e));
-            self.status_kind = StatusKind::Error;
+        if !self.take_tuning(tuning, &what, "not set") {
             return;
         }
-        self.history.record(before, &what);
         self.changed(what);
         self.boomerang_stale = true;
     }

@@ -251,14 +251,9 @@ impl App {
                         return None;
                     };
                     if let Some(t) = found.tuning {
-                        let before = self.state();
-                        if let Err(e) = self.set_tuning(t.tuning) {
-                            self.status =
-                                format!("found tuning not taken: {}", self.refusal_words(&e));
-                            self.status_kind = StatusKind::Error;
+                        if !self.take_tuning(t.tuning, "found tuning", "not taken") {
                             return None;
                         }
-                        self.history.record(before, "found tuning");
                         self.changed("found tuning taken (u undoes it)".to_string());
                         self.boomerang_stale = true;
                         return None;
@@ -296,6 +291,25 @@ impl App {
     pub(super) fn info(&mut self, text: String) {
         self.status = text;
         self.status_kind = StatusKind::Info;
+    }
+
+    /// Says in the status line what was refused and why.
+    pub(super) fn error(&mut self, text: String) {
+        self.status = text;
+        self.status_kind = StatusKind::Error;
+    }
+
+    /// Sets the tuning as one change named `what`, recorded for undo. A tuning the design
+    /// refuses is not set, and the status line says `{refused}: {what}: why`. Whether it was set.
+    pub(super) fn take_tuning(&mut self, tuning: Adjustments, what: &str, refused: &str) -> bool {
+        let before = self.state();
+        if let Err(e) = self.set_tuning(tuning) {
+            let words = format!("{refused}: {what}: {}", self.refusal_words(&e));
+            self.error(words);
+            return false;
+        }
+        self.history.record(before, what);
+        true
     }
 
     fn select(&mut self, by: isize) {
@@ -347,15 +361,11 @@ impl App {
         }
         let what =
             crate::present::set_words(&p.name(&self.design), &param_spec(p).format(v), p.unit());
-        let before = self.state();
         let (mut throw, mut tuning) = (self.throw, self.tuning.clone());
         p.set(&self.design, &mut throw, &mut tuning, v);
-        if let Err(e) = self.set_tuning(tuning) {
-            self.status = format!("not set: {what}: {}", self.refusal_words(&e));
-            self.status_kind = StatusKind::Error;
+        if !self.take_tuning(tuning, &what, "not set") {
             return;
         }
-        self.history.record(before, &what);
         self.throw = throw;
         self.changed(what);
         if p.is_tuning() {
@@ -503,8 +513,8 @@ impl App {
     /// it refused, the tuning stays and the status says why.
     fn restore(&mut self, state: State) {
         if let Err(e) = self.set_tuning(state.tuning) {
-            self.status = format!("tuning not restored: {}", self.refusal_words(&e));
-            self.status_kind = StatusKind::Error;
+            let words = format!("tuning not restored: {}", self.refusal_words(&e));
+            self.error(words);
         }
         self.throw = state.throw;
         self.config = state.config;
