@@ -1,5 +1,6 @@
 //! The terminal UI's response to one key press: the update, the re-simulation of the sample
-//! flight, and the redraw of a 120×40 screen onto a `TestBackend`. The issue asks for well under
+//! flight, the redraw of a 120×40 screen onto a `TestBackend`, and the screen as drawn handed
+//! back to the model, as the event loop does. The issue asks for well under
 //! a frame (16 ms) with the default (coarse) preset; the fine preset is measured for comparison.
 //! The rigid-body model (`m`) is measured too: its key → frame is the time until the screen shows
 //! the rigid flight (the UI flies it on a worker thread and keeps showing the last flight until
@@ -30,6 +31,7 @@ fn key_press(c: &mut Criterion) {
         ),
     ] {
         let mut app = App::sample();
+        app.screen = ratatui::layout::Rect::new(0, 0, 120, 40);
         if let Some(m) = switch {
             app.update(m);
             app.settle();
@@ -49,12 +51,15 @@ fn key_press(c: &mut Criterion) {
                 terminal
                     .draw(|f| f.render_widget(&app, f.area()))
                     .expect("draw");
+                // As the event loop does after each draw.
+                app.hand_in_drawn();
             })
         });
     }
     // The Tuning tab of a plan-form design: a step of the elbow cuts the arms again, flies the
     // new boomerang and redraws the plan (issue 19 §4).
     let mut app = plan_form_app();
+    app.screen = ratatui::layout::Rect::new(0, 0, 120, 40);
     app.update(Message::ShowPanel(Panel::Tuning));
     for _ in 0..6 {
         app.update(Message::SelectNext);
@@ -74,6 +79,7 @@ fn key_press(c: &mut Criterion) {
             terminal
                 .draw(|f| f.render_widget(&app, f.area()))
                 .expect("draw");
+            app.hand_in_drawn();
         })
     });
     let mut app = App::sample();

@@ -14,9 +14,9 @@
 //! suspending are [`Effect`]s that the event loop performs.
 //!
 //! The model never imports the view: what it must know of the screen (the room for a map, the
-//! field plot's view of a flight) it asks through [`Geometry`], which the view implements and
-//! the UI's entry point hands over; clicks arrive as [`Target`]s the event loop found through
-//! the layout.
+//! field plot's view of the flight) arrives after each draw as [`Drawn`], handed in by the event
+//! loop ([`Message::Drawn`]); clicks arrive as [`Target`]s the event loop found through the
+//! layout.
 //!
 //! The rooms, from the bottom up. What the model is made of: [`state`] (the tab, and what undo
 //! restores), [`overlay`] (what is drawn over the screen: help, prompt, question, a search's
@@ -25,7 +25,7 @@
 //! flights, maps and searches and their pool), [`slots`] (the jobs out, one slot per kind),
 //! [`tabs`] (each tab's own state: the Throw tab's, the Tuning tab's, the Map tab's), `history`
 //! (undo and redo), [`other_model`] (the other model's flight after `m`) and [`geometry`] (what
-//! the model asks of the screen). Then [`model`] (the [`App`] itself), and what changes it:
+//! the model knows of the screen as last drawn). Then [`model`] (the [`App`] itself), and what changes it:
 //! `update` (a message), `schedule` (the jobs handed out, their results taken), `map_tab` (the
 //! Map tab's maps and moves), [`mouse`] (clicks and the wheel), `refly` (saving, and the command
 //! that flies saved files again), `settings` (the arm wake, the hand, the event), [`tuning_tab`]
@@ -54,7 +54,7 @@ pub mod tuning_search;
 pub mod tuning_tab;
 mod update;
 
-pub use geometry::Geometry;
+pub use geometry::Drawn;
 pub use jobs::{
     BatchOutcome, BatchTask, FORGIVENESS_THROWS, FlightJob, Job, JobKind, JobResult, SearchJob,
     SharedSimulator, forgiveness_spec,

@@ -35,20 +35,22 @@ use ratatui::layout::Rect;
 pub use app::{App, Effect, Message, Panel};
 
 use keys::KeyContext;
-use view::ViewGeometry;
 use view::layout::ScreenLayout;
 
 impl App {
-    /// The UI on a scenario: its design untuned, its throw, its settings, laid out by the view.
-    /// Simulates once.
-    pub fn new(scenario: crate::scenario::Scenario, ascii: bool) -> App {
-        App::with_geometry(scenario, ascii, &ViewGeometry)
+    /// Hands the model the screen as the view would draw it now at [`App::screen`] (as the event
+    /// loop does after each draw), for a test or a benchmark that does not draw.
+    pub fn hand_in_drawn(&mut self) {
+        let drawn = view::drawn(self, self.screen);
+        self.update(Message::Drawn(drawn));
     }
 
-    /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
-    /// opens with no options, its preview computed.
-    pub fn sample() -> App {
-        App::sample_with_geometry(&ViewGeometry)
+    /// The Map tab's map computed here and now, on the screen at [`App::screen`] (the screen
+    /// handed in first, as a draw would).
+    pub fn settle_map(&mut self) {
+        self.settle();
+        self.hand_in_drawn();
+        self.settle_map_on_drawn();
     }
 }
 
@@ -143,8 +145,15 @@ pub fn run<B: Backend>(
             }
         }
         draw(terminal, app)?;
+        // The screen as drawn, handed to the model: when it changes what the model needs (a map
+        // of another size), the jobs are handed out and the screen drawn again at once.
+        let drawn = view::drawn(app, app.screen);
+        let reschedule = app.update(Message::Drawn(drawn)) == Some(Effect::Reschedule);
         if app.quit || stop.load(Ordering::Relaxed) {
             return Ok(());
+        }
+        if reschedule {
+            continue;
         }
         // Wait for a key, a signal or the worker's result.
         loop {
@@ -193,6 +202,7 @@ pub fn run<B: Backend>(
                         .map_err(|e| format!("{e:#}"));
                     app.update(Message::Saved(saved));
                 }
+                Some(Effect::Reschedule) | None => {}
                 Some(Effect::Suspend) => {
                     host.suspend()?;
                     terminal
@@ -201,7 +211,6 @@ pub fn run<B: Backend>(
                     app.update(Message::Close);
                     app.status = "back from suspend (Ctrl-Z suspends, fg resumes)".to_string();
                 }
-                None => {}
             }
             if app.quit {
                 break;

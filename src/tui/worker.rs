@@ -184,6 +184,7 @@ mod tests {
             app.update(m);
         }
         app.settle();
+        app.hand_in_drawn();
         let map = job_of(&mut app, |k| matches!(k, JobKind::Map { .. }));
         app.update(Message::Find);
         let search = job_of(&mut app, |k| matches!(k, JobKind::Search { .. }));

@@ -615,6 +615,35 @@ fn the_map_tab_draws_a_map_and_x_changes_its_axis() {
     t.keys(&["q", "y"]);
 }
 
+/// Issue 26: the screen as drawn is handed to the model after each draw, so a resize on the Map
+/// tab computes the map for the new room at once, with no key pressed (it used to wait for the
+/// next key with the old map stretched and "computing…" in its title).
+#[test]
+fn a_resize_on_the_map_tab_computes_the_map_for_the_new_room_without_a_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let bin = cargo_bin("boomsim");
+    let Some(t) = Tmux::start(
+        "resize-map",
+        dir.path(),
+        100,
+        30,
+        &format!("{}", bin.display()),
+    ) else {
+        return;
+    };
+    t.wait_until("the UI", |s| ui_up(&t, s));
+    t.keys(&["Tab", "Tab"]);
+    // The map's layover span follows its room: 46 cells across at 100×30, 61 at 120×40.
+    t.wait_until("a refined map over layover 18…63° at 100×30", |s| {
+        refined_map_over(s, "layover 18…63 °")
+    });
+    t.tmux(&["resize-window", "-t", "ui", "-x", "120", "-y", "40"]);
+    t.wait_until("a refined map over layover 10…70° at 120×40", |s| {
+        refined_map_over(s, "layover 10…70 °")
+    });
+    t.keys(&["q", "y"]);
+}
+
 /// Issue 18 §10: "save, then quit" leaves the saved paths and the `simulate` command that
 /// flies them again in the shell (nothing was printed before), and that command flies them.
 #[test]

@@ -53,9 +53,10 @@ fn text(buf: &Buffer) -> String {
     out
 }
 
-/// Drives the app as the event loop does: key presses through the key map, then the flight and
-/// the preview.
+/// Drives the app as the event loop does: the screen as drawn handed in, key presses through
+/// the key map, then the flight and the preview.
 fn press(app: &mut App, keys: &[KeyCode]) {
+    app.hand_in_drawn();
     for code in keys {
         let key = KeyEvent::new(*code, KeyModifiers::NONE);
         if let Some(m) = message_for(key, KeyContext::of(app)) {

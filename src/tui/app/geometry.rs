@@ -1,19 +1,20 @@
-//! What the model must know of the screen ([`Geometry`]): the room the Map tab's map has, and the
-//! field plot's view of a flight (what `z` locks). The view's layout answers; the model never
-//! imports the view, and the UI's entry point hands the view's answers over. The questions are
-//! asked about a model `M` (the UI's [`App`](super::model::App)), so that this room sits below
-//! the model that holds it.
+//! What the model knows of the screen ([`Drawn`]): the view's answers about the screen as it
+//! last drew it, handed in by the event loop after each draw ([`super::Message::Drawn`]), as
+//! clicks are handed in as [`super::Target`]s. The model never imports the view and never asks
+//! it anything: the room the Map tab's map has and the field plot's view of the flight (what `z`
+//! locks) are values here, as of the last frame.
 
 use ratatui::layout::Rect;
 
-use crate::sim::Flight;
-
-/// What the model must know of the screen, answered by the view's layout for the model `M` as
-/// it is now. `screen` is the terminal's area.
-pub trait Geometry<M>: std::fmt::Debug + Send + Sync {
-    /// The Map tab's grid, cells across and up, on `screen` (`None`: no room for a map).
-    fn map_room(&self, app: &M, screen: Rect) -> Option<(usize, usize)>;
-    /// The view (screen metres: x range, y range) that fits `flight` in the field plot on
-    /// `screen`, as the field plot draws it (what `z` locks).
-    fn field_view(&self, app: &M, flight: &Flight, screen: Rect) -> ([f64; 2], [f64; 2]);
+/// The screen as last drawn: what the view's layout answers for the model.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Drawn {
+    /// The terminal's area.
+    pub screen: Rect,
+    /// The Map tab's grid on this screen, cells across and up, as the Map tab lays it out
+    /// whichever tab was drawn (`None`: no room for a map, or nothing drawn yet).
+    pub map_room: Option<(usize, usize)>,
+    /// The view (screen metres: x range, y range) that fits the flight on screen in the field
+    /// plot, as the field plot fits it (what `z` locks); `None` without a flight.
+    pub field_view: Option<([f64; 2], [f64; 2])>,
 }

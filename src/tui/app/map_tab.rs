@@ -52,7 +52,7 @@ impl App {
         if self.panel != Panel::Map {
             return None;
         }
-        let room = self.geometry.map_room(self, self.screen)?;
+        let room = self.drawn.map_room?;
         let mut throw = self.throw;
         let mut tuning = self.tuning.clone();
         for p in self.map_tab.axes {
@@ -175,8 +175,9 @@ impl App {
     }
 
     /// Computes the Map tab's maps here and now (coarse, then refined), and the flight box's
-    /// share of returning throws.
-    pub fn settle_map(&mut self) {
+    /// share of returning throws, on the screen as last handed in ([`App::settle_map`] hands
+    /// it in first).
+    pub fn settle_map_on_drawn(&mut self) {
         self.settle();
         self.settle_forgiveness();
         self.jobs.forget(Slot::Map);

@@ -3,6 +3,7 @@
 
 use crate::design::Param;
 
+use super::geometry::Drawn;
 use super::state::Panel;
 
 /// Something the user asked for.
@@ -94,6 +95,8 @@ pub enum Message {
     /// The outcome of a save: the files written and the command that flies them again, or the
     /// error.
     Saved(Result<SavedFiles, String>),
+    /// The screen as the view just drew it (sent by the event loop after each draw).
+    Drawn(Drawn),
 }
 
 /// What a click landed on.
@@ -132,4 +135,7 @@ pub enum Effect {
     Save,
     /// Give the terminal back to the shell and stop until `fg`, then redraw everything.
     Suspend,
+    /// The screen as drawn changes what is needed (the map's room): hand out the jobs and draw
+    /// again before waiting for a key.
+    Reschedule,
 }

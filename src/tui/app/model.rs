@@ -17,7 +17,7 @@ use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Simulator};
 use crate::throw::{Throw, ThrowParam};
 
 use super::super::sliders::SliderSpec;
-use super::geometry::Geometry;
+use super::geometry::Drawn;
 use super::history::History;
 use super::jobs::SharedSimulator;
 use super::message::SavedFiles;
@@ -72,8 +72,10 @@ pub struct App {
     pub status_kind: StatusKind,
     /// Set when the user asked to leave.
     pub quit: bool,
-    /// The view's answers about the screen.
-    pub(super) geometry: &'static dyn Geometry<App>,
+    /// The screen as last drawn, handed in by the event loop ([`Message::Drawn`]).
+    ///
+    /// [`Message::Drawn`]: super::message::Message::Drawn
+    pub(super) drawn: Drawn,
     pub(super) boomerang: Arc<Boomerang>,
     /// The simulator of the tuned boomerang with the settings it was built for.
     pub(super) simulator: (SharedSimulator, SimConfig),
@@ -115,14 +117,9 @@ pub struct App {
 }
 
 impl App {
-    /// The UI on a scenario: its design untuned, its throw, its settings, laid out on the screen
-    /// by `geometry`. Simulates once. (`App::new`, in the UI's entry point, hands over the
-    /// view's layout.)
-    pub fn with_geometry(
-        scenario: Scenario,
-        ascii: bool,
-        geometry: &'static dyn Geometry<App>,
-    ) -> App {
+    /// The UI on a scenario: its design untuned, its throw, its settings. Simulates once. What
+    /// it knows of the screen arrives with the first draw ([`Drawn`]).
+    pub fn new(scenario: Scenario, ascii: bool) -> App {
         let Scenario {
             design,
             design_source,
@@ -151,7 +148,7 @@ impl App {
             status: WELCOME.to_string(),
             status_kind: StatusKind::Info,
             quit: false,
-            geometry,
+            drawn: Drawn::default(),
             boomerang,
             simulator,
             flight: Err("not flown yet".to_string()),
@@ -180,7 +177,7 @@ impl App {
 
     /// The built-in classic2d with its sample throw on the default preset: the UI `boomsim`
     /// opens with no options, its preview computed.
-    pub fn sample_with_geometry(geometry: &'static dyn Geometry<App>) -> App {
+    pub fn sample() -> App {
         let design = Design::builtin(crate::design::builtin::DEFAULT)
             .expect("the default design is built in");
         let throw = design.throw.expect("the default design has a sample throw");
@@ -190,7 +187,7 @@ impl App {
             throw,
             config: SimConfig::preset(Preset::Coarse),
         };
-        let mut app = App::with_geometry(scenario, false, geometry);
+        let mut app = App::new(scenario, false);
         app.compute_preview();
         app
     }

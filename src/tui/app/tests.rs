@@ -59,6 +59,8 @@ fn on_map_tab() -> App {
     let mut app = App::sample();
     settled(&mut app, &[Message::SwitchPanel, Message::SwitchPanel]);
     assert_eq!(app.panel, Panel::Map);
+    // The screen drawn, as the event loop hands it in after each draw.
+    app.hand_in_drawn();
     app
 }
 

@@ -11,6 +11,7 @@ use crate::sim::{Model, Preset, SimConfig};
 use crate::throw::ThrowParam;
 
 use super::super::sliders::{SliderSpec, param_spec};
+use super::geometry::Drawn;
 use super::message::{Effect, Message};
 use super::model::App;
 use super::overlay::{Overlay, Prompt, Question};
@@ -281,10 +282,19 @@ impl App {
                 }
             }
             Message::Suspend => return Some(Effect::Suspend),
+            Message::Drawn(drawn) => return self.take_drawn(drawn),
             Message::Click(target) => self.click(target),
             Message::Wheel { target, up } => self.wheel(target, up),
         }
         None
+    }
+
+    /// Takes the screen as the view just drew it. On the Map tab, a map of another size is then
+    /// needed: the event loop hands out the jobs and draws again.
+    fn take_drawn(&mut self, drawn: Drawn) -> Option<Effect> {
+        let resized = drawn.map_room != self.drawn.map_room;
+        self.drawn = drawn;
+        (resized && self.panel == Panel::Map).then_some(Effect::Reschedule)
     }
 
     /// Puts `text` in the status line as plain information.
@@ -470,11 +480,10 @@ impl App {
             self.info("zoom follows the flight (z locks it)".to_string());
             return;
         }
-        let Some(flight) = self.flight() else {
+        let Some(view) = self.drawn.field_view.filter(|_| self.flight().is_some()) else {
             self.info("no flight to lock the zoom on".to_string());
             return;
         };
-        let view = self.geometry.field_view(self, flight, self.screen);
         self.zoom = Some(view);
         self.info(format!(
             "zoom locked at {:.0} m across: shapes compare from step to step (z unlocks)",

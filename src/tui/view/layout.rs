@@ -107,6 +107,12 @@ impl ScreenLayout {
     /// one row). The Map tab sizes its map for the longest status line, so that one drawn over
     /// the rows above never covers a map cell.
     pub fn with_status(app: &App, area: Rect, status_rows: Option<u16>) -> ScreenLayout {
+        ScreenLayout::for_tab(app, area, status_rows, app.panel)
+    }
+
+    /// [`ScreenLayout::with_status`] as the tab `tab` lays it out, whichever tab `app` shows
+    /// (the Map tab's room, worked out on every frame).
+    pub fn for_tab(app: &App, area: Rect, status_rows: Option<u16>, tab: Panel) -> ScreenLayout {
         let look = Look::new(app.ascii, app.colour, app.light);
         let mut l = ScreenLayout {
             too_small: area.width < MIN_COLS || area.height < MIN_ROWS,
@@ -122,7 +128,7 @@ impl ScreenLayout {
             plots: Vec::new(),
             plan: None,
             look,
-            panel_kind: app.panel,
+            panel_kind: tab,
             tuning_rows: app.tuning_rows(),
         };
         if l.too_small {
@@ -148,13 +154,13 @@ impl ScreenLayout {
         let [left, right] =
             Layout::horizontal([Constraint::Length(left_cols), Constraint::Min(0)]).areas(body);
         l.brief = super::panels::brief(left.height);
-        let panel_h = panel_rows(app, &look, left_cols, l.wide, left.height).min(left.height);
+        let panel_h = panel_rows(app, tab, &look, left_cols, l.wide, left.height).min(left.height);
         let [panel, summary] =
             Layout::vertical([Constraint::Length(panel_h), Constraint::Min(0)]).areas(left);
         l.panel = panel;
         l.summary = summary;
 
-        if app.panel == Panel::Map && area.height < MAP_WITH_PLOTS_ROWS {
+        if tab == Panel::Map && area.height < MAP_WITH_PLOTS_ROWS {
             l.field = right;
             l.field_canvas = look.block(Line::raw("")).inner(right);
             return l;
@@ -191,7 +197,7 @@ impl ScreenLayout {
         l.field_canvas = look.block(Line::raw("")).inner(field);
         // The Tuning tab draws the plan where the time plots go (the field keeps its size, so
         // that the path does not jump between the tabs).
-        if app.panel == Panel::Tuning {
+        if tab == Panel::Tuning {
             l.plan = Some(plots);
             return l;
         }

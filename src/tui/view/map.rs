@@ -18,7 +18,7 @@ use crate::sim::Return;
 use crate::sim::batch::Axis;
 use crate::theme::{self, ThemeColour};
 
-use super::super::app::App;
+use super::super::app::{App, Panel};
 use super::super::catch_map::{self, CatchMap, MAX_SIDE};
 use super::layout::{MAX_STATUS_ROWS, ScreenLayout};
 use super::style::Look;
@@ -115,7 +115,7 @@ pub const Y_GUTTER: u16 = 6;
 /// kept for the longest status line so that the map never has to lose a row; `None` when
 /// there is no room for a map.
 pub fn grid_room(app: &App, screen: Rect) -> Option<(usize, usize)> {
-    let layout = ScreenLayout::with_status(app, screen, Some(MAX_STATUS_ROWS));
+    let layout = ScreenLayout::for_tab(app, screen, Some(MAX_STATUS_ROWS), Panel::Map);
     if layout.too_small {
         return None;
     }

@@ -23,25 +23,23 @@ use ratatui::layout::{Alignment, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
-use super::app::{App, Found, Geometry, Overlay, Panel, Question, StatusKind, Target};
-use crate::sim::Flight;
+use super::app::{App, Drawn, Found, Overlay, Panel, Question, StatusKind, Target};
 use layout::{MIN_COLS, MIN_ROWS, ScreenLayout};
 use style::Look;
 
 use crate::theme;
 
-/// The view's answers to the model's questions about the screen, worked out by the layout.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct ViewGeometry;
-
-impl Geometry<App> for ViewGeometry {
-    fn map_room(&self, app: &App, screen: Rect) -> Option<(usize, usize)> {
-        map::grid_room(app, screen)
-    }
-
-    fn field_view(&self, app: &App, flight: &Flight, screen: Rect) -> ([f64; 2], [f64; 2]) {
+/// The screen as drawn for `app` on `screen`, for the model ([`Drawn`], handed in after each
+/// draw): the Map tab's room there, and the field plot's fit of the flight on screen.
+pub fn drawn(app: &App, screen: Rect) -> Drawn {
+    let field_view = app.flight().map(|flight| {
         let canvas = ScreenLayout::new(app, screen).field_canvas;
         plots::field_view(flight, app.other_model().map(|o| &o.flight), canvas)
+    });
+    Drawn {
+        screen,
+        map_room: map::grid_room(app, screen),
+        field_view,
     }
 }
 

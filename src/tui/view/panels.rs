@@ -497,7 +497,7 @@ const BRIEF_BELOW_ROWS: u16 = 26;
 /// design's longer Tuning tab on a short screen): then each tab takes its own.
 /// Every line takes one row (cut with an ellipsis where it is longer), so that the panel's
 /// height, and the flight box's place under it, never change with what the lines say.
-pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> u16 {
+pub fn panel_rows(app: &App, tab: Panel, look: &Look, width: u16, wide: bool, room: u16) -> u16 {
     let inner = width.saturating_sub(2);
     let a = throw_lines(app, look, inner, wide, false).len() as u16;
     let b = tuning_lines(app, look, inner, wide).len() as u16;
@@ -507,7 +507,7 @@ pub fn panel_rows(app: &App, look: &Look, width: u16, wide: bool, room: u16) -> 
     if room.saturating_sub(both) >= FLIGHT_BOX_ROWS {
         return both;
     }
-    match app.panel {
+    match tab {
         Panel::Tuning => b + borders,
         Panel::Throw | Panel::Map => a + borders,
     }
