@@ -6,10 +6,10 @@
 use std::hint::black_box;
 
 use boomsim::design::{Adjustments, Design};
-use boomsim::sim::batch::{
+use boomsim::sim::{Preset, SimConfig, Simulator};
+use boomsim::study::batch::{
     Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
-use boomsim::sim::{Preset, SimConfig, Simulator};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn batches(c: &mut Criterion) {

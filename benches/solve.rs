@@ -7,9 +7,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use boomsim::design::Design;
-use boomsim::sim::events::Event;
-use boomsim::sim::solve::{Goal, Robust, SolveSpec, solve};
 use boomsim::sim::{SimConfig, Simulator};
+use boomsim::study::events::Event;
+use boomsim::study::solve::{Goal, Robust, SolveSpec, solve};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 #[path = "../tests/common/starts.rs"]

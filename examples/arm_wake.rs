@@ -7,8 +7,8 @@
 
 use boomsim::design::Design;
 use boomsim::render::{CompareReport, FigureOptions, Render, encode_png};
-use boomsim::sim::compare::{Side, compare_sides};
 use boomsim::sim::{Inflow, SimConfig};
+use boomsim::study::compare::{Side, compare_sides};
 
 #[allow(dead_code)]
 fn main() -> anyhow::Result<()> {

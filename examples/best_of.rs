@@ -12,10 +12,10 @@ use std::time::{Duration, Instant};
 
 use boomsim::aero::{Flow, PhaseTable};
 use boomsim::design::{Adjustments, Design};
-use boomsim::sim::batch::{
+use boomsim::sim::{Preset, SimConfig, Simulator};
+use boomsim::study::batch::{
     Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
-use boomsim::sim::{Preset, SimConfig, Simulator};
 use nalgebra::Vector3;
 
 /// The least time of `runs` runs of `f`.

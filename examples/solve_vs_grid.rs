@@ -28,10 +28,10 @@ use std::time::{Duration, Instant};
 
 use boomsim::design::starter::StarterArgs;
 use boomsim::design::{Adjustments, Design, Param};
-use boomsim::sim::events::{self, Event, EventOptions};
-use boomsim::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
-use boomsim::sim::solve_design::{DesignFree, solve_design};
 use boomsim::sim::{FlightSummary, SimConfig, Simulator, StopReason, Throw, ThrowParam};
+use boomsim::study::events::{self, Event, EventOptions};
+use boomsim::study::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
+use boomsim::study::solve_design::{DesignFree, solve_design};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rayon::prelude::*;

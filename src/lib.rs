@@ -9,11 +9,12 @@
 //! initial state to a stop and
 //! reports the flight, its summary and whether it came back ([`sim::Return`]). [`sim::Simulator`]
 //! is the one entry point: it validates the settings once, bounds the work, and flies any number
-//! of throws. A [`scenario::Scenario`] bundles a design, a throw and the settings for the command
+//! of throws; [`study`] flies many through it (competition events, two models compared, catch
+//! maps and scatters, `solve`'s searches). A [`scenario::Scenario`] bundles a design, a throw and the settings for the command
 //! line and the terminal UI. [`present`] turns the library's numbers and kinds into the words a
 //! person reads, once for all of them; [`render`] draws figures of a flight into images, and
-//! [`tui`] is the terminal UI. The physics modules (`throw`, `design`, `aero`, `dynamics`, `sim`)
-//! do no I/O; the model is specified in `docs/PHYSICS.md`.
+//! [`tui`] is the terminal UI. The physics modules (`throw`, `design`, `aero`, `dynamics`, `sim`,
+//! `study`) do no I/O; the model is specified in `docs/PHYSICS.md`.
 //!
 //! ```
 //! use boomsim::design::Design;
@@ -53,8 +54,10 @@ pub mod present;
 pub mod render;
 /// A scenario: one flight's design, throw and settings, shared by CLI, UI and searches.
 pub mod scenario;
-/// The flight: integration, stops, samples, summary; events, maps, scatters, solve, compare.
+/// The flight: integration, stops, samples, summary, the settings' registry.
 pub mod sim;
+/// The studies of many flights: events, compare, maps and scatters, solve and design search.
+pub mod study;
 /// The one colour theme shared by the figures and the terminal UI.
 pub mod theme;
 /// The throw: what the thrower chooses at release, its file, ranges and parameter registry.

@@ -18,11 +18,11 @@ use clap::parser::ValueSource;
 use super::params::{SigmaFlags, sigma_flag};
 use crate::input::Limits;
 use crate::render::{self, FigureOptions, FigureSize, PrintedSize};
-use crate::sim::batch::{
+use crate::sim::{FlightSummary, SimError, Simulator};
+use crate::study::batch::{
     self, BatchError, Control, Forgiveness, Scatter, ScatterStats, Spread, fly_scatter,
 };
-use crate::sim::events::EventOptions;
-use crate::sim::{FlightSummary, SimError, Simulator};
+use crate::study::events::EventOptions;
 use crate::throw::Throw;
 use crate::units::fmt_num;
 

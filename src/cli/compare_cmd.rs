@@ -13,8 +13,8 @@ use super::scenario::{Scenario, ScenarioArgs};
 use super::sides::{Sides, SidesArgs, fly};
 use crate::present::settings_words;
 use crate::present::summary_rows;
-use crate::sim::compare::{Comparison, Separation};
 use crate::sim::{FlightSummary, SimConfig, Throw};
+use crate::study::compare::{Comparison, Separation};
 
 /// Output formats of `compare`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]

@@ -436,7 +436,7 @@ pub fn starter_simulator(
 /// writes the design with that throw.
 fn new_design(args: &NewArgs) -> Result<()> {
     use crate::design::starter::StarterArgs;
-    use crate::sim::solve::{Goal, SolveSpec, solve};
+    use crate::study::solve::{Goal, SolveSpec, solve};
     let name = match (&args.name, &args.out) {
         (Some(n), _) => n.clone(),
         (None, Some(out)) => std::path::Path::new(out)

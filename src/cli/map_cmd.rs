@@ -25,7 +25,7 @@ use crate::design::Adjustments;
 use crate::render::map::MapFigure;
 use crate::render::{FigureSize, Render, font};
 use crate::sim::FlightSummary;
-use crate::sim::batch::{self, Axis, MapSpec, MapValue, ReturnMap, Shard, compute_map};
+use crate::study::batch::{self, Axis, MapSpec, MapValue, ReturnMap, Shard, compute_map};
 
 /// Output formats of `map`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]

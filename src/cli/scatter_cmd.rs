@@ -21,8 +21,8 @@ use super::scenario::ScenarioArgs;
 use crate::render::scatter::ScatterFigure;
 use crate::render::{FigureSize, Render, font};
 use crate::sim::Simulator;
-use crate::sim::batch::{self, Forgiveness, Scatter, ScatterStats};
-use crate::sim::events;
+use crate::study::batch::{self, Forgiveness, Scatter, ScatterStats};
+use crate::study::events;
 use crate::throw::{Throw, ThrowParam};
 
 /// Output formats of `scatter`.

@@ -2,7 +2,7 @@
 //! which model each flies (`--sides hess,rigid`), what else a side changes (`--inflow-a`,
 //! `--preset-b`, `--rigid-dt`, the older `--hess-inflow`/`--rigid-inflow`), and what it is called
 //! (`--label-a`). They become a [`Pairing`] of the scenario's settings and are flown by
-//! [`crate::sim::compare`]; nothing here pairs settings itself.
+//! [`crate::study::compare`]; nothing here pairs settings itself.
 
 use anyhow::{Result, bail};
 use clap::Args;
@@ -10,8 +10,8 @@ use clap::Args;
 use super::scenario::Scenario;
 use super::settings::choice_of;
 use crate::present::{model_label, side_labels};
-use crate::sim::compare::{Comparison, Pairing, Side, SideSpec, compare_sides};
 use crate::sim::{Inflow, Model, Preset, Setting, SimConfig, SimError, Simulator, rigid};
+use crate::study::compare::{Comparison, Pairing, Side, SideSpec, compare_sides};
 use crate::units::fmt_num;
 
 /// The most characters a side's label may have.

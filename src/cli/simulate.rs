@@ -13,8 +13,8 @@ use super::output::write_stdout;
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::Boomerang;
 use crate::sim::Simulator;
-use crate::sim::events::{self, EventScore};
 use crate::sim::{Flight, Sample, SimConfig, Throw};
+use crate::study::events::{self, EventScore};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
@@ -43,12 +43,12 @@ pub struct SimulateArgs {
     /// them it comes back (see `boomsim scatter` for the spread options). The old `--scatter N`
     /// is read as `--throws N`, with a note, in this release only.
     #[arg(long, value_name = "N", num_args = 0..=1,
-        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::study::batch::MAX_FLIGHTS as u64))]
     pub scatter: Option<Option<u64>>,
     /// How many scattered throws to fly around this one (default 1000; giving it implies
     /// --scatter).
     #[arg(long, value_name = "N",
-        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::sim::batch::MAX_FLIGHTS as u64))]
+        allow_negative_numbers = true, value_parser = super::counts::count(1, crate::study::batch::MAX_FLIGHTS as u64))]
     pub throws: Option<u64>,
     #[command(flatten)]
     pub spread: super::common::SpreadArgs,
@@ -144,7 +144,7 @@ fn scatter_throws(args: &SimulateArgs) -> Result<Option<u64>> {
             Ok(Some(n))
         }
         (_, Some(n)) => Ok(Some(n)),
-        (Some(None), None) => Ok(Some(crate::sim::batch::DEFAULT_SCATTER_THROWS as u64)),
+        (Some(None), None) => Ok(Some(crate::study::batch::DEFAULT_SCATTER_THROWS as u64)),
         (None, None) => Ok(None),
     }
 }
@@ -166,14 +166,14 @@ struct JsonReport<'a> {
 /// `simulate --scatter` in JSON: how the throws were scattered and what came of them.
 #[derive(Serialize)]
 struct ScatterJson<'a> {
-    spread: &'a crate::sim::batch::Forgiveness,
-    stats: &'a crate::sim::batch::ScatterStats,
+    spread: &'a crate::study::batch::Forgiveness,
+    stats: &'a crate::study::batch::ScatterStats,
 }
 
 /// The spread and the shares of `simulate --scatter`.
 type ScatterResult = (
-    crate::sim::batch::Forgiveness,
-    crate::sim::batch::ScatterStats,
+    crate::study::batch::Forgiveness,
+    crate::study::batch::ScatterStats,
 );
 
 fn write_json(

@@ -15,10 +15,12 @@ use std::sync::{Arc, mpsc};
 use super::scenario::{Scenario, ScenarioArgs};
 use crate::design::{Design, Param};
 use crate::present::{Refly, ThrowGiven, change_words, value_words};
-use crate::sim::events::Event;
-use crate::sim::solve::{FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled};
-use crate::sim::solve_design::{DesignFree, DesignSolution, solve_design};
 use crate::sim::{FlightSummary, SimConfig, Simulator};
+use crate::study::events::Event;
+use crate::study::solve::{
+    FreeParam, Goal, MAX_FREE, Robust, Solution, SolveSpec, solve_controlled,
+};
+use crate::study::solve_design::{DesignFree, DesignSolution, solve_design};
 use crate::throw::{Throw, ThrowParam};
 use crate::units::{fmt_num, trimmed, with_unit};
 
@@ -478,13 +480,13 @@ fn finish(args: &SolveArgs, solution: &Solution) -> Result<()> {
 
 /// The end of its interval a found design value sits on, when that bound is narrower than the
 /// parameter's range (one the maker could move).
-fn at_bound(f: &DesignFree, v: f64) -> Option<crate::sim::solve::Side> {
+fn at_bound(f: &DesignFree, v: f64) -> Option<crate::study::solve::Side> {
     let full = DesignFree::full_range(f.param);
     let eps = 1e-4;
     if v <= f.lo + eps && f.lo > full.lo + eps {
-        Some(crate::sim::solve::Side::Low)
+        Some(crate::study::solve::Side::Low)
     } else if v >= f.hi - eps && f.hi < full.hi - eps {
-        Some(crate::sim::solve::Side::High)
+        Some(crate::study::solve::Side::High)
     } else {
         None
     }
@@ -750,7 +752,7 @@ struct FreeJson {
     to: f64,
     low: f64,
     high: f64,
-    at_bound: Option<crate::sim::solve::Side>,
+    at_bound: Option<crate::study::solve::Side>,
 }
 
 #[derive(Serialize)]

@@ -4,7 +4,7 @@
 //! ([`Param::parse`]).
 
 use crate::design::{Design, Param};
-use crate::sim::batch::{Axis, BatchError, Shard};
+use crate::study::batch::{Axis, BatchError, Shard};
 
 /// A finite number, or what is wrong with `s`.
 fn number(s: &str) -> Result<f64, String> {

@@ -1,8 +1,8 @@
 //! The words of many flights: a scatter's spread and the share of its throws that comes back,
 //! and how far two models' paths of one throw part.
 
-use crate::sim::batch::{Forgiveness, MapValue, ScatterStats, Share, Spread};
-use crate::sim::compare::{PARTED_M, Separation};
+use crate::study::batch::{Forgiveness, MapValue, ScatterStats, Share, Spread};
+use crate::study::compare::{PARTED_M, Separation};
 use crate::throw::ThrowParam;
 use crate::units::{fmt_num, with_unit};
 

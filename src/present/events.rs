@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use crate::sim::events::{Basis, Event, EventScore, Expected, NoScore, RULES};
+use crate::study::events::{Basis, Event, EventScore, Expected, NoScore, RULES};
 use crate::units::fmt_num;
 
 use super::flight::SummaryRow;

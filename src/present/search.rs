@@ -1,9 +1,9 @@
 //! A search's words: what `solve` (and the terminal UI's search) looked for, its verdict and
 //! the bounds a found throw presses on.
 
-use crate::sim::events::Event;
-use crate::sim::solve::{Goal, Pressed, Side, Solution};
 use crate::sim::{FlightSummary, Return, StopReason};
+use crate::study::events::Event;
+use crate::study::solve::{Goal, Pressed, Side, Solution};
 use crate::units::{fmt_num, with_unit};
 
 use super::events::score_words;

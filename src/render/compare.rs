@@ -33,8 +33,8 @@ use super::size::FigureSize;
 use super::ticks::padded_range;
 use super::trajectory3d::{fit_box, ground_plane, p, projection};
 use super::{font, vector};
-use crate::sim::compare::FlownSide;
 use crate::sim::{Flight, Model, Sample, SampleBand, Span};
+use crate::study::compare::FlownSide;
 
 type Pick = fn(&Sample) -> f64;
 type PickBand = fn(&SampleBand) -> Span;
@@ -576,7 +576,7 @@ fn draw_separation<DB: DrawingBackend>(
     sides: &[FlownSide; 2],
     t_end: f64,
 ) -> DrawResult<DB> {
-    use crate::sim::compare::{PARTED_M, distances};
+    use crate::study::compare::{PARTED_M, distances};
     let pal = &ctx.options.palette;
     let apart: Vec<(f64, f64)> = distances(&sides[0].flight, &sides[1].flight)
         .into_iter()

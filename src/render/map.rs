@@ -16,7 +16,7 @@ use super::vector::SUPERSAMPLE;
 use crate::design::Design;
 use crate::design::Param;
 use crate::sim::SimConfig;
-use crate::sim::batch::{MapValue, ReturnMap};
+use crate::study::batch::{MapValue, ReturnMap};
 use crate::theme;
 use crate::throw::ThrowParam;
 use crate::units::fmt_num;
@@ -204,8 +204,9 @@ fn draw<DB: DrawingBackend>(
         }
     }
     let n = map.cells.len();
-    let count =
-        |f: &dyn Fn(&crate::sim::batch::MapCell) -> bool| map.cells.iter().filter(|c| f(c)).count();
+    let count = |f: &dyn Fn(&crate::study::batch::MapCell) -> bool| {
+        map.cells.iter().filter(|c| f(c)).count()
+    };
     let caught2 = count(&|c| {
         c.flight
             .as_ref()
@@ -305,7 +306,7 @@ fn draw<DB: DrawingBackend>(
     let range = key_range(map);
     let nx = xa.count;
     let ny = ya.count;
-    let mut grid: Vec<Option<&crate::sim::batch::MapCell>> = vec![None; nx * ny];
+    let mut grid: Vec<Option<&crate::study::batch::MapCell>> = vec![None; nx * ny];
     for c in &map.cells {
         grid[c.iy * nx + c.ix] = Some(c);
     }

@@ -4,7 +4,7 @@
 use super::error::RenderError;
 use super::palette::Palette;
 use super::size::{FigureSize, MAX_SIDE_PX, MIN_SIZE_PX, PrintedSize};
-use crate::sim::events::RULES;
+use crate::study::events::RULES;
 
 /// Accuracy circles of a competition field, radii around the thrower (m): the rings the rules
 /// score ([`RULES`]).

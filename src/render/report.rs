@@ -32,5 +32,5 @@ pub struct CompareReport<'a> {
     /// The throw.
     pub throw: &'a Throw,
     /// The flights and their separation.
-    pub comparison: &'a crate::sim::compare::Comparison,
+    pub comparison: &'a crate::study::compare::Comparison,
 }

@@ -16,8 +16,8 @@ use super::lines::smooth_line;
 use super::options::{ACCURACY_CIRCLES_M, AUSSIE_LINES_M};
 use super::output::Render;
 use super::size::FigureSize;
-use crate::sim::batch::{Scatter, ScatterStats};
 use crate::sim::{Flight, Return, SimConfig};
+use crate::study::batch::{Scatter, ScatterStats};
 use crate::theme;
 use crate::throw::ThrowParam;
 use crate::units::fmt_num;
@@ -63,7 +63,7 @@ impl super::batch_figure::BatchFigure for ScatterFigure<'_> {
     }
 }
 
-fn pct(s: &crate::sim::batch::Share) -> String {
+fn pct(s: &crate::study::batch::Share) -> String {
     format!("{:.0}%", s.percent())
 }
 

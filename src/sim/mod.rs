@@ -14,11 +14,8 @@
 //! `settings` (the model settings' registry, [`SETTINGS`](crate::sim::SETTINGS), and the check
 //! made from it) and `config` (what a flight is flown with). This file is the face: `mod` lines and `pub use`.
 
-pub mod batch;
-pub mod compare;
 mod config;
 mod error;
-pub mod events;
 mod flight;
 mod hess;
 pub mod integrate;
@@ -29,8 +26,6 @@ pub mod rigid;
 mod sample;
 mod settings;
 mod simulator;
-pub mod solve;
-pub mod solve_design;
 mod stop;
 pub mod summary;
 

@@ -15,7 +15,7 @@
 //! and scores where it comes back inside the 10 m circle, half of that; and a boomerang within
 //! half its range of the thrower is at least as far from its farthest point as from the thrower,
 //! so it has come at least halfway home. The events do not use this definition: each scores
-//! what its rules score ([`super::events`]; a catch in the Aussie Round counts wherever it is
+//! what its rules score ([`crate::study::events`]; a catch in the Aussie Round counts wherever it is
 //! made).
 
 use serde::Serialize;

@@ -1,7 +1,7 @@
 //! The Map tab's model, apart from the screen: which sliders the map can sweep, the window of
 //! values each axis covers around the throw (whole slider steps, inside the slider's range), the
 //! computed map, and the outline of the cells caught within 2 m. The cells themselves are flown
-//! by the library's `sim::batch::compute_map`.
+//! by the library's `study::batch::compute_map`.
 //!
 //! The map holds everything but its two axes fixed, so moving the throw along an axis (the arrow
 //! keys) leaves its cells as they are: the throw's mark moves to the next cell and nothing is
@@ -9,7 +9,7 @@
 
 use crate::design::{Adjustments, Design, Param, TuningParam};
 use crate::sim::Return;
-use crate::sim::batch::Axis;
+use crate::study::batch::Axis;
 use crate::throw::{Throw, ThrowParam};
 
 use super::sliders::SliderSpec;

@@ -147,7 +147,7 @@ mod tests {
     use std::time::{Duration, Instant};
 
     use super::*;
-    use crate::sim::batch::BatchError;
+    use crate::study::batch::BatchError;
     use crate::tui::app::{App, BatchOutcome, Message};
 
     /// The jobs `app` hands out until one of the kind `want`.

@@ -1,4 +1,4 @@
-//! Batches of flights (`sim::batch`): map cells are ordinary flights, a scatter with no spread is
+//! Batches of flights (`study::batch`): map cells are ordinary flights, a scatter with no spread is
 //! N copies of one flight, results do not depend on the thread count, shards partition the map,
 //! and the map and scatter figures match their golden images.
 //!
@@ -14,11 +14,11 @@ use boomsim::design::{Adjustments, Design, Param, TuningParam};
 use boomsim::render::map::MapFigure;
 use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{FigureSize, Render};
-use boomsim::sim::batch::{
+use boomsim::sim::{Preset, SimConfig, Simulator, Throw, ThrowParam};
+use boomsim::study::batch::{
     Axis, BatchError, Control, Forgiveness, MapSpec, MapValue, ReturnMap, Shard, Spread,
     compute_map, fly_scatter,
 };
-use boomsim::sim::{Preset, SimConfig, Simulator, Throw, ThrowParam};
 use image::RgbImage;
 
 fn classic() -> (Design, Throw) {

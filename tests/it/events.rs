@@ -6,12 +6,12 @@
 
 use crate::common;
 
-use boomsim::sim::batch::{Spread, normal_draws};
-use boomsim::sim::events::{
+use boomsim::sim::{Catch, FlightSummary, Return, SimConfig, Simulator, StopReason};
+use boomsim::study::batch::{Spread, normal_draws};
+use boomsim::study::events::{
     Event, EventOptions, NoScore, RULES, ring_points, score_event, search_cost,
 };
-use boomsim::sim::solve::{Goal, Robust, SolveSpec, solve};
-use boomsim::sim::{Catch, FlightSummary, Return, SimConfig, Simulator, StopReason};
+use boomsim::study::solve::{Goal, Robust, SolveSpec, solve};
 use rayon::prelude::*;
 
 /// A flight with range `range_m` that is caught `catch` = (distance, time) out, or lands

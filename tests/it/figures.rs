@@ -123,12 +123,12 @@ fn classic2d_compare_figure_matches_its_reference() {
     // every revolution (48 ms at 21 Hz), so over each 0.01 s between samples they move by a
     // good part of that swing, while Hess's averaged model has no nodding and no band at all.
     let case = Case::sample("classic2d");
-    let side = |config: SimConfig| boomsim::sim::compare::Side {
+    let side = |config: SimConfig| boomsim::study::compare::Side {
         label: boomsim::present::model_label(config.model),
         boomerang: &case.boomerang,
         config,
     };
-    let comparison = boomsim::sim::compare::compare_sides(
+    let comparison = boomsim::study::compare::compare_sides(
         &case.throw,
         [
             side(SimConfig::preset(Preset::Coarse)),

@@ -12,11 +12,11 @@ use boomsim::render::scatter::ScatterFigure;
 use boomsim::render::{
     CompareReport, Figure, FigureOptions, FigureSize, FlightReport, PrintedSize, Render,
 };
-use boomsim::sim::batch::{
+use boomsim::sim::{Flight, Inflow, SimConfig, Simulator, Throw, ThrowParam};
+use boomsim::study::batch::{
     Axis, Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
-use boomsim::sim::compare::{Comparison, Side, compare_sides};
-use boomsim::sim::{Flight, Inflow, SimConfig, Simulator, Throw, ThrowParam};
+use boomsim::study::compare::{Comparison, Side, compare_sides};
 
 /// A design flown with its own throw under `config`.
 struct Flown {

@@ -12,8 +12,8 @@ use boomsim::aero::PhaseTable;
 use boomsim::aero::inflow::{
     INFLOW_TOLERANCE_M_S, Oncoming, PITT_PETERS_COEFFICIENT, momentum_speed_m_s, skew_gradient,
 };
-use boomsim::sim::compare::position_at;
 use boomsim::sim::{Flight, Inflow, Model, Preset, SimConfig, Simulator, StopReason, Throw};
+use boomsim::study::compare::position_at;
 use common::{assert_close, design, simulate};
 
 fn momentum(config: SimConfig) -> SimConfig {

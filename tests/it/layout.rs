@@ -4,7 +4,7 @@
 //! circle between the top-level modules, or between sibling modules inside one folder; and on a
 //! file over 1,000 lines. A path through a parent's `pub use` (`super::Axis` for `axes::Axis`)
 //! names the parent's item, not the sibling: such an import is not followed. A circle made by
-//! adding `use super::map::MapValue;` to `sim/batch/scatter.rs` was seen (`map ↔ scatter`).
+//! adding `use super::map::MapValue;` to `study/batch/scatter.rs` was seen (`map ↔ scatter`).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -27,7 +27,7 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The module path of a file: `src/sim/batch/map.rs` → `sim::batch::map`, `src/sim/mod.rs` →
+/// The module path of a file: `src/study/batch/map.rs` → `study::batch::map`, `src/sim/mod.rs` →
 /// `sim`; `lib.rs` and `main.rs` are the root.
 fn module_of(src: &Path, file: &Path) -> Vec<String> {
     let rel = file.strip_prefix(src).expect("under src");
@@ -266,7 +266,7 @@ fn no_command_imports_another() {
     );
 }
 
-/// Every folder under `src/` (`sim/batch`, …): each one's face (`mod.rs`, or `folder.rs` beside
+/// Every folder under `src/` (`study/batch`, …): each one's face (`mod.rs`, or `folder.rs` beside
 /// the folder) is only a face, its children never importing an item the face itself defines (an
 /// arrow back up, tying parent and child both ways). An item the face re-exports (`pub use
 /// child::X`) is the child's, not the face's.
@@ -455,7 +455,7 @@ fn no_child_imports_from_its_face() {
     let folders = folders(&src());
     // The walk sees the folders (18 when this was written), so the check is not vacuous.
     assert!(
-        folders.iter().any(|f| f == "sim/batch") && folders.iter().any(|f| f == "tui/app"),
+        folders.iter().any(|f| f == "study/batch") && folders.iter().any(|f| f == "tui/app"),
         "{folders:?}"
     );
     let found: Vec<String> = folders

@@ -15,8 +15,8 @@ use crate::common::{self, boomsim, design};
 
 use boomsim::design::Design;
 use boomsim::design::starter::StarterArgs;
-use boomsim::sim::solve::{Goal, SolveSpec, solve};
 use boomsim::sim::{Flight, Hand, Inflow, SimConfig, Simulator, Throw};
+use boomsim::study::solve::{Goal, SolveSpec, solve};
 
 /// Runs boomsim with `args`, which must succeed, and returns its standard output.
 fn run(args: &[&str]) -> String {

@@ -8,8 +8,8 @@ use crate::common;
 use boomsim::cli::ScenarioArgs;
 use boomsim::cli::syntax;
 use boomsim::design::{Design, Param};
-use boomsim::sim::batch::{Control, Forgiveness, MapSpec, MapValue, Shard, compute_map};
 use boomsim::sim::{Preset, SimConfig, Simulator, Throw};
+use boomsim::study::batch::{Control, Forgiveness, MapSpec, MapValue, Shard, compute_map};
 use boomsim::tui::{App, Message};
 use clap::Parser;
 

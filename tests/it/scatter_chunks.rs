@@ -1,8 +1,8 @@
 //! A scatter flown a chunk at a time is the scatter flown at once: the same throws in the same
 //! order, the same flights, the same counts and landing spread, whatever the chunk's size.
 
-use boomsim::sim::batch::{self, Control, Forgiveness, ScatterThrow, fly_scatter_chunks};
 use boomsim::sim::{Preset, SimConfig, Simulator};
+use boomsim::study::batch::{self, Control, Forgiveness, ScatterThrow, fly_scatter_chunks};
 
 use crate::common::design;
 

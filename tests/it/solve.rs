@@ -5,8 +5,8 @@
 use crate::common;
 
 use assert_cmd::Command;
-use boomsim::sim::solve::{Goal, SolveSpec, score, solve};
 use boomsim::sim::{Return, SimConfig, Simulator};
+use boomsim::study::solve::{Goal, SolveSpec, score, solve};
 use serde_json::Value;
 
 fn boomsim() -> Command {
@@ -389,7 +389,7 @@ fn a_budget_under_one_robust_candidate_is_refused() {
     let sim = Simulator::new(&design.boomerang(), &SimConfig::default()).unwrap();
     let spec = SolveSpec {
         max_flights: 5,
-        robust: Some(boomsim::sim::solve::Robust {
+        robust: Some(boomsim::study::solve::Robust {
             throws: 5,
             ..Default::default()
         }),

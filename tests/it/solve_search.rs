@@ -6,8 +6,8 @@
 
 use crate::common;
 
-use boomsim::sim::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
 use boomsim::sim::{Return, SimConfig, Simulator, StopReason, Throw, ThrowParam};
+use boomsim::study::solve::{FreeParam, Goal, Solution, SolveSpec, solve};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rayon::prelude::*;

@@ -747,7 +747,7 @@ fn the_map_outline_is_drawn_with_and_without_colour() {
 #[test]
 fn the_flight_box_shows_the_share_of_returning_throws() {
     use boomsim::sim::Simulator;
-    use boomsim::sim::batch::{Control, forgiveness};
+    use boomsim::study::batch::{Control, forgiveness};
     use boomsim::tui::app::forgiveness_spec;
     let mut app = App::sample();
     let s = text(draw(&app, 80, 24).backend().buffer());

@@ -7,12 +7,12 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::design::{Adjustments, Design, Param};
-use crate::sim::batch::{
+use crate::sim::{Flight, FlightSummary, SimConfig, SimError, Simulator};
+use crate::study::batch::{
     self, BatchError, Control, Forgiveness, MapSpec, ReturnMap, ScatterStats, Shard,
 };
-use crate::sim::events;
-use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
-use crate::sim::{Flight, FlightSummary, SimConfig, SimError, Simulator};
+use crate::study::events;
+use crate::study::solve::{Goal, Solution, SolveSpec, score_with};
 use crate::throw::{Throw, ThrowParam};
 
 use super::super::catch_map::MapKey;
@@ -23,7 +23,7 @@ use super::state::State;
 
 /// Scattered throws behind the flight box's "comes back in P% of throws": `simulate --scatter`'s
 /// default count (with its spread, seed and 5 m), so the UI and the command give the same share.
-pub const FORGIVENESS_THROWS: usize = crate::sim::batch::DEFAULT_SCATTER_THROWS;
+pub const FORGIVENESS_THROWS: usize = crate::study::batch::DEFAULT_SCATTER_THROWS;
 
 /// How the flight box's share of returning throws is drawn and judged.
 pub fn forgiveness_spec() -> Forgiveness {
@@ -115,7 +115,7 @@ pub enum JobKind {
         /// The free sliders.
         free: Vec<ThrowParam>,
     },
-    /// A catch map (coarse or refined), flown by `sim::batch::compute_map`.
+    /// A catch map (coarse or refined), flown by `study::batch::compute_map`.
     Map {
         /// What it is a map of.
         key: Box<MapKey>,
@@ -127,7 +127,7 @@ pub enum JobKind {
     },
 }
 
-/// Work of the library's batches (`sim::batch`), flown on a one-thread rayon pool of its own.
+/// Work of the library's batches (`study::batch`), flown on a one-thread rayon pool of its own.
 #[derive(Debug, Clone)]
 pub enum BatchTask {
     /// A catch map.
@@ -309,7 +309,7 @@ impl Job {
         }
         let search_simulator = self.search.as_ref().map(|s| Arc::clone(&s.simulator));
         let solution = self.search.map(|s| match &*s.simulator {
-            Ok(sim) => crate::sim::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
+            Ok(sim) => crate::study::solve::solve_counting(sim, &s.start, &s.spec, &s.progress)
                 .map(|found| on_slider_steps(sim, found, &s.grid, &s.spec))
                 .map_err(|e| e.to_string()),
             Err(e) => Err(e.to_string()),

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use crate::design::{Adjustments, Param};
-use crate::sim::batch::{Axis, MapSpec, MapValue};
+use crate::study::batch::{Axis, MapSpec, MapValue};
 use crate::throw::Throw;
 
 use super::super::catch_map::{self, CatchMap, MapKey};

@@ -11,9 +11,9 @@ use ratatui::layout::Rect;
 use crate::design::{Adjustments, Boomerang, Design, TuningParam};
 use crate::input::InputError;
 use crate::scenario::Scenario;
-use crate::sim::batch::ScatterStats;
-use crate::sim::events::Event;
 use crate::sim::{Flight, FlightSummary, Preset, SimConfig, Simulator};
+use crate::study::batch::ScatterStats;
+use crate::study::events::Event;
 use crate::throw::{Throw, ThrowParam};
 
 use super::super::sliders::SliderSpec;

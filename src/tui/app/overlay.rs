@@ -4,7 +4,7 @@
 
 use crate::design::{Adjustments, Param};
 use crate::sim::Flight;
-use crate::sim::solve::Solution;
+use crate::study::solve::Solution;
 use crate::throw::ThrowParam;
 
 /// A question the UI asks before doing something that loses work.

@@ -9,8 +9,8 @@ use std::sync::atomic::AtomicBool;
 
 use crate::design::Param;
 use crate::sim::Simulator;
-use crate::sim::batch::{BatchError, ScatterStats};
-use crate::sim::solve::{FreeParam, SolveSpec};
+use crate::study::batch::{BatchError, ScatterStats};
+use crate::study::solve::{FreeParam, SolveSpec};
 use crate::throw::ThrowParam;
 
 use super::super::catch_map::CatchMap;

@@ -3,8 +3,8 @@
 //! box scores and `f` searches for (`e`, cycling none → Accuracy → … → MTA → none; a way of
 //! reading the flight, not part of it, so not recorded for undo).
 
-use crate::sim::events::{self, Event, EventOptions, EventScore};
-use crate::sim::solve::Goal;
+use crate::study::events::{self, Event, EventOptions, EventScore};
+use crate::study::solve::Goal;
 
 use super::model::App;
 
@@ -82,9 +82,9 @@ impl App {
 mod tests {
     use crate::present::model_flags;
     use crate::present::verdict_in_flights as verdict;
-    use crate::sim::events::{self, Event, EventOptions};
-    use crate::sim::solve::Goal;
     use crate::sim::{Inflow, Simulator};
+    use crate::study::events::{self, Event, EventOptions};
+    use crate::study::solve::Goal;
     use crate::tui::app::{App, Message, Overlay};
 
     fn settled(app: &mut App, messages: &[Message]) {

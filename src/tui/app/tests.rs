@@ -7,8 +7,8 @@ use ratatui::layout::Rect;
 
 use super::*;
 use crate::design::{Design, Param, TuningParam};
-use crate::sim::batch::{self, BatchError, Control, MapSpec, MapValue, Shard};
 use crate::sim::{Model, Preset, SimConfig, Simulator};
+use crate::study::batch::{self, BatchError, Control, MapSpec, MapValue, Shard};
 use crate::throw::ThrowParam;
 use crate::tui::catch_map;
 use crate::tui::view::layout::ScreenLayout;

@@ -1,6 +1,6 @@
 //! The Tuning tab's `f`: which twist and dihedral bring the boomerang back at this throw?
 //!
-//! The search is `boomsim solve --free`'s over the design ([`crate::sim::solve_design`]): every
+//! The search is `boomsim solve --free`'s over the design ([`crate::study::solve_design`]): every
 //! arm's twist and dihedral, each arm its own value (whichever arm the rows show), the throw
 //! held, for the goal of the Throw tab's `f` (a catch at the thrower's feet, or the chosen
 //! event's best score). It starts from the boomerang on screen (the tuning so far applied) and
@@ -14,9 +14,9 @@
 use std::sync::Arc;
 
 use crate::design::{Adjustments, Param, TuningParam};
-use crate::sim::solve::{Goal, Solution, SolveSpec, score_with};
-use crate::sim::solve_design::{DesignFree, solve_design};
 use crate::sim::{Flight, Simulator};
+use crate::study::solve::{Goal, Solution, SolveSpec, score_with};
+use crate::study::solve_design::{DesignFree, solve_design};
 
 pub use super::jobs::TuningSearch;
 use super::jobs::{Job, JobKind, SearchJob};
@@ -122,7 +122,7 @@ impl TuningSearch {
         solution.found = met && (spec.goal != Goal::Catch || cost <= spec.tolerance_m);
         solution.score = cost;
         if let Goal::Event { event } = spec.goal {
-            solution.event = Some(crate::sim::events::score_event(
+            solution.event = Some(crate::study::events::score_event(
                 event,
                 &flight.summary,
                 &spec.event_options,

@@ -6,8 +6,8 @@
 //! them and never quits.
 
 use crate::design::{Adjustments, Param};
-use crate::sim::solve::SolveSpec;
 use crate::sim::{Model, Preset, SimConfig};
+use crate::study::solve::SolveSpec;
 use crate::throw::ThrowParam;
 
 use super::super::sliders::{SliderSpec, param_spec};

@@ -15,7 +15,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget, Wrap};
 
 use crate::sim::Return;
-use crate::sim::batch::Axis;
+use crate::study::batch::Axis;
 use crate::theme::{self, ThemeColour};
 
 use super::super::app::{App, Panel};

@@ -20,8 +20,8 @@ use ratatui::text::Span;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine, Points};
 use ratatui::widgets::{Block, Widget};
 
-use crate::sim::events::RULES;
 use crate::sim::{Flight, Sample};
+use crate::study::events::RULES;
 use crate::theme;
 
 use super::style::Look;

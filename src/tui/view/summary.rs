@@ -17,7 +17,7 @@ use ratatui::text::Line;
 use ratatui::widgets::{Borders, Widget};
 
 use crate::present::{self, Verdict};
-use crate::sim::events::EventScore;
+use crate::study::events::EventScore;
 use crate::theme;
 
 use super::super::app::{App, Overlay, forgiveness_spec};
@@ -88,10 +88,10 @@ fn rows(app: &App, look: &Look) -> Vec<(String, String, Style)> {
         // The share of scattered throws and the other model are the screen's throw's: the
         // found one has neither.
         if let Some(event) = app.event {
-            let score = crate::sim::events::score_event(
+            let score = crate::study::events::score_event(
                 event,
                 &flight.summary,
-                &crate::sim::events::EventOptions::default(),
+                &crate::study::events::EventOptions::default(),
             );
             out.insert(1, event_row(&score, look));
         }

@@ -10,9 +10,9 @@ use rayon::prelude::*;
 use super::score::{FAILED, score_with};
 use super::space::Space;
 use super::spec::{FreeParam, Goal, Pressed, Side, Solution, SolveError, SolveSpec};
-use crate::sim::batch;
-use crate::sim::events;
 use crate::sim::{FlightSummary, SimError};
+use crate::study::batch;
+use crate::study::events;
 use crate::throw::{Throw, ThrowParam};
 
 /// The `i`-th point (from 1) of the Halton sequence in `n` dimensions: radical inverses in the
@@ -456,7 +456,7 @@ pub(crate) fn run_search(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::solve::scaled;
+    use crate::study::solve::scaled;
 
     #[test]
     fn the_angle_to_the_wind_goes_round_the_circle_and_the_other_parameters_stop_at_their_ends() {

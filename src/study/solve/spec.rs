@@ -6,9 +6,9 @@ use std::time::Duration;
 
 use serde::Serialize;
 
-use crate::sim::batch::Spread;
-use crate::sim::events::{Event, EventOptions, EventScore};
 use crate::sim::{FlightSummary, SimError};
+use crate::study::batch::Spread;
+use crate::study::events::{Event, EventOptions, EventScore};
 use crate::throw::{Throw, ThrowParam};
 
 /// What the search is for.
@@ -22,7 +22,7 @@ pub enum Goal {
         /// The greatest distance from the thrower that still counts (m).
         within_m: f64,
     },
-    /// The best score in a competition event ([`events`](crate::sim::events)); met when the throw scores.
+    /// The best score in a competition event ([`events`](crate::study::events)); met when the throw scores.
     Event {
         /// The event.
         event: Event,

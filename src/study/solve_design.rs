@@ -23,8 +23,8 @@ use std::time::Instant;
 use super::solve::{
     self, FreeParam, SimRef, Solution, SolveError, SolveSpec, Space, first_step, scaled,
 };
-use super::{SimConfig, SimError, Simulator};
 use crate::design::{Adjustments, Design, Param};
+use crate::sim::{SimConfig, SimError, Simulator};
 use crate::throw::Throw;
 
 /// A design value the search may change, and its interval.

@@ -30,7 +30,7 @@
 
 use serde::Serialize;
 
-use super::{FlightSummary, StopReason};
+use crate::sim::{FlightSummary, StopReason};
 
 /// The numbers of the rules, in one table.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -441,7 +441,7 @@ pub fn return_shape(s: &FlightSummary, min_range_m: f64) -> f64 {
     }
     let p = &s.nearest_pass;
     let h = p.position_m[2];
-    let (lo, hi) = super::summary::CATCH_BAND_M;
+    let (lo, hi) = crate::sim::summary::CATCH_BAND_M;
     let outside = (lo - h).max(h - hi).max(0.0);
     // Relative to the range: a flight straight out and down scores the same whatever its range,
     // so the search is not drawn to one that barely passes the minimum.

@@ -1,8 +1,8 @@
 //! What a flight costs the search for a goal (smaller is better; see the parent module).
 
 use super::spec::Goal;
-use crate::sim::events::{self, EventOptions};
 use crate::sim::{FlightSummary, Return, StopReason};
+use crate::study::events::{self, EventOptions};
 
 pub(super) const FAILED: f64 = 3000.0;
 

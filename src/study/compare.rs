@@ -9,11 +9,11 @@
 
 use serde::Serialize;
 
-use super::record::SampleBand;
-use super::{
-    Flight, Inflow, Model, Preset, RigidStep, SimConfig, SimError, Simulator, Throw, rigid,
-};
 use crate::design::Boomerang;
+use crate::sim::{
+    Flight, Inflow, Model, Preset, RigidStep, SampleBand, SimConfig, SimError, Simulator, Throw,
+    rigid,
+};
 
 /// The separation at which two paths count as parted (m).
 pub const PARTED_M: f64 = 1.0;

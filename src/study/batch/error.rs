@@ -21,7 +21,7 @@ pub enum BatchError {
     /// The simulation settings or the body were refused.
     #[error(transparent)]
     Sim(#[from] SimError),
-    /// [`Control::cancel`](crate::sim::batch::Control::cancel) was set.
+    /// [`Control::cancel`](crate::study::batch::Control::cancel) was set.
     #[error("interrupted after {done} of {total} flights")]
     Cancelled {
         /// Flights finished.
