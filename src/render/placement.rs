@@ -1,6 +1,7 @@
 //! Where a label goes, the one rule of every figure: beside its point on the side clearest of
 //! the path, never on a label already placed ([`Taken`], [`clear_spot`], [`clear_label`]),
-//! inside the plot's bounds; a ring's label goes round its ring past the labels placed
+//! inside the plot's bounds (a label with a usual place keeps it while that is free,
+//! [`written_or_clear`]); a ring's label goes round its ring past the labels placed
 //! ([`LabelBox`]).
 
 use plotters::coord::CoordTranslate;
@@ -203,6 +204,29 @@ pub(super) fn clear_spot(
     })
 }
 
+/// The top-left corner for a `size` label: `written` (where its figure writes it) when that box is
+/// inside `bounds` and on no label placed, else [`clear_spot`] beside `anchor`: a label keeps its
+/// usual place while it is free, and moves by the one rule when it is not.
+pub(super) fn written_or_clear(
+    written: (i32, i32),
+    anchor: (i32, i32),
+    size: (i32, i32),
+    gap: i32,
+    taken: &Taken,
+    bounds: &Bounds,
+) -> Option<(i32, i32)> {
+    let b = LabelBox::at(written, size);
+    let inside = b.left >= bounds.0.start
+        && b.right <= bounds.0.end
+        && b.top >= bounds.1.start
+        && b.bottom <= bounds.1.end;
+    if inside && !b.meets_any(&taken.labels) {
+        Some(written)
+    } else {
+        clear_spot(anchor, size, gap, taken, bounds)
+    }
+}
+
 /// The outline of a label box as pixels, so later labels can keep clear of it too.
 pub(super) fn box_pixels((x, y): (i32, i32), (w, h): (i32, i32)) -> Vec<(i32, i32)> {
     let mut px = Vec::new();
@@ -235,11 +259,32 @@ pub(super) fn clear_label<DB: DrawingBackend, CT: CoordTranslate>(
         return Ok(());
     };
     taken.add_label(corner, size);
-    area.use_screen_coord().draw(&Text::new(
-        text.to_string(),
-        corner,
-        style.pos(Pos::new(HPos::Left, VPos::Top)),
-    ))
+    text_at_corner(area, corner, text, style)
+}
+
+/// Draws `text` with its top-left corner at `corner` (drawing pixels), wherever that is: plotters
+/// moves a text's anchor inside the area it is drawn on, so a label placed outside a chart's
+/// plotting area but inside its bounds (in the chart's margin) is anchored at a point of the
+/// area and shifted from there to its corner.
+pub(super) fn text_at_corner<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    corner: (i32, i32),
+    text: &str,
+    style: &TextStyle<'_>,
+) -> DrawResult<DB> {
+    let (xs, ys) = area.get_pixel_range();
+    let anchor = (
+        corner.0.clamp(xs.start, (xs.end - 1).max(xs.start)),
+        corner.1.clamp(ys.start, (ys.end - 1).max(ys.start)),
+    );
+    area.use_screen_coord().draw(
+        &(EmptyElement::at(anchor)
+            + Text::new(
+                text.to_string(),
+                (corner.0 - anchor.0, corner.1 - anchor.1),
+                style.pos(Pos::new(HPos::Left, VPos::Top)),
+            )),
+    )
 }
 
 #[cfg(test)]
@@ -266,6 +311,32 @@ mod tests {
             clear_spot((195, 100), (30, 10), 5, &Taken::default(), &bounds),
             Some((170, 95))
         );
+    }
+
+    #[test]
+    fn a_label_keeps_its_place_while_it_is_free() {
+        let bounds = (0..200, 0..200);
+        let mut taken = Taken::default();
+        assert_eq!(
+            written_or_clear((10, 10), (5, 5), (30, 10), 5, &taken, &bounds),
+            Some((10, 10))
+        );
+        // Covered: it moves beside its anchor, onto no label.
+        taken.add_label((0, 0), (60, 30));
+        let spot = written_or_clear((10, 10), (100, 100), (30, 10), 5, &taken, &bounds)
+            .expect("room elsewhere");
+        assert!(!LabelBox::at(spot, (30, 10)).meets_any(&taken.labels));
+        // Out of bounds: moved inside.
+        let spot = written_or_clear(
+            (190, 100),
+            (190, 100),
+            (30, 10),
+            5,
+            &Taken::default(),
+            &bounds,
+        )
+        .expect("room");
+        assert!(spot.0 + 30 <= 200, "{spot:?}");
     }
 
     #[test]

@@ -26,9 +26,10 @@ use super::legend::{draw_time_key, legend_above, time_key_width};
 use super::lines::{pixel_points, smooth_line, time_coloured_line};
 use super::marks::{Mark, labelled_mark};
 use super::options::View;
-use super::placement::{LabelBox, Taken, tick_stride};
+use super::placement::{LabelBox, Taken, text_at_corner, tick_stride};
 use super::ticks::format_tick;
 use super::top::{caught, field_legend};
+use super::vector::minus_signs_in;
 
 /// The ground the 3-D box keeps about the thrower however short the flight (m): the 2 m ring.
 const FITTED_KEEP_RADIUS_M: f64 = 2.5;
@@ -662,6 +663,8 @@ impl Text3d {
         style: &TextStyle<'static>,
     ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
         let style = style.pos(Pos::new(HPos::Center, VPos::Center));
+        // Measured as printed: a negative number's minus sign is more than twice a hyphen's width.
+        let text = &minus_signs_in(text);
         let (w, h) = plot.estimate_text_size(text, &style)?;
         let a = plot.map_coordinate(&at);
         Ok(Text3d {
@@ -685,6 +688,7 @@ impl Text3d {
         pos: Pos,
         style: &TextStyle<'static>,
     ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
+        let text = &minus_signs_in(text);
         let (w, h) = plot.estimate_text_size(text, style)?;
         let (w, h) = (w as i32, h as i32);
         let a = plot.map_coordinate(&at);
@@ -793,11 +797,7 @@ fn axis_texts<DB: DrawingBackend>(
 fn draw_texts<DB: DrawingBackend>(plot: &Area3d<'_, DB>, texts: &[Text3d]) -> DrawResult<DB> {
     for t in texts {
         if t.by_corner {
-            plot.use_screen_coord().draw(&Text::new(
-                t.text.clone(),
-                (t.bbox.left, t.bbox.top),
-                t.style.clone(),
-            ))?;
+            text_at_corner(plot, (t.bbox.left, t.bbox.top), &t.text, &t.style)?;
         } else {
             plot.draw(
                 &(EmptyElement::at(t.at) + Text::new(t.text.clone(), t.off, t.style.clone())),
