@@ -1,9 +1,54 @@
 //! A design's words: its material and carved solid, as the plan sheet and `design show` write
-//! them, and what a tuning value's "own" column is on the terminal UI's Tuning tab.
+//! them, each arm's dihedral and twist as the plan figure writes them, and what a tuning value's
+//! "own" column is on the terminal UI's Tuning tab.
 
 use crate::design::solid::{Profile, SolidMass};
-use crate::design::{Material, TuningParam};
-use crate::units::fmt_num;
+use crate::design::{Boomerang, Material, TuningParam};
+use crate::units::{fmt_num, rad_to_deg};
+
+/// "2.0°", or "0.0–2.0°" when the values differ; "—" for none.
+pub fn angle_span_words(values: impl Iterator<Item = f64>) -> String {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if !lo.is_finite() {
+        return "—".to_string();
+    }
+    if (hi - lo).abs() < 0.05 {
+        format!("{:.1}°", lo + 0.0)
+    } else {
+        format!("{lo:.1}–{hi:.1}°")
+    }
+}
+
+/// Arm `arm`'s dihedral and twist over its elements, each in words: `dihedral 5.0°` and
+/// `twist −1.5°` (a range where its elements differ).
+pub fn arm_angle_parts(b: &Boomerang, arm: usize) -> [String; 2] {
+    let elements = || b.elements.iter().filter(move |e| e.foil.arm == arm);
+    [
+        format!(
+            "dihedral {}",
+            angle_span_words(elements().map(|e| rad_to_deg(e.foil.dihedral_rad)))
+        ),
+        format!(
+            "twist {}",
+            angle_span_words(elements().map(|e| rad_to_deg(e.foil.twist_rad)))
+        ),
+    ]
+}
+
+/// [`arm_angle_parts`] on one line: `dihedral 5.0°, twist −1.5°`.
+pub fn arm_angle_words(b: &Boomerang, arm: usize) -> String {
+    arm_angle_parts(b, arm).join(", ")
+}
+
+/// The one dihedral and twist of every arm, when the boomerang has more than one arm and they
+/// all have the same ([`arm_angle_words`]): a figure too small for a note at each arm says it
+/// once.
+pub fn alike_arm_words(b: &Boomerang) -> Option<String> {
+    let first = arm_angle_words(b, 0);
+    (b.arms.len() > 1 && (1..b.arms.len()).all(|i| arm_angle_words(b, i) == first)).then_some(first)
+}
 
 /// The material in words: `birch-ply (0.68 g/cm³), 6 mm, fill 0.8`.
 pub fn material_words(m: &Material) -> String {
@@ -120,5 +165,20 @@ mod tests {
         assert_eq!(material_words(&m), "birch-ply (0.68 g/cm³), 6 mm, fill 0.8");
         m.name = None;
         assert_eq!(material_words(&m), "0.68 g/cm³, 6 mm, fill 0.8");
+    }
+
+    #[test]
+    fn arms_alike_are_said_once() {
+        use crate::design::Design;
+        let tri3 = Design::builtin("tri3").expect("built in").boomerang();
+        assert_eq!(
+            alike_arm_words(&tri3).as_deref(),
+            Some("dihedral 0.0°, twist 0.0°")
+        );
+        // classic2d's two arms differ (5.0° and 4.0° of dihedral).
+        let classic = Design::builtin("classic2d").expect("built in").boomerang();
+        assert_eq!(alike_arm_words(&classic), None);
+        assert_eq!(arm_angle_words(&classic, 0), "dihedral 5.0°, twist -1.5°");
+        assert_eq!(angle_span_words([0.0, 2.0].into_iter()), "0.0–2.0°");
     }
 }

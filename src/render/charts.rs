@@ -4,7 +4,8 @@
 
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
-use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::coord::ranged1d::{BoldPoints, Ranged, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -14,7 +15,7 @@ use super::error::DrawResult;
 use super::legend::{LegendItem, legend_above};
 use super::lines::{Dash, pixel_points, series_line};
 use super::marks::{Mark, mark_radius};
-use super::placement::{Taken, box_pixels, clear_label, clearest};
+use super::placement::{LabelBox, Taken, box_pixels, clear_label, clearest};
 use super::ticks::padded_range;
 
 /// A chart builder on `area` with label areas for tick labels and axis names (and a right-hand
@@ -25,8 +26,7 @@ pub(super) fn chart_builder<'a, 'b, DB: DrawingBackend>(
     right: bool,
 ) -> ChartBuilder<'a, 'b, DB> {
     let mut b = ChartBuilder::on(area);
-    let x_label = (ctx.small_px * 1.9 + ctx.text_px * 1.5).round() as u32;
-    let y_label = (ctx.small_px * 3.0 + ctx.text_px * 1.7).round() as u32;
+    let (x_label, y_label) = label_areas(ctx);
     b.margin_top(ctx.margin / 2)
         .margin_bottom(ctx.margin / 2)
         .margin_left(ctx.margin)
@@ -37,6 +37,82 @@ pub(super) fn chart_builder<'a, 'b, DB: DrawingBackend>(
         b.right_y_label_area_size(y_label);
     }
     b
+}
+
+/// The heights of [`chart_builder`]'s label areas: under the plot (its numbers and name), and
+/// beside it (the same).
+fn label_areas(ctx: &Context<'_>) -> (u32, u32) {
+    (
+        (ctx.small_px * 1.9 + ctx.text_px * 1.5).round() as u32,
+        (ctx.small_px * 3.0 + ctx.text_px * 1.7).round() as u32,
+    )
+}
+
+/// The tick length [`style_mesh`] gives every axis (drawing pixels).
+fn tick_px(ctx: &Context<'_>) -> i32 {
+    ctx.px(4.0)
+}
+
+/// The boxes of the texts a chart from [`chart_builder`] and [`style_mesh`] writes round its
+/// `plot`: the numbers plotters puts at the ticks of its `labels` (x, y: as many as asked for,
+/// formatted by [`number`], measured with their minus signs) and the axis names `names` (the
+/// y name turned), where plotters draws them. A label placed in the chart's margins keeps off
+/// them.
+pub(super) fn frame_text_boxes<DB: DrawingBackend>(
+    plot: &DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &Context<'_>,
+    labels: (usize, usize),
+    names: (&str, &str),
+) -> Vec<LabelBox> {
+    let small = ctx.text(ctx.small_px);
+    let named = ctx.text(ctx.text_px);
+    let size = |text: &str, style: &TextStyle<'_>| {
+        plot.estimate_text_size(&super::vector::minus_signs_in(text), style)
+            .map_or((0, 0), |(w, h)| (w as i32, h as i32))
+    };
+    let (xs, ys) = plot.get_pixel_range();
+    let spec = plot.as_coord_spec();
+    // plotters sets a number twice the tick's length off the axis.
+    let dist = 2 * tick_px(ctx);
+    let mut boxes = Vec::new();
+    for x in spec.x_spec().key_points(BoldPoints(labels.0)) {
+        let (px, _) = plot.map_coordinate(&(x, 0.0));
+        if xs.contains(&px) || px == xs.end {
+            boxes.push(LabelBox::anchored(
+                (px, ys.end + dist),
+                size(&number(&x), &small),
+                Pos::new(HPos::Center, VPos::Top),
+            ));
+        }
+    }
+    for y in spec.y_spec().key_points(BoldPoints(labels.1)) {
+        let (_, py) = plot.map_coordinate(&(0.0, y));
+        if ys.contains(&py) || py == ys.end {
+            boxes.push(LabelBox::anchored(
+                (xs.start - dist, py),
+                size(&number(&y), &small),
+                Pos::new(HPos::Right, VPos::Center),
+            ));
+        }
+    }
+    let (x_area, y_area) = label_areas(ctx);
+    let (w, h) = size(names.0, &named);
+    boxes.push(LabelBox::anchored(
+        ((xs.start + xs.end) / 2, ys.end + x_area as i32),
+        (w, h),
+        Pos::new(HPos::Center, VPos::Bottom),
+    ));
+    // Turned a quarter anticlockwise about its anchor, at the outer edge of the label area.
+    let (w, h) = size(names.1, &named);
+    let left = xs.start - y_area as i32;
+    let mid = (ys.start + ys.end) / 2;
+    boxes.push(LabelBox {
+        left,
+        top: mid - w / 2,
+        right: left + h,
+        bottom: mid + w / 2,
+    });
+    boxes
 }
 
 /// The size in pixels of the data area [`chart_builder`] leaves in `area`.
@@ -65,7 +141,7 @@ where
         .bold_line_style(ctx.stroke(pal.grid, ctx.hair))
         .light_line_style(TRANSPARENT)
         .axis_style(ctx.stroke(pal.ink, ctx.hair))
-        .set_all_tick_mark_size(ctx.px(4.0))
+        .set_all_tick_mark_size(tick_px(ctx))
 }
 
 /// A tick label: at most three decimals, trailing zeros dropped ("2", "2.5", "0.05").
@@ -100,8 +176,14 @@ pub(super) fn x_label_room(ctx: &Context<'_>, labels: &[String]) -> f64 {
 /// The room a vertical axis's tick label needs: its line's height (the font's, with its line
 /// gap) and a quarter of that between.
 pub(super) fn y_label_room(ctx: &Context<'_>) -> f64 {
+    1.25 * y_label_line(ctx).max(ctx.small_px)
+}
+
+/// A tick label's height as the font lays it out: two numbers closer than this stand on each
+/// other.
+pub(super) fn y_label_line(ctx: &Context<'_>) -> f64 {
     let (_, h) = ctx.text(ctx.small_px).font.box_size("0").unwrap_or((0, 0));
-    1.25 * (h as f64).max(ctx.small_px)
+    h as f64
 }
 
 /// The tick counts of a field chart's two axes (a plot `plot_px` in size over `ground`): one a
@@ -145,10 +227,10 @@ fn item(label: &str, colour: Rgb, dash: Dash) -> LegendItem {
 
 /// Ticks of an angle axis over `lo..hi` (degrees): the finest of 1, 2, 5, 10, 15, 30, 45, 90, 180
 /// … degrees that gives at most [`MOST_ANGLE_TICKS`], so there are always at least three (a panel
-/// over −40…80° is labelled every 30°, a full turn every 90°); and no more than `most` of them
-/// (at least one): a short panel, whose labels would otherwise stand on each other, takes the
-/// next coarser step.
-pub(super) fn angle_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
+/// over −40…80° is labelled every 30°, a full turn every 90°); and at least `room_deg` apart, the
+/// degrees a label's line takes: a short panel, whose labels would otherwise stand on each other,
+/// takes the next coarser step, down to the one tick at zero where not even two fit.
+pub(super) fn angle_ticks(lo: f64, hi: f64, room_deg: f64) -> Vec<f64> {
     const STEPS: [f64; 12] = [
         0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 45.0, 90.0, 180.0,
     ];
@@ -167,13 +249,32 @@ pub(super) fn angle_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
         .into_iter()
         .filter(|s| span / s <= MOST_ANGLE_TICKS as f64)
         .chain((0..64).map(|k| beyond * 2f64.powi(k)))
+        .find(|s| *s >= room_deg)
         .map(ticks)
-        .find(|t| t.len() <= most.max(1))
         .unwrap_or_default()
 }
 
 /// The most labelled ticks on an angle axis.
 pub(super) const MOST_ANGLE_TICKS: usize = 7;
+
+/// The room under a panel of a figure whose panels share one time axis: the `last` panel's
+/// numbers and name (the chart's own label area), an upper panel's numbers on screen, and on a
+/// printed column only its ticks (the last panel numbers the axis, as compare's panels do: the
+/// height goes to the data, so a short panel keeps two labels of its own).
+fn shared_time_axis<DB: DrawingBackend>(
+    builder: &mut ChartBuilder<'_, '_, DB>,
+    ctx: &Context<'_>,
+    last: bool,
+) {
+    if last {
+        return;
+    }
+    builder.x_label_area_size(if ctx.compact() {
+        ctx.px(6.0).max(1) as u32
+    } else {
+        (ctx.small_px * 1.9).round() as u32
+    });
+}
 
 /// The flight's time span for the x axis (s).
 fn time_range(ctx: &Context<'_>) -> std::ops::Range<f64> {
@@ -218,6 +319,9 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
         (&upper, "direction (°)", vec![direction]),
         (&lower, "angle (°)", others.to_vec()),
     ];
+    // On a printed column the direction's panel is shorter than its name: one name, "angle (°)",
+    // stands beside both panels (the legend says which line is which), centred on the two plots.
+    let mut plots_y = Vec::new();
     for (i, (panel, name, series)) in panels.into_iter().enumerate() {
         let (lo, hi) = padded_range(
             series
@@ -229,29 +333,28 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
         );
         let mut builder = chart_builder(panel, ctx, false);
         let last = i == 1;
-        if !last {
-            builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
-        }
+        shared_time_axis(&mut builder, ctx, last);
         let mut chart = builder.build_cartesian_2d(t.clone(), lo..hi)?;
         let (_, plot_h) = chart.plotting_area().dim_in_pixel();
-        let ticks = angle_ticks(
-            lo,
-            hi,
-            labels_that_fit(plot_h, y_label_room(ctx), MOST_ANGLE_TICKS + 1),
-        );
+        let ticks = angle_ticks(lo, hi, y_label_room(ctx) * (hi - lo) / plot_h.max(1) as f64);
         let mut mesh = chart.configure_mesh();
         // The angle ticks are drawn below, at multiples of 90° or 45°.
         style_mesh(&mut mesh, ctx)
             .x_label_formatter(&number)
             .y_label_formatter(&number)
-            .y_labels(0)
-            .y_desc(name);
+            .y_labels(0);
+        if !ctx.compact() {
+            mesh.y_desc(name);
+        }
         if last {
             mesh.x_desc("time (s)");
+        } else if ctx.compact() {
+            mesh.x_label_style(ctx.text(ctx.small_px).color(&TRANSPARENT));
         }
         mesh.draw()?;
         let plot = chart.plotting_area();
         let px0 = plot.get_pixel_range().0.start;
+        plots_y.push(plot.get_pixel_range().1);
         let base = panel.get_base_pixel();
         let label = ctx
             .text(ctx.small_px)
@@ -289,6 +392,18 @@ pub(super) fn draw_angles<DB: DrawingBackend>(
             )?;
         }
     }
+    if ctx.compact() {
+        // Where plotters puts a left axis's name: at the label area's outer edge, turned.
+        let x = area.get_pixel_range().0.start + ctx.margin as i32;
+        let y = (plots_y[0].start + plots_y[1].end) / 2;
+        area.use_screen_coord().draw(&Text::new(
+            "angle (°)",
+            (x, y),
+            ctx.text(ctx.text_px)
+                .transform(FontTransform::Rotate270)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))?;
+    }
     Ok(())
 }
 
@@ -305,16 +420,24 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
         ("spin (Hz)", pal.spin, Dash::Solid, |s| s.spin_hz),
         ("speed (m/s)", pal.speed, Dash::Long, |s| s.speed_m_s),
     ];
-    let rows = area.split_evenly((2, 1));
+    // On a printed column the lower panel alone numbers the time axis and names it: it takes
+    // the height of that on top of its share, so the two plots are as tall.
+    let rows = if ctx.compact() {
+        let (_, h) = area.dim_in_pixel();
+        let named = (ctx.small_px * 1.9 + ctx.text_px * 1.5).round() as u32;
+        let extra = named.saturating_sub(ctx.px(6.0).max(1) as u32);
+        let (upper, lower) = area.split_vertically(h.saturating_sub(extra) / 2);
+        vec![upper, lower]
+    } else {
+        area.split_evenly((2, 1))
+    };
     let t = time_range(ctx);
     for (i, ((name, colour, dash, pick), panel)) in panels.into_iter().zip(rows.iter()).enumerate()
     {
         let top = samples.iter().map(pick).fold(1.0, f64::max) * 1.1;
         let last = i == 1;
         let mut builder = chart_builder(panel, ctx, false);
-        if !last {
-            builder.x_label_area_size((ctx.small_px * 1.9).round() as u32);
-        }
+        shared_time_axis(&mut builder, ctx, last);
         let mut chart = builder.build_cartesian_2d(t.clone(), 0.0..top)?;
         let (_, plot_h) = chart.plotting_area().dim_in_pixel();
         let mut mesh = chart.configure_mesh();
@@ -326,6 +449,8 @@ pub(super) fn draw_spin_speed<DB: DrawingBackend>(
             .y_desc(name);
         if last {
             mesh.x_desc("time (s)");
+        } else if ctx.compact() {
+            mesh.x_label_style(ctx.text(ctx.small_px).color(&TRANSPARENT));
         }
         mesh.draw()?;
         series_line(
@@ -555,7 +680,7 @@ mod tests {
 
     #[test]
     fn angle_ticks_fall_on_right_angles() {
-        const ALL: usize = usize::MAX;
+        const ALL: f64 = 0.0;
         assert_eq!(
             angle_ticks(-20.0, 400.0, ALL),
             vec![0.0, 90.0, 180.0, 270.0, 360.0]
@@ -572,9 +697,15 @@ mod tests {
         let ticks = angle_ticks(-40.0, 85.0, ALL);
         assert!(ticks.len() >= 4, "{ticks:?}");
         assert_eq!(ticks, vec![-30.0, 0.0, 30.0, 60.0]);
-        // A short panel: no more than it has room for, on the next coarser step.
-        assert_eq!(angle_ticks(-10.0, 170.0, 4), vec![0.0, 45.0, 90.0, 135.0]);
-        assert_eq!(angle_ticks(-20.0, 400.0, 3), vec![0.0, 180.0, 360.0]);
+        // A short panel: its labels as far apart as a label's line, on the next coarser step.
+        assert_eq!(
+            angle_ticks(-10.0, 170.0, 40.0),
+            vec![0.0, 45.0, 90.0, 135.0]
+        );
+        assert_eq!(angle_ticks(-20.0, 400.0, 150.0), vec![0.0, 180.0, 360.0]);
+        // tri3's direction at a column's width: −40…220° on a panel a line and a half high, where
+        // 0 and 180 stood on each other. Only the zero is labelled.
+        assert_eq!(angle_ticks(-40.0, 220.0, 190.0), vec![0.0]);
     }
 
     #[test]

@@ -11,11 +11,13 @@
 //! it really swings. Its path, which the nodding hardly moves, is a line through the samples.
 
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::BoldPoints;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::charts::{
-    chart_builder, ground_labels, labels_that_fit, number, plot_size, style_mesh, y_label_room,
+    chart_builder, ground_labels, labels_that_fit, number, plot_size, style_mesh, y_label_line,
+    y_label_room,
 };
 use super::colours::Rgb;
 use super::context::{Context, ellipsized, fit_line};
@@ -24,10 +26,11 @@ use super::field::{Ground, circle_runs, ground_step};
 use super::figure::Figure;
 use super::flight::check_plottable;
 use super::legend::{LegendItem, draw_header_lines, legend_above};
-use super::lines::{Dash, series_line, smooth_line};
+use super::lines::{Dash, pixel_points, series_line, smooth_line};
 use super::marks::Mark;
 use super::options::FigureOptions;
 use super::output::Render;
+use super::placement::{Bounds, LabelBox, Taken, clearest, text_at_corner, written_or_clear};
 use super::report::{CompareReport, FlightReport};
 use super::size::FigureSize;
 use super::ticks::padded_range;
@@ -429,6 +432,29 @@ fn draw_3d<DB: DrawingBackend>(
         vec![p(0.0, 0.0, 0.0), p(0.0, 0.0, top_m)],
         axis_ink,
     ))?;
+    // The note first; then each axis's words at its end, or by the one rule (clear of the
+    // paths, on no words placed, inside the inset) where they would cover other words.
+    let note = format!("3-D, one scale; grid {step:.0} m");
+    let (ax, ay) = area.get_base_pixel();
+    let corner = (ax + m as i32, ay + m as i32);
+    let (w, h) = area.estimate_text_size(&note, &small)?;
+    let mut taken = Taken::path(
+        [hess, rigid]
+            .iter()
+            .flat_map(|f| {
+                pixel_points(
+                    plot,
+                    f.samples
+                        .iter()
+                        .map(|s| p(s.position_m[0], s.position_m[1], s.position_m[2])),
+                    ctx.px(2.0),
+                )
+            })
+            .collect(),
+    );
+    taken.add_label(corner, (w as i32, h as i32));
+    let (xs, ys) = area.get_pixel_range();
+    let bounds: Bounds = (xs, ys);
     for (at, text) in [
         (
             p(ground.x_max, 0.0, 0.0),
@@ -443,10 +469,15 @@ fn draw_3d<DB: DrawingBackend>(
             format!("{} m up", super::ticks::format_tick(top_m, 1.0)),
         ),
     ] {
-        plot.draw(&Text::new(text, at, small.clone()))?;
+        let (w, h) = plot.estimate_text_size(&text, &small)?;
+        let size = (w as i32, h as i32);
+        let anchor = plot.map_coordinate(&at);
+        if let Some(c) = written_or_clear(anchor, anchor, size, ctx.px(3.0), &taken, &bounds) {
+            taken.add_label(c, size);
+            text_at_corner(plot, c, &text, &small)?;
+        }
     }
-    let note = format!("3-D, one scale; grid {step:.0} m");
-    area.draw_text(&note, &ctx.text(ctx.small_px), (m as i32, m as i32))?;
+    area.draw_text(&note, &small, (m as i32, m as i32))?;
     Ok(())
 }
 
@@ -524,9 +555,10 @@ fn draw_series<DB: DrawingBackend>(
             .x_labels(time_labels(panel, ctx))
             .x_label_formatter(&number)
             .y_label_formatter(&number)
-            .y_labels(y_labels)
-            .y_desc(name);
-        if !numbered {
+            .y_labels(y_labels);
+        if numbered {
+            mesh.y_desc(name);
+        } else {
             mesh.x_label_style(ctx.text(ctx.small_px).color(&TRANSPARENT));
         }
         mesh.draw()?;
@@ -547,8 +579,52 @@ fn draw_series<DB: DrawingBackend>(
                 draw_band(plot, ctx, &bands[k], pick_band, colour)?;
             }
         }
+        if !numbered {
+            let curves = lines.iter().flatten().map(|&(t, v)| (t, v));
+            name_inside(plot, ctx, name, curves, &[])?;
+        }
     }
     draw_separation(&rows[3], ctx, sides, t_end)
+}
+
+/// A panel's name inside its plot, in the corner clearest of its curves (`curves`, data points)
+/// and of the texts `placed`: a printed column's panels are shorter than their names turned
+/// beside them. No halo: on a plot two lines high it would hide the data, where a line through
+/// the letters hides nothing.
+fn name_inside<DB: DrawingBackend>(
+    plot: &DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ctx: &Context<'_>,
+    name: &str,
+    curves: impl Iterator<Item = (f64, f64)>,
+    placed: &[LabelBox],
+) -> DrawResult<DB> {
+    let style = ctx.text(ctx.small_px);
+    let (w, h) = plot.estimate_text_size(name, &style)?;
+    let (w, h) = (w as i32, h as i32);
+    let (xs, ys) = plot.get_pixel_range();
+    let inset = ctx.px(3.0);
+    let corners = [
+        (xs.start + inset, ys.start),
+        (xs.end - inset - w, ys.start),
+        (xs.start + inset, ys.end - h),
+        (xs.end - inset - w, ys.end - h),
+    ];
+    let path = pixel_points(plot, curves, ctx.px(1.0));
+    let bounds: Bounds = (xs, ys);
+    // Never on a text placed (the separation panel's "1 m"), unless every corner is.
+    let free: Vec<(i32, i32)> = corners
+        .iter()
+        .copied()
+        .filter(|c| !LabelBox::at(*c, (w, h)).meets_any(placed))
+        .collect();
+    let c = clearest(
+        if free.is_empty() { &corners } else { &free },
+        (w, h),
+        &path,
+        &bounds,
+        h,
+    );
+    text_at_corner(plot, c, name, &style)
 }
 
 /// How many time ticks a panel of the right-hand column takes: one per six small ems of its
@@ -559,13 +635,29 @@ fn time_labels<DB: DrawingBackend>(panel: &DrawingArea<DB, Shift>, ctx: &Context
 }
 
 /// How many value ticks a panel of the right-hand column takes: five, fewer where its height
-/// would stack them on each other (the four short panels at 640×480).
+/// would stack them on each other (the four short panels at 640×480), and fewer still where
+/// the numbers plotters would then choose stand closer than a label's line (a printed column's
+/// panel, whose 1–2–5 step can put two numbers less than a line apart on a plot two lines
+/// high).
 fn value_labels<DB: DrawingBackend>(
     chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     ctx: &Context<'_>,
 ) -> usize {
-    let (_, h) = chart.plotting_area().dim_in_pixel();
-    labels_that_fit(h, y_label_room(ctx), 5)
+    let plot = chart.plotting_area();
+    let (_, h) = plot.dim_in_pixel();
+    let most = labels_that_fit(h, y_label_room(ctx), 5);
+    let room = y_label_line(ctx);
+    let apart = |n: usize| {
+        let ys: Vec<i32> = plot
+            .as_coord_spec()
+            .y_spec()
+            .key_points(BoldPoints(n))
+            .iter()
+            .map(|v| plot.map_coordinate(&(0.0, *v)).1)
+            .collect();
+        ys.windows(2).all(|w| ((w[0] - w[1]).abs() as f64) >= room)
+    };
+    (1..=most).rev().find(|n| apart(*n)).unwrap_or(1)
 }
 
 /// The last panel: how far apart the two paths are (m) against time, with the 1 m at which the
@@ -590,9 +682,15 @@ fn draw_separation<DB: DrawingBackend>(
         .x_labels(time_labels(panel, ctx))
         .x_label_formatter(&number)
         .y_label_formatter(&number)
-        .y_labels(y_labels)
-        .y_desc("apart (m)")
-        .x_desc("time (s), over the span both fly");
+        .y_labels(y_labels);
+    // A printed column names the panel inside it, and the time axis shortly (the header says
+    // the span).
+    if ctx.compact() {
+        mesh.x_desc("time (s)");
+    } else {
+        mesh.y_desc("apart (m)")
+            .x_desc("time (s), over the span both fly");
+    }
     mesh.draw()?;
     let plot = chart.plotting_area();
     series_line(
@@ -603,15 +701,24 @@ fn draw_separation<DB: DrawingBackend>(
         Dash::Short,
     )?;
     let (x, y) = plot.map_coordinate(&(0.0, PARTED_M));
+    let parted = format!("{} m", crate::units::trimmed(PARTED_M, 1));
+    let parted_style = ctx.text(ctx.small_px);
+    let (pw, ph) = plot.estimate_text_size(&parted, &parted_style)?;
+    let parted_box = LabelBox::at(
+        (x + ctx.px(4.0), y - ctx.px(2.0) - ph as i32),
+        (pw as i32, ph as i32),
+    );
     plot.use_screen_coord().draw(&Text::new(
-        format!("{} m", crate::units::trimmed(PARTED_M, 1)),
+        parted,
         (x + ctx.px(4.0), y - ctx.px(2.0)),
-        ctx.text(ctx.small_px)
-            .pos(plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Left,
-                plotters::style::text_anchor::VPos::Bottom,
-            )),
+        parted_style.pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Bottom,
+        )),
     ))?;
+    if ctx.compact() {
+        name_inside(plot, ctx, "apart (m)", apart.iter().copied(), &[parted_box])?;
+    }
     series_line(
         plot,
         ctx,

@@ -193,11 +193,17 @@ impl<'a> Context<'a> {
         ]
     }
 
-    /// The design's arms and elements, for the plan's header.
+    /// The design's arms and elements, for the plan's header. On a printed column, whose plan
+    /// has no room for a note at every arm, arms that all have one dihedral and twist are given
+    /// it here, once.
     pub fn design_counts(&self) -> Vec<String> {
         let b = self.report.boomerang;
+        let alike = crate::present::design::alike_arm_words(b).filter(|_| self.compact());
         vec![
-            format!("{} arms", b.arms.len()),
+            match alike {
+                Some(words) => format!("{} arms, each {words}", b.arms.len()),
+                None => format!("{} arms", b.arms.len()),
+            },
             format!("{} foil elements", b.elements.len()),
             "seen from the upper (lift) side, body frame, COM at the origin".to_string(),
         ]

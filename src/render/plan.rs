@@ -9,15 +9,21 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::charts::{chart_builder, number, plot_size, style_mesh};
+use super::charts::{chart_builder, frame_text_boxes, number, plot_size, style_mesh};
 use super::context::Context;
 use super::error::DrawResult;
 use super::field::Ground;
 use super::legend::{LegendItem, draw_legend, legend_height};
+use super::placement::{Bounds, LabelBox, Taken, clear_spot};
 use crate::design::{BodyElement, Boomerang};
-use crate::units::{kg_m2_to_g_cm2, m_to_cm, rad_to_deg};
+use crate::present::design::{alike_arm_words, arm_angle_parts};
+use crate::units::{kg_m2_to_g_cm2, m_to_cm};
 
 type Area2d<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// How many numbers the plan's axes take (plotters' own count, said so that the arms' labels
+/// can keep off them).
+const TICK_LABELS: usize = 11;
 
 /// A foil element drawn in the plan (cm).
 struct Outline {
@@ -66,23 +72,8 @@ struct ArmNote {
     at: (f64, f64),
     /// Which way the arm points (unit vector in the plan).
     dir: (f64, f64),
-    /// Its dihedral and twist.
-    text: String,
-}
-
-/// "2°", or "0–2°" when the arm's elements differ.
-fn angle_span(values: impl Iterator<Item = f64>) -> String {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(v), hi.max(v))
-    });
-    if !lo.is_finite() {
-        return "—".to_string();
-    }
-    if (hi - lo).abs() < 0.05 {
-        format!("{:.1}°", lo + 0.0)
-    } else {
-        format!("{lo:.1}–{hi:.1}°")
-    }
+    /// Its dihedral and twist, each in words.
+    angles: [String; 2],
 }
 
 /// One note per arm.
@@ -101,16 +92,11 @@ fn arm_notes(b: &Boomerang, flip: f64) -> Vec<ArmNote> {
                 m_to_cm(tip.position.x) + reach * s.0,
                 flip * m_to_cm(tip.position.y) + reach * s.1,
             );
-            let text = format!(
-                "dihedral {}, twist {}",
-                angle_span(elements.iter().map(|e| rad_to_deg(e.foil.dihedral_rad))),
-                angle_span(elements.iter().map(|e| rad_to_deg(e.foil.twist_rad)))
-            );
             Some(ArmNote {
                 name: arm.name.clone(),
                 at,
                 dir: s,
-                text,
+                angles: arm_angle_parts(b, i),
             })
         })
         .collect()
@@ -174,14 +160,23 @@ pub(super) fn draw<DB: DrawingBackend>(
     .with_aspect(pw as f64 / ph.max(1) as f64);
     let mut chart = chart_builder(&chart_area, ctx, false)
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)?;
+    let names = ("x, body axis (cm)", "y, body axis (cm)");
     style_mesh(&mut chart.configure_mesh(), ctx)
         .x_label_formatter(&number)
         .y_label_formatter(&number)
-        .x_desc("x, body axis (cm)")
-        .y_desc("y, body axis (cm)")
+        .x_labels(TICK_LABELS)
+        .y_labels(TICK_LABELS)
+        .x_desc(names.0)
+        .y_desc(names.1)
         .draw()?;
     let plot = chart.plotting_area();
-    draw_circles_and_axes(plot, ctx, &view)?;
+    let mut placed = draw_circles_and_axes(plot, ctx, &view)?;
+    placed.extend(frame_text_boxes(
+        plot,
+        ctx,
+        (TICK_LABELS, TICK_LABELS),
+        names,
+    ));
     for e in &b.elements {
         let Outline {
             corners,
@@ -200,30 +195,42 @@ pub(super) fn draw<DB: DrawingBackend>(
         ))?;
     }
     // The arms' labels on halos over the axes and circles (after the wood, so that a dashed
-    // principal axis never strikes through them).
-    let labels = arm_labels(ctx);
+    // principal axis never strikes through them), placed by the one rule: clear of the wood,
+    // never on a text placed (the axes' and circles' words, the COM's, another arm's), inside
+    // the plot (so off the axes' numbers).
+    let r = (ctx.small_px * 0.45).round() as i32;
+    let com = ("COM", (r + ctx.px(3.0), r + ctx.px(1.0)));
+    let mut taken = Taken::path(wood_pixels(plot, ctx));
+    taken.labels = placed;
+    let (w, h) = plot.estimate_text_size(com.0, &ctx.text(ctx.small_px))?;
+    let (cx, cy) = plot.map_coordinate(&(0.0, 0.0));
+    taken.add_label((cx + com.1.0, cy + com.1.1), (w as i32, h as i32));
+    let (xs, ys) = chart_area.get_pixel_range();
+    let labels = place_arm_labels(plot, ctx, arm_labels(ctx), &mut taken, &(xs, ys));
     for label in &labels {
         label.draw(plot, ctx)?;
     }
-    let r = (ctx.small_px * 0.45).round() as i32;
     plot.draw(
         &(EmptyElement::at((0.0, 0.0))
             + Circle::new((0, 0), r, ctx.stroke(pal.com, ctx.line_w))
             + Cross::new((0, 0), r, ctx.stroke(pal.com, ctx.hair))
             + Text::new(
-                "COM".to_string(),
-                (r + ctx.px(3.0), r + ctx.px(1.0)),
+                com.0.to_string(),
+                com.1,
                 ctx.text(ctx.small_px).pos(Pos::new(HPos::Left, VPos::Top)),
             )),
     )?;
-    draw_spin_sign(plot, ctx, &view, &labels)
+    draw_spin_sign(plot, ctx, &view, &taken.labels)
 }
 
+/// Draws the R and Rg circles and the principal axes with their words; returns the words'
+/// boxes, which the arms' labels keep off.
 fn draw_circles_and_axes<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
     view: &Ground,
-) -> DrawResult<DB> {
+) -> Result<Vec<LabelBox>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut placed = Vec::new();
     let b = ctx.report.boomerang;
     let pal = &ctx.options.palette;
     let small = ctx.text(ctx.small_px);
@@ -245,11 +252,16 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
             ctx.stroke(pal.shadow, ctx.hair),
         ))?;
         let a = (-60f64).to_radians();
+        let at = (r * a.cos(), r * a.sin());
+        let off = (ctx.px(4.0), ctx.px(2.0));
+        let (w, h) = plot.estimate_text_size(name, &small)?;
+        let (px, py) = plot.map_coordinate(&at);
+        placed.push(LabelBox::at((px + off.0, py + off.1), (w as i32, h as i32)));
         plot.draw(
-            &(EmptyElement::at((r * a.cos(), r * a.sin()))
+            &(EmptyElement::at(at)
                 + Text::new(
                     name.to_string(),
-                    (ctx.px(4.0), ctx.px(2.0)),
+                    off,
                     small.pos(Pos::new(HPos::Left, VPos::Top)),
                 )),
         )?;
@@ -270,21 +282,24 @@ fn draw_circles_and_axes<DB: DrawingBackend>(
     ))?;
     let m = &b.mass;
     let blue = ctx.text_in(ctx.small_px, pal.principal_axis);
-    Label {
-        text: format!("x axis: I1 {:.0} g·cm²", kg_m2_to_g_cm2(m.i1_kg_m2)),
-        at: (x_end, 0.0),
-        offset: (0, -ctx.px(4.0)),
-        style: blue.pos(Pos::new(HPos::Right, VPos::Bottom)),
+    for label in [
+        Label {
+            text: format!("x axis: I1 {:.0} g·cm²", kg_m2_to_g_cm2(m.i1_kg_m2)),
+            at: (x_end, 0.0),
+            offset: (0, -ctx.px(4.0)),
+            style: blue.pos(Pos::new(HPos::Right, VPos::Bottom)),
+        },
+        Label {
+            text: format!("y axis: I2 {:.0} g·cm²", kg_m2_to_g_cm2(m.i2_kg_m2)),
+            at: (0.0, y_end),
+            offset: (ctx.px(6.0), 0),
+            style: blue.pos(Pos::new(HPos::Left, VPos::Top)),
+        },
+    ] {
+        label.draw(plot, ctx)?;
+        placed.push(label.bbox(plot, ctx.px(2.0)));
     }
-    .draw(plot, ctx)?;
-    Label {
-        text: format!("y axis: I2 {:.0} g·cm²", kg_m2_to_g_cm2(m.i2_kg_m2)),
-        at: (0.0, y_end),
-        offset: (ctx.px(6.0), 0),
-        style: blue.pos(Pos::new(HPos::Left, VPos::Top)),
-    }
-    .draw(plot, ctx)?;
-    Ok(())
+    Ok(placed)
 }
 
 /// A label on the plan: its text, where it is anchored (cm), its offset (drawing pixels) and how
@@ -318,6 +333,17 @@ impl Label<'_> {
         (left - halo, top - halo, left + w + halo, top + h + halo)
     }
 
+    /// [`Label::bounds`] as a [`LabelBox`].
+    fn bbox<DB: DrawingBackend>(&self, plot: &Area2d<DB>, halo: i32) -> LabelBox {
+        let (left, top, right, bottom) = self.bounds(plot, halo);
+        LabelBox {
+            left,
+            top,
+            right,
+            bottom,
+        }
+    }
+
     /// Draws the label on a halo of paper, so that no line runs through its words.
     fn draw<DB: DrawingBackend>(&self, plot: &Area2d<DB>, ctx: &Context<'_>) -> DrawResult<DB> {
         let (l, t, r, b) = self.bounds(plot, ctx.px(2.0));
@@ -335,15 +361,20 @@ impl Label<'_> {
     }
 }
 
-/// The arms' labels: the arm's name in bold and its dihedral and twist under it, beside its tip.
-fn arm_labels(ctx: &Context<'_>) -> Vec<Label<'static>> {
+/// The arms' labels: for each arm the ways to write it, best first, each a block of labels kept
+/// together beside its tip: the arm's name in bold with its dihedral and twist on one line under
+/// it, then on two lines (narrower, for a small figure), then the name alone. Where the header
+/// says every arm's dihedral and twist (a printed column's plan, [`alike_arm_words`]), the name
+/// alone.
+fn arm_labels(ctx: &Context<'_>) -> Vec<Vec<Vec<Label<'static>>>> {
     let line = (ctx.small_px * 1.2).round() as i32;
-    let mut labels = Vec::new();
+    let said_once = ctx.compact() && alike_arm_words(ctx.report.boomerang).is_some();
+    let mut arms = Vec::new();
     for ArmNote {
         name,
         at,
         dir,
-        text,
+        angles,
     } in arm_notes(ctx.report.boomerang, ctx.report.throw.hand.field_y(1.0))
     {
         let hpos = if dir.0 > 0.35 {
@@ -353,42 +384,143 @@ fn arm_labels(ctx: &Context<'_>) -> Vec<Label<'static>> {
         } else {
             HPos::Center
         };
-        // Screen y runs down: an arm pointing up gets its note above the tip.
-        let (y0, y1) = if dir.1 > 0.35 {
-            (-line, 0)
-        } else if dir.1 < -0.35 {
-            (0, line)
+        let name = if name.contains("arm") {
+            name
         } else {
-            (-line / 2, line / 2)
+            format!("{name} arm")
         };
-        let vpos = VPos::Center;
-        labels.push(Label {
-            text: if name.contains("arm") {
-                name.clone()
+        // `lines` under one another beside the tip, the first (the name) in bold. Screen y runs
+        // down: an arm pointing up gets its block above the tip, one pointing down below it,
+        // one pointing sideways centred on it.
+        let block = |lines: Vec<String>| {
+            let n = lines.len() as i32;
+            let first = if dir.1 > 0.35 {
+                -(n - 1) * line
+            } else if dir.1 < -0.35 {
+                0
             } else {
-                format!("{name} arm")
-            },
-            at,
-            offset: (0, y0),
-            style: ctx.bold(ctx.small_px).pos(Pos::new(hpos, vpos)),
-        });
-        labels.push(Label {
-            text,
-            at,
-            offset: (0, y1 + ctx.px(2.0)),
-            style: ctx.text(ctx.small_px).pos(Pos::new(hpos, vpos)),
-        });
+                -(n - 1) * line / 2
+            };
+            lines
+                .into_iter()
+                .enumerate()
+                .map(|(i, text)| {
+                    let i = i as i32;
+                    Label {
+                        text,
+                        at,
+                        offset: (0, first + i * line + if i > 0 { ctx.px(2.0) } else { 0 }),
+                        style: if i == 0 {
+                            ctx.bold(ctx.small_px)
+                        } else {
+                            ctx.text(ctx.small_px)
+                        }
+                        .pos(Pos::new(hpos, VPos::Center)),
+                    }
+                })
+                .collect::<Vec<_>>()
+        };
+        let [dihedral, twist] = angles;
+        let mut ways = Vec::new();
+        if !said_once {
+            ways.push(block(vec![name.clone(), format!("{dihedral}, {twist}")]));
+            ways.push(block(vec![name.clone(), dihedral, twist]));
+        }
+        ways.push(block(vec![name]));
+        arms.push(ways);
     }
-    labels
+    arms
+}
+
+/// The pixels of the wood's outlines, which the arms' labels keep clear of.
+fn wood_pixels<DB: DrawingBackend>(plot: &Area2d<DB>, ctx: &Context<'_>) -> Vec<(i32, i32)> {
+    let flip = ctx.report.throw.hand.field_y(1.0);
+    let mut px = Vec::new();
+    for e in &ctx.report.boomerang.elements {
+        let c = outline_cm(e, flip).corners;
+        for k in 0..4 {
+            let (a, b) = (c[k], c[(k + 1) % 4]);
+            px.extend((0..=8).map(|i| {
+                let f = i as f64 / 8.0;
+                plot.map_coordinate(&(a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)))
+            }));
+        }
+    }
+    px
+}
+
+/// Places each arm's labels by the one rule: the first way to write them ([`arm_labels`]) that
+/// fits where it is written beside the tip, inside `bounds` (the chart's area) and on no text
+/// placed (the axes' numbers and names among them); else the first that has a spot on the side
+/// of the tip clearest of the wood, on no text ([`clear_spot`]); an arm with no spot even for
+/// its name is left unlabelled. Each block placed is added to `taken`.
+fn place_arm_labels<DB: DrawingBackend>(
+    plot: &Area2d<DB>,
+    ctx: &Context<'_>,
+    arms: Vec<Vec<Vec<Label<'static>>>>,
+    taken: &mut Taken,
+    bounds: &Bounds,
+) -> Vec<Label<'static>> {
+    let halo = ctx.px(2.0);
+    // A block's box, a halo's width round its texts.
+    let whole = |block: &[Label<'_>]| {
+        let boxes: Vec<LabelBox> = block.iter().map(|l| l.bbox(plot, halo)).collect();
+        LabelBox {
+            left: boxes.iter().map(|b| b.left).min().unwrap_or(0),
+            top: boxes.iter().map(|b| b.top).min().unwrap_or(0),
+            right: boxes.iter().map(|b| b.right).max().unwrap_or(0),
+            bottom: boxes.iter().map(|b| b.bottom).max().unwrap_or(0),
+        }
+    };
+    let mut out = Vec::new();
+    for ways in arms {
+        let as_written = ways.iter().position(|block| {
+            let b = whole(block);
+            b.left >= bounds.0.start
+                && b.right <= bounds.0.end
+                && b.top >= bounds.1.start
+                && b.bottom <= bounds.1.end
+                && !b.meets_any(&taken.labels)
+        });
+        let spot = as_written
+            .map(|k| {
+                let b = whole(&ways[k]);
+                (k, (b.left, b.top))
+            })
+            .or_else(|| {
+                ways.iter().enumerate().find_map(|(k, block)| {
+                    let b = whole(block);
+                    let size = (b.right - b.left, b.bottom - b.top);
+                    let tip = plot.map_coordinate(&block[0].at);
+                    clear_spot(tip, size, ctx.px(4.0), taken, bounds).map(|c| (k, c))
+                })
+            });
+        let Some((k, (x, y))) = spot else {
+            continue;
+        };
+        let Some(block) = ways.into_iter().nth(k) else {
+            continue;
+        };
+        let b = whole(&block);
+        let shift = (x - b.left, y - b.top);
+        for mut l in block {
+            l.offset = (l.offset.0 + shift.0, l.offset.1 + shift.1);
+            let b = l.bbox(plot, halo);
+            taken.add_label((b.left, b.top), (b.right - b.left, b.bottom - b.top));
+            out.push(l);
+        }
+    }
+    out
 }
 
 /// A small counter-clockwise arrow in a corner: the spin, seen from the upper side. The
-/// bottom-left corner, or the first of the others clear of the wood and the arms' labels.
+/// bottom-left corner, or the first of the others clear of the wood and a little clear of the
+/// texts `placed` (the arms' labels, the axes' words).
 fn draw_spin_sign<DB: DrawingBackend>(
     plot: &Area2d<DB>,
     ctx: &Context<'_>,
     view: &Ground,
-    labels: &[Label<'_>],
+    placed: &[LabelBox],
 ) -> DrawResult<DB> {
     let (w, _) = view.size();
     let r = 0.05 * w;
@@ -407,9 +539,6 @@ fn draw_spin_sign<DB: DrawingBackend>(
         let (rr, b) = plot.map_coordinate(&(c.0 + 2.6 * r, c.1 - 1.2 * r));
         (l, t, rr, b)
     };
-    let overlaps = |a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)| {
-        a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
-    };
     let wood: Vec<(i32, i32)> = ctx
         .report
         .boomerang
@@ -420,7 +549,14 @@ fn draw_spin_sign<DB: DrawingBackend>(
         .collect();
     let clear = |c: (f64, f64)| {
         let sign = sign_box(c);
-        !labels.iter().any(|l| overlaps(sign, l.bounds(plot, 0)))
+        !LabelBox {
+            left: sign.0,
+            top: sign.1,
+            right: sign.2,
+            bottom: sign.3,
+        }
+        .padded(ctx.px(4.0))
+        .meets_any(placed)
             && !wood
                 .iter()
                 .any(|&(x, y)| x >= sign.0 && x <= sign.2 && y >= sign.1 && y <= sign.3)
@@ -514,9 +650,10 @@ mod tests {
         let notes = arm_notes(&b, 1.0);
         assert_eq!(notes.len(), 3);
         assert!(
-            notes.iter().all(|n| n.text == "dihedral 0.0°, twist 0.0°"),
+            notes
+                .iter()
+                .all(|n| n.angles == ["dihedral 0.0°", "twist 0.0°"]),
             "{notes:?}"
         );
-        assert_eq!(angle_span([0.0, 2.0].into_iter()), "0.0–2.0°");
     }
 }
