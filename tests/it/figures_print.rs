@@ -483,7 +483,8 @@ impl TextBox {
     }
 }
 
-/// Every unrotated text of `svg` with its box.
+/// Every text of `svg` with its box: a turned text (plotters' `rotate(θ, x, y)` about its anchor,
+/// the y axes' names) by its box turned so.
 fn text_boxes(svg: &str) -> Vec<TextBox> {
     use plotters::style::{FontDesc, FontFamily, FontStyle};
     boomsim::render::font::register();
@@ -496,9 +497,6 @@ fn text_boxes(svg: &str) -> Vec<TextBox> {
     for chunk in svg.split("<text").skip(1) {
         let close = chunk.find('>').expect("a text tag");
         let tag = &chunk[..close];
-        if tag.contains("transform=") {
-            continue;
-        }
         let body = &chunk[close + 1..chunk.find("</text>").expect("a closing tag")];
         // plotters writes each text on a line of its own between the tags: the newlines are
         // not drawn, and measured they would widen every box by two missing glyphs.
@@ -533,9 +531,53 @@ fn text_boxes(svg: &str) -> Vec<TextBox> {
             Some("-0.5ex") => (y - h, y),
             _ => (y - h / 2.0, y + h / 2.0),
         };
+        let (xs, ys) = match attr(tag, "transform") {
+            Some(t) => turned(&t, (x, y), xs, ys)
+                .unwrap_or_else(|| panic!("text `{text}` has a transform `{t}` not measured")),
+            None => (xs, ys),
+        };
         out.push(TextBox { text, x: xs, y: ys });
     }
     out
+}
+
+/// The box `xs` × `ys` turned by an SVG `rotate(θ, cx, cy)` (SVG's sense: clockwise on the
+/// screen, y running down) about its centre, which plotters makes the text's anchor `at`:
+/// the box of the four corners turned. `None` for any other transform.
+fn turned(
+    transform: &str,
+    at: (f64, f64),
+    xs: (f64, f64),
+    ys: (f64, f64),
+) -> Option<((f64, f64), (f64, f64))> {
+    let args: Vec<f64> = transform
+        .strip_prefix("rotate(")?
+        .strip_suffix(')')?
+        .split(',')
+        .map(|v| v.trim().parse().ok())
+        .collect::<Option<_>>()?;
+    let (deg, (cx, cy)) = match args[..] {
+        [deg] => (deg, (0.0, 0.0)),
+        [deg, cx, cy] => (deg, (cx, cy)),
+        _ => return None,
+    };
+    assert_eq!((cx, cy), at, "plotters turns a text about its anchor");
+    let (sin, cos) = deg.to_radians().sin_cos();
+    let corners = [(xs.0, ys.0), (xs.1, ys.0), (xs.0, ys.1), (xs.1, ys.1)].map(|(px, py)| {
+        (
+            cx + (px - cx) * cos - (py - cy) * sin,
+            cy + (px - cx) * sin + (py - cy) * cos,
+        )
+    });
+    let span = |f: fn(&(f64, f64)) -> f64| {
+        corners
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            })
+    };
+    Some((span(|c| c.0), span(|c| c.1)))
 }
 
 /// The pairs of texts in `svg` whose boxes overlap by more than a tenth of the smaller (a
@@ -561,14 +603,14 @@ fn colliding_texts(svg: &str) -> Vec<String> {
 }
 
 #[test]
-#[ignore = "fails today at a 3.4 in column (on screen every figure passes): the 3-D figure's Y \
-            name on its numbers, the plan's arm notes on the axes' numbers and on each other \
-            (tri3, hex6), compare's value numbers in its short panels and its 3-D inset's `X 16 m` \
-            on `8 m up`, tri3's angles `0` on `180`; run with --ignored"]
 fn no_figure_draws_a_text_over_another() {
     // Every flight figure of the three built-ins (and hex6 with the wake, whose angles and
     // labels move), the compare figure, on screen and at a column's width: no text's box covers
-    // another's (tick labels, marks' labels, the field's ring labels, the wind, the legends).
+    // another's (tick labels, marks' labels, the field's ring labels, the wind, the legends, the
+    // axes' names turned beside them). At a column's width this found the 3-D figure's Y name
+    // on its numbers (plotters moved it back inside the plot), the plan's arm notes on the axes'
+    // numbers and on each other, compare's numbers and turned panel names in its short panels
+    // and its inset's words on each other, and tri3's angles `0` on `180`.
     // Every figure is checked before the test fails, so that one run lists every collision.
     let mut checked = 0;
     let mut failures = Vec::new();
@@ -629,4 +671,35 @@ fn the_label_check_sees_two_texts_on_one_spot() {
     let found = colliding_texts(svg);
     assert_eq!(found.len(), 1, "{found:?}");
     assert!(found[0].starts_with("`landing` and `catch`"), "{found:?}");
+    // Two axis names turned beside two panels, one above the other, anchored 200 units apart:
+    // unturned, two lines that do not meet; turned, each runs half its length either side of
+    // its anchor, and the upper reaches down into the lower.
+    let name = |y: u32, text: &str| {
+        format!(
+            r#"<text x="40" y="{y}" dy="0.76em" text-anchor="middle" font-family="sans-serif" font-size="40" transform="rotate(270, 40, {y})">{text}</text>"#
+        )
+    };
+    let svg = format!(
+        "<svg>{}{}</svg>",
+        name(300, "direction (°)"),
+        name(500, "angle (°)")
+    );
+    let found = colliding_texts(&svg);
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(
+        found[0].starts_with("`direction (°)` and `angle (°)`"),
+        "{found:?}"
+    );
+    let boxes = text_boxes(&svg);
+    assert!(
+        boxes[0].y.1 - boxes[0].y.0 > 3.0 * (boxes[0].x.1 - boxes[0].x.0),
+        "a turned name's box stands upright: {boxes:?}"
+    );
+    // Far enough apart, turned, they do not meet.
+    let svg = format!(
+        "<svg>{}{}</svg>",
+        name(300, "direction (°)"),
+        name(900, "angle (°)")
+    );
+    assert!(colliding_texts(&svg).is_empty());
 }
