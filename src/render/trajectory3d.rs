@@ -136,7 +136,13 @@ pub(super) fn draw<DB: DrawingBackend>(
     chart.set_3d_pixel_range(sides_px);
     chart.with_projection(projection(&ctx.options.view));
     let plot = chart.plotting_area();
-    let bounds = chart_area.get_pixel_range();
+    // Labels keep inside the chart and the figure's side margin (a name moved out to clear the
+    // numbers would else run to the paper's edge on a printed column).
+    let bounds = {
+        let (xs, ys) = chart_area.get_pixel_range();
+        let m = ctx.margin as i32;
+        ((xs.start + m).min(xs.end)..xs.end, ys)
+    };
     let coord = plot.as_coord_spec();
     let depth = |x: f64, y: f64, z: f64| {
         let q = p(x, y, z);
