@@ -26,9 +26,10 @@ use super::legend::{draw_time_key, legend_above, time_key_width};
 use super::lines::{pixel_points, smooth_line, time_coloured_line};
 use super::marks::{Mark, labelled_mark};
 use super::options::View;
-use super::placement::{LabelBox, Taken, tick_stride};
+use super::placement::{LabelBox, Taken, text_at_corner, tick_stride};
 use super::ticks::format_tick;
 use super::top::{caught, field_legend};
+use super::vector::minus_signs_in;
 
 /// The ground the 3-D box keeps about the thrower however short the flight (m): the 2 m ring.
 const FITTED_KEEP_RADIUS_M: f64 = 2.5;
@@ -135,7 +136,13 @@ pub(super) fn draw<DB: DrawingBackend>(
     chart.set_3d_pixel_range(sides_px);
     chart.with_projection(projection(&ctx.options.view));
     let plot = chart.plotting_area();
-    let bounds = chart_area.get_pixel_range();
+    // Labels keep inside the chart and the figure's side margin (a name moved out to clear the
+    // numbers would else run to the paper's edge on a printed column).
+    let bounds = {
+        let (xs, ys) = chart_area.get_pixel_range();
+        let m = ctx.margin as i32;
+        ((xs.start + m).min(xs.end)..xs.end, ys)
+    };
     let coord = plot.as_coord_spec();
     let depth = |x: f64, y: f64, z: f64| {
         let q = p(x, y, z);
@@ -662,6 +669,8 @@ impl Text3d {
         style: &TextStyle<'static>,
     ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
         let style = style.pos(Pos::new(HPos::Center, VPos::Center));
+        // Measured as printed: a negative number's minus sign is more than twice a hyphen's width.
+        let text = &minus_signs_in(text);
         let (w, h) = plot.estimate_text_size(text, &style)?;
         let a = plot.map_coordinate(&at);
         Ok(Text3d {
@@ -685,6 +694,7 @@ impl Text3d {
         pos: Pos,
         style: &TextStyle<'static>,
     ) -> Result<Text3d, DrawingAreaErrorKind<DB::ErrorType>> {
+        let text = &minus_signs_in(text);
         let (w, h) = plot.estimate_text_size(text, style)?;
         let (w, h) = (w as i32, h as i32);
         let a = plot.map_coordinate(&at);
@@ -793,11 +803,7 @@ fn axis_texts<DB: DrawingBackend>(
 fn draw_texts<DB: DrawingBackend>(plot: &Area3d<'_, DB>, texts: &[Text3d]) -> DrawResult<DB> {
     for t in texts {
         if t.by_corner {
-            plot.use_screen_coord().draw(&Text::new(
-                t.text.clone(),
-                (t.bbox.left, t.bbox.top),
-                t.style.clone(),
-            ))?;
+            text_at_corner(plot, (t.bbox.left, t.bbox.top), &t.text, &t.style)?;
         } else {
             plot.draw(
                 &(EmptyElement::at(t.at) + Text::new(t.text.clone(), t.off, t.style.clone())),
