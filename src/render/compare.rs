@@ -151,7 +151,14 @@ fn draw_header<DB: DrawingBackend>(
         }
         _ => ellipsized(root, &generic, &title, avail),
     };
-    let throw = fit_line(root, &ctx.throw_parts(), 5, &body, avail);
+    // A printed column keeps the throw to one line, as the flight figures do: as many parts
+    // as fit (at least the first two, cut if even they do not).
+    let throw = if ctx.compact() {
+        let line = fit_line(root, &ctx.throw_parts(), 2, &body, avail);
+        ellipsized(root, &line, &body, avail)
+    } else {
+        fit_line(root, &ctx.throw_parts(), 5, &body, avail)
+    };
     let ends = |side: &FlownSide, words: fn(&crate::sim::Return) -> String| {
         let s = &side.flight.summary;
         format!(

@@ -602,6 +602,20 @@ fn colliding_texts(svg: &str) -> Vec<String> {
     out
 }
 
+/// The texts of `svg` whose boxes run past the edge of its view box (cut off on paper).
+fn texts_off_the_page(svg: &str) -> Vec<String> {
+    let view: Vec<f64> = svg_attribute(svg, "viewBox")
+        .split_whitespace()
+        .map(|v| v.parse().expect("a number"))
+        .collect();
+    let (w, h) = (view[2], view[3]);
+    text_boxes(svg)
+        .into_iter()
+        .filter(|t| t.x.0 < -0.5 || t.x.1 > w + 0.5 || t.y.0 < -0.5 || t.y.1 > h + 0.5)
+        .map(|t| format!("`{}` ({:.0}…{:.0} of {w:.0} across)", t.text, t.x.0, t.x.1))
+        .collect()
+}
+
 #[test]
 fn no_figure_draws_a_text_over_another() {
     // Every flight figure of the three built-ins (and hex6 with the wake, whose angles and
@@ -644,6 +658,15 @@ fn no_figure_draws_a_text_over_another() {
             };
             svgs.push(("compare".to_string(), compare.svg(&options).expect("draws")));
             for (figure, svg) in &svgs {
+                let off = texts_off_the_page(svg);
+                if !off.is_empty() {
+                    failures.push(format!(
+                        "{name} {figure} at {}×{}, off the page: {}",
+                        options.width_px,
+                        options.height_px,
+                        off.join("; ")
+                    ));
+                }
                 let found = colliding_texts(svg);
                 if !found.is_empty() {
                     failures.push(format!(
@@ -659,7 +682,7 @@ fn no_figure_draws_a_text_over_another() {
     }
     assert!(
         failures.is_empty(),
-        "texts drawn over each other:\n{}",
+        "texts drawn over each other or off the page:\n{}",
         failures.join("\n")
     );
     assert!(checked > 500, "only {checked} texts measured");
@@ -667,6 +690,16 @@ fn no_figure_draws_a_text_over_another() {
 
 #[test]
 fn the_label_check_sees_two_texts_on_one_spot() {
+    // A text that runs past the right edge is off the page; one inside is not.
+    let page = |x: u32| {
+        format!(
+            r#"<svg width="3.4in" height="1in" viewBox="0 0 1000 300"><text x="{x}" y="100" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">wind 2.0 m/s</text></svg>"#
+        )
+    };
+    let off = texts_off_the_page(&page(900));
+    assert_eq!(off.len(), 1, "{off:?}");
+    assert!(off[0].starts_with("`wind 2.0 m/s`"), "{off:?}");
+    assert!(texts_off_the_page(&page(100)).is_empty());
     let svg = r#"<svg><text x="100" y="100" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">landing</text><text x="120" y="110" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">catch</text><text x="100" y="400" dy="0.76em" text-anchor="start" font-family="sans-serif" font-size="40">range</text></svg>"#;
     let found = colliding_texts(svg);
     assert_eq!(found.len(), 1, "{found:?}");
