@@ -103,6 +103,9 @@ fn rigid(c: &mut Criterion) {
     c.bench_function("loads at the instant, 11 elements", |b| {
         b.iter(|| table.loads(black_box(&v), black_box(&w), 1.2))
     });
+    c.bench_function("loads at the instant in lanes, 11 elements", |b| {
+        b.iter(|| table.loads_in_lanes(black_box(&v), black_box(&w), 1.2, None))
+    });
 }
 
 criterion_group!(benches, flights, rigid);

@@ -16,11 +16,13 @@
 //! This file is the face: `mod` lines and `pub use`. The rooms run one way: `averaged` (the
 //! phase table) → `lanes` (the element loop) → `simd` (its intrinsics) → `block` (four
 //! elements' data, the law branch-free) → `section` (the law for one element, shared by both
-//! models); `instant` (the rigid model's loads) → `section`; `loads` and `inflow` (the arm wake)
+//! models); `instant` (the rigid model's loads) → `body_lanes` (its kernel four elements at a time) →
+//! `block`, `section`; `loads` and `inflow` (the arm wake)
 //! below them.
 
 mod averaged;
 mod block;
+mod body_lanes;
 pub mod inflow;
 mod instant;
 mod lanes;

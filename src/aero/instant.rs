@@ -4,6 +4,7 @@
 
 use nalgebra::Vector3;
 
+use super::body_lanes::BodyLanes;
 use super::inflow::InducedFlow;
 use super::loads::Loads;
 use super::section::PhaseElement;
@@ -14,17 +15,21 @@ use crate::design::Boomerang;
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyTable {
     elements: Vec<PhaseElement>,
+    /// The same elements in blocks of four, for [`BodyTable::loads_in_lanes`].
+    lanes: BodyLanes,
 }
 
 impl BodyTable {
     /// The elements of `boomerang` in its body frame.
     pub fn new(boomerang: &Boomerang) -> BodyTable {
+        let elements: Vec<PhaseElement> = boomerang
+            .elements
+            .iter()
+            .map(|e| PhaseElement::new(e, 0.0))
+            .collect();
         BodyTable {
-            elements: boomerang
-                .elements
-                .iter()
-                .map(|e| PhaseElement::new(e, 0.0))
-                .collect(),
+            lanes: BodyLanes::new(&elements),
+            elements,
         }
     }
 
@@ -81,5 +86,20 @@ impl BodyTable {
             }
         }
         Loads { force, torque }
+    }
+
+    /// [`BodyTable::loads`] (with `induced`, [`BodyTable::loads_in_wake`]) four elements at a
+    /// time: the same law and the same sums up to rounding (each element force as `a n̂ + b u`,
+    /// the sums lane by lane), about twice as fast. The adaptive step's kernel; the fixed step
+    /// keeps the scalar one, bit for bit.
+    pub fn loads_in_lanes(
+        &self,
+        relative: &Vector3<f64>,
+        angular_velocity: &Vector3<f64>,
+        air_density_kg_m3: f64,
+        induced: Option<&InducedFlow>,
+    ) -> Loads {
+        self.lanes
+            .loads(relative, angular_velocity, air_density_kg_m3, induced)
     }
 }

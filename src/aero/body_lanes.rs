@@ -1,0 +1,310 @@
+//! The rigid model's loads at the instant four elements at a time ([`BodyLanes`]): the section
+//! law branch-free over a block of elements, as the phase-averaged kernel has it (`block`), so
+//! that the compiler keeps the four elements in one AVX2 register (the entry point is compiled
+//! for AVX2 where the processor has it, and the same IEEE operations, with no fused multiply-add,
+//! where it has not: the same numbers on every machine). It is the adaptive step's kernel: it
+//! rounds differently from [`super::BodyTable::loads`] element by element (the force as `a n̂ +
+//! b u`), so the fixed step, which must stay bit for bit, keeps the scalar one.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+use super::block::LANES;
+use super::inflow::InducedFlow;
+use super::loads::Loads;
+use super::section::{NO_FLOW, PhaseElement, atan2_right_half, saw_branchless};
+
+/// Four elements' body-frame data, field by field (one register a field). The last block is
+/// padded with empty elements (zero axes: no flow, no load).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct BodyBlock {
+    r: [[f64; LANES]; 3],
+    n: [[f64; LANES]; 3],
+    c: [[f64; LANES]; 3],
+    s: [[f64; LANES]; 3],
+    ac: [[f64; LANES]; 3],
+    area: [f64; LANES],
+    alpha_fwd: [f64; LANES],
+    alpha_bwd: [f64; LANES],
+    stall: [f64; LANES],
+    drag_c: [f64; LANES],
+    drag_s: [f64; LANES],
+    k: [f64; LANES],
+}
+
+/// The body's elements in blocks of four, for the adaptive step's loads.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(super) struct BodyLanes {
+    blocks: Vec<BodyBlock>,
+}
+
+/// The flow a call shares by all elements: v = Rᵀ(V − W), Ω, ρ and the wake's ν and gradient.
+#[derive(Clone, Copy)]
+struct Flow {
+    v: [f64; 3],
+    w: [f64; 3],
+    rho: f64,
+    nu: f64,
+    g: [f64; 2],
+}
+
+impl BodyLanes {
+    pub(super) fn new(elements: &[PhaseElement]) -> BodyLanes {
+        let blocks = elements
+            .chunks(LANES)
+            .map(|chunk| {
+                let mut b = BodyBlock::default();
+                for (j, e) in chunk.iter().enumerate() {
+                    let set = |dst: &mut [[f64; LANES]; 3], v: Vector3<f64>| {
+                        for (d, x) in dst.iter_mut().zip(v.iter()) {
+                            d[j] = *x;
+                        }
+                    };
+                    set(&mut b.r, e.position);
+                    set(&mut b.n, e.normal);
+                    set(&mut b.c, e.chord_axis);
+                    set(&mut b.s, e.span_axis);
+                    set(&mut b.ac, e.aero_centre);
+                    b.area[j] = e.area_m2;
+                    b.alpha_fwd[j] = e.section.alpha_s_forward_rad;
+                    b.alpha_bwd[j] = e.section.alpha_s_backward_rad;
+                    b.stall[j] = e.section.stall_rad;
+                    b.drag_c[j] = e.section.drag_chordwise;
+                    b.drag_s[j] = e.section.drag_spanwise;
+                    b.k[j] = e.section.spanwise_lift;
+                }
+                b
+            })
+            .collect();
+        BodyLanes { blocks }
+    }
+
+    /// The loads of [`super::BodyTable::loads`] (with `induced`, of `loads_in_wake`), up to
+    /// rounding.
+    pub(super) fn loads(
+        &self,
+        relative: &Vector3<f64>,
+        angular_velocity: &Vector3<f64>,
+        air_density_kg_m3: f64,
+        induced: Option<&InducedFlow>,
+    ) -> Loads {
+        let flow = Flow {
+            v: [relative.x, relative.y, relative.z],
+            w: [angular_velocity.x, angular_velocity.y, angular_velocity.z],
+            rho: air_density_kg_m3,
+            nu: induced.map_or(0.0, |i| i.axial_m_s),
+            g: induced.map_or([0.0; 2], |i| i.gradient_per_s),
+        };
+        let wake = induced.is_some();
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has just been seen to support AVX2.
+            let sums = unsafe {
+                if wake {
+                    sums_avx2::<true>(&self.blocks, &flow)
+                } else {
+                    sums_avx2::<false>(&self.blocks, &flow)
+                }
+            };
+            return finish(&sums);
+        }
+        finish(&if wake {
+            sums::<true>(&self.blocks, &flow)
+        } else {
+            sums::<false>(&self.blocks, &flow)
+        })
+    }
+}
+
+/// [`sums`] compiled for AVX2.
+///
+/// # Safety
+/// The processor must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn sums_avx2<const WAKE: bool>(blocks: &[BodyBlock], flow: &Flow) -> [[f64; LANES]; 6] {
+    sums::<WAKE>(blocks, flow)
+}
+
+/// Σ f and Σ r_ac × f lane by lane (force x, y, z, torque x, y, z), over the blocks in order.
+#[inline(always)]
+fn sums<const WAKE: bool>(blocks: &[BodyBlock], flow: &Flow) -> [[f64; LANES]; 6] {
+    let mut acc = [[0.0; LANES]; 6];
+    for b in blocks {
+        let f = forces::<WAKE>(b, flow);
+        for j in 0..LANES {
+            let (fx, fy, fz) = (f[0][j], f[1][j], f[2][j]);
+            let (ax, ay, az) = (b.ac[0][j], b.ac[1][j], b.ac[2][j]);
+            acc[0][j] += fx;
+            acc[1][j] += fy;
+            acc[2][j] += fz;
+            acc[3][j] += ay * fz - az * fy;
+            acc[4][j] += az * fx - ax * fz;
+            acc[5][j] += ax * fy - ay * fx;
+        }
+    }
+    acc
+}
+
+/// The lanes added in a fixed order.
+#[inline(always)]
+fn finish(acc: &[[f64; LANES]; 6]) -> Loads {
+    let sum = |x: &[f64; LANES]| (x[0] + x[1]) + (x[2] + x[3]);
+    Loads {
+        force: Vector3::new(sum(&acc[0]), sum(&acc[1]), sum(&acc[2])),
+        torque: Vector3::new(sum(&acc[3]), sum(&acc[4]), sum(&acc[5])),
+    }
+}
+
+/// The element forces of one block, `a n̂ + b u` (see `Block::coefficients`, the same law with
+/// u = v + Ω × r, and with `WAKE` u_z + ν + g·r).
+#[inline(always)]
+fn forces<const WAKE: bool>(b: &BodyBlock, flow: &Flow) -> [[f64; LANES]; 3] {
+    let [vx, vy, vz] = flow.v;
+    let [wx, wy, wz] = flow.w;
+    let mut out = [[0.0; LANES]; 3];
+    for j in 0..LANES {
+        let (rx, ry, rz) = (b.r[0][j], b.r[1][j], b.r[2][j]);
+        let ux = vx + (wy * rz - wz * ry);
+        let uy = vy + (wz * rx - wx * rz);
+        let uz = vz + (wx * ry - wy * rx);
+        let uz = if WAKE {
+            uz + (flow.nu + (flow.g[0] * rx + flow.g[1] * ry))
+        } else {
+            uz
+        };
+        let dot = |e: &[[f64; LANES]; 3]| ux * e[0][j] + uy * e[1][j] + uz * e[2][j];
+        let u_n = dot(&b.n);
+        let u_c = dot(&b.c);
+        let u_s = dot(&b.s);
+        let u2 = ux * ux + uy * uy + uz * uz;
+        let up2 = u_c * u_c + u_s * u_s;
+        // No flow, no load: substitute harmless values and zero the result.
+        let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
+        let u2 = if flowing { u2 } else { 1.0 };
+        let up2 = if flowing { up2 } else { 1.0 };
+        let u_p = up2.sqrt();
+        let speed = u2.sqrt();
+        let inv = 1.0 / (u_p * speed);
+        let (inv_up, inv_speed) = (speed * inv, u_p * inv);
+        // α_s by the edge that goes first, as a bitwise blend (see `Block::coefficients`).
+        let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
+        let alpha_s = f64::from_bits(
+            (b.alpha_fwd[j].to_bits() & forward_mask) | (b.alpha_bwd[j].to_bits() & !forward_mask),
+        );
+        let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
+        let inv_up2 = inv_up * inv_up;
+        let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
+        let q = flow.rho * u2 * b.area[j];
+        let lift = PI * q * saw_branchless(alpha, b.stall[j]) * (cos2 + b.k[j] * sin2);
+        let drag = q * (b.drag_c[j] * cos2 + b.drag_s[j] * sin2);
+        let a = lift * speed * inv_up;
+        let bb = -(lift * u_n * inv_up + drag) * inv_speed;
+        let a = if flowing { a } else { 0.0 };
+        let bb = if flowing { bb } else { 0.0 };
+        out[0][j] = a * b.n[0][j] + bb * ux;
+        out[1][j] = a * b.n[1][j] + bb * uy;
+        out[2][j] = a * b.n[2][j] + bb * uz;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::BodyTable;
+
+    /// Flows at the instant: still air, along the spin axis, forward flight with a wobble, a
+    /// negative spin and a violent one, with and without a wake.
+    fn flows() -> Vec<(Vector3<f64>, Vector3<f64>, Option<InducedFlow>)> {
+        let mut out = vec![
+            (Vector3::zeros(), Vector3::zeros(), None),
+            (Vector3::zeros(), Vector3::new(0.0, 0.0, 50.0), None),
+            (Vector3::new(0.0, 0.0, -3.0), Vector3::zeros(), None),
+            (
+                Vector3::new(-15.0, 0.0, 0.0),
+                Vector3::new(0.0, 0.0, -120.0),
+                None,
+            ),
+            (
+                Vector3::new(3e3, -2e3, 1e3),
+                Vector3::new(40.0, -30.0, 4e3),
+                None,
+            ),
+        ];
+        for k in 0..60 {
+            let t = k as f64 * 0.37;
+            let v = Vector3::new(-12.0 * t.cos(), 3.0 * t.sin(), -2.0 + 0.1 * k as f64);
+            let w = Vector3::new(3.0 * t.sin(), -2.0 * t.cos(), 100.0 + k as f64);
+            let induced = (k % 2 == 1).then(|| InducedFlow {
+                axial_m_s: 0.8 * t.cos(),
+                gradient_per_s: [9.0 * t.sin(), -4.0 * t.cos()],
+            });
+            out.push((v, w, induced));
+        }
+        out
+    }
+
+    /// Four elements at a time, the loads are those of the element-by-element sums (with and
+    /// without the wake) to rounding, for designs whose last block is full and part empty.
+    #[test]
+    fn loads_in_lanes_are_the_element_loads_to_rounding() {
+        for name in ["classic2d", "tri3", "hex6"] {
+            let design = crate::design::Design::builtin(name).unwrap();
+            let table = BodyTable::new(&design.boomerang());
+            for (v, w, induced) in flows() {
+                let lanes = table.loads_in_lanes(&v, &w, 1.2, induced.as_ref());
+                let one_by_one = match &induced {
+                    Some(i) => table.loads_in_wake(&v, &w, 1.2, i),
+                    None => table.loads(&v, &w, 1.2),
+                };
+                let scale = one_by_one.force.norm() + one_by_one.torque.norm() + 1e-12;
+                assert!(
+                    (lanes.force - one_by_one.force).norm() <= 1e-12 * scale
+                        && (lanes.torque - one_by_one.torque).norm() <= 1e-12 * scale,
+                    "{name}, v {v:?}, Ω {w:?}: {lanes:?} vs {one_by_one:?}"
+                );
+            }
+        }
+    }
+
+    /// The build for AVX2 and the plain one give the same bits.
+    #[test]
+    fn the_avx2_build_gives_the_same_bits() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            for name in ["classic2d", "tri3", "hex6"] {
+                let design = crate::design::Design::builtin(name).unwrap();
+                let elements: Vec<PhaseElement> = design
+                    .boomerang()
+                    .elements
+                    .iter()
+                    .map(|e| PhaseElement::new(e, 0.0))
+                    .collect();
+                let lanes = BodyLanes::new(&elements);
+                for (v, w, induced) in flows() {
+                    let flow = Flow {
+                        v: [v.x, v.y, v.z],
+                        w: [w.x, w.y, w.z],
+                        rho: 1.2,
+                        nu: induced.map_or(0.0, |i| i.axial_m_s),
+                        g: induced.map_or([0.0; 2], |i| i.gradient_per_s),
+                    };
+                    let bits = |x: [[f64; LANES]; 6]| x.map(|r| r.map(f64::to_bits));
+                    // SAFETY: just checked.
+                    let (plain, avx2) = if induced.is_some() {
+                        (sums::<true>(&lanes.blocks, &flow), unsafe {
+                            sums_avx2::<true>(&lanes.blocks, &flow)
+                        })
+                    } else {
+                        (sums::<false>(&lanes.blocks, &flow), unsafe {
+                            sums_avx2::<false>(&lanes.blocks, &flow)
+                        })
+                    };
+                    assert_eq!(bits(plain), bits(avx2), "{name}, v {v:?}, Ω {w:?}");
+                }
+            }
+        }
+    }
+}
