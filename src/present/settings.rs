@@ -69,7 +69,7 @@ pub fn rigid_step_words(c: &SimConfig) -> String {
 /// tolerance, and its tested agreement with section 10's fixed step.
 fn adaptive_step_words() -> String {
     format!(
-        "adaptive step: Dormand–Prince 5(4) at tolerance {}, tested within 1 mm of RK4 at Δt {} s",
+        "adaptive step: Bogacki–Shampine 3(2) at tolerance {}, tested within 1 mm of RK4 at Δt {} s",
         fmt_num(adaptive::TOLERANCE),
         rigid::DEFAULT_DT_S
     )

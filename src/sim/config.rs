@@ -182,8 +182,8 @@ pub enum RigidStep {
     /// Classic RK4 at the fixed step `dt_s`, exactly as section 10 writes it: what `--dt` gives.
     #[default]
     Fixed,
-    /// Dormand and Prince's embedded Runge–Kutta pair 5(4) with error control, its step chosen
-    /// as the flight goes and its samples on the same 0.01 s grid by the pair's dense output
+    /// Bogacki and Shampine's embedded Runge–Kutta pair 3(2) with error control, its step chosen
+    /// as the flight goes and its samples on the same 0.01 s grid by each step's interpolant
     /// ([`crate::sim::rigid::adaptive`]); `dt_s` is not used. The rigid model's default
     /// ([`SimConfig::rigid`]).
     Adaptive,

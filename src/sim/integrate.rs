@@ -142,6 +142,130 @@ where
     }
 }
 
+/// An embedded Runge–Kutta pair's step, as the adaptive loop uses it: the solution at the step's
+/// end, the embedded lower-order one (their difference is the error estimate), the state anywhere
+/// in the step, and the derivative at the end (the next step's first stage).
+pub trait EmbeddedStep<S: Integrable>: Sized {
+    /// Derivative evaluations a step, the first stage being the last step's last.
+    const EVALUATIONS: usize;
+    /// The embedded solution's order q: the step-size control's exponent is 1/(q + 1).
+    const EMBEDDED_ORDER: u32;
+    /// Takes one step of `h` from `s`, whose derivative `k1` is known, with the derivative `f`.
+    fn take(s: &S, k1: S::Derivative, h: f64, f: impl FnMut(&S) -> S::Derivative) -> Self;
+    /// The state at the step's start.
+    fn start(&self) -> &S;
+    /// The state at its end.
+    fn end(&self) -> &S;
+    /// The embedded lower-order state at its end.
+    fn embedded(&self) -> &S;
+    /// The state at `θ h` into the step (0 ≤ θ ≤ 1).
+    fn at(&self, theta: f64) -> S;
+    /// The derivative at the end.
+    fn end_derivative(&self) -> S::Derivative;
+}
+
+impl<S> EmbeddedStep<S> for Dp54Step<S>
+where
+    S: Integrable + Clone,
+    S::Derivative: Copy,
+{
+    const EVALUATIONS: usize = 6;
+    const EMBEDDED_ORDER: u32 = 4;
+    fn take(s: &S, k1: S::Derivative, h: f64, f: impl FnMut(&S) -> S::Derivative) -> Self {
+        Dp54Step::new(s, k1, h, f)
+    }
+    fn start(&self) -> &S {
+        &self.start
+    }
+    fn end(&self) -> &S {
+        &self.end
+    }
+    fn embedded(&self) -> &S {
+        &self.embedded
+    }
+    fn at(&self, theta: f64) -> S {
+        Dp54Step::at(self, theta)
+    }
+    fn end_derivative(&self) -> S::Derivative {
+        self.stages[6]
+    }
+}
+
+/// Bogacki and Shampine's stage weights (row 4 is the third-order solution's b).
+const BS_A: [&[f64]; 3] = [
+    &[1.0 / 2.0],
+    &[0.0, 3.0 / 4.0],
+    &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0],
+];
+/// The embedded second-order solution's weights.
+const BS_EMBEDDED: [f64; 4] = [7.0 / 24.0, 1.0 / 4.0, 1.0 / 3.0, 1.0 / 8.0];
+
+/// One step of Bogacki and Shampine's embedded pair 3(2) (MATLAB's `ode23`, scipy's `RK23`):
+/// the third-order solution, the embedded second-order one, and the four stages, whose last is
+/// the derivative at the end (three derivative evaluations a step); the state within the step by
+/// the cubic Hermite interpolant of the ends and their derivatives (third order).
+#[derive(Debug, Clone)]
+pub struct Bs32Step<S: Integrable> {
+    /// The state at the step's start.
+    pub start: S,
+    /// The third-order state at its end.
+    pub end: S,
+    /// The embedded second-order state at its end.
+    pub embedded: S,
+    /// The step (s).
+    pub h: f64,
+    /// The stages k1 … k4; k4 is the derivative at `end`.
+    pub stages: [S::Derivative; 4],
+}
+
+impl<S> EmbeddedStep<S> for Bs32Step<S>
+where
+    S: Integrable + Clone,
+    S::Derivative: Copy,
+{
+    const EVALUATIONS: usize = 3;
+    const EMBEDDED_ORDER: u32 = 2;
+    fn take(s: &S, k1: S::Derivative, h: f64, mut f: impl FnMut(&S) -> S::Derivative) -> Self {
+        let mut stages = [k1; 4];
+        let mut end = s.clone();
+        for (i, a) in BS_A.iter().enumerate() {
+            end = combined(s, h, a, &stages[..=i]);
+            stages[i + 1] = f(&end);
+        }
+        Bs32Step {
+            start: s.clone(),
+            embedded: combined(s, h, &BS_EMBEDDED, &stages),
+            end,
+            h,
+            stages,
+        }
+    }
+    fn start(&self) -> &S {
+        &self.start
+    }
+    fn end(&self) -> &S {
+        &self.end
+    }
+    fn embedded(&self) -> &S {
+        &self.embedded
+    }
+    fn at(&self, theta: f64) -> S {
+        let b = BS_A[2];
+        let (t2, t3) = (theta * theta, theta * theta * theta);
+        let ends = 3.0 * t2 - 2.0 * t3;
+        let mut weights = [0.0; 4];
+        for (j, w) in weights.iter_mut().enumerate() {
+            *w = ends * b.get(j).copied().unwrap_or(0.0);
+        }
+        weights[0] += t3 - 2.0 * t2 + theta;
+        weights[3] += t3 - t2;
+        combined(&self.start, self.h, &weights, &self.stages)
+    }
+    fn end_derivative(&self) -> S::Derivative {
+        self.stages[3]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -214,5 +338,55 @@ mod tests {
         assert!((a.0 / b.0).log2() > 5.5, "end: {} then {}", a.0, b.0);
         assert!((a.1 / b.1).log2() > 4.5, "estimate: {} then {}", a.1, b.1);
         assert!((a.2 / b.2).log2() > 4.5, "dense: {} then {}", a.2, b.2);
+    }
+
+    #[test]
+    fn bogacki_shampine_is_exact_for_cubics_and_its_interpolant_too() {
+        // y' = 3t² (y = t³): within the pair's third order, and the cubic Hermite interpolant
+        // of exact ends and slopes is exact.
+        let f = |p: &Point| Point {
+            t: 1.0,
+            y: 3.0 * p.t * p.t,
+        };
+        let start = Point { t: 0.5, y: 0.125 };
+        let h = 0.7;
+        let step = Bs32Step::take(&start, f(&start), h, f);
+        let exact = |t: f64| t.powi(3);
+        assert!((step.end.y - exact(1.2)).abs() < 1e-14, "{:?}", step.end);
+        // The embedded second-order solution is not exact: the estimate is not zero.
+        assert!((step.end.y - step.embedded.y).abs() > 1e-3);
+        for theta in [0.0, 0.1, 0.37, 0.5, 0.81, 1.0] {
+            let p = EmbeddedStep::at(&step, theta);
+            let t = 0.5 + theta * h;
+            assert!((p.t - t).abs() < 1e-15, "{theta}: t {}", p.t);
+            assert!(
+                (p.y - exact(t)).abs() < 1e-14,
+                "{theta}: {} vs {}",
+                p.y,
+                exact(t)
+            );
+        }
+        // The last stage is the derivative at the end (the next step's first).
+        assert!((step.end_derivative().y - 3.0 * 1.2f64.powi(2)).abs() < 1e-13);
+    }
+
+    #[test]
+    fn bogacki_shampine_errors_fall_at_their_orders() {
+        // y' = y from y(0) = 1: the step's error falls as h⁴ (third order), the embedded
+        // estimate as h³, and the interpolant's error mid-step as h⁴.
+        let f = |p: &Point| Point { t: 1.0, y: p.y };
+        let start = Point { t: 0.0, y: 1.0 };
+        let errors = |h: f64| {
+            let s = Bs32Step::take(&start, f(&start), h, f);
+            (
+                (s.end.y - h.exp()).abs(),
+                (s.end.y - s.embedded.y).abs(),
+                (EmbeddedStep::at(&s, 0.5).y - (h / 2.0).exp()).abs(),
+            )
+        };
+        let (a, b) = (errors(0.2), errors(0.1));
+        assert!((a.0 / b.0).log2() > 3.5, "end: {} then {}", a.0, b.0);
+        assert!((a.1 / b.1).log2() > 2.5, "estimate: {} then {}", a.1, b.1);
+        assert!((a.2 / b.2).log2() > 3.5, "dense: {} then {}", a.2, b.2);
     }
 }

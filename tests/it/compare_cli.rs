@@ -34,7 +34,7 @@ fn compare_prints_both_summaries_and_the_separation() {
     let text = stdout_of(&["compare", "--design", "classic2d"]);
     for needle in [
         "hess     coarse (Δt 0.01 s",
-        "rigid    rigid body (adaptive step: Dormand–Prince 5(4)",
+        "rigid    rigid body (adaptive step: Bogacki–Shampine 3(2)",
         "Hess",
         "rigid body",
         "flight time      8.72 s (landed)",

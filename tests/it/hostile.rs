@@ -163,7 +163,7 @@ fn the_model_line_says_what_applies_to_each_integrator() {
     );
     let adaptive = model_line(&["simulate", "--model", "rigid"]);
     assert!(
-        adaptive.contains("rigid body (adaptive step: Dormand–Prince 5(4) at tolerance 5e-7, tested within 1 mm of RK4 at Δt 0.0001 s; loads at the instant)"),
+        adaptive.contains("rigid body (adaptive step: Bogacki–Shampine 3(2) at tolerance 2.5e-6, tested within 1 mm of RK4 at Δt 0.0001 s; loads at the instant)"),
         "{adaptive}"
     );
 }
@@ -309,7 +309,7 @@ fn the_rigid_models_work_is_bounded_as_documented() {
     let err = stderr(&o);
     assert!(
         err.contains(
-            "2.65e8 element-load evaluations (2006 elements × up to 39997 stages of the adaptive step"
+            "2.65e8 element-load evaluations (2006 elements × up to 40000 stages of the adaptive step"
         ),
         "{err}"
     );

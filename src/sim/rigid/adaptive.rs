@@ -1,26 +1,39 @@
 //! The rigid-body flight at an adaptive step, the rigid model's default
-//! ([`RigidStep::Adaptive`]): Dormand and Prince's embedded pair
-//! 5(4) ([`Dp54Step`]) with error control on every state (X, V, q, Ω and the arm wake's ν), its
-//! samples on the fixed-step flight's 0.01 s grid by the pair's dense output, and the landing and
-//! the spin's fall to 1 Hz found on that output where they happen within a step.
+//! ([`RigidStep::Adaptive`]): Bogacki and Shampine's embedded pair 3(2) ([`Bs32Step`], [`Pair`])
+//! with error control on every state (X, V, q, Ω and the arm wake's ν), its samples on the
+//! fixed-step flight's 0.01 s grid by the cubic Hermite interpolant of each step, the landing and
+//! the spin's fall to 1 Hz found on that interpolant where they happen within a step, and the
+//! loads summed four elements at a time ([`crate::aero::BodyTable::loads_in_lanes`]).
 //!
-//! **What it guarantees.** Each step's error estimate, component by component, is at most
-//! [`TOLERANCE`] × (1 + the component's size) in its own units (m, m/s, the unit quaternion,
-//! rad/s); a step that misses is taken again, shorter. No step is longer than
-//! 1/[`MIN_STEPS_PER_REVOLUTION`] of a revolution at the current spin, so the steps follow the
-//! rotation that drives the loads. With this tolerance the whole flight stays within 1 mm of
-//! section 10's fixed-step RK4 at Δt 1e-4 s: `tests/it/rigid_adaptive.rs` checks it for the
-//! built-in designs and a `design new` plan form, with and without the arm wake. `--dt` flies the
-//! fixed step instead (`super::integrate`); the tolerance does not apply there.
+//! **What it guarantees.** Each step's error estimate (the third-order solution minus the
+//! embedded second-order one), component by component, is at most [`TOLERANCE`] × (1 + the
+//! component's size) in its own units (m, m/s, the unit quaternion, rad/s; ν: [`INFLOW_TOLERANCE`]);
+//! a step that misses is taken again, shorter. No step is longer than
+//! 1/[`MIN_STEPS_PER_REVOLUTION`] of a revolution at the current spin. That bounds each step's
+//! estimated error, not the flight's: how far a whole flight strays from section 10's fixed-step
+//! RK4 at Δt 1e-4 s depends on how much the flight amplifies a small error. Tested
+//! (`tests/it/rigid_adaptive.rs`): within 1 mm — at most 0.43 mm — for the built-in designs, a
+//! `design new` plan form and twenty throws of other spins, speeds, winds, stand-ups and release
+//! phases, each with and without the arm wake. Not within 1 mm for every throw: one throw of the
+//! test (hex6 at 14 Hz, 20 m/s, wind 2.5 m/s, 50°, release phase 170°, without the wake)
+//! doubles any small difference every 0.2 s after its first second; RK4 at 1e-4 s moves 0.12 mm
+//! on it when Δt is halved, and the adaptive flight strays by 1 to 10 mm depending only on the
+//! rounding of the loads (checked within 2 cm). `--dt` flies the fixed step instead
+//! (`super::integrate`); the tolerance does not apply there.
 //!
-//! **Why the tolerance is tight for a fifth-order pair.** The section law is not smooth in the
-//! spin phase: lift turns at the stall angle and at twice it, and the angle of attack jumps where
-//! an element's air comes from behind (PHYSICS.md section 3). A step across such a place errs in
-//! proportion to the step, not to its fifth power, so the pair's estimate misjudges it: a quarter
-//! to a third of the steps tried are taken again, the fixed step's own error falls only as Δt², and a
-//! flight's distance from the fixed step does not fall steadily with the tolerance (at 1e-6 one
-//! throw of the test strayed 1.3 mm, at 7e-7 another 1.1 mm). At 5e-7 with the
-//! proportional–integral control every flight of the test stays within 0.65 mm.
+//! **Why a third-order pair.** The section law is not smooth in the spin phase: lift turns at the
+//! stall angle and at twice it, and the angle of attack turns where an element's air comes from
+//! behind (PHYSICS.md section 3). A step across such a place errs as the square of the step
+//! whatever the method's order, so over a flight the error falls with how densely the loads are
+//! sampled more than with the order, and a cheap step does as well as an accurate one. What
+//! matters is that the estimate sees those places: this pair's second-order solution errs there
+//! much more than its third-order one. Dormand and Prince's 5(4), the pair before this one,
+//! compares a fifth-order solution with a fourth-order one, both nearly as wrong there, and its
+//! estimate barely sees them. Over 32 of the test's flights at 5e-7 it took 465,000 evaluations
+//! in all, and the farthest flight came 1.06 mm from the fixed step (the amplifying throw 75 mm);
+//! this pair at 5e-6, 502,000 evaluations, 0.72 mm (12 mm); the 5(4) pair ten times tighter,
+//! 1,050,000 evaluations, still 6 mm on that throw. This pair at its 2.5e-6: 632,000, 0.43 mm
+//! (1.6 mm).
 //!
 //! **Its bound.** At most [`step_bound`]'s steps a flight (their derivative evaluations no more
 //! than the fixed step's at Δt 1e-4 s), none shorter than [`MIN_STEP_S`]: a flight that needs
@@ -32,11 +45,12 @@ use super::model::RigidModel;
 use super::state::RigidFlightState;
 use super::step::{SAMPLE_INTERVAL_S, check_state, sample_of};
 pub use super::tolerance::{INFLOW_TOLERANCE, TOLERANCE};
+use crate::dynamics::rigid::RigidState;
 use crate::dynamics::{Dynamics, FlightFrame, Integrable};
 use crate::sim::config::DEFAULT_RIGID_DT_S as DEFAULT_DT_S;
 use crate::sim::config::{RigidStep, SimConfig};
 use crate::sim::error::{DivergenceCause, Remedy, SimError};
-use crate::sim::integrate::Dp54Step;
+use crate::sim::integrate::{Bs32Step, EmbeddedStep};
 use crate::sim::record::{Recorder, StepCount};
 use crate::sim::stop::{MIN_SPEED_M_S, MIN_SPIN_RAD_S, StopReason};
 use crate::throw::Throw;
@@ -49,12 +63,19 @@ pub const MIN_STEPS_PER_REVOLUTION: f64 = 12.0;
 pub const MIN_STEP_S: f64 = 1e-8;
 /// The first step, as a share of a revolution at the release spin (the control lengthens it).
 const FIRST_STEPS_PER_REVOLUTION: f64 = 100.0;
-/// The step-size controller: after a step taken, the next is `h · SAFETY · ratio^(−(1/5 −
-/// 0.75 β)) · last^β` with `last` the previous step taken's ratio (at least 1e-4), the
-/// proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it (β =
-/// [`PI_BETA`]), which damps the step's swings where the loads change abruptly (an element
+/// The embedded pair flown.
+pub type Pair<S> = Bs32Step<S>;
+/// Derivative evaluations a step of [`Pair`] (its first stage is the last step's last).
+const EVALUATIONS_PER_STEP: usize = <Pair<RigidState> as EmbeddedStep<RigidState>>::EVALUATIONS;
+/// The step-size control's exponent, 1/(q + 1) for the pair's embedded order q.
+const EXPONENT: f64 =
+    1.0 / (<Pair<RigidState> as EmbeddedStep<RigidState>>::EMBEDDED_ORDER as f64 + 1.0);
+/// The step-size controller: after a step taken, the next is `h · SAFETY · ratio^(−(k −
+/// 0.75 β)) · last^β` with k = [`EXPONENT`] and `last` the previous step taken's ratio (at least
+/// 1e-4), the proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it
+/// (β = [`PI_BETA`]), which damps the step's swings where the loads change abruptly (an element
 /// entering reverse flow or stall within a step); after a step taken again, `h · SAFETY ·
-/// ratio^(−1/5)`. Each is kept within [`SHRINK_MOST`, `GROW_MOST`] times the last.
+/// ratio^(−k)`. Each is kept within [`SHRINK_MOST`, `GROW_MOST`] times the last.
 const SAFETY: f64 = 0.9;
 /// The integral gain β of the step-size control (DOPRI5's default).
 const PI_BETA: f64 = 0.04;
@@ -68,7 +89,7 @@ const BAND_POINTS_PER_SAMPLE: usize = (SAMPLE_INTERVAL_S / DEFAULT_DT_S + 0.5) a
 pub struct StepBound {
     /// The most steps (tried steps, for the adaptive step: those taken again included).
     pub max_steps: usize,
-    /// Derivative evaluations (passes over the elements) a step: 4 for RK4, 6 for the adaptive
+    /// Derivative evaluations (passes over the elements) a step: 4 for RK4, 3 for the adaptive
     /// pair (its first stage is the last step's last).
     pub evaluations_per_step: usize,
     /// Evaluations besides the steps' (the adaptive pair's first derivative at release).
@@ -99,8 +120,10 @@ pub fn step_bound(config: &SimConfig) -> StepBound {
             min_step_s: config.dt_s,
         },
         RigidStep::Adaptive => StepBound {
-            max_steps: (4.0 * steps_at(DEFAULT_DT_S) / 6.0).floor().max(1.0) as usize,
-            evaluations_per_step: 6,
+            max_steps: (4.0 * steps_at(DEFAULT_DT_S) / EVALUATIONS_PER_STEP as f64)
+                .floor()
+                .max(1.0) as usize,
+            evaluations_per_step: EVALUATIONS_PER_STEP,
             extra_evaluations: 1,
             min_step_s: MIN_STEP_S,
         },
@@ -108,14 +131,15 @@ pub fn step_bound(config: &SimConfig) -> StepBound {
 }
 
 /// Where in `step` (a share θ of it) `g` falls through zero, `g(0) > 0 ≥ g(1)`: by the Illinois
-/// false position on the dense output, to 1e-13 of the step.
-fn crossing<S>(step: &Dp54Step<S>, g: impl Fn(&S) -> f64) -> f64
+/// false position on the step's interpolant, to 1e-13 of the step.
+fn crossing<S, P>(step: &P, g: impl Fn(&S) -> f64) -> f64
 where
     S: Integrable + Clone,
     S::Derivative: Copy,
+    P: EmbeddedStep<S>,
 {
     let (mut a, mut b) = (0.0, 1.0);
-    let (mut ga, mut gb) = (g(&step.start), g(&step.at(1.0)));
+    let (mut ga, mut gb) = (g(step.start()), g(&step.at(1.0)));
     if gb > 0.0 {
         return 1.0;
     }
@@ -198,7 +222,7 @@ where
     let count = |steps: usize, tries: usize| StepCount {
         steps,
         rejected: tries - steps,
-        evaluations: 6 * tries + 1,
+        evaluations: EVALUATIONS_PER_STEP * tries + 1,
     };
     loop {
         let spin = state.body().angular_velocity.z.abs().max(MIN_SPIN_RAD_S);
@@ -223,12 +247,12 @@ where
                 },
             ));
         }
-        let step = Dp54Step::new(&state, k1, h, |s| dynamics.derivative(s));
-        let ratio = step.start.error_ratio(&step.end, &step.embedded);
+        let step = Pair::take(&state, k1, h, |s| dynamics.derivative(s));
+        let ratio = step.start().error_ratio(step.end(), step.embedded());
         if ratio.is_nan() || ratio > 1.0 {
             // Rejected (a non-finite estimate too): again, shorter.
             let factor = if ratio.is_finite() {
-                (SAFETY * ratio.powf(-0.2)).max(SHRINK_MOST)
+                (SAFETY * ratio.powf(-EXPONENT)).max(SHRINK_MOST)
             } else {
                 SHRINK_MOST
             };
@@ -248,7 +272,7 @@ where
         }
         accepted += 1;
         let t_next = if final_step { t_max } else { t + h };
-        let next = step.end;
+        let next = *step.end();
         check_state(&next, model, bound_j_kg).map_err(|c| diverged(accepted, t_next, c))?;
         let next_view = next.body().reported(&next.body().rotation());
         // Where in the step the flight stops, if it does: the earlier of the landing and the
@@ -335,7 +359,7 @@ where
         }
         frame = next_frame;
         state = next;
-        k1 = step.stages[6];
+        k1 = step.end_derivative();
         t = t_next;
         // After a step taken again the next may not grow (Hairer, Nørsett and Wanner II.4).
         let grow_most = if rejected_last { 1.0 } else { GROW_MOST };
@@ -343,7 +367,7 @@ where
         let previous = last_ratio;
         last_ratio = ratio.max(1e-4);
         h *= if ratio > 0.0 {
-            (SAFETY * ratio.powf(-(0.2 - 0.75 * PI_BETA)) * previous.powf(PI_BETA))
+            (SAFETY * ratio.powf(-(EXPONENT - 0.75 * PI_BETA)) * previous.powf(PI_BETA))
                 .clamp(SHRINK_MOST, grow_most)
         } else {
             grow_most

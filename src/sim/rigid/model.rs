@@ -54,6 +54,9 @@ pub struct RigidModel<'a> {
     body: RigidBody,
     wind: Vector3<f64>,
     air_density_kg_m3: f64,
+    /// Whether the loads are summed four elements at a time ([`BodyTable::loads_in_lanes`], the
+    /// adaptive step's kernel) rather than one by one (the fixed step's, bit for bit).
+    in_lanes: bool,
 }
 
 impl<'a> RigidModel<'a> {
@@ -70,6 +73,30 @@ impl<'a> RigidModel<'a> {
             body,
             wind,
             air_density_kg_m3,
+            in_lanes: false,
+        }
+    }
+
+    /// The model with its loads summed four elements at a time (`in_lanes`) or one by one.
+    pub fn with_loads_in_lanes(self, in_lanes: bool) -> RigidModel<'a> {
+        RigidModel { in_lanes, ..self }
+    }
+
+    /// The loads at the relative velocity `relative` and Ω (body components), in the arm
+    /// wake's `induced` flow if given, by the model's kernel.
+    fn loads(
+        &self,
+        relative: &Vector3<f64>,
+        angular_velocity: &Vector3<f64>,
+        induced: Option<&crate::aero::InducedFlow>,
+    ) -> crate::aero::Loads {
+        let rho = self.air_density_kg_m3;
+        match (self.in_lanes, induced) {
+            (true, _) => self
+                .table
+                .loads_in_lanes(relative, angular_velocity, rho, induced),
+            (false, None) => self.table.loads(relative, angular_velocity, rho),
+            (false, Some(i)) => self.table.loads_in_wake(relative, angular_velocity, rho, i),
         }
     }
 
@@ -92,9 +119,7 @@ impl Dynamics for RigidModel<'_> {
     fn derivative(&self, s: &RigidState) -> RigidDerivative {
         let rotation = s.rotation();
         let relative = rotation.transpose() * (s.velocity - self.wind);
-        let loads = self
-            .table
-            .loads(&relative, &s.angular_velocity, self.air_density_kg_m3);
+        let loads = self.loads(&relative, &s.angular_velocity, None);
         derivative(s, &rotation, &loads, &self.body)
     }
 }
@@ -125,11 +150,10 @@ impl Dynamics for RigidWakeModel<'_> {
         let relative = rotation.transpose() * (s.body.velocity - m.wind);
         let oncoming = Oncoming::new(&relative, self.radius_m, m.air_density_kg_m3);
         let nu = s.inflow_m_s;
-        let loads = m.table.loads_in_wake(
+        let loads = m.loads(
             &relative,
             &s.body.angular_velocity,
-            m.air_density_kg_m3,
-            &oncoming.induced(nu),
+            Some(&oncoming.induced(nu)),
         );
         // T_n = F·ẑ: the body force's z_b component.
         let target = oncoming.fixed_point_target(loads.force.z, nu);
