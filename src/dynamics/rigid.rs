@@ -97,6 +97,7 @@ impl RigidState {
 /// The rigid-body equations (PHYSICS.md section 10). `rotation` is [`RigidState::rotation`] of
 /// `state` (passed in because the loads need it too); `loads` are the aerodynamic force and torque
 /// about the COM in **body** components, so `Rᵀ T` is `loads.torque` itself.
+#[inline]
 pub fn derivative(
     state: &RigidState,
     rotation: &Matrix3<f64>,
@@ -120,6 +121,7 @@ impl Integrable for RigidState {
     type Derivative = RigidDerivative;
 
     /// `self + h·d`; q is not renormalized here (only after a whole step).
+    #[inline]
     fn advanced(&self, d: &RigidDerivative, h: f64) -> RigidState {
         RigidState {
             position: self.position + h * d.position,
@@ -175,6 +177,7 @@ pub struct WakeDerivative {
 impl Integrable for WakeState {
     type Derivative = WakeDerivative;
 
+    #[inline]
     fn advanced(&self, d: &WakeDerivative, h: f64) -> WakeState {
         WakeState {
             body: self.body.advanced(&d.body, h),
