@@ -24,7 +24,7 @@ use super::error::DrawResult;
 use super::field::{Ground, circle_label_point, circle_runs, ground_step, thrower_figure};
 use super::legend::{draw_time_key, legend_above, time_key_width};
 use super::lines::{pixel_points, smooth_line, time_coloured_line};
-use super::marks::{Mark, labelled_mark};
+use super::marks::{Mark, labelled_mark, mark_at, mark_radius};
 use super::options::View;
 use super::placement::{LabelBox, Taken, text_at_corner, tick_stride};
 use super::ticks::format_tick;
@@ -168,14 +168,27 @@ pub(super) fn draw<DB: DrawingBackend>(
     let mut fixed = draw_walls(plot, ctx, &ground, far, z_top, z_step)?;
     draw_ground(plot, ctx, &ground, step)?;
     let axis = axis_texts(plot, ctx, &bounds, &ground, near, step)?;
-    let wind = wind_words(
-        plot,
-        ctx,
-        &bounds,
-        &ground,
-        samples,
-        &walls_and(&fixed, &axis),
-    )?;
+    // The wind's words keep off the scales' texts and off the marks (the range, the landing,
+    // the catch), which a small box can bring next to the wind's corner.
+    let r = mark_radius(ctx);
+    let mark_box = |at: (f64, f64, f64)| {
+        let (x, y) = plot.map_coordinate(&at);
+        LabelBox::at((x - r, y - r), (2 * r, 2 * r))
+    };
+    let mut wind_avoids = walls_and(&fixed, &axis);
+    wind_avoids.push(mark_box(p(
+        summary.range_point_m[0],
+        summary.range_point_m[1],
+        summary.range_point_m[2],
+    )));
+    if let Some([lx, ly]) = summary.landing_point_m {
+        wind_avoids.push(mark_box(p(lx, ly, 0.0)));
+    }
+    if let Some(c) = caught(ctx) {
+        let [cx, cy, cz] = c.position_m;
+        wind_avoids.push(mark_box(p(cx, cy, cz)));
+    }
+    let wind = wind_words(plot, ctx, &bounds, &ground, samples, &wind_avoids)?;
     // A scale's number gives way to a name or the wind's words that have nowhere else to go:
     // its neighbours still give the scale.
     let words: Vec<LabelBox> = axis
@@ -278,17 +291,23 @@ pub(super) fn draw<DB: DrawingBackend>(
         &mut avoid,
         &bounds,
     )?;
+    // At a column's width the landing and the catch are marks only: the legend names them, and
+    // their words would cover the path where it comes home.
     if let Some([lx, ly]) = summary.landing_point_m {
         let at = p(lx, ly, 0.0);
-        labelled_mark(
-            plot,
-            ctx,
-            &at,
-            Mark::Landing,
-            "landing",
-            &mut avoid,
-            &bounds,
-        )?;
+        if ctx.compact() {
+            mark_at(plot, ctx, &at, Mark::Landing)?;
+        } else {
+            labelled_mark(
+                plot,
+                ctx,
+                &at,
+                Mark::Landing,
+                "landing",
+                &mut avoid,
+                &bounds,
+            )?;
+        }
     }
     if let Some(c) = caught(ctx) {
         let [cx, cy, cz] = c.position_m;
@@ -298,7 +317,11 @@ pub(super) fn draw<DB: DrawingBackend>(
             ctx.stroke(pal.catch, ctx.hair),
         ))?;
         let at = p(cx, cy, cz);
-        labelled_mark(plot, ctx, &at, Mark::Catch, "catch", &mut avoid, &bounds)?;
+        if ctx.compact() {
+            mark_at(plot, ctx, &at, Mark::Catch)?;
+        } else {
+            labelled_mark(plot, ctx, &at, Mark::Catch, "catch", &mut avoid, &bounds)?;
+        }
     }
     draw_wind(plot, ctx, &ground, samples)?;
     draw_texts(plot, std::slice::from_ref(&wind))?;
@@ -484,7 +507,11 @@ fn draw_circles<DB: DrawingBackend>(
         // Every ring labelled, on the side of the field nearest the viewer's left, or where it
         // first shows going round from there clear of the rings' labels already placed (a small
         // figure draws the 2 m and 4 m rings' labels on one spot); a ring with no clear point
-        // goes unlabelled: the legend names the rings.
+        // goes unlabelled: the legend names the rings. At a column's width none is: the box is
+        // too small for the rings' words beside the marks, and the legend names the rings.
+        if ctx.compact() {
+            continue;
+        }
         let text = format!("{radius:.0} m");
         let (w, h) = plot.estimate_text_size(&text, &small)?;
         let (w, h) = (w as i32, h as i32);
