@@ -736,3 +736,38 @@ fn the_label_check_sees_two_texts_on_one_spot() {
     );
     assert!(colliding_texts(&svg).is_empty());
 }
+
+/// At a column's width the 3-D box is small: the rings' words and the catch's and landing's
+/// labels are left to the legend (on screen they are drawn), and the wind's words keep off the
+/// marks and every other text.
+#[test]
+fn a_column_width_3d_figure_leaves_the_rings_and_marks_to_the_legend() {
+    let flown = Flown::new("classic2d", SimConfig::default());
+    let report = flown.report();
+    // The texts drawn in the box: those from the height scale's name on (the header and the
+    // legend, which names the marks, come first).
+    let in_box = |options: &FigureOptions| -> Vec<String> {
+        let all = texts(
+            &report
+                .figure(Figure::Trajectory3d)
+                .svg(options)
+                .expect("draws"),
+        );
+        let from = all
+            .iter()
+            .position(|t| t == "height (m)")
+            .expect("the height scale");
+        all[from..].to_vec()
+    };
+    let screen = in_box(&FigureOptions::default());
+    let column = in_box(&FigureOptions::printed(COLUMN));
+    for l in ["2 m", "4 m", "catch", "landing"] {
+        assert!(screen.iter().any(|t| t == l), "on screen `{l}`: {screen:?}");
+        assert!(
+            !column.iter().any(|t| t == l),
+            "at a column `{l}`: {column:?}"
+        );
+    }
+    assert!(column.iter().any(|t| t == "wind 1.8 m/s"), "{column:?}");
+    assert!(column.iter().any(|t| t.starts_with("range ")), "{column:?}");
+}
