@@ -2,11 +2,9 @@
 //! them ([`Block::coefficients`]) and the running sums of the element loop ([`Sums`]): the data
 //! the portable kernel and the intrinsics (`simd`) share.
 
-use std::f64::consts::PI;
-
 use nalgebra::Vector3;
 
-use super::section::{NO_FLOW, atan2_right_half, saw_branchless};
+use super::section::{LaneSection, lane_law};
 
 /// Elements per block of the hot loop.
 pub(super) const LANES: usize = 4;
@@ -28,6 +26,12 @@ pub(super) struct Block {
     pub(super) drag_c: [f64; LANES],
     pub(super) drag_s: [f64; LANES],
     pub(super) k: [f64; LANES],
+}
+
+/// Lane `j` of a field of three components.
+#[inline(always)]
+pub(super) fn lane(v: &[[f64; LANES]; 3], j: usize) -> [f64; 3] {
+    [v[0][j], v[1][j], v[2][j]]
 }
 
 /// The sixteen four-lane running sums of the element loop, before their lanes are added.
@@ -70,39 +74,22 @@ impl Block {
             } else {
                 uz
             };
-            let dot = |e: &[[f64; LANES]; 3]| ux * e[0][j] + uy * e[1][j] + uz * e[2][j];
-            let u_n = dot(&self.n);
-            let u_c = dot(&self.c);
-            let u_s = dot(&self.s);
-            let u2 = ux * ux + uy * uy + uz * uz;
-            let up2 = u_c * u_c + u_s * u_s;
-            // No flow, no load: substitute harmless values and zero the result.
-            let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
-            let u2 = if flowing { u2 } else { 1.0 };
-            let up2 = if flowing { up2 } else { 1.0 };
-            let u_p = up2.sqrt();
-            let speed = u2.sqrt();
-            // One division for both 1/u_p and 1/U.
-            let inv = 1.0 / (u_p * speed);
-            let (inv_up, inv_speed) = (speed * inv, u_p * inv);
-            // α_s by the edge that goes first, selected bitwise from both values (a branch-free
-            // blend: a plain `if` here compiles to a per-lane choice of address, not a blend).
-            let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
-            let alpha_s = f64::from_bits(
-                (self.alpha_fwd[j].to_bits() & forward_mask)
-                    | (self.alpha_bwd[j].to_bits() & !forward_mask),
+            let (a, b) = lane_law(
+                [ux, uy, uz],
+                [lane(&self.n, j), lane(&self.c, j), lane(&self.s, j)],
+                LaneSection {
+                    area: self.area[j],
+                    alpha_fwd: self.alpha_fwd[j],
+                    alpha_bwd: self.alpha_bwd[j],
+                    stall: self.stall[j],
+                    drag_c: self.drag_c[j],
+                    drag_s: self.drag_s[j],
+                    k: self.k[j],
+                },
+                rho,
             );
-            // α_m = atan2(−u_n, u_p), u_p > 0.
-            let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
-            let inv_up2 = inv_up * inv_up;
-            let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
-            let q = rho * u2 * self.area[j];
-            let lift = PI * q * saw_branchless(alpha, self.stall[j]) * (cos2 + self.k[j] * sin2);
-            let drag = q * (self.drag_c[j] * cos2 + self.drag_s[j] * sin2);
-            let a = lift * speed * inv_up;
-            let b = -(lift * u_n * inv_up + drag) * inv_speed;
-            a_out[j] = if flowing { a } else { 0.0 };
-            b_out[j] = if flowing { b } else { 0.0 };
+            a_out[j] = a;
+            b_out[j] = b;
         }
         (a_out, b_out, t_out)
     }

@@ -6,14 +6,12 @@
 //! rounds differently from [`super::BodyTable::loads`] element by element (the force as `a n̂ +
 //! b u`), so the fixed step, which must stay bit for bit, keeps the scalar one.
 
-use std::f64::consts::PI;
-
 use nalgebra::Vector3;
 
-use super::block::LANES;
+use super::block::{LANES, lane};
 use super::inflow::InducedFlow;
 use super::loads::Loads;
-use super::section::{NO_FLOW, PhaseElement, atan2_right_half, saw_branchless};
+use super::section::{LaneSection, PhaseElement, lane_law};
 
 /// Four elements' body-frame data, field by field (one register a field). The last block is
 /// padded with empty elements (zero axes: no flow, no load).
@@ -174,35 +172,20 @@ fn forces<const WAKE: bool>(b: &BodyBlock, flow: &Flow) -> [[f64; LANES]; 3] {
         } else {
             uz
         };
-        let dot = |e: &[[f64; LANES]; 3]| ux * e[0][j] + uy * e[1][j] + uz * e[2][j];
-        let u_n = dot(&b.n);
-        let u_c = dot(&b.c);
-        let u_s = dot(&b.s);
-        let u2 = ux * ux + uy * uy + uz * uz;
-        let up2 = u_c * u_c + u_s * u_s;
-        // No flow, no load: substitute harmless values and zero the result.
-        let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
-        let u2 = if flowing { u2 } else { 1.0 };
-        let up2 = if flowing { up2 } else { 1.0 };
-        let u_p = up2.sqrt();
-        let speed = u2.sqrt();
-        let inv = 1.0 / (u_p * speed);
-        let (inv_up, inv_speed) = (speed * inv, u_p * inv);
-        // α_s by the edge that goes first, as a bitwise blend (see `Block::coefficients`).
-        let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
-        let alpha_s = f64::from_bits(
-            (b.alpha_fwd[j].to_bits() & forward_mask) | (b.alpha_bwd[j].to_bits() & !forward_mask),
+        let (a, bb) = lane_law(
+            [ux, uy, uz],
+            [lane(&b.n, j), lane(&b.c, j), lane(&b.s, j)],
+            LaneSection {
+                area: b.area[j],
+                alpha_fwd: b.alpha_fwd[j],
+                alpha_bwd: b.alpha_bwd[j],
+                stall: b.stall[j],
+                drag_c: b.drag_c[j],
+                drag_s: b.drag_s[j],
+                k: b.k[j],
+            },
+            flow.rho,
         );
-        let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
-        let inv_up2 = inv_up * inv_up;
-        let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
-        let q = flow.rho * u2 * b.area[j];
-        let lift = PI * q * saw_branchless(alpha, b.stall[j]) * (cos2 + b.k[j] * sin2);
-        let drag = q * (b.drag_c[j] * cos2 + b.drag_s[j] * sin2);
-        let a = lift * speed * inv_up;
-        let bb = -(lift * u_n * inv_up + drag) * inv_speed;
-        let a = if flowing { a } else { 0.0 };
-        let bb = if flowing { bb } else { 0.0 };
         out[0][j] = a * b.n[0][j] + bb * ux;
         out[1][j] = a * b.n[1][j] + bb * uy;
         out[2][j] = a * b.n[2][j] + bb * uz;

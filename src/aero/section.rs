@@ -136,6 +136,63 @@ impl ElementLoad {
     }
 }
 
+/// One element's section data as the lane kernels read it (one lane of a block).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct LaneSection {
+    pub(super) area: f64,
+    pub(super) alpha_fwd: f64,
+    pub(super) alpha_bwd: f64,
+    pub(super) stall: f64,
+    pub(super) drag_c: f64,
+    pub(super) drag_s: f64,
+    pub(super) k: f64,
+}
+
+/// The section law in the lane kernels' branch-free form (Hess's phase-averaged block and the
+/// rigid model's instant lanes share it): for the flow `u` past an element with normal, chord
+/// and span axes `n`, `c`, `s`, the force `a n̂ + b u` as `(a, b)`, both 0 where there is no
+/// flow. The law of [`PhaseElement::load`], arranged so that four lanes compile to one
+/// register each (it rounds differently from that element-by-element form).
+#[inline(always)]
+pub(super) fn lane_law(
+    [ux, uy, uz]: [f64; 3],
+    [n, c, s]: [[f64; 3]; 3],
+    sec: LaneSection,
+    rho: f64,
+) -> (f64, f64) {
+    let dot = |e: [f64; 3]| ux * e[0] + uy * e[1] + uz * e[2];
+    let u_n = dot(n);
+    let u_c = dot(c);
+    let u_s = dot(s);
+    let u2 = ux * ux + uy * uy + uz * uz;
+    let up2 = u_c * u_c + u_s * u_s;
+    // No flow, no load: substitute harmless values and zero the result.
+    let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
+    let u2 = if flowing { u2 } else { 1.0 };
+    let up2 = if flowing { up2 } else { 1.0 };
+    let u_p = up2.sqrt();
+    let speed = u2.sqrt();
+    // One division for both 1/u_p and 1/U.
+    let inv = 1.0 / (u_p * speed);
+    let (inv_up, inv_speed) = (speed * inv, u_p * inv);
+    // α_s by the edge that goes first, selected bitwise from both values (a branch-free
+    // blend: a plain `if` here compiles to a per-lane choice of address, not a blend).
+    let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
+    let alpha_s = f64::from_bits(
+        (sec.alpha_fwd.to_bits() & forward_mask) | (sec.alpha_bwd.to_bits() & !forward_mask),
+    );
+    // α_m = atan2(−u_n, u_p), u_p > 0.
+    let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
+    let inv_up2 = inv_up * inv_up;
+    let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
+    let q = rho * u2 * sec.area;
+    let lift = PI * q * saw_branchless(alpha, sec.stall) * (cos2 + sec.k * sin2);
+    let drag = q * (sec.drag_c * cos2 + sec.drag_s * sin2);
+    let a = lift * speed * inv_up;
+    let b = -(lift * u_n * inv_up + drag) * inv_speed;
+    (if flowing { a } else { 0.0 }, if flowing { b } else { 0.0 })
+}
+
 /// [`saw`] without branches: `sign(a)·min(|a|, max(2s − |a|, 0))`, the same values.
 #[inline(always)]
 pub(super) fn saw_branchless(a: f64, s: f64) -> f64 {
