@@ -157,6 +157,8 @@ fn finish(acc: &[[f64; LANES]; 6]) -> Loads {
 
 /// The element forces of one block, `a n̂ + b u` (see `Block::coefficients`, the same law with
 /// u = v + Ω × r, and with `WAKE` u_z + ν + g·r).
+// The lane index addresses a dozen fields of the block: the loop the compiler vectorises.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn forces<const WAKE: bool>(b: &BodyBlock, flow: &Flow) -> [[f64; LANES]; 3] {
     let [vx, vy, vz] = flow.v;
