@@ -4,7 +4,7 @@
 
 use nalgebra::Vector3;
 
-use super::section::{LaneSection, lane_law};
+use super::section::{LaneSection, PhaseElement, lane_law};
 
 /// Elements per block of the hot loop.
 pub(super) const LANES: usize = 4;
@@ -19,6 +19,13 @@ pub(super) struct Block {
     pub(super) ac: [[f64; LANES]; 3],
     pub(super) ac_x_n: [[f64; LANES]; 3],
     pub(super) ac_x_q: [[f64; LANES]; 3],
+    pub(super) sections: LaneSections,
+}
+
+/// Four elements' areas and section data, field by field (one register a field): what both
+/// lane kernels read for the section law ([`lane_law`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct LaneSections {
     pub(super) area: [f64; LANES],
     pub(super) alpha_fwd: [f64; LANES],
     pub(super) alpha_bwd: [f64; LANES],
@@ -26,6 +33,33 @@ pub(super) struct Block {
     pub(super) drag_c: [f64; LANES],
     pub(super) drag_s: [f64; LANES],
     pub(super) k: [f64; LANES],
+}
+
+impl LaneSections {
+    /// Lane `j` set to element `e`'s area and section.
+    pub(super) fn set(&mut self, j: usize, e: &PhaseElement) {
+        self.area[j] = e.area_m2;
+        self.alpha_fwd[j] = e.section.alpha_s_forward_rad;
+        self.alpha_bwd[j] = e.section.alpha_s_backward_rad;
+        self.stall[j] = e.section.stall_rad;
+        self.drag_c[j] = e.section.drag_chordwise;
+        self.drag_s[j] = e.section.drag_spanwise;
+        self.k[j] = e.section.spanwise_lift;
+    }
+
+    /// Lane `j`.
+    #[inline(always)]
+    pub(super) fn at(&self, j: usize) -> LaneSection {
+        LaneSection {
+            area: self.area[j],
+            alpha_fwd: self.alpha_fwd[j],
+            alpha_bwd: self.alpha_bwd[j],
+            stall: self.stall[j],
+            drag_c: self.drag_c[j],
+            drag_s: self.drag_s[j],
+            k: self.k[j],
+        }
+    }
 }
 
 /// Lane `j` of a field of three components.
@@ -77,15 +111,7 @@ impl Block {
             let (a, b) = lane_law(
                 [ux, uy, uz],
                 [lane(&self.n, j), lane(&self.c, j), lane(&self.s, j)],
-                LaneSection {
-                    area: self.area[j],
-                    alpha_fwd: self.alpha_fwd[j],
-                    alpha_bwd: self.alpha_bwd[j],
-                    stall: self.stall[j],
-                    drag_c: self.drag_c[j],
-                    drag_s: self.drag_s[j],
-                    k: self.k[j],
-                },
+                self.sections.at(j),
                 rho,
             );
             a_out[j] = a;

@@ -8,10 +8,10 @@
 
 use nalgebra::Vector3;
 
-use super::block::{LANES, lane};
+use super::block::{LANES, LaneSections, lane};
 use super::inflow::InducedFlow;
 use super::loads::Loads;
-use super::section::{LaneSection, PhaseElement, lane_law};
+use super::section::{PhaseElement, lane_law};
 
 /// Four elements' body-frame data, field by field (one register a field). The last block is
 /// padded with empty elements (zero axes: no flow, no load).
@@ -22,13 +22,7 @@ struct BodyBlock {
     c: [[f64; LANES]; 3],
     s: [[f64; LANES]; 3],
     ac: [[f64; LANES]; 3],
-    area: [f64; LANES],
-    alpha_fwd: [f64; LANES],
-    alpha_bwd: [f64; LANES],
-    stall: [f64; LANES],
-    drag_c: [f64; LANES],
-    drag_s: [f64; LANES],
-    k: [f64; LANES],
+    sections: LaneSections,
 }
 
 /// The body's elements in blocks of four, for the adaptive step's loads.
@@ -64,13 +58,7 @@ impl BodyLanes {
                     set(&mut b.c, e.chord_axis);
                     set(&mut b.s, e.span_axis);
                     set(&mut b.ac, e.aero_centre);
-                    b.area[j] = e.area_m2;
-                    b.alpha_fwd[j] = e.section.alpha_s_forward_rad;
-                    b.alpha_bwd[j] = e.section.alpha_s_backward_rad;
-                    b.stall[j] = e.section.stall_rad;
-                    b.drag_c[j] = e.section.drag_chordwise;
-                    b.drag_s[j] = e.section.drag_spanwise;
-                    b.k[j] = e.section.spanwise_lift;
+                    b.sections.set(j, e);
                 }
                 b
             })
@@ -177,15 +165,7 @@ fn forces<const WAKE: bool>(b: &BodyBlock, flow: &Flow) -> [[f64; LANES]; 3] {
         let (a, bb) = lane_law(
             [ux, uy, uz],
             [lane(&b.n, j), lane(&b.c, j), lane(&b.s, j)],
-            LaneSection {
-                area: b.area[j],
-                alpha_fwd: b.alpha_fwd[j],
-                alpha_bwd: b.alpha_bwd[j],
-                stall: b.stall[j],
-                drag_c: b.drag_c[j],
-                drag_s: b.drag_s[j],
-                k: b.k[j],
-            },
+            b.sections.at(j),
             flow.rho,
         );
         out[0][j] = a * b.n[0][j] + bb * ux;

@@ -43,13 +43,7 @@ impl Lanes {
                     set(&mut b.ac, e.aero_centre);
                     set(&mut b.ac_x_n, e.aero_centre.cross(&e.normal));
                     set(&mut b.ac_x_q, e.aero_centre.cross(&e.spin_velocity));
-                    b.area[j] = e.area_m2;
-                    b.alpha_fwd[j] = e.section.alpha_s_forward_rad;
-                    b.alpha_bwd[j] = e.section.alpha_s_backward_rad;
-                    b.stall[j] = e.section.stall_rad;
-                    b.drag_c[j] = e.section.drag_chordwise;
-                    b.drag_s[j] = e.section.drag_spanwise;
-                    b.k[j] = e.section.spanwise_lift;
+                    b.sections.set(j, e);
                 }
                 b
             })

@@ -183,7 +183,11 @@ unsafe fn coefficients<S: Select, const WAKE: bool>(
         let inv_up = mul(speed, inv);
         let inv_speed = mul(u_p, inv);
         let forward = S::ge(u_c, k.zero);
-        let alpha_s = S::pick(forward, load(&b.alpha_fwd), load(&b.alpha_bwd));
+        let alpha_s = S::pick(
+            forward,
+            load(&b.sections.alpha_fwd),
+            load(&b.sections.alpha_bwd),
+        );
         // atan2_right_half(−u_n, u_p).
         let y = _mm256_xor_pd(u_n, k.sign);
         let x = u_p;
@@ -212,18 +216,24 @@ unsafe fn coefficients<S: Select, const WAKE: bool>(
         let inv_up2 = mul(inv_up, inv_up);
         let cos2 = mul(mul(u_c, u_c), inv_up2);
         let sin2 = mul(mul(u_s, u_s), inv_up2);
-        let q = mul(mul(k.rho, u2), load(&b.area));
+        let q = mul(mul(k.rho, u2), load(&b.sections.area));
         // saw_branchless(alpha, stall).
         let am = _mm256_and_pd(alpha, k.abs_mask);
-        let t = _mm256_sub_pd(mul(k.two, load(&b.stall)), am);
+        let t = _mm256_sub_pd(mul(k.two, load(&b.sections.stall)), am);
         let t = _mm256_max_pd(t, k.zero);
         let sv = _mm256_min_pd(am, t);
         let below = S::lt(alpha, k.zero);
         let saw = S::pick(below, _mm256_xor_pd(sv, k.sign), sv);
-        let lift = mul(mul(mul(k.pi, q), saw), add(cos2, mul(load(&b.k), sin2)));
+        let lift = mul(
+            mul(mul(k.pi, q), saw),
+            add(cos2, mul(load(&b.sections.k), sin2)),
+        );
         let drag = mul(
             q,
-            add(mul(load(&b.drag_c), cos2), mul(load(&b.drag_s), sin2)),
+            add(
+                mul(load(&b.sections.drag_c), cos2),
+                mul(load(&b.sections.drag_s), sin2),
+            ),
         );
         let a = mul(mul(lift, speed), inv_up);
         let bb = mul(
