@@ -23,6 +23,8 @@
 mod averaged;
 mod block;
 mod body_lanes;
+#[cfg(target_arch = "x86_64")]
+mod body_simd;
 pub mod inflow;
 mod instant;
 mod lanes;

@@ -1,6 +1,8 @@
 //! Four elements' data field by field ([`Block`]), the section law rearranged branch-free over
 //! them ([`Block::coefficients`]) and the running sums of the element loop ([`Sums`]): the data
-//! the portable kernel and the intrinsics (`simd`) share.
+//! the portable kernel and the intrinsics (`simd`) share; and the same for the rigid model's
+//! instant loads ([`BodyBlock`], [`BodyFlow`]), which `body_lanes` and its intrinsics
+//! (`body_simd`) share.
 
 use nalgebra::Vector3;
 
@@ -60,6 +62,29 @@ impl LaneSections {
             k: self.k[j],
         }
     }
+}
+
+/// Four elements' body-frame data for the rigid model's instant loads (`body_lanes`), field
+/// by field (one register a field). The last block is
+/// padded with empty elements (zero axes: no flow, no load).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct BodyBlock {
+    pub(super) r: [[f64; LANES]; 3],
+    pub(super) n: [[f64; LANES]; 3],
+    pub(super) c: [[f64; LANES]; 3],
+    pub(super) s: [[f64; LANES]; 3],
+    pub(super) ac: [[f64; LANES]; 3],
+    pub(super) sections: LaneSections,
+}
+
+/// The flow the rigid model's instant loads share by all elements (`body_lanes`): v = Rᵀ(V − W), Ω, ρ and the wake's ν and gradient.
+#[derive(Clone, Copy)]
+pub(super) struct BodyFlow {
+    pub(super) v: [f64; 3],
+    pub(super) w: [f64; 3],
+    pub(super) rho: f64,
+    pub(super) nu: f64,
+    pub(super) g: [f64; 2],
 }
 
 /// Lane `j` of a field of three components.

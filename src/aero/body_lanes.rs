@@ -1,44 +1,22 @@
 //! The rigid model's loads at the instant four elements at a time ([`BodyLanes`]): the section
-//! law branch-free over a block of elements, as the phase-averaged kernel has it (`block`), so
-//! that the compiler keeps the four elements in one AVX2 register (the entry point is compiled
-//! for AVX2 where the processor has it, and the same IEEE operations, with no fused multiply-add,
-//! where it has not: the same numbers on every machine). It is the adaptive step's kernel: it
+//! law branch-free over a block of elements (`lane_law` in its short order, as the adaptive
+//! step's arithmetic has it), in AVX2 intrinsics where the processor has them (`body_simd`) and
+//! otherwise in the portable code here, the same IEEE operations in the same order, with no
+//! fused multiply-add: the same numbers on every machine. It is the adaptive step's kernel: it
 //! rounds differently from [`super::BodyTable::loads`] element by element (the force as `a n̂ +
 //! b u`), so the fixed step, which must stay bit for bit, keeps the scalar one.
 
 use nalgebra::Vector3;
 
-use super::block::{LANES, LaneSections, lane};
+use super::block::{BodyBlock, BodyFlow, LANES, lane};
 use super::inflow::InducedFlow;
 use super::loads::Loads;
-use super::section::{PhaseElement, lane_law};
-
-/// Four elements' body-frame data, field by field (one register a field). The last block is
-/// padded with empty elements (zero axes: no flow, no load).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct BodyBlock {
-    r: [[f64; LANES]; 3],
-    n: [[f64; LANES]; 3],
-    c: [[f64; LANES]; 3],
-    s: [[f64; LANES]; 3],
-    ac: [[f64; LANES]; 3],
-    sections: LaneSections,
-}
+use super::section::{PhaseElement, lane_law_fused};
 
 /// The body's elements in blocks of four, for the adaptive step's loads.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(super) struct BodyLanes {
     blocks: Vec<BodyBlock>,
-}
-
-/// The flow a call shares by all elements: v = Rᵀ(V − W), Ω, ρ and the wake's ν and gradient.
-#[derive(Clone, Copy)]
-struct Flow {
-    v: [f64; 3],
-    w: [f64; 3],
-    rho: f64,
-    nu: f64,
-    g: [f64; 2],
 }
 
 impl BodyLanes {
@@ -75,7 +53,7 @@ impl BodyLanes {
         air_density_kg_m3: f64,
         induced: Option<&InducedFlow>,
     ) -> Loads {
-        let flow = Flow {
+        let flow = BodyFlow {
             v: [relative.x, relative.y, relative.z],
             w: [angular_velocity.x, angular_velocity.y, angular_velocity.z],
             rho: air_density_kg_m3,
@@ -84,16 +62,20 @@ impl BodyLanes {
         };
         let wake = induced.is_some();
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has just been seen to support AVX2.
-            let sums = unsafe {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the processor has just been seen to support AVX2 and FMA.
+            let [fx, fy, fz, tx, ty, tz] = unsafe {
                 if wake {
-                    sums_avx2::<true>(&self.blocks, &flow)
+                    super::body_simd::loads_avx2::<true>(&self.blocks, &flow)
                 } else {
-                    sums_avx2::<false>(&self.blocks, &flow)
+                    super::body_simd::loads_avx2::<false>(&self.blocks, &flow)
                 }
             };
-            return finish(&sums);
+            return Loads {
+                force: Vector3::new(fx, fy, fz),
+                torque: Vector3::new(tx, ty, tz),
+            };
         }
         finish(&if wake {
             sums::<true>(&self.blocks, &flow)
@@ -103,19 +85,9 @@ impl BodyLanes {
     }
 }
 
-/// [`sums`] compiled for AVX2.
-///
-/// # Safety
-/// The processor must support AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn sums_avx2<const WAKE: bool>(blocks: &[BodyBlock], flow: &Flow) -> [[f64; LANES]; 6] {
-    sums::<WAKE>(blocks, flow)
-}
-
 /// Σ f and Σ r_ac × f lane by lane (force x, y, z, torque x, y, z), over the blocks in order.
 #[inline(always)]
-fn sums<const WAKE: bool>(blocks: &[BodyBlock], flow: &Flow) -> [[f64; LANES]; 6] {
+fn sums<const WAKE: bool>(blocks: &[BodyBlock], flow: &BodyFlow) -> [[f64; LANES]; 6] {
     let mut acc = [[0.0; LANES]; 6];
     for b in blocks {
         let f = forces::<WAKE>(b, flow);
@@ -125,9 +97,9 @@ fn sums<const WAKE: bool>(blocks: &[BodyBlock], flow: &Flow) -> [[f64; LANES]; 6
             acc[0][j] += fx;
             acc[1][j] += fy;
             acc[2][j] += fz;
-            acc[3][j] += ay * fz - az * fy;
-            acc[4][j] += az * fx - ax * fz;
-            acc[5][j] += ax * fy - ay * fx;
+            acc[3][j] += ay.mul_add(fz, -(az * fy));
+            acc[4][j] += az.mul_add(fx, -(ax * fz));
+            acc[5][j] += ax.mul_add(fy, -(ay * fx));
         }
     }
     acc
@@ -148,29 +120,29 @@ fn finish(acc: &[[f64; LANES]; 6]) -> Loads {
 // The lane index addresses a dozen fields of the block: the loop the compiler vectorises.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn forces<const WAKE: bool>(b: &BodyBlock, flow: &Flow) -> [[f64; LANES]; 3] {
+fn forces<const WAKE: bool>(b: &BodyBlock, flow: &BodyFlow) -> [[f64; LANES]; 3] {
     let [vx, vy, vz] = flow.v;
     let [wx, wy, wz] = flow.w;
     let mut out = [[0.0; LANES]; 3];
     for j in 0..LANES {
         let (rx, ry, rz) = (b.r[0][j], b.r[1][j], b.r[2][j]);
-        let ux = vx + (wy * rz - wz * ry);
-        let uy = vy + (wz * rx - wx * rz);
-        let uz = vz + (wx * ry - wy * rx);
+        let ux = vx + wy.mul_add(rz, -(wz * ry));
+        let uy = vy + wz.mul_add(rx, -(wx * rz));
+        let uz = vz + wx.mul_add(ry, -(wy * rx));
         let uz = if WAKE {
-            uz + (flow.nu + (flow.g[0] * rx + flow.g[1] * ry))
+            uz + (flow.nu + flow.g[0].mul_add(rx, flow.g[1] * ry))
         } else {
             uz
         };
-        let (a, bb) = lane_law(
+        let (a, bb) = lane_law_fused(
             [ux, uy, uz],
             [lane(&b.n, j), lane(&b.c, j), lane(&b.s, j)],
             b.sections.at(j),
             flow.rho,
         );
-        out[0][j] = a * b.n[0][j] + bb * ux;
-        out[1][j] = a * b.n[1][j] + bb * uy;
-        out[2][j] = a * b.n[2][j] + bb * uz;
+        out[0][j] = bb.mul_add(ux, a * b.n[0][j]);
+        out[1][j] = bb.mul_add(uy, a * b.n[1][j]);
+        out[2][j] = bb.mul_add(uz, a * b.n[2][j]);
     }
     out
 }
@@ -234,11 +206,12 @@ mod tests {
         }
     }
 
-    /// The build for AVX2 and the plain one give the same bits.
+    /// The AVX2 intrinsics and the portable code give the same bits.
     #[test]
-    fn the_avx2_build_gives_the_same_bits() {
+    fn the_avx2_kernel_gives_the_portable_bits() {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
             for name in ["classic2d", "tri3", "hex6"] {
                 let design = crate::design::Design::builtin(name).unwrap();
                 let elements: Vec<PhaseElement> = design
@@ -249,25 +222,29 @@ mod tests {
                     .collect();
                 let lanes = BodyLanes::new(&elements);
                 for (v, w, induced) in flows() {
-                    let flow = Flow {
+                    let flow = BodyFlow {
                         v: [v.x, v.y, v.z],
                         w: [w.x, w.y, w.z],
                         rho: 1.2,
                         nu: induced.map_or(0.0, |i| i.axial_m_s),
                         g: induced.map_or([0.0; 2], |i| i.gradient_per_s),
                     };
-                    let bits = |x: [[f64; LANES]; 6]| x.map(|r| r.map(f64::to_bits));
-                    // SAFETY: just checked.
-                    let (plain, avx2) = if induced.is_some() {
-                        (sums::<true>(&lanes.blocks, &flow), unsafe {
-                            sums_avx2::<true>(&lanes.blocks, &flow)
-                        })
+                    let portable = finish(&if induced.is_some() {
+                        sums::<true>(&lanes.blocks, &flow)
                     } else {
-                        (sums::<false>(&lanes.blocks, &flow), unsafe {
-                            sums_avx2::<false>(&lanes.blocks, &flow)
-                        })
+                        sums::<false>(&lanes.blocks, &flow)
+                    });
+                    let (f, t) = (portable.force, portable.torque);
+                    let portable = [f.x, f.y, f.z, t.x, t.y, t.z].map(f64::to_bits);
+                    // SAFETY: just checked.
+                    let avx2 = unsafe {
+                        if induced.is_some() {
+                            crate::aero::body_simd::loads_avx2::<true>(&lanes.blocks, &flow)
+                        } else {
+                            crate::aero::body_simd::loads_avx2::<false>(&lanes.blocks, &flow)
+                        }
                     };
-                    assert_eq!(bits(plain), bits(avx2), "{name}, v {v:?}, Ω {w:?}");
+                    assert_eq!(portable, avx2.map(f64::to_bits), "{name}, v {v:?}, Ω {w:?}");
                 }
             }
         }

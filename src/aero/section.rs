@@ -254,3 +254,75 @@ pub fn atan2_right_half(y: f64, x: f64) -> f64 {
     let r = if inverted { FRAC_PI_2 - r } else { r };
     if y < 0.0 { -r } else { r }
 }
+
+/// The section law of [`lane_law`] with fused multiply–adds, the rigid model's adaptive kernel's
+/// (`body_lanes`, `body_simd`): every `x y + z` of it one IEEE fused operation, the arctangent's
+/// polynomial by Estrin's scheme ([`atan2_fused`]), and the factors that turn the lift curve's
+/// value into `a` and `b` formed while the arctangent is worked out. Fewer operations and a
+/// shorter chain of dependent ones (the flight waits on that chain at every stage of every
+/// step); the same law to rounding. Hess's kernel keeps [`lane_law`], the bits its frozen numbers
+/// were made with. In portable code `mul_add` is the same fused operation (in software where the
+/// processor has none), so the portable build and the intrinsics give the same bits.
+#[inline(always)]
+pub(super) fn lane_law_fused(
+    [ux, uy, uz]: [f64; 3],
+    [n, c, s]: [[f64; 3]; 3],
+    sec: LaneSection,
+    rho: f64,
+) -> (f64, f64) {
+    let dot = |e: [f64; 3]| uz.mul_add(e[2], uy.mul_add(e[1], ux * e[0]));
+    let u_n = dot(n);
+    let u_c = dot(c);
+    let u_s = dot(s);
+    let u2 = uz.mul_add(uz, uy.mul_add(uy, ux * ux));
+    let up2 = u_s.mul_add(u_s, u_c * u_c);
+    let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
+    let u2 = if flowing { u2 } else { 1.0 };
+    let up2 = if flowing { up2 } else { 1.0 };
+    let u_p = up2.sqrt();
+    let speed = u2.sqrt();
+    let inv = 1.0 / (u_p * speed);
+    let (inv_up, inv_speed) = (speed * inv, u_p * inv);
+    let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
+    let alpha_s = f64::from_bits(
+        (sec.alpha_fwd.to_bits() & forward_mask) | (sec.alpha_bwd.to_bits() & !forward_mask),
+    );
+    let alpha = alpha_s.mul_add(u_c.abs() * inv_up, atan2_fused(-u_n, u_p));
+    let inv_up2 = inv_up * inv_up;
+    let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
+    let q = rho * u2 * sec.area;
+    let drag = q * sec.drag_c.mul_add(cos2, sec.drag_s * sin2);
+    let lift = saw_branchless(alpha, sec.stall) * (PI * q * sec.k.mul_add(sin2, cos2));
+    let a = lift * (speed * inv_up);
+    let b = -lift.mul_add(u_n * inv_up * inv_speed, drag * inv_speed);
+    (if flowing { a } else { 0.0 }, if flowing { b } else { 0.0 })
+}
+
+/// [`atan2_right_half`] with fused multiply–adds and its polynomial by Estrin's scheme (four
+/// levels of dependent operations rather than ten): the same accuracy, other rounding.
+#[inline(always)]
+pub(super) fn atan2_fused(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+    let ay = y.abs();
+    let inverted = ay > x;
+    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
+    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
+    let (num, den) = if shifted {
+        (m - big, m + big)
+    } else {
+        (m, big)
+    };
+    let z = num / den;
+    let w = z * z;
+    let c = &ATAN_POLY;
+    let pair = |i: usize| w.mul_add(c[i + 1], c[i]);
+    let w4 = w * w;
+    let w8 = w4 * w4;
+    let p03 = w4.mul_add(pair(2), pair(0));
+    let p47 = w4.mul_add(pair(6), pair(4));
+    let p8a = w4.mul_add(c[10], pair(8));
+    let p = (w8 * w8).mul_add(p8a, w8.mul_add(p47, p03));
+    let r = z.mul_add(p, if shifted { FRAC_PI_4 } else { 0.0 });
+    let r = if inverted { FRAC_PI_2 - r } else { r };
+    if y < 0.0 { -r } else { r }
+}

@@ -24,12 +24,12 @@
 
 use std::arch::x86_64::*;
 
-use super::block::{Block, LANES, Sums};
+use super::block::{Block, LANES, LaneSections, Sums};
 use super::section::{ATAN_POLY, NO_FLOW};
 
 /// Comparisons and selections: the part of the kernel that differs between the instruction
 /// sets. Every method is a plain IEEE comparison or a choice of whole lanes.
-trait Select: Copy {
+pub(super) trait Select: Copy {
     /// A lane mask.
     type Mask: Copy;
     /// a ≥ b, ordered (false where either is NaN).
@@ -81,7 +81,7 @@ impl Select for Avx512 {
 
 /// AVX2: masks as all-ones or all-zeros lanes.
 #[derive(Clone, Copy)]
-struct Avx2;
+pub(super) struct Avx2;
 
 impl Select for Avx2 {
     type Mask = __m256d;
@@ -112,33 +112,76 @@ impl Select for Avx2 {
     }
 }
 
-/// The kernel's constants, broadcast once a call.
+/// The kernel's constants, broadcast once a call: the flow of Hess's model and the section
+/// law's.
 #[derive(Clone, Copy)]
 struct Consts {
     vx: __m256d,
     vy: __m256d,
     vz: __m256d,
     w: __m256d,
-    rho: __m256d,
     /// The wake's gradient (g_x, −g_y), broadcast (zero without the wake).
     gx: __m256d,
     gy_neg: __m256d,
-    zero: __m256d,
-    one: __m256d,
-    two: __m256d,
-    no_flow: __m256d,
-    no_flow2: __m256d,
-    abs_mask: __m256d,
-    sign: __m256d,
-    tan_pi_8: __m256d,
-    pi: __m256d,
-    pi_4: __m256d,
-    pi_2: __m256d,
-    poly: [__m256d; 11],
+    law: Law,
+}
+
+/// The section law's constants and the air density, broadcast once a call ([`law`]).
+#[derive(Clone, Copy)]
+pub(super) struct Law {
+    pub(super) rho: __m256d,
+    pub(super) zero: __m256d,
+    pub(super) one: __m256d,
+    pub(super) two: __m256d,
+    pub(super) no_flow: __m256d,
+    pub(super) no_flow2: __m256d,
+    pub(super) abs_mask: __m256d,
+    pub(super) sign: __m256d,
+    pub(super) tan_pi_8: __m256d,
+    pub(super) pi: __m256d,
+    pub(super) pi_4: __m256d,
+    pub(super) pi_2: __m256d,
+    pub(super) poly: [__m256d; 11],
+}
+
+impl Law {
+    /// The constants at air density `rho`.
+    #[inline(always)]
+    pub(super) unsafe fn new(rho: f64) -> Law {
+        unsafe {
+            Law {
+                rho: _mm256_set1_pd(rho),
+                zero: _mm256_setzero_pd(),
+                one: _mm256_set1_pd(1.0),
+                two: _mm256_set1_pd(2.0),
+                no_flow: _mm256_set1_pd(NO_FLOW),
+                no_flow2: _mm256_set1_pd(NO_FLOW * NO_FLOW),
+                abs_mask: _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX)),
+                sign: _mm256_set1_pd(-0.0),
+                tan_pi_8: _mm256_set1_pd(std::f64::consts::SQRT_2 - 1.0),
+                pi: _mm256_set1_pd(std::f64::consts::PI),
+                pi_4: _mm256_set1_pd(std::f64::consts::FRAC_PI_4),
+                pi_2: _mm256_set1_pd(std::f64::consts::FRAC_PI_2),
+                poly: [
+                    _mm256_set1_pd(ATAN_POLY[0]),
+                    _mm256_set1_pd(ATAN_POLY[1]),
+                    _mm256_set1_pd(ATAN_POLY[2]),
+                    _mm256_set1_pd(ATAN_POLY[3]),
+                    _mm256_set1_pd(ATAN_POLY[4]),
+                    _mm256_set1_pd(ATAN_POLY[5]),
+                    _mm256_set1_pd(ATAN_POLY[6]),
+                    _mm256_set1_pd(ATAN_POLY[7]),
+                    _mm256_set1_pd(ATAN_POLY[8]),
+                    _mm256_set1_pd(ATAN_POLY[9]),
+                    _mm256_set1_pd(ATAN_POLY[10]),
+                ],
+            }
+        }
+    }
 }
 
 #[inline(always)]
-unsafe fn load(x: &[f64; LANES]) -> __m256d {
+pub(super) unsafe fn load(x: &[f64; LANES]) -> __m256d {
     // SAFETY: four f64 in a row; unaligned load.
     unsafe { _mm256_loadu_pd(x.as_ptr()) }
 }
@@ -160,17 +203,35 @@ unsafe fn coefficients<S: Select, const WAKE: bool>(
             let t = add(mul(k.gx, load(&b.q[1])), mul(k.gy_neg, load(&b.q[0])));
             (add(uz, t), t)
         } else {
-            (uz, k.zero)
+            (uz, k.law.zero)
         };
+        let (a, bb) = law::<S>([ux, uy, uz], [&b.n, &b.c, &b.s], &b.sections, &k.law);
+        (a, bb, wake_t)
+    }
+}
+
+/// The section law on four lanes (`lane_law`, operation for operation): for the flow `u` past
+/// elements with axes `n`, `c`, `s` and section data `sec`, the force `a n̂ + b u` as `(a, b)`,
+/// both zero where there is no flow.
+#[inline(always)]
+pub(super) unsafe fn law<S: Select>(
+    [ux, uy, uz]: [__m256d; 3],
+    [n, c, s]: [&[[f64; LANES]; 3]; 3],
+    sec: &LaneSections,
+    k: &Law,
+) -> (__m256d, __m256d) {
+    unsafe {
+        let add = |x, y| _mm256_add_pd(x, y);
+        let mul = |x, y| _mm256_mul_pd(x, y);
         let dot = |e: &[[f64; LANES]; 3]| {
             add(
                 add(mul(ux, load(&e[0])), mul(uy, load(&e[1]))),
                 mul(uz, load(&e[2])),
             )
         };
-        let u_n = dot(&b.n);
-        let u_c = dot(&b.c);
-        let u_s = dot(&b.s);
+        let u_n = dot(n);
+        let u_c = dot(c);
+        let u_s = dot(s);
         let u2 = add(add(mul(ux, ux), mul(uy, uy)), mul(uz, uz));
         let up2 = add(mul(u_c, u_c), mul(u_s, u_s));
         let flowing = S::both(S::ge(u2, k.no_flow), S::ge(up2, k.no_flow2));
@@ -183,11 +244,7 @@ unsafe fn coefficients<S: Select, const WAKE: bool>(
         let inv_up = mul(speed, inv);
         let inv_speed = mul(u_p, inv);
         let forward = S::ge(u_c, k.zero);
-        let alpha_s = S::pick(
-            forward,
-            load(&b.sections.alpha_fwd),
-            load(&b.sections.alpha_bwd),
-        );
+        let alpha_s = S::pick(forward, load(&sec.alpha_fwd), load(&sec.alpha_bwd));
         // atan2_right_half(−u_n, u_p).
         let y = _mm256_xor_pd(u_n, k.sign);
         let x = u_p;
@@ -216,31 +273,25 @@ unsafe fn coefficients<S: Select, const WAKE: bool>(
         let inv_up2 = mul(inv_up, inv_up);
         let cos2 = mul(mul(u_c, u_c), inv_up2);
         let sin2 = mul(mul(u_s, u_s), inv_up2);
-        let q = mul(mul(k.rho, u2), load(&b.sections.area));
+        let q = mul(mul(k.rho, u2), load(&sec.area));
         // saw_branchless(alpha, stall).
         let am = _mm256_and_pd(alpha, k.abs_mask);
-        let t = _mm256_sub_pd(mul(k.two, load(&b.sections.stall)), am);
+        let t = _mm256_sub_pd(mul(k.two, load(&sec.stall)), am);
         let t = _mm256_max_pd(t, k.zero);
         let sv = _mm256_min_pd(am, t);
         let below = S::lt(alpha, k.zero);
         let saw = S::pick(below, _mm256_xor_pd(sv, k.sign), sv);
-        let lift = mul(
-            mul(mul(k.pi, q), saw),
-            add(cos2, mul(load(&b.sections.k), sin2)),
-        );
         let drag = mul(
             q,
-            add(
-                mul(load(&b.sections.drag_c), cos2),
-                mul(load(&b.sections.drag_s), sin2),
-            ),
+            add(mul(load(&sec.drag_c), cos2), mul(load(&sec.drag_s), sin2)),
         );
+        let lift = mul(mul(mul(k.pi, q), saw), add(cos2, mul(load(&sec.k), sin2)));
         let a = mul(mul(lift, speed), inv_up);
         let bb = mul(
             _mm256_xor_pd(add(mul(mul(lift, u_n), inv_up), drag), k.sign),
             inv_speed,
         );
-        (S::or_zero(flowing, a), S::or_zero(flowing, bb), wake_t)
+        (S::or_zero(flowing, a), S::or_zero(flowing, bb))
     }
 }
 
@@ -371,21 +422,9 @@ unsafe fn sums<S: Select, const WAKE: bool>(
             vy: _mm256_set1_pd(v[1]),
             vz: _mm256_set1_pd(v[2]),
             w: _mm256_set1_pd(w),
-            rho: _mm256_set1_pd(rho),
             gx: _mm256_set1_pd(g[0]),
             gy_neg: _mm256_set1_pd(g[1]),
-            zero: _mm256_setzero_pd(),
-            one: _mm256_set1_pd(1.0),
-            two: _mm256_set1_pd(2.0),
-            no_flow: _mm256_set1_pd(NO_FLOW),
-            no_flow2: _mm256_set1_pd(NO_FLOW * NO_FLOW),
-            abs_mask: _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX)),
-            sign: _mm256_set1_pd(-0.0),
-            tan_pi_8: _mm256_set1_pd(std::f64::consts::SQRT_2 - 1.0),
-            pi: _mm256_set1_pd(std::f64::consts::PI),
-            pi_4: _mm256_set1_pd(std::f64::consts::FRAC_PI_4),
-            pi_2: _mm256_set1_pd(std::f64::consts::FRAC_PI_2),
-            poly: ATAN_POLY.map(|c| _mm256_set1_pd(c)),
+            law: Law::new(rho),
         };
         let z = _mm256_setzero_pd();
         let mut acc = Running {
