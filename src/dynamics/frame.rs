@@ -46,6 +46,16 @@ impl FlightFrame {
         }
     }
 
+    /// Whether the frame of a state whose spin axis is `z` (to within 1e-12) and velocity `v`
+    /// is fixed by them alone, so that no previous x̂ can change it: V's part across ẑ is over
+    /// twice the share below which [`FlightFrame::new`] keeps the previous x̂. A loop that
+    /// passes points at which it needs no frame can then build the frame later, from the point
+    /// alone, with the same bits.
+    pub fn needs_no_previous(z: &Vector3<f64>, v: &Vector3<f64>) -> bool {
+        let in_plane = v - v.dot(z) * z;
+        in_plane.norm() > 2.0 * IN_PLANE_EPS * v.norm()
+    }
+
     /// A field-frame vector's components in this frame.
     pub fn to_flight(&self, v: &Vector3<f64>) -> Vector3<f64> {
         Vector3::new(v.dot(&self.x), v.dot(&self.y), v.dot(&self.z))
@@ -99,5 +109,51 @@ impl Angles {
             direction_rad: (-frame.x.y).atan2(-frame.x.x),
             incidence_rad: incidence_rad(state),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(velocity: Vector3<f64>, spin_axis: Vector3<f64>) -> State {
+        State {
+            position: Vector3::zeros(),
+            velocity,
+            spin_axis,
+            spin_rad_s: 60.0,
+        }
+    }
+
+    /// Where the frame needs no previous x̂, no previous x̂ changes a bit of it; where V runs
+    /// along ẑ (to within the fallback's share, or twice it), it is said to need one.
+    #[test]
+    fn a_frame_that_needs_no_previous_is_the_same_whatever_the_previous() {
+        let z = Vector3::new(0.3, -0.2, 0.9).normalize();
+        let hints = [
+            None,
+            Some(Vector3::x()),
+            Some(Vector3::new(0.0, -1.0, 0.2)),
+            Some(z),
+        ];
+        for v in [
+            Vector3::new(-20.0, 3.0, 1.0),
+            Vector3::new(0.1, 0.0, 0.0),
+            z * 5.0 + Vector3::new(1e-6, 0.0, 0.0),
+        ] {
+            assert!(FlightFrame::needs_no_previous(&z, &v), "{v:?}");
+            let frames = hints.map(|h| FlightFrame::new(&state(v, z), h));
+            assert!(frames.iter().all(|f| *f == frames[0]), "{v:?}: {frames:?}");
+        }
+        let across = z.cross(&Vector3::x()).normalize();
+        for v in [z * 5.0, z * 5.0 + across * 5.0 * 1.5e-9, Vector3::zeros()] {
+            assert!(!FlightFrame::needs_no_previous(&z, &v), "{v:?}");
+        }
+        // Where it needs one, the previous x̂ decides.
+        let (a, b) = (
+            FlightFrame::new(&state(z * 5.0, z), Some(Vector3::x())),
+            FlightFrame::new(&state(z * 5.0, z), Some(Vector3::y())),
+        );
+        assert!((a.x - b.x).norm() > 0.1);
     }
 }

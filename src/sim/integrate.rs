@@ -69,6 +69,7 @@ const DP_D: [f64; 7] = [
 ];
 
 /// `s + h Σ w_j k_j`, one stage at a time (the zero weights skipped).
+#[inline]
 fn combined<S: Integrable + Clone>(s: &S, h: f64, weights: &[f64], k: &[S::Derivative]) -> S {
     let mut out = s.clone();
     for (w, k) in weights.iter().zip(k) {
@@ -225,6 +226,7 @@ where
 {
     const EVALUATIONS: usize = 3;
     const EMBEDDED_ORDER: u32 = 2;
+    #[inline]
     fn take(s: &S, k1: S::Derivative, h: f64, mut f: impl FnMut(&S) -> S::Derivative) -> Self {
         let mut stages = [k1; 4];
         let mut end = s.clone();

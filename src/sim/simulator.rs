@@ -392,7 +392,7 @@ impl Simulator {
                     throw.wind_velocity(),
                     self.config.air_density_kg_m3,
                 )
-                .with_loads_in_lanes(self.config.is_rigid_adaptive());
+                .with_short_chain(self.config.is_rigid_adaptive());
                 match self.config.inflow {
                     Inflow::None => {
                         rigid::integrate(&model, &model, throw, &self.config, bound, out)

@@ -41,7 +41,7 @@
 
 use std::f64::consts::TAU;
 
-use super::model::RigidModel;
+use super::model::{RigidModel, rotation_by_one_division};
 use super::state::RigidFlightState;
 use super::step::{SAMPLE_INTERVAL_S, check_state, sample_of};
 pub use super::tolerance::{INFLOW_TOLERANCE, TOLERANCE};
@@ -72,17 +72,44 @@ const EXPONENT: f64 =
     1.0 / (<Pair<RigidState> as EmbeddedStep<RigidState>>::EMBEDDED_ORDER as f64 + 1.0);
 /// The step-size controller: after a step taken, the next is `h · SAFETY · ratio^(−(k −
 /// 0.75 β)) · last^β` with k = [`EXPONENT`] and `last` the previous step taken's ratio (at least
-/// 1e-4), the proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it
+/// [`LEAST_RATIO`]; the powers as exp(e ln r), one logarithm a step), the proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it
 /// (β = [`PI_BETA`]), which damps the step's swings where the loads change abruptly (an element
 /// entering reverse flow or stall within a step); after a step taken again, `h · SAFETY ·
 /// ratio^(−k)`. Each is kept within [`SHRINK_MOST`, `GROW_MOST`] times the last.
 const SAFETY: f64 = 0.9;
+/// The least previous ratio the controller's integral term takes (a step far inside the
+/// tolerance does not make the next one grow without end).
+const LEAST_RATIO: f64 = 1e-4;
 /// The integral gain β of the step-size control (DOPRI5's default).
 const PI_BETA: f64 = 0.04;
 const SHRINK_MOST: f64 = 0.2;
 const GROW_MOST: f64 = 5.0;
 /// The range between samples is sampled at the fixed step's Δt: the points of each band.
 const BAND_POINTS_PER_SAMPLE: usize = (SAMPLE_INTERVAL_S / DEFAULT_DT_S + 0.5) as usize;
+
+/// The flight frame at the last point the loop passed (a sample or a step's end), the hint for
+/// the next ([`FlightFrame::new`]'s previous x̂): built, or, at a step's end whose frame needs
+/// no hint ([`FlightFrame::needs_no_previous`]), the state, whose frame is built only if a
+/// later point asks for it (most steps have no sample; the same bits as building it at once).
+#[derive(Clone, Copy)]
+enum LastFrame<S> {
+    Built(FlightFrame),
+    Of(S),
+}
+
+impl<S: RigidFlightState> LastFrame<S> {
+    /// x̂ of the frame, built now if it was not.
+    fn x(&mut self) -> nalgebra::Vector3<f64> {
+        match *self {
+            LastFrame::Built(f) => f.x,
+            LastFrame::Of(s) => {
+                let f = FlightFrame::new(&s.body().reported(&s.body().rotation()), None);
+                *self = LastFrame::Built(f);
+                f.x
+            }
+        }
+    }
+}
 
 /// The most a rigid flight may take, for the up-front work bound ([`crate::sim::Simulator`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -209,16 +236,18 @@ where
     let mut state = D::State::at_release(throw);
     let mut k1 = dynamics.derivative(&state);
     let view = state.body().reported(&state.body().rotation());
-    let mut frame = FlightFrame::new(&view, None);
-    let mut last = sample_of(0.0, &view, &frame, None, state.inflow_m_s());
+    let first_frame = FlightFrame::new(&view, None);
+    let mut last = sample_of(0.0, &view, &first_frame, None, state.inflow_m_s());
+    let mut frame = LastFrame::<D::State>::Built(first_frame);
     out.push(last);
     let mut t = 0.0;
     let mut h = TAU / (view.spin_rad_s.abs().max(MIN_SPIN_RAD_S) * FIRST_STEPS_PER_REVOLUTION);
     let mut next_point: usize = 1;
     let (mut tries, mut accepted) = (0usize, 0usize);
     let mut rejected_last = false;
-    // The last taken step's error ratio, for the controller's integral term.
-    let mut last_ratio: f64 = 1e-4;
+    // ln of the last taken step's error ratio (at least 1e-4), for the controller's integral
+    // term: the powers are taken as exp(e ln r), one logarithm a step.
+    let mut last_ln_ratio: f64 = LEAST_RATIO.ln();
     let count = |steps: usize, tries: usize| StepCount {
         steps,
         rejected: tries - steps,
@@ -252,7 +281,7 @@ where
         if ratio.is_nan() || ratio > 1.0 {
             // Rejected (a non-finite estimate too): again, shorter.
             let factor = if ratio.is_finite() {
-                (SAFETY * ratio.powf(-EXPONENT)).max(SHRINK_MOST)
+                (SAFETY * (-EXPONENT * ratio.ln()).exp()).max(SHRINK_MOST)
             } else {
                 SHRINK_MOST
             };
@@ -274,12 +303,12 @@ where
         let t_next = if final_step { t_max } else { t + h };
         let next = *step.end();
         check_state(&next, model, bound_j_kg).map_err(|c| diverged(accepted, t_next, c))?;
-        let next_view = next.body().reported(&next.body().rotation());
         // Where in the step the flight stops, if it does: the earlier of the landing and the
         // spin's fall through 1 Hz, on the dense output.
         let landing = (next.body().position.z <= 0.0)
             .then(|| crossing(&step, |s: &D::State| s.body().position.z));
-        let spin_out = (next_view.spin_rad_s <= MIN_SPIN_RAD_S).then(|| {
+        // Ω_z is the reported spin ω (`RigidState::reported`).
+        let spin_out = (next.body().angular_velocity.z <= MIN_SPIN_RAD_S).then(|| {
             crossing(&step, |s: &D::State| {
                 s.body().angular_velocity.z - MIN_SPIN_RAD_S
             })
@@ -304,7 +333,7 @@ where
             }
             let s = at(t_s);
             let v = s.body().reported(&s.body().rotation());
-            let f = FlightFrame::new(&v, Some(frame.x));
+            let f = FlightFrame::new(&v, Some(frame.x()));
             if next_point.is_multiple_of(points_per_sample) {
                 let sample = sample_of(t_s, &v, &f, Some(last.direction_deg), s.inflow_m_s());
                 if !sample.is_finite() {
@@ -315,13 +344,13 @@ where
             } else {
                 out.step(&sample_of(t_s, &v, &f, None, s.inflow_m_s()));
             }
-            frame = f;
+            frame = LastFrame::Built(f);
             next_point += 1;
         }
         if let Some((theta, reason)) = stop {
             let s = step.at(theta);
             let v = s.body().reported(&s.body().rotation());
-            let f = FlightFrame::new(&v, Some(frame.x));
+            let f = FlightFrame::new(&v, Some(frame.x()));
             let mut end = sample_of(t_end, &v, &f, Some(last.direction_deg), s.inflow_m_s());
             match reason {
                 StopReason::Landed => end.position_m[2] = 0.0,
@@ -334,9 +363,10 @@ where
             out.steps_taken(count(accepted, tries));
             return Ok(reason);
         }
-        let next_frame = FlightFrame::new(&next_view, Some(frame.x));
-        let too_slow = next_view.speed_m_s() <= MIN_SPEED_M_S;
+        let too_slow = next.body().velocity.norm() <= MIN_SPEED_M_S;
         if too_slow || final_step {
+            let next_view = next.body().reported(&next.body().rotation());
+            let next_frame = FlightFrame::new(&next_view, Some(frame.x()));
             if last.t_s < t_next * (1.0 - 1e-12) {
                 let sample = sample_of(
                     t_next,
@@ -357,19 +387,29 @@ where
                 StopReason::TimeLimit
             });
         }
-        frame = next_frame;
+        let axis = rotation_by_one_division(&next.body().orientation)
+            .column(2)
+            .into_owned();
+        frame = if FlightFrame::needs_no_previous(&axis, &next.body().velocity) {
+            LastFrame::Of(next)
+        } else {
+            let next_view = next.body().reported(&next.body().rotation());
+            LastFrame::Built(FlightFrame::new(&next_view, Some(frame.x())))
+        };
         state = next;
         k1 = step.end_derivative();
         t = t_next;
         // After a step taken again the next may not grow (Hairer, Nørsett and Wanner II.4).
         let grow_most = if rejected_last { 1.0 } else { GROW_MOST };
         rejected_last = false;
-        let previous = last_ratio;
-        last_ratio = ratio.max(1e-4);
+        let previous_ln = last_ln_ratio;
         h *= if ratio > 0.0 {
-            (SAFETY * ratio.powf(-(EXPONENT - 0.75 * PI_BETA)) * previous.powf(PI_BETA))
+            let ln_ratio = ratio.ln();
+            last_ln_ratio = ln_ratio.max(LEAST_RATIO.ln());
+            (SAFETY * (-(EXPONENT - 0.75 * PI_BETA) * ln_ratio + PI_BETA * previous_ln).exp())
                 .clamp(SHRINK_MOST, grow_most)
         } else {
+            last_ln_ratio = LEAST_RATIO.ln();
             grow_most
         };
     }

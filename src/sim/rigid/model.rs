@@ -54,9 +54,18 @@ pub struct RigidModel<'a> {
     body: RigidBody,
     wind: Vector3<f64>,
     air_density_kg_m3: f64,
-    /// Whether the loads are summed four elements at a time ([`BodyTable::loads_in_lanes`], the
-    /// adaptive step's kernel) rather than one by one (the fixed step's, bit for bit).
-    in_lanes: bool,
+    /// The adaptive step's arithmetic ([`RigidModel::with_short_chain`]) rather than the fixed
+    /// step's (section 10 as written, bit for bit).
+    short_chain: bool,
+    /// 1/M and 1/I₁, 1/I₂, 1/I₃, for the adaptive step's arithmetic.
+    reciprocals: Reciprocals,
+}
+
+/// A body's 1/M and principal 1/I (the adaptive step's arithmetic multiplies by them).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Reciprocals {
+    per_mass: f64,
+    per_inertia: Vector3<f64>,
 }
 
 impl<'a> RigidModel<'a> {
@@ -73,13 +82,50 @@ impl<'a> RigidModel<'a> {
             body,
             wind,
             air_density_kg_m3,
-            in_lanes: false,
+            short_chain: false,
+            reciprocals: Reciprocals {
+                per_mass: 1.0 / body.mass_kg,
+                per_inertia: body.inertia_kg_m2.map(|i| 1.0 / i),
+            },
         }
     }
 
-    /// The model with its loads summed four elements at a time (`in_lanes`) or one by one.
-    pub fn with_loads_in_lanes(self, in_lanes: bool) -> RigidModel<'a> {
-        RigidModel { in_lanes, ..self }
+    /// The model with the adaptive step's arithmetic (`short_chain`) or the fixed step's. The
+    /// adaptive step's is the same equations ordered for a shorter chain of dependent
+    /// operations from one stage's state to the next stage's, since the flight waits on that
+    /// chain at every stage: the loads summed four elements at a time with the section law's
+    /// short order ([`BodyTable::loads_in_lanes`]), R from q by one division, R(q) =
+    /// I + (2/|q|²)(…), rather than by normalizing q first, and the mass and inertia divided
+    /// out as reciprocals. It rounds differently, within a few ulp an evaluation.
+    pub fn with_short_chain(self, short_chain: bool) -> RigidModel<'a> {
+        RigidModel {
+            short_chain,
+            ..self
+        }
+    }
+
+    /// R(q) and the state's derivative from the loads at the instant (`induced`: in the arm
+    /// wake's flow), by the model's arithmetic.
+    #[inline]
+    fn derivative_with(
+        &self,
+        s: &RigidState,
+        induced: impl FnOnce(&Vector3<f64>) -> Option<crate::aero::InducedFlow>,
+    ) -> (RigidDerivative, crate::aero::Loads) {
+        let rotation = if self.short_chain {
+            rotation_by_one_division(&s.orientation)
+        } else {
+            s.rotation()
+        };
+        let relative = rotation.transpose() * (s.velocity - self.wind);
+        let induced = induced(&relative);
+        let loads = self.loads(&relative, &s.angular_velocity, induced.as_ref());
+        let d = if self.short_chain {
+            derivative_by_reciprocals(s, &rotation, &loads, &self.body, &self.reciprocals)
+        } else {
+            derivative(s, &rotation, &loads, &self.body)
+        };
+        (d, loads)
     }
 
     /// The loads at the relative velocity `relative` and Ω (body components), in the arm
@@ -91,7 +137,7 @@ impl<'a> RigidModel<'a> {
         induced: Option<&crate::aero::InducedFlow>,
     ) -> crate::aero::Loads {
         let rho = self.air_density_kg_m3;
-        match (self.in_lanes, induced) {
+        match (self.short_chain, induced) {
             (true, _) => self
                 .table
                 .loads_in_lanes(relative, angular_velocity, rho, induced),
@@ -117,10 +163,7 @@ impl Dynamics for RigidModel<'_> {
     type State = RigidState;
 
     fn derivative(&self, s: &RigidState) -> RigidDerivative {
-        let rotation = s.rotation();
-        let relative = rotation.transpose() * (s.velocity - self.wind);
-        let loads = self.loads(&relative, &s.angular_velocity, None);
-        derivative(s, &rotation, &loads, &self.body)
+        self.derivative_with(s, |_| None).0
     }
 }
 
@@ -145,22 +188,68 @@ impl Dynamics for RigidWakeModel<'_> {
 
     fn derivative(&self, s: &WakeState) -> WakeDerivative {
         let m = &self.model;
-        let rotation = s.body.rotation();
-        // u0 = V − W in body components, whose third axis is ẑ = R z_b.
-        let relative = rotation.transpose() * (s.body.velocity - m.wind);
-        let oncoming = Oncoming::new(&relative, self.radius_m, m.air_density_kg_m3);
         let nu = s.inflow_m_s;
-        let loads = m.loads(
-            &relative,
-            &s.body.angular_velocity,
-            Some(&oncoming.induced(nu)),
-        );
+        // u0 = V − W in body components, whose third axis is ẑ = R z_b.
+        let mut oncoming = None;
+        let (body, loads) = m.derivative_with(&s.body, |relative| {
+            let o = Oncoming::new(relative, self.radius_m, m.air_density_kg_m3);
+            let induced = o.induced(nu);
+            oncoming = Some(o);
+            Some(induced)
+        });
+        let oncoming = oncoming.expect("the loads were evaluated in the wake");
         // T_n = F·ẑ: the body force's z_b component.
         let target = oncoming.fixed_point_target(loads.force.z, nu);
         WakeDerivative {
-            body: derivative(&s.body, &rotation, &loads, &m.body),
+            body,
             inflow_m_s2: (target - nu) / oncoming.lag_s(nu),
         }
+    }
+}
+
+/// R(q) for a quaternion q of any length, `I + (2/|q|²)(…)`: the rotation of q/|q| with one
+/// division and no square root (the adaptive step's arithmetic; [`RigidState::rotation`]
+/// normalizes q first).
+#[inline]
+pub(super) fn rotation_by_one_division(q: &nalgebra::Quaternion<f64>) -> nalgebra::Matrix3<f64> {
+    let (x, y, z, w) = (q.i, q.j, q.k, q.w);
+    let s = 2.0 / ((x * x + y * y) + (z * z + w * w));
+    let (xs, ys, zs) = (x * s, y * s, z * s);
+    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
+    let (xx, xy, xz) = (x * xs, x * ys, x * zs);
+    let (yy, yz, zz) = (y * ys, y * zs, z * zs);
+    nalgebra::Matrix3::new(
+        1.0 - (yy + zz),
+        xy - wz,
+        xz + wy,
+        xy + wz,
+        1.0 - (xx + zz),
+        yz - wx,
+        xz - wy,
+        yz + wx,
+        1.0 - (xx + yy),
+    )
+}
+
+/// The rigid-body equations of [`derivative`] with the mass and the principal moments divided
+/// out as reciprocals (the adaptive step's arithmetic).
+#[inline]
+fn derivative_by_reciprocals(
+    state: &RigidState,
+    rotation: &nalgebra::Matrix3<f64>,
+    loads: &crate::aero::Loads,
+    body: &RigidBody,
+    reciprocals: &Reciprocals,
+) -> RigidDerivative {
+    let omega = state.angular_velocity;
+    let per_inertia = reciprocals.per_inertia;
+    let momentum = body.inertia_kg_m2.component_mul(&omega);
+    RigidDerivative {
+        position: state.velocity,
+        velocity: (rotation * loads.force) * reciprocals.per_mass
+            + Vector3::new(0.0, 0.0, -body.gravity_m_s2),
+        orientation: 0.5 * (state.orientation * nalgebra::Quaternion::from_imag(omega)),
+        angular_velocity: (loads.torque - omega.cross(&momentum)).component_mul(&per_inertia),
     }
 }
 
@@ -182,5 +271,93 @@ pub fn initial_state(throw: &Throw) -> RigidState {
         velocity: hess.velocity,
         orientation: q.into_inner().normalize(),
         angular_velocity: Vector3::new(0.0, 0.0, hess.spin_rad_s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Quaternion;
+
+    use super::*;
+    use crate::design::Design;
+
+    /// Quaternions of several lengths and directions, none of unit length.
+    fn quaternions() -> Vec<Quaternion<f64>> {
+        let mut out = Vec::new();
+        for k in 0..40 {
+            let t = k as f64 * 0.61;
+            let q = Quaternion::new(t.cos(), (1.3 * t).sin(), 0.4 - 0.02 * k as f64, t.sin());
+            for scale in [0.5, 0.999, 1.001, 3.0] {
+                out.push(q.normalize() * scale);
+            }
+        }
+        out
+    }
+
+    /// R by one division is the rotation of q/|q| (nalgebra's, q normalized first) to rounding,
+    /// whatever |q|, and a rotation: orthonormal, determinant 1.
+    #[test]
+    fn the_rotation_by_one_division_is_that_of_the_normalized_quaternion() {
+        for q in quaternions() {
+            let ours = rotation_by_one_division(&q);
+            let theirs = UnitQuaternion::new_normalize(q)
+                .to_rotation_matrix()
+                .into_inner();
+            assert!(
+                (ours - theirs).abs().max() < 2e-15,
+                "{q:?}: {ours} vs {theirs}"
+            );
+            let identity = ours.transpose() * ours;
+            assert!((identity - nalgebra::Matrix3::identity()).abs().max() < 2e-15);
+            assert!((ours.determinant() - 1.0).abs() < 2e-15);
+        }
+    }
+
+    /// The adaptive step's arithmetic gives the fixed step's derivative to rounding, for
+    /// classic2d's and tri3's bodies in states of every attitude, with and without the arm wake.
+    #[test]
+    fn the_short_chain_is_the_same_derivative_to_rounding() {
+        for name in ["classic2d", "tri3"] {
+            let design = Design::builtin(name).unwrap();
+            let boomerang = design.boomerang();
+            let table = BodyTable::new(&boomerang);
+            let body = rigid_body(&boomerang, 9.81);
+            let wind = Vector3::new(-2.0, 0.5, 0.0);
+            let exact = RigidModel::new(&table, body, wind, 1.2);
+            let short = exact.clone().with_short_chain(true);
+            let close = |a: &RigidDerivative, b: &RigidDerivative| {
+                let scale = 1.0 + b.velocity.norm() + b.angular_velocity.norm();
+                (a.velocity - b.velocity).norm() < 1e-12 * scale
+                    && (a.angular_velocity - b.angular_velocity).norm() < 1e-12 * scale
+                    && (a.orientation.coords - b.orientation.coords).norm() < 1e-12 * scale
+                    && a.position == b.position
+            };
+            for (k, q) in quaternions().into_iter().enumerate() {
+                let t = k as f64 * 0.37;
+                let s = RigidState {
+                    position: Vector3::new(5.0, -3.0, 2.0),
+                    velocity: Vector3::new(-20.0 * t.cos(), 4.0 * t.sin(), -1.0 + 0.05 * t),
+                    orientation: q,
+                    angular_velocity: Vector3::new(3.0 * t.sin(), -2.0 * t.cos(), 60.0 + t),
+                };
+                let (a, b) = (short.derivative(&s), exact.derivative(&s));
+                assert!(close(&a, &b), "{name}, state {k}: {a:?} vs {b:?}");
+                let wake = |m: &RigidModel<'_>| {
+                    let w = WakeState {
+                        body: s,
+                        inflow_m_s: 0.3 * t.cos(),
+                    };
+                    RigidWakeModel::new(m.clone(), 0.3).derivative(&w)
+                };
+                let (a, b) = (wake(&short), wake(&exact));
+                assert!(close(&a.body, &b.body), "{name}, state {k}, wake");
+                assert!(
+                    (a.inflow_m_s2 - b.inflow_m_s2).abs() < 1e-12 * (1.0 + b.inflow_m_s2.abs()),
+                    "{name}, state {k}: ν' {} vs {}",
+                    a.inflow_m_s2,
+                    b.inflow_m_s2
+                );
+            }
+        }
     }
 }

@@ -51,6 +51,7 @@ impl RigidFlightState for RigidState {
     fn at_release(throw: &Throw) -> RigidState {
         initial_state(throw)
     }
+    #[inline]
     fn error_ratio(&self, end: &RigidState, embedded: &RigidState) -> f64 {
         error_ratio(
             TOLERANCE,
@@ -81,6 +82,7 @@ impl RigidFlightState for WakeState {
             inflow_m_s: 0.0,
         }
     }
+    #[inline]
     fn error_ratio(&self, end: &WakeState, embedded: &WakeState) -> f64 {
         self.body
             .error_ratio(&end.body, &embedded.body)
