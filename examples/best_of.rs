@@ -1,18 +1,19 @@
 //! Best-of timings of the benchmarks that matter most, for a shared machine: criterion's means
 //! (`cargo bench`) move by ±30% with what else the host runs, while the best of many runs is
 //! what the code takes when it has the core to itself. Run with
-//! `cargo run --release --example best_of`; it takes about half a minute.
+//! `cargo run --release --example best_of`; it takes about forty seconds.
 //!
-//! Prints the sample flight of classic2d (coarse and fine, full and summary only), one load
-//! evaluation of 32 phases × 11 elements, the default 41 × 41 map and a 1000-throw scatter on one
-//! and two threads, and the speed-up.
+//! Prints the sample flight of classic2d (coarse and fine, full and summary only), the rigid
+//! model's sample flights of classic2d and tri3 (adaptive step, with and without the arm wake),
+//! one load evaluation of 32 phases × 11 elements, the default 41 × 41 map and a 1000-throw
+//! scatter on one and two threads, and the speed-up.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use boomsim::aero::{Flow, PhaseTable};
 use boomsim::design::{Adjustments, Design};
-use boomsim::sim::{Preset, SimConfig, Simulator};
+use boomsim::sim::{Inflow, Preset, SimConfig, Simulator};
 use boomsim::study::batch::{
     Control, Forgiveness, MapSpec, MapValue, Shard, compute_map, fly_scatter,
 };
@@ -47,6 +48,25 @@ fn main() {
             preset.name(),
             ms(full),
             ms(summary)
+        );
+    }
+    for name in ["classic2d", "tri3"] {
+        let d = Design::builtin(name).expect("built in");
+        let (b, t) = (d.boomerang(), d.throw.expect("a sample throw"));
+        let flight = |inflow| {
+            let config = SimConfig {
+                inflow,
+                ..SimConfig::rigid()
+            };
+            let sim = Simulator::new(&b, &config).expect("valid");
+            best(40, || sim.fly(black_box(&t)).expect("flies"))
+        };
+        let (without, with) = (flight(Inflow::None), flight(Inflow::Momentum));
+        println!(
+            "{name} sample flight, rigid, adaptive  {:.2} ms  (with the arm wake {:.2} ms, {:.2}x)",
+            ms(without),
+            ms(with),
+            with.as_secs_f64() / without.as_secs_f64()
         );
     }
     let table = PhaseTable::new(&boomerang, 32);

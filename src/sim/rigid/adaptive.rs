@@ -3,7 +3,8 @@
 //! with error control on every state (X, V, q, Ω and the arm wake's ν), its samples on the
 //! fixed-step flight's 0.01 s grid by the cubic Hermite interpolant of each step, the landing and
 //! the spin's fall to 1 Hz found on that interpolant where they happen within a step, and the
-//! loads summed four elements at a time ([`crate::aero::BodyTable::loads_in_lanes`]).
+//! equations in the model's short-chain arithmetic ([`RigidModel::with_short_chain`]: the loads
+//! four elements at a time in fused multiply–adds, [`crate::aero::BodyTable::loads_in_lanes`]).
 //!
 //! **What it guarantees.** Each step's error estimate (the third-order solution minus the
 //! embedded second-order one), component by component, is at most [`TOLERANCE`] × (1 + the
@@ -12,7 +13,7 @@
 //! 1/[`MIN_STEPS_PER_REVOLUTION`] of a revolution at the current spin. That bounds each step's
 //! estimated error, not the flight's: how far a whole flight strays from section 10's fixed-step
 //! RK4 at Δt 1e-4 s depends on how much the flight amplifies a small error. Tested
-//! (`tests/it/rigid_adaptive.rs`): within 1 mm — at most 0.43 mm — for the built-in designs, a
+//! (`tests/it/rigid_adaptive.rs`): within 1 mm — at most 0.42 mm — for the built-in designs, a
 //! `design new` plan form and twenty throws of other spins, speeds, winds, stand-ups and release
 //! phases, each with and without the arm wake. Not within 1 mm for every throw: one throw of the
 //! test (hex6 at 14 Hz, 20 m/s, wind 2.5 m/s, 50°, release phase 170°, without the wake)
@@ -20,6 +21,15 @@
 //! on it when Δt is halved, and the adaptive flight strays by 1 to 10 mm depending only on the
 //! rounding of the loads (checked within 2 cm). `--dt` flies the fixed step instead
 //! (`super::integrate`); the tolerance does not apply there.
+//!
+//! **Beyond the test.** `examples/rigid_vs_fixed.rs` flies throws drawn at random over the
+//! designs, spins 9–25 Hz, speeds 12–30 m/s, winds 0–4.5 m/s, stand-ups 45–85° and any release
+//! phase. Over its seeds 1, 2 and 3 (180 flights), 168 came within 1 mm (at most 0.69 mm). Five
+//! strayed 1.2 to 5.4 mm, on flights that amplify small differences, where RK4 itself moves
+//! 0.07 to 0.6 mm when Δt is halved. Seven, classic2d throws at 9–15 Hz and 24–30 m/s that wobble
+//! and lose their spin, strayed 3.5 cm to 16 m, and there halving the fixed step moves it as far
+//! (3.6 cm to 29 m): no step reproduces such a flight but the one it was flown with. The code
+//! before the short-chain arithmetic did the same on the same flights (170 within 1 mm).
 //!
 //! **Why a third-order pair.** The section law is not smooth in the spin phase: lift turns at the
 //! stall angle and at twice it, and the angle of attack turns where an element's air comes from

@@ -3,8 +3,9 @@
 /// The error control's tolerance: a step's error estimate in each component of the body's state
 /// (X, V, q, Ω) is at most this × (1 + the component's size). Chosen from the test's 48 flights
 /// (`tests/it/rigid_adaptive.rs`): at 2.5e-6 the farthest (apart from the one that amplifies
-/// errors, see [`super::adaptive`]) comes 0.43 mm from the fixed step, and 0.37 mm with the
-/// loads summed one element at a time; at 3e-6, 0.67 mm and 0.65 mm.
+/// errors, see [`super::adaptive`]) came 0.43 mm from the fixed step, and 0.37 mm with the
+/// loads summed one element at a time; at 3e-6, 0.67 mm and 0.65 mm. With the short-chain
+/// arithmetic (`RigidModel::with_short_chain`) it comes 0.42 mm.
 pub const TOLERANCE: f64 = 2.5e-6;
 /// The tolerance on the arm wake's lag state ν (its error estimate at most this × (1 + |ν|), in
 /// m/s): ten times the body's. ν enters the loads only through the air speed at the elements
