@@ -13,7 +13,7 @@
 use std::arch::x86_64::*;
 
 use super::block::{BodyBlock, BodyFlow, LANES};
-use super::simd::{Avx2, Law, Select, load};
+use super::simd::{Avx2, Law, Select, atan_fold, atan_unfold, leading_alpha, load, saw, speeds};
 
 /// The flow shared by all elements, broadcast once a call.
 #[derive(Clone, Copy)]
@@ -71,7 +71,6 @@ unsafe fn law_fused<S: Select>(
     k: &Law,
 ) -> (__m256d, __m256d) {
     unsafe {
-        let add = |x, y| _mm256_add_pd(x, y);
         let mul = |x, y| _mm256_mul_pd(x, y);
         let sec = &b.sections;
         let dot = |e: &[[f64; LANES]; 3]| {
@@ -82,27 +81,11 @@ unsafe fn law_fused<S: Select>(
         let u_s = dot(&b.s);
         let u2 = fma(uz, uz, fma(uy, uy, mul(ux, ux)));
         let up2 = fma(u_s, u_s, mul(u_c, u_c));
-        let flowing = S::both(S::ge(u2, k.no_flow), S::ge(up2, k.no_flow2));
-        let u2 = S::pick(flowing, u2, k.one);
-        let up2 = S::pick(flowing, up2, k.one);
-        let u_p = _mm256_sqrt_pd(up2);
-        let speed = _mm256_sqrt_pd(u2);
-        let inv = _mm256_div_pd(k.one, mul(u_p, speed));
-        let inv_up = mul(speed, inv);
-        let inv_speed = mul(u_p, inv);
-        let forward = S::ge(u_c, k.zero);
-        let alpha_s = S::pick(forward, load(&sec.alpha_fwd), load(&sec.alpha_bwd));
+        let (flowing, u2, u_p, speed, inv_up, inv_speed) = speeds::<S>(u2, up2, k);
+        let alpha_s = leading_alpha::<S>(u_c, sec, k);
         // atan2_fused(−u_n, u_p).
         let y = _mm256_xor_pd(u_n, k.sign);
-        let x = u_p;
-        let ay = _mm256_and_pd(y, k.abs_mask);
-        let inverted = S::gt(ay, x);
-        let m = S::pick(inverted, x, ay);
-        let big = S::pick(inverted, ay, x);
-        let shifted = S::gt(m, mul(k.tan_pi_8, big));
-        let num = S::pick(shifted, _mm256_sub_pd(m, big), m);
-        let den = S::pick(shifted, add(m, big), big);
-        let z = _mm256_div_pd(num, den);
+        let (z, shifted, inverted) = atan_fold::<S>(y, u_p, k);
         let w = mul(z, z);
         let c = &k.poly;
         let pair = |i: usize| fma(w, c[i + 1], c[i]);
@@ -113,9 +96,7 @@ unsafe fn law_fused<S: Select>(
         let p8a = fma(w4, c[10], pair(8));
         let p = fma(mul(w8, w8), p8a, fma(w8, p47, p03));
         let r = fma(z, p, S::or_zero(shifted, k.pi_4));
-        let r = S::pick(inverted, _mm256_sub_pd(k.pi_2, r), r);
-        let negative = S::lt(y, k.zero);
-        let alpha_m = S::pick(negative, _mm256_xor_pd(r, k.sign), r);
+        let alpha_m = atan_unfold::<S>(r, inverted, y, k);
         let alpha = fma(
             alpha_s,
             mul(_mm256_and_pd(u_c, k.abs_mask), inv_up),
@@ -129,13 +110,7 @@ unsafe fn law_fused<S: Select>(
             q,
             fma(load(&sec.drag_c), cos2, mul(load(&sec.drag_s), sin2)),
         );
-        // saw_branchless(alpha, stall).
-        let am = _mm256_and_pd(alpha, k.abs_mask);
-        let t = _mm256_sub_pd(mul(k.two, load(&sec.stall)), am);
-        let t = _mm256_max_pd(t, k.zero);
-        let sv = _mm256_min_pd(am, t);
-        let below = S::lt(alpha, k.zero);
-        let saw = S::pick(below, _mm256_xor_pd(sv, k.sign), sv);
+        let saw = saw::<S>(alpha, load(&sec.stall), k);
         let lift = mul(saw, mul(mul(k.pi, q), fma(load(&sec.k), sin2, cos2)));
         let a = mul(lift, mul(speed, inv_up));
         let bb = _mm256_xor_pd(

@@ -2,7 +2,7 @@
 //! the sawtooth lift curve, an element at a spin phase ([`PhaseElement`]) and its load
 //! ([`ElementLoad`]), and the branch-free arctangent the law and the kernel both use.
 
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 use nalgebra::Vector3;
 
@@ -166,21 +166,8 @@ pub(super) fn lane_law(
     let u_s = dot(s);
     let u2 = ux * ux + uy * uy + uz * uz;
     let up2 = u_c * u_c + u_s * u_s;
-    // No flow, no load: substitute harmless values and zero the result.
-    let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
-    let u2 = if flowing { u2 } else { 1.0 };
-    let up2 = if flowing { up2 } else { 1.0 };
-    let u_p = up2.sqrt();
-    let speed = u2.sqrt();
-    // One division for both 1/u_p and 1/U.
-    let inv = 1.0 / (u_p * speed);
-    let (inv_up, inv_speed) = (speed * inv, u_p * inv);
-    // α_s by the edge that goes first, selected bitwise from both values (a branch-free
-    // blend: a plain `if` here compiles to a per-lane choice of address, not a blend).
-    let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
-    let alpha_s = f64::from_bits(
-        (sec.alpha_fwd.to_bits() & forward_mask) | (sec.alpha_bwd.to_bits() & !forward_mask),
-    );
+    let (flowing, u2, u_p, speed, inv_up, inv_speed) = speeds(u2, up2);
+    let alpha_s = leading_alpha(u_c, &sec);
     // α_m = atan2(−u_n, u_p), u_p > 0.
     let alpha = atan2_right_half(-u_n, u_p) + alpha_s * (u_c.abs() * inv_up);
     let inv_up2 = inv_up * inv_up;
@@ -225,19 +212,7 @@ pub(super) const ATAN_POLY: [f64; 11] = [
 /// atan(|y|/x) = π/2 − atan(x/|y|) when |y| > x.
 #[inline(always)]
 pub fn atan2_right_half(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
-    let ay = y.abs();
-    let inverted = ay > x;
-    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
-    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
-    // One division of the chosen operands (selecting the operands, not two quotients, keeps
-    // the divider to one pass a lane: the same quotient either way).
-    let (num, den) = if shifted {
-        (m - big, m + big)
-    } else {
-        (m, big)
-    };
-    let z = num / den;
+    let (z, shifted, inverted) = atan_fold(y, x);
     let w = z * z;
     let c = &ATAN_POLY;
     let p = c[9] + w * c[10];
@@ -250,9 +225,58 @@ pub fn atan2_right_half(y: f64, x: f64) -> f64 {
     let p = c[2] + w * p;
     let p = c[1] + w * p;
     let p = c[0] + w * p;
-    let r = z * p + if shifted { FRAC_PI_4 } else { 0.0 };
+    atan_unfold(z * p + if shifted { FRAC_PI_4 } else { 0.0 }, inverted, y)
+}
+
+/// atan2(y, x), x > 0, folded for its polynomial: z = m/M or, when m/M > tan(π/8), (m − M)/(m +
+/// M), with m = min(|y|, x) and M = max(|y|, x); and whether it was shifted by π/4 and inverted
+/// about π/2. One division of the chosen operands (selecting the operands, not two quotients,
+/// keeps the divider to one pass a lane: the same quotient either way).
+#[inline(always)]
+fn atan_fold(y: f64, x: f64) -> (f64, bool, bool) {
+    let ay = y.abs();
+    let inverted = ay > x;
+    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
+    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
+    let (num, den) = if shifted {
+        (m - big, m + big)
+    } else {
+        (m, big)
+    };
+    (num / den, shifted, inverted)
+}
+
+/// The angle from the folded one `r` (the polynomial's value, the π/4 shift added): inverted
+/// about π/2 where it was, and given y's sign.
+#[inline(always)]
+fn atan_unfold(r: f64, inverted: bool, y: f64) -> f64 {
     let r = if inverted { FRAC_PI_2 - r } else { r };
     if y < 0.0 { -r } else { r }
+}
+
+/// The section law's speeds from U² and u_p²: whether there is flow, and where there is, U², u_p,
+/// U, 1/u_p and 1/U (elsewhere as if both squares were 1), with one division for both
+/// reciprocals.
+#[inline(always)]
+fn speeds(u2: f64, up2: f64) -> (bool, f64, f64, f64, f64, f64) {
+    // No flow, no load: substitute harmless values (the law zeroes the result).
+    let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
+    let u2 = if flowing { u2 } else { 1.0 };
+    let up2 = if flowing { up2 } else { 1.0 };
+    let u_p = up2.sqrt();
+    let speed = u2.sqrt();
+    let inv = 1.0 / (u_p * speed);
+    (flowing, u2, u_p, speed, speed * inv, u_p * inv)
+}
+
+/// α_s by the edge that goes first, selected bitwise from both values (a branch-free blend: a
+/// plain `if` here compiles to a per-lane choice of address, not a blend).
+#[inline(always)]
+fn leading_alpha(u_c: f64, sec: &LaneSection) -> f64 {
+    let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
+    f64::from_bits(
+        (sec.alpha_fwd.to_bits() & forward_mask) | (sec.alpha_bwd.to_bits() & !forward_mask),
+    )
 }
 
 /// The section law of [`lane_law`] with fused multiply–adds, the rigid model's adaptive kernel's
@@ -276,17 +300,8 @@ pub(super) fn lane_law_fused(
     let u_s = dot(s);
     let u2 = uz.mul_add(uz, uy.mul_add(uy, ux * ux));
     let up2 = u_s.mul_add(u_s, u_c * u_c);
-    let flowing = u2 >= NO_FLOW && up2 >= NO_FLOW * NO_FLOW;
-    let u2 = if flowing { u2 } else { 1.0 };
-    let up2 = if flowing { up2 } else { 1.0 };
-    let u_p = up2.sqrt();
-    let speed = u2.sqrt();
-    let inv = 1.0 / (u_p * speed);
-    let (inv_up, inv_speed) = (speed * inv, u_p * inv);
-    let forward_mask = if u_c >= 0.0 { u64::MAX } else { 0 };
-    let alpha_s = f64::from_bits(
-        (sec.alpha_fwd.to_bits() & forward_mask) | (sec.alpha_bwd.to_bits() & !forward_mask),
-    );
+    let (flowing, u2, u_p, speed, inv_up, inv_speed) = speeds(u2, up2);
+    let alpha_s = leading_alpha(u_c, &sec);
     let alpha = alpha_s.mul_add(u_c.abs() * inv_up, atan2_fused(-u_n, u_p));
     let inv_up2 = inv_up * inv_up;
     let (cos2, sin2) = (u_c * u_c * inv_up2, u_s * u_s * inv_up2);
@@ -302,17 +317,7 @@ pub(super) fn lane_law_fused(
 /// levels of dependent operations rather than ten): the same accuracy, other rounding.
 #[inline(always)]
 pub(super) fn atan2_fused(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
-    let ay = y.abs();
-    let inverted = ay > x;
-    let (m, big) = if inverted { (x, ay) } else { (ay, x) };
-    let shifted = m > (std::f64::consts::SQRT_2 - 1.0) * big;
-    let (num, den) = if shifted {
-        (m - big, m + big)
-    } else {
-        (m, big)
-    };
-    let z = num / den;
+    let (z, shifted, inverted) = atan_fold(y, x);
     let w = z * z;
     let c = &ATAN_POLY;
     let pair = |i: usize| w.mul_add(c[i + 1], c[i]);
@@ -322,7 +327,9 @@ pub(super) fn atan2_fused(y: f64, x: f64) -> f64 {
     let p47 = w4.mul_add(pair(6), pair(4));
     let p8a = w4.mul_add(c[10], pair(8));
     let p = (w8 * w8).mul_add(p8a, w8.mul_add(p47, p03));
-    let r = z.mul_add(p, if shifted { FRAC_PI_4 } else { 0.0 });
-    let r = if inverted { FRAC_PI_2 - r } else { r };
-    if y < 0.0 { -r } else { r }
+    atan_unfold(
+        z.mul_add(p, if shifted { FRAC_PI_4 } else { 0.0 }),
+        inverted,
+        y,
+    )
 }

@@ -234,28 +234,11 @@ pub(super) unsafe fn law<S: Select>(
         let u_s = dot(s);
         let u2 = add(add(mul(ux, ux), mul(uy, uy)), mul(uz, uz));
         let up2 = add(mul(u_c, u_c), mul(u_s, u_s));
-        let flowing = S::both(S::ge(u2, k.no_flow), S::ge(up2, k.no_flow2));
-        // Where flowing, the value; elsewhere 1.
-        let u2 = S::pick(flowing, u2, k.one);
-        let up2 = S::pick(flowing, up2, k.one);
-        let u_p = _mm256_sqrt_pd(up2);
-        let speed = _mm256_sqrt_pd(u2);
-        let inv = _mm256_div_pd(k.one, mul(u_p, speed));
-        let inv_up = mul(speed, inv);
-        let inv_speed = mul(u_p, inv);
-        let forward = S::ge(u_c, k.zero);
-        let alpha_s = S::pick(forward, load(&sec.alpha_fwd), load(&sec.alpha_bwd));
+        let (flowing, u2, u_p, speed, inv_up, inv_speed) = speeds::<S>(u2, up2, k);
+        let alpha_s = leading_alpha::<S>(u_c, sec, k);
         // atan2_right_half(−u_n, u_p).
         let y = _mm256_xor_pd(u_n, k.sign);
-        let x = u_p;
-        let ay = _mm256_and_pd(y, k.abs_mask);
-        let inverted = S::gt(ay, x);
-        let m = S::pick(inverted, x, ay);
-        let big = S::pick(inverted, ay, x);
-        let shifted = S::gt(m, mul(k.tan_pi_8, big));
-        let num = S::pick(shifted, _mm256_sub_pd(m, big), m);
-        let den = S::pick(shifted, add(m, big), big);
-        let z = _mm256_div_pd(num, den);
+        let (z, shifted, inverted) = atan_fold::<S>(y, u_p, k);
         let w2 = mul(z, z);
         let c = &k.poly;
         let mut p = add(c[9], mul(w2, c[10]));
@@ -263,9 +246,7 @@ pub(super) unsafe fn law<S: Select>(
             p = add(c[i], mul(w2, p));
         }
         let r = add(mul(z, p), S::or_zero(shifted, k.pi_4));
-        let r = S::pick(inverted, _mm256_sub_pd(k.pi_2, r), r);
-        let negative = S::lt(y, k.zero);
-        let alpha_m = S::pick(negative, _mm256_xor_pd(r, k.sign), r);
+        let alpha_m = atan_unfold::<S>(r, inverted, y, k);
         let alpha = add(
             alpha_m,
             mul(alpha_s, mul(_mm256_and_pd(u_c, k.abs_mask), inv_up)),
@@ -274,13 +255,7 @@ pub(super) unsafe fn law<S: Select>(
         let cos2 = mul(mul(u_c, u_c), inv_up2);
         let sin2 = mul(mul(u_s, u_s), inv_up2);
         let q = mul(mul(k.rho, u2), load(&sec.area));
-        // saw_branchless(alpha, stall).
-        let am = _mm256_and_pd(alpha, k.abs_mask);
-        let t = _mm256_sub_pd(mul(k.two, load(&sec.stall)), am);
-        let t = _mm256_max_pd(t, k.zero);
-        let sv = _mm256_min_pd(am, t);
-        let below = S::lt(alpha, k.zero);
-        let saw = S::pick(below, _mm256_xor_pd(sv, k.sign), sv);
+        let saw = saw::<S>(alpha, load(&sec.stall), k);
         let drag = mul(
             q,
             add(mul(load(&sec.drag_c), cos2), mul(load(&sec.drag_s), sin2)),
@@ -292,6 +267,97 @@ pub(super) unsafe fn law<S: Select>(
             inv_speed,
         );
         (S::or_zero(flowing, a), S::or_zero(flowing, bb))
+    }
+}
+
+/// The section law's speeds from U² and u_p²: whether there is flow, and where there is, U², u_p,
+/// U, 1/u_p and 1/U (elsewhere as if both squares were 1), with one division (`lane_law`).
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub(super) unsafe fn speeds<S: Select>(
+    u2: __m256d,
+    up2: __m256d,
+    k: &Law,
+) -> (S::Mask, __m256d, __m256d, __m256d, __m256d, __m256d) {
+    unsafe {
+        let flowing = S::both(S::ge(u2, k.no_flow), S::ge(up2, k.no_flow2));
+        // Where flowing, the value; elsewhere 1.
+        let u2 = S::pick(flowing, u2, k.one);
+        let up2 = S::pick(flowing, up2, k.one);
+        let u_p = _mm256_sqrt_pd(up2);
+        let speed = _mm256_sqrt_pd(u2);
+        let inv = _mm256_div_pd(k.one, _mm256_mul_pd(u_p, speed));
+        (
+            flowing,
+            u2,
+            u_p,
+            speed,
+            _mm256_mul_pd(speed, inv),
+            _mm256_mul_pd(u_p, inv),
+        )
+    }
+}
+
+/// α_s by the edge that goes first: the forward value where u_c ≥ 0.
+#[inline(always)]
+pub(super) unsafe fn leading_alpha<S: Select>(
+    u_c: __m256d,
+    sec: &LaneSections,
+    k: &Law,
+) -> __m256d {
+    unsafe {
+        S::pick(
+            S::ge(u_c, k.zero),
+            load(&sec.alpha_fwd),
+            load(&sec.alpha_bwd),
+        )
+    }
+}
+
+/// atan2(y, x), x > 0, folded for its polynomial (`atan2_right_half`): z with |z| ≤ tan(π/8),
+/// and whether the angle was shifted by π/4 and inverted about π/2.
+#[inline(always)]
+pub(super) unsafe fn atan_fold<S: Select>(
+    y: __m256d,
+    x: __m256d,
+    k: &Law,
+) -> (__m256d, S::Mask, S::Mask) {
+    unsafe {
+        let ay = _mm256_and_pd(y, k.abs_mask);
+        let inverted = S::gt(ay, x);
+        let m = S::pick(inverted, x, ay);
+        let big = S::pick(inverted, ay, x);
+        let shifted = S::gt(m, _mm256_mul_pd(k.tan_pi_8, big));
+        let num = S::pick(shifted, _mm256_sub_pd(m, big), m);
+        let den = S::pick(shifted, _mm256_add_pd(m, big), big);
+        (_mm256_div_pd(num, den), shifted, inverted)
+    }
+}
+
+/// The angle from the folded one `r` (the polynomial's value with the π/4 shift added): inverted
+/// about π/2 where it was, and given y's sign.
+#[inline(always)]
+pub(super) unsafe fn atan_unfold<S: Select>(
+    r: __m256d,
+    inverted: S::Mask,
+    y: __m256d,
+    k: &Law,
+) -> __m256d {
+    unsafe {
+        let r = S::pick(inverted, _mm256_sub_pd(k.pi_2, r), r);
+        S::pick(S::lt(y, k.zero), _mm256_xor_pd(r, k.sign), r)
+    }
+}
+
+/// The lift curve's value, `saw_branchless(alpha, stall)`.
+#[inline(always)]
+pub(super) unsafe fn saw<S: Select>(alpha: __m256d, stall: __m256d, k: &Law) -> __m256d {
+    unsafe {
+        let am = _mm256_and_pd(alpha, k.abs_mask);
+        let t = _mm256_sub_pd(_mm256_mul_pd(k.two, stall), am);
+        let t = _mm256_max_pd(t, k.zero);
+        let sv = _mm256_min_pd(am, t);
+        S::pick(S::lt(alpha, k.zero), _mm256_xor_pd(sv, k.sign), sv)
     }
 }
 
