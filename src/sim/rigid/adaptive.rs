@@ -82,10 +82,11 @@ const EXPONENT: f64 =
     1.0 / (<Pair<RigidState> as EmbeddedStep<RigidState>>::EMBEDDED_ORDER as f64 + 1.0);
 /// The step-size controller: after a step taken, the next is `h · SAFETY · ratio^(−(k −
 /// 0.75 β)) · last^β` with k = [`EXPONENT`] and `last` the previous step taken's ratio (at least
-/// [`LEAST_RATIO`]; the powers as exp(e ln r), one logarithm a step), the proportional–integral control of Gustafsson as Hairer and Wanner's DOPRI5 has it
-/// (β = [`PI_BETA`]), which damps the step's swings where the loads change abruptly (an element
-/// entering reverse flow or stall within a step); after a step taken again, `h · SAFETY ·
-/// ratio^(−k)`. Each is kept within [`SHRINK_MOST`, `GROW_MOST`] times the last.
+/// [`LEAST_RATIO`]; the powers as exp(e ln r), one logarithm a step), the proportional–integral
+/// control of Gustafsson as Hairer and Wanner's DOPRI5 has it (β = [`PI_BETA`]), which damps the
+/// step's swings where the loads change abruptly (an element entering reverse flow or stall
+/// within a step); after a step taken again, `h · SAFETY · ratio^(−k)`. Each is kept within
+/// [`SHRINK_MOST`, `GROW_MOST`] times the last.
 const SAFETY: f64 = 0.9;
 /// The least previous ratio the controller's integral term takes (a step far inside the
 /// tolerance does not make the next one grow without end).
@@ -255,7 +256,7 @@ where
     let mut next_point: usize = 1;
     let (mut tries, mut accepted) = (0usize, 0usize);
     let mut rejected_last = false;
-    // ln of the last taken step's error ratio (at least 1e-4), for the controller's integral
+    // ln of the last taken step's error ratio (at least LEAST_RATIO), for the controller's integral
     // term: the powers are taken as exp(e ln r), one logarithm a step.
     let mut last_ln_ratio: f64 = LEAST_RATIO.ln();
     let count = |steps: usize, tries: usize| StepCount {
