@@ -2,6 +2,9 @@
 //! instruction sets: AVX-512VL (selections in mask registers) and AVX2 (vector-mask blends). Both
 //! do the same IEEE operations, in the same order, as [`super::block::Block::coefficients`] and the
 //! running sums of `Lanes::sums_portable`, so the same bits (tested against it on every path).
+//! The section law on four lanes ([`law`]) is written apart, with its folds ([`speeds`],
+//! [`leading_alpha`], [`atan_fold`], [`atan_unfold`], [`saw`]), which the rigid model's fused
+//! law (`body_simd`) shares.
 //!
 //! Why by hand: the compiler's build of the portable code works one block at a time, and one
 //! block's coefficients are one long chain of dependent operations (two square roots, two
