@@ -20,8 +20,9 @@ use crate::throw::Throw;
 /// goes non-finite or whose energy per unit mass (½|V|² + gZ + ½ Ω·IΩ/M) passes `bound_j_kg` is
 /// an error.
 ///
-/// `dynamics` are the equations flown ([`RigidModel`], or [`RigidWakeModel`](super::model::RigidWakeModel) around it), `model`
-/// the rigid model for the energy; samples carry the state's ν.
+/// `dynamics` are the equations flown ([`RigidModel`], or
+/// [`RigidWakeModel`](super::model::RigidWakeModel) around it), `model` the rigid model for the
+/// energy; samples carry the state's ν.
 pub(in crate::sim) fn integrate<D, R>(
     dynamics: &D,
     model: &RigidModel<'_>,
