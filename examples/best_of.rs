@@ -1,7 +1,7 @@
 //! Best-of timings of the benchmarks that matter most, for a shared machine: criterion's means
 //! (`cargo bench`) move by ±30% with what else the host runs, while the best of many runs is
 //! what the code takes when it has the core to itself. Run with
-//! `cargo run --release --example best_of`; it takes about forty seconds.
+//! `cargo run --release --example best_of`; it takes about fifteen seconds here.
 //!
 //! Prints the sample flight of classic2d (coarse and fine, full and summary only), the rigid
 //! model's sample flights of classic2d and tri3 (adaptive step, with and without the arm wake),
