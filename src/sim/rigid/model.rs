@@ -1,7 +1,7 @@
 //! The rigid-body equations flown: the body's mass and inertia, the loads at the instant with or
 //! without the arm wake, the state at release, and the fixed step's least resolution of the spin.
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 use crate::aero::BodyTable;
 use crate::aero::inflow::Oncoming;
@@ -104,28 +104,31 @@ impl<'a> RigidModel<'a> {
         }
     }
 
-    /// R(q) and the state's derivative from the loads at the instant (`induced`: in the arm
-    /// wake's flow), by the model's arithmetic.
+    /// R(q) and the relative velocity `Rᵀ(V − W)` (body components), by the model's arithmetic.
     #[inline]
-    fn derivative_with(
-        &self,
-        s: &RigidState,
-        induced: impl FnOnce(&Vector3<f64>) -> Option<crate::aero::InducedFlow>,
-    ) -> (RigidDerivative, crate::aero::Loads) {
+    fn rotation_and_relative(&self, s: &RigidState) -> (Matrix3<f64>, Vector3<f64>) {
         let rotation = if self.short_chain {
             rotation_by_one_division(&s.orientation)
         } else {
             s.rotation()
         };
         let relative = rotation.transpose() * (s.velocity - self.wind);
-        let induced = induced(&relative);
-        let loads = self.loads(&relative, &s.angular_velocity, induced.as_ref());
-        let d = if self.short_chain {
-            derivative_by_reciprocals(s, &rotation, &loads, &self.body, &self.reciprocals)
+        (rotation, relative)
+    }
+
+    /// The rigid-body equations with `loads`, by the model's arithmetic.
+    #[inline]
+    fn equations(
+        &self,
+        s: &RigidState,
+        rotation: &Matrix3<f64>,
+        loads: &crate::aero::Loads,
+    ) -> RigidDerivative {
+        if self.short_chain {
+            derivative_by_reciprocals(s, rotation, loads, &self.body, &self.reciprocals)
         } else {
-            derivative(s, &rotation, &loads, &self.body)
-        };
-        (d, loads)
+            derivative(s, rotation, loads, &self.body)
+        }
     }
 
     /// The loads at the relative velocity `relative` and Ω (body components), in the arm
@@ -163,7 +166,9 @@ impl Dynamics for RigidModel<'_> {
     type State = RigidState;
 
     fn derivative(&self, s: &RigidState) -> RigidDerivative {
-        self.derivative_with(s, |_| None).0
+        let (rotation, relative) = self.rotation_and_relative(s);
+        let loads = self.loads(&relative, &s.angular_velocity, None);
+        self.equations(s, &rotation, &loads)
     }
 }
 
@@ -188,20 +193,19 @@ impl Dynamics for RigidWakeModel<'_> {
 
     fn derivative(&self, s: &WakeState) -> WakeDerivative {
         let m = &self.model;
-        let nu = s.inflow_m_s;
         // u0 = V − W in body components, whose third axis is ẑ = R z_b.
-        let mut oncoming = None;
-        let (body, loads) = m.derivative_with(&s.body, |relative| {
-            let o = Oncoming::new(relative, self.radius_m, m.air_density_kg_m3);
-            let induced = o.induced(nu);
-            oncoming = Some(o);
-            Some(induced)
-        });
-        let oncoming = oncoming.expect("the loads were evaluated in the wake");
+        let (rotation, relative) = m.rotation_and_relative(&s.body);
+        let oncoming = Oncoming::new(&relative, self.radius_m, m.air_density_kg_m3);
+        let nu = s.inflow_m_s;
+        let loads = m.loads(
+            &relative,
+            &s.body.angular_velocity,
+            Some(&oncoming.induced(nu)),
+        );
         // T_n = F·ẑ: the body force's z_b component.
         let target = oncoming.fixed_point_target(loads.force.z, nu);
         WakeDerivative {
-            body,
+            body: m.equations(&s.body, &rotation, &loads),
             inflow_m_s2: (target - nu) / oncoming.lag_s(nu),
         }
     }
@@ -211,14 +215,14 @@ impl Dynamics for RigidWakeModel<'_> {
 /// division and no square root (the adaptive step's arithmetic; [`RigidState::rotation`]
 /// normalizes q first).
 #[inline]
-pub(super) fn rotation_by_one_division(q: &nalgebra::Quaternion<f64>) -> nalgebra::Matrix3<f64> {
+pub(super) fn rotation_by_one_division(q: &nalgebra::Quaternion<f64>) -> Matrix3<f64> {
     let (x, y, z, w) = (q.i, q.j, q.k, q.w);
     let s = 2.0 / ((x * x + y * y) + (z * z + w * w));
     let (xs, ys, zs) = (x * s, y * s, z * s);
     let (wx, wy, wz) = (w * xs, w * ys, w * zs);
     let (xx, xy, xz) = (x * xs, x * ys, x * zs);
     let (yy, yz, zz) = (y * ys, y * zs, z * zs);
-    nalgebra::Matrix3::new(
+    Matrix3::new(
         1.0 - (yy + zz),
         xy - wz,
         xz + wy,
@@ -236,7 +240,7 @@ pub(super) fn rotation_by_one_division(q: &nalgebra::Quaternion<f64>) -> nalgebr
 #[inline]
 fn derivative_by_reciprocals(
     state: &RigidState,
-    rotation: &nalgebra::Matrix3<f64>,
+    rotation: &Matrix3<f64>,
     loads: &crate::aero::Loads,
     body: &RigidBody,
     reciprocals: &Reciprocals,
