@@ -1,8 +1,8 @@
 //! The rigid model's loads at the instant four elements at a time ([`BodyLanes`]): the section
-//! law branch-free over a block of elements (`lane_law` in its short order, as the adaptive
-//! step's arithmetic has it), in AVX2 intrinsics where the processor has them (`body_simd`) and
-//! otherwise in the portable code here, the same IEEE operations in the same order, with no
-//! fused multiply-add: the same numbers on every machine. It is the adaptive step's kernel: it
+//! law branch-free over a block of elements in fused multiply–adds (`lane_law_fused`, the
+//! adaptive step's arithmetic), in AVX2 and FMA intrinsics where the processor has them
+//! (`body_simd`) and otherwise in the portable code here, the same IEEE operations in the same
+//! order (`mul_add` is the same fused operation): the same numbers on every machine. It is the adaptive step's kernel: it
 //! rounds differently from [`super::BodyTable::loads`] element by element (the force as `a n̂ +
 //! b u`), so the fixed step, which must stay bit for bit, keeps the scalar one.
 
