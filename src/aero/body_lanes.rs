@@ -2,9 +2,10 @@
 //! law branch-free over a block of elements in fused multiply–adds (`lane_law_fused`, the
 //! adaptive step's arithmetic), in AVX2 and FMA intrinsics where the processor has them
 //! (`body_simd`) and otherwise in the portable code here, the same IEEE operations in the same
-//! order (`mul_add` is the same fused operation): the same numbers on every machine. It is the adaptive step's kernel: it
-//! rounds differently from [`super::BodyTable::loads`] element by element (the force as `a n̂ +
-//! b u`), so the fixed step, which must stay bit for bit, keeps the scalar one.
+//! order (`mul_add` is the same fused operation): the same numbers on every machine. It is the
+//! adaptive step's kernel: it rounds differently from [`super::BodyTable::loads`] element by
+//! element (the force as `a n̂ + b u`), so the fixed step, which must stay bit for bit, keeps the
+//! scalar one.
 
 use nalgebra::Vector3;
 
