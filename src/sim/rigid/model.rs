@@ -93,8 +93,8 @@ impl<'a> RigidModel<'a> {
     /// The model with the adaptive step's arithmetic (`short_chain`) or the fixed step's. The
     /// adaptive step's is the same equations ordered for a shorter chain of dependent
     /// operations from one stage's state to the next stage's, since the flight waits on that
-    /// chain at every stage: the loads summed four elements at a time with the section law's
-    /// short order ([`BodyTable::loads_in_lanes`]), R from q by one division, R(q) =
+    /// chain at every stage: the loads summed four elements at a time with the section law in
+    /// fused multiply–adds ([`BodyTable::loads_in_lanes`]), R from q by one division, R(q) =
     /// I + (2/|q|²)(…), rather than by normalizing q first, and the mass and inertia divided
     /// out as reciprocals. It rounds differently, within a few ulp an evaluation.
     pub fn with_short_chain(self, short_chain: bool) -> RigidModel<'a> {
